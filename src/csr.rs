@@ -1,0 +1,72 @@
+//! Compressed sparse rows: a list of lists in two flat arrays, the layout the
+//! searches walk (producers of an object, required inputs of a unit).
+
+#[derive(Clone, Debug, Default)]
+pub struct Csr<T> {
+    offsets: Vec<u32>,
+    items: Vec<T>,
+}
+
+impl<T: Copy> Csr<T> {
+    /// Builds rows from `(row, item)` pairs; within a row, items keep the
+    /// order in which the pairs came (so "file order" survives).
+    pub fn from_pairs(rows: usize, pairs: &[(u32, T)]) -> Self {
+        let mut offsets = vec![0u32; rows + 1];
+        for &(r, _) in pairs {
+            offsets[r as usize + 1] += 1;
+        }
+        for i in 0..rows {
+            offsets[i + 1] += offsets[i];
+        }
+        let mut fill: Vec<u32> = offsets[..rows].to_vec();
+        let mut items: Vec<Option<T>> = vec![None; pairs.len()];
+        for &(r, t) in pairs {
+            items[fill[r as usize] as usize] = Some(t);
+            fill[r as usize] += 1;
+        }
+        Csr {
+            offsets,
+            items: items
+                .into_iter()
+                .map(|t| t.expect("every slot filled"))
+                .collect(),
+        }
+    }
+
+    /// Builds rows one after another.
+    pub fn from_rows<I: IntoIterator<Item = T>>(rows: impl IntoIterator<Item = I>) -> Self {
+        let mut offsets = vec![0u32];
+        let mut items = Vec::new();
+        for row in rows {
+            items.extend(row);
+            offsets.push(items.len() as u32);
+        }
+        Csr { offsets, items }
+    }
+
+    pub fn row(&self, i: usize) -> &[T] {
+        &self.items[self.offsets[i] as usize..self.offsets[i + 1] as usize]
+    }
+
+    pub fn rows(&self) -> usize {
+        self.offsets.len() - 1
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn pairs_keep_their_order_within_a_row() {
+        let c = Csr::from_pairs(3, &[(2, 'a'), (0, 'b'), (2, 'c')]);
+        assert_eq!(c.row(0), &['b']);
+        assert_eq!(c.row(1), &[] as &[char]);
+        assert_eq!(c.row(2), &['a', 'c']);
+        let r = Csr::from_rows(vec![vec![1, 2], vec![], vec![3]]);
+        assert_eq!(
+            (r.row(0), r.row(1), r.row(2), r.rows()),
+            (&[1, 2][..], &[][..], &[3][..], 3)
+        );
+    }
+}

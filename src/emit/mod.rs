@@ -1,0 +1,18 @@
+//! Output, kept apart from search: FOON text, JSON, and tables for people.
+
+pub mod foon_text;
+pub mod json;
+pub mod table;
+
+use crate::graph::UnitId;
+use crate::tree::{TaskTree, Verdict};
+
+/// The order in which a tree is shown: its execution order when it has one,
+/// otherwise the reverse of the order its units were picked (as the course's
+/// code writes its trees).
+pub fn display_order(tree: &TaskTree, verdict: &Verdict) -> Vec<UnitId> {
+    match verdict {
+        Verdict::Executable { order } => order.clone(),
+        Verdict::Blocked(_) => tree.units.iter().rev().copied().collect(),
+    }
+}

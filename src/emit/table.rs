@@ -1,0 +1,114 @@
+//! The experiment table for people: goal × algorithm → units and whether the
+//! tree is executable, with the paper's figure beside ours on request.
+
+use crate::experiment::{Outcome, Row};
+use crate::problem::Problem;
+use crate::search::Algorithm;
+use crate::tree::Verdict;
+use std::fmt::Write;
+
+pub fn experiment(p: &Problem, rows: &[Row], algorithms: &[Algorithm], paper: bool) -> String {
+    let mut goals: Vec<&str> = Vec::new();
+    for r in rows {
+        if !goals.contains(&r.goal.label.as_str()) {
+            goals.push(&r.goal.label);
+        }
+    }
+    let cell = |r: &Row| {
+        let mut s = match r.units() {
+            Some(n) => format!(
+                "{n} {}",
+                if r.executable() {
+                    "ok"
+                } else {
+                    "NOT EXECUTABLE"
+                }
+            ),
+            None => "not in FOON".to_string(),
+        };
+        if paper {
+            match crate::paper::units(&r.goal.label, r.algorithm) {
+                Some(n) if Some(n as usize) == r.units() => s.push_str(" (paper: same)"),
+                Some(n) => write!(s, " (paper: {n})").unwrap(),
+                None => {}
+            }
+        }
+        s
+    };
+    let mut table: Vec<Vec<String>> = vec![
+        std::iter::once("goal".to_string())
+            .chain(algorithms.iter().map(|a| a.name().to_string()))
+            .collect(),
+    ];
+    for g in &goals {
+        let mut line = vec![g.to_string()];
+        for a in algorithms {
+            let r = rows
+                .iter()
+                .find(|r| r.goal.label == *g && r.algorithm == *a);
+            line.push(r.map(cell).unwrap_or_default());
+        }
+        table.push(line);
+    }
+    let mut out = aligned(&table);
+    let mut notes = String::new();
+    for r in rows {
+        match &r.outcome {
+            Outcome::Tree {
+                verdict: Verdict::Blocked(b),
+                ..
+            } => {
+                let _ = writeln!(
+                    notes,
+                    "  {} / {}: {}",
+                    r.goal.label,
+                    r.algorithm,
+                    b.explain(p)
+                );
+            }
+            Outcome::NotInFoon(msg) => {
+                let first = msg.lines().next().unwrap_or_default();
+                let _ = writeln!(notes, "  {} / {}: {}", r.goal.label, r.algorithm, first);
+            }
+            _ => {}
+        }
+    }
+    if !notes.is_empty() {
+        out.push_str("\nwhy not executable:\n");
+        out.push_str(&notes);
+    }
+    out
+}
+
+/// Left-aligned columns separated by two spaces, a rule under the header.
+pub fn aligned(rows: &[Vec<String>]) -> String {
+    let cols = rows.iter().map(Vec::len).max().unwrap_or(0);
+    let width: Vec<usize> = (0..cols)
+        .map(|c| {
+            rows.iter()
+                .filter_map(|r| r.get(c))
+                .map(|s| s.chars().count())
+                .max()
+                .unwrap_or(0)
+        })
+        .collect();
+    let mut out = String::new();
+    for (i, r) in rows.iter().enumerate() {
+        let mut line = String::new();
+        for (c, s) in r.iter().enumerate() {
+            let pad = width[c] - s.chars().count();
+            line.push_str(s);
+            if c + 1 < r.len() {
+                line.push_str(&" ".repeat(pad + 2));
+            }
+        }
+        out.push_str(line.trim_end());
+        out.push('\n');
+        if i == 0 {
+            let total: usize = width.iter().sum::<usize>() + 2 * cols.saturating_sub(1);
+            out.push_str(&"-".repeat(total));
+            out.push('\n');
+        }
+    }
+    out
+}

@@ -1,0 +1,292 @@
+//! The FOON graph: object nodes and functional units with dense ids.
+//!
+//! Units are deduplicated as they are added (same motion, same input and
+//! output objects: the first occurrence wins) and objects get ids in order of
+//! first appearance, inputs before outputs, unit by unit. After
+//! [`FoonBuilder::finish`] the graph also knows each object's candidate units
+//! (its producers, in file order).
+
+use crate::csr::Csr;
+use crate::intern::{Interner, Sym};
+use crate::object::{ObjId, Object, ObjectDraft, ObjectKey, ObjectSpec};
+use rustc_hash::FxHashMap;
+
+/// Dense id of a functional unit, in order of first occurrence.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct UnitId(pub u32);
+
+impl UnitId {
+    pub fn index(self) -> usize {
+        self.0 as usize
+    }
+}
+
+/// Where a unit was read: file (index into [`Foon::sources`]) and line of its
+/// motion.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, Default)]
+pub struct Origin {
+    pub source: u32,
+    pub line: u32,
+}
+
+/// A functional unit: a motion with its input and output objects.
+#[derive(Clone, Debug)]
+pub struct Unit {
+    pub motion: Sym,
+    /// What followed the motion's name on its line (times such as
+    /// `0:05<TAB>0:08`, or `Assumed`), kept verbatim and never interpreted.
+    pub note: Option<Box<str>>,
+    pub origin: Origin,
+    io_start: u32,
+    n_in: u32,
+    n_out: u32,
+}
+
+/// A universal FOON (or any FOON): the graph the searches run on.
+#[derive(Clone, Debug)]
+pub struct Foon {
+    pub names: Interner,
+    objects: Vec<Object>,
+    units: Vec<Unit>,
+    io: Vec<ObjId>,
+    /// Per entry of `io`: the rest of that object's `O` line (the ID'd
+    /// dialect's motion flag `0`/`1`), or `Sym::NONE`.
+    io_notes: Vec<Sym>,
+    sources: Vec<String>,
+    object_index: FxHashMap<ObjectKey, ObjId>,
+    producers: Csr<UnitId>,
+    units_read: usize,
+    duplicates: Vec<(Origin, UnitId)>,
+}
+
+impl Foon {
+    pub fn objects(&self) -> &[Object] {
+        &self.objects
+    }
+
+    pub fn object(&self, id: ObjId) -> &Object {
+        &self.objects[id.index()]
+    }
+
+    pub fn units(&self) -> &[Unit] {
+        &self.units
+    }
+
+    pub fn unit(&self, id: UnitId) -> &Unit {
+        &self.units[id.index()]
+    }
+
+    pub fn unit_ids(&self) -> impl ExactSizeIterator<Item = UnitId> + use<> {
+        (0..self.units.len() as u32).map(UnitId)
+    }
+
+    pub fn inputs(&self, id: UnitId) -> &[ObjId] {
+        let u = &self.units[id.index()];
+        &self.io[u.io_start as usize..(u.io_start + u.n_in) as usize]
+    }
+
+    pub fn outputs(&self, id: UnitId) -> &[ObjId] {
+        let u = &self.units[id.index()];
+        let s = (u.io_start + u.n_in) as usize;
+        &self.io[s..s + u.n_out as usize]
+    }
+
+    /// The notes of a unit's inputs then outputs, aligned with
+    /// `inputs(id)` followed by `outputs(id)`.
+    pub fn io_notes(&self, id: UnitId) -> impl Iterator<Item = Option<&str>> {
+        let u = &self.units[id.index()];
+        let r = u.io_start as usize..(u.io_start + u.n_in + u.n_out) as usize;
+        self.io_notes[r]
+            .iter()
+            .map(|&s| (s != Sym::NONE).then(|| self.names.resolve(s)))
+    }
+
+    /// Candidate units of an object: the units that list it as an output, in
+    /// file order. Bare objects (tools) have none.
+    pub fn producers(&self, id: ObjId) -> &[UnitId] {
+        self.producers.row(id.index())
+    }
+
+    /// The object with this identity, if the FOON has it.
+    pub fn find(&self, key: &ObjectKey) -> Option<ObjId> {
+        self.object_index.get(key).copied()
+    }
+
+    /// The FOON object equal to `spec`, if any.
+    pub fn find_spec(&self, spec: &ObjectSpec) -> Option<ObjId> {
+        self.find(&spec.key_in(&self.names)?)
+    }
+
+    pub fn motion_name(&self, id: UnitId) -> &str {
+        self.names.resolve(self.unit(id).motion)
+    }
+
+    pub fn describe(&self, id: ObjId) -> String {
+        self.object(id).describe(&self.names)
+    }
+
+    /// The files the units came from.
+    pub fn sources(&self) -> &[String] {
+        &self.sources
+    }
+
+    /// `file:line` of a unit, for messages.
+    pub fn locate(&self, id: UnitId) -> String {
+        let o = self.unit(id).origin;
+        match self.sources.get(o.source as usize) {
+            Some(s) => format!("{s}:{}", o.line),
+            None => format!("line {}", o.line),
+        }
+    }
+
+    /// Units as written, duplicates included.
+    pub fn units_read(&self) -> usize {
+        self.units_read
+    }
+
+    /// Units dropped as duplicates: where each was written, and the unit it
+    /// repeats.
+    pub fn duplicates(&self) -> &[(Origin, UnitId)] {
+        &self.duplicates
+    }
+}
+
+/// Adds units one at a time (from one file or many) and then indexes them.
+#[derive(Default, Debug)]
+pub struct FoonBuilder {
+    pub names: Interner,
+    objects: Vec<Object>,
+    units: Vec<Unit>,
+    io: Vec<ObjId>,
+    io_notes: Vec<Sym>,
+    sources: Vec<String>,
+    object_index: FxHashMap<ObjectKey, ObjId>,
+    unit_index: FxHashMap<Box<[u32]>, UnitId>,
+    units_read: usize,
+    duplicates: Vec<(Origin, UnitId)>,
+    scratch: Vec<u32>,
+}
+
+/// One object occurrence in a unit being added.
+pub struct Slot {
+    pub object: ObjectDraft,
+    pub note: Option<Sym>,
+}
+
+impl FoonBuilder {
+    /// Registers a source file name; units added afterwards with its index
+    /// point back to it.
+    pub fn add_source(&mut self, name: &str) -> u32 {
+        self.sources.push(name.to_string());
+        (self.sources.len() - 1) as u32
+    }
+
+    pub fn intern_object(&mut self, draft: ObjectDraft) -> ObjId {
+        let key = draft.key();
+        if let Some(&id) = self.object_index.get(&key) {
+            return id;
+        }
+        let id = ObjId(self.objects.len() as u32);
+        self.objects.push(draft.into_object());
+        self.object_index.insert(key, id);
+        id
+    }
+
+    /// Adds a unit; returns its id and whether it was new (a duplicate returns
+    /// the id of the unit it repeats and changes nothing else).
+    pub fn add_unit(
+        &mut self,
+        motion: Sym,
+        note: Option<Box<str>>,
+        origin: Origin,
+        inputs: Vec<Slot>,
+        outputs: Vec<Slot>,
+    ) -> (UnitId, bool) {
+        self.units_read += 1;
+        // Identity first, without assigning ids: a duplicate must not hand out
+        // object ids (it cannot, since its objects were seen with the first
+        // occurrence, but a key lookup is also cheaper than an insert).
+        let mut ids_in = Vec::with_capacity(inputs.len());
+        let mut ids_out = Vec::with_capacity(outputs.len());
+        let mut notes = Vec::with_capacity(inputs.len() + outputs.len());
+        for s in inputs {
+            notes.push(s.note.unwrap_or(Sym::NONE));
+            ids_in.push(self.intern_object(s.object));
+        }
+        for s in outputs {
+            notes.push(s.note.unwrap_or(Sym::NONE));
+            ids_out.push(self.intern_object(s.object));
+        }
+        let key = unit_key(&mut self.scratch, motion, &ids_in, &ids_out);
+        if let Some(&first) = self.unit_index.get(key) {
+            self.duplicates.push((origin, first));
+            return (first, false);
+        }
+        let id = UnitId(self.units.len() as u32);
+        self.unit_index.insert(key.into(), id);
+        self.units.push(Unit {
+            motion,
+            note,
+            origin,
+            io_start: self.io.len() as u32,
+            n_in: ids_in.len() as u32,
+            n_out: ids_out.len() as u32,
+        });
+        self.io.extend_from_slice(&ids_in);
+        self.io.extend_from_slice(&ids_out);
+        self.io_notes.extend_from_slice(&notes);
+        (id, true)
+    }
+
+    pub fn finish(self) -> Foon {
+        let mut pairs = Vec::new();
+        for (u, unit) in self.units.iter().enumerate() {
+            let s = (unit.io_start + unit.n_in) as usize;
+            let outs = &self.io[s..s + unit.n_out as usize];
+            for (k, &o) in outs.iter().enumerate() {
+                if !self.objects[o.index()].is_bare() && !outs[..k].contains(&o) {
+                    pairs.push((o.0, UnitId(u as u32)));
+                }
+            }
+        }
+        let producers = Csr::from_pairs(self.objects.len(), &pairs);
+        Foon {
+            names: self.names,
+            objects: self.objects,
+            units: self.units,
+            io: self.io,
+            io_notes: self.io_notes,
+            sources: self.sources,
+            object_index: self.object_index,
+            producers,
+            units_read: self.units_read,
+            duplicates: self.duplicates,
+        }
+    }
+}
+
+/// `[motion, n_inputs, sorted inputs.., sorted outputs..]`: a unit's identity
+/// with its object lists compared as sets.
+fn unit_key<'a>(buf: &'a mut Vec<u32>, motion: Sym, ins: &[ObjId], outs: &[ObjId]) -> &'a [u32] {
+    buf.clear();
+    buf.push(motion.0);
+    buf.push(0);
+    push_set(buf, ins);
+    buf[1] = (buf.len() - 2) as u32;
+    push_set(buf, outs);
+    buf
+}
+
+fn push_set(buf: &mut Vec<u32>, list: &[ObjId]) {
+    let start = buf.len();
+    buf.extend(list.iter().map(|o| o.0));
+    buf[start..].sort_unstable();
+    let mut w = start;
+    for r in start..buf.len() {
+        if w == start || buf[r] != buf[w - 1] {
+            buf[w] = buf[r];
+            w += 1;
+        }
+    }
+    buf.truncate(w);
+}

@@ -1,0 +1,94 @@
+//! Interned strings: every label, state and motion name is stored once and
+//! referred to by a 4-byte [`Sym`], so object identity is a comparison of
+//! small integers rather than of strings.
+
+use rustc_hash::FxHashMap;
+
+/// A handle to an interned string. Handles are dense and handed out in order
+/// of first appearance, so they also index per-string side tables.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct Sym(pub(crate) u32);
+
+impl Sym {
+    /// Marks an absent value (an object with no container) without an `Option`
+    /// in the packed object layout.
+    pub(crate) const NONE: Sym = Sym(u32::MAX);
+
+    pub fn index(self) -> usize {
+        self.0 as usize
+    }
+}
+
+/// The table of interned strings.
+#[derive(Default, Clone, Debug)]
+pub struct Interner {
+    map: FxHashMap<Box<str>, Sym>,
+    strings: Vec<Box<str>>,
+}
+
+impl Interner {
+    /// Returns the handle of `s`, adding it if it is new.
+    pub fn intern(&mut self, s: &str) -> Sym {
+        if let Some(&sym) = self.map.get(s) {
+            return sym;
+        }
+        let sym = Sym(self.strings.len() as u32);
+        self.strings.push(s.into());
+        self.map.insert(s.into(), sym);
+        sym
+    }
+
+    /// The handle of `s` if it was ever interned. Lookups of user input use
+    /// this so that asking for an unknown object does not grow the table.
+    pub fn get(&self, s: &str) -> Option<Sym> {
+        self.map.get(s).copied()
+    }
+
+    pub fn resolve(&self, sym: Sym) -> &str {
+        &self.strings[sym.index()]
+    }
+
+    pub fn len(&self) -> usize {
+        self.strings.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.strings.is_empty()
+    }
+}
+
+/// Lower-cases and trims a label, state or motion name, as the rules ask
+/// (`retrieval.md`: "Labels and states are lower-cased and trailing white
+/// space is dropped"). Leading white space is dropped too: no FOON writes it
+/// on purpose, and keeping it would split one object into two.
+pub fn normalize(s: &str) -> std::borrow::Cow<'_, str> {
+    let t = s.trim();
+    if t.bytes().any(|b| b.is_ascii_uppercase()) || !t.is_ascii() {
+        std::borrow::Cow::Owned(t.to_lowercase())
+    } else {
+        std::borrow::Cow::Borrowed(t)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn interning_is_stable_and_dense() {
+        let mut i = Interner::default();
+        let a = i.intern("onion");
+        let b = i.intern("bowl");
+        assert_eq!(i.intern("onion"), a);
+        assert_eq!((a.index(), b.index()), (0, 1));
+        assert_eq!(i.resolve(b), "bowl");
+        assert_eq!(i.get("knife"), None);
+    }
+
+    #[test]
+    fn normalize_lowercases_and_trims() {
+        assert_eq!(normalize("  Greek Salad \t"), "greek salad");
+        assert_eq!(normalize("onion"), "onion");
+        assert_eq!(normalize("ÉCLAIR"), "éclair");
+    }
+}

@@ -1,0 +1,66 @@
+//! # foon: task-tree retrieval in a functional object-oriented network
+//!
+//! A FOON is a bipartite graph of object nodes (an object in a state) and
+//! motion nodes; a motion with its input and output objects is a functional
+//! unit. Given a goal and what the kitchen already has, retrieval extracts a
+//! task tree: the units a robot must perform, in order, to make the goal.
+//!
+//! ```
+//! use foon::{Algorithm, Dataset, Verdict};
+//!
+//! // Load: the example FOON embedded in the crate (or `Dataset::load` on a
+//! // directory holding FOON.txt, kitchen.json, goal_nodes.json, ...).
+//! let data = Dataset::example();
+//! let p = &data.problem;
+//!
+//! // Search: the paper's iterative deepening search for the lemonade.
+//! let (goal, _) = foon::goal::resolve(p, &data.goals, "lemonade")?;
+//! let found = foon::search::paper(p, goal, Algorithm::Ids);
+//! assert_eq!(found.tree.units.len(), 4);
+//!
+//! // Check: simulate the tree from the kitchen.
+//! let Verdict::Executable { order } = found.tree.check(p) else {
+//!     panic!("the lemonade can be made");
+//! };
+//! assert_eq!(p.foon.motion_name(order[0]), "cut in half");
+//!
+//! // Print: the tree as FOON text, in execution order.
+//! let mut text = String::new();
+//! foon::emit::foon_text::write_units(&p.foon, &order, &mut text);
+//! assert!(text.starts_with("//\nO\tlemon\nS\twhole\n"));
+//!
+//! // The pancake cannot be made from this kitchen, and the check says why.
+//! let (goal, _) = foon::goal::resolve(p, &data.goals, "pancake")?;
+//! let found = foon::search::paper(p, goal, Algorithm::Ids);
+//! let Verdict::Blocked(why) = found.tree.check(p) else { unreachable!() };
+//! assert!(why.explain(p).contains("milk"));
+//! # Ok::<(), foon::Error>(())
+//! ```
+//!
+//! The pipeline: [`parse`] reads the inputs into a [`Foon`] ([`graph`]);
+//! a [`Problem`] adds the kitchen, utensils and motion rates; [`search`]
+//! retrieves a [`TaskTree`], which [`tree`] checks; [`emit`] writes it out.
+
+pub mod csr;
+pub mod dataset;
+pub mod emit;
+pub mod error;
+pub mod experiment;
+pub mod fsutil;
+pub mod goal;
+pub mod graph;
+pub mod intern;
+pub mod object;
+pub mod paper;
+pub mod parse;
+pub mod problem;
+pub mod search;
+pub mod tree;
+
+pub use dataset::{DataPaths, Dataset};
+pub use error::{Error, Result};
+pub use graph::{Foon, FoonBuilder, UnitId};
+pub use object::{ObjId, ObjectSpec};
+pub use problem::Problem;
+pub use search::Algorithm;
+pub use tree::{TaskTree, Verdict};

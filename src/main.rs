@@ -1,0 +1,232 @@
+//! The `foon` command: a thin layer of argument parsing over the library.
+
+use clap::{Args, Parser, Subcommand, ValueEnum};
+use foon::emit::{self, json, table};
+use foon::experiment::{self, Outcome, Row};
+use foon::search::reachability::Reachability;
+use foon::{Algorithm, DataPaths, Dataset, Error, ObjectSpec, Verdict};
+use std::path::PathBuf;
+use std::process::ExitCode;
+use std::time::Instant;
+
+#[derive(Parser)]
+#[command(
+    name = "foon",
+    version,
+    about = "Task-tree retrieval in a functional object-oriented network"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Retrieve the task tree of one goal and print it.
+    Search(SearchArgs),
+    /// Run every goal with every algorithm and print the table.
+    Experiment(ExperimentArgs),
+}
+
+/// Where the data comes from. Without any of these, the example FOON
+/// embedded in the binary is used.
+#[derive(Args, Clone, Debug)]
+struct DataArgs {
+    /// Directory holding FOON.txt, kitchen.json, goal_nodes.json, motion.txt, utensils.txt.
+    #[arg(long, value_name = "DIR")]
+    data: Option<PathBuf>,
+    /// The FOON file (overrides the one in --data).
+    #[arg(long, value_name = "FILE")]
+    foon: Option<PathBuf>,
+    /// The kitchen: a JSON list of objects.
+    #[arg(long, value_name = "FILE")]
+    kitchen: Option<PathBuf>,
+    /// The goals: a JSON list of objects.
+    #[arg(long, value_name = "FILE")]
+    goals: Option<PathBuf>,
+    /// Motion success rates: motion<TAB>rate per line.
+    #[arg(long, value_name = "FILE")]
+    motions: Option<PathBuf>,
+    /// Utensil labels, one per line.
+    #[arg(long, value_name = "FILE")]
+    utensils: Option<PathBuf>,
+}
+
+impl DataArgs {
+    fn load(&self) -> Result<Dataset, Error> {
+        let paths = DataPaths {
+            dir: self.data.clone(),
+            foon: self.foon.clone(),
+            kitchen: self.kitchen.clone(),
+            goals: self.goals.clone(),
+            motions: self.motions.clone(),
+            utensils: self.utensils.clone(),
+        };
+        let data = Dataset::load(&paths)?;
+        let unknown = data.problem.unknown_motions();
+        if !unknown.is_empty() {
+            eprintln!(
+                "warning: {} motion(s) used by the FOON are not in the motion list ({}); they get success rate {}",
+                unknown.len(),
+                unknown.join(", "),
+                foon::problem::UNKNOWN_MOTION_RATE
+            );
+        }
+        Ok(data)
+    }
+}
+
+#[derive(Copy, Clone, Debug, ValueEnum)]
+enum Format {
+    /// A summary as `#` comments, then the tree as FOON text.
+    Text,
+    /// One JSON object: the keys of an `experiment --json` line plus "tree".
+    Json,
+    /// The tree as FOON text only.
+    Foon,
+}
+
+#[derive(Args)]
+struct SearchArgs {
+    #[command(flatten)]
+    data: DataArgs,
+    /// The goal: a label from the goal list, or of a finished dish in the FOON.
+    #[arg(long, required_unless_present = "goal_json")]
+    goal: Option<String>,
+    /// The goal as a JSON object {"label", "states", "ingredients", "container"}.
+    #[arg(long, value_name = "JSON", conflicts_with = "goal")]
+    goal_json: Option<String>,
+    #[arg(long, short, default_value = "ids", value_parser = parse_algorithm)]
+    algorithm: Algorithm,
+    #[arg(long, value_enum, default_value = "text")]
+    format: Format,
+}
+
+#[derive(Args)]
+struct ExperimentArgs {
+    #[command(flatten)]
+    data: DataArgs,
+    /// Algorithms to run, comma-separated.
+    #[arg(long, value_delimiter = ',', value_parser = parse_algorithm, default_value = "ids,gbfs-success,gbfs-inputs")]
+    algorithms: Vec<Algorithm>,
+    /// Print the paper's own figures beside ours.
+    #[arg(long)]
+    paper: bool,
+    /// Write each tree to DIR/output_<algorithm>_<goal>.txt.
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
+    /// One JSON object per line instead of the table.
+    #[arg(long)]
+    json: bool,
+}
+
+fn parse_algorithm(s: &str) -> Result<Algorithm, String> {
+    s.parse()
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Search(a) => search(a),
+        Command::Experiment(a) => experiment(a),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::from(2)
+        }
+    }
+}
+
+fn search(a: SearchArgs) -> Result<(), Error> {
+    let data = a.data.load()?;
+    let p = &data.problem;
+    let (goal, spec) = match (&a.goal, &a.goal_json) {
+        (_, Some(text)) => {
+            let spec: ObjectSpec = serde_json::from_str(text)
+                .map_err(|e| Error::Usage(format!("--goal-json: {e}; expected {{\"label\", \"states\", \"ingredients\", \"container\"}}")))?;
+            (foon::goal::find(p, &spec)?, spec)
+        }
+        (Some(label), None) => foon::goal::resolve(p, &data.goals, label)?,
+        (None, None) => unreachable!("clap requires one of them"),
+    };
+    let start = Instant::now();
+    let outcome = experiment::run_one(p, &Reachability::compute(p), goal, a.algorithm);
+    let row = Row {
+        goal: spec,
+        algorithm: a.algorithm,
+        outcome,
+        seconds: start.elapsed().as_secs_f64(),
+    };
+    let Outcome::Tree { found, verdict, .. } = &row.outcome else {
+        unreachable!("the goal was found")
+    };
+    let order = emit::display_order(&found.tree, verdict);
+    let mut out = String::new();
+    match a.format {
+        Format::Json => {
+            out = serde_json::to_string_pretty(&json::row(p, &row, false, true))
+                .expect("serializable");
+            out.push('\n');
+        }
+        Format::Text => {
+            out.push_str(&format!("# goal: {}\n", p.foon.describe(goal)));
+            out.push_str(&format!("# algorithm: {}\n", a.algorithm));
+            out.push_str(&format!("# units: {}\n", found.tree.units.len()));
+            match verdict {
+                Verdict::Executable { .. } => {
+                    out.push_str("# executable: yes, units in execution order\n")
+                }
+                Verdict::Blocked(b) => {
+                    out.push_str(&format!("# executable: no: {}\n", b.explain(p)));
+                }
+            }
+            emit::foon_text::write_units(&p.foon, &order, &mut out);
+        }
+        Format::Foon => emit::foon_text::write_units(&p.foon, &order, &mut out),
+    }
+    print!("{out}");
+    Ok(())
+}
+
+fn experiment(a: ExperimentArgs) -> Result<(), Error> {
+    let mut data = a.data.load()?;
+    if let Some(path) = &a.data.goals {
+        data.goals = Dataset::read_goals(path)?;
+    }
+    let p = &data.problem;
+    let rows = experiment::run(p, &data.goals, &a.algorithms);
+    if let Some(dir) = &a.out {
+        std::fs::create_dir_all(dir).map_err(|e| Error::io(&dir.display().to_string(), e))?;
+        for r in &rows {
+            if let Outcome::Tree { found, verdict, .. } = &r.outcome {
+                let mut text = String::new();
+                emit::foon_text::write_units(
+                    &p.foon,
+                    &emit::display_order(&found.tree, verdict),
+                    &mut text,
+                );
+                let name = format!(
+                    "output_{}_{}.txt",
+                    r.algorithm,
+                    r.goal.label.replace([' ', '/'], "_")
+                );
+                foon::fsutil::write_atomic(&dir.join(name), text.as_bytes())?;
+            }
+        }
+    }
+    if a.json {
+        let mut out = String::new();
+        for r in &rows {
+            out.push_str(
+                &serde_json::to_string(&json::row(p, r, a.paper, false)).expect("serializable"),
+            );
+            out.push('\n');
+        }
+        print!("{out}");
+    } else {
+        print!("{}", table::experiment(p, &rows, &a.algorithms, a.paper));
+    }
+    Ok(())
+}

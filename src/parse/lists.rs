@@ -1,0 +1,103 @@
+//! The two line lists: `motion.txt` (`motion<TAB>success rate`) and
+//! `utensils.txt` (one utensil label per line). `#` comments and blank lines
+//! are allowed in both.
+
+use crate::error::{Error, Result};
+use crate::intern::normalize;
+use rustc_hash::{FxHashMap, FxHashSet};
+
+/// Success rate of each motion (heuristic 1 and `max-success`).
+#[derive(Clone, Debug, Default)]
+pub struct Motions {
+    pub rates: FxHashMap<String, f64>,
+}
+
+/// Utensil labels, for the "same object twice" rule of required inputs.
+#[derive(Clone, Debug, Default)]
+pub struct Utensils {
+    pub labels: FxHashSet<String>,
+}
+
+fn content_lines(text: &str) -> impl Iterator<Item = (usize, &str)> {
+    text.lines()
+        .enumerate()
+        .map(|(i, l)| (i + 1, l.strip_suffix('\r').unwrap_or(l)))
+        .filter(|(_, l)| !l.trim().is_empty() && !l.starts_with('#'))
+}
+
+pub fn read_motions_str(text: &str, name: &str) -> Result<Motions> {
+    let mut rates = FxHashMap::default();
+    for (no, line) in content_lines(text) {
+        let Some((motion, rate)) = line.rsplit_once('\t') else {
+            return Err(Error::parse(name, no, "expected motion<TAB>success rate"));
+        };
+        let motion = normalize(motion);
+        if motion.is_empty() {
+            return Err(Error::parse(
+                name,
+                no,
+                "expected a motion name before the tab",
+            ));
+        }
+        let r: f64 = rate.trim().parse().map_err(|_| {
+            Error::parse(
+                name,
+                no,
+                format!("success rate `{}` is not a number in [0, 1]", rate.trim()),
+            )
+        })?;
+        if !(0.0..=1.0).contains(&r) {
+            return Err(Error::parse(
+                name,
+                no,
+                format!("success rate {r} is not in [0, 1]"),
+            ));
+        }
+        rates.insert(motion.into_owned(), r);
+    }
+    Ok(Motions { rates })
+}
+
+pub fn read_utensils_str(text: &str, _name: &str) -> Result<Utensils> {
+    let labels = content_lines(text)
+        .map(|(_, l)| normalize(l).into_owned())
+        .collect();
+    Ok(Utensils { labels })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn motions_parse_and_bad_rates_are_located() {
+        let m = read_motions_str("chop\t0.10\r\n# c\n\nTurn On\t1\n", "m.txt").unwrap();
+        assert_eq!(m.rates["chop"], 0.1);
+        assert_eq!(m.rates["turn on"], 1.0);
+        let e = |t: &str| read_motions_str(t, "m.txt").unwrap_err().to_string();
+        assert_eq!(
+            e("chop\t0.1\nmix\tfast\n"),
+            "m.txt:2: success rate `fast` is not a number in [0, 1]"
+        );
+        assert_eq!(
+            e("mix\t1.5\n"),
+            "m.txt:1: success rate 1.5 is not in [0, 1]"
+        );
+        assert_eq!(
+            e("mix\t-0\nchop 0.1\n"),
+            "m.txt:2: expected motion<TAB>success rate"
+        );
+        assert_eq!(
+            e("\t0.5\n"),
+            "m.txt:1: expected a motion name before the tab"
+        );
+        assert!(e("mix\tNaN\n").starts_with("m.txt:1: success rate NaN is not in"));
+    }
+
+    #[test]
+    fn utensils_are_normalized() {
+        let u = read_utensils_str("Bowl \r\n\n# x\nmixing bowl\n", "u.txt").unwrap();
+        assert!(u.labels.contains("bowl") && u.labels.contains("mixing bowl"));
+        assert_eq!(u.labels.len(), 2);
+    }
+}

@@ -1,0 +1,19 @@
+//! Readers for every input: FOON text in both dialects, `kitchen.json` and
+//! goal files, `motion.txt`, `utensils.txt`. Each reads in one pass and
+//! reports defects as [`crate::Error::Parse`] with file and line.
+
+mod foon_text;
+mod json_inputs;
+mod lists;
+
+pub use foon_text::{Dialect, read_foon, read_foon_str};
+pub use json_inputs::{read_objects, read_objects_str};
+pub use lists::{Motions, Utensils, read_motions_str, read_utensils_str};
+
+use crate::error::{Error, Result};
+use std::path::Path;
+
+/// Reads a whole file as text, with the path in any error.
+pub fn read_to_string(path: &Path) -> Result<String> {
+    std::fs::read_to_string(path).map_err(|e| Error::io(&path.display().to_string(), e))
+}

@@ -1,0 +1,83 @@
+//! Which objects can be made at all from the kitchen, and at which earliest
+//! level: one forward pass over required inputs with a counter of unmet
+//! inputs per unit, as relaxed-planning heuristics do. Linear in the FOON.
+
+use crate::graph::UnitId;
+use crate::object::ObjId;
+use crate::problem::Problem;
+
+/// Level of each object (0 = in the kitchen) and of each unit (the level its
+/// outputs get); `u32::MAX` where unreachable.
+#[derive(Clone, Debug)]
+pub struct Reachability {
+    object_level: Vec<u32>,
+    unit_level: Vec<u32>,
+}
+
+pub const UNREACHABLE: u32 = u32::MAX;
+
+impl Reachability {
+    pub fn compute(p: &Problem) -> Reachability {
+        let f = &p.foon;
+        let mut object_level = vec![UNREACHABLE; f.objects().len()];
+        let mut unit_level = vec![UNREACHABLE; f.units().len()];
+        let mut unmet: Vec<u32> = f.unit_ids().map(|u| p.required(u).len() as u32).collect();
+        let mut frontier: Vec<ObjId> = Vec::new();
+        for (i, level) in object_level.iter_mut().enumerate() {
+            if p.in_kitchen(ObjId(i as u32)) {
+                *level = 0;
+                frontier.push(ObjId(i as u32));
+            }
+        }
+        let mut ready: Vec<UnitId> = f.unit_ids().filter(|u| unmet[u.index()] == 0).collect();
+        let mut level = 0u32;
+        loop {
+            // Objects that became available release the units waiting on them.
+            for &o in &frontier {
+                for &u in p.consumers(o) {
+                    unmet[u.index()] -= 1;
+                    if unmet[u.index()] == 0 {
+                        ready.push(u);
+                    }
+                }
+            }
+            frontier.clear();
+            if ready.is_empty() {
+                break;
+            }
+            level += 1;
+            for &u in &ready {
+                unit_level[u.index()] = level;
+                for &o in f.outputs(u) {
+                    if object_level[o.index()] == UNREACHABLE && !f.object(o).is_bare() {
+                        object_level[o.index()] = level;
+                        frontier.push(o);
+                    }
+                }
+            }
+            ready.clear();
+        }
+        Reachability {
+            object_level,
+            unit_level,
+        }
+    }
+
+    pub fn can_make(&self, o: ObjId) -> bool {
+        self.object_level[o.index()] != UNREACHABLE
+    }
+
+    /// 0 for kitchen objects, n for objects first made by a unit whose inputs
+    /// are all of level < n.
+    pub fn object_level(&self, o: ObjId) -> u32 {
+        self.object_level[o.index()]
+    }
+
+    pub fn unit_level(&self, u: UnitId) -> u32 {
+        self.unit_level[u.index()]
+    }
+
+    pub fn unit_can_run(&self, u: UnitId) -> bool {
+        self.unit_level[u.index()] != UNREACHABLE
+    }
+}
