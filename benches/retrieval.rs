@@ -10,7 +10,8 @@ use std::hint::black_box;
 use std::path::PathBuf;
 
 fn data_dir() -> Option<PathBuf> {
-    let dir = PathBuf::from(std::env::var_os("FOON_DATA").unwrap_or_else(|| "../shared/foon".into()));
+    let dir =
+        PathBuf::from(std::env::var_os("FOON_DATA").unwrap_or_else(|| "../shared/foon".into()));
     dir.join("FOON.txt").is_file().then_some(dir)
 }
 
@@ -38,7 +39,11 @@ fn benches(c: &mut Criterion) {
         });
     }
     let p = &data.problem;
-    let goals: Vec<_> = data.goals.iter().filter_map(|g| p.foon.find_spec(g)).collect();
+    let goals: Vec<_> = data
+        .goals
+        .iter()
+        .filter_map(|g| p.foon.find_spec(g))
+        .collect();
     c.bench_function("25 goals x 3 paper algorithms + checks", |b| {
         b.iter(|| {
             let reach = Reachability::compute(p);

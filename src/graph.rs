@@ -165,6 +165,8 @@ pub struct FoonBuilder {
     units_read: usize,
     duplicates: Vec<(Origin, UnitId)>,
     scratch: Vec<u32>,
+    key_scratch: Vec<Sym>,
+    ids_scratch: Vec<ObjId>,
 }
 
 /// One object occurrence in a unit being added.
@@ -181,14 +183,15 @@ impl FoonBuilder {
         (self.sources.len() - 1) as u32
     }
 
-    pub fn intern_object(&mut self, draft: ObjectDraft) -> ObjId {
-        let key = draft.key();
-        if let Some(&id) = self.object_index.get(&key) {
+    pub fn intern_object(&mut self, draft: &ObjectDraft) -> ObjId {
+        ObjectKey::write(draft, &mut self.key_scratch);
+        if let Some(&id) = self.object_index.get(self.key_scratch.as_slice()) {
             return id;
         }
         let id = ObjId(self.objects.len() as u32);
-        self.objects.push(draft.into_object());
-        self.object_index.insert(key, id);
+        self.objects.push(draft.to_object());
+        self.object_index
+            .insert(ObjectKey::from_slice(&self.key_scratch), id);
         id
     }
 
@@ -199,27 +202,21 @@ impl FoonBuilder {
         motion: Sym,
         note: Option<Box<str>>,
         origin: Origin,
-        inputs: Vec<Slot>,
-        outputs: Vec<Slot>,
+        inputs: &[Slot],
+        outputs: &[Slot],
     ) -> (UnitId, bool) {
         self.units_read += 1;
-        // Identity first, without assigning ids: a duplicate must not hand out
-        // object ids (it cannot, since its objects were seen with the first
-        // occurrence, but a key lookup is also cheaper than an insert).
-        let mut ids_in = Vec::with_capacity(inputs.len());
-        let mut ids_out = Vec::with_capacity(outputs.len());
-        let mut notes = Vec::with_capacity(inputs.len() + outputs.len());
-        for s in inputs {
-            notes.push(s.note.unwrap_or(Sym::NONE));
-            ids_in.push(self.intern_object(s.object));
+        let mut ids = std::mem::take(&mut self.ids_scratch);
+        ids.clear();
+        for s in inputs.iter().chain(outputs) {
+            let id = self.intern_object(&s.object);
+            ids.push(id);
         }
-        for s in outputs {
-            notes.push(s.note.unwrap_or(Sym::NONE));
-            ids_out.push(self.intern_object(s.object));
-        }
-        let key = unit_key(&mut self.scratch, motion, &ids_in, &ids_out);
+        let (ids_in, ids_out) = ids.split_at(inputs.len());
+        let key = unit_key(&mut self.scratch, motion, ids_in, ids_out);
         if let Some(&first) = self.unit_index.get(key) {
             self.duplicates.push((origin, first));
+            self.ids_scratch = ids;
             return (first, false);
         }
         let id = UnitId(self.units.len() as u32);
@@ -229,12 +226,17 @@ impl FoonBuilder {
             note,
             origin,
             io_start: self.io.len() as u32,
-            n_in: ids_in.len() as u32,
-            n_out: ids_out.len() as u32,
+            n_in: inputs.len() as u32,
+            n_out: outputs.len() as u32,
         });
-        self.io.extend_from_slice(&ids_in);
-        self.io.extend_from_slice(&ids_out);
-        self.io_notes.extend_from_slice(&notes);
+        self.io.extend_from_slice(&ids);
+        self.io_notes.extend(
+            inputs
+                .iter()
+                .chain(outputs)
+                .map(|s| s.note.unwrap_or(Sym::NONE)),
+        );
+        self.ids_scratch = ids;
         (id, true)
     }
 

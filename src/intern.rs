@@ -62,8 +62,17 @@ impl Interner {
 /// space is dropped"). Leading white space is dropped too: no FOON writes it
 /// on purpose, and keeping it would split one object into two.
 pub fn normalize(s: &str) -> std::borrow::Cow<'_, str> {
+    let b = s.as_bytes();
+    // Fast path, nearly every word of a FOON: plain lower-case ASCII with no
+    // white space at either end.
+    let clean = b.first().is_none_or(|c| !c.is_ascii_whitespace())
+        && b.last().is_none_or(|c| !c.is_ascii_whitespace())
+        && b.iter().all(|&c| c < 0x80 && !c.is_ascii_uppercase());
+    if clean {
+        return std::borrow::Cow::Borrowed(s);
+    }
     let t = s.trim();
-    if t.bytes().any(|b| b.is_ascii_uppercase()) || !t.is_ascii() {
+    if t.chars().any(char::is_uppercase) {
         std::borrow::Cow::Owned(t.to_lowercase())
     } else {
         std::borrow::Cow::Borrowed(t)

@@ -34,6 +34,14 @@ impl ObjectDraft {
         }
     }
 
+    /// Empties the draft for a new object, keeping its allocations.
+    pub fn reset(&mut self, label: Sym) {
+        self.label = Some(label);
+        self.states.clear();
+        self.ingredients.clear();
+        self.container = None;
+    }
+
     pub fn add_state(&mut self, state: Sym) {
         if !self.states.contains(&state) {
             self.states.push(state);
@@ -51,9 +59,9 @@ impl ObjectDraft {
         ObjectKey(pack(self, true))
     }
 
-    pub(crate) fn into_object(self) -> Object {
+    pub(crate) fn to_object(&self) -> Object {
         Object {
-            packed: pack(&self, false),
+            packed: pack(self, false),
         }
     }
 }
@@ -62,6 +70,12 @@ impl ObjectDraft {
 /// one allocation per object, which matters at a million units.
 fn pack(d: &ObjectDraft, sorted: bool) -> Box<[Sym]> {
     let mut v = Vec::with_capacity(3 + d.states.len() + d.ingredients.len());
+    pack_into(d, sorted, &mut v);
+    v.into_boxed_slice()
+}
+
+fn pack_into(d: &ObjectDraft, sorted: bool, v: &mut Vec<Sym>) {
+    v.clear();
     v.push(d.label.unwrap_or(Sym::NONE));
     v.push(d.container.unwrap_or(Sym::NONE));
     v.push(Sym(d.states.len() as u32));
@@ -73,12 +87,30 @@ fn pack(d: &ObjectDraft, sorted: bool) -> Box<[Sym]> {
         v[s0..i0].sort_unstable();
         v[i0..].sort_unstable();
     }
-    v.into_boxed_slice()
 }
 
 /// The identity of an object, hashable and comparable.
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub struct ObjectKey(Box<[Sym]>);
+
+impl ObjectKey {
+    /// Writes the identity of `d` into `buf`, for lookups without allocating.
+    pub(crate) fn write(d: &ObjectDraft, buf: &mut Vec<Sym>) {
+        pack_into(d, true, buf);
+    }
+
+    pub(crate) fn from_slice(s: &[Sym]) -> ObjectKey {
+        ObjectKey(s.into())
+    }
+}
+
+// A derived `Hash` of a one-field struct hashes just the field, and a boxed
+// slice hashes as the slice: so a key can be looked up by a plain slice.
+impl std::borrow::Borrow<[Sym]> for ObjectKey {
+    fn borrow(&self) -> &[Sym] {
+        &self.0
+    }
+}
 
 /// An object node of a FOON.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -235,7 +267,7 @@ mod tests {
         let a = draft(&mut n, "bowl", &["full", "cold"], &["salt", "egg"]);
         let b = draft(&mut n, "bowl", &["cold", "full"], &["egg", "salt"]);
         assert_eq!(a.key(), b.key());
-        let o = a.into_object();
+        let o = a.to_object();
         assert_eq!(o.describe(&n), "bowl (full, cold; contains {salt, egg})");
     }
 
@@ -253,15 +285,15 @@ mod tests {
     #[test]
     fn bare_objects_are_tools() {
         let mut n = Interner::default();
-        assert!(draft(&mut n, "knife", &[], &[]).into_object().is_bare());
+        assert!(draft(&mut n, "knife", &[], &[]).to_object().is_bare());
         assert!(
             !draft(&mut n, "knife", &["clean"], &[])
-                .into_object()
+                .to_object()
                 .is_bare()
         );
         let mut d = draft(&mut n, "salt", &[], &[]);
         d.container = Some(n.intern("cup"));
-        assert!(!d.into_object().is_bare());
+        assert!(!d.to_object().is_bare());
     }
 
     #[test]

@@ -6,7 +6,10 @@ mod common;
 use std::process::{Command, Output};
 
 fn foon(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_foon")).args(args).output().unwrap()
+    Command::new(env!("CARGO_BIN_EXE_foon"))
+        .args(args)
+        .output()
+        .unwrap()
 }
 
 fn stdout(o: &Output) -> String {
@@ -25,7 +28,10 @@ fn experiment_runs_on_the_embedded_example() {
     for goal in ["tomato salad", "lemonade", "pancake"] {
         assert!(out.contains(goal), "{out}");
     }
-    assert!(out.contains("NOT EXECUTABLE"), "the pancake cannot be made: {out}");
+    assert!(
+        out.contains("NOT EXECUTABLE"),
+        "the pancake cannot be made: {out}"
+    );
 }
 
 #[test]
@@ -43,8 +49,16 @@ fn experiment_json_lines_have_the_contract_keys() {
         }
     }
     let pancake: Vec<_> = lines.iter().filter(|l| l["goal"] == "pancake").collect();
-    assert!(pancake.iter().all(|l| l["executable"] == false && l["reachable"] == false));
-    assert!(pancake.iter().all(|l| l["why"].as_str().unwrap().contains("milk")));
+    assert!(
+        pancake
+            .iter()
+            .all(|l| l["executable"] == false && l["reachable"] == false)
+    );
+    assert!(
+        pancake
+            .iter()
+            .all(|l| l["why"].as_str().unwrap().contains("milk"))
+    );
 }
 
 #[test]
@@ -63,7 +77,13 @@ fn search_json_adds_the_tree_in_execution_order() {
 
 #[test]
 fn search_text_is_foon_text_that_reads_back() {
-    let o = foon(&["search", "--goal", "tomato salad", "--algorithm", "gbfs-inputs"]);
+    let o = foon(&[
+        "search",
+        "--goal",
+        "tomato salad",
+        "--algorithm",
+        "gbfs-inputs",
+    ]);
     assert!(o.status.success());
     let text = stdout(&o);
     let back = foon::parse::read_foon_str(&text, "out.txt").unwrap();
@@ -87,7 +107,10 @@ fn an_unknown_goal_is_a_clear_error_with_close_labels() {
     let o = foon(&["search", "--goal", "lemonad"]);
     assert_eq!(o.status.code(), Some(2));
     let e = stderr(&o);
-    assert!(e.contains("`lemonad` is not in the FOON") && e.contains("lemonade"), "{e}");
+    assert!(
+        e.contains("`lemonad` is not in the FOON") && e.contains("lemonade"),
+        "{e}"
+    );
     assert!(!e.contains("panicked"));
 }
 
@@ -102,11 +125,31 @@ fn with_bad_file(name: &str, content: &str, flag: &str) -> (Output, String) {
 #[test]
 fn bad_input_files_name_file_and_line_and_exit_2() {
     let cases = [
-        ("FOON.txt", "//\nO\tonion\nS\tchopped\nM\tchop\nQ\tbad\n", "--foon", ":5: expected a line starting with O, S, M, // or #"),
-        ("FOON.txt", "//\nS\tchopped\n", "--foon", ":2: state line before any object line"),
-        ("motion.txt", "chop\t0.5\npour\t2\n", "--motions", ":2: success rate 2 is not in [0, 1]"),
+        (
+            "FOON.txt",
+            "//\nO\tonion\nS\tchopped\nM\tchop\nQ\tbad\n",
+            "--foon",
+            ":5: expected a line starting with O, S, M, // or #",
+        ),
+        (
+            "FOON.txt",
+            "//\nS\tchopped\n",
+            "--foon",
+            ":2: state line before any object line",
+        ),
+        (
+            "motion.txt",
+            "chop\t0.5\npour\t2\n",
+            "--motions",
+            ":2: success rate 2 is not in [0, 1]",
+        ),
         ("kitchen.json", "[\n {\"label\": 1}\n]", "--kitchen", ":2:"),
-        ("goal_nodes.json", "{}", "--goals", "expected a list of objects"),
+        (
+            "goal_nodes.json",
+            "{}",
+            "--goals",
+            "expected a list of objects",
+        ),
     ];
     for (name, content, flag, expected) in cases {
         let (o, path) = with_bad_file(name, content, flag);
@@ -122,17 +165,34 @@ fn bad_input_files_name_file_and_line_and_exit_2() {
 fn a_missing_file_is_an_error_not_a_panic() {
     let o = foon(&["experiment", "--data", "/nonexistent/dir"]);
     assert_eq!(o.status.code(), Some(2));
-    assert!(stderr(&o).contains("/nonexistent/dir/FOON.txt"), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("/nonexistent/dir/FOON.txt"),
+        "{}",
+        stderr(&o)
+    );
 }
 
 #[test]
 fn paper_flag_prints_the_papers_figures_on_the_shared_data() {
-    let Some(dir) = common::shared_data() else { return };
+    let Some(dir) = common::shared_data() else {
+        return;
+    };
     let dir = dir.to_str().unwrap();
     let goals = format!("{dir}/paper_goals.json");
-    let o = foon(&["experiment", "--data", dir, "--goals", &goals, "--paper", "--json"]);
+    let o = foon(&[
+        "experiment",
+        "--data",
+        dir,
+        "--goals",
+        &goals,
+        "--paper",
+        "--json",
+    ]);
     assert!(o.status.success(), "{}", stderr(&o));
-    let lines: Vec<serde_json::Value> = stdout(&o).lines().map(|l| serde_json::from_str(l).unwrap()).collect();
+    let lines: Vec<serde_json::Value> = stdout(&o)
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
     assert_eq!(lines.len(), 21);
     for l in &lines {
         if l["algorithm"] != "gbfs-success" {

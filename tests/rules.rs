@@ -20,11 +20,18 @@ fn obj(p: &Problem, label: &str, states: &[&str]) -> ObjId {
         states: states.iter().map(|s| s.to_string()).collect(),
         ..Default::default()
     };
-    p.foon.find_spec(&spec).unwrap_or_else(|| panic!("{label} {states:?} not in FOON"))
+    p.foon
+        .find_spec(&spec)
+        .unwrap_or_else(|| panic!("{label} {states:?} not in FOON"))
 }
 
 fn tree(p: &Problem, goal: ObjId, a: Algorithm) -> Vec<u32> {
-    let mut u: Vec<u32> = foon::search::paper(p, goal, a).tree.units.iter().map(|u| u.0).collect();
+    let mut u: Vec<u32> = foon::search::paper(p, goal, a)
+        .tree
+        .units
+        .iter()
+        .map(|u| u.0)
+        .collect();
     u.sort();
     u
 }
@@ -46,13 +53,19 @@ fn ids_takes_the_first_candidate_in_file_order() {
 #[test]
 fn heuristic_1_takes_the_highest_success_rate() {
     let p = problem(TWO_WAYS, K, "slow\t0.1\nfast\t0.9\n", "");
-    assert_eq!(tree(&p, obj(&p, "b", &["cooked"]), Algorithm::GbfsSuccess), [1]);
+    assert_eq!(
+        tree(&p, obj(&p, "b", &["cooked"]), Algorithm::GbfsSuccess),
+        [1]
+    );
 }
 
 #[test]
 fn heuristic_1_ties_go_to_the_earlier_unit() {
     let p = problem(TWO_WAYS, K, "slow\t0.5\nfast\t0.5\n", "");
-    assert_eq!(tree(&p, obj(&p, "b", &["cooked"]), Algorithm::GbfsSuccess), [0]);
+    assert_eq!(
+        tree(&p, obj(&p, "b", &["cooked"]), Algorithm::GbfsSuccess),
+        [0]
+    );
 }
 
 #[test]
@@ -63,14 +76,21 @@ fn heuristic_2_counts_inputs_plus_their_ingredients() {
 O\tbowl\nS\tcontains\t{x,y,z}\nM\tmix\nO\tsoup\nS\tready\n//\n\
 O\tx\nS\tfresh\nO\ty\nS\tfresh\nO\tz\nS\tfresh\nM\tmix\nO\tsoup\nS\tready\n//\n";
     let p = problem(text, "[]", "", "");
-    assert_eq!(tree(&p, obj(&p, "soup", &["ready"]), Algorithm::GbfsInputs), [1]);
+    assert_eq!(
+        tree(&p, obj(&p, "soup", &["ready"]), Algorithm::GbfsInputs),
+        [1]
+    );
 }
 
 #[test]
 fn heuristic_2_ties_go_to_the_earlier_unit() {
-    let text = "O\ta\nS\traw\nM\tm1\nO\tb\nS\tcooked\n//\nO\ta\nS\traw\nM\tm2\nO\tb\nS\tcooked\n//\n";
+    let text =
+        "O\ta\nS\traw\nM\tm1\nO\tb\nS\tcooked\n//\nO\ta\nS\traw\nM\tm2\nO\tb\nS\tcooked\n//\n";
     let p = problem(text, K, "", "");
-    assert_eq!(tree(&p, obj(&p, "b", &["cooked"]), Algorithm::GbfsInputs), [0]);
+    assert_eq!(
+        tree(&p, obj(&p, "b", &["cooked"]), Algorithm::GbfsInputs),
+        [0]
+    );
 }
 
 #[test]
@@ -85,7 +105,8 @@ fn bare_outputs_get_no_candidates() {
 
 #[test]
 fn objects_in_the_kitchen_are_not_searched() {
-    let text = "O\ta\nS\traw\nM\tcut\nO\tb\nS\tcut\n//\nO\tb\nS\tcut\nM\tcook\nO\tc\nS\tcooked\n//\n";
+    let text =
+        "O\ta\nS\traw\nM\tcut\nO\tb\nS\tcut\n//\nO\tb\nS\tcut\nM\tcook\nO\tc\nS\tcooked\n//\n";
     let with_b = r#"[{"label":"b","states":["cut"]}]"#;
     let p = problem(text, with_b, "", "");
     assert_eq!(tree(&p, obj(&p, "c", &["cooked"]), Algorithm::Ids), [1]);
@@ -100,7 +121,8 @@ fn the_utensil_rule_decides_whether_a_goal_can_be_made() {
     let text = "\
 O\tsalt\nS\tgranulated\nM\tscoop\nO\tsalt\nS\tin\t[cup]\n//\n\
 O\tcup\nS\tcontains\t{salt}\nO\tsalt\nS\tin\t[cup]\nO\tpot\nS\tempty\nM\tpour\nO\tpot\nS\tcontains\t{salt}\n//\n";
-    let kitchen = r#"[{"label":"salt","states":["granulated"]},{"label":"pot","states":["empty"]}]"#;
+    let kitchen =
+        r#"[{"label":"salt","states":["granulated"]},{"label":"pot","states":["empty"]}]"#;
     let goal_spec = foon::ObjectSpec {
         label: "pot".into(),
         ingredients: vec!["salt".into()],
@@ -110,7 +132,11 @@ O\tcup\nS\tcontains\t{salt}\nO\tsalt\nS\tin\t[cup]\nO\tpot\nS\tempty\nM\tpour\nO
         let p = problem(text, kitchen, "", utensils);
         let goal = p.foon.find_spec(&goal_spec).unwrap();
         let found = foon::search::paper(&p, goal, Algorithm::Ids);
-        assert_eq!(found.tree.check(&p).is_executable(), executable, "utensils {utensils:?}");
+        assert_eq!(
+            found.tree.check(&p).is_executable(),
+            executable,
+            "utensils {utensils:?}"
+        );
         assert_eq!(Reachability::compute(&p).can_make(goal), executable);
     }
 }
@@ -131,7 +157,9 @@ fn an_executable_tree_comes_in_execution_order() {
     let text = "O\tc\nS\tx\nO\tb\nS\tx\nM\tjoin\nO\td\nS\tx\n//\nO\ta\nS\tx\nM\tmake\nO\tb\nS\tx\n//\nO\ta\nS\tx\nM\tmake\nO\tc\nS\tx\n//\n";
     let p = problem(text, r#"[{"label":"a","states":["x"]}]"#, "", "");
     let found = foon::search::paper(&p, obj(&p, "d", &["x"]), Algorithm::Ids);
-    let Verdict::Executable { order } = found.tree.check(&p) else { panic!() };
+    let Verdict::Executable { order } = found.tree.check(&p) else {
+        panic!()
+    };
     assert_eq!(order.last(), Some(&UnitId(0)), "the join comes last");
     assert_eq!(order.len(), 3);
 }
@@ -142,9 +170,18 @@ fn a_unit_that_needs_its_own_output_is_named() {
     let p = problem(text, r#"[{"label":"flour","states":["dry"]}]"#, "", "");
     let goal = obj(&p, "dough", &["soft"]);
     let found = foon::search::paper(&p, goal, Algorithm::Ids);
-    let Verdict::Blocked(b) = found.tree.check(&p) else { panic!() };
-    assert_eq!((b.unit, b.missing, b.cause), (Some(UnitId(0)), goal, BlockCause::OwnOutput));
-    assert!(b.explain(&p).contains("only that same unit makes"), "{}", b.explain(&p));
+    let Verdict::Blocked(b) = found.tree.check(&p) else {
+        panic!()
+    };
+    assert_eq!(
+        (b.unit, b.missing, b.cause),
+        (Some(UnitId(0)), goal, BlockCause::OwnOutput)
+    );
+    assert!(
+        b.explain(&p).contains("only that same unit makes"),
+        "{}",
+        b.explain(&p)
+    );
 }
 
 #[test]
@@ -153,7 +190,9 @@ fn two_units_that_need_each_other_are_a_cycle() {
     let p = problem(text, "[]", "", "");
     let found = foon::search::paper(&p, obj(&p, "z", &["1"]), Algorithm::Ids);
     assert_eq!(found.tree.units.len(), 3);
-    let Verdict::Blocked(b) = found.tree.check(&p) else { panic!() };
+    let Verdict::Blocked(b) = found.tree.check(&p) else {
+        panic!()
+    };
     assert_eq!(b.cause, BlockCause::Cycle);
 }
 
@@ -164,8 +203,13 @@ fn a_missing_input_is_preferred_as_the_reason() {
     let text = "O\tb\nS\t1\nM\tm\nO\tc\nS\t1\n//\nO\tsalt\nS\tfine\nM\tm\nO\tb\nS\t1\n//\n";
     let p = problem(text, "[]", "", "");
     let found = foon::search::paper(&p, obj(&p, "c", &["1"]), Algorithm::Ids);
-    let Verdict::Blocked(b) = found.tree.check(&p) else { panic!() };
-    assert_eq!((b.unit, b.cause), (Some(UnitId(1)), BlockCause::NotAvailable));
+    let Verdict::Blocked(b) = found.tree.check(&p) else {
+        panic!()
+    };
+    assert_eq!(
+        (b.unit, b.cause),
+        (Some(UnitId(1)), BlockCause::NotAvailable)
+    );
     assert_eq!(b.missing, obj(&p, "salt", &["fine"]));
 }
 
@@ -175,7 +219,9 @@ fn a_goal_no_unit_makes_is_not_executable() {
     let p = problem(text, "[]", "", "");
     let found = foon::search::paper(&p, obj(&p, "a", &["1"]), Algorithm::Ids);
     assert!(found.tree.units.is_empty());
-    let Verdict::Blocked(b) = found.tree.check(&p) else { panic!() };
+    let Verdict::Blocked(b) = found.tree.check(&p) else {
+        panic!()
+    };
     assert_eq!(b.unit, None);
 }
 
@@ -184,7 +230,10 @@ fn reachability_levels_count_units_from_the_kitchen() {
     let text = "O\ta\nS\t0\nM\tm\nO\ta\nS\t1\n//\nO\ta\nS\t1\nM\tm\nO\ta\nS\t2\n//\nO\tq\nS\t0\nM\tm\nO\tq\nS\t1\n//\n";
     let p = problem(text, r#"[{"label":"a","states":["0"]}]"#, "", "");
     let r = Reachability::compute(&p);
-    let levels: Vec<u32> = ["0", "1", "2"].iter().map(|s| r.object_level(obj(&p, "a", &[s]))).collect();
+    let levels: Vec<u32> = ["0", "1", "2"]
+        .iter()
+        .map(|s| r.object_level(obj(&p, "a", &[s])))
+        .collect();
     assert_eq!(levels, [0, 1, 2]);
     assert!(!r.can_make(obj(&p, "q", &["1"])));
 }

@@ -17,7 +17,7 @@ use crate::error::{Error, Result};
 use crate::graph::{Foon, FoonBuilder, Origin, Slot};
 use crate::intern::normalize;
 use crate::object::ObjectDraft;
-use std::io::BufRead;
+use std::io::Read;
 
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]
 pub enum Dialect {
@@ -37,11 +37,7 @@ pub struct FileSummary {
 
 /// Reads FOON text from `reader` into `builder`; `name` is the file name used
 /// in errors and in each unit's [`Origin`].
-pub fn read_foon<R: BufRead>(
-    mut reader: R,
-    name: &str,
-    builder: &mut FoonBuilder,
-) -> Result<FileSummary> {
+pub fn read_foon<R: Read>(reader: R, name: &str, builder: &mut FoonBuilder) -> Result<FileSummary> {
     let source = builder.add_source(name);
     let mut st = State {
         name,
@@ -50,31 +46,77 @@ pub fn read_foon<R: BufRead>(
         dialect_line: 0,
         unit: UnitDraft::default(),
         summary: FileSummary::default(),
+        object_lines: Default::default(),
+        state_lines: Default::default(),
     };
-    let mut buf = Vec::new();
-    let mut line_no = 0usize;
-    loop {
-        buf.clear();
-        let n = reader
-            .read_until(b'\n', &mut buf)
-            .map_err(|e| Error::io(name, e))?;
-        if n == 0 {
-            break;
-        }
-        line_no += 1;
-        let mut bytes = &buf[..];
-        if let Some(b) = bytes.strip_suffix(b"\n") {
-            bytes = b;
-        }
-        if let Some(b) = bytes.strip_suffix(b"\r") {
-            bytes = b;
-        }
-        let line = std::str::from_utf8(bytes)
-            .map_err(|_| Error::parse(name, line_no, "line is not valid UTF-8 text"))?;
-        st.line(line, line_no, builder)?;
-    }
-    st.end_unit(line_no, builder)?;
+    let mut last = 0;
+    for_each_line(reader, name, |line, no| {
+        last = no;
+        st.line(line.strip_suffix('\r').unwrap_or(line), no, builder)
+    })?;
+    st.end_unit(last, builder)?;
     Ok(st.summary)
+}
+
+/// The longest line accepted: far beyond any real FOON line, and a bound on
+/// the memory one line can take.
+pub const MAX_LINE: usize = 1 << 20;
+
+/// Calls `f` with each line (without its `\n`) and its number. Reads in
+/// large blocks and hands out slices of the block, so no line is copied; the
+/// complete lines of a block are checked to be UTF-8 in one go.
+fn for_each_line<R: Read>(
+    mut r: R,
+    name: &str,
+    mut f: impl FnMut(&str, usize) -> Result<()>,
+) -> Result<()> {
+    let mut buf = vec![0u8; 1 << 16];
+    let (mut end, mut no) = (0usize, 0usize);
+    loop {
+        let n = loop {
+            match r.read(&mut buf[end..]) {
+                Err(e) if e.kind() == std::io::ErrorKind::Interrupted => continue,
+                other => break other.map_err(|e| Error::io(name, e))?,
+            }
+        };
+        end += n;
+        // Complete lines are those up to the last newline; at the end of the
+        // input, everything is.
+        let complete = if n == 0 {
+            end
+        } else {
+            memchr::memrchr(b'\n', &buf[..end]).map_or(0, |i| i + 1)
+        };
+        let text = std::str::from_utf8(&buf[..complete]).map_err(|e| {
+            let bad_line = no + 1 + memchr::memchr_iter(b'\n', &buf[..e.valid_up_to()]).count();
+            Error::parse(name, bad_line, "line is not valid UTF-8 text")
+        })?;
+        let mut rest = text;
+        while !rest.is_empty() {
+            no += 1;
+            let (line, tail) = match memchr::memchr(b'\n', rest.as_bytes()) {
+                Some(i) => (&rest[..i], &rest[i + 1..]),
+                None => (rest, ""),
+            };
+            f(line, no)?;
+            rest = tail;
+        }
+        if n == 0 {
+            return Ok(());
+        }
+        buf.copy_within(complete..end, 0);
+        end -= complete;
+        if end == buf.len() {
+            if buf.len() > MAX_LINE {
+                return Err(Error::parse(
+                    name,
+                    no + 1,
+                    format!("line longer than {MAX_LINE} bytes: is this a FOON text file?"),
+                ));
+            }
+            buf.resize(buf.len() * 2, 0);
+        }
+    }
 }
 
 /// Reads a whole FOON from text held in memory.
@@ -84,17 +126,47 @@ pub fn read_foon_str(text: &str, name: &str) -> Result<Foon> {
     Ok(b.finish())
 }
 
+/// The unit being read. Its object slots are reused from unit to unit, so
+/// reading allocates only for what is new.
 #[derive(Default)]
 struct UnitDraft {
-    inputs: Vec<Slot>,
-    outputs: Vec<Slot>,
+    slots: Vec<Slot>,
+    used: usize,
+    /// Number of inputs, once the motion line has been read.
+    n_inputs: Option<usize>,
     motion: Option<(crate::intern::Sym, Option<Box<str>>, u32)>,
     first_line: usize,
 }
 
 impl UnitDraft {
     fn is_empty(&self) -> bool {
-        self.inputs.is_empty() && self.outputs.is_empty() && self.motion.is_none()
+        self.used == 0 && self.motion.is_none()
+    }
+
+    fn push_object(&mut self, label: crate::intern::Sym, note: Option<crate::intern::Sym>) {
+        if self.used == self.slots.len() {
+            self.slots.push(Slot {
+                object: ObjectDraft::default(),
+                note: None,
+            });
+        }
+        let slot = &mut self.slots[self.used];
+        slot.object.reset(label);
+        slot.note = note;
+        self.used += 1;
+    }
+
+    /// The object that a state line belongs to: the last object of the
+    /// current side (inputs before the motion, outputs after it).
+    fn current(&mut self) -> Option<&mut ObjectDraft> {
+        let side_start = self.n_inputs.unwrap_or(0);
+        (self.used > side_start).then(|| &mut self.slots[self.used - 1].object)
+    }
+
+    fn clear(&mut self) {
+        self.used = 0;
+        self.n_inputs = None;
+        self.motion = None;
     }
 }
 
@@ -105,6 +177,8 @@ struct State<'a> {
     dialect_line: usize,
     unit: UnitDraft,
     summary: FileSummary,
+    object_lines: rustc_hash::FxHashMap<Box<str>, (crate::intern::Sym, Option<crate::intern::Sym>)>,
+    state_lines: rustc_hash::FxHashMap<Box<str>, StateLine>,
 }
 
 impl State<'_> {
@@ -119,8 +193,7 @@ impl State<'_> {
         if line.starts_with('#') || line.trim().is_empty() {
             return Ok(());
         }
-        let mut fields = line.split('\t');
-        let tag = fields.next().unwrap_or_default();
+        let (tag, after_tag) = split_first(line);
         let kind = tag.chars().next().unwrap_or(' ');
         let digits = &tag[kind.len_utf8().min(tag.len())..];
         if !matches!(kind, 'O' | 'S' | 'M') || !digits.bytes().all(|c| c.is_ascii_digit()) {
@@ -141,12 +214,14 @@ impl State<'_> {
         if self.unit.is_empty() {
             self.unit.first_line = no;
         }
-        let first = fields.next();
-        let rest: Vec<&str> = fields.collect();
+        let after_tag = after_tag.unwrap_or_default();
         match kind {
-            'O' => self.object(first, &rest, no, b),
-            'S' => self.state(first, &rest, no, b),
-            _ => self.motion(first, &rest, no, b),
+            'O' => self.object(after_tag, no, b),
+            'S' => self.state(after_tag, no, b),
+            _ => {
+                let (name, rest) = split_first(after_tag);
+                self.motion(name, rest, no, b)
+            }
         }
     }
 
@@ -171,94 +246,87 @@ impl State<'_> {
         }
     }
 
-    fn object(
-        &mut self,
-        label: Option<&str>,
-        rest: &[&str],
-        no: usize,
-        b: &mut FoonBuilder,
-    ) -> Result<()> {
-        let label = normalize(label.unwrap_or_default());
-        if label.is_empty() {
-            return Err(self.err(no, "object line without a label: expected O<TAB>label"));
-        }
-        let note = (!rest.is_empty()).then(|| b.names.intern(&rest.join("\t")));
-        let slot = Slot {
-            object: ObjectDraft::new(b.names.intern(&label)),
-            note,
+    fn object(&mut self, after_tag: &str, no: usize, b: &mut FoonBuilder) -> Result<()> {
+        let (label, note) = match self.object_lines.get(after_tag) {
+            Some(&cached) => cached,
+            None => {
+                let (label, rest) = split_first(after_tag);
+                let label = normalize(label);
+                if label.is_empty() {
+                    return Err(self.err(no, "object line without a label: expected O<TAB>label"));
+                }
+                let parsed = (b.names.intern(&label), rest.map(|r| b.names.intern(r)));
+                if self.object_lines.len() < LINE_CACHE {
+                    self.object_lines.insert(after_tag.into(), parsed);
+                }
+                parsed
+            }
         };
-        if self.unit.motion.is_some() {
-            self.unit.outputs.push(slot);
-        } else {
-            self.unit.inputs.push(slot);
-        }
+        self.unit.push_object(label, note);
         Ok(())
     }
 
-    fn state(
-        &mut self,
-        word: Option<&str>,
-        rest: &[&str],
-        no: usize,
-        b: &mut FoonBuilder,
-    ) -> Result<()> {
-        let target = if self.unit.motion.is_some() {
-            self.unit.outputs.last_mut()
-        } else {
-            self.unit.inputs.last_mut()
-        };
-        let Some(slot) = target else {
+    fn state(&mut self, after_tag: &str, no: usize, b: &mut FoonBuilder) -> Result<()> {
+        if self.unit.current().is_none() {
             let msg = if self.unit.motion.is_some() {
                 "state line after the motion line but before any output object line"
             } else {
                 "state line before any object line"
             };
-            return Err(Error::parse(self.name, no, msg));
-        };
-        let word = normalize(word.unwrap_or_default());
-        match rest.first().map(|v| v.trim()).filter(|v| !v.is_empty()) {
-            None if word.is_empty() => Err(Error::parse(
-                self.name,
-                no,
-                "state line without a state: expected S<TAB>state",
-            )),
-            None => {
-                slot.object.add_state(b.names.intern(&word));
-                Ok(())
+            return Err(self.err(no, msg));
+        }
+        if !self.state_lines.contains_key(after_tag) {
+            let parsed = self.parse_state(after_tag, no, b)?;
+            if self.state_lines.len() >= LINE_CACHE {
+                let object = self.unit.current().expect("checked above");
+                parsed.apply(object);
+                return Ok(());
             }
+            self.state_lines.insert(after_tag.into(), parsed);
+        }
+        let object = self.unit.current().expect("checked above");
+        self.state_lines[after_tag].apply(object);
+        Ok(())
+    }
+
+    fn parse_state(&self, after_tag: &str, no: usize, b: &mut FoonBuilder) -> Result<StateLine> {
+        let (word, rest) = split_first(after_tag);
+        let word = normalize(word);
+        match rest
+            .and_then(|r| r.split('\t').next())
+            .map(|v| v.trim())
+            .filter(|v| !v.is_empty())
+        {
+            None if word.is_empty() => {
+                Err(self.err(no, "state line without a state: expected S<TAB>state"))
+            }
+            None => Ok(StateLine::State(b.names.intern(&word))),
             Some(v) if v.starts_with('{') => {
                 let Some(inner) = v.strip_prefix('{').and_then(|v| v.strip_suffix('}')) else {
-                    return Err(Error::parse(
-                        self.name,
+                    return Err(self.err(
                         no,
                         format!("expected `}}` closing the ingredient list `{v}`"),
                     ));
                 };
-                for ing in inner.split(',') {
-                    let ing = normalize(ing);
-                    if !ing.is_empty() {
-                        slot.object.add_ingredient(b.names.intern(&ing));
-                    }
-                }
-                Ok(())
+                let list = inner
+                    .split(',')
+                    .map(normalize)
+                    .filter(|i| !i.is_empty())
+                    .map(|i| b.names.intern(&i))
+                    .collect();
+                Ok(StateLine::Ingredients(list))
             }
             Some(v) if v.starts_with('[') => {
                 let Some(inner) = v.strip_prefix('[').and_then(|v| v.strip_suffix(']')) else {
-                    return Err(Error::parse(
-                        self.name,
-                        no,
-                        format!("expected `]` closing the container `{v}`"),
-                    ));
+                    return Err(self.err(no, format!("expected `]` closing the container `{v}`")));
                 };
                 let c = normalize(inner);
                 if c.is_empty() {
-                    return Err(Error::parse(self.name, no, "empty container `[]`"));
+                    return Err(self.err(no, "empty container `[]`"));
                 }
-                slot.object.container = Some(b.names.intern(&c));
-                Ok(())
+                Ok(StateLine::Container(b.names.intern(&c)))
             }
-            Some(v) => Err(Error::parse(
-                self.name,
+            Some(v) => Err(self.err(
                 no,
                 format!(
                     "expected {{ingredients}} or [container] after `{word}`, found `{}`",
@@ -270,8 +338,8 @@ impl State<'_> {
 
     fn motion(
         &mut self,
-        name: Option<&str>,
-        rest: &[&str],
+        name: &str,
+        rest: Option<&str>,
         no: usize,
         b: &mut FoonBuilder,
     ) -> Result<()> {
@@ -281,26 +349,26 @@ impl State<'_> {
                 format!("second motion line in one unit (the first is at line {first}): expected // before a new unit"),
             ));
         }
-        let name = normalize(name.unwrap_or_default());
+        let name = normalize(name);
         if name.is_empty() {
             return Err(self.err(no, "motion line without a motion: expected M<TAB>motion"));
         }
-        let note = (!rest.is_empty()).then(|| rest.join("\t").into_boxed_str());
+        let note = rest.map(|r| r.into());
         self.unit.motion = Some((b.names.intern(&name), note, no as u32));
+        self.unit.n_inputs = Some(self.unit.used);
         Ok(())
     }
 
     fn end_unit(&mut self, no: usize, b: &mut FoonBuilder) -> Result<()> {
-        let unit = std::mem::take(&mut self.unit);
-        if unit.is_empty() {
+        if self.unit.is_empty() {
             return Ok(());
         }
-        let Some((motion, note, line)) = unit.motion else {
+        let Some((motion, note, line)) = self.unit.motion.take() else {
             return Err(self.err(
                 no,
                 format!(
                     "the unit that starts at line {} has no motion line (M)",
-                    unit.first_line
+                    self.unit.first_line
                 ),
             ));
         };
@@ -308,11 +376,55 @@ impl State<'_> {
             source: self.source,
             line,
         };
-        b.add_unit(motion, note, origin, unit.inputs, unit.outputs);
+        let u = &self.unit;
+        let n_in = u.n_inputs.unwrap_or(u.used);
+        b.add_unit(
+            motion,
+            note,
+            origin,
+            &u.slots[..n_in],
+            &u.slots[n_in..u.used],
+        );
+        self.unit.clear();
         self.summary.units += 1;
         Ok(())
     }
 }
+
+/// Splits at the first tab: `(before, after)`.
+fn split_first(text: &str) -> (&str, Option<&str>) {
+    match memchr::memchr(b'\t', text.as_bytes()) {
+        Some(i) => (&text[..i], Some(&text[i + 1..])),
+        None => (text, None),
+    }
+}
+
+/// What a state line says, once parsed. Lines repeat a great deal in a FOON
+/// (a few thousand distinct lines in the 35,000 of the universal FOON), so
+/// each distinct line is parsed once and then looked up.
+enum StateLine {
+    State(crate::intern::Sym),
+    Container(crate::intern::Sym),
+    Ingredients(Box<[crate::intern::Sym]>),
+}
+
+impl StateLine {
+    fn apply(&self, object: &mut ObjectDraft) {
+        match self {
+            StateLine::State(s) => object.add_state(*s),
+            StateLine::Container(c) => object.container = Some(*c),
+            StateLine::Ingredients(list) => {
+                for &i in list.iter() {
+                    object.add_ingredient(i);
+                }
+            }
+        }
+    }
+}
+
+/// How many distinct lines of each kind are remembered: enough for any real
+/// FOON, and a bound on memory for a generated one.
+const LINE_CACHE: usize = 1 << 20;
 
 fn dialect_name(d: Dialect) -> &'static str {
     match d {
@@ -407,6 +519,43 @@ mod tests {
         assert!(err("O\tx\nS\t\n").starts_with("t.txt:2: state line without a state"));
         assert!(err("O\tx\nM\t\n").starts_with("t.txt:2: motion line without a motion"));
         assert!(err("O\tx\nM\tm\nO7\ty\n").starts_with("t.txt:3: line in the ID'd (O12, S3, M4) dialect, but this file is in the plain (O, S, M) dialect (from line 1)"));
+    }
+
+    /// A reader that hands out one byte at a time, so that every line
+    /// crosses a block boundary.
+    struct Trickle<'a>(&'a [u8]);
+
+    impl Read for Trickle<'_> {
+        fn read(&mut self, buf: &mut [u8]) -> std::io::Result<usize> {
+            let Some((&b, rest)) = self.0.split_first() else {
+                return Ok(0);
+            };
+            buf[0] = b;
+            self.0 = rest;
+            Ok(1)
+        }
+    }
+
+    #[test]
+    fn lines_split_across_reads_are_whole() {
+        let text =
+            format!("{CHOP}O\tpot\nS\tcontains\t{{s\u{e9}l}}\nM\tboil\nO\tp\u{e2}te\nS\tcooked");
+        let mut b = FoonBuilder::default();
+        read_foon(Trickle(text.as_bytes()), "t.txt", &mut b).unwrap();
+        let slow = b.finish();
+        let fast = read(&text).unwrap();
+        assert_eq!(slow.units().len(), 2);
+        for o in 0..fast.objects().len() as u32 {
+            let o = crate::object::ObjId(o);
+            assert_eq!(slow.describe(o), fast.describe(o));
+        }
+    }
+
+    #[test]
+    fn an_endless_line_is_refused() {
+        let text = "O\t".to_string() + &"x".repeat(3 * MAX_LINE);
+        let e = read(&text).unwrap_err().to_string();
+        assert!(e.starts_with("t.txt:1: line longer than"), "{e}");
     }
 
     #[test]
