@@ -103,6 +103,12 @@ impl DataPaths {
 
 impl Dataset {
     pub fn load(paths: &DataPaths) -> Result<Dataset> {
+        Dataset::load_at(paths, crate::level::Level::Full)
+    }
+
+    /// Loads the dataset with the FOON built at a level of detail; kitchen
+    /// entries and goals are matched at that level too.
+    pub fn load_at(paths: &DataPaths, level: crate::level::Level) -> Result<Dataset> {
         let foon_src = paths.pick(&paths.foon, &FOON_NAMES, ("foon.txt", example::FOON))?;
         let kitchen = paths.pick(
             &paths.kitchen,
@@ -124,7 +130,7 @@ impl Dataset {
             &["utensils.txt"],
             ("utensils.txt", example::UTENSILS),
         )?;
-        let mut builder = FoonBuilder::default();
+        let mut builder = FoonBuilder::at_level(level);
         match &foon_src {
             Source::File(p) => {
                 let f = std::fs::File::open(p).map_err(|e| Error::io(&foon_src.name(), e))?;

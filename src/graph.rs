@@ -8,6 +8,7 @@
 
 use crate::csr::Csr;
 use crate::intern::{Interner, Sym};
+use crate::level::Level;
 use crate::object::{ObjId, Object, ObjectDraft, ObjectKey, ObjectSpec};
 use rustc_hash::FxHashMap;
 
@@ -57,9 +58,15 @@ pub struct Foon {
     producers: Csr<UnitId>,
     units_read: usize,
     duplicates: Vec<(Origin, UnitId)>,
+    level: Level,
 }
 
 impl Foon {
+    /// The level of detail the graph was built at.
+    pub fn level(&self) -> Level {
+        self.level
+    }
+
     pub fn objects(&self) -> &[Object] {
         &self.objects
     }
@@ -112,9 +119,13 @@ impl Foon {
         self.object_index.get(key).copied()
     }
 
-    /// The FOON object equal to `spec`, if any.
+    /// The FOON object equal to `spec` seen at the graph's level of detail
+    /// (so a full kitchen entry matches its label-only node at level 1), if
+    /// any.
     pub fn find_spec(&self, spec: &ObjectSpec) -> Option<ObjId> {
-        self.find(&spec.key_in(&self.names)?)
+        let mut d = spec.draft_in(&self.names)?;
+        self.level.apply(&mut d);
+        self.find(&d.key())
     }
 
     pub fn motion_name(&self, id: UnitId) -> &str {
@@ -165,6 +176,7 @@ pub struct FoonBuilder {
     units_read: usize,
     duplicates: Vec<(Origin, UnitId)>,
     scratch: Vec<u32>,
+    level: Level,
 }
 
 /// One object occurrence in a unit being added.
@@ -174,6 +186,18 @@ pub struct Slot {
 }
 
 impl FoonBuilder {
+    /// A builder that keeps only what `level` keeps of every object.
+    pub fn at_level(level: Level) -> Self {
+        FoonBuilder {
+            level,
+            ..Default::default()
+        }
+    }
+
+    pub fn level(&self) -> Level {
+        self.level
+    }
+
     /// Registers a source file name; units added afterwards with its index
     /// point back to it.
     pub fn add_source(&mut self, name: &str) -> u32 {
@@ -181,7 +205,8 @@ impl FoonBuilder {
         (self.sources.len() - 1) as u32
     }
 
-    pub fn intern_object(&mut self, draft: ObjectDraft) -> ObjId {
+    pub fn intern_object(&mut self, mut draft: ObjectDraft) -> ObjId {
+        self.level.apply(&mut draft);
         let key = draft.key();
         if let Some(&id) = self.object_index.get(&key) {
             return id;
@@ -243,8 +268,17 @@ impl FoonBuilder {
         for (u, unit) in self.units.iter().enumerate() {
             let s = (unit.io_start + unit.n_in) as usize;
             let outs = &self.io[s..s + unit.n_out as usize];
+            let ins = &self.io[unit.io_start as usize..s];
             for (k, &o) in outs.iter().enumerate() {
-                if !self.objects[o.index()].is_bare() && !outs[..k].contains(&o) {
+                // The paper's rule: a bare output is a tool handed back. Below
+                // level 3 every object may be bare, so there an output counts
+                // as made unless the unit also takes it as an input.
+                let made = if self.level == Level::Full {
+                    !self.objects[o.index()].is_bare()
+                } else {
+                    !ins.contains(&o)
+                };
+                if made && !outs[..k].contains(&o) {
                     pairs.push((o.0, UnitId(u as u32)));
                 }
             }
@@ -261,6 +295,7 @@ impl FoonBuilder {
             producers,
             units_read: self.units_read,
             duplicates: self.duplicates,
+            level: self.level,
         }
     }
 }

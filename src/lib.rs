@@ -41,6 +41,7 @@
 //! a [`Problem`] adds the kitchen, utensils and motion rates; [`search`]
 //! retrieves a [`TaskTree`], which [`tree`] checks; [`emit`] writes it out.
 
+pub mod authoring;
 pub mod csr;
 pub mod dataset;
 pub mod emit;
@@ -50,6 +51,7 @@ pub mod fsutil;
 pub mod goal;
 pub mod graph;
 pub mod intern;
+pub mod level;
 pub mod object;
 pub mod paper;
 pub mod parse;
@@ -60,6 +62,7 @@ pub mod tree;
 pub use dataset::{DataPaths, Dataset};
 pub use error::{Error, Result};
 pub use graph::{Foon, FoonBuilder, UnitId};
+pub use level::Level;
 pub use object::{ObjId, ObjectSpec};
 pub use problem::Problem;
 pub use search::Algorithm;

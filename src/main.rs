@@ -1,10 +1,14 @@
 //! The `foon` command: a thin layer of argument parsing over the library.
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
+use foon::authoring::inputs::{FileRead, ReadOptions};
+use foon::authoring::{self, convert::Format as FoonFormat, lint};
 use foon::emit::{self, json, table};
 use foon::experiment::{self, Outcome, Row};
+use foon::parse::OnBadUnit;
 use foon::search::reachability::Reachability;
-use foon::{Algorithm, DataPaths, Dataset, Error, ObjectSpec, Verdict};
+use foon::{Algorithm, DataPaths, Dataset, Error, Level, ObjectSpec, Verdict};
+use std::io::{IsTerminal, Write};
 use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::Instant;
@@ -26,6 +30,14 @@ enum Command {
     Search(SearchArgs),
     /// Run every goal with every algorithm and print the table.
     Experiment(ExperimentArgs),
+    /// Merge subgraphs (files or directories, either dialect or JSON) into a universal FOON.
+    Merge(MergeArgs),
+    /// Convert a FOON between the plain dialect, the ID'd dialect and JSON.
+    Convert(ConvertArgs),
+    /// Count the units, objects, motions and states of a FOON and rank them.
+    Stats(StatsArgs),
+    /// Report the defects of a FOON: self-requiring and duplicate units, unobtainable objects, similar labels, unknown motions.
+    Lint(LintArgs),
 }
 
 /// Where the data comes from. Without any of these, the example FOON
@@ -50,6 +62,16 @@ struct DataArgs {
     /// Utensil labels, one per line.
     #[arg(long, value_name = "FILE")]
     utensils: Option<PathBuf>,
+    #[command(flatten)]
+    level: LevelArg,
+}
+
+/// Level of detail of the graph (applies to every object as it is read).
+#[derive(Args, Clone, Copy, Debug)]
+struct LevelArg {
+    /// Level of detail: 3 = full object, 2 = label and states, 1 = label only.
+    #[arg(long, default_value = "3", value_name = "1|2|3")]
+    level: Level,
 }
 
 impl DataArgs {
@@ -62,7 +84,7 @@ impl DataArgs {
             motions: self.motions.clone(),
             utensils: self.utensils.clone(),
         };
-        let data = Dataset::load(&paths)?;
+        let data = Dataset::load_at(&paths, self.level.level)?;
         let unknown = data.problem.unknown_motions();
         if !unknown.is_empty() {
             eprintln!(
@@ -120,6 +142,116 @@ struct ExperimentArgs {
     json: bool,
 }
 
+#[derive(Args)]
+struct MergeArgs {
+    /// Subgraph files, or directories whose .txt and .json files are read in name order.
+    #[arg(required = true, value_name = "FILES-OR-DIRS")]
+    inputs: Vec<PathBuf>,
+    /// The universal FOON to write (plain dialect; replaced atomically).
+    #[arg(short, long, value_name = "OUT")]
+    out: PathBuf,
+    #[command(flatten)]
+    read: ReadArgs,
+    /// Print the summary as JSON.
+    #[arg(long)]
+    json: bool,
+}
+
+#[derive(Args)]
+struct ConvertArgs {
+    /// The FOON to convert (plain, ID'd or JSON; told apart by content).
+    #[arg(value_name = "INPUT")]
+    input: PathBuf,
+    /// Where to write (atomically); standard output without it.
+    #[arg(short, long, value_name = "OUT")]
+    out: Option<PathBuf>,
+    /// Output format: plain, ided or json [default: json for a .json OUT, else plain].
+    #[arg(long, value_parser = parse_format)]
+    to: Option<FoonFormat>,
+    /// Leave out the `# source: FILE:LINE` comments in text output.
+    #[arg(long)]
+    no_sources: bool,
+    #[command(flatten)]
+    read: ReadArgs,
+}
+
+#[derive(Args)]
+struct StatsArgs {
+    /// FOON files or directories (read as one FOON).
+    #[arg(required = true, value_name = "FILES-OR-DIRS")]
+    inputs: Vec<PathBuf>,
+    /// How many entries in each ranking.
+    #[arg(long, default_value = "10")]
+    top: usize,
+    #[arg(long)]
+    json: bool,
+    #[command(flatten)]
+    read: ReadArgs,
+}
+
+#[derive(Args)]
+struct LintArgs {
+    /// FOON files or directories (read as one FOON) [default: FOON.txt in --data].
+    #[arg(value_name = "FILES-OR-DIRS")]
+    inputs: Vec<PathBuf>,
+    /// Directory holding FOON.txt, kitchen.json, motion.txt, utensils.txt.
+    #[arg(long, value_name = "DIR")]
+    data: Option<PathBuf>,
+    /// The kitchen (enables the unobtainable-object check).
+    #[arg(long, value_name = "FILE")]
+    kitchen: Option<PathBuf>,
+    /// Motion success rates (enables the unknown-motion check).
+    #[arg(long, value_name = "FILE")]
+    motions: Option<PathBuf>,
+    /// Utensil labels (for the utensil rule of required inputs).
+    #[arg(long, value_name = "FILE")]
+    utensils: Option<PathBuf>,
+    /// Print the findings as one JSON object.
+    #[arg(long)]
+    json: bool,
+    /// Findings are an error: exit with status 1 when there are any.
+    #[arg(long)]
+    deny: bool,
+    #[command(flatten)]
+    read: ReadArgs,
+}
+
+/// How FOON files are read by the authoring commands.
+#[derive(Args, Clone, Copy, Debug)]
+struct ReadArgs {
+    #[command(flatten)]
+    level: LevelArg,
+    /// Leave out defective units (a broken line, no motion line) with a warning naming file and line, instead of stopping.
+    #[arg(long)]
+    skip_bad_units: bool,
+}
+
+impl ReadArgs {
+    fn options(&self) -> ReadOptions {
+        ReadOptions {
+            level: self.level.level,
+            on_bad_unit: if self.skip_bad_units {
+                OnBadUnit::Skip
+            } else {
+                OnBadUnit::Fail
+            },
+        }
+    }
+}
+
+/// Warns about the units a read left out.
+fn warn_skipped(reads: &[FileRead]) {
+    for r in reads {
+        for e in &r.skipped {
+            eprintln!("warning: skipped a defective unit: {e}");
+        }
+    }
+}
+
+fn parse_format(s: &str) -> Result<FoonFormat, String> {
+    s.parse()
+}
+
 fn parse_algorithm(s: &str) -> Result<Algorithm, String> {
     s.parse()
 }
@@ -129,6 +261,10 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Search(a) => search(a),
         Command::Experiment(a) => experiment(a),
+        Command::Merge(a) => merge(a),
+        Command::Convert(a) => convert(a),
+        Command::Stats(a) => stats(a),
+        Command::Lint(a) => return lint(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -229,4 +365,104 @@ fn experiment(a: ExperimentArgs) -> Result<(), Error> {
         print!("{}", table::experiment(p, &rows, &a.algorithms, a.paper));
     }
     Ok(())
+}
+
+/// Inputs this large get a progress indication (on a terminal only).
+const PROGRESS_FILES: usize = 100;
+const PROGRESS_BYTES: u64 = 16 << 20;
+
+fn merge(a: MergeArgs) -> Result<(), Error> {
+    let show = std::io::stderr().is_terminal();
+    let mut shown = false;
+    let merged = authoring::merge::merge_into(&a.inputs, &a.out, a.read.options(), |p| {
+        if show && (p.files >= PROGRESS_FILES || p.bytes >= PROGRESS_BYTES) {
+            eprint!("\r{}", emit::authoring::progress(&p));
+            let _ = std::io::stderr().flush();
+            shown = true;
+        }
+    });
+    if shown {
+        eprintln!();
+    }
+    let (summary, reads) = merged?;
+    warn_skipped(&reads);
+    if a.json {
+        println!("{}", serde_json::to_string(&summary).expect("serializable"));
+    } else {
+        print!(
+            "{}",
+            emit::authoring::merge_summary(&summary, &a.out.display().to_string())
+        );
+    }
+    Ok(())
+}
+
+fn convert(a: ConvertArgs) -> Result<(), Error> {
+    let format =
+        a.to.or_else(|| a.out.as_deref().map(FoonFormat::for_path))
+            .unwrap_or(FoonFormat::Plain);
+    let (text, reads) = authoring::convert::convert(
+        &a.input,
+        a.out.as_deref(),
+        format,
+        !a.no_sources,
+        a.read.options(),
+    )?;
+    warn_skipped(&reads);
+    if let Some(text) = text {
+        print!("{text}");
+    }
+    Ok(())
+}
+
+fn stats(a: StatsArgs) -> Result<(), Error> {
+    let (f, reads) = authoring::inputs::read_all(&a.inputs, a.read.options(), |_| {})?;
+    warn_skipped(&reads);
+    let s = authoring::stats::stats(&f, a.top);
+    if a.json {
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&s).expect("serializable")
+        );
+    } else {
+        print!("{}", emit::authoring::stats(&s));
+    }
+    Ok(())
+}
+
+/// Exit status 1 for findings under `--deny`, 2 for input errors.
+fn lint(a: LintArgs) -> ExitCode {
+    match lint_run(&a) {
+        Ok(n) if n > 0 && a.deny => ExitCode::from(1),
+        Ok(_) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::from(2)
+        }
+    }
+}
+
+fn lint_run(a: &LintArgs) -> Result<usize, Error> {
+    let inputs = lint::Inputs {
+        foon: a.inputs.clone(),
+        data: a.data.clone(),
+        kitchen: a.kitchen.clone(),
+        motions: a.motions.clone(),
+        utensils: a.utensils.clone(),
+    };
+    let report = lint::run(&inputs, a.read.options())?;
+    warn_skipped(&report.reads);
+    for note in &report.notes {
+        eprintln!("note: {note}");
+    }
+    if a.json {
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&emit::authoring::lint_json(&report.findings))
+                .expect("serializable")
+        );
+    } else {
+        print!("{}", emit::authoring::lint(&report.findings));
+    }
+    Ok(report.findings.len())
 }

@@ -193,6 +193,12 @@ impl ObjectSpec {
         )
     }
 
+    /// The object as a draft in terms of an existing symbol table, or `None`
+    /// when one of its words never occurs there.
+    pub fn draft_in(&self, names: &Interner) -> Option<ObjectDraft> {
+        self.draft_with(|s| names.get(&crate::intern::normalize(s)))
+    }
+
     /// The object as a draft, interning its words.
     pub fn draft(&self, names: &mut Interner) -> ObjectDraft {
         self.draft_with(|s| Some(names.intern(&crate::intern::normalize(s))))

@@ -1,5 +1,7 @@
 //! Output, kept apart from search: FOON text, JSON, and tables for people.
 
+pub mod authoring;
+pub mod foon_json;
 pub mod foon_text;
 pub mod json;
 pub mod table;

@@ -9,6 +9,11 @@
 //! M<TAB>chop<TAB>0:05     the motion; what follows its name is kept verbatim
 //! ```
 //!
+//! A comment `# source: FILE:LINE` just before a unit (as `foon merge` writes
+//! them) says where the unit was first written: the unit's [`Origin`] is then
+//! FILE:LINE rather than its place in this file, so provenance survives a
+//! merge and a conversion. Errors always name the file being read.
+//!
 //! In the ID'd dialect (the FOON-111 subgraphs) every letter carries a number
 //! (`O278`, `S41`, `M54`); a file is in one dialect or the other, and a line of
 //! the other dialect is an error.
@@ -33,14 +38,39 @@ pub struct FileSummary {
     pub dialect: Option<Dialect>,
     /// Units as written, duplicates included.
     pub units: usize,
+    /// Defective units left out under [`OnBadUnit::Skip`], with the error
+    /// each would have raised.
+    pub skipped: Vec<crate::error::ParseError>,
+}
+
+/// What to do with a defective unit (a broken line, a unit without a motion).
+#[derive(Copy, Clone, Debug, Default, PartialEq, Eq)]
+pub enum OnBadUnit {
+    /// Stop with the error: the default, for every command.
+    #[default]
+    Fail,
+    /// Leave the unit out, note the error in [`FileSummary::skipped`], and go
+    /// on after its closing `//`. A file in two dialects still fails, since
+    /// then the file, not a unit, is wrong.
+    Skip,
 }
 
 /// Reads FOON text from `reader` into `builder`; `name` is the file name used
 /// in errors and in each unit's [`Origin`].
 pub fn read_foon<R: BufRead>(
+    reader: R,
+    name: &str,
+    builder: &mut FoonBuilder,
+) -> Result<FileSummary> {
+    read_foon_with(reader, name, builder, OnBadUnit::Fail)
+}
+
+/// [`read_foon`], choosing what a defective unit does.
+pub fn read_foon_with<R: BufRead>(
     mut reader: R,
     name: &str,
     builder: &mut FoonBuilder,
+    on_bad: OnBadUnit,
 ) -> Result<FileSummary> {
     let source = builder.add_source(name);
     let mut st = State {
@@ -50,7 +80,11 @@ pub fn read_foon<R: BufRead>(
         dialect_line: 0,
         unit: UnitDraft::default(),
         summary: FileSummary::default(),
+        provenance: None,
+        provenance_sources: Default::default(),
+        fatal: false,
     };
+    let mut skipping = false;
     let mut buf = Vec::new();
     let mut line_no = 0usize;
     loop {
@@ -69,11 +103,24 @@ pub fn read_foon<R: BufRead>(
         if let Some(b) = bytes.strip_suffix(b"\r") {
             bytes = b;
         }
-        let line = std::str::from_utf8(bytes)
-            .map_err(|_| Error::parse(name, line_no, "line is not valid UTF-8 text"))?;
-        st.line(line, line_no, builder)?;
+        let separator = bytes.starts_with(b"//");
+        if skipping {
+            skipping = !separator;
+            continue;
+        }
+        let step = match std::str::from_utf8(bytes) {
+            Ok(line) => st.line(line, line_no, builder),
+            Err(_) => Err(Error::parse(name, line_no, "line is not valid UTF-8 text")),
+        };
+        if let Err(e) = step {
+            st.recover(e, on_bad)?;
+            // A unit that failed on its closing `//` is already over.
+            skipping = !separator;
+        }
     }
-    st.end_unit(line_no, builder)?;
+    if let Err(e) = st.end_unit(line_no, builder) {
+        st.recover(e, on_bad)?;
+    }
     Ok(st.summary)
 }
 
@@ -105,9 +152,39 @@ struct State<'a> {
     dialect_line: usize,
     unit: UnitDraft,
     summary: FileSummary,
+    /// The origin named by a `# source:` comment, for the next unit.
+    provenance: Option<Origin>,
+    provenance_sources: rustc_hash::FxHashMap<String, u32>,
+    /// Set by an error that is the file's fault, not one unit's.
+    fatal: bool,
+}
+
+/// The comment that carries a unit's first place: `# source: FILE:LINE`.
+pub const SOURCE_COMMENT: &str = "# source: ";
+
+/// FILE and LINE of a `# source: FILE:LINE` comment.
+pub fn parse_source_comment(line: &str) -> Option<(&str, u32)> {
+    let rest = line.strip_prefix(SOURCE_COMMENT)?;
+    let (file, no) = rest.trim_end().rsplit_once(':')?;
+    let no: u32 = no.parse().ok()?;
+    (!file.is_empty()).then_some((file, no))
 }
 
 impl State<'_> {
+    /// Under [`OnBadUnit::Skip`], drops the unit being read and keeps the
+    /// error; otherwise (or for a file-level error) returns it.
+    fn recover(&mut self, e: Error, on_bad: OnBadUnit) -> Result<()> {
+        match e {
+            Error::Parse(pe) if on_bad == OnBadUnit::Skip && !self.fatal => {
+                self.summary.skipped.push(pe);
+                self.unit = UnitDraft::default();
+                self.provenance = None;
+                Ok(())
+            }
+            e => Err(e),
+        }
+    }
+
     fn err(&self, line: usize, msg: impl Into<String>) -> Error {
         Error::parse(self.name, line, msg)
     }
@@ -116,7 +193,23 @@ impl State<'_> {
         if line.starts_with("//") {
             return self.end_unit(no, b);
         }
-        if line.starts_with('#') || line.trim().is_empty() {
+        if line.starts_with('#') {
+            if self.unit.is_empty()
+                && let Some((file, line)) = parse_source_comment(line)
+            {
+                let source = match self.provenance_sources.get(file) {
+                    Some(&s) => s,
+                    None => {
+                        let s = b.add_source(file);
+                        self.provenance_sources.insert(file.to_string(), s);
+                        s
+                    }
+                };
+                self.provenance = Some(Origin { source, line });
+            }
+            return Ok(());
+        }
+        if line.trim().is_empty() {
             return Ok(());
         }
         let mut fields = line.split('\t');
@@ -159,15 +252,18 @@ impl State<'_> {
                 Ok(())
             }
             Some(have) if have == d => Ok(()),
-            Some(have) => Err(self.err(
-                no,
-                format!(
-                    "line in the {} dialect, but this file is in the {} dialect (from line {})",
-                    dialect_name(d),
-                    dialect_name(have),
-                    self.dialect_line
-                ),
-            )),
+            Some(have) => Err({
+                self.fatal = true;
+                self.err(
+                    no,
+                    format!(
+                        "line in the {} dialect, but this file is in the {} dialect (from line {})",
+                        dialect_name(d),
+                        dialect_name(have),
+                        self.dialect_line
+                    ),
+                )
+            }),
         }
     }
 
@@ -252,7 +348,9 @@ impl State<'_> {
                 };
                 let c = normalize(inner);
                 if c.is_empty() {
-                    return Err(Error::parse(self.name, no, "empty container `[]`"));
+                    // `[]` names no container, as `{}` names no ingredient
+                    // (one FOON-111 subgraph writes `S81<TAB>on<TAB>[]`).
+                    return Ok(());
                 }
                 slot.object.container = Some(b.names.intern(&c));
                 Ok(())
@@ -304,10 +402,10 @@ impl State<'_> {
                 ),
             ));
         };
-        let origin = Origin {
+        let origin = self.provenance.take().unwrap_or(Origin {
             source: self.source,
             line,
-        };
+        });
         b.add_unit(motion, note, origin, unit.inputs, unit.outputs);
         self.summary.units += 1;
         Ok(())
@@ -403,10 +501,32 @@ mod tests {
         assert!(err("O\tx\nS\tin\t[bowl\n").starts_with("t.txt:2: expected `]`"));
         assert!(err("O\tx\nS\tof\t{a,b\n").starts_with("t.txt:2: expected `}`"));
         assert!(err("O\tx\nS\tof\tbowl\n").starts_with("t.txt:2: expected {ingredients}"));
+        let f = read("O\tx\nS\ton\t[]\nS\tof\t{}\nM\tm\n").unwrap();
+        assert!(
+            f.object(crate::ObjId(0)).is_bare(),
+            "[] and {{}} name nothing"
+        );
         assert!(err("O\t \n").starts_with("t.txt:1: object line without a label"));
         assert!(err("O\tx\nS\t\n").starts_with("t.txt:2: state line without a state"));
         assert!(err("O\tx\nM\t\n").starts_with("t.txt:2: motion line without a motion"));
         assert!(err("O\tx\nM\tm\nO7\ty\n").starts_with("t.txt:3: line in the ID'd (O12, S3, M4) dialect, but this file is in the plain (O, S, M) dialect (from line 1)"));
+    }
+
+    #[test]
+    fn defective_units_can_be_skipped_and_are_reported() {
+        let text = b"O\ta\nM\tm\nO\tb\nS\tx\n//\nO\tc\nX\tbroken\nM\tm\nO\td\n//\nO\te\nO\tf\n//\nO\tg\nM\tm\nO\th\nS\ty\n//\nO\t\xff\n";
+        let mut b = FoonBuilder::default();
+        let s = read_foon_with(&text[..], "t.txt", &mut b, OnBadUnit::Skip).unwrap();
+        let lines: Vec<usize> = s.skipped.iter().map(|e| e.line).collect();
+        assert_eq!(lines, [7, 13, 19]);
+        assert_eq!(s.units, 2);
+        let f = b.finish();
+        let labels: Vec<String> = f.objects().iter().map(|o| o.describe(&f.names)).collect();
+        assert_eq!(labels, ["a", "b (x)", "g", "h (y)"]);
+        let mut b = FoonBuilder::default();
+        let mixed = "O\ta\nM\tm\nO7\tb\n";
+        assert!(read_foon_with(mixed.as_bytes(), "t.txt", &mut b, OnBadUnit::Skip).is_err());
+        assert!(read_foon(&text[..], "t.txt", &mut FoonBuilder::default()).is_err());
     }
 
     #[test]

@@ -2,11 +2,16 @@
 //! goal files, `motion.txt`, `utensils.txt`. Each reads in one pass and
 //! reports defects as [`crate::Error::Parse`] with file and line.
 
+mod foon_json;
 mod foon_text;
 mod json_inputs;
 mod lists;
 
-pub use foon_text::{Dialect, read_foon, read_foon_str};
+pub use foon_json::{looks_like_json, read_foon_json};
+pub use foon_text::{
+    Dialect, FileSummary, OnBadUnit, SOURCE_COMMENT, parse_source_comment, read_foon,
+    read_foon_str, read_foon_with,
+};
 pub use json_inputs::{read_objects, read_objects_str};
 pub use lists::{Motions, Utensils, read_motions_str, read_utensils_str};
 

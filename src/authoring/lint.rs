@@ -1,0 +1,361 @@
+//! `foon lint`: the defects in a FOON that a researcher should fix.
+//!
+//! | kind | finding |
+//! |---|---|
+//! | `self-requiring` | a unit whose required inputs (utensil rule applied) include an object it makes: no task tree can use it |
+//! | `duplicate-unit` | a unit written again (same motion, same inputs and outputs); the first is kept |
+//! | `unobtainable` | an object some unit requires that no unit makes and the kitchen does not have (needs a kitchen) |
+//! | `similar-labels` | object names (labels, ingredients, containers) that are equal once spaces and hyphens are removed, or once a trailing `s` or `es` is dropped |
+//! | `unknown-motion` | a motion missing from the motion list (needs one) |
+//!
+//! Names are compared after normalization (lower case, trimmed), so labels
+//! differing only by case are already one label and are not reported.
+
+use super::inputs::{FileRead, ReadOptions};
+use crate::error::{Error, Result};
+use crate::graph::{Foon, Origin, UnitId};
+use crate::intern::Sym;
+use crate::object::ObjId;
+use crate::parse::{self, Motions};
+use crate::problem::Problem;
+use rustc_hash::FxHashMap;
+use serde::Serialize;
+use std::path::PathBuf;
+
+#[derive(Copy, Clone, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Kind {
+    SelfRequiring,
+    DuplicateUnit,
+    Unobtainable,
+    SimilarLabels,
+    UnknownMotion,
+}
+
+impl Kind {
+    pub const ALL: [Kind; 5] = [
+        Kind::SelfRequiring,
+        Kind::DuplicateUnit,
+        Kind::Unobtainable,
+        Kind::SimilarLabels,
+        Kind::UnknownMotion,
+    ];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Kind::SelfRequiring => "self-requiring",
+            Kind::DuplicateUnit => "duplicate-unit",
+            Kind::Unobtainable => "unobtainable",
+            Kind::SimilarLabels => "similar-labels",
+            Kind::UnknownMotion => "unknown-motion",
+        }
+    }
+}
+
+#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+pub struct Finding {
+    pub kind: Kind,
+    /// `file:line` of the unit concerned, when there is one.
+    pub at: Option<String>,
+    pub message: String,
+}
+
+/// What to check against: the kitchen and motion list are optional, and the
+/// checks that need them are skipped without them.
+pub struct Checks<'a> {
+    pub problem: &'a Problem,
+    pub has_kitchen: bool,
+    pub motions: Option<&'a Motions>,
+}
+
+pub fn lint(c: &Checks) -> Vec<Finding> {
+    let p = c.problem;
+    let mut out = self_requiring(p);
+    out.extend(duplicates(&p.foon));
+    if c.has_kitchen {
+        out.extend(unobtainable(p));
+    }
+    out.extend(similar_labels(&p.foon));
+    if let Some(m) = c.motions {
+        out.extend(unknown_motions(&p.foon, m));
+    }
+    out
+}
+
+fn locate_origin(f: &Foon, o: Origin) -> String {
+    match f.sources().get(o.source as usize) {
+        Some(s) => format!("{s}:{}", o.line),
+        None => format!("line {}", o.line),
+    }
+}
+
+/// Units that make an object they also require. An output counts as made
+/// when the unit is one of its candidate units (so a tool handed back is not).
+pub fn self_requiring(p: &Problem) -> Vec<Finding> {
+    let f = &p.foon;
+    let mut out = Vec::new();
+    for u in f.unit_ids() {
+        let own: Vec<ObjId> = p
+            .required(u)
+            .iter()
+            .copied()
+            .filter(|&o| f.outputs(u).contains(&o) && f.producers(o).contains(&u))
+            .collect();
+        if own.is_empty() {
+            continue;
+        }
+        let names: Vec<String> = own.iter().map(|&o| f.describe(o)).collect();
+        out.push(Finding {
+            kind: Kind::SelfRequiring,
+            at: Some(f.locate(u)),
+            message: format!(
+                "unit `{}` requires its own output {}",
+                f.motion_name(u),
+                names.join(", ")
+            ),
+        });
+    }
+    out
+}
+
+pub fn duplicates(f: &Foon) -> Vec<Finding> {
+    f.duplicates()
+        .iter()
+        .map(|&(origin, first)| Finding {
+            kind: Kind::DuplicateUnit,
+            at: Some(locate_origin(f, origin)),
+            message: format!(
+                "unit `{}` repeats the unit at {}",
+                f.motion_name(first),
+                f.locate(first)
+            ),
+        })
+        .collect()
+}
+
+pub fn unobtainable(p: &Problem) -> Vec<Finding> {
+    let f = &p.foon;
+    let mut out = Vec::new();
+    for i in 0..f.objects().len() {
+        let o = ObjId(i as u32);
+        let users = p.consumers(o);
+        if users.is_empty() || !f.producers(o).is_empty() || p.in_kitchen(o) {
+            continue;
+        }
+        let first: UnitId = users[0];
+        out.push(Finding {
+            kind: Kind::Unobtainable,
+            at: Some(f.locate(first)),
+            message: format!(
+                "{} is required by {} unit(s), first `{}`, but no unit makes it and the kitchen does not have it",
+                f.describe(o),
+                users.len(),
+                f.motion_name(first)
+            ),
+        });
+    }
+    out
+}
+
+/// A name with spaces and hyphens removed: `ice cream`, `ice-cream` and
+/// `icecream` are one.
+fn squash(s: &str) -> String {
+    s.chars()
+        .filter(|c| !c.is_whitespace() && *c != '-')
+        .collect()
+}
+
+pub fn similar_labels(f: &Foon) -> Vec<Finding> {
+    // Every object name in order of first appearance, with its use count.
+    let mut names: Vec<Sym> = Vec::new();
+    let mut uses: FxHashMap<Sym, usize> = FxHashMap::default();
+    for o in f.objects() {
+        let all = std::iter::once(o.label())
+            .chain(o.ingredients().iter().copied())
+            .chain(o.container());
+        for s in all {
+            let n = uses.entry(s).or_insert(0);
+            if *n == 0 {
+                names.push(s);
+            }
+            *n += 1;
+        }
+    }
+    // Union-find over names: same squashed form, or plural of one another.
+    let squashed: Vec<String> = names.iter().map(|&s| squash(f.names.resolve(s))).collect();
+    let mut by_form: FxHashMap<&str, usize> = FxHashMap::default();
+    let mut parent: Vec<usize> = (0..names.len()).collect();
+    fn root(parent: &mut [usize], mut i: usize) -> usize {
+        while parent[i] != i {
+            parent[i] = parent[parent[i]];
+            i = parent[i];
+        }
+        i
+    }
+    let join = |parent: &mut Vec<usize>, a: usize, b: usize| {
+        let (ra, rb) = (root(parent, a), root(parent, b));
+        if ra != rb {
+            parent[ra.max(rb)] = ra.min(rb);
+        }
+    };
+    for (i, form) in squashed.iter().enumerate() {
+        if let Some(&j) = by_form.get(form.as_str()) {
+            join(&mut parent, i, j);
+        } else {
+            by_form.insert(form, i);
+        }
+    }
+    for (i, form) in squashed.iter().enumerate() {
+        for suffix in ["es", "s"] {
+            if let Some(stem) = form.strip_suffix(suffix)
+                && let Some(&j) = by_form.get(stem)
+            {
+                join(&mut parent, i, j);
+            }
+        }
+    }
+    let mut groups: FxHashMap<usize, Vec<usize>> = FxHashMap::default();
+    let mut order = Vec::new();
+    for i in 0..names.len() {
+        let r = root(&mut parent, i);
+        let g = groups.entry(r).or_default();
+        if g.is_empty() {
+            order.push(r);
+        }
+        g.push(i);
+    }
+    order
+        .into_iter()
+        .filter(|r| groups[r].len() > 1)
+        .map(|r| {
+            let list: Vec<String> = groups[&r]
+                .iter()
+                .map(|&i| format!("`{}` ({})", f.names.resolve(names[i]), uses[&names[i]]))
+                .collect();
+            Finding {
+                kind: Kind::SimilarLabels,
+                at: None,
+                message: format!(
+                    "names that differ only by spacing, hyphens or a plural ending (object nodes using each): {}",
+                    list.join(", ")
+                ),
+            }
+        })
+        .collect()
+}
+
+pub fn unknown_motions(f: &Foon, motions: &Motions) -> Vec<Finding> {
+    let mut first: Vec<(Sym, UnitId, usize)> = Vec::new();
+    let mut index: FxHashMap<Sym, usize> = FxHashMap::default();
+    for u in f.unit_ids() {
+        let m = f.unit(u).motion;
+        if motions.rates.contains_key(f.names.resolve(m)) {
+            continue;
+        }
+        match index.get(&m) {
+            Some(&k) => first[k].2 += 1,
+            None => {
+                index.insert(m, first.len());
+                first.push((m, u, 1));
+            }
+        }
+    }
+    first
+        .into_iter()
+        .map(|(m, u, n)| Finding {
+            kind: Kind::UnknownMotion,
+            at: Some(f.locate(u)),
+            message: format!(
+                "motion `{}` ({n} unit(s)) is not in the motion list",
+                f.names.resolve(m)
+            ),
+        })
+        .collect()
+}
+
+/// What `foon lint` reads: FOON files or directories (or `FOON.txt` in
+/// `data`), and the kitchen, motion list and utensils, each given or found in
+/// `data`.
+#[derive(Clone, Debug, Default)]
+pub struct Inputs {
+    pub foon: Vec<PathBuf>,
+    pub data: Option<PathBuf>,
+    pub kitchen: Option<PathBuf>,
+    pub motions: Option<PathBuf>,
+    pub utensils: Option<PathBuf>,
+}
+
+/// The findings, the files read, and notes on checks that were skipped.
+pub struct Report {
+    pub findings: Vec<Finding>,
+    pub reads: Vec<FileRead>,
+    pub notes: Vec<String>,
+}
+
+/// Reads the inputs and runs every check that they allow.
+pub fn run(inputs: &Inputs, opts: ReadOptions) -> Result<Report> {
+    let in_data = |given: &Option<PathBuf>, name: &str| -> Option<PathBuf> {
+        given.clone().or_else(|| {
+            let p = inputs.data.as_ref()?.join(name);
+            p.exists().then_some(p)
+        })
+    };
+    let foon = match (&inputs.foon[..], &inputs.data) {
+        ([], Some(d)) => vec![d.join("FOON.txt")],
+        ([], None) => {
+            return Err(Error::Usage(
+                "nothing to lint: give FOON files or directories, or --data DIR".into(),
+            ));
+        }
+        (given, _) => given.to_vec(),
+    };
+    let (f, reads) = super::inputs::read_all(&foon, opts, |_| {})?;
+    let kitchen_path = in_data(&inputs.kitchen, "kitchen.json");
+    let kitchen = match &kitchen_path {
+        Some(p) => parse::read_objects(p)?,
+        None => Vec::new(),
+    };
+    let motions = match in_data(&inputs.motions, "motion.txt") {
+        Some(p) => Some(parse::read_motions_str(
+            &parse::read_to_string(&p)?,
+            &p.display().to_string(),
+        )?),
+        None => None,
+    };
+    let utensils = match in_data(&inputs.utensils, "utensils.txt") {
+        Some(p) => parse::read_utensils_str(&parse::read_to_string(&p)?, &p.display().to_string())?,
+        None => Default::default(),
+    };
+    let mut notes = Vec::new();
+    if kitchen_path.is_none() {
+        notes.push("no kitchen given: the unobtainable-object check is skipped".to_string());
+    }
+    if motions.is_none() {
+        notes.push("no motion list given: the unknown-motion check is skipped".to_string());
+    }
+    let default_motions = Motions::default();
+    let problem = Problem::new(
+        f,
+        &kitchen,
+        &utensils,
+        motions.as_ref().unwrap_or(&default_motions),
+    );
+    let findings = lint(&Checks {
+        problem: &problem,
+        has_kitchen: kitchen_path.is_some(),
+        motions: motions.as_ref(),
+    });
+    Ok(Report {
+        findings,
+        reads,
+        notes,
+    })
+}
+
+/// Findings per kind, in [`Kind::ALL`] order.
+pub fn counts(findings: &[Finding]) -> Vec<(Kind, usize)> {
+    Kind::ALL
+        .iter()
+        .map(|&k| (k, findings.iter().filter(|f| f.kind == k).count()))
+        .collect()
+}

@@ -1,0 +1,81 @@
+//! `foon merge`: many subgraphs into one universal FOON. Units are read in
+//! the order the files are given (directories in name order) and duplicates
+//! dropped, first occurrence winning, exactly as reading them all in one
+//! pass; the result is written in the plain dialect with a `# source:
+//! FILE:LINE` comment before each unit, so each unit's provenance (and its
+//! motion times, which stay on its `M` line) survive.
+
+use super::inputs::{FileRead, ReadOptions};
+use crate::error::Result;
+use crate::fsutil::write_atomic;
+use crate::graph::Foon;
+use crate::parse::Dialect;
+use serde::Serialize;
+use std::path::{Path, PathBuf};
+
+pub use super::inputs::Progress;
+
+/// What a merge read and kept.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+pub struct Summary {
+    pub files: usize,
+    pub units_read: usize,
+    pub unique_units: usize,
+    pub objects: usize,
+    pub motions: usize,
+    /// Defective units left out (only when asked to skip them).
+    pub skipped_units: usize,
+}
+
+impl Summary {
+    pub fn of(f: &Foon, files: &[FileRead]) -> Summary {
+        Summary {
+            files: files.len(),
+            skipped_units: files.iter().map(|r| r.skipped.len()).sum(),
+            units_read: f.units_read(),
+            unique_units: f.units().len(),
+            objects: f.objects().len(),
+            motions: distinct_motions(f),
+        }
+    }
+}
+
+/// Distinct motion names among the units.
+pub fn distinct_motions(f: &Foon) -> usize {
+    let mut seen = rustc_hash::FxHashSet::default();
+    f.units().iter().filter(|u| seen.insert(u.motion)).count()
+}
+
+/// Reads and merges `inputs`; nothing is written. The files' reports come
+/// back too (their defective units, when skipped).
+pub fn merge(
+    inputs: &[PathBuf],
+    opts: ReadOptions,
+    progress: impl FnMut(Progress),
+) -> Result<(Foon, Summary, Vec<FileRead>)> {
+    let (f, reads) = super::inputs::read_all(inputs, opts, progress)?;
+    let summary = Summary::of(&f, &reads);
+    Ok((f, summary, reads))
+}
+
+/// The universal FOON as text: plain dialect, provenance comments.
+pub fn universal_text(f: &Foon) -> String {
+    let mut out = String::new();
+    crate::emit::foon_text::write_foon(f, Dialect::Plain, true, &mut out);
+    out
+}
+
+/// Merges `inputs` and writes the result to `out`. Everything is read before
+/// anything is written, and the write replaces `out` in one rename, so a bad
+/// input (or a failed write) leaves an existing `out` as it was; `out` may
+/// be one of the inputs.
+pub fn merge_into(
+    inputs: &[PathBuf],
+    out: &Path,
+    opts: ReadOptions,
+    progress: impl FnMut(Progress),
+) -> Result<(Summary, Vec<FileRead>)> {
+    let (f, summary, reads) = merge(inputs, opts, progress)?;
+    write_atomic(out, universal_text(&f).as_bytes())?;
+    Ok((summary, reads))
+}

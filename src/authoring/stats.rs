@@ -1,0 +1,174 @@
+//! `foon stats`: what a FOON holds. Counts of units, objects, motions and
+//! states, and the most frequent of each, where
+//!
+//! * an object's frequency is the number of units it appears in (as input or
+//!   output, once per unit);
+//! * a motion's is the number of units performing it;
+//! * a state's is the number of object nodes carrying it;
+//! * producers of an object are its candidate units ([`Foon::producers`]);
+//!   consumers are the units that list it as an input.
+//!
+//! Ties go to the earlier object, motion or state (order of first appearance).
+
+use crate::graph::Foon;
+use crate::intern::Sym;
+use serde::Serialize;
+
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Stats {
+    pub level: u8,
+    pub units_read: usize,
+    pub units: usize,
+    pub duplicates: usize,
+    pub objects: usize,
+    pub labels: usize,
+    pub motions: usize,
+    pub states: usize,
+    pub top_objects: Vec<Count>,
+    pub top_motions: Vec<Count>,
+    pub top_states: Vec<Count>,
+    pub most_producers: Vec<Count>,
+    pub most_consumers: Vec<Count>,
+}
+
+#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+pub struct Count {
+    pub name: String,
+    pub count: usize,
+}
+
+pub fn stats(f: &Foon, top: usize) -> Stats {
+    let n_obj = f.objects().len();
+    let mut uses = vec![0usize; n_obj];
+    let mut consumers = vec![0usize; n_obj];
+    let mut seen = vec![u32::MAX; n_obj];
+    for u in f.unit_ids() {
+        for &o in f.inputs(u) {
+            if seen[o.index()] != u.0 {
+                consumers[o.index()] += 1;
+                uses[o.index()] += 1;
+                seen[o.index()] = u.0;
+            }
+        }
+        for &o in f.outputs(u) {
+            if seen[o.index()] != u.0 {
+                uses[o.index()] += 1;
+                seen[o.index()] = u.0;
+            }
+        }
+    }
+    // Symbols are numbered in order of first appearance, so ordering ties by
+    // symbol is ordering them by first appearance.
+    let mut motions: Vec<(Sym, usize)> = Vec::new();
+    let mut motion_count = vec![0usize; f.names.len()];
+    for unit in f.units() {
+        if motion_count[unit.motion.index()] == 0 {
+            motions.push((unit.motion, 0));
+        }
+        motion_count[unit.motion.index()] += 1;
+    }
+    for m in &mut motions {
+        m.1 = motion_count[m.0.index()];
+    }
+    let mut state_count = vec![0usize; f.names.len()];
+    let mut states: Vec<Sym> = Vec::new();
+    let mut label_seen = vec![false; f.names.len()];
+    let mut labels = 0;
+    for o in f.objects() {
+        for &s in o.states() {
+            if state_count[s.index()] == 0 {
+                states.push(s);
+            }
+            state_count[s.index()] += 1;
+        }
+        if !std::mem::replace(&mut label_seen[o.label().index()], true) {
+            labels += 1;
+        }
+    }
+    let objects_by = |counts: &[usize]| -> Vec<Count> {
+        let mut ids: Vec<usize> = (0..n_obj).filter(|&i| counts[i] > 0).collect();
+        ids.sort_by_key(|&i| (std::cmp::Reverse(counts[i]), i));
+        ids.truncate(top);
+        ids.into_iter()
+            .map(|i| Count {
+                name: f.describe(crate::ObjId(i as u32)),
+                count: counts[i],
+            })
+            .collect()
+    };
+    let producers: Vec<usize> = (0..n_obj)
+        .map(|i| f.producers(crate::ObjId(i as u32)).len())
+        .collect();
+    let named = |mut v: Vec<(Sym, usize)>| -> Vec<Count> {
+        v.sort_by_key(|&(s, c)| (std::cmp::Reverse(c), s));
+        v.truncate(top);
+        v.into_iter()
+            .map(|(s, count)| Count {
+                name: f.names.resolve(s).to_string(),
+                count,
+            })
+            .collect()
+    };
+    Stats {
+        level: f.level().number(),
+        units_read: f.units_read(),
+        units: f.units().len(),
+        duplicates: f.duplicates().len(),
+        objects: n_obj,
+        labels,
+        motions: motions.len(),
+        states: states.len(),
+        top_objects: objects_by(&uses),
+        top_motions: named(motions),
+        top_states: named(
+            states
+                .iter()
+                .map(|&s| (s, state_count[s.index()]))
+                .collect(),
+        ),
+        most_producers: objects_by(&producers),
+        most_consumers: objects_by(&consumers),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn counts_and_rankings() {
+        let text = "O\tonion\nS\twhole\nO\tknife\nM\tchop\nO\tonion\nS\tchopped\nO\tknife\n//\n\
+                    O\tonion\nS\twhole\nO\tknife\nM\tslice\nO\tonion\nS\tchopped\nO\tknife\n//\n\
+                    O\tonion\nS\tchopped\nM\tfry\nO\tonion\nS\tfried\nS\tchopped\n//\n\
+                    O\tonion\nS\tchopped\nM\tfry\nO\tonion\nS\tchopped\nS\tfried\n";
+        let f = crate::parse::read_foon_str(text, "t.txt").unwrap();
+        let s = stats(&f, 2);
+        assert_eq!((s.units_read, s.units, s.duplicates), (4, 3, 1));
+        assert_eq!((s.objects, s.labels, s.motions, s.states), (4, 2, 3, 3));
+        let c = |v: &[Count]| {
+            v.iter()
+                .map(|c| (c.name.clone(), c.count))
+                .collect::<Vec<_>>()
+        };
+        assert_eq!(
+            c(&s.top_objects),
+            [("onion (chopped)".into(), 3), ("onion (whole)".into(), 2)]
+        );
+        assert_eq!(c(&s.top_motions), [("chop".into(), 1), ("slice".into(), 1)]);
+        assert_eq!(
+            c(&s.top_states),
+            [("chopped".into(), 2), ("whole".into(), 1)]
+        );
+        assert_eq!(
+            c(&s.most_producers),
+            [
+                ("onion (chopped)".into(), 2),
+                ("onion (fried, chopped)".into(), 1)
+            ]
+        );
+        assert_eq!(
+            c(&s.most_consumers),
+            [("onion (whole)".into(), 2), ("knife".into(), 2)]
+        );
+    }
+}
