@@ -92,7 +92,7 @@ fn add_unit(
     };
     let motion = word("motion", &u.motion)?;
     if let Some(n) = &u.note {
-        carries("note", n).map_err(err)?;
+        carries_note(n).map_err(err)?;
     }
     let origin = match &u.source {
         Some(s) => {
@@ -136,7 +136,7 @@ fn add_unit(
             }
             let note = match &o.note {
                 Some(n) => {
-                    carries("note", n).map_err(err)?;
+                    carries_note(n).map_err(err)?;
                     Some(b.names.intern(n))
                 }
                 None => None,
@@ -158,7 +158,18 @@ fn add_unit(
     Ok(())
 }
 
-/// Refuses what one FOON text line cannot hold.
+/// A note is the rest of its line, so it may hold tabs, but no line break.
+fn carries_note(s: &str) -> Result<(), String> {
+    if s.contains(['\n', '\r']) {
+        return Err(format!(
+            "note `{}` holds a line break, which FOON text cannot carry",
+            s.escape_debug()
+        ));
+    }
+    Ok(())
+}
+
+/// Refuses what one field of a FOON text line cannot hold.
 fn carries(what: &str, s: &str) -> Result<(), String> {
     if s.contains(['\t', '\n', '\r']) {
         return Err(format!(
