@@ -19,7 +19,7 @@ fn convert(input: &Path, out: &Path, to: &str) {
 /// Converts `start` through every form and back, checking the graph at
 /// every step; returns the JSON written first.
 fn round_trip(start: &Path, dir: &Path) -> String {
-    let expected = dump(&read(&[start.to_path_buf()], false));
+    let expected = dump(&read(&[start], false));
     let steps = [
         ("a.json", "json"),
         ("b.txt", "ided"),
@@ -32,11 +32,7 @@ fn round_trip(start: &Path, dir: &Path) -> String {
     for (name, to) in steps {
         let next = dir.join(name);
         convert(&from, &next, to);
-        assert_eq!(
-            dump(&read(&[next.clone()], false)),
-            expected,
-            "after {name}"
-        );
+        assert_eq!(dump(&read(&[&next], false)), expected, "after {name}");
         from = next;
     }
     let first = std::fs::read_to_string(dir.join("a.json")).unwrap();
@@ -98,7 +94,7 @@ fn the_output_format_follows_the_extension_and_stdout_is_the_default() {
     // Without the comments, units are placed where they now stand.
     let back = write(d.path(), "back.txt", &text);
     assert_eq!(
-        read(&[back.clone()], false).locate(foon::UnitId(1)),
+        read(&[&back], false).locate(foon::UnitId(1)),
         format!("{}:16", p(&back))
     );
 }

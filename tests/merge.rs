@@ -37,7 +37,7 @@ fn merges_both_dialects_dropping_duplicates_and_keeping_times_and_sources() {
         "# source: {}:6\nO\tonion\t1\nS\tchopped\nO\tpan\t0\nM\tpour\t0:05\t0:08\n",
         p(&b)
     )));
-    let f = read(&[out.clone()], false);
+    let f = read(&[&out], false);
     assert_eq!(f.locate(foon::UnitId(1)), format!("{}:6", p(&b)));
     assert_eq!(dump(&f), dump(&read(&[a, b], false)));
 }
@@ -271,8 +271,8 @@ fn merging_the_shared_foon_with_itself_changes_nothing() {
     let summary: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
     assert_eq!(summary["units_read"], 2 * 2376);
     assert_eq!(summary["unique_units"], 2376);
-    let original = read(&[foon_txt.clone()], false);
-    assert_eq!(dump(&read(&[out.clone()], false)), dump(&original));
+    let original = read(&[&foon_txt], false);
+    assert_eq!(dump(&read(&[&out], false)), dump(&original));
     // And merging the result with FOON.txt once more gives the same bytes.
     let again = d.path().join("again.txt");
     let o = foon(&["merge", p(&out), p(&foon_txt), "-o", p(&again)]);

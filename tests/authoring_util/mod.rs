@@ -29,7 +29,8 @@ pub fn p(path: &Path) -> &str {
 }
 
 /// Reads files or directories as the commands do.
-pub fn read(paths: &[PathBuf], skip_bad: bool) -> Foon {
+pub fn read<P: AsRef<Path>>(paths: &[P], skip_bad: bool) -> Foon {
+    let paths: Vec<PathBuf> = paths.iter().map(|p| p.as_ref().to_path_buf()).collect();
     let opts = ReadOptions {
         on_bad_unit: if skip_bad {
             OnBadUnit::Skip
@@ -38,7 +39,7 @@ pub fn read(paths: &[PathBuf], skip_bad: bool) -> Foon {
         },
         ..Default::default()
     };
-    inputs::read_all(paths, opts, |_| {}).expect("reads").0
+    inputs::read_all(&paths, opts, |_| {}).expect("reads").0
 }
 
 /// Everything the model holds, as text: every unit (motion, note, where it
