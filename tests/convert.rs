@@ -159,3 +159,28 @@ fn shared_subgraph_and_universal_foon_round_trip() {
     let d = tempfile::tempdir().unwrap();
     round_trip(&data.join("FOON.txt"), d.path());
 }
+
+#[test]
+fn the_schema_documents_what_is_read() {
+    let doc = include_str!("../docs/json-schema.md");
+    let start = doc.find("```json\n").unwrap() + 8;
+    let end = start + doc[start..].find("```").unwrap();
+    let mut b = foon::FoonBuilder::default();
+    let s = foon::parse::read_foon_json(
+        &doc[start..end],
+        "schema.md",
+        &mut b,
+        foon::parse::OnBadUnit::Fail,
+    )
+    .unwrap();
+    assert_eq!(s.units, 1);
+    let f = b.finish();
+    assert_eq!(
+        f.locate(foon::UnitId(0)),
+        "subgraphs/FOON-111/0001-whipped_cream.txt:33"
+    );
+    assert_eq!(
+        f.unit(foon::UnitId(0)).note.as_deref(),
+        Some("Assumed\tAssumed")
+    );
+}
