@@ -9,6 +9,11 @@
 //! M<TAB>chop<TAB>0:05     the motion; what follows its name is kept verbatim
 //! ```
 //!
+//! A comment `# source: FILE:LINE` just before a unit (as `foon merge` writes
+//! them) says where the unit was first written: the unit's [`Origin`] is then
+//! FILE:LINE rather than its place in this file, so provenance survives a
+//! merge and a conversion. Errors always name the file being read.
+//!
 //! In the ID'd dialect (the FOON-111 subgraphs) every letter carries a number
 //! (`O278`, `S41`, `M54`); a file is in one dialect or the other, and a line of
 //! the other dialect is an error.
@@ -33,11 +38,36 @@ pub struct FileSummary {
     pub dialect: Option<Dialect>,
     /// Units as written, duplicates included.
     pub units: usize,
+    /// Defective units left out under [`OnBadUnit::Skip`], with the error
+    /// each would have raised.
+    pub skipped: Vec<crate::error::ParseError>,
+}
+
+/// What to do with a defective unit (a broken line, a unit without a motion).
+#[derive(Copy, Clone, Debug, Default, PartialEq, Eq)]
+pub enum OnBadUnit {
+    /// Stop with the error: the default, for every command.
+    #[default]
+    Fail,
+    /// Leave the unit out, note the error in [`FileSummary::skipped`], and go
+    /// on after its closing `//`. A file in two dialects still fails, since
+    /// then the file, not a unit, is wrong.
+    Skip,
 }
 
 /// Reads FOON text from `reader` into `builder`; `name` is the file name used
 /// in errors and in each unit's [`Origin`].
 pub fn read_foon<R: Read>(reader: R, name: &str, builder: &mut FoonBuilder) -> Result<FileSummary> {
+    read_foon_with(reader, name, builder, OnBadUnit::Fail)
+}
+
+/// [`read_foon`], choosing what a defective unit does.
+pub fn read_foon_with<R: Read>(
+    reader: R,
+    name: &str,
+    builder: &mut FoonBuilder,
+    on_bad: OnBadUnit,
+) -> Result<FileSummary> {
     let source = builder.add_source(name);
     let mut st = State {
         name,
@@ -48,15 +78,39 @@ pub fn read_foon<R: Read>(reader: R, name: &str, builder: &mut FoonBuilder) -> R
         summary: FileSummary::default(),
         object_lines: Default::default(),
         state_lines: Default::default(),
+        provenance: None,
+        provenance_sources: Default::default(),
+        fatal: false,
     };
+    let mut skipping = false;
     let mut last = 0;
     for_each_line(reader, name, |line, no| {
         last = no;
-        st.line(line.strip_suffix('\r').unwrap_or(line), no, builder)
+        let line = line.map(|l| l.strip_suffix('\r').unwrap_or(l));
+        let separator = line.as_ref().is_ok_and(|l| l.starts_with("//"));
+        if skipping {
+            skipping = !separator;
+            return Ok(());
+        }
+        let step = match line {
+            Ok(line) => st.line(line, no, builder),
+            Err(NotUtf8) => Err(Error::parse(name, no, "line is not valid UTF-8 text")),
+        };
+        if let Err(e) = step {
+            st.recover(e, on_bad)?;
+            // A unit that failed on its closing `//` is already over.
+            skipping = !separator;
+        }
+        Ok(())
     })?;
-    st.end_unit(last, builder)?;
+    if let Err(e) = st.end_unit(last, builder) {
+        st.recover(e, on_bad)?;
+    }
     Ok(st.summary)
 }
+
+/// A line that is not UTF-8 text.
+struct NotUtf8;
 
 /// The longest line accepted: far beyond any real FOON line, and a bound on
 /// the memory one line can take.
@@ -68,7 +122,7 @@ pub const MAX_LINE: usize = 1 << 20;
 fn for_each_line<R: Read>(
     mut r: R,
     name: &str,
-    mut f: impl FnMut(&str, usize) -> Result<()>,
+    mut f: impl FnMut(Result<&str, NotUtf8>, usize) -> Result<()>,
 ) -> Result<()> {
     let mut buf = vec![0u8; 1 << 16];
     let (mut end, mut no) = (0usize, 0usize);
@@ -87,19 +141,31 @@ fn for_each_line<R: Read>(
         } else {
             memchr::memrchr(b'\n', &buf[..end]).map_or(0, |i| i + 1)
         };
-        let text = std::str::from_utf8(&buf[..complete]).map_err(|e| {
-            let bad_line = no + 1 + memchr::memchr_iter(b'\n', &buf[..e.valid_up_to()]).count();
-            Error::parse(name, bad_line, "line is not valid UTF-8 text")
-        })?;
-        let mut rest = text;
-        while !rest.is_empty() {
-            no += 1;
-            let (line, tail) = match memchr::memchr(b'\n', rest.as_bytes()) {
-                Some(i) => (&rest[..i], &rest[i + 1..]),
-                None => (rest, ""),
-            };
-            f(line, no)?;
-            rest = tail;
+        let block = &buf[..complete];
+        match std::str::from_utf8(block) {
+            Ok(text) => {
+                let mut rest = text;
+                while !rest.is_empty() {
+                    no += 1;
+                    let (line, tail) = match memchr::memchr(b'\n', rest.as_bytes()) {
+                        Some(i) => (&rest[..i], &rest[i + 1..]),
+                        None => (rest, ""),
+                    };
+                    f(Ok(line), no)?;
+                    rest = tail;
+                }
+            }
+            // Rare: find the bad lines one by one.
+            Err(_) => {
+                for line in block
+                    .strip_suffix(b"\n")
+                    .unwrap_or(block)
+                    .split(|&c| c == b'\n')
+                {
+                    no += 1;
+                    f(std::str::from_utf8(line).map_err(|_| NotUtf8), no)?;
+                }
+            }
         }
         if n == 0 {
             return Ok(());
@@ -179,9 +245,39 @@ struct State<'a> {
     summary: FileSummary,
     object_lines: rustc_hash::FxHashMap<Box<str>, (crate::intern::Sym, Option<crate::intern::Sym>)>,
     state_lines: rustc_hash::FxHashMap<Box<str>, StateLine>,
+    /// The origin named by a `# source:` comment, for the next unit.
+    provenance: Option<Origin>,
+    provenance_sources: rustc_hash::FxHashMap<String, u32>,
+    /// Set by an error that is the file's fault, not one unit's.
+    fatal: bool,
+}
+
+/// The comment that carries a unit's first place: `# source: FILE:LINE`.
+pub const SOURCE_COMMENT: &str = "# source: ";
+
+/// FILE and LINE of a `# source: FILE:LINE` comment.
+pub fn parse_source_comment(line: &str) -> Option<(&str, u32)> {
+    let rest = line.strip_prefix(SOURCE_COMMENT)?;
+    let (file, no) = rest.trim_end().rsplit_once(':')?;
+    let no: u32 = no.parse().ok()?;
+    (!file.is_empty()).then_some((file, no))
 }
 
 impl State<'_> {
+    /// Under [`OnBadUnit::Skip`], drops the unit being read and keeps the
+    /// error; otherwise (or for a file-level error) returns it.
+    fn recover(&mut self, e: Error, on_bad: OnBadUnit) -> Result<()> {
+        match e {
+            Error::Parse(pe) if on_bad == OnBadUnit::Skip && !self.fatal => {
+                self.summary.skipped.push(pe);
+                self.unit.clear();
+                self.provenance = None;
+                Ok(())
+            }
+            e => Err(e),
+        }
+    }
+
     fn err(&self, line: usize, msg: impl Into<String>) -> Error {
         Error::parse(self.name, line, msg)
     }
@@ -190,7 +286,23 @@ impl State<'_> {
         if line.starts_with("//") {
             return self.end_unit(no, b);
         }
-        if line.starts_with('#') || line.trim().is_empty() {
+        if line.starts_with('#') {
+            if self.unit.is_empty()
+                && let Some((file, line)) = parse_source_comment(line)
+            {
+                let source = match self.provenance_sources.get(file) {
+                    Some(&s) => s,
+                    None => {
+                        let s = b.add_source(file);
+                        self.provenance_sources.insert(file.to_string(), s);
+                        s
+                    }
+                };
+                self.provenance = Some(Origin { source, line });
+            }
+            return Ok(());
+        }
+        if line.trim().is_empty() {
             return Ok(());
         }
         let (tag, after_tag) = split_first(line);
@@ -234,15 +346,18 @@ impl State<'_> {
                 Ok(())
             }
             Some(have) if have == d => Ok(()),
-            Some(have) => Err(self.err(
-                no,
-                format!(
-                    "line in the {} dialect, but this file is in the {} dialect (from line {})",
-                    dialect_name(d),
-                    dialect_name(have),
-                    self.dialect_line
-                ),
-            )),
+            Some(have) => Err({
+                self.fatal = true;
+                self.err(
+                    no,
+                    format!(
+                        "line in the {} dialect, but this file is in the {} dialect (from line {})",
+                        dialect_name(d),
+                        dialect_name(have),
+                        self.dialect_line
+                    ),
+                )
+            }),
         }
     }
 
@@ -322,7 +437,9 @@ impl State<'_> {
                 };
                 let c = normalize(inner);
                 if c.is_empty() {
-                    return Err(self.err(no, "empty container `[]`"));
+                    // `[]` names no container, as `{}` names no ingredient
+                    // (one FOON-111 subgraph writes `S81<TAB>on<TAB>[]`).
+                    return Ok(StateLine::Ingredients(Box::new([])));
                 }
                 Ok(StateLine::Container(b.names.intern(&c)))
             }
@@ -372,10 +489,10 @@ impl State<'_> {
                 ),
             ));
         };
-        let origin = Origin {
+        let origin = self.provenance.take().unwrap_or(Origin {
             source: self.source,
             line,
-        };
+        });
         let u = &self.unit;
         let n_in = u.n_inputs.unwrap_or(u.used);
         b.add_unit(
@@ -515,6 +632,11 @@ mod tests {
         assert!(err("O\tx\nS\tin\t[bowl\n").starts_with("t.txt:2: expected `]`"));
         assert!(err("O\tx\nS\tof\t{a,b\n").starts_with("t.txt:2: expected `}`"));
         assert!(err("O\tx\nS\tof\tbowl\n").starts_with("t.txt:2: expected {ingredients}"));
+        let f = read("O\tx\nS\ton\t[]\nS\tof\t{}\nM\tm\n").unwrap();
+        assert!(
+            f.object(crate::ObjId(0)).is_bare(),
+            "[] and {{}} name nothing"
+        );
         assert!(err("O\t \n").starts_with("t.txt:1: object line without a label"));
         assert!(err("O\tx\nS\t\n").starts_with("t.txt:2: state line without a state"));
         assert!(err("O\tx\nM\t\n").starts_with("t.txt:2: motion line without a motion"));
@@ -556,6 +678,23 @@ mod tests {
         let text = "O\t".to_string() + &"x".repeat(3 * MAX_LINE);
         let e = read(&text).unwrap_err().to_string();
         assert!(e.starts_with("t.txt:1: line longer than"), "{e}");
+    }
+
+    #[test]
+    fn defective_units_can_be_skipped_and_are_reported() {
+        let text = b"O\ta\nM\tm\nO\tb\nS\tx\n//\nO\tc\nX\tbroken\nM\tm\nO\td\n//\nO\te\nO\tf\n//\nO\tg\nM\tm\nO\th\nS\ty\n//\nO\t\xff\n";
+        let mut b = FoonBuilder::default();
+        let s = read_foon_with(&text[..], "t.txt", &mut b, OnBadUnit::Skip).unwrap();
+        let lines: Vec<usize> = s.skipped.iter().map(|e| e.line).collect();
+        assert_eq!(lines, [7, 13, 19]);
+        assert_eq!(s.units, 2);
+        let f = b.finish();
+        let labels: Vec<String> = f.objects().iter().map(|o| o.describe(&f.names)).collect();
+        assert_eq!(labels, ["a", "b (x)", "g", "h (y)"]);
+        let mut b = FoonBuilder::default();
+        let mixed = "O\ta\nM\tm\nO7\tb\n";
+        assert!(read_foon_with(mixed.as_bytes(), "t.txt", &mut b, OnBadUnit::Skip).is_err());
+        assert!(read_foon(&text[..], "t.txt", &mut FoonBuilder::default()).is_err());
     }
 
     #[test]
