@@ -1,9 +1,13 @@
 //! Retrieval strategies. Each strategy is its own file; how a candidate unit
 //! is scored lives apart in [`score`].
 
+pub mod cost;
 pub mod greedy;
+pub mod hitting_set;
 pub mod ids;
+pub mod optimal;
 pub mod reachability;
+pub mod relaxed;
 pub mod score;
 
 use crate::object::ObjId;
