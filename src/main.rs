@@ -84,6 +84,10 @@ enum Format {
     Json,
     /// The tree as FOON text only.
     Foon,
+    /// The tree as a Graphviz DOT graph (paper's colours; Graphviz lays it out).
+    Dot,
+    /// The tree as an SVG picture, laid out by foon itself.
+    Svg,
 }
 
 #[derive(Args)]
@@ -185,6 +189,13 @@ fn search(a: SearchArgs) -> Result<(), Error> {
             emit::foon_text::write_units(&p.foon, &order, &mut out);
         }
         Format::Foon => emit::foon_text::write_units(&p.foon, &order, &mut out),
+        Format::Dot | Format::Svg => {
+            let pic = emit::picture::of_tree(p, goal, a.algorithm, &found.tree, verdict);
+            out = match a.format {
+                Format::Dot => emit::dot::picture(&pic),
+                _ => emit::svg::picture(&pic),
+            };
+        }
     }
     print!("{out}");
     Ok(())

@@ -1,8 +1,15 @@
-//! Output, kept apart from search: FOON text, JSON, and tables for people.
+//! Output, kept apart from search: FOON text, JSON, tables for people, and
+//! pictures (a [`picture::Picture`] laid out by [`layout`], written as
+//! [`svg`] or [`dot`]).
 
+pub mod dot;
 pub mod foon_text;
 pub mod json;
+pub mod layout;
+pub mod picture;
+pub mod svg;
 pub mod table;
+pub mod text_size;
 
 use crate::graph::UnitId;
 use crate::tree::{TaskTree, Verdict};

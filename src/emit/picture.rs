@@ -1,0 +1,256 @@
+//! What a picture of some functional units shows, before it is laid out or
+//! written as SVG or DOT: one node per object, one per motion, and the edges
+//! between them, with each object's role in the drawn units.
+//!
+//! The roles follow the paper's colours: an object that is only an input of
+//! the drawn units is green, only an output purple, both blue.
+
+use crate::graph::UnitId;
+use crate::object::ObjId;
+use crate::problem::Problem;
+use rustc_hash::FxHashMap;
+
+/// An object's part in the drawn units.
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub enum Role {
+    /// Only an input of the drawn units (the kitchen's share).
+    Input,
+    /// Only an output (the goal, by-products).
+    Output,
+    /// Made by one drawn unit and used by another (or handed back, as a tool).
+    Both,
+}
+
+impl Role {
+    pub fn name(self) -> &'static str {
+        match self {
+            Role::Input => "input",
+            Role::Output => "output",
+            Role::Both => "both",
+        }
+    }
+}
+
+#[derive(Clone, Debug)]
+pub struct ObjectNode {
+    pub id: ObjId,
+    pub role: Role,
+    pub name: String,
+    /// The smaller lines under the name: states, ingredients, container
+    /// (whichever the object has), unwrapped.
+    pub details: Vec<String>,
+    /// The whole object on one line, for tooltips.
+    pub describe: String,
+    /// Execution position used to orient edges: see [`Picture::rank`].
+    first_made: Option<usize>,
+}
+
+#[derive(Clone, Debug)]
+pub struct MotionNode {
+    pub unit: UnitId,
+    pub name: String,
+    pub success: f64,
+    /// `file:line` of the unit, for tooltips.
+    pub location: String,
+}
+
+/// An edge between object `object` and motion `motion` (indices into
+/// [`Picture::objects`] and [`Picture::motions`]).
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub struct Edge {
+    pub object: usize,
+    pub motion: usize,
+    /// True when the object is an input of the motion, false for an output.
+    pub input: bool,
+}
+
+#[derive(Clone, Debug)]
+pub struct Picture {
+    /// Heading lines (goal, algorithm, verdict); may be empty.
+    pub title: Vec<String>,
+    pub objects: Vec<ObjectNode>,
+    /// In the order the units were given: execution order for a tree.
+    pub motions: Vec<MotionNode>,
+    pub edges: Vec<Edge>,
+    /// Index into `objects` of the goal, drawn with a heavier outline.
+    pub goal: Option<usize>,
+}
+
+impl Picture {
+    /// The picture of `units`, taken to run in the order given (a tree's
+    /// execution order, or any order for a piece of a FOON).
+    pub fn new(p: &Problem, units: &[UnitId], goal: Option<ObjId>) -> Picture {
+        let f = &p.foon;
+        let mut index: FxHashMap<ObjId, usize> = FxHashMap::default();
+        let mut objects: Vec<ObjectNode> = Vec::new();
+        let mut seen_as: Vec<(bool, bool)> = Vec::new();
+        let mut edges = Vec::new();
+        let mut node = |o: ObjId, objects: &mut Vec<ObjectNode>, seen: &mut Vec<(bool, bool)>| {
+            *index.entry(o).or_insert_with(|| {
+                objects.push(object_node(p, o));
+                seen.push((false, false));
+                objects.len() - 1
+            })
+        };
+        for (m, &u) in units.iter().enumerate() {
+            for (k, &o) in f.inputs(u).iter().enumerate() {
+                if f.inputs(u)[..k].contains(&o) {
+                    continue;
+                }
+                let i = node(o, &mut objects, &mut seen_as);
+                seen_as[i].0 = true;
+                edges.push(Edge {
+                    object: i,
+                    motion: m,
+                    input: true,
+                });
+            }
+            for (k, &o) in f.outputs(u).iter().enumerate() {
+                if f.outputs(u)[..k].contains(&o) {
+                    continue;
+                }
+                let i = node(o, &mut objects, &mut seen_as);
+                seen_as[i].1 = true;
+                objects[i].first_made.get_or_insert(m);
+                edges.push(Edge {
+                    object: i,
+                    motion: m,
+                    input: false,
+                });
+            }
+        }
+        for (obj, &(used, made)) in objects.iter_mut().zip(&seen_as) {
+            obj.role = match (used, made) {
+                (true, true) => Role::Both,
+                (false, true) => Role::Output,
+                _ => Role::Input,
+            };
+        }
+        let motions = units
+            .iter()
+            .map(|&u| MotionNode {
+                unit: u,
+                name: f.motion_name(u).to_string(),
+                success: p.success(u),
+                location: f.locate(u),
+            })
+            .collect();
+        let goal = goal.and_then(|g| index.get(&g).copied());
+        Picture {
+            title: Vec::new(),
+            objects,
+            motions,
+            edges,
+            goal,
+        }
+    }
+
+    /// A rank per node (objects first, then motions) that runs with
+    /// execution: motion `m` gets `2m + 1`, an object made by the drawn units
+    /// the rank just after its first maker, any other object 0. An edge that
+    /// goes against this rank is a back edge (an input made only later, or by
+    /// the same unit).
+    pub fn rank(&self) -> Vec<u32> {
+        let objects = self
+            .objects
+            .iter()
+            .map(|o| o.first_made.map_or(0, |m| 2 * m as u32 + 2));
+        let motions = (0..self.motions.len()).map(|m| 2 * m as u32 + 1);
+        objects.chain(motions).collect()
+    }
+}
+
+fn object_node(p: &Problem, o: ObjId) -> ObjectNode {
+    let f = &p.foon;
+    let obj = f.object(o);
+    let n = &f.names;
+    let list =
+        |v: &[crate::intern::Sym]| -> Vec<&str> { v.iter().map(|&s| n.resolve(s)).collect() };
+    let mut details = Vec::new();
+    if !obj.states().is_empty() {
+        details.push(list(obj.states()).join(", "));
+    }
+    if !obj.ingredients().is_empty() {
+        details.push(format!("contains {}", list(obj.ingredients()).join(", ")));
+    }
+    if let Some(c) = obj.container() {
+        details.push(format!("in [{}]", n.resolve(c)));
+    }
+    ObjectNode {
+        id: o,
+        role: Role::Input,
+        name: n.resolve(obj.label()).to_string(),
+        details,
+        describe: f.describe(o),
+        first_made: None,
+    }
+}
+
+/// The units of a piece of FOON in an order that runs with the arrows where
+/// it can: a unit comes after the units that make its inputs; in a cycle the
+/// lowest unit id goes first.
+pub fn flow_order(p: &Problem, units: &[UnitId]) -> Vec<UnitId> {
+    let f = &p.foon;
+    let mut sorted: Vec<UnitId> = units.to_vec();
+    sorted.sort_unstable();
+    sorted.dedup();
+    // Makers of each object among the drawn units.
+    let mut makers: FxHashMap<ObjId, Vec<usize>> = FxHashMap::default();
+    for (i, &u) in sorted.iter().enumerate() {
+        for &o in f.outputs(u) {
+            makers.entry(o).or_default().push(i);
+        }
+    }
+    let n = sorted.len();
+    let mut needs: Vec<Vec<usize>> = vec![Vec::new(); n];
+    for (i, &u) in sorted.iter().enumerate() {
+        for &o in f.inputs(u) {
+            for &m in makers.get(&o).map(Vec::as_slice).unwrap_or_default() {
+                if m != i && !needs[i].contains(&m) {
+                    needs[i].push(m);
+                }
+            }
+        }
+    }
+    let mut done = vec![false; n];
+    let mut order = Vec::with_capacity(n);
+    while order.len() < n {
+        // The first unit whose makers are all placed; failing that (a cycle),
+        // the first unit not placed.
+        let next = (0..n)
+            .find(|&i| !done[i] && needs[i].iter().all(|&m| done[m]))
+            .or_else(|| (0..n).find(|&i| !done[i]))
+            .expect("some unit is left");
+        done[next] = true;
+        order.push(sorted[next]);
+    }
+    order
+}
+
+/// The picture of a retrieved tree, with a heading that names the goal, the
+/// algorithm and the verdict. Units in display order (execution order when
+/// the tree is executable).
+pub fn of_tree(
+    p: &Problem,
+    goal: ObjId,
+    algorithm: crate::search::Algorithm,
+    tree: &crate::tree::TaskTree,
+    verdict: &crate::tree::Verdict,
+) -> Picture {
+    let order = super::display_order(tree, verdict);
+    let mut pic = Picture::new(p, &order, Some(goal));
+    let name = p.foon.names.resolve(p.foon.object(goal).label());
+    let status = match verdict {
+        crate::tree::Verdict::Executable { .. } => "executable".to_string(),
+        crate::tree::Verdict::Blocked(_) => "NOT executable".to_string(),
+    };
+    pic.title.push(format!(
+        "{name}: {algorithm}, {} units, {status}",
+        tree.units.len()
+    ));
+    pic.title.push(format!("goal: {}", p.foon.describe(goal)));
+    if let crate::tree::Verdict::Blocked(b) = verdict {
+        pic.title.push(format!("why: {}", b.explain(p)));
+    }
+    pic
+}
