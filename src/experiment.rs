@@ -67,11 +67,23 @@ pub fn run_one(p: &Problem, reach: &Reachability, goal: ObjId, algorithm: Algori
 
 /// All goals × algorithms, goal by goal.
 pub fn run(p: &Problem, goals: &[ObjectSpec], algorithms: &[Algorithm]) -> Vec<Row> {
+    run_with_progress(p, goals, algorithms, |_, _| {})
+}
+
+/// [`run`], telling `progress` before each search how many are done and
+/// which goal comes next.
+pub fn run_with_progress(
+    p: &Problem,
+    goals: &[ObjectSpec],
+    algorithms: &[Algorithm],
+    mut progress: impl FnMut(usize, &str),
+) -> Vec<Row> {
     let reach = Reachability::compute(p);
     let mut rows = Vec::with_capacity(goals.len() * algorithms.len());
     for spec in goals {
         let id = goal::find(p, spec);
         for &algorithm in algorithms {
+            progress(rows.len(), &spec.label);
             let start = Instant::now();
             let outcome = match &id {
                 Ok(g) => run_one(p, &reach, *g, algorithm),

@@ -55,6 +55,7 @@ pub mod paper;
 pub mod parse;
 pub mod problem;
 pub mod search;
+pub mod select;
 pub mod tree;
 
 pub use dataset::{DataPaths, Dataset};

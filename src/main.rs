@@ -26,6 +26,8 @@ enum Command {
     Search(SearchArgs),
     /// Run every goal with every algorithm and print the table.
     Experiment(ExperimentArgs),
+    /// Draw a small FOON, a range of its units, or the units around an object.
+    Draw(DrawArgs),
 }
 
 /// Where the data comes from. Without any of these, the example FOON
@@ -122,6 +124,38 @@ struct ExperimentArgs {
     /// One JSON object per line instead of the table.
     #[arg(long)]
     json: bool,
+    /// Write a picture of each tree to DIR/tree_<algorithm>_<goal>.svg.
+    #[arg(long, value_name = "DIR")]
+    svg: Option<PathBuf>,
+    /// Write a web page of the results to DIR/index.html (pictures in DIR/trees/).
+    #[arg(long, value_name = "DIR")]
+    report: Option<PathBuf>,
+}
+
+#[derive(Copy, Clone, Debug, ValueEnum)]
+enum PictureFormat {
+    Svg,
+    Dot,
+}
+
+#[derive(Args)]
+struct DrawArgs {
+    #[command(flatten)]
+    data: DataArgs,
+    /// Only units START-END (unit ids, inclusive), e.g. one recipe's units.
+    #[arg(long, value_name = "START-END", conflicts_with = "around")]
+    unit_range: Option<String>,
+    /// Only the units within --radius steps of objects with this label.
+    #[arg(long, value_name = "LABEL")]
+    around: Option<String>,
+    /// Steps from the --around object: 1 = units that use or make it.
+    #[arg(long, default_value_t = 1, requires = "around")]
+    radius: u32,
+    /// Refuse to draw more units than this (a bigger picture is unreadable).
+    #[arg(long, default_value_t = 150)]
+    max_units: usize,
+    #[arg(long, value_enum, default_value = "svg")]
+    format: PictureFormat,
 }
 
 fn parse_algorithm(s: &str) -> Result<Algorithm, String> {
@@ -133,6 +167,7 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Search(a) => search(a),
         Command::Experiment(a) => experiment(a),
+        Command::Draw(a) => draw(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -207,7 +242,18 @@ fn experiment(a: ExperimentArgs) -> Result<(), Error> {
         data.goals = Dataset::read_goals(path)?;
     }
     let p = &data.problem;
-    let rows = experiment::run(p, &data.goals, &a.algorithms);
+    let mut progress = emit::term::Progress::new(data.goals.len() * a.algorithms.len());
+    let rows = experiment::run_with_progress(p, &data.goals, &a.algorithms, |done, goal| {
+        progress.update(done, goal)
+    });
+    progress.finish();
+    if let Some(dir) = &a.svg {
+        emit::report::write_pictures(p, &rows, dir)?;
+    }
+    if let Some(dir) = &a.report {
+        let heading = format!("foon experiment: {}", data_name(&a.data));
+        emit::report::write(p, &rows, a.paper, &heading, dir)?;
+    }
     if let Some(dir) = &a.out {
         std::fs::create_dir_all(dir).map_err(|e| Error::io(&dir.display().to_string(), e))?;
         for r in &rows {
@@ -237,7 +283,54 @@ fn experiment(a: ExperimentArgs) -> Result<(), Error> {
         }
         print!("{out}");
     } else {
-        print!("{}", table::experiment(p, &rows, &a.algorithms, a.paper));
+        let style = emit::term::Style::detect();
+        print!(
+            "{}",
+            table::experiment_styled(p, &rows, &a.algorithms, a.paper, style)
+        );
+    }
+    Ok(())
+}
+
+/// What the data is, for headings: the FOON file, or the embedded example.
+fn data_name(d: &DataArgs) -> String {
+    match (&d.foon, &d.data) {
+        (Some(f), _) => f.display().to_string(),
+        (None, Some(dir)) => dir.display().to_string(),
+        (None, None) => "the embedded example".to_string(),
+    }
+}
+
+fn draw(a: DrawArgs) -> Result<(), Error> {
+    let data = a.data.load()?;
+    let p = &data.problem;
+    let f = &p.foon;
+    let (units, heading) = match (&a.unit_range, &a.around) {
+        (Some(r), _) => (
+            foon::select::unit_range(f, r)?,
+            format!("{}: units {r}", data_name(&a.data)),
+        ),
+        (None, Some(label)) => (
+            foon::select::around(f, label, a.radius)?,
+            format!(
+                "{}: units within {} step(s) of {label}",
+                data_name(&a.data),
+                a.radius
+            ),
+        ),
+        (None, None) => (f.unit_ids().collect(), data_name(&a.data)),
+    };
+    if units.len() > a.max_units {
+        return Err(Error::Usage(format!(
+            "{} units to draw, more than --max-units {}: choose some with --unit-range or --around LABEL --radius N",
+            units.len(),
+            a.max_units
+        )));
+    }
+    let pic = emit::picture::of_units(p, &units, format!("{heading} ({} units)", units.len()));
+    match a.format {
+        PictureFormat::Svg => print!("{}", emit::svg::picture(&pic)),
+        PictureFormat::Dot => print!("{}", emit::dot::picture(&pic)),
     }
     Ok(())
 }

@@ -1,14 +1,16 @@
 //! Output, kept apart from search: FOON text, JSON, tables for people, and
 //! pictures (a [`picture::Picture`] laid out by [`layout`], written as
-//! [`svg`] or [`dot`]).
+//! [`svg`] or [`dot`]), the experiment [`report`] and [`term`]inal niceties.
 
 pub mod dot;
 pub mod foon_text;
 pub mod json;
 pub mod layout;
 pub mod picture;
+pub mod report;
 pub mod svg;
 pub mod table;
+pub mod term;
 pub mod text_size;
 
 use crate::graph::UnitId;

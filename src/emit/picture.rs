@@ -254,3 +254,12 @@ pub fn of_tree(
     }
     pic
 }
+
+/// The picture of a piece of FOON (or all of it), its units in
+/// [`flow_order`], with a one-line heading.
+pub fn of_units(p: &Problem, units: &[UnitId], heading: String) -> Picture {
+    let order = flow_order(p, units);
+    let mut pic = Picture::new(p, &order, None);
+    pic.title.push(heading);
+    pic
+}

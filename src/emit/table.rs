@@ -1,6 +1,7 @@
 //! The experiment table for people: goal × algorithm → units and whether the
 //! tree is executable, with the paper's figure beside ours on request.
 
+use super::term::{Style, visible_len};
 use crate::experiment::{Outcome, Row};
 use crate::problem::Problem;
 use crate::search::Algorithm;
@@ -8,6 +9,17 @@ use crate::tree::Verdict;
 use std::fmt::Write;
 
 pub fn experiment(p: &Problem, rows: &[Row], algorithms: &[Algorithm], paper: bool) -> String {
+    experiment_styled(p, rows, algorithms, paper, Style::PLAIN)
+}
+
+/// [`experiment`] with the verdicts in colour when `style` says so.
+pub fn experiment_styled(
+    p: &Problem,
+    rows: &[Row],
+    algorithms: &[Algorithm],
+    paper: bool,
+    style: Style,
+) -> String {
     let mut goals: Vec<&str> = Vec::new();
     for r in rows {
         if !goals.contains(&r.goal.label.as_str()) {
@@ -19,9 +31,9 @@ pub fn experiment(p: &Problem, rows: &[Row], algorithms: &[Algorithm], paper: bo
             Some(n) => format!(
                 "{n} {}",
                 if r.executable() {
-                    "ok"
+                    style.green("ok")
                 } else {
-                    "NOT EXECUTABLE"
+                    style.red("NOT EXECUTABLE")
                 }
             ),
             None => "not in FOON".to_string(),
@@ -81,13 +93,14 @@ pub fn experiment(p: &Problem, rows: &[Row], algorithms: &[Algorithm], paper: bo
 }
 
 /// Left-aligned columns separated by two spaces, a rule under the header.
+/// Colour codes in cells take no room.
 pub fn aligned(rows: &[Vec<String>]) -> String {
     let cols = rows.iter().map(Vec::len).max().unwrap_or(0);
     let width: Vec<usize> = (0..cols)
         .map(|c| {
             rows.iter()
                 .filter_map(|r| r.get(c))
-                .map(|s| s.chars().count())
+                .map(|s| visible_len(s))
                 .max()
                 .unwrap_or(0)
         })
@@ -96,7 +109,7 @@ pub fn aligned(rows: &[Vec<String>]) -> String {
     for (i, r) in rows.iter().enumerate() {
         let mut line = String::new();
         for (c, s) in r.iter().enumerate() {
-            let pad = width[c] - s.chars().count();
+            let pad = width[c] - visible_len(s);
             line.push_str(s);
             if c + 1 < r.len() {
                 line.push_str(&" ".repeat(pad + 2));

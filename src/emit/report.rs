@@ -1,0 +1,446 @@
+//! The experiment as a static web page: `index.html` with the table of goals
+//! × algorithms, a bar chart per goal drawn as inline SVG, and a picture of
+//! every tree in `trees/`, each table cell linking to its picture.
+//!
+//! The page is plain HTML and SVG with its style inline: no script, no font,
+//! nothing fetched, so it opens offline. It is also well-formed XML, so
+//! programs (and the tests) can read it back with an XML parser.
+
+use super::picture;
+use super::svg;
+use crate::error::{Error, Result};
+use crate::experiment::{Outcome, Row};
+use crate::fsutil::write_atomic;
+use crate::problem::Problem;
+use crate::search::Algorithm;
+use crate::tree::Verdict;
+use std::fmt::Write;
+use std::path::Path;
+
+/// One cell of the report: what the table shows for a goal and algorithm.
+/// Every figure is optional where some rows have none, and a column (or a
+/// line of a cell) appears only when some row has a value for it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ReportRow {
+    pub goal: String,
+    pub algorithm: String,
+    /// Units in the tree; `None` when the goal is not in the FOON.
+    pub units: Option<usize>,
+    pub executable: bool,
+    /// Why the tree is not executable, or why there is none.
+    pub why: Option<String>,
+    /// Success probability of the tree (product of its motions' rates),
+    /// where the search reports one.
+    pub probability: Option<f64>,
+    pub seconds: f64,
+    /// The paper's figure, with `--paper` and where the paper has one.
+    pub paper_units: Option<u32>,
+    /// Path of the tree's picture, relative to the report.
+    pub picture: Option<String>,
+}
+
+impl ReportRow {
+    pub fn new(p: &Problem, r: &Row, paper: bool, picture: Option<String>) -> ReportRow {
+        let why = match &r.outcome {
+            Outcome::NotInFoon(msg) => Some(msg.lines().next().unwrap_or_default().to_string()),
+            Outcome::Tree {
+                verdict: Verdict::Blocked(b),
+                ..
+            } => Some(b.explain(p)),
+            Outcome::Tree { .. } => None,
+        };
+        ReportRow {
+            goal: r.goal.label.clone(),
+            algorithm: r.algorithm.name().to_string(),
+            units: r.units(),
+            executable: r.executable(),
+            why,
+            // The paper's searches report no probability; a search that
+            // does sets it here.
+            probability: None,
+            seconds: r.seconds,
+            paper_units: if paper {
+                crate::paper::units(&r.goal.label, r.algorithm)
+            } else {
+                None
+            },
+            picture,
+        }
+    }
+}
+
+/// The file name of a tree's picture: `tree_<algorithm>_<goal>.svg`, named
+/// like the `--out` text files.
+pub fn picture_name(goal_label: &str, algorithm: Algorithm) -> String {
+    let slug: String = goal_label
+        .chars()
+        .map(|c| {
+            if c.is_alphanumeric() || c == '-' {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect();
+    format!("tree_{algorithm}_{slug}.svg")
+}
+
+/// Writes one SVG per row that has a tree into `dir`; returns, per row, the
+/// name of its picture.
+pub fn write_pictures(p: &Problem, rows: &[Row], dir: &Path) -> Result<Vec<Option<String>>> {
+    std::fs::create_dir_all(dir).map_err(|e| Error::io(&dir.display().to_string(), e))?;
+    let mut names = Vec::with_capacity(rows.len());
+    for r in rows {
+        let Outcome::Tree {
+            goal,
+            found,
+            verdict,
+            ..
+        } = &r.outcome
+        else {
+            names.push(None);
+            continue;
+        };
+        let pic = picture::of_tree(p, *goal, r.algorithm, &found.tree, verdict);
+        let name = picture_name(&r.goal.label, r.algorithm);
+        write_atomic(&dir.join(&name), svg::picture(&pic).as_bytes())?;
+        names.push(Some(name));
+    }
+    Ok(names)
+}
+
+/// Writes `dir/index.html` and `dir/trees/*.svg`.
+pub fn write(p: &Problem, rows: &[Row], paper: bool, heading: &str, dir: &Path) -> Result<()> {
+    let names = write_pictures(p, rows, &dir.join("trees"))?;
+    let report_rows: Vec<ReportRow> = rows
+        .iter()
+        .zip(names)
+        .map(|(r, name)| ReportRow::new(p, r, paper, name.map(|n| format!("trees/{n}"))))
+        .collect();
+    write_atomic(
+        &dir.join("index.html"),
+        html(heading, &report_rows, paper).as_bytes(),
+    )
+}
+
+fn esc(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            _ => out.push(c),
+        }
+    }
+    out
+}
+
+/// Goals and algorithms in the order the rows first name them.
+fn axes(rows: &[ReportRow]) -> (Vec<&str>, Vec<&str>) {
+    let mut goals: Vec<&str> = Vec::new();
+    let mut algorithms: Vec<&str> = Vec::new();
+    for r in rows {
+        if !goals.contains(&r.goal.as_str()) {
+            goals.push(&r.goal);
+        }
+        if !algorithms.contains(&r.algorithm.as_str()) {
+            algorithms.push(&r.algorithm);
+        }
+    }
+    (goals, algorithms)
+}
+
+const STYLE: &str = "
+body { font-family: DejaVu Sans, Verdana, Arial, sans-serif; margin: 2em; color: #222; }
+table { border-collapse: collapse; margin: 1em 0; }
+th, td { border: 1px solid #ccc; padding: 0.35em 0.6em; vertical-align: top; text-align: left; }
+th { background: #f3f3f3; }
+td a { font-weight: bold; }
+.ok { color: #1a7f37; }
+.no { color: #b42318; }
+.small { font-size: 0.82em; color: #555; }
+.differs { color: #b54708; font-weight: bold; }
+section { margin: 1.5em 0; }
+h2 { font-size: 1.1em; margin-bottom: 0.3em; }
+";
+
+/// The page.
+pub fn html(heading: &str, rows: &[ReportRow], paper: bool) -> String {
+    let (goals, algorithms) = axes(rows);
+    let cell = |g: &str, a: &str| rows.iter().find(|r| r.goal == g && r.algorithm == a);
+    let mut out = String::new();
+    out.push_str("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\"/>\n");
+    let _ = writeln!(out, "<title>{}</title>", esc(heading));
+    let _ = writeln!(out, "<style>{STYLE}</style>\n</head>\n<body>");
+    let _ = writeln!(out, "<h1>{}</h1>", esc(heading));
+    out.push_str(
+        "<p>Units in each task tree, whether it is executable from the kitchen, and the time the search and its check took. Each figure links to a picture of its tree.",
+    );
+    if paper {
+        out.push_str(" The paper's own figure is given beside ours where the paper has one.");
+    }
+    out.push_str("</p>\n");
+
+    // The table.
+    out.push_str("<table id=\"results\">\n<thead><tr><th>goal</th>");
+    for a in &algorithms {
+        let _ = write!(out, "<th>{}</th>", esc(a));
+    }
+    out.push_str("</tr></thead>\n<tbody>\n");
+    for g in &goals {
+        let _ = write!(out, "<tr data-goal=\"{0}\"><th>{0}</th>", esc(g));
+        for a in &algorithms {
+            let _ = write!(out, "<td data-algorithm=\"{}\">", esc(a));
+            if let Some(r) = cell(g, a) {
+                write_cell(&mut out, r);
+            }
+            out.push_str("</td>");
+        }
+        out.push_str("</tr>\n");
+    }
+    out.push_str("</tbody>\n</table>\n");
+
+    // A chart per goal.
+    for g in &goals {
+        let _ = writeln!(
+            out,
+            "<section class=\"goal\" data-goal=\"{0}\">\n<h2>{0}</h2>",
+            esc(g)
+        );
+        let of_goal: Vec<&ReportRow> = algorithms.iter().filter_map(|a| cell(g, a)).collect();
+        out.push_str(&bar_chart(&of_goal, paper));
+        let reasons: Vec<&ReportRow> = of_goal
+            .iter()
+            .copied()
+            .filter(|r| r.why.is_some())
+            .collect();
+        if !reasons.is_empty() {
+            out.push_str("<ul class=\"small\">\n");
+            for r in reasons {
+                let _ = writeln!(
+                    out,
+                    "<li>{}: {}</li>",
+                    esc(&r.algorithm),
+                    esc(r.why.as_deref().unwrap_or_default())
+                );
+            }
+            out.push_str("</ul>\n");
+        }
+        out.push_str("</section>\n");
+    }
+    out.push_str("</body>\n</html>\n");
+    out
+}
+
+fn write_cell(out: &mut String, r: &ReportRow) {
+    let units = match r.units {
+        Some(1) => "1 unit".to_string(),
+        Some(n) => format!("{n} units"),
+        None => "no tree".to_string(),
+    };
+    match &r.picture {
+        Some(href) => {
+            let _ = write!(out, "<a href=\"{}\">{units}</a>", esc(href));
+        }
+        None => out.push_str(&esc(&units)),
+    }
+    let (class, text) = if r.executable {
+        ("ok", "executable")
+    } else if r.units.is_some() {
+        ("no", "not executable")
+    } else {
+        ("no", "not in the FOON")
+    };
+    match &r.why {
+        Some(why) => {
+            let _ = write!(
+                out,
+                "<br/><span class=\"{class}\" title=\"{}\">{text}</span>",
+                esc(why)
+            );
+        }
+        None => {
+            let _ = write!(out, "<br/><span class=\"{class}\">{text}</span>");
+        }
+    }
+    if let Some(pr) = r.probability {
+        let _ = write!(out, "<br/><span class=\"probability\">p = {pr:.4}</span>");
+    }
+    if let Some(n) = r.paper_units {
+        let differs = Some(n as usize) != r.units;
+        let _ = write!(
+            out,
+            "<br/><span class=\"paper{}\">paper: {n}</span>",
+            if differs { " differs" } else { "" }
+        );
+    }
+    let _ = write!(
+        out,
+        "<br/><span class=\"small time\">{:.2} ms</span>",
+        r.seconds * 1e3
+    );
+}
+
+const OURS_OK: &str = "#4e79a7";
+const OURS_BLOCKED: &str = "#b0b0b0";
+const PAPER_FILL: &str = "#f28e2b";
+
+/// Horizontal bars, one per algorithm (ours), with the paper's thinner bar
+/// under it when asked for and known. Grey bars are trees that are not
+/// executable.
+fn bar_chart(rows: &[&ReportRow], paper: bool) -> String {
+    let label_w = rows
+        .iter()
+        .map(|r| super::text_size::width(&r.algorithm, 12.0))
+        .fold(60.0, f64::max)
+        + 12.0;
+    let bar_w = 360.0;
+    let max = rows
+        .iter()
+        .flat_map(|r| [r.units.map(|n| n as f64), r.paper_units.map(f64::from)])
+        .flatten()
+        .fold(1.0, f64::max);
+    let with_paper = paper && rows.iter().any(|r| r.paper_units.is_some());
+    let group_h = if with_paper { 34.0 } else { 22.0 };
+    let legend_h = 22.0;
+    let width = label_w + bar_w + 140.0;
+    let height = legend_h + group_h * rows.len() as f64 + 6.0;
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "<svg class=\"chart\" xmlns=\"http://www.w3.org/2000/svg\" width=\"{width:.0}\" height=\"{height:.0}\" viewBox=\"0 0 {width:.0} {height:.0}\" font-size=\"12\" font-family=\"DejaVu Sans, Verdana, Arial, sans-serif\">"
+    );
+    // Legend.
+    let mut x = 0.0;
+    let mut key = |s: &mut String, fill: &str, text: &str| {
+        let _ = write!(
+            s,
+            "<rect x=\"{x:.1}\" y=\"4\" width=\"12\" height=\"12\" fill=\"{fill}\"/><text x=\"{:.1}\" y=\"14\" fill=\"#333\">{text}</text>",
+            x + 16.0
+        );
+        x += 30.0 + super::text_size::width(text, 12.0);
+    };
+    key(&mut s, OURS_OK, "units, executable");
+    key(&mut s, OURS_BLOCKED, "units, not executable");
+    if with_paper {
+        key(&mut s, PAPER_FILL, "paper");
+    }
+    s.push('\n');
+    for (i, r) in rows.iter().enumerate() {
+        let y = legend_h + group_h * i as f64;
+        let _ = write!(
+            s,
+            "<text x=\"{:.1}\" y=\"{:.1}\" text-anchor=\"end\" fill=\"#222\">{}</text>",
+            label_w - 8.0,
+            y + 13.0,
+            esc(&r.algorithm)
+        );
+        match r.units {
+            Some(n) => {
+                let w = (n as f64 / max * bar_w).max(1.0);
+                let fill = if r.executable { OURS_OK } else { OURS_BLOCKED };
+                let _ = write!(
+                    s,
+                    "<rect class=\"bar ours\" data-algorithm=\"{}\" x=\"{label_w:.1}\" y=\"{y:.1}\" width=\"{w:.1}\" height=\"16\" fill=\"{fill}\"><title>{n} units</title></rect><text x=\"{:.1}\" y=\"{:.1}\" fill=\"#222\">{n}{}</text>",
+                    esc(&r.algorithm),
+                    label_w + w + 5.0,
+                    y + 13.0,
+                    if r.executable {
+                        ""
+                    } else {
+                        " (not executable)"
+                    }
+                );
+            }
+            None => {
+                let _ = write!(
+                    s,
+                    "<text x=\"{label_w:.1}\" y=\"{:.1}\" fill=\"#b42318\">not in the FOON</text>",
+                    y + 13.0
+                );
+            }
+        }
+        if let (true, Some(n)) = (with_paper, r.paper_units) {
+            let w = (f64::from(n) / max * bar_w).max(1.0);
+            let _ = write!(
+                s,
+                "<rect class=\"bar paper\" data-algorithm=\"{}\" x=\"{label_w:.1}\" y=\"{:.1}\" width=\"{w:.1}\" height=\"9\" fill=\"{PAPER_FILL}\"><title>paper: {n} units</title></rect><text x=\"{:.1}\" y=\"{:.1}\" font-size=\"10\" fill=\"#7a4a12\">paper {n}</text>",
+                esc(&r.algorithm),
+                y + 19.0,
+                label_w + w + 5.0,
+                y + 27.0
+            );
+        }
+        s.push('\n');
+    }
+    s.push_str("</svg>\n");
+    s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn row(goal: &str, alg: &str, units: Option<usize>, ok: bool) -> ReportRow {
+        ReportRow {
+            goal: goal.into(),
+            algorithm: alg.into(),
+            units,
+            executable: ok,
+            why: (!ok).then(|| "unit 3 needs <milk> & more".to_string()),
+            probability: None,
+            seconds: 0.001,
+            paper_units: None,
+            picture: units.map(|_| format!("trees/{alg}_{goal}.svg")),
+        }
+    }
+
+    #[test]
+    fn the_page_is_xml_with_a_cell_per_goal_and_algorithm() {
+        let rows = vec![
+            row("salad", "ids", Some(4), true),
+            row("salad", "gbfs-inputs", Some(5), false),
+            row("soup", "ids", None, false),
+        ];
+        let page = html("t", &rows, false);
+        let doc = roxmltree::Document::parse_with_options(
+            &page,
+            roxmltree::ParsingOptions {
+                allow_dtd: true,
+                ..Default::default()
+            },
+        )
+        .expect("well-formed");
+        let cells: Vec<(String, String)> = doc
+            .descendants()
+            .filter(|n| n.has_tag_name("td"))
+            .map(|td| {
+                let goal = td.parent().unwrap().attribute("data-goal").unwrap();
+                (
+                    goal.to_string(),
+                    td.attribute("data-algorithm").unwrap().to_string(),
+                )
+            })
+            .collect();
+        assert_eq!(cells.len(), 4, "2 goals x 2 algorithms, one cell empty");
+        assert!(page.contains("unit 3 needs &lt;milk&gt; &amp; more"));
+        assert!(
+            !page.contains("p = "),
+            "no probability column without figures"
+        );
+        assert!(!page.contains("<script"));
+    }
+
+    #[test]
+    fn a_probability_and_the_paper_figure_show_when_given() {
+        let mut r = row("salad", "ids", Some(4), true);
+        r.probability = Some(0.125);
+        r.paper_units = Some(5);
+        let page = html("t", &[r], true);
+        assert!(page.contains("p = 0.1250"));
+        assert!(page.contains("class=\"paper differs\">paper: 5<"));
+        assert!(page.contains("class=\"bar paper\""));
+    }
+}
