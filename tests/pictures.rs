@@ -110,6 +110,21 @@ fn check_svg(p: &Problem, tree: &TaskTree, svg: &str) -> Vec<Shape> {
         expected.len(),
         "every object of the tree is drawn"
     );
+    // Copies of outputs that were already there: same colour as the object.
+    for g in doc.descendants().filter(|n| has_class(n, "again")) {
+        let id: u32 = g.attribute("data-object").unwrap().parse().unwrap();
+        assert!(seen.contains(&id), "a copy of an object that is drawn");
+        let circle = g.children().find(|c| c.has_tag_name("circle")).unwrap();
+        assert_eq!(circle.attribute("fill"), Some(expected_fill(expected[&id])));
+        let (cx, cy, r) = (num(circle, "cx"), num(circle, "cy"), num(circle, "r"));
+        shapes.push(Shape {
+            x0: cx - r,
+            y0: cy - r,
+            x1: cx + r,
+            y1: cy + r,
+            what: format!("copy of {}", p.foon.describe(foon::ObjId(id))),
+        });
+    }
     shapes
 }
 

@@ -43,6 +43,8 @@ pub struct ObjectNode {
     pub describe: String,
     /// Execution position used to orient edges: see [`Picture::rank`].
     first_made: Option<usize>,
+    /// Drawn at the top, before any unit: see [`Picture::rank`].
+    at_start: bool,
 }
 
 #[derive(Clone, Debug)]
@@ -120,6 +122,25 @@ impl Picture {
             }
         }
         for (obj, &(used, made)) in objects.iter_mut().zip(&seen_as) {
+            obj.at_start = match obj.first_made {
+                None => true,
+                Some(first) => {
+                    // Used no later than its first maker: it was there
+                    // before, unless a unit needs it before anything makes
+                    // it (a cycle, which the picture then shows).
+                    let uses = || {
+                        units[..=first]
+                            .iter()
+                            .filter(|&&u| f.inputs(u).contains(&obj.id))
+                    };
+                    let early_use = uses().next().is_some();
+                    let cycle = !p.in_kitchen(obj.id)
+                        && units[..first]
+                            .iter()
+                            .any(|&u| p.required(u).contains(&obj.id));
+                    used && early_use && !cycle
+                }
+            };
             obj.role = match (used, made) {
                 (true, true) => Role::Both,
                 (false, true) => Role::Output,
@@ -146,17 +167,31 @@ impl Picture {
     }
 
     /// A rank per node (objects first, then motions) that runs with
-    /// execution: motion `m` gets `2m + 1`, an object made by the drawn units
-    /// the rank just after its first maker, any other object 0. An edge that
-    /// goes against this rank is a back edge (an input made only later, or by
-    /// the same unit).
+    /// execution: motion `m` gets `2m + 1`; an object gets 0 (drawn before
+    /// any unit) when no drawn unit makes it, or when a unit uses it no later
+    /// than its first maker does (a tool handed back, a bowl in the kitchen)
+    /// and no unit needs it before it is made; otherwise the rank just after
+    /// its first maker.
+    ///
+    /// An output edge against this rank ([`Picture::made_again`]) is drawn
+    /// as a copy of the object under the motion; an input edge against it is
+    /// an input that only a later unit makes (a cycle: the tree cannot run).
     pub fn rank(&self) -> Vec<u32> {
-        let objects = self
-            .objects
-            .iter()
-            .map(|o| o.first_made.map_or(0, |m| 2 * m as u32 + 2));
+        let objects = self.objects.iter().map(|o| match o.first_made {
+            Some(m) if !o.at_start => 2 * m as u32 + 2,
+            _ => 0,
+        });
         let motions = (0..self.motions.len()).map(|m| 2 * m as u32 + 1);
         objects.chain(motions).collect()
+    }
+}
+
+impl Picture {
+    /// An output edge to an object that is already there (in the kitchen, a
+    /// tool handed back, or made by an earlier unit).
+    pub fn made_again(&self, e: &Edge) -> bool {
+        let o = &self.objects[e.object];
+        !e.input && (o.at_start || o.first_made.is_some_and(|m| m < e.motion))
     }
 }
 
@@ -183,6 +218,7 @@ fn object_node(p: &Problem, o: ObjId) -> ObjectNode {
         details,
         describe: f.describe(o),
         first_made: None,
+        at_start: false,
     }
 }
 

@@ -174,41 +174,44 @@ pub fn picture(pic: &Picture) -> String {
         .map(|m| motion_text(&m.name, m.success))
         .collect();
     let n_obj = objects.len();
+    let n_motion = motions.len();
+    // An output that is already there gets a copy under its motion (an
+    // "again" node), so that it does not send a line back up the picture.
+    let again: Vec<usize> = (0..pic.edges.len())
+        .filter(|&i| pic.made_again(&pic.edges[i]))
+        .collect();
+    let mut rank = pic.rank();
+    let mut sizes: Vec<(f64, f64)> = objects.iter().chain(&motions).map(|t| t.size).collect();
+    let mut target = vec![usize::MAX; pic.edges.len()];
+    for (k, &i) in again.iter().enumerate() {
+        let e = &pic.edges[i];
+        rank.push(rank[n_obj + e.motion] + 1);
+        sizes.push(objects[e.object].size);
+        target[i] = n_obj + n_motion + k;
+    }
     let graph = Graph {
-        sizes: objects.iter().chain(&motions).map(|t| t.size).collect(),
-        rank: pic.rank(),
+        sizes,
+        rank,
         edges: pic
             .edges
             .iter()
-            .map(|e| {
+            .enumerate()
+            .map(|(i, e)| {
                 let m = n_obj + e.motion;
-                if e.input {
-                    (e.object, m)
-                } else {
-                    (m, e.object)
+                match (e.input, target[i]) {
+                    (true, _) => (e.object, m),
+                    (false, usize::MAX) => (m, e.object),
+                    (false, copy) => (m, copy),
                 }
             })
             .collect(),
     };
     let lay: Layout = layout::layout(&graph);
-    // An object that is both an input and an output of the same unit (a
-    // tool used and handed back) gets one line with two arrowheads rather
-    // than two lines on top of each other.
-    let pairs: rustc_hash::FxHashSet<(usize, usize, bool)> = pic
-        .edges
-        .iter()
-        .map(|e| (e.object, e.motion, e.input))
-        .collect();
-    let handed_back = |e: &super::picture::Edge| pairs.contains(&(e.object, e.motion, !e.input));
-    let has_back = pic
-        .edges
-        .iter()
-        .zip(&lay.edges)
-        .any(|(e, l)| l.back && !handed_back(e));
+    let has_back = lay.edges.iter().any(|e| e.back);
 
     // Heading and legend above the drawing.
     let mut legend_svg = String::new();
-    let legend_w = legend(&mut legend_svg, 0.0, has_back);
+    let legend_w = legend(&mut legend_svg, 0.0, has_back, !again.is_empty());
     let inner_width = lay.width.max(legend_w).max(360.0);
     let mut heading: Vec<(String, f64, bool)> = Vec::new();
     for (i, line) in pic.title.iter().enumerate() {
@@ -262,10 +265,6 @@ pub fn picture(pic: &Picture) -> String {
         r#"<g class="edges" transform="translate({MARGIN},{top:.1})" fill="none">"#
     );
     for (e, path) in pic.edges.iter().zip(&lay.edges) {
-        if e.input && handed_back(e) {
-            continue;
-        }
-        let both_ways = !e.input && handed_back(e);
         let style = if path.back {
             r##"stroke="#b05050" stroke-dasharray="5,3""##
         } else {
@@ -273,20 +272,9 @@ pub fn picture(pic: &Picture) -> String {
         };
         let _ = writeln!(
             out,
-            r#"<path class="edge" data-input="{}" d="{}" {style} stroke-width="1.2"{} marker-end="url(#arrow)"/>"#,
-            if both_ways {
-                "both"
-            } else if e.input {
-                "true"
-            } else {
-                "false"
-            },
-            edge_path(&path.points),
-            if both_ways {
-                r#" marker-start="url(#arrow)""#
-            } else {
-                ""
-            }
+            r#"<path class="edge" data-input="{}" d="{}" {style} stroke-width="1.2" marker-end="url(#arrow)"/>"#,
+            e.input,
+            edge_path(&path.points)
         );
     }
     out.push_str("</g>\n");
@@ -317,6 +305,26 @@ pub fn picture(pic: &Picture) -> String {
         write_lines(&mut out, t, cx, cy, "#111");
         out.push_str("</g>\n");
     }
+    for (k, &i) in again.iter().enumerate() {
+        let o = &pic.objects[pic.edges[i].object];
+        let t = &objects[pic.edges[i].object];
+        let (cx, cy) = lay.centers[n_obj + n_motion + k];
+        let _ = writeln!(
+            out,
+            r#"<g class="again" data-role="{}" data-object="{}"><title>again: {}</title>"#,
+            o.role.name(),
+            o.id.0,
+            esc(&o.describe)
+        );
+        let _ = writeln!(
+            out,
+            r##"<circle cx="{cx:.1}" cy="{cy:.1}" r="{:.1}" fill="{}" fill-opacity="0.45" stroke="#444" stroke-dasharray="4,3"/>"##,
+            t.size.0 / 2.0,
+            fill(o.role),
+        );
+        write_lines(&mut out, t, cx, cy, "#333");
+        out.push_str("</g>\n");
+    }
     for (k, (m, t)) in pic.motions.iter().zip(&motions).enumerate() {
         let (cx, cy) = lay.centers[n_obj + k];
         let (w, h) = t.size;
@@ -343,7 +351,7 @@ pub fn picture(pic: &Picture) -> String {
 }
 
 /// Writes the legend on the line `y`; returns its width.
-fn legend(out: &mut String, y: f64, has_back: bool) -> f64 {
+fn legend(out: &mut String, y: f64, has_back: bool, has_again: bool) -> f64 {
     let mut x = MARGIN;
     let _ = writeln!(
         out,
@@ -372,7 +380,18 @@ fn legend(out: &mut String, y: f64, has_back: bool) -> f64 {
         y + 4.0
     );
     x += 30.0 + width("motion, p = success rate", 11.0);
-    let back_text = "edge against the execution order";
+    let again_text = "an output already drawn above (a copy)";
+    if has_again {
+        let _ = writeln!(
+            out,
+            r##"<circle cx="{:.1}" cy="{y:.1}" r="7" fill="#ddd" stroke="#444" stroke-dasharray="3,2"/><text x="{:.1}" y="{:.1}" fill="#222">{again_text}</text>"##,
+            x + 7.0,
+            x + 19.0,
+            y + 4.0
+        );
+        x += 30.0 + width(again_text, 11.0);
+    }
+    let back_text = "input made only by a later unit (a cycle)";
     if has_back {
         let _ = writeln!(
             out,
