@@ -69,6 +69,7 @@ pub struct Progress {
     start: Instant,
     enabled: bool,
     shown: bool,
+    last_draw: Option<Instant>,
 }
 
 impl Progress {
@@ -80,6 +81,7 @@ impl Progress {
             start: Instant::now(),
             enabled: std::io::stderr().is_terminal(),
             shown: false,
+            last_draw: None,
         }
     }
 
@@ -87,6 +89,14 @@ impl Progress {
         if !self.enabled || self.start.elapsed() < Self::DELAY {
             return;
         }
+        // At most 20 redraws a second: a terminal is slower than a search.
+        if self
+            .last_draw
+            .is_some_and(|t| t.elapsed() < Duration::from_millis(50))
+        {
+            return;
+        }
+        self.last_draw = Some(Instant::now());
         self.shown = true;
         let line = bar(done, self.total, what, 28);
         let mut e = std::io::stderr().lock();
