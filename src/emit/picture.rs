@@ -127,7 +127,8 @@ impl Picture {
                 Some(first) => {
                     // Used no later than its first maker: it was there
                     // before, unless a unit needs it before anything makes
-                    // it (a cycle, which the picture then shows).
+                    // it or needs its own output (a cycle, which the
+                    // picture then shows).
                     let uses = || {
                         units[..=first]
                             .iter()
@@ -135,7 +136,7 @@ impl Picture {
                     };
                     let early_use = uses().next().is_some();
                     let cycle = !p.in_kitchen(obj.id)
-                        && units[..first]
+                        && units[..=first]
                             .iter()
                             .any(|&u| p.required(u).contains(&obj.id));
                     used && early_use && !cycle

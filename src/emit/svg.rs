@@ -264,17 +264,22 @@ pub fn picture(pic: &Picture) -> String {
         out,
         r#"<g class="edges" transform="translate({MARGIN},{top:.1})" fill="none">"#
     );
-    for (e, path) in pic.edges.iter().zip(&lay.edges) {
-        let style = if path.back {
-            r##"stroke="#b05050" stroke-dasharray="5,3""##
+    // Back edges last, on top, and a little to the side: one may share its
+    // route with an output edge (a unit that needs its own output).
+    let forward = pic.edges.iter().zip(&lay.edges).filter(|(_, l)| !l.back);
+    let back = pic.edges.iter().zip(&lay.edges).filter(|(_, l)| l.back);
+    for (e, path) in forward.chain(back) {
+        let (style, points) = if path.back {
+            let moved: Vec<(f64, f64)> = path.points.iter().map(|&(x, y)| (x + 6.0, y)).collect();
+            (r##"stroke="#b05050" stroke-dasharray="5,3""##, moved)
         } else {
-            r##"stroke="#555""##
+            (r##"stroke="#555""##, path.points.clone())
         };
         let _ = writeln!(
             out,
             r#"<path class="edge" data-input="{}" d="{}" {style} stroke-width="1.2" marker-end="url(#arrow)"/>"#,
             e.input,
-            edge_path(&path.points)
+            edge_path(&points)
         );
     }
     out.push_str("</g>\n");
@@ -391,7 +396,7 @@ fn legend(out: &mut String, y: f64, has_back: bool, has_again: bool) -> f64 {
         );
         x += 30.0 + width(again_text, 11.0);
     }
-    let back_text = "input made only by a later unit (a cycle)";
+    let back_text = "input made only by a later unit or itself (a cycle)";
     if has_back {
         let _ = writeln!(
             out,
