@@ -233,7 +233,7 @@ pub fn layout(g: &Graph) -> Layout {
                 .collect();
             let gaps: Vec<f64> = rows[l]
                 .windows(2)
-                .map(|w| (sizes[w[0]].0 + sizes[w[1]].0) / 2.0 + H_GAP)
+                .map(|w| (sizes[w[0]].0 + sizes[w[1]].0) / 2.0 + gap(w[0] >= n, w[1] >= n))
                 .collect();
             let placed = place_in_order(&desired, &gaps);
             for (&v, px) in rows[l].iter().zip(placed) {
@@ -325,11 +325,11 @@ fn straighten(
                 let half = sizes[v].0 / 2.0;
                 let left_ok = i == 0 || {
                     let u = row[i - 1];
-                    x[u] + sizes[u].0 / 2.0 + H_GAP <= cx - half
+                    x[u] + sizes[u].0 / 2.0 + gap(u >= n, true) <= cx - half
                 };
                 let right_ok = i + 1 == row.len() || {
                     let u = row[i + 1];
-                    cx + half + H_GAP <= x[u] - sizes[u].0 / 2.0
+                    cx + half + gap(true, u >= n) <= x[u] - sizes[u].0 / 2.0
                 };
                 left_ok && right_ok
             })
@@ -341,6 +341,16 @@ fn straighten(
                 x[v] = cx;
             }
         }
+    }
+}
+
+/// Room between two neighbours in a layer: lines passing side by side
+/// (dummies) sit closer together than nodes.
+fn gap(a_dummy: bool, b_dummy: bool) -> f64 {
+    match (a_dummy, b_dummy) {
+        (true, true) => 2.0,
+        (false, false) => H_GAP,
+        _ => H_GAP / 2.0,
     }
 }
 
