@@ -38,6 +38,8 @@ enum Command {
     Stats(StatsArgs),
     /// Report the defects of a FOON: self-requiring and duplicate units, unobtainable objects, similar labels, unknown motions.
     Lint(LintArgs),
+    /// Draw a small FOON, a range of its units, or the units around an object.
+    Draw(DrawArgs),
 }
 
 /// Where the data comes from. Without any of these, the example FOON
@@ -106,6 +108,10 @@ enum Format {
     Json,
     /// The tree as FOON text only.
     Foon,
+    /// The tree as a Graphviz DOT graph (paper's colours; Graphviz lays it out).
+    Dot,
+    /// The tree as an SVG picture, laid out by foon itself.
+    Svg,
 }
 
 #[derive(Args)]
@@ -140,6 +146,38 @@ struct ExperimentArgs {
     /// One JSON object per line instead of the table.
     #[arg(long)]
     json: bool,
+    /// Write a picture of each tree to DIR/tree_<algorithm>_<goal>.svg.
+    #[arg(long, value_name = "DIR")]
+    svg: Option<PathBuf>,
+    /// Write a web page of the results to DIR/index.html (pictures in DIR/trees/).
+    #[arg(long, value_name = "DIR")]
+    report: Option<PathBuf>,
+}
+
+#[derive(Copy, Clone, Debug, ValueEnum)]
+enum PictureFormat {
+    Svg,
+    Dot,
+}
+
+#[derive(Args)]
+struct DrawArgs {
+    #[command(flatten)]
+    data: DataArgs,
+    /// Only units START-END (unit ids, inclusive), e.g. one recipe's units.
+    #[arg(long, value_name = "START-END", conflicts_with = "around")]
+    unit_range: Option<String>,
+    /// Only the units within --radius steps of objects with this label.
+    #[arg(long, value_name = "LABEL")]
+    around: Option<String>,
+    /// Steps from the --around object: 1 = units that use or make it.
+    #[arg(long, default_value_t = 1, requires = "around")]
+    radius: u32,
+    /// Refuse to draw more units than this (a bigger picture is unreadable).
+    #[arg(long, default_value_t = 150)]
+    max_units: usize,
+    #[arg(long, value_enum, default_value = "svg")]
+    format: PictureFormat,
 }
 
 #[derive(Args)]
@@ -265,6 +303,7 @@ fn main() -> ExitCode {
         Command::Convert(a) => convert(a),
         Command::Stats(a) => stats(a),
         Command::Lint(a) => return lint(a),
+        Command::Draw(a) => draw(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -321,6 +360,13 @@ fn search(a: SearchArgs) -> Result<(), Error> {
             emit::foon_text::write_units(&p.foon, &order, &mut out);
         }
         Format::Foon => emit::foon_text::write_units(&p.foon, &order, &mut out),
+        Format::Dot | Format::Svg => {
+            let pic = emit::picture::of_tree(p, goal, a.algorithm, &found.tree, verdict);
+            out = match a.format {
+                Format::Dot => emit::dot::picture(&pic),
+                _ => emit::svg::picture(&pic),
+            };
+        }
     }
     print!("{out}");
     Ok(())
@@ -332,7 +378,18 @@ fn experiment(a: ExperimentArgs) -> Result<(), Error> {
         data.goals = Dataset::read_goals(path)?;
     }
     let p = &data.problem;
-    let rows = experiment::run(p, &data.goals, &a.algorithms);
+    let mut progress = emit::term::Progress::new(data.goals.len() * a.algorithms.len());
+    let rows = experiment::run_with_progress(p, &data.goals, &a.algorithms, |done, goal| {
+        progress.update(done, goal)
+    });
+    progress.finish();
+    if let Some(dir) = &a.svg {
+        emit::report::write_pictures(p, &rows, dir)?;
+    }
+    if let Some(dir) = &a.report {
+        let heading = format!("foon experiment: {}", data_name(&a.data));
+        emit::report::write(p, &rows, a.paper, &heading, dir)?;
+    }
     if let Some(dir) = &a.out {
         std::fs::create_dir_all(dir).map_err(|e| Error::io(&dir.display().to_string(), e))?;
         for r in &rows {
@@ -362,7 +419,54 @@ fn experiment(a: ExperimentArgs) -> Result<(), Error> {
         }
         print!("{out}");
     } else {
-        print!("{}", table::experiment(p, &rows, &a.algorithms, a.paper));
+        let style = emit::term::Style::detect();
+        print!(
+            "{}",
+            table::experiment_styled(p, &rows, &a.algorithms, a.paper, style)
+        );
+    }
+    Ok(())
+}
+
+/// What the data is, for headings: the FOON file, or the embedded example.
+fn data_name(d: &DataArgs) -> String {
+    match (&d.foon, &d.data) {
+        (Some(f), _) => f.display().to_string(),
+        (None, Some(dir)) => dir.display().to_string(),
+        (None, None) => "the embedded example".to_string(),
+    }
+}
+
+fn draw(a: DrawArgs) -> Result<(), Error> {
+    let data = a.data.load()?;
+    let p = &data.problem;
+    let f = &p.foon;
+    let (units, heading) = match (&a.unit_range, &a.around) {
+        (Some(r), _) => (
+            foon::select::unit_range(f, r)?,
+            format!("{}: units {r}", data_name(&a.data)),
+        ),
+        (None, Some(label)) => (
+            foon::select::around(f, label, a.radius)?,
+            format!(
+                "{}: units within {} step(s) of {label}",
+                data_name(&a.data),
+                a.radius
+            ),
+        ),
+        (None, None) => (f.unit_ids().collect(), data_name(&a.data)),
+    };
+    if units.len() > a.max_units {
+        return Err(Error::Usage(format!(
+            "{} units to draw, more than --max-units {}: choose some with --unit-range or --around LABEL --radius N",
+            units.len(),
+            a.max_units
+        )));
+    }
+    let pic = emit::picture::of_units(p, &units, format!("{heading} ({} units)", units.len()));
+    match a.format {
+        PictureFormat::Svg => print!("{}", emit::svg::picture(&pic)),
+        PictureFormat::Dot => print!("{}", emit::dot::picture(&pic)),
     }
     Ok(())
 }

@@ -93,7 +93,10 @@ impl HittingSet<'_> {
         let mut bound = 0.0;
         for &(_, l) in open {
             let lm = &self.landmarks[l];
-            if lm.iter().any(|&a| used[a as usize] && !self.excluded[a as usize]) {
+            if lm
+                .iter()
+                .any(|&a| used[a as usize] && !self.excluded[a as usize])
+            {
                 continue;
             }
             bound += self.cheapest(l).expect("allowed actions exist");

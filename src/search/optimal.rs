@@ -28,7 +28,12 @@ pub struct Optimum {
 }
 
 /// `None` when the goal cannot be made at all.
-pub fn solve(p: &Problem, reach: &Reachability, goal: ObjId, cost: &dyn UnitCost) -> Option<Optimum> {
+pub fn solve(
+    p: &Problem,
+    reach: &Reachability,
+    goal: ObjId,
+    cost: &dyn UnitCost,
+) -> Option<Optimum> {
     if p.in_kitchen(goal) {
         return Some(Optimum {
             tree: TaskTree {
@@ -135,11 +140,17 @@ fn greedy_plan(task: &RelaxedTask) -> Vec<u32> {
     let n = task.n_facts();
     let mut h = vec![f64::INFINITY; n];
     let mut achiever = vec![u32::MAX; n];
-    let mut unmet: Vec<u32> = (0..task.n_actions()).map(|a| task.pre.row(a).len() as u32).collect();
+    let mut unmet: Vec<u32> = (0..task.n_actions())
+        .map(|a| task.pre.row(a).len() as u32)
+        .collect();
     let mut sum = vec![0.0f64; task.n_actions()];
     let mut heap = BinaryHeap::new();
     let mut done = vec![false; n];
-    let push = |a: u32, sum: &[f64], h: &mut [f64], achiever: &mut [u32], heap: &mut BinaryHeap<(Reverse<hitting_set::Ordered>, u32)>| {
+    let push = |a: u32,
+                sum: &[f64],
+                h: &mut [f64],
+                achiever: &mut [u32],
+                heap: &mut BinaryHeap<(Reverse<hitting_set::Ordered>, u32)>| {
         let c = task.cost[a as usize] + sum[a as usize];
         for &f in task.add.row(a as usize) {
             if c < h[f as usize] {
@@ -182,7 +193,9 @@ fn greedy_plan(task: &RelaxedTask) -> Vec<u32> {
             }
         }
     }
-    let mut plan: Vec<u32> = (0..task.n_actions() as u32).filter(|&a| keep[a as usize]).collect();
+    let mut plan: Vec<u32> = (0..task.n_actions() as u32)
+        .filter(|&a| keep[a as usize])
+        .collect();
     let level = |a: u32| task.cost[a as usize] + sum[a as usize];
     plan.sort_by(|&a, &b| level(a).total_cmp(&level(b)));
     plan

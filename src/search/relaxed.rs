@@ -129,7 +129,9 @@ enum Undo {
 
 impl<'a> Closure<'a> {
     pub fn new(task: &'a RelaxedTask) -> Self {
-        let unmet = (0..task.n_actions()).map(|a| task.pre.row(a).len() as u32).collect();
+        let unmet = (0..task.n_actions())
+            .map(|a| task.pre.row(a).len() as u32)
+            .collect();
         Closure {
             task,
             reached: vec![false; task.n_facts()],
