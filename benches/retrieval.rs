@@ -44,12 +44,13 @@ fn benches(c: &mut Criterion) {
         .iter()
         .filter_map(|g| p.foon.find_spec(g))
         .collect();
+    let paper = experiment::Settings::paper();
     c.bench_function("25 goals x 3 paper algorithms + checks", |b| {
         b.iter(|| {
             let reach = Reachability::compute(p);
             for &g in &goals {
                 for &a in &Algorithm::PAPER {
-                    black_box(experiment::run_one(p, &reach, g, a));
+                    black_box(experiment::run_one(p, &reach, g, a, &paper));
                 }
             }
         })

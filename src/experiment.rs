@@ -4,8 +4,9 @@
 use crate::goal;
 use crate::object::{ObjId, ObjectSpec};
 use crate::problem::Problem;
+use crate::search::explain::CannotMake;
 use crate::search::reachability::Reachability;
-use crate::search::{self, Algorithm, Found};
+use crate::search::{self, Algorithm, Found, Mode, Retrieval};
 use crate::tree::Verdict;
 use std::time::Instant;
 
@@ -28,13 +29,54 @@ pub enum Outcome {
         verdict: Verdict,
         reachable: bool,
     },
+    /// Sound mode: the goal cannot be made from this kitchen, and why.
+    CannotMake { goal: ObjId, why: Box<CannotMake> },
+}
+
+/// How an experiment searches.
+#[derive(Default)]
+pub struct Settings {
+    pub mode: Mode,
+    /// The user's costs, for `min-cost`.
+    pub costs: Option<search::cost::MotionCosts>,
+}
+
+impl Settings {
+    /// The paper's reproduction.
+    pub fn paper() -> Settings {
+        Settings {
+            mode: Mode::Paper,
+            costs: None,
+        }
+    }
 }
 
 impl Row {
     pub fn units(&self) -> Option<usize> {
         match &self.outcome {
             Outcome::Tree { found, .. } => Some(found.tree.units.len()),
-            Outcome::NotInFoon(_) => None,
+            Outcome::NotInFoon(_) | Outcome::CannotMake { .. } => None,
+        }
+    }
+
+    /// Why there is no executable tree, in one line.
+    pub fn why(&self, p: &Problem) -> Option<String> {
+        match &self.outcome {
+            Outcome::NotInFoon(msg) => Some(msg.lines().next().unwrap_or_default().to_string()),
+            Outcome::Tree {
+                verdict: Verdict::Blocked(b),
+                ..
+            } => Some(b.explain(p)),
+            Outcome::Tree { .. } => None,
+            Outcome::CannotMake { why, .. } => Some(why.summary(p)),
+        }
+    }
+
+    /// Success probability of the tree: the product of its motions' rates.
+    pub fn probability(&self, p: &Problem) -> Option<f64> {
+        match &self.outcome {
+            Outcome::Tree { found, .. } => Some(found.tree.probability(p)),
+            _ => None,
         }
     }
 
@@ -53,21 +95,43 @@ impl Row {
     }
 }
 
-/// Runs one search (paper mode) and checks its tree.
-pub fn run_one(p: &Problem, reach: &Reachability, goal: ObjId, algorithm: Algorithm) -> Outcome {
-    let found = search::paper(p, goal, algorithm);
-    let verdict = found.tree.check(p);
-    Outcome::Tree {
+/// Runs one search and checks its tree.
+pub fn run_one(
+    p: &Problem,
+    reach: &Reachability,
+    goal: ObjId,
+    algorithm: Algorithm,
+    settings: &Settings,
+) -> Outcome {
+    match search::retrieve(
+        p,
+        reach,
         goal,
-        found,
-        verdict,
-        reachable: reach.can_make(goal),
+        algorithm,
+        settings.mode,
+        settings.costs.as_ref(),
+    ) {
+        Retrieval::Tree(found) => {
+            let verdict = found.tree.check(p);
+            Outcome::Tree {
+                goal,
+                found,
+                verdict,
+                reachable: reach.can_make(goal),
+            }
+        }
+        Retrieval::CannotMake(why) => Outcome::CannotMake { goal, why },
     }
 }
 
 /// All goals × algorithms, goal by goal.
-pub fn run(p: &Problem, goals: &[ObjectSpec], algorithms: &[Algorithm]) -> Vec<Row> {
-    run_with_progress(p, goals, algorithms, |_, _| {})
+pub fn run(
+    p: &Problem,
+    goals: &[ObjectSpec],
+    algorithms: &[Algorithm],
+    settings: &Settings,
+) -> Vec<Row> {
+    run_with_progress(p, goals, algorithms, settings, |_, _| {})
 }
 
 /// [`run`], telling `progress` before each search how many are done and
@@ -76,6 +140,7 @@ pub fn run_with_progress(
     p: &Problem,
     goals: &[ObjectSpec],
     algorithms: &[Algorithm],
+    settings: &Settings,
     mut progress: impl FnMut(usize, &str),
 ) -> Vec<Row> {
     let reach = Reachability::compute(p);
@@ -86,7 +151,7 @@ pub fn run_with_progress(
             progress(rows.len(), &spec.label);
             let start = Instant::now();
             let outcome = match &id {
-                Ok(g) => run_one(p, &reach, *g, algorithm),
+                Ok(g) => run_one(p, &reach, *g, algorithm, settings),
                 Err(e) => Outcome::NotInFoon(e.to_string()),
             };
             rows.push(Row {

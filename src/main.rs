@@ -6,8 +6,9 @@ use foon::authoring::{self, convert::Format as FoonFormat, lint};
 use foon::emit::{self, json, table};
 use foon::experiment::{self, Outcome, Row};
 use foon::parse::OnBadUnit;
+use foon::search::Mode;
 use foon::search::reachability::Reachability;
-use foon::{Algorithm, DataPaths, Dataset, Error, Level, ObjectSpec, Verdict};
+use foon::{Algorithm, DataPaths, Dataset, Error, Level, ObjectSpec};
 use std::io::{IsTerminal, Write};
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -124,22 +125,59 @@ struct SearchArgs {
     /// The goal as a JSON object {"label", "states", "ingredients", "container"}.
     #[arg(long, value_name = "JSON", conflicts_with = "goal")]
     goal_json: Option<String>,
+    /// ids, gbfs-success, gbfs-inputs, optimal, max-success or min-cost.
     #[arg(long, short, default_value = "ids", value_parser = parse_algorithm)]
     algorithm: Algorithm,
     #[arg(long, value_enum, default_value = "text")]
     format: Format,
+    #[command(flatten)]
+    how: HowArgs,
+}
+
+/// How the searches run.
+#[derive(Args, Clone, Debug)]
+struct HowArgs {
+    /// Run the paper's algorithms exactly as the paper defines them (trees
+    /// may not be executable) instead of the sound versions.
+    #[arg(long)]
+    paper: bool,
+    /// Per-motion costs for min-cost: motion<TAB>cost per line (unlisted motions cost 1).
+    #[arg(long, value_name = "FILE")]
+    costs: Option<PathBuf>,
+}
+
+impl HowArgs {
+    fn settings(&self, algorithms: &[Algorithm]) -> Result<experiment::Settings, Error> {
+        let costs = match &self.costs {
+            Some(path) => Some(foon::parse::read_costs_str(
+                &foon::parse::read_to_string(path)?,
+                &path.display().to_string(),
+            )?),
+            None if algorithms.contains(&Algorithm::MinCost) => {
+                return Err(Error::Usage(
+                    "min-cost needs --costs FILE (motion<TAB>cost per line)".into(),
+                ));
+            }
+            None => None,
+        };
+        Ok(experiment::Settings {
+            mode: if self.paper { Mode::Paper } else { Mode::Sound },
+            costs,
+        })
+    }
 }
 
 #[derive(Args)]
 struct ExperimentArgs {
     #[command(flatten)]
     data: DataArgs,
-    /// Algorithms to run, comma-separated.
-    #[arg(long, value_delimiter = ',', value_parser = parse_algorithm, default_value = "ids,gbfs-success,gbfs-inputs")]
+    /// Algorithms to run, comma-separated (also: min-cost, with --costs).
+    #[arg(long, value_delimiter = ',', value_parser = parse_algorithm, default_value = "ids,gbfs-success,gbfs-inputs,optimal,max-success")]
     algorithms: Vec<Algorithm>,
-    /// Print the paper's own figures beside ours.
-    #[arg(long)]
-    paper: bool,
+    /// Reproduce the paper: its algorithms as it defines them, and its own
+    /// figures beside ours.
+    #[command(flatten)]
+    how: HowArgs,
     /// Write each tree to DIR/output_<algorithm>_<goal>.txt.
     #[arg(long, value_name = "DIR")]
     out: Option<PathBuf>,
@@ -296,8 +334,11 @@ fn parse_algorithm(s: &str) -> Result<Algorithm, String> {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
+    let mut exit = ExitCode::SUCCESS;
     let result = match cli.command {
-        Command::Search(a) => search(a),
+        Command::Search(a) => search(a).map(|code| {
+            exit = code;
+        }),
         Command::Experiment(a) => experiment(a),
         Command::Merge(a) => merge(a),
         Command::Convert(a) => convert(a),
@@ -306,7 +347,7 @@ fn main() -> ExitCode {
         Command::Draw(a) => draw(a),
     };
     match result {
-        Ok(()) => ExitCode::SUCCESS,
+        Ok(()) => exit,
         Err(e) => {
             eprintln!("error: {e}");
             ExitCode::from(2)
@@ -314,9 +355,11 @@ fn main() -> ExitCode {
     }
 }
 
-fn search(a: SearchArgs) -> Result<(), Error> {
+/// Prints the tree of one goal. Exit status 1 when the goal cannot be made.
+fn search(a: SearchArgs) -> Result<ExitCode, Error> {
     let data = a.data.load()?;
     let p = &data.problem;
+    let settings = a.how.settings(&[a.algorithm])?;
     let (goal, spec) = match (&a.goal, &a.goal_json) {
         (_, Some(text)) => {
             let spec: ObjectSpec = serde_json::from_str(text)
@@ -327,49 +370,63 @@ fn search(a: SearchArgs) -> Result<(), Error> {
         (None, None) => unreachable!("clap requires one of them"),
     };
     let start = Instant::now();
-    let outcome = experiment::run_one(p, &Reachability::compute(p), goal, a.algorithm);
+    let outcome = experiment::run_one(p, &Reachability::compute(p), goal, a.algorithm, &settings);
     let row = Row {
         goal: spec,
         algorithm: a.algorithm,
         outcome,
         seconds: start.elapsed().as_secs_f64(),
     };
-    let Outcome::Tree { found, verdict, .. } = &row.outcome else {
-        unreachable!("the goal was found")
+    if let Format::Json = a.format {
+        let mut out = serde_json::to_string_pretty(&json::row(p, &row, settings.mode, false, true))
+            .expect("serializable");
+        out.push('\n');
+        print!("{out}");
+        return Ok(exit_for(&row));
+    }
+    let (found, verdict) = match &row.outcome {
+        Outcome::Tree { found, verdict, .. } => (found, verdict),
+        Outcome::CannotMake { why, .. } => {
+            let report = why.report(p);
+            match a.format {
+                Format::Text | Format::Foon => print!("{}", emit::text::commented(&report)),
+                _ => eprint!("{report}"),
+            }
+            return Ok(ExitCode::from(1));
+        }
+        Outcome::NotInFoon(msg) => {
+            return Err(Error::Goal {
+                message: msg.clone(),
+            });
+        }
     };
     let order = emit::display_order(&found.tree, verdict);
-    let mut out = String::new();
-    match a.format {
-        Format::Json => {
-            out = serde_json::to_string_pretty(&json::row(p, &row, false, true))
-                .expect("serializable");
-            out.push('\n');
-        }
-        Format::Text => {
-            out.push_str(&format!("# goal: {}\n", p.foon.describe(goal)));
-            out.push_str(&format!("# algorithm: {}\n", a.algorithm));
-            out.push_str(&format!("# units: {}\n", found.tree.units.len()));
-            match verdict {
-                Verdict::Executable { .. } => {
-                    out.push_str("# executable: yes, units in execution order\n")
-                }
-                Verdict::Blocked(b) => {
-                    out.push_str(&format!("# executable: no: {}\n", b.explain(p)));
-                }
-            }
+    let out = match a.format {
+        Format::Text => emit::text::search_result(p, &row, settings.mode, found, verdict, &order),
+        Format::Foon => {
+            let mut out = String::new();
             emit::foon_text::write_units(&p.foon, &order, &mut out);
+            out
         }
-        Format::Foon => emit::foon_text::write_units(&p.foon, &order, &mut out),
-        Format::Dot | Format::Svg => {
+        Format::Dot | Format::Svg | Format::Json => {
             let pic = emit::picture::of_tree(p, goal, a.algorithm, &found.tree, verdict);
-            out = match a.format {
+            match a.format {
                 Format::Dot => emit::dot::picture(&pic),
                 _ => emit::svg::picture(&pic),
-            };
+            }
         }
-    }
+    };
     print!("{out}");
-    Ok(())
+    Ok(exit_for(&row))
+}
+
+/// 1 when the goal cannot be made (sound mode), else 0: a tree that is not
+/// executable is still the answer the paper's algorithms give.
+fn exit_for(row: &Row) -> ExitCode {
+    match row.outcome {
+        Outcome::CannotMake { .. } => ExitCode::from(1),
+        _ => ExitCode::SUCCESS,
+    }
 }
 
 fn experiment(a: ExperimentArgs) -> Result<(), Error> {
@@ -378,17 +435,20 @@ fn experiment(a: ExperimentArgs) -> Result<(), Error> {
         data.goals = Dataset::read_goals(path)?;
     }
     let p = &data.problem;
+    let settings = a.how.settings(&a.algorithms)?;
+    let paper = a.how.paper;
     let mut progress = emit::term::Progress::new(data.goals.len() * a.algorithms.len());
-    let rows = experiment::run_with_progress(p, &data.goals, &a.algorithms, |done, goal| {
-        progress.update(done, goal)
-    });
+    let rows =
+        experiment::run_with_progress(p, &data.goals, &a.algorithms, &settings, |done, goal| {
+            progress.update(done, goal)
+        });
     progress.finish();
     if let Some(dir) = &a.svg {
         emit::report::write_pictures(p, &rows, dir)?;
     }
     if let Some(dir) = &a.report {
         let heading = format!("foon experiment: {}", data_name(&a.data));
-        emit::report::write(p, &rows, a.paper, &heading, dir)?;
+        emit::report::write(p, &rows, paper, &heading, dir)?;
     }
     if let Some(dir) = &a.out {
         std::fs::create_dir_all(dir).map_err(|e| Error::io(&dir.display().to_string(), e))?;
@@ -413,7 +473,8 @@ fn experiment(a: ExperimentArgs) -> Result<(), Error> {
         let mut out = String::new();
         for r in &rows {
             out.push_str(
-                &serde_json::to_string(&json::row(p, r, a.paper, false)).expect("serializable"),
+                &serde_json::to_string(&json::row(p, r, settings.mode, paper, false))
+                    .expect("serializable"),
             );
             out.push('\n');
         }
@@ -422,7 +483,7 @@ fn experiment(a: ExperimentArgs) -> Result<(), Error> {
         let style = emit::term::Style::detect();
         print!(
             "{}",
-            table::experiment_styled(p, &rows, &a.algorithms, a.paper, style)
+            table::experiment_styled(p, &rows, &a.algorithms, paper, style)
         );
     }
     Ok(())

@@ -24,5 +24,6 @@ pub fn units(goal_label: &str, algorithm: Algorithm) -> Option<u32> {
         Algorithm::Ids => Some(row.1),
         Algorithm::GbfsSuccess => Some(row.2),
         Algorithm::GbfsInputs => Some(row.3),
+        _ => None,
     }
 }

@@ -59,6 +59,11 @@ impl Verdict {
 }
 
 impl TaskTree {
+    /// The product of the success rates of the tree's motions.
+    pub fn probability(&self, p: &Problem) -> f64 {
+        self.units.iter().map(|&u| p.success(u)).product()
+    }
+
     /// Simulates the tree from the kitchen. Units become ready in the order a
     /// robot would meet them: the reverse of the order they were picked
     /// (the last unit picked needs only what the kitchen has), the earliest

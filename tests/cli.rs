@@ -29,8 +29,13 @@ fn experiment_runs_on_the_embedded_example() {
         assert!(out.contains(goal), "{out}");
     }
     assert!(
-        out.contains("NOT EXECUTABLE"),
+        out.contains("cannot be made"),
         "the pancake cannot be made: {out}"
+    );
+    let paper = stdout(&foon(&["experiment", "--paper"]));
+    assert!(
+        paper.contains("NOT EXECUTABLE"),
+        "the paper's trees for it are broken: {paper}"
     );
 }
 
@@ -42,7 +47,7 @@ fn experiment_json_lines_have_the_contract_keys() {
         .lines()
         .map(|l| serde_json::from_str(l).unwrap())
         .collect();
-    assert_eq!(lines.len(), 3 * 3);
+    assert_eq!(lines.len(), 3 * 5);
     for l in &lines {
         for key in ["goal", "algorithm", "units", "executable", "reachable"] {
             assert!(l.get(key).is_some(), "{key} missing in {l}");
@@ -99,7 +104,8 @@ fn experiment_writes_tree_files_named_like_the_course() {
     let f = d.path().join("output_gbfs-success_tomato_salad.txt");
     let back = foon::parse::read_foon_str(&std::fs::read_to_string(f).unwrap(), "x").unwrap();
     assert_eq!(back.units().len(), 6);
-    assert_eq!(std::fs::read_dir(d.path()).unwrap().count(), 9);
+    // Two goals that can be made, five algorithms; the pancake has no tree.
+    assert_eq!(std::fs::read_dir(d.path()).unwrap().count(), 10);
 }
 
 #[test]
@@ -193,8 +199,8 @@ fn paper_flag_prints_the_papers_figures_on_the_shared_data() {
         .lines()
         .map(|l| serde_json::from_str(l).unwrap())
         .collect();
-    assert_eq!(lines.len(), 21);
-    for l in &lines {
+    assert_eq!(lines.len(), 7 * 5);
+    for l in lines.iter().filter(|l| l["mode"] == "paper") {
         if l["algorithm"] != "gbfs-success" {
             assert_eq!(l["units"], l["paper_units"], "{l}");
         } else {

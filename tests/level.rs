@@ -65,14 +65,16 @@ fn search_takes_the_level() {
     assert!(stdout(&o).starts_with(
         "# goal: lemonade (mixed; contains {lemon juice, water, sugar}; in [glass])\n"
     ));
-    let o = foon(&["search", "--goal", "lemonade", "--level", "2"]);
+    // Coarser levels lose the utensil rule and break the example's lemonade,
+    // so the paper's search (which returns its tree regardless) shows them.
+    let o = foon(&["search", "--goal", "lemonade", "--level", "2", "--paper"]);
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(
         stdout(&o).starts_with("# goal: lemonade (mixed)\n"),
         "{}",
         stdout(&o)
     );
-    let o = foon(&["search", "--goal", "lemonade", "--level", "1"]);
+    let o = foon(&["search", "--goal", "lemonade", "--level", "1", "--paper"]);
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(stdout(&o).starts_with("# goal: lemonade\n"));
     let o = foon(&["search", "--goal", "lemonade", "--level", "0"]);

@@ -2,11 +2,19 @@
 
 mod common;
 
-use foon::experiment::{self, Outcome};
+use foon::experiment::{self, Outcome, Settings};
+use foon::search::Mode;
 use foon::{Algorithm, Dataset, Verdict};
 
 fn paper_goals(dir: &std::path::Path) -> Vec<foon::ObjectSpec> {
     Dataset::read_goals(&dir.join("paper_goals.json")).unwrap()
+}
+
+fn paper_mode() -> Settings {
+    Settings {
+        mode: Mode::Paper,
+        costs: None,
+    }
 }
 
 #[test]
@@ -28,7 +36,12 @@ fn ids_and_heuristic_2_match_the_paper_for_all_seven_goals() {
     let d = common::shared_dataset().unwrap();
     let goals = paper_goals(&dir);
     assert_eq!(goals.len(), 7);
-    let rows = experiment::run(&d.problem, &goals, &[Algorithm::Ids, Algorithm::GbfsInputs]);
+    let rows = experiment::run(
+        &d.problem,
+        &goals,
+        &[Algorithm::Ids, Algorithm::GbfsInputs],
+        &paper_mode(),
+    );
     for r in &rows {
         let paper = foon::paper::units(&r.goal.label, r.algorithm).unwrap();
         assert_eq!(
@@ -47,8 +60,8 @@ fn whipped_cream_and_fried_rice_are_not_executable_and_say_why() {
         return;
     };
     let p = &d.problem;
-    let rows = experiment::run(p, &d.goals, Algorithm::all());
-    assert_eq!(rows.len(), 25 * Algorithm::all().len());
+    let rows = experiment::run(p, &d.goals, &Algorithm::PAPER, &paper_mode());
+    assert_eq!(rows.len(), 25 * 3);
     for goal in ["whipped cream", "fried rice"] {
         for r in rows.iter().filter(|r| r.goal.label == goal) {
             let Outcome::Tree {

@@ -149,7 +149,7 @@ fn greek_salad_from_each_paper_algorithm_as_svg() {
         .into_iter()
         .filter(|g| g.label == "greek salad")
         .collect();
-    for r in experiment::run(p, &salad, &Algorithm::PAPER) {
+    for r in experiment::run(p, &salad, &Algorithm::PAPER, &experiment::Settings::paper()) {
         let Outcome::Tree {
             goal,
             found,
@@ -181,7 +181,12 @@ fn no_tree_of_the_shared_goals_has_overlapping_nodes() {
         return;
     };
     let p = &d.problem;
-    for r in experiment::run(p, &d.goals, &Algorithm::PAPER) {
+    for r in experiment::run(
+        p,
+        &d.goals,
+        &Algorithm::PAPER,
+        &experiment::Settings::paper(),
+    ) {
         if let Outcome::Tree {
             goal,
             found,
@@ -203,7 +208,7 @@ fn the_example_trees_read_back_including_a_blocked_one() {
     let p = &d.problem;
     for label in ["lemonade", "pancake", "tomato salad"] {
         let (goal, _) = foon::goal::resolve(p, &d.goals, label).unwrap();
-        for &alg in Algorithm::all() {
+        for &alg in &Algorithm::PAPER {
             let found = foon::search::paper(p, goal, alg);
             let verdict = found.tree.check(p);
             let pic = picture::of_tree(p, goal, alg, &found.tree, &verdict);

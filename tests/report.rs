@@ -89,7 +89,7 @@ fn the_report_on_the_shared_data_has_every_goal_and_algorithm() {
         .map(|g| g.label)
         .collect();
     assert_eq!(goals.len(), 25);
-    let algorithms: Vec<&str> = Algorithm::all().iter().map(|a| a.name()).collect();
+    let algorithms: Vec<&str> = Algorithm::DEFAULT.iter().map(|a| a.name()).collect();
     check_report(out.path(), &goals, &algorithms);
     let page = std::fs::read_to_string(out.path().join("index.html")).unwrap();
     assert!(page.contains("paper: 33"), "the paper's greek salad figure");
@@ -124,7 +124,8 @@ fn the_report_and_pictures_of_the_example() {
     for g in &goals {
         for a in [Algorithm::Ids, Algorithm::GbfsInputs] {
             let name = foon::emit::report::picture_name(g, a);
-            assert!(pictures.join(&name).is_file(), "{name}");
+            // The pancake cannot be made: in sound mode it has no tree.
+            assert_eq!(pictures.join(&name).is_file(), g != "pancake", "{name}");
         }
     }
 }

@@ -1,11 +1,13 @@
 //! JSON for other programs. A line of `foon experiment --json` and the
 //! object printed by `foon search --format json` share their keys; the
-//! search adds `"tree"`.
+//! search adds `"tree"` (units in execution order) and `"steps"`.
 
 use crate::experiment::{Outcome, Row};
 use crate::graph::UnitId;
-use crate::object::ObjectSpec;
+use crate::object::{ObjId, ObjectSpec};
 use crate::problem::Problem;
+use crate::search::Mode;
+use crate::search::explain::CannotMake;
 use crate::tree::Verdict;
 use serde::Serialize;
 
@@ -14,6 +16,8 @@ pub struct RowJson {
     pub goal: String,
     pub goal_object: ObjectSpec,
     pub algorithm: &'static str,
+    /// `"sound"` or `"paper"`.
+    pub mode: &'static str,
     pub units: Option<usize>,
     pub executable: bool,
     pub reachable: bool,
@@ -21,11 +25,22 @@ pub struct RowJson {
     pub why: Option<String>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub depth: Option<u32>,
+    /// Product of the success rates of the tree's motions.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub probability: Option<f64>,
+    /// The optimum the exact searches proved (units for `optimal`,
+    /// -ln(probability) for `max-success`, the user's cost for `min-cost`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub cost: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub paper_units: Option<u32>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub cannot_make: Option<CannotMakeJson>,
     pub time_ms: f64,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub tree: Option<Vec<UnitJson>>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub steps: Option<Vec<StepJson>>,
 }
 
 #[derive(Serialize, Debug, PartialEq)]
@@ -35,9 +50,29 @@ pub struct UnitJson {
     pub outputs: Vec<ObjectSpec>,
 }
 
+/// One numbered step of the execution order, for people.
+#[derive(Serialize, Debug, PartialEq)]
+pub struct StepJson {
+    pub step: usize,
+    pub unit: u32,
+    pub motion: String,
+    pub inputs: Vec<String>,
+    pub outputs: Vec<String>,
+}
+
+#[derive(Serialize, Debug)]
+pub struct CannotMakeJson {
+    /// The derivation, one sentence per line; the last is the conclusion.
+    pub derivation: Vec<String>,
+    /// Objects on which every route fails.
+    pub blocking: Vec<ObjectSpec>,
+    /// The fewest objects to add to the kitchen, where found.
+    pub additions: Option<Vec<ObjectSpec>>,
+}
+
 pub fn unit(p: &Problem, u: UnitId) -> UnitJson {
     let f = &p.foon;
-    let spec = |o: &crate::object::ObjId| f.object(*o).to_spec(&f.names);
+    let spec = |o: &ObjId| f.object(*o).to_spec(&f.names);
     UnitJson {
         motion: f.motion_name(u).to_string(),
         inputs: f.inputs(u).iter().map(spec).collect(),
@@ -45,35 +80,74 @@ pub fn unit(p: &Problem, u: UnitId) -> UnitJson {
     }
 }
 
-/// The JSON of a row; `with_tree` adds the units in display order.
-pub fn row(p: &Problem, r: &Row, paper: bool, with_tree: bool) -> RowJson {
+pub fn steps(p: &Problem, order: &[UnitId]) -> Vec<StepJson> {
+    let f = &p.foon;
+    let names = |v: &[ObjId]| v.iter().map(|&o| f.describe(o)).collect();
+    order
+        .iter()
+        .enumerate()
+        .map(|(i, &u)| StepJson {
+            step: i + 1,
+            unit: u.0,
+            motion: f.motion_name(u).to_string(),
+            inputs: names(f.inputs(u)),
+            outputs: names(f.outputs(u)),
+        })
+        .collect()
+}
+
+fn cannot_make(p: &Problem, c: &CannotMake) -> CannotMakeJson {
+    let f = &p.foon;
+    let specs = |v: &[ObjId]| v.iter().map(|&o| f.object(o).to_spec(&f.names)).collect();
+    CannotMakeJson {
+        derivation: c.lines.clone(),
+        blocking: specs(&c.blockers),
+        additions: c.additions.as_deref().map(specs),
+    }
+}
+
+/// The JSON of a row; `with_tree` adds the units in display order and the
+/// numbered steps.
+pub fn row(p: &Problem, r: &Row, mode: Mode, paper: bool, with_tree: bool) -> RowJson {
     let mut j = RowJson {
         goal: r.goal.label.clone(),
         goal_object: r.goal.clone(),
         algorithm: r.algorithm.name(),
+        mode: match mode {
+            Mode::Sound => "sound",
+            Mode::Paper if r.algorithm.is_paper() => "paper",
+            // The exact searches are the same in both modes.
+            Mode::Paper => "sound",
+        },
         units: r.units(),
         executable: r.executable(),
         reachable: r.reachable(),
-        why: None,
+        why: r.why(p),
         depth: None,
+        probability: r.probability(p),
+        cost: None,
         paper_units: if paper {
             crate::paper::units(&r.goal.label, r.algorithm)
         } else {
             None
         },
+        cannot_make: None,
         time_ms: r.seconds * 1e3,
         tree: None,
+        steps: None,
     };
     match &r.outcome {
-        Outcome::NotInFoon(msg) => j.why = Some(msg.clone()),
+        Outcome::NotInFoon(_) => {}
+        Outcome::CannotMake { why, .. } => j.cannot_make = Some(cannot_make(p, why)),
         Outcome::Tree { found, verdict, .. } => {
             j.depth = found.depth;
-            if let Verdict::Blocked(b) = verdict {
-                j.why = Some(b.explain(p));
-            }
+            j.cost = found.cost;
             if with_tree {
                 let order = super::display_order(&found.tree, verdict);
                 j.tree = Some(order.iter().map(|&u| unit(p, u)).collect());
+                if let Verdict::Executable { order } = verdict {
+                    j.steps = Some(steps(p, order));
+                }
             }
         }
     }

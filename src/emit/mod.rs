@@ -13,6 +13,7 @@ pub mod report;
 pub mod svg;
 pub mod table;
 pub mod term;
+pub mod text;
 pub mod text_size;
 
 use crate::graph::UnitId;

@@ -13,7 +13,6 @@ use crate::experiment::{Outcome, Row};
 use crate::fsutil::write_atomic;
 use crate::problem::Problem;
 use crate::search::Algorithm;
-use crate::tree::Verdict;
 use std::fmt::Write;
 use std::path::Path;
 
@@ -41,23 +40,14 @@ pub struct ReportRow {
 
 impl ReportRow {
     pub fn new(p: &Problem, r: &Row, paper: bool, picture: Option<String>) -> ReportRow {
-        let why = match &r.outcome {
-            Outcome::NotInFoon(msg) => Some(msg.lines().next().unwrap_or_default().to_string()),
-            Outcome::Tree {
-                verdict: Verdict::Blocked(b),
-                ..
-            } => Some(b.explain(p)),
-            Outcome::Tree { .. } => None,
-        };
+        let why = r.why(p);
         ReportRow {
             goal: r.goal.label.clone(),
             algorithm: r.algorithm.name().to_string(),
             units: r.units(),
             executable: r.executable(),
             why,
-            // The paper's searches report no probability; a search that
-            // does sets it here.
-            probability: None,
+            probability: r.probability(p),
             seconds: r.seconds,
             paper_units: if paper {
                 crate::paper::units(&r.goal.label, r.algorithm)

@@ -5,7 +5,6 @@ use super::term::{Style, visible_len};
 use crate::experiment::{Outcome, Row};
 use crate::problem::Problem;
 use crate::search::Algorithm;
-use crate::tree::Verdict;
 use std::fmt::Write;
 
 pub fn experiment(p: &Problem, rows: &[Row], algorithms: &[Algorithm], paper: bool) -> String {
@@ -36,6 +35,7 @@ pub fn experiment_styled(
                     style.red("NOT EXECUTABLE")
                 }
             ),
+            None if matches!(r.outcome, Outcome::CannotMake { .. }) => style.red("cannot be made"),
             None => "not in FOON".to_string(),
         };
         if paper {
@@ -64,29 +64,24 @@ pub fn experiment_styled(
     }
     let mut out = aligned(&table);
     let mut notes = String::new();
+    let mut told: Vec<&str> = Vec::new();
     for r in rows {
-        match &r.outcome {
-            Outcome::Tree {
-                verdict: Verdict::Blocked(b),
-                ..
-            } => {
-                let _ = writeln!(
-                    notes,
-                    "  {} / {}: {}",
-                    r.goal.label,
-                    r.algorithm,
-                    b.explain(p)
-                );
+        let Some(why) = r.why(p) else { continue };
+        // That a goal cannot be made, or is not in the FOON, holds for every
+        // algorithm: say it once.
+        let per_goal = !matches!(r.outcome, Outcome::Tree { .. });
+        if per_goal {
+            if told.contains(&r.goal.label.as_str()) {
+                continue;
             }
-            Outcome::NotInFoon(msg) => {
-                let first = msg.lines().next().unwrap_or_default();
-                let _ = writeln!(notes, "  {} / {}: {}", r.goal.label, r.algorithm, first);
-            }
-            _ => {}
+            told.push(&r.goal.label);
+            let _ = writeln!(notes, "  {}: {why}", r.goal.label);
+        } else {
+            let _ = writeln!(notes, "  {} / {}: {why}", r.goal.label, r.algorithm);
         }
     }
     if !notes.is_empty() {
-        out.push_str("\nwhy not executable:\n");
+        out.push_str("\nwhy not:\n");
         out.push_str(&notes);
     }
     out

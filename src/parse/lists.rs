@@ -58,6 +58,42 @@ pub fn read_motions_str(text: &str, name: &str) -> Result<Motions> {
     Ok(Motions { rates })
 }
 
+/// Per-motion costs for `min-cost`: `motion<TAB>cost` per line, a cost a
+/// finite number of at least 0. Unlisted motions cost 1.
+pub fn read_costs_str(text: &str, name: &str) -> Result<crate::search::cost::MotionCosts> {
+    let mut per_motion = FxHashMap::default();
+    for (no, line) in content_lines(text) {
+        let Some((motion, cost)) = line.rsplit_once('\t') else {
+            return Err(Error::parse(name, no, "expected motion<TAB>cost"));
+        };
+        let motion = normalize(motion);
+        if motion.is_empty() {
+            return Err(Error::parse(
+                name,
+                no,
+                "expected a motion name before the tab",
+            ));
+        }
+        let c: f64 = cost
+            .trim()
+            .parse()
+            .ok()
+            .filter(|c: &f64| c.is_finite() && *c >= 0.0)
+            .ok_or_else(|| {
+                Error::parse(
+                    name,
+                    no,
+                    format!("cost `{}` is not a number of at least 0", cost.trim()),
+                )
+            })?;
+        per_motion.insert(motion.into_owned(), c);
+    }
+    Ok(crate::search::cost::MotionCosts {
+        per_motion,
+        default: 1.0,
+    })
+}
+
 pub fn read_utensils_str(text: &str, _name: &str) -> Result<Utensils> {
     let labels = content_lines(text)
         .map(|(_, l)| normalize(l).into_owned())
@@ -92,6 +128,25 @@ mod tests {
             "m.txt:1: expected a motion name before the tab"
         );
         assert!(e("mix\tNaN\n").starts_with("m.txt:1: success rate NaN is not in"));
+    }
+
+    #[test]
+    fn costs_parse_and_bad_costs_are_located() {
+        let c = read_costs_str("Chop\t2.5\n# robot costs\npour\t0\n", "c.txt").unwrap();
+        assert_eq!(
+            (c.per_motion["chop"], c.per_motion["pour"], c.default),
+            (2.5, 0.0, 1.0)
+        );
+        let e = |t: &str| read_costs_str(t, "c.txt").unwrap_err().to_string();
+        assert_eq!(
+            e("chop\t-1\n"),
+            "c.txt:1: cost `-1` is not a number of at least 0"
+        );
+        assert_eq!(
+            e("chop\t1\nmix\tinf\n"),
+            "c.txt:2: cost `inf` is not a number of at least 0"
+        );
+        assert_eq!(e("chop 1\n"), "c.txt:1: expected motion<TAB>cost");
     }
 
     #[test]

@@ -13,7 +13,7 @@ pub use foon_text::{
     read_foon_str, read_foon_with,
 };
 pub use json_inputs::{read_objects, read_objects_str};
-pub use lists::{Motions, Utensils, read_motions_str, read_utensils_str};
+pub use lists::{Motions, Utensils, read_costs_str, read_motions_str, read_utensils_str};
 
 use crate::error::{Error, Result};
 use std::path::Path;

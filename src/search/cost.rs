@@ -34,6 +34,7 @@ impl UnitCost for NegLogSuccess {
 }
 
 /// A cost per motion name supplied by the user (`--costs FILE`).
+#[derive(Clone, Debug)]
 pub struct MotionCosts {
     pub per_motion: rustc_hash::FxHashMap<String, f64>,
     /// Cost of a motion the file does not list.

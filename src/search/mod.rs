@@ -1,7 +1,9 @@
 //! Retrieval strategies. Each strategy is its own file; how a candidate unit
 //! is scored lives apart in [`score`].
 
+pub mod andor;
 pub mod cost;
+pub mod explain;
 pub mod greedy;
 pub mod hitting_set;
 pub mod ids;
@@ -9,6 +11,8 @@ pub mod optimal;
 pub mod reachability;
 pub mod relaxed;
 pub mod score;
+pub mod sound_greedy;
+pub mod sound_ids;
 
 use crate::object::ObjId;
 use crate::problem::Problem;
@@ -23,13 +27,37 @@ pub enum Algorithm {
     GbfsSuccess,
     /// Greedy best-first, heuristic 2: fewest input objects.
     GbfsInputs,
+    /// The executable tree with the fewest distinct units, proven minimal.
+    Optimal,
+    /// The executable tree with the highest product of success rates.
+    MaxSuccess,
+    /// The executable tree of least total cost under the user's costs
+    /// (`--costs`); with none given, every unit costs 1.
+    MinCost,
 }
 
 impl Algorithm {
+    /// The paper's three algorithms.
     pub const PAPER: [Algorithm; 3] = [
         Algorithm::Ids,
         Algorithm::GbfsSuccess,
         Algorithm::GbfsInputs,
+    ];
+    /// What `foon experiment` runs unless told otherwise.
+    pub const DEFAULT: [Algorithm; 5] = [
+        Algorithm::Ids,
+        Algorithm::GbfsSuccess,
+        Algorithm::GbfsInputs,
+        Algorithm::Optimal,
+        Algorithm::MaxSuccess,
+    ];
+    const ALL: [Algorithm; 6] = [
+        Algorithm::Ids,
+        Algorithm::GbfsSuccess,
+        Algorithm::GbfsInputs,
+        Algorithm::Optimal,
+        Algorithm::MaxSuccess,
+        Algorithm::MinCost,
     ];
 
     pub fn name(self) -> &'static str {
@@ -37,11 +65,19 @@ impl Algorithm {
             Algorithm::Ids => "ids",
             Algorithm::GbfsSuccess => "gbfs-success",
             Algorithm::GbfsInputs => "gbfs-inputs",
+            Algorithm::Optimal => "optimal",
+            Algorithm::MaxSuccess => "max-success",
+            Algorithm::MinCost => "min-cost",
         }
     }
 
     pub fn all() -> &'static [Algorithm] {
-        &Self::PAPER
+        &Self::ALL
+    }
+
+    /// One of the paper's three, which `--paper` runs as the paper does.
+    pub fn is_paper(self) -> bool {
+        Self::PAPER.contains(&self)
     }
 }
 
@@ -68,15 +104,98 @@ impl std::fmt::Display for Algorithm {
     }
 }
 
+/// Sound (the default) or the paper's reproduction.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, Default)]
+pub enum Mode {
+    /// Every tree returned is executable, or the answer is "cannot be made".
+    #[default]
+    Sound,
+    /// The paper's algorithms exactly as the paper defines them.
+    Paper,
+}
+
 /// What a search found.
 #[derive(Clone, Debug)]
 pub struct Found {
     pub tree: TaskTree,
     /// For IDS, the depth bound at which it stopped.
     pub depth: Option<u32>,
+    /// For the exact searches, the optimal cost (units, -ln probability, or
+    /// the user's cost).
+    pub cost: Option<f64>,
+}
+
+/// The answer of a search.
+#[derive(Clone, Debug)]
+pub enum Retrieval {
+    Tree(Found),
+    CannotMake(Box<explain::CannotMake>),
+}
+
+/// Runs `algorithm` for `goal`. In sound mode, and for the exact searches in
+/// either mode, a goal the kitchen cannot lead to is answered with the
+/// reason; the paper's algorithms in paper mode always return their tree.
+pub fn retrieve(
+    p: &Problem,
+    reach: &reachability::Reachability,
+    goal: ObjId,
+    algorithm: Algorithm,
+    mode: Mode,
+    costs: Option<&cost::MotionCosts>,
+) -> Retrieval {
+    if mode == Mode::Paper && algorithm.is_paper() {
+        return Retrieval::Tree(paper(p, goal, algorithm));
+    }
+    if !p.in_kitchen(goal) && !reach.can_make(goal) {
+        return Retrieval::CannotMake(Box::new(explain::cannot_make(p, reach, goal)));
+    }
+    let units = |units| TaskTree { goal, units };
+    let found = match algorithm {
+        Algorithm::Ids => {
+            let (u, depth) = sound_ids::retrieve(p, reach, goal).expect("reachable");
+            Found {
+                tree: units(u),
+                depth: Some(depth),
+                cost: None,
+            }
+        }
+        Algorithm::GbfsSuccess => Found {
+            tree: units(
+                sound_greedy::retrieve(p, reach, goal, &score::SuccessRate).expect("reachable"),
+            ),
+            depth: None,
+            cost: None,
+        },
+        Algorithm::GbfsInputs => Found {
+            tree: units(
+                sound_greedy::retrieve(p, reach, goal, &score::FewestInputs).expect("reachable"),
+            ),
+            depth: None,
+            cost: None,
+        },
+        Algorithm::Optimal | Algorithm::MaxSuccess | Algorithm::MinCost => {
+            let unit_cost: &dyn cost::UnitCost = match (algorithm, costs) {
+                (Algorithm::MaxSuccess, _) => &cost::NegLogSuccess,
+                (Algorithm::MinCost, Some(c)) => c,
+                _ => &cost::UnitCount,
+            };
+            let o = optimal::solve(p, reach, goal, unit_cost).expect("reachable");
+            Found {
+                tree: o.tree,
+                depth: None,
+                cost: Some(o.cost),
+            }
+        }
+    };
+    Retrieval::Tree(found)
 }
 
 /// Runs one of the paper's algorithms as the paper defines it.
+///
+/// # Panics
+///
+/// For an algorithm that is not one of the paper's ([`Algorithm::is_paper`]);
+/// [`retrieve`] runs every algorithm.
 pub fn paper(p: &Problem, goal: ObjId, algorithm: Algorithm) -> Found {
     match algorithm {
         Algorithm::Ids => {
@@ -84,15 +203,19 @@ pub fn paper(p: &Problem, goal: ObjId, algorithm: Algorithm) -> Found {
             Found {
                 tree,
                 depth: Some(depth),
+                cost: None,
             }
         }
         Algorithm::GbfsSuccess => Found {
             tree: greedy::retrieve(p, goal, &score::SuccessRate),
             depth: None,
+            cost: None,
         },
         Algorithm::GbfsInputs => Found {
             tree: greedy::retrieve(p, goal, &score::FewestInputs),
             depth: None,
+            cost: None,
         },
+        _ => panic!("{algorithm} is not one of the paper's algorithms"),
     }
 }

@@ -99,8 +99,31 @@ impl RelaxedTask {
         })
     }
 
+    /// Appends one action per fact that makes it from nothing at `cost`
+    /// ("put it in the kitchen"). Action `n_actions() + f` buys fact `f`;
+    /// facts not `buyable` get an action that makes nothing.
+    pub fn add_purchases(&mut self, cost: f64, buyable: &[bool]) {
+        let real = self.n_actions();
+        let n = self.n_facts();
+        self.pre = Csr::from_rows(
+            (0..real)
+                .map(|a| self.pre.row(a).to_vec())
+                .chain((0..n).map(|_| Vec::new())),
+        );
+        self.add = Csr::from_rows((0..real).map(|a| self.add.row(a).to_vec()).chain(
+            (0..n as u32).map(|f| {
+                if buyable[f as usize] {
+                    vec![f]
+                } else {
+                    Vec::new()
+                }
+            }),
+        ));
+        self.cost.extend(std::iter::repeat_n(cost, n));
+    }
+
     pub fn n_actions(&self) -> usize {
-        self.units.len()
+        self.cost.len()
     }
 
     pub fn n_facts(&self) -> usize {

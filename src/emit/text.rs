@@ -1,0 +1,61 @@
+//! The text answer of `foon search`: a summary and the numbered steps as `#`
+//! comments, then the tree as FOON text, so the whole answer still reads
+//! back as a FOON.
+
+use crate::experiment::Row;
+use crate::graph::UnitId;
+use crate::problem::Problem;
+use crate::search::{Found, Mode};
+use crate::tree::Verdict;
+use std::fmt::Write;
+
+pub fn search_result(
+    p: &Problem,
+    row: &Row,
+    mode: Mode,
+    found: &Found,
+    verdict: &Verdict,
+    order: &[UnitId],
+) -> String {
+    let f = &p.foon;
+    let mut out = String::new();
+    let mode = match mode {
+        Mode::Paper if row.algorithm.is_paper() => "paper",
+        _ => "sound",
+    };
+    let _ = writeln!(out, "# goal: {}", f.describe(found.tree.goal));
+    let _ = writeln!(out, "# algorithm: {} ({mode})", row.algorithm);
+    let _ = writeln!(out, "# units: {}", found.tree.units.len());
+    if let Some(d) = found.depth {
+        let _ = writeln!(out, "# depth: {d}");
+    }
+    if let Some(c) = found.cost {
+        let _ = writeln!(out, "# optimal cost: {c:.6} (proven minimal)");
+    }
+    let _ = writeln!(out, "# probability: {:.6e}", found.tree.probability(p));
+    match verdict {
+        Verdict::Executable { order } => {
+            let _ = writeln!(out, "# executable: yes; steps in execution order:");
+            for s in super::json::steps(p, order) {
+                let _ = writeln!(
+                    out,
+                    "#  {:>3}. {}: {} -> {}",
+                    s.step,
+                    s.motion,
+                    s.inputs.join(", "),
+                    s.outputs.join(", ")
+                );
+            }
+        }
+        Verdict::Blocked(b) => {
+            let _ = writeln!(out, "# executable: no: {}", b.explain(p));
+        }
+    }
+    super::foon_text::write_units(f, order, &mut out);
+    out
+}
+
+/// Every line of `text` as a `#` comment.
+pub fn commented(text: &str) -> String {
+    text.lines().map(|l| format!("# {l}\n")).collect()
+}

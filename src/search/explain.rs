@@ -1,0 +1,353 @@
+//! "Cannot be made because…": for a goal the kitchen cannot lead to, a short
+//! derivation a person can follow, in the manner of pubgrub's reports —
+//! causes first, each numbered, the conclusion last — the objects on which
+//! every route fails, and the fewest objects whose addition to the kitchen
+//! would make the goal possible.
+
+use super::cost::UnitCost;
+use super::optimal::minimal_plan;
+use super::reachability::Reachability;
+use super::relaxed::RelaxedTask;
+use crate::graph::UnitId;
+use crate::object::ObjId;
+use crate::problem::Problem;
+use rustc_hash::FxHashMap;
+
+/// Why a goal cannot be made.
+#[derive(Clone, Debug)]
+pub struct CannotMake {
+    pub goal: ObjId,
+    /// The derivation, one sentence per line, numbered from 1.
+    pub lines: Vec<String>,
+    /// Objects on which every route fails: not in the kitchen and made by
+    /// no unit, or made only by units that need them again.
+    pub blockers: Vec<ObjId>,
+    /// The fewest objects to add to the kitchen for the goal to become
+    /// possible, when that was cheap to find.
+    pub additions: Option<Vec<ObjId>>,
+}
+
+/// At most this many numbered lines; the rest are counted.
+const MAX_LINES: usize = 12;
+/// At most this many units named per object.
+const MAX_UNITS: usize = 3;
+
+pub fn cannot_make(p: &Problem, reach: &Reachability, goal: ObjId) -> CannotMake {
+    let f = &p.foon;
+    // Post-order walk over the objects that cannot be made, from the goal:
+    // each object is explained after the objects its explanation cites.
+    let mut number: FxHashMap<ObjId, usize> = FxHashMap::default();
+    let mut on_stack: FxHashMap<ObjId, ()> = FxHashMap::default();
+    let mut lines: Vec<String> = Vec::new();
+    let mut blockers = Vec::new();
+    let mut hidden = 0usize;
+    // (object, its failing units with the input each lacks, expanded?)
+    let mut stack: Vec<(ObjId, bool)> = vec![(goal, false)];
+    while let Some((o, expanded)) = stack.pop() {
+        if number.contains_key(&o) {
+            continue;
+        }
+        let failing = failing_units(p, reach, o);
+        if !expanded {
+            on_stack.insert(o, ());
+            stack.push((o, true));
+            for &(_, lacks) in failing.iter().rev() {
+                if !number.contains_key(&lacks) && !on_stack.contains_key(&lacks) {
+                    stack.push((lacks, false));
+                }
+            }
+            continue;
+        }
+        on_stack.remove(&o);
+        let name = f.describe(o);
+        let cite = |x: ObjId| -> String {
+            if x == o {
+                format!("{} itself", f.describe(x))
+            } else {
+                match number.get(&x) {
+                    Some(&n) if n > 0 => format!("{} ({n})", f.describe(x)),
+                    Some(_) => f.describe(x),
+                    None => format!("{}, which needs this in turn (a cycle)", f.describe(x)),
+                }
+            }
+        };
+        let sentence = if failing.is_empty() {
+            blockers.push(o);
+            format!("{name} is not in the kitchen and no unit makes it.")
+        } else {
+            // Every route leads back to `o` (or to an object still being
+            // explained above it): a cycle, and `o` is where it closes.
+            let closes = failing
+                .iter()
+                .all(|&(_, x)| x == o || !number.contains_key(&x));
+            if closes {
+                blockers.push(o);
+            }
+            let units: Vec<String> = failing
+                .iter()
+                .take(MAX_UNITS)
+                .map(|&(u, x)| format!("{} needs {}", unit_name(p, u), cite(x)))
+                .collect();
+            let more = failing.len().saturating_sub(MAX_UNITS);
+            let tail = if more > 0 {
+                format!("; and {more} more units like them")
+            } else {
+                String::new()
+            };
+            let (head, verb) = if failing.len() == 1 {
+                ("the only unit that makes it, ", "")
+            } else {
+                ("every unit that makes it needs what cannot be made: ", "")
+            };
+            format!(
+                "{name} is not in the kitchen, and {head}{verb}{}{tail}.",
+                units.join("; ")
+            )
+        };
+        if lines.len() < MAX_LINES || o == goal {
+            lines.push(sentence);
+            number.insert(o, lines.len());
+        } else {
+            hidden += 1;
+            number.insert(o, 0);
+        }
+    }
+    if hidden > 0 {
+        let last = lines.pop().expect("the goal's line");
+        lines.push(format!(
+            "({hidden} more objects that cannot be made are not shown.)"
+        ));
+        lines.push(last);
+    }
+    let additions = kitchen_additions(p, reach, goal);
+    // Each object of the fewest additions blocks some route the derivation,
+    // which follows only the first missing input of each unit, may not show.
+    for &o in additions.iter().flatten() {
+        if !blockers.contains(&o) {
+            blockers.push(o);
+        }
+    }
+    CannotMake {
+        goal,
+        lines,
+        blockers,
+        additions,
+    }
+}
+
+/// The producers of `o` with the first required input each lacks.
+fn failing_units(p: &Problem, reach: &Reachability, o: ObjId) -> Vec<(UnitId, ObjId)> {
+    p.foon
+        .producers(o)
+        .iter()
+        .filter_map(|&u| {
+            let lacks = p
+                .required(u)
+                .iter()
+                .copied()
+                .find(|&i| !reach.can_make(i))?;
+            Some((u, lacks))
+        })
+        .collect()
+}
+
+fn unit_name(p: &Problem, u: UnitId) -> String {
+    format!(
+        "unit {} ({}, {})",
+        u.0,
+        p.foon.motion_name(u),
+        p.foon.locate(u)
+    )
+}
+
+/// Beyond this many units relevant to the goal, additions are not sought.
+const ADDITIONS_LIMIT: usize = 5_000;
+
+/// The fewest kitchen additions that make `goal` possible: the optimal plan
+/// of the delete-free task in which every unit is almost free and putting an
+/// object in the kitchen costs 1. What may be put there: objects that no
+/// unit makes, and objects that can only be made from themselves (they lie
+/// on a cycle of objects that cannot be made) — things a kitchen could
+/// stock, not the goal or a half-made dish, either of which would trivially
+/// do.
+fn kitchen_additions(p: &Problem, reach: &Reachability, goal: ObjId) -> Option<Vec<ObjId>> {
+    struct NearlyFree;
+    impl UnitCost for NearlyFree {
+        fn cost(&self, _: &Problem, _: UnitId) -> f64 {
+            1e-6
+        }
+    }
+    let mut task = RelaxedTask::build(p, goal, |_| true, &NearlyFree)?;
+    if task.n_actions() > ADDITIONS_LIMIT {
+        return None;
+    }
+    let real = task.n_actions();
+    let on_cycle = on_unreachable_cycle(&task, reach);
+    let buyable: Vec<bool> = task
+        .facts
+        .iter()
+        .enumerate()
+        .map(|(f, &o)| o != goal && (on_cycle[f] || p.foon.producers(o).is_empty()))
+        .collect();
+    task.add_purchases(1.0, &buyable);
+    if !closure_reaches_goal(&task) {
+        return None;
+    }
+    let (plan, _, _) = minimal_plan(&task);
+    let mut bought: Vec<ObjId> = plan
+        .iter()
+        .filter(|&&a| a as usize >= real)
+        .map(|&a| task.facts[a as usize - real])
+        .collect();
+    bought.sort();
+    Some(bought)
+}
+
+/// Which facts lie on a cycle of facts that cannot be made (each needs,
+/// through the units that make it, another fact of the cycle): Tarjan's
+/// strongly connected components, with an explicit stack.
+fn on_unreachable_cycle(task: &RelaxedTask, reach: &Reachability) -> Vec<bool> {
+    let n = task.n_facts();
+    let dead = |f: u32| !reach.can_make(task.facts[f as usize]);
+    // Edges fact -> the unmakeable facts its makers need.
+    let mut pairs = Vec::new();
+    for a in 0..task.units.len() {
+        for &f in task.add.row(a) {
+            if dead(f) {
+                for &g in task.pre.row(a) {
+                    if dead(g) {
+                        pairs.push((f, g));
+                    }
+                }
+            }
+        }
+    }
+    let edges = crate::csr::Csr::from_pairs(n, &pairs);
+    let mut index = vec![u32::MAX; n];
+    let mut low = vec![0u32; n];
+    let mut on_stack = vec![false; n];
+    let mut stack: Vec<u32> = Vec::new();
+    let mut cyclic = vec![false; n];
+    let mut next_index = 0u32;
+    for root in 0..n as u32 {
+        if index[root as usize] != u32::MAX {
+            continue;
+        }
+        // (node, position in its edge list)
+        let mut work: Vec<(u32, usize)> = vec![(root, 0)];
+        while let Some(&mut (v, ref mut i)) = work.last_mut() {
+            let vi = v as usize;
+            if *i == 0 && index[vi] == u32::MAX {
+                index[vi] = next_index;
+                low[vi] = next_index;
+                next_index += 1;
+                stack.push(v);
+                on_stack[vi] = true;
+            }
+            let row = edges.row(vi);
+            if *i < row.len() {
+                let w = row[*i];
+                *i += 1;
+                if w == v {
+                    cyclic[vi] = true;
+                } else if index[w as usize] == u32::MAX {
+                    work.push((w, 0));
+                } else if on_stack[w as usize] {
+                    low[vi] = low[vi].min(index[w as usize]);
+                }
+                continue;
+            }
+            work.pop();
+            if let Some(&(parent, _)) = work.last() {
+                low[parent as usize] = low[parent as usize].min(low[vi]);
+            }
+            if low[vi] == index[vi] {
+                let mut component = Vec::new();
+                loop {
+                    let w = stack.pop().expect("v is on the stack");
+                    on_stack[w as usize] = false;
+                    component.push(w);
+                    if w == v {
+                        break;
+                    }
+                }
+                if component.len() > 1 {
+                    for w in component {
+                        cyclic[w as usize] = true;
+                    }
+                }
+            }
+        }
+    }
+    cyclic
+}
+
+fn closure_reaches_goal(task: &RelaxedTask) -> bool {
+    let mut c = super::relaxed::Closure::new(task);
+    for a in 0..task.n_actions() as u32 {
+        c.allow(a, true);
+    }
+    c.goal_reached()
+}
+
+impl CannotMake {
+    /// The whole report as text.
+    pub fn report(&self, p: &Problem) -> String {
+        let f = &p.foon;
+        let mut out = format!(
+            "{} cannot be made from this kitchen:\n",
+            f.describe(self.goal)
+        );
+        for (i, l) in self.lines.iter().enumerate() {
+            let numbered = !l.starts_with('(');
+            if numbered && i + 1 == self.lines.len() {
+                out.push_str(&format!("  So: {l}\n"));
+            } else if numbered {
+                out.push_str(&format!("  {}. {l}\n", i + 1));
+            } else {
+                out.push_str(&format!("  {l}\n"));
+            }
+        }
+        let names = |v: &[ObjId]| {
+            v.iter()
+                .map(|&o| f.describe(o))
+                .collect::<Vec<_>>()
+                .join("; ")
+        };
+        out.push_str(&format!(
+            "  Every route fails on: {}\n",
+            names(&self.blockers)
+        ));
+        if let Some(a) = &self.additions {
+            out.push_str(&format!(
+                "  Adding {} to the kitchen would make it possible: {}\n",
+                if a.len() == 1 {
+                    "one object".to_string()
+                } else {
+                    format!("{} objects", a.len())
+                },
+                names(a)
+            ));
+        }
+        out
+    }
+
+    /// One line for tables and JSON: the blockers and the additions.
+    pub fn summary(&self, p: &Problem) -> String {
+        let f = &p.foon;
+        let names = |v: &[ObjId]| {
+            v.iter()
+                .map(|&o| f.describe(o))
+                .collect::<Vec<_>>()
+                .join("; ")
+        };
+        let mut s = format!(
+            "cannot be made: every route fails on {}",
+            names(&self.blockers)
+        );
+        if let Some(a) = &self.additions {
+            s.push_str(&format!("; adding {} would make it possible", names(a)));
+        }
+        s
+    }
+}
