@@ -57,5 +57,41 @@ fn benches(c: &mut Criterion) {
     });
 }
 
-criterion_group!(retrieval, benches);
+fn exact(c: &mut Criterion) {
+    let Some(dir) = data_dir() else { return };
+    let data = Dataset::load(&DataPaths {
+        dir: Some(dir),
+        ..Default::default()
+    })
+    .unwrap();
+    let p = &data.problem;
+    let goals: Vec<_> = data
+        .goals
+        .iter()
+        .filter_map(|g| p.foon.find_spec(g))
+        .collect();
+    let sound = experiment::Settings::default();
+    c.bench_function("25 goals: optimal + max-success (with reachability)", |b| {
+        b.iter(|| {
+            let reach = Reachability::compute(p);
+            for &g in &goals {
+                for a in [Algorithm::Optimal, Algorithm::MaxSuccess] {
+                    black_box(experiment::run_one(p, &reach, g, a, &sound));
+                }
+            }
+        })
+    });
+    c.bench_function("25 goals x 3 sound algorithms + checks", |b| {
+        b.iter(|| {
+            let reach = Reachability::compute(p);
+            for &g in &goals {
+                for &a in &Algorithm::PAPER {
+                    black_box(experiment::run_one(p, &reach, g, a, &sound));
+                }
+            }
+        })
+    });
+}
+
+criterion_group!(retrieval, benches, exact);
 criterion_main!(retrieval);
