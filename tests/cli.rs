@@ -120,6 +120,88 @@ fn an_unknown_goal_is_a_clear_error_with_close_labels() {
     assert!(!e.contains("panicked"));
 }
 
+#[test]
+fn a_label_of_several_objects_lists_them() {
+    let o = foon(&["search", "--goal", "tomato"]);
+    assert_eq!(o.status.code(), Some(2));
+    let e = stderr(&o);
+    assert!(e.contains("`tomato` names 2 objects"), "{e}");
+    assert!(
+        e.contains("tomato (chopped; in [bowl])") && e.contains("--goal-json"),
+        "{e}"
+    );
+    let spec =
+        r#"{"label": "tomato", "states": ["chopped"], "ingredients": [], "container": "bowl"}"#;
+    let o = foon(&["search", "--goal-json", spec, "--format", "json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["units"], 2);
+}
+
+#[test]
+fn search_says_why_a_goal_cannot_be_made_and_exits_1() {
+    let o = foon(&["search", "--goal", "pancake"]);
+    assert_eq!(o.status.code(), Some(1));
+    let out = stdout(&o);
+    assert!(out.contains("cannot be made from this kitchen"), "{out}");
+    assert!(
+        out.contains("Adding one object to the kitchen would make it possible: milk"),
+        "{out}"
+    );
+    let o = foon(&["search", "--goal", "pancake", "--format", "json"]);
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert!(v["units"].is_null());
+    assert_eq!(v["cannot_make"]["blocking"][0]["label"], "milk");
+    let o = foon(&["search", "--goal", "pancake", "--paper"]);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "the paper's tree is still an answer"
+    );
+}
+
+#[test]
+fn min_cost_follows_the_users_costs() {
+    let d = tempfile::tempdir().unwrap();
+    let costs = d.path().join("costs.txt");
+    // Make tossing cheap and mixing dear: the tossed salad wins.
+    std::fs::write(&costs, "toss\t1\nmix\t50\n").unwrap();
+    let args = [
+        "search",
+        "--goal",
+        "tomato salad",
+        "-a",
+        "min-cost",
+        "--format",
+        "json",
+        "--costs",
+    ];
+    let o = foon(&[&args[..], &[costs.to_str().unwrap()]].concat());
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    let motions: Vec<&str> = v["tree"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|u| u["motion"].as_str().unwrap())
+        .collect();
+    assert!(
+        motions.contains(&"toss") && !motions.contains(&"mix"),
+        "{motions:?}"
+    );
+    assert_eq!(
+        v["cost"],
+        1.0 + 4.0,
+        "toss plus chop, slice and two pours at 1"
+    );
+    std::fs::write(&costs, "toss\t100\n").unwrap();
+    let o = foon(&[&args[..], &[costs.to_str().unwrap()]].concat());
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["units"], 6, "now mixing, one unit more, is cheaper");
+    let o = foon(&["search", "--goal", "lemonade", "-a", "min-cost"]);
+    assert_eq!(o.status.code(), Some(2), "min-cost needs --costs");
+}
+
 fn with_bad_file(name: &str, content: &str, flag: &str) -> (Output, String) {
     let d = tempfile::tempdir().unwrap();
     let p = d.path().join(name);

@@ -115,6 +115,12 @@ fn depth_with(p: &Problem, units: &[UnitId], goal: ObjId) -> u32 {
     round
 }
 
+struct NoOrder;
+
+impl foon::search::andor::CandidateOrder for NoOrder {
+    fn order(&self, _: &Problem, _: ObjId, _: &mut Vec<UnitId>) {}
+}
+
 proptest! {
     #![proptest_config(ProptestConfig { cases: 3000, ..ProptestConfig::default() })]
 
@@ -140,6 +146,16 @@ proptest! {
             prop_assert_eq!(opt.tree.units.len(), fewest);
             let prob = max.tree.probability(&p);
             prop_assert!((prob - likeliest).abs() <= 1e-9 * likeliest, "{} vs {}", prob, likeliest);
+            // The strict search, the fallback when backtracking runs out of
+            // budget, still finds a tree of least depth.
+            let strict = foon::search::andor::Search::new(&p, &reach, &NoOrder, true)
+                .solve(goal, shallowest)
+                .expect("no budget in strict mode")
+                .expect("a tree at the least depth");
+            let units: Vec<UnitId> = strict.chosen.values().copied().collect::<HashSet<_>>().into_iter().collect();
+            let strict_tree = TaskTree { goal, units };
+            prop_assert!(strict_tree.check(&p).is_executable());
+            prop_assert_eq!(strict.depth, shallowest);
             for alg in [Algorithm::Ids, Algorithm::GbfsSuccess, Algorithm::GbfsInputs] {
                 let Retrieval::Tree(found) = foon::search::retrieve(&p, &reach, goal, alg, Mode::Sound, None) else {
                     panic!("{alg}: the goal can be made");

@@ -611,6 +611,17 @@ mod tests {
     }
 
     #[test]
+    fn a_second_list_adds_ingredients_and_a_second_container_replaces() {
+        let text =
+            "O\tpot\nS\tcontains\t{a}\nS\tholds\t{b,a}\nS\tin\t[x]\nS\ton\t[y]\nM\tm\nO\tq\nS\tz\n";
+        let f = read(text).unwrap();
+        assert_eq!(
+            f.describe(f.inputs(crate::graph::UnitId(0))[0]),
+            "pot (contains {a, b}; in [y])"
+        );
+    }
+
+    #[test]
     fn bad_lines_are_located() {
         assert_eq!(
             err("//\nS\twhole\n"),

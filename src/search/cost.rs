@@ -41,10 +41,17 @@ pub struct MotionCosts {
     pub default: f64,
 }
 
+impl MotionCosts {
+    /// The user's cost of a unit.
+    pub fn of(&self, p: &Problem, u: UnitId) -> f64 {
+        let m = p.foon.motion_name(u);
+        self.per_motion.get(m).copied().unwrap_or(self.default)
+    }
+}
+
 impl UnitCost for MotionCosts {
     fn cost(&self, p: &Problem, u: UnitId) -> f64 {
-        let m = p.foon.motion_name(u);
-        self.per_motion.get(m).copied().unwrap_or(self.default) + TIE
+        self.of(p, u) + TIE
     }
 }
 

@@ -180,10 +180,16 @@ pub fn retrieve(
                 _ => &cost::UnitCount,
             };
             let o = optimal::solve(p, reach, goal, unit_cost).expect("reachable");
+            // The proven optimum in its own terms, without the tie-breaks.
+            let cost = match (algorithm, costs) {
+                (Algorithm::MaxSuccess, _) => -o.tree.probability(p).ln(),
+                (Algorithm::MinCost, Some(c)) => o.tree.units.iter().map(|&u| c.of(p, u)).sum(),
+                _ => o.tree.units.len() as f64,
+            };
             Found {
                 tree: o.tree,
                 depth: None,
-                cost: Some(o.cost),
+                cost: Some(cost),
             }
         }
     };
