@@ -29,11 +29,30 @@
 //! foon::emit::foon_text::write_units(&p.foon, &order, &mut text);
 //! assert!(text.starts_with("//\nO\tlemon\nS\twhole\n"));
 //!
-//! // The pancake cannot be made from this kitchen, and the check says why.
+//! // The pancake cannot be made from this kitchen. The paper's search still
+//! // returns a tree, and the check says why it cannot run ...
 //! let (goal, _) = foon::goal::resolve(p, &data.goals, "pancake")?;
 //! let found = foon::search::paper(p, goal, Algorithm::Ids);
 //! let Verdict::Blocked(why) = found.tree.check(p) else { unreachable!() };
 //! assert!(why.explain(p).contains("milk"));
+//!
+//! // ... while the sound searches answer "cannot be made", with the reason
+//! // and the fewest objects that would have to be added to the kitchen.
+//! use foon::search::{Mode, Retrieval, reachability::Reachability};
+//! let reach = Reachability::compute(p);
+//! let Retrieval::CannotMake(why) =
+//!     foon::search::retrieve(p, &reach, goal, Algorithm::Optimal, Mode::Sound, None)
+//! else { unreachable!() };
+//! assert_eq!(why.additions.as_ref().map(Vec::len), Some(1));
+//! println!("{}", why.report(p));
+//!
+//! // The smallest executable tree for the tomato salad, proven minimal.
+//! let (goal, _) = foon::goal::resolve(p, &data.goals, "tomato salad")?;
+//! let Retrieval::Tree(best) =
+//!     foon::search::retrieve(p, &reach, goal, Algorithm::Optimal, Mode::Sound, None)
+//! else { unreachable!() };
+//! assert_eq!(best.tree.units.len(), 5);
+//! assert!(best.tree.check(p).is_executable());
 //! # Ok::<(), foon::Error>(())
 //! ```
 //!
