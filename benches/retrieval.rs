@@ -45,9 +45,12 @@ fn benches(c: &mut Criterion) {
         .filter_map(|g| p.foon.find_spec(g))
         .collect();
     let paper = experiment::Settings::paper();
+    c.bench_function("reachability from the kitchen", |b| {
+        b.iter(|| black_box(Reachability::compute(p)))
+    });
+    let reach = Reachability::compute(p);
     c.bench_function("25 goals x 3 paper algorithms + checks", |b| {
         b.iter(|| {
-            let reach = Reachability::compute(p);
             for &g in &goals {
                 for &a in &Algorithm::PAPER {
                     black_box(experiment::run_one(p, &reach, g, a, &paper));
@@ -71,9 +74,9 @@ fn exact(c: &mut Criterion) {
         .filter_map(|g| p.foon.find_spec(g))
         .collect();
     let sound = experiment::Settings::default();
-    c.bench_function("25 goals: optimal + max-success (with reachability)", |b| {
+    let reach = Reachability::compute(p);
+    c.bench_function("25 goals: optimal + max-success", |b| {
         b.iter(|| {
-            let reach = Reachability::compute(p);
             for &g in &goals {
                 for a in [Algorithm::Optimal, Algorithm::MaxSuccess] {
                     black_box(experiment::run_one(p, &reach, g, a, &sound));
@@ -83,7 +86,6 @@ fn exact(c: &mut Criterion) {
     });
     c.bench_function("25 goals x 3 sound algorithms + checks", |b| {
         b.iter(|| {
-            let reach = Reachability::compute(p);
             for &g in &goals {
                 for &a in &Algorithm::PAPER {
                     black_box(experiment::run_one(p, &reach, g, a, &sound));
