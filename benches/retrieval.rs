@@ -1,11 +1,12 @@
-//! Loading the universal FOON and the paper's 25 goals × 3 algorithms with
-//! their executability checks. Reads the shared data from `FOON_DATA`
+//! Loading the universal FOON, reachability, and the 25 goals with the
+//! paper's algorithms, their sound versions and the exact searches, each
+//! with its executability check. Reads the shared data from `FOON_DATA`
 //! (default `../shared/foon`); without it, benchmarks the embedded example.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use foon::experiment;
+use foon::experiment::{self, Settings};
 use foon::search::reachability::Reachability;
-use foon::{Algorithm, DataPaths, Dataset, FoonBuilder};
+use foon::{Algorithm, DataPaths, Dataset, FoonBuilder, ObjId};
 use std::hint::black_box;
 use std::path::PathBuf;
 
@@ -39,61 +40,44 @@ fn benches(c: &mut Criterion) {
         });
     }
     let p = &data.problem;
-    let goals: Vec<_> = data
+    let goals: Vec<ObjId> = data
         .goals
         .iter()
         .filter_map(|g| p.foon.find_spec(g))
         .collect();
-    let paper = experiment::Settings::paper();
     c.bench_function("reachability from the kitchen", |b| {
         b.iter(|| black_box(Reachability::compute(p)))
     });
     let reach = Reachability::compute(p);
-    c.bench_function("25 goals x 3 paper algorithms + checks", |b| {
-        b.iter(|| {
-            for &g in &goals {
-                for &a in &Algorithm::PAPER {
-                    black_box(experiment::run_one(p, &reach, g, a, &paper));
+    let mut all = |name: &str, algorithms: &[Algorithm], settings: &Settings| {
+        c.bench_function(name, |b| {
+            b.iter(|| {
+                for &g in &goals {
+                    for &a in algorithms {
+                        black_box(experiment::run_one(p, &reach, g, a, settings));
+                    }
                 }
-            }
-        })
-    });
+            })
+        });
+    };
+    let paper = Settings::paper();
+    let sound = Settings::default();
+    all(
+        "25 goals x 3 paper algorithms + checks",
+        &Algorithm::PAPER,
+        &paper,
+    );
+    all(
+        "25 goals x 3 sound algorithms + checks",
+        &Algorithm::PAPER,
+        &sound,
+    );
+    all(
+        "25 goals: optimal + max-success + checks",
+        &[Algorithm::Optimal, Algorithm::MaxSuccess],
+        &sound,
+    );
 }
 
-fn exact(c: &mut Criterion) {
-    let Some(dir) = data_dir() else { return };
-    let data = Dataset::load(&DataPaths {
-        dir: Some(dir),
-        ..Default::default()
-    })
-    .unwrap();
-    let p = &data.problem;
-    let goals: Vec<_> = data
-        .goals
-        .iter()
-        .filter_map(|g| p.foon.find_spec(g))
-        .collect();
-    let sound = experiment::Settings::default();
-    let reach = Reachability::compute(p);
-    c.bench_function("25 goals: optimal + max-success", |b| {
-        b.iter(|| {
-            for &g in &goals {
-                for a in [Algorithm::Optimal, Algorithm::MaxSuccess] {
-                    black_box(experiment::run_one(p, &reach, g, a, &sound));
-                }
-            }
-        })
-    });
-    c.bench_function("25 goals x 3 sound algorithms + checks", |b| {
-        b.iter(|| {
-            for &g in &goals {
-                for &a in &Algorithm::PAPER {
-                    black_box(experiment::run_one(p, &reach, g, a, &sound));
-                }
-            }
-        })
-    });
-}
-
-criterion_group!(retrieval, benches, exact);
+criterion_group!(retrieval, benches);
 criterion_main!(retrieval);

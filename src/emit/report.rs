@@ -8,6 +8,7 @@
 
 use super::picture;
 use super::svg;
+use super::svg::esc;
 use crate::error::{Error, Result};
 use crate::experiment::{Outcome, Row};
 use crate::fsutil::write_atomic;
@@ -111,20 +112,6 @@ pub fn write(p: &Problem, rows: &[Row], paper: bool, heading: &str, dir: &Path) 
         &dir.join("index.html"),
         html(heading, &report_rows, paper).as_bytes(),
     )
-}
-
-fn esc(s: &str) -> String {
-    let mut out = String::with_capacity(s.len());
-    for c in s.chars() {
-        match c {
-            '&' => out.push_str("&amp;"),
-            '<' => out.push_str("&lt;"),
-            '>' => out.push_str("&gt;"),
-            '"' => out.push_str("&quot;"),
-            _ => out.push(c),
-        }
-    }
-    out
 }
 
 /// Goals and algorithms in the order the rows first name them.

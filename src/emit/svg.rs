@@ -105,7 +105,8 @@ fn motion_text(name: &str, success: f64) -> NodeText {
     }
 }
 
-fn esc(s: &str) -> String {
+/// Escapes text for XML (SVG, and the report's XHTML-compatible page).
+pub(crate) fn esc(s: &str) -> String {
     let mut out = String::with_capacity(s.len());
     for c in s.chars() {
         match c {

@@ -25,11 +25,22 @@ fn content_lines(text: &str) -> impl Iterator<Item = (usize, &str)> {
         .filter(|(_, l)| !l.trim().is_empty() && !l.starts_with('#'))
 }
 
-pub fn read_motions_str(text: &str, name: &str) -> Result<Motions> {
-    let mut rates = FxHashMap::default();
+/// `motion<TAB>number` lines, each number checked by `check` (which says
+/// what is wrong with it); `what` names the number in messages.
+fn read_motion_numbers(
+    text: &str,
+    name: &str,
+    what: &str,
+    check: impl Fn(&str) -> Result<f64, String>,
+) -> Result<FxHashMap<String, f64>> {
+    let mut numbers = FxHashMap::default();
     for (no, line) in content_lines(text) {
-        let Some((motion, rate)) = line.rsplit_once('\t') else {
-            return Err(Error::parse(name, no, "expected motion<TAB>success rate"));
+        let Some((motion, number)) = line.rsplit_once('\t') else {
+            return Err(Error::parse(
+                name,
+                no,
+                format!("expected motion<TAB>{what}"),
+            ));
         };
         let motion = normalize(motion);
         if motion.is_empty() {
@@ -39,55 +50,35 @@ pub fn read_motions_str(text: &str, name: &str) -> Result<Motions> {
                 "expected a motion name before the tab",
             ));
         }
-        let r: f64 = rate.trim().parse().map_err(|_| {
-            Error::parse(
-                name,
-                no,
-                format!("success rate `{}` is not a number in [0, 1]", rate.trim()),
-            )
-        })?;
-        if !(0.0..=1.0).contains(&r) {
-            return Err(Error::parse(
-                name,
-                no,
-                format!("success rate {r} is not in [0, 1]"),
-            ));
-        }
-        rates.insert(motion.into_owned(), r);
+        let n = check(number.trim()).map_err(|m| Error::parse(name, no, m))?;
+        numbers.insert(motion.into_owned(), n);
     }
+    Ok(numbers)
+}
+
+pub fn read_motions_str(text: &str, name: &str) -> Result<Motions> {
+    let rates = read_motion_numbers(text, name, "success rate", |s| {
+        let r: f64 = s
+            .parse()
+            .map_err(|_| format!("success rate `{s}` is not a number in [0, 1]"))?;
+        if (0.0..=1.0).contains(&r) {
+            Ok(r)
+        } else {
+            Err(format!("success rate {r} is not in [0, 1]"))
+        }
+    })?;
     Ok(Motions { rates })
 }
 
 /// Per-motion costs for `min-cost`: `motion<TAB>cost` per line, a cost a
 /// finite number of at least 0. Unlisted motions cost 1.
 pub fn read_costs_str(text: &str, name: &str) -> Result<crate::search::cost::MotionCosts> {
-    let mut per_motion = FxHashMap::default();
-    for (no, line) in content_lines(text) {
-        let Some((motion, cost)) = line.rsplit_once('\t') else {
-            return Err(Error::parse(name, no, "expected motion<TAB>cost"));
-        };
-        let motion = normalize(motion);
-        if motion.is_empty() {
-            return Err(Error::parse(
-                name,
-                no,
-                "expected a motion name before the tab",
-            ));
-        }
-        let c: f64 = cost
-            .trim()
-            .parse()
+    let per_motion = read_motion_numbers(text, name, "cost", |s| {
+        s.parse()
             .ok()
             .filter(|c: &f64| c.is_finite() && *c >= 0.0)
-            .ok_or_else(|| {
-                Error::parse(
-                    name,
-                    no,
-                    format!("cost `{}` is not a number of at least 0", cost.trim()),
-                )
-            })?;
-        per_motion.insert(motion.into_owned(), c);
-    }
+            .ok_or_else(|| format!("cost `{s}` is not a number of at least 0"))
+    })?;
     Ok(crate::search::cost::MotionCosts {
         per_motion,
         default: 1.0,

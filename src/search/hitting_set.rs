@@ -5,24 +5,6 @@
 /// Tolerance for comparing sums of costs.
 pub const EPS: f64 = 1e-9;
 
-/// A cost with a total order, for heaps.
-#[derive(Copy, Clone, Debug, PartialEq)]
-pub struct Ordered(pub f64);
-
-impl Eq for Ordered {}
-
-impl PartialOrd for Ordered {
-    fn partial_cmp(&self, other: &Self) -> Option<std::cmp::Ordering> {
-        Some(self.cmp(other))
-    }
-}
-
-impl Ord for Ordered {
-    fn cmp(&self, other: &Self) -> std::cmp::Ordering {
-        self.0.total_cmp(&other.0)
-    }
-}
-
 pub struct HittingSet<'a> {
     cost: &'a [f64],
     landmarks: &'a [Vec<u32>],

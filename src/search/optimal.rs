@@ -11,6 +11,7 @@ use super::cost::UnitCost;
 use super::hitting_set;
 use super::reachability::Reachability;
 use super::relaxed::{Closure, RelaxedTask};
+use super::score::Rate;
 use crate::graph::UnitId;
 use crate::object::ObjId;
 use crate::problem::Problem;
@@ -150,13 +151,13 @@ fn greedy_plan(task: &RelaxedTask) -> Vec<u32> {
                 sum: &[f64],
                 h: &mut [f64],
                 achiever: &mut [u32],
-                heap: &mut BinaryHeap<(Reverse<hitting_set::Ordered>, u32)>| {
+                heap: &mut BinaryHeap<(Reverse<Rate>, u32)>| {
         let c = task.cost[a as usize] + sum[a as usize];
         for &f in task.add.row(a as usize) {
             if c < h[f as usize] {
                 h[f as usize] = c;
                 achiever[f as usize] = a;
-                heap.push((Reverse(hitting_set::Ordered(c)), f));
+                heap.push((Reverse(Rate(c)), f));
             }
         }
     };

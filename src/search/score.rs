@@ -45,7 +45,7 @@ impl CandidateScore for FewestInputs {
     }
 }
 
-/// A success rate with a total order (rates are checked to be in [0, 1]).
+/// A success rate, or any cost, with a total order (for sorting and heaps).
 #[derive(Copy, Clone, Debug, PartialEq)]
 pub struct Rate(pub f64);
 
