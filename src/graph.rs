@@ -56,12 +56,21 @@ pub struct Foon {
     sources: Vec<String>,
     object_index: FxHashMap<ObjectKey, ObjId>,
     producers: Csr<UnitId>,
+    /// Per unit, the outputs it makes: those it is a candidate for.
+    made: Csr<ObjId>,
     units_read: usize,
     duplicates: Vec<(Origin, UnitId)>,
     level: Level,
 }
 
 impl Foon {
+    /// The outputs a unit makes (each once): every output but the tools it
+    /// hands back. This one rule decides candidates, reachability, the
+    /// exact searches and the executability check alike.
+    pub fn made(&self, id: UnitId) -> &[ObjId] {
+        self.made.row(id.index())
+    }
+
     /// The level of detail the graph was built at.
     pub fn level(&self) -> Level {
         self.level
@@ -275,10 +284,12 @@ impl FoonBuilder {
 
     pub fn finish(self) -> Foon {
         let mut pairs = Vec::new();
+        let mut made_rows: Vec<Vec<ObjId>> = Vec::with_capacity(self.units.len());
         for (u, unit) in self.units.iter().enumerate() {
             let s = (unit.io_start + unit.n_in) as usize;
             let outs = &self.io[s..s + unit.n_out as usize];
             let ins = &self.io[unit.io_start as usize..s];
+            let mut made_here = Vec::with_capacity(outs.len());
             for (k, &o) in outs.iter().enumerate() {
                 // The paper's rule: a bare output is a tool handed back. Below
                 // level 3 every object may be bare, so there an output counts
@@ -290,9 +301,12 @@ impl FoonBuilder {
                 };
                 if made && !outs[..k].contains(&o) {
                     pairs.push((o.0, UnitId(u as u32)));
+                    made_here.push(o);
                 }
             }
+            made_rows.push(made_here);
         }
+        let made = Csr::from_rows(made_rows);
         let producers = Csr::from_pairs(self.objects.len(), &pairs);
         Foon {
             names: self.names,
@@ -303,6 +317,7 @@ impl FoonBuilder {
             sources: self.sources,
             object_index: self.object_index,
             producers,
+            made,
             units_read: self.units_read,
             duplicates: self.duplicates,
             level: self.level,

@@ -74,7 +74,7 @@ impl TaskTree {
         let units: Vec<UnitId> = self.units.iter().rev().copied().collect();
         let mut made_by: FxHashMap<ObjId, Vec<usize>> = FxHashMap::default();
         for (i, &u) in units.iter().enumerate() {
-            for &o in p.foon.outputs(u) {
+            for &o in p.foon.made(u) {
                 made_by.entry(o).or_default().push(i);
             }
         }
@@ -96,7 +96,7 @@ impl TaskTree {
         while let Some(Reverse(i)) = ready.pop() {
             done[i] = true;
             order.push(units[i]);
-            for &o in p.foon.outputs(units[i]) {
+            for &o in p.foon.made(units[i]) {
                 if p.in_kitchen(o) || !have.insert(o) {
                     continue;
                 }

@@ -87,6 +87,12 @@ pub fn read_foon_with<R: Read>(
     for_each_line(reader, name, |line, no| {
         last = no;
         let line = line.map(|l| l.strip_suffix('\r').unwrap_or(l));
+        // A byte-order mark is an editor's, not the FOON's.
+        let line = if no == 1 {
+            line.map(|l| l.strip_prefix('\u{feff}').unwrap_or(l))
+        } else {
+            line
+        };
         let separator = line.as_ref().is_ok_and(|l| l.starts_with("//"));
         if skipping {
             skipping = !separator;
@@ -107,6 +113,14 @@ pub fn read_foon_with<R: Read>(
         st.recover(e, on_bad)?;
     }
     Ok(st.summary)
+}
+
+fn too_long(name: &str, line: usize) -> Error {
+    Error::parse(
+        name,
+        line,
+        format!("line longer than {MAX_LINE} bytes: is this a FOON text file?"),
+    )
 }
 
 /// A line that is not UTF-8 text.
@@ -151,6 +165,9 @@ fn for_each_line<R: Read>(
                         Some(i) => (&rest[..i], &rest[i + 1..]),
                         None => (rest, ""),
                     };
+                    if line.len() > MAX_LINE {
+                        return Err(too_long(name, no));
+                    }
                     f(Ok(line), no)?;
                     rest = tail;
                 }
@@ -172,14 +189,10 @@ fn for_each_line<R: Read>(
         }
         buf.copy_within(complete..end, 0);
         end -= complete;
+        if end > MAX_LINE {
+            return Err(too_long(name, no + 1));
+        }
         if end == buf.len() {
-            if buf.len() > MAX_LINE {
-                return Err(Error::parse(
-                    name,
-                    no + 1,
-                    format!("line longer than {MAX_LINE} bytes: is this a FOON text file?"),
-                ));
-            }
             buf.resize(buf.len() * 2, 0);
         }
     }
@@ -682,6 +695,21 @@ mod tests {
             let o = crate::object::ObjId(o);
             assert_eq!(slow.describe(o), fast.describe(o));
         }
+    }
+
+    #[test]
+    fn a_byte_order_mark_is_ignored() {
+        let f = read("\u{feff}O\tonion\nS\twhole\nM\tchop\nO\tonion\nS\tchopped\n").unwrap();
+        assert_eq!(f.units().len(), 1);
+    }
+
+    #[test]
+    fn a_line_just_over_the_limit_is_refused() {
+        let text = format!("O\ta\nM\tm\nO\t{}\n", "x".repeat(MAX_LINE + MAX_LINE / 2));
+        let e = read(&text).unwrap_err().to_string();
+        assert!(e.starts_with("t.txt:3: line longer than"), "{e}");
+        let fine = format!("O\ta\nM\tm\nO\t{}\n", "x".repeat(MAX_LINE - 10));
+        assert!(read(&fine).is_ok());
     }
 
     #[test]

@@ -70,14 +70,18 @@ pub fn read_motions_str(text: &str, name: &str) -> Result<Motions> {
     Ok(Motions { rates })
 }
 
+/// The largest cost a unit may have: sums over a million units stay exact
+/// enough to compare.
+pub const MAX_COST: f64 = 1e9;
+
 /// Per-motion costs for `min-cost`: `motion<TAB>cost` per line, a cost a
-/// finite number of at least 0. Unlisted motions cost 1.
+/// number from 0 to [`MAX_COST`]. Unlisted motions cost 1.
 pub fn read_costs_str(text: &str, name: &str) -> Result<crate::search::cost::MotionCosts> {
     let per_motion = read_motion_numbers(text, name, "cost", |s| {
         s.parse()
             .ok()
-            .filter(|c: &f64| c.is_finite() && *c >= 0.0)
-            .ok_or_else(|| format!("cost `{s}` is not a number of at least 0"))
+            .filter(|c: &f64| (0.0..=MAX_COST).contains(c))
+            .ok_or_else(|| format!("cost `{s}` is not a number from 0 to {MAX_COST:e}"))
     })?;
     Ok(crate::search::cost::MotionCosts {
         per_motion,
@@ -131,11 +135,12 @@ mod tests {
         let e = |t: &str| read_costs_str(t, "c.txt").unwrap_err().to_string();
         assert_eq!(
             e("chop\t-1\n"),
-            "c.txt:1: cost `-1` is not a number of at least 0"
+            "c.txt:1: cost `-1` is not a number from 0 to 1e9"
         );
+        assert!(e("chop\t1e308\n").starts_with("c.txt:1: cost `1e308` is not"));
         assert_eq!(
             e("chop\t1\nmix\tinf\n"),
-            "c.txt:2: cost `inf` is not a number of at least 0"
+            "c.txt:2: cost `inf` is not a number from 0 to 1e9"
         );
         assert_eq!(e("chop 1\n"), "c.txt:1: expected motion<TAB>cost");
     }

@@ -12,7 +12,7 @@ use super::reachability::{Reachability, UNREACHABLE};
 use crate::graph::UnitId;
 use crate::object::ObjId;
 use crate::problem::Problem;
-use rustc_hash::FxHashMap;
+use rustc_hash::{FxHashMap, FxHashSet};
 
 /// Candidate units of an object in the order a strategy wants them tried.
 pub trait CandidateOrder {
@@ -59,8 +59,10 @@ pub struct Search<'a, O: CandidateOrder> {
     /// object: slower to find nothing better, but never needs to backtrack.
     strict: bool,
     chosen: FxHashMap<ObjId, (UnitId, u32)>,
-    trail: Vec<ObjId>,
-    on_path: FxHashMap<ObjId, ()>,
+    /// Each choice made, with the choice it replaced (an object solved
+    /// again at a shallower depth), so that undoing restores it.
+    trail: Vec<(ObjId, Option<(UnitId, u32)>)>,
+    on_path: FxHashSet<ObjId>,
     work: u64,
 }
 
@@ -73,7 +75,7 @@ impl<'a, O: CandidateOrder> Search<'a, O> {
             strict,
             chosen: FxHashMap::default(),
             trail: Vec::new(),
-            on_path: FxHashMap::default(),
+            on_path: FxHashSet::default(),
             work: 0,
         }
     }
@@ -137,7 +139,7 @@ impl<'a, O: CandidateOrder> Search<'a, O> {
             });
         }
         self.order.order(self.p, obj, &mut candidates);
-        self.on_path.insert(obj, ());
+        self.on_path.insert(obj);
         Frame::Or {
             obj,
             left,
@@ -179,13 +181,16 @@ impl<'a, O: CandidateOrder> Search<'a, O> {
                         answer = Some(true);
                         continue;
                     }
+                    // Whatever the last candidate's branch chose is gone
+                    // before the next candidate is judged.
+                    self.undo_to(mark);
                     // Try the next candidate that is not excluded outright.
                     let mut pick = None;
                     while *next < candidates.len() {
                         let u = candidates[*next];
                         *next += 1;
                         let inputs = self.p.required(u);
-                        let cyclic = inputs.iter().any(|i| self.on_path.contains_key(i));
+                        let cyclic = inputs.iter().any(|i| self.on_path.contains(i));
                         let too_deep = inputs
                             .iter()
                             .any(|&i| !self.settled(i, left - 1) && !self.feasible(i, left - 1));
@@ -194,7 +199,6 @@ impl<'a, O: CandidateOrder> Search<'a, O> {
                             break;
                         }
                     }
-                    self.undo_to(mark);
                     match pick {
                         Some(unit) => stack.push(Frame::And {
                             obj,
@@ -231,8 +235,8 @@ impl<'a, O: CandidateOrder> Search<'a, O> {
                             .map(|&i| self.depth_of(i).expect("settled"))
                             .max()
                             .unwrap_or(0);
-                        self.chosen.insert(obj, (unit, depth));
-                        self.trail.push(obj);
+                        let before = self.chosen.insert(obj, (unit, depth));
+                        self.trail.push((obj, before));
                         stack.pop();
                         answer = Some(true);
                         continue;
@@ -255,8 +259,11 @@ impl<'a, O: CandidateOrder> Search<'a, O> {
 
     fn undo_to(&mut self, mark: usize) {
         while self.trail.len() > mark {
-            let o = self.trail.pop().expect("non-empty");
-            self.chosen.remove(&o);
+            let (o, before) = self.trail.pop().expect("non-empty");
+            match before {
+                Some(c) => self.chosen.insert(o, c),
+                None => self.chosen.remove(&o),
+            };
         }
     }
 }

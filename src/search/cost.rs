@@ -8,9 +8,10 @@ pub trait UnitCost {
     fn cost(&self, p: &Problem, u: UnitId) -> f64;
 }
 
-/// Tie-break weight: small enough that the tie-breaks of even a few hundred
-/// units add up to less than one unit, so counts stay exactly minimal.
-const TIE: f64 = 1e-6;
+/// Tie-break weight for counting units: small enough that the tie-breaks of
+/// even a hundred thousand units add up to less than one unit, so counts
+/// stay exactly minimal.
+const TIE: f64 = 1e-7;
 
 /// Minimise the number of distinct units; among trees of equal size, prefer
 /// the more reliable one.
@@ -18,18 +19,19 @@ pub struct UnitCount;
 
 impl UnitCost for UnitCount {
     fn cost(&self, p: &Problem, u: UnitId) -> f64 {
+        // -ln(rate) is at most about 27.6 (rate 1e-12).
         1.0 + TIE * neg_log(p.success(u)) / 30.0
     }
 }
 
 /// Maximise the product of the motions' success rates, i.e. minimise the sum
-/// of their negative logarithms; among equally reliable trees, prefer fewer
-/// units.
+/// of their negative logarithms. No tie-break: it could outweigh a real
+/// difference in probability.
 pub struct NegLogSuccess;
 
 impl UnitCost for NegLogSuccess {
     fn cost(&self, p: &Problem, u: UnitId) -> f64 {
-        neg_log(p.success(u)) + TIE
+        neg_log(p.success(u))
     }
 }
 
@@ -49,9 +51,10 @@ impl MotionCosts {
     }
 }
 
+/// The user's costs exactly: any tie-break could outweigh small costs.
 impl UnitCost for MotionCosts {
     fn cost(&self, p: &Problem, u: UnitId) -> f64 {
-        self.of(p, u) + TIE
+        self.of(p, u)
     }
 }
 

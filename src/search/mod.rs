@@ -182,7 +182,8 @@ pub fn retrieve(
             let o = optimal::solve(p, reach, goal, unit_cost).expect("reachable");
             // The proven optimum in its own terms, without the tie-breaks.
             let cost = match (algorithm, costs) {
-                (Algorithm::MaxSuccess, _) => -o.tree.probability(p).ln(),
+                // `0.0 -` so that a certain tree reports 0, not -0.
+                (Algorithm::MaxSuccess, _) => 0.0 - o.tree.probability(p).ln(),
                 (Algorithm::MinCost, Some(c)) => o.tree.units.iter().map(|&u| c.of(p, u)).sum(),
                 _ => o.tree.units.len() as f64,
             };

@@ -76,8 +76,11 @@ pub fn minimal_plan(task: &RelaxedTask) -> (Vec<u32>, f64, usize) {
     let cost_of = |plan: &[u32]| plan.iter().map(|&a| task.cost[a as usize]).sum::<f64>();
     let mut best = greedy_plan(task);
     let mut best_cost = cost_of(&best);
-    let mut landmarks: Vec<Vec<u32>> = Vec::new();
-    let mut hitting: Vec<u32> = Vec::new();
+    // Units that are the only way to make something the goal needs are
+    // landmarks on their own: found up front, a long chain costs one round
+    // instead of one round per unit.
+    let mut landmarks: Vec<Vec<u32>> = forced(task).into_iter().map(|a| vec![a]).collect();
+    let mut hitting: Vec<u32> = landmarks.iter().map(|l| l[0]).collect();
     let mut lower = 0.0;
     // Candidate actions for growing a set: the dearest first, so that the
     // landmarks found are made of cheap actions where possible.
@@ -128,6 +131,37 @@ pub fn minimal_plan(task: &RelaxedTask) -> (Vec<u32>, f64, usize) {
         landmarks.push(landmark);
         hitting.push(cheapest);
     }
+}
+
+/// Actions every plan contains: the only achiever of the goal, and, from
+/// each such action, the only achievers of its preconditions.
+fn forced(task: &RelaxedTask) -> Vec<u32> {
+    let mut achievers = vec![Vec::new(); task.n_facts()];
+    for a in 0..task.n_actions() {
+        for &f in task.add.row(a) {
+            achievers[f as usize].push(a as u32);
+        }
+    }
+    let mut forced = Vec::new();
+    let mut taken = vec![false; task.n_actions()];
+    let mut seen = vec![false; task.n_facts()];
+    let mut stack = vec![task.goal];
+    seen[task.goal as usize] = true;
+    while let Some(f) = stack.pop() {
+        let [a] = achievers[f as usize][..] else {
+            continue;
+        };
+        if std::mem::replace(&mut taken[a as usize], true) {
+            continue;
+        }
+        forced.push(a);
+        for &g in task.pre.row(a as usize) {
+            if !std::mem::replace(&mut seen[g as usize], true) {
+                stack.push(g);
+            }
+        }
+    }
+    forced
 }
 
 /// A good plan to start from: every fact gets the achiever of least

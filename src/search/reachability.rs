@@ -48,8 +48,8 @@ impl Reachability {
             level += 1;
             for &u in &ready {
                 unit_level[u.index()] = level;
-                for &o in f.outputs(u) {
-                    if object_level[o.index()] == UNREACHABLE && !f.object(o).is_bare() {
+                for &o in f.made(u) {
+                    if object_level[o.index()] == UNREACHABLE {
                         object_level[o.index()] = level;
                         frontier.push(o);
                     }

@@ -69,16 +69,11 @@ impl RelaxedTask {
                 .collect::<Vec<u32>>()
         }));
         let add = Csr::from_rows(units.iter().map(|&u| {
-            let mut v: Vec<u32> = p
-                .foon
-                .outputs(u)
+            p.foon
+                .made(u)
                 .iter()
-                .filter(|o| !p.foon.object(**o).is_bare())
                 .filter_map(|o| fact_of.get(o).copied())
-                .collect();
-            v.sort_unstable();
-            v.dedup();
-            v
+                .collect::<Vec<u32>>()
         }));
         let mut pairs = Vec::new();
         for a in 0..units.len() {
@@ -204,15 +199,16 @@ impl<'a> Closure<'a> {
                 }
                 self.reached[f as usize] = true;
                 self.log.push(Undo::Reached(f));
-                if stop_at_goal && f == t.goal {
-                    self.queue.clear();
-                    return;
-                }
+                // Counters first, so that undoing `Reached` is exact.
                 for &b in t.consumers.row(f as usize) {
                     self.unmet[b as usize] -= 1;
                     if self.unmet[b as usize] == 0 && self.allowed[b as usize] {
                         self.queue.push(b);
                     }
+                }
+                if stop_at_goal && f == t.goal {
+                    self.queue.clear();
+                    return;
                 }
             }
         }
