@@ -59,19 +59,6 @@ impl Row {
         }
     }
 
-    /// Why there is no executable tree, in one line.
-    pub fn why(&self, p: &Problem) -> Option<String> {
-        match &self.outcome {
-            Outcome::NotInFoon(msg) => Some(msg.lines().next().unwrap_or_default().to_string()),
-            Outcome::Tree {
-                verdict: Verdict::Blocked(b),
-                ..
-            } => Some(b.explain(p)),
-            Outcome::Tree { .. } => None,
-            Outcome::CannotMake { why, .. } => Some(why.summary(p)),
-        }
-    }
-
     /// Success probability of the tree: the product of its motions' rates.
     pub fn probability(&self, p: &Problem) -> Option<f64> {
         match &self.outcome {

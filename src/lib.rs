@@ -34,7 +34,7 @@
 //! let (goal, _) = foon::goal::resolve(p, &data.goals, "pancake")?;
 //! let found = foon::search::paper(p, goal, Algorithm::Ids);
 //! let Verdict::Blocked(why) = found.tree.check(p) else { unreachable!() };
-//! assert!(why.explain(p).contains("milk"));
+//! assert!(foon::emit::explain::blocked(p, &why).contains("milk"));
 //!
 //! // ... while the sound searches answer "cannot be made", with the reason
 //! // and the fewest objects that would have to be added to the kitchen.
@@ -44,7 +44,7 @@
 //!     foon::search::retrieve(p, &reach, goal, Algorithm::Optimal, Mode::Sound, None)
 //! else { unreachable!() };
 //! assert_eq!(why.additions.as_ref().map(Vec::len), Some(1));
-//! println!("{}", why.report(p));
+//! println!("{}", foon::emit::explain::report(p, &why));
 //!
 //! // The smallest executable tree for the tomato salad, proven minimal.
 //! let (goal, _) = foon::goal::resolve(p, &data.goals, "tomato salad")?;

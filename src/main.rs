@@ -387,7 +387,7 @@ fn search(a: SearchArgs) -> Result<ExitCode, Error> {
     let (found, verdict) = match &row.outcome {
         Outcome::Tree { found, verdict, .. } => (found, verdict),
         Outcome::CannotMake { why, .. } => {
-            let report = why.report(p);
+            let report = emit::explain::report(p, why);
             match a.format {
                 Format::Text | Format::Foon => print!("{}", emit::text::commented(&report)),
                 _ => eprint!("{report}"),

@@ -148,28 +148,3 @@ impl TaskTree {
         })
     }
 }
-
-impl Blocked {
-    /// One sentence for people: which unit, which input, and why.
-    pub fn explain(&self, p: &Problem) -> String {
-        let f = &p.foon;
-        let missing = f.describe(self.missing);
-        let Some(u) = self.unit else {
-            return format!(
-                "the goal {missing} is not in the kitchen and no unit of the tree makes it"
-            );
-        };
-        let unit = format!("unit {} ({}, {})", u.0, f.motion_name(u), f.locate(u));
-        match self.cause {
-            BlockCause::NotAvailable => format!(
-                "{unit} needs {missing}, which is not in the kitchen and made by no unit of the tree"
-            ),
-            BlockCause::OwnOutput => {
-                format!("{unit} needs {missing}, which only that same unit makes")
-            }
-            BlockCause::Cycle => format!(
-                "{unit} needs {missing}, which only units that cannot run before it make (a cycle)"
-            ),
-        }
-    }
-}

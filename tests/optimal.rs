@@ -152,8 +152,7 @@ proptest! {
                 .solve(goal, shallowest)
                 .expect("no budget in strict mode")
                 .expect("a tree at the least depth");
-            let units: Vec<UnitId> = strict.chosen.values().copied().collect::<HashSet<_>>().into_iter().collect();
-            let strict_tree = TaskTree { goal, units };
+            let strict_tree = TaskTree { goal, units: strict.units };
             prop_assert!(strict_tree.check(&p).is_executable());
             prop_assert_eq!(strict.depth, shallowest);
             for alg in [Algorithm::Ids, Algorithm::GbfsSuccess, Algorithm::GbfsInputs] {
@@ -261,7 +260,7 @@ fn in_sound_mode_every_tree_runs_and_the_optimum_is_never_beaten() {
                     panic!("{} / {}: cannot be made", g.label, r.algorithm)
                 };
                 assert!(!why.blockers.is_empty());
-                let report = why.report(p);
+                let report = foon::emit::explain::report(p, why);
                 for &b in &why.blockers {
                     assert!(report.contains(&p.foon.describe(b)), "{report}");
                 }
@@ -274,7 +273,7 @@ fn in_sound_mode_every_tree_runs_and_the_optimum_is_never_beaten() {
                 "{} / {}: {:?}",
                 g.label,
                 r.algorithm,
-                r.why(p)
+                foon::emit::explain::why(p, r)
             );
         }
         let fewest = get(Algorithm::Optimal).units().unwrap();

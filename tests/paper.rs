@@ -73,11 +73,75 @@ fn whipped_cream_and_fried_rice_are_not_executable_and_say_why() {
                 panic!("{goal} / {} should not be executable", r.algorithm);
             };
             assert!(!reachable, "{goal} cannot be made from this kitchen");
-            let why = b.explain(p);
+            let why = foon::emit::explain::blocked(p, b);
             let unit = b.unit.expect("a unit blocks");
             assert!(why.contains(&format!("unit {}", unit.0)), "{why}");
             assert!(why.contains(&p.foon.describe(b.missing)), "{why}");
             assert!(why.contains("FOON.txt:"), "names the line: {why}");
         }
     }
+}
+
+/// The tie rules tried for heuristic 1 (README): none gives the paper's
+/// column, and each gives the figures the README quotes.
+#[test]
+fn no_simple_tie_rule_reproduces_heuristic_1() {
+    use foon::search::score::{CandidateScore, Rate};
+    use std::cmp::Reverse;
+    let Some(dir) = common::shared_data() else {
+        return;
+    };
+    let d = common::shared_dataset().unwrap();
+    let p = &d.problem;
+    let goals: Vec<foon::ObjId> = paper_goals(&dir)
+        .iter()
+        .map(|g| p.foon.find_spec(g).unwrap())
+        .collect();
+    let inputs = |u: foon::UnitId| foon::search::score::FewestInputs.key(p, u);
+    struct Rule<F>(F);
+    impl<K: Ord, F: Fn(foon::UnitId) -> K> CandidateScore for Rule<F> {
+        type Key = K;
+        fn key(&self, _: &foon::Problem, u: foon::UnitId) -> K {
+            (self.0)(u)
+        }
+    }
+    fn column<S: CandidateScore>(p: &foon::Problem, goals: &[foon::ObjId], s: &S) -> Vec<usize> {
+        goals
+            .iter()
+            .map(|&g| foon::search::greedy::retrieve(p, g, s).units.len())
+            .collect()
+    }
+    let rate = |u: foon::UnitId| Reverse(Rate(p.success(u)));
+    let columns = [
+        (
+            "ties to the earlier unit",
+            column(p, &goals, &Rule(|u| (rate(u), u))),
+        ),
+        (
+            "ties to the later unit",
+            column(p, &goals, &Rule(|u| (rate(u), Reverse(u)))),
+        ),
+        (
+            "ties to fewer inputs",
+            column(p, &goals, &Rule(|u| (rate(u), inputs(u), u))),
+        ),
+        (
+            "ties to more inputs",
+            column(p, &goals, &Rule(|u| (rate(u), Reverse(inputs(u)), u))),
+        ),
+        (
+            "lowest rate",
+            column(p, &goals, &Rule(|u| (Rate(p.success(u)), u))),
+        ),
+    ];
+    let paper: Vec<usize> = paper_goals(&dir)
+        .iter()
+        .map(|g| foon::paper::units(&g.label, Algorithm::GbfsSuccess).unwrap() as usize)
+        .collect();
+    for (name, col) in &columns {
+        eprintln!("{name}: {col:?}");
+        assert_ne!(col, &paper, "{name} reproduces the paper");
+    }
+    assert_eq!(columns[0].1, [10, 35, 7, 3, 1, 39, 45]);
+    assert_eq!(columns[1].1, [15, 32, 7, 3, 1, 41, 19]);
 }

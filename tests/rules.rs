@@ -178,9 +178,9 @@ fn a_unit_that_needs_its_own_output_is_named() {
         (Some(UnitId(0)), goal, BlockCause::OwnOutput)
     );
     assert!(
-        b.explain(&p).contains("only that same unit makes"),
+        foon::emit::explain::blocked(&p, &b).contains("only that same unit makes"),
         "{}",
-        b.explain(&p)
+        foon::emit::explain::blocked(&p, &b)
     );
 }
 

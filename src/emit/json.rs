@@ -34,6 +34,10 @@ pub struct RowJson {
     pub cost: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub paper_units: Option<u32>,
+    /// Present (true) when backtracking ran out of budget and the strict
+    /// search answered.
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub strict: bool,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub cannot_make: Option<CannotMakeJson>,
     pub time_ms: f64,
@@ -64,10 +68,30 @@ pub struct StepJson {
 pub struct CannotMakeJson {
     /// The derivation, one sentence per line; the last is the conclusion.
     pub derivation: Vec<String>,
+    /// The same, for programs: per object that cannot be made, the units
+    /// that make it and the input each lacks.
+    pub causes: Vec<CauseJson>,
     /// Objects on which every route fails.
     pub blocking: Vec<ObjectSpec>,
     /// The fewest objects to add to the kitchen, where found.
     pub additions: Option<Vec<ObjectSpec>>,
+}
+
+#[derive(Serialize, Debug)]
+pub struct CauseJson {
+    pub object: ObjectSpec,
+    pub units: Vec<LackJson>,
+}
+
+#[derive(Serialize, Debug)]
+pub struct LackJson {
+    pub unit: u32,
+    pub motion: String,
+    pub at: String,
+    pub lacks: ObjectSpec,
+    /// `"itself"`, `"cycle"`, `"hidden"`, or the 1-based number of the
+    /// cause that explains it.
+    pub cite: serde_json::Value,
 }
 
 pub fn unit(p: &Problem, u: UnitId) -> UnitJson {
@@ -99,8 +123,33 @@ pub fn steps(p: &Problem, order: &[UnitId]) -> Vec<StepJson> {
 fn cannot_make(p: &Problem, c: &CannotMake) -> CannotMakeJson {
     let f = &p.foon;
     let specs = |v: &[ObjId]| v.iter().map(|&o| f.object(o).to_spec(&f.names)).collect();
+    use crate::search::explain::Cite;
+    let causes = c
+        .causes
+        .iter()
+        .map(|cause| CauseJson {
+            object: f.object(cause.object).to_spec(&f.names),
+            units: cause
+                .units
+                .iter()
+                .map(|l| LackJson {
+                    unit: l.unit.0,
+                    motion: f.motion_name(l.unit).to_string(),
+                    at: f.locate(l.unit),
+                    lacks: f.object(l.input).to_spec(&f.names),
+                    cite: match l.cite {
+                        Cite::Itself => "itself".into(),
+                        Cite::Cycle => "cycle".into(),
+                        Cite::Hidden => "hidden".into(),
+                        Cite::Cause(i) => (i + 1).into(),
+                    },
+                })
+                .collect(),
+        })
+        .collect();
     CannotMakeJson {
-        derivation: c.lines.clone(),
+        derivation: super::explain::derivation(p, c),
+        causes,
         blocking: specs(&c.blockers),
         additions: c.additions.as_deref().map(specs),
     }
@@ -122,7 +171,7 @@ pub fn row(p: &Problem, r: &Row, mode: Mode, paper: bool, with_tree: bool) -> Ro
         units: r.units(),
         executable: r.executable(),
         reachable: r.reachable(),
-        why: r.why(p),
+        why: super::explain::why(p, r),
         depth: None,
         probability: r.probability(p),
         cost: None,
@@ -131,6 +180,7 @@ pub fn row(p: &Problem, r: &Row, mode: Mode, paper: bool, with_tree: bool) -> Ro
         } else {
             None
         },
+        strict: false,
         cannot_make: None,
         time_ms: r.seconds * 1e3,
         tree: None,
@@ -142,6 +192,7 @@ pub fn row(p: &Problem, r: &Row, mode: Mode, paper: bool, with_tree: bool) -> Ro
         Outcome::Tree { found, verdict, .. } => {
             j.depth = found.depth;
             j.cost = found.cost;
+            j.strict = found.strict;
             if with_tree {
                 let order = super::display_order(&found.tree, verdict);
                 j.tree = Some(order.iter().map(|&u| unit(p, u)).collect());

@@ -4,6 +4,7 @@
 
 pub mod authoring;
 pub mod dot;
+pub mod explain;
 pub mod foon_json;
 pub mod foon_text;
 pub mod json;

@@ -287,7 +287,8 @@ pub fn of_tree(
     ));
     pic.title.push(format!("goal: {}", p.foon.describe(goal)));
     if let crate::tree::Verdict::Blocked(b) = verdict {
-        pic.title.push(format!("why: {}", b.explain(p)));
+        pic.title
+            .push(format!("why: {}", super::explain::blocked(p, b)));
     }
     pic
 }

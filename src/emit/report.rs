@@ -41,7 +41,7 @@ pub struct ReportRow {
 
 impl ReportRow {
     pub fn new(p: &Problem, r: &Row, paper: bool, picture: Option<String>) -> ReportRow {
-        let why = r.why(p);
+        let why = super::explain::why(p, r);
         ReportRow {
             goal: r.goal.label.clone(),
             algorithm: r.algorithm.name().to_string(),

@@ -66,7 +66,9 @@ pub fn experiment_styled(
     let mut notes = String::new();
     let mut told: Vec<&str> = Vec::new();
     for r in rows {
-        let Some(why) = r.why(p) else { continue };
+        let Some(why) = super::explain::why(p, r) else {
+            continue;
+        };
         // That a goal cannot be made, or is not in the FOON, holds for every
         // algorithm: say it once.
         let per_goal = !matches!(r.outcome, Outcome::Tree { .. });

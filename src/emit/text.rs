@@ -48,7 +48,7 @@ pub fn search_result(
             }
         }
         Verdict::Blocked(b) => {
-            let _ = writeln!(out, "# executable: no: {}", b.explain(p));
+            let _ = writeln!(out, "# executable: no: {}", super::explain::blocked(p, b));
         }
     }
     super::foon_text::write_units(f, order, &mut out);

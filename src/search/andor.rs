@@ -22,11 +22,30 @@ pub trait CandidateOrder {
 /// How much work one search may do before it gives up backtracking.
 pub const BUDGET: u64 = 200_000;
 
-/// A solution: the unit chosen for each object that needed one, and the
-/// depth of each object's subtree.
+/// A solution: its units, from the goal down (breadth first, the order a
+/// search picks them in), and the depth of the goal's tree.
 pub struct Solution {
-    pub chosen: FxHashMap<ObjId, UnitId>,
+    pub units: Vec<UnitId>,
     pub depth: u32,
+}
+
+/// Solves `goal` within `bound` by backtracking and, should that run out of
+/// budget, by the strict search, which succeeds wherever a tree within the
+/// bound exists. The flag says whether the strict search answered.
+pub fn solve_or_strict<O: CandidateOrder>(
+    p: &Problem,
+    reach: &Reachability,
+    order: &O,
+    goal: ObjId,
+    bound: u32,
+) -> Option<(Solution, bool)> {
+    match Search::new(p, reach, order, false).solve(goal, bound) {
+        Ok(found) => found.map(|s| (s, false)),
+        Err(OutOfBudget) => Search::new(p, reach, order, true)
+            .solve(goal, bound)
+            .expect("the strict search has no budget")
+            .map(|s| (s, true)),
+    }
 }
 
 /// The search did more work than [`BUDGET`] allows.
@@ -56,7 +75,8 @@ pub struct Search<'a, O: CandidateOrder> {
     reach: &'a Reachability,
     order: &'a O,
     /// Only candidates whose inputs are all of a lower level than the
-    /// object: slower to find nothing better, but never needs to backtrack.
+    /// object: along any path levels fall, so no choice can fail and the
+    /// search never backtracks (the fallback when the budget runs out).
     strict: bool,
     chosen: FxHashMap<ObjId, (UnitId, u32)>,
     /// Each choice made, with the choice it replaced (an object solved
@@ -90,18 +110,19 @@ impl<'a, O: CandidateOrder> Search<'a, O> {
         let depth = self.depth_of(goal).expect("solved");
         // Keep only what the goal uses: failed branches were undone, but an
         // object solved and then not needed may remain.
-        let mut chosen = FxHashMap::default();
-        let mut stack = vec![goal];
-        while let Some(o) = stack.pop() {
+        let mut units = Vec::new();
+        let mut taken = FxHashSet::default();
+        let mut queue = std::collections::VecDeque::from([goal]);
+        while let Some(o) = queue.pop_front() {
             let Some(&(u, _)) = self.chosen.get(&o) else {
                 continue;
             };
-            if chosen.insert(o, u).is_some() {
-                continue;
+            if taken.insert(u) {
+                units.push(u);
+                queue.extend(self.p.required(u).iter().copied());
             }
-            stack.extend(self.p.required(u).iter().copied());
         }
-        Ok(Some(Solution { chosen, depth }))
+        Ok(Some(Solution { units, depth }))
     }
 
     /// Depth of the subtree that makes `o`: 0 in the kitchen, `None` while

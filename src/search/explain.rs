@@ -11,113 +11,114 @@ use super::relaxed::RelaxedTask;
 use crate::graph::UnitId;
 use crate::object::ObjId;
 use crate::problem::Problem;
-use rustc_hash::FxHashMap;
+use rustc_hash::{FxHashMap, FxHashSet};
 
-/// Why a goal cannot be made.
+/// Why a goal cannot be made. Structure only: `emit::explain` words it.
 #[derive(Clone, Debug)]
 pub struct CannotMake {
     pub goal: ObjId,
-    /// The derivation, one sentence per line, numbered from 1.
-    pub lines: Vec<String>,
+    /// The derivation, causes first: each cause cites only earlier ones, and
+    /// the last is the goal's.
+    pub causes: Vec<Cause>,
+    /// Objects that cannot be made whose causes are left out (beyond
+    /// [`MAX_CAUSES`]).
+    pub hidden: usize,
     /// Objects on which every route fails: not in the kitchen and made by
-    /// no unit, or made only by units that need them again.
+    /// no unit, or where a cycle closes, and the kitchen additions.
     pub blockers: Vec<ObjId>,
     /// The fewest objects to add to the kitchen for the goal to become
     /// possible, when that was cheap to find.
     pub additions: Option<Vec<ObjId>>,
 }
 
-/// At most this many numbered lines; the rest are counted.
-const MAX_LINES: usize = 12;
-/// At most this many units named per object.
-const MAX_UNITS: usize = 3;
+/// Why one object cannot be made.
+#[derive(Clone, Debug)]
+pub struct Cause {
+    pub object: ObjId,
+    /// The units that make it, each with the first required input it
+    /// lacks; empty when no unit makes it.
+    pub units: Vec<Lack>,
+}
+
+#[derive(Clone, Debug)]
+pub struct Lack {
+    pub unit: UnitId,
+    pub input: ObjId,
+    pub cite: Cite,
+}
+
+/// How a lacking input is accounted for.
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub enum Cite {
+    /// It is the object being explained: the unit needs its own output.
+    Itself,
+    /// By the cause at this index of `causes`.
+    Cause(usize),
+    /// It needs, in turn, the object being explained: a cycle.
+    Cycle,
+    /// Among the hidden causes.
+    Hidden,
+}
+
+/// At most this many causes are kept; the rest are counted.
+pub const MAX_CAUSES: usize = 12;
 
 pub fn cannot_make(p: &Problem, reach: &Reachability, goal: ObjId) -> CannotMake {
-    let f = &p.foon;
     // Post-order walk over the objects that cannot be made, from the goal:
     // each object is explained after the objects its explanation cites.
-    let mut number: FxHashMap<ObjId, usize> = FxHashMap::default();
-    let mut on_stack: FxHashMap<ObjId, ()> = FxHashMap::default();
-    let mut lines: Vec<String> = Vec::new();
+    let mut place: FxHashMap<ObjId, Option<usize>> = FxHashMap::default();
+    let mut on_stack: FxHashSet<ObjId> = FxHashSet::default();
+    let mut causes: Vec<Cause> = Vec::new();
     let mut blockers = Vec::new();
     let mut hidden = 0usize;
-    // (object, its failing units with the input each lacks, expanded?)
     let mut stack: Vec<(ObjId, bool)> = vec![(goal, false)];
     while let Some((o, expanded)) = stack.pop() {
-        if number.contains_key(&o) {
+        if place.contains_key(&o) {
             continue;
         }
         let failing = failing_units(p, reach, o);
         if !expanded {
-            on_stack.insert(o, ());
+            on_stack.insert(o);
             stack.push((o, true));
             for &(_, lacks) in failing.iter().rev() {
-                if !number.contains_key(&lacks) && !on_stack.contains_key(&lacks) {
+                if !place.contains_key(&lacks) && !on_stack.contains(&lacks) {
                     stack.push((lacks, false));
                 }
             }
             continue;
         }
         on_stack.remove(&o);
-        let name = f.describe(o);
-        let cite = |x: ObjId| -> String {
-            if x == o {
-                format!("{} itself", f.describe(x))
-            } else {
-                match number.get(&x) {
-                    Some(&n) if n > 0 => format!("{} ({n})", f.describe(x)),
-                    Some(_) => f.describe(x),
-                    None => format!("{}, which needs this in turn (a cycle)", f.describe(x)),
-                }
-            }
-        };
-        let sentence = if failing.is_empty() {
+        let units: Vec<Lack> = failing
+            .iter()
+            .map(|&(unit, input)| Lack {
+                unit,
+                input,
+                cite: if input == o {
+                    Cite::Itself
+                } else {
+                    match place.get(&input) {
+                        Some(Some(i)) => Cite::Cause(*i),
+                        Some(None) => Cite::Hidden,
+                        None => Cite::Cycle,
+                    }
+                },
+            })
+            .collect();
+        // No unit makes it, or every route leads back to it (or to an
+        // object still being explained above it): a cycle closes here.
+        if units
+            .iter()
+            .all(|l| matches!(l.cite, Cite::Itself | Cite::Cycle))
+        {
             blockers.push(o);
-            format!("{name} is not in the kitchen and no unit makes it.")
-        } else {
-            // Every route leads back to `o` (or to an object still being
-            // explained above it): a cycle, and `o` is where it closes.
-            let closes = failing
-                .iter()
-                .all(|&(_, x)| x == o || !number.contains_key(&x));
-            if closes {
-                blockers.push(o);
-            }
-            let units: Vec<String> = failing
-                .iter()
-                .take(MAX_UNITS)
-                .map(|&(u, x)| format!("{} needs {}", unit_name(p, u), cite(x)))
-                .collect();
-            let more = failing.len().saturating_sub(MAX_UNITS);
-            let tail = if more > 0 {
-                format!("; and {more} more units like them")
-            } else {
-                String::new()
-            };
-            let (head, verb) = if failing.len() == 1 {
-                ("the only unit that makes it, ", "")
-            } else {
-                ("every unit that makes it needs what cannot be made: ", "")
-            };
-            format!(
-                "{name} is not in the kitchen, and {head}{verb}{}{tail}.",
-                units.join("; ")
-            )
-        };
-        if lines.len() < MAX_LINES || o == goal {
-            lines.push(sentence);
-            number.insert(o, lines.len());
+        }
+        if causes.len() < MAX_CAUSES || o == goal {
+            place.insert(o, Some(causes.len()));
+            causes.push(Cause { object: o, units });
         } else {
             hidden += 1;
-            number.insert(o, 0);
+            place.insert(o, None);
         }
-    }
-    if hidden > 0 {
-        let last = lines.pop().expect("the goal's line");
-        lines.push(format!(
-            "({hidden} more objects that cannot be made are not shown.)"
-        ));
-        lines.push(last);
     }
     let additions = kitchen_additions(p, reach, goal);
     // Each object of the fewest additions blocks some route the derivation,
@@ -129,7 +130,8 @@ pub fn cannot_make(p: &Problem, reach: &Reachability, goal: ObjId) -> CannotMake
     }
     CannotMake {
         goal,
-        lines,
+        causes,
+        hidden,
         blockers,
         additions,
     }
@@ -149,15 +151,6 @@ fn failing_units(p: &Problem, reach: &Reachability, o: ObjId) -> Vec<(UnitId, Ob
             Some((u, lacks))
         })
         .collect()
-}
-
-fn unit_name(p: &Problem, u: UnitId) -> String {
-    format!(
-        "unit {} ({}, {})",
-        u.0,
-        p.foon.motion_name(u),
-        p.foon.locate(u)
-    )
 }
 
 /// Beyond this many units relevant to the goal, additions are not sought.
@@ -193,7 +186,7 @@ fn kitchen_additions(p: &Problem, reach: &Reachability, goal: ObjId) -> Option<V
     if !closure_reaches_goal(&task) {
         return None;
     }
-    let (plan, _, _) = minimal_plan(&task);
+    let (plan, _) = minimal_plan(&task);
     let mut bought: Vec<ObjId> = plan
         .iter()
         .filter(|&&a| a as usize >= real)
@@ -288,66 +281,4 @@ fn closure_reaches_goal(task: &RelaxedTask) -> bool {
         c.allow(a, true);
     }
     c.goal_reached()
-}
-
-impl CannotMake {
-    /// The whole report as text.
-    pub fn report(&self, p: &Problem) -> String {
-        let f = &p.foon;
-        let mut out = format!(
-            "{} cannot be made from this kitchen:\n",
-            f.describe(self.goal)
-        );
-        for (i, l) in self.lines.iter().enumerate() {
-            let numbered = !l.starts_with('(');
-            if numbered && i + 1 == self.lines.len() {
-                out.push_str(&format!("  So: {l}\n"));
-            } else if numbered {
-                out.push_str(&format!("  {}. {l}\n", i + 1));
-            } else {
-                out.push_str(&format!("  {l}\n"));
-            }
-        }
-        let names = |v: &[ObjId]| {
-            v.iter()
-                .map(|&o| f.describe(o))
-                .collect::<Vec<_>>()
-                .join("; ")
-        };
-        out.push_str(&format!(
-            "  Every route fails on: {}\n",
-            names(&self.blockers)
-        ));
-        if let Some(a) = &self.additions {
-            out.push_str(&format!(
-                "  Adding {} to the kitchen would make it possible: {}\n",
-                if a.len() == 1 {
-                    "one object".to_string()
-                } else {
-                    format!("{} objects", a.len())
-                },
-                names(a)
-            ));
-        }
-        out
-    }
-
-    /// One line for tables and JSON: the blockers and the additions.
-    pub fn summary(&self, p: &Problem) -> String {
-        let f = &p.foon;
-        let names = |v: &[ObjId]| {
-            v.iter()
-                .map(|&o| f.describe(o))
-                .collect::<Vec<_>>()
-                .join("; ")
-        };
-        let mut s = format!(
-            "cannot be made: every route fails on {}",
-            names(&self.blockers)
-        );
-        if let Some(a) = &self.additions {
-            s.push_str(&format!("; adding {} would make it possible", names(a)));
-        }
-        s
-    }
 }

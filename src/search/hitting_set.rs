@@ -16,7 +16,6 @@ pub struct HittingSet<'a> {
     excluded: Vec<bool>,
     /// How many chosen actions each landmark holds.
     hits: Vec<u32>,
-    nodes: u64,
 }
 
 /// The cheapest set of actions meeting every landmark, given a known
@@ -39,7 +38,6 @@ pub fn solve(cost: &[f64], landmarks: &[Vec<u32>], start: Vec<u32>, floor: f64) 
         chosen: vec![false; cost.len()],
         excluded: vec![false; cost.len()],
         hits: vec![0; landmarks.len()],
-        nodes: 0,
     };
     if s.best_cost > floor + EPS {
         s.branch(0.0, floor);
@@ -113,7 +111,6 @@ impl HittingSet<'_> {
 
     /// Returns true when the search may stop (the floor was met).
     fn branch(&mut self, spent: f64, floor: f64) -> bool {
-        self.nodes += 1;
         // Lower bound: pack unhit landmarks that share no allowed action;
         // each needs its own cheapest action.
         let mut open: Vec<(usize, usize)> = Vec::new();

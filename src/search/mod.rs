@@ -123,6 +123,9 @@ pub struct Found {
     /// For the exact searches, the optimal cost (units, -ln probability, or
     /// the user's cost).
     pub cost: Option<f64>,
+    /// A sound search ran out of its backtracking budget and the strict
+    /// search (lower levels only) answered instead.
+    pub strict: bool,
 }
 
 /// The answer of a search.
@@ -152,27 +155,29 @@ pub fn retrieve(
     let units = |units| TaskTree { goal, units };
     let found = match algorithm {
         Algorithm::Ids => {
-            let (u, depth) = sound_ids::retrieve(p, reach, goal).expect("reachable");
+            let (u, depth, strict) = sound_ids::retrieve(p, reach, goal).expect("reachable");
             Found {
                 tree: units(u),
                 depth: Some(depth),
                 cost: None,
+                strict,
             }
         }
-        Algorithm::GbfsSuccess => Found {
-            tree: units(
-                sound_greedy::retrieve(p, reach, goal, &score::SuccessRate).expect("reachable"),
-            ),
-            depth: None,
-            cost: None,
-        },
-        Algorithm::GbfsInputs => Found {
-            tree: units(
-                sound_greedy::retrieve(p, reach, goal, &score::FewestInputs).expect("reachable"),
-            ),
-            depth: None,
-            cost: None,
-        },
+        Algorithm::GbfsSuccess | Algorithm::GbfsInputs => {
+            let (u, strict) = match algorithm {
+                Algorithm::GbfsSuccess => {
+                    sound_greedy::retrieve(p, reach, goal, &score::SuccessRate)
+                }
+                _ => sound_greedy::retrieve(p, reach, goal, &score::FewestInputs),
+            }
+            .expect("reachable");
+            Found {
+                tree: units(u),
+                depth: None,
+                cost: None,
+                strict,
+            }
+        }
         Algorithm::Optimal | Algorithm::MaxSuccess | Algorithm::MinCost => {
             let unit_cost: &dyn cost::UnitCost = match (algorithm, costs) {
                 (Algorithm::MaxSuccess, _) => &cost::NegLogSuccess,
@@ -191,6 +196,7 @@ pub fn retrieve(
                 tree: o.tree,
                 depth: None,
                 cost: Some(cost),
+                strict: false,
             }
         }
     };
@@ -211,17 +217,20 @@ pub fn paper(p: &Problem, goal: ObjId, algorithm: Algorithm) -> Found {
                 tree,
                 depth: Some(depth),
                 cost: None,
+                strict: false,
             }
         }
         Algorithm::GbfsSuccess => Found {
             tree: greedy::retrieve(p, goal, &score::SuccessRate),
             depth: None,
             cost: None,
+            strict: false,
         },
         Algorithm::GbfsInputs => Found {
             tree: greedy::retrieve(p, goal, &score::FewestInputs),
             depth: None,
             cost: None,
+            strict: false,
         },
         _ => panic!("{algorithm} is not one of the paper's algorithms"),
     }

@@ -12,20 +12,17 @@ use super::hitting_set;
 use super::reachability::Reachability;
 use super::relaxed::{Closure, RelaxedTask};
 use super::score::Rate;
-use crate::graph::UnitId;
 use crate::object::ObjId;
 use crate::problem::Problem;
 use crate::tree::TaskTree;
 
-/// An optimal tree and what it took to prove it.
+/// An optimal tree and its cost.
 #[derive(Clone, Debug)]
 pub struct Optimum {
+    /// Its units, listed so that checking the tree gives their execution
+    /// order back.
     pub tree: TaskTree,
-    /// Units in execution order.
-    pub order: Vec<UnitId>,
     pub cost: f64,
-    /// Landmarks the proof needed.
-    pub landmarks: usize,
 }
 
 /// `None` when the goal cannot be made at all.
@@ -41,38 +38,33 @@ pub fn solve(
                 goal,
                 units: Vec::new(),
             },
-            order: Vec::new(),
             cost: 0.0,
-            landmarks: 0,
         });
     }
     if !reach.can_make(goal) {
         return None;
     }
     let task = RelaxedTask::build(p, goal, |u| reach.unit_can_run(u), cost)?;
-    let (plan, cost, landmarks) = minimal_plan(&task);
-    let order: Vec<UnitId> = plan.iter().map(|&a| task.units[a as usize]).collect();
+    let (plan, cost) = minimal_plan(&task);
     Some(Optimum {
         tree: TaskTree {
             goal,
-            units: order.iter().rev().copied().collect(),
+            // The check prefers the reverse of the listed order.
+            units: plan.iter().rev().map(|&a| task.units[a as usize]).collect(),
         },
-        order,
         cost,
-        landmarks,
     })
 }
 
 /// A cheapest plan of a task whose goal is reachable: its actions in an
-/// order in which each runs after what it needs, its cost, and the number of
-/// landmarks found.
+/// order in which each runs after what it needs, and its cost.
 ///
 /// Between exact hitting sets the loop grows its set greedily (one cheapest
 /// action of each new landmark), which finds landmarks fast; only a set that
 /// makes the goal calls for an exact hitting set, whose cost is a lower bound
 /// on every plan. The best plan seen is the incumbent: once the lower bound
 /// meets its cost, it is optimal.
-pub fn minimal_plan(task: &RelaxedTask) -> (Vec<u32>, f64, usize) {
+pub fn minimal_plan(task: &RelaxedTask) -> (Vec<u32>, f64) {
     let cost_of = |plan: &[u32]| plan.iter().map(|&a| task.cost[a as usize]).sum::<f64>();
     let mut best = greedy_plan(task);
     let mut best_cost = cost_of(&best);
@@ -92,7 +84,7 @@ pub fn minimal_plan(task: &RelaxedTask) -> (Vec<u32>, f64, usize) {
     });
     loop {
         if lower >= best_cost - hitting_set::EPS {
-            return (best, best_cost, landmarks.len());
+            return (best, best_cost);
         }
         let mut closure = Closure::new(task);
         for &a in &hitting {
@@ -133,6 +125,28 @@ pub fn minimal_plan(task: &RelaxedTask) -> (Vec<u32>, f64, usize) {
     }
 }
 
+/// The actions the goal needs when each fact is made by `achiever[fact]`:
+/// back from the goal through the achievers and their preconditions.
+fn needed(task: &RelaxedTask, achiever: &[u32]) -> Vec<bool> {
+    let mut keep = vec![false; task.n_actions()];
+    let mut seen = vec![false; task.n_facts()];
+    let mut stack = vec![task.goal];
+    seen[task.goal as usize] = true;
+    while let Some(f) = stack.pop() {
+        let a = achiever[f as usize];
+        debug_assert!(a != u32::MAX, "every needed fact has an achiever");
+        if std::mem::replace(&mut keep[a as usize], true) {
+            continue;
+        }
+        for &g in task.pre.row(a as usize) {
+            if !std::mem::replace(&mut seen[g as usize], true) {
+                stack.push(g);
+            }
+        }
+    }
+    keep
+}
+
 /// Actions every plan contains: the only achiever of the goal, and, from
 /// each such action, the only achievers of its preconditions.
 fn forced(task: &RelaxedTask) -> Vec<u32> {
@@ -167,8 +181,8 @@ fn forced(task: &RelaxedTask) -> Vec<u32> {
 /// A good plan to start from: every fact gets the achiever of least
 /// additive cost (cost of the action plus the costs of what it needs, by
 /// Dijkstra), and the plan is what the goal needs of those achievers. With
-/// positive costs every achiever needs only cheaper facts, so the plan has
-/// no cycle.
+/// costs of at least 0 a fact's achiever is fixed before any fact popped
+/// later can offer a cheaper one, so the plan has no cycle.
 fn greedy_plan(task: &RelaxedTask) -> Vec<u32> {
     use std::cmp::Reverse;
     use std::collections::BinaryHeap;
@@ -212,22 +226,7 @@ fn greedy_plan(task: &RelaxedTask) -> Vec<u32> {
             }
         }
     }
-    // Back from the goal through the achievers, then in order of cost.
-    let mut keep = vec![false; task.n_actions()];
-    let mut stack = vec![task.goal];
-    let mut seen = vec![false; n];
-    seen[task.goal as usize] = true;
-    while let Some(f) = stack.pop() {
-        let a = achiever[f as usize];
-        if std::mem::replace(&mut keep[a as usize], true) {
-            continue;
-        }
-        for &g in task.pre.row(a as usize) {
-            if !std::mem::replace(&mut seen[g as usize], true) {
-                stack.push(g);
-            }
-        }
-    }
+    let keep = needed(task, &achiever);
     let mut plan: Vec<u32> = (0..task.n_actions() as u32)
         .filter(|&a| keep[a as usize])
         .collect();
@@ -249,21 +248,6 @@ fn extract(task: &RelaxedTask, closure: &Closure) -> Vec<u32> {
             }
         }
     }
-    let mut keep = vec![false; task.n_actions()];
-    let mut stack = vec![task.goal];
-    let mut seen = vec![false; task.n_facts()];
-    seen[task.goal as usize] = true;
-    while let Some(f) = stack.pop() {
-        let a = supporter[f as usize];
-        debug_assert!(a != u32::MAX, "every needed fact was made");
-        if std::mem::replace(&mut keep[a as usize], true) {
-            continue;
-        }
-        for &g in task.pre.row(a as usize) {
-            if !std::mem::replace(&mut seen[g as usize], true) {
-                stack.push(g);
-            }
-        }
-    }
+    let keep = needed(task, &supporter);
     fired.into_iter().filter(|&a| keep[a as usize]).collect()
 }

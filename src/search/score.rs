@@ -10,15 +10,6 @@ pub trait CandidateScore {
     fn key(&self, p: &Problem, unit: UnitId) -> Self::Key;
 }
 
-/// Every candidate scores the same: the first one in file order is taken
-/// (the paper's IDS pick).
-pub struct FileOrder;
-
-impl CandidateScore for FileOrder {
-    type Key = ();
-    fn key(&self, _: &Problem, _: UnitId) {}
-}
-
 /// Heuristic 1: the highest success rate of the unit's motion.
 pub struct SuccessRate;
 
