@@ -14,11 +14,13 @@ use proptest::prelude::*;
 use std::collections::HashSet;
 
 /// A random FOON: `units` as (motion, inputs, outputs) over objects `o0..`,
-/// each with state `s` (so none is a bare tool), and a kitchen.
+/// each with state `s` (so none is a bare tool), a kitchen, and a user's
+/// cost per motion (0 included).
 #[derive(Debug, Clone)]
 struct Small {
     units: Vec<(usize, Vec<usize>, Vec<usize>)>,
     kitchen: Vec<usize>,
+    costs: Vec<u8>,
 }
 
 const MOTIONS: [(&str, f64); 4] = [("chop", 0.1), ("pour", 0.9), ("mix", 0.6), ("heat", 0.3)];
@@ -33,8 +35,13 @@ fn small() -> impl Strategy<Value = Small> {
     (
         proptest::collection::vec(unit, 1..=8),
         proptest::collection::vec(0..objects, 0..=3),
+        proptest::collection::vec(0u8..4, MOTIONS.len()),
     )
-        .prop_map(|(units, kitchen)| Small { units, kitchen })
+        .prop_map(|(units, kitchen, costs)| Small {
+            units,
+            kitchen,
+            costs,
+        })
 }
 
 fn problem(s: &Small) -> Problem {
@@ -64,10 +71,11 @@ fn problem(s: &Small) -> Problem {
 }
 
 /// Brute force over every set of units: the fewest units, the best
-/// probability and the least depth of any executable tree for `goal`.
-fn brute(p: &Problem, goal: ObjId) -> Option<(usize, f64, u32)> {
+/// probability, the least depth and the least user cost of any executable
+/// tree for `goal`.
+fn brute(p: &Problem, goal: ObjId, costs: &cost::MotionCosts) -> Option<(usize, f64, u32, f64)> {
     let n = p.foon.units().len();
-    let mut best: Option<(usize, f64, u32)> = None;
+    let mut best: Option<(usize, f64, u32, f64)> = None;
     for mask in 0u32..(1 << n) {
         let units: Vec<UnitId> = (0..n as u32)
             .filter(|i| mask & (1 << i) != 0)
@@ -82,9 +90,10 @@ fn brute(p: &Problem, goal: ObjId) -> Option<(usize, f64, u32)> {
         }
         let prob = tree.probability(p);
         let depth = depth_with(p, &units, goal);
+        let spent: f64 = units.iter().map(|&u| costs.of(p, u)).sum();
         best = Some(match best {
-            None => (units.len(), prob, depth),
-            Some((c, pr, d)) => (c.min(units.len()), pr.max(prob), d.min(depth)),
+            None => (units.len(), prob, depth, spent),
+            Some((c, pr, d, m)) => (c.min(units.len()), pr.max(prob), d.min(depth), m.min(spent)),
         });
     }
     best
@@ -128,13 +137,15 @@ proptest! {
     fn exact_searches_and_ids_depth_match_brute_force(s in small()) {
         let p = problem(&s);
         let reach = Reachability::compute(&p);
+        let text: String = MOTIONS.iter().zip(&s.costs).map(|((m, _), c)| format!("{m}\t{c}\n")).collect();
+        let costs = foon::parse::read_costs_str(&text, "costs.txt").unwrap();
         for g in 0..p.foon.objects().len() as u32 {
             let goal = ObjId(g);
-            let truth = brute(&p, goal);
+            let truth = brute(&p, goal, &costs);
             let opt = optimal::solve(&p, &reach, goal, &cost::UnitCount);
             let max = optimal::solve(&p, &reach, goal, &cost::NegLogSuccess);
             prop_assert_eq!(truth.is_some(), reach.can_make(goal));
-            let Some((fewest, likeliest, shallowest)) = truth else {
+            let Some((fewest, likeliest, shallowest, cheapest)) = truth else {
                 prop_assert!(opt.is_none() && max.is_none());
                 let r = foon::search::retrieve(&p, &reach, goal, Algorithm::Ids, Mode::Sound, None);
                 prop_assert!(matches!(r, Retrieval::CannotMake(_)));
@@ -144,6 +155,10 @@ proptest! {
             prop_assert!(opt.tree.check(&p).is_executable());
             prop_assert!(max.tree.check(&p).is_executable());
             prop_assert_eq!(opt.tree.units.len(), fewest);
+            let mine = optimal::solve(&p, &reach, goal, &costs).unwrap();
+            prop_assert!(mine.tree.check(&p).is_executable());
+            let spent: f64 = mine.tree.units.iter().map(|&u| costs.of(&p, u)).sum();
+            prop_assert_eq!(spent, cheapest);
             let prob = max.tree.probability(&p);
             prop_assert!((prob - likeliest).abs() <= 1e-9 * likeliest, "{} vs {}", prob, likeliest);
             // The strict search, the fallback when backtracking runs out of
