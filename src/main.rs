@@ -41,6 +41,68 @@ enum Command {
     Lint(LintArgs),
     /// Draw a small FOON, a range of its units, or the units around an object.
     Draw(DrawArgs),
+    /// Write a goal as a planning task for other tools (`export pddl`).
+    #[command(subcommand)]
+    Export(ExportCommand),
+    /// Check a planner's plan (sas_plan) for a goal: read it back as a task tree and simulate it.
+    Check(CheckArgs),
+}
+
+#[derive(Subcommand)]
+enum ExportCommand {
+    /// Write DIR/domain.pddl and DIR/problem.pddl: the units relevant to the goal as actions of cost 1.
+    Pddl(PddlArgs),
+}
+
+#[derive(Args)]
+struct PddlArgs {
+    #[command(flatten)]
+    data: DataArgs,
+    #[command(flatten)]
+    goal: GoalArgs,
+    /// Directory to write domain.pddl and problem.pddl into (created if missing).
+    #[arg(long, value_name = "DIR")]
+    out: PathBuf,
+    /// Also delete the inputs a unit changes (those not among its outputs).
+    #[arg(long)]
+    consume: bool,
+}
+
+#[derive(Args)]
+struct CheckArgs {
+    #[command(flatten)]
+    data: DataArgs,
+    #[command(flatten)]
+    goal: GoalArgs,
+    /// The plan: one `(fu-<unit>-...)` action per line, `;` comments (Fast Downward's sas_plan).
+    #[arg(long, value_name = "FILE")]
+    plan: PathBuf,
+}
+
+/// Which goal.
+#[derive(Args)]
+struct GoalArgs {
+    /// The goal: a label from the goal list, or of a finished dish in the FOON.
+    #[arg(long, required_unless_present = "goal_json")]
+    goal: Option<String>,
+    /// The goal as a JSON object {"label", "states", "ingredients", "container"}.
+    #[arg(long, value_name = "JSON", conflicts_with = "goal")]
+    goal_json: Option<String>,
+}
+
+impl GoalArgs {
+    fn resolve(&self, data: &Dataset) -> Result<(foon::ObjId, ObjectSpec), Error> {
+        let p = &data.problem;
+        match (&self.goal, &self.goal_json) {
+            (_, Some(text)) => {
+                let spec: ObjectSpec = serde_json::from_str(text)
+                    .map_err(|e| Error::Usage(format!("--goal-json: {e}; expected {{\"label\", \"states\", \"ingredients\", \"container\"}}")))?;
+                Ok((foon::goal::find(p, &spec)?, spec))
+            }
+            (Some(label), None) => foon::goal::resolve(p, &data.goals, label),
+            (None, None) => unreachable!("clap requires one of them"),
+        }
+    }
 }
 
 /// Where the data comes from. Without any of these, the example FOON
@@ -119,12 +181,8 @@ enum Format {
 struct SearchArgs {
     #[command(flatten)]
     data: DataArgs,
-    /// The goal: a label from the goal list, or of a finished dish in the FOON.
-    #[arg(long, required_unless_present = "goal_json")]
-    goal: Option<String>,
-    /// The goal as a JSON object {"label", "states", "ingredients", "container"}.
-    #[arg(long, value_name = "JSON", conflicts_with = "goal")]
-    goal_json: Option<String>,
+    #[command(flatten)]
+    goal: GoalArgs,
     /// ids, gbfs-success, gbfs-inputs, optimal, max-success or min-cost.
     #[arg(long, short, default_value = "ids", value_parser = parse_algorithm)]
     algorithm: Algorithm,
@@ -345,6 +403,10 @@ fn main() -> ExitCode {
         Command::Stats(a) => stats(a),
         Command::Lint(a) => return lint(a),
         Command::Draw(a) => draw(a),
+        Command::Export(ExportCommand::Pddl(a)) => export_pddl(a),
+        Command::Check(a) => check_plan(a).map(|code| {
+            exit = code;
+        }),
     };
     match result {
         Ok(()) => exit,
@@ -360,15 +422,7 @@ fn search(a: SearchArgs) -> Result<ExitCode, Error> {
     let data = a.data.load()?;
     let p = &data.problem;
     let settings = a.how.settings(&[a.algorithm])?;
-    let (goal, spec) = match (&a.goal, &a.goal_json) {
-        (_, Some(text)) => {
-            let spec: ObjectSpec = serde_json::from_str(text)
-                .map_err(|e| Error::Usage(format!("--goal-json: {e}; expected {{\"label\", \"states\", \"ingredients\", \"container\"}}")))?;
-            (foon::goal::find(p, &spec)?, spec)
-        }
-        (Some(label), None) => foon::goal::resolve(p, &data.goals, label)?,
-        (None, None) => unreachable!("clap requires one of them"),
-    };
+    let (goal, spec) = a.goal.resolve(&data)?;
     let start = Instant::now();
     let outcome = experiment::run_one(p, &Reachability::compute(p), goal, a.algorithm, &settings);
     let row = Row {
@@ -530,6 +584,49 @@ fn draw(a: DrawArgs) -> Result<(), Error> {
         PictureFormat::Dot => print!("{}", emit::dot::picture(&pic)),
     }
     Ok(())
+}
+
+fn export_pddl(a: PddlArgs) -> Result<(), Error> {
+    let data = a.data.load()?;
+    let p = &data.problem;
+    let (goal, _) = a.goal.resolve(&data)?;
+    let form = if a.consume {
+        foon::export::pddl::Form::Consume
+    } else {
+        foon::export::pddl::Form::DeleteFree
+    };
+    let w = foon::export::pddl::write(p, goal, form, &a.out)?;
+    println!(
+        "wrote {} and {} ({} form): {} actions, {} propositions",
+        w.domain.display(),
+        w.problem.display(),
+        form.name(),
+        w.actions,
+        w.propositions
+    );
+    if !p.in_kitchen(goal) && !Reachability::compute(p).can_make(goal) {
+        println!(
+            "note: the goal cannot be made from this kitchen; a complete planner proves this task unsolvable"
+        );
+    }
+    Ok(())
+}
+
+/// Exit status 1 when the plan is not executable.
+fn check_plan(a: CheckArgs) -> Result<ExitCode, Error> {
+    let data = a.data.load()?;
+    let p = &data.problem;
+    let (goal, _) = a.goal.resolve(&data)?;
+    let path = a.plan.display().to_string();
+    let text = foon::parse::read_to_string(&a.plan)?;
+    let steps = foon::parse::plan::read_plan_str(&text, &path, p)?;
+    let c = foon::plan::check(p, goal, &steps);
+    print!("{}", emit::plan::check_result(p, &path, &steps, &c));
+    Ok(if c.is_executable() {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(1)
+    })
 }
 
 /// Inputs this large get a progress indication (on a terminal only).

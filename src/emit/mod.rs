@@ -9,6 +9,7 @@ pub mod foon_text;
 pub mod json;
 pub mod layout;
 pub mod picture;
+pub mod plan;
 pub mod report;
 pub mod svg;
 pub mod table;

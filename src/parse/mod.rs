@@ -6,6 +6,7 @@ mod foon_json;
 mod foon_text;
 mod json_inputs;
 mod lists;
+pub mod plan;
 
 pub use foon_json::{looks_like_json, read_foon_json};
 pub use foon_text::{
