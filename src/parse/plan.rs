@@ -132,7 +132,7 @@ mod tests {
         for (text, what) in [
             (format!("({a})\nchop onion\n"), "parentheses"),
             (format!("({a})\n(fu-x-chop)\n"), "fu-<unit id>"),
-            (format!("({a})\n(fu-999-chop)\n"), "has 20 units"),
+            (format!("({a})\n(fu-999-chop)\n"), "has 19 units"),
             (format!("({a})\n(fu-1-chop-onion)\n"), "another FOON"),
             (format!("({a})\n({a} knife)\n"), "arguments"),
             (format!("({a})\n()\n"), "empty"),
