@@ -47,12 +47,6 @@ pub fn read_plan_str(text: &str, path: &str, p: &Problem) -> Result<Vec<PlanStep
         let Some(name) = words.next() else {
             return Err(err("empty parentheses: expected an action name".into()));
         };
-        if words.next().is_some() {
-            return Err(err(format!(
-                "`{}` has arguments; the actions of an exported FOON task have none",
-                inner.trim()
-            )));
-        }
         let name = name.to_ascii_lowercase();
         let id = name
             .strip_prefix("fu-")
@@ -77,6 +71,12 @@ pub fn read_plan_str(text: &str, path: &str, p: &Problem) -> Result<Vec<PlanStep
                 "`{name}` names unit {id}, but unit {id} of this FOON is `{expected}` ({}, {}): was the plan made from another FOON?",
                 p.foon.motion_name(unit),
                 p.foon.locate(unit)
+            )));
+        }
+        if words.next().is_some() {
+            return Err(err(format!(
+                "`{}` has arguments; the actions of an exported FOON task have none",
+                inner.trim()
             )));
         }
         steps.push(PlanStep { line, unit });

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Cross-checks foon's `optimal` search against Fast Downward (A* with the
+# admissible LM-cut heuristic, an optimal planner): every goal of the shared
+# data whose optimal tree has at most 30 units is exported as PDDL, solved,
+# and the plan length compared with our optimum; goals we call unreachable
+# must be proved unsolvable. Writes docs/crosscheck.md. Options are those of
+# scripts/crosscheck_fast_downward.py (--help).
+#
+# Needs python3 with pip; installs the planner (the `up-fast-downward` wheel
+# carries it compiled) and the `pddl` parser from PyPI when they are missing.
+# Exit status: 0 all agree, 1 a disagreement, 2 a setup problem.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+PY="${PYTHON:-python3}"
+# Versions this was checked with; override to try others.
+PACKAGES="${CROSSCHECK_PACKAGES:-up-fast-downward==1.0.0 pddl==0.5.1}"
+
+if ! command -v "$PY" >/dev/null; then
+    echo "error: $PY not found (set PYTHON to a python3 with pip)" >&2
+    exit 2
+fi
+has() { "$PY" -c "import importlib.util, sys; sys.exit(importlib.util.find_spec('$1') is None)"; }
+if ! has up_fast_downward || ! has pddl; then
+    echo "installing $PACKAGES with pip" >&2
+    # shellcheck disable=SC2086 # one word per package
+    if ! "$PY" -m pip install --quiet --disable-pip-version-check $PACKAGES; then
+        echo "error: pip could not install $PACKAGES" >&2
+        exit 2
+    fi
+fi
+
+if ! cargo build --release --quiet --bin foon; then
+    echo "error: cargo build --release failed" >&2
+    exit 2
+fi
+exec "$PY" scripts/crosscheck_fast_downward.py --foon target/release/foon "$@"

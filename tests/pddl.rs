@@ -1,0 +1,308 @@
+//! `foon export pddl` and `foon check --plan` end to end: the files hold one
+//! action per relevant unit under unique names with comments that lead back
+//! to the FOON, a plan written from our optimal tree reads back as
+//! executable, and a bad plan is refused with file:line and exit status 2.
+//! (That the files parse with a PDDL parser and that Fast Downward agrees
+//! with our optimum is checked by scripts/crosscheck-fast-downward.sh.)
+
+mod common;
+
+use foon::export::pddl::{Form, PddlTask, action_name};
+use foon::search::{cost::UnitCount, optimal, reachability::Reachability, relaxed::RelaxedTask};
+use foon::{Dataset, ObjId, Problem};
+use std::collections::HashSet;
+use std::path::Path;
+use std::process::{Command, Output};
+
+fn foon(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_foon"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+fn text(b: &[u8]) -> String {
+    String::from_utf8(b.to_vec()).unwrap()
+}
+
+fn goal(data: &Dataset, label: &str) -> ObjId {
+    foon::goal::resolve(&data.problem, &data.goals, label)
+        .unwrap()
+        .0
+}
+
+/// The action names of a domain, in order.
+fn actions(domain: &str) -> Vec<String> {
+    domain
+        .lines()
+        .filter_map(|l| l.trim().strip_prefix("(:action "))
+        .map(|n| n.trim().to_string())
+        .collect()
+}
+
+/// The predicate names declared by a domain.
+fn predicates(domain: &str) -> Vec<String> {
+    let block = domain
+        .split("(:predicates")
+        .nth(1)
+        .unwrap()
+        .split("\n  )")
+        .next()
+        .unwrap();
+    block
+        .lines()
+        .filter_map(|l| l.trim().strip_prefix('('))
+        .map(|l| l.split(')').next().unwrap().to_string())
+        .collect()
+}
+
+fn assert_unique(names: &[String], what: &str) {
+    let set: HashSet<&String> = names.iter().collect();
+    assert_eq!(set.len(), names.len(), "{what} names repeat: {names:?}");
+    for n in names {
+        assert!(
+            n.starts_with(|c: char| c.is_ascii_lowercase())
+                && n.chars()
+                    .all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '-'),
+            "{what} `{n}` is not a plain PDDL identifier"
+        );
+    }
+}
+
+/// Each action is introduced by `; NAME = unit ID: MOTION, FILE:LINE` for
+/// its own unit.
+fn assert_mapping_comments(p: &Problem, domain: &str) {
+    let lines: Vec<&str> = domain.lines().collect();
+    for (i, l) in lines.iter().enumerate() {
+        let Some(name) = l.trim().strip_prefix("(:action ") else {
+            continue;
+        };
+        let id: u32 = name
+            .strip_prefix("fu-")
+            .and_then(|r| r.split('-').next())
+            .and_then(|n| n.parse().ok())
+            .unwrap_or_else(|| panic!("`{name}` does not carry its unit id"));
+        let u = foon::UnitId(id);
+        assert_eq!(name, action_name(p, u));
+        let want = format!(
+            "; {name} = unit {id}: {}, {}",
+            p.foon.motion_name(u),
+            p.foon.locate(u)
+        );
+        assert_eq!(lines[i - 1].trim(), want);
+    }
+}
+
+#[test]
+fn lemonade_exports_its_four_units_with_names_and_comments() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("lemonade");
+    let o = foon(&[
+        "export",
+        "pddl",
+        "--goal",
+        "lemonade",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    assert!(text(&o.stdout).contains("4 actions"), "{}", text(&o.stdout));
+    let domain = std::fs::read_to_string(out.join("domain.pddl")).unwrap();
+    let problem = std::fs::read_to_string(out.join("problem.pddl")).unwrap();
+
+    let data = Dataset::example();
+    let p = &data.problem;
+    let g = goal(&data, "lemonade");
+    // In the example, the lemonade's relevant units are exactly its optimal tree.
+    let best = optimal::solve(p, &Reachability::compute(p), g, &UnitCount).unwrap();
+    let mut want: Vec<String> = best.order.iter().map(|&u| action_name(p, u)).collect();
+    want.sort();
+    let mut got = actions(&domain);
+    got.sort();
+    assert_eq!(got, want);
+    assert_unique(&actions(&domain), "action");
+    assert_unique(&predicates(&domain), "predicate");
+    assert_mapping_comments(p, &domain);
+
+    assert!(domain.contains("(:requirements :strips :action-costs)"));
+    assert_eq!(
+        domain.matches("(increase (total-cost) 1)").count(),
+        4,
+        "every action costs 1"
+    );
+    assert!(!domain.contains("(not "), "the default form only adds");
+    assert!(problem.contains("(:domain foon-lemonade)"));
+    assert!(problem.contains("(:metric minimize (total-cost))"));
+    assert!(
+        problem.contains("(:goal (and (lemonade-mixed-with-lemon-juice-water-sugar-in-glass)))")
+    );
+    // Kitchen objects are true at the start; what the units make is not.
+    let init = problem
+        .split("(:init")
+        .nth(1)
+        .unwrap()
+        .split("(:goal")
+        .next()
+        .unwrap();
+    assert!(init.contains("(lemon-whole)") && init.contains("(knife)"));
+    assert!(!init.contains("(lemon-halved)"));
+}
+
+#[test]
+fn consume_deletes_changed_inputs_and_exporting_again_replaces_the_files() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().to_str().unwrap();
+    let o = foon(&["export", "pddl", "--goal", "lemonade", "--out", out]);
+    assert!(o.status.success());
+    let o = foon(&[
+        "export",
+        "pddl",
+        "--goal",
+        "lemonade",
+        "--out",
+        out,
+        "--consume",
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let domain = std::fs::read_to_string(dir.path().join("domain.pddl")).unwrap();
+    assert!(domain.contains("(not (lemon-whole))"), "{domain}");
+    assert!(
+        !domain.contains("(not (knife))"),
+        "a tool handed back stays"
+    );
+    let names: Vec<_> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name().into_string().unwrap())
+        .collect();
+    assert_eq!(names.len(), 2, "no temporary files left: {names:?}");
+}
+
+#[test]
+fn an_unreachable_goal_is_exported_with_its_units() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = foon(&[
+        "export",
+        "pddl",
+        "--goal",
+        "pancake",
+        "--out",
+        dir.path().to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    assert!(text(&o.stdout).contains("cannot be made"));
+    let domain = std::fs::read_to_string(dir.path().join("domain.pddl")).unwrap();
+    // The two milk units that need each other are there, unable to run.
+    assert!(actions(&domain).iter().any(|a| a.contains("pour-milk")));
+    assert!(
+        actions(&domain)
+            .iter()
+            .any(|a| a.contains("pour-and-spread"))
+    );
+}
+
+fn write_plan(dir: &Path, lines: &[String]) -> String {
+    let path = dir.join("sas_plan");
+    std::fs::write(&path, lines.join("\n") + "\n").unwrap();
+    path.to_str().unwrap().to_string()
+}
+
+#[test]
+fn a_plan_written_from_our_optimal_tree_reads_back_as_executable() {
+    let data = Dataset::example();
+    let p = &data.problem;
+    let g = goal(&data, "lemonade");
+    let best = optimal::solve(p, &Reachability::compute(p), g, &UnitCount).unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    // Fast Downward's format: a space before the closing parenthesis, the
+    // cost as a comment at the end.
+    let mut lines: Vec<String> = best
+        .order
+        .iter()
+        .map(|&u| format!("({} )", action_name(p, u)))
+        .collect();
+    lines.push(format!("; cost = {} (unit cost)", lines.len()));
+    let plan = write_plan(dir.path(), &lines);
+    let o = foon(&["check", "--goal", "lemonade", "--plan", &plan]);
+    let out = text(&o.stdout);
+    assert_eq!(o.status.code(), Some(0), "{out}{}", text(&o.stderr));
+    assert!(out.contains("executable: yes"), "{out}");
+    assert!(out.contains("steps: 4"), "{out}");
+    assert!(out.contains(&action_name(p, best.order[0])), "{out}");
+
+    // The same units in the wrong order: not executable (exit 1).
+    lines.pop();
+    lines.reverse();
+    let plan = write_plan(dir.path(), &lines);
+    let o = foon(&["check", "--goal", "lemonade", "--plan", &plan]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(text(&o.stdout).contains("not in the plan's order"));
+
+    // Short of the goal: not executable either.
+    lines.reverse();
+    lines.pop();
+    let plan = write_plan(dir.path(), &lines);
+    let o = foon(&["check", "--goal", "lemonade", "--plan", &plan]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(text(&o.stdout).contains("executable: no"));
+}
+
+#[test]
+fn a_bad_plan_line_is_an_error_with_file_and_line() {
+    let data = Dataset::example();
+    let p = &data.problem;
+    let first = format!("({})", action_name(p, foon::UnitId(7)));
+    let dir = tempfile::tempdir().unwrap();
+    for (bad, says) in [
+        ("cut the lemon", "expected an action in parentheses"),
+        ("(pick-up lemon)", "expected `fu-<unit id>-...`"),
+        ("(fu-4000-stir)", "this FOON has 19 units"),
+        ("(fu-8-cut-in-half-lemon)", "another FOON"),
+    ] {
+        let plan = write_plan(
+            dir.path(),
+            &["; from a planner".into(), first.clone(), bad.into()],
+        );
+        let o = foon(&["check", "--goal", "lemonade", "--plan", &plan]);
+        let err = text(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{bad}: {err}");
+        assert!(err.contains(&format!("{plan}:3: ")), "{bad}: {err}");
+        assert!(err.contains(says), "{bad}: {err}");
+        assert!(!err.contains("panicked"), "{err}");
+    }
+    let o = foon(&[
+        "check",
+        "--goal",
+        "lemonade",
+        "--plan",
+        "/nonexistent/sas_plan",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(text(&o.stderr).contains("/nonexistent/sas_plan"));
+}
+
+/// On the shared data, every goal's export has exactly the units that the
+/// exact search's own relevance analysis finds (all units, runnable or not),
+/// under unique names with comments.
+#[test]
+fn shared_goals_export_the_relevant_units() {
+    let Some(data) = common::shared_dataset() else {
+        return;
+    };
+    let p = &data.problem;
+    for spec in &data.goals {
+        let Ok(g) = foon::goal::find(p, spec) else {
+            continue;
+        };
+        let task = PddlTask::build(p, g, Form::DeleteFree);
+        let domain = task.domain();
+        let mut want: Vec<foon::UnitId> = RelaxedTask::build(p, g, |_| true, &UnitCount)
+            .map(|t| t.units)
+            .unwrap_or_default();
+        want.sort();
+        assert_eq!(task.units(), want.as_slice(), "{}", spec.label);
+        assert_eq!(actions(&domain).len(), want.len(), "{}", spec.label);
+        assert_unique(&actions(&domain), "action");
+        assert_unique(&predicates(&domain), "predicate");
+        assert_mapping_comments(p, &domain);
+    }
+}
