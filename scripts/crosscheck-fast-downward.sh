@@ -29,8 +29,16 @@ if ! has up_fast_downward || ! has pddl; then
     fi
 fi
 
-if ! cargo build --release --quiet --bin foon; then
-    echo "error: cargo build --release failed" >&2
+# FOON_PROFILE=debug reuses the binary `cargo test` builds (saves a release
+# build; the searches take milliseconds either way).
+PROFILE="${FOON_PROFILE:-release}"
+case "$PROFILE" in
+    release) build=(cargo build --release --quiet --bin foon) ;;
+    debug) build=(cargo build --quiet --bin foon) ;;
+    *) echo "error: FOON_PROFILE must be release or debug, not $PROFILE" >&2; exit 2 ;;
+esac
+if ! "${build[@]}"; then
+    echo "error: ${build[*]} failed" >&2
     exit 2
 fi
-exec "$PY" scripts/crosscheck_fast_downward.py --foon target/release/foon "$@"
+exec "$PY" scripts/crosscheck_fast_downward.py --foon "target/$PROFILE/foon" "$@"

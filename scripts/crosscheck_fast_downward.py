@@ -28,6 +28,7 @@ import importlib.util
 import json
 import os
 import re
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -60,7 +61,10 @@ def run(cmd, cwd=None, timeout=None):
     try:
         r = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=timeout)
     except subprocess.TimeoutExpired as e:
-        return None, e.stdout or "", e.stderr or "", time.monotonic() - start
+        # The partial output comes as bytes whatever `text` says.
+        def decode(b):
+            return b.decode(errors="replace") if isinstance(b, bytes) else (b or "")
+        return None, decode(e.stdout), decode(e.stderr), time.monotonic() - start
     return r.returncode, r.stdout, r.stderr, time.monotonic() - start
 
 
@@ -143,9 +147,12 @@ class Checker:
         return rc, secs, steps, cost
 
     def check_plan(self, goal, out):
+        """foon check's exit code and its verdict line."""
         rc, stdout, err, _ = run(self.foon_cmd("check", "--plan", str(out / "sas_plan"), goal=goal))
         (out / "check.txt").write_text(stdout + err)
-        return rc, (stdout + err).strip().splitlines()
+        lines = (stdout + err).strip().splitlines()
+        verdict = next((line for line in lines if line.startswith(("executable:", "error:"))), " / ".join(lines))
+        return rc, verdict
 
     def one_form(self, goal, ours, out, consume):
         """Runs one form for one goal; returns (cells, problem or None, inconclusive)."""
@@ -159,9 +166,9 @@ class Checker:
                 cell["result"] = "proved unsolvable"
                 return cell, None, False
             if rc == FD_SUCCESS:
-                crc, lines = self.check_plan(goal, out)
+                crc, verdict = self.check_plan(goal, out)
                 return cell, (f"{form}: the planner found a plan of {steps} steps for a goal we call unreachable "
-                              f"(foon check exit {crc}: {lines[3] if len(lines) > 3 else lines}); see {out}"), False
+                              f"(foon check exit {crc}, {verdict}); see {out}"), False
             return self.inconclusive(cell, rc, out, consume, "prove it unsolvable")
         units = ours[0]
         if rc in FD_UNSOLVABLE:
@@ -171,10 +178,10 @@ class Checker:
             return cell, f"{form}: the planner proved the task unsolvable, but we made the goal with {units} units; see {out}", False
         if rc != FD_SUCCESS:
             return self.inconclusive(cell, rc, out, consume, "find a plan")
-        crc, lines = self.check_plan(goal, out)
+        crc, verdict = self.check_plan(goal, out)
         cell["checked"] = crc == 0
         if crc != 0:
-            return cell, f"{form}: foon check --plan says the planner's plan is not executable (exit {crc}): {' / '.join(lines[3:4])}; see {out}/check.txt", False
+            return cell, f"{form}: foon check --plan refuses the planner's plan (exit {crc}, {verdict}); see {out}/check.txt", False
         if consume:
             if steps < units or (cost is not None and cost < units):
                 return cell, f"consume: a plan of {steps} steps (cost {cost}) beats our delete-free optimum {units}: impossible, see {out}", False
@@ -254,8 +261,8 @@ def main():
         work = Path(args.work)
         work.mkdir(parents=True, exist_ok=True)
     else:
-        tmp = tempfile.TemporaryDirectory(prefix="foon-crosscheck-")
-        work = Path(tmp.name)
+        tmp = tempfile.mkdtemp(prefix="foon-crosscheck-")
+        work = Path(tmp)
 
     rows, failures, inconclusive = [], [], 0
     for i, goal in enumerate(goals):
@@ -284,9 +291,12 @@ def main():
                 row["failure"] = (row.get("failure", "") + "; " + problem).lstrip("; ")
                 failures.append(f"{label}: {problem}")
         d = row.get("delete_free", {})
-        print(f"{label}: ours {'cannot be made' if ours is None else ours[0]}, planner "
-              f"{d.get('steps', 'no plan')} in {fmt_secs(d.get('secs'))} s: {row.get('failure') or d.get('result')}",
-              file=sys.stderr)
+        line = (f"{label}: ours {'cannot be made' if ours is None else ours[0]}, planner "
+                f"{d.get('steps') or 'no plan'} in {fmt_secs(d.get('secs'))} s")
+        if args.consume:
+            c = row.get("consume", {})
+            line += f"; consume: {c.get('steps') or 'no plan'} in {fmt_secs(c.get('secs'))} s"
+        print(f"{line}: {row.get('failure') or d.get('result')}", file=sys.stderr)
 
     elapsed = time.monotonic() - started
     covered = sum(1 for r in rows if not r.get("skipped"))
@@ -311,8 +321,11 @@ def main():
         os.replace(part, target)
     for f in failures:
         print(f"FAIL {f}", file=sys.stderr)
-    if tmp:
-        tmp.cleanup()
+    if tmp and failures:
+        # Keep what the messages point to.
+        print(f"the exported tasks, plans and logs are kept in {work}", file=sys.stderr)
+    elif tmp:
+        shutil.rmtree(tmp, ignore_errors=True)
     return 1 if failures else 0
 
 

@@ -10,7 +10,8 @@
 //! [`crate::search::optimal`].
 //!
 //! [`Form::Consume`] also deletes the required inputs a unit changes (those
-//! not among its outputs), for plans that respect consumption.
+//! not among its outputs, tools aside: see [`consumed`]), for plans that
+//! respect consumption.
 //!
 //! Only relevant units become actions, so the files stay small: the units
 //! that make the goal, then those that make a required input of a relevant
@@ -41,8 +42,7 @@ pub enum Form {
     /// Actions only add: optimal plan cost = fewest distinct units.
     #[default]
     DeleteFree,
-    /// Actions also delete the required inputs that are not among their
-    /// outputs.
+    /// Actions also delete the required inputs they change ([`consumed`]).
     Consume,
 }
 
@@ -179,7 +179,7 @@ impl<'a> PddlTask<'a> {
             ),
             Form::Consume => writeln!(
                 s,
-                "; Form: consume. An action also deletes the required inputs it changes (those\n; not among its outputs); every action costs 1."
+                "; Form: consume. An action also deletes the required inputs it changes (those\n; not among its outputs, bare tools such as a knife aside); every action costs 1."
             ),
         };
         s
@@ -229,13 +229,7 @@ impl<'a> PddlTask<'a> {
                 .map(|o| format!("({})", self.fact_name[&o]))
                 .collect();
             if self.form == Form::Consume {
-                let outs = f.outputs(u);
-                eff.extend(
-                    p.required(u)
-                        .iter()
-                        .filter(|i| !outs.contains(i))
-                        .map(|i| format!("(not ({}))", self.fact_name[i])),
-                );
+                eff.extend(consumed(p, u).map(|i| format!("(not ({}))", self.fact_name[&i])));
             }
             eff.push("(increase (total-cost) 1)".to_string());
             let _ = writeln!(s, "    :effect (and {}))", eff.join(" "));
@@ -260,6 +254,23 @@ impl<'a> PddlTask<'a> {
         let _ = writeln!(s, "  (:metric minimize (total-cost)))");
         s
     }
+}
+
+/// What unit `u` uses up in the consume form: its required inputs that are
+/// not among its outputs, tools aside. A tool (a bare object, by the paper's
+/// rule; only at full detail, where that rule holds) is not changed by
+/// being used, and the FOON often leaves it out of the outputs (of the 25
+/// units of the greek salad's optimal tree, 8 take a knife and do not hand
+/// it back), so deleting it would make nearly every dish unsolvable for a
+/// reason that is not in the recipe.
+pub fn consumed(p: &Problem, u: UnitId) -> impl Iterator<Item = ObjId> + '_ {
+    let f = &p.foon;
+    let outs = f.outputs(u);
+    let full = f.level() == crate::Level::Full;
+    p.required(u)
+        .iter()
+        .copied()
+        .filter(move |i| !outs.contains(i) && !(full && f.object(*i).is_bare()))
 }
 
 /// `label-states...-with-ingredients...-in-container`.
