@@ -267,10 +267,10 @@ pub fn consumed(p: &Problem, u: UnitId) -> impl Iterator<Item = ObjId> + '_ {
     let f = &p.foon;
     let outs = f.outputs(u);
     let full = f.level() == crate::Level::Full;
-    p.required(u)
-        .iter()
-        .copied()
-        .filter(move |i| !outs.contains(i) && !(full && f.object(*i).is_bare()))
+    p.required(u).iter().copied().filter(move |i| {
+        let tool = full && f.object(*i).is_bare();
+        !outs.contains(i) && !tool
+    })
 }
 
 /// `label-states...-with-ingredients...-in-container`.
