@@ -40,6 +40,8 @@
 //! The pipeline: [`parse`] reads the inputs into a [`Foon`] ([`graph`]);
 //! a [`Problem`] adds the kitchen, utensils and motion rates; [`search`]
 //! retrieves a [`TaskTree`], which [`tree`] checks; [`emit`] writes it out.
+//! [`export::pddl`] writes a goal as a planning task for a classical
+//! planner, and [`plan`] checks the plan it returns.
 
 pub mod authoring;
 pub mod csr;

@@ -291,7 +291,7 @@ fn object_name(p: &Problem, o: ObjId) -> String {
     sanitize(words)
 }
 
-/// What [`write`] wrote.
+/// What [`write()`] wrote.
 pub struct Written {
     pub domain: PathBuf,
     pub problem: PathBuf,
