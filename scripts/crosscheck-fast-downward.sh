@@ -20,12 +20,23 @@ if ! command -v "$PY" >/dev/null; then
     exit 2
 fi
 has() { "$PY" -c "import importlib.util, sys; sys.exit(importlib.util.find_spec('$1') is None)"; }
+VENV=target/crosscheck-venv
+if [ -x "$VENV/bin/python" ] && PY="$VENV/bin/python" has up_fast_downward 2>/dev/null; then
+    PY="$VENV/bin/python" # installed here by an earlier run
+fi
 if ! has up_fast_downward || ! has pddl; then
     echo "installing $PACKAGES with pip" >&2
     # shellcheck disable=SC2086 # one word per package
     if ! "$PY" -m pip install --quiet --disable-pip-version-check $PACKAGES; then
-        echo "error: pip could not install $PACKAGES" >&2
-        exit 2
+        # A Python that refuses packages (PEP 668 "externally managed"):
+        # install into a virtual environment under target/ instead.
+        echo "pip install failed; trying a virtual environment in $VENV" >&2
+        if ! { "$PY" -m venv "$VENV" &&
+            "$VENV/bin/python" -m pip install --quiet --disable-pip-version-check $PACKAGES; }; then
+            echo "error: pip could not install $PACKAGES (needs PyPI)" >&2
+            exit 2
+        fi
+        PY="$VENV/bin/python"
     fi
 fi
 

@@ -112,7 +112,7 @@ class Checker:
             raise Failure(f"foon export pddl did not say how many actions it wrote: {stdout.strip()}")
         return int(m.group(1))
 
-    def parse_pddl(self, out, actions):
+    def parse_pddl(self, out, actions, consume):
         from pddl import parse_domain, parse_problem
 
         try:
@@ -120,10 +120,25 @@ class Checker:
             problem = parse_problem(str(out / "problem.pddl"))
         except Exception as e:  # the parser raises many kinds; all are failures
             raise Failure(f"the pddl package cannot parse {out}: {type(e).__name__}: {e}")
+        # The parser keeps actions and predicates in sets: a repeated name
+        # would show as a smaller count.
         if len(domain.actions) != actions:
             raise Failure(f"{out}/domain.pddl: the pddl package reads {len(domain.actions)} actions, foon wrote {actions}")
         if problem.domain_name != domain.name:
             raise Failure(f"{out}/problem.pddl names domain {problem.domain_name}, the domain is {domain.name}")
+        # The parser does not check that what is used is declared; do it here.
+        declared = {p.name for p in domain.predicates}
+        for a in domain.actions:
+            used = predicates_in(a.precondition) | predicates_in(a.effect)
+            if used - declared:
+                raise Failure(f"{out}/domain.pddl: action {a.name} uses undeclared {sorted(used - declared)}")
+            if str(a.effect).count("(increase (total-cost) 1)") != 1:
+                raise Failure(f"{out}/domain.pddl: action {a.name} does not cost exactly 1: {a.effect}")
+            if not consume and "(not " in str(a.effect):
+                raise Failure(f"{out}/domain.pddl: action {a.name} deletes in the delete-free form: {a.effect}")
+        used = predicates_in(problem.goal).union(*(predicates_in(f) for f in problem.init))
+        if used - declared:
+            raise Failure(f"{out}/problem.pddl uses undeclared {sorted(used - declared)}")
 
     def planner(self, out):
         """(exit code or None on a hard time-out, seconds, plan steps, plan cost)."""
@@ -157,7 +172,7 @@ class Checker:
     def one_form(self, goal, ours, out, consume):
         """Runs one form for one goal; returns (cells, problem or None, inconclusive)."""
         actions = self.export(goal, out, consume)
-        self.parse_pddl(out, actions)
+        self.parse_pddl(out, actions, consume)
         rc, secs, steps, cost = self.planner(out)
         form = "consume" if consume else "delete-free"
         cell = {"actions": actions, "secs": secs, "steps": steps, "cost": cost, "rc": rc}
@@ -203,6 +218,20 @@ class Checker:
 
 class Failure(Exception):
     pass
+
+
+def predicates_in(formula):
+    """Names of the predicates in a formula or effect of the pddl package."""
+    from pddl.logic.predicates import Predicate
+
+    if isinstance(formula, Predicate):
+        return {formula.name}
+    names = set()
+    for child in getattr(formula, "operands", ()):
+        names |= predicates_in(child)
+    if hasattr(formula, "argument"):
+        names |= predicates_in(formula.argument)
+    return names
 
 
 def fmt_secs(s):
