@@ -32,11 +32,7 @@ pub fn read_plan_str(text: &str, path: &str, p: &Problem) -> Result<Vec<PlanStep
         if body.is_empty() {
             continue;
         }
-        let body = strip_step_number(body);
-        let body = match body.rfind(']') {
-            Some(_) if body.ends_with(']') => body[..body.rfind('[').unwrap_or(body.len())].trim(),
-            _ => body,
-        };
+        let body = strip_duration(strip_step_number(body));
         let Some(inner) = body.strip_prefix('(').and_then(|b| b.strip_suffix(')')) else {
             return Err(err(format!(
                 "expected an action in parentheses such as `(fu-12-chop-onion)`, found `{}`",
@@ -82,6 +78,14 @@ pub fn read_plan_str(text: &str, path: &str, p: &Problem) -> Result<Vec<PlanStep
         steps.push(PlanStep { line, unit });
     }
     Ok(steps)
+}
+
+/// `(a) [1]` or `(a) [1.000]` -> `(a)`.
+fn strip_duration(s: &str) -> &str {
+    match s.rfind('[') {
+        Some(i) if s.ends_with(']') => s[..i].trim(),
+        _ => s,
+    }
 }
 
 /// `12: (a)` or `12.000: (a)` -> `(a)`.
