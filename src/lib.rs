@@ -59,6 +59,8 @@
 //! The pipeline: [`parse`] reads the inputs into a [`Foon`] ([`graph`]);
 //! a [`Problem`] adds the kitchen, utensils and motion rates; [`search`]
 //! retrieves a [`TaskTree`], which [`tree`] checks; [`emit`] writes it out.
+//! [`export::pddl`] writes a goal as a planning task for a classical
+//! planner, and [`plan`] checks the plan it returns.
 
 pub mod authoring;
 pub mod csr;
@@ -66,6 +68,7 @@ pub mod dataset;
 pub mod emit;
 pub mod error;
 pub mod experiment;
+pub mod export;
 pub mod fsutil;
 pub mod goal;
 pub mod graph;
@@ -74,6 +77,7 @@ pub mod level;
 pub mod object;
 pub mod paper;
 pub mod parse;
+pub mod plan;
 pub mod problem;
 pub mod search;
 pub mod select;
