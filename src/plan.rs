@@ -90,7 +90,7 @@ mod tests {
         let (goal, _) = crate::goal::resolve(p, &data.goals, "lemonade").unwrap();
         let o = optimal::solve(p, &Reachability::compute(p), goal, &UnitCount).unwrap();
         let steps = o
-            .order
+            .order()
             .iter()
             .enumerate()
             .map(|(i, &unit)| PlanStep { line: i + 1, unit })

@@ -115,7 +115,7 @@ fn lemonade_exports_its_four_units_with_names_and_comments() {
     let g = goal(&data, "lemonade");
     // In the example, the lemonade's relevant units are exactly its optimal tree.
     let best = optimal::solve(p, &Reachability::compute(p), g, &UnitCount).unwrap();
-    let mut want: Vec<String> = best.order.iter().map(|&u| action_name(p, u)).collect();
+    let mut want: Vec<String> = best.order().iter().map(|&u| action_name(p, u)).collect();
     want.sort();
     let mut got = actions(&domain);
     got.sort();
@@ -216,7 +216,7 @@ fn a_plan_written_from_our_optimal_tree_reads_back_as_executable() {
     // Fast Downward's format: a space before the closing parenthesis, the
     // cost as a comment at the end.
     let mut lines: Vec<String> = best
-        .order
+        .order()
         .iter()
         .map(|&u| format!("({} )", action_name(p, u)))
         .collect();
@@ -227,7 +227,7 @@ fn a_plan_written_from_our_optimal_tree_reads_back_as_executable() {
     assert_eq!(o.status.code(), Some(0), "{out}{}", text(&o.stderr));
     assert!(out.contains("executable: yes"), "{out}");
     assert!(out.contains("steps: 4"), "{out}");
-    assert!(out.contains(&action_name(p, best.order[0])), "{out}");
+    assert!(out.contains(&action_name(p, best.order()[0])), "{out}");
 
     // The same units in the wrong order: not executable (exit 1).
     lines.pop();

@@ -38,7 +38,7 @@ pub fn check_result(p: &Problem, path: &str, steps: &[PlanStep], c: &PlanCheck) 
             );
         }
         (Verdict::Blocked(b), _) => {
-            let _ = writeln!(out, "executable: no: {}", b.explain(p));
+            let _ = writeln!(out, "executable: no: {}", super::explain::blocked(p, b));
         }
     }
     for (k, s) in steps.iter().enumerate() {

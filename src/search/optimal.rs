@@ -12,6 +12,7 @@ use super::hitting_set;
 use super::reachability::Reachability;
 use super::relaxed::{Closure, RelaxedTask};
 use super::score::Rate;
+use crate::graph::UnitId;
 use crate::object::ObjId;
 use crate::problem::Problem;
 use crate::tree::TaskTree;
@@ -23,6 +24,13 @@ pub struct Optimum {
     /// order back.
     pub tree: TaskTree,
     pub cost: f64,
+}
+
+impl Optimum {
+    /// The units in execution order.
+    pub fn order(&self) -> Vec<UnitId> {
+        self.tree.units.iter().rev().copied().collect()
+    }
 }
 
 /// `None` when the goal cannot be made at all.
