@@ -47,6 +47,7 @@ pub mod emit;
 pub mod error;
 pub mod experiment;
 pub mod fsutil;
+pub mod generate;
 pub mod goal;
 pub mod graph;
 pub mod intern;

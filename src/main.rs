@@ -26,6 +26,29 @@ enum Command {
     Search(SearchArgs),
     /// Run every goal with every algorithm and print the table.
     Experiment(ExperimentArgs),
+    /// Write a synthetic universal FOON with the shape of the real one.
+    Generate(GenerateArgs),
+    /// Print the shape of a FOON (the figures the generator imitates).
+    Stats(StatsArgs),
+}
+
+#[derive(Args)]
+struct GenerateArgs {
+    /// Functional units, after duplicates are dropped.
+    #[arg(long, value_name = "N")]
+    units: usize,
+    /// Seed: the same seed gives the same files.
+    #[arg(long, value_name = "S", default_value_t = 1)]
+    seed: u64,
+    /// Directory to write FOON.txt, kitchen.json, goal_nodes.json, motion.txt, utensils.txt into.
+    #[arg(long, value_name = "DIR")]
+    out: PathBuf,
+}
+
+#[derive(Args)]
+struct StatsArgs {
+    #[command(flatten)]
+    data: DataArgs,
 }
 
 /// Where the data comes from. Without any of these, the example FOON
@@ -129,6 +152,8 @@ fn main() -> ExitCode {
     let result = match cli.command {
         Command::Search(a) => search(a),
         Command::Experiment(a) => experiment(a),
+        Command::Generate(a) => generate(a),
+        Command::Stats(a) => stats(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -228,5 +253,33 @@ fn experiment(a: ExperimentArgs) -> Result<(), Error> {
     } else {
         print!("{}", table::experiment(p, &rows, &a.algorithms, a.paper));
     }
+    Ok(())
+}
+
+fn generate(a: GenerateArgs) -> Result<(), Error> {
+    if a.units == 0 {
+        return Err(Error::Usage("--units: expected at least 1 unit".into()));
+    }
+    let g = foon::generate::generate(foon::generate::Options {
+        units: a.units,
+        seed: a.seed,
+    });
+    g.write_dir(&a.out)?;
+    eprintln!(
+        "wrote {} units, {} objects, {} goals to {}",
+        g.foon.units().len(),
+        g.foon.objects().len(),
+        g.goals.len(),
+        a.out.display()
+    );
+    Ok(())
+}
+
+fn stats(a: StatsArgs) -> Result<(), Error> {
+    let data = a.data.load()?;
+    let s = foon::generate::stats::FoonStats::measure(&data.problem);
+    let mut rows = vec![vec!["figure".to_string(), "value".to_string()]];
+    rows.extend(s.lines().into_iter().map(|(k, v)| vec![k.to_string(), v]));
+    print!("{}", table::aligned(&rows));
     Ok(())
 }

@@ -1,0 +1,148 @@
+//! Synthetic universal FOONs of any size, with the shape of the real one
+//! (see [`stats::FoonStats`] and `docs/generate.md`): for benchmarks, for
+//! tests at scale, and for hostile inputs that are still valid.
+//!
+//! The output is a function of the options alone: the generator draws from
+//! its own [`rng::Rng`], iterates only over vectors, and writes the units in
+//! the order the builder numbered them.
+
+mod recipe;
+pub mod rng;
+pub mod stats;
+mod vocab;
+
+use crate::emit::foon_text::write_units;
+use crate::error::Result;
+use crate::fsutil::write_atomic;
+use crate::graph::{Foon, FoonBuilder};
+use crate::object::{ObjectDraft, ObjectSpec};
+use rustc_hash::FxHashSet;
+use std::path::Path;
+
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub struct Options {
+    /// Functional units after duplicates are dropped: the FOON has exactly
+    /// this many.
+    pub units: usize,
+    pub seed: u64,
+}
+
+/// A generated dataset: the five standard files' contents.
+pub struct Generated {
+    pub foon: Foon,
+    pub kitchen: Vec<ObjectSpec>,
+    pub goals: Vec<ObjectSpec>,
+    /// `motion<TAB>rate` lines.
+    pub motions: Vec<(String, f64)>,
+    pub utensils: Vec<String>,
+    pub options: Options,
+}
+
+/// How many goals `goal_nodes.json` gets, as in the course's list.
+pub const GOALS: usize = 25;
+
+pub fn generate(options: Options) -> Generated {
+    let mut rng = rng::Rng::new(options.seed);
+    let mut builder = FoonBuilder::default();
+    builder.add_source("<generated>");
+    let vocab = vocab::Vocabulary::new(options.units, &mut rng, &mut builder.names);
+    let mut w = recipe::Writer::new(rng, vocab, builder, options.units);
+    while !w.done() {
+        w.recipe();
+    }
+    let names = &w.builder.names;
+    let v = &w.vocab;
+    let spec = |d: &ObjectDraft| d.clone().into_object().to_spec(names);
+    let mut kitchen = Vec::new();
+    let mut seen = FxHashSet::default();
+    let mut have = |d: ObjectDraft| {
+        if seen.insert(d.key()) {
+            kitchen.push(spec(&d));
+        }
+    };
+    for ing in v.ingredients.iter().filter(|i| !i.missing) {
+        for (states, container) in &ing.raw {
+            let mut d = ObjectDraft::new(ing.label);
+            for &s in states {
+                d.add_state(s);
+            }
+            d.container = *container;
+            have(d);
+        }
+    }
+    for &t in &v.tools {
+        have(ObjectDraft::new(t));
+    }
+    for &b in &v.vessels {
+        have(ObjectDraft::new(b));
+        let mut e = ObjectDraft::new(b);
+        e.add_state(v.empty);
+        have(e);
+    }
+    for (&(label, on), &in_kitchen) in v.appliances.iter().zip(&v.appliance_in_kitchen) {
+        if in_kitchen {
+            let mut d = ObjectDraft::new(label);
+            d.add_state(on);
+            have(d);
+        }
+    }
+    let n = w.dishes.len();
+    let goals = (0..GOALS.min(n))
+        .map(|k| spec(&w.dishes[k * n / GOALS.min(n)]))
+        .collect();
+    let motions = v
+        .motions
+        .iter()
+        .map(|&(_, m, rate)| (names.resolve(m).to_string(), rate))
+        .collect();
+    let utensils = v
+        .vessels
+        .iter()
+        .map(|&b| names.resolve(b).to_string())
+        .collect();
+    Generated {
+        foon: w.builder.finish(),
+        kitchen,
+        goals,
+        motions,
+        utensils,
+        options,
+    }
+}
+
+impl Generated {
+    /// The FOON as text in the plain dialect, with a header saying how it
+    /// was made.
+    pub fn foon_text(&self) -> String {
+        let mut out = format!(
+            "# synthetic FOON: foon generate --units {} --seed {}\n",
+            self.options.units, self.options.seed
+        );
+        let ids: Vec<_> = self.foon.unit_ids().collect();
+        write_units(&self.foon, &ids, &mut out);
+        out
+    }
+
+    /// Writes FOON.txt, kitchen.json, goal_nodes.json, motion.txt and
+    /// utensils.txt into `dir` (created if needed), each atomically.
+    pub fn write_dir(&self, dir: &Path) -> Result<()> {
+        std::fs::create_dir_all(dir)
+            .map_err(|e| crate::Error::io(&dir.display().to_string(), e))?;
+        let json = |v: &[ObjectSpec]| {
+            let mut s = serde_json::to_string_pretty(v).expect("serializable");
+            s.push('\n');
+            s
+        };
+        let mut motions = String::new();
+        for (m, r) in &self.motions {
+            motions.push_str(&format!("{m}\t{r:.2}\n"));
+        }
+        let mut utensils = self.utensils.join("\n");
+        utensils.push('\n');
+        write_atomic(&dir.join("FOON.txt"), self.foon_text().as_bytes())?;
+        write_atomic(&dir.join("kitchen.json"), json(&self.kitchen).as_bytes())?;
+        write_atomic(&dir.join("goal_nodes.json"), json(&self.goals).as_bytes())?;
+        write_atomic(&dir.join("motion.txt"), motions.as_bytes())?;
+        write_atomic(&dir.join("utensils.txt"), utensils.as_bytes())
+    }
+}
