@@ -44,6 +44,31 @@ impl<T: Copy> Csr<T> {
         Csr { offsets, items }
     }
 
+    /// Starts an empty table, to be filled with [`Csr::push`] and
+    /// [`Csr::end_row`] (no allocation per row).
+    pub fn new() -> Self {
+        Csr {
+            offsets: vec![0],
+            items: Vec::new(),
+        }
+    }
+
+    /// Adds an item to the row being built.
+    pub fn push(&mut self, item: T) {
+        self.items.push(item);
+    }
+
+    /// The items of the row being built so far.
+    pub fn open_row(&self) -> &[T] {
+        let start = *self.offsets.last().expect("offsets start with 0") as usize;
+        &self.items[start..]
+    }
+
+    /// Closes the row being built.
+    pub fn end_row(&mut self) {
+        self.offsets.push(self.items.len() as u32);
+    }
+
     pub fn row(&self, i: usize) -> &[T] {
         &self.items[self.offsets[i] as usize..self.offsets[i + 1] as usize]
     }
@@ -67,6 +92,19 @@ mod tests {
         assert_eq!(
             (r.row(0), r.row(1), r.row(2), r.rows()),
             (&[1, 2][..], &[][..], &[3][..], 3)
+        );
+        let mut b = Csr::new();
+        b.push(1);
+        b.push(2);
+        assert_eq!(b.open_row(), &[1, 2]);
+        b.end_row();
+        b.end_row();
+        b.push(3);
+        assert_eq!(b.open_row(), &[3]);
+        b.end_row();
+        assert_eq!(
+            (b.row(0), b.row(1), b.row(2)),
+            (r.row(0), r.row(1), r.row(2))
         );
     }
 }

@@ -128,6 +128,9 @@ impl Dataset {
         match &foon_src {
             Source::File(p) => {
                 let f = std::fs::File::open(p).map_err(|e| Error::io(&foon_src.name(), e))?;
+                if let Ok(m) = f.metadata() {
+                    builder.reserve_for_text(m.len());
+                }
                 parse::read_foon(
                     std::io::BufReader::with_capacity(1 << 16, f),
                     &foon_src.name(),

@@ -9,7 +9,9 @@
 use crate::csr::Csr;
 use crate::intern::{Interner, Sym};
 use crate::object::{ObjId, Object, ObjectDraft, ObjectKey, ObjectSpec};
-use rustc_hash::FxHashMap;
+use crate::object_index::ObjectIndex;
+use hashbrown::HashTable;
+use std::hash::BuildHasher;
 
 /// Dense id of a functional unit, in order of first occurrence.
 #[derive(Copy, Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -53,7 +55,7 @@ pub struct Foon {
     /// dialect's motion flag `0`/`1`), or `Sym::NONE`.
     io_notes: Vec<Sym>,
     sources: Vec<String>,
-    object_index: FxHashMap<ObjectKey, ObjId>,
+    object_index: ObjectIndex,
     producers: Csr<UnitId>,
     units_read: usize,
     duplicates: Vec<(Origin, UnitId)>,
@@ -109,7 +111,7 @@ impl Foon {
 
     /// The object with this identity, if the FOON has it.
     pub fn find(&self, key: &ObjectKey) -> Option<ObjId> {
-        self.object_index.get(key).copied()
+        self.object_index.get(std::borrow::Borrow::borrow(key))
     }
 
     /// The FOON object equal to `spec`, if any.
@@ -160,11 +162,20 @@ pub struct FoonBuilder {
     io: Vec<ObjId>,
     io_notes: Vec<Sym>,
     sources: Vec<String>,
-    object_index: FxHashMap<ObjectKey, ObjId>,
-    unit_index: FxHashMap<Box<[u32]>, UnitId>,
+    object_index: ObjectIndex,
+    /// Units by the hash of their identity ([`unit_key`]); equal hashes are
+    /// told apart by recomputing the stored unit's key, so no key is kept
+    /// (a million boxed keys cost time to build and more to free).
+    unit_index: HashTable<(u64, UnitId)>,
     units_read: usize,
     duplicates: Vec<(Origin, UnitId)>,
+    // Buffers reused from unit to unit: at a million units, allocating them
+    // afresh each time is a large part of the reading time.
     scratch: Vec<u32>,
+    scratch_other: Vec<u32>,
+    key_buf: Vec<Sym>,
+    ids_buf: Vec<ObjId>,
+    notes_buf: Vec<Sym>,
 }
 
 /// One object occurrence in a unit being added.
@@ -181,15 +192,28 @@ impl FoonBuilder {
         (self.sources.len() - 1) as u32
     }
 
-    pub fn intern_object(&mut self, draft: ObjectDraft) -> ObjId {
-        let key = draft.key();
-        if let Some(&id) = self.object_index.get(&key) {
+    pub fn intern_object(&mut self, draft: &ObjectDraft) -> ObjId {
+        draft.key_into(&mut self.key_buf);
+        if let Some(id) = self.object_index.get_recent(&self.key_buf) {
             return id;
         }
-        let id = ObjId(self.objects.len() as u32);
-        self.objects.push(draft.into_object());
-        self.object_index.insert(key, id);
-        id
+        self.objects.push(draft.to_object());
+        self.object_index.push(&self.key_buf)
+    }
+
+    /// Makes room for the FOON text of `bytes` bytes, judging by the real
+    /// and generated FOONs (about 200 bytes a unit and 1.8 objects a unit),
+    /// so that the tables do not grow step by step while a large file is
+    /// read. A wrong guess costs only time or some memory.
+    pub fn reserve_for_text(&mut self, bytes: u64) {
+        let units = (bytes / 200).min(u32::MAX as u64) as usize;
+        let objects = units / 5 * 9;
+        self.objects.reserve(objects);
+        self.object_index.reserve(objects);
+        self.units.reserve(units);
+        self.unit_index.reserve(units, |&(h, _)| h);
+        self.io.reserve(units * 5);
+        self.io_notes.reserve(units * 5);
     }
 
     /// Adds a unit; returns its id and whether it was new (a duplicate returns
@@ -202,40 +226,61 @@ impl FoonBuilder {
         inputs: Vec<Slot>,
         outputs: Vec<Slot>,
     ) -> (UnitId, bool) {
+        self.add_unit_slots(motion, note, origin, &inputs, &outputs)
+    }
+
+    /// [`FoonBuilder::add_unit`] on borrowed slots, so that a reader can
+    /// reuse its buffers.
+    pub fn add_unit_slots(
+        &mut self,
+        motion: Sym,
+        note: Option<Box<str>>,
+        origin: Origin,
+        inputs: &[Slot],
+        outputs: &[Slot],
+    ) -> (UnitId, bool) {
         self.units_read += 1;
-        // Identity first, without assigning ids: a duplicate must not hand out
-        // object ids (it cannot, since its objects were seen with the first
-        // occurrence, but a key lookup is also cheaper than an insert).
-        let mut ids_in = Vec::with_capacity(inputs.len());
-        let mut ids_out = Vec::with_capacity(outputs.len());
-        let mut notes = Vec::with_capacity(inputs.len() + outputs.len());
-        for s in inputs {
+        let mut ids = std::mem::take(&mut self.ids_buf);
+        let mut notes = std::mem::take(&mut self.notes_buf);
+        ids.clear();
+        notes.clear();
+        for s in inputs.iter().chain(outputs) {
             notes.push(s.note.unwrap_or(Sym::NONE));
-            ids_in.push(self.intern_object(s.object));
+            ids.push(self.intern_object(&s.object));
         }
-        for s in outputs {
-            notes.push(s.note.unwrap_or(Sym::NONE));
-            ids_out.push(self.intern_object(s.object));
-        }
-        let key = unit_key(&mut self.scratch, motion, &ids_in, &ids_out);
-        if let Some(&first) = self.unit_index.get(key) {
-            self.duplicates.push((origin, first));
-            return (first, false);
-        }
-        let id = UnitId(self.units.len() as u32);
-        self.unit_index.insert(key.into(), id);
-        self.units.push(Unit {
-            motion,
-            note,
-            origin,
-            io_start: self.io.len() as u32,
-            n_in: ids_in.len() as u32,
-            n_out: ids_out.len() as u32,
+        let (ids_in, ids_out) = ids.split_at(inputs.len());
+        let key = unit_key(&mut self.scratch, motion, ids_in, ids_out);
+        let hash = rustc_hash::FxBuildHasher.hash_one(key);
+        let (units, io, other) = (&self.units, &self.io, &mut self.scratch_other);
+        let found = self.unit_index.find(hash, |&(h, id)| {
+            h == hash && {
+                let u = &units[id.index()];
+                let s = u.io_start as usize;
+                let (i, o) = io[s..s + (u.n_in + u.n_out) as usize].split_at(u.n_in as usize);
+                unit_key(other, u.motion, i, o) == key
+            }
         });
-        self.io.extend_from_slice(&ids_in);
-        self.io.extend_from_slice(&ids_out);
-        self.io_notes.extend_from_slice(&notes);
-        (id, true)
+        let result = if let Some(&(_, first)) = found {
+            self.duplicates.push((origin, first));
+            (first, false)
+        } else {
+            let id = UnitId(self.units.len() as u32);
+            self.unit_index.insert_unique(hash, (hash, id), |&(h, _)| h);
+            self.units.push(Unit {
+                motion,
+                note,
+                origin,
+                io_start: self.io.len() as u32,
+                n_in: inputs.len() as u32,
+                n_out: outputs.len() as u32,
+            });
+            self.io.extend_from_slice(&ids);
+            self.io_notes.extend_from_slice(&notes);
+            (id, true)
+        };
+        self.ids_buf = ids;
+        self.notes_buf = notes;
+        result
     }
 
     pub fn finish(self) -> Foon {

@@ -62,11 +62,20 @@ impl Interner {
 /// space is dropped"). Leading white space is dropped too: no FOON writes it
 /// on purpose, and keeping it would split one object into two.
 pub fn normalize(s: &str) -> std::borrow::Cow<'_, str> {
-    let t = s.trim();
-    if t.bytes().any(|b| b.is_ascii_uppercase()) || !t.is_ascii() {
+    let t = trim(s);
+    if t.bytes().any(|b| b.is_ascii_uppercase() || !b.is_ascii()) {
         std::borrow::Cow::Owned(t.to_lowercase())
     } else {
         std::borrow::Cow::Borrowed(t)
+    }
+}
+
+/// `str::trim`, with a fast path for the usual case.
+pub fn trim(s: &str) -> &str {
+    // Most words start and end with a printable ASCII byte: nothing to trim.
+    match (s.as_bytes().first(), s.as_bytes().last()) {
+        (Some(f), Some(l)) if f.is_ascii_graphic() && l.is_ascii_graphic() => s,
+        _ => s.trim(),
     }
 }
 
@@ -83,6 +92,28 @@ mod tests {
         assert_eq!((a.index(), b.index()), (0, 1));
         assert_eq!(i.resolve(b), "bowl");
         assert_eq!(i.get("knife"), None);
+    }
+
+    #[test]
+    fn trim_is_str_trim() {
+        for s in [
+            "",
+            " ",
+            "a",
+            " a b\t",
+            "\x0b x \x0c\r\n",
+            "\u{a0}y\u{2003}",
+            "\u{1c}z",
+        ] {
+            assert_eq!(trim(s), s.trim(), "{s:?}");
+        }
+    }
+
+    proptest::proptest! {
+        #[test]
+        fn trim_agrees_with_str_trim_on_any_text(s in "[ \t\x0b\x0c\r\u{a0}\u{2003}a-zA-Z\u{1c}]{0,12}") {
+            proptest::prop_assert_eq!(trim(&s), s.trim());
+        }
     }
 
     #[test]

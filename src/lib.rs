@@ -52,6 +52,7 @@ pub mod goal;
 pub mod graph;
 pub mod intern;
 pub mod object;
+pub mod object_index;
 pub mod paper;
 pub mod parse;
 pub mod problem;

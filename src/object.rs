@@ -51,9 +51,28 @@ impl ObjectDraft {
         ObjectKey(pack(self, true))
     }
 
+    /// The identity written into `buf` (cleared first), for looking an
+    /// object up without allocating: an [`ObjectKey`] borrows as `[Sym]`.
+    pub fn key_into(&self, buf: &mut Vec<Sym>) {
+        buf.clear();
+        pack_into(self, true, buf);
+    }
+
+    /// Empties the draft for reuse, keeping its allocations.
+    pub fn reset(&mut self, label: Sym) {
+        self.label = Some(label);
+        self.states.clear();
+        self.ingredients.clear();
+        self.container = None;
+    }
+
     pub(crate) fn into_object(self) -> Object {
+        self.to_object()
+    }
+
+    pub(crate) fn to_object(&self) -> Object {
         Object {
-            packed: pack(&self, false),
+            packed: pack(self, false),
         }
     }
 }
@@ -62,6 +81,11 @@ impl ObjectDraft {
 /// one allocation per object, which matters at a million units.
 fn pack(d: &ObjectDraft, sorted: bool) -> Box<[Sym]> {
     let mut v = Vec::with_capacity(3 + d.states.len() + d.ingredients.len());
+    pack_into(d, sorted, &mut v);
+    v.into_boxed_slice()
+}
+
+fn pack_into(d: &ObjectDraft, sorted: bool, v: &mut Vec<Sym>) {
     v.push(d.label.unwrap_or(Sym::NONE));
     v.push(d.container.unwrap_or(Sym::NONE));
     v.push(Sym(d.states.len() as u32));
@@ -73,12 +97,25 @@ fn pack(d: &ObjectDraft, sorted: bool) -> Box<[Sym]> {
         v[s0..i0].sort_unstable();
         v[i0..].sort_unstable();
     }
-    v.into_boxed_slice()
 }
 
-/// The identity of an object, hashable and comparable.
+/// The identity of an object, hashable and comparable. Its hash and
+/// equality are those of the packed `[Sym]` it holds, so maps keyed by it
+/// can be searched with a borrowed slice.
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub struct ObjectKey(Box<[Sym]>);
+
+impl std::borrow::Borrow<[Sym]> for ObjectKey {
+    fn borrow(&self) -> &[Sym] {
+        &self.0
+    }
+}
+
+impl From<&[Sym]> for ObjectKey {
+    fn from(s: &[Sym]) -> Self {
+        ObjectKey(s.into())
+    }
+}
 
 /// An object node of a FOON.
 #[derive(Clone, Debug, PartialEq, Eq)]

@@ -39,7 +39,10 @@ impl Problem {
                     .contains(foon.names.resolve(crate::intern::Sym(i as u32)))
             })
             .collect();
-        let required = Csr::from_rows(foon.unit_ids().map(|u| required_inputs(&foon, &utensil, u)));
+        let mut required = Csr::new();
+        for u in foon.unit_ids() {
+            required_inputs(&foon, &utensil, u, &mut required);
+        }
         let mut pairs = Vec::new();
         for u in foon.unit_ids() {
             for &o in required.row(u.index()) {
@@ -47,17 +50,19 @@ impl Problem {
             }
         }
         let consumers = Csr::from_pairs(foon.objects().len(), &pairs);
+        // Rates by motion symbol, looked up once per motion, not per unit.
+        let mut rate_of: Vec<Option<f64>> = vec![None; foon.names.len()];
         let mut unknown_motions = Vec::new();
         let success = foon
             .units()
             .iter()
             .map(|u| {
-                let name = foon.names.resolve(u.motion);
-                motions.rates.get(name).copied().unwrap_or_else(|| {
-                    if !unknown_motions.iter().any(|m| m == name) {
+                *rate_of[u.motion.index()].get_or_insert_with(|| {
+                    let name = foon.names.resolve(u.motion);
+                    motions.rates.get(name).copied().unwrap_or_else(|| {
                         unknown_motions.push(name.to_string());
-                    }
-                    UNKNOWN_MOTION_RATE
+                        UNKNOWN_MOTION_RATE
+                    })
                 })
             })
             .collect();
@@ -105,11 +110,11 @@ impl Problem {
     }
 }
 
-fn required_inputs(foon: &Foon, utensil: &[bool], u: UnitId) -> Vec<ObjId> {
+/// Appends the required inputs of `u` to `out` as its next row.
+fn required_inputs(foon: &Foon, utensil: &[bool], u: UnitId, out: &mut Csr<ObjId>) {
     let inputs = foon.inputs(u);
-    let mut out: Vec<ObjId> = Vec::with_capacity(inputs.len());
     for &a in inputs {
-        if out.contains(&a) {
+        if out.open_row().contains(&a) {
             continue;
         }
         let obj = foon.object(a);
@@ -123,7 +128,7 @@ fn required_inputs(foon: &Foon, utensil: &[bool], u: UnitId) -> Vec<ObjId> {
             out.push(a);
         }
     }
-    out
+    out.end_row();
 }
 
 #[cfg(test)]

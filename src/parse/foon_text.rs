@@ -51,29 +51,43 @@ pub fn read_foon<R: BufRead>(
         unit: UnitDraft::default(),
         summary: FileSummary::default(),
     };
-    let mut buf = Vec::new();
+    // Lines are handled where they lie in the reader's buffer; only a line
+    // cut by the end of the buffer is copied (into `carry`).
+    let mut carry: Vec<u8> = Vec::new();
     let mut line_no = 0usize;
-    loop {
-        buf.clear();
-        let n = reader
-            .read_until(b'\n', &mut buf)
-            .map_err(|e| Error::io(name, e))?;
-        if n == 0 {
-            break;
-        }
+    let mut handle = |bytes: &[u8], builder: &mut FoonBuilder| -> Result<()> {
         line_no += 1;
-        let mut bytes = &buf[..];
-        if let Some(b) = bytes.strip_suffix(b"\n") {
-            bytes = b;
-        }
-        if let Some(b) = bytes.strip_suffix(b"\r") {
-            bytes = b;
-        }
+        let bytes = bytes.strip_suffix(b"\r").unwrap_or(bytes);
         let line = std::str::from_utf8(bytes)
             .map_err(|_| Error::parse(name, line_no, "line is not valid UTF-8 text"))?;
-        st.line(line, line_no, builder)?;
+        st.line(line, line_no, builder)
+    };
+    loop {
+        let chunk = reader.fill_buf().map_err(|e| Error::io(name, e))?;
+        if chunk.is_empty() {
+            if !carry.is_empty() {
+                handle(&carry, builder)?;
+            }
+            break;
+        }
+        let mut start = 0;
+        while let Some(pos) = memchr::memchr(b'\n', &chunk[start..]) {
+            let end = start + pos;
+            if carry.is_empty() {
+                handle(&chunk[start..end], builder)?;
+            } else {
+                carry.extend_from_slice(&chunk[start..end]);
+                handle(&carry, builder)?;
+                carry.clear();
+            }
+            start = end + 1;
+        }
+        carry.extend_from_slice(&chunk[start..]);
+        let used = chunk.len();
+        reader.consume(used);
     }
-    st.end_unit(line_no, builder)?;
+    let last = line_no;
+    st.end_unit(last, builder)?;
     Ok(st.summary)
 }
 
@@ -84,17 +98,60 @@ pub fn read_foon_str(text: &str, name: &str) -> Result<Foon> {
     Ok(b.finish())
 }
 
+/// The unit being read. Its slots are reused from unit to unit (only the
+/// first `n_in` / `n_out` are in use), which spares an allocation per object
+/// line.
 #[derive(Default)]
 struct UnitDraft {
     inputs: Vec<Slot>,
     outputs: Vec<Slot>,
+    n_in: usize,
+    n_out: usize,
     motion: Option<(crate::intern::Sym, Option<Box<str>>, u32)>,
     first_line: usize,
 }
 
 impl UnitDraft {
     fn is_empty(&self) -> bool {
-        self.inputs.is_empty() && self.outputs.is_empty() && self.motion.is_none()
+        self.n_in == 0 && self.n_out == 0 && self.motion.is_none()
+    }
+
+    fn push(&mut self, label: crate::intern::Sym, note: Option<crate::intern::Sym>) {
+        let (slots, n) = if self.motion.is_some() {
+            (&mut self.outputs, &mut self.n_out)
+        } else {
+            (&mut self.inputs, &mut self.n_in)
+        };
+        match slots.get_mut(*n) {
+            Some(slot) => {
+                slot.object.reset(label);
+                slot.note = note;
+            }
+            None => slots.push(Slot {
+                object: ObjectDraft::new(label),
+                note,
+            }),
+        }
+        *n += 1;
+    }
+
+    /// The object the next state line belongs to.
+    fn current(&mut self) -> Option<&mut Slot> {
+        if self.motion.is_some() {
+            self.outputs[..self.n_out].last_mut()
+        } else {
+            self.inputs[..self.n_in].last_mut()
+        }
+    }
+}
+
+/// `(field, rest after the tab)`.
+fn split_tab(s: &str) -> (&str, Option<&str>) {
+    // A byte search (`\t` is ASCII, so the split is on a char boundary); a
+    // plain loop beats memchr's set-up on fields this short.
+    match s.bytes().position(|b| b == b'\t') {
+        Some(i) => (&s[..i], Some(&s[i + 1..])),
+        None => (s, None),
     }
 }
 
@@ -116,11 +173,10 @@ impl State<'_> {
         if line.starts_with("//") {
             return self.end_unit(no, b);
         }
-        if line.starts_with('#') || line.trim().is_empty() {
+        if line.starts_with('#') || crate::intern::trim(line).is_empty() {
             return Ok(());
         }
-        let mut fields = line.split('\t');
-        let tag = fields.next().unwrap_or_default();
+        let (tag, after) = split_tab(line);
         let kind = tag.chars().next().unwrap_or(' ');
         let digits = &tag[kind.len_utf8().min(tag.len())..];
         if !matches!(kind, 'O' | 'S' | 'M') || !digits.bytes().all(|c| c.is_ascii_digit()) {
@@ -141,12 +197,15 @@ impl State<'_> {
         if self.unit.is_empty() {
             self.unit.first_line = no;
         }
-        let first = fields.next();
-        let rest: Vec<&str> = fields.collect();
+        // `rest` is everything after the second field, tabs included.
+        let (first, rest) = match after.map(split_tab) {
+            Some((f, r)) => (Some(f), r),
+            None => (None, None),
+        };
         match kind {
-            'O' => self.object(first, &rest, no, b),
-            'S' => self.state(first, &rest, no, b),
-            _ => self.motion(first, &rest, no, b),
+            'O' => self.object(first, rest, no, b),
+            'S' => self.state(first, rest, no, b),
+            _ => self.motion(first, rest, no, b),
         }
     }
 
@@ -174,7 +233,7 @@ impl State<'_> {
     fn object(
         &mut self,
         label: Option<&str>,
-        rest: &[&str],
+        rest: Option<&str>,
         no: usize,
         b: &mut FoonBuilder,
     ) -> Result<()> {
@@ -182,33 +241,22 @@ impl State<'_> {
         if label.is_empty() {
             return Err(self.err(no, "object line without a label: expected O<TAB>label"));
         }
-        let note = (!rest.is_empty()).then(|| b.names.intern(&rest.join("\t")));
-        let slot = Slot {
-            object: ObjectDraft::new(b.names.intern(&label)),
-            note,
-        };
-        if self.unit.motion.is_some() {
-            self.unit.outputs.push(slot);
-        } else {
-            self.unit.inputs.push(slot);
-        }
+        let note = rest.map(|r| b.names.intern(r));
+        let label = b.names.intern(&label);
+        self.unit.push(label, note);
         Ok(())
     }
 
     fn state(
         &mut self,
         word: Option<&str>,
-        rest: &[&str],
+        rest: Option<&str>,
         no: usize,
         b: &mut FoonBuilder,
     ) -> Result<()> {
-        let target = if self.unit.motion.is_some() {
-            self.unit.outputs.last_mut()
-        } else {
-            self.unit.inputs.last_mut()
-        };
-        let Some(slot) = target else {
-            let msg = if self.unit.motion.is_some() {
+        let after_motion = self.unit.motion.is_some();
+        let Some(slot) = self.unit.current() else {
+            let msg = if after_motion {
                 "state line after the motion line but before any output object line"
             } else {
                 "state line before any object line"
@@ -216,7 +264,8 @@ impl State<'_> {
             return Err(Error::parse(self.name, no, msg));
         };
         let word = normalize(word.unwrap_or_default());
-        match rest.first().map(|v| v.trim()).filter(|v| !v.is_empty()) {
+        let value = rest.map(|r| crate::intern::trim(split_tab(r).0));
+        match value.filter(|v| !v.is_empty()) {
             None if word.is_empty() => Err(Error::parse(
                 self.name,
                 no,
@@ -234,7 +283,11 @@ impl State<'_> {
                         format!("expected `}}` closing the ingredient list `{v}`"),
                     ));
                 };
-                for ing in inner.split(',') {
+                let mut from = 0;
+                let commas = memchr::memchr_iter(b',', inner.as_bytes());
+                for end in commas.chain([inner.len()]) {
+                    let ing = &inner[from..end];
+                    from = end + 1;
                     let ing = normalize(ing);
                     if !ing.is_empty() {
                         slot.object.add_ingredient(b.names.intern(&ing));
@@ -271,7 +324,7 @@ impl State<'_> {
     fn motion(
         &mut self,
         name: Option<&str>,
-        rest: &[&str],
+        rest: Option<&str>,
         no: usize,
         b: &mut FoonBuilder,
     ) -> Result<()> {
@@ -285,30 +338,36 @@ impl State<'_> {
         if name.is_empty() {
             return Err(self.err(no, "motion line without a motion: expected M<TAB>motion"));
         }
-        let note = (!rest.is_empty()).then(|| rest.join("\t").into_boxed_str());
+        let note = rest.map(Box::from);
         self.unit.motion = Some((b.names.intern(&name), note, no as u32));
         Ok(())
     }
 
     fn end_unit(&mut self, no: usize, b: &mut FoonBuilder) -> Result<()> {
-        let unit = std::mem::take(&mut self.unit);
-        if unit.is_empty() {
+        if self.unit.is_empty() {
             return Ok(());
         }
-        let Some((motion, note, line)) = unit.motion else {
+        let u = &mut self.unit;
+        let Some((motion, note, line)) = u.motion.take() else {
+            let first = u.first_line;
             return Err(self.err(
                 no,
-                format!(
-                    "the unit that starts at line {} has no motion line (M)",
-                    unit.first_line
-                ),
+                format!("the unit that starts at line {first} has no motion line (M)"),
             ));
         };
         let origin = Origin {
             source: self.source,
             line,
         };
-        b.add_unit(motion, note, origin, unit.inputs, unit.outputs);
+        b.add_unit_slots(
+            motion,
+            note,
+            origin,
+            &u.inputs[..u.n_in],
+            &u.outputs[..u.n_out],
+        );
+        u.n_in = 0;
+        u.n_out = 0;
         self.summary.units += 1;
         Ok(())
     }
