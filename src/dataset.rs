@@ -18,6 +18,9 @@ pub struct DataPaths {
     pub goals: Option<PathBuf>,
     pub motions: Option<PathBuf>,
     pub utensils: Option<PathBuf>,
+    /// The memory a load may use; `None`: what the machine has available
+    /// (see [`crate::limits`]).
+    pub memory_limit: Option<crate::limits::MemoryLimit>,
 }
 
 /// A problem and its list of goals.
@@ -128,9 +131,16 @@ impl Dataset {
         match &foon_src {
             Source::File(p) => {
                 let f = std::fs::File::open(p).map_err(|e| Error::io(&foon_src.name(), e))?;
+                let limit = paths
+                    .memory_limit
+                    .or_else(crate::limits::MemoryLimit::of_machine);
                 if let Ok(m) = f.metadata() {
+                    if let Some(l) = limit {
+                        l.check_text_size(&foon_src.name(), m.len())?;
+                    }
                     builder.reserve_for_text(m.len());
                 }
+                builder.memory_limit = limit;
                 parse::read_foon(
                     std::io::BufReader::with_capacity(1 << 16, f),
                     &foon_src.name(),

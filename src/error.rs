@@ -35,6 +35,14 @@ pub enum Error {
     Goal { message: String },
     #[error("{0}")]
     Usage(String),
+    /// An input (or a requested output) too large for the memory the run
+    /// may use; see [`crate::limits`].
+    #[error("{0}")]
+    Limit(String),
+    /// Ctrl-C stopped a long run at a safe point; the message says what was
+    /// done. The command exits with status 130.
+    #[error("interrupted: {0}")]
+    Interrupted(String),
 }
 
 impl Error {

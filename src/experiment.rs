@@ -67,9 +67,23 @@ pub fn run_one(p: &Problem, reach: &Reachability, goal: ObjId, algorithm: Algori
 
 /// All goals × algorithms, goal by goal.
 pub fn run(p: &Problem, goals: &[ObjectSpec], algorithms: &[Algorithm]) -> Vec<Row> {
+    run_until(p, goals, algorithms, &|| false).0
+}
+
+/// [`run`], asking `stop` before each goal; returns the rows of the goals
+/// done and whether all were.
+pub fn run_until(
+    p: &Problem,
+    goals: &[ObjectSpec],
+    algorithms: &[Algorithm],
+    stop: &dyn Fn() -> bool,
+) -> (Vec<Row>, bool) {
     let reach = Reachability::compute(p);
     let mut rows = Vec::with_capacity(goals.len() * algorithms.len());
     for spec in goals {
+        if stop() {
+            return (rows, false);
+        }
         let id = goal::find(p, spec);
         for &algorithm in algorithms {
             let start = Instant::now();
@@ -85,5 +99,5 @@ pub fn run(p: &Problem, goals: &[ObjectSpec], algorithms: &[Algorithm]) -> Vec<R
             });
         }
     }
-    rows
+    (rows, true)
 }

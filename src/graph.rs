@@ -173,6 +173,8 @@ pub struct FoonBuilder {
     // afresh each time is a large part of the reading time.
     scratch: Vec<u32>,
     scratch_other: Vec<u32>,
+    /// Checked by the reader while it reads (see [`crate::limits`]).
+    pub memory_limit: Option<crate::limits::MemoryLimit>,
     key_buf: Vec<Sym>,
     ids_buf: Vec<ObjId>,
     notes_buf: Vec<Sym>,

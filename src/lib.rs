@@ -51,6 +51,8 @@ pub mod generate;
 pub mod goal;
 pub mod graph;
 pub mod intern;
+pub mod interrupt;
+pub mod limits;
 pub mod object;
 pub mod object_index;
 pub mod paper;

@@ -4,7 +4,8 @@ use clap::{Args, Parser, Subcommand, ValueEnum};
 use foon::emit::{self, json, table};
 use foon::experiment::{self, Outcome, Row};
 use foon::search::reachability::Reachability;
-use foon::{Algorithm, DataPaths, Dataset, Error, ObjectSpec, Verdict};
+use foon::limits::MemoryLimit;
+use foon::{Algorithm, DataPaths, Dataset, Error, ObjectSpec, Verdict, interrupt};
 use std::path::PathBuf;
 use std::process::ExitCode;
 use std::time::Instant;
@@ -43,6 +44,9 @@ struct GenerateArgs {
     /// Directory to write FOON.txt, kitchen.json, goal_nodes.json, motion.txt, utensils.txt into.
     #[arg(long, value_name = "DIR")]
     out: PathBuf,
+    /// Memory generation may use, in MB. Default: what the machine has available.
+    #[arg(long, value_name = "MB")]
+    memory_limit: Option<u64>,
 }
 
 #[derive(Args)]
@@ -73,6 +77,10 @@ struct DataArgs {
     /// Utensil labels, one per line.
     #[arg(long, value_name = "FILE")]
     utensils: Option<PathBuf>,
+    /// Memory the load may use, in MB; a FOON that needs more is refused.
+    /// Default: what the machine has available (MemAvailable).
+    #[arg(long, value_name = "MB")]
+    memory_limit: Option<u64>,
 }
 
 impl DataArgs {
@@ -84,6 +92,7 @@ impl DataArgs {
             goals: self.goals.clone(),
             motions: self.motions.clone(),
             utensils: self.utensils.clone(),
+            memory_limit: self.memory_limit.map(MemoryLimit::megabytes),
         };
         let data = Dataset::load(&paths)?;
         let unknown = data.problem.unknown_motions();
@@ -149,6 +158,9 @@ fn parse_algorithm(s: &str) -> Result<Algorithm, String> {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
+    if let Err(e) = interrupt::install() {
+        eprintln!("warning: {e}; Ctrl-C will end the process at once");
+    }
     let result = match cli.command {
         Command::Search(a) => search(a),
         Command::Experiment(a) => experiment(a),
@@ -157,6 +169,10 @@ fn main() -> ExitCode {
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
+        Err(e @ Error::Interrupted(_)) => {
+            eprintln!("{e}");
+            ExitCode::from(interrupt::EXIT_STATUS)
+        }
         Err(e) => {
             eprintln!("error: {e}");
             ExitCode::from(2)
@@ -221,7 +237,11 @@ fn experiment(a: ExperimentArgs) -> Result<(), Error> {
         data.goals = Dataset::read_goals(path)?;
     }
     let p = &data.problem;
-    let rows = experiment::run(p, &data.goals, &a.algorithms);
+    // From here on Ctrl-C stops between goals; the goals done are printed
+    // (and written), and nothing is half-written.
+    let _polling = interrupt::polling();
+    let (rows, complete) =
+        experiment::run_until(p, &data.goals, &a.algorithms, &interrupt::requested);
     if let Some(dir) = &a.out {
         std::fs::create_dir_all(dir).map_err(|e| Error::io(&dir.display().to_string(), e))?;
         for r in &rows {
@@ -253,6 +273,13 @@ fn experiment(a: ExperimentArgs) -> Result<(), Error> {
     } else {
         print!("{}", table::experiment(p, &rows, &a.algorithms, a.paper));
     }
+    if !complete {
+        let done = rows.len() / a.algorithms.len().max(1);
+        return Err(Error::Interrupted(format!(
+            "{done} of {} goals done; the output above has those",
+            data.goals.len()
+        )));
+    }
     Ok(())
 }
 
@@ -260,10 +287,19 @@ fn generate(a: GenerateArgs) -> Result<(), Error> {
     if a.units == 0 {
         return Err(Error::Usage("--units: expected at least 1 unit".into()));
     }
-    let g = foon::generate::generate(foon::generate::Options {
+    let limit = a.memory_limit.map(MemoryLimit::megabytes);
+    if let Some(l) = limit.or_else(MemoryLimit::of_machine) {
+        l.check_generate(a.units)?;
+    }
+    let _polling = interrupt::polling();
+    let options = foon::generate::Options {
         units: a.units,
         seed: a.seed,
-    });
+    };
+    let Some(g) = foon::generate::generate_until(options, &interrupt::requested) else {
+        return Err(Error::Interrupted("nothing was written".into()));
+    };
+    // Ctrl-C from here waits for the files, each written whole.
     g.write_dir(&a.out)?;
     eprintln!(
         "wrote {} units, {} objects, {} goals to {}",

@@ -42,12 +42,20 @@ pub struct Generated {
 pub const GOALS: usize = 25;
 
 pub fn generate(options: Options) -> Generated {
+    generate_until(options, &|| false).expect("never stopped")
+}
+
+/// [`generate`], asking `stop` between recipes; `None` when it said stop.
+pub fn generate_until(options: Options, stop: &dyn Fn() -> bool) -> Option<Generated> {
     let mut rng = rng::Rng::new(options.seed);
     let mut builder = FoonBuilder::default();
     builder.add_source("<generated>");
     let vocab = vocab::Vocabulary::new(options.units, &mut rng, &mut builder.names);
     let mut w = recipe::Writer::new(rng, vocab, builder, options.units);
     while !w.done() {
+        if stop() {
+            return None;
+        }
         w.recipe();
     }
     let names = &w.builder.names;
@@ -100,14 +108,14 @@ pub fn generate(options: Options) -> Generated {
         .iter()
         .map(|&b| names.resolve(b).to_string())
         .collect();
-    Generated {
+    Some(Generated {
         foon: w.builder.finish(),
         kitchen,
         goals,
         motions,
         utensils,
         options,
-    }
+    })
 }
 
 impl Generated {
