@@ -130,7 +130,12 @@ pub fn resident_memory() -> Option<u64> {
 fn proc_kb(file: &str, key: &str) -> Option<u64> {
     let text = std::fs::read_to_string(file).ok()?;
     let line = text.lines().find(|l| l.starts_with(key))?;
-    let kb: u64 = line[key.len()..].trim().trim_end_matches("kB").trim().parse().ok()?;
+    let kb: u64 = line[key.len()..]
+        .trim()
+        .trim_end_matches("kB")
+        .trim()
+        .parse()
+        .ok()?;
     Some(kb * 1024)
 }
 
@@ -142,7 +147,10 @@ mod tests {
     fn a_file_too_large_for_the_limit_is_refused_before_reading() {
         let l = MemoryLimit::megabytes(100);
         assert!(l.check_text_size("f.txt", 50 << 20).is_ok());
-        let e = l.check_text_size("f.txt", 80 << 20).unwrap_err().to_string();
+        let e = l
+            .check_text_size("f.txt", 80 << 20)
+            .unwrap_err()
+            .to_string();
         assert_eq!(
             e,
             "f.txt: 80 MB of FOON text needs about 128 MB of memory to load, more than the limit of 100 MB set by --memory-limit"
@@ -155,8 +163,13 @@ mod tests {
             assert!(resident_memory().unwrap() > 0);
             assert!(available_memory().unwrap() > 0);
             // A limit of 1 MB is below what any process holds.
-            let e = MemoryLimit::megabytes(1).check_resident("f.txt", 7).unwrap_err();
-            assert!(e.to_string().starts_with("f.txt:7: reading stopped: "), "{e}");
+            let e = MemoryLimit::megabytes(1)
+                .check_resident("f.txt", 7)
+                .unwrap_err();
+            assert!(
+                e.to_string().starts_with("f.txt:7: reading stopped: "),
+                "{e}"
+            );
         }
     }
 }

@@ -3,8 +3,8 @@
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use foon::emit::{self, json, table};
 use foon::experiment::{self, Outcome, Row};
-use foon::search::reachability::Reachability;
 use foon::limits::MemoryLimit;
+use foon::search::reachability::Reachability;
 use foon::{Algorithm, DataPaths, Dataset, Error, ObjectSpec, Verdict, interrupt};
 use std::path::PathBuf;
 use std::process::ExitCode;

@@ -14,7 +14,9 @@ const N: usize = 100_000;
 fn chain(ring: bool) -> String {
     let mut t = String::with_capacity(N * 40);
     let step = |t: &mut String, a: usize, b: usize| {
-        t.push_str(&format!("O\tc{a}\nS\tready\nO\tspoon\nM\tstir\nO\tc{b}\nS\tready\nO\tspoon\n//\n"));
+        t.push_str(&format!(
+            "O\tc{a}\nS\tready\nO\tspoon\nM\tstir\nO\tc{b}\nS\tready\nO\tspoon\n//\n"
+        ));
     };
     for i in 0..N {
         step(&mut t, i, i + 1);
@@ -89,10 +91,21 @@ fn a_ring_of_100k_units_ends_and_is_reported_as_a_cycle() {
 #[test]
 fn deeply_nested_json_is_a_clean_error() {
     let deep = format!("{}{}", "[".repeat(N), "]".repeat(N));
-    let e = read_objects_str(&deep, "deep.json").unwrap_err().to_string();
+    let e = read_objects_str(&deep, "deep.json")
+        .unwrap_err()
+        .to_string();
     // The typed reader refuses the second `[` at once, without descending.
-    assert!(e.starts_with("deep.json:1:2: invalid type: sequence"), "{e}");
-    let deep_object = format!("[{{\"label\": \"a\", \"x\": {}{}}}]", "[".repeat(N), "]".repeat(N));
-    let e = read_objects_str(&deep_object, "deep.json").unwrap_err().to_string();
+    assert!(
+        e.starts_with("deep.json:1:2: invalid type: sequence"),
+        "{e}"
+    );
+    let deep_object = format!(
+        "[{{\"label\": \"a\", \"x\": {}{}}}]",
+        "[".repeat(N),
+        "]".repeat(N)
+    );
+    let e = read_objects_str(&deep_object, "deep.json")
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("unknown field `x`"), "{e}");
 }

@@ -369,7 +369,10 @@ impl State<'_> {
         u.n_in = 0;
         u.n_out = 0;
         self.summary.units += 1;
-        if self.summary.units.is_multiple_of(crate::limits::CHECK_EVERY)
+        if self
+            .summary
+            .units
+            .is_multiple_of(crate::limits::CHECK_EVERY)
             && let Some(limit) = b.memory_limit
         {
             limit.check_resident(self.name, no)?;
