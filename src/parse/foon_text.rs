@@ -50,43 +50,59 @@ pub fn read_foon<R: BufRead>(
         dialect_line: 0,
         unit: UnitDraft::default(),
         summary: FileSummary::default(),
+        line_no: 0,
     };
     // Lines are handled where they lie in the reader's buffer; only a line
-    // cut by the end of the buffer is copied (into `carry`).
+    // cut by the end of the buffer is copied (into `carry`). The complete
+    // lines of a buffer are checked to be UTF-8 in one go; only when that
+    // fails is each line checked alone, to name the line at fault.
     let mut carry: Vec<u8> = Vec::new();
-    let mut line_no = 0usize;
-    let mut handle = |bytes: &[u8], builder: &mut FoonBuilder| -> Result<()> {
-        line_no += 1;
-        let bytes = bytes.strip_suffix(b"\r").unwrap_or(bytes);
-        let line = std::str::from_utf8(bytes)
-            .map_err(|_| Error::parse(name, line_no, "line is not valid UTF-8 text"))?;
-        st.line(line, line_no, builder)
-    };
     loop {
         let chunk = reader.fill_buf().map_err(|e| Error::io(name, e))?;
         if chunk.is_empty() {
             if !carry.is_empty() {
-                handle(&carry, builder)?;
+                st.bytes_line(&carry, builder)?;
             }
             break;
         }
         let mut start = 0;
-        while let Some(pos) = memchr::memchr(b'\n', &chunk[start..]) {
-            let end = start + pos;
-            if carry.is_empty() {
-                handle(&chunk[start..end], builder)?;
-            } else {
-                carry.extend_from_slice(&chunk[start..end]);
-                handle(&carry, builder)?;
-                carry.clear();
+        if !carry.is_empty() {
+            match memchr::memchr(b'\n', chunk) {
+                Some(end) => {
+                    carry.extend_from_slice(&chunk[..end]);
+                    st.bytes_line(&carry, builder)?;
+                    carry.clear();
+                    start = end + 1;
+                }
+                None => {
+                    // Still inside the carried line.
+                    carry.extend_from_slice(chunk);
+                    start = chunk.len();
+                }
             }
-            start = end + 1;
         }
-        carry.extend_from_slice(&chunk[start..]);
+        let whole = memchr::memrchr(b'\n', &chunk[start..]).map_or(start, |i| start + i + 1);
+        match std::str::from_utf8(&chunk[start..whole]) {
+            Ok(text) => {
+                let mut from = 0;
+                for end in memchr::memchr_iter(b'\n', text.as_bytes()) {
+                    st.str_line(&text[from..end], builder)?;
+                    from = end + 1;
+                }
+            }
+            Err(_) => {
+                let mut from = start;
+                for end in memchr::memchr_iter(b'\n', &chunk[start..whole]) {
+                    st.bytes_line(&chunk[from..start + end], builder)?;
+                    from = start + end + 1;
+                }
+            }
+        }
+        carry.extend_from_slice(&chunk[whole..]);
         let used = chunk.len();
         reader.consume(used);
     }
-    let last = line_no;
+    let last = st.line_no;
     st.end_unit(last, builder)?;
     Ok(st.summary)
 }
@@ -162,9 +178,26 @@ struct State<'a> {
     dialect_line: usize,
     unit: UnitDraft,
     summary: FileSummary,
+    /// Lines read so far.
+    line_no: usize,
 }
 
 impl State<'_> {
+    /// The next line, as bytes not yet known to be UTF-8.
+    fn bytes_line(&mut self, bytes: &[u8], b: &mut FoonBuilder) -> Result<()> {
+        match std::str::from_utf8(bytes) {
+            Ok(line) => self.str_line(line, b),
+            Err(_) => Err(self.err(self.line_no + 1, "line is not valid UTF-8 text")),
+        }
+    }
+
+    /// The next line, without its `\n`.
+    fn str_line(&mut self, line: &str, b: &mut FoonBuilder) -> Result<()> {
+        self.line_no += 1;
+        let line = line.strip_suffix('\r').unwrap_or(line);
+        self.line(line, self.line_no, b)
+    }
+
     fn err(&self, line: usize, msg: impl Into<String>) -> Error {
         Error::parse(self.name, line, msg)
     }
@@ -474,6 +507,31 @@ mod tests {
         assert!(err("O\tx\nS\t\n").starts_with("t.txt:2: state line without a state"));
         assert!(err("O\tx\nM\t\n").starts_with("t.txt:2: motion line without a motion"));
         assert!(err("O\tx\nM\tm\nO7\ty\n").starts_with("t.txt:3: line in the ID'd (O12, S3, M4) dialect, but this file is in the plain (O, S, M) dialect (from line 1)"));
+    }
+
+    proptest::proptest! {
+        /// However the reader's buffer cuts the text (mid-line, mid-CRLF,
+        /// mid-character), the result is the same as reading it whole,
+        /// including the line of an error.
+        #[test]
+        fn buffer_boundaries_do_not_matter(cap in 1usize..48, bad in proptest::bool::ANY) {
+            let mut text = format!("# é\r\n{CHOP}O\tcrème\r\nS\tfraîche\r\nM\twhisk\r\nO\tcrème\r\nS\twhipped\r\n").into_bytes();
+            if bad {
+                text.extend_from_slice(b"O\tx\xff\n");
+            }
+            let whole = {
+                let mut b = FoonBuilder::default();
+                read_foon(&text[..], "t.txt", &mut b).map(|s| (s, b.finish().units().len()))
+            };
+            let mut b = FoonBuilder::default();
+            let cut = read_foon(std::io::BufReader::with_capacity(cap, &text[..]), "t.txt", &mut b)
+                .map(|s| (s, b.finish().units().len()));
+            match (whole, cut) {
+                (Ok(w), Ok(c)) => proptest::prop_assert_eq!(w, c),
+                (Err(w), Err(c)) => proptest::prop_assert_eq!(w.to_string(), c.to_string()),
+                (w, c) => proptest::prop_assert!(false, "{w:?} vs {c:?}"),
+            }
+        }
     }
 
     #[test]
