@@ -49,7 +49,11 @@ impl Reachability {
             for &u in &ready {
                 unit_level[u.index()] = level;
                 for &o in f.outputs(u) {
-                    if object_level[o.index()] == UNREACHABLE && !f.object(o).is_bare() {
+                    // Not bare, asked as "has producers" (true of every
+                    // non-bare output): a look in a flat array rather than
+                    // at the object itself, which at a million units is a
+                    // cache miss per output.
+                    if object_level[o.index()] == UNREACHABLE && !f.producers(o).is_empty() {
                         object_level[o.index()] = level;
                         frontier.push(o);
                     }
