@@ -99,21 +99,14 @@ fn pack_into(d: &ObjectDraft, sorted: bool, v: &mut Vec<Sym>) {
     }
 }
 
-/// The identity of an object, hashable and comparable. Its hash and
-/// equality are those of the packed `[Sym]` it holds, so maps keyed by it
-/// can be searched with a borrowed slice.
+/// The identity of an object, hashable and comparable. It borrows as the
+/// packed `[Sym]` it holds, which is what [`crate::object_index`] stores.
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub struct ObjectKey(Box<[Sym]>);
 
 impl std::borrow::Borrow<[Sym]> for ObjectKey {
     fn borrow(&self) -> &[Sym] {
         &self.0
-    }
-}
-
-impl From<&[Sym]> for ObjectKey {
-    fn from(s: &[Sym]) -> Self {
-        ObjectKey(s.into())
     }
 }
 

@@ -1,8 +1,8 @@
 //! Objects by identity. The identity keys ([`crate::object::ObjectKey`]'s
 //! packed `[Sym]`) live one after another in a single arena, and the hash
 //! table holds only object ids: no allocation per object, a small table, and
-//! one memory access to compare a key. At a million units this is most of
-//! what reading a FOON costs.
+//! one memory access to compare a key. At a million units these lookups
+//! are the largest part of reading a FOON (about a third in `perf`).
 
 use crate::intern::Sym;
 use crate::object::ObjId;
@@ -17,7 +17,7 @@ pub struct ObjectIndex {
     starts: Vec<u32>,
     /// The last object seen with each low hash value (id + 1; 0 = none). A
     /// FOON mostly refers to objects of the last few units, whose keys are
-    /// still in the cache, so this spares most probes of the large table.
+    /// likely still in the cache; a hit spares a probe of the large table.
     recent: Vec<u32>,
 }
 
