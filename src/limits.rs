@@ -18,8 +18,9 @@
 use crate::error::{Error, Result};
 
 /// Peak resident memory per byte of FOON text, loading included: measured
-/// 280 MB for the 178 MB text of a generated 1M-unit FOON (1.57), rounded up.
-pub const BYTES_PER_TEXT_BYTE: f64 = 1.6;
+/// 274 MB for the 170 MB text of a generated 1M-unit FOON (1.61; MB here
+/// and in every message is 2^20 bytes), rounded up.
+pub const BYTES_PER_TEXT_BYTE: f64 = 1.7;
 
 /// Units between two looks at the resident size while reading.
 pub const CHECK_EVERY: usize = 1 << 14;
@@ -99,7 +100,7 @@ impl MemoryLimit {
     }
 
     /// Refuses to generate a FOON that would not fit: generation holds the
-    /// graph and its text, measured at 525 MB for 1M units.
+    /// graph and its text.
     pub fn check_generate(&self, units: usize) -> Result<()> {
         let need = units as f64 * GENERATE_BYTES_PER_UNIT;
         if need > self.bytes as f64 {
@@ -114,7 +115,7 @@ impl MemoryLimit {
 }
 
 /// Peak resident memory of `foon generate` per unit, measured at 1M units
-/// (525 MB), rounded up.
+/// (512 MB, 537 bytes a unit), rounded up.
 pub const GENERATE_BYTES_PER_UNIT: f64 = 560.0;
 
 /// `MemAvailable` from `/proc/meminfo`, in bytes.
@@ -153,7 +154,7 @@ mod tests {
             .to_string();
         assert_eq!(
             e,
-            "f.txt: 80 MB of FOON text needs about 128 MB of memory to load, more than the limit of 100 MB set by --memory-limit"
+            "f.txt: 80 MB of FOON text needs about 136 MB of memory to load, more than the limit of 100 MB set by --memory-limit"
         );
     }
 
