@@ -118,21 +118,26 @@ pub fn run(
     algorithms: &[Algorithm],
     settings: &Settings,
 ) -> Vec<Row> {
-    run_with_progress(p, goals, algorithms, settings, |_, _| {})
+    run_with(p, goals, algorithms, settings, |_, _| {}, &|| false).0
 }
 
 /// [`run`], telling `progress` before each search how many are done and
-/// which goal comes next.
-pub fn run_with_progress(
+/// which goal comes next, and asking `stop` before each goal; returns the
+/// rows of the goals done and whether all were.
+pub fn run_with(
     p: &Problem,
     goals: &[ObjectSpec],
     algorithms: &[Algorithm],
     settings: &Settings,
     mut progress: impl FnMut(usize, &str),
-) -> Vec<Row> {
+    stop: &dyn Fn() -> bool,
+) -> (Vec<Row>, bool) {
     let reach = Reachability::compute(p);
     let mut rows = Vec::with_capacity(goals.len() * algorithms.len());
     for spec in goals {
+        if stop() {
+            return (rows, false);
+        }
         let id = goal::find(p, spec);
         for &algorithm in algorithms {
             progress(rows.len(), &spec.label);
@@ -149,5 +154,5 @@ pub fn run_with_progress(
             });
         }
     }
-    rows
+    (rows, true)
 }

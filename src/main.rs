@@ -5,10 +5,11 @@ use foon::authoring::inputs::{FileRead, ReadOptions};
 use foon::authoring::{self, convert::Format as FoonFormat, lint};
 use foon::emit::{self, json, table};
 use foon::experiment::{self, Outcome, Row};
+use foon::limits::MemoryLimit;
 use foon::parse::OnBadUnit;
 use foon::search::Mode;
 use foon::search::reachability::Reachability;
-use foon::{Algorithm, DataPaths, Dataset, Error, Level, ObjectSpec};
+use foon::{Algorithm, DataPaths, Dataset, Error, Level, ObjectSpec, interrupt};
 use std::io::{IsTerminal, Write};
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -46,6 +47,10 @@ enum Command {
     Export(ExportCommand),
     /// Check a planner's plan (sas_plan) for a goal: read it back as a task tree and simulate it.
     Check(CheckArgs),
+    /// Write a synthetic universal FOON with the shape of the real one.
+    Generate(GenerateArgs),
+    /// Print the shape of a FOON: the figures the generator imitates.
+    Shape(ShapeArgs),
 }
 
 #[derive(Subcommand)]
@@ -105,6 +110,28 @@ impl GoalArgs {
     }
 }
 
+#[derive(Args)]
+struct GenerateArgs {
+    /// Functional units, after duplicates are dropped.
+    #[arg(long, value_name = "N")]
+    units: usize,
+    /// Seed: the same seed gives the same files.
+    #[arg(long, value_name = "S", default_value_t = 1)]
+    seed: u64,
+    /// Directory to write FOON.txt, kitchen.json, goal_nodes.json, motion.txt, utensils.txt into.
+    #[arg(long, value_name = "DIR")]
+    out: PathBuf,
+    /// Memory generation may use, in MB. Default: what the machine has available.
+    #[arg(long, value_name = "MB")]
+    memory_limit: Option<u64>,
+}
+
+#[derive(Args)]
+struct ShapeArgs {
+    #[command(flatten)]
+    data: DataArgs,
+}
+
 /// Where the data comes from. Without any of these, the example FOON
 /// embedded in the binary is used.
 #[derive(Args, Clone, Debug)]
@@ -129,6 +156,10 @@ struct DataArgs {
     utensils: Option<PathBuf>,
     #[command(flatten)]
     level: LevelArg,
+    /// Memory the load may use, in MB; a FOON that needs more is refused.
+    /// Default: what the machine has available (MemAvailable).
+    #[arg(long, value_name = "MB")]
+    memory_limit: Option<u64>,
 }
 
 /// Level of detail of the graph (applies to every object as it is read).
@@ -148,6 +179,7 @@ impl DataArgs {
             goals: self.goals.clone(),
             motions: self.motions.clone(),
             utensils: self.utensils.clone(),
+            memory_limit: self.memory_limit.map(MemoryLimit::megabytes),
         };
         let data = Dataset::load_at(&paths, self.level.level)?;
         let unknown = data.problem.unknown_motions();
@@ -393,6 +425,9 @@ fn parse_algorithm(s: &str) -> Result<Algorithm, String> {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let mut exit = ExitCode::SUCCESS;
+    if let Err(e) = interrupt::install() {
+        eprintln!("warning: {e}; Ctrl-C will end the process at once");
+    }
     let result = match cli.command {
         Command::Search(a) => search(a).map(|code| {
             exit = code;
@@ -407,9 +442,15 @@ fn main() -> ExitCode {
         Command::Check(a) => check_plan(a).map(|code| {
             exit = code;
         }),
+        Command::Generate(a) => generate(a),
+        Command::Shape(a) => shape(a),
     };
     match result {
         Ok(()) => exit,
+        Err(e @ Error::Interrupted(_)) => {
+            eprintln!("{e}");
+            ExitCode::from(interrupt::EXIT_STATUS)
+        }
         Err(e) => {
             eprintln!("error: {e}");
             ExitCode::from(2)
@@ -491,11 +532,18 @@ fn experiment(a: ExperimentArgs) -> Result<(), Error> {
     let p = &data.problem;
     let settings = a.how.settings(&a.algorithms)?;
     let paper = a.how.paper;
+    // From here on Ctrl-C stops between goals; the goals done are printed
+    // (and written), and nothing is half-written.
+    let _polling = interrupt::polling();
     let mut progress = emit::term::Progress::new(data.goals.len() * a.algorithms.len());
-    let rows =
-        experiment::run_with_progress(p, &data.goals, &a.algorithms, &settings, |done, goal| {
-            progress.update(done, goal)
-        });
+    let (rows, complete) = experiment::run_with(
+        p,
+        &data.goals,
+        &a.algorithms,
+        &settings,
+        |done, goal| progress.update(done, goal),
+        &interrupt::requested,
+    );
     progress.finish();
     if let Some(dir) = &a.svg {
         emit::report::write_pictures(p, &rows, dir)?;
@@ -540,6 +588,50 @@ fn experiment(a: ExperimentArgs) -> Result<(), Error> {
             table::experiment_styled(p, &rows, &a.algorithms, paper, style)
         );
     }
+    if !complete {
+        let done = rows.len() / a.algorithms.len().max(1);
+        return Err(Error::Interrupted(format!(
+            "{done} of {} goals done; the output above has those",
+            data.goals.len()
+        )));
+    }
+    Ok(())
+}
+
+fn generate(a: GenerateArgs) -> Result<(), Error> {
+    if a.units == 0 {
+        return Err(Error::Usage("--units: expected at least 1 unit".into()));
+    }
+    let limit = a.memory_limit.map(MemoryLimit::megabytes);
+    if let Some(l) = limit.or_else(MemoryLimit::of_machine) {
+        l.check_generate(a.units)?;
+    }
+    let _polling = interrupt::polling();
+    let options = foon::generate::Options {
+        units: a.units,
+        seed: a.seed,
+    };
+    let Some(g) = foon::generate::generate_until(options, &interrupt::requested) else {
+        return Err(Error::Interrupted("nothing was written".into()));
+    };
+    // Ctrl-C from here waits for the files, each written whole.
+    g.write_dir(&a.out)?;
+    eprintln!(
+        "wrote {} units, {} objects, {} goals to {}",
+        g.foon.units().len(),
+        g.foon.objects().len(),
+        g.goals.len(),
+        a.out.display()
+    );
+    Ok(())
+}
+
+fn shape(a: ShapeArgs) -> Result<(), Error> {
+    let data = a.data.load()?;
+    let s = foon::generate::stats::FoonStats::measure(&data.problem);
+    let mut rows = vec![vec!["figure".to_string(), "value".to_string()]];
+    rows.extend(s.lines().into_iter().map(|(k, v)| vec![k.to_string(), v]));
+    print!("{}", table::aligned(&rows));
     Ok(())
 }
 

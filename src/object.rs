@@ -59,6 +59,12 @@ impl ObjectDraft {
         ObjectKey(pack(self, true))
     }
 
+    /// The identity written into `buf` (cleared first), for looking an
+    /// object up without allocating: an [`ObjectKey`] borrows as `[Sym]`.
+    pub fn key_into(&self, buf: &mut Vec<Sym>) {
+        pack_into(self, true, buf);
+    }
+
     pub(crate) fn to_object(&self) -> Object {
         Object {
             packed: pack(self, false),
@@ -89,20 +95,10 @@ fn pack_into(d: &ObjectDraft, sorted: bool, v: &mut Vec<Sym>) {
     }
 }
 
-/// The identity of an object, hashable and comparable.
+/// The identity of an object, hashable and comparable. It borrows as the
+/// packed `[Sym]` it holds, which is what [`crate::object_index`] stores.
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub struct ObjectKey(Box<[Sym]>);
-
-impl ObjectKey {
-    /// Writes the identity of `d` into `buf`, for lookups without allocating.
-    pub(crate) fn write(d: &ObjectDraft, buf: &mut Vec<Sym>) {
-        pack_into(d, true, buf);
-    }
-
-    pub(crate) fn from_slice(s: &[Sym]) -> ObjectKey {
-        ObjectKey(s.into())
-    }
-}
 
 // A derived `Hash` of a one-field struct hashes just the field, and a boxed
 // slice hashes as the slice: so a key can be looked up by a plain slice.

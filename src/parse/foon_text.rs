@@ -517,6 +517,14 @@ impl State<'_> {
         );
         self.unit.clear();
         self.summary.units += 1;
+        if self
+            .summary
+            .units
+            .is_multiple_of(crate::limits::CHECK_EVERY)
+            && let Some(limit) = b.memory_limit
+        {
+            limit.check_resident(self.name, no)?;
+        }
         Ok(())
     }
 }
