@@ -69,6 +69,14 @@ impl<T: Copy> Csr<T> {
         self.offsets.push(self.items.len() as u32);
     }
 
+    /// Rows given as `offsets` (one more than the rows, starting at 0) into
+    /// `items`.
+    pub fn from_parts(offsets: Vec<u32>, items: Vec<T>) -> Self {
+        debug_assert_eq!(offsets.first(), Some(&0));
+        debug_assert_eq!(offsets.last().map(|&o| o as usize), Some(items.len()));
+        Csr { offsets, items }
+    }
+
     pub fn row(&self, i: usize) -> &[T] {
         &self.items[self.offsets[i] as usize..self.offsets[i + 1] as usize]
     }

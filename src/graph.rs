@@ -316,12 +316,13 @@ impl FoonBuilder {
 
     pub fn finish(self) -> Foon {
         let mut pairs = Vec::new();
-        let mut made_rows: Vec<Vec<ObjId>> = Vec::with_capacity(self.units.len());
+        let mut made_offsets = Vec::with_capacity(self.units.len() + 1);
+        made_offsets.push(0u32);
+        let mut made_items: Vec<ObjId> = Vec::with_capacity(self.io.len() / 2);
         for (u, unit) in self.units.iter().enumerate() {
             let s = (unit.io_start + unit.n_in) as usize;
             let outs = &self.io[s..s + unit.n_out as usize];
             let ins = &self.io[unit.io_start as usize..s];
-            let mut made_here = Vec::with_capacity(outs.len());
             for (k, &o) in outs.iter().enumerate() {
                 // The paper's rule: a bare output is a tool handed back. Below
                 // level 3 every object may be bare, so there an output counts
@@ -333,12 +334,12 @@ impl FoonBuilder {
                 };
                 if made && !outs[..k].contains(&o) {
                     pairs.push((o.0, UnitId(u as u32)));
-                    made_here.push(o);
+                    made_items.push(o);
                 }
             }
-            made_rows.push(made_here);
+            made_offsets.push(made_items.len() as u32);
         }
-        let made = Csr::from_rows(made_rows);
+        let made = Csr::from_parts(made_offsets, made_items);
         let producers = Csr::from_pairs(self.objects.len(), &pairs);
         Foon {
             names: self.names,

@@ -23,7 +23,9 @@ impl Sym {
 #[derive(Default, Clone, Debug)]
 pub struct Interner {
     map: FxHashMap<Box<str>, Sym>,
-    strings: Vec<Box<str>>,
+    /// Every string once, end to end; `ends[i]` is where string `i` ends.
+    text: String,
+    ends: Vec<u32>,
 }
 
 impl Interner {
@@ -32,8 +34,9 @@ impl Interner {
         if let Some(&sym) = self.map.get(s) {
             return sym;
         }
-        let sym = Sym(self.strings.len() as u32);
-        self.strings.push(s.into());
+        let sym = Sym(self.ends.len() as u32);
+        self.text.push_str(s);
+        self.ends.push(self.text.len() as u32);
         self.map.insert(s.into(), sym);
         sym
     }
@@ -45,15 +48,17 @@ impl Interner {
     }
 
     pub fn resolve(&self, sym: Sym) -> &str {
-        &self.strings[sym.index()]
+        let i = sym.index();
+        let start = if i == 0 { 0 } else { self.ends[i - 1] as usize };
+        &self.text[start..self.ends[i] as usize]
     }
 
     pub fn len(&self) -> usize {
-        self.strings.len()
+        self.ends.len()
     }
 
     pub fn is_empty(&self) -> bool {
-        self.strings.is_empty()
+        self.ends.is_empty()
     }
 }
 

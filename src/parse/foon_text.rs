@@ -315,7 +315,9 @@ impl State<'_> {
             }
             return Ok(());
         }
-        if line.trim().is_empty() {
+        // Only a line that does not start with a letter of the format can be
+        // blank: the common lines skip the (Unicode) trim.
+        if !matches!(line.as_bytes().first(), Some(b'O' | b'S' | b'M')) && line.trim().is_empty() {
             return Ok(());
         }
         let (tag, after_tag) = split_first(line);
@@ -403,17 +405,16 @@ impl State<'_> {
             };
             return Err(self.err(no, msg));
         }
-        if !self.state_lines.contains_key(after_tag) {
-            let parsed = self.parse_state(after_tag, no, b)?;
-            if self.state_lines.len() >= LINE_CACHE {
-                let object = self.unit.current().expect("checked above");
-                parsed.apply(object);
-                return Ok(());
-            }
+        // One lookup for the common case: a line seen before.
+        if let Some(parsed) = self.state_lines.get(after_tag) {
+            parsed.apply(self.unit.current().expect("checked above"));
+            return Ok(());
+        }
+        let parsed = self.parse_state(after_tag, no, b)?;
+        parsed.apply(self.unit.current().expect("checked above"));
+        if self.state_lines.len() < LINE_CACHE {
             self.state_lines.insert(after_tag.into(), parsed);
         }
-        let object = self.unit.current().expect("checked above");
-        self.state_lines[after_tag].apply(object);
         Ok(())
     }
 
