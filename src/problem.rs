@@ -17,6 +17,7 @@ pub struct Problem {
     in_kitchen: Vec<bool>,
     required: Csr<ObjId>,
     consumers: Csr<UnitId>,
+    products: Csr<ObjId>,
     success: Vec<f64>,
     unknown_motions: Vec<String>,
     kitchen_not_in_foon: usize,
@@ -50,6 +51,15 @@ impl Problem {
             }
         }
         let consumers = Csr::from_pairs(foon.objects().len(), &pairs);
+        let mut products = Csr::new();
+        for u in foon.unit_ids() {
+            for &o in foon.outputs(u) {
+                if !foon.producers(o).is_empty() && !products.open_row().contains(&o) {
+                    products.push(o);
+                }
+            }
+            products.end_row();
+        }
         // Rates by motion symbol, looked up once per motion, not per unit.
         let mut rate_of: Vec<Option<f64>> = vec![None; foon.names.len()];
         let mut unknown_motions = Vec::new();
@@ -71,6 +81,7 @@ impl Problem {
             in_kitchen,
             required,
             consumers,
+            products,
             success,
             unknown_motions,
             kitchen_not_in_foon,
@@ -86,6 +97,13 @@ impl Problem {
     /// `in [that utensil]` as an input.
     pub fn required(&self, u: UnitId) -> &[ObjId] {
         self.required.row(u.index())
+    }
+
+    /// What a unit makes: its outputs that are not bare (tools handed back
+    /// are not made), each once. Kept apart from the graph so that the
+    /// forward passes read one flat table.
+    pub fn products(&self, u: UnitId) -> &[ObjId] {
+        self.products.row(u.index())
     }
 
     /// Units that require `o`.

@@ -48,12 +48,8 @@ impl Reachability {
             level += 1;
             for &u in &ready {
                 unit_level[u.index()] = level;
-                for &o in f.outputs(u) {
-                    // Not bare, asked as "has producers" (true of every
-                    // non-bare output): a look in a flat array rather than
-                    // at the object itself, which at a million units is a
-                    // cache miss per output.
-                    if object_level[o.index()] == UNREACHABLE && !f.producers(o).is_empty() {
+                for &o in p.products(u) {
+                    if object_level[o.index()] == UNREACHABLE {
                         object_level[o.index()] = level;
                         frontier.push(o);
                     }
