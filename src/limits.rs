@@ -17,10 +17,10 @@
 
 use crate::error::{Error, Result};
 
-/// Peak resident memory per byte of FOON text, loading included: measured
-/// 274 MB for the 170 MB text of a generated 1M-unit FOON (1.61; MB here
-/// and in every message is 2^20 bytes), rounded up.
-pub const BYTES_PER_TEXT_BYTE: f64 = 1.7;
+/// Peak resident memory per byte of FOON text, loading and an experiment
+/// included: measured 284 MB for the 170 MB text of a generated 1M-unit
+/// FOON (1.67; MB here and in every message is 2^20 bytes), with a margin.
+pub const BYTES_PER_TEXT_BYTE: f64 = 1.8;
 
 /// Units between two looks at the resident size while reading.
 pub const CHECK_EVERY: usize = 1 << 14;
@@ -114,8 +114,8 @@ impl MemoryLimit {
     }
 }
 
-/// Peak resident memory of `foon generate` per unit, measured at 1M units
-/// (512 MB, 537 bytes a unit), rounded up.
+/// Peak resident memory of `foon generate` per unit: measured 402 MB at 1M
+/// units (421 bytes a unit), with a margin.
 pub const GENERATE_BYTES_PER_UNIT: f64 = 560.0;
 
 /// `MemAvailable` from `/proc/meminfo`, in bytes.
@@ -154,7 +154,7 @@ mod tests {
             .to_string();
         assert_eq!(
             e,
-            "f.txt: 80 MB of FOON text needs about 136 MB of memory to load, more than the limit of 100 MB set by --memory-limit"
+            "f.txt: 80 MB of FOON text needs about 144 MB of memory to load, more than the limit of 100 MB set by --memory-limit"
         );
     }
 

@@ -291,12 +291,12 @@ fn memory_limit_errors() {
         String::from_utf8_lossy(&out.stderr),
         format!(
             "error: g/FOON.txt: {mb:.0} MB of FOON text needs about {:.0} MB of memory to load, more than the limit of 1 MB set by --memory-limit\n",
-            mb * 1.7
+            mb * foon::limits::BYTES_PER_TEXT_BYTE
         )
     );
     assert_eq!(out.status.code(), Some(2));
     // The resident size while reading: a limit the text size passes but the
-    // process (which holds more than 1.7 x 5 MB once running) cannot.
+    // process (which holds more than that once running) cannot.
     let out = foon(
         t.path(),
         &[
@@ -304,7 +304,10 @@ fn memory_limit_errors() {
             "--data",
             "g",
             "--memory-limit",
-            &format!("{}", (mb * 1.7).ceil() as u64 + 1),
+            &format!(
+                "{}",
+                (mb * foon::limits::BYTES_PER_TEXT_BYTE).ceil() as u64 + 1
+            ),
         ],
     );
     let err = String::from_utf8_lossy(&out.stderr);
