@@ -31,9 +31,12 @@ fn benches(c: &mut Criterion) {
     };
     if let Some(d) = &dir {
         let text = std::fs::read(d.join("FOON.txt")).unwrap();
+        // Loading is what is timed; freeing the graph afterwards is not.
         c.bench_function("load FOON.txt (read + index)", |b| {
-            b.iter(|| {
+            b.iter_with_large_drop(|| {
+                // As `Dataset::load` does for a file: tables sized from its length.
                 let mut builder = FoonBuilder::default();
+                builder.reserve_for_text(text.len() as u64);
                 foon::parse::read_foon(black_box(&text[..]), "FOON.txt", &mut builder).unwrap();
                 black_box(builder.finish())
             })
