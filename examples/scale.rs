@@ -7,6 +7,7 @@
 //! ```
 
 use foon::search::reachability::Reachability;
+use foon::search::{Mode, Retrieval, retrieve};
 use foon::{Algorithm, DataPaths, Dataset};
 use std::time::Instant;
 
@@ -32,25 +33,30 @@ fn main() -> Result<(), foon::Error> {
         .iter()
         .filter_map(|g| p.foon.find_spec(g))
         .collect();
-    for &alg in Algorithm::all() {
-        let (mut worst, mut total, mut units) = (0f64, 0f64, 0usize);
-        for &g in &goals {
-            let t = Instant::now();
-            let found = foon::search::paper(p, g, alg);
-            let _ = found.tree.check(p);
-            let s = t.elapsed().as_secs_f64();
-            worst = worst.max(s);
-            total += s;
-            units += found.tree.units.len();
+    for mode in [Mode::Paper, Mode::Sound] {
+        for &alg in &Algorithm::DEFAULT {
+            if mode == Mode::Paper && !alg.is_paper() {
+                continue;
+            }
+            let (mut worst, mut total, mut units) = (0f64, 0f64, 0usize);
+            for &g in &goals {
+                let t = Instant::now();
+                if let Retrieval::Tree(found) = retrieve(p, &reach, g, alg, mode, None) {
+                    let _ = found.tree.check(p);
+                    units += found.tree.units.len();
+                }
+                let s = t.elapsed().as_secs_f64();
+                worst = worst.max(s);
+                total += s;
+            }
+            println!(
+                "{alg} ({mode:?}): {} goals, mean {:.3} ms, max {:.3} ms, {units} units in all",
+                goals.len(),
+                total * 1e3 / goals.len().max(1) as f64,
+                worst * 1e3
+            );
         }
-        println!(
-            "{alg}: {} goals, mean {:.3} ms, max {:.3} ms, {units} units in all",
-            goals.len(),
-            total * 1e3 / goals.len().max(1) as f64,
-            worst * 1e3
-        );
     }
-    let _ = reach;
     let status = std::fs::read_to_string("/proc/self/status").unwrap_or_default();
     if let Some(l) = status.lines().find(|l| l.starts_with("VmHWM")) {
         println!("peak memory: {}", l.trim_start_matches("VmHWM:").trim());

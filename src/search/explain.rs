@@ -170,10 +170,7 @@ fn kitchen_additions(p: &Problem, reach: &Reachability, goal: ObjId) -> Option<V
             1e-6
         }
     }
-    let mut task = RelaxedTask::build(p, goal, |_| true, &NearlyFree)?;
-    if task.n_actions() > ADDITIONS_LIMIT {
-        return None;
-    }
+    let mut task = RelaxedTask::build_within(p, goal, |_| true, &NearlyFree, ADDITIONS_LIMIT)?;
     let real = task.n_actions();
     let on_cycle = on_unreachable_cycle(&task, reach);
     let buyable: Vec<bool> = task

@@ -35,6 +35,19 @@ impl RelaxedTask {
         include: impl Fn(UnitId) -> bool,
         cost: &dyn UnitCost,
     ) -> Option<RelaxedTask> {
+        Self::build_within(p, goal, include, cost, usize::MAX)
+    }
+
+    /// [`RelaxedTask::build`], giving up (`None`) as soon as more than
+    /// `max_units` units are relevant, so that a caller that only wants a
+    /// small task does not pay for collecting a large one.
+    pub fn build_within(
+        p: &Problem,
+        goal: ObjId,
+        include: impl Fn(UnitId) -> bool,
+        cost: &dyn UnitCost,
+        max_units: usize,
+    ) -> Option<RelaxedTask> {
         if p.in_kitchen(goal) {
             return None;
         }
@@ -53,6 +66,9 @@ impl RelaxedTask {
                 }
                 action_of.insert(u, units.len() as u32);
                 units.push(u);
+                if units.len() > max_units {
+                    return None;
+                }
                 for &i in p.required(u) {
                     if !p.in_kitchen(i) && !fact_of.contains_key(&i) {
                         fact_of.insert(i, facts.len() as u32);
