@@ -8,7 +8,16 @@ use std::path::PathBuf;
 /// otherwise pass without testing anything.
 pub fn shared_data() -> Option<PathBuf> {
     let Some(dir) = std::env::var_os("FOON_DATA") else {
-        eprintln!("note: FOON_DATA is not set; skipping the tests on the shared data");
+        // Written to the stream itself, not through `eprintln!`, which the
+        // test harness captures: the notice is meant to be seen.
+        static NOTICE: std::sync::Once = std::sync::Once::new();
+        NOTICE.call_once(|| {
+            use std::io::Write;
+            let _ = writeln!(
+                std::io::stderr(),
+                "note: FOON_DATA is not set; skipping the tests on the shared data"
+            );
+        });
         return None;
     };
     let dir = PathBuf::from(dir);
