@@ -158,18 +158,20 @@ fn for_each_line<R: Read>(
         let block = &buf[..complete];
         match std::str::from_utf8(block) {
             Ok(text) => {
-                let mut rest = text;
-                while !rest.is_empty() {
+                // One scan for all the block's line ends (a call per short
+                // line costs more than the line).
+                let mut start = 0;
+                let ends = memchr::memchr_iter(b'\n', text.as_bytes());
+                for end in
+                    ends.chain((!text.is_empty() && !text.ends_with('\n')).then_some(text.len()))
+                {
                     no += 1;
-                    let (line, tail) = match memchr::memchr(b'\n', rest.as_bytes()) {
-                        Some(i) => (&rest[..i], &rest[i + 1..]),
-                        None => (rest, ""),
-                    };
+                    let line = &text[start..end];
                     if line.len() > MAX_LINE {
                         return Err(too_long(name, no));
                     }
                     f(Ok(line), no)?;
-                    rest = tail;
+                    start = end + 1;
                 }
             }
             // Rare: find the bad lines one by one.
@@ -532,7 +534,8 @@ impl State<'_> {
 
 /// Splits at the first tab: `(before, after)`.
 fn split_first(text: &str) -> (&str, Option<&str>) {
-    match memchr::memchr(b'\t', text.as_bytes()) {
+    // Fields are short: a plain scan beats setting up a vector search.
+    match text.bytes().position(|b| b == b'\t') {
         Some(i) => (&text[..i], Some(&text[i + 1..])),
         None => (text, None),
     }
