@@ -19,18 +19,20 @@ impl<T: Copy> Csr<T> {
             offsets[i + 1] += offsets[i];
         }
         let mut fill: Vec<u32> = offsets[..rows].to_vec();
-        let mut items: Vec<Option<T>> = vec![None; pairs.len()];
+        // Every slot is written below (one per pair); the first pair's item
+        // is only a placeholder until then.
+        let Some(&(_, placeholder)) = pairs.first() else {
+            return Csr {
+                offsets,
+                items: Vec::new(),
+            };
+        };
+        let mut items: Vec<T> = vec![placeholder; pairs.len()];
         for &(r, t) in pairs {
-            items[fill[r as usize] as usize] = Some(t);
+            items[fill[r as usize] as usize] = t;
             fill[r as usize] += 1;
         }
-        Csr {
-            offsets,
-            items: items
-                .into_iter()
-                .map(|t| t.expect("every slot filled"))
-                .collect(),
-        }
+        Csr { offsets, items }
     }
 
     /// Builds rows one after another.

@@ -41,6 +41,9 @@ pub mod example {
     pub const UTENSILS: &str = include_str!("../examples/kitchen/utensils.txt");
 }
 
+/// From this size of FOON text on, the reader uses two threads.
+const PIPED_FROM: u64 = 8 << 20;
+
 /// The standard file names inside a data directory.
 const FOON_NAMES: [&str; 2] = ["FOON.txt", "foon.txt"];
 
@@ -140,18 +143,22 @@ impl Dataset {
                 let limit = paths
                     .memory_limit
                     .or_else(crate::limits::MemoryLimit::of_machine);
+                let mut size = 0;
                 if let Ok(m) = f.metadata() {
                     if let Some(l) = limit {
                         l.check_text_size(&foon_src.name(), m.len())?;
                     }
                     builder.reserve_for_text(m.len());
+                    size = m.len();
                 }
                 builder.memory_limit = limit;
-                parse::read_foon(
-                    std::io::BufReader::with_capacity(1 << 16, f),
-                    &foon_src.name(),
-                    &mut builder,
-                )?;
+                // Two threads pay off only past a few megabytes.
+                let read = if size >= PIPED_FROM {
+                    parse::read_foon_piped
+                } else {
+                    parse::read_foon_with
+                };
+                read(f, &foon_src.name(), &mut builder, parse::OnBadUnit::Fail)?;
             }
             Source::Embedded(_, t) => {
                 parse::read_foon(t.as_bytes(), &foon_src.name(), &mut builder)?;

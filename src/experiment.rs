@@ -139,13 +139,24 @@ pub fn run_with(
             return (rows, false);
         }
         let id = goal::find(p, spec);
+        // Why a goal cannot be made does not depend on the algorithm: it is
+        // worked out once per goal and shared.
+        let mut cannot: Option<Box<CannotMake>> = None;
         for &algorithm in algorithms {
             progress(rows.len(), &spec.label);
             let start = Instant::now();
-            let outcome = match &id {
-                Ok(g) => run_one(p, &reach, *g, algorithm, settings),
-                Err(e) => Outcome::NotInFoon(e.to_string()),
+            let returns_a_tree = settings.mode == Mode::Paper && algorithm.is_paper();
+            let outcome = match (&id, &cannot) {
+                (Ok(g), Some(why)) if !returns_a_tree => Outcome::CannotMake {
+                    goal: *g,
+                    why: why.clone(),
+                },
+                (Ok(g), _) => run_one(p, &reach, *g, algorithm, settings),
+                (Err(e), _) => Outcome::NotInFoon(e.to_string()),
             };
+            if let Outcome::CannotMake { why, .. } = &outcome {
+                cannot = Some(why.clone());
+            }
             rows.push(Row {
                 goal: spec.clone(),
                 algorithm,

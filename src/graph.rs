@@ -222,6 +222,11 @@ impl FoonBuilder {
 
     /// Registers a source file name; units added afterwards with its index
     /// point back to it.
+    /// How many source files have been registered.
+    pub fn source_count(&self) -> u32 {
+        self.sources.len() as u32
+    }
+
     pub fn add_source(&mut self, name: &str) -> u32 {
         self.sources.push(name.to_string());
         (self.sources.len() - 1) as u32

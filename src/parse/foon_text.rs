@@ -20,7 +20,7 @@
 
 use crate::error::{Error, Result};
 use crate::graph::{Foon, FoonBuilder, Origin, Slot};
-use crate::intern::normalize;
+use crate::intern::{Sym, normalize};
 use crate::object::ObjectDraft;
 use std::io::Read;
 
@@ -66,6 +66,65 @@ pub fn read_foon_with<R: Read>(
     reader: R,
     name: &str,
     builder: &mut FoonBuilder,
+    on_bad: OnBadUnit,
+) -> Result<FileSummary> {
+    read_into(reader, name, builder, on_bad)
+}
+
+/// [`read_foon_with`] on two threads: this one reads and parses, another
+/// indexes objects and units as they come (the two halves of the work are
+/// about even). The graph is the same as the one-thread reader's; worth it
+/// for large files only.
+pub fn read_foon_piped<R: Read>(
+    reader: R,
+    name: &str,
+    builder: &mut FoonBuilder,
+    on_bad: OnBadUnit,
+) -> Result<FileSummary> {
+    super::piped::read(reader, name, builder, on_bad)
+}
+
+/// Where the reader puts what it reads.
+pub(crate) trait Target {
+    fn names(&mut self) -> &mut crate::intern::Interner;
+    fn add_source(&mut self, name: &str) -> u32;
+    fn add_unit(
+        &mut self,
+        motion: Sym,
+        note: Option<Box<str>>,
+        origin: Origin,
+        inputs: &[Slot],
+        outputs: &[Slot],
+    );
+    fn memory_limit(&self) -> Option<crate::limits::MemoryLimit>;
+}
+
+impl Target for FoonBuilder {
+    fn names(&mut self) -> &mut crate::intern::Interner {
+        &mut self.names
+    }
+    fn add_source(&mut self, name: &str) -> u32 {
+        FoonBuilder::add_source(self, name)
+    }
+    fn add_unit(
+        &mut self,
+        motion: Sym,
+        note: Option<Box<str>>,
+        origin: Origin,
+        inputs: &[Slot],
+        outputs: &[Slot],
+    ) {
+        FoonBuilder::add_unit(self, motion, note, origin, inputs, outputs);
+    }
+    fn memory_limit(&self) -> Option<crate::limits::MemoryLimit> {
+        self.memory_limit
+    }
+}
+
+pub(crate) fn read_into<R: Read, T: Target>(
+    reader: R,
+    name: &str,
+    builder: &mut T,
     on_bad: OnBadUnit,
 ) -> Result<FileSummary> {
     let source = builder.add_source(name);
@@ -297,7 +356,7 @@ impl State<'_> {
         Error::parse(self.name, line, msg)
     }
 
-    fn line(&mut self, line: &str, no: usize, b: &mut FoonBuilder) -> Result<()> {
+    fn line<T: Target>(&mut self, line: &str, no: usize, b: &mut T) -> Result<()> {
         if line.starts_with("//") {
             return self.end_unit(no, b);
         }
@@ -378,7 +437,7 @@ impl State<'_> {
         }
     }
 
-    fn object(&mut self, after_tag: &str, no: usize, b: &mut FoonBuilder) -> Result<()> {
+    fn object<T: Target>(&mut self, after_tag: &str, no: usize, b: &mut T) -> Result<()> {
         let (label, note) = match self.object_lines.get(after_tag) {
             Some(&cached) => cached,
             None => {
@@ -387,7 +446,7 @@ impl State<'_> {
                 if label.is_empty() {
                     return Err(self.err(no, "object line without a label: expected O<TAB>label"));
                 }
-                let parsed = (b.names.intern(&label), rest.map(|r| b.names.intern(r)));
+                let parsed = (b.names().intern(&label), rest.map(|r| b.names().intern(r)));
                 if self.object_lines.len() < LINE_CACHE {
                     self.object_lines.insert(after_tag.into(), parsed);
                 }
@@ -398,7 +457,7 @@ impl State<'_> {
         Ok(())
     }
 
-    fn state(&mut self, after_tag: &str, no: usize, b: &mut FoonBuilder) -> Result<()> {
+    fn state<T: Target>(&mut self, after_tag: &str, no: usize, b: &mut T) -> Result<()> {
         if self.unit.current().is_none() {
             let msg = if self.unit.motion.is_some() {
                 "state line after the motion line but before any output object line"
@@ -420,7 +479,7 @@ impl State<'_> {
         Ok(())
     }
 
-    fn parse_state(&self, after_tag: &str, no: usize, b: &mut FoonBuilder) -> Result<StateLine> {
+    fn parse_state<T: Target>(&self, after_tag: &str, no: usize, b: &mut T) -> Result<StateLine> {
         let (word, rest) = split_first(after_tag);
         let word = normalize(word);
         match rest
@@ -431,7 +490,7 @@ impl State<'_> {
             None if word.is_empty() => {
                 Err(self.err(no, "state line without a state: expected S<TAB>state"))
             }
-            None => Ok(StateLine::State(b.names.intern(&word))),
+            None => Ok(StateLine::State(b.names().intern(&word))),
             Some(v) if v.starts_with('{') => {
                 let Some(inner) = v.strip_prefix('{').and_then(|v| v.strip_suffix('}')) else {
                     return Err(self.err(
@@ -443,7 +502,7 @@ impl State<'_> {
                     .split(',')
                     .map(normalize)
                     .filter(|i| !i.is_empty())
-                    .map(|i| b.names.intern(&i))
+                    .map(|i| b.names().intern(&i))
                     .collect();
                 Ok(StateLine::Ingredients(list))
             }
@@ -457,7 +516,7 @@ impl State<'_> {
                     // (one FOON-111 subgraph writes `S81<TAB>on<TAB>[]`).
                     return Ok(StateLine::Ingredients(Box::new([])));
                 }
-                Ok(StateLine::Container(b.names.intern(&c)))
+                Ok(StateLine::Container(b.names().intern(&c)))
             }
             Some(v) => Err(self.err(
                 no,
@@ -469,12 +528,12 @@ impl State<'_> {
         }
     }
 
-    fn motion(
+    fn motion<T: Target>(
         &mut self,
         name: &str,
         rest: Option<&str>,
         no: usize,
-        b: &mut FoonBuilder,
+        b: &mut T,
     ) -> Result<()> {
         if let Some((_, _, first)) = self.unit.motion {
             return Err(self.err(
@@ -487,12 +546,12 @@ impl State<'_> {
             return Err(self.err(no, "motion line without a motion: expected M<TAB>motion"));
         }
         let note = rest.map(|r| r.into());
-        self.unit.motion = Some((b.names.intern(&name), note, no as u32));
+        self.unit.motion = Some((b.names().intern(&name), note, no as u32));
         self.unit.n_inputs = Some(self.unit.used);
         Ok(())
     }
 
-    fn end_unit(&mut self, no: usize, b: &mut FoonBuilder) -> Result<()> {
+    fn end_unit<T: Target>(&mut self, no: usize, b: &mut T) -> Result<()> {
         if self.unit.is_empty() {
             return Ok(());
         }
@@ -524,7 +583,7 @@ impl State<'_> {
             .summary
             .units
             .is_multiple_of(crate::limits::CHECK_EVERY)
-            && let Some(limit) = b.memory_limit
+            && let Some(limit) = b.memory_limit()
         {
             limit.check_resident(self.name, no)?;
         }

@@ -6,15 +6,16 @@ mod foon_json;
 mod foon_text;
 mod json_inputs;
 mod lists;
+mod piped;
 pub mod plan;
 
 pub use foon_json::{looks_like_json, read_foon_json};
 pub use foon_text::{
     Dialect, FileSummary, OnBadUnit, SOURCE_COMMENT, parse_source_comment, read_foon,
-    read_foon_str, read_foon_with,
+    read_foon_piped, read_foon_str, read_foon_with,
 };
 pub use json_inputs::{read_objects, read_objects_str};
-pub use lists::{Motions, Utensils, read_costs_str, read_motions_str, read_utensils_str};
+pub use lists::{MAX_COST, Motions, Utensils, read_costs_str, read_motions_str, read_utensils_str};
 
 use crate::error::{Error, Result};
 use std::path::Path;
