@@ -21,6 +21,22 @@ impl fmt::Display for ParseError {
     }
 }
 
+/// A goal that cannot be looked up: not in the FOON, or a label naming
+/// several objects. The message lists what is close.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct GoalError {
+    /// What is wrong and what is close.
+    pub message: String,
+    /// The label names several objects: the goal must be given in full.
+    pub wants_full_object: bool,
+}
+
+impl fmt::Display for GoalError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.message)
+    }
+}
+
 #[derive(Debug, thiserror::Error)]
 pub enum Error {
     #[error("{0}")]
@@ -31,14 +47,25 @@ pub enum Error {
         #[source]
         source: std::io::Error,
     },
-    #[error("{message}")]
-    Goal { message: String },
+    /// A goal the FOON does not have, or that a label does not pin down.
+    #[error("{0}")]
+    Goal(GoalError),
     #[error("{0}")]
     Usage(String),
     /// An input (or a requested output) too large for the memory the run
-    /// may use; see [`crate::limits`].
+    /// may use; see [`crate::util::limits`].
     #[error("{0}")]
     Limit(String),
+    /// More of something than the caller allowed (e.g. units to draw).
+    #[error("{count} {what}, more than the limit of {limit}")]
+    TooBig {
+        /// What there is too much of.
+        what: &'static str,
+        /// How many there are.
+        count: usize,
+        /// How many were allowed.
+        limit: usize,
+    },
     /// Ctrl-C stopped a long run at a safe point; the message says what was
     /// done. The command exits with status 130.
     #[error("interrupted: {0}")]

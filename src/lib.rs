@@ -26,7 +26,7 @@
 //!
 //! // Print: the tree as FOON text, in execution order.
 //! let mut text = String::new();
-//! foon::emit::foon_text::write_units(&p.foon, &order, &mut text);
+//! foon::crate::format::foon_text::write_units(&p.foon, &order, &mut text);
 //! assert!(text.starts_with("//\nO\tlemon\nS\twhole\n"));
 //!
 //! // The pancake cannot be made from this kitchen. The paper's search still
@@ -62,36 +62,26 @@
 //! [`export::pddl`] writes a goal as a planning task for a classical
 //! planner, and [`plan`] checks the plan it returns.
 
+pub mod answer;
+mod api;
 pub mod authoring;
-pub mod csr;
-pub mod dataset;
+pub mod check;
 pub mod emit;
 pub mod error;
 pub mod experiment;
-pub mod export;
-pub mod fsutil;
+pub mod format;
 pub mod generate;
-pub mod goal;
-pub mod graph;
-pub mod intern;
-pub mod interrupt;
-pub mod level;
-pub mod limits;
-pub mod object;
-pub mod object_index;
-pub mod paper;
-pub mod parse;
-pub mod plan;
-pub mod problem;
+pub mod load;
+pub mod model;
 pub mod search;
-pub mod select;
-pub mod tree;
+pub mod util;
 
-pub use dataset::{DataPaths, Dataset};
+pub use api::*;
 pub use error::{Error, Result};
-pub use graph::{Foon, FoonBuilder, UnitId};
-pub use level::Level;
-pub use object::{ObjId, ObjectSpec};
-pub use problem::Problem;
+pub use load::{Dataset, Input, Inputs};
+pub use model::graph::{Foon, FoonBuilder, UnitId};
+pub use model::level::Level;
+pub use model::object::{ObjId, ObjectSpec};
+pub use model::problem::Problem;
+pub use model::tree::{TaskTree, Verdict};
 pub use search::Algorithm;
-pub use tree::{TaskTree, Verdict};

@@ -4,10 +4,9 @@
 //! each unit's first place as a `# source:` comment in text), so a round
 //! trip through any of them reads back to the same graph.
 
-use crate::emit;
 use crate::error::Error;
-use crate::graph::Foon;
-use crate::parse::Dialect;
+use crate::model::graph::Foon;
+use crate::format::Dialect;
 use std::path::Path;
 
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]
@@ -58,9 +57,9 @@ impl Format {
 pub fn render(f: &Foon, format: Format, sources: bool) -> String {
     let mut out = String::new();
     match format {
-        Format::Plain => emit::foon_text::write_foon(f, Dialect::Plain, sources, &mut out),
-        Format::Ided => emit::foon_text::write_foon(f, Dialect::Ided, sources, &mut out),
-        Format::Json => emit::foon_json::write_foon(f, &mut out),
+        Format::Plain => crate::format::foon_text::write_foon(f, Dialect::Plain, sources, &mut out),
+        Format::Ided => crate::format::foon_text::write_foon(f, Dialect::Ided, sources, &mut out),
+        Format::Json => crate::format::foon_json::write_foon(f, &mut out),
     }
     out
 }
@@ -68,17 +67,17 @@ pub fn render(f: &Foon, format: Format, sources: bool) -> String {
 /// Converts `input` to `output` (atomically) or returns the text when
 /// `output` is `None`; the file's report comes back too.
 pub fn convert(
-    input: &Path,
+    input: &crate::load::Input,
     output: Option<&Path>,
     format: Format,
     sources: bool,
-    opts: super::inputs::ReadOptions,
-) -> Result<(Option<String>, Vec<super::inputs::FileRead>), Error> {
-    let (f, reads) = super::inputs::read_all(&[input.to_path_buf()], opts, |_| {})?;
+    opts: crate::load::files::ReadOptions,
+) -> Result<(Option<String>, Vec<crate::load::files::FileRead>), Error> {
+    let (f, reads) = crate::load::files::read_all(std::slice::from_ref(input), opts, |_| {})?;
     let text = render(&f, format, sources);
     match output {
         Some(p) => {
-            crate::fsutil::write_atomic(p, text.as_bytes())?;
+            crate::util::atomic_file::write_atomic(p, text.as_bytes())?;
             Ok((None, reads))
         }
         None => Ok((Some(text), reads)),

@@ -11,16 +11,16 @@
 //! Names are compared after normalization (lower case, trimmed), so labels
 //! differing only by case are already one label and are not reported.
 
-use super::inputs::{FileRead, ReadOptions};
+use crate::load::files::FileRead;
+use crate::load::{Fallback, File, Inputs};
 use crate::error::{Error, Result};
-use crate::graph::{Foon, Origin, UnitId};
-use crate::intern::Sym;
-use crate::object::ObjId;
-use crate::parse::{self, Motions};
-use crate::problem::Problem;
+use crate::model::graph::{Foon, Origin, UnitId};
+use crate::util::intern::Sym;
+use crate::model::object::ObjId;
+use crate::format::{self, Motions};
+use crate::model::problem::Problem;
 use rustc_hash::FxHashMap;
 use serde::Serialize;
-use std::path::PathBuf;
 
 #[derive(Copy, Clone, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize)]
 #[serde(rename_all = "kebab-case")]
@@ -273,18 +273,6 @@ pub fn unknown_motions(f: &Foon, motions: &Motions) -> Vec<Finding> {
         .collect()
 }
 
-/// What `foon lint` reads: FOON files or directories (or `FOON.txt` in
-/// `data`), and the kitchen, motion list and utensils, each given or found in
-/// `data`.
-#[derive(Clone, Debug, Default)]
-pub struct Inputs {
-    pub foon: Vec<PathBuf>,
-    pub data: Option<PathBuf>,
-    pub kitchen: Option<PathBuf>,
-    pub motions: Option<PathBuf>,
-    pub utensils: Option<PathBuf>,
-}
-
 /// The findings, the files read, and notes on checks that were skipped.
 pub struct Report {
     pub findings: Vec<Finding>,
@@ -292,42 +280,39 @@ pub struct Report {
     pub notes: Vec<String>,
 }
 
-/// Reads the inputs and runs every check that they allow.
-pub fn run(inputs: &Inputs, opts: ReadOptions) -> Result<Report> {
-    let in_data = |given: &Option<PathBuf>, name: &str| -> Option<PathBuf> {
-        given.clone().or_else(|| {
-            let p = inputs.data.as_ref()?.join(name);
-            p.exists().then_some(p)
-        })
-    };
-    let foon = match (&inputs.foon[..], &inputs.data) {
-        ([], Some(d)) => vec![d.join("FOON.txt")],
+/// Reads the inputs and runs every check that they allow: the FOON (the
+/// data directory's `FOON.txt` when none is given), and the kitchen, motion
+/// list and utensils where given or in the data directory. A check whose
+/// input is missing is skipped, with a note.
+pub fn run(inputs: &Inputs) -> Result<Report> {
+    let foon = match (&inputs.foon[..], &inputs.dir) {
+        ([], Some(_)) => inputs
+            .resolve(File::Foon, Fallback::Example)?
+            .into_iter()
+            .collect(),
         ([], None) => {
             return Err(Error::Usage(
-                "nothing to lint: give FOON files or directories, or --data DIR".into(),
+                "nothing to lint: give FOON files or directories, or a data directory".into(),
             ));
         }
         (given, _) => given.to_vec(),
     };
-    let (f, reads) = super::inputs::read_all(&foon, opts, |_| {})?;
-    let kitchen_path = in_data(&inputs.kitchen, "kitchen.json");
-    let kitchen = match &kitchen_path {
-        Some(p) => parse::read_objects(p)?,
+    let (f, reads) = crate::load::files::read_all(&foon, inputs.read, |_| {})?;
+    let kitchen_input = inputs.resolve(File::Kitchen, Fallback::Optional)?;
+    let kitchen = match &kitchen_input {
+        Some(i) => format::read_objects_str(&i.read_text()?, &i.name())?,
         None => Vec::new(),
     };
-    let motions = match in_data(&inputs.motions, "motion.txt") {
-        Some(p) => Some(parse::read_motions_str(
-            &parse::read_to_string(&p)?,
-            &p.display().to_string(),
-        )?),
+    let motions = match inputs.resolve(File::Motions, Fallback::Optional)? {
+        Some(i) => Some(format::read_motions_str(&i.read_text()?, &i.name())?),
         None => None,
     };
-    let utensils = match in_data(&inputs.utensils, "utensils.txt") {
-        Some(p) => parse::read_utensils_str(&parse::read_to_string(&p)?, &p.display().to_string())?,
+    let utensils = match inputs.resolve(File::Utensils, Fallback::Optional)? {
+        Some(i) => format::read_utensils_str(&i.read_text()?, &i.name())?,
         None => Default::default(),
     };
     let mut notes = Vec::new();
-    if kitchen_path.is_none() {
+    if kitchen_input.is_none() {
         notes.push("no kitchen given: the unobtainable-object check is skipped".to_string());
     }
     if motions.is_none() {
@@ -342,7 +327,7 @@ pub fn run(inputs: &Inputs, opts: ReadOptions) -> Result<Report> {
     );
     let findings = lint(&Checks {
         problem: &problem,
-        has_kitchen: kitchen_path.is_some(),
+        has_kitchen: kitchen_input.is_some(),
         motions: motions.as_ref(),
     });
     Ok(Report {

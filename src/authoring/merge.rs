@@ -5,15 +5,15 @@
 //! FILE:LINE` comment before each unit, so each unit's provenance (and its
 //! motion times, which stay on its `M` line) survive.
 
-use super::inputs::{FileRead, ReadOptions};
+use crate::load::files::{FileRead, ReadOptions};
 use crate::error::Result;
-use crate::fsutil::write_atomic;
-use crate::graph::Foon;
-use crate::parse::Dialect;
+use crate::util::atomic_file::write_atomic;
+use crate::model::graph::Foon;
+use crate::format::Dialect;
 use serde::Serialize;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
-pub use super::inputs::Progress;
+pub use crate::load::files::Progress;
 
 /// What a merge read and kept.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize)]
@@ -49,11 +49,11 @@ pub fn distinct_motions(f: &Foon) -> usize {
 /// Reads and merges `inputs`; nothing is written. The files' reports come
 /// back too (their defective units, when skipped).
 pub fn merge(
-    inputs: &[PathBuf],
+    inputs: &[crate::load::Input],
     opts: ReadOptions,
     progress: impl FnMut(Progress),
 ) -> Result<(Foon, Summary, Vec<FileRead>)> {
-    let (f, reads) = super::inputs::read_all(inputs, opts, progress)?;
+    let (f, reads) = crate::load::files::read_all(inputs, opts, progress)?;
     let summary = Summary::of(&f, &reads);
     Ok((f, summary, reads))
 }
@@ -61,7 +61,7 @@ pub fn merge(
 /// The universal FOON as text: plain dialect, provenance comments.
 pub fn universal_text(f: &Foon) -> String {
     let mut out = String::new();
-    crate::emit::foon_text::write_foon(f, Dialect::Plain, true, &mut out);
+    crate::format::foon_text::write_foon(f, Dialect::Plain, true, &mut out);
     out
 }
 
@@ -70,7 +70,7 @@ pub fn universal_text(f: &Foon) -> String {
 /// input (or a failed write) leaves an existing `out` as it was; `out` may
 /// be one of the inputs.
 pub fn merge_into(
-    inputs: &[PathBuf],
+    inputs: &[crate::load::Input],
     out: &Path,
     opts: ReadOptions,
     progress: impl FnMut(Progress),

@@ -10,8 +10,8 @@
 //!
 //! Ties go to the earlier object, motion or state (order of first appearance).
 
-use crate::graph::Foon;
-use crate::intern::Sym;
+use crate::model::graph::Foon;
+use crate::util::intern::Sym;
 use serde::Serialize;
 
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -141,7 +141,7 @@ mod tests {
                     O\tonion\nS\twhole\nO\tknife\nM\tslice\nO\tonion\nS\tchopped\nO\tknife\n//\n\
                     O\tonion\nS\tchopped\nM\tfry\nO\tonion\nS\tfried\nS\tchopped\n//\n\
                     O\tonion\nS\tchopped\nM\tfry\nO\tonion\nS\tchopped\nS\tfried\n";
-        let f = crate::parse::read_foon_str(text, "t.txt").unwrap();
+        let f = crate::format::read_foon_str(text, "t.txt").unwrap();
         let s = stats(&f, 2);
         assert_eq!((s.units_read, s.units, s.duplicates), (4, 3, 1));
         assert_eq!((s.objects, s.labels, s.motions, s.states), (4, 2, 3, 3));

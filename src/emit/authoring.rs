@@ -1,7 +1,7 @@
 //! The authoring commands' reports for people: the merge summary, the stats
 //! tables and the lint findings.
 
-use crate::authoring::inputs::Progress;
+use crate::load::files::Progress;
 use crate::authoring::lint::{self, Finding};
 use crate::authoring::merge::Summary;
 use crate::authoring::stats::{Count, Stats};

@@ -2,13 +2,13 @@
 //! object printed by `foon search --format json` share their keys; the
 //! search adds `"tree"` (units in execution order) and `"steps"`.
 
-use crate::experiment::{Outcome, Row};
-use crate::graph::UnitId;
-use crate::object::{ObjId, ObjectSpec};
-use crate::problem::Problem;
+use crate::answer::{Outcome, Row};
+use crate::model::graph::UnitId;
+use crate::model::object::{ObjId, ObjectSpec};
+use crate::model::problem::Problem;
 use crate::search::Mode;
-use crate::search::explain::CannotMake;
-use crate::tree::Verdict;
+use crate::search::cannot_make::CannotMake;
+use crate::model::tree::Verdict;
 use serde::Serialize;
 
 #[derive(Serialize, Debug)]
@@ -123,7 +123,7 @@ pub fn steps(p: &Problem, order: &[UnitId]) -> Vec<StepJson> {
 fn cannot_make(p: &Problem, c: &CannotMake) -> CannotMakeJson {
     let f = &p.foon;
     let specs = |v: &[ObjId]| v.iter().map(|&o| f.object(o).to_spec(&f.names)).collect();
-    use crate::search::explain::Cite;
+    use crate::search::cannot_make::Cite;
     let causes = c
         .causes
         .iter()
@@ -148,7 +148,7 @@ fn cannot_make(p: &Problem, c: &CannotMake) -> CannotMakeJson {
         })
         .collect();
     CannotMakeJson {
-        derivation: super::explain::derivation(p, c),
+        derivation: crate::emit::why_not::derivation(p, c),
         causes,
         blocking: specs(&c.blockers),
         additions: c.additions.as_deref().map(specs),
@@ -171,12 +171,12 @@ pub fn row(p: &Problem, r: &Row, mode: Mode, paper: bool, with_tree: bool) -> Ro
         units: r.units(),
         executable: r.executable(),
         reachable: r.reachable(),
-        why: super::explain::why(p, r),
+        why: crate::emit::why_not::why(p, r),
         depth: None,
         probability: r.probability(p),
         cost: None,
         paper_units: if paper {
-            crate::paper::units(&r.goal.label, r.algorithm)
+            crate::experiment::paper::units(&r.goal.label, r.algorithm)
         } else {
             None
         },
@@ -194,7 +194,7 @@ pub fn row(p: &Problem, r: &Row, mode: Mode, paper: bool, with_tree: bool) -> Ro
             j.cost = found.cost;
             j.strict = found.strict;
             if with_tree {
-                let order = super::display_order(&found.tree, verdict);
+                let order = crate::emit::display_order(&found.tree, verdict);
                 j.tree = Some(order.iter().map(|&u| unit(p, u)).collect());
                 if let Verdict::Executable { order } = verdict {
                     j.steps = Some(steps(p, order));

@@ -3,23 +3,18 @@
 //! [`svg`] or [`dot`]), the experiment [`report`] and [`term`]inal niceties.
 
 pub mod authoring;
-pub mod dot;
-pub mod explain;
-pub mod foon_json;
-pub mod foon_text;
 pub mod json;
-pub mod layout;
 pub mod picture;
-pub mod plan;
+pub mod plan_check;
 pub mod report;
-pub mod svg;
 pub mod table;
 pub mod term;
 pub mod text;
 pub mod text_size;
+pub mod why_not;
 
-use crate::graph::UnitId;
-use crate::tree::{TaskTree, Verdict};
+use crate::model::graph::UnitId;
+use crate::model::tree::{TaskTree, Verdict};
 
 /// The order in which a tree is shown: its execution order when it has one,
 /// otherwise the reverse of the order its units were picked (as the course's

@@ -6,13 +6,13 @@
 //! nothing fetched, so it opens offline. It is also well-formed XML, so
 //! programs (and the tests) can read it back with an XML parser.
 
-use super::picture;
-use super::svg;
-use super::svg::esc;
+use crate::emit::picture;
+use crate::emit::picture::svg;
+use crate::emit::picture::svg::esc;
 use crate::error::{Error, Result};
-use crate::experiment::{Outcome, Row};
-use crate::fsutil::write_atomic;
-use crate::problem::Problem;
+use crate::answer::{Outcome, Row};
+use crate::util::atomic_file::write_atomic;
+use crate::model::problem::Problem;
 use crate::search::Algorithm;
 use std::fmt::Write;
 use std::path::Path;
@@ -41,7 +41,7 @@ pub struct ReportRow {
 
 impl ReportRow {
     pub fn new(p: &Problem, r: &Row, paper: bool, picture: Option<String>) -> ReportRow {
-        let why = super::explain::why(p, r);
+        let why = crate::emit::why_not::why(p, r);
         ReportRow {
             goal: r.goal.label.clone(),
             algorithm: r.algorithm.name().to_string(),
@@ -51,7 +51,7 @@ impl ReportRow {
             probability: r.probability(p),
             seconds: r.seconds,
             paper_units: if paper {
-                crate::paper::units(&r.goal.label, r.algorithm)
+                crate::experiment::paper::units(&r.goal.label, r.algorithm)
             } else {
                 None
             },
@@ -270,7 +270,7 @@ const PAPER_FILL: &str = "#f28e2b";
 fn bar_chart(rows: &[&ReportRow], paper: bool) -> String {
     let label_w = rows
         .iter()
-        .map(|r| super::text_size::width(&r.algorithm, 12.0))
+        .map(|r| crate::emit::text_size::width(&r.algorithm, 12.0))
         .fold(60.0, f64::max)
         + 12.0;
     let bar_w = 360.0;
@@ -297,7 +297,7 @@ fn bar_chart(rows: &[&ReportRow], paper: bool) -> String {
             "<rect x=\"{x:.1}\" y=\"4\" width=\"12\" height=\"12\" fill=\"{fill}\"/><text x=\"{:.1}\" y=\"14\" fill=\"#333\">{text}</text>",
             x + 16.0
         );
-        x += 30.0 + super::text_size::width(text, 12.0);
+        x += 30.0 + crate::emit::text_size::width(text, 12.0);
     };
     key(&mut s, OURS_OK, "units, executable");
     key(&mut s, OURS_BLOCKED, "units, not executable");

@@ -1,9 +1,9 @@
 //! The experiment table for people: goal × algorithm → units and whether the
 //! tree is executable, with the paper's figure beside ours on request.
 
-use super::term::{Style, visible_len};
-use crate::experiment::{Outcome, Row};
-use crate::problem::Problem;
+use crate::emit::term::{Style, visible_len};
+use crate::answer::{Outcome, Row};
+use crate::model::problem::Problem;
 use crate::search::Algorithm;
 use std::fmt::Write;
 
@@ -39,7 +39,7 @@ pub fn experiment_styled(
             None => "not in FOON".to_string(),
         };
         if paper {
-            match crate::paper::units(&r.goal.label, r.algorithm) {
+            match crate::experiment::paper::units(&r.goal.label, r.algorithm) {
                 Some(n) if Some(n as usize) == r.units() => s.push_str(" (paper: same)"),
                 Some(n) => write!(s, " (paper: {n})").unwrap(),
                 None => {}
@@ -66,7 +66,7 @@ pub fn experiment_styled(
     let mut notes = String::new();
     let mut told: Vec<&str> = Vec::new();
     for r in rows {
-        let Some(why) = super::explain::why(p, r) else {
+        let Some(why) = crate::emit::why_not::why(p, r) else {
             continue;
         };
         // That a goal cannot be made, or is not in the FOON, holds for every

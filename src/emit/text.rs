@@ -2,11 +2,11 @@
 //! comments, then the tree as FOON text, so the whole answer still reads
 //! back as a FOON.
 
-use crate::experiment::Row;
-use crate::graph::UnitId;
-use crate::problem::Problem;
+use crate::answer::Row;
+use crate::model::graph::UnitId;
+use crate::model::problem::Problem;
 use crate::search::{Found, Mode};
-use crate::tree::Verdict;
+use crate::model::tree::Verdict;
 use std::fmt::Write;
 
 pub fn search_result(
@@ -36,7 +36,7 @@ pub fn search_result(
     match verdict {
         Verdict::Executable { order } => {
             let _ = writeln!(out, "# executable: yes; steps in execution order:");
-            for s in super::json::steps(p, order) {
+            for s in crate::emit::json::steps(p, order) {
                 let _ = writeln!(
                     out,
                     "#  {:>3}. {}: {} -> {}",
@@ -48,10 +48,10 @@ pub fn search_result(
             }
         }
         Verdict::Blocked(b) => {
-            let _ = writeln!(out, "# executable: no: {}", super::explain::blocked(p, b));
+            let _ = writeln!(out, "# executable: no: {}", crate::emit::why_not::blocked(p, b));
         }
     }
-    super::foon_text::write_units(f, order, &mut out);
+    crate::format::foon_text::write_units(f, order, &mut out);
     out
 }
 

@@ -1,5 +1,5 @@
 //! Synthetic universal FOONs of any size, with the shape of the real one
-//! (see [`stats::FoonStats`] and `docs/generate.md`): for benchmarks, for
+//! (see [`shape::FoonStats`] and `docs/generate.md`): for benchmarks, for
 //! tests at scale, and for hostile inputs that are still valid.
 //!
 //! The output is a function of the options alone: the generator draws from
@@ -8,14 +8,14 @@
 
 mod recipe;
 pub mod rng;
-pub mod stats;
+pub mod shape;
 mod vocab;
 
-use crate::emit::foon_text::write_units;
+use crate::format::foon_text::write_units;
 use crate::error::Result;
-use crate::fsutil::write_atomic;
-use crate::graph::{Foon, FoonBuilder};
-use crate::object::{ObjectDraft, ObjectSpec};
+use crate::util::atomic_file::write_atomic;
+use crate::model::graph::{Foon, FoonBuilder};
+use crate::model::object::{ObjectDraft, ObjectSpec};
 use rustc_hash::FxHashSet;
 use std::path::Path;
 

@@ -10,9 +10,9 @@
 
 use super::rng::Rng;
 use super::vocab::{Role, Vocabulary};
-use crate::graph::{FoonBuilder, Origin, Slot};
-use crate::intern::Sym;
-use crate::object::ObjectDraft;
+use crate::model::graph::{FoonBuilder, Origin, Slot};
+use crate::util::intern::Sym;
+use crate::model::object::ObjectDraft;
 
 /// The probabilities of the recipe model, set so that a FOON of the real
 /// one's size measures like it (docs/generate.md has both sets of figures).

@@ -3,7 +3,7 @@
 //! part they play in a recipe.
 
 use super::rng::Rng;
-use crate::intern::{Interner, Sym};
+use crate::util::intern::{Interner, Sym};
 
 const SYLLABLES: [&str; 20] = [
     "ba", "ce", "di", "fo", "gu", "ka", "le", "mi", "no", "pu", "ra", "se", "ti", "vo", "wu", "xa",

@@ -1,22 +1,16 @@
 //! Retrieval strategies. Each strategy is its own file; how a candidate unit
 //! is scored lives apart in [`score`].
 
-pub mod andor;
-pub mod cost;
-pub mod explain;
-pub mod greedy;
-pub mod hitting_set;
-pub mod ids;
-pub mod optimal;
+pub mod cannot_make;
+pub mod exact;
+pub mod heuristics;
+pub mod paper;
 pub mod reachability;
-pub mod relaxed;
-pub mod score;
-pub mod sound_greedy;
-pub mod sound_ids;
+pub mod sound;
 
-use crate::object::ObjId;
-use crate::problem::Problem;
-use crate::tree::TaskTree;
+use crate::model::object::ObjId;
+use crate::model::problem::Problem;
+use crate::model::tree::TaskTree;
 
 /// The retrieval algorithms, by their command-line names.
 #[derive(Copy, Clone, Debug, PartialEq, Eq, Hash)]
@@ -132,7 +126,7 @@ pub struct Found {
 #[derive(Clone, Debug)]
 pub enum Retrieval {
     Tree(Found),
-    CannotMake(Box<explain::CannotMake>),
+    CannotMake(Box<cannot_make::CannotMake>),
 }
 
 /// Runs `algorithm` for `goal`. In sound mode, and for the exact searches in
@@ -144,18 +138,18 @@ pub fn retrieve(
     goal: ObjId,
     algorithm: Algorithm,
     mode: Mode,
-    costs: Option<&cost::MotionCosts>,
+    costs: Option<&exact::cost::MotionCosts>,
 ) -> Retrieval {
     if mode == Mode::Paper && algorithm.is_paper() {
         return Retrieval::Tree(paper(p, goal, algorithm));
     }
     if !p.in_kitchen(goal) && !reach.can_make(goal) {
-        return Retrieval::CannotMake(Box::new(explain::cannot_make(p, reach, goal)));
+        return Retrieval::CannotMake(Box::new(cannot_make::cannot_make(p, reach, goal)));
     }
     let units = |units| TaskTree { goal, units };
     let found = match algorithm {
         Algorithm::Ids => {
-            let (u, depth, strict) = sound_ids::retrieve(p, reach, goal).expect("reachable");
+            let (u, depth, strict) = sound::ids::retrieve(p, reach, goal).expect("reachable");
             Found {
                 tree: units(u),
                 depth: Some(depth),
@@ -166,9 +160,9 @@ pub fn retrieve(
         Algorithm::GbfsSuccess | Algorithm::GbfsInputs => {
             let (u, strict) = match algorithm {
                 Algorithm::GbfsSuccess => {
-                    sound_greedy::retrieve(p, reach, goal, &score::SuccessRate)
+                    sound::greedy::retrieve(p, reach, goal, &heuristics::SuccessRate)
                 }
-                _ => sound_greedy::retrieve(p, reach, goal, &score::FewestInputs),
+                _ => sound::greedy::retrieve(p, reach, goal, &heuristics::FewestInputs),
             }
             .expect("reachable");
             Found {
@@ -179,12 +173,12 @@ pub fn retrieve(
             }
         }
         Algorithm::Optimal | Algorithm::MaxSuccess | Algorithm::MinCost => {
-            let unit_cost: &dyn cost::UnitCost = match (algorithm, costs) {
-                (Algorithm::MaxSuccess, _) => &cost::NegLogSuccess,
+            let unit_cost: &dyn exact::cost::UnitCost = match (algorithm, costs) {
+                (Algorithm::MaxSuccess, _) => &exact::cost::NegLogSuccess,
                 (Algorithm::MinCost, Some(c)) => c,
-                _ => &cost::UnitCount,
+                _ => &exact::cost::UnitCount,
             };
-            let o = optimal::solve(p, reach, goal, unit_cost).expect("reachable");
+            let o = exact::optimal::solve(p, reach, goal, unit_cost).expect("reachable");
             // The proven optimum in its own terms, without the tie-breaks.
             let cost = match (algorithm, costs) {
                 // `0.0 -` so that a certain tree reports 0, not -0.
@@ -212,7 +206,7 @@ pub fn retrieve(
 pub fn paper(p: &Problem, goal: ObjId, algorithm: Algorithm) -> Found {
     match algorithm {
         Algorithm::Ids => {
-            let (tree, depth) = ids::retrieve(p, goal);
+            let (tree, depth) = paper::ids::retrieve(p, goal);
             Found {
                 tree,
                 depth: Some(depth),
@@ -221,13 +215,13 @@ pub fn paper(p: &Problem, goal: ObjId, algorithm: Algorithm) -> Found {
             }
         }
         Algorithm::GbfsSuccess => Found {
-            tree: greedy::retrieve(p, goal, &score::SuccessRate),
+            tree: paper::greedy::retrieve(p, goal, &heuristics::SuccessRate),
             depth: None,
             cost: None,
             strict: false,
         },
         Algorithm::GbfsInputs => Found {
-            tree: greedy::retrieve(p, goal, &score::FewestInputs),
+            tree: paper::greedy::retrieve(p, goal, &heuristics::FewestInputs),
             depth: None,
             cost: None,
             strict: false,

@@ -2,9 +2,9 @@
 //! level: one forward pass over required inputs with a counter of unmet
 //! inputs per unit, as relaxed-planning heuristics do. Linear in the FOON.
 
-use crate::graph::UnitId;
-use crate::object::ObjId;
-use crate::problem::Problem;
+use crate::model::graph::UnitId;
+use crate::model::object::ObjId;
+use crate::model::problem::Problem;
 
 /// Level of each object (0 = in the kitchen) and of each unit (the level its
 /// outputs get); `u32::MAX` where unreachable.

@@ -1,0 +1,292 @@
+//! The library's front door: what the `foon` command, the Python package
+//! and the web page call. Each call takes typed inputs and returns a typed
+//! value; none prints, exits or names a command-line flag.
+
+use crate::answer::{Outcome, Row, Settings, run_one};
+use crate::authoring::{convert, lint, merge, stats};
+use crate::check::plan::PlanCheck;
+use crate::emit;
+use crate::error::{Error, Result};
+use crate::experiment;
+use crate::format::pddl::{self, plan::PlanStep};
+use crate::load::files::{FileRead, Progress, ReadOptions};
+use crate::load::{Dataset, Input, Inputs};
+use crate::model::graph::UnitId;
+use crate::model::object::{ObjId, ObjectSpec};
+use crate::search::reachability::Reachability;
+use crate::search::{Algorithm, Mode};
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+/// A goal as a caller names it.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Goal {
+    /// A label: the goal list's entry of that label, else the one finished
+    /// dish of that label in the FOON.
+    Label(String),
+    /// An object given in full, as in `kitchen.json`.
+    Object(ObjectSpec),
+}
+
+impl From<&str> for Goal {
+    fn from(label: &str) -> Goal {
+        Goal::Label(label.to_string())
+    }
+}
+
+impl From<ObjectSpec> for Goal {
+    fn from(spec: ObjectSpec) -> Goal {
+        Goal::Object(spec)
+    }
+}
+
+/// The rows of an experiment, and whether every goal was done (an
+/// experiment asked to stop returns the goals done so far).
+#[derive(Clone, Debug)]
+pub struct Experiment {
+    /// Goals × algorithms, goal by goal.
+    pub rows: Vec<Row>,
+    /// False when the run was stopped before the last goal.
+    pub complete: bool,
+}
+
+/// Which units to draw.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Selection {
+    /// Every unit of the FOON.
+    All,
+    /// Units `START-END` (ids, inclusive) or one unit id, as text.
+    Range(String),
+    /// The units within `radius` steps of the objects with a label.
+    Around {
+        /// The label.
+        label: String,
+        /// Steps: 1 is the units that use or make it.
+        radius: u32,
+    },
+}
+
+/// What [`Dataset::check_plan`] found, with the steps as read.
+#[derive(Clone, Debug)]
+pub struct PlanReport {
+    /// The plan's steps, in its order.
+    pub steps: Vec<PlanStep>,
+    /// The check of the tree and of the order.
+    pub check: PlanCheck,
+}
+
+impl Dataset {
+    /// The goal object a caller names, and the goal as an object.
+    pub fn goal(&self, goal: &Goal) -> Result<(ObjId, ObjectSpec)> {
+        match goal {
+            Goal::Label(label) => crate::model::goal::resolve(&self.problem, &self.goals, label),
+            Goal::Object(spec) => Ok((
+                crate::model::goal::find(&self.problem, spec).map_err(Error::Goal)?,
+                spec.clone(),
+            )),
+        }
+    }
+
+    /// How the searches run: `mode`, with the dataset's costs. `min-cost`
+    /// without costs is an error.
+    pub fn settings(&self, algorithms: &[Algorithm], mode: Mode) -> Result<Settings> {
+        if self.costs.is_none() && algorithms.contains(&Algorithm::MinCost) {
+            return Err(Error::Usage(
+                "min-cost needs motion costs (motion<TAB>cost per line)".into(),
+            ));
+        }
+        Ok(Settings {
+            mode,
+            costs: self.costs.clone(),
+        })
+    }
+
+    /// Retrieves the task tree of one goal with one algorithm and checks it.
+    /// A goal the FOON does not have is an error; one that cannot be made is
+    /// an [`Outcome::CannotMake`].
+    pub fn search(&self, goal: &Goal, algorithm: Algorithm, mode: Mode) -> Result<Row> {
+        let settings = self.settings(&[algorithm], mode)?;
+        let (id, spec) = self.goal(goal)?;
+        let p = &self.problem;
+        let start = Instant::now();
+        let outcome = run_one(p, &Reachability::compute(p), id, algorithm, &settings);
+        Ok(Row {
+            goal: spec,
+            algorithm,
+            outcome,
+            seconds: start.elapsed().as_secs_f64(),
+        })
+    }
+
+    /// Every goal of the goal list with every algorithm, goal by goal;
+    /// `progress` hears before each search how many are done and which goal
+    /// is next, and `stop` is asked before each goal.
+    pub fn experiment(
+        &self,
+        algorithms: &[Algorithm],
+        mode: Mode,
+        progress: impl FnMut(usize, &str),
+        stop: &dyn Fn() -> bool,
+    ) -> Result<Experiment> {
+        let settings = self.settings(algorithms, mode)?;
+        let (rows, complete) = experiment::run_with(
+            &self.problem,
+            &self.goals,
+            algorithms,
+            &settings,
+            progress,
+            stop,
+        );
+        Ok(Experiment { rows, complete })
+    }
+
+    /// The goal as a planning task for a classical planner.
+    pub fn pddl(&self, goal: ObjId, form: pddl::Form) -> pddl::PddlTask<'_> {
+        pddl::PddlTask::build(&self.problem, goal, form)
+    }
+
+    /// Writes the goal's planning task as `dir/domain.pddl` and
+    /// `dir/problem.pddl`.
+    pub fn export_pddl(&self, goal: ObjId, form: pddl::Form, dir: &Path) -> Result<pddl::Written> {
+        pddl::write(&self.problem, goal, form, dir)
+    }
+
+    /// Reads a planner's plan for `goal` and checks it.
+    pub fn check_plan(&self, goal: ObjId, plan: &Input) -> Result<PlanReport> {
+        let text = plan.read_text()?;
+        let steps = pddl::plan::read_plan_str(&text, &plan.name(), &self.problem)?;
+        let check = crate::check::plan::check(&self.problem, goal, &steps);
+        Ok(PlanReport { steps, check })
+    }
+
+    /// Whether `goal` cannot be made from the kitchen at all.
+    pub fn cannot_make(&self, goal: ObjId) -> bool {
+        let p = &self.problem;
+        !p.in_kitchen(goal) && !Reachability::compute(p).can_make(goal)
+    }
+
+    /// The units a selection names.
+    pub fn select(&self, selection: &Selection) -> Result<Vec<UnitId>> {
+        let f = &self.problem.foon;
+        match selection {
+            Selection::All => Ok(f.unit_ids().collect()),
+            Selection::Range(r) => crate::model::select::unit_range(f, r),
+            Selection::Around { label, radius } => crate::model::select::around(f, label, *radius),
+        }
+    }
+
+    /// A picture of the selected units, refused beyond `max_units`.
+    pub fn draw(&self, selection: &Selection, max_units: usize) -> Result<emit::picture::Picture> {
+        let units = self.select(selection)?;
+        if units.len() > max_units {
+            return Err(Error::TooBig {
+                what: "units to draw",
+                count: units.len(),
+                limit: max_units,
+            });
+        }
+        let heading = match selection {
+            Selection::All => self.name.clone(),
+            Selection::Range(r) => format!("{}: units {r}", self.name),
+            Selection::Around { label, radius } => {
+                format!("{}: units within {radius} step(s) of {label}", self.name)
+            }
+        };
+        Ok(emit::picture::of_units(
+            &self.problem,
+            &units,
+            format!("{heading} ({} units)", units.len()),
+        ))
+    }
+
+    /// The figures the generator imitates.
+    pub fn shape(&self) -> crate::generate::shape::FoonStats {
+        crate::generate::shape::FoonStats::measure(&self.problem)
+    }
+
+    /// The motions the FOON uses that the motion list lacks.
+    pub fn unknown_motions(&self) -> Vec<String> {
+        self.problem.unknown_motions().to_vec()
+    }
+}
+
+/// What a tree file of a row is called: `output_<algorithm>_<goal>.txt`.
+pub fn tree_file_name(row: &Row) -> String {
+    format!(
+        "output_{}_{}.txt",
+        row.algorithm,
+        crate::answer::file_stem(&row.goal)
+    )
+}
+
+/// Writes the tree of every row that has one into `dir` as FOON text, in
+/// execution order; returns the files written.
+pub fn write_trees(data: &Dataset, rows: &[Row], dir: &Path) -> Result<Vec<PathBuf>> {
+    std::fs::create_dir_all(dir).map_err(|e| Error::io(&dir.display().to_string(), e))?;
+    let mut written = Vec::new();
+    for r in rows {
+        if let Outcome::Tree { found, verdict, .. } = &r.outcome {
+            let mut text = String::new();
+            crate::format::foon_text::write_units(
+                &data.problem.foon,
+                &emit::display_order(&found.tree, verdict),
+                &mut text,
+            );
+            let path = dir.join(tree_file_name(r));
+            crate::util::atomic_file::write_atomic(&path, text.as_bytes())?;
+            written.push(path);
+        }
+    }
+    Ok(written)
+}
+
+/// Reads subgraphs (files or directories, any form) and merges them into
+/// one FOON; nothing is written.
+pub fn merge(
+    inputs: &[Input],
+    opts: ReadOptions,
+    progress: impl FnMut(Progress),
+) -> Result<(crate::model::graph::Foon, merge::Summary, Vec<FileRead>)> {
+    merge::merge(inputs, opts, progress)
+}
+
+/// Merges `inputs` and writes the universal FOON to `out` whole.
+pub fn merge_into(
+    inputs: &[Input],
+    out: &Path,
+    opts: ReadOptions,
+    progress: impl FnMut(Progress),
+) -> Result<(merge::Summary, Vec<FileRead>)> {
+    merge::merge_into(inputs, out, opts, progress)
+}
+
+/// Reads a FOON in any form and writes it in `format`: to `out` (whole), or
+/// returned as text.
+pub fn convert(
+    input: &Input,
+    out: Option<&Path>,
+    format: convert::Format,
+    sources: bool,
+    opts: ReadOptions,
+) -> Result<(Option<String>, Vec<FileRead>)> {
+    convert::convert(input, out, format, sources, opts)
+}
+
+/// Counts what FOON files hold and ranks it.
+pub fn stats(inputs: &[Input], top: usize, opts: ReadOptions) -> Result<(stats::Stats, Vec<FileRead>)> {
+    let (f, reads) = crate::load::files::read_all(inputs, opts, |_| {})?;
+    Ok((stats::stats(&f, top), reads))
+}
+
+/// Runs every check of a FOON that its inputs allow.
+pub fn lint(inputs: &Inputs) -> Result<lint::Report> {
+    lint::run(inputs)
+}
+
+/// A synthetic universal FOON, unless `stop` says to stop first.
+pub fn generate(
+    options: crate::generate::Options,
+    stop: &dyn Fn() -> bool,
+) -> Option<crate::generate::Generated> {
+    crate::generate::generate_until(options, stop)
+}

@@ -1,0 +1,164 @@
+//! Arguments shared by several commands: where the data comes from, which
+//! goal, how FOON files are read.
+
+use clap::Args;
+use foon::format::OnBadUnit;
+use foon::load::ReadOptions;
+use foon::util::limits::MemoryLimit;
+use foon::{Dataset, Error, Goal, Input, Inputs, Level, ObjId, ObjectSpec};
+use std::path::PathBuf;
+
+/// Where the data comes from. Without any of these, the example FOON
+/// embedded in the binary is used.
+#[derive(Args, Clone, Debug)]
+pub struct DataArgs {
+    /// Directory holding FOON.txt, kitchen.json, goal_nodes.json, motion.txt, utensils.txt.
+    #[arg(long, value_name = "DIR")]
+    pub data: Option<PathBuf>,
+    /// The FOON (overrides the one in --data): plain, ID'd or JSON, a directory of them, or - for standard input.
+    #[arg(long, value_name = "FILE")]
+    pub foon: Option<PathBuf>,
+    /// The kitchen: a JSON list of objects.
+    #[arg(long, value_name = "FILE")]
+    pub kitchen: Option<PathBuf>,
+    /// The goals: a JSON list of objects.
+    #[arg(long, value_name = "FILE")]
+    pub goals: Option<PathBuf>,
+    /// Motion success rates: motion<TAB>rate per line.
+    #[arg(long, value_name = "FILE")]
+    pub motions: Option<PathBuf>,
+    /// Utensil labels, one per line.
+    #[arg(long, value_name = "FILE")]
+    pub utensils: Option<PathBuf>,
+    #[command(flatten)]
+    pub level: LevelArg,
+    /// Memory the load may use, in MB; a FOON that needs more is refused.
+    /// Default: what the machine has available (MemAvailable).
+    #[arg(long, value_name = "MB")]
+    pub memory_limit: Option<u64>,
+}
+
+/// Level of detail of the graph (applies to every object as it is read).
+#[derive(Args, Clone, Copy, Debug)]
+pub struct LevelArg {
+    /// Level of detail: 3 = full object, 2 = label and states, 1 = label only.
+    #[arg(long, default_value = "3", value_name = "1|2|3")]
+    pub level: Level,
+}
+
+impl DataArgs {
+    /// The library's inputs, with `costs` for min-cost.
+    pub fn inputs(&self, costs: Option<&PathBuf>) -> Inputs {
+        let one = |p: &Option<PathBuf>| p.clone().map(Input::from_arg);
+        Inputs {
+            dir: self.data.clone(),
+            foon: self.foon.clone().map(Input::from_arg).into_iter().collect(),
+            kitchen: one(&self.kitchen),
+            goals: one(&self.goals),
+            motions: one(&self.motions),
+            utensils: one(&self.utensils),
+            costs: costs.cloned().map(Input::from_arg),
+            read: ReadOptions {
+                level: self.level.level,
+                on_bad_unit: OnBadUnit::Fail,
+                memory_limit: self.memory_limit.map(MemoryLimit::megabytes),
+            },
+        }
+    }
+
+    /// Loads the dataset, warning about motions the motion list lacks.
+    pub fn load(&self) -> Result<Dataset, Error> {
+        self.load_with_costs(None)
+    }
+
+    /// [`DataArgs::load`], with the user's costs.
+    pub fn load_with_costs(&self, costs: Option<&PathBuf>) -> Result<Dataset, Error> {
+        let data = Dataset::load(&self.inputs(costs))?;
+        let unknown = data.unknown_motions();
+        if !unknown.is_empty() {
+            eprintln!(
+                "warning: {} motion(s) used by the FOON are not in the motion list ({}); they get success rate {}",
+                unknown.len(),
+                unknown.join(", "),
+                foon::model::problem::UNKNOWN_MOTION_RATE
+            );
+        }
+        Ok(data)
+    }
+}
+
+/// Which goal.
+#[derive(Args)]
+pub struct GoalArgs {
+    /// The goal: a label from the goal list, or of a finished dish in the FOON.
+    #[arg(long, required_unless_present = "goal_json")]
+    pub goal: Option<String>,
+    /// The goal as a JSON object {"label", "states", "ingredients", "container"}.
+    #[arg(long, value_name = "JSON", conflicts_with = "goal")]
+    pub goal_json: Option<String>,
+}
+
+impl GoalArgs {
+    /// The goal as the library takes it.
+    pub fn goal(&self) -> Result<Goal, Error> {
+        match (&self.goal, &self.goal_json) {
+            (_, Some(text)) => {
+                let spec: ObjectSpec = serde_json::from_str(text).map_err(|e| {
+                    Error::Usage(format!(
+                        "--goal-json: {e}; expected {{\"label\", \"states\", \"ingredients\", \"container\"}}"
+                    ))
+                })?;
+                Ok(Goal::Object(spec))
+            }
+            (Some(label), None) => Ok(Goal::Label(label.clone())),
+            (None, None) => unreachable!("clap requires one of them"),
+        }
+    }
+
+    /// The goal object in `data`.
+    pub fn resolve(&self, data: &Dataset) -> Result<(ObjId, ObjectSpec), Error> {
+        data.goal(&self.goal()?)
+    }
+}
+
+/// How FOON files are read by the authoring commands.
+#[derive(Args, Clone, Copy, Debug)]
+pub struct ReadArgs {
+    #[command(flatten)]
+    pub level: LevelArg,
+    /// Leave out defective units (a broken line, no motion line) with a warning naming file and line, instead of stopping.
+    #[arg(long)]
+    pub skip_bad_units: bool,
+    /// Memory the read may use, in MB. Default: what the machine has available.
+    #[arg(long, value_name = "MB")]
+    pub memory_limit: Option<u64>,
+}
+
+impl ReadArgs {
+    /// The library's read options.
+    pub fn options(&self) -> ReadOptions {
+        ReadOptions {
+            level: self.level.level,
+            on_bad_unit: if self.skip_bad_units {
+                OnBadUnit::Skip
+            } else {
+                OnBadUnit::Fail
+            },
+            memory_limit: self.memory_limit.map(MemoryLimit::megabytes),
+        }
+    }
+}
+
+/// Paths or `-` as the library's inputs.
+pub fn inputs(paths: &[PathBuf]) -> Vec<Input> {
+    paths.iter().cloned().map(Input::from_arg).collect()
+}
+
+/// Warns about the units a read left out.
+pub fn warn_skipped(reads: &[foon::load::FileRead]) {
+    for r in reads {
+        for e in &r.skipped {
+            eprintln!("warning: skipped a defective unit: {e}");
+        }
+    }
+}

@@ -1,0 +1,48 @@
+//! `foon convert`: a FOON from one written form to another.
+
+use super::args::{ReadArgs, warn_skipped};
+use super::exit::Done;
+use clap::Args;
+use foon::authoring::convert::Format;
+use foon::{Error, Input};
+use std::path::PathBuf;
+
+#[derive(Args)]
+pub struct ConvertArgs {
+    /// The FOON to convert (plain, ID'd or JSON; told apart by content; - for standard input).
+    #[arg(value_name = "INPUT")]
+    input: PathBuf,
+    /// Where to write (atomically); standard output without it.
+    #[arg(short, long, value_name = "OUT")]
+    out: Option<PathBuf>,
+    /// Output format: plain, ided or json [default: json for a .json OUT, else plain].
+    #[arg(long, value_parser = parse_format)]
+    to: Option<Format>,
+    /// Leave out the `# source: FILE:LINE` comments in text output.
+    #[arg(long)]
+    no_sources: bool,
+    #[command(flatten)]
+    read: ReadArgs,
+}
+
+fn parse_format(s: &str) -> Result<Format, String> {
+    s.parse()
+}
+
+pub fn run(a: ConvertArgs) -> Result<Done, Error> {
+    let format =
+        a.to.or_else(|| a.out.as_deref().map(Format::for_path))
+            .unwrap_or(Format::Plain);
+    let (text, reads) = foon::convert(
+        &Input::from_arg(a.input.clone()),
+        a.out.as_deref(),
+        format,
+        !a.no_sources,
+        a.read.options(),
+    )?;
+    warn_skipped(&reads);
+    if let Some(text) = text {
+        print!("{text}");
+    }
+    Ok(Done::Yes)
+}

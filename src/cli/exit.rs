@@ -1,0 +1,50 @@
+//! The exit policy, in one place: 0 when the command did what was asked, 1
+//! for an answer that is "no" (a goal that cannot be made, a plan that does
+//! not run, findings under `--deny`), 2 for bad input or usage, 130 when
+//! Ctrl-C stopped the run. Errors are printed here, with the flags that fix
+//! them where the library's message cannot name them.
+
+use foon::Error;
+use std::process::ExitCode;
+
+/// What a command that ran to the end found.
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub enum Done {
+    /// What was asked for.
+    Yes,
+    /// A "no": exit status 1.
+    No,
+}
+
+/// The exit status of a command's result, printing the error if any.
+pub fn status(result: Result<Done, Error>) -> ExitCode {
+    match result {
+        Ok(Done::Yes) => ExitCode::SUCCESS,
+        Ok(Done::No) => ExitCode::from(1),
+        Err(e @ Error::Interrupted(_)) => {
+            eprintln!("{e}");
+            ExitCode::from(foon::util::interrupt::EXIT_STATUS)
+        }
+        Err(e) => {
+            eprintln!("error: {}", message(&e));
+            ExitCode::from(2)
+        }
+    }
+}
+
+/// The error's message, with the flag that answers it.
+fn message(e: &Error) -> String {
+    match e {
+        Error::Goal(g) if g.wants_full_object => g
+            .message
+            .replacen("give the goal in full.", "give the goal in full (--goal-json).", 1),
+        Error::TooBig {
+            what: "units to draw",
+            count,
+            limit,
+        } => format!(
+            "{count} units to draw, more than --max-units {limit}: choose some with --unit-range or --around LABEL --radius N"
+        ),
+        _ => e.to_string(),
+    }
+}

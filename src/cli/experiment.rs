@@ -1,0 +1,89 @@
+//! `foon experiment`: every goal with every algorithm.
+
+use super::args::DataArgs;
+use super::exit::Done;
+use super::search::{HowArgs, parse_algorithm};
+use clap::Args;
+use foon::emit::{self, json, table};
+use foon::util::interrupt;
+use foon::{Algorithm, Error};
+use std::path::PathBuf;
+
+#[derive(Args)]
+pub struct ExperimentArgs {
+    #[command(flatten)]
+    data: DataArgs,
+    /// Algorithms to run, comma-separated (also: min-cost, with --costs).
+    #[arg(long, value_delimiter = ',', value_parser = parse_algorithm, default_value = "ids,gbfs-success,gbfs-inputs,optimal,max-success")]
+    algorithms: Vec<Algorithm>,
+    /// Reproduce the paper: its algorithms as it defines them, and its own
+    /// figures beside ours.
+    #[command(flatten)]
+    how: HowArgs,
+    /// Write each tree to DIR/output_<algorithm>_<goal>.txt.
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
+    /// One JSON object per line instead of the table.
+    #[arg(long)]
+    json: bool,
+    /// Write a picture of each tree to DIR/tree_<algorithm>_<goal>.svg.
+    #[arg(long, value_name = "DIR")]
+    svg: Option<PathBuf>,
+    /// Write a web page of the results to DIR/index.html (pictures in DIR/trees/).
+    #[arg(long, value_name = "DIR")]
+    report: Option<PathBuf>,
+}
+
+pub fn run(a: ExperimentArgs) -> Result<Done, Error> {
+    let mode = a.how.mode(&a.algorithms)?;
+    let data = a.data.load_with_costs(a.how.costs.as_ref())?;
+    let p = &data.problem;
+    let paper = a.how.paper;
+    // From here on Ctrl-C stops between goals; the goals done are printed
+    // (and written), and nothing is half-written.
+    let _polling = interrupt::polling();
+    let mut progress = emit::term::Progress::new(data.goals.len() * a.algorithms.len());
+    let run = data.experiment(
+        &a.algorithms,
+        mode,
+        |done, goal| progress.update(done, goal),
+        &interrupt::requested,
+    )?;
+    progress.finish();
+    let rows = &run.rows;
+    if let Some(dir) = &a.svg {
+        emit::report::write_pictures(p, rows, dir)?;
+    }
+    if let Some(dir) = &a.report {
+        let heading = format!("foon experiment: {}", data.name);
+        emit::report::write(p, rows, paper, &heading, dir)?;
+    }
+    if let Some(dir) = &a.out {
+        foon::write_trees(&data, rows, dir)?;
+    }
+    if a.json {
+        let mut out = String::new();
+        for r in rows {
+            out.push_str(
+                &serde_json::to_string(&json::row(p, r, mode, paper, false))
+                    .expect("serializable"),
+            );
+            out.push('\n');
+        }
+        print!("{out}");
+    } else {
+        let style = emit::term::Style::detect();
+        print!(
+            "{}",
+            table::experiment_styled(p, rows, &a.algorithms, paper, style)
+        );
+    }
+    if !run.complete {
+        let done = rows.len() / a.algorithms.len().max(1);
+        return Err(Error::Interrupted(format!(
+            "{done} of {} goals done; the output above has those",
+            data.goals.len()
+        )));
+    }
+    Ok(Done::Yes)
+}

@@ -1,0 +1,53 @@
+//! `foon export pddl`: a goal as a planning task.
+
+use super::args::{DataArgs, GoalArgs};
+use super::exit::Done;
+use clap::{Args, Subcommand};
+use foon::Error;
+use foon::format::pddl::Form;
+use std::path::PathBuf;
+
+#[derive(Subcommand)]
+pub enum ExportCommand {
+    /// Write DIR/domain.pddl and DIR/problem.pddl: the units relevant to the goal as actions of cost 1.
+    Pddl(PddlArgs),
+}
+
+#[derive(Args)]
+pub struct PddlArgs {
+    #[command(flatten)]
+    data: DataArgs,
+    #[command(flatten)]
+    goal: GoalArgs,
+    /// Directory to write domain.pddl and problem.pddl into (created if missing).
+    #[arg(long, value_name = "DIR")]
+    out: PathBuf,
+    /// Also delete the inputs a unit changes (those not among its outputs).
+    #[arg(long)]
+    consume: bool,
+}
+
+pub fn run(a: PddlArgs) -> Result<Done, Error> {
+    let data = a.data.load()?;
+    let (goal, _) = a.goal.resolve(&data)?;
+    let form = if a.consume {
+        Form::Consume
+    } else {
+        Form::DeleteFree
+    };
+    let w = data.export_pddl(goal, form, &a.out)?;
+    println!(
+        "wrote {} and {} ({} form): {} actions, {} propositions",
+        w.domain.display(),
+        w.problem.display(),
+        form.name(),
+        w.actions,
+        w.propositions
+    );
+    if data.cannot_make(goal) {
+        println!(
+            "note: the goal cannot be made from this kitchen; a complete planner proves this task unsolvable"
+        );
+    }
+    Ok(Done::Yes)
+}

@@ -1,0 +1,52 @@
+//! `foon generate`: a synthetic universal FOON.
+
+use super::exit::Done;
+use clap::Args;
+use foon::Error;
+use foon::util::interrupt;
+use foon::util::limits::MemoryLimit;
+use std::path::PathBuf;
+
+#[derive(Args)]
+pub struct GenerateArgs {
+    /// Functional units, after duplicates are dropped.
+    #[arg(long, value_name = "N")]
+    units: usize,
+    /// Seed: the same seed gives the same files.
+    #[arg(long, value_name = "S", default_value_t = 1)]
+    seed: u64,
+    /// Directory to write FOON.txt, kitchen.json, goal_nodes.json, motion.txt, utensils.txt into.
+    #[arg(long, value_name = "DIR")]
+    out: PathBuf,
+    /// Memory generation may use, in MB. Default: what the machine has available.
+    #[arg(long, value_name = "MB")]
+    memory_limit: Option<u64>,
+}
+
+pub fn run(a: GenerateArgs) -> Result<Done, Error> {
+    if a.units == 0 {
+        return Err(Error::Usage("--units: expected at least 1 unit".into()));
+    }
+    let limit = a.memory_limit.map(MemoryLimit::megabytes);
+    if let Some(l) = limit.or_else(MemoryLimit::of_machine) {
+        l.check_generate(a.units)?;
+    }
+    let _polling = interrupt::polling();
+    let options = foon::generate::Options {
+        units: a.units,
+        seed: a.seed,
+    };
+    let Some(g) = foon::generate(options, &interrupt::requested) else {
+        return Err(Error::Interrupted("nothing was written".into()));
+    };
+    // Ctrl-C from here waits for the files, each written whole.
+    g.write_dir(&a.out)?;
+    eprintln!(
+        "wrote {} units, {} objects, {} goals to {}",
+        g.foon.units().len(),
+        g.foon.objects().len(),
+        g.goals.len(),
+        a.out.display()
+    );
+    Ok(Done::Yes)
+}

@@ -1,0 +1,53 @@
+//! `foon merge`: subgraphs into one universal FOON.
+
+use super::args::{ReadArgs, inputs, warn_skipped};
+use super::exit::Done;
+use clap::Args;
+use foon::Error;
+use std::io::{IsTerminal, Write};
+use std::path::PathBuf;
+
+#[derive(Args)]
+pub struct MergeArgs {
+    /// Subgraph files, or directories whose .txt and .json files are read in name order.
+    #[arg(required = true, value_name = "FILES-OR-DIRS")]
+    inputs: Vec<PathBuf>,
+    /// The universal FOON to write (plain dialect; replaced atomically).
+    #[arg(short, long, value_name = "OUT")]
+    out: PathBuf,
+    #[command(flatten)]
+    read: ReadArgs,
+    /// Print the summary as JSON.
+    #[arg(long)]
+    json: bool,
+}
+
+/// Inputs this large get a progress indication (on a terminal only).
+const PROGRESS_FILES: usize = 100;
+const PROGRESS_BYTES: u64 = 16 << 20;
+
+pub fn run(a: MergeArgs) -> Result<Done, Error> {
+    let show = std::io::stderr().is_terminal();
+    let mut shown = false;
+    let merged = foon::merge_into(&inputs(&a.inputs), &a.out, a.read.options(), |p| {
+        if show && (p.files >= PROGRESS_FILES || p.bytes >= PROGRESS_BYTES) {
+            eprint!("\r{}", foon::emit::authoring::progress(&p));
+            let _ = std::io::stderr().flush();
+            shown = true;
+        }
+    });
+    if shown {
+        eprintln!();
+    }
+    let (summary, reads) = merged?;
+    warn_skipped(&reads);
+    if a.json {
+        println!("{}", serde_json::to_string(&summary).expect("serializable"));
+    } else {
+        print!(
+            "{}",
+            foon::emit::authoring::merge_summary(&summary, &a.out.display().to_string())
+        );
+    }
+    Ok(Done::Yes)
+}

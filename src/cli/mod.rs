@@ -1,0 +1,81 @@
+//! The `foon` command: argument definitions (the only place that knows flag
+//! names), one file per command, and one exit policy ([`exit`]). Every
+//! command parses its arguments, calls the library, and prints.
+
+mod args;
+mod check;
+mod convert;
+mod draw;
+mod exit;
+mod experiment;
+mod export;
+mod generate;
+mod lint;
+mod merge;
+mod search;
+mod shape;
+mod stats;
+
+use clap::{Parser, Subcommand};
+use std::process::ExitCode;
+
+#[derive(Parser)]
+#[command(
+    name = "foon",
+    version,
+    about = "Task-tree retrieval in a functional object-oriented network"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Retrieve the task tree of one goal and print it.
+    Search(search::SearchArgs),
+    /// Run every goal with every algorithm and print the table.
+    Experiment(experiment::ExperimentArgs),
+    /// Merge subgraphs (files or directories, either dialect or JSON) into a universal FOON.
+    Merge(merge::MergeArgs),
+    /// Convert a FOON between the plain dialect, the ID'd dialect and JSON.
+    Convert(convert::ConvertArgs),
+    /// Count the units, objects, motions and states of a FOON and rank them.
+    Stats(stats::StatsArgs),
+    /// Report the defects of a FOON: self-requiring and duplicate units, unobtainable objects, similar labels, unknown motions.
+    Lint(lint::LintArgs),
+    /// Draw a small FOON, a range of its units, or the units around an object.
+    Draw(draw::DrawArgs),
+    /// Write a goal as a planning task for other tools (`export pddl`).
+    #[command(subcommand)]
+    Export(export::ExportCommand),
+    /// Check a planner's plan (sas_plan) for a goal: read it back as a task tree and simulate it.
+    Check(check::CheckArgs),
+    /// Write a synthetic universal FOON with the shape of the real one.
+    Generate(generate::GenerateArgs),
+    /// Print the shape of a FOON: the figures the generator imitates.
+    Shape(shape::ShapeArgs),
+}
+
+/// Parses the command line, runs the command, and turns its result into
+/// the exit status.
+pub fn main() -> ExitCode {
+    let cli = Cli::parse();
+    if let Err(e) = foon::util::interrupt::install() {
+        eprintln!("warning: {e}; Ctrl-C will end the process at once");
+    }
+    let result = match cli.command {
+        Command::Search(a) => search::run(a),
+        Command::Experiment(a) => experiment::run(a),
+        Command::Merge(a) => merge::run(a),
+        Command::Convert(a) => convert::run(a),
+        Command::Stats(a) => stats::run(a),
+        Command::Lint(a) => lint::run(a),
+        Command::Draw(a) => draw::run(a),
+        Command::Export(export::ExportCommand::Pddl(a)) => export::run(a),
+        Command::Check(a) => check::run(a),
+        Command::Generate(a) => generate::run(a),
+        Command::Shape(a) => shape::run(a),
+    };
+    exit::status(result)
+}

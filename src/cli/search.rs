@@ -1,0 +1,121 @@
+//! `foon search`: the task tree of one goal.
+
+use super::args::{DataArgs, GoalArgs};
+use super::exit::Done;
+use clap::{Args, ValueEnum};
+use foon::answer::Outcome;
+use foon::emit::{self, json};
+use foon::search::Mode;
+use foon::{Algorithm, Error};
+use std::path::PathBuf;
+
+#[derive(Copy, Clone, Debug, ValueEnum)]
+pub enum Format {
+    /// A summary as `#` comments, then the tree as FOON text.
+    Text,
+    /// One JSON object: the keys of an `experiment --json` line plus "tree".
+    Json,
+    /// The tree as FOON text only.
+    Foon,
+    /// The tree as a Graphviz DOT graph (paper's colours; Graphviz lays it out).
+    Dot,
+    /// The tree as an SVG picture, laid out by foon itself.
+    Svg,
+}
+
+#[derive(Args)]
+pub struct SearchArgs {
+    #[command(flatten)]
+    data: DataArgs,
+    #[command(flatten)]
+    goal: GoalArgs,
+    /// ids, gbfs-success, gbfs-inputs, optimal, max-success or min-cost.
+    #[arg(long, short, default_value = "ids", value_parser = parse_algorithm)]
+    algorithm: Algorithm,
+    #[arg(long, value_enum, default_value = "text")]
+    format: Format,
+    #[command(flatten)]
+    how: HowArgs,
+}
+
+/// How the searches run.
+#[derive(Args, Clone, Debug)]
+pub struct HowArgs {
+    /// Run the paper's algorithms exactly as the paper defines them (trees
+    /// may not be executable) instead of the sound versions.
+    #[arg(long)]
+    pub paper: bool,
+    /// Per-motion costs for min-cost: motion<TAB>cost per line (unlisted motions cost 1).
+    #[arg(long, value_name = "FILE")]
+    pub costs: Option<PathBuf>,
+}
+
+impl HowArgs {
+    /// The mode, once min-cost is known to have its costs.
+    pub fn mode(&self, algorithms: &[Algorithm]) -> Result<Mode, Error> {
+        if self.costs.is_none() && algorithms.contains(&Algorithm::MinCost) {
+            return Err(Error::Usage(
+                "min-cost needs --costs FILE (motion<TAB>cost per line)".into(),
+            ));
+        }
+        Ok(if self.paper { Mode::Paper } else { Mode::Sound })
+    }
+}
+
+pub fn parse_algorithm(s: &str) -> Result<Algorithm, String> {
+    s.parse()
+}
+
+/// Prints the tree of one goal; a goal that cannot be made is a "no".
+pub fn run(a: SearchArgs) -> Result<Done, Error> {
+    let mode = a.how.mode(&[a.algorithm])?;
+    let data = a.data.load_with_costs(a.how.costs.as_ref())?;
+    let p = &data.problem;
+    let row = data.search(&a.goal.goal()?, a.algorithm, mode)?;
+    let done = match row.outcome {
+        Outcome::CannotMake { .. } => Done::No,
+        _ => Done::Yes,
+    };
+    if let Format::Json = a.format {
+        let mut out = serde_json::to_string_pretty(&json::row(p, &row, mode, false, true))
+            .expect("serializable");
+        out.push('\n');
+        print!("{out}");
+        return Ok(done);
+    }
+    let (goal, found, verdict) = match &row.outcome {
+        Outcome::Tree {
+            goal,
+            found,
+            verdict,
+            ..
+        } => (*goal, found, verdict),
+        Outcome::CannotMake { why, .. } => {
+            let report = emit::why_not::report(p, why);
+            match a.format {
+                Format::Text | Format::Foon => print!("{}", emit::text::commented(&report)),
+                _ => eprint!("{report}"),
+            }
+            return Ok(done);
+        }
+        Outcome::NotInFoon(e) => return Err(Error::Goal(e.clone())),
+    };
+    let order = emit::display_order(&found.tree, verdict);
+    let out = match a.format {
+        Format::Text => emit::text::search_result(p, &row, mode, found, verdict, &order),
+        Format::Foon => {
+            let mut out = String::new();
+            foon::format::foon_text::write_units(&p.foon, &order, &mut out);
+            out
+        }
+        Format::Dot | Format::Svg | Format::Json => {
+            let pic = emit::picture::of_tree(p, goal, a.algorithm, &found.tree, verdict);
+            match a.format {
+                Format::Dot => emit::picture::dot::picture(&pic),
+                _ => emit::picture::svg::picture(&pic),
+            }
+        }
+    };
+    print!("{out}");
+    Ok(done)
+}

@@ -1,0 +1,21 @@
+//! `foon shape`: the figures the generator imitates.
+
+use super::args::DataArgs;
+use super::exit::Done;
+use clap::Args;
+use foon::Error;
+use foon::emit::table;
+
+#[derive(Args)]
+pub struct ShapeArgs {
+    #[command(flatten)]
+    data: DataArgs,
+}
+
+pub fn run(a: ShapeArgs) -> Result<Done, Error> {
+    let s = a.data.load()?.shape();
+    let mut rows = vec![vec!["figure".to_string(), "value".to_string()]];
+    rows.extend(s.lines().into_iter().map(|(k, v)| vec![k.to_string(), v]));
+    print!("{}", table::aligned(&rows));
+    Ok(Done::Yes)
+}

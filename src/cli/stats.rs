@@ -1,0 +1,35 @@
+//! `foon stats`: what a FOON holds, counted and ranked.
+
+use super::args::{ReadArgs, inputs, warn_skipped};
+use super::exit::Done;
+use clap::Args;
+use foon::Error;
+use std::path::PathBuf;
+
+#[derive(Args)]
+pub struct StatsArgs {
+    /// FOON files or directories (read as one FOON).
+    #[arg(required = true, value_name = "FILES-OR-DIRS")]
+    inputs: Vec<PathBuf>,
+    /// How many entries in each ranking.
+    #[arg(long, default_value = "10")]
+    top: usize,
+    #[arg(long)]
+    json: bool,
+    #[command(flatten)]
+    read: ReadArgs,
+}
+
+pub fn run(a: StatsArgs) -> Result<Done, Error> {
+    let (s, reads) = foon::stats(&inputs(&a.inputs), a.top, a.read.options())?;
+    warn_skipped(&reads);
+    if a.json {
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&s).expect("serializable")
+        );
+    } else {
+        print!("{}", foon::emit::authoring::stats(&s));
+    }
+    Ok(Done::Yes)
+}

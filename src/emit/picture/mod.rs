@@ -1,0 +1,307 @@
+//! What a picture of some functional units shows, before it is laid out or
+//! written as SVG or DOT: one node per object, one per motion, and the edges
+//! between them, with each object's role in the drawn units.
+//!
+//! The roles follow the paper's colours: an object that is only an input of
+//! the drawn units is green, only an output purple, both blue.
+
+pub mod dot;
+pub mod layout;
+pub mod svg;
+
+use crate::model::graph::UnitId;
+use crate::model::object::ObjId;
+use crate::model::problem::Problem;
+use rustc_hash::FxHashMap;
+
+/// An object's part in the drawn units.
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub enum Role {
+    /// Only an input of the drawn units (the kitchen's share).
+    Input,
+    /// Only an output (the goal, by-products).
+    Output,
+    /// Made by one drawn unit and used by another (or handed back, as a tool).
+    Both,
+}
+
+impl Role {
+    pub fn name(self) -> &'static str {
+        match self {
+            Role::Input => "input",
+            Role::Output => "output",
+            Role::Both => "both",
+        }
+    }
+}
+
+#[derive(Clone, Debug)]
+pub struct ObjectNode {
+    pub id: ObjId,
+    pub role: Role,
+    pub name: String,
+    /// The smaller lines under the name: states, ingredients, container
+    /// (whichever the object has), unwrapped.
+    pub details: Vec<String>,
+    /// The whole object on one line, for tooltips.
+    pub describe: String,
+    /// Execution position used to orient edges: see [`Picture::rank`].
+    first_made: Option<usize>,
+    /// Drawn at the top, before any unit: see [`Picture::rank`].
+    at_start: bool,
+}
+
+#[derive(Clone, Debug)]
+pub struct MotionNode {
+    pub unit: UnitId,
+    pub name: String,
+    pub success: f64,
+    /// `file:line` of the unit, for tooltips.
+    pub location: String,
+}
+
+/// An edge between object `object` and motion `motion` (indices into
+/// [`Picture::objects`] and [`Picture::motions`]).
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub struct Edge {
+    pub object: usize,
+    pub motion: usize,
+    /// True when the object is an input of the motion, false for an output.
+    pub input: bool,
+}
+
+#[derive(Clone, Debug)]
+pub struct Picture {
+    /// Heading lines (goal, algorithm, verdict); may be empty.
+    pub title: Vec<String>,
+    pub objects: Vec<ObjectNode>,
+    /// In the order the units were given: execution order for a tree.
+    pub motions: Vec<MotionNode>,
+    pub edges: Vec<Edge>,
+    /// Index into `objects` of the goal, drawn with a heavier outline.
+    pub goal: Option<usize>,
+}
+
+impl Picture {
+    /// The picture of `units`, taken to run in the order given (a tree's
+    /// execution order, or any order for a piece of a FOON).
+    pub fn new(p: &Problem, units: &[UnitId], goal: Option<ObjId>) -> Picture {
+        let f = &p.foon;
+        let mut index: FxHashMap<ObjId, usize> = FxHashMap::default();
+        let mut objects: Vec<ObjectNode> = Vec::new();
+        let mut seen_as: Vec<(bool, bool)> = Vec::new();
+        let mut edges = Vec::new();
+        let mut node = |o: ObjId, objects: &mut Vec<ObjectNode>, seen: &mut Vec<(bool, bool)>| {
+            *index.entry(o).or_insert_with(|| {
+                objects.push(object_node(p, o));
+                seen.push((false, false));
+                objects.len() - 1
+            })
+        };
+        for (m, &u) in units.iter().enumerate() {
+            for (k, &o) in f.inputs(u).iter().enumerate() {
+                if f.inputs(u)[..k].contains(&o) {
+                    continue;
+                }
+                let i = node(o, &mut objects, &mut seen_as);
+                seen_as[i].0 = true;
+                edges.push(Edge {
+                    object: i,
+                    motion: m,
+                    input: true,
+                });
+            }
+            for (k, &o) in f.outputs(u).iter().enumerate() {
+                if f.outputs(u)[..k].contains(&o) {
+                    continue;
+                }
+                let i = node(o, &mut objects, &mut seen_as);
+                seen_as[i].1 = true;
+                objects[i].first_made.get_or_insert(m);
+                edges.push(Edge {
+                    object: i,
+                    motion: m,
+                    input: false,
+                });
+            }
+        }
+        for (obj, &(used, made)) in objects.iter_mut().zip(&seen_as) {
+            obj.at_start = match obj.first_made {
+                None => true,
+                Some(first) => {
+                    // Used no later than its first maker: it was there
+                    // before, unless a unit needs it before anything makes
+                    // it or needs its own output (a cycle, which the
+                    // picture then shows).
+                    let uses = || {
+                        units[..=first]
+                            .iter()
+                            .filter(|&&u| f.inputs(u).contains(&obj.id))
+                    };
+                    let early_use = uses().next().is_some();
+                    let cycle = !p.in_kitchen(obj.id)
+                        && units[..=first]
+                            .iter()
+                            .any(|&u| p.required(u).contains(&obj.id));
+                    used && early_use && !cycle
+                }
+            };
+            obj.role = match (used, made) {
+                (true, true) => Role::Both,
+                (false, true) => Role::Output,
+                _ => Role::Input,
+            };
+        }
+        let motions = units
+            .iter()
+            .map(|&u| MotionNode {
+                unit: u,
+                name: f.motion_name(u).to_string(),
+                success: p.success(u),
+                location: f.locate(u),
+            })
+            .collect();
+        let goal = goal.and_then(|g| index.get(&g).copied());
+        Picture {
+            title: Vec::new(),
+            objects,
+            motions,
+            edges,
+            goal,
+        }
+    }
+
+    /// A rank per node (objects first, then motions) that runs with
+    /// execution: motion `m` gets `2m + 1`; an object gets 0 (drawn before
+    /// any unit) when no drawn unit makes it, or when a unit uses it no later
+    /// than its first maker does (a tool handed back, a bowl in the kitchen)
+    /// and no unit needs it before it is made; otherwise the rank just after
+    /// its first maker.
+    ///
+    /// An output edge against this rank ([`Picture::made_again`]) is drawn
+    /// as a copy of the object under the motion; an input edge against it is
+    /// an input that only a later unit makes (a cycle: the tree cannot run).
+    pub fn rank(&self) -> Vec<u32> {
+        let objects = self.objects.iter().map(|o| match o.first_made {
+            Some(m) if !o.at_start => 2 * m as u32 + 2,
+            _ => 0,
+        });
+        let motions = (0..self.motions.len()).map(|m| 2 * m as u32 + 1);
+        objects.chain(motions).collect()
+    }
+}
+
+impl Picture {
+    /// An output edge to an object that is already there (in the kitchen, a
+    /// tool handed back, or made by an earlier unit).
+    pub fn made_again(&self, e: &Edge) -> bool {
+        let o = &self.objects[e.object];
+        !e.input && (o.at_start || o.first_made.is_some_and(|m| m < e.motion))
+    }
+}
+
+fn object_node(p: &Problem, o: ObjId) -> ObjectNode {
+    let f = &p.foon;
+    let obj = f.object(o);
+    let n = &f.names;
+    let list =
+        |v: &[crate::util::intern::Sym]| -> Vec<&str> { v.iter().map(|&s| n.resolve(s)).collect() };
+    let mut details = Vec::new();
+    if !obj.states().is_empty() {
+        details.push(list(obj.states()).join(", "));
+    }
+    if !obj.ingredients().is_empty() {
+        details.push(format!("contains {}", list(obj.ingredients()).join(", ")));
+    }
+    if let Some(c) = obj.container() {
+        details.push(format!("in [{}]", n.resolve(c)));
+    }
+    ObjectNode {
+        id: o,
+        role: Role::Input,
+        name: n.resolve(obj.label()).to_string(),
+        details,
+        describe: f.describe(o),
+        first_made: None,
+        at_start: false,
+    }
+}
+
+/// The units of a piece of FOON in an order that runs with the arrows where
+/// it can: a unit comes after the units that make its inputs; in a cycle the
+/// lowest unit id goes first.
+pub fn flow_order(p: &Problem, units: &[UnitId]) -> Vec<UnitId> {
+    let f = &p.foon;
+    let mut sorted: Vec<UnitId> = units.to_vec();
+    sorted.sort_unstable();
+    sorted.dedup();
+    // Makers of each object among the drawn units.
+    let mut makers: FxHashMap<ObjId, Vec<usize>> = FxHashMap::default();
+    for (i, &u) in sorted.iter().enumerate() {
+        for &o in f.outputs(u) {
+            makers.entry(o).or_default().push(i);
+        }
+    }
+    let n = sorted.len();
+    let mut needs: Vec<Vec<usize>> = vec![Vec::new(); n];
+    for (i, &u) in sorted.iter().enumerate() {
+        for &o in f.inputs(u) {
+            for &m in makers.get(&o).map(Vec::as_slice).unwrap_or_default() {
+                if m != i && !needs[i].contains(&m) {
+                    needs[i].push(m);
+                }
+            }
+        }
+    }
+    let mut done = vec![false; n];
+    let mut order = Vec::with_capacity(n);
+    while order.len() < n {
+        // The first unit whose makers are all placed; failing that (a cycle),
+        // the first unit not placed.
+        let next = (0..n)
+            .find(|&i| !done[i] && needs[i].iter().all(|&m| done[m]))
+            .or_else(|| (0..n).find(|&i| !done[i]))
+            .expect("some unit is left");
+        done[next] = true;
+        order.push(sorted[next]);
+    }
+    order
+}
+
+/// The picture of a retrieved tree, with a heading that names the goal, the
+/// algorithm and the verdict. Units in display order (execution order when
+/// the tree is executable).
+pub fn of_tree(
+    p: &Problem,
+    goal: ObjId,
+    algorithm: crate::search::Algorithm,
+    tree: &crate::model::tree::TaskTree,
+    verdict: &crate::model::tree::Verdict,
+) -> Picture {
+    let order = crate::emit::display_order(tree, verdict);
+    let mut pic = Picture::new(p, &order, Some(goal));
+    let name = p.foon.names.resolve(p.foon.object(goal).label());
+    let status = match verdict {
+        crate::model::tree::Verdict::Executable { .. } => "executable".to_string(),
+        crate::model::tree::Verdict::Blocked(_) => "NOT executable".to_string(),
+    };
+    pic.title.push(format!(
+        "{name}: {algorithm}, {} units, {status}",
+        tree.units.len()
+    ));
+    pic.title.push(format!("goal: {}", p.foon.describe(goal)));
+    if let crate::model::tree::Verdict::Blocked(b) = verdict {
+        pic.title
+            .push(format!("why: {}", crate::emit::why_not::blocked(p, b)));
+    }
+    pic
+}
+
+/// The picture of a piece of FOON (or all of it), its units in
+/// [`flow_order`], with a one-line heading.
+pub fn of_units(p: &Problem, units: &[UnitId], heading: String) -> Picture {
+    let order = flow_order(p, units);
+    let mut pic = Picture::new(p, &order, None);
+    pic.title.push(heading);
+    pic
+}

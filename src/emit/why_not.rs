@@ -1,0 +1,160 @@
+//! Why there is no plan, in words: a tree that cannot run (one sentence), a
+//! goal that cannot be made (a numbered derivation, causes first, in the
+//! manner of pubgrub's reports), and the one line a table shows.
+
+use crate::answer::{Outcome, Row};
+use crate::model::graph::UnitId;
+use crate::model::object::ObjId;
+use crate::model::problem::Problem;
+use crate::search::cannot_make::{CannotMake, Cause, Cite};
+use crate::model::tree::{BlockCause, Blocked, Verdict};
+
+/// At most this many units are named per object.
+const MAX_UNITS: usize = 3;
+
+/// `unit 12 (pour, FOON.txt:345)`.
+pub fn unit_name(p: &Problem, u: UnitId) -> String {
+    format!(
+        "unit {} ({}, {})",
+        u.0,
+        p.foon.motion_name(u),
+        p.foon.locate(u)
+    )
+}
+
+/// One sentence: which unit cannot run, the input it lacks, and why.
+pub fn blocked(p: &Problem, b: &Blocked) -> String {
+    let missing = p.foon.describe(b.missing);
+    let Some(u) = b.unit else {
+        return format!(
+            "the goal {missing} is not in the kitchen and no unit of the tree makes it"
+        );
+    };
+    let unit = unit_name(p, u);
+    match b.cause {
+        BlockCause::NotAvailable => format!(
+            "{unit} needs {missing}, which is not in the kitchen and made by no unit of the tree"
+        ),
+        BlockCause::OwnOutput => format!("{unit} needs {missing}, which only that same unit makes"),
+        BlockCause::Cycle => format!(
+            "{unit} needs {missing}, which only units that cannot run before it make (a cycle)"
+        ),
+    }
+}
+
+/// The derivation, one sentence per cause, the goal's last.
+pub fn derivation(p: &Problem, c: &CannotMake) -> Vec<String> {
+    let mut lines: Vec<String> = c.causes.iter().map(|cause| sentence(p, cause)).collect();
+    if c.hidden > 0 {
+        let last = lines.pop().expect("the goal's cause");
+        lines.push(format!(
+            "({} more objects that cannot be made are not shown.)",
+            c.hidden
+        ));
+        lines.push(last);
+    }
+    lines
+}
+
+fn sentence(p: &Problem, cause: &Cause) -> String {
+    let f = &p.foon;
+    let name = f.describe(cause.object);
+    if cause.units.is_empty() {
+        return format!("{name} is not in the kitchen and no unit makes it.");
+    }
+    let cite = |x: ObjId, how: Cite| match how {
+        Cite::Itself => format!("{} itself", f.describe(x)),
+        Cite::Cause(i) => format!("{} ({})", f.describe(x), i + 1),
+        Cite::Hidden => f.describe(x),
+        Cite::Cycle => format!("{}, which needs this in turn (a cycle)", f.describe(x)),
+    };
+    let units: Vec<String> = cause
+        .units
+        .iter()
+        .take(MAX_UNITS)
+        .map(|l| format!("{} needs {}", unit_name(p, l.unit), cite(l.input, l.cite)))
+        .collect();
+    let more = cause.units.len().saturating_sub(MAX_UNITS);
+    let tail = if more > 0 {
+        format!("; and {more} more units like them")
+    } else {
+        String::new()
+    };
+    let head = if cause.units.len() == 1 {
+        "the only unit that makes it, "
+    } else {
+        "every unit that makes it needs what cannot be made: "
+    };
+    format!(
+        "{name} is not in the kitchen, and {head}{}{tail}.",
+        units.join("; ")
+    )
+}
+
+fn names(p: &Problem, v: &[ObjId]) -> String {
+    v.iter()
+        .map(|&o| p.foon.describe(o))
+        .collect::<Vec<_>>()
+        .join("; ")
+}
+
+/// The whole report.
+pub fn report(p: &Problem, c: &CannotMake) -> String {
+    let mut out = format!(
+        "{} cannot be made from this kitchen:\n",
+        p.foon.describe(c.goal)
+    );
+    let lines = derivation(p, c);
+    let mut n = 0;
+    for (i, l) in lines.iter().enumerate() {
+        if l.starts_with('(') {
+            out.push_str(&format!("  {l}\n"));
+        } else if i + 1 == lines.len() {
+            out.push_str(&format!("  So: {l}\n"));
+        } else {
+            n += 1;
+            out.push_str(&format!("  {n}. {l}\n"));
+        }
+    }
+    out.push_str(&format!(
+        "  Every route fails on: {}\n",
+        names(p, &c.blockers)
+    ));
+    if let Some(a) = &c.additions {
+        let count = if a.len() == 1 {
+            "one object".to_string()
+        } else {
+            format!("{} objects", a.len())
+        };
+        out.push_str(&format!(
+            "  Adding {count} to the kitchen would make it possible: {}\n",
+            names(p, a)
+        ));
+    }
+    out
+}
+
+/// One line: the blockers and the additions.
+pub fn summary(p: &Problem, c: &CannotMake) -> String {
+    let mut s = format!(
+        "cannot be made: every route fails on {}",
+        names(p, &c.blockers)
+    );
+    if let Some(a) = &c.additions {
+        s.push_str(&format!("; adding {} would make it possible", names(p, a)));
+    }
+    s
+}
+
+/// Why a row has no executable tree, in one line.
+pub fn why(p: &Problem, r: &Row) -> Option<String> {
+    match &r.outcome {
+        Outcome::NotInFoon(e) => Some(e.message.lines().next().unwrap_or_default().to_string()),
+        Outcome::Tree {
+            verdict: Verdict::Blocked(b),
+            ..
+        } => Some(blocked(p, b)),
+        Outcome::Tree { .. } => None,
+        Outcome::CannotMake { why, .. } => Some(summary(p, why)),
+    }
+}

@@ -1,0 +1,70 @@
+//! Every goal with every algorithm: the rows of the paper's table, with each
+//! tree checked and the goal's reachability beside it.
+
+pub mod paper;
+
+use crate::model::goal;
+use crate::answer::{Outcome, Row, Settings, run_one};
+use crate::model::object::ObjectSpec;
+use crate::model::problem::Problem;
+use crate::search::cannot_make::CannotMake;
+use crate::search::reachability::Reachability;
+use crate::search::{Algorithm, Mode};
+use std::time::Instant;
+
+/// All goals × algorithms, goal by goal.
+pub fn run(
+    p: &Problem,
+    goals: &[ObjectSpec],
+    algorithms: &[Algorithm],
+    settings: &Settings,
+) -> Vec<Row> {
+    run_with(p, goals, algorithms, settings, |_, _| {}, &|| false).0
+}
+
+/// [`run`], telling `progress` before each search how many are done and
+/// which goal comes next, and asking `stop` before each goal; returns the
+/// rows of the goals done and whether all were.
+pub fn run_with(
+    p: &Problem,
+    goals: &[ObjectSpec],
+    algorithms: &[Algorithm],
+    settings: &Settings,
+    mut progress: impl FnMut(usize, &str),
+    stop: &dyn Fn() -> bool,
+) -> (Vec<Row>, bool) {
+    let reach = Reachability::compute(p);
+    let mut rows = Vec::with_capacity(goals.len() * algorithms.len());
+    for spec in goals {
+        if stop() {
+            return (rows, false);
+        }
+        let id = goal::find(p, spec);
+        // Why a goal cannot be made does not depend on the algorithm: it is
+        // worked out once per goal and shared.
+        let mut cannot: Option<Box<CannotMake>> = None;
+        for &algorithm in algorithms {
+            progress(rows.len(), &spec.label);
+            let start = Instant::now();
+            let returns_a_tree = settings.mode == Mode::Paper && algorithm.is_paper();
+            let outcome = match (&id, &cannot) {
+                (Ok(g), Some(why)) if !returns_a_tree => Outcome::CannotMake {
+                    goal: *g,
+                    why: why.clone(),
+                },
+                (Ok(g), _) => run_one(p, &reach, *g, algorithm, settings),
+                (Err(e), _) => Outcome::NotInFoon(e.clone()),
+            };
+            if let Outcome::CannotMake { why, .. } = &outcome {
+                cannot = Some(why.clone());
+            }
+            rows.push(Row {
+                goal: spec.clone(),
+                algorithm,
+                outcome,
+                seconds: start.elapsed().as_secs_f64(),
+            });
+        }
+    }
+    (rows, true)
+}

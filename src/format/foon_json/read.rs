@@ -1,0 +1,250 @@
+//! The JSON form of a FOON (`docs/json-schema.md`), read into a
+//! [`FoonBuilder`] exactly as the text reader would read the same units.
+//!
+//! Every string must be one the text format can carry too (no tab or line
+//! break; no comma in an ingredient), so that any FOON read here can be
+//! written as text without loss. Errors name the line of the offending unit.
+
+use crate::format::foon_json::{FORMAT, FoonJson, ObjectJson, UnitJson, VERSION};
+use crate::error::{Error, Result};
+use crate::model::graph::{FoonBuilder, Origin, Slot};
+use crate::util::intern::normalize;
+use crate::model::object::ObjectDraft;
+use crate::format::{FileSummary, OnBadUnit};
+use serde_json::value::RawValue;
+
+/// True when `text` looks like JSON rather than FOON text.
+pub fn looks_like_json(text: &str) -> bool {
+    matches!(text.trim_start().as_bytes().first(), Some(b'{' | b'['))
+}
+
+/// Reads a JSON FOON held in `text` into `builder`, as the text reader
+/// would: a defective unit fails the read or, under [`OnBadUnit::Skip`], is
+/// left out and noted in the summary (a document that is not a JSON FOON
+/// always fails).
+pub fn read_foon_json(
+    text: &str,
+    name: &str,
+    builder: &mut FoonBuilder,
+    on_bad: OnBadUnit,
+) -> Result<FileSummary> {
+    let json_err = |e: serde_json::Error, base: usize| {
+        Error::Parse(crate::error::ParseError {
+            path: name.to_string(),
+            line: base + e.line() - 1,
+            // A unit's text starts mid-line: on its first line the column
+            // serde_json counts is not the file's.
+            column: (base == 1 || e.line() > 1).then_some(e.column()),
+            message: format!("{e}; expected a JSON FOON (docs/json-schema.md)")
+                .replace(&format!(" at line {} column {}", e.line(), e.column()), ""),
+        })
+    };
+    let doc: FoonJson<&RawValue> = serde_json::from_str(text).map_err(|e| json_err(e, 1))?;
+    if doc.format != FORMAT || doc.version != VERSION {
+        return Err(Error::parse(
+            name,
+            1,
+            format!(
+                "expected \"format\": \"{FORMAT}\", \"version\": {VERSION}, found \"{}\", {}",
+                doc.format, doc.version
+            ),
+        ));
+    }
+    let source = builder.add_source(name);
+    let mut provenance = rustc_hash::FxHashMap::default();
+    let (mut line, mut seen) = (1usize, 0usize);
+    let mut summary = FileSummary::default();
+    for raw in &doc.units {
+        let offset = raw.get().as_ptr() as usize - text.as_ptr() as usize;
+        line += text.as_bytes()[seen..offset]
+            .iter()
+            .filter(|&&b| b == b'\n')
+            .count();
+        seen = offset;
+        let added = serde_json::from_str::<UnitJson>(raw.get())
+            .map_err(|e| json_err(e, line))
+            .and_then(|u| add_unit(u, name, line, source, &mut provenance, builder));
+        match added {
+            Ok(()) => summary.units += 1,
+            Err(Error::Parse(e)) if on_bad == OnBadUnit::Skip => summary.skipped.push(e),
+            Err(e) => return Err(e),
+        }
+    }
+    Ok(summary)
+}
+
+fn add_unit(
+    u: UnitJson,
+    name: &str,
+    line: usize,
+    source: u32,
+    provenance: &mut rustc_hash::FxHashMap<String, u32>,
+    b: &mut FoonBuilder,
+) -> Result<()> {
+    let err = |msg: String| Error::parse(name, line, msg);
+    let word = |what: &str, s: &str| -> Result<String> {
+        let n = normalize(s);
+        if n.is_empty() {
+            return Err(err(format!("empty {what}")));
+        }
+        carries(what, &n).map_err(err)?;
+        Ok(n.into_owned())
+    };
+    let motion = word("motion", &u.motion)?;
+    if let Some(n) = &u.note {
+        carries_note(n).map_err(err)?;
+    }
+    let origin = match &u.source {
+        Some(s) => {
+            carries("source file", &s.file).map_err(err)?;
+            let id = match provenance.get(&s.file) {
+                Some(&id) => id,
+                None => {
+                    let id = b.add_source(&s.file);
+                    provenance.insert(s.file.clone(), id);
+                    id
+                }
+            };
+            Origin {
+                source: id,
+                line: s.line,
+            }
+        }
+        None => Origin {
+            source,
+            line: line as u32,
+        },
+    };
+    let mut slots = |list: Vec<ObjectJson>| -> Result<Vec<Slot>> {
+        let mut out = Vec::with_capacity(list.len());
+        for o in list {
+            let mut d = ObjectDraft::new(b.names.intern(&word("label", &o.label)?));
+            for s in &o.states {
+                d.add_state(b.names.intern(&word("state", s)?));
+            }
+            for s in &o.ingredients {
+                let s = word("ingredient", s)?;
+                if s.contains(',') {
+                    return Err(err(format!(
+                        "ingredient `{s}` holds a comma, which FOON text cannot carry"
+                    )));
+                }
+                d.add_ingredient(b.names.intern(&s));
+            }
+            if let Some(c) = &o.container {
+                d.container = Some(b.names.intern(&word("container", c)?));
+            }
+            let note = match &o.note {
+                Some(n) => {
+                    carries_note(n).map_err(err)?;
+                    Some(b.names.intern(n))
+                }
+                None => None,
+            };
+            out.push(Slot { object: d, note });
+        }
+        Ok(out)
+    };
+    let inputs = slots(u.inputs)?;
+    let outputs = slots(u.outputs)?;
+    let motion = b.names.intern(&motion);
+    b.add_unit(
+        motion,
+        u.note.map(String::into_boxed_str),
+        origin,
+        &inputs,
+        &outputs,
+    );
+    Ok(())
+}
+
+/// A note is the rest of its line, so it may hold tabs, but no line break.
+fn carries_note(s: &str) -> Result<(), String> {
+    if s.contains(['\n', '\r']) {
+        return Err(format!(
+            "note `{}` holds a line break, which FOON text cannot carry",
+            s.escape_debug()
+        ));
+    }
+    Ok(())
+}
+
+/// Refuses what one field of a FOON text line cannot hold.
+fn carries(what: &str, s: &str) -> Result<(), String> {
+    if s.contains(['\t', '\n', '\r']) {
+        return Err(format!(
+            "{what} `{}` holds a tab or line break, which FOON text cannot carry",
+            s.escape_debug()
+        ));
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn read(text: &str) -> Result<crate::Foon> {
+        let mut b = FoonBuilder::default();
+        read_foon_json(text, "f.json", &mut b, OnBadUnit::Fail)?;
+        Ok(b.finish())
+    }
+
+    #[test]
+    fn reads_units_with_notes_and_sources() {
+        let text = r#"{"format": "foon", "version": 1, "units": [
+          {"motion": "Chop", "note": "0:01 0:02",
+           "inputs": [{"label": "onion", "states": ["whole"]}, {"label": "knife", "note": "1"}],
+           "outputs": [{"label": "onion", "states": ["chopped"], "container": "bowl"}]},
+          {"motion": "pour", "source": {"file": "a.txt", "line": 7},
+           "inputs": [{"label": "onion", "states": ["chopped"], "container": "bowl"}],
+           "outputs": [{"label": "pan", "ingredients": ["onion"]}]}
+        ]}"#;
+        let f = read(text).unwrap();
+        assert_eq!(f.units().len(), 2);
+        assert_eq!(f.motion_name(crate::UnitId(0)), "chop");
+        assert_eq!(f.locate(crate::UnitId(0)), "f.json:2");
+        assert_eq!(f.locate(crate::UnitId(1)), "a.txt:7");
+        let notes: Vec<_> = f.io_notes(crate::UnitId(0)).collect();
+        assert_eq!(notes, [None, Some("1"), None]);
+    }
+
+    #[test]
+    fn errors_name_the_line_of_the_unit() {
+        let text = "{\"format\": \"foon\", \"version\": 1, \"units\": [\n{\"motion\": \"a\", \"inputs\": [], \"outputs\": []},\n{\"motion\": \" \", \"inputs\": [], \"outputs\": []}]}";
+        assert_eq!(
+            read(text).unwrap_err().to_string(),
+            "f.json:3: empty motion"
+        );
+        let tab = text.replace("\" \"", "\"x\\ty\"");
+        assert!(
+            read(&tab)
+                .unwrap_err()
+                .to_string()
+                .starts_with("f.json:3: motion `x\\ty` holds a tab")
+        );
+        let bad = text.replace("\"inputs\": [], \"outputs\": []}]", "\"inputs\": 3}]");
+        assert!(
+            read(&bad)
+                .unwrap_err()
+                .to_string()
+                .starts_with("f.json:3: invalid type")
+        );
+        let version = text.replace("\"version\": 1", "\"version\": 2");
+        assert!(
+            read(&version)
+                .unwrap_err()
+                .to_string()
+                .starts_with("f.json:1: expected \"format\"")
+        );
+        assert!(
+            read("[1, 2]")
+                .unwrap_err()
+                .to_string()
+                .starts_with("f.json:1")
+        );
+        let mut b = FoonBuilder::default();
+        let s = read_foon_json(text, "f.json", &mut b, OnBadUnit::Skip).unwrap();
+        assert_eq!((s.units, s.skipped.len(), s.skipped[0].line), (1, 1, 3));
+    }
+}

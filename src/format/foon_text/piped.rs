@@ -1,0 +1,174 @@
+//! The FOON reader on two threads. This thread reads, checks and parses
+//! lines and interns their words; the other indexes the units it is sent,
+//! in order, in batches (objects by identity, units by identity, dedupe).
+//! Neither waits on the other for long, and the graph is exactly the one
+//! the one-thread reader builds.
+
+use super::read::{FileSummary, OnBadUnit, Target, read_into};
+use crate::error::Result;
+use crate::model::graph::{FoonBuilder, Origin, Slot};
+use crate::util::intern::{Interner, Sym};
+use crate::model::object::ObjectDraft;
+use std::io::Read;
+use std::sync::mpsc;
+
+/// Units per batch: large enough that sending costs nothing, small enough
+/// that the indexer starts at once.
+const BATCH: usize = 4096;
+
+/// Units read but not yet indexed, flat: per unit its header, and per
+/// object `[note, label, container, n_states, states.., n_ingredients,
+/// ingredients..]` in `syms` (`Sym::NONE` for none).
+#[derive(Default)]
+struct Batch {
+    units: Vec<Header>,
+    syms: Vec<Sym>,
+}
+
+/// A unit's motion, note, origin, and numbers of inputs and outputs.
+type Header = (Sym, Option<Box<str>>, Origin, u32, u32);
+
+struct Piped<'a> {
+    names: &'a mut Interner,
+    /// Sources named while reading; the builder gets them afterwards, at
+    /// the indices handed out here.
+    sources: Vec<String>,
+    first_source: u32,
+    batch: Batch,
+    send: mpsc::SyncSender<Batch>,
+    spare: mpsc::Receiver<Batch>,
+    memory_limit: Option<crate::util::limits::MemoryLimit>,
+}
+
+impl Piped<'_> {
+    fn flush(&mut self) {
+        if self.batch.units.is_empty() {
+            return;
+        }
+        let next = self.spare.try_recv().unwrap_or_default();
+        let full = std::mem::replace(&mut self.batch, next);
+        // The indexer only stops when this side hangs up.
+        let _ = self.send.send(full);
+    }
+}
+
+impl Target for Piped<'_> {
+    fn names(&mut self) -> &mut Interner {
+        self.names
+    }
+
+    fn add_source(&mut self, name: &str) -> u32 {
+        self.sources.push(name.to_string());
+        self.first_source + self.sources.len() as u32 - 1
+    }
+
+    fn add_unit(
+        &mut self,
+        motion: Sym,
+        note: Option<Box<str>>,
+        origin: Origin,
+        inputs: &[Slot],
+        outputs: &[Slot],
+    ) {
+        let b = &mut self.batch;
+        b.units.push((
+            motion,
+            note,
+            origin,
+            inputs.len() as u32,
+            outputs.len() as u32,
+        ));
+        for s in inputs.iter().chain(outputs) {
+            let o = &s.object;
+            b.syms.push(s.note.unwrap_or(Sym::NONE));
+            b.syms.push(o.label.unwrap_or(Sym::NONE));
+            b.syms.push(o.container.unwrap_or(Sym::NONE));
+            b.syms.push(Sym(o.states.len() as u32));
+            b.syms.extend_from_slice(&o.states);
+            b.syms.push(Sym(o.ingredients.len() as u32));
+            b.syms.extend_from_slice(&o.ingredients);
+        }
+        if b.units.len() >= BATCH {
+            self.flush();
+        }
+    }
+
+    fn memory_limit(&self) -> Option<crate::util::limits::MemoryLimit> {
+        self.memory_limit
+    }
+}
+
+/// Indexes a batch's units into the builder, reusing `slots`.
+fn index(builder: &mut FoonBuilder, batch: &mut Batch, slots: &mut Vec<Slot>) {
+    let mut at = 0;
+    let syms = &batch.syms;
+    for (motion, note, origin, n_in, n_out) in batch.units.drain(..) {
+        let n = (n_in + n_out) as usize;
+        while slots.len() < n {
+            slots.push(Slot {
+                object: ObjectDraft::default(),
+                note: None,
+            });
+        }
+        for slot in slots.iter_mut().take(n) {
+            let none = |s: Sym| (s != Sym::NONE).then_some(s);
+            slot.note = none(syms[at]);
+            let o = &mut slot.object;
+            o.label = none(syms[at + 1]);
+            o.container = none(syms[at + 2]);
+            let ns = syms[at + 3].0 as usize;
+            o.states.clear();
+            o.states.extend_from_slice(&syms[at + 4..at + 4 + ns]);
+            let ni = syms[at + 4 + ns].0 as usize;
+            let i0 = at + 5 + ns;
+            o.ingredients.clear();
+            o.ingredients.extend_from_slice(&syms[i0..i0 + ni]);
+            at = i0 + ni;
+        }
+        let (ins, outs) = slots[..n].split_at(n_in as usize);
+        builder.add_unit(motion, note, origin, ins, outs);
+    }
+    batch.syms.clear();
+}
+
+pub(super) fn read<R: Read>(
+    reader: R,
+    name: &str,
+    builder: &mut FoonBuilder,
+    on_bad: OnBadUnit,
+) -> Result<FileSummary> {
+    let mut names = std::mem::take(&mut builder.names);
+    let first_source = builder.source_count();
+    let memory_limit = builder.memory_limit;
+    let (send, receive) = mpsc::sync_channel::<Batch>(4);
+    let (give_back, spare) = mpsc::channel::<Batch>();
+    let (result, sources) = std::thread::scope(|scope| {
+        let indexer = scope.spawn(|| {
+            let mut slots = Vec::new();
+            for mut batch in receive {
+                index(builder, &mut batch, &mut slots);
+                let _ = give_back.send(batch);
+            }
+        });
+        let mut piped = Piped {
+            names: &mut names,
+            sources: Vec::new(),
+            first_source,
+            batch: Batch::default(),
+            send,
+            spare,
+            memory_limit,
+        };
+        let result = read_into(reader, name, &mut piped, on_bad);
+        piped.flush();
+        let Piped { sources, send, .. } = piped;
+        drop(send);
+        indexer.join().expect("the indexer does not panic");
+        (result, sources)
+    });
+    builder.names = names;
+    for s in sources {
+        builder.add_source(&s);
+    }
+    result
+}

@@ -1,0 +1,844 @@
+//! The FOON text format, read line by line in one pass.
+//!
+//! ```text
+//! //                      separates units
+//! # a comment
+//! O<TAB>onion             an object (inputs before the M line, outputs after)
+//! S<TAB>chopped           a state of the current object
+//! S<TAB>in<TAB>[bowl]     its container ([...]) or ingredients ({a,b})
+//! M<TAB>chop<TAB>0:05     the motion; what follows its name is kept verbatim
+//! ```
+//!
+//! A comment `# source: FILE:LINE` just before a unit (as `foon merge` writes
+//! them) says where the unit was first written: the unit's [`Origin`] is then
+//! FILE:LINE rather than its place in this file, so provenance survives a
+//! merge and a conversion. Errors always name the file being read.
+//!
+//! In the ID'd dialect (the FOON-111 subgraphs) every letter carries a number
+//! (`O278`, `S41`, `M54`); a file is in one dialect or the other, and a line of
+//! the other dialect is an error.
+
+use crate::error::{Error, Result};
+use crate::model::graph::{Foon, FoonBuilder, Origin, Slot};
+use crate::util::intern::{Sym, normalize};
+use crate::model::object::ObjectDraft;
+use std::io::Read;
+
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub enum Dialect {
+    /// `O`, `S`, `M` as in the universal FOON.
+    Plain,
+    /// `O278`, `S41`, `M54` as in the FOON-111 subgraphs.
+    Ided,
+}
+
+/// What one file contributed.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct FileSummary {
+    pub dialect: Option<Dialect>,
+    /// Units as written, duplicates included.
+    pub units: usize,
+    /// Defective units left out under [`OnBadUnit::Skip`], with the error
+    /// each would have raised.
+    pub skipped: Vec<crate::error::ParseError>,
+}
+
+/// What to do with a defective unit (a broken line, a unit without a motion).
+#[derive(Copy, Clone, Debug, Default, PartialEq, Eq)]
+pub enum OnBadUnit {
+    /// Stop with the error: the default, for every command.
+    #[default]
+    Fail,
+    /// Leave the unit out, note the error in [`FileSummary::skipped`], and go
+    /// on after its closing `//`. A file in two dialects still fails, since
+    /// then the file, not a unit, is wrong.
+    Skip,
+}
+
+/// Reads FOON text from `reader` into `builder`; `name` is the file name used
+/// in errors and in each unit's [`Origin`].
+pub fn read_foon<R: Read>(reader: R, name: &str, builder: &mut FoonBuilder) -> Result<FileSummary> {
+    read_foon_with(reader, name, builder, OnBadUnit::Fail)
+}
+
+/// [`read_foon`], choosing what a defective unit does.
+pub fn read_foon_with<R: Read>(
+    reader: R,
+    name: &str,
+    builder: &mut FoonBuilder,
+    on_bad: OnBadUnit,
+) -> Result<FileSummary> {
+    read_into(reader, name, builder, on_bad)
+}
+
+/// [`read_foon_with`] on two threads: this one reads and parses, another
+/// indexes objects and units as they come (the two halves of the work are
+/// about even). The graph is the same as the one-thread reader's; worth it
+/// for large files only.
+pub fn read_foon_piped<R: Read>(
+    reader: R,
+    name: &str,
+    builder: &mut FoonBuilder,
+    on_bad: OnBadUnit,
+) -> Result<FileSummary> {
+    super::piped::read(reader, name, builder, on_bad)
+}
+
+/// Where the reader puts what it reads.
+pub(crate) trait Target {
+    fn names(&mut self) -> &mut crate::util::intern::Interner;
+    fn add_source(&mut self, name: &str) -> u32;
+    fn add_unit(
+        &mut self,
+        motion: Sym,
+        note: Option<Box<str>>,
+        origin: Origin,
+        inputs: &[Slot],
+        outputs: &[Slot],
+    );
+    fn memory_limit(&self) -> Option<crate::util::limits::MemoryLimit>;
+}
+
+impl Target for FoonBuilder {
+    fn names(&mut self) -> &mut crate::util::intern::Interner {
+        &mut self.names
+    }
+    fn add_source(&mut self, name: &str) -> u32 {
+        FoonBuilder::add_source(self, name)
+    }
+    fn add_unit(
+        &mut self,
+        motion: Sym,
+        note: Option<Box<str>>,
+        origin: Origin,
+        inputs: &[Slot],
+        outputs: &[Slot],
+    ) {
+        FoonBuilder::add_unit(self, motion, note, origin, inputs, outputs);
+    }
+    fn memory_limit(&self) -> Option<crate::util::limits::MemoryLimit> {
+        self.memory_limit
+    }
+}
+
+pub(crate) fn read_into<R: Read, T: Target>(
+    reader: R,
+    name: &str,
+    builder: &mut T,
+    on_bad: OnBadUnit,
+) -> Result<FileSummary> {
+    let source = builder.add_source(name);
+    let mut st = State {
+        name,
+        source,
+        dialect: None,
+        dialect_line: 0,
+        unit: UnitDraft::default(),
+        summary: FileSummary::default(),
+        object_lines: Default::default(),
+        state_lines: Default::default(),
+        provenance: None,
+        provenance_sources: Default::default(),
+        fatal: false,
+    };
+    let mut skipping = false;
+    let mut last = 0;
+    for_each_line(reader, name, |line, no| {
+        last = no;
+        let line = line.map(|l| l.strip_suffix('\r').unwrap_or(l));
+        // A byte-order mark is an editor's, not the FOON's.
+        let line = if no == 1 {
+            line.map(|l| l.strip_prefix('\u{feff}').unwrap_or(l))
+        } else {
+            line
+        };
+        let separator = line.as_ref().is_ok_and(|l| l.starts_with("//"));
+        if skipping {
+            skipping = !separator;
+            return Ok(());
+        }
+        let step = match line {
+            Ok(line) => st.line(line, no, builder),
+            Err(NotUtf8) => Err(Error::parse(name, no, "line is not valid UTF-8 text")),
+        };
+        if let Err(e) = step {
+            st.recover(e, on_bad)?;
+            // A unit that failed on its closing `//` is already over.
+            skipping = !separator;
+        }
+        Ok(())
+    })?;
+    if let Err(e) = st.end_unit(last, builder) {
+        st.recover(e, on_bad)?;
+    }
+    Ok(st.summary)
+}
+
+fn too_long(name: &str, line: usize) -> Error {
+    Error::parse(
+        name,
+        line,
+        format!("line longer than {MAX_LINE} bytes: is this a FOON text file?"),
+    )
+}
+
+/// A line that is not UTF-8 text.
+struct NotUtf8;
+
+/// The longest line accepted: far beyond any real FOON line, and a bound on
+/// the memory one line can take.
+pub const MAX_LINE: usize = 1 << 20;
+
+/// Calls `f` with each line (without its `\n`) and its number. Reads in
+/// large blocks and hands out slices of the block, so no line is copied; the
+/// complete lines of a block are checked to be UTF-8 in one go.
+fn for_each_line<R: Read>(
+    mut r: R,
+    name: &str,
+    mut f: impl FnMut(Result<&str, NotUtf8>, usize) -> Result<()>,
+) -> Result<()> {
+    let mut buf = vec![0u8; 1 << 16];
+    let (mut end, mut no) = (0usize, 0usize);
+    loop {
+        let n = loop {
+            match r.read(&mut buf[end..]) {
+                Err(e) if e.kind() == std::io::ErrorKind::Interrupted => continue,
+                other => break other.map_err(|e| Error::io(name, e))?,
+            }
+        };
+        end += n;
+        // Complete lines are those up to the last newline; at the end of the
+        // input, everything is.
+        let complete = if n == 0 {
+            end
+        } else {
+            memchr::memrchr(b'\n', &buf[..end]).map_or(0, |i| i + 1)
+        };
+        let block = &buf[..complete];
+        match std::str::from_utf8(block) {
+            Ok(text) => {
+                // One scan for all the block's line ends (a call per short
+                // line costs more than the line).
+                let mut start = 0;
+                let ends = memchr::memchr_iter(b'\n', text.as_bytes());
+                for end in
+                    ends.chain((!text.is_empty() && !text.ends_with('\n')).then_some(text.len()))
+                {
+                    no += 1;
+                    let line = &text[start..end];
+                    if line.len() > MAX_LINE {
+                        return Err(too_long(name, no));
+                    }
+                    f(Ok(line), no)?;
+                    start = end + 1;
+                }
+            }
+            // Rare: find the bad lines one by one.
+            Err(_) => {
+                for line in block
+                    .strip_suffix(b"\n")
+                    .unwrap_or(block)
+                    .split(|&c| c == b'\n')
+                {
+                    no += 1;
+                    f(std::str::from_utf8(line).map_err(|_| NotUtf8), no)?;
+                }
+            }
+        }
+        if n == 0 {
+            return Ok(());
+        }
+        buf.copy_within(complete..end, 0);
+        end -= complete;
+        if end > MAX_LINE {
+            return Err(too_long(name, no + 1));
+        }
+        if end == buf.len() {
+            buf.resize(buf.len() * 2, 0);
+        }
+    }
+}
+
+/// Reads a whole FOON from text held in memory.
+pub fn read_foon_str(text: &str, name: &str) -> Result<Foon> {
+    let mut b = FoonBuilder::default();
+    read_foon(text.as_bytes(), name, &mut b)?;
+    Ok(b.finish())
+}
+
+/// The unit being read. Its object slots are reused from unit to unit, so
+/// reading allocates only for what is new.
+#[derive(Default)]
+struct UnitDraft {
+    slots: Vec<Slot>,
+    used: usize,
+    /// Number of inputs, once the motion line has been read.
+    n_inputs: Option<usize>,
+    motion: Option<(crate::util::intern::Sym, Option<Box<str>>, u32)>,
+    first_line: usize,
+}
+
+impl UnitDraft {
+    fn is_empty(&self) -> bool {
+        self.used == 0 && self.motion.is_none()
+    }
+
+    fn push_object(&mut self, label: crate::util::intern::Sym, note: Option<crate::util::intern::Sym>) {
+        if self.used == self.slots.len() {
+            self.slots.push(Slot {
+                object: ObjectDraft::default(),
+                note: None,
+            });
+        }
+        let slot = &mut self.slots[self.used];
+        slot.object.reset(label);
+        slot.note = note;
+        self.used += 1;
+    }
+
+    /// The object that a state line belongs to: the last object of the
+    /// current side (inputs before the motion, outputs after it).
+    fn current(&mut self) -> Option<&mut ObjectDraft> {
+        let side_start = self.n_inputs.unwrap_or(0);
+        (self.used > side_start).then(|| &mut self.slots[self.used - 1].object)
+    }
+
+    fn clear(&mut self) {
+        self.used = 0;
+        self.n_inputs = None;
+        self.motion = None;
+    }
+}
+
+struct State<'a> {
+    name: &'a str,
+    source: u32,
+    dialect: Option<Dialect>,
+    dialect_line: usize,
+    unit: UnitDraft,
+    summary: FileSummary,
+    object_lines: rustc_hash::FxHashMap<Box<str>, (crate::util::intern::Sym, Option<crate::util::intern::Sym>)>,
+    state_lines: rustc_hash::FxHashMap<Box<str>, StateLine>,
+    /// The origin named by a `# source:` comment, for the next unit.
+    provenance: Option<Origin>,
+    provenance_sources: rustc_hash::FxHashMap<String, u32>,
+    /// Set by an error that is the file's fault, not one unit's.
+    fatal: bool,
+}
+
+/// The comment that carries a unit's first place: `# source: FILE:LINE`.
+pub const SOURCE_COMMENT: &str = "# source: ";
+
+/// FILE and LINE of a `# source: FILE:LINE` comment.
+pub fn parse_source_comment(line: &str) -> Option<(&str, u32)> {
+    let rest = line.strip_prefix(SOURCE_COMMENT)?;
+    let (file, no) = rest.trim_end().rsplit_once(':')?;
+    let no: u32 = no.parse().ok()?;
+    (!file.is_empty()).then_some((file, no))
+}
+
+impl State<'_> {
+    /// Under [`OnBadUnit::Skip`], drops the unit being read and keeps the
+    /// error; otherwise (or for a file-level error) returns it.
+    fn recover(&mut self, e: Error, on_bad: OnBadUnit) -> Result<()> {
+        match e {
+            Error::Parse(pe) if on_bad == OnBadUnit::Skip && !self.fatal => {
+                self.summary.skipped.push(pe);
+                self.unit.clear();
+                self.provenance = None;
+                Ok(())
+            }
+            e => Err(e),
+        }
+    }
+
+    fn err(&self, line: usize, msg: impl Into<String>) -> Error {
+        Error::parse(self.name, line, msg)
+    }
+
+    fn line<T: Target>(&mut self, line: &str, no: usize, b: &mut T) -> Result<()> {
+        if line.starts_with("//") {
+            return self.end_unit(no, b);
+        }
+        if line.starts_with('#') {
+            if self.unit.is_empty()
+                && let Some((file, line)) = parse_source_comment(line)
+            {
+                let source = match self.provenance_sources.get(file) {
+                    Some(&s) => s,
+                    None => {
+                        let s = b.add_source(file);
+                        self.provenance_sources.insert(file.to_string(), s);
+                        s
+                    }
+                };
+                self.provenance = Some(Origin { source, line });
+            }
+            return Ok(());
+        }
+        // Only a line that does not start with a letter of the format can be
+        // blank: the common lines skip the (Unicode) trim.
+        if !matches!(line.as_bytes().first(), Some(b'O' | b'S' | b'M')) && line.trim().is_empty() {
+            return Ok(());
+        }
+        let (tag, after_tag) = split_first(line);
+        let kind = tag.chars().next().unwrap_or(' ');
+        let digits = &tag[kind.len_utf8().min(tag.len())..];
+        if !matches!(kind, 'O' | 'S' | 'M') || !digits.bytes().all(|c| c.is_ascii_digit()) {
+            let shown: String = tag.chars().take(20).collect();
+            return Err(self.err(
+                no,
+                format!("expected a line starting with O, S, M, // or #, found `{shown}`"),
+            ));
+        }
+        self.check_dialect(
+            if digits.is_empty() {
+                Dialect::Plain
+            } else {
+                Dialect::Ided
+            },
+            no,
+        )?;
+        if self.unit.is_empty() {
+            self.unit.first_line = no;
+        }
+        let after_tag = after_tag.unwrap_or_default();
+        match kind {
+            'O' => self.object(after_tag, no, b),
+            'S' => self.state(after_tag, no, b),
+            _ => {
+                let (name, rest) = split_first(after_tag);
+                self.motion(name, rest, no, b)
+            }
+        }
+    }
+
+    fn check_dialect(&mut self, d: Dialect, no: usize) -> Result<()> {
+        match self.dialect {
+            None => {
+                self.dialect = Some(d);
+                self.dialect_line = no;
+                self.summary.dialect = Some(d);
+                Ok(())
+            }
+            Some(have) if have == d => Ok(()),
+            Some(have) => Err({
+                self.fatal = true;
+                self.err(
+                    no,
+                    format!(
+                        "line in the {} dialect, but this file is in the {} dialect (from line {})",
+                        dialect_name(d),
+                        dialect_name(have),
+                        self.dialect_line
+                    ),
+                )
+            }),
+        }
+    }
+
+    fn object<T: Target>(&mut self, after_tag: &str, no: usize, b: &mut T) -> Result<()> {
+        let (label, note) = match self.object_lines.get(after_tag) {
+            Some(&cached) => cached,
+            None => {
+                let (label, rest) = split_first(after_tag);
+                let label = normalize(label);
+                if label.is_empty() {
+                    return Err(self.err(no, "object line without a label: expected O<TAB>label"));
+                }
+                let parsed = (b.names().intern(&label), rest.map(|r| b.names().intern(r)));
+                if self.object_lines.len() < LINE_CACHE {
+                    self.object_lines.insert(after_tag.into(), parsed);
+                }
+                parsed
+            }
+        };
+        self.unit.push_object(label, note);
+        Ok(())
+    }
+
+    fn state<T: Target>(&mut self, after_tag: &str, no: usize, b: &mut T) -> Result<()> {
+        if self.unit.current().is_none() {
+            let msg = if self.unit.motion.is_some() {
+                "state line after the motion line but before any output object line"
+            } else {
+                "state line before any object line"
+            };
+            return Err(self.err(no, msg));
+        }
+        // One lookup for the common case: a line seen before.
+        if let Some(parsed) = self.state_lines.get(after_tag) {
+            parsed.apply(self.unit.current().expect("checked above"));
+            return Ok(());
+        }
+        let parsed = self.parse_state(after_tag, no, b)?;
+        parsed.apply(self.unit.current().expect("checked above"));
+        if self.state_lines.len() < LINE_CACHE {
+            self.state_lines.insert(after_tag.into(), parsed);
+        }
+        Ok(())
+    }
+
+    fn parse_state<T: Target>(&self, after_tag: &str, no: usize, b: &mut T) -> Result<StateLine> {
+        let (word, rest) = split_first(after_tag);
+        let word = normalize(word);
+        match rest
+            .and_then(|r| r.split('\t').next())
+            .map(|v| v.trim())
+            .filter(|v| !v.is_empty())
+        {
+            None if word.is_empty() => {
+                Err(self.err(no, "state line without a state: expected S<TAB>state"))
+            }
+            None => Ok(StateLine::State(b.names().intern(&word))),
+            Some(v) if v.starts_with('{') => {
+                let Some(inner) = v.strip_prefix('{').and_then(|v| v.strip_suffix('}')) else {
+                    return Err(self.err(
+                        no,
+                        format!("expected `}}` closing the ingredient list `{v}`"),
+                    ));
+                };
+                let list = inner
+                    .split(',')
+                    .map(normalize)
+                    .filter(|i| !i.is_empty())
+                    .map(|i| b.names().intern(&i))
+                    .collect();
+                Ok(StateLine::Ingredients(list))
+            }
+            Some(v) if v.starts_with('[') => {
+                let Some(inner) = v.strip_prefix('[').and_then(|v| v.strip_suffix(']')) else {
+                    return Err(self.err(no, format!("expected `]` closing the container `{v}`")));
+                };
+                let c = normalize(inner);
+                if c.is_empty() {
+                    // `[]` names no container, as `{}` names no ingredient
+                    // (one FOON-111 subgraph writes `S81<TAB>on<TAB>[]`).
+                    return Ok(StateLine::Ingredients(Box::new([])));
+                }
+                Ok(StateLine::Container(b.names().intern(&c)))
+            }
+            Some(v) => Err(self.err(
+                no,
+                format!(
+                    "expected {{ingredients}} or [container] after `{word}`, found `{}`",
+                    v.chars().take(40).collect::<String>()
+                ),
+            )),
+        }
+    }
+
+    fn motion<T: Target>(
+        &mut self,
+        name: &str,
+        rest: Option<&str>,
+        no: usize,
+        b: &mut T,
+    ) -> Result<()> {
+        if let Some((_, _, first)) = self.unit.motion {
+            return Err(self.err(
+                no,
+                format!("second motion line in one unit (the first is at line {first}): expected // before a new unit"),
+            ));
+        }
+        let name = normalize(name);
+        if name.is_empty() {
+            return Err(self.err(no, "motion line without a motion: expected M<TAB>motion"));
+        }
+        let note = rest.map(|r| r.into());
+        self.unit.motion = Some((b.names().intern(&name), note, no as u32));
+        self.unit.n_inputs = Some(self.unit.used);
+        Ok(())
+    }
+
+    fn end_unit<T: Target>(&mut self, no: usize, b: &mut T) -> Result<()> {
+        if self.unit.is_empty() {
+            return Ok(());
+        }
+        let Some((motion, note, line)) = self.unit.motion.take() else {
+            return Err(self.err(
+                no,
+                format!(
+                    "the unit that starts at line {} has no motion line (M)",
+                    self.unit.first_line
+                ),
+            ));
+        };
+        let origin = self.provenance.take().unwrap_or(Origin {
+            source: self.source,
+            line,
+        });
+        let u = &self.unit;
+        let n_in = u.n_inputs.unwrap_or(u.used);
+        b.add_unit(
+            motion,
+            note,
+            origin,
+            &u.slots[..n_in],
+            &u.slots[n_in..u.used],
+        );
+        self.unit.clear();
+        self.summary.units += 1;
+        if self
+            .summary
+            .units
+            .is_multiple_of(crate::util::limits::CHECK_EVERY)
+            && let Some(limit) = b.memory_limit()
+        {
+            limit.check_resident(self.name, no)?;
+        }
+        Ok(())
+    }
+}
+
+/// Splits at the first tab: `(before, after)`.
+fn split_first(text: &str) -> (&str, Option<&str>) {
+    // Fields are short: a plain scan beats setting up a vector search.
+    match text.bytes().position(|b| b == b'\t') {
+        Some(i) => (&text[..i], Some(&text[i + 1..])),
+        None => (text, None),
+    }
+}
+
+/// What a state line says, once parsed. Lines repeat a great deal in a FOON
+/// (a few thousand distinct lines in the 35,000 of the universal FOON), so
+/// each distinct line is parsed once and then looked up.
+enum StateLine {
+    State(crate::util::intern::Sym),
+    Container(crate::util::intern::Sym),
+    Ingredients(Box<[crate::util::intern::Sym]>),
+}
+
+impl StateLine {
+    fn apply(&self, object: &mut ObjectDraft) {
+        match self {
+            StateLine::State(s) => object.add_state(*s),
+            StateLine::Container(c) => object.container = Some(*c),
+            StateLine::Ingredients(list) => {
+                for &i in list.iter() {
+                    object.add_ingredient(i);
+                }
+            }
+        }
+    }
+}
+
+/// How many distinct lines of each kind are remembered: enough for any real
+/// FOON, and a bound on memory for a generated one.
+const LINE_CACHE: usize = 1 << 20;
+
+fn dialect_name(d: Dialect) -> &'static str {
+    match d {
+        Dialect::Plain => "plain (O, S, M)",
+        Dialect::Ided => "ID'd (O12, S3, M4)",
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn read(text: &str) -> Result<Foon> {
+        read_foon_str(text, "t.txt")
+    }
+
+    fn err(text: &str) -> String {
+        read(text).unwrap_err().to_string()
+    }
+
+    const CHOP: &str = "//\nO\tonion\nS\twhole\nO\tknife\nM\tchop\t0:01\t0:03\nO\tonion\nS\tchopped\nS\tin\t[bowl]\nO\tknife\n//\n";
+
+    #[test]
+    fn reads_a_plain_unit() {
+        let f = read(CHOP).unwrap();
+        assert_eq!(f.units().len(), 1);
+        let u = crate::model::graph::UnitId(0);
+        assert_eq!(f.motion_name(u), "chop");
+        assert_eq!(f.unit(u).note.as_deref(), Some("0:01\t0:03"));
+        let names: Vec<String> = f.outputs(u).iter().map(|&o| f.describe(o)).collect();
+        assert_eq!(names, ["onion (chopped; in [bowl])", "knife"]);
+        assert_eq!(f.inputs(u)[1], f.outputs(u)[1], "same knife in and out");
+    }
+
+    #[test]
+    fn crlf_comments_blank_lines_and_no_final_separator() {
+        let text = "# made by hand\r\n//\r\nO\tOnion \r\nS\tWhole\r\n\r\nM\tchop\r\nO\tonion\r\nS\tchopped\r\n";
+        let f = read(text).unwrap();
+        assert_eq!(f.units().len(), 1);
+        assert_eq!(
+            f.describe(f.inputs(crate::model::graph::UnitId(0))[0]),
+            "onion (whole)"
+        );
+    }
+
+    #[test]
+    fn reads_the_ided_dialect() {
+        let text = "//\r\nO278\tmixing bowl\t1\r\nS41\tempty\r\nM54\tpour\tAssumed\tAssumed\r\nO278\tmixing bowl\t0\r\nS23\tcontains\t{heavy cream}\r\n//\r\n";
+        let f = read(text).unwrap();
+        let u = crate::model::graph::UnitId(0);
+        assert_eq!(
+            f.describe(f.outputs(u)[0]),
+            "mixing bowl (contains {heavy cream})"
+        );
+        let notes: Vec<_> = f.io_notes(u).collect();
+        assert_eq!(notes, [Some("1"), Some("0")]);
+    }
+
+    #[test]
+    fn any_word_before_brackets_sets_container_or_ingredients() {
+        let text = "O\tmixer\nM\tattach\nO\tmixer\nS\twith\t[Mixing Bowl]\nS\tholding\t{a, b ,}\n";
+        let f = read(text).unwrap();
+        assert_eq!(
+            f.describe(f.outputs(crate::model::graph::UnitId(0))[0]),
+            "mixer (contains {a, b}; in [mixing bowl])"
+        );
+    }
+
+    #[test]
+    fn a_second_list_adds_ingredients_and_a_second_container_replaces() {
+        let text =
+            "O\tpot\nS\tcontains\t{a}\nS\tholds\t{b,a}\nS\tin\t[x]\nS\ton\t[y]\nM\tm\nO\tq\nS\tz\n";
+        let f = read(text).unwrap();
+        assert_eq!(
+            f.describe(f.inputs(crate::model::graph::UnitId(0))[0]),
+            "pot (contains {a, b}; in [y])"
+        );
+    }
+
+    #[test]
+    fn bad_lines_are_located() {
+        assert_eq!(
+            err("//\nS\twhole\n"),
+            "t.txt:2: state line before any object line"
+        );
+        assert_eq!(
+            err("//\nO\tx\nX\ty\n"),
+            "t.txt:3: expected a line starting with O, S, M, // or #, found `X`"
+        );
+        assert_eq!(
+            err("O\tx\nM\tm\nS\ts\n"),
+            "t.txt:3: state line after the motion line but before any output object line"
+        );
+        assert_eq!(
+            err("O\tx\n//\n"),
+            "t.txt:2: the unit that starts at line 1 has no motion line (M)"
+        );
+        assert!(err("O\tx\nM\ta\nM\tb\n").starts_with("t.txt:3: second motion line"));
+        assert!(err("O\tx\nS\tin\t[bowl\n").starts_with("t.txt:2: expected `]`"));
+        assert!(err("O\tx\nS\tof\t{a,b\n").starts_with("t.txt:2: expected `}`"));
+        assert!(err("O\tx\nS\tof\tbowl\n").starts_with("t.txt:2: expected {ingredients}"));
+        let f = read("O\tx\nS\ton\t[]\nS\tof\t{}\nM\tm\n").unwrap();
+        assert!(
+            f.object(crate::ObjId(0)).is_bare(),
+            "[] and {{}} name nothing"
+        );
+        assert!(err("O\t \n").starts_with("t.txt:1: object line without a label"));
+        assert!(err("O\tx\nS\t\n").starts_with("t.txt:2: state line without a state"));
+        assert!(err("O\tx\nM\t\n").starts_with("t.txt:2: motion line without a motion"));
+        assert!(err("O\tx\nM\tm\nO7\ty\n").starts_with("t.txt:3: line in the ID'd (O12, S3, M4) dialect, but this file is in the plain (O, S, M) dialect (from line 1)"));
+    }
+
+    /// A reader that hands out one byte at a time, so that every line
+    /// crosses a block boundary.
+    struct Trickle<'a>(&'a [u8]);
+
+    impl Read for Trickle<'_> {
+        fn read(&mut self, buf: &mut [u8]) -> std::io::Result<usize> {
+            let Some((&b, rest)) = self.0.split_first() else {
+                return Ok(0);
+            };
+            buf[0] = b;
+            self.0 = rest;
+            Ok(1)
+        }
+    }
+
+    #[test]
+    fn lines_split_across_reads_are_whole() {
+        let text =
+            format!("{CHOP}O\tpot\nS\tcontains\t{{s\u{e9}l}}\nM\tboil\nO\tp\u{e2}te\nS\tcooked");
+        let mut b = FoonBuilder::default();
+        read_foon(Trickle(text.as_bytes()), "t.txt", &mut b).unwrap();
+        let slow = b.finish();
+        let fast = read(&text).unwrap();
+        assert_eq!(slow.units().len(), 2);
+        for o in 0..fast.objects().len() as u32 {
+            let o = crate::model::object::ObjId(o);
+            assert_eq!(slow.describe(o), fast.describe(o));
+        }
+    }
+
+    #[test]
+    fn a_byte_order_mark_is_ignored() {
+        let f = read("\u{feff}O\tonion\nS\twhole\nM\tchop\nO\tonion\nS\tchopped\n").unwrap();
+        assert_eq!(f.units().len(), 1);
+    }
+
+    #[test]
+    fn a_line_just_over_the_limit_is_refused() {
+        let text = format!("O\ta\nM\tm\nO\t{}\n", "x".repeat(MAX_LINE + MAX_LINE / 2));
+        let e = read(&text).unwrap_err().to_string();
+        assert!(e.starts_with("t.txt:3: line longer than"), "{e}");
+        let fine = format!("O\ta\nM\tm\nO\t{}\n", "x".repeat(MAX_LINE - 10));
+        assert!(read(&fine).is_ok());
+    }
+
+    #[test]
+    fn an_endless_line_is_refused() {
+        let text = "O\t".to_string() + &"x".repeat(3 * MAX_LINE);
+        let e = read(&text).unwrap_err().to_string();
+        assert!(e.starts_with("t.txt:1: line longer than"), "{e}");
+    }
+
+    #[test]
+    fn defective_units_can_be_skipped_and_are_reported() {
+        let text = b"O\ta\nM\tm\nO\tb\nS\tx\n//\nO\tc\nX\tbroken\nM\tm\nO\td\n//\nO\te\nO\tf\n//\nO\tg\nM\tm\nO\th\nS\ty\n//\nO\t\xff\n";
+        let mut b = FoonBuilder::default();
+        let s = read_foon_with(&text[..], "t.txt", &mut b, OnBadUnit::Skip).unwrap();
+        let lines: Vec<usize> = s.skipped.iter().map(|e| e.line).collect();
+        assert_eq!(lines, [7, 13, 19]);
+        assert_eq!(s.units, 2);
+        let f = b.finish();
+        let labels: Vec<String> = f.objects().iter().map(|o| o.describe(&f.names)).collect();
+        assert_eq!(labels, ["a", "b (x)", "g", "h (y)"]);
+        let mut b = FoonBuilder::default();
+        let mixed = "O\ta\nM\tm\nO7\tb\n";
+        assert!(read_foon_with(mixed.as_bytes(), "t.txt", &mut b, OnBadUnit::Skip).is_err());
+        assert!(read_foon(&text[..], "t.txt", &mut FoonBuilder::default()).is_err());
+    }
+
+    #[test]
+    fn invalid_utf8_is_an_error_not_a_panic() {
+        let mut b = FoonBuilder::default();
+        let e = read_foon(&b"O\tok\nO\t\xff\xfe\n"[..], "bin.txt", &mut b).unwrap_err();
+        assert_eq!(e.to_string(), "bin.txt:2: line is not valid UTF-8 text");
+    }
+
+    #[test]
+    fn duplicates_are_dropped_and_first_occurrence_wins() {
+        let text = format!(
+            "{CHOP}O\tonion\nS\twhole\nO\tknife\nM\tchop\tlater\nO\tknife\nO\tonion\nS\tin\t[bowl]\nS\tchopped\n//\n"
+        );
+        let f = read(&text).unwrap();
+        assert_eq!(f.units().len(), 1);
+        assert_eq!(f.units_read(), 2);
+        assert_eq!(
+            f.unit(crate::model::graph::UnitId(0)).note.as_deref(),
+            Some("0:01\t0:03")
+        );
+        assert_eq!(f.duplicates().len(), 1);
+        assert_eq!(f.duplicates()[0].0.line, 14);
+    }
+
+    #[test]
+    fn object_ids_follow_first_appearance_inputs_before_outputs() {
+        let text = "O\ta\nO\tb\nM\tm\nO\tc\n//\nO\tc\nO\td\nM\tm\nO\te\nO\ta\n";
+        let f = read(text).unwrap();
+        let labels: Vec<&str> = f
+            .objects()
+            .iter()
+            .map(|o| f.names.resolve(o.label()))
+            .collect();
+        assert_eq!(labels, ["a", "b", "c", "d", "e"]);
+    }
+}

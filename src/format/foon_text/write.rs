@@ -1,0 +1,116 @@
+//! FOON text, in the plain dialect (`O`, `S`, `M`) or the ID'd one (`O12`,
+//! `S3`, `M4`): `//` first, every unit followed by `//`. What is written reads
+//! back through [`crate::format::read_foon`] to the same units.
+
+use crate::model::graph::{Foon, UnitId};
+use crate::model::object::ObjId;
+use crate::format::{Dialect, SOURCE_COMMENT};
+use rustc_hash::FxHashMap;
+use std::fmt::Write;
+
+/// The units `units` of `f` in the plain dialect, without comments (a task
+/// tree).
+pub fn write_units(f: &Foon, units: &[UnitId], out: &mut String) {
+    let mut w = Writer::new(f, Dialect::Plain, false);
+    out.push_str("//\n");
+    for &u in units {
+        w.unit(u, out);
+    }
+}
+
+/// A whole FOON in `dialect`. With `sources`, each unit is preceded by a
+/// `# source: FILE:LINE` comment naming where it was first written, which the
+/// reader turns back into the unit's origin.
+pub fn write_foon(f: &Foon, dialect: Dialect, sources: bool, out: &mut String) {
+    let mut w = Writer::new(f, dialect, sources);
+    out.push_str("//\n");
+    for u in f.unit_ids() {
+        w.unit(u, out);
+    }
+}
+
+struct Writer<'a> {
+    f: &'a Foon,
+    sources: bool,
+    /// In the ID'd dialect: the number of each label (`O`), state word (`S`)
+    /// and motion (`M`), handed out in order of first use. The model does not
+    /// keep the numbers a file was read with, so they are made afresh; the
+    /// reader ignores them.
+    ids: Option<[FxHashMap<&'a str, usize>; 3]>,
+}
+
+const O: usize = 0;
+const S: usize = 1;
+const M: usize = 2;
+
+impl<'a> Writer<'a> {
+    fn new(f: &'a Foon, dialect: Dialect, sources: bool) -> Self {
+        let ids = (dialect == Dialect::Ided).then(Default::default);
+        Writer { f, sources, ids }
+    }
+
+    /// `O`, `S` or `M`, followed by the number of `word` in the ID'd dialect.
+    fn tag(&mut self, kind: usize, word: &'a str, out: &mut String) {
+        out.push(['O', 'S', 'M'][kind]);
+        if let Some(ids) = &mut self.ids {
+            let next = ids[kind].len();
+            let n = *ids[kind].entry(word).or_insert(next);
+            let _ = write!(out, "{n}");
+        }
+    }
+
+    fn unit(&mut self, u: UnitId, out: &mut String) {
+        let f = self.f;
+        let unit = f.unit(u);
+        if self.sources
+            && let Some(file) = f.sources().get(unit.origin.source as usize)
+            && !file.contains('\n')
+        {
+            let _ = writeln!(out, "{SOURCE_COMMENT}{file}:{}", unit.origin.line);
+        }
+        let mut notes = f.io_notes(u);
+        for &o in f.inputs(u) {
+            self.object(o, notes.next().flatten(), out);
+        }
+        let motion = f.motion_name(u);
+        self.tag(M, motion, out);
+        out.push('\t');
+        out.push_str(motion);
+        if let Some(n) = &unit.note {
+            out.push('\t');
+            out.push_str(n);
+        }
+        out.push('\n');
+        for &o in f.outputs(u) {
+            self.object(o, notes.next().flatten(), out);
+        }
+        out.push_str("//\n");
+    }
+
+    fn object(&mut self, o: ObjId, note: Option<&str>, out: &mut String) {
+        let f = self.f;
+        let obj = f.object(o);
+        let n = &f.names;
+        let label = n.resolve(obj.label());
+        self.tag(O, label, out);
+        let _ = write!(out, "\t{label}");
+        if let Some(note) = note {
+            let _ = write!(out, "\t{note}");
+        }
+        out.push('\n');
+        for &s in obj.states() {
+            let state = n.resolve(s);
+            self.tag(S, state, out);
+            let _ = writeln!(out, "\t{state}");
+        }
+        if !obj.ingredients().is_empty() {
+            let list: Vec<&str> = obj.ingredients().iter().map(|&s| n.resolve(s)).collect();
+            self.tag(S, "contains", out);
+            let _ = writeln!(out, "\tcontains\t{{{}}}", list.join(","));
+        }
+        if let Some(c) = obj.container() {
+            self.tag(S, "in", out);
+            let _ = writeln!(out, "\tin\t[{}]", n.resolve(c));
+        }
+    }
+}

@@ -1,0 +1,27 @@
+//! Every file format, its reading and its writing side by side: FOON text in
+//! both dialects ([`foon_text`]), the JSON form of a FOON ([`foon_json`]),
+//! `kitchen.json` and goal lists ([`objects`]), `motion.txt`, `utensils.txt`
+//! and cost lists ([`lists`]), and PDDL with planners' plans ([`pddl`]).
+//! Each reader reports defects as [`crate::Error::Parse`] with file and line.
+
+pub mod foon_json;
+pub mod foon_text;
+pub mod lists;
+pub mod objects;
+pub mod pddl;
+
+pub use foon_json::{looks_like_json, read_foon_json};
+pub use foon_text::{
+    Dialect, FileSummary, OnBadUnit, SOURCE_COMMENT, parse_source_comment, read_foon,
+    read_foon_piped, read_foon_str, read_foon_with,
+};
+pub use lists::{MAX_COST, Motions, Utensils, read_costs_str, read_motions_str, read_utensils_str};
+pub use objects::{read_objects, read_objects_str};
+
+use crate::error::{Error, Result};
+use std::path::Path;
+
+/// Reads a whole file as text, with the path in any error.
+pub fn read_to_string(path: &Path) -> Result<String> {
+    std::fs::read_to_string(path).map_err(|e| Error::io(&path.display().to_string(), e))
+}

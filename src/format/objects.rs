@@ -1,0 +1,120 @@
+//! `kitchen.json` and goal files: a JSON list of objects, each
+//! `{"label", "states", "ingredients", "container"}`.
+
+use crate::error::{Error, ParseError, Result};
+use crate::model::object::ObjectSpec;
+use std::path::Path;
+
+/// Parses a JSON list of objects; `name` is used in errors.
+pub fn read_objects_str(text: &str, name: &str) -> Result<Vec<ObjectSpec>> {
+    let list: Vec<ObjectSpec> = serde_json::from_str(text).map_err(|e| {
+        let what = match e.classify() {
+            serde_json::error::Category::Data => format!(
+                "{e:#}; expected a list of objects {{\"label\", \"states\", \"ingredients\", \"container\"}}"
+            ),
+            _ => format!("{e:#}"),
+        };
+        // serde_json appends " at line L column C"; we give those up front.
+        let what = match what.find(" at line ") {
+            Some(i) => format!("{}{}", &what[..i], strip_position(&what[i..])),
+            None => what,
+        };
+        Error::Parse(ParseError {
+            path: name.to_string(),
+            line: e.line().max(1),
+            column: Some(e.column().max(1)),
+            message: what,
+        })
+    })?;
+    for (i, spec) in list.iter().enumerate() {
+        if crate::util::intern::normalize(&spec.label).is_empty() {
+            return Err(Error::parse(
+                name,
+                line_of_entry(text, i),
+                format!("object {} has an empty label", i + 1),
+            ));
+        }
+    }
+    Ok(list)
+}
+
+/// Reads a JSON list of objects from a file.
+pub fn read_objects(path: &Path) -> Result<Vec<ObjectSpec>> {
+    read_objects_str(&super::read_to_string(path)?, &path.display().to_string())
+}
+
+/// Drops serde_json's " at line L column C", keeping what follows it.
+fn strip_position(s: &str) -> &str {
+    let s = s.trim_start_matches(" at line ");
+    let s = s.trim_start_matches(|c: char| c.is_ascii_digit());
+    let s = s.trim_start_matches(" column ");
+    s.trim_start_matches(|c: char| c.is_ascii_digit())
+}
+
+/// The line on which the `i`-th top-level entry of a JSON list starts: found
+/// by a small scan that tracks nesting and strings, used only for messages.
+fn line_of_entry(text: &str, i: usize) -> usize {
+    let (mut depth, mut in_str, mut esc, mut line, mut seen) = (0i32, false, false, 1, 0usize);
+    for c in text.chars() {
+        if c == '\n' {
+            line += 1;
+        }
+        if in_str {
+            match (esc, c) {
+                (true, _) => esc = false,
+                (false, '\\') => esc = true,
+                (false, '"') => in_str = false,
+                _ => {}
+            }
+            continue;
+        }
+        match c {
+            '"' => in_str = true,
+            '{' | '[' => {
+                if depth == 1 && c == '{' {
+                    if seen == i {
+                        return line;
+                    }
+                    seen += 1;
+                }
+                depth += 1;
+            }
+            '}' | ']' => depth -= 1,
+            _ => {}
+        }
+    }
+    line
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn reads_objects_with_nulls_and_missing_keys() {
+        let text = r#"[{"label": "onion", "states": ["whole"], "ingredients": null, "container": null},
+                       {"label": "salt", "container": "cup"}]"#;
+        let v = read_objects_str(text, "k.json").unwrap();
+        assert_eq!(v.len(), 2);
+        assert!(v[0].ingredients.is_empty());
+        assert_eq!(v[1].container.as_deref(), Some("cup"));
+    }
+
+    #[test]
+    fn syntax_and_shape_errors_are_located() {
+        let e = read_objects_str("[\n{\"label\": \"a\",}\n]", "k.json").unwrap_err();
+        assert!(e.to_string().starts_with("k.json:2:"), "{e}");
+        let e = read_objects_str("[\n  {\"label\": 3}\n]", "k.json").unwrap_err();
+        let s = e.to_string();
+        assert!(s.starts_with("k.json:2:"), "{s}");
+        assert!(s.contains("expected a list of objects"), "{s}");
+        let e = read_objects_str("{\"label\": \"a\"}", "g.json").unwrap_err();
+        assert!(e.to_string().contains("expected a list of objects"), "{e}");
+        let e =
+            read_objects_str("[{\"label\": \"a\", \"colour\": \"red\"}]", "g.json").unwrap_err();
+        assert!(e.to_string().contains("unknown field `colour`"), "{e}");
+        let e =
+            read_objects_str("[{\"label\": \"a\"},\n {\"label\": \" \"}]", "g.json").unwrap_err();
+        assert_eq!(e.to_string(), "g.json:2: object 2 has an empty label");
+    }
+}

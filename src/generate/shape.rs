@@ -1,0 +1,204 @@
+//! The shape of a FOON in a few numbers, so that a synthetic FOON can be
+//! compared with the real one (and so that the generator's claims are
+//! measured, not asserted).
+
+use crate::model::graph::UnitId;
+use crate::model::object::ObjId;
+use crate::model::problem::Problem;
+
+/// Averages and shares over a problem's FOON. "Objects" are the distinct
+/// object nodes; per-unit figures count each unit once.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FoonStats {
+    pub units: usize,
+    pub objects: usize,
+    pub labels: usize,
+    pub motions: usize,
+    /// Mean number of input objects per unit, as written.
+    pub inputs_per_unit: f64,
+    pub outputs_per_unit: f64,
+    /// Mean number of states per object.
+    pub states_per_object: f64,
+    /// Share of objects with an ingredient list.
+    pub with_ingredients: f64,
+    /// Mean length of an ingredient list, over objects that have one.
+    pub ingredients_per_list: f64,
+    /// Share of objects with a container.
+    pub with_container: f64,
+    /// Share of objects that are bare (tools).
+    pub bare: f64,
+    /// Share of objects required by two or more units: what lets recipes
+    /// share intermediate products.
+    pub shared: f64,
+    /// Share of made objects (with at least one producer) that have two or
+    /// more producers: the choices a search makes.
+    pub multi_producer: f64,
+    /// Share of units that require one of their own (non-bare) outputs.
+    pub own_output: f64,
+    /// Share of units that lie on a cycle of the unit graph (u -> v when an
+    /// output of u is a required input of v), self-loops excluded.
+    pub on_cycle: f64,
+}
+
+impl FoonStats {
+    pub fn measure(p: &Problem) -> FoonStats {
+        let f = &p.foon;
+        let units = f.units().len().max(1) as f64;
+        let objects = f.objects().len().max(1) as f64;
+        let share = |n: usize, of: f64| n as f64 / of;
+        let (mut n_in, mut n_out) = (0usize, 0usize);
+        for u in f.unit_ids() {
+            n_in += f.inputs(u).len();
+            n_out += f.outputs(u).len();
+        }
+        let obj = f.objects();
+        let with_ing = obj.iter().filter(|o| !o.ingredients().is_empty()).count();
+        let ing_total: usize = obj.iter().map(|o| o.ingredients().len()).sum();
+        let mut labels: Vec<u32> = obj.iter().map(|o| o.label().0).collect();
+        labels.sort_unstable();
+        labels.dedup();
+        let mut motions: Vec<u32> = f.units().iter().map(|u| u.motion.0).collect();
+        motions.sort_unstable();
+        motions.dedup();
+        let ids = (0..obj.len() as u32).map(ObjId);
+        let made = ids.clone().filter(|&o| !f.producers(o).is_empty()).count();
+        let multi = ids.clone().filter(|&o| f.producers(o).len() >= 2).count();
+        let shared = ids.filter(|&o| p.consumers(o).len() >= 2).count();
+        let own = f
+            .unit_ids()
+            .filter(|&u| {
+                let outs = f.outputs(u);
+                p.required(u)
+                    .iter()
+                    .any(|o| outs.contains(o) && !f.object(*o).is_bare())
+            })
+            .count();
+        FoonStats {
+            units: f.units().len(),
+            objects: obj.len(),
+            labels: labels.len(),
+            motions: motions.len(),
+            inputs_per_unit: n_in as f64 / units,
+            outputs_per_unit: n_out as f64 / units,
+            states_per_object: obj.iter().map(|o| o.states().len()).sum::<usize>() as f64 / objects,
+            with_ingredients: share(with_ing, objects),
+            ingredients_per_list: ing_total as f64 / with_ing.max(1) as f64,
+            with_container: share(
+                obj.iter().filter(|o| o.container().is_some()).count(),
+                objects,
+            ),
+            bare: share(obj.iter().filter(|o| o.is_bare()).count(), objects),
+            shared: share(shared, objects),
+            multi_producer: share(multi, made.max(1) as f64),
+            own_output: share(own, units),
+            on_cycle: share(units_on_cycles(p), units),
+        }
+    }
+
+    /// The figures as `name value` lines, for people and for the docs.
+    pub fn lines(&self) -> Vec<(&'static str, String)> {
+        vec![
+            ("units", self.units.to_string()),
+            ("objects", self.objects.to_string()),
+            ("labels", self.labels.to_string()),
+            ("motions", self.motions.to_string()),
+            ("inputs per unit", format!("{:.3}", self.inputs_per_unit)),
+            ("outputs per unit", format!("{:.3}", self.outputs_per_unit)),
+            (
+                "states per object",
+                format!("{:.3}", self.states_per_object),
+            ),
+            (
+                "share with ingredients",
+                format!("{:.3}", self.with_ingredients),
+            ),
+            (
+                "ingredients per list",
+                format!("{:.3}", self.ingredients_per_list),
+            ),
+            (
+                "share with container",
+                format!("{:.3}", self.with_container),
+            ),
+            ("share bare", format!("{:.3}", self.bare)),
+            ("share required by 2+ units", format!("{:.3}", self.shared)),
+            (
+                "share of made objects with 2+ producers",
+                format!("{:.3}", self.multi_producer),
+            ),
+            (
+                "share of units needing own output",
+                format!("{:.3}", self.own_output),
+            ),
+            ("share of units on a cycle", format!("{:.3}", self.on_cycle)),
+        ]
+    }
+}
+
+/// Units in a strongly connected component of two or more units, found
+/// with Kosaraju's two passes on explicit stacks (no recursion, so a FOON of
+/// any depth is fine).
+fn units_on_cycles(p: &Problem) -> usize {
+    let f = &p.foon;
+    let n = f.units().len();
+    let succ = |u: UnitId| {
+        f.outputs(u)
+            .iter()
+            .filter(|&&o| !f.object(o).is_bare())
+            .flat_map(|&o| p.consumers(o).iter().copied())
+            .filter(move |&v| v != u)
+    };
+    // Pass 1: finishing order on the forward graph.
+    let mut seen = vec![false; n];
+    let mut order = Vec::with_capacity(n);
+    for start in f.unit_ids() {
+        if seen[start.index()] {
+            continue;
+        }
+        seen[start.index()] = true;
+        let mut stack = vec![(start, succ(start).collect::<Vec<_>>(), 0usize)];
+        while let Some((u, next, i)) = stack.last_mut() {
+            if let Some(&v) = next.get(*i) {
+                *i += 1;
+                if !seen[v.index()] {
+                    seen[v.index()] = true;
+                    let vs = succ(v).collect();
+                    stack.push((v, vs, 0));
+                }
+            } else {
+                order.push(*u);
+                stack.pop();
+            }
+        }
+    }
+    // Pass 2: components on the reverse graph, in reverse finishing order.
+    let mut pred: Vec<Vec<UnitId>> = vec![Vec::new(); n];
+    for u in f.unit_ids() {
+        for v in succ(u) {
+            pred[v.index()].push(u);
+        }
+    }
+    let mut comp = vec![u32::MAX; n];
+    let mut on_cycle = 0;
+    for (c, &root) in order.iter().rev().enumerate() {
+        if comp[root.index()] != u32::MAX {
+            continue;
+        }
+        comp[root.index()] = c as u32;
+        let mut stack = vec![root];
+        let mut size = 0;
+        while let Some(u) = stack.pop() {
+            size += 1;
+            for &w in &pred[u.index()] {
+                if comp[w.index()] == u32::MAX {
+                    comp[w.index()] = c as u32;
+                    stack.push(w);
+                }
+            }
+        }
+        if size >= 2 {
+            on_cycle += size;
+        }
+    }
+    on_cycle
+}

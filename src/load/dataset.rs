@@ -1,0 +1,259 @@
+//! A dataset: a FOON with the kitchen, goals, motion rates, utensils and
+//! costs beside it, each resolved once from what the caller gave — a file,
+//! standard input, text, a data directory's standard file, or the example
+//! embedded in the crate — and read once.
+
+use super::files::{self, FileRead, ReadOptions};
+use super::input::Input;
+use crate::error::{Error, Result};
+use crate::format::{self, Motions, OnBadUnit, Utensils};
+use crate::model::level::Level;
+use crate::model::object::ObjectSpec;
+use crate::model::problem::Problem;
+use crate::search::exact::cost::MotionCosts;
+use std::path::PathBuf;
+
+/// The example FOON written for this project (`examples/kitchen/`): a few
+/// recipes with one goal that can be made, one that cannot, and one that
+/// needs the utensil rule.
+pub mod example {
+    /// The FOON, plain dialect.
+    pub const FOON: &str = include_str!("../../examples/kitchen/foon.txt");
+    /// What the kitchen holds.
+    pub const KITCHEN: &str = include_str!("../../examples/kitchen/kitchen.json");
+    /// The goals.
+    pub const GOALS: &str = include_str!("../../examples/kitchen/goal_nodes.json");
+    /// The motions' success rates.
+    pub const MOTIONS: &str = include_str!("../../examples/kitchen/motion.txt");
+    /// The utensils.
+    pub const UTENSILS: &str = include_str!("../../examples/kitchen/utensils.txt");
+}
+
+/// The files of a dataset. Each one not given is the data directory's
+/// standard file when a directory is given, else the embedded example's.
+#[derive(Clone, Debug, Default)]
+pub struct Inputs {
+    /// A directory holding `FOON.txt`, `kitchen.json`, `goal_nodes.json`,
+    /// `motion.txt`, `utensils.txt`.
+    pub dir: Option<PathBuf>,
+    /// The FOON: files in any form, directories of them, or standard input,
+    /// read into one graph (overrides the one in `dir`).
+    pub foon: Vec<Input>,
+    /// The kitchen: a JSON list of objects.
+    pub kitchen: Option<Input>,
+    /// The goals: a JSON list of objects.
+    pub goals: Option<Input>,
+    /// Motion success rates: `motion<TAB>rate` per line.
+    pub motions: Option<Input>,
+    /// Utensil labels, one per line.
+    pub utensils: Option<Input>,
+    /// Per-motion costs for `min-cost`: `motion<TAB>cost` per line. Never
+    /// taken from `dir` or the example.
+    pub costs: Option<Input>,
+    /// How the FOON is read: level of detail, defective units, memory.
+    pub read: ReadOptions,
+}
+
+/// One of the dataset's standard files.
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub enum File {
+    /// `FOON.txt`.
+    Foon,
+    /// `kitchen.json`.
+    Kitchen,
+    /// `goal_nodes.json`.
+    Goals,
+    /// `motion.txt`.
+    Motions,
+    /// `utensils.txt`.
+    Utensils,
+}
+
+impl File {
+    /// Its names inside a data directory, the usual one first.
+    fn names(self) -> &'static [&'static str] {
+        match self {
+            File::Foon => &["FOON.txt", "foon.txt"],
+            File::Kitchen => &["kitchen.json"],
+            File::Goals => &["goal_nodes.json"],
+            File::Motions => &["motion.txt"],
+            File::Utensils => &["utensils.txt"],
+        }
+    }
+
+    /// The embedded example's copy.
+    fn example(self) -> Input {
+        let (name, text) = match self {
+            File::Foon => ("foon.txt", example::FOON),
+            File::Kitchen => ("kitchen.json", example::KITCHEN),
+            File::Goals => ("goal_nodes.json", example::GOALS),
+            File::Motions => ("motion.txt", example::MOTIONS),
+            File::Utensils => ("utensils.txt", example::UTENSILS),
+        };
+        Input::text(format!("<example>/{name}"), text)
+    }
+}
+
+/// Where a file not given comes from.
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub enum Fallback {
+    /// The data directory's file, which must exist; without a directory the
+    /// embedded example's.
+    Example,
+    /// The data directory's file if it exists; otherwise there is none.
+    Optional,
+}
+
+impl Inputs {
+    /// The standard files of a data directory.
+    pub fn dir(dir: impl Into<PathBuf>) -> Inputs {
+        Inputs {
+            dir: Some(dir.into()),
+            ..Inputs::default()
+        }
+    }
+
+    /// True when nothing points outside the embedded example.
+    pub fn is_example(&self) -> bool {
+        self.dir.is_none()
+            && self.foon.is_empty()
+            && self.kitchen.is_none()
+            && self.goals.is_none()
+            && self.motions.is_none()
+            && self.utensils.is_none()
+    }
+
+    fn given(&self, file: File) -> Option<&Input> {
+        match file {
+            File::Foon => self.foon.first(),
+            File::Kitchen => self.kitchen.as_ref(),
+            File::Goals => self.goals.as_ref(),
+            File::Motions => self.motions.as_ref(),
+            File::Utensils => self.utensils.as_ref(),
+        }
+    }
+
+    /// Where `file` comes from: as given, else in the data directory, else
+    /// by `fallback`.
+    pub fn resolve(&self, file: File, fallback: Fallback) -> Result<Option<Input>> {
+        if let Some(i) = self.given(file) {
+            return Ok(Some(i.clone()));
+        }
+        if let Some(dir) = &self.dir {
+            for n in file.names() {
+                let p = dir.join(n);
+                if p.exists() {
+                    return Ok(Some(Input::Path(p)));
+                }
+            }
+            return match fallback {
+                Fallback::Optional => Ok(None),
+                Fallback::Example => Err(Error::io(
+                    &dir.join(file.names()[0]).display().to_string(),
+                    std::io::Error::new(
+                        std::io::ErrorKind::NotFound,
+                        "no such file in the data directory",
+                    ),
+                )),
+            };
+        }
+        Ok(match fallback {
+            Fallback::Example => Some(file.example()),
+            Fallback::Optional => None,
+        })
+    }
+
+    /// What the data is, for headings: the FOON file, the data directory,
+    /// or the embedded example.
+    pub fn describe(&self) -> String {
+        match (self.foon.first(), &self.dir) {
+            (Some(f), _) => f.name(),
+            (None, Some(dir)) => dir.display().to_string(),
+            (None, None) => "the embedded example".to_string(),
+        }
+    }
+}
+
+/// A problem, its list of goals, and the user's costs.
+#[derive(Clone, Debug)]
+pub struct Dataset {
+    /// The FOON with the kitchen, utensils and motion rates.
+    pub problem: Problem,
+    /// The goal list.
+    pub goals: Vec<ObjectSpec>,
+    /// Per-motion costs for `min-cost`, when given.
+    pub costs: Option<MotionCosts>,
+    /// The FOON files read, with the units each left out.
+    pub reads: Vec<FileRead>,
+    /// What the data is, for headings.
+    pub name: String,
+}
+
+impl Dataset {
+    /// Loads every file of `inputs`, each once.
+    pub fn load(inputs: &Inputs) -> Result<Dataset> {
+        let foon: Vec<Input> = if inputs.foon.is_empty() {
+            inputs
+                .resolve(File::Foon, Fallback::Example)?
+                .into_iter()
+                .collect()
+        } else {
+            inputs.foon.clone()
+        };
+        let text = |file: File| -> Result<(String, String)> {
+            let input = inputs
+                .resolve(file, Fallback::Example)?
+                .expect("the example fallback always gives a file");
+            Ok((input.read_text()?, input.name()))
+        };
+        let (f, reads) = files::read_all(&foon, inputs.read, |_| {})?;
+        let (t, n) = text(File::Kitchen)?;
+        let kitchen = format::read_objects_str(&t, &n)?;
+        let (t, n) = text(File::Goals)?;
+        let goals = format::read_objects_str(&t, &n)?;
+        let (t, n) = text(File::Motions)?;
+        let motions: Motions = format::read_motions_str(&t, &n)?;
+        let (t, n) = text(File::Utensils)?;
+        let utensils: Utensils = format::read_utensils_str(&t, &n)?;
+        let costs = match &inputs.costs {
+            Some(c) => Some(format::read_costs_str(&c.read_text()?, &c.name())?),
+            None => None,
+        };
+        let problem = Problem::new(f, &kitchen, &utensils, &motions);
+        Ok(Dataset {
+            problem,
+            goals,
+            costs,
+            reads,
+            name: inputs.describe(),
+        })
+    }
+
+    /// Loads the standard files of a data directory.
+    pub fn load_dir(dir: impl Into<PathBuf>) -> Result<Dataset> {
+        Dataset::load(&Inputs::dir(dir))
+    }
+
+    /// Loads the dataset with the FOON built at a level of detail; kitchen
+    /// entries and goals are matched at that level too.
+    pub fn load_at(inputs: &Inputs, level: Level) -> Result<Dataset> {
+        let mut i = inputs.clone();
+        i.read.level = level;
+        Dataset::load(&i)
+    }
+
+    /// The embedded example.
+    pub fn example() -> Dataset {
+        Dataset::load(&Inputs::default()).expect("the embedded example is valid")
+    }
+}
+
+impl Default for ReadOptions {
+    fn default() -> Self {
+        ReadOptions {
+            level: Level::default(),
+            on_bad_unit: OnBadUnit::Fail,
+            memory_limit: None,
+        }
+    }
+}

@@ -1,0 +1,12 @@
+//! The one loader: every command's inputs, resolved and read once. A FOON
+//! comes from a file in any form, a directory of them, standard input or the
+//! embedded example ([`files`]); the kitchen, goals, motions and utensils
+//! beside it ([`dataset`]).
+
+pub mod dataset;
+pub mod files;
+pub mod input;
+
+pub use dataset::{Dataset, Fallback, File, Inputs, example};
+pub use files::{FileRead, Form, Progress, ReadOptions};
+pub use input::Input;

@@ -1,0 +1,140 @@
+//! Turning what a user typed into a goal object, with a helpful message when
+//! the FOON has no such object.
+
+use crate::error::{Error, GoalError, Result};
+use crate::model::object::{ObjId, ObjectSpec};
+use crate::model::problem::Problem;
+
+/// Finds the FOON object for a goal given in full.
+pub fn find(p: &Problem, spec: &ObjectSpec) -> Result<ObjId, GoalError> {
+    p.foon.find_spec(spec).ok_or_else(|| not_found(p, spec))
+}
+
+/// Finds a goal given by label: first an entry of the goal list with that
+/// label, then the one FOON object of that label that no unit consumes (a
+/// finished dish). Anything else is an error that lists the choices.
+pub fn resolve(p: &Problem, goals: &[ObjectSpec], query: &str) -> Result<(ObjId, ObjectSpec)> {
+    let q = crate::util::intern::normalize(query);
+    if let Some(spec) = goals
+        .iter()
+        .find(|g| crate::util::intern::normalize(&g.label) == q)
+    {
+        return Ok((find(p, spec).map_err(Error::Goal)?, spec.clone()));
+    }
+    let f = &p.foon;
+    let Some(label) = f.names.get(&q) else {
+        return Err(Error::Goal(not_found(
+            p,
+            &ObjectSpec {
+                label: q.into_owned(),
+                ..Default::default()
+            },
+        )));
+    };
+    let with_label: Vec<ObjId> = (0..f.objects().len() as u32)
+        .map(ObjId)
+        .filter(|&o| f.object(o).label() == label && !f.producers(o).is_empty())
+        .collect();
+    let finished: Vec<ObjId> = with_label
+        .iter()
+        .copied()
+        .filter(|&o| p.consumers(o).is_empty())
+        .collect();
+    match (finished.as_slice(), with_label.as_slice()) {
+        ([one], _) | ([], [one]) => Ok((*one, f.object(*one).to_spec(&f.names))),
+        _ => {
+            let choices: Vec<String> = with_label.iter().take(8).map(|&o| f.describe(o)).collect();
+            Err(Error::Goal(GoalError {
+                wants_full_object: !choices.is_empty(),
+                message: if choices.is_empty() {
+                    format!("`{q}` is in the FOON but no unit makes it")
+                } else {
+                    format!(
+                        "`{q}` names {} objects that units make, and it is not in the goal list; give the goal in full. Some of them:\n  {}",
+                        with_label.len(),
+                        choices.join("\n  ")
+                    )
+                },
+            }))
+        }
+    }
+}
+
+fn not_found(p: &Problem, spec: &ObjectSpec) -> GoalError {
+    let f = &p.foon;
+    let label = crate::util::intern::normalize(&spec.label);
+    let mut msg = match f.names.get(&label) {
+        Some(sym) if f.objects().iter().any(|o| o.label() == sym) => {
+            let same: Vec<String> = f
+                .objects()
+                .iter()
+                .filter(|o| o.label() == sym)
+                .take(5)
+                .map(|o| o.describe(&f.names))
+                .collect();
+            format!(
+                "the goal `{label}` is not in the FOON in that state; objects with that label:\n  {}",
+                same.join("\n  ")
+            )
+        }
+        _ => format!("the goal `{label}` is not in the FOON"),
+    };
+    let close = closest_labels(p, &label, 5);
+    if !close.is_empty() {
+        msg.push_str(&format!("\nclosest labels: {}", close.join(", ")));
+    }
+    GoalError {
+        message: msg,
+        wants_full_object: false,
+    }
+}
+
+/// Object labels nearest to `word` by edit distance (ties alphabetical).
+pub fn closest_labels(p: &Problem, word: &str, n: usize) -> Vec<String> {
+    let f = &p.foon;
+    let mut labels: Vec<&str> = f
+        .objects()
+        .iter()
+        .map(|o| f.names.resolve(o.label()))
+        .collect();
+    labels.sort_unstable();
+    labels.dedup();
+    let mut scored: Vec<(usize, &str)> = labels
+        .into_iter()
+        .filter(|l| *l != word)
+        .map(|l| (edit_distance(word, l), l))
+        .collect();
+    scored.sort();
+    let limit = (word.chars().count() / 2).max(2);
+    scored
+        .into_iter()
+        .filter(|(d, l)| *d <= limit || l.contains(word) || word.contains(l))
+        .take(n)
+        .map(|(_, l)| l.to_string())
+        .collect()
+}
+
+fn edit_distance(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut prev = row[0];
+        row[0] = i + 1;
+        for (j, &cb) in b.iter().enumerate() {
+            let cur = row[j + 1];
+            row[j + 1] = (prev + usize::from(ca != cb)).min(row[j] + 1).min(cur + 1);
+            prev = cur;
+        }
+    }
+    row[b.len()]
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn edit_distance_counts_edits() {
+        assert_eq!(super::edit_distance("salad", "salads"), 1);
+        assert_eq!(super::edit_distance("kitten", "sitting"), 3);
+        assert_eq!(super::edit_distance("", "abc"), 3);
+    }
+}

@@ -1,0 +1,390 @@
+//! The FOON graph: object nodes and functional units with dense ids.
+//!
+//! Units are deduplicated as they are added (same motion, same input and
+//! output objects: the first occurrence wins) and objects get ids in order of
+//! first appearance, inputs before outputs, unit by unit. After
+//! [`FoonBuilder::finish`] the graph also knows each object's candidate units
+//! (its producers, in file order).
+
+use crate::util::csr::Csr;
+use crate::util::intern::{Interner, Sym};
+use crate::model::level::Level;
+use crate::model::object::{ObjId, Object, ObjectDraft, ObjectKey, ObjectSpec};
+use crate::model::object_index::ObjectIndex;
+use hashbrown::HashTable;
+use std::hash::BuildHasher;
+
+/// Dense id of a functional unit, in order of first occurrence.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct UnitId(pub u32);
+
+impl UnitId {
+    pub fn index(self) -> usize {
+        self.0 as usize
+    }
+}
+
+/// Where a unit was read: file (index into [`Foon::sources`]) and line of its
+/// motion.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, Default)]
+pub struct Origin {
+    pub source: u32,
+    pub line: u32,
+}
+
+/// A functional unit: a motion with its input and output objects.
+#[derive(Clone, Debug)]
+pub struct Unit {
+    pub motion: Sym,
+    /// What followed the motion's name on its line (times such as
+    /// `0:05<TAB>0:08`, or `Assumed`), kept verbatim and never interpreted.
+    pub note: Option<Box<str>>,
+    pub origin: Origin,
+    io_start: u32,
+    n_in: u32,
+    n_out: u32,
+}
+
+/// A universal FOON (or any FOON): the graph the searches run on.
+#[derive(Clone, Debug)]
+pub struct Foon {
+    pub names: Interner,
+    objects: Vec<Object>,
+    units: Vec<Unit>,
+    io: Vec<ObjId>,
+    /// Per entry of `io`: the rest of that object's `O` line (the ID'd
+    /// dialect's motion flag `0`/`1`), or `Sym::NONE`.
+    io_notes: Vec<Sym>,
+    sources: Vec<String>,
+    object_index: ObjectIndex,
+    producers: Csr<UnitId>,
+    /// Per unit, the outputs it makes: those it is a candidate for.
+    made: Csr<ObjId>,
+    units_read: usize,
+    duplicates: Vec<(Origin, UnitId)>,
+    level: Level,
+}
+
+impl Foon {
+    /// The outputs a unit makes (each once): every output but the tools it
+    /// hands back. This one rule decides candidates, reachability, the
+    /// exact searches and the executability check alike.
+    pub fn made(&self, id: UnitId) -> &[ObjId] {
+        self.made.row(id.index())
+    }
+
+    /// The level of detail the graph was built at.
+    pub fn level(&self) -> Level {
+        self.level
+    }
+
+    pub fn objects(&self) -> &[Object] {
+        &self.objects
+    }
+
+    pub fn object(&self, id: ObjId) -> &Object {
+        &self.objects[id.index()]
+    }
+
+    pub fn units(&self) -> &[Unit] {
+        &self.units
+    }
+
+    pub fn unit(&self, id: UnitId) -> &Unit {
+        &self.units[id.index()]
+    }
+
+    pub fn unit_ids(&self) -> impl ExactSizeIterator<Item = UnitId> + use<> {
+        (0..self.units.len() as u32).map(UnitId)
+    }
+
+    pub fn inputs(&self, id: UnitId) -> &[ObjId] {
+        let u = &self.units[id.index()];
+        &self.io[u.io_start as usize..(u.io_start + u.n_in) as usize]
+    }
+
+    pub fn outputs(&self, id: UnitId) -> &[ObjId] {
+        let u = &self.units[id.index()];
+        let s = (u.io_start + u.n_in) as usize;
+        &self.io[s..s + u.n_out as usize]
+    }
+
+    /// The notes of a unit's inputs then outputs, aligned with
+    /// `inputs(id)` followed by `outputs(id)`.
+    pub fn io_notes(&self, id: UnitId) -> impl Iterator<Item = Option<&str>> {
+        let u = &self.units[id.index()];
+        let r = u.io_start as usize..(u.io_start + u.n_in + u.n_out) as usize;
+        self.io_notes[r]
+            .iter()
+            .map(|&s| (s != Sym::NONE).then(|| self.names.resolve(s)))
+    }
+
+    /// Candidate units of an object: the units that list it as an output, in
+    /// file order. Bare objects (tools) have none.
+    pub fn producers(&self, id: ObjId) -> &[UnitId] {
+        self.producers.row(id.index())
+    }
+
+    /// The object with this identity, if the FOON has it.
+    pub fn find(&self, key: &ObjectKey) -> Option<ObjId> {
+        self.object_index.get(std::borrow::Borrow::borrow(key))
+    }
+
+    /// The FOON object equal to `spec` seen at the graph's level of detail
+    /// (so a full kitchen entry matches its label-only node at level 1), if
+    /// any.
+    pub fn find_spec(&self, spec: &ObjectSpec) -> Option<ObjId> {
+        let mut d = spec.draft_in(&self.names)?;
+        self.level.apply(&mut d);
+        self.find(&d.key())
+    }
+
+    pub fn motion_name(&self, id: UnitId) -> &str {
+        self.names.resolve(self.unit(id).motion)
+    }
+
+    pub fn describe(&self, id: ObjId) -> String {
+        self.object(id).describe(&self.names)
+    }
+
+    /// The files the units came from.
+    pub fn sources(&self) -> &[String] {
+        &self.sources
+    }
+
+    /// `file:line` of a unit, for messages.
+    pub fn locate(&self, id: UnitId) -> String {
+        let o = self.unit(id).origin;
+        match self.sources.get(o.source as usize) {
+            Some(s) => format!("{s}:{}", o.line),
+            None => format!("line {}", o.line),
+        }
+    }
+
+    /// Units as written, duplicates included.
+    pub fn units_read(&self) -> usize {
+        self.units_read
+    }
+
+    /// Units dropped as duplicates: where each was written, and the unit it
+    /// repeats.
+    pub fn duplicates(&self) -> &[(Origin, UnitId)] {
+        &self.duplicates
+    }
+}
+
+/// Adds units one at a time (from one file or many) and then indexes them.
+#[derive(Default, Debug)]
+pub struct FoonBuilder {
+    pub names: Interner,
+    objects: Vec<Object>,
+    units: Vec<Unit>,
+    io: Vec<ObjId>,
+    io_notes: Vec<Sym>,
+    sources: Vec<String>,
+    object_index: ObjectIndex,
+    /// Units by the hash of their identity ([`unit_key`]); equal hashes are
+    /// told apart by recomputing the stored unit's key, so no key is kept
+    /// (a million boxed keys cost time to build and more to free).
+    unit_index: HashTable<(u64, UnitId)>,
+    units_read: usize,
+    duplicates: Vec<(Origin, UnitId)>,
+    // Buffers reused from unit to unit: at a million units, allocating them
+    // afresh each time is a large part of the reading time.
+    scratch: Vec<u32>,
+    scratch_other: Vec<u32>,
+    /// Checked by the reader while it reads (see [`crate::util::limits`]).
+    pub memory_limit: Option<crate::util::limits::MemoryLimit>,
+    key_buf: Vec<Sym>,
+    ids_buf: Vec<ObjId>,
+    notes_buf: Vec<Sym>,
+    level: Level,
+}
+
+/// One object occurrence in a unit being added.
+pub struct Slot {
+    pub object: ObjectDraft,
+    pub note: Option<Sym>,
+}
+
+impl FoonBuilder {
+    /// A builder that keeps only what `level` keeps of every object.
+    pub fn at_level(level: Level) -> Self {
+        FoonBuilder {
+            level,
+            ..Default::default()
+        }
+    }
+
+    pub fn level(&self) -> Level {
+        self.level
+    }
+
+    /// Registers a source file name; units added afterwards with its index
+    /// point back to it.
+    /// How many source files have been registered.
+    pub fn source_count(&self) -> u32 {
+        self.sources.len() as u32
+    }
+
+    pub fn add_source(&mut self, name: &str) -> u32 {
+        self.sources.push(name.to_string());
+        (self.sources.len() - 1) as u32
+    }
+
+    pub fn intern_object(&mut self, draft: &ObjectDraft) -> ObjId {
+        if self.level != Level::Full {
+            let mut coarse = draft.clone();
+            self.level.apply(&mut coarse);
+            return self.intern_exact(&coarse);
+        }
+        self.intern_exact(draft)
+    }
+
+    fn intern_exact(&mut self, draft: &ObjectDraft) -> ObjId {
+        draft.key_into(&mut self.key_buf);
+        if let Some(id) = self.object_index.get_recent(&self.key_buf) {
+            return id;
+        }
+        self.objects.push(draft.to_object());
+        self.object_index.push(&self.key_buf)
+    }
+
+    /// Makes room for the FOON text of `bytes` bytes, judging by the real
+    /// and generated FOONs (about 200 bytes a unit and 1.8 objects a unit),
+    /// so that the tables do not grow step by step while a large file is
+    /// read. A wrong guess costs only time or some memory.
+    pub fn reserve_for_text(&mut self, bytes: u64) {
+        let units = (bytes / 200).min(u32::MAX as u64) as usize;
+        let objects = units / 5 * 9;
+        self.objects.reserve(objects);
+        self.object_index.reserve(objects);
+        self.units.reserve(units);
+        self.unit_index.reserve(units, |&(h, _)| h);
+        self.io.reserve(units * 5);
+        self.io_notes.reserve(units * 5);
+    }
+
+    /// Adds a unit; returns its id and whether it was new (a duplicate returns
+    /// the id of the unit it repeats and changes nothing else).
+    pub fn add_unit(
+        &mut self,
+        motion: Sym,
+        note: Option<Box<str>>,
+        origin: Origin,
+        inputs: &[Slot],
+        outputs: &[Slot],
+    ) -> (UnitId, bool) {
+        self.units_read += 1;
+        let mut ids = std::mem::take(&mut self.ids_buf);
+        let mut notes = std::mem::take(&mut self.notes_buf);
+        ids.clear();
+        notes.clear();
+        for s in inputs.iter().chain(outputs) {
+            notes.push(s.note.unwrap_or(Sym::NONE));
+            ids.push(self.intern_object(&s.object));
+        }
+        let (ids_in, ids_out) = ids.split_at(inputs.len());
+        let key = unit_key(&mut self.scratch, motion, ids_in, ids_out);
+        let hash = rustc_hash::FxBuildHasher.hash_one(key);
+        let (units, io, other) = (&self.units, &self.io, &mut self.scratch_other);
+        let found = self.unit_index.find(hash, |&(h, id)| {
+            h == hash && {
+                let u = &units[id.index()];
+                let s = u.io_start as usize;
+                let (i, o) = io[s..s + (u.n_in + u.n_out) as usize].split_at(u.n_in as usize);
+                unit_key(other, u.motion, i, o) == key
+            }
+        });
+        let result = if let Some(&(_, first)) = found {
+            self.duplicates.push((origin, first));
+            (first, false)
+        } else {
+            let id = UnitId(self.units.len() as u32);
+            self.unit_index.insert_unique(hash, (hash, id), |&(h, _)| h);
+            self.units.push(Unit {
+                motion,
+                note,
+                origin,
+                io_start: self.io.len() as u32,
+                n_in: inputs.len() as u32,
+                n_out: outputs.len() as u32,
+            });
+            self.io.extend_from_slice(&ids);
+            self.io_notes.extend_from_slice(&notes);
+            (id, true)
+        };
+        self.ids_buf = ids;
+        self.notes_buf = notes;
+        result
+    }
+
+    pub fn finish(self) -> Foon {
+        let mut pairs = Vec::new();
+        let mut made_offsets = Vec::with_capacity(self.units.len() + 1);
+        made_offsets.push(0u32);
+        let mut made_items: Vec<ObjId> = Vec::with_capacity(self.io.len() / 2);
+        for (u, unit) in self.units.iter().enumerate() {
+            let s = (unit.io_start + unit.n_in) as usize;
+            let outs = &self.io[s..s + unit.n_out as usize];
+            let ins = &self.io[unit.io_start as usize..s];
+            for (k, &o) in outs.iter().enumerate() {
+                // The paper's rule: a bare output is a tool handed back. Below
+                // level 3 every object may be bare, so there an output counts
+                // as made unless the unit also takes it as an input.
+                let made = if self.level == Level::Full {
+                    !self.objects[o.index()].is_bare()
+                } else {
+                    !ins.contains(&o)
+                };
+                if made && !outs[..k].contains(&o) {
+                    pairs.push((o.0, UnitId(u as u32)));
+                    made_items.push(o);
+                }
+            }
+            made_offsets.push(made_items.len() as u32);
+        }
+        let made = Csr::from_parts(made_offsets, made_items);
+        let producers = Csr::from_pairs(self.objects.len(), &pairs);
+        Foon {
+            names: self.names,
+            objects: self.objects,
+            units: self.units,
+            io: self.io,
+            io_notes: self.io_notes,
+            sources: self.sources,
+            object_index: self.object_index,
+            producers,
+            made,
+            units_read: self.units_read,
+            duplicates: self.duplicates,
+            level: self.level,
+        }
+    }
+}
+
+/// `[motion, n_inputs, sorted inputs.., sorted outputs..]`: a unit's identity
+/// with its object lists compared as sets.
+fn unit_key<'a>(buf: &'a mut Vec<u32>, motion: Sym, ins: &[ObjId], outs: &[ObjId]) -> &'a [u32] {
+    buf.clear();
+    buf.push(motion.0);
+    buf.push(0);
+    push_set(buf, ins);
+    buf[1] = (buf.len() - 2) as u32;
+    push_set(buf, outs);
+    buf
+}
+
+fn push_set(buf: &mut Vec<u32>, list: &[ObjId]) {
+    let start = buf.len();
+    buf.extend(list.iter().map(|o| o.0));
+    buf[start..].sort_unstable();
+    let mut w = start;
+    for r in start..buf.len() {
+        if w == start || buf[r] != buf[w - 1] {
+            buf[w] = buf[r];
+            w += 1;
+        }
+    }
+    buf.truncate(w);
+}

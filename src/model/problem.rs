@@ -1,0 +1,199 @@
+//! A retrieval problem without its goal: a FOON, what the kitchen has, which
+//! labels are utensils and how reliable each motion is. Everything the
+//! searches ask per unit or per object is computed here once, as flat arrays.
+
+use crate::util::csr::Csr;
+use crate::model::graph::{Foon, UnitId};
+use crate::model::object::{ObjId, ObjectSpec};
+use crate::format::{Motions, Utensils};
+
+/// Success rate given to motions that `motion.txt` does not list: even odds,
+/// so that an unlisted motion neither wins nor loses every comparison.
+pub const UNKNOWN_MOTION_RATE: f64 = 0.5;
+
+#[derive(Clone, Debug)]
+pub struct Problem {
+    pub foon: Foon,
+    in_kitchen: Vec<bool>,
+    required: Csr<ObjId>,
+    consumers: Csr<UnitId>,
+    success: Vec<f64>,
+    unknown_motions: Vec<String>,
+    kitchen_not_in_foon: usize,
+}
+
+impl Problem {
+    pub fn new(foon: Foon, kitchen: &[ObjectSpec], utensils: &Utensils, motions: &Motions) -> Self {
+        let mut in_kitchen = vec![false; foon.objects().len()];
+        let mut kitchen_not_in_foon = 0;
+        for spec in kitchen {
+            match foon.find_spec(spec) {
+                Some(id) => in_kitchen[id.index()] = true,
+                None => kitchen_not_in_foon += 1,
+            }
+        }
+        let utensil: Vec<bool> = (0..foon.names.len())
+            .map(|i| {
+                utensils
+                    .labels
+                    .contains(foon.names.resolve(crate::util::intern::Sym(i as u32)))
+            })
+            .collect();
+        let mut required = Csr::new();
+        for u in foon.unit_ids() {
+            required_inputs(&foon, &utensil, u, &mut required);
+        }
+        let mut pairs = Vec::new();
+        for u in foon.unit_ids() {
+            for &o in required.row(u.index()) {
+                pairs.push((o.0, u));
+            }
+        }
+        let consumers = Csr::from_pairs(foon.objects().len(), &pairs);
+        // Rates by motion symbol, looked up once per motion, not per unit.
+        let mut rate_of: Vec<Option<f64>> = vec![None; foon.names.len()];
+        let mut unknown_motions = Vec::new();
+        let success = foon
+            .units()
+            .iter()
+            .map(|u| {
+                *rate_of[u.motion.index()].get_or_insert_with(|| {
+                    let name = foon.names.resolve(u.motion);
+                    motions.rates.get(name).copied().unwrap_or_else(|| {
+                        unknown_motions.push(name.to_string());
+                        UNKNOWN_MOTION_RATE
+                    })
+                })
+            })
+            .collect();
+        Problem {
+            foon,
+            in_kitchen,
+            required,
+            consumers,
+            success,
+            unknown_motions,
+            kitchen_not_in_foon,
+        }
+    }
+
+    pub fn in_kitchen(&self, o: ObjId) -> bool {
+        self.in_kitchen[o.index()]
+    }
+
+    /// The inputs that must be searched for: all inputs (each once) except a
+    /// utensil that holds exactly one ingredient X when the unit also has X
+    /// `in [that utensil]` as an input.
+    pub fn required(&self, u: UnitId) -> &[ObjId] {
+        self.required.row(u.index())
+    }
+
+    /// Units that require `o`.
+    pub fn consumers(&self, o: ObjId) -> &[UnitId] {
+        self.consumers.row(o.index())
+    }
+
+    /// Success rate of a unit's motion.
+    pub fn success(&self, u: UnitId) -> f64 {
+        self.success[u.index()]
+    }
+
+    /// Motions used by the FOON but missing from `motion.txt`, in order of
+    /// first use; they get [`UNKNOWN_MOTION_RATE`].
+    pub fn unknown_motions(&self) -> &[String] {
+        &self.unknown_motions
+    }
+
+    /// Kitchen entries that match no FOON object (they cannot matter).
+    pub fn kitchen_not_in_foon(&self) -> usize {
+        self.kitchen_not_in_foon
+    }
+}
+
+/// Appends the required inputs of `u` to `out` as its next row.
+fn required_inputs(foon: &Foon, utensil: &[bool], u: UnitId, out: &mut Csr<ObjId>) {
+    let inputs = foon.inputs(u);
+    for &a in inputs {
+        if out.open_row().contains(&a) {
+            continue;
+        }
+        let obj = foon.object(a);
+        let held_alongside = utensil[obj.label().index()]
+            && obj.ingredients().len() == 1
+            && inputs.iter().any(|&b| {
+                let other = foon.object(b);
+                other.label() == obj.ingredients()[0] && other.container() == Some(obj.label())
+            });
+        if !held_alongside {
+            out.push(a);
+        }
+    }
+    out.end_row();
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::format::{read_foon_str, read_utensils_str};
+
+    fn problem(text: &str, kitchen: &str, utensils: &str) -> Problem {
+        let foon = read_foon_str(text, "t.txt").unwrap();
+        let kitchen = crate::format::read_objects_str(kitchen, "k.json").unwrap();
+        let utensils = read_utensils_str(utensils, "u.txt").unwrap();
+        Problem::new(foon, &kitchen, &utensils, &Motions::default())
+    }
+
+    const POUR: &str = "O\tbowl\nS\tcontains\t{onion}\nO\tonion\nS\tchopped\nS\tin\t[bowl]\nO\tpan\nM\tpour\nO\tpan\nS\tcontains\t{onion}\n";
+
+    #[test]
+    fn utensil_holding_its_one_ingredient_is_not_required() {
+        let p = problem(POUR, "[]", "bowl\n");
+        let req: Vec<String> = p
+            .required(UnitId(0))
+            .iter()
+            .map(|&o| p.foon.describe(o))
+            .collect();
+        assert_eq!(req, ["onion (chopped; in [bowl])", "pan"]);
+        assert_eq!(p.consumers(p.required(UnitId(0))[0]), &[UnitId(0)]);
+    }
+
+    #[test]
+    fn the_rule_needs_the_label_to_be_a_utensil() {
+        let p = problem(POUR, "[]", "cup\n");
+        assert_eq!(p.required(UnitId(0)).len(), 3);
+    }
+
+    #[test]
+    fn the_rule_needs_exactly_one_ingredient_in_that_same_utensil() {
+        let two = POUR.replace("{onion}\nO\tonion", "{onion,salt}\nO\tonion");
+        assert_eq!(problem(&two, "[]", "bowl").required(UnitId(0)).len(), 3);
+        let elsewhere = POUR.replace("[bowl]", "[cup]");
+        assert_eq!(
+            problem(&elsewhere, "[]", "bowl").required(UnitId(0)).len(),
+            3
+        );
+    }
+
+    #[test]
+    fn kitchen_matches_whole_identity_in_any_order() {
+        let text = "O\tbowl\nS\tclean\nS\tdry\nO\tsalt\nS\tin\t[cup]\nM\tpour\nO\tbowl\nS\tcontains\t{salt,pepper}\n";
+        let kitchen = r#"[{"label":"Bowl","states":["dry","clean"],"ingredients":[],"container":null},
+            {"label":"salt","states":[],"ingredients":null,"container":"bowl"},
+            {"label":"bowl","states":[],"ingredients":["pepper","salt"],"container":null}]"#;
+        let p = problem(text, kitchen, "");
+        let ids: Vec<bool> = (0..3).map(|i| p.in_kitchen(ObjId(i))).collect();
+        assert_eq!(ids, [true, false, true], "salt is in a cup, not a bowl");
+        assert_eq!(p.kitchen_not_in_foon(), 1);
+    }
+
+    #[test]
+    fn unknown_motions_get_even_odds_and_are_listed_once() {
+        let p = problem(
+            "O\ta\nM\tzap\nO\tb\nS\tx\n//\nO\tb\nS\tx\nM\tzap\nO\tc\nS\ty\n",
+            "[]",
+            "",
+        );
+        assert_eq!(p.unknown_motions(), ["zap"]);
+        assert_eq!(p.success(UnitId(1)), UNKNOWN_MOTION_RATE);
+    }
+}

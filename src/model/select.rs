@@ -1,0 +1,111 @@
+//! Choosing a piece of a FOON to look at: a range of unit ids, or the units
+//! within some steps of an object.
+
+use crate::error::{Error, Result};
+use crate::model::graph::{Foon, UnitId};
+use rustc_hash::FxHashSet;
+
+/// Units `A-B` (inclusive, as unit ids are printed in messages) or a single
+/// unit `A`.
+pub fn unit_range(f: &Foon, range: &str) -> Result<Vec<UnitId>> {
+    let bad = || {
+        Error::Usage(format!(
+            "--unit-range `{range}`: expected START-END (unit ids, inclusive) or one unit id"
+        ))
+    };
+    let (a, b) = match range.split_once('-') {
+        Some((a, b)) => (a.trim(), b.trim()),
+        None => (range.trim(), range.trim()),
+    };
+    let a: u32 = a.parse().map_err(|_| bad())?;
+    let b: u32 = b.parse().map_err(|_| bad())?;
+    let n = f.units().len() as u32;
+    if a > b || b >= n {
+        return Err(Error::Usage(format!(
+            "--unit-range {range}: the FOON has units 0-{}",
+            n.saturating_sub(1)
+        )));
+    }
+    Ok((a..=b).map(UnitId).collect())
+}
+
+/// The units within `radius` steps of any object labelled `label`: radius 1
+/// is the units that use or make such an object, radius 2 adds the units
+/// that use or make any object of those, and so on. In unit id order.
+pub fn around(f: &Foon, label: &str, radius: u32) -> Result<Vec<UnitId>> {
+    let q = crate::util::intern::normalize(label);
+    let sym = f
+        .names
+        .get(&q)
+        .filter(|&s| f.objects().iter().any(|o| o.label() == s))
+        .ok_or_else(|| {
+            Error::Usage(format!("--around: no object of the FOON is labelled `{q}`"))
+        })?;
+    let mut objects: FxHashSet<u32> = (0..f.objects().len() as u32)
+        .filter(|&o| f.objects()[o as usize].label() == sym)
+        .collect();
+    let mut taken = vec![false; f.units().len()];
+    for _ in 0..radius {
+        let mut reached = Vec::new();
+        for u in f.unit_ids() {
+            if taken[u.index()] {
+                continue;
+            }
+            let touches = f
+                .inputs(u)
+                .iter()
+                .chain(f.outputs(u))
+                .any(|o| objects.contains(&o.0));
+            if touches {
+                taken[u.index()] = true;
+                reached.push(u);
+            }
+        }
+        if reached.is_empty() {
+            break;
+        }
+        for u in reached {
+            objects.extend(f.inputs(u).iter().chain(f.outputs(u)).map(|o| o.0));
+        }
+    }
+    Ok(f.unit_ids().filter(|u| taken[u.index()]).collect())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn example() -> crate::Dataset {
+        crate::Dataset::example()
+    }
+
+    #[test]
+    fn ranges_are_inclusive_and_checked() {
+        let d = example();
+        let f = &d.problem.foon;
+        assert_eq!(
+            unit_range(f, "2-4").unwrap(),
+            [UnitId(2), UnitId(3), UnitId(4)]
+        );
+        assert_eq!(unit_range(f, "1").unwrap(), [UnitId(1)]);
+        assert!(unit_range(f, "4-2").is_err());
+        assert!(unit_range(f, "0-100000").is_err());
+        assert!(unit_range(f, "x").is_err());
+    }
+
+    #[test]
+    fn around_grows_with_the_radius() {
+        let d = example();
+        let f = &d.problem.foon;
+        let one = around(f, "Lemon", 1).unwrap();
+        assert!(!one.is_empty());
+        for &u in &one {
+            let label = |o: &crate::ObjId| f.names.resolve(f.object(*o).label()) == "lemon";
+            assert!(f.inputs(u).iter().chain(f.outputs(u)).any(label));
+        }
+        let two = around(f, "lemon", 2).unwrap();
+        assert!(two.len() > one.len());
+        assert!(one.iter().all(|u| two.contains(u)));
+        assert!(around(f, "unicorn", 1).is_err());
+    }
+}

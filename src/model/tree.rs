@@ -1,0 +1,150 @@
+//! Task trees and their executability.
+//!
+//! A task tree is executable when its units can be put in an order in which
+//! every required input of every unit is in the kitchen or an output of an
+//! earlier unit, and the goal is in the kitchen or made by some unit. The
+//! check simulates that order (Kahn's algorithm with a counter of unmet inputs
+//! per unit), so a tree comes back either with its execution order or with
+//! the first unit that cannot run and the input it lacks.
+
+use crate::model::graph::UnitId;
+use crate::model::object::ObjId;
+use crate::model::problem::Problem;
+use rustc_hash::{FxHashMap, FxHashSet};
+use std::cmp::Reverse;
+use std::collections::BinaryHeap;
+
+/// The units a search picked for a goal, in the order it picked them.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct TaskTree {
+    pub goal: ObjId,
+    pub units: Vec<UnitId>,
+}
+
+/// Why a tree cannot be executed.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Blocked {
+    /// The unit that cannot run; `None` when the goal itself is neither in
+    /// the kitchen nor made by any unit of the tree.
+    pub unit: Option<UnitId>,
+    /// The required input it lacks (or the goal).
+    pub missing: ObjId,
+    pub cause: BlockCause,
+}
+
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub enum BlockCause {
+    /// Not in the kitchen and made by no unit of the tree.
+    NotAvailable,
+    /// Made only by this same unit: it needs its own output.
+    OwnOutput,
+    /// Made only by units of the tree that cannot run before this one.
+    Cycle,
+}
+
+/// The outcome of checking a tree.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Verdict {
+    /// Every unit after the units that make its inputs.
+    Executable {
+        order: Vec<UnitId>,
+    },
+    Blocked(Blocked),
+}
+
+impl Verdict {
+    pub fn is_executable(&self) -> bool {
+        matches!(self, Verdict::Executable { .. })
+    }
+}
+
+impl TaskTree {
+    /// The product of the success rates of the tree's motions.
+    pub fn probability(&self, p: &Problem) -> f64 {
+        self.units.iter().map(|&u| p.success(u)).product()
+    }
+
+    /// Simulates the tree from the kitchen. Units become ready in the order a
+    /// robot would meet them: the reverse of the order they were picked
+    /// (the last unit picked needs only what the kitchen has), the earliest
+    /// such unit first.
+    pub fn check(&self, p: &Problem) -> Verdict {
+        let n = self.units.len();
+        // Position in the preferred order: reversed retrieval order.
+        let units: Vec<UnitId> = self.units.iter().rev().copied().collect();
+        let mut made_by: FxHashMap<ObjId, Vec<usize>> = FxHashMap::default();
+        for (i, &u) in units.iter().enumerate() {
+            for &o in p.foon.made(u) {
+                made_by.entry(o).or_default().push(i);
+            }
+        }
+        let mut unmet = vec![0usize; n];
+        let mut waiting: FxHashMap<ObjId, Vec<usize>> = FxHashMap::default();
+        for (i, &u) in units.iter().enumerate() {
+            for &o in p.required(u) {
+                if !p.in_kitchen(o) {
+                    unmet[i] += 1;
+                    waiting.entry(o).or_default().push(i);
+                }
+            }
+        }
+        let mut ready: BinaryHeap<Reverse<usize>> =
+            (0..n).filter(|&i| unmet[i] == 0).map(Reverse).collect();
+        let mut have: FxHashSet<ObjId> = FxHashSet::default();
+        let mut done = vec![false; n];
+        let mut order = Vec::with_capacity(n);
+        while let Some(Reverse(i)) = ready.pop() {
+            done[i] = true;
+            order.push(units[i]);
+            for &o in p.foon.made(units[i]) {
+                if p.in_kitchen(o) || !have.insert(o) {
+                    continue;
+                }
+                for &j in waiting.get(&o).map(Vec::as_slice).unwrap_or_default() {
+                    unmet[j] -= 1;
+                    if unmet[j] == 0 {
+                        ready.push(Reverse(j));
+                    }
+                }
+            }
+        }
+        if order.len() == n {
+            if p.in_kitchen(self.goal) || have.contains(&self.goal) {
+                return Verdict::Executable { order };
+            }
+            return Verdict::Blocked(Blocked {
+                unit: None,
+                missing: self.goal,
+                cause: BlockCause::NotAvailable,
+            });
+        }
+        // Stuck. Name the root cause where there is one: a unit lacking an
+        // input that nothing in the tree makes; otherwise the first stuck unit.
+        let lacks = |i: usize| {
+            p.required(units[i])
+                .iter()
+                .copied()
+                .find(|&o| !p.in_kitchen(o) && !have.contains(&o))
+                .expect("a stuck unit lacks an input")
+        };
+        let stuck: Vec<usize> = (0..n).filter(|&i| !done[i]).collect();
+        let root = stuck.iter().copied().find_map(|i| {
+            p.required(units[i])
+                .iter()
+                .copied()
+                .find(|&o| !p.in_kitchen(o) && !made_by.contains_key(&o))
+                .map(|o| (i, o))
+        });
+        let (i, missing) = root.unwrap_or_else(|| (stuck[0], lacks(stuck[0])));
+        let cause = match made_by.get(&missing) {
+            None => BlockCause::NotAvailable,
+            Some(makers) if makers.iter().all(|&m| m == i) => BlockCause::OwnOutput,
+            Some(_) => BlockCause::Cycle,
+        };
+        Verdict::Blocked(Blocked {
+            unit: Some(units[i]),
+            missing,
+            cause,
+        })
+    }
+}

@@ -1,0 +1,281 @@
+//! "Cannot be made because…": for a goal the kitchen cannot lead to, a short
+//! derivation a person can follow, in the manner of pubgrub's reports —
+//! causes first, each numbered, the conclusion last — the objects on which
+//! every route fails, and the fewest objects whose addition to the kitchen
+//! would make the goal possible.
+
+use crate::search::exact::cost::UnitCost;
+use crate::search::exact::optimal::minimal_plan;
+use crate::search::reachability::Reachability;
+use crate::search::exact::relaxed::RelaxedTask;
+use crate::model::graph::UnitId;
+use crate::model::object::ObjId;
+use crate::model::problem::Problem;
+use rustc_hash::{FxHashMap, FxHashSet};
+
+/// Why a goal cannot be made. Structure only: `emit::explain` words it.
+#[derive(Clone, Debug)]
+pub struct CannotMake {
+    pub goal: ObjId,
+    /// The derivation, causes first: each cause cites only earlier ones, and
+    /// the last is the goal's.
+    pub causes: Vec<Cause>,
+    /// Objects that cannot be made whose causes are left out (beyond
+    /// [`MAX_CAUSES`]).
+    pub hidden: usize,
+    /// Objects on which every route fails: not in the kitchen and made by
+    /// no unit, or where a cycle closes, and the kitchen additions.
+    pub blockers: Vec<ObjId>,
+    /// The fewest objects to add to the kitchen for the goal to become
+    /// possible, when that was cheap to find.
+    pub additions: Option<Vec<ObjId>>,
+}
+
+/// Why one object cannot be made.
+#[derive(Clone, Debug)]
+pub struct Cause {
+    pub object: ObjId,
+    /// The units that make it, each with the first required input it
+    /// lacks; empty when no unit makes it.
+    pub units: Vec<Lack>,
+}
+
+#[derive(Clone, Debug)]
+pub struct Lack {
+    pub unit: UnitId,
+    pub input: ObjId,
+    pub cite: Cite,
+}
+
+/// How a lacking input is accounted for.
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub enum Cite {
+    /// It is the object being explained: the unit needs its own output.
+    Itself,
+    /// By the cause at this index of `causes`.
+    Cause(usize),
+    /// It needs, in turn, the object being explained: a cycle.
+    Cycle,
+    /// Among the hidden causes.
+    Hidden,
+}
+
+/// At most this many causes are kept; the rest are counted.
+pub const MAX_CAUSES: usize = 12;
+
+pub fn cannot_make(p: &Problem, reach: &Reachability, goal: ObjId) -> CannotMake {
+    // Post-order walk over the objects that cannot be made, from the goal:
+    // each object is explained after the objects its explanation cites.
+    let mut place: FxHashMap<ObjId, Option<usize>> = FxHashMap::default();
+    let mut on_stack: FxHashSet<ObjId> = FxHashSet::default();
+    let mut causes: Vec<Cause> = Vec::new();
+    let mut blockers = Vec::new();
+    let mut hidden = 0usize;
+    let mut stack: Vec<(ObjId, bool)> = vec![(goal, false)];
+    while let Some((o, expanded)) = stack.pop() {
+        if place.contains_key(&o) {
+            continue;
+        }
+        let failing = failing_units(p, reach, o);
+        if !expanded {
+            on_stack.insert(o);
+            stack.push((o, true));
+            for &(_, lacks) in failing.iter().rev() {
+                if !place.contains_key(&lacks) && !on_stack.contains(&lacks) {
+                    stack.push((lacks, false));
+                }
+            }
+            continue;
+        }
+        on_stack.remove(&o);
+        let units: Vec<Lack> = failing
+            .iter()
+            .map(|&(unit, input)| Lack {
+                unit,
+                input,
+                cite: if input == o {
+                    Cite::Itself
+                } else {
+                    match place.get(&input) {
+                        Some(Some(i)) => Cite::Cause(*i),
+                        Some(None) => Cite::Hidden,
+                        None => Cite::Cycle,
+                    }
+                },
+            })
+            .collect();
+        // No unit makes it, or every route leads back to it (or to an
+        // object still being explained above it): a cycle closes here.
+        if units
+            .iter()
+            .all(|l| matches!(l.cite, Cite::Itself | Cite::Cycle))
+        {
+            blockers.push(o);
+        }
+        if causes.len() < MAX_CAUSES || o == goal {
+            place.insert(o, Some(causes.len()));
+            causes.push(Cause { object: o, units });
+        } else {
+            hidden += 1;
+            place.insert(o, None);
+        }
+    }
+    let additions = kitchen_additions(p, reach, goal);
+    // Each object of the fewest additions blocks some route the derivation,
+    // which follows only the first missing input of each unit, may not show.
+    for &o in additions.iter().flatten() {
+        if !blockers.contains(&o) {
+            blockers.push(o);
+        }
+    }
+    CannotMake {
+        goal,
+        causes,
+        hidden,
+        blockers,
+        additions,
+    }
+}
+
+/// The producers of `o` with the first required input each lacks.
+fn failing_units(p: &Problem, reach: &Reachability, o: ObjId) -> Vec<(UnitId, ObjId)> {
+    p.foon
+        .producers(o)
+        .iter()
+        .filter_map(|&u| {
+            let lacks = p
+                .required(u)
+                .iter()
+                .copied()
+                .find(|&i| !reach.can_make(i))?;
+            Some((u, lacks))
+        })
+        .collect()
+}
+
+/// Beyond this many units relevant to the goal, additions are not sought.
+const ADDITIONS_LIMIT: usize = 5_000;
+
+/// The fewest kitchen additions that make `goal` possible: the optimal plan
+/// of the delete-free task in which every unit is almost free and putting an
+/// object in the kitchen costs 1. What may be put there: objects that no
+/// unit makes, and objects that can only be made from themselves (they lie
+/// on a cycle of objects that cannot be made) — things a kitchen could
+/// stock, not the goal or a half-made dish, either of which would trivially
+/// do.
+fn kitchen_additions(p: &Problem, reach: &Reachability, goal: ObjId) -> Option<Vec<ObjId>> {
+    struct NearlyFree;
+    impl UnitCost for NearlyFree {
+        fn cost(&self, _: &Problem, _: UnitId) -> f64 {
+            1e-6
+        }
+    }
+    let mut task = RelaxedTask::build_within(p, goal, |_| true, &NearlyFree, ADDITIONS_LIMIT)?;
+    let real = task.n_actions();
+    let on_cycle = on_unreachable_cycle(&task, reach);
+    let buyable: Vec<bool> = task
+        .facts
+        .iter()
+        .enumerate()
+        .map(|(f, &o)| o != goal && (on_cycle[f] || p.foon.producers(o).is_empty()))
+        .collect();
+    task.add_purchases(1.0, &buyable);
+    if !closure_reaches_goal(&task) {
+        return None;
+    }
+    let (plan, _) = minimal_plan(&task);
+    let mut bought: Vec<ObjId> = plan
+        .iter()
+        .filter(|&&a| a as usize >= real)
+        .map(|&a| task.facts[a as usize - real])
+        .collect();
+    bought.sort();
+    Some(bought)
+}
+
+/// Which facts lie on a cycle of facts that cannot be made (each needs,
+/// through the units that make it, another fact of the cycle): Tarjan's
+/// strongly connected components, with an explicit stack.
+fn on_unreachable_cycle(task: &RelaxedTask, reach: &Reachability) -> Vec<bool> {
+    let n = task.n_facts();
+    let dead = |f: u32| !reach.can_make(task.facts[f as usize]);
+    // Edges fact -> the unmakeable facts its makers need.
+    let mut pairs = Vec::new();
+    for a in 0..task.units.len() {
+        for &f in task.add.row(a) {
+            if dead(f) {
+                for &g in task.pre.row(a) {
+                    if dead(g) {
+                        pairs.push((f, g));
+                    }
+                }
+            }
+        }
+    }
+    let edges = crate::util::csr::Csr::from_pairs(n, &pairs);
+    let mut index = vec![u32::MAX; n];
+    let mut low = vec![0u32; n];
+    let mut on_stack = vec![false; n];
+    let mut stack: Vec<u32> = Vec::new();
+    let mut cyclic = vec![false; n];
+    let mut next_index = 0u32;
+    for root in 0..n as u32 {
+        if index[root as usize] != u32::MAX {
+            continue;
+        }
+        // (node, position in its edge list)
+        let mut work: Vec<(u32, usize)> = vec![(root, 0)];
+        while let Some(&mut (v, ref mut i)) = work.last_mut() {
+            let vi = v as usize;
+            if *i == 0 && index[vi] == u32::MAX {
+                index[vi] = next_index;
+                low[vi] = next_index;
+                next_index += 1;
+                stack.push(v);
+                on_stack[vi] = true;
+            }
+            let row = edges.row(vi);
+            if *i < row.len() {
+                let w = row[*i];
+                *i += 1;
+                if w == v {
+                    cyclic[vi] = true;
+                } else if index[w as usize] == u32::MAX {
+                    work.push((w, 0));
+                } else if on_stack[w as usize] {
+                    low[vi] = low[vi].min(index[w as usize]);
+                }
+                continue;
+            }
+            work.pop();
+            if let Some(&(parent, _)) = work.last() {
+                low[parent as usize] = low[parent as usize].min(low[vi]);
+            }
+            if low[vi] == index[vi] {
+                let mut component = Vec::new();
+                loop {
+                    let w = stack.pop().expect("v is on the stack");
+                    on_stack[w as usize] = false;
+                    component.push(w);
+                    if w == v {
+                        break;
+                    }
+                }
+                if component.len() > 1 {
+                    for w in component {
+                        cyclic[w as usize] = true;
+                    }
+                }
+            }
+        }
+    }
+    cyclic
+}
+
+fn closure_reaches_goal(task: &RelaxedTask) -> bool {
+    let mut c = crate::search::exact::relaxed::Closure::new(task);
+    for a in 0..task.n_actions() as u32 {
+        c.allow(a, true);
+    }
+    c.goal_reached()
+}

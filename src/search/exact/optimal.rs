@@ -1,0 +1,261 @@
+//! Exact optimum: the executable task tree of least total cost (fewest
+//! distinct units, highest success probability, or a user's costs). This is
+//! optimal delete-free planning (h+), solved by implicit hitting sets in the
+//! manner of Haslum, Slaney and Thiébaux: every plan uses some action of each
+//! landmark; a cheapest set of actions that meets every landmark found so far
+//! is a lower bound, and once such a set makes the goal it is an optimal
+//! plan. When it does not, the actions it leaves out contain a new landmark,
+//! found by growing the set as far as it can go without making the goal.
+
+use crate::search::exact::cost::UnitCost;
+use crate::search::exact::hitting_set;
+use crate::search::reachability::Reachability;
+use crate::search::exact::relaxed::{Closure, RelaxedTask};
+use crate::search::heuristics::Rate;
+use crate::model::graph::UnitId;
+use crate::model::object::ObjId;
+use crate::model::problem::Problem;
+use crate::model::tree::TaskTree;
+
+/// An optimal tree and its cost.
+#[derive(Clone, Debug)]
+pub struct Optimum {
+    /// Its units, listed so that checking the tree gives their execution
+    /// order back.
+    pub tree: TaskTree,
+    pub cost: f64,
+}
+
+impl Optimum {
+    /// The units in execution order.
+    pub fn order(&self) -> Vec<UnitId> {
+        self.tree.units.iter().rev().copied().collect()
+    }
+}
+
+/// `None` when the goal cannot be made at all.
+pub fn solve(
+    p: &Problem,
+    reach: &Reachability,
+    goal: ObjId,
+    cost: &dyn UnitCost,
+) -> Option<Optimum> {
+    if p.in_kitchen(goal) {
+        return Some(Optimum {
+            tree: TaskTree {
+                goal,
+                units: Vec::new(),
+            },
+            cost: 0.0,
+        });
+    }
+    if !reach.can_make(goal) {
+        return None;
+    }
+    let task = RelaxedTask::build(p, goal, |u| reach.unit_can_run(u), cost)?;
+    let (plan, cost) = minimal_plan(&task);
+    Some(Optimum {
+        tree: TaskTree {
+            goal,
+            // The check prefers the reverse of the listed order.
+            units: plan.iter().rev().map(|&a| task.units[a as usize]).collect(),
+        },
+        cost,
+    })
+}
+
+/// A cheapest plan of a task whose goal is reachable: its actions in an
+/// order in which each runs after what it needs, and its cost.
+///
+/// Between exact hitting sets the loop grows its set greedily (one cheapest
+/// action of each new landmark), which finds landmarks fast; only a set that
+/// makes the goal calls for an exact hitting set, whose cost is a lower bound
+/// on every plan. The best plan seen is the incumbent: once the lower bound
+/// meets its cost, it is optimal.
+pub fn minimal_plan(task: &RelaxedTask) -> (Vec<u32>, f64) {
+    let cost_of = |plan: &[u32]| plan.iter().map(|&a| task.cost[a as usize]).sum::<f64>();
+    let mut best = greedy_plan(task);
+    let mut best_cost = cost_of(&best);
+    // Units that are the only way to make something the goal needs are
+    // landmarks on their own: found up front, a long chain costs one round
+    // instead of one round per unit.
+    let mut landmarks: Vec<Vec<u32>> = forced(task).into_iter().map(|a| vec![a]).collect();
+    let mut hitting: Vec<u32> = landmarks.iter().map(|l| l[0]).collect();
+    let mut lower = 0.0;
+    // Candidate actions for growing a set: the dearest first, so that the
+    // landmarks found are made of cheap actions where possible.
+    let mut by_cost: Vec<u32> = (0..task.n_actions() as u32).collect();
+    by_cost.sort_by(|&a, &b| {
+        task.cost[b as usize]
+            .total_cmp(&task.cost[a as usize])
+            .then(b.cmp(&a))
+    });
+    loop {
+        if lower >= best_cost - hitting_set::EPS {
+            return (best, best_cost);
+        }
+        let mut closure = Closure::new(task);
+        for &a in &hitting {
+            closure.allow(a, false);
+        }
+        if closure.goal_reached() {
+            let plan = extract(task, &closure);
+            let c = cost_of(&plan);
+            if c < best_cost {
+                best = plan;
+                best_cost = c;
+            }
+            // Every plan meets every landmark, so the incumbent is a
+            // hitting set to start from.
+            let (set, c) = hitting_set::solve(&task.cost, &landmarks, best.clone(), lower);
+            hitting = set;
+            lower = c;
+            continue;
+        }
+        let mut landmark = Vec::new();
+        for &a in &by_cost {
+            if closure.allowed[a as usize] {
+                continue;
+            }
+            let mark = closure.mark();
+            closure.allow(a, true);
+            if closure.goal_reached() {
+                closure.undo_to(mark);
+                landmark.push(a);
+            }
+        }
+        let cheapest = *landmark
+            .iter()
+            .min_by(|&&a, &&b| task.cost[a as usize].total_cmp(&task.cost[b as usize]))
+            .expect("a landmark is never empty when the goal is reachable");
+        landmarks.push(landmark);
+        hitting.push(cheapest);
+    }
+}
+
+/// The actions the goal needs when each fact is made by `achiever[fact]`:
+/// back from the goal through the achievers and their preconditions.
+fn needed(task: &RelaxedTask, achiever: &[u32]) -> Vec<bool> {
+    let mut keep = vec![false; task.n_actions()];
+    let mut seen = vec![false; task.n_facts()];
+    let mut stack = vec![task.goal];
+    seen[task.goal as usize] = true;
+    while let Some(f) = stack.pop() {
+        let a = achiever[f as usize];
+        debug_assert!(a != u32::MAX, "every needed fact has an achiever");
+        if std::mem::replace(&mut keep[a as usize], true) {
+            continue;
+        }
+        for &g in task.pre.row(a as usize) {
+            if !std::mem::replace(&mut seen[g as usize], true) {
+                stack.push(g);
+            }
+        }
+    }
+    keep
+}
+
+/// Actions every plan contains: the only achiever of the goal, and, from
+/// each such action, the only achievers of its preconditions.
+fn forced(task: &RelaxedTask) -> Vec<u32> {
+    let mut achievers = vec![Vec::new(); task.n_facts()];
+    for a in 0..task.n_actions() {
+        for &f in task.add.row(a) {
+            achievers[f as usize].push(a as u32);
+        }
+    }
+    let mut forced = Vec::new();
+    let mut taken = vec![false; task.n_actions()];
+    let mut seen = vec![false; task.n_facts()];
+    let mut stack = vec![task.goal];
+    seen[task.goal as usize] = true;
+    while let Some(f) = stack.pop() {
+        let [a] = achievers[f as usize][..] else {
+            continue;
+        };
+        if std::mem::replace(&mut taken[a as usize], true) {
+            continue;
+        }
+        forced.push(a);
+        for &g in task.pre.row(a as usize) {
+            if !std::mem::replace(&mut seen[g as usize], true) {
+                stack.push(g);
+            }
+        }
+    }
+    forced
+}
+
+/// A good plan to start from: every fact gets the achiever of least
+/// additive cost (cost of the action plus the costs of what it needs, by
+/// Dijkstra), and the plan is what the goal needs of those achievers. With
+/// costs of at least 0 a fact's achiever is fixed before any fact popped
+/// later can offer a cheaper one, so the plan has no cycle.
+fn greedy_plan(task: &RelaxedTask) -> Vec<u32> {
+    use std::cmp::Reverse;
+    use std::collections::BinaryHeap;
+    let n = task.n_facts();
+    let mut h = vec![f64::INFINITY; n];
+    let mut achiever = vec![u32::MAX; n];
+    let mut unmet: Vec<u32> = (0..task.n_actions())
+        .map(|a| task.pre.row(a).len() as u32)
+        .collect();
+    let mut sum = vec![0.0f64; task.n_actions()];
+    let mut heap = BinaryHeap::new();
+    let mut done = vec![false; n];
+    let push = |a: u32,
+                sum: &[f64],
+                h: &mut [f64],
+                achiever: &mut [u32],
+                heap: &mut BinaryHeap<(Reverse<Rate>, u32)>| {
+        let c = task.cost[a as usize] + sum[a as usize];
+        for &f in task.add.row(a as usize) {
+            if c < h[f as usize] {
+                h[f as usize] = c;
+                achiever[f as usize] = a;
+                heap.push((Reverse(Rate(c)), f));
+            }
+        }
+    };
+    for a in 0..task.n_actions() as u32 {
+        if unmet[a as usize] == 0 {
+            push(a, &sum, &mut h, &mut achiever, &mut heap);
+        }
+    }
+    while let Some((_, f)) = heap.pop() {
+        if std::mem::replace(&mut done[f as usize], true) {
+            continue;
+        }
+        for &a in task.consumers.row(f as usize) {
+            sum[a as usize] += h[f as usize];
+            unmet[a as usize] -= 1;
+            if unmet[a as usize] == 0 {
+                push(a, &sum, &mut h, &mut achiever, &mut heap);
+            }
+        }
+    }
+    let keep = needed(task, &achiever);
+    let mut plan: Vec<u32> = (0..task.n_actions() as u32)
+        .filter(|&a| keep[a as usize])
+        .collect();
+    let level = |a: u32| task.cost[a as usize] + sum[a as usize];
+    plan.sort_by(|&a, &b| level(a).total_cmp(&level(b)));
+    plan
+}
+
+/// The part of a goal-reaching closure that the goal needs: from the goal
+/// back through the first action that made each needed fact. Returned in
+/// the order the actions fired.
+fn extract(task: &RelaxedTask, closure: &Closure) -> Vec<u32> {
+    let fired = closure.fired_in_order();
+    let mut supporter = vec![u32::MAX; task.n_facts()];
+    for &a in &fired {
+        for &f in task.add.row(a as usize) {
+            if supporter[f as usize] == u32::MAX {
+                supporter[f as usize] = a;
+            }
+        }
+    }
+    let keep = needed(task, &supporter);
+    fired.into_iter().filter(|&a| keep[a as usize]).collect()
+}

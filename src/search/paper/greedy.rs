@@ -1,0 +1,36 @@
+//! The paper's greedy best-first retrieval: from the goal, every object not in
+//! the kitchen gets the best-scoring of its candidate units, whose required
+//! inputs are then searched for in turn. Each unit and each object is taken
+//! once. Nothing checks that the result can run: that is the reproduction.
+
+use crate::search::heuristics::{CandidateScore, best};
+use crate::model::object::ObjId;
+use crate::model::problem::Problem;
+use crate::model::tree::TaskTree;
+use std::collections::VecDeque;
+
+pub fn retrieve<S: CandidateScore>(p: &Problem, goal: ObjId, score: &S) -> TaskTree {
+    let mut seen = rustc_hash::FxHashSet::default();
+    let mut taken = rustc_hash::FxHashSet::default();
+    let mut units = Vec::new();
+    let mut open = VecDeque::from([goal]);
+    seen.insert(goal);
+    while let Some(o) = open.pop_front() {
+        if p.in_kitchen(o) {
+            continue;
+        }
+        let Some(u) = best(p, score, p.foon.producers(o)) else {
+            continue;
+        };
+        if !taken.insert(u) {
+            continue;
+        }
+        units.push(u);
+        for &i in p.required(u) {
+            if seen.insert(i) {
+                open.push_back(i);
+            }
+        }
+    }
+    TaskTree { goal, units }
+}

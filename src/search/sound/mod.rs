@@ -1,0 +1,8 @@
+//! The sound versions of the paper's algorithms: every tree they return can
+//! be executed. Both are backtracking searches over the AND/OR graph
+//! ([`andor`]) that differ in the order they try candidates: file order with
+//! a growing depth bound ([`ids`]), or a heuristic's order ([`greedy`]).
+
+pub mod andor;
+pub mod greedy;
+pub mod ids;

@@ -1,0 +1,50 @@
+//! Ctrl-C. A long run (an experiment over many goals, generating a large
+//! FOON) stops at the next safe point when interrupted: between two goals,
+//! between two recipes, never in the middle of writing a file. Outside such
+//! runs Ctrl-C ends the process at once, which is safe because nothing is
+//! being written (every file the tool writes goes through
+//! [`crate::util::atomic_file::write_atomic`], so it is whole or absent anyway; the
+//! safe points only spare the temporary file a rename would have replaced).
+
+use crate::error::{Error, Result};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+
+static STOP: AtomicBool = AtomicBool::new(false);
+/// How many [`Polling`] guards are alive.
+static POLLING: AtomicUsize = AtomicUsize::new(0);
+
+/// Exit status after an interruption (128 + SIGINT), as shells report it.
+pub const EXIT_STATUS: u8 = 130;
+
+/// Installs the handler; call once, from the command's `main`.
+pub fn install() -> Result<()> {
+    ctrlc::set_handler(|| {
+        if POLLING.load(Ordering::SeqCst) > 0 {
+            STOP.store(true, Ordering::SeqCst);
+        } else {
+            eprintln!("interrupted");
+            std::process::exit(EXIT_STATUS.into());
+        }
+    })
+    .map_err(|e| Error::Usage(format!("cannot install the Ctrl-C handler: {e}")))
+}
+
+/// Whether Ctrl-C was pressed while someone was polling.
+pub fn requested() -> bool {
+    STOP.load(Ordering::SeqCst)
+}
+
+/// While a guard is alive, Ctrl-C sets the flag that [`requested`] reads
+/// instead of ending the process.
+pub struct Polling(());
+
+pub fn polling() -> Polling {
+    POLLING.fetch_add(1, Ordering::SeqCst);
+    Polling(())
+}
+
+impl Drop for Polling {
+    fn drop(&mut self) {
+        POLLING.fetch_sub(1, Ordering::SeqCst);
+    }
+}

@@ -1,0 +1,10 @@
+//! The lowest layer: compact tables ([`csr`]), interned strings
+//! ([`intern`]), whole-or-nothing file writes ([`atomic_file`]), memory
+//! limits ([`limits`]) and Ctrl-C ([`interrupt`]). Nothing here knows what a
+//! FOON is.
+
+pub mod atomic_file;
+pub mod csr;
+pub mod intern;
+pub mod interrupt;
+pub mod limits;
