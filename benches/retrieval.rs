@@ -4,9 +4,9 @@
 //! (default `../shared/foon`); without it, benchmarks the embedded example.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use foon::experiment::{self, Settings};
+use foon::answer::{self, Settings};
 use foon::search::reachability::Reachability;
-use foon::{Algorithm, DataPaths, Dataset, FoonBuilder, ObjId};
+use foon::{Algorithm, Dataset, FoonBuilder, ObjId};
 use std::hint::black_box;
 use std::path::PathBuf;
 
@@ -19,11 +19,7 @@ fn data_dir() -> Option<PathBuf> {
 fn benches(c: &mut Criterion) {
     let dir = data_dir();
     let data = match &dir {
-        Some(d) => Dataset::load(&DataPaths {
-            dir: Some(d.clone()),
-            ..Default::default()
-        })
-        .unwrap(),
+        Some(d) => Dataset::load(&foon::Inputs::dir(d.clone())).unwrap(),
         None => {
             eprintln!("note: no shared data (FOON_DATA); benchmarking the embedded example");
             Dataset::example()
@@ -37,7 +33,7 @@ fn benches(c: &mut Criterion) {
                 // As `Dataset::load` does for a file: tables sized from its length.
                 let mut builder = FoonBuilder::default();
                 builder.reserve_for_text(text.len() as u64);
-                foon::parse::read_foon(black_box(&text[..]), "FOON.txt", &mut builder).unwrap();
+                foon::format::read_foon(black_box(&text[..]), "FOON.txt", &mut builder).unwrap();
                 black_box(builder.finish())
             })
         });
@@ -57,7 +53,7 @@ fn benches(c: &mut Criterion) {
             b.iter(|| {
                 for &g in &goals {
                     for &a in algorithms {
-                        black_box(experiment::run_one(p, &reach, g, a, settings));
+                        black_box(answer::run_one(p, &reach, g, a, settings));
                     }
                 }
             })

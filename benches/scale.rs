@@ -12,7 +12,7 @@
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use foon::search::reachability::Reachability;
-use foon::{Algorithm, DataPaths, Dataset};
+use foon::{Algorithm, Dataset};
 use std::hint::black_box;
 use std::path::PathBuf;
 use std::time::Duration;
@@ -51,11 +51,7 @@ fn generated(units: usize) -> PathBuf {
 }
 
 fn load(dir: &std::path::Path) -> Dataset {
-    Dataset::load(&DataPaths {
-        dir: Some(dir.to_path_buf()),
-        ..Default::default()
-    })
-    .expect("the dataset loads")
+    Dataset::load(&foon::Inputs::dir(dir.to_path_buf())).expect("the dataset loads")
 }
 
 fn benches(c: &mut Criterion) {

@@ -8,16 +8,13 @@
 
 use foon::search::reachability::Reachability;
 use foon::search::{Mode, Retrieval, retrieve};
-use foon::{Algorithm, DataPaths, Dataset};
+use foon::{Algorithm, Dataset};
 use std::time::Instant;
 
 fn main() -> Result<(), foon::Error> {
     let dir = std::env::args().nth(1).expect("usage: scale DATA_DIR");
     let t = Instant::now();
-    let data = Dataset::load(&DataPaths {
-        dir: Some(dir.into()),
-        ..Default::default()
-    })?;
+    let data = Dataset::load(&foon::Inputs::dir(dir))?;
     let p = &data.problem;
     println!(
         "load: {:.3} s ({} units, {} objects)",

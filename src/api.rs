@@ -273,7 +273,11 @@ pub fn convert(
 }
 
 /// Counts what FOON files hold and ranks it.
-pub fn stats(inputs: &[Input], top: usize, opts: ReadOptions) -> Result<(stats::Stats, Vec<FileRead>)> {
+pub fn stats(
+    inputs: &[Input],
+    top: usize,
+    opts: ReadOptions,
+) -> Result<(stats::Stats, Vec<FileRead>)> {
     let (f, reads) = crate::load::files::read_all(inputs, opts, |_| {})?;
     Ok((stats::stats(&f, top), reads))
 }

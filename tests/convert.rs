@@ -166,11 +166,11 @@ fn the_schema_documents_what_is_read() {
     let start = doc.find("```json\n").unwrap() + 8;
     let end = start + doc[start..].find("```").unwrap();
     let mut b = foon::FoonBuilder::default();
-    let s = foon::parse::read_foon_json(
+    let s = foon::format::read_foon_json(
         &doc[start..end],
         "schema.md",
         &mut b,
-        foon::parse::OnBadUnit::Fail,
+        foon::format::OnBadUnit::Fail,
     )
     .unwrap();
     assert_eq!(s.units, 1);

@@ -26,15 +26,15 @@ fn inputs(target: &str) -> Vec<(PathBuf, Vec<u8>)> {
 fn foon_text_inputs_read_or_fail_cleanly_and_round_trip() {
     for (path, bytes) in inputs("foon_text") {
         let mut b = foon::FoonBuilder::default();
-        match foon::parse::read_foon(&bytes[..], "fuzz.txt", &mut b) {
+        match foon::format::read_foon(&bytes[..], "fuzz.txt", &mut b) {
             Err(foon::Error::Parse(e)) => assert!(e.line >= 1, "{}", path.display()),
             Err(e) => panic!("{}: not a parse error: {e}", path.display()),
             Ok(_) => {
                 let f = b.finish();
                 let ids: Vec<_> = f.unit_ids().collect();
                 let mut text = String::new();
-                foon::emit::foon_text::write_units(&f, &ids, &mut text);
-                let again = foon::parse::read_foon_str(&text, "again.txt")
+                foon::format::foon_text::write_units(&f, &ids, &mut text);
+                let again = foon::format::read_foon_str(&text, "again.txt")
                     .unwrap_or_else(|e| panic!("{}: written text: {e}", path.display()));
                 assert_eq!(again.units().len(), f.units().len(), "{}", path.display());
                 assert_eq!(again.objects().len(), f.objects().len());
@@ -47,7 +47,7 @@ fn foon_text_inputs_read_or_fail_cleanly_and_round_trip() {
 fn search_inputs_search_and_check_without_panic() {
     for (_, bytes) in inputs("search") {
         let mut b = foon::FoonBuilder::default();
-        if foon::parse::read_foon(&bytes[..], "fuzz.txt", &mut b).is_err() {
+        if foon::format::read_foon(&bytes[..], "fuzz.txt", &mut b).is_err() {
             continue;
         }
         let f = b.finish();
@@ -56,7 +56,7 @@ fn search_inputs_search_and_check_without_panic() {
             .filter(|&o| f.producers(o).is_empty())
             .map(|o| f.object(o).to_spec(&f.names))
             .collect();
-        let utensils = foon::parse::read_utensils_str("bowl\ncup\n", "u.txt").unwrap();
+        let utensils = foon::format::read_utensils_str("bowl\ncup\n", "u.txt").unwrap();
         let p = foon::Problem::new(f, &kitchen, &utensils, &Default::default());
         let reach = foon::search::reachability::Reachability::compute(&p);
         for o in (0..p.foon.objects().len() as u32).map(foon::ObjId) {
@@ -66,13 +66,13 @@ fn search_inputs_search_and_check_without_panic() {
                         foon::search::Retrieval::Tree(found) => match found.tree.check(&p) {
                             foon::Verdict::Blocked(why) => {
                                 assert!(mode == foon::search::Mode::Paper, "sound trees run");
-                                assert!(!foon::emit::explain::blocked(&p, &why).is_empty());
+                                assert!(!foon::emit::why_not::blocked(&p, &why).is_empty());
                             }
                             foon::Verdict::Executable { .. } => {}
                         },
                         foon::search::Retrieval::CannotMake(why) => {
                             assert!(!reach.can_make(o));
-                            assert!(!foon::emit::explain::report(&p, &why).is_empty());
+                            assert!(!foon::emit::why_not::report(&p, &why).is_empty());
                         }
                     }
                 }
@@ -87,7 +87,7 @@ fn json_inputs_read_or_fail_with_a_location() {
         let Ok(text) = std::str::from_utf8(&bytes) else {
             continue;
         };
-        match foon::parse::read_objects_str(text, "fuzz.json") {
+        match foon::format::read_objects_str(text, "fuzz.json") {
             Ok(_) => {}
             Err(foon::Error::Parse(e)) => assert!(e.line >= 1, "{}", path.display()),
             Err(e) => panic!("{}: not a parse error: {e}", path.display()),
@@ -101,11 +101,11 @@ fn list_inputs_read_or_fail_cleanly() {
         let Ok(text) = std::str::from_utf8(&bytes) else {
             continue;
         };
-        match foon::parse::read_motions_str(text, "motion.txt") {
+        match foon::format::read_motions_str(text, "motion.txt") {
             Ok(m) => assert!(m.rates.values().all(|r| (0.0..=1.0).contains(r))),
             Err(foon::Error::Parse(e)) => assert!(e.line >= 1, "{}", path.display()),
             Err(e) => panic!("{}: not a parse error: {e}", path.display()),
         }
-        foon::parse::read_utensils_str(text, "utensils.txt").unwrap();
+        foon::format::read_utensils_str(text, "utensils.txt").unwrap();
     }
 }

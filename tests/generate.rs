@@ -3,9 +3,9 @@
 
 mod common;
 
-use foon::generate::stats::FoonStats;
+use foon::Dataset;
+use foon::generate::shape::FoonStats;
 use foon::generate::{Options, generate};
-use foon::{DataPaths, Dataset};
 use std::path::Path;
 
 const FILES: [&str; 5] = [
@@ -21,11 +21,7 @@ fn write(units: usize, seed: u64, dir: &Path) {
 }
 
 fn load(dir: &Path) -> Dataset {
-    Dataset::load(&DataPaths {
-        dir: Some(dir.to_path_buf()),
-        ..Default::default()
-    })
-    .unwrap()
+    Dataset::load(&foon::Inputs::dir(dir.to_path_buf())).unwrap()
 }
 
 #[test]
@@ -75,7 +71,7 @@ fn the_experiment_runs_on_a_generated_dataset() {
     let t = tempfile::tempdir().unwrap();
     write(3000, 5, t.path());
     let d = load(t.path());
-    let paper = foon::experiment::Settings::paper();
+    let paper = foon::answer::Settings::paper();
     let rows = foon::experiment::run(&d.problem, &d.goals, &foon::Algorithm::PAPER, &paper);
     assert_eq!(rows.len(), d.goals.len() * foon::Algorithm::PAPER.len());
     assert!(rows.iter().all(|r| r.units().is_some()));

@@ -4,13 +4,13 @@
 mod authoring_util;
 
 use authoring_util::{foon, stderr, stdout};
-use foon::{DataPaths, Dataset, Level, ObjectSpec};
+use foon::{Dataset, Level, ObjectSpec};
 
 #[test]
 fn coarser_levels_merge_objects_and_units_and_match_the_kitchen_coarsely() {
-    let full = Dataset::load_at(&DataPaths::default(), Level::Full).unwrap();
-    let two = Dataset::load_at(&DataPaths::default(), Level::States).unwrap();
-    let one = Dataset::load_at(&DataPaths::default(), Level::Label).unwrap();
+    let full = Dataset::load_at(&foon::Inputs::default(), Level::Full).unwrap();
+    let two = Dataset::load_at(&foon::Inputs::default(), Level::States).unwrap();
+    let one = Dataset::load_at(&foon::Inputs::default(), Level::Label).unwrap();
     let n = |d: &Dataset| (d.problem.foon.objects().len(), d.problem.foon.units().len());
     assert!(
         n(&one).0 < n(&two).0 && n(&two).0 < n(&full).0,

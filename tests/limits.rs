@@ -2,11 +2,11 @@
 //! (test threads have a 2 MB stack, so a recursion of 100k levels would
 //! fail here).
 
-use foon::generate::stats::FoonStats;
-use foon::parse::{Motions, Utensils, read_foon_str, read_objects_str};
+use foon::format::{Motions, Utensils, read_foon_str, read_objects_str};
+use foon::generate::shape::FoonStats;
+use foon::model::tree::BlockCause;
 use foon::search::reachability::Reachability;
 use foon::search::{Mode, Retrieval, retrieve};
-use foon::tree::BlockCause;
 use foon::{Algorithm, ObjectSpec, Problem, Verdict};
 
 const N: usize = 100_000;
@@ -65,7 +65,7 @@ fn a_chain_of_100k_units_is_searched_by_every_algorithm() {
             assert_eq!(found.depth, Some(N as u32));
         }
         let mut text = String::new();
-        foon::emit::foon_text::write_units(&p.foon, &order, &mut text);
+        foon::format::foon_text::write_units(&p.foon, &order, &mut text);
         assert_eq!(read_foon_str(&text, "tree.txt").unwrap().units().len(), N);
     }
     // The sound and exact searches too: no recursion, no quadratic work.

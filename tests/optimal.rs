@@ -5,10 +5,11 @@
 
 mod common;
 
-use foon::experiment::Outcome;
-use foon::parse::{read_foon_str, read_motions_str, read_objects_str, read_utensils_str};
+use foon::answer::Outcome;
+use foon::format::{read_foon_str, read_motions_str, read_objects_str, read_utensils_str};
+use foon::search::exact::{cost, optimal};
 use foon::search::reachability::Reachability;
-use foon::search::{Algorithm, Mode, Retrieval, cost, optimal};
+use foon::search::{Algorithm, Mode, Retrieval};
 use foon::{ObjId, Problem, TaskTree, UnitId};
 use proptest::prelude::*;
 use std::collections::HashSet;
@@ -126,7 +127,7 @@ fn depth_with(p: &Problem, units: &[UnitId], goal: ObjId) -> u32 {
 
 struct NoOrder;
 
-impl foon::search::andor::CandidateOrder for NoOrder {
+impl foon::search::sound::andor::CandidateOrder for NoOrder {
     fn order(&self, _: &Problem, _: ObjId, _: &mut Vec<UnitId>) {}
 }
 
@@ -138,7 +139,7 @@ proptest! {
         let p = problem(&s);
         let reach = Reachability::compute(&p);
         let text: String = MOTIONS.iter().zip(&s.costs).map(|((m, _), c)| format!("{m}\t{c}\n")).collect();
-        let costs = foon::parse::read_costs_str(&text, "costs.txt").unwrap();
+        let costs = foon::format::read_costs_str(&text, "costs.txt").unwrap();
         for g in 0..p.foon.objects().len() as u32 {
             let goal = ObjId(g);
             let truth = brute(&p, goal, &costs);
@@ -163,7 +164,7 @@ proptest! {
             prop_assert!((prob - likeliest).abs() <= 1e-9 * likeliest, "{} vs {}", prob, likeliest);
             // The strict search, the fallback when backtracking runs out of
             // budget, still finds a tree of least depth.
-            let strict = foon::search::andor::Search::new(&p, &reach, &NoOrder, true)
+            let strict = foon::search::sound::andor::Search::new(&p, &reach, &NoOrder, true)
                 .solve(goal, shallowest)
                 .expect("no budget in strict mode")
                 .expect("a tree at the least depth");
@@ -189,7 +190,7 @@ proptest! {
 /// the relevant units of a goal: the fewest units, found by a method that
 /// shares nothing with the hitting sets. `None` when it gives up.
 fn fewest_by_bfs(p: &Problem, reach: &Reachability, goal: ObjId, limit: usize) -> Option<usize> {
-    let task = foon::search::relaxed::RelaxedTask::build(
+    let task = foon::search::exact::relaxed::RelaxedTask::build(
         p,
         goal,
         |u| reach.unit_can_run(u),
@@ -275,7 +276,7 @@ fn in_sound_mode_every_tree_runs_and_the_optimum_is_never_beaten() {
                     panic!("{} / {}: cannot be made", g.label, r.algorithm)
                 };
                 assert!(!why.blockers.is_empty());
-                let report = foon::emit::explain::report(p, why);
+                let report = foon::emit::why_not::report(p, why);
                 for &b in &why.blockers {
                     assert!(report.contains(&p.foon.describe(b)), "{report}");
                 }
@@ -288,7 +289,7 @@ fn in_sound_mode_every_tree_runs_and_the_optimum_is_never_beaten() {
                 "{} / {}: {:?}",
                 g.label,
                 r.algorithm,
-                foon::emit::explain::why(p, r)
+                foon::emit::why_not::why(p, r)
             );
         }
         let fewest = get(Algorithm::Optimal).units().unwrap();

@@ -2,12 +2,13 @@
 
 mod common;
 
-use foon::experiment::{self, Outcome, Settings};
+use foon::answer::{Outcome, Settings};
+use foon::experiment;
 use foon::search::Mode;
-use foon::{Algorithm, Dataset, Verdict};
+use foon::{Algorithm, Verdict};
 
 fn paper_goals(dir: &std::path::Path) -> Vec<foon::ObjectSpec> {
-    Dataset::read_goals(&dir.join("paper_goals.json")).unwrap()
+    foon::format::read_objects(&dir.join("paper_goals.json")).unwrap()
 }
 
 fn paper_mode() -> Settings {
@@ -43,7 +44,7 @@ fn ids_and_heuristic_2_match_the_paper_for_all_seven_goals() {
         &paper_mode(),
     );
     for r in &rows {
-        let paper = foon::paper::units(&r.goal.label, r.algorithm).unwrap();
+        let paper = foon::experiment::paper::units(&r.goal.label, r.algorithm).unwrap();
         assert_eq!(
             r.units(),
             Some(paper as usize),
@@ -73,7 +74,7 @@ fn whipped_cream_and_fried_rice_are_not_executable_and_say_why() {
                 panic!("{goal} / {} should not be executable", r.algorithm);
             };
             assert!(!reachable, "{goal} cannot be made from this kitchen");
-            let why = foon::emit::explain::blocked(p, b);
+            let why = foon::emit::why_not::blocked(p, b);
             let unit = b.unit.expect("a unit blocks");
             assert!(why.contains(&format!("unit {}", unit.0)), "{why}");
             assert!(why.contains(&p.foon.describe(b.missing)), "{why}");
@@ -86,7 +87,7 @@ fn whipped_cream_and_fried_rice_are_not_executable_and_say_why() {
 /// column, and each gives the figures the README quotes.
 #[test]
 fn no_simple_tie_rule_reproduces_heuristic_1() {
-    use foon::search::score::{CandidateScore, Rate};
+    use foon::search::heuristics::{CandidateScore, Rate};
     use std::cmp::Reverse;
     let Some(dir) = common::shared_data() else {
         return;
@@ -97,7 +98,7 @@ fn no_simple_tie_rule_reproduces_heuristic_1() {
         .iter()
         .map(|g| p.foon.find_spec(g).unwrap())
         .collect();
-    let inputs = |u: foon::UnitId| foon::search::score::FewestInputs.key(p, u);
+    let inputs = |u: foon::UnitId| foon::search::heuristics::FewestInputs.key(p, u);
     struct Rule<F>(F);
     impl<K: Ord, F: Fn(foon::UnitId) -> K> CandidateScore for Rule<F> {
         type Key = K;
@@ -108,7 +109,7 @@ fn no_simple_tie_rule_reproduces_heuristic_1() {
     fn column<S: CandidateScore>(p: &foon::Problem, goals: &[foon::ObjId], s: &S) -> Vec<usize> {
         goals
             .iter()
-            .map(|&g| foon::search::greedy::retrieve(p, g, s).units.len())
+            .map(|&g| foon::search::paper::greedy::retrieve(p, g, s).units.len())
             .collect()
     }
     let rate = |u: foon::UnitId| Reverse(Rate(p.success(u)));
@@ -136,7 +137,7 @@ fn no_simple_tie_rule_reproduces_heuristic_1() {
     ];
     let paper: Vec<usize> = paper_goals(&dir)
         .iter()
-        .map(|g| foon::paper::units(&g.label, Algorithm::GbfsSuccess).unwrap() as usize)
+        .map(|g| foon::experiment::paper::units(&g.label, Algorithm::GbfsSuccess).unwrap() as usize)
         .collect();
     for (name, col) in &columns {
         eprintln!("{name}: {col:?}");

@@ -7,8 +7,9 @@
 
 mod common;
 
-use foon::export::pddl::{Form, PddlTask, action_name};
-use foon::search::{cost::UnitCount, optimal, reachability::Reachability, relaxed::RelaxedTask};
+use foon::format::pddl::{Form, PddlTask, action_name};
+use foon::search::exact::{cost::UnitCount, optimal, relaxed::RelaxedTask};
+use foon::search::reachability::Reachability;
 use foon::{Dataset, ObjId, Problem};
 use std::collections::HashSet;
 use std::path::Path;
@@ -26,7 +27,7 @@ fn text(b: &[u8]) -> String {
 }
 
 fn goal(data: &Dataset, label: &str) -> ObjId {
-    foon::goal::resolve(&data.problem, &data.goals, label)
+    foon::model::goal::resolve(&data.problem, &data.goals, label)
         .unwrap()
         .0
 }
@@ -290,7 +291,7 @@ fn shared_goals_export_the_relevant_units() {
     };
     let p = &data.problem;
     for spec in &data.goals {
-        let Ok(g) = foon::goal::find(p, spec) else {
+        let Ok(g) = foon::model::goal::find(p, spec) else {
             continue;
         };
         let task = PddlTask::build(p, g, Form::DeleteFree);

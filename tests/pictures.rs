@@ -4,8 +4,9 @@
 
 mod common;
 
+use foon::answer::Outcome;
 use foon::emit::picture;
-use foon::experiment::{self, Outcome};
+use foon::experiment;
 use foon::{Algorithm, Problem, TaskTree, Verdict};
 use std::collections::{BTreeMap, BTreeSet};
 
@@ -144,12 +145,17 @@ fn greek_salad_from_each_paper_algorithm_as_svg() {
     };
     let d = common::shared_dataset().unwrap();
     let p = &d.problem;
-    let goals = foon::Dataset::read_goals(&dir.join("paper_goals.json")).unwrap();
+    let goals = foon::format::read_objects(&dir.join("paper_goals.json")).unwrap();
     let salad: Vec<_> = goals
         .into_iter()
         .filter(|g| g.label == "greek salad")
         .collect();
-    for r in experiment::run(p, &salad, &Algorithm::PAPER, &experiment::Settings::paper()) {
+    for r in experiment::run(
+        p,
+        &salad,
+        &Algorithm::PAPER,
+        &foon::answer::Settings::paper(),
+    ) {
         let Outcome::Tree {
             goal,
             found,
@@ -161,7 +167,7 @@ fn greek_salad_from_each_paper_algorithm_as_svg() {
         };
         assert!(found.tree.units.len() >= 28);
         let pic = picture::of_tree(p, *goal, r.algorithm, &found.tree, verdict);
-        let svg = foon::emit::svg::picture(&pic);
+        let svg = foon::emit::picture::svg::picture(&pic);
         let shapes = check_svg(p, &found.tree, &svg);
         assert_apart(&shapes, r.algorithm.name());
         // The goal is the one heavy outline, and it is an output.
@@ -185,7 +191,7 @@ fn no_tree_of_the_shared_goals_has_overlapping_nodes() {
         p,
         &d.goals,
         &Algorithm::PAPER,
-        &experiment::Settings::paper(),
+        &foon::answer::Settings::paper(),
     ) {
         if let Outcome::Tree {
             goal,
@@ -195,7 +201,7 @@ fn no_tree_of_the_shared_goals_has_overlapping_nodes() {
         } = &r.outcome
         {
             let pic = picture::of_tree(p, *goal, r.algorithm, &found.tree, verdict);
-            let svg = foon::emit::svg::picture(&pic);
+            let svg = foon::emit::picture::svg::picture(&pic);
             let shapes = check_svg(p, &found.tree, &svg);
             assert_apart(&shapes, &format!("{} / {}", r.goal.label, r.algorithm));
         }
@@ -207,18 +213,18 @@ fn the_example_trees_read_back_including_a_blocked_one() {
     let d = foon::Dataset::example();
     let p = &d.problem;
     for label in ["lemonade", "pancake", "tomato salad"] {
-        let (goal, _) = foon::goal::resolve(p, &d.goals, label).unwrap();
+        let (goal, _) = foon::model::goal::resolve(p, &d.goals, label).unwrap();
         for &alg in &Algorithm::PAPER {
             let found = foon::search::paper(p, goal, alg);
             let verdict = found.tree.check(p);
             let pic = picture::of_tree(p, goal, alg, &found.tree, &verdict);
-            let svg = foon::emit::svg::picture(&pic);
+            let svg = foon::emit::picture::svg::picture(&pic);
             assert_apart(&check_svg(p, &found.tree, &svg), label);
             if let Verdict::Blocked(b) = &verdict {
                 assert!(svg.contains("NOT executable"), "{label}");
                 assert!(svg.contains(&p.foon.describe(b.missing)), "{label}");
             }
-            let dot = foon::emit::dot::picture(&pic);
+            let dot = foon::emit::picture::dot::picture(&pic);
             assert_eq!(
                 dot.matches("shape=square").count(),
                 found.tree.units.len(),

@@ -3,7 +3,7 @@
 
 mod common;
 
-use foon::parse::{OnBadUnit, read_foon_piped, read_foon_with};
+use foon::format::{OnBadUnit, read_foon_piped, read_foon_with};
 use foon::{Foon, FoonBuilder, UnitId};
 
 fn both(text: &[u8], on_bad: OnBadUnit) -> (foon::Result<Foon>, foon::Result<Foon>) {
@@ -47,7 +47,7 @@ fn assert_same(a: &Foon, b: &Foon) {
 
 #[test]
 fn the_example_and_a_generated_foon_read_the_same_on_two_threads() {
-    let (a, b) = both(foon::dataset::example::FOON.as_bytes(), OnBadUnit::Fail);
+    let (a, b) = both(foon::load::example::FOON.as_bytes(), OnBadUnit::Fail);
     assert_same(&a.unwrap(), &b.unwrap());
     let d = tempfile::tempdir().unwrap();
     let g = foon::generate::generate(foon::generate::Options {

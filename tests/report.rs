@@ -83,7 +83,7 @@ fn the_report_on_the_shared_data_has_every_goal_and_algorithm() {
         "{}",
         String::from_utf8_lossy(&status.stderr)
     );
-    let goals: Vec<String> = foon::Dataset::read_goals(&dir.join("goal_nodes.json"))
+    let goals: Vec<String> = foon::format::read_objects(&dir.join("goal_nodes.json"))
         .unwrap()
         .into_iter()
         .map(|g| g.label)
@@ -157,7 +157,7 @@ fn draw_refuses_a_picture_too_big_and_draws_a_piece() {
     let d = foon::Dataset::example();
     assert_eq!(
         motions,
-        foon::select::around(&d.problem.foon, "lemon", 1)
+        foon::model::select::around(&d.problem.foon, "lemon", 1)
             .unwrap()
             .len()
     );

@@ -1,8 +1,8 @@
 //! Every rule of `retrieval.md`, each on a small hand-written FOON.
 
-use foon::parse::{read_foon_str, read_motions_str, read_objects_str, read_utensils_str};
+use foon::format::{read_foon_str, read_motions_str, read_objects_str, read_utensils_str};
+use foon::model::tree::BlockCause;
 use foon::search::reachability::Reachability;
-use foon::tree::BlockCause;
 use foon::{Algorithm, ObjId, Problem, UnitId, Verdict};
 
 fn problem(foon: &str, kitchen: &str, motions: &str, utensils: &str) -> Problem {
@@ -178,9 +178,9 @@ fn a_unit_that_needs_its_own_output_is_named() {
         (Some(UnitId(0)), goal, BlockCause::OwnOutput)
     );
     assert!(
-        foon::emit::explain::blocked(&p, &b).contains("only that same unit makes"),
+        foon::emit::why_not::blocked(&p, &b).contains("only that same unit makes"),
         "{}",
-        foon::emit::explain::blocked(&p, &b)
+        foon::emit::why_not::blocked(&p, &b)
     );
 }
 
@@ -244,7 +244,7 @@ fn written_trees_read_back_to_the_same_units() {
     let p = &data.problem;
     let all: Vec<UnitId> = p.foon.unit_ids().collect();
     let mut text = String::new();
-    foon::emit::foon_text::write_units(&p.foon, &all, &mut text);
+    foon::format::foon_text::write_units(&p.foon, &all, &mut text);
     let back = read_foon_str(&text, "back.txt").unwrap();
     assert_eq!(back.units().len(), p.foon.units().len());
     assert_eq!(back.objects().len(), p.foon.objects().len());

@@ -8,7 +8,7 @@
 //! Speed is measured by `cargo bench --bench scale`, not here.
 
 use foon::search::reachability::Reachability;
-use foon::{Algorithm, DataPaths, Dataset};
+use foon::{Algorithm, Dataset};
 use std::process::Command;
 
 const UNITS: usize = 1_000_000;
@@ -51,11 +51,7 @@ fn a_million_units_load_and_search_within_the_memory_bound() {
         String::from_utf8_lossy(&out.stderr)
     );
     let before = peak_resident();
-    let data = Dataset::load(&DataPaths {
-        dir: Some(dir),
-        ..Default::default()
-    })
-    .unwrap();
+    let data = Dataset::load(&foon::Inputs::dir(dir)).unwrap();
     let p = &data.problem;
     assert_eq!(p.foon.units().len(), UNITS);
     let reach = Reachability::compute(p);

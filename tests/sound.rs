@@ -1,7 +1,7 @@
 //! Sound mode on FOONs built to break it (found in review): every tree it
 //! returns must run, and every answer must agree with reachability.
 
-use foon::parse::{read_foon_str, read_motions_str, read_objects_str, read_utensils_str};
+use foon::format::{read_foon_str, read_motions_str, read_objects_str, read_utensils_str};
 use foon::search::reachability::Reachability;
 use foon::search::{Algorithm, Mode, Retrieval};
 use foon::{ObjectSpec, Problem};
@@ -23,7 +23,7 @@ fn problem(units: &[(&str, &[&str], &[&str])], level: Option<&str>) -> Problem {
     // Kitchen entries and goals are matched at the graph's level.
     let mut b =
         foon::FoonBuilder::at_level(level.map_or(foon::Level::Full, |l| l.parse().unwrap()));
-    foon::parse::read_foon(text.as_bytes(), "t.txt", &mut b).unwrap();
+    foon::format::read_foon(text.as_bytes(), "t.txt", &mut b).unwrap();
     let kitchen = read_objects_str(r#"[{"label":"k","states":["s"]}]"#, "k.json").unwrap();
     Problem::new(
         b.finish(),
@@ -143,7 +143,7 @@ fn small_user_costs_are_not_outweighed() {
         ],
         None,
     );
-    let costs = foon::parse::read_costs_str("slow\t0.0000001\nfree\t0\n", "c.txt").unwrap();
+    let costs = foon::format::read_costs_str("slow\t0.0000001\nfree\t0\n", "c.txt").unwrap();
     let reach = Reachability::compute(&p);
     let Retrieval::Tree(found) = foon::search::retrieve(
         &p,

@@ -8,7 +8,7 @@ use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
     let mut b = foon::FoonBuilder::default();
-    if foon::parse::read_foon(data, "fuzz.txt", &mut b).is_err() {
+    if foon::format::read_foon(data, "fuzz.txt", &mut b).is_err() {
         return;
     }
     let f = b.finish();
@@ -17,7 +17,7 @@ fuzz_target!(|data: &[u8]| {
         .filter(|&o| f.producers(o).is_empty())
         .map(|o| f.object(o).to_spec(&f.names))
         .collect();
-    let utensils = foon::parse::read_utensils_str("bowl\ncup\n", "u.txt").unwrap();
+    let utensils = foon::format::read_utensils_str("bowl\ncup\n", "u.txt").unwrap();
     let p = foon::Problem::new(f, &kitchen, &utensils, &Default::default());
     let reach = foon::search::reachability::Reachability::compute(&p);
     use foon::search::{Mode, Retrieval, retrieve};
@@ -29,13 +29,13 @@ fuzz_target!(|data: &[u8]| {
                         foon::Verdict::Blocked(why) => {
                             // Sound mode promises trees that run.
                             assert!(mode == Mode::Paper);
-                            let _ = foon::emit::explain::blocked(&p, &why);
+                            let _ = foon::emit::why_not::blocked(&p, &why);
                         }
                         foon::Verdict::Executable { .. } => {}
                     },
                     Retrieval::CannotMake(why) => {
                         assert!(!reach.can_make(o));
-                        let _ = foon::emit::explain::report(&p, &why);
+                        let _ = foon::emit::why_not::report(&p, &why);
                     }
                 }
             }

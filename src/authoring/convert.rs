@@ -5,8 +5,8 @@
 //! trip through any of them reads back to the same graph.
 
 use crate::error::Error;
-use crate::model::graph::Foon;
 use crate::format::Dialect;
+use crate::model::graph::Foon;
 use std::path::Path;
 
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]

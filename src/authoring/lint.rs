@@ -11,14 +11,14 @@
 //! Names are compared after normalization (lower case, trimmed), so labels
 //! differing only by case are already one label and are not reported.
 
+use crate::error::{Error, Result};
+use crate::format::{self, Motions};
 use crate::load::files::FileRead;
 use crate::load::{Fallback, File, Inputs};
-use crate::error::{Error, Result};
 use crate::model::graph::{Foon, Origin, UnitId};
-use crate::util::intern::Sym;
 use crate::model::object::ObjId;
-use crate::format::{self, Motions};
 use crate::model::problem::Problem;
+use crate::util::intern::Sym;
 use rustc_hash::FxHashMap;
 use serde::Serialize;
 

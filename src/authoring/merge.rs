@@ -5,11 +5,11 @@
 //! FILE:LINE` comment before each unit, so each unit's provenance (and its
 //! motion times, which stay on its `M` line) survive.
 
-use crate::load::files::{FileRead, ReadOptions};
 use crate::error::Result;
-use crate::util::atomic_file::write_atomic;
-use crate::model::graph::Foon;
 use crate::format::Dialect;
+use crate::load::files::{FileRead, ReadOptions};
+use crate::model::graph::Foon;
+use crate::util::atomic_file::write_atomic;
 use serde::Serialize;
 use std::path::Path;
 

@@ -2,9 +2,9 @@
 //! like any other, and the plan's own order is checked too (a planner
 //! promises more than that the units can be put in some order).
 
+use crate::format::pddl::plan::PlanStep;
 use crate::model::graph::UnitId;
 use crate::model::object::ObjId;
-use crate::format::pddl::plan::PlanStep;
 use crate::model::problem::Problem;
 use crate::model::tree::{TaskTree, Verdict};
 use rustc_hash::FxHashSet;
@@ -82,7 +82,7 @@ fn first_out_of_order(p: &Problem, steps: &[PlanStep]) -> Option<OutOfOrder> {
 mod tests {
     use super::*;
     use crate::Dataset;
-    use crate::search::{cost::UnitCount, optimal, reachability::Reachability};
+    use crate::search::{exact::cost::UnitCount, exact::optimal, reachability::Reachability};
 
     fn lemonade() -> (Dataset, ObjId, Vec<PlanStep>) {
         let data = Dataset::example();

@@ -35,9 +35,11 @@ pub fn status(result: Result<Done, Error>) -> ExitCode {
 /// The error's message, with the flag that answers it.
 fn message(e: &Error) -> String {
     match e {
-        Error::Goal(g) if g.wants_full_object => g
-            .message
-            .replacen("give the goal in full.", "give the goal in full (--goal-json).", 1),
+        Error::Goal(g) if g.wants_full_object => g.message.replacen(
+            "give the goal in full.",
+            "give the goal in full (--goal-json).",
+            1,
+        ),
         Error::TooBig {
             what: "units to draw",
             count,

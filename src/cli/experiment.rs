@@ -65,8 +65,7 @@ pub fn run(a: ExperimentArgs) -> Result<Done, Error> {
         let mut out = String::new();
         for r in rows {
             out.push_str(
-                &serde_json::to_string(&json::row(p, r, mode, paper, false))
-                    .expect("serializable"),
+                &serde_json::to_string(&json::row(p, r, mode, paper, false)).expect("serializable"),
             );
             out.push('\n');
         }

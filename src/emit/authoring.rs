@@ -1,10 +1,10 @@
 //! The authoring commands' reports for people: the merge summary, the stats
 //! tables and the lint findings.
 
-use crate::load::files::Progress;
 use crate::authoring::lint::{self, Finding};
 use crate::authoring::merge::Summary;
 use crate::authoring::stats::{Count, Stats};
+use crate::load::files::Progress;
 use std::fmt::Write;
 
 pub fn merge_summary(s: &Summary, out_path: &str) -> String {

@@ -6,9 +6,9 @@ use crate::answer::{Outcome, Row};
 use crate::model::graph::UnitId;
 use crate::model::object::{ObjId, ObjectSpec};
 use crate::model::problem::Problem;
+use crate::model::tree::Verdict;
 use crate::search::Mode;
 use crate::search::cannot_make::CannotMake;
-use crate::model::tree::Verdict;
 use serde::Serialize;
 
 #[derive(Serialize, Debug)]

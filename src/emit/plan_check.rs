@@ -1,8 +1,8 @@
 //! The answer of `foon check --plan`: the verdict, then the steps.
 
+use crate::check::plan::PlanCheck;
 use crate::format::pddl::action_name;
 use crate::format::pddl::plan::PlanStep;
-use crate::check::plan::PlanCheck;
 use crate::model::problem::Problem;
 use crate::model::tree::Verdict;
 use std::fmt::Write;
@@ -38,7 +38,11 @@ pub fn check_result(p: &Problem, path: &str, steps: &[PlanStep], c: &PlanCheck) 
             );
         }
         (Verdict::Blocked(b), _) => {
-            let _ = writeln!(out, "executable: no: {}", crate::emit::why_not::blocked(p, b));
+            let _ = writeln!(
+                out,
+                "executable: no: {}",
+                crate::emit::why_not::blocked(p, b)
+            );
         }
     }
     for (k, s) in steps.iter().enumerate() {

@@ -6,14 +6,14 @@
 //! nothing fetched, so it opens offline. It is also well-formed XML, so
 //! programs (and the tests) can read it back with an XML parser.
 
+use crate::answer::{Outcome, Row};
 use crate::emit::picture;
 use crate::emit::picture::svg;
 use crate::emit::picture::svg::esc;
 use crate::error::{Error, Result};
-use crate::answer::{Outcome, Row};
-use crate::util::atomic_file::write_atomic;
 use crate::model::problem::Problem;
 use crate::search::Algorithm;
+use crate::util::atomic_file::write_atomic;
 use std::fmt::Write;
 use std::path::Path;
 

@@ -1,8 +1,8 @@
 //! The experiment table for people: goal × algorithm → units and whether the
 //! tree is executable, with the paper's figure beside ours on request.
 
-use crate::emit::term::{Style, visible_len};
 use crate::answer::{Outcome, Row};
+use crate::emit::term::{Style, visible_len};
 use crate::model::problem::Problem;
 use crate::search::Algorithm;
 use std::fmt::Write;

@@ -5,8 +5,8 @@
 use crate::answer::Row;
 use crate::model::graph::UnitId;
 use crate::model::problem::Problem;
-use crate::search::{Found, Mode};
 use crate::model::tree::Verdict;
+use crate::search::{Found, Mode};
 use std::fmt::Write;
 
 pub fn search_result(
@@ -48,7 +48,11 @@ pub fn search_result(
             }
         }
         Verdict::Blocked(b) => {
-            let _ = writeln!(out, "# executable: no: {}", crate::emit::why_not::blocked(p, b));
+            let _ = writeln!(
+                out,
+                "# executable: no: {}",
+                crate::emit::why_not::blocked(p, b)
+            );
         }
     }
     crate::format::foon_text::write_units(f, order, &mut out);

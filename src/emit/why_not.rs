@@ -6,8 +6,8 @@ use crate::answer::{Outcome, Row};
 use crate::model::graph::UnitId;
 use crate::model::object::ObjId;
 use crate::model::problem::Problem;
-use crate::search::cannot_make::{CannotMake, Cause, Cite};
 use crate::model::tree::{BlockCause, Blocked, Verdict};
+use crate::search::cannot_make::{CannotMake, Cause, Cite};
 
 /// At most this many units are named per object.
 const MAX_UNITS: usize = 3;

@@ -3,8 +3,8 @@
 
 pub mod paper;
 
-use crate::model::goal;
 use crate::answer::{Outcome, Row, Settings, run_one};
+use crate::model::goal;
 use crate::model::object::ObjectSpec;
 use crate::model::problem::Problem;
 use crate::search::cannot_make::CannotMake;

@@ -11,11 +11,11 @@ pub mod rng;
 pub mod shape;
 mod vocab;
 
-use crate::format::foon_text::write_units;
 use crate::error::Result;
-use crate::util::atomic_file::write_atomic;
+use crate::format::foon_text::write_units;
 use crate::model::graph::{Foon, FoonBuilder};
 use crate::model::object::{ObjectDraft, ObjectSpec};
+use crate::util::atomic_file::write_atomic;
 use rustc_hash::FxHashSet;
 use std::path::Path;
 

@@ -11,8 +11,8 @@
 use super::rng::Rng;
 use super::vocab::{Role, Vocabulary};
 use crate::model::graph::{FoonBuilder, Origin, Slot};
-use crate::util::intern::Sym;
 use crate::model::object::ObjectDraft;
+use crate::util::intern::Sym;
 
 /// The probabilities of the recipe model, set so that a FOON of the real
 /// one's size measures like it (docs/generate.md has both sets of figures).

@@ -6,11 +6,11 @@
 //! [`FoonBuilder::finish`] the graph also knows each object's candidate units
 //! (its producers, in file order).
 
-use crate::util::csr::Csr;
-use crate::util::intern::{Interner, Sym};
 use crate::model::level::Level;
 use crate::model::object::{ObjId, Object, ObjectDraft, ObjectKey, ObjectSpec};
 use crate::model::object_index::ObjectIndex;
+use crate::util::csr::Csr;
+use crate::util::intern::{Interner, Sym};
 use hashbrown::HashTable;
 use std::hash::BuildHasher;
 

@@ -4,8 +4,8 @@
 //! one memory access to compare a key. At a million units these lookups
 //! are the largest part of reading a FOON (about a third in `perf`).
 
-use crate::util::intern::Sym;
 use crate::model::object::ObjId;
+use crate::util::intern::Sym;
 use hashbrown::HashTable;
 use std::hash::BuildHasher;
 

@@ -2,10 +2,10 @@
 //! labels are utensils and how reliable each motion is. Everything the
 //! searches ask per unit or per object is computed here once, as flat arrays.
 
-use crate::util::csr::Csr;
+use crate::format::{Motions, Utensils};
 use crate::model::graph::{Foon, UnitId};
 use crate::model::object::{ObjId, ObjectSpec};
-use crate::format::{Motions, Utensils};
+use crate::util::csr::Csr;
 
 /// Success rate given to motions that `motion.txt` does not list: even odds,
 /// so that an unlisted motion neither wins nor loses every comparison.

@@ -4,13 +4,13 @@
 //! every route fails, and the fewest objects whose addition to the kitchen
 //! would make the goal possible.
 
-use crate::search::exact::cost::UnitCost;
-use crate::search::exact::optimal::minimal_plan;
-use crate::search::reachability::Reachability;
-use crate::search::exact::relaxed::RelaxedTask;
 use crate::model::graph::UnitId;
 use crate::model::object::ObjId;
 use crate::model::problem::Problem;
+use crate::search::exact::cost::UnitCost;
+use crate::search::exact::optimal::minimal_plan;
+use crate::search::exact::relaxed::RelaxedTask;
+use crate::search::reachability::Reachability;
 use rustc_hash::{FxHashMap, FxHashSet};
 
 /// Why a goal cannot be made. Structure only: `emit::explain` words it.

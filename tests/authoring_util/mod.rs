@@ -2,8 +2,8 @@
 //! a full dump of what a graph holds, to compare two graphs.
 #![allow(dead_code)]
 
-use foon::authoring::inputs::{self, ReadOptions};
-use foon::parse::OnBadUnit;
+use foon::format::OnBadUnit;
+use foon::load::files::ReadOptions;
 use foon::{Foon, ObjId};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
@@ -30,7 +30,10 @@ pub fn p(path: &Path) -> &str {
 
 /// Reads files or directories as the commands do.
 pub fn read<P: AsRef<Path>>(paths: &[P], skip_bad: bool) -> Foon {
-    let paths: Vec<PathBuf> = paths.iter().map(|p| p.as_ref().to_path_buf()).collect();
+    let paths: Vec<foon::Input> = paths
+        .iter()
+        .map(|p| foon::Input::Path(p.as_ref().to_path_buf()))
+        .collect();
     let opts = ReadOptions {
         on_bad_unit: if skip_bad {
             OnBadUnit::Skip
@@ -39,7 +42,9 @@ pub fn read<P: AsRef<Path>>(paths: &[P], skip_bad: bool) -> Foon {
         },
         ..Default::default()
     };
-    inputs::read_all(&paths, opts, |_| {}).expect("reads").0
+    foon::load::files::read_all(&paths, opts, |_| {})
+        .expect("reads")
+        .0
 }
 
 /// Everything the model holds, as text: every unit (motion, note, where it

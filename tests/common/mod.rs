@@ -32,11 +32,5 @@ pub fn shared_data() -> Option<PathBuf> {
 /// Loads the shared dataset, or `None` when `FOON_DATA` is unset.
 pub fn shared_dataset() -> Option<foon::Dataset> {
     let dir = shared_data()?;
-    Some(
-        foon::Dataset::load(&foon::DataPaths {
-            dir: Some(dir),
-            ..Default::default()
-        })
-        .expect("the shared data loads"),
-    )
+    Some(foon::Dataset::load(&foon::Inputs::dir(dir)).expect("the shared data loads"))
 }

@@ -5,12 +5,12 @@
 //! break; no comma in an ingredient), so that any FOON read here can be
 //! written as text without loss. Errors name the line of the offending unit.
 
-use crate::format::foon_json::{FORMAT, FoonJson, ObjectJson, UnitJson, VERSION};
 use crate::error::{Error, Result};
-use crate::model::graph::{FoonBuilder, Origin, Slot};
-use crate::util::intern::normalize;
-use crate::model::object::ObjectDraft;
+use crate::format::foon_json::{FORMAT, FoonJson, ObjectJson, UnitJson, VERSION};
 use crate::format::{FileSummary, OnBadUnit};
+use crate::model::graph::{FoonBuilder, Origin, Slot};
+use crate::model::object::ObjectDraft;
+use crate::util::intern::normalize;
 use serde_json::value::RawValue;
 
 /// True when `text` looks like JSON rather than FOON text.

@@ -7,8 +7,8 @@
 use super::read::{FileSummary, OnBadUnit, Target, read_into};
 use crate::error::Result;
 use crate::model::graph::{FoonBuilder, Origin, Slot};
-use crate::util::intern::{Interner, Sym};
 use crate::model::object::ObjectDraft;
+use crate::util::intern::{Interner, Sym};
 use std::io::Read;
 use std::sync::mpsc;
 

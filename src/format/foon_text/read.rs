@@ -20,8 +20,8 @@
 
 use crate::error::{Error, Result};
 use crate::model::graph::{Foon, FoonBuilder, Origin, Slot};
-use crate::util::intern::{Sym, normalize};
 use crate::model::object::ObjectDraft;
+use crate::util::intern::{Sym, normalize};
 use std::io::Read;
 
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]
@@ -283,7 +283,11 @@ impl UnitDraft {
         self.used == 0 && self.motion.is_none()
     }
 
-    fn push_object(&mut self, label: crate::util::intern::Sym, note: Option<crate::util::intern::Sym>) {
+    fn push_object(
+        &mut self,
+        label: crate::util::intern::Sym,
+        note: Option<crate::util::intern::Sym>,
+    ) {
         if self.used == self.slots.len() {
             self.slots.push(Slot {
                 object: ObjectDraft::default(),
@@ -317,7 +321,10 @@ struct State<'a> {
     dialect_line: usize,
     unit: UnitDraft,
     summary: FileSummary,
-    object_lines: rustc_hash::FxHashMap<Box<str>, (crate::util::intern::Sym, Option<crate::util::intern::Sym>)>,
+    object_lines: rustc_hash::FxHashMap<
+        Box<str>,
+        (crate::util::intern::Sym, Option<crate::util::intern::Sym>),
+    >,
     state_lines: rustc_hash::FxHashMap<Box<str>, StateLine>,
     /// The origin named by a `# source:` comment, for the next unit.
     provenance: Option<Origin>,

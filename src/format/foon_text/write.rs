@@ -2,9 +2,9 @@
 //! `S3`, `M4`): `//` first, every unit followed by `//`. What is written reads
 //! back through [`crate::format::read_foon`] to the same units.
 
+use crate::format::{Dialect, SOURCE_COMMENT};
 use crate::model::graph::{Foon, UnitId};
 use crate::model::object::ObjId;
-use crate::format::{Dialect, SOURCE_COMMENT};
 use rustc_hash::FxHashMap;
 use std::fmt::Write;
 

@@ -27,8 +27,8 @@
 //! gives the unit's motion and `file:line`, and one beside each predicate the
 //! object it stands for.
 
-use crate::format::pddl::names::{UniqueNames, sanitize};
 use crate::error::{Error, Result};
+use crate::format::pddl::names::{UniqueNames, sanitize};
 use crate::model::graph::UnitId;
 use crate::model::object::ObjId;
 use crate::model::problem::Problem;

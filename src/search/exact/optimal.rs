@@ -7,15 +7,15 @@
 //! plan. When it does not, the actions it leaves out contain a new landmark,
 //! found by growing the set as far as it can go without making the goal.
 
-use crate::search::exact::cost::UnitCost;
-use crate::search::exact::hitting_set;
-use crate::search::reachability::Reachability;
-use crate::search::exact::relaxed::{Closure, RelaxedTask};
-use crate::search::heuristics::Rate;
 use crate::model::graph::UnitId;
 use crate::model::object::ObjId;
 use crate::model::problem::Problem;
 use crate::model::tree::TaskTree;
+use crate::search::exact::cost::UnitCost;
+use crate::search::exact::hitting_set;
+use crate::search::exact::relaxed::{Closure, RelaxedTask};
+use crate::search::heuristics::Rate;
+use crate::search::reachability::Reachability;
 
 /// An optimal tree and its cost.
 #[derive(Clone, Debug)]

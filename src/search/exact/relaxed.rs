@@ -4,11 +4,11 @@
 //! the largest goal of the universal FOON) and flat, so the exact search can
 //! afford to look at it many times.
 
-use crate::search::exact::cost::UnitCost;
-use crate::util::csr::Csr;
 use crate::model::graph::UnitId;
 use crate::model::object::ObjId;
 use crate::model::problem::Problem;
+use crate::search::exact::cost::UnitCost;
+use crate::util::csr::Csr;
 use rustc_hash::FxHashMap;
 
 pub struct RelaxedTask {

@@ -3,10 +3,10 @@
 //! inputs are then searched for in turn. Each unit and each object is taken
 //! once. Nothing checks that the result can run: that is the reproduction.
 
-use crate::search::heuristics::{CandidateScore, best};
 use crate::model::object::ObjId;
 use crate::model::problem::Problem;
 use crate::model::tree::TaskTree;
+use crate::search::heuristics::{CandidateScore, best};
 use std::collections::VecDeque;
 
 pub fn retrieve<S: CandidateScore>(p: &Problem, goal: ObjId, score: &S) -> TaskTree {

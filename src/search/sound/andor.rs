@@ -8,10 +8,10 @@
 //! An explicit stack (no recursion, whatever the depth of the FOON), and an
 //! undo trail so that a failed branch leaves nothing behind.
 
-use crate::search::reachability::{Reachability, UNREACHABLE};
 use crate::model::graph::UnitId;
 use crate::model::object::ObjId;
 use crate::model::problem::Problem;
+use crate::search::reachability::{Reachability, UNREACHABLE};
 use rustc_hash::{FxHashMap, FxHashSet};
 
 /// Candidate units of an object in the order a strategy wants them tried.

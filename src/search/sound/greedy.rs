@@ -3,12 +3,12 @@
 //! heuristic's order (ties to the earlier unit) and those that lead into a
 //! cycle or a dead end are passed over, backtracking where a choice fails.
 
-use crate::search::sound::andor::{CandidateOrder, solve_or_strict};
-use crate::search::reachability::Reachability;
-use crate::search::heuristics::CandidateScore;
 use crate::model::graph::UnitId;
 use crate::model::object::ObjId;
 use crate::model::problem::Problem;
+use crate::search::heuristics::CandidateScore;
+use crate::search::reachability::Reachability;
+use crate::search::sound::andor::{CandidateOrder, solve_or_strict};
 
 struct ByScore<'a, S>(&'a S);
 

@@ -4,11 +4,11 @@
 //! tree found has the least depth any executable tree can have (the goal's
 //! reachability level, which also prunes every bound below it at once).
 
-use crate::search::sound::andor::{CandidateOrder, solve_or_strict};
-use crate::search::reachability::Reachability;
 use crate::model::graph::UnitId;
 use crate::model::object::ObjId;
 use crate::model::problem::Problem;
+use crate::search::reachability::Reachability;
+use crate::search::sound::andor::{CandidateOrder, solve_or_strict};
 
 struct FileOrder;
 
