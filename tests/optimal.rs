@@ -190,7 +190,7 @@ proptest! {
 /// the relevant units of a goal: the fewest units, found by a method that
 /// shares nothing with the hitting sets. `None` when it gives up.
 fn fewest_by_bfs(p: &Problem, reach: &Reachability, goal: ObjId, limit: usize) -> Option<usize> {
-    let task = foon::search::exact::relaxed::RelaxedTask::build(
+    let task = foon::search::relaxed::RelaxedTask::build(
         p,
         goal,
         |u| reach.unit_can_run(u),

@@ -8,8 +8,9 @@
 mod common;
 
 use foon::format::pddl::{Form, PddlTask, action_name};
-use foon::search::exact::{cost::UnitCount, optimal, relaxed::RelaxedTask};
+use foon::search::exact::{cost::UnitCount, optimal};
 use foon::search::reachability::Reachability;
+use foon::search::relaxed::RelaxedTask;
 use foon::{Dataset, ObjId, Problem};
 use std::collections::HashSet;
 use std::path::Path;

@@ -2,7 +2,6 @@
 //! compared with the real one (and so that the generator's claims are
 //! measured, not asserted).
 
-use crate::model::graph::UnitId;
 use crate::model::object::ObjId;
 use crate::model::problem::Problem;
 
@@ -135,70 +134,27 @@ impl FoonStats {
     }
 }
 
-/// Units in a strongly connected component of two or more units, found
-/// with Kosaraju's two passes on explicit stacks (no recursion, so a FOON of
-/// any depth is fine).
+/// Units in a strongly connected component of two or more units (a unit
+/// whose output it consumes itself is not counted: that is a self-requiring
+/// unit, counted apart).
 fn units_on_cycles(p: &Problem) -> usize {
     let f = &p.foon;
-    let n = f.units().len();
-    let succ = |u: UnitId| {
-        f.outputs(u)
-            .iter()
-            .filter(|&&o| !f.object(o).is_bare())
-            .flat_map(|&o| p.consumers(o).iter().copied())
-            .filter(move |&v| v != u)
-    };
-    // Pass 1: finishing order on the forward graph.
-    let mut seen = vec![false; n];
-    let mut order = Vec::with_capacity(n);
-    for start in f.unit_ids() {
-        if seen[start.index()] {
-            continue;
-        }
-        seen[start.index()] = true;
-        let mut stack = vec![(start, succ(start).collect::<Vec<_>>(), 0usize)];
-        while let Some((u, next, i)) = stack.last_mut() {
-            if let Some(&v) = next.get(*i) {
-                *i += 1;
-                if !seen[v.index()] {
-                    seen[v.index()] = true;
-                    let vs = succ(v).collect();
-                    stack.push((v, vs, 0));
-                }
-            } else {
-                order.push(*u);
-                stack.pop();
-            }
-        }
-    }
-    // Pass 2: components on the reverse graph, in reverse finishing order.
-    let mut pred: Vec<Vec<UnitId>> = vec![Vec::new(); n];
+    let mut pairs = Vec::new();
     for u in f.unit_ids() {
-        for v in succ(u) {
-            pred[v.index()].push(u);
-        }
-    }
-    let mut comp = vec![u32::MAX; n];
-    let mut on_cycle = 0;
-    for (c, &root) in order.iter().rev().enumerate() {
-        if comp[root.index()] != u32::MAX {
-            continue;
-        }
-        comp[root.index()] = c as u32;
-        let mut stack = vec![root];
-        let mut size = 0;
-        while let Some(u) = stack.pop() {
-            size += 1;
-            for &w in &pred[u.index()] {
-                if comp[w.index()] == u32::MAX {
-                    comp[w.index()] = c as u32;
-                    stack.push(w);
+        for &o in f.outputs(u) {
+            if f.object(o).is_bare() {
+                continue;
+            }
+            for &v in p.consumers(o) {
+                if v != u {
+                    pairs.push((u.0, v.0));
                 }
             }
         }
-        if size >= 2 {
-            on_cycle += size;
-        }
     }
-    on_cycle
+    let edges = crate::util::csr::Csr::from_pairs(f.units().len(), &pairs);
+    crate::util::scc::on_cycle(&edges)
+        .iter()
+        .filter(|&&c| c)
+        .count()
 }

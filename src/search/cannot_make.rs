@@ -9,8 +9,8 @@ use crate::model::object::ObjId;
 use crate::model::problem::Problem;
 use crate::search::exact::cost::UnitCost;
 use crate::search::exact::optimal::minimal_plan;
-use crate::search::exact::relaxed::RelaxedTask;
 use crate::search::reachability::Reachability;
+use crate::search::relaxed::RelaxedTask;
 use rustc_hash::{FxHashMap, FxHashSet};
 
 /// Why a goal cannot be made. Structure only: `emit::explain` words it.
@@ -195,7 +195,7 @@ fn kitchen_additions(p: &Problem, reach: &Reachability, goal: ObjId) -> Option<V
 
 /// Which facts lie on a cycle of facts that cannot be made (each needs,
 /// through the units that make it, another fact of the cycle): Tarjan's
-/// strongly connected components, with an explicit stack.
+/// strongly connected components ([`crate::util::scc`]).
 fn on_unreachable_cycle(task: &RelaxedTask, reach: &Reachability) -> Vec<bool> {
     let n = task.n_facts();
     let dead = |f: u32| !reach.can_make(task.facts[f as usize]);
@@ -212,68 +212,11 @@ fn on_unreachable_cycle(task: &RelaxedTask, reach: &Reachability) -> Vec<bool> {
             }
         }
     }
-    let edges = crate::util::csr::Csr::from_pairs(n, &pairs);
-    let mut index = vec![u32::MAX; n];
-    let mut low = vec![0u32; n];
-    let mut on_stack = vec![false; n];
-    let mut stack: Vec<u32> = Vec::new();
-    let mut cyclic = vec![false; n];
-    let mut next_index = 0u32;
-    for root in 0..n as u32 {
-        if index[root as usize] != u32::MAX {
-            continue;
-        }
-        // (node, position in its edge list)
-        let mut work: Vec<(u32, usize)> = vec![(root, 0)];
-        while let Some(&mut (v, ref mut i)) = work.last_mut() {
-            let vi = v as usize;
-            if *i == 0 && index[vi] == u32::MAX {
-                index[vi] = next_index;
-                low[vi] = next_index;
-                next_index += 1;
-                stack.push(v);
-                on_stack[vi] = true;
-            }
-            let row = edges.row(vi);
-            if *i < row.len() {
-                let w = row[*i];
-                *i += 1;
-                if w == v {
-                    cyclic[vi] = true;
-                } else if index[w as usize] == u32::MAX {
-                    work.push((w, 0));
-                } else if on_stack[w as usize] {
-                    low[vi] = low[vi].min(index[w as usize]);
-                }
-                continue;
-            }
-            work.pop();
-            if let Some(&(parent, _)) = work.last() {
-                low[parent as usize] = low[parent as usize].min(low[vi]);
-            }
-            if low[vi] == index[vi] {
-                let mut component = Vec::new();
-                loop {
-                    let w = stack.pop().expect("v is on the stack");
-                    on_stack[w as usize] = false;
-                    component.push(w);
-                    if w == v {
-                        break;
-                    }
-                }
-                if component.len() > 1 {
-                    for w in component {
-                        cyclic[w as usize] = true;
-                    }
-                }
-            }
-        }
-    }
-    cyclic
+    crate::util::scc::on_cycle(&crate::util::csr::Csr::from_pairs(n, &pairs))
 }
 
 fn closure_reaches_goal(task: &RelaxedTask) -> bool {
-    let mut c = crate::search::exact::relaxed::Closure::new(task);
+    let mut c = crate::search::relaxed::Closure::new(task);
     for a in 0..task.n_actions() as u32 {
         c.allow(a, true);
     }

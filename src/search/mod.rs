@@ -6,6 +6,7 @@ pub mod exact;
 pub mod heuristics;
 pub mod paper;
 pub mod reachability;
+pub mod relaxed;
 pub mod sound;
 
 use crate::model::object::ObjId;

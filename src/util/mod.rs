@@ -8,3 +8,4 @@ pub mod csr;
 pub mod intern;
 pub mod interrupt;
 pub mod limits;
+pub mod scc;

@@ -5,4 +5,3 @@
 pub mod cost;
 pub mod hitting_set;
 pub mod optimal;
-pub mod relaxed;

@@ -13,9 +13,9 @@ use crate::model::problem::Problem;
 use crate::model::tree::TaskTree;
 use crate::search::exact::cost::UnitCost;
 use crate::search::exact::hitting_set;
-use crate::search::exact::relaxed::{Closure, RelaxedTask};
 use crate::search::heuristics::Rate;
 use crate::search::reachability::Reachability;
+use crate::search::relaxed::{Closure, RelaxedTask};
 
 /// An optimal tree and its cost.
 #[derive(Clone, Debug)]
