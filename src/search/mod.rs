@@ -1,17 +1,23 @@
-//! Retrieval strategies. Each strategy is its own file; how a candidate unit
-//! is scored lives apart in [`score`].
+//! Retrieval, by family: the paper's algorithms as it defines them
+//! ([`paper`]), their sound versions ([`sound`]) and the exact optimum
+//! ([`exact`]), with the evaluators apart ([`heuristics`]) and one
+//! [`registry`] that names every algorithm and says how it searches. Beneath
+//! them all: [`reachability`] from the kitchen and the goal's delete-free
+//! task ([`relaxed`]); "cannot be made" is explained by [`cannot_make`].
 
 pub mod cannot_make;
 pub mod exact;
 pub mod heuristics;
 pub mod paper;
 pub mod reachability;
+pub mod registry;
 pub mod relaxed;
 pub mod sound;
 
 use crate::model::object::ObjId;
 use crate::model::problem::Problem;
 use crate::model::tree::TaskTree;
+use registry::{Family, Objective, STANDARD, Spec};
 
 /// The retrieval algorithms, by their command-line names.
 #[derive(Copy, Clone, Debug, PartialEq, Eq, Hash)]
@@ -55,24 +61,24 @@ impl Algorithm {
         Algorithm::MinCost,
     ];
 
-    pub fn name(self) -> &'static str {
-        match self {
-            Algorithm::Ids => "ids",
-            Algorithm::GbfsSuccess => "gbfs-success",
-            Algorithm::GbfsInputs => "gbfs-inputs",
-            Algorithm::Optimal => "optimal",
-            Algorithm::MaxSuccess => "max-success",
-            Algorithm::MinCost => "min-cost",
-        }
+    /// Its entry in the registry: name and family.
+    pub fn spec(self) -> &'static Spec {
+        &STANDARD[self as usize]
     }
 
+    /// Its name, as on the command line.
+    pub fn name(self) -> &'static str {
+        self.spec().name
+    }
+
+    /// Every algorithm.
     pub fn all() -> &'static [Algorithm] {
         &Self::ALL
     }
 
-    /// One of the paper's three, which `--paper` runs as the paper does.
+    /// One of the paper's three, which paper mode runs as the paper does.
     pub fn is_paper(self) -> bool {
-        Self::PAPER.contains(&self)
+        self.spec().family.is_paper()
     }
 }
 
@@ -141,51 +147,57 @@ pub fn retrieve(
     mode: Mode,
     costs: Option<&exact::cost::MotionCosts>,
 ) -> Retrieval {
-    if mode == Mode::Paper && algorithm.is_paper() {
-        return Retrieval::Tree(paper(p, goal, algorithm));
+    retrieve_spec(p, reach, goal, algorithm.spec(), mode, costs)
+}
+
+/// [`retrieve`] for any algorithm of the registry's kind, built in or not.
+pub fn retrieve_spec(
+    p: &Problem,
+    reach: &reachability::Reachability,
+    goal: ObjId,
+    spec: &Spec,
+    mode: Mode,
+    costs: Option<&exact::cost::MotionCosts>,
+) -> Retrieval {
+    if mode == Mode::Paper && spec.family.is_paper() {
+        return Retrieval::Tree(paper_spec(p, goal, spec));
     }
     if !p.in_kitchen(goal) && !reach.can_make(goal) {
         return Retrieval::CannotMake(Box::new(cannot_make::cannot_make(p, reach, goal)));
     }
-    let units = |units| TaskTree { goal, units };
-    let found = match algorithm {
-        Algorithm::Ids => {
-            let (u, depth, strict) = sound::ids::retrieve(p, reach, goal).expect("reachable");
+    let reachable = "the goal can be made, so the search finds a tree";
+    let found = match spec.family {
+        Family::DepthFirst => {
+            let (u, depth, strict) = sound::ids::retrieve(p, reach, goal).expect(reachable);
             Found {
-                tree: units(u),
+                tree: TaskTree { goal, units: u },
                 depth: Some(depth),
                 cost: None,
                 strict,
             }
         }
-        Algorithm::GbfsSuccess | Algorithm::GbfsInputs => {
-            let (u, strict) = match algorithm {
-                Algorithm::GbfsSuccess => {
-                    sound::greedy::retrieve(p, reach, goal, &heuristics::SuccessRate)
-                }
-                _ => sound::greedy::retrieve(p, reach, goal, &heuristics::FewestInputs),
-            }
-            .expect("reachable");
+        Family::Greedy(h) => {
+            let (u, strict) = h.sound(p, reach, goal).expect(reachable);
             Found {
-                tree: units(u),
+                tree: TaskTree { goal, units: u },
                 depth: None,
                 cost: None,
                 strict,
             }
         }
-        Algorithm::Optimal | Algorithm::MaxSuccess | Algorithm::MinCost => {
-            let unit_cost: &dyn exact::cost::UnitCost = match (algorithm, costs) {
-                (Algorithm::MaxSuccess, _) => &exact::cost::NegLogSuccess,
-                (Algorithm::MinCost, Some(c)) => c,
-                _ => &exact::cost::UnitCount,
+        Family::Exact(objective) => {
+            let unit_cost: &dyn exact::cost::UnitCost = match (objective, costs) {
+                (Objective::Probability, _) => &exact::cost::NegLogSuccess,
+                (Objective::UserCost, Some(c)) => c,
+                (Objective::Units, _) | (Objective::UserCost, None) => &exact::cost::UnitCount,
             };
-            let o = exact::optimal::solve(p, reach, goal, unit_cost).expect("reachable");
+            let o = exact::optimal::solve(p, reach, goal, unit_cost).expect(reachable);
             // The proven optimum in its own terms, without the tie-breaks.
-            let cost = match (algorithm, costs) {
+            let cost = match (objective, costs) {
                 // `0.0 -` so that a certain tree reports 0, not -0.
-                (Algorithm::MaxSuccess, _) => 0.0 - o.tree.probability(p).ln(),
-                (Algorithm::MinCost, Some(c)) => o.tree.units.iter().map(|&u| c.of(p, u)).sum(),
-                _ => o.tree.units.len() as f64,
+                (Objective::Probability, _) => 0.0 - o.tree.probability(p).ln(),
+                (Objective::UserCost, Some(c)) => o.tree.units.iter().map(|&u| c.of(p, u)).sum(),
+                (Objective::Units, _) | (Objective::UserCost, None) => o.tree.units.len() as f64,
             };
             Found {
                 tree: o.tree,
@@ -205,28 +217,27 @@ pub fn retrieve(
 /// For an algorithm that is not one of the paper's ([`Algorithm::is_paper`]);
 /// [`retrieve`] runs every algorithm.
 pub fn paper(p: &Problem, goal: ObjId, algorithm: Algorithm) -> Found {
-    match algorithm {
-        Algorithm::Ids => {
+    paper_spec(p, goal, algorithm.spec())
+}
+
+/// [`paper`] for any algorithm of a paper family.
+///
+/// # Panics
+///
+/// For an exact algorithm, which the paper does not have.
+pub fn paper_spec(p: &Problem, goal: ObjId, spec: &Spec) -> Found {
+    let (tree, depth) = match spec.family {
+        Family::DepthFirst => {
             let (tree, depth) = paper::ids::retrieve(p, goal);
-            Found {
-                tree,
-                depth: Some(depth),
-                cost: None,
-                strict: false,
-            }
+            (tree, Some(depth))
         }
-        Algorithm::GbfsSuccess => Found {
-            tree: paper::greedy::retrieve(p, goal, &heuristics::SuccessRate),
-            depth: None,
-            cost: None,
-            strict: false,
-        },
-        Algorithm::GbfsInputs => Found {
-            tree: paper::greedy::retrieve(p, goal, &heuristics::FewestInputs),
-            depth: None,
-            cost: None,
-            strict: false,
-        },
-        _ => panic!("{algorithm} is not one of the paper's algorithms"),
+        Family::Greedy(h) => (h.paper(p, goal), None),
+        Family::Exact(_) => panic!("{} is not one of the paper's algorithms", spec.name),
+    };
+    Found {
+        tree,
+        depth,
+        cost: None,
+        strict: false,
     }
 }

@@ -13,7 +13,6 @@ use crate::model::problem::Problem;
 use crate::model::tree::TaskTree;
 use crate::search::exact::cost::UnitCost;
 use crate::search::exact::hitting_set;
-use crate::search::heuristics::Rate;
 use crate::search::reachability::Reachability;
 use crate::search::relaxed::{Closure, RelaxedTask};
 
@@ -74,12 +73,15 @@ pub fn solve(
 /// meets its cost, it is optimal.
 pub fn minimal_plan(task: &RelaxedTask) -> (Vec<u32>, f64) {
     let cost_of = |plan: &[u32]| plan.iter().map(|&a| task.cost[a as usize]).sum::<f64>();
-    let mut best = greedy_plan(task);
+    let mut best = crate::search::heuristics::h_add::additive_plan(task);
     let mut best_cost = cost_of(&best);
     // Units that are the only way to make something the goal needs are
     // landmarks on their own: found up front, a long chain costs one round
     // instead of one round per unit.
-    let mut landmarks: Vec<Vec<u32>> = forced(task).into_iter().map(|a| vec![a]).collect();
+    let mut landmarks: Vec<Vec<u32>> = crate::search::heuristics::landmarks::forced_units(task)
+        .into_iter()
+        .map(|a| vec![a])
+        .collect();
     let mut hitting: Vec<u32> = landmarks.iter().map(|l| l[0]).collect();
     let mut lower = 0.0;
     // Candidate actions for growing a set: the dearest first, so that the
@@ -133,116 +135,6 @@ pub fn minimal_plan(task: &RelaxedTask) -> (Vec<u32>, f64) {
     }
 }
 
-/// The actions the goal needs when each fact is made by `achiever[fact]`:
-/// back from the goal through the achievers and their preconditions.
-fn needed(task: &RelaxedTask, achiever: &[u32]) -> Vec<bool> {
-    let mut keep = vec![false; task.n_actions()];
-    let mut seen = vec![false; task.n_facts()];
-    let mut stack = vec![task.goal];
-    seen[task.goal as usize] = true;
-    while let Some(f) = stack.pop() {
-        let a = achiever[f as usize];
-        debug_assert!(a != u32::MAX, "every needed fact has an achiever");
-        if std::mem::replace(&mut keep[a as usize], true) {
-            continue;
-        }
-        for &g in task.pre.row(a as usize) {
-            if !std::mem::replace(&mut seen[g as usize], true) {
-                stack.push(g);
-            }
-        }
-    }
-    keep
-}
-
-/// Actions every plan contains: the only achiever of the goal, and, from
-/// each such action, the only achievers of its preconditions.
-fn forced(task: &RelaxedTask) -> Vec<u32> {
-    let mut achievers = vec![Vec::new(); task.n_facts()];
-    for a in 0..task.n_actions() {
-        for &f in task.add.row(a) {
-            achievers[f as usize].push(a as u32);
-        }
-    }
-    let mut forced = Vec::new();
-    let mut taken = vec![false; task.n_actions()];
-    let mut seen = vec![false; task.n_facts()];
-    let mut stack = vec![task.goal];
-    seen[task.goal as usize] = true;
-    while let Some(f) = stack.pop() {
-        let [a] = achievers[f as usize][..] else {
-            continue;
-        };
-        if std::mem::replace(&mut taken[a as usize], true) {
-            continue;
-        }
-        forced.push(a);
-        for &g in task.pre.row(a as usize) {
-            if !std::mem::replace(&mut seen[g as usize], true) {
-                stack.push(g);
-            }
-        }
-    }
-    forced
-}
-
-/// A good plan to start from: every fact gets the achiever of least
-/// additive cost (cost of the action plus the costs of what it needs, by
-/// Dijkstra), and the plan is what the goal needs of those achievers. With
-/// costs of at least 0 a fact's achiever is fixed before any fact popped
-/// later can offer a cheaper one, so the plan has no cycle.
-fn greedy_plan(task: &RelaxedTask) -> Vec<u32> {
-    use std::cmp::Reverse;
-    use std::collections::BinaryHeap;
-    let n = task.n_facts();
-    let mut h = vec![f64::INFINITY; n];
-    let mut achiever = vec![u32::MAX; n];
-    let mut unmet: Vec<u32> = (0..task.n_actions())
-        .map(|a| task.pre.row(a).len() as u32)
-        .collect();
-    let mut sum = vec![0.0f64; task.n_actions()];
-    let mut heap = BinaryHeap::new();
-    let mut done = vec![false; n];
-    let push = |a: u32,
-                sum: &[f64],
-                h: &mut [f64],
-                achiever: &mut [u32],
-                heap: &mut BinaryHeap<(Reverse<Rate>, u32)>| {
-        let c = task.cost[a as usize] + sum[a as usize];
-        for &f in task.add.row(a as usize) {
-            if c < h[f as usize] {
-                h[f as usize] = c;
-                achiever[f as usize] = a;
-                heap.push((Reverse(Rate(c)), f));
-            }
-        }
-    };
-    for a in 0..task.n_actions() as u32 {
-        if unmet[a as usize] == 0 {
-            push(a, &sum, &mut h, &mut achiever, &mut heap);
-        }
-    }
-    while let Some((_, f)) = heap.pop() {
-        if std::mem::replace(&mut done[f as usize], true) {
-            continue;
-        }
-        for &a in task.consumers.row(f as usize) {
-            sum[a as usize] += h[f as usize];
-            unmet[a as usize] -= 1;
-            if unmet[a as usize] == 0 {
-                push(a, &sum, &mut h, &mut achiever, &mut heap);
-            }
-        }
-    }
-    let keep = needed(task, &achiever);
-    let mut plan: Vec<u32> = (0..task.n_actions() as u32)
-        .filter(|&a| keep[a as usize])
-        .collect();
-    let level = |a: u32| task.cost[a as usize] + sum[a as usize];
-    plan.sort_by(|&a, &b| level(a).total_cmp(&level(b)));
-    plan
-}
-
 /// The part of a goal-reaching closure that the goal needs: from the goal
 /// back through the first action that made each needed fact. Returned in
 /// the order the actions fired.
@@ -256,6 +148,6 @@ fn extract(task: &RelaxedTask, closure: &Closure) -> Vec<u32> {
             }
         }
     }
-    let keep = needed(task, &supporter);
+    let keep = crate::search::heuristics::h_add::needed(task, &supporter);
     fired.into_iter().filter(|&a| keep[a as usize]).collect()
 }

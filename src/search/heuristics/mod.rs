@@ -1,39 +1,30 @@
-//! Scoring of candidate units, kept apart from the search strategies so that a
-//! new heuristic is one small type. Lower keys are preferred; among equal
-//! keys the earlier unit (file order) wins, which the strategies guarantee.
+//! Evaluators, kept apart from the search algorithms (as Fast Downward keeps
+//! them): the scores the greedy searches rank candidate units by — the
+//! paper's two, [`success_rate`] and [`fewest_inputs`] — and the delete-free
+//! estimates the exact search uses, [`h_add`] and [`landmarks`].
+//!
+//! A new candidate score is one small type implementing [`CandidateScore`]
+//! in a file of its own, and one line in [`crate::search::registry`]. Lower
+//! keys are preferred; among equal keys the earlier unit (file order) wins,
+//! which the strategies guarantee.
+
+pub mod fewest_inputs;
+pub mod h_add;
+pub mod landmarks;
+pub mod success_rate;
+
+pub use fewest_inputs::FewestInputs;
+pub use success_rate::SuccessRate;
 
 use crate::model::graph::UnitId;
 use crate::model::problem::Problem;
 
+/// How a greedy search ranks the candidate units of an object.
 pub trait CandidateScore {
+    /// The rank: lower is preferred.
     type Key: Ord;
+    /// The rank of `unit`.
     fn key(&self, p: &Problem, unit: UnitId) -> Self::Key;
-}
-
-/// Heuristic 1: the highest success rate of the unit's motion.
-pub struct SuccessRate;
-
-impl CandidateScore for SuccessRate {
-    type Key = std::cmp::Reverse<Rate>;
-    fn key(&self, p: &Problem, u: UnitId) -> Self::Key {
-        std::cmp::Reverse(Rate(p.success(u)))
-    }
-}
-
-/// Heuristic 2: the fewest input objects, each input counting 1 plus the
-/// number of its ingredients (all inputs as written, not only required ones:
-/// this is what reproduces the paper's column).
-pub struct FewestInputs;
-
-impl CandidateScore for FewestInputs {
-    type Key = usize;
-    fn key(&self, p: &Problem, u: UnitId) -> usize {
-        p.foon
-            .inputs(u)
-            .iter()
-            .map(|&o| 1 + p.foon.object(o).ingredients().len())
-            .sum()
-    }
 }
 
 /// A success rate, or any cost, with a total order (for sorting and heaps).
