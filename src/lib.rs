@@ -1,3 +1,4 @@
+#![warn(missing_docs)]
 //! # foon: task-tree retrieval in a functional object-oriented network
 //!
 //! A FOON is a bipartite graph of object nodes (an object in a state) and
@@ -74,7 +75,7 @@ pub mod generate;
 pub mod load;
 pub mod model;
 pub mod search;
-pub mod util;
+mod util;
 
 pub use api::*;
 pub use error::{Error, Result};
@@ -85,3 +86,11 @@ pub use model::object::{ObjId, ObjectSpec};
 pub use model::problem::Problem;
 pub use model::tree::{TaskTree, Verdict};
 pub use search::Algorithm;
+pub use util::{interrupt, limits};
+
+#[doc(hidden)]
+pub mod test_door {
+    //! Internals the project's own tests reach into, named as such: not part
+    //! of the API, and free to change.
+    pub use crate::search::sound::andor::{CandidateOrder, Search};
+}

@@ -287,7 +287,7 @@ fn memory_limit_errors() {
         String::from_utf8_lossy(&out.stderr),
         format!(
             "error: g/FOON.txt: {mb:.0} MB of FOON text needs about {:.0} MB of memory to load, more than the limit of 1 MB set by --memory-limit\n",
-            mb * foon::util::limits::BYTES_PER_TEXT_BYTE
+            mb * foon::limits::BYTES_PER_TEXT_BYTE
         )
     );
     assert_eq!(out.status.code(), Some(2));
@@ -302,7 +302,7 @@ fn memory_limit_errors() {
             "--memory-limit",
             &format!(
                 "{}",
-                (mb * foon::util::limits::BYTES_PER_TEXT_BYTE).ceil() as u64 + 1
+                (mb * foon::limits::BYTES_PER_TEXT_BYTE).ceil() as u64 + 1
             ),
         ],
     );

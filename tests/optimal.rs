@@ -127,7 +127,7 @@ fn depth_with(p: &Problem, units: &[UnitId], goal: ObjId) -> u32 {
 
 struct NoOrder;
 
-impl foon::search::sound::andor::CandidateOrder for NoOrder {
+impl foon::test_door::CandidateOrder for NoOrder {
     fn order(&self, _: &Problem, _: ObjId, _: &mut Vec<UnitId>) {}
 }
 
@@ -164,7 +164,7 @@ proptest! {
             prop_assert!((prob - likeliest).abs() <= 1e-9 * likeliest, "{} vs {}", prob, likeliest);
             // The strict search, the fallback when backtracking runs out of
             // budget, still finds a tree of least depth.
-            let strict = foon::search::sound::andor::Search::new(&p, &reach, &NoOrder, true)
+            let strict = foon::test_door::Search::new(&p, &reach, &NoOrder, true)
                 .solve(goal, shallowest)
                 .expect("no budget in strict mode")
                 .expect("a tree at the least depth");

@@ -3,8 +3,8 @@
 
 use clap::Args;
 use foon::format::OnBadUnit;
+use foon::limits::MemoryLimit;
 use foon::load::ReadOptions;
-use foon::util::limits::MemoryLimit;
 use foon::{Dataset, Error, Goal, Input, Inputs, Level, ObjId, ObjectSpec};
 use std::path::PathBuf;
 

@@ -23,7 +23,7 @@ pub fn status(result: Result<Done, Error>) -> ExitCode {
         Ok(Done::No) => ExitCode::from(1),
         Err(e @ Error::Interrupted(_)) => {
             eprintln!("{e}");
-            ExitCode::from(foon::util::interrupt::EXIT_STATUS)
+            ExitCode::from(foon::interrupt::EXIT_STATUS)
         }
         Err(e) => {
             eprintln!("error: {}", message(&e));

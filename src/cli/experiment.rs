@@ -5,7 +5,7 @@ use super::exit::Done;
 use super::search::{HowArgs, parse_algorithm};
 use clap::Args;
 use foon::emit::{self, json, table};
-use foon::util::interrupt;
+use foon::interrupt;
 use foon::{Algorithm, Error};
 use std::path::PathBuf;
 

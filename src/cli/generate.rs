@@ -3,8 +3,8 @@
 use super::exit::Done;
 use clap::Args;
 use foon::Error;
-use foon::util::interrupt;
-use foon::util::limits::MemoryLimit;
+use foon::interrupt;
+use foon::limits::MemoryLimit;
 use std::path::PathBuf;
 
 #[derive(Args)]

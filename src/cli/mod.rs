@@ -61,7 +61,7 @@ enum Command {
 /// the exit status.
 pub fn main() -> ExitCode {
     let cli = Cli::parse();
-    if let Err(e) = foon::util::interrupt::install() {
+    if let Err(e) = foon::interrupt::install() {
         eprintln!("warning: {e}; Ctrl-C will end the process at once");
     }
     let result = match cli.command {

@@ -10,7 +10,7 @@ pub mod report;
 pub mod table;
 pub mod term;
 pub mod text;
-pub mod text_size;
+mod text_size;
 pub mod why_not;
 
 use crate::model::graph::UnitId;

@@ -42,18 +42,48 @@ pub fn blocked(p: &Problem, b: &Blocked) -> String {
     }
 }
 
-/// The derivation, one sentence per cause, the goal's last.
-pub fn derivation(p: &Problem, c: &CannotMake) -> Vec<String> {
-    let mut lines: Vec<String> = c.causes.iter().map(|cause| sentence(p, cause)).collect();
-    if c.hidden > 0 {
-        let last = lines.pop().expect("the goal's cause");
-        lines.push(format!(
-            "({} more objects that cannot be made are not shown.)",
-            c.hidden
-        ));
-        lines.push(last);
+/// One line of a derivation, typed, so that its wording and its place
+/// (a numbered cause, a note, the conclusion) are never guessed from text.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Line {
+    /// A cause, numbered from 1 in the order given.
+    Cause(String),
+    /// How many objects that cannot be made are not shown.
+    Hidden(usize),
+    /// The goal's own cause, which closes the derivation.
+    Conclusion(String),
+}
+
+impl Line {
+    /// The sentence as the JSON derivation and a one-line summary give it.
+    pub fn text(&self) -> String {
+        match self {
+            Line::Cause(s) | Line::Conclusion(s) => s.clone(),
+            Line::Hidden(n) => format!("({n} more objects that cannot be made are not shown.)"),
+        }
+    }
+}
+
+/// The derivation, one line per cause, the goal's last.
+pub fn derivation_lines(p: &Problem, c: &CannotMake) -> Vec<Line> {
+    let n = c.causes.len();
+    let mut lines: Vec<Line> = Vec::with_capacity(n + 1);
+    for (i, cause) in c.causes.iter().enumerate() {
+        if i + 1 == n {
+            if c.hidden > 0 {
+                lines.push(Line::Hidden(c.hidden));
+            }
+            lines.push(Line::Conclusion(sentence(p, cause)));
+        } else {
+            lines.push(Line::Cause(sentence(p, cause)));
+        }
     }
     lines
+}
+
+/// The derivation as sentences, the goal's last.
+pub fn derivation(p: &Problem, c: &CannotMake) -> Vec<String> {
+    derivation_lines(p, c).iter().map(Line::text).collect()
 }
 
 fn sentence(p: &Problem, cause: &Cause) -> String {
@@ -104,16 +134,15 @@ pub fn report(p: &Problem, c: &CannotMake) -> String {
         "{} cannot be made from this kitchen:\n",
         p.foon.describe(c.goal)
     );
-    let lines = derivation(p, c);
     let mut n = 0;
-    for (i, l) in lines.iter().enumerate() {
-        if l.starts_with('(') {
-            out.push_str(&format!("  {l}\n"));
-        } else if i + 1 == lines.len() {
-            out.push_str(&format!("  So: {l}\n"));
-        } else {
-            n += 1;
-            out.push_str(&format!("  {n}. {l}\n"));
+    for line in derivation_lines(p, c) {
+        match line {
+            Line::Cause(l) => {
+                n += 1;
+                out.push_str(&format!("  {n}. {l}\n"));
+            }
+            Line::Hidden(_) => out.push_str(&format!("  {}\n", line.text())),
+            Line::Conclusion(l) => out.push_str(&format!("  So: {l}\n")),
         }
     }
     out.push_str(&format!(

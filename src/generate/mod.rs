@@ -7,7 +7,7 @@
 //! the order the builder numbered them.
 
 mod recipe;
-pub mod rng;
+mod rng;
 pub mod shape;
 mod vocab;
 

@@ -7,7 +7,7 @@ pub mod goal;
 pub mod graph;
 pub mod level;
 pub mod object;
-pub mod object_index;
+mod object_index;
 pub mod problem;
 pub mod select;
 pub mod tree;

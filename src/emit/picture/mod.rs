@@ -6,7 +6,7 @@
 //! the drawn units is green, only an output purple, both blue.
 
 pub mod dot;
-pub mod layout;
+mod layout;
 pub mod svg;
 
 use crate::model::graph::UnitId;

@@ -3,5 +3,5 @@
 //! the goal's delete-free task ([`relaxed`]).
 
 pub mod cost;
-pub mod hitting_set;
+mod hitting_set;
 pub mod optimal;

@@ -3,6 +3,6 @@
 //! ([`andor`]) that differ in the order they try candidates: file order with
 //! a growing depth bound ([`ids`]), or a heuristic's order ([`greedy`]).
 
-pub mod andor;
+pub(crate) mod andor;
 pub mod greedy;
 pub mod ids;
