@@ -7,61 +7,56 @@
 //! task tree: the units a robot must perform, in order, to make the goal.
 //!
 //! ```
-//! use foon::{Algorithm, Dataset, Verdict};
+//! use foon::answer::Outcome;
+//! use foon::{Algorithm, Dataset, Goal, Inputs, Mode};
 //!
-//! // Load: the example FOON embedded in the crate (or `Dataset::load` on a
-//! // directory holding FOON.txt, kitchen.json, goal_nodes.json, ...).
-//! let data = Dataset::example();
-//! let p = &data.problem;
+//! // Load: the example FOON embedded in the crate. `Dataset::load` takes
+//! // any inputs: a data directory (`Inputs::dir`), FOON files in any form,
+//! // a directory of subgraphs, standard input.
+//! let data = Dataset::load(&Inputs::default())?;
 //!
 //! // Search: the paper's iterative deepening search for the lemonade.
-//! let (goal, _) = foon::goal::resolve(p, &data.goals, "lemonade")?;
-//! let found = foon::search::paper(p, goal, Algorithm::Ids);
+//! let row = data.search(&Goal::from("lemonade"), Algorithm::Ids, Mode::Paper)?;
+//! let Outcome::Tree { found, verdict, .. } = &row.outcome else { unreachable!() };
 //! assert_eq!(found.tree.units.len(), 4);
 //!
-//! // Check: simulate the tree from the kitchen.
-//! let Verdict::Executable { order } = found.tree.check(p) else {
-//!     panic!("the lemonade can be made");
-//! };
-//! assert_eq!(p.foon.motion_name(order[0]), "cut in half");
+//! // Check: the tree was simulated from the kitchen; it runs, in this order.
+//! let foon::Verdict::Executable { order } = verdict else { panic!("it runs") };
+//! assert_eq!(data.problem.foon.motion_name(order[0]), "cut in half");
 //!
-//! // Print: the tree as FOON text, in execution order.
+//! // Print: the tree as FOON text in execution order, or as JSON, SVG, DOT.
 //! let mut text = String::new();
-//! foon::crate::format::foon_text::write_units(&p.foon, &order, &mut text);
+//! foon::format::foon_text::write_units(&data.problem.foon, order, &mut text);
 //! assert!(text.starts_with("//\nO\tlemon\nS\twhole\n"));
 //!
-//! // The pancake cannot be made from this kitchen. The paper's search still
-//! // returns a tree, and the check says why it cannot run ...
-//! let (goal, _) = foon::goal::resolve(p, &data.goals, "pancake")?;
-//! let found = foon::search::paper(p, goal, Algorithm::Ids);
-//! let Verdict::Blocked(why) = found.tree.check(p) else { unreachable!() };
-//! assert!(foon::emit::explain::blocked(p, &why).contains("milk"));
-//!
-//! // ... while the sound searches answer "cannot be made", with the reason
-//! // and the fewest objects that would have to be added to the kitchen.
-//! use foon::search::{Mode, Retrieval, reachability::Reachability};
-//! let reach = Reachability::compute(p);
-//! let Retrieval::CannotMake(why) =
-//!     foon::search::retrieve(p, &reach, goal, Algorithm::Optimal, Mode::Sound, None)
-//! else { unreachable!() };
+//! // The pancake cannot be made from this kitchen: the sound searches say
+//! // why, with the fewest objects that would have to be added.
+//! let row = data.search(&Goal::from("pancake"), Algorithm::Optimal, Mode::Sound)?;
+//! let Outcome::CannotMake { why, .. } = &row.outcome else { unreachable!() };
 //! assert_eq!(why.additions.as_ref().map(Vec::len), Some(1));
-//! println!("{}", foon::emit::explain::report(p, &why));
+//! let report = foon::emit::why_not::report(&data.problem, why);
+//! assert!(report.contains("milk"));
 //!
 //! // The smallest executable tree for the tomato salad, proven minimal.
-//! let (goal, _) = foon::goal::resolve(p, &data.goals, "tomato salad")?;
-//! let Retrieval::Tree(best) =
-//!     foon::search::retrieve(p, &reach, goal, Algorithm::Optimal, Mode::Sound, None)
-//! else { unreachable!() };
-//! assert_eq!(best.tree.units.len(), 5);
-//! assert!(best.tree.check(p).is_executable());
+//! let row = data.search(&Goal::from("tomato salad"), Algorithm::Optimal, Mode::Sound)?;
+//! assert_eq!(row.units(), Some(5));
+//! assert!(row.executable());
+//!
+//! // Every goal with every algorithm, as in the paper's table.
+//! let run = data.experiment(&Algorithm::DEFAULT, Mode::Sound, |_, _| {}, &|| false)?;
+//! assert_eq!(run.rows.len(), 3 * 5);
 //! # Ok::<(), foon::Error>(())
 //! ```
 //!
-//! The pipeline: [`parse`] reads the inputs into a [`Foon`] ([`graph`]);
-//! a [`Problem`] adds the kitchen, utensils and motion rates; [`search`]
-//! retrieves a [`TaskTree`], which [`tree`] checks; [`emit`] writes it out.
-//! [`export::pddl`] writes a goal as a planning task for a classical
-//! planner, and [`plan`] checks the plan it returns.
+//! The layers, lowest first (`docs/architecture.md`; no module uses a
+//! higher one): `util` (tables, interning, files, limits, Ctrl-C) →
+//! [`model`] (objects, the graph, the problem, trees) → [`format`] (every
+//! file format, read and written) → [`load`] (the one loader) → [`search`]
+//! (by family, with the evaluators apart and one registry) → [`check`] →
+//! [`answer`] (what a retrieval returns) → [`experiment`] → [`authoring`]
+//! and [`generate`] → [`emit`] (text, JSON, tables, pictures, the report) →
+//! the API at the crate root ([`Dataset::search`], [`merge`], [`lint`], …),
+//! which the `foon` command, the Python package and the web page call.
 
 pub mod answer;
 mod api;
@@ -85,7 +80,7 @@ pub use model::level::Level;
 pub use model::object::{ObjId, ObjectSpec};
 pub use model::problem::Problem;
 pub use model::tree::{TaskTree, Verdict};
-pub use search::Algorithm;
+pub use search::{Algorithm, Mode};
 pub use util::{interrupt, limits};
 
 #[doc(hidden)]

@@ -4,19 +4,9 @@
 
 use crate::error::{Error, Result};
 use crate::util::intern::normalize;
-use rustc_hash::{FxHashMap, FxHashSet};
+use rustc_hash::FxHashMap;
 
-/// Success rate of each motion (heuristic 1 and `max-success`).
-#[derive(Clone, Debug, Default)]
-pub struct Motions {
-    pub rates: FxHashMap<String, f64>,
-}
-
-/// Utensil labels, for the "same object twice" rule of required inputs.
-#[derive(Clone, Debug, Default)]
-pub struct Utensils {
-    pub labels: FxHashSet<String>,
-}
+pub use crate::model::lists::{MotionCosts, Motions, Utensils};
 
 fn content_lines(text: &str) -> impl Iterator<Item = (usize, &str)> {
     text.lines()
@@ -76,14 +66,14 @@ pub const MAX_COST: f64 = 1e9;
 
 /// Per-motion costs for `min-cost`: `motion<TAB>cost` per line, a cost a
 /// number from 0 to [`MAX_COST`]. Unlisted motions cost 1.
-pub fn read_costs_str(text: &str, name: &str) -> Result<crate::search::exact::cost::MotionCosts> {
+pub fn read_costs_str(text: &str, name: &str) -> Result<MotionCosts> {
     let per_motion = read_motion_numbers(text, name, "cost", |s| {
         s.parse()
             .ok()
             .filter(|c: &f64| (0.0..=MAX_COST).contains(c))
             .ok_or_else(|| format!("cost `{s}` is not a number from 0 to {MAX_COST:e}"))
     })?;
-    Ok(crate::search::exact::cost::MotionCosts {
+    Ok(MotionCosts {
         per_motion,
         default: 1.0,
     })

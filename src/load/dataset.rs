@@ -8,9 +8,9 @@ use super::input::Input;
 use crate::error::{Error, Result};
 use crate::format::{self, Motions, OnBadUnit, Utensils};
 use crate::model::level::Level;
+use crate::model::lists::MotionCosts;
 use crate::model::object::ObjectSpec;
 use crate::model::problem::Problem;
-use crate::search::exact::cost::MotionCosts;
 use std::path::PathBuf;
 
 /// The example FOON written for this project (`examples/kitchen/`): a few

@@ -6,6 +6,7 @@
 pub mod goal;
 pub mod graph;
 pub mod level;
+pub mod lists;
 pub mod object;
 mod object_index;
 pub mod problem;

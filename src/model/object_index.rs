@@ -32,10 +32,6 @@ impl ObjectIndex {
         self.starts.len().saturating_sub(1)
     }
 
-    pub fn is_empty(&self) -> bool {
-        self.len() == 0
-    }
-
     pub fn reserve(&mut self, objects: usize) {
         let (keys, starts) = (&self.keys, &self.starts);
         self.table

@@ -2,8 +2,8 @@
 //! labels are utensils and how reliable each motion is. Everything the
 //! searches ask per unit or per object is computed here once, as flat arrays.
 
-use crate::format::{Motions, Utensils};
 use crate::model::graph::{Foon, UnitId};
+use crate::model::lists::{Motions, Utensils};
 use crate::model::object::{ObjId, ObjectSpec};
 use crate::util::csr::Csr;
 

@@ -114,7 +114,6 @@ pub const STANDARD: [Spec; 6] = [
 
 #[cfg(test)]
 mod tests {
-    use super::*;
     use crate::Algorithm;
 
     #[test]

@@ -84,15 +84,6 @@ pub fn normalize(s: &str) -> std::borrow::Cow<'_, str> {
     }
 }
 
-/// `str::trim`, with a fast path for the usual case.
-pub fn trim(s: &str) -> &str {
-    // Most words start and end with a printable ASCII byte: nothing to trim.
-    match (s.as_bytes().first(), s.as_bytes().last()) {
-        (Some(f), Some(l)) if f.is_ascii_graphic() && l.is_ascii_graphic() => s,
-        _ => s.trim(),
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -4,6 +4,8 @@
 use crate::model::graph::UnitId;
 use crate::model::problem::Problem;
 
+pub use crate::model::lists::MotionCosts;
+
 pub trait UnitCost {
     fn cost(&self, p: &Problem, u: UnitId) -> f64;
 }
@@ -32,22 +34,6 @@ pub struct NegLogSuccess;
 impl UnitCost for NegLogSuccess {
     fn cost(&self, p: &Problem, u: UnitId) -> f64 {
         neg_log(p.success(u))
-    }
-}
-
-/// A cost per motion name supplied by the user (`--costs FILE`).
-#[derive(Clone, Debug)]
-pub struct MotionCosts {
-    pub per_motion: rustc_hash::FxHashMap<String, f64>,
-    /// Cost of a motion the file does not list.
-    pub default: f64,
-}
-
-impl MotionCosts {
-    /// The user's cost of a unit.
-    pub fn of(&self, p: &Problem, u: UnitId) -> f64 {
-        let m = p.foon.motion_name(u);
-        self.per_motion.get(m).copied().unwrap_or(self.default)
     }
 }
 
