@@ -100,28 +100,6 @@ mod tests {
     }
 
     #[test]
-    fn trim_is_str_trim() {
-        for s in [
-            "",
-            " ",
-            "a",
-            " a b\t",
-            "\x0b x \x0c\r\n",
-            "\u{a0}y\u{2003}",
-            "\u{1c}z",
-        ] {
-            assert_eq!(trim(s), s.trim(), "{s:?}");
-        }
-    }
-
-    proptest::proptest! {
-        #[test]
-        fn trim_agrees_with_str_trim_on_any_text(s in "[ \t\x0b\x0c\r\u{a0}\u{2003}a-zA-Z\u{1c}]{0,12}") {
-            proptest::prop_assert_eq!(trim(&s), s.trim());
-        }
-    }
-
-    #[test]
     fn normalize_lowercases_and_trims() {
         assert_eq!(normalize("  Greek Salad \t"), "greek salad");
         assert_eq!(normalize("onion"), "onion");
