@@ -261,10 +261,9 @@ fn a_missing_file_is_an_error_not_a_panic() {
 }
 
 #[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
 fn paper_flag_prints_the_papers_figures_on_the_shared_data() {
-    let Some(dir) = common::shared_data() else {
-        return;
-    };
+    let dir = common::shared_data();
     let dir = dir.to_str().unwrap();
     let goals = format!("{dir}/paper_goals.json");
     let o = foon(&[

@@ -147,10 +147,9 @@ fn bad_inputs_are_errors_naming_file_and_line() {
 }
 
 #[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
 fn shared_subgraph_and_universal_foon_round_trip() {
-    let Some(data) = common::shared_data() else {
-        return;
-    };
+    let data = common::shared_data();
     let d = tempfile::tempdir().unwrap();
     round_trip(
         &data.join("subgraphs/FOON-111/0001-whipped_cream.txt"),

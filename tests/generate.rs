@@ -86,10 +86,9 @@ fn the_experiment_runs_on_a_generated_dataset() {
 /// one's: means within 30 % of the real value, shares within 0.1 (the
 /// measured figures of both are in docs/generate.md).
 #[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
 fn a_generated_foon_has_the_shape_of_the_real_one() {
-    let Some(real) = common::shared_dataset() else {
-        return;
-    };
+    let real = common::shared_dataset();
     let r = FoonStats::measure(&real.problem);
     let t = tempfile::tempdir().unwrap();
     write(r.units, 1, t.path());

@@ -166,10 +166,9 @@ fn checks_that_need_a_kitchen_or_motion_list_are_skipped_without_one() {
 }
 
 #[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
 fn the_shared_foon_has_over_a_hundred_self_requiring_units() {
-    let Some(data) = common::shared_data() else {
-        return;
-    };
+    let data = common::shared_data();
     let v = lint_json(&["--data", p(&data)]);
     let listed: Vec<String> = v["findings"]
         .as_array()
@@ -180,7 +179,7 @@ fn the_shared_foon_has_over_a_hundred_self_requiring_units() {
         .collect();
     // The same units, found straight from the rule: a required input that is
     // also an output the unit makes (not a bare tool handed back).
-    let d = common::shared_dataset().unwrap();
+    let d = common::shared_dataset();
     let p = &d.problem;
     let expected: Vec<String> = p
         .foon

@@ -210,10 +210,9 @@ fn one_pass(dir: &std::path::Path) -> (foon::Foon, usize) {
 }
 
 #[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
 fn merging_foon_111_equals_reading_it_in_one_pass_and_reads_back_the_same() {
-    let Some(data) = common::shared_data() else {
-        return;
-    };
+    let data = common::shared_data();
     let dir = data.join("subgraphs/FOON-111");
     let d = tempfile::tempdir().unwrap();
     let out = d.path().join("universal.txt");
@@ -259,10 +258,9 @@ fn merging_foon_111_equals_reading_it_in_one_pass_and_reads_back_the_same() {
 }
 
 #[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
 fn merging_the_shared_foon_with_itself_changes_nothing() {
-    let Some(data) = common::shared_data() else {
-        return;
-    };
+    let data = common::shared_data();
     let foon_txt = data.join("FOON.txt");
     let d = tempfile::tempdir().unwrap();
     let out = d.path().join("twice.txt");

@@ -232,10 +232,9 @@ fn fewest_by_bfs(p: &Problem, reach: &Reachability, goal: ObjId, limit: usize) -
 }
 
 #[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
 fn the_optimum_on_the_shared_data_matches_an_independent_search() {
-    let Some(d) = common::shared_dataset() else {
-        return;
-    };
+    let d = common::shared_dataset();
     let p = &d.problem;
     let reach = Reachability::compute(p);
     let mut checked = Vec::new();
@@ -261,10 +260,9 @@ fn the_optimum_on_the_shared_data_matches_an_independent_search() {
 }
 
 #[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
 fn in_sound_mode_every_tree_runs_and_the_optimum_is_never_beaten() {
-    let Some(d) = common::shared_dataset() else {
-        return;
-    };
+    let d = common::shared_dataset();
     let p = &d.problem;
     let rows = foon::experiment::run(p, &d.goals, &Algorithm::DEFAULT, &Default::default());
     for g in &d.goals {
@@ -312,10 +310,9 @@ fn in_sound_mode_every_tree_runs_and_the_optimum_is_never_beaten() {
 }
 
 #[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
 fn sound_greedy_keeps_the_papers_tree_where_that_tree_runs() {
-    let Some(d) = common::shared_dataset() else {
-        return;
-    };
+    let d = common::shared_dataset();
     let p = &d.problem;
     let reach = Reachability::compute(p);
     let mut kept = 0;

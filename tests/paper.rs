@@ -19,10 +19,9 @@ fn paper_mode() -> Settings {
 }
 
 #[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
 fn the_shared_foon_has_the_documented_size() {
-    let Some(d) = common::shared_dataset() else {
-        return;
-    };
+    let d = common::shared_dataset();
     let f = &d.problem.foon;
     assert_eq!(f.units().len(), 2376);
     assert_eq!(f.units_read(), 2376);
@@ -30,11 +29,10 @@ fn the_shared_foon_has_the_documented_size() {
 }
 
 #[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
 fn ids_and_heuristic_2_match_the_paper_for_all_seven_goals() {
-    let Some(dir) = common::shared_data() else {
-        return;
-    };
-    let d = common::shared_dataset().unwrap();
+    let dir = common::shared_data();
+    let d = common::shared_dataset();
     let goals = paper_goals(&dir);
     assert_eq!(goals.len(), 7);
     let rows = experiment::run(
@@ -56,10 +54,9 @@ fn ids_and_heuristic_2_match_the_paper_for_all_seven_goals() {
 }
 
 #[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
 fn whipped_cream_and_fried_rice_are_not_executable_and_say_why() {
-    let Some(d) = common::shared_dataset() else {
-        return;
-    };
+    let d = common::shared_dataset();
     let p = &d.problem;
     let rows = experiment::run(p, &d.goals, &Algorithm::PAPER, &paper_mode());
     assert_eq!(rows.len(), 25 * 3);
@@ -86,13 +83,12 @@ fn whipped_cream_and_fried_rice_are_not_executable_and_say_why() {
 /// The tie rules tried for heuristic 1 (README): none gives the paper's
 /// column, and each gives the figures the README quotes.
 #[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
 fn no_simple_tie_rule_reproduces_heuristic_1() {
     use foon::search::heuristics::{CandidateScore, Rate};
     use std::cmp::Reverse;
-    let Some(dir) = common::shared_data() else {
-        return;
-    };
-    let d = common::shared_dataset().unwrap();
+    let dir = common::shared_data();
+    let d = common::shared_dataset();
     let p = &d.problem;
     let goals: Vec<foon::ObjId> = paper_goals(&dir)
         .iter()

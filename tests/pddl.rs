@@ -286,10 +286,9 @@ fn a_bad_plan_line_is_an_error_with_file_and_line() {
 /// exact search's own relevance analysis finds (all units, runnable or not),
 /// under unique names with comments.
 #[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
 fn shared_goals_export_the_relevant_units() {
-    let Some(data) = common::shared_dataset() else {
-        return;
-    };
+    let data = common::shared_dataset();
     let p = &data.problem;
     for spec in &data.goals {
         let Ok(g) = foon::model::goal::find(p, spec) else {

@@ -139,11 +139,10 @@ fn assert_apart(shapes: &[Shape], context: &str) {
 }
 
 #[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
 fn greek_salad_from_each_paper_algorithm_as_svg() {
-    let Some(dir) = common::shared_data() else {
-        return;
-    };
-    let d = common::shared_dataset().unwrap();
+    let dir = common::shared_data();
+    let d = common::shared_dataset();
     let p = &d.problem;
     let goals = foon::format::read_objects(&dir.join("paper_goals.json")).unwrap();
     let salad: Vec<_> = goals
@@ -182,10 +181,9 @@ fn greek_salad_from_each_paper_algorithm_as_svg() {
 }
 
 #[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
 fn no_tree_of_the_shared_goals_has_overlapping_nodes() {
-    let Some(d) = common::shared_dataset() else {
-        return;
-    };
+    let d = common::shared_dataset();
     let p = &d.problem;
     for r in experiment::run(
         p,

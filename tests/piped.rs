@@ -70,10 +70,9 @@ fn provenance_dialects_and_defects_read_the_same_on_two_threads() {
 }
 
 #[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
 fn the_shared_foon_reads_the_same_on_two_threads() {
-    let Some(dir) = common::shared_data() else {
-        return;
-    };
+    let dir = common::shared_data();
     let text = std::fs::read(dir.join("FOON.txt")).unwrap();
     let (a, b) = both(&text, OnBadUnit::Fail);
     assert_same(&a.unwrap(), &b.unwrap());

@@ -66,10 +66,9 @@ fn check_report(dir: &Path, goals: &[String], algorithms: &[&str]) {
 }
 
 #[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
 fn the_report_on_the_shared_data_has_every_goal_and_algorithm() {
-    let Some(dir) = common::shared_data() else {
-        return;
-    };
+    let dir = common::shared_data();
     let out = tempfile::tempdir().unwrap();
     let status = Command::new(env!("CARGO_BIN_EXE_foon"))
         .args(["experiment", "--paper", "--data"])

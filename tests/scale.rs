@@ -55,7 +55,7 @@ fn a_million_units_load_and_search_within_the_memory_bound() {
     let p = &data.problem;
     assert_eq!(p.foon.units().len(), UNITS);
     let reach = Reachability::compute(p);
-    let mut searched = 0;
+    let mut executable = 0;
     for g in &data.goals {
         let goal = p
             .foon
@@ -70,11 +70,16 @@ fn a_million_units_load_and_search_within_the_memory_bound() {
                     reach.can_make(goal),
                     "an executable tree makes a reachable goal"
                 );
+                executable += 1;
             }
-            searched += 1;
         }
     }
-    assert_eq!(searched, data.goals.len() * Algorithm::PAPER.len());
+    // The generated goals are made to be reachable: most paper trees run.
+    assert!(
+        executable * 2 >= data.goals.len() * Algorithm::PAPER.len(),
+        "{executable} executable paper trees of {}",
+        data.goals.len() * Algorithm::PAPER.len()
+    );
     let peak = peak_resident();
     eprintln!(
         "peak resident: {:.0} MB (before loading: {:.0} MB), bound {:.0} MB",

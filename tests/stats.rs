@@ -84,14 +84,13 @@ fn a_bad_file_is_an_error_naming_file_and_line() {
 }
 
 #[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
 fn the_shared_foon_in_numbers() {
-    let Some(data) = common::shared_data() else {
-        return;
-    };
+    let data = common::shared_data();
     let o = foon(&["stats", p(&data.join("FOON.txt")), "--json"]);
     assert!(o.status.success());
     let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
-    let d = common::shared_dataset().unwrap();
+    let d = common::shared_dataset();
     assert_eq!(v["units"], 2376);
     assert_eq!(v["objects"], d.problem.foon.objects().len());
     assert_eq!(v["top_objects"].as_array().unwrap().len(), 10);
