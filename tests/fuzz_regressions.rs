@@ -54,7 +54,9 @@ fn compare(outcomes: Vec<(String, String)>) -> usize {
     }
     let want = expected();
     for (k, v) in &outcomes {
-        let w = want.get(k).unwrap_or_else(|| panic!("{k}: no line in expected.txt"));
+        let w = want
+            .get(k)
+            .unwrap_or_else(|| panic!("{k}: no line in expected.txt"));
         assert_eq!(v, w, "{k}");
     }
     outcomes.len()
@@ -117,7 +119,10 @@ fn search_inputs_parse_and_every_algorithm_answers_soundly() {
                     match foon::search::retrieve(&p, &reach, o, alg, mode, None) {
                         Retrieval::Tree(found) => match found.tree.check(&p) {
                             foon::Verdict::Blocked(why) => {
-                                assert!(mode == Mode::Paper && alg.is_paper(), "{name}: sound trees run");
+                                assert!(
+                                    mode == Mode::Paper && alg.is_paper(),
+                                    "{name}: sound trees run"
+                                );
                                 assert!(!foon::emit::why_not::blocked(&p, &why).is_empty());
                             }
                             foon::Verdict::Executable { .. } => {

@@ -32,6 +32,9 @@ pub struct DataArgs {
     pub utensils: Option<PathBuf>,
     #[command(flatten)]
     pub level: LevelArg,
+    /// Leave out defective units of the FOON (a broken line, no motion line) with a warning naming file and line, instead of stopping.
+    #[arg(long)]
+    pub skip_bad_units: bool,
     /// Memory the load may use, in MB; a FOON that needs more is refused.
     /// Default: what the machine has available (MemAvailable).
     #[arg(long, value_name = "MB")]
@@ -60,7 +63,11 @@ impl DataArgs {
             costs: costs.cloned().map(Input::from_arg),
             read: ReadOptions {
                 level: self.level.level,
-                on_bad_unit: OnBadUnit::Fail,
+                on_bad_unit: if self.skip_bad_units {
+                    OnBadUnit::Skip
+                } else {
+                    OnBadUnit::Fail
+                },
                 memory_limit: self.memory_limit.map(MemoryLimit::megabytes),
             },
         }
@@ -74,6 +81,7 @@ impl DataArgs {
     /// [`DataArgs::load`], with the user's costs.
     pub fn load_with_costs(&self, costs: Option<&PathBuf>) -> Result<Dataset, Error> {
         let data = Dataset::load(&self.inputs(costs))?;
+        warn_skipped(&data.reads);
         let unknown = data.unknown_motions();
         if !unknown.is_empty() {
             eprintln!(
