@@ -6,9 +6,13 @@ use std::fmt;
 /// A defect in an input file, located.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct ParseError {
+    /// The file, as the message names it (`<stdin>` for standard input).
     pub path: String,
+    /// Line of the defect, from 1.
     pub line: usize,
+    /// Column of the defect, from 1, where the reader knows it (JSON inputs).
     pub column: Option<usize>,
+    /// What is wrong and what was expected.
     pub message: String,
 }
 
@@ -37,19 +41,27 @@ impl fmt::Display for GoalError {
     }
 }
 
+/// An error that reaches the user: the command prints it and exits with status
+/// 2 (130 for [`Error::Interrupted`]).
 #[derive(Debug, thiserror::Error)]
 pub enum Error {
+    /// A defect in an input file, located.
     #[error("{0}")]
     Parse(ParseError),
+    /// A file or directory that could not be read or written.
     #[error("{path}: {source}")]
     Io {
+        /// The file or directory.
         path: String,
+        /// What the operating system said.
         #[source]
         source: std::io::Error,
     },
     /// A goal the FOON does not have, or that a label does not pin down.
     #[error("{0}")]
     Goal(GoalError),
+    /// A request that cannot be carried out as made: a bad or missing option or
+    /// input, or a selection that matches nothing.
     #[error("{0}")]
     Usage(String),
     /// An input (or a requested output) too large for the memory the run
@@ -73,6 +85,7 @@ pub enum Error {
 }
 
 impl Error {
+    /// An [`Error::Parse`] at `line` of `path`, without a column.
     pub fn parse(path: &str, line: usize, message: impl Into<String>) -> Error {
         Error::Parse(ParseError {
             path: path.to_string(),
@@ -82,6 +95,7 @@ impl Error {
         })
     }
 
+    /// An [`Error::Io`] on `path`.
     pub fn io(path: &str, source: std::io::Error) -> Error {
         Error::Io {
             path: path.to_string(),
@@ -90,4 +104,5 @@ impl Error {
     }
 }
 
+/// A result whose error is, unless said otherwise, an [`Error`].
 pub type Result<T, E = Error> = std::result::Result<T, E>;

@@ -1,4 +1,4 @@
-#![warn(missing_docs)]
+#![deny(missing_docs)]
 //! # foon: task-tree retrieval in a functional object-oriented network
 //!
 //! A FOON is a bipartite graph of object nodes (an object in a state) and

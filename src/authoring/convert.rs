@@ -9,6 +9,7 @@ use crate::format::Dialect;
 use crate::model::graph::Foon;
 use std::path::Path;
 
+/// A written form of a FOON, as `--to` names it.
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]
 pub enum Format {
     /// FOON text with `O`, `S`, `M` (the universal FOON's dialect).
@@ -35,6 +36,7 @@ impl std::str::FromStr for Format {
 }
 
 impl Format {
+    /// Its name as `--to` takes it: `plain`, `ided` or `json`.
     pub fn name(self) -> &'static str {
         match self {
             Format::Plain => "plain",

@@ -22,17 +22,30 @@ use crate::util::intern::Sym;
 use rustc_hash::FxHashMap;
 use serde::Serialize;
 
+/// What a finding is about; written in kebab case (`self-requiring`) in text
+/// and JSON.
 #[derive(Copy, Clone, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Kind {
+    /// A unit whose required inputs (utensil rule applied) include an object it
+    /// makes: no executable task tree can use it.
     SelfRequiring,
+    /// A unit written again (same motion, same input and output objects); the
+    /// first is kept.
     DuplicateUnit,
+    /// An object some unit requires that no unit makes and the kitchen does not
+    /// have (checked only with a kitchen).
     Unobtainable,
+    /// Object names (labels, ingredients, containers) that are equal once
+    /// spaces and hyphens are removed, or once a trailing `s` or `es` is
+    /// dropped.
     SimilarLabels,
+    /// A motion missing from the motion list (checked only with one).
     UnknownMotion,
 }
 
 impl Kind {
+    /// Every kind, in the order findings and counts are listed.
     pub const ALL: [Kind; 5] = [
         Kind::SelfRequiring,
         Kind::DuplicateUnit,
@@ -41,6 +54,7 @@ impl Kind {
         Kind::UnknownMotion,
     ];
 
+    /// The kind's kebab-case name, as the text and JSON output write it.
     pub fn name(self) -> &'static str {
         match self {
             Kind::SelfRequiring => "self-requiring",
@@ -52,22 +66,32 @@ impl Kind {
     }
 }
 
+/// One defect that `foon lint` found.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize)]
 pub struct Finding {
+    /// Which check found it.
     pub kind: Kind,
     /// `file:line` of the unit concerned, when there is one.
     pub at: Option<String>,
+    /// What is wrong, naming the unit, objects or motion concerned.
     pub message: String,
 }
 
 /// What to check against: the kitchen and motion list are optional, and the
 /// checks that need them are skipped without them.
 pub struct Checks<'a> {
+    /// The FOON, with the kitchen, utensils and motion rates, to check.
     pub problem: &'a Problem,
+    /// Whether a kitchen was given; without one the unobtainable-object check
+    /// is skipped.
     pub has_kitchen: bool,
+    /// The motion list, when one was given; without it the unknown-motion check
+    /// is skipped.
     pub motions: Option<&'a Motions>,
 }
 
+/// Runs every check that `c` allows; the findings come grouped by kind, in
+/// [`Kind::ALL`] order.
 pub fn lint(c: &Checks) -> Vec<Finding> {
     let p = c.problem;
     let mut out = self_requiring(p);
@@ -118,6 +142,8 @@ pub fn self_requiring(p: &Problem) -> Vec<Finding> {
     out
 }
 
+/// The units dropped as duplicates when the FOON was read, each located where
+/// it was written again and naming the unit it repeats.
 pub fn duplicates(f: &Foon) -> Vec<Finding> {
     f.duplicates()
         .iter()
@@ -133,6 +159,8 @@ pub fn duplicates(f: &Foon) -> Vec<Finding> {
         .collect()
 }
 
+/// Objects some unit requires that no unit makes and the kitchen does not have,
+/// each located at the first unit requiring it.
 pub fn unobtainable(p: &Problem) -> Vec<Finding> {
     let f = &p.foon;
     let mut out = Vec::new();
@@ -165,6 +193,9 @@ fn squash(s: &str) -> String {
         .collect()
 }
 
+/// Groups of object names (labels, ingredients, containers) that differ only by
+/// spaces, hyphens or a trailing `s` or `es`, one finding per group, with the
+/// number of object nodes using each name.
 pub fn similar_labels(f: &Foon) -> Vec<Finding> {
     // Every object name in order of first appearance, with its use count.
     let mut names: Vec<Sym> = Vec::new();
@@ -244,6 +275,8 @@ pub fn similar_labels(f: &Foon) -> Vec<Finding> {
         .collect()
 }
 
+/// Motions the units use that `motions` does not list, one finding per motion,
+/// located at its first unit and counting its units.
 pub fn unknown_motions(f: &Foon, motions: &Motions) -> Vec<Finding> {
     let mut first: Vec<(Sym, UnitId, usize)> = Vec::new();
     let mut index: FxHashMap<Sym, usize> = FxHashMap::default();
@@ -275,8 +308,12 @@ pub fn unknown_motions(f: &Foon, motions: &Motions) -> Vec<Finding> {
 
 /// The findings, the files read, and notes on checks that were skipped.
 pub struct Report {
+    /// What the checks found, grouped by kind in [`Kind::ALL`] order.
     pub findings: Vec<Finding>,
+    /// The FOON files read: form, units and size of each.
     pub reads: Vec<FileRead>,
+    /// One sentence per check skipped for want of its input (kitchen or motion
+    /// list).
     pub notes: Vec<String>,
 }
 

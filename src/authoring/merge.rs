@@ -18,16 +18,22 @@ pub use crate::load::files::Progress;
 /// What a merge read and kept.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize)]
 pub struct Summary {
+    /// Input files read (a directory counts as the files in it).
     pub files: usize,
+    /// Units as written over all files, duplicates included.
     pub units_read: usize,
+    /// Units of the merged FOON, duplicates dropped.
     pub unique_units: usize,
+    /// Distinct object nodes of the merged FOON.
     pub objects: usize,
+    /// Distinct motion names among its units.
     pub motions: usize,
     /// Defective units left out (only when asked to skip them).
     pub skipped_units: usize,
 }
 
 impl Summary {
+    /// The summary of the FOON `f` merged from `files`.
     pub fn of(f: &Foon, files: &[FileRead]) -> Summary {
         Summary {
             files: files.len(),

@@ -14,29 +14,51 @@ use crate::model::graph::Foon;
 use crate::util::intern::Sym;
 use serde::Serialize;
 
+/// What `foon stats` reports: the counts, then the most frequent objects,
+/// motions and states (the top N of each ranking, most first).
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Stats {
+    /// The level of detail the FOON was read at: 1, 2 or 3.
     pub level: u8,
+    /// Units as written, duplicates included.
     pub units_read: usize,
+    /// Units after duplicates are dropped.
     pub units: usize,
+    /// Units dropped as repeats of an earlier unit.
     pub duplicates: usize,
+    /// Distinct object nodes.
     pub objects: usize,
+    /// Distinct labels among the object nodes.
     pub labels: usize,
+    /// Distinct motion names among the units.
     pub motions: usize,
+    /// Distinct state words carried by the object nodes.
     pub states: usize,
+    /// Objects by the number of units they appear in (as input or output, once
+    /// per unit).
     pub top_objects: Vec<Count>,
+    /// Motions by the number of units performing them.
     pub top_motions: Vec<Count>,
+    /// States by the number of object nodes carrying them.
     pub top_states: Vec<Count>,
+    /// Objects by their number of candidate units.
     pub most_producers: Vec<Count>,
+    /// Objects by the number of units listing them as an input.
     pub most_consumers: Vec<Count>,
 }
 
+/// One entry of a ranking: what is counted and how often it occurs.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize)]
 pub struct Count {
+    /// The object described on one line (`onion (chopped)`), or the motion or
+    /// state word.
     pub name: String,
+    /// Its frequency in the ranking's terms: units, or object nodes for states.
     pub count: usize,
 }
 
+/// Counts and rankings of `f`, keeping the `top` most frequent of each ranking;
+/// ties go to what appeared first.
 pub fn stats(f: &Foon, top: usize) -> Stats {
     let n_obj = f.objects().len();
     let mut uses = vec![0usize; n_obj];

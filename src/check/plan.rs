@@ -14,6 +14,8 @@ use rustc_hash::FxHashSet;
 pub struct PlanCheck {
     /// The plan's distinct units (a repeated step counts once).
     pub tree: TaskTree,
+    /// The check of that tree: executable in some order, or where it is
+    /// blocked.
     pub verdict: Verdict,
     /// The first step that cannot run where the plan puts it, if any.
     pub out_of_order: Option<OutOfOrder>,
@@ -26,6 +28,7 @@ pub struct PlanCheck {
 pub struct OutOfOrder {
     /// Index into the plan's steps.
     pub step: usize,
+    /// The required input the step lacks.
     pub missing: ObjId,
 }
 

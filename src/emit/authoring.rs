@@ -7,6 +7,8 @@ use crate::authoring::stats::{Count, Stats};
 use crate::load::files::Progress;
 use std::fmt::Write;
 
+/// The merge summary for people, on one line, naming the file written
+/// (`out_path`).
 pub fn merge_summary(s: &Summary, out_path: &str) -> String {
     let mut out = format!(
         "merged {} file(s) into {out_path}: {} units read, {} unique units, {} objects, {} motions",
@@ -30,6 +32,7 @@ pub fn progress(p: &Progress) -> String {
     )
 }
 
+/// The stats for people: the counts, then one list per ranking.
 pub fn stats(s: &Stats) -> String {
     let mut out = String::new();
     let _ = writeln!(out, "level of detail  {}", s.level);
@@ -66,6 +69,8 @@ pub fn stats(s: &Stats) -> String {
     out
 }
 
+/// The findings for people, one `FILE:LINE: kind: message` line each, then a
+/// line counting them by kind.
 pub fn lint(findings: &[Finding]) -> String {
     let mut out = String::new();
     for f in findings {

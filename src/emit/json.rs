@@ -11,18 +11,33 @@ use crate::search::Mode;
 use crate::search::cannot_make::CannotMake;
 use serde::Serialize;
 
+/// One goal and algorithm as JSON: a line of `foon experiment --json`, or, with
+/// `tree` and `steps`, the answer of `foon search --format json`.
 #[derive(Serialize, Debug)]
 pub struct RowJson {
+    /// The goal's label.
     pub goal: String,
+    /// The goal as a whole object, in the shape of `kitchen.json`.
     pub goal_object: ObjectSpec,
+    /// The algorithm's command-line name, such as `ids` or `optimal`.
     pub algorithm: &'static str,
     /// `"sound"` or `"paper"`.
     pub mode: &'static str,
+    /// Units in the tree; `null` when there is no tree (the goal cannot be
+    /// made, or is not in the FOON).
     pub units: Option<usize>,
+    /// Whether the tree can be executed from the kitchen; false when there is
+    /// no tree.
     pub executable: bool,
+    /// Whether the goal can be made from the kitchen at all (or is in it);
+    /// false when there is no tree.
     pub reachable: bool,
+    /// Why the tree is not executable, or why there is none, in one line;
+    /// absent when the tree is executable.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub why: Option<String>,
+    /// For IDS, the depth bound at which it stopped; absent for the other
+    /// algorithms.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub depth: Option<u32>,
     /// Product of the success rates of the tree's motions.
@@ -32,38 +47,59 @@ pub struct RowJson {
     /// -ln(probability) for `max-success`, the user's cost for `min-cost`).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub cost: Option<f64>,
+    /// The paper's figure for this goal and algorithm, with `--paper` and where
+    /// the paper has one; absent otherwise.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub paper_units: Option<u32>,
     /// Present (true) when backtracking ran out of budget and the strict
     /// search answered.
     #[serde(skip_serializing_if = "std::ops::Not::not")]
     pub strict: bool,
+    /// Why the goal cannot be made, when the search answered so; absent
+    /// otherwise.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub cannot_make: Option<CannotMakeJson>,
+    /// Time of the search and its check, in milliseconds.
     pub time_ms: f64,
+    /// The tree's units in display order (execution order when it is
+    /// executable); only in the answer of `foon search`.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub tree: Option<Vec<UnitJson>>,
+    /// The numbered steps of the execution order; only beside `tree`, and only
+    /// when the tree is executable.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub steps: Option<Vec<StepJson>>,
 }
 
+/// A functional unit as JSON: its motion and its objects in the shape of
+/// `kitchen.json`.
 #[derive(Serialize, Debug, PartialEq)]
 pub struct UnitJson {
+    /// The motion's name.
     pub motion: String,
+    /// The input objects, as the unit lists them.
     pub inputs: Vec<ObjectSpec>,
+    /// The output objects, as the unit lists them.
     pub outputs: Vec<ObjectSpec>,
 }
 
 /// One numbered step of the execution order, for people.
 #[derive(Serialize, Debug, PartialEq)]
 pub struct StepJson {
+    /// Position in the execution order, from 1.
     pub step: usize,
+    /// The unit's id in the FOON (its order of first occurrence, from 0).
     pub unit: u32,
+    /// The motion's name.
     pub motion: String,
+    /// The input objects, each described on one line, as in
+    /// `onion (chopped; in [bowl])`.
     pub inputs: Vec<String>,
+    /// The output objects, each described on one line.
     pub outputs: Vec<String>,
 }
 
+/// Why a goal cannot be made, as JSON: the `cannot_make` key of a row.
 #[derive(Serialize, Debug)]
 pub struct CannotMakeJson {
     /// The derivation, one sentence per line; the last is the conclusion.
@@ -77,23 +113,33 @@ pub struct CannotMakeJson {
     pub additions: Option<Vec<ObjectSpec>>,
 }
 
+/// Why one object cannot be made: the units that make it and what each lacks.
 #[derive(Serialize, Debug)]
 pub struct CauseJson {
+    /// The object that cannot be made.
     pub object: ObjectSpec,
+    /// The units that make it, each with the first required input it lacks;
+    /// empty when no unit makes it.
     pub units: Vec<LackJson>,
 }
 
+/// A unit that makes the object, and the required input it lacks.
 #[derive(Serialize, Debug)]
 pub struct LackJson {
+    /// The unit's id in the FOON.
     pub unit: u32,
+    /// The unit's motion.
     pub motion: String,
+    /// Where the unit was written: `file:line` of its motion.
     pub at: String,
+    /// The first required input it lacks.
     pub lacks: ObjectSpec,
     /// `"itself"`, `"cycle"`, `"hidden"`, or the 1-based number of the
     /// cause that explains it.
     pub cite: serde_json::Value,
 }
 
+/// A unit of the FOON as JSON.
 pub fn unit(p: &Problem, u: UnitId) -> UnitJson {
     let f = &p.foon;
     let spec = |o: &ObjId| f.object(*o).to_spec(&f.names);
@@ -104,6 +150,7 @@ pub fn unit(p: &Problem, u: UnitId) -> UnitJson {
     }
 }
 
+/// The numbered steps of an execution order, objects described for people.
 pub fn steps(p: &Problem, order: &[UnitId]) -> Vec<StepJson> {
     let f = &p.foon;
     let names = |v: &[ObjId]| v.iter().map(|&o| f.describe(o)).collect();

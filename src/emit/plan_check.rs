@@ -7,6 +7,8 @@ use crate::model::problem::Problem;
 use crate::model::tree::Verdict;
 use std::fmt::Write;
 
+/// The answer of `foon check --plan` for people: the plan, the goal and the
+/// number of steps, the verdict, then each step with its unit.
 pub fn check_result(p: &Problem, path: &str, steps: &[PlanStep], c: &PlanCheck) -> String {
     let f = &p.foon;
     let mut out = String::new();

@@ -22,16 +22,20 @@ use std::path::Path;
 /// line of a cell) appears only when some row has a value for it.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ReportRow {
+    /// The goal's label.
     pub goal: String,
+    /// The algorithm's command-line name.
     pub algorithm: String,
     /// Units in the tree; `None` when the goal is not in the FOON.
     pub units: Option<usize>,
+    /// Whether the tree can be executed from the kitchen.
     pub executable: bool,
     /// Why the tree is not executable, or why there is none.
     pub why: Option<String>,
     /// Success probability of the tree (product of its motions' rates),
     /// where the search reports one.
     pub probability: Option<f64>,
+    /// Time of the search and its check, in seconds.
     pub seconds: f64,
     /// The paper's figure, with `--paper` and where the paper has one.
     pub paper_units: Option<u32>,
@@ -40,6 +44,8 @@ pub struct ReportRow {
 }
 
 impl ReportRow {
+    /// The cell of row `r`; `paper` adds the paper's figure, and `picture` is
+    /// the path of the tree's picture, if one was drawn.
     pub fn new(p: &Problem, r: &Row, paper: bool, picture: Option<String>) -> ReportRow {
         let why = crate::emit::why_not::why(p, r);
         ReportRow {

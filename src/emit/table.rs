@@ -7,6 +7,9 @@ use crate::model::problem::Problem;
 use crate::search::Algorithm;
 use std::fmt::Write;
 
+/// The experiment table in plain text: a line per goal, a column per algorithm
+/// (units and verdict, with `paper` the paper's figure too), then why each
+/// failing goal or tree fails.
 pub fn experiment(p: &Problem, rows: &[Row], algorithms: &[Algorithm], paper: bool) -> String {
     experiment_styled(p, rows, algorithms, paper, Style::PLAIN)
 }

@@ -9,10 +9,12 @@ use std::time::{Duration, Instant};
 /// Whether to colour what goes to standard output.
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]
 pub struct Style {
+    /// Whether to wrap text in ANSI colour codes.
     pub colour: bool,
 }
 
 impl Style {
+    /// No colour: for files, pipes and tests.
     pub const PLAIN: Style = Style { colour: false };
 
     /// Colour when stdout is a terminal and `NO_COLOR` is unset or empty.
@@ -23,14 +25,17 @@ impl Style {
         }
     }
 
+    /// `s` in green, when colouring.
     pub fn green(self, s: &str) -> String {
         self.paint("32", s)
     }
 
+    /// `s` in red, when colouring.
     pub fn red(self, s: &str) -> String {
         self.paint("31", s)
     }
 
+    /// `s` in bold, when colouring.
     pub fn bold(self, s: &str) -> String {
         self.paint("1", s)
     }
@@ -73,8 +78,10 @@ pub struct Progress {
 }
 
 impl Progress {
+    /// How long the work must have taken before the bar is drawn.
     pub const DELAY: Duration = Duration::from_millis(400);
 
+    /// A bar for `total` steps of work, timed from now.
     pub fn new(total: usize) -> Progress {
         Progress {
             total,
@@ -85,6 +92,8 @@ impl Progress {
         }
     }
 
+    /// Redraws the bar at `done` of the total steps, with `what` (the work
+    /// under way) beside it; at most 20 times a second.
     pub fn update(&mut self, done: usize, what: &str) {
         if !self.enabled || self.start.elapsed() < Self::DELAY {
             return;

@@ -9,6 +9,9 @@ use crate::model::tree::Verdict;
 use crate::search::{Found, Mode};
 use std::fmt::Write;
 
+/// The text answer of `foon search`: the summary (goal, algorithm, units,
+/// depth, cost, probability, verdict) and the numbered steps as `#` comments,
+/// then the units in `order` as FOON text.
 pub fn search_result(
     p: &Problem,
     row: &Row,

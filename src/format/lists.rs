@@ -9,12 +9,14 @@ use rustc_hash::{FxHashMap, FxHashSet};
 /// Success rate of each motion (heuristic 1 and `max-success`).
 #[derive(Clone, Debug, Default)]
 pub struct Motions {
+    /// Success rate in [0, 1] by motion name (lower-cased and trimmed).
     pub rates: FxHashMap<String, f64>,
 }
 
 /// Utensil labels, for the "same object twice" rule of required inputs.
 #[derive(Clone, Debug, Default)]
 pub struct Utensils {
+    /// The utensil labels, lower-cased and trimmed.
     pub labels: FxHashSet<String>,
 }
 
@@ -56,6 +58,8 @@ fn read_motion_numbers(
     Ok(numbers)
 }
 
+/// Parses the text of `motion.txt` (`motion<TAB>success rate` lines, each rate
+/// in [0, 1]); `name` is used in errors.
 pub fn read_motions_str(text: &str, name: &str) -> Result<Motions> {
     let rates = read_motion_numbers(text, name, "success rate", |s| {
         let r: f64 = s
@@ -89,6 +93,8 @@ pub fn read_costs_str(text: &str, name: &str) -> Result<crate::search::exact::co
     })
 }
 
+/// Parses the text of `utensils.txt`, one utensil label per line. Every line is
+/// a label, so this never fails (`name` goes unused).
 pub fn read_utensils_str(text: &str, _name: &str) -> Result<Utensils> {
     let labels = content_lines(text)
         .map(|(_, l)| normalize(l).into_owned())

@@ -19,28 +19,39 @@ use crate::util::atomic_file::write_atomic;
 use rustc_hash::FxHashSet;
 use std::path::Path;
 
+/// What to generate: the output is a function of these alone.
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]
 pub struct Options {
     /// Functional units after duplicates are dropped: the FOON has exactly
     /// this many.
     pub units: usize,
+    /// Seed of the generator's random numbers: the same seed gives the same
+    /// files, byte for byte.
     pub seed: u64,
 }
 
 /// A generated dataset: the five standard files' contents.
 pub struct Generated {
+    /// The FOON, written as `FOON.txt`.
     pub foon: Foon,
+    /// What the kitchen has, written as `kitchen.json`: raw ingredients (all
+    /// but the missing ones), tools, vessels (also empty) and some appliances.
     pub kitchen: Vec<ObjectSpec>,
+    /// The goals, written as `goal_nodes.json`: up to [`GOALS`] dishes, spread
+    /// over the FOON.
     pub goals: Vec<ObjectSpec>,
     /// `motion<TAB>rate` lines.
     pub motions: Vec<(String, f64)>,
+    /// Utensil labels, written as `utensils.txt`: every vessel label.
     pub utensils: Vec<String>,
+    /// The options it was generated from.
     pub options: Options,
 }
 
 /// How many goals `goal_nodes.json` gets, as in the course's list.
 pub const GOALS: usize = 25;
 
+/// Generates the dataset that `options` describe.
 pub fn generate(options: Options) -> Generated {
     generate_until(options, &|| false).expect("never stopped")
 }

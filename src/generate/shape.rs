@@ -9,12 +9,17 @@ use crate::model::problem::Problem;
 /// object nodes; per-unit figures count each unit once.
 #[derive(Clone, Debug, PartialEq)]
 pub struct FoonStats {
+    /// Units of the FOON, duplicates dropped.
     pub units: usize,
+    /// Distinct object nodes.
     pub objects: usize,
+    /// Distinct labels among the objects.
     pub labels: usize,
+    /// Distinct motion names among the units.
     pub motions: usize,
     /// Mean number of input objects per unit, as written.
     pub inputs_per_unit: f64,
+    /// Mean number of output objects per unit, as written.
     pub outputs_per_unit: f64,
     /// Mean number of states per object.
     pub states_per_object: f64,
@@ -40,6 +45,8 @@ pub struct FoonStats {
 }
 
 impl FoonStats {
+    /// Measures the FOON of `p` (required inputs and consumers as `p` has
+    /// them).
     pub fn measure(p: &Problem) -> FoonStats {
         let f = &p.foon;
         let units = f.units().len().max(1) as f64;

@@ -19,6 +19,7 @@ use std::hash::BuildHasher;
 pub struct UnitId(pub u32);
 
 impl UnitId {
+    /// The id as an index into per-unit tables.
     pub fn index(self) -> usize {
         self.0 as usize
     }
@@ -28,17 +29,23 @@ impl UnitId {
 /// motion.
 #[derive(Copy, Clone, Debug, PartialEq, Eq, Default)]
 pub struct Origin {
+    /// The file, as an index into [`Foon::sources`].
     pub source: u32,
+    /// Line of the unit's motion in that file, from 1 (for a unit of a JSON
+    /// FOON without a source, the line where the unit starts).
     pub line: u32,
 }
 
 /// A functional unit: a motion with its input and output objects.
 #[derive(Clone, Debug)]
 pub struct Unit {
+    /// The motion's name.
     pub motion: Sym,
     /// What followed the motion's name on its line (times such as
     /// `0:05<TAB>0:08`, or `Assumed`), kept verbatim and never interpreted.
     pub note: Option<Box<str>>,
+    /// Where the unit was first written (the place a `# source:` comment names,
+    /// if one precedes it).
     pub origin: Origin,
     io_start: u32,
     n_in: u32,
@@ -48,6 +55,7 @@ pub struct Unit {
 /// A universal FOON (or any FOON): the graph the searches run on.
 #[derive(Clone, Debug)]
 pub struct Foon {
+    /// The symbol table: every label, state and motion name of the graph, once.
     pub names: Interner,
     objects: Vec<Object>,
     units: Vec<Unit>,
@@ -78,31 +86,38 @@ impl Foon {
         self.level
     }
 
+    /// Every object node, indexed by [`ObjId`].
     pub fn objects(&self) -> &[Object] {
         &self.objects
     }
 
+    /// The object node of `id`.
     pub fn object(&self, id: ObjId) -> &Object {
         &self.objects[id.index()]
     }
 
+    /// Every functional unit (duplicates dropped), indexed by [`UnitId`].
     pub fn units(&self) -> &[Unit] {
         &self.units
     }
 
+    /// The functional unit of `id`.
     pub fn unit(&self, id: UnitId) -> &Unit {
         &self.units[id.index()]
     }
 
+    /// Every unit's id, in order.
     pub fn unit_ids(&self) -> impl ExactSizeIterator<Item = UnitId> + use<> {
         (0..self.units.len() as u32).map(UnitId)
     }
 
+    /// A unit's input objects, as written (before its motion).
     pub fn inputs(&self, id: UnitId) -> &[ObjId] {
         let u = &self.units[id.index()];
         &self.io[u.io_start as usize..(u.io_start + u.n_in) as usize]
     }
 
+    /// A unit's output objects, as written (tools handed back included).
     pub fn outputs(&self, id: UnitId) -> &[ObjId] {
         let u = &self.units[id.index()];
         let s = (u.io_start + u.n_in) as usize;
@@ -139,10 +154,12 @@ impl Foon {
         self.find(&d.key())
     }
 
+    /// The name of a unit's motion.
     pub fn motion_name(&self, id: UnitId) -> &str {
         self.names.resolve(self.unit(id).motion)
     }
 
+    /// A one-line description of an object: `onion (chopped; in [bowl])`.
     pub fn describe(&self, id: ObjId) -> String {
         self.object(id).describe(&self.names)
     }
@@ -176,6 +193,7 @@ impl Foon {
 /// Adds units one at a time (from one file or many) and then indexes them.
 #[derive(Default, Debug)]
 pub struct FoonBuilder {
+    /// The symbol table the added objects and units are interned in.
     pub names: Interner,
     objects: Vec<Object>,
     units: Vec<Unit>,
@@ -203,7 +221,10 @@ pub struct FoonBuilder {
 
 /// One object occurrence in a unit being added.
 pub struct Slot {
+    /// The object, as read.
     pub object: ObjectDraft,
+    /// What followed its label on the `O` line (the ID'd dialect's flag), if
+    /// anything.
     pub note: Option<Sym>,
 }
 
@@ -216,6 +237,7 @@ impl FoonBuilder {
         }
     }
 
+    /// The level of detail objects are kept at.
     pub fn level(&self) -> Level {
         self.level
     }
@@ -227,11 +249,14 @@ impl FoonBuilder {
         self.sources.len() as u32
     }
 
+    /// Registers a source file name and returns its index, the
+    /// [`Origin::source`] of units read from it.
     pub fn add_source(&mut self, name: &str) -> u32 {
         self.sources.push(name.to_string());
         (self.sources.len() - 1) as u32
     }
 
+    /// The id of an object seen at the builder's level, adding it if it is new.
     pub fn intern_object(&mut self, draft: &ObjectDraft) -> ObjId {
         if self.level != Level::Full {
             let mut coarse = draft.clone();
@@ -319,6 +344,8 @@ impl FoonBuilder {
         result
     }
 
+    /// Indexes what was added (each object's candidate units, each unit's made
+    /// outputs) and returns the graph.
     pub fn finish(self) -> Foon {
         let mut pairs = Vec::new();
         let mut made_offsets = Vec::with_capacity(self.units.len() + 1);

@@ -6,6 +6,7 @@
 
 use crate::model::object::ObjectDraft;
 
+/// A level of detail: how much of each object the graph keeps.
 #[derive(Copy, Clone, Debug, Default, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum Level {
     /// Label only.
@@ -18,10 +19,12 @@ pub enum Level {
 }
 
 impl Level {
+    /// The level's number: 1, 2 or 3.
     pub fn number(self) -> u8 {
         self as u8
     }
 
+    /// The level numbered `n`, if `n` is 1, 2 or 3.
     pub fn from_number(n: u8) -> Option<Level> {
         match n {
             1 => Some(Level::Label),

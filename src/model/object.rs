@@ -12,6 +12,7 @@ use serde::{Deserialize, Serialize};
 pub struct ObjId(pub u32);
 
 impl ObjId {
+    /// The id as an index into per-object tables.
     pub fn index(self) -> usize {
         self.0 as usize
     }
@@ -20,13 +21,18 @@ impl ObjId {
 /// An object as it is being read, before it gets an id.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct ObjectDraft {
+    /// The object's name; `None` only before one is given.
     pub label: Option<Sym>,
+    /// States, each once, in the order written.
     pub states: Vec<Sym>,
+    /// Ingredients, each once, in the order written.
     pub ingredients: Vec<Sym>,
+    /// What the object is in, if anything.
     pub container: Option<Sym>,
 }
 
 impl ObjectDraft {
+    /// A draft of an object with this label and nothing else.
     pub fn new(label: Sym) -> Self {
         ObjectDraft {
             label: Some(label),
@@ -42,12 +48,14 @@ impl ObjectDraft {
         self.container = None;
     }
 
+    /// Adds a state, unless the draft already has it.
     pub fn add_state(&mut self, state: Sym) {
         if !self.states.contains(&state) {
             self.states.push(state);
         }
     }
 
+    /// Adds an ingredient, unless the draft already has it.
     pub fn add_ingredient(&mut self, ingredient: Sym) {
         if !self.ingredients.contains(&ingredient) {
             self.ingredients.push(ingredient);
@@ -115,20 +123,24 @@ pub struct Object {
 }
 
 impl Object {
+    /// The object's name (`onion`).
     pub fn label(&self) -> Sym {
         self.packed[0]
     }
 
+    /// What the object is in, if anything.
     pub fn container(&self) -> Option<Sym> {
         let c = self.packed[1];
         (c != Sym::NONE).then_some(c)
     }
 
+    /// Its states, in the order first written.
     pub fn states(&self) -> &[Sym] {
         let n = self.packed[2].0 as usize;
         &self.packed[3..3 + n]
     }
 
+    /// What it contains, in the order first written.
     pub fn ingredients(&self) -> &[Sym] {
         let n = self.packed[2].0 as usize;
         &self.packed[3 + n..]
@@ -141,10 +153,12 @@ impl Object {
         self.packed.len() == 3 && self.packed[1] == Sym::NONE
     }
 
+    /// Its identity: lists compared as sets.
     pub fn key(&self) -> ObjectKey {
         self.to_draft().key()
     }
 
+    /// The object as a draft, lists in their written order.
     pub fn to_draft(&self) -> ObjectDraft {
         ObjectDraft {
             label: Some(self.label()),
@@ -197,11 +211,15 @@ impl Object {
 #[derive(Clone, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ObjectSpec {
+    /// The object's name (compared lower-cased and trimmed).
     pub label: String,
+    /// Its states; `null` or absent for none.
     #[serde(default, deserialize_with = "null_as_empty")]
     pub states: Vec<String>,
+    /// What it contains; `null` or absent for none.
     #[serde(default, deserialize_with = "null_as_empty")]
     pub ingredients: Vec<String>,
+    /// What it is in; `null` or absent for none.
     #[serde(default)]
     pub container: Option<String>,
 }

@@ -11,8 +11,11 @@ use crate::util::csr::Csr;
 /// so that an unlisted motion neither wins nor loses every comparison.
 pub const UNKNOWN_MOTION_RATE: f64 = 0.5;
 
+/// The retrieval problem without its goal: a FOON with what the kitchen has,
+/// every unit's required inputs and every motion's success rate.
 #[derive(Clone, Debug)]
 pub struct Problem {
+    /// The FOON the searches run on.
     pub foon: Foon,
     in_kitchen: Vec<bool>,
     required: Csr<ObjId>,
@@ -23,6 +26,9 @@ pub struct Problem {
 }
 
 impl Problem {
+    /// Matches the kitchen entries to FOON objects, applies the utensil rule to
+    /// every unit's inputs and looks up every motion's rate (a motion `motions`
+    /// does not list gets [`UNKNOWN_MOTION_RATE`]).
     pub fn new(foon: Foon, kitchen: &[ObjectSpec], utensils: &Utensils, motions: &Motions) -> Self {
         let mut in_kitchen = vec![false; foon.objects().len()];
         let mut kitchen_not_in_foon = 0;
@@ -77,6 +83,7 @@ impl Problem {
         }
     }
 
+    /// Whether the kitchen has object `o`.
     pub fn in_kitchen(&self, o: ObjId) -> bool {
         self.in_kitchen[o.index()]
     }

@@ -17,7 +17,10 @@ use std::collections::BinaryHeap;
 /// The units a search picked for a goal, in the order it picked them.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct TaskTree {
+    /// The object the tree is for.
     pub goal: ObjId,
+    /// The units, in the order the search picked them; the check prefers the
+    /// reverse as execution order.
     pub units: Vec<UnitId>,
 }
 
@@ -29,9 +32,12 @@ pub struct Blocked {
     pub unit: Option<UnitId>,
     /// The required input it lacks (or the goal).
     pub missing: ObjId,
+    /// Why it is lacking: nothing in the tree makes it, only this unit does,
+    /// or only units that cannot run before this one.
     pub cause: BlockCause,
 }
 
+/// Why a required input (or the goal) cannot be had when it is needed.
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]
 pub enum BlockCause {
     /// Not in the kitchen and made by no unit of the tree.
@@ -47,12 +53,15 @@ pub enum BlockCause {
 pub enum Verdict {
     /// Every unit after the units that make its inputs.
     Executable {
+        /// The units in an order in which each can run.
         order: Vec<UnitId>,
     },
+    /// Some unit cannot run, or the goal is not made.
     Blocked(Blocked),
 }
 
 impl Verdict {
+    /// Whether the tree can be executed.
     pub fn is_executable(&self) -> bool {
         matches!(self, Verdict::Executable { .. })
     }

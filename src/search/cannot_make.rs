@@ -16,6 +16,7 @@ use rustc_hash::{FxHashMap, FxHashSet};
 /// Why a goal cannot be made. Structure only: `emit::explain` words it.
 #[derive(Clone, Debug)]
 pub struct CannotMake {
+    /// The goal that cannot be made.
     pub goal: ObjId,
     /// The derivation, causes first: each cause cites only earlier ones, and
     /// the last is the goal's.
@@ -34,16 +35,22 @@ pub struct CannotMake {
 /// Why one object cannot be made.
 #[derive(Clone, Debug)]
 pub struct Cause {
+    /// The object that cannot be made.
     pub object: ObjId,
     /// The units that make it, each with the first required input it
     /// lacks; empty when no unit makes it.
     pub units: Vec<Lack>,
 }
 
+/// A unit that makes the object being explained, and the first required input
+/// it lacks.
 #[derive(Clone, Debug)]
 pub struct Lack {
+    /// A unit that makes the object.
     pub unit: UnitId,
+    /// Its first required input that cannot be made.
     pub input: ObjId,
+    /// How that input is accounted for.
     pub cite: Cite,
 }
 
@@ -63,6 +70,7 @@ pub enum Cite {
 /// At most this many causes are kept; the rest are counted.
 pub const MAX_CAUSES: usize = 12;
 
+/// Explains why `goal`, which the kitchen cannot lead to, cannot be made.
 pub fn cannot_make(p: &Problem, reach: &Reachability, goal: ObjId) -> CannotMake {
     // Post-order walk over the objects that cannot be made, from the goal:
     // each object is explained after the objects its explanation cites.

@@ -118,6 +118,7 @@ pub enum Mode {
 /// What a search found.
 #[derive(Clone, Debug)]
 pub struct Found {
+    /// The goal and the units the search picked.
     pub tree: TaskTree,
     /// For IDS, the depth bound at which it stopped.
     pub depth: Option<u32>,
@@ -132,7 +133,10 @@ pub struct Found {
 /// The answer of a search.
 #[derive(Clone, Debug)]
 pub enum Retrieval {
+    /// A tree: executable, except from one of the paper's algorithms in paper
+    /// mode.
     Tree(Found),
+    /// The goal cannot be made from the kitchen, and why.
     CannotMake(Box<cannot_make::CannotMake>),
 }
 

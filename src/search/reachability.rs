@@ -14,9 +14,11 @@ pub struct Reachability {
     unit_level: Vec<u32>,
 }
 
+/// The level of an object or unit that the kitchen cannot lead to.
 pub const UNREACHABLE: u32 = u32::MAX;
 
 impl Reachability {
+    /// The levels of every object and unit of `p`, from its kitchen.
     pub fn compute(p: &Problem) -> Reachability {
         let f = &p.foon;
         let mut object_level = vec![UNREACHABLE; f.objects().len()];
@@ -63,6 +65,7 @@ impl Reachability {
         }
     }
 
+    /// Whether `o` is in the kitchen or can be made from it.
     pub fn can_make(&self, o: ObjId) -> bool {
         self.object_level[o.index()] != UNREACHABLE
     }
@@ -73,10 +76,13 @@ impl Reachability {
         self.object_level[o.index()]
     }
 
+    /// The earliest level at which unit `u` can run (1 when the kitchen has all
+    /// it requires), or [`UNREACHABLE`].
     pub fn unit_level(&self, u: UnitId) -> u32 {
         self.unit_level[u.index()]
     }
 
+    /// Whether unit `u` can run at all, starting from the kitchen.
     pub fn unit_can_run(&self, u: UnitId) -> bool {
         self.unit_level[u.index()] != UNREACHABLE
     }

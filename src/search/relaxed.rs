@@ -11,16 +11,24 @@ use crate::search::exact::cost::UnitCost;
 use crate::util::csr::Csr;
 use rustc_hash::FxHashMap;
 
+/// The delete-free task of one goal, with local ids: fact `f` is the object
+/// `facts[f]` and action `a` the unit `units[a]` (or, past the units, a
+/// purchase).
 pub struct RelaxedTask {
     /// Global object of each local fact.
     pub facts: Vec<ObjId>,
     /// Global unit of each local action.
     pub units: Vec<UnitId>,
+    /// Per action, the facts it requires (kitchen objects left out).
     pub pre: Csr<u32>,
+    /// Per action, the facts it makes.
     pub add: Csr<u32>,
     /// Actions needing each fact.
     pub consumers: Csr<u32>,
+    /// Per action, its cost: the unit's, or the purchase cost for the actions
+    /// [`RelaxedTask::add_purchases`] appends.
     pub cost: Vec<f64>,
+    /// The goal's fact (always 0).
     pub goal: u32,
 }
 
@@ -133,10 +141,12 @@ impl RelaxedTask {
         self.cost.extend(std::iter::repeat_n(cost, n));
     }
 
+    /// How many actions the task has, purchases included.
     pub fn n_actions(&self) -> usize {
         self.cost.len()
     }
 
+    /// How many facts the task has.
     pub fn n_facts(&self) -> usize {
         self.facts.len()
     }
@@ -147,8 +157,10 @@ impl RelaxedTask {
 /// preconditions per action; linear in the task.
 pub struct Closure<'a> {
     task: &'a RelaxedTask,
+    /// Per fact, whether the allowed actions make it.
     pub reached: Vec<bool>,
     unmet: Vec<u32>,
+    /// Per action, whether the closure may fire it.
     pub allowed: Vec<bool>,
     fired: Vec<bool>,
     log: Vec<Undo>,
@@ -162,6 +174,8 @@ enum Undo {
 }
 
 impl<'a> Closure<'a> {
+    /// A closure of `task` in which no action is allowed and no fact reached
+    /// yet.
     pub fn new(task: &'a RelaxedTask) -> Self {
         let unmet = (0..task.n_actions())
             .map(|a| task.pre.row(a).len() as u32)
@@ -177,6 +191,7 @@ impl<'a> Closure<'a> {
         }
     }
 
+    /// Whether the allowed actions make the goal.
     pub fn goal_reached(&self) -> bool {
         self.reached[self.task.goal as usize]
     }

@@ -38,6 +38,8 @@ pub fn requested() -> bool {
 /// instead of ending the process.
 pub struct Polling(());
 
+/// Starts polling: until the guard is dropped, Ctrl-C sets the flag that
+/// [`requested`] reads instead of ending the process.
 pub fn polling() -> Polling {
     POLLING.fetch_add(1, Ordering::SeqCst);
     Polling(())

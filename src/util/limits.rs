@@ -31,8 +31,10 @@ pub const READING_SHARE: f64 = 0.8;
 
 const MB: f64 = 1024.0 * 1024.0;
 
+/// The most memory a run may use.
 #[derive(Copy, Clone, Debug, PartialEq)]
 pub struct MemoryLimit {
+    /// The limit, in bytes.
     pub bytes: u64,
     /// Whether the user set it (`--memory-limit`) or it is what the machine
     /// has available; the messages say which.

@@ -31,6 +31,7 @@ fn html(s: &str) -> String {
         .replace('"', "&quot;")
 }
 
+/// The DOT document of a picture (a `digraph`), for Graphviz to lay out.
 pub fn picture(pic: &Picture) -> String {
     let mut out = String::from("digraph task_tree {\n  rankdir=TB;\n");
     out.push_str("  node [fontname=\"Helvetica\", fontsize=12];\n");

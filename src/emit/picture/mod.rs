@@ -26,6 +26,8 @@ pub enum Role {
 }
 
 impl Role {
+    /// The role as the SVG's `data-role` attribute writes it: `input`, `output`
+    /// or `both`.
     pub fn name(self) -> &'static str {
         match self {
             Role::Input => "input",
@@ -35,10 +37,14 @@ impl Role {
     }
 }
 
+/// An object as drawn: a circle coloured by its role.
 #[derive(Clone, Debug)]
 pub struct ObjectNode {
+    /// The FOON object it stands for.
     pub id: ObjId,
+    /// Its part in the drawn units, which gives its colour.
     pub role: Role,
+    /// Its label, the first line of the circle.
     pub name: String,
     /// The smaller lines under the name: states, ingredients, container
     /// (whichever the object has), unwrapped.
@@ -51,10 +57,14 @@ pub struct ObjectNode {
     at_start: bool,
 }
 
+/// A drawn unit, shown as its motion: a red square.
 #[derive(Clone, Debug)]
 pub struct MotionNode {
+    /// The unit it stands for.
     pub unit: UnitId,
+    /// The motion's name.
     pub name: String,
+    /// Success rate of the motion, printed under its name.
     pub success: f64,
     /// `file:line` of the unit, for tooltips.
     pub location: String,
@@ -64,19 +74,26 @@ pub struct MotionNode {
 /// [`Picture::objects`] and [`Picture::motions`]).
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]
 pub struct Edge {
+    /// The object end, an index into [`Picture::objects`].
     pub object: usize,
+    /// The motion end, an index into [`Picture::motions`].
     pub motion: usize,
     /// True when the object is an input of the motion, false for an output.
     pub input: bool,
 }
 
+/// A picture of some functional units before it is laid out: nodes, edges and a
+/// heading, which [`svg::picture`] and [`dot::picture`] write.
 #[derive(Clone, Debug)]
 pub struct Picture {
     /// Heading lines (goal, algorithm, verdict); may be empty.
     pub title: Vec<String>,
+    /// One node per distinct object of the drawn units, in order of first
+    /// appearance.
     pub objects: Vec<ObjectNode>,
     /// In the order the units were given: execution order for a tree.
     pub motions: Vec<MotionNode>,
+    /// One edge per distinct input and per distinct output of each drawn unit.
     pub edges: Vec<Edge>,
     /// Index into `objects` of the goal, drawn with a heavier outline.
     pub goal: Option<usize>,

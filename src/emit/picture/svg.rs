@@ -17,10 +17,14 @@ use std::fmt::Write;
 
 /// Fill colours, by role. Documented in docs/pictures.md.
 pub const INPUT_FILL: &str = "#8fd18f";
+/// Fill of an object that is only an output (purple).
 pub const OUTPUT_FILL: &str = "#c5a3e6";
+/// Fill of an object that is both an input and an output (blue).
 pub const BOTH_FILL: &str = "#8fbfef";
+/// Fill of a motion's square (red).
 pub const MOTION_FILL: &str = "#d62728";
 
+/// The fill colour of an object of this role.
 pub fn fill(role: Role) -> &'static str {
     match role {
         Role::Input => INPUT_FILL,

@@ -16,43 +16,67 @@ pub const FORMAT: &str = "foon";
 /// The schema version this crate writes and reads.
 pub const VERSION: u32 = 1;
 
+/// A JSON FOON document, its top-level object. Units are [`UnitJson`] when
+/// written; the reader first takes each unit as raw JSON, so that an error can
+/// name the line where the unit starts.
 #[derive(Serialize, Deserialize, Debug, Clone, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct FoonJson<U> {
+    /// Must be [`FORMAT`]: tells a FOON from other JSON.
     pub format: String,
+    /// Must be [`VERSION`]: the schema the document follows.
     pub version: u32,
+    /// The functional units, in file order.
     pub units: Vec<U>,
 }
 
+/// One functional unit of a JSON FOON.
 #[derive(Serialize, Deserialize, Debug, Clone, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct UnitJson {
+    /// The motion's name.
     pub motion: String,
+    /// What followed the motion's name on its `M` line (times such as
+    /// `0:05<TAB>0:08`, or `Assumed`), kept verbatim; absent when nothing did.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub note: Option<String>,
+    /// Where the unit was first written; when absent, the unit's place is the
+    /// line of this JSON file where it starts.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub source: Option<SourceJson>,
+    /// The objects before the motion.
     pub inputs: Vec<ObjectJson>,
+    /// The objects after the motion.
     pub outputs: Vec<ObjectJson>,
 }
 
+/// The place where a unit was first written.
 #[derive(Serialize, Deserialize, Debug, Clone, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct SourceJson {
+    /// The file, as it was named when read.
     pub file: String,
+    /// Line of the unit's motion in that file, from 1.
     pub line: u32,
 }
 
+/// An object of a unit in a JSON FOON, written inline.
 #[derive(Serialize, Deserialize, Debug, Clone, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct ObjectJson {
+    /// The object's name.
     pub label: String,
+    /// Its states, in the order written; none when absent.
     #[serde(default)]
     pub states: Vec<String>,
+    /// What it contains; none when absent.
     #[serde(default)]
     pub ingredients: Vec<String>,
+    /// What it is in; `null` or absent for none.
     #[serde(default)]
     pub container: Option<String>,
+    /// What followed the label on its `O` line (the ID'd dialect's `0`/`1`
+    /// flag); absent when nothing did.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub note: Option<String>,
 }

@@ -24,6 +24,7 @@ use crate::model::object::ObjectDraft;
 use crate::util::intern::{Sym, normalize};
 use std::io::Read;
 
+/// Which of the two FOON text dialects a file is written in.
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]
 pub enum Dialect {
     /// `O`, `S`, `M` as in the universal FOON.
@@ -35,6 +36,8 @@ pub enum Dialect {
 /// What one file contributed.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct FileSummary {
+    /// The dialect of the file's first `O`, `S` or `M` line; `None` when it has
+    /// no such line (and for JSON).
     pub dialect: Option<Dialect>,
     /// Units as written, duplicates included.
     pub units: usize,

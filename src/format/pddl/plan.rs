@@ -19,6 +19,7 @@ use crate::model::problem::Problem;
 pub struct PlanStep {
     /// Line of the plan file, from 1.
     pub line: usize,
+    /// The unit the action names (the number after `fu-`).
     pub unit: UnitId,
 }
 

@@ -47,6 +47,7 @@ pub enum Form {
 }
 
 impl Form {
+    /// Its name, as the export's summary prints it: `delete-free` or `consume`.
     pub fn name(self) -> &'static str {
         match self {
             Form::DeleteFree => "delete-free",
@@ -91,6 +92,9 @@ fn made(p: &Problem, u: UnitId) -> impl Iterator<Item = ObjId> + '_ {
 }
 
 impl<'a> PddlTask<'a> {
+    /// The task of `goal` in `form`: the units relevant to the goal (see the
+    /// module) become actions, and the goal and those units' required inputs
+    /// and made outputs become propositions.
     pub fn build(p: &'a Problem, goal: ObjId, form: Form) -> PddlTask<'a> {
         let f = &p.foon;
         let mut seen = vec![false; f.objects().len()];
@@ -293,9 +297,14 @@ fn object_name(p: &Problem, o: ObjId) -> String {
 
 /// What [`write()`] wrote.
 pub struct Written {
+    /// Path of the domain file written.
     pub domain: PathBuf,
+    /// Path of the problem file written.
     pub problem: PathBuf,
+    /// Actions in the domain: the units relevant to the goal.
     pub actions: usize,
+    /// Propositions in the domain: the goal, and the required inputs and made
+    /// outputs of those units.
     pub propositions: usize,
 }
 

@@ -4,7 +4,10 @@
 use crate::model::graph::UnitId;
 use crate::model::problem::Problem;
 
+/// A non-negative cost per unit: the exact searches minimise its sum over a
+/// tree's distinct units.
 pub trait UnitCost {
+    /// What unit `u` costs.
     fn cost(&self, p: &Problem, u: UnitId) -> f64;
 }
 
@@ -38,6 +41,7 @@ impl UnitCost for NegLogSuccess {
 /// A cost per motion name supplied by the user (`--costs FILE`).
 #[derive(Clone, Debug)]
 pub struct MotionCosts {
+    /// Cost by motion name, as the file gives it.
     pub per_motion: rustc_hash::FxHashMap<String, f64>,
     /// Cost of a motion the file does not list.
     pub default: f64,

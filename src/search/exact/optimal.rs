@@ -22,6 +22,7 @@ pub struct Optimum {
     /// Its units, listed so that checking the tree gives their execution
     /// order back.
     pub tree: TaskTree,
+    /// The tree's total under the cost it was solved for, tie-breaks included.
     pub cost: f64,
 }
 

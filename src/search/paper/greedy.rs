@@ -9,6 +9,9 @@ use crate::model::tree::TaskTree;
 use crate::search::heuristics::{CandidateScore, best};
 use std::collections::VecDeque;
 
+/// The paper's greedy retrieval for `goal`: each object reached that is not in
+/// the kitchen gets the candidate unit `score` prefers (the earlier unit on
+/// ties); the tree is not checked.
 pub fn retrieve<S: CandidateScore>(p: &Problem, goal: ObjId, score: &S) -> TaskTree {
     let mut seen = rustc_hash::FxHashSet::default();
     let mut taken = rustc_hash::FxHashSet::default();

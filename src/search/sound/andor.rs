@@ -16,6 +16,8 @@ use rustc_hash::{FxHashMap, FxHashSet};
 
 /// Candidate units of an object in the order a strategy wants them tried.
 pub trait CandidateOrder {
+    /// Puts `candidates`, the candidate units of `object`, in the order they
+    /// are to be tried.
     fn order(&self, p: &Problem, object: ObjId, candidates: &mut Vec<UnitId>);
 }
 
@@ -70,6 +72,8 @@ enum Frame {
     },
 }
 
+/// One backtracking search for one goal, candidates tried in `O`'s order,
+/// either within the work budget or strict.
 pub struct Search<'a, O: CandidateOrder> {
     p: &'a Problem,
     reach: &'a Reachability,
@@ -87,6 +91,9 @@ pub struct Search<'a, O: CandidateOrder> {
 }
 
 impl<'a, O: CandidateOrder> Search<'a, O> {
+    /// A search on `p` trying candidates in `order`; a `strict` one takes only
+    /// candidates whose inputs all have a lower reachability level, and has no
+    /// budget.
     pub fn new(p: &'a Problem, reach: &'a Reachability, order: &'a O, strict: bool) -> Self {
         Search {
             p,
