@@ -46,6 +46,8 @@ fn read_motion_numbers(
     Ok(numbers)
 }
 
+/// Parses the text of `motion.txt` (`motion<TAB>success rate` lines, each rate
+/// in [0, 1]); `name` is used in errors.
 pub fn read_motions_str(text: &str, name: &str) -> Result<Motions> {
     let rates = read_motion_numbers(text, name, "success rate", |s| {
         let r: f64 = s
@@ -79,6 +81,8 @@ pub fn read_costs_str(text: &str, name: &str) -> Result<MotionCosts> {
     })
 }
 
+/// Parses the text of `utensils.txt`, one utensil label per line. Every line is
+/// a label, so this never fails (`name` goes unused).
 pub fn read_utensils_str(text: &str, _name: &str) -> Result<Utensils> {
     let labels = content_lines(text)
         .map(|(_, l)| normalize(l).into_owned())

@@ -6,7 +6,10 @@ use crate::model::problem::Problem;
 
 pub use crate::model::lists::MotionCosts;
 
+/// A non-negative cost per unit: the exact searches minimise its sum over a
+/// tree's distinct units.
 pub trait UnitCost {
+    /// What unit `u` costs.
     fn cost(&self, p: &Problem, u: UnitId) -> f64;
 }
 
