@@ -141,8 +141,8 @@ pub fn effective_mode(algorithm: Algorithm, mode: Mode) -> &'static str {
     }
 }
 
-/// What a goal's trees are called in file names: its label with anything
-/// but letters, digits, `-` and `.` made `_`.
+/// What a goal's trees are called in file names: its label with spaces and
+/// `/` made `_` (as the course's code names its tree files).
 pub fn file_stem(goal: &ObjectSpec) -> String {
     goal.label.replace([' ', '/'], "_")
 }

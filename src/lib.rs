@@ -50,11 +50,11 @@
 //!
 //! The layers, lowest first (`docs/architecture.md`; no module uses a
 //! higher one): `util` (tables, interning, files, limits, Ctrl-C) →
-//! [`model`] (objects, the graph, the problem, trees) → [`format`] (every
+//! [`model`] (objects, the graph, the problem, trees) → [`mod@format`] (every
 //! file format, read and written) → [`load`] (the one loader) → [`search`]
 //! (by family, with the evaluators apart and one registry) → [`check`] →
 //! [`answer`] (what a retrieval returns) → [`experiment`] → [`authoring`]
-//! and [`generate`] → [`emit`] (text, JSON, tables, pictures, the report) →
+//! and [`mod@generate`] → [`emit`] (text, JSON, tables, pictures, the report) →
 //! the API at the crate root ([`Dataset::search`], [`merge`], [`lint`], …),
 //! which the `foon` command, the Python package and the web page call.
 

@@ -1,6 +1,6 @@
 //! Output, kept apart from search: FOON text, JSON, tables for people, and
-//! pictures (a [`picture::Picture`] laid out by [`layout`], written as
-//! [`svg`] or [`dot`]), the experiment [`report`] and [`term`]inal niceties.
+//! pictures (a [`picture::Picture`] laid out by foon itself, written as
+//! [`picture::svg`] or [`picture::dot`]), the experiment [`report`] and [`term`]inal niceties.
 
 pub mod authoring;
 pub mod json;

@@ -3,7 +3,7 @@
 //! tests at scale, and for hostile inputs that are still valid.
 //!
 //! The output is a function of the options alone: the generator draws from
-//! its own [`rng::Rng`], iterates only over vectors, and writes the units in
+//! its own random number generator, iterates only over vectors, and writes the units in
 //! the order the builder numbered them.
 
 mod recipe;

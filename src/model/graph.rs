@@ -242,8 +242,6 @@ impl FoonBuilder {
         self.level
     }
 
-    /// Registers a source file name; units added afterwards with its index
-    /// point back to it.
     /// How many source files have been registered.
     pub fn source_count(&self) -> u32 {
         self.sources.len() as u32

@@ -104,7 +104,7 @@ fn pack_into(d: &ObjectDraft, sorted: bool, v: &mut Vec<Sym>) {
 }
 
 /// The identity of an object, hashable and comparable. It borrows as the
-/// packed `[Sym]` it holds, which is what [`crate::model::object_index`] stores.
+/// packed `[Sym]` it holds, which is what the object index stores.
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub struct ObjectKey(Box<[Sym]>);
 

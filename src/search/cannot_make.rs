@@ -13,7 +13,7 @@ use crate::search::reachability::Reachability;
 use crate::search::relaxed::RelaxedTask;
 use rustc_hash::{FxHashMap, FxHashSet};
 
-/// Why a goal cannot be made. Structure only: `emit::explain` words it.
+/// Why a goal cannot be made. Structure only: `emit::why_not` words it.
 #[derive(Clone, Debug)]
 pub struct CannotMake {
     /// The goal that cannot be made.

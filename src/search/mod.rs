@@ -1,5 +1,5 @@
 //! Retrieval, by family: the paper's algorithms as it defines them
-//! ([`paper`]), their sound versions ([`sound`]) and the exact optimum
+//! ([`mod@paper`]), their sound versions ([`sound`]) and the exact optimum
 //! ([`exact`]), with the evaluators apart ([`heuristics`]) and one
 //! [`registry`] that names every algorithm and says how it searches. Beneath
 //! them all: [`reachability`] from the kitchen and the goal's delete-free
@@ -224,7 +224,7 @@ pub fn paper(p: &Problem, goal: ObjId, algorithm: Algorithm) -> Found {
     paper_spec(p, goal, algorithm.spec())
 }
 
-/// [`paper`] for any algorithm of a paper family.
+/// [`paper()`] for any algorithm of a paper family.
 ///
 /// # Panics
 ///

@@ -3,7 +3,7 @@
 //! between two recipes, never in the middle of writing a file. Outside such
 //! runs Ctrl-C ends the process at once, which is safe because nothing is
 //! being written (every file the tool writes goes through
-//! [`crate::util::atomic_file::write_atomic`], so it is whole or absent anyway; the
+//! a whole-or-nothing write, so it is whole or absent anyway; the
 //! safe points only spare the temporary file a rename would have replaced).
 
 use crate::error::{Error, Result};

@@ -1,5 +1,5 @@
-//! FOON text, both dialects: the one-pass [`read`]er (and its two-thread
-//! form, [`piped`], for large files) and the [`write`]r.
+//! FOON text, both dialects: the one-pass reader ([`mod@read`], with a
+//! two-thread form for large files) and the writer ([`mod@write`]).
 
 mod piped;
 pub mod read;

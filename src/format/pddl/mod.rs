@@ -1,4 +1,4 @@
-//! PDDL: a goal [`write`]ten as a classical planning task, with identifiers
+//! PDDL: a goal [`mod@write`]ten as a classical planning task, with identifiers
 //! from [`names`], and a planner's [`plan`] read back.
 
 pub mod names;

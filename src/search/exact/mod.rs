@@ -1,6 +1,6 @@
 //! Exact optimum: the executable tree of least cost under a [`cost`]
-//! function, by implicit hitting sets ([`optimal`], [`hitting_set`]) over
-//! the goal's delete-free task ([`relaxed`]).
+//! function, by implicit hitting sets ([`optimal`]) over the goal's
+//! delete-free task ([`crate::search::relaxed`]).
 
 pub mod cost;
 mod hitting_set;
