@@ -88,4 +88,9 @@ pub mod test_door {
     //! Internals the project's own tests reach into, named as such: not part
     //! of the API, and free to change.
     pub use crate::search::sound::andor::{CandidateOrder, Search};
+
+    /// The exact search's branch and bound over hitting sets.
+    pub mod hitting_set {
+        pub use crate::search::exact::hitting_set::{EPS, solve};
+    }
 }

@@ -6,7 +6,7 @@
 //! far below what the old code took); where a count of work is at hand, it
 //! is asserted instead.
 
-use foon::search::hitting_set;
+use foon::test_door::hitting_set;
 
 /// The branch and bound as it was, recursive: the reference that the
 /// iterative search must agree with.

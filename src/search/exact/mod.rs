@@ -3,5 +3,5 @@
 //! delete-free task ([`crate::search::relaxed`]).
 
 pub mod cost;
-mod hitting_set;
+pub(crate) mod hitting_set;
 pub mod optimal;
