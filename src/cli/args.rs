@@ -31,14 +31,7 @@ pub struct DataArgs {
     #[arg(long, value_name = "FILE")]
     pub utensils: Option<PathBuf>,
     #[command(flatten)]
-    pub level: LevelArg,
-    /// Leave out defective units of the FOON (a broken line, no motion line) with a warning naming file and line, instead of stopping.
-    #[arg(long)]
-    pub skip_bad_units: bool,
-    /// Memory the load may use, in MB; a FOON that needs more is refused.
-    /// Default: what the machine has available (MemAvailable).
-    #[arg(long, value_name = "MB")]
-    pub memory_limit: Option<u64>,
+    pub read: ReadArgs,
 }
 
 /// Level of detail of the graph (applies to every object as it is read).
@@ -61,15 +54,7 @@ impl DataArgs {
             motions: one(&self.motions),
             utensils: one(&self.utensils),
             costs: costs.cloned().map(Input::from_arg),
-            read: ReadOptions {
-                level: self.level.level,
-                on_bad_unit: if self.skip_bad_units {
-                    OnBadUnit::Skip
-                } else {
-                    OnBadUnit::Fail
-                },
-                memory_limit: self.memory_limit.map(MemoryLimit::megabytes),
-            },
+            read: self.read.options(),
         }
     }
 
@@ -137,7 +122,8 @@ pub struct ReadArgs {
     /// Leave out defective units (a broken line, no motion line) with a warning naming file and line, instead of stopping.
     #[arg(long)]
     pub skip_bad_units: bool,
-    /// Memory the read may use, in MB. Default: what the machine has available.
+    /// Memory the read may use, in MB; a FOON that needs more is refused.
+    /// Default: what the machine has available (MemAvailable).
     #[arg(long, value_name = "MB")]
     pub memory_limit: Option<u64>,
 }
