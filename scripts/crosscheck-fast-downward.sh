@@ -6,8 +6,9 @@
 # must be proved unsolvable. Writes docs/crosscheck.md. Options are those of
 # scripts/crosscheck_fast_downward.py (--help).
 #
-# Needs python3 with pip; installs the planner (the `up-fast-downward` wheel
-# carries it compiled) and the `pddl` parser from PyPI when they are missing.
+# Needs python3 with venv and pip; installs the planner (the `up-fast-downward`
+# wheel carries it compiled) and the `pddl` parser from PyPI into a virtual
+# environment under the target directory (`CARGO_TARGET_DIR` or target/).
 # Exit status: 0 all agree, 1 a disagreement, 2 a setup problem.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -19,26 +20,21 @@ if ! command -v "$PY" >/dev/null; then
     echo "error: $PY not found (set PYTHON to a python3 with pip)" >&2
     exit 2
 fi
-has() { "$PY" -c "import importlib.util, sys; sys.exit(importlib.util.find_spec('$1') is None)"; }
-VENV=target/crosscheck-venv
-if [ -x "$VENV/bin/python" ] && PY="$VENV/bin/python" has up_fast_downward 2>/dev/null; then
-    PY="$VENV/bin/python" # installed here by an earlier run
-fi
-if ! has up_fast_downward || ! has pddl; then
-    echo "installing $PACKAGES with pip" >&2
+has() { "$1" -c "import importlib.util, sys; sys.exit(importlib.util.find_spec('$2') is None)"; }
+# The planner and the parser go into a virtual environment of our own under
+# the target directory, never into the system's Python.
+TARGET="${CARGO_TARGET_DIR:-target}"
+VENV="$TARGET/crosscheck-venv"
+if ! { [ -x "$VENV/bin/python" ] && has "$VENV/bin/python" up_fast_downward && has "$VENV/bin/python" pddl; }; then
+    echo "installing $PACKAGES with pip into $VENV" >&2
     # shellcheck disable=SC2086 # one word per package
-    if ! "$PY" -m pip install --quiet --disable-pip-version-check $PACKAGES; then
-        # A Python that refuses packages (PEP 668 "externally managed"):
-        # install into a virtual environment under target/ instead.
-        echo "pip install failed; trying a virtual environment in $VENV" >&2
-        if ! { "$PY" -m venv "$VENV" &&
-            "$VENV/bin/python" -m pip install --quiet --disable-pip-version-check $PACKAGES; }; then
-            echo "error: pip could not install $PACKAGES (needs PyPI)" >&2
-            exit 2
-        fi
-        PY="$VENV/bin/python"
+    if ! { "$PY" -m venv "$VENV" &&
+        "$VENV/bin/python" -m pip install --quiet --disable-pip-version-check $PACKAGES; }; then
+        echo "error: pip could not install $PACKAGES into $VENV (needs PyPI and python3-venv)" >&2
+        exit 2
     fi
 fi
+PY="$VENV/bin/python"
 
 # FOON_PROFILE=debug reuses the binary `cargo test` builds (saves a release
 # build; the searches take milliseconds either way).
@@ -52,4 +48,4 @@ if ! "${build[@]}"; then
     echo "error: ${build[*]} failed" >&2
     exit 2
 fi
-exec "$PY" scripts/crosscheck_fast_downward.py --foon "target/$PROFILE/foon" "$@"
+exec "$PY" scripts/crosscheck_fast_downward.py --foon "$TARGET/$PROFILE/foon" "$@"
