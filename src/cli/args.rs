@@ -69,12 +69,12 @@ impl DataArgs {
         warn_skipped(&data.reads);
         let unknown = data.unknown_motions();
         if !unknown.is_empty() {
-            eprintln!(
+            super::out::warn_line(&format!(
                 "warning: {} motion(s) used by the FOON are not in the motion list ({}); they get success rate {}",
                 unknown.len(),
                 unknown.join(", "),
                 foon::model::problem::UNKNOWN_MOTION_RATE
-            );
+            ));
         }
         Ok(data)
     }
@@ -152,7 +152,7 @@ pub fn inputs(paths: &[PathBuf]) -> Vec<Input> {
 pub fn warn_skipped(reads: &[foon::load::FileRead]) {
     for r in reads {
         for e in &r.skipped {
-            eprintln!("warning: skipped a defective unit: {e}");
+            super::out::warn_line(&format!("warning: skipped a defective unit: {e}"));
         }
     }
 }

@@ -2,6 +2,7 @@
 
 use super::args::{DataArgs, GoalArgs};
 use super::exit::Done;
+use super::out::Out;
 use clap::Args;
 use foon::{Error, Input};
 use std::path::PathBuf;
@@ -18,15 +19,17 @@ pub struct CheckArgs {
 }
 
 /// A plan that does not run is a "no".
-pub fn run(a: CheckArgs) -> Result<Done, Error> {
+pub fn run(a: CheckArgs, out: &mut Out) -> Result<Done, Error> {
     let data = a.data.load()?;
     let (goal, _) = a.goal.resolve(&data)?;
     let plan = Input::from_arg(a.plan.clone());
     let r = data.check_plan(goal, &plan)?;
-    print!(
-        "{}",
-        foon::emit::plan_check::check_result(&data.problem, &plan.name(), &r.steps, &r.check)
-    );
+    out.print(&foon::emit::plan_check::check_result(
+        &data.problem,
+        &plan.name(),
+        &r.steps,
+        &r.check,
+    ))?;
     Ok(if r.check.is_executable() {
         Done::Yes
     } else {

@@ -2,6 +2,7 @@
 
 use super::args::{ReadArgs, warn_skipped};
 use super::exit::Done;
+use super::out::Out;
 use clap::Args;
 use foon::authoring::convert::Format;
 use foon::{Error, Input};
@@ -29,7 +30,7 @@ fn parse_format(s: &str) -> Result<Format, String> {
     s.parse()
 }
 
-pub fn run(a: ConvertArgs) -> Result<Done, Error> {
+pub fn run(a: ConvertArgs, out: &mut Out) -> Result<Done, Error> {
     let format =
         a.to.or_else(|| a.out.as_deref().map(Format::for_path))
             .unwrap_or(Format::Plain);
@@ -42,7 +43,7 @@ pub fn run(a: ConvertArgs) -> Result<Done, Error> {
     )?;
     warn_skipped(&reads);
     if let Some(text) = text {
-        print!("{text}");
+        out.print(&text)?;
     }
     Ok(Done::Yes)
 }

@@ -2,6 +2,7 @@
 
 use super::args::DataArgs;
 use super::exit::Done;
+use super::out::Out;
 use clap::{Args, ValueEnum};
 use foon::emit::picture::{dot, svg};
 use foon::{Error, Selection};
@@ -32,7 +33,7 @@ pub struct DrawArgs {
     format: PictureFormat,
 }
 
-pub fn run(a: DrawArgs) -> Result<Done, Error> {
+pub fn run(a: DrawArgs, out: &mut Out) -> Result<Done, Error> {
     let data = a.data.load()?;
     let selection = match (&a.unit_range, &a.around) {
         (Some(r), _) => Selection::Range(r.clone()),
@@ -44,8 +45,8 @@ pub fn run(a: DrawArgs) -> Result<Done, Error> {
     };
     let pic = data.draw(&selection, a.max_units)?;
     match a.format {
-        PictureFormat::Svg => print!("{}", svg::picture(&pic)),
-        PictureFormat::Dot => print!("{}", dot::picture(&pic)),
+        PictureFormat::Svg => out.print(&svg::picture(&pic))?,
+        PictureFormat::Dot => out.print(&dot::picture(&pic))?,
     }
     Ok(Done::Yes)
 }

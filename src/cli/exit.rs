@@ -1,9 +1,11 @@
 //! The exit policy, in one place: 0 when the command did what was asked, 1
 //! for an answer that is "no" (a goal that cannot be made, a plan that does
 //! not run, findings under `--deny`), 2 for bad input or usage, 130 when
-//! Ctrl-C stopped the run. Errors are printed here, with the flags that fix
+//! Ctrl-C stopped the run; a closed standard output (`| head -1`) is a 0,
+//! a failed one (a full disk) a 2. Errors are printed here, with the flags that fix
 //! them where the library's message cannot name them.
 
+use super::out::{is_closed_stdout, warn_line};
 use foon::Error;
 use std::process::ExitCode;
 
@@ -21,12 +23,15 @@ pub fn status(result: Result<Done, Error>) -> ExitCode {
     match result {
         Ok(Done::Yes) => ExitCode::SUCCESS,
         Ok(Done::No) => ExitCode::from(1),
+        // The reader of standard output has gone (`| head -1`): it has what
+        // it wanted, so this is no error and nothing is said.
+        Err(e) if is_closed_stdout(&e) => ExitCode::SUCCESS,
         Err(e @ Error::Interrupted(_)) => {
-            eprintln!("{e}");
+            warn_line(&e.to_string());
             ExitCode::from(foon::interrupt::EXIT_STATUS)
         }
         Err(e) => {
-            eprintln!("error: {}", message(&e));
+            warn_line(&format!("error: {}", message(&e)));
             ExitCode::from(2)
         }
     }

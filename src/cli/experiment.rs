@@ -2,6 +2,7 @@
 
 use super::args::DataArgs;
 use super::exit::Done;
+use super::out::Out;
 use super::search::{HowArgs, parse_algorithm};
 use clap::Args;
 use foon::emit::{self, json, table};
@@ -34,7 +35,7 @@ pub struct ExperimentArgs {
     report: Option<PathBuf>,
 }
 
-pub fn run(a: ExperimentArgs) -> Result<Done, Error> {
+pub fn run(a: ExperimentArgs, out: &mut Out) -> Result<Done, Error> {
     let mode = a.how.mode(&a.algorithms)?;
     let data = a.data.load_with_costs(a.how.costs.as_ref())?;
     let p = &data.problem;
@@ -62,20 +63,20 @@ pub fn run(a: ExperimentArgs) -> Result<Done, Error> {
         foon::write_trees(&data, rows, dir)?;
     }
     if a.json {
-        let mut out = String::new();
         for r in rows {
-            out.push_str(
+            out.line(
                 &serde_json::to_string(&json::row(p, r, mode, paper, false)).expect("serializable"),
-            );
-            out.push('\n');
+            )?;
         }
-        print!("{out}");
     } else {
         let style = emit::term::Style::detect();
-        print!(
-            "{}",
-            table::experiment_styled(p, rows, &a.algorithms, paper, style)
-        );
+        out.print(&table::experiment_styled(
+            p,
+            rows,
+            &a.algorithms,
+            paper,
+            style,
+        ))?;
     }
     if !run.complete {
         let done = rows.len() / a.algorithms.len().max(1);

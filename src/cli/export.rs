@@ -2,6 +2,7 @@
 
 use super::args::{DataArgs, GoalArgs};
 use super::exit::Done;
+use super::out::Out;
 use clap::{Args, Subcommand};
 use foon::Error;
 use foon::format::pddl::Form;
@@ -27,7 +28,7 @@ pub struct PddlArgs {
     consume: bool,
 }
 
-pub fn run(a: PddlArgs) -> Result<Done, Error> {
+pub fn run(a: PddlArgs, out: &mut Out) -> Result<Done, Error> {
     let data = a.data.load()?;
     let (goal, _) = a.goal.resolve(&data)?;
     let form = if a.consume {
@@ -36,18 +37,18 @@ pub fn run(a: PddlArgs) -> Result<Done, Error> {
         Form::DeleteFree
     };
     let w = data.export_pddl(goal, form, &a.out)?;
-    println!(
+    out.line(&format!(
         "wrote {} and {} ({} form): {} actions, {} propositions",
         w.domain.display(),
         w.problem.display(),
         form.name(),
         w.actions,
         w.propositions
-    );
+    ))?;
     if data.cannot_make(goal) {
-        println!(
-            "note: the goal cannot be made from this kitchen; a complete planner proves this task unsolvable"
-        );
+        out.line(
+            "note: the goal cannot be made from this kitchen; a complete planner proves this task unsolvable",
+        )?;
     }
     Ok(Done::Yes)
 }

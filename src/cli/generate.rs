@@ -1,6 +1,7 @@
 //! `foon generate`: a synthetic universal FOON.
 
 use super::exit::Done;
+use super::out::Out;
 use clap::Args;
 use foon::Error;
 use foon::interrupt;
@@ -23,7 +24,7 @@ pub struct GenerateArgs {
     memory_limit: Option<u64>,
 }
 
-pub fn run(a: GenerateArgs) -> Result<Done, Error> {
+pub fn run(a: GenerateArgs, out: &mut Out) -> Result<Done, Error> {
     if a.units == 0 {
         return Err(Error::Usage("--units: expected at least 1 unit".into()));
     }
@@ -41,12 +42,12 @@ pub fn run(a: GenerateArgs) -> Result<Done, Error> {
     };
     // Ctrl-C from here waits for the files, each written whole.
     g.write_dir(&a.out)?;
-    eprintln!(
+    out.line(&format!(
         "wrote {} units, {} objects, {} goals to {}",
         g.foon.units().len(),
         g.foon.objects().len(),
         g.goals.len(),
         a.out.display()
-    );
+    ))?;
     Ok(Done::Yes)
 }

@@ -2,6 +2,7 @@
 
 use super::args::{ReadArgs, inputs, warn_skipped};
 use super::exit::Done;
+use super::out::{Out, warn_line};
 use clap::Args;
 use foon::{Error, Input, Inputs};
 use std::path::PathBuf;
@@ -34,7 +35,7 @@ pub struct LintArgs {
 }
 
 /// Findings under `--deny` are a "no".
-pub fn run(a: LintArgs) -> Result<Done, Error> {
+pub fn run(a: LintArgs, out: &mut Out) -> Result<Done, Error> {
     let one = |p: &Option<PathBuf>| p.clone().map(Input::from_arg);
     let report = foon::lint(&Inputs {
         dir: a.data.clone(),
@@ -47,16 +48,15 @@ pub fn run(a: LintArgs) -> Result<Done, Error> {
     })?;
     warn_skipped(&report.reads);
     for note in &report.notes {
-        eprintln!("note: {note}");
+        warn_line(&format!("note: {note}"));
     }
     if a.json {
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&foon::emit::authoring::lint_json(&report.findings))
-                .expect("serializable")
-        );
+        out.line(
+            &serde_json::to_string_pretty(&foon::emit::authoring::lint_json(&report.findings))
+                .expect("serializable"),
+        )?;
     } else {
-        print!("{}", foon::emit::authoring::lint(&report.findings));
+        out.print(&foon::emit::authoring::lint(&report.findings))?;
     }
     Ok(if a.deny && !report.findings.is_empty() {
         Done::No

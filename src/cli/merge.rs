@@ -2,9 +2,10 @@
 
 use super::args::{ReadArgs, inputs, warn_skipped};
 use super::exit::Done;
+use super::out::{Out, warn};
 use clap::Args;
 use foon::Error;
-use std::io::{IsTerminal, Write};
+use std::io::IsTerminal;
 use std::path::PathBuf;
 
 #[derive(Args)]
@@ -26,28 +27,27 @@ pub struct MergeArgs {
 const PROGRESS_FILES: usize = 100;
 const PROGRESS_BYTES: u64 = 16 << 20;
 
-pub fn run(a: MergeArgs) -> Result<Done, Error> {
+pub fn run(a: MergeArgs, out: &mut Out) -> Result<Done, Error> {
     let show = std::io::stderr().is_terminal();
     let mut shown = false;
     let merged = foon::merge_into(&inputs(&a.inputs), &a.out, a.read.options(), |p| {
         if show && (p.files >= PROGRESS_FILES || p.bytes >= PROGRESS_BYTES) {
-            eprint!("\r{}", foon::emit::authoring::progress(&p));
-            let _ = std::io::stderr().flush();
+            warn(&format!("\r{}", foon::emit::authoring::progress(&p)));
             shown = true;
         }
     });
     if shown {
-        eprintln!();
+        warn("\n");
     }
     let (summary, reads) = merged?;
     warn_skipped(&reads);
     if a.json {
-        println!("{}", serde_json::to_string(&summary).expect("serializable"));
+        out.line(&serde_json::to_string(&summary).expect("serializable"))?;
     } else {
-        print!(
-            "{}",
-            foon::emit::authoring::merge_summary(&summary, &a.out.display().to_string())
-        );
+        out.print(&foon::emit::authoring::merge_summary(
+            &summary,
+            &a.out.display().to_string(),
+        ))?;
     }
     Ok(Done::Yes)
 }

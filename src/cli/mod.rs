@@ -1,6 +1,7 @@
 //! The `foon` command: argument definitions (the only place that knows flag
 //! names), one file per command, and one exit policy ([`exit`]). Every
-//! command parses its arguments, calls the library, and prints.
+//! command parses its arguments, calls the library, and prints through one
+//! writer ([`out`]).
 
 mod args;
 mod check;
@@ -12,6 +13,7 @@ mod export;
 mod generate;
 mod lint;
 mod merge;
+mod out;
 mod search;
 mod shape;
 mod stats;
@@ -62,20 +64,31 @@ enum Command {
 pub fn main() -> ExitCode {
     let cli = Cli::parse();
     if let Err(e) = foon::interrupt::install() {
-        eprintln!("warning: {e}; Ctrl-C will end the process at once");
+        out::warn_line(&format!(
+            "warning: {e}; Ctrl-C will end the process at once"
+        ));
     }
-    let result = match cli.command {
-        Command::Search(a) => search::run(a),
-        Command::Experiment(a) => experiment::run(a),
-        Command::Merge(a) => merge::run(a),
-        Command::Convert(a) => convert::run(a),
-        Command::Stats(a) => stats::run(a),
-        Command::Lint(a) => lint::run(a),
-        Command::Draw(a) => draw::run(a),
-        Command::Export(export::ExportCommand::Pddl(a)) => export::run(a),
-        Command::Check(a) => check::run(a),
-        Command::Generate(a) => generate::run(a),
-        Command::Shape(a) => shape::run(a),
-    };
-    exit::status(result)
+    let mut o = out::Out::stdout();
+    let result = run(cli.command, &mut o);
+    let flushed = o.flush();
+    exit::status(match (result, flushed) {
+        (Ok(_), Err(e)) => Err(e),
+        (result, _) => result,
+    })
+}
+
+fn run(command: Command, o: &mut out::Out) -> Result<exit::Done, foon::Error> {
+    match command {
+        Command::Search(a) => search::run(a, o),
+        Command::Experiment(a) => experiment::run(a, o),
+        Command::Merge(a) => merge::run(a, o),
+        Command::Convert(a) => convert::run(a, o),
+        Command::Stats(a) => stats::run(a, o),
+        Command::Lint(a) => lint::run(a, o),
+        Command::Draw(a) => draw::run(a, o),
+        Command::Export(export::ExportCommand::Pddl(a)) => export::run(a, o),
+        Command::Check(a) => check::run(a, o),
+        Command::Generate(a) => generate::run(a, o),
+        Command::Shape(a) => shape::run(a, o),
+    }
 }

@@ -2,6 +2,7 @@
 
 use super::args::{DataArgs, GoalArgs};
 use super::exit::Done;
+use super::out::{Out, warn};
 use clap::{Args, ValueEnum};
 use foon::answer::Outcome;
 use foon::emit::{self, json};
@@ -67,7 +68,7 @@ pub fn parse_algorithm(s: &str) -> Result<Algorithm, String> {
 }
 
 /// Prints the tree of one goal; a goal that cannot be made is a "no".
-pub fn run(a: SearchArgs) -> Result<Done, Error> {
+pub fn run(a: SearchArgs, out: &mut Out) -> Result<Done, Error> {
     let mode = a.how.mode(&[a.algorithm])?;
     let data = a.data.load_with_costs(a.how.costs.as_ref())?;
     let p = &data.problem;
@@ -77,10 +78,10 @@ pub fn run(a: SearchArgs) -> Result<Done, Error> {
         _ => Done::Yes,
     };
     if let Format::Json = a.format {
-        let mut out = serde_json::to_string_pretty(&json::row(p, &row, mode, false, true))
-            .expect("serializable");
-        out.push('\n');
-        print!("{out}");
+        out.line(
+            &serde_json::to_string_pretty(&json::row(p, &row, mode, false, true))
+                .expect("serializable"),
+        )?;
         return Ok(done);
     }
     let (goal, found, verdict) = match &row.outcome {
@@ -93,20 +94,20 @@ pub fn run(a: SearchArgs) -> Result<Done, Error> {
         Outcome::CannotMake { why, .. } => {
             let report = emit::why_not::report(p, why);
             match a.format {
-                Format::Text | Format::Foon => print!("{}", emit::text::commented(&report)),
-                _ => eprint!("{report}"),
+                Format::Text | Format::Foon => out.print(&emit::text::commented(&report))?,
+                _ => warn(&report),
             }
             return Ok(done);
         }
         Outcome::NotInFoon(e) => return Err(Error::Goal(e.clone())),
     };
     let order = emit::display_order(&found.tree, verdict);
-    let out = match a.format {
+    let text = match a.format {
         Format::Text => emit::text::search_result(p, &row, mode, found, verdict, &order),
         Format::Foon => {
-            let mut out = String::new();
-            foon::format::foon_text::write_units(&p.foon, &order, &mut out);
-            out
+            let mut text = String::new();
+            foon::format::foon_text::write_units(&p.foon, &order, &mut text);
+            text
         }
         Format::Dot | Format::Svg | Format::Json => {
             let pic = emit::picture::of_tree(p, goal, a.algorithm, &found.tree, verdict);
@@ -116,6 +117,6 @@ pub fn run(a: SearchArgs) -> Result<Done, Error> {
             }
         }
     };
-    print!("{out}");
+    out.print(&text)?;
     Ok(done)
 }

@@ -2,6 +2,7 @@
 
 use super::args::DataArgs;
 use super::exit::Done;
+use super::out::Out;
 use clap::Args;
 use foon::Error;
 use foon::emit::table;
@@ -12,10 +13,10 @@ pub struct ShapeArgs {
     data: DataArgs,
 }
 
-pub fn run(a: ShapeArgs) -> Result<Done, Error> {
+pub fn run(a: ShapeArgs, out: &mut Out) -> Result<Done, Error> {
     let s = a.data.load()?.shape();
     let mut rows = vec![vec!["figure".to_string(), "value".to_string()]];
     rows.extend(s.lines().into_iter().map(|(k, v)| vec![k.to_string(), v]));
-    print!("{}", table::aligned(&rows));
+    out.print(&table::aligned(&rows))?;
     Ok(Done::Yes)
 }

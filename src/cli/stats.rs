@@ -2,6 +2,7 @@
 
 use super::args::{ReadArgs, inputs, warn_skipped};
 use super::exit::Done;
+use super::out::Out;
 use clap::Args;
 use foon::Error;
 use std::path::PathBuf;
@@ -20,16 +21,13 @@ pub struct StatsArgs {
     read: ReadArgs,
 }
 
-pub fn run(a: StatsArgs) -> Result<Done, Error> {
+pub fn run(a: StatsArgs, out: &mut Out) -> Result<Done, Error> {
     let (s, reads) = foon::stats(&inputs(&a.inputs), a.top, a.read.options())?;
     warn_skipped(&reads);
     if a.json {
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&s).expect("serializable")
-        );
+        out.line(&serde_json::to_string_pretty(&s).expect("serializable"))?;
     } else {
-        print!("{}", foon::emit::authoring::stats(&s));
+        out.print(&foon::emit::authoring::stats(&s))?;
     }
     Ok(Done::Yes)
 }

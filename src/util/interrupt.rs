@@ -7,6 +7,7 @@
 //! safe points only spare the temporary file a rename would have replaced).
 
 use crate::error::{Error, Result};
+use std::io::Write;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
 static STOP: AtomicBool = AtomicBool::new(false);
@@ -22,7 +23,8 @@ pub fn install() -> Result<()> {
         if POLLING.load(Ordering::SeqCst) > 0 {
             STOP.store(true, Ordering::SeqCst);
         } else {
-            eprintln!("interrupted");
+            // Never a panic: a closed or full standard error loses the word.
+            let _ = writeln!(std::io::stderr(), "interrupted");
             std::process::exit(EXIT_STATUS.into());
         }
     })

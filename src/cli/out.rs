@@ -1,0 +1,66 @@
+//! The one way the command prints. Standard output goes through [`Out`], a
+//! locked, buffered writer whose failures become errors instead of panics
+//! (as `print!` does): a closed pipe (`foon … | head -1`) ends the command
+//! quietly with status 0, as ripgrep and cargo do, and any other failure (a
+//! full disk, `> /dev/full`) is an error naming standard output, status 2.
+//! Standard error goes through [`warn`], which never fails: a message that
+//! cannot be shown is dropped.
+
+use foon::Error;
+use std::io::{BufWriter, StdoutLock, Write};
+
+/// How errors name standard output.
+pub const STDOUT: &str = "standard output";
+
+/// Standard output, locked and buffered for the whole command.
+pub struct Out {
+    w: BufWriter<StdoutLock<'static>>,
+}
+
+impl Out {
+    /// Standard output, locked for the life of the command.
+    pub fn stdout() -> Out {
+        Out {
+            w: BufWriter::with_capacity(1 << 16, std::io::stdout().lock()),
+        }
+    }
+
+    /// Writes `text`.
+    pub fn print(&mut self, text: &str) -> Result<(), Error> {
+        self.w.write_all(text.as_bytes()).map_err(stdout_error)
+    }
+
+    /// Writes `text` and a newline.
+    pub fn line(&mut self, text: &str) -> Result<(), Error> {
+        self.print(text)?;
+        self.print("\n")
+    }
+
+    /// Writes out what is buffered.
+    pub fn flush(&mut self) -> Result<(), Error> {
+        self.w.flush().map_err(stdout_error)
+    }
+}
+
+fn stdout_error(e: std::io::Error) -> Error {
+    Error::io(STDOUT, e)
+}
+
+/// Whether `e` is standard output closed by its reader (a broken pipe):
+/// not an error, the reader has what it wanted.
+pub fn is_closed_stdout(e: &Error) -> bool {
+    matches!(e, Error::Io { path, source }
+        if path == STDOUT && source.kind() == std::io::ErrorKind::BrokenPipe)
+}
+
+/// Writes `text` to standard error, dropping it if standard error fails.
+pub fn warn(text: &str) {
+    let mut e = std::io::stderr().lock();
+    let _ = e.write_all(text.as_bytes());
+    let _ = e.flush();
+}
+
+/// [`warn`] with a newline.
+pub fn warn_line(text: &str) {
+    warn(&format!("{text}\n"));
+}
