@@ -217,3 +217,153 @@ fn a_full_standard_error_loses_the_words_but_not_the_status() {
         assert_eq!(status.code(), Some(want), "{args:?}");
     }
 }
+
+/// A generated FOON of `units` units in `dir/g` (FOON.txt, kitchen.json,
+/// goal_nodes.json, motion.txt, utensils.txt).
+fn generated(dir: &Path, units: usize) -> std::path::PathBuf {
+    let g = dir.join("g");
+    run(
+        &[
+            "generate",
+            "--units",
+            &units.to_string(),
+            "--out",
+            g.to_str().unwrap(),
+        ],
+        None,
+        &Bounds::default(),
+    )
+    .expect(0, "");
+    g
+}
+
+/// Entries of `dir` that are temporary files (hidden, as every temporary
+/// file foon has written is).
+fn temporaries(dir: &Path) -> Vec<String> {
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return Vec::new();
+    };
+    entries
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|n| n.starts_with('.'))
+        .collect()
+}
+
+fn signal(child: &Child, sig: i32) {
+    // SAFETY: a signal to our own child.
+    unsafe {
+        libc::kill(child.id() as libc::pid_t, sig);
+    }
+}
+
+/// Ctrl-C while `merge` writes its output: the temporary file goes too
+/// (it used to stay, 212 MB for a 1M-unit FOON), the output is the old
+/// one, the status 130.
+#[test]
+fn ctrl_c_during_the_write_of_merge_leaves_no_temporary_file() {
+    let t = tempfile::tempdir().unwrap();
+    let g = generated(t.path(), 20_000);
+    let out_dir = t.path().join("out");
+    std::fs::create_dir(&out_dir).unwrap();
+    let out = out_dir.join("merged.txt");
+    std::fs::write(&out, "old\n").unwrap();
+    let mut caught = 0;
+    for _ in 0..5 {
+        let child = Command::new(FOON)
+            .args(["merge", g.join("FOON.txt").to_str().unwrap(), "--out"])
+            .arg(&out)
+            .stdout(Stdio::null())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        // Wait for the temporary file to appear, then interrupt.
+        let start = Instant::now();
+        while temporaries(&out_dir).is_empty() && start.elapsed() < Duration::from_secs(20) {
+            if std::fs::read(&out).is_ok_and(|b| b != b"old\n") {
+                break;
+            }
+            std::thread::sleep(Duration::from_micros(200));
+        }
+        signal(&child, libc::SIGINT);
+        let (code, err) = finish(child, "merge");
+        assert!(!err.contains("panicked"), "{err}");
+        assert_eq!(temporaries(&out_dir), Vec::<String>::new(), "{err}");
+        let now = std::fs::read(&out).unwrap();
+        if code == Some(130) {
+            assert_eq!(now, b"old\n", "interrupted: the old output stays");
+            caught += 1;
+        } else {
+            // The write was over before the signal came.
+            assert_eq!(code, Some(0), "{err}");
+            assert!(now.ends_with(b"\n") && now.len() > 1_000_000);
+            std::fs::write(&out, "old\n").unwrap();
+        }
+    }
+    assert!(caught > 0, "no interruption fell during the write");
+}
+
+/// A temporary file of a process that is gone (killed outright) is removed
+/// by the next write into its directory; another's live one is not.
+#[test]
+fn stale_temporary_files_are_removed_by_the_next_run() {
+    let t = tempfile::tempdir().unwrap();
+    let out = t.path().join("merged.txt");
+    // Above Linux's largest pid: no process has it.
+    let dead = ".merged.txt.foon-tmp-4194305-12345-0";
+    std::fs::write(t.path().join(dead), "partial").unwrap();
+    // This test's own process is alive.
+    let live = format!(".other.txt.foon-tmp-{}-0-0", std::process::id());
+    std::fs::write(t.path().join(&live), "partial").unwrap();
+    let old_style = ".merged.txt.tmp99";
+    std::fs::write(t.path().join(old_style), "not ours to judge").unwrap();
+    run(
+        &[
+            "merge",
+            &example("foon.txt"),
+            "--out",
+            out.to_str().unwrap(),
+        ],
+        None,
+        &Bounds::default(),
+    )
+    .expect(0, "");
+    let mut left = temporaries(t.path());
+    left.sort();
+    assert_eq!(left, [old_style.to_string(), live]);
+}
+
+/// Writing over a file keeps its mode (a 600 file used to become 644) and
+/// writes through a symlink to its target (the link was replaced by a
+/// regular file).
+#[cfg(unix)]
+#[test]
+fn writing_over_a_file_keeps_its_mode_and_its_symlink() {
+    use std::os::unix::fs::PermissionsExt;
+    let t = tempfile::tempdir().unwrap();
+    let real_dir = t.path().join("real");
+    std::fs::create_dir(&real_dir).unwrap();
+    let real = real_dir.join("universal.txt");
+    std::fs::write(&real, "old\n").unwrap();
+    std::fs::set_permissions(&real, std::fs::Permissions::from_mode(0o600)).unwrap();
+    let link = t.path().join("link.txt");
+    std::os::unix::fs::symlink("real/universal.txt", &link).unwrap();
+    let foon_txt = example("foon.txt");
+    for args in [
+        vec!["merge", &foon_txt, "--out"],
+        vec!["convert", &foon_txt, "--out"],
+    ] {
+        let mut args: Vec<&str> = args;
+        let l = link.to_str().unwrap();
+        args.push(l);
+        run(&args, None, &Bounds::default()).expect(0, "");
+        let meta = std::fs::symlink_metadata(&link).unwrap();
+        assert!(meta.file_type().is_symlink(), "{args:?}: the link stays");
+        let text = std::fs::read_to_string(&real).unwrap();
+        assert!(text.contains("//"), "{args:?}: the target has the FOON");
+        let mode = std::fs::metadata(&real).unwrap().permissions().mode() & 0o777;
+        assert_eq!(mode, 0o600, "{args:?}");
+        assert_eq!(temporaries(&real_dir), Vec::<String>::new());
+        assert_eq!(temporaries(t.path()), Vec::<String>::new());
+        std::fs::write(&real, "old\n").unwrap();
+    }
+}

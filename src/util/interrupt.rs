@@ -1,10 +1,11 @@
 //! Ctrl-C. A long run (an experiment over many goals, generating a large
 //! FOON) stops at the next safe point when interrupted: between two goals,
-//! between two recipes, never in the middle of writing a file. Outside such
-//! runs Ctrl-C ends the process at once, which is safe because nothing is
-//! being written (every file the tool writes goes through
-//! a whole-or-nothing write, so it is whole or absent anyway; the
-//! safe points only spare the temporary file a rename would have replaced).
+//! between two recipes, between two MiB of a file the generator writes.
+//! Outside such runs Ctrl-C ends the process at once; the files being
+//! written then are whole or absent anyway (every file the tool writes goes
+//! through a whole-or-nothing write), and the handler removes the temporary
+//! files of those writes before it ends the process. A second Ctrl-C during
+//! a run that polls ends it at once in the same way.
 
 use crate::error::{Error, Result};
 use std::io::Write;
@@ -20,13 +21,14 @@ pub const EXIT_STATUS: u8 = 130;
 /// Installs the handler; call once, from the command's `main`.
 pub fn install() -> Result<()> {
     ctrlc::set_handler(|| {
-        if POLLING.load(Ordering::SeqCst) > 0 {
-            STOP.store(true, Ordering::SeqCst);
-        } else {
-            // Never a panic: a closed or full standard error loses the word.
-            let _ = writeln!(std::io::stderr(), "interrupted");
-            std::process::exit(EXIT_STATUS.into());
+        if POLLING.load(Ordering::SeqCst) > 0 && !STOP.swap(true, Ordering::SeqCst) {
+            return;
         }
+        // Nothing of ours is left behind, and nothing is renamed after.
+        let _held = crate::util::atomic_file::abandon_all();
+        // Never a panic: a closed or full standard error loses the word.
+        let _ = writeln!(std::io::stderr(), "interrupted");
+        std::process::exit(EXIT_STATUS.into());
     })
     .map_err(|e| Error::Usage(format!("cannot install the Ctrl-C handler: {e}")))
 }
