@@ -263,14 +263,28 @@ fn signal(child: &Child, sig: i32) {
 fn ctrl_c_during_the_write_of_merge_leaves_no_temporary_file() {
     let t = tempfile::tempdir().unwrap();
     let g = generated(t.path(), 20_000);
+    let input = g.join("FOON.txt");
+    let reference = t.path().join("reference.txt");
+    run(
+        &[
+            "merge",
+            input.to_str().unwrap(),
+            "--out",
+            reference.to_str().unwrap(),
+        ],
+        None,
+        &Bounds::default(),
+    )
+    .expect(0, "");
+    let reference = std::fs::read(&reference).unwrap();
     let out_dir = t.path().join("out");
     std::fs::create_dir(&out_dir).unwrap();
     let out = out_dir.join("merged.txt");
-    std::fs::write(&out, "old\n").unwrap();
     let mut caught = 0;
-    for _ in 0..5 {
+    for _ in 0..10 {
+        std::fs::write(&out, "old\n").unwrap();
         let child = Command::new(FOON)
-            .args(["merge", g.join("FOON.txt").to_str().unwrap(), "--out"])
+            .args(["merge", input.to_str().unwrap(), "--out"])
             .arg(&out)
             .stdout(Stdio::null())
             .stderr(Stdio::piped())
@@ -289,14 +303,23 @@ fn ctrl_c_during_the_write_of_merge_leaves_no_temporary_file() {
         assert!(!err.contains("panicked"), "{err}");
         assert_eq!(temporaries(&out_dir), Vec::<String>::new(), "{err}");
         let now = std::fs::read(&out).unwrap();
-        if code == Some(130) {
-            assert_eq!(now, b"old\n", "interrupted: the old output stays");
+        let old = now == b"old\n";
+        assert!(
+            old || now == reference,
+            "{} bytes: neither the old output nor the new",
+            now.len()
+        );
+        // The signal may come after the rename (130, the new output) or
+        // after the end (0).
+        assert!(
+            code == Some(130) || (code == Some(0) && !old),
+            "{code:?} {err}"
+        );
+        if code == Some(130) && old {
             caught += 1;
-        } else {
-            // The write was over before the signal came.
-            assert_eq!(code, Some(0), "{err}");
-            assert!(now.ends_with(b"\n") && now.len() > 1_000_000);
-            std::fs::write(&out, "old\n").unwrap();
+            if caught == 2 {
+                break;
+            }
         }
     }
     assert!(caught > 0, "no interruption fell during the write");
@@ -366,4 +389,227 @@ fn writing_over_a_file_keeps_its_mode_and_its_symlink() {
         assert_eq!(temporaries(t.path()), Vec::<String>::new());
         std::fs::write(&real, "old\n").unwrap();
     }
+}
+
+/// The goal a PDDL file names: `(define (domain foon-X)` in a domain,
+/// `(:domain foon-X)` in a problem.
+fn pddl_goal(text: &str) -> Option<String> {
+    let at = text
+        .find("(define (domain ")
+        .map(|i| i + "(define (domain ".len())
+        .or_else(|| text.find("(:domain ").map(|i| i + "(:domain ".len()))?;
+    let rest = &text[at..];
+    Some(rest[..rest.find(')')?].to_string())
+}
+
+/// The pair in `dir` as one reader sees it: both files opened through one
+/// handle on the directory, so that a swap between the two opens does not
+/// mix them. `None` while the pair is missing or going.
+fn read_pair(dir: &Path) -> Option<(String, String)> {
+    use std::os::fd::AsRawFd;
+    let d = std::fs::File::open(dir).ok()?;
+    let at = format!("/proc/self/fd/{}", d.as_raw_fd());
+    let domain = std::fs::read_to_string(format!("{at}/domain.pddl")).ok()?;
+    let problem = std::fs::read_to_string(format!("{at}/problem.pddl")).ok()?;
+    Some((domain, problem))
+}
+
+/// `export pddl` again and again for two goals, alternately, while a reader
+/// reads the pair: it never sees the domain of one goal beside the problem
+/// of the other (the files used to be renamed one after the other, the
+/// problem's write and sync between them).
+#[test]
+fn a_reader_never_sees_a_mixed_pddl_pair() {
+    let t = tempfile::tempdir().unwrap();
+    let out = t.path().join("task");
+    let stop = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
+    let reader = {
+        let (out, stop) = (out.clone(), stop.clone());
+        std::thread::spawn(move || {
+            let (mut reads, mut mixed) = (0, Vec::new());
+            while !stop.load(std::sync::atomic::Ordering::SeqCst) {
+                if let Some((d, p)) = read_pair(&out) {
+                    reads += 1;
+                    let (dg, pg) = (pddl_goal(&d), pddl_goal(&p));
+                    if dg.is_none() || dg != pg {
+                        mixed.push((dg, pg));
+                    }
+                }
+            }
+            (reads, mixed)
+        })
+    };
+    for i in 0..30 {
+        let goal = if i % 2 == 0 {
+            "lemonade"
+        } else {
+            "tomato salad"
+        };
+        run(
+            &[
+                "export",
+                "pddl",
+                "--goal",
+                goal,
+                "--out",
+                out.to_str().unwrap(),
+            ],
+            None,
+            &Bounds::default(),
+        )
+        .expect(0, "");
+    }
+    stop.store(true, std::sync::atomic::Ordering::SeqCst);
+    let (reads, mixed) = reader.join().unwrap();
+    assert!(reads > 0);
+    assert!(
+        mixed.is_empty(),
+        "{} of {reads} reads mixed: {mixed:?}",
+        mixed.len()
+    );
+    assert_eq!(temporaries(t.path()), Vec::<String>::new());
+    assert_eq!(temporaries(&out), Vec::<String>::new());
+}
+
+/// The pair's directory keeps its other files (a planner's plan and log)
+/// and its own mode, and each file its mode.
+#[cfg(unix)]
+#[test]
+fn export_pddl_keeps_the_other_files_of_its_directory() {
+    use std::os::unix::fs::PermissionsExt;
+    let t = tempfile::tempdir().unwrap();
+    let out = t.path().join("task");
+    let export = |goal: &str| {
+        run(
+            &[
+                "export",
+                "pddl",
+                "--goal",
+                goal,
+                "--out",
+                out.to_str().unwrap(),
+            ],
+            None,
+            &Bounds::default(),
+        )
+        .expect(0, "");
+    };
+    export("lemonade");
+    std::fs::write(out.join("sas_plan"), "(fu-1-cut)\n").unwrap();
+    std::os::unix::fs::symlink("sas_plan", out.join("plan.link")).unwrap();
+    std::fs::set_permissions(&out, std::fs::Permissions::from_mode(0o750)).unwrap();
+    let domain = out.join("domain.pddl");
+    std::fs::set_permissions(&domain, std::fs::Permissions::from_mode(0o640)).unwrap();
+    export("tomato salad");
+    let mut names: Vec<String> = std::fs::read_dir(&out)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().into_string().unwrap())
+        .collect();
+    names.sort();
+    assert_eq!(
+        names,
+        ["domain.pddl", "plan.link", "problem.pddl", "sas_plan"]
+    );
+    assert_eq!(
+        std::fs::read_to_string(out.join("plan.link")).unwrap(),
+        "(fu-1-cut)\n"
+    );
+    let (d, p) = read_pair(&out).unwrap();
+    assert_eq!(pddl_goal(&d).as_deref(), Some("foon-tomato-salad"));
+    assert_eq!(pddl_goal(&p).as_deref(), Some("foon-tomato-salad"));
+    let mode = |p: &Path| std::fs::metadata(p).unwrap().permissions().mode() & 0o777;
+    assert_eq!(mode(&out), 0o750);
+    assert_eq!(mode(&domain), 0o640);
+    assert_eq!(temporaries(t.path()), Vec::<String>::new());
+}
+
+/// `generate --out DIR` refuses a directory that holds anything (it used
+/// to overwrite FOON.txt, kitchen.json, … without a word); `--force`
+/// replaces the five files and keeps the others.
+#[test]
+fn generate_refuses_a_directory_that_is_not_empty_unless_forced() {
+    let t = tempfile::tempdir().unwrap();
+    let out = t.path().join("data");
+    std::fs::create_dir(&out).unwrap();
+    std::fs::write(out.join("FOON.txt"), "my own FOON\n").unwrap();
+    std::fs::write(out.join("notes.md"), "mine\n").unwrap();
+    let o = out.to_str().unwrap();
+    let r = run(
+        &["generate", "--units", "10", "--out", o],
+        None,
+        &Bounds::default(),
+    );
+    r.expect(
+        2,
+        &format!("error: {o}: not empty (2 entries: FOON.txt, notes.md)"),
+    );
+    assert!(r.first_line().contains("--force"), "{}", r.stderr);
+    assert_eq!(
+        std::fs::read_to_string(out.join("FOON.txt")).unwrap(),
+        "my own FOON\n"
+    );
+    run(
+        &["generate", "--units", "10", "--out", o, "--force"],
+        None,
+        &Bounds::default(),
+    )
+    .expect(0, "");
+    let foon = std::fs::read_to_string(out.join("FOON.txt")).unwrap();
+    assert!(foon.starts_with("# synthetic FOON"), "{foon}");
+    assert_eq!(
+        std::fs::read_to_string(out.join("notes.md")).unwrap(),
+        "mine\n"
+    );
+    // A new or empty directory needs no --force.
+    let empty = t.path().join("empty");
+    std::fs::create_dir(&empty).unwrap();
+    for d in [empty, t.path().join("new")] {
+        run(
+            &["generate", "--units", "10", "--out", d.to_str().unwrap()],
+            None,
+            &Bounds::default(),
+        )
+        .expect(0, "");
+        assert!(d.join("utensils.txt").is_file());
+    }
+}
+
+/// Ctrl-C while `generate` writes its files: status 130, "interrupted:
+/// nothing was written", and indeed nothing (it used to be ignored: status
+/// 0, everything written).
+#[test]
+fn ctrl_c_during_the_writing_of_generate_writes_nothing() {
+    let t = tempfile::tempdir().unwrap();
+    let mut caught = 0;
+    for i in 0..4 {
+        let out = t.path().join(format!("g{i}"));
+        let child = Command::new(FOON)
+            .args(["generate", "--units", "100000", "--out"])
+            .arg(&out)
+            .stdout(Stdio::null())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        let start = Instant::now();
+        // The writing has begun when a temporary entry (or the directory)
+        // appears.
+        while temporaries(t.path()).is_empty()
+            && !out.exists()
+            && start.elapsed() < Duration::from_secs(30)
+        {
+            std::thread::sleep(Duration::from_micros(200));
+        }
+        signal(&child, libc::SIGINT);
+        let (code, err) = finish(child, "generate");
+        assert_eq!(temporaries(t.path()), Vec::<String>::new(), "{err}");
+        if code == Some(130) {
+            assert_eq!(err, "interrupted: nothing was written\n");
+            assert!(!out.exists(), "nothing was written, but {out:?} is there");
+            caught += 1;
+        } else {
+            assert_eq!(code, Some(0), "{err}");
+            assert!(out.join("utensils.txt").is_file());
+        }
+    }
+    assert!(caught > 0, "no interruption fell during the writing");
 }

@@ -16,9 +16,12 @@ pub struct GenerateArgs {
     /// Seed: the same seed gives the same files.
     #[arg(long, value_name = "S", default_value_t = 1)]
     seed: u64,
-    /// Directory to write FOON.txt, kitchen.json, goal_nodes.json, motion.txt, utensils.txt into.
+    /// Directory to write FOON.txt, kitchen.json, goal_nodes.json, motion.txt, utensils.txt into (new or empty).
     #[arg(long, value_name = "DIR")]
     out: PathBuf,
+    /// Write into a directory that is not empty, replacing those five files (its other files are kept).
+    #[arg(long)]
+    force: bool,
     /// Memory generation may use, in MB. Default: what the machine has available.
     #[arg(long, value_name = "MB")]
     memory_limit: Option<u64>,
@@ -32,6 +35,9 @@ pub fn run(a: GenerateArgs, out: &mut Out) -> Result<Done, Error> {
     if let Some(l) = limit.or_else(MemoryLimit::of_machine) {
         l.check_generate(a.units)?;
     }
+    if !a.force {
+        foon::generate::require_empty(&a.out)?;
+    }
     let _polling = interrupt::polling();
     let options = foon::generate::Options {
         units: a.units,
@@ -40,8 +46,9 @@ pub fn run(a: GenerateArgs, out: &mut Out) -> Result<Done, Error> {
     let Some(g) = foon::generate(options, &interrupt::requested) else {
         return Err(Error::Interrupted("nothing was written".into()));
     };
-    // Ctrl-C from here waits for the files, each written whole.
-    g.write_dir(&a.out)?;
+    // Ctrl-C from here stops the writing too: the five files are written
+    // as one, so all of them or none.
+    g.write_dir_until(&a.out, &interrupt::requested)?;
     out.line(&format!(
         "wrote {} units, {} objects, {} goals to {}",
         g.foon.units().len(),

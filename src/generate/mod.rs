@@ -15,7 +15,7 @@ use crate::error::Result;
 use crate::format::foon_text::write_units;
 use crate::model::graph::{Foon, FoonBuilder};
 use crate::model::object::{ObjectDraft, ObjectSpec};
-use crate::util::atomic_file::write_atomic;
+use crate::util::atomic_file::{is_temporary, write_together};
 use rustc_hash::FxHashSet;
 use std::path::Path;
 
@@ -143,10 +143,17 @@ impl Generated {
     }
 
     /// Writes FOON.txt, kitchen.json, goal_nodes.json, motion.txt and
-    /// utensils.txt into `dir` (created if needed), each atomically.
+    /// utensils.txt into `dir` (created if needed), all five as one: a
+    /// reader (or a run killed half-way) sees the old set or the new one.
     pub fn write_dir(&self, dir: &Path) -> Result<()> {
-        std::fs::create_dir_all(dir)
-            .map_err(|e| crate::Error::io(&dir.display().to_string(), e))?;
+        self.write_dir_until(dir, &|| false)
+    }
+
+    /// [`Generated::write_dir`], asking `stop` between files and every MiB
+    /// written; when it says stop nothing is written and the error is
+    /// [`crate::Error::Interrupted`] ("nothing was written"). Other files
+    /// in `dir` are kept (see [`require_empty`] for refusing them).
+    pub fn write_dir_until(&self, dir: &Path, stop: &dyn Fn() -> bool) -> Result<()> {
         let json = |v: &[ObjectSpec]| {
             let mut s = serde_json::to_string_pretty(v).expect("serializable");
             s.push('\n');
@@ -158,10 +165,55 @@ impl Generated {
         }
         let mut utensils = self.utensils.join("\n");
         utensils.push('\n');
-        write_atomic(&dir.join("FOON.txt"), self.foon_text().as_bytes())?;
-        write_atomic(&dir.join("kitchen.json"), json(&self.kitchen).as_bytes())?;
-        write_atomic(&dir.join("goal_nodes.json"), json(&self.goals).as_bytes())?;
-        write_atomic(&dir.join("motion.txt"), motions.as_bytes())?;
-        write_atomic(&dir.join("utensils.txt"), utensils.as_bytes())
+        let foon = self.foon_text();
+        let (kitchen, goals) = (json(&self.kitchen), json(&self.goals));
+        write_together(
+            dir,
+            &[
+                ("FOON.txt", foon.as_bytes()),
+                ("kitchen.json", kitchen.as_bytes()),
+                ("goal_nodes.json", goals.as_bytes()),
+                ("motion.txt", motions.as_bytes()),
+                ("utensils.txt", utensils.as_bytes()),
+            ],
+            stop,
+        )?;
+        Ok(())
     }
+}
+
+/// Refuses a `dir` that exists and holds anything (but foon's own
+/// temporary files): the generator's output would replace a user's files
+/// without a word. A missing or empty directory is fine.
+pub fn require_empty(dir: &Path) -> Result<()> {
+    let shown = dir.display().to_string();
+    let entries = match std::fs::read_dir(dir) {
+        Ok(entries) => entries,
+        // Not a directory: the write says so.
+        Err(e)
+            if matches!(
+                e.kind(),
+                std::io::ErrorKind::NotFound | std::io::ErrorKind::NotADirectory
+            ) =>
+        {
+            return Ok(());
+        }
+        Err(e) => return Err(crate::Error::io(&shown, e)),
+    };
+    let mut names: Vec<String> = entries
+        .filter_map(|e| e.ok())
+        .map(|e| e.file_name().to_string_lossy().into_owned())
+        .filter(|n| !is_temporary(n))
+        .collect();
+    if names.is_empty() {
+        return Ok(());
+    }
+    names.sort();
+    let shown_names = names.iter().take(3).cloned().collect::<Vec<_>>().join(", ");
+    let more = if names.len() > 3 { ", …" } else { "" };
+    Err(crate::Error::Usage(format!(
+        "{shown}: not empty ({} entr{}: {shown_names}{more}); the generator writes into a new or empty directory, or give --force to replace its files there (others are kept)",
+        names.len(),
+        if names.len() == 1 { "y" } else { "ies" },
+    )))
 }

@@ -76,10 +76,11 @@ pub fn write_together(
     let meta = match fs::metadata(&real) {
         Ok(m) if m.is_dir() => Some(m),
         Ok(_) => {
-            return Err(Error::io(
-                &shown,
-                io::Error::new(io::ErrorKind::NotADirectory, "not a directory"),
-            ));
+            // What creating the directory says ("File exists").
+            let e = fs::create_dir(&real)
+                .err()
+                .unwrap_or_else(|| io::ErrorKind::AlreadyExists.into());
+            return Err(Error::io(&shown, e));
         }
         Err(e) if e.kind() == io::ErrorKind::NotFound => None,
         Err(e) => return Err(Error::io(&shown, e)),
@@ -251,6 +252,12 @@ fn temp_name(target: &OsStr) -> OsString {
     let (pid, start) = me();
     let n = COUNTER.fetch_add(1, Ordering::Relaxed);
     format!(".{}{MARK}{pid}-{start}-{n}", &name[..end]).into()
+}
+
+/// Whether `name` is one of our temporary files or directories (of any
+/// process).
+pub fn is_temporary(name: &str) -> bool {
+    owner(name).is_some()
 }
 
 /// The process and start time a temporary name records, if it is ours.

@@ -27,7 +27,7 @@
 //! gives the unit's motion and `file:line`, and one beside each predicate the
 //! object it stands for.
 
-use crate::error::{Error, Result};
+use crate::error::Result;
 use crate::format::pddl::names::{UniqueNames, sanitize};
 use crate::model::graph::UnitId;
 use crate::model::object::ObjId;
@@ -306,22 +306,36 @@ pub struct Written {
     /// Propositions in the domain: the goal, and the required inputs and made
     /// outputs of those units.
     pub propositions: usize,
+    /// The pair replaced the old one in one rename of `dir` (a reader sees
+    /// the old pair or the new one, never a mix); false when `dir` could not
+    /// be swapped and the two files were renamed one after the other.
+    pub swapped: bool,
 }
 
-/// Writes `dir/domain.pddl` and `dir/problem.pddl` (each replaced
-/// atomically; `dir` is created if missing).
+/// Writes `dir/domain.pddl` and `dir/problem.pddl` as a pair: both are
+/// written into a new sibling of `dir`, which is then swapped with `dir` in
+/// one rename, `dir`'s other files carried over (`dir` is created if
+/// missing). Where `dir` cannot be swapped (the current directory, one
+/// holding subdirectories; see docs/decisions.md) the two files are renamed
+/// one after the other.
 pub fn write(p: &Problem, goal: ObjId, form: Form, dir: &Path) -> Result<Written> {
-    std::fs::create_dir_all(dir).map_err(|e| Error::io(&dir.display().to_string(), e))?;
+    use crate::util::atomic_file::{Together, write_together};
     let task = PddlTask::build(p, goal, form);
-    let domain = dir.join("domain.pddl");
-    let problem = dir.join("problem.pddl");
-    crate::util::atomic_file::write_atomic(&domain, task.domain().as_bytes())?;
-    crate::util::atomic_file::write_atomic(&problem, task.problem().as_bytes())?;
+    let (domain_text, problem_text) = (task.domain(), task.problem());
+    let how = write_together(
+        dir,
+        &[
+            ("domain.pddl", domain_text.as_bytes()),
+            ("problem.pddl", problem_text.as_bytes()),
+        ],
+        &|| false,
+    )?;
     Ok(Written {
-        domain,
-        problem,
+        domain: dir.join("domain.pddl"),
+        problem: dir.join("problem.pddl"),
         actions: task.units.len(),
         propositions: task.facts.len(),
+        swapped: how == Together::Swapped,
     })
 }
 
