@@ -210,19 +210,20 @@ impl Dataset {
     }
 }
 
-/// What a tree file of a row is called: `output_<algorithm>_<goal>.txt`.
-pub fn tree_file_name(row: &Row) -> String {
-    format!(
-        "output_{}_{}.txt",
-        row.algorithm,
-        crate::answer::file_stem(&row.goal)
-    )
+/// What a tree file of a row is called: `output_<algorithm>_<goal>.txt`,
+/// the goal as `names` (the names of the run's goals) calls it in files:
+/// unique per goal, safe and bounded in length (see
+/// [`crate::answer::GoalNames`]).
+pub fn tree_file_name(row: &Row, names: &crate::answer::GoalNames) -> String {
+    format!("output_{}_{}.txt", row.algorithm, names.stem(&row.goal))
 }
 
 /// Writes the tree of every row that has one into `dir` as FOON text, in
-/// execution order; returns the files written.
+/// execution order, one file per goal and algorithm ([`tree_file_name`]);
+/// returns the files written.
 pub fn write_trees(data: &Dataset, rows: &[Row], dir: &Path) -> Result<Vec<PathBuf>> {
     std::fs::create_dir_all(dir).map_err(|e| Error::io(&dir.display().to_string(), e))?;
+    let names = crate::answer::GoalNames::of_rows(rows);
     let mut written = Vec::new();
     for r in rows {
         if let Outcome::Tree { found, verdict, .. } = &r.outcome {
@@ -232,7 +233,7 @@ pub fn write_trees(data: &Dataset, rows: &[Row], dir: &Path) -> Result<Vec<PathB
                 &emit::display_order(&found.tree, verdict),
                 &mut text,
             );
-            let path = dir.join(tree_file_name(r));
+            let path = dir.join(tree_file_name(r, &names));
             crate::util::atomic_file::write_atomic(&path, text.as_bytes())?;
             written.push(path);
         }

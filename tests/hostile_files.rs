@@ -6,7 +6,7 @@
 
 mod hostile_util;
 
-use hostile_util::{Bounds, EXAMPLE, run};
+use hostile_util::{Bounds, EXAMPLE, run, run_in};
 use std::io::{BufRead, BufReader, Read};
 use std::path::Path;
 use std::process::{Child, Command, Stdio};
@@ -612,4 +612,185 @@ fn ctrl_c_during_the_writing_of_generate_writes_nothing() {
         }
     }
     assert!(caught > 0, "no interruption fell during the writing");
+}
+
+/// A dataset whose goals share labels (two `onion` goals) or have odd ones
+/// (300 characters, `\ : * ?`, `/`, a leading dot, a control character):
+/// every goal is made from a whole onion by one unit.
+fn odd_goals(dir: &Path) -> Vec<serde_json::Value> {
+    let long = "very long dish name ".repeat(15);
+    let labels = [
+        long.trim_end(),
+        "a\\b:c*d?e",
+        "x/y",
+        ".hidden",
+        "bell\u{7}dish",
+        "..",
+    ];
+    let mut foon = String::new();
+    let mut goals = Vec::new();
+    let mut unit = |out_label: &str, state: &str, motion: &str| {
+        foon.push_str(&format!(
+            "//\nO\tonion\nS\twhole\nO\tknife\nM\t{motion}\nO\t{out_label}\nS\t{state}\nO\tknife\n"
+        ));
+        goals.push(serde_json::json!({"label": out_label, "states": [state]}));
+    };
+    unit("onion", "chopped", "chop");
+    unit("onion", "sliced", "slice");
+    unit("onion salad", "mixed", "mix");
+    for l in labels {
+        unit(l, "done", "cook");
+    }
+    std::fs::write(dir.join("FOON.txt"), foon).unwrap();
+    std::fs::write(
+        dir.join("kitchen.json"),
+        r#"[{"label": "onion", "states": ["whole"]}, {"label": "knife"}]"#,
+    )
+    .unwrap();
+    std::fs::write(
+        dir.join("goal_nodes.json"),
+        serde_json::to_string(&goals).unwrap(),
+    )
+    .unwrap();
+    std::fs::write(
+        dir.join("motion.txt"),
+        "chop\t0.5\nslice\t0.5\nmix\t0.5\ncook\t0.5\n",
+    )
+    .unwrap();
+    std::fs::write(dir.join("utensils.txt"), "knife\n").unwrap();
+    goals
+}
+
+fn file_names(dir: &Path) -> Vec<String> {
+    let mut v: Vec<String> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().into_string().unwrap())
+        .collect();
+    v.sort();
+    v
+}
+
+fn assert_safe(name: &str) {
+    assert!(name.len() < 200, "{} bytes: {name}", name.len());
+    assert!(!name.starts_with('.'), "hidden: {name}");
+    assert!(
+        name.chars()
+            .all(|c| c.is_alphanumeric() || "-_~.".contains(c)),
+        "unsafe: {name:?}"
+    );
+}
+
+/// Two goals with the same label used to give one table row and one
+/// `output_*_onion.txt` (the first tree lost, status 0, no warning); a
+/// 300-character label stopped `--out`, `--svg` and `--report` with "File
+/// name too long" half-way. Now every goal has its own, safe names in every
+/// writer, and its own line in the table.
+#[test]
+fn goals_sharing_a_label_or_with_odd_labels_get_files_of_their_own() {
+    let t = tempfile::tempdir().unwrap();
+    let data = t.path().join("data");
+    std::fs::create_dir(&data).unwrap();
+    let goals = odd_goals(&data);
+    let algorithms = ["ids", "optimal"];
+    let r = run_in(
+        Some(t.path()),
+        &[
+            "experiment",
+            "--data",
+            "data",
+            "--algorithms",
+            &algorithms.join(","),
+            "--out",
+            "out",
+            "--svg",
+            "svg",
+            "--report",
+            "report",
+        ],
+        None,
+        &Bounds::default(),
+    );
+    r.expect(0, "");
+    let table = String::from_utf8(r.stdout.clone()).unwrap();
+    assert!(table.contains("onion (chopped)"), "{table}");
+    assert!(table.contains("onion (sliced)"), "{table}");
+    assert_eq!(
+        table.lines().count(),
+        2 + goals.len(),
+        "a line per goal: {table}"
+    );
+    let want = goals.len() * algorithms.len();
+    let texts = file_names(&t.path().join("out"));
+    let svgs = file_names(&t.path().join("svg"));
+    let report = file_names(&t.path().join("report/trees"));
+    for (names, kind) in [(&texts, "txt"), (&svgs, "svg"), (&report, "svg")] {
+        assert_eq!(
+            names.len(),
+            want,
+            "one file per goal and algorithm: {names:?}"
+        );
+        for n in names.iter() {
+            assert_safe(n);
+            assert!(n.ends_with(kind), "{n}");
+        }
+    }
+    // Ordinary labels keep today's names, and every writer uses one rule.
+    assert!(
+        texts.contains(&"output_ids_onion_salad.txt".to_string()),
+        "{texts:?}"
+    );
+    assert_eq!(svgs, report);
+    let stems = |v: &[String], pre: &str, ext: &str| -> Vec<String> {
+        v.iter()
+            .map(|n| {
+                n.strip_prefix(pre)
+                    .unwrap()
+                    .strip_suffix(ext)
+                    .unwrap()
+                    .to_string()
+            })
+            .collect()
+    };
+    assert_eq!(
+        stems(&texts, "output_", ".txt"),
+        stems(&svgs, "tree_", ".svg")
+    );
+    // Each onion goal's file holds its own tree.
+    let onion: Vec<&String> = texts
+        .iter()
+        .filter(|n| n.starts_with("output_ids_onion~"))
+        .collect();
+    assert_eq!(onion.len(), 2, "{texts:?}");
+    let motions: std::collections::BTreeSet<String> = onion
+        .iter()
+        .map(|n| {
+            let text = std::fs::read_to_string(t.path().join("out").join(n)).unwrap();
+            text.lines()
+                .find_map(|l| l.strip_prefix("M\t"))
+                .unwrap()
+                .to_string()
+        })
+        .collect();
+    assert_eq!(motions.into_iter().collect::<Vec<_>>(), ["chop", "slice"]);
+    // The report tells the two onions apart too.
+    let html = std::fs::read_to_string(t.path().join("report/index.html")).unwrap();
+    assert!(html.contains("onion (chopped)") && html.contains("onion (sliced)"));
+    // The same run again gives the same names.
+    let again = t.path().join("again");
+    run_in(
+        Some(t.path()),
+        &[
+            "experiment",
+            "--data",
+            "data",
+            "--algorithms",
+            &algorithms.join(","),
+            "--out",
+            again.to_str().unwrap(),
+        ],
+        None,
+        &Bounds::default(),
+    )
+    .expect(0, "");
+    assert_eq!(file_names(&again), texts);
 }

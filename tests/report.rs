@@ -122,7 +122,11 @@ fn the_report_and_pictures_of_the_example() {
     check_report(&report, &goals, &["ids", "gbfs-inputs"]);
     for g in &goals {
         for a in [Algorithm::Ids, Algorithm::GbfsInputs] {
-            let name = foon::emit::report::picture_name(g, a);
+            let goal = foon::ObjectSpec {
+                label: g.clone(),
+                ..Default::default()
+            };
+            let name = foon::emit::report::picture_name(&foon::answer::file_stem(&goal), a);
             // The pancake cannot be made: in sound mode it has no tree.
             assert_eq!(pictures.join(&name).is_file(), g != "pancake", "{name}");
         }

@@ -66,26 +66,19 @@ impl ReportRow {
     }
 }
 
-/// The file name of a tree's picture: `tree_<algorithm>_<goal>.svg`, named
-/// like the `--out` text files.
-pub fn picture_name(goal_label: &str, algorithm: Algorithm) -> String {
-    let slug: String = goal_label
-        .chars()
-        .map(|c| {
-            if c.is_alphanumeric() || c == '-' {
-                c
-            } else {
-                '_'
-            }
-        })
-        .collect();
-    format!("tree_{algorithm}_{slug}.svg")
+/// The file name of a tree's picture: `tree_<algorithm>_<stem>.svg`, named
+/// like the `--out` text files; `stem` is the goal's part of file names
+/// ([`crate::answer::GoalNames::stem`], or [`crate::answer::file_stem`] for
+/// a goal alone).
+pub fn picture_name(stem: &str, algorithm: Algorithm) -> String {
+    format!("tree_{algorithm}_{stem}.svg")
 }
 
 /// Writes one SVG per row that has a tree into `dir`; returns, per row, the
 /// name of its picture.
 pub fn write_pictures(p: &Problem, rows: &[Row], dir: &Path) -> Result<Vec<Option<String>>> {
     std::fs::create_dir_all(dir).map_err(|e| Error::io(&dir.display().to_string(), e))?;
+    let goals = crate::answer::GoalNames::of_rows(rows);
     let mut names = Vec::with_capacity(rows.len());
     for r in rows {
         let Outcome::Tree {
@@ -99,7 +92,7 @@ pub fn write_pictures(p: &Problem, rows: &[Row], dir: &Path) -> Result<Vec<Optio
             continue;
         };
         let pic = picture::of_tree(p, *goal, r.algorithm, &found.tree, verdict);
-        let name = picture_name(&r.goal.label, r.algorithm);
+        let name = picture_name(&goals.stem(&r.goal), r.algorithm);
         write_atomic(&dir.join(&name), svg::picture(&pic).as_bytes())?;
         names.push(Some(name));
     }
@@ -109,10 +102,15 @@ pub fn write_pictures(p: &Problem, rows: &[Row], dir: &Path) -> Result<Vec<Optio
 /// Writes `dir/index.html` and `dir/trees/*.svg`.
 pub fn write(p: &Problem, rows: &[Row], paper: bool, heading: &str, dir: &Path) -> Result<()> {
     let names = write_pictures(p, rows, &dir.join("trees"))?;
+    // Goals sharing a label are told apart.
+    let goals = crate::answer::GoalNames::of_rows(rows);
     let report_rows: Vec<ReportRow> = rows
         .iter()
         .zip(names)
-        .map(|(r, name)| ReportRow::new(p, r, paper, name.map(|n| format!("trees/{n}"))))
+        .map(|(r, name)| ReportRow {
+            goal: goals.shown(&r.goal).to_string(),
+            ..ReportRow::new(p, r, paper, name.map(|n| format!("trees/{n}")))
+        })
         .collect();
     write_atomic(
         &dir.join("index.html"),

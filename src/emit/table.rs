@@ -22,10 +22,12 @@ pub fn experiment_styled(
     paper: bool,
     style: Style,
 ) -> String {
+    // A line per goal: goals sharing a label are told apart.
+    let names = crate::answer::GoalNames::of_rows(rows);
     let mut goals: Vec<&str> = Vec::new();
     for r in rows {
-        if !goals.contains(&r.goal.label.as_str()) {
-            goals.push(&r.goal.label);
+        if !goals.contains(&names.shown(&r.goal)) {
+            goals.push(names.shown(&r.goal));
         }
     }
     let cell = |r: &Row| {
@@ -60,7 +62,7 @@ pub fn experiment_styled(
         for a in algorithms {
             let r = rows
                 .iter()
-                .find(|r| r.goal.label == *g && r.algorithm == *a);
+                .find(|r| names.shown(&r.goal) == *g && r.algorithm == *a);
             line.push(r.map(cell).unwrap_or_default());
         }
         table.push(line);
@@ -75,14 +77,15 @@ pub fn experiment_styled(
         // That a goal cannot be made, or is not in the FOON, holds for every
         // algorithm: say it once.
         let per_goal = !matches!(r.outcome, Outcome::Tree { .. });
+        let goal = names.shown(&r.goal);
         if per_goal {
-            if told.contains(&r.goal.label.as_str()) {
+            if told.contains(&goal) {
                 continue;
             }
-            told.push(&r.goal.label);
-            let _ = writeln!(notes, "  {}: {why}", r.goal.label);
+            told.push(goal);
+            let _ = writeln!(notes, "  {goal}: {why}");
         } else {
-            let _ = writeln!(notes, "  {} / {}: {why}", r.goal.label, r.algorithm);
+            let _ = writeln!(notes, "  {goal} / {}: {why}", r.algorithm);
         }
     }
     if !notes.is_empty() {
