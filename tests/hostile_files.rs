@@ -794,3 +794,374 @@ fn goals_sharing_a_label_or_with_odd_labels_get_files_of_their_own() {
     .expect(0, "");
     assert_eq!(file_names(&again), texts);
 }
+
+// ---------------------------------------------------------------------------
+// The kill loop.
+
+/// A small random number generator (xorshift64*), seeded for repeatable runs.
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        self.0.wrapping_mul(0x2545_f491_4f6c_dd1d)
+    }
+
+    /// Uniform in [lo, hi).
+    fn between(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * (self.next() >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+/// The files of a directory (not its hidden ones), with their contents.
+fn contents(dir: &Path) -> std::collections::BTreeMap<String, Vec<u8>> {
+    let mut m = std::collections::BTreeMap::new();
+    if let Ok(entries) = std::fs::read_dir(dir) {
+        for e in entries {
+            let name = e.unwrap().file_name().into_string().unwrap();
+            if !name.starts_with('.') {
+                m.insert(name.clone(), std::fs::read(dir.join(&name)).unwrap());
+            }
+        }
+    }
+    m
+}
+
+/// One command of the loop: how to run it, and what its output may be.
+struct Target {
+    name: &'static str,
+    /// Arguments of the run numbered `i` (some alternate between two
+    /// versions of their output, so that a mix would show).
+    args: Box<dyn Fn(usize) -> Vec<String>>,
+    /// Checks the output after any run, interrupted or not; `Err` says
+    /// what is wrong.
+    check: Box<dyn Fn() -> Result<(), String>>,
+    /// Directories where temporary files could be left.
+    dirs: Vec<std::path::PathBuf>,
+    /// How long an uninterrupted run takes.
+    took: Duration,
+}
+
+fn run_plain(args: &[String]) -> Duration {
+    let start = Instant::now();
+    let a: Vec<&str> = args.iter().map(String::as_str).collect();
+    run(&a, None, &Bounds::default()).expect(0, "");
+    start.elapsed()
+}
+
+fn args(v: &[&str]) -> Vec<String> {
+    v.iter().map(|s| s.to_string()).collect()
+}
+
+/// Sets up the five writing commands on a generated FOON of `units` units
+/// under `root`, with their reference outputs.
+fn targets(root: &Path, units: usize) -> Vec<Target> {
+    let g = generated(root, units);
+    let s = |p: &Path| p.to_str().unwrap().to_string();
+    let foon_txt = s(&g.join("FOON.txt"));
+    let mut out = Vec::new();
+
+    // merge and convert: the output is the old one or the complete new one.
+    for (name, file, extra) in [
+        ("merge", "merged.txt", &[][..]),
+        ("convert", "converted.txt", &["--to", "ided"][..]),
+    ] {
+        let dir = root.join(name);
+        std::fs::create_dir(&dir).unwrap();
+        let reference = root.join(format!("reference-{file}"));
+        let make = {
+            let (foon_txt, name) = (foon_txt.clone(), name.to_string());
+            let extra: Vec<String> = extra.iter().map(|s| s.to_string()).collect();
+            move |to: &Path| {
+                let mut a = vec![name.clone(), foon_txt.clone(), "--out".into(), s(to)];
+                a.extend(extra.iter().cloned());
+                a
+            }
+        };
+        let took = run_plain(&make(&reference));
+        let reference = std::fs::read(&reference).unwrap();
+        let target = dir.join(file);
+        std::fs::write(&target, "old\n").unwrap();
+        let t2 = target.clone();
+        out.push(Target {
+            name,
+            args: Box::new(move |_| make(&t2)),
+            check: Box::new(move || {
+                let now = std::fs::read(&target).map_err(|e| e.to_string())?;
+                if now == b"old\n" || now == reference {
+                    Ok(())
+                } else {
+                    Err(format!("{} bytes, neither old nor new", now.len()))
+                }
+            }),
+            dirs: vec![dir],
+            took,
+        });
+    }
+
+    // export pddl: two goals in turn; the pair is one goal's, whole.
+    let goal_list: Vec<serde_json::Value> =
+        serde_json::from_str(&std::fs::read_to_string(g.join("goal_nodes.json")).unwrap()).unwrap();
+    let goal_labels: Vec<String> = goal_list[..2]
+        .iter()
+        .map(|v| v["label"].as_str().unwrap().to_string())
+        .collect();
+    let pddl_args = {
+        let g = s(&g);
+        move |goal: &str, to: &Path| {
+            args(&[
+                "export",
+                "pddl",
+                "--data",
+                &g,
+                "--goal",
+                goal,
+                "--out",
+                &s(to),
+            ])
+        }
+    };
+    let mut pairs = Vec::new();
+    let mut took = Duration::ZERO;
+    for (i, goal) in goal_labels.iter().enumerate() {
+        let to = root.join(format!("reference-pddl-{i}"));
+        took = took.max(run_plain(&pddl_args(goal, &to)));
+        pairs.push(read_pair(&to).unwrap());
+    }
+    let pddl_dir = root.join("pddl");
+    let task = pddl_dir.join("task");
+    std::fs::create_dir(&pddl_dir).unwrap();
+    {
+        let (task2, dirs) = (task.clone(), vec![pddl_dir.clone(), task.clone()]);
+        out.push(Target {
+            name: "export pddl",
+            args: Box::new(move |i| pddl_args(&goal_labels[i % 2], &task2)),
+            check: Box::new(move || match read_pair(&task) {
+                None if !task.exists() => Ok(()),
+                None => Err("the pair is incomplete".into()),
+                Some(p) if pairs.contains(&p) => Ok(()),
+                Some((d, p)) => Err(format!(
+                    "mixed or damaged pair: domain of {:?}, problem of {:?}",
+                    pddl_goal(&d),
+                    pddl_goal(&p)
+                )),
+            }),
+            dirs,
+            took,
+        });
+    }
+
+    // generate: two seeds in turn; the five files are one seed's, whole.
+    let gen_args = move |seed: u64, to: &Path| {
+        args(&[
+            "generate",
+            "--units",
+            &units.to_string(),
+            "--seed",
+            &seed.to_string(),
+            "--out",
+            &s(to),
+            "--force",
+        ])
+    };
+    let mut sets = Vec::new();
+    let mut took = Duration::ZERO;
+    for seed in [1, 2] {
+        let to = root.join(format!("reference-generate-{seed}"));
+        took = took.max(run_plain(&gen_args(seed, &to)));
+        sets.push(contents(&to));
+    }
+    let gen_dir = root.join("generate");
+    std::fs::create_dir(&gen_dir).unwrap();
+    let data = gen_dir.join("data");
+    {
+        let (data2, dirs) = (data.clone(), vec![gen_dir.clone(), data.clone()]);
+        out.push(Target {
+            name: "generate",
+            args: Box::new(move |i| gen_args(1 + (i % 2) as u64, &data2)),
+            check: Box::new(move || {
+                let now = contents(&data);
+                if (now.is_empty() && !data.exists()) || sets.contains(&now) {
+                    Ok(())
+                } else {
+                    Err(format!(
+                        "not one seed's five files: {:?}",
+                        now.keys().collect::<Vec<_>>()
+                    ))
+                }
+            }),
+            dirs,
+            took,
+        });
+    }
+
+    // experiment --out: every tree file there is whole.
+    let exp_args = {
+        let g = s(&g);
+        move |to: &Path| args(&["experiment", "--data", &g, "--out", &s(to)])
+    };
+    let reference = root.join("reference-trees");
+    let took = run_plain(&exp_args(&reference));
+    let reference = contents(&reference);
+    let trees = root.join("trees");
+    {
+        let (trees2, dirs) = (trees.clone(), vec![root.to_path_buf(), trees.clone()]);
+        out.push(Target {
+            name: "experiment --out",
+            args: Box::new(move |_| exp_args(&trees2)),
+            check: Box::new(move || {
+                for (name, bytes) in contents(&trees) {
+                    if reference.get(&name) != Some(&bytes) {
+                        return Err(format!("{name}: not the whole tree"));
+                    }
+                }
+                Ok(())
+            }),
+            dirs,
+            took,
+        });
+    }
+    out
+}
+
+/// What the loop saw.
+#[derive(Default, Debug)]
+struct Tally {
+    runs: usize,
+    /// Ended by the signal before it was done (130, or killed).
+    stopped: usize,
+    /// SIGKILL left temporary files (the next run removed them).
+    temporaries_left: usize,
+    /// Signals sent while a temporary file was there (a write under way).
+    writes_caught: usize,
+}
+
+/// Runs each target `per_target` times, interrupting each run with SIGINT
+/// or SIGKILL at a random moment of its duration, and checks its output
+/// after each; then one run to the end, after which no temporary file of
+/// any may be left.
+fn kill_loop(per_target: usize, seed: u64) -> Tally {
+    let t = tempfile::tempdir().unwrap();
+    let targets = targets(t.path(), 20_000);
+    let mut rng = Rng(seed);
+    let mut tally = Tally::default();
+    for target in &targets {
+        for i in 0..per_target {
+            let a = (target.args)(i);
+            let sig = if rng.next() % 2 == 0 {
+                libc::SIGINT
+            } else {
+                libc::SIGKILL
+            };
+            // A third of the moments anywhere, a third near the end, and a
+            // third while a file is being written: within 3 ms of a
+            // temporary file appearing.
+            let mode = rng.next() % 3;
+            let u = match mode {
+                0 => rng.between(0.0, 1.1),
+                1 => rng.between(0.6, 1.05),
+                _ => rng.between(0.0, 0.003),
+            };
+            // Left by earlier killed runs: this one removes them only if it
+            // gets as far as writing.
+            let temps =
+                || -> Vec<String> { target.dirs.iter().flat_map(|d| temporaries(d)).collect() };
+            let before = temps();
+            let child = Command::new(FOON)
+                .args(&a)
+                .stdin(Stdio::null())
+                .stdout(Stdio::null())
+                .stderr(Stdio::piped())
+                .spawn()
+                .unwrap();
+            let start = Instant::now();
+            let delay = if mode < 2 {
+                let d = target.took.mul_f64(u);
+                std::thread::sleep(d);
+                d
+            } else {
+                let d = Duration::from_secs_f64(u);
+                while start.elapsed() < target.took * 3 {
+                    if temps().iter().any(|n| !before.contains(n)) {
+                        tally.writes_caught += 1;
+                        break;
+                    }
+                    std::thread::sleep(Duration::from_micros(100));
+                }
+                std::thread::sleep(d);
+                start.elapsed()
+            };
+            signal(&child, sig);
+            let what = format!(
+                "{} run {i}, signal {sig} after {delay:?} (mode {mode})",
+                target.name
+            );
+            let mut child = child;
+            let mut err = String::new();
+            let _ = child.stderr.take().unwrap().read_to_string(&mut err);
+            let status = child.wait().unwrap();
+            use std::os::unix::process::ExitStatusExt;
+            tally.runs += 1;
+            match (status.code(), status.signal()) {
+                (Some(0), _) => {}
+                (Some(130), _) if sig == libc::SIGINT => tally.stopped += 1,
+                // Before the handler was installed, SIGINT kills.
+                (None, Some(s)) if s == sig => tally.stopped += 1,
+                other => panic!("{what}: ended with {other:?}: {err}"),
+            }
+            assert!(!err.contains("panicked"), "{what}: {err}");
+            if let Err(e) = (target.check)() {
+                panic!("{what}: {e}");
+            }
+            let left: Vec<String> = temps()
+                .into_iter()
+                .filter(|n| !before.contains(n))
+                .collect();
+            if !left.is_empty() {
+                assert_eq!(sig, libc::SIGKILL, "{what}: temporary files left: {left:?}");
+                tally.temporaries_left += 1;
+            }
+        }
+        // The next run removes what the killed ones left.
+        let a = (target.args)(per_target);
+        run_plain(&a);
+        (target.check)().unwrap();
+        let left: Vec<String> = target.dirs.iter().flat_map(|d| temporaries(d)).collect();
+        assert!(
+            left.is_empty(),
+            "{}: left after the next run: {left:?}",
+            target.name
+        );
+    }
+    tally
+}
+
+/// The kill loop, 50 runs in all (10 for each of merge, convert, export
+/// pddl, generate and experiment --out) on a 20,000-unit FOON: never a
+/// damaged or mixed output, never a temporary file after the next run.
+#[test]
+fn kill_loop_never_leaves_a_damaged_or_mixed_output_nor_a_temporary_file() {
+    let start = Instant::now();
+    let tally = kill_loop(10, 0x5eed_f00d);
+    eprintln!("kill loop: {tally:?} in {:?}", start.elapsed());
+    assert_eq!(tally.runs, 50);
+    assert!(tally.stopped > 0, "{tally:?}");
+}
+
+/// The same, 1,000 runs (200 a command): `cargo test --test hostile_files
+/// -- --ignored kill_loop_long --nocapture` (figures in docs/limits.md;
+/// `FOON_KILL_SEED` changes the moments).
+#[test]
+#[ignore]
+fn kill_loop_long() {
+    let start = Instant::now();
+    let seed = std::env::var("FOON_KILL_SEED")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(0xdead_beef);
+    let tally = kill_loop(200, seed);
+    eprintln!("kill loop: {tally:?} in {:?}", start.elapsed());
+    assert_eq!(tally.runs, 1000);
+}

@@ -78,7 +78,8 @@ pub fn run(a: ExperimentArgs, out: &mut Out) -> Result<Done, Error> {
             style,
         ))?;
     }
-    if !run.complete {
+    // Ctrl-C while the files were written (each whole) still says so.
+    if !run.complete || interrupt::requested() {
         let done = rows.len() / a.algorithms.len().max(1);
         return Err(Error::Interrupted(format!(
             "{done} of {} goals done; the output above has those",
