@@ -1050,7 +1050,7 @@ fn kill_loop(per_target: usize, seed: u64) -> Tally {
     for target in &targets {
         for i in 0..per_target {
             let a = (target.args)(i);
-            let sig = if rng.next() % 2 == 0 {
+            let sig = if rng.next().is_multiple_of(2) {
                 libc::SIGINT
             } else {
                 libc::SIGKILL

@@ -489,7 +489,10 @@ fn swap(
 ) -> Result<Option<Together>> {
     let io_err = |e| Error::io(shown, e);
     let name = dir.file_name().expect("a directory with a name");
-    let mut new = Temp::dir(parent, name).map_err(io_err)?;
+    // A parent we may not write to: the files go into `dir` one by one.
+    let Ok(mut new) = Temp::dir(parent, name) else {
+        return Ok(None);
+    };
     if let Some(m) = meta {
         fs::set_permissions(&new.path, m.permissions()).map_err(io_err)?;
     }
@@ -712,6 +715,23 @@ mod tests {
         let r = write_together(&out, &[("a", b"1"), ("b", b"1")], &|| false).unwrap();
         assert_eq!(r, Together::OneByOne);
         assert_eq!(names(&out), ["a", "b", "sub"]);
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn files_together_in_a_directory_whose_parent_is_read_only() {
+        use std::os::unix::fs::PermissionsExt;
+        let d = tempfile::tempdir().unwrap();
+        let parent = d.path().join("locked");
+        let out = parent.join("pair");
+        fs::create_dir_all(&out).unwrap();
+        fs::set_permissions(&parent, fs::Permissions::from_mode(0o555)).unwrap();
+        let r = write_together(&out, &[("a", b"1"), ("b", b"1")], &|| false);
+        fs::set_permissions(&parent, fs::Permissions::from_mode(0o755)).unwrap();
+        // Root may write anyway (then the directory is swapped).
+        assert!(r.is_ok(), "{r:?}");
+        assert_eq!(names(&out), ["a", "b"]);
+        assert_eq!(names(&parent), ["pair"]);
     }
 
     #[test]
