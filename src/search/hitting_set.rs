@@ -22,6 +22,21 @@ pub struct HittingSet<'a> {
 /// solution `start` (its cost bounds the search) and a lower bound `floor`
 /// (the search stops as soon as it meets it).
 pub fn solve(cost: &[f64], landmarks: &[Vec<u32>], start: Vec<u32>, floor: f64) -> (Vec<u32>, f64) {
+    let (set, c, _) = solve_until(cost, landmarks, start, floor, &mut || false);
+    (set, c)
+}
+
+/// [`solve`], asking `stop` before each node of the search; once it says
+/// yes the search ends with the best set found so far, and the flag (true
+/// when the search ran to the end, so that the set is a cheapest one) is
+/// false.
+pub fn solve_until(
+    cost: &[f64],
+    landmarks: &[Vec<u32>],
+    start: Vec<u32>,
+    floor: f64,
+    stop: &mut dyn FnMut() -> bool,
+) -> (Vec<u32>, f64, bool) {
     let mut in_landmarks = vec![Vec::new(); cost.len()];
     for (l, lm) in landmarks.iter().enumerate() {
         for &a in lm {
@@ -39,10 +54,11 @@ pub fn solve(cost: &[f64], landmarks: &[Vec<u32>], start: Vec<u32>, floor: f64) 
         excluded: vec![false; cost.len()],
         hits: vec![0; landmarks.len()],
     };
+    let mut complete = true;
     if s.best_cost > floor + EPS {
-        s.branch(0.0, floor);
+        complete = s.search(floor, stop).is_some();
     }
-    (s.best, s.best_cost)
+    (s.best, s.best_cost, complete)
 }
 
 impl HittingSet<'_> {
@@ -109,8 +125,11 @@ impl HittingSet<'_> {
             .sum()
     }
 
-    /// Returns true when the search may stop (the floor was met).
-    fn branch(&mut self, spent: f64, floor: f64) -> bool {
+    /// One node of the branch and bound, `spent` being the cost of the
+    /// actions chosen: `Leaf(stop)` when it has no children (`stop`: the
+    /// floor was met and the whole search may end), else the actions to try
+    /// in turn, in the order they are to be tried.
+    fn node(&mut self, spent: f64, floor: f64) -> Node {
         // Lower bound: pack unhit landmarks that share no allowed action;
         // each needs its own cheapest action.
         let mut open: Vec<(usize, usize)> = Vec::new();
@@ -121,7 +140,7 @@ impl HittingSet<'_> {
                     .filter(|&&a| !self.excluded[a as usize])
                     .count();
                 if allowed == 0 {
-                    return false;
+                    return Node::Leaf(false);
                 }
                 open.push((allowed, l));
             }
@@ -133,12 +152,12 @@ impl HittingSet<'_> {
                     .collect();
                 self.best_cost = spent;
             }
-            return self.best_cost <= floor + EPS;
+            return Node::Leaf(self.best_cost <= floor + EPS);
         }
         open.sort_unstable();
         let bound = spent + self.packing_bound(&open).max(self.shared_bound(&open));
         if bound >= self.best_cost - EPS {
-            return false;
+            return Node::Leaf(false);
         }
         // Branch on the most constrained landmark; try its actions cheapest
         // first, then those that hit the most open landmarks. Later branches
@@ -160,23 +179,80 @@ impl HittingSet<'_> {
                 .total_cmp(&self.cost[b as usize])
                 .then(gain(b).cmp(&gain(a)))
         });
-        let mut done = Vec::new();
-        let mut stop = false;
-        for &a in &options {
-            self.choose(a, true);
-            stop = self.branch(spent + self.cost[a as usize], floor);
-            self.choose(a, false);
-            if stop {
-                break;
-            }
-            self.excluded[a as usize] = true;
-            done.push(a);
-        }
-        for a in done {
-            self.excluded[a as usize] = false;
-        }
-        stop
+        Node::Branch(options)
     }
+
+    /// The branch and bound, depth first on an explicit stack (no
+    /// recursion: the depth is the number of actions chosen, which a large
+    /// task can make deep). Each node tries its options in turn: choose
+    /// one, search below, unchoose it, and exclude it from the options that
+    /// follow; a node done with its options allows them all again. Returns
+    /// whether the floor was met, or `None` when `stop` ended the search.
+    fn search(&mut self, floor: f64, stop: &mut dyn FnMut() -> bool) -> Option<bool> {
+        let mut stack: Vec<Frame> = Vec::new();
+        // The node to look at next, by the cost spent on reaching it.
+        let mut enter = Some(0.0);
+        // The answer of the node just finished, for the frame below it.
+        let mut answer = false;
+        loop {
+            if let Some(spent) = enter.take() {
+                if stop() {
+                    return None;
+                }
+                match self.node(spent, floor) {
+                    Node::Leaf(done) => answer = done,
+                    Node::Branch(options) => {
+                        stack.push(Frame {
+                            spent,
+                            options,
+                            next: 0,
+                        });
+                    }
+                }
+            }
+            let Some(top) = stack.last_mut() else {
+                return Some(answer);
+            };
+            if top.next > 0 {
+                // The option tried last has been searched below.
+                let a = top.options[top.next - 1];
+                self.choose(a, false);
+                if answer {
+                    for &b in &top.options[..top.next - 1] {
+                        self.excluded[b as usize] = false;
+                    }
+                    stack.pop();
+                    continue;
+                }
+                self.excluded[a as usize] = true;
+            }
+            if top.next < top.options.len() {
+                let a = top.options[top.next];
+                top.next += 1;
+                self.choose(a, true);
+                enter = Some(top.spent + self.cost[a as usize]);
+            } else {
+                for &b in &top.options {
+                    self.excluded[b as usize] = false;
+                }
+                stack.pop();
+                answer = false;
+            }
+        }
+    }
+}
+
+enum Node {
+    Leaf(bool),
+    Branch(Vec<u32>),
+}
+
+/// A node of the search whose options are being tried: `options[..next]`
+/// have been, the last of them is the one chosen now.
+struct Frame {
+    spent: f64,
+    options: Vec<u32>,
+    next: usize,
 }
 
 #[cfg(test)]

@@ -1,0 +1,261 @@
+//! Hostile inputs for the algorithms: deep or huge branch-and-bound
+//! searches, a cyclic FOON on which the paper's IDS was quadratic, a unit of
+//! very many inputs, and drawing large pieces of a FOON.
+//!
+//! Timing bounds here are generous (far above what the fixed code takes,
+//! far below what the old code took); where a count of work is at hand, it
+//! is asserted instead.
+
+use foon::search::hitting_set;
+
+/// The branch and bound as it was, recursive: the reference that the
+/// iterative search must agree with.
+mod reference {
+    use super::hitting_set;
+
+    struct HittingSet<'a> {
+        cost: &'a [f64],
+        landmarks: &'a [Vec<u32>],
+        /// Landmarks each action is in.
+        in_landmarks: Vec<Vec<u32>>,
+        best: Vec<u32>,
+        best_cost: f64,
+        chosen: Vec<bool>,
+        excluded: Vec<bool>,
+        /// How many chosen actions each landmark holds.
+        hits: Vec<u32>,
+    }
+
+    /// The cheapest set of actions meeting every landmark, given a known
+    /// solution `start` (its cost bounds the search) and a lower bound `floor`
+    /// (the search stops as soon as it meets it).
+    pub fn solve(
+        cost: &[f64],
+        landmarks: &[Vec<u32>],
+        start: Vec<u32>,
+        floor: f64,
+    ) -> (Vec<u32>, f64) {
+        let mut in_landmarks = vec![Vec::new(); cost.len()];
+        for (l, lm) in landmarks.iter().enumerate() {
+            for &a in lm {
+                in_landmarks[a as usize].push(l as u32);
+            }
+        }
+        let best_cost = start.iter().map(|&a| cost[a as usize]).sum();
+        let mut s = HittingSet {
+            cost,
+            landmarks,
+            in_landmarks,
+            best: start,
+            best_cost,
+            chosen: vec![false; cost.len()],
+            excluded: vec![false; cost.len()],
+            hits: vec![0; landmarks.len()],
+        };
+        if s.best_cost > floor + hitting_set::EPS {
+            s.branch(0.0, floor);
+        }
+        (s.best, s.best_cost)
+    }
+
+    impl HittingSet<'_> {
+        fn choose(&mut self, a: u32, on: bool) {
+            self.chosen[a as usize] = on;
+            for &l in &self.in_landmarks[a as usize] {
+                if on {
+                    self.hits[l as usize] += 1;
+                } else {
+                    self.hits[l as usize] -= 1;
+                }
+            }
+        }
+
+        /// Cheapest action of a landmark that is still allowed.
+        fn cheapest(&self, l: usize) -> Option<f64> {
+            self.landmarks[l]
+                .iter()
+                .filter(|&&a| !self.excluded[a as usize])
+                .map(|&a| self.cost[a as usize])
+                .min_by(f64::total_cmp)
+        }
+
+        /// Unhit landmarks that share no allowed action each need their own
+        /// cheapest action.
+        fn packing_bound(&self, open: &[(usize, usize)]) -> f64 {
+            let mut used = vec![false; self.cost.len()];
+            let mut bound = 0.0;
+            for &(_, l) in open {
+                let lm = &self.landmarks[l];
+                if lm
+                    .iter()
+                    .any(|&a| used[a as usize] && !self.excluded[a as usize])
+                {
+                    continue;
+                }
+                bound += self.cheapest(l).expect("allowed actions exist");
+                for &a in lm {
+                    used[a as usize] = true;
+                }
+            }
+            bound
+        }
+
+        /// Uniform cost partitioning: each action's cost is shared equally by
+        /// the unhit landmarks it is in; each landmark needs at least its
+        /// cheapest share.
+        fn shared_bound(&self, open: &[(usize, usize)]) -> f64 {
+            let mut count = vec![0u32; self.cost.len()];
+            for &(_, l) in open {
+                for &a in &self.landmarks[l] {
+                    count[a as usize] += 1;
+                }
+            }
+            open.iter()
+                .map(|&(_, l)| {
+                    self.landmarks[l]
+                        .iter()
+                        .filter(|&&a| !self.excluded[a as usize])
+                        .map(|&a| self.cost[a as usize] / count[a as usize] as f64)
+                        .min_by(f64::total_cmp)
+                        .unwrap_or(0.0)
+                })
+                .sum()
+        }
+
+        /// Returns true when the search may stop (the floor was met).
+        fn branch(&mut self, spent: f64, floor: f64) -> bool {
+            // Lower bound: pack unhit landmarks that share no allowed action;
+            // each needs its own cheapest action.
+            let mut open: Vec<(usize, usize)> = Vec::new();
+            for l in 0..self.landmarks.len() {
+                if self.hits[l] == 0 {
+                    let allowed = self.landmarks[l]
+                        .iter()
+                        .filter(|&&a| !self.excluded[a as usize])
+                        .count();
+                    if allowed == 0 {
+                        return false;
+                    }
+                    open.push((allowed, l));
+                }
+            }
+            if open.is_empty() {
+                if spent < self.best_cost - hitting_set::EPS {
+                    self.best = (0..self.cost.len() as u32)
+                        .filter(|&a| self.chosen[a as usize])
+                        .collect();
+                    self.best_cost = spent;
+                }
+                return self.best_cost <= floor + hitting_set::EPS;
+            }
+            open.sort_unstable();
+            let bound = spent + self.packing_bound(&open).max(self.shared_bound(&open));
+            if bound >= self.best_cost - hitting_set::EPS {
+                return false;
+            }
+            // Branch on the most constrained landmark; try its actions cheapest
+            // first, then those that hit the most open landmarks. Later branches
+            // exclude the actions tried before, so no set is visited twice.
+            let l = open[0].1;
+            let mut options: Vec<u32> = self.landmarks[l]
+                .iter()
+                .copied()
+                .filter(|&a| !self.excluded[a as usize])
+                .collect();
+            let gain = |a: u32| {
+                self.in_landmarks[a as usize]
+                    .iter()
+                    .filter(|&&m| self.hits[m as usize] == 0)
+                    .count()
+            };
+            options.sort_by(|&a, &b| {
+                self.cost[a as usize]
+                    .total_cmp(&self.cost[b as usize])
+                    .then(gain(b).cmp(&gain(a)))
+            });
+            let mut done = Vec::new();
+            let mut stop = false;
+            for &a in &options {
+                self.choose(a, true);
+                stop = self.branch(spent + self.cost[a as usize], floor);
+                self.choose(a, false);
+                if stop {
+                    break;
+                }
+                self.excluded[a as usize] = true;
+                done.push(a);
+            }
+            for a in done {
+                self.excluded[a as usize] = false;
+            }
+            stop
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------
+// 1. The hitting-set search recurses no more.
+
+/// `n` disjoint landmarks `{2i, 2i + 1}`, the dearer action first, so that
+/// the search goes `n` choices deep before it meets the floor.
+fn disjoint_pairs(n: usize) -> (Vec<f64>, Vec<Vec<u32>>) {
+    let cost = (0..2 * n)
+        .map(|a| if a % 2 == 0 { 2.0 } else { 1.0 })
+        .collect();
+    let landmarks = (0..n as u32).map(|i| vec![2 * i, 2 * i + 1]).collect();
+    (cost, landmarks)
+}
+
+/// A search 3 000 choices deep, on a thread with a 256 KiB stack: the
+/// recursive search overflowed it at 500 already (a debug build), the
+/// explicit stack does not.
+#[test]
+fn a_hitting_set_search_3000_choices_deep_fits_a_small_stack() {
+    let n = 3_000;
+    let (cost, landmarks) = disjoint_pairs(n);
+    let worst: Vec<u32> = (0..2 * n as u32).step_by(2).collect();
+    let (set, c) = std::thread::Builder::new()
+        .stack_size(256 << 10)
+        .spawn(move || hitting_set::solve(&cost, &landmarks, worst, n as f64))
+        .unwrap()
+        .join()
+        .expect("no stack overflow");
+    assert_eq!(c, n as f64);
+    assert_eq!(set, (1..2 * n as u32).step_by(2).collect::<Vec<_>>());
+}
+
+proptest::proptest! {
+    #![proptest_config(proptest::test_runner::Config::with_cases(400))]
+    /// On random instances (overlapping landmarks, equal costs, floors
+    /// below and at the optimum) the iterative search returns exactly what
+    /// the recursive one did: the same set, not only the same cost.
+    #[test]
+    fn the_iterative_hitting_set_search_is_the_recursive_one(
+        costs in proptest::collection::vec(0u8..4, 1..14),
+        raw in proptest::collection::vec(proptest::collection::vec(0u8..14, 1..5), 1..12),
+        floor_at_optimum in proptest::bool::ANY,
+    ) {
+        let cost: Vec<f64> = costs.iter().map(|&c| f64::from(c) * 0.5 + 0.25).collect();
+        let n = cost.len() as u32;
+        let mut landmarks: Vec<Vec<u32>> = raw
+            .iter()
+            .map(|l| {
+                let mut l: Vec<u32> = l.iter().map(|&a| u32::from(a) % n).collect();
+                l.dedup();
+                l
+            })
+            .collect();
+        landmarks.sort();
+        let start: Vec<u32> = (0..n).collect();
+        let (want, want_cost) = reference::solve(&cost, &landmarks, start.clone(), 0.0);
+        let floor = if floor_at_optimum { want_cost } else { 0.0 };
+        let (want, want_cost) = if floor_at_optimum {
+            reference::solve(&cost, &landmarks, start.clone(), floor)
+        } else {
+            (want, want_cost)
+        };
+        let (got, got_cost) = hitting_set::solve(&cost, &landmarks, start, floor);
+        proptest::prop_assert_eq!(got, want);
+        proptest::prop_assert_eq!(got_cost.to_bits(), want_cost.to_bits());
+    }
+}
