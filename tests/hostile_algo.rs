@@ -259,3 +259,101 @@ proptest::proptest! {
         proptest::prop_assert_eq!(got_cost.to_bits(), want_cost.to_bits());
     }
 }
+
+// ---------------------------------------------------------------------------
+// 2. A cyclic FOON: every object made only by units that need others.
+
+use foon::parse::{Motions, Utensils, read_foon_str};
+use foon::search::reachability::Reachability;
+use foon::search::{Mode, Retrieval};
+use foon::{Algorithm, ObjectSpec, Problem};
+use std::time::{Duration, Instant};
+
+/// `n` objects `o0..`, each made by three units, each of which needs two
+/// objects picked at random: a tangle of cycles that no kitchen enters.
+fn cyclic(n: usize) -> String {
+    let mut x: u64 = 1;
+    let mut pick = || {
+        x = x
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (x >> 33) as usize % n
+    };
+    let mut t = String::with_capacity(n * 3 * 50);
+    for i in 0..n {
+        for _ in 0..3 {
+            let (a, b) = (pick(), pick());
+            t.push_str(&format!(
+                "O\to{a}\nS\tdone\nO\to{b}\nS\tdone\nM\tm\nO\to{i}\nS\tdone\n//\n"
+            ));
+        }
+    }
+    t
+}
+
+fn done(label: &str) -> ObjectSpec {
+    ObjectSpec {
+        label: label.into(),
+        states: vec!["done".into()],
+        ..Default::default()
+    }
+}
+
+fn cyclic_problem(n: usize) -> (Problem, foon::ObjId) {
+    let foon = read_foon_str(&cyclic(n), "cyclic.txt").unwrap();
+    let p = Problem::new(foon, &[], &Utensils::default(), &Motions::default());
+    let goal = p.foon.find_spec(&done("o5")).unwrap();
+    (p, goal)
+}
+
+/// The paper's IDS took 37 s on this FOON (release build), its passes
+/// re-expanding objects each time they were met shallower; one walk takes
+/// a tenth of a second (release; about 1 s in a debug build).
+#[test]
+fn the_papers_ids_on_a_cyclic_foon_of_20000_objects_is_fast() {
+    let (p, goal) = cyclic_problem(20_000);
+    assert_eq!(p.foon.units().len(), 60_000);
+    let start = Instant::now();
+    let found = foon::search::paper(&p, goal, Algorithm::Ids);
+    let took = start.elapsed();
+    assert!(took < Duration::from_secs(30), "{took:?}");
+    // Every object the goal leads to needs a unit: one unit per object
+    // met (its first candidate), and a bound one deeper than the deepest.
+    let depth = found.depth.unwrap();
+    assert!(depth > 10, "{depth}");
+    let units = &found.tree.units;
+    let distinct: std::collections::HashSet<_> = units.iter().collect();
+    assert_eq!(distinct.len(), units.len());
+    for &u in units {
+        let made = p.foon.outputs(u)[0];
+        assert_eq!(p.foon.producers(made)[0], u, "the first candidate");
+    }
+    assert!(!found.tree.check(&p).is_executable());
+}
+
+/// Every algorithm, in both modes, on the same FOON: the sound and exact
+/// searches answer "cannot be made" (with the reason), the paper's return
+/// their trees. All of it took about 40 s (the IDS); now well under 1 s in
+/// a release build.
+#[test]
+fn every_algorithm_on_a_cyclic_foon_of_20000_objects_is_fast() {
+    let (p, goal) = cyclic_problem(20_000);
+    let reach = Reachability::compute(&p);
+    let start = Instant::now();
+    for mode in [Mode::Paper, Mode::Sound] {
+        for &alg in &Algorithm::DEFAULT {
+            match foon::search::retrieve(&p, &reach, goal, alg, mode, None) {
+                Retrieval::Tree(found) => {
+                    assert!(mode == Mode::Paper && alg.is_paper(), "{alg} {mode:?}");
+                    assert!(!found.tree.units.is_empty());
+                }
+                Retrieval::CannotMake(why) => {
+                    assert!(!(mode == Mode::Paper && alg.is_paper()), "{alg} {mode:?}");
+                    assert_eq!(why.goal, goal);
+                }
+            }
+        }
+    }
+    let took = start.elapsed();
+    assert!(took < Duration::from_secs(60), "{took:?}");
+}

@@ -7,86 +7,107 @@ use crate::graph::UnitId;
 use crate::object::ObjId;
 use crate::problem::Problem;
 use crate::tree::TaskTree;
-use rustc_hash::{FxHashMap, FxHashSet};
+use rustc_hash::FxHashSet;
 
 /// The tree, and the depth bound at which the search stopped.
 ///
 /// The paper's search tries bounds 0, 1, 2, ... and stops at the first pass
-/// that cuts nothing. A pass cuts only where an object that needs a unit lies
-/// exactly at the bound, so once a pass cuts nothing every larger bound makes
-/// the very same pass; "cuts" is therefore monotone in the bound, and the
-/// first bound that cuts nothing is found by doubling and then bisecting.
-/// Same tree, same bound, but O(n log n) rather than O(n^2) on a deep FOON
-/// (a chain of 100k units).
+/// that cuts nothing. One pass (`bounded` in the tests below, the paper's
+/// pass as written) is a depth-first walk from the goal that takes the
+/// first candidate unit of each object it expands and meets that unit's
+/// required inputs one level deeper; an object met again *shallower* than
+/// before is expanded again (more may lie within the bound from there), and
+/// an object that needs a unit met exactly at the bound is cut. All of it
+/// is found by one plain depth-first walk, each object expanded once:
+///
+/// 1. *Meeting again adds nothing new.* An object met again shallower is
+///    never on the walk's current path (those objects lie at depths 0, 1,
+///    ..., k and the walk is deeper than each), so its first expansion is
+///    over; unless that expansion was cut, it met every input of the
+///    object's unit. By induction, before the first cut a re-expansion only
+///    meets objects already met. So up to the first cut, the objects met
+///    for the first time, in order, with the depths at which they are first
+///    met, are those of the plain walk that expands every object once, at
+///    its first meeting (and so are the units taken).
+/// 2. *Where a pass cuts.* Let `M` be the greatest depth at which the plain
+///    walk first meets an object that needs a unit (the goal itself being
+///    at 0; no such object: the pass at bound 0 cuts nothing). The pass at
+///    bound `M` cuts: were it not to, it would be the plain walk
+///    throughout, by 1., which meets such an object at depth `M`. The pass
+///    at bound `M + 1` does not: first meetings happen at their plain depth
+///    (at most `M`), and a meeting again is shallower than the first one.
+///    Once a pass cuts nothing every larger bound makes that same pass, so
+///    the bounds that cut are exactly `0..=M`.
+///
+/// Hence the paper's bound is `M + 1` (0 when the goal needs no unit), and
+/// its tree is the units of the plain walk in the order it first takes
+/// them: linear in the part of the FOON the goal leads to, where the
+/// passes, each re-expanding objects as they were met shallower, took
+/// quadratic time on a cyclic FOON. Same tree, same bound, same order:
+/// the property test below runs the passes one by one.
 pub fn retrieve(p: &Problem, goal: ObjId) -> (TaskTree, u32) {
-    // Invariant: every bound below `lo` cuts; `hi` (once found) does not.
-    let (mut lo, mut hi) = (0u32, None);
-    let mut probe = 0u32;
-    let mut best = None;
-    while hi.is_none() {
-        let (units, cut) = bounded(p, goal, probe);
-        if cut {
-            lo = probe + 1;
-            probe = probe.saturating_mul(2).max(1);
-        } else {
-            hi = Some(probe);
-            best = Some(units);
-        }
-    }
-    let mut hi = hi.expect("found");
-    while lo < hi {
-        let mid = lo + (hi - lo) / 2;
-        let (units, cut) = bounded(p, goal, mid);
-        if cut {
-            lo = mid + 1;
-        } else {
-            hi = mid;
-            best = Some(units);
-        }
-    }
-    let units = best.expect("the bound that cuts nothing was run");
-    (TaskTree { goal, units }, hi)
-}
-
-/// One depth-limited pass; `cut` says whether some object that needed a unit
-/// lay at the bound.
-fn bounded(p: &Problem, goal: ObjId, bound: u32) -> (Vec<UnitId>, bool) {
-    // Shallowest depth at which each object was met: meeting it again
-    // shallower re-opens it, since more lies within the bound from there.
-    let mut depth: FxHashMap<ObjId, u32> = FxHashMap::default();
+    let mut met: FxHashSet<ObjId> = FxHashSet::default();
     let mut taken: FxHashSet<UnitId> = FxHashSet::default();
     let mut units = Vec::new();
-    let mut cut = false;
+    // The bound: one more than the deepest object that needs a unit.
+    let mut bound = 0u32;
     let mut stack = vec![(goal, 0u32)];
     while let Some((o, d)) = stack.pop() {
-        match depth.get(&o) {
-            Some(&seen) if seen <= d => continue,
-            _ => {
-                depth.insert(o, d);
-            }
-        }
-        if p.in_kitchen(o) {
+        if !met.insert(o) || p.in_kitchen(o) {
             continue;
         }
         let Some(&u) = p.foon.producers(o).first() else {
             continue;
         };
-        if d == bound {
-            cut = true;
-            continue;
-        }
+        bound = bound.max(d + 1);
         if taken.insert(u) {
             units.push(u);
         }
         stack.extend(p.required(u).iter().rev().map(|&i| (i, d + 1)));
     }
-    (units, cut)
+    (TaskTree { goal, units }, bound)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::parse::{Motions, Utensils, read_foon_str};
+    use rustc_hash::FxHashMap;
+
+    /// One depth-limited pass of the paper's search; `cut` says whether
+    /// some object that needed a unit lay at the bound.
+    fn bounded(p: &Problem, goal: ObjId, bound: u32) -> (Vec<UnitId>, bool) {
+        // Shallowest depth at which each object was met: meeting it again
+        // shallower re-opens it, since more lies within the bound from there.
+        let mut depth: FxHashMap<ObjId, u32> = FxHashMap::default();
+        let mut taken: FxHashSet<UnitId> = FxHashSet::default();
+        let mut units = Vec::new();
+        let mut cut = false;
+        let mut stack = vec![(goal, 0u32)];
+        while let Some((o, d)) = stack.pop() {
+            match depth.get(&o) {
+                Some(&seen) if seen <= d => continue,
+                _ => {
+                    depth.insert(o, d);
+                }
+            }
+            if p.in_kitchen(o) {
+                continue;
+            }
+            let Some(&u) = p.foon.producers(o).first() else {
+                continue;
+            };
+            if d == bound {
+                cut = true;
+                continue;
+            }
+            if taken.insert(u) {
+                units.push(u);
+            }
+            stack.extend(p.required(u).iter().rev().map(|&i| (i, d + 1)));
+        }
+        (units, cut)
+    }
 
     /// The paper's search as written: bounds 0, 1, 2, ... in turn.
     fn one_by_one(p: &Problem, goal: ObjId) -> (Vec<UnitId>, u32) {
@@ -101,16 +122,19 @@ mod tests {
     }
 
     proptest::proptest! {
+        #![proptest_config(proptest::test_runner::Config::with_cases(1024))]
         /// On random small FOONs (cycles, shared objects, units that need
-        /// their own outputs), the bisected search returns what the
-        /// one-by-one search returns, for every object as goal.
+        /// their own outputs, objects met again shallower), the one walk
+        /// returns what the paper's passes, run one by one, return: the same
+        /// units in the same order, and the same bound, for every object as
+        /// goal.
         #[test]
-        fn bisecting_the_bound_changes_nothing(
+        fn one_walk_is_the_passes_one_by_one(
             units in proptest::collection::vec(
-                (proptest::collection::vec(0u8..12, 1..4), proptest::collection::vec(0u8..12, 1..3)),
-                1..25,
+                (proptest::collection::vec(0u8..16, 1..4), proptest::collection::vec(0u8..16, 1..3)),
+                1..40,
             ),
-            kitchen in proptest::collection::vec(0u8..12, 0..4),
+            kitchen in proptest::collection::vec(0u8..16, 0..4),
         ) {
             let mut text = String::new();
             for (ins, outs) in &units {
