@@ -357,3 +357,24 @@ fn every_algorithm_on_a_cyclic_foon_of_20000_objects_is_fast() {
     let took = start.elapsed();
     assert!(took < Duration::from_secs(60), "{took:?}");
 }
+
+/// Below the size at which kitchen additions are no longer sought (5 000
+/// relevant units), the same tangle made the sound searches look for the
+/// fewest additions for minutes (over 100 s in a release build, 1 600
+/// objects, 4 800 units): the search for them now gives up after a budget
+/// of work, about a tenth of a second.
+#[test]
+fn cannot_be_made_on_a_tangle_of_4800_units_gives_up_on_additions_early() {
+    let (p, goal) = cyclic_problem(1_600);
+    let reach = Reachability::compute(&p);
+    let start = Instant::now();
+    let Retrieval::CannotMake(why) =
+        foon::search::retrieve(&p, &reach, goal, Algorithm::Ids, Mode::Sound, None)
+    else {
+        panic!("nothing can be made from an empty kitchen");
+    };
+    let took = start.elapsed();
+    assert!(why.additions.is_none(), "too costly to find: not sought");
+    assert!(!why.blockers.is_empty());
+    assert!(took < Duration::from_secs(60), "{took:?}");
+}

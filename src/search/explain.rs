@@ -5,7 +5,7 @@
 //! would make the goal possible.
 
 use super::cost::UnitCost;
-use super::optimal::minimal_plan;
+use super::optimal::minimal_plan_within;
 use super::reachability::Reachability;
 use super::relaxed::RelaxedTask;
 use crate::graph::UnitId;
@@ -156,6 +156,13 @@ fn failing_units(p: &Problem, reach: &Reachability, o: ObjId) -> Vec<(UnitId, Ob
 /// Beyond this many units relevant to the goal, additions are not sought.
 const ADDITIONS_LIMIT: usize = 5_000;
 
+/// Nor when finding the fewest takes more than this many steps of the exact
+/// search (about a tenth of a second in a release build; the goals of the
+/// shared data take at most 230 000): on a tangle of cycles below the limit
+/// above the landmarks can be as many as the objects, each costing a pass
+/// over the task, which took minutes for 1 600 objects and 4 800 units.
+const ADDITIONS_BUDGET: u64 = 40_000_000;
+
 /// The fewest kitchen additions that make `goal` possible: the optimal plan
 /// of the delete-free task in which every unit is almost free and putting an
 /// object in the kitchen costs 1. What may be put there: objects that no
@@ -183,7 +190,10 @@ fn kitchen_additions(p: &Problem, reach: &Reachability, goal: ObjId) -> Option<V
     if !closure_reaches_goal(&task) {
         return None;
     }
-    let (plan, _) = minimal_plan(&task);
+    let (plan, _, proven) = minimal_plan_within(&task, ADDITIONS_BUDGET);
+    if !proven {
+        return None;
+    }
     let mut bought: Vec<ObjId> = plan
         .iter()
         .filter(|&&a| a as usize >= real)

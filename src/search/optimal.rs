@@ -72,7 +72,20 @@ pub fn solve(
 /// makes the goal calls for an exact hitting set, whose cost is a lower bound
 /// on every plan. The best plan seen is the incumbent: once the lower bound
 /// meets its cost, it is optimal.
+///
+/// Ctrl-C (under [`crate::interrupt::polling`]) stops it early with the
+/// incumbent, a plan but perhaps not a cheapest one.
 pub fn minimal_plan(task: &RelaxedTask) -> (Vec<u32>, f64) {
+    let (plan, cost, _) = minimal_plan_within(task, u64::MAX);
+    (plan, cost)
+}
+
+/// [`minimal_plan`] within about `budget` steps of work (steps of the
+/// closures, and each node of a hitting-set search counted as the size of
+/// its landmarks, which it reads): the plan, its cost, and whether it is
+/// proven cheapest. When the budget runs out, or Ctrl-C stops the search,
+/// the plan is the best one found so far and the flag is false.
+pub fn minimal_plan_within(task: &RelaxedTask, budget: u64) -> (Vec<u32>, f64, bool) {
     let cost_of = |plan: &[u32]| plan.iter().map(|&a| task.cost[a as usize]).sum::<f64>();
     let mut best = greedy_plan(task);
     let mut best_cost = cost_of(&best);
@@ -90,9 +103,13 @@ pub fn minimal_plan(task: &RelaxedTask) -> (Vec<u32>, f64) {
             .total_cmp(&task.cost[a as usize])
             .then(b.cmp(&a))
     });
+    let mut spent = 0u64;
+    // Each step below is a closure's move or a hitting-set node, either of
+    // which can be long on a large task: the flag is read at every one.
+    let stopped = crate::interrupt::requested;
     loop {
         if lower >= best_cost - hitting_set::EPS {
-            return (best, best_cost);
+            return (best, best_cost, true);
         }
         let mut closure = Closure::new(task);
         for &a in &hitting {
@@ -105,9 +122,19 @@ pub fn minimal_plan(task: &RelaxedTask) -> (Vec<u32>, f64) {
                 best = plan;
                 best_cost = c;
             }
+            spent = spent.saturating_add(closure.steps());
             // Every plan meets every landmark, so the incumbent is a
             // hitting set to start from.
-            let (set, c) = hitting_set::solve(&task.cost, &landmarks, best.clone(), lower);
+            let size: u64 = landmarks.iter().map(|l| l.len() as u64 + 1).sum();
+            let mut stop = || {
+                spent = spent.saturating_add(size);
+                spent > budget || stopped()
+            };
+            let (set, c, proven) =
+                hitting_set::solve_until(&task.cost, &landmarks, best.clone(), lower, &mut stop);
+            if !proven {
+                return (best, best_cost, false);
+            }
             hitting = set;
             lower = c;
             continue;
@@ -123,7 +150,11 @@ pub fn minimal_plan(task: &RelaxedTask) -> (Vec<u32>, f64) {
                 closure.undo_to(mark);
                 landmark.push(a);
             }
+            if spent.saturating_add(closure.steps()) > budget || stopped() {
+                return (best, best_cost, false);
+            }
         }
+        spent = spent.saturating_add(closure.steps());
         let cheapest = *landmark
             .iter()
             .min_by(|&&a, &&b| task.cost[a as usize].total_cmp(&task.cost[b as usize]))

@@ -153,6 +153,8 @@ pub struct Closure<'a> {
     fired: Vec<bool>,
     log: Vec<Undo>,
     queue: Vec<u32>,
+    /// Work done so far, for callers that bound it: see [`Closure::steps`].
+    steps: u64,
 }
 
 enum Undo {
@@ -174,7 +176,14 @@ impl<'a> Closure<'a> {
             fired: vec![false; task.n_actions()],
             log: Vec::new(),
             queue: Vec::new(),
+            steps: (task.n_actions() + task.n_facts()) as u64,
         }
+    }
+
+    /// The work this closure has done, in steps (an action fired, a counter
+    /// changed, an entry of the log undone, ...): proportional to its time.
+    pub fn steps(&self) -> u64 {
+        self.steps
     }
 
     pub fn goal_reached(&self) -> bool {
@@ -194,6 +203,7 @@ impl<'a> Closure<'a> {
         }
         self.allowed[a as usize] = true;
         self.log.push(Undo::Allowed(a));
+        self.steps += 1;
         if self.unmet[a as usize] == 0 {
             self.fire(a, stop_at_goal);
         }
@@ -209,12 +219,14 @@ impl<'a> Closure<'a> {
             }
             self.fired[a as usize] = true;
             self.log.push(Undo::Fired(a));
+            self.steps += 1;
             for &f in t.add.row(a as usize) {
                 if self.reached[f as usize] {
                     continue;
                 }
                 self.reached[f as usize] = true;
                 self.log.push(Undo::Reached(f));
+                self.steps += 1 + t.consumers.row(f as usize).len() as u64;
                 // Counters first, so that undoing `Reached` is exact.
                 for &b in t.consumers.row(f as usize) {
                     self.unmet[b as usize] -= 1;
@@ -234,9 +246,11 @@ impl<'a> Closure<'a> {
     pub fn undo_to(&mut self, mark: usize) {
         let t = self.task;
         while self.log.len() > mark {
+            self.steps += 1;
             match self.log.pop().expect("non-empty") {
                 Undo::Reached(f) => {
                     self.reached[f as usize] = false;
+                    self.steps += t.consumers.row(f as usize).len() as u64;
                     for &b in t.consumers.row(f as usize) {
                         self.unmet[b as usize] += 1;
                     }
