@@ -90,14 +90,43 @@ pub fn run_one(
     algorithm: Algorithm,
     settings: &Settings,
 ) -> Outcome {
-    match search::retrieve(
+    outcome(
+        p,
+        reach,
+        goal,
+        search::retrieve(
+            p,
+            reach,
+            goal,
+            algorithm,
+            settings.mode,
+            settings.costs.as_ref(),
+        ),
+    )
+}
+
+/// [`run_one`], `None` when Ctrl-C stopped the search ([`search::try_retrieve`]).
+fn run_one_until_stopped(
+    p: &Problem,
+    reach: &Reachability,
+    goal: ObjId,
+    algorithm: Algorithm,
+    settings: &Settings,
+) -> Option<Outcome> {
+    let r = search::try_retrieve(
         p,
         reach,
         goal,
         algorithm,
         settings.mode,
         settings.costs.as_ref(),
-    ) {
+    )
+    .ok()?;
+    Some(outcome(p, reach, goal, r))
+}
+
+fn outcome(p: &Problem, reach: &Reachability, goal: ObjId, r: Retrieval) -> Outcome {
+    match r {
         Retrieval::Tree(found) => {
             let verdict = found.tree.check(p);
             Outcome::Tree {
@@ -123,7 +152,9 @@ pub fn run(
 
 /// [`run`], telling `progress` before each search how many are done and
 /// which goal comes next, and asking `stop` before each goal; returns the
-/// rows of the goals done and whether all were.
+/// rows of the goals done and whether all were. A search that Ctrl-C stops
+/// (under [`crate::interrupt::polling`]: see [`search::try_retrieve`]) ends
+/// the run too, without its goal's rows.
 pub fn run_with(
     p: &Problem,
     goals: &[ObjectSpec],
@@ -151,7 +182,15 @@ pub fn run_with(
                     goal: *g,
                     why: why.clone(),
                 },
-                (Ok(g), _) => run_one(p, &reach, *g, algorithm, settings),
+                (Ok(g), _) => match run_one_until_stopped(p, &reach, *g, algorithm, settings) {
+                    Some(outcome) => outcome,
+                    None => {
+                        // The goal's rows so far go too: a goal is done
+                        // with all its algorithms or not at all.
+                        rows.truncate(rows.len() - rows.len() % algorithms.len().max(1));
+                        return (rows, false);
+                    }
+                },
                 (Err(e), _) => Outcome::NotInFoon(e.to_string()),
             };
             if let Outcome::CannotMake { why, .. } = &outcome {

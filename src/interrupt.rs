@@ -5,6 +5,14 @@
 //! being written (every file the tool writes goes through
 //! [`crate::fsutil::write_atomic`], so it is whole or absent anyway; the
 //! safe points only spare the temporary file a rename would have replaced).
+//!
+//! The searches that can run long (the exact searches' branch and bound and
+//! landmark rounds, the sound searches' backtracking, the explanation of a
+//! goal that cannot be made) look at the flag as they go, through a
+//! [`Poll`], and end early once it is set: their answer is then incomplete
+//! and is to be thrown away, which [`crate::search::retrieve_until_stopped`]
+//! and [`crate::experiment::run_with`] do (the latter returns the rows done
+//! before the search that was stopped).
 
 use crate::error::{Error, Result};
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
@@ -32,6 +40,34 @@ pub fn install() -> Result<()> {
 /// Whether Ctrl-C was pressed while someone was polling.
 pub fn requested() -> bool {
     STOP.load(Ordering::SeqCst)
+}
+
+/// How many steps of a loop go between two looks at the flag: see [`Poll`].
+pub const POLL_EVERY: u32 = 1024;
+
+/// The flag as a long loop reads it: [`Poll::stop`] may be asked at every
+/// step, and looks at the flag once every [`POLL_EVERY`] of them (well under
+/// a millisecond of work apart), so that a stopped search ends within a
+/// fraction of a second however large its input.
+#[derive(Debug, Default)]
+pub struct Poll {
+    steps: u32,
+}
+
+impl Poll {
+    pub fn new() -> Poll {
+        Poll::default()
+    }
+
+    /// Counts one step; true once Ctrl-C was pressed under [`polling`].
+    pub fn stop(&mut self) -> bool {
+        self.steps += 1;
+        if self.steps < POLL_EVERY {
+            return false;
+        }
+        self.steps = 0;
+        requested()
+    }
 }
 
 /// While a guard is alive, Ctrl-C sets the flag that [`requested`] reads

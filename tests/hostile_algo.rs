@@ -378,3 +378,151 @@ fn cannot_be_made_on_a_tangle_of_4800_units_gives_up_on_additions_early() {
     assert!(!why.blockers.is_empty());
     assert!(took < Duration::from_secs(60), "{took:?}");
 }
+
+/// A goal whose smallest tree is a minimum vertex cover of a random graph
+/// (200 vertices, 600 edges): the goal needs one object per edge, each made
+/// from either end's vertex object, each vertex made from the kitchen. The
+/// exact searches' branch and bound runs for hours on it.
+#[cfg(unix)]
+fn vertex_cover(dir: &std::path::Path) {
+    let (nv, m) = (200usize, 600usize);
+    let mut x: u64 = 7;
+    let mut pick = || {
+        x = x
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (x >> 33) as usize % nv
+    };
+    let mut edges = std::collections::BTreeSet::new();
+    while edges.len() < m {
+        let (a, b) = (pick(), pick());
+        if a != b {
+            edges.insert((a.min(b), a.max(b)));
+        }
+    }
+    let mut t = String::new();
+    for i in 0..nv {
+        t.push_str(&format!("O\tk\nS\tfresh\nM\tprep\nO\tv{i}\nS\tready\n//\n"));
+    }
+    for (k, &(a, b)) in edges.iter().enumerate() {
+        for v in [a, b] {
+            t.push_str(&format!(
+                "O\tv{v}\nS\tready\nM\tjoin\nO\te{k}\nS\tready\n//\n"
+            ));
+        }
+    }
+    for k in 0..m {
+        t.push_str(&format!("O\te{k}\nS\tready\n"));
+    }
+    t.push_str("M\tserve\nO\tgoal\nS\tdone\n//\n");
+    std::fs::write(dir.join("FOON.txt"), t).unwrap();
+    std::fs::write(
+        dir.join("kitchen.json"),
+        r#"[{"label":"k","states":["fresh"]}]"#,
+    )
+    .unwrap();
+    std::fs::write(
+        dir.join("goal_nodes.json"),
+        r#"[{"label":"goal","states":["done"]}]"#,
+    )
+    .unwrap();
+    std::fs::write(dir.join("motion.txt"), "").unwrap();
+    std::fs::write(dir.join("utensils.txt"), "").unwrap();
+}
+
+/// Sends SIGINT to a command `after` it started and returns its exit
+/// status, its stderr and how long it took to end after the signal; kills
+/// it (and fails) if it is still running 30 s later.
+#[cfg(unix)]
+fn interrupt(
+    args: &[&str],
+    dir: &std::path::Path,
+    after: Duration,
+) -> (Option<i32>, String, Duration) {
+    use std::process::{Command, Stdio};
+    let mut child = Command::new(env!("CARGO_BIN_EXE_foon"))
+        .args(args)
+        .current_dir(dir)
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(after);
+    assert!(
+        child.try_wait().unwrap().is_none(),
+        "the command ended before it was interrupted"
+    );
+    let sent = Instant::now();
+    let killed = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(killed.success());
+    while child.try_wait().unwrap().is_none() {
+        if sent.elapsed() > Duration::from_secs(30) {
+            child.kill().unwrap();
+            child.wait().unwrap();
+            panic!("still running 30 s after Ctrl-C");
+        }
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    let took = sent.elapsed();
+    let out = child.wait_with_output().unwrap();
+    (
+        out.status.code(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+        took,
+    )
+}
+
+/// Ctrl-C in the middle of one long search of an experiment: the search
+/// polls the flag, the experiment prints the goals done (none) and exits
+/// with 130 at once (a few milliseconds; the target is 0.5 s). It used to
+/// wait for the search to end, here for hours.
+#[cfg(unix)]
+#[test]
+fn ctrl_c_stops_a_long_exact_search_in_an_experiment_at_once() {
+    let t = tempfile::tempdir().unwrap();
+    vertex_cover(t.path());
+    for alg in ["optimal", "max-success"] {
+        let (code, err, took) = interrupt(
+            &[
+                "experiment",
+                "--data",
+                ".",
+                "--algorithms",
+                &format!("ids,{alg}"),
+            ],
+            t.path(),
+            Duration::from_millis(1500),
+        );
+        assert_eq!(code, Some(130), "{err}");
+        assert!(err.contains("interrupted: 0 of 1 goals done"), "{err}");
+        assert!(took < Duration::from_secs(5), "{alg}: {took:?}");
+    }
+}
+
+/// `foon search` is not polling: Ctrl-C ends it at once, with 130.
+#[cfg(unix)]
+#[test]
+fn ctrl_c_stops_a_long_search_command_at_once() {
+    let t = tempfile::tempdir().unwrap();
+    vertex_cover(t.path());
+    let goal = r#"{"label":"goal","states":["done"]}"#;
+    let (code, err, took) = interrupt(
+        &[
+            "search",
+            "--data",
+            ".",
+            "--goal-json",
+            goal,
+            "-a",
+            "optimal",
+        ],
+        t.path(),
+        Duration::from_millis(1500),
+    );
+    assert_eq!(code, Some(130), "{err}");
+    assert!(err.contains("interrupted"), "{err}");
+    assert!(took < Duration::from_secs(5), "{took:?}");
+}

@@ -32,6 +32,9 @@ pub struct Solution {
 /// Solves `goal` within `bound` by backtracking and, should that run out of
 /// budget, by the strict search, which succeeds wherever a tree within the
 /// bound exists. The flag says whether the strict search answered.
+///
+/// Once Ctrl-C stops the search (under [`crate::interrupt::polling`]) the
+/// answer is an empty solution, to be thrown away.
 pub fn solve_or_strict<O: CandidateOrder>(
     p: &Problem,
     reach: &Reachability,
@@ -39,16 +42,27 @@ pub fn solve_or_strict<O: CandidateOrder>(
     goal: ObjId,
     bound: u32,
 ) -> Option<(Solution, bool)> {
+    let stopped = || {
+        Some((
+            Solution {
+                units: Vec::new(),
+                depth: 0,
+            },
+            true,
+        ))
+    };
     match Search::new(p, reach, order, false).solve(goal, bound) {
         Ok(found) => found.map(|s| (s, false)),
-        Err(OutOfBudget) => Search::new(p, reach, order, true)
-            .solve(goal, bound)
-            .expect("the strict search has no budget")
-            .map(|s| (s, true)),
+        Err(OutOfBudget) if crate::interrupt::requested() => stopped(),
+        Err(OutOfBudget) => match Search::new(p, reach, order, true).solve(goal, bound) {
+            Ok(found) => found.map(|s| (s, true)),
+            // The strict search has no budget: only Ctrl-C stops it.
+            Err(OutOfBudget) => stopped(),
+        },
     }
 }
 
-/// The search did more work than [`BUDGET`] allows.
+/// The search did more work than [`BUDGET`] allows, or Ctrl-C stopped it.
 #[derive(Debug)]
 pub struct OutOfBudget;
 
@@ -84,6 +98,7 @@ pub struct Search<'a, O: CandidateOrder> {
     trail: Vec<(ObjId, Option<(UnitId, u32)>)>,
     on_path: FxHashSet<ObjId>,
     work: u64,
+    poll: crate::interrupt::Poll,
 }
 
 impl<'a, O: CandidateOrder> Search<'a, O> {
@@ -97,11 +112,13 @@ impl<'a, O: CandidateOrder> Search<'a, O> {
             trail: Vec::new(),
             on_path: FxHashSet::default(),
             work: 0,
+            poll: crate::interrupt::Poll::new(),
         }
     }
 
     /// Solves `goal` within `bound` units of depth (`u32::MAX`: unbounded).
-    /// `Err(OutOfBudget)` when the work budget ran out before an answer.
+    /// `Err(OutOfBudget)` when the work budget ran out before an answer, or
+    /// Ctrl-C stopped the search (under [`crate::interrupt::polling`]).
     pub fn solve(mut self, goal: ObjId, bound: u32) -> Result<Option<Solution>, OutOfBudget> {
         let ok = self.run(goal, bound)?;
         if !ok {
@@ -183,7 +200,7 @@ impl<'a, O: CandidateOrder> Search<'a, O> {
         let mut answer: Option<bool> = None;
         while let Some(frame) = stack.last_mut() {
             self.work += 1;
-            if self.work > BUDGET && !self.strict {
+            if (self.work > BUDGET && !self.strict) || self.poll.stop() {
                 return Err(OutOfBudget);
             }
             match frame {

@@ -138,6 +138,9 @@ pub enum Retrieval {
 /// Runs `algorithm` for `goal`. In sound mode, and for the exact searches in
 /// either mode, a goal the kitchen cannot lead to is answered with the
 /// reason; the paper's algorithms in paper mode always return their tree.
+///
+/// Under [`crate::interrupt::polling`], once Ctrl-C is pressed the answer
+/// may be incomplete (a search stopped early): see [`try_retrieve`].
 pub fn retrieve(
     p: &Problem,
     reach: &reachability::Reachability,
@@ -201,6 +204,28 @@ pub fn retrieve(
         }
     };
     Retrieval::Tree(found)
+}
+
+/// [`retrieve`] for a caller that lets Ctrl-C stop a search, under
+/// [`crate::interrupt::polling`]: the long searches end early once it is
+/// pressed (within a fraction of a second), and their incomplete answer is
+/// replaced by `Err(Error::Interrupted)`. Without a polling guard Ctrl-C
+/// ends the process instead, and this is [`retrieve`].
+pub fn try_retrieve(
+    p: &Problem,
+    reach: &reachability::Reachability,
+    goal: ObjId,
+    algorithm: Algorithm,
+    mode: Mode,
+    costs: Option<&cost::MotionCosts>,
+) -> Result<Retrieval, crate::Error> {
+    let r = retrieve(p, reach, goal, algorithm, mode, costs);
+    if crate::interrupt::requested() {
+        return Err(crate::Error::Interrupted(format!(
+            "{algorithm} was stopped before it answered"
+        )));
+    }
+    Ok(r)
 }
 
 /// Runs one of the paper's algorithms as the paper defines it.
