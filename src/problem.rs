@@ -4,8 +4,10 @@
 
 use crate::csr::Csr;
 use crate::graph::{Foon, UnitId};
+use crate::intern::Sym;
 use crate::object::{ObjId, ObjectSpec};
 use crate::parse::{Motions, Utensils};
+use rustc_hash::FxHashSet;
 
 /// Success rate given to motions that `motion.txt` does not list: even odds,
 /// so that an unlisted motion neither wins nor loses every comparison.
@@ -40,8 +42,12 @@ impl Problem {
             })
             .collect();
         let mut required = Csr::new();
+        let mut scratch = Scratch {
+            last_seen: vec![u32::MAX; foon.objects().len()],
+            held: FxHashSet::default(),
+        };
         for u in foon.unit_ids() {
-            required_inputs(&foon, &utensil, u, &mut required);
+            required_inputs(&foon, &utensil, u, &mut required, &mut scratch);
         }
         let mut pairs = Vec::new();
         for u in foon.unit_ids() {
@@ -110,20 +116,55 @@ impl Problem {
     }
 }
 
+/// What [`required_inputs`] reuses from one unit to the next, so that a
+/// unit costs time linear in its inputs however many it has.
+struct Scratch {
+    /// The last unit that listed each object as an input (`u32::MAX`: none).
+    last_seen: Vec<u32>,
+    /// The (label, container) of a wide unit's inputs that are in something.
+    held: FxHashSet<(Sym, Sym)>,
+}
+
+/// Units with more inputs than this look their inputs up in a table instead
+/// of scanning them for each utensil (fewer is faster scanned).
+const SCAN_INPUTS: usize = 16;
+
 /// Appends the required inputs of `u` to `out` as its next row.
-fn required_inputs(foon: &Foon, utensil: &[bool], u: UnitId, out: &mut Csr<ObjId>) {
+fn required_inputs(
+    foon: &Foon,
+    utensil: &[bool],
+    u: UnitId,
+    out: &mut Csr<ObjId>,
+    s: &mut Scratch,
+) {
     let inputs = foon.inputs(u);
+    let mut held_built = false;
     for &a in inputs {
-        if out.open_row().contains(&a) {
+        // An input listed twice counts once; its second listing would be
+        // judged as the first was.
+        if std::mem::replace(&mut s.last_seen[a.index()], u.0) == u.0 {
             continue;
         }
         let obj = foon.object(a);
-        let held_alongside = utensil[obj.label().index()]
-            && obj.ingredients().len() == 1
-            && inputs.iter().any(|&b| {
-                let other = foon.object(b);
-                other.label() == obj.ingredients()[0] && other.container() == Some(obj.label())
-            });
+        let held_alongside = utensil[obj.label().index()] && obj.ingredients().len() == 1 && {
+            let held = (obj.ingredients()[0], obj.label());
+            if inputs.len() <= SCAN_INPUTS {
+                inputs.iter().any(|&b| {
+                    let other = foon.object(b);
+                    (other.label(), other.container()) == (held.0, Some(held.1))
+                })
+            } else {
+                if !held_built {
+                    s.held.clear();
+                    s.held.extend(inputs.iter().filter_map(|&b| {
+                        let other = foon.object(b);
+                        other.container().map(|c| (other.label(), c))
+                    }));
+                    held_built = true;
+                }
+                s.held.contains(&held)
+            }
+        };
         if !held_alongside {
             out.push(a);
         }

@@ -526,3 +526,58 @@ fn ctrl_c_stops_a_long_search_command_at_once() {
     assert!(err.contains("interrupted"), "{err}");
     assert!(took < Duration::from_secs(5), "{took:?}");
 }
+
+// ---------------------------------------------------------------------------
+// 3. One very wide unit.
+
+/// One unit of `n` inputs `x0..` (with `extra` lines before the motion),
+/// making a batter.
+fn wide(n: usize, extra: &str) -> String {
+    let mut t = String::with_capacity(n * 16 + extra.len() + 40);
+    for i in 0..n {
+        t.push_str(&format!("O\tx{i}\nS\traw\n"));
+    }
+    t.push_str(extra);
+    t.push_str("M\tmix\nO\tbatter\nS\tmixed\n//\n");
+    t
+}
+
+/// The required inputs of a unit of 200 000 inputs: each input used to be
+/// looked for among those kept so far, 0.2 s at 25 000 inputs, 3.2 s at
+/// 100 000 (release; 3M never finished); now a mark per object.
+#[test]
+fn the_required_inputs_of_a_unit_of_200000_inputs_take_linear_time() {
+    let n = 200_000;
+    let foon = read_foon_str(&wide(n, ""), "wide.txt").unwrap();
+    let start = Instant::now();
+    let p = Problem::new(foon, &[], &Utensils::default(), &Motions::default());
+    let took = start.elapsed();
+    assert_eq!(p.required(foon::UnitId(0)).len(), n);
+    assert!(took < Duration::from_secs(10), "{took:?}");
+}
+
+/// In a wide unit (looked up in a table rather than scanned), duplicates
+/// still count once and a utensil holding the one ingredient that is also
+/// an input `in` it is still not required, exactly as in a small unit.
+#[test]
+fn a_wide_unit_follows_the_rules_of_required_inputs() {
+    let held = "O\tbowl\nS\tcontains\t{onion}\nO\tonion\nS\tchopped\nS\tin\t[bowl]\n\
+                O\tcup\nS\tcontains\t{salt}\nO\tsalt\nS\tin\t[bowl]\n\
+                O\tx3\nS\traw\nO\tx1\nS\traw\n";
+    let utensils = foon::parse::read_utensils_str("bowl\ncup\n", "u.txt").unwrap();
+    for n in [4, 40] {
+        let foon = read_foon_str(&wide(n, held), "wide.txt").unwrap();
+        let p = Problem::new(foon, &[], &utensils, &Motions::default());
+        let required: Vec<String> = p
+            .required(foon::UnitId(0))
+            .iter()
+            .map(|&o| p.foon.describe(o))
+            .collect();
+        let mut want: Vec<String> = (0..n).map(|i| format!("x{i} (raw)")).collect();
+        want.push("onion (chopped; in [bowl])".into());
+        // The salt is in a bowl, not in the cup: the cup stays.
+        want.push("cup (contains {salt})".into());
+        want.push("salt (in [bowl])".into());
+        assert_eq!(required, want, "{n} inputs");
+    }
+}
