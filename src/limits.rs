@@ -7,10 +7,11 @@
 //! process already holds; or the `--memory-limit` given by the user):
 //! * before reading, the FOON file's size times [`BYTES_PER_TEXT_BYTE`], the
 //!   ratio measured on generated FOONs (docs/benchmarks.md);
-//! * while reading, every [`CHECK_EVERY`] units, the process's resident size
-//!   (`VmRSS`), against [`READING_SHARE`] of the limit, which leaves room for
-//!   the indexing that follows the reading. This catches files that need
-//!   more per byte than usual.
+//! * while reading, every [`CHECK_EVERY`] units and every [`CHECK_BYTES`] of
+//!   text (one unit can be huge), the process's resident size (`VmRSS`),
+//!   against [`READING_SHARE`] of the limit, which leaves room for the
+//!   indexing that follows the reading. This catches files that need more
+//!   per byte than usual.
 //!
 //! Where `/proc` is missing (not Linux) and no limit is given, nothing is
 //! checked.
@@ -24,6 +25,13 @@ pub const BYTES_PER_TEXT_BYTE: f64 = 1.8;
 
 /// Units between two looks at the resident size while reading.
 pub const CHECK_EVERY: usize = 1 << 14;
+
+/// Bytes of text between two looks at the resident size while reading,
+/// whatever the units: a single unit of millions of inputs holds about 23
+/// bytes of memory per byte of its text until it is indexed (measured: 3M
+/// inputs, 50 MB of text), so the limit is overshot by at most some 25 MB.
+/// A look costs tens of microseconds: 0.2 s of text per look, or less.
+pub const CHECK_BYTES: usize = 1 << 20;
 
 /// Share of the limit that reading may fill: indexing after it (producers,
 /// required inputs, consumers) adds about a fifth on the generated FOONs.

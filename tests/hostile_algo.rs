@@ -581,3 +581,56 @@ fn a_wide_unit_follows_the_rules_of_required_inputs() {
         assert_eq!(required, want, "{n} inputs");
     }
 }
+
+/// One unit of a million inputs piped in under `--memory-limit 100`: the
+/// memory in use is looked at every megabyte of text, so reading stops
+/// near the limit, where it used to be looked at every 16 384 units only
+/// and the unit was read whole (1 135 MB for 3M inputs).
+#[cfg(unix)]
+#[test]
+fn a_wide_unit_piped_in_stops_at_the_memory_limit() {
+    use std::io::Write;
+    use std::process::{Command, Stdio};
+    let t = tempfile::tempdir().unwrap();
+    std::fs::write(t.path().join("k.json"), "[]").unwrap();
+    std::fs::write(t.path().join("none.txt"), "").unwrap();
+    let mut child = Command::new(env!("CARGO_BIN_EXE_foon"))
+        .args([
+            "search",
+            "--foon",
+            "/dev/stdin",
+            "--kitchen",
+            "k.json",
+            "--motions",
+            "none.txt",
+            "--utensils",
+            "none.txt",
+            "--goal-json",
+            r#"{"label":"batter","states":["mixed"]}"#,
+            "--paper",
+            "--memory-limit",
+            "100",
+        ])
+        .current_dir(t.path())
+        .stdin(Stdio::piped())
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let text = wide(1_000_000, "");
+    let mut stdin = child.stdin.take().unwrap();
+    // The reader may stop before it has all of it: a broken pipe is fine.
+    let _ = stdin.write_all(text.as_bytes());
+    drop(stdin);
+    let out = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("reading stopped"), "{err}");
+    let mb: f64 = err
+        .split(" MB in use")
+        .next()
+        .and_then(|s| s.rsplit(' ').next())
+        .and_then(|n| n.parse().ok())
+        .unwrap_or_else(|| panic!("{err}"));
+    assert!(mb < 130.0, "{mb} MB in use when reading stopped");
+}

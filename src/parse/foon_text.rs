@@ -143,8 +143,17 @@ pub(crate) fn read_into<R: Read, T: Target>(
     };
     let mut skipping = false;
     let mut last = 0;
+    // Text since the last look at the memory in use: see `limits::CHECK_BYTES`.
+    let mut unchecked = 0usize;
     for_each_line(reader, name, |line, no| {
         last = no;
+        unchecked += line.as_ref().map_or(0, |l| l.len()) + 1;
+        if unchecked >= crate::limits::CHECK_BYTES {
+            unchecked = 0;
+            if let Some(limit) = builder.memory_limit() {
+                limit.check_resident(name, no)?;
+            }
+        }
         let line = line.map(|l| l.strip_suffix('\r').unwrap_or(l));
         // A byte-order mark is an editor's, not the FOON's.
         let line = if no == 1 {
