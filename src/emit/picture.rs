@@ -9,6 +9,8 @@ use crate::graph::UnitId;
 use crate::object::ObjId;
 use crate::problem::Problem;
 use rustc_hash::FxHashMap;
+use std::cmp::Reverse;
+use std::collections::BinaryHeap;
 
 /// An object's part in the drawn units.
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]
@@ -94,12 +96,23 @@ impl Picture {
                 objects.len() - 1
             })
         };
+        // Per node: the last unit that listed it (so that an object listed
+        // twice by one unit gets one edge), the first unit that uses it, and
+        // the first that requires it; `usize::MAX` for none.
+        let mut last_unit: Vec<(usize, usize)> = Vec::new();
+        let mut first_use: Vec<usize> = Vec::new();
         for (m, &u) in units.iter().enumerate() {
-            for (k, &o) in f.inputs(u).iter().enumerate() {
-                if f.inputs(u)[..k].contains(&o) {
+            for &o in f.inputs(u) {
+                let i = node(o, &mut objects, &mut seen_as);
+                if i == last_unit.len() {
+                    last_unit.push((usize::MAX, usize::MAX));
+                    first_use.push(m);
+                }
+                first_use[i] = first_use[i].min(m);
+                if last_unit[i].0 == m {
                     continue;
                 }
-                let i = node(o, &mut objects, &mut seen_as);
+                last_unit[i].0 = m;
                 seen_as[i].0 = true;
                 edges.push(Edge {
                     object: i,
@@ -107,11 +120,16 @@ impl Picture {
                     input: true,
                 });
             }
-            for (k, &o) in f.outputs(u).iter().enumerate() {
-                if f.outputs(u)[..k].contains(&o) {
+            for &o in f.outputs(u) {
+                let i = node(o, &mut objects, &mut seen_as);
+                if i == last_unit.len() {
+                    last_unit.push((usize::MAX, usize::MAX));
+                    first_use.push(usize::MAX);
+                }
+                if last_unit[i].1 == m {
                     continue;
                 }
-                let i = node(o, &mut objects, &mut seen_as);
+                last_unit[i].1 = m;
                 seen_as[i].1 = true;
                 objects[i].first_made.get_or_insert(m);
                 edges.push(Edge {
@@ -121,7 +139,14 @@ impl Picture {
                 });
             }
         }
-        for (obj, &(used, made)) in objects.iter_mut().zip(&seen_as) {
+        let mut first_required = vec![usize::MAX; objects.len()];
+        for (m, &u) in units.iter().enumerate() {
+            for o in p.required(u) {
+                let i = index[o];
+                first_required[i] = first_required[i].min(m);
+            }
+        }
+        for (i, (obj, &(used, made))) in objects.iter_mut().zip(&seen_as).enumerate() {
             obj.at_start = match obj.first_made {
                 None => true,
                 Some(first) => {
@@ -129,16 +154,8 @@ impl Picture {
                     // before, unless a unit needs it before anything makes
                     // it or needs its own output (a cycle, which the
                     // picture then shows).
-                    let uses = || {
-                        units[..=first]
-                            .iter()
-                            .filter(|&&u| f.inputs(u).contains(&obj.id))
-                    };
-                    let early_use = uses().next().is_some();
-                    let cycle = !p.in_kitchen(obj.id)
-                        && units[..=first]
-                            .iter()
-                            .any(|&u| p.required(u).contains(&obj.id));
+                    let early_use = first_use[i] <= first;
+                    let cycle = !p.in_kitchen(obj.id) && first_required[i] <= first;
                     used && early_use && !cycle
                 }
             };
@@ -226,40 +243,131 @@ fn object_node(p: &Problem, o: ObjId) -> ObjectNode {
 /// The units of a piece of FOON in an order that runs with the arrows where
 /// it can: a unit comes after the units that make its inputs; in a cycle the
 /// lowest unit id goes first.
+///
+/// That is: the first unit (by id) whose inputs' other makers are all
+/// placed, and failing that the first unit not placed. Kept in time linear
+/// in the units' objects by counting, per object, its makers not yet placed
+/// (and the sum of their indices, which names the last one), rather than
+/// listing for each unit the units it waits for: a tool that every unit
+/// uses and hands back would make that list quadratic.
 pub fn flow_order(p: &Problem, units: &[UnitId]) -> Vec<UnitId> {
     let f = &p.foon;
     let mut sorted: Vec<UnitId> = units.to_vec();
     sorted.sort_unstable();
     sorted.dedup();
-    // Makers of each object among the drawn units.
-    let mut makers: FxHashMap<ObjId, Vec<usize>> = FxHashMap::default();
+    let n = sorted.len();
+    // Dense ids for the objects of the drawn units; each unit's distinct
+    // inputs and outputs.
+    let mut local: FxHashMap<ObjId, usize> = FxHashMap::default();
+    let mut id = |o: ObjId| {
+        let next = local.len();
+        *local.entry(o).or_insert(next)
+    };
+    let mut stamp: Vec<usize> = Vec::new();
+    let mut distinct = |list: &[ObjId], i: usize, stamp: &mut Vec<usize>| -> Vec<usize> {
+        let mut out = Vec::with_capacity(list.len());
+        for &o in list {
+            let k = id(o);
+            if k == stamp.len() {
+                stamp.push(usize::MAX);
+            }
+            if stamp[k] != i {
+                stamp[k] = i;
+                out.push(k);
+            }
+        }
+        out
+    };
+    let mut ins: Vec<Vec<usize>> = Vec::with_capacity(n);
+    let mut outs: Vec<Vec<usize>> = Vec::with_capacity(n);
     for (i, &u) in sorted.iter().enumerate() {
-        for &o in f.outputs(u) {
-            makers.entry(o).or_default().push(i);
+        // Outputs first with a stamp of their own, then inputs.
+        outs.push(distinct(f.outputs(u), 2 * i, &mut stamp));
+        ins.push(distinct(f.inputs(u), 2 * i + 1, &mut stamp));
+    }
+    let objects = stamp.len();
+    // Makers not yet placed, and the sum of their indices.
+    let mut left = vec![0usize; objects];
+    let mut left_sum = vec![0usize; objects];
+    for (i, out) in outs.iter().enumerate() {
+        for &k in out {
+            left[k] += 1;
+            left_sum[k] += i;
         }
     }
-    let n = sorted.len();
-    let mut needs: Vec<Vec<usize>> = vec![Vec::new(); n];
-    for (i, &u) in sorted.iter().enumerate() {
-        for &o in f.inputs(u) {
-            for &m in makers.get(&o).map(Vec::as_slice).unwrap_or_default() {
-                if m != i && !needs[i].contains(&m) {
-                    needs[i].push(m);
-                }
+    let mut users: Vec<Vec<usize>> = vec![Vec::new(); objects];
+    // Users of each object that also make it.
+    let mut self_users: Vec<Vec<usize>> = vec![Vec::new(); objects];
+    // Whether unit i makes object k: the objects it makes, marked.
+    let mut makes_mark = vec![usize::MAX; objects];
+    // Inputs each unit still waits for: those with a maker other than the
+    // unit itself not yet placed.
+    let mut waiting = vec![0usize; n];
+    for i in 0..n {
+        for &k in &outs[i] {
+            makes_mark[k] = i;
+        }
+        for &k in &ins[i] {
+            users[k].push(i);
+            let makes = makes_mark[k] == i;
+            if makes {
+                self_users[k].push(i);
+            }
+            let others = left[k] - usize::from(makes);
+            if others > 0 {
+                waiting[i] += 1;
             }
         }
     }
+    let mut ready: BinaryHeap<Reverse<usize>> =
+        (0..n).filter(|&i| waiting[i] == 0).map(Reverse).collect();
     let mut done = vec![false; n];
+    let mut first_left = 0;
     let mut order = Vec::with_capacity(n);
     while order.len() < n {
-        // The first unit whose makers are all placed; failing that (a cycle),
-        // the first unit not placed.
-        let next = (0..n)
-            .find(|&i| !done[i] && needs[i].iter().all(|&m| done[m]))
-            .or_else(|| (0..n).find(|&i| !done[i]))
-            .expect("some unit is left");
+        let next = loop {
+            match ready.pop() {
+                Some(Reverse(i)) if done[i] => continue,
+                Some(Reverse(i)) => break i,
+                None => {
+                    while done[first_left] {
+                        first_left += 1;
+                    }
+                    break first_left;
+                }
+            }
+        };
         done[next] = true;
         order.push(sorted[next]);
+        for &k in &outs[next] {
+            left[k] -= 1;
+            left_sum[k] -= next;
+            let mut release = |j: usize, waiting: &mut Vec<usize>| {
+                waiting[j] -= 1;
+                if waiting[j] == 0 {
+                    ready.push(Reverse(j));
+                }
+            };
+            match left[k] {
+                // Its last maker placed: every user not placed that does
+                // not make it waited for it (those that make it are placed).
+                0 => {
+                    for &j in &users[k] {
+                        if !done[j] {
+                            release(j, &mut waiting);
+                        }
+                    }
+                }
+                // One maker left: a user that is that maker no longer waits.
+                1 => {
+                    let j = left_sum[k];
+                    if !done[j] && self_users[k].contains(&j) {
+                        release(j, &mut waiting);
+                    }
+                }
+                _ => {}
+            }
+        }
     }
     order
 }
@@ -300,4 +408,80 @@ pub fn of_units(p: &Problem, units: &[UnitId], heading: String) -> Picture {
     let mut pic = Picture::new(p, &order, None);
     pic.title.push(heading);
     pic
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::parse::{Motions, Utensils, read_foon_str};
+
+    /// The order as it was first written: for each unit, the list of units
+    /// it waits for.
+    fn flow_order_quadratic(p: &Problem, units: &[UnitId]) -> Vec<UnitId> {
+        let f = &p.foon;
+        let mut sorted: Vec<UnitId> = units.to_vec();
+        sorted.sort_unstable();
+        sorted.dedup();
+        // Makers of each object among the drawn units.
+        let mut makers: FxHashMap<ObjId, Vec<usize>> = FxHashMap::default();
+        for (i, &u) in sorted.iter().enumerate() {
+            for &o in f.outputs(u) {
+                makers.entry(o).or_default().push(i);
+            }
+        }
+        let n = sorted.len();
+        let mut needs: Vec<Vec<usize>> = vec![Vec::new(); n];
+        for (i, &u) in sorted.iter().enumerate() {
+            for &o in f.inputs(u) {
+                for &m in makers.get(&o).map(Vec::as_slice).unwrap_or_default() {
+                    if m != i && !needs[i].contains(&m) {
+                        needs[i].push(m);
+                    }
+                }
+            }
+        }
+        let mut done = vec![false; n];
+        let mut order = Vec::with_capacity(n);
+        while order.len() < n {
+            // The first unit whose makers are all placed; failing that (a cycle),
+            // the first unit not placed.
+            let next = (0..n)
+                .find(|&i| !done[i] && needs[i].iter().all(|&m| done[m]))
+                .or_else(|| (0..n).find(|&i| !done[i]))
+                .expect("some unit is left");
+            done[next] = true;
+            order.push(sorted[next]);
+        }
+        order
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::test_runner::Config::with_cases(512))]
+        /// On random FOONs (cycles, units that need their own outputs, tools
+        /// handed back, objects listed twice), counting makers left per
+        /// object gives the order the lists of units gave.
+        #[test]
+        fn counting_makers_gives_the_same_flow_order(
+            units in proptest::collection::vec(
+                (proptest::collection::vec(0u8..10, 1..5), proptest::collection::vec(0u8..10, 1..4)),
+                1..30,
+            ),
+            pick in proptest::collection::vec(proptest::bool::ANY, 30),
+        ) {
+            let mut text = String::new();
+            for (ins, outs) in &units {
+                for i in ins { text.push_str(&format!("O\to{i}\nS\ts\n")); }
+                text.push_str("M\tm\n");
+                for o in outs { text.push_str(&format!("O\to{o}\nS\ts\n")); }
+                text.push_str("//\n");
+            }
+            let foon = read_foon_str(&text, "t.txt").unwrap();
+            let p = Problem::new(foon, &[], &Utensils::default(), &Motions::default());
+            let all: Vec<UnitId> = p.foon.unit_ids().collect();
+            let some: Vec<UnitId> = all.iter().copied().zip(&pick).filter(|(_, k)| **k).map(|(u, _)| u).collect();
+            for chosen in [all, some] {
+                proptest::prop_assert_eq!(flow_order(&p, &chosen), flow_order_quadratic(&p, &chosen));
+            }
+        }
+    }
 }
