@@ -13,7 +13,13 @@
 //!    spacing (pool-adjacent-violators); y from the tallest node per layer.
 //!
 //! No part of it needs Graphviz; graphs of a few hundred nodes take
-//! milliseconds.
+//! milliseconds, and the work is about linear in the size of the graph:
+//! crossings are counted as inversions (s log s for s segments), the sweeps
+//! and placement rounds are bounded by the size of the graph
+//! (`SWEEP_WORK`, `PLACEMENT_WORK`), and so are the dummy nodes
+//! ([`max_dummies`]: beyond it the longest edges are drawn straight from
+//! end to end). Graphs within those bounds, which is every picture a
+//! person can read, are laid out exactly as without them.
 
 /// The graph to lay out.
 #[derive(Clone, Debug, Default)]
@@ -52,6 +58,22 @@ pub const V_GAP: f64 = 44.0;
 const DUMMY_WIDTH: f64 = 10.0;
 const SWEEPS: usize = 24;
 const PLACEMENT_ROUNDS: usize = 12;
+/// Bounds on the work of ordering and placing, so that a large graph is
+/// laid out in time linear in its size: the sweeps over at most this many
+/// segments in all, the placement rounds over at most this many nodes in
+/// all. Graphs of up to 250 000 segments and nodes (a piece of about 12 000
+/// units of a generated FOON) get every sweep and round; larger ones fewer,
+/// down to [`MIN_ROUNDS`].
+const SWEEP_WORK: usize = SWEEPS * 250_000;
+const PLACEMENT_WORK: usize = PLACEMENT_ROUNDS * 250_000;
+/// One sweep down and one up; one placement round one way and a last one
+/// both ways.
+const MIN_ROUNDS: usize = 2;
+
+/// How many of `full` rounds fit in `work` when each costs `size`.
+fn rounds(full: usize, work: usize, size: usize) -> usize {
+    (work / size.max(1)).clamp(MIN_ROUNDS, full)
+}
 
 pub fn layout(g: &Graph) -> Layout {
     let n = g.sizes.len();
@@ -70,8 +92,9 @@ pub fn layout(g: &Graph) -> Layout {
         .collect();
     let mut succ: Vec<Vec<usize>> = vec![Vec::new(); n];
     let mut pred: Vec<Vec<usize>> = vec![Vec::new(); n];
+    let mut linked: rustc_hash::FxHashSet<(usize, usize)> = Default::default();
     for &(a, b, _) in &oriented {
-        if a != b && !succ[a].contains(&b) {
+        if a != b && linked.insert((a, b)) {
             succ[a].push(b);
             pred[b].push(a);
         }
@@ -92,10 +115,14 @@ pub fn layout(g: &Graph) -> Layout {
     let layers = layer.iter().max().map_or(0, |&l| l + 1);
 
     // 3. Dummies: node ids n.. ; `chain[e]` lists the nodes edge e passes.
+    // An edge longer than `longest` layers (only in a large graph whose
+    // edges would need more dummies than [`max_dummies`] allows) gets none:
+    // it is drawn straight from end to end and takes no part in ordering.
+    let longest = longest_with_dummies(&oriented, &layer, max_dummies(n, oriented.len()));
     let mut sizes = g.sizes.clone();
     let mut node_layer = layer.clone();
     let mut chains: Vec<Vec<usize>> = Vec::with_capacity(oriented.len());
-    let mut shared: std::collections::HashMap<(usize, usize), usize> = Default::default();
+    let mut shared: rustc_hash::FxHashMap<(usize, usize), usize> = Default::default();
     let mut segments: Vec<(usize, usize)> = Vec::new();
     for (e, &(a, b, _)) in oriented.iter().enumerate() {
         // The same oriented pair (an object both input and output of a unit)
@@ -105,6 +132,10 @@ pub fn layout(g: &Graph) -> Layout {
             continue;
         }
         shared.insert((a, b), e);
+        if a != b && layer[b].saturating_sub(layer[a] + 1) > longest {
+            chains.push(vec![a, b]);
+            continue;
+        }
         let mut chain = vec![a];
         for l in layer[a] + 1..layer[b] {
             sizes.push((DUMMY_WIDTH, 0.0));
@@ -144,36 +175,50 @@ pub fn layout(g: &Graph) -> Layout {
     };
     index_rows(&rows, &mut pos);
     let mut best = rows.clone();
-    let mut best_crossings = crossings(&rows, &down, &pos);
-    for sweep in 0..SWEEPS {
+    // Crossings below each layer, recounted only where a sweep moved
+    // something (after a few sweeps most layers stay as they are).
+    let mut below: Vec<usize> = rows.iter().map(|r| crossings(r, &down, &pos)).collect();
+    let mut best_crossings: usize = below.iter().sum();
+    let mut moved = vec![false; layers];
+    let mut keyed: Vec<(f64, usize)> = Vec::new();
+    for sweep in 0..rounds(SWEEPS, SWEEP_WORK, segments.len()) {
         let downward = sweep % 2 == 0;
         let order: Vec<usize> = if downward {
             (1..layers).collect()
         } else {
             (0..layers.saturating_sub(1)).rev().collect()
         };
+        moved.fill(false);
         for l in order {
             let nbrs = if downward { &up } else { &down };
-            let mut keyed: Vec<(f64, usize)> = rows[l]
-                .iter()
-                .map(|&v| {
-                    let ns = &nbrs[v];
-                    let key = if ns.is_empty() {
-                        pos[v] as f64
-                    } else {
-                        ns.iter().map(|&u| pos[u] as f64).sum::<f64>() / ns.len() as f64
-                    };
-                    (key, v)
-                })
-                .collect();
+            keyed.clear();
+            keyed.extend(rows[l].iter().map(|&v| {
+                let ns = &nbrs[v];
+                let key = if ns.is_empty() {
+                    pos[v] as f64
+                } else {
+                    ns.iter().map(|&u| pos[u] as f64).sum::<f64>() / ns.len() as f64
+                };
+                (key, v)
+            }));
+            // In order already: the stable sort below would keep it.
+            if keyed.is_sorted_by(|a, b| a.0.total_cmp(&b.0).is_le()) {
+                continue;
+            }
             // Stable sort: ties keep their current order.
             keyed.sort_by(|a, b| a.0.total_cmp(&b.0));
-            rows[l] = keyed.into_iter().map(|(_, v)| v).collect();
-            for (i, &v) in rows[l].iter().enumerate() {
+            moved[l] = true;
+            for (i, (slot, &(_, v))) in rows[l].iter_mut().zip(&keyed).enumerate() {
+                *slot = v;
                 pos[v] = i;
             }
         }
-        let c = crossings(&rows, &down, &pos);
+        for l in 0..layers {
+            if moved[l] || moved.get(l + 1).copied().unwrap_or(false) {
+                below[l] = crossings(&rows[l], &down, &pos);
+            }
+        }
+        let c = below.iter().sum();
         if c < best_crossings {
             best_crossings = c;
             best = rows.clone();
@@ -203,8 +248,9 @@ pub fn layout(g: &Graph) -> Layout {
             left += sizes[v].0 + H_GAP;
         }
     }
-    for round in 0..PLACEMENT_ROUNDS {
-        let last = round + 1 == PLACEMENT_ROUNDS;
+    let placement_rounds = rounds(PLACEMENT_ROUNDS, PLACEMENT_WORK, total);
+    for round in 0..placement_rounds {
+        let last = round + 1 == placement_rounds;
         let downward = round % 2 == 0;
         let order: Vec<usize> = if downward {
             (0..layers).collect()
@@ -217,17 +263,18 @@ pub fn layout(g: &Graph) -> Layout {
                 .map(|&v| {
                     // Dummies always look both ways, which straightens
                     // long edges; real nodes alternate, then look both ways.
-                    let ns: Vec<usize> = if last || v >= n {
-                        up[v].iter().chain(&down[v]).copied().collect()
+                    let (a, b): (&[usize], &[usize]) = if last || v >= n {
+                        (&up[v], &down[v])
                     } else if downward {
-                        up[v].clone()
+                        (&up[v], &[])
                     } else {
-                        down[v].clone()
+                        (&down[v], &[])
                     };
-                    if ns.is_empty() {
+                    let count = a.len() + b.len();
+                    if count == 0 {
                         x[v]
                     } else {
-                        ns.iter().map(|&u| x[u]).sum::<f64>() / ns.len() as f64
+                        a.iter().chain(b).map(|&u| x[u]).sum::<f64>() / count as f64
                     }
                 })
                 .collect();
@@ -287,6 +334,43 @@ pub fn layout(g: &Graph) -> Layout {
         width,
         height,
     }
+}
+
+/// Dummies a graph of `n` nodes and `edges` edges may have: plenty for
+/// any picture a person can read (a piece of 10 000 units of a generated
+/// FOON has 140 000, one of 100 000 units 1.8M), but linear in its size,
+/// where dummies for every layer every edge crosses are not: a tool used by
+/// every unit of a chain of 10 000 units would need 10^8.
+pub fn max_dummies(n: usize, edges: usize) -> usize {
+    (4 * (n + edges)).max(200_000)
+}
+
+/// The longest edge (in layers crossed) that still gets its dummies, so
+/// that all the edges up to that length need at most `budget` of them:
+/// unbounded when every edge fits.
+fn longest_with_dummies(
+    oriented: &[(usize, usize, bool)],
+    layer: &[usize],
+    budget: usize,
+) -> usize {
+    let mut seen: rustc_hash::FxHashSet<(usize, usize)> = Default::default();
+    let mut spans: Vec<usize> = oriented
+        .iter()
+        .filter(|&&(a, b, _)| a != b && seen.insert((a, b)))
+        .map(|&(a, b, _)| layer[b].saturating_sub(layer[a] + 1))
+        .collect();
+    if spans.iter().sum::<usize>() <= budget {
+        return usize::MAX;
+    }
+    spans.sort_unstable();
+    let mut used = 0;
+    for &s in &spans {
+        if used + s > budget {
+            return s - 1;
+        }
+        used += s;
+    }
+    usize::MAX
 }
 
 /// Long edges: where a whole chain of dummies fits on one vertical line
@@ -354,23 +438,43 @@ fn gap(a_dummy: bool, b_dummy: bool) -> f64 {
     }
 }
 
-/// Crossings between consecutive layers: pairs of segments whose ends are
-/// in opposite orders.
-fn crossings(rows: &[Vec<usize>], down: &[Vec<usize>], pos: &[usize]) -> usize {
+/// Crossings between a layer and the next: pairs of segments whose ends are
+/// in opposite orders. Counted as inversions, upper node by upper node from
+/// the left (the layer is in position order), with a Fenwick tree over the
+/// lower ends: for each segment, the segments of nodes further left that
+/// end strictly right of it. O(s log s) for s segments (it used to compare
+/// every pair, which took most of the time of a picture of 10 000 units).
+fn crossings(row: &[usize], down: &[Vec<usize>], pos: &[usize]) -> usize {
+    let width = row
+        .iter()
+        .flat_map(|&a| down[a].iter().map(|&b| pos[b] + 1))
+        .max()
+        .unwrap_or(0);
+    if width == 0 {
+        return 0;
+    }
+    let mut tree = vec![0usize; width + 1];
     let mut total = 0;
-    for r in rows {
-        let mut segs: Vec<(usize, usize)> = r
-            .iter()
-            .flat_map(|&a| down[a].iter().map(move |&b| (pos[a], pos[b])))
-            .collect();
-        segs.sort_unstable();
-        for i in 0..segs.len() {
-            for j in i + 1..segs.len() {
-                if segs[i].0 < segs[j].0 && segs[i].1 > segs[j].1 {
-                    total += 1;
-                }
+    let mut inserted = 0usize;
+    for &a in row {
+        // The segments of one upper node do not cross each other.
+        for &b in &down[a] {
+            let mut at_most = 0;
+            let mut k = pos[b] + 1;
+            while k > 0 {
+                at_most += tree[k];
+                k &= k - 1;
+            }
+            total += inserted - at_most;
+        }
+        for &b in &down[a] {
+            let mut k = pos[b] + 1;
+            while k <= width {
+                tree[k] += 1;
+                k += k & k.wrapping_neg();
             }
         }
+        inserted += down[a].len();
     }
     total
 }
@@ -457,6 +561,59 @@ mod tests {
         }
         // The source 3 is pulled down next to its user's layer.
         assert!(l.centers[3].1 > l.centers[0].1);
+    }
+
+    /// Crossings as they were first counted: every pair of segments.
+    fn crossings_pairwise(row: &[usize], down: &[Vec<usize>], pos: &[usize]) -> usize {
+        let mut segs: Vec<(usize, usize)> = row
+            .iter()
+            .flat_map(|&a| down[a].iter().map(move |&b| (pos[a], pos[b])))
+            .collect();
+        segs.sort_unstable();
+        let mut total = 0;
+        for i in 0..segs.len() {
+            for j in i + 1..segs.len() {
+                if segs[i].0 < segs[j].0 && segs[i].1 > segs[j].1 {
+                    total += 1;
+                }
+            }
+        }
+        total
+    }
+
+    proptest::proptest! {
+        /// Two layers in any order, any segments between them (repeated
+        /// ones, several from one node): the inversion count is the count
+        /// of crossing pairs.
+        #[test]
+        fn crossings_are_counted_as_the_pairs_were(
+            upper in 1usize..12,
+            lower in 1usize..12,
+            segs in proptest::collection::vec((0usize..12, 0usize..12), 0..40),
+            shuffle in proptest::collection::vec(0usize..1000, 24),
+        ) {
+            let total = upper + lower;
+            let mut down = vec![Vec::new(); total];
+            for (a, b) in segs {
+                down[a % upper].push(upper + b % lower);
+            }
+            // Positions: some permutation of each layer.
+            let mut row: Vec<usize> = (0..upper).collect();
+            let mut next: Vec<usize> = (upper..total).collect();
+            row.sort_by_key(|&v| shuffle[v % 24] * 100 + v);
+            next.sort_by_key(|&v| shuffle[(v * 7) % 24] * 100 + v);
+            let mut pos = vec![0; total];
+            for (i, &v) in row.iter().enumerate() {
+                pos[v] = i;
+            }
+            for (i, &v) in next.iter().enumerate() {
+                pos[v] = i;
+            }
+            proptest::prop_assert_eq!(
+                crossings(&row, &down, &pos),
+                crossings_pairwise(&row, &down, &pos)
+            );
+        }
     }
 
     #[test]
