@@ -61,11 +61,11 @@ const PLACEMENT_ROUNDS: usize = 12;
 /// Bounds on the work of ordering and placing, so that a large graph is
 /// laid out in time linear in its size: the sweeps over at most this many
 /// segments in all, the placement rounds over at most this many nodes in
-/// all. Graphs of up to 250 000 segments and nodes (a piece of about 12 000
+/// all. Graphs of up to 100 000 segments and nodes (a piece of about 5 000
 /// units of a generated FOON) get every sweep and round; larger ones fewer,
-/// down to [`MIN_ROUNDS`].
-const SWEEP_WORK: usize = SWEEPS * 250_000;
-const PLACEMENT_WORK: usize = PLACEMENT_ROUNDS * 250_000;
+/// down to [`MIN_ROUNDS`] (10 000 units: 13 sweeps, 7 rounds).
+const SWEEP_WORK: usize = SWEEPS * 100_000;
+const PLACEMENT_WORK: usize = PLACEMENT_ROUNDS * 100_000;
 /// One sweep down and one up; one placement round one way and a last one
 /// both ways.
 const MIN_ROUNDS: usize = 2;
@@ -439,44 +439,57 @@ fn gap(a_dummy: bool, b_dummy: bool) -> f64 {
 }
 
 /// Crossings between a layer and the next: pairs of segments whose ends are
-/// in opposite orders. Counted as inversions, upper node by upper node from
-/// the left (the layer is in position order), with a Fenwick tree over the
-/// lower ends: for each segment, the segments of nodes further left that
-/// end strictly right of it. O(s log s) for s segments (it used to compare
-/// every pair, which took most of the time of a picture of 10 000 units).
+/// in opposite orders. Counted as inversions: the lower ends, upper node by
+/// upper node from the left (the layer is in position order) and in
+/// increasing order within one upper node (whose segments do not cross
+/// each other), then a merge sort that counts, for each pair it puts in
+/// order, the segments it passes over. O(s log s) for s segments, in
+/// sequential passes over memory (it used to compare every pair, which took
+/// most of the time of a picture of 10 000 units).
 fn crossings(row: &[usize], down: &[Vec<usize>], pos: &[usize]) -> usize {
-    let width = row
-        .iter()
-        .flat_map(|&a| down[a].iter().map(|&b| pos[b] + 1))
-        .max()
-        .unwrap_or(0);
-    if width == 0 {
-        return 0;
-    }
-    let mut tree = vec![0usize; width + 1];
-    let mut total = 0;
-    let mut inserted = 0usize;
+    let mut ends: Vec<u32> = Vec::new();
     for &a in row {
-        // The segments of one upper node do not cross each other.
-        for &b in &down[a] {
-            let mut at_most = 0;
-            let mut k = pos[b] + 1;
-            while k > 0 {
-                at_most += tree[k];
-                k &= k - 1;
-            }
-            total += inserted - at_most;
-        }
-        for &b in &down[a] {
-            let mut k = pos[b] + 1;
-            while k <= width {
-                tree[k] += 1;
-                k += k & k.wrapping_neg();
-            }
-        }
-        inserted += down[a].len();
+        let start = ends.len();
+        ends.extend(down[a].iter().map(|&b| pos[b] as u32));
+        ends[start..].sort_unstable();
     }
-    total
+    inversions(&mut ends)
+}
+
+/// Pairs `i < j` with `v[i] > v[j]` (equal values are no inversion); sorts
+/// `v`. Bottom-up merge sort, no recursion.
+fn inversions(v: &mut Vec<u32>) -> usize {
+    let n = v.len();
+    let mut other = vec![0u32; n];
+    let mut count = 0;
+    let mut width = 1;
+    while width < n {
+        let mut start = 0;
+        while start < n {
+            let mid = (start + width).min(n);
+            let end = (start + 2 * width).min(n);
+            let (mut i, mut j, mut k) = (start, mid, start);
+            while i < mid && j < end {
+                if v[j] < v[i] {
+                    // Every element left in the left run is greater.
+                    count += mid - i;
+                    other[k] = v[j];
+                    j += 1;
+                } else {
+                    other[k] = v[i];
+                    i += 1;
+                }
+                k += 1;
+            }
+            other[k..k + mid - i].copy_from_slice(&v[i..mid]);
+            k += mid - i;
+            other[k..k + end - j].copy_from_slice(&v[j..end]);
+            start = end;
+        }
+        std::mem::swap(v, &mut other);
+        width *= 2;
+    }
+    count
 }
 
 /// The positions closest (least squares) to `desired` that keep the order
