@@ -111,14 +111,44 @@ pub fn run_one(
     algorithm: Algorithm,
     settings: &Settings,
 ) -> Outcome {
-    match search::retrieve(
+    outcome(
+        p,
+        reach,
+        goal,
+        search::retrieve(
+            p,
+            reach,
+            goal,
+            algorithm,
+            settings.mode,
+            settings.costs.as_ref(),
+        ),
+    )
+}
+
+/// [`run_one`], `None` when Ctrl-C stopped the search ([`search::try_retrieve`]).
+pub fn run_one_until_stopped(
+    p: &Problem,
+    reach: &Reachability,
+    goal: ObjId,
+    algorithm: Algorithm,
+    settings: &Settings,
+) -> Option<Outcome> {
+    let r = search::try_retrieve(
         p,
         reach,
         goal,
         algorithm,
         settings.mode,
         settings.costs.as_ref(),
-    ) {
+    )
+    .ok()?;
+    Some(outcome(p, reach, goal, r))
+}
+
+/// A search's answer, its tree checked.
+fn outcome(p: &Problem, reach: &Reachability, goal: ObjId, r: Retrieval) -> Outcome {
+    match r {
         Retrieval::Tree(found) => {
             let verdict = found.tree.check(p);
             Outcome::Tree {
