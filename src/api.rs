@@ -153,7 +153,8 @@ impl Dataset {
 
     /// Reads a planner's plan for `goal` and checks it.
     pub fn check_plan(&self, goal: ObjId, plan: &Input) -> Result<PlanReport> {
-        let text = plan.read_text()?;
+        let limit = crate::util::limits::MemoryLimit::of_machine();
+        let text = plan.read_small(crate::load::input::Small::Plan, limit)?;
         let steps = pddl::plan::read_plan_str(&text, &plan.name(), &self.problem)?;
         let check = crate::check::plan::check(&self.problem, goal, &steps);
         Ok(PlanReport { steps, check })

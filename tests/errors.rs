@@ -308,7 +308,10 @@ fn memory_limit_errors() {
     );
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.starts_with("error: g/FOON.txt:"), "{err}");
-    assert!(err.contains(": reading stopped: "), "{err}");
+    assert!(
+        err.contains(": reading stopped after 1 MB of text: "),
+        "{err}"
+    );
     assert!(err.ends_with("set by --memory-limit\n"), "{err}");
     assert_eq!(out.status.code(), Some(2));
 }

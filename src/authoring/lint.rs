@@ -334,20 +334,31 @@ pub fn run(inputs: &Inputs) -> Result<Report> {
         }
         (given, _) => given.to_vec(),
     };
-    let (f, reads) = crate::load::files::read_all(&foon, inputs.read, |_| {})?;
+    let limit = inputs
+        .read
+        .memory_limit
+        .or_else(crate::util::limits::MemoryLimit::of_machine);
     let kitchen_input = inputs.resolve(File::Kitchen, Fallback::Optional)?;
     let kitchen = match &kitchen_input {
-        Some(i) => format::read_objects_str(&i.read_text()?, &i.name())?,
+        Some(i) => {
+            format::read_objects_str(&i.read_small(File::Kitchen.small(), limit)?, &i.name())?
+        }
         None => Vec::new(),
     };
     let motions = match inputs.resolve(File::Motions, Fallback::Optional)? {
-        Some(i) => Some(format::read_motions_str(&i.read_text()?, &i.name())?),
+        Some(i) => Some(format::read_motions_str(
+            &i.read_small(File::Motions.small(), limit)?,
+            &i.name(),
+        )?),
         None => None,
     };
     let utensils = match inputs.resolve(File::Utensils, Fallback::Optional)? {
-        Some(i) => format::read_utensils_str(&i.read_text()?, &i.name())?,
+        Some(i) => {
+            format::read_utensils_str(&i.read_small(File::Utensils.small(), limit)?, &i.name())?
+        }
         None => Default::default(),
     };
+    let (f, reads) = crate::load::files::read_all(&foon, inputs.read, |_| {})?;
     let mut notes = Vec::new();
     if kitchen_input.is_none() {
         notes.push("no kitchen given: the unobtainable-object check is skipped".to_string());

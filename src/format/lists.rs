@@ -9,6 +9,8 @@ use rustc_hash::FxHashMap;
 pub use crate::model::lists::{MotionCosts, Motions, Utensils};
 
 fn content_lines(text: &str) -> impl Iterator<Item = (usize, &str)> {
+    // A byte-order mark is an editor's, not the list's.
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     text.lines()
         .enumerate()
         .map(|(i, l)| (i + 1, l.strip_suffix('\r').unwrap_or(l)))

@@ -7,6 +7,8 @@ use std::path::Path;
 
 /// Parses a JSON list of objects; `name` is used in errors.
 pub fn read_objects_str(text: &str, name: &str) -> Result<Vec<ObjectSpec>> {
+    // A byte-order mark is an editor's, not the list's.
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let list: Vec<ObjectSpec> = serde_json::from_str(text).map_err(|e| {
         let what = match e.classify() {
             serde_json::error::Category::Data => format!(

@@ -4,13 +4,14 @@
 //! embedded in the crate — and read once.
 
 use super::files::{self, FileRead, ReadOptions};
-use super::input::Input;
+use super::input::{Input, Small};
 use crate::error::{Error, Result};
 use crate::format::{self, Motions, OnBadUnit, Utensils};
 use crate::model::level::Level;
 use crate::model::lists::MotionCosts;
 use crate::model::object::ObjectSpec;
 use crate::model::problem::Problem;
+use crate::util::limits::MemoryLimit;
 use std::path::PathBuf;
 
 /// The example FOON written for this project (`examples/kitchen/`): a few
@@ -78,6 +79,16 @@ impl File {
             File::Goals => &["goal_nodes.json"],
             File::Motions => &["motion.txt"],
             File::Utensils => &["utensils.txt"],
+        }
+    }
+
+    /// Which small file it is, for bounds and messages (the FOON is not one).
+    pub(crate) fn small(self) -> Small {
+        match self {
+            File::Kitchen => Small::Kitchen,
+            File::Goals => Small::Goals,
+            File::Motions => Small::Motions,
+            File::Utensils | File::Foon => Small::Utensils,
         }
     }
 
@@ -200,13 +211,16 @@ impl Dataset {
         } else {
             inputs.foon.clone()
         };
+        // The small files first: a wrong one is found before a long read of
+        // the FOON, and each is bounded (see `Input::read_small`).
+        files::check_sizes(&foon, inputs.read)?;
+        let limit = inputs.read.memory_limit.or_else(MemoryLimit::of_machine);
         let text = |file: File| -> Result<(String, String)> {
             let input = inputs
                 .resolve(file, Fallback::Example)?
                 .expect("the example fallback always gives a file");
-            Ok((input.read_text()?, input.name()))
+            Ok((input.read_small(file.small(), limit)?, input.name()))
         };
-        let (f, reads) = files::read_all(&foon, inputs.read, |_| {})?;
         let (t, n) = text(File::Kitchen)?;
         let kitchen = format::read_objects_str(&t, &n)?;
         let (t, n) = text(File::Goals)?;
@@ -216,9 +230,13 @@ impl Dataset {
         let (t, n) = text(File::Utensils)?;
         let utensils: Utensils = format::read_utensils_str(&t, &n)?;
         let costs = match &inputs.costs {
-            Some(c) => Some(format::read_costs_str(&c.read_text()?, &c.name())?),
+            Some(c) => Some(format::read_costs_str(
+                &c.read_small(Small::Costs, limit)?,
+                &c.name(),
+            )?),
             None => None,
         };
+        let (f, reads) = files::read_all(&foon, inputs.read, |_| {})?;
         let problem = Problem::new(f, &kitchen, &utensils, &motions);
         Ok(Dataset {
             problem,

@@ -4,13 +4,14 @@
 //! each read as FOON text in either dialect or as the JSON form, told apart
 //! by their first character, into one graph.
 
-use super::input::Input;
+use super::input::{Bound, Input, read_bounded};
 use crate::error::{Error, Result};
 use crate::format::{self, Dialect, OnBadUnit};
 use crate::model::graph::{Foon, FoonBuilder};
 use crate::model::level::Level;
 use crate::util::limits::MemoryLimit;
 use std::io::{BufRead, Read};
+
 use std::path::PathBuf;
 
 /// The written form of a FOON.
@@ -103,6 +104,24 @@ pub fn expand(inputs: &[Input]) -> Result<Vec<Input>> {
     Ok(out)
 }
 
+/// Refuses, before anything is read, a FOON file whose size alone says it
+/// will not fit in the memory limit (as [`read_file`] does again when it
+/// comes to it), so that a load fails before reading the files beside it.
+pub(crate) fn check_sizes(inputs: &[Input], opts: ReadOptions) -> Result<()> {
+    let Some(limit) = opts.memory_limit.or_else(MemoryLimit::of_machine) else {
+        return Ok(());
+    };
+    for input in expand(inputs)? {
+        if let Input::Path(p) = &input
+            && let Ok(meta) = std::fs::metadata(p)
+            && meta.is_file()
+        {
+            limit.check_text_size(&input.name(), meta.len())?;
+        }
+    }
+    Ok(())
+}
+
 /// Reads one input, in whichever form it is, into `builder`.
 pub fn read_file(input: &Input, builder: &mut FoonBuilder, opts: ReadOptions) -> Result<FileRead> {
     let name = input.name();
@@ -110,17 +129,20 @@ pub fn read_file(input: &Input, builder: &mut FoonBuilder, opts: ReadOptions) ->
     let on_bad = opts.on_bad_unit;
     let limit = opts.memory_limit.or_else(MemoryLimit::of_machine);
     builder.memory_limit = limit;
-    let (reader, bytes): (Box<dyn Read>, u64) = match input {
+    let (reader, bytes, known): (Box<dyn Read>, u64, bool) = match input {
         Input::Path(p) => {
             let file = std::fs::File::open(p).map_err(|e| Error::io(&name, e))?;
-            let bytes = file.metadata().map(|m| m.len()).unwrap_or(0);
-            if let Some(l) = limit {
+            let meta = file.metadata().ok();
+            // A device or a pipe given by name has no size up front.
+            let known = meta.as_ref().is_some_and(|m| m.is_file());
+            let bytes = meta.map(|m| m.len()).unwrap_or(0);
+            if known && let Some(l) = limit {
                 l.check_text_size(&name, bytes)?;
             }
             builder.reserve_for_text(bytes);
-            (Box::new(file), bytes)
+            (Box::new(file), bytes, known)
         }
-        Input::Stdin => (Box::new(std::io::stdin()), 0),
+        Input::Stdin => (Box::new(std::io::stdin()), 0, false),
         Input::Text { text, .. } => {
             let summary = if format::looks_like_json(text) {
                 format::read_foon_json(text, &name, builder, on_bad)?
@@ -140,27 +162,37 @@ pub fn read_file(input: &Input, builder: &mut FoonBuilder, opts: ReadOptions) ->
             });
         }
     };
-    let mut reader = std::io::BufReader::with_capacity(1 << 16, reader);
-    let head = reader.fill_buf().map_err(|e| Error::io(&name, e))?;
+    let watched = Watched {
+        inner: reader,
+        name: &name,
+        limit,
+        known,
+        bytes: 0,
+        next_check: CHECK_EVERY_BYTES,
+    };
+    let mut reader = std::io::BufReader::with_capacity(1 << 16, watched);
+    let head = reader
+        .fill_buf()
+        .map_err(|e| stopped(Error::io(&name, e)))?;
     let is_json = format::looks_like_json(&String::from_utf8_lossy(head));
     let (form, summary) = if is_json {
-        let mut text = String::new();
-        reader
-            .read_to_string(&mut text)
-            .map_err(|e| match e.kind() {
-                std::io::ErrorKind::InvalidData => {
-                    Error::parse(&name, 1, "file is not valid UTF-8 text")
-                }
-                _ => Error::io(&name, e),
-            })?;
+        // Held whole: the JSON reader needs the text. The watch above
+        // bounds it by the memory limit.
+        let bound = Bound {
+            max: u64::MAX,
+            what: "a JSON FOON",
+            expected: "a JSON FOON (docs/json-schema.md)",
+            limit: None,
+        };
+        let text = read_bounded(&mut reader, &name, &bound).map_err(stopped)?;
         let s = format::read_foon_json(&text, &name, builder, on_bad)?;
         (Form::Json, s)
     } else if bytes >= PIPED_FROM {
         // Two threads pay off only past a few megabytes.
-        let s = format::read_foon_piped(reader, &name, builder, on_bad)?;
+        let s = format::read_foon_piped(reader, &name, builder, on_bad).map_err(stopped)?;
         (Form::Text(s.dialect), s)
     } else {
-        let s = format::read_foon_with(reader, &name, builder, on_bad)?;
+        let s = format::read_foon_with(reader, &name, builder, on_bad).map_err(stopped)?;
         (Form::Text(s.dialect), s)
     };
     Ok(FileRead {
@@ -170,6 +202,60 @@ pub fn read_file(input: &Input, builder: &mut FoonBuilder, opts: ReadOptions) ->
         skipped: summary.skipped,
         bytes,
     })
+}
+
+/// Bytes between two looks at the memory while a FOON is read.
+const CHECK_EVERY_BYTES: u64 = 1 << 20;
+
+/// A FOON's bytes on their way to the reader, with a look at the memory
+/// every [`CHECK_EVERY_BYTES`]: the resident size against the reading's
+/// share of the limit, and, for an input whose size was not known up front
+/// (standard input, a device), the text so far against the limit as a file
+/// of that size is checked before reading. A check that fails ends the read
+/// with an I/O error carrying the [`Error`], which [`stopped`] takes out.
+struct Watched<'a, R> {
+    inner: R,
+    name: &'a str,
+    limit: Option<MemoryLimit>,
+    known: bool,
+    bytes: u64,
+    next_check: u64,
+}
+
+impl<R: Read> Read for Watched<'_, R> {
+    fn read(&mut self, buf: &mut [u8]) -> std::io::Result<usize> {
+        let n = self.inner.read(buf)?;
+        self.bytes += n as u64;
+        if self.bytes >= self.next_check {
+            self.next_check = self.bytes + CHECK_EVERY_BYTES;
+            if let Some(l) = self.limit {
+                let check = if self.known {
+                    Ok(())
+                } else {
+                    l.check_text_size(self.name, self.bytes)
+                };
+                check
+                    .and_then(|()| l.check_resident_after(self.name, self.bytes))
+                    .map_err(std::io::Error::other)?;
+            }
+        }
+        Ok(n)
+    }
+}
+
+/// The error a [`Watched`] check raised, if that is what ended the read.
+fn stopped(e: Error) -> Error {
+    match e {
+        Error::Io { path, source } => match source.get_ref().is_some_and(|r| r.is::<Error>()) {
+            true => *source
+                .into_inner()
+                .expect("checked above")
+                .downcast::<Error>()
+                .expect("checked above"),
+            false => Error::Io { path, source },
+        },
+        e => e,
+    }
 }
 
 /// Reads every file named by `paths` (see [`expand`]) into one graph, in

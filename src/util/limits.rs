@@ -31,6 +31,16 @@ pub const READING_SHARE: f64 = 0.8;
 
 const MB: f64 = 1024.0 * 1024.0;
 
+/// `bytes` in MB for a message: whole from 10 MB, else to a tenth.
+pub fn megabytes(bytes: u64) -> String {
+    let mb = bytes as f64 / MB;
+    if mb >= 10.0 {
+        format!("{mb:.0} MB")
+    } else {
+        format!("{mb:.1} MB")
+    }
+}
+
 /// The most memory a run may use.
 #[derive(Copy, Clone, Debug, PartialEq)]
 pub struct MemoryLimit {
@@ -59,7 +69,8 @@ impl MemoryLimit {
         })
     }
 
-    fn describe(&self) -> String {
+    /// The limit in a message: its size and where it comes from.
+    pub fn describe(&self) -> String {
         let mb = self.bytes as f64 / MB;
         if self.from_user {
             format!("the limit of {mb:.0} MB set by --memory-limit")
@@ -94,6 +105,23 @@ impl MemoryLimit {
         if rss as f64 > share {
             return Err(Error::Limit(format!(
                 "{path}:{line}: reading stopped: {:.0} MB in use after this line, so the whole FOON will not fit in {}",
+                rss as f64 / MB,
+                self.describe()
+            )));
+        }
+        Ok(())
+    }
+
+    /// Stops reading when the process holds more than the reading's share
+    /// of the limit, `bytes` into the input.
+    pub fn check_resident_after(&self, path: &str, bytes: u64) -> Result<()> {
+        let Some(rss) = resident_memory() else {
+            return Ok(());
+        };
+        if rss as f64 > self.bytes as f64 * READING_SHARE {
+            return Err(Error::Limit(format!(
+                "{path}: reading stopped after {:.0} MB of text: {:.0} MB in use, so the whole FOON will not fit in {}",
+                bytes as f64 / MB,
                 rss as f64 / MB,
                 self.describe()
             )));

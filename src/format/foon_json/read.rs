@@ -15,6 +15,7 @@ use serde_json::value::RawValue;
 
 /// True when `text` looks like JSON rather than FOON text.
 pub fn looks_like_json(text: &str) -> bool {
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     matches!(text.trim_start().as_bytes().first(), Some(b'{' | b'['))
 }
 
@@ -28,6 +29,8 @@ pub fn read_foon_json(
     builder: &mut FoonBuilder,
     on_bad: OnBadUnit,
 ) -> Result<FileSummary> {
+    // A byte-order mark is an editor's, not the FOON's.
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let json_err = |e: serde_json::Error, base: usize| {
         Error::Parse(crate::error::ParseError {
             path: name.to_string(),
