@@ -21,7 +21,22 @@ pub use objects::{read_objects, read_objects_str};
 use crate::error::{Error, Result};
 use std::path::Path;
 
-/// Reads a whole file as text, with the path in any error.
+/// Reads a whole small file as text (a kitchen, a goal list, ...), with the
+/// path in any error: at most [`crate::limits::MAX_SMALL_BYTES`], binary
+/// data refused at its line (see [`crate::limits`]).
 pub fn read_to_string(path: &Path) -> Result<String> {
-    std::fs::read_to_string(path).map_err(|e| Error::io(&path.display().to_string(), e))
+    read_small(path, "a file read whole", "text")
+}
+
+/// [`read_to_string`], naming what the file is and holds in its errors.
+pub(crate) fn read_small(path: &Path, what: &str, expected: &str) -> Result<String> {
+    let name = path.display().to_string();
+    let file = std::fs::File::open(path).map_err(|e| Error::io(&name, e))?;
+    let bound = crate::util::bounded::Bound {
+        max: crate::util::limits::MAX_SMALL_BYTES,
+        what,
+        expected,
+        limit: None,
+    };
+    crate::util::bounded::read_bounded(file, &name, &bound)
 }

@@ -42,7 +42,8 @@ pub fn read_objects_str(text: &str, name: &str) -> Result<Vec<ObjectSpec>> {
 
 /// Reads a JSON list of objects from a file.
 pub fn read_objects(path: &Path) -> Result<Vec<ObjectSpec>> {
-    read_objects_str(&super::read_to_string(path)?, &path.display().to_string())
+    let text = super::read_small(path, "a list of objects", "a JSON list of objects")?;
+    read_objects_str(&text, &path.display().to_string())
 }
 
 /// Drops serde_json's " at line L column C", keeping what follows it.

@@ -4,11 +4,12 @@
 //! each read as FOON text in either dialect or as the JSON form, told apart
 //! by their first character, into one graph.
 
-use super::input::{Bound, Input, read_bounded};
+use super::input::Input;
 use crate::error::{Error, Result};
 use crate::format::{self, Dialect, OnBadUnit};
 use crate::model::graph::{Foon, FoonBuilder};
 use crate::model::level::Level;
+use crate::util::bounded::{Bound, read_bounded};
 use crate::util::limits::MemoryLimit;
 use std::io::{BufRead, Read};
 

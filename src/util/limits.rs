@@ -31,13 +31,16 @@ pub const READING_SHARE: f64 = 0.8;
 
 const MB: f64 = 1024.0 * 1024.0;
 
-/// `bytes` in MB for a message: whole from 10 MB, else to a tenth.
+/// `bytes` for a message: in whole MB from 10 MB, to a tenth of a MB from
+/// 0.1 MB, else in bytes.
 pub fn megabytes(bytes: u64) -> String {
     let mb = bytes as f64 / MB;
     if mb >= 10.0 {
         format!("{mb:.0} MB")
-    } else {
+    } else if mb >= 0.1 {
         format!("{mb:.1} MB")
+    } else {
+        format!("{bytes} bytes")
     }
 }
 
@@ -141,6 +144,31 @@ impl MemoryLimit {
             )));
         }
         Ok(())
+    }
+}
+
+/// The most a kitchen, goal, motion, utensil, cost or plan file may hold,
+/// in bytes: far beyond any real one (the kitchen of a generated 3M-unit
+/// FOON is 3.4 MB, the shared data's files are under 100 kB), and small
+/// enough that a wrong file, a device or a pipe that never ends is refused
+/// at once instead of filling the memory.
+pub const MAX_SMALL_BYTES: u64 = 64 << 20;
+
+/// Memory that parsing a small file may take per byte of it, at most: a
+/// kitchen of `{"label":"a"}` entries (14 bytes each) holds a 96-byte
+/// object and a string per entry (measured 9.5 bytes a byte; the text itself
+/// is held too). Under a memory limit, a small file may hold at most the
+/// limit divided by this.
+pub const SMALL_BYTES_PER_BYTE: u64 = 12;
+
+/// The bound on a small file: [`MAX_SMALL_BYTES`], or less under a memory
+/// limit too small for it (then the limit, for the message).
+pub fn small_bound(limit: Option<MemoryLimit>) -> (u64, Option<MemoryLimit>) {
+    match limit {
+        Some(l) if l.bytes / SMALL_BYTES_PER_BYTE < MAX_SMALL_BYTES => {
+            (l.bytes / SMALL_BYTES_PER_BYTE, Some(l))
+        }
+        _ => (MAX_SMALL_BYTES, None),
     }
 }
 

@@ -1,9 +1,11 @@
 //! The lowest layer: compact tables ([`csr`]), interned strings
-//! ([`intern`]), whole-or-nothing file writes ([`atomic_file`]), memory
+//! ([`intern`]), whole-or-nothing file writes ([`atomic_file`]), bounded
+//! reads ([`bounded`]), memory
 //! limits ([`limits`]) and Ctrl-C ([`interrupt`]). Nothing here knows what a
 //! FOON is.
 
 pub mod atomic_file;
+pub mod bounded;
 pub mod csr;
 pub mod intern;
 pub mod interrupt;
