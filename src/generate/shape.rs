@@ -144,24 +144,96 @@ impl FoonStats {
 /// Units in a strongly connected component of two or more units (a unit
 /// whose output it consumes itself is not counted: that is a self-requiring
 /// unit, counted apart).
+///
+/// The components are those of the graph of units and objects (u -> o for
+/// a made output, o -> v for a unit requiring it), whose size is that of
+/// the FOON: the unit graph itself has an edge per (maker, consumer) pair,
+/// which for an object that thousands of units make and use is millions.
+/// Two units share a component of one graph exactly when they share one of
+/// the other (a path through objects is a path of units, less its steps
+/// from a unit to itself).
 fn units_on_cycles(p: &Problem) -> usize {
     let f = &p.foon;
-    let mut pairs = Vec::new();
+    let n = f.units().len() as u32;
+    let mut edges = crate::util::csr::Csr::new();
     for u in f.unit_ids() {
         for &o in f.outputs(u) {
-            if f.object(o).is_bare() {
-                continue;
+            if !f.object(o).is_bare() {
+                edges.push(n + o.0);
             }
-            for &v in p.consumers(o) {
-                if v != u {
-                    pairs.push((u.0, v.0));
+        }
+        edges.end_row();
+    }
+    for o in 0..f.objects().len() as u32 {
+        for v in p.consumers(ObjId(o)) {
+            edges.push(v.0);
+        }
+        edges.end_row();
+    }
+    let component = crate::util::scc::components(&edges);
+    let mut units_in = vec![0u32; component.len()];
+    for &c in &component[..n as usize] {
+        units_in[c as usize] += 1;
+    }
+    component[..n as usize]
+        .iter()
+        .filter(|&&c| units_in[c as usize] >= 2)
+        .count()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The count as it was made before: the unit graph's edges built pair by
+    /// pair (quadratic in the makers and users of a shared object).
+    fn on_cycles_pairwise(p: &Problem) -> usize {
+        let f = &p.foon;
+        let mut pairs = Vec::new();
+        for u in f.unit_ids() {
+            for &o in f.outputs(u) {
+                if !f.object(o).is_bare() {
+                    for &v in p.consumers(o) {
+                        if v != u {
+                            pairs.push((u.0, v.0));
+                        }
+                    }
                 }
             }
         }
+        let edges = crate::util::csr::Csr::from_pairs(f.units().len(), &pairs);
+        crate::util::scc::on_cycle(&edges)
+            .iter()
+            .filter(|&&c| c)
+            .count()
     }
-    let edges = crate::util::csr::Csr::from_pairs(f.units().len(), &pairs);
-    crate::util::scc::on_cycle(&edges)
-        .iter()
-        .filter(|&&c| c)
-        .count()
+
+    #[test]
+    fn units_on_cycles_through_objects_are_those_of_the_unit_graph() {
+        let g = crate::generate::generate(crate::generate::Options {
+            units: 3000,
+            seed: 7,
+        });
+        let p = Problem::new(g.foon, &[], &Default::default(), &Default::default());
+        let n = units_on_cycles(&p);
+        assert!(n > 0);
+        assert_eq!(n, on_cycles_pairwise(&p));
+        // A unit that only consumes its own output is not on a cycle.
+        let own = "O\tpot\nS\thot\nM\theat\nO\tpot\nS\thot\nS\tclean\n//\nO\tpot\nS\thot\nS\tclean\nM\twash\nO\tpot\nS\thot\n//\n";
+        let data = crate::Dataset::load(&crate::Inputs {
+            foon: vec![crate::Input::text("own.txt", own)],
+            ..Default::default()
+        })
+        .unwrap();
+        assert_eq!(units_on_cycles(&data.problem), 2);
+        assert_eq!(on_cycles_pairwise(&data.problem), 2);
+        let own = "O\tpot\nS\thot\nM\theat\nO\tpot\nS\thot\nO\tlid\nS\ton\n//\n";
+        let data = crate::Dataset::load(&crate::Inputs {
+            foon: vec![crate::Input::text("self.txt", own)],
+            ..Default::default()
+        })
+        .unwrap();
+        assert_eq!(units_on_cycles(&data.problem), 0);
+        assert_eq!(on_cycles_pairwise(&data.problem), 0);
+    }
 }

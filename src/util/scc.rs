@@ -9,12 +9,42 @@ use super::csr::Csr;
 /// Per node, whether it lies on a cycle: in a component of two or more
 /// nodes, or with an edge to itself.
 pub fn on_cycle(edges: &Csr<u32>) -> Vec<bool> {
+    let mut cyclic = vec![false; edges.rows()];
+    tarjan(edges, |component, self_loop| {
+        if component.len() > 1 || self_loop {
+            for &w in component {
+                cyclic[w as usize] = true;
+            }
+        }
+    });
+    cyclic
+}
+
+/// Per node, the number of its strongly connected component (numbered
+/// from 0 in the order they are completed).
+pub fn components(edges: &Csr<u32>) -> Vec<u32> {
+    let mut id = vec![0u32; edges.rows()];
+    let mut next = 0u32;
+    tarjan(edges, |component, _| {
+        for &w in component {
+            id[w as usize] = next;
+        }
+        next += 1;
+    });
+    id
+}
+
+/// Tarjan's algorithm: calls `found(component, self_loop)` with each
+/// component's nodes, and whether its one node (if one) has an edge to
+/// itself.
+fn tarjan(edges: &Csr<u32>, mut found: impl FnMut(&[u32], bool)) {
     let n = edges.rows();
     let mut index = vec![u32::MAX; n];
     let mut low = vec![0u32; n];
     let mut on_stack = vec![false; n];
     let mut stack: Vec<u32> = Vec::new();
-    let mut cyclic = vec![false; n];
+    let mut self_loop = vec![false; n];
+    let mut component = Vec::new();
     let mut next_index = 0u32;
     for root in 0..n as u32 {
         if index[root as usize] != u32::MAX {
@@ -36,7 +66,7 @@ pub fn on_cycle(edges: &Csr<u32>) -> Vec<bool> {
                 let w = row[*i];
                 *i += 1;
                 if w == v {
-                    cyclic[vi] = true;
+                    self_loop[vi] = true;
                 } else if index[w as usize] == u32::MAX {
                     work.push((w, 0));
                 } else if on_stack[w as usize] {
@@ -49,7 +79,7 @@ pub fn on_cycle(edges: &Csr<u32>) -> Vec<bool> {
                 low[parent as usize] = low[parent as usize].min(low[vi]);
             }
             if low[vi] == index[vi] {
-                let mut component = Vec::new();
+                component.clear();
                 loop {
                     let w = stack.pop().expect("v is on the stack");
                     on_stack[w as usize] = false;
@@ -58,15 +88,10 @@ pub fn on_cycle(edges: &Csr<u32>) -> Vec<bool> {
                         break;
                     }
                 }
-                if component.len() > 1 {
-                    for w in component {
-                        cyclic[w as usize] = true;
-                    }
-                }
+                found(&component, component.len() == 1 && self_loop[vi]);
             }
         }
     }
-    cyclic
 }
 
 #[cfg(test)]
@@ -79,6 +104,11 @@ mod tests {
         let pairs = [(0, 1), (1, 2), (2, 0), (3, 3), (4, 5), (2, 4)];
         let edges = Csr::from_pairs(6, &pairs);
         assert_eq!(on_cycle(&edges), [true, true, true, true, false, false]);
+        let c = components(&edges);
+        assert!(c[0] == c[1] && c[1] == c[2]);
+        let mut distinct = vec![c[0], c[3], c[4], c[5]];
+        distinct.dedup();
+        assert_eq!(distinct.len(), 4);
     }
 
     #[test]
