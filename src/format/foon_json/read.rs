@@ -7,6 +7,7 @@
 
 use crate::error::{Error, Result};
 use crate::format::foon_json::{FORMAT, FoonJson, ObjectJson, UnitJson, VERSION};
+use crate::format::foon_text::read::MAX_UNIT_OBJECTS;
 use crate::format::{FileSummary, OnBadUnit};
 use crate::model::graph::{FoonBuilder, Origin, Slot};
 use crate::model::object::ObjectDraft;
@@ -64,8 +65,8 @@ pub fn read_foon_json(
             .filter(|&&b| b == b'\n')
             .count();
         seen = offset;
-        let added = serde_json::from_str::<UnitJson>(raw.get())
-            .map_err(|e| json_err(e, line))
+        let added = unit_text(raw.get(), name, line)
+            .and_then(|t| serde_json::from_str::<UnitJson>(t).map_err(|e| json_err(e, line)))
             .and_then(|u| add_unit(u, name, line, source, &mut provenance, builder));
         match added {
             Ok(()) => summary.units += 1,
@@ -74,6 +75,26 @@ pub fn read_foon_json(
         }
     }
     Ok(summary)
+}
+
+/// The most JSON text one unit may take: room for far more objects than
+/// [`MAX_UNIT_OBJECTS`] at their usual size, and a bound on the memory the
+/// unit takes once parsed (several times its text).
+pub const MAX_UNIT_JSON_BYTES: usize = 16 << 20;
+
+/// A unit's JSON text, refused past [`MAX_UNIT_JSON_BYTES`] before parsing.
+fn unit_text<'t>(text: &'t str, name: &str, line: usize) -> Result<&'t str> {
+    if text.len() > MAX_UNIT_JSON_BYTES {
+        return Err(Error::parse(
+            name,
+            line,
+            format!(
+                "the unit is more than {} MB of JSON: is this a JSON FOON?",
+                MAX_UNIT_JSON_BYTES >> 20
+            ),
+        ));
+    }
+    Ok(text)
 }
 
 fn add_unit(
@@ -85,6 +106,11 @@ fn add_unit(
     b: &mut FoonBuilder,
 ) -> Result<()> {
     let err = |msg: String| Error::parse(name, line, msg);
+    if u.inputs.len() + u.outputs.len() > MAX_UNIT_OBJECTS {
+        return Err(err(format!(
+            "the unit has more than {MAX_UNIT_OBJECTS} objects: is this a JSON FOON?"
+        )));
+    }
     let word = |what: &str, s: &str| -> Result<String> {
         let n = normalize(s);
         if n.is_empty() {

@@ -16,6 +16,11 @@ use std::sync::mpsc;
 /// that the indexer starts at once.
 const BATCH: usize = 4096;
 
+/// Symbols per batch at most (1 MB): units of many objects fill a batch
+/// before [`BATCH`] units do, so that the batches in flight stay small
+/// whatever the units (4 096 units of 1 000 objects each would be 80 MB).
+const BATCH_SYMS: usize = 1 << 18;
+
 /// Units read but not yet indexed, flat: per unit its header, and per
 /// object `[note, label, container, n_states, states.., n_ingredients,
 /// ingredients..]` in `syms` (`Sym::NONE` for none).
@@ -88,7 +93,7 @@ impl Target for Piped<'_> {
             b.syms.push(Sym(o.ingredients.len() as u32));
             b.syms.extend_from_slice(&o.ingredients);
         }
-        if b.units.len() >= BATCH {
+        if b.units.len() >= BATCH || b.syms.len() >= BATCH_SYMS {
             self.flush();
         }
     }

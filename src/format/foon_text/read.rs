@@ -463,6 +463,15 @@ impl State<'_> {
                 parsed
             }
         };
+        if self.unit.used >= MAX_UNIT_OBJECTS {
+            return Err(self.err(
+                no,
+                format!(
+                    "the unit that starts at line {} has more than {MAX_UNIT_OBJECTS} objects: is this a FOON text file?",
+                    self.unit.first_line
+                ),
+            ));
+        }
         self.unit.push_object(label, note);
         Ok(())
     }
@@ -637,6 +646,11 @@ impl StateLine {
 /// FOON, and a bound on memory for a generated one.
 const LINE_CACHE: usize = 1 << 20;
 
+/// The most objects one unit may have: far beyond any real unit (a few
+/// dozen), and a bound on the memory of the unit being read, which the
+/// memory checks between units cannot see.
+pub const MAX_UNIT_OBJECTS: usize = 1 << 16;
+
 fn dialect_name(d: Dialect) -> &'static str {
     match d {
         Dialect::Plain => "plain (O, S, M)",
@@ -791,6 +805,19 @@ mod tests {
         assert!(e.starts_with("t.txt:3: line longer than"), "{e}");
         let fine = format!("O\ta\nM\tm\nO\t{}\n", "x".repeat(MAX_LINE - 10));
         assert!(read(&fine).is_ok());
+    }
+
+    #[test]
+    fn a_unit_that_never_ends_is_refused() {
+        let text = "M\tm\n".to_string() + &"O\tx\n".repeat(MAX_UNIT_OBJECTS + 5);
+        let e = read(&text).unwrap_err().to_string();
+        assert_eq!(
+            e,
+            format!(
+                "t.txt:{}: the unit that starts at line 1 has more than {MAX_UNIT_OBJECTS} objects: is this a FOON text file?",
+                MAX_UNIT_OBJECTS + 2
+            )
+        );
     }
 
     #[test]
