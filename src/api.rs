@@ -107,6 +107,7 @@ impl Dataset {
     pub fn search(&self, goal: &Goal, algorithm: Algorithm, mode: Mode) -> Result<Row> {
         let settings = self.settings(&[algorithm], mode)?;
         let (id, spec) = self.goal(goal)?;
+        self.room("searching", self.problem.search_bytes())?;
         let p = &self.problem;
         let start = Instant::now();
         let outcome = run_one(p, &Reachability::compute(p), id, algorithm, &settings);
@@ -129,6 +130,8 @@ impl Dataset {
         stop: &dyn Fn() -> bool,
     ) -> Result<Experiment> {
         let settings = self.settings(algorithms, mode)?;
+        // The goals are searched one after another: one search at a time.
+        self.room("searching", self.problem.search_bytes())?;
         let (rows, complete) = experiment::run_with(
             &self.problem,
             &self.goals,
@@ -148,13 +151,16 @@ impl Dataset {
     /// Writes the goal's planning task as `dir/domain.pddl` and
     /// `dir/problem.pddl`.
     pub fn export_pddl(&self, goal: ObjId, form: pddl::Form, dir: &Path) -> Result<pddl::Written> {
+        self.room("building the planning task", self.problem.search_bytes())?;
+        let need = pddl_bytes(&self.problem, &self.pddl(goal, form));
+        self.room("writing the planning task", need)?;
         pddl::write(&self.problem, goal, form, dir)
     }
 
     /// Reads a planner's plan for `goal` and checks it.
     pub fn check_plan(&self, goal: ObjId, plan: &Input) -> Result<PlanReport> {
-        let limit = crate::util::limits::MemoryLimit::of_machine();
-        let text = plan.read_small(crate::load::input::Small::Plan, limit)?;
+        let text = plan.read_small(crate::load::input::Small::Plan, self.memory_limit)?;
+        self.room("checking the plan", self.problem.search_bytes())?;
         let steps = pddl::plan::read_plan_str(&text, &plan.name(), &self.problem)?;
         let check = crate::check::plan::check(&self.problem, goal, &steps);
         Ok(PlanReport { steps, check })
@@ -163,12 +169,14 @@ impl Dataset {
     /// Whether `goal` cannot be made from the kitchen at all.
     pub fn cannot_make(&self, goal: ObjId) -> bool {
         let p = &self.problem;
+        // Reachability: far less than a search, which the callers check for.
         !p.in_kitchen(goal) && !Reachability::compute(p).can_make(goal)
     }
 
     /// The units a selection names.
     pub fn select(&self, selection: &Selection) -> Result<Vec<UnitId>> {
         let f = &self.problem.foon;
+        self.room("selecting units", self.problem.search_bytes())?;
         match selection {
             Selection::All => Ok(f.unit_ids().collect()),
             Selection::Range(r) => crate::model::select::unit_range(f, r),
@@ -201,14 +209,46 @@ impl Dataset {
     }
 
     /// The figures the generator imitates.
-    pub fn shape(&self) -> crate::generate::shape::FoonStats {
-        crate::generate::shape::FoonStats::measure(&self.problem)
+    pub fn shape(&self) -> Result<crate::generate::shape::FoonStats> {
+        let need = crate::generate::shape::FoonStats::bytes_for(&self.problem);
+        self.room("measuring the shape", need)?;
+        Ok(crate::generate::shape::FoonStats::measure(&self.problem))
+    }
+
+    /// Refuses a step that needs `need` bytes more than the process holds
+    /// when that passes the limit the data was loaded under.
+    fn room(&self, what: &str, need: u64) -> Result<()> {
+        match self.memory_limit {
+            Some(l) => l.check_room(&format!("{}: {what}", self.name), need),
+            None => Ok(()),
+        }
     }
 
     /// The motions the FOON uses that the motion list lacks.
     pub fn unknown_motions(&self) -> Vec<String> {
         self.problem.unknown_motions().to_vec()
     }
+}
+
+/// The memory writing a planning task's `domain.pddl` takes, in bytes: per
+/// action its comment and name twice, motion and place, and each required
+/// input and output (made or, in the consume form, deleted) by name; per
+/// proposition its name and description; a quarter more and 64 MB for the
+/// text's growth (measured: 268 MB for a 209 MB domain at 1M units).
+fn pddl_bytes(p: &crate::Problem, task: &pddl::PddlTask) -> u64 {
+    let f = &p.foon;
+    let name = |o: &ObjId| task.fact_name(*o).map_or(0, str::len) as u64;
+    let mut n = 1024;
+    for &u in task.units() {
+        n += 160 + 2 * pddl::action_name(p, u).len() as u64;
+        n += (f.motion_name(u).len() + f.locate(u).len()) as u64;
+        n += p.required(u).iter().map(|o| 2 * name(o) + 9).sum::<u64>();
+        n += f.outputs(u).iter().map(|o| name(o) + 3).sum::<u64>();
+    }
+    for o in task.facts() {
+        n += 16 + name(o) + f.describe(*o).len() as u64;
+    }
+    n * 5 / 4 + (64 << 20)
 }
 
 /// What a tree file of a row is called: `output_<algorithm>_<goal>.txt`.
@@ -280,6 +320,13 @@ pub fn stats(
     opts: ReadOptions,
 ) -> Result<(stats::Stats, Vec<FileRead>)> {
     let (f, reads) = crate::load::files::read_all(inputs, opts, |_| {})?;
+    if let Some(l) = opts
+        .memory_limit
+        .or_else(crate::util::limits::MemoryLimit::of_machine)
+    {
+        let what = format!("{}: counting", crate::load::files::describe(inputs));
+        l.check_room(&what, stats::bytes_for(&f))?;
+    }
     Ok((stats::stats(&f, top), reads))
 }
 

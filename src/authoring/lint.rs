@@ -367,6 +367,15 @@ pub fn run(inputs: &Inputs) -> Result<Report> {
         notes.push("no motion list given: the unknown-motion check is skipped".to_string());
     }
     let default_motions = Motions::default();
+    if let Some(l) = limit {
+        l.check_room(
+            &format!(
+                "{}: indexing the units",
+                crate::load::files::describe(&foon)
+            ),
+            Problem::bytes_for(&f),
+        )?;
+    }
     let problem = Problem::new(
         f,
         &kitchen,

@@ -57,6 +57,14 @@ pub struct Count {
     pub count: usize,
 }
 
+/// The memory [`stats`] takes, in bytes, at most: per object two counts, a
+/// mark and a ranking entry (28 bytes, and a second ranking), per symbol
+/// two counts, a flag and a list entry (37); with a fifth more.
+pub fn bytes_for(f: &Foon) -> u64 {
+    let (objects, names) = (f.objects().len() as u64, f.names.len() as u64);
+    (36 * objects + 40 * names) * 6 / 5
+}
+
 /// Counts and rankings of `f`, keeping the `top` most frequent of each ranking;
 /// ties go to what appeared first.
 pub fn stats(f: &Foon, top: usize) -> Stats {

@@ -13,7 +13,7 @@ pub struct ShapeArgs {
 }
 
 pub fn run(a: ShapeArgs) -> Result<Done, Error> {
-    let s = a.data.load()?.shape();
+    let s = a.data.load()?.shape()?;
     let mut rows = vec![vec!["figure".to_string(), "value".to_string()]];
     rows.extend(s.lines().into_iter().map(|(k, v)| vec![k.to_string(), v]));
     print!("{}", table::aligned(&rows));

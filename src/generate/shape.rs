@@ -101,6 +101,21 @@ impl FoonStats {
         }
     }
 
+    /// The memory [`FoonStats::measure`] takes, in bytes, at most: the graph
+    /// of units and objects (an edge per output and per required input, an
+    /// offset per node) and the component search over it (per node: index,
+    /// low link, component, flags, stack and work entries, 34 bytes), sorted
+    /// label and motion lists; with a fifth more.
+    pub fn bytes_for(p: &Problem) -> u64 {
+        let f = &p.foon;
+        let nodes = (f.units().len() + f.objects().len()) as u64;
+        let edges: u64 = f
+            .unit_ids()
+            .map(|u| (f.outputs(u).len() + p.required(u).len()) as u64)
+            .sum();
+        (46 * nodes + 4 * edges) * 6 / 5
+    }
+
     /// The figures as `name value` lines, for people and for the docs.
     pub fn lines(&self) -> Vec<(&'static str, String)> {
         vec![

@@ -198,6 +198,9 @@ pub struct Dataset {
     pub reads: Vec<FileRead>,
     /// What the data is, for headings.
     pub name: String,
+    /// The memory limit it was loaded under (`--memory-limit`, or what the
+    /// machine had available); searches and writers check against it too.
+    pub memory_limit: Option<MemoryLimit>,
 }
 
 impl Dataset {
@@ -237,6 +240,12 @@ impl Dataset {
             None => None,
         };
         let (f, reads) = files::read_all(&foon, inputs.read, |_| {})?;
+        if let Some(l) = limit {
+            l.check_room(
+                &format!("{}: indexing the units", files::describe(&foon)),
+                Problem::bytes_for(&f),
+            )?;
+        }
         let problem = Problem::new(f, &kitchen, &utensils, &motions);
         Ok(Dataset {
             problem,
@@ -244,6 +253,7 @@ impl Dataset {
             costs,
             reads,
             name: inputs.describe(),
+            memory_limit: limit,
         })
     }
 

@@ -259,6 +259,15 @@ fn stopped(e: Error) -> Error {
     }
 }
 
+/// The files read, for messages: the first, and how many more.
+pub(crate) fn describe(files: &[Input]) -> String {
+    match files {
+        [] => "the FOON".to_string(),
+        [one] => one.name(),
+        [first, rest @ ..] => format!("{} and {} more files", first.name(), rest.len()),
+    }
+}
+
 /// Reads every file named by `paths` (see [`expand`]) into one graph, in
 /// order, reporting progress after each file.
 pub fn read_all(
@@ -288,6 +297,9 @@ pub fn read_all(
             bytes_done: done,
             bytes: total,
         });
+    }
+    if let Some(l) = opts.memory_limit.or_else(MemoryLimit::of_machine) {
+        l.check_room(&format!("{}: indexing", describe(&files)), b.index_bytes())?;
     }
     Ok((b.finish(), reads))
 }

@@ -342,6 +342,16 @@ impl FoonBuilder {
         result
     }
 
+    /// The memory [`FoonBuilder::finish`] takes beyond what the builder
+    /// holds, in bytes, at most: a pair (8 bytes) and an entry of each of
+    /// two tables (4 + 4) per output, the tables' offsets per unit and two
+    /// arrays per object, with a fifth more for the allocator.
+    pub fn index_bytes(&self) -> u64 {
+        let outs: u64 = self.units.iter().map(|u| u.n_out as u64).sum();
+        let (units, objects) = (self.units.len() as u64, self.objects.len() as u64);
+        (16 * outs + 4 * units + 8 * objects) * 6 / 5
+    }
+
     /// Indexes what was added (each object's candidate units, each unit's made
     /// outputs) and returns the graph.
     pub fn finish(self) -> Foon {

@@ -26,6 +26,31 @@ pub struct Problem {
 }
 
 impl Problem {
+    /// The memory [`Problem::new`] takes beyond the FOON, in bytes, at most:
+    /// per required input an entry of two tables (4 + 4) and a pair while
+    /// they are built (8), per unit its rate and offsets (16), per object
+    /// two offsets and a flag (9), per symbol a rate and a flag (17); with a
+    /// fifth more for the allocator.
+    pub fn bytes_for(foon: &Foon) -> u64 {
+        let ins: u64 = foon.unit_ids().map(|u| foon.inputs(u).len() as u64).sum();
+        let (units, objects) = (foon.units().len() as u64, foon.objects().len() as u64);
+        (16 * ins + 16 * units + 9 * objects + 17 * foon.names.len() as u64) * 6 / 5
+    }
+
+    /// The memory one search takes, in bytes, as measured on generated
+    /// FOONs with a fifth more: per object and per unit a level, a mark or a
+    /// counter (8 bytes), per required input a counter or a trail entry (4).
+    /// At 1M units the five algorithms take 6 to 12 MB beyond the problem's
+    /// 273 MB, against the 33 MB this says (docs/limits.md).
+    pub fn search_bytes(&self) -> u64 {
+        let (units, objects) = (
+            self.foon.units().len() as u64,
+            self.foon.objects().len() as u64,
+        );
+        let ins = self.required.len() as u64;
+        (8 * (units + objects) + 4 * ins) * 6 / 5
+    }
+
     /// Matches the kitchen entries to FOON objects, applies the utensil rule to
     /// every unit's inputs and looks up every motion's rate (a motion `motions`
     /// does not list gets [`UNKNOWN_MOTION_RATE`]).

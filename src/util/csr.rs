@@ -86,6 +86,11 @@ impl<T: Copy> Csr<T> {
     pub fn rows(&self) -> usize {
         self.offsets.len() - 1
     }
+
+    /// Items over all rows.
+    pub fn len(&self) -> usize {
+        self.items.len()
+    }
 }
 
 #[cfg(test)]

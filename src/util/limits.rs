@@ -18,9 +18,10 @@
 use crate::error::{Error, Result};
 
 /// Peak resident memory per byte of FOON text, loading and an experiment
-/// included: measured 284 MB for the 170 MB text of a generated 1M-unit
-/// FOON (1.67; MB here and in every message is 2^20 bytes), with a margin.
-pub const BYTES_PER_TEXT_BYTE: f64 = 1.8;
+/// included, as an upper bound: measured 1.67 to 1.87 on generated 1M- and
+/// 3M-unit FOONs (877 to 983 MB for the 524 MB of the 3M-unit one; MB here
+/// and in every message is 2^20 bytes), with a margin (docs/limits.md).
+pub const BYTES_PER_TEXT_BYTE: f64 = 2.0;
 
 /// Units between two looks at the resident size while reading.
 pub const CHECK_EVERY: usize = 1 << 14;
@@ -132,6 +133,24 @@ impl MemoryLimit {
         Ok(())
     }
 
+    /// Refuses a step that needs about `need` bytes more than the process
+    /// holds now when that would pass the limit; `what` says which step
+    /// (`g/FOON.txt: indexing the FOON`).
+    pub fn check_room(&self, what: &str, need: u64) -> Result<()> {
+        let Some(rss) = resident_memory() else {
+            return Ok(());
+        };
+        if rss.saturating_add(need) > self.bytes {
+            return Err(Error::Limit(format!(
+                "{what} needs about {} more, with {} in use: more than {}",
+                megabytes(need),
+                megabytes(rss),
+                self.describe()
+            )));
+        }
+        Ok(())
+    }
+
     /// Refuses to generate a FOON that would not fit: generation holds the
     /// graph and its text.
     pub fn check_generate(&self, units: usize) -> Result<()> {
@@ -212,8 +231,29 @@ mod tests {
             .to_string();
         assert_eq!(
             e,
-            "f.txt: 80 MB of FOON text needs about 144 MB of memory to load, more than the limit of 100 MB set by --memory-limit"
+            "f.txt: 80 MB of FOON text needs about 160 MB of memory to load, more than the limit of 100 MB set by --memory-limit"
         );
+    }
+
+    #[test]
+    fn a_step_is_refused_when_it_would_pass_the_limit() {
+        if resident_memory().is_none() {
+            return;
+        }
+        let roomy = MemoryLimit::megabytes(1 << 30);
+        assert!(roomy.check_room("f.txt: indexing", 1 << 20).is_ok());
+        let e = MemoryLimit::megabytes(1)
+            .check_room("f.txt: indexing", 300 << 20)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.starts_with("f.txt: indexing needs about 300 MB more, with "),
+            "{e}"
+        );
+        assert!(e.ends_with(" in use: more than the limit of 1 MB set by --memory-limit"));
+        assert_eq!(megabytes(0), "0 bytes");
+        assert_eq!(megabytes(5 << 20), "5.0 MB");
+        assert_eq!(megabytes(300 << 20), "300 MB");
     }
 
     #[test]
