@@ -58,12 +58,47 @@ impl Format {
 /// always carries them).
 pub fn render(f: &Foon, format: Format, sources: bool) -> String {
     let mut out = String::new();
-    match format {
-        Format::Plain => crate::format::foon_text::write_foon(f, Dialect::Plain, sources, &mut out),
-        Format::Ided => crate::format::foon_text::write_foon(f, Dialect::Ided, sources, &mut out),
-        Format::Json => crate::format::foon_json::write_foon(f, &mut out),
-    }
+    render_into(f, format, sources, &mut out);
     out
+}
+
+fn render_into(f: &Foon, format: Format, sources: bool, out: &mut String) {
+    match format {
+        Format::Plain => crate::format::foon_text::write_foon(f, Dialect::Plain, sources, out),
+        Format::Ided => crate::format::foon_text::write_foon(f, Dialect::Ided, sources, out),
+        Format::Json => crate::format::foon_json::write_foon(f, out),
+    }
+}
+
+/// The length in bytes of [`render`]'s text, found without holding it.
+pub fn rendered_len(f: &Foon, format: Format, sources: bool) -> usize {
+    match format {
+        Format::Plain => crate::format::foon_text::foon_len(f, Dialect::Plain, sources),
+        Format::Ided => crate::format::foon_text::foon_len(f, Dialect::Ided, sources),
+        Format::Json => crate::format::foon_json::json_len(f),
+    }
+}
+
+/// [`render`], refused before the text is made when it would not fit in
+/// the memory limit beside what the process holds; `what` names the FOON in
+/// the message.
+pub fn render_within(
+    f: &Foon,
+    format: Format,
+    sources: bool,
+    limit: Option<crate::util::limits::MemoryLimit>,
+    what: &str,
+) -> Result<String, Error> {
+    let need = rendered_len(f, format, sources);
+    if let Some(l) = limit {
+        l.check_room(
+            &format!("{what}: writing it as {} text", format.name()),
+            need as u64,
+        )?;
+    }
+    let mut out = String::with_capacity(need);
+    render_into(f, format, sources, &mut out);
+    Ok(out)
 }
 
 /// Converts `input` to `output` (atomically) or returns the text when
@@ -75,13 +110,49 @@ pub fn convert(
     sources: bool,
     opts: crate::load::files::ReadOptions,
 ) -> Result<(Option<String>, Vec<crate::load::files::FileRead>), Error> {
-    let (f, reads) = crate::load::files::read_all(std::slice::from_ref(input), opts, |_| {})?;
-    let text = render(&f, format, sources);
+    let inputs = std::slice::from_ref(input);
+    let (f, reads) = crate::load::files::read_all(inputs, opts, |_| {})?;
+    let limit = opts
+        .memory_limit
+        .or_else(crate::util::limits::MemoryLimit::of_machine);
+    let what = crate::load::files::describe(inputs);
+    let text = render_within(&f, format, sources, limit, &what)?;
     match output {
         Some(p) => {
             crate::util::atomic_file::write_atomic(p, text.as_bytes())?;
             Ok((None, reads))
         }
         None => Ok((Some(text), reads)),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::util::limits::MemoryLimit;
+
+    #[test]
+    fn the_text_is_measured_before_it_is_made_and_refused_past_the_limit() {
+        let data = crate::Dataset::example();
+        let f = &data.problem.foon;
+        for format in [Format::Plain, Format::Ided, Format::Json] {
+            for sources in [false, true] {
+                let text = render(f, format, sources);
+                assert_eq!(rendered_len(f, format, sources), text.len());
+                let roomy = MemoryLimit::megabytes(1 << 30);
+                let within = render_within(f, format, sources, Some(roomy), "f.txt").unwrap();
+                assert_eq!(within, text);
+            }
+        }
+        if crate::util::limits::resident_memory().is_some() {
+            let tiny = MemoryLimit::megabytes(0);
+            let e = render_within(f, Format::Json, true, Some(tiny), "f.txt").unwrap_err();
+            let e = e.to_string();
+            assert!(
+                e.starts_with("f.txt: writing it as json text needs about "),
+                "{e}"
+            );
+            assert!(e.ends_with("more than the limit of 0 MB set by --memory-limit"));
+        }
     }
 }

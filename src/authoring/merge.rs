@@ -5,6 +5,7 @@
 //! FILE:LINE` comment before each unit, so each unit's provenance (and its
 //! motion times, which stay on its `M` line) survive.
 
+use super::convert::Format;
 use crate::error::Result;
 use crate::format::Dialect;
 use crate::load::files::{FileRead, ReadOptions};
@@ -82,6 +83,11 @@ pub fn merge_into(
     progress: impl FnMut(Progress),
 ) -> Result<(Summary, Vec<FileRead>)> {
     let (f, summary, reads) = merge(inputs, opts, progress)?;
-    write_atomic(out, universal_text(&f).as_bytes())?;
+    let limit = opts
+        .memory_limit
+        .or_else(crate::util::limits::MemoryLimit::of_machine);
+    let what = crate::load::files::describe(inputs);
+    let text = super::convert::render_within(&f, Format::Plain, true, limit, &what)?;
+    write_atomic(out, text.as_bytes())?;
     Ok((summary, reads))
 }

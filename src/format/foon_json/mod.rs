@@ -112,13 +112,81 @@ pub fn unit(f: &Foon, u: UnitId) -> UnitJson {
     }
 }
 
-/// The whole FOON as pretty-printed JSON, one unit after another.
+/// The whole FOON as pretty-printed JSON, one unit after another. Each unit
+/// is made and written in turn, so the memory beyond the text is one unit's.
 pub fn write_foon(f: &Foon, out: &mut String) {
-    let doc = FoonJson {
-        format: FORMAT.to_string(),
-        version: VERSION,
-        units: f.unit_ids().map(|u| unit(f, u)).collect(),
-    };
-    out.push_str(&serde_json::to_string_pretty(&doc).expect("serializable"));
-    out.push('\n');
+    let mut bytes = std::mem::take(out).into_bytes();
+    serde_json::to_writer_pretty(&mut bytes, &Document::of(f)).expect("writing to memory");
+    bytes.push(b'\n');
+    *out = String::from_utf8(bytes).expect("serde_json writes UTF-8");
+}
+
+/// The length in bytes of what [`write_foon`] writes, found by writing it
+/// to a counter: the memory it takes is one unit's.
+pub fn json_len(f: &Foon) -> usize {
+    struct Count(usize);
+    impl std::io::Write for Count {
+        fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+            self.0 += buf.len();
+            Ok(buf.len())
+        }
+        fn flush(&mut self) -> std::io::Result<()> {
+            Ok(())
+        }
+    }
+    let mut n = Count(0);
+    serde_json::to_writer_pretty(&mut n, &Document::of(f)).expect("counting");
+    n.0 + 1
+}
+
+/// A [`FoonJson`] whose units are made as they are written.
+#[derive(Serialize)]
+struct Document<'a> {
+    format: &'static str,
+    version: u32,
+    units: Units<'a>,
+}
+
+impl<'a> Document<'a> {
+    fn of(f: &'a Foon) -> Self {
+        Document {
+            format: FORMAT,
+            version: VERSION,
+            units: Units(f),
+        }
+    }
+}
+
+struct Units<'a>(&'a Foon);
+
+impl Serialize for Units<'_> {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeSeq;
+        let f = self.0;
+        let mut seq = s.serialize_seq(Some(f.units().len()))?;
+        for u in f.unit_ids() {
+            seq.serialize_element(&unit(f, u))?;
+        }
+        seq.end()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn written_unit_by_unit_as_the_whole_document_was() {
+        let data = crate::Dataset::example();
+        let f = &data.problem.foon;
+        let whole = FoonJson {
+            format: FORMAT.to_string(),
+            version: VERSION,
+            units: f.unit_ids().map(|u| unit(f, u)).collect(),
+        };
+        let mut out = String::new();
+        write_foon(f, &mut out);
+        assert_eq!(out, serde_json::to_string_pretty(&whole).unwrap() + "\n");
+        assert_eq!(json_len(f), out.len());
+    }
 }

@@ -29,6 +29,20 @@ pub fn write_foon(f: &Foon, dialect: Dialect, sources: bool, out: &mut String) {
     }
 }
 
+/// The length in bytes of what [`write_foon`] writes, found unit by unit
+/// without holding the text.
+pub fn foon_len(f: &Foon, dialect: Dialect, sources: bool) -> usize {
+    let mut w = Writer::new(f, dialect, sources);
+    let mut unit = String::new();
+    let mut n = "//\n".len();
+    for u in f.unit_ids() {
+        unit.clear();
+        w.unit(u, &mut unit);
+        n += unit.len();
+    }
+    n
+}
+
 struct Writer<'a> {
     f: &'a Foon,
     sources: bool,
