@@ -21,8 +21,15 @@ pub struct Run {
     pub stdout: Vec<u8>,
     /// Standard error.
     pub stderr: String,
-    /// Peak resident memory, in bytes.
+    /// Peak resident memory, in bytes, from wait4. It counts the pages of
+    /// the test process that the child held between fork and exec, so it is
+    /// never below the test process's own resident size: see [`Run::hwm`].
     pub peak_rss: u64,
+    /// Peak resident memory of the command itself, in bytes: `VmHWM` of
+    /// `/proc/PID/status`, read every millisecond while it runs (0 where
+    /// `/proc` is missing). Its last look is at most a millisecond before
+    /// the exit.
+    pub hwm: u64,
     /// Wall-clock time.
     pub elapsed: Duration,
     /// The time bound was reached and the process killed.
@@ -138,7 +145,20 @@ pub fn run_in(
     // SAFETY: plain system calls on our own child's pid.
     let mut usage: libc::rusage = unsafe { std::mem::zeroed() };
     let mut timed_out = false;
+    let mut hwm = 0;
+    let status_file = format!("/proc/{pid}/status");
     loop {
+        // Before the exec the child is a copy of this process: a look then
+        // would count this process's pages.
+        if let Ok(text) = std::fs::read_to_string(&status_file)
+            && text.lines().any(|l| l == "Name:\tfoon")
+            && let Some(kb) = text
+                .lines()
+                .find_map(|l| l.strip_prefix("VmHWM:"))
+                .and_then(|v| v.trim().trim_end_matches("kB").trim().parse::<u64>().ok())
+        {
+            hwm = hwm.max(kb * 1024);
+        }
         let r = unsafe { libc::wait4(pid, &mut status, libc::WNOHANG, &mut usage) };
         if r == pid {
             break;
@@ -151,7 +171,7 @@ pub fn run_in(
             }
             break;
         }
-        std::thread::sleep(Duration::from_millis(5));
+        std::thread::sleep(Duration::from_millis(1));
     }
     let elapsed = start.elapsed();
     let stdout = out_t.join().unwrap();
@@ -169,6 +189,7 @@ pub fn run_in(
         stdout,
         stderr,
         peak_rss: usage.ru_maxrss as u64 * 1024,
+        hwm,
         elapsed,
         timed_out,
     }
