@@ -14,6 +14,10 @@ pub struct ParseError {
     pub column: Option<usize>,
     /// What is wrong and what was expected.
     pub message: String,
+    /// The defect is one unit's, which a read told to leave defective units
+    /// out ([`crate::format::OnBadUnit::Skip`]) would have skipped, going on
+    /// after it; false for a defect of the whole file, or of another input.
+    pub in_unit: bool,
 }
 
 impl fmt::Display for ParseError {
@@ -92,6 +96,7 @@ impl Error {
             line,
             column: None,
             message: message.into(),
+            in_unit: false,
         })
     }
 
@@ -101,6 +106,23 @@ impl Error {
             path: path.to_string(),
             source,
         }
+    }
+}
+
+/// The most characters of an input a message quotes.
+pub const QUOTE_CHARS: usize = 80;
+
+/// `text` for a message: whole up to [`QUOTE_CHARS`] characters, else its
+/// start and `…`, so that a message never echoes a long line.
+pub fn excerpt(text: &str) -> std::borrow::Cow<'_, str> {
+    excerpt_to(text, QUOTE_CHARS)
+}
+
+/// `text` whole up to `chars` characters, else its start and `…`.
+pub fn excerpt_to(text: &str, chars: usize) -> std::borrow::Cow<'_, str> {
+    match text.char_indices().nth(chars) {
+        None => std::borrow::Cow::Borrowed(text),
+        Some((end, _)) => std::borrow::Cow::Owned(format!("{}…", &text[..end])),
     }
 }
 

@@ -109,7 +109,13 @@ fn bad_inputs_are_errors_naming_file_and_line() {
     );
     let o = foon(&["convert", p(&json)]);
     assert_eq!(o.status.code(), Some(2));
-    assert_eq!(stderr(&o), format!("error: {}:3: empty label\n", p(&json)));
+    assert_eq!(
+        stderr(&o),
+        format!(
+            "error: {}:3: empty label (--skip-bad-units leaves such units out, with a warning each)\n",
+            p(&json)
+        )
+    );
     let unknown = write(
         d.path(),
         "unknown.json",

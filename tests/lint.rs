@@ -137,7 +137,7 @@ fn text_output_and_exit_statuses() {
     assert_eq!(
         stderr(&o),
         format!(
-            "error: {}: expected `]` closing the container `[pail`\n",
+            "error: {}: expected `]` closing the container `[pail` (--skip-bad-units leaves such units out, with a warning each)\n",
             at(&broken.foon, 4)
         )
     );

@@ -88,7 +88,7 @@ fn a_failing_merge_leaves_the_old_file_intact() {
     assert_eq!(
         stderr(&o),
         format!(
-            "error: {}:6: expected `]` closing the container `[bowl`\n",
+            "error: {}:6: expected `]` closing the container `[bowl` (--skip-bad-units leaves such units out, with a warning each)\n",
             p(&bad)
         )
     );

@@ -47,6 +47,9 @@ fn message(e: &Error) -> String {
         } => format!(
             "{count} units to draw, more than --max-units {limit}: choose some with --unit-range or --around LABEL --radius N"
         ),
+        Error::Parse(p) if p.in_unit => {
+            format!("{p} (--skip-bad-units leaves such units out, with a warning each)")
+        }
         _ => e.to_string(),
     }
 }

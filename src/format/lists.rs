@@ -52,9 +52,12 @@ fn read_motion_numbers(
 /// in [0, 1]); `name` is used in errors.
 pub fn read_motions_str(text: &str, name: &str) -> Result<Motions> {
     let rates = read_motion_numbers(text, name, "success rate", |s| {
-        let r: f64 = s
-            .parse()
-            .map_err(|_| format!("success rate `{s}` is not a number in [0, 1]"))?;
+        let r: f64 = s.parse().map_err(|_| {
+            format!(
+                "success rate `{}` is not a number in [0, 1]",
+                crate::error::excerpt(s)
+            )
+        })?;
         if (0.0..=1.0).contains(&r) {
             Ok(r)
         } else {
@@ -75,7 +78,12 @@ pub fn read_costs_str(text: &str, name: &str) -> Result<MotionCosts> {
         s.parse()
             .ok()
             .filter(|c: &f64| (0.0..=MAX_COST).contains(c))
-            .ok_or_else(|| format!("cost `{s}` is not a number from 0 to {MAX_COST:e}"))
+            .ok_or_else(|| {
+                format!(
+                    "cost `{}` is not a number from 0 to {MAX_COST:e}",
+                    crate::error::excerpt(s)
+                )
+            })
     })?;
     Ok(MotionCosts {
         per_motion,

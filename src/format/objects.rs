@@ -5,6 +5,10 @@ use crate::error::{Error, ParseError, Result};
 use crate::model::object::ObjectSpec;
 use std::path::Path;
 
+/// The most characters of a message from the JSON parser (which quotes
+/// the strings it rejects in full).
+const MESSAGE_CHARS: usize = 300;
+
 /// Parses a JSON list of objects; `name` is used in errors.
 pub fn read_objects_str(text: &str, name: &str) -> Result<Vec<ObjectSpec>> {
     // A byte-order mark is an editor's, not the list's.
@@ -25,7 +29,8 @@ pub fn read_objects_str(text: &str, name: &str) -> Result<Vec<ObjectSpec>> {
             path: name.to_string(),
             line: e.line().max(1),
             column: Some(e.column().max(1)),
-            message: what,
+            message: crate::error::excerpt_to(&what, MESSAGE_CHARS).into_owned(),
+            in_unit: false,
         })
     })?;
     for (i, spec) in list.iter().enumerate() {

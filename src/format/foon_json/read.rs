@@ -14,6 +14,29 @@ use crate::model::object::ObjectDraft;
 use crate::util::intern::normalize;
 use serde_json::value::RawValue;
 
+/// What a JSON FOON document is, for messages.
+const DOCUMENT: &str = r#"{"format": "foon", "version": 1, "units": [...]}"#;
+
+/// serde's names of the JSON FOON's parts (`struct UnitJson`) in the words
+/// of the schema.
+fn name_the_shapes(message: &str) -> String {
+    message
+        .replace(
+            "struct FoonJson with 3 elements",
+            &format!("a JSON FOON object {DOCUMENT}"),
+        )
+        .replace("struct FoonJson", &format!("a JSON FOON object {DOCUMENT}"))
+        .replace(
+            "struct UnitJson",
+            r#"a unit {"motion", "inputs", "outputs"}"#,
+        )
+        .replace(
+            "struct ObjectJson",
+            r#"an object {"label", "states", "ingredients", "container"}"#,
+        )
+        .replace("struct SourceJson", r#"a source {"file", "line"}"#)
+}
+
 /// True when `text` looks like JSON rather than FOON text.
 pub fn looks_like_json(text: &str) -> bool {
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
@@ -39,10 +62,26 @@ pub fn read_foon_json(
             // A unit's text starts mid-line: on its first line the column
             // serde_json counts is not the file's.
             column: (base == 1 || e.line() > 1).then_some(e.column()),
-            message: format!("{e}; expected a JSON FOON (docs/json-schema.md)")
-                .replace(&format!(" at line {} column {}", e.line(), e.column()), ""),
+            message: crate::error::excerpt_to(
+                &name_the_shapes(&format!("{e}; expected a JSON FOON (docs/json-schema.md)"))
+                    .replace(&format!(" at line {} column {}", e.line(), e.column()), ""),
+                300,
+            )
+            .into_owned(),
+            in_unit: false,
         })
     };
+    if text.trim_start().starts_with('[') {
+        return Err(Error::Parse(crate::error::ParseError {
+            path: name.to_string(),
+            line: 1,
+            column: Some(1),
+            message: format!(
+                "a JSON FOON is an object {DOCUMENT}, not a list (a kitchen or goal file is a list of objects)"
+            ),
+            in_unit: false,
+        }));
+    }
     let doc: FoonJson<&RawValue> = serde_json::from_str(text).map_err(|e| json_err(e, 1))?;
     if doc.format != FORMAT || doc.version != VERSION {
         return Err(Error::parse(
@@ -71,6 +110,10 @@ pub fn read_foon_json(
         match added {
             Ok(()) => summary.units += 1,
             Err(Error::Parse(e)) if on_bad == OnBadUnit::Skip => summary.skipped.push(e),
+            Err(Error::Parse(mut e)) => {
+                e.in_unit = true;
+                return Err(Error::Parse(e));
+            }
             Err(e) => return Err(e),
         }
     }
@@ -236,6 +279,16 @@ mod tests {
         assert_eq!(f.locate(crate::UnitId(1)), "a.txt:7");
         let notes: Vec<_> = f.io_notes(crate::UnitId(0)).collect();
         assert_eq!(notes, [None, Some("1"), None]);
+    }
+
+    #[test]
+    fn a_unit_of_too_much_text_is_refused_before_parsing() {
+        let long = " ".repeat(MAX_UNIT_JSON_BYTES + 1);
+        assert_eq!(
+            unit_text(&long, "f.json", 7).unwrap_err().to_string(),
+            "f.json:7: the unit is more than 16 MB of JSON: is this a JSON FOON?"
+        );
+        assert!(unit_text("{}", "f.json", 7).is_ok());
     }
 
     #[test]

@@ -358,6 +358,10 @@ impl State<'_> {
                 self.provenance = None;
                 Ok(())
             }
+            Error::Parse(mut pe) if !self.fatal => {
+                pe.in_unit = true;
+                Err(Error::Parse(pe))
+            }
             e => Err(e),
         }
     }
@@ -514,7 +518,10 @@ impl State<'_> {
                 let Some(inner) = v.strip_prefix('{').and_then(|v| v.strip_suffix('}')) else {
                     return Err(self.err(
                         no,
-                        format!("expected `}}` closing the ingredient list `{v}`"),
+                        format!(
+                            "expected `}}` closing the ingredient list `{}`",
+                            crate::error::excerpt(v)
+                        ),
                     ));
                 };
                 let list = inner
@@ -527,7 +534,13 @@ impl State<'_> {
             }
             Some(v) if v.starts_with('[') => {
                 let Some(inner) = v.strip_prefix('[').and_then(|v| v.strip_suffix(']')) else {
-                    return Err(self.err(no, format!("expected `]` closing the container `{v}`")));
+                    return Err(self.err(
+                        no,
+                        format!(
+                            "expected `]` closing the container `{}`",
+                            crate::error::excerpt(v)
+                        ),
+                    ));
                 };
                 let c = normalize(inner);
                 if c.is_empty() {
@@ -805,6 +818,21 @@ mod tests {
         assert!(e.starts_with("t.txt:3: line longer than"), "{e}");
         let fine = format!("O\ta\nM\tm\nO\t{}\n", "x".repeat(MAX_LINE - 10));
         assert!(read(&fine).is_ok());
+    }
+
+    #[test]
+    fn a_long_unclosed_list_is_quoted_in_part() {
+        let text = format!("O\tx\nS\tcontains\t{{{}\n", "a,".repeat(500_000));
+        let e = err(&text);
+        assert_eq!(
+            e,
+            format!(
+                "t.txt:2: expected `}}` closing the ingredient list `{{{}…`",
+                &"a,".repeat(40)[..79]
+            )
+        );
+        let e = err(&format!("O\tx\nS\tin\t[{}\n", "b".repeat(200)));
+        assert!(e.ends_with(&format!("`[{}…`", "b".repeat(79))), "{e}");
     }
 
     #[test]

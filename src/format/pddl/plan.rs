@@ -37,7 +37,7 @@ pub fn read_plan_str(text: &str, path: &str, p: &Problem) -> Result<Vec<PlanStep
         let Some(inner) = body.strip_prefix('(').and_then(|b| b.strip_suffix(')')) else {
             return Err(err(format!(
                 "expected an action in parentheses such as `(fu-12-chop-onion)`, found `{}`",
-                raw.trim()
+                crate::error::excerpt(raw.trim())
             )));
         };
         let mut words = inner.split_whitespace();
