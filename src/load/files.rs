@@ -9,7 +9,7 @@ use crate::error::{Error, Result};
 use crate::format::{self, Dialect, OnBadUnit};
 use crate::model::graph::{Foon, FoonBuilder};
 use crate::model::level::Level;
-use crate::util::bounded::{Bound, read_bounded};
+use crate::util::bounded::{Bound, CR_LINE_ENDS, cr_line_ends, read_bounded};
 use crate::util::limits::MemoryLimit;
 use std::io::{BufRead, Read};
 
@@ -145,6 +145,10 @@ pub fn read_file(input: &Input, builder: &mut FoonBuilder, opts: ReadOptions) ->
         }
         Input::Stdin => (Box::new(std::io::stdin()), 0, false),
         Input::Text { text, .. } => {
+            let head = &text.as_bytes()[..text.len().min(1 << 16)];
+            if !format::looks_like_json(text) && cr_line_ends(head) {
+                return Err(Error::parse(&name, 1, CR_LINE_ENDS));
+            }
             let summary = if format::looks_like_json(text) {
                 format::read_foon_json(text, &name, builder, on_bad)?
             } else {
@@ -176,6 +180,9 @@ pub fn read_file(input: &Input, builder: &mut FoonBuilder, opts: ReadOptions) ->
         .fill_buf()
         .map_err(|e| stopped(Error::io(&name, e)))?;
     let is_json = format::looks_like_json(&String::from_utf8_lossy(head));
+    if !is_json && cr_line_ends(head) {
+        return Err(Error::parse(&name, 1, CR_LINE_ENDS));
+    }
     let (form, summary) = if is_json {
         // Held whole: the JSON reader needs the text. The watch above
         // bounds it by the memory limit.

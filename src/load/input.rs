@@ -2,7 +2,7 @@
 //! embedded example, a string a caller hands over).
 
 use crate::error::{Error, Result};
-use crate::util::bounded::{Bound, read_bounded};
+use crate::util::bounded::{Bound, CR_LINE_ENDS, cr_line_ends, read_bounded};
 use crate::util::limits::{MemoryLimit, small_bound};
 use std::path::{Path, PathBuf};
 
@@ -70,14 +70,18 @@ impl Input {
             expected: kind.holds(),
             limit,
         };
-        match self {
+        let text = match self {
             Input::Text { text, .. } => read_bounded(text.as_bytes(), &name, &bound),
             Input::Path(p) => {
                 let file = std::fs::File::open(p).map_err(|e| Error::io(&name, e))?;
                 read_bounded(file, &name, &bound)
             }
             Input::Stdin => read_bounded(std::io::stdin().lock(), &name, &bound),
+        }?;
+        if kind != Small::Kitchen && kind != Small::Goals && cr_line_ends(text.as_bytes()) {
+            return Err(Error::parse(&name, 1, CR_LINE_ENDS));
         }
+        Ok(text)
     }
 }
 

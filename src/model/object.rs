@@ -207,9 +207,10 @@ impl Object {
 }
 
 /// An object as written in `kitchen.json` and goal files, and in JSON output.
-/// `null` lists and a missing key both mean "none".
+/// `null` lists and a missing key both mean "none". Only a JSON object is
+/// one: a list of values in field order (which serde would take) is refused.
 #[derive(Clone, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(deny_unknown_fields, remote = "Self")]
 pub struct ObjectSpec {
     /// The object's name (compared lower-cased and trimmed).
     pub label: String,
@@ -222,6 +223,39 @@ pub struct ObjectSpec {
     /// What it is in; `null` or absent for none.
     #[serde(default)]
     pub container: Option<String>,
+}
+
+impl<'de> Deserialize<'de> for ObjectSpec {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct Fields;
+        impl<'de> serde::de::Visitor<'de> for Fields {
+            type Value = ObjectSpec;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str(r#"an object {"label", "states", "ingredients", "container"}"#)
+            }
+            fn visit_map<A: serde::de::MapAccess<'de>>(
+                self,
+                map: A,
+            ) -> Result<ObjectSpec, A::Error> {
+                ObjectSpec::deserialize(serde::de::value::MapAccessDeserializer::new(map))
+            }
+            // Refused here, at the `[` (serde_json then names the place
+            // after it), without reading what the list holds.
+            fn visit_seq<A: serde::de::SeqAccess<'de>>(self, _: A) -> Result<ObjectSpec, A::Error> {
+                Err(serde::de::Error::invalid_type(
+                    serde::de::Unexpected::Seq,
+                    &self,
+                ))
+            }
+        }
+        d.deserialize_any(Fields)
+    }
+}
+
+impl Serialize for ObjectSpec {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        ObjectSpec::serialize(self, s)
+    }
 }
 
 fn null_as_empty<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Vec<String>, D::Error> {

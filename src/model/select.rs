@@ -20,7 +20,12 @@ pub fn unit_range(f: &Foon, range: &str) -> Result<Vec<UnitId>> {
     let a: u32 = a.parse().map_err(|_| bad())?;
     let b: u32 = b.parse().map_err(|_| bad())?;
     let n = f.units().len() as u32;
-    if a > b || b >= n {
+    if a > b {
+        return Err(Error::Usage(format!(
+            "--unit-range {range}: the start, {a}, is after the end, {b}: expected START-END with START <= END"
+        )));
+    }
+    if b >= n {
         return Err(Error::Usage(format!(
             "--unit-range {range}: the FOON has units 0-{}",
             n.saturating_sub(1)

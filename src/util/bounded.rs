@@ -6,6 +6,17 @@ use crate::error::{Error, Result};
 use crate::util::limits::MemoryLimit;
 use std::io::Read;
 
+/// True when `head`, the start of a text, has line ends of CR alone (as
+/// classic Mac OS wrote them): a CR and no LF at all, so that a reader
+/// splitting at LF would see one line.
+pub fn cr_line_ends(head: &[u8]) -> bool {
+    memchr::memchr(b'\n', head).is_none() && memchr::memchr(b'\r', head).is_some()
+}
+
+/// The message for [`cr_line_ends`].
+pub const CR_LINE_ENDS: &str =
+    "the line ends are CR alone (classic Mac OS): expected LF or CR LF line ends";
+
 /// How far [`read_bounded`] reads, and what the messages say.
 pub struct Bound<'a> {
     /// Bytes past which reading stops with an error.
