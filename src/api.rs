@@ -151,8 +151,8 @@ impl Dataset {
     /// Writes the goal's planning task as `dir/domain.pddl` and
     /// `dir/problem.pddl`.
     pub fn export_pddl(&self, goal: ObjId, form: pddl::Form, dir: &Path) -> Result<pddl::Written> {
-        self.room("building the planning task", self.problem.search_bytes())?;
-        let need = pddl_bytes(&self.problem, &self.pddl(goal, form));
+        self.room("sizing the planning task", self.problem.search_bytes())?;
+        let need = pddl_bytes(&self.problem, goal, form);
         self.room("writing the planning task", need)?;
         pddl::write(&self.problem, goal, form, dir)
     }
@@ -230,23 +230,64 @@ impl Dataset {
     }
 }
 
-/// The memory writing a planning task's `domain.pddl` takes, in bytes: per
-/// action its comment and name twice, motion and place, and each required
-/// input and output (made or, in the consume form, deleted) by name; per
-/// proposition its name and description; a quarter more and 64 MB for the
-/// text's growth (measured: 268 MB for a 209 MB domain at 1M units).
-fn pddl_bytes(p: &crate::Problem, task: &pddl::PddlTask) -> u64 {
+/// The memory writing the planning task of `goal` takes, in bytes, found
+/// before the task is built: its units and propositions are found as
+/// [`pddl::PddlTask::build`] finds them (the units that make the goal, then
+/// those that make a required input of a unit taken, kitchen objects aside
+/// in the delete-free form; the propositions are their required inputs and
+/// outputs), then sized: per proposition its name twice (in the table and
+/// in the set of names taken, at most 100 bytes) with the tables' entries,
+/// and its line in the domain; per action its comment, name, motion and
+/// place and each proposition it names. A quarter more and 64 MB for the
+/// tables' and the text's growth (measured at 1M units: 268 MB for a 209
+/// MB domain).
+fn pddl_bytes(p: &crate::Problem, goal: ObjId, form: pddl::Form) -> u64 {
     let f = &p.foon;
-    let name = |o: &ObjId| task.fact_name(*o).map_or(0, str::len) as u64;
-    let mut n = 1024;
-    for &u in task.units() {
+    let mut seen = vec![false; f.objects().len()];
+    let mut taken = vec![false; f.units().len()];
+    let mut fact = vec![false; f.objects().len()];
+    let (mut queue, mut units, mut facts) = (vec![goal], Vec::new(), vec![goal]);
+    seen[goal.index()] = true;
+    fact[goal.index()] = true;
+    while let Some(o) = queue.pop() {
+        if form == pddl::Form::DeleteFree && p.in_kitchen(o) {
+            continue;
+        }
+        for &u in f.producers(o) {
+            if std::mem::replace(&mut taken[u.index()], true) {
+                continue;
+            }
+            units.push(u);
+            for &i in p.required(u) {
+                if !std::mem::replace(&mut seen[i.index()], true) {
+                    queue.push(i);
+                }
+            }
+        }
+    }
+    for &u in &units {
+        for &o in p.required(u).iter().chain(f.outputs(u)) {
+            if !std::mem::replace(&mut fact[o.index()], true) {
+                facts.push(o);
+            }
+        }
+    }
+    drop((seen, taken, queue));
+    let mut name = vec![0u32; f.objects().len()];
+    let mut n: u64 = 1 << 10;
+    for &o in &facts {
+        let described = f.describe(o).len() as u64;
+        let named = described.min(100);
+        name[o.index()] = named as u32;
+        // The name in the table and in the set, their entries; its line.
+        n += 2 * (named + 32) + 64 + 16 + named + described;
+    }
+    let name = |o: &ObjId| name[o.index()] as u64;
+    for &u in &units {
         n += 160 + 2 * pddl::action_name(p, u).len() as u64;
         n += (f.motion_name(u).len() + f.locate(u).len()) as u64;
         n += p.required(u).iter().map(|o| 2 * name(o) + 9).sum::<u64>();
         n += f.outputs(u).iter().map(|o| name(o) + 3).sum::<u64>();
-    }
-    for o in task.facts() {
-        n += 16 + name(o) + f.describe(*o).len() as u64;
     }
     n * 5 / 4 + (64 << 20)
 }

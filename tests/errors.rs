@@ -25,6 +25,14 @@ fn case(files: &[(&str, &[u8])], args: &[&str], status: i32, stderr: &str) {
     assert_eq!(out.status.code(), Some(status), "args {args:?}: {err}");
 }
 
+/// What `--skip-bad-units` would do, said after an error of one unit.
+const SKIP: &str = " (--skip-bad-units leaves such units out, with a warning each)";
+
+/// The message of a defect of one unit: `error: `, the defect, [`SKIP`].
+fn unit(defect: &str) -> String {
+    format!("error: {defect}{SKIP}\n")
+}
+
 /// A FOON file read with the embedded example's other files.
 fn bad_foon(text: &[u8], stderr: &str) {
     case(
@@ -39,11 +47,11 @@ fn bad_foon(text: &[u8], stderr: &str) {
 fn foon_text_errors() {
     bad_foon(
         b"O\tok\nO\t\xff\xfe\n",
-        "error: f.txt:2: line is not valid UTF-8 text\n",
+        &unit("f.txt:2: line is not valid UTF-8 text"),
     );
     bad_foon(
         b"//\nO\tx\nX\ty\n",
-        "error: f.txt:3: expected a line starting with O, S, M, // or #, found `X`\n",
+        &unit("f.txt:3: expected a line starting with O, S, M, // or #, found `X`"),
     );
     bad_foon(
         b"O\tx\nM\tm\nO7\ty\n",
@@ -51,43 +59,338 @@ fn foon_text_errors() {
     );
     bad_foon(
         b"O\t \n",
-        "error: f.txt:1: object line without a label: expected O<TAB>label\n",
+        &unit("f.txt:1: object line without a label: expected O<TAB>label"),
     );
     bad_foon(
         b"//\nS\twhole\n",
-        "error: f.txt:2: state line before any object line\n",
+        &unit("f.txt:2: state line before any object line"),
     );
     bad_foon(
         b"O\tx\nM\tm\nS\ts\n",
-        "error: f.txt:3: state line after the motion line but before any output object line\n",
+        &unit("f.txt:3: state line after the motion line but before any output object line"),
     );
     bad_foon(
         b"O\tx\nS\t\n",
-        "error: f.txt:2: state line without a state: expected S<TAB>state\n",
+        &unit("f.txt:2: state line without a state: expected S<TAB>state"),
     );
     bad_foon(
         b"O\tx\nS\tcontains\t{a,b\n",
-        "error: f.txt:2: expected `}` closing the ingredient list `{a,b`\n",
+        &unit("f.txt:2: expected `}` closing the ingredient list `{a,b`"),
     );
     bad_foon(
         b"O\tx\nS\tin\t[bowl\n",
-        "error: f.txt:2: expected `]` closing the container `[bowl`\n",
+        &unit("f.txt:2: expected `]` closing the container `[bowl`"),
     );
     bad_foon(
         b"O\tx\nS\tof\tbowl\n",
-        "error: f.txt:2: expected {ingredients} or [container] after `of`, found `bowl`\n",
+        &unit("f.txt:2: expected {ingredients} or [container] after `of`, found `bowl`"),
     );
     bad_foon(
         b"O\tx\nM\ta\nM\tb\n",
-        "error: f.txt:3: second motion line in one unit (the first is at line 2): expected // before a new unit\n",
+        &unit(
+            "f.txt:3: second motion line in one unit (the first is at line 2): expected // before a new unit",
+        ),
     );
     bad_foon(
         b"O\tx\nM\t\n",
-        "error: f.txt:2: motion line without a motion: expected M<TAB>motion\n",
+        &unit("f.txt:2: motion line without a motion: expected M<TAB>motion"),
     );
     bad_foon(
         b"O\tx\n//\n",
-        "error: f.txt:2: the unit that starts at line 1 has no motion line (M)\n",
+        &unit("f.txt:2: the unit that starts at line 1 has no motion line (M)"),
+    );
+}
+
+#[test]
+fn foon_text_bounds_and_line_ends() {
+    let mut long = b"O\ta\nM\tm\nO\t".to_vec();
+    long.resize(3 << 20, b'x');
+    bad_foon(
+        &long,
+        "error: f.txt:3: line longer than 1048576 bytes: is this a FOON text file?\n",
+    );
+    let mut wide = b"M\tm\n".to_vec();
+    for _ in 0..65_537 {
+        wide.extend_from_slice(b"O\tx\n");
+    }
+    bad_foon(
+        &wide,
+        &unit(
+            "f.txt:65538: the unit that starts at line 1 has more than 65536 objects: is this a FOON text file?",
+        ),
+    );
+    let list = format!("O\tx\nS\tcontains\t{{{}\n", "ab,".repeat(1000));
+    bad_foon(
+        list.as_bytes(),
+        &unit(&format!(
+            "f.txt:2: expected `}}` closing the ingredient list `{{{}…`",
+            &"ab,".repeat(30)[..79]
+        )),
+    );
+    bad_foon(
+        b"O\tx\rM\tm\rO\ty\r//\r",
+        "error: f.txt:1: the line ends are CR alone (classic Mac OS): expected LF or CR LF line ends\n",
+    );
+    // A byte-order mark is dropped: the same FOON as without it.
+    case(
+        &[("f.txt", b"\xef\xbb\xbfO\tx\nM\tm\nO\ty\nS\ts\n")],
+        &["stats", "f.txt"],
+        0,
+        "",
+    );
+    case(
+        &[],
+        &["stats", "."],
+        2,
+        "error: .: directory holds no .txt or .json FOON file\n",
+    );
+}
+
+/// A JSON FOON `f.json` read with the embedded example's other files.
+fn bad_json_foon(text: &[u8], stderr: &str) {
+    case(&[("f.json", text)], &["stats", "f.json"], 2, stderr);
+}
+
+#[test]
+fn json_foon_errors() {
+    const SCHEMA: &str = "expected a JSON FOON (docs/json-schema.md)";
+    let units = |u: &str| format!("{{\"format\": \"foon\", \"version\": 1, \"units\": [\n{u}]}}");
+    bad_json_foon(
+        b"[]",
+        "error: f.json:1:1: a JSON FOON is an object {\"format\": \"foon\", \"version\": 1, \"units\": [...]}, not a list (a kitchen or goal file is a list of objects)\n",
+    );
+    bad_json_foon(
+        b"{\"format\": \"foon\", \"version\": 2, \"units\": []}",
+        "error: f.json:1: expected \"format\": \"foon\", \"version\": 1, found \"foon\", 2\n",
+    );
+    bad_json_foon(
+        b"{\"format\": \"foon\"}",
+        &format!("error: f.json:1:18: missing field `version`; {SCHEMA}\n"),
+    );
+    bad_json_foon(
+        units("3").as_bytes(),
+        &unit(&format!(
+            "f.json:2: invalid type: integer `3`, expected a unit {{\"motion\", \"inputs\", \"outputs\"}}; {SCHEMA}"
+        )),
+    );
+    bad_json_foon(
+        units(r#"{"motion": " ", "inputs": [], "outputs": []}"#).as_bytes(),
+        &unit("f.json:2: empty motion"),
+    );
+    bad_json_foon(
+        units(r#"{"motion": "a\tb", "inputs": [], "outputs": []}"#).as_bytes(),
+        &unit("f.json:2: motion `a\\tb` holds a tab or line break, which FOON text cannot carry"),
+    );
+    bad_json_foon(
+        units(
+            r#"{"motion": "m", "inputs": [{"label": "x", "ingredients": ["a,b"]}], "outputs": []}"#,
+        )
+        .as_bytes(),
+        &unit("f.json:2: ingredient `a,b` holds a comma, which FOON text cannot carry"),
+    );
+    bad_json_foon(
+        units(r#"{"motion": "m", "note": "x\ny", "inputs": [], "outputs": []}"#).as_bytes(),
+        &unit("f.json:2: note `x\\ny` holds a line break, which FOON text cannot carry"),
+    );
+    let many = vec![r#"{"label": "x"}"#; 65_537].join(",");
+    bad_json_foon(
+        units(&format!(
+            r#"{{"motion": "m", "inputs": [{many}], "outputs": []}}"#
+        ))
+        .as_bytes(),
+        &unit("f.json:2: the unit has more than 65536 objects: is this a JSON FOON?"),
+    );
+    bad_json_foon(
+        b"{\"format\": \"foon\",\n\"version\": 1,\n\"units\": [\"\xff\"]}",
+        &format!("error: f.json:3: not valid UTF-8 text: {SCHEMA}\n"),
+    );
+    bad_json_foon(
+        b"{\"format\": \"foon\", \0",
+        &format!("error: f.json:1: NUL byte, binary data: {SCHEMA}\n"),
+    );
+}
+
+#[test]
+fn small_file_errors() {
+    let search = |flag: &str, file: &str, text: &[u8], stderr: &str| {
+        case(
+            &[(file, text)],
+            &["search", "--goal", "lemonade", flag, file],
+            2,
+            stderr,
+        )
+    };
+    search(
+        "--kitchen",
+        "k.json",
+        b"[\n  {\"label\": \0}]",
+        "error: k.json:2: NUL byte, binary data: expected a JSON list of objects\n",
+    );
+    search(
+        "--goals",
+        "g.json",
+        b"[\n\n{\"label\": \"\xe9\"}]",
+        "error: g.json:3: not valid UTF-8 text: expected a JSON list of objects\n",
+    );
+    search(
+        "--kitchen",
+        "k.json",
+        b"[[\"lemon\", [\"whole\"]]]",
+        &format!(
+            "error: k.json:1:2: invalid type: sequence, expected an object {{\"label\", \"states\", \"ingredients\", \"container\"}}; {OBJECTS}\n"
+        ),
+    );
+    search(
+        "--motions",
+        "m.txt",
+        b"chop\t0.1\rmix\t0.5\r",
+        "error: m.txt:1: the line ends are CR alone (classic Mac OS): expected LF or CR LF line ends\n",
+    );
+    search(
+        "--motions",
+        "m.txt",
+        b"chop\t0.1\n\0",
+        "error: m.txt:2: NUL byte, binary data: expected motion<TAB>success rate lines\n",
+    );
+    search(
+        "--utensils",
+        "u.txt",
+        b"bowl\n\xff",
+        "error: u.txt:2: not valid UTF-8 text: expected one utensil label per line\n",
+    );
+    // Under a memory limit a small file may hold a twelfth of it.
+    let mut big = b"[{\"label\": \"a\"}]".to_vec();
+    big.resize(100_000, b' ');
+    case(
+        &[("k.json", &big)],
+        &[
+            "search",
+            "--goal",
+            "lemonade",
+            "--kitchen",
+            "k.json",
+            "--memory-limit",
+            "1",
+        ],
+        2,
+        "error: k.json: stopped reading at 87381 bytes, the most a kitchen file may hold within the limit of 1 MB set by --memory-limit (expected a JSON list of objects)\n",
+    );
+    // A byte-order mark is dropped: `chop` is known.
+    case(
+        &[("m.txt", b"\xef\xbb\xbfchop\t0.5\n")],
+        &["search", "--foon", "m.txt", "--goal", "x"],
+        2,
+        "error: m.txt:1: expected a line starting with O, S, M, // or #, found `chop` (--skip-bad-units leaves such units out, with a warning each)\n",
+    );
+}
+
+#[test]
+fn cost_list_errors() {
+    let costs = |text: &[u8], stderr: &str| {
+        case(
+            &[("c.txt", text)],
+            &["experiment", "--algorithms", "min-cost", "--costs", "c.txt"],
+            2,
+            stderr,
+        )
+    };
+    costs(b"chop 1\n", "error: c.txt:1: expected motion<TAB>cost\n");
+    costs(
+        b"chop\t-1\n",
+        "error: c.txt:1: cost `-1` is not a number from 0 to 1e9\n",
+    );
+    costs(
+        b"chop\t\0\n",
+        "error: c.txt:1: NUL byte, binary data: expected motion<TAB>cost lines\n",
+    );
+    case(
+        &[],
+        &["search", "--goal", "lemonade", "-a", "min-cost"],
+        2,
+        "error: min-cost needs --costs FILE (motion<TAB>cost per line)\n",
+    );
+}
+
+#[test]
+fn plan_errors() {
+    let plan = |text: &[u8], stderr: &str| {
+        case(
+            &[("p.txt", text)],
+            &["check", "--goal", "lemonade", "--plan", "p.txt"],
+            2,
+            stderr,
+        )
+    };
+    plan(
+        b"chop\n",
+        "error: p.txt:1: expected an action in parentheses such as `(fu-12-chop-onion)`, found `chop`\n",
+    );
+    plan(
+        b"; cost\n()\n",
+        "error: p.txt:2: empty parentheses: expected an action name\n",
+    );
+    plan(
+        b"(x)\n",
+        "error: p.txt:1: `x` is not an action of an exported FOON task: expected `fu-<unit id>-...`\n",
+    );
+    plan(
+        b"(fu-99-x)\n",
+        "error: p.txt:1: `fu-99-x` names unit 99, but this FOON has 19 units (0 to 18): was the plan made from another FOON?\n",
+    );
+    plan(
+        b"(fu-0-x)\n",
+        "error: p.txt:1: `fu-0-x` names unit 0, but unit 0 of this FOON is `fu-0-chop-tomato` (chop, <example>/foon.txt:9): was the plan made from another FOON?\n",
+    );
+    plan(
+        b"(fu-0-chop-tomato y)\n",
+        "error: p.txt:1: `fu-0-chop-tomato y` has arguments; the actions of an exported FOON task have none\n",
+    );
+    plan(
+        b"(fu-0-chop-tomato)\n\0",
+        "error: p.txt:2: NUL byte, binary data: expected one (fu-<unit>-...) action per line\n",
+    );
+    let long = format!("{}\n", "x".repeat(500));
+    plan(
+        long.as_bytes(),
+        &format!(
+            "error: p.txt:1: expected an action in parentheses such as `(fu-12-chop-onion)`, found `{}…`\n",
+            "x".repeat(80)
+        ),
+    );
+}
+
+#[test]
+fn selection_errors() {
+    let draw = |args: &[&str], stderr: &str| {
+        let mut a = vec!["draw"];
+        a.extend_from_slice(args);
+        case(&[], &a, 2, stderr)
+    };
+    draw(
+        &["--unit-range", "x"],
+        "error: --unit-range `x`: expected START-END (unit ids, inclusive) or one unit id\n",
+    );
+    draw(
+        &["--unit-range", "5-2"],
+        "error: --unit-range 5-2: the start, 5, is after the end, 2: expected START-END with START <= END\n",
+    );
+    draw(
+        &["--unit-range", "5-99"],
+        "error: --unit-range 5-99: the FOON has units 0-18\n",
+    );
+    draw(
+        &["--around", "zzz"],
+        "error: --around: no object of the FOON is labelled `zzz`\n",
+    );
+    draw(
+        &["--max-units", "2"],
+        "error: 19 units to draw, more than --max-units 2: choose some with --unit-range or --around LABEL --radius N\n",
+    );
+    case(
+        &[],
+        &["lint"],
+        2,
+        "error: nothing to lint: give FOON files or directories, or a data directory\n",
     );
 }
 
@@ -215,6 +518,10 @@ fn goal_errors() {
         &["--goal-json", r#"{"label": 3}"#],
         "error: --goal-json: invalid type: integer `3`, expected a string at line 1 column 11; expected {\"label\", \"states\", \"ingredients\", \"container\"}\n",
     );
+    search(
+        &["--goal-json", r#"["lemonade"]"#],
+        "error: --goal-json: invalid type: sequence, expected an object {\"label\", \"states\", \"ingredients\", \"container\"} at line 1 column 1; expected {\"label\", \"states\", \"ingredients\", \"container\"}\n",
+    );
 }
 
 #[test]
@@ -313,6 +620,35 @@ fn memory_limit_errors() {
         "{err}"
     );
     assert!(err.ends_with("set by --memory-limit\n"), "{err}");
+    assert_eq!(out.status.code(), Some(2));
+    // Every 16 384 units too, for a file of small units (under 1 MB).
+    let small: String = (0..17_000)
+        .map(|i| format!("O\tx{i}\nM\tm\nO\ty{i}\n//\n"))
+        .collect();
+    std::fs::write(t.path().join("small.txt"), small).unwrap();
+    let out = foon(t.path(), &["stats", "small.txt", "--memory-limit", "1"]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.starts_with("error: small.txt:65536: reading stopped: "),
+        "{err}"
+    );
+    assert!(
+        err.ends_with(" MB in use after this line, so the whole FOON will not fit in the limit of 1 MB set by --memory-limit\n"),
+        "{err}"
+    );
+    assert_eq!(out.status.code(), Some(2));
+    // A step after reading that would pass the limit beside what the
+    // process holds (here: any, the process itself holds more than 1 MB).
+    let out = foon(t.path(), &["shape", "--memory-limit", "1"]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.starts_with("error: <example>/foon.txt: indexing needs about 984 bytes more, with "),
+        "{err}"
+    );
+    assert!(
+        err.ends_with(" MB in use: more than the limit of 1 MB set by --memory-limit\n"),
+        "{err}"
+    );
     assert_eq!(out.status.code(), Some(2));
 }
 

@@ -195,12 +195,19 @@ fn check(r: &Run, code: i32, prefix: &str) {
     );
 }
 
+/// The command's peak resident size: its own VmHWM, or for a run too short
+/// for the runner to see it (under a millisecond), wait4's figure, which
+/// bounds it from above.
+fn peak(r: &Run) -> u64 {
+    if r.hwm > 0 { r.hwm } else { r.peak_rss }
+}
+
 /// Asserts that a run stayed under `mb` MB resident.
 fn under(r: &Run, mb: u64) {
     assert!(
-        r.hwm > 0 && r.hwm < mb << 20,
+        peak(r) < mb << 20,
         "peak {:.1} MB, limit {mb} MB: {}",
-        mib(r.hwm),
+        mib(peak(r)),
         r.stderr
     );
 }
@@ -376,4 +383,144 @@ fn converting_to_json_is_bounded_and_within_the_limit() {
     )));
     under(&r, mb);
     assert!(r.stdout.is_empty());
+}
+
+/// A generated FOON of `units` units: the directory named by `var` if set
+/// (made once with `foon generate --units N --seed 1 --out DIR`), else
+/// generated here.
+fn big(var: &str, units: usize) -> (std::path::PathBuf, Option<tempfile::TempDir>) {
+    if let Some(dir) = std::env::var_os(var) {
+        return (dir.into(), None);
+    }
+    let d = tempfile::tempdir().unwrap();
+    let r = run_in(
+        Some(d.path()),
+        &[
+            "generate",
+            "--units",
+            &units.to_string(),
+            "--seed",
+            "1",
+            "--out",
+            "g",
+        ],
+        None,
+        &Bounds {
+            time: Duration::from_secs(600),
+            address_space: 16 << 30,
+        },
+    );
+    check(&r, 0, "");
+    (d.path().join("g"), Some(d))
+}
+
+/// The peak of every command that reads a FOON, under `--memory-limit` on
+/// generated 1M- and 3M-unit FOONs: each must end (done, a "no", or
+/// refused) with its peak under the limit. Figures in docs/limits.md; run
+/// with `cargo test --release --test hostile_inputs -- --ignored
+/// --nocapture` (FOON_3M=DIR and FOON_1M=DIR reuse generated FOONs).
+#[test]
+#[ignore]
+fn every_command_stays_under_the_limit_on_millions_of_units() {
+    let (d3, _keep3) = big("FOON_3M", 3_000_000);
+    let (d1, _keep1) = big("FOON_1M", 1_000_000);
+    let out = tempfile::tempdir().unwrap();
+    let o = |name: &str| out.path().join(name).display().to_string();
+    let bounds = Bounds {
+        time: Duration::from_secs(900),
+        address_space: 16 << 30,
+    };
+    let goal = |d: &std::path::Path| -> String {
+        let text = std::fs::read_to_string(d.join("goal_nodes.json")).unwrap();
+        let goals: Vec<serde_json::Value> = serde_json::from_str(&text).unwrap();
+        goals[0]["label"].as_str().unwrap().to_string()
+    };
+    let plan = o("empty.plan");
+    std::fs::write(&plan, "").unwrap();
+    let mut figures = Vec::new();
+    for (d, limits) in [(&d3, &[960u64, 1100][..]), (&d1, &[400][..])] {
+        let data = d.display().to_string();
+        let foon = d.join("FOON.txt").display().to_string();
+        let g = goal(d);
+        for &limit in limits {
+            let l = limit.to_string();
+            let commands: Vec<Vec<String>> = [
+                vec!["search", "--data", &data, "--goal", &g],
+                vec!["experiment", "--data", &data],
+                vec!["stats", &foon],
+                vec!["convert", &foon, "-o", &o("c.txt")],
+                vec!["convert", &foon, "--to", "json", "-o", &o("c.json")],
+                vec!["lint", "--data", &data],
+                vec!["merge", &foon, "-o", &o("m.txt")],
+                vec!["draw", "--data", &data, "--unit-range", "0-20"],
+                vec!["shape", "--data", &data],
+                vec![
+                    "export",
+                    "pddl",
+                    "--data",
+                    &data,
+                    "--goal",
+                    &g,
+                    "--out",
+                    &o("pddl"),
+                ],
+                vec!["check", "--data", &data, "--goal", &g, "--plan", &plan],
+            ]
+            .into_iter()
+            .map(|c| c.into_iter().map(String::from).collect())
+            .collect();
+            let piped: [&[&str]; 2] = [&["stats", "-"], &["experiment", "--foon", "-"]];
+            let runs = commands.iter().map(|c| (c.clone(), false)).chain(
+                piped
+                    .iter()
+                    .map(|c| (c.iter().map(|s| s.to_string()).collect(), true)),
+            );
+            for (mut args, piped) in runs {
+                args.extend(["--memory-limit".to_string(), l.clone()]);
+                let a: Vec<&str> = args.iter().map(String::as_str).collect();
+                // Read only for the run that pipes it, so that the runs by
+                // name do not start as a copy of a process holding it.
+                let text = piped.then(|| std::fs::read(d.join("FOON.txt")).unwrap());
+                let r = run(&a, text.as_deref(), &bounds);
+                drop(text);
+                assert!(
+                    !r.timed_out && !r.stderr.contains("panicked"),
+                    "{a:?}: {}",
+                    r.stderr
+                );
+                assert!(matches!(r.code, Some(0..=2)), "{a:?}: {}", r.stderr);
+                let line = format!(
+                    "{:>5} MB limit, peak {:7.1} MB, exit {}, {:6.1} s: {} | {}",
+                    limit,
+                    mib(peak(&r)),
+                    r.code.unwrap(),
+                    r.elapsed.as_secs_f64(),
+                    a[..a.len() - 2].join(" "),
+                    r.stderr
+                        .lines()
+                        .find(|l| l.starts_with("error"))
+                        .unwrap_or("")
+                );
+                eprintln!("{line}");
+                figures.push(line);
+                under(&r, limit);
+            }
+        }
+    }
+    // The JSON form of 1M units without a limit: the graph and the text.
+    let foon = d1.join("FOON.txt").display().to_string();
+    let r = run(
+        &["convert", &foon, "--to", "json", "-o", &o("1m.json")],
+        None,
+        &bounds,
+    );
+    check(&r, 0, "");
+    let json = std::fs::metadata(o("1m.json")).unwrap().len();
+    eprintln!(
+        "convert --to json, 1M units: peak {:.1} MB for {:.1} MB of JSON",
+        mib(peak(&r)),
+        mib(json)
+    );
+    let text = std::fs::metadata(&foon).unwrap().len();
+    assert!(peak(&r) < 3 * text + json);
 }

@@ -334,6 +334,7 @@ pub fn run(inputs: &Inputs) -> Result<Report> {
         }
         (given, _) => given.to_vec(),
     };
+    crate::load::files::check_sizes(&foon, inputs.read)?;
     let limit = inputs
         .read
         .memory_limit

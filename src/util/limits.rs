@@ -2,15 +2,17 @@
 //! machine is refused with a message instead of the process being killed by
 //! the kernel's out-of-memory killer half-way.
 //!
-//! Two checks, both against one [`MemoryLimit`] (by default the memory the
+//! Three checks, all against one [`MemoryLimit`] (by default the memory the
 //! kernel reports available, `MemAvailable` in `/proc/meminfo`, plus what the
 //! process already holds; or the `--memory-limit` given by the user):
-//! * before reading, the FOON file's size times [`BYTES_PER_TEXT_BYTE`], the
-//!   ratio measured on generated FOONs (docs/benchmarks.md);
-//! * while reading, every [`CHECK_EVERY`] units, the process's resident size
-//!   (`VmRSS`), against [`READING_SHARE`] of the limit, which leaves room for
-//!   the indexing that follows the reading. This catches files that need
-//!   more per byte than usual.
+//! * before reading, the FOON file's size times [`BYTES_PER_TEXT_BYTE`], an
+//!   upper bound of the ratio measured on generated FOONs (docs/limits.md);
+//! * while reading, every megabyte read and every [`CHECK_EVERY`] units, the
+//!   process's resident size (`VmRSS`), against [`READING_SHARE`] of the
+//!   limit, and for an input of unknown size the text so far as above. This
+//!   catches files that need more per byte than usual;
+//! * before each step after reading ([`MemoryLimit::check_room`]), what the
+//!   step will take beside what the process holds.
 //!
 //! Where `/proc` is missing (not Linux) and no limit is given, nothing is
 //! checked.
@@ -18,9 +20,10 @@
 use crate::error::{Error, Result};
 
 /// Peak resident memory per byte of FOON text, loading and an experiment
-/// included, as an upper bound: measured 1.67 to 1.87 on generated 1M- and
-/// 3M-unit FOONs (877 to 983 MB for the 524 MB of the 3M-unit one; MB here
-/// and in every message is 2^20 bytes), with a margin (docs/limits.md).
+/// included, as an upper bound: measured 1.71 to 1.77 on generated 1M- and
+/// 3M-unit FOONs (895 MB for the 524 MB of the 3M-unit one; 983 MB, 1.87,
+/// reported on another run; MB here and in every message is 2^20 bytes),
+/// with a margin (docs/limits.md).
 pub const BYTES_PER_TEXT_BYTE: f64 = 2.0;
 
 /// Units between two looks at the resident size while reading.
