@@ -107,6 +107,7 @@ impl Dataset {
     pub fn search(&self, goal: &Goal, algorithm: Algorithm, mode: Mode) -> Result<Row> {
         let settings = self.settings(&[algorithm], mode)?;
         let (id, spec) = self.goal(goal)?;
+        self.room("searching", self.problem.search_bytes())?;
         let p = &self.problem;
         let start = Instant::now();
         let outcome = run_one(p, &Reachability::compute(p), id, algorithm, &settings);
@@ -129,6 +130,8 @@ impl Dataset {
         stop: &dyn Fn() -> bool,
     ) -> Result<Experiment> {
         let settings = self.settings(algorithms, mode)?;
+        // The goals are searched one after another: one search at a time.
+        self.room("searching", self.problem.search_bytes())?;
         let (rows, complete) = experiment::run_with(
             &self.problem,
             &self.goals,
@@ -148,12 +151,16 @@ impl Dataset {
     /// Writes the goal's planning task as `dir/domain.pddl` and
     /// `dir/problem.pddl`.
     pub fn export_pddl(&self, goal: ObjId, form: pddl::Form, dir: &Path) -> Result<pddl::Written> {
+        self.room("sizing the planning task", self.problem.search_bytes())?;
+        let need = pddl_bytes(&self.problem, goal, form);
+        self.room("writing the planning task", need)?;
         pddl::write(&self.problem, goal, form, dir)
     }
 
     /// Reads a planner's plan for `goal` and checks it.
     pub fn check_plan(&self, goal: ObjId, plan: &Input) -> Result<PlanReport> {
-        let text = plan.read_text()?;
+        let text = plan.read_small(crate::load::input::Small::Plan, self.memory_limit)?;
+        self.room("checking the plan", self.problem.search_bytes())?;
         let steps = pddl::plan::read_plan_str(&text, &plan.name(), &self.problem)?;
         let check = crate::check::plan::check(&self.problem, goal, &steps);
         Ok(PlanReport { steps, check })
@@ -162,12 +169,14 @@ impl Dataset {
     /// Whether `goal` cannot be made from the kitchen at all.
     pub fn cannot_make(&self, goal: ObjId) -> bool {
         let p = &self.problem;
+        // Reachability: far less than a search, which the callers check for.
         !p.in_kitchen(goal) && !Reachability::compute(p).can_make(goal)
     }
 
     /// The units a selection names.
     pub fn select(&self, selection: &Selection) -> Result<Vec<UnitId>> {
         let f = &self.problem.foon;
+        self.room("selecting units", self.problem.search_bytes())?;
         match selection {
             Selection::All => Ok(f.unit_ids().collect()),
             Selection::Range(r) => crate::model::select::unit_range(f, r),
@@ -200,14 +209,87 @@ impl Dataset {
     }
 
     /// The figures the generator imitates.
-    pub fn shape(&self) -> crate::generate::shape::FoonStats {
-        crate::generate::shape::FoonStats::measure(&self.problem)
+    pub fn shape(&self) -> Result<crate::generate::shape::FoonStats> {
+        let need = crate::generate::shape::FoonStats::bytes_for(&self.problem);
+        self.room("measuring the shape", need)?;
+        Ok(crate::generate::shape::FoonStats::measure(&self.problem))
+    }
+
+    /// Refuses a step that needs `need` bytes more than the process holds
+    /// when that passes the limit the data was loaded under.
+    fn room(&self, what: &str, need: u64) -> Result<()> {
+        match self.memory_limit {
+            Some(l) => l.check_room(&format!("{}: {what}", self.name), need),
+            None => Ok(()),
+        }
     }
 
     /// The motions the FOON uses that the motion list lacks.
     pub fn unknown_motions(&self) -> Vec<String> {
         self.problem.unknown_motions().to_vec()
     }
+}
+
+/// The memory writing the planning task of `goal` takes, in bytes, found
+/// before the task is built: its units and propositions are found as
+/// [`pddl::PddlTask::build`] finds them (the units that make the goal, then
+/// those that make a required input of a unit taken, kitchen objects aside
+/// in the delete-free form; the propositions are their required inputs and
+/// outputs), then sized: per proposition its name twice (in the table and
+/// in the set of names taken, at most 100 bytes) with the tables' entries,
+/// and its line in the domain; per action its comment, name, motion and
+/// place and each proposition it names. A quarter more and 64 MB for the
+/// tables' and the text's growth (measured at 1M units: 268 MB for a 209
+/// MB domain).
+fn pddl_bytes(p: &crate::Problem, goal: ObjId, form: pddl::Form) -> u64 {
+    let f = &p.foon;
+    let mut seen = vec![false; f.objects().len()];
+    let mut taken = vec![false; f.units().len()];
+    let mut fact = vec![false; f.objects().len()];
+    let (mut queue, mut units, mut facts) = (vec![goal], Vec::new(), vec![goal]);
+    seen[goal.index()] = true;
+    fact[goal.index()] = true;
+    while let Some(o) = queue.pop() {
+        if form == pddl::Form::DeleteFree && p.in_kitchen(o) {
+            continue;
+        }
+        for &u in f.producers(o) {
+            if std::mem::replace(&mut taken[u.index()], true) {
+                continue;
+            }
+            units.push(u);
+            for &i in p.required(u) {
+                if !std::mem::replace(&mut seen[i.index()], true) {
+                    queue.push(i);
+                }
+            }
+        }
+    }
+    for &u in &units {
+        for &o in p.required(u).iter().chain(f.outputs(u)) {
+            if !std::mem::replace(&mut fact[o.index()], true) {
+                facts.push(o);
+            }
+        }
+    }
+    drop((seen, taken, queue));
+    let mut name = vec![0u32; f.objects().len()];
+    let mut n: u64 = 1 << 10;
+    for &o in &facts {
+        let described = f.describe(o).len() as u64;
+        let named = described.min(100);
+        name[o.index()] = named as u32;
+        // The name in the table and in the set, their entries; its line.
+        n += 2 * (named + 32) + 64 + 16 + named + described;
+    }
+    let name = |o: &ObjId| name[o.index()] as u64;
+    for &u in &units {
+        n += 160 + 2 * pddl::action_name(p, u).len() as u64;
+        n += (f.motion_name(u).len() + f.locate(u).len()) as u64;
+        n += p.required(u).iter().map(|o| 2 * name(o) + 9).sum::<u64>();
+        n += f.outputs(u).iter().map(|o| name(o) + 3).sum::<u64>();
+    }
+    n * 5 / 4 + (64 << 20)
 }
 
 /// What a tree file of a row is called: `output_<algorithm>_<goal>.txt`,
@@ -280,6 +362,13 @@ pub fn stats(
     opts: ReadOptions,
 ) -> Result<(stats::Stats, Vec<FileRead>)> {
     let (f, reads) = crate::load::files::read_all(inputs, opts, |_| {})?;
+    if let Some(l) = opts
+        .memory_limit
+        .or_else(crate::util::limits::MemoryLimit::of_machine)
+    {
+        let what = format!("{}: counting", crate::load::files::describe(inputs));
+        l.check_room(&what, stats::bytes_for(&f))?;
+    }
     Ok((stats::stats(&f, top), reads))
 }
 

@@ -14,7 +14,7 @@ pub struct ShapeArgs {
 }
 
 pub fn run(a: ShapeArgs, out: &mut Out) -> Result<Done, Error> {
-    let s = a.data.load()?.shape();
+    let s = a.data.load()?.shape()?;
     let mut rows = vec![vec!["figure".to_string(), "value".to_string()]];
     rows.extend(s.lines().into_iter().map(|(k, v)| vec![k.to_string(), v]));
     out.print(&table::aligned(&rows))?;

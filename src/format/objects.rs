@@ -5,8 +5,14 @@ use crate::error::{Error, ParseError, Result};
 use crate::model::object::ObjectSpec;
 use std::path::Path;
 
+/// The most characters of a message from the JSON parser (which quotes
+/// the strings it rejects in full).
+const MESSAGE_CHARS: usize = 300;
+
 /// Parses a JSON list of objects; `name` is used in errors.
 pub fn read_objects_str(text: &str, name: &str) -> Result<Vec<ObjectSpec>> {
+    // A byte-order mark is an editor's, not the list's.
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let list: Vec<ObjectSpec> = serde_json::from_str(text).map_err(|e| {
         let what = match e.classify() {
             serde_json::error::Category::Data => format!(
@@ -23,7 +29,8 @@ pub fn read_objects_str(text: &str, name: &str) -> Result<Vec<ObjectSpec>> {
             path: name.to_string(),
             line: e.line().max(1),
             column: Some(e.column().max(1)),
-            message: what,
+            message: crate::error::excerpt_to(&what, MESSAGE_CHARS).into_owned(),
+            in_unit: false,
         })
     })?;
     for (i, spec) in list.iter().enumerate() {
@@ -40,7 +47,8 @@ pub fn read_objects_str(text: &str, name: &str) -> Result<Vec<ObjectSpec>> {
 
 /// Reads a JSON list of objects from a file.
 pub fn read_objects(path: &Path) -> Result<Vec<ObjectSpec>> {
-    read_objects_str(&super::read_to_string(path)?, &path.display().to_string())
+    let text = super::read_small(path, "a list of objects", "a JSON list of objects")?;
+    read_objects_str(&text, &path.display().to_string())
 }
 
 /// Drops serde_json's " at line L column C", keeping what follows it.

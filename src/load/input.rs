@@ -2,7 +2,8 @@
 //! embedded example, a string a caller hands over).
 
 use crate::error::{Error, Result};
-use std::io::Read;
+use crate::util::bounded::{Bound, CR_LINE_ENDS, cr_line_ends, read_bounded};
+use crate::util::limits::{MemoryLimit, small_bound};
 use std::path::{Path, PathBuf};
 
 /// Where one input comes from.
@@ -58,28 +59,65 @@ impl Input {
         }
     }
 
-    /// The whole input as text. Invalid UTF-8 is an error naming the input.
-    pub(crate) fn read_text(&self) -> Result<String> {
+    /// A small input beside a FOON (a kitchen, goal, motion, utensil, cost
+    /// or plan file) as text, read with a bound: see [`read_small`].
+    pub(crate) fn read_small(&self, kind: Small, limit: Option<MemoryLimit>) -> Result<String> {
+        let (max, limit) = small_bound(limit);
         let name = self.name();
-        let bytes = match self {
-            Input::Text { text, .. } => return Ok(text.clone()),
-            Input::Path(p) => std::fs::read(p).map_err(|e| Error::io(&name, e))?,
-            Input::Stdin => {
-                let mut b = Vec::new();
-                std::io::stdin()
-                    .lock()
-                    .read_to_end(&mut b)
-                    .map_err(|e| Error::io(&name, e))?;
-                b
-            }
+        let bound = Bound {
+            max,
+            what: kind.noun(),
+            expected: kind.holds(),
+            limit,
         };
-        String::from_utf8(bytes).map_err(|e| {
-            let line = 1 + e.as_bytes()[..e.utf8_error().valid_up_to()]
-                .iter()
-                .filter(|&&b| b == b'\n')
-                .count();
-            Error::parse(&name, line, "file is not valid UTF-8 text")
-        })
+        let text = match self {
+            Input::Text { text, .. } => read_bounded(text.as_bytes(), &name, &bound),
+            Input::Path(p) => {
+                let file = std::fs::File::open(p).map_err(|e| Error::io(&name, e))?;
+                read_bounded(file, &name, &bound)
+            }
+            Input::Stdin => read_bounded(std::io::stdin().lock(), &name, &bound),
+        }?;
+        if kind != Small::Kitchen && kind != Small::Goals && cr_line_ends(text.as_bytes()) {
+            return Err(Error::parse(&name, 1, CR_LINE_ENDS));
+        }
+        Ok(text)
+    }
+}
+
+/// The small files beside a FOON, for bounds and messages.
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub(crate) enum Small {
+    Kitchen,
+    Goals,
+    Motions,
+    Utensils,
+    Costs,
+    Plan,
+}
+
+impl Small {
+    /// What the file is, in a message.
+    fn noun(self) -> &'static str {
+        match self {
+            Small::Kitchen => "a kitchen file",
+            Small::Goals => "a goal file",
+            Small::Motions => "a motion list",
+            Small::Utensils => "a utensil list",
+            Small::Costs => "a cost list",
+            Small::Plan => "a plan",
+        }
+    }
+
+    /// What it holds.
+    fn holds(self) -> &'static str {
+        match self {
+            Small::Kitchen | Small::Goals => "a JSON list of objects",
+            Small::Motions => "motion<TAB>success rate lines",
+            Small::Utensils => "one utensil label per line",
+            Small::Costs => "motion<TAB>cost lines",
+            Small::Plan => "one (fu-<unit>-...) action per line",
+        }
     }
 }
 

@@ -2,16 +2,17 @@
 //! machine is refused with a message instead of the process being killed by
 //! the kernel's out-of-memory killer half-way.
 //!
-//! Two checks, both against one [`MemoryLimit`] (by default the memory the
+//! Three checks, all against one [`MemoryLimit`] (by default the memory the
 //! kernel reports available, `MemAvailable` in `/proc/meminfo`, plus what the
 //! process already holds; or the `--memory-limit` given by the user):
-//! * before reading, the FOON file's size times [`BYTES_PER_TEXT_BYTE`], the
-//!   ratio measured on generated FOONs (docs/benchmarks.md);
-//! * while reading, every [`CHECK_EVERY`] units and every [`CHECK_BYTES`] of
-//!   text (one unit can be huge), the process's resident size (`VmRSS`),
-//!   against [`READING_SHARE`] of the limit, which leaves room for the
-//!   indexing that follows the reading. This catches files that need more
-//!   per byte than usual.
+//! * before reading, the FOON file's size times [`BYTES_PER_TEXT_BYTE`], an
+//!   upper bound of the ratio measured on generated FOONs (docs/limits.md);
+//! * while reading, every [`CHECK_BYTES`] read and every [`CHECK_EVERY`] units, the
+//!   process's resident size (`VmRSS`), against [`READING_SHARE`] of the
+//!   limit, and for an input of unknown size the text so far as above. This
+//!   catches files that need more per byte than usual;
+//! * before each step after reading ([`MemoryLimit::check_room`]), what the
+//!   step will take beside what the process holds.
 //!
 //! Where `/proc` is missing (not Linux) and no limit is given, nothing is
 //! checked.
@@ -19,9 +20,11 @@
 use crate::error::{Error, Result};
 
 /// Peak resident memory per byte of FOON text, loading and an experiment
-/// included: measured 284 MB for the 170 MB text of a generated 1M-unit
-/// FOON (1.67; MB here and in every message is 2^20 bytes), with a margin.
-pub const BYTES_PER_TEXT_BYTE: f64 = 1.8;
+/// included, as an upper bound: measured 1.71 to 1.77 on generated 1M- and
+/// 3M-unit FOONs (895 MB for the 524 MB of the 3M-unit one; 983 MB, 1.87,
+/// reported on another run; MB here and in every message is 2^20 bytes),
+/// with a margin (docs/limits.md).
+pub const BYTES_PER_TEXT_BYTE: f64 = 2.0;
 
 /// Units between two looks at the resident size while reading.
 pub const CHECK_EVERY: usize = 1 << 14;
@@ -38,6 +41,19 @@ pub const CHECK_BYTES: usize = 1 << 20;
 pub const READING_SHARE: f64 = 0.8;
 
 const MB: f64 = 1024.0 * 1024.0;
+
+/// `bytes` for a message: in whole MB from 10 MB, to a tenth of a MB from
+/// 0.1 MB, else in bytes.
+pub fn megabytes(bytes: u64) -> String {
+    let mb = bytes as f64 / MB;
+    if mb >= 10.0 {
+        format!("{mb:.0} MB")
+    } else if mb >= 0.1 {
+        format!("{mb:.1} MB")
+    } else {
+        format!("{bytes} bytes")
+    }
+}
 
 /// The most memory a run may use.
 #[derive(Copy, Clone, Debug, PartialEq)]
@@ -67,7 +83,8 @@ impl MemoryLimit {
         })
     }
 
-    fn describe(&self) -> String {
+    /// The limit in a message: its size and where it comes from.
+    pub fn describe(&self) -> String {
         let mb = self.bytes as f64 / MB;
         if self.from_user {
             format!("the limit of {mb:.0} MB set by --memory-limit")
@@ -109,6 +126,41 @@ impl MemoryLimit {
         Ok(())
     }
 
+    /// Stops reading when the process holds more than the reading's share
+    /// of the limit, `bytes` into the input.
+    pub fn check_resident_after(&self, path: &str, bytes: u64) -> Result<()> {
+        let Some(rss) = resident_memory() else {
+            return Ok(());
+        };
+        if rss as f64 > self.bytes as f64 * READING_SHARE {
+            return Err(Error::Limit(format!(
+                "{path}: reading stopped after {:.0} MB of text: {:.0} MB in use, so the whole FOON will not fit in {}",
+                bytes as f64 / MB,
+                rss as f64 / MB,
+                self.describe()
+            )));
+        }
+        Ok(())
+    }
+
+    /// Refuses a step that needs about `need` bytes more than the process
+    /// holds now when that would pass the limit; `what` says which step
+    /// (`g/FOON.txt: indexing the FOON`).
+    pub fn check_room(&self, what: &str, need: u64) -> Result<()> {
+        let Some(rss) = resident_memory() else {
+            return Ok(());
+        };
+        if rss.saturating_add(need) > self.bytes {
+            return Err(Error::Limit(format!(
+                "{what} needs about {} more, with {} in use: more than {}",
+                megabytes(need),
+                megabytes(rss),
+                self.describe()
+            )));
+        }
+        Ok(())
+    }
+
     /// Refuses to generate a FOON that would not fit: generation holds the
     /// graph and its text.
     pub fn check_generate(&self, units: usize) -> Result<()> {
@@ -121,6 +173,31 @@ impl MemoryLimit {
             )));
         }
         Ok(())
+    }
+}
+
+/// The most a kitchen, goal, motion, utensil, cost or plan file may hold,
+/// in bytes: far beyond any real one (the kitchen of a generated 3M-unit
+/// FOON is 3.4 MB, the shared data's files are under 100 kB), and small
+/// enough that a wrong file, a device or a pipe that never ends is refused
+/// at once instead of filling the memory.
+pub const MAX_SMALL_BYTES: u64 = 64 << 20;
+
+/// Memory that parsing a small file may take per byte of it, at most: a
+/// kitchen of `{"label":"a"}` entries (14 bytes each) holds a 96-byte
+/// object and a string per entry (measured 9.5 bytes a byte; the text itself
+/// is held too). Under a memory limit, a small file may hold at most the
+/// limit divided by this.
+pub const SMALL_BYTES_PER_BYTE: u64 = 12;
+
+/// The bound on a small file: [`MAX_SMALL_BYTES`], or less under a memory
+/// limit too small for it (then the limit, for the message).
+pub fn small_bound(limit: Option<MemoryLimit>) -> (u64, Option<MemoryLimit>) {
+    match limit {
+        Some(l) if l.bytes / SMALL_BYTES_PER_BYTE < MAX_SMALL_BYTES => {
+            (l.bytes / SMALL_BYTES_PER_BYTE, Some(l))
+        }
+        _ => (MAX_SMALL_BYTES, None),
     }
 }
 
@@ -164,8 +241,29 @@ mod tests {
             .to_string();
         assert_eq!(
             e,
-            "f.txt: 80 MB of FOON text needs about 144 MB of memory to load, more than the limit of 100 MB set by --memory-limit"
+            "f.txt: 80 MB of FOON text needs about 160 MB of memory to load, more than the limit of 100 MB set by --memory-limit"
         );
+    }
+
+    #[test]
+    fn a_step_is_refused_when_it_would_pass_the_limit() {
+        if resident_memory().is_none() {
+            return;
+        }
+        let roomy = MemoryLimit::megabytes(1 << 30);
+        assert!(roomy.check_room("f.txt: indexing", 1 << 20).is_ok());
+        let e = MemoryLimit::megabytes(1)
+            .check_room("f.txt: indexing", 300 << 20)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.starts_with("f.txt: indexing needs about 300 MB more, with "),
+            "{e}"
+        );
+        assert!(e.ends_with(" in use: more than the limit of 1 MB set by --memory-limit"));
+        assert_eq!(megabytes(0), "0 bytes");
+        assert_eq!(megabytes(5 << 20), "5.0 MB");
+        assert_eq!(megabytes(300 << 20), "300 MB");
     }
 
     #[test]

@@ -367,6 +367,10 @@ impl State<'_> {
                 self.provenance = None;
                 Ok(())
             }
+            Error::Parse(mut pe) if !self.fatal => {
+                pe.in_unit = true;
+                Err(Error::Parse(pe))
+            }
             e => Err(e),
         }
     }
@@ -472,6 +476,15 @@ impl State<'_> {
                 parsed
             }
         };
+        if self.unit.used >= MAX_UNIT_OBJECTS {
+            return Err(self.err(
+                no,
+                format!(
+                    "the unit that starts at line {} has more than {MAX_UNIT_OBJECTS} objects: is this a FOON text file?",
+                    self.unit.first_line
+                ),
+            ));
+        }
         self.unit.push_object(label, note);
         Ok(())
     }
@@ -514,7 +527,10 @@ impl State<'_> {
                 let Some(inner) = v.strip_prefix('{').and_then(|v| v.strip_suffix('}')) else {
                     return Err(self.err(
                         no,
-                        format!("expected `}}` closing the ingredient list `{v}`"),
+                        format!(
+                            "expected `}}` closing the ingredient list `{}`",
+                            crate::error::excerpt(v)
+                        ),
                     ));
                 };
                 let list = inner
@@ -527,7 +543,13 @@ impl State<'_> {
             }
             Some(v) if v.starts_with('[') => {
                 let Some(inner) = v.strip_prefix('[').and_then(|v| v.strip_suffix(']')) else {
-                    return Err(self.err(no, format!("expected `]` closing the container `{v}`")));
+                    return Err(self.err(
+                        no,
+                        format!(
+                            "expected `]` closing the container `{}`",
+                            crate::error::excerpt(v)
+                        ),
+                    ));
                 };
                 let c = normalize(inner);
                 if c.is_empty() {
@@ -645,6 +667,11 @@ impl StateLine {
 /// How many distinct lines of each kind are remembered: enough for any real
 /// FOON, and a bound on memory for a generated one.
 const LINE_CACHE: usize = 1 << 20;
+
+/// The most objects one unit may have: far beyond any real unit (a few
+/// dozen), and a bound on the memory of the unit being read, which the
+/// memory checks between units cannot see.
+pub const MAX_UNIT_OBJECTS: usize = 1 << 16;
 
 fn dialect_name(d: Dialect) -> &'static str {
     match d {
@@ -800,6 +827,34 @@ mod tests {
         assert!(e.starts_with("t.txt:3: line longer than"), "{e}");
         let fine = format!("O\ta\nM\tm\nO\t{}\n", "x".repeat(MAX_LINE - 10));
         assert!(read(&fine).is_ok());
+    }
+
+    #[test]
+    fn a_long_unclosed_list_is_quoted_in_part() {
+        let text = format!("O\tx\nS\tcontains\t{{{}\n", "a,".repeat(500_000));
+        let e = err(&text);
+        assert_eq!(
+            e,
+            format!(
+                "t.txt:2: expected `}}` closing the ingredient list `{{{}…`",
+                &"a,".repeat(40)[..79]
+            )
+        );
+        let e = err(&format!("O\tx\nS\tin\t[{}\n", "b".repeat(200)));
+        assert!(e.ends_with(&format!("`[{}…`", "b".repeat(79))), "{e}");
+    }
+
+    #[test]
+    fn a_unit_that_never_ends_is_refused() {
+        let text = "M\tm\n".to_string() + &"O\tx\n".repeat(MAX_UNIT_OBJECTS + 5);
+        let e = read(&text).unwrap_err().to_string();
+        assert_eq!(
+            e,
+            format!(
+                "t.txt:{}: the unit that starts at line 1 has more than {MAX_UNIT_OBJECTS} objects: is this a FOON text file?",
+                MAX_UNIT_OBJECTS + 2
+            )
+        );
     }
 
     #[test]
