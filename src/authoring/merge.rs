@@ -49,7 +49,10 @@ impl Summary {
 /// Distinct motion names among the units.
 pub fn distinct_motions(f: &Foon) -> usize {
     let mut seen = rustc_hash::FxHashSet::default();
-    f.units().iter().filter(|u| seen.insert(u.motion)).count()
+    f.units()
+        .iter()
+        .filter(|u| seen.insert((u.motion, u.starred)))
+        .count()
 }
 
 /// Reads and merges `inputs`; nothing is written. The files' reports come

@@ -47,6 +47,11 @@ pub struct Unit {
     /// Where the unit was first written (the place a `# source:` comment names,
     /// if one precedes it).
     pub origin: Origin,
+    /// Whether the motion was written with a star (`pour*`): the lab's mark
+    /// for a motion done on several objects at once. [`Unit::motion`] is then
+    /// the base motion (`pour`), whose success rate the unit takes; the star
+    /// is part of the unit's identity and is written back.
+    pub starred: bool,
     io_start: u32,
     n_in: u32,
     n_out: u32,
@@ -154,9 +159,20 @@ impl Foon {
         self.find(&d.key())
     }
 
-    /// The name of a unit's motion.
+    /// The name of a unit's motion (the base motion of a starred one:
+    /// `pour` for `pour*`).
     pub fn motion_name(&self, id: UnitId) -> &str {
         self.names.resolve(self.unit(id).motion)
+    }
+
+    /// A unit's motion as written, star included (`pour*`).
+    pub fn motion_written(&self, id: UnitId) -> std::borrow::Cow<'_, str> {
+        let name = self.motion_name(id);
+        if self.unit(id).starred {
+            format!("{name}{STAR}").into()
+        } else {
+            name.into()
+        }
     }
 
     /// A one-line description of an object: `onion (chopped; in [bowl])`.
@@ -332,6 +348,7 @@ impl FoonBuilder {
                 io_start: self.io.len() as u32,
                 n_in: inputs.len() as u32,
                 n_out: outputs.len() as u32,
+                starred: false,
             });
             self.io.extend_from_slice(&ids);
             self.io_notes.extend_from_slice(&notes);
@@ -344,7 +361,8 @@ impl FoonBuilder {
 
     /// Indexes what was added (each object's candidate units, each unit's made
     /// outputs) and returns the graph.
-    pub fn finish(self) -> Foon {
+    pub fn finish(mut self) -> Foon {
+        self.split_stars();
         let mut pairs = Vec::new();
         let mut made_offsets = Vec::with_capacity(self.units.len() + 1);
         made_offsets.push(0u32);
@@ -384,6 +402,33 @@ impl FoonBuilder {
             units_read: self.units_read,
             duplicates: self.duplicates,
             level: self.level,
+        }
+    }
+}
+
+/// The lab's mark after a motion's name (`pour*`) for a motion done on
+/// several objects at once.
+pub const STAR: char = '*';
+
+impl FoonBuilder {
+    /// Turns each starred motion (`pour*`) into its base motion and the
+    /// unit's star mark. Done once the units are in (the two-thread reader
+    /// holds the symbol table while it reads); units were told apart by the
+    /// motion as written, so `pour*` and `pour` units stay two units.
+    fn split_stars(&mut self) {
+        let mut base: rustc_hash::FxHashMap<Sym, Option<Sym>> = Default::default();
+        for u in &mut self.units {
+            let b = *base.entry(u.motion).or_insert_with(|| {
+                let name = self.names.resolve(u.motion);
+                let stem = name.strip_suffix(STAR)?.trim_end();
+                (!stem.is_empty())
+                    .then(|| stem.to_string())
+                    .map(|stem| self.names.intern(&stem))
+            });
+            if let Some(b) = b {
+                u.motion = b;
+                u.starred = true;
+            }
         }
     }
 }

@@ -98,7 +98,7 @@ pub fn unit(f: &Foon, u: UnitId) -> UnitJson {
     let inputs = f.inputs(u).iter().map(&mut object).collect();
     let outputs = f.outputs(u).iter().map(&mut object).collect();
     UnitJson {
-        motion: f.motion_name(u).to_string(),
+        motion: f.motion_written(u).into_owned(),
         note: unit.note.as_deref().map(str::to_string),
         source: f
             .sources()

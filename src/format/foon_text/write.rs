@@ -76,6 +76,9 @@ impl<'a> Writer<'a> {
         self.tag(M, motion, out);
         out.push('\t');
         out.push_str(motion);
+        if unit.starred {
+            out.push(crate::model::graph::STAR);
+        }
         if let Some(n) = &unit.note {
             out.push('\t');
             out.push_str(n);
