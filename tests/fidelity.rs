@@ -4,6 +4,7 @@
 //! lab's JSON form.
 
 mod authoring_util;
+mod common;
 
 use authoring_util::{foon, p, stderr, stdout, write};
 use foon::format::{Dialect, Motions, read_foon_str, read_motions_str};
@@ -60,5 +61,78 @@ fn lint_knows_starred_motions() {
         "{}{}",
         stdout(&o),
         stderr(&o)
+    );
+}
+
+/// Runs `foon lint --json ARGS` and returns the findings as (kind, at, message).
+fn lint_findings(args: &[&str]) -> Vec<(String, String, String)> {
+    let o = foon(&[&["lint", "--json"], args].concat());
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    v["findings"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| {
+            (
+                x["kind"].as_str().unwrap().to_string(),
+                x["at"].as_str().unwrap_or_default().to_string(),
+                x["message"].as_str().unwrap().to_string(),
+            )
+        })
+        .collect()
+}
+
+#[test]
+fn lint_reports_units_without_outputs_and_repeated_objects() {
+    let dir = tempfile::tempdir().unwrap();
+    let text = "//\nO\ttong\nM\tpick\n//\nO\tsugar\nS\tin\t[bowl]\nO\tsugar\nS\tin\t[bowl]\nM\tbeat\nO\tbowl\nS\tcontains\t{sugar}\n//\n";
+    let f = write(dir.path(), "FOON.txt", text);
+    let found = lint_findings(&[p(&f)]);
+    let at = |line: u32| format!("{}:{line}", p(&f));
+    assert!(
+        found.contains(&(
+            "no-outputs".into(),
+            at(3),
+            "unit `pick` has no output object: nothing follows its motion line".into()
+        )),
+        "{found:?}"
+    );
+    assert!(
+        found.contains(&(
+            "repeated-object".into(),
+            at(9),
+            "unit `beat` lists sugar (in [bowl]) 2 times among its inputs".into()
+        )),
+        "{found:?}"
+    );
+    let o = foon(&["lint", p(&f)]);
+    let text = stdout(&o);
+    assert!(text.contains(":3: no-outputs: unit `pick`"), "{text}");
+    assert!(text.contains("1 no-outputs, 1 repeated-object"), "{text}");
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn lint_finds_the_shared_foons_unit_without_outputs_and_repeated_sugar() {
+    let data = common::shared_data();
+    let found = lint_findings(&["--data", p(&data)]);
+    let at = |line: u32| format!("{}:{line}", p(&data.join("FOON.txt")));
+    let of = |kind: &str| -> Vec<&(String, String, String)> {
+        found.iter().filter(|f| f.0 == kind).collect()
+    };
+    let none = of("no-outputs");
+    assert!(none.iter().any(|f| f.1 == at(25433)), "{none:?}");
+    let repeated = of("repeated-object");
+    assert!(
+        repeated.iter().any(|f| f.1 == at(15746)
+            && f.2
+                .contains("`beat` lists sugar (granulated; in [bowl]) 2 times")),
+        "{repeated:?}"
+    );
+    eprintln!(
+        "FOON.txt: {} unit(s) without outputs, {} repeated object(s)",
+        none.len(),
+        repeated.len()
     );
 }

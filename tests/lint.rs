@@ -60,7 +60,8 @@ fn each_kind_of_finding_is_reported_where_it_is() {
     assert_eq!(
         v["counts"],
         serde_json::json!({"self-requiring": 1, "duplicate-unit": 1, "unobtainable": 1,
-                           "similar-labels": 3, "unknown-motion": 1})
+                           "similar-labels": 3, "unknown-motion": 1,
+                           "no-outputs": 0, "repeated-object": 0})
     );
     let found: Vec<(String, Option<String>, String)> = v["findings"]
         .as_array()

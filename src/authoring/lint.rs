@@ -7,6 +7,8 @@
 //! | `unobtainable` | an object some unit requires that no unit makes and the kitchen does not have (needs a kitchen) |
 //! | `similar-labels` | object names (labels, ingredients, containers) that are equal once spaces and hyphens are removed, or once a trailing `s` or `es` is dropped |
 //! | `unknown-motion` | a motion missing from the motion list (needs one) |
+//! | `no-outputs` | a unit with no object after its motion: it makes nothing |
+//! | `repeated-object` | a unit listing one object twice on one side (an `O` block written again) |
 //!
 //! Names are compared after normalization (lower case, trimmed), so labels
 //! differing only by case are already one label and are not reported.
@@ -42,16 +44,24 @@ pub enum Kind {
     SimilarLabels,
     /// A motion missing from the motion list (checked only with one).
     UnknownMotion,
+    /// A unit with no output object: nothing follows its motion line, so it
+    /// makes nothing and no task tree can need it.
+    NoOutputs,
+    /// A unit that lists one object twice among its inputs or among its
+    /// outputs (the same `O` block written again); the object counts once.
+    RepeatedObject,
 }
 
 impl Kind {
     /// Every kind, in the order findings and counts are listed.
-    pub const ALL: [Kind; 5] = [
+    pub const ALL: [Kind; 7] = [
         Kind::SelfRequiring,
         Kind::DuplicateUnit,
         Kind::Unobtainable,
         Kind::SimilarLabels,
         Kind::UnknownMotion,
+        Kind::NoOutputs,
+        Kind::RepeatedObject,
     ];
 
     /// The kind's kebab-case name, as the text and JSON output write it.
@@ -62,6 +72,8 @@ impl Kind {
             Kind::Unobtainable => "unobtainable",
             Kind::SimilarLabels => "similar-labels",
             Kind::UnknownMotion => "unknown-motion",
+            Kind::NoOutputs => "no-outputs",
+            Kind::RepeatedObject => "repeated-object",
         }
     }
 }
@@ -102,6 +114,49 @@ pub fn lint(c: &Checks) -> Vec<Finding> {
     out.extend(similar_labels(&p.foon));
     if let Some(m) = c.motions {
         out.extend(unknown_motions(&p.foon, m));
+    }
+    out.extend(no_outputs(&p.foon));
+    out.extend(repeated_objects(&p.foon));
+    out
+}
+
+/// Units with no output object, each located at its motion line.
+pub fn no_outputs(f: &Foon) -> Vec<Finding> {
+    f.unit_ids()
+        .filter(|&u| f.outputs(u).is_empty())
+        .map(|u| Finding {
+            kind: Kind::NoOutputs,
+            at: Some(f.locate(u)),
+            message: format!(
+                "unit `{}` has no output object: nothing follows its motion line",
+                f.motion_name(u)
+            ),
+        })
+        .collect()
+}
+
+/// Units listing one object more than once on one side, one finding per
+/// object and side, located at the unit's motion line.
+pub fn repeated_objects(f: &Foon) -> Vec<Finding> {
+    let mut out = Vec::new();
+    for u in f.unit_ids() {
+        for (side, list) in [("inputs", f.inputs(u)), ("outputs", f.outputs(u))] {
+            for (k, &o) in list.iter().enumerate() {
+                let n = list.iter().filter(|&&x| x == o).count();
+                if n < 2 || list[..k].contains(&o) {
+                    continue;
+                }
+                out.push(Finding {
+                    kind: Kind::RepeatedObject,
+                    at: Some(f.locate(u)),
+                    message: format!(
+                        "unit `{}` lists {} {n} times among its {side}",
+                        f.motion_name(u),
+                        f.describe(o)
+                    ),
+                });
+            }
+        }
     }
     out
 }
