@@ -136,3 +136,65 @@ fn lint_finds_the_shared_foons_unit_without_outputs_and_repeated_sugar() {
         repeated.len()
     );
 }
+
+const LINKED: &str = "# Source:\thttp://foonets.com/a.mp4\r\n# Source:\thttps://www.youtube.com/watch?v=x\r\n//\r\nO1\tbowl\t1\r\nM2\tpour\tAssumed\r\nO1\tbowl\t0\r\nS3\tcontains\t{salt}\r\n//\r\n";
+
+#[test]
+fn merge_and_convert_carry_the_video_links() {
+    let dir = tempfile::tempdir().unwrap();
+    let a = write(dir.path(), "a.txt", LINKED);
+    let b = write(dir.path(), "b.txt", &STARRED.replace("salt", "sugar"));
+    let out = dir.path().join("u.txt");
+    let o = foon(&["merge", p(&a), p(&b), "-o", p(&out)]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let merged = std::fs::read_to_string(&out).unwrap();
+    let expected = format!(
+        "//\n# Source:\thttp://foonets.com/a.mp4\n# Source:\thttps://www.youtube.com/watch?v=x\n# source: {}:5\nO\tbowl\t1\n",
+        p(&a)
+    );
+    assert!(merged.starts_with(&expected), "{merged}");
+    assert_eq!(merged.matches("# Source:").count(), 2, "{merged}");
+    // The links stay with the subgraph they came from, through a second
+    // merge and a conversion.
+    let f = foon::format::read_foon_str(&merged, "u.txt").unwrap();
+    let links: Vec<(&str, &str)> = f
+        .links()
+        .iter()
+        .map(|(s, l)| (f.sources()[*s as usize].as_str(), &**l))
+        .collect();
+    assert_eq!(
+        links,
+        [
+            (p(&a), "http://foonets.com/a.mp4"),
+            (p(&a), "https://www.youtube.com/watch?v=x")
+        ]
+    );
+    let again = dir.path().join("v.txt");
+    assert!(foon(&["merge", p(&out), "-o", p(&again)]).status.success());
+    assert_eq!(std::fs::read_to_string(&again).unwrap(), merged);
+    let o = foon(&["convert", p(&a), "--to", "ided"]);
+    assert!(stdout(&o).contains("# Source:\thttps://www.youtube.com/watch?v=x\n"));
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn merging_foon_111_keeps_its_58_video_links() {
+    let data = common::shared_data();
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("u.txt");
+    let sub = data.join("subgraphs/FOON-111");
+    let o = foon(&["merge", p(&sub), "--skip-bad-units", "-o", p(&out)]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let merged = std::fs::read_to_string(&out).unwrap();
+    assert_eq!(merged.matches("\n# Source:\t").count(), 58);
+    let f = foon::format::read_foon_str(&merged, "u.txt").unwrap();
+    let files: std::collections::BTreeSet<u32> = f.links().iter().map(|l| l.0).collect();
+    assert_eq!((f.links().len(), files.len()), (58, 35));
+    assert!(
+        merged.contains(&format!(
+            "# Source:\thttps://www.youtube.com/watch?v=jWvoUR_s1Vs\n# source: {}:8\n",
+            p(&sub.join("0001-whipped_cream.txt"))
+        )),
+        "the links come before the provenance comment of their subgraph's first unit"
+    );
+}

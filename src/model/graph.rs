@@ -76,9 +76,16 @@ pub struct Foon {
     units_read: usize,
     duplicates: Vec<(Origin, UnitId)>,
     level: Level,
+    links: Vec<(u32, Box<str>)>,
 }
 
 impl Foon {
+    /// The video links read from `# Source:` comments, each with the file it
+    /// belongs to (an index into [`Foon::sources`]), in the order read.
+    pub fn links(&self) -> &[(u32, Box<str>)] {
+        &self.links
+    }
+
     /// The outputs a unit makes (each once): every output but the tools it
     /// hands back. This one rule decides candidates, reachability, the
     /// exact searches and the executability check alike.
@@ -233,6 +240,7 @@ pub struct FoonBuilder {
     ids_buf: Vec<ObjId>,
     notes_buf: Vec<Sym>,
     level: Level,
+    links: Vec<(u32, Box<str>)>,
 }
 
 /// One object occurrence in a unit being added.
@@ -268,6 +276,14 @@ impl FoonBuilder {
     pub fn add_source(&mut self, name: &str) -> u32 {
         self.sources.push(name.to_string());
         (self.sources.len() - 1) as u32
+    }
+
+    /// Keeps a video link (a `# Source:` comment) of the file `source`; a
+    /// link the file already has is not kept twice.
+    pub fn add_link(&mut self, source: u32, link: &str) {
+        if !self.links.iter().any(|(s, l)| *s == source && &**l == link) {
+            self.links.push((source, link.into()));
+        }
     }
 
     /// The id of an object seen at the builder's level, adding it if it is new.
@@ -402,6 +418,7 @@ impl FoonBuilder {
             units_read: self.units_read,
             duplicates: self.duplicates,
             level: self.level,
+            links: self.links,
         }
     }
 }

@@ -1,10 +1,12 @@
 //! FOON text, both dialects: the one-pass reader ([`mod@read`], with a
 //! two-thread form for large files) and the writer ([`mod@write`]).
 
+pub mod links;
 mod piped;
 pub mod read;
 pub mod write;
 
+pub use links::{LINK_COMMENT, parse_link_comment};
 pub use read::{
     Dialect, FileSummary, OnBadUnit, SOURCE_COMMENT, parse_source_comment, read_foon,
     read_foon_piped, read_foon_str, read_foon_with,

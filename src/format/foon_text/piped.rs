@@ -34,6 +34,8 @@ struct Piped<'a> {
     /// the indices handed out here.
     sources: Vec<String>,
     first_source: u32,
+    /// Links read, added to the builder with the sources.
+    links: Vec<(u32, String)>,
     batch: Batch,
     send: mpsc::SyncSender<Batch>,
     spare: mpsc::Receiver<Batch>,
@@ -96,6 +98,10 @@ impl Target for Piped<'_> {
     fn memory_limit(&self) -> Option<crate::util::limits::MemoryLimit> {
         self.memory_limit
     }
+
+    fn add_link(&mut self, source: u32, link: &str) {
+        self.links.push((source, link.to_string()));
+    }
 }
 
 /// Indexes a batch's units into the builder, reusing `slots`.
@@ -154,6 +160,7 @@ pub(super) fn read<R: Read>(
             names: &mut names,
             sources: Vec::new(),
             first_source,
+            links: Vec::new(),
             batch: Batch::default(),
             send,
             spare,
@@ -161,14 +168,23 @@ pub(super) fn read<R: Read>(
         };
         let result = read_into(reader, name, &mut piped, on_bad);
         piped.flush();
-        let Piped { sources, send, .. } = piped;
+        let Piped {
+            sources,
+            links,
+            send,
+            ..
+        } = piped;
         drop(send);
         indexer.join().expect("the indexer does not panic");
-        (result, sources)
+        (result, (sources, links))
     });
+    let (sources, links) = sources;
     builder.names = names;
     for s in sources {
         builder.add_source(&s);
+    }
+    for (s, link) in links {
+        builder.add_link(s, &link);
     }
     result
 }

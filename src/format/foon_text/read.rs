@@ -100,6 +100,7 @@ pub(crate) trait Target {
         outputs: &[Slot],
     );
     fn memory_limit(&self) -> Option<crate::util::limits::MemoryLimit>;
+    fn add_link(&mut self, source: u32, link: &str);
 }
 
 impl Target for FoonBuilder {
@@ -122,6 +123,9 @@ impl Target for FoonBuilder {
     fn memory_limit(&self) -> Option<crate::util::limits::MemoryLimit> {
         self.memory_limit
     }
+    fn add_link(&mut self, source: u32, link: &str) {
+        FoonBuilder::add_link(self, source, link);
+    }
 }
 
 pub(crate) fn read_into<R: Read, T: Target>(
@@ -143,6 +147,7 @@ pub(crate) fn read_into<R: Read, T: Target>(
         provenance: None,
         provenance_sources: Default::default(),
         fatal: false,
+        links: Vec::new(),
     };
     let mut skipping = false;
     let mut last = 0;
@@ -182,6 +187,10 @@ pub(crate) fn read_into<R: Read, T: Target>(
     })?;
     if let Err(e) = st.end_unit(last, builder) {
         st.recover(e, on_bad)?;
+    }
+    // Links after the last unit belong to this file.
+    for link in st.links.drain(..) {
+        builder.add_link(st.source, &link);
     }
     Ok(st.summary)
 }
@@ -343,6 +352,9 @@ struct State<'a> {
     provenance_sources: rustc_hash::FxHashMap<String, u32>,
     /// Set by an error that is the file's fault, not one unit's.
     fatal: bool,
+    /// `# Source:` links read since the last unit: they go to the file the
+    /// next unit comes from (its provenance, or this file).
+    links: Vec<String>,
 }
 
 /// The comment that carries a unit's first place: `# source: FILE:LINE`.
@@ -380,6 +392,10 @@ impl State<'_> {
             return self.end_unit(no, b);
         }
         if line.starts_with('#') {
+            if let Some(link) = super::links::parse_link_comment(line) {
+                self.links.push(link.to_string());
+                return Ok(());
+            }
             if self.unit.is_empty()
                 && let Some((file, line)) = parse_source_comment(line)
             {
@@ -587,6 +603,9 @@ impl State<'_> {
             source: self.source,
             line,
         });
+        for link in self.links.drain(..) {
+            b.add_link(origin.source, &link);
+        }
         let u = &self.unit;
         let n_in = u.n_inputs.unwrap_or(u.used);
         b.add_unit(

@@ -20,12 +20,34 @@ pub fn write_units(f: &Foon, units: &[UnitId], out: &mut String) {
 
 /// A whole FOON in `dialect`. With `sources`, each unit is preceded by a
 /// `# source: FILE:LINE` comment naming where it was first written, which the
-/// reader turns back into the unit's origin.
+/// reader turns back into the unit's origin. The video links of a file
+/// ([`Foon::links`], `# Source:<TAB>URL`) come before the first unit from
+/// that file (before its `# source:` comment), so the reader gives them back
+/// to the same file; links of a file none of whose units is written come
+/// last.
 pub fn write_foon(f: &Foon, dialect: Dialect, sources: bool, out: &mut String) {
     let mut w = Writer::new(f, dialect, sources);
+    let mut linked = vec![false; f.sources().len()];
     out.push_str("//\n");
     for u in f.unit_ids() {
+        let s = f.unit(u).origin.source as usize;
+        if let Some(done) = linked.get_mut(s)
+            && !*done
+        {
+            *done = true;
+            write_links(f, |x| x == s, out);
+        }
         w.unit(u, out);
+    }
+    write_links(f, |x| !linked.get(x).copied().unwrap_or(false), out);
+}
+
+/// The `# Source:` comments of the files `which` picks, in the order read.
+fn write_links(f: &Foon, which: impl Fn(usize) -> bool, out: &mut String) {
+    for (s, link) in f.links() {
+        if which(*s as usize) && !link.contains('\n') {
+            let _ = writeln!(out, "{}\t{link}", crate::format::foon_text::LINK_COMMENT);
+        }
     }
 }
 
