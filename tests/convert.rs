@@ -143,7 +143,7 @@ fn bad_inputs_are_errors_naming_file_and_line() {
     assert_eq!(std::fs::read_to_string(&out).unwrap(), "keep me");
     let o = foon(&["convert", p(&mixed), "--to", "yaml"]);
     assert_eq!(o.status.code(), Some(2));
-    assert!(stderr(&o).contains("expected plain, ided or json"));
+    assert!(stderr(&o).contains("expected plain, ided, json or lab-json"));
 }
 
 #[test]

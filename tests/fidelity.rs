@@ -198,3 +198,84 @@ fn merging_foon_111_keeps_its_58_video_links() {
         "the links come before the provenance comment of their subgraph's first unit"
     );
 }
+
+/// A unit as FOON_API's `FOON_to_JSON` writes it (its keys, its string flags).
+const LAB_JSON: &str = r#"{"functional_units": [{"input_nodes": [
+  {"object_id": 73, "object_label": "carton", "object_states": [{"state_id": 23, "state_label": "contains"}],
+   "ingredients": ["heavy cream"], "object_in_motion": "1", "has_portions": "False"},
+  {"object_id": 227, "object_label": "heavy cream", "object_states": [{"state_id": 65, "state_label": "in", "relative_object": "carton"}],
+   "ingredients": [], "object_in_motion": "1", "has_portions": "False"}],
+ "motion_node": {"motion_id": 54, "motion_label": "pour*", "start_time": "0:05", "end_time": "0:08"},
+ "output_nodes": [
+  {"object_id": 227, "object_label": "heavy cream", "object_states": [{"state_id": 3, "state_label": "liquid"}, {"state_id": 65, "state_label": "in", "relative_object": "bowl"}],
+   "ingredients": [], "object_in_motion": "0", "has_portions": "False"}]}],
+ "source": ["https://www.youtube.com/watch?v=x"]}"#;
+
+#[test]
+fn the_labs_json_form_is_read_and_written() {
+    let dir = tempfile::tempdir().unwrap();
+    let lab = write(dir.path(), "lab.json", LAB_JSON);
+    let o = foon(&["convert", p(&lab), "--to", "ided", "--no-sources"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = stdout(&o);
+    assert!(
+        text.starts_with("//\n# Source:\thttps://www.youtube.com/watch?v=x\n"),
+        "{text}"
+    );
+    assert!(
+        text.contains("\tcarton\t1\nS0\tcontains\t{heavy cream}\n"),
+        "{text}"
+    );
+    assert!(text.contains("\tpour*\t0:05\t0:08\n"), "{text}");
+    assert!(text.contains("\tliquid\nS"), "{text}");
+    // And back: the lab's keys, and the same graph.
+    let o = foon(&["convert", p(&lab), "--to", "lab-json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    let unit = &v["functional_units"][0];
+    assert_eq!(unit["motion_node"]["motion_label"], "pour*");
+    assert_eq!(unit["motion_node"]["start_time"], "0:05");
+    assert_eq!(
+        unit["input_nodes"][1]["object_states"][0]["relative_object"],
+        "carton"
+    );
+    assert_eq!(unit["input_nodes"][0]["ingredients"][0], "heavy cream");
+    assert_eq!(unit["input_nodes"][0]["object_in_motion"], "1");
+    assert_eq!(v["source"][0], "https://www.youtube.com/watch?v=x");
+    let again = write(dir.path(), "again.json", &stdout(&o));
+    let a = authoring_util::read(&[&lab], false);
+    let b = authoring_util::read(&[&again], false);
+    let describe = |f: &foon::Foon| -> Vec<String> {
+        f.unit_ids()
+            .map(|u| {
+                let io: Vec<String> = f
+                    .inputs(u)
+                    .iter()
+                    .chain(f.outputs(u))
+                    .map(|&o| f.describe(o))
+                    .collect();
+                format!("{} {:?} {io:?}", f.motion_written(u), f.unit(u).note)
+            })
+            .collect()
+    };
+    assert_eq!(describe(&a), describe(&b));
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn foon_111_goes_to_the_labs_json_and_back() {
+    let data = common::shared_data();
+    let sub = data.join("subgraphs/FOON-111/0001-whipped_cream.txt");
+    let dir = tempfile::tempdir().unwrap();
+    let lab = dir.path().join("w.json");
+    let o = foon(&["convert", p(&sub), "--to", "lab-json", "-o", p(&lab)]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let a = authoring_util::read(&[&sub], false);
+    let b = authoring_util::read(&[&lab], false);
+    assert_eq!(a.units().len(), b.units().len());
+    assert_eq!(a.objects().len(), b.objects().len());
+    for (x, y) in a.objects().iter().zip(b.objects()) {
+        assert_eq!(x.describe(&a.names), y.describe(&b.names));
+    }
+    assert_eq!(b.links().len(), 2);
+}

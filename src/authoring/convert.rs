@@ -18,6 +18,8 @@ pub enum Format {
     Ided,
     /// The JSON form.
     Json,
+    /// The lab's JSON form (FOON_API's, which FOON_view loads).
+    LabJson,
 }
 
 impl std::str::FromStr for Format {
@@ -28,8 +30,9 @@ impl std::str::FromStr for Format {
             "plain" | "text" | "txt" => Ok(Format::Plain),
             "ided" | "id" => Ok(Format::Ided),
             "json" => Ok(Format::Json),
+            "lab-json" | "lab" => Ok(Format::LabJson),
             _ => Err(format!(
-                "`{s}` is not a FOON format: expected plain, ided or json"
+                "`{s}` is not a FOON format: expected plain, ided, json or lab-json"
             )),
         }
     }
@@ -42,6 +45,7 @@ impl Format {
             Format::Plain => "plain",
             Format::Ided => "ided",
             Format::Json => "json",
+            Format::LabJson => "lab-json",
         }
     }
 
@@ -62,6 +66,7 @@ pub fn render(f: &Foon, format: Format, sources: bool) -> String {
         Format::Plain => crate::format::foon_text::write_foon(f, Dialect::Plain, sources, &mut out),
         Format::Ided => crate::format::foon_text::write_foon(f, Dialect::Ided, sources, &mut out),
         Format::Json => crate::format::foon_json::write_foon(f, &mut out),
+        Format::LabJson => crate::format::lab_json::write_lab_json(f, &mut out),
     }
     out
 }

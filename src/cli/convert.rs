@@ -16,7 +16,7 @@ pub struct ConvertArgs {
     /// Where to write (atomically); standard output without it.
     #[arg(short, long, value_name = "OUT")]
     out: Option<PathBuf>,
-    /// Output format: plain, ided or json [default: json for a .json OUT, else plain].
+    /// Output format: plain, ided, json or lab-json (the lab's FOON_API form) [default: json for a .json OUT, else plain].
     #[arg(long, value_parser = parse_format)]
     to: Option<Format>,
     /// Leave out the `# source: FILE:LINE` comments in text output.

@@ -6,6 +6,7 @@
 
 pub mod foon_json;
 pub mod foon_text;
+pub mod lab_json;
 pub mod lists;
 pub mod objects;
 pub mod pddl;

@@ -39,6 +39,11 @@ pub fn read_foon_json(
                 .replace(&format!(" at line {} column {}", e.line(), e.column()), ""),
         })
     };
+    // The lab's form (FOON_API's) is told apart here, so every reader of
+    // JSON FOONs takes it.
+    if crate::format::lab_json::looks_like_lab_json(text) {
+        return crate::format::lab_json::read_lab_json(text, name, builder);
+    }
     let doc: FoonJson<&RawValue> = serde_json::from_str(text).map_err(|e| json_err(e, 1))?;
     if doc.format != FORMAT || doc.version != VERSION {
         return Err(Error::parse(
