@@ -18,6 +18,8 @@ pub enum Format {
     Ided,
     /// The JSON form.
     Json,
+    /// The lab's JSON form (FOON_API's, which FOON_view loads).
+    LabJson,
 }
 
 impl std::str::FromStr for Format {
@@ -28,8 +30,9 @@ impl std::str::FromStr for Format {
             "plain" | "text" | "txt" => Ok(Format::Plain),
             "ided" | "id" => Ok(Format::Ided),
             "json" => Ok(Format::Json),
+            "lab-json" | "lab" => Ok(Format::LabJson),
             _ => Err(format!(
-                "`{s}` is not a FOON format: expected plain, ided or json"
+                "`{s}` is not a FOON format: expected plain, ided, json or lab-json"
             )),
         }
     }
@@ -42,6 +45,7 @@ impl Format {
             Format::Plain => "plain",
             Format::Ided => "ided",
             Format::Json => "json",
+            Format::LabJson => "lab-json",
         }
     }
 
@@ -67,6 +71,7 @@ fn render_into(f: &Foon, format: Format, sources: bool, out: &mut String) {
         Format::Plain => crate::format::foon_text::write_foon(f, Dialect::Plain, sources, out),
         Format::Ided => crate::format::foon_text::write_foon(f, Dialect::Ided, sources, out),
         Format::Json => crate::format::foon_json::write_foon(f, out),
+        Format::LabJson => crate::format::lab_json::write_lab_json(f, out),
     }
 }
 
@@ -76,6 +81,12 @@ pub fn rendered_len(f: &Foon, format: Format, sources: bool) -> usize {
         Format::Plain => crate::format::foon_text::foon_len(f, Dialect::Plain, sources),
         Format::Ided => crate::format::foon_text::foon_len(f, Dialect::Ided, sources),
         Format::Json => crate::format::foon_json::json_len(f),
+        // The lab's form has no counting writer: measured by writing it.
+        Format::LabJson => {
+            let mut s = String::new();
+            crate::format::lab_json::write_lab_json(f, &mut s);
+            s.len()
+        }
     }
 }
 

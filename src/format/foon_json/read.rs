@@ -71,6 +71,11 @@ pub fn read_foon_json(
             in_unit: false,
         })
     };
+    // The lab's form (FOON_API's) is told apart here, so every reader of
+    // JSON FOONs takes it.
+    if crate::format::lab_json::looks_like_lab_json(text) {
+        return crate::format::lab_json::read_lab_json(text, name, builder);
+    }
     if text.trim_start().starts_with('[') {
         return Err(Error::Parse(crate::error::ParseError {
             path: name.to_string(),
