@@ -1,0 +1,174 @@
+//! The reader against its speed limit (issue 10).
+//!
+//! * In process: the real FOON read and indexed as `Dataset::load` reads a
+//!   file (`load::files::read_all`: open, the memory check, tables sized
+//!   from the file, read, index, finish), and a generated FOON of 200k
+//!   units the same way (as `foon stats` reads it).
+//! * As processes, measured the same way in the same run: `grep -c O` on
+//!   the 200k file (the baseline: one pass over the same bytes), and
+//!   `foon stats` on it; then the whole `foon experiment --paper` process
+//!   on the real data, in wall time and in CPU time (user + sys of the
+//!   child, from `getrusage`), beside an empty process (`true`) for the
+//!   cost of starting one.
+//!
+//! ```text
+//! FOON_DATA=/work/shared/foon cargo bench --bench reader
+//! FOON_READER_200K=/tmp/gen200k cargo bench --bench reader -- process
+//! ```
+//! The 200k FOON is `FOON_READER_200K/FOON.txt` when that is set, else
+//! generated once (`foon generate --units 200000 --seed 1`) into
+//! `target/reader-bench/`. With `FOON_BASELINE_BIN=PATH` (another build of
+//! `foon`, say the one before a change), the process benchmarks run that
+//! binary too, in the same run, for a before and after measured alike.
+//! Results: docs/benchmarks.md, "Reader at its speed limit (issue 10, not met)".
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use foon::Input;
+use foon::load::{ReadOptions, files};
+use std::hint::black_box;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Stdio};
+use std::time::Duration;
+
+fn real_dir() -> Option<PathBuf> {
+    let dir =
+        PathBuf::from(std::env::var_os("FOON_DATA").unwrap_or_else(|| "../shared/foon".into()));
+    dir.join("FOON.txt").is_file().then_some(dir)
+}
+
+/// The directory of the 200k-unit FOON, generated on first use.
+fn generated_200k() -> PathBuf {
+    if let Some(d) = std::env::var_os("FOON_READER_200K") {
+        return PathBuf::from(d);
+    }
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/reader-bench/200000-seed1");
+    if !dir.join("utensils.txt").is_file() {
+        eprintln!("generating 200000 units into {}", dir.display());
+        foon::generate::generate(foon::generate::Options {
+            units: 200_000,
+            seed: 1,
+        })
+        .write_dir(&dir)
+        .expect("the generated dataset is written");
+    }
+    dir
+}
+
+fn read(file: &Path) -> foon::Foon {
+    let (f, _) = files::read_all(
+        &[Input::Path(file.to_path_buf())],
+        ReadOptions::default(),
+        |_| {},
+    )
+    .expect("the FOON reads");
+    f
+}
+
+/// Runs `cmd` to the end and reads its output; panics unless it succeeds.
+/// Standard output is a pipe, not `/dev/null`: GNU grep stops at the first
+/// match when its output is `/dev/null`.
+fn run(cmd: &mut Command) {
+    let out = cmd
+        .stdin(Stdio::null())
+        .output()
+        .expect("the process starts");
+    assert!(out.status.success(), "{cmd:?}: {}", out.status);
+    black_box(out.stdout);
+}
+
+/// User + system CPU time of the waited-for children so far.
+fn children_cpu() -> Duration {
+    let mut u = std::mem::MaybeUninit::<libc::rusage>::zeroed();
+    // SAFETY: `getrusage` fills the struct it is given.
+    let u = unsafe {
+        assert_eq!(libc::getrusage(libc::RUSAGE_CHILDREN, u.as_mut_ptr()), 0);
+        u.assume_init()
+    };
+    let t = |v: libc::timeval| Duration::new(v.tv_sec as u64, v.tv_usec as u32 * 1000);
+    t(u.ru_utime) + t(u.ru_stime)
+}
+
+fn in_process(c: &mut Criterion) {
+    let mut g = c.benchmark_group("reader");
+    g.warm_up_time(Duration::from_secs(1));
+    if let Some(dir) = real_dir() {
+        let file = dir.join("FOON.txt");
+        g.measurement_time(Duration::from_secs(5));
+        g.bench_function("FOON.txt read+index", |b| {
+            b.iter_with_large_drop(|| black_box(read(&file)))
+        });
+    } else {
+        eprintln!("note: no shared data (FOON_DATA); skipping FOON.txt");
+    }
+    let big = generated_200k().join("FOON.txt");
+    g.sample_size(10);
+    g.measurement_time(Duration::from_secs(10));
+    g.bench_function("200k read+index", |b| {
+        b.iter_with_large_drop(|| black_box(read(&big)))
+    });
+    g.finish();
+}
+
+fn processes(c: &mut Criterion) {
+    let mut bins = vec![("foon", PathBuf::from(env!("CARGO_BIN_EXE_foon")))];
+    if let Some(b) = std::env::var_os("FOON_BASELINE_BIN") {
+        bins.push(("baseline", PathBuf::from(b)));
+    }
+    let big = generated_200k().join("FOON.txt");
+    let mut g = c.benchmark_group("process");
+    g.warm_up_time(Duration::from_secs(1));
+    g.sample_size(10);
+    g.measurement_time(Duration::from_secs(10));
+    // The baseline and the reader, as processes timed the same way.
+    g.bench_function("grep -c O 200k", |b| {
+        b.iter(|| run(Command::new("grep").arg("-c").arg("O").arg(&big)))
+    });
+    for (name, bin) in &bins {
+        g.bench_function(format!("{name} stats 200k"), |b| {
+            b.iter(|| run(Command::new(bin).arg("stats").arg(&big)))
+        });
+    }
+    let Some(dir) = real_dir() else {
+        eprintln!("note: no shared data (FOON_DATA); skipping the experiment");
+        return;
+    };
+    let experiment = |bin: &Path| {
+        let mut cmd = Command::new(bin);
+        cmd.arg("experiment")
+            .arg("--data")
+            .arg(&dir)
+            .args(["--paper", "--algorithms", "ids,gbfs-success,gbfs-inputs"])
+            .arg("--json");
+        cmd
+    };
+    g.sample_size(30);
+    g.measurement_time(Duration::from_secs(5));
+    for (name, bin) in &bins {
+        g.bench_function(format!("{name} experiment --paper (wall)"), |b| {
+            b.iter(|| run(&mut experiment(bin)))
+        });
+        // CPU time: what the children used, not how long they took to end.
+        g.bench_function(format!("{name} experiment --paper (cpu)"), |b| {
+            b.iter_custom(|iters| {
+                let before = children_cpu();
+                for _ in 0..iters {
+                    run(&mut experiment(bin));
+                }
+                children_cpu() - before
+            })
+        });
+    }
+    g.bench_function("true (cpu)", |b| {
+        b.iter_custom(|iters| {
+            let before = children_cpu();
+            for _ in 0..iters {
+                run(&mut Command::new("true"));
+            }
+            children_cpu() - before
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(benches, in_process, processes);
+criterion_main!(benches);
