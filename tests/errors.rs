@@ -110,13 +110,13 @@ fn foon_text_bounds_and_line_ends() {
         "error: f.txt:3: line longer than 1048576 bytes: is this a FOON text file?\n",
     );
     let mut wide = b"M\tm\n".to_vec();
-    for _ in 0..65_537 {
+    for _ in 0..(1 << 22) + 1 {
         wide.extend_from_slice(b"O\tx\n");
     }
     bad_foon(
         &wide,
         &unit(
-            "f.txt:65538: the unit that starts at line 1 has more than 65536 objects: is this a FOON text file?",
+            "f.txt:4194306: the unit that starts at line 1 has more than 4194304 objects: is this a FOON text file?",
         ),
     );
     let list = format!("O\tx\nS\tcontains\t{{{}\n", "ab,".repeat(1000));

@@ -248,22 +248,37 @@ fn the_limit_holds_for_units_of_many_objects() {
 fn a_unit_that_never_ends_is_refused() {
     // One unit of ever more objects: no unit ends, so no check between units
     // sees it; it used to grow until the limit was passed (150 MB at 60).
+    // The unit's objects are watched as they come, and a unit may not have
+    // more than `MAX_UNIT_OBJECTS` (4 194 304) objects.
     let mut endless = b"M\tm\n".to_vec();
-    for _ in 0..2_500_000 {
+    for _ in 0..(1 << 22) + 10 {
         endless.extend_from_slice(b"O\tx\n");
     }
-    for args in [
-        &["stats", "-", "--memory-limit", "60"][..],
-        &["search", "--foon", "-", "--goal", "x"][..],
-    ] {
-        let r = run(args, Some(&endless), &limited());
-        check(
-            &r,
-            2,
-            "error: <stdin>:65538: the unit that starts at line 1 has more than 65536 objects: is this a FOON text file?",
-        );
-        under(&r, 60);
-    }
+    // Under a limit: stopped by the look at the memory every 16 384 objects.
+    let r = run(
+        &["stats", "-", "--memory-limit", "60"],
+        Some(&endless),
+        &limited(),
+    );
+    assert_eq!(r.code, Some(2), "{}", r.stderr);
+    assert!(
+        r.first_line().starts_with("error: <stdin>:")
+            && r.first_line().contains(": reading stopped: "),
+        "{}",
+        r.first_line()
+    );
+    under(&r, 60);
+    // Without one: stopped at the most objects a unit may have.
+    let r = run(
+        &["search", "--foon", "-", "--goal", "x"],
+        Some(&endless),
+        &limited(),
+    );
+    check(
+        &r,
+        2,
+        "error: <stdin>:4194306: the unit that starts at line 1 has more than 4194304 objects: is this a FOON text file?",
+    );
 }
 
 /// A generated FOON of `units` units in a fresh directory (`g/`).

@@ -7,7 +7,9 @@
 
 use crate::error::{Error, Result};
 use crate::format::foon_json::{FORMAT, FoonJson, ObjectJson, UnitJson, VERSION};
-use crate::format::foon_text::read::MAX_UNIT_OBJECTS;
+/// The most objects one unit of a JSON FOON may have: far beyond any real
+/// unit; a JSON unit is held whole while it is read.
+pub const MAX_UNIT_OBJECTS: usize = 1 << 16;
 use crate::format::{FileSummary, OnBadUnit};
 use crate::model::graph::{FoonBuilder, Origin, Slot};
 use crate::model::object::ObjectDraft;

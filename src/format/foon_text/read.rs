@@ -501,6 +501,14 @@ impl State<'_> {
                 ),
             ));
         }
+        // A unit being read holds far more per byte than the text (each
+        // object's draft): a wide one is watched by its objects too, so a
+        // limit holds within a few MiB even for one endless unit.
+        if self.unit.used > 0 && self.unit.used % OBJECTS_BETWEEN_CHECKS == 0 {
+            if let Some(limit) = b.memory_limit() {
+                limit.check_resident(self.name, no)?;
+            }
+        }
         self.unit.push_object(label, note);
         Ok(())
     }
@@ -687,10 +695,14 @@ impl StateLine {
 /// FOON, and a bound on memory for a generated one.
 const LINE_CACHE: usize = 1 << 20;
 
-/// The most objects one unit may have: far beyond any real unit (a few
-/// dozen), and a bound on the memory of the unit being read, which the
-/// memory checks between units cannot see.
-pub const MAX_UNIT_OBJECTS: usize = 1 << 16;
+/// The most objects one unit of FOON text may have: far beyond any real
+/// unit (a few dozen), above the wide units the searches are tested on (3M
+/// inputs), and a bound on the unit being read besides the look at the
+/// memory every [`crate::limits::CHECK_BYTES`] of text.
+pub const MAX_UNIT_OBJECTS: usize = 1 << 22;
+
+/// Objects of one unit between two looks at the memory in use.
+const OBJECTS_BETWEEN_CHECKS: usize = 1 << 14;
 
 fn dialect_name(d: Dialect) -> &'static str {
     match d {
