@@ -23,12 +23,14 @@ pub fn merge_summary(s: &Summary, out_path: &str) -> String {
 
 /// One line of a progress indication (no line end: it is redrawn in place).
 pub fn progress(p: &Progress) -> String {
+    // One decimal always, so the line redrawn in place keeps its width.
+    let mib = |b: u64| format!("{:.1}", b as f64 / (1u64 << 20) as f64);
     format!(
-        "reading {}/{} files, {:.1}/{:.1} MB",
+        "reading {}/{} files, {}/{} MiB",
         p.files_done,
         p.files,
-        p.bytes_done as f64 / 1e6,
-        p.bytes as f64 / 1e6
+        mib(p.bytes_done),
+        mib(p.bytes)
     )
 }
 

@@ -59,7 +59,8 @@ pub struct RowJson {
     /// otherwise.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub cannot_make: Option<CannotMakeJson>,
-    /// Time of the search and its check, in milliseconds.
+    /// Time of the search and its check, in milliseconds, rounded to a
+    /// microsecond (3 decimals).
     pub time_ms: f64,
     /// The tree's units in display order (execution order when it is
     /// executable); only in the answer of `foon search`.
@@ -229,7 +230,7 @@ pub fn row(p: &Problem, r: &Row, mode: Mode, paper: bool, with_tree: bool) -> Ro
         },
         strict: false,
         cannot_make: None,
-        time_ms: r.seconds * 1e3,
+        time_ms: crate::emit::human::json_ms(r.seconds),
         tree: None,
         steps: None,
     };

@@ -1,8 +1,10 @@
 //! Output, kept apart from search: FOON text, JSON, tables for people, and
 //! pictures (a [`picture::Picture`] laid out by foon itself, written as
 //! [`picture::svg`] or [`picture::dot`]), the experiment [`report`] and [`term`]inal niceties.
+//! Every number, count, list and label a person reads is written by [`human`].
 
 pub mod authoring;
+pub mod human;
 pub mod json;
 pub mod picture;
 pub mod plan_check;

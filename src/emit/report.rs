@@ -7,6 +7,7 @@
 //! programs (and the tests) can read it back with an XML parser.
 
 use crate::answer::{Outcome, Row};
+use crate::emit::human;
 use crate::emit::picture;
 use crate::emit::picture::svg;
 use crate::emit::picture::svg::esc;
@@ -247,7 +248,11 @@ fn write_cell(out: &mut String, r: &ReportRow) {
         }
     }
     if let Some(pr) = r.probability {
-        let _ = write!(out, "<br/><span class=\"probability\">p = {pr:.4}</span>");
+        let _ = write!(
+            out,
+            "<br/><span class=\"probability\">p = {}</span>",
+            human::probability(pr)
+        );
     }
     if let Some(n) = r.paper_units {
         let differs = Some(n as usize) != r.units;
@@ -259,8 +264,8 @@ fn write_cell(out: &mut String, r: &ReportRow) {
     }
     let _ = write!(
         out,
-        "<br/><span class=\"small time\">{:.2} ms</span>",
-        r.seconds * 1e3
+        "<br/><span class=\"small time\">{}</span>",
+        human::duration(r.seconds)
     );
 }
 
@@ -420,7 +425,7 @@ mod tests {
         r.probability = Some(0.125);
         r.paper_units = Some(5);
         let page = html("t", &[r], true);
-        assert!(page.contains("p = 0.1250"));
+        assert!(page.contains("p = 0.125<"));
         assert!(page.contains("class=\"paper differs\">paper: 5<"));
         assert!(page.contains("class=\"bar paper\""));
     }

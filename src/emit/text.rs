@@ -3,6 +3,7 @@
 //! back as a FOON.
 
 use crate::answer::Row;
+use crate::emit::human;
 use crate::model::graph::UnitId;
 use crate::model::problem::Problem;
 use crate::model::tree::Verdict;
@@ -33,9 +34,13 @@ pub fn search_result(
         let _ = writeln!(out, "# depth: {d}");
     }
     if let Some(c) = found.cost {
-        let _ = writeln!(out, "# optimal cost: {c:.6} (proven minimal)");
+        let _ = writeln!(out, "# optimal cost: {} (proven minimal)", human::number(c));
     }
-    let _ = writeln!(out, "# probability: {:.6e}", found.tree.probability(p));
+    let _ = writeln!(
+        out,
+        "# probability: {}",
+        human::probability(found.tree.probability(p))
+    );
     match verdict {
         Verdict::Executable { order } => {
             let _ = writeln!(out, "# executable: yes; steps in execution order:");

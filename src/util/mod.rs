@@ -1,6 +1,7 @@
 //! The lowest layer: compact tables ([`csr`]), interned strings
 //! ([`intern`]), whole-or-nothing file writes ([`atomic_file`]), memory
-//! limits ([`limits`]) and Ctrl-C ([`interrupt`]). Nothing here knows what a
+//! limits ([`limits`]), Ctrl-C ([`interrupt`]) and the words of messages
+//! ([`words`]: plurals, bounded lists). Nothing here knows what a
 //! FOON is.
 
 pub mod atomic_file;
@@ -9,3 +10,4 @@ pub mod intern;
 pub mod interrupt;
 pub mod limits;
 pub mod scc;
+pub mod words;

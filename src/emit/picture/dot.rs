@@ -58,10 +58,10 @@ pub fn picture(pic: &Picture) -> String {
     for (k, m) in pic.motions.iter().enumerate() {
         let _ = writeln!(
             out,
-            "  m{k} [shape=square, style=filled, fillcolor=\"{MOTION_FILL}\", fontcolor=white, tooltip={}, label=<<B>{}</B><BR/><FONT POINT-SIZE=\"9\">p = {:.2}</FONT>>];",
+            "  m{k} [shape=square, style=filled, fillcolor=\"{MOTION_FILL}\", fontcolor=white, tooltip={}, label=<<B>{}</B><BR/><FONT POINT-SIZE=\"9\">p = {}</FONT>>];",
             quote(&format!("unit {} ({})", m.unit.0, m.location)),
             html(&m.name),
-            m.success
+            crate::emit::human::probability(m.success)
         );
     }
     for e in &pic.edges {

@@ -99,7 +99,11 @@ fn motion_text(name: &str, success: f64) -> NodeText {
         .into_iter()
         .map(|l| (l, MOTION_SIZE, true))
         .collect();
-    lines.push((format!("p = {success:.2}"), DETAIL_SIZE, false));
+    lines.push((
+        format!("p = {}", crate::emit::human::probability(success)),
+        DETAIL_SIZE,
+        false,
+    ));
     let (w, h) = block(&lines);
     let side = (w.max(h) + 2.0 * PAD).max(40.0);
     NodeText {
@@ -340,12 +344,12 @@ pub fn picture(pic: &Picture) -> String {
         let (w, h) = t.size;
         let _ = writeln!(
             out,
-            r#"<g class="motion" data-unit="{}"><title>unit {} ({}): {}, success rate {:.2}</title>"#,
+            r#"<g class="motion" data-unit="{}"><title>unit {} ({}): {}, success rate {}</title>"#,
             m.unit.0,
             m.unit.0,
             esc(&m.location),
             esc(&m.name),
-            m.success
+            crate::emit::human::probability(m.success)
         );
         let _ = writeln!(
             out,

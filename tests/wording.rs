@@ -1,0 +1,110 @@
+//! What people read: the words and numbers of every command (issue 11). Each
+//! test here failed before the change it guards.
+
+mod common;
+mod hostile_util;
+
+use hostile_util::{Bounds, Run};
+use std::path::Path;
+
+/// Runs `foon ARGS` under the bounded runner.
+fn foon(args: &[&str]) -> Run {
+    hostile_util::run(args, None, &Bounds::default())
+}
+
+/// Runs `foon ARGS` in `dir`.
+fn foon_in(dir: &Path, args: &[&str]) -> Run {
+    hostile_util::run_in(Some(dir), args, None, &Bounds::default())
+}
+
+fn stdout(r: &Run) -> String {
+    String::from_utf8(r.stdout.clone()).expect("UTF-8")
+}
+
+/// `--data DIR` of the shared data, as a string.
+fn shared() -> String {
+    common::shared_data().display().to_string()
+}
+
+// Item 15: numbers as a person reads them.
+
+#[test]
+fn search_text_prints_integers_as_integers_and_probabilities_to_3_digits() {
+    let r = foon(&["search", "--goal", "tomato salad", "-a", "optimal"]);
+    assert_eq!(r.code, Some(0), "{r:?}");
+    let out = stdout(&r);
+    assert!(out.contains("# optimal cost: 5 (proven minimal)\n"), "{out}");
+    assert!(out.contains("# probability: 0.00365\n"), "{out}");
+    let r = foon(&["search", "--goal", "lemonade"]);
+    assert!(stdout(&r).contains("# probability: 0.0108\n"), "{r:?}");
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_tiny_probability_is_scientific_not_zero() {
+    let data = shared();
+    let r = foon(&[
+        "search",
+        "--data",
+        &data,
+        "--goal",
+        "greek salad",
+        "-a",
+        "optimal",
+    ]);
+    let out = stdout(&r);
+    assert!(out.contains("# optimal cost: 25 (proven minimal)\n"), "{out}");
+    assert!(out.contains("# probability: 1.83e-10\n"), "{out}");
+    let dir = tempfile::tempdir().unwrap();
+    let report = dir.path().join("r");
+    let r = foon(&[
+        "experiment",
+        "--data",
+        &data,
+        "--report",
+        report.to_str().unwrap(),
+    ]);
+    assert_eq!(r.code, Some(0), "{r:?}");
+    let page = std::fs::read_to_string(report.join("index.html")).unwrap();
+    assert!(!page.contains("p = 0.0000"), "a probability printed as 0");
+    assert!(page.contains("p = 1.83e-10"), "greek salad's optimum");
+}
+
+#[test]
+fn json_times_are_rounded_and_numbers_stay_numbers() {
+    let r = foon(&["experiment", "--json"]);
+    assert_eq!(r.code, Some(0), "{r:?}");
+    for line in stdout(&r).lines() {
+        let v: serde_json::Value = serde_json::from_str(line).unwrap();
+        let t = &v["time_ms"];
+        assert!(t.is_number(), "{line}");
+        let text = t.to_string();
+        let decimals = text.split_once('.').map_or(0, |(_, d)| d.len());
+        assert!(decimals <= 3, "time_ms {text} in {line}");
+        if !v["probability"].is_null() {
+            assert!(v["probability"].is_number());
+        }
+    }
+}
+
+#[test]
+fn report_times_and_rates_are_rounded() {
+    let dir = tempfile::tempdir().unwrap();
+    let r = foon_in(dir.path(), &["experiment", "--report", "r"]);
+    assert_eq!(r.code, Some(0), "{r:?}");
+    let page = std::fs::read_to_string(dir.path().join("r/index.html")).unwrap();
+    // The lemonade's IDS tree: 0.0108, not 0.0108 to four decimals (0.0108)
+    // nor a probability rounded away.
+    assert!(page.contains("p = 0.0108"), "lemonade");
+    assert!(page.contains("p = 0.00365"), "tomato salad: {page}");
+    let pic = std::fs::read_to_string(
+        std::fs::read_dir(dir.path().join("r/trees"))
+            .unwrap()
+            .next()
+            .unwrap()
+            .unwrap()
+            .path(),
+    )
+    .unwrap();
+    assert!(!pic.contains("p = 0.90<"), "success rates as 0.9: {pic}");
+}
