@@ -108,3 +108,76 @@ fn report_times_and_rates_are_rounded() {
     .unwrap();
     assert!(!pic.contains("p = 0.90<"), "success rates as 0.9: {pic}");
 }
+
+// Item 16: every blocking object gets its chain.
+
+/// A FOON in a temporary directory, with an empty kitchen and `goals`.
+fn data_dir(foon: &str, goals: &str) -> tempfile::TempDir {
+    let d = tempfile::tempdir().unwrap();
+    std::fs::write(d.path().join("FOON.txt"), foon).unwrap();
+    std::fs::write(d.path().join("kitchen.json"), "[]").unwrap();
+    std::fs::write(d.path().join("goal_nodes.json"), goals).unwrap();
+    std::fs::write(d.path().join("motion.txt"), "cook\t0.5\nmix\t0.9\n").unwrap();
+    std::fs::write(d.path().join("utensils.txt"), "").unwrap();
+    d
+}
+
+/// g needs a and b; a needs p and b needs w, neither of which any unit
+/// makes.
+const TWO_MISSING: &str = "O\tp\nS\traw\nM\tcook\nO\ta\nS\tdone\n//\n\
+                           O\tw\nS\traw\nM\tcook\nO\tb\nS\tdone\n//\n\
+                           O\ta\nS\tdone\nO\tb\nS\tdone\nM\tmix\nO\tg\nS\tmixed\n";
+
+#[test]
+fn why_not_explains_every_blocking_object_not_only_the_first() {
+    let d = data_dir(TWO_MISSING, r#"[{"label":"g","states":["mixed"]}]"#);
+    let r = foon_in(d.path(), &["search", "--data", ".", "--goal", "g"]);
+    assert_eq!(r.code, Some(1), "{r:?}");
+    let out = stdout(&r);
+    let derivation: Vec<&str> = out
+        .lines()
+        .take_while(|l| !l.contains("Every route fails on"))
+        .collect();
+    let numbered = |what: &str| {
+        derivation
+            .iter()
+            .any(|l| l.trim_start_matches("#   ").starts_with(char::is_numeric) && l.contains(what))
+    };
+    for what in ["p (raw) is not in the kitchen", "w (raw) is not in the kitchen", "a (done)", "b (done)"] {
+        assert!(numbered(what), "no numbered cause for {what}:\n{out}");
+    }
+    let so = derivation.iter().find(|l| l.contains("So:")).unwrap();
+    assert!(so.contains("a (done)") && so.contains("b (done)"), "{so}");
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn fried_rice_explains_the_bottle_of_water_too() {
+    let data = shared();
+    let r = foon(&["search", "--data", &data, "--goal", "fried rice"]);
+    assert_eq!(r.code, Some(1));
+    let out = stdout(&r);
+    let derivation: String = out
+        .lines()
+        .take_while(|l| !l.contains("Every route fails on"))
+        .collect::<Vec<_>>()
+        .join("\n");
+    assert!(
+        derivation.contains("needs bottle (contains {water})"),
+        "the bottle's chain: {out}"
+    );
+    assert!(
+        derivation.contains("needs packet (contains {carrot, corn, green pea})"),
+        "the packet's chain: {out}"
+    );
+    let r = foon(&["search", "--data", &data, "--goal", "fried rice", "--format", "json"]);
+    let v: serde_json::Value = serde_json::from_str(&stdout(&r)).unwrap();
+    let blocking: Vec<&str> = v["cannot_make"]["blocking"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|b| b["label"].as_str().unwrap())
+        .collect();
+    assert_eq!(blocking.len(), 2, "{blocking:?}");
+    assert!(blocking.contains(&"bottle") && blocking.contains(&"packet"));
+}

@@ -133,10 +133,24 @@ pub struct LackJson {
     pub motion: String,
     /// Where the unit was written: `file:line` of its motion.
     pub at: String,
-    /// The first required input it lacks.
+    /// A required input it lacks: the first the derivation explains, or
+    /// the first that cannot be made when it explains none.
     pub lacks: ObjectSpec,
     /// `"itself"`, `"cycle"`, `"hidden"`, or the 1-based number of the
     /// cause that explains it.
+    pub cite: serde_json::Value,
+    /// The other inputs it lacks that the derivation explains (they lead
+    /// to other blocking objects); absent when there are none.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub also: Vec<AlsoJson>,
+}
+
+/// Another input a unit lacks, as [`LackJson`] gives its first.
+#[derive(Serialize, Debug)]
+pub struct AlsoJson {
+    /// The input.
+    pub lacks: ObjectSpec,
+    /// As [`LackJson::cite`].
     pub cite: serde_json::Value,
 }
 
@@ -172,6 +186,14 @@ fn cannot_make(p: &Problem, c: &CannotMake) -> CannotMakeJson {
     let f = &p.foon;
     let specs = |v: &[ObjId]| v.iter().map(|&o| f.object(o).to_spec(&f.names)).collect();
     use crate::search::cannot_make::Cite;
+    let cite = |c: Cite| -> serde_json::Value {
+        match c {
+            Cite::Itself => "itself".into(),
+            Cite::Cycle => "cycle".into(),
+            Cite::Hidden => "hidden".into(),
+            Cite::Cause(i) => (i + 1).into(),
+        }
+    };
     let causes = c
         .causes
         .iter()
@@ -185,12 +207,15 @@ fn cannot_make(p: &Problem, c: &CannotMake) -> CannotMakeJson {
                     motion: f.motion_name(l.unit).to_string(),
                     at: f.locate(l.unit),
                     lacks: f.object(l.input).to_spec(&f.names),
-                    cite: match l.cite {
-                        Cite::Itself => "itself".into(),
-                        Cite::Cycle => "cycle".into(),
-                        Cite::Hidden => "hidden".into(),
-                        Cite::Cause(i) => (i + 1).into(),
-                    },
+                    cite: cite(l.cite),
+                    also: l
+                        .also
+                        .iter()
+                        .map(|&(x, c)| AlsoJson {
+                            lacks: f.object(x).to_spec(&f.names),
+                            cite: cite(c),
+                        })
+                        .collect(),
                 })
                 .collect(),
         })

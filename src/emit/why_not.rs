@@ -3,11 +3,12 @@
 //! manner of pubgrub's reports), and the one line a table shows.
 
 use crate::answer::{Outcome, Row};
+use crate::emit::human;
 use crate::model::graph::UnitId;
 use crate::model::object::ObjId;
 use crate::model::problem::Problem;
 use crate::model::tree::{BlockCause, Blocked, Verdict};
-use crate::search::cannot_make::{CannotMake, Cause, Cite};
+use crate::search::cannot_make::{CannotMake, Cause, Cite, Lack};
 
 /// At most this many units are named per object.
 const MAX_UNITS: usize = 3;
@@ -48,8 +49,14 @@ pub fn blocked(p: &Problem, b: &Blocked) -> String {
 pub enum Line {
     /// A cause, numbered from 1 in the order given.
     Cause(String),
-    /// How many objects that cannot be made are not shown.
-    Hidden(usize),
+    /// What the derivation leaves out: objects that cannot be made on the
+    /// chains not shown, and the blocking objects those chains lead to.
+    Hidden {
+        /// Objects on the chains left out.
+        objects: usize,
+        /// Blocking objects whose chains are left out.
+        blocking: usize,
+    },
     /// The goal's own cause, which closes the derivation.
     Conclusion(String),
 }
@@ -59,7 +66,21 @@ impl Line {
     pub fn text(&self) -> String {
         match self {
             Line::Cause(s) | Line::Conclusion(s) => s.clone(),
-            Line::Hidden(n) => format!("({n} more objects that cannot be made are not shown.)"),
+            Line::Hidden { objects, blocking } => {
+                let what = if *objects == 0 {
+                    String::new()
+                } else {
+                    format!(
+                        ", through {} more {} that cannot be made,",
+                        objects,
+                        human::noun(*objects, "object")
+                    )
+                };
+                format!(
+                    "(The chains to {}{what} are not shown.)",
+                    human::count(*blocking, "more blocking object")
+                )
+            }
         }
     }
 }
@@ -70,8 +91,11 @@ pub fn derivation_lines(p: &Problem, c: &CannotMake) -> Vec<Line> {
     let mut lines: Vec<Line> = Vec::with_capacity(n + 1);
     for (i, cause) in c.causes.iter().enumerate() {
         if i + 1 == n {
-            if c.hidden > 0 {
-                lines.push(Line::Hidden(c.hidden));
+            if c.unexplained > 0 {
+                lines.push(Line::Hidden {
+                    objects: c.hidden,
+                    blocking: c.unexplained,
+                });
             }
             lines.push(Line::Conclusion(sentence(p, cause)));
         } else {
@@ -86,6 +110,37 @@ pub fn derivation(p: &Problem, c: &CannotMake) -> Vec<String> {
     derivation_lines(p, c).iter().map(Line::text).collect()
 }
 
+/// The units a sentence names: every unit that leads on to a cause not yet
+/// named by an earlier unit (so no chain is cut), then others up to
+/// [`MAX_UNITS`], in the order given.
+fn units_named(cause: &Cause) -> Vec<&Lack> {
+    let mut cited: Vec<usize> = Vec::new();
+    let mut keep = vec![false; cause.units.len()];
+    for (k, l) in cause.units.iter().enumerate() {
+        for (_, c) in l.needs() {
+            if let Cite::Cause(i) = c
+                && !cited.contains(&i)
+            {
+                cited.push(i);
+                keep[k] = true;
+            }
+        }
+    }
+    let mut room = MAX_UNITS.saturating_sub(keep.iter().filter(|&&k| k).count());
+    for k in keep.iter_mut() {
+        if !*k && room > 0 {
+            *k = true;
+            room -= 1;
+        }
+    }
+    cause
+        .units
+        .iter()
+        .zip(keep)
+        .filter_map(|(l, k)| k.then_some(l))
+        .collect()
+}
+
 fn sentence(p: &Problem, cause: &Cause) -> String {
     let f = &p.foon;
     let name = f.describe(cause.object);
@@ -98,15 +153,17 @@ fn sentence(p: &Problem, cause: &Cause) -> String {
         Cite::Hidden => f.describe(x),
         Cite::Cycle => format!("{}, which needs this in turn (a cycle)", f.describe(x)),
     };
-    let units: Vec<String> = cause
-        .units
+    let named = units_named(cause);
+    let units: Vec<String> = named
         .iter()
-        .take(MAX_UNITS)
-        .map(|l| format!("{} needs {}", unit_name(p, l.unit), cite(l.input, l.cite)))
+        .map(|l| {
+            let needs: Vec<String> = l.needs().map(|(x, how)| cite(x, how)).collect();
+            format!("{} needs {}", unit_name(p, l.unit), and_list(&needs))
+        })
         .collect();
-    let more = cause.units.len().saturating_sub(MAX_UNITS);
+    let more = cause.units.len() - named.len();
     let tail = if more > 0 {
-        format!("; and {more} more units like them")
+        format!("; and {} like them", human::count(more, "more unit"))
     } else {
         String::new()
     };
@@ -119,6 +176,15 @@ fn sentence(p: &Problem, cause: &Cause) -> String {
         "{name} is not in the kitchen, and {head}{}{tail}.",
         units.join("; ")
     )
+}
+
+/// `a`, `a and b`, `a, b and c`.
+fn and_list(items: &[String]) -> String {
+    match items {
+        [] => String::new(),
+        [one] => one.clone(),
+        [init @ .., last] => format!("{} and {last}", init.join(", ")),
+    }
 }
 
 fn names(p: &Problem, v: &[ObjId]) -> String {
@@ -141,7 +207,7 @@ pub fn report(p: &Problem, c: &CannotMake) -> String {
                 n += 1;
                 out.push_str(&format!("  {n}. {l}\n"));
             }
-            Line::Hidden(_) => out.push_str(&format!("  {}\n", line.text())),
+            Line::Hidden { .. } => out.push_str(&format!("  {}\n", line.text())),
             Line::Conclusion(l) => out.push_str(&format!("  So: {l}\n")),
         }
     }

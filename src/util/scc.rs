@@ -1,21 +1,36 @@
 //! Strongly connected components of a graph given as adjacency rows
 //! (Tarjan's algorithm on an explicit stack, so a graph of any depth is
 //! fine). One implementation for every caller: "cannot be made" finds the
-//! cycles among objects that cannot be made, `foon shape` the units on
-//! cycles.
+//! cycles among objects that cannot be made and where every route ends,
+//! `foon shape` the units on cycles.
 
 use super::csr::Csr;
 
 /// Per node, whether it lies on a cycle: in a component of two or more
 /// nodes, or with an edge to itself.
 pub fn on_cycle(edges: &Csr<u32>) -> Vec<bool> {
+    let component = components(edges);
+    let mut size = vec![0u32; edges.rows()];
+    for &c in &component {
+        size[c as usize] += 1;
+    }
+    (0..edges.rows())
+        .map(|v| size[component[v] as usize] > 1 || edges.row(v).contains(&(v as u32)))
+        .collect()
+}
+
+/// Per node, its strongly connected component, numbered from 0 in the
+/// order Tarjan's algorithm closes them: a component's number is higher
+/// than that of every component it has an edge to (sinks first).
+pub fn components(edges: &Csr<u32>) -> Vec<u32> {
     let n = edges.rows();
     let mut index = vec![u32::MAX; n];
     let mut low = vec![0u32; n];
     let mut on_stack = vec![false; n];
     let mut stack: Vec<u32> = Vec::new();
-    let mut cyclic = vec![false; n];
+    let mut component = vec![u32::MAX; n];
     let mut next_index = 0u32;
+    let mut next_component = 0u32;
     for root in 0..n as u32 {
         if index[root as usize] != u32::MAX {
             continue;
@@ -35,9 +50,7 @@ pub fn on_cycle(edges: &Csr<u32>) -> Vec<bool> {
             if *i < row.len() {
                 let w = row[*i];
                 *i += 1;
-                if w == v {
-                    cyclic[vi] = true;
-                } else if index[w as usize] == u32::MAX {
+                if index[w as usize] == u32::MAX {
                     work.push((w, 0));
                 } else if on_stack[w as usize] {
                     low[vi] = low[vi].min(index[w as usize]);
@@ -49,24 +62,19 @@ pub fn on_cycle(edges: &Csr<u32>) -> Vec<bool> {
                 low[parent as usize] = low[parent as usize].min(low[vi]);
             }
             if low[vi] == index[vi] {
-                let mut component = Vec::new();
                 loop {
                     let w = stack.pop().expect("v is on the stack");
                     on_stack[w as usize] = false;
-                    component.push(w);
+                    component[w as usize] = next_component;
                     if w == v {
                         break;
                     }
                 }
-                if component.len() > 1 {
-                    for w in component {
-                        cyclic[w as usize] = true;
-                    }
-                }
+                next_component += 1;
             }
         }
     }
-    cyclic
+    component
 }
 
 #[cfg(test)]
@@ -79,6 +87,9 @@ mod tests {
         let pairs = [(0, 1), (1, 2), (2, 0), (3, 3), (4, 5), (2, 4)];
         let edges = Csr::from_pairs(6, &pairs);
         assert_eq!(on_cycle(&edges), [true, true, true, true, false, false]);
+        let c = components(&edges);
+        assert!(c[0] == c[1] && c[1] == c[2] && c[3] != c[0] && c[4] != c[5]);
+        assert!(c[5] < c[4] && c[4] < c[2], "sinks first: {c:?}");
     }
 
     #[test]
