@@ -101,7 +101,7 @@ fn each_kind_of_finding_is_reported_where_it_is() {
                 s("unobtainable"),
                 Some(at(&f.foon, 14)),
                 s(
-                    "sugar (brown) is required by 1 unit(s), first `sift`, but no unit makes it and the kitchen does not have it"
+                    "sugar (brown) is required by 1 unit, first `sift`, but no unit makes it and the kitchen does not have it"
                 )
             ),
             similar("`tomato` (1), `tomatoes` (1)"),
@@ -110,7 +110,7 @@ fn each_kind_of_finding_is_reported_where_it_is() {
             (
                 s("unknown-motion"),
                 Some(at(&f.foon, 29)),
-                s("motion `zap` (1 unit(s)) is not in the motion list")
+                s("motion `zap` (1 unit) is not in the motion list")
             ),
         ]
     );
@@ -123,14 +123,14 @@ fn text_output_and_exit_statuses() {
     assert_eq!(o.status.code(), Some(0), "findings alone are not an error");
     let text = stdout(&o);
     assert!(text.starts_with(&format!("{}: self-requiring: unit `milk`", at(&f.foon, 5))));
-    assert!(text.ends_with("7 finding(s): 1 self-requiring, 1 duplicate-unit, 1 unobtainable, 3 similar-labels, 1 unknown-motion\n"));
+    assert!(text.ends_with("7 findings: 1 self-requiring, 1 duplicate-unit, 1 unobtainable, 3 similar-labels, 1 unknown-motion\n"));
     let o = foon(&["lint", "--deny", "--data", p(&f.data)]);
     assert_eq!(o.status.code(), Some(1), "--deny makes findings an error");
     assert_eq!(stdout(&o), text);
     let clean = files("O\tcow\nM\tmilk\nO\tmilk\nS\tfresh\n");
     let o = foon(&["lint", "--deny", "--data", p(&clean.data)]);
     assert_eq!(o.status.code(), Some(0), "{}", stdout(&o));
-    assert_eq!(stdout(&o), "0 finding(s)\n");
+    assert_eq!(stdout(&o), "0 findings\n");
     let broken = files("O\tcow\nM\tmilk\nO\tmilk\nS\tin\t[pail\n");
     let o = foon(&["lint", "--deny", "--data", p(&broken.data)]);
     assert_eq!(o.status.code(), Some(2), "input errors stay exit 2");

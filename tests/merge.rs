@@ -56,7 +56,7 @@ fn a_directory_is_read_in_name_order_and_the_summary_is_for_people_too() {
     assert_eq!(
         stdout(&o),
         format!(
-            "merged 2 file(s) into {}: 3 units read, 2 unique units, 5 objects, 2 motions\n",
+            "merged 2 files into {}: 3 units read, 2 unique units, 5 objects, 2 motions\n",
             p(&out)
         )
     );
@@ -164,9 +164,7 @@ fn skipping_bad_units_warns_with_their_place_and_keeps_the_rest() {
             p(&broken)
         )
     );
-    assert!(
-        stdout(&o).ends_with("1 unique units, 3 objects, 1 motions, 1 defective unit(s) skipped\n")
-    );
+    assert!(stdout(&o).ends_with("1 unique unit, 3 objects, 1 motion, 1 defective unit skipped\n"));
 }
 
 #[test]

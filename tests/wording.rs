@@ -33,7 +33,10 @@ fn search_text_prints_integers_as_integers_and_probabilities_to_3_digits() {
     let r = foon(&["search", "--goal", "tomato salad", "-a", "optimal"]);
     assert_eq!(r.code, Some(0), "{r:?}");
     let out = stdout(&r);
-    assert!(out.contains("# optimal cost: 5 (proven minimal)\n"), "{out}");
+    assert!(
+        out.contains("# optimal cost: 5 (proven minimal)\n"),
+        "{out}"
+    );
     assert!(out.contains("# probability: 0.00365\n"), "{out}");
     let r = foon(&["search", "--goal", "lemonade"]);
     assert!(stdout(&r).contains("# probability: 0.0108\n"), "{r:?}");
@@ -53,7 +56,10 @@ fn a_tiny_probability_is_scientific_not_zero() {
         "optimal",
     ]);
     let out = stdout(&r);
-    assert!(out.contains("# optimal cost: 25 (proven minimal)\n"), "{out}");
+    assert!(
+        out.contains("# optimal cost: 25 (proven minimal)\n"),
+        "{out}"
+    );
     assert!(out.contains("# probability: 1.83e-10\n"), "{out}");
     let dir = tempfile::tempdir().unwrap();
     let report = dir.path().join("r");
@@ -143,7 +149,12 @@ fn why_not_explains_every_blocking_object_not_only_the_first() {
             .iter()
             .any(|l| l.trim_start_matches("#   ").starts_with(char::is_numeric) && l.contains(what))
     };
-    for what in ["p (raw) is not in the kitchen", "w (raw) is not in the kitchen", "a (done)", "b (done)"] {
+    for what in [
+        "p (raw) is not in the kitchen",
+        "w (raw) is not in the kitchen",
+        "a (done)",
+        "b (done)",
+    ] {
         assert!(numbered(what), "no numbered cause for {what}:\n{out}");
     }
     let so = derivation.iter().find(|l| l.contains("So:")).unwrap();
@@ -170,7 +181,15 @@ fn fried_rice_explains_the_bottle_of_water_too() {
         derivation.contains("needs packet (contains {carrot, corn, green pea})"),
         "the packet's chain: {out}"
     );
-    let r = foon(&["search", "--data", &data, "--goal", "fried rice", "--format", "json"]);
+    let r = foon(&[
+        "search",
+        "--data",
+        &data,
+        "--goal",
+        "fried rice",
+        "--format",
+        "json",
+    ]);
     let v: serde_json::Value = serde_json::from_str(&stdout(&r)).unwrap();
     let blocking: Vec<&str> = v["cannot_make"]["blocking"]
         .as_array()
@@ -180,4 +199,95 @@ fn fried_rice_explains_the_bottle_of_water_too() {
         .collect();
     assert_eq!(blocking.len(), 2, "{blocking:?}");
     assert!(blocking.contains(&"bottle") && blocking.contains(&"packet"));
+}
+
+// Item 17: every printed list is bounded.
+
+/// A FOON whose lists are long: the goal `g` needs 50 objects no unit
+/// makes (50 blocking objects, 50 additions, 50 objects labelled `x`), and
+/// 30 units with motions the motion list lacks, each requiring its own
+/// output.
+fn wide() -> tempfile::TempDir {
+    let mut foon = String::new();
+    for i in 0..50 {
+        foon.push_str(&format!("O\tx\nS\ts{i}\n"));
+    }
+    foon.push_str("M\tmix\nO\tg\nS\tmixed\n");
+    for i in 0..30 {
+        foon.push_str(&format!("//\nO\tz\nS\tk{i}\nM\tm{i}\nO\tz\nS\tk{i}\n"));
+    }
+    data_dir(&foon, r#"[{"label":"g","states":["mixed"]}]"#)
+}
+
+/// The longest line of `text`, in characters.
+fn longest(text: &str) -> usize {
+    text.lines().map(|l| l.chars().count()).max().unwrap_or(0)
+}
+
+#[test]
+fn why_not_lists_are_bounded() {
+    let d = wide();
+    let r = foon_in(d.path(), &["search", "--data", ".", "--goal", "g"]);
+    assert_eq!(r.code, Some(1), "{r:?}");
+    let out = stdout(&r);
+    let fails = out
+        .lines()
+        .find(|l| l.contains("Every route fails on"))
+        .unwrap();
+    assert!(fails.contains("… and 38 more"), "{fails}");
+    let adding = out
+        .lines()
+        .find(|l| l.contains("Adding 50 objects"))
+        .unwrap();
+    assert!(adding.contains("… and 38 more"), "{adding}");
+    assert!(longest(&out) < 1000, "{out}");
+    let r = foon_in(d.path(), &["experiment", "--data", "."]);
+    let table = stdout(&r);
+    assert!(longest(&table) < 400, "{table}");
+    assert!(table.contains("more"), "{table}");
+}
+
+#[test]
+fn warnings_lint_and_errors_bound_their_lists() {
+    let d = wide();
+    let r = foon_in(d.path(), &["search", "--data", ".", "--goal", "g"]);
+    let warning = r
+        .stderr
+        .lines()
+        .find(|l| l.contains("motion list"))
+        .unwrap();
+    assert!(
+        warning.starts_with(
+            "warning: 30 motions used by the FOON are not in the motion list (m0, m1,"
+        ),
+        "{warning}"
+    );
+    assert!(warning.contains("… and 20 more"), "{warning}");
+    let r = foon_in(d.path(), &["lint", "--data", "."]);
+    let text = stdout(&r);
+    assert_eq!(text.lines().count(), 3 * 21 + 1, "{text}");
+    assert!(
+        text.contains("\n… and 10 more self-requiring findings"),
+        "{text}"
+    );
+    assert!(
+        text.contains("\n… and 30 more unobtainable findings"),
+        "{text}"
+    );
+    assert!(
+        text.contains("\n… and 10 more unknown-motion findings"),
+        "{text}"
+    );
+    assert!(
+        text.ends_with("110 findings: 30 self-requiring, 50 unobtainable, 30 unknown-motion\n"),
+        "{text}"
+    );
+    let r = foon_in(d.path(), &["lint", "--data", ".", "--all"]);
+    assert_eq!(stdout(&r).lines().count(), 111, "--all lists every finding");
+    let r = foon_in(
+        d.path(),
+        &["search", "--data", ".", "--goal-json", r#"{"label": "x"}"#],
+    );
+    assert_eq!(r.code, Some(2));
+    assert!(r.stderr.contains("… and 45 more"), "{}", r.stderr);
 }

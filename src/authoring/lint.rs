@@ -19,6 +19,7 @@ use crate::model::graph::{Foon, Origin, UnitId};
 use crate::model::object::ObjId;
 use crate::model::problem::Problem;
 use crate::util::intern::Sym;
+use crate::util::words;
 use rustc_hash::FxHashMap;
 use serde::Serialize;
 
@@ -135,7 +136,7 @@ pub fn self_requiring(p: &Problem) -> Vec<Finding> {
             message: format!(
                 "unit `{}` requires its own output {}",
                 f.motion_name(u),
-                names.join(", ")
+                words::bounded(&names, words::LIST_MAX, ", ")
             ),
         });
     }
@@ -175,9 +176,9 @@ pub fn unobtainable(p: &Problem) -> Vec<Finding> {
             kind: Kind::Unobtainable,
             at: Some(f.locate(first)),
             message: format!(
-                "{} is required by {} unit(s), first `{}`, but no unit makes it and the kitchen does not have it",
+                "{} is required by {}, first `{}`, but no unit makes it and the kitchen does not have it",
                 f.describe(o),
-                users.len(),
+                words::count(users.len(), "unit"),
                 f.motion_name(first)
             ),
         });
@@ -268,7 +269,7 @@ pub fn similar_labels(f: &Foon) -> Vec<Finding> {
                 at: None,
                 message: format!(
                     "names that differ only by spacing, hyphens or a plural ending (object nodes using each): {}",
-                    list.join(", ")
+                    words::bounded(&list, words::LIST_MAX, ", ")
                 ),
             }
         })
@@ -299,8 +300,9 @@ pub fn unknown_motions(f: &Foon, motions: &Motions) -> Vec<Finding> {
             kind: Kind::UnknownMotion,
             at: Some(f.locate(u)),
             message: format!(
-                "motion `{}` ({n} unit(s)) is not in the motion list",
-                f.names.resolve(m)
+                "motion `{}` ({}) is not in the motion list",
+                f.names.resolve(m),
+                words::count(n, "unit")
             ),
         })
         .collect()

@@ -2,6 +2,7 @@
 //! goal, how FOON files are read.
 
 use clap::Args;
+use foon::emit::human;
 use foon::format::OnBadUnit;
 use foon::limits::MemoryLimit;
 use foon::load::ReadOptions;
@@ -69,11 +70,14 @@ impl DataArgs {
         warn_skipped(&data.reads);
         let unknown = data.unknown_motions();
         if !unknown.is_empty() {
+            let n = unknown.len();
             super::out::warn_line(&format!(
-                "warning: {} motion(s) used by the FOON are not in the motion list ({}); they get success rate {}",
-                unknown.len(),
-                unknown.join(", "),
-                foon::model::problem::UNKNOWN_MOTION_RATE
+                "warning: {} used by the FOON {} not in the motion list ({}); {} success rate {}",
+                human::count(n, "motion"),
+                if n == 1 { "is" } else { "are" },
+                human::bounded(&unknown, human::LIST_MAX, ", "),
+                if n == 1 { "it gets" } else { "they get" },
+                human::probability(foon::model::problem::UNKNOWN_MOTION_RATE)
             ));
         }
         Ok(data)
@@ -148,11 +152,17 @@ pub fn inputs(paths: &[PathBuf]) -> Vec<Input> {
     paths.iter().cloned().map(Input::from_arg).collect()
 }
 
-/// Warns about the units a read left out.
+/// Warns about the units a read left out: the first
+/// [`human::LIST_MAX`], then how many more.
 pub fn warn_skipped(reads: &[foon::load::FileRead]) {
-    for r in reads {
-        for e in &r.skipped {
-            super::out::warn_line(&format!("warning: skipped a defective unit: {e}"));
-        }
+    let all: Vec<_> = reads.iter().flat_map(|r| &r.skipped).collect();
+    for e in all.iter().take(human::LIST_MAX) {
+        super::out::warn_line(&format!("warning: skipped a defective unit: {e}"));
+    }
+    if all.len() > human::LIST_MAX {
+        super::out::warn_line(&format!(
+            "warning: {} defective units skipped",
+            human::more(all.len() - human::LIST_MAX)
+        ));
     }
 }

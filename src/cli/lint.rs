@@ -30,6 +30,9 @@ pub struct LintArgs {
     /// Findings are an error: exit with status 1 when there are any.
     #[arg(long)]
     deny: bool,
+    /// List every finding in the text (it lists at most 20 of each kind; --json has them all).
+    #[arg(long)]
+    all: bool,
     #[command(flatten)]
     read: ReadArgs,
 }
@@ -56,7 +59,7 @@ pub fn run(a: LintArgs, out: &mut Out) -> Result<Done, Error> {
                 .expect("serializable"),
         )?;
     } else {
-        out.print(&foon::emit::authoring::lint(&report.findings))?;
+        out.print(&foon::emit::authoring::lint(&report.findings, a.all))?;
     }
     Ok(if a.deny && !report.findings.is_empty() {
         Done::No

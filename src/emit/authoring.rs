@@ -4,6 +4,7 @@
 use crate::authoring::lint::{self, Finding};
 use crate::authoring::merge::Summary;
 use crate::authoring::stats::{Count, Stats};
+use crate::emit::human::{count, more, printable};
 use crate::load::files::Progress;
 use std::fmt::Write;
 
@@ -11,11 +12,19 @@ use std::fmt::Write;
 /// (`out_path`).
 pub fn merge_summary(s: &Summary, out_path: &str) -> String {
     let mut out = format!(
-        "merged {} file(s) into {out_path}: {} units read, {} unique units, {} objects, {} motions",
-        s.files, s.units_read, s.unique_units, s.objects, s.motions
+        "merged {} into {out_path}: {} read, {}, {}, {}",
+        count(s.files, "file"),
+        count(s.units_read, "unit"),
+        count(s.unique_units, "unique unit"),
+        count(s.objects, "object"),
+        count(s.motions, "motion")
     );
     if s.skipped_units > 0 {
-        let _ = write!(out, ", {} defective unit(s) skipped", s.skipped_units);
+        let _ = write!(
+            out,
+            ", {} skipped",
+            count(s.skipped_units, "defective unit")
+        );
     }
     out.push('\n');
     out
@@ -71,18 +80,35 @@ pub fn stats(s: &Stats) -> String {
     out
 }
 
-/// The findings for people, one `FILE:LINE: kind: message` line each, then a
-/// line counting them by kind.
-pub fn lint(findings: &[Finding]) -> String {
+/// Findings of one kind the text lists before `… and N more` (unless asked
+/// for all).
+pub const LINT_LISTED: usize = 20;
+
+/// The findings for people, one `FILE:LINE: kind: message` line each (at
+/// most [`LINT_LISTED`] of each kind, then `… and N more KIND findings`,
+/// unless `all`), then a line counting them by kind.
+pub fn lint(findings: &[Finding], all: bool) -> String {
     let mut out = String::new();
-    for f in findings {
-        match &f.at {
-            Some(at) => {
-                let _ = writeln!(out, "{at}: {}: {}", f.kind.name(), f.message);
+    for (kind, n) in lint::counts(findings) {
+        let of_kind = findings.iter().filter(|f| f.kind == kind);
+        for f in of_kind.take(if all { usize::MAX } else { LINT_LISTED }) {
+            let message = printable(&f.message);
+            match &f.at {
+                Some(at) => {
+                    let _ = writeln!(out, "{}: {}: {message}", printable(at), f.kind.name());
+                }
+                None => {
+                    let _ = writeln!(out, "{}: {message}", f.kind.name());
+                }
             }
-            None => {
-                let _ = writeln!(out, "{}: {}", f.kind.name(), f.message);
-            }
+        }
+        if !all && n > LINT_LISTED {
+            let _ = writeln!(
+                out,
+                "{} {} findings (--all lists them, --json too)",
+                more(n - LINT_LISTED),
+                kind.name()
+            );
         }
     }
     let counts: Vec<String> = lint::counts(findings)
@@ -90,7 +116,7 @@ pub fn lint(findings: &[Finding]) -> String {
         .filter(|&(_, n)| n > 0)
         .map(|(k, n)| format!("{n} {}", k.name()))
         .collect();
-    let _ = write!(out, "{} finding(s)", findings.len());
+    let _ = write!(out, "{}", count(findings.len(), "finding"));
     if !counts.is_empty() {
         let _ = write!(out, ": {}", counts.join(", "));
     }

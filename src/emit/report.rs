@@ -265,7 +265,7 @@ fn write_cell(out: &mut String, r: &ReportRow) {
     let _ = write!(
         out,
         "<br/><span class=\"small time\">{}</span>",
-        human::duration(r.seconds)
+        esc(&human::duration(r.seconds))
     );
 }
 

@@ -27,7 +27,11 @@ pub fn search_result(
         Mode::Paper if row.algorithm.is_paper() => "paper",
         _ => "sound",
     };
-    let _ = writeln!(out, "# goal: {}", f.describe(found.tree.goal));
+    let _ = writeln!(
+        out,
+        "# goal: {}",
+        human::printable(&f.describe(found.tree.goal))
+    );
     let _ = writeln!(out, "# algorithm: {} ({mode})", row.algorithm);
     let _ = writeln!(out, "# units: {}", found.tree.units.len());
     if let Some(d) = found.depth {
@@ -44,14 +48,17 @@ pub fn search_result(
     match verdict {
         Verdict::Executable { order } => {
             let _ = writeln!(out, "# executable: yes; steps in execution order:");
+            let list = |v: &[String]| {
+                human::printable(&human::bounded(v, human::LIST_MAX, ", ")).into_owned()
+            };
             for s in crate::emit::json::steps(p, order) {
                 let _ = writeln!(
                     out,
                     "#  {:>3}. {}: {} -> {}",
                     s.step,
-                    s.motion,
-                    s.inputs.join(", "),
-                    s.outputs.join(", ")
+                    human::printable(&s.motion),
+                    list(&s.inputs),
+                    list(&s.outputs)
                 );
             }
         }

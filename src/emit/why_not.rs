@@ -15,17 +15,18 @@ const MAX_UNITS: usize = 3;
 
 /// `unit 12 (pour, FOON.txt:345)`.
 pub fn unit_name(p: &Problem, u: UnitId) -> String {
-    format!(
+    let name = format!(
         "unit {} ({}, {})",
         u.0,
         p.foon.motion_name(u),
         p.foon.locate(u)
-    )
+    );
+    human::printable(&name).into_owned()
 }
 
 /// One sentence: which unit cannot run, the input it lacks, and why.
 pub fn blocked(p: &Problem, b: &Blocked) -> String {
-    let missing = p.foon.describe(b.missing);
+    let missing = describe(p, b.missing);
     let Some(u) = b.unit else {
         return format!(
             "the goal {missing} is not in the kitchen and no unit of the tree makes it"
@@ -142,16 +143,15 @@ fn units_named(cause: &Cause) -> Vec<&Lack> {
 }
 
 fn sentence(p: &Problem, cause: &Cause) -> String {
-    let f = &p.foon;
-    let name = f.describe(cause.object);
+    let name = describe(p, cause.object);
     if cause.units.is_empty() {
         return format!("{name} is not in the kitchen and no unit makes it.");
     }
     let cite = |x: ObjId, how: Cite| match how {
-        Cite::Itself => format!("{} itself", f.describe(x)),
-        Cite::Cause(i) => format!("{} ({})", f.describe(x), i + 1),
-        Cite::Hidden => f.describe(x),
-        Cite::Cycle => format!("{}, which needs this in turn (a cycle)", f.describe(x)),
+        Cite::Itself => format!("{} itself", describe(p, x)),
+        Cite::Cause(i) => format!("{} ({})", describe(p, x), i + 1),
+        Cite::Hidden => describe(p, x),
+        Cite::Cycle => format!("{}, which needs this in turn (a cycle)", describe(p, x)),
     };
     let named = units_named(cause);
     let units: Vec<String> = named
@@ -187,18 +187,22 @@ fn and_list(items: &[String]) -> String {
     }
 }
 
-fn names(p: &Problem, v: &[ObjId]) -> String {
-    v.iter()
-        .map(|&o| p.foon.describe(o))
-        .collect::<Vec<_>>()
-        .join("; ")
+/// At most `max` objects, described, then `… and N more`.
+fn names(p: &Problem, v: &[ObjId], max: usize) -> String {
+    human::bounded(v.iter().map(|&o| describe(p, o)), max, "; ")
+}
+
+/// An object as a sentence names it: described on one line, its control
+/// characters escaped.
+fn describe(p: &Problem, o: ObjId) -> String {
+    human::printable(&p.foon.describe(o)).into_owned()
 }
 
 /// The whole report.
 pub fn report(p: &Problem, c: &CannotMake) -> String {
     let mut out = format!(
         "{} cannot be made from this kitchen:\n",
-        p.foon.describe(c.goal)
+        describe(p, c.goal)
     );
     let mut n = 0;
     for line in derivation_lines(p, c) {
@@ -213,7 +217,7 @@ pub fn report(p: &Problem, c: &CannotMake) -> String {
     }
     out.push_str(&format!(
         "  Every route fails on: {}\n",
-        names(p, &c.blockers)
+        names(p, &c.blockers, MAX_LISTED)
     ));
     if let Some(a) = &c.additions {
         let count = if a.len() == 1 {
@@ -223,20 +227,29 @@ pub fn report(p: &Problem, c: &CannotMake) -> String {
         };
         out.push_str(&format!(
             "  Adding {count} to the kitchen would make it possible: {}\n",
-            names(p, a)
+            names(p, a, MAX_LISTED)
         ));
     }
     out
 }
 
+/// Objects a report lists (blocking, additions) before `… and N more`.
+pub const MAX_LISTED: usize = 12;
+
+/// Objects the one-line summary lists before `… and N more`.
+pub const MAX_SUMMARY: usize = 4;
+
 /// One line: the blockers and the additions.
 pub fn summary(p: &Problem, c: &CannotMake) -> String {
     let mut s = format!(
         "cannot be made: every route fails on {}",
-        names(p, &c.blockers)
+        names(p, &c.blockers, MAX_SUMMARY)
     );
     if let Some(a) = &c.additions {
-        s.push_str(&format!("; adding {} would make it possible", names(p, a)));
+        s.push_str(&format!(
+            "; adding {} would make it possible",
+            names(p, a, MAX_SUMMARY)
+        ));
     }
     s
 }

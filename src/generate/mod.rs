@@ -209,10 +209,9 @@ pub fn require_empty(dir: &Path) -> Result<()> {
         return Ok(());
     }
     names.sort();
-    let shown_names = names.iter().take(3).cloned().collect::<Vec<_>>().join(", ");
-    let more = if names.len() > 3 { ", …" } else { "" };
+    let shown_names = crate::util::words::bounded(&names, 3, ", ");
     Err(crate::Error::Usage(format!(
-        "{shown}: not empty ({} entr{}: {shown_names}{more}); the generator writes into a new or empty directory, or give --force to replace its files there (others are kept)",
+        "{shown}: not empty ({} entr{}: {shown_names}); the generator writes into a new or empty directory, or give --force to replace its files there (others are kept)",
         names.len(),
         if names.len() == 1 { "y" } else { "ies" },
     )))

@@ -4,6 +4,7 @@
 use crate::error::{Error, GoalError, Result};
 use crate::model::object::{ObjId, ObjectSpec};
 use crate::model::problem::Problem;
+use crate::util::words;
 
 /// Finds the FOON object for a goal given in full.
 pub fn find(p: &Problem, spec: &ObjectSpec) -> Result<ObjId, GoalError> {
@@ -42,21 +43,18 @@ pub fn resolve(p: &Problem, goals: &[ObjectSpec], query: &str) -> Result<(ObjId,
         .collect();
     match (finished.as_slice(), with_label.as_slice()) {
         ([one], _) | ([], [one]) => Ok((*one, f.object(*one).to_spec(&f.names))),
-        _ => {
-            let choices: Vec<String> = with_label.iter().take(8).map(|&o| f.describe(o)).collect();
-            Err(Error::Goal(GoalError {
-                wants_full_object: !choices.is_empty(),
-                message: if choices.is_empty() {
-                    format!("`{q}` is in the FOON but no unit makes it")
-                } else {
-                    format!(
-                        "`{q}` names {} objects that units make, and it is not in the goal list; give the goal in full. Some of them:\n  {}",
-                        with_label.len(),
-                        choices.join("\n  ")
-                    )
-                },
-            }))
-        }
+        _ => Err(Error::Goal(GoalError {
+            wants_full_object: !with_label.is_empty(),
+            message: if with_label.is_empty() {
+                format!("`{q}` is in the FOON but no unit makes it")
+            } else {
+                format!(
+                    "`{q}` names {} objects that units make, and it is not in the goal list; give the goal in full. Some of them:\n  {}",
+                    with_label.len(),
+                    words::bounded(with_label.iter().map(|&o| f.describe(o)), 8, "\n  ")
+                )
+            },
+        })),
     }
 }
 
@@ -69,12 +67,11 @@ fn not_found(p: &Problem, spec: &ObjectSpec) -> GoalError {
                 .objects()
                 .iter()
                 .filter(|o| o.label() == sym)
-                .take(5)
                 .map(|o| o.describe(&f.names))
                 .collect();
             format!(
                 "the goal `{label}` is not in the FOON in that state; objects with that label:\n  {}",
-                same.join("\n  ")
+                words::bounded(&same, 5, "\n  ")
             )
         }
         _ => format!("the goal `{label}` is not in the FOON"),

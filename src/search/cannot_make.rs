@@ -240,10 +240,7 @@ pub fn cannot_make(p: &Problem, reach: &Reachability, goal: ObjId) -> CannotMake
         let chain = failure.chain(t);
         let with_cycle: Vec<u32> = chain.iter().copied().chain(failure.cycle(t)).collect();
         let fits = [with_cycle, chain].into_iter().find_map(|nodes| {
-            let mut new: Vec<u32> = nodes
-                .into_iter()
-                .filter(|&v| !shown[v as usize])
-                .collect();
+            let mut new: Vec<u32> = nodes.into_iter().filter(|&v| !shown[v as usize]).collect();
             new.sort_unstable();
             new.dedup();
             (n_shown + new.len() <= MAX_CAUSES).then_some(new)
