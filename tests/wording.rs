@@ -291,3 +291,122 @@ fn warnings_lint_and_errors_bound_their_lists() {
     assert_eq!(r.code, Some(2));
     assert!(r.stderr.contains("… and 45 more"), "{}", r.stderr);
 }
+
+// Item 14 and the report's part of item 20: "cannot be made" where that is
+// the answer, said once per goal, and charts on one scale with an axis.
+
+fn parse(page: &str) -> roxmltree::Document<'_> {
+    roxmltree::Document::parse_with_options(
+        page,
+        roxmltree::ParsingOptions {
+            allow_dtd: true,
+            ..Default::default()
+        },
+    )
+    .expect("well-formed")
+}
+
+fn text_of(n: roxmltree::Node) -> String {
+    n.descendants()
+        .filter(|d| d.is_text())
+        .filter_map(|d| d.text())
+        .collect()
+}
+
+/// The report of `experiment ARGS --report DIR`, as text.
+fn report(args: &[&str]) -> String {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("r");
+    let mut a = vec!["experiment"];
+    a.extend_from_slice(args);
+    a.extend(["--report", out.to_str().unwrap()]);
+    let r = foon(&a);
+    assert_eq!(r.code, Some(0), "{r:?}");
+    std::fs::read_to_string(out.join("index.html")).unwrap()
+}
+
+fn cell(doc: &roxmltree::Document, goal: &str, algorithm: &str) -> String {
+    let row = doc
+        .descendants()
+        .find(|n| n.has_tag_name("tr") && n.attribute("data-goal") == Some(goal))
+        .unwrap();
+    text_of(
+        row.children()
+            .find(|c| c.attribute("data-algorithm") == Some(algorithm))
+            .unwrap(),
+    )
+}
+
+fn check_cannot_make(page: &str, goal: &str, additions: &str) {
+    let doc = parse(page);
+    assert!(!page.contains("not in the FOON"), "{goal}: not in the FOON");
+    for a in ["optimal", "max-success"] {
+        assert!(cell(&doc, goal, a).contains("cannot be made"), "{goal}/{a}");
+    }
+    let section = doc
+        .descendants()
+        .find(|n| n.has_tag_name("section") && n.attribute("data-goal") == Some(goal))
+        .unwrap();
+    let said = text_of(section);
+    assert_eq!(
+        said.matches(additions).count(),
+        1,
+        "{goal}: the additions once: {said}"
+    );
+    assert!(said.contains("cannot be made"), "{said}");
+}
+
+#[test]
+fn the_report_says_cannot_be_made_once_per_goal() {
+    let page = report(&[]);
+    check_cannot_make(&page, "pancake", "would make it possible");
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn the_report_says_cannot_be_made_for_whipped_cream_and_fried_rice() {
+    let data = shared();
+    let page = report(&["--data", &data]);
+    check_cannot_make(&page, "whipped cream", "would make it possible");
+    check_cannot_make(&page, "fried rice", "would make it possible");
+    let page = report(&["--data", &data, "--paper"]);
+    let doc = parse(&page);
+    let ids = cell(&doc, "whipped cream", "ids");
+    assert!(
+        ids.contains("10 units") && ids.contains("not executable"),
+        "{ids}"
+    );
+    assert!(cell(&doc, "whipped cream", "optimal").contains("cannot be made"));
+    assert!(!page.contains("not in the FOON"));
+}
+
+#[test]
+fn the_charts_share_one_scale_with_an_axis() {
+    let page = report(&[]);
+    let doc = parse(&page);
+    let charts: Vec<_> = doc
+        .descendants()
+        .filter(|n| n.has_tag_name("svg") && n.attribute("class") == Some("chart"))
+        .collect();
+    assert_eq!(charts.len(), 3);
+    let mut per_unit: Vec<f64> = Vec::new();
+    for c in &charts {
+        assert!(
+            c.descendants()
+                .any(|n| n.attribute("class") == Some("axis")),
+            "an axis in every chart"
+        );
+        for bar in c
+            .descendants()
+            .filter(|n| n.attribute("class") == Some("bar ours"))
+        {
+            let w: f64 = bar.attribute("width").unwrap().parse().unwrap();
+            let units: f64 = bar.attribute("data-units").unwrap().parse().unwrap();
+            per_unit.push(w / units);
+        }
+    }
+    assert!(per_unit.len() > 4);
+    for w in &per_unit {
+        assert!((w - per_unit[0]).abs() < 0.2, "one scale: {per_unit:?}");
+    }
+}

@@ -18,6 +18,18 @@ use crate::util::atomic_file::write_atomic;
 use std::fmt::Write;
 use std::path::Path;
 
+/// What a cell's answer is.
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub enum Answer {
+    /// A tree (executable or not).
+    Tree,
+    /// The goal cannot be made from this kitchen (the same for every
+    /// algorithm of the goal).
+    CannotMake,
+    /// The goal is not an object of the FOON.
+    NotInFoon,
+}
+
 /// One cell of the report: what the table shows for a goal and algorithm.
 /// Every figure is optional where some rows have none, and a column (or a
 /// line of a cell) appears only when some row has a value for it.
@@ -27,12 +39,19 @@ pub struct ReportRow {
     pub goal: String,
     /// The algorithm's command-line name.
     pub algorithm: String,
-    /// Units in the tree; `None` when the goal is not in the FOON.
+    /// What the answer is: a tree, "cannot be made", or not in the FOON.
+    pub answer: Answer,
+    /// Units in the tree; `None` when there is no tree.
     pub units: Option<usize>,
     /// Whether the tree can be executed from the kitchen.
     pub executable: bool,
-    /// Why the tree is not executable, or why there is none.
+    /// Why the tree is not executable, or why there is none, in one line
+    /// (for a goal that cannot be made: the blocking objects and the
+    /// additions).
     pub why: Option<String>,
+    /// For a goal that cannot be made, the derivation, line by line;
+    /// empty otherwise.
+    pub derivation: Vec<crate::emit::why_not::Line>,
     /// Success probability of the tree (product of its motions' rates),
     /// where the search reports one.
     pub probability: Option<f64>,
@@ -49,12 +68,22 @@ impl ReportRow {
     /// the path of the tree's picture, if one was drawn.
     pub fn new(p: &Problem, r: &Row, paper: bool, picture: Option<String>) -> ReportRow {
         let why = crate::emit::why_not::why(p, r);
+        let (answer, derivation) = match &r.outcome {
+            Outcome::Tree { .. } => (Answer::Tree, Vec::new()),
+            Outcome::CannotMake { why, .. } => (
+                Answer::CannotMake,
+                crate::emit::why_not::derivation_lines(p, why),
+            ),
+            Outcome::NotInFoon(_) => (Answer::NotInFoon, Vec::new()),
+        };
         ReportRow {
             goal: r.goal.label.clone(),
             algorithm: r.algorithm.name().to_string(),
+            answer,
             units: r.units(),
             executable: r.executable(),
             why,
+            derivation,
             probability: r.probability(p),
             seconds: r.seconds,
             paper_units: if paper {
@@ -63,6 +92,17 @@ impl ReportRow {
                 None
             },
             picture,
+        }
+    }
+
+    /// What the cell says of its answer: `executable`, `not executable`,
+    /// `cannot be made` or `not in the FOON`.
+    pub fn verdict(&self) -> &'static str {
+        match self.answer {
+            Answer::Tree if self.executable => "executable",
+            Answer::Tree => "not executable",
+            Answer::CannotMake => "cannot be made",
+            Answer::NotInFoon => "not in the FOON",
         }
     }
 }
@@ -184,7 +224,8 @@ pub fn html(heading: &str, rows: &[ReportRow], paper: bool) -> String {
     }
     out.push_str("</tbody>\n</table>\n");
 
-    // A chart per goal.
+    // A chart per goal, all on one scale.
+    let scale = Scale::of(rows, paper);
     for g in &goals {
         let _ = writeln!(
             out,
@@ -192,34 +233,87 @@ pub fn html(heading: &str, rows: &[ReportRow], paper: bool) -> String {
             esc(g)
         );
         let of_goal: Vec<&ReportRow> = algorithms.iter().filter_map(|a| cell(g, a)).collect();
-        out.push_str(&bar_chart(&of_goal, paper));
-        let reasons: Vec<&ReportRow> = of_goal
-            .iter()
-            .copied()
-            .filter(|r| r.why.is_some())
-            .collect();
-        if !reasons.is_empty() {
-            out.push_str("<ul class=\"small\">\n");
-            for r in reasons {
-                let _ = writeln!(
-                    out,
-                    "<li>{}: {}</li>",
-                    esc(&r.algorithm),
-                    esc(r.why.as_deref().unwrap_or_default())
-                );
-            }
-            out.push_str("</ul>\n");
-        }
+        out.push_str(&bar_chart(&of_goal, paper, &scale));
+        write_reasons(&mut out, &of_goal);
         out.push_str("</section>\n");
     }
     out.push_str("</body>\n</html>\n");
     out
 }
 
+/// Why a goal's rows have no executable tree, each reason once: what holds
+/// for the goal (it cannot be made, with the derivation; it is not in the
+/// FOON) in a paragraph, and the reasons of trees that cannot run, each
+/// with the algorithms it holds for.
+fn write_reasons(out: &mut String, rows: &[&ReportRow]) {
+    let mut of_goal_told = false;
+    let mut trees: Vec<(Vec<&str>, &str)> = Vec::new();
+    for r in rows {
+        let Some(why) = r.why.as_deref() else {
+            continue;
+        };
+        if r.answer == Answer::Tree {
+            match trees.iter_mut().find(|(_, w)| *w == why) {
+                Some((algorithms, _)) => algorithms.push(&r.algorithm),
+                None => trees.push((vec![&r.algorithm], why)),
+            }
+            continue;
+        }
+        if std::mem::replace(&mut of_goal_told, true) {
+            continue;
+        }
+        let _ = writeln!(out, "<p class=\"why no\">{}</p>", esc(&capitalized(why)));
+        write_derivation(out, &r.derivation);
+    }
+    if !trees.is_empty() {
+        out.push_str("<ul class=\"small\">\n");
+        for (algorithms, why) in trees {
+            let _ = writeln!(
+                out,
+                "<li>{}: {}</li>",
+                esc(&algorithms.join(", ")),
+                esc(why)
+            );
+        }
+        out.push_str("</ul>\n");
+    }
+}
+
+/// The derivation of "cannot be made", folded (no script: `<details>`).
+fn write_derivation(out: &mut String, lines: &[crate::emit::why_not::Line]) {
+    use crate::emit::why_not::Line;
+    if lines.is_empty() {
+        return;
+    }
+    out.push_str("<details class=\"small\"><summary>why, step by step</summary>\n<ol>\n");
+    let mut after = Vec::new();
+    for line in lines {
+        match line {
+            Line::Cause(s) => {
+                let _ = writeln!(out, "<li>{}</li>", esc(s));
+            }
+            Line::Hidden { .. } => after.push(line.text()),
+            Line::Conclusion(s) => after.push(format!("So: {s}")),
+        }
+    }
+    out.push_str("</ol>\n");
+    for s in after {
+        let _ = writeln!(out, "<p>{}</p>", esc(&s));
+    }
+    out.push_str("</details>\n");
+}
+
+fn capitalized(s: &str) -> String {
+    let mut c = s.chars();
+    match c.next() {
+        Some(first) => first.to_uppercase().chain(c).collect(),
+        None => String::new(),
+    }
+}
+
 fn write_cell(out: &mut String, r: &ReportRow) {
     let units = match r.units {
-        Some(1) => "1 unit".to_string(),
-        Some(n) => format!("{n} units"),
+        Some(n) => human::count(n, "unit"),
         None => "no tree".to_string(),
     };
     match &r.picture {
@@ -228,13 +322,8 @@ fn write_cell(out: &mut String, r: &ReportRow) {
         }
         None => out.push_str(&esc(&units)),
     }
-    let (class, text) = if r.executable {
-        ("ok", "executable")
-    } else if r.units.is_some() {
-        ("no", "not executable")
-    } else {
-        ("no", "not in the FOON")
-    };
+    let class = if r.executable { "ok" } else { "no" };
+    let text = r.verdict();
     match &r.why {
         Some(why) => {
             let _ = write!(
@@ -273,26 +362,73 @@ const OURS_OK: &str = "#4e79a7";
 const OURS_BLOCKED: &str = "#b0b0b0";
 const PAPER_FILL: &str = "#f28e2b";
 
+/// The one scale of every chart of a report: units per pixel and the ticks
+/// of the axis, from the largest figure of any goal (ours, or the paper's
+/// when shown), so that bars of different goals compare.
+struct Scale {
+    /// The axis's last tick, in units: a bar of this many units is
+    /// [`BAR_W`] wide.
+    top: f64,
+    /// Units between ticks.
+    step: f64,
+    /// Width of the algorithms' labels, the same in every chart.
+    label_w: f64,
+}
+
+/// Width of the bars' area, in pixels.
+const BAR_W: f64 = 360.0;
+
+impl Scale {
+    fn of(rows: &[ReportRow], paper: bool) -> Scale {
+        let max = rows
+            .iter()
+            .flat_map(|r| {
+                [
+                    r.units.map(|n| n as f64),
+                    r.paper_units.filter(|_| paper).map(f64::from),
+                ]
+            })
+            .flatten()
+            .fold(1.0, f64::max);
+        // A step of 1, 2 or 5 times a power of ten, for at most 6 ticks.
+        let rough = max / 5.0;
+        let power = 10f64.powf(rough.log10().floor());
+        let step = [1.0, 2.0, 5.0, 10.0]
+            .into_iter()
+            .map(|m| m * power)
+            .find(|&s| s >= rough)
+            .unwrap_or(10.0 * power)
+            .max(1.0);
+        let label_w = rows
+            .iter()
+            .map(|r| crate::emit::text_size::width(&r.algorithm, 12.0))
+            .fold(60.0, f64::max)
+            + 12.0;
+        Scale {
+            top: (max / step).ceil() * step,
+            step,
+            label_w,
+        }
+    }
+
+    /// Width of a bar of `n` units (at least a pixel, to be seen).
+    fn width(&self, n: f64) -> f64 {
+        (n / self.top * BAR_W).max(1.0)
+    }
+}
+
 /// Horizontal bars, one per algorithm (ours), with the paper's thinner bar
-/// under it when asked for and known. Grey bars are trees that are not
-/// executable.
-fn bar_chart(rows: &[&ReportRow], paper: bool) -> String {
-    let label_w = rows
-        .iter()
-        .map(|r| crate::emit::text_size::width(&r.algorithm, 12.0))
-        .fold(60.0, f64::max)
-        + 12.0;
-    let bar_w = 360.0;
-    let max = rows
-        .iter()
-        .flat_map(|r| [r.units.map(|n| n as f64), r.paper_units.map(f64::from)])
-        .flatten()
-        .fold(1.0, f64::max);
+/// under it when asked for and known, and an axis in units under them, on
+/// the report's one `scale`. Grey bars are trees that are not executable.
+fn bar_chart(rows: &[&ReportRow], paper: bool, scale: &Scale) -> String {
+    let label_w = scale.label_w;
     let with_paper = paper && rows.iter().any(|r| r.paper_units.is_some());
     let group_h = if with_paper { 34.0 } else { 22.0 };
     let legend_h = 22.0;
-    let width = label_w + bar_w + 140.0;
-    let height = legend_h + group_h * rows.len() as f64 + 6.0;
+    let axis_h = 34.0;
+    let width = label_w + BAR_W + 150.0;
+    let bars_h = group_h * rows.len() as f64 + 4.0;
+    let height = legend_h + bars_h + axis_h;
     let mut s = String::new();
     let _ = writeln!(
         s,
@@ -325,12 +461,13 @@ fn bar_chart(rows: &[&ReportRow], paper: bool) -> String {
         );
         match r.units {
             Some(n) => {
-                let w = (n as f64 / max * bar_w).max(1.0);
+                let w = scale.width(n as f64);
                 let fill = if r.executable { OURS_OK } else { OURS_BLOCKED };
                 let _ = write!(
                     s,
-                    "<rect class=\"bar ours\" data-algorithm=\"{}\" x=\"{label_w:.1}\" y=\"{y:.1}\" width=\"{w:.1}\" height=\"16\" fill=\"{fill}\"><title>{n} units</title></rect><text x=\"{:.1}\" y=\"{:.1}\" fill=\"#222\">{n}{}</text>",
+                    "<rect class=\"bar ours\" data-algorithm=\"{}\" data-units=\"{n}\" x=\"{label_w:.1}\" y=\"{y:.1}\" width=\"{w:.1}\" height=\"16\" fill=\"{fill}\"><title>{}</title></rect><text x=\"{:.1}\" y=\"{:.1}\" fill=\"#222\">{n}{}</text>",
                     esc(&r.algorithm),
+                    human::count(n, "unit"),
                     label_w + w + 5.0,
                     y + 13.0,
                     if r.executable {
@@ -343,24 +480,49 @@ fn bar_chart(rows: &[&ReportRow], paper: bool) -> String {
             None => {
                 let _ = write!(
                     s,
-                    "<text x=\"{label_w:.1}\" y=\"{:.1}\" fill=\"#b42318\">not in the FOON</text>",
-                    y + 13.0
+                    "<text x=\"{label_w:.1}\" y=\"{:.1}\" fill=\"#b42318\">{}</text>",
+                    y + 13.0,
+                    r.verdict()
                 );
             }
         }
         if let (true, Some(n)) = (with_paper, r.paper_units) {
-            let w = (f64::from(n) / max * bar_w).max(1.0);
+            let w = scale.width(f64::from(n));
             let _ = write!(
                 s,
-                "<rect class=\"bar paper\" data-algorithm=\"{}\" x=\"{label_w:.1}\" y=\"{:.1}\" width=\"{w:.1}\" height=\"9\" fill=\"{PAPER_FILL}\"><title>paper: {n} units</title></rect><text x=\"{:.1}\" y=\"{:.1}\" font-size=\"10\" fill=\"#7a4a12\">paper {n}</text>",
+                "<rect class=\"bar paper\" data-algorithm=\"{}\" data-units=\"{n}\" x=\"{label_w:.1}\" y=\"{:.1}\" width=\"{w:.1}\" height=\"9\" fill=\"{PAPER_FILL}\"><title>paper: {}</title></rect><text x=\"{:.1}\" y=\"{:.1}\" font-size=\"10\" fill=\"#7a4a12\">paper {n}</text>",
                 esc(&r.algorithm),
                 y + 19.0,
+                human::count(n as usize, "unit"),
                 label_w + w + 5.0,
                 y + 27.0
             );
         }
         s.push('\n');
     }
+    // The axis: a line, a tick and a figure every `step` units, its name.
+    let y = legend_h + bars_h;
+    let _ = write!(
+        s,
+        "<g class=\"axis\" fill=\"#555\" font-size=\"10\"><path d=\"M{label_w:.1},{y:.1} h{BAR_W:.1}\" stroke=\"#888\"/>"
+    );
+    let ticks = (scale.top / scale.step).round() as usize;
+    for k in 0..=ticks {
+        let units = k as f64 * scale.step;
+        let x = label_w + units / scale.top * BAR_W;
+        let _ = write!(
+            s,
+            "<path d=\"M{x:.1},{y:.1} v4\" stroke=\"#888\"/><text x=\"{x:.1}\" y=\"{:.1}\" text-anchor=\"middle\">{}</text>",
+            y + 15.0,
+            human::number(units)
+        );
+    }
+    let _ = writeln!(
+        s,
+        "<text x=\"{:.1}\" y=\"{:.1}\" text-anchor=\"middle\">units in the task tree</text></g>",
+        label_w + BAR_W / 2.0,
+        y + 29.0
+    );
     s.push_str("</svg>\n");
     s
 }
@@ -373,6 +535,12 @@ mod tests {
         ReportRow {
             goal: goal.into(),
             algorithm: alg.into(),
+            answer: if units.is_some() {
+                Answer::Tree
+            } else {
+                Answer::NotInFoon
+            },
+            derivation: Vec::new(),
             units,
             executable: ok,
             why: (!ok).then(|| "unit 3 needs <milk> & more".to_string()),
