@@ -410,3 +410,80 @@ fn the_charts_share_one_scale_with_an_axis() {
         assert!((w - per_unit[0]).abs() < 0.2, "one scale: {per_unit:?}");
     }
 }
+
+// Item 18: dead ends that now say where to go.
+
+#[test]
+fn a_label_no_unit_makes_suggests_close_goals() {
+    let d = data_dir(
+        "O\tramen\nS\traw\nM\tcook\nO\tbowl\nS\tfull\n//\nO\tbowl\nS\tfull\nM\tmix\nO\traman\nS\thot\n",
+        r#"[{"label":"raman","states":["hot"]}]"#,
+    );
+    let r = foon_in(d.path(), &["search", "--data", ".", "--goal", "ramen"]);
+    assert_eq!(r.code, Some(2));
+    assert!(
+        r.stderr
+            .contains("`ramen` is in the FOON but no unit makes it"),
+        "{}",
+        r.stderr
+    );
+    assert!(
+        r.stderr.contains("raman"),
+        "the goal list's raman: {}",
+        r.stderr
+    );
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn ramen_suggests_raman_on_the_shared_data() {
+    let r = foon(&["search", "--data", &shared(), "--goal", "ramen"]);
+    assert_eq!(r.code, Some(2));
+    assert!(r.stderr.contains("raman"), "{}", r.stderr);
+}
+
+#[test]
+fn draw_around_an_unknown_label_offers_close_labels() {
+    let r = foon(&["draw", "--around", "lemn"]);
+    assert_eq!(r.code, Some(2));
+    assert!(
+        r.stderr
+            .contains("no object of the FOON is labelled `lemn`"),
+        "{}",
+        r.stderr
+    );
+    assert!(r.stderr.contains("closest labels: lemon"), "{}", r.stderr);
+}
+
+#[test]
+fn an_empty_foon_says_it_has_no_units() {
+    let d = data_dir("", r#"[{"label":"g","states":["mixed"]}]"#);
+    let r = foon_in(d.path(), &["search", "--data", ".", "--goal", "g"]);
+    assert_eq!(r.code, Some(2));
+    assert!(r.stderr.contains("0 units"), "{}", r.stderr);
+    let r = foon_in(d.path(), &["experiment", "--data", "."]);
+    assert!(stdout(&r).contains("0 units"), "{r:?}");
+}
+
+#[test]
+fn a_goal_already_in_the_kitchen_says_so() {
+    let d = data_dir(
+        "O\ta\nS\traw\nM\tcook\nO\tg\nS\tmixed\n",
+        r#"[{"label":"g","states":["mixed"]}]"#,
+    );
+    std::fs::write(
+        d.path().join("kitchen.json"),
+        r#"[{"label":"g","states":["cold"]}]"#,
+    )
+    .unwrap();
+    let r = foon_in(
+        d.path(),
+        &["search", "--data", ".", "--level", "1", "--goal", "g"],
+    );
+    assert_eq!(r.code, Some(0), "{r:?}");
+    let out = stdout(&r);
+    assert!(out.contains("already in the kitchen"), "{out}");
+    assert!(!out.contains("steps in execution order"), "{out}");
+    let r = foon_in(d.path(), &["experiment", "--data", ".", "--level", "1"]);
+    assert!(stdout(&r).contains("in kitchen"), "{r:?}");
+}

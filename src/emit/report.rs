@@ -99,6 +99,9 @@ impl ReportRow {
     /// `cannot be made` or `not in the FOON`.
     pub fn verdict(&self) -> &'static str {
         match self.answer {
+            Answer::Tree if self.executable && self.units == Some(0) => {
+                "executable: already in the kitchen"
+            }
             Answer::Tree if self.executable => "executable",
             Answer::Tree => "not executable",
             Answer::CannotMake => "cannot be made",

@@ -32,6 +32,7 @@ pub fn experiment_styled(
     }
     let cell = |r: &Row| {
         let mut s = match r.units() {
+            Some(0) if r.executable() => format!("0 {} (in kitchen)", style.green("ok")),
             Some(n) => format!(
                 "{n} {}",
                 if r.executable() {

@@ -46,6 +46,12 @@ pub fn search_result(
         human::probability(found.tree.probability(p))
     );
     match verdict {
+        Verdict::Executable { order } if order.is_empty() => {
+            let _ = writeln!(
+                out,
+                "# executable: yes: the goal is already in the kitchen; nothing to do"
+            );
+        }
         Verdict::Executable { order } => {
             let _ = writeln!(out, "# executable: yes; steps in execution order:");
             let list = |v: &[String]| {

@@ -24,13 +24,15 @@ pub fn resolve(p: &Problem, goals: &[ObjectSpec], query: &str) -> Result<(ObjId,
     }
     let f = &p.foon;
     let Some(label) = f.names.get(&q) else {
-        return Err(Error::Goal(not_found(
+        let mut e = not_found(
             p,
             &ObjectSpec {
-                label: q.into_owned(),
+                label: q.clone().into_owned(),
                 ..Default::default()
             },
-        )));
+        );
+        add_close_goals(&mut e.message, goals, &q);
+        return Err(Error::Goal(e));
     };
     let with_label: Vec<ObjId> = (0..f.objects().len() as u32)
         .map(ObjId)
@@ -46,7 +48,9 @@ pub fn resolve(p: &Problem, goals: &[ObjectSpec], query: &str) -> Result<(ObjId,
         _ => Err(Error::Goal(GoalError {
             wants_full_object: !with_label.is_empty(),
             message: if with_label.is_empty() {
-                format!("`{q}` is in the FOON but no unit makes it")
+                let mut m = format!("`{q}` is in the FOON but no unit makes it");
+                add_close_goals(&mut m, goals, &q);
+                m
             } else {
                 format!(
                     "`{q}` names {} objects that units make, and it is not in the goal list; give the goal in full. Some of them:\n  {}",
@@ -58,8 +62,52 @@ pub fn resolve(p: &Problem, goals: &[ObjectSpec], query: &str) -> Result<(ObjId,
     }
 }
 
+/// Adds to a message the goal-list labels nearest to `query` that it does
+/// not name already (`closest goals in the goal list: raman`).
+fn add_close_goals(message: &mut String, goals: &[ObjectSpec], query: &str) {
+    let mut labels: Vec<String> = goals
+        .iter()
+        .map(|g| crate::util::intern::normalize(&g.label).into_owned())
+        .collect();
+    labels.sort_unstable();
+    labels.dedup();
+    let named = |l: &str| {
+        message
+            .lines()
+            .filter_map(|line| line.strip_prefix("closest labels: "))
+            .any(|list| list.split(", ").any(|x| x == l))
+    };
+    let close: Vec<&str> = closest(labels.iter().map(String::as_str), query, 5)
+        .into_iter()
+        .filter(|l| !named(l))
+        .collect();
+    if !close.is_empty() {
+        message.push_str(&format!(
+            "\nclosest goals in the goal list: {}",
+            close.join(", ")
+        ));
+    }
+}
+
 fn not_found(p: &Problem, spec: &ObjectSpec) -> GoalError {
     let f = &p.foon;
+    if f.units().is_empty() {
+        return GoalError {
+            message: format!(
+                "the goal `{}` is not in the FOON: the FOON has 0 units ({})",
+                crate::util::intern::normalize(&spec.label),
+                if f.sources().is_empty() {
+                    "nothing was read".to_string()
+                } else {
+                    format!(
+                        "read from {}",
+                        words::bounded(f.sources(), words::LIST_MAX, ", ")
+                    )
+                }
+            ),
+            wants_full_object: false,
+        };
+    }
     let label = crate::util::intern::normalize(&spec.label);
     let mut msg = match f.names.get(&label) {
         Some(sym) if f.objects().iter().any(|o| o.label() == sym) => {
@@ -88,7 +136,11 @@ fn not_found(p: &Problem, spec: &ObjectSpec) -> GoalError {
 
 /// Object labels nearest to `word` by edit distance (ties alphabetical).
 pub fn closest_labels(p: &Problem, word: &str, n: usize) -> Vec<String> {
-    let f = &p.foon;
+    closest_labels_in(&p.foon, word, n)
+}
+
+/// [`closest_labels`] of a FOON alone.
+pub fn closest_labels_in(f: &crate::model::graph::Foon, word: &str, n: usize) -> Vec<String> {
     let mut labels: Vec<&str> = f
         .objects()
         .iter()
@@ -96,6 +148,16 @@ pub fn closest_labels(p: &Problem, word: &str, n: usize) -> Vec<String> {
         .collect();
     labels.sort_unstable();
     labels.dedup();
+    closest(labels, word, n)
+        .into_iter()
+        .map(str::to_string)
+        .collect()
+}
+
+/// The `n` of `labels` (sorted, distinct) nearest to `word`: within an
+/// edit distance of half its length (at least 2), or containing it or
+/// contained in it; ties alphabetical.
+fn closest<'a>(labels: impl IntoIterator<Item = &'a str>, word: &str, n: usize) -> Vec<&'a str> {
     let mut scored: Vec<(usize, &str)> = labels
         .into_iter()
         .filter(|l| *l != word)
@@ -107,7 +169,7 @@ pub fn closest_labels(p: &Problem, word: &str, n: usize) -> Vec<String> {
         .into_iter()
         .filter(|(d, l)| *d <= limit || l.contains(word) || word.contains(l))
         .take(n)
-        .map(|(_, l)| l.to_string())
+        .map(|(_, l)| l)
         .collect()
 }
 

@@ -149,6 +149,23 @@ impl Foon {
     /// (so a full kitchen entry matches its label-only node at level 1), if
     /// any.
     pub fn find_spec(&self, spec: &ObjectSpec) -> Option<ObjId> {
+        // What the level drops is left out before the words are looked up:
+        // a state the FOON never uses must not hide a kitchen entry at
+        // level 1.
+        let trimmed;
+        let spec = if self.level == Level::Full {
+            spec
+        } else {
+            let mut t = ObjectSpec {
+                label: spec.label.clone(),
+                ..ObjectSpec::default()
+            };
+            if self.level == Level::States {
+                t.states = spec.states.clone();
+            }
+            trimmed = t;
+            &trimmed
+        };
         let mut d = spec.draft_in(&self.names)?;
         self.level.apply(&mut d);
         self.find(&d.key())

@@ -39,7 +39,12 @@ pub fn around(f: &Foon, label: &str, radius: u32) -> Result<Vec<UnitId>> {
         .get(&q)
         .filter(|&s| f.objects().iter().any(|o| o.label() == s))
         .ok_or_else(|| {
-            Error::Usage(format!("--around: no object of the FOON is labelled `{q}`"))
+            let close = crate::model::goal::closest_labels_in(f, &q, 5);
+            let mut m = format!("--around: no object of the FOON is labelled `{q}`");
+            if !close.is_empty() {
+                m.push_str(&format!("\nclosest labels: {}", close.join(", ")));
+            }
+            Error::Usage(m)
         })?;
     let mut objects: FxHashSet<u32> = (0..f.objects().len() as u32)
         .filter(|&o| f.objects()[o as usize].label() == sym)

@@ -299,12 +299,15 @@ pub fn of_tree(
     let mut pic = Picture::new(p, &order, Some(goal));
     let name = p.foon.names.resolve(p.foon.object(goal).label());
     let status = match verdict {
-        crate::model::tree::Verdict::Executable { .. } => "executable".to_string(),
-        crate::model::tree::Verdict::Blocked(_) => "NOT executable".to_string(),
+        crate::model::tree::Verdict::Executable { order } if order.is_empty() => {
+            "executable: already in the kitchen"
+        }
+        crate::model::tree::Verdict::Executable { .. } => "executable",
+        crate::model::tree::Verdict::Blocked(_) => "NOT executable",
     };
     pic.title.push(format!(
-        "{name}: {algorithm}, {} units, {status}",
-        tree.units.len()
+        "{name}: {algorithm}, {}, {status}",
+        crate::emit::human::count(tree.units.len(), "unit")
     ));
     pic.title.push(format!("goal: {}", p.foon.describe(goal)));
     if let crate::model::tree::Verdict::Blocked(b) = verdict {
