@@ -116,7 +116,11 @@ fn the_report_and_pictures_of_the_example() {
         !stdout.contains('\x1b'),
         "no colour when stdout is not a terminal"
     );
-    assert!(run.stderr.is_empty(), "no progress bar off a terminal");
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert!(
+        stderr.lines().all(|l| l.starts_with("wrote ")),
+        "no progress bar off a terminal, only what was written: {stderr}"
+    );
     let d = foon::Dataset::example();
     let goals: Vec<String> = d.goals.iter().map(|g| g.label.clone()).collect();
     check_report(&report, &goals, &["ids", "gbfs-inputs"]);

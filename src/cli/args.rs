@@ -35,6 +35,78 @@ pub struct DataArgs {
     pub read: ReadArgs,
 }
 
+/// The files a picture uses: the FOON, the kitchen (whether an object was
+/// there before the units ran), the motions (success rates) and the
+/// utensils (required inputs). No goals: `draw` has none.
+#[derive(Args, Clone, Debug)]
+pub struct PictureDataArgs {
+    /// Directory holding FOON.txt, kitchen.json, motion.txt, utensils.txt.
+    #[arg(long, value_name = "DIR")]
+    pub data: Option<PathBuf>,
+    /// The FOON (overrides the one in --data): plain, ID'd or JSON, a directory of them, or - for standard input.
+    #[arg(long, value_name = "FILE")]
+    pub foon: Option<PathBuf>,
+    /// The kitchen: a JSON list of objects (drawn at the top when a unit uses them).
+    #[arg(long, value_name = "FILE")]
+    pub kitchen: Option<PathBuf>,
+    /// Motion success rates, printed under each motion: motion<TAB>rate per line.
+    #[arg(long, value_name = "FILE")]
+    pub motions: Option<PathBuf>,
+    /// Utensil labels, one per line.
+    #[arg(long, value_name = "FILE")]
+    pub utensils: Option<PathBuf>,
+    #[command(flatten)]
+    pub read: ReadArgs,
+}
+
+impl PictureDataArgs {
+    /// The same as [`DataArgs`], the goals left to the data directory.
+    pub fn data_args(&self) -> DataArgs {
+        DataArgs {
+            data: self.data.clone(),
+            foon: self.foon.clone(),
+            kitchen: self.kitchen.clone(),
+            goals: None,
+            motions: self.motions.clone(),
+            utensils: self.utensils.clone(),
+            read: self.read,
+        }
+    }
+}
+
+/// The files `shape` uses: the FOON and the utensils (the utensil rule
+/// decides which inputs are required). The kitchen, goals and motions play
+/// no part in the figures.
+#[derive(Args, Clone, Debug)]
+pub struct ShapeDataArgs {
+    /// Directory holding FOON.txt and utensils.txt.
+    #[arg(long, value_name = "DIR")]
+    pub data: Option<PathBuf>,
+    /// The FOON (overrides the one in --data): plain, ID'd or JSON, a directory of them, or - for standard input.
+    #[arg(long, value_name = "FILE")]
+    pub foon: Option<PathBuf>,
+    /// Utensil labels, one per line.
+    #[arg(long, value_name = "FILE")]
+    pub utensils: Option<PathBuf>,
+    #[command(flatten)]
+    pub read: ReadArgs,
+}
+
+impl ShapeDataArgs {
+    /// The same as [`DataArgs`], the other files left to the data directory.
+    pub fn data_args(&self) -> DataArgs {
+        DataArgs {
+            data: self.data.clone(),
+            foon: self.foon.clone(),
+            kitchen: None,
+            goals: None,
+            motions: None,
+            utensils: self.utensils.clone(),
+            read: self.read,
+        }
+    }
+}
+
 /// Level of detail of the graph (applies to every object as it is read).
 #[derive(Args, Clone, Copy, Debug)]
 pub struct LevelArg {
@@ -126,9 +198,9 @@ pub struct ReadArgs {
     /// Leave out defective units (a broken line, no motion line) with a warning naming file and line, instead of stopping.
     #[arg(long)]
     pub skip_bad_units: bool,
-    /// Memory the read may use, in MB; a FOON that needs more is refused.
+    /// Memory the read may use, in MiB (2^20 bytes); a FOON that needs more is refused.
     /// Default: what the machine has available (MemAvailable).
-    #[arg(long, value_name = "MB")]
+    #[arg(long, value_name = "MiB")]
     pub memory_limit: Option<u64>,
 }
 

@@ -2,7 +2,7 @@
 
 use super::args::{ReadArgs, warn_skipped};
 use super::exit::Done;
-use super::out::Out;
+use super::out::{Out, warn_line};
 use clap::Args;
 use foon::authoring::convert::Format;
 use foon::{Error, Input};
@@ -42,8 +42,10 @@ pub fn run(a: ConvertArgs, out: &mut Out) -> Result<Done, Error> {
         a.read.options(),
     )?;
     warn_skipped(&reads);
-    if let Some(text) = text {
-        out.print(&text)?;
+    match (text, &a.out) {
+        (Some(text), _) => out.print(&text)?,
+        (None, Some(path)) => warn_line(&format!("wrote {}", path.display())),
+        (None, None) => {}
     }
     Ok(Done::Yes)
 }

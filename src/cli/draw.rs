@@ -1,6 +1,6 @@
 //! `foon draw`: a picture of a small FOON or of part of one.
 
-use super::args::DataArgs;
+use super::args::PictureDataArgs;
 use super::exit::Done;
 use super::out::Out;
 use clap::{Args, ValueEnum};
@@ -9,14 +9,16 @@ use foon::{Error, Selection};
 
 #[derive(Copy, Clone, Debug, ValueEnum)]
 enum PictureFormat {
+    /// An SVG picture, laid out by foon itself.
     Svg,
+    /// A Graphviz DOT graph (Graphviz lays it out).
     Dot,
 }
 
 #[derive(Args)]
 pub struct DrawArgs {
     #[command(flatten)]
-    data: DataArgs,
+    data: PictureDataArgs,
     /// Only units START-END (unit ids, inclusive), e.g. one recipe's units.
     #[arg(long, value_name = "START-END", conflicts_with = "around")]
     unit_range: Option<String>,
@@ -29,12 +31,13 @@ pub struct DrawArgs {
     /// Refuse to draw more units than this (a bigger picture is unreadable).
     #[arg(long, default_value_t = 150)]
     max_units: usize,
+    /// What to print: an SVG picture laid out by foon, or a Graphviz DOT graph.
     #[arg(long, value_enum, default_value = "svg")]
     format: PictureFormat,
 }
 
 pub fn run(a: DrawArgs, out: &mut Out) -> Result<Done, Error> {
-    let data = a.data.load()?;
+    let data = a.data.data_args().load()?;
     let selection = match (&a.unit_range, &a.around) {
         (Some(r), _) => Selection::Range(r.clone()),
         (None, Some(label)) => Selection::Around {

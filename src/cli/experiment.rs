@@ -2,20 +2,29 @@
 
 use super::args::DataArgs;
 use super::exit::Done;
-use super::out::Out;
+use super::out::{Out, warn_line};
 use super::search::{HowArgs, parse_algorithm};
-use clap::Args;
+use clap::{Args, ValueEnum};
 use foon::emit::{self, json, table};
 use foon::interrupt;
 use foon::{Algorithm, Error};
 use std::path::PathBuf;
+
+/// What `experiment` prints.
+#[derive(Copy, Clone, Debug, ValueEnum)]
+pub enum TableFormat {
+    /// An aligned table for people (colour on a terminal), then why not.
+    Table,
+    /// One JSON object per goal and algorithm, a line each (the keys of `search --format json`, without the tree).
+    Json,
+}
 
 #[derive(Args)]
 pub struct ExperimentArgs {
     #[command(flatten)]
     data: DataArgs,
     /// Algorithms to run, comma-separated (also: min-cost, with --costs).
-    #[arg(long, value_delimiter = ',', value_parser = parse_algorithm, default_value = "ids,gbfs-success,gbfs-inputs,optimal,max-success")]
+    #[arg(long, short, value_delimiter = ',', value_parser = parse_algorithm, default_value = "ids,gbfs-success,gbfs-inputs,optimal,max-success")]
     algorithms: Vec<Algorithm>,
     /// Reproduce the paper: its algorithms as it defines them, and its own
     /// figures beside ours.
@@ -24,7 +33,10 @@ pub struct ExperimentArgs {
     /// Write each tree to DIR/output_<algorithm>_<goal>.txt.
     #[arg(long, value_name = "DIR")]
     out: Option<PathBuf>,
-    /// One JSON object per line instead of the table.
+    /// What to print: the aligned table, or one JSON object per line.
+    #[arg(long, value_enum, default_value = "table")]
+    format: TableFormat,
+    /// One JSON object per line instead of the table: the same as --format json.
     #[arg(long)]
     json: bool,
     /// Write a picture of each tree to DIR/tree_<algorithm>_<goal>.svg.
@@ -52,17 +64,25 @@ pub fn run(a: ExperimentArgs, out: &mut Out) -> Result<Done, Error> {
     )?;
     progress.finish();
     let rows = &run.rows;
+    let wrote = |n: usize, dir: &std::path::Path| {
+        warn_line(&format!(
+            "wrote {} to {}",
+            emit::human::count(n, "file"),
+            dir.display()
+        ));
+    };
     if let Some(dir) = &a.svg {
-        emit::report::write_pictures(p, rows, dir)?;
+        let names = emit::report::write_pictures(p, rows, dir)?;
+        wrote(names.iter().flatten().count(), dir);
     }
     if let Some(dir) = &a.report {
         let heading = format!("foon experiment: {}", data.name);
-        emit::report::write(p, rows, paper, &heading, dir)?;
+        wrote(emit::report::write(p, rows, paper, &heading, dir)?, dir);
     }
     if let Some(dir) = &a.out {
-        foon::write_trees(&data, rows, dir)?;
+        wrote(foon::write_trees(&data, rows, dir)?.len(), dir);
     }
-    if a.json {
+    if a.json || matches!(a.format, TableFormat::Json) {
         for r in rows {
             out.line(
                 &serde_json::to_string(&json::row(p, r, mode, paper, false)).expect("serializable"),
@@ -82,8 +102,8 @@ pub fn run(a: ExperimentArgs, out: &mut Out) -> Result<Done, Error> {
     if !run.complete || interrupt::requested() {
         let done = rows.len() / a.algorithms.len().max(1);
         return Err(Error::Interrupted(format!(
-            "{done} of {} goals done; the output above has those",
-            data.goals.len()
+            "{done} of {} done; the output above has those",
+            emit::human::count(data.goals.len(), "goal")
         )));
     }
     Ok(Done::Yes)

@@ -1,6 +1,6 @@
 //! `foon shape`: the figures the generator imitates.
 
-use super::args::DataArgs;
+use super::args::ShapeDataArgs;
 use super::exit::Done;
 use super::out::Out;
 use clap::Args;
@@ -10,11 +10,14 @@ use foon::emit::table;
 #[derive(Args)]
 pub struct ShapeArgs {
     #[command(flatten)]
-    data: DataArgs,
+    data: ShapeDataArgs,
 }
 
 pub fn run(a: ShapeArgs, out: &mut Out) -> Result<Done, Error> {
-    let s = a.data.load()?.shape();
+    // No motions are used: no warning about those the list lacks.
+    let data = foon::Dataset::load(&a.data.data_args().inputs(None))?;
+    super::args::warn_skipped(&data.reads);
+    let s = data.shape();
     let mut rows = vec![vec!["figure".to_string(), "value".to_string()]];
     rows.extend(s.lines().into_iter().map(|(k, v)| vec![k.to_string(), v]));
     out.print(&table::aligned(&rows))?;

@@ -15,6 +15,7 @@ pub struct StatsArgs {
     /// How many entries in each ranking.
     #[arg(long, default_value = "10")]
     top: usize,
+    /// Print the counts and rankings as one JSON object instead of text.
     #[arg(long)]
     json: bool,
     #[command(flatten)]

@@ -143,9 +143,11 @@ pub fn write_pictures(p: &Problem, rows: &[Row], dir: &Path) -> Result<Vec<Optio
     Ok(names)
 }
 
-/// Writes `dir/index.html` and `dir/trees/*.svg`.
-pub fn write(p: &Problem, rows: &[Row], paper: bool, heading: &str, dir: &Path) -> Result<()> {
+/// Writes `dir/index.html` and `dir/trees/*.svg`; returns how many files
+/// it wrote.
+pub fn write(p: &Problem, rows: &[Row], paper: bool, heading: &str, dir: &Path) -> Result<usize> {
     let names = write_pictures(p, rows, &dir.join("trees"))?;
+    let files = 1 + names.iter().flatten().count();
     // Goals sharing a label are told apart.
     let goals = crate::answer::GoalNames::of_rows(rows);
     let report_rows: Vec<ReportRow> = rows
@@ -159,7 +161,8 @@ pub fn write(p: &Problem, rows: &[Row], paper: bool, heading: &str, dir: &Path) 
     write_atomic(
         &dir.join("index.html"),
         html(heading, &report_rows, paper).as_bytes(),
-    )
+    )?;
+    Ok(files)
 }
 
 /// Goals and algorithms in the order the rows first name them.
