@@ -188,14 +188,16 @@ impl Dataset {
         let heading = match selection {
             Selection::All => self.name.clone(),
             Selection::Range(r) => format!("{}: units {r}", self.name),
-            Selection::Around { label, radius } => {
-                format!("{}: units within {radius} step(s) of {label}", self.name)
-            }
+            Selection::Around { label, radius } => format!(
+                "{}: units within {} of {label}",
+                self.name,
+                emit::human::count(*radius as usize, "step")
+            ),
         };
         Ok(emit::picture::of_units(
             &self.problem,
             &units,
-            format!("{heading} ({} units)", units.len()),
+            format!("{heading} ({})", emit::human::count(units.len(), "unit")),
         ))
     }
 

@@ -197,11 +197,11 @@ fn goal_errors() {
     };
     search(
         &["--goal", "lemonadd"],
-        "error: the goal `lemonadd` is not in the FOON\nclosest labels: lemonade, lemon\n",
+        "error: the goal `lemonadd` is not in the FOON\nclosest labels: lemonade, lemon\n(--goal takes a label of the goal list or of a dish the FOON makes; --goal-json '{\"label\": …, \"states\": […]}' gives any object in full)\n",
     );
     search(
         &["--goal-json", r#"{"label": "lemonade"}"#],
-        "error: the goal `lemonade` is not in the FOON in that state; objects with that label:\n  lemonade (mixed; contains {lemon juice, water, sugar}; in [glass])\nclosest labels: lemon\n",
+        "error: the goal `lemonade` is not in the FOON in that state; objects with that label:\n  lemonade (mixed; contains {lemon juice, water, sugar}; in [glass])\nclosest labels: lemon\n(--goal takes a label of the goal list or of a dish the FOON makes; --goal-json '{\"label\": …, \"states\": […]}' gives any object in full)\n",
     );
     search(
         &["--goal", "bowl"],
@@ -209,7 +209,7 @@ fn goal_errors() {
     );
     search(
         &["--goal", "knife"],
-        "error: `knife` is in the FOON but no unit makes it\n",
+        "error: `knife` is in the FOON but no unit makes it\n(--goal takes a label of the goal list or of a dish the FOON makes; --goal-json '{\"label\": …, \"states\": […]}' gives any object in full)\n",
     );
     search(
         &["--goal-json", r#"{"label": 3}"#],
@@ -271,7 +271,7 @@ fn memory_limit_errors() {
             "0",
         ],
         2,
-        "error: --units 1000: generating needs about 1 MB of memory, more than the limit of 0 MB set by --memory-limit\n",
+        "error: --units 1000: generating needs about 1 MiB of memory, more than the limit of 0 MiB set by --memory-limit\n",
     );
     // Nothing was written.
     let t = tempfile::tempdir().unwrap();
@@ -286,7 +286,7 @@ fn memory_limit_errors() {
     assert_eq!(
         String::from_utf8_lossy(&out.stderr),
         format!(
-            "error: g/FOON.txt: {mb:.0} MB of FOON text needs about {:.0} MB of memory to load, more than the limit of 1 MB set by --memory-limit\n",
+            "error: g/FOON.txt: {mb:.0} MiB of FOON text needs about {:.0} MiB of memory to load, more than the limit of 1 MiB set by --memory-limit\n",
             mb * foon::limits::BYTES_PER_TEXT_BYTE
         )
     );

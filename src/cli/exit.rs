@@ -37,6 +37,9 @@ pub fn status(result: Result<Done, Error>) -> ExitCode {
     }
 }
 
+/// How a goal is named, for a goal that could not be found.
+const GOAL_HINT: &str = "(--goal takes a label of the goal list or of a dish the FOON makes; --goal-json '{\"label\": …, \"states\": […]}' gives any object in full)";
+
 /// The error's message, with the flag that answers it.
 fn message(e: &Error) -> String {
     match e {
@@ -45,12 +48,16 @@ fn message(e: &Error) -> String {
             "give the goal in full (--goal-json).",
             1,
         ),
+        // A FOON without units has no goal to offer.
+        Error::Goal(g) if g.message.contains("the FOON has 0 units") => g.message.clone(),
+        Error::Goal(g) => format!("{}\n{GOAL_HINT}", g.message),
         Error::TooBig {
             what: "units to draw",
             count,
             limit,
         } => format!(
-            "{count} units to draw, more than --max-units {limit}: choose some with --unit-range or --around LABEL --radius N"
+            "{} to draw, more than --max-units {limit}: choose some with --unit-range or --around LABEL --radius N",
+            foon::emit::human::count(*count, "unit")
         ),
         _ => e.to_string(),
     }

@@ -38,12 +38,12 @@ pub fn run(a: PddlArgs, out: &mut Out) -> Result<Done, Error> {
     };
     let w = data.export_pddl(goal, form, &a.out)?;
     out.line(&format!(
-        "wrote {} and {} ({} form): {} actions, {} propositions",
+        "wrote {} and {} ({} form): {}, {}",
         w.domain.display(),
         w.problem.display(),
         form.name(),
-        w.actions,
-        w.propositions
+        foon::emit::human::count(w.actions, "action"),
+        foon::emit::human::count(w.propositions, "proposition")
     ))?;
     if data.cannot_make(goal) {
         out.line(

@@ -4,6 +4,7 @@ use super::exit::Done;
 use super::out::Out;
 use clap::Args;
 use foon::Error;
+use foon::emit::human;
 use foon::interrupt;
 use foon::limits::MemoryLimit;
 use std::path::PathBuf;
@@ -22,8 +23,8 @@ pub struct GenerateArgs {
     /// Write into a directory that is not empty, replacing those five files (its other files are kept).
     #[arg(long)]
     force: bool,
-    /// Memory generation may use, in MB. Default: what the machine has available.
-    #[arg(long, value_name = "MB")]
+    /// Memory generation may use, in MiB (2^20 bytes). Default: what the machine has available.
+    #[arg(long, value_name = "MiB")]
     memory_limit: Option<u64>,
 }
 
@@ -50,10 +51,10 @@ pub fn run(a: GenerateArgs, out: &mut Out) -> Result<Done, Error> {
     // as one, so all of them or none.
     g.write_dir_until(&a.out, &interrupt::requested)?;
     out.line(&format!(
-        "wrote {} units, {} objects, {} goals to {}",
-        g.foon.units().len(),
-        g.foon.objects().len(),
-        g.goals.len(),
+        "wrote {}, {}, {} to {}",
+        human::count(g.foon.units().len(), "unit"),
+        human::count(g.foon.objects().len(), "object"),
+        human::count(g.goals.len(), "goal"),
         a.out.display()
     ))?;
     Ok(Done::Yes)

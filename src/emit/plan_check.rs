@@ -1,6 +1,7 @@
 //! The answer of `foon check --plan`: the verdict, then the steps.
 
 use crate::check::plan::PlanCheck;
+use crate::emit::human;
 use crate::format::pddl::action_name;
 use crate::format::pddl::plan::PlanStep;
 use crate::model::problem::Problem;
@@ -13,15 +14,19 @@ pub fn check_result(p: &Problem, path: &str, steps: &[PlanStep], c: &PlanCheck) 
     let f = &p.foon;
     let mut out = String::new();
     let _ = writeln!(out, "plan: {path}");
-    let _ = writeln!(out, "goal: {}", f.describe(c.tree.goal));
+    let _ = writeln!(out, "goal: {}", human::printable(&f.describe(c.tree.goal)));
     let _ = write!(
         out,
-        "steps: {} ({} distinct units",
+        "steps: {} ({}",
         steps.len(),
-        c.tree.units.len()
+        human::count(c.tree.units.len(), "distinct unit")
     );
     if c.repeated > 0 {
-        let _ = write!(out, "; {} repeated steps counted once", c.repeated);
+        let _ = write!(
+            out,
+            "; {} counted once",
+            human::count(c.repeated, "repeated step")
+        );
     }
     let _ = writeln!(out, ")");
     match (&c.verdict, &c.out_of_order) {
@@ -36,7 +41,7 @@ pub fn check_result(p: &Problem, path: &str, steps: &[PlanStep], c: &PlanCheck) 
                 o.step + 1,
                 s.line,
                 action_name(p, s.unit),
-                f.describe(o.missing)
+                human::printable(&f.describe(o.missing))
             );
         }
         (Verdict::Blocked(b), _) => {
@@ -55,8 +60,8 @@ pub fn check_result(p: &Problem, path: &str, steps: &[PlanStep], c: &PlanCheck) 
             action_name(p, s.unit),
             s.line,
             s.unit.0,
-            f.motion_name(s.unit),
-            f.locate(s.unit)
+            human::printable(f.motion_name(s.unit)),
+            human::printable(&f.locate(s.unit))
         );
     }
     out

@@ -18,8 +18,8 @@
 use crate::error::{Error, Result};
 
 /// Peak resident memory per byte of FOON text, loading and an experiment
-/// included: measured 284 MB for the 170 MB text of a generated 1M-unit
-/// FOON (1.67; MB here and in every message is 2^20 bytes), with a margin.
+/// included: measured 284 MiB for the 170 MiB text of a generated 1M-unit
+/// FOON (1.67; every message gives sizes in MiB, 2^20 bytes), with a margin.
 pub const BYTES_PER_TEXT_BYTE: f64 = 1.8;
 
 /// Units between two looks at the resident size while reading.
@@ -29,7 +29,7 @@ pub const CHECK_EVERY: usize = 1 << 14;
 /// required inputs, consumers) adds about a fifth on the generated FOONs.
 pub const READING_SHARE: f64 = 0.8;
 
-const MB: f64 = 1024.0 * 1024.0;
+const MIB: f64 = 1024.0 * 1024.0;
 
 /// The most memory a run may use.
 #[derive(Copy, Clone, Debug, PartialEq)]
@@ -42,7 +42,7 @@ pub struct MemoryLimit {
 }
 
 impl MemoryLimit {
-    /// A limit the user gave, in megabytes.
+    /// A limit the user gave, in mebibytes (2^20 bytes).
     pub fn megabytes(mb: u64) -> MemoryLimit {
         MemoryLimit {
             bytes: mb.saturating_mul(1 << 20),
@@ -60,12 +60,12 @@ impl MemoryLimit {
     }
 
     fn describe(&self) -> String {
-        let mb = self.bytes as f64 / MB;
+        let mb = self.bytes as f64 / MIB;
         if self.from_user {
-            format!("the limit of {mb:.0} MB set by --memory-limit")
+            format!("the limit of {mb:.0} MiB set by --memory-limit")
         } else {
             format!(
-                "the {mb:.0} MB this machine has available (MemAvailable in /proc/meminfo); pass --memory-limit MB to set the limit yourself"
+                "the {mb:.0} MiB this machine has available (MemAvailable in /proc/meminfo); pass --memory-limit MiB to set the limit yourself"
             )
         }
     }
@@ -75,9 +75,9 @@ impl MemoryLimit {
         let need = text_bytes as f64 * BYTES_PER_TEXT_BYTE;
         if need > self.bytes as f64 {
             return Err(Error::Limit(format!(
-                "{path}: {:.0} MB of FOON text needs about {:.0} MB of memory to load, more than {}",
-                text_bytes as f64 / MB,
-                need / MB,
+                "{path}: {:.0} MiB of FOON text needs about {:.0} MiB of memory to load, more than {}",
+                text_bytes as f64 / MIB,
+                need / MIB,
                 self.describe()
             )));
         }
@@ -93,8 +93,8 @@ impl MemoryLimit {
         let share = self.bytes as f64 * READING_SHARE;
         if rss as f64 > share {
             return Err(Error::Limit(format!(
-                "{path}:{line}: reading stopped: {:.0} MB in use after this line, so the whole FOON will not fit in {}",
-                rss as f64 / MB,
+                "{path}:{line}: reading stopped: {:.0} MiB in use after this line, so the whole FOON will not fit in {}",
+                rss as f64 / MIB,
                 self.describe()
             )));
         }
@@ -107,8 +107,8 @@ impl MemoryLimit {
         let need = units as f64 * GENERATE_BYTES_PER_UNIT;
         if need > self.bytes as f64 {
             return Err(Error::Limit(format!(
-                "--units {units}: generating needs about {:.0} MB of memory, more than {}",
-                need / MB,
+                "--units {units}: generating needs about {:.0} MiB of memory, more than {}",
+                need / MIB,
                 self.describe()
             )));
         }
@@ -116,7 +116,7 @@ impl MemoryLimit {
     }
 }
 
-/// Peak resident memory of `foon generate` per unit: measured 402 MB at 1M
+/// Peak resident memory of `foon generate` per unit: measured 402 MiB at 1M
 /// units (421 bytes a unit), with a margin.
 pub const GENERATE_BYTES_PER_UNIT: f64 = 560.0;
 
@@ -156,7 +156,7 @@ mod tests {
             .to_string();
         assert_eq!(
             e,
-            "f.txt: 80 MB of FOON text needs about 144 MB of memory to load, more than the limit of 100 MB set by --memory-limit"
+            "f.txt: 80 MiB of FOON text needs about 144 MiB of memory to load, more than the limit of 100 MiB set by --memory-limit"
         );
     }
 
@@ -165,7 +165,7 @@ mod tests {
         if std::path::Path::new("/proc/self/status").exists() {
             assert!(resident_memory().unwrap() > 0);
             assert!(available_memory().unwrap() > 0);
-            // A limit of 1 MB is below what any process holds.
+            // A limit of 1 MiB is below what any process holds.
             let e = MemoryLimit::megabytes(1)
                 .check_resident("f.txt", 7)
                 .unwrap_err();

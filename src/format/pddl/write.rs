@@ -196,8 +196,8 @@ impl<'a> PddlTask<'a> {
         let mut s = self.header("Domain");
         let _ = writeln!(
             s,
-            "; {} actions: the units relevant to the goal (those that make it, or make a\n; required input of a relevant unit{}), whether or not they can run.",
-            self.units.len(),
+            "; {}: the units relevant to the goal (those that make it, or make a\n; required input of a relevant unit{}), whether or not they can run.",
+            crate::util::words::count(self.units.len(), "action"),
             match self.form {
                 Form::DeleteFree => ", kitchen objects aside",
                 Form::Consume => "",
