@@ -33,9 +33,10 @@ fn experiment_runs_on_the_embedded_example() {
         "the pancake cannot be made: {out}"
     );
     let paper = stdout(&foon(&["experiment", "--paper"]));
+    let pancake = paper.lines().find(|l| l.starts_with("pancake")).unwrap();
     assert!(
-        paper.contains("NOT EXECUTABLE"),
-        "the paper's trees for it are broken: {paper}"
+        pancake.contains(" no "),
+        "the paper's trees for it are broken (no: NOT EXECUTABLE): {paper}"
     );
 }
 

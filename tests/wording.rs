@@ -487,3 +487,209 @@ fn a_goal_already_in_the_kitchen_says_so() {
     let r = foon_in(d.path(), &["experiment", "--data", ".", "--level", "1"]);
     assert!(stdout(&r).contains("in kitchen"), "{r:?}");
 }
+
+// Item 20: consistency.
+
+#[test]
+fn experiment_takes_format_and_a_short_algorithms_flag() {
+    let json = foon(&["experiment", "--format", "json", "-a", "ids,optimal"]);
+    assert_eq!(json.code, Some(0), "{json:?}");
+    let old = foon(&["experiment", "--json", "--algorithms", "ids,optimal"]);
+    let strip = |r: &Run| -> Vec<serde_json::Value> {
+        stdout(r)
+            .lines()
+            .map(|l| {
+                let mut v: serde_json::Value = serde_json::from_str(l).unwrap();
+                v.as_object_mut().unwrap().remove("time_ms");
+                v
+            })
+            .collect()
+    };
+    assert_eq!(strip(&json), strip(&old), "--json is --format json");
+    assert_eq!(strip(&json).len(), 6);
+    let table = foon(&["experiment", "--format", "table"]);
+    assert_eq!(stdout(&table), stdout(&foon(&["experiment"])));
+}
+
+#[test]
+fn every_option_of_every_command_has_help() {
+    let commands: [&[&str]; 12] = [
+        &["search"],
+        &["experiment"],
+        &["merge"],
+        &["convert"],
+        &["stats"],
+        &["lint"],
+        &["draw"],
+        &["export", "pddl"],
+        &["check"],
+        &["generate"],
+        &["shape"],
+        &[],
+    ];
+    for c in commands {
+        let mut args = c.to_vec();
+        args.push("-h");
+        let r = foon(&args);
+        assert_eq!(r.code, Some(0), "{args:?}");
+        for line in stdout(&r).lines() {
+            let t = line.trim_start();
+            if !t.starts_with('-') {
+                continue;
+            }
+            let help = t.split_once("  ").map_or("", |(_, h)| h.trim());
+            assert!(
+                !help.is_empty() && !help.starts_with('['),
+                "{args:?}: no help for {t:?}"
+            );
+        }
+    }
+}
+
+#[test]
+fn draw_and_shape_take_only_the_files_they_use() {
+    for args in [
+        &["shape", "--goals", "g.json"][..],
+        &["shape", "--kitchen", "k.json"],
+        &["shape", "--motions", "m.txt"],
+        &["draw", "--goals", "g.json"],
+    ] {
+        let r = foon(args);
+        assert_eq!(r.code, Some(2), "{args:?}");
+        assert!(r.stderr.contains("unexpected argument"), "{}", r.stderr);
+    }
+    assert_eq!(foon(&["shape"]).code, Some(0));
+    assert_eq!(foon(&["draw", "--around", "lemon"]).code, Some(0));
+}
+
+#[test]
+fn a_missing_goal_points_at_goal_json() {
+    let r = foon(&["search", "--goal", "lemonadd"]);
+    assert_eq!(r.code, Some(2));
+    assert!(r.stderr.contains("--goal-json"), "{}", r.stderr);
+}
+
+#[test]
+fn writers_say_what_they_wrote() {
+    let d = tempfile::tempdir().unwrap();
+    let r = foon_in(
+        d.path(),
+        &[
+            "experiment",
+            "--out",
+            "trees",
+            "--svg",
+            "pictures",
+            "--report",
+            "report",
+        ],
+    );
+    assert_eq!(r.code, Some(0), "{r:?}");
+    let count = |dir: &str| std::fs::read_dir(d.path().join(dir)).unwrap().count();
+    assert_eq!(count("trees"), 10);
+    assert!(r.stderr.contains("wrote 10 files to trees"), "{}", r.stderr);
+    assert!(
+        r.stderr.contains("wrote 10 files to pictures"),
+        "{}",
+        r.stderr
+    );
+    assert!(
+        r.stderr.contains("wrote 11 files to report"),
+        "index.html and 10 pictures: {}",
+        r.stderr
+    );
+}
+
+#[test]
+fn a_picture_of_a_goal_that_cannot_be_made_says_why() {
+    for format in ["svg", "dot"] {
+        let r = foon(&["search", "--goal", "pancake", "--format", format]);
+        assert_eq!(r.code, Some(1), "cannot be made is still a no");
+        let out = stdout(&r);
+        assert!(out.contains("cannot be made"), "{format}: {out}");
+        assert!(out.contains("milk (in [carton])"), "{format}: the reason");
+        if format == "svg" {
+            roxmltree::Document::parse(&out).expect("an SVG");
+        }
+    }
+}
+
+#[test]
+fn counts_have_proper_plurals() {
+    let d = tempfile::tempdir().unwrap();
+    let r = foon_in(d.path(), &["generate", "--units", "1", "--out", "g"]);
+    assert_eq!(r.code, Some(0), "{r:?}");
+    let out = stdout(&r);
+    assert!(out.starts_with("wrote 1 unit, "), "{out}");
+    let r = foon(&["draw", "--unit-range", "0", "--format", "dot"]);
+    let out = stdout(&r);
+    assert!(out.contains("(1 unit)"), "{out}");
+    let r = foon(&["draw", "--around", "lemon", "--format", "dot"]);
+    assert!(stdout(&r).contains("within 1 step of lemon"), "{r:?}");
+}
+
+#[test]
+fn memory_is_in_mib() {
+    let d = tempfile::tempdir().unwrap();
+    let r = foon_in(
+        d.path(),
+        &[
+            "generate",
+            "--units",
+            "1000",
+            "--out",
+            "g",
+            "--memory-limit",
+            "0",
+        ],
+    );
+    assert_eq!(r.code, Some(2));
+    assert!(
+        r.stderr.contains("1 MiB of memory") && r.stderr.contains("0 MiB set by --memory-limit"),
+        "{}",
+        r.stderr
+    );
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn the_paper_table_fits_100_columns() {
+    let data = shared();
+    let r = foon(&[
+        "experiment",
+        "--data",
+        &data,
+        "--goals",
+        &format!("{data}/paper_goals.json"),
+        "--paper",
+    ]);
+    assert_eq!(r.code, Some(0));
+    let out = stdout(&r);
+    let table: String = out
+        .lines()
+        .take_while(|l| !l.is_empty())
+        .collect::<Vec<_>>()
+        .join("\n");
+    assert!(longest(&table) <= 100, "{table}");
+    // The paper's figures are all there.
+    assert!(table.contains("/15") || table.contains("15"), "{table}");
+}
+
+#[test]
+fn control_characters_in_labels_do_not_reach_the_terminal() {
+    let d = data_dir(
+        "O\ta\x07b\nS\traw\nM\tcook\nO\tg\x07h\nS\tmixed\n",
+        "[{\"label\":\"g\\u0007h\",\"states\":[\"mixed\"]}]",
+    );
+    for args in [
+        &["experiment", "--data", "."][..],
+        &["search", "--data", ".", "--goal", "g\x07h"],
+        &["lint", "--data", "."],
+        &["stats", "FOON.txt"],
+    ] {
+        let r = foon_in(d.path(), args);
+        let all = format!("{}{}", stdout(&r), r.stderr);
+        assert!(!all.contains('\x07'), "{args:?}: {all:?}");
+        assert!(all.contains("\\x07"), "{args:?}: {all:?}");
+    }
+}

@@ -2,7 +2,7 @@
 
 use super::args::{ReadArgs, inputs, warn_skipped};
 use super::exit::Done;
-use super::out::{Out, warn};
+use super::out::{Out, warn_raw};
 use clap::Args;
 use foon::Error;
 use std::io::IsTerminal;
@@ -32,12 +32,12 @@ pub fn run(a: MergeArgs, out: &mut Out) -> Result<Done, Error> {
     let mut shown = false;
     let merged = foon::merge_into(&inputs(&a.inputs), &a.out, a.read.options(), |p| {
         if show && (p.files >= PROGRESS_FILES || p.bytes >= PROGRESS_BYTES) {
-            warn(&format!("\r{}", foon::emit::authoring::progress(&p)));
+            warn_raw(&format!("\r{}", foon::emit::authoring::progress(&p)));
             shown = true;
         }
     });
     if shown {
-        warn("\n");
+        warn_raw("\n");
     }
     let (summary, reads) = merged?;
     warn_skipped(&reads);

@@ -3,8 +3,8 @@
 //! (as `print!` does): a closed pipe (`foon … | head -1`) ends the command
 //! quietly with status 0, as ripgrep and cargo do, and any other failure (a
 //! full disk, `> /dev/full`) is an error naming standard output, status 2.
-//! Standard error goes through [`warn`], which never fails: a message that
-//! cannot be shown is dropped.
+//! Standard error goes through [`warn`], which never fails (a message that
+//! cannot be shown is dropped) and escapes control characters.
 
 use foon::Error;
 use std::io::{BufWriter, StdoutLock, Write};
@@ -53,8 +53,16 @@ pub fn is_closed_stdout(e: &Error) -> bool {
         if path == STDOUT && source.kind() == std::io::ErrorKind::BrokenPipe)
 }
 
-/// Writes `text` to standard error, dropping it if standard error fails.
+/// Writes `text` to standard error, its control characters escaped but its
+/// line ends (a label read from a file cannot ring the bell or move the
+/// cursor); dropped if standard error fails.
 pub fn warn(text: &str) {
+    warn_raw(&foon::emit::human::printable_lines(text));
+}
+
+/// Writes `text` to standard error as it is, for the command's own
+/// control characters (a progress line redrawn with `\r`).
+pub fn warn_raw(text: &str) {
     let mut e = std::io::stderr().lock();
     let _ = e.write_all(text.as_bytes());
     let _ = e.flush();

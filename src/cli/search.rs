@@ -33,6 +33,7 @@ pub struct SearchArgs {
     /// ids, gbfs-success, gbfs-inputs, optimal, max-success or min-cost.
     #[arg(long, short, default_value = "ids", value_parser = parse_algorithm)]
     algorithm: Algorithm,
+    /// What to print: the tree as text, FOON text, JSON, a DOT graph or an SVG picture.
     #[arg(long, value_enum, default_value = "text")]
     format: Format,
     #[command(flatten)]
@@ -95,7 +96,16 @@ pub fn run(a: SearchArgs, out: &mut Out) -> Result<Done, Error> {
             let report = emit::why_not::report(p, why);
             match a.format {
                 Format::Text | Format::Foon => out.print(&emit::text::commented(&report))?,
-                _ => warn(&report),
+                // A picture that says why, not an empty file; the reason on
+                // standard error too, for whoever is at the terminal.
+                Format::Svg | Format::Dot | Format::Json => {
+                    let pic = emit::picture::cannot_make(p, why);
+                    out.print(&match a.format {
+                        Format::Dot => emit::picture::dot::picture(&pic),
+                        _ => emit::picture::svg::picture(&pic),
+                    })?;
+                    warn(&report);
+                }
             }
             return Ok(done);
         }

@@ -74,7 +74,7 @@ pub fn stats(s: &Stats) -> String {
     for (title, list) in sections {
         let _ = writeln!(out, "\n{title}:");
         for c in list {
-            let _ = writeln!(out, "  {:>6}  {}", c.count, c.name);
+            let _ = writeln!(out, "  {:>6}  {}", c.count, printable(&c.name));
         }
     }
     out

@@ -2,6 +2,7 @@
 //! tree is executable, with the paper's figure beside ours on request.
 
 use crate::answer::{Outcome, Row};
+use crate::emit::human::printable;
 use crate::emit::term::{Style, visible_len};
 use crate::model::problem::Problem;
 use crate::search::Algorithm;
@@ -30,28 +31,27 @@ pub fn experiment_styled(
             goals.push(names.shown(&r.goal));
         }
     }
-    let cell = |r: &Row| {
-        let mut s = match r.units() {
-            Some(0) if r.executable() => format!("0 {} (in kitchen)", style.green("ok")),
-            Some(n) => format!(
-                "{n} {}",
-                if r.executable() {
-                    style.green("ok")
-                } else {
-                    style.red("NOT EXECUTABLE")
-                }
-            ),
-            None if matches!(r.outcome, Outcome::CannotMake { .. }) => style.red("cannot be made"),
-            None => "not in FOON".to_string(),
-        };
-        if paper {
-            match crate::experiment::paper::units(&r.goal.label, r.algorithm) {
-                Some(n) if Some(n as usize) == r.units() => s.push_str(" (paper: same)"),
-                Some(n) => write!(s, " (paper: {n})").unwrap(),
-                None => {}
-            }
+    // With the paper's figures the cells are short, `35/33 ok`, so that
+    // the table fits 100 columns; a line under it says how to read them.
+    let cell = |r: &Row| match r.units() {
+        Some(0) if r.executable() => format!("0 {} (in kitchen)", style.green("ok")),
+        Some(n) => {
+            let figure = match paper
+                .then(|| crate::experiment::paper::units(&r.goal.label, r.algorithm))
+                .flatten()
+            {
+                Some(theirs) => format!("{n}/{theirs}"),
+                None => n.to_string(),
+            };
+            let verdict = match (r.executable(), paper) {
+                (true, _) => style.green("ok"),
+                (false, true) => style.red("no"),
+                (false, false) => style.red("NOT EXECUTABLE"),
+            };
+            format!("{figure} {verdict}")
         }
-        s
+        None if matches!(r.outcome, Outcome::CannotMake { .. }) => style.red("cannot be made"),
+        None => "not in FOON".to_string(),
     };
     let mut table: Vec<Vec<String>> = vec![
         std::iter::once("goal".to_string())
@@ -59,7 +59,7 @@ pub fn experiment_styled(
             .collect(),
     ];
     for g in &goals {
-        let mut line = vec![g.to_string()];
+        let mut line = vec![printable(g).into_owned()];
         for a in algorithms {
             let r = rows
                 .iter()
@@ -69,29 +69,54 @@ pub fn experiment_styled(
         table.push(line);
     }
     let mut out = aligned(&table);
-    let mut notes = String::new();
-    let mut told: Vec<&str> = Vec::new();
+    if paper {
+        let figures = rows
+            .iter()
+            .any(|r| crate::experiment::paper::units(&r.goal.label, r.algorithm).is_some());
+        out.push_str(if figures {
+            "(units: ours/the paper's; ok: executable; no: NOT EXECUTABLE, why below)\n"
+        } else {
+            "(ok: executable; no: NOT EXECUTABLE, why below)\n"
+        });
+    }
+    // Each reason once: that a goal cannot be made, or is not in the FOON,
+    // holds for every algorithm; a tree that cannot run is told with every
+    // algorithm whose tree fails so.
+    let mut notes: Vec<(&str, Vec<&str>, String)> = Vec::new();
     for r in rows {
         let Some(why) = crate::emit::why_not::why(p, r) else {
             continue;
         };
-        // That a goal cannot be made, or is not in the FOON, holds for every
-        // algorithm: say it once.
         let per_goal = !matches!(r.outcome, Outcome::Tree { .. });
         let goal = names.shown(&r.goal);
-        if per_goal {
-            if told.contains(&goal) {
-                continue;
+        match notes.iter_mut().find(|(g, _, w)| *g == goal && *w == why) {
+            Some((_, algorithms, _)) => {
+                if !per_goal {
+                    algorithms.push(r.algorithm.name());
+                }
             }
-            told.push(goal);
-            let _ = writeln!(notes, "  {goal}: {why}");
-        } else {
-            let _ = writeln!(notes, "  {goal} / {}: {why}", r.algorithm);
+            None => notes.push((
+                goal,
+                if per_goal {
+                    Vec::new()
+                } else {
+                    vec![r.algorithm.name()]
+                },
+                why,
+            )),
         }
     }
     if !notes.is_empty() {
         out.push_str("\nwhy not:\n");
-        out.push_str(&notes);
+        for (goal, algorithms, why) in notes {
+            let goal = printable(goal);
+            let why = printable(&why);
+            if algorithms.is_empty() {
+                let _ = writeln!(out, "  {goal}: {why}");
+            } else {
+                let _ = writeln!(out, "  {goal} / {}: {why}", algorithms.join(", "));
+            }
+        }
     }
     out
 }

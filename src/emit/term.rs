@@ -136,7 +136,10 @@ pub fn bar(done: usize, total: usize, what: &str, width: usize) -> String {
         .checked_div(total)
         .unwrap_or(width)
         .min(width);
-    let what: String = what.chars().take(40).collect();
+    let what: String = crate::emit::human::printable(what)
+        .chars()
+        .take(40)
+        .collect();
     format!(
         "[{}{}] {done}/{total} {what}",
         "#".repeat(filled),

@@ -325,3 +325,26 @@ pub fn of_units(p: &Problem, units: &[UnitId], heading: String) -> Picture {
     pic.title.push(heading);
     pic
 }
+
+/// The picture of a goal that cannot be made: no units, and a heading that
+/// says so with the reason (the blocking objects, the additions, the
+/// derivation), so that `search --format svg > tree.svg` writes a picture
+/// that explains itself rather than an empty file.
+pub fn cannot_make(p: &Problem, why: &crate::search::cannot_make::CannotMake) -> Picture {
+    let name = p.foon.names.resolve(p.foon.object(why.goal).label());
+    let mut title = vec![format!("{name}: cannot be made from this kitchen")];
+    title.push(format!("goal: {}", p.foon.describe(why.goal)));
+    title.extend(
+        crate::emit::why_not::report(p, why)
+            .lines()
+            .skip(1)
+            .map(|l| l.trim().to_string()),
+    );
+    Picture {
+        title,
+        objects: Vec::new(),
+        motions: Vec::new(),
+        edges: Vec::new(),
+        goal: None,
+    }
+}

@@ -219,9 +219,19 @@ pub fn picture(pic: &Picture) -> String {
     let has_back = lay.edges.iter().any(|e| e.back);
 
     // Heading and legend above the drawing.
+    // A picture of no units (a goal that cannot be made) is its heading
+    // alone: no legend, no drawing.
+    let empty = pic.objects.is_empty() && pic.motions.is_empty();
     let mut legend_svg = String::new();
-    let legend_w = legend(&mut legend_svg, 0.0, has_back, !again.is_empty());
-    let inner_width = lay.width.max(legend_w).max(360.0);
+    let legend_w = if empty {
+        0.0
+    } else {
+        legend(&mut legend_svg, 0.0, has_back, !again.is_empty())
+    };
+    let inner_width = lay
+        .width
+        .max(legend_w)
+        .max(if empty { 640.0 } else { 360.0 });
     let mut heading: Vec<(String, f64, bool)> = Vec::new();
     for (i, line) in pic.title.iter().enumerate() {
         let size = if i == 0 { 15.0 } else { 11.0 };
@@ -236,7 +246,11 @@ pub fn picture(pic: &Picture) -> String {
     let legend_y = MARGIN + heading_h + 14.0;
     let top = legend_y + 26.0;
     let total_w = inner_width + 2.0 * MARGIN;
-    let total_h = top + lay.height + MARGIN;
+    let total_h = if empty {
+        MARGIN + heading_h + MARGIN
+    } else {
+        top + lay.height + MARGIN
+    };
 
     let mut out = String::new();
     let _ = writeln!(
