@@ -82,7 +82,7 @@ fn a_million_units_load_and_search_within_the_memory_bound() {
     );
     let peak = peak_resident();
     eprintln!(
-        "peak resident: {:.0} MB (before loading: {:.0} MB), bound {:.0} MB",
+        "peak resident: {:.0} MiB (before loading: {:.0} MiB), bound {:.0} MiB",
         peak as f64 / (1 << 20) as f64,
         before as f64 / (1 << 20) as f64,
         BOUND_BYTES as f64 / (1 << 20) as f64
