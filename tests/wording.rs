@@ -671,8 +671,13 @@ fn the_paper_table_fits_100_columns() {
         .collect::<Vec<_>>()
         .join("\n");
     assert!(longest(&table) <= 100, "{table}");
-    // The paper's figures are all there.
-    assert!(table.contains("/15") || table.contains("15"), "{table}");
+    // The paper's figures are there beside ours, and the line that says so.
+    let enchilada = table.lines().find(|l| l.starts_with("enchilada")).unwrap();
+    assert!(
+        enchilada.contains("43/43 ok") && enchilada.contains("45/15 ok"),
+        "{enchilada}"
+    );
+    assert!(out.contains("ours/the paper's"), "{out}");
 }
 
 #[test]
