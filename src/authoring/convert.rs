@@ -163,7 +163,7 @@ mod tests {
                 e.starts_with("f.txt: writing it as json text needs about "),
                 "{e}"
             );
-            assert!(e.ends_with("more than the limit of 0 MB set by --memory-limit"));
+            assert!(e.ends_with("more than the limit of 0 MiB set by --memory-limit"));
         }
     }
 }

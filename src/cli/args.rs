@@ -2,6 +2,7 @@
 //! goal, how FOON files are read.
 
 use clap::Args;
+use foon::emit::human;
 use foon::format::OnBadUnit;
 use foon::limits::MemoryLimit;
 use foon::load::ReadOptions;
@@ -32,6 +33,78 @@ pub struct DataArgs {
     pub utensils: Option<PathBuf>,
     #[command(flatten)]
     pub read: ReadArgs,
+}
+
+/// The files a picture uses: the FOON, the kitchen (whether an object was
+/// there before the units ran), the motions (success rates) and the
+/// utensils (required inputs). No goals: `draw` has none.
+#[derive(Args, Clone, Debug)]
+pub struct PictureDataArgs {
+    /// Directory holding FOON.txt, kitchen.json, motion.txt, utensils.txt.
+    #[arg(long, value_name = "DIR")]
+    pub data: Option<PathBuf>,
+    /// The FOON (overrides the one in --data): plain, ID'd or JSON, a directory of them, or - for standard input.
+    #[arg(long, value_name = "FILE")]
+    pub foon: Option<PathBuf>,
+    /// The kitchen: a JSON list of objects (drawn at the top when a unit uses them).
+    #[arg(long, value_name = "FILE")]
+    pub kitchen: Option<PathBuf>,
+    /// Motion success rates, printed under each motion: motion<TAB>rate per line.
+    #[arg(long, value_name = "FILE")]
+    pub motions: Option<PathBuf>,
+    /// Utensil labels, one per line.
+    #[arg(long, value_name = "FILE")]
+    pub utensils: Option<PathBuf>,
+    #[command(flatten)]
+    pub read: ReadArgs,
+}
+
+impl PictureDataArgs {
+    /// The same as [`DataArgs`], the goals left to the data directory.
+    pub fn data_args(&self) -> DataArgs {
+        DataArgs {
+            data: self.data.clone(),
+            foon: self.foon.clone(),
+            kitchen: self.kitchen.clone(),
+            goals: None,
+            motions: self.motions.clone(),
+            utensils: self.utensils.clone(),
+            read: self.read,
+        }
+    }
+}
+
+/// The files `shape` uses: the FOON and the utensils (the utensil rule
+/// decides which inputs are required). The kitchen, goals and motions play
+/// no part in the figures.
+#[derive(Args, Clone, Debug)]
+pub struct ShapeDataArgs {
+    /// Directory holding FOON.txt and utensils.txt.
+    #[arg(long, value_name = "DIR")]
+    pub data: Option<PathBuf>,
+    /// The FOON (overrides the one in --data): plain, ID'd or JSON, a directory of them, or - for standard input.
+    #[arg(long, value_name = "FILE")]
+    pub foon: Option<PathBuf>,
+    /// Utensil labels, one per line.
+    #[arg(long, value_name = "FILE")]
+    pub utensils: Option<PathBuf>,
+    #[command(flatten)]
+    pub read: ReadArgs,
+}
+
+impl ShapeDataArgs {
+    /// The same as [`DataArgs`], the other files left to the data directory.
+    pub fn data_args(&self) -> DataArgs {
+        DataArgs {
+            data: self.data.clone(),
+            foon: self.foon.clone(),
+            kitchen: None,
+            goals: None,
+            motions: None,
+            utensils: self.utensils.clone(),
+            read: self.read,
+        }
+    }
 }
 
 /// Level of detail of the graph (applies to every object as it is read).
@@ -69,11 +142,14 @@ impl DataArgs {
         warn_skipped(&data.reads);
         let unknown = data.unknown_motions();
         if !unknown.is_empty() {
+            let n = unknown.len();
             super::out::warn_line(&format!(
-                "warning: {} motion(s) used by the FOON are not in the motion list ({}); they get success rate {}",
-                unknown.len(),
-                unknown.join(", "),
-                foon::model::problem::UNKNOWN_MOTION_RATE
+                "warning: {} used by the FOON {} not in the motion list ({}); {} success rate {}",
+                human::count(n, "motion"),
+                if n == 1 { "is" } else { "are" },
+                human::bounded(&unknown, human::LIST_MAX, ", "),
+                if n == 1 { "it gets" } else { "they get" },
+                human::probability(foon::model::problem::UNKNOWN_MOTION_RATE)
             ));
         }
         Ok(data)
@@ -122,9 +198,9 @@ pub struct ReadArgs {
     /// Leave out defective units (a broken line, no motion line) with a warning naming file and line, instead of stopping.
     #[arg(long)]
     pub skip_bad_units: bool,
-    /// Memory the read may use, in MB; a FOON that needs more is refused.
+    /// Memory the read may use, in MiB (2^20 bytes); a FOON that needs more is refused.
     /// Default: what the machine has available (MemAvailable).
-    #[arg(long, value_name = "MB")]
+    #[arg(long, value_name = "MiB")]
     pub memory_limit: Option<u64>,
 }
 
@@ -148,11 +224,17 @@ pub fn inputs(paths: &[PathBuf]) -> Vec<Input> {
     paths.iter().cloned().map(Input::from_arg).collect()
 }
 
-/// Warns about the units a read left out.
+/// Warns about the units a read left out: the first
+/// [`human::LIST_MAX`], then how many more.
 pub fn warn_skipped(reads: &[foon::load::FileRead]) {
-    for r in reads {
-        for e in &r.skipped {
-            super::out::warn_line(&format!("warning: skipped a defective unit: {e}"));
-        }
+    let all: Vec<_> = reads.iter().flat_map(|r| &r.skipped).collect();
+    for e in all.iter().take(human::LIST_MAX) {
+        super::out::warn_line(&format!("warning: skipped a defective unit: {e}"));
+    }
+    if all.len() > human::LIST_MAX {
+        super::out::warn_line(&format!(
+            "warning: {} defective units skipped",
+            human::more(all.len() - human::LIST_MAX)
+        ));
     }
 }

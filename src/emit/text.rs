@@ -3,6 +3,7 @@
 //! back as a FOON.
 
 use crate::answer::Row;
+use crate::emit::human;
 use crate::model::graph::UnitId;
 use crate::model::problem::Problem;
 use crate::model::tree::Verdict;
@@ -26,27 +27,44 @@ pub fn search_result(
         Mode::Paper if row.algorithm.is_paper() => "paper",
         _ => "sound",
     };
-    let _ = writeln!(out, "# goal: {}", f.describe(found.tree.goal));
+    let _ = writeln!(
+        out,
+        "# goal: {}",
+        human::printable(&f.describe(found.tree.goal))
+    );
     let _ = writeln!(out, "# algorithm: {} ({mode})", row.algorithm);
     let _ = writeln!(out, "# units: {}", found.tree.units.len());
     if let Some(d) = found.depth {
         let _ = writeln!(out, "# depth: {d}");
     }
     if let Some(c) = found.cost {
-        let _ = writeln!(out, "# optimal cost: {c:.6} (proven minimal)");
+        let _ = writeln!(out, "# optimal cost: {} (proven minimal)", human::number(c));
     }
-    let _ = writeln!(out, "# probability: {:.6e}", found.tree.probability(p));
+    let _ = writeln!(
+        out,
+        "# probability: {}",
+        human::probability(found.tree.probability(p))
+    );
     match verdict {
+        Verdict::Executable { order } if order.is_empty() => {
+            let _ = writeln!(
+                out,
+                "# executable: yes: the goal is already in the kitchen; nothing to do"
+            );
+        }
         Verdict::Executable { order } => {
             let _ = writeln!(out, "# executable: yes; steps in execution order:");
+            let list = |v: &[String]| {
+                human::printable(&human::bounded(v, human::LIST_MAX, ", ")).into_owned()
+            };
             for s in crate::emit::json::steps(p, order) {
                 let _ = writeln!(
                     out,
                     "#  {:>3}. {}: {} -> {}",
                     s.step,
-                    s.motion,
-                    s.inputs.join(", "),
-                    s.outputs.join(", ")
+                    human::printable(&s.motion),
+                    list(&s.inputs),
+                    list(&s.outputs)
                 );
             }
         }

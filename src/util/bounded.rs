@@ -157,7 +157,7 @@ mod tests {
         let e = read_bounded(endless, "<stdin>", &bound(3 << 20)).unwrap_err();
         assert!(
             e.to_string()
-                .starts_with("<stdin>: stopped reading at 3.0 MB")
+                .starts_with("<stdin>: stopped reading at 3.0 MiB")
         );
     }
 

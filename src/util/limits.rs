@@ -21,8 +21,8 @@ use crate::error::{Error, Result};
 
 /// Peak resident memory per byte of FOON text, loading and an experiment
 /// included, as an upper bound: measured 1.71 to 1.77 on generated 1M- and
-/// 3M-unit FOONs (895 MB for the 524 MB of the 3M-unit one; 983 MB, 1.87,
-/// reported on another run; MB here and in every message is 2^20 bytes),
+/// 3M-unit FOONs (895 MiB for the 524 MiB of the 3M-unit one; 983 MiB, 1.87,
+/// reported on another run; every message gives sizes in MiB, 2^20 bytes),
 /// with a margin (docs/limits.md).
 pub const BYTES_PER_TEXT_BYTE: f64 = 2.0;
 
@@ -40,16 +40,16 @@ pub const CHECK_BYTES: usize = 1 << 20;
 /// required inputs, consumers) adds about a fifth on the generated FOONs.
 pub const READING_SHARE: f64 = 0.8;
 
-const MB: f64 = 1024.0 * 1024.0;
+const MIB: f64 = 1024.0 * 1024.0;
 
-/// `bytes` for a message: in whole MB from 10 MB, to a tenth of a MB from
-/// 0.1 MB, else in bytes.
+/// `bytes` for a message: in whole MiB from 10 MiB, to a tenth of a MiB from
+/// 0.1 MiB, else in bytes.
 pub fn megabytes(bytes: u64) -> String {
-    let mb = bytes as f64 / MB;
+    let mb = bytes as f64 / MIB;
     if mb >= 10.0 {
-        format!("{mb:.0} MB")
+        format!("{mb:.0} MiB")
     } else if mb >= 0.1 {
-        format!("{mb:.1} MB")
+        format!("{mb:.1} MiB")
     } else {
         format!("{bytes} bytes")
     }
@@ -66,7 +66,7 @@ pub struct MemoryLimit {
 }
 
 impl MemoryLimit {
-    /// A limit the user gave, in megabytes.
+    /// A limit the user gave, in mebibytes (2^20 bytes).
     pub fn megabytes(mb: u64) -> MemoryLimit {
         MemoryLimit {
             bytes: mb.saturating_mul(1 << 20),
@@ -85,12 +85,12 @@ impl MemoryLimit {
 
     /// The limit in a message: its size and where it comes from.
     pub fn describe(&self) -> String {
-        let mb = self.bytes as f64 / MB;
+        let mb = self.bytes as f64 / MIB;
         if self.from_user {
-            format!("the limit of {mb:.0} MB set by --memory-limit")
+            format!("the limit of {mb:.0} MiB set by --memory-limit")
         } else {
             format!(
-                "the {mb:.0} MB this machine has available (MemAvailable in /proc/meminfo); pass --memory-limit MB to set the limit yourself"
+                "the {mb:.0} MiB this machine has available (MemAvailable in /proc/meminfo); pass --memory-limit MiB to set the limit yourself"
             )
         }
     }
@@ -100,9 +100,9 @@ impl MemoryLimit {
         let need = text_bytes as f64 * BYTES_PER_TEXT_BYTE;
         if need > self.bytes as f64 {
             return Err(Error::Limit(format!(
-                "{path}: {:.0} MB of FOON text needs about {:.0} MB of memory to load, more than {}",
-                text_bytes as f64 / MB,
-                need / MB,
+                "{path}: {:.0} MiB of FOON text needs about {:.0} MiB of memory to load, more than {}",
+                text_bytes as f64 / MIB,
+                need / MIB,
                 self.describe()
             )));
         }
@@ -118,8 +118,8 @@ impl MemoryLimit {
         let share = self.bytes as f64 * READING_SHARE;
         if rss as f64 > share {
             return Err(Error::Limit(format!(
-                "{path}:{line}: reading stopped: {:.0} MB in use after this line, so the whole FOON will not fit in {}",
-                rss as f64 / MB,
+                "{path}:{line}: reading stopped: {:.0} MiB in use after this line, so the whole FOON will not fit in {}",
+                rss as f64 / MIB,
                 self.describe()
             )));
         }
@@ -134,9 +134,9 @@ impl MemoryLimit {
         };
         if rss as f64 > self.bytes as f64 * READING_SHARE {
             return Err(Error::Limit(format!(
-                "{path}: reading stopped after {:.0} MB of text: {:.0} MB in use, so the whole FOON will not fit in {}",
-                bytes as f64 / MB,
-                rss as f64 / MB,
+                "{path}: reading stopped after {:.0} MiB of text: {:.0} MiB in use, so the whole FOON will not fit in {}",
+                bytes as f64 / MIB,
+                rss as f64 / MIB,
                 self.describe()
             )));
         }
@@ -167,8 +167,8 @@ impl MemoryLimit {
         let need = units as f64 * GENERATE_BYTES_PER_UNIT;
         if need > self.bytes as f64 {
             return Err(Error::Limit(format!(
-                "--units {units}: generating needs about {:.0} MB of memory, more than {}",
-                need / MB,
+                "--units {units}: generating needs about {:.0} MiB of memory, more than {}",
+                need / MIB,
                 self.describe()
             )));
         }
@@ -178,7 +178,7 @@ impl MemoryLimit {
 
 /// The most a kitchen, goal, motion, utensil, cost or plan file may hold,
 /// in bytes: far beyond any real one (the kitchen of a generated 3M-unit
-/// FOON is 3.4 MB, the shared data's files are under 100 kB), and small
+/// FOON is 3.4 MiB, the shared data's files are under 100 kB), and small
 /// enough that a wrong file, a device or a pipe that never ends is refused
 /// at once instead of filling the memory.
 pub const MAX_SMALL_BYTES: u64 = 64 << 20;
@@ -201,7 +201,7 @@ pub fn small_bound(limit: Option<MemoryLimit>) -> (u64, Option<MemoryLimit>) {
     }
 }
 
-/// Peak resident memory of `foon generate` per unit: measured 402 MB at 1M
+/// Peak resident memory of `foon generate` per unit: measured 402 MiB at 1M
 /// units (421 bytes a unit), with a margin.
 pub const GENERATE_BYTES_PER_UNIT: f64 = 560.0;
 
@@ -241,7 +241,7 @@ mod tests {
             .to_string();
         assert_eq!(
             e,
-            "f.txt: 80 MB of FOON text needs about 160 MB of memory to load, more than the limit of 100 MB set by --memory-limit"
+            "f.txt: 80 MiB of FOON text needs about 160 MiB of memory to load, more than the limit of 100 MiB set by --memory-limit"
         );
     }
 
@@ -257,13 +257,13 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(
-            e.starts_with("f.txt: indexing needs about 300 MB more, with "),
+            e.starts_with("f.txt: indexing needs about 300 MiB more, with "),
             "{e}"
         );
-        assert!(e.ends_with(" in use: more than the limit of 1 MB set by --memory-limit"));
+        assert!(e.ends_with(" in use: more than the limit of 1 MiB set by --memory-limit"));
         assert_eq!(megabytes(0), "0 bytes");
-        assert_eq!(megabytes(5 << 20), "5.0 MB");
-        assert_eq!(megabytes(300 << 20), "300 MB");
+        assert_eq!(megabytes(5 << 20), "5.0 MiB");
+        assert_eq!(megabytes(300 << 20), "300 MiB");
     }
 
     #[test]
@@ -271,7 +271,7 @@ mod tests {
         if std::path::Path::new("/proc/self/status").exists() {
             assert!(resident_memory().unwrap() > 0);
             assert!(available_memory().unwrap() > 0);
-            // A limit of 1 MB is below what any process holds.
+            // A limit of 1 MiB is below what any process holds.
             let e = MemoryLimit::megabytes(1)
                 .check_resident("f.txt", 7)
                 .unwrap_err();

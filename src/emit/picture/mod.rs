@@ -407,12 +407,15 @@ pub fn of_tree(
     let mut pic = Picture::new(p, &order, Some(goal));
     let name = p.foon.names.resolve(p.foon.object(goal).label());
     let status = match verdict {
-        crate::model::tree::Verdict::Executable { .. } => "executable".to_string(),
-        crate::model::tree::Verdict::Blocked(_) => "NOT executable".to_string(),
+        crate::model::tree::Verdict::Executable { order } if order.is_empty() => {
+            "executable: already in the kitchen"
+        }
+        crate::model::tree::Verdict::Executable { .. } => "executable",
+        crate::model::tree::Verdict::Blocked(_) => "NOT executable",
     };
     pic.title.push(format!(
-        "{name}: {algorithm}, {} units, {status}",
-        tree.units.len()
+        "{name}: {algorithm}, {}, {status}",
+        crate::emit::human::count(tree.units.len(), "unit")
     ));
     pic.title.push(format!("goal: {}", p.foon.describe(goal)));
     if let crate::model::tree::Verdict::Blocked(b) = verdict {
@@ -429,6 +432,29 @@ pub fn of_units(p: &Problem, units: &[UnitId], heading: String) -> Picture {
     let mut pic = Picture::new(p, &order, None);
     pic.title.push(heading);
     pic
+}
+
+/// The picture of a goal that cannot be made: no units, and a heading that
+/// says so with the reason (the blocking objects, the additions, the
+/// derivation), so that `search --format svg > tree.svg` writes a picture
+/// that explains itself rather than an empty file.
+pub fn cannot_make(p: &Problem, why: &crate::search::cannot_make::CannotMake) -> Picture {
+    let name = p.foon.names.resolve(p.foon.object(why.goal).label());
+    let mut title = vec![format!("{name}: cannot be made from this kitchen")];
+    title.push(format!("goal: {}", p.foon.describe(why.goal)));
+    title.extend(
+        crate::emit::why_not::report(p, why)
+            .lines()
+            .skip(1)
+            .map(|l| l.trim().to_string()),
+    );
+    Picture {
+        title,
+        objects: Vec::new(),
+        motions: Vec::new(),
+        edges: Vec::new(),
+        goal: None,
+    }
 }
 
 #[cfg(test)]

@@ -139,7 +139,7 @@ fn unit_text<'t>(text: &'t str, name: &str, line: usize) -> Result<&'t str> {
             name,
             line,
             format!(
-                "the unit is more than {} MB of JSON: is this a JSON FOON?",
+                "the unit is more than {} MiB of JSON: is this a JSON FOON?",
                 MAX_UNIT_JSON_BYTES >> 20
             ),
         ));
@@ -293,7 +293,7 @@ mod tests {
         let long = " ".repeat(MAX_UNIT_JSON_BYTES + 1);
         assert_eq!(
             unit_text(&long, "f.json", 7).unwrap_err().to_string(),
-            "f.json:7: the unit is more than 16 MB of JSON: is this a JSON FOON?"
+            "f.json:7: the unit is more than 16 MiB of JSON: is this a JSON FOON?"
         );
         assert!(unit_text("{}", "f.json", 7).is_ok());
     }

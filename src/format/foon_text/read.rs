@@ -504,10 +504,11 @@ impl State<'_> {
         // A unit being read holds far more per byte than the text (each
         // object's draft): a wide one is watched by its objects too, so a
         // limit holds within a few MiB even for one endless unit.
-        if self.unit.used > 0 && self.unit.used % OBJECTS_BETWEEN_CHECKS == 0 {
-            if let Some(limit) = b.memory_limit() {
-                limit.check_resident(self.name, no)?;
-            }
+        if self.unit.used > 0
+            && self.unit.used.is_multiple_of(OBJECTS_BETWEEN_CHECKS)
+            && let Some(limit) = b.memory_limit()
+        {
+            limit.check_resident(self.name, no)?;
         }
         self.unit.push_object(label, note);
         Ok(())
