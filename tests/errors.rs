@@ -273,7 +273,7 @@ fn small_file_errors() {
             "1",
         ],
         2,
-        "error: k.json: stopped reading at 87381 bytes, the most a kitchen file may hold within the limit of 1 MB set by --memory-limit (expected a JSON list of objects)\n",
+        "error: k.json: stopped reading at 87381 bytes, the most a kitchen file may hold within the limit of 1 MiB set by --memory-limit (expected a JSON list of objects)\n",
     );
     // A byte-order mark is dropped: `chop` is known.
     case(
@@ -616,7 +616,7 @@ fn memory_limit_errors() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.starts_with("error: g/FOON.txt:"), "{err}");
     assert!(
-        err.contains(": reading stopped after 1 MB of text: "),
+        err.contains(": reading stopped after 1 MiB of text: "),
         "{err}"
     );
     assert!(err.ends_with("set by --memory-limit\n"), "{err}");
@@ -633,7 +633,7 @@ fn memory_limit_errors() {
         "{err}"
     );
     assert!(
-        err.ends_with(" MB in use after this line, so the whole FOON will not fit in the limit of 1 MB set by --memory-limit\n"),
+        err.ends_with(" MiB in use after this line, so the whole FOON will not fit in the limit of 1 MiB set by --memory-limit\n"),
         "{err}"
     );
     assert_eq!(out.status.code(), Some(2));
@@ -646,7 +646,7 @@ fn memory_limit_errors() {
         "{err}"
     );
     assert!(
-        err.ends_with(" MB in use: more than the limit of 1 MB set by --memory-limit\n"),
+        err.ends_with(" MiB in use: more than the limit of 1 MiB set by --memory-limit\n"),
         "{err}"
     );
     assert_eq!(out.status.code(), Some(2));

@@ -585,7 +585,7 @@ fn a_wide_unit_follows_the_rules_of_required_inputs() {
 /// One unit of a million inputs piped in under `--memory-limit 100`: the
 /// memory in use is looked at every megabyte of text, so reading stops
 /// near the limit, where it used to be looked at every 16 384 units only
-/// and the unit was read whole (1 135 MB for 3M inputs).
+/// and the unit was read whole (1 135 MiB for 3M inputs).
 #[cfg(unix)]
 #[test]
 fn a_wide_unit_piped_in_stops_at_the_memory_limit() {
@@ -627,7 +627,7 @@ fn a_wide_unit_piped_in_stops_at_the_memory_limit() {
     assert_eq!(out.status.code(), Some(2), "{err}");
     assert!(err.contains("reading stopped"), "{err}");
     let mb: f64 = err
-        .split(" MB in use")
+        .split(" MiB in use")
         .next()
         .and_then(|s| s.rsplit(' ').next())
         .and_then(|n| n.parse().ok())

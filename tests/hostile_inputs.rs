@@ -90,7 +90,7 @@ fn a_memory_limit_bounds_a_small_file() {
     );
     refused(
         &r,
-        "error: <stdin>: stopped reading at 8.3 MB, the most a kitchen file may hold within the limit of 100 MB set by --memory-limit (expected a JSON list of objects)",
+        "error: <stdin>: stopped reading at 8.3 MiB, the most a kitchen file may hold within the limit of 100 MiB set by --memory-limit (expected a JSON list of objects)",
     );
     // Without a limit, at 64 MB.
     let mut big = b"chop\t0.5\n".to_vec();
@@ -105,7 +105,7 @@ fn a_memory_limit_bounds_a_small_file() {
     );
     r.expect(
         2,
-        "error: <stdin>: stopped reading at 64 MB, the most a motion list may hold (expected motion<TAB>success rate lines)",
+        "error: <stdin>: stopped reading at 64 MiB, the most a motion list may hold (expected motion<TAB>success rate lines)",
     );
     assert!(r.hwm < 200 << 20, "{:.0} MB", mib(r.hwm));
 }
@@ -162,7 +162,7 @@ fn endless_json_on_standard_input_is_refused_at_once() {
     );
     r.expect(2, "error: <stdin>: ");
     assert!(
-        r.first_line().contains(" MB of FOON text needs about "),
+        r.first_line().contains(" MiB of FOON text needs about "),
         "{r:?}"
     );
 }
