@@ -497,7 +497,7 @@ fn ctrl_c_stops_a_long_exact_search_in_an_experiment_at_once() {
             Duration::from_millis(1500),
         );
         assert_eq!(code, Some(130), "{err}");
-        assert!(err.contains("interrupted: 0 of 1 goals done"), "{err}");
+        assert!(err.contains("interrupted: 0 of 1 goal done"), "{err}");
         assert!(took < Duration::from_secs(5), "{alg}: {took:?}");
     }
 }

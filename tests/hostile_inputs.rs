@@ -394,7 +394,7 @@ fn converting_to_json_is_bounded_and_within_the_limit() {
         "error: g/FOON.txt: writing it as json text needs about ",
     );
     assert!(r.first_line().ends_with(&format!(
-        "more than the limit of {mb} MB set by --memory-limit"
+        "more than the limit of {mb} MiB set by --memory-limit"
     )));
     under(&r, mb);
     assert!(r.stdout.is_empty());
