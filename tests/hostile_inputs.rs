@@ -314,7 +314,15 @@ fn piped_input_is_bounded_by_the_limit() {
         ][..],
     ] {
         let r = run(args, Some(&text), &limited());
-        check(&r, 2, "error: <stdin>: ");
+        // Stopped by one of the looks while reading: by the text read
+        // (`<stdin>: reading stopped after …`) or by the units or objects
+        // read (`<stdin>:LINE: reading stopped: …`), whichever comes first.
+        check(&r, 2, "error: <stdin>:");
+        assert!(
+            r.first_line().contains("reading stopped") || r.first_line().contains("needs about"),
+            "{}",
+            r.first_line()
+        );
         under(&r, 12);
     }
 }
