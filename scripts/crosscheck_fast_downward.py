@@ -107,7 +107,7 @@ class Checker:
         rc, stdout, err, _ = run(cmd)
         if rc != 0:
             raise Failure(f"foon export pddl failed (exit {rc}): {err.strip()}")
-        m = re.search(r"(\d+) actions", stdout)
+        m = re.search(r"(\d+) actions?\b", stdout)
         if not m:
             raise Failure(f"foon export pddl did not say how many actions it wrote: {stdout.strip()}")
         return int(m.group(1))
