@@ -245,28 +245,10 @@ impl Dataset {
 /// MB domain).
 fn pddl_bytes(p: &crate::Problem, goal: ObjId, form: pddl::Form) -> u64 {
     let f = &p.foon;
-    let mut seen = vec![false; f.objects().len()];
-    let mut taken = vec![false; f.units().len()];
+    let units = pddl::relevant_units(p, goal, form);
     let mut fact = vec![false; f.objects().len()];
-    let (mut queue, mut units, mut facts) = (vec![goal], Vec::new(), vec![goal]);
-    seen[goal.index()] = true;
+    let mut facts = vec![goal];
     fact[goal.index()] = true;
-    while let Some(o) = queue.pop() {
-        if form == pddl::Form::DeleteFree && p.in_kitchen(o) {
-            continue;
-        }
-        for &u in f.producers(o) {
-            if std::mem::replace(&mut taken[u.index()], true) {
-                continue;
-            }
-            units.push(u);
-            for &i in p.required(u) {
-                if !std::mem::replace(&mut seen[i.index()], true) {
-                    queue.push(i);
-                }
-            }
-        }
-    }
     for &u in &units {
         for &o in p.required(u).iter().chain(f.outputs(u)) {
             if !std::mem::replace(&mut fact[o.index()], true) {
@@ -274,7 +256,6 @@ fn pddl_bytes(p: &crate::Problem, goal: ObjId, form: pddl::Form) -> u64 {
             }
         }
     }
-    drop((seen, taken, queue));
     let mut name = vec![0u32; f.objects().len()];
     let mut n: u64 = 1 << 10;
     for &o in &facts {

@@ -91,33 +91,41 @@ fn made(p: &Problem, u: UnitId) -> impl Iterator<Item = ObjId> + '_ {
         .filter(move |&o| p.foon.producers(o).binary_search(&u).is_ok())
 }
 
+/// The units a goal's task holds, in the order they are found: those that
+/// make the goal, then those that make a required input of a unit taken
+/// (kitchen objects aside in the delete-free form).
+pub fn relevant_units(p: &Problem, goal: ObjId, form: Form) -> Vec<UnitId> {
+    let f = &p.foon;
+    let mut seen = vec![false; f.objects().len()];
+    let mut taken = vec![false; f.units().len()];
+    let mut queue = vec![goal];
+    seen[goal.index()] = true;
+    let mut units = Vec::new();
+    while let Some(o) = queue.pop() {
+        if form == Form::DeleteFree && p.in_kitchen(o) {
+            continue;
+        }
+        for &u in f.producers(o) {
+            if std::mem::replace(&mut taken[u.index()], true) {
+                continue;
+            }
+            units.push(u);
+            for &i in p.required(u) {
+                if !std::mem::replace(&mut seen[i.index()], true) {
+                    queue.push(i);
+                }
+            }
+        }
+    }
+    units
+}
+
 impl<'a> PddlTask<'a> {
     /// The task of `goal` in `form`: the units relevant to the goal (see the
     /// module) become actions, and the goal and those units' required inputs
     /// and made outputs become propositions.
     pub fn build(p: &'a Problem, goal: ObjId, form: Form) -> PddlTask<'a> {
-        let f = &p.foon;
-        let mut seen = vec![false; f.objects().len()];
-        let mut taken = vec![false; f.units().len()];
-        let mut queue = vec![goal];
-        seen[goal.index()] = true;
-        let mut units = Vec::new();
-        while let Some(o) = queue.pop() {
-            if form == Form::DeleteFree && p.in_kitchen(o) {
-                continue;
-            }
-            for &u in f.producers(o) {
-                if std::mem::replace(&mut taken[u.index()], true) {
-                    continue;
-                }
-                units.push(u);
-                for &i in p.required(u) {
-                    if !std::mem::replace(&mut seen[i.index()], true) {
-                        queue.push(i);
-                    }
-                }
-            }
-        }
+        let mut units = relevant_units(p, goal, form);
         units.sort_unstable();
         let mut facts = vec![goal];
         for &u in &units {
