@@ -18,6 +18,11 @@ use crate::search::{Algorithm, Mode};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
+mod kitchen;
+mod lookup;
+mod unit_source;
+pub use unit_source::UnitSource;
+
 /// A goal as a caller names it.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum Goal {

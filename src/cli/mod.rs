@@ -15,6 +15,7 @@ mod lint;
 mod merge;
 mod out;
 mod search;
+mod serve;
 mod shape;
 mod stats;
 
@@ -57,6 +58,8 @@ enum Command {
     Generate(generate::GenerateArgs),
     /// Print the shape of a FOON: the figures the generator imitates.
     Shape(shape::ShapeArgs),
+    /// Serve a local web page to pick a goal and a kitchen and see the tree (and the JSON API under /api/).
+    Serve(serve::ServeArgs),
 }
 
 /// Parses the command line, runs the command, and turns its result into
@@ -90,5 +93,6 @@ fn run(command: Command, o: &mut out::Out) -> Result<exit::Done, foon::Error> {
         Command::Check(a) => check::run(a, o),
         Command::Generate(a) => generate::run(a, o),
         Command::Shape(a) => shape::run(a, o),
+        Command::Serve(a) => serve::run(a, o),
     }
 }

@@ -57,14 +57,7 @@ impl Problem {
     /// every unit's inputs and looks up every motion's rate (a motion `motions`
     /// does not list gets [`UNKNOWN_MOTION_RATE`]).
     pub fn new(foon: Foon, kitchen: &[ObjectSpec], utensils: &Utensils, motions: &Motions) -> Self {
-        let mut in_kitchen = vec![false; foon.objects().len()];
-        let mut kitchen_not_in_foon = 0;
-        for spec in kitchen {
-            match foon.find_spec(spec) {
-                Some(id) => in_kitchen[id.index()] = true,
-                None => kitchen_not_in_foon += 1,
-            }
-        }
+        let (in_kitchen, kitchen_not_in_foon) = kitchen_flags(&foon, kitchen);
         let utensil: Vec<bool> = (0..foon.names.len())
             .map(|i| {
                 utensils
@@ -114,6 +107,17 @@ impl Problem {
         }
     }
 
+    /// The same problem with another kitchen: the units, required inputs
+    /// and rates do not depend on it, so only the kitchen is matched anew.
+    pub fn with_kitchen(&self, kitchen: &[ObjectSpec]) -> Problem {
+        let (in_kitchen, kitchen_not_in_foon) = kitchen_flags(&self.foon, kitchen);
+        Problem {
+            in_kitchen,
+            kitchen_not_in_foon,
+            ..self.clone()
+        }
+    }
+
     /// Whether the kitchen has object `o`.
     pub fn in_kitchen(&self, o: ObjId) -> bool {
         self.in_kitchen[o.index()]
@@ -146,6 +150,20 @@ impl Problem {
     pub fn kitchen_not_in_foon(&self) -> usize {
         self.kitchen_not_in_foon
     }
+}
+
+/// Which FOON objects the kitchen has, and how many of its entries match
+/// none.
+fn kitchen_flags(foon: &Foon, kitchen: &[ObjectSpec]) -> (Vec<bool>, usize) {
+    let mut in_kitchen = vec![false; foon.objects().len()];
+    let mut not_in_foon = 0;
+    for spec in kitchen {
+        match foon.find_spec(spec) {
+            Some(id) => in_kitchen[id.index()] = true,
+            None => not_in_foon += 1,
+        }
+    }
+    (in_kitchen, not_in_foon)
 }
 
 /// What [`required_inputs`] reuses from one unit to the next, so that a

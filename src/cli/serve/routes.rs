@@ -1,0 +1,453 @@
+//! The paths the server answers: the page's files ([`super::assets`]) and
+//! the JSON API under `/api/` (docs/serve.md). Every answer comes from one
+//! shared, read-only [`Dataset`]; a changed kitchen is a copy made for the
+//! request. The searches run on blocking threads, at most one per core at
+//! once, each bounded in time.
+
+use super::answer::{Body, Fail};
+use super::assets;
+use super::params::{Query, RETRIEVAL_PARAMS, Retrieval, kitchen_body};
+use axum::Router;
+use axum::body::Bytes;
+use axum::extract::State as Shared;
+use axum::http::{StatusCode, Uri};
+use axum::response::{IntoResponse, Response};
+use axum::routing::get;
+use foon::answer::{Outcome, Row};
+use foon::emit::{json, picture};
+use foon::{Algorithm, Dataset, Mode, ObjId, ObjectSpec, Selection, UnitId};
+use serde::Serialize;
+use std::sync::{Arc, OnceLock};
+use std::time::Duration;
+use tokio::sync::Semaphore;
+
+/// The largest request body: a kitchen of some thousand objects fits.
+pub const BODY_BYTES: usize = 4 << 20;
+/// The longest a request may wait for a free core.
+pub const QUEUE_TIME: Duration = Duration::from_secs(20);
+/// The longest one piece of work (a search, an experiment) may take.
+pub const WORK_TIME: Duration = Duration::from_secs(60);
+/// The most units a picture of the graph may have, as `foon draw`'s default.
+pub const MAX_DRAW_UNITS: u32 = 150;
+/// The most suggestions one look-up returns.
+pub const MAX_SUGGESTIONS: u32 = 200;
+
+/// What every request shares.
+pub struct State {
+    /// The data, loaded once.
+    pub data: Dataset,
+    /// One permit per core: the searches under way.
+    workers: Arc<Semaphore>,
+    /// The experiment of the loaded kitchen, sound and paper, once run.
+    experiments: [OnceLock<String>; 2],
+}
+
+impl State {
+    pub fn new(data: Dataset) -> State {
+        let cores = std::thread::available_parallelism().map_or(2, |n| n.get());
+        State {
+            data,
+            workers: Arc::new(Semaphore::new(cores)),
+            experiments: [OnceLock::new(), OnceLock::new()],
+        }
+    }
+
+    /// Runs `f` on a blocking thread once a core is free, within
+    /// [`QUEUE_TIME`] and [`WORK_TIME`].
+    async fn work<T: Send + 'static>(
+        self: &Arc<State>,
+        f: impl FnOnce(&State) -> Result<T, Fail> + Send + 'static,
+    ) -> Result<T, Fail> {
+        let permit = tokio::time::timeout(QUEUE_TIME, self.workers.clone().acquire_owned())
+            .await
+            .map_err(|_| Fail::unavailable("the server is busy; try again"))?
+            .map_err(|_| Fail::unavailable("the server is stopping"))?;
+        let me = self.clone();
+        // The permit goes with the work: a search past its time still holds
+        // its core until it ends.
+        let task = tokio::task::spawn_blocking(move || {
+            let _permit = permit;
+            f(&me)
+        });
+        match tokio::time::timeout(WORK_TIME, task).await {
+            Ok(Ok(answer)) => answer,
+            Ok(Err(_)) => Err(Fail {
+                status: StatusCode::INTERNAL_SERVER_ERROR,
+                message: "the search failed unexpectedly (a bug: please report it)".into(),
+            }),
+            Err(_) => Err(Fail::unavailable(format!(
+                "the work took longer than {} s",
+                WORK_TIME.as_secs()
+            ))),
+        }
+    }
+}
+
+/// The server's routes.
+pub fn router(state: Arc<State>) -> Router {
+    Router::new()
+        .route("/", get(page))
+        .route("/app.js", get(page))
+        .route("/style.css", get(page))
+        .route("/index.html", get(page))
+        .route("/api/info", get(info))
+        .route("/api/goals", get(goals))
+        .route("/api/kitchen", get(kitchen))
+        .route("/api/objects", get(objects))
+        .route("/api/object", get(object))
+        .route("/api/unit", get(unit))
+        .route("/api/search", get(search_get).post(search_post))
+        .route("/api/tree.svg", get(tree_get).post(tree_post))
+        .route("/api/why-not", get(why_not_get).post(why_not_post))
+        .route("/api/around", get(around))
+        .route("/api/around.svg", get(around_svg))
+        .route("/api/experiment", get(experiment_get).post(experiment_post))
+        .fallback(|uri: Uri| async move { Fail::not_found(uri.path()) })
+        .layer(axum::extract::DefaultBodyLimit::max(BODY_BYTES))
+        .layer(tower_http::limit::RequestBodyLimitLayer::new(BODY_BYTES))
+        .layer(tower_http::timeout::TimeoutLayer::with_status_code(
+            StatusCode::SERVICE_UNAVAILABLE,
+            QUEUE_TIME + WORK_TIME + Duration::from_secs(5),
+        ))
+        .with_state(state)
+}
+
+type Answer = Result<Body, Fail>;
+
+async fn page(uri: Uri) -> Response {
+    match assets::get(uri.path()) {
+        Some(a) => a.into_response(),
+        None => Fail::not_found(uri.path()).into_response(),
+    }
+}
+
+#[derive(Serialize)]
+struct AlgorithmInfo {
+    name: &'static str,
+    paper: bool,
+    available: bool,
+}
+
+async fn info(Shared(s): Shared<Arc<State>>, uri: Uri) -> Answer {
+    Query::parse(&uri, &[])?;
+    let d = &s.data;
+    let f = &d.problem.foon;
+    Ok(Body::json(&serde_json::json!({
+        "name": d.name,
+        "units": f.units().len(),
+        "objects": f.objects().len(),
+        "goals": d.goals.len(),
+        "kitchen": d.kitchen_objects().len(),
+        "algorithms": Algorithm::all().iter().map(|&a| AlgorithmInfo {
+            name: a.name(),
+            paper: a.is_paper(),
+            available: a != Algorithm::MinCost || d.costs.is_some(),
+        }).collect::<Vec<_>>(),
+        "experiment_algorithms": Algorithm::DEFAULT.iter().map(|a| a.name()).collect::<Vec<_>>(),
+    })))
+}
+
+async fn goals(Shared(s): Shared<Arc<State>>, uri: Uri) -> Answer {
+    Query::parse(&uri, &[])?;
+    Ok(Body::json(&s.data.goals))
+}
+
+/// An object for the page: its id, label, one-line description and the
+/// object in the shape of `kitchen.json`.
+#[derive(Serialize)]
+struct ObjectJson {
+    id: u32,
+    label: String,
+    describe: String,
+    object: ObjectSpec,
+    in_kitchen: bool,
+}
+
+fn object_json(d: &Dataset, o: ObjId) -> ObjectJson {
+    let f = &d.problem.foon;
+    let object = f.object(o).to_spec(&f.names);
+    ObjectJson {
+        id: o.0,
+        label: object.label.clone(),
+        describe: f.describe(o),
+        object,
+        in_kitchen: d.problem.in_kitchen(o),
+    }
+}
+
+async fn kitchen(Shared(s): Shared<Arc<State>>, uri: Uri) -> Answer {
+    Query::parse(&uri, &[])?;
+    let d = &s.data;
+    let all: Vec<ObjectJson> = d
+        .kitchen_objects()
+        .into_iter()
+        .map(|o| object_json(d, o))
+        .collect();
+    Ok(Body::json(&all))
+}
+
+async fn objects(Shared(s): Shared<Arc<State>>, uri: Uri) -> Answer {
+    let q = Query::parse(&uri, &["q", "limit"])?;
+    let text = q.required("q")?.to_string();
+    let limit = q.number("limit", 20, MAX_SUGGESTIONS)? as usize;
+    s.work(move |s| {
+        let d = &s.data;
+        let found: Vec<ObjectJson> = d
+            .objects_matching(&text, limit)
+            .into_iter()
+            .map(|o| object_json(d, o))
+            .collect();
+        let mut labels: Vec<&str> = Vec::new();
+        for o in &found {
+            if !labels.contains(&o.label.as_str()) {
+                labels.push(&o.label);
+            }
+        }
+        Ok(Body::json(
+            &serde_json::json!({ "labels": labels, "objects": found }),
+        ))
+    })
+    .await
+}
+
+/// A unit in a list: its id, motion and where it was written.
+#[derive(Serialize)]
+struct UnitRef {
+    unit: u32,
+    motion: String,
+    at: String,
+}
+
+fn unit_ref(d: &Dataset, u: UnitId) -> UnitRef {
+    let f = &d.problem.foon;
+    UnitRef {
+        unit: u.0,
+        motion: f.motion_name(u).to_string(),
+        at: f.locate(u),
+    }
+}
+
+async fn object(Shared(s): Shared<Arc<State>>, uri: Uri) -> Answer {
+    let q = Query::parse(&uri, &["id"])?;
+    let d = &s.data;
+    let f = &d.problem.foon;
+    let id = q.number("id", u32::MAX, u32::MAX)?;
+    if id as usize >= f.objects().len() {
+        return Err(Fail::bad(format!(
+            "parameter \"id\": no object {id}; the FOON has objects 0 to {}",
+            f.objects().len().saturating_sub(1)
+        )));
+    }
+    let o = ObjId(id);
+    let refs = |units: &[UnitId]| units.iter().map(|&u| unit_ref(d, u)).collect::<Vec<_>>();
+    let used_by: Vec<UnitId> = d.problem.consumers(o).to_vec();
+    Ok(Body::json(&serde_json::json!({
+        "object": object_json(d, o),
+        "made_by": refs(f.producers(o)),
+        "used_by": refs(&used_by),
+    })))
+}
+
+async fn unit(Shared(s): Shared<Arc<State>>, uri: Uri) -> Answer {
+    let q = Query::parse(&uri, &["id"])?;
+    let id = q.number("id", u32::MAX, u32::MAX)?;
+    let source = s.data.unit_source(id)?;
+    let d = &s.data;
+    let u = UnitId(source.unit);
+    Ok(Body::json(&serde_json::json!({
+        "unit": source.unit,
+        "motion": source.motion,
+        "at": source.at,
+        "text": source.text,
+        "inputs": d.problem.foon.inputs(u).iter().map(|&o| object_json(d, o)).collect::<Vec<_>>(),
+        "outputs": d.problem.foon.outputs(u).iter().map(|&o| object_json(d, o)).collect::<Vec<_>>(),
+    })))
+}
+
+/// Runs one retrieval on the loaded data or on a copy with the request's
+/// kitchen, and shapes its answer with `shape`.
+async fn retrieve(
+    s: Arc<State>,
+    r: Retrieval,
+    shape: fn(&Dataset, &Row, Mode) -> Answer,
+) -> Answer {
+    s.work(move |s| {
+        let mode = if r.paper { Mode::Paper } else { Mode::Sound };
+        let changed = r.kitchen.as_ref().map(|k| s.data.with_kitchen(k));
+        let d = changed.as_ref().unwrap_or(&s.data);
+        let row = d.search(&r.goal, r.algorithm, mode)?;
+        if let Outcome::NotInFoon(e) = &row.outcome {
+            return Err(foon::Error::Goal(e.clone()).into());
+        }
+        shape(d, &row, mode)
+    })
+    .await
+}
+
+/// Exactly `foon search --format json`.
+fn search_json(d: &Dataset, row: &Row, mode: Mode) -> Answer {
+    Ok(Body::json(&json::row(&d.problem, row, mode, false, true)))
+}
+
+/// Exactly `foon search --format svg`.
+fn tree_svg(d: &Dataset, row: &Row, _: Mode) -> Answer {
+    let p = &d.problem;
+    let pic = match &row.outcome {
+        Outcome::Tree {
+            goal,
+            found,
+            verdict,
+            ..
+        } => picture::of_tree(p, *goal, row.algorithm, &found.tree, verdict),
+        Outcome::CannotMake { why, .. } => picture::cannot_make(p, why),
+        Outcome::NotInFoon(e) => return Err(foon::Error::Goal(e.clone()).into()),
+    };
+    Ok(Body::svg(picture::svg::picture(&pic)))
+}
+
+/// Whether the goal can be made and, if not, why: the text `foon search`
+/// prints and the `cannot_make` key of its JSON.
+fn why_not_json(d: &Dataset, row: &Row, mode: Mode) -> Answer {
+    let p = &d.problem;
+    let report = match &row.outcome {
+        Outcome::CannotMake { why, .. } => Some(foon::emit::why_not::report(p, why)),
+        _ => None,
+    };
+    let j = json::row(p, row, mode, false, false);
+    Ok(Body::json(&serde_json::json!({
+        "goal": j.goal,
+        "goal_object": j.goal_object,
+        "algorithm": j.algorithm,
+        "can_make": report.is_none(),
+        "report": report,
+        "cannot_make": j.cannot_make,
+    })))
+}
+
+fn no_query(uri: &Uri) -> Result<(), Fail> {
+    Query::parse(uri, &[]).map(|_| ())
+}
+
+async fn search_get(Shared(s): Shared<Arc<State>>, uri: Uri) -> Answer {
+    let r = Retrieval::from_query(&Query::parse(&uri, &RETRIEVAL_PARAMS)?)?;
+    retrieve(s, r, search_json).await
+}
+
+async fn search_post(Shared(s): Shared<Arc<State>>, uri: Uri, body: Bytes) -> Answer {
+    no_query(&uri)?;
+    retrieve(s, Retrieval::from_body(&body)?, search_json).await
+}
+
+async fn tree_get(Shared(s): Shared<Arc<State>>, uri: Uri) -> Answer {
+    let r = Retrieval::from_query(&Query::parse(&uri, &RETRIEVAL_PARAMS)?)?;
+    retrieve(s, r, tree_svg).await
+}
+
+async fn tree_post(Shared(s): Shared<Arc<State>>, uri: Uri, body: Bytes) -> Answer {
+    no_query(&uri)?;
+    retrieve(s, Retrieval::from_body(&body)?, tree_svg).await
+}
+
+/// The why-not asks a sound search: `optimal` unless another is named.
+fn why_not_retrieval(mut r: Retrieval, named: bool) -> Retrieval {
+    if !named {
+        r.algorithm = Algorithm::Optimal;
+    }
+    r.paper = false;
+    r
+}
+
+async fn why_not_get(Shared(s): Shared<Arc<State>>, uri: Uri) -> Answer {
+    let q = Query::parse(&uri, &["goal", "goal_json", "algorithm"])?;
+    let r = why_not_retrieval(Retrieval::from_query(&q)?, q.get("algorithm").is_some());
+    retrieve(s, r, why_not_json).await
+}
+
+async fn why_not_post(Shared(s): Shared<Arc<State>>, uri: Uri, body: Bytes) -> Answer {
+    no_query(&uri)?;
+    let named = serde_json::from_slice::<serde_json::Value>(&body)
+        .is_ok_and(|v| v.get("algorithm").is_some());
+    let r = why_not_retrieval(Retrieval::from_body(&body)?, named);
+    retrieve(s, r, why_not_json).await
+}
+
+fn around_selection(q: &Query) -> Result<Selection, Fail> {
+    Ok(Selection::Around {
+        label: q.required("label")?.to_string(),
+        radius: q.number("radius", 1, 20)?,
+    })
+}
+
+async fn around(Shared(s): Shared<Arc<State>>, uri: Uri) -> Answer {
+    let q = Query::parse(&uri, &["label", "radius"])?;
+    let selection = around_selection(&q)?;
+    s.work(move |s| {
+        let d = &s.data;
+        let units = d.select(&selection)?;
+        let refs: Vec<UnitRef> = units.iter().map(|&u| unit_ref(d, u)).collect();
+        Ok(Body::json(&serde_json::json!({ "units": refs })))
+    })
+    .await
+}
+
+/// Exactly `foon draw --around LABEL --radius N --max-units M`.
+async fn around_svg(Shared(s): Shared<Arc<State>>, uri: Uri) -> Answer {
+    let q = Query::parse(&uri, &["label", "radius", "max_units"])?;
+    let selection = around_selection(&q)?;
+    let max = q.number("max_units", MAX_DRAW_UNITS, MAX_DRAW_UNITS)? as usize;
+    s.work(move |s| {
+        let pic = s.data.draw(&selection, max)?;
+        Ok(Body::svg(picture::svg::picture(&pic)))
+    })
+    .await
+}
+
+/// Exactly `foon experiment --format json [--paper]`: every goal with the
+/// five algorithms, one JSON object per line.
+fn experiment_lines(d: &Dataset, paper: bool) -> Result<Option<String>, Fail> {
+    let mode = if paper { Mode::Paper } else { Mode::Sound };
+    let run = d.experiment(
+        &Algorithm::DEFAULT,
+        mode,
+        |_, _| {},
+        &foon::interrupt::requested,
+    )?;
+    if !run.complete {
+        return Ok(None);
+    }
+    let mut text = String::new();
+    for r in &run.rows {
+        text += &serde_json::to_string(&json::row(&d.problem, r, mode, paper, false))
+            .expect("serializable");
+        text.push('\n');
+    }
+    Ok(Some(text))
+}
+
+fn stopped() -> Fail {
+    Fail::unavailable("the server is stopping")
+}
+
+async fn experiment_get(Shared(s): Shared<Arc<State>>, uri: Uri) -> Answer {
+    let paper = Query::parse(&uri, &["paper"])?.switch("paper")?;
+    s.work(move |s| {
+        let cache = &s.experiments[paper as usize];
+        if let Some(text) = cache.get() {
+            return Ok(Body::ndjson(text.clone()));
+        }
+        let text = experiment_lines(&s.data, paper)?.ok_or_else(stopped)?;
+        Ok(Body::ndjson(cache.get_or_init(|| text).clone()))
+    })
+    .await
+}
+
+async fn experiment_post(Shared(s): Shared<Arc<State>>, uri: Uri, body: Bytes) -> Answer {
+    let paper = Query::parse(&uri, &["paper"])?.switch("paper")?;
+    let kitchen = kitchen_body(&body)?;
+    s.work(move |s| {
+        let d = s.data.with_kitchen(&kitchen);
+        let text = experiment_lines(&d, paper)?.ok_or_else(stopped)?;
+        Ok(Body::ndjson(text))
+    })
+    .await
+}
