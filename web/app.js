@@ -268,6 +268,9 @@ async function runSearch() {
     if (seq !== searchSeq) return;
     const row = JSON.parse(rowText);
     showPicture($("tree-picture"), svg, $("details"));
+    // The picture of a goal that cannot be made is the why-not in words,
+    // which the box above shows with its links.
+    $("tree-picture").parentElement.hidden = Boolean(row.cannot_make);
     const mode = row.mode === "paper" ? "paper mode" : "sound";
     if (row.cannot_make) {
       summary.replaceChildren(el("strong", {}, row.goal), `: cannot be made from this kitchen (${row.algorithm}, ${mode}; ${row.time_ms} ms)`);
