@@ -67,6 +67,12 @@ impl Query {
         }
     }
 
+    /// A whole number `name` from 0 to `max`, which must be given.
+    pub fn required_number(&self, name: &str, max: u32) -> Result<u32, Fail> {
+        self.required(name)?;
+        self.number(name, 0, max)
+    }
+
     /// A switch `name`: `1`/`true` or `0`/`false`, false when absent.
     pub fn switch(&self, name: &str) -> Result<bool, Fail> {
         match self.get(name) {

@@ -231,7 +231,7 @@ async fn object(Shared(s): Shared<Arc<State>>, uri: Uri) -> Answer {
     let q = Query::parse(&uri, &["id"])?;
     let d = &s.data;
     let f = &d.problem.foon;
-    let id = q.number("id", u32::MAX, u32::MAX)?;
+    let id = q.required_number("id", u32::MAX)?;
     if id as usize >= f.objects().len() {
         return Err(Fail::bad(format!(
             "parameter \"id\": no object {id}; the FOON has objects 0 to {}",
@@ -250,7 +250,7 @@ async fn object(Shared(s): Shared<Arc<State>>, uri: Uri) -> Answer {
 
 async fn unit(Shared(s): Shared<Arc<State>>, uri: Uri) -> Answer {
     let q = Query::parse(&uri, &["id"])?;
-    let id = q.number("id", u32::MAX, u32::MAX)?;
+    let id = q.required_number("id", u32::MAX)?;
     let source = s.data.unit_source(id)?;
     let d = &s.data;
     let u = UnitId(source.unit);
