@@ -12,14 +12,13 @@
 #[path = "../tests/serve_util/mod.rs"]
 mod serve_util;
 
-use serve_util::{Server, cli, enc, untimed};
+use serve_util::{ALGORITHMS, Server, enc, search_cli, untimed};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 const REQUESTS: usize = 1000;
 const CLIENTS: usize = 8;
-const ALGORITHMS: [&str; 5] = ["ids", "gbfs-success", "gbfs-inputs", "optimal", "max-success"];
 
 fn percentile(sorted: &[Duration], p: f64) -> Duration {
     let i = ((sorted.len() as f64 * p).ceil() as usize).clamp(1, sorted.len()) - 1;
@@ -28,7 +27,11 @@ fn percentile(sorted: &[Duration], p: f64) -> Duration {
 
 /// Sends `REQUESTS` requests from `clients` threads; returns the latencies
 /// and the wall time. Panics on any wrong answer.
-fn run(s: &Arc<Server>, cases: &Arc<Vec<(String, serde_json::Value)>>, clients: usize) -> (Vec<Duration>, Duration) {
+fn run(
+    s: &Arc<Server>,
+    cases: &Arc<Vec<(String, serde_json::Value)>>,
+    clients: usize,
+) -> (Vec<Duration>, Duration) {
     let next = Arc::new(AtomicUsize::new(0));
     let times = Arc::new(Mutex::new(Vec::with_capacity(REQUESTS)));
     let started = Instant::now();
@@ -74,10 +77,10 @@ fn main() {
     for g in goals.as_array().unwrap() {
         let goal = g["label"].as_str().unwrap();
         for a in ALGORITHMS {
-            let mut args = vec!["search", "--goal", goal, "--algorithm", a, "--format", "json"];
-            args.extend(&data_args);
-            let want: serde_json::Value = serde_json::from_str(&cli(&args)).expect("the command answers");
-            cases.push((format!("/api/search?goal={}&algorithm={a}", enc(goal)), untimed(want)));
+            cases.push((
+                format!("/api/search?goal={}&algorithm={a}", enc(goal)),
+                search_cli(goal, a, &data_args),
+            ));
         }
     }
     let cases = Arc::new(cases);

@@ -8,15 +8,8 @@ mod common;
 mod serve_util;
 
 use serde_json::Value;
-use serve_util::{Server, cli, enc, untimed};
+use serve_util::{ALGORITHMS, Server, cli, enc, search_cli, untimed};
 
-const ALGORITHMS: [&str; 5] = [
-    "ids",
-    "gbfs-success",
-    "gbfs-inputs",
-    "optimal",
-    "max-success",
-];
 const EXAMPLE_GOALS: [&str; 3] = ["tomato salad", "lemonade", "pancake"];
 
 fn example_kitchen() -> Vec<Value> {
@@ -71,24 +64,14 @@ fn search_answers_exactly_as_foon_search_format_json() {
     for goal in EXAMPLE_GOALS {
         for a in ALGORITHMS {
             for paper in [false, true] {
-                let mut args = vec![
-                    "search",
-                    "--goal",
-                    goal,
-                    "--algorithm",
-                    a,
-                    "--format",
-                    "json",
-                ];
                 let mut path = format!("/api/search?goal={}&algorithm={a}", enc(goal));
                 if paper {
-                    args.push("--paper");
                     path += "&paper=1";
                 }
                 let r = s.get(&path);
                 assert_eq!(r.status, 200, "{path}: {}", r.body);
-                let want: Value = serde_json::from_str(&cli(&args)).unwrap();
-                assert_eq!(untimed(r.json()), untimed(want), "{path}");
+                let extra: &[&str] = if paper { &["--paper"] } else { &[] };
+                assert_eq!(untimed(r.json()), search_cli(goal, a, extra), "{path}");
             }
         }
     }
@@ -152,20 +135,9 @@ fn a_posted_kitchen_answers_as_the_command_with_that_kitchen_file() {
                 let body = serde_json::json!({"goal": goal, "algorithm": a, "kitchen": kitchen});
                 let r = s.post("/api/search", &body.to_string());
                 assert_eq!(r.status, 200, "{}", r.body);
-                let want = cli(&[
-                    "search",
-                    "--goal",
-                    goal,
-                    "--algorithm",
-                    a,
-                    "--format",
-                    "json",
-                    "--kitchen",
-                    file,
-                ]);
                 assert_eq!(
                     untimed(r.json()),
-                    untimed(serde_json::from_str(&want).unwrap()),
+                    search_cli(goal, a, &["--kitchen", file]),
                     "{goal} {a} without {left_out}"
                 );
             }
@@ -295,20 +267,9 @@ fn on_the_shared_data_search_is_the_command_and_units_are_their_lines() {
     for g in goals.as_array().unwrap() {
         let goal = g["label"].as_str().unwrap();
         let r = s.get(&format!("/api/search?goal={}&algorithm=optimal", enc(goal)));
-        let want = cli(&[
-            "search",
-            "--data",
-            d,
-            "--goal",
-            goal,
-            "--algorithm",
-            "optimal",
-            "--format",
-            "json",
-        ]);
         assert_eq!(
             untimed(r.json()),
-            untimed(serde_json::from_str(&want).unwrap()),
+            search_cli(goal, "optimal", &["--data", d]),
             "{goal}"
         );
     }
@@ -543,18 +504,9 @@ fn concurrent_requests_are_all_answered_correctly() {
     let mut expected = Vec::new();
     for goal in EXAMPLE_GOALS {
         for a in ALGORITHMS {
-            let want = cli(&[
-                "search",
-                "--goal",
-                goal,
-                "--algorithm",
-                a,
-                "--format",
-                "json",
-            ]);
             expected.push((
                 format!("/api/search?goal={}&algorithm={a}", enc(goal)),
-                untimed(serde_json::from_str(&want).unwrap()),
+                search_cli(goal, a, &[]),
             ));
         }
     }

@@ -9,6 +9,15 @@ use std::net::{SocketAddr, TcpStream};
 use std::process::{Child, ChildStderr, Command, Stdio};
 use std::time::Duration;
 
+/// The five algorithms of the experiment, by their command-line names.
+pub const ALGORITHMS: [&str; 5] = [
+    "ids",
+    "gbfs-success",
+    "gbfs-inputs",
+    "optimal",
+    "max-success",
+];
+
 /// A running `foon serve`.
 pub struct Server {
     pub child: Child,
@@ -162,6 +171,21 @@ pub fn cli(args: &[&str]) -> String {
         .output()
         .expect("foon runs");
     String::from_utf8(out.stdout).unwrap()
+}
+
+/// `foon search --goal GOAL --algorithm A --format json EXTRA`, untimed.
+pub fn search_cli(goal: &str, a: &str, extra: &[&str]) -> serde_json::Value {
+    let mut args = vec![
+        "search",
+        "--goal",
+        goal,
+        "--algorithm",
+        a,
+        "--format",
+        "json",
+    ];
+    args.extend(extra);
+    untimed(serde_json::from_str(&cli(&args)).expect("the command answers"))
 }
 
 /// A JSON answer without its timing, which differs from run to run.

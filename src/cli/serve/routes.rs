@@ -12,7 +12,7 @@ use axum::body::Bytes;
 use axum::extract::State as Shared;
 use axum::http::{StatusCode, Uri};
 use axum::response::{IntoResponse, Response};
-use axum::routing::get;
+use axum::routing::{MethodRouter, get};
 use foon::answer::{Outcome, Row};
 use foon::emit::{json, picture};
 use foon::{Algorithm, Dataset, Mode, ObjId, ObjectSpec, Selection, UnitId};
@@ -96,8 +96,8 @@ pub fn router(state: Arc<State>) -> Router {
         .route("/api/objects", get(objects))
         .route("/api/object", get(object))
         .route("/api/unit", get(unit))
-        .route("/api/search", get(search_get).post(search_post))
-        .route("/api/tree.svg", get(tree_get).post(tree_post))
+        .route("/api/search", retrieval_route(search_json))
+        .route("/api/tree.svg", retrieval_route(tree_svg))
         .route("/api/why-not", get(why_not_get).post(why_not_post))
         .route("/api/around", get(around))
         .route("/api/around.svg", get(around_svg))
@@ -266,11 +266,7 @@ async fn unit(Shared(s): Shared<Arc<State>>, uri: Uri) -> Answer {
 
 /// Runs one retrieval on the loaded data or on a copy with the request's
 /// kitchen, and shapes its answer with `shape`.
-async fn retrieve(
-    s: Arc<State>,
-    r: Retrieval,
-    shape: fn(&Dataset, &Row, Mode) -> Answer,
-) -> Answer {
+async fn retrieve(s: Arc<State>, r: Retrieval, shape: Shape) -> Answer {
     s.work(move |s| {
         let mode = if r.paper { Mode::Paper } else { Mode::Sound };
         let changed = r.kitchen.as_ref().map(|k| s.data.with_kitchen(k));
@@ -328,24 +324,21 @@ fn no_query(uri: &Uri) -> Result<(), Fail> {
     Query::parse(uri, &[]).map(|_| ())
 }
 
-async fn search_get(Shared(s): Shared<Arc<State>>, uri: Uri) -> Answer {
-    let r = Retrieval::from_query(&Query::parse(&uri, &RETRIEVAL_PARAMS)?)?;
-    retrieve(s, r, search_json).await
-}
+/// What a retrieval's answer is made into.
+type Shape = fn(&Dataset, &Row, Mode) -> Answer;
 
-async fn search_post(Shared(s): Shared<Arc<State>>, uri: Uri, body: Bytes) -> Answer {
-    no_query(&uri)?;
-    retrieve(s, Retrieval::from_body(&body)?, search_json).await
-}
-
-async fn tree_get(Shared(s): Shared<Arc<State>>, uri: Uri) -> Answer {
-    let r = Retrieval::from_query(&Query::parse(&uri, &RETRIEVAL_PARAMS)?)?;
-    retrieve(s, r, tree_svg).await
-}
-
-async fn tree_post(Shared(s): Shared<Arc<State>>, uri: Uri, body: Bytes) -> Answer {
-    no_query(&uri)?;
-    retrieve(s, Retrieval::from_body(&body)?, tree_svg).await
+/// A retrieval's path: `GET` with a query string, `POST` with a JSON body.
+fn retrieval_route(shape: Shape) -> MethodRouter<Arc<State>> {
+    get(move |Shared(s): Shared<Arc<State>>, uri: Uri| async move {
+        let r = Retrieval::from_query(&Query::parse(&uri, &RETRIEVAL_PARAMS)?)?;
+        retrieve(s, r, shape).await
+    })
+    .post(
+        move |Shared(s): Shared<Arc<State>>, uri: Uri, body: Bytes| async move {
+            no_query(&uri)?;
+            retrieve(s, Retrieval::from_body(&body)?, shape).await
+        },
+    )
 }
 
 /// The why-not asks a sound search: `optimal` unless another is named.
