@@ -296,6 +296,8 @@ async function runSearch() {
 
 function showSteps(row) {
   const ol = $("steps");
+  $("steps-heading").textContent = row.steps ? "Steps, in execution order"
+    : row.tree ? "Units (the tree does not run, so there is no execution order)" : "Steps";
   if (row.steps) {
     ol.replaceChildren(...row.steps.map((s) => el("li", {},
       el("a", { href: "#", onclick: (e) => { e.preventDefault(); showUnit(s.unit, $("details")); } }, s.motion),
