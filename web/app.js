@@ -133,7 +133,7 @@ function probability(p) {
 // ---- pictures: pan, zoom, click ------------------------------------------
 
 // The smallest scale a picture opens at (1 = the SVG's own size).
-const READABLE = 0.6;
+const READABLE = 0.45;
 
 function showPicture(box, svgText, detailsBox) {
   box.innerHTML = svgText;
@@ -142,6 +142,8 @@ function showPicture(box, svgText, detailsBox) {
   const base = svg.getAttribute("viewBox").split(/\s+/).map(Number);
   svg.removeAttribute("width");
   svg.removeAttribute("height");
+  // Top left when the box's shape changes (the details panel opens).
+  svg.setAttribute("preserveAspectRatio", "xMinYMin meet");
   box.view = base.slice();
   box.base = base;
   const apply = () => svg.setAttribute("viewBox", box.view.join(" "));
@@ -153,12 +155,13 @@ function showPicture(box, svgText, detailsBox) {
   };
   box.fit = () => { box.view = base.slice(); apply(); };
   // A large picture fitted whole is too small to read: it opens at a
-  // readable scale, its top in view; "fit" shows it whole.
+  // readable scale, its top left (the heading and the legend) in view;
+  // "fit" shows it whole.
   const r = box.getBoundingClientRect();
   const fitScale = Math.min(r.width / base[2], r.height / base[3]);
   if (r.width > 0 && fitScale < READABLE) {
     const w = r.width / READABLE, h = r.height / READABLE;
-    box.view = [base[0] + (base[2] - w) / 2, base[1], w, h];
+    box.view = [base[0], base[1], w, h];
   }
   apply();
   box.detailsBox = detailsBox;
