@@ -301,8 +301,8 @@ fn tree_svg(d: &Dataset, row: &Row, _: Mode) -> Answer {
     Ok(Body::svg(picture::svg::picture(&pic)))
 }
 
-/// Whether the goal can be made and, if not, why: the text `foon search`
-/// prints and the `cannot_make` key of its JSON.
+/// Whether the goal can be made and, if not, why: the report `foon search`
+/// prints (without its `# ` marks) and the `cannot_make` key of its JSON.
 fn why_not_json(d: &Dataset, row: &Row, mode: Mode) -> Answer {
     let p = &d.problem;
     let report = match &row.outcome {
