@@ -300,7 +300,8 @@ async function runSearch() {
 function showSteps(row) {
   const ol = $("steps");
   $("steps-heading").textContent = row.steps ? "Steps, in execution order"
-    : row.tree ? "Units (the tree does not run, so there is no execution order)" : "Steps";
+    : "Units (the tree does not run, so there is no execution order)";
+  $("steps-heading").hidden = !row.steps && !row.tree;
   if (row.steps) {
     ol.replaceChildren(...row.steps.map((s) => el("li", {},
       el("a", { href: "#", onclick: (e) => { e.preventDefault(); showUnit(s.unit, $("details")); } }, s.motion),
