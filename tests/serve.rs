@@ -579,3 +579,45 @@ fn another_host_only_when_asked_and_a_busy_port_is_an_error() {
         "{err}"
     );
 }
+
+#[test]
+fn suggestions_are_every_object_that_holds_the_text_labels_first() {
+    let s = Server::start(&[]);
+    let n = s.get("/api/info").json()["objects"].as_u64().unwrap();
+    let all: Vec<Value> = (0..n)
+        .map(|id| s.get(&format!("/api/object?id={id}")).json()["object"].clone())
+        .collect();
+    for q in ["tom", "LEMON", " bowl ", "in [bowl]", "salad", "zzz"] {
+        let t = q.trim().to_lowercase();
+        let rank = |o: &Value| {
+            let label = o["label"].as_str().unwrap().to_lowercase();
+            let describe = o["describe"].as_str().unwrap().to_lowercase();
+            if label.starts_with(&t) {
+                Some(0)
+            } else if label.contains(&t) {
+                Some(1)
+            } else if describe.contains(&t) {
+                Some(2)
+            } else {
+                None
+            }
+        };
+        let mut want: Vec<u64> = all
+            .iter()
+            .filter(|o| rank(o).is_some())
+            .map(|o| o["id"].as_u64().unwrap())
+            .collect();
+        want.sort();
+        let found = s
+            .get(&format!("/api/objects?q={}&limit=200", enc(q)))
+            .json();
+        let found = found["objects"].as_array().unwrap();
+        let mut got: Vec<u64> = found.iter().map(|o| o["id"].as_u64().unwrap()).collect();
+        let ranks: Vec<u8> = found.iter().map(|o| rank(o).unwrap()).collect();
+        assert!(ranks.windows(2).all(|w| w[0] <= w[1]), "{q}: {ranks:?}");
+        got.sort();
+        assert_eq!(got, want, "{q}");
+        let two = s.get(&format!("/api/objects?q={}&limit=2", enc(q))).json();
+        assert_eq!(two["objects"].as_array().unwrap().len(), want.len().min(2));
+    }
+}
