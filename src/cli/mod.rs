@@ -15,6 +15,7 @@ mod lint;
 mod merge;
 mod out;
 mod search;
+#[cfg(feature = "serve")]
 mod serve;
 mod shape;
 mod stats;
@@ -59,6 +60,7 @@ enum Command {
     /// Print the shape of a FOON: the figures the generator imitates.
     Shape(shape::ShapeArgs),
     /// Serve a local web page to pick a goal and a kitchen and see the tree (and the JSON API under /api/).
+    #[cfg(feature = "serve")]
     Serve(serve::ServeArgs),
 }
 
@@ -93,6 +95,7 @@ fn run(command: Command, o: &mut out::Out) -> Result<exit::Done, foon::Error> {
         Command::Check(a) => check::run(a, o),
         Command::Generate(a) => generate::run(a, o),
         Command::Shape(a) => shape::run(a, o),
+        #[cfg(feature = "serve")]
         Command::Serve(a) => serve::run(a, o),
     }
 }
