@@ -77,7 +77,7 @@ pub use error::{Error, Result};
 pub use load::{Dataset, Input, Inputs};
 pub use model::graph::{Foon, FoonBuilder, UnitId};
 pub use model::level::Level;
-pub use model::object::{ObjId, ObjectSpec};
+pub use model::object::{Identity, ObjId, ObjectSpec};
 pub use model::problem::Problem;
 pub use model::tree::{TaskTree, Verdict};
 pub use search::{Algorithm, Mode};

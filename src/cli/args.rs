@@ -6,7 +6,7 @@ use foon::emit::human;
 use foon::format::OnBadUnit;
 use foon::limits::MemoryLimit;
 use foon::load::ReadOptions;
-use foon::{Dataset, Error, Goal, Input, Inputs, Level, ObjId, ObjectSpec};
+use foon::{Dataset, Error, Goal, Identity, Input, Inputs, Level, ObjId, ObjectSpec};
 use std::path::PathBuf;
 
 /// Where the data comes from. Without any of these, the example FOON
@@ -202,6 +202,10 @@ pub struct ReadArgs {
     /// Default: what the machine has available (MemAvailable).
     #[arg(long, value_name = "MiB")]
     pub memory_limit: Option<u64>,
+    /// Which objects are one object: course = label, states, ingredients and the last [..] line;
+    /// fine = also the word before each {..} and [..] (on [plate] is not in [plate]) and every [..] line, as the lab's FOON_API.
+    #[arg(long, default_value = "course", value_name = "course|fine")]
+    pub identity: Identity,
 }
 
 impl ReadArgs {
@@ -215,6 +219,7 @@ impl ReadArgs {
                 OnBadUnit::Fail
             },
             memory_limit: self.memory_limit.map(MemoryLimit::megabytes),
+            identity: self.identity,
         }
     }
 }

@@ -15,7 +15,7 @@
 use crate::error::{Error, Result};
 use crate::format::foon_text::FileSummary;
 use crate::model::graph::{Foon, FoonBuilder, Origin, Slot};
-use crate::model::object::{ObjId, ObjectDraft};
+use crate::model::object::{ObjId, ObjectDraft, Relation};
 use crate::util::intern::normalize;
 use rustc_hash::FxHashMap;
 use serde_json::{Value, json};
@@ -98,9 +98,10 @@ pub fn read_lab_json(text: &str, name: &str, builder: &mut FoonBuilder) -> Resul
     Ok(summary)
 }
 
-/// One object node: states with a `relative_object` give the container
-/// (the last one, as in FOON text), a `contains` state beside ingredients is
-/// the ingredient list's word, any other state is a state.
+/// One object node: each state with a `relative_object` is a `[…]` line
+/// with its word (the last gives the container, as in FOON text), a
+/// `contains` state beside ingredients is the ingredient list's word, any
+/// other state is a state.
 fn object(o: &Value, b: &mut FoonBuilder, bad: &dyn Fn(&str) -> Error) -> Result<Slot> {
     let label = o
         .get("object_label")
@@ -135,7 +136,12 @@ fn object(o: &Value, b: &mut FoonBuilder, bad: &dyn Fn(&str) -> Error) -> Result
             .map(|s| normalize(&s).into_owned())
             .filter(|s| !s.is_empty());
         match (word, relative) {
-            (_, Some(c)) => d.container = Some(b.names.intern(&c)),
+            (w, Some(c)) => {
+                let w = w.filter(|w| !w.is_empty() && w != "in");
+                let w = w.map(|w| b.names.intern(&w));
+                let c = b.names.intern(&c);
+                d.add_place(w, c);
+            }
             (Some(w), None) if w == "contains" && !ingredients.is_empty() => {}
             (Some(w), None) if !w.is_empty() => d.add_state(b.names.intern(&w)),
             _ => return Err(bad("a state has no \"state_label\"")),
@@ -154,10 +160,11 @@ fn object(o: &Value, b: &mut FoonBuilder, bad: &dyn Fn(&str) -> Error) -> Result
 
 /// The whole FOON in the lab's JSON form, as FOON_API indents it (7
 /// spaces). Object, state and motion ids are numbered afresh in order of
-/// first use (foon does not keep the numbers a file was read with); the
-/// ingredient list is the state `contains`, a container the state `in`
-/// with its `relative_object`; a starred motion keeps its star; the video
-/// links go under `"source"`.
+/// first use (foon does not keep the numbers a file was read with); each
+/// `{…}` line is a state of its word (`contains`), each `[…]` line a state
+/// of its word (`in`, `on`) with its `relative_object`, as each occurrence
+/// wrote them; a starred motion keeps its star; the video links go under
+/// `"source"`.
 pub fn write_lab_json(f: &Foon, out: &mut String) {
     let mut ids: [FxHashMap<String, usize>; 3] = Default::default();
     let mut id = |kind: usize, word: &str| -> usize {
@@ -167,20 +174,26 @@ pub fn write_lab_json(f: &Foon, out: &mut String) {
     let mut units = Vec::with_capacity(f.units().len());
     for u in f.unit_ids() {
         let mut notes = f.io_notes(u);
-        let mut node = |o: ObjId, note: Option<&str>| {
-            let obj = f.object(o);
+        let mut written = f.written_objects(u);
+        let mut node = |_: ObjId, note: Option<&str>| {
+            let obj = written.next().expect("one per object");
             let n = &f.names;
             let mut states: Vec<Value> = Vec::new();
             for &s in obj.states() {
                 let w = n.resolve(s);
                 states.push(json!({"state_id": id(1, w), "state_label": w}));
             }
-            if !obj.ingredients().is_empty() {
-                states.push(json!({"state_id": id(1, "contains"), "state_label": "contains"}));
-            }
-            if let Some(c) = obj.container() {
-                states.push(json!({"state_id": id(1, "in"), "state_label": "in",
-                    "relative_object": n.resolve(c)}));
+            for r in obj.relations() {
+                let w = r.word(n);
+                match r {
+                    Relation::Ingredients(..) => {
+                        states.push(json!({"state_id": id(1, w), "state_label": w}));
+                    }
+                    Relation::Container(_, c) => {
+                        states.push(json!({"state_id": id(1, w), "state_label": w,
+                            "relative_object": n.resolve(c)}));
+                    }
+                }
             }
             let label = n.resolve(obj.label());
             json!({

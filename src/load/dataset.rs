@@ -282,6 +282,7 @@ impl Default for ReadOptions {
             level: Level::default(),
             on_bad_unit: OnBadUnit::Fail,
             memory_limit: None,
+            identity: Default::default(),
         }
     }
 }

@@ -9,6 +9,7 @@ use crate::error::{Error, Result};
 use crate::format::{self, Dialect, OnBadUnit};
 use crate::model::graph::{Foon, FoonBuilder};
 use crate::model::level::Level;
+use crate::model::object::Identity;
 use crate::util::bounded::{Bound, CR_LINE_ENDS, cr_line_ends, read_bounded};
 use crate::util::limits::MemoryLimit;
 use std::io::{BufRead, Read};
@@ -33,6 +34,9 @@ pub struct ReadOptions {
     pub on_bad_unit: OnBadUnit,
     /// The memory the read may use; `None`: what the machine has available.
     pub memory_limit: Option<MemoryLimit>,
+    /// Which objects are one object: the course's rule (the default) or
+    /// the lab's finer one.
+    pub identity: Identity,
 }
 
 /// What one file contributed.
@@ -291,7 +295,7 @@ pub fn read_all(
             Input::Stdin => 0,
         })
         .sum();
-    let mut b = FoonBuilder::at_level(opts.level);
+    let mut b = FoonBuilder::new(opts.level, opts.identity);
     let mut reads = Vec::with_capacity(files.len());
     let mut done = 0;
     for (i, p) in files.iter().enumerate() {

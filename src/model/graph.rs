@@ -7,7 +7,8 @@
 //! (its producers, in file order).
 
 use crate::model::level::Level;
-use crate::model::object::{ObjId, Object, ObjectDraft, ObjectKey, ObjectSpec};
+use crate::model::object::{Identity, ObjId, Object, ObjectDraft, ObjectKey, ObjectSpec};
+use crate::model::object_forms::Forms;
 use crate::model::object_index::ObjectIndex;
 use crate::util::csr::Csr;
 use crate::util::intern::{Interner, Sym};
@@ -77,9 +78,38 @@ pub struct Foon {
     duplicates: Vec<(Origin, UnitId)>,
     level: Level,
     links: Vec<(u32, Box<str>)>,
+    identity: Identity,
+    /// Objects as some occurrences wrote them, where that differs from the
+    /// object's first writing (see `object_forms`).
+    variants: Vec<Object>,
+    /// `(index into io, variant)` for those occurrences, in io order.
+    io_forms: Vec<(u32, u32)>,
 }
 
 impl Foon {
+    /// Which objects are one object in this graph.
+    pub fn identity(&self) -> Identity {
+        self.identity
+    }
+
+    /// A unit's inputs then outputs as each occurrence wrote them (the
+    /// relation words and `[…]` lines of that occurrence), aligned with
+    /// `inputs(id)` followed by `outputs(id)`: what the writers write.
+    pub fn written_objects(&self, id: UnitId) -> impl Iterator<Item = &Object> {
+        let u = &self.units[id.index()];
+        let r = u.io_start as usize..(u.io_start + u.n_in + u.n_out) as usize;
+        let mut next = self
+            .io_forms
+            .partition_point(|&(i, _)| (i as usize) < r.start);
+        r.map(move |i| match self.io_forms.get(next) {
+            Some(&(at, v)) if at as usize == i => {
+                next += 1;
+                &self.variants[v as usize]
+            }
+            _ => &self.objects[self.io[i].index()],
+        })
+    }
+
     /// The video links read from `# Source:` comments, each with the file it
     /// belongs to (an index into [`Foon::sources`]), in the order read.
     pub fn links(&self) -> &[(u32, Box<str>)] {
@@ -180,7 +210,7 @@ impl Foon {
         };
         let mut d = spec.draft_in(&self.names)?;
         self.level.apply(&mut d);
-        self.find(&d.key())
+        self.find(&d.key_with(self.identity))
     }
 
     /// The name of a unit's motion (the base motion of a starred one:
@@ -258,6 +288,11 @@ pub struct FoonBuilder {
     notes_buf: Vec<Sym>,
     level: Level,
     links: Vec<(u32, Box<str>)>,
+    identity: Identity,
+    forms: Forms,
+    /// Per object of the unit being added, its variant if it has one.
+    forms_buf: Vec<(u32, u32)>,
+    io_forms: Vec<(u32, u32)>,
 }
 
 /// One object occurrence in a unit being added.
@@ -278,9 +313,24 @@ impl FoonBuilder {
         }
     }
 
+    /// A builder that keeps only what `level` keeps of every object and
+    /// tells objects apart by `identity`.
+    pub fn new(level: Level, identity: Identity) -> Self {
+        FoonBuilder {
+            level,
+            identity,
+            ..Default::default()
+        }
+    }
+
     /// The level of detail objects are kept at.
     pub fn level(&self) -> Level {
         self.level
+    }
+
+    /// Which objects are one object.
+    pub fn identity(&self) -> Identity {
+        self.identity
     }
 
     /// How many source files have been registered.
@@ -305,6 +355,12 @@ impl FoonBuilder {
 
     /// The id of an object seen at the builder's level, adding it if it is new.
     pub fn intern_object(&mut self, draft: &ObjectDraft) -> ObjId {
+        self.intern_occurrence(draft).0
+    }
+
+    /// The id of an object, and the variant this occurrence needs if it is
+    /// written otherwise than the object first was.
+    fn intern_occurrence(&mut self, draft: &ObjectDraft) -> (ObjId, Option<u32>) {
         if self.level != Level::Full {
             let mut coarse = draft.clone();
             self.level.apply(&mut coarse);
@@ -313,13 +369,22 @@ impl FoonBuilder {
         self.intern_exact(draft)
     }
 
-    fn intern_exact(&mut self, draft: &ObjectDraft) -> ObjId {
-        draft.key_into(&mut self.key_buf);
+    fn intern_exact(&mut self, draft: &ObjectDraft) -> (ObjId, Option<u32>) {
+        draft.key_into(self.identity, &mut self.key_buf);
         if let Some(id) = self.object_index.get_recent(&self.key_buf) {
-            return id;
+            // Under the finer rule an object has one writing (up to order).
+            let variant = match self.identity {
+                Identity::Course => self.forms.occurrence(id, draft),
+                Identity::Fine => None,
+            };
+            return (id, variant);
         }
         self.objects.push(draft.to_object());
-        self.object_index.push(&self.key_buf)
+        let id = self.object_index.push(&self.key_buf);
+        if self.identity == Identity::Course {
+            self.forms.new_object(id, draft);
+        }
+        (id, None)
     }
 
     /// Makes room for the FOON text of `bytes` bytes, judging by the real
@@ -350,11 +415,17 @@ impl FoonBuilder {
         self.units_read += 1;
         let mut ids = std::mem::take(&mut self.ids_buf);
         let mut notes = std::mem::take(&mut self.notes_buf);
+        let mut forms = std::mem::take(&mut self.forms_buf);
         ids.clear();
         notes.clear();
-        for s in inputs.iter().chain(outputs) {
+        forms.clear();
+        for (k, s) in inputs.iter().chain(outputs).enumerate() {
             notes.push(s.note.unwrap_or(Sym::NONE));
-            ids.push(self.intern_object(&s.object));
+            let (id, variant) = self.intern_occurrence(&s.object);
+            ids.push(id);
+            if let Some(v) = variant {
+                forms.push((k as u32, v));
+            }
         }
         let (ids_in, ids_out) = ids.split_at(inputs.len());
         let key = unit_key(&mut self.scratch, motion, ids_in, ids_out);
@@ -383,12 +454,16 @@ impl FoonBuilder {
                 n_out: outputs.len() as u32,
                 starred: false,
             });
+            let start = self.io.len() as u32;
+            self.io_forms
+                .extend(forms.iter().map(|&(k, v)| (start + k, v)));
             self.io.extend_from_slice(&ids);
             self.io_notes.extend_from_slice(&notes);
             (id, true)
         };
         self.ids_buf = ids;
         self.notes_buf = notes;
+        self.forms_buf = forms;
         result
     }
 
@@ -446,6 +521,9 @@ impl FoonBuilder {
             duplicates: self.duplicates,
             level: self.level,
             links: self.links,
+            identity: self.identity,
+            variants: self.forms.variants,
+            io_forms: self.io_forms,
         }
     }
 }

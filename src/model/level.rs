@@ -37,8 +37,7 @@ impl Level {
     /// Drops what this level does not keep.
     pub fn apply(self, d: &mut ObjectDraft) {
         if self <= Level::States {
-            d.ingredients.clear();
-            d.container = None;
+            d.clear_contents();
         }
         if self == Level::Label {
             d.states.clear();

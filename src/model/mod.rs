@@ -8,6 +8,7 @@ pub mod graph;
 pub mod level;
 pub mod lists;
 pub mod object;
+mod object_forms;
 mod object_index;
 pub mod problem;
 pub mod select;

@@ -1,8 +1,14 @@
 //! Object nodes: an object in a state.
 //!
 //! An object's identity is (label, set of states, set of ingredients,
-//! container). Lists are kept in the order they were first written, for
-//! display, while identity compares them as sets through [`ObjectKey`].
+//! container) under the course's rule ([`Identity::Course`], the default);
+//! the lab's finer rule ([`Identity::Fine`]) adds the relation word of each
+//! `{…}` and `[…]` line (`covering {sandwich}` is not `contains
+//! {sandwich}`) and every `[…]` line, not only the last. Lists are kept in
+//! the order they were first written, for display, while identity compares
+//! them as sets through [`ObjectKey`]. Whatever the identity, an object
+//! keeps how its `{…}` and `[…]` lines were written, so writers give them
+//! back.
 
 use crate::util::intern::{Interner, Sym};
 use serde::{Deserialize, Serialize};
@@ -18,6 +24,54 @@ impl ObjId {
     }
 }
 
+/// Which objects are one object.
+#[derive(Copy, Clone, Debug, Default, PartialEq, Eq, Hash)]
+pub enum Identity {
+    /// The course's rule: label, set of states, set of ingredients and the
+    /// container (the last `[…]` line); the words before `{…}` and `[…]`
+    /// play no part. The paper's figures are made under it.
+    #[default]
+    Course,
+    /// The lab's rule (FOON_API's): also the relation word of every `{…}`
+    /// line and the set of every `[…]` line with its word (`on [plate]` is
+    /// not `in [plate]`).
+    Fine,
+}
+
+impl Identity {
+    /// The name on the command line and in the docs.
+    pub fn name(self) -> &'static str {
+        match self {
+            Identity::Course => "course",
+            Identity::Fine => "fine",
+        }
+    }
+}
+
+impl std::str::FromStr for Identity {
+    type Err = String;
+
+    fn from_str(s: &str) -> Result<Identity, String> {
+        match s.trim() {
+            "course" => Ok(Identity::Course),
+            "fine" => Ok(Identity::Fine),
+            _ => Err(format!(
+                "`{s}` is not an identity: expected course (label, states, ingredients, last container) or fine (also the relation words and every [...] line)"
+            )),
+        }
+    }
+}
+
+impl std::fmt::Display for Identity {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// Marks, in a packed object or key, where the written relations begin:
+/// no symbol of a real table reaches it.
+const RELATIONS: Sym = Sym(u32::MAX - 1);
+
 /// An object as it is being read, before it gets an id.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct ObjectDraft {
@@ -27,8 +81,19 @@ pub struct ObjectDraft {
     pub states: Vec<Sym>,
     /// Ingredients, each once, in the order written.
     pub ingredients: Vec<Sym>,
-    /// What the object is in, if anything.
+    /// What the object is in, if anything (the last `[…]` line).
     pub container: Option<Sym>,
+    /// Each `{…}` line as written: its relation word (`None` for
+    /// `contains`) and how many entries of [`ObjectDraft::list_items`] it
+    /// wrote. Empty when the ingredients came from elsewhere (a JSON object),
+    /// which is written as one `contains` line.
+    pub lists: Vec<(Option<Sym>, u32)>,
+    /// The ingredients of the `{…}` lines, line after line, as written.
+    pub list_items: Vec<Sym>,
+    /// Every `[…]` line: its relation word (`None` for `in`) and container,
+    /// each pair once, in the order written. Empty when the container came
+    /// from elsewhere, which is written as an `in` line.
+    pub places: Vec<(Option<Sym>, Sym)>,
 }
 
 impl ObjectDraft {
@@ -46,6 +111,58 @@ impl ObjectDraft {
         self.states.clear();
         self.ingredients.clear();
         self.container = None;
+        self.lists.clear();
+        self.list_items.clear();
+        self.places.clear();
+    }
+
+    /// Adds a `{…}` line: its word (`None` for `contains`) and ingredients.
+    pub fn add_list(&mut self, word: Option<Sym>, items: &[Sym]) {
+        self.lists.push((word, items.len() as u32));
+        self.list_items.extend_from_slice(items);
+        for &i in items {
+            self.add_ingredient(i);
+        }
+    }
+
+    /// Adds a `[…]` line: its word (`None` for `in`) and container, which
+    /// becomes the container (a later line replaces an earlier one).
+    pub fn add_place(&mut self, word: Option<Sym>, container: Sym) {
+        if !self.places.contains(&(word, container)) {
+            self.places.push((word, container));
+        }
+        self.container = Some(container);
+    }
+
+    /// Drops the ingredients and the container with the lines that wrote
+    /// them (what levels 1 and 2 leave out).
+    pub fn clear_contents(&mut self) {
+        self.ingredients.clear();
+        self.container = None;
+        self.lists.clear();
+        self.list_items.clear();
+        self.places.clear();
+    }
+
+    /// Whether the finer identity sees nothing the course's does not: the
+    /// `{…}` lines all say `contains` (or there are none) and there is at
+    /// most one `[…]` line, saying `in`.
+    pub fn is_plain(&self) -> bool {
+        let lists = self.lists.is_empty()
+            || (!self.ingredients.is_empty() && self.lists.iter().all(|l| l.0.is_none()));
+        lists && self.places.len() <= 1 && self.places.iter().all(|p| p.0.is_none())
+    }
+
+    /// Whether the lines are written as the writers write an object that has
+    /// no record of them: one `contains` line with every ingredient once, one
+    /// `in` line. Only other objects carry their lines.
+    fn is_written_plainly(&self) -> bool {
+        let lists = self.lists.is_empty()
+            || (self.lists.len() == 1
+                && self.lists[0].0.is_none()
+                && !self.ingredients.is_empty()
+                && self.list_items == self.ingredients);
+        lists && self.places.len() <= 1 && self.places.iter().all(|p| p.0.is_none())
     }
 
     /// Adds a state, unless the draft already has it.
@@ -62,32 +179,93 @@ impl ObjectDraft {
         }
     }
 
-    /// The identity of this object: lists compared as sets.
+    /// The identity of this object under the course's rule: lists compared
+    /// as sets.
     pub fn key(&self) -> ObjectKey {
-        ObjectKey(pack(self, true))
+        self.key_with(Identity::Course)
     }
 
-    /// The identity written into `buf` (cleared first), for looking an
-    /// object up without allocating: an [`ObjectKey`] borrows as `[Sym]`.
-    pub fn key_into(&self, buf: &mut Vec<Sym>) {
+    /// The identity of this object under `identity`.
+    pub fn key_with(&self, identity: Identity) -> ObjectKey {
+        let mut v = Vec::new();
+        self.key_into(identity, &mut v);
+        ObjectKey(v.into_boxed_slice())
+    }
+
+    /// The identity under `identity` written into `buf` (cleared first), for
+    /// looking an object up without allocating: an [`ObjectKey`] borrows as
+    /// `[Sym]`. A plain object ([`ObjectDraft::is_plain`]) has the same key
+    /// under both rules.
+    pub fn key_into(&self, identity: Identity, buf: &mut Vec<Sym>) {
         pack_into(self, true, buf);
+        if identity == Identity::Fine && !self.is_plain() {
+            self.push_fine(buf);
+        }
+    }
+
+    /// What the finer identity adds: the set of the `{…}` lines' words and
+    /// the set of the `[…]` lines (word, container).
+    fn push_fine(&self, v: &mut Vec<Sym>) {
+        let word = |w: Option<Sym>| w.unwrap_or(Sym::NONE);
+        v.push(RELATIONS);
+        let n_at = v.len();
+        v.push(Sym(0));
+        let w0 = v.len();
+        if self.lists.is_empty() && !self.ingredients.is_empty() {
+            v.push(Sym::NONE);
+        }
+        v.extend(self.lists.iter().map(|l| word(l.0)));
+        v[w0..].sort_unstable();
+        let mut end = w0;
+        for r in w0..v.len() {
+            if end == w0 || v[r] != v[end - 1] {
+                v[end] = v[r];
+                end += 1;
+            }
+        }
+        v.truncate(end);
+        v[n_at] = Sym((end - w0) as u32);
+        let mut places: Vec<(Sym, Sym)> = self.places.iter().map(|p| (word(p.0), p.1)).collect();
+        if places.is_empty()
+            && let Some(c) = self.container
+        {
+            places.push((Sym::NONE, c));
+        }
+        places.sort_unstable();
+        for (w, c) in places {
+            v.push(w);
+            v.push(c);
+        }
     }
 
     pub(crate) fn to_object(&self) -> Object {
+        let mut v = Vec::with_capacity(3 + self.states.len() + self.ingredients.len());
+        pack_into(self, false, &mut v);
+        if !self.is_written_plainly() {
+            // [RELATIONS, n_lists, (word, n, items..)*, (word, container)*]
+            let word = |w: Option<Sym>| w.unwrap_or(Sym::NONE);
+            v.push(RELATIONS);
+            v.push(Sym(self.lists.len() as u32));
+            let mut at = 0;
+            for &(w, n) in &self.lists {
+                v.push(word(w));
+                v.push(Sym(n));
+                v.extend_from_slice(&self.list_items[at..at + n as usize]);
+                at += n as usize;
+            }
+            for &(w, c) in &self.places {
+                v.push(word(w));
+                v.push(c);
+            }
+        }
         Object {
-            packed: pack(self, false),
+            packed: v.into_boxed_slice(),
         }
     }
 }
 
 /// Packs an object as `[label, container, n_states, states.., ingredients..]`:
 /// one allocation per object, which matters at a million units.
-fn pack(d: &ObjectDraft, sorted: bool) -> Box<[Sym]> {
-    let mut v = Vec::with_capacity(3 + d.states.len() + d.ingredients.len());
-    pack_into(d, sorted, &mut v);
-    v.into_boxed_slice()
-}
-
 fn pack_into(d: &ObjectDraft, sorted: bool, v: &mut Vec<Sym>) {
     v.clear();
     v.push(d.label.unwrap_or(Sym::NONE));
@@ -100,6 +278,26 @@ fn pack_into(d: &ObjectDraft, sorted: bool, v: &mut Vec<Sym>) {
     if sorted {
         v[s0..i0].sort_unstable();
         v[i0..].sort_unstable();
+    }
+}
+
+/// One `{…}` or `[…]` line of an object as written.
+#[derive(Copy, Clone, Debug, PartialEq, Eq)]
+pub enum Relation<'a> {
+    /// `S<TAB>word<TAB>{a,b}`: the word (`None` for `contains`) and the
+    /// ingredients named.
+    Ingredients(Option<Sym>, &'a [Sym]),
+    /// `S<TAB>word<TAB>[c]`: the word (`None` for `in`) and the container.
+    Container(Option<Sym>, Sym),
+}
+
+impl Relation<'_> {
+    /// The word, the default one when none was written.
+    pub fn word<'n>(&self, names: &'n Interner) -> &'n str {
+        match *self {
+            Relation::Ingredients(w, _) => w.map_or("contains", |w| names.resolve(w)),
+            Relation::Container(w, _) => w.map_or("in", |w| names.resolve(w)),
+        }
     }
 }
 
@@ -143,29 +341,90 @@ impl Object {
     /// What it contains, in the order first written.
     pub fn ingredients(&self) -> &[Sym] {
         let n = self.packed[2].0 as usize;
-        &self.packed[3 + n..]
+        let rest = &self.packed[3 + n..];
+        match rest.iter().position(|&s| s == RELATIONS) {
+            Some(end) => &rest[..end],
+            None => rest,
+        }
+    }
+
+    /// Whether its `{…}` and `[…]` lines are the usual ones (one `contains`
+    /// line naming each ingredient once, one `in` line), which is then all
+    /// [`Object::relations`] says.
+    pub fn is_written_plainly(&self) -> bool {
+        self.written().is_none()
+    }
+
+    /// The written relations, when the object carries them.
+    fn written(&self) -> Option<&[Sym]> {
+        let at = self.packed.iter().position(|&s| s == RELATIONS)?;
+        Some(&self.packed[at + 1..])
+    }
+
+    /// Its `{…}` lines then its `[…]` lines, as written: one `contains`
+    /// line and one `in` line when nothing else was written.
+    pub fn relations(&self) -> Vec<Relation<'_>> {
+        let word = |s: Sym| (s != Sym::NONE).then_some(s);
+        let Some(w) = self.written() else {
+            let mut out = Vec::with_capacity(2);
+            if !self.ingredients().is_empty() {
+                out.push(Relation::Ingredients(None, self.ingredients()));
+            }
+            if let Some(c) = self.container() {
+                out.push(Relation::Container(None, c));
+            }
+            return out;
+        };
+        let mut out = Vec::new();
+        let mut at = 1;
+        for _ in 0..w[0].0 {
+            let n = w[at + 1].0 as usize;
+            out.push(Relation::Ingredients(word(w[at]), &w[at + 2..at + 2 + n]));
+            at += 2 + n;
+        }
+        for pair in w[at..].chunks_exact(2) {
+            out.push(Relation::Container(word(pair[0]), pair[1]));
+        }
+        out
     }
 
     /// A bare object (no state, ingredient or container) is a tool such as
     /// `knife`: when a unit lists it as an output it is handing it back, not
-    /// making it, so it gets no candidate units.
+    /// making it, so it gets no candidate units. Relation words alone (an
+    /// empty `seasoned {}`) do not make it more than a tool.
     pub fn is_bare(&self) -> bool {
-        self.packed.len() == 3 && self.packed[1] == Sym::NONE
+        self.packed[1] == Sym::NONE
+            && self.packed[2].0 == 0
+            && self.packed.get(3).is_none_or(|&s| s == RELATIONS)
     }
 
-    /// Its identity: lists compared as sets.
+    /// Its identity under the course's rule: lists compared as sets.
     pub fn key(&self) -> ObjectKey {
         self.to_draft().key()
     }
 
-    /// The object as a draft, lists in their written order.
+    /// The object as a draft, lists in their written order, with the lines
+    /// it carries.
     pub fn to_draft(&self) -> ObjectDraft {
-        ObjectDraft {
+        let mut d = ObjectDraft {
             label: Some(self.label()),
             states: self.states().to_vec(),
             ingredients: self.ingredients().to_vec(),
             container: self.container(),
+            ..Default::default()
+        };
+        if self.written().is_some() {
+            for r in self.relations() {
+                match r {
+                    Relation::Ingredients(w, items) => {
+                        d.lists.push((w, items.len() as u32));
+                        d.list_items.extend_from_slice(items);
+                    }
+                    Relation::Container(w, c) => d.places.push((w, c)),
+                }
+            }
         }
+        d
     }
 
     /// The object in the JSON shape of `kitchen.json`.

@@ -9,6 +9,7 @@ pub mod read;
 pub use read::*;
 
 use crate::model::graph::{Foon, UnitId};
+use crate::model::object::Relation;
 use serde::{Deserialize, Serialize};
 
 /// The value of `"format"`, so a reader can tell a FOON from other JSON.
@@ -79,20 +80,70 @@ pub struct ObjectJson {
     /// flag); absent when nothing did.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub note: Option<String>,
+    /// Its `{…}` lines as written, when they are other than one `contains`
+    /// line naming each ingredient once; `ingredients` is then their union.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub ingredient_lists: Option<Vec<IngredientListJson>>,
+    /// Its `[…]` lines as written, when they are other than one `in` line;
+    /// `container` is then the last one's.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub containers: Option<Vec<ContainerJson>>,
+}
+
+/// One `S<TAB>word<TAB>{a,b}` line of an object.
+#[derive(Serialize, Deserialize, Debug, Clone, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct IngredientListJson {
+    /// The relation word (`contains`, `covering`, `seasoned`).
+    pub relation: String,
+    /// The ingredients the line names, as written.
+    #[serde(default)]
+    pub ingredients: Vec<String>,
+}
+
+/// One `S<TAB>word<TAB>[c]` line of an object.
+#[derive(Serialize, Deserialize, Debug, Clone, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct ContainerJson {
+    /// The relation word (`in`, `on`, `from`).
+    pub relation: String,
+    /// The container.
+    pub container: String,
 }
 
 /// The JSON of one unit.
 pub fn unit(f: &Foon, u: UnitId) -> UnitJson {
     let unit = f.unit(u);
     let mut notes = f.io_notes(u);
-    let mut object = |o: &crate::model::object::ObjId| {
-        let spec = f.object(*o).to_spec(&f.names);
+    // Each occurrence as it was written (see `Foon::written_objects`).
+    let mut written = f.written_objects(u);
+    let mut object = |_: &crate::model::object::ObjId| {
+        let o = written.next().expect("one per object");
+        let spec = o.to_spec(&f.names);
+        let (mut lists, mut places) = (Vec::new(), Vec::new());
+        if !o.is_written_plainly() {
+            for r in o.relations() {
+                let relation = r.word(&f.names).to_string();
+                match r {
+                    Relation::Ingredients(_, items) => lists.push(IngredientListJson {
+                        relation,
+                        ingredients: items.iter().map(|&i| f.names.resolve(i).into()).collect(),
+                    }),
+                    Relation::Container(_, c) => places.push(ContainerJson {
+                        relation,
+                        container: f.names.resolve(c).into(),
+                    }),
+                }
+            }
+        }
         ObjectJson {
             label: spec.label,
             states: spec.states,
             ingredients: spec.ingredients,
             container: spec.container,
             note: notes.next().flatten().map(str::to_string),
+            ingredient_lists: (!lists.is_empty()).then_some(lists),
+            containers: (!places.is_empty()).then_some(places),
         }
     };
     let inputs = f.inputs(u).iter().map(&mut object).collect();

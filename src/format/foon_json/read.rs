@@ -201,17 +201,73 @@ fn add_unit(
             for s in &o.states {
                 d.add_state(b.names.intern(&word("state", s)?));
             }
-            for s in &o.ingredients {
+            let ingredient = |names: &mut crate::util::intern::Interner,
+                              s: &str|
+             -> Result<crate::util::intern::Sym> {
                 let s = word("ingredient", s)?;
                 if s.contains(',') {
                     return Err(err(format!(
                         "ingredient `{s}` holds a comma, which FOON text cannot carry"
                     )));
                 }
-                d.add_ingredient(b.names.intern(&s));
+                Ok(names.intern(&s))
+            };
+            let mut plain = Vec::with_capacity(o.ingredients.len());
+            for s in &o.ingredients {
+                plain.push(ingredient(&mut b.names, s)?);
             }
-            if let Some(c) = &o.container {
-                d.container = Some(b.names.intern(&word("container", c)?));
+            let container = match &o.container {
+                Some(c) => Some(b.names.intern(&word("container", c)?)),
+                None => None,
+            };
+            // The lines as written, when given, say what the object holds;
+            // the plain fields must say the same.
+            match &o.ingredient_lists {
+                Some(lists) => {
+                    for l in lists {
+                        let items = l
+                            .ingredients
+                            .iter()
+                            .map(|s| ingredient(&mut b.names, s))
+                            .collect::<Result<Vec<_>>>()?;
+                        let w = word("relation", &l.relation)?;
+                        let w = (w != "contains").then(|| b.names.intern(&w));
+                        d.add_list(w, &items);
+                    }
+                    let mut given = plain.clone();
+                    given.sort_unstable();
+                    given.dedup();
+                    let mut lines = d.ingredients.clone();
+                    lines.sort_unstable();
+                    if given != lines {
+                        return Err(err(format!(
+                            "object `{}`: \"ingredients\" are not those of its \"ingredient_lists\"",
+                            o.label
+                        )));
+                    }
+                }
+                None => {
+                    for i in plain {
+                        d.add_ingredient(i);
+                    }
+                }
+            }
+            match &o.containers {
+                Some(places) => {
+                    for p in places {
+                        let w = word("relation", &p.relation)?;
+                        let w = (w != "in").then(|| b.names.intern(&w));
+                        let c = b.names.intern(&word("container", &p.container)?);
+                        d.add_place(w, c);
+                    }
+                    if d.container != container {
+                        return Err(err(format!(
+                            "object `{}`: \"container\" is not the last of its \"containers\"",
+                            o.label
+                        )));
+                    }
+                }
+                None => d.container = container,
             }
             let note = match &o.note {
                 Some(n) => {

@@ -23,7 +23,8 @@ const BATCH_SYMS: usize = 1 << 18;
 
 /// Units read but not yet indexed, flat: per unit its header, and per
 /// object `[note, label, container, n_states, states.., n_ingredients,
-/// ingredients..]` in `syms` (`Sym::NONE` for none).
+/// ingredients.., n_lists, (word, n, items..).., n_places, (word,
+/// container)..]` in `syms` (`Sym::NONE` for none).
 #[derive(Default)]
 struct Batch {
     units: Vec<Header>,
@@ -94,6 +95,20 @@ impl Target for Piped<'_> {
             b.syms.extend_from_slice(&o.states);
             b.syms.push(Sym(o.ingredients.len() as u32));
             b.syms.extend_from_slice(&o.ingredients);
+            let word = |w: Option<Sym>| w.unwrap_or(Sym::NONE);
+            b.syms.push(Sym(o.lists.len() as u32));
+            let mut at = 0;
+            for &(w, n) in &o.lists {
+                b.syms.push(word(w));
+                b.syms.push(Sym(n));
+                b.syms.extend_from_slice(&o.list_items[at..at + n as usize]);
+                at += n as usize;
+            }
+            b.syms.push(Sym(o.places.len() as u32));
+            for &(w, c) in &o.places {
+                b.syms.push(word(w));
+                b.syms.push(c);
+            }
         }
         if b.units.len() >= BATCH || b.syms.len() >= BATCH_SYMS {
             self.flush();
@@ -135,6 +150,24 @@ fn index(builder: &mut FoonBuilder, batch: &mut Batch, slots: &mut Vec<Slot>) {
             o.ingredients.clear();
             o.ingredients.extend_from_slice(&syms[i0..i0 + ni]);
             at = i0 + ni;
+            o.lists.clear();
+            o.list_items.clear();
+            let n_lists = syms[at].0;
+            at += 1;
+            for _ in 0..n_lists {
+                let n = syms[at + 1].0;
+                o.lists.push((none(syms[at]), n));
+                o.list_items
+                    .extend_from_slice(&syms[at + 2..at + 2 + n as usize]);
+                at += 2 + n as usize;
+            }
+            o.places.clear();
+            let n_places = syms[at].0 as usize;
+            at += 1;
+            for pair in syms[at..at + 2 * n_places].chunks_exact(2) {
+                o.places.push((none(pair[0]), pair[1]));
+            }
+            at += 2 * n_places;
         }
         let (ins, outs) = slots[..n].split_at(n_in as usize);
         builder.add_unit(motion, note, origin, ins, outs);

@@ -564,7 +564,8 @@ impl State<'_> {
                     .filter(|i| !i.is_empty())
                     .map(|i| b.names().intern(&i))
                     .collect();
-                Ok(StateLine::Ingredients(list))
+                let word = (word != "contains").then(|| b.names().intern(&word));
+                Ok(StateLine::Ingredients(word, list))
             }
             Some(v) if v.starts_with('[') => {
                 let Some(inner) = v.strip_prefix('[').and_then(|v| v.strip_suffix(']')) else {
@@ -580,9 +581,10 @@ impl State<'_> {
                 if c.is_empty() {
                     // `[]` names no container, as `{}` names no ingredient
                     // (one FOON-111 subgraph writes `S81<TAB>on<TAB>[]`).
-                    return Ok(StateLine::Ingredients(Box::new([])));
+                    return Ok(StateLine::Nothing);
                 }
-                Ok(StateLine::Container(b.names().intern(&c)))
+                let word = (word != "in").then(|| b.names().intern(&word));
+                Ok(StateLine::Container(word, b.names().intern(&c)))
             }
             Some(v) => Err(self.err(
                 no,
@@ -672,22 +674,23 @@ fn split_first(text: &str) -> (&str, Option<&str>) {
 /// What a state line says, once parsed. Lines repeat a great deal in a FOON
 /// (a few thousand distinct lines in the 35,000 of the universal FOON), so
 /// each distinct line is parsed once and then looked up.
+/// The relation word of a `{…}` or `[…]` line is `None` when it is the
+/// usual one (`contains`, `in`).
 enum StateLine {
-    State(crate::util::intern::Sym),
-    Container(crate::util::intern::Sym),
-    Ingredients(Box<[crate::util::intern::Sym]>),
+    State(Sym),
+    Container(Option<Sym>, Sym),
+    Ingredients(Option<Sym>, Box<[Sym]>),
+    /// `[]`: names no container.
+    Nothing,
 }
 
 impl StateLine {
     fn apply(&self, object: &mut ObjectDraft) {
         match self {
             StateLine::State(s) => object.add_state(*s),
-            StateLine::Container(c) => object.container = Some(*c),
-            StateLine::Ingredients(list) => {
-                for &i in list.iter() {
-                    object.add_ingredient(i);
-                }
-            }
+            StateLine::Container(w, c) => object.add_place(*w, *c),
+            StateLine::Ingredients(w, list) => object.add_list(*w, list),
+            StateLine::Nothing => {}
         }
     }
 }

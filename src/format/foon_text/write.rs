@@ -4,7 +4,7 @@
 
 use crate::format::{Dialect, SOURCE_COMMENT};
 use crate::model::graph::{Foon, UnitId};
-use crate::model::object::ObjId;
+use crate::model::object::{Object, Relation};
 use rustc_hash::FxHashMap;
 use std::fmt::Write;
 
@@ -105,7 +105,11 @@ impl<'a> Writer<'a> {
             let _ = writeln!(out, "{SOURCE_COMMENT}{file}:{}", unit.origin.line);
         }
         let mut notes = f.io_notes(u);
-        for &o in f.inputs(u) {
+        // Each occurrence as it was written: its own relation words and
+        // `[…]` lines, even where the identity made it one with another.
+        let mut written = f.written_objects(u);
+        for _ in f.inputs(u) {
+            let o = written.next().expect("one per input");
             self.object(o, notes.next().flatten(), out);
         }
         let motion = f.motion_name(u);
@@ -120,15 +124,14 @@ impl<'a> Writer<'a> {
             out.push_str(n);
         }
         out.push('\n');
-        for &o in f.outputs(u) {
+        for o in written {
             self.object(o, notes.next().flatten(), out);
         }
         out.push_str("//\n");
     }
 
-    fn object(&mut self, o: ObjId, note: Option<&str>, out: &mut String) {
+    fn object(&mut self, obj: &Object, note: Option<&str>, out: &mut String) {
         let f = self.f;
-        let obj = f.object(o);
         let n = &f.names;
         let label = n.resolve(obj.label());
         self.tag(O, label, out);
@@ -142,14 +145,18 @@ impl<'a> Writer<'a> {
             self.tag(S, state, out);
             let _ = writeln!(out, "\t{state}");
         }
-        if !obj.ingredients().is_empty() {
-            let list: Vec<&str> = obj.ingredients().iter().map(|&s| n.resolve(s)).collect();
-            self.tag(S, "contains", out);
-            let _ = writeln!(out, "\tcontains\t{{{}}}", list.join(","));
-        }
-        if let Some(c) = obj.container() {
-            self.tag(S, "in", out);
-            let _ = writeln!(out, "\tin\t[{}]", n.resolve(c));
+        for r in obj.relations() {
+            let word = r.word(n);
+            self.tag(S, word, out);
+            match r {
+                Relation::Ingredients(_, items) => {
+                    let list: Vec<&str> = items.iter().map(|&s| n.resolve(s)).collect();
+                    let _ = writeln!(out, "\t{word}\t{{{}}}", list.join(","));
+                }
+                Relation::Container(_, c) => {
+                    let _ = writeln!(out, "\t{word}\t[{}]", n.resolve(c));
+                }
+            }
         }
     }
 }
