@@ -198,14 +198,19 @@ fn the_course_rule_merges_what_the_lab_keeps_apart() {
     assert_eq!((c.by_word, c.by_brackets), (2, 1));
 }
 
+fn json_of(f: &Foon) -> String {
+    let mut json = String::new();
+    foon_json::write_foon(f, &mut json);
+    json
+}
+
 /// Every writer but the lab's gives back each occurrence's lines.
 fn written_texts(f: &Foon) -> Vec<(&'static str, String)> {
     let mut plain = String::new();
     write_foon(f, Dialect::Plain, false, &mut plain);
     let mut ided = String::new();
     write_foon(f, Dialect::Ided, true, &mut ided);
-    let mut json = String::new();
-    foon_json::write_foon(f, &mut json);
+    let json = json_of(f);
     // JSON goes back through the reader and out as text.
     let again = read(vec![text("j.json", &json)], f.identity());
     let mut via_json = String::new();
@@ -230,9 +235,7 @@ fn a_round_trip_keeps_every_word_and_every_bracket_line() {
 #[test]
 fn json_keeps_the_lines_only_where_they_are_not_the_usual_ones() {
     let f = read(vec![text("w.txt", WORDS)], Identity::Course);
-    let mut json = String::new();
-    foon_json::write_foon(&f, &mut json);
-    let doc: serde_json::Value = serde_json::from_str(&json).unwrap();
+    let doc: serde_json::Value = serde_json::from_str(&json_of(&f)).unwrap();
     let second = &doc["units"][0]["outputs"][0];
     // `in [table]`, the usual line: written as before, though the object
     // (one with `on [table]` under this rule) was first written otherwise.
@@ -248,8 +251,7 @@ fn json_keeps_the_lines_only_where_they_are_not_the_usual_ones() {
         )],
         Identity::Course,
     );
-    let mut json = String::new();
-    foon_json::write_foon(&plain, &mut json);
+    let json = json_of(&plain);
     assert!(
         !json.contains("containers") && !json.contains("ingredient_lists"),
         "{json}"
@@ -360,23 +362,14 @@ fn foon_bin(dir: &Path, args: &[&str]) -> std::process::Output {
 fn every_foon_reading_command_takes_the_rule_and_refuses_a_bad_one() {
     let t = tempfile::tempdir().unwrap();
     std::fs::write(t.path().join("w.txt"), WORDS).unwrap();
-    let out = foon_bin(t.path(), &["stats", "w.txt", "--identity", "fine"]);
-    assert!(out.status.success());
-    let stats = String::from_utf8_lossy(&out.stdout);
-    assert!(
-        stats
-            .lines()
-            .any(|l| l.starts_with("objects") && l.contains(" 7 ")),
-        "{stats}"
-    );
-    let out = foon_bin(t.path(), &["stats", "w.txt"]);
-    let stats = String::from_utf8_lossy(&out.stdout);
-    assert!(
-        stats
-            .lines()
-            .any(|l| l.starts_with("objects") && l.contains(" 4 ")),
-        "{stats}"
-    );
+    // The objects line of `stats` under each rule (default first).
+    for (rule, objects) in [(&[][..], " 4 "), (&["--identity", "fine"][..], " 7 ")] {
+        let out = foon_bin(t.path(), &[&["stats", "w.txt"][..], rule].concat());
+        assert!(out.status.success());
+        let stats = String::from_utf8_lossy(&out.stdout);
+        let line = stats.lines().find(|l| l.starts_with("objects")).unwrap();
+        assert!(line.contains(objects), "{rule:?}: {line}");
+    }
     for cmd in [
         &["search", "--foon", "w.txt", "--goal", "water"][..],
         &["experiment", "--foon", "w.txt"],

@@ -207,24 +207,15 @@ impl ObjectDraft {
     /// the set of the `[…]` lines (word, container).
     fn push_fine(&self, v: &mut Vec<Sym>) {
         let word = |w: Option<Sym>| w.unwrap_or(Sym::NONE);
+        let mut words: Vec<Sym> = self.lists.iter().map(|l| word(l.0)).collect();
+        if words.is_empty() && !self.ingredients.is_empty() {
+            words.push(Sym::NONE);
+        }
+        words.sort_unstable();
+        words.dedup();
         v.push(RELATIONS);
-        let n_at = v.len();
-        v.push(Sym(0));
-        let w0 = v.len();
-        if self.lists.is_empty() && !self.ingredients.is_empty() {
-            v.push(Sym::NONE);
-        }
-        v.extend(self.lists.iter().map(|l| word(l.0)));
-        v[w0..].sort_unstable();
-        let mut end = w0;
-        for r in w0..v.len() {
-            if end == w0 || v[r] != v[end - 1] {
-                v[end] = v[r];
-                end += 1;
-            }
-        }
-        v.truncate(end);
-        v[n_at] = Sym((end - w0) as u32);
+        v.push(Sym(words.len() as u32));
+        v.extend(words);
         let mut places: Vec<(Sym, Sym)> = self.places.iter().map(|p| (word(p.0), p.1)).collect();
         if places.is_empty()
             && let Some(c) = self.container
