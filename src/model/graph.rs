@@ -182,7 +182,9 @@ impl Foon {
         self.producers.row(id.index())
     }
 
-    /// The object with this identity, if the FOON has it.
+    /// The object with this identity, if the FOON has it: `key` is a key
+    /// under the FOON's rule ([`ObjectDraft::key_with`] of
+    /// [`Foon::identity`]).
     pub fn find(&self, key: &ObjectKey) -> Option<ObjId> {
         self.object_index.get(std::borrow::Borrow::borrow(key))
     }

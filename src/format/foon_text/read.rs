@@ -674,6 +674,7 @@ fn split_first(text: &str) -> (&str, Option<&str>) {
 /// What a state line says, once parsed. Lines repeat a great deal in a FOON
 /// (a few thousand distinct lines in the 35,000 of the universal FOON), so
 /// each distinct line is parsed once and then looked up.
+///
 /// The relation word of a `{…}` or `[…]` line is `None` when it is the
 /// usual one (`contains`, `in`).
 enum StateLine {
