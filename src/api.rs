@@ -2,6 +2,7 @@
 //! and the web page call. Each call takes typed inputs and returns a typed
 //! value; none prints, exits or names a command-line flag.
 
+mod approx;
 use crate::answer::{Outcome, Row, Settings, run_one};
 use crate::authoring::{convert, lint, merge, stats};
 use crate::check::plan::PlanCheck;
@@ -15,6 +16,10 @@ use crate::model::graph::UnitId;
 use crate::model::object::{ObjId, ObjectSpec};
 use crate::search::reachability::Reachability;
 use crate::search::{Algorithm, Mode};
+pub use approx::{
+    ApproxSummary, VECTORS_ENV, answer_json, answer_svg, answer_text, load_similarity, read_recipe,
+    read_recipes, recipes_html, summary, summary_json, summary_line, write_report,
+};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 

@@ -60,6 +60,7 @@
 
 pub mod answer;
 mod api;
+pub mod approx;
 pub mod authoring;
 pub mod check;
 pub mod emit;
@@ -70,6 +71,7 @@ pub mod generate;
 pub mod load;
 pub mod model;
 pub mod search;
+pub mod similar;
 mod util;
 
 pub use api::*;

@@ -3,6 +3,7 @@
 //! command parses its arguments, calls the library, and prints through one
 //! writer ([`out`]).
 
+mod approx;
 mod args;
 mod check;
 mod convert;
@@ -57,6 +58,8 @@ enum Command {
     Generate(generate::GenerateArgs),
     /// Print the shape of a FOON: the figures the generator imitates.
     Shape(shape::ShapeArgs),
+    /// A task tree for a recipe the FOON does not hold, adapted from its most similar dishes.
+    Approx(approx::ApproxArgs),
 }
 
 /// Parses the command line, runs the command, and turns its result into
@@ -90,5 +93,6 @@ fn run(command: Command, o: &mut out::Out) -> Result<exit::Done, foon::Error> {
         Command::Check(a) => check::run(a, o),
         Command::Generate(a) => generate::run(a, o),
         Command::Shape(a) => shape::run(a, o),
+        Command::Approx(a) => approx::run(a, o),
     }
 }

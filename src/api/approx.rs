@@ -1,0 +1,402 @@
+//! Approximate retrieval through the front door: the word model loaded from
+//! a path, the environment or the embedded subset; the approximator of a
+//! dataset; recipes read from files and directories; the answers as text
+//! and JSON (the tree in the form of `foon search --format json`) and the
+//! best tree as a picture.
+
+use crate::approx::{Answer, Approximation, Approximator, Request};
+use crate::emit;
+use crate::error::{Error, Result};
+use crate::format;
+use crate::load::dataset::{Fallback, File};
+use crate::load::{Dataset, Inputs};
+use crate::similar::{Similarity, WordVectors};
+use serde_json::{Value, json};
+use std::path::{Path, PathBuf};
+
+/// The environment variable naming a word-vector file, when `--vectors` is
+/// not given.
+pub const VECTORS_ENV: &str = "FOON_VECTORS";
+
+/// The word model: `path`, else the file `FOON_VECTORS` names, else the
+/// embedded subset.
+pub fn load_similarity(path: Option<&Path>) -> Result<Similarity> {
+    let from_env = std::env::var_os(VECTORS_ENV)
+        .filter(|v| !v.is_empty())
+        .map(PathBuf::from);
+    let vectors = match path.map(Path::to_path_buf).or(from_env) {
+        Some(p) => WordVectors::load(&p)?,
+        None => WordVectors::embedded(),
+    };
+    Ok(Similarity::new(vectors))
+}
+
+impl Dataset {
+    /// The approximator of this dataset with `sim`; `inputs` are the ones
+    /// the dataset was loaded from (their utensil and motion lists are read
+    /// again: the adapted trees are problems of their own).
+    pub fn approximator<'a>(
+        &'a self,
+        inputs: &Inputs,
+        sim: &'a Similarity,
+    ) -> Result<Approximator<'a>> {
+        let text = |file: File| -> Result<(String, String)> {
+            let input = inputs
+                .resolve(file, Fallback::Example)?
+                .expect("the example fallback always gives a file");
+            Ok((
+                input.read_small(file.small(), self.memory_limit)?,
+                input.name(),
+            ))
+        };
+        let (t, n) = text(File::Utensils)?;
+        let utensils = format::read_utensils_str(&t, &n)?;
+        let (t, n) = text(File::Motions)?;
+        let motions = format::read_motions_str(&t, &n)?;
+        Ok(Approximator::new(&self.problem, sim, utensils, motions))
+    }
+}
+
+/// Most bytes a recipe file may have.
+const RECIPE_MAX_BYTES: u64 = 1 << 20;
+
+/// Reads one recipe file.
+pub fn read_recipe(path: &Path) -> Result<Request> {
+    let name = path.display().to_string();
+    let io = |source| Error::Io {
+        path: name.clone(),
+        source,
+    };
+    let meta = std::fs::metadata(path).map_err(io)?;
+    if !meta.is_file() || meta.len() > RECIPE_MAX_BYTES {
+        return Err(Error::Usage(format!(
+            "{name}: expected a recipe file (JSON, at most 1 MiB)"
+        )));
+    }
+    let text = std::fs::read_to_string(path).map_err(io)?;
+    Request::from_json(&text, &name)
+}
+
+/// Every `*.json` recipe under `dir` (sub-directories too), in path order.
+pub fn read_recipes(dir: &Path) -> Result<Vec<Request>> {
+    let mut files = Vec::new();
+    collect(dir, &mut files, 0)?;
+    files.sort();
+    if files.is_empty() {
+        return Err(Error::Usage(format!(
+            "{}: no recipe (*.json) in the directory",
+            dir.display()
+        )));
+    }
+    files.iter().map(|f| read_recipe(f)).collect()
+}
+
+fn collect(dir: &Path, out: &mut Vec<PathBuf>, depth: usize) -> Result<()> {
+    let io = |source| Error::Io {
+        path: dir.display().to_string(),
+        source,
+    };
+    // Recipes sit a level or two down (`<type>/<id>.json`); deeper is no
+    // recipe directory.
+    if depth > 4 {
+        return Ok(());
+    }
+    for e in std::fs::read_dir(dir).map_err(io)? {
+        let p = e.map_err(io)?.path();
+        if p.is_dir() {
+            collect(&p, out, depth + 1)?;
+        } else if p.extension().is_some_and(|x| x == "json") {
+            out.push(p);
+        }
+    }
+    Ok(())
+}
+
+fn candidate_json(a: &Approximation, with_tree: bool) -> Value {
+    let p = &a.checked.problem;
+    let mut j = json!({
+        "dish": a.dish.label,
+        "dish_object": a.dish,
+        "goal_object": a.goal,
+        "units": a.units(),
+        "dish_units": a.dish_units,
+        "executable": a.executable(),
+        "coverage": a.coverage,
+        "state_coverage": a.state_coverage,
+        "type_score": a.type_score,
+        "substitutions": a.substitutions.iter().map(|s| json!({"from": s.from, "to": s.to, "score": round(s.score)})).collect::<Vec<_>>(),
+        "splices": a.splices.iter().map(|s| json!({"ingredient": s.ingredient, "object": s.object, "score": round(s.score), "units": s.units})).collect::<Vec<_>>(),
+        "dropped": a.dropped,
+        "kept": a.kept,
+        "uncovered": a.uncovered.iter().map(|u| json!({"ingredient": u.ingredient, "why": u.why})).collect::<Vec<_>>(),
+    });
+    if with_tree {
+        let order = emit::display_order(&a.checked.tree, &a.checked.verdict);
+        j["tree"] = serde_json::to_value(
+            order
+                .iter()
+                .map(|&u| emit::json::unit(p, u))
+                .collect::<Vec<_>>(),
+        )
+        .expect("serializable");
+    }
+    j
+}
+
+fn round(x: f32) -> f64 {
+    (x as f64 * 1000.0).round() / 1000.0
+}
+
+/// One answer as JSON: the best candidate's keys at the top (`recipe`,
+/// `dish`, `units`, `executable`, `coverage`, `state_coverage`,
+/// `substitutions`, `uncovered`; `tree` with `with_tree`), then `type`,
+/// `refusal` and the next candidates under `others`; `time_ms` as given.
+pub fn answer_json(answer: &Answer, with_tree: bool, seconds: f64) -> Value {
+    let mut j = match answer.best() {
+        Some(best) => candidate_json(best, with_tree),
+        None => json!({
+            "dish": null, "units": null, "executable": false, "coverage": 0.0,
+            "state_coverage": 0.0, "substitutions": [],
+            "uncovered": answer.request.ingredients.iter().map(|w| json!({"ingredient": w.object, "why": "no tree"})).collect::<Vec<_>>(),
+        }),
+    };
+    j["recipe"] = answer.request.id.clone().into();
+    j["type"] = answer.request.dish_type.clone().into();
+    j["type_note"] = answer.type_note.clone().into();
+    j["refusal"] = answer.refusal.clone().into();
+    j["others"] = answer
+        .candidates
+        .iter()
+        .skip(1)
+        .map(|a| candidate_json(a, false))
+        .collect::<Vec<_>>()
+        .into();
+    j["time_ms"] = emit::human::json_ms(seconds).into();
+    j
+}
+
+fn candidate_text(a: &Approximation, out: &mut String) {
+    use std::fmt::Write;
+    let _ = writeln!(
+        out,
+        "# {} (from {} units): {} units, {}; coverage {:.0}%, states {:.0}%",
+        a.dish.label,
+        a.dish_units,
+        a.units(),
+        if a.executable() {
+            "executable"
+        } else {
+            "NOT executable"
+        },
+        a.coverage * 100.0,
+        a.state_coverage * 100.0
+    );
+    for s in &a.substitutions {
+        let _ = writeln!(
+            out,
+            "#   substituted: {} ← {}, {:.2}",
+            s.to, s.from, s.score
+        );
+    }
+    for s in &a.splices {
+        let p = &a.checked.problem;
+        let _ = p;
+        let from = if s.units == 0 {
+            "from the kitchen".to_string()
+        } else {
+            format!("a sub-tree of {}", emit::human::count(s.units, "unit"))
+        };
+        let _ = writeln!(
+            out,
+            "#   spliced: {} ← {} ({:.2}), {from}",
+            s.ingredient,
+            describe(&s.object),
+            s.score
+        );
+    }
+    if !a.dropped.is_empty() {
+        let _ = writeln!(out, "#   dropped: {}", a.dropped.join(", "));
+    }
+    if !a.kept.is_empty() {
+        let _ = writeln!(out, "#   kept (a unit needs them): {}", a.kept.join(", "));
+    }
+    for u in &a.uncovered {
+        let _ = writeln!(out, "#   uncovered: {}: {}", u.ingredient, u.why);
+    }
+}
+
+fn describe(o: &crate::model::object::ObjectSpec) -> String {
+    let mut parts = Vec::new();
+    if !o.states.is_empty() {
+        parts.push(o.states.join(", "));
+    }
+    if let Some(c) = &o.container {
+        parts.push(format!("in [{c}]"));
+    }
+    if parts.is_empty() {
+        o.label.clone()
+    } else {
+        format!("{} ({})", o.label, parts.join("; "))
+    }
+}
+
+/// One answer for people: the type note, each candidate with its
+/// substitutions (`zucchini ← cucumber, 0.71`), splices, drops and
+/// uncovered ingredients as `#` comments, then the best tree as FOON text.
+pub fn answer_text(answer: &Answer) -> String {
+    let mut out = format!("# recipe: {}\n# {}\n", answer.request.id, answer.type_note);
+    if let Some(r) = &answer.refusal {
+        out.push_str(&format!("# no tree: {r}\n"));
+        return out;
+    }
+    for (i, a) in answer.candidates.iter().enumerate() {
+        out.push_str(if i == 0 { "# best:\n" } else { "# next:\n" });
+        candidate_text(a, &mut out);
+    }
+    if let Some(best) = answer.best() {
+        let order = emit::display_order(&best.checked.tree, &best.checked.verdict);
+        format::foon_text::write_units(&best.checked.problem.foon, &order, &mut out);
+    }
+    out
+}
+
+/// The best tree as an SVG picture, the substituted and spliced objects
+/// named in its heading.
+pub fn answer_svg(answer: &Answer) -> Option<String> {
+    let best = answer.best()?;
+    let c = &best.checked;
+    let mut pic = emit::picture::of_tree(
+        &c.problem,
+        c.tree.goal,
+        crate::Algorithm::Optimal,
+        &c.tree,
+        &c.verdict,
+    );
+    pic.title.insert(
+        0,
+        format!("{} adapted from {}", answer.request.id, best.dish.label),
+    );
+    let subs: Vec<String> = best
+        .substitutions
+        .iter()
+        .map(|s| format!("{} ← {} ({:.2})", s.to, s.from, s.score))
+        .collect();
+    if !subs.is_empty() {
+        pic.title.push(format!("substituted: {}", subs.join(", ")));
+    }
+    Some(emit::picture::svg::picture(&pic))
+}
+
+/// The answers to many recipes as one HTML page: a row per recipe (dish,
+/// units, executable, coverage, substitutions, uncovered) and the means.
+pub fn recipes_html(rows: &[(Answer, f64)]) -> String {
+    let esc = |s: &str| {
+        s.replace('&', "&amp;")
+            .replace('<', "&lt;")
+            .replace('>', "&gt;")
+    };
+    let mut h = String::from(
+        "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>foon approx</title>\n<style>body{font-family:sans-serif}td,th{border:1px solid #ccc;padding:2px 6px;vertical-align:top}table{border-collapse:collapse}</style></head><body>\n<h1>Approximate retrieval</h1>\n",
+    );
+    let s = summary(rows);
+    h.push_str(&format!("<p>{}</p>\n", esc(&summary_line(&s))));
+    h.push_str("<table><tr><th>recipe</th><th>type</th><th>dish</th><th>units</th><th>executable</th><th>coverage</th><th>states</th><th>substitutions</th><th>uncovered</th></tr>\n");
+    for (a, _) in rows {
+        let best = a.best();
+        let subs = best.map_or(String::new(), |b| {
+            b.substitutions
+                .iter()
+                .map(|s| format!("{} ← {} ({:.2})", s.to, s.from, s.score))
+                .collect::<Vec<_>>()
+                .join("<br>")
+        });
+        let unc = best.map_or(a.refusal.clone().unwrap_or_default(), |b| {
+            b.uncovered
+                .iter()
+                .map(|u| format!("{}: {}", u.ingredient, u.why))
+                .collect::<Vec<_>>()
+                .join("<br>")
+        });
+        h.push_str(&format!(
+            "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            esc(&a.request.id),
+            esc(a.request.dish_type.as_deref().unwrap_or("")),
+            esc(best.map_or("—", |b| b.dish.label.as_str())),
+            best.map_or("—".into(), |b| b.units().to_string()),
+            best.is_some_and(|b| b.executable()),
+            best.map_or("0%".into(), |b| format!("{:.0}%", b.coverage * 100.0)),
+            best.map_or("0%".into(), |b| format!("{:.0}%", b.state_coverage * 100.0)),
+            esc(&subs).replace("&lt;br&gt;", "<br>"),
+            esc(&unc).replace("&lt;br&gt;", "<br>"),
+        ));
+    }
+    h.push_str("</table></body></html>\n");
+    h
+}
+
+/// The means over many answers.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ApproxSummary {
+    /// Recipes.
+    pub recipes: usize,
+    /// Recipes with a tree.
+    pub trees: usize,
+    /// Trees that are executable.
+    pub executable: usize,
+    /// Mean object coverage over all recipes (0 for a refusal).
+    pub coverage: f64,
+    /// Mean state coverage over all recipes.
+    pub state_coverage: f64,
+    /// Substitutions made.
+    pub substitutions: usize,
+    /// Mean time per recipe, in seconds.
+    pub seconds: f64,
+}
+
+/// The means of answers, each with its time in seconds.
+pub fn summary(rows: &[(Answer, f64)]) -> ApproxSummary {
+    let n = rows.len().max(1) as f64;
+    let best = || rows.iter().filter_map(|(a, _)| a.best());
+    ApproxSummary {
+        recipes: rows.len(),
+        trees: best().count(),
+        executable: best().filter(|b| b.executable()).count(),
+        coverage: best().map(|b| b.coverage).sum::<f64>() / n,
+        state_coverage: best().map(|b| b.state_coverage).sum::<f64>() / n,
+        substitutions: best().map(|b| b.substitutions.len()).sum(),
+        seconds: rows.iter().map(|r| r.1).sum::<f64>() / n,
+    }
+}
+
+/// The summary as one line for people.
+pub fn summary_line(s: &ApproxSummary) -> String {
+    format!(
+        "{} recipes: {} with a tree, {} executable; mean coverage {:.1}%, states {:.1}%; {} substitutions; {:.2} ms a recipe",
+        s.recipes,
+        s.trees,
+        s.executable,
+        s.coverage * 100.0,
+        s.state_coverage * 100.0,
+        s.substitutions,
+        s.seconds * 1000.0
+    )
+}
+
+/// The summary as the JSON line that closes `--recipes --format json`.
+pub fn summary_json(s: &ApproxSummary) -> Value {
+    json!({
+        "summary": true,
+        "recipes": s.recipes,
+        "trees": s.trees,
+        "executable": s.executable,
+        "coverage": s.coverage,
+        "state_coverage": s.state_coverage,
+        "substitutions": s.substitutions,
+        "time_ms": s.seconds * 1000.0,
+    })
+}
+
+/// Writes `text` to `path` whole or not at all.
+pub fn write_report(path: &Path, text: &str) -> Result<()> {
+    crate::util::atomic_file::write_atomic(path, text.as_bytes())
+}

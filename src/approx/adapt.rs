@@ -1,0 +1,244 @@
+//! A tree as objects written out (labels, states, ingredients, container),
+//! so that it can be rewritten: labels substituted everywhere they occur,
+//! ingredients dropped, sub-trees spliced in. A rewritten tree becomes a
+//! small FOON of its own and is checked by [`crate::model::tree`]'s
+//! simulation, from a kitchen rewritten the same way.
+
+use crate::model::graph::{FoonBuilder, Origin, Slot, UnitId};
+use crate::model::level::Level;
+use crate::model::lists::{Motions, Utensils};
+use crate::model::object::ObjectSpec;
+use crate::model::problem::Problem;
+use crate::model::tree::{TaskTree, Verdict};
+use rustc_hash::{FxHashMap, FxHashSet};
+
+/// A unit written out.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct UnitSpec {
+    /// The motion as written (`pour`, `pour*`).
+    pub motion: String,
+    /// Its inputs.
+    pub inputs: Vec<ObjectSpec>,
+    /// Its outputs.
+    pub outputs: Vec<ObjectSpec>,
+}
+
+/// The units of a tree of `p`, written out in `order`.
+pub fn write_out(p: &Problem, order: &[UnitId]) -> Vec<UnitSpec> {
+    let f = &p.foon;
+    let spec = |o: &crate::model::object::ObjId| f.object(*o).to_spec(&f.names);
+    order
+        .iter()
+        .map(|&u| UnitSpec {
+            motion: f.motion_written(u).into_owned(),
+            inputs: f.inputs(u).iter().map(spec).collect(),
+            outputs: f.outputs(u).iter().map(spec).collect(),
+        })
+        .collect()
+}
+
+/// Labels replaced (`from` → `to`) and labels dropped.
+#[derive(Clone, Debug, Default)]
+pub struct Rewrite {
+    /// Each label to its replacement.
+    pub replace: FxHashMap<String, String>,
+    /// Labels removed: objects of that label leave the units, and the label
+    /// leaves every ingredient list.
+    pub drop: FxHashSet<String>,
+}
+
+impl Rewrite {
+    /// The object rewritten; `None` when its label is dropped.
+    pub fn object(&self, o: &ObjectSpec) -> Option<ObjectSpec> {
+        if self.drop.contains(&o.label) {
+            return None;
+        }
+        let r = |s: &String| self.replace.get(s).unwrap_or(s).clone();
+        let mut ingredients: Vec<String> = Vec::with_capacity(o.ingredients.len());
+        for i in &o.ingredients {
+            if !self.drop.contains(i) {
+                let i = r(i);
+                if !ingredients.contains(&i) {
+                    ingredients.push(i);
+                }
+            }
+        }
+        Some(ObjectSpec {
+            label: r(&o.label),
+            states: o.states.clone(),
+            ingredients,
+            container: o.container.as_ref().map(r),
+        })
+    }
+
+    /// The units rewritten, without the units that no longer do anything
+    /// (no output left, or every output one of its inputs).
+    pub fn units(&self, units: &[UnitSpec]) -> Vec<UnitSpec> {
+        units
+            .iter()
+            .filter_map(|u| {
+                let inputs: Vec<ObjectSpec> =
+                    u.inputs.iter().filter_map(|o| self.object(o)).collect();
+                let outputs: Vec<ObjectSpec> =
+                    u.outputs.iter().filter_map(|o| self.object(o)).collect();
+                let does_something = outputs
+                    .iter()
+                    .any(|o| !is_bare(o) && !inputs.iter().any(|i| same(i, o)));
+                does_something.then(|| UnitSpec {
+                    motion: u.motion.clone(),
+                    inputs: dedup(inputs),
+                    outputs: dedup(outputs),
+                })
+            })
+            .collect()
+    }
+}
+
+/// An object with no state, ingredient or container: a tool.
+pub fn is_bare(o: &ObjectSpec) -> bool {
+    o.states.is_empty() && o.ingredients.is_empty() && o.container.is_none()
+}
+
+/// The same object: lists compared as sets.
+pub fn same(a: &ObjectSpec, b: &ObjectSpec) -> bool {
+    a.label == b.label
+        && a.container == b.container
+        && same_set(&a.states, &b.states)
+        && same_set(&a.ingredients, &b.ingredients)
+}
+
+/// Lists without repeats (as objects keep them) compared as sets.
+fn same_set(a: &[String], b: &[String]) -> bool {
+    a.len() == b.len() && a.iter().all(|x| b.contains(x))
+}
+
+fn dedup(v: Vec<ObjectSpec>) -> Vec<ObjectSpec> {
+    let mut out: Vec<ObjectSpec> = Vec::with_capacity(v.len());
+    for o in v {
+        if !out.iter().any(|x| same(x, &o)) {
+            out.push(o);
+        }
+    }
+    out
+}
+
+/// The units needed for `goal`, walking back from it: a unit stays when it
+/// makes (as a non-tool output) something a unit that stays needs, or the
+/// goal. `units` are in execution order, and so is the result.
+pub fn needed(units: &[UnitSpec], goal: &ObjectSpec) -> Vec<UnitSpec> {
+    let mut wanted: Vec<&ObjectSpec> = vec![goal];
+    let mut keep = vec![false; units.len()];
+    for (i, u) in units.iter().enumerate().rev() {
+        let makes_wanted = u
+            .outputs
+            .iter()
+            .any(|o| !is_bare(o) && wanted.iter().any(|w| same(w, o)));
+        if makes_wanted {
+            keep[i] = true;
+            wanted.extend(u.inputs.iter());
+        }
+    }
+    units
+        .iter()
+        .zip(keep)
+        .filter_map(|(u, k)| k.then(|| u.clone()))
+        .collect()
+}
+
+/// A written-out tree made a problem of its own and checked.
+#[derive(Clone, Debug)]
+pub struct Checked {
+    /// The tree's units as a FOON, with the kitchen.
+    pub problem: Problem,
+    /// The tree (the goal and every unit).
+    pub tree: TaskTree,
+    /// The simulation's verdict.
+    pub verdict: Verdict,
+}
+
+/// Builds the FOON of `units` with `kitchen`, and checks the tree of all of
+/// them for `goal`. `None` when no unit makes the goal and the kitchen
+/// lacks it (the goal is no object of that FOON).
+pub fn check(
+    units: &[UnitSpec],
+    goal: &ObjectSpec,
+    kitchen: &[ObjectSpec],
+    utensils: &Utensils,
+    motions: &Motions,
+) -> Option<Checked> {
+    let mut b = FoonBuilder::at_level(Level::Full);
+    let source = b.add_source("adapted tree");
+    let mut ids = Vec::with_capacity(units.len());
+    for (n, u) in units.iter().enumerate() {
+        let mut slots = |v: &[ObjectSpec]| -> Vec<Slot> {
+            v.iter()
+                .map(|o| Slot {
+                    object: o.draft(&mut b.names),
+                    note: None,
+                })
+                .collect()
+        };
+        let inputs = slots(&u.inputs);
+        let outputs = slots(&u.outputs);
+        let motion = b.names.intern(&crate::util::intern::normalize(&u.motion));
+        let origin = Origin {
+            source,
+            line: n as u32 + 1,
+        };
+        let (id, new) = b.add_unit(motion, None, origin, &inputs, &outputs);
+        if new {
+            ids.push(id);
+        }
+    }
+    let foon = b.finish();
+    let goal_id = foon.find_spec(goal)?;
+    let problem = Problem::new(foon, kitchen, utensils, motions);
+    // The check prefers the reverse of the given order: give it reversed.
+    let tree = TaskTree {
+        goal: goal_id,
+        units: ids.into_iter().rev().collect(),
+    };
+    let verdict = tree.check(&problem);
+    Some(Checked {
+        problem,
+        tree,
+        verdict,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn o(label: &str, states: &[&str], ings: &[&str], c: Option<&str>) -> ObjectSpec {
+        ObjectSpec {
+            label: label.into(),
+            states: states.iter().map(|s| s.to_string()).collect(),
+            ingredients: ings.iter().map(|s| s.to_string()).collect(),
+            container: c.map(str::to_string),
+        }
+    }
+
+    #[test]
+    fn substitution_reaches_labels_lists_and_containers_and_drops_leave_no_op_units() {
+        let pour = UnitSpec {
+            motion: "pour".into(),
+            inputs: vec![
+                o("bowl", &[], &["oregano"], None),
+                o("oregano", &["dried"], &[], Some("bowl")),
+                o("mixing bowl", &[], &["cucumber"], None),
+            ],
+            outputs: vec![o("mixing bowl", &[], &["cucumber", "oregano"], None)],
+        };
+        let mut r = Rewrite::default();
+        r.replace.insert("cucumber".into(), "zucchini".into());
+        let u = r.units(std::slice::from_ref(&pour));
+        assert_eq!(u[0].inputs[2], o("mixing bowl", &[], &["zucchini"], None));
+        assert_eq!(
+            u[0].outputs[0],
+            o("mixing bowl", &[], &["zucchini", "oregano"], None)
+        );
+        r.drop.insert("oregano".into());
+        assert!(r.units(&[pour]).is_empty(), "pouring nothing does nothing");
+    }
+}

@@ -1,0 +1,65 @@
+//! The FOON's finished dishes and what they are made of, learnt from the
+//! FOON itself: a finished dish is an object that some unit makes and no
+//! unit needs, that is not a utensil or a container of other objects, and
+//! that holds ingredients. Its type (salad, soup, …) is judged by meaning:
+//! how close its label, or one of its ingredients, comes to the type's word.
+
+use crate::model::object::ObjId;
+use crate::model::problem::Problem;
+use crate::similar::Similarity;
+use crate::similar::phrase::Phrase;
+use rustc_hash::FxHashSet;
+
+/// A finished dish of the FOON.
+#[derive(Clone, Debug)]
+pub struct Dish {
+    /// The dish object.
+    pub id: ObjId,
+    /// Its label.
+    pub label: String,
+    /// The label, prepared for comparison.
+    pub phrase: Phrase,
+}
+
+/// The FOON's finished dishes, in object order.
+pub fn finished(p: &Problem, sim: &Similarity) -> Vec<Dish> {
+    let f = &p.foon;
+    let containers: FxHashSet<_> = f.objects().iter().filter_map(|o| o.container()).collect();
+    let mut seen_label = FxHashSet::default();
+    let mut out = Vec::new();
+    for (i, o) in f.objects().iter().enumerate() {
+        let id = ObjId(i as u32);
+        let made = !f.producers(id).is_empty();
+        let needed = !p.consumers(id).is_empty();
+        if !made || needed || p.in_kitchen(id) || o.ingredients().is_empty() {
+            continue;
+        }
+        if containers.contains(&o.label()) {
+            continue;
+        }
+        let label = f.names.resolve(o.label()).to_string();
+        // One dish per label: a second object of the same label is the same
+        // dish in another container or state.
+        if !seen_label.insert(label.clone()) {
+            continue;
+        }
+        out.push(Dish {
+            id,
+            phrase: sim.phrase(&label),
+            label,
+        });
+    }
+    out
+}
+
+/// How close a dish comes to a type word: its label's similarity to the
+/// word, or (a little less) its closest ingredient's: a `raman` the model
+/// does not place among noodles is still a noodle dish by its noodles.
+pub fn type_score(sim: &Similarity, dish: &Phrase, foods: &[Phrase], dish_type: &Phrase) -> f32 {
+    let by_label = sim.score(dish, dish_type);
+    let by_food = foods
+        .iter()
+        .map(|f| sim.score(f, dish_type))
+        .fold(0.0f32, f32::max);
+    by_label.max(by_food * 0.9)
+}

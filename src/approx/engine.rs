@@ -1,0 +1,740 @@
+//! The method, request by request: choose the dishes, adapt each one's
+//! tree, check it, and rank what came out.
+
+use crate::approx::adapt::{self, Checked, Rewrite, UnitSpec};
+use crate::approx::dishes::{self, Dish};
+use crate::approx::request::Request;
+use crate::approx::{CANDIDATES, THRESHOLD, TYPE_THRESHOLD};
+use crate::model::lists::{Motions, Utensils};
+use crate::model::object::{ObjId, ObjectSpec};
+use crate::model::problem::Problem;
+use crate::search::reachability::Reachability;
+use crate::search::{self, Algorithm, Mode, Retrieval};
+use crate::similar::Similarity;
+use crate::similar::phrase::Phrase;
+use rustc_hash::{FxHashMap, FxHashSet};
+use std::cell::RefCell;
+use std::rc::Rc;
+
+/// An object of the dish replaced by a requested ingredient.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Substitution {
+    /// The dish's object (`cucumber`).
+    pub from: String,
+    /// The requested ingredient that stands in for it (`zucchini`).
+    pub to: String,
+    /// Their similarity.
+    pub score: f32,
+}
+
+/// A sub-tree of the FOON spliced in for a requested ingredient the dish
+/// lacks.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Splice {
+    /// The requested ingredient.
+    pub ingredient: String,
+    /// The FOON object the sub-tree makes (before any substitution).
+    pub object: ObjectSpec,
+    /// Similarity of the object's label to the ingredient.
+    pub score: f32,
+    /// Units the sub-tree adds (0: the kitchen has it as it is).
+    pub units: usize,
+}
+
+/// A requested ingredient the tree does not have, and why.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Uncovered {
+    /// The ingredient.
+    pub ingredient: String,
+    /// Why not.
+    pub why: String,
+}
+
+/// One candidate dish, adapted to the request and checked.
+#[derive(Clone, Debug)]
+pub struct Approximation {
+    /// The FOON dish it started from.
+    pub dish: ObjectSpec,
+    /// The dish's optimal tree's size before adaptation.
+    pub dish_units: usize,
+    /// The adapted goal.
+    pub goal: ObjectSpec,
+    /// The adapted tree as a problem of its own, its tree and its verdict.
+    pub checked: Checked,
+    /// Objects replaced.
+    pub substitutions: Vec<Substitution>,
+    /// Sub-trees added.
+    pub splices: Vec<Splice>,
+    /// The dish's ingredients the request does not ask for, left out.
+    pub dropped: Vec<String>,
+    /// The dish's ingredients the request does not ask for, kept because a
+    /// unit cannot run without them.
+    pub kept: Vec<String>,
+    /// Requested ingredients not in the tree, with the reason.
+    pub uncovered: Vec<Uncovered>,
+    /// Share of the requested ingredients (merged by label) in the tree.
+    pub coverage: f64,
+    /// Share of the requested (ingredient, state) pairs the tree brings the
+    /// ingredient to.
+    pub state_coverage: f64,
+    /// How well the dish matched before adaptation: requested ingredients
+    /// it has a counterpart for.
+    pub matched: usize,
+    /// Similarity of the dish to the requested type (1 without a type).
+    pub type_score: f32,
+}
+
+impl Approximation {
+    /// Whether the adapted tree can be executed.
+    pub fn executable(&self) -> bool {
+        self.checked.verdict.is_executable()
+    }
+
+    /// Units of the adapted tree.
+    pub fn units(&self) -> usize {
+        self.checked.tree.units.len()
+    }
+}
+
+/// What a request gives: the candidates, best first, or why there is none.
+#[derive(Clone, Debug)]
+pub struct Answer {
+    /// The request.
+    pub request: Request,
+    /// Adapted candidates, best first (executable ones only).
+    pub candidates: Vec<Approximation>,
+    /// When there is no candidate: why, naming the closest dishes.
+    pub refusal: Option<String>,
+    /// A note on the dish type: the FOON's dishes of it, or that it has none.
+    pub type_note: String,
+}
+
+impl Answer {
+    /// The best candidate.
+    pub fn best(&self) -> Option<&Approximation> {
+        self.candidates.first()
+    }
+}
+
+struct DishEntry {
+    dish: Dish,
+    spec: ObjectSpec,
+    units: Rc<Vec<UnitSpec>>,
+    foods: Vec<(String, Phrase)>,
+}
+
+struct Item {
+    label: String,
+    phrase: Phrase,
+    states: Vec<String>,
+}
+
+/// Approximate retrieval over one problem and one model: the dishes and
+/// their trees are found once and reused for every request.
+pub struct Approximator<'a> {
+    p: &'a Problem,
+    sim: &'a Similarity,
+    utensils: Utensils,
+    motions: Motions,
+    kitchen: Vec<ObjectSpec>,
+    reach: Reachability,
+    dishes: Vec<DishEntry>,
+    foods: Vec<(String, Phrase, Vec<ObjId>)>,
+    trees: RefCell<FxHashMap<ObjId, Option<Rc<Vec<UnitSpec>>>>>,
+}
+
+impl<'a> Approximator<'a> {
+    /// Finds the dishes of `p` and retrieves each one's optimal tree.
+    pub fn new(p: &'a Problem, sim: &'a Similarity, utensils: Utensils, motions: Motions) -> Self {
+        let f = &p.foon;
+        let kitchen = (0..f.objects().len())
+            .map(|i| ObjId(i as u32))
+            .filter(|&o| p.in_kitchen(o))
+            .map(|o| f.object(o).to_spec(&f.names))
+            .collect();
+        // Food: what the FOON puts in something (ingredient lists), by label.
+        let mut food_labels: FxHashSet<crate::util::intern::Sym> = FxHashSet::default();
+        for o in f.objects() {
+            food_labels.extend(o.ingredients().iter().copied());
+        }
+        let mut by_label: FxHashMap<crate::util::intern::Sym, Vec<ObjId>> = FxHashMap::default();
+        for (i, o) in f.objects().iter().enumerate() {
+            if food_labels.contains(&o.label())
+                && !utensils.labels.contains(f.names.resolve(o.label()))
+            {
+                by_label.entry(o.label()).or_default().push(ObjId(i as u32));
+            }
+        }
+        let mut foods: Vec<(String, Phrase, Vec<ObjId>)> = by_label
+            .into_iter()
+            .map(|(l, ids)| {
+                let label = f.names.resolve(l).to_string();
+                (label.clone(), sim.phrase(&label), ids)
+            })
+            .collect();
+        foods.sort_by(|a, b| a.0.cmp(&b.0));
+        let mut a = Approximator {
+            p,
+            sim,
+            utensils,
+            motions,
+            kitchen,
+            reach: Reachability::compute(p),
+            dishes: Vec::new(),
+            foods,
+            trees: RefCell::default(),
+        };
+        for dish in dishes::finished(p, sim) {
+            let Some(units) = a.tree_for(dish.id) else {
+                continue;
+            };
+            let mut seen = FxHashSet::default();
+            let mut foods = Vec::new();
+            for u in units.iter() {
+                for o in u.inputs.iter().chain(&u.outputs) {
+                    for i in &o.ingredients {
+                        if seen.insert(i.clone()) && *i != dish.label {
+                            foods.push((i.clone(), sim.phrase(i)));
+                        }
+                    }
+                }
+            }
+            let spec = f.object(dish.id).to_spec(&f.names);
+            a.dishes.push(DishEntry {
+                dish,
+                spec,
+                units,
+                foods,
+            });
+        }
+        a
+    }
+
+    /// The FOON's finished dishes that can be made, by label.
+    pub fn dish_labels(&self) -> Vec<&str> {
+        self.dishes.iter().map(|d| d.dish.label.as_str()).collect()
+    }
+
+    /// The optimal tree of an object, written out in execution order
+    /// (empty for an object the kitchen has); `None` when it cannot be made.
+    fn tree_for(&self, o: ObjId) -> Option<Rc<Vec<UnitSpec>>> {
+        if let Some(t) = self.trees.borrow().get(&o) {
+            return t.clone();
+        }
+        let t = if self.p.in_kitchen(o) {
+            Some(Rc::new(Vec::new()))
+        } else if !self.reach.can_make(o) {
+            None
+        } else {
+            match search::retrieve(
+                self.p,
+                &self.reach,
+                o,
+                Algorithm::Optimal,
+                Mode::Sound,
+                None,
+            ) {
+                Retrieval::Tree(found) => match found.tree.check(self.p) {
+                    crate::model::tree::Verdict::Executable { order } => {
+                        Some(Rc::new(adapt::write_out(self.p, &order)))
+                    }
+                    crate::model::tree::Verdict::Blocked(_) => None,
+                },
+                Retrieval::CannotMake(_) => None,
+            }
+        };
+        self.trees.borrow_mut().insert(o, t.clone());
+        t
+    }
+
+    /// The kitchen with, for each rewrite, its objects rewritten beside them:
+    /// a requested ingredient is at hand as the object it replaces is.
+    fn kitchen_with(&self, rewrites: &[Rewrite]) -> Vec<ObjectSpec> {
+        let mut k = self.kitchen.clone();
+        for r in rewrites {
+            for o in &self.kitchen {
+                if let Some(x) = r.object(o)
+                    && x != *o
+                {
+                    k.push(x);
+                }
+            }
+        }
+        k
+    }
+
+    fn check(
+        &self,
+        units: &[UnitSpec],
+        goal: &ObjectSpec,
+        rewrites: &[Rewrite],
+    ) -> Option<Checked> {
+        let c = adapt::check(
+            units,
+            goal,
+            &self.kitchen_with(rewrites),
+            &self.utensils,
+            &self.motions,
+        )?;
+        c.verdict.is_executable().then_some(c)
+    }
+
+    /// The request's ingredients merged by label (singular), states kept.
+    fn items(&self, r: &Request) -> Vec<Item> {
+        let mut items: Vec<Item> = Vec::new();
+        for w in &r.ingredients {
+            let phrase = self.sim.phrase(&w.object);
+            let at = match items.iter().position(|i| i.phrase.words == phrase.words) {
+                Some(at) => at,
+                None => {
+                    items.push(Item {
+                        label: w.object.clone(),
+                        phrase,
+                        states: Vec::new(),
+                    });
+                    items.len() - 1
+                }
+            };
+            if let Some(s) = &w.state
+                && !items[at].states.contains(s)
+            {
+                items[at].states.push(s.clone());
+            }
+        }
+        items
+    }
+
+    /// One-to-one matches of requested items to a dish's foods above the
+    /// threshold, best first: (item, food, score).
+    fn assign(&self, items: &[Item], foods: &[(String, Phrase)]) -> Vec<(usize, usize, f32)> {
+        let mut pairs = Vec::new();
+        for (i, it) in items.iter().enumerate() {
+            for (j, (_, fp)) in foods.iter().enumerate() {
+                let s = self.sim.score(&it.phrase, fp);
+                if s >= THRESHOLD {
+                    pairs.push((i, j, s));
+                }
+            }
+        }
+        pairs.sort_by(|a, b| b.2.total_cmp(&a.2).then(a.0.cmp(&b.0)).then(a.1.cmp(&b.1)));
+        let (mut ui, mut uj) = (vec![false; items.len()], vec![false; foods.len()]);
+        let mut out = Vec::new();
+        for (i, j, s) in pairs {
+            if !ui[i] && !uj[j] {
+                ui[i] = true;
+                uj[j] = true;
+                out.push((i, j, s));
+            }
+        }
+        out
+    }
+
+    /// The candidates for a request, adapted and checked, best first.
+    pub fn approximate(&self, request: &Request) -> Answer {
+        let items = self.items(request);
+        let (pool, type_note, type_scores) = self.pool(request);
+        let mut ranked: Vec<(usize, Vec<(usize, usize, f32)>)> = pool
+            .iter()
+            .map(|&d| (d, self.assign(&items, &self.dishes[d].foods)))
+            .collect();
+        ranked.sort_by(|a, b| {
+            let sum = |m: &[(usize, usize, f32)]| m.iter().map(|x| x.2).sum::<f32>();
+            b.1.len()
+                .cmp(&a.1.len())
+                .then(sum(&b.1).total_cmp(&sum(&a.1)))
+                .then(
+                    self.dishes[a.0]
+                        .units
+                        .len()
+                        .cmp(&self.dishes[b.0].units.len()),
+                )
+                .then(a.0.cmp(&b.0))
+        });
+        let mut candidates: Vec<Approximation> = ranked
+            .iter()
+            .take(CANDIDATES)
+            .filter_map(|(d, m)| {
+                self.adapt(*d, &items, m, type_scores.get(d).copied().unwrap_or(1.0))
+            })
+            .collect();
+        candidates.sort_by(|a, b| {
+            b.coverage
+                .total_cmp(&a.coverage)
+                .then(b.state_coverage.total_cmp(&a.state_coverage))
+                .then(b.matched.cmp(&a.matched))
+                .then(a.units().cmp(&b.units()))
+        });
+        let refusal = candidates.is_empty().then(|| {
+            let near: Vec<String> = ranked
+                .iter()
+                .take(3)
+                .map(|(d, _)| self.dishes[*d].dish.label.clone())
+                .collect();
+            if near.is_empty() {
+                "the FOON has no finished dish that can be made from the kitchen".to_string()
+            } else {
+                format!(
+                    "no dish could be adapted into an executable tree; the closest dishes: {}",
+                    near.join(", ")
+                )
+            }
+        });
+        Answer {
+            request: request.clone(),
+            candidates,
+            refusal,
+            type_note,
+        }
+    }
+
+    /// The dishes to choose from: those of the requested type, or all of
+    /// them when the FOON has none of it; a note saying which; each pooled
+    /// dish's type score.
+    fn pool(&self, request: &Request) -> (Vec<usize>, String, FxHashMap<usize, f32>) {
+        let all: Vec<usize> = (0..self.dishes.len()).collect();
+        let Some(t) = &request.dish_type else {
+            return (
+                all,
+                "no dish type asked for: every dish considered".into(),
+                FxHashMap::default(),
+            );
+        };
+        let tp = self.sim.phrase(t);
+        let mut scored: Vec<(usize, f32)> = self
+            .dishes
+            .iter()
+            .enumerate()
+            .map(|(i, d)| {
+                let foods: Vec<Phrase> = d.foods.iter().map(|f| f.1.clone()).collect();
+                (i, dishes::type_score(self.sim, &d.dish.phrase, &foods, &tp))
+            })
+            .collect();
+        scored.sort_by(|a, b| b.1.total_cmp(&a.1).then(a.0.cmp(&b.0)));
+        let typed: Vec<(usize, f32)> = scored
+            .iter()
+            .copied()
+            .filter(|x| x.1 >= TYPE_THRESHOLD)
+            .collect();
+        if typed.is_empty() {
+            let near: Vec<String> = scored
+                .iter()
+                .take(3)
+                .map(|&(i, s)| format!("{} ({s:.2})", self.dishes[i].dish.label))
+                .collect();
+            let note = format!(
+                "the FOON has no {t} dish (none within {TYPE_THRESHOLD}; closest: {}): every dish considered",
+                near.join(", ")
+            );
+            let scores = scored.into_iter().collect();
+            return (all, note, scores);
+        }
+        let names: Vec<String> = typed
+            .iter()
+            .map(|&(i, s)| format!("{} ({s:.2})", self.dishes[i].dish.label))
+            .collect();
+        let note = format!(
+            "{t} dishes of the FOON: {}",
+            crate::util::words::bounded(names.iter(), 8, ", ")
+        );
+        let scores = typed.iter().copied().collect();
+        (typed.into_iter().map(|x| x.0).collect(), note, scores)
+    }
+
+    fn adapt(
+        &self,
+        d: usize,
+        items: &[Item],
+        matches: &[(usize, usize, f32)],
+        type_score: f32,
+    ) -> Option<Approximation> {
+        let dish = &self.dishes[d];
+        let mut sub = Rewrite::default();
+        let mut substitutions = Vec::new();
+        let mut matched_item = vec![false; items.len()];
+        let mut matched_food = vec![false; dish.foods.len()];
+        for &(i, j, s) in matches {
+            matched_item[i] = true;
+            matched_food[j] = true;
+            let food = &dish.foods[j].0;
+            if items[i].phrase.words != dish.foods[j].1.words {
+                sub.replace.insert(food.clone(), items[i].label.clone());
+                substitutions.push(Substitution {
+                    from: food.clone(),
+                    to: items[i].label.clone(),
+                    score: s,
+                });
+            }
+        }
+        let mut rewrites = vec![sub.clone()];
+        let mut units = sub.units(&dish.units);
+        let mut goal = sub.object(&dish.spec)?;
+        let mut checked = self.check(&units, &goal, &rewrites)?;
+        // Splice: each requested ingredient without a counterpart.
+        let mut splices = Vec::new();
+        let mut uncovered = Vec::new();
+        for (i, item) in items.iter().enumerate() {
+            if matched_item[i] {
+                continue;
+            }
+            match self.splice(item, &units, &goal, &rewrites) {
+                Ok((s, u, g, rw, c)) => {
+                    splices.push(s);
+                    units = u;
+                    goal = g;
+                    rewrites.push(rw);
+                    checked = c;
+                }
+                Err(why) => uncovered.push(Uncovered {
+                    ingredient: item.label.clone(),
+                    why,
+                }),
+            }
+        }
+        // Drop the dish's extras, all at once if the tree stays executable,
+        // else one by one, keeping those a unit needs.
+        let extras: Vec<String> = dish
+            .foods
+            .iter()
+            .zip(&matched_food)
+            .filter(|(_, m)| !**m)
+            .map(|(f, _)| f.0.clone())
+            .filter(|f| !splices.iter().any(|s: &Splice| s.ingredient == *f))
+            .collect();
+        let try_drop = |drop: &FxHashSet<String>| -> Option<(Vec<UnitSpec>, ObjectSpec, Checked)> {
+            let rw = Rewrite {
+                replace: FxHashMap::default(),
+                drop: drop.clone(),
+            };
+            let g = rw.object(&goal)?;
+            let u = adapt::needed(&rw.units(&units), &g);
+            let c = self.check(&u, &g, &rewrites)?;
+            Some((u, g, c))
+        };
+        let (mut dropped, mut kept) = (Vec::new(), Vec::new());
+        let all: FxHashSet<String> = extras.iter().cloned().collect();
+        let mut final_state = None;
+        if !all.is_empty() {
+            if let Some(r) = try_drop(&all) {
+                dropped = extras.clone();
+                final_state = Some(r);
+            } else {
+                let mut drop = FxHashSet::default();
+                for e in &extras {
+                    drop.insert(e.clone());
+                    if let Some(r) = try_drop(&drop) {
+                        dropped.push(e.clone());
+                        final_state = Some(r);
+                    } else {
+                        drop.remove(e);
+                        kept.push(e.clone());
+                    }
+                }
+            }
+        }
+        if let Some((u, g, c)) = final_state {
+            units = u;
+            goal = g;
+            checked = c;
+        } else {
+            let u = adapt::needed(&units, &goal);
+            if let Some(c) = self.check(&u, &goal, &rewrites) {
+                units = u;
+                checked = c;
+            }
+        }
+        let (coverage, state_coverage) = self.coverage(items, &units, &goal);
+        Some(Approximation {
+            dish: dish.spec.clone(),
+            dish_units: dish.units.len(),
+            goal,
+            checked,
+            substitutions,
+            splices,
+            dropped,
+            kept,
+            uncovered,
+            coverage,
+            state_coverage,
+            matched: matches.len(),
+            type_score,
+        })
+    }
+
+    /// The sub-tree for a requested ingredient the dish lacks: the FOON's
+    /// object most like it (label first, then state) that can be had, its
+    /// optimal tree with the object substituted, added to the unit that makes
+    /// the goal.
+    #[allow(clippy::type_complexity)]
+    fn splice(
+        &self,
+        item: &Item,
+        units: &[UnitSpec],
+        goal: &ObjectSpec,
+        rewrites: &[Rewrite],
+    ) -> Result<(Splice, Vec<UnitSpec>, ObjectSpec, Rewrite, Checked), String> {
+        if !item.phrase.known() {
+            return Err(format!("the word model does not know '{}'", item.label));
+        }
+        let mut labels: Vec<(usize, f32)> = self
+            .foods
+            .iter()
+            .enumerate()
+            .map(|(k, f)| (k, self.sim.score(&item.phrase, &f.1)))
+            .collect();
+        labels.sort_by(|a, b| b.1.total_cmp(&a.1).then(a.0.cmp(&b.0)));
+        let Some(&(top, top_score)) = labels.first() else {
+            return Err("the FOON has no food".into());
+        };
+        if top_score < THRESHOLD {
+            return Err(format!(
+                "no FOON object within {THRESHOLD}: the nearest is '{}' ({top_score:.2})",
+                self.foods[top].0
+            ));
+        }
+        let f = &self.p.foon;
+        let Some(goal_unit) = units
+            .iter()
+            .rposition(|u| u.outputs.iter().any(|o| adapt::same(o, goal)))
+        else {
+            return Err("the dish's tree has no unit that makes it".into());
+        };
+        let mut tried = Vec::new();
+        for &(k, score) in labels.iter().take(2).filter(|x| x.1 >= THRESHOLD) {
+            let (label, _, ids) = &self.foods[k];
+            // The object in the requested state, or the closest state the
+            // FOON knows for it; a plain ingredient before a mixture.
+            let mut objs: Vec<(ObjId, f32)> = ids
+                .iter()
+                .filter(|&&o| self.p.in_kitchen(o) || self.reach.can_make(o))
+                .map(|&o| {
+                    (
+                        o,
+                        self.state_score(
+                            item,
+                            f.object(o).states().iter().map(|&s| f.names.resolve(s)),
+                        ),
+                    )
+                })
+                .collect();
+            objs.sort_by(|a, b| {
+                let mix = |o: ObjId| !f.object(o).ingredients().is_empty();
+                mix(a.0)
+                    .cmp(&mix(b.0))
+                    .then(b.1.total_cmp(&a.1))
+                    .then(a.0.cmp(&b.0))
+            });
+            if objs.is_empty() {
+                tried.push(format!("'{label}' cannot be made from the kitchen"));
+            }
+            for &(o, _) in objs.iter().take(2) {
+                let Some(sub_units) = self.tree_for(o) else {
+                    continue;
+                };
+                let mut rw = Rewrite::default();
+                if item.phrase.words != self.foods[k].1.words {
+                    rw.replace.insert(label.clone(), item.label.clone());
+                }
+                let object = f.object(o).to_spec(&f.names);
+                let Some(x) = rw.object(&object) else {
+                    continue;
+                };
+                let mut new_goal = goal.clone();
+                if !new_goal.ingredients.contains(&x.label) {
+                    new_goal.ingredients.push(x.label.clone());
+                }
+                let mut u = rw.units(&sub_units);
+                let mut rest = units.to_vec();
+                let gu = &mut rest[goal_unit];
+                if !gu.inputs.iter().any(|i| adapt::same(i, &x)) {
+                    gu.inputs.push(x.clone());
+                }
+                for out in gu.outputs.iter_mut() {
+                    if adapt::same(out, goal) {
+                        *out = new_goal.clone();
+                    }
+                }
+                u.extend(rest);
+                let mut rws = rewrites.to_vec();
+                rws.push(rw.clone());
+                match self.check(&u, &new_goal, &rws) {
+                    Some(c) => {
+                        let n = sub_units.len();
+                        return Ok((
+                            Splice {
+                                ingredient: item.label.clone(),
+                                object,
+                                score,
+                                units: n,
+                            },
+                            u,
+                            new_goal,
+                            rw,
+                            c,
+                        ));
+                    }
+                    None => tried.push(format!(
+                        "splicing '{}' left the tree unexecutable",
+                        f.describe(o)
+                    )),
+                }
+            }
+        }
+        Err(if tried.is_empty() {
+            "no FOON object like it can be made from the kitchen".into()
+        } else {
+            tried.join("; ")
+        })
+    }
+
+    /// How close an object's states come to the item's requested states.
+    fn state_score<'s>(&self, item: &Item, states: impl Iterator<Item = &'s str>) -> f32 {
+        let states: Vec<&str> = states.collect();
+        item.states
+            .iter()
+            .map(|want| {
+                states
+                    .iter()
+                    .map(|s| self.sim.of(s, want))
+                    .fold(0.0f32, f32::max)
+            })
+            .fold(0.0f32, f32::max)
+    }
+
+    /// Object and state coverage of the requested items by a tree.
+    fn coverage(&self, items: &[Item], units: &[UnitSpec], goal: &ObjectSpec) -> (f64, f64) {
+        let mut present: FxHashSet<String> = FxHashSet::default();
+        let mut states_of: FxHashMap<String, FxHashSet<String>> = FxHashMap::default();
+        let mut see = |o: &ObjectSpec| {
+            let key = self.sim.phrase(&o.label).key();
+            states_of
+                .entry(key.clone())
+                .or_default()
+                .extend(o.states.iter().cloned());
+            present.insert(key);
+            for i in &o.ingredients {
+                present.insert(self.sim.phrase(i).key());
+            }
+        };
+        see(goal);
+        for u in units {
+            u.inputs.iter().chain(&u.outputs).for_each(&mut see);
+        }
+        let covered = items
+            .iter()
+            .filter(|i| present.contains(&i.phrase.key()))
+            .count();
+        let (mut want, mut got) = (0usize, 0usize);
+        for i in items {
+            let have = states_of.get(&i.phrase.key());
+            for s in &i.states {
+                want += 1;
+                if have.is_some_and(|h| h.iter().any(|x| x == s || self.sim.of(x, s) >= THRESHOLD))
+                {
+                    got += 1;
+                }
+            }
+        }
+        let share = |a: usize, b: usize| if b == 0 { 1.0 } else { a as f64 / b as f64 };
+        (share(covered, items.len()), share(got, want))
+    }
+}

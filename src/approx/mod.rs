@@ -1,0 +1,30 @@
+//! Approximate retrieval: a task tree for a recipe the FOON does not hold.
+//! The FOON's finished dishes most like the request are found
+//! ([`dishes`]), each one's optimal executable tree is retrieved with the
+//! exact search and adapted to the request ([`adapt`]): objects substituted
+//! by the requested ingredients they resemble, sub-trees spliced in for
+//! requested ingredients the dish lacks, the dish's extras dropped unless a
+//! unit needs them. Every adapted tree is checked executable by the same
+//! simulation as every other tree, from the kitchen in which the requested
+//! ingredients stand where the objects they replace stood ([`engine`]).
+
+pub mod adapt;
+pub mod dishes;
+pub mod engine;
+pub mod request;
+
+pub use engine::{Answer, Approximation, Approximator, Splice, Substitution, Uncovered};
+pub use request::{Request, Wanted};
+
+/// The similarity above which one label may stand for another: chosen on
+/// the hand-labelled sample of `docs/approximate.md` (recipe ingredient →
+/// FOON label), where it keeps the nearest label's precision high while
+/// still matching most ingredients the FOON has a counterpart for.
+pub const THRESHOLD: f32 = 0.75;
+
+/// The similarity above which a FOON dish counts as of the requested type
+/// (its label or one of its ingredients against the type's word).
+pub const TYPE_THRESHOLD: f32 = 0.7;
+
+/// How many candidate dishes are adapted and reported.
+pub const CANDIDATES: usize = 4;

@@ -1,0 +1,193 @@
+//! What a caller asks for: a dish type and the ingredients, each in a
+//! state, from a recipe file (`{"id", "type", "ingredients": [{"object",
+//! "state"}]}`) or a line (`salad: cucumber (chopped), feta cheese`).
+
+use crate::error::{Error, ParseError, Result};
+use serde::Deserialize;
+
+/// One requested ingredient.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Wanted {
+    /// The ingredient (`cucumber`).
+    pub object: String,
+    /// The state it should be in, if given (`chopped`).
+    pub state: Option<String>,
+}
+
+/// A request: the recipe's id, its dish type and its ingredients as given
+/// (repeats and all; the method merges them).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Request {
+    /// The recipe's id (the file's, or `ingredients` for a line).
+    pub id: String,
+    /// The dish type (`salad`), if given.
+    pub dish_type: Option<String>,
+    /// The ingredients.
+    pub ingredients: Vec<Wanted>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RecipeJson {
+    id: Option<String>,
+    #[serde(rename = "type")]
+    dish_type: Option<String>,
+    ingredients: Vec<IngredientJson>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct IngredientJson {
+    object: String,
+    state: Option<String>,
+}
+
+impl Request {
+    /// A recipe file's text; `name` is the file, for messages.
+    pub fn from_json(text: &str, name: &str) -> Result<Request> {
+        let r: RecipeJson = serde_json::from_str(text).map_err(|e| {
+            Error::Parse(ParseError {
+                path: name.to_string(),
+                line: e.line().max(1),
+                column: Some(e.column().max(1)),
+                message: format!(
+                    "expected a recipe {{\"id\", \"type\", \"ingredients\": [{{\"object\", \"state\"}}]}}: {}",
+                    crate::error::excerpt_to(&e.to_string(), 300)
+                ),
+                in_unit: false,
+            })
+        })?;
+        let stem = std::path::Path::new(name)
+            .file_stem()
+            .map_or(name.to_string(), |s| s.to_string_lossy().into_owned());
+        let ingredients: Vec<Wanted> = r
+            .ingredients
+            .into_iter()
+            .filter(|i| !i.object.trim().is_empty())
+            .map(|i| Wanted {
+                object: i.object.trim().to_lowercase(),
+                state: i
+                    .state
+                    .map(|s| s.trim().to_lowercase())
+                    .filter(|s| !s.is_empty()),
+            })
+            .collect();
+        if ingredients.is_empty() {
+            return Err(Error::Parse(ParseError {
+                path: name.to_string(),
+                line: 1,
+                column: None,
+                message: "the recipe lists no ingredients (expected at least one {\"object\", \"state\"})".into(),
+                in_unit: false,
+            }));
+        }
+        Ok(Request {
+            id: r.id.unwrap_or(stem),
+            dish_type: r
+                .dish_type
+                .map(|t| t.trim().to_lowercase())
+                .filter(|t| !t.is_empty()),
+            ingredients,
+        })
+    }
+
+    /// A line `type: a, b (state), …`; the type and its colon may be left
+    /// out.
+    pub fn from_line(line: &str) -> Result<Request> {
+        let (dish_type, list) = match line.split_once(':') {
+            Some((t, rest)) => (
+                Some(t.trim().to_lowercase()).filter(|t| !t.is_empty()),
+                rest,
+            ),
+            None => (None, line),
+        };
+        let mut ingredients = Vec::new();
+        for item in list.split(',') {
+            let item = item.trim();
+            if item.is_empty() {
+                continue;
+            }
+            let (object, state) = match item.split_once('(') {
+                Some((o, s)) => {
+                    let Some(s) = s.trim().strip_suffix(')') else {
+                        return Err(Error::Usage(format!(
+                            "--ingredients: '{}' opens a state with ( but does not close it; expected \"type: a, b (state), …\"",
+                            crate::error::excerpt(item)
+                        )));
+                    };
+                    (
+                        o.trim(),
+                        Some(s.trim().to_lowercase()).filter(|s| !s.is_empty()),
+                    )
+                }
+                None => (item, None),
+            };
+            if object.is_empty() {
+                return Err(Error::Usage(format!(
+                    "--ingredients: '{}' has a state but no ingredient",
+                    crate::error::excerpt(item)
+                )));
+            }
+            ingredients.push(Wanted {
+                object: object.to_lowercase(),
+                state,
+            });
+        }
+        if ingredients.is_empty() {
+            return Err(Error::Usage(
+                "--ingredients lists no ingredient; expected \"type: a, b (state), …\"".into(),
+            ));
+        }
+        Ok(Request {
+            id: "ingredients".into(),
+            dish_type,
+            ingredients,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_line_gives_type_ingredients_and_states() {
+        let r = Request::from_line("Salad: cucumber (Chopped), feta cheese, , tomato ()").unwrap();
+        assert_eq!(r.dish_type.as_deref(), Some("salad"));
+        let got: Vec<(&str, Option<&str>)> = r
+            .ingredients
+            .iter()
+            .map(|w| (w.object.as_str(), w.state.as_deref()))
+            .collect();
+        assert_eq!(
+            got,
+            [
+                ("cucumber", Some("chopped")),
+                ("feta cheese", None),
+                ("tomato", None)
+            ]
+        );
+        assert!(Request::from_line("salad: a (b").is_err());
+        assert!(Request::from_line("salad:").is_err());
+    }
+
+    #[test]
+    fn a_recipe_file_is_read_and_a_bad_one_named() {
+        let r = Request::from_json(
+            r#"{"id": "x1", "type": "soup", "ingredients": [{"object": "Leek", "state": "sliced"}]}"#,
+            "r/x1.json",
+        )
+        .unwrap();
+        assert_eq!(r.id, "x1");
+        assert_eq!(r.ingredients[0].object, "leek");
+        let e =
+            Request::from_json(r#"{"type": "soup", "ingredients": []}"#, "r/x2.json").unwrap_err();
+        assert!(
+            e.to_string()
+                .starts_with("r/x2.json:1: the recipe lists no"),
+            "{e}"
+        );
+        let e = Request::from_json("[1]", "r/x3.json").unwrap_err();
+        assert!(e.to_string().starts_with("r/x3.json:1:"), "{e}");
+    }
+}

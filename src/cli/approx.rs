@@ -1,0 +1,122 @@
+//! `foon approx`: a task tree for a recipe the FOON does not hold, adapted
+//! from the most similar dishes it does.
+
+use super::args::DataArgs;
+use super::exit::Done;
+use super::out::Out;
+use clap::{Args, ValueEnum};
+use foon::Error;
+use std::path::PathBuf;
+use std::time::Instant;
+
+#[derive(Copy, Clone, Debug, ValueEnum)]
+pub enum Format {
+    /// The candidates as `#` comments, then the best tree as FOON text.
+    Text,
+    /// JSON: one object (one line per recipe with --recipes, then a summary line).
+    Json,
+    /// The best tree as an SVG picture.
+    Svg,
+}
+
+#[derive(Args)]
+#[command(group(clap::ArgGroup::new("request").required(true).args(["recipe", "ingredients", "recipes"])))]
+pub struct ApproxArgs {
+    #[command(flatten)]
+    data: DataArgs,
+    /// A recipe file: {"id", "type", "ingredients": [{"object", "state"}]}.
+    #[arg(long, value_name = "FILE")]
+    recipe: Option<PathBuf>,
+    /// The recipe on the command line: "dish type: a, b (chopped), …".
+    #[arg(long, value_name = "LIST")]
+    ingredients: Option<String>,
+    /// Every *.json recipe under a directory: one answer per recipe and a summary.
+    #[arg(long, value_name = "DIR")]
+    recipes: Option<PathBuf>,
+    /// Word vectors: GloVe's text form or the compact form (default: $FOON_VECTORS, else the embedded subset).
+    #[arg(long, value_name = "PATH")]
+    vectors: Option<PathBuf>,
+    /// With --recipes: also write the HTML report to this file.
+    #[arg(long, value_name = "FILE")]
+    html: Option<PathBuf>,
+    /// What to print.
+    #[arg(long, value_enum, default_value = "text")]
+    format: Format,
+}
+
+/// Answers the request; a recipe with no tree is a "no".
+pub fn run(a: ApproxArgs, out: &mut Out) -> Result<Done, Error> {
+    let inputs = a.data.inputs(None);
+    let data = a.data.load()?;
+    let sim = foon::load_similarity(a.vectors.as_deref())?;
+    let approx = data.approximator(&inputs, &sim)?;
+    let requests = match (&a.recipe, &a.ingredients, &a.recipes) {
+        (Some(f), _, _) => vec![foon::read_recipe(f)?],
+        (_, Some(line), _) => vec![foon::approx::Request::from_line(line)?],
+        (_, _, Some(dir)) => foon::read_recipes(dir)?,
+        _ => unreachable!("clap requires one of them"),
+    };
+    let many = a.recipes.is_some();
+    let mut rows = Vec::with_capacity(requests.len());
+    for r in &requests {
+        let start = Instant::now();
+        let answer = approx.approximate(r);
+        let seconds = start.elapsed().as_secs_f64();
+        match a.format {
+            Format::Json if many => {
+                out.line(&foon::answer_json(&answer, false, seconds).to_string())?
+            }
+            Format::Json => out.line(
+                &serde_json::to_string_pretty(&foon::answer_json(&answer, true, seconds))
+                    .expect("serializable"),
+            )?,
+            Format::Text if many => out.print(&summary_of_one(&answer))?,
+            Format::Text => out.print(&foon::answer_text(&answer))?,
+            Format::Svg => match foon::answer_svg(&answer) {
+                Some(svg) => out.print(&svg)?,
+                None => super::out::warn(&foon::answer_text(&answer)),
+            },
+        }
+        rows.push((answer, seconds));
+    }
+    if many {
+        let s = foon::summary(&rows);
+        match a.format {
+            Format::Json => out.line(&foon::summary_json(&s).to_string())?,
+            _ => out.line(&format!("# {}", foon::summary_line(&s)))?,
+        }
+        if let Some(h) = &a.html {
+            foon::write_report(h, &foon::recipes_html(&rows))?;
+        }
+    }
+    Ok(if rows.iter().all(|r| r.0.best().is_some()) {
+        Done::Yes
+    } else {
+        Done::No
+    })
+}
+
+fn summary_of_one(a: &foon::approx::Answer) -> String {
+    match a.best() {
+        Some(b) => format!(
+            "{}\t{}\t{} units\t{}\tcoverage {:.0}%\tstates {:.0}%\t{} substitutions\t{} uncovered\n",
+            a.request.id,
+            b.dish.label,
+            b.units(),
+            if b.executable() {
+                "executable"
+            } else {
+                "NOT executable"
+            },
+            b.coverage * 100.0,
+            b.state_coverage * 100.0,
+            b.substitutions.len(),
+            b.uncovered.len()
+        ),
+        None => format!(
+            "{}\tno tree: {}\n",
+            a.request.id,
+            a.refusal.as_deref().unwrap_or("")
+        ),
+    }
+}

@@ -1,0 +1,11 @@
+//! Semantic similarity of words and multi-word labels, from pre-trained word
+//! vectors (GloVe 6B, 50 dimensions): the model ([`vectors`]) and how labels
+//! such as `green pepper` or `tomatoes` are compared with it ([`phrase`]).
+//! The compact subset the repository ships is embedded, so a fresh clone
+//! needs nothing else; the full model is read from a path at run time.
+
+pub mod phrase;
+pub mod vectors;
+
+pub use phrase::Similarity;
+pub use vectors::WordVectors;

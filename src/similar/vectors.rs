@@ -1,0 +1,249 @@
+//! Word vectors: read from GloVe's text form (one word and its numbers a
+//! line, as `scripts/install-vectors.sh` installs the full model) or from the
+//! compact quantised form of `scripts/make_vector_subset.py`, which the
+//! crate embeds. Vectors are kept unit length: only their directions matter
+//! to a cosine.
+
+use crate::error::{Error, ParseError, Result};
+use rustc_hash::FxHashMap;
+use std::path::Path;
+
+/// The compact subset shipped in the repository (`models/glove-subset.fvec`).
+pub const EMBEDDED: &[u8] = include_bytes!("../../models/glove-subset.fvec");
+
+/// The name the embedded subset goes by in messages and reports.
+pub const EMBEDDED_NAME: &str = "the embedded GloVe 6B 50d subset";
+
+const MAGIC: &[u8] = b"FOONVEC1\n";
+
+/// Most dimensions a model may have: GloVe's largest is 300.
+const MAX_DIMS: usize = 1024;
+
+/// Pre-trained word vectors, unit length, one row per word.
+#[derive(Clone, Debug)]
+pub struct WordVectors {
+    dims: usize,
+    index: FxHashMap<Box<str>, u32>,
+    data: Vec<f32>,
+    /// Where the vectors came from, for reports.
+    pub source: String,
+}
+
+impl WordVectors {
+    /// The subset the crate embeds.
+    pub fn embedded() -> WordVectors {
+        Self::from_compact(EMBEDDED, EMBEDDED_NAME).expect("the embedded subset is well formed")
+    }
+
+    /// Reads a model file: the compact form (by its first bytes) or GloVe's
+    /// text form.
+    pub fn load(path: &Path) -> Result<WordVectors> {
+        let name = path.display().to_string();
+        let bytes = std::fs::read(path).map_err(|source| Error::Io {
+            path: name.clone(),
+            source,
+        })?;
+        if bytes.starts_with(MAGIC) {
+            Self::from_compact(&bytes, &name)
+        } else {
+            Self::from_text(&bytes, &name)
+        }
+    }
+
+    /// How many words the model knows.
+    pub fn len(&self) -> usize {
+        self.index.len()
+    }
+
+    /// Whether the model knows no word.
+    pub fn is_empty(&self) -> bool {
+        self.index.is_empty()
+    }
+
+    /// The dimensions of a vector.
+    pub fn dims(&self) -> usize {
+        self.dims
+    }
+
+    /// The unit vector of a word (lower case), if the model knows it.
+    pub fn get(&self, word: &str) -> Option<&[f32]> {
+        let i = *self.index.get(word)? as usize;
+        Some(&self.data[i * self.dims..(i + 1) * self.dims])
+    }
+
+    /// Whether the model knows a word.
+    pub fn knows(&self, word: &str) -> bool {
+        self.index.contains_key(word)
+    }
+
+    fn push(&mut self, word: &str, v: &[f32]) {
+        if self.index.contains_key(word) {
+            return;
+        }
+        let norm = v.iter().map(|x| x * x).sum::<f32>().sqrt();
+        let norm = if norm > 0.0 { norm } else { 1.0 };
+        self.index.insert(word.into(), self.index.len() as u32);
+        self.data.extend(v.iter().map(|x| x / norm));
+    }
+
+    fn empty(dims: usize, source: &str) -> WordVectors {
+        WordVectors {
+            dims,
+            index: FxHashMap::default(),
+            data: Vec::new(),
+            source: source.to_string(),
+        }
+    }
+
+    /// GloVe's text form: `word x1 x2 … xd` a line, every line the same d.
+    fn from_text(bytes: &[u8], name: &str) -> Result<WordVectors> {
+        let bad = |line: usize, message: String| {
+            Error::Parse(ParseError {
+                path: name.to_string(),
+                line,
+                column: None,
+                message,
+                in_unit: false,
+            })
+        };
+        let text = std::str::from_utf8(bytes).map_err(|e| {
+            let line = 1 + bytes[..e.valid_up_to()].iter().filter(|&&b| b == b'\n').count();
+            bad(line, "word vectors must be UTF-8 text (GloVe's form: a word and its numbers a line) or the compact form".into())
+        })?;
+        let mut model: Option<WordVectors> = None;
+        let mut v = Vec::new();
+        for (n, line) in text.lines().enumerate() {
+            if line.trim().is_empty() {
+                continue;
+            }
+            let mut parts = line.split(' ');
+            let word = parts.next().unwrap_or_default();
+            v.clear();
+            for x in parts {
+                v.push(x.parse::<f32>().map_err(|_| {
+                    bad(
+                        n + 1,
+                        format!(
+                            "expected numbers after the word '{}', found '{}'",
+                            crate::error::excerpt(word),
+                            crate::error::excerpt(x)
+                        ),
+                    )
+                })?);
+            }
+            let m = model.get_or_insert_with(|| Self::empty(v.len(), name));
+            if v.is_empty() || v.len() != m.dims || v.len() > MAX_DIMS {
+                return Err(bad(
+                    n + 1,
+                    format!(
+                        "expected {} numbers after the word, as on the first line, found {}",
+                        m.dims,
+                        v.len()
+                    ),
+                ));
+            }
+            m.push(word, &v);
+        }
+        model.ok_or_else(|| bad(1, "no word vectors in the file".into()))
+    }
+
+    /// The compact form: magic, u32 dimensions, u32 words, then per word a
+    /// u8 length, its bytes, an f32 length and the direction as i8 × 127.
+    fn from_compact(bytes: &[u8], name: &str) -> Result<WordVectors> {
+        let bad = |at: usize, message: &str| {
+            Error::Parse(ParseError {
+                path: name.to_string(),
+                line: 1,
+                column: None,
+                message: format!("compact word vectors, byte {at}: {message}"),
+                in_unit: false,
+            })
+        };
+        let mut at = MAGIC.len();
+        let u32_at = |at: usize| -> Option<u32> {
+            Some(u32::from_le_bytes(bytes.get(at..at + 4)?.try_into().ok()?))
+        };
+        let dims = u32_at(at).ok_or_else(|| bad(at, "expected the dimensions"))? as usize;
+        let count = u32_at(at + 4).ok_or_else(|| bad(at + 4, "expected the word count"))? as usize;
+        at += 8;
+        if dims == 0 || dims > MAX_DIMS {
+            return Err(bad(MAGIC.len(), "dimensions must be 1 to 1024"));
+        }
+        let mut m = Self::empty(dims, name);
+        // No table larger than the file can fill: each word takes at least
+        // 5 + dims bytes.
+        let fits = bytes.len() / (5 + dims);
+        m.data.reserve(count.min(fits) * dims);
+        let mut v = vec![0f32; dims];
+        for _ in 0..count {
+            let len = *bytes
+                .get(at)
+                .ok_or_else(|| bad(at, "the file ends before its last word"))?
+                as usize;
+            let word = bytes
+                .get(at + 1..at + 1 + len)
+                .ok_or_else(|| bad(at, "the file ends inside a word"))?;
+            let word = std::str::from_utf8(word).map_err(|_| bad(at, "a word is not UTF-8"))?;
+            at += 1 + len + 4;
+            let q = bytes
+                .get(at..at + dims)
+                .ok_or_else(|| bad(at, "the file ends inside a vector"))?;
+            for (x, &b) in v.iter_mut().zip(q) {
+                *x = b as i8 as f32 / 127.0;
+            }
+            m.push(word, &v);
+            at += dims;
+        }
+        if at != bytes.len() {
+            return Err(bad(at, "bytes after the last word"));
+        }
+        Ok(m)
+    }
+}
+
+/// The cosine of two unit vectors.
+pub fn cosine(a: &[f32], b: &[f32]) -> f32 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_embedded_subset_knows_food_words_and_their_neighbours() {
+        let m = WordVectors::embedded();
+        assert_eq!(m.dims(), 50);
+        assert!(m.len() > 10_000);
+        let c = |a: &str, b: &str| cosine(m.get(a).unwrap(), m.get(b).unwrap());
+        assert!(c("zucchini", "cucumber") > c("zucchini", "bread"));
+        assert!((c("onion", "onion") - 1.0).abs() < 0.02);
+    }
+
+    #[test]
+    fn text_form_is_read_and_a_short_line_is_named() {
+        let m = WordVectors::from_text(b"salt 1 0\npepper 0.6 0.8\n", "v.txt").unwrap();
+        assert_eq!(m.len(), 2);
+        assert!((cosine(m.get("salt").unwrap(), m.get("pepper").unwrap()) - 0.6).abs() < 1e-6);
+        let e = WordVectors::from_text(b"salt 1 0\npepper 0.6\n", "v.txt").unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "v.txt:2: expected 2 numbers after the word, as on the first line, found 1"
+        );
+        let e = WordVectors::from_text(b"salt 1 x\n", "v.txt").unwrap_err();
+        assert!(
+            e.to_string().starts_with("v.txt:1: expected numbers"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn a_cut_compact_file_is_refused() {
+        let cut = &EMBEDDED[..EMBEDDED.len() - 3];
+        let e = WordVectors::from_compact(cut, "s.fvec").unwrap_err();
+        assert!(
+            e.to_string().contains("the file ends inside a vector"),
+            "{e}"
+        );
+    }
+}
