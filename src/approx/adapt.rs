@@ -141,7 +141,8 @@ pub fn needed(units: &[UnitSpec], goal: &ObjectSpec) -> Vec<UnitSpec> {
     units
         .iter()
         .zip(keep)
-        .filter_map(|(u, k)| k.then(|| u.clone()))
+        .filter(|&(_, k)| k)
+        .map(|(u, _)| u.clone())
         .collect()
 }
 

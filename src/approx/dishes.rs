@@ -53,13 +53,18 @@ pub fn finished(p: &Problem, sim: &Similarity) -> Vec<Dish> {
 }
 
 /// How close a dish comes to a type word: its label's similarity to the
-/// word, or (a little less) its closest ingredient's: a `raman` the model
-/// does not place among noodles is still a noodle dish by its noodles.
+/// word, or 0.8 when one of its ingredients is that word (a `raman` the
+/// model does not place among noodles is still a noodle dish by its
+/// noodles); a merely similar ingredient says little of the dish.
 pub fn type_score(sim: &Similarity, dish: &Phrase, foods: &[Phrase], dish_type: &Phrase) -> f32 {
     let by_label = sim.score(dish, dish_type);
     let by_food = foods
         .iter()
         .map(|f| sim.score(f, dish_type))
         .fold(0.0f32, f32::max);
-    by_label.max(by_food * 0.9)
+    if by_food >= 0.95 {
+        by_label.max(0.8)
+    } else {
+        by_label
+    }
 }

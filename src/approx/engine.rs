@@ -82,6 +82,8 @@ pub struct Approximation {
     pub matched: usize,
     /// Similarity of the dish to the requested type (1 without a type).
     pub type_score: f32,
+    /// The matches' similarities, added up.
+    pub match_score: f32,
 }
 
 impl Approximation {
@@ -115,6 +117,9 @@ impl Answer {
         self.candidates.first()
     }
 }
+
+/// A requested item matched to a dish's food: (item, food, similarity).
+type Match = (usize, usize, f32);
 
 struct DishEntry {
     dish: Dish,
@@ -188,12 +193,19 @@ impl<'a> Approximator<'a> {
             let Some(units) = a.tree_for(dish.id) else {
                 continue;
             };
-            let mut seen = FxHashSet::default();
+            // The dish's foods: what its tree puts in something, less the
+            // mixtures it makes on the way (a greek salad's `salad`).
+            let mut seen: FxHashSet<String> = units
+                .iter()
+                .flat_map(|u| u.inputs.iter().chain(&u.outputs))
+                .filter(|o| !o.ingredients.is_empty())
+                .map(|o| o.label.clone())
+                .collect();
             let mut foods = Vec::new();
             for u in units.iter() {
                 for o in u.inputs.iter().chain(&u.outputs) {
                     for i in &o.ingredients {
-                        if seen.insert(i.clone()) && *i != dish.label {
+                        if seen.insert(i.clone()) {
                             foods.push((i.clone(), sim.phrase(i)));
                         }
                     }
@@ -333,7 +345,7 @@ impl<'a> Approximator<'a> {
     pub fn approximate(&self, request: &Request) -> Answer {
         let items = self.items(request);
         let (pool, type_note, type_scores) = self.pool(request);
-        let mut ranked: Vec<(usize, Vec<(usize, usize, f32)>)> = pool
+        let mut ranked: Vec<(usize, Vec<Match>)> = pool
             .iter()
             .map(|&d| (d, self.assign(&items, &self.dishes[d].foods)))
             .collect();
@@ -357,11 +369,30 @@ impl<'a> Approximator<'a> {
                 self.adapt(*d, &items, m, type_scores.get(d).copied().unwrap_or(1.0))
             })
             .collect();
+        // Like the request in what it had before adaptation (the matches'
+        // similarities), in what the adapted tree covers, and (half as much)
+        // in type.
+        let n = items.len().max(1) as f64;
+        let in_goal = |a: &Approximation| {
+            let goal: FxHashSet<String> = a
+                .goal
+                .ingredients
+                .iter()
+                .map(|i| self.sim.phrase(i).key())
+                .collect();
+            items
+                .iter()
+                .filter(|i| goal.contains(&i.phrase.key()))
+                .count() as f64
+                / n
+        };
+        let score = |a: &Approximation| {
+            0.5 * a.type_score as f64 + a.match_score as f64 / n + a.coverage + in_goal(a)
+        };
         candidates.sort_by(|a, b| {
-            b.coverage
-                .total_cmp(&a.coverage)
+            score(b)
+                .total_cmp(&score(a))
                 .then(b.state_coverage.total_cmp(&a.state_coverage))
-                .then(b.matched.cmp(&a.matched))
                 .then(a.units().cmp(&b.units()))
         });
         let refusal = candidates.is_empty().then(|| {
@@ -557,6 +588,7 @@ impl<'a> Approximator<'a> {
             state_coverage,
             matched: matches.len(),
             type_score,
+            match_score: matches.iter().map(|m| m.2).sum(),
         })
     }
 

@@ -53,7 +53,7 @@ impl Similarity {
         let m = &self.vectors;
         let candidates = [
             word.strip_suffix("ies").map(|s| format!("{s}y")),
-            word.strip_suffix("oes").map(str::to_string),
+            word.strip_suffix("oes").map(|s| format!("{s}o")),
             word.strip_suffix("ves").map(|s| format!("{s}f")),
             word.strip_suffix("ves").map(|s| format!("{s}fe")),
             ["ches", "shes", "sses", "xes"]
@@ -99,7 +99,10 @@ impl Similarity {
     /// How alike two prepared labels are: 1 when equal once singular, 0
     /// when the model knows neither, else the blend of head and whole.
     pub fn score(&self, a: &Phrase, b: &Phrase) -> f32 {
-        if a.words == b.words {
+        // `cornstarch` and `corn starch` are one word written two ways.
+        if a.words == b.words
+            || (a.words.len() != b.words.len() && a.words.concat() == b.words.concat())
+        {
             return 1.0;
         }
         match (&a.head, &b.head, &a.mean, &b.mean) {
