@@ -33,8 +33,9 @@ pub fn load_similarity(path: Option<&Path>) -> Result<Similarity> {
 
 impl Dataset {
     /// The approximator of this dataset with `sim`; `inputs` are the ones
-    /// the dataset was loaded from (their utensil and motion lists are read
-    /// again: the adapted trees are problems of their own).
+    /// the dataset was loaded from (their kitchen, utensil and motion lists are read
+    /// again: the adapted trees are problems of their own, and the
+    /// kitchen's objects the FOON lacks may stand in for others).
     pub fn approximator<'a>(
         &'a self,
         inputs: &Inputs,
@@ -53,7 +54,15 @@ impl Dataset {
         let utensils = format::read_utensils_str(&t, &n)?;
         let (t, n) = text(File::Motions)?;
         let motions = format::read_motions_str(&t, &n)?;
-        Ok(Approximator::new(&self.problem, sim, utensils, motions))
+        let (t, n) = text(File::Kitchen)?;
+        let kitchen = format::read_objects_str(&t, &n)?;
+        Ok(Approximator::new(
+            &self.problem,
+            sim,
+            &kitchen,
+            utensils,
+            motions,
+        ))
     }
 }
 
@@ -399,4 +408,61 @@ pub fn summary_json(s: &ApproxSummary) -> Value {
 /// Writes `text` to `path` whole or not at all.
 pub fn write_report(path: &Path, text: &str) -> Result<()> {
     crate::util::atomic_file::write_atomic(path, text.as_bytes())
+}
+
+/// What `search --substitute` found, for people: each stand-in
+/// (`milk ← cream, 0.83`), the blocking objects without one, then the tree
+/// with the stand-ins as FOON text, or why there is none.
+pub fn stand_ins_text(s: &crate::approx::StandIns) -> String {
+    let mut out = String::from("# substitutes for the blocking objects:\n");
+    for x in &s.stand_ins {
+        out.push_str(&format!(
+            "#   {} ← {}, {:.2}\n",
+            describe(&x.by),
+            describe(&x.blocking),
+            x.score
+        ));
+    }
+    for (b, why) in &s.without {
+        out.push_str(&format!("#   none for {}: {why}\n", describe(b)));
+    }
+    match (&s.tree, &s.why_no_tree) {
+        (Some(c), _) => {
+            out.push_str(&format!(
+                "# with them: {}, executable (checked):\n",
+                emit::human::count(c.tree.units.len(), "unit")
+            ));
+            let order = emit::display_order(&c.tree, &c.verdict);
+            format::foon_text::write_units(&c.problem.foon, &order, &mut out);
+        }
+        (None, why) => out.push_str(&format!(
+            "# no tree with substitutes: {}\n",
+            why.as_deref().unwrap_or("none found")
+        )),
+    }
+    out
+}
+
+/// What `search --substitute` found, as the JSON value of the key
+/// `substitutes`: `stand_ins` (`[{"from", "to", "score"}]`), `without`,
+/// `executable`, `units` and `tree` (as `foon search --format json`'s).
+pub fn stand_ins_json(s: &crate::approx::StandIns) -> Value {
+    let tree = s.tree.as_ref().map(|c| {
+        let order = emit::display_order(&c.tree, &c.verdict);
+        serde_json::to_value(
+            order
+                .iter()
+                .map(|&u| emit::json::unit(&c.problem, u))
+                .collect::<Vec<_>>(),
+        )
+        .expect("serializable")
+    });
+    json!({
+        "stand_ins": s.stand_ins.iter().map(|x| json!({"from": x.blocking, "to": x.by, "score": round(x.score)})).collect::<Vec<_>>(),
+        "without": s.without.iter().map(|(b, why)| json!({"object": b, "why": why})).collect::<Vec<_>>(),
+        "executable": s.tree.as_ref().is_some_and(|c| c.verdict.is_executable()),
+        "units": s.tree.as_ref().map(|c| c.tree.units.len()),
+        "why_no_tree": s.why_no_tree,
+        "tree": tree,
+    })
 }

@@ -137,25 +137,39 @@ struct Item {
 /// Approximate retrieval over one problem and one model: the dishes and
 /// their trees are found once and reused for every request.
 pub struct Approximator<'a> {
-    p: &'a Problem,
-    sim: &'a Similarity,
-    utensils: Utensils,
-    motions: Motions,
-    kitchen: Vec<ObjectSpec>,
+    pub(super) p: &'a Problem,
+    pub(super) sim: &'a Similarity,
+    pub(super) utensils: Utensils,
+    pub(super) motions: Motions,
+    pub(super) kitchen: Vec<ObjectSpec>,
     reach: Reachability,
-    dishes: Vec<DishEntry>,
+    /// Found at the first request: `search --substitute` needs none.
+    dishes: std::cell::OnceCell<Vec<DishEntry>>,
     foods: Vec<(String, Phrase, Vec<ObjId>)>,
     trees: RefCell<FxHashMap<ObjId, Option<Rc<Vec<UnitSpec>>>>>,
 }
 
 impl<'a> Approximator<'a> {
-    /// Finds the dishes of `p` and retrieves each one's optimal tree.
-    pub fn new(p: &'a Problem, sim: &'a Similarity, utensils: Utensils, motions: Motions) -> Self {
+    /// Approximate retrieval over `p`, whose kitchen file held `kitchen`
+    /// (all of it: objects the FOON lacks may stand in for ones it has).
+    /// The dishes and their trees are found at the first request.
+    pub fn new(
+        p: &'a Problem,
+        sim: &'a Similarity,
+        kitchen: &[ObjectSpec],
+        utensils: Utensils,
+        motions: Motions,
+    ) -> Self {
         let f = &p.foon;
-        let kitchen = (0..f.objects().len())
-            .map(|i| ObjId(i as u32))
-            .filter(|&o| p.in_kitchen(o))
-            .map(|o| f.object(o).to_spec(&f.names))
+        let norm = |s: &String| crate::util::intern::normalize(s).into_owned();
+        let kitchen: Vec<ObjectSpec> = kitchen
+            .iter()
+            .map(|k| ObjectSpec {
+                label: norm(&k.label),
+                states: k.states.iter().map(norm).collect(),
+                ingredients: k.ingredients.iter().map(norm).collect(),
+                container: k.container.as_ref().map(norm),
+            })
             .collect();
         // Food: what the FOON puts in something (ingredient lists), by label.
         let mut food_labels: FxHashSet<crate::util::intern::Sym> = FxHashSet::default();
@@ -178,19 +192,30 @@ impl<'a> Approximator<'a> {
             })
             .collect();
         foods.sort_by(|a, b| a.0.cmp(&b.0));
-        let mut a = Approximator {
+        Approximator {
             p,
             sim,
             utensils,
             motions,
             kitchen,
             reach: Reachability::compute(p),
-            dishes: Vec::new(),
+            dishes: std::cell::OnceCell::new(),
             foods,
             trees: RefCell::default(),
-        };
+        }
+    }
+
+    /// The finished dishes that can be made, each with its optimal tree and
+    /// its foods.
+    fn dishes(&self) -> &[DishEntry] {
+        self.dishes.get_or_init(|| self.find_dishes())
+    }
+
+    fn find_dishes(&self) -> Vec<DishEntry> {
+        let (p, sim, f) = (self.p, self.sim, &self.p.foon);
+        let mut out = Vec::new();
         for dish in dishes::finished(p, sim) {
-            let Some(units) = a.tree_for(dish.id) else {
+            let Some(units) = self.tree_for(dish.id) else {
                 continue;
             };
             // The dish's foods: what its tree puts in something, less the
@@ -212,24 +237,27 @@ impl<'a> Approximator<'a> {
                 }
             }
             let spec = f.object(dish.id).to_spec(&f.names);
-            a.dishes.push(DishEntry {
+            out.push(DishEntry {
                 dish,
                 spec,
                 units,
                 foods,
             });
         }
-        a
+        out
     }
 
     /// The FOON's finished dishes that can be made, by label.
     pub fn dish_labels(&self) -> Vec<&str> {
-        self.dishes.iter().map(|d| d.dish.label.as_str()).collect()
+        self.dishes()
+            .iter()
+            .map(|d| d.dish.label.as_str())
+            .collect()
     }
 
     /// The optimal tree of an object, written out in execution order
     /// (empty for an object the kitchen has); `None` when it cannot be made.
-    fn tree_for(&self, o: ObjId) -> Option<Rc<Vec<UnitSpec>>> {
+    pub(super) fn tree_for(&self, o: ObjId) -> Option<Rc<Vec<UnitSpec>>> {
         if let Some(t) = self.trees.borrow().get(&o) {
             return t.clone();
         }
@@ -347,7 +375,7 @@ impl<'a> Approximator<'a> {
         let (pool, type_note, type_scores) = self.pool(request);
         let mut ranked: Vec<(usize, Vec<Match>)> = pool
             .iter()
-            .map(|&d| (d, self.assign(&items, &self.dishes[d].foods)))
+            .map(|&d| (d, self.assign(&items, &self.dishes()[d].foods)))
             .collect();
         ranked.sort_by(|a, b| {
             let sum = |m: &[(usize, usize, f32)]| m.iter().map(|x| x.2).sum::<f32>();
@@ -355,10 +383,10 @@ impl<'a> Approximator<'a> {
                 .cmp(&a.1.len())
                 .then(sum(&b.1).total_cmp(&sum(&a.1)))
                 .then(
-                    self.dishes[a.0]
+                    self.dishes()[a.0]
                         .units
                         .len()
-                        .cmp(&self.dishes[b.0].units.len()),
+                        .cmp(&self.dishes()[b.0].units.len()),
                 )
                 .then(a.0.cmp(&b.0))
         });
@@ -399,7 +427,7 @@ impl<'a> Approximator<'a> {
             let near: Vec<String> = ranked
                 .iter()
                 .take(3)
-                .map(|(d, _)| self.dishes[*d].dish.label.clone())
+                .map(|(d, _)| self.dishes()[*d].dish.label.clone())
                 .collect();
             if near.is_empty() {
                 "the FOON has no finished dish that can be made from the kitchen".to_string()
@@ -422,7 +450,7 @@ impl<'a> Approximator<'a> {
     /// them when the FOON has none of it; a note saying which; each pooled
     /// dish's type score.
     fn pool(&self, request: &Request) -> (Vec<usize>, String, FxHashMap<usize, f32>) {
-        let all: Vec<usize> = (0..self.dishes.len()).collect();
+        let all: Vec<usize> = (0..self.dishes().len()).collect();
         let Some(t) = &request.dish_type else {
             return (
                 all,
@@ -432,7 +460,7 @@ impl<'a> Approximator<'a> {
         };
         let tp = self.sim.phrase(t);
         let mut scored: Vec<(usize, f32)> = self
-            .dishes
+            .dishes()
             .iter()
             .enumerate()
             .map(|(i, d)| {
@@ -450,7 +478,7 @@ impl<'a> Approximator<'a> {
             let near: Vec<String> = scored
                 .iter()
                 .take(3)
-                .map(|&(i, s)| format!("{} ({s:.2})", self.dishes[i].dish.label))
+                .map(|&(i, s)| format!("{} ({s:.2})", self.dishes()[i].dish.label))
                 .collect();
             let note = format!(
                 "the FOON has no {t} dish (none within {TYPE_THRESHOLD}; closest: {}): every dish considered",
@@ -461,7 +489,7 @@ impl<'a> Approximator<'a> {
         }
         let names: Vec<String> = typed
             .iter()
-            .map(|&(i, s)| format!("{} ({s:.2})", self.dishes[i].dish.label))
+            .map(|&(i, s)| format!("{} ({s:.2})", self.dishes()[i].dish.label))
             .collect();
         let note = format!(
             "{t} dishes of the FOON: {}",
@@ -478,7 +506,7 @@ impl<'a> Approximator<'a> {
         matches: &[(usize, usize, f32)],
         type_score: f32,
     ) -> Option<Approximation> {
-        let dish = &self.dishes[d];
+        let dish = &self.dishes()[d];
         let mut sub = Rewrite::default();
         let mut substitutions = Vec::new();
         let mut matched_item = vec![false; items.len()];

@@ -12,9 +12,11 @@ pub mod adapt;
 pub mod dishes;
 pub mod engine;
 pub mod request;
+pub mod substitute;
 
 pub use engine::{Answer, Approximation, Approximator, Splice, Substitution, Uncovered};
 pub use request::{Request, Wanted};
+pub use substitute::{StandIn, StandIns};
 
 /// The similarity above which one label may stand for another: chosen on
 /// the hand-labelled sample of `docs/approximate.md` (recipe ingredient →

@@ -120,3 +120,30 @@ fn summary_of_one(a: &foon::approx::Answer) -> String {
         ),
     }
 }
+
+/// `search --substitute`: stand-ins for what blocks a goal, with the model
+/// of `FOON_VECTORS` or the embedded one.
+pub fn stand_ins(
+    data_args: &DataArgs,
+    data: &foon::Dataset,
+    why: &foon::search::cannot_make::CannotMake,
+) -> Result<foon::approx::StandIns, Error> {
+    let sim = foon::load_similarity(None)?;
+    let approx = data.approximator(&data_args.inputs(None), &sim)?;
+    Ok(approx.stand_ins(why))
+}
+
+/// The JSON of a search's row with `substitutes` added when asked for and
+/// the goal cannot be made.
+pub fn with_stand_ins(
+    asked: bool,
+    data_args: &DataArgs,
+    data: &foon::Dataset,
+    row: &foon::answer::Row,
+    mut j: serde_json::Value,
+) -> Result<serde_json::Value, Error> {
+    if let (true, foon::answer::Outcome::CannotMake { why, .. }) = (asked, &row.outcome) {
+        j["substitutes"] = foon::stand_ins_json(&stand_ins(data_args, data, why)?);
+    }
+    Ok(j)
+}

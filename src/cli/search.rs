@@ -38,6 +38,9 @@ pub struct SearchArgs {
     format: Format,
     #[command(flatten)]
     how: HowArgs,
+    /// When the goal cannot be made: kitchen objects that could stand in for the blocking ones, and the tree with them, checked.
+    #[arg(long)]
+    substitute: bool,
 }
 
 /// How the searches run.
@@ -79,10 +82,9 @@ pub fn run(a: SearchArgs, out: &mut Out) -> Result<Done, Error> {
         _ => Done::Yes,
     };
     if let Format::Json = a.format {
-        out.line(
-            &serde_json::to_string_pretty(&json::row(p, &row, mode, false, true))
-                .expect("serializable"),
-        )?;
+        let j = serde_json::to_value(json::row(p, &row, mode, false, true)).expect("serializable");
+        let j = super::approx::with_stand_ins(a.substitute, &a.data, &data, &row, j)?;
+        out.line(&serde_json::to_string_pretty(&j).expect("serializable"))?;
         return Ok(done);
     }
     let (goal, found, verdict) = match &row.outcome {
@@ -95,7 +97,14 @@ pub fn run(a: SearchArgs, out: &mut Out) -> Result<Done, Error> {
         Outcome::CannotMake { why, .. } => {
             let report = emit::why_not::report(p, why);
             match a.format {
-                Format::Text | Format::Foon => out.print(&emit::text::commented(&report))?,
+                Format::Text | Format::Foon => {
+                    out.print(&emit::text::commented(&report))?;
+                    if a.substitute {
+                        out.print(&foon::stand_ins_text(&super::approx::stand_ins(
+                            &a.data, &data, why,
+                        )?))?;
+                    }
+                }
                 // A picture that says why, not an empty file; the reason on
                 // standard error too, for whoever is at the terminal.
                 Format::Svg | Format::Dot | Format::Json => {
