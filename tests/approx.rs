@@ -5,8 +5,110 @@
 
 mod common;
 
-use foon::approx::{Answer, Request, THRESHOLD};
-use foon::{Algorithm, Dataset, Goal, Inputs, Mode};
+use foon::approx::{Answer, Approximation, Request, THRESHOLD};
+use foon::{Algorithm, Dataset, Goal, Inputs, Mode, ObjectSpec};
+use std::collections::BTreeSet;
+
+/// An object as a comparable key: label, states and ingredients as sets,
+/// container.
+type Key = (String, BTreeSet<String>, BTreeSet<String>, Option<String>);
+
+fn key(o: &ObjectSpec) -> Key {
+    let set = |v: &[String]| v.iter().map(|s| s.trim().to_lowercase()).collect();
+    (
+        o.label.trim().to_lowercase(),
+        set(&o.states),
+        set(&o.ingredients),
+        o.container.as_ref().map(|c| c.trim().to_lowercase()),
+    )
+}
+
+fn spec(v: &serde_json::Value) -> ObjectSpec {
+    serde_json::from_value(v.clone()).unwrap()
+}
+
+/// The test's own simulation, written apart from the library's: run any
+/// unit whose required inputs are all at hand until none is left; an input
+/// is not required when it is a utensil holding exactly one ingredient that
+/// the unit also takes, in that utensil. Bare outputs (tools handed back)
+/// are not made.
+fn runs(
+    tree: &[serde_json::Value],
+    kitchen: &BTreeSet<Key>,
+    utensils: &BTreeSet<String>,
+    goal: &ObjectSpec,
+) -> bool {
+    let units: Vec<(Vec<ObjectSpec>, Vec<ObjectSpec>)> = tree
+        .iter()
+        .map(|u| {
+            let list = |k: &str| {
+                u[k].as_array()
+                    .unwrap()
+                    .iter()
+                    .map(spec)
+                    .collect::<Vec<_>>()
+            };
+            (list("inputs"), list("outputs"))
+        })
+        .collect();
+    let required = |ins: &[ObjectSpec]| -> Vec<Key> {
+        ins.iter()
+            .filter(|x| {
+                !(utensils.contains(&x.label)
+                    && x.ingredients.len() == 1
+                    && ins.iter().any(|y| {
+                        y.label == x.ingredients[0] && y.container.as_deref() == Some(&x.label)
+                    }))
+            })
+            .map(key)
+            .collect()
+    };
+    let mut have = kitchen.clone();
+    let mut done = vec![false; units.len()];
+    loop {
+        let next = (0..units.len())
+            .find(|&i| !done[i] && required(&units[i].0).iter().all(|k| have.contains(k)));
+        let Some(i) = next else { break };
+        done[i] = true;
+        for o in &units[i].1 {
+            if !(o.states.is_empty() && o.ingredients.is_empty() && o.container.is_none()) {
+                have.insert(key(o));
+            }
+        }
+    }
+    done.iter().all(|&d| d) && have.contains(&key(goal))
+}
+
+/// The kitchen as the rule has it: the kitchen file's objects, and for the
+/// dish's substitutions (together) and each splice's (alone) the same
+/// objects with the replaced label written as the requested one.
+fn kitchen_of(kitchen: &[ObjectSpec], a: &Approximation) -> BTreeSet<Key> {
+    let rename = |k: &ObjectSpec, map: &[(&str, &str)]| {
+        let r = |s: &String| {
+            map.iter()
+                .find(|m| m.0 == s)
+                .map_or(s.clone(), |m| m.1.to_string())
+        };
+        ObjectSpec {
+            label: r(&k.label),
+            states: k.states.clone(),
+            ingredients: k.ingredients.iter().map(r).collect(),
+            container: k.container.as_ref().map(r),
+        }
+    };
+    let subs: Vec<(&str, &str)> = a
+        .substitutions
+        .iter()
+        .map(|s| (s.from.as_str(), s.to.as_str()))
+        .collect();
+    let mut out: BTreeSet<Key> = kitchen.iter().map(key).collect();
+    out.extend(kitchen.iter().map(|k| key(&rename(k, &subs))));
+    for s in &a.splices {
+        let one = [(s.object.label.as_str(), s.ingredient.as_str())];
+        out.extend(kitchen.iter().map(|k| key(&rename(k, &one))));
+    }
+    out
+}
 
 fn answer(data: &Dataset, inputs: &Inputs, r: &Request) -> Answer {
     let sim = foon::load_similarity(None).unwrap();
@@ -23,6 +125,14 @@ fn every_shared_recipe_gets_an_executable_tree_or_a_reason() {
     assert_eq!(recipes.len(), 120);
     let sim = foon::load_similarity(None).unwrap();
     let approx = data.approximator(&inputs, &sim).unwrap();
+    let kitchen: Vec<ObjectSpec> =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("kitchen.json")).unwrap()).unwrap();
+    let utensils: BTreeSet<String> = std::fs::read_to_string(dir.join("utensils.txt"))
+        .unwrap()
+        .lines()
+        .map(|l| l.trim().to_lowercase())
+        .filter(|l| !l.is_empty())
+        .collect();
     let (mut trees, mut coverage) = (0, 0.0);
     for r in &recipes {
         let a = approx.approximate(r);
@@ -48,8 +158,16 @@ fn every_shared_recipe_gets_an_executable_tree_or_a_reason() {
                         );
                     }
                 }
-                // The goal the tree makes carries the requested ingredients
-                // that are covered, and nothing uncovered is claimed.
+                // The printed tree (as `--format json` gives it) runs in the
+                // test's own simulation, from the kitchen the rule gives.
+                let j = foon::answer_json(&a, true, 0.0);
+                let tree = j["tree"].as_array().unwrap();
+                assert!(
+                    runs(tree, &kitchen_of(&kitchen, b), &utensils, &b.goal),
+                    "{}: the tree from {} does not run",
+                    r.id,
+                    b.dish.label
+                );
                 for u in &b.uncovered {
                     assert!(!u.why.is_empty());
                 }

@@ -288,13 +288,33 @@ impl<'a> Approximator<'a> {
     }
 
     /// The kitchen with, for each rewrite, its objects rewritten beside them:
-    /// a requested ingredient is at hand as the object it replaces is.
-    fn kitchen_with(&self, rewrites: &[Rewrite]) -> Vec<ObjectSpec> {
-        let mut k = self.kitchen.clone();
+    /// a requested ingredient is at hand as the object it replaces is. Only
+    /// objects of the labels in `units` are kept: no other can be one of
+    /// their objects, and the check builds a problem per trial.
+    fn kitchen_with(&self, rewrites: &[Rewrite], units: &[UnitSpec]) -> Vec<ObjectSpec> {
+        let labels: FxHashSet<&str> = units
+            .iter()
+            .flat_map(|u| u.inputs.iter().chain(&u.outputs))
+            .map(|o| o.label.as_str())
+            .collect();
+        let mut k: Vec<ObjectSpec> = self
+            .kitchen
+            .iter()
+            .filter(|o| labels.contains(o.label.as_str()))
+            .cloned()
+            .collect();
         for r in rewrites {
             for o in &self.kitchen {
+                let touched = r.replace.contains_key(&o.label)
+                    || o.container
+                        .as_ref()
+                        .is_some_and(|c| r.replace.contains_key(c))
+                    || o.ingredients.iter().any(|i| r.replace.contains_key(i));
+                if !touched {
+                    continue;
+                }
                 if let Some(x) = r.object(o)
-                    && x != *o
+                    && labels.contains(x.label.as_str())
                 {
                     k.push(x);
                 }
@@ -309,13 +329,8 @@ impl<'a> Approximator<'a> {
         goal: &ObjectSpec,
         rewrites: &[Rewrite],
     ) -> Option<Checked> {
-        let c = adapt::check(
-            units,
-            goal,
-            &self.kitchen_with(rewrites),
-            &self.utensils,
-            &self.motions,
-        )?;
+        let kitchen = self.kitchen_with(rewrites, units);
+        let c = adapt::check(units, goal, &kitchen, &self.utensils, &self.motions)?;
         c.verdict.is_executable().then_some(c)
     }
 

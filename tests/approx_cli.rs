@@ -1,0 +1,185 @@
+//! `foon approx` and `foon search --substitute` end to end on the embedded
+//! example and hand-written recipes: the JSON keys, the directory run with
+//! its summary and HTML report, bad input, and stand-ins for a blocked goal.
+
+use std::process::{Command, Output};
+
+fn foon(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_foon"))
+        .args(args)
+        .env_remove("FOON_VECTORS")
+        .output()
+        .unwrap()
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8(o.stdout.clone()).unwrap()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8(o.stderr.clone()).unwrap()
+}
+
+#[test]
+fn a_request_on_the_command_line_gives_the_json_keys_and_the_tree() {
+    let o = foon(&[
+        "approx",
+        "--ingredients",
+        "salad: tomatoes (chopped), cucumber, lemon",
+        "--format",
+        "json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let j: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    for k in [
+        "recipe",
+        "dish",
+        "units",
+        "executable",
+        "coverage",
+        "state_coverage",
+        "substitutions",
+        "uncovered",
+        "tree",
+    ] {
+        assert!(j.get(k).is_some(), "no {k} in {j}");
+    }
+    assert_eq!(j["executable"], true);
+    assert_eq!(
+        j["units"].as_u64().unwrap() as usize,
+        j["tree"].as_array().unwrap().len()
+    );
+    let text = foon(&[
+        "approx",
+        "--ingredients",
+        "salad: tomatoes (chopped), cucumber",
+    ]);
+    assert!(stdout(&text).contains("# best:"), "{}", stdout(&text));
+}
+
+#[test]
+fn a_directory_of_recipes_gives_a_line_each_a_summary_and_a_report() {
+    let dir = tempfile::tempdir().unwrap();
+    let sub = dir.path().join("salad");
+    std::fs::create_dir(&sub).unwrap();
+    std::fs::write(
+        sub.join("a1.json"),
+        r#"{"id": "a1", "type": "salad", "ingredients": [{"object": "tomato", "state": "sliced"}, {"object": "cucumber", "state": "chopped"}]}"#,
+    )
+    .unwrap();
+    std::fs::write(
+        sub.join("a2.json"),
+        r#"{"id": "a2", "type": "drinks", "ingredients": [{"object": "lemons", "state": "juice"}, {"object": "water", "state": null}, {"object": "sugar", "state": "granulated"}]}"#,
+    )
+    .unwrap();
+    let html = dir.path().join("report.html");
+    let o = foon(&[
+        "approx",
+        "--recipes",
+        dir.path().to_str().unwrap(),
+        "--format",
+        "json",
+        "--html",
+        html.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let lines: Vec<serde_json::Value> = stdout(&o)
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    assert_eq!(lines.len(), 3);
+    assert_eq!(lines[0]["recipe"], "a1");
+    assert_eq!(lines[2]["summary"], true);
+    assert_eq!(lines[2]["recipes"], 2);
+    let mean =
+        (lines[0]["coverage"].as_f64().unwrap() + lines[1]["coverage"].as_f64().unwrap()) / 2.0;
+    assert!((lines[2]["coverage"].as_f64().unwrap() - mean).abs() < 1e-9);
+    let page = std::fs::read_to_string(&html).unwrap();
+    assert!(
+        page.contains("<td>a1</td>") && page.contains("<td>a2</td>"),
+        "{page}"
+    );
+}
+
+#[test]
+fn a_bad_recipe_is_named_with_its_line_and_exits_2() {
+    let dir = tempfile::tempdir().unwrap();
+    let f = dir.path().join("bad.json");
+    std::fs::write(
+        &f,
+        "{\"id\": \"x\",\n \"ingredients\": [{\"objct\": \"salt\"}]}",
+    )
+    .unwrap();
+    let o = foon(&["approx", "--recipe", f.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    let e = stderr(&o);
+    assert!(
+        e.contains("bad.json:2:") && e.contains("expected a recipe"),
+        "{e}"
+    );
+    let o = foon(&["approx", "--ingredients", "salad: a (b"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("does not close it"), "{}", stderr(&o));
+    let o = foon(&[
+        "approx",
+        "--ingredients",
+        "salad: tomato",
+        "--vectors",
+        "/nonexistent/v.txt",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("/nonexistent/v.txt"), "{}", stderr(&o));
+}
+
+#[test]
+fn a_blocked_goal_gets_a_stand_in_and_a_checked_tree() {
+    let dir = tempfile::tempdir().unwrap();
+    let k = dir.path().join("kitchen.json");
+    let mut kitchen: Vec<serde_json::Value> =
+        serde_json::from_str(include_str!("../examples/kitchen/kitchen.json")).unwrap();
+    kitchen.push(serde_json::json!({"label": "cream", "states": [], "ingredients": [], "container": "carton"}));
+    std::fs::write(&k, serde_json::to_string(&kitchen).unwrap()).unwrap();
+    let o = foon(&[
+        "search",
+        "--goal",
+        "pancake",
+        "-a",
+        "optimal",
+        "--kitchen",
+        k.to_str().unwrap(),
+        "--substitute",
+    ]);
+    assert_eq!(
+        o.status.code(),
+        Some(1),
+        "still a no: the goal as asked cannot be made"
+    );
+    let out = stdout(&o);
+    assert!(
+        out.contains("cream (in [carton]) ← milk (in [carton])"),
+        "{out}"
+    );
+    assert!(out.contains("executable (checked)"), "{out}");
+    let o = foon(&[
+        "search",
+        "--goal",
+        "pancake",
+        "-a",
+        "optimal",
+        "--kitchen",
+        k.to_str().unwrap(),
+        "--substitute",
+        "--format",
+        "json",
+    ]);
+    let j: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(j["substitutes"]["executable"], true);
+    assert_eq!(j["substitutes"]["stand_ins"][0]["to"]["label"], "cream");
+    // Without a stand-in in the kitchen, it says why.
+    let o = foon(&["search", "--goal", "pancake", "--substitute"]);
+    assert!(
+        stdout(&o).contains("none for milk (in [carton])"),
+        "{}",
+        stdout(&o)
+    );
+}
