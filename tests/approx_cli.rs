@@ -183,3 +183,35 @@ fn a_blocked_goal_gets_a_stand_in_and_a_checked_tree() {
         stdout(&o)
     );
 }
+
+#[test]
+fn the_svg_rings_the_substituted_objects() {
+    let o = foon(&[
+        "approx",
+        "--ingredients",
+        "salad: tomato (sliced), zucchini",
+        "--format",
+        "svg",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let svg = stdout(&o);
+    roxmltree::Document::parse(&svg).expect("well-formed SVG");
+    assert!(svg.contains("substituted: zucchini ← cucumber"), "{svg}");
+    let marked = svg.matches(r#"class="object substituted""#).count();
+    assert!(marked >= 1, "no ringed object");
+    // Every ringed object is a zucchini one; no other is ringed.
+    for part in svg.split(r#"<g class="object"#).skip(1) {
+        let title = part
+            .split("<title>")
+            .nth(1)
+            .unwrap()
+            .split("</title>")
+            .next()
+            .unwrap();
+        assert_eq!(
+            part.starts_with(" substituted"),
+            title.starts_with("zucchini"),
+            "{title}"
+        );
+    }
+}

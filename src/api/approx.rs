@@ -269,8 +269,8 @@ pub fn answer_text(answer: &Answer) -> String {
     out
 }
 
-/// The best tree as an SVG picture, the substituted and spliced objects
-/// named in its heading.
+/// The best tree as an SVG picture: the objects of substituted and spliced
+/// ingredients ringed in orange, the substitutions named in its heading.
 pub fn answer_svg(answer: &Answer) -> Option<String> {
     let best = answer.best()?;
     let c = &best.checked;
@@ -285,6 +285,18 @@ pub fn answer_svg(answer: &Answer) -> Option<String> {
         0,
         format!("{} adapted from {}", answer.request.id, best.dish.label),
     );
+    // An object is marked when its label is a requested ingredient that
+    // came by substitution or splice.
+    let new: std::collections::HashSet<&str> = best
+        .substitutions
+        .iter()
+        .map(|s| s.to.as_str())
+        .chain(best.splices.iter().map(|s| s.ingredient.as_str()))
+        .collect();
+    let f = &c.problem.foon;
+    for node in &mut pic.objects {
+        node.marked = new.contains(f.names.resolve(f.object(node.id).label()));
+    }
     let subs: Vec<String> = best
         .substitutions
         .iter()

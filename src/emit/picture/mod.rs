@@ -53,6 +53,9 @@ pub struct ObjectNode {
     pub details: Vec<String>,
     /// The whole object on one line, for tooltips.
     pub describe: String,
+    /// Marked with an orange dashed ring: an object an approximate tree
+    /// substituted or spliced in (`foon approx`).
+    pub marked: bool,
     /// Execution position used to orient edges: see [`Picture::rank`].
     first_made: Option<usize>,
     /// Drawn at the top, before any unit: see [`Picture::rank`].
@@ -256,6 +259,7 @@ fn object_node(p: &Problem, o: ObjId) -> ObjectNode {
         name: n.resolve(obj.label()).to_string(),
         details,
         describe: f.describe(o),
+        marked: false,
         first_made: None,
         at_start: false,
     }

@@ -226,7 +226,8 @@ pub fn picture(pic: &Picture) -> String {
     let legend_w = if empty {
         0.0
     } else {
-        legend(&mut legend_svg, 0.0, has_back, !again.is_empty())
+        let marked = pic.objects.iter().any(|o| o.marked);
+        legend(&mut legend_svg, 0.0, has_back, !again.is_empty(), marked)
     };
     let inner_width = lay
         .width
@@ -316,8 +317,9 @@ pub fn picture(pic: &Picture) -> String {
         let goal = pic.goal == Some(i);
         let _ = writeln!(
             out,
-            r#"<g class="object{}" data-role="{}" data-object="{}">"#,
+            r#"<g class="object{}{}" data-role="{}" data-object="{}">"#,
             if goal { " goal" } else { "" },
+            if o.marked { " substituted" } else { "" },
             o.role.name(),
             o.id.0
         );
@@ -330,6 +332,13 @@ pub fn picture(pic: &Picture) -> String {
             if goal { "#000" } else { "#444" },
             if goal { 3 } else { 1 }
         );
+        if o.marked {
+            let _ = writeln!(
+                out,
+                r##"<circle cx="{cx:.1}" cy="{cy:.1}" r="{:.1}" fill="none" stroke="{MARK}" stroke-width="3" stroke-dasharray="6,3"/>"##,
+                t.size.0 / 2.0 + 4.0
+            );
+        }
         write_lines(&mut out, t, cx, cy, "#111");
         out.push_str("</g>\n");
     }
@@ -379,7 +388,10 @@ pub fn picture(pic: &Picture) -> String {
 }
 
 /// Writes the legend on the line `y`; returns its width.
-fn legend(out: &mut String, y: f64, has_back: bool, has_again: bool) -> f64 {
+/// The ring around an object an approximate tree substituted or spliced in.
+const MARK: &str = "#e07000";
+
+fn legend(out: &mut String, y: f64, has_back: bool, has_again: bool, has_marked: bool) -> f64 {
     let mut x = MARGIN;
     let _ = writeln!(
         out,
@@ -418,6 +430,17 @@ fn legend(out: &mut String, y: f64, has_back: bool, has_again: bool) -> f64 {
             y + 4.0
         );
         x += 30.0 + width(again_text, 11.0);
+    }
+    let marked_text = "substituted or spliced in (approximate tree)";
+    if has_marked {
+        let _ = writeln!(
+            out,
+            r##"<circle cx="{:.1}" cy="{y:.1}" r="7" fill="none" stroke="{MARK}" stroke-width="3" stroke-dasharray="6,3"/><text x="{:.1}" y="{:.1}" fill="#222">{marked_text}</text>"##,
+            x + 7.0,
+            x + 19.0,
+            y + 4.0
+        );
+        x += 30.0 + width(marked_text, 11.0);
     }
     let back_text = "input made only by a later unit or itself (a cycle)";
     if has_back {
