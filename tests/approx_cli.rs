@@ -215,3 +215,99 @@ fn the_svg_rings_the_substituted_objects() {
         );
     }
 }
+
+/// Runs `args` in a fresh directory holding `files`; checks the exit status
+/// and that stderr is exactly `stderr`.
+fn case(files: &[(&str, &[u8])], args: &[&str], stderr_is: &str) {
+    let t = tempfile::tempdir().unwrap();
+    std::fs::create_dir(t.path().join("nodir")).unwrap();
+    for (name, bytes) in files {
+        std::fs::write(t.path().join(name), bytes).unwrap();
+    }
+    let out = Command::new(env!("CARGO_BIN_EXE_foon"))
+        .args(args)
+        .current_dir(t.path())
+        .env_remove("FOON_VECTORS")
+        .output()
+        .unwrap();
+    assert_eq!(
+        String::from_utf8_lossy(&out.stderr),
+        format!("error: {stderr_is}\n"),
+        "args {args:?}"
+    );
+    assert_eq!(out.status.code(), Some(2), "args {args:?}");
+}
+
+#[test]
+fn approx_errors() {
+    case(
+        &[(
+            "bad.json",
+            b"{\"id\": \"x\",\n \"ingredients\": [{\"objct\": \"salt\"}]}",
+        )],
+        &["approx", "--recipe", "bad.json"],
+        "bad.json:2:25: expected a recipe {\"id\", \"type\", \"ingredients\": [{\"object\", \"state\"}]}: unknown field `objct`, expected `object` or `state`",
+    );
+    case(
+        &[("empty.json", b"{\"type\": \"soup\", \"ingredients\": []}")],
+        &["approx", "--recipe", "empty.json"],
+        "empty.json:1: the recipe lists no ingredients (expected at least one {\"object\", \"state\"})",
+    );
+    case(
+        &[],
+        &["approx", "--recipe", "nodir"],
+        "nodir: expected a recipe file (JSON, at most 1 MiB)",
+    );
+    case(
+        &[],
+        &["approx", "--recipes", "nodir"],
+        "nodir: no recipe (*.json) in the directory",
+    );
+    case(
+        &[],
+        &["approx", "--ingredients", "salad:"],
+        "--ingredients lists no ingredient; expected \"type: a, b (state), …\"",
+    );
+    case(
+        &[],
+        &["approx", "--ingredients", "salad: a (b"],
+        "--ingredients: 'a (b' opens a state with ( but does not close it; expected \"type: a, b (state), …\"",
+    );
+    case(
+        &[],
+        &["approx", "--ingredients", "salad: (b)"],
+        "--ingredients: '(b)' has a state but no ingredient",
+    );
+    let vec = |text: &'static [u8], msg: &str| {
+        case(
+            &[("v.txt", text)],
+            &["approx", "--ingredients", "salad: a", "--vectors", "v.txt"],
+            msg,
+        )
+    };
+    vec(
+        b"salt 1 0\npepper 0.6\n",
+        "v.txt:2: expected 2 numbers after the word, as on the first line, found 1",
+    );
+    vec(
+        b"salt 1 x\n",
+        "v.txt:1: expected numbers after the word 'salt', found 'x'",
+    );
+    vec(b"", "v.txt:1: no word vectors in the file");
+    case(
+        &[("v.fvec", b"FOONVEC1\n\x32\x00\x00\x00\x05\x00\x00\x00")],
+        &["approx", "--ingredients", "salad: a", "--vectors", "v.fvec"],
+        "v.fvec:1: compact word vectors, byte 17: the file ends before its last word",
+    );
+    case(
+        &[],
+        &[
+            "approx",
+            "--ingredients",
+            "salad: a",
+            "--vectors",
+            "missing.txt",
+        ],
+        "missing.txt: No such file or directory (os error 2)",
+    );
+}

@@ -46,13 +46,16 @@ impl Request {
     /// A recipe file's text; `name` is the file, for messages.
     pub fn from_json(text: &str, name: &str) -> Result<Request> {
         let r: RecipeJson = serde_json::from_str(text).map_err(|e| {
+            // The place is said once, before the message, as for every file.
+            let said = e.to_string();
+            let said = said.rfind(" at line ").map_or(said.as_str(), |at| &said[..at]);
             Error::Parse(ParseError {
                 path: name.to_string(),
                 line: e.line().max(1),
                 column: Some(e.column().max(1)),
                 message: format!(
                     "expected a recipe {{\"id\", \"type\", \"ingredients\": [{{\"object\", \"state\"}}]}}: {}",
-                    crate::error::excerpt_to(&e.to_string(), 300)
+                    crate::error::excerpt_to(said, 300)
                 ),
                 in_unit: false,
             })
