@@ -139,7 +139,7 @@ fn a_blocked_goal_gets_a_stand_in_and_a_checked_tree() {
         serde_json::from_str(include_str!("../examples/kitchen/kitchen.json")).unwrap();
     kitchen.push(serde_json::json!({"label": "cream", "states": [], "ingredients": [], "container": "carton"}));
     std::fs::write(&k, serde_json::to_string(&kitchen).unwrap()).unwrap();
-    let o = foon(&[
+    let search = [
         "search",
         "--goal",
         "pancake",
@@ -148,7 +148,8 @@ fn a_blocked_goal_gets_a_stand_in_and_a_checked_tree() {
         "--kitchen",
         k.to_str().unwrap(),
         "--substitute",
-    ]);
+    ];
+    let o = foon(&search);
     assert_eq!(
         o.status.code(),
         Some(1),
@@ -160,18 +161,7 @@ fn a_blocked_goal_gets_a_stand_in_and_a_checked_tree() {
         "{out}"
     );
     assert!(out.contains("executable (checked)"), "{out}");
-    let o = foon(&[
-        "search",
-        "--goal",
-        "pancake",
-        "-a",
-        "optimal",
-        "--kitchen",
-        k.to_str().unwrap(),
-        "--substitute",
-        "--format",
-        "json",
-    ]);
+    let o = foon(&[&search[..], &["--format", "json"]].concat());
     let j: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
     assert_eq!(j["substitutes"]["executable"], true);
     assert_eq!(j["substitutes"]["stand_ins"][0]["to"]["label"], "cream");
@@ -253,61 +243,60 @@ fn approx_errors() {
         &["approx", "--recipe", "empty.json"],
         "empty.json:1: the recipe lists no ingredients (expected at least one {\"object\", \"state\"})",
     );
-    case(
-        &[],
-        &["approx", "--recipe", "nodir"],
-        "nodir: expected a recipe file (JSON, at most 1 MiB)",
-    );
-    case(
-        &[],
-        &["approx", "--recipes", "nodir"],
-        "nodir: no recipe (*.json) in the directory",
-    );
-    case(
-        &[],
-        &["approx", "--ingredients", "salad:"],
-        "--ingredients lists no ingredient; expected \"type: a, b (state), …\"",
-    );
-    case(
-        &[],
-        &["approx", "--ingredients", "salad: a (b"],
-        "--ingredients: 'a (b' opens a state with ( but does not close it; expected \"type: a, b (state), …\"",
-    );
-    case(
-        &[],
-        &["approx", "--ingredients", "salad: (b)"],
-        "--ingredients: '(b)' has a state but no ingredient",
-    );
-    let vec = |text: &'static [u8], msg: &str| {
+    // Cases that need no file but the empty directory `nodir`.
+    for (args, msg) in [
+        (
+            &["--recipe", "nodir"][..],
+            "nodir: expected a recipe file (JSON, at most 1 MiB)",
+        ),
+        (
+            &["--recipes", "nodir"],
+            "nodir: no recipe (*.json) in the directory",
+        ),
+        (
+            &["--ingredients", "salad:"],
+            "--ingredients lists no ingredient; expected \"type: a, b (state), …\"",
+        ),
+        (
+            &["--ingredients", "salad: a (b"],
+            "--ingredients: 'a (b' opens a state with ( but does not close it; expected \"type: a, b (state), …\"",
+        ),
+        (
+            &["--ingredients", "salad: (b)"],
+            "--ingredients: '(b)' has a state but no ingredient",
+        ),
+        (
+            &["--ingredients", "salad: a", "--vectors", "missing.txt"],
+            "missing.txt: No such file or directory (os error 2)",
+        ),
+    ] {
+        let mut all = vec!["approx"];
+        all.extend_from_slice(args);
+        case(&[], &all, msg);
+    }
+    // Word-vector files, in each form.
+    for (name, text, msg) in [
+        (
+            "v.txt",
+            &b"salt 1 0\npepper 0.6\n"[..],
+            "v.txt:2: expected 2 numbers after the word, as on the first line, found 1",
+        ),
+        (
+            "v.txt",
+            b"salt 1 x\n",
+            "v.txt:1: expected numbers after the word 'salt', found 'x'",
+        ),
+        ("v.txt", b"", "v.txt:1: no word vectors in the file"),
+        (
+            "v.fvec",
+            b"FOONVEC1\n\x32\x00\x00\x00\x05\x00\x00\x00",
+            "v.fvec:1: compact word vectors, byte 17: the file ends before its last word",
+        ),
+    ] {
         case(
-            &[("v.txt", text)],
-            &["approx", "--ingredients", "salad: a", "--vectors", "v.txt"],
+            &[(name, text)],
+            &["approx", "--ingredients", "salad: a", "--vectors", name],
             msg,
-        )
-    };
-    vec(
-        b"salt 1 0\npepper 0.6\n",
-        "v.txt:2: expected 2 numbers after the word, as on the first line, found 1",
-    );
-    vec(
-        b"salt 1 x\n",
-        "v.txt:1: expected numbers after the word 'salt', found 'x'",
-    );
-    vec(b"", "v.txt:1: no word vectors in the file");
-    case(
-        &[("v.fvec", b"FOONVEC1\n\x32\x00\x00\x00\x05\x00\x00\x00")],
-        &["approx", "--ingredients", "salad: a", "--vectors", "v.fvec"],
-        "v.fvec:1: compact word vectors, byte 17: the file ends before its last word",
-    );
-    case(
-        &[],
-        &[
-            "approx",
-            "--ingredients",
-            "salad: a",
-            "--vectors",
-            "missing.txt",
-        ],
-        "missing.txt: No such file or directory (os error 2)",
-    );
+        );
+    }
 }

@@ -184,6 +184,37 @@ pub fn answer_json(answer: &Answer, with_tree: bool, seconds: f64) -> Value {
     j
 }
 
+fn verdict_word(a: &Approximation) -> &'static str {
+    if a.executable() {
+        "executable"
+    } else {
+        "NOT executable"
+    }
+}
+
+/// One answer on one line, tab-separated, as `--recipes` prints it for
+/// people: recipe, dish, units, verdict, coverages, counts; or the refusal.
+pub fn answer_line(a: &Answer) -> String {
+    match a.best() {
+        Some(b) => format!(
+            "{}\t{}\t{} units\t{}\tcoverage {:.0}%\tstates {:.0}%\t{} substitutions\t{} uncovered\n",
+            a.request.id,
+            b.dish.label,
+            b.units(),
+            verdict_word(b),
+            b.coverage * 100.0,
+            b.state_coverage * 100.0,
+            b.substitutions.len(),
+            b.uncovered.len()
+        ),
+        None => format!(
+            "{}\tno tree: {}\n",
+            a.request.id,
+            a.refusal.as_deref().unwrap_or("")
+        ),
+    }
+}
+
 fn candidate_text(a: &Approximation, out: &mut String) {
     use std::fmt::Write;
     let _ = writeln!(
@@ -192,11 +223,7 @@ fn candidate_text(a: &Approximation, out: &mut String) {
         a.dish.label,
         a.dish_units,
         a.units(),
-        if a.executable() {
-            "executable"
-        } else {
-            "NOT executable"
-        },
+        verdict_word(a),
         a.coverage * 100.0,
         a.state_coverage * 100.0
     );

@@ -70,7 +70,7 @@ pub fn run(a: ApproxArgs, out: &mut Out) -> Result<Done, Error> {
                 &serde_json::to_string_pretty(&foon::answer_json(&answer, true, seconds))
                     .expect("serializable"),
             )?,
-            Format::Text if many => out.print(&summary_of_one(&answer))?,
+            Format::Text if many => out.print(&foon::answer_line(&answer))?,
             Format::Text => out.print(&foon::answer_text(&answer))?,
             Format::Svg => match foon::answer_svg(&answer) {
                 Some(svg) => out.print(&svg)?,
@@ -94,31 +94,6 @@ pub fn run(a: ApproxArgs, out: &mut Out) -> Result<Done, Error> {
     } else {
         Done::No
     })
-}
-
-fn summary_of_one(a: &foon::approx::Answer) -> String {
-    match a.best() {
-        Some(b) => format!(
-            "{}\t{}\t{} units\t{}\tcoverage {:.0}%\tstates {:.0}%\t{} substitutions\t{} uncovered\n",
-            a.request.id,
-            b.dish.label,
-            b.units(),
-            if b.executable() {
-                "executable"
-            } else {
-                "NOT executable"
-            },
-            b.coverage * 100.0,
-            b.state_coverage * 100.0,
-            b.substitutions.len(),
-            b.uncovered.len()
-        ),
-        None => format!(
-            "{}\tno tree: {}\n",
-            a.request.id,
-            a.refusal.as_deref().unwrap_or("")
-        ),
-    }
 }
 
 /// `search --substitute`: stand-ins for what blocks a goal, with the model
