@@ -147,6 +147,10 @@ pub struct Approximator<'a> {
     dishes: std::cell::OnceCell<Vec<DishEntry>>,
     foods: Vec<(String, Phrase, Vec<ObjId>)>,
     trees: RefCell<FxHashMap<ObjId, Option<Rc<Vec<UnitSpec>>>>>,
+    /// The kitchen's objects by label (indices into `kitchen`).
+    kitchen_by_label: FxHashMap<String, Vec<usize>>,
+    /// Labels and states prepared for comparison, as they are met.
+    phrases: RefCell<FxHashMap<String, Rc<Phrase>>>,
 }
 
 impl<'a> Approximator<'a> {
@@ -171,6 +175,10 @@ impl<'a> Approximator<'a> {
                 container: k.container.as_ref().map(norm),
             })
             .collect();
+        let mut kitchen_by_label: FxHashMap<String, Vec<usize>> = FxHashMap::default();
+        for (i, k) in kitchen.iter().enumerate() {
+            kitchen_by_label.entry(k.label.clone()).or_default().push(i);
+        }
         // Food: what the FOON puts in something (ingredient lists), by label.
         let mut food_labels: FxHashSet<crate::util::intern::Sym> = FxHashSet::default();
         for o in f.objects() {
@@ -202,6 +210,8 @@ impl<'a> Approximator<'a> {
             dishes: std::cell::OnceCell::new(),
             foods,
             trees: RefCell::default(),
+            kitchen_by_label,
+            phrases: RefCell::default(),
         }
     }
 
@@ -287,49 +297,70 @@ impl<'a> Approximator<'a> {
         t
     }
 
-    /// The kitchen with, for each rewrite, its objects rewritten beside them:
-    /// a requested ingredient is at hand as the object it replaces is. Only
-    /// objects of the labels in `units` are kept: no other can be one of
-    /// their objects, and the check builds a problem per trial.
-    fn kitchen_with(&self, rewrites: &[Rewrite], units: &[UnitSpec]) -> Vec<ObjectSpec> {
+    /// A label or state prepared for comparison, once.
+    fn phrase(&self, s: &str) -> Rc<Phrase> {
+        if let Some(p) = self.phrases.borrow().get(s) {
+            return p.clone();
+        }
+        let p = Rc::new(self.sim.phrase(s));
+        self.phrases.borrow_mut().insert(s.to_string(), p.clone());
+        p
+    }
+
+    /// Similarity of two labels or states as written.
+    fn like(&self, a: &str, b: &str) -> f32 {
+        self.sim.score(&self.phrase(a), &self.phrase(b))
+    }
+
+    /// The kitchen's objects a rewrite changes, rewritten: a requested
+    /// ingredient is at hand as the object it replaces is.
+    fn kitchen_added(&self, r: &Rewrite) -> Vec<ObjectSpec> {
+        self.kitchen
+            .iter()
+            .filter(|o| {
+                r.replace.contains_key(&o.label)
+                    || o.container
+                        .as_ref()
+                        .is_some_and(|c| r.replace.contains_key(c))
+                    || o.ingredients.iter().any(|i| r.replace.contains_key(i))
+            })
+            .filter_map(|o| r.object(o))
+            .collect()
+    }
+
+    /// Checks a written-out tree from the kitchen file's objects and
+    /// `added` (the rewritten ones); `None` unless it is executable. Only
+    /// kitchen objects of the labels in `units` are handed on: no other can
+    /// be one of their objects, and a kitchen of a thousand objects looked
+    /// up at every trial would cost more than the check.
+    fn check(
+        &self,
+        units: &[UnitSpec],
+        goal: &ObjectSpec,
+        added: &[ObjectSpec],
+    ) -> Option<Checked> {
         let labels: FxHashSet<&str> = units
             .iter()
             .flat_map(|u| u.inputs.iter().chain(&u.outputs))
             .map(|o| o.label.as_str())
             .collect();
-        let mut k: Vec<ObjectSpec> = self
-            .kitchen
-            .iter()
-            .filter(|o| labels.contains(o.label.as_str()))
-            .cloned()
-            .collect();
-        for r in rewrites {
-            for o in &self.kitchen {
-                let touched = r.replace.contains_key(&o.label)
-                    || o.container
-                        .as_ref()
-                        .is_some_and(|c| r.replace.contains_key(c))
-                    || o.ingredients.iter().any(|i| r.replace.contains_key(i));
-                if !touched {
-                    continue;
-                }
-                if let Some(x) = r.object(o)
-                    && labels.contains(x.label.as_str())
-                {
-                    k.push(x);
-                }
+        let mut kitchen: Vec<ObjectSpec> = Vec::new();
+        for l in &labels {
+            for &i in self
+                .kitchen_by_label
+                .get(*l)
+                .map(Vec::as_slice)
+                .unwrap_or_default()
+            {
+                kitchen.push(self.kitchen[i].clone());
             }
         }
-        k
-    }
-
-    fn check(
-        &self,
-        units: &[UnitSpec],
-        goal: &ObjectSpec,
-        rewrites: &[Rewrite],
-    ) -> Option<Checked> {
-        let kitchen = self.kitchen_with(rewrites, units);
+        kitchen.extend(
+            added
+                .iter()
+                .filter(|o| labels.contains(o.label.as_str()))
+                .cloned(),
+        );
         let c = adapt::check(units, goal, &kitchen, &self.utensils, &self.motions)?;
         c.verdict.is_executable().then_some(c)
     }
@@ -421,7 +452,7 @@ impl<'a> Approximator<'a> {
                 .goal
                 .ingredients
                 .iter()
-                .map(|i| self.sim.phrase(i).key())
+                .map(|i| self.phrase(i).key())
                 .collect();
             items
                 .iter()
@@ -539,10 +570,10 @@ impl<'a> Approximator<'a> {
                 });
             }
         }
-        let mut rewrites = vec![sub.clone()];
+        let mut kitchen = self.kitchen_added(&sub);
         let mut units = sub.units(&dish.units);
         let mut goal = sub.object(&dish.spec)?;
-        let mut checked = self.check(&units, &goal, &rewrites)?;
+        let mut checked = self.check(&units, &goal, &kitchen)?;
         // Splice: each requested ingredient without a counterpart.
         let mut splices = Vec::new();
         let mut uncovered = Vec::new();
@@ -550,12 +581,11 @@ impl<'a> Approximator<'a> {
             if matched_item[i] {
                 continue;
             }
-            match self.splice(item, &units, &goal, &rewrites) {
-                Ok((s, u, g, rw, c)) => {
+            match self.splice(item, &units, &goal, &mut kitchen) {
+                Ok((s, u, g, c)) => {
                     splices.push(s);
                     units = u;
                     goal = g;
-                    rewrites.push(rw);
                     checked = c;
                 }
                 Err(why) => uncovered.push(Uncovered {
@@ -581,37 +611,45 @@ impl<'a> Approximator<'a> {
             };
             let g = rw.object(&goal)?;
             let u = adapt::needed(&rw.units(&units), &g);
-            let c = self.check(&u, &g, &rewrites)?;
+            let c = self.check(&u, &g, &kitchen)?;
             Some((u, g, c))
         };
+        // Group testing: a group of extras is dropped when the tree stays
+        // executable without it (and without those dropped before); a group
+        // that cannot go is halved, down to the single extras a unit needs.
+        // With few needed extras this takes far fewer checks than one by one.
         let (mut dropped, mut kept) = (Vec::new(), Vec::new());
-        let all: FxHashSet<String> = extras.iter().cloned().collect();
+        let mut drop: FxHashSet<String> = FxHashSet::default();
         let mut final_state = None;
-        if !all.is_empty() {
-            if let Some(r) = try_drop(&all) {
-                dropped = extras.clone();
+        let mut groups: Vec<&[String]> = vec![&extras[..]];
+        while let Some(group) = groups.pop() {
+            if group.is_empty() {
+                continue;
+            }
+            let mut trial = drop.clone();
+            trial.extend(group.iter().cloned());
+            if let Some(r) = try_drop(&trial) {
+                drop = trial;
+                dropped.extend(group.iter().cloned());
                 final_state = Some(r);
+            } else if group.len() == 1 {
+                kept.push(group[0].clone());
             } else {
-                let mut drop = FxHashSet::default();
-                for e in &extras {
-                    drop.insert(e.clone());
-                    if let Some(r) = try_drop(&drop) {
-                        dropped.push(e.clone());
-                        final_state = Some(r);
-                    } else {
-                        drop.remove(e);
-                        kept.push(e.clone());
-                    }
-                }
+                let (a, b) = group.split_at(group.len() / 2);
+                // The first half is tried first: pushed last.
+                groups.push(b);
+                groups.push(a);
             }
         }
+        // In the dish's order, as the extras were found.
+        dropped.sort_by_key(|d| extras.iter().position(|e| e == d));
         if let Some((u, g, c)) = final_state {
             units = u;
             goal = g;
             checked = c;
         } else {
             let u = adapt::needed(&units, &goal);
-            if let Some(c) = self.check(&u, &goal, &rewrites) {
+            if let Some(c) = self.check(&u, &goal, &kitchen) {
                 units = u;
                 checked = c;
             }
@@ -645,8 +683,8 @@ impl<'a> Approximator<'a> {
         item: &Item,
         units: &[UnitSpec],
         goal: &ObjectSpec,
-        rewrites: &[Rewrite],
-    ) -> Result<(Splice, Vec<UnitSpec>, ObjectSpec, Rewrite, Checked), String> {
+        kitchen: &mut Vec<ObjectSpec>,
+    ) -> Result<(Splice, Vec<UnitSpec>, ObjectSpec, Checked), String> {
         if !item.phrase.known() {
             return Err(format!("the word model does not know '{}'", item.label));
         }
@@ -729,9 +767,11 @@ impl<'a> Approximator<'a> {
                     }
                 }
                 u.extend(rest);
-                let mut rws = rewrites.to_vec();
-                rws.push(rw.clone());
-                match self.check(&u, &new_goal, &rws) {
+                // The sub-tree's ingredient at hand as its FOON object is; taken
+                // back if the splice fails.
+                let before = kitchen.len();
+                kitchen.extend(self.kitchen_added(&rw));
+                match self.check(&u, &new_goal, kitchen) {
                     Some(c) => {
                         let n = sub_units.len();
                         return Ok((
@@ -743,14 +783,16 @@ impl<'a> Approximator<'a> {
                             },
                             u,
                             new_goal,
-                            rw,
                             c,
                         ));
                     }
-                    None => tried.push(format!(
-                        "splicing '{}' left the tree unexecutable",
-                        f.describe(o)
-                    )),
+                    None => {
+                        kitchen.truncate(before);
+                        tried.push(format!(
+                            "splicing '{}' left the tree unexecutable",
+                            f.describe(o)
+                        ))
+                    }
                 }
             }
         }
@@ -769,7 +811,7 @@ impl<'a> Approximator<'a> {
             .map(|want| {
                 states
                     .iter()
-                    .map(|s| self.sim.of(s, want))
+                    .map(|s| self.like(s, want))
                     .fold(0.0f32, f32::max)
             })
             .fold(0.0f32, f32::max)
@@ -780,14 +822,14 @@ impl<'a> Approximator<'a> {
         let mut present: FxHashSet<String> = FxHashSet::default();
         let mut states_of: FxHashMap<String, FxHashSet<String>> = FxHashMap::default();
         let mut see = |o: &ObjectSpec| {
-            let key = self.sim.phrase(&o.label).key();
+            let key = self.phrase(&o.label).key();
             states_of
                 .entry(key.clone())
                 .or_default()
                 .extend(o.states.iter().cloned());
             present.insert(key);
             for i in &o.ingredients {
-                present.insert(self.sim.phrase(i).key());
+                present.insert(self.phrase(i).key());
             }
         };
         see(goal);
@@ -803,8 +845,7 @@ impl<'a> Approximator<'a> {
             let have = states_of.get(&i.phrase.key());
             for s in &i.states {
                 want += 1;
-                if have.is_some_and(|h| h.iter().any(|x| x == s || self.sim.of(x, s) >= THRESHOLD))
-                {
+                if have.is_some_and(|h| h.iter().any(|x| x == s || self.like(x, s) >= THRESHOLD)) {
                     got += 1;
                 }
             }
