@@ -132,7 +132,8 @@ fn candidate_json(a: &Approximation, with_tree: bool) -> Value {
         "executable": a.executable(),
         "coverage": a.coverage,
         "state_coverage": a.state_coverage,
-        "type_score": a.type_score,
+        "type_score": round(a.type_score),
+        "score": (a.score * 1000.0).round() / 1000.0,
         "substitutions": a.substitutions.iter().map(|s| json!({"from": s.from, "to": s.to, "score": round(s.score)})).collect::<Vec<_>>(),
         "splices": a.splices.iter().map(|s| json!({"ingredient": s.ingredient, "object": s.object, "score": round(s.score), "units": s.units})).collect::<Vec<_>>(),
         "dropped": a.dropped,
@@ -219,13 +220,14 @@ fn candidate_text(a: &Approximation, out: &mut String) {
     use std::fmt::Write;
     let _ = writeln!(
         out,
-        "# {} (from {} units): {} units, {}; coverage {:.0}%, states {:.0}%",
+        "# {} (from {} units): {} units, {}; coverage {:.0}%, states {:.0}%; score {:.2}",
         a.dish.label,
         a.dish_units,
         a.units(),
         verdict_word(a),
         a.coverage * 100.0,
-        a.state_coverage * 100.0
+        a.state_coverage * 100.0,
+        a.score
     );
     for s in &a.substitutions {
         let _ = writeln!(

@@ -84,6 +84,10 @@ pub struct Approximation {
     pub type_score: f32,
     /// The matches' similarities, added up.
     pub match_score: f32,
+    /// What the candidates are ranked by, 0 to 3.5: half the type score,
+    /// the matches' similarities per requested item, the coverage, and the
+    /// share of the requested items in the final dish's ingredient list.
+    pub score: f64,
 }
 
 impl Approximation {
@@ -460,12 +464,13 @@ impl<'a> Approximator<'a> {
                 .count() as f64
                 / n
         };
-        let score = |a: &Approximation| {
-            0.5 * a.type_score as f64 + a.match_score as f64 / n + a.coverage + in_goal(a)
-        };
+        for a in &mut candidates {
+            a.score =
+                0.5 * a.type_score as f64 + a.match_score as f64 / n + a.coverage + in_goal(a);
+        }
         candidates.sort_by(|a, b| {
-            score(b)
-                .total_cmp(&score(a))
+            b.score
+                .total_cmp(&a.score)
                 .then(b.state_coverage.total_cmp(&a.state_coverage))
                 .then(a.units().cmp(&b.units()))
         });
@@ -670,6 +675,7 @@ impl<'a> Approximator<'a> {
             matched: matches.len(),
             type_score,
             match_score: matches.iter().map(|m| m.2).sum(),
+            score: 0.0,
         })
     }
 
