@@ -3,6 +3,7 @@
 //! command parses its arguments, calls the library, and prints through one
 //! writer ([`out`]).
 
+mod approx;
 mod args;
 mod check;
 mod convert;
@@ -62,6 +63,8 @@ enum Command {
     /// Serve a local web page to pick a goal and a kitchen and see the tree (and the JSON API under /api/).
     #[cfg(feature = "serve")]
     Serve(serve::ServeArgs),
+    /// A task tree for a recipe the FOON does not hold, adapted from its most similar dishes.
+    Approx(approx::ApproxArgs),
 }
 
 /// Parses the command line, runs the command, and turns its result into
@@ -97,5 +100,6 @@ fn run(command: Command, o: &mut out::Out) -> Result<exit::Done, foon::Error> {
         Command::Shape(a) => shape::run(a, o),
         #[cfg(feature = "serve")]
         Command::Serve(a) => serve::run(a, o),
+        Command::Approx(a) => approx::run(a, o),
     }
 }
