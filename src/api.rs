@@ -18,6 +18,9 @@ use crate::search::{Algorithm, Mode};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
+mod trees;
+pub use trees::*;
+
 /// A goal as a caller names it.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum Goal {

@@ -1,4 +1,11 @@
 //! Checking what others wrote: a planner's [`plan`] read back as a task tree
-//! and simulated from the kitchen.
+//! and simulated from the kitchen; a task [`tree`] written elsewhere (a
+//! language model's), checked against a [`transitions`] model learned from a
+//! FOON, [`repair`]ed from the FOON, and several candidates [`consolidate`]d
+//! into the cheapest tree.
 
+pub mod describe;
 pub mod plan;
+pub mod spelling;
+pub mod transitions;
+pub mod tree;

@@ -51,7 +51,7 @@ enum Command {
     /// Write a goal as a planning task for other tools (`export pddl`).
     #[command(subcommand)]
     Export(export::ExportCommand),
-    /// Check a planner's plan (sas_plan) for a goal: read it back as a task tree and simulate it.
+    /// Check a planner's plan (sas_plan, --plan) or a task tree written elsewhere (--tree): read it, simulate it, report its faults.
     Check(check::CheckArgs),
     /// Write a synthetic universal FOON with the shape of the real one.
     Generate(generate::GenerateArgs),

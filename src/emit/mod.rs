@@ -13,6 +13,7 @@ pub mod table;
 pub mod term;
 pub mod text;
 mod text_size;
+pub mod tree_check;
 pub mod why_not;
 
 use crate::model::graph::UnitId;

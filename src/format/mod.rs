@@ -10,6 +10,7 @@ pub mod lab_json;
 pub mod lists;
 pub mod objects;
 pub mod pddl;
+pub mod unit_list;
 
 pub use foon_json::{looks_like_json, read_foon_json};
 pub use foon_text::{

@@ -52,7 +52,7 @@ pub fn read_objects(path: &Path) -> Result<Vec<ObjectSpec>> {
 }
 
 /// Drops serde_json's " at line L column C", keeping what follows it.
-fn strip_position(s: &str) -> &str {
+pub(crate) fn strip_position(s: &str) -> &str {
     let s = s.trim_start_matches(" at line ");
     let s = s.trim_start_matches(|c: char| c.is_ascii_digit());
     let s = s.trim_start_matches(" column ");
@@ -61,7 +61,7 @@ fn strip_position(s: &str) -> &str {
 
 /// The line on which the `i`-th top-level entry of a JSON list starts: found
 /// by a small scan that tracks nesting and strings, used only for messages.
-fn line_of_entry(text: &str, i: usize) -> usize {
+pub(crate) fn line_of_entry(text: &str, i: usize) -> usize {
     let (mut depth, mut in_str, mut esc, mut line, mut seen) = (0i32, false, false, 1, 0usize);
     for c in text.chars() {
         if c == '\n' {

@@ -78,7 +78,9 @@ impl Input {
             }
             Input::Stdin => read_bounded(std::io::stdin().lock(), &name, &bound),
         }?;
-        if kind != Small::Kitchen && kind != Small::Goals && cr_line_ends(text.as_bytes()) {
+        if !matches!(kind, Small::Kitchen | Small::Goals | Small::Tree)
+            && cr_line_ends(text.as_bytes())
+        {
             return Err(Error::parse(&name, 1, CR_LINE_ENDS));
         }
         Ok(text)
@@ -94,6 +96,7 @@ pub(crate) enum Small {
     Utensils,
     Costs,
     Plan,
+    Tree,
 }
 
 impl Small {
@@ -106,6 +109,7 @@ impl Small {
             Small::Utensils => "a utensil list",
             Small::Costs => "a cost list",
             Small::Plan => "a plan",
+            Small::Tree => "a task tree",
         }
     }
 
@@ -117,6 +121,7 @@ impl Small {
             Small::Utensils => "one utensil label per line",
             Small::Costs => "motion<TAB>cost lines",
             Small::Plan => "one (fu-<unit>-...) action per line",
+            Small::Tree => "a JSON list of units, FOON text or a JSON FOON",
         }
     }
 }

@@ -6,7 +6,9 @@
 pub mod dataset;
 pub mod files;
 pub mod input;
+pub mod tree;
 
 pub use dataset::{Dataset, Fallback, File, Inputs, example};
 pub use files::{FileRead, Form, Progress, ReadOptions};
 pub use input::Input;
+pub use tree::{TreeFile, TreeForm, read_tree};

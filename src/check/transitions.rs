@@ -1,0 +1,460 @@
+//! The transition model, learned from a FOON: for every motion and object
+//! label, the state changes, container moves and motion successions the
+//! FOON's units perform. A change a tree makes is plausible when the FOON
+//! makes it: for that label with that motion, or, for a label the FOON
+//! never takes through that motion, for any label (what `chop` does to any
+//! object). The lab's check instead uses three hand-built lists and only
+//! each object's first state; [`Coverage`] measures how much of those lists
+//! the learned model covers.
+
+use crate::check::spelling::phrase_key;
+use crate::model::graph::{Foon, UnitId};
+use crate::model::object::Object;
+use rustc_hash::{FxHashMap, FxHashSet};
+
+/// Counts per word, for the nearest known changes (most frequent first).
+type Counts = FxHashMap<String, u32>;
+
+/// What a FOON's units do to objects, by motion and label.
+#[derive(Clone, Debug, Default)]
+pub struct TransitionModel {
+    /// The motions the FOON uses.
+    motions: FxHashSet<String>,
+    /// Per (motion, label): the states the motion gives such an object.
+    added: FxHashMap<(String, String), Counts>,
+    /// Per motion: the states it gives any object.
+    added_any: FxHashMap<String, Counts>,
+    /// Per state: the motions that give it.
+    makers: FxHashMap<String, Counts>,
+    /// State changes (a state left, a state taken) of one object in one
+    /// unit, any label; `""` as the state left when none was.
+    state_pairs: FxHashSet<(String, String)>,
+    /// Every state the FOON writes.
+    states: FxHashSet<String>,
+    /// Per motion: how often it moves an object from one container to
+    /// another.
+    moves: Counts,
+    /// Container moves (from, to), any label and motion; `""` for none.
+    move_pairs: FxHashSet<(String, String)>,
+    /// Every container the FOON writes.
+    containers: FxHashSet<String>,
+    /// Per motion: how often it puts new ingredients into an object.
+    fills: Counts,
+    /// Motion successions: the motion of a unit that makes an object, then
+    /// the motion of a unit that takes it.
+    successions: FxHashSet<(String, String)>,
+}
+
+/// The input of a unit that an output is "the same object" as: the input of
+/// the same label sharing the most states (the first such), if any.
+pub fn same_label_input<'a, T>(
+    output: (&str, &[String]),
+    inputs: impl Iterator<Item = (T, &'a str, &'a [String])>,
+) -> Option<T> {
+    let mut best: Option<(usize, T)> = None;
+    for (t, label, states) in inputs {
+        if label != output.0 {
+            continue;
+        }
+        let shared = states.iter().filter(|s| output.1.contains(s)).count();
+        if best.as_ref().is_none_or(|(b, _)| shared > *b) {
+            best = Some((shared, t));
+        }
+    }
+    best.map(|(_, t)| t)
+}
+
+/// An object's words as the model keys them.
+struct Words {
+    label: String,
+    states: Vec<String>,
+    ingredients: Vec<String>,
+    container: String,
+}
+
+impl Words {
+    fn of(f: &Foon, o: &Object) -> Words {
+        let key = |s| phrase_key(f.names.resolve(s));
+        Words {
+            label: key(o.label()),
+            states: o.states().iter().map(|&s| key(s)).collect(),
+            ingredients: o.ingredients().iter().map(|&s| key(s)).collect(),
+            container: o.container().map(key).unwrap_or_default(),
+        }
+    }
+}
+
+/// How one object changes in a unit, in the model's words.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Change {
+    /// Its label.
+    pub label: String,
+    /// States it leaves.
+    pub left: Vec<String>,
+    /// States it takes.
+    pub taken: Vec<String>,
+    /// Container before and after, when it moves (`""`: none).
+    pub moved: Option<(String, String)>,
+    /// Ingredients it gains.
+    pub gained: Vec<String>,
+}
+
+impl Change {
+    /// The change from `before` to `after` (same label), words keyed.
+    pub fn between(
+        label: &str,
+        before: (&[String], &[String], &str),
+        after: (&[String], &[String], &str),
+    ) -> Change {
+        let minus = |a: &[String], b: &[String]| -> Vec<String> {
+            a.iter().filter(|x| !b.contains(x)).cloned().collect()
+        };
+        Change {
+            label: label.to_string(),
+            left: minus(before.0, after.0),
+            taken: minus(after.0, before.0),
+            moved: (before.2 != after.2).then(|| (before.2.to_string(), after.2.to_string())),
+            gained: minus(after.1, before.1),
+        }
+    }
+}
+
+/// A change the FOON does not make, with what it does make nearby.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Implausible {
+    /// The motion never gives this state (to this label, or to any object
+    /// when the label never goes through the motion).
+    State {
+        /// The state.
+        state: String,
+        /// Whether the FOON takes this label through this motion (so only
+        /// its own changes count).
+        label_seen: bool,
+        /// The states the motion gives (this label's when seen), most
+        /// frequent first, at most [`NEAREST`].
+        motion_gives: Vec<String>,
+        /// The motions that give the state, most frequent first.
+        made_by: Vec<String>,
+    },
+    /// The motion never moves an object from one container to another.
+    Move,
+    /// The motion never puts new ingredients into an object.
+    Fill,
+    /// No unit of this motion takes what a unit of that motion made.
+    Succession {
+        /// The motion that made the object.
+        before: String,
+    },
+}
+
+/// How many nearest known changes a fault names.
+pub const NEAREST: usize = 3;
+
+fn top(c: Option<&Counts>) -> Vec<String> {
+    let Some(c) = c else { return Vec::new() };
+    let mut v: Vec<(&String, &u32)> = c.iter().collect();
+    v.sort_by(|a, b| b.1.cmp(a.1).then(a.0.cmp(b.0)));
+    v.into_iter()
+        .take(NEAREST)
+        .map(|(s, _)| s.clone())
+        .collect()
+}
+
+impl TransitionModel {
+    /// Learns the model from every unit of `f`.
+    pub fn learn(f: &Foon) -> TransitionModel {
+        let mut m = TransitionModel::default();
+        for u in f.unit_ids() {
+            m.learn_unit(f, u);
+        }
+        m
+    }
+
+    fn learn_unit(&mut self, f: &Foon, u: UnitId) {
+        let motion = f.motion_name(u).to_string();
+        self.motions.insert(motion.clone());
+        let ins: Vec<Words> = f
+            .inputs(u)
+            .iter()
+            .map(|&o| Words::of(f, f.object(o)))
+            .collect();
+        let outs: Vec<Words> = f
+            .outputs(u)
+            .iter()
+            .map(|&o| Words::of(f, f.object(o)))
+            .collect();
+        for w in ins.iter().chain(&outs) {
+            self.states.extend(w.states.iter().cloned());
+            if !w.container.is_empty() {
+                self.containers.insert(w.container.clone());
+            }
+        }
+        for o in &outs {
+            let found = same_label_input(
+                (&o.label, &o.states),
+                ins.iter()
+                    .map(|i| (i, i.label.as_str(), i.states.as_slice())),
+            );
+            if let Some(i) = found {
+                let c = Change::between(
+                    &o.label,
+                    (&i.states, &i.ingredients, &i.container),
+                    (&o.states, &o.ingredients, &o.container),
+                );
+                self.record(&motion, &c);
+            }
+            // What goes into this object from elsewhere moves there.
+            for x in ins.iter().filter(|x| o.ingredients.contains(&x.label)) {
+                if x.container != o.label {
+                    self.move_pairs
+                        .insert((x.container.clone(), o.label.clone()));
+                }
+            }
+        }
+        for &i in f.inputs(u) {
+            for &p in f.producers(i) {
+                self.successions
+                    .insert((f.motion_name(p).to_string(), motion.clone()));
+            }
+        }
+    }
+
+    fn record(&mut self, motion: &str, c: &Change) {
+        let added = self
+            .added
+            .entry((motion.to_string(), c.label.clone()))
+            .or_default();
+        for s in &c.taken {
+            *added.entry(s.clone()).or_default() += 1;
+        }
+        for s in &c.taken {
+            *self
+                .added_any
+                .entry(motion.to_string())
+                .or_default()
+                .entry(s.clone())
+                .or_default() += 1;
+            *self
+                .makers
+                .entry(s.clone())
+                .or_default()
+                .entry(motion.to_string())
+                .or_default() += 1;
+            if c.left.is_empty() {
+                self.state_pairs.insert((String::new(), s.clone()));
+            }
+            for l in &c.left {
+                self.state_pairs.insert((l.clone(), s.clone()));
+            }
+        }
+        if let Some(mv) = &c.moved {
+            *self.moves.entry(motion.to_string()).or_default() += 1;
+            self.move_pairs.insert(mv.clone());
+        }
+        if !c.gained.is_empty() {
+            *self.fills.entry(motion.to_string()).or_default() += 1;
+        }
+    }
+
+    /// Whether the FOON uses this motion (normalised name).
+    pub fn knows_motion(&self, motion: &str) -> bool {
+        self.motions.contains(motion)
+    }
+
+    /// What is implausible about `c` done by `motion`; nothing for a motion
+    /// the FOON does not use (a fault of form already).
+    pub fn judge(&self, motion: &str, c: &Change) -> Vec<Implausible> {
+        let mut out = Vec::new();
+        if !self.knows_motion(motion) {
+            return out;
+        }
+        let key = (motion.to_string(), c.label.clone());
+        let own = self.added.get(&key);
+        let label_seen = own.is_some();
+        let pool = own.or_else(|| self.added_any.get(motion));
+        for s in &c.taken {
+            if !pool.is_some_and(|p| p.contains_key(s)) {
+                out.push(Implausible::State {
+                    state: s.clone(),
+                    label_seen,
+                    motion_gives: top(pool),
+                    made_by: top(self.makers.get(s)),
+                });
+            }
+        }
+        if c.moved.is_some() && !self.moves.contains_key(motion) {
+            out.push(Implausible::Move);
+        }
+        if !c.gained.is_empty() && !self.fills.contains_key(motion) {
+            out.push(Implausible::Fill);
+        }
+        out
+    }
+
+    /// Whether a unit of motion `after` may take what one of `before` made.
+    pub fn follows(&self, before: &str, after: &str) -> bool {
+        self.successions
+            .contains(&(before.to_string(), after.to_string()))
+    }
+
+    /// How much of the lab's three hand-built lists the model covers.
+    pub fn coverage(&self, lists: &LabLists) -> Coverage {
+        let state = |a: &str, b: &str| {
+            let (a, b) = (phrase_key(a), phrase_key(b));
+            self.state_pairs.contains(&(a, b))
+        };
+        let place = |a: &str, b: &str| {
+            let (a, b) = (phrase_key(a), phrase_key(b));
+            self.move_pairs.contains(&(a, b))
+        };
+        let motion = |a: &str, b: &str| self.follows(a, b);
+        Coverage {
+            motion: covered(&lists.motion, &motion, |m| self.motions.contains(m)),
+            state: covered(&lists.state, &state, |s| {
+                self.states.contains(&phrase_key(s))
+            }),
+            location: covered(&lists.location, &place, |c| {
+                self.containers.contains(&phrase_key(c))
+            }),
+        }
+    }
+}
+
+/// The lab's three transition lists: each a list of sequences (of motions,
+/// of physical states, of containers) one object goes through.
+#[derive(Clone, Debug, Default)]
+pub struct LabLists {
+    /// `motion_transitions.json`.
+    pub motion: Vec<Vec<String>>,
+    /// `physical_state_transitions.json`.
+    pub state: Vec<Vec<String>>,
+    /// `location_transitions.json`.
+    pub location: Vec<Vec<String>>,
+}
+
+/// How much of one list the model covers.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct ListCoverage {
+    /// Sequences in the list.
+    pub sequences: usize,
+    /// Sequences every step of which the model knows.
+    pub sequences_covered: usize,
+    /// Steps (consecutive pairs; a sequence of one is one step, its item).
+    pub steps: usize,
+    /// Steps the model knows.
+    pub steps_covered: usize,
+}
+
+/// The model's coverage of each of the lab's lists.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Coverage {
+    /// Motion successions.
+    pub motion: ListCoverage,
+    /// Physical state changes.
+    pub state: ListCoverage,
+    /// Container moves.
+    pub location: ListCoverage,
+}
+
+fn covered(
+    seqs: &[Vec<String>],
+    pair: &dyn Fn(&str, &str) -> bool,
+    single: impl Fn(&str) -> bool,
+) -> ListCoverage {
+    let mut c = ListCoverage {
+        sequences: seqs.len(),
+        ..Default::default()
+    };
+    for s in seqs {
+        let known: Vec<bool> = if s.len() == 1 {
+            vec![single(&crate::util::intern::normalize(&s[0]))]
+        } else {
+            let norm: Vec<String> = s
+                .iter()
+                .map(|x| crate::util::intern::normalize(x).into_owned())
+                .collect();
+            norm.windows(2).map(|w| pair(&w[0], &w[1])).collect()
+        };
+        c.steps += known.len();
+        c.steps_covered += known.iter().filter(|&&k| k).count();
+        if known.iter().all(|&k| k) {
+            c.sequences_covered += 1;
+        }
+    }
+    c
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::format::read_foon_str;
+
+    const FOON: &str = "//\nO\tonion\nS\twhole\nS\tin\t[board]\nO\tknife\nM\tchop\nO\tonion\nS\tchopped\nS\tin\t[board]\n//\nO\tonion\nS\tchopped\nS\tin\t[board]\nO\tbowl\nM\tpour\nO\tbowl\nS\tcontains\t{onion}\n//\nO\ttomato\nS\twhole\nM\tchop\nO\ttomato\nS\tdiced\n//\n";
+
+    fn model() -> TransitionModel {
+        TransitionModel::learn(&read_foon_str(FOON, "f.txt").unwrap())
+    }
+
+    fn change(label: &str, from: &[&str], to: &[&str]) -> Change {
+        let v = |x: &[&str]| x.iter().map(|s| s.to_string()).collect::<Vec<_>>();
+        Change::between(label, (&v(from), &[], ""), (&v(to), &[], ""))
+    }
+
+    #[test]
+    fn a_label_seen_with_the_motion_counts_only_its_own_changes() {
+        let m = model();
+        assert!(
+            m.judge("chop", &change("onion", &["whole"], &["chopped"]))
+                .is_empty()
+        );
+        let bad = m.judge("chop", &change("onion", &["whole"], &["diced"]));
+        let [
+            Implausible::State {
+                label_seen,
+                made_by,
+                motion_gives,
+                ..
+            },
+        ] = &bad[..]
+        else {
+            panic!("{bad:?}")
+        };
+        assert!(label_seen);
+        assert_eq!(made_by, &["chop"]);
+        assert_eq!(motion_gives, &["chopped"]);
+    }
+
+    #[test]
+    fn an_unseen_label_takes_what_the_motion_does_to_anything() {
+        let m = model();
+        assert!(
+            m.judge("chop", &change("carrot", &["whole"], &["diced"]))
+                .is_empty()
+        );
+        assert_eq!(
+            m.judge("chop", &change("carrot", &[], &["peeled"])).len(),
+            1
+        );
+        assert!(
+            m.judge("zap", &change("carrot", &[], &["peeled"]))
+                .is_empty()
+        );
+    }
+
+    #[test]
+    fn successions_and_coverage_are_learned() {
+        let m = model();
+        assert!(m.follows("chop", "pour"));
+        assert!(!m.follows("pour", "chop"));
+        let s = |v: &[&str]| v.iter().map(|x| x.to_string()).collect::<Vec<_>>();
+        let lists = LabLists {
+            motion: vec![s(&["chop", "pour"]), s(&["pour", "chop"])],
+            state: vec![s(&["whole", "chopped"]), s(&["chopped"])],
+            location: vec![s(&["board", "bowl"])],
+        };
+        let c = m.coverage(&lists);
+        assert_eq!((c.motion.steps, c.motion.steps_covered), (2, 1));
+        assert_eq!(c.state.sequences_covered, 2);
+        assert_eq!(c.location.steps_covered, 1);
+    }
+}

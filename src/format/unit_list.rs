@@ -1,0 +1,296 @@
+//! The list-of-units form of a task tree: what language models fine-tuned
+//! on FOON write, and the lab's other tree generators too (Sakib & Sun,
+//! "From cooking recipes to robot task trees"). A JSON list of units, each
+//! `{"input_nodes": [OBJECT..], "motion_node": "MOTION", "output_nodes":
+//! [OBJECT..]}`, an object as in `kitchen.json`; the units in the order a
+//! robot runs them. The lab's cost list beside it (`motion_cost.json`, a
+//! JSON object of motion → cost) is read here too.
+
+use crate::error::{Error, ParseError, Result};
+use crate::format::objects::{line_of_entry, strip_position};
+use crate::model::lists::MotionCosts;
+use crate::model::object::ObjectSpec;
+use serde::{Deserialize, Serialize};
+
+/// One unit as the list form writes it.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ListedUnit {
+    /// What the motion takes.
+    pub input_nodes: Vec<ObjectSpec>,
+    /// The motion's name.
+    pub motion_node: String,
+    /// What the motion gives.
+    pub output_nodes: Vec<ObjectSpec>,
+}
+
+/// Whether `text` is in the list form: a JSON list (a FOON's JSON forms are
+/// JSON objects, FOON text starts with a letter, `/` or `#`).
+pub fn looks_like_unit_list(text: &str) -> bool {
+    text.strip_prefix('\u{feff}')
+        .unwrap_or(text)
+        .trim_start()
+        .starts_with('[')
+}
+
+/// What a message from the JSON parser may be at most, in characters.
+const MESSAGE_CHARS: usize = 300;
+
+/// A serde_json error as a located parse error, with what was expected.
+fn located(e: serde_json::Error, name: &str, expected: &str) -> Error {
+    let what = match e.classify() {
+        serde_json::error::Category::Data => format!("{e:#}; expected {expected}"),
+        _ => format!("{e:#}"),
+    };
+    let what = match what.find(" at line ") {
+        Some(i) => format!("{}{}", &what[..i], strip_position(&what[i..])),
+        None => what,
+    };
+    Error::Parse(ParseError {
+        path: name.to_string(),
+        line: e.line().max(1),
+        column: Some(e.column().max(1)),
+        message: crate::error::excerpt_to(&what, MESSAGE_CHARS).into_owned(),
+        in_unit: false,
+    })
+}
+
+/// One unit as read, with the line it starts on and what was wrong with
+/// its shape: keys the form does not have (dropped), values of the wrong
+/// type (taken as empty), objects without a label (left out), missing
+/// lists. Such units are still read: their defects are the checker's
+/// faults of form, since a language model writes them.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ReadUnit {
+    /// The unit.
+    pub unit: ListedUnit,
+    /// The line it starts on.
+    pub line: usize,
+    /// What was wrong with its shape, for people.
+    pub defects: Vec<String>,
+}
+
+/// What a string list of an object is, read leniently.
+fn strings(v: &serde_json::Value, what: &str, defects: &mut Vec<String>) -> Vec<String> {
+    match v {
+        serde_json::Value::Null => Vec::new(),
+        serde_json::Value::Array(items) => items
+            .iter()
+            .filter_map(|x| match x.as_str() {
+                Some(s) if !s.trim().is_empty() => Some(s.to_string()),
+                _ => {
+                    defects.push(format!("{what} holds {x}, not a word"));
+                    None
+                }
+            })
+            .collect(),
+        other => {
+            defects.push(format!("{what} is {other}, not a list of words"));
+            Vec::new()
+        }
+    }
+}
+
+fn object(v: &serde_json::Value, defects: &mut Vec<String>) -> Option<ObjectSpec> {
+    let Some(map) = v.as_object() else {
+        defects.push(format!("an object is {v}, not {{\"label\", ...}}"));
+        return None;
+    };
+    let label = match map.get("label").and_then(|l| l.as_str()) {
+        Some(l) if !crate::util::intern::normalize(l).is_empty() => l.to_string(),
+        _ => {
+            defects.push("an object has no label".to_string());
+            return None;
+        }
+    };
+    let mut o = ObjectSpec {
+        label,
+        ..ObjectSpec::default()
+    };
+    for (key, value) in map {
+        let what = format!("{}'s {key:?}", o.label);
+        match key.as_str() {
+            "label" => {}
+            "states" => o.states = strings(value, &what, defects),
+            "ingredients" => o.ingredients = strings(value, &what, defects),
+            "container" => match value {
+                serde_json::Value::Null => {}
+                serde_json::Value::String(c) if !c.trim().is_empty() => {
+                    o.container = Some(c.clone())
+                }
+                other => defects.push(format!("{what} is {other}, not a container's label")),
+            },
+            _ => defects.push(format!(
+                "{} has a key {key:?} the form does not have (states, ingredients, container)",
+                o.label
+            )),
+        }
+    }
+    Some(o)
+}
+
+/// The units of a tree in the list form, each with its line and the
+/// defects of its shape; `name` is used in errors. Text that is not JSON, or
+/// not a list of JSON objects, is refused with its place.
+pub fn read_unit_list_str(text: &str, name: &str) -> Result<Vec<ReadUnit>> {
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    let expected = r#"a list of units {"input_nodes": [objects], "motion_node": "motion", "output_nodes": [objects]}"#;
+    let units: Vec<serde_json::Map<String, serde_json::Value>> =
+        serde_json::from_str(text).map_err(|e| located(e, name, expected))?;
+    let mut out = Vec::with_capacity(units.len());
+    for (i, u) in units.into_iter().enumerate() {
+        let line = line_of_entry(text, i);
+        let mut defects = Vec::new();
+        let side = |key: &str, defects: &mut Vec<String>| -> Vec<ObjectSpec> {
+            match u.get(key) {
+                Some(serde_json::Value::Array(v)) => {
+                    v.iter().filter_map(|o| object(o, defects)).collect()
+                }
+                Some(other) => {
+                    defects.push(format!("{key:?} is {other}, not a list of objects"));
+                    Vec::new()
+                }
+                None => {
+                    defects.push(format!("no {key:?} list"));
+                    Vec::new()
+                }
+            }
+        };
+        let input_nodes = side("input_nodes", &mut defects);
+        let output_nodes = side("output_nodes", &mut defects);
+        let motion_node = match u.get("motion_node") {
+            Some(serde_json::Value::String(m)) => m.clone(),
+            Some(other) => {
+                defects.push(format!("\"motion_node\" is {other}, not a motion's name"));
+                String::new()
+            }
+            None => String::new(),
+        };
+        for key in u.keys() {
+            if !matches!(key.as_str(), "input_nodes" | "motion_node" | "output_nodes") {
+                defects.push(format!("the unit has a key {key:?} the form does not have"));
+            }
+        }
+        for d in &mut defects {
+            *d = crate::error::excerpt_to(d, MESSAGE_CHARS).into_owned();
+        }
+        out.push(ReadUnit {
+            unit: ListedUnit {
+                input_nodes,
+                motion_node,
+                output_nodes,
+            },
+            line,
+            defects,
+        });
+    }
+    Ok(out)
+}
+
+/// The units in the list form, as the lab's files are laid out (four
+/// spaces), ending with a newline.
+pub fn write_unit_list(units: &[ListedUnit]) -> String {
+    let mut buf = Vec::new();
+    let fmt = serde_json::ser::PrettyFormatter::with_indent(b"    ");
+    let mut ser = serde_json::Serializer::with_formatter(&mut buf, fmt);
+    units
+        .serialize(&mut ser)
+        .expect("a list of units serialises");
+    let mut s = String::from_utf8(buf).expect("serde_json writes UTF-8");
+    s.push('\n');
+    s
+}
+
+/// The lab's `motion_cost.json`: a JSON object from motion name to a cost
+/// from 0 to [`crate::format::MAX_COST`]. A motion it does not list costs
+/// 1, as in a cost list of lines.
+pub fn read_cost_json_str(text: &str, name: &str) -> Result<MotionCosts> {
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    let map: std::collections::BTreeMap<String, f64> = serde_json::from_str(text)
+        .map_err(|e| located(e, name, r#"a JSON object {"motion": cost, ...}"#))?;
+    let mut per_motion = rustc_hash::FxHashMap::default();
+    for (motion, cost) in map {
+        if !(0.0..=crate::format::MAX_COST).contains(&cost) {
+            return Err(Error::parse(
+                name,
+                1,
+                format!(
+                    "the cost of `{}` is {cost}, not a number from 0 to {:e}",
+                    crate::error::excerpt(&motion),
+                    crate::format::MAX_COST
+                ),
+            ));
+        }
+        let m = crate::util::intern::normalize(&motion);
+        if m.is_empty() {
+            return Err(Error::parse(name, 1, "a motion with an empty name"));
+        }
+        per_motion.insert(m.into_owned(), cost);
+    }
+    Ok(MotionCosts {
+        per_motion,
+        default: 1.0,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const TWO: &str = r#"[
+  {"input_nodes": [{"label": "onion", "states": ["whole"], "ingredients": [], "container": null},
+                   {"label": "knife", "states": [], "ingredients": [], "container": null}],
+   "motion_node": "chop",
+   "output_nodes": [{"label": "onion", "states": ["chopped"], "ingredients": [], "container": null}]},
+  {"input_nodes": [{"label": "onion", "states": ["chopped"]}],
+   "motion_node": "pour",
+   "output_nodes": [{"label": "bowl", "ingredients": ["onion"]}]}
+]"#;
+
+    #[test]
+    fn reads_units_with_their_lines_and_writes_them_back() {
+        assert!(looks_like_unit_list(TWO));
+        let units = read_unit_list_str(TWO, "t.json").unwrap();
+        assert_eq!(units.len(), 2);
+        assert_eq!((units[0].line, units[1].line), (2, 6));
+        assert!(units.iter().all(|u| u.defects.is_empty()));
+        assert_eq!(units[1].unit.output_nodes[0].ingredients, ["onion"]);
+        let plain: Vec<ListedUnit> = units.into_iter().map(|u| u.unit).collect();
+        let again = read_unit_list_str(&write_unit_list(&plain), "w.json").unwrap();
+        assert_eq!(again.into_iter().map(|u| u.unit).collect::<Vec<_>>(), plain);
+    }
+
+    #[test]
+    fn a_badly_shaped_unit_is_read_with_its_defects() {
+        let t = "[{\"input_nodes\": [{\"label\": \"faucet\", \"water\": [\"water\"]}, {\"states\": []}],\n \"motion_node\": \"rinse\"}]";
+        let u = &read_unit_list_str(t, "t.json").unwrap()[0];
+        assert_eq!(u.unit.input_nodes.len(), 1);
+        assert!(u.unit.output_nodes.is_empty());
+        assert_eq!(u.defects.len(), 3, "{:?}", u.defects);
+        assert!(u.defects[0].contains("\"water\""), "{:?}", u.defects);
+    }
+
+    #[test]
+    fn text_that_is_no_list_of_units_is_refused_with_its_place() {
+        let e = |t: &str| read_unit_list_str(t, "t.json").unwrap_err().to_string();
+        assert!(e("[\n{\"motion_node\": 3,}]").starts_with("t.json:2:"));
+        assert!(
+            e("[1]").contains("expected a list of units"),
+            "{}",
+            e("[1]")
+        );
+    }
+
+    #[test]
+    fn cost_json_reads_and_refuses_negative_costs() {
+        let c = read_cost_json_str("{\"Chop\": 0.9, \"pour\": 0.1}", "c.json").unwrap();
+        assert_eq!(c.per_motion["chop"], 0.9);
+        assert_eq!(c.default, 1.0);
+        let e = read_cost_json_str("{\"chop\": -1}", "c.json").unwrap_err();
+        assert!(
+            e.to_string().starts_with("c.json:1: the cost of `chop`"),
+            "{e}"
+        );
+        assert!(read_cost_json_str("[1]", "c.json").is_err());
+    }
+}
