@@ -3,13 +3,18 @@
 //! from the FOON, write it back in its form, and consolidate several
 //! candidates for one recipe into the cheapest tree.
 
+use crate::check::consolidate::{Consolidation, Settings};
+use crate::check::repair::{Repair, RepairContext};
 use crate::check::transitions::{Coverage, LabLists, TransitionModel};
 use crate::check::tree::{self, Context, GoalQuery, TreeCheck};
-use crate::error::Result;
+use crate::error::{Error, Result};
 use crate::format::{Motions, Utensils};
 use crate::load::dataset::File;
 use crate::load::{Dataset, Fallback, Input, Inputs, TreeFile, read_tree};
+use crate::model::lists::MotionCosts;
 use crate::model::object::ObjectSpec;
+use crate::search::Algorithm;
+use std::path::Path;
 
 /// What checking trees needs besides the trees: the FOON (with its kitchen,
 /// for repairs), the transition model learned from it, the motion and
@@ -27,6 +32,10 @@ pub struct TreeChecker {
     /// The kitchen given for the trees; `None`: whatever a tree does not
     /// make is at hand (its shopping list).
     pub kitchen: Option<Vec<ObjectSpec>>,
+    /// Every motion the motion list or the FOON knows, sorted.
+    pub known_motions: Vec<String>,
+    /// Motions known besides those: a cost list's, sorted.
+    pub also_known: Vec<String>,
 }
 
 impl TreeChecker {
@@ -53,7 +62,17 @@ impl TreeChecker {
             None => None,
         };
         let model = TransitionModel::learn(&data.problem.foon);
+        let mut known_motions: Vec<String> = motions
+            .rates
+            .keys()
+            .cloned()
+            .chain(model.motions().map(String::from))
+            .collect();
+        known_motions.sort();
+        known_motions.dedup();
         Ok(TreeChecker {
+            known_motions,
+            also_known: Vec::new(),
             data,
             model,
             motions,
@@ -72,6 +91,7 @@ impl TreeChecker {
         Context {
             model: &self.model,
             motions: &self.motions,
+            also_known: &self.also_known,
             utensils: &self.utensils,
             kitchen: self.kitchen.as_deref(),
             goal,
@@ -83,8 +103,144 @@ impl TreeChecker {
         tree::check(t, self.context(goal))
     }
 
+    /// Takes the motions a cost list names as known too (the lab's
+    /// `motion_cost.json` is its list of motions), for checks and repairs.
+    pub fn also_know(&mut self, costs: &MotionCosts) {
+        self.also_known.extend(costs.per_motion.keys().cloned());
+        self.also_known.sort();
+        self.also_known.dedup();
+        self.known_motions.extend(costs.per_motion.keys().cloned());
+        self.known_motions.sort();
+        self.known_motions.dedup();
+    }
+
+    /// Repairs a tree from the FOON and checks it again.
+    pub fn repair(&self, t: &TreeFile, goal: Option<&GoalQuery>) -> Repair {
+        crate::check::repair::repair(
+            t,
+            RepairContext {
+                cx: self.context(goal),
+                foon: &self.data.problem.foon,
+                known_motions: &self.known_motions,
+            },
+        )
+    }
+
+    /// Writes a tree to `path` whole, in the form it was read in.
+    pub fn write_tree(&self, t: &TreeFile, path: &Path) -> Result<()> {
+        let text = tree_text(t);
+        crate::util::atomic_file::write_atomic(path, text.as_bytes())
+    }
+
     /// How much of the lab's three transition lists the model covers.
     pub fn coverage(&self, lists: &LabLists) -> Coverage {
         self.model.coverage(lists)
     }
+
+    /// Reads motion costs: the lab's `motion_cost.json` (a JSON object of
+    /// motion → cost) or `motion<TAB>cost` lines. A motion not listed costs 1.
+    pub fn read_costs(&self, input: &Input) -> Result<MotionCosts> {
+        let text = input.read_small(crate::load::input::Small::Costs, self.data.memory_limit)?;
+        if text.trim_start().starts_with('{') {
+            crate::format::unit_list::read_cost_json_str(&text, &input.name())
+        } else {
+            crate::format::read_costs_str(&text, &input.name())
+        }
+    }
+
+    /// Consolidates candidate trees for one recipe: each checked as read
+    /// (or repaired first, with `repair`), the executable ones merged, and
+    /// the best tree for their common goal retrieved by `algorithm`.
+    pub fn consolidate(
+        &self,
+        trees: &[TreeFile],
+        costs: &MotionCosts,
+        algorithm: Algorithm,
+        repair: bool,
+    ) -> Consolidation {
+        let checked: Vec<(TreeFile, TreeCheck)> = trees
+            .iter()
+            .map(|t| {
+                if repair {
+                    let r = self.repair(t, None);
+                    (r.tree, r.check)
+                } else {
+                    (t.clone(), self.check(t, None))
+                }
+            })
+            .collect();
+        crate::check::consolidate::consolidate(
+            &checked,
+            Settings {
+                costs,
+                kitchen: self.kitchen.as_deref(),
+                utensils: &self.utensils,
+                motions: &self.motions,
+                algorithm,
+            },
+        )
+    }
+}
+
+/// Motion costs when none are given: every unit costs 1.
+pub fn unit_costs() -> MotionCosts {
+    MotionCosts {
+        per_motion: Default::default(),
+        default: 1.0,
+    }
+}
+
+/// The candidate trees under `dir`, grouped by recipe as the generated
+/// trees are laid out: one folder per candidate set (`1/` … `5/`), a file
+/// per recipe named by its id. Recipes come in order of id, each with its
+/// candidates in folder order.
+pub fn trees_by_recipe(dir: &Path) -> Result<Vec<(String, Vec<Input>)>> {
+    let name = dir.display().to_string();
+    let read = |d: &Path| -> Result<Vec<std::path::PathBuf>> {
+        let n = d.display().to_string();
+        let mut v = Vec::new();
+        for e in std::fs::read_dir(d).map_err(|e| Error::io(&n, e))? {
+            v.push(e.map_err(|e| Error::io(&n, e))?.path());
+        }
+        v.sort();
+        Ok(v)
+    };
+    let mut groups: std::collections::BTreeMap<String, Vec<Input>> = Default::default();
+    for set in read(dir)?.into_iter().filter(|p| p.is_dir()) {
+        for file in read(&set)? {
+            let tree = file.is_file()
+                && matches!(
+                    file.extension().and_then(|e| e.to_str()),
+                    Some("json" | "txt")
+                );
+            if let (true, Some(stem)) = (tree, file.file_stem().and_then(|s| s.to_str())) {
+                groups
+                    .entry(stem.to_string())
+                    .or_default()
+                    .push(Input::Path(file));
+            }
+        }
+    }
+    if groups.is_empty() {
+        return Err(Error::Usage(format!(
+            "{name}: no candidate trees: expected folders (1/, 2/, ...) of .json or .txt trees named by recipe"
+        )));
+    }
+    Ok(groups.into_iter().collect())
+}
+
+/// A tree's text in the form it was read in: the list of units, FOON text
+/// in its dialect, or our JSON (a lab-JSON tree is written as ours).
+pub fn tree_text(t: &TreeFile) -> String {
+    use crate::load::TreeForm;
+    if t.form == TreeForm::UnitList {
+        return crate::format::unit_list::write_unit_list(&t.units);
+    }
+    let (f, _) = crate::check::tree::tree_foon(&t.name, &t.units, &t.lines);
+    let mut out = String::new();
+    match t.form {
+        TreeForm::Text(d) => crate::format::foon_text::write_foon(&f, d, false, &mut out),
+        _ => crate::format::foon_json::write_foon(&f, &mut out),
+    }
+    out
 }

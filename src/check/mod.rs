@@ -4,8 +4,10 @@
 //! FOON, [`repair`]ed from the FOON, and several candidates [`consolidate`]d
 //! into the cheapest tree.
 
+pub mod consolidate;
 pub mod describe;
 pub mod plan;
+pub mod repair;
 pub mod spelling;
 pub mod transitions;
 pub mod tree;

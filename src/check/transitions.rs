@@ -256,6 +256,11 @@ impl TransitionModel {
         }
     }
 
+    /// The motions the FOON uses.
+    pub fn motions(&self) -> impl Iterator<Item = &str> {
+        self.motions.iter().map(String::as_str)
+    }
+
     /// Whether the FOON uses this motion (normalised name).
     pub fn knows_motion(&self, motion: &str) -> bool {
         self.motions.contains(motion)

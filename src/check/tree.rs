@@ -66,6 +66,8 @@ impl FaultKind {
 pub enum Detail {
     /// No inputs, no motion, no outputs, or an object badly formed.
     Shape,
+    /// An object in itself, containing itself, or listing a word twice.
+    Malformed(ObjectSpec),
     /// The motion is in neither the motion list nor the FOON.
     UnknownMotion(String),
     /// A required input only a later unit (or this one) makes.
@@ -136,6 +138,9 @@ pub struct Context<'a> {
     pub model: &'a TransitionModel,
     /// The motion list.
     pub motions: &'a Motions,
+    /// Motions known besides the motion list and the FOON (a cost list's),
+    /// sorted.
+    pub also_known: &'a [String],
     /// The utensils, for the rule of required inputs.
     pub utensils: &'a Utensils,
     /// The kitchen, when one is given; without one, whatever no unit makes
@@ -191,6 +196,33 @@ impl TreeCheck {
         self.verdict.is_executable() && self.faults.iter().all(|f| f.kind == FaultKind::Transition)
     }
 
+    /// Why the tree cannot run, in one line; `None` when it can.
+    pub fn why_not(&self) -> Option<String> {
+        if self.executable() {
+            return None;
+        }
+        if let Verdict::Blocked(b) = &self.verdict {
+            let f = &self.problem.foon;
+            let what = describe(&f.object(b.missing).to_spec(&f.names));
+            return Some(match b.unit {
+                Some(u) => format!(
+                    "the simulation stops: the unit of {} needs {what}, which it cannot have first",
+                    f.locate(u)
+                ),
+                None => format!("the simulation stops: no unit makes the goal {what}"),
+            });
+        }
+        let n = self
+            .faults
+            .iter()
+            .filter(|f| f.kind != FaultKind::Transition)
+            .count();
+        Some(format!(
+            "the simulation runs, but {n} {} of form, flow or conservation remain",
+            if n == 1 { "fault" } else { "faults" }
+        ))
+    }
+
     /// How many faults of `kind`.
     pub fn count(&self, kind: FaultKind) -> usize {
         self.faults.iter().filter(|f| f.kind == kind).count()
@@ -200,6 +232,18 @@ impl TreeCheck {
 /// The units of a tree as a FOON of their own, with each unit's id.
 pub fn tree_foon(name: &str, units: &[ListedUnit], lines: &[usize]) -> (Foon, Vec<UnitId>) {
     let mut b = FoonBuilder::default();
+    let ids = add_units(&mut b, name, units, lines);
+    (b.finish(), ids)
+}
+
+/// Adds a tree's units to `b` as the file `name`; returns each unit's id
+/// (a unit written before, here or in another tree added, gets that id).
+pub fn add_units(
+    b: &mut FoonBuilder,
+    name: &str,
+    units: &[ListedUnit],
+    lines: &[usize],
+) -> Vec<UnitId> {
     let source = b.add_source(name);
     let mut ids = Vec::with_capacity(units.len());
     for (k, u) in units.iter().enumerate() {
@@ -211,8 +255,8 @@ pub fn tree_foon(name: &str, units: &[ListedUnit], lines: &[usize]) -> (Foon, Ve
                 })
                 .collect()
         };
-        let ins = slots(&mut b, &u.input_nodes);
-        let outs = slots(&mut b, &u.output_nodes);
+        let ins = slots(b, &u.input_nodes);
+        let outs = slots(b, &u.output_nodes);
         let motion = b.names.intern(&normalize(&u.motion_node));
         let origin = Origin {
             source,
@@ -220,7 +264,7 @@ pub fn tree_foon(name: &str, units: &[ListedUnit], lines: &[usize]) -> (Foon, Ve
         };
         ids.push(b.add_unit(motion, None, origin, &ins, &outs).0);
     }
-    (b.finish(), ids)
+    ids
 }
 
 /// `unit 9 (pour)`: a unit as messages name it.
@@ -350,7 +394,13 @@ fn form(units: &[ListedUnit], cx: Context, faults: &mut Vec<Fault>) {
         let base = motion.strip_suffix('*').unwrap_or(&motion);
         if base.is_empty() {
             push(format!("unit {} has no motion", k + 1), None, Detail::Shape);
-        } else if !cx.motions.rates.contains_key(base) && !cx.model.knows_motion(base) {
+        } else if !cx.motions.rates.contains_key(base)
+            && !cx.model.knows_motion(base)
+            && cx
+                .also_known
+                .binary_search_by(|m| m.as_str().cmp(base))
+                .is_err()
+        {
             push(
                 format!(
                     "{}: the motion `{base}` is in neither the motion list nor the FOON",
@@ -393,7 +443,7 @@ fn form(units: &[ListedUnit], cx: Context, faults: &mut Vec<Fault>) {
                 push(
                     format!("{}: {} {what}", unit_name(units, k), describe(o)),
                     Some(o),
-                    Detail::Shape,
+                    Detail::Malformed(o.clone()),
                 );
             }
         }
@@ -543,7 +593,7 @@ fn needed(
     }
     let mut unused = Vec::new();
     for (k, &u) in ids.iter().enumerate() {
-        if !first[k] || units[k].output_nodes.is_empty() {
+        if !first[k] {
             continue;
         }
         if !is_needed[k] {
@@ -699,7 +749,8 @@ fn implausible_message(
             },
             list(motion_gives),
             list(made_by)
-        ),
+        )
+        .replacen(&format!("; `{state}` comes from"), &format!("; `{}` comes from", written(state)), 1),
         Implausible::Move => {
             format!("{unit}: {d} changes container, which `{motion}` never does in the FOON")
         }
@@ -821,6 +872,7 @@ mod tests {
             Context {
                 model: &model,
                 motions: &motions,
+                also_known: &[],
                 utensils: &utensils,
                 kitchen,
                 goal: None,

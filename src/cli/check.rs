@@ -100,6 +100,25 @@ fn run_tree(a: &CheckArgs, tree: PathBuf, out: &mut Out) -> Result<Done, Error> 
     let input = Input::from_arg(tree);
     let t = checker.read(&input)?;
     let kitchen = checker.kitchen.is_some();
+    if a.repair {
+        let output = a.output.as_ref().expect("clap requires -o with --repair");
+        let r = checker.repair(&t, goal.as_ref());
+        checker.write_tree(&r.tree, output)?;
+        let written = output.display().to_string();
+        match a.format {
+            CheckFormat::Text => {
+                out.print(&foon::emit::tree_check::text(&t, &r.before, kitchen))?;
+                out.print(&foon::emit::tree_check::fixes_text(&r))?;
+                out.line(&format!("repaired tree written to {written}:"))?;
+                out.print(&foon::emit::tree_check::text(&r.tree, &r.check, kitchen))?;
+            }
+            CheckFormat::Json => out.line(
+                &serde_json::to_string(&foon::emit::tree_check::repair_json(&t, &r, &written))
+                    .expect("a repair serialises"),
+            )?,
+        }
+        return Ok(if r.check.sound() { Done::Yes } else { Done::No });
+    }
     let c = checker.check(&t, goal.as_ref());
     match a.format {
         CheckFormat::Text => out.print(&foon::emit::tree_check::text(&t, &c, kitchen))?,

@@ -5,6 +5,7 @@
 
 mod args;
 mod check;
+mod consolidate;
 mod convert;
 mod draw;
 mod exit;
@@ -53,6 +54,8 @@ enum Command {
     Export(export::ExportCommand),
     /// Check a planner's plan (sas_plan, --plan) or a task tree written elsewhere (--tree): read it, simulate it, report its faults.
     Check(check::CheckArgs),
+    /// Merge candidate task trees for a recipe (or a folder of candidate sets) into the cheapest executable tree.
+    Consolidate(consolidate::ConsolidateArgs),
     /// Write a synthetic universal FOON with the shape of the real one.
     Generate(generate::GenerateArgs),
     /// Print the shape of a FOON: the figures the generator imitates.
@@ -88,6 +91,7 @@ fn run(command: Command, o: &mut out::Out) -> Result<exit::Done, foon::Error> {
         Command::Draw(a) => draw::run(a, o),
         Command::Export(export::ExportCommand::Pddl(a)) => export::run(a, o),
         Command::Check(a) => check::run(a, o),
+        Command::Consolidate(a) => consolidate::run(a, o),
         Command::Generate(a) => generate::run(a, o),
         Command::Shape(a) => shape::run(a, o),
     }

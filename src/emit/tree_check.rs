@@ -36,22 +36,7 @@ pub fn fault_summary(c: &TreeCheck) -> String {
 
 /// Why the simulation or the faults say the tree cannot run, in one line.
 pub fn why_not_executable(c: &TreeCheck) -> Option<String> {
-    if c.executable() {
-        return None;
-    }
-    if let crate::model::tree::Verdict::Blocked(b) = &c.verdict {
-        return Some(crate::emit::why_not::blocked(&c.problem, b));
-    }
-    let blocking: Vec<&str> = c
-        .faults
-        .iter()
-        .filter(|f| f.kind != FaultKind::Transition)
-        .map(|f| f.kind.name())
-        .collect();
-    Some(format!(
-        "the simulation runs, but {} of form, flow or conservation remain",
-        human::count(blocking.len(), "fault")
-    ))
+    c.why_not()
 }
 
 /// The check for people.
@@ -194,5 +179,77 @@ pub fn json(t: &TreeFile, c: &TreeCheck) -> TreeCheckJson {
                 object: o.clone(),
             })
             .collect(),
+    }
+}
+
+/// The fixes of a repair for people, one a line.
+pub fn fixes_text(r: &crate::check::repair::Repair) -> String {
+    let mut out = String::new();
+    let _ = writeln!(out, "repairs: {}", r.fixes.len());
+    for f in &r.fixes {
+        let _ = writeln!(
+            out,
+            "  unit {} ({}) {}: {}, because {}",
+            f.unit + 1,
+            if f.line == 0 {
+                "added".to_string()
+            } else {
+                format!("line {}", f.line)
+            },
+            f.kind.name(),
+            human::printable(&f.fix),
+            human::printable(&f.reason)
+        );
+    }
+    out
+}
+
+/// A fix as JSON.
+#[derive(Serialize, Debug)]
+pub struct FixJson {
+    /// The unit's index in the tree as it was when fixed, from 0.
+    pub unit: usize,
+    /// The line it was read from; 0 for a unit the repair added.
+    pub line: usize,
+    /// The kind of fault fixed.
+    pub kind: &'static str,
+    /// What was done.
+    pub fix: String,
+    /// The fault it fixed.
+    pub reason: String,
+}
+
+/// A repair as JSON: the check of the tree as read, its fixes, the check
+/// of the repaired tree and where it was written.
+#[derive(Serialize, Debug)]
+pub struct RepairJson {
+    /// The check of the tree as read.
+    #[serde(flatten)]
+    pub before: TreeCheckJson,
+    /// Every fix, in the order made.
+    pub fixes: Vec<FixJson>,
+    /// The check of the repaired tree.
+    pub repaired: TreeCheckJson,
+    /// Where the repaired tree was written.
+    pub output: String,
+}
+
+/// The repair as JSON.
+pub fn repair_json(t: &TreeFile, r: &crate::check::repair::Repair, output: &str) -> RepairJson {
+    RepairJson {
+        before: json(t, &r.before),
+        fixes: r
+            .fixes
+            .iter()
+            .map(|f| FixJson {
+                unit: f.unit,
+                line: f.line,
+                kind: f.kind.name(),
+                fix: f.fix.clone(),
+                reason: f.reason.clone(),
+            })
+            .collect(),
+        repaired: json(&r.tree, &r.check),
+        output: output.to_string(),
     }
 }

@@ -1,0 +1,368 @@
+//! The answer of `foon consolidate`: one row per recipe and the totals, as
+//! a table, as JSON lines, and as an HTML page with a picture of each
+//! consolidated tree.
+
+use crate::check::consolidate::Consolidation;
+use crate::check::describe::describe;
+use crate::emit::human;
+use crate::emit::picture::{self, svg};
+use crate::error::{Error, Result};
+use crate::format::unit_list::ListedUnit;
+use crate::model::tree::{TaskTree, Verdict};
+use crate::util::atomic_file::write_atomic;
+use serde::Serialize;
+use std::fmt::Write;
+use std::path::Path;
+
+/// Costs are equal when they differ by less than this (sums of a few
+/// decimals).
+const EPS: f64 = 1e-9;
+
+/// The figures over all recipes.
+#[derive(Serialize, Debug, Default, PartialEq)]
+pub struct Totals {
+    /// Recipes consolidated.
+    pub recipes: usize,
+    /// Candidates, over all recipes.
+    pub candidates: usize,
+    /// Executable candidates.
+    pub executable_candidates: usize,
+    /// Recipes with a consolidated tree.
+    pub consolidated: usize,
+    /// Recipes whose consolidated tree costs less than their best
+    /// executable candidate.
+    pub improved: usize,
+    /// The best executable candidates' costs, summed over the recipes with
+    /// a consolidated tree.
+    pub best_single_cost: f64,
+    /// The consolidated trees' costs, summed.
+    pub consolidated_cost: f64,
+}
+
+/// The totals of `rows`.
+pub fn totals(rows: &[(String, Consolidation)]) -> Totals {
+    let mut t = Totals {
+        recipes: rows.len(),
+        ..Totals::default()
+    };
+    for (_, c) in rows {
+        t.candidates += c.candidates.len();
+        t.executable_candidates += c.candidates.iter().filter(|x| x.executable).count();
+        if let (Some(tree), Some((_, best))) = (&c.tree, c.best_candidate()) {
+            t.consolidated += 1;
+            t.best_single_cost += best;
+            t.consolidated_cost += tree.cost;
+            if tree.cost < best - EPS {
+                t.improved += 1;
+            }
+        }
+    }
+    t
+}
+
+/// `1.5`, `0.25`: a cost as people read it.
+fn cost(x: f64) -> String {
+    human::number((x * 1e6).round() / 1e6)
+}
+
+/// The table for people: a row per recipe, the candidates under it, then
+/// the totals.
+pub fn table(rows: &[(String, Consolidation)]) -> String {
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "{:<12} {:>10} {:>10} {:>12} {:>12} {:>6}  from",
+        "recipe", "candidates", "executable", "best single", "consolidated", "units"
+    );
+    for (recipe, c) in rows {
+        let best = c.best_candidate();
+        let (cons, units, from) = match &c.tree {
+            Some(t) => (
+                cost(t.cost),
+                t.order.len().to_string(),
+                t.from
+                    .iter()
+                    .map(|i| (i + 1).to_string())
+                    .collect::<Vec<_>>()
+                    .join(","),
+            ),
+            None => ("-".into(), "-".into(), "-".into()),
+        };
+        let _ = writeln!(
+            out,
+            "{:<12} {:>10} {:>10} {:>12} {:>12} {:>6}  {from}",
+            human::printable(recipe),
+            c.candidates.len(),
+            c.candidates.iter().filter(|x| x.executable).count(),
+            best.map_or("-".into(), |(_, b)| cost(b)),
+            cons,
+            units
+        );
+        for (i, x) in c.candidates.iter().enumerate() {
+            let _ = writeln!(
+                out,
+                "    {}. {}: cost {}, {}",
+                i + 1,
+                human::printable(&x.file),
+                cost(x.cost),
+                match &x.why_not {
+                    None => "executable".to_string(),
+                    Some(w) => format!("not executable: {}", human::printable(w)),
+                }
+            );
+        }
+    }
+    let t = totals(rows);
+    let _ = writeln!(
+        out,
+        "totals: {} ({} executable); {} consolidated; improved {} of them; best single candidates cost {} in all, consolidated trees {} (saved {})",
+        human::count(t.recipes, "recipe"),
+        human::count(t.executable_candidates, "candidate"),
+        t.consolidated,
+        t.improved,
+        cost(t.best_single_cost),
+        cost(t.consolidated_cost),
+        cost(t.best_single_cost - t.consolidated_cost)
+    );
+    out
+}
+
+#[derive(Serialize)]
+struct CandidateJson<'a> {
+    file: &'a str,
+    executable: bool,
+    cost: f64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    why: Option<&'a str>,
+}
+
+#[derive(Serialize)]
+struct ConsolidatedJson<'a> {
+    executable: bool,
+    cost: Option<f64>,
+    units: usize,
+    from: Vec<usize>,
+    goal: Option<crate::model::object::ObjectSpec>,
+    tree: &'a [ListedUnit],
+}
+
+#[derive(Serialize)]
+struct RecipeJson<'a> {
+    recipe: &'a str,
+    goal: Option<&'a crate::model::object::ObjectSpec>,
+    candidates: Vec<CandidateJson<'a>>,
+    best_candidate: Option<usize>,
+    consolidated: ConsolidatedJson<'a>,
+}
+
+/// One recipe as a JSON line: its candidates (file, executable, cost) and
+/// the consolidated tree (executable, cost, units, the candidate each unit
+/// came from, from 0, and the tree in the list form).
+pub fn json_line(recipe: &str, c: &Consolidation) -> String {
+    let j = RecipeJson {
+        recipe,
+        goal: c.goal.as_ref(),
+        candidates: c
+            .candidates
+            .iter()
+            .map(|x| CandidateJson {
+                file: &x.file,
+                executable: x.executable,
+                cost: x.cost,
+                why: x.why_not.as_deref(),
+            })
+            .collect(),
+        best_candidate: c.best_candidate().map(|(i, _)| i),
+        consolidated: match &c.tree {
+            Some(t) => ConsolidatedJson {
+                executable: true,
+                cost: Some(t.cost),
+                units: t.order.len(),
+                from: t.from.clone(),
+                goal: Some(t.goal.clone()),
+                tree: &t.units,
+            },
+            None => ConsolidatedJson {
+                executable: false,
+                cost: None,
+                units: 0,
+                from: Vec::new(),
+                goal: None,
+                tree: &[],
+            },
+        },
+    };
+    serde_json::to_string(&j).expect("a consolidation serialises")
+}
+
+/// The totals as a JSON line `{"totals": {...}}`.
+pub fn totals_json(rows: &[(String, Consolidation)]) -> String {
+    #[derive(Serialize)]
+    struct Wrap {
+        totals: Totals,
+    }
+    serde_json::to_string(&Wrap {
+        totals: totals(rows),
+    })
+    .expect("totals serialise")
+}
+
+const STYLE: &str = "
+body { font-family: DejaVu Sans, Verdana, Arial, sans-serif; margin: 2em; color: #222; }
+table { border-collapse: collapse; margin: 1em 0; }
+th, td { border: 1px solid #ccc; padding: 0.35em 0.6em; vertical-align: top; text-align: left; }
+th { background: #f3f3f3; }
+.ok { color: #1a7f37; }
+.no { color: #b42318; }
+.small { font-size: 0.82em; color: #555; }
+";
+
+/// The page: the table of recipes, then per recipe its candidates and the
+/// picture of its consolidated tree (`pictures[i]`, a path relative to the
+/// page, when there is one).
+pub fn html(
+    rows: &[(String, Consolidation)],
+    pictures: &[Option<String>],
+    heading: &str,
+) -> String {
+    let esc = svg::esc;
+    let mut out = String::new();
+    out.push_str("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\"/>\n");
+    let _ = writeln!(
+        out,
+        "<title>{}</title>\n<style>{STYLE}</style>\n</head>\n<body>",
+        esc(heading)
+    );
+    let _ = writeln!(out, "<h1>{}</h1>", esc(heading));
+    out.push_str("<p>Per recipe: the candidates, how many are executable, the cost of the best of them, and the cost of the tree consolidated from all of them, with the candidate each of its units came from.</p>\n");
+    out.push_str("<table id=\"recipes\">\n<thead><tr><th>recipe</th><th>goal</th><th>candidates</th><th>executable</th><th>best single</th><th>consolidated</th><th>units</th><th>from</th></tr></thead>\n<tbody>\n");
+    for (recipe, c) in rows {
+        let goal = c.goal.as_ref().map_or("-".to_string(), describe);
+        let best = c.best_candidate().map_or("-".to_string(), |(_, b)| cost(b));
+        let (cons, units, from) = match &c.tree {
+            Some(t) => (
+                format!("<span class=\"ok\">{}</span>", cost(t.cost)),
+                t.order.len().to_string(),
+                t.from
+                    .iter()
+                    .map(|i| (i + 1).to_string())
+                    .collect::<Vec<_>>()
+                    .join(", "),
+            ),
+            None => (
+                "<span class=\"no\">none</span>".to_string(),
+                "-".into(),
+                "-".into(),
+            ),
+        };
+        let _ = writeln!(
+            out,
+            "<tr data-recipe=\"{0}\"><th><a href=\"#r-{0}\">{0}</a></th><td>{1}</td><td>{2}</td><td>{3}</td><td>{4}</td><td>{cons}</td><td>{units}</td><td>{5}</td></tr>",
+            esc(recipe),
+            esc(&goal),
+            c.candidates.len(),
+            c.candidates.iter().filter(|x| x.executable).count(),
+            best,
+            esc(&from)
+        );
+    }
+    let t = totals(rows);
+    let _ = writeln!(
+        out,
+        "</tbody>\n</table>\n<p id=\"totals\">{} recipes, {} of {} candidates executable; {} consolidated, {} improved; best single candidates cost {} in all, consolidated trees {}.</p>",
+        t.recipes,
+        t.executable_candidates,
+        t.candidates,
+        t.consolidated,
+        t.improved,
+        cost(t.best_single_cost),
+        cost(t.consolidated_cost)
+    );
+    for ((recipe, c), pic) in rows.iter().zip(pictures) {
+        let _ = writeln!(
+            out,
+            "<section id=\"r-{0}\">\n<h2>{0}</h2>\n<ol>",
+            esc(recipe)
+        );
+        for x in &c.candidates {
+            let what = match &x.why_not {
+                None => "<span class=\"ok\">executable</span>".to_string(),
+                Some(w) => format!(
+                    "<span class=\"no\">not executable</span> <span class=\"small\">{}</span>",
+                    esc(w)
+                ),
+            };
+            let _ = writeln!(
+                out,
+                "<li>{}: cost {}, {what}</li>",
+                esc(&x.file),
+                cost(x.cost)
+            );
+        }
+        out.push_str("</ol>\n");
+        if let Some(p) = pic {
+            let _ = writeln!(
+                out,
+                "<p><a href=\"{0}\"><img src=\"{0}\" alt=\"the consolidated tree of {1}\" style=\"max-width: 100%\"/></a></p>",
+                esc(p),
+                esc(recipe)
+            );
+        }
+        out.push_str("</section>\n");
+    }
+    out.push_str("</body>\n</html>\n");
+    out
+}
+
+/// Writes `dir/index.html` and a picture per consolidated tree in
+/// `dir/trees/`; returns how many files it wrote.
+pub fn write_report(rows: &[(String, Consolidation)], heading: &str, dir: &Path) -> Result<usize> {
+    let trees = dir.join("trees");
+    std::fs::create_dir_all(&trees).map_err(|e| Error::io(&trees.display().to_string(), e))?;
+    let mut pictures = Vec::with_capacity(rows.len());
+    for (i, (recipe, c)) in rows.iter().enumerate() {
+        let Some(t) = &c.tree else {
+            pictures.push(None);
+            continue;
+        };
+        let tree = TaskTree {
+            goal: t.goal_id,
+            units: t.order.iter().rev().copied().collect(),
+        };
+        let verdict = Verdict::Executable {
+            order: t.order.clone(),
+        };
+        let mut pic = picture::of_tree(
+            &c.problem,
+            t.goal_id,
+            crate::search::Algorithm::MinCost,
+            &tree,
+            &verdict,
+        );
+        pic.title[0] = format!(
+            "{recipe}: consolidated, {}, cost {}",
+            human::count(t.order.len(), "unit"),
+            cost(t.cost)
+        );
+        // The index keeps names apart; the recipe, made safe, tells them.
+        let safe: String = recipe
+            .chars()
+            .take(64)
+            .map(|ch| {
+                if ch.is_ascii_alphanumeric() || ch == '-' {
+                    ch
+                } else {
+                    '_'
+                }
+            })
+            .collect();
+        let name = format!("consolidated_{}_{safe}.svg", i + 1);
+        write_atomic(&trees.join(&name), svg::picture(&pic).as_bytes())?;
+        pictures.push(Some(format!("trees/{name}")));
+    }
+    write_atomic(
+        &dir.join("index.html"),
+        html(rows, &pictures, heading).as_bytes(),
+    )?;
+    Ok(1 + pictures.iter().flatten().count())
+}
