@@ -244,3 +244,19 @@ pub fn tree_text(t: &TreeFile) -> String {
     }
     out
 }
+
+/// Reads the lab's three transition lists from a folder holding
+/// `motion_transitions.json`, `physical_state_transitions.json` and
+/// `location_transitions.json` (as `generated_trees/` does).
+pub fn read_lab_lists(dir: &Path) -> Result<LabLists> {
+    let read = |file: &str| -> Result<Vec<Vec<String>>> {
+        let path = dir.join(file);
+        let text = crate::format::read_to_string(&path)?;
+        crate::format::unit_list::read_word_sequences_str(&text, &path.display().to_string())
+    };
+    Ok(LabLists {
+        motion: read("motion_transitions.json")?,
+        state: read("physical_state_transitions.json")?,
+        location: read("location_transitions.json")?,
+    })
+}

@@ -233,6 +233,14 @@ pub fn read_cost_json_str(text: &str, name: &str) -> Result<MotionCosts> {
     })
 }
 
+/// One of the lab's transition lists (`motion_transitions.json`,
+/// `physical_state_transitions.json`, `location_transitions.json`): a JSON
+/// list of sequences of words.
+pub fn read_word_sequences_str(text: &str, name: &str) -> Result<Vec<Vec<String>>> {
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    serde_json::from_str(text).map_err(|e| located(e, name, "a JSON list of lists of words"))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -279,6 +287,14 @@ mod tests {
             "{}",
             e("[1]")
         );
+    }
+
+    #[test]
+    fn word_sequences_read_and_refuse_other_shapes() {
+        let v = read_word_sequences_str("[[\"pour\", \"mix\"], [\"stir\"]]", "m.json").unwrap();
+        assert_eq!(v, [vec!["pour", "mix"], vec!["stir"]]);
+        let e = read_word_sequences_str("[\n[1]]", "m.json").unwrap_err();
+        assert!(e.to_string().starts_with("m.json:2:"), "{e}");
     }
 
     #[test]
