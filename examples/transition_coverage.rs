@@ -14,7 +14,13 @@ use foon::{Input, Inputs, TreeChecker};
 use std::path::PathBuf;
 
 fn row(name: &str, c: ListCoverage) {
-    let pct = |a: usize, b: usize| if b == 0 { 0.0 } else { 100.0 * a as f64 / b as f64 };
+    let pct = |a: usize, b: usize| {
+        if b == 0 {
+            0.0
+        } else {
+            100.0 * a as f64 / b as f64
+        }
+    };
     println!(
         "{name:<10} sequences {:>3}/{:<3} ({:5.1} %)  steps {:>4}/{:<4} ({:5.1} %)",
         c.sequences_covered,

@@ -138,3 +138,139 @@ fn every_generated_candidate_is_checked() {
     }
     assert_eq!(n, 30);
 }
+
+/// Runs `args` in a fresh directory holding `files`; checks status 2 and
+/// that stderr is exactly `stderr` (docs/errors.md).
+fn refused(files: &[(&str, &str)], dirs: &[&str], args: &[&str], stderr: &str) {
+    let t = tempfile::tempdir().unwrap();
+    for (name, text) in files {
+        std::fs::write(t.path().join(name), text).unwrap();
+    }
+    for d in dirs {
+        std::fs::create_dir_all(t.path().join(d)).unwrap();
+    }
+    let o = Command::new(env!("CARGO_BIN_EXE_foon"))
+        .args(args)
+        .current_dir(t.path())
+        .output()
+        .unwrap();
+    assert_eq!(String::from_utf8_lossy(&o.stderr), stderr, "{args:?}");
+    assert_eq!(o.status.code(), Some(2), "{args:?}");
+}
+
+#[test]
+fn tree_errors() {
+    refused(
+        &[("t.json", "[\n{\"input_nodes\": [}\n]")],
+        &[],
+        &["check", "--tree", "t.json"],
+        "error: t.json:2:18: expected value\n",
+    );
+    refused(
+        &[("u.json", "[1]")],
+        &[],
+        &["check", "--tree", "u.json"],
+        "error: u.json:1:2: invalid type: integer `1`, expected a map; expected a list of units {\"input_nodes\": [objects], \"motion_node\": \"motion\", \"output_nodes\": [objects]}\n",
+    );
+    refused(
+        &[("j.json", "{\"a\": 1}")],
+        &[],
+        &["check", "--tree", "j.json"],
+        "error: j.json:1:4: unknown field `a`, expected one of `format`, `version`, `units`; expected a JSON FOON (docs/json-schema.md)\n",
+    );
+    refused(
+        &[("p.txt", "x")],
+        &[],
+        &["check", "--plan", "p.txt"],
+        "error: check --plan needs --goal or --goal-json\n",
+    );
+    refused(
+        &[("t.json", SOUND), ("c.json", "{\"chop\": -1}")],
+        &[],
+        &["consolidate", "t.json", "--costs", "c.json"],
+        "error: c.json:1: the cost of `chop` is -1, not a number from 0 to 1e9\n",
+    );
+    refused(
+        &[],
+        &["d/1"],
+        &["consolidate", "d"],
+        "error: d: no candidate trees: expected folders (1/, 2/, ...) of .json or .txt trees named by recipe\n",
+    );
+}
+
+#[test]
+fn a_badly_shaped_tree_is_read_and_its_defects_are_faults_of_form() {
+    let t = tempfile::tempdir().unwrap();
+    let bad = write(
+        t.path(),
+        "b.json",
+        &SOUND.replace(r#"{"label": "knife"}"#, r#"{"label": "knife", "sharp": true}"#),
+    );
+    let o = foon(&["check", "--tree", &bad, "--format", "json"]);
+    assert_eq!(o.status.code(), Some(1));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    let f = &v["faults"][0];
+    assert_eq!(f["kind"], "form");
+    assert!(f["message"].as_str().unwrap().contains("\"sharp\""), "{f}");
+    // Repaired: written without the key, and sound.
+    let fixed = t.path().join("fixed.json");
+    let o = foon(&["check", "--tree", &bad, "--repair", "-o", fixed.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(0), "{}", stdout(&o));
+    assert!(stdout(&o).contains("written without it"), "{}", stdout(&o));
+    let back = std::fs::read_to_string(&fixed).unwrap();
+    assert!(!back.contains("sharp") && back.contains("cut in half"), "{back}");
+}
+
+#[test]
+fn consolidate_reports_per_recipe_as_text_json_lines_and_html() {
+    let t = tempfile::tempdir().unwrap();
+    let unit = |m: &str, from: &str, to: &str| {
+        format!(
+            r#"{{"input_nodes": [{{"label": "lemon", "states": ["{from}"]}}, {{"label": "knife"}}],
+              "motion_node": "{m}", "output_nodes": [{{"label": "lemon", "states": ["{to}"]}}]}}"#
+        )
+    };
+    let tree = |a: String, b: String| format!("[{a},\n{b}]");
+    // Each candidate has one cheap step; together they are cheapest.
+    let a = write(
+        t.path(),
+        "a.json",
+        &tree(unit("cut", "whole", "halved"), unit("squeeze", "halved", "juiced")),
+    );
+    let b = write(
+        t.path(),
+        "b.json",
+        &tree(unit("slice", "whole", "halved"), unit("press", "halved", "juiced")),
+    );
+    let costs = write(
+        t.path(),
+        "c.json",
+        r#"{"cut": 0.5, "squeeze": 0.125, "slice": 0.25, "press": 0.5}"#,
+    );
+    let report = t.path().join("report");
+    let o = foon(&[
+        "consolidate", &a, &b, "--costs", &costs, "--format", "json", "--report",
+        report.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stdout(&o));
+    let lines: Vec<serde_json::Value> = stdout(&o)
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    assert_eq!(lines.len(), 2);
+    let r = &lines[0];
+    assert_eq!(r["recipe"], "a");
+    assert_eq!(r["candidates"][0]["executable"], true);
+    assert_eq!(r["candidates"][0]["cost"], 0.625);
+    assert_eq!(r["candidates"][1]["cost"], 0.75);
+    assert_eq!(r["consolidated"]["executable"], true);
+    assert_eq!(r["consolidated"]["cost"], 0.375);
+    assert_eq!(r["consolidated"]["from"], serde_json::json!([1, 0]));
+    assert_eq!(lines[1]["totals"]["improved"], 1);
+    let page = std::fs::read_to_string(report.join("index.html")).unwrap();
+    assert!(page.contains("data-recipe=\"a\""), "{page}");
+    let pics: Vec<_> = std::fs::read_dir(report.join("trees")).unwrap().collect();
+    assert_eq!(pics.len(), 1);
+    let text = foon(&["consolidate", &a, &b, "--costs", &costs]);
+    assert!(stdout(&text).contains("improved 1 of them"), "{}", stdout(&text));
+}

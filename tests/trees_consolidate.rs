@@ -51,7 +51,10 @@ fn recipes(n: usize) -> impl Strategy<Value = Vec<[(Vec<usize>, usize); 2]>> {
     let per_object: Vec<_> = (0..=n)
         .map(|i| {
             let below = KITCHEN.len() + i;
-            let way = (proptest::collection::btree_set(0..below, 1..=2), 0..MOTIONS.len())
+            let way = (
+                proptest::collection::btree_set(0..below, 1..=2),
+                0..MOTIONS.len(),
+            )
                 .prop_map(|(ins, m)| (ins.into_iter().collect::<Vec<_>>(), m));
             [way.clone(), way].prop_map(|w| w)
         })
@@ -81,14 +84,22 @@ fn candidate(n: usize, ways: &[[(Vec<usize>, usize); 2]], choice: u32) -> Vec<Te
         for &x in ins {
             visit(x, names, ways, choice, done, out);
         }
-        out.push((ins.iter().map(|&x| names[x].clone()).collect(), *m, names[o].clone()));
+        out.push((
+            ins.iter().map(|&x| names[x].clone()).collect(),
+            *m,
+            names[o].clone(),
+        ));
     }
     visit(names.len() - 1, &names, ways, choice, &mut done, &mut out);
     out
 }
 
 fn state(label: &str) -> &'static str {
-    if label.starts_with('k') { "raw" } else { "done" }
+    if label.starts_with('k') {
+        "raw"
+    } else {
+        "done"
+    }
 }
 
 fn unit_list(units: &[TestUnit]) -> String {
@@ -144,7 +155,10 @@ fn consolidate(cands: &[Vec<TestUnit>], cost: &[f64; 3]) -> Consolidation {
     let trees: Vec<_> = cands
         .iter()
         .enumerate()
-        .map(|(i, u)| c.read(&Input::text(format!("c{i}.json"), unit_list(u))).unwrap())
+        .map(|(i, u)| {
+            c.read(&Input::text(format!("c{i}.json"), unit_list(u)))
+                .unwrap()
+        })
         .collect();
     let costs = foon::model::lists::MotionCosts {
         per_motion: MOTIONS
@@ -188,7 +202,10 @@ proptest! {
 }
 
 fn generated() -> std::path::PathBuf {
-    common::shared_data().parent().unwrap().join("generated_trees")
+    common::shared_data()
+        .parent()
+        .unwrap()
+        .join("generated_trees")
 }
 
 fn shared_checker() -> (TreeChecker, foon::model::lists::MotionCosts) {
@@ -216,7 +233,10 @@ fn consolidation_costs_no_more_than_the_best_executable_candidate() {
                 assert!(c.tree.is_none(), "{recipe}");
                 continue;
             };
-            let tree = c.tree.as_ref().unwrap_or_else(|| panic!("{recipe}: no tree"));
+            let tree = c
+                .tree
+                .as_ref()
+                .unwrap_or_else(|| panic!("{recipe}: no tree"));
             assert!(tree.cost <= best + 1e-9, "{recipe}: {} > {best}", tree.cost);
             consolidated += 1;
         }
@@ -252,7 +272,10 @@ fn repaired_trees_are_checked_again_by_the_checker_and_the_engine() {
             }
             before += usize::from(r.before.executable());
             after += usize::from(r.check.executable());
-            assert!(r.check.executable() || !r.before.executable(), "{recipe} {i}");
+            assert!(
+                r.check.executable() || !r.before.executable(),
+                "{recipe} {i}"
+            );
         }
     }
     assert!(after >= before);
