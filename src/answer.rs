@@ -357,21 +357,7 @@ impl GoalNames {
 /// `onion (chopped; contains {salt}; in [bowl])`, as the FOON describes
 /// objects.
 fn describe(g: &ObjectSpec) -> String {
-    let mut parts = Vec::new();
-    if !g.states.is_empty() {
-        parts.push(g.states.join(", "));
-    }
-    if !g.ingredients.is_empty() {
-        parts.push(format!("contains {{{}}}", g.ingredients.join(", ")));
-    }
-    if let Some(c) = &g.container {
-        parts.push(format!("in [{c}]"));
-    }
-    if parts.is_empty() {
-        g.label.clone()
-    } else {
-        format!("{} ({})", g.label, parts.join("; "))
-    }
+    crate::check::describe::describe(g)
 }
 
 #[cfg(test)]

@@ -546,9 +546,9 @@ fn usage_errors() {
     );
     case(
         &[],
-        &["frobnicate"],
+        &["xyzzy"],
         2,
-        "error: unrecognized subcommand 'frobnicate'\n\nUsage: foon <COMMAND>\n\nFor more information, try '--help'.\n",
+        "error: unrecognized subcommand 'xyzzy'\n\nUsage: foon <COMMAND>\n\nFor more information, try '--help'.\n",
     );
     case(
         &[],

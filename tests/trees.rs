@@ -204,7 +204,10 @@ fn a_badly_shaped_tree_is_read_and_its_defects_are_faults_of_form() {
     let bad = write(
         t.path(),
         "b.json",
-        &SOUND.replace(r#"{"label": "knife"}"#, r#"{"label": "knife", "sharp": true}"#),
+        &SOUND.replace(
+            r#"{"label": "knife"}"#,
+            r#"{"label": "knife", "sharp": true}"#,
+        ),
     );
     let o = foon(&["check", "--tree", &bad, "--format", "json"]);
     assert_eq!(o.status.code(), Some(1));
@@ -214,11 +217,21 @@ fn a_badly_shaped_tree_is_read_and_its_defects_are_faults_of_form() {
     assert!(f["message"].as_str().unwrap().contains("\"sharp\""), "{f}");
     // Repaired: written without the key, and sound.
     let fixed = t.path().join("fixed.json");
-    let o = foon(&["check", "--tree", &bad, "--repair", "-o", fixed.to_str().unwrap()]);
+    let o = foon(&[
+        "check",
+        "--tree",
+        &bad,
+        "--repair",
+        "-o",
+        fixed.to_str().unwrap(),
+    ]);
     assert_eq!(o.status.code(), Some(0), "{}", stdout(&o));
     assert!(stdout(&o).contains("written without it"), "{}", stdout(&o));
     let back = std::fs::read_to_string(&fixed).unwrap();
-    assert!(!back.contains("sharp") && back.contains("cut in half"), "{back}");
+    assert!(
+        !back.contains("sharp") && back.contains("cut in half"),
+        "{back}"
+    );
 }
 
 #[test]
@@ -235,12 +248,18 @@ fn consolidate_reports_per_recipe_as_text_json_lines_and_html() {
     let a = write(
         t.path(),
         "a.json",
-        &tree(unit("cut", "whole", "halved"), unit("squeeze", "halved", "juiced")),
+        &tree(
+            unit("cut", "whole", "halved"),
+            unit("squeeze", "halved", "juiced"),
+        ),
     );
     let b = write(
         t.path(),
         "b.json",
-        &tree(unit("slice", "whole", "halved"), unit("press", "halved", "juiced")),
+        &tree(
+            unit("slice", "whole", "halved"),
+            unit("press", "halved", "juiced"),
+        ),
     );
     let costs = write(
         t.path(),
@@ -249,7 +268,14 @@ fn consolidate_reports_per_recipe_as_text_json_lines_and_html() {
     );
     let report = t.path().join("report");
     let o = foon(&[
-        "consolidate", &a, &b, "--costs", &costs, "--format", "json", "--report",
+        "consolidate",
+        &a,
+        &b,
+        "--costs",
+        &costs,
+        "--format",
+        "json",
+        "--report",
         report.to_str().unwrap(),
     ]);
     assert_eq!(o.status.code(), Some(0), "{}", stdout(&o));
@@ -272,5 +298,9 @@ fn consolidate_reports_per_recipe_as_text_json_lines_and_html() {
     let pics: Vec<_> = std::fs::read_dir(report.join("trees")).unwrap().collect();
     assert_eq!(pics.len(), 1);
     let text = foon(&["consolidate", &a, &b, "--costs", &costs]);
-    assert!(stdout(&text).contains("improved 1 of them"), "{}", stdout(&text));
+    assert!(
+        stdout(&text).contains("improved 1 of them"),
+        "{}",
+        stdout(&text)
+    );
 }

@@ -65,6 +65,12 @@ fn cost(x: f64) -> String {
     human::number((x * 1e6).round() / 1e6)
 }
 
+/// The candidates each unit came from, counted from 1 as people count.
+fn from_list(from: &[usize], sep: &str) -> String {
+    let v: Vec<String> = from.iter().map(|i| (i + 1).to_string()).collect();
+    v.join(sep)
+}
+
 /// The table for people: a row per recipe, the candidates under it, then
 /// the totals.
 pub fn table(rows: &[(String, Consolidation)]) -> String {
@@ -80,11 +86,7 @@ pub fn table(rows: &[(String, Consolidation)]) -> String {
             Some(t) => (
                 cost(t.cost),
                 t.order.len().to_string(),
-                t.from
-                    .iter()
-                    .map(|i| (i + 1).to_string())
-                    .collect::<Vec<_>>()
-                    .join(","),
+                from_list(&t.from, ","),
             ),
             None => ("-".into(), "-".into(), "-".into()),
         };
@@ -243,11 +245,7 @@ pub fn html(
             Some(t) => (
                 format!("<span class=\"ok\">{}</span>", cost(t.cost)),
                 t.order.len().to_string(),
-                t.from
-                    .iter()
-                    .map(|i| (i + 1).to_string())
-                    .collect::<Vec<_>>()
-                    .join(", "),
+                from_list(&t.from, ", "),
             ),
             None => (
                 "<span class=\"no\">none</span>".to_string(),

@@ -14,24 +14,11 @@ pub fn read_objects_str(text: &str, name: &str) -> Result<Vec<ObjectSpec>> {
     // A byte-order mark is an editor's, not the list's.
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let list: Vec<ObjectSpec> = serde_json::from_str(text).map_err(|e| {
-        let what = match e.classify() {
-            serde_json::error::Category::Data => format!(
-                "{e:#}; expected a list of objects {{\"label\", \"states\", \"ingredients\", \"container\"}}"
-            ),
-            _ => format!("{e:#}"),
-        };
-        // serde_json appends " at line L column C"; we give those up front.
-        let what = match what.find(" at line ") {
-            Some(i) => format!("{}{}", &what[..i], strip_position(&what[i..])),
-            None => what,
-        };
-        Error::Parse(ParseError {
-            path: name.to_string(),
-            line: e.line().max(1),
-            column: Some(e.column().max(1)),
-            message: crate::error::excerpt_to(&what, MESSAGE_CHARS).into_owned(),
-            in_unit: false,
-        })
+        json_error(
+            e,
+            name,
+            r#"a list of objects {"label", "states", "ingredients", "container"}"#,
+        )
     })?;
     for (i, spec) in list.iter().enumerate() {
         if crate::util::intern::normalize(&spec.label).is_empty() {
@@ -45,6 +32,27 @@ pub fn read_objects_str(text: &str, name: &str) -> Result<Vec<ObjectSpec>> {
     Ok(list)
 }
 
+/// A JSON reader's error as a located parse error: the place up front, and
+/// for a value of the wrong shape what was `expected`.
+pub(crate) fn json_error(e: serde_json::Error, name: &str, expected: &str) -> Error {
+    let what = match e.classify() {
+        serde_json::error::Category::Data => format!("{e:#}; expected {expected}"),
+        _ => format!("{e:#}"),
+    };
+    // serde_json appends " at line L column C"; we give those up front.
+    let what = match what.find(" at line ") {
+        Some(i) => format!("{}{}", &what[..i], strip_position(&what[i..])),
+        None => what,
+    };
+    Error::Parse(ParseError {
+        path: name.to_string(),
+        line: e.line().max(1),
+        column: Some(e.column().max(1)),
+        message: crate::error::excerpt_to(&what, MESSAGE_CHARS).into_owned(),
+        in_unit: false,
+    })
+}
+
 /// Reads a JSON list of objects from a file.
 pub fn read_objects(path: &Path) -> Result<Vec<ObjectSpec>> {
     let text = super::read_small(path, "a list of objects", "a JSON list of objects")?;
@@ -52,7 +60,7 @@ pub fn read_objects(path: &Path) -> Result<Vec<ObjectSpec>> {
 }
 
 /// Drops serde_json's " at line L column C", keeping what follows it.
-pub(crate) fn strip_position(s: &str) -> &str {
+fn strip_position(s: &str) -> &str {
     let s = s.trim_start_matches(" at line ");
     let s = s.trim_start_matches(|c: char| c.is_ascii_digit());
     let s = s.trim_start_matches(" column ");

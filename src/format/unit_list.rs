@@ -6,8 +6,8 @@
 //! robot runs them. The lab's cost list beside it (`motion_cost.json`, a
 //! JSON object of motion → cost) is read here too.
 
-use crate::error::{Error, ParseError, Result};
-use crate::format::objects::{line_of_entry, strip_position};
+use crate::error::{Error, Result};
+use crate::format::objects::{json_error as located, line_of_entry};
 use crate::model::lists::MotionCosts;
 use crate::model::object::ObjectSpec;
 use serde::{Deserialize, Serialize};
@@ -33,27 +33,8 @@ pub fn looks_like_unit_list(text: &str) -> bool {
         .starts_with('[')
 }
 
-/// What a message from the JSON parser may be at most, in characters.
+/// What a defect's message may be at most, in characters.
 const MESSAGE_CHARS: usize = 300;
-
-/// A serde_json error as a located parse error, with what was expected.
-fn located(e: serde_json::Error, name: &str, expected: &str) -> Error {
-    let what = match e.classify() {
-        serde_json::error::Category::Data => format!("{e:#}; expected {expected}"),
-        _ => format!("{e:#}"),
-    };
-    let what = match what.find(" at line ") {
-        Some(i) => format!("{}{}", &what[..i], strip_position(&what[i..])),
-        None => what,
-    };
-    Error::Parse(ParseError {
-        path: name.to_string(),
-        line: e.line().max(1),
-        column: Some(e.column().max(1)),
-        message: crate::error::excerpt_to(&what, MESSAGE_CHARS).into_owned(),
-        in_unit: false,
-    })
-}
 
 /// One unit as read, with the line it starts on and what was wrong with
 /// its shape: keys the form does not have (dropped), values of the wrong
