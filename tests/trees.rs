@@ -304,3 +304,53 @@ fn consolidate_reports_per_recipe_as_text_json_lines_and_html() {
         stdout(&text)
     );
 }
+
+/// The example's kitchen, given explicitly.
+fn example_kitchen() -> String {
+    format!(
+        "{}/examples/kitchen/kitchen.json",
+        env!("CARGO_MANIFEST_DIR")
+    )
+}
+
+const POUR_TEXT: &str = "//\nO\tbowl\nS\tempty\nO\ttomato\nS\tchopped\nS\tin\t[cutting board]\nM\tpour\nO\tbowl\nS\tcontains\t{tomato}\nO\ttomato\nS\tchopped\nS\tin\t[bowl]\n//\n";
+
+#[test]
+fn with_a_kitchen_a_missing_input_gets_the_foons_sub_tree() {
+    let t = tempfile::tempdir().unwrap();
+    let tree = write(t.path(), "t.txt", POUR_TEXT);
+    let kitchen = example_kitchen();
+    let o = foon(&["check", "--tree", &tree, "--kitchen", &kitchen]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stdout(&o).contains("neither the kitchen has nor an earlier unit makes"));
+    let fixed = t.path().join("fixed.txt");
+    let f = fixed.to_str().unwrap();
+    let o = foon(&[
+        "check",
+        "--tree",
+        &tree,
+        "--kitchen",
+        &kitchen,
+        "--repair",
+        "-o",
+        f,
+        "--format",
+        "json",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stdout(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert!(
+        v["fixes"][0]["fix"]
+            .as_str()
+            .unwrap()
+            .contains("optimal sub-tree"),
+        "{v}"
+    );
+    assert_eq!(v["repaired"]["units"], 2);
+    assert_eq!(v["repaired"]["executable"], true);
+    // Written back as FOON text in its dialect, and sound when read again.
+    let back = std::fs::read_to_string(&fixed).unwrap();
+    assert!(back.starts_with("//\nO\ttomato\nS\twhole\n"), "{back}");
+    let o = foon(&["check", "--tree", f, "--kitchen", &kitchen]);
+    assert_eq!(o.status.code(), Some(0), "{}", stdout(&o));
+}
