@@ -30,6 +30,11 @@ use crate::search::exact::{cost::UnitCount, optimal};
 use crate::search::reachability::Reachability;
 use rustc_hash::FxHashSet;
 
+/// The most fixes one repair makes: each is followed by a check of the
+/// whole tree, so this bounds the time a huge tree takes; what is left is
+/// in the re-check.
+pub const MAX_FIXES: usize = 1000;
+
 /// One fix made.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Fix {
@@ -92,7 +97,7 @@ pub fn repair(t: &TreeFile, rc: RepairContext) -> Repair {
     // another place, under the same words), and the rounds are bounded.
     const TRIES: u32 = 3;
     let mut tried: rustc_hash::FxHashMap<String, u32> = Default::default();
-    let rounds = 4 * t.units.len() + 16;
+    let rounds = (4 * t.units.len() + 16).min(MAX_FIXES);
     let mut c = check(&tree, rc.cx);
     for _ in 0..rounds {
         let mut fixed = false;

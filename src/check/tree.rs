@@ -61,6 +61,9 @@ impl FaultKind {
     ];
 }
 
+/// An object's identity up to spelling ([`object_key`]).
+type SpellingKey = (String, Vec<String>, Vec<String>, Option<String>);
+
 /// What exactly is wrong: what a repair needs to know.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Detail {
@@ -471,6 +474,8 @@ fn flow(
         }
     }
     let mut made_before: FxHashMap<ObjId, usize> = FxHashMap::default();
+    // What earlier units made, by identity up to spelling: the first maker.
+    let mut spelled_before: FxHashMap<SpellingKey, (usize, ObjId)> = FxHashMap::default();
     let mut at_hand: Vec<ObjectSpec> = Vec::new();
     let mut at_hand_ids: FxHashSet<ObjId> = FxHashSet::default();
     let mut first_of: FxHashMap<UnitId, usize> = FxHashMap::default();
@@ -515,12 +520,7 @@ fn flow(
                 continue;
             }
             let key = object_key(&spec);
-            let near = made_before
-                .iter()
-                .filter(|(e, _)| object_key(&f.object(**e).to_spec(&f.names)) == key)
-                .map(|(e, j)| (*j, *e))
-                .min();
-            if let Some((j, e)) = near {
+            if let Some(&(j, e)) = spelled_before.get(&key) {
                 let output = f.object(e).to_spec(&f.names);
                 let input = f.inputs(u).iter().position(|&x| x == o).unwrap_or(0);
                 faults.push(Fault {
@@ -559,6 +559,9 @@ fn flow(
         }
         for &o in f.made(u) {
             made_before.entry(o).or_insert(k);
+            spelled_before
+                .entry(object_key(&f.object(o).to_spec(&f.names)))
+                .or_insert((k, o));
         }
     }
     at_hand
@@ -591,6 +594,13 @@ fn needed(
             wanted.extend(p.required(u).iter().copied());
         }
     }
+    // The last unit that requires each object.
+    let mut last_use: FxHashMap<ObjId, usize> = FxHashMap::default();
+    for (k, &u) in ids.iter().enumerate() {
+        for &o in p.required(u) {
+            last_use.insert(o, k);
+        }
+    }
     let mut unused = Vec::new();
     for (k, &u) in ids.iter().enumerate() {
         if !first[k] {
@@ -620,7 +630,7 @@ fn needed(
             continue;
         }
         for &o in f.made(u) {
-            let later = ids[k + 1..].iter().any(|&v| p.required(v).contains(&o));
+            let later = last_use.get(&o).is_some_and(|&l| l > k);
             if !later && Some(o) != goal {
                 unused.push((k, f.object(o).to_spec(&f.names)));
             }

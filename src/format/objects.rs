@@ -67,10 +67,18 @@ fn strip_position(s: &str) -> &str {
     s.trim_start_matches(|c: char| c.is_ascii_digit())
 }
 
-/// The line on which the `i`-th top-level entry of a JSON list starts: found
-/// by a small scan that tracks nesting and strings, used only for messages.
+/// The line on which the `i`-th top-level entry of a JSON list starts (the
+/// last line when there is no such entry), used only for messages.
 pub(crate) fn line_of_entry(text: &str, i: usize) -> usize {
-    let (mut depth, mut in_str, mut esc, mut line, mut seen) = (0i32, false, false, 1, 0usize);
+    let (lines, last) = entry_lines(text);
+    lines.get(i).copied().unwrap_or(last)
+}
+
+/// The line on which each top-level `{` entry of a JSON list starts, found
+/// by one scan that tracks nesting and strings, and the number of lines.
+pub(crate) fn entry_lines(text: &str) -> (Vec<usize>, usize) {
+    let (mut depth, mut in_str, mut esc, mut line) = (0i32, false, false, 1);
+    let mut starts = Vec::new();
     for c in text.chars() {
         if c == '\n' {
             line += 1;
@@ -88,10 +96,7 @@ pub(crate) fn line_of_entry(text: &str, i: usize) -> usize {
             '"' => in_str = true,
             '{' | '[' => {
                 if depth == 1 && c == '{' {
-                    if seen == i {
-                        return line;
-                    }
-                    seen += 1;
+                    starts.push(line);
                 }
                 depth += 1;
             }
@@ -99,7 +104,7 @@ pub(crate) fn line_of_entry(text: &str, i: usize) -> usize {
             _ => {}
         }
     }
-    line
+    (starts, line)
 }
 
 #[cfg(test)]

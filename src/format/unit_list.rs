@@ -7,7 +7,7 @@
 //! JSON object of motion → cost) is read here too.
 
 use crate::error::{Error, Result};
-use crate::format::objects::{json_error as located, line_of_entry};
+use crate::format::objects::{entry_lines, json_error as located};
 use crate::model::lists::MotionCosts;
 use crate::model::object::ObjectSpec;
 use serde::{Deserialize, Serialize};
@@ -119,8 +119,9 @@ pub fn read_unit_list_str(text: &str, name: &str) -> Result<Vec<ReadUnit>> {
     let units: Vec<serde_json::Map<String, serde_json::Value>> =
         serde_json::from_str(text).map_err(|e| located(e, name, expected))?;
     let mut out = Vec::with_capacity(units.len());
+    let (lines, last) = entry_lines(text);
     for (i, u) in units.into_iter().enumerate() {
-        let line = line_of_entry(text, i);
+        let line = lines.get(i).copied().unwrap_or(last);
         let mut defects = Vec::new();
         let side = |key: &str, defects: &mut Vec<String>| -> Vec<ObjectSpec> {
             match u.get(key) {
