@@ -23,9 +23,33 @@ fn singular(w: &str) -> &str {
     w
 }
 
+/// Phrases keyed so far on this thread: a check keys the same few words
+/// hundreds of times, and a FOON's words thousands.
+const CACHE_MAX: usize = 1 << 16;
+
+thread_local! {
+    static KEYS: std::cell::RefCell<rustc_hash::FxHashMap<Box<str>, Box<str>>> =
+        Default::default();
+}
+
 /// The key of a phrase: lower case, words split at anything not a letter or
 /// digit, each in the singular, sorted.
 pub fn phrase_key(s: &str) -> String {
+    KEYS.with(|cache| {
+        let mut cache = cache.borrow_mut();
+        if let Some(k) = cache.get(s) {
+            return k.to_string();
+        }
+        let k = compute_key(s);
+        if cache.len() >= CACHE_MAX {
+            cache.clear();
+        }
+        cache.insert(s.into(), k.as_str().into());
+        k
+    })
+}
+
+fn compute_key(s: &str) -> String {
     let lower = s.to_lowercase();
     let mut words: Vec<String> = lower
         .split(|c: char| !c.is_alphanumeric())

@@ -164,36 +164,36 @@ impl TransitionModel {
     /// Learns the model from every unit of `f`.
     pub fn learn(f: &Foon) -> TransitionModel {
         let mut m = TransitionModel::default();
+        // Each object's words once, not at each of its uses.
+        let words: Vec<Words> = f.objects().iter().map(|o| Words::of(f, o)).collect();
+        for w in &words {
+            for s in &w.states {
+                if !m.states.contains(s) {
+                    m.states.insert(s.clone());
+                }
+            }
+            if !w.container.is_empty() && !m.containers.contains(&w.container) {
+                m.containers.insert(w.container.clone());
+            }
+        }
         for u in f.unit_ids() {
-            m.learn_unit(f, u);
+            m.learn_unit(f, u, &words);
         }
         m
     }
 
-    fn learn_unit(&mut self, f: &Foon, u: UnitId) {
+    fn learn_unit(&mut self, f: &Foon, u: UnitId, words: &[Words]) {
         let motion = f.motion_name(u).to_string();
-        self.motions.insert(motion.clone());
-        let ins: Vec<Words> = f
-            .inputs(u)
-            .iter()
-            .map(|&o| Words::of(f, f.object(o)))
-            .collect();
-        let outs: Vec<Words> = f
-            .outputs(u)
-            .iter()
-            .map(|&o| Words::of(f, f.object(o)))
-            .collect();
-        for w in ins.iter().chain(&outs) {
-            self.states.extend(w.states.iter().cloned());
-            if !w.container.is_empty() {
-                self.containers.insert(w.container.clone());
-            }
+        if !self.motions.contains(&motion) {
+            self.motions.insert(motion.clone());
         }
+        let ins: Vec<&Words> = f.inputs(u).iter().map(|&o| &words[o.index()]).collect();
+        let outs: Vec<&Words> = f.outputs(u).iter().map(|&o| &words[o.index()]).collect();
         for o in &outs {
             let found = same_label_input(
                 (&o.label, &o.states),
                 ins.iter()
-                    .map(|i| (i, i.label.as_str(), i.states.as_slice())),
+                    .map(|&i| (i, i.label.as_str(), i.states.as_slice())),
             );
             if let Some(i) = found {
                 let c = Change::between(
@@ -205,16 +205,21 @@ impl TransitionModel {
             }
             // What goes into this object from elsewhere moves there.
             for x in ins.iter().filter(|x| o.ingredients.contains(&x.label)) {
-                if x.container != o.label {
-                    self.move_pairs
-                        .insert((x.container.clone(), o.label.clone()));
+                let pair = (x.container.clone(), o.label.clone());
+                if x.container != o.label && !self.move_pairs.contains(&pair) {
+                    self.move_pairs.insert(pair);
                 }
             }
         }
+        let mut before: FxHashSet<&str> = FxHashSet::default();
         for &i in f.inputs(u) {
             for &p in f.producers(i) {
-                self.successions
-                    .insert((f.motion_name(p).to_string(), motion.clone()));
+                before.insert(f.motion_name(p));
+            }
+        }
+        for b in before {
+            if !self.successions.contains(&(b.to_string(), motion.clone())) {
+                self.successions.insert((b.to_string(), motion.clone()));
             }
         }
     }
