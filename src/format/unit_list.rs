@@ -51,6 +51,17 @@ pub struct ReadUnit {
     pub defects: Vec<String>,
 }
 
+/// A unit the value-by-value reading would find nothing wrong with.
+fn well_formed(u: &ListedUnit) -> bool {
+    let word = |s: &String| !s.trim().is_empty();
+    u.input_nodes.iter().chain(&u.output_nodes).all(|o| {
+        !crate::util::intern::normalize(&o.label).is_empty()
+            && o.states.iter().all(word)
+            && o.ingredients.iter().all(word)
+            && o.container.as_ref().is_none_or(word)
+    })
+}
+
 /// What a string list of an object is, read leniently.
 fn strings(v: &serde_json::Value, what: &str, defects: &mut Vec<String>) -> Vec<String> {
     match v {
@@ -115,6 +126,22 @@ fn object(v: &serde_json::Value, defects: &mut Vec<String>) -> Option<ObjectSpec
 /// not a list of JSON objects, is refused with its place.
 pub fn read_unit_list_str(text: &str, name: &str) -> Result<Vec<ReadUnit>> {
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    // Most trees are well formed: read them as they are, and only the
+    // others value by value (which finds every defect).
+    if let Ok(units) = serde_json::from_str::<Vec<ListedUnit>>(text)
+        && units.iter().all(well_formed)
+    {
+        let (lines, last) = entry_lines(text);
+        return Ok(units
+            .into_iter()
+            .enumerate()
+            .map(|(i, unit)| ReadUnit {
+                unit,
+                line: lines.get(i).copied().unwrap_or(last),
+                defects: Vec::new(),
+            })
+            .collect());
+    }
     let expected = r#"a list of units {"input_nodes": [objects], "motion_node": "motion", "output_nodes": [objects]}"#;
     let units: Vec<serde_json::Map<String, serde_json::Value>> =
         serde_json::from_str(text).map_err(|e| located(e, name, expected))?;
