@@ -15,34 +15,58 @@ use rustc_hash::{FxHashMap, FxHashSet};
 /// Counts per word, for the nearest known changes (most frequent first).
 type Counts = FxHashMap<String, u32>;
 
+/// Pairs of words (a state left and one taken, two containers, two
+/// motions), by their first: looked up by `&str`, allocated only when new.
+type Pairs = FxHashMap<String, FxHashSet<String>>;
+
+/// The entry of `key`, made when new (no allocation when it is not).
+fn entry<'a, V: Default>(map: &'a mut FxHashMap<String, V>, key: &str) -> &'a mut V {
+    if !map.contains_key(key) {
+        map.insert(key.to_string(), V::default());
+    }
+    map.get_mut(key).expect("just made")
+}
+
+/// Adds the pair (a, b).
+fn add_pair(pairs: &mut Pairs, a: &str, b: &str) {
+    let set = entry(pairs, a);
+    if !set.contains(b) {
+        set.insert(b.to_string());
+    }
+}
+
+fn has_pair(pairs: &Pairs, a: &str, b: &str) -> bool {
+    pairs.get(a).is_some_and(|s| s.contains(b))
+}
+
 /// What a FOON's units do to objects, by motion and label.
 #[derive(Clone, Debug, Default)]
 pub struct TransitionModel {
     /// The motions the FOON uses.
     motions: FxHashSet<String>,
     /// Per (motion, label): the states the motion gives such an object.
-    added: FxHashMap<(String, String), Counts>,
+    added: FxHashMap<String, FxHashMap<String, Counts>>,
     /// Per motion: the states it gives any object.
     added_any: FxHashMap<String, Counts>,
     /// Per state: the motions that give it.
     makers: FxHashMap<String, Counts>,
     /// State changes (a state left, a state taken) of one object in one
     /// unit, any label; `""` as the state left when none was.
-    state_pairs: FxHashSet<(String, String)>,
+    state_pairs: Pairs,
     /// Every state the FOON writes.
     states: FxHashSet<String>,
     /// Per motion: how often it moves an object from one container to
     /// another.
     moves: Counts,
     /// Container moves (from, to), any label and motion; `""` for none.
-    move_pairs: FxHashSet<(String, String)>,
+    move_pairs: Pairs,
     /// Every container the FOON writes.
     containers: FxHashSet<String>,
     /// Per motion: how often it puts new ingredients into an object.
     fills: Counts,
     /// Motion successions: the motion of a unit that makes an object, then
     /// the motion of a unit that takes it.
-    successions: FxHashSet<(String, String)>,
+    successions: Pairs,
 }
 
 /// The input of a unit that an output is "the same object" as: the input of
@@ -205,9 +229,8 @@ impl TransitionModel {
             }
             // What goes into this object from elsewhere moves there.
             for x in ins.iter().filter(|x| o.ingredients.contains(&x.label)) {
-                let pair = (x.container.clone(), o.label.clone());
-                if x.container != o.label && !self.move_pairs.contains(&pair) {
-                    self.move_pairs.insert(pair);
+                if x.container != o.label {
+                    add_pair(&mut self.move_pairs, &x.container, &o.label);
                 }
             }
         }
@@ -218,46 +241,31 @@ impl TransitionModel {
             }
         }
         for b in before {
-            if !self.successions.contains(&(b.to_string(), motion.clone())) {
-                self.successions.insert((b.to_string(), motion.clone()));
-            }
+            add_pair(&mut self.successions, b, &motion);
         }
     }
 
     fn record(&mut self, motion: &str, c: &Change) {
-        let added = self
-            .added
-            .entry((motion.to_string(), c.label.clone()))
-            .or_default();
+        let added = entry(entry(&mut self.added, motion), &c.label);
         for s in &c.taken {
-            *added.entry(s.clone()).or_default() += 1;
+            *entry(added, s) += 1;
         }
         for s in &c.taken {
-            *self
-                .added_any
-                .entry(motion.to_string())
-                .or_default()
-                .entry(s.clone())
-                .or_default() += 1;
-            *self
-                .makers
-                .entry(s.clone())
-                .or_default()
-                .entry(motion.to_string())
-                .or_default() += 1;
+            *entry(entry(&mut self.added_any, motion), s) += 1;
+            *entry(entry(&mut self.makers, s), motion) += 1;
             if c.left.is_empty() {
-                self.state_pairs.insert((String::new(), s.clone()));
+                add_pair(&mut self.state_pairs, "", s);
             }
             for l in &c.left {
-                self.state_pairs.insert((l.clone(), s.clone()));
+                add_pair(&mut self.state_pairs, l, s);
             }
         }
-        if let Some(mv) = &c.moved {
-            *self.moves.entry(motion.to_string()).or_default() += 1;
-            self.move_pairs.insert(mv.clone());
+        if let Some((from, to)) = &c.moved {
+            *entry(&mut self.moves, motion) += 1;
+            add_pair(&mut self.move_pairs, from, to);
         }
         if !c.gained.is_empty() {
-            *self.fills.entry(motion.to_string()).or_default() += 1;
+            *entry(&mut self.fills, motion) += 1;
         }
     }
 
@@ -278,8 +286,7 @@ impl TransitionModel {
         if !self.knows_motion(motion) {
             return out;
         }
-        let key = (motion.to_string(), c.label.clone());
-        let own = self.added.get(&key);
+        let own = self.added.get(motion).and_then(|m| m.get(&c.label));
         let label_seen = own.is_some();
         let pool = own.or_else(|| self.added_any.get(motion));
         for s in &c.taken {
@@ -303,20 +310,13 @@ impl TransitionModel {
 
     /// Whether a unit of motion `after` may take what one of `before` made.
     pub fn follows(&self, before: &str, after: &str) -> bool {
-        self.successions
-            .contains(&(before.to_string(), after.to_string()))
+        has_pair(&self.successions, before, after)
     }
 
     /// How much of the lab's three hand-built lists the model covers.
     pub fn coverage(&self, lists: &LabLists) -> Coverage {
-        let state = |a: &str, b: &str| {
-            let (a, b) = (phrase_key(a), phrase_key(b));
-            self.state_pairs.contains(&(a, b))
-        };
-        let place = |a: &str, b: &str| {
-            let (a, b) = (phrase_key(a), phrase_key(b));
-            self.move_pairs.contains(&(a, b))
-        };
+        let state = |a: &str, b: &str| has_pair(&self.state_pairs, &phrase_key(a), &phrase_key(b));
+        let place = |a: &str, b: &str| has_pair(&self.move_pairs, &phrase_key(a), &phrase_key(b));
         let motion = |a: &str, b: &str| self.follows(a, b);
         Coverage {
             motion: covered(&lists.motion, &motion, |m| self.motions.contains(m)),
