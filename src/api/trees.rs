@@ -10,7 +10,7 @@ use crate::check::tree::{self, Context, GoalQuery, TreeCheck};
 use crate::error::{Error, Result};
 use crate::format::{Motions, Utensils};
 use crate::load::dataset::File;
-use crate::load::{Dataset, Fallback, Input, Inputs, TreeFile, read_tree};
+use crate::load::{Dataset, Input, Inputs, TreeFile, read_tree};
 use crate::model::lists::MotionCosts;
 use crate::model::object::ObjectSpec;
 use crate::search::Algorithm;
@@ -44,12 +44,7 @@ impl TreeChecker {
     pub fn load(inputs: &Inputs) -> Result<TreeChecker> {
         let data = Dataset::load(inputs)?;
         let limit = data.memory_limit;
-        let text = |file: File| -> Result<(String, String)> {
-            let input = inputs
-                .resolve(file, Fallback::Example)?
-                .expect("the example fallback always gives a file");
-            Ok((input.read_small(file.small(), limit)?, input.name()))
-        };
+        let text = |file: File| inputs.read_text(file, limit);
         let (t, n) = text(File::Motions)?;
         let motions = crate::format::read_motions_str(&t, &n)?;
         let (t, n) = text(File::Utensils)?;

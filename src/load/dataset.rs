@@ -174,6 +174,19 @@ impl Inputs {
         })
     }
 
+    /// The text of a small `file` as [`Inputs::resolve`] finds it (the
+    /// example's when none is given), bounded, with its name.
+    pub(crate) fn read_text(
+        &self,
+        file: File,
+        limit: Option<MemoryLimit>,
+    ) -> Result<(String, String)> {
+        let input = self
+            .resolve(file, Fallback::Example)?
+            .expect("the example fallback always gives a file");
+        Ok((input.read_small(file.small(), limit)?, input.name()))
+    }
+
     /// What the data is, for headings: the FOON file, the data directory,
     /// or the embedded example.
     pub fn describe(&self) -> String {
@@ -218,12 +231,7 @@ impl Dataset {
         // the FOON, and each is bounded (see `Input::read_small`).
         files::check_sizes(&foon, inputs.read)?;
         let limit = inputs.read.memory_limit.or_else(MemoryLimit::of_machine);
-        let text = |file: File| -> Result<(String, String)> {
-            let input = inputs
-                .resolve(file, Fallback::Example)?
-                .expect("the example fallback always gives a file");
-            Ok((input.read_small(file.small(), limit)?, input.name()))
-        };
+        let text = |file: File| inputs.read_text(file, limit);
         let (t, n) = text(File::Kitchen)?;
         let kitchen = format::read_objects_str(&t, &n)?;
         let (t, n) = text(File::Goals)?;
