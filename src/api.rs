@@ -28,6 +28,8 @@ mod kitchen;
 mod lookup;
 mod unit_source;
 pub use unit_source::UnitSource;
+mod trees;
+pub use trees::*;
 
 /// A goal as a caller names it.
 #[derive(Clone, Debug, PartialEq, Eq)]

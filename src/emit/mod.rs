@@ -4,6 +4,7 @@
 //! Every number, count, list and label a person reads is written by [`human`].
 
 pub mod authoring;
+pub mod consolidation;
 pub mod human;
 pub mod json;
 pub mod picture;
@@ -13,6 +14,7 @@ pub mod table;
 pub mod term;
 pub mod text;
 mod text_size;
+pub mod tree_check;
 pub mod why_not;
 
 use crate::model::graph::UnitId;

@@ -1,0 +1,356 @@
+//! `foon check --tree`: trees written elsewhere, checked through the real
+//! binary; on the shared generated trees with FOON_DATA.
+
+mod common;
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn foon(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_foon"))
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+fn generated() -> PathBuf {
+    common::shared_data()
+        .parent()
+        .expect("FOON_DATA has a parent")
+        .join("generated_trees")
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+const SOUND: &str = r#"[
+ {"input_nodes": [{"label": "lemon", "states": ["whole"]}, {"label": "knife"}],
+  "motion_node": "cut in half",
+  "output_nodes": [{"label": "lemon", "states": ["halved"]}]}
+]"#;
+
+fn write(dir: &Path, name: &str, text: &str) -> String {
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p.display().to_string()
+}
+
+#[test]
+fn a_sound_tree_exits_0_and_faults_exit_1() {
+    let t = tempfile::tempdir().unwrap();
+    let ok = write(t.path(), "ok.json", SOUND);
+    let o = foon(&["check", "--tree", &ok]);
+    assert_eq!(o.status.code(), Some(0), "{}", stdout(&o));
+    assert!(stdout(&o).contains("sound: yes"), "{}", stdout(&o));
+    let bad = write(
+        t.path(),
+        "bad.json",
+        &SOUND.replace(
+            r#"["halved"]}]"#,
+            r#"["halved"], "ingredients": ["salt"]}]"#,
+        ),
+    );
+    let o = foon(&["check", "--tree", &bad, "--format", "json"]);
+    assert_eq!(o.status.code(), Some(1));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["sound"], false);
+    let faults = v["faults"].as_array().unwrap();
+    assert!(
+        faults
+            .iter()
+            .any(|f| f["kind"] == "conservation" && f["unit"] == 0),
+        "{faults:?}"
+    );
+    assert_eq!(v["at_hand"].as_array().unwrap().len(), 2);
+}
+
+#[test]
+fn an_unreadable_tree_exits_2_naming_file_and_line() {
+    let t = tempfile::tempdir().unwrap();
+    let bad = write(t.path(), "bad.json", "[\n{\"input_nodes\": [}\n]");
+    let o = foon(&["check", "--tree", &bad]);
+    assert_eq!(o.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.starts_with(&format!("error: {bad}:2:")), "{err}");
+    let o = foon(&["check", "--tree", &bad, "--plan", &bad]);
+    assert_eq!(o.status.code(), Some(2));
+    let o = foon(&["check"]);
+    assert_eq!(o.status.code(), Some(2));
+}
+
+#[test]
+fn foon_text_trees_are_read_too() {
+    let t = tempfile::tempdir().unwrap();
+    let txt = write(
+        t.path(),
+        "t.txt",
+        "//\nO\tlemon\nS\twhole\nO\tknife\nM\tcut in half\nO\tlemon\nS\thalved\n//\n",
+    );
+    let o = foon(&["check", "--tree", &txt, "--format", "json"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stdout(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["form"], "plain");
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn the_vinegar_is_a_conservation_fault_at_the_last_unit() {
+    let data = common::shared_data().display().to_string();
+    let tree = generated().join("1/00cd17969f.json").display().to_string();
+    let o = foon(&["check", "--data", &data, "--tree", &tree]);
+    assert_eq!(o.status.code(), Some(1));
+    let text = stdout(&o);
+    let line = text
+        .lines()
+        .find(|l| l.contains("vinegar appears") && l.contains("unit 9/9"))
+        .unwrap_or_else(|| panic!("no vinegar fault at unit 9/9:\n{text}"));
+    assert!(line.contains("conservation"), "{line}");
+    let o = foon(&[
+        "check", "--data", &data, "--tree", &tree, "--format", "json",
+    ]);
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    let faults = v["faults"].as_array().unwrap();
+    assert!(
+        faults
+            .iter()
+            .all(|f| f["unit"].is_u64() && f["kind"].is_string())
+    );
+    assert!(faults.iter().any(|f| f["unit"] == 8
+        && f["kind"] == "conservation"
+        && f["message"].as_str().unwrap().contains("vinegar")));
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn every_generated_candidate_is_checked() {
+    let data = common::shared_data().display().to_string();
+    let mut n = 0;
+    for set in 1..=5 {
+        for e in std::fs::read_dir(generated().join(set.to_string())).unwrap() {
+            let p = e.unwrap().path().display().to_string();
+            let o = foon(&["check", "--data", &data, "--tree", &p, "--format", "json"]);
+            assert!(matches!(o.status.code(), Some(0 | 1)), "{p}: {:?}", o);
+            let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+            assert_eq!(v["tree"], p.as_str());
+            n += 1;
+        }
+    }
+    assert_eq!(n, 30);
+}
+
+/// Runs `args` in a fresh directory holding `files`; checks status 2 and
+/// that stderr is exactly `stderr` (docs/errors.md).
+fn refused(files: &[(&str, &str)], dirs: &[&str], args: &[&str], stderr: &str) {
+    let t = tempfile::tempdir().unwrap();
+    for (name, text) in files {
+        std::fs::write(t.path().join(name), text).unwrap();
+    }
+    for d in dirs {
+        std::fs::create_dir_all(t.path().join(d)).unwrap();
+    }
+    let o = Command::new(env!("CARGO_BIN_EXE_foon"))
+        .args(args)
+        .current_dir(t.path())
+        .output()
+        .unwrap();
+    assert_eq!(String::from_utf8_lossy(&o.stderr), stderr, "{args:?}");
+    assert_eq!(o.status.code(), Some(2), "{args:?}");
+}
+
+#[test]
+fn tree_errors() {
+    refused(
+        &[("t.json", "[\n{\"input_nodes\": [}\n]")],
+        &[],
+        &["check", "--tree", "t.json"],
+        "error: t.json:2:18: expected value\n",
+    );
+    refused(
+        &[("u.json", "[1]")],
+        &[],
+        &["check", "--tree", "u.json"],
+        "error: u.json:1:2: invalid type: integer `1`, expected a map; expected a list of units {\"input_nodes\": [objects], \"motion_node\": \"motion\", \"output_nodes\": [objects]}\n",
+    );
+    refused(
+        &[("j.json", "{\"a\": 1}")],
+        &[],
+        &["check", "--tree", "j.json"],
+        "error: j.json:1:4: unknown field `a`, expected one of `format`, `version`, `units`; expected a JSON FOON (docs/json-schema.md)\n",
+    );
+    refused(
+        &[("p.txt", "x")],
+        &[],
+        &["check", "--plan", "p.txt"],
+        "error: check --plan needs --goal or --goal-json\n",
+    );
+    refused(
+        &[("t.json", SOUND), ("c.json", "{\"chop\": -1}")],
+        &[],
+        &["consolidate", "t.json", "--costs", "c.json"],
+        "error: c.json:1: the cost of `chop` is -1, not a number from 0 to 1e9\n",
+    );
+    refused(
+        &[],
+        &["d/1"],
+        &["consolidate", "d"],
+        "error: d: no candidate trees: expected folders (1/, 2/, ...) of .json or .txt trees named by recipe\n",
+    );
+}
+
+#[test]
+fn a_badly_shaped_tree_is_read_and_its_defects_are_faults_of_form() {
+    let t = tempfile::tempdir().unwrap();
+    let bad = write(
+        t.path(),
+        "b.json",
+        &SOUND.replace(
+            r#"{"label": "knife"}"#,
+            r#"{"label": "knife", "sharp": true}"#,
+        ),
+    );
+    let o = foon(&["check", "--tree", &bad, "--format", "json"]);
+    assert_eq!(o.status.code(), Some(1));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    let f = &v["faults"][0];
+    assert_eq!(f["kind"], "form");
+    assert!(f["message"].as_str().unwrap().contains("\"sharp\""), "{f}");
+    // Repaired: written without the key, and sound.
+    let fixed = t.path().join("fixed.json");
+    let o = foon(&[
+        "check",
+        "--tree",
+        &bad,
+        "--repair",
+        "-o",
+        fixed.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stdout(&o));
+    assert!(stdout(&o).contains("written without it"), "{}", stdout(&o));
+    let back = std::fs::read_to_string(&fixed).unwrap();
+    assert!(
+        !back.contains("sharp") && back.contains("cut in half"),
+        "{back}"
+    );
+}
+
+#[test]
+fn consolidate_reports_per_recipe_as_text_json_lines_and_html() {
+    let t = tempfile::tempdir().unwrap();
+    let unit = |m: &str, from: &str, to: &str| {
+        format!(
+            r#"{{"input_nodes": [{{"label": "lemon", "states": ["{from}"]}}, {{"label": "knife"}}],
+              "motion_node": "{m}", "output_nodes": [{{"label": "lemon", "states": ["{to}"]}}]}}"#
+        )
+    };
+    let tree = |a: String, b: String| format!("[{a},\n{b}]");
+    // Each candidate has one cheap step; together they are cheapest.
+    let a = write(
+        t.path(),
+        "a.json",
+        &tree(
+            unit("cut", "whole", "halved"),
+            unit("squeeze", "halved", "juiced"),
+        ),
+    );
+    let b = write(
+        t.path(),
+        "b.json",
+        &tree(
+            unit("slice", "whole", "halved"),
+            unit("press", "halved", "juiced"),
+        ),
+    );
+    let costs = write(
+        t.path(),
+        "c.json",
+        r#"{"cut": 0.5, "squeeze": 0.125, "slice": 0.25, "press": 0.5}"#,
+    );
+    let report = t.path().join("report");
+    let o = foon(&[
+        "consolidate",
+        &a,
+        &b,
+        "--costs",
+        &costs,
+        "--format",
+        "json",
+        "--report",
+        report.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stdout(&o));
+    let lines: Vec<serde_json::Value> = stdout(&o)
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    assert_eq!(lines.len(), 2);
+    let r = &lines[0];
+    assert_eq!(r["recipe"], "a");
+    assert_eq!(r["candidates"][0]["executable"], true);
+    assert_eq!(r["candidates"][0]["cost"], 0.625);
+    assert_eq!(r["candidates"][1]["cost"], 0.75);
+    assert_eq!(r["consolidated"]["executable"], true);
+    assert_eq!(r["consolidated"]["cost"], 0.375);
+    assert_eq!(r["consolidated"]["from"], serde_json::json!([1, 0]));
+    assert_eq!(lines[1]["totals"]["improved"], 1);
+    let page = std::fs::read_to_string(report.join("index.html")).unwrap();
+    assert!(page.contains("data-recipe=\"a\""), "{page}");
+    let pics: Vec<_> = std::fs::read_dir(report.join("trees")).unwrap().collect();
+    assert_eq!(pics.len(), 1);
+    let text = foon(&["consolidate", &a, &b, "--costs", &costs]);
+    assert!(
+        stdout(&text).contains("improved 1 of them"),
+        "{}",
+        stdout(&text)
+    );
+}
+
+/// The example's kitchen, given explicitly.
+fn example_kitchen() -> String {
+    format!(
+        "{}/examples/kitchen/kitchen.json",
+        env!("CARGO_MANIFEST_DIR")
+    )
+}
+
+const POUR_TEXT: &str = "//\nO\tbowl\nS\tempty\nO\ttomato\nS\tchopped\nS\tin\t[cutting board]\nM\tpour\nO\tbowl\nS\tcontains\t{tomato}\nO\ttomato\nS\tchopped\nS\tin\t[bowl]\n//\n";
+
+#[test]
+fn with_a_kitchen_a_missing_input_gets_the_foons_sub_tree() {
+    let t = tempfile::tempdir().unwrap();
+    let tree = write(t.path(), "t.txt", POUR_TEXT);
+    let kitchen = example_kitchen();
+    let o = foon(&["check", "--tree", &tree, "--kitchen", &kitchen]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stdout(&o).contains("neither the kitchen has nor an earlier unit makes"));
+    let fixed = t.path().join("fixed.txt");
+    let f = fixed.to_str().unwrap();
+    let o = foon(&[
+        "check",
+        "--tree",
+        &tree,
+        "--kitchen",
+        &kitchen,
+        "--repair",
+        "-o",
+        f,
+        "--format",
+        "json",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stdout(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert!(
+        v["fixes"][0]["fix"]
+            .as_str()
+            .unwrap()
+            .contains("optimal sub-tree"),
+        "{v}"
+    );
+    assert_eq!(v["repaired"]["units"], 2);
+    assert_eq!(v["repaired"]["executable"], true);
+    // Written back as FOON text in its dialect, and sound when read again.
+    let back = std::fs::read_to_string(&fixed).unwrap();
+    assert!(back.starts_with("//\nO\ttomato\nS\twhole\n"), "{back}");
+    let o = foon(&["check", "--tree", f, "--kitchen", &kitchen]);
+    assert_eq!(o.status.code(), Some(0), "{}", stdout(&o));
+}
