@@ -8,6 +8,7 @@ pub mod consolidate;
 pub mod describe;
 pub mod plan;
 pub mod repair;
+pub mod repair_motion;
 pub mod spelling;
 pub mod transitions;
 pub mod tree;

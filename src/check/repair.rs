@@ -13,12 +13,19 @@
 //!   kitchen): the FOON's optimal sub-tree that makes it, found by the
 //!   exact search with the kitchen and the tree's objects available;
 //! * a motion nobody knows, written like a known one (`cutting`), is
-//!   written as that one.
+//!   written as that one; else as the FOON's motion that makes this unit's
+//!   changes, nearest in meaning ([`crate::check::repair_motion`]);
+//! * an input only a later unit makes, where that unit can run only after
+//!   this one (an order cycle): the later unit no longer makes it (and is
+//!   dropped if it then makes nothing);
+//! * a container whose contents no output holds is written among the
+//!   outputs with what it holds.
 //!
 //! After each fix the tree is checked again; a fault no fix removes is left
 //! and stays in the re-check.
 
 use crate::check::describe::describe;
+use crate::check::repair_motion::nearest_by_meaning;
 use crate::check::spelling::{object_key, phrase_key};
 use crate::check::tree::{Context, Detail, FaultKind, TreeCheck, check};
 use crate::format::unit_list::ListedUnit;
@@ -169,23 +176,56 @@ fn apply(t: &mut TreeFile, k: usize, d: &Detail, rc: RepairContext) -> Option<St
                 describe(output)
             ))
         }
-        Detail::Later { maker, .. } if *maker > k => {
+        Detail::Later { maker, input } if *maker > k => {
             let m = *maker;
-            // Only when the later unit needs nothing the units in between
-            // make: otherwise they wait on each other, and no order helps.
-            let between: FxHashSet<_> = t.units[k..m]
-                .iter()
-                .flat_map(|u| u.output_nodes.iter().map(object_key))
-                .collect();
-            if t.units[m]
-                .input_nodes
-                .iter()
-                .any(|i| between.contains(&object_key(i)))
-            {
-                return None;
+            match feeders(t, k, m) {
+                // The later unit and the units between that feed it need
+                // nothing unit k makes: they all move before it, in order.
+                Some(moved) => {
+                    let n = moved.len();
+                    for (j, &from) in moved.iter().enumerate() {
+                        move_unit(t, from, k + j);
+                    }
+                    Some(if n == 1 {
+                        format!("moved unit {} before unit {}", m + 1, k + 1)
+                    } else {
+                        format!(
+                            "moved unit {} and the {} it needs before unit {}",
+                            m + 1,
+                            crate::util::words::count(n - 1, "unit"),
+                            k + 1
+                        )
+                    })
+                }
+                // An order cycle: unit m runs only after unit k, yet makes
+                // what unit k needs. No order mends it; the object must be
+                // there before unit k, so unit m does not make it.
+                None => {
+                    let key = object_key(input);
+                    t.units[m].output_nodes.retain(|o| object_key(o) != key);
+                    let why = format!(
+                        "unit {} needs {}, which only unit {} makes, and unit {} can run only after unit {} (it takes what unit {} makes): an order cycle, so the object must be there before unit {}",
+                        k + 1,
+                        describe(input),
+                        m + 1,
+                        m + 1,
+                        k + 1,
+                        k + 1,
+                        k + 1
+                    );
+                    Some(if t.units[m].output_nodes.is_empty() {
+                        let motion = t.units[m].motion_node.clone();
+                        remove_unit(t, m);
+                        format!("dropped unit {} ({motion}): {why}", m + 1)
+                    } else {
+                        format!(
+                            "dropped {} from unit {}'s outputs: {why}",
+                            describe(input),
+                            m + 1
+                        )
+                    })
+                }
             }
-            move_unit(t, m, k);
-            Some(format!("moved unit {} before unit {}", m + 1, k + 1))
         }
         Detail::Later { maker, input } if *maker == k => {
             // The unit makes the object and lists it among its inputs too:
@@ -236,10 +276,9 @@ fn apply(t: &mut TreeFile, k: usize, d: &Detail, rc: RepairContext) -> Option<St
         Detail::Vanishes { ingredient, input } => {
             let label = phrase_key(&t.units[k].input_nodes.get(*input)?.label);
             let outs = &t.units[k].output_nodes;
-            let j = outs
-                .iter()
-                .position(|o| phrase_key(&o.label) == label)
-                .or_else(|| outs.iter().position(|o| !o.ingredients.is_empty()))?;
+            let Some(j) = outs.iter().position(|o| phrase_key(&o.label) == label) else {
+                return Some(keep_container(t, k, *input));
+            };
             let old = outs[j].clone();
             let mut new = old.clone();
             new.ingredients.push(ingredient.clone());
@@ -272,12 +311,65 @@ fn apply(t: &mut TreeFile, k: usize, d: &Detail, rc: RepairContext) -> Option<St
             ))
         }
         Detail::UnknownMotion(m) => {
-            let known = nearest_motion(m, rc.known_motions)?;
-            t.units[k].motion_node = known.clone();
-            Some(format!("wrote the motion `{m}` as `{known}`"))
+            if let Some(known) = nearest_motion(m, rc.known_motions) {
+                t.units[k].motion_node = known.clone();
+                return Some(format!("wrote the motion `{m}` as `{known}`"));
+            }
+            let c = nearest_by_meaning(&t.units[k], m, rc.known_motions, rc.cx.model)?;
+            t.units[k].motion_node = c.motion.clone();
+            let meaning = if c.similarity > 0.0 {
+                format!("the nearest in meaning (similarity {:.2})", c.similarity)
+            } else {
+                format!("the first by name (the word vectors do not know `{m}`)")
+            };
+            Some(format!(
+                "wrote the motion `{m}` as `{}`: of the {} motions the FOON uses, of those under which the fewest of this unit's changes ({}) are ones the FOON never makes, {meaning}",
+                c.motion, c.weighed, c.implausible
+            ))
         }
         _ => None,
     }
+}
+
+/// A unit whose output holds nothing of the label of an input container
+/// (`blender` with spinach, and only the apple cut `in [blender]` comes
+/// out): the container is written among the outputs as the FOON writes a
+/// container after a unit, holding what every input of its label held and
+/// what the unit's outputs put in it.
+fn keep_container(t: &mut TreeFile, k: usize, input: usize) -> String {
+    let u = &t.units[k];
+    let c = &u.input_nodes[input];
+    let label = phrase_key(&c.label);
+    let mut ingredients: Vec<String> = Vec::new();
+    let mut seen = FxHashSet::default();
+    let held = u
+        .input_nodes
+        .iter()
+        .filter(|i| phrase_key(&i.label) == label)
+        .flat_map(|i| i.ingredients.iter().cloned());
+    let put = u
+        .output_nodes
+        .iter()
+        .filter(|o| o.container.as_deref().map(phrase_key) == Some(label.clone()))
+        .map(|o| o.label.clone());
+    for w in held.chain(put) {
+        if phrase_key(&w) != label && seen.insert(phrase_key(&w)) {
+            ingredients.push(w);
+        }
+    }
+    let kept = ObjectSpec {
+        label: c.label.clone(),
+        states: c.states.clone(),
+        ingredients,
+        container: c.container.clone(),
+    };
+    let why = format!(
+        "added the output {}: no output held what the input {} held, and the FOON writes a container after a unit with what it holds",
+        describe(&kept),
+        describe(c)
+    );
+    t.units[k].output_nodes.push(kept);
+    why
 }
 
 /// An object without itself as container or ingredient, each word once.
@@ -296,6 +388,29 @@ fn tidied(o: &ObjectSpec) -> ObjectSpec {
         ingredients: once(&o.ingredients, true),
         container: o.container.clone().filter(|c| phrase_key(c) != label),
     }
+}
+
+/// Unit `m` and the units between `k` and `m` it needs, directly or
+/// through each other (an output of one is an input of the next, up to
+/// spelling), in order; `None` when unit `k` is among them: an order cycle.
+fn feeders(t: &TreeFile, k: usize, m: usize) -> Option<Vec<usize>> {
+    let mut wanted: FxHashSet<_> = t.units[m].input_nodes.iter().map(object_key).collect();
+    let mut chain = vec![m];
+    for j in (k..m).rev() {
+        let u = &t.units[j];
+        if u.output_nodes
+            .iter()
+            .any(|o| wanted.contains(&object_key(o)))
+        {
+            if j == k {
+                return None;
+            }
+            chain.push(j);
+            wanted.extend(u.input_nodes.iter().map(object_key));
+        }
+    }
+    chain.reverse();
+    Some(chain)
 }
 
 fn move_unit(t: &mut TreeFile, from: usize, to: usize) {

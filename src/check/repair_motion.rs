@@ -1,0 +1,150 @@
+//! A motion nobody knows (`pulse`, `toss`), written as the known motion
+//! nearest it, from the FOON's knowledge and then the words' meaning:
+//!
+//! 1. of the motions the FOON uses, those under which the transition model
+//!    finds the fewest of this unit's changes implausible (the motions that
+//!    make the same state changes, moves and fillings on these objects);
+//! 2. of those, the nearest in meaning to the unknown word (GloVe cosine,
+//!    [`crate::similar`]); a word the vectors do not know scores 0 against
+//!    all, and the first such motion by name is taken.
+//!
+//! The choice and both figures go into the fix's text, so a reader sees why.
+
+use crate::check::spelling::phrase_key;
+use crate::check::transitions::{Change, TransitionModel, same_label_input};
+use crate::format::unit_list::ListedUnit;
+use crate::model::object::ObjectSpec;
+use crate::similar::{Similarity, WordVectors};
+use std::sync::OnceLock;
+
+/// The known motion chosen for an unknown one, and why.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MotionChoice {
+    /// The known motion.
+    pub motion: String,
+    /// How many of the unit's changes the model finds implausible under it.
+    pub implausible: usize,
+    /// How many motions the FOON uses were weighed.
+    pub weighed: usize,
+    /// Its similarity in meaning to the unknown word (0 when the vectors
+    /// know either word not).
+    pub similarity: f32,
+}
+
+/// The embedded word vectors, read once, when an unknown motion is met.
+fn similarity() -> &'static Similarity {
+    static S: OnceLock<Similarity> = OnceLock::new();
+    S.get_or_init(|| Similarity::new(WordVectors::embedded()))
+}
+
+/// An object's words as the transition model keys them.
+fn keyed(o: &ObjectSpec) -> (String, Vec<String>, Vec<String>, String) {
+    (
+        phrase_key(&o.label),
+        o.states.iter().map(|s| phrase_key(s)).collect(),
+        o.ingredients.iter().map(|s| phrase_key(s)).collect(),
+        o.container.as_deref().map(phrase_key).unwrap_or_default(),
+    )
+}
+
+/// The changes a unit makes to its objects (each output against its input
+/// of the same label).
+fn changes(u: &ListedUnit) -> Vec<Change> {
+    let ins: Vec<_> = u.input_nodes.iter().map(keyed).collect();
+    u.output_nodes
+        .iter()
+        .filter_map(|o| {
+            let out = keyed(o);
+            let i = same_label_input(
+                (&out.0, &out.1),
+                ins.iter().map(|i| (i, i.0.as_str(), i.1.as_slice())),
+            )?;
+            Some(Change::between(
+                &out.0,
+                (&i.1, &i.2, &i.3),
+                (&out.1, &out.2, &out.3),
+            ))
+        })
+        .collect()
+}
+
+/// The known motion for `unknown` in unit `u`: the FOON's motions (those
+/// of `known` the model uses; all of `known` if it uses none) by fewest
+/// implausible changes, then by meaning. `None` when nothing is known.
+pub fn nearest_by_meaning(
+    u: &ListedUnit,
+    unknown: &str,
+    known: &[String],
+    model: &TransitionModel,
+) -> Option<MotionChoice> {
+    let used: Vec<&String> = known
+        .iter()
+        .filter(|m| !m.ends_with('*') && model.knows_motion(m))
+        .collect();
+    let pool: Vec<&String> = if used.is_empty() {
+        known.iter().collect()
+    } else {
+        used
+    };
+    let cs = changes(u);
+    let sim = similarity();
+    let word = sim.phrase(unknown);
+    let mut best: Option<MotionChoice> = None;
+    for m in &pool {
+        let implausible: usize = cs.iter().map(|c| model.judge(m, c).len()).sum();
+        let similarity = sim.score(&word, &sim.phrase(m));
+        let better = best.as_ref().is_none_or(|b| {
+            implausible < b.implausible
+                || (implausible == b.implausible && similarity > b.similarity)
+        });
+        if better {
+            best = Some(MotionChoice {
+                motion: m.to_string(),
+                implausible,
+                weighed: pool.len(),
+                similarity,
+            });
+        }
+    }
+    best
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn obj(label: &str, states: &[&str]) -> ObjectSpec {
+        ObjectSpec {
+            label: label.into(),
+            states: states.iter().map(|s| s.to_string()).collect(),
+            ..ObjectSpec::default()
+        }
+    }
+
+    #[test]
+    fn the_motion_that_makes_the_change_wins_then_the_nearest_in_meaning() {
+        // The FOON: `chop` makes onions chopped, `slice` makes them sliced,
+        // `pour` moves them.
+        let foon = "//\nO\tonion\nS\twhole\nO\tknife\nM\tchop\nO\tonion\nS\tchopped\n//\nO\tonion\nS\twhole\nO\tknife\nM\tslice\nO\tonion\nS\tsliced\n//\nO\tonion\nS\twhole\nM\tpour\nO\tonion\nS\twhole\nS\tin\t[bowl]\n//\n";
+        let model = TransitionModel::learn(&crate::format::read_foon_str(foon, "f.txt").unwrap());
+        let known: Vec<String> = ["chop", "pour", "slice"].map(String::from).to_vec();
+        let u = ListedUnit {
+            input_nodes: vec![obj("onion", &["whole"]), obj("knife", &[])],
+            motion_node: "dice".into(),
+            output_nodes: vec![obj("onion", &["chopped"])],
+        };
+        // Only `chop` makes an onion chopped, whatever the word.
+        let c = nearest_by_meaning(&u, "dice", &known, &model).unwrap();
+        assert_eq!((c.motion.as_str(), c.implausible), ("chop", 0));
+        // A unit that changes nothing: every motion is plausible, and the
+        // meaning decides (`cut` is nearer `slice` or `chop` than `pour`).
+        let same = ListedUnit {
+            output_nodes: vec![obj("onion", &["whole"])],
+            ..u
+        };
+        let c = nearest_by_meaning(&same, "cut", &known, &model).unwrap();
+        assert_eq!(c.implausible, 0);
+        assert_ne!(c.motion, "pour", "{c:?}");
+        assert_eq!(c.weighed, 3);
+    }
+}
