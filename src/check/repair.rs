@@ -5,6 +5,8 @@
 //!   written as that output;
 //! * an input only a later unit makes: that unit moves before it;
 //! * a repeated unit, or one whose outputs nothing needs, is dropped;
+//!   unless it puts an object into a container without writing the object
+//!   there, and a later unit takes it from there: then it is written;
 //! * an ingredient that appears from no input gets its input (the object of
 //!   that label the tree already has, else a plain one at hand);
 //! * an ingredient that vanishes is kept in the output (and in the later
@@ -111,7 +113,12 @@ pub fn repair(t: &TreeFile, rc: RepairContext) -> Repair {
         // Fixes that join the tree up come first; drops last, since a unit
         // nothing needs may be needed once its outputs are matched.
         let mut order: Vec<&crate::check::tree::Fault> = c.faults.iter().collect();
-        order.sort_by_key(|f| (priority(&f.detail), f.unit));
+        // Units nothing needs go from the last: joining a late one up (its
+        // moved object written) may make the earlier ones needed again.
+        order.sort_by_key(|f| {
+            let p = priority(&f.detail);
+            (p, if f.detail == Detail::Unneeded { usize::MAX - f.unit } else { f.unit })
+        });
         for f in order {
             let n = tried.entry(f.message.clone()).or_default();
             if *n >= TRIES {
@@ -259,6 +266,7 @@ fn apply(t: &mut TreeFile, k: usize, d: &Detail, rc: RepairContext) -> Option<St
                 describe(&tidy)
             ))
         }
+        Detail::Unneeded if let Some(why) = write_moved_output(t, k) => Some(why),
         Detail::Repeat(_) | Detail::Unneeded => {
             let motion = t.units[k].motion_node.clone();
             remove_unit(t, k);
@@ -329,6 +337,55 @@ fn apply(t: &mut TreeFile, k: usize, d: &Detail, rc: RepairContext) -> Option<St
         }
         _ => None,
     }
+}
+
+/// Unit `k` nothing needs puts an object into a container (an input of
+/// that label, an output container holding it) but does not write the
+/// object in its new place, and a later unit takes it there, from nowhere:
+/// the object is written among unit `k`'s outputs, as the FOON writes a
+/// unit that moves an object (the container holding it, and it in the
+/// container). Says what it did, or `None` when no later unit takes such
+/// an object.
+fn write_moved_output(t: &mut TreeFile, k: usize) -> Option<String> {
+    let made: FxHashSet<_> = t
+        .units
+        .iter()
+        .flat_map(|u| u.output_nodes.iter().map(object_key))
+        .collect();
+    let u = &t.units[k];
+    let states = |o: &ObjectSpec| -> Vec<String> {
+        let mut v: Vec<String> = o.states.iter().map(|s| phrase_key(s)).collect();
+        v.sort();
+        v
+    };
+    let moved = |x: &ObjectSpec| -> bool {
+        let Some(c) = x.container.as_deref().map(phrase_key) else {
+            return false;
+        };
+        let label = phrase_key(&x.label);
+        let holds = u.output_nodes.iter().any(|o| {
+            phrase_key(&o.label) == c && o.ingredients.iter().any(|i| phrase_key(i) == label)
+        });
+        let was = u.input_nodes.iter().any(|i| {
+            phrase_key(&i.label) == label
+                && states(i) == states(x)
+                && i.container.as_deref().map(phrase_key) != Some(c.clone())
+        });
+        holds && was && !made.contains(&object_key(x))
+    };
+    let (i, x) = t.units[k + 1..].iter().enumerate().find_map(|(j, v)| {
+        v.input_nodes
+            .iter()
+            .find(|x| moved(x))
+            .map(|x| (k + 1 + j, x.clone()))
+    })?;
+    let why = format!(
+        "wrote {} among its outputs: it puts that object there, and unit {} takes it from there, which no unit made",
+        describe(&x),
+        i + 1
+    );
+    t.units[k].output_nodes.push(x);
+    Some(why)
 }
 
 /// A unit whose output holds nothing of the label of an input container
