@@ -6,7 +6,9 @@
 //! * an input only a later unit makes: that unit moves before it;
 //! * a repeated unit, or one whose outputs nothing needs, is dropped;
 //!   unless it puts an object into a container without writing the object
-//!   there, and a later unit takes it from there: then it is written;
+//!   there, and a later unit takes it from there: then it is written; or
+//!   unless a later unit makes an object of a label it makes from no input
+//!   of that label: then its object is that unit's input;
 //! * an ingredient that appears from no input gets its input (the object of
 //!   that label the tree already has, else a plain one at hand);
 //! * an ingredient that vanishes is kept in the output (and in the later
@@ -267,6 +269,7 @@ fn apply(t: &mut TreeFile, k: usize, d: &Detail, rc: RepairContext) -> Option<St
             ))
         }
         Detail::Unneeded if let Some(why) = write_moved_output(t, k) => Some(why),
+        Detail::Unneeded if let Some(why) = take_changed_object(t, k) => Some(why),
         Detail::Repeat(_) | Detail::Unneeded => {
             let motion = t.units[k].motion_node.clone();
             remove_unit(t, k);
@@ -386,6 +389,51 @@ fn write_moved_output(t: &mut TreeFile, k: usize) -> Option<String> {
     );
     t.units[k].output_nodes.push(x);
     Some(why)
+}
+
+/// Unit `k` nothing needs makes an object of some label, and a later unit
+/// makes an object of that label from no input of it (`beet (sliced,
+/// garlic)` out, only `bowl {beet}` in), with no unit between making one:
+/// the later unit changes unit `k`'s object, which is written among its
+/// inputs (the FOON writes an object that changes as an input and an
+/// output). Says what it did, or `None`.
+fn take_changed_object(t: &mut TreeFile, k: usize) -> Option<String> {
+    let labels = |v: &[ObjectSpec]| -> FxHashSet<String> {
+        v.iter().map(|o| phrase_key(&o.label)).collect()
+    };
+    for i in k + 1..t.units.len() {
+        let ins = labels(&t.units[i].input_nodes);
+        for o in &t.units[i].output_nodes {
+            let label = phrase_key(&o.label);
+            if ins.contains(&label) {
+                continue;
+            }
+            let latest = t.units[..i].iter().rposition(|u| {
+                u.output_nodes
+                    .iter()
+                    .any(|x| phrase_key(&x.label) == label)
+            });
+            if latest != Some(k) {
+                continue;
+            }
+            let x = t.units[k]
+                .output_nodes
+                .iter()
+                .rev()
+                .find(|x| phrase_key(&x.label) == label)?
+                .clone();
+            let why = format!(
+                "wrote its output {} among the inputs of unit {}, which makes {} from no {}: the object it changes",
+                describe(&x),
+                i + 1,
+                describe(o),
+                o.label
+            );
+            t.units[i].input_nodes.push(x);
+            return Some(why);
+        }
+    }
+    None
 }
 
 /// A unit whose output holds nothing of the label of an input container
