@@ -244,39 +244,109 @@ fn consolidation_costs_no_more_than_the_best_executable_candidate() {
     assert!(consolidated > 0);
 }
 
+/// An object as this test keys it: its words lower-cased and trimmed,
+/// states and ingredients as sets.
+fn object_key(o: &foon::ObjectSpec) -> String {
+    let w = |s: &str| s.trim().to_lowercase();
+    let set = |v: &[String]| v.iter().map(|s| w(s)).collect::<BTreeSet<_>>();
+    format!(
+        "{}|{:?}|{:?}|{}",
+        w(&o.label),
+        set(&o.states),
+        set(&o.ingredients),
+        o.container.as_deref().map(w).unwrap_or_default()
+    )
+}
+
+/// The test's own walk of a tree in order: an object that a unit makes
+/// (an output not among its inputs) is not taken, by a unit other than a
+/// utensil's, before the first unit that makes it; the goal is made.
+/// Returns what is wrong, if anything.
+fn walk(
+    units: &[foon::format::unit_list::ListedUnit],
+    goal: &foon::ObjectSpec,
+    utensils: &BTreeSet<String>,
+) -> Option<String> {
+    let makes = |u: &foon::format::unit_list::ListedUnit| -> BTreeSet<String> {
+        let ins: BTreeSet<String> = u.input_nodes.iter().map(object_key).collect();
+        u.output_nodes
+            .iter()
+            .map(object_key)
+            .filter(|k| !ins.contains(k))
+            .collect()
+    };
+    let made_by: Vec<BTreeSet<String>> = units.iter().map(makes).collect();
+    let mut made: BTreeSet<String> = BTreeSet::new();
+    for (i, u) in units.iter().enumerate() {
+        for x in &u.input_nodes {
+            let k = object_key(x);
+            let later = made_by[i..].iter().any(|m| m.contains(&k));
+            if later && !made.contains(&k) && !utensils.contains(&x.label.trim().to_lowercase()) {
+                return Some(format!("unit {} takes {k} before it is made", i + 1));
+            }
+        }
+        made.extend(made_by[i].iter().cloned());
+    }
+    let g = object_key(goal);
+    (!made.contains(&g)
+        && !units
+            .iter()
+            .any(|u| u.input_nodes.iter().any(|x| object_key(x) == g)))
+    .then(|| format!("no unit makes the goal {g}"))
+}
+
 #[test]
 #[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
-fn repaired_trees_are_checked_again_by_the_checker_and_the_engine() {
-    let (checker, _) = shared_checker();
+fn every_repaired_tree_is_executable_by_the_checker_and_the_engine() {
+    let utensils: BTreeSet<String> =
+        std::fs::read_to_string(common::shared_data().join("utensils.txt"))
+            .unwrap()
+            .lines()
+            .map(|l| l.trim().to_lowercase())
+            .filter(|l| !l.is_empty())
+            .collect();
+    // As `foon check --tree` checks (the FOON's and motion.txt's motions),
+    // and as `consolidate` does (the cost list's motions known too).
+    let plain = TreeChecker::load(&Inputs::dir(common::shared_data())).unwrap();
+    let (with_costs, _) = shared_checker();
     let t = tempfile::tempdir().unwrap();
-    let (mut before, mut after) = (0, 0);
-    for (recipe, inputs) in foon::trees_by_recipe(&generated()).unwrap() {
-        for (i, input) in inputs.iter().enumerate() {
-            let tree = checker.read(input).unwrap();
-            let r = checker.repair(&tree, None);
-            // Written in the input's form and read back: the same check.
-            let path = t.path().join(format!("{recipe}-{i}.json"));
-            checker.write_tree(&r.tree, &path).unwrap();
-            let again = checker.read(&Input::Path(path)).unwrap();
-            assert_eq!(again.units, r.tree.units);
-            let c = checker.check(&again, None);
-            assert_eq!(c.executable(), r.check.executable());
-            assert_eq!(c.faults.len(), r.check.faults.len());
-            // The engine's simulation of the same units.
-            if let (true, Some(goal)) = (c.executable(), &c.goal) {
+    for checker in [&plain, &with_costs] {
+        let mut trees = 0;
+        for (recipe, inputs) in foon::trees_by_recipe(&generated()).unwrap() {
+            for (i, input) in inputs.iter().enumerate() {
+                trees += 1;
+                let tree = checker.read(input).unwrap();
+                let r = checker.repair(&tree, None);
+                assert!(
+                    r.check.executable(),
+                    "{recipe} {i}: {:?}",
+                    r.check.why_not()
+                );
+                // Every fix says what it did and why.
+                assert!(
+                    r.fixes
+                        .iter()
+                        .all(|f| !f.fix.is_empty() && !f.reason.is_empty())
+                );
+                // Written in the input's form and read back: the same check.
+                let path = t.path().join(format!("{recipe}-{i}.json"));
+                checker.write_tree(&r.tree, &path).unwrap();
+                let again = checker.read(&Input::Path(path)).unwrap();
+                assert_eq!(again.units, r.tree.units);
+                let c = checker.check(&again, None);
+                assert!(c.executable(), "{recipe} {i} read back");
+                assert_eq!(c.faults.len(), r.check.faults.len());
+                // The engine's simulation of the same units.
+                let goal = c.goal.as_ref().expect("a goal");
                 let g = c.problem.foon.find_spec(goal).unwrap();
                 let mut units: Vec<foon::UnitId> = c.ids.clone();
                 units.dedup();
                 let sim = foon::TaskTree { goal: g, units }.check(&c.problem);
                 assert!(sim.is_executable(), "{recipe} {i}");
+                // And this test's own walk of the written units.
+                assert_eq!(walk(&again.units, goal, &utensils), None, "{recipe} {i}");
             }
-            before += usize::from(r.before.executable());
-            after += usize::from(r.check.executable());
-            assert!(
-                r.check.executable() || !r.before.executable(),
-                "{recipe} {i}"
-            );
         }
+        assert_eq!(trees, 30);
     }
-    assert!(after >= before);
 }
