@@ -119,7 +119,14 @@ pub fn repair(t: &TreeFile, rc: RepairContext) -> Repair {
         // moved object written) may make the earlier ones needed again.
         order.sort_by_key(|f| {
             let p = priority(&f.detail);
-            (p, if f.detail == Detail::Unneeded { usize::MAX - f.unit } else { f.unit })
+            (
+                p,
+                if f.detail == Detail::Unneeded {
+                    usize::MAX - f.unit
+                } else {
+                    f.unit
+                },
+            )
         });
         for f in order {
             let n = tried.entry(f.message.clone()).or_default();
@@ -408,11 +415,9 @@ fn take_changed_object(t: &mut TreeFile, k: usize) -> Option<String> {
             if ins.contains(&label) {
                 continue;
             }
-            let latest = t.units[..i].iter().rposition(|u| {
-                u.output_nodes
-                    .iter()
-                    .any(|x| phrase_key(&x.label) == label)
-            });
+            let latest = t.units[..i]
+                .iter()
+                .rposition(|u| u.output_nodes.iter().any(|x| phrase_key(&x.label) == label));
             if latest != Some(k) {
                 continue;
             }
