@@ -354,3 +354,93 @@ fn with_a_kitchen_a_missing_input_gets_the_foons_sub_tree() {
     let o = foon(&["check", "--tree", f, "--kitchen", &kitchen]);
     assert_eq!(o.status.code(), Some(0), "{}", stdout(&o));
 }
+
+/// `check --tree T --repair -o F --format json` on the example data: the
+/// answer, and the repaired tree as written.
+fn repaired(dir: &Path, text: &str) -> serde_json::Value {
+    let tree = write(dir, "t.json", text);
+    let fixed = dir.join("fixed.json");
+    let f = fixed.to_str().unwrap();
+    let o = foon(&[
+        "check", "--tree", &tree, "--repair", "-o", f, "--format", "json",
+    ]);
+    assert_ne!(
+        o.status.code(),
+        Some(2),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    serde_json::from_str(&stdout(&o)).unwrap()
+}
+
+fn fixes(v: &serde_json::Value) -> Vec<String> {
+    v["fixes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|f| f["fix"].as_str().unwrap().to_string())
+        .collect()
+}
+
+#[test]
+fn an_order_cycle_is_broken_at_the_unit_that_closes_it() {
+    // Unit 1 takes the board holding the avocado, which only unit 2 makes,
+    // from the avocado unit 1 slits: no order runs both.
+    let t = tempfile::tempdir().unwrap();
+    let v = repaired(
+        t.path(),
+        r#"[
+ {"input_nodes": [{"label": "cuttingboard", "ingredients": ["avocado"]}, {"label": "avocado", "states": ["ripe"], "container": "cuttingboard"}, {"label": "knife"}],
+  "motion_node": "cut", "output_nodes": [{"label": "avocado", "states": ["slit"], "container": "cuttingboard"}]},
+ {"input_nodes": [{"label": "avocado", "states": ["slit"], "container": "cuttingboard"}, {"label": "cuttingboard"}],
+  "motion_node": "pick-and-place", "output_nodes": [{"label": "cuttingboard", "ingredients": ["avocado"]}, {"label": "avocado", "states": ["slit"], "container": "cuttingboard"}]},
+ {"input_nodes": [{"label": "blender", "states": ["empty"]}, {"label": "avocado", "states": ["slit"], "container": "cuttingboard"}],
+  "motion_node": "pick-and-place", "output_nodes": [{"label": "blender", "ingredients": ["avocado"]}, {"label": "avocado", "states": ["slit"], "container": "blender"}]}
+]"#,
+    );
+    assert_eq!(v["executable"], false, "{v}");
+    assert!(fixes(&v).iter().any(|f| f.contains("order cycle")), "{v}");
+    assert_eq!(v["repaired"]["executable"], true, "{v}");
+}
+
+#[test]
+fn a_container_whose_contents_no_output_holds_is_kept_with_them() {
+    let t = tempfile::tempdir().unwrap();
+    let v = repaired(
+        t.path(),
+        r#"[
+ {"input_nodes": [{"label": "blender", "ingredients": ["spinach"]}, {"label": "apple", "states": ["whole"], "container": "bowl"}, {"label": "knife"}],
+  "motion_node": "cut", "output_nodes": [{"label": "apple", "states": ["sliced"], "container": "blender"}]},
+ {"input_nodes": [{"label": "blender", "ingredients": ["spinach", "apple"]}, {"label": "apple", "states": ["sliced"], "container": "blender"}],
+  "motion_node": "blend", "output_nodes": [{"label": "mixture", "ingredients": ["spinach", "apple"], "container": "blender"}]}
+]"#,
+    );
+    assert_eq!(v["executable"], false, "{v}");
+    assert!(
+        fixes(&v)
+            .iter()
+            .any(|f| f.starts_with("added the output blender (contains {spinach, apple})")),
+        "{v}"
+    );
+    assert_eq!(v["repaired"]["executable"], true, "{v}");
+}
+
+#[test]
+fn an_unknown_motion_is_written_as_a_motion_the_foon_uses() {
+    let t = tempfile::tempdir().unwrap();
+    let v = repaired(
+        t.path(),
+        r#"[
+ {"input_nodes": [{"label": "bowl", "ingredients": ["beet"]}, {"label": "dressing", "states": ["liquid"]}],
+  "motion_node": "drop", "output_nodes": [{"label": "bowl", "ingredients": ["beet", "dressing"]}]}
+]"#,
+    );
+    assert_eq!(v["executable"], false, "{v}");
+    let f = fixes(&v);
+    assert!(
+        f.iter()
+            .any(|f| f.starts_with("wrote the motion `drop` as `")),
+        "{v}"
+    );
+    assert_eq!(v["repaired"]["executable"], true, "{v}");
+}
