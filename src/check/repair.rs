@@ -333,7 +333,7 @@ fn apply(t: &mut TreeFile, k: usize, d: &Detail, rc: RepairContext) -> Option<St
                 t.units[k].motion_node = known.clone();
                 return Some(format!("wrote the motion `{m}` as `{known}`"));
             }
-            let c = nearest_by_meaning(&t.units[k], m, rc.known_motions, rc.cx.model)?;
+            let c = nearest_by_meaning(&t.units[k], m, rc.known_motions, rc.cx.model, rc.foon)?;
             t.units[k].motion_node = c.motion.clone();
             let meaning = if c.similarity > 0.0 {
                 format!("the nearest in meaning (similarity {:.2})", c.similarity)
@@ -341,8 +341,8 @@ fn apply(t: &mut TreeFile, k: usize, d: &Detail, rc: RepairContext) -> Option<St
                 format!("the first by name (the word vectors do not know `{m}`)")
             };
             Some(format!(
-                "wrote the motion `{m}` as `{}`: of the {} motions the FOON uses, of those under which the fewest of this unit's changes ({}) are ones the FOON never makes, {meaning}",
-                c.motion, c.weighed, c.implausible
+                "wrote the motion `{m}` as `{}`: of the {} motions the FOON uses, of those under which the fewest of this unit's changes ({}) are ones the FOON never makes, and whose units take the most of this unit's input labels ({} of {}), {meaning}",
+                c.motion, c.weighed, c.implausible, c.labels, c.input_labels
             ))
         }
         _ => None,

@@ -4,7 +4,9 @@
 //! 1. of the motions the FOON uses, those under which the transition model
 //!    finds the fewest of this unit's changes implausible (the motions that
 //!    make the same state changes, moves and fillings on these objects);
-//! 2. of those, the nearest in meaning to the unknown word (GloVe cosine,
+//! 2. of those, the ones whose units in the FOON take the most of this
+//!    unit's input labels (what the FOON does to a blender and a banana);
+//! 3. of those, the nearest in meaning to the unknown word (GloVe cosine,
 //!    [`crate::similar`]); a word the vectors do not know scores 0 against
 //!    all, and the first such motion by name is taken.
 //!
@@ -13,8 +15,10 @@
 use crate::check::spelling::phrase_key;
 use crate::check::transitions::{Change, TransitionModel, same_label_input};
 use crate::format::unit_list::ListedUnit;
+use crate::model::graph::Foon;
 use crate::model::object::ObjectSpec;
 use crate::similar::{Similarity, WordVectors};
+use rustc_hash::FxHashSet;
 use std::sync::OnceLock;
 
 /// The known motion chosen for an unknown one, and why.
@@ -24,6 +28,10 @@ pub struct MotionChoice {
     pub motion: String,
     /// How many of the unit's changes the model finds implausible under it.
     pub implausible: usize,
+    /// How many of the unit's input labels the FOON's units of it take.
+    pub labels: usize,
+    /// How many distinct input labels the unit has.
+    pub input_labels: usize,
     /// How many motions the FOON uses were weighed.
     pub weighed: usize,
     /// Its similarity in meaning to the unknown word (0 when the vectors
@@ -68,15 +76,33 @@ fn changes(u: &ListedUnit) -> Vec<Change> {
         .collect()
 }
 
+/// The (motion, input label) pairs of `f`'s units that take any of `labels`.
+fn motion_labels(f: &Foon, labels: &FxHashSet<String>) -> FxHashSet<(String, String)> {
+    let mut out = FxHashSet::default();
+    for u in f.unit_ids() {
+        for &o in f.inputs(u) {
+            let l = phrase_key(f.names.resolve(f.object(o).label()));
+            if labels.contains(&l) {
+                out.insert((f.motion_name(u).to_string(), l));
+            }
+        }
+    }
+    out
+}
+
 /// The known motion for `unknown` in unit `u`: the FOON's motions (those
 /// of `known` the model uses; all of `known` if it uses none) by fewest
-/// implausible changes, then by meaning. `None` when nothing is known.
+/// implausible changes, then by most input labels the FOON's units of the
+/// motion take, then by meaning. `None` when nothing is known.
 pub fn nearest_by_meaning(
     u: &ListedUnit,
     unknown: &str,
     known: &[String],
     model: &TransitionModel,
+    foon: &Foon,
 ) -> Option<MotionChoice> {
+    let labels: FxHashSet<String> = u.input_nodes.iter().map(|o| phrase_key(&o.label)).collect();
+    let taken = motion_labels(foon, &labels);
     let used: Vec<&String> = known
         .iter()
         .filter(|m| !m.ends_with('*') && model.knows_motion(m))
@@ -92,15 +118,21 @@ pub fn nearest_by_meaning(
     let mut best: Option<MotionChoice> = None;
     for m in &pool {
         let implausible: usize = cs.iter().map(|c| model.judge(m, c).len()).sum();
+        let shared = labels
+            .iter()
+            .filter(|l| taken.contains(&(m.to_string(), l.to_string())))
+            .count();
         let similarity = sim.score(&word, &sim.phrase(m));
         let better = best.as_ref().is_none_or(|b| {
-            implausible < b.implausible
-                || (implausible == b.implausible && similarity > b.similarity)
+            (implausible, std::cmp::Reverse(shared)) < (b.implausible, std::cmp::Reverse(b.labels))
+                || (implausible == b.implausible && shared == b.labels && similarity > b.similarity)
         });
         if better {
             best = Some(MotionChoice {
                 motion: m.to_string(),
                 implausible,
+                labels: shared,
+                input_labels: labels.len(),
                 weighed: pool.len(),
                 similarity,
             });
@@ -126,7 +158,8 @@ mod tests {
         // The FOON: `chop` makes onions chopped, `slice` makes them sliced,
         // `pour` moves them.
         let foon = "//\nO\tonion\nS\twhole\nO\tknife\nM\tchop\nO\tonion\nS\tchopped\n//\nO\tonion\nS\twhole\nO\tknife\nM\tslice\nO\tonion\nS\tsliced\n//\nO\tonion\nS\twhole\nM\tpour\nO\tonion\nS\twhole\nS\tin\t[bowl]\n//\n";
-        let model = TransitionModel::learn(&crate::format::read_foon_str(foon, "f.txt").unwrap());
+        let f = crate::format::read_foon_str(foon, "f.txt").unwrap();
+        let model = TransitionModel::learn(&f);
         let known: Vec<String> = ["chop", "pour", "slice"].map(String::from).to_vec();
         let u = ListedUnit {
             input_nodes: vec![obj("onion", &["whole"]), obj("knife", &[])],
@@ -134,7 +167,7 @@ mod tests {
             output_nodes: vec![obj("onion", &["chopped"])],
         };
         // Only `chop` makes an onion chopped, whatever the word.
-        let c = nearest_by_meaning(&u, "dice", &known, &model).unwrap();
+        let c = nearest_by_meaning(&u, "dice", &known, &model, &f).unwrap();
         assert_eq!((c.motion.as_str(), c.implausible), ("chop", 0));
         // A unit that changes nothing: every motion is plausible, and the
         // meaning decides (`cut` is nearer `slice` or `chop` than `pour`).
@@ -142,7 +175,7 @@ mod tests {
             output_nodes: vec![obj("onion", &["whole"])],
             ..u
         };
-        let c = nearest_by_meaning(&same, "cut", &known, &model).unwrap();
+        let c = nearest_by_meaning(&same, "cut", &known, &model, &f).unwrap();
         assert_eq!(c.implausible, 0);
         assert_ne!(c.motion, "pour", "{c:?}");
         assert_eq!(c.weighed, 3);
