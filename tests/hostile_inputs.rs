@@ -232,16 +232,21 @@ fn wide_units(units: usize, inputs: usize, padding: usize) -> Vec<u8> {
 #[test]
 fn the_limit_holds_for_units_of_many_objects() {
     // 9 MB, 1M input slots: the two-thread reader sent units in batches of
-    // 4 096, here the whole file at once, 33 MB; now 21 MB.
+    // 4 096, here the whole file at once, 33 MB; now 24 to 26 MB, of which
+    // 9 to 11 MB are the debug binary's own (it grew with the web server's
+    // crates). The look while reading extrapolates from the part read, so
+    // the limit leaves room above that: at 30 MB it was stopped at 7 or 8 of
+    // the 9 MB, now and then.
+    let limit = 40;
     let d = file("wide.txt", &wide_units(1000, 1000, 2_000_000));
     let r = run_in(
         Some(d.path()),
-        &["stats", "wide.txt", "--memory-limit", "30"],
+        &["stats", "wide.txt", "--memory-limit", &limit.to_string()],
         None,
         &limited(),
     );
     check(&r, 0, "");
-    under(&r, 30);
+    under(&r, limit);
 }
 
 #[test]
@@ -296,13 +301,16 @@ fn generated(units: usize) -> tempfile::TempDir {
 
 #[test]
 fn piped_input_is_bounded_by_the_limit() {
-    // 40 000 units, 6.5 MB of text, about 17 MB to load: on standard input
-    // the size is not known up front, so the checks while reading must stop
-    // it under a limit of 12 MB.
-    let d = generated(40_000);
+    // 80 000 units, 13 MB of text, about 34 MB to load (a debug binary holds
+    // 9 to 11 MB of it before reading a line): on standard input the size is
+    // not known up front, so the checks while reading must stop it under a
+    // limit of 20 MB.
+    let limit = 20;
+    let limit_arg = limit.to_string();
+    let d = generated(80_000);
     let text = std::fs::read(d.path().join("g/FOON.txt")).unwrap();
     for args in [
-        &["stats", "-", "--memory-limit", "12"][..],
+        &["stats", "-", "--memory-limit", &limit_arg][..],
         &[
             "search",
             "--foon",
@@ -310,7 +318,7 @@ fn piped_input_is_bounded_by_the_limit() {
             "--goal",
             "x",
             "--memory-limit",
-            "12",
+            &limit_arg,
         ][..],
     ] {
         let r = run(args, Some(&text), &limited());
@@ -323,7 +331,7 @@ fn piped_input_is_bounded_by_the_limit() {
             "{}",
             r.first_line()
         );
-        under(&r, 12);
+        under(&r, limit);
     }
 }
 
