@@ -14,6 +14,8 @@ use crate::util::intern::{Interner, Sym};
 use hashbrown::HashTable;
 use std::hash::BuildHasher;
 
+mod append;
+
 /// Dense id of a functional unit, in order of first occurrence.
 #[derive(Copy, Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct UnitId(pub u32);

@@ -9,6 +9,8 @@ pub mod level;
 pub mod lists;
 pub mod object;
 mod object_index;
+pub mod prices;
 pub mod problem;
+pub mod rates;
 pub mod select;
 pub mod tree;

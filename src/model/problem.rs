@@ -5,7 +5,11 @@
 use crate::model::graph::{Foon, UnitId};
 use crate::model::lists::{Motions, Utensils};
 use crate::model::object::{ObjId, ObjectSpec};
+use crate::model::rates::note_rates;
 use crate::util::csr::Csr;
+
+mod derive;
+pub use derive::Served;
 
 /// Success rate given to motions that `motion.txt` does not list: even odds,
 /// so that an unlisted motion neither wins nor loses every comparison.
@@ -63,6 +67,10 @@ impl Problem {
             .units()
             .iter()
             .map(|u| {
+                // A unit's own robot rate (FOON_API's motion line) comes first.
+                if let Some(r) = u.note.as_deref().and_then(|n| note_rates(n).robot) {
+                    return r;
+                }
                 *rate_of[u.motion.index()].get_or_insert_with(|| {
                     let name = foon.names.resolve(u.motion);
                     motions.rates.get(name).copied().unwrap_or_else(|| {

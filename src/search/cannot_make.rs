@@ -162,7 +162,7 @@ fn failing_units(p: &Problem, reach: &Reachability, o: ObjId) -> Vec<(UnitId, Ob
 }
 
 /// Beyond this many units relevant to the goal, additions are not sought.
-const ADDITIONS_LIMIT: usize = 5_000;
+pub const ADDITIONS_LIMIT: usize = 5_000;
 
 /// The fewest kitchen additions that make `goal` possible: the optimal plan
 /// of the delete-free task in which every unit is almost free and putting an
@@ -204,7 +204,7 @@ fn kitchen_additions(p: &Problem, reach: &Reachability, goal: ObjId) -> Option<V
 /// Which facts lie on a cycle of facts that cannot be made (each needs,
 /// through the units that make it, another fact of the cycle): Tarjan's
 /// strongly connected components ([`crate::util::scc`]).
-fn on_unreachable_cycle(task: &RelaxedTask, reach: &Reachability) -> Vec<bool> {
+pub(crate) fn on_unreachable_cycle(task: &RelaxedTask, reach: &Reachability) -> Vec<bool> {
     let n = task.n_facts();
     let dead = |f: u32| !reach.can_make(task.facts[f as usize]);
     // Edges fact -> the unmakeable facts its makers need.
@@ -223,7 +223,7 @@ fn on_unreachable_cycle(task: &RelaxedTask, reach: &Reachability) -> Vec<bool> {
     crate::util::scc::on_cycle(&crate::util::csr::Csr::from_pairs(n, &pairs))
 }
 
-fn closure_reaches_goal(task: &RelaxedTask) -> bool {
+pub(crate) fn closure_reaches_goal(task: &RelaxedTask) -> bool {
     let mut c = crate::search::relaxed::Closure::new(task);
     for a in 0..task.n_actions() as u32 {
         c.allow(a, true);

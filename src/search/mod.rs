@@ -8,10 +8,12 @@
 pub mod cannot_make;
 pub mod exact;
 pub mod heuristics;
+pub mod meal;
 pub mod paper;
 pub mod reachability;
 pub mod registry;
 pub mod relaxed;
+pub mod shop;
 pub mod sound;
 
 use crate::model::object::ObjId;

@@ -4,4 +4,5 @@
 
 pub mod cost;
 pub(crate) mod hitting_set;
+pub mod human;
 pub mod optimal;

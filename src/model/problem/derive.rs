@@ -1,0 +1,126 @@
+//! Problems derived from a problem: the same FOON with a "serve" unit that
+//! turns several goals into one ([`Problem::with_serve`]), and the same
+//! kitchen with some objects added ([`Problem::with_kitchen`]).
+
+use super::Problem;
+use crate::model::graph::UnitId;
+use crate::model::object::ObjId;
+use crate::util::csr::Csr;
+
+/// The motion of the synthetic unit that serves a meal.
+pub const SERVE: &str = "serve";
+
+/// A problem with one synthetic unit more, [`SERVE`], whose required inputs
+/// are the goals of a meal and whose one output, the meal, is an object no
+/// other unit makes. Every tree for the meal holds the serve unit once, and
+/// the rest of it makes every goal: searching for the meal is searching for
+/// all the goals at once, and a unit shared by two dishes is one unit.
+#[derive(Clone, Debug)]
+pub struct Served {
+    /// The derived problem.
+    pub problem: Problem,
+    /// The serve unit: success rate 1, required inputs the goals.
+    pub unit: UnitId,
+    /// The meal object, which only the serve unit makes.
+    pub meal: ObjId,
+    /// The goals, each once, in the order given.
+    pub goals: Vec<ObjId>,
+}
+
+impl Served {
+    /// Units of a tree of the derived problem without the serve unit: a
+    /// tree of the original problem.
+    pub fn without_serve(&self, units: &[UnitId]) -> Vec<UnitId> {
+        units.iter().copied().filter(|&u| u != self.unit).collect()
+    }
+}
+
+impl Problem {
+    /// The problem with a [`SERVE`] unit that requires every goal (each
+    /// once; the utensil rule does not apply to it) and makes a new meal
+    /// object (`meal (served; contains {the goals' labels})`). Its success
+    /// rate is 1, so it changes no probability; it costs what any unit of
+    /// its motion costs, the same in every tree.
+    pub fn with_serve(&self, goals: &[ObjId]) -> Served {
+        let mut once: Vec<ObjId> = Vec::with_capacity(goals.len());
+        for &g in goals {
+            if !once.contains(&g) {
+                once.push(g);
+            }
+        }
+        let (foon, unit, meal) = self
+            .foon
+            .with_unit_to_new_object(SERVE, &once, "meal", "served");
+        let mut required = self.required.clone();
+        for &g in &once {
+            required.push(g);
+        }
+        required.end_row();
+        let mut pairs = Vec::new();
+        for u in foon.unit_ids() {
+            for &o in required.row(u.index()) {
+                pairs.push((o.0, u));
+            }
+        }
+        let consumers = Csr::from_pairs(foon.objects().len(), &pairs);
+        let mut in_kitchen = self.in_kitchen.clone();
+        in_kitchen.push(false);
+        let mut success = self.success.clone();
+        success.push(1.0);
+        Served {
+            problem: Problem {
+                foon,
+                in_kitchen,
+                required,
+                consumers,
+                success,
+                unknown_motions: self.unknown_motions.clone(),
+                kitchen_not_in_foon: self.kitchen_not_in_foon,
+            },
+            unit,
+            meal,
+            goals: once,
+        }
+    }
+
+    /// The problem with `objects` added to the kitchen.
+    pub fn with_kitchen(&self, objects: &[ObjId]) -> Problem {
+        let mut p = self.clone();
+        for &o in objects {
+            p.in_kitchen[o.index()] = true;
+        }
+        p
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::format::{read_foon_str, read_objects_str};
+    use crate::model::lists::{Motions, Utensils};
+    use crate::model::object::ObjId;
+    use crate::model::problem::Problem;
+
+    #[test]
+    fn serve_requires_every_goal_and_alone_makes_the_meal() {
+        let f = read_foon_str(
+            "O\ta\nS\tw\nM\tm\nO\tb\nS\tx\n//\nO\ta\nS\tw\nM\tm\nO\tc\nS\ty\n",
+            "t.txt",
+        )
+        .unwrap();
+        let kitchen =
+            read_objects_str(r#"[{"label":"a","states":["w"]}]"#, "k.json").unwrap();
+        let p = Problem::new(f, &kitchen, &Utensils::default(), &Motions::default());
+        let (b, c) = (ObjId(1), ObjId(2));
+        let s = p.with_serve(&[c, b, c]);
+        assert_eq!(s.goals, [c, b]);
+        let q = &s.problem;
+        assert_eq!(q.required(s.unit), &[c, b]);
+        assert_eq!(q.consumers(b), &[s.unit]);
+        assert_eq!(q.consumers(ObjId(0)), p.consumers(ObjId(0)));
+        assert_eq!(q.success(s.unit), 1.0);
+        assert!(!q.in_kitchen(s.meal) && q.in_kitchen(ObjId(0)));
+        assert_eq!(s.without_serve(&[crate::UnitId(1), s.unit]), [crate::UnitId(1)]);
+        let more = p.with_kitchen(&[b]);
+        assert!(more.in_kitchen(b) && !p.in_kitchen(b));
+    }
+}

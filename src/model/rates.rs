@@ -1,0 +1,158 @@
+//! Who performs a unit, and how reliably: a robot's success rate and a
+//! human's, per unit. The robot's is the problem's rate (`motion.txt`, or
+//! the unit's own, below); the human's is the unit's own, else the human
+//! motion list's, else [`DEFAULT_HUMAN_RATE`].
+//!
+//! FOON_API (the lab's Python code) writes a unit's performer and its
+//! success rate at the end of the unit's motion line, after the times:
+//! `M<id>\tslice\t<0:05,0:08>\tRobot\t0.9` or `M\tslice\t0:05\t0:08\tHuman\t1.0`.
+//! foon keeps what follows a motion's name as the unit's note, and reads
+//! such a pair at its end ([`note_rates`]); `docs/kitchen.md` describes the
+//! forms.
+
+use crate::model::graph::UnitId;
+use crate::model::lists::Motions;
+use crate::model::problem::Problem;
+
+/// A human's success rate where nothing gives one: FOON_API hands a step to
+/// a human at rate 1.0.
+pub const DEFAULT_HUMAN_RATE: f64 = 1.0;
+
+/// Who performs a unit.
+#[derive(Copy, Clone, Debug, PartialEq, Eq, Hash)]
+pub enum Performer {
+    /// The robot (the default).
+    Robot,
+    /// A person.
+    Human,
+}
+
+impl Performer {
+    /// `robot` or `human`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Performer::Robot => "robot",
+            Performer::Human => "human",
+        }
+    }
+}
+
+/// The rates a unit's note gives, each where it gives one.
+#[derive(Copy, Clone, Debug, Default, PartialEq)]
+pub struct NoteRates {
+    /// The robot's success rate.
+    pub robot: Option<f64>,
+    /// A human's success rate.
+    pub human: Option<f64>,
+}
+
+/// The performer-and-rate pairs at the end of a unit's note (what followed
+/// the motion's name on its line): fields split at tabs, empty ones
+/// skipped, and then, from the end, `robot`/`human` (any case) followed by
+/// a number in [0, 1], once or twice (`…\tRobot\t0.8\tHuman\t1.0`). The
+/// last pair for a performer wins. Anything else, such as `0:05\t0:08` or
+/// `Assumed`, gives no rate.
+pub fn note_rates(note: &str) -> NoteRates {
+    let fields: Vec<&str> = note
+        .split('\t')
+        .map(str::trim)
+        .filter(|f| !f.is_empty())
+        .collect();
+    let mut rates = NoteRates::default();
+    let mut end = fields.len();
+    while end >= 2 {
+        let who = match fields[end - 2].to_ascii_lowercase().as_str() {
+            "robot" => Performer::Robot,
+            "human" => Performer::Human,
+            _ => break,
+        };
+        let Some(rate) = fields[end - 1]
+            .parse::<f64>()
+            .ok()
+            .filter(|r| (0.0..=1.0).contains(r))
+        else {
+            break;
+        };
+        let slot = match who {
+            Performer::Robot => &mut rates.robot,
+            Performer::Human => &mut rates.human,
+        };
+        slot.get_or_insert(rate);
+        end -= 2;
+    }
+    rates
+}
+
+/// The robot's and a human's success rate of every unit of a problem.
+#[derive(Clone, Debug)]
+pub struct Rates {
+    robot: Vec<f64>,
+    human: Vec<f64>,
+}
+
+impl Rates {
+    /// The rates of `p`'s units: the robot's is `p.success(u)`; a human's
+    /// is the unit's note's, else `human`'s rate for its motion, else
+    /// [`DEFAULT_HUMAN_RATE`].
+    pub fn of(p: &Problem, human: Option<&Motions>) -> Rates {
+        let f = &p.foon;
+        let robot = f.unit_ids().map(|u| p.success(u)).collect();
+        let human = f
+            .unit_ids()
+            .map(|u| {
+                f.unit(u)
+                    .note
+                    .as_deref()
+                    .and_then(|n| note_rates(n).human)
+                    .or_else(|| human.and_then(|h| h.rates.get(f.motion_name(u)).copied()))
+                    .unwrap_or(DEFAULT_HUMAN_RATE)
+            })
+            .collect();
+        Rates { robot, human }
+    }
+
+    /// The robot's success rate of unit `u`.
+    pub fn robot(&self, u: UnitId) -> f64 {
+        self.robot[u.index()]
+    }
+
+    /// A human's success rate of unit `u`.
+    pub fn human(&self, u: UnitId) -> f64 {
+        self.human[u.index()]
+    }
+
+    /// The rate of `u` performed by `who`.
+    pub fn of_performer(&self, u: UnitId, who: Performer) -> f64 {
+        match who {
+            Performer::Robot => self.robot(u),
+            Performer::Human => self.human(u),
+        }
+    }
+
+    /// Rates for units past the end (a derived problem's synthetic unit),
+    /// both `rate`.
+    pub fn extended(&self, units: usize, rate: f64) -> Rates {
+        let mut r = self.clone();
+        r.robot.resize(units.max(r.robot.len()), rate);
+        r.human.resize(units.max(r.human.len()), rate);
+        r
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn reads_foon_api_pairs_at_the_end_of_the_motion_line() {
+        let r = |s| note_rates(s);
+        assert_eq!(r("<0:05,0:08>\tRobot\t0.9").robot, Some(0.9));
+        assert_eq!(r("0:05\t0:08\tHuman\t1.0").human, Some(1.0));
+        assert_eq!(r("<Assumed>\thuman\t0.75\t").human, Some(0.75));
+        let both = r("<Assumed>\tRobot\t0.8\tHuman\t0.95");
+        assert_eq!((both.robot, both.human), (Some(0.8), Some(0.95)));
+        for none in ["0:05\t0:08", "Assumed\tAssumed", "", "Robot", "Robot\t1.5", "cook\t0.5"] {
+            assert_eq!(r(none), NoteRates::default(), "{none:?}");
+        }
+    }
+}

@@ -1,0 +1,115 @@
+//! The shopping list: the cheapest objects to add to the kitchen so that
+//! every goal of a meal can be made, and the tree that then makes them.
+//!
+//! The meal's delete-free task ([`crate::model::problem::Served`]) gets one
+//! purchase per object a kitchen could stock — an object no unit makes, or
+//! one on a cycle of objects that cannot be made, never a goal or the meal
+//! (the rule of [`crate::search::cannot_make`]) — at its price in
+//! thousandths, and every unit costs `1 / (n + 1)` for `n` units. Prices
+//! are whole numbers of thousandths, so two lists that differ in price
+//! differ by at least 1, more than all the units together: the optimal plan
+//! of this task ([`minimal_plan`], exact) buys the cheapest list, and among
+//! the cheapest lists one whose tree has the fewest units.
+
+use crate::model::graph::UnitId;
+use crate::model::object::ObjId;
+use crate::model::problem::Problem;
+use crate::search::cannot_make::{ADDITIONS_LIMIT, closure_reaches_goal, on_unreachable_cycle};
+use crate::search::exact::cost::UnitCost;
+use crate::search::exact::optimal::minimal_plan;
+use crate::search::reachability::Reachability;
+use crate::search::relaxed::RelaxedTask;
+
+/// What to buy, and the tree that makes the meal with it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Purchase {
+    /// The objects to add to the kitchen, in id order.
+    pub buy: Vec<ObjId>,
+    /// Their total price, in thousandths.
+    pub price: u64,
+    /// The tree's units (the serve unit left out), as a search lists them:
+    /// checking the tree with the purchases in the kitchen gives their
+    /// execution order.
+    pub units: Vec<UnitId>,
+}
+
+/// The answer of [`cheapest_additions`].
+#[derive(Clone, Debug, PartialEq)]
+pub enum Shopping {
+    /// The cheapest list and its tree.
+    Buy(Purchase),
+    /// No list of stockable objects makes every goal possible (a goal no
+    /// unit makes and the kitchen lacks, for one).
+    Impossible,
+    /// More than [`ADDITIONS_LIMIT`] units are relevant to the goals: not
+    /// sought.
+    TooLarge,
+}
+
+struct Free;
+
+impl UnitCost for Free {
+    fn cost(&self, _: &Problem, _: UnitId) -> f64 {
+        0.0
+    }
+}
+
+/// The cheapest objects to add to `p`'s kitchen so that every goal of
+/// `goals` can be made, with `price(o)` the price of `o` in thousandths,
+/// and the tree that uses them. Exact: no cheaper list exists, and no tree
+/// of fewer units for a list of that price.
+pub fn cheapest_additions(p: &Problem, goals: &[ObjId], price: &dyn Fn(ObjId) -> u64) -> Shopping {
+    let served = p.with_serve(goals);
+    let sp = &served.problem;
+    let reach = Reachability::compute(sp);
+    let Some(mut task) =
+        RelaxedTask::build_within(sp, served.meal, |_| true, &Free, ADDITIONS_LIMIT)
+    else {
+        // The meal is never in the kitchen, so only size gives up.
+        return Shopping::TooLarge;
+    };
+    let real = task.n_actions();
+    let unit_cost = 1.0 / (real as f64 + 1.0);
+    for c in &mut task.cost {
+        *c = unit_cost;
+    }
+    let on_cycle = on_unreachable_cycle(&task, &reach);
+    let buyable: Vec<bool> = task
+        .facts
+        .iter()
+        .enumerate()
+        .map(|(f, &o)| {
+            o != served.meal
+                && !served.goals.contains(&o)
+                && (on_cycle[f] || sp.foon.producers(o).is_empty())
+        })
+        .collect();
+    task.add_purchases(0.0, &buyable);
+    for (f, &o) in task.facts.iter().enumerate() {
+        if buyable[f] {
+            task.cost[real + f] = price(o) as f64;
+        }
+    }
+    if !closure_reaches_goal(&task) {
+        return Shopping::Impossible;
+    }
+    let (plan, _) = minimal_plan(&task);
+    let mut buy: Vec<ObjId> = plan
+        .iter()
+        .filter(|&&a| a as usize >= real)
+        .map(|&a| task.facts[a as usize - real])
+        .collect();
+    buy.sort();
+    let units: Vec<UnitId> = plan
+        .iter()
+        .rev()
+        .filter(|&&a| (a as usize) < real)
+        .map(|&a| task.units[a as usize])
+        .filter(|&u| u != served.unit)
+        .collect();
+    Shopping::Buy(Purchase {
+        price: buy.iter().map(|&o| price(o)).sum(),
+        buy,
+        units,
+    })
+}
