@@ -6,3 +6,4 @@ pub mod cost;
 pub(crate) mod hitting_set;
 pub mod human;
 pub mod optimal;
+pub(crate) mod reduce;

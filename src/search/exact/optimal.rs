@@ -110,7 +110,7 @@ pub fn minimal_plan(task: &RelaxedTask) -> (Vec<u32>, f64) {
             }
             // Every plan meets every landmark, so the incumbent is a
             // hitting set to start from.
-            let (set, c) = hitting_set::solve(&task.cost, &landmarks, best.clone(), lower);
+            let (set, c) = super::reduce::solve(&task.cost, &landmarks, best.clone(), lower);
             hitting = set;
             lower = c;
             continue;
