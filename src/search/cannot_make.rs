@@ -165,8 +165,10 @@ fn failing_units(p: &Problem, reach: &Reachability, o: ObjId) -> Vec<(UnitId, Ob
 pub const ADDITIONS_LIMIT: usize = 5_000;
 
 /// The fewest kitchen additions that make `goal` possible: the optimal plan
-/// of the delete-free task in which every unit is almost free and putting an
-/// object in the kitchen costs 1. What may be put there: objects that no
+/// of the delete-free task in which every unit is free and putting an
+/// object in the kitchen costs 1 (a tie-break towards fewer units, units at
+/// 1e-6, made the search prove the fewest units among all the fewest
+/// additions: 180 ms for two dishes of the shared FOON instead of 1 ms). What may be put there: objects that no
 /// unit makes, and objects that can only be made from themselves (they lie
 /// on a cycle of objects that cannot be made) — things a kitchen could
 /// stock, not the goal or a half-made dish, either of which would trivially
@@ -175,7 +177,7 @@ fn kitchen_additions(p: &Problem, reach: &Reachability, goal: ObjId) -> Option<V
     struct NearlyFree;
     impl UnitCost for NearlyFree {
         fn cost(&self, _: &Problem, _: UnitId) -> f64 {
-            1e-6
+            0.0
         }
     }
     let mut task = RelaxedTask::build_within(p, goal, |_| true, &NearlyFree, ADDITIONS_LIMIT)?;
