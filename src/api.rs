@@ -18,6 +18,9 @@ use crate::search::{Algorithm, Mode};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
+mod kitchen;
+pub use kitchen::{read_human_rates, read_prices};
+
 /// A goal as a caller names it.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum Goal {

@@ -67,6 +67,7 @@ pub mod error;
 pub mod experiment;
 pub mod format;
 pub mod generate;
+pub mod kitchen;
 pub mod load;
 pub mod model;
 pub mod search;

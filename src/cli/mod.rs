@@ -11,11 +11,16 @@ mod exit;
 mod experiment;
 mod export;
 mod generate;
+mod goals;
+mod human;
 mod lint;
+mod meal;
+mod menu;
 mod merge;
 mod out;
 mod search;
 mod shape;
+mod shop;
 mod stats;
 
 use clap::{Parser, Subcommand};
@@ -34,7 +39,7 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Retrieve the task tree of one goal and print it.
+    /// Retrieve the task tree of one goal (or one tree for several: a meal) and print it.
     Search(search::SearchArgs),
     /// Run every goal with every algorithm and print the table.
     Experiment(experiment::ExperimentArgs),
@@ -57,6 +62,10 @@ enum Command {
     Generate(generate::GenerateArgs),
     /// Print the shape of a FOON: the figures the generator imitates.
     Shape(shape::ShapeArgs),
+    /// Every dish the kitchen can make (optimal tree, probability), and the ones it cannot (fewest additions).
+    Menu(menu::MenuArgs),
+    /// The fewest (or cheapest) objects to add to the kitchen so that every goal can be made, and the tree.
+    Shop(shop::ShopArgs),
 }
 
 /// Parses the command line, runs the command, and turns its result into
@@ -90,5 +99,7 @@ fn run(command: Command, o: &mut out::Out) -> Result<exit::Done, foon::Error> {
         Command::Check(a) => check::run(a, o),
         Command::Generate(a) => generate::run(a, o),
         Command::Shape(a) => shape::run(a, o),
+        Command::Menu(a) => menu::run(a, o),
+        Command::Shop(a) => shop::run(a, o),
     }
 }

@@ -1,7 +1,9 @@
-//! `foon search`: the task tree of one goal.
+//! `foon search`: the task tree of one goal, of a meal (several goals,
+//! one tree), or with human steps.
 
-use super::args::{DataArgs, GoalArgs};
+use super::args::DataArgs;
 use super::exit::Done;
+use super::goals::GoalsArgs;
 use super::out::{Out, warn};
 use clap::{Args, ValueEnum};
 use foon::answer::Outcome;
@@ -29,14 +31,30 @@ pub struct SearchArgs {
     #[command(flatten)]
     data: DataArgs,
     #[command(flatten)]
-    goal: GoalArgs,
-    /// ids, gbfs-success, gbfs-inputs, optimal, max-success or min-cost.
-    #[arg(long, short, default_value = "ids", value_parser = parse_algorithm)]
-    algorithm: Algorithm,
+    goal: GoalsArgs,
+    /// ids, gbfs-success, gbfs-inputs, optimal, max-success or min-cost [default: ids; with --human-steps, max-success].
+    #[arg(long, short, value_parser = parse_algorithm)]
+    algorithm: Option<Algorithm>,
     #[arg(long, value_enum, default_value = "text")]
     format: Format,
     #[command(flatten)]
     how: HowArgs,
+    #[command(flatten)]
+    human: HumanArgs,
+}
+
+/// Robot and human.
+#[derive(Args, Clone, Debug)]
+pub struct HumanArgs {
+    /// Hand at most M units to a person: the tree and the assignment that make every step most likely to succeed, exact over trees and assignments.
+    #[arg(long, value_name = "M")]
+    pub human_steps: Option<usize>,
+    /// With --human-steps: the best tree for every budget from 0 to M, and the curve of probability against M.
+    #[arg(long, requires = "human_steps")]
+    pub human_sweep: bool,
+    /// A person's success rates: motion<TAB>rate per line (otherwise a unit's own rate on its motion line, else 1).
+    #[arg(long, value_name = "FILE", requires = "human_steps")]
+    pub human_rates: Option<PathBuf>,
 }
 
 /// How the searches run.
@@ -67,12 +85,21 @@ pub fn parse_algorithm(s: &str) -> Result<Algorithm, String> {
     s.parse()
 }
 
-/// Prints the tree of one goal; a goal that cannot be made is a "no".
+/// Prints the tree of one goal, of a meal, or with human steps; goals that
+/// cannot be made are a "no".
 pub fn run(a: SearchArgs, out: &mut Out) -> Result<Done, Error> {
-    let mode = a.how.mode(&[a.algorithm])?;
+    let goals = a.goal.goals()?;
+    if let Some(m) = a.human.human_steps {
+        return super::human::run(&a.data, &a.how, a.algorithm, &goals, m, &a.human, a.format, out);
+    }
+    let algorithm = a.algorithm.unwrap_or(Algorithm::Ids);
+    if goals.len() > 1 {
+        return super::meal::run(&a.data, &a.how, algorithm, &goals, a.format, out);
+    }
+    let mode = a.how.mode(&[algorithm])?;
     let data = a.data.load_with_costs(a.how.costs.as_ref())?;
     let p = &data.problem;
-    let row = data.search(&a.goal.goal()?, a.algorithm, mode)?;
+    let row = data.search(&goals[0], algorithm, mode)?;
     let done = match row.outcome {
         Outcome::CannotMake { .. } => Done::No,
         _ => Done::Yes,
@@ -110,7 +137,7 @@ pub fn run(a: SearchArgs, out: &mut Out) -> Result<Done, Error> {
             text
         }
         Format::Dot | Format::Svg | Format::Json => {
-            let pic = emit::picture::of_tree(p, goal, a.algorithm, &found.tree, verdict);
+            let pic = emit::picture::of_tree(p, goal, algorithm, &found.tree, verdict);
             match a.format {
                 Format::Dot => emit::picture::dot::picture(&pic),
                 _ => emit::picture::svg::picture(&pic),

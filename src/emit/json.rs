@@ -167,7 +167,8 @@ pub fn steps(p: &Problem, order: &[UnitId]) -> Vec<StepJson> {
         .collect()
 }
 
-fn cannot_make(p: &Problem, c: &CannotMake) -> CannotMakeJson {
+/// Why a goal cannot be made, as the `cannot_make` key of a row.
+pub fn cannot_make(p: &Problem, c: &CannotMake) -> CannotMakeJson {
     let f = &p.foon;
     let specs = |v: &[ObjId]| v.iter().map(|&o| f.object(o).to_spec(&f.names)).collect();
     use crate::search::cannot_make::Cite;

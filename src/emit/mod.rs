@@ -4,6 +4,7 @@
 
 pub mod authoring;
 pub mod json;
+pub mod kitchen;
 pub mod picture;
 pub mod plan_check;
 pub mod report;

@@ -1,14 +1,18 @@
 //! Every file format, its reading and its writing side by side: FOON text in
-//! both dialects ([`foon_text`]), the JSON form of a FOON ([`foon_json`]),
+//! both dialects ([`foon_text`]), the JSON form of a FOON ([`foon_json`]) and
+//! FOON_API's ([`foon_api_json`]),
 //! `kitchen.json` and goal lists ([`objects`]), `motion.txt`, `utensils.txt`
-//! and cost lists ([`lists`]), and PDDL with planners' plans ([`pddl`]).
+//! and cost lists ([`lists`]), prices for the shopping list ([`prices`]),
+//! and PDDL with planners' plans ([`pddl`]).
 //! Each reader reports defects as [`crate::Error::Parse`] with file and line.
 
+pub mod foon_api_json;
 pub mod foon_json;
 pub mod foon_text;
 pub mod lists;
 pub mod objects;
 pub mod pddl;
+pub mod prices;
 
 pub use foon_json::{looks_like_json, read_foon_json};
 pub use foon_text::{
@@ -17,6 +21,7 @@ pub use foon_text::{
 };
 pub use lists::{MAX_COST, Motions, Utensils, read_costs_str, read_motions_str, read_utensils_str};
 pub use objects::{read_objects, read_objects_str};
+pub use prices::read_prices_str;
 
 use crate::error::{Error, Result};
 use std::path::Path;

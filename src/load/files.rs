@@ -123,7 +123,7 @@ pub fn read_file(input: &Input, builder: &mut FoonBuilder, opts: ReadOptions) ->
         Input::Stdin => (Box::new(std::io::stdin()), 0),
         Input::Text { text, .. } => {
             let summary = if format::looks_like_json(text) {
-                format::read_foon_json(text, &name, builder, on_bad)?
+                format::foon_api_json::read_any_json(text, &name, builder, on_bad)?
             } else {
                 format::read_foon_with(text.as_bytes(), &name, builder, on_bad)?
             };
@@ -153,7 +153,7 @@ pub fn read_file(input: &Input, builder: &mut FoonBuilder, opts: ReadOptions) ->
                 }
                 _ => Error::io(&name, e),
             })?;
-        let s = format::read_foon_json(&text, &name, builder, on_bad)?;
+        let s = format::foon_api_json::read_any_json(&text, &name, builder, on_bad)?;
         (Form::Json, s)
     } else if bytes >= PIPED_FROM {
         // Two threads pay off only past a few megabytes.

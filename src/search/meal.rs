@@ -70,22 +70,8 @@ pub fn retrieve_meal(
     costs: Option<&MotionCosts>,
 ) -> MealRetrieval {
     let served = p.with_serve(goals);
-    let failing: Vec<CannotMake> = served
-        .goals
-        .iter()
-        .filter(|&&g| !p.in_kitchen(g) && !reach.can_make(g))
-        .map(|&g| cannot_make(p, reach, g))
-        .collect();
-    if !failing.is_empty() {
-        let additions = match cheapest_additions(p, &served.goals, &|_| 1) {
-            Shopping::Buy(b) => Some(b.buy),
-            Shopping::Impossible | Shopping::TooLarge => None,
-        };
-        return MealRetrieval::CannotMake(MealCannotMake {
-            goals: served.goals,
-            failing,
-            additions,
-        });
+    if let Some(why) = why_not(p, reach, &served.goals) {
+        return MealRetrieval::CannotMake(why);
     }
     let sp = &served.problem;
     let sreach = Reachability::compute(sp);
@@ -107,6 +93,34 @@ pub fn retrieve_meal(
         depth: found.depth.map(|d| d.saturating_sub(1)),
         cost,
         strict: found.strict,
+    })
+}
+
+/// Why the meal of `goals` (each once) cannot be made, or `None` when
+/// every goal can be: each failing goal's own reason, and the fewest
+/// additions for all of them together — the failing goal's own when only
+/// one fails (the others need nothing, and additions never hurt), so that
+/// a meal and its goal say the same.
+pub fn why_not(p: &Problem, reach: &Reachability, goals: &[ObjId]) -> Option<MealCannotMake> {
+    let failing: Vec<CannotMake> = goals
+        .iter()
+        .filter(|&&g| !p.in_kitchen(g) && !reach.can_make(g))
+        .map(|&g| cannot_make(p, reach, g))
+        .collect();
+    if failing.is_empty() {
+        return None;
+    }
+    let additions = match &failing[..] {
+        [one] => one.additions.clone(),
+        _ => match cheapest_additions(p, goals, &|_| 1) {
+            Shopping::Buy(b) => Some(b.buy),
+            Shopping::Impossible | Shopping::TooLarge => None,
+        },
+    };
+    Some(MealCannotMake {
+        goals: goals.to_vec(),
+        failing,
+        additions,
     })
 }
 

@@ -5,11 +5,14 @@
 //! purchase per object a kitchen could stock — an object no unit makes, or
 //! one on a cycle of objects that cannot be made, never a goal or the meal
 //! (the rule of [`crate::search::cannot_make`]) — at its price in
-//! thousandths, and every unit costs `1 / (n + 1)` for `n` units. Prices
-//! are whole numbers of thousandths, so two lists that differ in price
-//! differ by at least 1, more than all the units together: the optimal plan
-//! of this task ([`minimal_plan`], exact) buys the cheapest list, and among
-//! the cheapest lists one whose tree has the fewest units.
+//! thousandths, and every unit costs nothing. Its optimal plan
+//! ([`minimal_plan`], exact) buys a cheapest list. The tree is then the
+//! optimal one (fewest units, [`crate::search::exact::optimal`]) for every
+//! goal with that list in the kitchen. Between two lists of the same price
+//! the one found is not chosen for the smaller tree: a tie-break by units
+//! inside the first search (units at a tiny cost) made it prove the fewest
+//! units among all cheapest lists, which took 180 ms for one dish of the
+//! shared FOON instead of 1 ms.
 
 use crate::model::graph::UnitId;
 use crate::model::object::ObjId;
@@ -25,6 +28,8 @@ use crate::search::relaxed::RelaxedTask;
 pub struct Purchase {
     /// The objects to add to the kitchen, in id order.
     pub buy: Vec<ObjId>,
+    /// The price of each, in thousandths.
+    pub prices: Vec<u64>,
     /// Their total price, in thousandths.
     pub price: u64,
     /// The tree's units (the serve unit left out), as a search lists them:
@@ -57,7 +62,7 @@ impl UnitCost for Free {
 /// The cheapest objects to add to `p`'s kitchen so that every goal of
 /// `goals` can be made, with `price(o)` the price of `o` in thousandths,
 /// and the tree that uses them. Exact: no cheaper list exists, and no tree
-/// of fewer units for a list of that price.
+/// for every goal with that list has fewer units.
 pub fn cheapest_additions(p: &Problem, goals: &[ObjId], price: &dyn Fn(ObjId) -> u64) -> Shopping {
     let served = p.with_serve(goals);
     let sp = &served.problem;
@@ -69,10 +74,6 @@ pub fn cheapest_additions(p: &Problem, goals: &[ObjId], price: &dyn Fn(ObjId) ->
         return Shopping::TooLarge;
     };
     let real = task.n_actions();
-    let unit_cost = 1.0 / (real as f64 + 1.0);
-    for c in &mut task.cost {
-        *c = unit_cost;
-    }
     let on_cycle = on_unreachable_cycle(&task, &reach);
     let buyable: Vec<bool> = task
         .facts
@@ -100,15 +101,21 @@ pub fn cheapest_additions(p: &Problem, goals: &[ObjId], price: &dyn Fn(ObjId) ->
         .map(|&a| task.facts[a as usize - real])
         .collect();
     buy.sort();
-    let units: Vec<UnitId> = plan
-        .iter()
-        .rev()
-        .filter(|&&a| (a as usize) < real)
-        .map(|&a| task.units[a as usize])
-        .filter(|&u| u != served.unit)
-        .collect();
+    // The tree: the fewest units with the list in the kitchen.
+    let stocked = sp.with_kitchen(&buy);
+    let sreach = Reachability::compute(&stocked);
+    let tree = crate::search::exact::optimal::solve(
+        &stocked,
+        &sreach,
+        served.meal,
+        &crate::search::exact::cost::UnitCount,
+    )
+    .expect("the list makes every goal possible");
+    let units = served.without_serve(&tree.tree.units);
+    let prices: Vec<u64> = buy.iter().map(|&o| price(o)).collect();
     Shopping::Buy(Purchase {
-        price: buy.iter().map(|&o| price(o)).sum(),
+        price: prices.iter().sum(),
+        prices,
         buy,
         units,
     })

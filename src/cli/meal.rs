@@ -1,0 +1,71 @@
+//! `foon search --goal A --goal B …`: one tree for a meal.
+
+use super::args::DataArgs;
+use super::exit::Done;
+use super::out::{Out, warn};
+use super::search::{Format, HowArgs};
+use foon::emit::{self, kitchen};
+use foon::kitchen::meal::MealOutcome;
+use foon::{Algorithm, Error, Goal};
+
+/// Prints the meal's tree; a meal with a goal that cannot be made is a
+/// "no".
+pub fn run(
+    data: &DataArgs,
+    how: &HowArgs,
+    algorithm: Algorithm,
+    goals: &[Goal],
+    format: Format,
+    out: &mut Out,
+) -> Result<Done, Error> {
+    let mode = how.mode(&[algorithm])?;
+    let data = data.load_with_costs(how.costs.as_ref())?;
+    let p = &data.problem;
+    let row = data.meal(goals, algorithm, mode)?;
+    let done = match row.outcome {
+        MealOutcome::Tree { .. } => Done::Yes,
+        MealOutcome::CannotMake(_) => Done::No,
+    };
+    match (format, &row.outcome) {
+        (Format::Json, _) => out.line(
+            &serde_json::to_string_pretty(&kitchen::meal_json(p, &row)).expect("serializable"),
+        )?,
+        (Format::Text, _) => out.print(&kitchen::meal_text(p, &row))?,
+        (_, MealOutcome::CannotMake(c)) => {
+            let report = kitchen::meal_cannot_make(p, c);
+            match format {
+                Format::Foon => out.print(&emit::text::commented(&report))?,
+                _ => warn(&report),
+            }
+        }
+        (Format::Foon, MealOutcome::Tree { found, verdict }) => {
+            let mut text = String::new();
+            foon::format::foon_text::write_units(&p.foon, &order(&found.units, verdict), &mut text);
+            out.print(&text)?;
+        }
+        (Format::Dot | Format::Svg, MealOutcome::Tree { found, verdict }) => {
+            let heading = format!(
+                "meal: {}: {algorithm}, {} units",
+                row.goals
+                    .iter()
+                    .map(|g| g.label.as_str())
+                    .collect::<Vec<_>>()
+                    .join(" + "),
+                found.units.len()
+            );
+            let pic = emit::picture::of_units(p, &order(&found.units, verdict), heading);
+            out.print(&match format {
+                Format::Dot => emit::picture::dot::picture(&pic),
+                _ => emit::picture::svg::picture(&pic),
+            })?;
+        }
+    }
+    Ok(done)
+}
+
+fn order(units: &[foon::UnitId], verdict: &foon::Verdict) -> Vec<foon::UnitId> {
+    match verdict {
+        foon::Verdict::Executable { order } => order.clone(),
+        foon::Verdict::Blocked(_) => units.iter().rev().copied().collect(),
+    }
+}

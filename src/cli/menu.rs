@@ -1,0 +1,50 @@
+//! `foon menu`: every dish the kitchen can make, and the ones it cannot.
+
+use super::args::DataArgs;
+use super::exit::Done;
+use super::out::Out;
+use clap::{Args, ValueEnum};
+use foon::Error;
+use foon::emit::kitchen;
+use foon::kitchen::menu::Dishes;
+
+#[derive(Copy, Clone, Debug, ValueEnum)]
+pub enum Format {
+    /// The dishes that can be made (units, probability), then those that cannot (additions).
+    Table,
+    /// Every dish in full: the optimal tree's steps, or why not and the fewest additions.
+    Report,
+    /// One JSON object per dish and line.
+    Json,
+}
+
+#[derive(Args)]
+pub struct MenuArgs {
+    #[command(flatten)]
+    data: DataArgs,
+    /// Every finished dish of the FOON (made by some unit, required by none) instead of the goal list.
+    #[arg(long)]
+    all: bool,
+    #[arg(long, value_enum, default_value = "table")]
+    format: Format,
+}
+
+pub fn run(a: MenuArgs, out: &mut Out) -> Result<Done, Error> {
+    let data = a.data.load()?;
+    let p = &data.problem;
+    let menu = data.menu(if a.all {
+        Dishes::Finished
+    } else {
+        Dishes::Goals
+    });
+    match a.format {
+        Format::Table => out.print(&kitchen::menu_table(p, &menu))?,
+        Format::Report => out.print(&kitchen::menu_report(p, &menu))?,
+        Format::Json => {
+            for d in &menu.dishes {
+                out.line(&serde_json::to_string(&kitchen::dish_json(p, d)).expect("serializable"))?;
+            }
+        }
+    }
+    Ok(Done::Yes)
+}

@@ -1,0 +1,111 @@
+//! A prices (or effort) file for the shopping list: `WHAT<TAB>price` per
+//! line, `#` comments and blank lines allowed. `WHAT` is an object in full
+//! as a JSON object of `kitchen.json` (`{"label": "bottle", "ingredients":
+//! ["water"]}`), a label (every object of that label), or `*` (every other
+//! object; 1 unless given). A price is a number from 0 to
+//! [`MAX_PRICE`] with at most three decimals (`2`, `0.5`, `1.125`): prices
+//! are kept in thousandths, so the cheapest list is exact. An object given
+//! in full beats its label's line; a later line for the same thing beats an
+//! earlier one.
+
+use crate::error::{Error, Result};
+use crate::model::object::ObjectSpec;
+use crate::util::intern::normalize;
+
+pub use crate::model::prices::{MAX_PRICE, Prices, SCALE};
+
+/// Parses a prices file's text; `name` is used in errors.
+pub fn read_prices_str(text: &str, name: &str) -> Result<Prices> {
+    let mut prices = Prices::default();
+    for (i, raw) in text.lines().enumerate() {
+        let no = i + 1;
+        let line = raw.strip_suffix('\r').unwrap_or(raw);
+        if line.trim().is_empty() || line.starts_with('#') {
+            continue;
+        }
+        let Some((what, price)) = line.rsplit_once('\t') else {
+            return Err(Error::parse(name, no, "expected WHAT<TAB>price"));
+        };
+        let price = milli(price.trim()).map_err(|m| Error::parse(name, no, m))?;
+        let what = what.trim();
+        if what == "*" {
+            prices.default = price;
+        } else if what.starts_with('{') {
+            let spec: ObjectSpec = serde_json::from_str(what).map_err(|e| {
+                Error::parse(
+                    name,
+                    no,
+                    format!(
+                        "{e}; expected an object {{\"label\", \"states\", \"ingredients\", \"container\"}}"
+                    ),
+                )
+            })?;
+            prices.objects.retain(|(s, _)| s != &spec);
+            prices.objects.push((spec, price));
+        } else {
+            let label = normalize(what);
+            if label.is_empty() {
+                return Err(Error::parse(name, no, "expected a label, an object or * before the tab"));
+            }
+            prices.labels.insert(label.into_owned(), price);
+        }
+    }
+    Ok(prices)
+}
+
+/// `2`, `0.5`, `1.125` in thousandths.
+fn milli(s: &str) -> std::result::Result<u64, String> {
+    let bad = || format!("price `{s}` is not a number from 0 to {MAX_PRICE} with at most three decimals");
+    let (whole, frac) = s.split_once('.').unwrap_or((s, ""));
+    let digits = |d: &str| d.bytes().all(|b| b.is_ascii_digit());
+    if whole.is_empty() && frac.is_empty() || !digits(whole) || !digits(frac) || frac.len() > 3 {
+        return Err(bad());
+    }
+    let whole: u64 = if whole.is_empty() { 0 } else { whole.parse().map_err(|_| bad())? };
+    if whole > MAX_PRICE {
+        return Err(bad());
+    }
+    let frac: u64 = format!("{frac:0<3}").parse().map_err(|_| bad())?;
+    let m = whole * SCALE + frac;
+    if m > MAX_PRICE * SCALE {
+        return Err(bad());
+    }
+    Ok(m)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn reads_objects_labels_and_a_default() {
+        let p = read_prices_str(
+            "# prices\n*\t2\nbottle\t0.5\n{\"label\": \"Bottle\", \"ingredients\": [\"water\"]}\t1.125\n",
+            "prices.txt",
+        )
+        .unwrap();
+        assert_eq!(p.default, 2000);
+        assert_eq!(p.labels["bottle"], 500);
+        assert_eq!(p.objects[0].1, 1125);
+        assert!(!p.is_uniform());
+    }
+
+    #[test]
+    fn bad_prices_are_located() {
+        for (text, msg) in [
+            ("bottle 2\n", "prices.txt:1: expected WHAT<TAB>price"),
+            ("a\t1\nbottle\t-1\n", "prices.txt:2: price `-1` is not a number"),
+            ("bottle\t0.0001\n", "prices.txt:1: price `0.0001`"),
+            ("bottle\t1e3\n", "prices.txt:1: price `1e3`"),
+            ("bottle\t2000000\n", "prices.txt:1: price `2000000`"),
+            ("\t1\n", "prices.txt:1: expected a label"),
+            ("{\"x\": 1}\t1\n", "prices.txt:1: missing field"),
+        ] {
+            let e = read_prices_str(text, "prices.txt").unwrap_err().to_string();
+            assert!(e.starts_with(msg), "{text:?}: {e}");
+        }
+        assert_eq!(milli(".5"), Ok(500));
+        assert_eq!(milli("3."), Ok(3000));
+        assert!(milli(".").is_err());
+    }
+}
