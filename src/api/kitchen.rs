@@ -1,7 +1,7 @@
 //! The kitchen's questions at the front door: [`Dataset::menu`],
 //! [`Dataset::meal`], [`Dataset::shop`] and [`Dataset::human_steps`].
 
-use crate::Goal;
+use super::Goal;
 use crate::error::{Error, Result};
 use crate::kitchen::human::HumanPlan;
 use crate::kitchen::meal::MealRow;

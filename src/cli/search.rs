@@ -90,7 +90,16 @@ pub fn parse_algorithm(s: &str) -> Result<Algorithm, String> {
 pub fn run(a: SearchArgs, out: &mut Out) -> Result<Done, Error> {
     let goals = a.goal.goals()?;
     if let Some(m) = a.human.human_steps {
-        return super::human::run(&a.data, &a.how, a.algorithm, &goals, m, &a.human, a.format, out);
+        return super::human::run(
+            &a.data,
+            &a.how,
+            a.algorithm,
+            &goals,
+            m,
+            &a.human,
+            a.format,
+            out,
+        );
     }
     let algorithm = a.algorithm.unwrap_or(Algorithm::Ids);
     if goals.len() > 1 {

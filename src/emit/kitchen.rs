@@ -293,12 +293,7 @@ pub fn meal_text(p: &Problem, row: &MealRow) -> String {
         let _ = writeln!(out, "# goal: {}", p.foon.describe(g));
     }
     let _ = writeln!(out, "# algorithm: {} (sound)", row.algorithm);
-    let _ = writeln!(
-        out,
-        "# units: {} ({})",
-        found.units.len(),
-        saving(row)
-    );
+    let _ = writeln!(out, "# units: {} ({})", found.units.len(), saving(row));
     if let Some(d) = found.depth {
         let _ = writeln!(out, "# depth: {d}");
     }

@@ -19,7 +19,8 @@
 //!   Ids (`object_id`, `state_id`, `motion_id`) and `has_portions` are not
 //!   kept: identity is by name, as everywhere in foon.
 //!
-//! Errors name the line where the offending unit starts.
+//! Errors name a line of the file: where the JSON parser found the fault,
+//! or, for a name the text format cannot carry, where the unit starts.
 
 use crate::error::{Error, Result};
 use crate::format::{FileSummary, OnBadUnit};
@@ -131,13 +132,7 @@ pub fn read_foon_api_json(
     Ok(summary)
 }
 
-fn add_unit(
-    u: UnitNode,
-    name: &str,
-    line: usize,
-    source: u32,
-    b: &mut FoonBuilder,
-) -> Result<()> {
+fn add_unit(u: UnitNode, name: &str, line: usize, source: u32, b: &mut FoonBuilder) -> Result<()> {
     let err = |msg: String| Error::parse(name, line, msg);
     let word = |what: &str, s: &str| -> Result<String> {
         let n = normalize(s);
@@ -158,8 +153,7 @@ fn add_unit(
         .into_iter()
         .filter_map(|t| t.as_ref().and_then(text_of))
         .collect();
-    if let (Some(who), Some(rate)) = (&m.robot_type, m.weight_success.as_ref().and_then(text_of))
-    {
+    if let (Some(who), Some(rate)) = (&m.robot_type, m.weight_success.as_ref().and_then(text_of)) {
         note.push(who.clone());
         note.push(rate);
     }
@@ -174,7 +168,8 @@ fn add_unit(
             for s in &o.object_states {
                 if let Some(c) = &s.relative_object {
                     d.container = Some(b.names.intern(&word("container", c)?));
-                } else if s.state_label.contains("contains") || s.state_label.contains("ingredients")
+                } else if s.state_label.contains("contains")
+                    || s.state_label.contains("ingredients")
                 {
                     // The marker of the ingredient list, not a state.
                 } else {
@@ -188,7 +183,11 @@ fn add_unit(
                         Some(Value::String(s)) => s.clone(),
                         _ => return Err(err("an ingredient without an object_label".into())),
                     },
-                    _ => return Err(err("an ingredient that is neither a label nor an object".into())),
+                    _ => {
+                        return Err(err(
+                            "an ingredient that is neither a label nor an object".into()
+                        ));
+                    }
                 };
                 let label = word("ingredient", &label)?;
                 if label.contains(',') {
@@ -222,6 +221,21 @@ fn add_unit(
         &outputs,
     );
     Ok(())
+}
+
+/// Reads a JSON FOON in either form: FOON_API's ([`looks_like_foon_api`])
+/// or foon's own ([`crate::format::read_foon_json`]).
+pub fn read_any_json(
+    text: &str,
+    name: &str,
+    builder: &mut FoonBuilder,
+    on_bad: OnBadUnit,
+) -> Result<FileSummary> {
+    if looks_like_foon_api(text) {
+        read_foon_api_json(text, name, builder, on_bad)
+    } else {
+        crate::format::read_foon_json(text, name, builder, on_bad)
+    }
 }
 
 #[cfg(test)]
@@ -265,7 +279,7 @@ mod tests {
         let note = f.unit(u).note.as_deref().unwrap();
         assert_eq!(note, "0:05\t0:08\tHuman\t1.0");
         assert_eq!(note_rates(note).human, Some(1.0));
-        assert_eq!(f.locate(u), "api.json:4");
+        assert_eq!(f.locate(u), "api.json:3");
         let mut text = String::new();
         crate::format::foon_text::write_units(&f, &[u], &mut text);
         assert!(text.contains("M\tchop\t0:05\t0:08\tHuman\t1.0\n"), "{text}");
@@ -276,24 +290,13 @@ mod tests {
         let bad = DOC.replace("\"motion_label\": \"chop\"", "\"motion_label\": \" \"");
         let mut b = FoonBuilder::default();
         let e = read_foon_api_json(&bad, "api.json", &mut b, OnBadUnit::Fail).unwrap_err();
-        assert_eq!(e.to_string(), "api.json:4: empty motion");
+        assert_eq!(e.to_string(), "api.json:3: empty motion");
         let missing = DOC.replace("\"motion_node\"", "\"motion\"");
         let e = read_foon_api_json(&missing, "api.json", &mut b, OnBadUnit::Fail).unwrap_err();
-        assert!(e.to_string().starts_with("api.json:4: missing field `motion_node`"), "{e}");
-    }
-}
-
-/// Reads a JSON FOON in either form: FOON_API's ([`looks_like_foon_api`])
-/// or foon's own ([`crate::format::read_foon_json`]).
-pub fn read_any_json(
-    text: &str,
-    name: &str,
-    builder: &mut FoonBuilder,
-    on_bad: OnBadUnit,
-) -> Result<FileSummary> {
-    if looks_like_foon_api(text) {
-        read_foon_api_json(text, name, builder, on_bad)
-    } else {
-        crate::format::read_foon_json(text, name, builder, on_bad)
+        assert!(
+            e.to_string()
+                .starts_with("api.json:17: missing field `motion_node`"),
+            "{e}"
+        );
     }
 }

@@ -32,11 +32,13 @@ pub fn read_prices_str(text: &str, name: &str) -> Result<Prices> {
             prices.default = price;
         } else if what.starts_with('{') {
             let spec: ObjectSpec = serde_json::from_str(what).map_err(|e| {
+                let at = format!(" at line {} column {}", e.line(), e.column());
                 Error::parse(
                     name,
                     no,
                     format!(
-                        "{e}; expected an object {{\"label\", \"states\", \"ingredients\", \"container\"}}"
+                        "{}; expected an object {{\"label\", \"states\", \"ingredients\", \"container\"}}",
+                        e.to_string().replace(&at, "")
                     ),
                 )
             })?;
@@ -45,7 +47,11 @@ pub fn read_prices_str(text: &str, name: &str) -> Result<Prices> {
         } else {
             let label = normalize(what);
             if label.is_empty() {
-                return Err(Error::parse(name, no, "expected a label, an object or * before the tab"));
+                return Err(Error::parse(
+                    name,
+                    no,
+                    "expected a label, an object or * before the tab",
+                ));
             }
             prices.labels.insert(label.into_owned(), price);
         }
@@ -55,13 +61,18 @@ pub fn read_prices_str(text: &str, name: &str) -> Result<Prices> {
 
 /// `2`, `0.5`, `1.125` in thousandths.
 fn milli(s: &str) -> std::result::Result<u64, String> {
-    let bad = || format!("price `{s}` is not a number from 0 to {MAX_PRICE} with at most three decimals");
+    let bad =
+        || format!("price `{s}` is not a number from 0 to {MAX_PRICE} with at most three decimals");
     let (whole, frac) = s.split_once('.').unwrap_or((s, ""));
     let digits = |d: &str| d.bytes().all(|b| b.is_ascii_digit());
     if whole.is_empty() && frac.is_empty() || !digits(whole) || !digits(frac) || frac.len() > 3 {
         return Err(bad());
     }
-    let whole: u64 = if whole.is_empty() { 0 } else { whole.parse().map_err(|_| bad())? };
+    let whole: u64 = if whole.is_empty() {
+        0
+    } else {
+        whole.parse().map_err(|_| bad())?
+    };
     if whole > MAX_PRICE {
         return Err(bad());
     }
@@ -94,12 +105,18 @@ mod tests {
     fn bad_prices_are_located() {
         for (text, msg) in [
             ("bottle 2\n", "prices.txt:1: expected WHAT<TAB>price"),
-            ("a\t1\nbottle\t-1\n", "prices.txt:2: price `-1` is not a number"),
+            (
+                "a\t1\nbottle\t-1\n",
+                "prices.txt:2: price `-1` is not a number",
+            ),
             ("bottle\t0.0001\n", "prices.txt:1: price `0.0001`"),
             ("bottle\t1e3\n", "prices.txt:1: price `1e3`"),
             ("bottle\t2000000\n", "prices.txt:1: price `2000000`"),
             ("\t1\n", "prices.txt:1: expected a label"),
-            ("{\"x\": 1}\t1\n", "prices.txt:1: missing field"),
+            (
+                "{\"x\": 1}\t1\n",
+                "prices.txt:1: unknown field `x`, expected one of `label`",
+            ),
         ] {
             let e = read_prices_str(text, "prices.txt").unwrap_err().to_string();
             assert!(e.starts_with(msg), "{text:?}: {e}");

@@ -9,7 +9,7 @@ use crate::model::rates::note_rates;
 use crate::util::csr::Csr;
 
 mod derive;
-pub use derive::Served;
+pub use derive::{SERVE, Served};
 
 /// Success rate given to motions that `motion.txt` does not list: even odds,
 /// so that an unlisted motion neither wins nor loses every comparison.

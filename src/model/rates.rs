@@ -151,7 +151,14 @@ mod tests {
         assert_eq!(r("<Assumed>\thuman\t0.75\t").human, Some(0.75));
         let both = r("<Assumed>\tRobot\t0.8\tHuman\t0.95");
         assert_eq!((both.robot, both.human), (Some(0.8), Some(0.95)));
-        for none in ["0:05\t0:08", "Assumed\tAssumed", "", "Robot", "Robot\t1.5", "cook\t0.5"] {
+        for none in [
+            "0:05\t0:08",
+            "Assumed\tAssumed",
+            "",
+            "Robot",
+            "Robot\t1.5",
+            "cook\t0.5",
+        ] {
             assert_eq!(r(none), NoteRates::default(), "{none:?}");
         }
     }

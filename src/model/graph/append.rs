@@ -61,8 +61,10 @@ impl Foon {
         });
         f.io.extend_from_slice(&ins);
         f.io.push(new);
-        f.io_notes
-            .extend(std::iter::repeat_n(crate::util::intern::Sym::NONE, ins.len() + 1));
+        f.io_notes.extend(std::iter::repeat_n(
+            crate::util::intern::Sym::NONE,
+            ins.len() + 1,
+        ));
         // The new object's row of producers, and the new unit's row of what
         // it makes: both are the last rows, so the others stay as they are.
         f.producers.push(unit);

@@ -107,8 +107,7 @@ mod tests {
             "t.txt",
         )
         .unwrap();
-        let kitchen =
-            read_objects_str(r#"[{"label":"a","states":["w"]}]"#, "k.json").unwrap();
+        let kitchen = read_objects_str(r#"[{"label":"a","states":["w"]}]"#, "k.json").unwrap();
         let p = Problem::new(f, &kitchen, &Utensils::default(), &Motions::default());
         let (b, c) = (ObjId(1), ObjId(2));
         let s = p.with_serve(&[c, b, c]);
@@ -119,7 +118,10 @@ mod tests {
         assert_eq!(q.consumers(ObjId(0)), p.consumers(ObjId(0)));
         assert_eq!(q.success(s.unit), 1.0);
         assert!(!q.in_kitchen(s.meal) && q.in_kitchen(ObjId(0)));
-        assert_eq!(s.without_serve(&[crate::UnitId(1), s.unit]), [crate::UnitId(1)]);
+        assert_eq!(
+            s.without_serve(&[crate::UnitId(1), s.unit]),
+            [crate::UnitId(1)]
+        );
         let more = p.with_kitchen(&[b]);
         assert!(more.in_kitchen(b) && !p.in_kitchen(b));
     }

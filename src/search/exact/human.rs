@@ -86,8 +86,16 @@ pub fn sweep(
         }
     }
     let task = RelaxedTask::build(p, goal, |u| reach.unit_can_run(u), &Cheaper(rates))?;
-    let r: Vec<f64> = task.units.iter().map(|&u| neg_log(rates.robot(u))).collect();
-    let h: Vec<f64> = task.units.iter().map(|&u| neg_log(rates.human(u))).collect();
+    let r: Vec<f64> = task
+        .units
+        .iter()
+        .map(|&u| neg_log(rates.robot(u)))
+        .collect();
+    let h: Vec<f64> = task
+        .units
+        .iter()
+        .map(|&u| neg_log(rates.human(u)))
+        .collect();
     let mut s = Solver::new(&task, r, h);
     let mut out: Vec<Assignment> = Vec::with_capacity(max_human + 1);
     let mut previous: Option<Plan> = None;
@@ -312,7 +320,7 @@ fn extract(task: &RelaxedTask, closure: &Closure) -> Vec<u32> {
 /// known solution (its cost bounds the search) and `floor` a lower bound
 /// (the search stops when it meets it). Branch and bound, depth first on an
 /// explicit stack, in the manner of the unbudgeted
-/// [`crate::search::exact::hitting_set`].
+/// `hitting_set` of the exact search.
 pub fn budgeted_hitting_set(
     r: &[f64],
     h: &[f64],
@@ -329,7 +337,13 @@ pub fn budgeted_hitting_set(
             in_landmarks[a as usize].push(l as u32);
         }
     }
-    let cost_of = |o: (u32, bool)| if o.1 { h[o.0 as usize] } else { r[o.0 as usize] };
+    let cost_of = |o: (u32, bool)| {
+        if o.1 {
+            h[o.0 as usize]
+        } else {
+            r[o.0 as usize]
+        }
+    };
     let best_cost = start.iter().map(|&o| cost_of(o)).sum();
     let mut b = Budgeted {
         r,
@@ -463,7 +477,12 @@ impl Budgeted<'_> {
         if forced > left {
             return f64::INFINITY;
         }
-        let packing = robot_total - gains.iter().take(left).filter(|g| g.is_finite()).sum::<f64>();
+        let packing = robot_total
+            - gains
+                .iter()
+                .take(left)
+                .filter(|g| g.is_finite())
+                .sum::<f64>();
         let mut count = vec![0u32; self.r.len()];
         for &(_, l) in open {
             for &a in &self.landmarks[l] {

@@ -150,7 +150,12 @@ mod tests {
         let n = cost.len();
         (0u32..1 << n)
             .filter(|m| lms.iter().all(|l| l.iter().any(|&a| m & (1 << a) != 0)))
-            .map(|m| (0..n).filter(|&a| m & (1 << a) != 0).map(|a| cost[a]).sum::<f64>())
+            .map(|m| {
+                (0..n)
+                    .filter(|&a| m & (1 << a) != 0)
+                    .map(|a| cost[a])
+                    .sum::<f64>()
+            })
             .fold(f64::INFINITY, f64::min)
     }
 
@@ -166,7 +171,9 @@ mod tests {
         };
         for _ in 0..2000 {
             let n = 2 + next(8) as usize;
-            let cost: Vec<f64> = (0..n).map(|_| [0.0, 0.5, 1.0, 1.0, 2.0][next(5) as usize]).collect();
+            let cost: Vec<f64> = (0..n)
+                .map(|_| [0.0, 0.5, 1.0, 1.0, 2.0][next(5) as usize])
+                .collect();
             let lms: Vec<Vec<u32>> = (0..1 + next(7))
                 .map(|_| {
                     let mut l: Vec<u32> = (0..1 + next(4)).map(|_| next(n as u64) as u32).collect();

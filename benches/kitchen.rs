@@ -1,0 +1,92 @@
+//! The kitchen's questions on the shared data (`FOON_DATA`, default
+//! `../shared/foon`), each beside a baseline in the same run:
+//!
+//! * the menu of every finished dish of the FOON, against the same dishes
+//!   searched one by one through `Dataset::search` (`optimal`; "cannot be
+//!   made" with its additions where it cannot);
+//! * the menu of the 25 goals;
+//! * a meal (macaroni and cheese with macaroni, `optimal`), against its two
+//!   goals searched one by one;
+//! * a shopping list (whipped cream and fried rice);
+//! * human steps: greek salad, every budget from 0 to 4, against the
+//!   max-success search alone (the budget 0).
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use foon::kitchen::menu::{Dishes, finished_dishes};
+use foon::{Algorithm, Dataset, Goal, Mode};
+use std::hint::black_box;
+use std::path::PathBuf;
+use std::time::Duration;
+
+fn data_dir() -> Option<PathBuf> {
+    let dir =
+        PathBuf::from(std::env::var_os("FOON_DATA").unwrap_or_else(|| "../shared/foon".into()));
+    dir.join("FOON.txt").is_file().then_some(dir)
+}
+
+fn benches(c: &mut Criterion) {
+    let Some(dir) = data_dir() else {
+        eprintln!("note: no shared data (FOON_DATA); nothing to benchmark");
+        return;
+    };
+    let data = Dataset::load(&foon::Inputs::dir(dir)).unwrap();
+    let p = &data.problem;
+    let dishes: Vec<Goal> = finished_dishes(p)
+        .into_iter()
+        .map(|o| Goal::Object(p.foon.object(o).to_spec(&p.foon.names)))
+        .collect();
+    let mut g = c.benchmark_group("kitchen");
+    g.sample_size(20).measurement_time(Duration::from_secs(10));
+    g.bench_function(
+        format!("menu: every finished dish ({})", dishes.len()),
+        |b| b.iter(|| black_box(data.menu(Dishes::Finished))),
+    );
+    g.bench_function(
+        format!(
+            "baseline: the {} dishes one by one (Dataset::search)",
+            dishes.len()
+        ),
+        |b| {
+            b.iter(|| {
+                for d in &dishes {
+                    black_box(data.search(d, Algorithm::Optimal, Mode::Sound).unwrap());
+                }
+            })
+        },
+    );
+    g.bench_function("menu: the 25 goals", |b| {
+        b.iter(|| black_box(data.menu(Dishes::Goals)))
+    });
+    let meal = [Goal::from("macaroni and cheese"), Goal::from("macaroni")];
+    g.bench_function("meal: macaroni and cheese + macaroni (optimal)", |b| {
+        b.iter(|| black_box(data.meal(&meal, Algorithm::Optimal, Mode::Sound).unwrap()))
+    });
+    g.bench_function("baseline: its two goals one by one (optimal)", |b| {
+        b.iter(|| {
+            for goal in &meal {
+                black_box(data.search(goal, Algorithm::Optimal, Mode::Sound).unwrap());
+            }
+        })
+    });
+    let shop = [Goal::from("whipped cream"), Goal::from("fried rice")];
+    g.bench_function("shop: whipped cream + fried rice", |b| {
+        b.iter(|| black_box(data.shop(&shop, &Default::default()).unwrap()))
+    });
+    let rates = data.rates(None);
+    let salad = [Goal::from("greek salad")];
+    g.bench_function("human steps: greek salad, budgets 0 to 4", |b| {
+        b.iter(|| black_box(data.human_steps(&salad, &rates, 4).unwrap()))
+    });
+    g.bench_function("baseline: greek salad, max-success", |b| {
+        b.iter(|| {
+            black_box(
+                data.search(&salad[0], Algorithm::MaxSuccess, Mode::Sound)
+                    .unwrap(),
+            )
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(kitchen, benches);
+criterion_main!(kitchen);
