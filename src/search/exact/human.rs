@@ -331,6 +331,39 @@ pub fn budgeted_hitting_set(
     floor: f64,
 ) -> (Vec<(u32, bool)>, f64) {
     let n = r.len();
+    // Reductions that keep the least cost: a landmark that holds another
+    // is met whenever the other is; an action whose landmarks are all an
+    // other's, which costs no more by the robot and no more by a person, is
+    // never needed.
+    let mut lms: Vec<Vec<u32>> = landmarks
+        .iter()
+        .map(|l| {
+            let mut l = l.clone();
+            l.sort_unstable();
+            l.dedup();
+            l
+        })
+        .collect();
+    lms = crate::search::exact::reduce::without_supersets(lms, n);
+    let excluded = dominated(r, h, useful, &lms);
+    for l in &mut lms {
+        l.retain(|&a| !excluded[a as usize]);
+    }
+    let landmarks = &lms[..];
+    // The known solution, mended where it used an excluded action.
+    let mut start = start;
+    start.retain(|&(a, _)| !excluded[a as usize]);
+    let humans = start.iter().filter(|o| o.1).count();
+    for l in landmarks {
+        if !l.iter().any(|&a| start.iter().any(|o| o.0 == a)) {
+            let &a = l
+                .iter()
+                .min_by(|&&a, &&b| r[a as usize].total_cmp(&r[b as usize]))
+                .expect("a reduced landmark is never empty");
+            start.push((a, false));
+        }
+    }
+    debug_assert!(humans <= m);
     let mut in_landmarks = vec![Vec::new(); n];
     for (l, lm) in landmarks.iter().enumerate() {
         for &a in lm {
@@ -363,6 +396,37 @@ pub fn budgeted_hitting_set(
         b.search(floor);
     }
     (b.best, b.best_cost)
+}
+
+/// Per action, whether another action is in all its landmarks and costs no
+/// more either way (by the robot, and by a person where a person may do
+/// it); of two equal ones the one of lower id stays.
+fn dominated(r: &[f64], h: &[f64], useful: &[bool], lms: &[Vec<u32>]) -> Vec<bool> {
+    let n = r.len();
+    let mut inl: Vec<Vec<u32>> = vec![Vec::new(); n];
+    for (i, l) in lms.iter().enumerate() {
+        for &a in l {
+            inl[a as usize].push(i as u32);
+        }
+    }
+    let human = |a: usize| if useful[a] { h[a] } else { f64::INFINITY };
+    let mut excluded = vec![false; n];
+    for a in 0..n {
+        let Some(&smallest) = inl[a].iter().min_by_key(|&&l| lms[l as usize].len()) else {
+            continue;
+        };
+        excluded[a] = lms[smallest as usize].iter().any(|&b| {
+            let b = b as usize;
+            let no_dearer = r[b] <= r[a] && human(b) <= human(a);
+            let equal = r[b] == r[a] && human(b) == human(a);
+            b != a
+                && !excluded[b]
+                && no_dearer
+                && (!equal || inl[b].len() > inl[a].len() || b < a)
+                && inl[a].iter().all(|l| inl[b].binary_search(l).is_ok())
+        });
+    }
+    excluded
 }
 
 struct Budgeted<'a> {

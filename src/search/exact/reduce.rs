@@ -81,7 +81,7 @@ pub fn solve(cost: &[f64], landmarks: &[Vec<u32>], start: Vec<u32>, floor: f64) 
 }
 
 /// The landmarks that hold no other (of two equal ones, the first stays).
-fn without_supersets(mut lms: Vec<Vec<u32>>, n: usize) -> Vec<Vec<u32>> {
+pub(crate) fn without_supersets(mut lms: Vec<Vec<u32>>, n: usize) -> Vec<Vec<u32>> {
     lms.sort_by_key(Vec::len);
     // Kept landmarks by their smallest action: a kept landmark inside `l`
     // has its smallest action in `l`.
