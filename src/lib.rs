@@ -53,7 +53,8 @@
 //! [`model`] (objects, the graph, the problem, trees) → [`mod@format`] (every
 //! file format, read and written) → [`load`] (the one loader) → [`search`]
 //! (by family, with the evaluators apart and one registry) → [`check`] →
-//! [`answer`] (what a retrieval returns) → [`experiment`] → [`authoring`]
+//! [`answer`] (what a retrieval returns) → [`experiment`] and [`kitchen`]
+//! (the menu, meals, the shopping list, human steps) → [`authoring`]
 //! and [`mod@generate`] → [`emit`] (text, JSON, tables, pictures, the report) →
 //! the API at the crate root ([`Dataset::search`], [`merge`], [`lint`], …),
 //! which the `foon` command, the Python package and the web page call.

@@ -945,3 +945,170 @@ fn foon_api_forms_carry_the_performer_and_its_rate() {
         assert_eq!(all[1].0.human, [UnitId(0)], "{name}");
     }
 }
+
+// ================================================================ errors
+
+/// The kitchen's rows of docs/errors.md: each input, the exact message on
+/// stderr and the exit status, through the binary, on the embedded example.
+#[test]
+fn kitchen_errors() {
+    let cases: [(&[(&str, &str)], &[&str], &str); 9] = [
+        (
+            &[],
+            &[
+                "search", "--goal", "lemonade", "--goal", "pancake", "--paper",
+            ],
+            "error: the paper's algorithms take one goal; a meal is searched in sound mode\n",
+        ),
+        (
+            &[],
+            &[
+                "search",
+                "--goal",
+                "lemonade",
+                "--human-steps",
+                "1",
+                "-a",
+                "ids",
+            ],
+            "error: --human-steps searches for the most likely tree (max-success), not ids\n",
+        ),
+        (
+            &[],
+            &[
+                "search",
+                "--goal",
+                "lemonade",
+                "--human-steps",
+                "1",
+                "--paper",
+            ],
+            "error: --human-steps is an exact search: it has no paper mode\n",
+        ),
+        (
+            &[],
+            &[
+                "search",
+                "--goal",
+                "lemonade",
+                "--human-steps",
+                "1",
+                "--format",
+                "svg",
+            ],
+            "error: --human-steps prints text, foon or json\n",
+        ),
+        (
+            &[],
+            &["search", "--goal", "lemonade", "--human-sweep"],
+            "error: the following required arguments were not provided:\n  --human-steps <M>\n\nUsage: foon search --human-steps <M> --goal <GOAL> --human-sweep\n\nFor more information, try '--help'.\n",
+        ),
+        (
+            &[("p.txt", "bottle 2\n")],
+            &["shop", "--goal", "lemonade", "--prices", "p.txt"],
+            "error: p.txt:1: expected WHAT<TAB>price\n",
+        ),
+        (
+            &[("p.txt", "bottle\t0.0001\n")],
+            &["shop", "--goal", "lemonade", "--prices", "p.txt"],
+            "error: p.txt:1: price `0.0001` is not a number from 0 to 1000000 with at most three decimals\n",
+        ),
+        (
+            &[("h.txt", "chop 0.1\n")],
+            &[
+                "search",
+                "--goal",
+                "lemonade",
+                "--human-steps",
+                "1",
+                "--human-rates",
+                "h.txt",
+            ],
+            "error: h.txt:1: expected motion<TAB>success rate\n",
+        ),
+        (
+            &[(
+                "api.json",
+                r#"{"functional_units": [{"input_nodes": [], "motion_node": {"motion_label": " "}, "output_nodes": []}]}"#,
+            )],
+            &["search", "--foon", "api.json", "--goal", "x"],
+            "error: api.json:1: empty motion\n",
+        ),
+    ];
+    for (files, args, stderr) in cases {
+        let t = tempfile::tempdir().unwrap();
+        for (name, text) in files {
+            std::fs::write(t.path().join(name), text).unwrap();
+        }
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_foon"))
+            .args(args)
+            .current_dir(t.path())
+            .output()
+            .unwrap();
+        assert_eq!(String::from_utf8_lossy(&out.stderr), stderr, "{args:?}");
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+    }
+}
+
+/// The exit policy of the new commands: a menu is an answer (0); a meal or
+/// a list that cannot be had is a "no" (1).
+#[test]
+fn menus_meals_and_lists_follow_the_exit_policy() {
+    let run = |args: &[&str]| {
+        std::process::Command::new(env!("CARGO_BIN_EXE_foon"))
+            .args(args)
+            .output()
+            .unwrap()
+    };
+    let menu = run(&["menu", "--format", "json"]);
+    assert_eq!(menu.status.code(), Some(0));
+    let lines: Vec<serde_json::Value> = String::from_utf8(menu.stdout)
+        .unwrap()
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    assert_eq!(lines.len(), 3);
+    for l in &lines {
+        for key in [
+            "goal",
+            "label",
+            "makeable",
+            "units",
+            "probability",
+            "additions",
+        ] {
+            assert!(l.get(key).is_some(), "{key} in {l}");
+        }
+    }
+    let pancake = lines.iter().find(|l| l["label"] == "pancake").unwrap();
+    assert_eq!(pancake["makeable"], false);
+    assert!(pancake["units"].is_null());
+    assert_eq!(pancake["additions"].as_array().unwrap().len(), 1);
+    assert_eq!(
+        run(&["search", "--goal", "lemonade", "--goal", "tomato salad"])
+            .status
+            .code(),
+        Some(0)
+    );
+    assert_eq!(
+        run(&["search", "--goal", "lemonade", "--goal", "pancake"])
+            .status
+            .code(),
+        Some(1)
+    );
+    assert_eq!(run(&["shop", "--goal", "pancake"]).status.code(), Some(0));
+    assert_eq!(
+        run(&["search", "--goal", "lemonade", "--human-steps", "2"])
+            .status
+            .code(),
+        Some(0)
+    );
+    // One goal given once: the output of before.
+    let once = run(&["search", "--goal", "lemonade", "--format", "json"]);
+    let j: serde_json::Value = serde_json::from_slice(&once.stdout).unwrap();
+    assert_eq!(
+        (j["goal"].as_str(), j["units"].as_u64()),
+        (Some("lemonade"), Some(4))
+    );
+    assert!(j.get("goals").is_none() && j.get("saving").is_none());
+}
