@@ -254,8 +254,12 @@ pub fn saving(row: &MealRow) -> String {
 }
 
 /// Why a meal cannot be made: each failing goal's report, then the fewest
-/// additions for the whole meal.
+/// additions for the whole meal (for one goal, its report alone).
 pub fn meal_cannot_make(p: &Problem, c: &MealCannotMake) -> String {
+    if let ([_], [why]) = (&c.goals[..], &c.failing[..]) {
+        // One goal (human steps for a dish): its own report.
+        return crate::emit::why_not::report(p, why);
+    }
     let mut out = format!(
         "the meal ({}) cannot be made from this kitchen: {} of its {} goals cannot be made.\n",
         names(p, &c.goals),
