@@ -952,7 +952,9 @@ fn foon_api_forms_carry_the_performer_and_its_rate() {
 /// stderr and the exit status, through the binary, on the embedded example.
 #[test]
 fn kitchen_errors() {
-    let cases: [(&[(&str, &str)], &[&str], &str); 9] = [
+    // (files in the directory, arguments, stderr)
+    type Case<'a> = (&'a [(&'a str, &'a str)], &'a [&'a str], &'a str);
+    let cases: [Case; 9] = [
         (
             &[],
             &[
