@@ -91,6 +91,11 @@ pub mod test_door {
     //! of the API, and free to change.
     pub use crate::search::sound::andor::{CandidateOrder, Search};
 
+    /// The layered layout of pictures.
+    pub mod layout {
+        pub use crate::emit::picture::layout::{Graph, layout, max_dummies};
+    }
+
     /// The exact search's branch and bound over hitting sets.
     pub mod hitting_set {
         pub use crate::search::exact::hitting_set::{EPS, solve};

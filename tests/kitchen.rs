@@ -954,7 +954,7 @@ fn foon_api_forms_carry_the_performer_and_its_rate() {
 fn kitchen_errors() {
     // (files in the directory, arguments, stderr)
     type Case<'a> = (&'a [(&'a str, &'a str)], &'a [&'a str], &'a str);
-    let cases: [Case; 9] = [
+    let cases: [Case; 10] = [
         (
             &[],
             &[
@@ -1034,7 +1034,15 @@ fn kitchen_errors() {
                 r#"{"functional_units": [{"input_nodes": [], "motion_node": {"motion_label": " "}, "output_nodes": []}]}"#,
             )],
             &["search", "--foon", "api.json", "--goal", "x"],
-            "error: api.json:1: empty motion\n",
+            "error: api.json:1: functional unit 1: the motion has no \"motion_label\"\n",
+        ),
+        (
+            &[(
+                "api.json",
+                r#"{"functional_units": [{"input_nodes": [], "motion_node": {"motion_label": "chop", "robot_type": "Hu\tman", "weight_success": 1}, "output_nodes": []}]}"#,
+            )],
+            &["search", "--foon", "api.json", "--goal", "x"],
+            "error: api.json:1: functional unit 1: a time, performer or rate holds a tab or line break, which a motion line cannot carry\n",
         ),
     ];
     for (files, args, stderr) in cases {

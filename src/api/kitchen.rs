@@ -95,11 +95,13 @@ impl Dataset {
 /// Reads a prices (or effort) file for [`Dataset::shop`]
 /// (`WHAT<TAB>price` per line; see [`crate::format::prices`]).
 pub fn read_prices(input: &crate::Input) -> Result<Prices> {
-    crate::format::read_prices_str(&input.read_text()?, &input.name())
+    let text = input.read_small(crate::load::input::Small::Prices, None)?;
+    crate::format::read_prices_str(&text, &input.name())
 }
 
 /// Reads a human's success rates per motion (`motion<TAB>rate` per line,
 /// the form of `motion.txt`) for [`Dataset::rates`].
 pub fn read_human_rates(input: &crate::Input) -> Result<Motions> {
-    crate::format::read_motions_str(&input.read_text()?, &input.name())
+    let text = input.read_small(crate::load::input::Small::HumanRates, None)?;
+    crate::format::read_motions_str(&text, &input.name())
 }

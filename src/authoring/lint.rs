@@ -7,6 +7,8 @@
 //! | `unobtainable` | an object some unit requires that no unit makes and the kitchen does not have (needs a kitchen) |
 //! | `similar-labels` | object names (labels, ingredients, containers) that are equal once spaces and hyphens are removed, or once a trailing `s` or `es` is dropped |
 //! | `unknown-motion` | a motion missing from the motion list (needs one) |
+//! | `no-outputs` | a unit with no object after its motion: it makes nothing |
+//! | `repeated-object` | a unit listing one object twice on one side (an `O` block written again) |
 //!
 //! Names are compared after normalization (lower case, trimmed), so labels
 //! differing only by case are already one label and are not reported.
@@ -19,6 +21,7 @@ use crate::model::graph::{Foon, Origin, UnitId};
 use crate::model::object::ObjId;
 use crate::model::problem::Problem;
 use crate::util::intern::Sym;
+use crate::util::words;
 use rustc_hash::FxHashMap;
 use serde::Serialize;
 
@@ -42,16 +45,24 @@ pub enum Kind {
     SimilarLabels,
     /// A motion missing from the motion list (checked only with one).
     UnknownMotion,
+    /// A unit with no output object: nothing follows its motion line, so it
+    /// makes nothing and no task tree can need it.
+    NoOutputs,
+    /// A unit that lists one object twice among its inputs or among its
+    /// outputs (the same `O` block written again); the object counts once.
+    RepeatedObject,
 }
 
 impl Kind {
     /// Every kind, in the order findings and counts are listed.
-    pub const ALL: [Kind; 5] = [
+    pub const ALL: [Kind; 7] = [
         Kind::SelfRequiring,
         Kind::DuplicateUnit,
         Kind::Unobtainable,
         Kind::SimilarLabels,
         Kind::UnknownMotion,
+        Kind::NoOutputs,
+        Kind::RepeatedObject,
     ];
 
     /// The kind's kebab-case name, as the text and JSON output write it.
@@ -62,6 +73,8 @@ impl Kind {
             Kind::Unobtainable => "unobtainable",
             Kind::SimilarLabels => "similar-labels",
             Kind::UnknownMotion => "unknown-motion",
+            Kind::NoOutputs => "no-outputs",
+            Kind::RepeatedObject => "repeated-object",
         }
     }
 }
@@ -103,6 +116,49 @@ pub fn lint(c: &Checks) -> Vec<Finding> {
     if let Some(m) = c.motions {
         out.extend(unknown_motions(&p.foon, m));
     }
+    out.extend(no_outputs(&p.foon));
+    out.extend(repeated_objects(&p.foon));
+    out
+}
+
+/// Units with no output object, each located at its motion line.
+pub fn no_outputs(f: &Foon) -> Vec<Finding> {
+    f.unit_ids()
+        .filter(|&u| f.outputs(u).is_empty())
+        .map(|u| Finding {
+            kind: Kind::NoOutputs,
+            at: Some(f.locate(u)),
+            message: format!(
+                "unit `{}` has no output object: nothing follows its motion line",
+                f.motion_name(u)
+            ),
+        })
+        .collect()
+}
+
+/// Units listing one object more than once on one side, one finding per
+/// object and side, located at the unit's motion line.
+pub fn repeated_objects(f: &Foon) -> Vec<Finding> {
+    let mut out = Vec::new();
+    for u in f.unit_ids() {
+        for (side, list) in [("inputs", f.inputs(u)), ("outputs", f.outputs(u))] {
+            for (k, &o) in list.iter().enumerate() {
+                let n = list.iter().filter(|&&x| x == o).count();
+                if n < 2 || list[..k].contains(&o) {
+                    continue;
+                }
+                out.push(Finding {
+                    kind: Kind::RepeatedObject,
+                    at: Some(f.locate(u)),
+                    message: format!(
+                        "unit `{}` lists {} {n} times among its {side}",
+                        f.motion_name(u),
+                        f.describe(o)
+                    ),
+                });
+            }
+        }
+    }
     out
 }
 
@@ -135,7 +191,7 @@ pub fn self_requiring(p: &Problem) -> Vec<Finding> {
             message: format!(
                 "unit `{}` requires its own output {}",
                 f.motion_name(u),
-                names.join(", ")
+                words::bounded(&names, words::LIST_MAX, ", ")
             ),
         });
     }
@@ -175,9 +231,9 @@ pub fn unobtainable(p: &Problem) -> Vec<Finding> {
             kind: Kind::Unobtainable,
             at: Some(f.locate(first)),
             message: format!(
-                "{} is required by {} unit(s), first `{}`, but no unit makes it and the kitchen does not have it",
+                "{} is required by {}, first `{}`, but no unit makes it and the kitchen does not have it",
                 f.describe(o),
-                users.len(),
+                words::count(users.len(), "unit"),
                 f.motion_name(first)
             ),
         });
@@ -268,7 +324,7 @@ pub fn similar_labels(f: &Foon) -> Vec<Finding> {
                 at: None,
                 message: format!(
                     "names that differ only by spacing, hyphens or a plural ending (object nodes using each): {}",
-                    list.join(", ")
+                    words::bounded(&list, words::LIST_MAX, ", ")
                 ),
             }
         })
@@ -299,8 +355,9 @@ pub fn unknown_motions(f: &Foon, motions: &Motions) -> Vec<Finding> {
             kind: Kind::UnknownMotion,
             at: Some(f.locate(u)),
             message: format!(
-                "motion `{}` ({n} unit(s)) is not in the motion list",
-                f.names.resolve(m)
+                "motion `{}` ({}) is not in the motion list",
+                f.names.resolve(m),
+                words::count(n, "unit")
             ),
         })
         .collect()
@@ -334,20 +391,32 @@ pub fn run(inputs: &Inputs) -> Result<Report> {
         }
         (given, _) => given.to_vec(),
     };
-    let (f, reads) = crate::load::files::read_all(&foon, inputs.read, |_| {})?;
+    crate::load::files::check_sizes(&foon, inputs.read)?;
+    let limit = inputs
+        .read
+        .memory_limit
+        .or_else(crate::util::limits::MemoryLimit::of_machine);
     let kitchen_input = inputs.resolve(File::Kitchen, Fallback::Optional)?;
     let kitchen = match &kitchen_input {
-        Some(i) => format::read_objects_str(&i.read_text()?, &i.name())?,
+        Some(i) => {
+            format::read_objects_str(&i.read_small(File::Kitchen.small(), limit)?, &i.name())?
+        }
         None => Vec::new(),
     };
     let motions = match inputs.resolve(File::Motions, Fallback::Optional)? {
-        Some(i) => Some(format::read_motions_str(&i.read_text()?, &i.name())?),
+        Some(i) => Some(format::read_motions_str(
+            &i.read_small(File::Motions.small(), limit)?,
+            &i.name(),
+        )?),
         None => None,
     };
     let utensils = match inputs.resolve(File::Utensils, Fallback::Optional)? {
-        Some(i) => format::read_utensils_str(&i.read_text()?, &i.name())?,
+        Some(i) => {
+            format::read_utensils_str(&i.read_small(File::Utensils.small(), limit)?, &i.name())?
+        }
         None => Default::default(),
     };
+    let (f, reads) = crate::load::files::read_all(&foon, inputs.read, |_| {})?;
     let mut notes = Vec::new();
     if kitchen_input.is_none() {
         notes.push("no kitchen given: the unobtainable-object check is skipped".to_string());
@@ -356,6 +425,15 @@ pub fn run(inputs: &Inputs) -> Result<Report> {
         notes.push("no motion list given: the unknown-motion check is skipped".to_string());
     }
     let default_motions = Motions::default();
+    if let Some(l) = limit {
+        l.check_room(
+            &format!(
+                "{}: indexing the units",
+                crate::load::files::describe(&foon)
+            ),
+            Problem::bytes_for(&f),
+        )?;
+    }
     let problem = Problem::new(
         f,
         &kitchen,

@@ -5,6 +5,7 @@
 //! FILE:LINE` comment before each unit, so each unit's provenance (and its
 //! motion times, which stay on its `M` line) survive.
 
+use super::convert::Format;
 use crate::error::Result;
 use crate::format::Dialect;
 use crate::load::files::{FileRead, ReadOptions};
@@ -49,7 +50,10 @@ impl Summary {
 /// Distinct motion names among the units.
 pub fn distinct_motions(f: &Foon) -> usize {
     let mut seen = rustc_hash::FxHashSet::default();
-    f.units().iter().filter(|u| seen.insert(u.motion)).count()
+    f.units()
+        .iter()
+        .filter(|u| seen.insert((u.motion, u.starred)))
+        .count()
 }
 
 /// Reads and merges `inputs`; nothing is written. The files' reports come
@@ -82,6 +86,11 @@ pub fn merge_into(
     progress: impl FnMut(Progress),
 ) -> Result<(Summary, Vec<FileRead>)> {
     let (f, summary, reads) = merge(inputs, opts, progress)?;
-    write_atomic(out, universal_text(&f).as_bytes())?;
+    let limit = opts
+        .memory_limit
+        .or_else(crate::util::limits::MemoryLimit::of_machine);
+    let what = crate::load::files::describe(inputs);
+    let text = super::convert::render_within(&f, Format::Plain, true, limit, &what)?;
+    write_atomic(out, text.as_bytes())?;
     Ok((summary, reads))
 }

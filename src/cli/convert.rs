@@ -2,7 +2,7 @@
 
 use super::args::{ReadArgs, warn_skipped};
 use super::exit::Done;
-use super::out::Out;
+use super::out::{Out, warn_line};
 use clap::Args;
 use foon::authoring::convert::Format;
 use foon::{Error, Input};
@@ -16,7 +16,7 @@ pub struct ConvertArgs {
     /// Where to write (atomically); standard output without it.
     #[arg(short, long, value_name = "OUT")]
     out: Option<PathBuf>,
-    /// Output format: plain, ided or json [default: json for a .json OUT, else plain].
+    /// Output format: plain, ided, json or lab-json (the lab's FOON_API form) [default: json for a .json OUT, else plain].
     #[arg(long, value_parser = parse_format)]
     to: Option<Format>,
     /// Leave out the `# source: FILE:LINE` comments in text output.
@@ -42,8 +42,10 @@ pub fn run(a: ConvertArgs, out: &mut Out) -> Result<Done, Error> {
         a.read.options(),
     )?;
     warn_skipped(&reads);
-    if let Some(text) = text {
-        out.print(&text)?;
+    match (text, &a.out) {
+        (Some(text), _) => out.print(&text)?,
+        (None, Some(path)) => warn_line(&format!("wrote {}", path.display())),
+        (None, None) => {}
     }
     Ok(Done::Yes)
 }

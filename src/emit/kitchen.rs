@@ -3,8 +3,10 @@
 //! with the tree as FOON text, or one JSON object).
 
 use crate::answer::GoalNames;
+use crate::emit::human::{self, count, printable};
 use crate::emit::json::{self, CannotMakeJson, StepJson, UnitJson};
 use crate::emit::table::aligned;
+use crate::emit::why_not::{MAX_LISTED, MAX_SUMMARY};
 use crate::kitchen::human::{HumanOutcome, HumanPlan, performer};
 use crate::kitchen::meal::{MealOutcome, MealRow};
 use crate::kitchen::menu::{Dish, DishOutcome, Menu};
@@ -20,25 +22,22 @@ use crate::search::shop::Shopping;
 use serde::Serialize;
 use std::fmt::Write;
 
-fn names(p: &Problem, v: &[ObjId]) -> String {
-    v.iter()
-        .map(|&o| p.foon.describe(o))
-        .collect::<Vec<_>>()
-        .join("; ")
+/// Objects described for a person, at most `max` of them (then `… and N
+/// more`), control characters escaped.
+fn names(p: &Problem, v: &[ObjId], max: usize) -> String {
+    let described = v.iter().map(|&o| p.foon.describe(o));
+    printable(&human::bounded(described, max, "; ")).into_owned()
+}
+
+/// One object described for a person.
+fn name(p: &Problem, o: ObjId) -> String {
+    printable(&p.foon.describe(o)).into_owned()
 }
 
 fn specs(p: &Problem, v: &[ObjId]) -> Vec<ObjectSpec> {
     v.iter()
         .map(|&o| p.foon.object(o).to_spec(&p.foon.names))
         .collect()
-}
-
-fn count(n: usize, what: &str) -> String {
-    if n == 1 {
-        format!("1 {what}")
-    } else {
-        format!("{n} {what}s")
-    }
 }
 
 fn objects(n: usize) -> String {
@@ -62,9 +61,9 @@ pub fn menu_table(p: &Problem, menu: &Menu) -> String {
     ]];
     for d in menu.makeable() {
         rows.push(vec![
-            shown.shown(&d.goal).to_string(),
+            printable(shown.shown(&d.goal)).into_owned(),
             d.units().unwrap_or(0).to_string(),
-            format!("{:.4e}", d.probability().unwrap_or(0.0)),
+            human::probability(d.probability().unwrap_or(0.0)),
         ]);
     }
     out.push_str(&aligned(&rows));
@@ -76,11 +75,11 @@ pub fn menu_table(p: &Problem, menu: &Menu) -> String {
         ]];
         for d in menu.not_makeable() {
             let (n, what) = match (&d.outcome, d.additions()) {
-                (_, Some(a)) => (a.len().to_string(), names(p, a)),
+                (_, Some(a)) => (a.len().to_string(), names(p, a, MAX_SUMMARY)),
                 (DishOutcome::NotInFoon(_), None) => ("-".into(), "not in the FOON".into()),
                 (_, None) => ("-".into(), "no additions found".into()),
             };
-            rows.push(vec![shown.shown(&d.goal).to_string(), n, what]);
+            rows.push(vec![printable(shown.shown(&d.goal)).into_owned(), n, what]);
         }
         out.push('\n');
         out.push_str(&aligned(&rows));
@@ -107,23 +106,14 @@ pub fn menu_report(p: &Problem, menu: &Menu) -> String {
         };
         let _ = writeln!(
             out,
-            "\n{}. {}: {}, probability {:.4e}",
+            "\n{}. {}: {}, probability {}",
             i + 1,
-            p.foon.describe(*goal),
+            name(p, *goal),
             count(units.len(), "unit"),
-            probability
+            human::probability(*probability)
         );
         let order: Vec<UnitId> = units.iter().rev().copied().collect();
-        for s in json::steps(p, &order) {
-            let _ = writeln!(
-                out,
-                "   {:>3}. {}: {} -> {}",
-                s.step,
-                s.motion,
-                s.inputs.join(", "),
-                s.outputs.join(", ")
-            );
-        }
+        out.push_str(&numbered(p, &order, "   ", |_| String::new()));
     }
     if can < total {
         let _ = writeln!(out, "\n## Cannot be made ({})", total - can);
@@ -137,7 +127,7 @@ pub fn menu_report(p: &Problem, menu: &Menu) -> String {
                     }
                 }
                 DishOutcome::NotInFoon(e) => {
-                    let _ = writeln!(out, "{}: {}", d.goal.label, e.message);
+                    let _ = writeln!(out, "{}: {}", printable(&d.goal.label), e.message);
                 }
                 DishOutcome::Makeable { .. } => {}
             }
@@ -184,7 +174,7 @@ pub fn dish_json(p: &Problem, d: &Dish) -> DishJson {
         probability: d.probability(),
         additions: d.additions().map(|a| specs(p, a)).unwrap_or_default(),
         why,
-        time_ms: d.seconds * 1e3,
+        time_ms: human::json_ms(d.seconds),
     }
 }
 
@@ -198,27 +188,24 @@ fn goal_list(goals: &[ObjectSpec]) -> String {
         .join(" + ")
 }
 
-fn numbered(p: &Problem, order: &[UnitId], tag: impl Fn(UnitId) -> String) -> String {
+/// The steps of `order`, one line each after `lead`: number, `tag` (the
+/// performer, for human steps), motion, inputs and outputs, as the text of
+/// a single goal's search prints them (lists bounded, labels escaped).
+fn numbered(p: &Problem, order: &[UnitId], lead: &str, tag: impl Fn(UnitId) -> String) -> String {
+    let list = |v: &[String]| printable(&human::bounded(v, human::LIST_MAX, ", ")).into_owned();
     let mut out = String::new();
     for s in json::steps(p, order) {
         let _ = writeln!(
             out,
-            "#  {:>3}. {}{}: {} -> {}",
+            "{lead}{:>3}. {}{}: {} -> {}",
             s.step,
             tag(UnitId(s.unit)),
-            s.motion,
-            s.inputs.join(", "),
-            s.outputs.join(", ")
+            printable(&s.motion),
+            list(&s.inputs),
+            list(&s.outputs)
         );
     }
     out
-}
-
-fn display_order(units: &[UnitId], verdict: &Verdict) -> Vec<UnitId> {
-    match verdict {
-        Verdict::Executable { order } => order.clone(),
-        Verdict::Blocked(_) => units.iter().rev().copied().collect(),
-    }
 }
 
 fn verdict_line(p: &Problem, verdict: &Verdict) -> String {
@@ -262,7 +249,7 @@ pub fn meal_cannot_make(p: &Problem, c: &MealCannotMake) -> String {
     }
     let mut out = format!(
         "the meal ({}) cannot be made from this kitchen: {} of its {} goals cannot be made.\n",
-        names(p, &c.goals),
+        names(p, &c.goals, MAX_LISTED),
         c.failing.len(),
         c.goals.len()
     );
@@ -275,7 +262,7 @@ pub fn meal_cannot_make(p: &Problem, c: &MealCannotMake) -> String {
                 out,
                 "Adding {} to the kitchen would make the whole meal possible: {}",
                 objects(a.len()),
-                names(p, a)
+                names(p, a, MAX_LISTED)
             );
         }
         None => out.push_str("No additions were found that make the whole meal possible.\n"),
@@ -294,7 +281,7 @@ pub fn meal_text(p: &Problem, row: &MealRow) -> String {
     };
     let mut out = String::new();
     for &g in &found.goals {
-        let _ = writeln!(out, "# goal: {}", p.foon.describe(g));
+        let _ = writeln!(out, "# goal: {}", name(p, g));
     }
     let _ = writeln!(out, "# algorithm: {} (sound)", row.algorithm);
     let _ = writeln!(out, "# units: {} ({})", found.units.len(), saving(row));
@@ -302,14 +289,14 @@ pub fn meal_text(p: &Problem, row: &MealRow) -> String {
         let _ = writeln!(out, "# depth: {d}");
     }
     if let Some(c) = found.cost {
-        let _ = writeln!(out, "# optimal cost: {c:.6} (proven minimal)");
+        let _ = writeln!(out, "# optimal cost: {} (proven minimal)", human::number(c));
     }
     let probability: f64 = found.units.iter().map(|&u| p.success(u)).product();
-    let _ = writeln!(out, "# probability: {probability:.6e}");
+    let _ = writeln!(out, "# probability: {}", human::probability(probability));
     out.push_str(&verdict_line(p, verdict));
-    let order = display_order(&found.units, verdict);
+    let order = crate::emit::display_units(&found.units, verdict);
     if verdict.is_executable() {
-        out.push_str(&numbered(p, &order, |_| String::new()));
+        out.push_str(&numbered(p, &order, "#  ", |_| String::new()));
     }
     crate::format::foon_text::write_units(&p.foon, &order, &mut out);
     out
@@ -421,7 +408,7 @@ pub fn meal_json(p: &Problem, row: &MealRow) -> MealJson {
         saving: row.saving(),
         strict: false,
         cannot_make: None,
-        time_ms: row.seconds * 1e3,
+        time_ms: human::json_ms(row.seconds),
         tree: None,
         steps: None,
     };
@@ -436,20 +423,17 @@ pub fn meal_json(p: &Problem, row: &MealRow) -> MealJson {
             j.cost = found.cost;
             j.strict = found.strict;
             j.probability = Some(found.units.iter().map(|&u| p.success(u)).product());
-            let order = display_order(&found.units, verdict);
+            let order = crate::emit::display_units(&found.units, verdict);
             j.tree = Some(order.iter().map(|&u| json::unit(p, u)).collect());
             if let Verdict::Executable { order } = verdict {
                 j.steps = Some(json::steps(p, order));
             }
         }
         MealOutcome::CannotMake(c) => {
+            let failing: Vec<ObjId> = c.failing.iter().map(|w| w.goal).collect();
             j.why = Some(format!(
                 "cannot be made: {}",
-                c.failing
-                    .iter()
-                    .map(|w| p.foon.describe(w.goal))
-                    .collect::<Vec<_>>()
-                    .join("; ")
+                names(p, &failing, MAX_SUMMARY)
             ));
             j.cannot_make = Some(meal_cannot_make_json(p, c));
         }
@@ -464,7 +448,7 @@ pub fn meal_json(p: &Problem, row: &MealRow) -> MealJson {
 pub fn shop_text(p: &Problem, list: &ShopList) -> String {
     let mut out = String::new();
     for (g, _) in &list.goals {
-        let _ = writeln!(out, "# goal: {}", p.foon.describe(*g));
+        let _ = writeln!(out, "# goal: {}", name(p, *g));
     }
     match &list.shopping {
         Shopping::Impossible => {
@@ -494,9 +478,9 @@ pub fn shop_text(p: &Problem, list: &ShopList) -> String {
                 );
                 for (&o, &each) in b.buy.iter().zip(&b.prices) {
                     if list.uniform {
-                        let _ = writeln!(out, "#   {}", p.foon.describe(o));
+                        let _ = writeln!(out, "#   {}", name(p, o));
                     } else {
-                        let _ = writeln!(out, "#   {} ({})", p.foon.describe(o), show_price(each));
+                        let _ = writeln!(out, "#   {} ({})", name(p, o), show_price(each));
                     }
                 }
             }
@@ -507,9 +491,9 @@ pub fn shop_text(p: &Problem, list: &ShopList) -> String {
                 count(b.units.len(), "unit")
             );
             out.push_str(&verdict_line(p, verdict));
-            let order = display_order(&b.units, verdict);
+            let order = crate::emit::display_units(&b.units, verdict);
             if verdict.is_executable() {
-                out.push_str(&numbered(p, &order, |_| String::new()));
+                out.push_str(&numbered(p, &order, "#  ", |_| String::new()));
             }
             crate::format::foon_text::write_units(&p.foon, &order, &mut out);
         }
@@ -556,7 +540,7 @@ pub fn shop_json(p: &Problem, list: &ShopList) -> ShopJson {
         units: None,
         executable: false,
         why: None,
-        time_ms: list.seconds * 1e3,
+        time_ms: human::json_ms(list.seconds),
         tree: None,
         steps: None,
     };
@@ -577,7 +561,7 @@ pub fn shop_json(p: &Problem, list: &ShopList) -> ShopJson {
             j.price = Some(b.price as f64 / crate::model::prices::SCALE as f64);
             j.units = Some(b.units.len());
             j.executable = verdict.is_executable();
-            let order = display_order(&b.units, verdict);
+            let order = crate::emit::display_units(&b.units, verdict);
             j.tree = Some(order.iter().map(|&u| json::unit(p, u)).collect());
             if let Verdict::Executable { order } = verdict {
                 j.steps = Some(json::steps(p, order));
@@ -614,8 +598,9 @@ pub fn human_text(p: &Problem, rates: &Rates, plan: &HumanPlan, curve: bool) -> 
     let robot_alone = all[0].0.probability;
     let _ = writeln!(
         out,
-        "# probability: {:.6e} (the robot alone: {robot_alone:.6e})",
-        a.probability
+        "# probability: {} (the robot alone: {})",
+        human::probability(a.probability),
+        human::probability(robot_alone)
     );
     if curve {
         out.push_str("# probability against M:\n");
@@ -628,7 +613,7 @@ pub fn human_text(p: &Problem, rates: &Rates, plan: &HumanPlan, curve: bool) -> 
         for (k, (b, _)) in all.iter().enumerate() {
             rows.push(vec![
                 k.to_string(),
-                format!("{:.6e}", b.probability),
+                human::probability(b.probability),
                 b.units.len().to_string(),
                 b.human.len().to_string(),
             ]);
@@ -638,11 +623,12 @@ pub fn human_text(p: &Problem, rates: &Rates, plan: &HumanPlan, curve: bool) -> 
         }
     }
     out.push_str(&verdict_line(p, verdict));
-    let order = display_order(&a.units, verdict);
+    let order = crate::emit::display_units(&a.units, verdict);
     if verdict.is_executable() {
-        out.push_str(&numbered(p, &order, |u| {
+        out.push_str(&numbered(p, &order, "#  ", |u| {
             let who = performer(a, u);
-            format!("[{} {:.2}] ", who.name(), rates.of_performer(u, who))
+            let rate = human::probability(rates.of_performer(u, who));
+            format!("[{} {rate}] ", who.name())
         }));
     }
     crate::format::foon_text::write_units(&p.foon, &order, &mut out);
@@ -651,8 +637,8 @@ pub fn human_text(p: &Problem, rates: &Rates, plan: &HumanPlan, curve: bool) -> 
 
 fn describe_spec(p: &Problem, g: &ObjectSpec) -> String {
     match p.foon.find_spec(g) {
-        Some(o) => p.foon.describe(o),
-        None => g.label.clone(),
+        Some(o) => name(p, o),
+        None => printable(&g.label).into_owned(),
     }
 }
 
@@ -736,7 +722,7 @@ pub fn human_json(p: &Problem, rates: &Rates, plan: &HumanPlan, curve: bool) -> 
         executable: false,
         cannot_make: None,
         sweep: None,
-        time_ms: plan.seconds * 1e3,
+        time_ms: human::json_ms(plan.seconds),
         tree: None,
         steps: None,
     };
@@ -748,7 +734,7 @@ pub fn human_json(p: &Problem, rates: &Rates, plan: &HumanPlan, curve: bool) -> 
             j.probability = Some(a.probability);
             j.robot_alone = Some(all[0].0.probability);
             j.executable = verdict.is_executable();
-            let order = display_order(&a.units, verdict);
+            let order = crate::emit::display_units(&a.units, verdict);
             j.tree = Some(order.iter().map(|&u| json::unit(p, u)).collect());
             if verdict.is_executable() {
                 let steps: Vec<HumanStepJson> = json::steps(p, &order)

@@ -3,28 +3,30 @@
 //! manner of pubgrub's reports), and the one line a table shows.
 
 use crate::answer::{Outcome, Row};
+use crate::emit::human;
 use crate::model::graph::UnitId;
 use crate::model::object::ObjId;
 use crate::model::problem::Problem;
 use crate::model::tree::{BlockCause, Blocked, Verdict};
-use crate::search::cannot_make::{CannotMake, Cause, Cite};
+use crate::search::cannot_make::{CannotMake, Cause, Cite, Lack};
 
 /// At most this many units are named per object.
 const MAX_UNITS: usize = 3;
 
 /// `unit 12 (pour, FOON.txt:345)`.
 pub fn unit_name(p: &Problem, u: UnitId) -> String {
-    format!(
+    let name = format!(
         "unit {} ({}, {})",
         u.0,
         p.foon.motion_name(u),
         p.foon.locate(u)
-    )
+    );
+    human::printable(&name).into_owned()
 }
 
 /// One sentence: which unit cannot run, the input it lacks, and why.
 pub fn blocked(p: &Problem, b: &Blocked) -> String {
-    let missing = p.foon.describe(b.missing);
+    let missing = describe(p, b.missing);
     let Some(u) = b.unit else {
         return format!(
             "the goal {missing} is not in the kitchen and no unit of the tree makes it"
@@ -48,8 +50,14 @@ pub fn blocked(p: &Problem, b: &Blocked) -> String {
 pub enum Line {
     /// A cause, numbered from 1 in the order given.
     Cause(String),
-    /// How many objects that cannot be made are not shown.
-    Hidden(usize),
+    /// What the derivation leaves out: objects that cannot be made on the
+    /// chains not shown, and the blocking objects those chains lead to.
+    Hidden {
+        /// Objects on the chains left out.
+        objects: usize,
+        /// Blocking objects whose chains are left out.
+        blocking: usize,
+    },
     /// The goal's own cause, which closes the derivation.
     Conclusion(String),
 }
@@ -59,7 +67,21 @@ impl Line {
     pub fn text(&self) -> String {
         match self {
             Line::Cause(s) | Line::Conclusion(s) => s.clone(),
-            Line::Hidden(n) => format!("({n} more objects that cannot be made are not shown.)"),
+            Line::Hidden { objects, blocking } => {
+                let what = if *objects == 0 {
+                    String::new()
+                } else {
+                    format!(
+                        ", through {} more {} that cannot be made,",
+                        objects,
+                        human::noun(*objects, "object")
+                    )
+                };
+                format!(
+                    "(The chains to {}{what} are not shown.)",
+                    human::count(*blocking, "more blocking object")
+                )
+            }
         }
     }
 }
@@ -70,8 +92,11 @@ pub fn derivation_lines(p: &Problem, c: &CannotMake) -> Vec<Line> {
     let mut lines: Vec<Line> = Vec::with_capacity(n + 1);
     for (i, cause) in c.causes.iter().enumerate() {
         if i + 1 == n {
-            if c.hidden > 0 {
-                lines.push(Line::Hidden(c.hidden));
+            if c.unexplained > 0 {
+                lines.push(Line::Hidden {
+                    objects: c.hidden,
+                    blocking: c.unexplained,
+                });
             }
             lines.push(Line::Conclusion(sentence(p, cause)));
         } else {
@@ -86,27 +111,59 @@ pub fn derivation(p: &Problem, c: &CannotMake) -> Vec<String> {
     derivation_lines(p, c).iter().map(Line::text).collect()
 }
 
+/// The units a sentence names: every unit that leads on to a cause not yet
+/// named by an earlier unit (so no chain is cut), then others up to
+/// [`MAX_UNITS`], in the order given.
+fn units_named(cause: &Cause) -> Vec<&Lack> {
+    let mut cited: Vec<usize> = Vec::new();
+    let mut keep = vec![false; cause.units.len()];
+    for (k, l) in cause.units.iter().enumerate() {
+        for (_, c) in l.needs() {
+            if let Cite::Cause(i) = c
+                && !cited.contains(&i)
+            {
+                cited.push(i);
+                keep[k] = true;
+            }
+        }
+    }
+    let mut room = MAX_UNITS.saturating_sub(keep.iter().filter(|&&k| k).count());
+    for k in keep.iter_mut() {
+        if !*k && room > 0 {
+            *k = true;
+            room -= 1;
+        }
+    }
+    cause
+        .units
+        .iter()
+        .zip(keep)
+        .filter_map(|(l, k)| k.then_some(l))
+        .collect()
+}
+
 fn sentence(p: &Problem, cause: &Cause) -> String {
-    let f = &p.foon;
-    let name = f.describe(cause.object);
+    let name = describe(p, cause.object);
     if cause.units.is_empty() {
         return format!("{name} is not in the kitchen and no unit makes it.");
     }
     let cite = |x: ObjId, how: Cite| match how {
-        Cite::Itself => format!("{} itself", f.describe(x)),
-        Cite::Cause(i) => format!("{} ({})", f.describe(x), i + 1),
-        Cite::Hidden => f.describe(x),
-        Cite::Cycle => format!("{}, which needs this in turn (a cycle)", f.describe(x)),
+        Cite::Itself => format!("{} itself", describe(p, x)),
+        Cite::Cause(i) => format!("{} ({})", describe(p, x), i + 1),
+        Cite::Hidden => describe(p, x),
+        Cite::Cycle => format!("{}, which needs this in turn (a cycle)", describe(p, x)),
     };
-    let units: Vec<String> = cause
-        .units
+    let named = units_named(cause);
+    let units: Vec<String> = named
         .iter()
-        .take(MAX_UNITS)
-        .map(|l| format!("{} needs {}", unit_name(p, l.unit), cite(l.input, l.cite)))
+        .map(|l| {
+            let needs: Vec<String> = l.needs().map(|(x, how)| cite(x, how)).collect();
+            format!("{} needs {}", unit_name(p, l.unit), and_list(&needs))
+        })
         .collect();
-    let more = cause.units.len().saturating_sub(MAX_UNITS);
+    let more = cause.units.len() - named.len();
     let tail = if more > 0 {
-        format!("; and {more} more units like them")
+        format!("; and {} like them", human::count(more, "more unit"))
     } else {
         String::new()
     };
@@ -121,18 +178,31 @@ fn sentence(p: &Problem, cause: &Cause) -> String {
     )
 }
 
-fn names(p: &Problem, v: &[ObjId]) -> String {
-    v.iter()
-        .map(|&o| p.foon.describe(o))
-        .collect::<Vec<_>>()
-        .join("; ")
+/// `a`, `a and b`, `a, b and c`.
+fn and_list(items: &[String]) -> String {
+    match items {
+        [] => String::new(),
+        [one] => one.clone(),
+        [init @ .., last] => format!("{} and {last}", init.join(", ")),
+    }
+}
+
+/// At most `max` objects, described, then `… and N more`.
+fn names(p: &Problem, v: &[ObjId], max: usize) -> String {
+    human::bounded(v.iter().map(|&o| describe(p, o)), max, "; ")
+}
+
+/// An object as a sentence names it: described on one line, its control
+/// characters escaped.
+fn describe(p: &Problem, o: ObjId) -> String {
+    human::printable(&p.foon.describe(o)).into_owned()
 }
 
 /// The whole report.
 pub fn report(p: &Problem, c: &CannotMake) -> String {
     let mut out = format!(
         "{} cannot be made from this kitchen:\n",
-        p.foon.describe(c.goal)
+        describe(p, c.goal)
     );
     let mut n = 0;
     for line in derivation_lines(p, c) {
@@ -141,13 +211,13 @@ pub fn report(p: &Problem, c: &CannotMake) -> String {
                 n += 1;
                 out.push_str(&format!("  {n}. {l}\n"));
             }
-            Line::Hidden(_) => out.push_str(&format!("  {}\n", line.text())),
+            Line::Hidden { .. } => out.push_str(&format!("  {}\n", line.text())),
             Line::Conclusion(l) => out.push_str(&format!("  So: {l}\n")),
         }
     }
     out.push_str(&format!(
         "  Every route fails on: {}\n",
-        names(p, &c.blockers)
+        names(p, &c.blockers, MAX_LISTED)
     ));
     if let Some(a) = &c.additions {
         let count = if a.len() == 1 {
@@ -157,20 +227,29 @@ pub fn report(p: &Problem, c: &CannotMake) -> String {
         };
         out.push_str(&format!(
             "  Adding {count} to the kitchen would make it possible: {}\n",
-            names(p, a)
+            names(p, a, MAX_LISTED)
         ));
     }
     out
 }
 
+/// Objects a report lists (blocking, additions) before `… and N more`.
+pub const MAX_LISTED: usize = 12;
+
+/// Objects the one-line summary lists before `… and N more`.
+pub const MAX_SUMMARY: usize = 4;
+
 /// One line: the blockers and the additions.
 pub fn summary(p: &Problem, c: &CannotMake) -> String {
     let mut s = format!(
         "cannot be made: every route fails on {}",
-        names(p, &c.blockers)
+        names(p, &c.blockers, MAX_SUMMARY)
     );
     if let Some(a) = &c.additions {
-        s.push_str(&format!("; adding {} would make it possible", names(p, a)));
+        s.push_str(&format!(
+            "; adding {} would make it possible",
+            names(p, a, MAX_SUMMARY)
+        ));
     }
     s
 }

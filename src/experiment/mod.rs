@@ -3,7 +3,7 @@
 
 pub mod paper;
 
-use crate::answer::{Outcome, Row, Settings, run_one};
+use crate::answer::{Outcome, Row, Settings, run_one_until_stopped};
 use crate::model::goal;
 use crate::model::object::ObjectSpec;
 use crate::model::problem::Problem;
@@ -24,7 +24,9 @@ pub fn run(
 
 /// [`run`], telling `progress` before each search how many are done and
 /// which goal comes next, and asking `stop` before each goal; returns the
-/// rows of the goals done and whether all were.
+/// rows of the goals done and whether all were. A search that Ctrl-C stops
+/// (under [`crate::interrupt::polling`]: see [`crate::search::try_retrieve`])
+/// ends the run too, without its goal's rows.
 pub fn run_with(
     p: &Problem,
     goals: &[ObjectSpec],
@@ -52,7 +54,15 @@ pub fn run_with(
                     goal: *g,
                     why: why.clone(),
                 },
-                (Ok(g), _) => run_one(p, &reach, *g, algorithm, settings),
+                (Ok(g), _) => match run_one_until_stopped(p, &reach, *g, algorithm, settings) {
+                    Some(outcome) => outcome,
+                    None => {
+                        // The goal's rows so far go too: a goal is done
+                        // with all its algorithms or not at all.
+                        rows.truncate(rows.len() - rows.len() % algorithms.len().max(1));
+                        return (rows, false);
+                    }
+                },
                 (Err(e), _) => Outcome::NotInFoon(e.clone()),
             };
             if let Outcome::CannotMake { why, .. } = &outcome {

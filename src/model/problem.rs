@@ -7,6 +7,8 @@ use crate::model::lists::{Motions, Utensils};
 use crate::model::object::{ObjId, ObjectSpec};
 use crate::model::rates::note_rates;
 use crate::util::csr::Csr;
+use crate::util::intern::Sym;
+use rustc_hash::FxHashSet;
 
 mod derive;
 pub use derive::{SERVE, Served};
@@ -30,6 +32,31 @@ pub struct Problem {
 }
 
 impl Problem {
+    /// The memory [`Problem::new`] takes beyond the FOON, in bytes, at most:
+    /// per required input an entry of two tables (4 + 4) and a pair while
+    /// they are built (8), per unit its rate and offsets (16), per object
+    /// two offsets and a flag (9), per symbol a rate and a flag (17); with a
+    /// fifth more for the allocator.
+    pub fn bytes_for(foon: &Foon) -> u64 {
+        let ins: u64 = foon.unit_ids().map(|u| foon.inputs(u).len() as u64).sum();
+        let (units, objects) = (foon.units().len() as u64, foon.objects().len() as u64);
+        (16 * ins + 16 * units + 9 * objects + 17 * foon.names.len() as u64) * 6 / 5
+    }
+
+    /// The memory one search takes, in bytes, as measured on generated
+    /// FOONs with a fifth more: per object and per unit a level, a mark or a
+    /// counter (8 bytes), per required input a counter or a trail entry (4).
+    /// At 1M units the five algorithms take 6 to 12 MB beyond the problem's
+    /// 273 MB, against the 33 MB this says (docs/limits.md).
+    pub fn search_bytes(&self) -> u64 {
+        let (units, objects) = (
+            self.foon.units().len() as u64,
+            self.foon.objects().len() as u64,
+        );
+        let ins = self.required.len() as u64;
+        (8 * (units + objects) + 4 * ins) * 6 / 5
+    }
+
     /// Matches the kitchen entries to FOON objects, applies the utensil rule to
     /// every unit's inputs and looks up every motion's rate (a motion `motions`
     /// does not list gets [`UNKNOWN_MOTION_RATE`]).
@@ -50,8 +77,12 @@ impl Problem {
             })
             .collect();
         let mut required = Csr::new();
+        let mut scratch = Scratch {
+            last_seen: vec![u32::MAX; foon.objects().len()],
+            held: FxHashSet::default(),
+        };
         for u in foon.unit_ids() {
-            required_inputs(&foon, &utensil, u, &mut required);
+            required_inputs(&foon, &utensil, u, &mut required, &mut scratch);
         }
         let mut pairs = Vec::new();
         for u in foon.unit_ids() {
@@ -125,20 +156,55 @@ impl Problem {
     }
 }
 
+/// What [`required_inputs`] reuses from one unit to the next, so that a
+/// unit costs time linear in its inputs however many it has.
+struct Scratch {
+    /// The last unit that listed each object as an input (`u32::MAX`: none).
+    last_seen: Vec<u32>,
+    /// The (label, container) of a wide unit's inputs that are in something.
+    held: FxHashSet<(Sym, Sym)>,
+}
+
+/// Units with more inputs than this look their inputs up in a table instead
+/// of scanning them for each utensil (fewer is faster scanned).
+const SCAN_INPUTS: usize = 16;
+
 /// Appends the required inputs of `u` to `out` as its next row.
-fn required_inputs(foon: &Foon, utensil: &[bool], u: UnitId, out: &mut Csr<ObjId>) {
+fn required_inputs(
+    foon: &Foon,
+    utensil: &[bool],
+    u: UnitId,
+    out: &mut Csr<ObjId>,
+    s: &mut Scratch,
+) {
     let inputs = foon.inputs(u);
+    let mut held_built = false;
     for &a in inputs {
-        if out.open_row().contains(&a) {
+        // An input listed twice counts once; its second listing would be
+        // judged as the first was.
+        if std::mem::replace(&mut s.last_seen[a.index()], u.0) == u.0 {
             continue;
         }
         let obj = foon.object(a);
-        let held_alongside = utensil[obj.label().index()]
-            && obj.ingredients().len() == 1
-            && inputs.iter().any(|&b| {
-                let other = foon.object(b);
-                other.label() == obj.ingredients()[0] && other.container() == Some(obj.label())
-            });
+        let held_alongside = utensil[obj.label().index()] && obj.ingredients().len() == 1 && {
+            let held = (obj.ingredients()[0], obj.label());
+            if inputs.len() <= SCAN_INPUTS {
+                inputs.iter().any(|&b| {
+                    let other = foon.object(b);
+                    (other.label(), other.container()) == (held.0, Some(held.1))
+                })
+            } else {
+                if !held_built {
+                    s.held.clear();
+                    s.held.extend(inputs.iter().filter_map(|&b| {
+                        let other = foon.object(b);
+                        other.container().map(|c| (other.label(), c))
+                    }));
+                    held_built = true;
+                }
+                s.held.contains(&held)
+            }
+        };
         if !held_alongside {
             out.push(a);
         }

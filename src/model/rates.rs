@@ -46,19 +46,30 @@ pub struct NoteRates {
     pub human: Option<f64>,
 }
 
+/// A unit's note split as FOON_API writes a motion line: the fields
+/// before the performer-and-rate pairs (the times) and the pairs.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct NoteFields<'a> {
+    /// The fields before the pairs, empty ones skipped.
+    pub times: Vec<&'a str>,
+    /// The pairs at the end, in the order written: the performer as
+    /// written (`Robot`, `human`, ...), who it is, and the rate.
+    pub pairs: Vec<(&'a str, Performer, f64)>,
+}
+
 /// The performer-and-rate pairs at the end of a unit's note (what followed
 /// the motion's name on its line): fields split at tabs, empty ones
 /// skipped, and then, from the end, `robot`/`human` (any case) followed by
-/// a number in [0, 1], once or twice (`…\tRobot\t0.8\tHuman\t1.0`). The
-/// last pair for a performer wins. Anything else, such as `0:05\t0:08` or
-/// `Assumed`, gives no rate.
-pub fn note_rates(note: &str) -> NoteRates {
+/// a number in [0, 1], one pair or more (FOON_API writes one;
+/// `…\tRobot\t0.8\tHuman\t1.0` is foon's extension).
+/// Anything else, such as `0:05\t0:08` or `Assumed`, is a time.
+pub fn note_fields(note: &str) -> NoteFields<'_> {
     let fields: Vec<&str> = note
         .split('\t')
         .map(str::trim)
         .filter(|f| !f.is_empty())
         .collect();
-    let mut rates = NoteRates::default();
+    let mut pairs = Vec::new();
     let mut end = fields.len();
     while end >= 2 {
         let who = match fields[end - 2].to_ascii_lowercase().as_str() {
@@ -73,12 +84,25 @@ pub fn note_rates(note: &str) -> NoteRates {
         else {
             break;
         };
-        let slot = match who {
-            Performer::Robot => &mut rates.robot,
-            Performer::Human => &mut rates.human,
-        };
-        slot.get_or_insert(rate);
+        pairs.push((fields[end - 2], who, rate));
         end -= 2;
+    }
+    pairs.reverse();
+    NoteFields {
+        times: fields[..end].to_vec(),
+        pairs,
+    }
+}
+
+/// The rates a unit's note gives ([`note_fields`]); the last pair for a
+/// performer wins.
+pub fn note_rates(note: &str) -> NoteRates {
+    let mut rates = NoteRates::default();
+    for (_, who, rate) in note_fields(note).pairs {
+        match who {
+            Performer::Robot => rates.robot = Some(rate),
+            Performer::Human => rates.human = Some(rate),
+        }
     }
     rates
 }
@@ -161,5 +185,15 @@ mod tests {
         ] {
             assert_eq!(r(none), NoteRates::default(), "{none:?}");
         }
+        let f = note_fields("0:05\t0:08\tRobot\t0.8\tHuman\t1");
+        assert_eq!(f.times, ["0:05", "0:08"]);
+        assert_eq!(
+            f.pairs,
+            [
+                ("Robot", Performer::Robot, 0.8),
+                ("Human", Performer::Human, 1.0)
+            ]
+        );
+        assert_eq!(note_fields("Robot\t1.5").times, ["Robot", "1.5"]);
     }
 }

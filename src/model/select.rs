@@ -20,7 +20,12 @@ pub fn unit_range(f: &Foon, range: &str) -> Result<Vec<UnitId>> {
     let a: u32 = a.parse().map_err(|_| bad())?;
     let b: u32 = b.parse().map_err(|_| bad())?;
     let n = f.units().len() as u32;
-    if a > b || b >= n {
+    if a > b {
+        return Err(Error::Usage(format!(
+            "--unit-range {range}: the start, {a}, is after the end, {b}: expected START-END with START <= END"
+        )));
+    }
+    if b >= n {
         return Err(Error::Usage(format!(
             "--unit-range {range}: the FOON has units 0-{}",
             n.saturating_sub(1)
@@ -39,7 +44,12 @@ pub fn around(f: &Foon, label: &str, radius: u32) -> Result<Vec<UnitId>> {
         .get(&q)
         .filter(|&s| f.objects().iter().any(|o| o.label() == s))
         .ok_or_else(|| {
-            Error::Usage(format!("--around: no object of the FOON is labelled `{q}`"))
+            let close = crate::model::goal::closest_labels_in(f, &q, 5);
+            let mut m = format!("--around: no object of the FOON is labelled `{q}`");
+            if !close.is_empty() {
+                m.push_str(&format!("\nclosest labels: {}", close.join(", ")));
+            }
+            Error::Usage(m)
         })?;
     let mut objects: FxHashSet<u32> = (0..f.objects().len() as u32)
         .filter(|&o| f.objects()[o as usize].label() == sym)

@@ -6,6 +6,14 @@
 //! through a whole-or-nothing write), and the handler removes the temporary
 //! files of those writes before it ends the process. A second Ctrl-C during
 //! a run that polls ends it at once in the same way.
+//!
+//! The searches that can run long (the exact searches' branch and bound and
+//! landmark rounds, the sound searches' backtracking, the explanation of a
+//! goal that cannot be made) look at the flag as they go, through a
+//! [`Poll`], and end early once it is set: their answer is then incomplete
+//! and is to be thrown away, which [`crate::search::try_retrieve`]
+//! and [`crate::experiment::run_with`] do (the latter returns the rows done
+//! before the search that was stopped).
 
 use crate::error::{Error, Result};
 use std::io::Write;
@@ -36,6 +44,35 @@ pub fn install() -> Result<()> {
 /// Whether Ctrl-C was pressed while someone was polling.
 pub fn requested() -> bool {
     STOP.load(Ordering::SeqCst)
+}
+
+/// How many steps of a loop go between two looks at the flag: see [`Poll`].
+pub const POLL_EVERY: u32 = 1024;
+
+/// The flag as a long loop reads it: [`Poll::stop`] may be asked at every
+/// step, and looks at the flag once every [`POLL_EVERY`] of them (well under
+/// a millisecond of work apart), so that a stopped search ends within a
+/// fraction of a second however large its input.
+#[derive(Debug, Default)]
+pub struct Poll {
+    steps: u32,
+}
+
+impl Poll {
+    /// A poll that has not looked yet.
+    pub fn new() -> Poll {
+        Poll::default()
+    }
+
+    /// Counts one step; true once Ctrl-C was pressed under [`polling`].
+    pub fn stop(&mut self) -> bool {
+        self.steps += 1;
+        if self.steps < POLL_EVERY {
+            return false;
+        }
+        self.steps = 0;
+        requested()
+    }
 }
 
 /// While a guard is alive, Ctrl-C sets the flag that [`requested`] reads

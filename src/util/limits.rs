@@ -2,15 +2,17 @@
 //! machine is refused with a message instead of the process being killed by
 //! the kernel's out-of-memory killer half-way.
 //!
-//! Two checks, both against one [`MemoryLimit`] (by default the memory the
+//! Three checks, all against one [`MemoryLimit`] (by default the memory the
 //! kernel reports available, `MemAvailable` in `/proc/meminfo`, plus what the
 //! process already holds; or the `--memory-limit` given by the user):
-//! * before reading, the FOON file's size times [`BYTES_PER_TEXT_BYTE`], the
-//!   ratio measured on generated FOONs (docs/benchmarks.md);
-//! * while reading, every [`CHECK_EVERY`] units, the process's resident size
-//!   (`VmRSS`), against [`READING_SHARE`] of the limit, which leaves room for
-//!   the indexing that follows the reading. This catches files that need
-//!   more per byte than usual.
+//! * before reading, the FOON file's size times [`BYTES_PER_TEXT_BYTE`], an
+//!   upper bound of the ratio measured on generated FOONs (docs/limits.md);
+//! * while reading, every [`CHECK_BYTES`] read and every [`CHECK_EVERY`] units, the
+//!   process's resident size (`VmRSS`), against [`READING_SHARE`] of the
+//!   limit, and for an input of unknown size the text so far as above. This
+//!   catches files that need more per byte than usual;
+//! * before each step after reading ([`MemoryLimit::check_room`]), what the
+//!   step will take beside what the process holds.
 //!
 //! Where `/proc` is missing (not Linux) and no limit is given, nothing is
 //! checked.
@@ -18,18 +20,40 @@
 use crate::error::{Error, Result};
 
 /// Peak resident memory per byte of FOON text, loading and an experiment
-/// included: measured 284 MB for the 170 MB text of a generated 1M-unit
-/// FOON (1.67; MB here and in every message is 2^20 bytes), with a margin.
-pub const BYTES_PER_TEXT_BYTE: f64 = 1.8;
+/// included, as an upper bound: measured 1.71 to 1.77 on generated 1M- and
+/// 3M-unit FOONs (895 MiB for the 524 MiB of the 3M-unit one; 983 MiB, 1.87,
+/// reported on another run; every message gives sizes in MiB, 2^20 bytes),
+/// with a margin (docs/limits.md).
+pub const BYTES_PER_TEXT_BYTE: f64 = 2.0;
 
 /// Units between two looks at the resident size while reading.
 pub const CHECK_EVERY: usize = 1 << 14;
+
+/// Bytes of text between two looks at the resident size while reading,
+/// whatever the units: a single unit of millions of inputs holds about 23
+/// bytes of memory per byte of its text until it is indexed (measured: 3M
+/// inputs, 50 MB of text), so the limit is overshot by at most some 25 MB.
+/// A look costs tens of microseconds: 0.2 s of text per look, or less.
+pub const CHECK_BYTES: usize = 1 << 20;
 
 /// Share of the limit that reading may fill: indexing after it (producers,
 /// required inputs, consumers) adds about a fifth on the generated FOONs.
 pub const READING_SHARE: f64 = 0.8;
 
-const MB: f64 = 1024.0 * 1024.0;
+const MIB: f64 = 1024.0 * 1024.0;
+
+/// `bytes` for a message: in whole MiB from 10 MiB, to a tenth of a MiB from
+/// 0.1 MiB, else in bytes.
+pub fn megabytes(bytes: u64) -> String {
+    let mb = bytes as f64 / MIB;
+    if mb >= 10.0 {
+        format!("{mb:.0} MiB")
+    } else if mb >= 0.1 {
+        format!("{mb:.1} MiB")
+    } else {
+        format!("{bytes} bytes")
+    }
+}
 
 /// The most memory a run may use.
 #[derive(Copy, Clone, Debug, PartialEq)]
@@ -42,7 +66,7 @@ pub struct MemoryLimit {
 }
 
 impl MemoryLimit {
-    /// A limit the user gave, in megabytes.
+    /// A limit the user gave, in mebibytes (2^20 bytes).
     pub fn megabytes(mb: u64) -> MemoryLimit {
         MemoryLimit {
             bytes: mb.saturating_mul(1 << 20),
@@ -59,13 +83,14 @@ impl MemoryLimit {
         })
     }
 
-    fn describe(&self) -> String {
-        let mb = self.bytes as f64 / MB;
+    /// The limit in a message: its size and where it comes from.
+    pub fn describe(&self) -> String {
+        let mb = self.bytes as f64 / MIB;
         if self.from_user {
-            format!("the limit of {mb:.0} MB set by --memory-limit")
+            format!("the limit of {mb:.0} MiB set by --memory-limit")
         } else {
             format!(
-                "the {mb:.0} MB this machine has available (MemAvailable in /proc/meminfo); pass --memory-limit MB to set the limit yourself"
+                "the {mb:.0} MiB this machine has available (MemAvailable in /proc/meminfo); pass --memory-limit MiB to set the limit yourself"
             )
         }
     }
@@ -75,9 +100,9 @@ impl MemoryLimit {
         let need = text_bytes as f64 * BYTES_PER_TEXT_BYTE;
         if need > self.bytes as f64 {
             return Err(Error::Limit(format!(
-                "{path}: {:.0} MB of FOON text needs about {:.0} MB of memory to load, more than {}",
-                text_bytes as f64 / MB,
-                need / MB,
+                "{path}: {:.0} MiB of FOON text needs about {:.0} MiB of memory to load, more than {}",
+                text_bytes as f64 / MIB,
+                need / MIB,
                 self.describe()
             )));
         }
@@ -93,8 +118,43 @@ impl MemoryLimit {
         let share = self.bytes as f64 * READING_SHARE;
         if rss as f64 > share {
             return Err(Error::Limit(format!(
-                "{path}:{line}: reading stopped: {:.0} MB in use after this line, so the whole FOON will not fit in {}",
-                rss as f64 / MB,
+                "{path}:{line}: reading stopped: {:.0} MiB in use after this line, so the whole FOON will not fit in {}",
+                rss as f64 / MIB,
+                self.describe()
+            )));
+        }
+        Ok(())
+    }
+
+    /// Stops reading when the process holds more than the reading's share
+    /// of the limit, `bytes` into the input.
+    pub fn check_resident_after(&self, path: &str, bytes: u64) -> Result<()> {
+        let Some(rss) = resident_memory() else {
+            return Ok(());
+        };
+        if rss as f64 > self.bytes as f64 * READING_SHARE {
+            return Err(Error::Limit(format!(
+                "{path}: reading stopped after {:.0} MiB of text: {:.0} MiB in use, so the whole FOON will not fit in {}",
+                bytes as f64 / MIB,
+                rss as f64 / MIB,
+                self.describe()
+            )));
+        }
+        Ok(())
+    }
+
+    /// Refuses a step that needs about `need` bytes more than the process
+    /// holds now when that would pass the limit; `what` says which step
+    /// (`g/FOON.txt: indexing the FOON`).
+    pub fn check_room(&self, what: &str, need: u64) -> Result<()> {
+        let Some(rss) = resident_memory() else {
+            return Ok(());
+        };
+        if rss.saturating_add(need) > self.bytes {
+            return Err(Error::Limit(format!(
+                "{what} needs about {} more, with {} in use: more than {}",
+                megabytes(need),
+                megabytes(rss),
                 self.describe()
             )));
         }
@@ -107,8 +167,8 @@ impl MemoryLimit {
         let need = units as f64 * GENERATE_BYTES_PER_UNIT;
         if need > self.bytes as f64 {
             return Err(Error::Limit(format!(
-                "--units {units}: generating needs about {:.0} MB of memory, more than {}",
-                need / MB,
+                "--units {units}: generating needs about {:.0} MiB of memory, more than {}",
+                need / MIB,
                 self.describe()
             )));
         }
@@ -116,7 +176,32 @@ impl MemoryLimit {
     }
 }
 
-/// Peak resident memory of `foon generate` per unit: measured 402 MB at 1M
+/// The most a kitchen, goal, motion, utensil, cost or plan file may hold,
+/// in bytes: far beyond any real one (the kitchen of a generated 3M-unit
+/// FOON is 3.4 MiB, the shared data's files are under 100 kB), and small
+/// enough that a wrong file, a device or a pipe that never ends is refused
+/// at once instead of filling the memory.
+pub const MAX_SMALL_BYTES: u64 = 64 << 20;
+
+/// Memory that parsing a small file may take per byte of it, at most: a
+/// kitchen of `{"label":"a"}` entries (14 bytes each) holds a 96-byte
+/// object and a string per entry (measured 9.5 bytes a byte; the text itself
+/// is held too). Under a memory limit, a small file may hold at most the
+/// limit divided by this.
+pub const SMALL_BYTES_PER_BYTE: u64 = 12;
+
+/// The bound on a small file: [`MAX_SMALL_BYTES`], or less under a memory
+/// limit too small for it (then the limit, for the message).
+pub fn small_bound(limit: Option<MemoryLimit>) -> (u64, Option<MemoryLimit>) {
+    match limit {
+        Some(l) if l.bytes / SMALL_BYTES_PER_BYTE < MAX_SMALL_BYTES => {
+            (l.bytes / SMALL_BYTES_PER_BYTE, Some(l))
+        }
+        _ => (MAX_SMALL_BYTES, None),
+    }
+}
+
+/// Peak resident memory of `foon generate` per unit: measured 402 MiB at 1M
 /// units (421 bytes a unit), with a margin.
 pub const GENERATE_BYTES_PER_UNIT: f64 = 560.0;
 
@@ -156,8 +241,29 @@ mod tests {
             .to_string();
         assert_eq!(
             e,
-            "f.txt: 80 MB of FOON text needs about 144 MB of memory to load, more than the limit of 100 MB set by --memory-limit"
+            "f.txt: 80 MiB of FOON text needs about 160 MiB of memory to load, more than the limit of 100 MiB set by --memory-limit"
         );
+    }
+
+    #[test]
+    fn a_step_is_refused_when_it_would_pass_the_limit() {
+        if resident_memory().is_none() {
+            return;
+        }
+        let roomy = MemoryLimit::megabytes(1 << 30);
+        assert!(roomy.check_room("f.txt: indexing", 1 << 20).is_ok());
+        let e = MemoryLimit::megabytes(1)
+            .check_room("f.txt: indexing", 300 << 20)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.starts_with("f.txt: indexing needs about 300 MiB more, with "),
+            "{e}"
+        );
+        assert!(e.ends_with(" in use: more than the limit of 1 MiB set by --memory-limit"));
+        assert_eq!(megabytes(0), "0 bytes");
+        assert_eq!(megabytes(5 << 20), "5.0 MiB");
+        assert_eq!(megabytes(300 << 20), "300 MiB");
     }
 
     #[test]
@@ -165,7 +271,7 @@ mod tests {
         if std::path::Path::new("/proc/self/status").exists() {
             assert!(resident_memory().unwrap() > 0);
             assert!(available_memory().unwrap() > 0);
-            // A limit of 1 MB is below what any process holds.
+            // A limit of 1 MiB is below what any process holds.
             let e = MemoryLimit::megabytes(1)
                 .check_resident("f.txt", 7)
                 .unwrap_err();

@@ -1,11 +1,14 @@
 //! The lowest layer: compact tables ([`csr`]), interned strings
-//! ([`intern`]), whole-or-nothing file writes ([`atomic_file`]), memory
-//! limits ([`limits`]) and Ctrl-C ([`interrupt`]). Nothing here knows what a
+//! ([`intern`]), whole-or-nothing file writes ([`atomic_file`]), bounded
+//! reads ([`bounded`]), memory limits ([`limits`]), Ctrl-C ([`interrupt`])
+//! and the words of messages ([`words`]: plurals, bounded lists). Nothing here knows what a
 //! FOON is.
 
 pub mod atomic_file;
+pub mod bounded;
 pub mod csr;
 pub mod intern;
 pub mod interrupt;
 pub mod limits;
 pub mod scc;
+pub mod words;

@@ -16,6 +16,11 @@ use std::sync::mpsc;
 /// that the indexer starts at once.
 const BATCH: usize = 4096;
 
+/// Symbols per batch at most (1 MB): units of many objects fill a batch
+/// before [`BATCH`] units do, so that the batches in flight stay small
+/// whatever the units (4 096 units of 1 000 objects each would be 80 MB).
+const BATCH_SYMS: usize = 1 << 18;
+
 /// Units read but not yet indexed, flat: per unit its header, and per
 /// object `[note, label, container, n_states, states.., n_ingredients,
 /// ingredients..]` in `syms` (`Sym::NONE` for none).
@@ -34,6 +39,8 @@ struct Piped<'a> {
     /// the indices handed out here.
     sources: Vec<String>,
     first_source: u32,
+    /// Links read, added to the builder with the sources.
+    links: Vec<(u32, String)>,
     batch: Batch,
     send: mpsc::SyncSender<Batch>,
     spare: mpsc::Receiver<Batch>,
@@ -88,13 +95,17 @@ impl Target for Piped<'_> {
             b.syms.push(Sym(o.ingredients.len() as u32));
             b.syms.extend_from_slice(&o.ingredients);
         }
-        if b.units.len() >= BATCH {
+        if b.units.len() >= BATCH || b.syms.len() >= BATCH_SYMS {
             self.flush();
         }
     }
 
     fn memory_limit(&self) -> Option<crate::util::limits::MemoryLimit> {
         self.memory_limit
+    }
+
+    fn add_link(&mut self, source: u32, link: &str) {
+        self.links.push((source, link.to_string()));
     }
 }
 
@@ -154,6 +165,7 @@ pub(super) fn read<R: Read>(
             names: &mut names,
             sources: Vec::new(),
             first_source,
+            links: Vec::new(),
             batch: Batch::default(),
             send,
             spare,
@@ -161,14 +173,23 @@ pub(super) fn read<R: Read>(
         };
         let result = read_into(reader, name, &mut piped, on_bad);
         piped.flush();
-        let Piped { sources, send, .. } = piped;
+        let Piped {
+            sources,
+            links,
+            send,
+            ..
+        } = piped;
         drop(send);
         indexer.join().expect("the indexer does not panic");
-        (result, sources)
+        (result, (sources, links))
     });
+    let (sources, links) = sources;
     builder.names = names;
     for s in sources {
         builder.add_source(&s);
+    }
+    for (s, link) in links {
+        builder.add_link(s, &link);
     }
     result
 }

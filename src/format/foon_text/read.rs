@@ -100,6 +100,7 @@ pub(crate) trait Target {
         outputs: &[Slot],
     );
     fn memory_limit(&self) -> Option<crate::util::limits::MemoryLimit>;
+    fn add_link(&mut self, source: u32, link: &str);
 }
 
 impl Target for FoonBuilder {
@@ -122,6 +123,9 @@ impl Target for FoonBuilder {
     fn memory_limit(&self) -> Option<crate::util::limits::MemoryLimit> {
         self.memory_limit
     }
+    fn add_link(&mut self, source: u32, link: &str) {
+        FoonBuilder::add_link(self, source, link);
+    }
 }
 
 pub(crate) fn read_into<R: Read, T: Target>(
@@ -143,11 +147,21 @@ pub(crate) fn read_into<R: Read, T: Target>(
         provenance: None,
         provenance_sources: Default::default(),
         fatal: false,
+        links: Vec::new(),
     };
     let mut skipping = false;
     let mut last = 0;
+    // Text since the last look at the memory in use: see `limits::CHECK_BYTES`.
+    let mut unchecked = 0usize;
     for_each_line(reader, name, |line, no| {
         last = no;
+        unchecked += line.as_ref().map_or(0, |l| l.len()) + 1;
+        if unchecked >= crate::util::limits::CHECK_BYTES {
+            unchecked = 0;
+            if let Some(limit) = builder.memory_limit() {
+                limit.check_resident(name, no)?;
+            }
+        }
         let line = line.map(|l| l.strip_suffix('\r').unwrap_or(l));
         // A byte-order mark is an editor's, not the FOON's.
         let line = if no == 1 {
@@ -173,6 +187,10 @@ pub(crate) fn read_into<R: Read, T: Target>(
     })?;
     if let Err(e) = st.end_unit(last, builder) {
         st.recover(e, on_bad)?;
+    }
+    // Links after the last unit belong to this file.
+    for link in st.links.drain(..) {
+        builder.add_link(st.source, &link);
     }
     Ok(st.summary)
 }
@@ -334,6 +352,9 @@ struct State<'a> {
     provenance_sources: rustc_hash::FxHashMap<String, u32>,
     /// Set by an error that is the file's fault, not one unit's.
     fatal: bool,
+    /// `# Source:` links read since the last unit: they go to the file the
+    /// next unit comes from (its provenance, or this file).
+    links: Vec<String>,
 }
 
 /// The comment that carries a unit's first place: `# source: FILE:LINE`.
@@ -358,6 +379,10 @@ impl State<'_> {
                 self.provenance = None;
                 Ok(())
             }
+            Error::Parse(mut pe) if !self.fatal => {
+                pe.in_unit = true;
+                Err(Error::Parse(pe))
+            }
             e => Err(e),
         }
     }
@@ -371,6 +396,10 @@ impl State<'_> {
             return self.end_unit(no, b);
         }
         if line.starts_with('#') {
+            if let Some(link) = super::links::parse_link_comment(line) {
+                self.links.push(link.to_string());
+                return Ok(());
+            }
             if self.unit.is_empty()
                 && let Some((file, line)) = parse_source_comment(line)
             {
@@ -463,6 +492,24 @@ impl State<'_> {
                 parsed
             }
         };
+        if self.unit.used >= MAX_UNIT_OBJECTS {
+            return Err(self.err(
+                no,
+                format!(
+                    "the unit that starts at line {} has more than {MAX_UNIT_OBJECTS} objects: is this a FOON text file?",
+                    self.unit.first_line
+                ),
+            ));
+        }
+        // A unit being read holds far more per byte than the text (each
+        // object's draft): a wide one is watched by its objects too, so a
+        // limit holds within a few MiB even for one endless unit.
+        if self.unit.used > 0
+            && self.unit.used.is_multiple_of(OBJECTS_BETWEEN_CHECKS)
+            && let Some(limit) = b.memory_limit()
+        {
+            limit.check_resident(self.name, no)?;
+        }
         self.unit.push_object(label, note);
         Ok(())
     }
@@ -505,7 +552,10 @@ impl State<'_> {
                 let Some(inner) = v.strip_prefix('{').and_then(|v| v.strip_suffix('}')) else {
                     return Err(self.err(
                         no,
-                        format!("expected `}}` closing the ingredient list `{v}`"),
+                        format!(
+                            "expected `}}` closing the ingredient list `{}`",
+                            crate::error::excerpt(v)
+                        ),
                     ));
                 };
                 let list = inner
@@ -518,7 +568,13 @@ impl State<'_> {
             }
             Some(v) if v.starts_with('[') => {
                 let Some(inner) = v.strip_prefix('[').and_then(|v| v.strip_suffix(']')) else {
-                    return Err(self.err(no, format!("expected `]` closing the container `{v}`")));
+                    return Err(self.err(
+                        no,
+                        format!(
+                            "expected `]` closing the container `{}`",
+                            crate::error::excerpt(v)
+                        ),
+                    ));
                 };
                 let c = normalize(inner);
                 if c.is_empty() {
@@ -578,6 +634,9 @@ impl State<'_> {
             source: self.source,
             line,
         });
+        for link in self.links.drain(..) {
+            b.add_link(origin.source, &link);
+        }
         let u = &self.unit;
         let n_in = u.n_inputs.unwrap_or(u.used);
         b.add_unit(
@@ -636,6 +695,15 @@ impl StateLine {
 /// How many distinct lines of each kind are remembered: enough for any real
 /// FOON, and a bound on memory for a generated one.
 const LINE_CACHE: usize = 1 << 20;
+
+/// The most objects one unit of FOON text may have: far beyond any real
+/// unit (a few dozen), above the wide units the searches are tested on (3M
+/// inputs), and a bound on the unit being read besides the look at the
+/// memory every [`crate::limits::CHECK_BYTES`] of text.
+pub const MAX_UNIT_OBJECTS: usize = 1 << 22;
+
+/// Objects of one unit between two looks at the memory in use.
+const OBJECTS_BETWEEN_CHECKS: usize = 1 << 14;
 
 fn dialect_name(d: Dialect) -> &'static str {
     match d {
@@ -791,6 +859,34 @@ mod tests {
         assert!(e.starts_with("t.txt:3: line longer than"), "{e}");
         let fine = format!("O\ta\nM\tm\nO\t{}\n", "x".repeat(MAX_LINE - 10));
         assert!(read(&fine).is_ok());
+    }
+
+    #[test]
+    fn a_long_unclosed_list_is_quoted_in_part() {
+        let text = format!("O\tx\nS\tcontains\t{{{}\n", "a,".repeat(500_000));
+        let e = err(&text);
+        assert_eq!(
+            e,
+            format!(
+                "t.txt:2: expected `}}` closing the ingredient list `{{{}…`",
+                &"a,".repeat(40)[..79]
+            )
+        );
+        let e = err(&format!("O\tx\nS\tin\t[{}\n", "b".repeat(200)));
+        assert!(e.ends_with(&format!("`[{}…`", "b".repeat(79))), "{e}");
+    }
+
+    #[test]
+    fn a_unit_that_never_ends_is_refused() {
+        let text = "M\tm\n".to_string() + &"O\tx\n".repeat(MAX_UNIT_OBJECTS + 5);
+        let e = read(&text).unwrap_err().to_string();
+        assert_eq!(
+            e,
+            format!(
+                "t.txt:{}: the unit that starts at line 1 has more than {MAX_UNIT_OBJECTS} objects: is this a FOON text file?",
+                MAX_UNIT_OBJECTS + 2
+            )
+        );
     }
 
     #[test]

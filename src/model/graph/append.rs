@@ -54,6 +54,7 @@ impl Foon {
         f.units.push(Unit {
             motion: f.names.intern(motion),
             note: None,
+            starred: false,
             origin: Origin::default(),
             io_start: f.io.len() as u32,
             n_in: ins.len() as u32,

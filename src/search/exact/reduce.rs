@@ -11,9 +11,20 @@
 use super::hitting_set;
 
 /// A cheapest set of actions meeting every landmark, as
-/// [`hitting_set::solve`] gives, found on the reduced instance. `start` is
-/// a known solution and `floor` a lower bound.
-pub fn solve(cost: &[f64], landmarks: &[Vec<u32>], start: Vec<u32>, floor: f64) -> (Vec<u32>, f64) {
+/// [`hitting_set::solve_until`] gives, found on the reduced instance, with
+/// the same stop: `start` is a known solution and `floor` a lower bound;
+/// `stop` is asked before each round of the reduction (each reads the whole
+/// instance, as a node of the branch and bound does) and then before each
+/// node. Once it says yes the answer is the best set known so far (`start`,
+/// if the reduction had not finished) and the flag, true when the set is
+/// proven cheapest, is false.
+pub fn solve_until(
+    cost: &[f64],
+    landmarks: &[Vec<u32>],
+    start: Vec<u32>,
+    floor: f64,
+    stop: &mut dyn FnMut() -> bool,
+) -> (Vec<u32>, f64, bool) {
     let n = cost.len();
     let mut lms: Vec<Vec<u32>> = landmarks
         .iter()
@@ -27,6 +38,10 @@ pub fn solve(cost: &[f64], landmarks: &[Vec<u32>], start: Vec<u32>, floor: f64) 
     let mut chosen = vec![false; n];
     let mut excluded = vec![false; n];
     loop {
+        if stop() {
+            let c = start.iter().map(|&a| cost[a as usize]).sum();
+            return (start, c, false);
+        }
         let mut changed = false;
         for l in &lms {
             if let [a] = l[..]
@@ -73,11 +88,11 @@ pub fn solve(cost: &[f64], landmarks: &[Vec<u32>], start: Vec<u32>, floor: f64) 
             rest.push(a);
         }
     }
-    let (mut set, _) = hitting_set::solve(cost, &lms, rest, floor - fixed_cost);
+    let (mut set, _, proven) = hitting_set::solve_until(cost, &lms, rest, floor - fixed_cost, stop);
     set.extend(fixed);
     set.sort_unstable();
     let total = set.iter().map(|&a| cost[a as usize]).sum();
-    (set, total)
+    (set, total, proven)
 }
 
 /// The landmarks that hold no other (of two equal ones, the first stays).
@@ -183,11 +198,33 @@ mod tests {
                 })
                 .collect();
             let start: Vec<u32> = (0..n as u32).collect();
-            let (set, c) = solve(&cost, &lms, start, 0.0);
+            let (set, c, proven) = solve_until(&cost, &lms, start.clone(), 0.0, &mut || false);
             let best = brute(&cost, &lms);
+            assert!(proven);
             assert!((c - best).abs() < 1e-9, "{cost:?} {lms:?}: {c} vs {best}");
             for l in &lms {
                 assert!(l.iter().any(|a| set.contains(a)), "{lms:?}: {set:?}");
+            }
+            // Stopped after k questions, in the reduction or in the branch
+            // and bound: still a hitting set, no dearer than the start, and
+            // said to be unproven whenever the stop was obeyed.
+            for k in 0..4 {
+                let mut asked = 0;
+                let mut stop = || {
+                    asked += 1;
+                    asked > k
+                };
+                let (set, c, proven) = solve_until(&cost, &lms, start.clone(), 0.0, &mut stop);
+                for l in &lms {
+                    assert!(l.iter().any(|a| set.contains(a)), "{lms:?}: {set:?}");
+                }
+                let total: f64 = set.iter().map(|&a| cost[a as usize]).sum();
+                let start_cost: f64 = cost.iter().sum();
+                assert!((c - total).abs() < 1e-9 && total <= start_cost + 1e-9);
+                assert!(!proven || asked <= k, "k = {k}: proven after a stop");
+                if proven {
+                    assert!((c - best).abs() < 1e-9, "{cost:?} {lms:?}: {c} vs {best}");
+                }
             }
         }
     }

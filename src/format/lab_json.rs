@@ -1,0 +1,331 @@
+//! The lab's JSON form of a FOON: what FOON_API's `FOON_to_JSON` writes and
+//! its `_loadFOON_json` (and the FOON_view web viewer) reads. Schema and
+//! provenance: `docs/json-schema.md`, "The lab's JSON form".
+//!
+//! ```json
+//! {"functional_units": [{"input_nodes": [OBJECT..], "motion_node": MOTION,
+//!   "output_nodes": [OBJECT..]}], "source": ["URL"..]}
+//! ```
+//!
+//! An object is `{"object_id", "object_label", "object_states": [{"state_id",
+//! "state_label", "relative_object"?}], "ingredients": [..],
+//! "object_in_motion": "0"|"1", "has_portions": "True"|"False"}`, a motion
+//! `{"motion_id", "motion_label", "start_time", "end_time", "robot_type"?,
+//! "weight_success"?}`: the last two, where FOON_API's "new version of FOON
+//! with robot/human difficulties" writes them, are the performer (`Robot` or
+//! `Human`) and its success rate, kept at the end of the unit's note as
+//! FOON_API's text puts them on the motion line (`0:05\t0:08\tHuman\t1.0`,
+//! read by [`crate::model::rates::note_rates`]).
+
+use crate::error::{Error, Result};
+use crate::format::foon_text::FileSummary;
+use crate::model::graph::{Foon, FoonBuilder, Origin, Slot};
+use crate::model::object::{ObjId, ObjectDraft};
+use crate::model::rates::note_fields;
+use crate::util::intern::normalize;
+use rustc_hash::FxHashMap;
+use serde_json::{Value, json};
+
+/// Whether `text` is the lab's JSON form: a JSON object whose units are
+/// under `"functional_units"` (foon's own JSON has `"format": "foon"`).
+pub fn looks_like_lab_json(text: &str) -> bool {
+    let head = text.trim_start();
+    head.starts_with('{') && text.contains("\"functional_units\"") && !text.contains("\"format\"")
+}
+
+fn text_of(v: &Value) -> Option<String> {
+    match v {
+        Value::String(s) => Some(s.clone()),
+        Value::Number(n) => Some(n.to_string()),
+        Value::Bool(b) => Some(b.to_string()),
+        _ => None,
+    }
+}
+
+/// Reads the lab's JSON form into `builder`. A unit's place is its number in
+/// `"functional_units"` (from 1): the form has no lines to point at. The
+/// `"source"` links become the file's video links.
+pub fn read_lab_json(text: &str, name: &str, builder: &mut FoonBuilder) -> Result<FileSummary> {
+    let doc: Value = serde_json::from_str(text)
+        .map_err(|e| Error::parse(name, e.line(), format!("{e}; expected the lab's JSON FOON")))?;
+    let units = doc
+        .get("functional_units")
+        .and_then(Value::as_array)
+        .ok_or_else(|| Error::parse(name, 1, "expected \"functional_units\": [...]"))?;
+    let source = builder.add_source(name);
+    let mut summary = FileSummary::default();
+    for (k, u) in units.iter().enumerate() {
+        let no = k + 1;
+        let bad = |what: &str| Error::parse(name, 1, format!("functional unit {no}: {what}"));
+        let motion = u
+            .get("motion_node")
+            .ok_or_else(|| bad("no \"motion_node\""))?;
+        let label = motion
+            .get("motion_label")
+            .and_then(text_of)
+            .map(|s| normalize(&s).into_owned())
+            .filter(|s| !s.is_empty())
+            .ok_or_else(|| bad("the motion has no \"motion_label\""))?;
+        let mut fields: Vec<String> = ["start_time", "end_time"]
+            .iter()
+            .filter_map(|k| motion.get(*k).and_then(text_of))
+            .collect();
+        let performer = motion.get("robot_type").and_then(text_of);
+        if let (Some(who), Some(rate)) = (performer, motion.get("weight_success").and_then(text_of))
+        {
+            fields.extend([who, rate]);
+        }
+        if fields.iter().any(|f| f.contains(['\t', '\n', '\r'])) {
+            return Err(bad(
+                "a time, performer or rate holds a tab or line break, which a motion line cannot carry",
+            ));
+        }
+        let note = (!fields.is_empty()).then(|| fields.join("\t").into_boxed_str());
+        let mut side = |key: &str| -> Result<Vec<Slot>> {
+            let list = u
+                .get(key)
+                .and_then(Value::as_array)
+                .ok_or_else(|| bad(&format!("no \"{key}\" list")))?;
+            list.iter().map(|o| object(o, builder, &bad)).collect()
+        };
+        let inputs = side("input_nodes")?;
+        let outputs = side("output_nodes")?;
+        let motion = builder.names.intern(&label);
+        builder.add_unit(
+            motion,
+            note,
+            Origin {
+                source,
+                line: no as u32,
+            },
+            &inputs,
+            &outputs,
+        );
+        summary.units += 1;
+    }
+    if let Some(links) = doc.get("source").and_then(Value::as_array) {
+        for l in links.iter().filter_map(Value::as_str) {
+            let l = l.trim();
+            if !l.is_empty() {
+                builder.add_link(source, l);
+            }
+        }
+    }
+    Ok(summary)
+}
+
+/// One object node: states with a `relative_object` give the container
+/// (the last one, as in FOON text), a `contains` state beside ingredients is
+/// the ingredient list's word, any other state is a state.
+fn object(o: &Value, b: &mut FoonBuilder, bad: &dyn Fn(&str) -> Error) -> Result<Slot> {
+    let label = o
+        .get("object_label")
+        .and_then(text_of)
+        .map(|s| normalize(&s).into_owned())
+        .filter(|s| !s.is_empty())
+        .ok_or_else(|| bad("an object has no \"object_label\""))?;
+    let mut d = ObjectDraft::new(b.names.intern(&label));
+    let ingredients: Vec<String> = o
+        .get("ingredients")
+        .and_then(Value::as_array)
+        .map(|l| {
+            l.iter()
+                .filter_map(text_of)
+                .map(|s| normalize(&s).into_owned())
+                .collect()
+        })
+        .unwrap_or_default();
+    for s in o
+        .get("object_states")
+        .and_then(Value::as_array)
+        .into_iter()
+        .flatten()
+    {
+        let word = s
+            .get("state_label")
+            .and_then(text_of)
+            .map(|s| normalize(&s).into_owned());
+        let relative = s
+            .get("relative_object")
+            .and_then(text_of)
+            .map(|s| normalize(&s).into_owned())
+            .filter(|s| !s.is_empty());
+        match (word, relative) {
+            (_, Some(c)) => d.container = Some(b.names.intern(&c)),
+            (Some(w), None) if w == "contains" && !ingredients.is_empty() => {}
+            (Some(w), None) if !w.is_empty() => d.add_state(b.names.intern(&w)),
+            _ => return Err(bad("a state has no \"state_label\"")),
+        }
+    }
+    for i in ingredients.iter().filter(|i| !i.is_empty()) {
+        d.add_ingredient(b.names.intern(i));
+    }
+    let note = o
+        .get("object_in_motion")
+        .and_then(text_of)
+        .filter(|s| s != "None")
+        .map(|s| b.names.intern(&s));
+    Ok(Slot { object: d, note })
+}
+
+/// The whole FOON in the lab's JSON form, as FOON_API indents it (7
+/// spaces). Object, state and motion ids are numbered afresh in order of
+/// first use (foon does not keep the numbers a file was read with); the
+/// ingredient list is the state `contains`, a container the state `in`
+/// with its `relative_object`; a starred motion keeps its star; the video
+/// links go under `"source"`.
+pub fn write_lab_json(f: &Foon, out: &mut String) {
+    let mut ids: [FxHashMap<String, usize>; 3] = Default::default();
+    let mut id = |kind: usize, word: &str| -> usize {
+        let next = ids[kind].len();
+        *ids[kind].entry(word.to_string()).or_insert(next)
+    };
+    let mut units = Vec::with_capacity(f.units().len());
+    for u in f.unit_ids() {
+        let mut notes = f.io_notes(u);
+        let mut node = |o: ObjId, note: Option<&str>| {
+            let obj = f.object(o);
+            let n = &f.names;
+            let mut states: Vec<Value> = Vec::new();
+            for &s in obj.states() {
+                let w = n.resolve(s);
+                states.push(json!({"state_id": id(1, w), "state_label": w}));
+            }
+            if !obj.ingredients().is_empty() {
+                states.push(json!({"state_id": id(1, "contains"), "state_label": "contains"}));
+            }
+            if let Some(c) = obj.container() {
+                states.push(json!({"state_id": id(1, "in"), "state_label": "in",
+                    "relative_object": n.resolve(c)}));
+            }
+            let label = n.resolve(obj.label());
+            json!({
+                "object_id": id(0, label),
+                "object_label": label,
+                "object_states": states,
+                "ingredients": obj.ingredients().iter().map(|&i| n.resolve(i)).collect::<Vec<_>>(),
+                "object_in_motion": note.unwrap_or("0"),
+                "has_portions": "False",
+            })
+        };
+        let inputs: Vec<Value> = f
+            .inputs(u)
+            .iter()
+            .map(|&o| node(o, notes.next().flatten()))
+            .collect();
+        let outputs: Vec<Value> = f
+            .outputs(u)
+            .iter()
+            .map(|&o| node(o, notes.next().flatten()))
+            .collect();
+        let note = note_fields(f.unit(u).note.as_deref().unwrap_or(""));
+        let mut times = note.times.iter();
+        let start = times.next().unwrap_or(&"Assumed");
+        let end = times.next().unwrap_or(&"Assumed");
+        let motion = f.motion_written(u);
+        let mut motion_node = json!({"motion_id": id(2, f.motion_name(u)), "motion_label": motion,
+            "start_time": start, "end_time": end});
+        // The form has room for one performer: the last pair, the one that
+        // wins when read back.
+        if let Some(&(who, _, rate)) = note.pairs.last() {
+            motion_node["robot_type"] = json!(who);
+            motion_node["weight_success"] = json!(rate);
+        }
+        units.push(json!({
+            "input_nodes": inputs,
+            "motion_node": motion_node,
+            "output_nodes": outputs,
+        }));
+    }
+    let mut doc = json!({ "functional_units": units });
+    if !f.links().is_empty() {
+        doc["source"] = f.links().iter().map(|(_, l)| l.to_string()).collect();
+    }
+    let mut buf = Vec::new();
+    let fmt = serde_json::ser::PrettyFormatter::with_indent(b"       ");
+    let mut ser = serde_json::Serializer::with_formatter(&mut buf, fmt);
+    serde::Serialize::serialize(&doc, &mut ser).expect("serializable");
+    out.push_str(&String::from_utf8(buf).expect("JSON is UTF-8"));
+    out.push('\n');
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::graph::UnitId;
+    use crate::model::rates::note_rates;
+
+    /// One unit as FOON_API writes it with a performer on the motion.
+    const DOC: &str = r#"{
+       "functional_units": [
+              {
+                     "input_nodes": [
+                            {"object_id": 1, "object_label": "Onion", "object_states": [{"state_id": 2, "state_label": "whole"}],
+                             "ingredients": [], "object_in_motion": "1", "has_portions": "False"}
+                     ],
+                     "motion_node": {"motion_id": 5, "motion_label": "chop", "start_time": "0:05", "end_time": "0:08",
+                                     "robot_type": "Human", "weight_success": 1.0},
+                     "output_nodes": [
+                            {"object_id": 1, "object_label": "onion", "object_states": [{"state_id": 6, "state_label": "chopped"}],
+                             "ingredients": [], "object_in_motion": "1"}
+                     ]
+              }
+       ]
+}"#;
+
+    fn read(text: &str) -> Result<Foon> {
+        let mut b = FoonBuilder::default();
+        read_lab_json(text, "api.json", &mut b)?;
+        Ok(b.finish())
+    }
+
+    #[test]
+    fn the_performer_and_its_rate_are_kept_on_the_motion_and_written_back() {
+        let f = read(DOC).unwrap();
+        let note = f.unit(UnitId(0)).note.as_deref().unwrap();
+        assert_eq!(note, "0:05\t0:08\tHuman\t1.0");
+        assert_eq!(note_rates(note).human, Some(1.0));
+        let mut text = String::new();
+        crate::format::foon_text::write_units(&f, &[UnitId(0)], &mut text);
+        assert!(text.contains("M\tchop\t0:05\t0:08\tHuman\t1.0\n"), "{text}");
+        let mut json = String::new();
+        write_lab_json(&f, &mut json);
+        let doc: Value = serde_json::from_str(&json).unwrap();
+        let motion = &doc["functional_units"][0]["motion_node"];
+        assert_eq!(
+            (
+                &motion["start_time"],
+                &motion["end_time"],
+                &motion["robot_type"],
+                &motion["weight_success"]
+            ),
+            (&json!("0:05"), &json!("0:08"), &json!("Human"), &json!(1.0))
+        );
+        // Read back, the same note.
+        let again = read(&json).unwrap();
+        assert_eq!(again.unit(UnitId(0)).note.as_deref(), Some(note));
+    }
+
+    #[test]
+    fn a_unit_without_a_performer_has_none_written() {
+        let plain = DOC.replace(",\n                                     \"robot_type\": \"Human\", \"weight_success\": 1.0", "");
+        let f = read(&plain).unwrap();
+        assert_eq!(f.unit(UnitId(0)).note.as_deref(), Some("0:05\t0:08"));
+        let mut json = String::new();
+        write_lab_json(&f, &mut json);
+        assert!(
+            !json.contains("robot_type") && !json.contains("weight_success"),
+            "{json}"
+        );
+    }
+
+    #[test]
+    fn a_performer_with_a_tab_is_refused() {
+        let bad = DOC.replace("\"Human\"", "\"Hu\\tman\"");
+        let e = read(&bad).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "api.json:1: functional unit 1: a time, performer or rate holds a tab or line break, which a motion line cannot carry"
+        );
+    }
+}
