@@ -23,7 +23,7 @@ mod oracle;
 
 use foon::kitchen::human::HumanOutcome;
 use foon::kitchen::meal::MealOutcome;
-use foon::kitchen::menu::Dishes;
+use foon::kitchen::menu::{Dish, Dishes};
 use foon::search::shop::Shopping;
 use foon::{Algorithm, Dataset, Goal, Input, Inputs, Mode, ObjectSpec, UnitId};
 use oracle::{Object, World, same_probability};
@@ -144,8 +144,46 @@ fn dataset(t: &[String; 7]) -> Dataset {
     .expect("the random FOON loads")
 }
 
+/// One random FOON's files, read by the oracle and loaded by the engine.
+fn both_sides(s: &Small) -> Result<([String; 7], World, Dataset), String> {
+    let t = texts(s);
+    let w = World::read(&t[0], &t[1], &t[2], &t[3])?;
+    let d = dataset(&t);
+    Ok((t, w, d))
+}
+
 fn goal_of(o: &Object) -> Goal {
     Goal::Object(serde_json::from_str::<ObjectSpec>(&o.to_json()).unwrap())
+}
+
+/// An object of the engine's as the oracle reads it: through its JSON
+/// form, the shape of `kitchen.json`.
+fn oracle_object(d: &Dataset, o: foon::ObjId) -> Result<Object, String> {
+    let spec = d.problem.foon.object(o).to_spec(&d.problem.foon.names);
+    let mut read = oracle::read_objects(&format!("[{}]", serde_json::to_string(&spec).unwrap()))?;
+    Ok(read.remove(0))
+}
+
+/// Its index among the oracle's objects.
+fn oracle_index(w: &World, d: &Dataset, o: foon::ObjId) -> usize {
+    w.find(&oracle_object(d, o).unwrap())
+        .expect("the oracle has every object of the engine")
+}
+
+/// The oracle's world with the kitchen's objects and `more` (indices of
+/// the oracle's objects), and `extra` objects besides.
+fn with_kitchen(w: &World, more: &[usize], extra: Vec<Object>) -> World {
+    let mut kitchen: Vec<Object> = (0..w.foon.objects.len())
+        .filter(|&o| w.kitchen[o] || more.contains(&o))
+        .map(|o| w.foon.objects[o].clone())
+        .collect();
+    kitchen.extend(extra);
+    World::new(
+        w.foon.clone(),
+        &kitchen,
+        w.utensils.clone(),
+        w.rates.clone(),
+    )
 }
 
 /// A tree of the engine's as FOON text, read back by the oracle: unit
@@ -179,10 +217,8 @@ fn executable_sets(w: &World, goals: &[usize]) -> Vec<Vec<usize>> {
 // ================================================================= meals
 
 fn check_meals(s: &Small) -> Result<(), String> {
-    let t = texts(s);
-    let w = World::read(&t[0], &t[1], &t[2], &t[3])?;
+    let (t, w, d) = both_sides(s)?;
     let costs = oracle::read_costs(&t[4])?;
-    let d = dataset(&t);
     let n = w.foon.objects.len();
     let mut meals: Vec<Vec<usize>> = Vec::new();
     for a in 0..n {
@@ -219,17 +255,7 @@ fn check_meals(s: &Small) -> Result<(), String> {
                     let failing: HashSet<usize> = c
                         .failing
                         .iter()
-                        .map(|f| {
-                            let spec = d.problem.foon.object(f.goal).to_spec(&d.problem.foon.names);
-                            w.find(
-                                &oracle::read_objects(&format!(
-                                    "[{}]",
-                                    serde_json::to_string(&spec).unwrap()
-                                ))
-                                .unwrap()[0],
-                            )
-                            .unwrap()
-                        })
+                        .map(|f| oracle_index(&w, &d, f.goal))
                         .collect();
                     let expected: HashSet<usize> = goals
                         .iter()
@@ -243,23 +269,11 @@ fn check_meals(s: &Small) -> Result<(), String> {
                         ));
                     }
                     if let Some(add) = &c.additions {
-                        let mut kitchen: Vec<Object> = (0..n)
-                            .filter(|&o| w.kitchen[o])
-                            .map(|o| w.foon.objects[o].clone())
-                            .collect();
-                        for &a in add {
-                            let spec = d.problem.foon.object(a).to_spec(&d.problem.foon.names);
-                            kitchen.extend(oracle::read_objects(&format!(
-                                "[{}]",
-                                serde_json::to_string(&spec).unwrap()
-                            ))?);
-                        }
-                        let more = World::new(
-                            w.foon.clone(),
-                            &kitchen,
-                            w.utensils.clone(),
-                            w.rates.clone(),
-                        );
+                        let added = add
+                            .iter()
+                            .map(|&a| oracle_object(&d, a))
+                            .collect::<Result<_, _>>()?;
+                        let more = with_kitchen(&w, &[], added);
                         let x = more.explore().object_level;
                         if goals.iter().any(|&g| x[g].is_none()) {
                             return Err(format!(
@@ -396,9 +410,7 @@ fn on_dead_cycle(w: &World, goals: &[usize]) -> Vec<bool> {
 }
 
 fn check_shop(s: &Small) -> Result<(), String> {
-    let t = texts(s);
-    let w = World::read(&t[0], &t[1], &t[2], &t[3])?;
-    let d = dataset(&t);
+    let (t, w, d) = both_sides(s)?;
     let prices = foon::read_prices(&Input::text("prices.txt", t[6].clone())).unwrap();
     let n = w.foon.objects.len();
     let label_price: Vec<f64> = (0..n)
@@ -433,17 +445,7 @@ fn check_shop(s: &Small) -> Result<(), String> {
                     .filter(|i| m & (1 << i) != 0)
                     .map(|i| stockable[i])
                     .collect();
-                let mut kitchen: Vec<Object> = (0..n)
-                    .filter(|&o| w.kitchen[o] || buy.contains(&o))
-                    .map(|o| w.foon.objects[o].clone())
-                    .collect();
-                kitchen.dedup();
-                let more = World::new(
-                    w.foon.clone(),
-                    &kitchen,
-                    w.utensils.clone(),
-                    w.rates.clone(),
-                );
+                let more = with_kitchen(&w, &buy, Vec::new());
                 let x = more.explore().object_level;
                 if goals.iter().all(|&g| x[g].is_some()) {
                     let c: f64 = buy.iter().map(|&o| weight(o)).sum();
@@ -453,21 +455,8 @@ fn check_shop(s: &Small) -> Result<(), String> {
             match (&list.shopping, best) {
                 (Shopping::Impossible, None) => {}
                 (Shopping::Buy(b), Some(c)) => {
-                    let bought: Vec<usize> = b
-                        .buy
-                        .iter()
-                        .map(|&o| {
-                            let spec = d.problem.foon.object(o).to_spec(&d.problem.foon.names);
-                            w.find(
-                                &oracle::read_objects(&format!(
-                                    "[{}]",
-                                    serde_json::to_string(&spec).unwrap()
-                                ))
-                                .unwrap()[0],
-                            )
-                            .unwrap()
-                        })
-                        .collect();
+                    let bought: Vec<usize> =
+                        b.buy.iter().map(|&o| oracle_index(&w, &d, o)).collect();
                     let total: f64 = bought.iter().map(|&o| weight(o)).sum();
                     if (total - c).abs() > 1e-9
                         || (b.price as f64 / 1000.0 - if priced { c } else { bought.len() as f64 })
@@ -478,16 +467,7 @@ fn check_shop(s: &Small) -> Result<(), String> {
                             "{what} priced {priced}: buys {bought:?} for {total}, brute force {c}"
                         ));
                     }
-                    let kitchen: Vec<Object> = (0..n)
-                        .filter(|&o| w.kitchen[o] || bought.contains(&o))
-                        .map(|o| w.foon.objects[o].clone())
-                        .collect();
-                    let more = World::new(
-                        w.foon.clone(),
-                        &kitchen,
-                        w.utensils.clone(),
-                        w.rates.clone(),
-                    );
+                    let more = with_kitchen(&w, &bought, Vec::new());
                     let units = oracle_units(&more, &d, &b.units)?;
                     if !runs_for_all(&more, &units, &goals) {
                         return Err(format!("{what}: the tree does not run with the list"));
@@ -555,9 +535,7 @@ fn rates_of(s: &Small, w: &World) -> Vec<(f64, f64)> {
 }
 
 fn check_human(s: &Small) -> Result<(), String> {
-    let t = texts(s);
-    let w = World::read(&t[0], &t[1], &t[2], &t[3])?;
-    let d = dataset(&t);
+    let (t, w, d) = both_sides(s)?;
     let human = foon::read_human_rates(&Input::text("human.txt", t[5].clone())).unwrap();
     let rates = d.rates(Some(&human));
     let per_unit = rates_of(s, &w);
@@ -730,16 +708,7 @@ fn the_menu_lists_the_23_goals_that_can_be_made_with_their_optima() {
     assert_eq!(menu.dishes.len(), 25);
     let can: Vec<_> = menu.makeable().collect();
     assert_eq!(can.len(), 23);
-    for dish in &can {
-        let row = d
-            .search(
-                &Goal::Object(dish.goal.clone()),
-                Algorithm::Optimal,
-                Mode::Sound,
-            )
-            .unwrap();
-        assert_eq!(dish.units(), row.units(), "{}", dish.goal.label);
-    }
+    same_as_search(&d, can.iter().copied());
     let sizes: Vec<usize> = can.iter().map(|d| d.units().unwrap()).collect();
     assert!(sizes.windows(2).all(|w| w[0] <= w[1]), "sorted: {sizes:?}");
     let cannot: Vec<(String, usize)> = menu
@@ -762,14 +731,14 @@ fn the_menu_of_every_finished_dish_agrees_with_search() {
     let menu = d.menu(Dishes::Finished);
     assert!(menu.dishes.len() > 500, "{}", menu.dishes.len());
     // A sample: every 25th dish, searched alone.
-    for dish in menu.dishes.iter().step_by(25) {
-        let row = d
-            .search(
-                &Goal::Object(dish.goal.clone()),
-                Algorithm::Optimal,
-                Mode::Sound,
-            )
-            .unwrap();
+    same_as_search(&d, menu.dishes.iter().step_by(25));
+}
+
+/// Each dish's size on the menu is its optimal tree's, searched alone.
+fn same_as_search<'a>(d: &Dataset, dishes: impl Iterator<Item = &'a Dish>) {
+    for dish in dishes {
+        let goal = Goal::Object(dish.goal.clone());
+        let row = d.search(&goal, Algorithm::Optimal, Mode::Sound).unwrap();
         assert_eq!(dish.units(), row.units(), "{}", dish.goal.label);
     }
 }
@@ -784,19 +753,8 @@ fn a_meal_of_macaroni_and_cheese_with_macaroni_saves_units() {
     let units = row.units().unwrap();
     assert!(units < 24, "{units}");
     assert_eq!(row.saving(), Some(24 - units as i64));
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_foon"))
-        .args(["search", "--data"])
-        .arg(common::shared_data())
-        .args([
-            "--goal",
-            "macaroni and cheese",
-            "--goal",
-            "macaroni",
-            "--algorithm",
-            "optimal",
-        ])
-        .output()
-        .unwrap();
+    let meal = ["--goal", "macaroni and cheese", "--goal", "macaroni"];
+    let out = on_shared_data(&[&meal[..], &["--algorithm", "optimal"]].concat());
     let text = String::from_utf8(out.stdout).unwrap();
     assert!(
         text.contains(&format!(
@@ -805,42 +763,27 @@ fn a_meal_of_macaroni_and_cheese_with_macaroni_saves_units() {
         )),
         "{text}"
     );
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_foon"))
-        .args(["search", "--data"])
-        .arg(common::shared_data())
-        .args([
-            "--goal",
-            "macaroni and cheese",
-            "--goal",
-            "macaroni",
-            "--algorithm",
-            "optimal",
-            "--format",
-            "json",
-        ])
-        .output()
-        .unwrap();
+    let json = ["--algorithm", "optimal", "--format", "json"];
+    let out = on_shared_data(&[&meal[..], &json].concat());
     let j: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(j["units"], units);
     assert_eq!(j["algorithm"], "optimal");
     assert_eq!(j["saving"], 24 - units as i64);
     assert_eq!(j["steps"].as_array().unwrap().len(), units);
     // A single goal's JSON has the same key.
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_foon"))
-        .args(["search", "--data"])
-        .arg(common::shared_data())
-        .args([
-            "--goal",
-            "macaroni",
-            "--algorithm",
-            "optimal",
-            "--format",
-            "json",
-        ])
-        .output()
-        .unwrap();
+    let out = on_shared_data(&[&["--goal", "macaroni"][..], &json].concat());
     let j: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(j["units"], 5);
+}
+
+/// `foon search --data <the shared data>` with `args`.
+fn on_shared_data(args: &[&str]) -> std::process::Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_foon"))
+        .args(["search", "--data"])
+        .arg(common::shared_data())
+        .args(args)
+        .output()
+        .unwrap()
 }
 
 #[test]

@@ -171,14 +171,7 @@ impl GoalArgs {
     /// The goal as the library takes it.
     pub fn goal(&self) -> Result<Goal, Error> {
         match (&self.goal, &self.goal_json) {
-            (_, Some(text)) => {
-                let spec: ObjectSpec = serde_json::from_str(text).map_err(|e| {
-                    Error::Usage(format!(
-                        "--goal-json: {e}; expected {{\"label\", \"states\", \"ingredients\", \"container\"}}"
-                    ))
-                })?;
-                Ok(Goal::Object(spec))
-            }
+            (_, Some(text)) => goal_json(text),
             (Some(label), None) => Ok(Goal::Label(label.clone())),
             (None, None) => unreachable!("clap requires one of them"),
         }
@@ -188,6 +181,16 @@ impl GoalArgs {
     pub fn resolve(&self, data: &Dataset) -> Result<(ObjId, ObjectSpec), Error> {
         data.goal(&self.goal()?)
     }
+}
+
+/// A goal given by `--goal-json`.
+pub fn goal_json(text: &str) -> Result<Goal, Error> {
+    let spec: ObjectSpec = serde_json::from_str(text).map_err(|e| {
+        Error::Usage(format!(
+            "--goal-json: {e}; expected {{\"label\", \"states\", \"ingredients\", \"container\"}}"
+        ))
+    })?;
+    Ok(Goal::Object(spec))
 }
 
 /// How FOON files are read by the authoring commands.

@@ -3,7 +3,7 @@
 //! one tree for all of them.
 
 use clap::Args;
-use foon::{Error, Goal, ObjectSpec};
+use foon::{Error, Goal};
 
 /// Which goals.
 #[derive(Args)]
@@ -22,12 +22,7 @@ impl GoalsArgs {
     pub fn goals(&self) -> Result<Vec<Goal>, Error> {
         let mut out: Vec<Goal> = self.goal.iter().map(|l| Goal::Label(l.clone())).collect();
         for text in &self.goal_json {
-            let spec: ObjectSpec = serde_json::from_str(text).map_err(|e| {
-                Error::Usage(format!(
-                    "--goal-json: {e}; expected {{\"label\", \"states\", \"ingredients\", \"container\"}}"
-                ))
-            })?;
-            out.push(Goal::Object(spec));
+            out.push(super::args::goal_json(text)?);
         }
         Ok(out)
     }

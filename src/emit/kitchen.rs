@@ -208,6 +208,49 @@ fn numbered(p: &Problem, order: &[UnitId], lead: &str, tag: impl Fn(UnitId) -> S
     out
 }
 
+/// A tree given by its units, after the summary: whether it runs, its
+/// numbered steps (each with `tag`) when it does, then the tree as FOON
+/// text.
+fn tree_text(
+    p: &Problem,
+    units: &[UnitId],
+    verdict: &Verdict,
+    tag: impl Fn(UnitId) -> String,
+) -> String {
+    let mut out = verdict_line(p, verdict);
+    let order = crate::emit::display_units(units, verdict);
+    if verdict.is_executable() {
+        out.push_str(&numbered(p, &order, "#  ", tag));
+    }
+    crate::format::foon_text::write_units(&p.foon, &order, &mut out);
+    out
+}
+
+/// The `tree` and `steps` keys of an answer, as a single goal's answer has
+/// them; both absent when there is no tree.
+#[derive(Serialize, Debug, Default)]
+pub struct TreeJson {
+    /// The tree's units in display order.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub tree: Option<Vec<UnitJson>>,
+    /// The numbered steps, when the tree is executable.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub steps: Option<Vec<StepJson>>,
+}
+
+/// A tree given by its units as JSON: its units in display order, and its
+/// numbered steps when it runs.
+fn tree_json(p: &Problem, units: &[UnitId], verdict: &Verdict) -> TreeJson {
+    let order = crate::emit::display_units(units, verdict);
+    TreeJson {
+        tree: Some(order.iter().map(|&u| json::unit(p, u)).collect()),
+        steps: match verdict {
+            Verdict::Executable { order } => Some(json::steps(p, order)),
+            Verdict::Blocked(_) => None,
+        },
+    }
+}
+
 fn verdict_line(p: &Problem, verdict: &Verdict) -> String {
     match verdict {
         Verdict::Executable { .. } => "# executable: yes; steps in execution order:\n".into(),
@@ -293,12 +336,7 @@ pub fn meal_text(p: &Problem, row: &MealRow) -> String {
     }
     let probability: f64 = found.units.iter().map(|&u| p.success(u)).product();
     let _ = writeln!(out, "# probability: {}", human::probability(probability));
-    out.push_str(&verdict_line(p, verdict));
-    let order = crate::emit::display_units(&found.units, verdict);
-    if verdict.is_executable() {
-        out.push_str(&numbered(p, &order, "#  ", |_| String::new()));
-    }
-    crate::format::foon_text::write_units(&p.foon, &order, &mut out);
+    out.push_str(&tree_text(p, &found.units, verdict, |_| String::new()));
     out
 }
 
@@ -367,12 +405,9 @@ pub struct MealJson {
     pub cannot_make: Option<MealCannotMakeJson>,
     /// Time of the meal's search and its check, in milliseconds.
     pub time_ms: f64,
-    /// The tree's units in display order.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub tree: Option<Vec<UnitJson>>,
-    /// The numbered steps, when the tree is executable.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub steps: Option<Vec<StepJson>>,
+    /// The tree: `tree` and `steps`.
+    #[serde(flatten)]
+    pub tree: TreeJson,
 }
 
 fn meal_cannot_make_json(p: &Problem, c: &MealCannotMake) -> MealCannotMakeJson {
@@ -409,8 +444,7 @@ pub fn meal_json(p: &Problem, row: &MealRow) -> MealJson {
         strict: false,
         cannot_make: None,
         time_ms: human::json_ms(row.seconds),
-        tree: None,
-        steps: None,
+        tree: TreeJson::default(),
     };
     match &row.outcome {
         MealOutcome::Tree { found, verdict } => {
@@ -423,11 +457,7 @@ pub fn meal_json(p: &Problem, row: &MealRow) -> MealJson {
             j.cost = found.cost;
             j.strict = found.strict;
             j.probability = Some(found.units.iter().map(|&u| p.success(u)).product());
-            let order = crate::emit::display_units(&found.units, verdict);
-            j.tree = Some(order.iter().map(|&u| json::unit(p, u)).collect());
-            if let Verdict::Executable { order } = verdict {
-                j.steps = Some(json::steps(p, order));
-            }
+            j.tree = tree_json(p, &found.units, verdict);
         }
         MealOutcome::CannotMake(c) => {
             let failing: Vec<ObjId> = c.failing.iter().map(|w| w.goal).collect();
@@ -490,12 +520,7 @@ pub fn shop_text(p: &Problem, list: &ShopList) -> String {
                 "# then the tree: {} (the fewest for this list)",
                 count(b.units.len(), "unit")
             );
-            out.push_str(&verdict_line(p, verdict));
-            let order = crate::emit::display_units(&b.units, verdict);
-            if verdict.is_executable() {
-                out.push_str(&numbered(p, &order, "#  ", |_| String::new()));
-            }
-            crate::format::foon_text::write_units(&p.foon, &order, &mut out);
+            out.push_str(&tree_text(p, &b.units, verdict, |_| String::new()));
         }
     }
     out
@@ -522,12 +547,9 @@ pub struct ShopJson {
     pub why: Option<String>,
     /// Time of the search and its check, in milliseconds.
     pub time_ms: f64,
-    /// The tree's units in display order.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub tree: Option<Vec<UnitJson>>,
-    /// The numbered steps, when the tree is executable.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub steps: Option<Vec<StepJson>>,
+    /// The tree: `tree` and `steps`.
+    #[serde(flatten)]
+    pub tree: TreeJson,
 }
 
 /// The JSON of a shopping list.
@@ -541,8 +563,7 @@ pub fn shop_json(p: &Problem, list: &ShopList) -> ShopJson {
         executable: false,
         why: None,
         time_ms: human::json_ms(list.seconds),
-        tree: None,
-        steps: None,
+        tree: TreeJson::default(),
     };
     match &list.shopping {
         Shopping::Impossible => {
@@ -561,11 +582,7 @@ pub fn shop_json(p: &Problem, list: &ShopList) -> ShopJson {
             j.price = Some(b.price as f64 / crate::model::prices::SCALE as f64);
             j.units = Some(b.units.len());
             j.executable = verdict.is_executable();
-            let order = crate::emit::display_units(&b.units, verdict);
-            j.tree = Some(order.iter().map(|&u| json::unit(p, u)).collect());
-            if let Verdict::Executable { order } = verdict {
-                j.steps = Some(json::steps(p, order));
-            }
+            j.tree = tree_json(p, &b.units, verdict);
         }
     }
     j
@@ -622,16 +639,11 @@ pub fn human_text(p: &Problem, rates: &Rates, plan: &HumanPlan, curve: bool) -> 
             let _ = writeln!(out, "#   {line}");
         }
     }
-    out.push_str(&verdict_line(p, verdict));
-    let order = crate::emit::display_units(&a.units, verdict);
-    if verdict.is_executable() {
-        out.push_str(&numbered(p, &order, "#  ", |u| {
-            let who = performer(a, u);
-            let rate = human::probability(rates.of_performer(u, who));
-            format!("[{} {rate}] ", who.name())
-        }));
-    }
-    crate::format::foon_text::write_units(&p.foon, &order, &mut out);
+    out.push_str(&tree_text(p, &a.units, verdict, |u| {
+        let who = performer(a, u);
+        let rate = human::probability(rates.of_performer(u, who));
+        format!("[{} {rate}] ", who.name())
+    }));
     out
 }
 
@@ -734,10 +746,10 @@ pub fn human_json(p: &Problem, rates: &Rates, plan: &HumanPlan, curve: bool) -> 
             j.probability = Some(a.probability);
             j.robot_alone = Some(all[0].0.probability);
             j.executable = verdict.is_executable();
-            let order = crate::emit::display_units(&a.units, verdict);
-            j.tree = Some(order.iter().map(|&u| json::unit(p, u)).collect());
-            if verdict.is_executable() {
-                let steps: Vec<HumanStepJson> = json::steps(p, &order)
+            let TreeJson { tree, steps } = tree_json(p, &a.units, verdict);
+            j.tree = tree;
+            if let Some(steps) = steps {
+                let steps: Vec<HumanStepJson> = steps
                     .into_iter()
                     .map(|s| {
                         let who = performer(a, UnitId(s.unit));

@@ -29,10 +29,11 @@ pub struct CannotMake {
     pub hidden: usize,
     /// Blocking objects whose chains are left out (beyond [`MAX_CAUSES`]).
     pub unexplained: usize,
-    /// Objects on which every route fails: the kitchen additions, and one
-    /// object of each part of the failure where every route ends (made by
-    /// no unit, or a cycle that only its own objects could break), nearest
-    /// the goal first.
+    /// Objects on which every route fails: one object of each part of the
+    /// failure where every route ends (made by no unit, or a cycle that only
+    /// its own objects could break), nearest the goal first, that object
+    /// being a kitchen addition where the part holds one, else the part's
+    /// object nearest the goal; then the additions in no such part.
     pub blockers: Vec<ObjId>,
     /// The fewest objects to add to the kitchen for the goal to become
     /// possible, when that was cheap to find.
@@ -267,7 +268,18 @@ pub fn cannot_make(p: &Problem, reach: &Reachability, goal: ObjId) -> CannotMake
         }
     }
     let causes = derivation(p, reach, &failure, &shown);
-    let mut blockers: Vec<ObjId> = ends.iter().map(|&v| failure.objects[v as usize]).collect();
+    // One object of each part where every route ends: an addition where the
+    // part holds one (fried rice's two bottles of water are one cycle, and
+    // the addition is the opened one), else its object nearest the goal.
+    let part_of = |o: ObjId| failure.node.get(&o).map(|&w| failure.component[w as usize]);
+    let mut blockers: Vec<ObjId> = ends
+        .iter()
+        .map(|&v| {
+            let part = Some(failure.component[v as usize]);
+            let added = additions.iter().flatten().find(|&&o| part_of(o) == part);
+            added.copied().unwrap_or(failure.objects[v as usize])
+        })
+        .collect();
     for &o in additions.iter().flatten() {
         if !blockers.contains(&o) {
             blockers.push(o);

@@ -23,7 +23,9 @@ use crate::model::problem::Problem;
 use crate::model::rates::Rates;
 use crate::search::exact::cost::UnitCost;
 use crate::search::exact::hitting_set::EPS;
-use crate::search::heuristics::h_add::{additive_plan, needed};
+use crate::search::exact::optimal::{extract, grow_landmark};
+use crate::search::exact::reduce::sorted;
+use crate::search::heuristics::h_add::additive_plan;
 use crate::search::heuristics::landmarks::forced_units;
 use crate::search::reachability::Reachability;
 use crate::search::relaxed::{Closure, RelaxedTask};
@@ -253,18 +255,8 @@ impl<'a> Solver<'a> {
                 lower = c;
                 continue;
             }
-            let mut landmark = Vec::new();
-            for &a in &self.by_cost {
-                if closure.allowed[a as usize] {
-                    continue;
-                }
-                let mark = closure.mark();
-                closure.allow(a, true);
-                if closure.goal_reached() {
-                    closure.undo_to(mark);
-                    landmark.push(a);
-                }
-            }
+            let landmark =
+                grow_landmark(&mut closure, &self.by_cost, &mut |_| false).expect("never stopped");
             assert!(
                 !landmark.is_empty(),
                 "a landmark is never empty when the goal is reachable"
@@ -298,22 +290,6 @@ impl<'a> Solver<'a> {
     }
 }
 
-/// The part of a goal-reaching closure that the goal needs, in the order
-/// the actions fired (as [`super::optimal`] extracts its plans).
-fn extract(task: &RelaxedTask, closure: &Closure) -> Vec<u32> {
-    let fired = closure.fired_in_order();
-    let mut supporter = vec![u32::MAX; task.n_facts()];
-    for &a in &fired {
-        for &f in task.add.row(a as usize) {
-            if supporter[f as usize] == u32::MAX {
-                supporter[f as usize] = a;
-            }
-        }
-    }
-    let keep = needed(task, &supporter);
-    fired.into_iter().filter(|&a| keep[a as usize]).collect()
-}
-
 /// A cheapest set of (action, by a person?) options that meets every
 /// landmark, with at most `m` options by a person, each of them `useful`:
 /// option `(a, false)` costs `r[a]`, `(a, true)` costs `h[a]`. `start` is a
@@ -335,16 +311,7 @@ pub fn budgeted_hitting_set(
     // is met whenever the other is; an action whose landmarks are all an
     // other's, which costs no more by the robot and no more by a person, is
     // never needed.
-    let mut lms: Vec<Vec<u32>> = landmarks
-        .iter()
-        .map(|l| {
-            let mut l = l.clone();
-            l.sort_unstable();
-            l.dedup();
-            l
-        })
-        .collect();
-    lms = crate::search::exact::reduce::without_supersets(lms, n);
+    let mut lms = crate::search::exact::reduce::without_supersets(sorted(landmarks), n);
     let excluded = dominated(r, h, useful, &lms);
     for l in &mut lms {
         l.retain(|&a| !excluded[a as usize]);

@@ -142,21 +142,10 @@ pub fn minimal_plan_within(task: &RelaxedTask, budget: u64) -> (Vec<u32>, f64, b
             lower = c;
             continue;
         }
-        let mut landmark = Vec::new();
-        for &a in &by_cost {
-            if closure.allowed[a as usize] {
-                continue;
-            }
-            let mark = closure.mark();
-            closure.allow(a, true);
-            if closure.goal_reached() {
-                closure.undo_to(mark);
-                landmark.push(a);
-            }
-            if spent.saturating_add(closure.steps()) > budget || stopped() {
-                return (best, best_cost, false);
-            }
-        }
+        let mut out_of_time = |c: &Closure| spent.saturating_add(c.steps()) > budget || stopped();
+        let Some(landmark) = grow_landmark(&mut closure, &by_cost, &mut out_of_time) else {
+            return (best, best_cost, false);
+        };
         spent = spent.saturating_add(closure.steps());
         let cheapest = *landmark
             .iter()
@@ -167,10 +156,38 @@ pub fn minimal_plan_within(task: &RelaxedTask, budget: u64) -> (Vec<u32>, f64, b
     }
 }
 
+/// The landmark a closure that does not make the goal leaves out: the
+/// closure is grown by each action of `order` it lacks, kept where it does
+/// not make the goal, and those that would make it are the landmark (every
+/// plan uses one of them). `stop` is asked after each action tried, with
+/// the closure as it is; `None` once it says yes.
+pub(crate) fn grow_landmark(
+    closure: &mut Closure,
+    order: &[u32],
+    stop: &mut dyn FnMut(&Closure) -> bool,
+) -> Option<Vec<u32>> {
+    let mut landmark = Vec::new();
+    for &a in order {
+        if closure.allowed[a as usize] {
+            continue;
+        }
+        let mark = closure.mark();
+        closure.allow(a, true);
+        if closure.goal_reached() {
+            closure.undo_to(mark);
+            landmark.push(a);
+        }
+        if stop(closure) {
+            return None;
+        }
+    }
+    Some(landmark)
+}
+
 /// The part of a goal-reaching closure that the goal needs: from the goal
 /// back through the first action that made each needed fact. Returned in
 /// the order the actions fired.
-fn extract(task: &RelaxedTask, closure: &Closure) -> Vec<u32> {
+pub(crate) fn extract(task: &RelaxedTask, closure: &Closure) -> Vec<u32> {
     let fired = closure.fired_in_order();
     let mut supporter = vec![u32::MAX; task.n_facts()];
     for &a in &fired {

@@ -26,15 +26,7 @@ pub fn solve_until(
     stop: &mut dyn FnMut() -> bool,
 ) -> (Vec<u32>, f64, bool) {
     let n = cost.len();
-    let mut lms: Vec<Vec<u32>> = landmarks
-        .iter()
-        .map(|l| {
-            let mut l = l.clone();
-            l.sort_unstable();
-            l.dedup();
-            l
-        })
-        .collect();
+    let mut lms = sorted(landmarks);
     let mut chosen = vec![false; n];
     let mut excluded = vec![false; n];
     loop {
@@ -93,6 +85,20 @@ pub fn solve_until(
     set.sort_unstable();
     let total = set.iter().map(|&a| cost[a as usize]).sum();
     (set, total, proven)
+}
+
+/// Each landmark's actions in order, each once: the form the reductions
+/// work on.
+pub(crate) fn sorted(landmarks: &[Vec<u32>]) -> Vec<Vec<u32>> {
+    landmarks
+        .iter()
+        .map(|l| {
+            let mut l = l.clone();
+            l.sort_unstable();
+            l.dedup();
+            l
+        })
+        .collect()
 }
 
 /// The landmarks that hold no other (of two equal ones, the first stays).
