@@ -19,7 +19,11 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 mod kitchen;
-pub use kitchen::{read_human_rates, read_prices};
+mod kitchen_questions;
+pub use kitchen_questions::{read_human_rates, read_prices};
+mod lookup;
+mod unit_source;
+pub use unit_source::UnitSource;
 
 /// A goal as a caller names it.
 #[derive(Clone, Debug, PartialEq, Eq)]

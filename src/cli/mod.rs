@@ -19,6 +19,8 @@ mod menu;
 mod merge;
 mod out;
 mod search;
+#[cfg(feature = "serve")]
+mod serve;
 mod shape;
 mod shop;
 mod stats;
@@ -66,6 +68,9 @@ enum Command {
     Menu(menu::MenuArgs),
     /// The fewest (or cheapest) objects to add to the kitchen so that every goal can be made, and the tree.
     Shop(shop::ShopArgs),
+    /// Serve a local web page to pick a goal and a kitchen and see the tree (and the JSON API under /api/).
+    #[cfg(feature = "serve")]
+    Serve(serve::ServeArgs),
 }
 
 /// Parses the command line, runs the command, and turns its result into
@@ -101,5 +106,7 @@ fn run(command: Command, o: &mut out::Out) -> Result<exit::Done, foon::Error> {
         Command::Shape(a) => shape::run(a, o),
         Command::Menu(a) => menu::run(a, o),
         Command::Shop(a) => shop::run(a, o),
+        #[cfg(feature = "serve")]
+        Command::Serve(a) => serve::run(a, o),
     }
 }

@@ -39,7 +39,7 @@ pub fn run(p: &Problem, goals: &[(ObjId, ObjectSpec)], prices: &Prices) -> ShopL
     let price = prices.resolve(p);
     let shopping = cheapest_additions(p, &ids, &price);
     let verdict = match &shopping {
-        Shopping::Buy(b) => Some(meal_verdict(&p.with_kitchen(&b.buy), &ids, &b.units)),
+        Shopping::Buy(b) => Some(meal_verdict(&p.stocked_with(&b.buy), &ids, &b.units)),
         Shopping::Impossible | Shopping::TooLarge => None,
     };
     ShopList {

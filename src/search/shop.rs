@@ -102,7 +102,7 @@ pub fn cheapest_additions(p: &Problem, goals: &[ObjId], price: &dyn Fn(ObjId) ->
         .collect();
     buy.sort();
     // The tree: the fewest units with the list in the kitchen.
-    let stocked = sp.with_kitchen(&buy);
+    let stocked = sp.stocked_with(&buy);
     let sreach = Reachability::compute(&stocked);
     let tree = crate::search::exact::optimal::solve(
         &stocked,

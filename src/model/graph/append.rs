@@ -40,13 +40,13 @@ impl Foon {
                 format!("{state} {n}")
             };
             draft.states = vec![f.names.intern(&s)];
-            if f.find(&draft.key()).is_none() {
+            if f.find(&draft.key_with(f.identity)).is_none() {
                 break;
             }
             n += 1;
         }
         let mut key = Vec::new();
-        draft.key_into(&mut key);
+        draft.key_into(f.identity, &mut key);
         f.objects.push(draft.to_object());
         let new = f.object_index.push(&key);
         debug_assert_eq!(new.index() + 1, f.objects.len());

@@ -83,8 +83,9 @@ impl Problem {
         }
     }
 
-    /// The problem with `objects` added to the kitchen.
-    pub fn with_kitchen(&self, objects: &[ObjId]) -> Problem {
+    /// The problem with `objects` added to the kitchen (as they are, by
+    /// id; [`Problem::with_kitchen`] matches a whole new kitchen instead).
+    pub fn stocked_with(&self, objects: &[ObjId]) -> Problem {
         let mut p = self.clone();
         for &o in objects {
             p.in_kitchen[o.index()] = true;
@@ -122,7 +123,7 @@ mod tests {
             s.without_serve(&[crate::UnitId(1), s.unit]),
             [crate::UnitId(1)]
         );
-        let more = p.with_kitchen(&[b]);
+        let more = p.stocked_with(&[b]);
         assert!(more.in_kitchen(b) && !p.in_kitchen(b));
     }
 }
