@@ -13,13 +13,18 @@ mod exit;
 mod experiment;
 mod export;
 mod generate;
+mod goals;
+mod human;
 mod lint;
+mod meal;
+mod menu;
 mod merge;
 mod out;
 mod search;
 #[cfg(feature = "serve")]
 mod serve;
 mod shape;
+mod shop;
 mod stats;
 
 use clap::{Parser, Subcommand};
@@ -38,7 +43,7 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Retrieve the task tree of one goal and print it.
+    /// Retrieve the task tree of one goal (or one tree for several: a meal) and print it.
     Search(search::SearchArgs),
     /// Run every goal with every algorithm and print the table.
     Experiment(experiment::ExperimentArgs),
@@ -63,6 +68,10 @@ enum Command {
     Generate(generate::GenerateArgs),
     /// Print the shape of a FOON: the figures the generator imitates.
     Shape(shape::ShapeArgs),
+    /// Every dish the kitchen can make (optimal tree, probability), and the ones it cannot (fewest additions).
+    Menu(menu::MenuArgs),
+    /// The fewest (or cheapest) objects to add to the kitchen so that every goal can be made, and the tree.
+    Shop(shop::ShopArgs),
     /// Serve a local web page to pick a goal and a kitchen and see the tree (and the JSON API under /api/).
     #[cfg(feature = "serve")]
     Serve(serve::ServeArgs),
@@ -102,6 +111,8 @@ fn run(command: Command, o: &mut out::Out) -> Result<exit::Done, foon::Error> {
         Command::Consolidate(a) => consolidate::run(a, o),
         Command::Generate(a) => generate::run(a, o),
         Command::Shape(a) => shape::run(a, o),
+        Command::Menu(a) => menu::run(a, o),
+        Command::Shop(a) => shop::run(a, o),
         #[cfg(feature = "serve")]
         Command::Serve(a) => serve::run(a, o),
         Command::Approx(a) => approx::run(a, o),

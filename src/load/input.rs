@@ -97,6 +97,8 @@ pub(crate) enum Small {
     Costs,
     Plan,
     Tree,
+    Prices,
+    HumanRates,
 }
 
 impl Small {
@@ -110,6 +112,8 @@ impl Small {
             Small::Costs => "a cost list",
             Small::Plan => "a plan",
             Small::Tree => "a task tree",
+            Small::Prices => "a price list",
+            Small::HumanRates => "a list of a person's rates",
         }
     }
 
@@ -122,6 +126,8 @@ impl Small {
             Small::Costs => "motion<TAB>cost lines",
             Small::Plan => "one (fu-<unit>-...) action per line",
             Small::Tree => "a JSON list of units, FOON text or a JSON FOON",
+            Small::Prices => "WHAT<TAB>price lines",
+            Small::HumanRates => "motion<TAB>success rate lines",
         }
     }
 }

@@ -4,4 +4,6 @@
 
 pub mod cost;
 pub(crate) mod hitting_set;
+pub mod human;
 pub mod optimal;
+pub(crate) mod reduce;
