@@ -30,7 +30,10 @@ pub fn from_json<T: serde::de::DeserializeOwned>(
         .and_then(|j| j.call_method1("dumps", (value,)))
         .and_then(|t| t.extract())
         .map_err(|e| format!("{what}: cannot be written as JSON: {e}"))?;
-    serde_json::from_str(&text).map_err(|e| format!("{what}: {e}"))
+    // Through a `Value`, so that the message has no place in a text the
+    // caller never wrote.
+    let v: serde_json::Value = serde_json::from_str(&text).map_err(|e| format!("{what}: {e}"))?;
+    serde_json::from_value(v).map_err(|e| format!("{what}: {e}"))
 }
 
 /// A path argument: `str` or `os.PathLike`.
@@ -63,21 +66,21 @@ pub fn foon_inputs(value: &Bound<'_, PyAny>) -> PyResult<Vec<Input>> {
 
 /// A list of objects (a kitchen or goal list): a path to a JSON file, or
 /// the objects themselves (dicts or `foon.Object`s), which the library then
-/// reads as the JSON text it would read from a file named `<name argument>`.
+/// reads as the JSON text it would read from a file named `<name argument>`,
+/// written one entry a line: line N of a message is the list's N-th entry.
 pub fn objects_input(value: &Bound<'_, PyAny>, name: &str) -> PyResult<Input> {
     if value.is_instance_of::<PyList>() || value.is_instance_of::<PyTuple>() {
-        let mut items = Vec::new();
+        let mut lines = Vec::new();
         for v in value.try_iter()? {
             let v = v?;
-            match v.cast::<crate::objects::Object>() {
-                Ok(o) => items.push(serde_json::to_value(o.get().spec()).expect("serializable")),
-                Err(_) => items.push(
-                    from_json::<serde_json::Value>(&v, &format!("{name}="))
-                        .map_err(crate::errors::usage)?,
-                ),
-            }
+            let item = match v.cast::<crate::objects::Object>() {
+                Ok(o) => serde_json::to_value(o.get().spec()).expect("serializable"),
+                Err(_) => from_json::<serde_json::Value>(&v, &format!("{name}="))
+                    .map_err(crate::errors::usage)?,
+            };
+            lines.push(serde_json::to_string(&item).expect("serializable"));
         }
-        let text = serde_json::to_string_pretty(&items).expect("serializable");
+        let text = format!("[{}]\n", lines.join(",\n"));
         return Ok(Input::text(format!("<{name} argument>"), text));
     }
     file_input(value)

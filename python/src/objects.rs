@@ -234,7 +234,11 @@ pub fn spec_of(value: &Bound<'_, PyAny>) -> PyResult<ObjectSpec> {
         return Ok(o.get().spec().clone());
     }
     if value.cast::<PyDict>().is_ok() {
-        return crate::convert::from_json(value, "an object").map_err(crate::errors::usage);
+        return crate::convert::from_json(value, "an object").map_err(|e| {
+            crate::errors::usage(format!(
+                "{e}; expected {{\"label\", \"states\", \"ingredients\", \"container\"}}"
+            ))
+        });
     }
     Err(crate::errors::usage(format!(
         "expected an object: a foon.Object or a dict {{\"label\", \"states\", \"ingredients\", \"container\"}}, got {}",
