@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # CI for the Python package (docs/python.md): a virtual environment filled
 # from PyPI (maturin, pytest, and pandas and IPython for the DataFrame and
-# notebook tests), the package built and installed by `pip install .` —
-# in cargo's dev profile, as CI checks behaviour, not speed — then pytest
-# on python/tests, which compares with the CLI built by `cargo test`.
+# notebook tests), the extension's formatting and lints checked, the
+# package built and installed by `pip install .` — in cargo's dev profile,
+# as CI checks behaviour, not speed — then pytest on python/tests, which
+# compares with the CLI built by `cargo test`.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export FOON_DATA="${FOON_DATA:-../shared/foon}"
@@ -13,8 +14,11 @@ if [ ! -x "$venv/bin/python" ]; then
 fi
 "$venv/bin/pip" install --quiet --disable-pip-version-check "maturin>=1.9,<2" pytest pandas ipython
 cargo build --quiet --bin foon
+# The extension is its own workspace: the root's fmt and clippy miss it.
+cargo fmt --manifest-path python/Cargo.toml -- --check
+cargo clippy --quiet --manifest-path python/Cargo.toml --lib -- -D warnings
 PATH="$PWD/$venv/bin:$PATH" MATURIN_PEP517_ARGS="--profile dev" "$venv/bin/pip" install --quiet --disable-pip-version-check \
     --no-build-isolation --force-reinstall --no-deps .
-# Run from outside the source tree so that the installed package is tested.
+# The installed package is what the tests import (python/ is not on sys.path).
 FOON_BIN="$PWD/target/debug/foon" "$venv/bin/python" -m pytest -q -p no:cacheprovider \
     --rootdir python/tests python/tests
