@@ -42,9 +42,11 @@ from ._foon import (
     __version__,
     export_pddl,
     lint,
-    load,
     merge,
 )
+
+#: Loads a dataset: the same as Dataset.load (see its help).
+load = Dataset.load
 
 __all__ = [
     "ALGORITHMS",

@@ -221,67 +221,8 @@ ObjectsArg = Union[PathLike, Sequence[ObjectLike]]
 class Dataset:
     """A FOON with its kitchen, goals, motion rates and utensils; immutable, shared."""
     @staticmethod
-    def load(
-        path_or_dir: Optional[PathLike] = None,
-        *,
-        foon: Union[PathLike, Sequence[PathLike], None] = None,
-        kitchen: Optional[ObjectsArg] = None,
-        goals: Optional[ObjectsArg] = None,
-        motions: Union[PathLike, Mapping[str, float], None] = None,
-        utensils: Union[PathLike, Sequence[str], None] = None,
-        costs: Union[PathLike, Mapping[str, float], None] = None,
-        level: int = 3,
-        skip_bad_units: bool = False,
-        memory_limit: Optional[int] = None,
-    ) -> "Dataset": ...
-    def search(
-        self, goal: GoalLike, algorithm: str = "optimal", paper: bool = False
-    ) -> Union[TaskTree, CannotMake]: ...
-    def experiment(
-        self,
-        algorithms: Optional[Sequence[str]] = None,
-        paper: bool = False,
-        progress: Optional[Callable[[int, str], Any]] = None,
-    ) -> Experiment: ...
-    def goal(self, goal: GoalLike) -> Object: ...
-    def cannot_make(self, goal: GoalLike) -> bool: ...
-    def export_pddl(self, goal: GoalLike, out: PathLike, consume: bool = False) -> Dict[str, Any]: ...
-    def draw(
-        self,
-        around: Optional[str] = None,
-        radius: int = 1,
-        units: Optional[str] = None,
-        max_units: int = 150,
-    ) -> Picture: ...
-    @property
-    def name(self) -> str: ...
-    @property
-    def goals(self) -> List[Object]: ...
-    @property
-    def unit_count(self) -> int: ...
-    @property
-    def object_count(self) -> int: ...
-    @property
-    def units(self) -> List[Unit]: ...
-    @property
-    def unknown_motions(self) -> List[str]: ...
-    @property
-    def skipped(self) -> List[str]: ...
-
-def load(
-    path_or_dir: Optional[PathLike] = None,
-    *,
-    foon: Union[PathLike, Sequence[PathLike], None] = None,
-    kitchen: Optional[ObjectsArg] = None,
-    goals: Optional[ObjectsArg] = None,
-    motions: Union[PathLike, Mapping[str, float], None] = None,
-    utensils: Union[PathLike, Sequence[str], None] = None,
-    costs: Union[PathLike, Mapping[str, float], None] = None,
-    level: int = 3,
-    skip_bad_units: bool = False,
-    memory_limit: Optional[int] = None,
-) -> Dataset:
-    """Loads a dataset; with no arguments the embedded example."""
+    load = Dataset.load
+"""Loads a dataset; with no arguments the embedded example (the same as Dataset.load)."""
 
 def merge(
     inputs: Union[PathLike, Sequence[PathLike]],

@@ -16,7 +16,7 @@ use std::sync::Arc;
 /// it, loaded once. Immutable: searches share it, and every tree, unit and
 /// answer taken from it holds it rather than a copy.
 ///
-/// Make one with `foon.load(...)` (or `foon.Dataset.load(...)`).
+/// Make one with `foon.load(...)`, the same as `foon.Dataset.load(...)`.
 #[pyclass(frozen, module = "foon")]
 pub struct Dataset {
     pub data: Arc<foon::Dataset>,
@@ -84,60 +84,6 @@ pub fn inputs(
     Ok(i)
 }
 
-/// Loads a dataset. With no arguments, the example FOON embedded in the
-/// package (three goals: one that can be made, one that cannot, one that
-/// needs the utensil rule).
-///
-/// path_or_dir: a data directory holding FOON.txt, kitchen.json,
-///     goal_nodes.json, motion.txt, utensils.txt; or a FOON file (plain,
-///     ID'd or JSON; "-" for standard input).
-/// foon: the FOON, overriding the one in the directory: a file, a directory
-///     of subgraphs, or a list of them (read into one graph).
-/// kitchen, goals: a JSON file, or a list of objects (dicts like
-///     kitchen.json entries, or foon.Object).
-/// motions: a file of motion<TAB>rate lines, or a dict {motion: rate}.
-/// utensils: a file of labels, one per line, or a list of labels.
-/// costs: per-motion costs for "min-cost": a file or a dict {motion: cost}.
-/// level: 3 = full objects, 2 = label and states, 1 = label only.
-/// skip_bad_units: leave out defective units (see Dataset.skipped) instead
-///     of raising foon.ParseError.
-/// memory_limit: MiB the read may use (default: what the machine has).
-///
-/// Files not given come from the directory, else from the example. Raises
-/// foon.ParseError (with .file and .line), foon.FileError, foon.LimitError.
-#[pyfunction]
-#[pyo3(signature = (path_or_dir = None, *, foon = None, kitchen = None, goals = None, motions = None, utensils = None, costs = None, level = 3, skip_bad_units = false, memory_limit = None))]
-#[allow(clippy::too_many_arguments)]
-pub fn load(
-    py: Python<'_>,
-    path_or_dir: Option<&Bound<'_, PyAny>>,
-    foon: Option<&Bound<'_, PyAny>>,
-    kitchen: Option<&Bound<'_, PyAny>>,
-    goals: Option<&Bound<'_, PyAny>>,
-    motions: Option<&Bound<'_, PyAny>>,
-    utensils: Option<&Bound<'_, PyAny>>,
-    costs: Option<&Bound<'_, PyAny>>,
-    level: u8,
-    skip_bad_units: bool,
-    memory_limit: Option<u64>,
-) -> PyResult<Dataset> {
-    let read = read_options(level, skip_bad_units, memory_limit)?;
-    let inputs = inputs(
-        path_or_dir,
-        foon,
-        kitchen,
-        goals,
-        motions,
-        utensils,
-        costs,
-        read,
-    )?;
-    let data = py.detach(|| foon::Dataset::load(&inputs)).or_raise()?;
-    Ok(Dataset {
-        data: Arc::new(data),
-    })
-}
-
 /// The names of the algorithms, in the registry's order.
 pub fn algorithm_names() -> Vec<&'static str> {
     Algorithm::all().iter().map(|a| a.name()).collect()
@@ -150,12 +96,31 @@ pub fn mode(paper: bool) -> Mode {
 
 #[pymethods]
 impl Dataset {
-    /// Loads a dataset: the same as foon.load (see its help).
+    /// Loads a dataset. With no arguments, the example FOON embedded in the
+    /// package (three goals: one that can be made, one that cannot, one that
+    /// needs the utensil rule).
+    ///
+    /// path_or_dir: a data directory holding FOON.txt, kitchen.json,
+    ///     goal_nodes.json, motion.txt, utensils.txt; or a FOON file (plain,
+    ///     ID'd or JSON; "-" for standard input).
+    /// foon: the FOON, overriding the one in the directory: a file, a directory
+    ///     of subgraphs, or a list of them (read into one graph).
+    /// kitchen, goals: a JSON file, or a list of objects (dicts like
+    ///     kitchen.json entries, or foon.Object).
+    /// motions: a file of motion<TAB>rate lines, or a dict {motion: rate}.
+    /// utensils: a file of labels, one per line, or a list of labels.
+    /// costs: per-motion costs for "min-cost": a file or a dict {motion: cost}.
+    /// level: 3 = full objects, 2 = label and states, 1 = label only.
+    /// skip_bad_units: leave out defective units (see Dataset.skipped) instead
+    ///     of raising foon.ParseError.
+    /// memory_limit: MiB the read may use (default: what the machine has).
+    ///
+    /// Files not given come from the directory, else from the example. Raises
+    /// foon.ParseError (with .file and .line), foon.FileError, foon.LimitError.
     #[staticmethod]
     #[pyo3(signature = (path_or_dir = None, *, foon = None, kitchen = None, goals = None, motions = None, utensils = None, costs = None, level = 3, skip_bad_units = false, memory_limit = None))]
     #[allow(clippy::too_many_arguments)]
-    #[pyo3(name = "load")]
-    fn load_static(
+    fn load(
         py: Python<'_>,
         path_or_dir: Option<&Bound<'_, PyAny>>,
         foon: Option<&Bound<'_, PyAny>>,
@@ -168,8 +133,8 @@ impl Dataset {
         skip_bad_units: bool,
         memory_limit: Option<u64>,
     ) -> PyResult<Dataset> {
-        load(
-            py,
+        let read = read_options(level, skip_bad_units, memory_limit)?;
+        let inputs = inputs(
             path_or_dir,
             foon,
             kitchen,
@@ -177,10 +142,12 @@ impl Dataset {
             motions,
             utensils,
             costs,
-            level,
-            skip_bad_units,
-            memory_limit,
-        )
+            read,
+        )?;
+        let data = py.detach(|| foon::Dataset::load(&inputs)).or_raise()?;
+        Ok(Dataset {
+            data: Arc::new(data),
+        })
     }
 
     /// Retrieves the task tree of one goal and checks it against the kitchen.

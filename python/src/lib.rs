@@ -33,7 +33,6 @@ fn foon_native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<authoring::LintReport>()?;
     m.add_class::<authoring::Finding>()?;
     m.add_class::<authoring::Picture>()?;
-    m.add_function(wrap_pyfunction!(dataset::load, m)?)?;
     m.add_function(wrap_pyfunction!(authoring::merge, m)?)?;
     m.add_function(wrap_pyfunction!(authoring::lint, m)?)?;
     m.add_function(wrap_pyfunction!(authoring::export_pddl, m)?)?;
