@@ -150,9 +150,9 @@ impl Answer {
         Ok(emit::picture::dot::picture(&self.picture()?))
     }
 
-    /// The picture a notebook shows.
-    fn _repr_svg_(&self) -> PyResult<String> {
-        self.to_svg()
+    /// The picture a notebook shows; none for a goal not in the FOON.
+    fn _repr_svg_(&self) -> Option<String> {
+        self.to_svg().ok()
     }
 
     /// True for a tree, False for "cannot be made" or a goal not in the FOON.

@@ -25,6 +25,19 @@ def test_rows(example):
     assert "3 goals" in repr(run)
 
 
+def test_a_goal_not_in_the_foon_is_a_row(example):
+    run = foon.load(goals=[{"label": "unicorn"}, {"label": "lemonade", "states": ["mixed"],
+                            "ingredients": ["lemon juice", "water", "sugar"], "container": "glass"}]).experiment()
+    missing = run[0]
+    assert isinstance(missing, foon.NotInFoon) and not missing and missing.units == []
+    assert "unicorn" in missing.message and "unicorn" in repr(missing)
+    assert missing._repr_svg_() is None
+    with pytest.raises(foon.GoalError):
+        missing.to_svg()
+    assert missing.to_dict()["units"] is None
+    assert isinstance(run[5], foon.TaskTree)
+
+
 def test_same_answers_as_search(example):
     for r in example.experiment():
         assert without_time(r.to_dict()) == without_time(example.search(r.goal, r.algorithm).to_dict())
