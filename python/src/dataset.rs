@@ -243,6 +243,23 @@ impl Dataset {
         crate::authoring::export(py, &self.data, goal, out, consume)
     }
 
+    /// Reads a planner's plan for the goal (one `(fu-<unit>-...)` action
+    /// a line, `;` comments: Fast Downward's sas_plan) and checks it, as
+    /// `foon check --plan`. Returns a foon.PlanCheck; a malformed plan
+    /// raises foon.ParseError with its file and line.
+    fn check_plan(
+        &self,
+        py: Python<'_>,
+        goal: &Bound<'_, PyAny>,
+        plan: &Bound<'_, PyAny>,
+    ) -> PyResult<crate::plan::PlanCheck> {
+        let (goal, _) = self.data.goal(&convert::goal(goal)?).or_raise()?;
+        let plan = convert::file_input(plan)?;
+        let data = &self.data;
+        let report = py.detach(|| data.check_plan(goal, &plan)).or_raise()?;
+        Ok(crate::plan::PlanCheck::new(&self.data, plan.name(), report))
+    }
+
     /// A picture of part of the FOON (or all of it), as `foon draw`:
     /// around=label with radius=steps, or units="START-END" (ids), or
     /// neither for every unit; refused beyond max_units (foon.LimitError).

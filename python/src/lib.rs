@@ -11,6 +11,7 @@ mod dataset;
 mod errors;
 mod experiment;
 mod objects;
+mod plan;
 mod why;
 
 use pyo3::prelude::*;
@@ -33,6 +34,7 @@ fn foon_native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<authoring::LintReport>()?;
     m.add_class::<authoring::Finding>()?;
     m.add_class::<authoring::Picture>()?;
+    m.add_class::<plan::PlanCheck>()?;
     m.add_function(wrap_pyfunction!(authoring::merge, m)?)?;
     m.add_function(wrap_pyfunction!(authoring::lint, m)?)?;
     m.add_function(wrap_pyfunction!(authoring::export_pddl, m)?)?;

@@ -61,3 +61,35 @@ def test_draw(example, cli):
     assert p.title and p._repr_svg_() == p.to_svg()
     assert cli("draw", "--around", "lemon").stdout == p.to_svg()
     assert example.draw(units="0-2").to_dot().startswith("digraph")
+
+
+def plan_of(units, domain):
+    """A plan naming each unit's action, found in the exported domain by its
+    `fu-<unit>-` prefix."""
+    names = [line.split()[1] for line in domain.splitlines() if line.strip().startswith("(:action")]
+    return "".join(f"({next(n for n in names if n.startswith(f'fu-{u.id}-'))})\n" for u in units)
+
+
+def test_check_plan(example, cli, tmp_path):
+    tree = example.search("lemonade", "optimal")
+    w = example.export_pddl("lemonade", tmp_path)
+    domain = w["domain"].read_text()
+    good = tmp_path / "good_plan"
+    good.write_text(plan_of(tree.order, domain) + "; cost = 4 (unit cost)\n")
+    c = example.check_plan("lemonade", good)
+    assert c and c.executable and c.repeated == 0 and c.out_of_order is None
+    assert [u.id for u in c.steps] == [u.id for u in tree.order]
+    assert str(c) == cli("check", "--goal", "lemonade", "--plan", good).stdout
+    backwards = tmp_path / "backwards_plan"
+    backwards.write_text(plan_of(reversed(tree.order), domain))
+    c = example.check_plan("lemonade", backwards)
+    assert not c and c.out_of_order is not None and c.out_of_order[0] == 0
+    assert c.order is not None  # the units run, in another order
+    bad = tmp_path / "bad_plan"
+    bad.write_text(plan_of(tree.order[:1], domain) + "(nonsense)\n")
+    try:
+        example.check_plan("lemonade", bad)
+    except foon.ParseError as e:
+        assert e.file == str(bad) and e.line == 2
+    else:
+        raise AssertionError("a malformed plan must raise")
