@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # CI for the Python package (docs/python.md): a virtual environment filled
-# from PyPI (maturin, pytest, and pandas and IPython for the DataFrame and
-# notebook tests), the extension's formatting and lints checked, the
+# from PyPI (maturin, pytest, pandas and IPython for the DataFrame and
+# notebook tests, mypy for the stubs), the extension's formatting and lints checked, the
 # package built and installed by `pip install .` — in cargo's dev profile,
 # as CI checks behaviour, not speed — then pytest on python/tests, which
 # compares with the CLI built by `cargo test`.
@@ -12,13 +12,15 @@ venv=target/python-venv
 if [ ! -x "$venv/bin/python" ]; then
     python3 -m venv "$venv"
 fi
-"$venv/bin/pip" install --quiet --disable-pip-version-check "maturin>=1.9,<2" pytest pandas ipython
+"$venv/bin/pip" install --quiet --disable-pip-version-check "maturin>=1.9,<2" pytest pandas ipython mypy
 cargo build --quiet --bin foon
 # The extension is its own workspace: the root's fmt and clippy miss it.
 cargo fmt --manifest-path python/Cargo.toml -- --check
 cargo clippy --quiet --manifest-path python/Cargo.toml --lib -- -D warnings
 PATH="$PWD/$venv/bin:$PATH" MATURIN_PEP517_ARGS="--profile dev" "$venv/bin/pip" install --quiet --disable-pip-version-check \
     --no-build-isolation --force-reinstall --no-deps .
+# The stubs say what the module has (mypy's stubtest, against the import).
+"$venv/bin/python" -m mypy.stubtest foon
 # The installed package is what the tests import (python/ is not on sys.path).
 FOON_BIN="$PWD/target/debug/foon" "$venv/bin/python" -m pytest -q -p no:cacheprovider \
     --rootdir python/tests python/tests

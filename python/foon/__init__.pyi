@@ -1,18 +1,49 @@
 """Type stubs of the foon package (the native module foon._foon)."""
 
 import os
-from typing import Any, Callable, Dict, Iterator, List, Literal, Mapping, Optional, Sequence, Tuple, Union
+from typing_extensions import disjoint_base
+from typing import final, Any, Callable, Dict, Iterator, List, Literal, Mapping, Optional, Sequence, Tuple, Union
+
+__all__ = [
+    "ALGORITHMS",
+    "Answer",
+    "CannotMake",
+    "Cause",
+    "Dataset",
+    "Experiment",
+    "FileError",
+    "Finding",
+    "FoonError",
+    "GoalError",
+    "Lack",
+    "LimitError",
+    "LintReport",
+    "NotInFoon",
+    "Object",
+    "ParseError",
+    "Picture",
+    "PlanCheck",
+    "TaskTree",
+    "Unit",
+    "UsageError",
+    "Why",
+    "__version__",
+    "export_pddl",
+    "lint",
+    "load",
+    "merge",
+]
 
 __version__: str
 ALGORITHMS: List[str]
 """The algorithms' names: ids, gbfs-success, gbfs-inputs, optimal, max-success, min-cost."""
 
-PathLike = Union[str, "os.PathLike[str]"]
-ObjectLike = Union["Object", Mapping[str, Any]]
+_PathLike = Union[str, "os.PathLike[str]"]
+_ObjectLike = Union["Object", Mapping[str, Any]]
 """A foon.Object, or a dict like a kitchen.json entry."""
-GoalLike = Union[str, ObjectLike]
+_GoalLike = Union[str, _ObjectLike]
 """A label, or an object in full."""
-Cite = Union[int, Literal["itself", "cycle", "hidden"]]
+_Cite = Union[int, Literal["itself", "cycle", "hidden"]]
 
 class FoonError(Exception):
     """Any error of the foon library, located where it has a place."""
@@ -40,15 +71,16 @@ class UsageError(FoonError):
 class LimitError(FoonError):
     """An input or output too large for the memory or limit allowed."""
 
+@final
 class Object:
     """An object in a state, as a kitchen.json entry. Immutable, hashable."""
-    def __init__(
-        self,
+    def __new__(
+        cls,
         label: str,
         states: Sequence[str] = ...,
         ingredients: Sequence[str] = ...,
         container: Optional[str] = None,
-    ) -> None: ...
+    ) -> "Object": ...
     @property
     def label(self) -> str: ...
     @property
@@ -58,9 +90,10 @@ class Object:
     @property
     def container(self) -> Optional[str]: ...
     def to_dict(self) -> Dict[str, Any]: ...
-    def __eq__(self, other: object) -> bool: ...
+    def __eq__(self, other: object, /) -> bool: ...
     def __hash__(self) -> int: ...
 
+@final
 class Unit:
     """A functional unit of the dataset (a view): motion, inputs, outputs."""
     @property
@@ -80,6 +113,7 @@ class Unit:
     def to_dict(self) -> Dict[str, Any]: ...
     def to_foon(self) -> str: ...
 
+@disjoint_base
 class Answer:
     """One goal searched with one algorithm (TaskTree, CannotMake or NotInFoon)."""
     @property
@@ -94,8 +128,6 @@ class Answer:
     def reachable(self) -> bool: ...
     @property
     def seconds(self) -> float: ...
-    @property
-    def units(self) -> List[Unit]: ...
     def to_dict(self) -> Dict[str, Any]: ...
     def to_json(self) -> str:
         """Exactly `foon search --format json`'s output."""
@@ -104,8 +136,11 @@ class Answer:
     def _repr_svg_(self) -> Optional[str]: ...
     def __bool__(self) -> bool: ...
 
+@final
 class TaskTree(Answer):
     """A task tree, checked against the kitchen."""
+    @property
+    def units(self) -> List[Unit]: ...
     @property
     def order(self) -> Optional[List[Unit]]: ...
     @property
@@ -121,6 +156,7 @@ class TaskTree(Answer):
     def to_foon(self) -> str: ...
     def __len__(self) -> int: ...
 
+@final
 class Lack:
     """A unit that makes a cause's object, and the required input it lacks."""
     @property
@@ -130,10 +166,11 @@ class Lack:
     @property
     def lacks(self) -> Object: ...
     @property
-    def cite(self) -> Cite: ...
+    def cite(self) -> _Cite: ...
     @property
-    def also(self) -> List[Tuple[Object, Cite]]: ...
+    def also(self) -> List[Tuple[Object, _Cite]]: ...
 
+@final
 class Cause:
     """An object that cannot be made, with the units that make it."""
     @property
@@ -141,6 +178,7 @@ class Cause:
     @property
     def units(self) -> List[Lack]: ...
 
+@final
 class Why:
     """Why a goal cannot be made: the typed derivation and the fewest additions."""
     @property
@@ -159,20 +197,29 @@ class Why:
     def unexplained(self) -> int: ...
     def to_dict(self) -> Dict[str, Any]: ...
 
+@final
 class CannotMake(Answer):
     """The goal cannot be made from this kitchen (a value; falsy)."""
+    @property
+    def units(self) -> List[Unit]:
+        """Always empty."""
     @property
     def why(self) -> Why: ...
     @property
     def additions(self) -> Optional[List[Object]]: ...
 
+@final
 class NotInFoon(Answer):
     """An experiment's goal that the FOON does not have."""
     @property
+    def units(self) -> List[Unit]:
+        """Always empty."""
+    @property
     def message(self) -> str: ...
 
-AnyAnswer = Union[TaskTree, CannotMake, NotInFoon]
+_AnyAnswer = Union[TaskTree, CannotMake, NotInFoon]
 
+@final
 class Experiment:
     """Goals × algorithms, goal by goal."""
     @property
@@ -180,16 +227,17 @@ class Experiment:
     @property
     def algorithms(self) -> List[str]: ...
     @property
-    def rows(self) -> List[AnyAnswer]: ...
+    def rows(self) -> List[_AnyAnswer]: ...
     def __len__(self) -> int: ...
-    def __getitem__(self, index: int) -> AnyAnswer: ...
-    def __iter__(self) -> Iterator[AnyAnswer]: ...
+    def __getitem__(self, index: int, /) -> _AnyAnswer: ...
+    def __iter__(self) -> Iterator[_AnyAnswer]: ...
     def table(self) -> str: ...
     def to_dicts(self) -> List[Dict[str, Any]]: ...
     def to_json(self) -> str: ...
     def to_pandas(self) -> Any:
         """A pandas.DataFrame (needs pandas installed)."""
 
+@final
 class Picture:
     """A picture of some units."""
     @property
@@ -198,6 +246,7 @@ class Picture:
     def to_dot(self) -> str: ...
     def _repr_svg_(self) -> str: ...
 
+@final
 class PlanCheck:
     """What Dataset.check_plan found."""
     @property
@@ -212,6 +261,7 @@ class PlanCheck:
     def out_of_order(self) -> Optional[Tuple[int, Object]]: ...
     def __bool__(self) -> bool: ...
 
+@final
 class Finding:
     """One defect foon.lint found."""
     @property
@@ -221,6 +271,7 @@ class Finding:
     @property
     def message(self) -> str: ...
 
+@final
 class LintReport:
     """What foon.lint found."""
     @property
@@ -230,17 +281,66 @@ class LintReport:
     def to_dict(self) -> Dict[str, Any]: ...
     def __len__(self) -> int: ...
 
-ObjectsArg = Union[PathLike, Sequence[ObjectLike]]
+_ObjectsArg = Union[_PathLike, Sequence[_ObjectLike]]
 
+@final
 class Dataset:
     """A FOON with its kitchen, goals, motion rates and utensils; immutable, shared."""
     @staticmethod
-    load = Dataset.load
+    def load(
+        path_or_dir: Optional[_PathLike] = None,
+        *,
+        foon: Union[_PathLike, Sequence[_PathLike], None] = None,
+        kitchen: Optional[_ObjectsArg] = None,
+        goals: Optional[_ObjectsArg] = None,
+        motions: Union[_PathLike, Mapping[str, float], None] = None,
+        utensils: Union[_PathLike, Sequence[str], None] = None,
+        costs: Union[_PathLike, Mapping[str, float], None] = None,
+        level: int = 3,
+        skip_bad_units: bool = False,
+        memory_limit: Optional[int] = None,
+    ) -> "Dataset": ...
+    def search(
+        self, goal: _GoalLike, algorithm: str = "optimal", paper: bool = False
+    ) -> Union[TaskTree, CannotMake]: ...
+    def experiment(
+        self,
+        algorithms: Optional[Sequence[str]] = None,
+        paper: bool = False,
+        progress: Optional[Callable[[int, str], Any]] = None,
+    ) -> Experiment: ...
+    def goal(self, goal: _GoalLike) -> Object: ...
+    def cannot_make(self, goal: _GoalLike) -> bool: ...
+    def export_pddl(self, goal: _GoalLike, out: _PathLike, consume: bool = False) -> Dict[str, Any]: ...
+    def check_plan(self, goal: _GoalLike, plan: _PathLike) -> PlanCheck: ...
+    def draw(
+        self,
+        around: Optional[str] = None,
+        radius: int = 1,
+        units: Optional[str] = None,
+        max_units: int = 150,
+    ) -> Picture: ...
+    @property
+    def name(self) -> str: ...
+    @property
+    def goals(self) -> List[Object]: ...
+    @property
+    def unit_count(self) -> int: ...
+    @property
+    def object_count(self) -> int: ...
+    @property
+    def units(self) -> List[Unit]: ...
+    @property
+    def unknown_motions(self) -> List[str]: ...
+    @property
+    def skipped(self) -> List[str]: ...
+
+load = Dataset.load
 """Loads a dataset; with no arguments the embedded example (the same as Dataset.load)."""
 
 def merge(
-    inputs: Union[PathLike, Sequence[PathLike]],
-    out: PathLike,
+    inputs: Union[_PathLike, Sequence[_PathLike]],
+    out: _PathLike,
     *,
     level: int = 3,
     skip_bad_units: bool = False,
@@ -248,15 +348,15 @@ def merge(
 ) -> Dict[str, int]: ...
 
 def lint(
-    path_or_dir: Optional[PathLike] = None,
+    path_or_dir: Optional[_PathLike] = None,
     *,
-    foon: Union[PathLike, Sequence[PathLike], None] = None,
-    kitchen: Optional[ObjectsArg] = None,
-    motions: Union[PathLike, Mapping[str, float], None] = None,
-    utensils: Union[PathLike, Sequence[str], None] = None,
+    foon: Union[_PathLike, Sequence[_PathLike], None] = None,
+    kitchen: Optional[_ObjectsArg] = None,
+    motions: Union[_PathLike, Mapping[str, float], None] = None,
+    utensils: Union[_PathLike, Sequence[str], None] = None,
     level: int = 3,
     skip_bad_units: bool = False,
     memory_limit: Optional[int] = None,
 ) -> LintReport: ...
 
-def export_pddl(data: Dataset, goal: GoalLike, out: PathLike, consume: bool = False) -> Dict[str, Any]: ...
+def export_pddl(data: Dataset, goal: _GoalLike, out: _PathLike, consume: bool = False) -> Dict[str, Any]: ...
