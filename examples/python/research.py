@@ -35,8 +35,9 @@ try:
 except ImportError:
     pass  # pandas is optional
 
-# 3. One tree, drawn: the smallest executable one for the first goal.
-goal = data.goals[0]
+# 3. One tree, drawn: the smallest executable one for the first goal that
+#    can be made.
+goal = next((g for g in data.goals if not data.cannot_make(g)), data.goals[0])
 tree = data.search(goal, "optimal")
 (out / "tree.svg").write_text(tree.to_svg())
 if isinstance(tree, foon.TaskTree):
