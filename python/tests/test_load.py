@@ -25,16 +25,30 @@ def test_data_directory(tmp_path):
     assert foon.load(str(tmp_path)).unit_count == d.unit_count
 
 
-def test_foon_file_and_list_and_json_form(tmp_path, example):
+def test_foon_file_and_list(tmp_path, example):
     d = foon.load(EXAMPLE / "foon.txt")
     assert d.unit_count == example.unit_count
-    # The FOON as JSON (written by the CLI's convert is not needed: any
-    # form the reader takes): a directory of one plain file.
     sub = tmp_path / "subgraphs"
     sub.mkdir()
     shutil.copy(EXAMPLE / "foon.txt", sub / "a.txt")
     assert foon.load(foon=sub).unit_count == example.unit_count
     assert foon.load(foon=[EXAMPLE / "foon.txt", sub]).unit_count == example.unit_count
+
+
+def test_every_form_the_cli_writes(tmp_path, example, cli):
+    """The FOON as JSON, ID'd text and the lab's JSON, written by `foon
+    convert`, loads to the same answers."""
+    want = example.search("tomato salad").to_dict()
+    want.pop("time_ms")
+    for form, name in [("json", "f.json"), ("ided", "f.txt"), ("lab-json", "lab.json")]:
+        cli("convert", EXAMPLE / "foon.txt", "--to", form, "-o", tmp_path / name)
+        d = foon.load(foon=tmp_path / name, kitchen=EXAMPLE / "kitchen.json",
+                      goals=EXAMPLE / "goal_nodes.json", motions=EXAMPLE / "motion.txt",
+                      utensils=EXAMPLE / "utensils.txt")
+        got = d.search("tomato salad").to_dict()
+        got.pop("time_ms")
+        assert d.unit_count == example.unit_count, form
+        assert got["tree"] == want["tree"] and got["units"] == want["units"], form
 
 
 def test_in_memory_lists(example_kitchen):
