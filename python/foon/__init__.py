@@ -17,64 +17,8 @@ Everything here is the native module ``foon._foon``, a thin layer over the
 foon library's API: see ``help(foon.Dataset)``.
 """
 
-from ._foon import (
-    ALGORITHMS,
-    Answer,
-    CannotMake,
-    Cause,
-    Dataset,
-    Experiment,
-    FileError,
-    Finding,
-    FoonError,
-    GoalError,
-    Lack,
-    LimitError,
-    LintReport,
-    NotInFoon,
-    Object,
-    ParseError,
-    Picture,
-    PlanCheck,
-    TaskTree,
-    Unit,
-    UsageError,
-    Why,
-    __version__,
-    export_pddl,
-    lint,
-    merge,
-)
+from ._foon import *  # noqa: F401,F403 (the classes, exceptions and functions)
+from ._foon import Dataset, __version__  # noqa: F401
 
 #: Loads a dataset: the same as Dataset.load (see its help).
 load = Dataset.load
-
-__all__ = [
-    "ALGORITHMS",
-    "Answer",
-    "CannotMake",
-    "Cause",
-    "Dataset",
-    "Experiment",
-    "FileError",
-    "Finding",
-    "FoonError",
-    "GoalError",
-    "Lack",
-    "LimitError",
-    "LintReport",
-    "NotInFoon",
-    "Object",
-    "ParseError",
-    "Picture",
-    "PlanCheck",
-    "TaskTree",
-    "Unit",
-    "UsageError",
-    "Why",
-    "__version__",
-    "export_pddl",
-    "lint",
-    "load",
-    "merge",
-]

@@ -4,36 +4,6 @@ import os
 from typing_extensions import disjoint_base
 from typing import final, Any, Callable, Dict, Iterator, List, Literal, Mapping, Optional, Sequence, Tuple, Union
 
-__all__ = [
-    "ALGORITHMS",
-    "Answer",
-    "CannotMake",
-    "Cause",
-    "Dataset",
-    "Experiment",
-    "FileError",
-    "Finding",
-    "FoonError",
-    "GoalError",
-    "Lack",
-    "LimitError",
-    "LintReport",
-    "NotInFoon",
-    "Object",
-    "ParseError",
-    "Picture",
-    "PlanCheck",
-    "TaskTree",
-    "Unit",
-    "UsageError",
-    "Why",
-    "__version__",
-    "export_pddl",
-    "lint",
-    "load",
-    "merge",
-]
-
 __version__: str
 ALGORITHMS: List[str]
 """The algorithms' names: ids, gbfs-success, gbfs-inputs, optimal, max-success, min-cost."""
