@@ -269,6 +269,7 @@ class Dataset:
         level: int = 3,
         skip_bad_units: bool = False,
         memory_limit: Optional[int] = None,
+        identity: Literal["course", "fine"] = "course",
     ) -> "Dataset": ...
     def search(
         self, goal: _GoalLike, algorithm: str = "optimal", paper: bool = False
@@ -315,6 +316,7 @@ def merge(
     level: int = 3,
     skip_bad_units: bool = False,
     memory_limit: Optional[int] = None,
+    identity: Literal["course", "fine"] = "course",
 ) -> Dict[str, int]: ...
 
 def lint(
@@ -327,6 +329,7 @@ def lint(
     level: int = 3,
     skip_bad_units: bool = False,
     memory_limit: Optional[int] = None,
+    identity: Literal["course", "fine"] = "course",
 ) -> LintReport: ...
 
 def export_pddl(data: Dataset, goal: _GoalLike, out: _PathLike, consume: bool = False) -> Dict[str, Any]: ...

@@ -16,7 +16,7 @@ use std::sync::Arc;
 /// objects, motions, skipped_units). Raises foon.ParseError with .file and
 /// .line at a defect (unless skip_bad_units=True).
 #[pyfunction]
-#[pyo3(signature = (inputs, out, *, level = 3, skip_bad_units = false, memory_limit = None))]
+#[pyo3(signature = (inputs, out, *, level = 3, skip_bad_units = false, memory_limit = None, identity = "course"))]
 pub fn merge<'py>(
     py: Python<'py>,
     inputs: &Bound<'py, PyAny>,
@@ -24,10 +24,11 @@ pub fn merge<'py>(
     level: u8,
     skip_bad_units: bool,
     memory_limit: Option<u64>,
+    identity: &str,
 ) -> PyResult<Bound<'py, PyAny>> {
     let inputs = convert::foon_inputs(inputs)?;
     let out = convert::path_of(out)?;
-    let opts = read_options(level, skip_bad_units, memory_limit)?;
+    let opts = read_options(level, skip_bad_units, memory_limit, identity)?;
     let (summary, _) = py
         .detach(|| foon::merge_into(&inputs, &out, opts, |_| {}))
         .or_raise()?;
@@ -41,7 +42,7 @@ pub fn merge<'py>(
 /// directory or FOON file, foon=, kitchen=, motions=, utensils=). Returns a
 /// foon.LintReport.
 #[pyfunction]
-#[pyo3(signature = (path_or_dir = None, *, foon = None, kitchen = None, motions = None, utensils = None, level = 3, skip_bad_units = false, memory_limit = None))]
+#[pyo3(signature = (path_or_dir = None, *, foon = None, kitchen = None, motions = None, utensils = None, level = 3, skip_bad_units = false, memory_limit = None, identity = "course"))]
 #[allow(clippy::too_many_arguments)]
 pub fn lint(
     py: Python<'_>,
@@ -53,8 +54,9 @@ pub fn lint(
     level: u8,
     skip_bad_units: bool,
     memory_limit: Option<u64>,
+    identity: &str,
 ) -> PyResult<LintReport> {
-    let read = read_options(level, skip_bad_units, memory_limit)?;
+    let read = read_options(level, skip_bad_units, memory_limit, identity)?;
     let inputs = inputs(
         path_or_dir,
         foon,

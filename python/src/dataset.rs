@@ -22,11 +22,13 @@ pub struct Dataset {
     pub data: Arc<foon::Dataset>,
 }
 
-/// How FOON files are read: level of detail, defective units, memory.
+/// How FOON files are read: level of detail, defective units, memory,
+/// which objects are one.
 pub fn read_options(
     level: u8,
     skip_bad_units: bool,
     memory_limit: Option<u64>,
+    identity: &str,
 ) -> PyResult<ReadOptions> {
     Ok(ReadOptions {
         level: level.to_string().parse().map_err(usage)?,
@@ -36,6 +38,7 @@ pub fn read_options(
             OnBadUnit::Fail
         },
         memory_limit: memory_limit.map(MemoryLimit::megabytes),
+        identity: identity.parse().map_err(usage)?,
     })
 }
 
@@ -114,11 +117,14 @@ impl Dataset {
     /// skip_bad_units: leave out defective units (see Dataset.skipped) instead
     ///     of raising foon.ParseError.
     /// memory_limit: MiB the read may use (default: what the machine has).
+    /// identity: which objects are one: "course" (label, states,
+    ///     ingredients, the last [..] line) or "fine" (also the word before
+    ///     each {..} and [..], and every [..] line, as the lab's FOON_API).
     ///
     /// Files not given come from the directory, else from the example. Raises
     /// foon.ParseError (with .file and .line), foon.FileError, foon.LimitError.
     #[staticmethod]
-    #[pyo3(signature = (path_or_dir = None, *, foon = None, kitchen = None, goals = None, motions = None, utensils = None, costs = None, level = 3, skip_bad_units = false, memory_limit = None))]
+    #[pyo3(signature = (path_or_dir = None, *, foon = None, kitchen = None, goals = None, motions = None, utensils = None, costs = None, level = 3, skip_bad_units = false, memory_limit = None, identity = "course"))]
     #[allow(clippy::too_many_arguments)]
     fn load(
         py: Python<'_>,
@@ -132,8 +138,9 @@ impl Dataset {
         level: u8,
         skip_bad_units: bool,
         memory_limit: Option<u64>,
+        identity: &str,
     ) -> PyResult<Dataset> {
-        let read = read_options(level, skip_bad_units, memory_limit)?;
+        let read = read_options(level, skip_bad_units, memory_limit, identity)?;
         let inputs = inputs(
             path_or_dir,
             foon,

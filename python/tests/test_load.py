@@ -92,6 +92,14 @@ def test_level_one_merges_states(example):
     assert d.object_count < example.object_count
 
 
+def test_identity(example):
+    fine = foon.load(identity="fine")
+    assert fine.unit_count == example.unit_count
+    assert fine.search("tomato salad").to_dict()["tree"] == example.search("tomato salad").to_dict()["tree"]
+    with pytest.raises(foon.UsageError, match="not an identity"):
+        foon.load(identity="loose")
+
+
 def test_skip_bad_units(tmp_path):
     text = (EXAMPLE / "foon.txt").read_text()
     bad = tmp_path / "bad.txt"
