@@ -2,6 +2,7 @@
 //! and the web page call. Each call takes typed inputs and returns a typed
 //! value; none prints, exits or names a command-line flag.
 
+mod approx;
 use crate::answer::{Outcome, Row, Settings, run_one};
 use crate::authoring::{convert, lint, merge, stats};
 use crate::check::plan::PlanCheck;
@@ -15,6 +16,11 @@ use crate::model::graph::UnitId;
 use crate::model::object::{ObjId, ObjectSpec};
 use crate::search::reachability::Reachability;
 use crate::search::{Algorithm, Mode};
+pub use approx::{
+    ApproxSummary, VECTORS_ENV, answer_json, answer_line, answer_svg, answer_text, load_similarity,
+    read_recipe, read_recipes, recipes_html, stand_ins_json, stand_ins_text, summary, summary_json,
+    summary_line, write_report,
+};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -22,6 +28,8 @@ mod kitchen;
 mod lookup;
 mod unit_source;
 pub use unit_source::UnitSource;
+mod trees;
+pub use trees::*;
 
 /// A goal as a caller names it.
 #[derive(Clone, Debug, PartialEq, Eq)]

@@ -1,0 +1,862 @@
+//! The method, request by request: choose the dishes, adapt each one's
+//! tree, check it, and rank what came out.
+
+use crate::approx::adapt::{self, Checked, Rewrite, UnitSpec};
+use crate::approx::dishes::{self, Dish};
+use crate::approx::request::Request;
+use crate::approx::{CANDIDATES, THRESHOLD, TYPE_THRESHOLD};
+use crate::model::lists::{Motions, Utensils};
+use crate::model::object::{ObjId, ObjectSpec};
+use crate::model::problem::Problem;
+use crate::search::reachability::Reachability;
+use crate::search::{self, Algorithm, Mode, Retrieval};
+use crate::similar::Similarity;
+use crate::similar::phrase::Phrase;
+use rustc_hash::{FxHashMap, FxHashSet};
+use std::cell::RefCell;
+use std::rc::Rc;
+
+/// An object of the dish replaced by a requested ingredient.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Substitution {
+    /// The dish's object (`cucumber`).
+    pub from: String,
+    /// The requested ingredient that stands in for it (`zucchini`).
+    pub to: String,
+    /// Their similarity.
+    pub score: f32,
+}
+
+/// A sub-tree of the FOON spliced in for a requested ingredient the dish
+/// lacks.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Splice {
+    /// The requested ingredient.
+    pub ingredient: String,
+    /// The FOON object the sub-tree makes (before any substitution).
+    pub object: ObjectSpec,
+    /// Similarity of the object's label to the ingredient.
+    pub score: f32,
+    /// Units the sub-tree adds (0: the kitchen has it as it is).
+    pub units: usize,
+}
+
+/// A requested ingredient the tree does not have, and why.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Uncovered {
+    /// The ingredient.
+    pub ingredient: String,
+    /// Why not.
+    pub why: String,
+}
+
+/// One candidate dish, adapted to the request and checked.
+#[derive(Clone, Debug)]
+pub struct Approximation {
+    /// The FOON dish it started from.
+    pub dish: ObjectSpec,
+    /// The dish's optimal tree's size before adaptation.
+    pub dish_units: usize,
+    /// The adapted goal.
+    pub goal: ObjectSpec,
+    /// The adapted tree as a problem of its own, its tree and its verdict.
+    pub checked: Checked,
+    /// Objects replaced.
+    pub substitutions: Vec<Substitution>,
+    /// Sub-trees added.
+    pub splices: Vec<Splice>,
+    /// The dish's ingredients the request does not ask for, left out.
+    pub dropped: Vec<String>,
+    /// The dish's ingredients the request does not ask for, kept because a
+    /// unit cannot run without them.
+    pub kept: Vec<String>,
+    /// Requested ingredients not in the tree, with the reason.
+    pub uncovered: Vec<Uncovered>,
+    /// Share of the requested ingredients (merged by label) in the tree.
+    pub coverage: f64,
+    /// Share of the requested (ingredient, state) pairs the tree brings the
+    /// ingredient to.
+    pub state_coverage: f64,
+    /// How well the dish matched before adaptation: requested ingredients
+    /// it has a counterpart for.
+    pub matched: usize,
+    /// Similarity of the dish to the requested type (1 without a type).
+    pub type_score: f32,
+    /// The matches' similarities, added up.
+    pub match_score: f32,
+    /// What the candidates are ranked by, 0 to 3.5: half the type score,
+    /// the matches' similarities per requested item, the coverage, and the
+    /// share of the requested items in the final dish's ingredient list.
+    pub score: f64,
+}
+
+impl Approximation {
+    /// Whether the adapted tree can be executed.
+    pub fn executable(&self) -> bool {
+        self.checked.verdict.is_executable()
+    }
+
+    /// Units of the adapted tree.
+    pub fn units(&self) -> usize {
+        self.checked.tree.units.len()
+    }
+}
+
+/// What a request gives: the candidates, best first, or why there is none.
+#[derive(Clone, Debug)]
+pub struct Answer {
+    /// The request.
+    pub request: Request,
+    /// Adapted candidates, best first (executable ones only).
+    pub candidates: Vec<Approximation>,
+    /// When there is no candidate: why, naming the closest dishes.
+    pub refusal: Option<String>,
+    /// A note on the dish type: the FOON's dishes of it, or that it has none.
+    pub type_note: String,
+}
+
+impl Answer {
+    /// The best candidate.
+    pub fn best(&self) -> Option<&Approximation> {
+        self.candidates.first()
+    }
+}
+
+/// A requested item matched to a dish's food: (item, food, similarity).
+type Match = (usize, usize, f32);
+
+struct DishEntry {
+    dish: Dish,
+    spec: ObjectSpec,
+    units: Rc<Vec<UnitSpec>>,
+    foods: Vec<(String, Phrase)>,
+}
+
+struct Item {
+    label: String,
+    phrase: Phrase,
+    states: Vec<String>,
+}
+
+/// Approximate retrieval over one problem and one model: the dishes and
+/// their trees are found once and reused for every request.
+pub struct Approximator<'a> {
+    pub(super) p: &'a Problem,
+    pub(super) sim: &'a Similarity,
+    pub(super) utensils: Utensils,
+    pub(super) motions: Motions,
+    pub(super) kitchen: Vec<ObjectSpec>,
+    reach: Reachability,
+    /// Found at the first request: `search --substitute` needs none.
+    dishes: std::cell::OnceCell<Vec<DishEntry>>,
+    foods: Vec<(String, Phrase, Vec<ObjId>)>,
+    trees: RefCell<FxHashMap<ObjId, Option<Rc<Vec<UnitSpec>>>>>,
+    /// The kitchen's objects by label (indices into `kitchen`).
+    kitchen_by_label: FxHashMap<String, Vec<usize>>,
+    /// Labels and states prepared for comparison, as they are met.
+    phrases: RefCell<FxHashMap<String, Rc<Phrase>>>,
+}
+
+impl<'a> Approximator<'a> {
+    /// Approximate retrieval over `p`, whose kitchen file held `kitchen`
+    /// (all of it: objects the FOON lacks may stand in for ones it has).
+    /// The dishes and their trees are found at the first request.
+    pub fn new(
+        p: &'a Problem,
+        sim: &'a Similarity,
+        kitchen: &[ObjectSpec],
+        utensils: Utensils,
+        motions: Motions,
+    ) -> Self {
+        let f = &p.foon;
+        let norm = |s: &String| crate::util::intern::normalize(s).into_owned();
+        let kitchen: Vec<ObjectSpec> = kitchen
+            .iter()
+            .map(|k| ObjectSpec {
+                label: norm(&k.label),
+                states: k.states.iter().map(norm).collect(),
+                ingredients: k.ingredients.iter().map(norm).collect(),
+                container: k.container.as_ref().map(norm),
+            })
+            .collect();
+        let mut kitchen_by_label: FxHashMap<String, Vec<usize>> = FxHashMap::default();
+        for (i, k) in kitchen.iter().enumerate() {
+            kitchen_by_label.entry(k.label.clone()).or_default().push(i);
+        }
+        // Food: what the FOON puts in something (ingredient lists), by label.
+        let mut food_labels: FxHashSet<crate::util::intern::Sym> = FxHashSet::default();
+        for o in f.objects() {
+            food_labels.extend(o.ingredients().iter().copied());
+        }
+        let mut by_label: FxHashMap<crate::util::intern::Sym, Vec<ObjId>> = FxHashMap::default();
+        for (i, o) in f.objects().iter().enumerate() {
+            if food_labels.contains(&o.label())
+                && !utensils.labels.contains(f.names.resolve(o.label()))
+            {
+                by_label.entry(o.label()).or_default().push(ObjId(i as u32));
+            }
+        }
+        let mut foods: Vec<(String, Phrase, Vec<ObjId>)> = by_label
+            .into_iter()
+            .map(|(l, ids)| {
+                let label = f.names.resolve(l).to_string();
+                (label.clone(), sim.phrase(&label), ids)
+            })
+            .collect();
+        foods.sort_by(|a, b| a.0.cmp(&b.0));
+        Approximator {
+            p,
+            sim,
+            utensils,
+            motions,
+            kitchen,
+            reach: Reachability::compute(p),
+            dishes: std::cell::OnceCell::new(),
+            foods,
+            trees: RefCell::default(),
+            kitchen_by_label,
+            phrases: RefCell::default(),
+        }
+    }
+
+    /// The finished dishes that can be made, each with its optimal tree and
+    /// its foods.
+    fn dishes(&self) -> &[DishEntry] {
+        self.dishes.get_or_init(|| self.find_dishes())
+    }
+
+    fn find_dishes(&self) -> Vec<DishEntry> {
+        let (p, sim, f) = (self.p, self.sim, &self.p.foon);
+        let mut out = Vec::new();
+        for dish in dishes::finished(p, sim) {
+            let Some(units) = self.tree_for(dish.id) else {
+                continue;
+            };
+            // The dish's foods: what its tree puts in something, less the
+            // mixtures it makes on the way (a greek salad's `salad`).
+            let mut seen: FxHashSet<String> = units
+                .iter()
+                .flat_map(|u| u.inputs.iter().chain(&u.outputs))
+                .filter(|o| !o.ingredients.is_empty())
+                .map(|o| o.label.clone())
+                .collect();
+            let mut foods = Vec::new();
+            for u in units.iter() {
+                for o in u.inputs.iter().chain(&u.outputs) {
+                    for i in &o.ingredients {
+                        if seen.insert(i.clone()) {
+                            foods.push((i.clone(), sim.phrase(i)));
+                        }
+                    }
+                }
+            }
+            let spec = f.object(dish.id).to_spec(&f.names);
+            out.push(DishEntry {
+                dish,
+                spec,
+                units,
+                foods,
+            });
+        }
+        out
+    }
+
+    /// The FOON's finished dishes that can be made, by label.
+    pub fn dish_labels(&self) -> Vec<&str> {
+        self.dishes()
+            .iter()
+            .map(|d| d.dish.label.as_str())
+            .collect()
+    }
+
+    /// The optimal tree of an object, written out in execution order
+    /// (empty for an object the kitchen has); `None` when it cannot be made.
+    pub(super) fn tree_for(&self, o: ObjId) -> Option<Rc<Vec<UnitSpec>>> {
+        if let Some(t) = self.trees.borrow().get(&o) {
+            return t.clone();
+        }
+        let t = if self.p.in_kitchen(o) {
+            Some(Rc::new(Vec::new()))
+        } else if !self.reach.can_make(o) {
+            None
+        } else {
+            match search::retrieve(
+                self.p,
+                &self.reach,
+                o,
+                Algorithm::Optimal,
+                Mode::Sound,
+                None,
+            ) {
+                Retrieval::Tree(found) => match found.tree.check(self.p) {
+                    crate::model::tree::Verdict::Executable { order } => {
+                        Some(Rc::new(adapt::write_out(self.p, &order)))
+                    }
+                    crate::model::tree::Verdict::Blocked(_) => None,
+                },
+                Retrieval::CannotMake(_) => None,
+            }
+        };
+        self.trees.borrow_mut().insert(o, t.clone());
+        t
+    }
+
+    /// A label or state prepared for comparison, once.
+    fn phrase(&self, s: &str) -> Rc<Phrase> {
+        if let Some(p) = self.phrases.borrow().get(s) {
+            return p.clone();
+        }
+        let p = Rc::new(self.sim.phrase(s));
+        self.phrases.borrow_mut().insert(s.to_string(), p.clone());
+        p
+    }
+
+    /// Similarity of two labels or states as written.
+    fn like(&self, a: &str, b: &str) -> f32 {
+        self.sim.score(&self.phrase(a), &self.phrase(b))
+    }
+
+    /// The kitchen's objects a rewrite changes, rewritten: a requested
+    /// ingredient is at hand as the object it replaces is.
+    fn kitchen_added(&self, r: &Rewrite) -> Vec<ObjectSpec> {
+        self.kitchen
+            .iter()
+            .filter(|o| {
+                r.replace.contains_key(&o.label)
+                    || o.container
+                        .as_ref()
+                        .is_some_and(|c| r.replace.contains_key(c))
+                    || o.ingredients.iter().any(|i| r.replace.contains_key(i))
+            })
+            .filter_map(|o| r.object(o))
+            .collect()
+    }
+
+    /// Checks a written-out tree from the kitchen file's objects and
+    /// `added` (the rewritten ones); `None` unless it is executable. Only
+    /// kitchen objects of the labels in `units` are handed on: no other can
+    /// be one of their objects, and a kitchen of a thousand objects looked
+    /// up at every trial would cost more than the check.
+    fn check(
+        &self,
+        units: &[UnitSpec],
+        goal: &ObjectSpec,
+        added: &[ObjectSpec],
+    ) -> Option<Checked> {
+        let labels: FxHashSet<&str> = units
+            .iter()
+            .flat_map(|u| u.inputs.iter().chain(&u.outputs))
+            .map(|o| o.label.as_str())
+            .collect();
+        let mut kitchen: Vec<ObjectSpec> = Vec::new();
+        for l in &labels {
+            for &i in self
+                .kitchen_by_label
+                .get(*l)
+                .map(Vec::as_slice)
+                .unwrap_or_default()
+            {
+                kitchen.push(self.kitchen[i].clone());
+            }
+        }
+        kitchen.extend(
+            added
+                .iter()
+                .filter(|o| labels.contains(o.label.as_str()))
+                .cloned(),
+        );
+        let c = adapt::check(units, goal, &kitchen, &self.utensils, &self.motions)?;
+        c.verdict.is_executable().then_some(c)
+    }
+
+    /// The request's ingredients merged by label (singular), states kept.
+    fn items(&self, r: &Request) -> Vec<Item> {
+        let mut items: Vec<Item> = Vec::new();
+        for w in &r.ingredients {
+            let phrase = self.sim.phrase(&w.object);
+            let at = match items.iter().position(|i| i.phrase.words == phrase.words) {
+                Some(at) => at,
+                None => {
+                    items.push(Item {
+                        label: w.object.clone(),
+                        phrase,
+                        states: Vec::new(),
+                    });
+                    items.len() - 1
+                }
+            };
+            if let Some(s) = &w.state
+                && !items[at].states.contains(s)
+            {
+                items[at].states.push(s.clone());
+            }
+        }
+        items
+    }
+
+    /// One-to-one matches of requested items to a dish's foods above the
+    /// threshold, best first: (item, food, score).
+    fn assign(&self, items: &[Item], foods: &[(String, Phrase)]) -> Vec<(usize, usize, f32)> {
+        let mut pairs = Vec::new();
+        for (i, it) in items.iter().enumerate() {
+            for (j, (_, fp)) in foods.iter().enumerate() {
+                let s = self.sim.score(&it.phrase, fp);
+                if s >= THRESHOLD {
+                    pairs.push((i, j, s));
+                }
+            }
+        }
+        pairs.sort_by(|a, b| b.2.total_cmp(&a.2).then(a.0.cmp(&b.0)).then(a.1.cmp(&b.1)));
+        let (mut ui, mut uj) = (vec![false; items.len()], vec![false; foods.len()]);
+        let mut out = Vec::new();
+        for (i, j, s) in pairs {
+            if !ui[i] && !uj[j] {
+                ui[i] = true;
+                uj[j] = true;
+                out.push((i, j, s));
+            }
+        }
+        out
+    }
+
+    /// The candidates for a request, adapted and checked, best first.
+    pub fn approximate(&self, request: &Request) -> Answer {
+        let items = self.items(request);
+        let (pool, type_note, type_scores) = self.pool(request);
+        let mut ranked: Vec<(usize, Vec<Match>)> = pool
+            .iter()
+            .map(|&d| (d, self.assign(&items, &self.dishes()[d].foods)))
+            .collect();
+        ranked.sort_by(|a, b| {
+            let sum = |m: &[(usize, usize, f32)]| m.iter().map(|x| x.2).sum::<f32>();
+            b.1.len()
+                .cmp(&a.1.len())
+                .then(sum(&b.1).total_cmp(&sum(&a.1)))
+                .then(
+                    self.dishes()[a.0]
+                        .units
+                        .len()
+                        .cmp(&self.dishes()[b.0].units.len()),
+                )
+                .then(a.0.cmp(&b.0))
+        });
+        let mut candidates: Vec<Approximation> = ranked
+            .iter()
+            .take(CANDIDATES)
+            .filter_map(|(d, m)| {
+                self.adapt(*d, &items, m, type_scores.get(d).copied().unwrap_or(1.0))
+            })
+            .collect();
+        // Like the request in what it had before adaptation (the matches'
+        // similarities), in what the adapted tree covers, and (half as much)
+        // in type.
+        let n = items.len().max(1) as f64;
+        let in_goal = |a: &Approximation| {
+            let goal: FxHashSet<String> = a
+                .goal
+                .ingredients
+                .iter()
+                .map(|i| self.phrase(i).key())
+                .collect();
+            items
+                .iter()
+                .filter(|i| goal.contains(&i.phrase.key()))
+                .count() as f64
+                / n
+        };
+        for a in &mut candidates {
+            a.score =
+                0.5 * a.type_score as f64 + a.match_score as f64 / n + a.coverage + in_goal(a);
+        }
+        candidates.sort_by(|a, b| {
+            b.score
+                .total_cmp(&a.score)
+                .then(b.state_coverage.total_cmp(&a.state_coverage))
+                .then(a.units().cmp(&b.units()))
+        });
+        let refusal = candidates.is_empty().then(|| {
+            let near: Vec<String> = ranked
+                .iter()
+                .take(3)
+                .map(|(d, _)| self.dishes()[*d].dish.label.clone())
+                .collect();
+            if near.is_empty() {
+                "the FOON has no finished dish that can be made from the kitchen".to_string()
+            } else {
+                format!(
+                    "no dish could be adapted into an executable tree; the closest dishes: {}",
+                    near.join(", ")
+                )
+            }
+        });
+        Answer {
+            request: request.clone(),
+            candidates,
+            refusal,
+            type_note,
+        }
+    }
+
+    /// The dishes to choose from: those of the requested type, or all of
+    /// them when the FOON has none of it; a note saying which; each pooled
+    /// dish's type score.
+    fn pool(&self, request: &Request) -> (Vec<usize>, String, FxHashMap<usize, f32>) {
+        let all: Vec<usize> = (0..self.dishes().len()).collect();
+        let Some(t) = &request.dish_type else {
+            return (
+                all,
+                "no dish type asked for: every dish considered".into(),
+                FxHashMap::default(),
+            );
+        };
+        let tp = self.sim.phrase(t);
+        let mut scored: Vec<(usize, f32)> = self
+            .dishes()
+            .iter()
+            .enumerate()
+            .map(|(i, d)| {
+                let foods: Vec<Phrase> = d.foods.iter().map(|f| f.1.clone()).collect();
+                (i, dishes::type_score(self.sim, &d.dish.phrase, &foods, &tp))
+            })
+            .collect();
+        scored.sort_by(|a, b| b.1.total_cmp(&a.1).then(a.0.cmp(&b.0)));
+        let typed: Vec<(usize, f32)> = scored
+            .iter()
+            .copied()
+            .filter(|x| x.1 >= TYPE_THRESHOLD)
+            .collect();
+        if typed.is_empty() {
+            let near: Vec<String> = scored
+                .iter()
+                .take(3)
+                .map(|&(i, s)| format!("{} ({s:.2})", self.dishes()[i].dish.label))
+                .collect();
+            let note = format!(
+                "the FOON has no {t} dish (none within {TYPE_THRESHOLD}; closest: {}): every dish considered",
+                near.join(", ")
+            );
+            let scores = scored.into_iter().collect();
+            return (all, note, scores);
+        }
+        let names: Vec<String> = typed
+            .iter()
+            .map(|&(i, s)| format!("{} ({s:.2})", self.dishes()[i].dish.label))
+            .collect();
+        let note = format!(
+            "{t} dishes of the FOON: {}",
+            crate::util::words::bounded(names.iter(), 8, ", ")
+        );
+        let scores = typed.iter().copied().collect();
+        (typed.into_iter().map(|x| x.0).collect(), note, scores)
+    }
+
+    fn adapt(
+        &self,
+        d: usize,
+        items: &[Item],
+        matches: &[(usize, usize, f32)],
+        type_score: f32,
+    ) -> Option<Approximation> {
+        let dish = &self.dishes()[d];
+        let mut sub = Rewrite::default();
+        let mut substitutions = Vec::new();
+        let mut matched_item = vec![false; items.len()];
+        let mut matched_food = vec![false; dish.foods.len()];
+        for &(i, j, s) in matches {
+            matched_item[i] = true;
+            matched_food[j] = true;
+            let food = &dish.foods[j].0;
+            if items[i].phrase.words != dish.foods[j].1.words {
+                sub.replace.insert(food.clone(), items[i].label.clone());
+                substitutions.push(Substitution {
+                    from: food.clone(),
+                    to: items[i].label.clone(),
+                    score: s,
+                });
+            }
+        }
+        let mut kitchen = self.kitchen_added(&sub);
+        let mut units = sub.units(&dish.units);
+        let mut goal = sub.object(&dish.spec)?;
+        let mut checked = self.check(&units, &goal, &kitchen)?;
+        // Splice: each requested ingredient without a counterpart.
+        let mut splices = Vec::new();
+        let mut uncovered = Vec::new();
+        for (i, item) in items.iter().enumerate() {
+            if matched_item[i] {
+                continue;
+            }
+            match self.splice(item, &units, &goal, &mut kitchen) {
+                Ok((s, u, g, c)) => {
+                    splices.push(s);
+                    units = u;
+                    goal = g;
+                    checked = c;
+                }
+                Err(why) => uncovered.push(Uncovered {
+                    ingredient: item.label.clone(),
+                    why,
+                }),
+            }
+        }
+        // Drop the dish's extras, all at once if the tree stays executable,
+        // else one by one, keeping those a unit needs.
+        let extras: Vec<String> = dish
+            .foods
+            .iter()
+            .zip(&matched_food)
+            .filter(|(_, m)| !**m)
+            .map(|(f, _)| f.0.clone())
+            .filter(|f| !splices.iter().any(|s: &Splice| s.ingredient == *f))
+            .collect();
+        let try_drop = |drop: &FxHashSet<String>| -> Option<(Vec<UnitSpec>, ObjectSpec, Checked)> {
+            let rw = Rewrite {
+                replace: FxHashMap::default(),
+                drop: drop.clone(),
+            };
+            let g = rw.object(&goal)?;
+            let u = adapt::needed(&rw.units(&units), &g);
+            let c = self.check(&u, &g, &kitchen)?;
+            Some((u, g, c))
+        };
+        // Group testing: a group of extras is dropped when the tree stays
+        // executable without it (and without those dropped before); a group
+        // that cannot go is halved, down to the single extras a unit needs.
+        // With few needed extras this takes far fewer checks than one by one.
+        let (mut dropped, mut kept) = (Vec::new(), Vec::new());
+        let mut drop: FxHashSet<String> = FxHashSet::default();
+        let mut final_state = None;
+        let mut groups: Vec<&[String]> = vec![&extras[..]];
+        while let Some(group) = groups.pop() {
+            if group.is_empty() {
+                continue;
+            }
+            let mut trial = drop.clone();
+            trial.extend(group.iter().cloned());
+            if let Some(r) = try_drop(&trial) {
+                drop = trial;
+                dropped.extend(group.iter().cloned());
+                final_state = Some(r);
+            } else if group.len() == 1 {
+                kept.push(group[0].clone());
+            } else {
+                let (a, b) = group.split_at(group.len() / 2);
+                // The first half is tried first: pushed last.
+                groups.push(b);
+                groups.push(a);
+            }
+        }
+        // In the dish's order, as the extras were found.
+        dropped.sort_by_key(|d| extras.iter().position(|e| e == d));
+        if let Some((u, g, c)) = final_state {
+            units = u;
+            goal = g;
+            checked = c;
+        } else {
+            let u = adapt::needed(&units, &goal);
+            if let Some(c) = self.check(&u, &goal, &kitchen) {
+                units = u;
+                checked = c;
+            }
+        }
+        let (coverage, state_coverage) = self.coverage(items, &units, &goal);
+        Some(Approximation {
+            dish: dish.spec.clone(),
+            dish_units: dish.units.len(),
+            goal,
+            checked,
+            substitutions,
+            splices,
+            dropped,
+            kept,
+            uncovered,
+            coverage,
+            state_coverage,
+            matched: matches.len(),
+            type_score,
+            match_score: matches.iter().map(|m| m.2).sum(),
+            score: 0.0,
+        })
+    }
+
+    /// The sub-tree for a requested ingredient the dish lacks: the FOON's
+    /// object most like it (label first, then state) that can be had, its
+    /// optimal tree with the object substituted, added to the unit that makes
+    /// the goal.
+    #[allow(clippy::type_complexity)]
+    fn splice(
+        &self,
+        item: &Item,
+        units: &[UnitSpec],
+        goal: &ObjectSpec,
+        kitchen: &mut Vec<ObjectSpec>,
+    ) -> Result<(Splice, Vec<UnitSpec>, ObjectSpec, Checked), String> {
+        if !item.phrase.known() {
+            return Err(format!("the word model does not know '{}'", item.label));
+        }
+        let mut labels: Vec<(usize, f32)> = self
+            .foods
+            .iter()
+            .enumerate()
+            .map(|(k, f)| (k, self.sim.score(&item.phrase, &f.1)))
+            .collect();
+        labels.sort_by(|a, b| b.1.total_cmp(&a.1).then(a.0.cmp(&b.0)));
+        let Some(&(top, top_score)) = labels.first() else {
+            return Err("the FOON has no food".into());
+        };
+        if top_score < THRESHOLD {
+            return Err(format!(
+                "no FOON object within {THRESHOLD}: the nearest is '{}' ({top_score:.2})",
+                self.foods[top].0
+            ));
+        }
+        let f = &self.p.foon;
+        let Some(goal_unit) = units
+            .iter()
+            .rposition(|u| u.outputs.iter().any(|o| adapt::same(o, goal)))
+        else {
+            return Err("the dish's tree has no unit that makes it".into());
+        };
+        let mut tried = Vec::new();
+        for &(k, score) in labels.iter().take(2).filter(|x| x.1 >= THRESHOLD) {
+            let (label, _, ids) = &self.foods[k];
+            // The object in the requested state, or the closest state the
+            // FOON knows for it; a plain ingredient before a mixture.
+            let mut objs: Vec<(ObjId, f32)> = ids
+                .iter()
+                .filter(|&&o| self.p.in_kitchen(o) || self.reach.can_make(o))
+                .map(|&o| {
+                    (
+                        o,
+                        self.state_score(
+                            item,
+                            f.object(o).states().iter().map(|&s| f.names.resolve(s)),
+                        ),
+                    )
+                })
+                .collect();
+            objs.sort_by(|a, b| {
+                let mix = |o: ObjId| !f.object(o).ingredients().is_empty();
+                mix(a.0)
+                    .cmp(&mix(b.0))
+                    .then(b.1.total_cmp(&a.1))
+                    .then(a.0.cmp(&b.0))
+            });
+            if objs.is_empty() {
+                tried.push(format!("'{label}' cannot be made from the kitchen"));
+            }
+            for &(o, _) in objs.iter().take(2) {
+                let Some(sub_units) = self.tree_for(o) else {
+                    continue;
+                };
+                let mut rw = Rewrite::default();
+                if item.phrase.words != self.foods[k].1.words {
+                    rw.replace.insert(label.clone(), item.label.clone());
+                }
+                let object = f.object(o).to_spec(&f.names);
+                let Some(x) = rw.object(&object) else {
+                    continue;
+                };
+                let mut new_goal = goal.clone();
+                if !new_goal.ingredients.contains(&x.label) {
+                    new_goal.ingredients.push(x.label.clone());
+                }
+                let mut u = rw.units(&sub_units);
+                let mut rest = units.to_vec();
+                let gu = &mut rest[goal_unit];
+                if !gu.inputs.iter().any(|i| adapt::same(i, &x)) {
+                    gu.inputs.push(x.clone());
+                }
+                for out in gu.outputs.iter_mut() {
+                    if adapt::same(out, goal) {
+                        *out = new_goal.clone();
+                    }
+                }
+                u.extend(rest);
+                // The sub-tree's ingredient at hand as its FOON object is; taken
+                // back if the splice fails.
+                let before = kitchen.len();
+                kitchen.extend(self.kitchen_added(&rw));
+                match self.check(&u, &new_goal, kitchen) {
+                    Some(c) => {
+                        let n = sub_units.len();
+                        return Ok((
+                            Splice {
+                                ingredient: item.label.clone(),
+                                object,
+                                score,
+                                units: n,
+                            },
+                            u,
+                            new_goal,
+                            c,
+                        ));
+                    }
+                    None => {
+                        kitchen.truncate(before);
+                        tried.push(format!(
+                            "splicing '{}' left the tree unexecutable",
+                            f.describe(o)
+                        ))
+                    }
+                }
+            }
+        }
+        Err(if tried.is_empty() {
+            "no FOON object like it can be made from the kitchen".into()
+        } else {
+            tried.join("; ")
+        })
+    }
+
+    /// How close an object's states come to the item's requested states.
+    fn state_score<'s>(&self, item: &Item, states: impl Iterator<Item = &'s str>) -> f32 {
+        let states: Vec<&str> = states.collect();
+        item.states
+            .iter()
+            .map(|want| {
+                states
+                    .iter()
+                    .map(|s| self.like(s, want))
+                    .fold(0.0f32, f32::max)
+            })
+            .fold(0.0f32, f32::max)
+    }
+
+    /// Object and state coverage of the requested items by a tree.
+    fn coverage(&self, items: &[Item], units: &[UnitSpec], goal: &ObjectSpec) -> (f64, f64) {
+        let mut present: FxHashSet<String> = FxHashSet::default();
+        let mut states_of: FxHashMap<String, FxHashSet<String>> = FxHashMap::default();
+        let mut see = |o: &ObjectSpec| {
+            let key = self.phrase(&o.label).key();
+            states_of
+                .entry(key.clone())
+                .or_default()
+                .extend(o.states.iter().cloned());
+            present.insert(key);
+            for i in &o.ingredients {
+                present.insert(self.phrase(i).key());
+            }
+        };
+        see(goal);
+        for u in units {
+            u.inputs.iter().chain(&u.outputs).for_each(&mut see);
+        }
+        let covered = items
+            .iter()
+            .filter(|i| present.contains(&i.phrase.key()))
+            .count();
+        let (mut want, mut got) = (0usize, 0usize);
+        for i in items {
+            let have = states_of.get(&i.phrase.key());
+            for s in &i.states {
+                want += 1;
+                if have.is_some_and(|h| h.iter().any(|x| x == s || self.like(x, s) >= THRESHOLD)) {
+                    got += 1;
+                }
+            }
+        }
+        let share = |a: usize, b: usize| if b == 0 { 1.0 } else { a as f64 / b as f64 };
+        (share(covered, items.len()), share(got, want))
+    }
+}

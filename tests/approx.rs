@@ -1,0 +1,295 @@
+//! Approximate retrieval: the shared recipes (a tree or a reason for each,
+//! executable, covering what they ask), a recipe that is a FOON dish (its
+//! exact optimal tree), and recipes written here by hand for types the FOON
+//! has and one it lacks.
+
+mod common;
+
+use foon::approx::{Answer, Approximation, Request, THRESHOLD};
+use foon::{Algorithm, Dataset, Goal, Inputs, Mode, ObjectSpec};
+use std::collections::BTreeSet;
+
+/// An object as a comparable key: label, states and ingredients as sets,
+/// container.
+type Key = (String, BTreeSet<String>, BTreeSet<String>, Option<String>);
+
+fn key(o: &ObjectSpec) -> Key {
+    let set = |v: &[String]| v.iter().map(|s| s.trim().to_lowercase()).collect();
+    (
+        o.label.trim().to_lowercase(),
+        set(&o.states),
+        set(&o.ingredients),
+        o.container.as_ref().map(|c| c.trim().to_lowercase()),
+    )
+}
+
+fn spec(v: &serde_json::Value) -> ObjectSpec {
+    serde_json::from_value(v.clone()).unwrap()
+}
+
+/// The test's own simulation, written apart from the library's: run any
+/// unit whose required inputs are all at hand until none is left; an input
+/// is not required when it is a utensil holding exactly one ingredient that
+/// the unit also takes, in that utensil. Bare outputs (tools handed back)
+/// are not made.
+fn runs(
+    tree: &[serde_json::Value],
+    kitchen: &BTreeSet<Key>,
+    utensils: &BTreeSet<String>,
+    goal: &ObjectSpec,
+) -> bool {
+    let units: Vec<(Vec<ObjectSpec>, Vec<ObjectSpec>)> = tree
+        .iter()
+        .map(|u| {
+            let list = |k: &str| {
+                u[k].as_array()
+                    .unwrap()
+                    .iter()
+                    .map(spec)
+                    .collect::<Vec<_>>()
+            };
+            (list("inputs"), list("outputs"))
+        })
+        .collect();
+    let required = |ins: &[ObjectSpec]| -> Vec<Key> {
+        ins.iter()
+            .filter(|x| {
+                !(utensils.contains(&x.label)
+                    && x.ingredients.len() == 1
+                    && ins.iter().any(|y| {
+                        y.label == x.ingredients[0] && y.container.as_deref() == Some(&x.label)
+                    }))
+            })
+            .map(key)
+            .collect()
+    };
+    let mut have = kitchen.clone();
+    let mut done = vec![false; units.len()];
+    loop {
+        let next = (0..units.len())
+            .find(|&i| !done[i] && required(&units[i].0).iter().all(|k| have.contains(k)));
+        let Some(i) = next else { break };
+        done[i] = true;
+        for o in &units[i].1 {
+            if !(o.states.is_empty() && o.ingredients.is_empty() && o.container.is_none()) {
+                have.insert(key(o));
+            }
+        }
+    }
+    done.iter().all(|&d| d) && have.contains(&key(goal))
+}
+
+/// The kitchen as the rule has it: the kitchen file's objects, and for the
+/// dish's substitutions (together) and each splice's (alone) the same
+/// objects with the replaced label written as the requested one.
+fn kitchen_of(kitchen: &[ObjectSpec], a: &Approximation) -> BTreeSet<Key> {
+    let rename = |k: &ObjectSpec, map: &[(&str, &str)]| {
+        let r = |s: &String| {
+            map.iter()
+                .find(|m| m.0 == s)
+                .map_or(s.clone(), |m| m.1.to_string())
+        };
+        ObjectSpec {
+            label: r(&k.label),
+            states: k.states.clone(),
+            ingredients: k.ingredients.iter().map(r).collect(),
+            container: k.container.as_ref().map(r),
+        }
+    };
+    let subs: Vec<(&str, &str)> = a
+        .substitutions
+        .iter()
+        .map(|s| (s.from.as_str(), s.to.as_str()))
+        .collect();
+    let mut out: BTreeSet<Key> = kitchen.iter().map(key).collect();
+    out.extend(kitchen.iter().map(|k| key(&rename(k, &subs))));
+    for s in &a.splices {
+        let one = [(s.object.label.as_str(), s.ingredient.as_str())];
+        out.extend(kitchen.iter().map(|k| key(&rename(k, &one))));
+    }
+    out
+}
+
+fn answer(data: &Dataset, inputs: &Inputs, r: &Request) -> Answer {
+    let sim = foon::load_similarity(None).unwrap();
+    data.approximator(inputs, &sim).unwrap().approximate(r)
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn every_shared_recipe_gets_an_executable_tree_or_a_reason() {
+    let dir = common::shared_data();
+    let inputs = Inputs::dir(&dir);
+    let data = Dataset::load(&inputs).unwrap();
+    let recipes = foon::read_recipes(&dir.parent().unwrap().join("recipes")).unwrap();
+    assert_eq!(recipes.len(), 120);
+    let sim = foon::load_similarity(None).unwrap();
+    let approx = data.approximator(&inputs, &sim).unwrap();
+    let kitchen: Vec<ObjectSpec> =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("kitchen.json")).unwrap()).unwrap();
+    let utensils: BTreeSet<String> = std::fs::read_to_string(dir.join("utensils.txt"))
+        .unwrap()
+        .lines()
+        .map(|l| l.trim().to_lowercase())
+        .filter(|l| !l.is_empty())
+        .collect();
+    let (mut trees, mut coverage) = (0, 0.0);
+    for r in &recipes {
+        let a = approx.approximate(r);
+        match a.best() {
+            Some(b) => {
+                trees += 1;
+                coverage += b.coverage;
+                for c in &a.candidates {
+                    assert!(
+                        c.executable(),
+                        "{}: {} is not executable",
+                        r.id,
+                        c.dish.label
+                    );
+                    for s in &c.substitutions {
+                        assert!(
+                            s.score >= THRESHOLD,
+                            "{}: {} ← {} at {}",
+                            r.id,
+                            s.to,
+                            s.from,
+                            s.score
+                        );
+                    }
+                }
+                // The printed tree (as `--format json` gives it) runs in the
+                // test's own simulation, from the kitchen the rule gives.
+                let j = foon::answer_json(&a, true, 0.0);
+                let tree = j["tree"].as_array().unwrap();
+                assert!(
+                    runs(tree, &kitchen_of(&kitchen, b), &utensils, &b.goal),
+                    "{}: the tree from {} does not run",
+                    r.id,
+                    b.dish.label
+                );
+                for u in &b.uncovered {
+                    assert!(!u.why.is_empty());
+                }
+            }
+            None => assert!(
+                a.refusal.as_deref().is_some_and(|w| !w.is_empty()),
+                "{}",
+                r.id
+            ),
+        }
+    }
+    assert!(
+        trees * 100 >= 95 * recipes.len(),
+        "{trees} trees of {}",
+        recipes.len()
+    );
+    let mean = coverage / recipes.len() as f64;
+    assert!(mean >= 0.9, "mean coverage {mean:.3}");
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_recipe_that_is_a_foon_dish_gets_its_exact_optimal_tree() {
+    let dir = common::shared_data();
+    let inputs = Inputs::dir(&dir);
+    let data = Dataset::load(&inputs).unwrap();
+    let row = data
+        .search(&Goal::from("greek salad"), Algorithm::Optimal, Mode::Sound)
+        .unwrap();
+    let list = row.goal.ingredients.join(", ");
+    let a = answer(
+        &data,
+        &inputs,
+        &Request::from_line(&format!("salad: {list}")).unwrap(),
+    );
+    let best = a.best().expect("a tree");
+    // The FOON's greek salad unit makes `greek salad` and a `salad` of the
+    // same ingredients: either is the dish, with the same tree.
+    assert!(
+        ["greek salad", "salad"].contains(&best.dish.label.as_str()),
+        "{}",
+        best.dish.label
+    );
+    assert!(best.substitutions.is_empty(), "{:?}", best.substitutions);
+    assert!(best.splices.is_empty() && best.dropped.is_empty() && best.uncovered.is_empty());
+    let mut want = row.goal.ingredients.clone();
+    let mut got = best.goal.ingredients.clone();
+    want.sort();
+    got.sort();
+    assert_eq!(got, want);
+    assert_eq!(Some(best.units()), row.units());
+    // The same units, as `foon search -a optimal --format json` gives them.
+    let units_of = |p: &foon::Problem, ids: &[foon::UnitId]| {
+        let mut v: Vec<String> = ids
+            .iter()
+            .map(|&u| serde_json::to_string(&foon::emit::json::unit(p, u)).unwrap())
+            .collect();
+        v.sort();
+        v
+    };
+    let foon::answer::Outcome::Tree { found, .. } = &row.outcome else {
+        panic!("greek salad can be made")
+    };
+    assert_eq!(
+        units_of(&best.checked.problem, &best.checked.tree.units),
+        units_of(&data.problem, &found.tree.units)
+    );
+    assert!(best.executable());
+    assert_eq!(best.coverage, 1.0);
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn hand_written_recipes_of_types_the_foon_has_and_lacks() {
+    let dir = common::shared_data();
+    let inputs = Inputs::dir(&dir);
+    let data = Dataset::load(&inputs).unwrap();
+    // A salad with zucchini, which the FOON's salads do not have.
+    let salad = Request::from_line(
+        "salad: zucchini (sliced), tomato (chopped), feta cheese, olive oil, lemon",
+    )
+    .unwrap();
+    let a = answer(&data, &inputs, &salad);
+    let best = a.best().expect("a salad tree");
+    assert!(
+        a.type_note.starts_with("salad dishes of the FOON"),
+        "{}",
+        a.type_note
+    );
+    assert!(best.dish.label.contains("salad"), "{}", best.dish.label);
+    assert!(best.executable());
+    assert!(best.coverage >= 0.8, "{}", best.coverage);
+    // Rice with peas.
+    let rice = Request::from_line("rice: rice, green pea, carrot (diced), egg, soy sauce").unwrap();
+    let a = answer(&data, &inputs, &rice);
+    let best = a.best().expect("a rice tree");
+    assert!(best.dish.label.contains("rice"), "{}", best.dish.label);
+    assert!(best.executable());
+    // A casserole: no such dish type in the FOON; every dish is considered
+    // and the note says so.
+    let casserole = Request::from_line("casserole: potato (sliced), cheese, onion, cream").unwrap();
+    let a = answer(&data, &inputs, &casserole);
+    assert!(
+        a.type_note.starts_with("the FOON has no casserole dish"),
+        "{}",
+        a.type_note
+    );
+    let best = a.best().expect("a tree from another type");
+    assert!(best.executable());
+}
+
+#[test]
+fn the_embedded_example_adapts_its_tomato_salad() {
+    let inputs = Inputs::default();
+    let data = Dataset::example();
+    let r = Request::from_line("salad: tomatoes (chopped), cucumber").unwrap();
+    let a = answer(&data, &inputs, &r);
+    let best = a.best().expect("a tree");
+    assert!(best.executable());
+    assert!(
+        best.goal.ingredients.iter().any(|i| i.contains("tomato")),
+        "{:?}",
+        best.goal
+    );
+}
