@@ -25,6 +25,8 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 mod kitchen;
+mod kitchen_questions;
+pub use kitchen_questions::{read_human_rates, read_prices};
 mod lookup;
 mod unit_source;
 pub use unit_source::UnitSource;

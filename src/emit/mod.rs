@@ -7,6 +7,7 @@ pub mod authoring;
 pub mod consolidation;
 pub mod human;
 pub mod json;
+pub mod kitchen;
 pub mod picture;
 pub mod plan_check;
 pub mod report;
@@ -24,8 +25,14 @@ use crate::model::tree::{TaskTree, Verdict};
 /// otherwise the reverse of the order its units were picked (as the course's
 /// code writes its trees).
 pub fn display_order(tree: &TaskTree, verdict: &Verdict) -> Vec<UnitId> {
+    display_units(&tree.units, verdict)
+}
+
+/// [`display_order`] of a tree given by its units (a meal's, a shopping
+/// list's, human steps'), listed goal first.
+pub fn display_units(units: &[UnitId], verdict: &Verdict) -> Vec<UnitId> {
     match verdict {
         Verdict::Executable { order } => order.clone(),
-        Verdict::Blocked(_) => tree.units.iter().rev().copied().collect(),
+        Verdict::Blocked(_) => units.iter().rev().copied().collect(),
     }
 }

@@ -10,12 +10,18 @@
 //! An object is `{"object_id", "object_label", "object_states": [{"state_id",
 //! "state_label", "relative_object"?}], "ingredients": [..],
 //! "object_in_motion": "0"|"1", "has_portions": "True"|"False"}`, a motion
-//! `{"motion_id", "motion_label", "start_time", "end_time"}`.
+//! `{"motion_id", "motion_label", "start_time", "end_time", "robot_type"?,
+//! "weight_success"?}`: the last two, where FOON_API's "new version of FOON
+//! with robot/human difficulties" writes them, are the performer (`Robot` or
+//! `Human`) and its success rate, kept at the end of the unit's note as
+//! FOON_API's text puts them on the motion line (`0:05\t0:08\tHuman\t1.0`,
+//! read by [`crate::model::rates::note_rates`]).
 
 use crate::error::{Error, Result};
 use crate::format::foon_text::FileSummary;
 use crate::model::graph::{Foon, FoonBuilder, Origin, Slot};
 use crate::model::object::{ObjId, ObjectDraft, Relation};
+use crate::model::rates::note_fields;
 use crate::util::intern::normalize;
 use rustc_hash::FxHashMap;
 use serde_json::{Value, json};
@@ -60,11 +66,21 @@ pub fn read_lab_json(text: &str, name: &str, builder: &mut FoonBuilder) -> Resul
             .map(|s| normalize(&s).into_owned())
             .filter(|s| !s.is_empty())
             .ok_or_else(|| bad("the motion has no \"motion_label\""))?;
-        let times: Vec<String> = ["start_time", "end_time"]
+        let mut fields: Vec<String> = ["start_time", "end_time"]
             .iter()
             .filter_map(|k| motion.get(*k).and_then(text_of))
             .collect();
-        let note = (!times.is_empty()).then(|| times.join("\t").into_boxed_str());
+        let performer = motion.get("robot_type").and_then(text_of);
+        if let (Some(who), Some(rate)) = (performer, motion.get("weight_success").and_then(text_of))
+        {
+            fields.extend([who, rate]);
+        }
+        if fields.iter().any(|f| f.contains(['\t', '\n', '\r'])) {
+            return Err(bad(
+                "a time, performer or rate holds a tab or line break, which a motion line cannot carry",
+            ));
+        }
+        let note = (!fields.is_empty()).then(|| fields.join("\t").into_boxed_str());
         let mut side = |key: &str| -> Result<Vec<Slot>> {
             let list = u
                 .get(key)
@@ -215,15 +231,22 @@ pub fn write_lab_json(f: &Foon, out: &mut String) {
             .iter()
             .map(|&o| node(o, notes.next().flatten()))
             .collect();
-        let note = f.unit(u).note.as_deref().unwrap_or("");
-        let mut times = note.split('\t').filter(|t| !t.trim().is_empty());
-        let start = times.next().unwrap_or("Assumed");
-        let end = times.next().unwrap_or("Assumed");
+        let note = note_fields(f.unit(u).note.as_deref().unwrap_or(""));
+        let mut times = note.times.iter();
+        let start = times.next().unwrap_or(&"Assumed");
+        let end = times.next().unwrap_or(&"Assumed");
         let motion = f.motion_written(u);
+        let mut motion_node = json!({"motion_id": id(2, f.motion_name(u)), "motion_label": motion,
+            "start_time": start, "end_time": end});
+        // The form has room for one performer: the last pair, the one that
+        // wins when read back.
+        if let Some(&(who, _, rate)) = note.pairs.last() {
+            motion_node["robot_type"] = json!(who);
+            motion_node["weight_success"] = json!(rate);
+        }
         units.push(json!({
             "input_nodes": inputs,
-            "motion_node": {"motion_id": id(2, f.motion_name(u)), "motion_label": motion,
-                "start_time": start, "end_time": end},
+            "motion_node": motion_node,
             "output_nodes": outputs,
         }));
     }
@@ -237,4 +260,85 @@ pub fn write_lab_json(f: &Foon, out: &mut String) {
     serde::Serialize::serialize(&doc, &mut ser).expect("serializable");
     out.push_str(&String::from_utf8(buf).expect("JSON is UTF-8"));
     out.push('\n');
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::graph::UnitId;
+    use crate::model::rates::note_rates;
+
+    /// One unit as FOON_API writes it with a performer on the motion.
+    const DOC: &str = r#"{
+       "functional_units": [
+              {
+                     "input_nodes": [
+                            {"object_id": 1, "object_label": "Onion", "object_states": [{"state_id": 2, "state_label": "whole"}],
+                             "ingredients": [], "object_in_motion": "1", "has_portions": "False"}
+                     ],
+                     "motion_node": {"motion_id": 5, "motion_label": "chop", "start_time": "0:05", "end_time": "0:08",
+                                     "robot_type": "Human", "weight_success": 1.0},
+                     "output_nodes": [
+                            {"object_id": 1, "object_label": "onion", "object_states": [{"state_id": 6, "state_label": "chopped"}],
+                             "ingredients": [], "object_in_motion": "1"}
+                     ]
+              }
+       ]
+}"#;
+
+    fn read(text: &str) -> Result<Foon> {
+        let mut b = FoonBuilder::default();
+        read_lab_json(text, "api.json", &mut b)?;
+        Ok(b.finish())
+    }
+
+    #[test]
+    fn the_performer_and_its_rate_are_kept_on_the_motion_and_written_back() {
+        let f = read(DOC).unwrap();
+        let note = f.unit(UnitId(0)).note.as_deref().unwrap();
+        assert_eq!(note, "0:05\t0:08\tHuman\t1.0");
+        assert_eq!(note_rates(note).human, Some(1.0));
+        let mut text = String::new();
+        crate::format::foon_text::write_units(&f, &[UnitId(0)], &mut text);
+        assert!(text.contains("M\tchop\t0:05\t0:08\tHuman\t1.0\n"), "{text}");
+        let mut json = String::new();
+        write_lab_json(&f, &mut json);
+        let doc: Value = serde_json::from_str(&json).unwrap();
+        let motion = &doc["functional_units"][0]["motion_node"];
+        assert_eq!(
+            (
+                &motion["start_time"],
+                &motion["end_time"],
+                &motion["robot_type"],
+                &motion["weight_success"]
+            ),
+            (&json!("0:05"), &json!("0:08"), &json!("Human"), &json!(1.0))
+        );
+        // Read back, the same note.
+        let again = read(&json).unwrap();
+        assert_eq!(again.unit(UnitId(0)).note.as_deref(), Some(note));
+    }
+
+    #[test]
+    fn a_unit_without_a_performer_has_none_written() {
+        let plain = DOC.replace(",\n                                     \"robot_type\": \"Human\", \"weight_success\": 1.0", "");
+        let f = read(&plain).unwrap();
+        assert_eq!(f.unit(UnitId(0)).note.as_deref(), Some("0:05\t0:08"));
+        let mut json = String::new();
+        write_lab_json(&f, &mut json);
+        assert!(
+            !json.contains("robot_type") && !json.contains("weight_success"),
+            "{json}"
+        );
+    }
+
+    #[test]
+    fn a_performer_with_a_tab_is_refused() {
+        let bad = DOC.replace("\"Human\"", "\"Hu\\tman\"");
+        let e = read(&bad).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "api.json:1: functional unit 1: a time, performer or rate holds a tab or line break, which a motion line cannot carry"
+        );
+    }
 }

@@ -1,7 +1,9 @@
 //! Every file format, its reading and its writing side by side: FOON text in
-//! both dialects ([`foon_text`]), the JSON form of a FOON ([`foon_json`]),
-//! `kitchen.json` and goal lists ([`objects`]), `motion.txt`, `utensils.txt`
-//! and cost lists ([`lists`]), and PDDL with planners' plans ([`pddl`]).
+//! both dialects ([`foon_text`]), the JSON form of a FOON ([`foon_json`]) and
+//! the lab's, FOON_API's ([`lab_json`]), `kitchen.json` and goal lists
+//! ([`objects`]), `motion.txt`, `utensils.txt` and cost lists ([`lists`]),
+//! prices for the shopping list ([`prices`]), and PDDL with planners' plans
+//! ([`pddl`]).
 //! Each reader reports defects as [`crate::Error::Parse`] with file and line.
 
 pub mod foon_json;
@@ -10,6 +12,7 @@ pub mod lab_json;
 pub mod lists;
 pub mod objects;
 pub mod pddl;
+pub mod prices;
 pub mod unit_list;
 
 pub use foon_json::{looks_like_json, read_foon_json};
@@ -19,6 +22,7 @@ pub use foon_text::{
 };
 pub use lists::{MAX_COST, Motions, Utensils, read_costs_str, read_motions_str, read_utensils_str};
 pub use objects::{read_objects, read_objects_str};
+pub use prices::read_prices_str;
 
 use crate::error::{Error, Result};
 use std::path::Path;

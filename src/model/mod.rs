@@ -10,6 +10,8 @@ pub mod lists;
 pub mod object;
 mod object_forms;
 mod object_index;
+pub mod prices;
 pub mod problem;
+pub mod rates;
 pub mod select;
 pub mod tree;

@@ -29,10 +29,11 @@ pub struct CannotMake {
     pub hidden: usize,
     /// Blocking objects whose chains are left out (beyond [`MAX_CAUSES`]).
     pub unexplained: usize,
-    /// Objects on which every route fails: the kitchen additions, and one
-    /// object of each part of the failure where every route ends (made by
-    /// no unit, or a cycle that only its own objects could break), nearest
-    /// the goal first.
+    /// Objects on which every route fails: one object of each part of the
+    /// failure where every route ends (made by no unit, or a cycle that only
+    /// its own objects could break), nearest the goal first, that object
+    /// being a kitchen addition where the part holds one, else the part's
+    /// object nearest the goal; then the additions in no such part.
     pub blockers: Vec<ObjId>,
     /// The fewest objects to add to the kitchen for the goal to become
     /// possible, when that was cheap to find.
@@ -267,7 +268,18 @@ pub fn cannot_make(p: &Problem, reach: &Reachability, goal: ObjId) -> CannotMake
         }
     }
     let causes = derivation(p, reach, &failure, &shown);
-    let mut blockers: Vec<ObjId> = ends.iter().map(|&v| failure.objects[v as usize]).collect();
+    // One object of each part where every route ends: an addition where the
+    // part holds one (fried rice's two bottles of water are one cycle, and
+    // the addition is the opened one), else its object nearest the goal.
+    let part_of = |o: ObjId| failure.node.get(&o).map(|&w| failure.component[w as usize]);
+    let mut blockers: Vec<ObjId> = ends
+        .iter()
+        .map(|&v| {
+            let part = Some(failure.component[v as usize]);
+            let added = additions.iter().flatten().find(|&&o| part_of(o) == part);
+            added.copied().unwrap_or(failure.objects[v as usize])
+        })
+        .collect();
     for &o in additions.iter().flatten() {
         if !blockers.contains(&o) {
             blockers.push(o);
@@ -352,7 +364,7 @@ fn derivation(p: &Problem, reach: &Reachability, failure: &Failure, shown: &[boo
 }
 
 /// Beyond this many units relevant to the goal, additions are not sought.
-const ADDITIONS_LIMIT: usize = 5_000;
+pub const ADDITIONS_LIMIT: usize = 5_000;
 
 /// Nor when finding the fewest takes more than this many steps of the exact
 /// search (about a tenth of a second in a release build; the goals of the
@@ -362,20 +374,22 @@ const ADDITIONS_LIMIT: usize = 5_000;
 const ADDITIONS_BUDGET: u64 = 40_000_000;
 
 /// The fewest kitchen additions that make `goal` possible: the optimal plan
-/// of the delete-free task in which every unit is almost free and putting an
-/// object in the kitchen costs 1. What may be put there: objects that no
-/// unit makes, and objects that can only be made from themselves (they lie
+/// of the delete-free task in which every unit is free and putting an
+/// object in the kitchen costs 1 (a tie-break towards fewer units, units at
+/// 1e-6, made the search prove the fewest units among all the fewest
+/// additions: 180 ms for two dishes of the shared FOON instead of 1 ms).
+/// What may be put there: objects that no unit makes, and objects that can only be made from themselves (they lie
 /// on a cycle of objects that cannot be made) — things a kitchen could
 /// stock, not the goal or a half-made dish, either of which would trivially
 /// do.
 fn kitchen_additions(p: &Problem, reach: &Reachability, goal: ObjId) -> Option<Vec<ObjId>> {
-    struct NearlyFree;
-    impl UnitCost for NearlyFree {
+    struct Free;
+    impl UnitCost for Free {
         fn cost(&self, _: &Problem, _: UnitId) -> f64 {
-            1e-6
+            0.0
         }
     }
-    let mut task = RelaxedTask::build_within(p, goal, |_| true, &NearlyFree, ADDITIONS_LIMIT)?;
+    let mut task = RelaxedTask::build_within(p, goal, |_| true, &Free, ADDITIONS_LIMIT)?;
     let real = task.n_actions();
     let on_cycle = on_unreachable_cycle(&task, reach);
     let buyable: Vec<bool> = task
@@ -404,7 +418,7 @@ fn kitchen_additions(p: &Problem, reach: &Reachability, goal: ObjId) -> Option<V
 /// Which facts lie on a cycle of facts that cannot be made (each needs,
 /// through the units that make it, another fact of the cycle): Tarjan's
 /// strongly connected components ([`crate::util::scc`]).
-fn on_unreachable_cycle(task: &RelaxedTask, reach: &Reachability) -> Vec<bool> {
+pub(crate) fn on_unreachable_cycle(task: &RelaxedTask, reach: &Reachability) -> Vec<bool> {
     let n = task.n_facts();
     let dead = |f: u32| !reach.can_make(task.facts[f as usize]);
     // Edges fact -> the unmakeable facts its makers need.
@@ -423,7 +437,7 @@ fn on_unreachable_cycle(task: &RelaxedTask, reach: &Reachability) -> Vec<bool> {
     crate::util::scc::on_cycle(&crate::util::csr::Csr::from_pairs(n, &pairs))
 }
 
-fn closure_reaches_goal(task: &RelaxedTask) -> bool {
+pub(crate) fn closure_reaches_goal(task: &RelaxedTask) -> bool {
     let mut c = crate::search::relaxed::Closure::new(task);
     for a in 0..task.n_actions() as u32 {
         c.allow(a, true);
