@@ -897,13 +897,37 @@ fn foon_api_forms_carry_the_performer_and_its_rate() {
 fn kitchen_errors() {
     // (files in the directory, arguments, stderr)
     type Case<'a> = (&'a [(&'a str, &'a str)], &'a [&'a str], &'a str);
-    let cases: [Case; 10] = [
+    let cases: [Case; 12] = [
         (
             &[],
             &[
                 "search", "--goal", "lemonade", "--goal", "pancake", "--paper",
             ],
             "error: the paper's algorithms take one goal; a meal is searched in sound mode\n",
+        ),
+        (
+            &[],
+            &[
+                "search",
+                "--goal",
+                "lemonade",
+                "--goal",
+                "pancake",
+                "--substitute",
+            ],
+            "error: --substitute takes one goal and no --human-steps\n",
+        ),
+        (
+            &[],
+            &[
+                "search",
+                "--goal",
+                "pancake",
+                "--human-steps",
+                "1",
+                "--substitute",
+            ],
+            "error: --substitute takes one goal and no --human-steps\n",
         ),
         (
             &[],

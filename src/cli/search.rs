@@ -93,6 +93,13 @@ pub fn parse_algorithm(s: &str) -> Result<Algorithm, String> {
 /// cannot be made are a "no".
 pub fn run(a: SearchArgs, out: &mut Out) -> Result<Done, Error> {
     let goals = a.goal.goals()?;
+    // Stand-ins are looked for in one goal's "cannot be made"; a meal or a
+    // human-step search would take the flag and silently do nothing with it.
+    if a.substitute && (goals.len() > 1 || a.human.human_steps.is_some()) {
+        return Err(Error::Usage(
+            "--substitute takes one goal and no --human-steps".into(),
+        ));
+    }
     if let Some(m) = a.human.human_steps {
         return super::human::run(
             &a.data,
