@@ -224,6 +224,24 @@ pub fn trees_by_recipe(dir: &Path) -> Result<Vec<(String, Vec<Input>)>> {
     Ok(groups.into_iter().collect())
 }
 
+/// The candidate sets `foon consolidate` takes: one folder of candidate
+/// sets, grouped by recipe ([`trees_by_recipe`]); or files, the candidates
+/// of one recipe named after the first file's stem (`-` for none).
+pub fn candidates(paths: &[std::path::PathBuf]) -> Result<Vec<(String, Vec<Input>)>> {
+    match paths {
+        [dir] if dir.is_dir() => trees_by_recipe(dir),
+        [] => Err(Error::Usage("no candidate trees given".into())),
+        files => {
+            let inputs: Vec<Input> = files.iter().cloned().map(Input::from_arg).collect();
+            let recipe = files[0]
+                .file_stem()
+                .map(|s| s.to_string_lossy().into_owned())
+                .unwrap_or_else(|| "-".to_string());
+            Ok(vec![(recipe, inputs)])
+        }
+    }
+}
+
 /// A tree's text in the form it was read in: the list of units, FOON text
 /// in its dialect, or our JSON (a lab-JSON tree is written as ours).
 pub fn tree_text(t: &TreeFile) -> String {

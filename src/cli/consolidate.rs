@@ -48,17 +48,7 @@ pub fn run(a: ConsolidateArgs, out: &mut Out) -> Result<Done, Error> {
         None => foon::unit_costs(),
     };
     checker.also_know(&costs);
-    let groups = match &a.trees[..] {
-        [dir] if dir.is_dir() => foon::trees_by_recipe(dir)?,
-        files => {
-            let inputs: Vec<Input> = files.iter().cloned().map(Input::from_arg).collect();
-            let recipe = files[0]
-                .file_stem()
-                .map(|s| s.to_string_lossy().into_owned())
-                .unwrap_or_else(|| "-".to_string());
-            vec![(recipe, inputs)]
-        }
-    };
+    let groups = foon::candidates(&a.trees)?;
     let mut rows = Vec::with_capacity(groups.len());
     for (recipe, inputs) in &groups {
         let trees = inputs
