@@ -4,12 +4,14 @@
 use crate::answer;
 use crate::convert;
 use crate::errors::{OrRaise, usage};
+use crate::kitchen;
 use crate::objects::Object;
 use foon::format::OnBadUnit;
 use foon::limits::MemoryLimit;
 use foon::load::ReadOptions;
 use foon::{Algorithm, Inputs, Mode};
 use pyo3::prelude::*;
+use pyo3::types::{PyList, PyTuple};
 use std::sync::Arc;
 
 /// A FOON with the kitchen, goals, motion success rates and utensils beside
@@ -20,6 +22,9 @@ use std::sync::Arc;
 #[pyclass(frozen, module = "foon")]
 pub struct Dataset {
     pub data: Arc<foon::Dataset>,
+    /// What it was loaded from: checking trees and approximating read
+    /// the kitchen, motion and utensil lists again, as the CLI does.
+    pub inputs: Inputs,
 }
 
 /// How FOON files are read: level of detail, defective units, memory,
@@ -97,6 +102,23 @@ pub fn mode(paper: bool) -> Mode {
     if paper { Mode::Paper } else { Mode::Sound }
 }
 
+impl Dataset {
+    /// One goal's tree, as `foon search --goal G`.
+    fn search_one(
+        &self,
+        py: Python<'_>,
+        goal: foon::Goal,
+        algorithm: Algorithm,
+        mode: Mode,
+    ) -> PyResult<Py<PyAny>> {
+        let data = &self.data;
+        let row = py
+            .detach(|| data.search(&goal, algorithm, mode))
+            .or_raise()?;
+        answer::of_row(py, &self.data, row, mode, false)
+    }
+}
+
 #[pymethods]
 impl Dataset {
     /// Loads a dataset. With no arguments, the example FOON embedded in the
@@ -154,6 +176,7 @@ impl Dataset {
         let data = py.detach(|| foon::Dataset::load(&inputs)).or_raise()?;
         Ok(Dataset {
             data: Arc::new(data),
+            inputs,
         })
     }
 
@@ -174,22 +197,224 @@ impl Dataset {
     /// the fewest additions: a value, not an exception. Raises
     /// foon.GoalError for a goal the FOON does not have, foon.UsageError
     /// for an unknown algorithm. The GIL is released while it searches.
-    #[pyo3(signature = (goal, algorithm = "optimal", paper = false))]
+    #[pyo3(signature = (goal, algorithm = None, paper = false, human_steps = None, human_rates = None, human_sweep = false))]
+    #[allow(clippy::too_many_arguments)]
     fn search(
         &self,
         py: Python<'_>,
         goal: &Bound<'_, PyAny>,
+        algorithm: Option<&str>,
+        paper: bool,
+        human_steps: Option<usize>,
+        human_rates: Option<&Bound<'_, PyAny>>,
+        human_sweep: bool,
+    ) -> PyResult<Py<PyAny>> {
+        if let Some(m) = human_steps {
+            kitchen::human_algorithm(algorithm, paper)?;
+            let goals = kitchen::goals(goal)?;
+            let plan = kitchen::human_steps(py, &self.data, goals, m, human_rates, human_sweep)?;
+            return Ok(Py::new(py, plan)?.into_any());
+        }
+        if human_rates.is_some() || human_sweep {
+            return Err(usage(
+                "search: human_rates= and human_sweep= need human_steps=",
+            ));
+        }
+        let algorithm = convert::algorithm(algorithm.unwrap_or("optimal"))?;
+        let mode = mode(paper);
+        if goal.is_instance_of::<PyList>() || goal.is_instance_of::<PyTuple>() {
+            let goals = kitchen::goals(goal)?;
+            if goals.len() > 1 {
+                let meal = kitchen::meal(py, &self.data, goals, algorithm, mode)?;
+                return Ok(Py::new(py, meal)?.into_any());
+            }
+            let [one] = &goals[..] else {
+                return Err(usage("search: no goal given"));
+            };
+            return self.search_one(py, one.clone(), algorithm, mode);
+        }
+        self.search_one(py, convert::goal(goal)?, algorithm, mode)
+    }
+
+    /// One tree for several goals at once (a meal), as `foon search --goal
+    /// A --goal B --format json`: shared steps are done once.
+    ///
+    /// goals: labels, dicts or foon.Object, two or more (one is a plain
+    ///     search's goal).
+    ///
+    /// Returns a foon.Meal (.made, .to_json(), .to_dict(), str()). Raises
+    /// foon.GoalError for a goal the FOON does not have. The GIL is
+    /// released while it searches.
+    #[pyo3(signature = (goals, algorithm = "optimal", paper = false))]
+    fn meal(
+        &self,
+        py: Python<'_>,
+        goals: &Bound<'_, PyAny>,
         algorithm: &str,
         paper: bool,
-    ) -> PyResult<Py<PyAny>> {
-        let goal = convert::goal(goal)?;
-        let algorithm = convert::algorithm(algorithm)?;
-        let mode = mode(paper);
-        let data = &self.data;
-        let row = py
-            .detach(|| data.search(&goal, algorithm, mode))
-            .or_raise()?;
-        answer::of_row(py, &self.data, row, mode, false)
+    ) -> PyResult<crate::reported::Meal> {
+        let goals = kitchen::goals(goals)?;
+        kitchen::meal(
+            py,
+            &self.data,
+            goals,
+            convert::algorithm(algorithm)?,
+            mode(paper),
+        )
+    }
+
+    /// The tree and the units handed to a person (at most m) that make
+    /// every step most likely to succeed, exact over trees and assignments,
+    /// as `foon search --human-steps M --format json`.
+    ///
+    /// goals: one goal or a list of them.
+    /// human_rates: a person's success rates: a file of motion<TAB>rate
+    ///     lines or a dict {motion: rate} (otherwise a unit's own rate on
+    ///     its motion line, else 1).
+    /// sweep: also the best tree for every budget from 0 to m (the curve).
+    ///
+    /// Returns a foon.HumanPlan (.made, .to_json(), .to_dict(), str()).
+    /// The GIL is released while it searches.
+    #[pyo3(signature = (goals, m, human_rates = None, sweep = false))]
+    fn human_steps(
+        &self,
+        py: Python<'_>,
+        goals: &Bound<'_, PyAny>,
+        m: usize,
+        human_rates: Option<&Bound<'_, PyAny>>,
+        sweep: bool,
+    ) -> PyResult<crate::reported::HumanPlan> {
+        let goals = kitchen::goals(goals)?;
+        kitchen::human_steps(py, &self.data, goals, m, human_rates, sweep)
+    }
+
+    /// Every dish the kitchen can make, and the ones it cannot, as `foon
+    /// menu`: the goal list's dishes, or with all=True every finished dish
+    /// of the FOON (made by some unit, required by none).
+    ///
+    /// Returns a foon.Menu (.dishes: the JSON lines as dicts, .to_json(),
+    /// .report(), str() the table). The GIL is released while it works.
+    #[pyo3(signature = (all = false))]
+    fn menu(&self, py: Python<'_>, all: bool) -> crate::kitchen::Menu {
+        kitchen::menu(py, &self.data, all)
+    }
+
+    /// The fewest (or cheapest) objects to add to the kitchen so that every
+    /// goal can be made, and the tree that uses them, as `foon shop
+    /// --format json`.
+    ///
+    /// goals: one goal or a list of them.
+    /// prices: a file of WHAT<TAB>price lines (WHAT a label, an object as
+    ///     JSON, or * for every other object; 1 by default).
+    ///
+    /// Returns a foon.ShoppingList (.possible, .to_json(), .to_dict(),
+    /// str()). The GIL is released while it searches.
+    #[pyo3(signature = (goals, prices = None))]
+    fn shop(
+        &self,
+        py: Python<'_>,
+        goals: &Bound<'_, PyAny>,
+        prices: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<crate::reported::ShoppingList> {
+        let goals = kitchen::goals(goals)?;
+        kitchen::shop(py, &self.data, goals, prices)
+    }
+
+    /// Checks a task tree written elsewhere unit by unit against what the
+    /// FOON's units do, as `foon check --tree F --format json`.
+    ///
+    /// tree: a file: a JSON list of units {"input_nodes", "motion_node",
+    ///     "output_nodes"}, FOON text (either dialect) or a JSON FOON.
+    /// kitchen: what the tree runs from (a JSON file or a list of objects),
+    ///     overriding the one given at load; with neither, whatever the tree
+    ///     does not make is at hand.
+    /// goal: one of the tree's objects (a label or an object; default its
+    ///     last unit's output).
+    ///
+    /// Returns a foon.TreeReport (.sound, .executable, .faults, .at_hand,
+    /// .to_json(), str()). The FOON is loaded again for the check (as the
+    /// CLI loads it); the GIL is released meanwhile.
+    #[pyo3(signature = (tree, kitchen = None, goal = None))]
+    fn check_tree(
+        &self,
+        py: Python<'_>,
+        tree: &Bound<'_, PyAny>,
+        kitchen: Option<&Bound<'_, PyAny>>,
+        goal: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<crate::trees::TreeReport> {
+        let inputs = crate::trees::checker_inputs(&self.inputs, kitchen)?;
+        crate::trees::check(py, inputs, tree, goal)
+    }
+
+    /// Repairs a task tree written elsewhere from the FOON, writes it to
+    /// out (whole or not at all) in the form it was read in, and checks it
+    /// again, as `foon check --tree F --repair -o OUT --format json`.
+    /// Arguments as check_tree's.
+    ///
+    /// Returns a foon.TreeRepair (.sound, .to_json(), .to_dict(), str() the
+    /// fixes).
+    #[pyo3(signature = (tree, out, kitchen = None, goal = None))]
+    fn repair_tree(
+        &self,
+        py: Python<'_>,
+        tree: &Bound<'_, PyAny>,
+        out: &Bound<'_, PyAny>,
+        kitchen: Option<&Bound<'_, PyAny>>,
+        goal: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<crate::reported::TreeRepair> {
+        let inputs = crate::trees::checker_inputs(&self.inputs, kitchen)?;
+        crate::trees::repair(py, inputs, tree, out, goal)
+    }
+
+    /// Consolidates candidate trees into the cheapest executable tree per
+    /// recipe, as `foon consolidate --format json`.
+    ///
+    /// trees: the candidate files of one recipe (a list; the recipe is the
+    ///     first file's name), or one folder of candidate sets (1/, 2/, ...)
+    ///     whose files are named by recipe id.
+    /// costs: motion costs: the lab's motion_cost.json, a file of
+    ///     motion<TAB>cost lines, or a dict {motion: cost}; without them
+    ///     every unit costs 1.
+    /// kitchen: as check_tree's.
+    /// repair: repair each candidate from the FOON first.
+    /// algorithm: "min-cost", "optimal" or "max-success".
+    ///
+    /// Returns a foon.Consolidation (.rows, .totals, .all_made, .to_json(),
+    /// str() the table). The GIL is released while it works.
+    #[pyo3(signature = (trees, costs = None, kitchen = None, repair = false, algorithm = "min-cost"))]
+    fn consolidate(
+        &self,
+        py: Python<'_>,
+        trees: &Bound<'_, PyAny>,
+        costs: Option<&Bound<'_, PyAny>>,
+        kitchen: Option<&Bound<'_, PyAny>>,
+        repair: bool,
+        algorithm: &str,
+    ) -> PyResult<crate::trees::Consolidation> {
+        let inputs = crate::trees::checker_inputs(&self.inputs, kitchen)?;
+        crate::trees::consolidate(py, inputs, trees, costs, repair, algorithm)
+    }
+
+    /// A task tree for a recipe the FOON does not hold, adapted from the
+    /// most similar dishes it does, as `foon approx --format json`.
+    ///
+    /// recipe: a recipe file {"id", "type", "ingredients": [{"object",
+    ///     "state"}]}; or
+    /// ingredients: the recipe as a line, "dish type: a, b (chopped), ...".
+    /// vectors: word vectors (GloVe's text form or the compact form;
+    ///     default $FOON_VECTORS, else the embedded subset).
+    ///
+    /// Returns a foon.Approximation (.found, .seconds, .to_json(),
+    /// .to_dict(), .to_svg(), str()). The GIL is released while it works.
+    #[pyo3(signature = (recipe = None, ingredients = None, vectors = None))]
+    fn approx(
+        &self,
+        py: Python<'_>,
+        recipe: Option<&Bound<'_, PyAny>>,
+        ingredients: Option<String>,
+        vectors: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<crate::approx::Approximation> {
+        crate::approx::approx(py, &self.data, &self.inputs, recipe, ingredients, vectors)
     }
 
     /// Every goal of the goal list with every algorithm, goal by goal, as

@@ -5,13 +5,17 @@
 //! answer back. No retrieval, wording or format logic lives here.
 
 mod answer;
+mod approx;
 mod authoring;
 mod convert;
 mod dataset;
 mod errors;
 mod experiment;
+mod kitchen;
 mod objects;
 mod plan;
+mod reported;
+mod trees;
 mod why;
 
 use pyo3::prelude::*;
@@ -35,6 +39,14 @@ fn foon_native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<authoring::Finding>()?;
     m.add_class::<authoring::Picture>()?;
     m.add_class::<plan::PlanCheck>()?;
+    m.add_class::<trees::TreeReport>()?;
+    m.add_class::<trees::Consolidation>()?;
+    m.add_class::<reported::TreeRepair>()?;
+    m.add_class::<approx::Approximation>()?;
+    m.add_class::<kitchen::Menu>()?;
+    m.add_class::<reported::Meal>()?;
+    m.add_class::<reported::ShoppingList>()?;
+    m.add_class::<reported::HumanPlan>()?;
     m.add_function(wrap_pyfunction!(authoring::merge, m)?)?;
     m.add_function(wrap_pyfunction!(authoring::lint, m)?)?;
     m.add_function(wrap_pyfunction!(authoring::export_pddl, m)?)?;
