@@ -9,7 +9,7 @@ import foon
 
 def without_seconds(text):
     d = json.loads(text)
-    d.pop("seconds", None)
+    d.pop("time_ms", None)
     return d
 
 
@@ -29,7 +29,7 @@ def test_approx_of_recipe_files_equals_the_cli(shared, shared_dir, recipe_files,
         assert without_seconds(a.to_json()) == without_seconds(r.stdout), f
         assert a.found == (r.returncode == 0)
         assert str(a) == cli("approx", "--data", shared_dir, "--recipe", f).stdout
-        assert a.to_dict()["seconds"] == a.seconds
+        assert abs(a.to_dict()["time_ms"] - a.seconds * 1000) < 0.01
 
 
 def test_approx_of_an_ingredient_line_equals_the_cli(shared, shared_dir, cli):

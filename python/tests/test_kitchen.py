@@ -26,8 +26,9 @@ def test_menu_equals_the_cli(shared, shared_dir, cli, all_dishes):
     menu = shared.menu(all=all_dishes)
     args = ["menu", "--data", shared_dir] + (["--all"] if all_dishes else [])
     r = cli(*args, "--format", "json")
-    assert menu.to_json() == r.stdout.rstrip("\n")
-    assert menu.dishes == [json.loads(line) for line in r.stdout.splitlines()]
+    assert len(menu.to_json().splitlines()) == len(r.stdout.splitlines())
+    assert all(map(same_json, menu.to_json().splitlines(), r.stdout.splitlines()))
+    assert [without_time(d) for d in menu.dishes] == [without_time(json.loads(l)) for l in r.stdout.splitlines()]
     assert str(menu) == cli(*args).stdout
     assert menu.report() == cli(*args, "--format", "report").stdout
 
@@ -35,7 +36,11 @@ def test_menu_equals_the_cli(shared, shared_dir, cli, all_dishes):
 def test_menu_of_the_example_has_its_goals(example, cli):
     menu = example.menu()
     assert len(menu) == len(example.goals)
-    assert menu.to_json() == cli("menu", "--format", "json").stdout.rstrip("\n")
+    theirs = cli("menu", "--format", "json").stdout.splitlines()
+    assert [without_time(d) for d in menu.dishes] == [without_time(json.loads(l)) for l in theirs]
+    # A dish is makeable exactly when a search finds a tree for it.
+    for d in menu.dishes:
+        assert d["makeable"] == (not example.cannot_make(d["label"]))
 
 
 @pytest.mark.parametrize("algorithm", ["optimal", "max-success"])
@@ -51,7 +56,7 @@ def test_meal_equals_the_cli(shared, shared_dir, cli, algorithm):
 
 
 def test_a_list_of_one_goal_is_a_plain_search(example):
-    assert example.search(["tomato salad"]).to_json() == example.search("tomato salad").to_json()
+    assert same_json(example.search(["tomato salad"]).to_json(), example.search("tomato salad").to_json())
 
 
 def test_meal_of_the_example_makes_both_goals_in_no_more_units(example, cli):

@@ -86,11 +86,13 @@ def test_a_tree_the_example_retrieves_checks_sound(example, tmp_path):
     report = example.check_tree(path, kitchen=example_kitchen_path())
     assert report.sound and report.executable and report.faults == []
     report = example.check_tree(path)
-    # Without a kitchen, what it takes is at hand: exactly its leaves, the
-    # inputs no unit of the tree makes.
-    made = {o for u in tree.units for o in u.outputs}
-    leaves = {o for u in tree.units for o in u.inputs if o not in made}
-    assert set(report.at_hand) == leaves
+    # Without a kitchen, what it takes is at hand: run here in the tree's
+    # order, each input no earlier unit made.
+    made, taken = set(), set()
+    for u in tree.order:
+        taken |= {o for o in u.inputs if o not in made}
+        made |= set(u.outputs)
+    assert set(report.at_hand) == taken
 
 
 def test_a_broken_tree_is_not_sound_and_repair_mends_it(example, tmp_path):
@@ -116,7 +118,15 @@ def example_kitchen_path():
 
 def test_bad_tree_file_raises_with_its_name(example, tmp_path):
     bad = tmp_path / "bad.json"
-    bad.write_text("[{\"input_nodes\": 3}]")
+    bad.write_text("[{\"input_nodes\": [")
     with pytest.raises(foon.ParseError) as e:
         example.check_tree(bad)
-    assert e.value.file == str(bad)
+    assert e.value.file == str(bad) and e.value.line == 1
+
+
+def test_a_malformed_unit_is_a_form_fault(example, tmp_path):
+    bad = tmp_path / "bad.json"
+    bad.write_text("[{\"input_nodes\": 3}]")
+    report = example.check_tree(bad)
+    assert not report.sound and not report
+    assert {f["kind"] for f in report.faults} >= {"form"}
