@@ -8,6 +8,7 @@ use crate::objects::Object;
 use crate::reported::{TreeRepair, loads};
 use foon::check::tree::GoalQuery;
 use foon::emit::{consolidation, tree_check};
+use foon::load::TreeFile;
 use foon::model::object::ObjectSpec;
 use foon::{Inputs, TreeChecker};
 use pyo3::prelude::*;
@@ -153,6 +154,25 @@ fn goal_query(goal: Option<&Bound<'_, PyAny>>) -> PyResult<Option<GoalQuery>> {
     })
 }
 
+/// Loads the checker and reads the tree (the GIL released), then answers
+/// with `answer`: what `check` and `repair` share.
+fn with_tree<T: Send>(
+    py: Python<'_>,
+    inputs: Inputs,
+    tree: &Bound<'_, PyAny>,
+    goal: Option<&Bound<'_, PyAny>>,
+    answer: impl FnOnce(&TreeChecker, &TreeFile, Option<&GoalQuery>) -> foon::Result<T> + Send,
+) -> PyResult<T> {
+    let goal = goal_query(goal)?;
+    let input = convert::file_input(tree)?;
+    py.detach(|| -> foon::Result<T> {
+        let checker = TreeChecker::load(&inputs)?;
+        let t = checker.read(&input)?;
+        answer(&checker, &t, goal.as_ref())
+    })
+    .or_raise()
+}
+
 /// `foon check --tree`.
 pub fn check(
     py: Python<'_>,
@@ -160,21 +180,16 @@ pub fn check(
     tree: &Bound<'_, PyAny>,
     goal: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<TreeReport> {
-    let goal = goal_query(goal)?;
-    let input = convert::file_input(tree)?;
-    py.detach(|| -> foon::Result<TreeReport> {
-        let checker = TreeChecker::load(&inputs)?;
-        let t = checker.read(&input)?;
-        let c = checker.check(&t, goal.as_ref());
+    with_tree(py, inputs, tree, goal, |checker, t, goal| {
+        let c = checker.check(t, goal);
         Ok(TreeReport {
-            json: serde_json::to_string(&tree_check::json(&t, &c)).expect("a check serialises"),
-            text: tree_check::text(&t, &c, checker.kitchen.is_some()),
+            json: serde_json::to_string(&tree_check::json(t, &c)).expect("a check serialises"),
+            text: tree_check::text(t, &c, checker.kitchen.is_some()),
             sound: c.sound(),
             executable: c.executable(),
             at_hand: c.at_hand.clone(),
         })
     })
-    .or_raise()
 }
 
 /// `foon check --tree --repair -o`.
@@ -185,23 +200,18 @@ pub fn repair(
     out: &Bound<'_, PyAny>,
     goal: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<TreeRepair> {
-    let goal = goal_query(goal)?;
-    let input = convert::file_input(tree)?;
     let out = convert::path_of(out)?;
-    py.detach(|| -> foon::Result<TreeRepair> {
-        let checker = TreeChecker::load(&inputs)?;
-        let t = checker.read(&input)?;
-        let r = checker.repair(&t, goal.as_ref());
+    with_tree(py, inputs, tree, goal, |checker, t, goal| {
+        let r = checker.repair(t, goal);
         checker.write_tree(&r.tree, &out)?;
         let written = out.display().to_string();
         Ok(TreeRepair {
-            json: serde_json::to_string(&tree_check::repair_json(&t, &r, &written))
+            json: serde_json::to_string(&tree_check::repair_json(t, &r, &written))
                 .expect("a repair serialises"),
             text: tree_check::fixes_text(&r),
             yes: r.check.sound(),
         })
     })
-    .or_raise()
 }
 
 /// `foon consolidate`.

@@ -66,3 +66,29 @@ def without_time(d):
     d = dict(d)
     d.pop("time_ms", None)
     return d
+
+
+def ticks_inside(call):
+    """How many times a Python thread ran while `call()` ran. Were the GIL
+    held for the whole call, none could fall inside it."""
+    import threading
+    import time
+
+    ticks = []
+    stop = threading.Event()
+
+    def tick():
+        while not stop.is_set():
+            ticks.append(time.perf_counter())
+
+    t = threading.Thread(target=tick)
+    t.start()
+    try:
+        time.sleep(0.01)
+        start = time.perf_counter()
+        call()
+        end = time.perf_counter()
+    finally:
+        stop.set()
+        t.join()
+    return sum(start < x < end for x in ticks)

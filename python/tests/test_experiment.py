@@ -2,12 +2,11 @@
 
 import json
 import threading
-import time
 
 import pytest
 
 import foon
-from conftest import ALGORITHMS, without_time
+from conftest import ALGORITHMS, ticks_inside, without_time
 
 
 def test_rows(example):
@@ -94,27 +93,7 @@ def test_to_pandas_without_pandas(example, monkeypatch):
 def test_searches_release_the_gil(shared):
     """A Python thread keeps running while a search runs in Rust: it records
     times that fall inside the call. Were the GIL held, none could."""
-    ticks = []
-    stop = threading.Event()
-
-    def tick():
-        while not stop.is_set():
-            ticks.append(time.perf_counter())
-
-    t = threading.Thread(target=tick)
-    t.start()
-    try:
-        time.sleep(0.01)
-        inside = 0
-        for _ in range(2):
-            start = time.perf_counter()
-            shared.experiment(algorithms=["max-success"])
-            end = time.perf_counter()
-            inside += sum(start < x < end for x in ticks)
-    finally:
-        stop.set()
-        t.join()
-    assert inside > 0
+    assert ticks_inside(lambda: [shared.experiment(algorithms=["max-success"]) for _ in range(2)]) > 0
 
 
 def test_threads_share_one_dataset(example):

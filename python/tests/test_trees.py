@@ -7,6 +7,8 @@ import pytest
 
 import foon
 
+from conftest import EXAMPLE, ticks_inside
+
 
 @pytest.fixture(scope="session")
 def generated(shared_dir):
@@ -111,8 +113,6 @@ def test_a_broken_tree_is_not_sound_and_repair_mends_it(example, tmp_path):
 
 
 def example_kitchen_path():
-    from conftest import EXAMPLE
-
     return EXAMPLE / "kitchen.json"
 
 
@@ -134,32 +134,11 @@ def test_a_malformed_unit_is_a_form_fault(example, tmp_path):
 
 @pytest.mark.parametrize("call", ["consolidate", "approx", "menu", "check_tree"])
 def test_the_new_calls_release_the_gil(shared, generated, call):
-    """A Python thread keeps running while the call runs in Rust: it records
-    times that fall inside the call. Were the GIL held, none could."""
-    import threading
-    import time
-
+    """A Python thread keeps running while the call runs in Rust."""
     run = {
         "consolidate": lambda: shared.consolidate(generated, repair=True),
         "approx": lambda: shared.approx(ingredients="salad: zucchini (sliced), tomato (chopped), feta cheese"),
         "menu": lambda: shared.menu(all=True),
         "check_tree": lambda: shared.check_tree(candidate_files(generated, 1)[0]),
     }[call]
-    ticks = []
-    stop = threading.Event()
-
-    def tick():
-        while not stop.is_set():
-            ticks.append(time.perf_counter())
-
-    t = threading.Thread(target=tick)
-    t.start()
-    try:
-        time.sleep(0.01)
-        start = time.perf_counter()
-        run()
-        end = time.perf_counter()
-    finally:
-        stop.set()
-        t.join()
-    assert sum(start < x < end for x in ticks) > 0
+    assert ticks_inside(run) > 0
