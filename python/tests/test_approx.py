@@ -50,9 +50,9 @@ def test_approx_on_the_example(example, cli):
 
 
 def test_approx_needs_one_request(example):
-    with pytest.raises(foon.UsageError):
+    with pytest.raises(foon.UsageError, match="give recipe= or ingredients="):
         example.approx()
-    with pytest.raises(foon.UsageError):
+    with pytest.raises(foon.UsageError, match="give recipe= or ingredients="):
         example.approx(recipe="r.json", ingredients="salad: tomato")
 
 

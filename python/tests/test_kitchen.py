@@ -128,14 +128,21 @@ def test_human_steps_with_rates_of_the_example(example, cli, tmp_path):
 
 
 def test_human_steps_refuses_another_search_or_the_paper(example):
-    with pytest.raises(foon.UsageError):
+    with pytest.raises(foon.UsageError, match=r"most likely tree \(max-success\), not optimal"):
         example.search("tomato salad", "optimal", human_steps=1)
-    with pytest.raises(foon.UsageError):
+    with pytest.raises(foon.UsageError, match="no paper mode"):
         example.search("tomato salad", paper=True, human_steps=1)
-    with pytest.raises(foon.UsageError):
+    with pytest.raises(foon.UsageError, match="need human_steps="):
         example.search("tomato salad", human_sweep=True)
+    # max-success, named, is what it searches anyway.
+    assert example.search("tomato salad", "max-success", human_steps=1).made
 
 
 def test_an_unknown_goal_of_a_meal_raises(example):
     with pytest.raises(foon.GoalError):
         example.search(["tomato salad", "no such dish"])
+
+
+def test_an_empty_goal_list_raises(example):
+    with pytest.raises(foon.UsageError, match="no goal given"):
+        example.search([])

@@ -142,3 +142,12 @@ def test_the_new_calls_release_the_gil(shared, generated, call):
         "check_tree": lambda: shared.check_tree(candidate_files(generated, 1)[0]),
     }[call]
     assert ticks_inside(run) > 0
+
+
+def test_consolidate_refuses_no_trees_and_other_searches(example, tmp_path):
+    with pytest.raises(foon.UsageError, match="no candidate trees given"):
+        example.consolidate([])
+    with pytest.raises(foon.UsageError, match="expected min-cost, optimal or max-success"):
+        example.consolidate(tmp_path, algorithm="ids")
+    with pytest.raises(foon.UsageError, match="no candidate trees"):
+        example.consolidate(tmp_path)
