@@ -44,5 +44,6 @@ pub(crate) fn read_small(path: &Path, what: &str, expected: &str) -> Result<Stri
         expected,
         limit: None,
     };
-    crate::util::bounded::read_bounded(file, &name, &bound)
+    let size = file.metadata().map_or(0, |m| m.len());
+    crate::util::bounded::read_bounded_sized(file, size, &name, &bound)
 }

@@ -2,7 +2,7 @@
 //! embedded example, a string a caller hands over).
 
 use crate::error::{Error, Result};
-use crate::util::bounded::{Bound, CR_LINE_ENDS, cr_line_ends, read_bounded};
+use crate::util::bounded::{Bound, CR_LINE_ENDS, cr_line_ends, read_bounded, read_bounded_sized};
 use crate::util::limits::{MemoryLimit, small_bound};
 use std::path::{Path, PathBuf};
 
@@ -74,7 +74,9 @@ impl Input {
             Input::Text { text, .. } => read_bounded(text.as_bytes(), &name, &bound),
             Input::Path(p) => {
                 let file = std::fs::File::open(p).map_err(|e| Error::io(&name, e))?;
-                read_bounded(file, &name, &bound)
+                // Its length, where it has one, lets it be read in one go.
+                let size = file.metadata().map_or(0, |m| m.len());
+                read_bounded_sized(file, size, &name, &bound)
             }
             Input::Stdin => read_bounded(std::io::stdin().lock(), &name, &bound),
         }?;

@@ -36,7 +36,19 @@ const CHUNK: usize = 1 << 16;
 /// never ends (`/dev/zero`, a pipe) stops at `bound.max` bytes, and binary
 /// data stops at its first NUL byte or invalid UTF-8 sequence, as a parse
 /// error at its line. A UTF-8 byte-order mark at the start is dropped.
-pub fn read_bounded(mut r: impl Read, name: &str, bound: &Bound) -> Result<String> {
+pub fn read_bounded(r: impl Read, name: &str, bound: &Bound) -> Result<String> {
+    read_bounded_sized(r, 0, name, bound)
+}
+
+/// [`read_bounded`] of an input of about `size` bytes (a file's length; 0
+/// when unknown): read in one chunk of that size, so that a file costs one
+/// buffer and no copies. The size is only a hint: the bound still holds.
+pub fn read_bounded_sized(
+    mut r: impl Read,
+    size: u64,
+    name: &str,
+    bound: &Bound,
+) -> Result<String> {
     let mut buf: Vec<u8> = Vec::new();
     // Bytes known to be valid UTF-8.
     let mut valid = 0usize;
@@ -44,21 +56,23 @@ pub fn read_bounded(mut r: impl Read, name: &str, bound: &Bound) -> Result<Strin
         let line = 1 + memchr::memchr_iter(b'\n', &buf[..at]).count();
         Error::parse(name, line, format!("{what}: expected {}", bound.expected))
     };
+    // One byte past a known size finds the end in the same chunk.
+    let mut chunk = (CHUNK as u64).max(size.saturating_add(1));
     loop {
         let start = buf.len();
         // One byte past the bound tells an input of exactly `max` bytes from
         // a longer one.
         let room = bound.max.saturating_add(1).saturating_sub(start as u64);
-        let want = CHUNK.min(room.try_into().unwrap_or(CHUNK));
-        buf.resize(start + want, 0);
-        let n = loop {
-            match r.read(&mut buf[start..]) {
-                Err(e) if e.kind() == std::io::ErrorKind::Interrupted => continue,
-                Err(e) => return Err(Error::io(name, e)),
-                Ok(n) => break n,
-            }
-        };
-        buf.truncate(start + n);
+        let want = chunk.min(room);
+        chunk = CHUNK as u64;
+        buf.reserve(want.try_into().unwrap_or(usize::MAX));
+        // Read into the spare room, which is not zeroed first; a short
+        // chunk is the end of the input.
+        (&mut r)
+            .take(want)
+            .read_to_end(&mut buf)
+            .map_err(|e| Error::io(name, e))?;
+        let eof = ((buf.len() - start) as u64) < want;
         // The first defect, NUL byte or invalid UTF-8, whichever comes first.
         let nul = memchr::memchr(0, &buf[start..]).map(|i| start + i);
         let invalid = match std::str::from_utf8(&buf[valid..]) {
@@ -66,7 +80,7 @@ pub fn read_bounded(mut r: impl Read, name: &str, bound: &Bound) -> Result<Strin
                 valid = buf.len();
                 None
             }
-            Err(e) if e.error_len().is_some() || n == 0 => Some(valid + e.valid_up_to()),
+            Err(e) if e.error_len().is_some() || eof => Some(valid + e.valid_up_to()),
             // A character cut by the chunk's end: the next chunk completes it.
             Err(e) => {
                 valid += e.valid_up_to();
@@ -80,7 +94,7 @@ pub fn read_bounded(mut r: impl Read, name: &str, bound: &Bound) -> Result<Strin
             (_, Some(i)) => return Err(bad(&buf, i, "not valid UTF-8 text")),
             _ => {}
         }
-        if n == 0 {
+        if eof {
             break;
         }
         if buf.len() as u64 > bound.max {
@@ -145,6 +159,24 @@ mod tests {
         let text = "caf\u{e9} \u{1f373}\n".repeat(3);
         let slow = read_bounded(Trickle(text.as_bytes()), "k.json", &bound(100)).unwrap();
         assert_eq!(slow, text);
+    }
+
+    #[test]
+    fn a_wrong_size_hint_changes_nothing() {
+        let text = "caf\u{e9} \u{1f373}\n".repeat(30_000);
+        for hint in [0, 1, 5, text.len() as u64 - 1, text.len() as u64, 1 << 30] {
+            let b = bound(10 << 20);
+            let got = read_bounded_sized(Trickle(text.as_bytes()), hint, "k.json", &b).unwrap();
+            assert_eq!(got, text, "hint {hint}");
+            let got = read_bounded_sized(text.as_bytes(), hint, "k.json", &b).unwrap();
+            assert_eq!(got, text, "hint {hint}");
+            let short = bound(text.len() as u64 - 1);
+            let e = read_bounded_sized(text.as_bytes(), hint, "k.json", &short).unwrap_err();
+            assert!(
+                e.to_string().contains("stopped reading at"),
+                "hint {hint}: {e}"
+            );
+        }
     }
 
     #[test]
