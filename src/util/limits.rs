@@ -215,16 +215,47 @@ pub fn resident_memory() -> Option<u64> {
     proc_kb("/proc/self/status", "VmRSS:")
 }
 
+/// The number after `key` (a `kB` figure) in a `/proc` file, in bytes. The
+/// file is read into a buffer on the stack: this is asked several times a
+/// run, and the keys asked for are near the top.
 fn proc_kb(file: &str, key: &str) -> Option<u64> {
-    let text = std::fs::read_to_string(file).ok()?;
-    let line = text.lines().find(|l| l.starts_with(key))?;
-    let kb: u64 = line[key.len()..]
-        .trim()
-        .trim_end_matches("kB")
-        .trim()
-        .parse()
-        .ok()?;
-    Some(kb * 1024)
+    use std::io::Read;
+    let mut buf = [0u8; 8192];
+    let mut f = std::fs::File::open(file).ok()?;
+    let mut len = 0;
+    while len < buf.len() {
+        match f.read(&mut buf[len..]) {
+            Ok(0) => break,
+            Ok(n) => len += n,
+            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => {}
+            Err(_) => return None,
+        }
+    }
+    match kb_after(&buf[..len], key) {
+        Some(kb) => Some(kb),
+        // A file longer than the buffer: read it whole.
+        None if len == buf.len() => kb_after(std::fs::read_to_string(file).ok()?.as_bytes(), key),
+        None => None,
+    }
+    .map(|kb| kb * 1024)
+}
+
+/// The figure on the line of `text` that starts with `key`: `key` then
+/// spaces or tabs, digits, and ` kB`.
+fn kb_after(text: &[u8], key: &str) -> Option<u64> {
+    let key = key.as_bytes();
+    let at = if text.starts_with(key) {
+        0
+    } else {
+        let mut pat = Vec::with_capacity(key.len() + 1);
+        pat.push(b'\n');
+        pat.extend_from_slice(key);
+        memchr::memmem::find(text, &pat)? + 1
+    };
+    let rest = &text[at + key.len()..];
+    let line = &rest[..memchr::memchr(b'\n', rest).unwrap_or(rest.len())];
+    let line = std::str::from_utf8(line).ok()?;
+    line.trim().trim_end_matches("kB").trim().parse().ok()
 }
 
 #[cfg(test)]
@@ -264,6 +295,19 @@ mod tests {
         assert_eq!(megabytes(0), "0 bytes");
         assert_eq!(megabytes(5 << 20), "5.0 MiB");
         assert_eq!(megabytes(300 << 20), "300 MiB");
+    }
+
+    #[test]
+    fn a_figure_is_found_on_its_own_line() {
+        let text = b"Name:\tfoon\nVmPeak:\t  9 kB\nVmRSS:\t   1234 kB\nRssAnon:\t 5 kB\n";
+        assert_eq!(kb_after(text, "VmRSS:"), Some(1234));
+        assert_eq!(kb_after(text, "Name:"), None);
+        assert_eq!(
+            kb_after(b"MemAvailable:   77 kB", "MemAvailable:"),
+            Some(77)
+        );
+        assert_eq!(kb_after(b"XVmRSS: 3 kB\n", "VmRSS:"), None);
+        assert_eq!(kb_after(text, "VmSwap:"), None);
     }
 
     #[test]
