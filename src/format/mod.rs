@@ -8,6 +8,7 @@
 
 pub mod foon_json;
 pub mod foon_text;
+mod kitchen_words;
 pub mod lab_json;
 pub mod lists;
 pub mod objects;
@@ -20,6 +21,7 @@ pub use foon_text::{
     Dialect, FileSummary, OnBadUnit, SOURCE_COMMENT, parse_source_comment, read_foon,
     read_foon_piped, read_foon_str, read_foon_with,
 };
+pub(crate) use kitchen_words::plain_kitchen_words;
 pub use lists::{MAX_COST, Motions, Utensils, read_costs_str, read_motions_str, read_utensils_str};
 pub use objects::{read_objects, read_objects_str};
 pub use prices::read_prices_str;

@@ -10,7 +10,7 @@ use crate::format::{self, Motions, OnBadUnit, Utensils};
 use crate::model::level::Level;
 use crate::model::lists::MotionCosts;
 use crate::model::object::ObjectSpec;
-use crate::model::problem::Problem;
+use crate::model::problem::{KitchenWords, Problem};
 use crate::util::limits::MemoryLimit;
 use std::path::PathBuf;
 
@@ -232,8 +232,17 @@ impl Dataset {
         files::check_sizes(&foon, inputs.read)?;
         let limit = inputs.read.memory_limit.or_else(MemoryLimit::of_machine);
         let text = |file: File| inputs.read_text(file, limit);
-        let (t, n) = text(File::Kitchen)?;
-        let kitchen = format::read_objects_str(&t, &n)?;
+        let (kitchen_text, n) = text(File::Kitchen)?;
+        // A kitchen in the plain form is matched as words of its text; any
+        // other is read whole (and any error worded) by the full reader.
+        let kitchen_specs;
+        let kitchen = match format::plain_kitchen_words(&kitchen_text) {
+            Some(k) => k,
+            None => {
+                kitchen_specs = format::read_objects_str(&kitchen_text, &n)?;
+                KitchenWords::of_specs(&kitchen_specs)
+            }
+        };
         let (t, n) = text(File::Goals)?;
         let goals = format::read_objects_str(&t, &n)?;
         let (t, n) = text(File::Motions)?;
@@ -254,7 +263,7 @@ impl Dataset {
                 Problem::bytes_for(&f),
             )?;
         }
-        let problem = Problem::new(f, &kitchen, &utensils, &motions);
+        let problem = Problem::with_words(f, &kitchen, &utensils, &motions);
         Ok(Dataset {
             problem,
             goals,

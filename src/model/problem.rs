@@ -11,7 +11,9 @@ use crate::util::intern::Sym;
 use rustc_hash::FxHashSet;
 
 mod derive;
+mod kitchen;
 pub use derive::{SERVE, Served};
+pub use kitchen::{EntryWords, KitchenWords};
 
 /// Success rate given to motions that `motion.txt` does not list: even odds,
 /// so that an unlisted motion neither wins nor loses every comparison.
@@ -61,6 +63,18 @@ impl Problem {
     /// every unit's inputs and looks up every motion's rate (a motion `motions`
     /// does not list gets [`UNKNOWN_MOTION_RATE`]).
     pub fn new(foon: Foon, kitchen: &[ObjectSpec], utensils: &Utensils, motions: &Motions) -> Self {
+        Problem::with_words(foon, &KitchenWords::of_specs(kitchen), utensils, motions)
+    }
+
+    /// [`Problem::new`] with the kitchen as words borrowed from its text
+    /// (`format::objects::read_kitchen_words`), so that a large kitchen is
+    /// matched without a string per word.
+    pub fn with_words(
+        foon: Foon,
+        kitchen: &KitchenWords,
+        utensils: &Utensils,
+        motions: &Motions,
+    ) -> Self {
         let (in_kitchen, kitchen_not_in_foon) = kitchen_flags(&foon, kitchen);
         let utensil: Vec<bool> = (0..foon.names.len())
             .map(|i| {
@@ -118,7 +132,8 @@ impl Problem {
     /// The same problem with another kitchen: the units, required inputs
     /// and rates do not depend on it, so only the kitchen is matched anew.
     pub fn with_kitchen(&self, kitchen: &[ObjectSpec]) -> Problem {
-        let (in_kitchen, kitchen_not_in_foon) = kitchen_flags(&self.foon, kitchen);
+        let (in_kitchen, kitchen_not_in_foon) =
+            kitchen_flags(&self.foon, &KitchenWords::of_specs(kitchen));
         Problem {
             in_kitchen,
             kitchen_not_in_foon,
@@ -162,11 +177,12 @@ impl Problem {
 
 /// Which FOON objects the kitchen has, and how many of its entries match
 /// none.
-fn kitchen_flags(foon: &Foon, kitchen: &[ObjectSpec]) -> (Vec<bool>, usize) {
+fn kitchen_flags(foon: &Foon, kitchen: &KitchenWords) -> (Vec<bool>, usize) {
     let mut in_kitchen = vec![false; foon.objects().len()];
     let mut not_in_foon = 0;
-    for spec in kitchen {
-        match foon.find_spec(spec) {
+    let mut matcher = kitchen::Matcher::new(foon);
+    for entry in kitchen.entries() {
+        match matcher.find(entry) {
             Some(id) => in_kitchen[id.index()] = true,
             None => not_in_foon += 1,
         }

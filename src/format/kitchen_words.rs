@@ -1,0 +1,268 @@
+//! A JSON list of objects in its plain form read straight into words
+//! borrowed from the text: no string, list or map per entry, which is most
+//! of what reading a large `kitchen.json` cost through serde.
+//!
+//! The plain form is what every kitchen file holds: objects with the keys
+//! `label` (a string), `states` and `ingredients` (`null` or lists of
+//! strings) and `container` (`null` or a string), each key once, `label`
+//! given, no escape in any string. Anything else, valid or not, is left to
+//! [`super::read_objects_str`], which reads every form and words every
+//! error; so this reader accepts only lists that one reads, and reads them
+//! the same.
+
+use crate::model::problem::KitchenWords;
+use crate::util::intern::normalize;
+
+/// The entries of `text` when it is a list of objects in the plain form,
+/// else `None`.
+pub(crate) fn plain_kitchen_words(text: &str) -> Option<KitchenWords<'_>> {
+    // A byte-order mark is an editor's, not the list's.
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    let mut s = Scan { text, at: 0 };
+    let mut k = KitchenWords::default();
+    s.ws();
+    s.eat(b'[')?;
+    s.ws();
+    if s.peek() == Some(b']') {
+        s.at += 1;
+    } else {
+        loop {
+            s.object(&mut k)?;
+            s.ws();
+            match s.next()? {
+                b',' => s.ws(),
+                b']' => break,
+                _ => return None,
+            }
+        }
+    }
+    s.ws();
+    (s.at == text.len()).then_some(k)
+}
+
+/// A place in the text.
+struct Scan<'a> {
+    text: &'a str,
+    at: usize,
+}
+
+/// Which keys an object has given.
+#[derive(Default)]
+struct Seen {
+    label: Option<u32>,
+    states: bool,
+    ingredients: bool,
+    container: bool,
+}
+
+impl<'a> Scan<'a> {
+    fn peek(&self) -> Option<u8> {
+        self.text.as_bytes().get(self.at).copied()
+    }
+
+    fn next(&mut self) -> Option<u8> {
+        let c = self.peek()?;
+        self.at += 1;
+        Some(c)
+    }
+
+    fn eat(&mut self, c: u8) -> Option<()> {
+        (self.next()? == c).then_some(())
+    }
+
+    /// Skips JSON's white space.
+    fn ws(&mut self) {
+        let b = self.text.as_bytes();
+        while matches!(b.get(self.at), Some(b' ' | b'\n' | b'\r' | b'\t')) {
+            self.at += 1;
+        }
+    }
+
+    /// A string without escapes or control characters, borrowed.
+    fn string(&mut self) -> Option<&'a str> {
+        self.eat(b'"')?;
+        let b = self.text.as_bytes();
+        let start = self.at;
+        loop {
+            match *b.get(self.at)? {
+                b'"' => break,
+                b'\\' | 0..0x20 => return None,
+                _ => self.at += 1,
+            }
+        }
+        // Quotes are ASCII, so both ends are character boundaries.
+        let s = &self.text[start..self.at];
+        self.at += 1;
+        Some(s)
+    }
+
+    /// `null`, giving true, or nothing, giving false.
+    fn null(&mut self) -> bool {
+        let is = self.text.as_bytes()[self.at..].starts_with(b"null");
+        if is {
+            self.at += 4;
+        }
+        is
+    }
+
+    /// `null` or a list of strings, added to `k`.
+    fn list(&mut self, k: &mut KitchenWords<'a>) -> Option<std::ops::Range<u32>> {
+        let start = k.words(std::iter::empty());
+        if self.null() {
+            return Some(start);
+        }
+        self.eat(b'[')?;
+        self.ws();
+        if self.peek() == Some(b']') {
+            self.at += 1;
+            return Some(start);
+        }
+        loop {
+            let w = self.string()?;
+            k.word(w);
+            self.ws();
+            match self.next()? {
+                b',' => self.ws(),
+                b']' => break,
+                _ => return None,
+            }
+        }
+        Some(start.start..k.words(std::iter::empty()).end)
+    }
+
+    /// One object, added to `k`.
+    fn object(&mut self, k: &mut KitchenWords<'a>) -> Option<()> {
+        self.eat(b'{')?;
+        self.ws();
+        let mut seen = Seen::default();
+        let (mut states, mut ingredients, mut container) = (0..0, 0..0, None);
+        if self.peek() != Some(b'}') {
+            loop {
+                let key = self.string()?;
+                self.ws();
+                self.eat(b':')?;
+                self.ws();
+                match key {
+                    "label" if seen.label.is_none() => {
+                        let w = self.string()?;
+                        // An empty label is an error, worded by the full reader.
+                        if normalize(w).is_empty() {
+                            return None;
+                        }
+                        seen.label = Some(k.word(w));
+                    }
+                    "states" if !seen.states => {
+                        seen.states = true;
+                        states = self.list(k)?;
+                    }
+                    "ingredients" if !seen.ingredients => {
+                        seen.ingredients = true;
+                        ingredients = self.list(k)?;
+                    }
+                    "container" if !seen.container => {
+                        seen.container = true;
+                        if !self.null() {
+                            let w = self.string()?;
+                            container = Some(k.word(w));
+                        }
+                    }
+                    _ => return None,
+                }
+                self.ws();
+                match self.next()? {
+                    b',' => self.ws(),
+                    b'}' => break,
+                    _ => return None,
+                }
+            }
+        } else {
+            self.at += 1;
+        }
+        k.push_entry(seen.label?, states, ingredients, container);
+        Some(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::format::read_objects_str;
+
+    /// Whatever this reader accepts, serde's reads to the same entries.
+    fn agrees(text: &str) -> bool {
+        let fast = plain_kitchen_words(text);
+        let full = read_objects_str(text, "k.json");
+        match (&fast, &full) {
+            (Some(f), Ok(specs)) => {
+                let want = KitchenWords::of_specs(specs);
+                let got: Vec<_> = f.entries().collect();
+                assert_eq!(got, want.entries().collect::<Vec<_>>(), "{text}");
+                true
+            }
+            (Some(_), Err(e)) => panic!("taken here, refused there ({e}): {text}"),
+            (None, _) => false,
+        }
+    }
+
+    #[test]
+    fn plain_lists_are_read_as_serde_reads_them() {
+        for t in [
+            "[]",
+            "\u{feff}[ ]\n",
+            r#"[{"label":"a"}]"#,
+            "[\r\n\t{ \"label\" : \"Onion \" , \"states\" : [ \"whole\" , \"raw\" ] } ]\n",
+            r#"[{"container":"cup","ingredients":["b","c"],"states":null,"label":"ä x"}]"#,
+            r#"[{"label":"a","states":[],"ingredients":null,"container":null},{"label":"b"}]"#,
+        ] {
+            assert!(agrees(t), "{t}");
+        }
+        assert!(agrees(crate::load::dataset::example::KITCHEN));
+        assert!(agrees(crate::load::dataset::example::GOALS));
+    }
+
+    #[test]
+    #[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+    fn the_shared_kitchen_and_goals_are_plain() {
+        let dir = std::path::PathBuf::from(std::env::var_os("FOON_DATA").unwrap());
+        for f in ["kitchen.json", "goal_nodes.json", "paper_goals.json"] {
+            let text = std::fs::read_to_string(dir.join(f)).unwrap();
+            assert!(agrees(&text), "{f}");
+        }
+    }
+
+    #[test]
+    fn every_other_form_is_left_to_the_full_reader() {
+        for t in [
+            "",
+            "[",
+            "[]x",
+            "[],",
+            "{}",
+            "[{}]",
+            "[{},]",
+            r#"[{"label":"a"},]"#,
+            r#"[{"label":"a",}]"#,
+            r#"[{"label":"a"} {"label":"b"}]"#,
+            r#"[{"label":"a","label":"b"}]"#,
+            r#"[{"label":"a","states":[],"states":[]}]"#,
+            r#"[{"label":"a","colour":"red"}]"#,
+            r#"[{"label":null}]"#,
+            r#"[{"label":" "}]"#,
+            r#"[{"label":3}]"#,
+            r#"[{"label":"a","states":"x"}]"#,
+            r#"[{"label":"a","states":["x",]}]"#,
+            r#"[{"label":"a","states":[null]}]"#,
+            r#"[{"label":"a","container":["x"]}]"#,
+            r#"[{"label":"a","container":nul}]"#,
+            r#"[{"label":"a\"b"}]"#,
+            r#"[{"label":"a\u0062"}]"#,
+            r#"[{"lab\u0065l":"a"}]"#,
+            "[{\"label\":\"a\tb\"}]",
+            r#"[["a"]]"#,
+            r#"[{"label":"a"}"#,
+            r#"[{"label":"a""#,
+        ] {
+            assert!(!agrees(t), "{t}");
+        }
+    }
+}
