@@ -10,7 +10,6 @@
 use crate::model::graph::UnitId;
 use crate::model::object::ObjId;
 use crate::model::problem::Problem;
-use rustc_hash::{FxHashMap, FxHashSet};
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
 
@@ -81,35 +80,44 @@ impl TaskTree {
         let n = self.units.len();
         // Position in the preferred order: reversed retrieval order.
         let units: Vec<UnitId> = self.units.iter().rev().copied().collect();
-        let mut made_by: FxHashMap<ObjId, Vec<usize>> = FxHashMap::default();
-        for (i, &u) in units.iter().enumerate() {
-            for &o in p.foon.made(u) {
-                made_by.entry(o).or_default().push(i);
-            }
-        }
+        // (object, position) pairs sorted by object, so that the positions
+        // for one object are a slice found by binary search: a tree is small,
+        // and flat sorted lists cost far fewer allocations than maps of lists.
+        let mut made_by: Vec<(ObjId, usize)> = Vec::new();
+        let mut waiting: Vec<(ObjId, usize)> = Vec::new();
         let mut unmet = vec![0usize; n];
-        let mut waiting: FxHashMap<ObjId, Vec<usize>> = FxHashMap::default();
         for (i, &u) in units.iter().enumerate() {
+            made_by.extend(p.foon.made(u).iter().map(|&o| (o, i)));
             for &o in p.required(u) {
                 if !p.in_kitchen(o) {
                     unmet[i] += 1;
-                    waiting.entry(o).or_default().push(i);
+                    waiting.push((o, i));
                 }
             }
         }
+        made_by.sort_unstable();
+        waiting.sort_unstable();
+        // Each object made by the tree once, and whether it is had yet.
+        let mut made: Vec<ObjId> = made_by.iter().map(|&(o, _)| o).collect();
+        made.dedup();
+        let mut had = vec![false; made.len()];
+        let slot = |o: ObjId| made.binary_search(&o).ok();
         let mut ready: BinaryHeap<Reverse<usize>> =
             (0..n).filter(|&i| unmet[i] == 0).map(Reverse).collect();
-        let mut have: FxHashSet<ObjId> = FxHashSet::default();
         let mut done = vec![false; n];
         let mut order = Vec::with_capacity(n);
         while let Some(Reverse(i)) = ready.pop() {
             done[i] = true;
             order.push(units[i]);
             for &o in p.foon.made(units[i]) {
-                if p.in_kitchen(o) || !have.insert(o) {
+                if p.in_kitchen(o) {
                     continue;
                 }
-                for &j in waiting.get(&o).map(Vec::as_slice).unwrap_or_default() {
+                let s = slot(o).expect("a unit's outputs are in made_by");
+                if std::mem::replace(&mut had[s], true) {
+                    continue;
+                }
+                for &(_, j) in pairs_of(&waiting, o) {
                     unmet[j] -= 1;
                     if unmet[j] == 0 {
                         ready.push(Reverse(j));
@@ -117,8 +125,9 @@ impl TaskTree {
                 }
             }
         }
+        let have = |o: ObjId| slot(o).is_some_and(|s| had[s]);
         if order.len() == n {
-            if p.in_kitchen(self.goal) || have.contains(&self.goal) {
+            if p.in_kitchen(self.goal) || have(self.goal) {
                 return Verdict::Executable { order };
             }
             return Verdict::Blocked(Blocked {
@@ -133,7 +142,7 @@ impl TaskTree {
             p.required(units[i])
                 .iter()
                 .copied()
-                .find(|&o| !p.in_kitchen(o) && !have.contains(&o))
+                .find(|&o| !p.in_kitchen(o) && !have(o))
                 .expect("a stuck unit lacks an input")
         };
         let stuck: Vec<usize> = (0..n).filter(|&i| !done[i]).collect();
@@ -141,14 +150,14 @@ impl TaskTree {
             p.required(units[i])
                 .iter()
                 .copied()
-                .find(|&o| !p.in_kitchen(o) && !made_by.contains_key(&o))
+                .find(|&o| !p.in_kitchen(o) && slot(o).is_none())
                 .map(|o| (i, o))
         });
         let (i, missing) = root.unwrap_or_else(|| (stuck[0], lacks(stuck[0])));
-        let cause = match made_by.get(&missing) {
-            None => BlockCause::NotAvailable,
-            Some(makers) if makers.iter().all(|&m| m == i) => BlockCause::OwnOutput,
-            Some(_) => BlockCause::Cycle,
+        let cause = match pairs_of(&made_by, missing) {
+            [] => BlockCause::NotAvailable,
+            makers if makers.iter().all(|&(_, m)| m == i) => BlockCause::OwnOutput,
+            _ => BlockCause::Cycle,
         };
         Verdict::Blocked(Blocked {
             unit: Some(units[i]),
@@ -156,4 +165,11 @@ impl TaskTree {
             cause,
         })
     }
+}
+
+/// The pairs of `sorted` (sorted by object) that are for `o`.
+fn pairs_of(sorted: &[(ObjId, usize)], o: ObjId) -> &[(ObjId, usize)] {
+    let start = sorted.partition_point(|&(x, _)| x < o);
+    let end = start + sorted[start..].partition_point(|&(x, _)| x == o);
+    &sorted[start..end]
 }
