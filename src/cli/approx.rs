@@ -47,7 +47,7 @@ pub struct ApproxArgs {
 /// Answers the request; a recipe with no tree is a "no".
 pub fn run(a: ApproxArgs, out: &mut Out) -> Result<Done, Error> {
     let inputs = a.data.inputs(None);
-    let data = a.data.load()?;
+    let data = super::exit::kept_to_exit(a.data.load()?);
     let sim = foon::load_similarity(a.vectors.as_deref())?;
     let approx = data.approximator(&inputs, &sim)?;
     let requests = match (&a.recipe, &a.ingredients, &a.recipes) {

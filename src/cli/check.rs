@@ -65,8 +65,8 @@ fn run_plan(a: &CheckArgs, plan: PathBuf, out: &mut Out) -> Result<Done, Error> 
             "check --plan needs --goal or --goal-json".into(),
         ));
     }
-    let data = a.data.load()?;
-    let (goal, _) = goal_args(a).resolve(&data)?;
+    let data = super::exit::kept_to_exit(a.data.load()?);
+    let (goal, _) = goal_args(a).resolve(data)?;
     let plan = Input::from_arg(plan);
     let r = data.check_plan(goal, &plan)?;
     out.print(&foon::emit::plan_check::check_result(

@@ -65,3 +65,12 @@ fn message(e: &Error) -> String {
         _ => e.to_string(),
     }
 }
+
+/// `value`, kept until the process exits instead of freed when the command
+/// returns: a loaded FOON is tens of thousands of allocations, and freeing
+/// them one by one just before the process ends (which frees everything at
+/// once) was a tenth of a short command's time. Only for a command's own
+/// data, which lives until it ends anyway; never in `serve`.
+pub fn kept_to_exit<T>(value: T) -> &'static T {
+    Box::leak(Box::new(value))
+}

@@ -49,19 +49,19 @@ pub struct ExperimentArgs {
 
 pub fn run(a: ExperimentArgs, out: &mut Out) -> Result<Done, Error> {
     let mode = a.how.mode(&a.algorithms)?;
-    let data = a.data.load_with_costs(a.how.costs.as_ref())?;
+    let data = super::exit::kept_to_exit(a.data.load_with_costs(a.how.costs.as_ref())?);
     let p = &data.problem;
     let paper = a.how.paper;
     // From here on Ctrl-C stops between goals; the goals done are printed
     // (and written), and nothing is half-written.
     let _polling = interrupt::polling();
     let mut progress = emit::term::Progress::new(data.goals.len() * a.algorithms.len());
-    let run = data.experiment(
+    let run = super::exit::kept_to_exit(data.experiment(
         &a.algorithms,
         mode,
         |done, goal| progress.update(done, goal),
         &interrupt::requested,
-    )?;
+    )?);
     progress.finish();
     let rows = &run.rows;
     let wrote = |n: usize, dir: &std::path::Path| {
@@ -80,7 +80,7 @@ pub fn run(a: ExperimentArgs, out: &mut Out) -> Result<Done, Error> {
         wrote(emit::report::write(p, rows, paper, &heading, dir)?, dir);
     }
     if let Some(dir) = &a.out {
-        wrote(foon::write_trees(&data, rows, dir)?.len(), dir);
+        wrote(foon::write_trees(data, rows, dir)?.len(), dir);
     }
     if a.json || matches!(a.format, TableFormat::Json) {
         for r in rows {

@@ -29,8 +29,8 @@ pub struct PddlArgs {
 }
 
 pub fn run(a: PddlArgs, out: &mut Out) -> Result<Done, Error> {
-    let data = a.data.load()?;
-    let (goal, _) = a.goal.resolve(&data)?;
+    let data = super::exit::kept_to_exit(a.data.load()?);
+    let (goal, _) = a.goal.resolve(data)?;
     let form = if a.consume {
         Form::Consume
     } else {

@@ -30,7 +30,7 @@ pub struct MenuArgs {
 }
 
 pub fn run(a: MenuArgs, out: &mut Out) -> Result<Done, Error> {
-    let data = a.data.load()?;
+    let data = super::exit::kept_to_exit(a.data.load()?);
     let p = &data.problem;
     let menu = data.menu(if a.all {
         Dishes::Finished

@@ -117,7 +117,7 @@ pub fn run(a: SearchArgs, out: &mut Out) -> Result<Done, Error> {
         return super::meal::run(&a.data, &a.how, algorithm, &goals, a.format, out);
     }
     let mode = a.how.mode(&[algorithm])?;
-    let data = a.data.load_with_costs(a.how.costs.as_ref())?;
+    let data = super::exit::kept_to_exit(a.data.load_with_costs(a.how.costs.as_ref())?);
     let p = &data.problem;
     let row = data.search(&goals[0], algorithm, mode)?;
     let done = match row.outcome {
@@ -126,7 +126,7 @@ pub fn run(a: SearchArgs, out: &mut Out) -> Result<Done, Error> {
     };
     if let Format::Json = a.format {
         let j = serde_json::to_value(json::row(p, &row, mode, false, true)).expect("serializable");
-        let j = super::approx::with_stand_ins(a.substitute, &a.data, &data, &row, j)?;
+        let j = super::approx::with_stand_ins(a.substitute, &a.data, data, &row, j)?;
         out.line(&serde_json::to_string_pretty(&j).expect("serializable"))?;
         return Ok(done);
     }
@@ -144,7 +144,7 @@ pub fn run(a: SearchArgs, out: &mut Out) -> Result<Done, Error> {
                     out.print(&emit::text::commented(&report))?;
                     if a.substitute {
                         out.print(&foon::stand_ins_text(&super::approx::stand_ins(
-                            &a.data, &data, why,
+                            &a.data, data, why,
                         )?))?;
                     }
                 }
