@@ -10,6 +10,7 @@
 use crate::model::graph::UnitId;
 use crate::model::object::ObjId;
 use crate::model::problem::Problem;
+use crate::util::marks::Marks;
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
 
@@ -80,44 +81,36 @@ impl TaskTree {
         let n = self.units.len();
         // Position in the preferred order: reversed retrieval order.
         let units: Vec<UnitId> = self.units.iter().rev().copied().collect();
-        // (object, position) pairs sorted by object, so that the positions
-        // for one object are a slice found by binary search: a tree is small,
-        // and flat sorted lists cost far fewer allocations than maps of lists.
-        let mut made_by: Vec<(ObjId, usize)> = Vec::new();
-        let mut waiting: Vec<(ObjId, usize)> = Vec::new();
-        let mut unmet = vec![0usize; n];
+        // The units waiting for each object not in the kitchen, as
+        // (object, position) pairs sorted by object, so that one object's
+        // are a slice found by binary search: a tree is small, and a flat
+        // sorted list costs far fewer allocations than a map of lists.
+        let mut waiting: Vec<(ObjId, u32)> = Vec::with_capacity(4 * n);
+        let mut unmet = vec![0u32; n];
         for (i, &u) in units.iter().enumerate() {
-            made_by.extend(p.foon.made(u).iter().map(|&o| (o, i)));
             for &o in p.required(u) {
                 if !p.in_kitchen(o) {
                     unmet[i] += 1;
-                    waiting.push((o, i));
+                    waiting.push((o, i as u32));
                 }
             }
         }
-        made_by.sort_unstable();
         waiting.sort_unstable();
-        // Each object made by the tree once, and whether it is had yet.
-        let mut made: Vec<ObjId> = made_by.iter().map(|&(o, _)| o).collect();
-        made.dedup();
-        let mut had = vec![false; made.len()];
-        let slot = |o: ObjId| made.binary_search(&o).ok();
         let mut ready: BinaryHeap<Reverse<usize>> =
             (0..n).filter(|&i| unmet[i] == 0).map(Reverse).collect();
+        // The objects made so far that the kitchen does not have.
+        let mut have = Marks::new(p.foon.objects().len());
         let mut done = vec![false; n];
         let mut order = Vec::with_capacity(n);
         while let Some(Reverse(i)) = ready.pop() {
             done[i] = true;
             order.push(units[i]);
             for &o in p.foon.made(units[i]) {
-                if p.in_kitchen(o) {
-                    continue;
-                }
-                let s = slot(o).expect("a unit's outputs are in made_by");
-                if std::mem::replace(&mut had[s], true) {
+                if p.in_kitchen(o) || !have.insert(o.index()) {
                     continue;
                 }
                 for &(_, j) in pairs_of(&waiting, o) {
+                    let j = j as usize;
                     unmet[j] -= 1;
                     if unmet[j] == 0 {
                         ready.push(Reverse(j));
@@ -125,7 +118,7 @@ impl TaskTree {
                 }
             }
         }
-        let have = |o: ObjId| slot(o).is_some_and(|s| had[s]);
+        let have = |o: ObjId| have.contains(o.index());
         if order.len() == n {
             if p.in_kitchen(self.goal) || have(self.goal) {
                 return Verdict::Executable { order };
@@ -138,6 +131,12 @@ impl TaskTree {
         }
         // Stuck. Name the root cause where there is one: a unit lacking an
         // input that nothing in the tree makes; otherwise the first stuck unit.
+        let mut made = Marks::new(p.foon.objects().len());
+        for &u in &units {
+            for &o in p.foon.made(u) {
+                made.insert(o.index());
+            }
+        }
         let lacks = |i: usize| {
             p.required(units[i])
                 .iter()
@@ -150,14 +149,19 @@ impl TaskTree {
             p.required(units[i])
                 .iter()
                 .copied()
-                .find(|&o| !p.in_kitchen(o) && slot(o).is_none())
+                .find(|&o| !p.in_kitchen(o) && !made.contains(o.index()))
                 .map(|o| (i, o))
         });
         let (i, missing) = root.unwrap_or_else(|| (stuck[0], lacks(stuck[0])));
-        let cause = match pairs_of(&made_by, missing) {
-            [] => BlockCause::NotAvailable,
-            makers if makers.iter().all(|&(_, m)| m == i) => BlockCause::OwnOutput,
-            _ => BlockCause::Cycle,
+        let cause = if !made.contains(missing.index()) {
+            BlockCause::NotAvailable
+        } else if (0..n)
+            .filter(|&m| p.foon.made(units[m]).contains(&missing))
+            .all(|m| m == i)
+        {
+            BlockCause::OwnOutput
+        } else {
+            BlockCause::Cycle
         };
         Verdict::Blocked(Blocked {
             unit: Some(units[i]),
@@ -168,7 +172,7 @@ impl TaskTree {
 }
 
 /// The pairs of `sorted` (sorted by object) that are for `o`.
-fn pairs_of(sorted: &[(ObjId, usize)], o: ObjId) -> &[(ObjId, usize)] {
+fn pairs_of(sorted: &[(ObjId, u32)], o: ObjId) -> &[(ObjId, u32)] {
     let start = sorted.partition_point(|&(x, _)| x < o);
     let end = start + sorted[start..].partition_point(|&(x, _)| x == o);
     &sorted[start..end]

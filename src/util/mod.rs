@@ -1,6 +1,6 @@
 //! The lowest layer: compact tables ([`csr`]), interned strings
 //! ([`intern`]), whole-or-nothing file writes ([`atomic_file`]), bounded
-//! reads ([`bounded`]), memory limits ([`limits`]), Ctrl-C ([`interrupt`])
+//! reads ([`bounded`]), sets of dense ids as bits ([`marks`]), memory limits ([`limits`]), Ctrl-C ([`interrupt`])
 //! and the words of messages ([`words`]: plurals, bounded lists). Nothing here knows what a
 //! FOON is.
 
@@ -10,5 +10,6 @@ pub mod csr;
 pub mod intern;
 pub mod interrupt;
 pub mod limits;
+pub mod marks;
 pub mod scc;
 pub mod words;

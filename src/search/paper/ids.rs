@@ -3,11 +3,10 @@
 //! goal) that starts at 0 and grows by 1 until nothing is left unexpanded
 //! below it. An explicit stack, so no FOON can overflow the call stack.
 
-use crate::model::graph::UnitId;
 use crate::model::object::ObjId;
 use crate::model::problem::Problem;
 use crate::model::tree::TaskTree;
-use rustc_hash::FxHashSet;
+use crate::util::marks::Marks;
 
 /// The tree, and the depth bound at which the search stopped.
 ///
@@ -46,21 +45,21 @@ use rustc_hash::FxHashSet;
 /// quadratic time on a cyclic FOON. Same tree, same bound, same order:
 /// the property test below runs the passes one by one.
 pub fn retrieve(p: &Problem, goal: ObjId) -> (TaskTree, u32) {
-    let mut met: FxHashSet<ObjId> = FxHashSet::default();
-    let mut taken: FxHashSet<UnitId> = FxHashSet::default();
+    let mut met = Marks::new(p.foon.objects().len());
+    let mut taken = Marks::new(p.foon.units().len());
     let mut units = Vec::new();
     // The bound: one more than the deepest object that needs a unit.
     let mut bound = 0u32;
     let mut stack = vec![(goal, 0u32)];
     while let Some((o, d)) = stack.pop() {
-        if !met.insert(o) || p.in_kitchen(o) {
+        if !met.insert(o.index()) || p.in_kitchen(o) {
             continue;
         }
         let Some(&u) = p.foon.producers(o).first() else {
             continue;
         };
         bound = bound.max(d + 1);
-        if taken.insert(u) {
+        if taken.insert(u.index()) {
             units.push(u);
         }
         stack.extend(p.required(u).iter().rev().map(|&i| (i, d + 1)));
@@ -72,7 +71,8 @@ pub fn retrieve(p: &Problem, goal: ObjId) -> (TaskTree, u32) {
 mod tests {
     use super::*;
     use crate::format::{Motions, Utensils, read_foon_str};
-    use rustc_hash::FxHashMap;
+    use crate::model::graph::UnitId;
+    use rustc_hash::{FxHashMap, FxHashSet};
 
     /// One depth-limited pass of the paper's search; `cut` says whether
     /// some object that needed a unit lay at the bound.
