@@ -70,29 +70,36 @@ impl<'a> Scan<'a> {
         (self.next()? == c).then_some(())
     }
 
-    /// Skips JSON's white space.
+    /// Skips JSON's white space. A kitchen file is mostly indentation, so
+    /// runs of spaces are skipped eight at a time.
     fn ws(&mut self) {
         let b = self.text.as_bytes();
-        while matches!(b.get(self.at), Some(b' ' | b'\n' | b'\r' | b'\t')) {
-            self.at += 1;
+        let mut at = self.at;
+        loop {
+            while b.get(at..at + 8) == Some(b"        ") {
+                at += 8;
+            }
+            match b.get(at) {
+                Some(b' ' | b'\n' | b'\r' | b'\t') => at += 1,
+                _ => break,
+            }
         }
+        self.at = at;
     }
 
     /// A string without escapes or control characters, borrowed.
     fn string(&mut self) -> Option<&'a str> {
         self.eat(b'"')?;
-        let b = self.text.as_bytes();
-        let start = self.at;
-        loop {
-            match *b.get(self.at)? {
-                b'"' => break,
-                b'\\' | 0..0x20 => return None,
-                _ => self.at += 1,
-            }
+        let rest = &self.text.as_bytes()[self.at..];
+        let len = rest
+            .iter()
+            .position(|&c| c == b'"' || c == b'\\' || c < 0x20)?;
+        if rest[len] != b'"' {
+            return None;
         }
         // Quotes are ASCII, so both ends are character boundaries.
-        let s = &self.text[start..self.at];
-        self.at += 1;
+        let s = &self.text[self.at..self.at + len];
+        self.at += len + 1;
         Some(s)
     }
 

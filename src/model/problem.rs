@@ -91,7 +91,7 @@ impl Problem {
         for u in foon.unit_ids() {
             required_inputs(&foon, &utensil, u, &mut required, &mut scratch);
         }
-        let mut pairs = Vec::new();
+        let mut pairs = Vec::with_capacity(required.len());
         for u in foon.unit_ids() {
             for &o in required.row(u.index()) {
                 pairs.push((o.0, u));
