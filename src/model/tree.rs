@@ -82,16 +82,16 @@ impl TaskTree {
         // Position in the preferred order: reversed retrieval order.
         let units: Vec<UnitId> = self.units.iter().rev().copied().collect();
         // The units waiting for each object not in the kitchen, as
-        // (object, position) pairs sorted by object, so that one object's
-        // are a slice found by binary search: a tree is small, and a flat
-        // sorted list costs far fewer allocations than a map of lists.
-        let mut waiting: Vec<(ObjId, u32)> = Vec::with_capacity(4 * n);
+        // (object, position) pairs packed in a u64 and sorted, so that one
+        // object's are a run found by binary search: a tree is small, and a
+        // flat sorted list costs far fewer allocations than a map of lists.
+        let mut waiting: Vec<u64> = Vec::with_capacity(4 * n);
         let mut unmet = vec![0u32; n];
         for (i, &u) in units.iter().enumerate() {
             for &o in p.required(u) {
                 if !p.in_kitchen(o) {
                     unmet[i] += 1;
-                    waiting.push((o, i as u32));
+                    waiting.push(u64::from(o.0) << 32 | i as u64);
                 }
             }
         }
@@ -109,8 +109,7 @@ impl TaskTree {
                 if p.in_kitchen(o) || !have.insert(o.index()) {
                     continue;
                 }
-                for &(_, j) in pairs_of(&waiting, o) {
-                    let j = j as usize;
+                for j in waiting_for(&waiting, o) {
                     unmet[j] -= 1;
                     if unmet[j] == 0 {
                         ready.push(Reverse(j));
@@ -171,9 +170,13 @@ impl TaskTree {
     }
 }
 
-/// The pairs of `sorted` (sorted by object) that are for `o`.
-fn pairs_of(sorted: &[(ObjId, u32)], o: ObjId) -> &[(ObjId, u32)] {
-    let start = sorted.partition_point(|&(x, _)| x < o);
-    let end = start + sorted[start..].partition_point(|&(x, _)| x == o);
-    &sorted[start..end]
+/// The positions waiting for `o` in `sorted`, (object, position) pairs
+/// packed as [`TaskTree::check`] packs them.
+fn waiting_for(sorted: &[u64], o: ObjId) -> impl Iterator<Item = usize> + '_ {
+    let key = u64::from(o.0) << 32;
+    let start = sorted.partition_point(|&x| x < key);
+    sorted[start..]
+        .iter()
+        .take_while(move |&&x| x >> 32 == u64::from(o.0))
+        .map(|&x| (x & u64::from(u32::MAX)) as usize)
 }
