@@ -40,6 +40,26 @@ pub(crate) fn plain_kitchen_words(text: &str) -> Option<KitchenWords<'_>> {
     (s.at == text.len()).then_some(k)
 }
 
+/// Eight spaces, as the bytes of a `u64`.
+const SPACES: u64 = u64::from_le_bytes([b' '; 8]);
+
+/// The eight bytes from `at`, the first in the lowest, if there are eight.
+fn eight(b: &[u8], at: usize) -> Option<u64> {
+    let w = b.get(at..at.checked_add(8)?)?;
+    Some(u64::from_le_bytes(w.try_into().expect("eight bytes")))
+}
+
+/// A high bit in each byte of `w` that may end a string (`"`, `\` or a
+/// control character), exact up to the first such byte, which is all a
+/// caller reads: the lowest set bit is the first of them.
+fn stops(w: u64) -> u64 {
+    const ONES: u64 = u64::from_le_bytes([1; 8]);
+    const HIGHS: u64 = u64::from_le_bytes([0x80; 8]);
+    let zero = |x: u64| x.wrapping_sub(ONES) & !x & HIGHS;
+    let below_space = w.wrapping_sub(ONES * 0x20) & !w & HIGHS;
+    zero(w ^ (ONES * u64::from(b'"'))) | zero(w ^ (ONES * u64::from(b'\\'))) | below_space
+}
+
 /// A place in the text.
 struct Scan<'a> {
     text: &'a str,
@@ -71,13 +91,17 @@ impl<'a> Scan<'a> {
     }
 
     /// Skips JSON's white space. A kitchen file is mostly indentation, so
-    /// runs of spaces are skipped eight at a time.
+    /// spaces are counted eight at a time.
     fn ws(&mut self) {
         let b = self.text.as_bytes();
         let mut at = self.at;
         loop {
-            while b.get(at..at + 8) == Some(b"        ") {
-                at += 8;
+            if let Some(w) = eight(b, at) {
+                let spaces = ((w ^ SPACES).trailing_zeros() / 8) as usize;
+                at += spaces;
+                if spaces == 8 {
+                    continue;
+                }
             }
             match b.get(at) {
                 Some(b' ' | b'\n' | b'\r' | b'\t') => at += 1,
@@ -90,16 +114,28 @@ impl<'a> Scan<'a> {
     /// A string without escapes or control characters, borrowed.
     fn string(&mut self) -> Option<&'a str> {
         self.eat(b'"')?;
-        let rest = &self.text.as_bytes()[self.at..];
-        let len = rest
-            .iter()
-            .position(|&c| c == b'"' || c == b'\\' || c < 0x20)?;
-        if rest[len] != b'"' {
-            return None;
+        let b = self.text.as_bytes();
+        let start = self.at;
+        let mut at = start;
+        // Eight bytes at a time while none of them ends the string.
+        while let Some(w) = eight(b, at) {
+            let stops = stops(w);
+            if stops != 0 {
+                at += (stops.trailing_zeros() / 8) as usize;
+                break;
+            }
+            at += 8;
+        }
+        loop {
+            match *b.get(at)? {
+                b'"' => break,
+                b'\\' | 0..0x20 => return None,
+                _ => at += 1,
+            }
         }
         // Quotes are ASCII, so both ends are character boundaries.
-        let s = &self.text[self.at..self.at + len];
-        self.at += len + 1;
+        let s = &self.text[start..at];
+        self.at = at + 1;
         Some(s)
     }
 
@@ -234,6 +270,37 @@ mod tests {
         for f in ["kitchen.json", "goal_nodes.json", "paper_goals.json"] {
             let text = std::fs::read_to_string(dir.join(f)).unwrap();
             assert!(agrees(&text), "{f}");
+        }
+    }
+
+    #[test]
+    fn the_first_byte_that_ends_a_string_is_found_in_eight() {
+        let first = |b: &[u8; 8]| {
+            let s = stops(u64::from_le_bytes(*b));
+            (s != 0).then(|| (s.trailing_zeros() / 8) as usize)
+        };
+        // Against a byte at a time.
+        let slow = |b: &[u8; 8]| b.iter().position(|&c| c == b'"' || c == b'\\' || c < 0x20);
+        let mut cases: Vec<[u8; 8]> = vec![
+            *b"abcdefgh",
+            *b"ab\"defgh",
+            *b"\\bcdefg\"",
+            *b"\xc3\xa9\xe2\x82\xac\x1f\"x",
+        ];
+        for i in 0..8 {
+            for c in [
+                0u8, 0x01, 0x1f, 0x20, b'"', b'\\', 0x7f, 0x80, 0xa2, 0xff, b'!', b'#',
+            ] {
+                let mut w = *b"\xff\x80 azAZ~";
+                w[i] = c;
+                cases.push(w);
+                let mut v = [c; 8];
+                v[i] = b'a';
+                cases.push(v);
+            }
+        }
+        for c in &cases {
+            assert_eq!(first(c), slow(c), "{c:?}");
         }
     }
 
