@@ -8,9 +8,9 @@
 
 pub mod foon_json;
 pub mod foon_text;
-mod kitchen_words;
 pub mod lab_json;
 pub mod lists;
+mod object_words;
 pub mod objects;
 pub mod pddl;
 pub mod prices;
@@ -21,8 +21,8 @@ pub use foon_text::{
     Dialect, FileSummary, OnBadUnit, SOURCE_COMMENT, parse_source_comment, read_foon,
     read_foon_piped, read_foon_str, read_foon_with,
 };
-pub(crate) use kitchen_words::plain_kitchen_words;
 pub use lists::{MAX_COST, Motions, Utensils, read_costs_str, read_motions_str, read_utensils_str};
+pub(crate) use object_words::plain_object_words;
 pub use objects::{read_objects, read_objects_str};
 pub use prices::read_prices_str;
 

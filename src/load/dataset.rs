@@ -10,7 +10,7 @@ use crate::format::{self, Motions, OnBadUnit, Utensils};
 use crate::model::level::Level;
 use crate::model::lists::MotionCosts;
 use crate::model::object::ObjectSpec;
-use crate::model::problem::{KitchenWords, Problem};
+use crate::model::problem::{ObjectWords, Problem};
 use crate::util::limits::MemoryLimit;
 use std::path::PathBuf;
 
@@ -233,18 +233,22 @@ impl Dataset {
         let limit = inputs.read.memory_limit.or_else(MemoryLimit::of_machine);
         let text = |file: File| inputs.read_text(file, limit);
         let (kitchen_text, n) = text(File::Kitchen)?;
-        // A kitchen in the plain form is matched as words of its text; any
-        // other is read whole (and any error worded) by the full reader.
+        // A kitchen in the plain form is matched as words of its text, and
+        // goals in it are made specs without serde; any other list is read
+        // whole (and any error worded) by the full reader.
         let kitchen_specs;
-        let kitchen = match format::plain_kitchen_words(&kitchen_text) {
+        let kitchen = match format::plain_object_words(&kitchen_text) {
             Some(k) => k,
             None => {
                 kitchen_specs = format::read_objects_str(&kitchen_text, &n)?;
-                KitchenWords::of_specs(&kitchen_specs)
+                ObjectWords::of_specs(&kitchen_specs)
             }
         };
         let (t, n) = text(File::Goals)?;
-        let goals = format::read_objects_str(&t, &n)?;
+        let goals = match format::plain_object_words(&t) {
+            Some(g) => g.to_specs(),
+            None => format::read_objects_str(&t, &n)?,
+        };
         let (t, n) = text(File::Motions)?;
         let motions: Motions = format::read_motions_str(&t, &n)?;
         let (t, n) = text(File::Utensils)?;

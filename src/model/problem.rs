@@ -13,7 +13,7 @@ use rustc_hash::FxHashSet;
 mod derive;
 mod kitchen;
 pub use derive::{SERVE, Served};
-pub use kitchen::{EntryWords, KitchenWords};
+pub use kitchen::{EntryWords, ObjectWords};
 
 /// Success rate given to motions that `motion.txt` does not list: even odds,
 /// so that an unlisted motion neither wins nor loses every comparison.
@@ -63,15 +63,15 @@ impl Problem {
     /// every unit's inputs and looks up every motion's rate (a motion `motions`
     /// does not list gets [`UNKNOWN_MOTION_RATE`]).
     pub fn new(foon: Foon, kitchen: &[ObjectSpec], utensils: &Utensils, motions: &Motions) -> Self {
-        Problem::with_words(foon, &KitchenWords::of_specs(kitchen), utensils, motions)
+        Problem::with_words(foon, &ObjectWords::of_specs(kitchen), utensils, motions)
     }
 
     /// [`Problem::new`] with the kitchen as words borrowed from its text
-    /// (`format::objects::read_kitchen_words`), so that a large kitchen is
+    /// (as the loader reads a kitchen in the plain form), so that a large kitchen is
     /// matched without a string per word.
     pub fn with_words(
         foon: Foon,
-        kitchen: &KitchenWords,
+        kitchen: &ObjectWords,
         utensils: &Utensils,
         motions: &Motions,
     ) -> Self {
@@ -133,7 +133,7 @@ impl Problem {
     /// and rates do not depend on it, so only the kitchen is matched anew.
     pub fn with_kitchen(&self, kitchen: &[ObjectSpec]) -> Problem {
         let (in_kitchen, kitchen_not_in_foon) =
-            kitchen_flags(&self.foon, &KitchenWords::of_specs(kitchen));
+            kitchen_flags(&self.foon, &ObjectWords::of_specs(kitchen));
         Problem {
             in_kitchen,
             kitchen_not_in_foon,
@@ -177,7 +177,7 @@ impl Problem {
 
 /// Which FOON objects the kitchen has, and how many of its entries match
 /// none.
-fn kitchen_flags(foon: &Foon, kitchen: &KitchenWords) -> (Vec<bool>, usize) {
+fn kitchen_flags(foon: &Foon, kitchen: &ObjectWords) -> (Vec<bool>, usize) {
     let mut in_kitchen = vec![false; foon.objects().len()];
     let mut not_in_foon = 0;
     let mut matcher = kitchen::Matcher::new(foon);

@@ -1,7 +1,7 @@
-//! The kitchen as words: each entry's label, states, ingredients and
-//! container borrowed from where they were read (the JSON text itself, or
-//! [`ObjectSpec`]s), in one table, and matched to the FOON's objects without
-//! an allocation per entry.
+//! A list of objects (the kitchen, the goals) as words: each entry's label,
+//! states, ingredients and container borrowed from where they were read (the
+//! JSON text itself, or [`ObjectSpec`]s), in one table; and the kitchen's
+//! entries matched to the FOON's objects without an allocation per entry.
 
 use crate::model::graph::Foon;
 use crate::model::level::Level;
@@ -9,14 +9,14 @@ use crate::model::object::{ObjId, ObjectDraft, ObjectSpec};
 use crate::util::intern::normalize;
 use std::ops::Range;
 
-/// Kitchen entries whose words are borrowed, all in one list.
+/// Objects whose words are borrowed, all in one list.
 #[derive(Clone, Debug, Default)]
-pub struct KitchenWords<'a> {
+pub struct ObjectWords<'a> {
     words: Vec<&'a str>,
     entries: Vec<Entry>,
 }
 
-/// Where one entry's words are in [`KitchenWords::words`].
+/// Where one entry's words are in [`ObjectWords::words`].
 #[derive(Clone, Debug, Default)]
 struct Entry {
     label: u32,
@@ -25,7 +25,7 @@ struct Entry {
     container: Option<u32>,
 }
 
-/// One kitchen entry, its words borrowed.
+/// One object of the list, its words borrowed.
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]
 pub struct EntryWords<'k, 'a> {
     /// The label as written.
@@ -38,10 +38,10 @@ pub struct EntryWords<'k, 'a> {
     pub container: Option<&'a str>,
 }
 
-impl<'a> KitchenWords<'a> {
+impl<'a> ObjectWords<'a> {
     /// The words of `specs`, borrowed from them.
-    pub fn of_specs(specs: &'a [ObjectSpec]) -> KitchenWords<'a> {
-        let mut k = KitchenWords::default();
+    pub fn of_specs(specs: &'a [ObjectSpec]) -> ObjectWords<'a> {
+        let mut k = ObjectWords::default();
         for s in specs {
             let label = k.word(&s.label);
             let states = k.words(s.states.iter().map(String::as_str));
@@ -55,6 +55,20 @@ impl<'a> KitchenWords<'a> {
             });
         }
         k
+    }
+
+    /// The entries as owned [`ObjectSpec`]s (for the goals, which the
+    /// dataset keeps).
+    pub fn to_specs(&self) -> Vec<ObjectSpec> {
+        let owned = |ws: &[&str]| ws.iter().map(|w| w.to_string()).collect();
+        self.entries()
+            .map(|e| ObjectSpec {
+                label: e.label.to_string(),
+                states: owned(e.states),
+                ingredients: owned(e.ingredients),
+                container: e.container.map(str::to_string),
+            })
+            .collect()
     }
 
     /// Adds a word, giving where it is.
@@ -171,7 +185,7 @@ mod tests {
         read_foon(FOON.as_bytes(), "f.txt", &mut b).unwrap();
         let foon = b.finish();
         let specs = read_objects_str(KITCHEN, "k.json").unwrap();
-        let words = KitchenWords::of_specs(&specs);
+        let words = ObjectWords::of_specs(&specs);
         assert_eq!(words.len(), specs.len());
         let mut m = Matcher::new(&foon);
         let ids: Vec<Option<ObjId>> = words.entries().map(|e| m.find(e)).collect();

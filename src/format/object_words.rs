@@ -2,7 +2,7 @@
 //! borrowed from the text: no string, list or map per entry, which is most
 //! of what reading a large `kitchen.json` cost through serde.
 //!
-//! The plain form is what every kitchen file holds: objects with the keys
+//! The plain form is what every kitchen and goal file holds: objects with the keys
 //! `label` (a string), `states` and `ingredients` (`null` or lists of
 //! strings) and `container` (`null` or a string), each key once, `label`
 //! given, no escape in any string. Anything else, valid or not, is left to
@@ -10,16 +10,16 @@
 //! error; so this reader accepts only lists that one reads, and reads them
 //! the same.
 
-use crate::model::problem::KitchenWords;
+use crate::model::problem::ObjectWords;
 use crate::util::intern::normalize;
 
 /// The entries of `text` when it is a list of objects in the plain form,
 /// else `None`.
-pub(crate) fn plain_kitchen_words(text: &str) -> Option<KitchenWords<'_>> {
+pub(crate) fn plain_object_words(text: &str) -> Option<ObjectWords<'_>> {
     // A byte-order mark is an editor's, not the list's.
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let mut s = Scan { text, at: 0 };
-    let mut k = KitchenWords::default();
+    let mut k = ObjectWords::default();
     s.ws();
     s.eat(b'[')?;
     s.ws();
@@ -149,7 +149,7 @@ impl<'a> Scan<'a> {
     }
 
     /// `null` or a list of strings, added to `k`.
-    fn list(&mut self, k: &mut KitchenWords<'a>) -> Option<std::ops::Range<u32>> {
+    fn list(&mut self, k: &mut ObjectWords<'a>) -> Option<std::ops::Range<u32>> {
         let start = k.words(std::iter::empty());
         if self.null() {
             return Some(start);
@@ -174,7 +174,7 @@ impl<'a> Scan<'a> {
     }
 
     /// One object, added to `k`.
-    fn object(&mut self, k: &mut KitchenWords<'a>) -> Option<()> {
+    fn object(&mut self, k: &mut ObjectWords<'a>) -> Option<()> {
         self.eat(b'{')?;
         self.ws();
         let mut seen = Seen::default();
@@ -233,11 +233,12 @@ mod tests {
 
     /// Whatever this reader accepts, serde's reads to the same entries.
     fn agrees(text: &str) -> bool {
-        let fast = plain_kitchen_words(text);
+        let fast = plain_object_words(text);
         let full = read_objects_str(text, "k.json");
         match (&fast, &full) {
             (Some(f), Ok(specs)) => {
-                let want = KitchenWords::of_specs(specs);
+                assert_eq!(&f.to_specs(), specs, "{text}");
+                let want = ObjectWords::of_specs(specs);
                 let got: Vec<_> = f.entries().collect();
                 assert_eq!(got, want.entries().collect::<Vec<_>>(), "{text}");
                 true
