@@ -210,9 +210,32 @@ pub fn available_memory() -> Option<u64> {
     proc_kb("/proc/meminfo", "MemAvailable:")
 }
 
-/// The process's resident size (`VmRSS` in `/proc/self/status`), in bytes.
+/// The process's resident size (`VmRSS`), in bytes: the second figure of
+/// `/proc/self/statm`, in pages, which the kernel sums as it sums `VmRSS`
+/// in `/proc/self/status` (anonymous, file and shared pages) but writes in
+/// half the time: this is asked before every step.
 pub fn resident_memory() -> Option<u64> {
-    proc_kb("/proc/self/status", "VmRSS:")
+    use std::io::Read;
+    let mut buf = [0u8; 256];
+    let mut f = std::fs::File::open("/proc/self/statm").ok()?;
+    let mut len = 0;
+    while len < buf.len() {
+        match f.read(&mut buf[len..]) {
+            Ok(0) => break,
+            Ok(n) => len += n,
+            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => {}
+            Err(_) => return None,
+        }
+    }
+    let pages: u64 = std::str::from_utf8(&buf[..len])
+        .ok()?
+        .split_ascii_whitespace()
+        .nth(1)?
+        .parse()
+        .ok()?;
+    // SAFETY: sysconf only reads a constant of the system.
+    let page = unsafe { libc::sysconf(libc::_SC_PAGESIZE) };
+    Some(pages * u64::try_from(page).ok().filter(|&p| p > 0)?)
 }
 
 /// The number after `key` (a `kB` figure) in a `/proc` file, in bytes. The
@@ -314,6 +337,14 @@ mod tests {
     fn the_resident_size_is_read_on_linux() {
         if std::path::Path::new("/proc/self/status").exists() {
             assert!(resident_memory().unwrap() > 0);
+            // The same figure as VmRSS, give or take what moved between the
+            // two reads.
+            let statm = resident_memory().unwrap() as f64;
+            let status = proc_kb("/proc/self/status", "VmRSS:").unwrap() as f64;
+            assert!(
+                (statm - status).abs() < 0.05 * status + 1e6,
+                "{statm} {status}"
+            );
             assert!(available_memory().unwrap() > 0);
             // A limit of 1 MiB is below what any process holds.
             let e = MemoryLimit::megabytes(1)
