@@ -66,6 +66,15 @@ struct Scan<'a> {
     at: usize,
 }
 
+/// The keys of an object.
+#[derive(Copy, Clone)]
+enum Key {
+    Label,
+    States,
+    Ingredients,
+    Container,
+}
+
 /// Which keys an object has given.
 #[derive(Default)]
 struct Seen {
@@ -96,22 +105,43 @@ impl<'a> Scan<'a> {
         let b = self.text.as_bytes();
         let mut at = self.at;
         loop {
-            if let Some(w) = eight(b, at) {
-                let spaces = ((w ^ SPACES).trailing_zeros() / 8) as usize;
-                at += spaces;
-                if spaces == 8 {
-                    continue;
-                }
-            }
             match b.get(at) {
-                Some(b' ' | b'\n' | b'\r' | b'\t') => at += 1,
+                Some(b' ') => {
+                    at += 1;
+                    while let Some(w) = eight(b, at) {
+                        let spaces = ((w ^ SPACES).trailing_zeros() / 8) as usize;
+                        at += spaces;
+                        if spaces < 8 {
+                            break;
+                        }
+                    }
+                }
+                Some(b'\n' | b'\r' | b'\t') => at += 1,
                 _ => break,
             }
         }
         self.at = at;
     }
 
+    /// One of the four keys, quoted as they are always written; any other
+    /// key, or one written with an escape, is not the plain form.
+    fn key(&mut self) -> Option<Key> {
+        let rest = &self.text.as_bytes()[self.at..];
+        let (quoted, key): (&[u8], Key) = match rest.get(1)? {
+            b'l' => (b"\"label\"", Key::Label),
+            b's' => (b"\"states\"", Key::States),
+            b'i' => (b"\"ingredients\"", Key::Ingredients),
+            b'c' => (b"\"container\"", Key::Container),
+            _ => return None,
+        };
+        rest.starts_with(quoted).then(|| {
+            self.at += quoted.len();
+            key
+        })
+    }
+
     /// A string without escapes or control characters, borrowed.
+    #[inline]
     fn string(&mut self) -> Option<&'a str> {
         self.eat(b'"')?;
         let b = self.text.as_bytes();
@@ -181,12 +211,12 @@ impl<'a> Scan<'a> {
         let (mut states, mut ingredients, mut container) = (0..0, 0..0, None);
         if self.peek() != Some(b'}') {
             loop {
-                let key = self.string()?;
+                let key = self.key()?;
                 self.ws();
                 self.eat(b':')?;
                 self.ws();
                 match key {
-                    "label" if seen.label.is_none() => {
+                    Key::Label if seen.label.is_none() => {
                         let w = self.string()?;
                         // An empty label is an error, worded by the full reader.
                         if normalize(w).is_empty() {
@@ -194,15 +224,15 @@ impl<'a> Scan<'a> {
                         }
                         seen.label = Some(k.word(w));
                     }
-                    "states" if !seen.states => {
+                    Key::States if !seen.states => {
                         seen.states = true;
                         states = self.list(k)?;
                     }
-                    "ingredients" if !seen.ingredients => {
+                    Key::Ingredients if !seen.ingredients => {
                         seen.ingredients = true;
                         ingredients = self.list(k)?;
                     }
-                    "container" if !seen.container => {
+                    Key::Container if !seen.container => {
                         seen.container = true;
                         if !self.null() {
                             let w = self.string()?;
@@ -332,6 +362,15 @@ mod tests {
             r#"[{"label":"a\"b"}]"#,
             r#"[{"label":"a\u0062"}]"#,
             r#"[{"lab\u0065l":"a"}]"#,
+            r#"[{"labels":"a"}]"#,
+            r#"[{"label ":"a"}]"#,
+            r#"[{"l":"a"}]"#,
+            r#"[{"":"a"}]"#,
+            r#"[{"label":"a","s":[]}]"#,
+            r#"[{"label":"a","containers":null}]"#,
+            r#"[{"label":"a","ingredient":null}]"#,
+            r#"[{"label"#,
+            r#"[{""#,
             "[{\"label\":\"a\tb\"}]",
             r#"[["a"]]"#,
             r#"[{"label":"a"}"#,
