@@ -215,18 +215,8 @@ pub fn available_memory() -> Option<u64> {
 /// in `/proc/self/status` (anonymous, file and shared pages) but writes in
 /// half the time: this is asked before every step.
 pub fn resident_memory() -> Option<u64> {
-    use std::io::Read;
     let mut buf = [0u8; 256];
-    let mut f = std::fs::File::open("/proc/self/statm").ok()?;
-    let mut len = 0;
-    while len < buf.len() {
-        match f.read(&mut buf[len..]) {
-            Ok(0) => break,
-            Ok(n) => len += n,
-            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => {}
-            Err(_) => return None,
-        }
-    }
+    let len = read_head("/proc/self/statm", &mut buf)?;
     let pages: u64 = std::str::from_utf8(&buf[..len])
         .ok()?
         .split_ascii_whitespace()
@@ -242,8 +232,20 @@ pub fn resident_memory() -> Option<u64> {
 /// file is read into a buffer on the stack: this is asked several times a
 /// run, and the keys asked for are near the top.
 fn proc_kb(file: &str, key: &str) -> Option<u64> {
-    use std::io::Read;
     let mut buf = [0u8; 8192];
+    let len = read_head(file, &mut buf)?;
+    match kb_after(&buf[..len], key) {
+        Some(kb) => Some(kb),
+        // A file longer than the buffer: read it whole.
+        None if len == buf.len() => kb_after(std::fs::read_to_string(file).ok()?.as_bytes(), key),
+        None => None,
+    }
+    .map(|kb| kb * 1024)
+}
+
+/// Reads the start of `file` into `buf`, as much as fits, giving how much.
+fn read_head(file: &str, buf: &mut [u8]) -> Option<usize> {
+    use std::io::Read;
     let mut f = std::fs::File::open(file).ok()?;
     let mut len = 0;
     while len < buf.len() {
@@ -254,13 +256,7 @@ fn proc_kb(file: &str, key: &str) -> Option<u64> {
             Err(_) => return None,
         }
     }
-    match kb_after(&buf[..len], key) {
-        Some(kb) => Some(kb),
-        // A file longer than the buffer: read it whole.
-        None if len == buf.len() => kb_after(std::fs::read_to_string(file).ok()?.as_bytes(), key),
-        None => None,
-    }
-    .map(|kb| kb * 1024)
+    Some(len)
 }
 
 /// The figure on the line of `text` that starts with `key`: `key` then
