@@ -83,10 +83,13 @@ pub fn run(a: ExperimentArgs, out: &mut Out) -> Result<Done, Error> {
         wrote(foon::write_trees(data, rows, dir)?.len(), dir);
     }
     if a.json || matches!(a.format, TableFormat::Json) {
+        // One buffer for every line, not a string each.
+        let mut line = Vec::new();
         for r in rows {
-            out.line(
-                &serde_json::to_string(&json::row(p, r, mode, paper, false)).expect("serializable"),
-            )?;
+            line.clear();
+            serde_json::to_writer(&mut line, &json::row(p, r, mode, paper, false))
+                .expect("serializable");
+            out.line(std::str::from_utf8(&line).expect("JSON is UTF-8"))?;
         }
     } else {
         let style = emit::term::Style::detect();
