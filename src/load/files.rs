@@ -147,8 +147,13 @@ pub fn read_file(input: &Input, builder: &mut FoonBuilder, opts: ReadOptions) ->
             builder.reserve_for_text(bytes);
             (Box::new(file), bytes, known)
         }
-        Input::Stdin => (Box::new(std::io::stdin()), 0, false),
+        Input::Stdin => {
+            // Its size is not known: the reader's tables start small.
+            builder.reserve_for_text(0);
+            (Box::new(std::io::stdin()), 0, false)
+        }
         Input::Text { text, .. } => {
+            builder.reserve_for_text(text.len() as u64);
             let head = &text.as_bytes()[..text.len().min(1 << 16)];
             if !format::looks_like_json(text) && cr_line_ends(head) {
                 return Err(Error::parse(&name, 1, CR_LINE_ENDS));
@@ -183,7 +188,14 @@ pub fn read_file(input: &Input, builder: &mut FoonBuilder, opts: ReadOptions) ->
     let head = reader
         .fill_buf()
         .map_err(|e| stopped(Error::io(&name, e)))?;
-    let is_json = format::looks_like_json(&String::from_utf8_lossy(head));
+    // The first byte that is not white space tells; only a text that
+    // opens with something else than ASCII (a byte-order mark, Unicode
+    // space) needs the full look.
+    let is_json = match head.iter().find(|c| !c.is_ascii_whitespace()) {
+        Some(b'{' | b'[') => true,
+        Some(&c) if c >= 0x80 => format::looks_like_json(&String::from_utf8_lossy(head)),
+        _ => false,
+    };
     if !is_json && cr_line_ends(head) {
         return Err(Error::parse(&name, 1, CR_LINE_ENDS));
     }

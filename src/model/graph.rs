@@ -288,6 +288,7 @@ pub struct FoonBuilder {
     /// Checked by the reader while it reads (see [`crate::util::limits`]).
     pub memory_limit: Option<crate::util::limits::MemoryLimit>,
     key_buf: Vec<Sym>,
+    pack_buf: Vec<Sym>,
     ids_buf: Vec<ObjId>,
     notes_buf: Vec<Sym>,
     level: Level,
@@ -297,6 +298,22 @@ pub struct FoonBuilder {
     /// Per object of the unit being added, its variant if it has one.
     forms_buf: Vec<(u32, u32)>,
     io_forms: Vec<(u32, u32)>,
+    /// The size of the text being read, as [`FoonBuilder::reserve_for_text`]
+    /// was told, for the reader's own tables.
+    text_bytes: u64,
+}
+
+/// A unit's object occurrences, interned: inputs then outputs.
+pub(crate) struct Occurrences<'a> {
+    /// Each occurrence's object.
+    pub ids: &'a [ObjId],
+    /// How many of them are inputs.
+    pub n_inputs: usize,
+    /// Each occurrence's note (the rest of its `O` line), or `Sym::NONE`.
+    pub notes: &'a [Sym],
+    /// `(occurrence, variant)` for the occurrences written otherwise than
+    /// their object first was, in order.
+    pub forms: &'a [(u32, u32)],
 }
 
 /// One object occurrence in a unit being added.
@@ -325,6 +342,12 @@ impl FoonBuilder {
             identity,
             ..Default::default()
         }
+    }
+
+    /// The size of the text about to be read, if it was announced
+    /// ([`FoonBuilder::reserve_for_text`]); 0 if not.
+    pub(crate) fn text_bytes(&self) -> u64 {
+        self.text_bytes
     }
 
     /// The level of detail objects are kept at.
@@ -364,7 +387,7 @@ impl FoonBuilder {
 
     /// The id of an object, and the variant this occurrence needs if it is
     /// written otherwise than the object first was.
-    fn intern_occurrence(&mut self, draft: &ObjectDraft) -> (ObjId, Option<u32>) {
+    pub(crate) fn intern_occurrence(&mut self, draft: &ObjectDraft) -> (ObjId, Option<u32>) {
         if self.level != Level::Full {
             let mut coarse = draft.clone();
             self.level.apply(&mut coarse);
@@ -375,16 +398,19 @@ impl FoonBuilder {
 
     fn intern_exact(&mut self, draft: &ObjectDraft) -> (ObjId, Option<u32>) {
         draft.key_into(self.identity, &mut self.key_buf);
-        if let Some(id) = self.object_index.get_recent(&self.key_buf) {
-            // Under the finer rule an object has one writing (up to order).
-            let variant = match self.identity {
-                Identity::Course => self.forms.occurrence(id, draft),
-                Identity::Fine => None,
-            };
-            return (id, variant);
-        }
-        self.objects.push(draft.to_object());
-        let id = self.object_index.push(&self.key_buf);
+        let h = match self.object_index.get_recent(&self.key_buf) {
+            Ok(id) => {
+                // Under the finer rule an object has one writing (up to order).
+                let variant = match self.identity {
+                    Identity::Course => self.forms.occurrence(id, draft),
+                    Identity::Fine => None,
+                };
+                return (id, variant);
+            }
+            Err(h) => h,
+        };
+        self.objects.push(draft.to_object_with(&mut self.pack_buf));
+        let id = self.object_index.push_hashed(&self.key_buf, h);
         if self.identity == Identity::Course {
             self.forms.new_object(id, draft);
         }
@@ -396,6 +422,7 @@ impl FoonBuilder {
     /// so that the tables do not grow step by step while a large file is
     /// read. A wrong guess costs only time or some memory.
     pub fn reserve_for_text(&mut self, bytes: u64) {
+        self.text_bytes = bytes;
         let units = (bytes / 200).min(u32::MAX as u64) as usize;
         let objects = units / 5 * 9;
         self.objects.reserve(objects);
@@ -416,7 +443,6 @@ impl FoonBuilder {
         inputs: &[Slot],
         outputs: &[Slot],
     ) -> (UnitId, bool) {
-        self.units_read += 1;
         let mut ids = std::mem::take(&mut self.ids_buf);
         let mut notes = std::mem::take(&mut self.notes_buf);
         let mut forms = std::mem::take(&mut self.forms_buf);
@@ -431,7 +457,35 @@ impl FoonBuilder {
                 forms.push((k as u32, v));
             }
         }
-        let (ids_in, ids_out) = ids.split_at(inputs.len());
+        let result = self.add_interned_unit(
+            motion,
+            note,
+            origin,
+            Occurrences {
+                ids: &ids,
+                n_inputs: inputs.len(),
+                notes: &notes,
+                forms: &forms,
+            },
+        );
+        self.ids_buf = ids;
+        self.notes_buf = notes;
+        self.forms_buf = forms;
+        result
+    }
+
+    /// [`FoonBuilder::add_unit`] for a unit whose objects are interned
+    /// already ([`FoonBuilder::intern_occurrence`]): what a reader that
+    /// recognises an object's text from before calls.
+    pub(crate) fn add_interned_unit(
+        &mut self,
+        motion: Sym,
+        note: Option<Box<str>>,
+        origin: Origin,
+        occ: Occurrences<'_>,
+    ) -> (UnitId, bool) {
+        self.units_read += 1;
+        let (ids_in, ids_out) = occ.ids.split_at(occ.n_inputs);
         let key = unit_key(&mut self.scratch, motion, ids_in, ids_out);
         let hash = rustc_hash::FxBuildHasher.hash_one(key);
         let (units, io, other) = (&self.units, &self.io, &mut self.scratch_other);
@@ -443,32 +497,27 @@ impl FoonBuilder {
                 unit_key(other, u.motion, i, o) == key
             }
         });
-        let result = if let Some(&(_, first)) = found {
+        if let Some(&(_, first)) = found {
             self.duplicates.push((origin, first));
-            (first, false)
-        } else {
-            let id = UnitId(self.units.len() as u32);
-            self.unit_index.insert_unique(hash, (hash, id), |&(h, _)| h);
-            self.units.push(Unit {
-                motion,
-                note,
-                origin,
-                io_start: self.io.len() as u32,
-                n_in: inputs.len() as u32,
-                n_out: outputs.len() as u32,
-                starred: false,
-            });
-            let start = self.io.len() as u32;
-            self.io_forms
-                .extend(forms.iter().map(|&(k, v)| (start + k, v)));
-            self.io.extend_from_slice(&ids);
-            self.io_notes.extend_from_slice(&notes);
-            (id, true)
-        };
-        self.ids_buf = ids;
-        self.notes_buf = notes;
-        self.forms_buf = forms;
-        result
+            return (first, false);
+        }
+        let id = UnitId(self.units.len() as u32);
+        self.unit_index.insert_unique(hash, (hash, id), |&(h, _)| h);
+        self.units.push(Unit {
+            motion,
+            note,
+            origin,
+            io_start: self.io.len() as u32,
+            n_in: ids_in.len() as u32,
+            n_out: ids_out.len() as u32,
+            starred: false,
+        });
+        let start = self.io.len() as u32;
+        self.io_forms
+            .extend(occ.forms.iter().map(|&(k, v)| (start + k, v)));
+        self.io.extend_from_slice(occ.ids);
+        self.io_notes.extend_from_slice(occ.notes);
+        (id, true)
     }
 
     /// The memory [`FoonBuilder::finish`] takes beyond what the builder
@@ -574,7 +623,7 @@ fn unit_key<'a>(buf: &'a mut Vec<u32>, motion: Sym, ins: &[ObjId], outs: &[ObjId
 fn push_set(buf: &mut Vec<u32>, list: &[ObjId]) {
     let start = buf.len();
     buf.extend(list.iter().map(|o| o.0));
-    buf[start..].sort_unstable();
+    crate::util::small_sort::sort_small(&mut buf[start..]);
     let mut w = start;
     for r in start..buf.len() {
         if w == start || buf[r] != buf[w - 1] {

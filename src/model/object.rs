@@ -11,6 +11,7 @@
 //! back.
 
 use crate::util::intern::{Interner, Sym};
+use crate::util::small_sort::sort_small;
 use serde::{Deserialize, Serialize};
 
 /// Dense id of an object node in a [`crate::Foon`].
@@ -230,9 +231,21 @@ impl ObjectDraft {
     }
 
     pub(crate) fn to_object(&self) -> Object {
-        let mut v = Vec::with_capacity(3 + self.states.len() + self.ingredients.len());
-        pack_into(self, false, &mut v);
-        if !self.is_written_plainly() {
+        self.to_object_with(&mut Vec::new())
+    }
+
+    /// [`ObjectDraft::to_object`], packing in `v` (whose allocation is
+    /// kept for the next).
+    pub(crate) fn to_object_with(&self, v: &mut Vec<Sym>) -> Object {
+        let plainly = self.is_written_plainly();
+        let written = if plainly {
+            0
+        } else {
+            2 + 2 * self.lists.len() + self.list_items.len() + 2 * self.places.len()
+        };
+        v.reserve(3 + self.states.len() + self.ingredients.len() + written);
+        pack_into(self, false, v);
+        if !plainly {
             // [RELATIONS, n_lists, (word, n, items..)*, (word, container)*]
             let word = |w: Option<Sym>| w.unwrap_or(Sym::NONE);
             v.push(RELATIONS);
@@ -250,7 +263,7 @@ impl ObjectDraft {
             }
         }
         Object {
-            packed: v.into_boxed_slice(),
+            packed: Packed::new(v),
         }
     }
 }
@@ -267,8 +280,8 @@ fn pack_into(d: &ObjectDraft, sorted: bool, v: &mut Vec<Sym>) {
     let i0 = v.len();
     v.extend_from_slice(&d.ingredients);
     if sorted {
-        v[s0..i0].sort_unstable();
-        v[i0..].sort_unstable();
+        sort_small(&mut v[s0..i0]);
+        sort_small(&mut v[i0..]);
     }
 }
 
@@ -308,8 +321,50 @@ impl std::borrow::Borrow<[Sym]> for ObjectKey {
 /// An object node of a FOON.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Object {
-    packed: Box<[Sym]>,
+    packed: Packed,
 }
+
+/// The symbols of a packed object: most objects (a label, a state or two,
+/// a container) fit in the object itself, which spares an allocation per
+/// object when a FOON is read (and one free when it is dropped).
+#[derive(Clone, Debug)]
+enum Packed {
+    Inline(u8, [Sym; INLINE]),
+    Heap(Box<[Sym]>),
+}
+
+const INLINE: usize = 7;
+
+impl Packed {
+    fn new(syms: &[Sym]) -> Packed {
+        if syms.len() <= INLINE {
+            let mut inline = [Sym(0); INLINE];
+            inline[..syms.len()].copy_from_slice(syms);
+            Packed::Inline(syms.len() as u8, inline)
+        } else {
+            Packed::Heap(syms.into())
+        }
+    }
+}
+
+impl std::ops::Deref for Packed {
+    type Target = [Sym];
+
+    fn deref(&self) -> &[Sym] {
+        match self {
+            Packed::Inline(n, syms) => &syms[..*n as usize],
+            Packed::Heap(syms) => syms,
+        }
+    }
+}
+
+impl PartialEq for Packed {
+    fn eq(&self, other: &Packed) -> bool {
+        **self == **other
+    }
+}
+
+impl Eq for Packed {}
 
 impl Object {
     /// The object's name (`onion`).

@@ -41,8 +41,9 @@ impl ObjectIndex {
     }
 
     /// [`ObjectIndex::get`] that first tries, and then updates, the recent
-    /// objects; for reading.
-    pub fn get_recent(&mut self, key: &[Sym]) -> Option<ObjId> {
+    /// objects; for reading. Gives the key's hash when it is not found, for
+    /// [`ObjectIndex::push_hashed`].
+    pub fn get_recent(&mut self, key: &[Sym]) -> Result<ObjId, u64> {
         let h = hash(key);
         if self.recent.is_empty() {
             self.recent = vec![0; RECENT];
@@ -50,17 +51,20 @@ impl ObjectIndex {
         let slot = h as usize & (RECENT - 1);
         let r = self.recent[slot];
         if r != 0 && key_of(&self.keys, &self.starts, ObjId(r - 1)) == key {
-            return Some(ObjId(r - 1));
+            return Ok(ObjId(r - 1));
         }
         let (keys, starts) = (&self.keys, &self.starts);
         let found = self
             .table
             .find(h, |&id| key_of(keys, starts, id) == key)
             .copied();
-        if let Some(id) = found {
-            self.recent[slot] = id.0 + 1;
+        match found {
+            Some(id) => {
+                self.recent[slot] = id.0 + 1;
+                Ok(id)
+            }
+            None => Err(h),
         }
-        found
     }
 
     pub fn get(&self, key: &[Sym]) -> Option<ObjId> {
@@ -73,6 +77,11 @@ impl ObjectIndex {
     /// Adds the next object (its id is the number of objects so far), whose
     /// key must not be in the index yet.
     pub fn push(&mut self, key: &[Sym]) -> ObjId {
+        self.push_hashed(key, hash(key))
+    }
+
+    /// [`ObjectIndex::push`] of a key whose hash `h` is known.
+    pub fn push_hashed(&mut self, key: &[Sym], h: u64) -> ObjId {
         if self.starts.is_empty() {
             self.starts.push(0);
         }
@@ -80,7 +89,6 @@ impl ObjectIndex {
         self.keys.extend_from_slice(key);
         self.starts.push(self.keys.len() as u32);
         let (keys, starts) = (&self.keys, &self.starts);
-        let h = hash(key);
         self.table
             .insert_unique(h, id, |&id| hash(key_of(keys, starts, id)));
         if !self.recent.is_empty() {

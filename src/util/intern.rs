@@ -2,7 +2,8 @@
 //! referred to by a 4-byte [`Sym`], so object identity is a comparison of
 //! small integers rather than of strings.
 
-use rustc_hash::FxHashMap;
+use hashbrown::HashTable;
+use std::hash::BuildHasher;
 
 /// A handle to an interned string. Handles are dense and handed out in order
 /// of first appearance, so they also index per-string side tables.
@@ -22,35 +23,52 @@ impl Sym {
 /// The table of interned strings.
 #[derive(Default, Clone, Debug)]
 pub struct Interner {
-    map: FxHashMap<Box<str>, Sym>,
+    /// The handles, by the hash of their string; the strings themselves are
+    /// only in `text`, so a new string costs no allocation of its own.
+    table: HashTable<Sym>,
     /// Every string once, end to end; `ends[i]` is where string `i` ends.
     text: String,
     ends: Vec<u32>,
 }
 
+fn hash(s: &str) -> u64 {
+    rustc_hash::FxBuildHasher.hash_one(s.as_bytes())
+}
+
+fn text_of<'a>(text: &'a str, ends: &[u32], sym: Sym) -> &'a str {
+    let i = sym.index();
+    let start = if i == 0 { 0 } else { ends[i - 1] as usize };
+    &text[start..ends[i] as usize]
+}
+
 impl Interner {
     /// Returns the handle of `s`, adding it if it is new.
     pub fn intern(&mut self, s: &str) -> Sym {
-        if let Some(&sym) = self.map.get(s) {
+        let h = hash(s);
+        let (text, ends) = (&self.text, &self.ends);
+        if let Some(&sym) = self.table.find(h, |&k| text_of(text, ends, k) == s) {
             return sym;
         }
         let sym = Sym(self.ends.len() as u32);
         self.text.push_str(s);
         self.ends.push(self.text.len() as u32);
-        self.map.insert(s.into(), sym);
+        let (text, ends) = (&self.text, &self.ends);
+        self.table
+            .insert_unique(h, sym, |&k| hash(text_of(text, ends, k)));
         sym
     }
 
     /// The handle of `s` if it was ever interned. Lookups of user input use
     /// this so that asking for an unknown object does not grow the table.
     pub fn get(&self, s: &str) -> Option<Sym> {
-        self.map.get(s).copied()
+        let (text, ends) = (&self.text, &self.ends);
+        self.table
+            .find(hash(s), |&k| text_of(text, ends, k) == s)
+            .copied()
     }
 
     pub fn resolve(&self, sym: Sym) -> &str {
-        let i = sym.index();
-        let start = if i == 0 { 0 } else { self.ends[i - 1] as usize };
-        &self.text[start..self.ends[i] as usize]
+        text_of(&self.text, &self.ends, sym)
     }
 
     pub fn len(&self) -> usize {
@@ -75,6 +93,17 @@ pub fn normalize(s: &str) -> std::borrow::Cow<'_, str> {
         && b.iter().all(|&c| c < 0x80 && !c.is_ascii_uppercase());
     if clean {
         return std::borrow::Cow::Borrowed(s);
+    }
+    if s.is_ascii() {
+        // What `trim` and `to_lowercase` do to ASCII text, without
+        // decoding characters: the white space of `char::is_whitespace`
+        // below 0x80 is TAB to CR and the space.
+        let t = s.trim_matches(|c: char| matches!(c, '\t'..='\r' | ' '));
+        return if t.bytes().any(|c| c.is_ascii_uppercase()) {
+            std::borrow::Cow::Owned(t.to_ascii_lowercase())
+        } else {
+            std::borrow::Cow::Borrowed(t)
+        };
     }
     let t = s.trim();
     if t.chars().any(char::is_uppercase) {
@@ -104,5 +133,10 @@ mod tests {
         assert_eq!(normalize("  Greek Salad \t"), "greek salad");
         assert_eq!(normalize("onion"), "onion");
         assert_eq!(normalize("ÉCLAIR"), "éclair");
+        // The ASCII path trims as `str::trim` does, vertical tab included.
+        for s in [" salt", "\x0bSalt\x0c", "\r\n Pepper\t", "a b ", "\x1fx"] {
+            let slow = s.trim().to_lowercase();
+            assert_eq!(normalize(s), slow, "{s:?}");
+        }
     }
 }

@@ -10,5 +10,8 @@ pub mod csr;
 pub mod intern;
 pub mod interrupt;
 pub mod limits;
+pub mod newlines;
 pub mod scc;
+pub mod short_eq;
+pub mod small_sort;
 pub mod words;

@@ -1,9 +1,13 @@
 //! FOON text, both dialects: the one-pass reader ([`mod@read`], with a
 //! two-thread form for large files) and the writer ([`mod@write`]).
 
+mod blocks;
+mod chunks;
+mod line_table;
 pub mod links;
 mod piped;
 pub mod read;
+mod resolve;
 pub mod write;
 
 pub use links::{LINK_COMMENT, parse_link_comment};

@@ -1,10 +1,13 @@
 //! The FOON reader on two threads. This thread reads, checks and parses
-//! lines and interns their words; the other indexes the units it is sent,
-//! in order, in batches (objects by identity, units by identity, dedupe).
+//! lines, recognises the object blocks read before and interns the words
+//! of new ones; the other indexes the units it is sent, in order, in
+//! batches (the new blocks' objects by identity, units by identity,
+//! dedupe).
 //! Neither waits on the other for long, and the graph is exactly the one
 //! the one-thread reader builds.
 
 use super::read::{FileSummary, OnBadUnit, Target, read_into};
+use super::resolve::{Resolver, UnitRead};
 use crate::error::Result;
 use crate::model::graph::{FoonBuilder, Origin, Slot};
 use crate::model::object::ObjectDraft;
@@ -21,18 +24,21 @@ const BATCH: usize = 4096;
 /// whatever the units (4 096 units of 1 000 objects each would be 80 MB).
 const BATCH_SYMS: usize = 1 << 18;
 
-/// Units read but not yet indexed, flat: per unit its header, and per
-/// object `[note, label, container, n_states, states.., n_ingredients,
-/// ingredients.., n_lists, (word, n, items..).., n_places, (word,
-/// container)..]` in `syms` (`Sym::NONE` for none).
+/// Units read but not yet indexed, flat: per unit its header, its
+/// objects' block ids in `blocks`, and per new block `[note, label,
+/// container, n_states, states.., n_ingredients, ingredients.., n_lists,
+/// (word, n, items..).., n_places, (word, container)..]` in `syms`
+/// (`Sym::NONE` for none).
 #[derive(Default)]
 struct Batch {
     units: Vec<Header>,
+    blocks: Vec<u32>,
     syms: Vec<Sym>,
 }
 
-/// A unit's motion, note, origin, and numbers of inputs and outputs.
-type Header = (Sym, Option<Box<str>>, Origin, u32, u32);
+/// A unit's motion, note, origin, and numbers of inputs, of objects and of
+/// new blocks.
+type Header = (Sym, Option<Box<str>>, Origin, u32, u32, u32);
 
 struct Piped<'a> {
     names: &'a mut Interner,
@@ -46,6 +52,7 @@ struct Piped<'a> {
     send: mpsc::SyncSender<Batch>,
     spare: mpsc::Receiver<Batch>,
     memory_limit: Option<crate::util::limits::MemoryLimit>,
+    text_bytes: u64,
 }
 
 impl Piped<'_> {
@@ -61,6 +68,9 @@ impl Piped<'_> {
 }
 
 impl Target for Piped<'_> {
+    fn text_bytes(&self) -> u64 {
+        self.text_bytes
+    }
     fn names(&mut self) -> &mut Interner {
         self.names
     }
@@ -70,23 +80,18 @@ impl Target for Piped<'_> {
         self.first_source + self.sources.len() as u32 - 1
     }
 
-    fn add_unit(
-        &mut self,
-        motion: Sym,
-        note: Option<Box<str>>,
-        origin: Origin,
-        inputs: &[Slot],
-        outputs: &[Slot],
-    ) {
+    fn add_unit(&mut self, u: UnitRead<'_>) {
         let b = &mut self.batch;
         b.units.push((
-            motion,
-            note,
-            origin,
-            inputs.len() as u32,
-            outputs.len() as u32,
+            u.motion,
+            u.note,
+            u.origin,
+            u.n_inputs as u32,
+            u.blocks.len() as u32,
+            u.new.len() as u32,
         ));
-        for s in inputs.iter().chain(outputs) {
+        b.blocks.extend_from_slice(u.blocks);
+        for s in u.new {
             let o = &s.object;
             b.syms.push(s.note.unwrap_or(Sym::NONE));
             b.syms.push(o.label.unwrap_or(Sym::NONE));
@@ -110,7 +115,7 @@ impl Target for Piped<'_> {
                 b.syms.push(c);
             }
         }
-        if b.units.len() >= BATCH || b.syms.len() >= BATCH_SYMS {
+        if b.units.len() >= BATCH || b.syms.len() + b.blocks.len() >= BATCH_SYMS {
             self.flush();
         }
     }
@@ -125,11 +130,17 @@ impl Target for Piped<'_> {
 }
 
 /// Indexes a batch's units into the builder, reusing `slots`.
-fn index(builder: &mut FoonBuilder, batch: &mut Batch, slots: &mut Vec<Slot>) {
+fn index(
+    builder: &mut FoonBuilder,
+    resolver: &mut Resolver,
+    batch: &mut Batch,
+    slots: &mut Vec<Slot>,
+) {
     let mut at = 0;
+    let mut block_at = 0;
     let syms = &batch.syms;
-    for (motion, note, origin, n_in, n_out) in batch.units.drain(..) {
-        let n = (n_in + n_out) as usize;
+    for (motion, note, origin, n_in, n_blocks, n_new) in batch.units.drain(..) {
+        let n = n_new as usize;
         while slots.len() < n {
             slots.push(Slot {
                 object: ObjectDraft::default(),
@@ -169,10 +180,22 @@ fn index(builder: &mut FoonBuilder, batch: &mut Batch, slots: &mut Vec<Slot>) {
             }
             at += 2 * n_places;
         }
-        let (ins, outs) = slots[..n].split_at(n_in as usize);
-        builder.add_unit(motion, note, origin, ins, outs);
+        let blocks = &batch.blocks[block_at..block_at + n_blocks as usize];
+        block_at += n_blocks as usize;
+        resolver.add_unit(
+            builder,
+            UnitRead {
+                motion,
+                note,
+                origin,
+                blocks,
+                n_inputs: n_in as usize,
+                new: &slots[..n],
+            },
+        );
     }
     batch.syms.clear();
+    batch.blocks.clear();
 }
 
 pub(super) fn read<R: Read>(
@@ -184,13 +207,15 @@ pub(super) fn read<R: Read>(
     let mut names = std::mem::take(&mut builder.names);
     let first_source = builder.source_count();
     let memory_limit = builder.memory_limit;
+    let text_bytes = builder.text_bytes();
     let (send, receive) = mpsc::sync_channel::<Batch>(4);
     let (give_back, spare) = mpsc::channel::<Batch>();
     let (result, sources) = std::thread::scope(|scope| {
         let indexer = scope.spawn(|| {
             let mut slots = Vec::new();
+            let mut resolver = Resolver::default();
             for mut batch in receive {
-                index(builder, &mut batch, &mut slots);
+                index(builder, &mut resolver, &mut batch, &mut slots);
                 let _ = give_back.send(batch);
             }
         });
@@ -203,6 +228,7 @@ pub(super) fn read<R: Read>(
             send,
             spare,
             memory_limit,
+            text_bytes,
         };
         let result = read_into(reader, name, &mut piped, on_bad);
         piped.flush();

@@ -18,6 +18,10 @@
 //! (`O278`, `S41`, `M54`); a file is in one dialect or the other, and a line of
 //! the other dialect is an error.
 
+use super::blocks::{self, BlockTable};
+use super::chunks::Chunks;
+use super::line_table::LineTable;
+use super::resolve::{Resolver, UnitRead};
 use crate::error::{Error, Result};
 use crate::model::graph::{Foon, FoonBuilder, Origin, Slot};
 use crate::model::object::ObjectDraft;
@@ -71,7 +75,7 @@ pub fn read_foon_with<R: Read>(
     builder: &mut FoonBuilder,
     on_bad: OnBadUnit,
 ) -> Result<FileSummary> {
-    read_into(reader, name, builder, on_bad)
+    read_direct(reader, name, builder, on_bad)
 }
 
 /// [`read_foon_with`] on two threads: this one reads and parses, another
@@ -89,108 +93,107 @@ pub fn read_foon_piped<R: Read>(
 
 /// Where the reader puts what it reads.
 pub(crate) trait Target {
+    /// The size of the text, if known (0 if not), to size tables by.
+    fn text_bytes(&self) -> u64;
     fn names(&mut self) -> &mut crate::util::intern::Interner;
     fn add_source(&mut self, name: &str) -> u32;
-    fn add_unit(
-        &mut self,
-        motion: Sym,
-        note: Option<Box<str>>,
-        origin: Origin,
-        inputs: &[Slot],
-        outputs: &[Slot],
-    );
+    fn add_unit(&mut self, unit: UnitRead<'_>);
     fn memory_limit(&self) -> Option<crate::util::limits::MemoryLimit>;
     fn add_link(&mut self, source: u32, link: &str);
 }
 
-impl Target for FoonBuilder {
+/// The one-thread target: the builder itself, through the file's blocks.
+struct Direct<'a> {
+    builder: &'a mut FoonBuilder,
+    resolver: Resolver,
+}
+
+impl Target for Direct<'_> {
+    fn text_bytes(&self) -> u64 {
+        self.builder.text_bytes()
+    }
     fn names(&mut self) -> &mut crate::util::intern::Interner {
-        &mut self.names
+        &mut self.builder.names
     }
     fn add_source(&mut self, name: &str) -> u32 {
-        FoonBuilder::add_source(self, name)
+        self.builder.add_source(name)
     }
-    fn add_unit(
-        &mut self,
-        motion: Sym,
-        note: Option<Box<str>>,
-        origin: Origin,
-        inputs: &[Slot],
-        outputs: &[Slot],
-    ) {
-        FoonBuilder::add_unit(self, motion, note, origin, inputs, outputs);
+    fn add_unit(&mut self, unit: UnitRead<'_>) {
+        self.resolver.add_unit(self.builder, unit);
     }
     fn memory_limit(&self) -> Option<crate::util::limits::MemoryLimit> {
-        self.memory_limit
+        self.builder.memory_limit
     }
     fn add_link(&mut self, source: u32, link: &str) {
-        FoonBuilder::add_link(self, source, link);
+        self.builder.add_link(source, link);
     }
+}
+
+fn read_direct<R: Read>(
+    reader: R,
+    name: &str,
+    builder: &mut FoonBuilder,
+    on_bad: OnBadUnit,
+) -> Result<FileSummary> {
+    let mut direct = Direct {
+        builder,
+        resolver: Resolver::default(),
+    };
+    read_into(reader, name, &mut direct, on_bad)
 }
 
 pub(crate) fn read_into<R: Read, T: Target>(
     reader: R,
     name: &str,
-    builder: &mut T,
+    target: &mut T,
     on_bad: OnBadUnit,
 ) -> Result<FileSummary> {
-    let source = builder.add_source(name);
+    let source = target.add_source(name);
     let mut st = State {
         name,
         source,
+        on_bad,
+        no: 0,
+        skipping: false,
         dialect: None,
         dialect_line: 0,
         unit: UnitDraft::default(),
+        next_block: 0,
+        blocks: BlockTable::for_text(target.text_bytes()),
+        block_lines: Vec::new(),
         summary: FileSummary::default(),
-        object_lines: Default::default(),
-        state_lines: Default::default(),
+        lines: LineTable::with_capacity((target.text_bytes() / 200).min(1 << 16) as usize),
+        motion_names: Default::default(),
         provenance: None,
         provenance_sources: Default::default(),
         fatal: false,
         links: Vec::new(),
     };
-    let mut skipping = false;
-    let mut last = 0;
+    let mut chunks = Chunks::new(reader, name);
     // Text since the last look at the memory in use: see `limits::CHECK_BYTES`.
     let mut unchecked = 0usize;
-    for_each_line(reader, name, |line, no| {
-        last = no;
-        unchecked += line.as_ref().map_or(0, |l| l.len()) + 1;
+    while let Some(chunk) = chunks.next()? {
+        let lines_before = st.no;
+        let taken = match std::str::from_utf8(chunk.bytes) {
+            Ok(text) => st.text(text, chunk.last, target)?,
+            // Rare: find the bad lines one by one.
+            Err(_) => st.lines_checked(chunk.bytes, target)?,
+        };
+        chunks.take(taken, st.no - lines_before);
+        unchecked += taken;
         if unchecked >= crate::util::limits::CHECK_BYTES {
             unchecked = 0;
-            if let Some(limit) = builder.memory_limit() {
-                limit.check_resident(name, no)?;
+            if let Some(limit) = target.memory_limit() {
+                limit.check_resident(name, st.no)?;
             }
         }
-        let line = line.map(|l| l.strip_suffix('\r').unwrap_or(l));
-        // A byte-order mark is an editor's, not the FOON's.
-        let line = if no == 1 {
-            line.map(|l| l.strip_prefix('\u{feff}').unwrap_or(l))
-        } else {
-            line
-        };
-        let separator = line.as_ref().is_ok_and(|l| l.starts_with("//"));
-        if skipping {
-            skipping = !separator;
-            return Ok(());
-        }
-        let step = match line {
-            Ok(line) => st.line(line, no, builder),
-            Err(NotUtf8) => Err(Error::parse(name, no, "line is not valid UTF-8 text")),
-        };
-        if let Err(e) = step {
-            st.recover(e, on_bad)?;
-            // A unit that failed on its closing `//` is already over.
-            skipping = !separator;
-        }
-        Ok(())
-    })?;
-    if let Err(e) = st.end_unit(last, builder) {
-        st.recover(e, on_bad)?;
+    }
+    if let Err(e) = st.end_unit(st.no, target) {
+        st.recover(e)?;
     }
     // Links after the last unit belong to this file.
     for link in st.links.drain(..) {
-        builder.add_link(st.source, &link);
+        target.add_link(st.source, &link);
     }
     Ok(st.summary)
 }
@@ -210,75 +213,10 @@ struct NotUtf8;
 /// the memory one line can take.
 pub const MAX_LINE: usize = 1 << 20;
 
-/// Calls `f` with each line (without its `\n`) and its number. Reads in
-/// large blocks and hands out slices of the block, so no line is copied; the
-/// complete lines of a block are checked to be UTF-8 in one go.
-fn for_each_line<R: Read>(
-    mut r: R,
-    name: &str,
-    mut f: impl FnMut(Result<&str, NotUtf8>, usize) -> Result<()>,
-) -> Result<()> {
-    let mut buf = vec![0u8; 1 << 16];
-    let (mut end, mut no) = (0usize, 0usize);
-    loop {
-        let n = loop {
-            match r.read(&mut buf[end..]) {
-                Err(e) if e.kind() == std::io::ErrorKind::Interrupted => continue,
-                other => break other.map_err(|e| Error::io(name, e))?,
-            }
-        };
-        end += n;
-        // Complete lines are those up to the last newline; at the end of the
-        // input, everything is.
-        let complete = if n == 0 {
-            end
-        } else {
-            memchr::memrchr(b'\n', &buf[..end]).map_or(0, |i| i + 1)
-        };
-        let block = &buf[..complete];
-        match std::str::from_utf8(block) {
-            Ok(text) => {
-                // One scan for all the block's line ends (a call per short
-                // line costs more than the line).
-                let mut start = 0;
-                let ends = memchr::memchr_iter(b'\n', text.as_bytes());
-                for end in
-                    ends.chain((!text.is_empty() && !text.ends_with('\n')).then_some(text.len()))
-                {
-                    no += 1;
-                    let line = &text[start..end];
-                    if line.len() > MAX_LINE {
-                        return Err(too_long(name, no));
-                    }
-                    f(Ok(line), no)?;
-                    start = end + 1;
-                }
-            }
-            // Rare: find the bad lines one by one.
-            Err(_) => {
-                for line in block
-                    .strip_suffix(b"\n")
-                    .unwrap_or(block)
-                    .split(|&c| c == b'\n')
-                {
-                    no += 1;
-                    f(std::str::from_utf8(line).map_err(|_| NotUtf8), no)?;
-                }
-            }
-        }
-        if n == 0 {
-            return Ok(());
-        }
-        buf.copy_within(complete..end, 0);
-        end -= complete;
-        if end > MAX_LINE {
-            return Err(too_long(name, no + 1));
-        }
-        if end == buf.len() {
-            buf.resize(buf.len() * 2, 0);
-        }
-    }
-}
+/// The longest object block looked up whole; a longer one is read line by
+/// line. Far beyond a real object (a few lines of a few dozen bytes), and
+/// a bound on the text a run of lines leaves for the next.
+const MAX_BLOCK: usize = 1 << 12;
 
 /// Reads a whole FOON from text held in memory.
 pub fn read_foon_str(text: &str, name: &str) -> Result<Foon> {
@@ -287,12 +225,21 @@ pub fn read_foon_str(text: &str, name: &str) -> Result<Foon> {
     Ok(b.finish())
 }
 
-/// The unit being read. Its object slots are reused from unit to unit, so
-/// reading allocates only for what is new.
+/// The unit being read: its objects as block ids, and the drafts of the
+/// blocks it is the first to use. The drafts are reused from unit to unit,
+/// so reading allocates only for what is new.
 #[derive(Default)]
 struct UnitDraft {
-    slots: Vec<Slot>,
-    used: usize,
+    /// Block id of each object occurrence, inputs then outputs.
+    blocks: Vec<u32>,
+    /// Drafts of the new blocks (the first `n_new` are in use), whose ids
+    /// are `first_new` on.
+    new: Vec<Slot>,
+    n_new: usize,
+    first_new: u32,
+    /// Whether state lines may still go to the last object: it was read
+    /// line by line and is on the current side.
+    open: bool,
     /// Number of inputs, once the motion line has been read.
     n_inputs: Option<usize>,
     motion: Option<(crate::util::intern::Sym, Option<Box<str>>, u32)>,
@@ -301,35 +248,48 @@ struct UnitDraft {
 
 impl UnitDraft {
     fn is_empty(&self) -> bool {
-        self.used == 0 && self.motion.is_none()
+        self.blocks.is_empty() && self.motion.is_none()
     }
 
-    fn push_object(
+    /// Starts a new block (its id is `id`) with this label and note.
+    fn push_new(
         &mut self,
+        id: u32,
         label: crate::util::intern::Sym,
         note: Option<crate::util::intern::Sym>,
     ) {
-        if self.used == self.slots.len() {
-            self.slots.push(Slot {
+        if self.n_new == self.new.len() {
+            self.new.push(Slot {
                 object: ObjectDraft::default(),
                 note: None,
             });
         }
-        let slot = &mut self.slots[self.used];
+        let slot = &mut self.new[self.n_new];
         slot.object.reset(label);
         slot.note = note;
-        self.used += 1;
+        self.n_new += 1;
+        self.blocks.push(id);
+        self.open = true;
+    }
+
+    /// Adds an occurrence of a block read before.
+    fn push_known(&mut self, id: u32) {
+        self.blocks.push(id);
+        self.open = false;
     }
 
     /// The object that a state line belongs to: the last object of the
     /// current side (inputs before the motion, outputs after it).
     fn current(&mut self) -> Option<&mut ObjectDraft> {
-        let side_start = self.n_inputs.unwrap_or(0);
-        (self.used > side_start).then(|| &mut self.slots[self.used - 1].object)
+        self.open.then(|| &mut self.new[self.n_new - 1].object)
     }
 
-    fn clear(&mut self) {
-        self.used = 0;
+    /// Empties the draft for the unit whose first new block is `next_block`.
+    fn clear(&mut self, next_block: u32) {
+        self.blocks.clear();
+        self.n_new = 0;
+        self.first_new = next_block;
+        self.open = false;
         self.n_inputs = None;
         self.motion = None;
     }
@@ -338,15 +298,24 @@ impl UnitDraft {
 struct State<'a> {
     name: &'a str,
     source: u32,
+    on_bad: OnBadUnit,
+    /// Number of the last line read.
+    no: usize,
+    /// Whether lines are being passed over, to the end of a defective unit.
+    skipping: bool,
     dialect: Option<Dialect>,
     dialect_line: usize,
     unit: UnitDraft,
+    /// The id the next new block gets.
+    next_block: u32,
+    blocks: BlockTable,
+    /// Line ends of the object block being looked at.
+    block_lines: Vec<usize>,
     summary: FileSummary,
-    object_lines: rustc_hash::FxHashMap<
-        Box<str>,
-        (crate::util::intern::Sym, Option<crate::util::intern::Sym>),
-    >,
-    state_lines: rustc_hash::FxHashMap<Box<str>, StateLine>,
+    /// What each object and state line read so far says.
+    lines: LineTable<LineMeaning>,
+    /// Motion names as written, normalised and interned.
+    motion_names: rustc_hash::FxHashMap<Box<str>, Sym>,
     /// The origin named by a `# source:` comment, for the next unit.
     provenance: Option<Origin>,
     provenance_sources: rustc_hash::FxHashMap<String, u32>,
@@ -369,13 +338,157 @@ pub fn parse_source_comment(line: &str) -> Option<(&str, u32)> {
 }
 
 impl State<'_> {
+    /// Reads the whole lines of `text` (all of it when `last`, and then its
+    /// last line may lack a newline), but for an object block cut off at
+    /// the end, which is left for the next run; returns the bytes taken.
+    fn text<T: Target>(&mut self, text: &str, last: bool, t: &mut T) -> Result<usize> {
+        let bytes = text.as_bytes();
+        let mut ends = crate::util::newlines::Newlines::new(bytes);
+        let mut pos = 0;
+        while pos < bytes.len() {
+            let end = ends.next().unwrap_or(bytes.len());
+            if bytes[pos] != b'O' || self.skipping {
+                self.no += 1;
+                self.feed(Ok(&text[pos..end]), t)?;
+                pos = end + 1;
+                continue;
+            }
+            // An object block: its `O` line and the `S` lines under it.
+            self.block_lines.clear();
+            self.block_lines.push(end);
+            let mut next = end + 1;
+            let whole = loop {
+                if next >= bytes.len() {
+                    if !last {
+                        // The block may go on in the text still to come.
+                        return Ok(pos);
+                    }
+                    break true;
+                }
+                if bytes[next] != b'S' {
+                    // Anything but these between state lines (a comment,
+                    // a blank line) may be followed by more of them: such
+                    // a block is read line by line.
+                    break matches!(bytes[next], b'O' | b'M') || bytes[next..].starts_with(b"//");
+                }
+                let e = ends.next().unwrap_or(bytes.len());
+                self.block_lines.push(e);
+                next = e + 1;
+                if e - pos > MAX_BLOCK {
+                    break false;
+                }
+            };
+            self.block(text, pos, whole, t)?;
+            pos = self.block_lines.last().expect("the O line") + 1;
+        }
+        Ok(bytes.len())
+    }
+
+    /// The object block of `text` from `pos` to the last of
+    /// `self.block_lines`, `whole` when nothing after it can add to it: its
+    /// id if it was read before, else its lines read one by one and, if
+    /// they make an object, the block remembered.
+    fn block<T: Target>(&mut self, text: &str, pos: usize, whole: bool, t: &mut T) -> Result<()> {
+        let block = &text.as_bytes()[pos..*self.block_lines.last().expect("the O line")];
+        let h = if whole { blocks::hash(block) } else { 0 };
+        if whole && let Some(id) = self.blocks.get(block, h) {
+            if self.unit.is_empty() {
+                self.unit.first_line = self.no + 1;
+            }
+            self.room_for_an_object(self.no + 1, t)?;
+            self.unit.push_known(id);
+            self.no += self.block_lines.len();
+            return Ok(());
+        }
+        let id = self.next_block;
+        let mut start = pos;
+        for k in 0..self.block_lines.len() {
+            let end = self.block_lines[k];
+            self.no += 1;
+            let raw = &text[start..end];
+            start = end + 1;
+            // The lines of a block are `O` and `S` lines of at most
+            // `MAX_BLOCK` bytes, after the first line: most were seen before.
+            if !self.skipping {
+                let line = raw.strip_suffix('\r').unwrap_or(raw);
+                if let Some(step) = self.known_line(line, self.no, t) {
+                    if let Err(e) = step {
+                        self.recover(e)?;
+                        self.skipping = true;
+                    }
+                    continue;
+                }
+            }
+            self.feed(Ok(raw), t)?;
+        }
+        let read_whole = !self.skipping && self.unit.open && self.unit.blocks.last() == Some(&id);
+        if whole && read_whole {
+            self.blocks.insert(block, h, id);
+        }
+        Ok(())
+    }
+
+    /// Reads lines that may not be UTF-8, one by one; returns the bytes taken
+    /// (all of them).
+    fn lines_checked<T: Target>(&mut self, bytes: &[u8], t: &mut T) -> Result<usize> {
+        for line in bytes
+            .strip_suffix(b"\n")
+            .unwrap_or(bytes)
+            .split(|&c| c == b'\n')
+        {
+            self.no += 1;
+            self.feed(std::str::from_utf8(line).map_err(|_| NotUtf8), t)?;
+        }
+        Ok(bytes.len())
+    }
+
+    /// Reads line `self.no`, or passes it over to the end of a defective
+    /// unit.
+    fn feed<T: Target>(
+        &mut self,
+        line: std::result::Result<&str, NotUtf8>,
+        t: &mut T,
+    ) -> Result<()> {
+        let no = self.no;
+        if let Ok(l) = line
+            && l.len() > MAX_LINE
+        {
+            return Err(too_long(self.name, no));
+        }
+        let line = line.map(|l| l.strip_suffix('\r').unwrap_or(l));
+        // A byte-order mark is an editor's, not the FOON's.
+        let line = if no == 1 {
+            line.map(|l| l.strip_prefix('\u{feff}').unwrap_or(l))
+        } else {
+            line
+        };
+        let separator = line.as_ref().is_ok_and(|l| l.starts_with("//"));
+        if self.skipping {
+            self.skipping = !separator;
+            return Ok(());
+        }
+        let step = match line {
+            Ok(line) => self.line(line, no, t),
+            Err(NotUtf8) => Err(Error::parse(self.name, no, "line is not valid UTF-8 text")),
+        };
+        if let Err(e) = step {
+            self.recover(e)?;
+            // A unit that failed on its closing `//` is already over.
+            self.skipping = !separator;
+        }
+        Ok(())
+    }
+
     /// Under [`OnBadUnit::Skip`], drops the unit being read and keeps the
     /// error; otherwise (or for a file-level error) returns it.
-    fn recover(&mut self, e: Error, on_bad: OnBadUnit) -> Result<()> {
+    fn recover(&mut self, e: Error) -> Result<()> {
         match e {
-            Error::Parse(pe) if on_bad == OnBadUnit::Skip && !self.fatal => {
+            Error::Parse(pe) if self.on_bad == OnBadUnit::Skip && !self.fatal => {
                 self.summary.skipped.push(pe);
-                self.unit.clear();
+                // The unit's new blocks name nothing now.
+                self.blocks.forget_unit();
+                self.next_block = self.unit.first_new;
+                self.start_unit();
                 self.provenance = None;
                 Ok(())
             }
@@ -387,11 +500,21 @@ impl State<'_> {
         }
     }
 
+    fn start_unit(&mut self) {
+        self.unit.clear(self.next_block);
+        self.blocks.begin_unit();
+    }
+
     fn err(&self, line: usize, msg: impl Into<String>) -> Error {
         Error::parse(self.name, line, msg)
     }
 
     fn line<T: Target>(&mut self, line: &str, no: usize, b: &mut T) -> Result<()> {
+        if matches!(line.as_bytes().first(), Some(b'O' | b'S' | b'M'))
+            && let Some(step) = self.known_line(line, no, b)
+        {
+            return step;
+        }
         if line.starts_with("//") {
             return self.end_unit(no, b);
         }
@@ -443,11 +566,42 @@ impl State<'_> {
         }
         let after_tag = after_tag.unwrap_or_default();
         match kind {
-            'O' => self.object(after_tag, no, b),
-            'S' => self.state(after_tag, no, b),
+            'O' => self.object(line, after_tag, no, b),
+            'S' => self.state(line, after_tag, no, b),
             _ => {
                 let (name, rest) = split_first(after_tag);
-                self.motion(name, rest, no, b)
+                self.motion(line, name, rest, no, b)
+            }
+        }
+    }
+
+    /// An object or state line seen before in this file, which passed every
+    /// check then (its dialect is the file's): what it says, done. `None`
+    /// for a line not seen before, or a state line with no object to go to
+    /// (the full checks say how it is misplaced).
+    fn known_line<T: Target>(&mut self, line: &str, no: usize, b: &mut T) -> Option<Result<()>> {
+        match self.lines.get(line.as_bytes())? {
+            &LineMeaning::Object(label, note) => {
+                if self.unit.is_empty() {
+                    self.unit.first_line = no;
+                }
+                Some(self.push_object(label, note, no, b))
+            }
+            LineMeaning::State(parsed) => {
+                parsed.apply(self.unit.current()?);
+                Some(Ok(()))
+            }
+            LineMeaning::Motion(motion, note) => {
+                if self.unit.motion.is_some() {
+                    return None;
+                }
+                if self.unit.is_empty() {
+                    self.unit.first_line = no;
+                }
+                self.unit.motion = Some((*motion, note.clone(), no as u32));
+                self.unit.n_inputs = Some(self.unit.blocks.len());
+                self.unit.open = false;
+                Some(Ok(()))
             }
         }
     }
@@ -476,23 +630,42 @@ impl State<'_> {
         }
     }
 
-    fn object<T: Target>(&mut self, after_tag: &str, no: usize, b: &mut T) -> Result<()> {
-        let (label, note) = match self.object_lines.get(after_tag) {
-            Some(&cached) => cached,
-            None => {
-                let (label, rest) = split_first(after_tag);
-                let label = normalize(label);
-                if label.is_empty() {
-                    return Err(self.err(no, "object line without a label: expected O<TAB>label"));
-                }
-                let parsed = (b.names().intern(&label), rest.map(|r| b.names().intern(r)));
-                if self.object_lines.len() < LINE_CACHE {
-                    self.object_lines.insert(after_tag.into(), parsed);
-                }
-                parsed
-            }
-        };
-        if self.unit.used >= MAX_UNIT_OBJECTS {
+    fn object<T: Target>(
+        &mut self,
+        line: &str,
+        after_tag: &str,
+        no: usize,
+        b: &mut T,
+    ) -> Result<()> {
+        let (label, rest) = split_first(after_tag);
+        let label = normalize(label);
+        if label.is_empty() {
+            return Err(self.err(no, "object line without a label: expected O<TAB>label"));
+        }
+        let (label, note) = (b.names().intern(&label), rest.map(|r| b.names().intern(r)));
+        self.lines
+            .insert(line.as_bytes(), LineMeaning::Object(label, note));
+        self.push_object(label, note, no, b)
+    }
+
+    fn push_object<T: Target>(
+        &mut self,
+        label: Sym,
+        note: Option<Sym>,
+        no: usize,
+        b: &mut T,
+    ) -> Result<()> {
+        self.room_for_an_object(no, b)?;
+        self.unit.push_new(self.next_block, label, note);
+        self.next_block += 1;
+        Ok(())
+    }
+
+    /// Refuses an object more in a unit that has too many, and looks at the
+    /// memory now and then in a wide one.
+    fn room_for_an_object<T: Target>(&self, no: usize, b: &T) -> Result<()> {
+        let used = self.unit.blocks.len();
+        if used >= MAX_UNIT_OBJECTS {
             return Err(self.err(
                 no,
                 format!(
@@ -504,17 +677,22 @@ impl State<'_> {
         // A unit being read holds far more per byte than the text (each
         // object's draft): a wide one is watched by its objects too, so a
         // limit holds within a few MiB even for one endless unit.
-        if self.unit.used > 0
-            && self.unit.used.is_multiple_of(OBJECTS_BETWEEN_CHECKS)
+        if used > 0
+            && used.is_multiple_of(OBJECTS_BETWEEN_CHECKS)
             && let Some(limit) = b.memory_limit()
         {
             limit.check_resident(self.name, no)?;
         }
-        self.unit.push_object(label, note);
         Ok(())
     }
 
-    fn state<T: Target>(&mut self, after_tag: &str, no: usize, b: &mut T) -> Result<()> {
+    fn state<T: Target>(
+        &mut self,
+        line: &str,
+        after_tag: &str,
+        no: usize,
+        b: &mut T,
+    ) -> Result<()> {
         if self.unit.current().is_none() {
             let msg = if self.unit.motion.is_some() {
                 "state line after the motion line but before any output object line"
@@ -523,16 +701,10 @@ impl State<'_> {
             };
             return Err(self.err(no, msg));
         }
-        // One lookup for the common case: a line seen before.
-        if let Some(parsed) = self.state_lines.get(after_tag) {
-            parsed.apply(self.unit.current().expect("checked above"));
-            return Ok(());
-        }
         let parsed = self.parse_state(after_tag, no, b)?;
         parsed.apply(self.unit.current().expect("checked above"));
-        if self.state_lines.len() < LINE_CACHE {
-            self.state_lines.insert(after_tag.into(), parsed);
-        }
+        self.lines
+            .insert(line.as_bytes(), LineMeaning::State(parsed));
         Ok(())
     }
 
@@ -558,12 +730,24 @@ impl State<'_> {
                         ),
                     ));
                 };
-                let list = inner
-                    .split(',')
-                    .map(normalize)
-                    .filter(|i| !i.is_empty())
-                    .map(|i| b.names().intern(&i))
-                    .collect();
+                let mut list = Vec::new();
+                let mut start = 0;
+                loop {
+                    // Items are short: a plain scan beats a vector search.
+                    let end = inner.as_bytes()[start..]
+                        .iter()
+                        .position(|&c| c == b',')
+                        .map_or(inner.len(), |i| start + i);
+                    let item = normalize(&inner[start..end]);
+                    if !item.is_empty() {
+                        list.push(b.names().intern(&item));
+                    }
+                    if end == inner.len() {
+                        break;
+                    }
+                    start = end + 1;
+                }
+                let list = list.into_boxed_slice();
                 let word = (word != "contains").then(|| b.names().intern(&word));
                 Ok(StateLine::Ingredients(word, list))
             }
@@ -598,6 +782,7 @@ impl State<'_> {
 
     fn motion<T: Target>(
         &mut self,
+        line: &str,
         name: &str,
         rest: Option<&str>,
         no: usize,
@@ -609,13 +794,27 @@ impl State<'_> {
                 format!("second motion line in one unit (the first is at line {first}): expected // before a new unit"),
             ));
         }
-        let name = normalize(name);
-        if name.is_empty() {
-            return Err(self.err(no, "motion line without a motion: expected M<TAB>motion"));
-        }
-        let note = rest.map(|r| r.into());
-        self.unit.motion = Some((b.names().intern(&name), note, no as u32));
-        self.unit.n_inputs = Some(self.unit.used);
+        // A FOON has a few hundred motion names on as many thousand lines.
+        let motion = match self.motion_names.get(name) {
+            Some(&m) => m,
+            None => {
+                let normal = normalize(name);
+                if normal.is_empty() {
+                    return Err(self.err(no, "motion line without a motion: expected M<TAB>motion"));
+                }
+                let m = b.names().intern(&normal);
+                if self.motion_names.len() < LINE_CACHE {
+                    self.motion_names.insert(name.into(), m);
+                }
+                m
+            }
+        };
+        let note: Option<Box<str>> = rest.map(|r| r.into());
+        self.lines
+            .insert(line.as_bytes(), LineMeaning::Motion(motion, note.clone()));
+        self.unit.motion = Some((motion, note, no as u32));
+        self.unit.n_inputs = Some(self.unit.blocks.len());
+        self.unit.open = false;
         Ok(())
     }
 
@@ -640,15 +839,15 @@ impl State<'_> {
             b.add_link(origin.source, &link);
         }
         let u = &self.unit;
-        let n_in = u.n_inputs.unwrap_or(u.used);
-        b.add_unit(
+        b.add_unit(UnitRead {
             motion,
             note,
             origin,
-            &u.slots[..n_in],
-            &u.slots[n_in..u.used],
-        );
-        self.unit.clear();
+            blocks: &u.blocks,
+            n_inputs: u.n_inputs.unwrap_or(u.blocks.len()),
+            new: &u.new[..u.n_new],
+        });
+        self.start_unit();
         self.summary.units += 1;
         if self
             .summary
@@ -669,6 +868,15 @@ fn split_first(text: &str) -> (&str, Option<&str>) {
         Some(i) => (&text[..i], Some(&text[i + 1..])),
         None => (text, None),
     }
+}
+
+/// What an object, state or motion line says.
+enum LineMeaning {
+    /// An `O` line: the label, and the rest of the line.
+    Object(Sym, Option<Sym>),
+    State(StateLine),
+    /// An `M` line: the motion, and the rest of the line.
+    Motion(Sym, Option<Box<str>>),
 }
 
 /// What a state line says, once parsed. Lines repeat a great deal in a FOON

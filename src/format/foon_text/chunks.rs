@@ -1,0 +1,92 @@
+//! The text of a FOON, a run of whole lines at a time. Read in large
+//! blocks into one buffer, so no line is copied; the reader may leave the
+//! end of a run for the next one (an object block cut off by the end of
+//! the buffer), which then comes again with the text after it.
+
+use super::read::MAX_LINE;
+use crate::error::{Error, Result};
+use std::io::Read;
+
+pub(super) struct Chunks<'n, R> {
+    reader: R,
+    name: &'n str,
+    buf: Vec<u8>,
+    /// Bytes in `buf`.
+    end: usize,
+    at_end: bool,
+    /// Lines handed out and taken, for the number of a line too long.
+    lines_taken: usize,
+}
+
+/// A run of whole lines.
+pub(super) struct Chunk<'a> {
+    pub bytes: &'a [u8],
+    /// Whether this is the rest of the input (its last line may then have
+    /// no newline), which must then be taken whole.
+    pub last: bool,
+}
+
+impl<'n, R: Read> Chunks<'n, R> {
+    pub fn new(reader: R, name: &'n str) -> Self {
+        Chunks {
+            reader,
+            name,
+            buf: vec![0; 1 << 16],
+            end: 0,
+            at_end: false,
+            lines_taken: 0,
+        }
+    }
+
+    /// The next run of whole lines, reading at least once more first; `None`
+    /// once everything has been taken.
+    pub fn next(&mut self) -> Result<Option<Chunk<'_>>> {
+        loop {
+            if self.at_end {
+                return Ok((self.end > 0).then(|| Chunk {
+                    bytes: &self.buf[..self.end],
+                    last: true,
+                }));
+            }
+            if self.end == self.buf.len() {
+                self.buf.resize(self.buf.len() * 2, 0);
+            }
+            let n = loop {
+                match self.reader.read(&mut self.buf[self.end..]) {
+                    Err(e) if e.kind() == std::io::ErrorKind::Interrupted => continue,
+                    other => break other.map_err(|e| Error::io(self.name, e))?,
+                }
+            };
+            if n == 0 {
+                self.at_end = true;
+                continue;
+            }
+            let before = self.end;
+            self.end += n;
+            if let Some(i) = memchr::memrchr(b'\n', &self.buf[before..self.end]) {
+                return Ok(Some(Chunk {
+                    bytes: &self.buf[..before + i + 1],
+                    last: false,
+                }));
+            }
+            // No new whole line: the line being read is only longer.
+            let tail = memchr::memrchr(b'\n', &self.buf[..before]).map_or(0, |i| i + 1);
+            if self.end - tail > MAX_LINE {
+                let whole = memchr::memchr_iter(b'\n', &self.buf[..tail]).count();
+                return Err(Error::parse(
+                    self.name,
+                    self.lines_taken + whole + 1,
+                    format!("line longer than {MAX_LINE} bytes: is this a FOON text file?"),
+                ));
+            }
+        }
+    }
+
+    /// Takes the first `bytes` bytes (`lines` lines) of the run last handed
+    /// out; the rest comes again at the start of the next.
+    pub fn take(&mut self, bytes: usize, lines: usize) {
+        self.buf.copy_within(bytes..self.end, 0);
+        self.end -= bytes;
+        self.lines_taken += lines;
+    }
+}
