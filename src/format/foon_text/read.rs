@@ -395,9 +395,15 @@ impl State<'_> {
             if self.unit.is_empty() {
                 self.unit.first_line = self.no + 1;
             }
-            self.room_for_an_object(self.no + 1, t)?;
-            self.unit.push_known(id);
+            let room = self.room_for_an_object(self.no + 1, t);
             self.no += self.block_lines.len();
+            match room {
+                Ok(()) => self.unit.push_known(id),
+                Err(e) => {
+                    self.recover(e)?;
+                    self.skipping = true;
+                }
+            }
             return Ok(());
         }
         let id = self.next_block;
