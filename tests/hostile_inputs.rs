@@ -260,9 +260,16 @@ fn a_unit_that_never_ends_is_refused() {
         endless.extend_from_slice(b"O\tx\n");
     }
     // Under a limit: stopped by the look at the memory every 16 384 objects.
+    // The objects differ, so each is new to the reader and costs it a draft
+    // (an object written before costs it an id only, and 4 million of those
+    // fit in the limit, to be stopped by the count below).
+    let mut distinct = b"M\tm\n".to_vec();
+    for i in 0..(1 << 22) + 10 {
+        distinct.extend_from_slice(format!("O\tx{i}\n").as_bytes());
+    }
     let r = run(
         &["stats", "-", "--memory-limit", "60"],
-        Some(&endless),
+        Some(&distinct),
         &limited(),
     );
     assert_eq!(r.code, Some(2), "{}", r.stderr);
@@ -388,9 +395,19 @@ fn converting_to_json_is_bounded_and_within_the_limit() {
         mib(out.hwm),
         mib(bound)
     );
-    // The limit covers the writing: refused before the text is made. The
-    // process holds about 12 MB once the FOON is read.
-    let mb = ((12 << 20) + json / 2) >> 20;
+    // The limit covers the writing: refused before the text is made. A
+    // limit the reading fits in (its peak, measured, over the share of the
+    // limit reading may take, with 2 MB to spare), but that the JSON text
+    // does not fit in beside it.
+    let read = run_in(Some(d.path()), &["stats", "g/FOON.txt"], None, &limited());
+    check(&read, 0, "");
+    let mb = ((read.hwm as f64 / 0.8) as u64 + (2 << 20)) >> 20;
+    assert!(
+        read.hwm + json > mb << 20,
+        "the JSON text ({:.1} MB) must not fit beside the FOON ({:.1} MB) in {mb} MiB",
+        mib(json),
+        mib(read.hwm)
+    );
     let r = run_in(
         Some(d.path()),
         &[

@@ -301,6 +301,11 @@ pub struct FoonBuilder {
     /// The size of the text being read, as [`FoonBuilder::reserve_for_text`]
     /// was told, for the reader's own tables.
     text_bytes: u64,
+    /// Per unit, the outputs it makes (offsets into `made_items`, from 0);
+    /// and each such (object, unit) pair, for the producers.
+    made_offsets: Vec<u32>,
+    made_items: Vec<ObjId>,
+    made_pairs: Vec<(u32, UnitId)>,
 }
 
 /// A unit's object occurrences, interned: inputs then outputs.
@@ -431,6 +436,9 @@ impl FoonBuilder {
         self.unit_index.reserve(units, |&(h, _)| h);
         self.io.reserve(units * 5);
         self.io_notes.reserve(units * 5);
+        self.made_offsets.reserve(units + 1);
+        self.made_items.reserve(units * 2);
+        self.made_pairs.reserve(units * 2);
     }
 
     /// Adds a unit; returns its id and whether it was new (a duplicate returns
@@ -512,6 +520,27 @@ impl FoonBuilder {
             n_out: ids_out.len() as u32,
             starred: false,
         });
+        // What the unit makes, noted now rather than in `finish`: when two
+        // threads read, this is the indexing thread's work, done while the
+        // other reads.
+        if self.made_offsets.is_empty() {
+            self.made_offsets.push(0);
+        }
+        for (k, &o) in ids_out.iter().enumerate() {
+            // The paper's rule: a bare output is a tool handed back. Below
+            // level 3 every object may be bare, so there an output counts
+            // as made unless the unit also takes it as an input.
+            let made = if self.level == Level::Full {
+                !self.objects[o.index()].is_bare()
+            } else {
+                !ids_in.contains(&o)
+            };
+            if made && !ids_out[..k].contains(&o) {
+                self.made_pairs.push((o.0, id));
+                self.made_items.push(o);
+            }
+        }
+        self.made_offsets.push(self.made_items.len() as u32);
         let start = self.io.len() as u32;
         self.io_forms
             .extend(occ.forms.iter().map(|&(k, v)| (start + k, v)));
@@ -534,30 +563,14 @@ impl FoonBuilder {
     /// outputs) and returns the graph.
     pub fn finish(mut self) -> Foon {
         self.split_stars();
-        let mut pairs = Vec::new();
-        let mut made_offsets = Vec::with_capacity(self.units.len() + 1);
-        made_offsets.push(0u32);
-        let mut made_items: Vec<ObjId> = Vec::with_capacity(self.io.len() / 2);
-        for (u, unit) in self.units.iter().enumerate() {
-            let s = (unit.io_start + unit.n_in) as usize;
-            let outs = &self.io[s..s + unit.n_out as usize];
-            let ins = &self.io[unit.io_start as usize..s];
-            for (k, &o) in outs.iter().enumerate() {
-                // The paper's rule: a bare output is a tool handed back. Below
-                // level 3 every object may be bare, so there an output counts
-                // as made unless the unit also takes it as an input.
-                let made = if self.level == Level::Full {
-                    !self.objects[o.index()].is_bare()
-                } else {
-                    !ins.contains(&o)
-                };
-                if made && !outs[..k].contains(&o) {
-                    pairs.push((o.0, UnitId(u as u32)));
-                    made_items.push(o);
-                }
-            }
-            made_offsets.push(made_items.len() as u32);
+        let mut made_offsets = std::mem::take(&mut self.made_offsets);
+        if made_offsets.is_empty() {
+            made_offsets.push(0);
         }
+        let (made_items, pairs) = (
+            std::mem::take(&mut self.made_items),
+            std::mem::take(&mut self.made_pairs),
+        );
         let made = Csr::from_parts(made_offsets, made_items);
         let producers = Csr::from_pairs(self.objects.len(), &pairs);
         Foon {

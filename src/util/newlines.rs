@@ -27,6 +27,7 @@ impl<'a> Newlines<'a> {
 impl Iterator for Newlines<'_> {
     type Item = usize;
 
+    #[inline]
     fn next(&mut self) -> Option<usize> {
         while self.mask == 0 {
             self.base += 64;
@@ -42,16 +43,45 @@ impl Iterator for Newlines<'_> {
 }
 
 /// A bit per newline among the 64 bytes from `base` (fewer at the end).
+#[inline]
 fn window(bytes: &[u8], base: usize) -> u64 {
-    let Some(w) = bytes.get(base..base + 64) else {
-        let tail = bytes.get(base..).unwrap_or_default();
-        return tail
+    match bytes.get(base..base + 64) {
+        Some(w) => full_window(w.try_into().expect("64 bytes")),
+        None => bytes
+            .get(base..)
+            .unwrap_or_default()
             .iter()
             .enumerate()
             .filter(|&(_, &c)| c == b'\n')
-            .fold(0, |m, (i, _)| m | 1 << i);
+            .fold(0, |m, (i, _)| m | 1 << i),
+    }
+}
+
+/// A bit per newline of `w`: on x86-64 with the SSE2 instructions every
+/// such processor has (sixteen bytes compared at once), elsewhere eight at
+/// a time in a plain word.
+#[cfg(target_arch = "x86_64")]
+fn full_window(w: &[u8; 64]) -> u64 {
+    use std::arch::x86_64::{
+        __m128i, _mm_cmpeq_epi8, _mm_loadu_si128, _mm_movemask_epi8, _mm_set1_epi8,
     };
-    let w: &[u8; 64] = w.try_into().expect("64 bytes");
+    let mut mask = 0u64;
+    for k in 0..4 {
+        let sixteen: &[u8; 16] = w[16 * k..16 * k + 16].try_into().expect("16 bytes");
+        // SAFETY: SSE2 is part of x86-64, so these instructions exist on
+        // every processor this code runs on; the load reads the 16 bytes of
+        // `sixteen`, a valid array, and needs no alignment.
+        let bits = unsafe {
+            let v = _mm_loadu_si128(sixteen.as_ptr().cast::<__m128i>());
+            _mm_movemask_epi8(_mm_cmpeq_epi8(v, _mm_set1_epi8(b'\n' as i8))) as u16
+        };
+        mask |= (bits as u64) << (16 * k);
+    }
+    mask
+}
+
+#[cfg(not(target_arch = "x86_64"))]
+fn full_window(w: &[u8; 64]) -> u64 {
     let mut mask = 0;
     for k in 0..8 {
         let word = u64::from_le_bytes(w[8 * k..8 * k + 8].try_into().expect("8 bytes"));
@@ -61,6 +91,7 @@ fn window(bytes: &[u8], base: usize) -> u64 {
 }
 
 /// Bit `i` set where byte `i` of `word` (little-endian) is `\n`.
+#[cfg(any(test, not(target_arch = "x86_64")))]
 fn newline_bits(word: u64) -> u64 {
     const LOW7: u64 = 0x7f7f_7f7f_7f7f_7f7f;
     let x = word ^ 0x0a0a_0a0a_0a0a_0a0a;
@@ -79,11 +110,9 @@ mod tests {
         (0..bytes.len()).filter(|&i| bytes[i] == b'\n').collect()
     }
 
-    #[test]
-    fn every_newline_is_found_whatever_the_bytes_around_it() {
-        // A small generator, so the test needs no crate: bytes near `\n` in
-        // value (0x0a ^ one bit, 0x8a) are the ones a carry would confuse.
-        let mut seed = 0x2545_f491_4f6c_dd1du64;
+    /// Bytes near `\n` in value (0x0a with one bit changed, 0x8a) are the
+    /// ones a carry or a sign would confuse.
+    fn tricky(len: usize, seed: &mut u64) -> Vec<u8> {
         let palette = [
             b'\n',
             b'\n',
@@ -96,19 +125,36 @@ mod tests {
             b'O',
             b'\t',
         ];
+        (0..len)
+            .map(|_| {
+                *seed ^= *seed << 13;
+                *seed ^= *seed >> 7;
+                *seed ^= *seed << 17;
+                palette[(*seed % palette.len() as u64) as usize]
+            })
+            .collect()
+    }
+
+    #[test]
+    fn every_newline_is_found_whatever_the_bytes_around_it() {
+        let mut seed = 0x2545_f491_4f6c_dd1du64;
         for len in 0..300 {
-            let bytes: Vec<u8> = (0..len)
-                .map(|_| {
-                    seed ^= seed << 13;
-                    seed ^= seed >> 7;
-                    seed ^= seed << 17;
-                    palette[(seed % palette.len() as u64) as usize]
-                })
-                .collect();
+            let bytes = tricky(len, &mut seed);
             assert_eq!(Newlines::new(&bytes).collect::<Vec<_>>(), plain(&bytes));
         }
         let all = vec![b'\n'; 200];
         assert_eq!(Newlines::new(&all).count(), 200);
         assert_eq!(Newlines::new(b"").count(), 0);
+    }
+
+    #[test]
+    fn the_word_at_a_time_search_agrees() {
+        let mut seed = 99u64;
+        for _ in 0..2000 {
+            let bytes = tricky(8, &mut seed);
+            let word = u64::from_le_bytes(bytes[..].try_into().unwrap());
+            let want = plain(&bytes).iter().fold(0, |m, &i| m | 1 << i);
+            assert_eq!(newline_bits(word), want);
+        }
     }
 }

@@ -21,43 +21,59 @@ use std::hash::BuildHasher;
 /// Block text kept at most, in bytes.
 pub const TEXT_BUDGET: usize = 32 << 20;
 
-/// Slots of the direct-mapped table of blocks met recently.
-const RECENT: usize = 1 << 12;
+/// Slots of the direct-mapped table of blocks met recently, at most and at
+/// least; in between, one per 256 bytes of text.
+const RECENT_MAX: usize = 1 << 15;
+const RECENT_MIN: usize = 1 << 10;
 
-#[derive(Copy, Clone)]
+/// A block in the table: its id and where its text is.
+#[derive(Copy, Clone, PartialEq)]
 struct Entry {
     id: u32,
     start: u32,
     len: u32,
 }
 
+/// An empty slot of the recent blocks: no block is empty (it has at least
+/// its `O`).
+const EMPTY: Entry = Entry {
+    id: 0,
+    start: 0,
+    len: 0,
+};
+
 pub(super) struct BlockTable {
-    table: HashTable<u32>,
-    entries: Vec<Entry>,
+    /// The entries themselves, so that a probe and the comparison that
+    /// follows touch the table and the text only: at 200k units the table
+    /// does not fit in the cache, and every indirection is a miss.
+    table: HashTable<Entry>,
     text: Vec<u8>,
-    /// Per low bits of a hash, the entry last met with them (index + 1; 0
-    /// for none): a FOON's blocks recur close together, and a hit here
-    /// spares a probe of the larger table.
-    recent: Box<[u32; RECENT]>,
-    /// The entries added since the unit being read began, which
-    /// [`BlockTable::forget_unit`] takes out again.
-    unit_mark: usize,
+    /// Per low bits of a hash, the block last met with them: a FOON's
+    /// blocks recur close together, and a hit here spares a probe of the
+    /// larger table.
+    recent: Vec<Entry>,
+    /// The blocks added since the unit being read began (id and hash),
+    /// which [`BlockTable::forget_unit`] takes out again.
+    this_unit: Vec<(u32, u64)>,
 }
 
 impl Default for BlockTable {
     fn default() -> Self {
         BlockTable {
             table: HashTable::new(),
-            entries: Vec::new(),
             text: Vec::new(),
-            recent: Box::new([0; RECENT]),
-            unit_mark: 0,
+            recent: vec![EMPTY; RECENT_MIN],
+            this_unit: Vec::new(),
         }
     }
 }
 
 pub(super) fn hash(block: &[u8]) -> u64 {
     rustc_hash::FxBuildHasher.hash_one(block)
+}
+
+fn text_of(text: &[u8], e: Entry) -> &[u8] {
+    &text[e.start as usize..(e.start + e.len) as usize]
 }
 
 impl BlockTable {
@@ -68,32 +84,28 @@ impl BlockTable {
         let blocks = ((bytes / 100) as usize).min(TEXT_BUDGET / 32);
         let mut t = BlockTable::default();
         t.table.reserve(blocks, |_| 0);
-        t.entries.reserve(blocks);
         t.text.reserve(blocks * 40);
+        let slots = ((bytes / 256) as usize)
+            .next_power_of_two()
+            .clamp(RECENT_MIN, RECENT_MAX);
+        t.recent = vec![EMPTY; slots];
         t
     }
 
-    fn text_of(&self, e: Entry) -> &[u8] {
-        &self.text[e.start as usize..(e.start + e.len) as usize]
-    }
-
     /// The id of the block `block` (with hash `h`), if it is in the table.
+    #[inline]
     pub fn get(&mut self, block: &[u8], h: u64) -> Option<u32> {
-        let slot = h as usize & (RECENT - 1);
+        let slot = h as usize & (self.recent.len() - 1);
         let r = self.recent[slot];
-        if r != 0 {
-            let e = self.entries[r as usize - 1];
-            if short_eq(self.text_of(e), block) {
-                return Some(e.id);
-            }
+        if r.len as usize == block.len() && short_eq(text_of(&self.text, r), block) {
+            return Some(r.id);
         }
-        let (entries, text) = (&self.entries, &self.text);
-        let found = *self.table.find(h, |&i| {
-            let e = entries[i as usize];
-            short_eq(&text[e.start as usize..(e.start + e.len) as usize], block)
+        let text = &self.text;
+        let found = *self.table.find(h, |&e| {
+            e.len as usize == block.len() && short_eq(text_of(text, e), block)
         })?;
-        self.recent[slot] = found + 1;
-        Some(self.entries[found as usize].id)
+        self.recent[slot] = found;
+        Some(found.id)
     }
 
     /// Notes that the block `block` (hash `h`, not in the table) has id `id`.
@@ -104,49 +116,43 @@ impl BlockTable {
                 return;
             }
         }
-        let i = self.entries.len() as u32;
-        self.entries.push(Entry {
+        let e = Entry {
             id,
             start: self.text.len() as u32,
             len: block.len() as u32,
-        });
+        };
         self.text.extend_from_slice(block);
-        let (entries, text) = (&self.entries, &self.text);
-        self.table.insert_unique(h, i, |&i| {
-            let e = entries[i as usize];
-            hash(&text[e.start as usize..(e.start + e.len) as usize])
-        });
-        self.recent[h as usize & (RECENT - 1)] = i + 1;
+        let text = &self.text;
+        self.table.insert_unique(h, e, |&e| hash(text_of(text, e)));
+        let slot = h as usize & (self.recent.len() - 1);
+        self.recent[slot] = e;
+        self.this_unit.push((id, h));
     }
 
     fn clear(&mut self) {
         self.table.clear();
-        self.entries.clear();
         self.text.clear();
-        self.recent.fill(0);
-        self.unit_mark = 0;
+        self.recent.fill(EMPTY);
+        self.this_unit.clear();
     }
 
     /// Marks the start of a unit: what [`BlockTable::forget_unit`] undoes.
     pub fn begin_unit(&mut self) {
-        self.unit_mark = self.entries.len();
+        self.this_unit.clear();
     }
 
     /// Takes out the blocks added since [`BlockTable::begin_unit`]: their
     /// unit was left out, so their ids name nothing.
     pub fn forget_unit(&mut self) {
-        while self.entries.len() > self.unit_mark {
-            let i = self.entries.len() - 1;
-            let e = self.entries[i];
-            let h = hash(self.text_of(e));
-            if let Ok(found) = self.table.find_entry(h, |&j| j as usize == i) {
-                found.remove();
+        while let Some((id, h)) = self.this_unit.pop() {
+            if let Ok(found) = self.table.find_entry(h, |e| e.id == id) {
+                let (e, _) = found.remove();
+                self.text.truncate(e.start as usize);
             }
-            if self.recent[h as usize & (RECENT - 1)] as usize == i + 1 {
-                self.recent[h as usize & (RECENT - 1)] = 0;
+            let slot = h as usize & (self.recent.len() - 1);
+            if self.recent[slot].id == id && self.recent[slot].len != 0 {
+                self.recent[slot] = EMPTY;
             }
-            self.entries.pop();
-            self.text.truncate(e.start as usize);
         }
     }
 }

@@ -20,7 +20,7 @@ pub(super) struct LineTable<V> {
     table: HashTable<u32>,
     /// Per low bits of a hash, the line last found with them (index + 1;
     /// 0 for none): a look at one slot, in front of the table.
-    recent: Box<[u32; RECENT]>,
+    recent: Box<[u32]>,
     /// `text[ends[i - 1]..ends[i]]` is line `i`.
     text: Vec<u8>,
     ends: Vec<u32>,
@@ -31,7 +31,7 @@ impl<V> Default for LineTable<V> {
     fn default() -> Self {
         LineTable {
             table: HashTable::new(),
-            recent: Box::new([0; RECENT]),
+            recent: vec![0; RECENT].into_boxed_slice(),
             text: Vec::new(),
             ends: Vec::new(),
             values: Vec::new(),

@@ -93,26 +93,31 @@ impl Target for Piped<'_> {
         b.blocks.extend_from_slice(u.blocks);
         for s in u.new {
             let o = &s.object;
-            b.syms.push(s.note.unwrap_or(Sym::NONE));
-            b.syms.push(o.label.unwrap_or(Sym::NONE));
-            b.syms.push(o.container.unwrap_or(Sym::NONE));
-            b.syms.push(Sym(o.states.len() as u32));
-            b.syms.extend_from_slice(&o.states);
-            b.syms.push(Sym(o.ingredients.len() as u32));
-            b.syms.extend_from_slice(&o.ingredients);
+            let syms = &mut b.syms;
+            syms.reserve(
+                8 + o.states.len()
+                    + o.ingredients.len()
+                    + 2 * o.lists.len()
+                    + o.list_items.len()
+                    + 2 * o.places.len(),
+            );
+            syms.push(s.note.unwrap_or(Sym::NONE));
+            syms.push(o.label.unwrap_or(Sym::NONE));
+            syms.push(o.container.unwrap_or(Sym::NONE));
+            push_list(syms, &o.states);
+            push_list(syms, &o.ingredients);
             let word = |w: Option<Sym>| w.unwrap_or(Sym::NONE);
-            b.syms.push(Sym(o.lists.len() as u32));
+            syms.push(Sym(o.lists.len() as u32));
             let mut at = 0;
             for &(w, n) in &o.lists {
-                b.syms.push(word(w));
-                b.syms.push(Sym(n));
-                b.syms.extend_from_slice(&o.list_items[at..at + n as usize]);
+                syms.push(word(w));
+                push_list(syms, &o.list_items[at..at + n as usize]);
                 at += n as usize;
             }
-            b.syms.push(Sym(o.places.len() as u32));
+            syms.push(Sym(o.places.len() as u32));
             for &(w, c) in &o.places {
-                b.syms.push(word(w));
-                b.syms.push(c);
+                syms.push(word(w));
+                syms.push(c);
             }
         }
         if b.units.len() >= BATCH || b.syms.len() + b.blocks.len() >= BATCH_SYMS {
@@ -126,6 +131,15 @@ impl Target for Piped<'_> {
 
     fn add_link(&mut self, source: u32, link: &str) {
         self.links.push((source, link.to_string()));
+    }
+}
+
+/// Appends `list` with its length first. The lists are a few symbols long:
+/// pushed one by one, they cost less than a call to copy them.
+fn push_list(syms: &mut Vec<Sym>, list: &[Sym]) {
+    syms.push(Sym(list.len() as u32));
+    for &s in list {
+        syms.push(s);
     }
 }
 

@@ -669,8 +669,13 @@ impl State<'_> {
 
     /// Refuses an object more in a unit that has too many, and looks at the
     /// memory now and then in a wide one.
+    #[inline]
     fn room_for_an_object<T: Target>(&self, no: usize, b: &T) -> Result<()> {
         let used = self.unit.blocks.len();
+        // One test for the common case, a unit of a few objects.
+        if used < OBJECTS_BETWEEN_CHECKS {
+            return Ok(());
+        }
         if used >= MAX_UNIT_OBJECTS {
             return Err(self.err(
                 no,
@@ -683,8 +688,7 @@ impl State<'_> {
         // A unit being read holds far more per byte than the text (each
         // object's draft): a wide one is watched by its objects too, so a
         // limit holds within a few MiB even for one endless unit.
-        if used > 0
-            && used.is_multiple_of(OBJECTS_BETWEEN_CHECKS)
+        if used.is_multiple_of(OBJECTS_BETWEEN_CHECKS)
             && let Some(limit) = b.memory_limit()
         {
             limit.check_resident(self.name, no)?;
