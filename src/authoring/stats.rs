@@ -117,8 +117,15 @@ pub fn stats(f: &Foon, top: usize) -> Stats {
     }
     let objects_by = |counts: &[usize]| -> Vec<Count> {
         let mut ids: Vec<usize> = (0..n_obj).filter(|&i| counts[i] > 0).collect();
-        ids.sort_by_key(|&i| (std::cmp::Reverse(counts[i]), i));
-        ids.truncate(top);
+        let key = |&i: &usize| (std::cmp::Reverse(counts[i]), i);
+        // The keys are distinct (ties by id), so the `top` smallest, found
+        // in linear time and then sorted, are the first `top` of the whole
+        // list sorted: at 200k units a full sort was most of `stats`.
+        if top < ids.len() {
+            ids.select_nth_unstable_by_key(top, key);
+            ids.truncate(top);
+        }
+        ids.sort_unstable_by_key(key);
         ids.into_iter()
             .map(|i| Count {
                 name: f.describe(crate::ObjId(i as u32)),
@@ -130,8 +137,12 @@ pub fn stats(f: &Foon, top: usize) -> Stats {
         .map(|i| f.producers(crate::ObjId(i as u32)).len())
         .collect();
     let named = |mut v: Vec<(Sym, usize)>| -> Vec<Count> {
-        v.sort_by_key(|&(s, c)| (std::cmp::Reverse(c), s));
-        v.truncate(top);
+        let key = |&(s, c): &(Sym, usize)| (std::cmp::Reverse(c), s);
+        if top < v.len() {
+            v.select_nth_unstable_by_key(top, key);
+            v.truncate(top);
+        }
+        v.sort_unstable_by_key(key);
         v.into_iter()
             .map(|(s, count)| Count {
                 name: f.names.resolve(s).to_string(),

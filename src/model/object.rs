@@ -272,13 +272,20 @@ impl ObjectDraft {
 /// one allocation per object, which matters at a million units.
 fn pack_into(d: &ObjectDraft, sorted: bool, v: &mut Vec<Sym>) {
     v.clear();
+    v.reserve(3 + d.states.len() + d.ingredients.len());
     v.push(d.label.unwrap_or(Sym::NONE));
     v.push(d.container.unwrap_or(Sym::NONE));
     v.push(Sym(d.states.len() as u32));
     let s0 = v.len();
-    v.extend_from_slice(&d.states);
+    // A few symbols each: pushed one by one, they cost less than a call to
+    // copy them.
+    for &s in &d.states {
+        v.push(s);
+    }
     let i0 = v.len();
-    v.extend_from_slice(&d.ingredients);
+    for &s in &d.ingredients {
+        v.push(s);
+    }
     if sorted {
         sort_small(&mut v[s0..i0]);
         sort_small(&mut v[i0..]);

@@ -86,7 +86,10 @@ impl ObjectIndex {
             self.starts.push(0);
         }
         let id = ObjId(self.len() as u32);
-        self.keys.extend_from_slice(key);
+        self.keys.reserve(key.len());
+        for &s in key {
+            self.keys.push(s);
+        }
         self.starts.push(self.keys.len() as u32);
         let (keys, starts) = (&self.keys, &self.starts);
         self.table

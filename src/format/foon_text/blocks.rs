@@ -23,7 +23,7 @@ pub const TEXT_BUDGET: usize = 32 << 20;
 
 /// Slots of the direct-mapped table of blocks met recently, at most and at
 /// least; in between, one per 256 bytes of text.
-const RECENT_MAX: usize = 1 << 15;
+const RECENT_MAX: usize = 1 << 12;
 const RECENT_MIN: usize = 1 << 10;
 
 /// A block in the table: its id and where its text is.

@@ -7,6 +7,9 @@ use super::read::MAX_LINE;
 use crate::error::{Error, Result};
 use std::io::Read;
 
+/// The least a read asks for: the buffer the loader reads through (64 KiB).
+const READ: usize = 1 << 16;
+
 pub(super) struct Chunks<'n, R> {
     reader: R,
     name: &'n str,
@@ -31,7 +34,7 @@ impl<'n, R: Read> Chunks<'n, R> {
         Chunks {
             reader,
             name,
-            buf: vec![0; 1 << 16],
+            buf: vec![0; 2 * READ],
             end: 0,
             at_end: false,
             lines_taken: 0,
@@ -48,8 +51,11 @@ impl<'n, R: Read> Chunks<'n, R> {
                     last: true,
                 }));
             }
-            if self.end == self.buf.len() {
-                self.buf.resize(self.buf.len() * 2, 0);
+            // A read asks for at least `READ` bytes: a buffered reader
+            // hands such a read straight to the file rather than copy it
+            // through its own buffer.
+            if self.buf.len() - self.end < READ {
+                self.buf.resize(self.end + 2 * READ, 0);
             }
             let n = loop {
                 match self.reader.read(&mut self.buf[self.end..]) {

@@ -164,6 +164,7 @@ pub(crate) fn read_into<R: Read, T: Target>(
         summary: FileSummary::default(),
         lines: LineTable::with_capacity((target.text_bytes() / 200).min(1 << 16) as usize),
         motion_names: Default::default(),
+        list_buf: Vec::new(),
         provenance: None,
         provenance_sources: Default::default(),
         fatal: false,
@@ -316,6 +317,8 @@ struct State<'a> {
     lines: LineTable<LineMeaning>,
     /// Motion names as written, normalised and interned.
     motion_names: rustc_hash::FxHashMap<Box<str>, Sym>,
+    /// The ingredients of the `{…}` line being parsed.
+    list_buf: Vec<Sym>,
     /// The origin named by a `# source:` comment, for the next unit.
     provenance: Option<Origin>,
     provenance_sources: rustc_hash::FxHashMap<String, u32>,
@@ -718,7 +721,12 @@ impl State<'_> {
         Ok(())
     }
 
-    fn parse_state<T: Target>(&self, after_tag: &str, no: usize, b: &mut T) -> Result<StateLine> {
+    fn parse_state<T: Target>(
+        &mut self,
+        after_tag: &str,
+        no: usize,
+        b: &mut T,
+    ) -> Result<StateLine> {
         let (word, rest) = split_first(after_tag);
         let word = normalize(word);
         match rest
@@ -740,7 +748,8 @@ impl State<'_> {
                         ),
                     ));
                 };
-                let mut list = Vec::new();
+                let list = &mut self.list_buf;
+                list.clear();
                 let mut start = 0;
                 loop {
                     // Items are short: a plain scan beats a vector search.
@@ -757,7 +766,7 @@ impl State<'_> {
                     }
                     start = end + 1;
                 }
-                let list = list.into_boxed_slice();
+                let list: Box<[Sym]> = list.as_slice().into();
                 let word = (word != "contains").then(|| b.names().intern(&word));
                 Ok(StateLine::Ingredients(word, list))
             }
