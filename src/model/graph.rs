@@ -635,7 +635,14 @@ fn unit_key<'a>(buf: &'a mut Vec<u32>, motion: Sym, ins: &[ObjId], outs: &[ObjId
 
 fn push_set(buf: &mut Vec<u32>, list: &[ObjId]) {
     let start = buf.len();
-    buf.extend(list.iter().map(|o| o.0));
+    buf.reserve(list.len());
+    for o in list {
+        buf.push(o.0);
+    }
+    // Most units list their objects each once: sorted, no two alike.
+    if buf[start..].windows(2).all(|w| w[0] < w[1]) {
+        return;
+    }
     crate::util::small_sort::sort_small(&mut buf[start..]);
     let mut w = start;
     for r in start..buf.len() {

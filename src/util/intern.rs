@@ -98,7 +98,11 @@ pub fn normalize(s: &str) -> std::borrow::Cow<'_, str> {
         // What `trim` and `to_lowercase` do to ASCII text, without
         // decoding characters: the white space of `char::is_whitespace`
         // below 0x80 is TAB to CR and the space.
-        let t = s.trim_matches(|c: char| matches!(c, '\t'..='\r' | ' '));
+        let space = |c: &u8| matches!(c, b'\t'..=b'\r' | b' ');
+        let b = s.as_bytes();
+        let from = b.iter().position(|c| !space(c)).unwrap_or(b.len());
+        let to = b.iter().rposition(|c| !space(c)).map_or(from, |i| i + 1);
+        let t = &s[from..to];
         return if t.bytes().any(|c| c.is_ascii_uppercase()) {
             std::borrow::Cow::Owned(t.to_ascii_lowercase())
         } else {
@@ -137,6 +141,37 @@ mod tests {
         for s in [" salt", "\x0bSalt\x0c", "\r\n Pepper\t", "a b ", "\x1fx"] {
             let slow = s.trim().to_lowercase();
             assert_eq!(normalize(s), slow, "{s:?}");
+        }
+        let palette = [
+            ' ', '\t', '\x0b', '\x0c', '\r', '\n', '\x1c', 'a', 'Z', '-', 'é', '\u{a0}',
+        ];
+        let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+        for len in 0..12 {
+            for _ in 0..200 {
+                let s: String = (0..len)
+                    .map(|_| {
+                        seed ^= seed << 13;
+                        seed ^= seed >> 7;
+                        seed ^= seed << 17;
+                        palette[(seed % palette.len() as u64) as usize]
+                    })
+                    .collect();
+                // What normalising did before its ASCII path: a string
+                // with no ASCII white space at its ends (as
+                // `u8::is_ascii_whitespace` sees it) and no upper-case
+                // ASCII passes as it is; any other is trimmed and
+                // lower-cased as Unicode text.
+                let b = s.as_bytes();
+                let as_is = b.first().is_none_or(|c| !c.is_ascii_whitespace())
+                    && b.last().is_none_or(|c| !c.is_ascii_whitespace())
+                    && b.iter().all(|&c| c < 0x80 && !c.is_ascii_uppercase());
+                let want = if as_is {
+                    s.clone()
+                } else {
+                    s.trim().to_lowercase()
+                };
+                assert_eq!(normalize(&s), want, "{s:?}");
+            }
         }
     }
 }
