@@ -1,5 +1,8 @@
 //! FOON text, both dialects: the one-pass reader ([`mod@read`], with a
-//! two-thread form for large files) and the writer ([`mod@write`]).
+//! two-thread form for large files) and the writer ([`mod@write`]). The
+//! reader's parts: the text a run of whole lines at a time (`chunks`), the
+//! blocks and lines already read (`blocks`, `line_table`), and the step from
+//! blocks to the graph's objects (`resolve`).
 
 mod blocks;
 mod chunks;

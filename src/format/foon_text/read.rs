@@ -17,6 +17,18 @@
 //! In the ID'd dialect (the FOON-111 subgraphs) every letter carries a number
 //! (`O278`, `S41`, `M54`); a file is in one dialect or the other, and a line of
 //! the other dialect is an error.
+//!
+//! How it is read fast: a FOON says the same things over and over, so the
+//! reader remembers what it has read by its text. An object's `O` line and
+//! the `S` lines under it, a *block*, met again is recognised whole
+//! (`blocks.rs`) and handed on as the id it got the first time; the
+//! lines of a new block, and the motion lines, are looked up whole in a
+//! table of the lines read so far (`line_table.rs`), and only a line
+//! never seen is parsed. A unit goes to the builder as its blocks' ids with
+//! the drafts of its new blocks (`resolve.rs`). A line that could make
+//! a block mean more than its text (a comment or a blank line among its
+//! state lines) sends the block down the line-by-line path, which is what
+//! every line once went through, and still checks and reports everything.
 
 use super::blocks::{self, BlockTable};
 use super::chunks::Chunks;
