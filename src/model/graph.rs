@@ -288,6 +288,7 @@ pub struct FoonBuilder {
     /// Checked by the reader while it reads (see [`crate::util::limits`]).
     pub memory_limit: Option<crate::util::limits::MemoryLimit>,
     key_buf: Vec<Sym>,
+    pack_buf: Vec<Sym>,
     ids_buf: Vec<ObjId>,
     notes_buf: Vec<Sym>,
     level: Level,
@@ -297,6 +298,27 @@ pub struct FoonBuilder {
     /// Per object of the unit being added, its variant if it has one.
     forms_buf: Vec<(u32, u32)>,
     io_forms: Vec<(u32, u32)>,
+    /// The size of the text being read, as [`FoonBuilder::reserve_for_text`]
+    /// was told, for the reader's own tables.
+    text_bytes: u64,
+    /// Per unit, the outputs it makes (offsets into `made_items`, from 0);
+    /// and each such (object, unit) pair, for the producers.
+    made_offsets: Vec<u32>,
+    made_items: Vec<ObjId>,
+    made_pairs: Vec<(u32, UnitId)>,
+}
+
+/// A unit's object occurrences, interned: inputs then outputs.
+pub(crate) struct Occurrences<'a> {
+    /// Each occurrence's object.
+    pub ids: &'a [ObjId],
+    /// How many of them are inputs.
+    pub n_inputs: usize,
+    /// Each occurrence's note (the rest of its `O` line), or `Sym::NONE`.
+    pub notes: &'a [Sym],
+    /// `(occurrence, variant)` for the occurrences written otherwise than
+    /// their object first was, in order.
+    pub forms: &'a [(u32, u32)],
 }
 
 /// One object occurrence in a unit being added.
@@ -325,6 +347,12 @@ impl FoonBuilder {
             identity,
             ..Default::default()
         }
+    }
+
+    /// The size of the text about to be read, if it was announced
+    /// ([`FoonBuilder::reserve_for_text`]); 0 if not.
+    pub(crate) fn text_bytes(&self) -> u64 {
+        self.text_bytes
     }
 
     /// The level of detail objects are kept at.
@@ -364,7 +392,7 @@ impl FoonBuilder {
 
     /// The id of an object, and the variant this occurrence needs if it is
     /// written otherwise than the object first was.
-    fn intern_occurrence(&mut self, draft: &ObjectDraft) -> (ObjId, Option<u32>) {
+    pub(crate) fn intern_occurrence(&mut self, draft: &ObjectDraft) -> (ObjId, Option<u32>) {
         if self.level != Level::Full {
             let mut coarse = draft.clone();
             self.level.apply(&mut coarse);
@@ -375,16 +403,19 @@ impl FoonBuilder {
 
     fn intern_exact(&mut self, draft: &ObjectDraft) -> (ObjId, Option<u32>) {
         draft.key_into(self.identity, &mut self.key_buf);
-        if let Some(id) = self.object_index.get_recent(&self.key_buf) {
-            // Under the finer rule an object has one writing (up to order).
-            let variant = match self.identity {
-                Identity::Course => self.forms.occurrence(id, draft),
-                Identity::Fine => None,
-            };
-            return (id, variant);
-        }
-        self.objects.push(draft.to_object());
-        let id = self.object_index.push(&self.key_buf);
+        let h = match self.object_index.get_recent(&self.key_buf) {
+            Ok(id) => {
+                // Under the finer rule an object has one writing (up to order).
+                let variant = match self.identity {
+                    Identity::Course => self.forms.occurrence(id, draft),
+                    Identity::Fine => None,
+                };
+                return (id, variant);
+            }
+            Err(h) => h,
+        };
+        self.objects.push(draft.to_object_with(&mut self.pack_buf));
+        let id = self.object_index.push_hashed(&self.key_buf, h);
         if self.identity == Identity::Course {
             self.forms.new_object(id, draft);
         }
@@ -396,6 +427,7 @@ impl FoonBuilder {
     /// so that the tables do not grow step by step while a large file is
     /// read. A wrong guess costs only time or some memory.
     pub fn reserve_for_text(&mut self, bytes: u64) {
+        self.text_bytes = bytes;
         let units = (bytes / 200).min(u32::MAX as u64) as usize;
         let objects = units / 5 * 9;
         self.objects.reserve(objects);
@@ -404,6 +436,9 @@ impl FoonBuilder {
         self.unit_index.reserve(units, |&(h, _)| h);
         self.io.reserve(units * 5);
         self.io_notes.reserve(units * 5);
+        self.made_offsets.reserve(units + 1);
+        self.made_items.reserve(units * 2);
+        self.made_pairs.reserve(units * 2);
     }
 
     /// Adds a unit; returns its id and whether it was new (a duplicate returns
@@ -416,7 +451,6 @@ impl FoonBuilder {
         inputs: &[Slot],
         outputs: &[Slot],
     ) -> (UnitId, bool) {
-        self.units_read += 1;
         let mut ids = std::mem::take(&mut self.ids_buf);
         let mut notes = std::mem::take(&mut self.notes_buf);
         let mut forms = std::mem::take(&mut self.forms_buf);
@@ -431,7 +465,35 @@ impl FoonBuilder {
                 forms.push((k as u32, v));
             }
         }
-        let (ids_in, ids_out) = ids.split_at(inputs.len());
+        let result = self.add_interned_unit(
+            motion,
+            note,
+            origin,
+            Occurrences {
+                ids: &ids,
+                n_inputs: inputs.len(),
+                notes: &notes,
+                forms: &forms,
+            },
+        );
+        self.ids_buf = ids;
+        self.notes_buf = notes;
+        self.forms_buf = forms;
+        result
+    }
+
+    /// [`FoonBuilder::add_unit`] for a unit whose objects are interned
+    /// already ([`FoonBuilder::intern_occurrence`]): what a reader that
+    /// recognises an object's text from before calls.
+    pub(crate) fn add_interned_unit(
+        &mut self,
+        motion: Sym,
+        note: Option<Box<str>>,
+        origin: Origin,
+        occ: Occurrences<'_>,
+    ) -> (UnitId, bool) {
+        self.units_read += 1;
+        let (ids_in, ids_out) = occ.ids.split_at(occ.n_inputs);
         let key = unit_key(&mut self.scratch, motion, ids_in, ids_out);
         let hash = rustc_hash::FxBuildHasher.hash_one(key);
         let (units, io, other) = (&self.units, &self.io, &mut self.scratch_other);
@@ -443,32 +505,48 @@ impl FoonBuilder {
                 unit_key(other, u.motion, i, o) == key
             }
         });
-        let result = if let Some(&(_, first)) = found {
+        if let Some(&(_, first)) = found {
             self.duplicates.push((origin, first));
-            (first, false)
-        } else {
-            let id = UnitId(self.units.len() as u32);
-            self.unit_index.insert_unique(hash, (hash, id), |&(h, _)| h);
-            self.units.push(Unit {
-                motion,
-                note,
-                origin,
-                io_start: self.io.len() as u32,
-                n_in: inputs.len() as u32,
-                n_out: outputs.len() as u32,
-                starred: false,
-            });
-            let start = self.io.len() as u32;
-            self.io_forms
-                .extend(forms.iter().map(|&(k, v)| (start + k, v)));
-            self.io.extend_from_slice(&ids);
-            self.io_notes.extend_from_slice(&notes);
-            (id, true)
-        };
-        self.ids_buf = ids;
-        self.notes_buf = notes;
-        self.forms_buf = forms;
-        result
+            return (first, false);
+        }
+        let id = UnitId(self.units.len() as u32);
+        self.unit_index.insert_unique(hash, (hash, id), |&(h, _)| h);
+        self.units.push(Unit {
+            motion,
+            note,
+            origin,
+            io_start: self.io.len() as u32,
+            n_in: ids_in.len() as u32,
+            n_out: ids_out.len() as u32,
+            starred: false,
+        });
+        // What the unit makes, noted now rather than in `finish`: when two
+        // threads read, this is the indexing thread's work, done while the
+        // other reads.
+        if self.made_offsets.is_empty() {
+            self.made_offsets.push(0);
+        }
+        for (k, &o) in ids_out.iter().enumerate() {
+            // The paper's rule: a bare output is a tool handed back. Below
+            // level 3 every object may be bare, so there an output counts
+            // as made unless the unit also takes it as an input.
+            let made = if self.level == Level::Full {
+                !self.objects[o.index()].is_bare()
+            } else {
+                !ids_in.contains(&o)
+            };
+            if made && !ids_out[..k].contains(&o) {
+                self.made_pairs.push((o.0, id));
+                self.made_items.push(o);
+            }
+        }
+        self.made_offsets.push(self.made_items.len() as u32);
+        let start = self.io.len() as u32;
+        self.io_forms
+            .extend(occ.forms.iter().map(|&(k, v)| (start + k, v)));
+        self.io.extend_from_slice(occ.ids);
+        self.io_notes.extend_from_slice(occ.notes);
+        (id, true)
     }
 
     /// The memory [`FoonBuilder::finish`] takes beyond what the builder
@@ -485,30 +563,14 @@ impl FoonBuilder {
     /// outputs) and returns the graph.
     pub fn finish(mut self) -> Foon {
         self.split_stars();
-        let mut pairs = Vec::new();
-        let mut made_offsets = Vec::with_capacity(self.units.len() + 1);
-        made_offsets.push(0u32);
-        let mut made_items: Vec<ObjId> = Vec::with_capacity(self.io.len() / 2);
-        for (u, unit) in self.units.iter().enumerate() {
-            let s = (unit.io_start + unit.n_in) as usize;
-            let outs = &self.io[s..s + unit.n_out as usize];
-            let ins = &self.io[unit.io_start as usize..s];
-            for (k, &o) in outs.iter().enumerate() {
-                // The paper's rule: a bare output is a tool handed back. Below
-                // level 3 every object may be bare, so there an output counts
-                // as made unless the unit also takes it as an input.
-                let made = if self.level == Level::Full {
-                    !self.objects[o.index()].is_bare()
-                } else {
-                    !ins.contains(&o)
-                };
-                if made && !outs[..k].contains(&o) {
-                    pairs.push((o.0, UnitId(u as u32)));
-                    made_items.push(o);
-                }
-            }
-            made_offsets.push(made_items.len() as u32);
+        let mut made_offsets = std::mem::take(&mut self.made_offsets);
+        if made_offsets.is_empty() {
+            made_offsets.push(0);
         }
+        let (made_items, pairs) = (
+            std::mem::take(&mut self.made_items),
+            std::mem::take(&mut self.made_pairs),
+        );
         let made = Csr::from_parts(made_offsets, made_items);
         let producers = Csr::from_pairs(self.objects.len(), &pairs);
         Foon {
@@ -573,8 +635,15 @@ fn unit_key<'a>(buf: &'a mut Vec<u32>, motion: Sym, ins: &[ObjId], outs: &[ObjId
 
 fn push_set(buf: &mut Vec<u32>, list: &[ObjId]) {
     let start = buf.len();
-    buf.extend(list.iter().map(|o| o.0));
-    buf[start..].sort_unstable();
+    buf.reserve(list.len());
+    for o in list {
+        buf.push(o.0);
+    }
+    // Most units list their objects each once: sorted, no two alike.
+    if buf[start..].windows(2).all(|w| w[0] < w[1]) {
+        return;
+    }
+    crate::util::small_sort::sort_small(&mut buf[start..]);
     let mut w = start;
     for r in start..buf.len() {
         if w == start || buf[r] != buf[w - 1] {

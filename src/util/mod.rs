@@ -11,5 +11,8 @@ pub mod intern;
 pub mod interrupt;
 pub mod limits;
 pub mod marks;
+pub mod newlines;
 pub mod scc;
+pub mod short_eq;
+pub mod small_sort;
 pub mod words;
