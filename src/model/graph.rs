@@ -188,7 +188,13 @@ impl Foon {
     /// under the FOON's rule ([`ObjectDraft::key_with`] of
     /// [`Foon::identity`]).
     pub fn find(&self, key: &ObjectKey) -> Option<ObjId> {
-        self.object_index.get(std::borrow::Borrow::borrow(key))
+        self.find_packed(std::borrow::Borrow::borrow(key))
+    }
+
+    /// [`Foon::find`] of a key packed into a buffer of the caller's
+    /// ([`ObjectDraft::key_into`]), so that a lookup allocates nothing.
+    pub(crate) fn find_packed(&self, key: &[Sym]) -> Option<ObjId> {
+        self.object_index.get(key)
     }
 
     /// The FOON object equal to `spec` seen at the graph's level of detail

@@ -2,6 +2,7 @@
 //! referred to by a 4-byte [`Sym`], so object identity is a comparison of
 //! small integers rather than of strings.
 
+use crate::util::short_eq::short_eq;
 use hashbrown::HashTable;
 use std::hash::BuildHasher;
 
@@ -46,7 +47,9 @@ impl Interner {
     pub fn intern(&mut self, s: &str) -> Sym {
         let h = hash(s);
         let (text, ends) = (&self.text, &self.ends);
-        if let Some(&sym) = self.table.find(h, |&k| text_of(text, ends, k) == s) {
+        if let Some(&sym) = self.table.find(h, |&k| {
+            short_eq(text_of(text, ends, k).as_bytes(), s.as_bytes())
+        }) {
             return sym;
         }
         let sym = Sym(self.ends.len() as u32);
@@ -63,7 +66,9 @@ impl Interner {
     pub fn get(&self, s: &str) -> Option<Sym> {
         let (text, ends) = (&self.text, &self.ends);
         self.table
-            .find(hash(s), |&k| text_of(text, ends, k) == s)
+            .find(hash(s), |&k| {
+                short_eq(text_of(text, ends, k).as_bytes(), s.as_bytes())
+            })
             .copied()
     }
 

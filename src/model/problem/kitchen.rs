@@ -126,6 +126,7 @@ impl<'a> ObjectWords<'a> {
 pub(crate) struct Matcher<'f> {
     foon: &'f Foon,
     draft: ObjectDraft,
+    key: Vec<crate::util::intern::Sym>,
 }
 
 impl<'f> Matcher<'f> {
@@ -133,6 +134,7 @@ impl<'f> Matcher<'f> {
         Matcher {
             foon,
             draft: ObjectDraft::default(),
+            key: Vec::new(),
         }
     }
 
@@ -160,7 +162,8 @@ impl<'f> Matcher<'f> {
             }
         }
         level.apply(d);
-        self.foon.find(&d.key_with(self.foon.identity()))
+        d.key_into(self.foon.identity(), &mut self.key);
+        self.foon.find_packed(&self.key)
     }
 }
 
