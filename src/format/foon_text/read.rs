@@ -114,6 +114,16 @@ pub(crate) trait Target {
     fn add_link(&mut self, source: u32, link: &str);
 }
 
+/// An `O` or `S` line read for the first time, its tag split off.
+#[derive(Clone, Copy)]
+struct Tagged<'a> {
+    line: &'a str,
+    /// The text after the tag and its tab.
+    after_tag: &'a str,
+    /// The line's number in its file.
+    no: usize,
+}
+
 /// The one-thread target: the builder itself, through the file's blocks.
 struct Direct<'a> {
     builder: &'a mut FoonBuilder,
@@ -587,8 +597,22 @@ impl State<'_> {
         }
         let after_tag = after_tag.unwrap_or_default();
         match kind {
-            'O' => self.object(line, after_tag, no, b),
-            'S' => self.state(line, after_tag, no, b),
+            'O' => self.object(
+                Tagged {
+                    line,
+                    after_tag,
+                    no,
+                },
+                b,
+            ),
+            'S' => self.state(
+                Tagged {
+                    line,
+                    after_tag,
+                    no,
+                },
+                b,
+            ),
             _ => {
                 let (name, rest) = split_first(after_tag);
                 self.motion(line, name, rest, no, b)
@@ -651,22 +675,19 @@ impl State<'_> {
         }
     }
 
-    fn object<T: Target>(
-        &mut self,
-        line: &str,
-        after_tag: &str,
-        no: usize,
-        b: &mut T,
-    ) -> Result<()> {
-        let (label, rest) = split_first(after_tag);
+    fn object<T: Target>(&mut self, tagged: Tagged<'_>, b: &mut T) -> Result<()> {
+        let (label, rest) = split_first(tagged.after_tag);
         let label = normalize(label);
         if label.is_empty() {
-            return Err(self.err(no, "object line without a label: expected O<TAB>label"));
+            return Err(self.err(
+                tagged.no,
+                "object line without a label: expected O<TAB>label",
+            ));
         }
         let (label, note) = (b.names().intern(&label), rest.map(|r| b.names().intern(r)));
         self.lines
-            .insert(line.as_bytes(), LineMeaning::Object(label, note));
-        self.push_object(label, note, no, b)
+            .insert(tagged.line.as_bytes(), LineMeaning::Object(label, note));
+        self.push_object(label, note, tagged.no, b)
     }
 
     fn push_object<T: Target>(
@@ -711,25 +732,19 @@ impl State<'_> {
         Ok(())
     }
 
-    fn state<T: Target>(
-        &mut self,
-        line: &str,
-        after_tag: &str,
-        no: usize,
-        b: &mut T,
-    ) -> Result<()> {
+    fn state<T: Target>(&mut self, tagged: Tagged<'_>, b: &mut T) -> Result<()> {
         if self.unit.current().is_none() {
             let msg = if self.unit.motion.is_some() {
                 "state line after the motion line but before any output object line"
             } else {
                 "state line before any object line"
             };
-            return Err(self.err(no, msg));
+            return Err(self.err(tagged.no, msg));
         }
-        let parsed = self.parse_state(after_tag, no, b)?;
+        let parsed = self.parse_state(tagged.after_tag, tagged.no, b)?;
         parsed.apply(self.unit.current().expect("checked above"));
         self.lines
-            .insert(line.as_bytes(), LineMeaning::State(parsed));
+            .insert(tagged.line.as_bytes(), LineMeaning::State(parsed));
         Ok(())
     }
 
