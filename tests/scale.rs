@@ -7,8 +7,9 @@
 //! ```
 //! Speed is measured by `cargo bench --bench scale`, not here.
 
+use foon::search::Retrieval;
 use foon::search::reachability::Reachability;
-use foon::{Algorithm, Dataset};
+use foon::{Algorithm, Dataset, Mode};
 use std::process::Command;
 
 const UNITS: usize = 1_000_000;
@@ -55,12 +56,24 @@ fn a_million_units_load_and_search_within_the_memory_bound() {
     let p = &data.problem;
     assert_eq!(p.foon.units().len(), UNITS);
     let reach = Reachability::compute(p);
-    let mut executable = 0;
+    let (mut executable, mut reachable) = (0, 0);
     for g in &data.goals {
         let goal = p
             .foon
             .find_spec(g)
             .expect("every generated goal is in the FOON");
+        // Sound mode answers every goal: a tree that runs for a goal the
+        // kitchen leads to, "cannot be made" for the others.
+        match foon::search::retrieve(p, &reach, goal, Algorithm::Ids, Mode::Sound, None) {
+            Retrieval::Tree(found) => {
+                assert!(
+                    found.tree.check(p).is_executable(),
+                    "a sound tree of {g:?} runs"
+                );
+                reachable += 1;
+            }
+            Retrieval::CannotMake(_) => assert!(!reach.can_make(goal)),
+        }
         for &alg in &Algorithm::PAPER {
             let found = foon::search::paper(p, goal, alg);
             let verdict = found.tree.check(p);
@@ -74,11 +87,13 @@ fn a_million_units_load_and_search_within_the_memory_bound() {
             }
         }
     }
-    // The generated goals are made to be reachable: most paper trees run.
+    // Some generated goals need an ingredient the kitchen lacks
+    // (`generate::vocab::Ingredient::missing`); the paper's trees run for
+    // most of those it can make (33 of 36 at seed 1, 2026-12-15).
+    assert!(reachable > 0, "no generated goal can be made");
     assert!(
-        executable * 2 >= data.goals.len() * Algorithm::PAPER.len(),
-        "{executable} executable paper trees of {}",
-        data.goals.len() * Algorithm::PAPER.len()
+        executable * 2 >= reachable * Algorithm::PAPER.len(),
+        "{executable} executable paper trees for {reachable} goals that can be made"
     );
     let peak = peak_resident();
     eprintln!(
