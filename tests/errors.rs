@@ -159,6 +159,12 @@ fn json_foon_errors() {
         b"[]",
         "error: f.json:1:1: a JSON FOON is an object {\"format\": \"foon\", \"version\": 1, \"units\": [...]}, not a list (a kitchen or goal file is a list of objects)\n",
     );
+    // White space before it is Unicode's, the vertical tab too (which JSON
+    // does not allow): still a JSON FOON, and a bad one.
+    bad_json_foon(
+        b"\x0b{}",
+        &format!("error: f.json:1:1: expected value; {SCHEMA}\n"),
+    );
     bad_json_foon(
         b"{\"format\": \"foon\", \"version\": 2, \"units\": []}",
         "error: f.json:1: expected \"format\": \"foon\", \"version\": 1, found \"foon\", 2\n",

@@ -113,6 +113,29 @@ fn lint_reports_units_without_outputs_and_repeated_objects() {
 }
 
 #[test]
+fn lint_reports_each_repeated_object_once_where_it_first_appears() {
+    let dir = tempfile::tempdir().unwrap();
+    // Outputs a, b, a, c, b, a: a three times, b twice, c once.
+    let mut text = String::from("O\tbowl\nM\tmix\n");
+    for l in ["a", "b", "a", "c", "b", "a"] {
+        text += &format!("O\t{l}\n");
+    }
+    let f = write(dir.path(), "FOON.txt", &text);
+    let found: Vec<String> = lint_findings(&[p(&f)])
+        .into_iter()
+        .filter(|f| f.0 == "repeated-object")
+        .map(|f| f.2)
+        .collect();
+    assert_eq!(
+        found,
+        [
+            "unit `mix` lists a 3 times among its outputs",
+            "unit `mix` lists b 2 times among its outputs"
+        ]
+    );
+}
+
+#[test]
 #[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
 fn lint_finds_the_shared_foons_unit_without_outputs_and_repeated_sugar() {
     let data = common::shared_data();

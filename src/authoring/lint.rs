@@ -142,9 +142,15 @@ pub fn repeated_objects(f: &Foon) -> Vec<Finding> {
     let mut out = Vec::new();
     for u in f.unit_ids() {
         for (side, list) in [("inputs", f.inputs(u)), ("outputs", f.outputs(u))] {
-            for (k, &o) in list.iter().enumerate() {
-                let n = list.iter().filter(|&&x| x == o).count();
-                if n < 2 || list[..k].contains(&o) {
+            // Counted in one pass: a unit may list a million objects.
+            let mut counts: FxHashMap<ObjId, usize> = FxHashMap::default();
+            for &o in list {
+                *counts.entry(o).or_default() += 1;
+            }
+            for &o in list {
+                // Reported once, where the object first appears.
+                let Some(n) = counts.remove(&o) else { continue };
+                if n < 2 {
                     continue;
                 }
                 out.push(Finding {

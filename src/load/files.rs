@@ -190,8 +190,13 @@ pub fn read_file(input: &Input, builder: &mut FoonBuilder, opts: ReadOptions) ->
         .map_err(|e| stopped(Error::io(&name, e)))?;
     // The first byte that is not white space tells; only a text that
     // opens with something else than ASCII (a byte-order mark, Unicode
-    // space) needs the full look.
-    let is_json = match head.iter().find(|c| !c.is_ascii_whitespace()) {
+    // space) needs the full look. White space is Unicode's, as `trim`
+    // has it: ASCII's and the vertical tab, which `is_ascii_whitespace`
+    // leaves out.
+    let is_json = match head
+        .iter()
+        .find(|&&c| !(c.is_ascii_whitespace() || c == 0x0b))
+    {
         Some(b'{' | b'[') => true,
         Some(&c) if c >= 0x80 => format::looks_like_json(&String::from_utf8_lossy(head)),
         _ => false,

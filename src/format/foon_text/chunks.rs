@@ -24,8 +24,9 @@ pub(super) struct Chunks<'n, R> {
 /// A run of whole lines.
 pub(super) struct Chunk<'a> {
     pub bytes: &'a [u8],
-    /// Whether this is the rest of the input (its last line may then have
-    /// no newline), which must then be taken whole.
+    /// Whether nothing after these bytes can continue a block in them: the
+    /// rest of the input (whose last line may then have no newline), or the
+    /// lines before one too long to read. Such a run must be taken whole.
     pub last: bool,
 }
 
@@ -78,10 +79,19 @@ impl<'n, R: Read> Chunks<'n, R> {
             // No new whole line: the line being read is only longer.
             let tail = memchr::memrchr(b'\n', &self.buf[..before]).map_or(0, |i| i + 1);
             if self.end - tail > MAX_LINE {
-                let whole = memchr::memchr_iter(b'\n', &self.buf[..tail]).count();
+                if tail > 0 {
+                    // Whole lines held back (a block that might have gone
+                    // on) are read first: an error in them comes before
+                    // this line's, and is the one to report.
+                    return Ok(Some(Chunk {
+                        bytes: &self.buf[..tail],
+                        last: true,
+                    }));
+                }
+                // Every line before it has been taken.
                 return Err(Error::parse(
                     self.name,
-                    self.lines_taken + whole + 1,
+                    self.lines_taken + 1,
                     format!("line longer than {MAX_LINE} bytes: is this a FOON text file?"),
                 ));
             }

@@ -1148,6 +1148,26 @@ mod tests {
     }
 
     #[test]
+    fn an_error_before_an_endless_line_is_the_one_reported() {
+        // The block of lines 1 and 2 may go on when the endless line
+        // arrives: it is read first, and its error comes first.
+        let endless = "x".repeat(MAX_LINE + MAX_LINE / 4);
+        let text = format!("O\tc\nS\tin\t[bowl\n{endless}");
+        assert!(
+            err(&text).starts_with("t.txt:2: expected `]`"),
+            "{}",
+            err(&text)
+        );
+        // A good block there is read, and then the line refused.
+        let text = format!("M\tm\nO\tc\nS\tin\t[bowl]\n{endless}");
+        assert!(
+            err(&text).starts_with("t.txt:4: line longer than"),
+            "{}",
+            err(&text)
+        );
+    }
+
+    #[test]
     fn an_endless_line_is_refused() {
         let text = "O\t".to_string() + &"x".repeat(3 * MAX_LINE);
         let e = read(&text).unwrap_err().to_string();
