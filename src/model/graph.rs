@@ -558,7 +558,9 @@ impl FoonBuilder {
     /// The memory [`FoonBuilder::finish`] takes beyond what the builder
     /// holds, in bytes, at most: a pair (8 bytes) and an entry of each of
     /// two tables (4 + 4) per output, the tables' offsets per unit and two
-    /// arrays per object, with a fifth more for the allocator.
+    /// arrays per object, with a fifth more for the allocator. An upper
+    /// bound, kept simple: the made pairs and items, which the builder now
+    /// collects as it reads, are counted as if `finish` made them.
     pub fn index_bytes(&self) -> u64 {
         let outs: u64 = self.units.iter().map(|u| u.n_out as u64).sum();
         let (units, objects) = (self.units.len() as u64, self.objects.len() as u64);

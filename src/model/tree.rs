@@ -98,7 +98,10 @@ impl TaskTree {
         waiting.sort_unstable();
         let mut ready: BinaryHeap<Reverse<usize>> =
             (0..n).filter(|&i| unmet[i] == 0).map(Reverse).collect();
-        // The objects made so far that the kitchen does not have.
+        // The objects made so far that the kitchen does not have: a bit
+        // for each object of the FOON (objects/8 bytes, once per check)
+        // rather than a hash set (docs/decisions.md, a short command's own
+        // costs).
         let mut have = Marks::new(p.foon.objects().len());
         let mut done = vec![false; n];
         let mut order = Vec::with_capacity(n);

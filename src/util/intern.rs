@@ -29,17 +29,18 @@ pub struct Interner {
     table: HashTable<Sym>,
     /// Every string once, end to end; `ends[i]` is where string `i` ends.
     text: String,
-    ends: Vec<u32>,
+    /// Offsets in `usize`: a text past 4 GiB must not wrap.
+    ends: Vec<usize>,
 }
 
 fn hash(s: &str) -> u64 {
     rustc_hash::FxBuildHasher.hash_one(s.as_bytes())
 }
 
-fn text_of<'a>(text: &'a str, ends: &[u32], sym: Sym) -> &'a str {
+fn text_of<'a>(text: &'a str, ends: &[usize], sym: Sym) -> &'a str {
     let i = sym.index();
-    let start = if i == 0 { 0 } else { ends[i - 1] as usize };
-    &text[start..ends[i] as usize]
+    let start = if i == 0 { 0 } else { ends[i - 1] };
+    &text[start..ends[i]]
 }
 
 impl Interner {
@@ -54,7 +55,7 @@ impl Interner {
         }
         let sym = Sym(self.ends.len() as u32);
         self.text.push_str(s);
-        self.ends.push(self.text.len() as u32);
+        self.ends.push(self.text.len());
         let (text, ends) = (&self.text, &self.ends);
         self.table
             .insert_unique(h, sym, |&k| hash(text_of(text, ends, k)));

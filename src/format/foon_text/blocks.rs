@@ -22,7 +22,8 @@ use std::hash::BuildHasher;
 pub const TEXT_BUDGET: usize = 32 << 20;
 
 /// Slots of the direct-mapped table of blocks met recently, at most and at
-/// least; in between, one per 256 bytes of text.
+/// least; in between, one per 256 bytes of text, rounded up to a power of
+/// two.
 const RECENT_MAX: usize = 1 << 12;
 const RECENT_MIN: usize = 1 << 10;
 
@@ -84,7 +85,7 @@ impl BlockTable {
         let blocks = ((bytes / 100) as usize).min(TEXT_BUDGET / 32);
         let mut t = BlockTable::default();
         t.table.reserve(blocks, |_| 0);
-        t.text.reserve(blocks * 40);
+        t.text.reserve((blocks * 40).min(TEXT_BUDGET));
         let slots = ((bytes / 256) as usize)
             .next_power_of_two()
             .clamp(RECENT_MIN, RECENT_MAX);
@@ -110,11 +111,10 @@ impl BlockTable {
 
     /// Notes that the block `block` (hash `h`, not in the table) has id `id`.
     pub fn insert(&mut self, block: &[u8], h: u64, id: u32) {
-        if self.text.len() + block.len() > TEXT_BUDGET || block.len() > TEXT_BUDGET / 4 {
+        // A block is at most a few KiB and one line (`read::MAX_BLOCK`,
+        // `read::MAX_LINE`): it fits in an emptied table.
+        if self.text.len() + block.len() > TEXT_BUDGET {
             self.clear();
-            if block.len() > TEXT_BUDGET / 4 {
-                return;
-            }
         }
         let e = Entry {
             id,

@@ -1,4 +1,4 @@
-//! The FOON text format, read line by line in one pass.
+//! The FOON text format, read in one pass, by object blocks and lines.
 //!
 //! ```text
 //! //                      separates units
@@ -382,27 +382,31 @@ impl State<'_> {
             self.block_lines.clear();
             self.block_lines.push(end);
             let mut next = end + 1;
-            let whole = loop {
-                if next >= bytes.len() {
-                    if !last {
-                        // The block may go on in the text still to come.
-                        return Ok(pos);
+            // A block longer than `MAX_BLOCK` is read line by line, its
+            // `O` line alone too.
+            let whole = end - pos <= MAX_BLOCK
+                && loop {
+                    if next >= bytes.len() {
+                        if !last {
+                            // The block may go on in the text still to come.
+                            return Ok(pos);
+                        }
+                        break true;
                     }
-                    break true;
-                }
-                if bytes[next] != b'S' {
-                    // Anything but these between state lines (a comment,
-                    // a blank line) may be followed by more of them: such
-                    // a block is read line by line.
-                    break matches!(bytes[next], b'O' | b'M') || bytes[next..].starts_with(b"//");
-                }
-                let e = ends.next().unwrap_or(bytes.len());
-                self.block_lines.push(e);
-                next = e + 1;
-                if e - pos > MAX_BLOCK {
-                    break false;
-                }
-            };
+                    if bytes[next] != b'S' {
+                        // Anything but these between state lines (a comment,
+                        // a blank line) may be followed by more of them: such
+                        // a block is read line by line.
+                        break matches!(bytes[next], b'O' | b'M')
+                            || bytes[next..].starts_with(b"//");
+                    }
+                    let e = ends.next().unwrap_or(bytes.len());
+                    self.block_lines.push(e);
+                    next = e + 1;
+                    if e - pos > MAX_BLOCK {
+                        break false;
+                    }
+                };
             self.block(text, pos, whole, t)?;
             pos = self.block_lines.last().expect("the O line") + 1;
         }
@@ -438,8 +442,9 @@ impl State<'_> {
             self.no += 1;
             let raw = &text[start..end];
             start = end + 1;
-            // The lines of a block are `O` and `S` lines of at most
-            // `MAX_BLOCK` bytes, after the first line: most were seen before.
+            // A line seen before passed the length and dialect checks when
+            // it was first read: `known_line` skips them (a block's lines
+            // are `O` and `S` lines, and most were seen before).
             if !self.skipping {
                 let line = raw.strip_suffix('\r').unwrap_or(raw);
                 if let Some(step) = self.known_line(line, self.no, t) {
@@ -468,6 +473,10 @@ impl State<'_> {
             .split(|&c| c == b'\n')
         {
             self.no += 1;
+            // Too long comes first, whatever the bytes (docs/decisions.md).
+            if line.len() > MAX_LINE {
+                return Err(too_long(self.name, self.no));
+            }
             self.feed(std::str::from_utf8(line).map_err(|_| NotUtf8), t)?;
         }
         Ok(bytes.len())
@@ -698,8 +707,17 @@ impl State<'_> {
         b: &mut T,
     ) -> Result<()> {
         self.room_for_an_object(no, b)?;
+        // Each block read line by line takes an id: a file of four billion
+        // is refused rather than have its ids wrap onto other objects.
+        let Some(next) = self.next_block.checked_add(1) else {
+            self.fatal = true;
+            return Err(self.err(
+                no,
+                "more than 4294967295 object lines read one by one: is this a FOON text file?",
+            ));
+        };
         self.unit.push_new(self.next_block, label, note);
-        self.next_block += 1;
+        self.next_block = next;
         Ok(())
     }
 
@@ -849,7 +867,8 @@ impl State<'_> {
                     return Err(self.err(no, "motion line without a motion: expected M<TAB>motion"));
                 }
                 let m = b.names().intern(&normal);
-                if self.motion_names.len() < LINE_CACHE {
+                // Bounded in count and in bytes (a real name is a word).
+                if self.motion_names.len() < LINE_CACHE && name.len() <= MOTION_NAME_KEPT {
                     self.motion_names.insert(name.into(), m);
                 }
                 m
@@ -950,9 +969,13 @@ impl StateLine {
     }
 }
 
-/// How many distinct lines of each kind are remembered: enough for any real
-/// FOON, and a bound on memory for a generated one.
+/// How many distinct motion names are remembered by their text (the other
+/// lines are bounded by the line table's budget): enough for any real FOON,
+/// and a bound on memory for a generated one.
 const LINE_CACHE: usize = 1 << 20;
+
+/// The longest motion name remembered by its text.
+const MOTION_NAME_KEPT: usize = 64;
 
 /// The most objects one unit of FOON text may have: far beyond any real
 /// unit (a few dozen), above the wide units the searches are tested on (3M
@@ -1165,6 +1188,30 @@ mod tests {
             "{}",
             err(&text)
         );
+    }
+
+    #[test]
+    fn a_long_line_is_too_long_whatever_its_bytes() {
+        // Not UTF-8 and over the limit, its newline in the same read: too
+        // long, which skipping units does not pass over.
+        let mut text = b"O\t".to_vec();
+        text.extend(std::iter::repeat_n(b'a', MAX_LINE));
+        text.extend_from_slice(b"\xff\nM\tm\nO\tx\n");
+        let mut b = FoonBuilder::default();
+        let e = read_foon_with(&text[..], "t.txt", &mut b, OnBadUnit::Skip).unwrap_err();
+        assert!(
+            e.to_string().starts_with("t.txt:1: line longer than"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn an_object_line_longer_than_a_block_is_read_and_matched() {
+        let label = "x".repeat(2 * MAX_BLOCK);
+        let text = format!("O\t{label}\nS\tcut\nM\tm\nO\ty\n//\nO\t{label}\nS\tcut\nM\tn\nO\tz\n");
+        let f = read(&text).unwrap();
+        assert_eq!(f.units().len(), 2);
+        assert_eq!(f.objects().len(), 3);
     }
 
     #[test]
