@@ -1176,18 +1176,11 @@ mod tests {
         // arrives: it is read first, and its error comes first.
         let endless = "x".repeat(MAX_LINE + MAX_LINE / 4);
         let text = format!("O\tc\nS\tin\t[bowl\n{endless}");
-        assert!(
-            err(&text).starts_with("t.txt:2: expected `]`"),
-            "{}",
-            err(&text)
-        );
+        let e = err(&text);
+        assert!(e.starts_with("t.txt:2: expected `]`"), "{e}");
         // A good block there is read, and then the line refused.
-        let text = format!("M\tm\nO\tc\nS\tin\t[bowl]\n{endless}");
-        assert!(
-            err(&text).starts_with("t.txt:4: line longer than"),
-            "{}",
-            err(&text)
-        );
+        let e = err(&format!("M\tm\nO\tc\nS\tin\t[bowl]\n{endless}"));
+        assert!(e.starts_with("t.txt:4: line longer than"), "{e}");
     }
 
     #[test]
