@@ -4,7 +4,9 @@
 //! * [`write_atomic`]: the bytes go to a temporary file beside the target,
 //!   which is then renamed over it. A symlink is written through: the
 //!   temporary file goes beside the symlink's target, which is replaced
-//!   (the link stays). An existing file keeps its permissions.
+//!   (the link stays). An existing file keeps its permissions. A target
+//!   that is not a regular file (`/dev/null`, a FIFO) is written into
+//!   directly: a rename would replace the device or pipe itself.
 //! * [`write_together`]: several files of one directory replaced as one
 //!   (the PDDL pair, the generator's five files): written into a fresh
 //!   sibling directory that is swapped with the target directory in one
@@ -43,6 +45,18 @@ const MAX_LINKS: usize = 40;
 /// a rename over it. An error leaves the old file (or none) and no
 /// temporary file.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
+    let shown = path.display().to_string();
+    let target = resolve(path).map_err(|e| Error::io(&shown, e))?;
+    // A device, a pipe or a socket (`-o /dev/null`, `-o /dev/stdout`, a
+    // FIFO) is written into: renaming a file over it would replace the
+    // device node itself.
+    if fs::metadata(&target).is_ok_and(|m| !m.is_file() && !m.is_dir()) {
+        let mut f = OpenOptions::new()
+            .write(true)
+            .open(&target)
+            .map_err(|e| Error::io(&shown, e))?;
+        return write_chunks(&mut f, bytes, &|| false, &shown);
+    }
     let prepared = prepare(path, bytes, &|| false)?;
     commit_all(vec![prepared])
 }
@@ -690,6 +704,25 @@ mod tests {
         let mode = fs::metadata(&target).unwrap().permissions().mode() & 0o777;
         assert_eq!(mode, 0o600);
         assert_eq!(names(d.path()), ["link.txt", "real.txt"]);
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn a_fifo_is_written_into_not_replaced() {
+        use std::os::unix::fs::FileTypeExt;
+        let d = tempfile::tempdir().unwrap();
+        let fifo = d.path().join("pipe");
+        let c = std::ffi::CString::new(fifo.to_str().unwrap()).unwrap();
+        // SAFETY: `c` is a valid NUL-terminated path.
+        assert_eq!(unsafe { libc::mkfifo(c.as_ptr(), 0o600) }, 0);
+        let reader = {
+            let fifo = fifo.clone();
+            std::thread::spawn(move || fs::read(fifo).unwrap())
+        };
+        write_atomic(&fifo, b"through the pipe").unwrap();
+        assert!(fs::symlink_metadata(&fifo).unwrap().file_type().is_fifo());
+        assert_eq!(reader.join().unwrap(), b"through the pipe");
+        assert_eq!(names(d.path()), ["pipe"]);
     }
 
     #[test]
