@@ -57,7 +57,7 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
             .map_err(|e| Error::io(&shown, e))?;
         return write_chunks(&mut f, bytes, &|| false, &shown);
     }
-    let prepared = prepare(path, bytes, &|| false)?;
+    let prepared = prepare_at(shown, target, bytes, &|| false)?;
     commit_all(vec![prepared])
 }
 
@@ -387,8 +387,18 @@ fn resolve(path: &Path) -> io::Result<PathBuf> {
 /// Writes `bytes` to a temporary file beside `path`'s target.
 fn prepare(path: &Path, bytes: &[u8], stop: &dyn Fn() -> bool) -> Result<Prepared> {
     let shown = path.display().to_string();
+    let target = resolve(path).map_err(|e| Error::io(&shown, e))?;
+    prepare_at(shown, target, bytes, stop)
+}
+
+/// [`prepare`] of a target already resolved (`shown` is the path as given).
+fn prepare_at(
+    shown: String,
+    target: PathBuf,
+    bytes: &[u8],
+    stop: &dyn Fn() -> bool,
+) -> Result<Prepared> {
     let io_err = |e| Error::io(&shown, e);
-    let target = resolve(path).map_err(io_err)?;
     let Some(name) = target.file_name() else {
         return Err(Error::Usage(format!("{shown}: not a file path")));
     };

@@ -33,8 +33,14 @@ pub struct Interner {
     ends: Vec<usize>,
 }
 
+/// The hash of text that the interner and the FOON reader's tables of
+/// blocks and lines share: FxHash, fast on short keys.
+pub(crate) fn hash_bytes(bytes: &[u8]) -> u64 {
+    rustc_hash::FxBuildHasher.hash_one(bytes)
+}
+
 fn hash(s: &str) -> u64 {
-    rustc_hash::FxBuildHasher.hash_one(s.as_bytes())
+    hash_bytes(s.as_bytes())
 }
 
 fn text_of<'a>(text: &'a str, ends: &[usize], sym: Sym) -> &'a str {

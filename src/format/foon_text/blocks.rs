@@ -16,7 +16,6 @@
 
 use crate::util::short_eq::short_eq;
 use hashbrown::HashTable;
-use std::hash::BuildHasher;
 
 /// Block text kept at most, in bytes.
 pub const TEXT_BUDGET: usize = 32 << 20;
@@ -69,9 +68,8 @@ impl Default for BlockTable {
     }
 }
 
-pub(super) fn hash(block: &[u8]) -> u64 {
-    rustc_hash::FxBuildHasher.hash_one(block)
-}
+/// The hash a block is looked up by.
+pub(super) use crate::util::intern::hash_bytes as hash;
 
 fn text_of(text: &[u8], e: Entry) -> &[u8] {
     &text[e.start as usize..(e.start + e.len) as usize]

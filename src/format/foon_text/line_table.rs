@@ -7,7 +7,6 @@
 
 use crate::util::short_eq::short_eq;
 use hashbrown::HashTable;
-use std::hash::BuildHasher;
 
 /// Line text kept at most, in bytes: a bound on the memory for a generated
 /// FOON of endless distinct lines (past it, new lines are parsed each time).
@@ -39,9 +38,7 @@ impl<V> Default for LineTable<V> {
     }
 }
 
-fn hash(line: &[u8]) -> u64 {
-    rustc_hash::FxBuildHasher.hash_one(line)
-}
+use crate::util::intern::hash_bytes as hash;
 
 fn line_of<'a>(text: &'a [u8], ends: &[u32], i: u32) -> &'a [u8] {
     let i = i as usize;
