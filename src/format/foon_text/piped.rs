@@ -36,6 +36,19 @@ struct Batch {
     syms: Vec<Sym>,
 }
 
+impl Batch {
+    /// An empty batch with room for a typical one (a generated FOON's: 4.4
+    /// blocks and 8 symbols a unit), so that it is not grown step by step,
+    /// copying, while the indexer still holds the earlier ones.
+    fn with_room() -> Batch {
+        Batch {
+            units: Vec::with_capacity(BATCH),
+            blocks: Vec::with_capacity(BATCH * 5),
+            syms: Vec::with_capacity(BATCH * 10),
+        }
+    }
+}
+
 /// A unit's motion, note, origin, and numbers of inputs, of objects and of
 /// new blocks.
 type Header = (Sym, Option<Box<str>>, Origin, u32, u32, u32);
@@ -60,7 +73,7 @@ impl Piped<'_> {
         if self.batch.units.is_empty() {
             return;
         }
-        let next = self.spare.try_recv().unwrap_or_default();
+        let next = self.spare.try_recv().unwrap_or_else(|_| Batch::with_room());
         let full = std::mem::replace(&mut self.batch, next);
         // The indexer only stops when this side hangs up.
         let _ = self.send.send(full);
@@ -238,7 +251,7 @@ pub(super) fn read<R: Read>(
             sources: Vec::new(),
             first_source,
             links: Vec::new(),
-            batch: Batch::default(),
+            batch: Batch::with_room(),
             send,
             spare,
             memory_limit,
