@@ -8,8 +8,11 @@
 //!   the 200k file (the baseline: one pass over the same bytes), and
 //!   `foon stats` on it; then the whole `foon experiment --paper` process
 //!   on the real data, in wall time and in CPU time (user + sys of the
-//!   child, from `getrusage`), beside an empty process (`true`) for the
-//!   cost of starting one.
+//!   child, from `getrusage`), beside an empty process (`true`) and
+//!   `foon --version` for the cost of starting a process and this one.
+//! * Floors, in process: every line of the same files found, hashed and
+//!   looked up in a table of distinct lines, and nothing more, which any
+//!   reader that knows lines by their text does at least.
 //!
 //! ```text
 //! FOON_DATA=/work/shared/foon cargo bench --bench reader
@@ -94,6 +97,40 @@ fn children_cpu() -> Duration {
     t(u.ru_utime) + t(u.ru_stime)
 }
 
+/// A floor under any reader that knows a line by its text: each line of the
+/// file found, hashed and looked up in a table of the distinct lines (added
+/// when new), read in 128 KiB pieces as the reader reads, and nothing more:
+/// no checks, no parsing, no objects, no units. Returns the distinct lines.
+fn lines_probed(file: &Path) -> usize {
+    use std::io::Read;
+    let mut f = std::fs::File::open(file).expect("the file opens");
+    let mut buf = vec![0u8; 1 << 17];
+    let mut table: hashbrown::HashMap<Box<[u8]>, u32, rustc_hash::FxBuildHasher> =
+        Default::default();
+    let mut keep = 0;
+    loop {
+        let n = f.read(&mut buf[keep..]).expect("the file reads");
+        let end = keep + n;
+        let cut = if n == 0 {
+            end
+        } else {
+            memchr::memrchr(b'\n', &buf[..end]).map_or(0, |i| i + 1)
+        };
+        assert!(cut > 0 || end < buf.len(), "a line longer than the buffer");
+        for line in buf[..cut].split(|&c| c == b'\n') {
+            if table.get(line).is_none() {
+                let next = table.len() as u32;
+                table.insert(line.into(), next);
+            }
+        }
+        if n == 0 {
+            return table.len();
+        }
+        buf.copy_within(cut..end, 0);
+        keep = end - cut;
+    }
+}
+
 fn in_process(c: &mut Criterion) {
     let mut g = c.benchmark_group("reader");
     g.warm_up_time(Duration::from_secs(1));
@@ -103,6 +140,9 @@ fn in_process(c: &mut Criterion) {
         g.bench_function("FOON.txt read+index", |b| {
             b.iter_with_large_drop(|| black_box(read(&file)))
         });
+        g.bench_function("FOON.txt lines hashed and probed (floor)", |b| {
+            b.iter(|| black_box(lines_probed(&file)))
+        });
     } else {
         eprintln!("note: no shared data (FOON_DATA); skipping FOON.txt");
     }
@@ -111,6 +151,9 @@ fn in_process(c: &mut Criterion) {
     g.measurement_time(Duration::from_secs(10));
     g.bench_function("200k read+index", |b| {
         b.iter_with_large_drop(|| black_box(read(&big)))
+    });
+    g.bench_function("200k lines hashed and probed (floor)", |b| {
+        b.iter(|| black_box(lines_probed(&big)))
     });
     g.finish();
 }
@@ -164,6 +207,16 @@ fn processes(c: &mut Criterion) {
             })
         });
     }
+    let foon_bin = bins[0].1.clone();
+    g.bench_function("foon --version (cpu)", |b| {
+        b.iter_custom(|iters| {
+            let before = children_cpu();
+            for _ in 0..iters {
+                run(Command::new(&foon_bin).arg("--version"));
+            }
+            children_cpu() - before
+        })
+    });
     g.bench_function("true (cpu)", |b| {
         b.iter_custom(|iters| {
             let before = children_cpu();

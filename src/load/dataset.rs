@@ -229,8 +229,15 @@ impl Dataset {
         };
         // The small files first: a wrong one is found before a long read of
         // the FOON, and each is bounded (see `Input::read_small`).
-        files::check_sizes(&foon, inputs.read)?;
+        // What the machine has available is asked once, here, and every
+        // check of this load measures against that (reading `/proc/meminfo`
+        // costs more than a small FOON's whole check).
         let limit = inputs.read.memory_limit.or_else(MemoryLimit::of_machine);
+        let read = ReadOptions {
+            memory_limit: limit,
+            ..inputs.read
+        };
+        files::check_sizes(&foon, read)?;
         let text = |file: File| inputs.read_text(file, limit);
         let (kitchen_text, n) = text(File::Kitchen)?;
         // A kitchen in the plain form is matched as words of its text, and
@@ -260,7 +267,7 @@ impl Dataset {
             )?),
             None => None,
         };
-        let (f, reads) = files::read_all(&foon, inputs.read, |_| {})?;
+        let (f, reads) = files::read_all(&foon, read, |_| {})?;
         if let Some(l) = limit {
             l.check_room(
                 &format!("{}: indexing the units", files::describe(&foon)),

@@ -9,19 +9,22 @@
 //!
 //! Only allocations of at least [`LARGE`] bytes go this way, so a small run
 //! (the real FOON: 7 MiB in all) is not changed; the rest go to the system
-//! allocator. Where the kernel does not give huge pages (`never` in
-//! `/sys/kernel/mm/transparent_hugepage/enabled`, or no such kernel) the
-//! mappings are plain anonymous memory, which is what the system allocator
-//! gives for large allocations anyway.
+//! allocator. A mapping starts on a huge page and ends on the first plain
+//! page boundary after its size: the whole huge pages inside it may be
+//! huge, its last partial one stays plain pages, so it holds no more memory
+//! than the system allocator's mapping would. Where the kernel does not
+//! give huge pages (`never` in `/sys/kernel/mm/transparent_hugepage/enabled`)
+//! the mappings are plain anonymous memory, which is what the system
+//! allocator gives for large allocations anyway; off Linux every
+//! allocation goes to the system allocator.
 
 use std::alloc::{GlobalAlloc, Layout, System};
 
 /// The size of a huge page on x86-64 and of the pieces mapped.
 const HUGE: usize = 2 << 20;
 
-/// Allocations of this many bytes or more are mapped on huge pages: at
-/// least twice a huge page, so that rounding up to whole huge pages wastes
-/// at most a third of one.
+/// Allocations of this many bytes or more are mapped on huge pages: two
+/// huge pages, so that at least one whole huge page lies inside each.
 pub const LARGE: usize = 2 * HUGE;
 
 /// The global allocator of the `foon` command: large allocations on huge
@@ -37,14 +40,37 @@ pub const LARGE: usize = 2 * HUGE;
 pub struct HugePageAlloc;
 
 fn is_large(size: usize, align: usize) -> bool {
-    size >= LARGE && align <= HUGE
+    cfg!(target_os = "linux") && size >= LARGE && align <= HUGE
 }
 
-/// `size` rounded up to whole huge pages, or `None` past the address space.
+/// The system's page size (4 KiB on x86-64), asked once.
+fn page() -> usize {
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    static PAGE: AtomicUsize = AtomicUsize::new(0);
+    match PAGE.load(Ordering::Relaxed) {
+        0 => {
+            // SAFETY: sysconf only reads a constant of the system.
+            let p = unsafe { libc::sysconf(libc::_SC_PAGESIZE) };
+            // A huge page is a whole number of pages on every system with
+            // both; anything else (no answer) is taken as 4 KiB.
+            let p = usize::try_from(p)
+                .ok()
+                .filter(|&p| p.is_power_of_two() && p <= HUGE)
+                .unwrap_or(4096);
+            PAGE.store(p, Ordering::Relaxed);
+            p
+        }
+        p => p,
+    }
+}
+
+/// `size` rounded up to whole pages, or `None` past the address space.
 fn mapped_len(size: usize) -> Option<usize> {
-    size.checked_add(HUGE - 1).map(|s| s & !(HUGE - 1))
+    let p = page();
+    size.checked_add(p - 1).map(|s| s & !(p - 1))
 }
 
+#[cfg(target_os = "linux")]
 /// Maps `size` bytes (zeroed, as fresh anonymous memory is) at an address
 /// aligned to a huge page, marked for huge pages; null on failure.
 fn map(size: usize) -> *mut u8 {
@@ -86,6 +112,7 @@ fn map(size: usize) -> *mut u8 {
     }
 }
 
+#[cfg(target_os = "linux")]
 /// Gives back what [`map`] mapped for `size` bytes at `ptr`.
 ///
 /// # Safety
@@ -98,6 +125,7 @@ unsafe fn unmap(ptr: *mut u8, size: usize) {
     }
 }
 
+#[cfg(target_os = "linux")]
 /// Resizes the mapping of `old` bytes at `ptr` to hold `new` bytes, without
 /// copying: the pages move, whole huge pages and all, into a new mapping
 /// when they cannot grow in place. Null on failure, the old block intact.
@@ -146,6 +174,18 @@ unsafe fn remap(ptr: *mut u8, old: usize, new: usize) -> *mut u8 {
         }
         to
     }
+}
+
+// Off Linux nothing is large (`is_large`), so these are never called.
+#[cfg(not(target_os = "linux"))]
+fn map(_size: usize) -> *mut u8 {
+    std::ptr::null_mut()
+}
+#[cfg(not(target_os = "linux"))]
+unsafe fn unmap(_ptr: *mut u8, _size: usize) {}
+#[cfg(not(target_os = "linux"))]
+unsafe fn remap(_ptr: *mut u8, _old: usize, _new: usize) -> *mut u8 {
+    std::ptr::null_mut()
 }
 
 // SAFETY: every block handed out is either the system allocator's (and
@@ -214,7 +254,7 @@ unsafe impl GlobalAlloc for HugePageAlloc {
     }
 }
 
-#[cfg(test)]
+#[cfg(all(test, target_os = "linux"))]
 mod tests {
     use super::*;
 
