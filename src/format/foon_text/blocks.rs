@@ -78,12 +78,15 @@ fn text_of(text: &[u8], e: Entry) -> &[u8] {
 impl BlockTable {
     /// A table sized for the FOON text of `bytes` bytes: about one
     /// distinct block in 120 bytes in the real FOON, one in 130 in the
-    /// generated ones.
+    /// generated ones, and their text 40 % and 35 % of the file (212,339
+    /// bytes of `FOON.txt`'s 528,548). The text's room is half the file, so
+    /// that it is not copied to grow; pages not written are not taken.
     pub fn for_text(bytes: u64) -> Self {
         let blocks = ((bytes / 100) as usize).min(TEXT_BUDGET / 32);
         let mut t = BlockTable::default();
         t.table.reserve(blocks, |_| 0);
-        t.text.reserve((blocks * 40).min(TEXT_BUDGET));
+        t.text
+            .reserve(usize::try_from(bytes / 2).map_or(TEXT_BUDGET, |b| b.min(TEXT_BUDGET)));
         let slots = ((bytes / 256) as usize)
             .next_power_of_two()
             .clamp(RECENT_MIN, RECENT_MAX);
