@@ -2,13 +2,14 @@
 //! line tables, the object and unit indexes, the interned text) are tens of
 //! MiB probed at random: on 4 KiB pages nearly every probe also misses the
 //! TLB, and every page is a fault of its own the first time it is touched
-//! (about a microsecond each on the machines measured, twenty thousand of
-//! them for a 200k-unit FOON). Mapped in 2 MiB pieces and marked for
+//! (about a microsecond each on this project's machines, twenty thousand
+//! of them for a 200k-unit FOON). Mapped in 2 MiB pieces and marked for
 //! transparent huge pages, the same tables take one TLB entry and one fault
-//! per 2 MiB (`docs/benchmarks.md`, "Huge pages").
+//! per 2 MiB (`docs/benchmarks.md`, "Huge pages, and floors under the
+//! targets": 5 to 15 % off reading the 200k-unit FOON).
 //!
 //! Only allocations of at least [`LARGE`] bytes go this way, so a small run
-//! (the real FOON: 7 MiB in all) is not changed; the rest go to the system
+//! (the experiment on the real FOON: under 8 MiB in all) is not changed; the rest go to the system
 //! allocator. A mapping starts on a huge page and ends on the first plain
 //! page boundary after its size: the whole huge pages inside it may be
 //! huge, its last partial one stays plain pages, so it holds no more memory
