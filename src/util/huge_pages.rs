@@ -3,30 +3,42 @@
 //! MiB probed at random: on 4 KiB pages nearly every probe also misses the
 //! TLB, and every page is a fault of its own the first time it is touched
 //! (about a microsecond each on this project's machines, twenty thousand
-//! of them for a 200k-unit FOON). Mapped in 2 MiB pieces and marked for
+//! of them for a 200k-unit FOON). Mapped at a 2 MiB boundary and marked for
 //! transparent huge pages, the same tables take one TLB entry and one fault
 //! per 2 MiB (`docs/benchmarks.md`, "Huge pages, and floors under the
 //! targets": 5 to 15 % off reading the 200k-unit FOON).
 //!
 //! Only allocations of at least [`LARGE`] bytes go this way, so a small run
-//! (the experiment on the real FOON: under 8 MiB in all) is not changed; the rest go to the system
-//! allocator. A mapping starts on a huge page and ends on the first plain
-//! page boundary after its size: the whole huge pages inside it may be
-//! huge, its last partial one stays plain pages, so it holds no more memory
-//! than the system allocator's mapping would. Where the kernel does not
-//! give huge pages (`never` in `/sys/kernel/mm/transparent_hugepage/enabled`)
-//! the mappings are plain anonymous memory, which is what the system
-//! allocator gives for large allocations anyway; off Linux every
-//! allocation goes to the system allocator.
+//! (the experiment on the real FOON: under 8 MiB in all) is not changed;
+//! the rest go to the system allocator. A mapping starts on a huge page and
+//! ends on the first plain page after its size, so its last, partial huge
+//! page stays plain pages. The cost is memory: a huge page is taken whole
+//! once any byte of it is touched (and the kernel may later fill in a range
+//! touched here and there), so a block touched sparsely holds more than it
+//! would on plain pages; the tables this serves are filled densely as a
+//! file is read (docs/decisions.md has the peak it costs). Growing a block
+//! moves its pages instead of copying them; their new place may not start
+//! on a huge page, and then what moved is mapped in plain pages. With
+//! `defrag` at `madvise` (the usual setting) a fault here may wait while the
+//! kernel compacts memory for a huge page. Where the kernel gives no huge
+//! pages (`never` in `/sys/kernel/mm/transparent_hugepage/enabled`) the
+//! mappings are plain anonymous memory; off Linux every allocation goes to
+//! the system allocator.
 
 use std::alloc::{GlobalAlloc, Layout, System};
 
-/// The size of a huge page on x86-64 and of the pieces mapped.
+/// The size of a huge page on x86-64 (and on arm64 with 4 KiB pages; on
+/// other page sizes the advice does nothing, and the blocks are plain).
 const HUGE: usize = 2 << 20;
 
 /// Allocations of this many bytes or more are mapped on huge pages: two
-/// huge pages, so that at least one whole huge page lies inside each.
+/// huge pages, so that each such block holds at least one whole huge page
+/// however it is placed.
 pub const LARGE: usize = 2 * HUGE;
+
+/// The largest alignment a mapped block is asked for: every page boundary
+/// has it, so a block stays aligned wherever its pages move.
+const MAX_ALIGN: usize = 4096;
 
 /// The global allocator of the `foon` command: large allocations on huge
 /// pages, the rest from the system allocator. A program that embeds the
@@ -41,9 +53,10 @@ pub const LARGE: usize = 2 * HUGE;
 pub struct HugePageAlloc;
 
 fn is_large(size: usize, align: usize) -> bool {
-    cfg!(target_os = "linux") && size >= LARGE && align <= HUGE
+    cfg!(target_os = "linux") && size >= LARGE && align <= MAX_ALIGN
 }
 
+#[cfg(target_os = "linux")]
 /// The system's page size (4 KiB on x86-64), asked once.
 fn page() -> usize {
     use std::sync::atomic::{AtomicUsize, Ordering};
@@ -65,6 +78,7 @@ fn page() -> usize {
     }
 }
 
+#[cfg(target_os = "linux")]
 /// `size` rounded up to whole pages, or `None` past the address space.
 fn mapped_len(size: usize) -> Option<usize> {
     let p = page();
@@ -83,8 +97,9 @@ fn map(size: usize) -> *mut u8 {
     };
     // SAFETY: an anonymous private mapping at an address of the kernel's
     // choosing touches no memory of ours. The unmapped head and tail lie
-    // inside the span just mapped, so they are ours to give back, and
-    // `madvise` only advises on the part kept.
+    // inside the span just mapped, so they are ours to give back (should
+    // the kernel refuse, they stay mapped, untouched: address space lost,
+    // not memory), and `madvise` only advises on the part kept.
     unsafe {
         let raw = libc::mmap(
             std::ptr::null_mut(),
@@ -127,13 +142,14 @@ unsafe fn unmap(ptr: *mut u8, size: usize) {
 }
 
 #[cfg(target_os = "linux")]
-/// Resizes the mapping of `old` bytes at `ptr` to hold `new` bytes, without
-/// copying: the pages move, whole huge pages and all, into a new mapping
-/// when they cannot grow in place. Null on failure, the old block intact.
+/// Resizes the mapping of `old` bytes at `ptr` to hold `new` bytes: it
+/// shrinks in place, and grows in place or, when the pages after it are
+/// taken, moves its pages, without copying them, to where the kernel finds
+/// room. Null when the kernel cannot; the old block is then as it was.
 ///
 /// # Safety
-/// `ptr` came from [`map`] for `old` bytes; on success it is not used
-/// after, but for the block returned.
+/// `ptr` came from [`map`] or `remap` for `old` bytes; on success it is not
+/// used after, but for the block returned.
 unsafe fn remap(ptr: *mut u8, old: usize, new: usize) -> *mut u8 {
     let (Some(old_len), Some(new_len)) = (mapped_len(old), mapped_len(new)) else {
         return std::ptr::null_mut();
@@ -141,39 +157,28 @@ unsafe fn remap(ptr: *mut u8, old: usize, new: usize) -> *mut u8 {
     if new_len == old_len {
         return ptr;
     }
-    // SAFETY: each call works on our mapping at `ptr` alone, or on a fresh
-    // one of ours: shrinking gives back its tail; growing in place fails
-    // rather than touch a neighbour (no MREMAP_MAYMOVE); moving puts the
-    // old pages over the head of a fresh aligned mapping of `new_len`
-    // bytes (MREMAP_FIXED replaces what is there), after which the old
-    // range is no longer mapped.
+    // SAFETY: both calls work on our mapping at `ptr` alone. The tail given
+    // back on shrinking is ours and past the new size; if the kernel
+    // refuses (it would have to split a mapping past its count of them),
+    // nothing changed. `mremap` with MREMAP_MAYMOVE (and no MREMAP_FIXED)
+    // grows the mapping where it is or moves it whole to a free range of
+    // the kernel's choosing, never over another mapping, and on failure
+    // leaves it as it was. The new place is page-aligned, which is all the
+    // alignment a large block was asked for (`MAX_ALIGN`).
     unsafe {
         if new_len < old_len {
-            libc::munmap(ptr.add(new_len).cast(), old_len - new_len);
-            return ptr;
+            return if libc::munmap(ptr.add(new_len).cast(), old_len - new_len) == 0 {
+                ptr
+            } else {
+                std::ptr::null_mut()
+            };
         }
-        let grown = libc::mremap(ptr.cast(), old_len, new_len, 0);
-        if grown != libc::MAP_FAILED {
-            libc::madvise(grown, new_len, libc::MADV_HUGEPAGE);
-            return ptr;
-        }
-        let to = map(new);
-        if to.is_null() {
-            return to;
-        }
-        let moved = libc::mremap(
-            ptr.cast(),
-            old_len,
-            old_len,
-            libc::MREMAP_MAYMOVE | libc::MREMAP_FIXED,
-            to.cast::<libc::c_void>(),
-        );
+        let moved = libc::mremap(ptr.cast(), old_len, new_len, libc::MREMAP_MAYMOVE);
         if moved == libc::MAP_FAILED {
-            // The pages stay where they were: copy them instead.
-            std::ptr::copy_nonoverlapping(ptr, to, old);
-            unmap(ptr, old);
+            std::ptr::null_mut()
+        } else {
+            moved.cast()
         }
-        to
     }
 }
 
@@ -192,9 +197,9 @@ unsafe fn remap(_ptr: *mut u8, _old: usize, _new: usize) -> *mut u8 {
 // SAFETY: every block handed out is either the system allocator's (and
 // goes back to it: the size and alignment of a layout decide which side a
 // block is on, and `realloc` moves a block across when its size crosses
-// `LARGE`) or a fresh mapping of at least the layout's size, aligned to a
-// huge page and so to any alignment up to one, given back whole by
-// `unmap`.
+// `LARGE`) or a mapping of ours of at least the layout's size, on a page
+// boundary and so aligned as any large layout asks (`MAX_ALIGN`), resized
+// only by `remap` and given back whole by `unmap`.
 unsafe impl GlobalAlloc for HugePageAlloc {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
         if is_large(layout.size(), layout.align()) {
@@ -237,7 +242,11 @@ unsafe impl GlobalAlloc for HugePageAlloc {
         if old_large && new_large {
             // SAFETY: the block is a mapping of ours for `layout.size()`
             // bytes, and it is the caller's to resize.
-            return unsafe { remap(ptr, layout.size(), new_size) };
+            let resized = unsafe { remap(ptr, layout.size(), new_size) };
+            if !resized.is_null() {
+                return resized;
+            }
+            // The kernel would not resize it: a new block and a copy.
         }
         // SAFETY: `new_size` is non-zero and, rounded up to the alignment,
         // fits the address space (the caller's promise), so the layout is
@@ -259,8 +268,39 @@ unsafe impl GlobalAlloc for HugePageAlloc {
 mod tests {
     use super::*;
 
-    /// Allocates through the allocator under test, fills the block with a
-    /// pattern, and checks it back after each resize.
+    /// The byte written at `i` of a test block.
+    fn pattern(i: usize) -> u8 {
+        (i % 251) as u8
+    }
+
+    /// The places of a block of `n` bytes that the tests write and read:
+    /// one a page apart and the last.
+    fn places(n: usize) -> impl Iterator<Item = usize> {
+        (0..n).step_by(4093).chain(std::iter::once(n - 1))
+    }
+
+    /// # Safety
+    /// `p` is valid for `n` bytes.
+    unsafe fn fill(p: *mut u8, n: usize) {
+        for i in places(n) {
+            // SAFETY: `i < n`.
+            unsafe { *p.add(i) = pattern(i) };
+        }
+    }
+
+    /// # Safety
+    /// `p` is valid for `n` bytes.
+    unsafe fn check(p: *const u8, n: usize, what: &str) {
+        for i in places(n) {
+            // SAFETY: `i < n`.
+            assert_eq!(unsafe { *p.add(i) }, pattern(i), "byte {i} of {n}: {what}");
+        }
+    }
+
+    /// Resizes one block through every kind of step (small, small to
+    /// large, large to large up and down, large to small), at two
+    /// alignments, and checks after each that the bytes it kept are the
+    /// ones written, the last of them too.
     #[test]
     fn blocks_keep_their_bytes_across_every_size_boundary() {
         let a = HugePageAlloc;
@@ -276,35 +316,32 @@ mod tests {
             LARGE + 1,
             100,
         ];
-        let layout = Layout::from_size_align(sizes[0], 8).unwrap();
-        // SAFETY: every block is used within its size and freed once.
-        unsafe {
-            let mut p = a.alloc(layout);
-            assert!(!p.is_null());
-            let mut size = sizes[0];
-            let fill = |p: *mut u8, n: usize| {
-                for i in (0..n).step_by(4093) {
-                    *p.add(i) = (i % 251) as u8;
-                }
-                *p.add(n - 1) = 0xab;
-            };
-            fill(p, size);
-            for &next in &sizes[1..] {
-                let old = Layout::from_size_align(size, 8).unwrap();
-                p = a.realloc(p, old, next);
+        for align in [8, MAX_ALIGN] {
+            // SAFETY: every block is used within its size and freed once.
+            unsafe {
+                let mut size = sizes[0];
+                let mut p = a.alloc(Layout::from_size_align(size, align).unwrap());
                 assert!(!p.is_null());
-                let kept = size.min(next);
-                for i in (0..kept.saturating_sub(1)).step_by(4093) {
-                    assert_eq!(
-                        *p.add(i),
-                        (i % 251) as u8,
-                        "byte {i} after {size} -> {next}"
-                    );
-                }
-                size = next;
                 fill(p, size);
+                for &next in &sizes[1..] {
+                    let old = Layout::from_size_align(size, align).unwrap();
+                    p = a.realloc(p, old, next);
+                    assert!(!p.is_null());
+                    assert_eq!(p as usize % align, 0);
+                    let kept = size.min(next);
+                    // What was written within the kept part is there; the
+                    // last kept byte was written when it was the last.
+                    for i in (0..kept).step_by(4093) {
+                        assert_eq!(*p.add(i), pattern(i), "byte {i}: {size} -> {next}");
+                    }
+                    if kept == size {
+                        assert_eq!(*p.add(size - 1), pattern(size - 1), "{size} -> {next}");
+                    }
+                    size = next;
+                    fill(p, size);
+                }
+                a.dealloc(p, Layout::from_size_align(size, align).unwrap());
             }
-            a.dealloc(p, Layout::from_size_align(size, 8).unwrap());
         }
     }
 
@@ -324,50 +361,112 @@ mod tests {
         }
     }
 
-    /// A block that cannot grow in place (something is mapped right after
-    /// it) moves, its bytes with it, to an aligned mapping.
-    #[test]
-    fn a_block_hemmed_in_moves_with_its_bytes() {
-        let p = map(LARGE);
-        assert!(!p.is_null());
-        // SAFETY: the blocker is mapped only where nothing is (the kernel
-        // refuses otherwise), and unmapped at the end; the block is used
-        // within its size and given back once.
+    /// Maps a page right after `end`, read-only, so that a block ending
+    /// there cannot grow in place; `None` when something is there already
+    /// (which blocks it as well) or the kernel put it elsewhere.
+    fn block_after(end: *mut u8) -> Option<*mut libc::c_void> {
+        // SAFETY: MAP_FIXED_NOREPLACE maps only where nothing is mapped;
+        // anything mapped elsewhere (an old kernel taking it as a hint) is
+        // given back at once.
         unsafe {
-            let after = p.add(LARGE);
-            let blocker = libc::mmap(
-                after.cast(),
-                HUGE,
+            let got = libc::mmap(
+                end.cast(),
+                4096,
                 libc::PROT_READ,
                 libc::MAP_PRIVATE | libc::MAP_ANONYMOUS | libc::MAP_FIXED_NOREPLACE,
                 -1,
                 0,
             );
-            // Either the blocker sits right after the block, or something
-            // else already does: growth in place is impossible either way.
-            assert!(blocker == after.cast() || blocker == libc::MAP_FAILED);
-            for i in (0..LARGE).step_by(4096) {
-                *p.add(i) = (i / 4096) as u8;
+            if got == libc::MAP_FAILED {
+                return None;
             }
-            let q = remap(p, LARGE, LARGE + HUGE);
-            assert!(!q.is_null());
-            assert_ne!(q, p, "it could not have grown in place");
-            assert_eq!(q as usize % HUGE, 0);
-            for i in (0..LARGE).step_by(4096) {
-                assert_eq!(*q.add(i), (i / 4096) as u8);
+            if got != end.cast() {
+                libc::munmap(got, 4096);
+                return None;
             }
-            *q.add(LARGE + HUGE - 1) = 1;
-            unmap(q, LARGE + HUGE);
-            if blocker == after.cast() {
-                libc::munmap(blocker, HUGE);
+            Some(got)
+        }
+    }
+
+    /// A block that cannot grow in place moves, its bytes with it, and
+    /// does so again: each move leaves one block that can be resized.
+    #[test]
+    fn a_block_hemmed_in_moves_with_its_bytes_again_and_again() {
+        let a = HugePageAlloc;
+        let mut size = LARGE;
+        // SAFETY: blocks are used within their sizes and freed once; the
+        // blockers are mapped where nothing was and unmapped at the end.
+        unsafe {
+            let mut p = a.alloc(Layout::from_size_align(size, 8).unwrap());
+            assert!(!p.is_null());
+            fill(p, size);
+            let mut blockers = Vec::new();
+            for next in [LARGE + HUGE, 4 * HUGE, 6 * HUGE + 4096] {
+                let end = p.add(mapped_len(size).unwrap());
+                let blocked = block_after(end);
+                blockers.extend(blocked);
+                let q = a.realloc(p, Layout::from_size_align(size, 8).unwrap(), next);
+                assert!(!q.is_null());
+                if blocked.is_some() {
+                    assert_ne!(q, p, "it could not have grown in place");
+                }
+                assert_eq!(q as usize % MAX_ALIGN, 0);
+                check(q, size, "after a move");
+                *q.add(next - 1) = 1;
+                p = q;
+                size = next;
+                fill(p, size);
+            }
+            check(p, size, "at the end");
+            a.dealloc(p, Layout::from_size_align(size, 8).unwrap());
+            for b in blockers {
+                libc::munmap(b, 4096);
             }
         }
     }
 
+    /// A resize the address space cannot hold fails, and the block is
+    /// still whole and the caller's.
     #[test]
-    fn an_impossible_size_is_refused_not_wrapped() {
+    fn an_impossible_resize_fails_and_keeps_the_block() {
+        let a = HugePageAlloc;
+        let huge = isize::MAX as usize - 4 * HUGE;
+        for size in [100, LARGE + 5] {
+            let layout = Layout::from_size_align(size, 8).unwrap();
+            // SAFETY: the block is used within its size and freed once.
+            unsafe {
+                let p = a.alloc(layout);
+                assert!(!p.is_null());
+                fill(p, size);
+                assert!(a.realloc(p, layout, huge).is_null());
+                check(p, size, "after a failed resize");
+                a.dealloc(p, layout);
+            }
+        }
         assert_eq!(mapped_len(usize::MAX - 5), None);
         assert!(map(usize::MAX - 5).is_null());
         assert!(map(isize::MAX as usize).is_null());
+    }
+
+    /// Alignments past a page go to the system allocator, which keeps them.
+    #[test]
+    fn large_alignments_are_the_system_allocators() {
+        let a = HugePageAlloc;
+        for align in [1 << 16, HUGE, 2 * HUGE] {
+            let layout = Layout::from_size_align(LARGE, align).unwrap();
+            assert!(!is_large(layout.size(), layout.align()));
+            // SAFETY: the block is used within its size and freed once.
+            unsafe {
+                let p = a.alloc(layout);
+                assert!(!p.is_null());
+                assert_eq!(p as usize % align, 0);
+                fill(p, LARGE);
+                let q = a.realloc(p, layout, LARGE + HUGE);
+                assert!(!q.is_null());
+                assert_eq!(q as usize % align, 0);
+                check(q, LARGE, "after growing");
+                a.dealloc(q, Layout::from_size_align(LARGE + HUGE, align).unwrap());
+            }
+        }
     }
 }
