@@ -230,8 +230,8 @@ impl Dataset {
         // The small files first: a wrong one is found before a long read of
         // the FOON, and each is bounded (see `Input::read_small`).
         // What the machine has available is asked once, here, and every
-        // check of this load measures against that (reading `/proc/meminfo`
-        // costs more than a small FOON's whole check).
+        // check of this load measures against that: each reading of
+        // `/proc/meminfo` is a file the kernel composes afresh.
         let limit = inputs.read.memory_limit.or_else(MemoryLimit::of_machine);
         let read = ReadOptions {
             memory_limit: limit,

@@ -37,9 +37,10 @@ struct Batch {
 }
 
 impl Batch {
-    /// An empty batch with room for a typical one (a generated FOON's: 4.4
-    /// blocks and 8 symbols a unit), so that it is not grown step by step,
-    /// copying, while the indexer still holds the earlier ones.
+    /// An empty batch with room for a typical one (4.4 blocks a unit in a
+    /// generated FOON, and room for 10 symbols a unit for the new ones), so
+    /// that it is not grown step by step, copying, while the indexer still
+    /// holds the earlier ones.
     fn with_room() -> Batch {
         Batch {
             units: Vec::with_capacity(BATCH),
