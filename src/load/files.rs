@@ -303,6 +303,13 @@ pub fn read_all(
     opts: ReadOptions,
     mut progress: impl FnMut(Progress),
 ) -> Result<(Foon, Vec<FileRead>)> {
+    // What the machine has available is asked once, and every file's
+    // checks measure against that reading (`foon stats` of the FOON-111
+    // directory read `/proc/meminfo` 83 times).
+    let opts = ReadOptions {
+        memory_limit: opts.memory_limit.or_else(MemoryLimit::of_machine),
+        ..opts
+    };
     let files = expand(inputs)?;
     let total: u64 = files
         .iter()
@@ -326,7 +333,7 @@ pub fn read_all(
             bytes: total,
         });
     }
-    if let Some(l) = opts.memory_limit.or_else(MemoryLimit::of_machine) {
+    if let Some(l) = opts.memory_limit {
         l.check_room(&format!("{}: indexing", describe(&files)), b.index_bytes())?;
     }
     Ok((b.finish(), reads))

@@ -29,7 +29,6 @@ const BATCH_SYMS: usize = 1 << 18;
 /// container, n_states, states.., n_ingredients, ingredients.., n_lists,
 /// (word, n, items..).., n_places, (word, container)..]` in `syms`
 /// (`Sym::NONE` for none).
-#[derive(Default)]
 struct Batch {
     units: Vec<Header>,
     blocks: Vec<u32>,
