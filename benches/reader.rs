@@ -12,7 +12,12 @@
 //!   `foon --version` for the cost of starting a process and this one.
 //! * Floors, in process: every line of the same files found, hashed and
 //!   looked up in a table of distinct lines, and nothing more, which any
-//!   reader that knows lines by their text does at least.
+//!   reader that knows lines by their text does at least; and the
+//!   identity floor (`identity_floor`): each object block, each new
+//!   block's lines, each motion and each unit hashed and probed once, the
+//!   least that telling which objects and units are the same takes, with
+//!   nothing parsed or built; in process, and as a whole process of its own
+//!   (this bench binary run again) beside that process doing nothing.
 //!
 //! ```text
 //! FOON_DATA=/work/shared/foon cargo bench --bench reader
@@ -25,7 +30,7 @@
 //! binary too, in the same run, for a before and after measured alike.
 //! Results: docs/benchmarks.md, "Reader at its speed limit (issue 10, not met)".
 
-use criterion::{Criterion, criterion_group, criterion_main};
+use criterion::{Criterion, criterion_group};
 
 /// The allocator the `foon` command uses (`src/main.rs`), so that the
 /// in-process figures are the command's. (The system allocator's are the
@@ -131,6 +136,123 @@ fn lines_probed(file: &Path) -> usize {
     }
 }
 
+/// Texts known by their identity: each kept once in `text`, found by one
+/// hash and one probe. The same shape as the reader's tables, without their
+/// refinements (a cache of recent blocks, a short-key comparison).
+#[derive(Default)]
+struct Known {
+    table: hashbrown::HashTable<(u32, u32, u32)>,
+    text: Vec<u8>,
+}
+
+fn fx(bytes: &[u8]) -> u64 {
+    use std::hash::BuildHasher;
+    rustc_hash::FxBuildHasher.hash_one(bytes)
+}
+
+impl Known {
+    /// The id of `key`, and whether it was new.
+    fn probe(&mut self, key: &[u8]) -> (u32, bool) {
+        let h = fx(key);
+        let text = &self.text;
+        let at = |&(s, l, _): &(u32, u32, u32)| &text[s as usize..(s + l) as usize];
+        if let Some(&(_, _, id)) = self.table.find(h, |e| at(e) == key) {
+            return (id, false);
+        }
+        let id = self.table.len() as u32;
+        let entry = (self.text.len() as u32, key.len() as u32, id);
+        self.text.extend_from_slice(key);
+        let text = &self.text;
+        self.table.insert_unique(h, entry, |&(s, l, _)| {
+            fx(&text[s as usize..(s + l) as usize])
+        });
+        (id, true)
+    }
+}
+
+/// The identity floor: the least a reader does that knows, as the rules
+/// require, which objects and units of a FOON are the same. Each object
+/// block (its `O` line and the `S` lines under it) is hashed and probed;
+/// a new block's lines are each hashed and probed too (they must be read
+/// once: a word at least is looked up per line); each motion line is
+/// probed; each unit, as the ids of its blocks and motion, is hashed and
+/// probed. Nothing is parsed, checked or built. Read in 128 KiB pieces,
+/// cut after a unit's `//`. Returns the distinct blocks, lines and units.
+fn identity_floor(file: &Path) -> (usize, usize, usize) {
+    use std::io::Read;
+    let mut f = std::fs::File::open(file).expect("the file opens");
+    let mut buf = vec![0u8; 1 << 17];
+    let (mut blocks, mut lines) = (Known::default(), Known::default());
+    let mut units: hashbrown::HashTable<(u64, u32, u32)> = Default::default();
+    let mut ids: Vec<u32> = Vec::new();
+    let mut unit_start = 0;
+    let mut keep = 0;
+    loop {
+        let n = f.read(&mut buf[keep..]).expect("the file reads");
+        let end = keep + n;
+        let cut = if n == 0 {
+            end
+        } else {
+            memchr::memmem::rfind(&buf[..end], b"\n//\n").map_or(0, |i| i + 4)
+        };
+        assert!(cut > 0 || end < buf.len(), "a unit longer than the buffer");
+        let bytes = &buf[..cut];
+        let mut newlines = memchr::memchr_iter(b'\n', bytes);
+        let mut pos = 0;
+        while pos < bytes.len() {
+            let mut line_end = newlines.next().unwrap_or(bytes.len());
+            match bytes[pos] {
+                b'O' => {
+                    while bytes.get(line_end + 1) == Some(&b'S') {
+                        line_end = newlines.next().unwrap_or(bytes.len());
+                    }
+                    let block = &bytes[pos..line_end];
+                    let (id, new) = blocks.probe(block);
+                    if new {
+                        for line in block.split(|&c| c == b'\n') {
+                            lines.probe(line);
+                        }
+                    }
+                    ids.push(id);
+                }
+                b'M' => ids.push(!lines.probe(&bytes[pos..line_end]).0),
+                b'/' => {
+                    let unit = &ids[unit_start..];
+                    let h = {
+                        use std::hash::BuildHasher;
+                        rustc_hash::FxBuildHasher.hash_one(unit)
+                    };
+                    let all = &ids;
+                    let seen = units
+                        .find(h, |&(h2, s, l)| {
+                            h2 == h && &all[s as usize..(s + l) as usize] == unit
+                        })
+                        .is_some();
+                    if seen {
+                        ids.truncate(unit_start);
+                    } else {
+                        let entry = (h, unit_start as u32, unit.len() as u32);
+                        units.insert_unique(h, entry, |e| e.0);
+                        unit_start = ids.len();
+                    }
+                }
+                _ => {}
+            }
+            pos = line_end + 1;
+        }
+        if n == 0 {
+            return (blocks.table.len(), lines.table.len(), units.len());
+        }
+        buf.copy_within(cut..end, 0);
+        keep = end - cut;
+    }
+}
+
+/// Set to a file, the bench binary runs [`identity_floor`] on it once and
+/// ends; set empty, it ends at once: the floor as a whole process, and
+/// this process's own start.
+const FLOOR_ONCE: &str = "FOON_READER_FLOOR_ONCE";
+
 fn in_process(c: &mut Criterion) {
     let mut g = c.benchmark_group("reader");
     g.warm_up_time(Duration::from_secs(1));
@@ -143,6 +265,9 @@ fn in_process(c: &mut Criterion) {
         g.bench_function("FOON.txt lines hashed and probed (floor)", |b| {
             b.iter(|| black_box(lines_probed(&file)))
         });
+        g.bench_function("FOON.txt identity floor", |b| {
+            b.iter(|| black_box(identity_floor(&file)))
+        });
     } else {
         eprintln!("note: no shared data (FOON_DATA); skipping FOON.txt");
     }
@@ -154,6 +279,9 @@ fn in_process(c: &mut Criterion) {
     });
     g.bench_function("200k lines hashed and probed (floor)", |b| {
         b.iter(|| black_box(lines_probed(&big)))
+    });
+    g.bench_function("200k identity floor", |b| {
+        b.iter(|| black_box(identity_floor(&big)))
     });
     g.finish();
 }
@@ -217,6 +345,27 @@ fn processes(c: &mut Criterion) {
             children_cpu() - before
         })
     });
+    // The identity floor of FOON.txt as a process of its own (this bench
+    // binary run again), beside the same process doing nothing.
+    let me = std::env::current_exe().expect("the bench binary is known");
+    let floor_file = dir.join("FOON.txt");
+    for (name, arg) in [
+        (
+            "identity floor FOON.txt process (cpu)",
+            floor_file.as_os_str(),
+        ),
+        ("bench binary start (cpu)", std::ffi::OsStr::new("")),
+    ] {
+        g.bench_function(name, |b| {
+            b.iter_custom(|iters| {
+                let before = children_cpu();
+                for _ in 0..iters {
+                    run(Command::new(&me).env(FLOOR_ONCE, arg));
+                }
+                children_cpu() - before
+            })
+        });
+    }
     g.bench_function("true (cpu)", |b| {
         b.iter_custom(|iters| {
             let before = children_cpu();
@@ -230,4 +379,14 @@ fn processes(c: &mut Criterion) {
 }
 
 criterion_group!(benches, in_process, processes);
-criterion_main!(benches);
+
+fn main() {
+    if let Some(file) = std::env::var_os(FLOOR_ONCE) {
+        if !file.is_empty() {
+            black_box(identity_floor(Path::new(&file)));
+        }
+        return;
+    }
+    benches();
+    Criterion::default().configure_from_args().final_summary();
+}
