@@ -604,6 +604,18 @@ fn check_human(s: &Small) -> Result<(), String> {
                         ));
                     }
                 }
+                // A sweep that ends early says every larger budget has its
+                // last answer: the brute force must agree.
+                let last = all.last().expect("budget 0 is answered").0.probability;
+                for m in all.len()..=M {
+                    if !same_probability(best(m), last) {
+                        return Err(format!(
+                            "{what} M={m}: the sweep ended at {} with {last}, brute force {}",
+                            all.len() - 1,
+                            best(m)
+                        ));
+                    }
+                }
             }
             other => return Err(format!("{what}: {other:?}, {} executable sets", sets.len())),
         }
@@ -681,7 +693,9 @@ fn the_random_foons_exercise_sharing_lists_and_human_steps() {
                 .unwrap();
             if let HumanOutcome::Sweep(all) = &plan.outcome {
                 let mut a: Vec<UnitId> = all[0].0.units.clone();
-                let mut b: Vec<UnitId> = all[2].0.units.clone();
+                // The answer for 2 (the sweep may end sooner: see
+                // `HumanOutcome::Sweep`).
+                let mut b: Vec<UnitId> = all.last().unwrap().0.units.clone();
                 a.sort();
                 b.sort();
                 if a != b {

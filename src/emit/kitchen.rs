@@ -638,6 +638,14 @@ pub fn human_text(p: &Problem, rates: &Rates, plan: &HumanPlan, curve: bool) -> 
         for line in aligned(&rows).lines() {
             let _ = writeln!(out, "#   {line}");
         }
+        let last = all.len() - 1;
+        if last < m {
+            let _ = writeln!(
+                out,
+                "#   (M from {} to {m}: as for {last}, since no tree here has more than {last} units to hand a person)",
+                last + 1
+            );
+        }
     }
     out.push_str(&tree_text(p, &a.units, verdict, |u| {
         let who = performer(a, u);
@@ -708,7 +716,10 @@ pub struct HumanJson {
     /// Why there is no tree, when there is none.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub cannot_make: Option<MealCannotMakeJson>,
-    /// The curve of probability against M (with `--human-sweep`).
+    /// The curve of probability against M (with `--human-sweep`), from 0
+    /// to M, or to the budget past which nothing can change when that is
+    /// smaller (the units of the goal's relaxed task: every larger budget
+    /// has the last entry's answer).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub sweep: Option<Vec<BudgetJson>>,
     /// Time of the whole sweep, in milliseconds.

@@ -30,7 +30,9 @@ pub struct HumanPlan {
 #[derive(Clone, Debug)]
 pub enum HumanOutcome {
     /// Index M: the best tree and assignment with at most M human steps,
-    /// each checked.
+    /// each checked. The list may end before the budget asked for: past
+    /// the number of units the goal's relaxed task holds (the most any
+    /// tree can hand a person), every budget has the last answer.
     Sweep(Vec<(Assignment, Verdict)>),
     /// Some goal cannot be made (at any budget: a person makes nothing the
     /// robot could not), and why.

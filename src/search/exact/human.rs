@@ -62,7 +62,12 @@ pub fn solve(
 }
 
 /// [`solve`] for every budget from 0 to `max_human`, in order (index M is
-/// the answer for M); `None` when the goal cannot be made.
+/// the answer for M), but no further than the budget past which nothing can
+/// change: no tree has more units than the relaxed task it is drawn from,
+/// so a person can be handed no more than that many, and every larger
+/// budget has the last answer. (So a budget of a billion costs what the
+/// task's size does, not a billion answers.) `None` when the goal cannot be
+/// made.
 pub fn sweep(
     p: &Problem,
     reach: &Reachability,
@@ -76,7 +81,8 @@ pub fn sweep(
             human: Vec::new(),
             probability: 1.0,
         };
-        return Some(vec![none; max_human + 1]);
+        // No unit at all: the answer for 0 is the answer for every budget.
+        return Some(vec![none]);
     }
     if !reach.can_make(goal) {
         return None;
@@ -99,9 +105,10 @@ pub fn sweep(
         .map(|&u| neg_log(rates.human(u)))
         .collect();
     let mut s = Solver::new(&task, r, h);
-    let mut out: Vec<Assignment> = Vec::with_capacity(max_human + 1);
+    let last_budget = max_human.min(task.units.len());
+    let mut out: Vec<Assignment> = Vec::with_capacity(last_budget + 1);
     let mut previous: Option<Plan> = None;
-    for m in 0..=max_human {
+    for m in 0..=last_budget {
         let plan = s.solve(m, previous.take());
         let units: Vec<UnitId> = plan
             .actions
