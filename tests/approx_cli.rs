@@ -101,6 +101,39 @@ fn a_directory_of_recipes_gives_a_line_each_a_summary_and_a_report() {
     );
 }
 
+/// Links that lead back up (`l1 -> .`, sixteen of them) used to multiply
+/// the recipes read (9,331 copies of one with six links, 20 s and growing
+/// with sixteen): each directory is now visited once.
+#[cfg(unix)]
+#[test]
+fn links_in_a_recipe_directory_read_each_recipe_once() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(
+        dir.path().join("a1.json"),
+        r#"{"id": "a1", "type": "salad", "ingredients": [{"object": "tomato", "state": "sliced"}]}"#,
+    )
+    .unwrap();
+    for i in 0..16 {
+        std::os::unix::fs::symlink(".", dir.path().join(format!("l{i}"))).unwrap();
+    }
+    std::fs::create_dir(dir.path().join("sub")).unwrap();
+    std::os::unix::fs::symlink("..", dir.path().join("sub/up")).unwrap();
+    let o = foon(&[
+        "approx",
+        "--recipes",
+        dir.path().to_str().unwrap(),
+        "--format",
+        "json",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let lines: Vec<serde_json::Value> = stdout(&o)
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    assert_eq!(lines.len(), 2, "one recipe and the summary");
+    assert_eq!(lines[1]["recipes"], 1);
+}
+
 #[test]
 fn a_bad_recipe_is_named_with_its_line_and_exits_2() {
     let dir = tempfile::tempdir().unwrap();

@@ -19,13 +19,22 @@ use std::path::{Path, PathBuf};
 pub const VECTORS_ENV: &str = "FOON_VECTORS";
 
 /// The word model: `path`, else the file `FOON_VECTORS` names, else the
-/// embedded subset.
+/// embedded subset; a file is read within what this machine has available.
 pub fn load_similarity(path: Option<&Path>) -> Result<Similarity> {
+    load_similarity_within(path, crate::util::limits::MemoryLimit::of_machine())
+}
+
+/// [`load_similarity`] within `limit` (a dataset's
+/// [`Dataset::memory_limit`], say).
+pub fn load_similarity_within(
+    path: Option<&Path>,
+    limit: Option<crate::util::limits::MemoryLimit>,
+) -> Result<Similarity> {
     let from_env = std::env::var_os(VECTORS_ENV)
         .filter(|v| !v.is_empty())
         .map(PathBuf::from);
     let vectors = match path.map(Path::to_path_buf).or(from_env) {
-        Some(p) => WordVectors::load(&p)?,
+        Some(p) => WordVectors::load_within(&p, limit)?,
         None => WordVectors::embedded(),
     };
     Ok(Similarity::new(vectors))
@@ -100,22 +109,28 @@ pub fn read_recipes(dir: &Path) -> Result<Vec<Request>> {
     files.iter().map(|f| read_recipe(f)).collect()
 }
 
+/// The `*.json` files under `dir`, four levels down at most (recipes sit a
+/// level or two down, `<type>/<id>.json`; deeper is no recipe directory).
+/// Each directory is visited once, by its real path, so links that lead
+/// back up (`a/b -> ..`) or to the same folder twice add nothing.
 fn collect(dir: &Path, out: &mut Vec<PathBuf>, depth: usize) -> Result<()> {
-    let io = |source| Error::Io {
-        path: dir.display().to_string(),
-        source,
-    };
-    // Recipes sit a level or two down (`<type>/<id>.json`); deeper is no
-    // recipe directory.
-    if depth > 4 {
-        return Ok(());
-    }
-    for e in std::fs::read_dir(dir).map_err(io)? {
-        let p = e.map_err(io)?.path();
-        if p.is_dir() {
-            collect(&p, out, depth + 1)?;
-        } else if p.extension().is_some_and(|x| x == "json") {
-            out.push(p);
+    let mut seen = std::collections::HashSet::new();
+    let mut to_visit = vec![(dir.to_path_buf(), depth)];
+    while let Some((d, depth)) = to_visit.pop() {
+        let io = |source| Error::Io {
+            path: d.display().to_string(),
+            source,
+        };
+        if depth > 4 || !seen.insert(std::fs::canonicalize(&d).map_err(io)?) {
+            continue;
+        }
+        for e in std::fs::read_dir(&d).map_err(io)? {
+            let p = e.map_err(io)?.path();
+            if p.is_dir() {
+                to_visit.push((p, depth + 1));
+            } else if p.extension().is_some_and(|x| x == "json") {
+                out.push(p);
+            }
         }
     }
     Ok(())

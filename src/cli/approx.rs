@@ -48,7 +48,7 @@ pub struct ApproxArgs {
 pub fn run(a: ApproxArgs, out: &mut Out) -> Result<Done, Error> {
     let inputs = a.data.inputs(None);
     let data = super::exit::kept_to_exit(a.data.load()?);
-    let sim = foon::load_similarity(a.vectors.as_deref())?;
+    let sim = foon::load_similarity_within(a.vectors.as_deref(), data.memory_limit)?;
     let approx = data.approximator(&inputs, &sim)?;
     let requests = match (&a.recipe, &a.ingredients, &a.recipes) {
         (Some(f), _, _) => vec![foon::read_recipe(f)?],

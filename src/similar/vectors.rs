@@ -5,7 +5,9 @@
 //! to a cosine.
 
 use crate::error::{Error, ParseError, Result};
+use crate::util::limits::MemoryLimit;
 use rustc_hash::FxHashMap;
+use std::io::Read;
 use std::path::Path;
 
 /// The compact subset shipped in the repository (`models/glove-subset.fvec`).
@@ -18,6 +20,76 @@ const MAGIC: &[u8] = b"FOONVEC1\n";
 
 /// Most dimensions a model may have: GloVe's largest is 300.
 const MAX_DIMS: usize = 1024;
+
+/// The most a word-vector file may hold, in bytes: GloVe's largest text
+/// model (840B tokens, 300 dimensions) is 5.6 GB.
+pub const MAX_VECTOR_BYTES: u64 = 8 << 30;
+
+/// How often the memory in use is looked at while a model is read.
+const CHECK_MODEL_BYTES: usize = 64 << 20;
+
+/// The line (from 1) of byte `at`.
+fn line_at(bytes: &[u8], at: usize) -> usize {
+    1 + memchr::memchr_iter(b'\n', &bytes[..at]).count()
+}
+
+fn not_text(name: &str, line: usize) -> Error {
+    Error::parse(
+        name,
+        line,
+        "word vectors must be UTF-8 text (GloVe's form: a word and its numbers a line) or the compact form",
+    )
+}
+
+/// The bytes of a model file, read in 1 MiB pieces with the bounds of
+/// [`WordVectors::load_within`]. The text form is checked as it comes (the
+/// compact form, binary, is told by its first bytes and checked whole).
+fn read_model(path: &Path, name: &str, limit: Option<MemoryLimit>) -> Result<Vec<u8>> {
+    let mut file = std::fs::File::open(path).map_err(|e| Error::io(name, e))?;
+    let mut bytes: Vec<u8> = Vec::new();
+    let mut piece = vec![0u8; 1 << 20];
+    // Bytes of the text form checked so far, once the form is known.
+    let mut text_checked: Option<usize> = None;
+    let mut next_check = CHECK_MODEL_BYTES;
+    loop {
+        let n = match file.read(&mut piece) {
+            Ok(n) => n,
+            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => continue,
+            Err(e) => return Err(Error::io(name, e)),
+        };
+        bytes.extend_from_slice(&piece[..n]);
+        if text_checked.is_none() && (n == 0 || bytes.len() >= MAGIC.len()) {
+            text_checked = (!bytes.starts_with(MAGIC)).then_some(0);
+        }
+        if let Some(from) = text_checked.as_mut() {
+            if let Some(at) = memchr::memchr(0, &bytes[*from..]) {
+                return Err(not_text(name, line_at(&bytes, *from + at)));
+            }
+            match std::str::from_utf8(&bytes[*from..]) {
+                Ok(_) => *from = bytes.len(),
+                // A character cut at the end of the piece: the next one
+                // completes it.
+                Err(e) if e.error_len().is_none() && n > 0 => *from += e.valid_up_to(),
+                Err(e) => return Err(not_text(name, line_at(&bytes, *from + e.valid_up_to()))),
+            }
+        }
+        if n == 0 {
+            return Ok(bytes);
+        }
+        if bytes.len() as u64 > MAX_VECTOR_BYTES {
+            return Err(Error::Limit(format!(
+                "{name}: more than {} GiB: no word-vector model is this large (is it the right file?)",
+                MAX_VECTOR_BYTES >> 30
+            )));
+        }
+        if bytes.len() >= next_check {
+            next_check += CHECK_MODEL_BYTES;
+            if let Some(l) = limit {
+                l.check_resident_after(name, bytes.len() as u64)?;
+            }
+        }
+    }
+}
 
 /// Pre-trained word vectors, unit length, one row per word.
 #[derive(Clone, Debug)]
@@ -36,13 +108,20 @@ impl WordVectors {
     }
 
     /// Reads a model file: the compact form (by its first bytes) or GloVe's
-    /// text form.
+    /// text form, within what this machine has available.
     pub fn load(path: &Path) -> Result<WordVectors> {
+        Self::load_within(path, MemoryLimit::of_machine())
+    }
+
+    /// [`WordVectors::load`] within `limit` (none: no memory check). The
+    /// file is read with a bound ([`MAX_VECTOR_BYTES`], and the memory in
+    /// use looked at every 64 MiB), and text that is not text (a NUL byte,
+    /// bytes that are not UTF-8) is refused as it comes: so a device, a
+    /// pipe that never ends or a wrong file is refused at once instead of
+    /// filling the memory.
+    pub fn load_within(path: &Path, limit: Option<MemoryLimit>) -> Result<WordVectors> {
         let name = path.display().to_string();
-        let bytes = std::fs::read(path).map_err(|source| Error::Io {
-            path: name.clone(),
-            source,
-        })?;
+        let bytes = read_model(path, &name, limit)?;
         if bytes.starts_with(MAGIC) {
             Self::from_compact(&bytes, &name)
         } else {
@@ -106,10 +185,8 @@ impl WordVectors {
                 in_unit: false,
             })
         };
-        let text = std::str::from_utf8(bytes).map_err(|e| {
-            let line = 1 + bytes[..e.valid_up_to()].iter().filter(|&&b| b == b'\n').count();
-            bad(line, "word vectors must be UTF-8 text (GloVe's form: a word and its numbers a line) or the compact form".into())
-        })?;
+        let text = std::str::from_utf8(bytes)
+            .map_err(|e| not_text(name, line_at(bytes, e.valid_up_to())))?;
         let mut model: Option<WordVectors> = None;
         let mut v = Vec::new();
         for (n, line) in text.lines().enumerate() {
@@ -131,8 +208,26 @@ impl WordVectors {
                     )
                 })?);
             }
+            if v.is_empty() {
+                return Err(bad(
+                    n + 1,
+                    format!(
+                        "expected numbers after the word '{}', found none",
+                        crate::error::excerpt(word)
+                    ),
+                ));
+            }
+            if v.len() > MAX_DIMS {
+                return Err(bad(
+                    n + 1,
+                    format!(
+                        "expected at most {MAX_DIMS} numbers after the word, found {}",
+                        v.len()
+                    ),
+                ));
+            }
             let m = model.get_or_insert_with(|| Self::empty(v.len(), name));
-            if v.is_empty() || v.len() != m.dims || v.len() > MAX_DIMS {
+            if v.len() != m.dims {
                 return Err(bad(
                     n + 1,
                     format!(
@@ -235,6 +330,60 @@ mod tests {
             e.to_string().starts_with("v.txt:1: expected numbers"),
             "{e}"
         );
+    }
+
+    #[test]
+    fn a_word_alone_and_too_many_numbers_are_named() {
+        let e = WordVectors::from_text(b"salt\n", "v.txt").unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "v.txt:1: expected numbers after the word 'salt', found none"
+        );
+        let long = format!("salt{}\n", " 0.5".repeat(2000));
+        let e = WordVectors::from_text(long.as_bytes(), "v.txt").unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "v.txt:1: expected at most 1024 numbers after the word, found 2000"
+        );
+    }
+
+    /// The reader checks the text form as it comes, across its 1 MiB
+    /// pieces: a character cut between two pieces is whole, a NUL byte or a
+    /// byte that is not UTF-8 is named at its line; the compact form,
+    /// binary, is not checked so.
+    #[test]
+    fn a_model_is_read_in_pieces_and_checked_as_it_comes() {
+        let dir = tempfile::tempdir().unwrap();
+        let write = |name: &str, bytes: &[u8]| {
+            let p = dir.path().join(name);
+            std::fs::write(&p, bytes).unwrap();
+            p
+        };
+        // "é" (two bytes) straddling byte 1 MiB, on line 2.
+        let mut text = b"salt 1 0\n".to_vec();
+        let pad = (1 << 20) - 1 - text.len() - 1;
+        text.extend(std::iter::repeat_n(b'a', pad));
+        text.extend_from_slice("é 0 1\n".as_bytes());
+        let m = WordVectors::load_within(&write("cut.txt", &text), None).unwrap();
+        assert!(m.knows("salt") && m.len() == 2);
+        let mut bad = text.clone();
+        bad.extend_from_slice(b"pepper 1\x00 0\n");
+        let e = WordVectors::load_within(&write("nul.txt", &bad), None).unwrap_err();
+        assert!(
+            e.to_string()
+                .contains("nul.txt:3: word vectors must be UTF-8"),
+            "{e}"
+        );
+        let mut bad = text;
+        bad.extend_from_slice(b"pepper \xff 0\n");
+        let e = WordVectors::load_within(&write("ff.txt", &bad), None).unwrap_err();
+        assert!(
+            e.to_string()
+                .contains("ff.txt:3: word vectors must be UTF-8"),
+            "{e}"
+        );
+        let m = WordVectors::load_within(&write("m.fvec", EMBEDDED), None).unwrap();
+        assert_eq!(m.len(), WordVectors::embedded().len());
     }
 
     #[test]
