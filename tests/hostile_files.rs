@@ -1165,3 +1165,35 @@ fn kill_loop_long() {
     eprintln!("kill loop: {tally:?} in {:?}", start.elapsed());
     assert_eq!(tally.runs, 1000);
 }
+
+/// `-o /dev/stdout` (and `/dev/fd/1`, `/proc/self/fd/1`) writes to the
+/// standard output the shell gave: appended to a `>> log` without touching
+/// what the log held, and into a pipe. The link used to be followed to the
+/// log, which was replaced whole; into a pipe it failed.
+#[cfg(target_os = "linux")]
+#[test]
+fn output_to_dev_stdout_goes_through_the_descriptor() {
+    let t = tempfile::tempdir().unwrap();
+    let want = std::fs::read_to_string(example("foon.txt")).unwrap();
+    for name in ["/dev/stdout", "/dev/fd/1", "/proc/self/fd/1"] {
+        let log = t.path().join("log.txt");
+        std::fs::write(&log, "old line\n").unwrap();
+        let appending = std::fs::OpenOptions::new().append(true).open(&log).unwrap();
+        let o = Command::new(FOON)
+            .args(["convert", &example("foon.txt"), "-o", name])
+            .stdout(Stdio::from(appending))
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{name}: {o:?}");
+        let text = std::fs::read_to_string(&log).unwrap();
+        assert!(text.starts_with("old line\n//\n"), "{name}: {text}");
+        let o = Command::new(FOON)
+            .args(["convert", &example("foon.txt"), "-o", name])
+            .output()
+            .unwrap();
+        assert!(o.status.success(), "{name} into a pipe: {o:?}");
+        let piped = String::from_utf8(o.stdout).unwrap();
+        assert_eq!(piped, text.strip_prefix("old line\n").unwrap(), "{name}");
+        assert!(piped.lines().count() >= want.lines().count() / 2, "{piped}");
+    }
+}

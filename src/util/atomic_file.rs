@@ -46,6 +46,14 @@ const MAX_LINKS: usize = 40;
 /// temporary file.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
     let shown = path.display().to_string();
+    // `-o /dev/stdout` (or `/dev/fd/N`, `/proc/self/fd/N`) names a file
+    // this process already has open, maybe a shell's `>> log` or a pipe:
+    // written through that descriptor, as the shell opened it (appending,
+    // at its offset), never by opening or replacing the file it leads to.
+    if let Some(fd) = own_descriptor(path) {
+        let mut f = dup_descriptor(fd).map_err(|e| Error::io(&shown, e))?;
+        return write_chunks(&mut f, bytes, &|| false, &shown);
+    }
     let target = resolve(path).map_err(|e| Error::io(&shown, e))?;
     // A device, a pipe or a socket (`-o /dev/null`, `-o /dev/stdout`, a
     // FIFO) is written into: renaming a file over it would replace the
@@ -363,6 +371,69 @@ struct Prepared {
     temp: Temp,
     target: PathBuf,
     shown: String,
+}
+
+/// The descriptor of this process that `path` names, through its chain of
+/// symlinks: `/dev/stdout` and `/dev/stderr`, `/dev/fd/N`, and
+/// `/proc/self/fd/N` (also `/proc/thread-self/…` and `/proc/PID/…` with
+/// our PID), as Linux spells them.
+fn own_descriptor(path: &Path) -> Option<i32> {
+    let mut p = path.to_path_buf();
+    for _ in 0..MAX_LINKS {
+        if let Some(fd) = descriptor_name(&p) {
+            return Some(fd);
+        }
+        if !fs::symlink_metadata(&p).ok()?.file_type().is_symlink() {
+            return None;
+        }
+        let to = fs::read_link(&p).ok()?;
+        p = match p.parent() {
+            Some(dir) if to.is_relative() => dir.join(to),
+            _ => to,
+        };
+    }
+    None
+}
+
+/// The descriptor a path spells, if it is one of ours by its name alone.
+fn descriptor_name(p: &Path) -> Option<i32> {
+    let s = p.to_str()?;
+    match s {
+        "/dev/stdout" => return Some(1),
+        "/dev/stderr" => return Some(2),
+        _ => {}
+    }
+    let pid = std::process::id().to_string();
+    let n = s
+        .strip_prefix("/dev/fd/")
+        .or_else(|| s.strip_prefix("/proc/self/fd/"))
+        .or_else(|| s.strip_prefix("/proc/thread-self/fd/"))
+        .or_else(|| {
+            s.strip_prefix("/proc/")?
+                .strip_prefix(pid.as_str())?
+                .strip_prefix("/fd/")
+        })?;
+    n.parse().ok()
+}
+
+#[cfg(unix)]
+fn dup_descriptor(fd: i32) -> io::Result<File> {
+    // SAFETY: `dup` of any number is sound: it fails with EBADF for a
+    // descriptor not open, and otherwise returns a new one that only the
+    // `OwnedFd` made here owns.
+    let new = unsafe { libc::dup(fd) };
+    if new < 0 {
+        return Err(io::Error::last_os_error());
+    }
+    // SAFETY: `new` is an open descriptor that nothing else owns.
+    Ok(File::from(unsafe {
+        <std::os::fd::OwnedFd as std::os::fd::FromRawFd>::from_raw_fd(new)
+    }))
+}
+
+#[cfg(not(unix))]
+fn dup_descriptor(_: i32) -> io::Result<File> {
+    Err(io::Error::other("no file descriptors here"))
 }
 
 /// The file a path names, symlinks followed (a dangling one names the file
