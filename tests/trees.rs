@@ -65,6 +65,44 @@ fn a_sound_tree_exits_0_and_faults_exit_1() {
     assert_eq!(v["at_hand"].as_array().unwrap().len(), 2);
 }
 
+/// A goal asked for that no object of the tree is: a fault (the tree does
+/// not make it), not "goal: none … executable: yes" with status 0. A tree
+/// of no unit is not a tree (status 2), and standard input cannot be both
+/// the FOON and the tree.
+#[test]
+fn a_goal_the_tree_lacks_is_a_fault_and_an_empty_tree_is_refused() {
+    let t = tempfile::tempdir().unwrap();
+    let ok = write(t.path(), "ok.json", SOUND);
+    let o = foon(&["check", "--tree", &ok, "--goal", "greek salad"]);
+    assert_eq!(o.status.code(), Some(1), "{}", stdout(&o));
+    assert!(stdout(&o).contains("goal: greek salad"), "{}", stdout(&o));
+    assert!(
+        stdout(&o).contains("no unit makes the goal greek salad"),
+        "{}",
+        stdout(&o)
+    );
+    let o = foon(&["check", "--tree", &ok, "--goal", "lemon"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stdout(&o));
+    for (name, text) in [("empty.txt", ""), ("empty.json", "[]")] {
+        let empty = write(t.path(), name, text);
+        let o = foon(&["check", "--tree", &empty]);
+        assert_eq!(o.status.code(), Some(2), "{name}");
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(
+            err.starts_with(&format!(
+                "error: {empty}:1: expected a task tree of at least one unit"
+            )),
+            "{err}"
+        );
+    }
+    let o = foon(&["check", "--foon", "-", "--tree", "-"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert_eq!(
+        String::from_utf8_lossy(&o.stderr),
+        "error: standard input (-) can be read once, but stands here for the FOON and the tree\n"
+    );
+}
+
 #[test]
 fn an_unreadable_tree_exits_2_naming_file_and_line() {
     let t = tempfile::tempdir().unwrap();

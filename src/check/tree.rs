@@ -313,6 +313,30 @@ pub fn check(t: &TreeFile, cx: Context) -> TreeCheck {
             detail: Detail::GoalNotMade,
         });
     }
+    // A goal asked for that no object of the tree is: the tree does not
+    // make it (and there is nothing to simulate it against).
+    let missing_goal = match (goal, cx.goal) {
+        (None, Some(q)) => Some(match q {
+            GoalQuery::Label(l) => ObjectSpec {
+                label: l.clone(),
+                ..ObjectSpec::default()
+            },
+            GoalQuery::Object(o) => o.clone(),
+        }),
+        _ => None,
+    };
+    if let Some(spec) = &missing_goal {
+        faults.push(Fault {
+            unit: units.len().saturating_sub(1),
+            kind: FaultKind::Flow,
+            message: format!(
+                "no unit makes the goal {}: no object of the tree is it",
+                describe(spec)
+            ),
+            object: Some(spec.clone()),
+            detail: Detail::GoalNotMade,
+        });
+    }
     transitions(units, &p, &ids, cx, &mut faults);
     conservation(units, &mut faults);
     faults.sort_by_key(|f| (f.unit, f.kind));
@@ -335,7 +359,9 @@ pub fn check(t: &TreeFile, cx: Context) -> TreeCheck {
         None => Verdict::Executable { order: Vec::new() },
     };
     TreeCheck {
-        goal: goal.map(|g| p.foon.object(g).to_spec(&p.foon.names)),
+        goal: goal
+            .map(|g| p.foon.object(g).to_spec(&p.foon.names))
+            .or(missing_goal),
         faults,
         at_hand,
         unused,

@@ -95,9 +95,15 @@ fn tree_goal(a: &CheckArgs) -> Result<Option<foon::check::tree::GoalQuery>, Erro
 }
 
 fn run_tree(a: &CheckArgs, tree: PathBuf, out: &mut Out) -> Result<Done, Error> {
-    let checker = foon::TreeChecker::load(&a.data.inputs(None))?;
-    let goal = tree_goal(a)?;
     let input = Input::from_arg(tree);
+    let inputs = a.data.inputs(None);
+    inputs.stdin_once(if matches!(input, Input::Stdin) {
+        &["the tree"]
+    } else {
+        &[]
+    })?;
+    let checker = foon::TreeChecker::load(&inputs)?;
+    let goal = tree_goal(a)?;
     let t = checker.read(&input)?;
     let kitchen = checker.kitchen.is_some();
     if a.repair {

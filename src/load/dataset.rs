@@ -116,6 +116,40 @@ pub enum Fallback {
 }
 
 impl Inputs {
+    /// Refuses standard input named for more than one input (`--foon -
+    /// --kitchen -`): it can be read once, and the second input would read
+    /// nothing. `also` names the caller's own inputs read from it (`the
+    /// tree`).
+    pub fn stdin_once(&self, also: &[&str]) -> Result<()> {
+        let is_stdin = |i: &Option<Input>| matches!(i, Some(Input::Stdin));
+        let mut names: Vec<&str> = Vec::new();
+        let foons = self
+            .foon
+            .iter()
+            .filter(|i| matches!(i, Input::Stdin))
+            .count();
+        names.extend(std::iter::repeat_n("the FOON", foons));
+        for (input, name) in [
+            (&self.kitchen, "the kitchen"),
+            (&self.goals, "the goals"),
+            (&self.motions, "the motion list"),
+            (&self.utensils, "the utensil list"),
+            (&self.costs, "the cost list"),
+        ] {
+            if is_stdin(input) {
+                names.push(name);
+            }
+        }
+        names.extend_from_slice(also);
+        if names.len() > 1 {
+            return Err(Error::Usage(format!(
+                "standard input (-) can be read once, but stands here for {}",
+                names.join(" and ")
+            )));
+        }
+        Ok(())
+    }
+
     /// The standard files of a data directory.
     pub fn dir(dir: impl Into<PathBuf>) -> Inputs {
         Inputs {
@@ -219,6 +253,7 @@ pub struct Dataset {
 impl Dataset {
     /// Loads every file of `inputs`, each once.
     pub fn load(inputs: &Inputs) -> Result<Dataset> {
+        inputs.stdin_once(&[])?;
         let foon: Vec<Input> = if inputs.foon.is_empty() {
             inputs
                 .resolve(File::Foon, Fallback::Example)?

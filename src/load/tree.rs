@@ -48,6 +48,9 @@ pub fn read_tree(input: &Input, limit: Option<MemoryLimit>) -> Result<TreeFile> 
     let text = input.read_small(Small::Tree, limit)?;
     if looks_like_unit_list(&text) {
         let read = read_unit_list_str(&text, &name)?;
+        if read.is_empty() {
+            return Err(no_unit(&name));
+        }
         let mut t = TreeFile {
             name,
             form: TreeForm::UnitList,
@@ -84,6 +87,9 @@ pub fn read_tree(input: &Input, limit: Option<MemoryLimit>) -> Result<TreeFile> 
         });
         lines.push(f.unit(u).origin.line as usize);
     }
+    if units.is_empty() {
+        return Err(no_unit(&name));
+    }
     Ok(TreeFile {
         name,
         form,
@@ -91,6 +97,15 @@ pub fn read_tree(input: &Input, limit: Option<MemoryLimit>) -> Result<TreeFile> 
         units,
         lines,
     })
+}
+
+/// A tree of no unit: nothing to check, and surely not what was meant.
+fn no_unit(name: &str) -> crate::error::Error {
+    crate::error::Error::parse(
+        name,
+        1,
+        "expected a task tree of at least one unit (a JSON list of units, or FOON text), found none",
+    )
 }
 
 #[cfg(test)]
