@@ -110,6 +110,78 @@ fn a_memory_limit_bounds_a_small_file() {
     assert!(r.hwm < 200 << 20, "{:.0} MB", mib(r.hwm));
 }
 
+/// A word-vector model (`approx --vectors`) is read with a bound too: a
+/// device used to be read whole (2 GB and 20 s for `/dev/zero`, whatever
+/// `--memory-limit` said).
+#[test]
+fn devices_as_the_word_vectors_are_refused_at_once() {
+    for dev in ["/dev/zero", "/dev/urandom"] {
+        let r = run(
+            &[
+                "approx",
+                "--data",
+                EXAMPLE,
+                "--ingredients",
+                "salad:tomato",
+                "--vectors",
+                dev,
+            ],
+            None,
+            &quick(),
+        );
+        refused(&r, &format!("error: {dev}:"));
+        assert!(r.stderr.contains("must be UTF-8 text"), "{r:?}");
+    }
+}
+
+/// An object of 200,000 state lines (or of as many containers, or one
+/// `{…}` line of 140,000 ingredients): each line was checked against all
+/// before it, 5.8 s and 3.1 s in a release build (much more in a debug
+/// one), where a set now tells the repeats.
+#[test]
+fn an_object_of_very_many_lines_is_read_in_linear_time() {
+    let object =
+        |lines: String| format!("//\nO\tbowl\n{lines}M\tmix\nO\tdish\nS\tmixed\n//\n").into_bytes();
+    let states: String = (0..200_000).map(|i| format!("S\ts{i}\n")).collect();
+    let places: String = (0..200_000).map(|i| format!("S\tin\t[c{i}]\n")).collect();
+    let items: Vec<String> = (0..140_000).map(|i| format!("i{i}")).collect();
+    let list = format!("S\tcontains\t{{{}}}\n", items.join(","));
+    // A repeat past the first 32 still counts once.
+    let repeated = format!(
+        "{}S\ts7\nS\ts40\n",
+        (0..50).map(|i| format!("S\ts{i}\n")).collect::<String>()
+    );
+    let bounds = Bounds {
+        time: Duration::from_secs(10),
+        ..Bounds::default()
+    };
+    for (what, text) in [
+        ("states", object(states)),
+        ("containers", object(places)),
+        ("ingredients", object(list)),
+        ("repeats", object(repeated)),
+    ] {
+        let d = file("FOON.txt", &text);
+        let path = d.path().join("FOON.txt");
+        let r = run(&["stats", path.to_str().unwrap()], None, &bounds);
+        assert!(!r.timed_out, "{what}: {r:?}");
+        assert_eq!(r.code, Some(0), "{what}: {r:?}");
+    }
+    let d = file(
+        "FOON.txt",
+        &object((0..50).map(|i| format!("S\ts{}\n", i % 40)).collect()),
+    );
+    let path = d.path().join("FOON.txt");
+    let r = run(&["convert", path.to_str().unwrap()], None, &bounds);
+    let out = String::from_utf8_lossy(&r.stdout);
+    assert_eq!(out.matches("S\ts39\n").count(), 1, "{out}");
+    assert_eq!(
+        out.lines().filter(|l| l.starts_with("S\ts")).count(),
+        40,
+        "{out}"
+    );
+}
+
 #[test]
 fn devices_as_the_foon_are_refused_at_once() {
     let x = tempfile::tempdir().unwrap();

@@ -73,6 +73,58 @@ impl std::fmt::Display for Identity {
 /// no symbol of a real table reaches it.
 const RELATIONS: Sym = Sym(u32::MAX - 1);
 
+/// Past this many entries, a draft's list is told its repeats by a set
+/// ([`Repeats`]) rather than by a scan: scanning made an object of 200,000
+/// state lines take seconds to read, each line scanning all those before it.
+const SCAN_MAX: usize = 32;
+
+/// The long lists of a draft being read, as sets, so that adding to them
+/// stays constant time ([`ObjectDraft::add_state_tracked`] and its kin);
+/// empty while the lists are short. Belongs to one draft at a time: cleared
+/// for the next.
+#[derive(Default)]
+pub(crate) struct Repeats {
+    states: rustc_hash::FxHashSet<Sym>,
+    ingredients: rustc_hash::FxHashSet<Sym>,
+    places: rustc_hash::FxHashSet<(Option<Sym>, Sym)>,
+}
+
+impl Repeats {
+    /// Forgets the draft it described.
+    pub fn clear(&mut self) {
+        if !self.states.is_empty() {
+            self.states.clear();
+        }
+        if !self.ingredients.is_empty() {
+            self.ingredients.clear();
+        }
+        if !self.places.is_empty() {
+            self.places.clear();
+        }
+    }
+}
+
+/// Pushes `x` unless `list` has it: by a scan while the list is short, else
+/// through `seen`, filled from the list the first time it is needed.
+fn push_once<T: Copy + Eq + std::hash::Hash>(
+    list: &mut Vec<T>,
+    seen: &mut rustc_hash::FxHashSet<T>,
+    x: T,
+) {
+    if list.len() < SCAN_MAX {
+        if !list.contains(&x) {
+            list.push(x);
+        }
+        return;
+    }
+    if seen.is_empty() {
+        seen.extend(list.iter().copied());
+    }
+    if seen.insert(x) {
+        list.push(x);
+    }
+}
+
 /// An object as it is being read, before it gets an id.
 #[derive(Clone, Debug, Default, PartialEq, Eq)]
 pub struct ObjectDraft {
@@ -164,6 +216,29 @@ impl ObjectDraft {
                 && !self.ingredients.is_empty()
                 && self.list_items == self.ingredients);
         lists && self.places.len() <= 1 && self.places.iter().all(|p| p.0.is_none())
+    }
+
+    /// [`ObjectDraft::add_state`], fast on long lists: `r` holds this
+    /// draft's lists as sets (and nothing of another draft's).
+    pub(crate) fn add_state_tracked(&mut self, state: Sym, r: &mut Repeats) {
+        push_once(&mut self.states, &mut r.states, state);
+    }
+
+    /// [`ObjectDraft::add_place`], fast on long lists (see
+    /// [`ObjectDraft::add_state_tracked`]).
+    pub(crate) fn add_place_tracked(&mut self, word: Option<Sym>, container: Sym, r: &mut Repeats) {
+        push_once(&mut self.places, &mut r.places, (word, container));
+        self.container = Some(container);
+    }
+
+    /// [`ObjectDraft::add_list`], fast on long lists (see
+    /// [`ObjectDraft::add_state_tracked`]).
+    pub(crate) fn add_list_tracked(&mut self, word: Option<Sym>, items: &[Sym], r: &mut Repeats) {
+        self.lists.push((word, items.len() as u32));
+        self.list_items.extend_from_slice(items);
+        for &i in items {
+            push_once(&mut self.ingredients, &mut r.ingredients, i);
+        }
     }
 
     /// Adds a state, unless the draft already has it.

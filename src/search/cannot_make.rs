@@ -202,8 +202,22 @@ impl Failure {
 /// The required inputs of `u` that cannot be made, in order, each once.
 fn lacking(p: &Problem, reach: &Reachability, u: UnitId) -> Vec<ObjId> {
     let mut out: Vec<ObjId> = Vec::new();
+    // Repeats told by a scan while the list is short, by a set past that (a
+    // unit of 200,000 missing inputs took seconds to scan).
+    let mut seen: rustc_hash::FxHashSet<ObjId> = Default::default();
     for &i in p.required(u) {
-        if !reach.can_make(i) && !out.contains(&i) {
+        if reach.can_make(i) {
+            continue;
+        }
+        let new = if out.len() < 32 {
+            !out.contains(&i)
+        } else {
+            if seen.is_empty() {
+                seen.extend(out.iter().copied());
+            }
+            seen.insert(i)
+        };
+        if new {
             out.push(i);
         }
     }
@@ -218,18 +232,23 @@ pub fn cannot_make(p: &Problem, reach: &Reachability, goal: ObjId) -> CannotMake
     // The chains to show: the additions' first (what a user would act on),
     // then the other ends, nearest first; a chain shares what it can with
     // those before it, and one that does not fit is counted.
+    // (Membership by flags, not by searching the list: a unit of 40,000
+    // missing inputs has as many ends.)
+    let n = failure.objects.len();
     let mut targets: Vec<u32> = Vec::new();
+    let mut is_target = vec![false; n];
     for &o in additions.iter().flatten() {
-        if let Some(&v) = failure.node.get(&o) {
+        if let Some(&v) = failure.node.get(&o)
+            && !std::mem::replace(&mut is_target[v as usize], true)
+        {
             targets.push(v);
         }
     }
     for &v in &ends {
-        if !targets.contains(&v) {
+        if !std::mem::replace(&mut is_target[v as usize], true) {
             targets.push(v);
         }
     }
-    let n = failure.objects.len();
     let mut shown = vec![false; n];
     shown[0] = true;
     let mut n_shown = 1;
@@ -271,17 +290,27 @@ pub fn cannot_make(p: &Problem, reach: &Reachability, goal: ObjId) -> CannotMake
     // One object of each part where every route ends: an addition where the
     // part holds one (fried rice's two bottles of water are one cycle, and
     // the addition is the opened one), else its object nearest the goal.
-    let part_of = |o: ObjId| failure.node.get(&o).map(|&w| failure.component[w as usize]);
+    let mut first_addition: rustc_hash::FxHashMap<u32, ObjId> = Default::default();
+    for &o in additions.iter().flatten() {
+        if let Some(&w) = failure.node.get(&o) {
+            first_addition
+                .entry(failure.component[w as usize])
+                .or_insert(o);
+        }
+    }
     let mut blockers: Vec<ObjId> = ends
         .iter()
         .map(|&v| {
-            let part = Some(failure.component[v as usize]);
-            let added = additions.iter().flatten().find(|&&o| part_of(o) == part);
-            added.copied().unwrap_or(failure.objects[v as usize])
+            let part = failure.component[v as usize];
+            first_addition
+                .get(&part)
+                .copied()
+                .unwrap_or(failure.objects[v as usize])
         })
         .collect();
+    let mut is_blocker: rustc_hash::FxHashSet<ObjId> = blockers.iter().copied().collect();
     for &o in additions.iter().flatten() {
-        if !blockers.contains(&o) {
+        if is_blocker.insert(o) {
             blockers.push(o);
         }
     }

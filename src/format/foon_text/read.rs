@@ -36,7 +36,7 @@ use super::line_table::LineTable;
 use super::resolve::{Resolver, UnitRead};
 use crate::error::{Error, Result};
 use crate::model::graph::{Foon, FoonBuilder, Origin, Slot};
-use crate::model::object::ObjectDraft;
+use crate::model::object::{ObjectDraft, Repeats};
 use crate::util::intern::{Sym, normalize};
 use std::io::Read;
 
@@ -191,6 +191,7 @@ pub(crate) fn read_into<R: Read, T: Target>(
         provenance_sources: Default::default(),
         fatal: false,
         links: Vec::new(),
+        repeats: Default::default(),
     };
     let mut chunks = Chunks::new(reader, name);
     // Text since the last look at the memory in use: see `limits::CHECK_BYTES`.
@@ -267,6 +268,10 @@ struct UnitDraft {
     n_inputs: Option<usize>,
     motion: Option<(crate::util::intern::Sym, Option<Box<str>>, u32)>,
     first_line: usize,
+    /// New objects begun so far in the file: the one being read is the
+    /// `started`-th, which is how [`StateLine::apply`] knows its sets are
+    /// another object's.
+    started: u64,
 }
 
 impl UnitDraft {
@@ -289,6 +294,7 @@ impl UnitDraft {
         }
         let slot = &mut self.new[self.n_new];
         slot.object.reset(label);
+        self.started += 1;
         slot.note = note;
         self.n_new += 1;
         self.blocks.push(id);
@@ -349,6 +355,9 @@ struct State<'a> {
     /// `# Source:` links read since the last unit: they go to the file the
     /// next unit comes from (its provenance, or this file).
     links: Vec<String>,
+    /// The long lists of the object being read, as sets (see
+    /// [`StateLine::apply`]).
+    repeats: (u64, Repeats),
 }
 
 /// The comment that carries a unit's first place: `# source: FILE:LINE`.
@@ -642,7 +651,7 @@ impl State<'_> {
                 Some(self.push_object(label, note, no, b))
             }
             LineMeaning::State(parsed) => {
-                parsed.apply(self.unit.current()?);
+                parsed.apply(&mut self.unit, &mut self.repeats)?;
                 Some(Ok(()))
             }
             LineMeaning::Motion(motion, note) => {
@@ -760,7 +769,9 @@ impl State<'_> {
             return Err(self.err(tagged.no, msg));
         }
         let parsed = self.parse_state(tagged.after_tag, tagged.no, b)?;
-        parsed.apply(self.unit.current().expect("checked above"));
+        parsed
+            .apply(&mut self.unit, &mut self.repeats)
+            .expect("checked above");
         self.lines
             .insert(tagged.line.as_bytes(), LineMeaning::State(parsed));
         Ok(())
@@ -959,13 +970,22 @@ enum StateLine {
 }
 
 impl StateLine {
-    fn apply(&self, object: &mut ObjectDraft) {
+    /// Adds the line to the object being read, the last of `unit`'s;
+    /// `None` when there is none. `repeats` holds the long lists of the
+    /// object it was last used on (by [`UnitDraft::started`]).
+    fn apply(&self, unit: &mut UnitDraft, repeats: &mut (u64, Repeats)) -> Option<()> {
+        if repeats.0 != unit.started {
+            repeats.1.clear();
+            repeats.0 = unit.started;
+        }
+        let (object, r) = (unit.current()?, &mut repeats.1);
         match self {
-            StateLine::State(s) => object.add_state(*s),
-            StateLine::Container(w, c) => object.add_place(*w, *c),
-            StateLine::Ingredients(w, list) => object.add_list(*w, list),
+            StateLine::State(s) => object.add_state_tracked(*s, r),
+            StateLine::Container(w, c) => object.add_place_tracked(*w, *c, r),
+            StateLine::Ingredients(w, list) => object.add_list_tracked(*w, list, r),
             StateLine::Nothing => {}
         }
+        Some(())
     }
 }
 
