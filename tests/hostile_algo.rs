@@ -714,3 +714,94 @@ fn laying_out_two_wide_layers_counts_crossings_in_s_log_s() {
     assert_eq!(l.edges.len(), 2 * w);
     assert!(took < Duration::from_secs(60), "{took:?}");
 }
+
+/// A deadline (`interrupt::with_deadline`, as `foon serve` gives each
+/// search its time limit) stops a long exact search on its thread as
+/// Ctrl-C does, and only there: the server's search past its time used to
+/// keep its core until it ended, hours later on this goal.
+#[cfg(unix)]
+#[test]
+fn a_deadline_stops_a_long_exact_search_on_its_thread_only() {
+    let t = tempfile::tempdir().unwrap();
+    vertex_cover(t.path());
+    let d = foon::Dataset::load_dir(t.path()).unwrap();
+    let goal = d.problem.foon.find_spec(&done("goal")).unwrap();
+    let (send, receive) = std::sync::mpsc::channel();
+    let worker = std::thread::spawn(move || {
+        let reach = Reachability::compute(&d.problem);
+        let start = Instant::now();
+        let r = foon::interrupt::with_deadline(start + Duration::from_millis(300), || {
+            foon::search::try_retrieve(
+                &d.problem,
+                &reach,
+                goal,
+                Algorithm::Optimal,
+                Mode::Sound,
+                None,
+            )
+        });
+        let _ = send.send((r.is_err(), start.elapsed(), foon::interrupt::requested()));
+    });
+    assert!(!foon::interrupt::requested(), "another thread's deadline");
+    let (stopped, took, after) = receive
+        .recv_timeout(Duration::from_secs(60))
+        .expect("the search stops at its deadline");
+    worker.join().unwrap();
+    assert!(stopped, "the search ended with an answer");
+    assert!(!after, "the deadline ends with its closure");
+    assert!(took < Duration::from_secs(30), "{took:?}");
+}
+
+/// "Cannot be made" for a unit of 100,000 missing inputs: each end was
+/// looked for among the chains' targets, and each input among those kept,
+/// 3 s at 40,000 inputs and 12 s at 200,000 in a release build; now marks.
+#[test]
+fn cannot_be_made_for_a_unit_of_100000_missing_inputs_takes_linear_time() {
+    let n = 100_000;
+    let foon = read_foon_str(&wide(n, ""), "wide.txt").unwrap();
+    let p = Problem::new(foon, &[], &Utensils::default(), &Motions::default());
+    let batter = ObjectSpec {
+        label: "batter".into(),
+        states: vec!["mixed".into()],
+        ..Default::default()
+    };
+    let goal = p.foon.find_spec(&batter).unwrap();
+    let reach = Reachability::compute(&p);
+    let start = Instant::now();
+    let Retrieval::CannotMake(why) =
+        foon::search::retrieve(&p, &reach, goal, Algorithm::Ids, Mode::Sound, None)
+    else {
+        panic!("nothing can be made from an empty kitchen");
+    };
+    let took = start.elapsed();
+    assert_eq!(why.blockers.len(), n, "each input is a blocker");
+    assert!(took < Duration::from_secs(20), "{took:?}");
+}
+
+/// A budget of a billion human steps: the sweep stops where no larger
+/// budget can change the answer (the goal's relaxed task has no more units
+/// to hand a person), instead of an answer per budget (56 GB asked of the
+/// allocator, and an abort).
+#[test]
+fn a_huge_human_budget_costs_what_the_task_does() {
+    let d = foon::Dataset::example();
+    let rates = d.rates(None);
+    let goal = foon::Goal::from("tomato salad");
+    let small = d
+        .human_steps(std::slice::from_ref(&goal), &rates, 3)
+        .unwrap();
+    let huge = d.human_steps(&[goal], &rates, 1_000_000_000).unwrap();
+    let (Some(a), Some(b)) = (small.last(), huge.last()) else {
+        panic!("tomato salad can be made")
+    };
+    let foon::kitchen::human::HumanOutcome::Sweep(all) = &huge.outcome else {
+        unreachable!()
+    };
+    assert!(
+        all.len() <= d.problem.foon.units().len() + 1,
+        "{}",
+        all.len()
+    );
+    assert!(b.0.probability >= a.0.probability);
+    assert_eq!(huge.max_human, 1_000_000_000);
+}

@@ -41,9 +41,33 @@ pub fn install() -> Result<()> {
     .map_err(|e| Error::Usage(format!("cannot install the Ctrl-C handler: {e}")))
 }
 
-/// Whether Ctrl-C was pressed while someone was polling.
+thread_local! {
+    /// This thread's deadline, under [`with_deadline`].
+    static DEADLINE: std::cell::Cell<Option<std::time::Instant>> =
+        const { std::cell::Cell::new(None) };
+}
+
+/// Whether Ctrl-C was pressed while someone was polling, or this thread's
+/// deadline ([`with_deadline`]) has passed.
 pub fn requested() -> bool {
     STOP.load(Ordering::SeqCst)
+        || DEADLINE.with(|d| d.get().is_some_and(|t| std::time::Instant::now() >= t))
+}
+
+/// Runs `f` on this thread with a deadline: once it passes, [`requested`]
+/// is true on this thread (and only here), so the long searches stop as
+/// they stop for Ctrl-C and their answer is thrown away. The server gives
+/// each piece of work its time limit so: a search past it gives its core
+/// back instead of holding it to the end.
+pub fn with_deadline<T>(deadline: std::time::Instant, f: impl FnOnce() -> T) -> T {
+    struct Restore(Option<std::time::Instant>);
+    impl Drop for Restore {
+        fn drop(&mut self) {
+            DEADLINE.with(|d| d.set(self.0));
+        }
+    }
+    let _restore = Restore(DEADLINE.with(|d| d.replace(Some(deadline))));
+    f()
 }
 
 /// How many steps of a loop go between two looks at the flag: see [`Poll`].

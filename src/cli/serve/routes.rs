@@ -63,11 +63,13 @@ impl State {
             .map_err(|_| Fail::unavailable("the server is busy; try again"))?
             .map_err(|_| Fail::unavailable("the server is stopping"))?;
         let me = self.clone();
-        // The permit goes with the work: a search past its time still holds
-        // its core until it ends.
+        // The permit goes with the work, which stops at its deadline (the
+        // long searches poll it as they poll Ctrl-C) and so gives its core
+        // back soon after the answer below has timed out.
+        let deadline = std::time::Instant::now() + WORK_TIME;
         let task = tokio::task::spawn_blocking(move || {
             let _permit = permit;
-            f(&me)
+            foon::interrupt::with_deadline(deadline, || f(&me))
         });
         match tokio::time::timeout(WORK_TIME, task).await {
             Ok(Ok(answer)) => answer,
