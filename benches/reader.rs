@@ -107,11 +107,27 @@ fn children_cpu() -> Duration {
 /// when new), read in 128 KiB pieces as the reader reads, and nothing more:
 /// no checks, no parsing, no objects, no units. Returns the distinct lines.
 fn lines_probed(file: &Path) -> usize {
+    let mut table: hashbrown::HashMap<Box<[u8]>, u32, rustc_hash::FxBuildHasher> =
+        Default::default();
+    let after_last_line = |b: &[u8]| memchr::memrchr(b'\n', b).map(|i| i + 1);
+    in_pieces(file, after_last_line, |bytes| {
+        for line in bytes.split(|&c| c == b'\n') {
+            if table.get(line).is_none() {
+                let next = table.len() as u32;
+                table.insert(line.into(), next);
+            }
+        }
+    });
+    table.len()
+}
+
+/// Reads `file` in 128 KiB pieces, as the reader does, and hands `each` the
+/// whole part of each: up to the end `whole` finds (past the last whole
+/// line, say), the rest kept for the next piece; all of it at the end.
+fn in_pieces(file: &Path, whole: impl Fn(&[u8]) -> Option<usize>, mut each: impl FnMut(&[u8])) {
     use std::io::Read;
     let mut f = std::fs::File::open(file).expect("the file opens");
     let mut buf = vec![0u8; 1 << 17];
-    let mut table: hashbrown::HashMap<Box<[u8]>, u32, rustc_hash::FxBuildHasher> =
-        Default::default();
     let mut keep = 0;
     loop {
         let n = f.read(&mut buf[keep..]).expect("the file reads");
@@ -119,17 +135,12 @@ fn lines_probed(file: &Path) -> usize {
         let cut = if n == 0 {
             end
         } else {
-            memchr::memrchr(b'\n', &buf[..end]).map_or(0, |i| i + 1)
+            whole(&buf[..end]).unwrap_or(0)
         };
         assert!(cut > 0 || end < buf.len(), "a line longer than the buffer");
-        for line in buf[..cut].split(|&c| c == b'\n') {
-            if table.get(line).is_none() {
-                let next = table.len() as u32;
-                table.insert(line.into(), next);
-            }
-        }
+        each(&buf[..cut]);
         if n == 0 {
-            return table.len();
+            return;
         }
         buf.copy_within(cut..end, 0);
         keep = end - cut;
@@ -179,24 +190,12 @@ impl Known {
 /// probed. Nothing is parsed, checked or built. Read in 128 KiB pieces,
 /// cut after a unit's `//`. Returns the distinct blocks, lines and units.
 fn identity_floor(file: &Path) -> (usize, usize, usize) {
-    use std::io::Read;
-    let mut f = std::fs::File::open(file).expect("the file opens");
-    let mut buf = vec![0u8; 1 << 17];
     let (mut blocks, mut lines) = (Known::default(), Known::default());
     let mut units: hashbrown::HashTable<(u64, u32, u32)> = Default::default();
     let mut ids: Vec<u32> = Vec::new();
     let mut unit_start = 0;
-    let mut keep = 0;
-    loop {
-        let n = f.read(&mut buf[keep..]).expect("the file reads");
-        let end = keep + n;
-        let cut = if n == 0 {
-            end
-        } else {
-            memchr::memmem::rfind(&buf[..end], b"\n//\n").map_or(0, |i| i + 4)
-        };
-        assert!(cut > 0 || end < buf.len(), "a unit longer than the buffer");
-        let bytes = &buf[..cut];
+    let after_last_unit = |b: &[u8]| memchr::memmem::rfind(b, b"\n//\n").map(|i| i + 4);
+    in_pieces(file, after_last_unit, |bytes| {
         let mut newlines = memchr::memchr_iter(b'\n', bytes);
         let mut pos = 0;
         while pos < bytes.len() {
@@ -240,12 +239,8 @@ fn identity_floor(file: &Path) -> (usize, usize, usize) {
             }
             pos = line_end + 1;
         }
-        if n == 0 {
-            return (blocks.table.len(), lines.table.len(), units.len());
-        }
-        buf.copy_within(cut..end, 0);
-        keep = end - cut;
-    }
+    });
+    (blocks.table.len(), lines.table.len(), units.len())
 }
 
 /// Set to a file, the bench binary runs [`identity_floor`] on it once and

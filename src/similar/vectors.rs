@@ -366,22 +366,16 @@ mod tests {
         text.extend_from_slice("é 0 1\n".as_bytes());
         let m = WordVectors::load_within(&write("cut.txt", &text), None).unwrap();
         assert!(m.knows("salt") && m.len() == 2);
-        let mut bad = text.clone();
-        bad.extend_from_slice(b"pepper 1\x00 0\n");
-        let e = WordVectors::load_within(&write("nul.txt", &bad), None).unwrap_err();
-        assert!(
-            e.to_string()
-                .contains("nul.txt:3: word vectors must be UTF-8"),
-            "{e}"
-        );
-        let mut bad = text;
-        bad.extend_from_slice(b"pepper \xff 0\n");
-        let e = WordVectors::load_within(&write("ff.txt", &bad), None).unwrap_err();
-        assert!(
-            e.to_string()
-                .contains("ff.txt:3: word vectors must be UTF-8"),
-            "{e}"
-        );
+        let bad_lines: [(&str, &[u8]); 2] = [
+            ("nul.txt", b"pepper 1\x00 0\n"),
+            ("ff.txt", b"pepper \xff 0\n"),
+        ];
+        for (name, line) in bad_lines {
+            let bad = [&text[..], line].concat();
+            let e = WordVectors::load_within(&write(name, &bad), None).unwrap_err();
+            let want = format!("{name}:3: word vectors must be UTF-8");
+            assert!(e.to_string().contains(&want), "{e}");
+        }
         let m = WordVectors::load_within(&write("m.fvec", EMBEDDED), None).unwrap();
         assert_eq!(m.len(), WordVectors::embedded().len());
     }
