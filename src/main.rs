@@ -2,9 +2,10 @@
 
 mod cli;
 
-/// Large tables on huge pages (`foon::HugePageAlloc`).
+/// Large tables on huge pages (`foon::HugePageAlloc`), and status 2 when an
+/// allocation fails (`cli/alloc.rs`).
 #[global_allocator]
-static ALLOCATOR: foon::HugePageAlloc = foon::HugePageAlloc;
+static ALLOCATOR: cli::CommandAlloc = cli::CommandAlloc;
 
 fn main() -> std::process::ExitCode {
     cli::main()

@@ -182,6 +182,24 @@ fn an_object_of_very_many_lines_is_read_in_linear_time() {
     );
 }
 
+/// Under an address-space limit (`ulimit -v`), which the memory checks do
+/// not see, a failed allocation ends the command with status 2 and a
+/// message, not with Rust's abort (SIGABRT, status 134, and a backtrace).
+#[test]
+fn an_allocation_refused_under_ulimit_v_is_an_error_not_an_abort() {
+    let d = generated(50_000);
+    let tight = Bounds {
+        address_space: 40 << 20,
+        ..limited()
+    };
+    let r = run_in(Some(d.path()), &["stats", "g/FOON.txt"], None, &tight);
+    assert_eq!(r.signal, None, "{r:?}");
+    r.expect(2, "error: out of memory: an allocation of ");
+    // With room, the same command succeeds.
+    let r = run_in(Some(d.path()), &["stats", "g/FOON.txt"], None, &limited());
+    check(&r, 0, "");
+}
+
 #[test]
 fn devices_as_the_foon_are_refused_at_once() {
     let x = tempfile::tempdir().unwrap();

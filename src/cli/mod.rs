@@ -3,6 +3,7 @@
 //! command parses its arguments, calls the library, and prints through one
 //! writer ([`out`]).
 
+mod alloc;
 mod approx;
 mod args;
 mod check;
@@ -27,6 +28,7 @@ mod shape;
 mod shop;
 mod stats;
 
+pub use alloc::CommandAlloc;
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
 
