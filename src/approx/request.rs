@@ -42,6 +42,17 @@ struct IngredientJson {
     state: Option<String>,
 }
 
+/// A name as a request gives it, as the FOON writes names: lower case, each
+/// run of white space (a tab, a line break) one space, none at the ends. A
+/// tab or a line break kept in a name would end up in the FOON text written
+/// for the tree, where it splits a line into two that mean something else.
+fn name_of(s: &str) -> String {
+    s.split_whitespace()
+        .collect::<Vec<_>>()
+        .join(" ")
+        .to_lowercase()
+}
+
 impl Request {
     /// A recipe file's text; `name` is the file, for messages.
     pub fn from_json(text: &str, name: &str) -> Result<Request> {
@@ -68,11 +79,8 @@ impl Request {
             .into_iter()
             .filter(|i| !i.object.trim().is_empty())
             .map(|i| Wanted {
-                object: i.object.trim().to_lowercase(),
-                state: i
-                    .state
-                    .map(|s| s.trim().to_lowercase())
-                    .filter(|s| !s.is_empty()),
+                object: name_of(&i.object),
+                state: i.state.map(|s| name_of(&s)).filter(|s| !s.is_empty()),
             })
             .collect();
         if ingredients.is_empty() {
@@ -86,10 +94,7 @@ impl Request {
         }
         Ok(Request {
             id: r.id.unwrap_or(stem),
-            dish_type: r
-                .dish_type
-                .map(|t| t.trim().to_lowercase())
-                .filter(|t| !t.is_empty()),
+            dish_type: r.dish_type.map(|t| name_of(&t)).filter(|t| !t.is_empty()),
             ingredients,
         })
     }
@@ -98,10 +103,7 @@ impl Request {
     /// out.
     pub fn from_line(line: &str) -> Result<Request> {
         let (dish_type, list) = match line.split_once(':') {
-            Some((t, rest)) => (
-                Some(t.trim().to_lowercase()).filter(|t| !t.is_empty()),
-                rest,
-            ),
+            Some((t, rest)) => (Some(name_of(t)).filter(|t| !t.is_empty()), rest),
             None => (None, line),
         };
         let mut ingredients = Vec::new();
@@ -118,10 +120,7 @@ impl Request {
                             crate::error::excerpt(item)
                         )));
                     };
-                    (
-                        o.trim(),
-                        Some(s.trim().to_lowercase()).filter(|s| !s.is_empty()),
-                    )
+                    (o.trim(), Some(name_of(s)).filter(|s| !s.is_empty()))
                 }
                 None => (item, None),
             };
@@ -132,7 +131,7 @@ impl Request {
                 )));
             }
             ingredients.push(Wanted {
-                object: object.to_lowercase(),
+                object: name_of(object),
                 state,
             });
         }
@@ -152,6 +151,21 @@ impl Request {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A tab or a line break in a name became part of an object's label,
+    /// and the tree written as FOON text split its lines there.
+    #[test]
+    fn white_space_in_a_name_is_one_space() {
+        let r = Request::from_line("Sal\tad: to\tma\nto (Sli  ced)").unwrap();
+        assert_eq!(r.dish_type.as_deref(), Some("sal ad"));
+        assert_eq!(r.ingredients[0].object, "to ma to");
+        assert_eq!(r.ingredients[0].state.as_deref(), Some("sli ced"));
+        let j = r#"{"id": "x", "type": "a\nb", "ingredients": [{"object": " to\tma\r\nto ", "state": "whole\n"}]}"#;
+        let r = Request::from_json(j, "x.json").unwrap();
+        assert_eq!(r.dish_type.as_deref(), Some("a b"));
+        assert_eq!(r.ingredients[0].object, "to ma to");
+        assert_eq!(r.ingredients[0].state.as_deref(), Some("whole"));
+    }
 
     #[test]
     fn a_line_gives_type_ingredients_and_states() {
