@@ -476,6 +476,15 @@ fn a_body_or_a_head_too_large_is_refused() {
         "{}",
         r.status
     );
+    // A head of 100 KB sent in one piece, which hyper's buffer bound let
+    // through (200): refused with 431 (by our check, with the JSON error,
+    // or by hyper's, should the head come in reads past its buffer).
+    let head = format!(
+        "GET /api/goals HTTP/1.1\r\nHost: x\r\nX-Long: {}\r\nConnection: close\r\n\r\n",
+        "y".repeat(100_000)
+    );
+    let r = s.raw(head.as_bytes());
+    assert_eq!(r.status, 431, "{}", r.body);
     // And the server still answers.
     assert_eq!(s.get("/api/goals").status, 200);
 }

@@ -25,7 +25,7 @@ const DRAIN_TIME: Duration = Duration::from_secs(3);
 /// How often the loop looks at the Ctrl-C flag.
 const STOP_POLL: Duration = Duration::from_millis(100);
 /// The read buffer, which bounds a request's head.
-const HEAD_BYTES: usize = 64 << 10;
+pub const HEAD_BYTES: usize = 64 << 10;
 
 /// Serves `app` on `listener` until Ctrl-C.
 pub async fn serve(listener: TcpListener, app: Router) {

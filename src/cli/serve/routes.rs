@@ -105,6 +105,7 @@ pub fn router(state: Arc<State>) -> Router {
         .route("/api/around.svg", get(around_svg))
         .route("/api/experiment", get(experiment_get).post(experiment_post))
         .fallback(|uri: Uri| async move { Fail::not_found(uri.path()) })
+        .layer(axum::middleware::from_fn(head_within_bound))
         .layer(axum::extract::DefaultBodyLimit::max(BODY_BYTES))
         .layer(tower_http::limit::RequestBodyLimitLayer::new(BODY_BYTES))
         .layer(tower_http::timeout::TimeoutLayer::with_status_code(
@@ -112,6 +113,32 @@ pub fn router(state: Arc<State>) -> Router {
             QUEUE_TIME + WORK_TIME + Duration::from_secs(5),
         ))
         .with_state(state)
+}
+
+/// Refuses a request whose head (its target and headers) is over
+/// [`super::listen::HEAD_BYTES`] with 431. hyper's buffer bound, set to the
+/// same size, stops a head that comes in many reads, but one that arrives
+/// in a single read may pass it (a header of 100 KB did).
+async fn head_within_bound(
+    request: axum::extract::Request,
+    next: axum::middleware::Next,
+) -> Response {
+    let headers: usize = request
+        .headers()
+        .iter()
+        .map(|(name, value)| name.as_str().len() + value.len() + 4)
+        .sum();
+    if request.uri().to_string().len() + headers > super::listen::HEAD_BYTES {
+        return Fail {
+            status: StatusCode::REQUEST_HEADER_FIELDS_TOO_LARGE,
+            message: format!(
+                "the request's head is over {} KiB",
+                super::listen::HEAD_BYTES >> 10
+            ),
+        }
+        .into_response();
+    }
+    next.run(request).await
 }
 
 type Answer = Result<Body, Fail>;
