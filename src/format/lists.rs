@@ -34,6 +34,16 @@ fn read_motion_numbers(
                 format!("expected motion<TAB>{what}"),
             ));
         };
+        if motion.contains('\t') {
+            return Err(Error::parse(
+                name,
+                no,
+                format!(
+                    "expected motion<TAB>{what}, found {} fields (a motion's name holds no tab)",
+                    line.split('\t').count()
+                ),
+            ));
+        }
         let motion = normalize(motion);
         if motion.is_empty() {
             return Err(Error::parse(
@@ -127,6 +137,12 @@ mod tests {
             "m.txt:1: expected a motion name before the tab"
         );
         assert!(e("mix\tNaN\n").starts_with("m.txt:1: success rate NaN is not in"));
+        // A third field was read as part of the name ("chop\t0.5" with
+        // rate 9) and reported as a bad rate.
+        assert_eq!(
+            e("chop\t0.5\t9\n"),
+            "m.txt:1: expected motion<TAB>success rate, found 3 fields (a motion's name holds no tab)"
+        );
     }
 
     #[test]
