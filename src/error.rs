@@ -22,11 +22,26 @@ pub struct ParseError {
 
 impl fmt::Display for ParseError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let path = shown_path(&self.path);
         match self.column {
-            Some(c) => write!(f, "{}:{}:{}: {}", self.path, self.line, c, self.message),
-            None => write!(f, "{}:{}: {}", self.path, self.line, self.message),
+            Some(c) => write!(f, "{path}:{}:{c}: {}", self.line, self.message),
+            None => write!(f, "{path}:{}: {}", self.line, self.message),
         }
     }
+}
+
+/// A file name as an error shows it: a line break or a tab in it written
+/// as `\n`, `\r`, `\t`, so that the message stays one `FILE:LINE:` line
+/// that editors and scripts can parse.
+pub fn shown_path(path: &str) -> std::borrow::Cow<'_, str> {
+    if !path.contains(['\n', '\r', '\t']) {
+        return std::borrow::Cow::Borrowed(path);
+    }
+    std::borrow::Cow::Owned(
+        path.replace('\n', "\\n")
+            .replace('\r', "\\r")
+            .replace('\t', "\\t"),
+    )
 }
 
 /// A goal that cannot be looked up: not in the FOON, or a label naming
@@ -53,7 +68,7 @@ pub enum Error {
     #[error("{0}")]
     Parse(ParseError),
     /// A file or directory that could not be read or written.
-    #[error("{path}: {source}")]
+    #[error("{}: {source}", shown_path(path))]
     Io {
         /// The file or directory.
         path: String,
@@ -128,3 +143,19 @@ pub fn excerpt_to(text: &str, chars: usize) -> std::borrow::Cow<'_, str> {
 
 /// A result whose error is, unless said otherwise, an [`Error`].
 pub type Result<T, E = Error> = std::result::Result<T, E>;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A line break in a file name (which Linux allows) used to split the
+    /// message over two lines, so `FILE:LINE:` could not be parsed.
+    #[test]
+    fn a_file_name_with_a_line_break_stays_on_one_line() {
+        let e = Error::parse("bad\nname\t.txt", 2, "expected x");
+        assert_eq!(e.to_string(), "bad\\nname\\t.txt:2: expected x");
+        let e = Error::io("a\r\nb", std::io::Error::other("gone"));
+        assert_eq!(e.to_string(), "a\\r\\nb: gone");
+        assert_eq!(shown_path("plain.txt"), "plain.txt");
+    }
+}
