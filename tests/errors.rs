@@ -484,6 +484,12 @@ fn file_errors() {
         "error: ./kitchen.json: no such file in the data directory\n",
     );
     case(
+        &[("FOON.txt", b"O\tx\nM\tm\nO\ty\nS\ts\n")],
+        &["search", "--data", "FOON.txt", "--goal", "x"],
+        2,
+        "error: FOON.txt: a file, not a data directory (one that holds FOON.txt, kitchen.json, goal_nodes.json, motion.txt and utensils.txt)\n",
+    );
+    case(
         &[("afile", b"")],
         &["experiment", "--out", "afile"],
         2,

@@ -185,6 +185,12 @@ impl Inputs {
             return Ok(Some(i.clone()));
         }
         if let Some(dir) = &self.dir {
+            if dir.is_file() {
+                return Err(Error::Usage(format!(
+                    "{}: a file, not a data directory (one that holds FOON.txt, kitchen.json, goal_nodes.json, motion.txt and utensils.txt)",
+                    crate::error::shown_path(&dir.display().to_string())
+                )));
+            }
             for n in file.names() {
                 let p = dir.join(n);
                 if p.exists() {
