@@ -466,6 +466,13 @@ fn a_body_or_a_head_too_large_is_refused() {
     );
     let r = s.post("/api/search", &big);
     assert_eq!(r.status, 413, "{}", r.body);
+    // As JSON, as every other error (tower-http's own answer is plain text).
+    assert!(
+        r.body
+            .contains(r#""error":"the request's body is over 4 MiB""#),
+        "{}",
+        r.body
+    );
     let head = format!(
         "GET /api/goals HTTP/1.1\r\nHost: x\r\nX-Long: {}\r\nConnection: close\r\n\r\n",
         "y".repeat(200 << 10)

@@ -112,6 +112,7 @@ pub fn router(state: Arc<State>) -> Router {
             StatusCode::SERVICE_UNAVAILABLE,
             QUEUE_TIME + WORK_TIME + Duration::from_secs(5),
         ))
+        .layer(axum::middleware::from_fn(errors_as_json))
         .with_state(state)
 }
 
@@ -139,6 +140,32 @@ async fn head_within_bound(
         .into_response();
     }
     next.run(request).await
+}
+
+/// Gives the answers of the bounds above, which tower-http writes as plain
+/// text (413: `length limit exceeded`) or with no body at all (503 past the
+/// time limit), the JSON error every other answer has.
+async fn errors_as_json(request: axum::extract::Request, next: axum::middleware::Next) -> Response {
+    let r = next.run(request).await;
+    let json = r
+        .headers()
+        .get(axum::http::header::CONTENT_TYPE)
+        .is_some_and(|t| t.as_bytes().starts_with(b"application/json"));
+    let message = match r.status() {
+        StatusCode::PAYLOAD_TOO_LARGE if !json => {
+            format!("the request's body is over {} MiB", BODY_BYTES >> 20)
+        }
+        StatusCode::SERVICE_UNAVAILABLE if !json => format!(
+            "the request took longer than {} s",
+            (QUEUE_TIME + WORK_TIME + Duration::from_secs(5)).as_secs()
+        ),
+        _ => return r,
+    };
+    Fail {
+        status: r.status(),
+        message,
+    }
+    .into_response()
 }
 
 type Answer = Result<Body, Fail>;
