@@ -150,6 +150,17 @@ fn a_bad_recipe_is_named_with_its_line_and_exits_2() {
         e.contains("bad.json:2:") && e.contains("expected a recipe"),
         "{e}"
     );
+    // Bytes that are not UTF-8 are named at their line ("stream did not
+    // contain valid UTF-8", with no place, before).
+    let f = dir.path().join("latin1.json");
+    std::fs::write(&f, b"{\"id\": \"x\",\n \"type\": \"caf\xe9\"}").unwrap();
+    let o = foon(&["approx", "--recipe", f.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).ends_with("latin1.json:2: not UTF-8 text: expected a recipe {\"id\", \"type\", \"ingredients\": [{\"object\", \"state\"}]}\n"),
+        "{}",
+        stderr(&o)
+    );
     let o = foon(&["approx", "--ingredients", "salad: a (b"]);
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("does not close it"), "{}", stderr(&o));

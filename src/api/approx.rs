@@ -91,8 +91,17 @@ pub fn read_recipe(path: &Path) -> Result<Request> {
             "{name}: expected a recipe file (JSON, at most 1 MiB)"
         )));
     }
-    let text = std::fs::read_to_string(path).map_err(io)?;
-    Request::from_json(&text, &name)
+    let bytes = std::fs::read(path).map_err(io)?;
+    let text = std::str::from_utf8(&bytes).map_err(|e| {
+        let at = e.valid_up_to();
+        let line = 1 + bytes[..at].iter().filter(|&&b| b == b'\n').count();
+        Error::parse(
+            &name,
+            line,
+            "not UTF-8 text: expected a recipe {\"id\", \"type\", \"ingredients\": [{\"object\", \"state\"}]}",
+        )
+    })?;
+    Request::from_json(text, &name)
 }
 
 /// Every `*.json` recipe under `dir` (sub-directories too), in path order.
