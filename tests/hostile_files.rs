@@ -42,6 +42,10 @@ fn every_command(dir: &Path) -> Vec<Vec<String>> {
         strs(&["check", "--goal", "lemonade", "--plan", &plan]),
         strs(&["generate", "--units", "10", "--out", &d("gen")]),
         strs(&["shape"]),
+        // clap's own printing, which dropped a failure and ended with 0.
+        strs(&["--help"]),
+        strs(&["search", "--help"]),
+        strs(&["--version"]),
     ]
 }
 

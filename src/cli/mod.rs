@@ -84,7 +84,10 @@ enum Command {
 /// Parses the command line, runs the command, and turns its result into
 /// the exit status.
 pub fn main() -> ExitCode {
-    let cli = Cli::parse();
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => return usage_or_help(&e),
+    };
     if let Err(e) = foon::interrupt::install() {
         out::warn_line(&format!(
             "warning: {e}; Ctrl-C will end the process at once"
@@ -97,6 +100,21 @@ pub fn main() -> ExitCode {
         (Ok(_), Err(e)) => Err(e),
         (result, _) => result,
     })
+}
+
+/// Prints clap's help, version or usage error, and its status; as every
+/// other output, help that cannot be written (`--help > /dev/full`) is an
+/// error (status 2), and into a closed pipe a quiet end (clap's own exit
+/// dropped the failure and ended with 0).
+fn usage_or_help(e: &clap::Error) -> ExitCode {
+    match e.print() {
+        Ok(()) => ExitCode::from(e.exit_code() as u8),
+        Err(w) if w.kind() == std::io::ErrorKind::BrokenPipe => ExitCode::SUCCESS,
+        Err(w) => {
+            out::warn_line(&format!("error: {}: {w}", out::STDOUT));
+            ExitCode::from(2)
+        }
+    }
 }
 
 fn run(command: Command, o: &mut out::Out) -> Result<exit::Done, foon::Error> {
