@@ -805,3 +805,54 @@ fn a_huge_human_budget_costs_what_the_task_does() {
     assert!(b.0.probability >= a.0.probability);
     assert_eq!(huge.max_human, 1_000_000_000);
 }
+
+/// `shop` on a set cover (40 intermediates, each made by 20 units from 3 of
+/// 60 raw objects; an empty kitchen): the exact search for the cheapest
+/// list ran for more than five minutes; past its budget of work it now
+/// answers with the cheapest list it found, marked as not proven, whose
+/// tree runs.
+#[test]
+fn shop_on_a_set_cover_settles_for_its_best_list_after_a_budget() {
+    let mut x: u64 = 11;
+    let mut pick = |n: u64| {
+        x = x
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (x >> 33) % n
+    };
+    let mut t = String::new();
+    for mid in 0..40 {
+        for _ in 0..20 {
+            t.push_str("//\n");
+            for _ in 0..3 {
+                t.push_str(&format!("O\traw{}\nS\tfresh\n", pick(60)));
+            }
+            t.push_str(&format!("M\tmix\nO\tmid{mid}\nS\tmixed\n"));
+        }
+    }
+    t.push_str("//\n");
+    for mid in 0..40 {
+        t.push_str(&format!("O\tmid{mid}\nS\tmixed\n"));
+    }
+    t.push_str("M\tserve\nO\tfinal dish\nS\tserved\n//\n");
+    let d = foon::Dataset::load(&foon::Inputs {
+        foon: vec![foon::Input::text("cover.txt", t)],
+        kitchen: Some(foon::Input::text("kitchen.json", "[]")),
+        goals: Some(foon::Input::text("goals.json", "[]")),
+        motions: Some(foon::Input::text("motion.txt", "")),
+        utensils: Some(foon::Input::text("utensils.txt", "")),
+        ..foon::Inputs::default()
+    })
+    .unwrap();
+    let start = Instant::now();
+    let list = d
+        .shop(&[foon::Goal::from("final dish")], &Default::default())
+        .unwrap();
+    let took = start.elapsed();
+    let foon::search::shop::Shopping::Buy(b) = &list.shopping else {
+        panic!("raw objects can be bought: {:?}", list.shopping)
+    };
+    assert!(!b.proven, "a list of {} proven cheapest", b.buy.len());
+    assert!(list.verdict.as_ref().unwrap().is_executable());
+    assert!(took < Duration::from_secs(60), "{took:?}");
+}

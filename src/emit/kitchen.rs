@@ -500,12 +500,15 @@ pub fn shop_text(p: &Problem, list: &ShopList) -> String {
                 } else {
                     format!(", price {}", show_price(b.price))
                 };
-                let _ = writeln!(
-                    out,
-                    "# buy {}{price} (the {} that make every goal possible, proven):",
-                    objects(b.buy.len()),
-                    if list.uniform { "fewest" } else { "cheapest" }
-                );
+                let best = if list.uniform { "fewest" } else { "cheapest" };
+                let how = if b.proven {
+                    format!("the {best} that make every goal possible, proven")
+                } else {
+                    format!(
+                        "they make every goal possible; the {best} found, not proven: the search stopped after its budget of work"
+                    )
+                };
+                let _ = writeln!(out, "# buy {}{price} ({how}):", objects(b.buy.len()));
                 for (&o, &each) in b.buy.iter().zip(&b.prices) {
                     if list.uniform {
                         let _ = writeln!(out, "#   {}", name(p, o));
@@ -538,6 +541,10 @@ pub struct ShopJson {
     pub buy: Vec<ObjectSpec>,
     /// Their total price (their number, without a prices file).
     pub price: Option<f64>,
+    /// Whether the list is proven the cheapest (false when the search
+    /// stopped after its budget of work and gives the cheapest it found;
+    /// `null` without a list).
+    pub proven: Option<bool>,
     /// Units of the tree that then makes every goal.
     pub units: Option<usize>,
     /// Whether that tree runs with the purchases in the kitchen.
@@ -559,6 +566,7 @@ pub fn shop_json(p: &Problem, list: &ShopList) -> ShopJson {
         possible: false,
         buy: Vec::new(),
         price: None,
+        proven: None,
         units: None,
         executable: false,
         why: None,
@@ -580,6 +588,7 @@ pub fn shop_json(p: &Problem, list: &ShopList) -> ShopJson {
             j.possible = true;
             j.buy = specs(p, &b.buy);
             j.price = Some(b.price as f64 / crate::model::prices::SCALE as f64);
+            j.proven = Some(b.proven);
             j.units = Some(b.units.len());
             j.executable = verdict.is_executable();
             j.tree = tree_json(p, &b.units, verdict);

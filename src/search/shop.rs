@@ -19,7 +19,7 @@ use crate::model::object::ObjId;
 use crate::model::problem::Problem;
 use crate::search::cannot_make::{ADDITIONS_LIMIT, closure_reaches_goal, on_unreachable_cycle};
 use crate::search::exact::cost::UnitCost;
-use crate::search::exact::optimal::minimal_plan;
+use crate::search::exact::optimal::minimal_plan_within;
 use crate::search::reachability::Reachability;
 use crate::search::relaxed::RelaxedTask;
 
@@ -36,7 +36,20 @@ pub struct Purchase {
     /// checking the tree with the purchases in the kitchen gives their
     /// execution order.
     pub units: Vec<UnitId>,
+    /// Whether the list is proven cheapest: false when the search ran out
+    /// of its budget of work ([`SHOP_BUDGET`]) first, and the list is the
+    /// cheapest it had found.
+    pub proven: bool,
 }
+
+/// Steps of the exact search for the cheapest list (counted as
+/// [`minimal_plan_within`] counts them) before it settles for the cheapest
+/// found so far: ten times the budget of "cannot be made"'s additions; the
+/// goals of the shared data take at most 230,000. A set cover (40
+/// intermediates, each made by 20 units from 3 of 60 raw objects, an empty
+/// kitchen) ran for more than five minutes without it, and stops after
+/// 0.07 s with it (release).
+pub const SHOP_BUDGET: u64 = 400_000_000;
 
 /// The answer of [`cheapest_additions`].
 #[derive(Clone, Debug, PartialEq)]
@@ -62,7 +75,9 @@ impl UnitCost for Free {
 /// The cheapest objects to add to `p`'s kitchen so that every goal of
 /// `goals` can be made, with `price(o)` the price of `o` in thousandths,
 /// and the tree that uses them. Exact: no cheaper list exists, and no tree
-/// for every goal with that list has fewer units.
+/// for every goal with that list has fewer units; unless the search for the
+/// list runs past [`SHOP_BUDGET`], when the list is the cheapest found and
+/// [`Purchase::proven`] says so.
 pub fn cheapest_additions(p: &Problem, goals: &[ObjId], price: &dyn Fn(ObjId) -> u64) -> Shopping {
     let served = p.with_serve(goals);
     let sp = &served.problem;
@@ -94,7 +109,7 @@ pub fn cheapest_additions(p: &Problem, goals: &[ObjId], price: &dyn Fn(ObjId) ->
     if !closure_reaches_goal(&task) {
         return Shopping::Impossible;
     }
-    let (plan, _) = minimal_plan(&task);
+    let (plan, _, proven) = minimal_plan_within(&task, SHOP_BUDGET);
     let mut buy: Vec<ObjId> = plan
         .iter()
         .filter(|&&a| a as usize >= real)
@@ -118,5 +133,6 @@ pub fn cheapest_additions(p: &Problem, goals: &[ObjId], price: &dyn Fn(ObjId) ->
         prices,
         buy,
         units,
+        proven,
     })
 }
