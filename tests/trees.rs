@@ -103,6 +103,43 @@ fn a_goal_the_tree_lacks_is_a_fault_and_an_empty_tree_is_refused() {
     );
 }
 
+/// A list given on standard input is the same list as from its file: the
+/// checker read the kitchen, motions and utensils a second time after the
+/// dataset had, and from standard input the second read was empty (the
+/// kitchen failed to parse; the utensils and motions were silently none).
+#[test]
+fn lists_on_standard_input_check_as_their_files_do() {
+    use std::io::Write;
+    let t = tempfile::tempdir().unwrap();
+    let tree = write(t.path(), "t.json", SOUND);
+    let example = concat!(env!("CARGO_MANIFEST_DIR"), "/examples/kitchen");
+    for (flag, file) in [
+        ("--kitchen", "kitchen.json"),
+        ("--motions", "motion.txt"),
+        ("--utensils", "utensils.txt"),
+    ] {
+        let path = format!("{example}/{file}");
+        let from_file = foon(&["check", "--tree", &tree, flag, &path]);
+        let mut child = Command::new(env!("CARGO_BIN_EXE_foon"))
+            .args(["check", "--tree", &tree, flag, "-"])
+            .stdin(std::process::Stdio::piped())
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .unwrap();
+        let text = std::fs::read(&path).unwrap();
+        child.stdin.take().unwrap().write_all(&text).unwrap();
+        let from_stdin = child.wait_with_output().unwrap();
+        assert_eq!(
+            from_stdin.status.code(),
+            from_file.status.code(),
+            "{flag}: {}",
+            String::from_utf8_lossy(&from_stdin.stderr)
+        );
+        assert_eq!(stdout(&from_stdin), stdout(&from_file), "{flag}");
+    }
+}
+
 #[test]
 fn an_unreadable_tree_exits_2_naming_file_and_line() {
     let t = tempfile::tempdir().unwrap();

@@ -42,6 +42,23 @@ impl TreeChecker {
     /// Loads the FOON and its lists from `inputs`, learns the transition
     /// model; the trees' kitchen is `inputs.kitchen` when one is given.
     pub fn load(inputs: &Inputs) -> Result<TreeChecker> {
+        // The checker reads the kitchen, motion and utensil lists again
+        // after the dataset has: one read from standard input is held as
+        // its text first, so that the second read is the same list and not
+        // an empty one (an empty utensil list changes what a unit requires).
+        let mut held = inputs.clone();
+        let limit = inputs.read.memory_limit;
+        for (slot, file) in [
+            (&mut held.kitchen, File::Kitchen),
+            (&mut held.motions, File::Motions),
+            (&mut held.utensils, File::Utensils),
+        ] {
+            if let Some(input @ Input::Stdin) = slot {
+                let text = input.read_small(file.small(), limit)?;
+                *slot = Some(Input::text(input.name(), text));
+            }
+        }
+        let inputs = &held;
         let data = Dataset::load(inputs)?;
         let limit = data.memory_limit;
         let text = |file: File| inputs.read_text(file, limit);
