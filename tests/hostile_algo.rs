@@ -754,7 +754,8 @@ fn a_deadline_stops_a_long_exact_search_on_its_thread_only() {
 
 /// "Cannot be made" for a unit of 100,000 missing inputs: each end was
 /// looked for among the chains' targets, and each input among those kept,
-/// 3 s at 40,000 inputs and 12 s at 200,000 in a release build; now marks.
+/// 2.8 s at 40,000 inputs and past 20 s at 200,000 in a release build; now
+/// marks and sets.
 #[test]
 fn cannot_be_made_for_a_unit_of_100000_missing_inputs_takes_linear_time() {
     let n = 100_000;
