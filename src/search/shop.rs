@@ -6,7 +6,8 @@
 //! one on a cycle of objects that cannot be made, never a goal or the meal
 //! (the rule of [`crate::search::cannot_make`]) — at its price in
 //! thousandths, and every unit costs nothing. Its optimal plan
-//! ([`minimal_plan`], exact) buys a cheapest list. The tree is then the
+//! ([`minimal_plan_within`], exact within [`SHOP_BUDGET`], else the cheapest
+//! found) buys a cheapest list. The tree is then the
 //! optimal one (fewest units, [`crate::search::exact::optimal`]) for every
 //! goal with that list in the kitchen. Between two lists of the same price
 //! the one found is not chosen for the smaller tree: a tie-break by units
