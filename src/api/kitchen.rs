@@ -26,6 +26,7 @@ impl Dataset {
             reads: Vec::new(),
             name: self.name.clone(),
             memory_limit: self.memory_limit,
+            lists: self.lists.with_kitchen(kitchen),
         }
     }
 }

@@ -9,7 +9,6 @@ use crate::check::transitions::{Coverage, LabLists, TransitionModel};
 use crate::check::tree::{self, Context, GoalQuery, TreeCheck};
 use crate::error::{Error, Result};
 use crate::format::{Motions, Utensils};
-use crate::load::dataset::File;
 use crate::load::{Dataset, Input, Inputs, TreeFile, read_tree};
 use crate::model::lists::MotionCosts;
 use crate::model::object::ObjectSpec;
@@ -42,36 +41,12 @@ impl TreeChecker {
     /// Loads the FOON and its lists from `inputs`, learns the transition
     /// model; the trees' kitchen is `inputs.kitchen` when one is given.
     pub fn load(inputs: &Inputs) -> Result<TreeChecker> {
-        // The checker reads the kitchen, motion and utensil lists again
-        // after the dataset has: one read from standard input is held as
-        // its text first, so that the second read is the same list and not
-        // an empty one (an empty utensil list changes what a unit requires).
-        let mut held = inputs.clone();
-        let limit = inputs.read.memory_limit;
-        for (slot, file) in [
-            (&mut held.kitchen, File::Kitchen),
-            (&mut held.motions, File::Motions),
-            (&mut held.utensils, File::Utensils),
-        ] {
-            if let Some(input @ Input::Stdin) = slot {
-                let text = input.read_small(file.small(), limit)?;
-                *slot = Some(Input::text(input.name(), text));
-            }
-        }
-        let inputs = &held;
         let data = Dataset::load(inputs)?;
-        let limit = data.memory_limit;
-        let text = |file: File| inputs.read_text(file, limit);
-        let (t, n) = text(File::Motions)?;
-        let motions = crate::format::read_motions_str(&t, &n)?;
-        let (t, n) = text(File::Utensils)?;
-        let utensils = crate::format::read_utensils_str(&t, &n)?;
-        let kitchen = match &inputs.kitchen {
-            Some(k) => Some(crate::format::read_objects_str(
-                &k.read_small(File::Kitchen.small(), limit)?,
-                &k.name(),
-            )?),
-            None => None,
+        let motions = data.lists.motions.clone();
+        let utensils = data.lists.utensils.clone();
+        let kitchen = match data.lists.kitchen_given {
+            true => Some(data.lists.kitchen()?),
+            false => None,
         };
         let model = TransitionModel::learn(&data.problem.foon);
         let mut known_motions: Vec<String> = motions

@@ -238,6 +238,47 @@ impl Inputs {
     }
 }
 
+/// The small lists a dataset was loaded with, kept for what needs them as
+/// lists again (the tree checker, the approximator), so that each file is
+/// read once: a second read of standard input would find nothing.
+#[derive(Clone, Debug)]
+pub struct Lists {
+    /// The motion success rates.
+    pub motions: Motions,
+    /// The utensil labels.
+    pub utensils: Utensils,
+    /// Whether the kitchen was given rather than the example's.
+    pub kitchen_given: bool,
+    kitchen: KitchenList,
+}
+
+/// The kitchen as read: its text (parsed into objects only when asked, as
+/// the problem matches a plain kitchen by its words), or objects already.
+#[derive(Clone, Debug)]
+enum KitchenList {
+    Text { text: String, name: String },
+    Objects(Vec<ObjectSpec>),
+}
+
+impl Lists {
+    /// The kitchen's objects.
+    pub fn kitchen(&self) -> Result<Vec<ObjectSpec>> {
+        match &self.kitchen {
+            KitchenList::Text { text, name } => format::read_objects_str(text, name),
+            KitchenList::Objects(o) => Ok(o.clone()),
+        }
+    }
+
+    /// These lists with `kitchen` in place of the kitchen.
+    pub(crate) fn with_kitchen(&self, kitchen: &[ObjectSpec]) -> Lists {
+        Lists {
+            kitchen: KitchenList::Objects(kitchen.to_vec()),
+            kitchen_given: true,
+            ..self.clone()
+        }
+    }
+}
+
 /// A problem, its list of goals, and the user's costs.
 #[derive(Clone, Debug)]
 pub struct Dataset {
@@ -254,6 +295,8 @@ pub struct Dataset {
     /// The memory limit it was loaded under (`--memory-limit`, or what the
     /// machine had available); searches and writers check against it too.
     pub memory_limit: Option<MemoryLimit>,
+    /// The kitchen, motion and utensil lists as read.
+    pub lists: Lists,
 }
 
 impl Dataset {
@@ -280,7 +323,7 @@ impl Dataset {
         };
         files::check_sizes(&foon, read)?;
         let text = |file: File| inputs.read_text(file, limit);
-        let (kitchen_text, n) = text(File::Kitchen)?;
+        let (kitchen_text, kitchen_name) = text(File::Kitchen)?;
         // A kitchen in the plain form is matched as words of its text, and
         // goals in it are made specs without serde; any other list is read
         // whole (and any error worded) by the full reader.
@@ -288,7 +331,7 @@ impl Dataset {
         let kitchen = match format::plain_object_words(&kitchen_text) {
             Some(k) => k,
             None => {
-                kitchen_specs = format::read_objects_str(&kitchen_text, &n)?;
+                kitchen_specs = format::read_objects_str(&kitchen_text, &kitchen_name)?;
                 ObjectWords::of_specs(&kitchen_specs)
             }
         };
@@ -323,6 +366,15 @@ impl Dataset {
             reads,
             name: inputs.describe(),
             memory_limit: limit,
+            lists: Lists {
+                motions,
+                utensils,
+                kitchen_given: inputs.kitchen.is_some(),
+                kitchen: KitchenList::Text {
+                    text: kitchen_text,
+                    name: kitchen_name,
+                },
+            },
         })
     }
 
