@@ -372,7 +372,7 @@ fn bad_requests_are_400_with_a_message() {
         );
     }
     // A method a path does not take.
-    let r = s.raw(b"DELETE /api/search HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n");
+    let r = s.raw(b"DELETE /api/search HTTP/1.1\r\nHost: localhost\r\nConnection: close\r\n\r\n");
     assert_eq!(r.status, 405);
 }
 
@@ -427,8 +427,9 @@ fn unknown_paths_are_404_and_nothing_outside_the_data_is_served() {
         "/Cargo.toml",
     ];
     for t in targets {
-        let r =
-            s.raw(format!("GET {t} HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n").as_bytes());
+        let r = s.raw(
+            format!("GET {t} HTTP/1.1\r\nHost: localhost\r\nConnection: close\r\n\r\n").as_bytes(),
+        );
         assert!(r.status == 404 || r.status == 400, "{t}: {}", r.status);
         for leaked in ["SECRET", "root:", "[package]", "fn main", "//\nO\t"] {
             assert!(!r.body.contains(leaked), "{t} served {leaked:?}");
@@ -439,9 +440,9 @@ fn unknown_paths_are_404_and_nothing_outside_the_data_is_served() {
     }
     // The absolute form, and a request target that is no path at all.
     for request in [
-        "GET http://x/../secret.txt HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n",
-        "GET ../secret.txt HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n",
-        "GET * HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n",
+        "GET http://localhost/../secret.txt HTTP/1.1\r\nHost: localhost\r\nConnection: close\r\n\r\n",
+        "GET ../secret.txt HTTP/1.1\r\nHost: localhost\r\nConnection: close\r\n\r\n",
+        "GET * HTTP/1.1\r\nHost: localhost\r\nConnection: close\r\n\r\n",
     ] {
         let r = s.raw(request.as_bytes());
         assert!(
@@ -474,7 +475,7 @@ fn a_body_or_a_head_too_large_is_refused() {
         r.body
     );
     let head = format!(
-        "GET /api/goals HTTP/1.1\r\nHost: x\r\nX-Long: {}\r\nConnection: close\r\n\r\n",
+        "GET /api/goals HTTP/1.1\r\nHost: localhost\r\nX-Long: {}\r\nConnection: close\r\n\r\n",
         "y".repeat(200 << 10)
     );
     let r = s.raw(head.as_bytes());
@@ -487,7 +488,7 @@ fn a_body_or_a_head_too_large_is_refused() {
     // through (200): refused with 431 (by our check, with the JSON error,
     // or by hyper's, should the head come in reads past its buffer).
     let head = format!(
-        "GET /api/goals HTTP/1.1\r\nHost: x\r\nX-Long: {}\r\nConnection: close\r\n\r\n",
+        "GET /api/goals HTTP/1.1\r\nHost: localhost\r\nX-Long: {}\r\nConnection: close\r\n\r\n",
         "y".repeat(100_000)
     );
     let r = s.raw(head.as_bytes());
@@ -501,7 +502,7 @@ fn a_client_that_sends_its_head_too_slowly_is_cut_off() {
     use std::io::{Read, Write};
     let s = Server::start(&[]);
     let mut c = std::net::TcpStream::connect(s.addr).unwrap();
-    c.write_all(b"GET /api/goals HTTP/1.1\r\nHost: x\r\n")
+    c.write_all(b"GET /api/goals HTTP/1.1\r\nHost: localhost\r\n")
         .unwrap();
     c.set_read_timeout(Some(std::time::Duration::from_secs(30)))
         .unwrap();
@@ -636,4 +637,417 @@ fn suggestions_are_every_object_that_holds_the_text_labels_first() {
         let two = s.get(&format!("/api/objects?q={}&limit=2", enc(q))).json();
         assert_eq!(two["objects"].as_array().unwrap().len(), want.len().min(2));
     }
+}
+
+// ---- issue 27: the server hardened ---------------------------------------
+
+/// `curl -s -i ARGS URL`: the status and the body.
+fn curl(args: &[&str], url: &str) -> (u16, String) {
+    let out = std::process::Command::new("curl")
+        .args(["-s", "-i", "--max-time", "30"])
+        .args(args)
+        .arg(url)
+        .output()
+        .expect("curl runs");
+    let text = String::from_utf8_lossy(&out.stdout).to_string();
+    let status = text
+        .split(' ')
+        .nth(1)
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(0);
+    let body = text
+        .split_once("\r\n\r\n")
+        .map_or("", |(_, b)| b)
+        .to_string();
+    (status, body)
+}
+
+#[test]
+fn a_rebound_name_or_another_site_is_refused() {
+    let s = Server::start(&[]);
+    let url = |path: &str| format!("http://{}{path}", s.addr);
+    let own = format!("Origin: http://{}", s.addr);
+    // DNS rebinding: a page of evil.example.com whose name now points here.
+    for path in [
+        "/api/info",
+        "/api/goals",
+        "/",
+        "/app.js",
+        "/api/search?goal=lemonade",
+    ] {
+        let (status, body) = curl(
+            &[
+                "-H",
+                "Host: evil.example.com",
+                "-H",
+                "Origin: http://evil.example.com",
+            ],
+            &url(path),
+        );
+        assert_eq!(status, 403, "{path}: {body}");
+        assert!(body.contains("not this server's"), "{path}: {body}");
+        assert!(
+            !body.contains("lemonade") && !body.contains("<html"),
+            "{body}"
+        );
+        let (status, _) = curl(&["-H", "Host: evil.example.com:8321"], &url(path));
+        assert_eq!(status, 403, "{path} without an Origin");
+    }
+    // Another site's page, the Host right: its Origin, or the browser's word.
+    let (status, body) = curl(
+        &["-H", "Origin: http://evil.example.com"],
+        &url("/api/info"),
+    );
+    assert_eq!(status, 403, "{body}");
+    assert!(body.contains("Origin"), "{body}");
+    let (status, _) = curl(&["-H", "Origin: null"], &url("/api/info"));
+    assert_eq!(status, 403);
+    let (status, _) = curl(&["-H", "Sec-Fetch-Site: cross-site"], &url("/app.js"));
+    assert_eq!(status, 403);
+    // A POST a form or a no-cors fetch could send: not JSON.
+    for t in [
+        "text/plain",
+        "application/x-www-form-urlencoded",
+        "multipart/form-data",
+    ] {
+        let (status, body) = curl(
+            &[
+                "-H",
+                &format!("Content-Type: {t}"),
+                "--data",
+                "{\"goal\":\"lemonade\"}",
+            ],
+            &url("/api/search"),
+        );
+        assert_eq!(status, 415, "{t}: {body}");
+        assert!(body.contains("application/json"), "{body}");
+    }
+    // The page itself: its own Host and Origin, JSON posts.
+    for host in [s.addr.to_string(), format!("localhost:{}", s.addr.port())] {
+        let (status, body) = curl(&["-H", &format!("Host: {host}")], &url("/api/info"));
+        assert_eq!(status, 200, "{host}: {body}");
+    }
+    let (status, body) = curl(
+        &[
+            "-H",
+            &own,
+            "-H",
+            "Sec-Fetch-Site: same-origin",
+            "-H",
+            "Content-Type: application/json; charset=utf-8",
+            "--data",
+            "{\"goal\":\"lemonade\"}",
+        ],
+        &url("/api/search"),
+    );
+    assert_eq!(status, 200, "{body}");
+    let (status, _) = curl(&["-H", "Sec-Fetch-Site: none"], &url("/"));
+    assert_eq!(status, 200, "an address typed by the user");
+}
+
+#[test]
+fn more_than_100_headers_are_431_with_the_json_error() {
+    let s = Server::start(&[]);
+    let mut head = String::from("GET /api/goals HTTP/1.1\r\nHost: localhost\r\n");
+    for i in 0..120 {
+        head += &format!("X-H{i}: v\r\n");
+    }
+    head += "Connection: close\r\n\r\n";
+    let r = s.raw(head.as_bytes());
+    assert_fails(&r, 431, "more than 100", "120 headers");
+    assert_eq!(s.get("/api/goals").status, 200);
+}
+
+#[test]
+fn messages_quote_at_most_80_characters_of_what_was_sent() {
+    let s = Server::start(&[]);
+    let long = "q".repeat(50_000);
+    for path in [
+        format!("/api/search?goal={long}"),
+        format!("/api/search?goal=lemonade&algorithm={long}"),
+        format!("/api/search?{long}=1"),
+        format!("/api/objects?q=a&limit={long}"),
+        format!("/api/around?label={long}"),
+    ] {
+        let r = s.get(&path);
+        assert_eq!(r.status, 400, "{}", &r.body[..r.body.len().min(200)]);
+        assert!(r.body.len() < 1500, "{} bytes", r.body.len());
+        assert!(!r.body.contains(&"q".repeat(81)), "{}", &r.body[..200]);
+    }
+    let big = "w".repeat(3 << 20);
+    for body in [
+        format!("{{\"goal\": \"{big}\"}}"),
+        format!("{{\"goal\": \"lemonade\", \"algorithm\": \"{big}\"}}"),
+        format!("{{\"goal\": \"lemonade\", \"{big}\": 1}}"),
+        format!("{{\"goal\": 1, \"kitchen\": [\"{big}\"]}}"),
+    ] {
+        let started = std::time::Instant::now();
+        let r = s.post("/api/search", &body);
+        assert_eq!(r.status, 400, "{}", &r.body[..r.body.len().min(200)]);
+        assert!(r.body.len() < 2500, "{} bytes echoed", r.body.len());
+        assert!(!r.body.contains(&"w".repeat(81)));
+        assert!(started.elapsed().as_secs() < 5, "{:?}", started.elapsed());
+    }
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_goal_label_of_millions_of_characters_is_answered_at_once() {
+    let data = common::shared_data();
+    let s = Server::start(&["--data", data.to_str().unwrap()]);
+    // Took 38-40 s of a core in the closest-label suggestion.
+    let label = "saladx".repeat(650_000);
+    let started = std::time::Instant::now();
+    let r = s.post("/api/search", &format!("{{\"goal\": \"{label}\"}}"));
+    let took = started.elapsed();
+    assert_fails(&r, 400, "is not in the FOON", "a 3.9 MB label");
+    assert!(took.as_secs_f64() < 3.0, "{took:?}");
+    assert!(r.body.len() < 2000, "{} bytes", r.body.len());
+    assert_eq!(s.get("/api/search?goal=ice").status, 200);
+}
+
+/// A FOON whose fewest-units tree is a set cover: 60 objects, each made
+/// from any of 3 of 40 shared ones (drawn by a fixed LCG), all needed by
+/// the goal. `optimal` and `max-success` run past 20 s on it.
+fn set_cover_data() -> tempfile::TempDir {
+    let dir = tempfile::tempdir().unwrap();
+    let (n, m) = (60, 40);
+    let mut seed: u64 = 1;
+    let mut next = || {
+        seed = seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (seed >> 33) as usize
+    };
+    let mut foon = String::from("//\n");
+    for j in 0..m {
+        foon += &format!("O\tk{j}\nS\traw\nM\tprep\nO\ts{j}\nS\tdone\n//\n");
+    }
+    for i in 0..n {
+        let mut picked: Vec<usize> = Vec::new();
+        while picked.len() < 3 {
+            let j = next() % m;
+            if !picked.contains(&j) {
+                picked.push(j);
+            }
+        }
+        for j in picked {
+            foon += &format!("O\ts{j}\nS\tdone\nM\tmake\nO\tx{i}\nS\tdone\n//\n");
+        }
+    }
+    for i in 0..n {
+        foon += &format!("O\tx{i}\nS\tdone\n");
+    }
+    foon += "M\tmix\nO\tgoal\nS\tdone\n//\n";
+    let kitchen: Vec<String> = (0..m)
+        .map(|j| format!("{{\"label\": \"k{j}\", \"states\": [\"raw\"]}}"))
+        .collect();
+    let p = dir.path();
+    std::fs::write(p.join("FOON.txt"), foon).unwrap();
+    std::fs::write(p.join("kitchen.json"), format!("[{}]", kitchen.join(","))).unwrap();
+    std::fs::write(
+        p.join("goal_nodes.json"),
+        "[{\"label\": \"goal\", \"states\": [\"done\"]}]",
+    )
+    .unwrap();
+    std::fs::write(p.join("motion.txt"), "prep\t0.9\nmake\t0.8\nmix\t0.9\n").unwrap();
+    std::fs::write(p.join("utensils.txt"), "").unwrap();
+    dir
+}
+
+#[test]
+fn a_search_stopped_by_its_deadline_is_503_never_a_tree() {
+    let data = set_cover_data();
+    let s = Server::start(&[
+        "--data",
+        data.path().to_str().unwrap(),
+        "--work-time",
+        "0.4",
+    ]);
+    for a in ["optimal", "max-success"] {
+        let started = std::time::Instant::now();
+        let r = s.get(&format!("/api/search?goal=goal&algorithm={a}"));
+        assert_fails(&r, 503, "took longer than 0.4 s", a);
+        assert!(
+            started.elapsed().as_secs_f64() < 3.0,
+            "{a}: {:?}",
+            started.elapsed()
+        );
+        let r = s.get(&format!("/api/tree.svg?goal=goal&algorithm={a}"));
+        assert_fails(&r, 503, "took longer than 0.4 s", a);
+    }
+    let r = s.get("/api/experiment");
+    assert_fails(&r, 503, "took longer than 0.4 s", "the experiment");
+    // The quick ones still answer.
+    assert_eq!(
+        s.get("/api/search?goal=goal&algorithm=gbfs-inputs").status,
+        200
+    );
+}
+
+#[test]
+fn ctrl_c_during_two_long_requests_ends_the_server_within_3_s() {
+    let data = set_cover_data();
+    let s = Server::start(&["--data", data.path().to_str().unwrap()]);
+    let addr = s.addr;
+    let clients: Vec<_> = ["optimal", "max-success"]
+        .into_iter()
+        .map(|a| {
+            std::thread::spawn(move || {
+                use std::io::{Read, Write};
+                let mut c = std::net::TcpStream::connect(addr).unwrap();
+                let req = format!(
+                    "GET /api/search?goal=goal&algorithm={a} HTTP/1.1\r\nHost: localhost\r\nConnection: close\r\n\r\n"
+                );
+                c.write_all(req.as_bytes()).unwrap();
+                let mut answer = Vec::new();
+                let _ = c.read_to_end(&mut answer);
+                String::from_utf8_lossy(&answer).to_string()
+            })
+        })
+        .collect();
+    // Both searches under way.
+    std::thread::sleep(std::time::Duration::from_millis(700));
+    let mut s = s;
+    assert_eq!(unsafe { libc::kill(s.child.id() as i32, libc::SIGINT) }, 0);
+    let started = std::time::Instant::now();
+    let status = loop {
+        if let Some(st) = s.child.try_wait().unwrap() {
+            break st;
+        }
+        assert!(
+            started.elapsed() < std::time::Duration::from_secs(3),
+            "still running 3 s after Ctrl-C"
+        );
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    };
+    assert!(status.success(), "{status:?}");
+    for c in clients {
+        let answer = c.join().unwrap();
+        // The stopped searches are no trees.
+        assert!(!answer.starts_with("HTTP/1.1 200"), "{answer}");
+    }
+}
+
+/// The shared kitchen and `n` more objects, as JSON.
+fn big_kitchen(n: usize) -> String {
+    let shared = std::fs::read_to_string(common::shared_data().join("kitchen.json")).unwrap();
+    let mut items: Vec<Value> = serde_json::from_str(&shared).unwrap();
+    items.extend(
+        (0..n).map(
+            |i| serde_json::json!({"label": format!("kitchen thing {i}"), "states": ["plain"]}),
+        ),
+    );
+    serde_json::to_string(&items).unwrap()
+}
+
+/// The process's peak resident size (`VmHWM`), in KiB.
+fn peak_kib(pid: u32) -> u64 {
+    let status = std::fs::read_to_string(format!("/proc/{pid}/status")).unwrap();
+    let line = status.lines().find(|l| l.starts_with("VmHWM:")).unwrap();
+    line.split_whitespace().nth(1).unwrap().parse().unwrap()
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn after_a_burst_the_server_answers_again_at_once() {
+    let data = common::shared_data();
+    let s = std::sync::Arc::new(Server::start(&[
+        "--data",
+        data.to_str().unwrap(),
+        "--memory-limit",
+        "75",
+    ]));
+    // 16 kitchens of 2.5 MB at once: today's main peaked at 122 MiB, kept
+    // 83 MiB resident after, and refused every search from then on
+    // ("searching needs about 90 kB more, with 83 MiB in use").
+    let body = std::sync::Arc::new(format!(
+        "{{\"goal\": \"ice\", \"kitchen\": {}}}",
+        big_kitchen(45_000)
+    ));
+    assert!(body.len() < 4 << 20);
+    let burst = |n: usize, body: &std::sync::Arc<String>| -> Vec<u16> {
+        let threads: Vec<_> = (0..n)
+            .map(|_| {
+                let (s, body) = (s.clone(), body.clone());
+                std::thread::spawn(move || s.post("/api/search", &body).status)
+            })
+            .collect();
+        threads.into_iter().map(|t| t.join().unwrap()).collect()
+    };
+    let statuses = burst(16, &body);
+    // Each is answered or refused for the memory, none left hanging.
+    assert!(
+        statuses.iter().all(|&c| c == 200 || c == 503),
+        "{statuses:?}"
+    );
+    let started = std::time::Instant::now();
+    let r = s.get("/api/search?goal=ice");
+    assert_eq!(r.status, 200, "{}", r.body);
+    assert!(
+        started.elapsed().as_secs_f64() < 1.0,
+        "{:?}",
+        started.elapsed()
+    );
+    let peak = peak_kib(s.child.id());
+    assert!(peak < 75 << 10, "peak {peak} KiB over the limit of 75 MiB");
+    // Kitchens that fit are still searched, several at once.
+    let small = std::sync::Arc::new(format!(
+        "{{\"goal\": \"ice\", \"kitchen\": {}}}",
+        big_kitchen(2_000)
+    ));
+    assert_eq!(burst(4, &small), [200; 4]);
+}
+
+/// A chain of `n` units, c0 (in the kitchen) to cN, both ends goals.
+fn chain_data(n: usize) -> tempfile::TempDir {
+    let dir = tempfile::tempdir().unwrap();
+    let mut foon = String::from("//\n");
+    for i in 1..=n {
+        foon += &format!("O\tc{}\nS\tdone\nM\tcook\nO\tc{i}\nS\tdone\n//\n", i - 1);
+    }
+    let p = dir.path();
+    std::fs::write(p.join("FOON.txt"), foon).unwrap();
+    std::fs::write(
+        p.join("kitchen.json"),
+        "[{\"label\": \"c0\", \"states\": [\"done\"]}]",
+    )
+    .unwrap();
+    std::fs::write(
+        p.join("goal_nodes.json"),
+        format!("[{{\"label\": \"c{n}\", \"states\": [\"done\"]}}, {{\"label\": \"c5\", \"states\": [\"done\"]}}]"),
+    )
+    .unwrap();
+    std::fs::write(p.join("motion.txt"), "cook\t0.9\n").unwrap();
+    std::fs::write(p.join("utensils.txt"), "").unwrap();
+    dir
+}
+
+#[test]
+fn an_answer_past_the_memory_limit_is_refused_before_it_is_made() {
+    let data = chain_data(20_000);
+    let s = Server::start(&[
+        "--data",
+        data.path().to_str().unwrap(),
+        "--memory-limit",
+        "60",
+    ]);
+    for path in [
+        "/api/tree.svg?goal=c20000&algorithm=gbfs-inputs",
+        "/api/search?goal=c20000&algorithm=gbfs-inputs",
+    ] {
+        let started = std::time::Instant::now();
+        let r = s.get(path);
+        assert_fails(&r, 503, "the answer needs about", path);
+        assert!(r.body.contains("--memory-limit"), "{}", r.body);
+        assert!(
+            started.elapsed().as_secs_f64() < 2.0,
+            "{path}: {:?}",
+            started.elapsed()
+        );
+    }
+    // A small tree of the same FOON is drawn.
+    let r = s.get("/api/tree.svg?goal=c5&algorithm=gbfs-inputs");
+    assert_eq!(r.status, 200, "{}", r.body);
+    assert!(r.body.starts_with("<svg") || r.body.starts_with("<?xml"));
 }

@@ -48,12 +48,16 @@ pub fn resolve(p: &Problem, goals: &[ObjectSpec], query: &str) -> Result<(ObjId,
         _ => Err(Error::Goal(GoalError {
             wants_full_object: !with_label.is_empty(),
             message: if with_label.is_empty() {
-                let mut m = format!("`{q}` is in the FOON but no unit makes it");
+                let mut m = format!(
+                    "`{}` is in the FOON but no unit makes it",
+                    crate::error::excerpt(&q)
+                );
                 add_close_goals(&mut m, goals, &q);
                 m
             } else {
                 format!(
-                    "`{q}` names {} objects that units make, and it is not in the goal list; give the goal in full. Some of them:\n  {}",
+                    "`{}` names {} objects that units make, and it is not in the goal list; give the goal in full. Some of them:\n  {}",
+                    crate::error::excerpt(&q),
                     with_label.len(),
                     words::bounded(with_label.iter().map(|&o| f.describe(o)), 8, "\n  ")
                 )
@@ -95,7 +99,7 @@ fn not_found(p: &Problem, spec: &ObjectSpec) -> GoalError {
         return GoalError {
             message: format!(
                 "the goal `{}` is not in the FOON: the FOON has 0 units ({})",
-                crate::util::intern::normalize(&spec.label),
+                crate::error::excerpt(&crate::util::intern::normalize(&spec.label)),
                 if f.sources().is_empty() {
                     "nothing was read".to_string()
                 } else {
@@ -118,11 +122,15 @@ fn not_found(p: &Problem, spec: &ObjectSpec) -> GoalError {
                 .map(|o| o.describe(&f.names))
                 .collect();
             format!(
-                "the goal `{label}` is not in the FOON in that state; objects with that label:\n  {}",
+                "the goal `{}` is not in the FOON in that state; objects with that label:\n  {}",
+                crate::error::excerpt(&label),
                 words::bounded(&same, 5, "\n  ")
             )
         }
-        _ => format!("the goal `{label}` is not in the FOON"),
+        _ => format!(
+            "the goal `{}` is not in the FOON",
+            crate::error::excerpt(&label)
+        ),
     };
     let close = closest_labels(p, &label, 5);
     if !close.is_empty() {
@@ -154,46 +162,159 @@ pub fn closest_labels_in(f: &crate::model::graph::Foon, word: &str, n: usize) ->
         .collect()
 }
 
-/// The `n` of `labels` (sorted, distinct) nearest to `word`: within an
-/// edit distance of half its length (at least 2), or containing it or
-/// contained in it; ties alphabetical.
-fn closest<'a>(labels: impl IntoIterator<Item = &'a str>, word: &str, n: usize) -> Vec<&'a str> {
-    let mut scored: Vec<(usize, &str)> = labels
-        .into_iter()
-        .filter(|l| *l != word)
-        .map(|l| (edit_distance(word, l), l))
-        .collect();
-    scored.sort();
-    let limit = (word.chars().count() / 2).max(2);
-    scored
-        .into_iter()
-        .filter(|(d, l)| *d <= limit || l.contains(word) || word.contains(l))
-        .take(n)
-        .map(|(_, l)| l)
-        .collect()
-}
+/// The most characters of a word the suggestions compare: a label typed
+/// longer than this is cut (no FOON label is near that long, and the
+/// comparison of each label costs this many characters times the distance
+/// allowed).
+pub const SUGGEST_CHARS: usize = 48;
 
-fn edit_distance(a: &str, b: &str) -> usize {
-    let b: Vec<char> = b.chars().collect();
-    let mut row: Vec<usize> = (0..=b.len()).collect();
-    for (i, ca) in a.chars().enumerate() {
-        let mut prev = row[0];
-        row[0] = i + 1;
-        for (j, &cb) in b.iter().enumerate() {
-            let cur = row[j + 1];
-            row[j + 1] = (prev + usize::from(ca != cb)).min(row[j] + 1).min(cur + 1);
-            prev = cur;
+/// The `n` of `labels` (sorted, distinct) nearest to `word` (its first
+/// [`SUGGEST_CHARS`] characters): within an edit distance of half its
+/// length (at least 2), or containing it or contained in it; ties
+/// alphabetical. Each label costs at most the word's length times twice
+/// the distance allowed; the loop stops at Ctrl-C or the thread's deadline
+/// ([`crate::util::interrupt`]) with what it has found so far.
+fn closest<'a>(labels: impl IntoIterator<Item = &'a str>, word: &str, n: usize) -> Vec<&'a str> {
+    let cut: Vec<char> = word.chars().take(SUGGEST_CHARS).collect();
+    let word: String = cut.iter().collect();
+    let limit = (cut.len() / 2).max(2);
+    let mut poll = crate::util::interrupt::Poll::new();
+    let mut scored: Vec<(usize, &str)> = Vec::new();
+    for l in labels {
+        if poll.stop() {
+            break;
+        }
+        if l == word {
+            continue;
+        }
+        let d = bounded_distance(&cut, l, limit);
+        if let Some(d) = d {
+            scored.push((d, l));
+        } else if l.contains(word.as_str()) || word.contains(l) {
+            // Past the distance but related: ranked by it too, a long
+            // label's distance counted on its start.
+            let d = bounded_distance(&cut, l, cut.len() + SUGGEST_CHARS);
+            scored.push((d.unwrap_or(usize::MAX), l));
         }
     }
-    row[b.len()]
+    scored.sort();
+    scored.into_iter().take(n).map(|(_, l)| l).collect()
+}
+
+/// The edit distance of `a` and `b` when it is at most `limit`, else
+/// `None`: only the band of width `2 limit + 1` around the diagonal is
+/// computed, and the comparison ends once a whole row is past the limit.
+fn bounded_distance(a: &[char], b: &str, limit: usize) -> Option<usize> {
+    let b: Vec<char> = b.chars().take(a.len() + limit + 1).collect();
+    if b.len().abs_diff(a.len()) > limit {
+        return None;
+    }
+    let far = limit + 1;
+    let mut prev: Vec<usize> = (0..=b.len()).map(|j| j.min(far)).collect();
+    let mut cur = vec![far; b.len() + 1];
+    for i in 1..=a.len() {
+        let (lo, hi) = (i.saturating_sub(limit), (i + limit).min(b.len()));
+        let mut best = far;
+        if lo == 0 {
+            cur[0] = i.min(far);
+            best = cur[0];
+        } else {
+            cur[lo - 1] = far;
+        }
+        for j in lo.max(1)..=hi {
+            let v = (prev[j - 1] + usize::from(a[i - 1] != b[j - 1]))
+                .min(prev[j] + 1)
+                .min(cur[j - 1] + 1)
+                .min(far);
+            cur[j] = v;
+            best = best.min(v);
+        }
+        // The next row reads one cell past this band: beyond the limit.
+        if hi < b.len() {
+            cur[hi + 1] = far;
+        }
+        if best > limit {
+            return None;
+        }
+        std::mem::swap(&mut prev, &mut cur);
+    }
+    Some(prev[b.len()]).filter(|&d| d <= limit)
 }
 
 #[cfg(test)]
 mod tests {
     #[test]
     fn edit_distance_counts_edits() {
-        assert_eq!(super::edit_distance("salad", "salads"), 1);
-        assert_eq!(super::edit_distance("kitten", "sitting"), 3);
-        assert_eq!(super::edit_distance("", "abc"), 3);
+        let d = |a: &str, b: &str, limit| {
+            super::bounded_distance(&a.chars().collect::<Vec<_>>(), b, limit)
+        };
+        assert_eq!(d("salad", "salads", 2), Some(1));
+        assert_eq!(d("kitten", "sitting", 3), Some(3));
+        assert_eq!(d("kitten", "sitting", 2), None);
+        assert_eq!(d("", "abc", 3), Some(3));
+        assert_eq!(d("abc", "", 2), None);
+        assert_eq!(d("flour", "flower", 2), Some(2));
+        assert_eq!(d("tomato", "potato", 3), Some(2));
+        assert_eq!(d("ab", "ba", 2), Some(2));
+    }
+
+    /// The plain edit distance, for reference.
+    fn full(a: &str, b: &str) -> usize {
+        let b: Vec<char> = b.chars().collect();
+        let mut row: Vec<usize> = (0..=b.len()).collect();
+        for (i, ca) in a.chars().enumerate() {
+            let mut prev = row[0];
+            row[0] = i + 1;
+            for (j, &cb) in b.iter().enumerate() {
+                let cur = row[j + 1];
+                row[j + 1] = (prev + usize::from(ca != cb)).min(row[j] + 1).min(cur + 1);
+                prev = cur;
+            }
+        }
+        row[b.len()]
+    }
+
+    #[test]
+    fn the_banded_distance_is_the_distance_within_its_limit() {
+        // Every pair of words of up to 5 letters over a 3-letter alphabet.
+        let mut words = vec![String::new()];
+        for _ in 0..5 {
+            let longer: Vec<String> = words
+                .iter()
+                .filter(|w| w.len() == words.last().unwrap().len())
+                .flat_map(|w| ["a", "b", "c"].map(|c| format!("{w}{c}")))
+                .collect();
+            words.extend(longer);
+        }
+        let sample: Vec<&String> = words.iter().step_by(7).collect();
+        for a in &sample {
+            let chars: Vec<char> = a.chars().collect();
+            for b in &sample {
+                for limit in 0..4 {
+                    let d = full(a, b);
+                    let want = (d <= limit).then_some(d);
+                    assert_eq!(
+                        super::bounded_distance(&chars, b, limit),
+                        want,
+                        "{a} {b} {limit}"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn a_label_of_millions_of_characters_is_suggested_for_at_once() {
+        let labels = ["salad", "salt", "sugar"];
+        let word = "salx".repeat(1_000_000);
+        let started = std::time::Instant::now();
+        let close = super::closest(labels, &word, 5);
+        assert!(
+            started.elapsed().as_secs_f64() < 0.5,
+            "{:?}",
+            started.elapsed()
+        );
+        assert!(close.len() <= 5);
+        assert_eq!(super::closest(labels, "salat", 2), ["salad", "salt"]);
     }
 }

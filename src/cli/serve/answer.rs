@@ -56,9 +56,39 @@ impl From<foon::Error> for Fail {
     }
 }
 
+/// The most characters a message has, whatever it quotes.
+pub const MESSAGE_CHARS: usize = 2000;
+
+/// `message` with every quoted part (between backquotes or double quotes:
+/// serde's and the library's messages quote what was sent) cut to
+/// [`foon::error::QUOTE_CHARS`], and the whole to [`MESSAGE_CHARS`], so that
+/// no answer echoes a long input.
+pub fn bounded(message: &str) -> String {
+    let mut out = String::with_capacity(message.len().min(MESSAGE_CHARS + 8));
+    let mut quoted = false;
+    let mut rest = message;
+    while !rest.is_empty() {
+        let end = rest.find(['`', '"']).unwrap_or(rest.len());
+        let run = &rest[..end];
+        if quoted {
+            out.push_str(&foon::error::excerpt(run));
+        } else {
+            out.push_str(run);
+        }
+        if let Some(mark) = rest[end..].chars().next() {
+            out.push(mark);
+            quoted = !quoted;
+            rest = &rest[end + mark.len_utf8()..];
+        } else {
+            rest = "";
+        }
+    }
+    foon::error::excerpt_to(&out, MESSAGE_CHARS).into_owned()
+}
+
 impl IntoResponse for Fail {
     fn into_response(self) -> Response {
-        let body = serde_json::json!({ "error": self.message }).to_string() + "\n";
+        let body = serde_json::json!({ "error": bounded(&self.message) }).to_string() + "\n";
         (
             self.status,
             [(header::CONTENT_TYPE, "application/json; charset=utf-8")],
@@ -110,5 +140,20 @@ impl IntoResponse for Body {
             self.text,
         )
             .into_response()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn a_message_quotes_at_most_80_characters_of_each_input() {
+        let long = "x".repeat(50_000);
+        let m = super::bounded(&format!(
+            "unknown field `{long}`, expected \"{long}\" or `a`"
+        ));
+        assert!(m.len() < 300, "{}", m.len());
+        assert!(m.ends_with("…\" or `a`"), "{m}");
+        assert_eq!(super::bounded("plain `short` text"), "plain `short` text");
+        assert!(super::bounded(&long).chars().count() <= super::MESSAGE_CHARS + 1);
     }
 }

@@ -21,7 +21,10 @@ pub const HEAD_TIME: Duration = Duration::from_secs(10);
 /// The longest a connection lives, however busy.
 pub const CONNECTION_TIME: Duration = Duration::from_secs(600);
 /// How long the requests under way get after Ctrl-C.
-const DRAIN_TIME: Duration = Duration::from_secs(3);
+const DRAIN_TIME: Duration = Duration::from_millis(2500);
+/// How long the work still running after that gets before the process
+/// ends: the two stay within the 3 s docs/serve.md promises.
+pub const LEFT_TIME: Duration = Duration::from_millis(300);
 /// How often the loop looks at the Ctrl-C flag.
 const STOP_POLL: Duration = Duration::from_millis(100);
 /// The read buffer, which bounds a request's head.
@@ -61,6 +64,9 @@ pub async fn serve(listener: TcpListener, app: Router) {
                     .timer(TokioTimer::new())
                     .header_read_timeout(HEAD_TIME)
                     .max_buf_size(HEAD_BYTES)
+                    // hyper's own count would answer 431 with no body; the
+                    // routes count headers against their bound instead.
+                    .max_headers(HEAD_BYTES / 4)
                     .serve_connection(TokioIo::new(stream), TowerToHyperService::new(app.clone()));
                 let conn = graceful.watch(conn);
                 tokio::spawn(async move {

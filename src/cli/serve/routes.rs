@@ -5,11 +5,14 @@
 //! once, each bounded in time.
 
 use super::answer::{Body, Fail};
+use super::answer_size::{self, tree_bytes};
 use super::assets;
+use super::budget::{self, Budget, Ticket};
+use super::guard::Hosts;
 use super::params::{Query, RETRIEVAL_PARAMS, Retrieval, kitchen_body};
 use axum::Router;
 use axum::body::Bytes;
-use axum::extract::State as Shared;
+use axum::extract::{Extension, State as Shared};
 use axum::http::{StatusCode, Uri};
 use axum::response::{IntoResponse, Response};
 use axum::routing::{MethodRouter, get};
@@ -18,14 +21,15 @@ use foon::emit::{json, picture};
 use foon::{Algorithm, Dataset, Mode, ObjId, ObjectSpec, Selection, UnitId};
 use serde::Serialize;
 use std::sync::{Arc, OnceLock};
-use std::time::Duration;
+use std::time::{Duration, Instant};
 use tokio::sync::Semaphore;
 
 /// The largest request body: a kitchen of some thousand objects fits.
 pub const BODY_BYTES: usize = 4 << 20;
 /// The longest a request may wait for a free core.
 pub const QUEUE_TIME: Duration = Duration::from_secs(20);
-/// The longest one piece of work (a search, an experiment) may take.
+/// The longest one piece of work (a search, an experiment) may take, by
+/// default.
 pub const WORK_TIME: Duration = Duration::from_secs(60);
 /// The most units a picture of the graph may have, as `foon draw`'s default.
 pub const MAX_DRAW_UNITS: u32 = 150;
@@ -40,53 +44,129 @@ pub struct State {
     workers: Arc<Semaphore>,
     /// The experiment of the loaded kitchen, sound and paper, once run.
     experiments: [OnceLock<String>; 2],
+    /// The memory the requests may hold, shared out by estimate.
+    pub budget: Budget,
+    /// The longest one piece of work may take ([`WORK_TIME`] unless the
+    /// hidden `--work-time` of the tests says otherwise).
+    pub work_time: Duration,
+    /// The hosts the server answers to.
+    pub hosts: Hosts,
+}
+
+/// The share of the budget a piece of work holds, which it may add to.
+pub struct Room<'a> {
+    budget: &'a Budget,
+    ticket: &'a Ticket,
+}
+
+impl Room<'_> {
+    /// Adds `bytes` for `what`, refused when it is not free now.
+    pub fn take(&self, bytes: u64, what: &str) -> Result<(), Fail> {
+        self.budget.take_now(self.ticket, bytes, what)
+    }
 }
 
 impl State {
-    pub fn new(data: Dataset) -> State {
+    pub fn new(data: Dataset, budget: Budget, work_time: Duration, hosts: Hosts) -> State {
         let cores = std::thread::available_parallelism().map_or(2, |n| n.get());
         State {
             data,
             workers: Arc::new(Semaphore::new(cores)),
             experiments: [OnceLock::new(), OnceLock::new()],
+            budget,
+            work_time,
+            hosts,
         }
     }
 
+    /// The memory a search holds, and a copy of the problem when the
+    /// request brings its own kitchen (the copy holds about what the loaded
+    /// data does).
+    fn search_bytes(&self, own_kitchen: bool) -> u64 {
+        self.data.problem.search_bytes() + if own_kitchen { self.budget.baseline } else { 0 }
+    }
+
+    /// The rows of an experiment as NDJSON: a row's line without its tree
+    /// is under a KiB, a why-not's derivation aside.
+    fn experiment_bytes(&self) -> u64 {
+        (self.data.goals.len() * Algorithm::DEFAULT.len()) as u64 * (4 << 10)
+    }
+
+    /// The work was cut short: past its deadline, or Ctrl-C.
+    fn cut_short(&self, deadline: Instant) -> Fail {
+        if Instant::now() >= deadline {
+            Fail::unavailable(format!(
+                "the work took longer than {} s and was stopped; its answer is not given (try a faster algorithm)",
+                self.work_time.as_secs_f64()
+            ))
+        } else {
+            stopped()
+        }
+    }
+
+    /// The memory a request to `path` holds, estimated before its body is
+    /// read: the body and what is parsed of it, a search, a copy of the
+    /// problem when a body may bring a kitchen, an experiment's rows. Taken
+    /// whole on admission (a request that took a part and waited for the
+    /// rest could wait on others that wait on it); only the answer, sized
+    /// once the search is done, is added after, and then only if free.
+    fn need(&self, path: &str, body: u64) -> u64 {
+        let mut need = budget::REQUEST_BYTES + budget::body_bytes(body);
+        if path.starts_with("/api/") {
+            need += self.search_bytes(body > 0);
+        }
+        if path == "/api/experiment" {
+            need += self.experiment_bytes();
+        }
+        need
+    }
+
     /// Runs `f` on a blocking thread once a core is free, within
-    /// [`QUEUE_TIME`] and [`WORK_TIME`].
+    /// [`QUEUE_TIME`] and the work time. Work that was stopped (its
+    /// deadline, Ctrl-C) is a 503 whatever it answered.
     async fn work<T: Send + 'static>(
         self: &Arc<State>,
-        f: impl FnOnce(&State) -> Result<T, Fail> + Send + 'static,
+        ticket: Ticket,
+        f: impl FnOnce(&State, &Room) -> Result<T, Fail> + Send + 'static,
     ) -> Result<T, Fail> {
         let permit = tokio::time::timeout(QUEUE_TIME, self.workers.clone().acquire_owned())
             .await
             .map_err(|_| Fail::unavailable("the server is busy; try again"))?
-            .map_err(|_| Fail::unavailable("the server is stopping"))?;
+            .map_err(|_| stopped())?;
         let me = self.clone();
-        // The permit goes with the work, which stops at its deadline (the
-        // long searches poll it as they poll Ctrl-C) and so gives its core
-        // back soon after the answer below has timed out.
-        let deadline = std::time::Instant::now() + WORK_TIME;
+        // The permit and the ticket go with the work, which stops at its
+        // deadline (the long searches poll it as they poll Ctrl-C) and so
+        // gives its core and its memory back soon after the answer below
+        // has timed out.
+        let deadline = Instant::now() + self.work_time;
         let task = tokio::task::spawn_blocking(move || {
             let _permit = permit;
-            foon::interrupt::with_deadline(deadline, || f(&me))
+            foon::interrupt::with_deadline(deadline, || {
+                let room = Room {
+                    budget: &me.budget,
+                    ticket: &ticket,
+                };
+                let answer = f(&me, &room);
+                if foon::interrupt::requested() {
+                    return Err(me.cut_short(deadline));
+                }
+                answer
+            })
         });
-        match tokio::time::timeout(WORK_TIME, task).await {
+        match tokio::time::timeout(self.work_time, task).await {
             Ok(Ok(answer)) => answer,
             Ok(Err(_)) => Err(Fail {
                 status: StatusCode::INTERNAL_SERVER_ERROR,
                 message: "the search failed unexpectedly (a bug: please report it)".into(),
             }),
-            Err(_) => Err(Fail::unavailable(format!(
-                "the work took longer than {} s",
-                WORK_TIME.as_secs()
-            ))),
+            Err(_) => Err(self.cut_short(deadline)),
         }
     }
 }
 
 /// The server's routes.
 pub fn router(state: Arc<State>) -> Router {
+    let whole = QUEUE_TIME + state.work_time + Duration::from_secs(5);
     Router::new()
         .route("/", get(page))
         .route("/app.js", get(page))
@@ -105,21 +185,33 @@ pub fn router(state: Arc<State>) -> Router {
         .route("/api/around.svg", get(around_svg))
         .route("/api/experiment", get(experiment_get).post(experiment_post))
         .fallback(|uri: Uri| async move { Fail::not_found(uri.path()) })
-        .layer(axum::middleware::from_fn(head_within_bound))
         .layer(axum::extract::DefaultBodyLimit::max(BODY_BYTES))
         .layer(tower_http::limit::RequestBodyLimitLayer::new(BODY_BYTES))
+        .layer(axum::middleware::from_fn_with_state(state.clone(), admit))
+        .layer(axum::middleware::from_fn_with_state(
+            state.clone(),
+            from_here,
+        ))
+        .layer(axum::middleware::from_fn(head_within_bound))
         .layer(tower_http::timeout::TimeoutLayer::with_status_code(
             StatusCode::SERVICE_UNAVAILABLE,
-            QUEUE_TIME + WORK_TIME + Duration::from_secs(5),
+            whole,
         ))
-        .layer(axum::middleware::from_fn(errors_as_json))
+        .layer(axum::middleware::from_fn(move |r, n| {
+            errors_as_json(r, n, whole)
+        }))
         .with_state(state)
 }
 
+/// The most headers a request may have.
+pub const MAX_HEADERS: usize = 100;
+
 /// Refuses a request whose head (its target and headers) is over
-/// [`super::listen::HEAD_BYTES`] with 431. hyper's buffer bound, set to the
-/// same size, stops a head that comes in many reads, but one that arrives
-/// in a single read may pass it (a header of 100 KB did).
+/// [`super::listen::HEAD_BYTES`], or that has more than [`MAX_HEADERS`]
+/// headers, with 431. hyper's buffer bound, set to the same size, stops a
+/// head that comes in many reads, but one that arrives in a single read may
+/// pass it (a header of 100 KB did); hyper's own count is set past what the
+/// buffer holds, so that this check, with its JSON error, is the one met.
 async fn head_within_bound(
     request: axum::extract::Request,
     next: axum::middleware::Next,
@@ -129,23 +221,76 @@ async fn head_within_bound(
         .iter()
         .map(|(name, value)| name.as_str().len() + value.len() + 4)
         .sum();
-    if request.uri().to_string().len() + headers > super::listen::HEAD_BYTES {
-        return Fail {
+    let too_large = |message: String| {
+        Fail {
             status: StatusCode::REQUEST_HEADER_FIELDS_TOO_LARGE,
-            message: format!(
-                "the request's head is over {} KiB",
-                super::listen::HEAD_BYTES >> 10
-            ),
+            message,
         }
-        .into_response();
+        .into_response()
+    };
+    if request.uri().to_string().len() + headers > super::listen::HEAD_BYTES {
+        return too_large(format!(
+            "the request's head is over {} KiB",
+            super::listen::HEAD_BYTES >> 10
+        ));
     }
+    if request.headers().len() > MAX_HEADERS {
+        return too_large(format!(
+            "the request has {} headers, more than {MAX_HEADERS}",
+            request.headers().len()
+        ));
+    }
+    next.run(request).await
+}
+
+/// Refuses a request from another site or through another name
+/// ([`Hosts::check`]).
+async fn from_here(
+    Shared(s): Shared<Arc<State>>,
+    request: axum::extract::Request,
+    next: axum::middleware::Next,
+) -> Response {
+    match s.hosts.check(request.method(), request.headers()) {
+        Ok(()) => next.run(request).await,
+        Err(f) => f.into_response(),
+    }
+}
+
+/// Admits a request once the memory it will take ([`State::need`], from its
+/// body's length before the body is read) is free in the budget; the share
+/// goes with the request as a [`Ticket`], which its answer adds to.
+async fn admit(
+    Shared(s): Shared<Arc<State>>,
+    mut request: axum::extract::Request,
+    next: axum::middleware::Next,
+) -> Response {
+    use axum::body::HttpBody;
+    let body = request.body().size_hint();
+    let body = body.exact().unwrap_or(match body.upper() {
+        Some(n) => n,
+        None => BODY_BYTES as u64,
+    });
+    let ticket = Ticket::default();
+    let need = s.need(request.uri().path(), body.min(BODY_BYTES as u64));
+    if let Err(f) = s
+        .budget
+        .take(&ticket, need, "the request", QUEUE_TIME)
+        .await
+    {
+        return f.into_response();
+    }
+    request.extensions_mut().insert(ticket);
     next.run(request).await
 }
 
 /// Gives the answers of the bounds above, which tower-http writes as plain
 /// text (413: `length limit exceeded`) or with no body at all (503 past the
 /// time limit), the JSON error every other answer has.
-async fn errors_as_json(request: axum::extract::Request, next: axum::middleware::Next) -> Response {
+async fn errors_as_json(
+    request: axum::extract::Request,
+    next: axum::middleware::Next,
+    whole: Duration,
+) -> Response {
     let r = next.run(request).await;
     let json = r
         .headers()
@@ -155,10 +300,9 @@ async fn errors_as_json(request: axum::extract::Request, next: axum::middleware:
         StatusCode::PAYLOAD_TOO_LARGE if !json => {
             format!("the request's body is over {} MiB", BODY_BYTES >> 20)
         }
-        StatusCode::SERVICE_UNAVAILABLE if !json => format!(
-            "the request took longer than {} s",
-            (QUEUE_TIME + WORK_TIME + Duration::from_secs(5)).as_secs()
-        ),
+        StatusCode::SERVICE_UNAVAILABLE if !json => {
+            format!("the request took longer than {} s", whole.as_secs_f64())
+        }
         _ => return r,
     };
     Fail {
@@ -242,11 +386,15 @@ async fn kitchen(Shared(s): Shared<Arc<State>>, uri: Uri) -> Answer {
     Ok(Body::json(&all))
 }
 
-async fn objects(Shared(s): Shared<Arc<State>>, uri: Uri) -> Answer {
+async fn objects(
+    Shared(s): Shared<Arc<State>>,
+    Extension(t): Extension<Ticket>,
+    uri: Uri,
+) -> Answer {
     let q = Query::parse(&uri, &["q", "limit"])?;
     let text = q.required("q")?.to_string();
     let limit = q.number("limit", 20, MAX_SUGGESTIONS)? as usize;
-    s.work(move |s| {
+    s.work(t, move |s, _| {
         let d = &s.data;
         let found: Vec<ObjectJson> = d
             .objects_matching(&text, limit)
@@ -322,27 +470,41 @@ async fn unit(Shared(s): Shared<Arc<State>>, uri: Uri) -> Answer {
 
 /// Runs one retrieval on the loaded data or on a copy with the request's
 /// kitchen, and shapes its answer with `shape`.
-async fn retrieve(s: Arc<State>, r: Retrieval, shape: Shape) -> Answer {
-    s.work(move |s| {
+async fn retrieve(s: Arc<State>, t: Ticket, r: Retrieval, shape: Shape) -> Answer {
+    s.work(t, move |s, room| {
         let mode = if r.paper { Mode::Paper } else { Mode::Sound };
         let changed = r.kitchen.as_ref().map(|k| s.data.with_kitchen(k));
         let d = changed.as_ref().unwrap_or(&s.data);
         let row = d.search(&r.goal, r.algorithm, mode)?;
+        if foon::interrupt::requested() {
+            // Cut short: the work's end says why; nothing is built of it.
+            return Err(stopped());
+        }
         if let Outcome::NotInFoon(e) = &row.outcome {
             return Err(foon::Error::Goal(e.clone()).into());
         }
-        shape(d, &row, mode)
+        shape(d, &row, mode, room)
     })
     .await
 }
 
+/// Takes the memory the answer of `row` will hold, before it is made.
+fn room_for(d: &Dataset, row: &Row, shape: answer_size::Shape, room: &Room) -> Result<(), Fail> {
+    if let Outcome::Tree { found, .. } = &row.outcome {
+        room.take(tree_bytes(&d.problem, &found.tree, shape), "the answer")?;
+    }
+    Ok(())
+}
+
 /// Exactly `foon search --format json`.
-fn search_json(d: &Dataset, row: &Row, mode: Mode) -> Answer {
+fn search_json(d: &Dataset, row: &Row, mode: Mode, room: &Room) -> Answer {
+    room_for(d, row, answer_size::Shape::Json, room)?;
     Ok(Body::json(&json::row(&d.problem, row, mode, false, true)))
 }
 
 /// Exactly `foon search --format svg`.
-fn tree_svg(d: &Dataset, row: &Row, _: Mode) -> Answer {
+fn tree_svg(d: &Dataset, row: &Row, _: Mode, room: &Room) -> Answer {
+    room_for(d, row, answer_size::Shape::Svg, room)?;
     let p = &d.problem;
     let pic = match &row.outcome {
         Outcome::Tree {
@@ -359,7 +521,7 @@ fn tree_svg(d: &Dataset, row: &Row, _: Mode) -> Answer {
 
 /// Whether the goal can be made and, if not, why: the report `foon search`
 /// prints (without its `# ` marks) and the `cannot_make` key of its JSON.
-fn why_not_json(d: &Dataset, row: &Row, mode: Mode) -> Answer {
+fn why_not_json(d: &Dataset, row: &Row, mode: Mode, _: &Room) -> Answer {
     let p = &d.problem;
     let report = match &row.outcome {
         Outcome::CannotMake { why, .. } => Some(foon::emit::why_not::report(p, why)),
@@ -381,18 +543,23 @@ fn no_query(uri: &Uri) -> Result<(), Fail> {
 }
 
 /// What a retrieval's answer is made into.
-type Shape = fn(&Dataset, &Row, Mode) -> Answer;
+type Shape = fn(&Dataset, &Row, Mode, &Room) -> Answer;
 
 /// A retrieval's path: `GET` with a query string, `POST` with a JSON body.
 fn retrieval_route(shape: Shape) -> MethodRouter<Arc<State>> {
-    get(move |Shared(s): Shared<Arc<State>>, uri: Uri| async move {
-        let r = Retrieval::from_query(&Query::parse(&uri, &RETRIEVAL_PARAMS)?)?;
-        retrieve(s, r, shape).await
-    })
+    get(
+        move |Shared(s): Shared<Arc<State>>, Extension(t): Extension<Ticket>, uri: Uri| async move {
+            let r = Retrieval::from_query(&Query::parse(&uri, &RETRIEVAL_PARAMS)?)?;
+            retrieve(s, t, r, shape).await
+        },
+    )
     .post(
-        move |Shared(s): Shared<Arc<State>>, uri: Uri, body: Bytes| async move {
+        move |Shared(s): Shared<Arc<State>>,
+              Extension(t): Extension<Ticket>,
+              uri: Uri,
+              body: Bytes| async move {
             no_query(&uri)?;
-            retrieve(s, Retrieval::from_body(&body)?, shape).await
+            retrieve(s, t, Retrieval::from_body(&body)?, shape).await
         },
     )
 }
@@ -406,18 +573,27 @@ fn why_not_retrieval(mut r: Retrieval, named: bool) -> Retrieval {
     r
 }
 
-async fn why_not_get(Shared(s): Shared<Arc<State>>, uri: Uri) -> Answer {
+async fn why_not_get(
+    Shared(s): Shared<Arc<State>>,
+    Extension(t): Extension<Ticket>,
+    uri: Uri,
+) -> Answer {
     let q = Query::parse(&uri, &["goal", "goal_json", "algorithm"])?;
     let r = why_not_retrieval(Retrieval::from_query(&q)?, q.get("algorithm").is_some());
-    retrieve(s, r, why_not_json).await
+    retrieve(s, t, r, why_not_json).await
 }
 
-async fn why_not_post(Shared(s): Shared<Arc<State>>, uri: Uri, body: Bytes) -> Answer {
+async fn why_not_post(
+    Shared(s): Shared<Arc<State>>,
+    Extension(t): Extension<Ticket>,
+    uri: Uri,
+    body: Bytes,
+) -> Answer {
     no_query(&uri)?;
     let named = serde_json::from_slice::<serde_json::Value>(&body)
         .is_ok_and(|v| v.get("algorithm").is_some());
     let r = why_not_retrieval(Retrieval::from_body(&body)?, named);
-    retrieve(s, r, why_not_json).await
+    retrieve(s, t, r, why_not_json).await
 }
 
 fn around_selection(q: &Query) -> Result<Selection, Fail> {
@@ -427,10 +603,14 @@ fn around_selection(q: &Query) -> Result<Selection, Fail> {
     })
 }
 
-async fn around(Shared(s): Shared<Arc<State>>, uri: Uri) -> Answer {
+async fn around(
+    Shared(s): Shared<Arc<State>>,
+    Extension(t): Extension<Ticket>,
+    uri: Uri,
+) -> Answer {
     let q = Query::parse(&uri, &["label", "radius"])?;
     let selection = around_selection(&q)?;
-    s.work(move |s| {
+    s.work(t, move |s, _| {
         let d = &s.data;
         let units = d.select(&selection)?;
         let refs: Vec<UnitRef> = units.iter().map(|&u| unit_ref(d, u)).collect();
@@ -440,11 +620,15 @@ async fn around(Shared(s): Shared<Arc<State>>, uri: Uri) -> Answer {
 }
 
 /// Exactly `foon draw --around LABEL --radius N --max-units M`.
-async fn around_svg(Shared(s): Shared<Arc<State>>, uri: Uri) -> Answer {
+async fn around_svg(
+    Shared(s): Shared<Arc<State>>,
+    Extension(t): Extension<Ticket>,
+    uri: Uri,
+) -> Answer {
     let q = Query::parse(&uri, &["label", "radius", "max_units"])?;
     let selection = around_selection(&q)?;
     let max = q.number("max_units", MAX_DRAW_UNITS, MAX_DRAW_UNITS)? as usize;
-    s.work(move |s| {
+    s.work(t, move |s, _| {
         let pic = s.data.draw(&selection, max)?;
         Ok(Body::svg(picture::svg::picture(&pic)))
     })
@@ -477,9 +661,13 @@ fn stopped() -> Fail {
     Fail::unavailable("the server is stopping")
 }
 
-async fn experiment_get(Shared(s): Shared<Arc<State>>, uri: Uri) -> Answer {
+async fn experiment_get(
+    Shared(s): Shared<Arc<State>>,
+    Extension(t): Extension<Ticket>,
+    uri: Uri,
+) -> Answer {
     let paper = Query::parse(&uri, &["paper"])?.switch("paper")?;
-    s.work(move |s| {
+    s.work(t, move |s, _| {
         let cache = &s.experiments[paper as usize];
         if let Some(text) = cache.get() {
             return Ok(Body::ndjson(text.clone()));
@@ -490,10 +678,15 @@ async fn experiment_get(Shared(s): Shared<Arc<State>>, uri: Uri) -> Answer {
     .await
 }
 
-async fn experiment_post(Shared(s): Shared<Arc<State>>, uri: Uri, body: Bytes) -> Answer {
+async fn experiment_post(
+    Shared(s): Shared<Arc<State>>,
+    Extension(t): Extension<Ticket>,
+    uri: Uri,
+    body: Bytes,
+) -> Answer {
     let paper = Query::parse(&uri, &["paper"])?.switch("paper")?;
     let kitchen = kitchen_body(&body)?;
-    s.work(move |s| {
+    s.work(t, move |s, _| {
         let d = s.data.with_kitchen(&kitchen);
         let text = experiment_lines(&d, paper)?.ok_or_else(stopped)?;
         Ok(Body::ndjson(text))
