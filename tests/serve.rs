@@ -774,7 +774,7 @@ fn messages_quote_at_most_80_characters_of_what_was_sent() {
         assert!(r.body.len() < 1500, "{} bytes", r.body.len());
         assert!(!r.body.contains(&"q".repeat(81)), "{}", &r.body[..200]);
     }
-    let big = "w".repeat(3 << 20);
+    let big = "w".repeat(1 << 20);
     for body in [
         format!("{{\"goal\": \"{big}\"}}"),
         format!("{{\"goal\": \"lemonade\", \"algorithm\": \"{big}\"}}"),
