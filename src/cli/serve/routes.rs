@@ -1,7 +1,8 @@
 //! The paths the server answers: the page's files ([`super::assets`]) and
 //! the JSON API under `/api/` (docs/serve.md). Every answer comes from one
 //! shared, read-only [`Dataset`]; a changed kitchen is a copy made for the
-//! request. The searches run on blocking threads, at most one per core at
+//! request. Requests are admitted by a memory budget ([`super::budget`]);
+//! the searches run on blocking threads, at most one per core at
 //! once, each bounded in time.
 
 use super::answer::{Body, Fail};
