@@ -956,11 +956,11 @@ fn after_a_burst_the_server_answers_again_at_once() {
         "--data",
         data.to_str().unwrap(),
         "--memory-limit",
-        "75",
+        "60",
     ]));
-    // 16 kitchens of 2.5 MB at once: today's main peaked at 122 MiB, kept
-    // 83 MiB resident after, and refused every search from then on
-    // ("searching needs about 90 kB more, with 83 MiB in use").
+    // 16 kitchens of 2.5 MB at once: today's main peaked at 114 to 121 MiB,
+    // kept 73 to 84 MiB resident after, and refused every search from then
+    // on ("searching needs about 90 kB more, with 73 MiB in use").
     let body = std::sync::Arc::new(format!(
         "{{\"goal\": \"ice\", \"kitchen\": {}}}",
         big_kitchen(45_000)
@@ -990,11 +990,11 @@ fn after_a_burst_the_server_answers_again_at_once() {
         started.elapsed()
     );
     let peak = peak_kib(s.child.id());
-    assert!(peak < 75 << 10, "peak {peak} KiB over the limit of 75 MiB");
+    assert!(peak < 60 << 10, "peak {peak} KiB over the limit of 60 MiB");
     // Kitchens that fit are still searched, several at once.
     let small = std::sync::Arc::new(format!(
         "{{\"goal\": \"ice\", \"kitchen\": {}}}",
-        big_kitchen(2_000)
+        big_kitchen(500)
     ));
     assert_eq!(burst(4, &small), [200; 4]);
 }
