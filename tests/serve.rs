@@ -800,7 +800,12 @@ fn a_goal_label_of_millions_of_characters_is_answered_at_once() {
     let started = std::time::Instant::now();
     let r = s.post("/api/search", &format!("{{\"goal\": \"{label}\"}}"));
     let took = started.elapsed();
-    assert_fails(&r, 400, "is not in the FOON", "a label of 4,000,000 characters");
+    assert_fails(
+        &r,
+        400,
+        "is not in the FOON",
+        "a label of 4,000,000 characters",
+    );
     assert!(took.as_secs_f64() < 3.0, "{took:?}");
     assert!(r.body.len() < 2000, "{} bytes", r.body.len());
     assert_eq!(s.get("/api/search?goal=ice").status, 200);
