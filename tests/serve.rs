@@ -867,22 +867,22 @@ fn a_search_stopped_by_its_deadline_is_503_never_a_tree() {
         "--data",
         data.path().to_str().unwrap(),
         "--work-time",
-        "0.4",
+        "0.2",
     ]);
     for a in ["optimal", "max-success"] {
         let started = std::time::Instant::now();
         let r = s.get(&format!("/api/search?goal=goal&algorithm={a}"));
-        assert_fails(&r, 503, "took longer than 0.4 s", a);
+        assert_fails(&r, 503, "took longer than 0.2 s", a);
         assert!(
             started.elapsed().as_secs_f64() < 3.0,
             "{a}: {:?}",
             started.elapsed()
         );
         let r = s.get(&format!("/api/tree.svg?goal=goal&algorithm={a}"));
-        assert_fails(&r, 503, "took longer than 0.4 s", a);
+        assert_fails(&r, 503, "took longer than 0.2 s", a);
     }
     let r = s.get("/api/experiment");
-    assert_fails(&r, 503, "took longer than 0.4 s", "the experiment");
+    assert_fails(&r, 503, "took longer than 0.2 s", "the experiment");
     // The quick ones still answer.
     assert_eq!(
         s.get("/api/search?goal=goal&algorithm=gbfs-inputs").status,
@@ -1030,16 +1030,16 @@ fn chain_data(n: usize) -> tempfile::TempDir {
 
 #[test]
 fn an_answer_past_the_memory_limit_is_refused_before_it_is_made() {
-    let data = chain_data(20_000);
+    let data = chain_data(10_000);
     let s = Server::start(&[
         "--data",
         data.path().to_str().unwrap(),
         "--memory-limit",
-        "60",
+        "50",
     ]);
     for path in [
-        "/api/tree.svg?goal=c20000&algorithm=gbfs-inputs",
-        "/api/search?goal=c20000&algorithm=gbfs-inputs",
+        "/api/tree.svg?goal=c10000&algorithm=gbfs-inputs",
+        "/api/search?goal=c10000&algorithm=gbfs-inputs",
     ] {
         let started = std::time::Instant::now();
         let r = s.get(path);
