@@ -101,6 +101,19 @@ impl TreeChecker {
         self.known_motions.dedup();
     }
 
+    /// Takes the lab's three transition lists as known beside the model
+    /// learned from the FOON: their steps are plausible changes, and the
+    /// motions of their motion list known motions.
+    pub fn know_lab(&mut self, lists: &LabLists) {
+        self.model.know_lab(lists);
+        let lab: Vec<String> = self.model.lab_motions().map(String::from).collect();
+        for v in [&mut self.also_known, &mut self.known_motions] {
+            v.extend(lab.iter().cloned());
+            v.sort();
+            v.dedup();
+        }
+    }
+
     /// Repairs a tree from the FOON and checks it again.
     pub fn repair(&self, t: &TreeFile, goal: Option<&GoalQuery>) -> Repair {
         crate::check::repair::repair(
@@ -128,11 +141,7 @@ impl TreeChecker {
     /// motion → cost) or `motion<TAB>cost` lines. A motion not listed costs 1.
     pub fn read_costs(&self, input: &Input) -> Result<MotionCosts> {
         let text = input.read_small(crate::load::input::Small::Costs, self.data.memory_limit)?;
-        if text.trim_start().starts_with('{') {
-            crate::format::unit_list::read_cost_json_str(&text, &input.name())
-        } else {
-            crate::format::read_costs_str(&text, &input.name())
-        }
+        crate::format::read_costs_str(&text, &input.name())
     }
 
     /// Consolidates candidate trees for one recipe: each checked as read

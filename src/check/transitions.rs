@@ -67,6 +67,8 @@ pub struct TransitionModel {
     /// Motion successions: the motion of a unit that makes an object, then
     /// the motion of a unit that takes it.
     successions: Pairs,
+    /// The lab's lists, when given: steps known besides the FOON's.
+    lab: crate::check::lab_lists::LabSteps,
 }
 
 /// The input of a unit that an output is "the same object" as: the input of
@@ -269,6 +271,19 @@ impl TransitionModel {
         }
     }
 
+    /// Takes the steps of the lab's three lists as known beside the FOON's
+    /// (a state change, a container move or a motion succession they list
+    /// is plausible). What the FOON alone covers ([`Self::coverage`]) is
+    /// unchanged.
+    pub fn know_lab(&mut self, lists: &LabLists) {
+        self.lab = crate::check::lab_lists::LabSteps::of(lists);
+    }
+
+    /// The motions the lab's motion list names (none without it).
+    pub fn lab_motions(&self) -> impl Iterator<Item = &str> {
+        self.lab.motion_names.iter().map(String::as_str)
+    }
+
     /// The motions the FOON uses.
     pub fn motions(&self) -> impl Iterator<Item = &str> {
         self.motions.iter().map(String::as_str)
@@ -289,8 +304,10 @@ impl TransitionModel {
         let own = self.added.get(motion).and_then(|m| m.get(&c.label));
         let label_seen = own.is_some();
         let pool = own.or_else(|| self.added_any.get(motion));
+        use crate::check::lab_lists::LabSteps;
         for s in &c.taken {
-            if !pool.is_some_and(|p| p.contains_key(s)) {
+            let lab_knows = c.left.iter().any(|l| LabSteps::has(&self.lab.states, l, s));
+            if !pool.is_some_and(|p| p.contains_key(s)) && !lab_knows {
                 out.push(Implausible::State {
                     state: s.clone(),
                     label_seen,
@@ -299,7 +316,11 @@ impl TransitionModel {
                 });
             }
         }
-        if c.moved.is_some() && !self.moves.contains_key(motion) {
+        let lab_moves = c
+            .moved
+            .as_ref()
+            .is_some_and(|(a, b)| LabSteps::has(&self.lab.places, a, b));
+        if c.moved.is_some() && !self.moves.contains_key(motion) && !lab_moves {
             out.push(Implausible::Move);
         }
         if !c.gained.is_empty() && !self.fills.contains_key(motion) {
@@ -311,13 +332,16 @@ impl TransitionModel {
     /// Whether a unit of motion `after` may take what one of `before` made.
     pub fn follows(&self, before: &str, after: &str) -> bool {
         has_pair(&self.successions, before, after)
+            || crate::check::lab_lists::LabSteps::has(&self.lab.motions, before, after)
     }
 
     /// How much of the lab's three hand-built lists the model covers.
     pub fn coverage(&self, lists: &LabLists) -> Coverage {
         let state = |a: &str, b: &str| has_pair(&self.state_pairs, &phrase_key(a), &phrase_key(b));
         let place = |a: &str, b: &str| has_pair(&self.move_pairs, &phrase_key(a), &phrase_key(b));
-        let motion = |a: &str, b: &str| self.follows(a, b);
+        // The FOON's own successions: the lab's are not counted as covering
+        // themselves.
+        let motion = |a: &str, b: &str| has_pair(&self.successions, a, b);
         Coverage {
             motion: covered(&lists.motion, &motion, |m| self.motions.contains(m)),
             state: covered(&lists.state, &state, |s| {
@@ -466,5 +490,30 @@ mod tests {
         assert_eq!((c.motion.steps, c.motion.steps_covered), (2, 1));
         assert_eq!(c.state.sequences_covered, 2);
         assert_eq!(c.location.steps_covered, 1);
+    }
+
+    #[test]
+    fn the_lab_lists_are_known_beside_the_foon() {
+        let mut m = model();
+        let s = |v: &[&str]| v.iter().map(|x| x.to_string()).collect::<Vec<_>>();
+        let bad = change("onion", &["whole"], &["diced"]);
+        assert_eq!(m.judge("chop", &bad).len(), 1);
+        assert!(!m.follows("pour", "chop"));
+        let lists = LabLists {
+            motion: vec![s(&["pour", "chop"])],
+            state: vec![s(&["whole", "sliced", "diced"]), s(&["whole", "Diced"])],
+            location: vec![],
+        };
+        let before = m.coverage(&lists);
+        m.know_lab(&lists);
+        assert!(m.judge("chop", &bad).is_empty());
+        assert!(m.follows("pour", "chop"));
+        // Only listed steps: `sliced` from `whole` is, `peeled` is not.
+        assert_eq!(
+            m.judge("chop", &change("onion", &["whole"], &["peeled"]))
+                .len(),
+            1
+        );
+        assert_eq!(m.coverage(&lists), before);
     }
 }

@@ -25,7 +25,7 @@ pub struct DataArgs {
     /// The goals: a JSON list of objects.
     #[arg(long, value_name = "FILE")]
     pub goals: Option<PathBuf>,
-    /// Motion success rates: motion<TAB>rate per line.
+    /// Motion success rates: motion<TAB>rate per line, or a JSON object of motion → rate.
     #[arg(long, value_name = "FILE")]
     pub motions: Option<PathBuf>,
     /// Utensil labels, one per line.

@@ -32,6 +32,12 @@ pub struct CheckArgs {
     /// Where --repair writes the repaired tree.
     #[arg(short = 'o', long = "output", value_name = "FILE", requires = "repair")]
     output: Option<PathBuf>,
+    /// With --tree: motion costs (the lab's motion_cost.json or motion<TAB>cost lines); the motions they list are known.
+    #[arg(long, value_name = "FILE", requires = "tree")]
+    costs: Option<PathBuf>,
+    /// With --tree: a folder holding the lab's motion_transitions.json, physical_state_transitions.json and location_transitions.json; the steps they list are known changes beside the FOON's.
+    #[arg(long, value_name = "DIR", requires = "tree")]
+    transitions: Option<PathBuf>,
     /// How to print a tree's check.
     #[arg(long, value_enum, default_value = "text", requires = "tree")]
     format: CheckFormat,
@@ -102,7 +108,8 @@ fn run_tree(a: &CheckArgs, tree: PathBuf, out: &mut Out) -> Result<Done, Error> 
     } else {
         &[]
     })?;
-    let checker = foon::TreeChecker::load(&inputs)?;
+    let mut checker = foon::TreeChecker::load(&inputs)?;
+    super::consolidate::know_lab(&mut checker, a.costs.as_ref(), a.transitions.as_ref())?;
     let goal = tree_goal(a)?;
     let t = checker.read(&input)?;
     let kitchen = checker.kitchen.is_some();

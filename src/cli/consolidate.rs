@@ -19,6 +19,9 @@ pub struct ConsolidateArgs {
     /// Motion costs: the lab's motion_cost.json (a JSON object) or motion<TAB>cost lines; without it every unit costs 1.
     #[arg(long, value_name = "FILE")]
     costs: Option<PathBuf>,
+    /// A folder holding the lab's motion_transitions.json, physical_state_transitions.json and location_transitions.json; the steps they list are known changes beside the FOON's.
+    #[arg(long, value_name = "DIR")]
+    transitions: Option<PathBuf>,
     /// Repair each candidate from the FOON before consolidating.
     #[arg(long)]
     repair: bool,
@@ -39,6 +42,24 @@ enum ConsolidateFormat {
     Json,
 }
 
+/// What the lab knows, given to the checker: a cost list's motions, and the
+/// three transition lists of a folder.
+pub fn know_lab(
+    checker: &mut foon::TreeChecker,
+    costs: Option<&PathBuf>,
+    transitions: Option<&PathBuf>,
+) -> Result<(), Error> {
+    if let Some(c) = costs {
+        let costs = checker.read_costs(&Input::from_arg(c.clone()))?;
+        checker.also_know(&costs);
+    }
+    if let Some(dir) = transitions {
+        let lists = foon::read_lab_lists(dir)?;
+        checker.know_lab(&lists);
+    }
+    Ok(())
+}
+
 /// A recipe without an executable consolidated tree is a "no".
 pub fn run(a: ConsolidateArgs, out: &mut Out) -> Result<Done, Error> {
     let mut checker = foon::TreeChecker::load(&a.data.inputs(None))?;
@@ -48,6 +69,7 @@ pub fn run(a: ConsolidateArgs, out: &mut Out) -> Result<Done, Error> {
         None => foon::unit_costs(),
     };
     checker.also_know(&costs);
+    know_lab(&mut checker, None, a.transitions.as_ref())?;
     let groups = foon::candidates(&a.trees)?;
     let mut rows = Vec::with_capacity(groups.len());
     for (recipe, inputs) in &groups {

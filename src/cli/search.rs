@@ -68,7 +68,7 @@ pub struct HowArgs {
     /// may not be executable) instead of the sound versions.
     #[arg(long)]
     pub paper: bool,
-    /// Per-motion costs for min-cost: motion<TAB>cost per line (unlisted motions cost 1).
+    /// Per-motion costs for min-cost: motion<TAB>cost per line, or a JSON object of motion → cost as the lab's motion_cost.json (unlisted motions cost 1).
     #[arg(long, value_name = "FILE")]
     pub costs: Option<PathBuf>,
 }

@@ -1,6 +1,10 @@
-//! The two line lists: `motion.txt` (`motion<TAB>success rate`) and
-//! `utensils.txt` (one utensil label per line). `#` comments and blank lines
-//! are allowed in both.
+//! The line lists: `motion.txt` (`motion<TAB>success rate`), cost lists
+//! (`motion<TAB>cost`) and `utensils.txt` (one utensil label per line). `#`
+//! comments and blank lines are allowed in all. A motion list or a cost list
+//! may also be a JSON object of motion → number, as the lab's
+//! `motion_cost.json` is: one reader takes both forms, told apart by the
+//! first character, so every command that takes `--motions` or `--costs`
+//! reads either.
 
 use crate::error::{Error, Result};
 use crate::util::intern::normalize;
@@ -58,9 +62,83 @@ fn read_motion_numbers(
     Ok(numbers)
 }
 
-/// Parses the text of `motion.txt` (`motion<TAB>success rate` lines, each rate
-/// in [0, 1]); `name` is used in errors.
+/// Whether a list is the JSON form (an object), by its first character.
+fn is_json_object(text: &str) -> bool {
+    text.strip_prefix('\u{feff}')
+        .unwrap_or(text)
+        .trim_start()
+        .starts_with('{')
+}
+
+/// The line of the first `"key"` in `text` (1 when not found as written:
+/// the key was spelled with escapes).
+fn key_line(text: &str, key: &str) -> usize {
+    let quoted = format!("\"{key}\"");
+    text.find(&quoted)
+        .map_or(1, |at| 1 + text[..at].matches('\n').count())
+}
+
+/// A JSON object of motion → number, each number checked by `check`;
+/// `what` names the number in messages.
+fn read_motion_json(
+    text: &str,
+    name: &str,
+    what: &str,
+    check: impl Fn(f64) -> bool,
+) -> Result<FxHashMap<String, f64>> {
+    let body = text.strip_prefix('\u{feff}').unwrap_or(text);
+    let map: std::collections::BTreeMap<String, f64> = serde_json::from_str(body).map_err(|e| {
+        Error::parse(
+            name,
+            e.line().max(1),
+            format!(
+                "{e}; expected a JSON object {{\"motion\": {what}, ...}} or motion<TAB>{what} lines"
+            ),
+        )
+    })?;
+    let mut numbers = FxHashMap::default();
+    for (motion, n) in map {
+        let line = key_line(body, &motion);
+        if !check(n) {
+            return Err(Error::parse(
+                name,
+                line,
+                format!(
+                    "the {what} of `{}` is {n}, not {}",
+                    crate::error::excerpt(&motion),
+                    if what == "cost" {
+                        format!("a number from 0 to {MAX_COST:e}")
+                    } else {
+                        "in [0, 1]".to_string()
+                    }
+                ),
+            ));
+        }
+        let m = normalize(&motion);
+        if m.is_empty() {
+            return Err(Error::parse(name, line, "a motion with an empty name"));
+        }
+        numbers.insert(m.into_owned(), n);
+    }
+    Ok(numbers)
+}
+
+fn success_rate(r: f64) -> Result<f64, String> {
+    if (0.0..=1.0).contains(&r) {
+        Ok(r)
+    } else {
+        Err(format!("success rate {r} is not in [0, 1]"))
+    }
+}
+
+/// Parses a motion list: `motion<TAB>success rate` lines (the form of
+/// `motion.txt`) or a JSON object of motion → rate; each rate in [0, 1].
+/// `name` is used in errors.
 pub fn read_motions_str(text: &str, name: &str) -> Result<Motions> {
+    if is_json_object(text) {
+        let rates = read_motion_json(text, name, "success rate", |r| (0.0..=1.0).contains(&r))?;
+        return Ok(Motions { rates });
+    }
     let rates = read_motion_numbers(text, name, "success rate", |s| {
         let r: f64 = s.parse().map_err(|_| {
             format!(
@@ -68,11 +146,7 @@ pub fn read_motions_str(text: &str, name: &str) -> Result<Motions> {
                 crate::error::excerpt(s)
             )
         })?;
-        if (0.0..=1.0).contains(&r) {
-            Ok(r)
-        } else {
-            Err(format!("success rate {r} is not in [0, 1]"))
-        }
+        success_rate(r)
     })?;
     Ok(Motions { rates })
 }
@@ -81,9 +155,16 @@ pub fn read_motions_str(text: &str, name: &str) -> Result<Motions> {
 /// enough to compare.
 pub const MAX_COST: f64 = 1e9;
 
-/// Per-motion costs for `min-cost`: `motion<TAB>cost` per line, a cost a
-/// number from 0 to [`MAX_COST`]. Unlisted motions cost 1.
+/// Per-motion costs for `min-cost`: `motion<TAB>cost` per line, or the
+/// lab's JSON object of motion → cost (`motion_cost.json`); a cost a number
+/// from 0 to [`MAX_COST`]. Unlisted motions cost 1.
 pub fn read_costs_str(text: &str, name: &str) -> Result<MotionCosts> {
+    if is_json_object(text) {
+        return Ok(MotionCosts {
+            per_motion: read_motion_json(text, name, "cost", |c| (0.0..=MAX_COST).contains(&c))?,
+            default: 1.0,
+        });
+    }
     let per_motion = read_motion_numbers(text, name, "cost", |s| {
         s.parse()
             .ok()
@@ -163,6 +244,38 @@ mod tests {
             "c.txt:2: cost `inf` is not a number from 0 to 1e9"
         );
         assert_eq!(e("chop 1\n"), "c.txt:1: expected motion<TAB>cost");
+    }
+
+    #[test]
+    fn both_forms_are_one_reader() {
+        let json = "\u{feff}{\n  \"Chop\": 0.9,\n  \"scoop and pour\": 0.4\n}\n";
+        let text = "chop\t0.9\nscoop and pour\t0.4\n";
+        let (a, b) = (
+            read_costs_str(json, "c.json").unwrap(),
+            read_costs_str(text, "c.txt").unwrap(),
+        );
+        assert_eq!(a.per_motion, b.per_motion);
+        let (a, b) = (
+            read_motions_str(json, "m.json").unwrap(),
+            read_motions_str(text, "m.txt").unwrap(),
+        );
+        assert_eq!(a.rates, b.rates);
+        // A bad number is named at its key's line.
+        assert_eq!(
+            read_motions_str("{\n\"chop\": 0.5,\n\"mix\": 2\n}", "m.json")
+                .unwrap_err()
+                .to_string(),
+            "m.json:3: the success rate of `mix` is 2, not in [0, 1]"
+        );
+        assert_eq!(
+            read_costs_str("{\"chop\": -1}", "c.json")
+                .unwrap_err()
+                .to_string(),
+            "c.json:1: the cost of `chop` is -1, not a number from 0 to 1e9"
+        );
+        let e = read_costs_str("{\"chop\": \"fast\"}", "c.json").unwrap_err();
+        assert!(e.to_string().starts_with("c.json:1: "), "{e}");
+        assert!(e.to_string().contains("expected a JSON object"), "{e}");
     }
 
     #[test]

@@ -3,12 +3,12 @@
 //! "From cooking recipes to robot task trees"). A JSON list of units, each
 //! `{"input_nodes": [OBJECT..], "motion_node": "MOTION", "output_nodes":
 //! [OBJECT..]}`, an object as in `kitchen.json`; the units in the order a
-//! robot runs them. The lab's cost list beside it (`motion_cost.json`, a
-//! JSON object of motion → cost) is read here too.
+//! robot runs them. The lab's transition lists beside them are read here
+//! too; its cost list is read with the other motion lists
+//! (`format::lists`).
 
-use crate::error::{Error, Result};
+use crate::error::Result;
 use crate::format::objects::{entry_lines, json_error as located};
-use crate::model::lists::MotionCosts;
 use crate::model::object::ObjectSpec;
 use serde::{Deserialize, Serialize};
 
@@ -210,38 +210,6 @@ pub fn write_unit_list(units: &[ListedUnit]) -> String {
     s
 }
 
-/// The lab's `motion_cost.json`: a JSON object from motion name to a cost
-/// from 0 to [`crate::format::MAX_COST`]. A motion it does not list costs
-/// 1, as in a cost list of lines.
-pub fn read_cost_json_str(text: &str, name: &str) -> Result<MotionCosts> {
-    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-    let map: std::collections::BTreeMap<String, f64> = serde_json::from_str(text)
-        .map_err(|e| located(e, name, r#"a JSON object {"motion": cost, ...}"#))?;
-    let mut per_motion = rustc_hash::FxHashMap::default();
-    for (motion, cost) in map {
-        if !(0.0..=crate::format::MAX_COST).contains(&cost) {
-            return Err(Error::parse(
-                name,
-                1,
-                format!(
-                    "the cost of `{}` is {cost}, not a number from 0 to {:e}",
-                    crate::error::excerpt(&motion),
-                    crate::format::MAX_COST
-                ),
-            ));
-        }
-        let m = crate::util::intern::normalize(&motion);
-        if m.is_empty() {
-            return Err(Error::parse(name, 1, "a motion with an empty name"));
-        }
-        per_motion.insert(m.into_owned(), cost);
-    }
-    Ok(MotionCosts {
-        per_motion,
-        default: 1.0,
-    })
-}
-
 /// One of the lab's transition lists (`motion_transitions.json`,
 /// `physical_state_transitions.json`, `location_transitions.json`): a JSON
 /// list of sequences of words.
@@ -304,18 +272,5 @@ mod tests {
         assert_eq!(v, [vec!["pour", "mix"], vec!["stir"]]);
         let e = read_word_sequences_str("[\n[1]]", "m.json").unwrap_err();
         assert!(e.to_string().starts_with("m.json:2:"), "{e}");
-    }
-
-    #[test]
-    fn cost_json_reads_and_refuses_negative_costs() {
-        let c = read_cost_json_str("{\"Chop\": 0.9, \"pour\": 0.1}", "c.json").unwrap();
-        assert_eq!(c.per_motion["chop"], 0.9);
-        assert_eq!(c.default, 1.0);
-        let e = read_cost_json_str("{\"chop\": -1}", "c.json").unwrap_err();
-        assert!(
-            e.to_string().starts_with("c.json:1: the cost of `chop`"),
-            "{e}"
-        );
-        assert!(read_cost_json_str("[1]", "c.json").is_err());
     }
 }

@@ -1,0 +1,197 @@
+//! Trees written by language models, checked against what the lab knows
+//! (issue 28): its cost list in either form, its motion list, its three
+//! transition lists.
+
+mod common;
+
+use foon::check::tree::Detail;
+use foon::{Input, Inputs, TreeChecker};
+use std::collections::BTreeSet;
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+fn foon(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_foon"))
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+fn generated() -> PathBuf {
+    common::shared_data()
+        .parent()
+        .expect("FOON_DATA has a parent")
+        .join("generated_trees")
+}
+
+fn out(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+fn err(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+/// The lab's `motion_cost.json`, as this test reads it.
+fn lab_costs() -> Vec<(String, f64)> {
+    let text = std::fs::read_to_string(generated().join("motion_cost.json")).unwrap();
+    let v: serde_json::Map<String, serde_json::Value> = serde_json::from_str(&text).unwrap();
+    v.into_iter()
+        .map(|(k, n)| (k, n.as_f64().unwrap()))
+        .collect()
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn min_cost_takes_the_labs_json_costs_as_their_text_form() {
+    let d = tempfile::tempdir().unwrap();
+    let text = d.path().join("costs.txt");
+    let lines: String = lab_costs()
+        .iter()
+        .map(|(m, c)| format!("{m}\t{c}\n"))
+        .collect();
+    std::fs::write(&text, lines).unwrap();
+    let data = common::shared_data().display().to_string();
+    let json = generated().join("motion_cost.json").display().to_string();
+    let run = |costs: &str| {
+        let mut args = vec![
+            "search",
+            "--data",
+            &data,
+            "--goal",
+            "greek salad",
+            "-a",
+            "min-cost",
+            "--format",
+            "json",
+        ];
+        args.extend(["--costs", costs]);
+        let o = foon(&args);
+        assert!(o.status.success(), "{}", err(&o));
+        let v: serde_json::Value = serde_json::from_str(&out(&o)).unwrap();
+        (v["cost"].as_f64().unwrap(), v["tree"].clone())
+    };
+    let from_json = run(&json);
+    let from_text = run(text.to_str().unwrap());
+    assert!(
+        from_json == from_text,
+        "{} against {}",
+        from_json.0,
+        from_text.0
+    );
+    // The costs were read: with every motion at 1 the cost differs.
+    let ones = d.path().join("ones.txt");
+    std::fs::write(&ones, "chop\t1\n").unwrap();
+    assert_ne!(from_json.0, run(ones.to_str().unwrap()).0);
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn no_motion_the_lab_lists_is_unknown_renamed_or_dropped() {
+    let listed: BTreeSet<String> = lab_costs()
+        .into_iter()
+        .map(|(m, _)| m.trim().to_lowercase())
+        .collect();
+    let mut checker = TreeChecker::load(&Inputs::dir(common::shared_data())).unwrap();
+    let plain = checker.clone();
+    let costs = checker
+        .read_costs(&Input::Path(generated().join("motion_cost.json")))
+        .unwrap();
+    checker.also_know(&costs);
+    checker.know_lab(&foon::read_lab_lists(&generated()).unwrap());
+    let unknown_listed = |c: &foon::check::tree::TreeCheck| -> Vec<String> {
+        c.faults
+            .iter()
+            .filter_map(|f| match &f.detail {
+                Detail::UnknownMotion(m) if listed.contains(m) => Some(m.clone()),
+                _ => None,
+            })
+            .collect()
+    };
+    let (mut trees, mut unknown_before) = (0, 0);
+    for (recipe, inputs) in foon::trees_by_recipe(&generated()).unwrap() {
+        for (i, input) in inputs.iter().enumerate() {
+            trees += 1;
+            let t = checker.read(input).unwrap();
+            // Without the lab's list these motions are unknown (so this test
+            // can fail); with it, none is.
+            unknown_before += unknown_listed(&plain.check(&t, None)).len();
+            assert_eq!(
+                unknown_listed(&checker.check(&t, None)),
+                Vec::<String>::new()
+            );
+            // No fix writes a listed motion as another.
+            let r = checker.repair(&t, None);
+            let motions = |units: &[foon::format::unit_list::ListedUnit]| -> BTreeSet<String> {
+                units
+                    .iter()
+                    .map(|u| u.motion_node.trim().to_lowercase())
+                    .filter(|m| listed.contains(m))
+                    .collect()
+            };
+            let renamed: Vec<_> = r
+                .fixes
+                .iter()
+                .filter(|f| {
+                    motions(&t.units)
+                        .iter()
+                        .any(|m| f.fix.contains(&format!("`{m}` as")))
+                })
+                .collect();
+            assert!(renamed.is_empty(), "{recipe} {i}: {renamed:?}");
+        }
+    }
+    assert_eq!(trees, 30);
+    assert!(unknown_before >= 10, "{unknown_before}");
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn check_takes_the_labs_costs_and_transition_lists() {
+    let data = common::shared_data().display().to_string();
+    let tree = generated().join("1/00cd17969f.json").display().to_string();
+    let costs = generated().join("motion_cost.json").display().to_string();
+    let dir = generated().display().to_string();
+    let run = |extra: &[&str]| {
+        let mut args = vec![
+            "check", "--tree", &tree, "--data", &data, "--format", "json",
+        ];
+        args.extend(extra);
+        let o = foon(&args);
+        assert_eq!(o.status.code(), Some(1), "{}", err(&o));
+        serde_json::from_str::<serde_json::Value>(&out(&o)).unwrap()
+    };
+    let count = |v: &serde_json::Value, what: &str| {
+        v["faults"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .filter(|f| f["message"].as_str().unwrap().contains(what))
+            .count()
+    };
+    let plain = run(&[]);
+    assert!(count(&plain, "`toss` is in neither") > 0);
+    let lab = run(&["--costs", &costs, "--transitions", &dir]);
+    assert_eq!(count(&lab, "is in neither"), 0);
+    let transitions = |v: &serde_json::Value| {
+        v["faults"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .filter(|f| f["kind"] == "transition")
+            .count()
+    };
+    assert!(transitions(&lab) <= transitions(&plain));
+    // A transition folder without the lists is refused, naming the file.
+    let o = foon(&[
+        "check",
+        "--tree",
+        &tree,
+        "--data",
+        &data,
+        "--transitions",
+        &data,
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(err(&o).contains("motion_transitions.json"), "{}", err(&o));
+}
