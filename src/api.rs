@@ -32,6 +32,8 @@ mod unit_source;
 pub use unit_source::UnitSource;
 mod trees;
 pub use trees::*;
+mod reference;
+pub use reference::tree_labels;
 
 /// A goal as a caller names it.
 #[derive(Clone, Debug, PartialEq, Eq)]

@@ -195,3 +195,31 @@ fn check_takes_the_labs_costs_and_transition_lists() {
     assert_eq!(o.status.code(), Some(2));
     assert!(err(&o).contains("motion_transitions.json"), "{}", err(&o));
 }
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn check_says_which_foon_it_judged_against() {
+    let tree = generated().join("1/00cd17969f.json").display().to_string();
+    let o = foon(&["check", "--tree", &tree]);
+    assert_eq!(o.status.code(), Some(1));
+    let e = err(&o);
+    assert!(
+        e.contains("judged against the embedded example")
+            && e.contains("beet")
+            && e.contains("--data DIR"),
+        "{e}"
+    );
+    // Against the shared FOON, no note: it is the FOON asked for.
+    let data = common::shared_data().display().to_string();
+    let o = foon(&["check", "--tree", &tree, "--data", &data]);
+    assert!(!err(&o).contains("judged against"), "{}", err(&o));
+    // consolidate and approx say it too.
+    let o = foon(&["consolidate", &tree]);
+    assert!(err(&o).contains("the trees judged against the embedded example"));
+    let o = foon(&["approx", "--ingredients", "beet, vinegar"]);
+    assert!(
+        err(&o).contains("the recipe judged against the embedded example"),
+        "{}",
+        err(&o)
+    );
+}

@@ -8,6 +8,7 @@ pub mod consolidate;
 pub mod describe;
 pub mod lab_lists;
 pub mod plan;
+pub mod reference;
 pub mod repair;
 pub mod repair_motion;
 pub mod spelling;

@@ -56,6 +56,19 @@ pub fn run(a: ApproxArgs, out: &mut Out) -> Result<Done, Error> {
         (_, _, Some(dir)) => foon::read_recipes(dir)?,
         _ => unreachable!("clap requires one of them"),
     };
+    super::args::say_reference(
+        &data.reference(
+            inputs.uses_example(),
+            requests
+                .iter()
+                .flat_map(|r| r.ingredients.iter().map(|w| w.object.as_str())),
+        ),
+        if requests.len() == 1 {
+            "the recipe"
+        } else {
+            "the recipes"
+        },
+    );
     let many = a.recipes.is_some();
     let mut rows = Vec::with_capacity(requests.len());
     for r in &requests {

@@ -156,6 +156,14 @@ impl DataArgs {
     }
 }
 
+/// Says on standard error that what was named was judged against the
+/// embedded example FOON, when that FOON lacks some of it.
+pub fn say_reference(r: &foon::check::reference::Reference, what: &str) {
+    if let Some(w) = foon::emit::reference::warning(r, what) {
+        super::out::warn_line(&w);
+    }
+}
+
 /// Which goal.
 #[derive(Args)]
 pub struct GoalArgs {

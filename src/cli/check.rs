@@ -112,6 +112,12 @@ fn run_tree(a: &CheckArgs, tree: PathBuf, out: &mut Out) -> Result<Done, Error> 
     super::consolidate::know_lab(&mut checker, a.costs.as_ref(), a.transitions.as_ref())?;
     let goal = tree_goal(a)?;
     let t = checker.read(&input)?;
+    super::args::say_reference(
+        &checker
+            .data
+            .reference(inputs.uses_example(), foon::tree_labels(&t)),
+        "the tree",
+    );
     let kitchen = checker.kitchen.is_some();
     if a.repair {
         let output = a.output.as_ref().expect("clap requires -o with --repair");

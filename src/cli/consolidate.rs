@@ -62,7 +62,8 @@ pub fn know_lab(
 
 /// A recipe without an executable consolidated tree is a "no".
 pub fn run(a: ConsolidateArgs, out: &mut Out) -> Result<Done, Error> {
-    let mut checker = foon::TreeChecker::load(&a.data.inputs(None))?;
+    let inputs = a.data.inputs(None);
+    let mut checker = foon::TreeChecker::load(&inputs)?;
     let algorithm: Algorithm = a.algorithm.parse().map_err(Error::Usage)?;
     let costs = match &a.costs {
         Some(c) => checker.read_costs(&Input::from_arg(c.clone()))?,
@@ -71,12 +72,24 @@ pub fn run(a: ConsolidateArgs, out: &mut Out) -> Result<Done, Error> {
     checker.also_know(&costs);
     know_lab(&mut checker, None, a.transitions.as_ref())?;
     let groups = foon::candidates(&a.trees)?;
-    let mut rows = Vec::with_capacity(groups.len());
-    for (recipe, inputs) in &groups {
-        let trees = inputs
+    let mut read = Vec::with_capacity(groups.len());
+    for (recipe, files) in &groups {
+        let trees = files
             .iter()
             .map(|i| checker.read(i))
             .collect::<Result<Vec<_>, _>>()?;
+        read.push((recipe, trees));
+    }
+    super::args::say_reference(
+        &checker.data.reference(
+            inputs.uses_example(),
+            read.iter()
+                .flat_map(|(_, ts)| ts.iter().flat_map(foon::tree_labels)),
+        ),
+        "the trees",
+    );
+    let mut rows = Vec::with_capacity(groups.len());
+    for (recipe, trees) in read {
         let c = checker.consolidate(&trees, &costs, algorithm, a.repair);
         rows.push((recipe.clone(), c));
     }

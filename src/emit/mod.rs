@@ -10,6 +10,7 @@ pub mod json;
 pub mod kitchen;
 pub mod picture;
 pub mod plan_check;
+pub mod reference;
 pub mod report;
 pub mod table;
 pub mod term;

@@ -227,6 +227,12 @@ impl Inputs {
         Ok((input.read_small(file.small(), limit)?, input.name()))
     }
 
+    /// Whether the FOON is the embedded example: neither a data directory
+    /// nor a FOON file was given.
+    pub fn uses_example(&self) -> bool {
+        self.foon.is_empty() && self.dir.is_none()
+    }
+
     /// What the data is, for headings: the FOON file, the data directory,
     /// or the embedded example.
     pub fn describe(&self) -> String {
