@@ -90,6 +90,12 @@ impl TreeChecker {
         tree::check(t, self.context(goal))
     }
 
+    /// For each fault of `c` (a check of `t`), what to do, with the FOON
+    /// unit that does it so.
+    pub fn advise(&self, t: &TreeFile, c: &TreeCheck) -> Vec<crate::check::feedback::Advice> {
+        crate::check::feedback::advise(&t.units, c, &self.data.problem.foon, &self.model)
+    }
+
     /// Takes the motions a cost list names as known too (the lab's
     /// `motion_cost.json` is its list of motions), for checks and repairs.
     pub fn also_know(&mut self, costs: &MotionCosts) {

@@ -6,6 +6,7 @@
 
 pub mod consolidate;
 pub mod describe;
+pub mod feedback;
 pub mod lab_lists;
 pub mod plan;
 pub mod reference;

@@ -329,6 +329,26 @@ impl TransitionModel {
         out
     }
 
+    /// The motions under which the FOON gives an object of `label` the
+    /// `state` as [`Self::judge`] reads it (the label's own changes when the
+    /// motion takes the label, else any object's), most frequent first;
+    /// words keyed.
+    pub fn motions_giving(&self, label: &str, state: &str) -> Vec<String> {
+        let Some(makers) = self.makers.get(state) else {
+            return Vec::new();
+        };
+        let mut v: Vec<(&String, &u32)> = makers
+            .iter()
+            .filter(|(m, _)| {
+                let own = self.added.get(m.as_str()).and_then(|x| x.get(label));
+                own.or_else(|| self.added_any.get(m.as_str()))
+                    .is_some_and(|p| p.contains_key(state))
+            })
+            .collect();
+        v.sort_by(|a, b| b.1.cmp(a.1).then(a.0.cmp(b.0)));
+        v.into_iter().map(|(m, _)| m.clone()).collect()
+    }
+
     /// Whether a unit of motion `after` may take what one of `before` made.
     pub fn follows(&self, before: &str, after: &str) -> bool {
         has_pair(&self.successions, before, after)

@@ -47,6 +47,8 @@ pub struct CheckArgs {
 enum CheckFormat {
     Text,
     Json,
+    /// One instruction per fault, for a language model to act on.
+    Feedback,
 }
 
 /// A plan that does not run, or a tree with faults, is a "no".
@@ -135,16 +137,26 @@ fn run_tree(a: &CheckArgs, tree: PathBuf, out: &mut Out) -> Result<Done, Error> 
                 &serde_json::to_string(&foon::emit::tree_check::repair_json(&t, &r, &written))
                     .expect("a repair serialises"),
             )?,
+            CheckFormat::Feedback => out.print(&foon::emit::feedback::text(
+                &r.tree.units,
+                &r.check,
+                &checker.advise(&r.tree, &r.check),
+            ))?,
         }
         return Ok(if r.check.sound() { Done::Yes } else { Done::No });
     }
     let c = checker.check(&t, goal.as_ref());
+    let advice = checker.advise(&t, &c);
     match a.format {
         CheckFormat::Text => out.print(&foon::emit::tree_check::text(&t, &c, kitchen))?,
-        CheckFormat::Json => out.line(
-            &serde_json::to_string(&foon::emit::tree_check::json(&t, &c))
-                .expect("a check serialises"),
-        )?,
+        CheckFormat::Json => {
+            let v = foon::emit::feedback::CheckWithFeedback {
+                check: foon::emit::tree_check::json(&t, &c),
+                feedback: foon::emit::feedback::json(&t.units, &c, &advice),
+            };
+            out.line(&serde_json::to_string(&v).expect("a check serialises"))?
+        }
+        CheckFormat::Feedback => out.print(&foon::emit::feedback::text(&t.units, &c, &advice))?,
     }
     Ok(if c.sound() { Done::Yes } else { Done::No })
 }

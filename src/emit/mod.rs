@@ -5,6 +5,7 @@
 
 pub mod authoring;
 pub mod consolidation;
+pub mod feedback;
 pub mod human;
 pub mod json;
 pub mod kitchen;
