@@ -223,3 +223,55 @@ fn check_says_which_foon_it_judged_against() {
         err(&o)
     );
 }
+
+/// The products the judge saw added as inputs of the units making them.
+const PRODUCTS: [&str; 6] = [
+    "mixture",
+    "drink",
+    "smoothie",
+    "dressing",
+    "blendedmango",
+    "avocadomilkshake",
+];
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn repaired_with_the_labs_knowledge_every_tree_runs_and_no_product_is_bought() {
+    let mut checker = TreeChecker::load(&Inputs::dir(common::shared_data())).unwrap();
+    let costs = checker
+        .read_costs(&Input::Path(generated().join("motion_cost.json")))
+        .unwrap();
+    checker.also_know(&costs);
+    checker.know_lab(&foon::read_lab_lists(&generated()).unwrap());
+    let (mut trees, mut sound) = (0, 0);
+    for (recipe, inputs) in foon::trees_by_recipe(&generated()).unwrap() {
+        for (i, input) in inputs.iter().enumerate() {
+            trees += 1;
+            let t = checker.read(input).unwrap();
+            let r = checker.repair(&t, None);
+            assert!(
+                r.check.executable(),
+                "{recipe} {i}: {:?}",
+                r.check.why_not()
+            );
+            sound += usize::from(r.check.sound());
+            // The products the blind judgement found bought at the unit
+            // that makes them (docs/repair-judged.md) are no longer added.
+            for f in &r.fixes {
+                for p in PRODUCTS {
+                    assert!(
+                        !f.fix.starts_with(&format!("added the input {p}")),
+                        "{recipe} {i}: {}",
+                        f.fix
+                    );
+                }
+            }
+        }
+    }
+    assert_eq!(trees, 30);
+    // Measured: 11 of 30 (issue 28 asks for 27; see docs/generated-trees.md).
+    assert!(
+        sound >= 11,
+        "{sound} of 30 repaired trees pass the checker's rules"
+    );
+}

@@ -244,20 +244,34 @@ fn apply(t: &mut TreeFile, k: usize, d: &Detail, rc: RepairContext) -> Option<St
             }
         }
         Detail::Later { maker, input } if *maker == k => {
-            // The unit makes the object and lists it among its inputs too:
-            // the input is the spurious copy (dropping it needs nothing
-            // new, where dropping the output would put a product on the
-            // shopping list).
+            // The unit lists the object among its inputs and its outputs
+            // alike: it passes through. The input is kept (dropping it had
+            // the unit conjure what it takes: a cored pear from nothing);
+            // the unit no longer writes it among what it makes, so it is
+            // there before, as the tree takes it.
             let key = object_key(input);
-            let ins = &mut t.units[k].input_nodes;
-            let n = ins.len();
-            ins.retain(|o| object_key(o) != key);
-            (ins.len() < n && !ins.is_empty()).then(|| {
-                format!(
-                    "dropped from its inputs {}, which it makes itself",
+            let outs = &mut t.units[k].output_nodes;
+            let kept = outs.iter().filter(|o| object_key(o) != key).count();
+            if kept == outs.len() {
+                return None;
+            }
+            if kept == 0 {
+                // It gives back only what it took: a unit that changes
+                // nothing, dropped; later units take the object from where
+                // it was.
+                let motion = t.units[k].motion_node.clone();
+                remove_unit(t, k);
+                return Some(format!(
+                    "dropped unit {} ({motion}), which gives back only {} as it took it",
+                    k + 1,
                     describe(input)
-                )
-            })
+                ));
+            }
+            outs.retain(|o| object_key(o) != key);
+            Some(format!(
+                "dropped from its outputs {}, which it takes as it is",
+                describe(input)
+            ))
         }
         Detail::Malformed(o) => {
             let key = object_key(o);
@@ -295,7 +309,7 @@ fn apply(t: &mut TreeFile, k: usize, d: &Detail, rc: RepairContext) -> Option<St
             let label = phrase_key(&t.units[k].input_nodes.get(*input)?.label);
             let outs = &t.units[k].output_nodes;
             let Some(j) = outs.iter().position(|o| phrase_key(&o.label) == label) else {
-                return Some(keep_container(t, k, *input));
+                return keep_container(t, k, *input);
             };
             let old = outs[j].clone();
             let mut new = old.clone();
@@ -446,7 +460,7 @@ fn take_changed_object(t: &mut TreeFile, k: usize) -> Option<String> {
 /// out): the container is written among the outputs as the FOON writes a
 /// container after a unit, holding what every input of its label held and
 /// what the unit's outputs put in it.
-fn keep_container(t: &mut TreeFile, k: usize, input: usize) -> String {
+fn keep_container(t: &mut TreeFile, k: usize, input: usize) -> Option<String> {
     let u = &t.units[k];
     let c = &u.input_nodes[input];
     let label = phrase_key(&c.label);
@@ -473,13 +487,29 @@ fn keep_container(t: &mut TreeFile, k: usize, input: usize) -> String {
         ingredients,
         container: c.container.clone(),
     };
+    if object_key(&kept) == object_key(c) {
+        // The unit leaves the container as it was (it slices the apple in
+        // the blender): given back unchanged it would be made by the unit
+        // that takes it. The FOON writes a container only where its
+        // contents change, so the unit no longer takes it; later units take
+        // it from where it was.
+        let ins = &mut t.units[k].input_nodes;
+        if ins.len() < 2 {
+            return None;
+        }
+        let c = ins.remove(input);
+        return Some(format!(
+            "dropped {} from its inputs: the unit leaves it as it is, and the FOON writes a container only where what it holds changes",
+            describe(&c)
+        ));
+    }
     let why = format!(
         "added the output {}: no output held what the input {} held, and the FOON writes a container after a unit with what it holds",
         describe(&kept),
         describe(c)
     );
     t.units[k].output_nodes.push(kept);
-    why
+    Some(why)
 }
 
 /// An object without itself as container or ingredient, each word once.

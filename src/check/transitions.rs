@@ -69,7 +69,16 @@ pub struct TransitionModel {
     successions: Pairs,
     /// The lab's lists, when given: steps known besides the FOON's.
     lab: crate::check::lab_lists::LabSteps,
+    /// Per motion: its units, and those whose outputs hold an ingredient
+    /// no input is or holds (a blend's `blender {smoothie}`).
+    products: FxHashMap<String, (u32, u32)>,
 }
+
+/// The share of a motion's units that make a new ingredient from which the
+/// motion counts as one that turns contents into a product (the FOON's
+/// blend, mix, stir, squeeze: a third to a half; pour, pick-and-place,
+/// sprinkle: under a tenth).
+const PRODUCT_SHARE: f64 = 0.25;
 
 /// The input of a unit that an output is "the same object" as: the input of
 /// the same label sharing the most states (the first such), if any.
@@ -215,6 +224,17 @@ impl TransitionModel {
         }
         let ins: Vec<&Words> = f.inputs(u).iter().map(|&o| &words[o.index()]).collect();
         let outs: Vec<&Words> = f.outputs(u).iter().map(|&o| &words[o.index()]).collect();
+        let had: FxHashSet<&str> = ins
+            .iter()
+            .flat_map(|i| i.ingredients.iter().chain(std::iter::once(&i.label)))
+            .map(String::as_str)
+            .collect();
+        let new = outs
+            .iter()
+            .any(|o| o.ingredients.iter().any(|g| !had.contains(g.as_str())));
+        let p = entry(&mut self.products, &motion);
+        p.1 += 1;
+        p.0 += u32::from(new);
         for o in &outs {
             let found = same_label_input(
                 (&o.label, &o.states),
@@ -277,6 +297,15 @@ impl TransitionModel {
     /// unchanged.
     pub fn know_lab(&mut self, lists: &LabLists) {
         self.lab = crate::check::lab_lists::LabSteps::of(lists);
+    }
+
+    /// Whether the FOON's units of `motion` turn what a container holds into
+    /// a new ingredient often enough to read a new ingredient in a tree's
+    /// unit of it as the product, not as one from nowhere.
+    pub fn makes_products(&self, motion: &str) -> bool {
+        self.products
+            .get(motion)
+            .is_some_and(|&(new, all)| new >= 2 && f64::from(new) >= PRODUCT_SHARE * f64::from(all))
     }
 
     /// The motions the lab's motion list names (none without it).

@@ -338,7 +338,7 @@ pub fn check(t: &TreeFile, cx: Context) -> TreeCheck {
         });
     }
     transitions(units, &p, &ids, cx, &mut faults);
-    conservation(units, &mut faults);
+    conservation(units, cx.model, &mut faults);
     faults.sort_by_key(|f| (f.unit, f.kind));
     // The simulation: the kitchen and what must be at hand are there.
     let mut have: Vec<ObjectSpec> = kitchen.to_vec();
@@ -800,7 +800,42 @@ fn implausible_message(
 }
 
 /// What a unit's inputs hold or are, and what its outputs hold or are.
-fn conservation(units: &[ListedUnit], faults: &mut Vec<Fault>) {
+/// The FOON's idiom of a container whose contents turn into the product
+/// (`blender {strawberry, milk}` → `blender {smoothie}`): for an output
+/// and the input container of its label, the ingredients lost and the new
+/// ones gained (in no input), when there are both. The new ones are the
+/// product, made from the lost ones: neither appears from nowhere nor
+/// vanishes.
+fn turned_into(u: &ListedUnit, had: &FxHashSet<String>) -> (FxHashSet<String>, FxHashSet<String>) {
+    let (mut made, mut used) = (FxHashSet::default(), FxHashSet::default());
+    for o in &u.output_nodes {
+        let label = phrase_key(&o.label);
+        let now: FxHashSet<String> = o.ingredients.iter().map(|s| phrase_key(s)).collect();
+        let new: Vec<&String> = now.iter().filter(|k| !had.contains(*k)).collect();
+        if new.is_empty() {
+            continue;
+        }
+        for i in u
+            .input_nodes
+            .iter()
+            .filter(|i| phrase_key(&i.label) == label)
+        {
+            let lost: Vec<String> = i
+                .ingredients
+                .iter()
+                .map(|s| phrase_key(s))
+                .filter(|k| !now.contains(k))
+                .collect();
+            if !lost.is_empty() {
+                made.extend(new.iter().map(|k| (*k).clone()));
+                used.extend(lost);
+            }
+        }
+    }
+    (made, used)
+}
+
+fn conservation(units: &[ListedUnit], model: &TransitionModel, faults: &mut Vec<Fault>) {
     for (k, u) in units.iter().enumerate() {
         let pool = |v: &[ObjectSpec]| -> FxHashSet<String> {
             v.iter()
@@ -809,11 +844,57 @@ fn conservation(units: &[ListedUnit], faults: &mut Vec<Fault>) {
                 .collect()
         };
         let (had, has) = (pool(&u.input_nodes), pool(&u.output_nodes));
+        let (mut made, mut used) = turned_into(u, &had);
+        let motion = normalize(&u.motion_node);
+        if model.makes_products(motion.strip_suffix('*').unwrap_or(&motion)) {
+            // What it makes is made of what it consumed: the ingredients
+            // of an input no output is (a mixture blended into a smoothie).
+            let outs: FxHashSet<String> = u
+                .output_nodes
+                .iter()
+                .map(|o| phrase_key(&o.label))
+                .collect();
+            if u.output_nodes
+                .iter()
+                .any(|o| !had.contains(&phrase_key(&o.label)))
+            {
+                for i in u
+                    .input_nodes
+                    .iter()
+                    .filter(|i| !outs.contains(&phrase_key(&i.label)))
+                {
+                    used.extend(i.ingredients.iter().map(|g| phrase_key(g)));
+                }
+            }
+            // A blend, a mix: what is new in a container is what it made.
+            for o in &u.output_nodes {
+                made.extend(
+                    o.ingredients
+                        .iter()
+                        .map(|g| phrase_key(g))
+                        .filter(|g| !had.contains(g)),
+                );
+            }
+        }
+        // What an input holds goes with it into another container
+        // (`honey {water}` poured into the blender, which now holds honey).
+        let carried: FxHashSet<String> = u
+            .input_nodes
+            .iter()
+            .filter(|i| {
+                let l = phrase_key(&i.label);
+                u.output_nodes.iter().all(|o| phrase_key(&o.label) != l)
+                    && u.output_nodes
+                        .iter()
+                        .any(|o| o.ingredients.iter().any(|g| phrase_key(g) == l))
+            })
+            .flat_map(|i| i.ingredients.iter().map(|g| phrase_key(g)))
+            .collect();
         let mut told: FxHashSet<String> = FxHashSet::default();
         for (j, o) in u.output_nodes.iter().enumerate() {
             for ing in &o.ingredients {
                 let key = phrase_key(ing);
-                if !had.contains(&key) && told.insert(key) {
+                if !had.contains(&key) && !made.contains(&key) && told.insert(key) {
                     faults.push(Fault {
                         unit: k,
                         kind: FaultKind::Conservation,
@@ -834,7 +915,11 @@ fn conservation(units: &[ListedUnit], faults: &mut Vec<Fault>) {
         for (j, i) in u.input_nodes.iter().enumerate() {
             for ing in &i.ingredients {
                 let key = phrase_key(ing);
-                if !has.contains(&key) && told.insert(key) {
+                if !has.contains(&key)
+                    && !used.contains(&key)
+                    && !carried.contains(&key)
+                    && told.insert(key)
+                {
                     faults.push(Fault {
                         unit: k,
                         kind: FaultKind::Conservation,
@@ -953,6 +1038,36 @@ mod tests {
         assert_eq!(f.unit, 1);
         assert!(f.message.contains("vinegar appears"), "{}", f.message);
         assert!(!c.executable());
+    }
+
+    #[test]
+    fn contents_turning_into_the_product_are_the_foons_idiom_not_a_fault() {
+        // blender {strawberry, milk} -> blender {smoothie}: as the FOON
+        // writes a blend.
+        let t = tree(&[(
+            &[
+                "blender||strawberry,milk",
+                "strawberry|sliced||blender",
+                "milk|liquid||blender",
+            ],
+            "blend",
+            &["blender||smoothie"],
+        )]);
+        let c = run(&t, None);
+        assert!(
+            c.faults.iter().all(|f| f.kind != FaultKind::Conservation),
+            "{:?}",
+            c.faults
+        );
+        // An ingredient added to contents that are all still there is no
+        // product: it appears from nowhere.
+        let t = tree(&[(&["bowl||beet,oil"], "pour", &["bowl||beet,oil,vinegar"])]);
+        assert!(
+            run(&t, None)
+                .faults
+                .iter()
+                .any(|f| f.message.contains("vinegar appears"))
+        );
     }
 
     #[test]
