@@ -433,12 +433,19 @@ fn with_a_kitchen_a_missing_input_gets_the_foons_sub_tree() {
 /// `check --tree T --repair -o F --format json` on the example data: the
 /// answer, and the repaired tree as written.
 fn repaired(dir: &Path, text: &str) -> serde_json::Value {
+    repaired_with(dir, text, &[])
+}
+
+/// [`repaired`], with more arguments.
+fn repaired_with(dir: &Path, text: &str, more: &[&str]) -> serde_json::Value {
     let tree = write(dir, "t.json", text);
     let fixed = dir.join("fixed.json");
     let f = fixed.to_str().unwrap();
-    let o = foon(&[
+    let mut args = vec![
         "check", "--tree", &tree, "--repair", "-o", f, "--format", "json",
-    ]);
+    ];
+    args.extend(more);
+    let o = foon(&args);
     assert_ne!(
         o.status.code(),
         Some(2),
@@ -462,7 +469,10 @@ fn an_order_cycle_is_broken_at_the_unit_that_closes_it() {
     // Unit 1 takes the board holding the avocado, which only unit 2 makes,
     // from the avocado unit 1 slits: no order runs both.
     let t = tempfile::tempdir().unwrap();
-    let v = repaired(
+    // The motions known, as the lab's cost list makes them (the example
+    // FOON has none of them, and a motion it cannot place stays flagged).
+    let costs = write(t.path(), "c.txt", "cut\t1\npick-and-place\t1\nblend\t1\n");
+    let v = repaired_with(
         t.path(),
         r#"[
  {"input_nodes": [{"label": "cuttingboard", "ingredients": ["avocado"]}, {"label": "avocado", "states": ["ripe"], "container": "cuttingboard"}, {"label": "knife"}],
@@ -472,6 +482,7 @@ fn an_order_cycle_is_broken_at_the_unit_that_closes_it() {
  {"input_nodes": [{"label": "blender", "states": ["empty"]}, {"label": "avocado", "states": ["slit"], "container": "cuttingboard"}],
   "motion_node": "pick-and-place", "output_nodes": [{"label": "blender", "ingredients": ["avocado"]}, {"label": "avocado", "states": ["slit"], "container": "blender"}]}
 ]"#,
+        &["--costs", &costs],
     );
     assert_eq!(v["executable"], false, "{v}");
     assert!(fixes(&v).iter().any(|f| f.contains("order cycle")), "{v}");
@@ -481,7 +492,10 @@ fn an_order_cycle_is_broken_at_the_unit_that_closes_it() {
 #[test]
 fn a_container_whose_contents_no_output_holds_is_kept_with_them() {
     let t = tempfile::tempdir().unwrap();
-    let v = repaired(
+    // The motions known, as the lab's cost list makes them (the example
+    // FOON has none of them, and a motion it cannot place stays flagged).
+    let costs = write(t.path(), "c.txt", "cut\t1\npick-and-place\t1\nblend\t1\n");
+    let v = repaired_with(
         t.path(),
         r#"[
  {"input_nodes": [{"label": "blender", "ingredients": ["spinach"]}, {"label": "apple", "states": ["whole"], "container": "bowl"}, {"label": "knife"}],
@@ -489,6 +503,7 @@ fn a_container_whose_contents_no_output_holds_is_kept_with_them() {
  {"input_nodes": [{"label": "blender", "ingredients": ["spinach", "apple"]}, {"label": "apple", "states": ["sliced"], "container": "blender"}],
   "motion_node": "blend", "output_nodes": [{"label": "mixture", "ingredients": ["spinach", "apple"], "container": "blender"}]}
 ]"#,
+        &["--costs", &costs],
     );
     assert_eq!(v["executable"], false, "{v}");
     assert!(

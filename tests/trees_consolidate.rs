@@ -317,11 +317,21 @@ fn every_repaired_tree_is_executable_by_the_checker_and_the_engine() {
                 trees += 1;
                 let tree = checker.read(input).unwrap();
                 let r = checker.repair(&tree, None);
-                assert!(
-                    r.check.executable(),
-                    "{recipe} {i}: {:?}",
-                    r.check.why_not()
-                );
+                // Without the cost list, a motion whose change the FOON
+                // does not show is left as written, flagged (issue 28); any
+                // other fault of form, flow or conservation is mended.
+                let flagged_motion_only = r.check.faults.iter().all(|f| {
+                    f.kind == foon::check::tree::FaultKind::Transition
+                        || matches!(f.detail, foon::check::tree::Detail::UnknownMotion(_))
+                });
+                if !r.check.executable() {
+                    assert!(
+                        std::ptr::eq(checker, &plain) && flagged_motion_only,
+                        "{recipe} {i}: {:?}",
+                        r.check.why_not()
+                    );
+                    continue;
+                }
                 // Every fix says what it did and why.
                 assert!(
                     r.fixes

@@ -350,13 +350,13 @@ fn apply(t: &mut TreeFile, k: usize, d: &Detail, rc: RepairContext) -> Option<St
             let c = nearest_by_meaning(&t.units[k], m, rc.known_motions, rc.cx.model, rc.foon)?;
             t.units[k].motion_node = c.motion.clone();
             let meaning = if c.similarity > 0.0 {
-                format!("the nearest in meaning (similarity {:.2})", c.similarity)
+                format!(", the nearest in meaning (similarity {:.2})", c.similarity)
             } else {
-                format!("the first by name (the word vectors do not know `{m}`)")
+                String::new()
             };
             Some(format!(
-                "wrote the motion `{m}` as `{}`: of the {} motions the FOON uses, of those under which the fewest of this unit's changes ({}) are ones the FOON never makes, and whose units take the most of this unit's input labels ({} of {}), {meaning}",
-                c.motion, c.weighed, c.implausible, c.labels, c.input_labels
+                "wrote the motion `{m}` as `{}`: of the {} motions the FOON uses, one under which the FOON makes every change of this unit, and whose units take the most of this unit's input labels ({} of {}){meaning}",
+                c.motion, c.weighed, c.labels, c.input_labels
             ))
         }
         _ => None,

@@ -1,16 +1,18 @@
-//! A motion nobody knows (`pulse`, `toss`), written as the known motion
-//! nearest it, from the FOON's knowledge and then the words' meaning:
+//! A motion nobody knows (`pulse`, `toss`), written as a known motion only
+//! when the FOON's knowledge says which: the unit changes something, and
 //!
 //! 1. of the motions the FOON uses, those under which the transition model
-//!    finds the fewest of this unit's changes implausible (the motions that
-//!    make the same state changes, moves and fillings on these objects);
+//!    finds none of this unit's changes implausible (the motions whose
+//!    learned effect is the unit's change);
 //! 2. of those, the ones whose units in the FOON take the most of this
 //!    unit's input labels (what the FOON does to a blender and a banana);
-//! 3. of those, the nearest in meaning to the unknown word (GloVe cosine,
-//!    [`crate::similar`]); a word the vectors do not know scores 0 against
-//!    all, and the first such motion by name is taken.
+//! 3. when several remain, the nearest in meaning to the unknown word
+//!    (GloVe cosine, [`crate::similar`]) among them; when the vectors do not
+//!    know the word, none is chosen.
 //!
-//! The choice and both figures go into the fix's text, so a reader sees why.
+//! Otherwise the motion stays as written, flagged: a name's likeness alone,
+//! or the order of names, is no reason to change what the unit does. The
+//! choice and its figures go into the fix's text, so a reader sees why.
 
 use crate::check::spelling::phrase_key;
 use crate::check::transitions::{Change, TransitionModel, same_label_input};
@@ -113,21 +115,39 @@ pub fn nearest_by_meaning(
         used
     };
     let cs = changes(u);
+    if !cs
+        .iter()
+        .any(|c| !c.taken.is_empty() || c.moved.is_some() || !c.gained.is_empty())
+    {
+        // A unit that changes nothing shows no effect to match.
+        return None;
+    }
     let sim = similarity();
     let word = sim.phrase(unknown);
     let mut best: Option<MotionChoice> = None;
+    // Whether another motion ties with the best on every ground.
+    let mut tied = false;
     for m in &pool {
         let implausible: usize = cs.iter().map(|c| model.judge(m, c).len()).sum();
+        if implausible > 0 {
+            continue;
+        }
         let shared = labels
             .iter()
             .filter(|l| taken.contains(&(m.to_string(), l.to_string())))
             .count();
         let similarity = sim.score(&word, &sim.phrase(m));
-        let better = best.as_ref().is_none_or(|b| {
-            (implausible, std::cmp::Reverse(shared)) < (b.implausible, std::cmp::Reverse(b.labels))
-                || (implausible == b.implausible && shared == b.labels && similarity > b.similarity)
-        });
+        if let Some(b) = &best
+            && shared == b.labels
+            && similarity == b.similarity
+        {
+            tied = true;
+        }
+        let better = best
+            .as_ref()
+            .is_none_or(|b| shared > b.labels || (shared == b.labels && similarity > b.similarity));
         if better {
+            tied = false;
             best = Some(MotionChoice {
                 motion: m.to_string(),
                 implausible,
@@ -138,7 +158,7 @@ pub fn nearest_by_meaning(
             });
         }
     }
-    best
+    best.filter(|_| !tied)
 }
 
 #[cfg(test)]
@@ -169,15 +189,19 @@ mod tests {
         // Only `chop` makes an onion chopped, whatever the word.
         let c = nearest_by_meaning(&u, "dice", &known, &model, &f).unwrap();
         assert_eq!((c.motion.as_str(), c.implausible), ("chop", 0));
-        // A unit that changes nothing: every motion is plausible, and the
-        // meaning decides (`cut` is nearer `slice` or `chop` than `pour`).
+        assert_eq!(c.weighed, 3);
+        // A unit that changes nothing shows no effect: no motion is chosen,
+        // however near in meaning.
         let same = ListedUnit {
             output_nodes: vec![obj("onion", &["whole"])],
+            ..u.clone()
+        };
+        assert_eq!(nearest_by_meaning(&same, "cut", &known, &model, &f), None);
+        // A change no motion of the FOON makes: none is chosen either.
+        let odd = ListedUnit {
+            output_nodes: vec![obj("onion", &["fried"])],
             ..u
         };
-        let c = nearest_by_meaning(&same, "cut", &known, &model, &f).unwrap();
-        assert_eq!(c.implausible, 0);
-        assert_ne!(c.motion, "pour", "{c:?}");
-        assert_eq!(c.weighed, 3);
+        assert_eq!(nearest_by_meaning(&odd, "zap", &known, &model, &f), None);
     }
 }
