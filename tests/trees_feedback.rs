@@ -76,10 +76,10 @@ fn split(line: &str) -> (usize, String, String) {
     ];
     let at = verbs.iter().filter_map(|v| rest.rfind(v)).max().unwrap();
     let mut todo = rest[at + 2..].to_string();
-    if let Some(i) = todo.rfind(", as ") {
-        if todo.ends_with(" does") {
-            todo.truncate(i);
-        }
+    if let Some(i) = todo.rfind(", as ")
+        && todo.ends_with(" does")
+    {
+        todo.truncate(i);
     }
     (
         n.parse::<usize>().unwrap() - 1,

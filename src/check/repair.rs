@@ -291,6 +291,7 @@ fn apply(t: &mut TreeFile, k: usize, d: &Detail, rc: RepairContext) -> Option<St
         }
         Detail::Unneeded if let Some(why) = write_moved_output(t, k) => Some(why),
         Detail::Unneeded if let Some(why) = take_changed_object(t, k) => Some(why),
+        Detail::Unneeded if let Some(why) = rewire_changed_object(t, k) => Some(why),
         Detail::Repeat(_) | Detail::Unneeded => {
             let motion = t.units[k].motion_node.clone();
             remove_unit(t, k);
@@ -450,6 +451,62 @@ fn take_changed_object(t: &mut TreeFile, k: usize) -> Option<String> {
             );
             t.units[i].input_nodes.push(x);
             return Some(why);
+        }
+    }
+    None
+}
+
+/// Unit `k` nothing needs changes an object (the banana peeled), and a
+/// later unit takes an object of that label that no unit makes (the banana
+/// as bought, chopped in its skin), with no unit between making one: the
+/// later unit takes unit `k`'s object instead, rather than unit `k` being
+/// dropped with the work it did. Says what it did, or `None`.
+fn rewire_changed_object(t: &mut TreeFile, k: usize) -> Option<String> {
+    let made: FxHashSet<_> = t
+        .units
+        .iter()
+        .flat_map(|u| u.output_nodes.iter().map(object_key))
+        .collect();
+    let u = &t.units[k];
+    for o in &u.output_nodes {
+        let label = phrase_key(&o.label);
+        // Only an object this unit changes: one of its inputs of the label
+        // differs from it.
+        let changed = u
+            .input_nodes
+            .iter()
+            .any(|i| phrase_key(&i.label) == label && object_key(i) != object_key(o));
+        if !changed {
+            continue;
+        }
+        for i in k + 1..t.units.len() {
+            // A container holding what this one does not is another vessel.
+            let holds_all = |x: &ObjectSpec| {
+                x.ingredients
+                    .iter()
+                    .all(|g| o.ingredients.iter().any(|h| phrase_key(h) == phrase_key(g)))
+            };
+            let Some(j) = t.units[i].input_nodes.iter().position(|x| {
+                phrase_key(&x.label) == label && !made.contains(&object_key(x)) && holds_all(x)
+            }) else {
+                continue;
+            };
+            let between = t.units[k + 1..i]
+                .iter()
+                .any(|w| w.output_nodes.iter().any(|x| phrase_key(&x.label) == label));
+            if between {
+                break;
+            }
+            let o = o.clone();
+            let old = std::mem::replace(&mut t.units[i].input_nodes[j], o.clone());
+            return Some(format!(
+                "unit {} takes {} from unit {} instead of {} from no unit: the object unit {} changed",
+                i + 1,
+                describe(&o),
+                k + 1,
+                describe(&old),
+                k + 1
+            ));
         }
     }
     None
