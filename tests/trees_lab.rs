@@ -275,3 +275,32 @@ fn repaired_with_the_labs_knowledge_every_tree_runs_and_no_product_is_bought() {
         "{sound} of 30 repaired trees pass the checker's rules"
     );
 }
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn the_faults_a_repair_leaves_are_listed_with_why() {
+    let d = tempfile::tempdir().unwrap();
+    let data = common::shared_data().display().to_string();
+    let tree = generated().join("4/00cd17969f.json").display().to_string();
+    let fixed = d.path().join("f.json").display().to_string();
+    let o = foon(&[
+        "check", "--tree", &tree, "--data", &data, "--repair", "-o", &fixed, "--format", "json",
+    ]);
+    // Without the lab's cost list, `toss` is unknown and not placed: exit 1.
+    assert_eq!(o.status.code(), Some(1), "{}", err(&o));
+    let v: serde_json::Value = serde_json::from_str(&out(&o)).unwrap();
+    let left = v["left"].as_array().unwrap();
+    assert_eq!(
+        left.len(),
+        v["repaired"]["faults"].as_array().unwrap().len()
+    );
+    assert!(left.iter().all(|l| !l["why"].as_str().unwrap().is_empty()));
+    assert!(
+        left.iter().any(|l| l["message"]
+            .as_str()
+            .unwrap()
+            .contains("`toss` is in neither")
+            && l["why"].as_str().unwrap().contains("left as written")),
+        "{left:?}"
+    );
+}

@@ -11,6 +11,7 @@ pub mod lab_lists;
 pub mod plan;
 pub mod reference;
 pub mod repair;
+pub mod repair_left;
 pub mod repair_motion;
 pub mod spelling;
 pub mod transitions;

@@ -132,10 +132,14 @@ fn run_tree(a: &CheckArgs, tree: PathBuf, out: &mut Out) -> Result<Done, Error> 
                 out.print(&foon::emit::tree_check::fixes_text(&r))?;
                 out.line(&format!("repaired tree written to {written}:"))?;
                 out.print(&foon::emit::tree_check::text(&r.tree, &r.check, kitchen))?;
+                out.print(&foon::emit::repair_left::text(&r))?;
             }
             CheckFormat::Json => out.line(
-                &serde_json::to_string(&foon::emit::tree_check::repair_json(&t, &r, &written))
-                    .expect("a repair serialises"),
+                &serde_json::to_string(&foon::emit::repair_left::RepairWithLeft {
+                    repair: foon::emit::tree_check::repair_json(&t, &r, &written),
+                    left: foon::emit::repair_left::json(&r),
+                })
+                .expect("a repair serialises"),
             )?,
             CheckFormat::Feedback => out.print(&foon::emit::feedback::text(
                 &r.tree.units,

@@ -12,6 +12,7 @@ pub mod kitchen;
 pub mod picture;
 pub mod plan_check;
 pub mod reference;
+pub mod repair_left;
 pub mod report;
 pub mod table;
 pub mod term;

@@ -1,0 +1,76 @@
+//! The faults a repair left, each with why it was left.
+
+use crate::check::repair::Repair;
+use crate::check::repair_left::{Unmended, why_left};
+use serde::Serialize;
+
+/// One fault left, as JSON.
+#[derive(Serialize, Debug)]
+pub struct LeftJson {
+    /// The unit's index in the repaired tree, from 0.
+    pub unit: usize,
+    /// The fault's kind.
+    pub kind: &'static str,
+    /// The fault.
+    pub message: String,
+    /// Why the repair left it.
+    pub why: &'static str,
+}
+
+/// Why, in words.
+pub fn why(u: Unmended) -> &'static str {
+    match u {
+        Unmended::ChangeKept => {
+            "the FOON does not make this change; the repair does not rewrite the states or motions a tree writes, which would change what the recipe does"
+        }
+        Unmended::SuccessionKept => {
+            "the FOON does not show these motions one after the other; the repair keeps the order of the recipe's steps"
+        }
+        Unmended::MotionNotPlaced => {
+            "no motion of the FOON makes every change of this unit (or several do alike, or the unit changes nothing): the motion is left as written rather than renamed by its likeness to another"
+        }
+        Unmended::NoFix => "no fix the repair has removes it",
+    }
+}
+
+/// The faults left, one a line, or nothing when none is.
+pub fn text(r: &Repair) -> String {
+    let mut out = String::new();
+    if r.check.faults.is_empty() {
+        return out;
+    }
+    out.push_str(&format!("left by the repair: {}\n", r.check.faults.len()));
+    for f in &r.check.faults {
+        out.push_str(&format!(
+            "  unit {}: {}: {}\n",
+            f.unit + 1,
+            f.kind.name(),
+            why(why_left(f))
+        ));
+    }
+    out
+}
+
+/// The faults left, as JSON.
+pub fn json(r: &Repair) -> Vec<LeftJson> {
+    r.check
+        .faults
+        .iter()
+        .map(|f| LeftJson {
+            unit: f.unit,
+            kind: f.kind.name(),
+            message: f.message.clone(),
+            why: why(why_left(f)),
+        })
+        .collect()
+}
+
+/// A repair as JSON with the faults it left, after the other keys.
+#[derive(Serialize, Debug)]
+pub struct RepairWithLeft {
+    /// The repair.
+    #[serde(flatten)]
+    pub repair: crate::emit::tree_check::RepairJson,
+    /// The faults left, with why.
+    pub left: Vec<LeftJson>,
+}
