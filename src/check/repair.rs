@@ -244,20 +244,34 @@ fn apply(t: &mut TreeFile, k: usize, d: &Detail, rc: RepairContext) -> Option<St
             }
         }
         Detail::Later { maker, input } if *maker == k => {
-            // The unit makes the object and lists it among its inputs too:
-            // the input is the spurious copy (dropping it needs nothing
-            // new, where dropping the output would put a product on the
-            // shopping list).
+            // The unit lists the object among its inputs and its outputs
+            // alike: it passes through. The input is kept (dropping it had
+            // the unit conjure what it takes: a cored pear from nothing);
+            // the unit no longer writes it among what it makes, so it is
+            // there before, as the tree takes it.
             let key = object_key(input);
-            let ins = &mut t.units[k].input_nodes;
-            let n = ins.len();
-            ins.retain(|o| object_key(o) != key);
-            (ins.len() < n && !ins.is_empty()).then(|| {
-                format!(
-                    "dropped from its inputs {}, which it makes itself",
+            let outs = &mut t.units[k].output_nodes;
+            let kept = outs.iter().filter(|o| object_key(o) != key).count();
+            if kept == outs.len() {
+                return None;
+            }
+            if kept == 0 {
+                // It gives back only what it took: a unit that changes
+                // nothing, dropped; later units take the object from where
+                // it was.
+                let motion = t.units[k].motion_node.clone();
+                remove_unit(t, k);
+                return Some(format!(
+                    "dropped unit {} ({motion}), which gives back only {} as it took it",
+                    k + 1,
                     describe(input)
-                )
-            })
+                ));
+            }
+            outs.retain(|o| object_key(o) != key);
+            Some(format!(
+                "dropped from its outputs {}, which it takes as it is",
+                describe(input)
+            ))
         }
         Detail::Malformed(o) => {
             let key = object_key(o);
@@ -277,6 +291,7 @@ fn apply(t: &mut TreeFile, k: usize, d: &Detail, rc: RepairContext) -> Option<St
         }
         Detail::Unneeded if let Some(why) = write_moved_output(t, k) => Some(why),
         Detail::Unneeded if let Some(why) = take_changed_object(t, k) => Some(why),
+        Detail::Unneeded if let Some(why) = rewire_changed_object(t, k) => Some(why),
         Detail::Repeat(_) | Detail::Unneeded => {
             let motion = t.units[k].motion_node.clone();
             remove_unit(t, k);
@@ -295,7 +310,7 @@ fn apply(t: &mut TreeFile, k: usize, d: &Detail, rc: RepairContext) -> Option<St
             let label = phrase_key(&t.units[k].input_nodes.get(*input)?.label);
             let outs = &t.units[k].output_nodes;
             let Some(j) = outs.iter().position(|o| phrase_key(&o.label) == label) else {
-                return Some(keep_container(t, k, *input));
+                return keep_container(t, k, *input);
             };
             let old = outs[j].clone();
             let mut new = old.clone();
@@ -336,13 +351,13 @@ fn apply(t: &mut TreeFile, k: usize, d: &Detail, rc: RepairContext) -> Option<St
             let c = nearest_by_meaning(&t.units[k], m, rc.known_motions, rc.cx.model, rc.foon)?;
             t.units[k].motion_node = c.motion.clone();
             let meaning = if c.similarity > 0.0 {
-                format!("the nearest in meaning (similarity {:.2})", c.similarity)
+                format!(", the nearest in meaning (similarity {:.2})", c.similarity)
             } else {
-                format!("the first by name (the word vectors do not know `{m}`)")
+                String::new()
             };
             Some(format!(
-                "wrote the motion `{m}` as `{}`: of the {} motions the FOON uses, of those under which the fewest of this unit's changes ({}) are ones the FOON never makes, and whose units take the most of this unit's input labels ({} of {}), {meaning}",
-                c.motion, c.weighed, c.implausible, c.labels, c.input_labels
+                "wrote the motion `{m}` as `{}`: of the {} motions the FOON uses, one under which the FOON makes every change of this unit, and whose units take the most of this unit's input labels ({} of {}){meaning}",
+                c.motion, c.weighed, c.labels, c.input_labels
             ))
         }
         _ => None,
@@ -441,12 +456,68 @@ fn take_changed_object(t: &mut TreeFile, k: usize) -> Option<String> {
     None
 }
 
+/// Unit `k` nothing needs changes an object (the banana peeled), and a
+/// later unit takes an object of that label that no unit makes (the banana
+/// as bought, chopped in its skin), with no unit between making one: the
+/// later unit takes unit `k`'s object instead, rather than unit `k` being
+/// dropped with the work it did. Says what it did, or `None`.
+fn rewire_changed_object(t: &mut TreeFile, k: usize) -> Option<String> {
+    let made: FxHashSet<_> = t
+        .units
+        .iter()
+        .flat_map(|u| u.output_nodes.iter().map(object_key))
+        .collect();
+    let u = &t.units[k];
+    for o in &u.output_nodes {
+        let label = phrase_key(&o.label);
+        // Only an object this unit changes: one of its inputs of the label
+        // differs from it.
+        let changed = u
+            .input_nodes
+            .iter()
+            .any(|i| phrase_key(&i.label) == label && object_key(i) != object_key(o));
+        if !changed {
+            continue;
+        }
+        for i in k + 1..t.units.len() {
+            // A container holding what this one does not is another vessel.
+            let holds_all = |x: &ObjectSpec| {
+                x.ingredients
+                    .iter()
+                    .all(|g| o.ingredients.iter().any(|h| phrase_key(h) == phrase_key(g)))
+            };
+            let Some(j) = t.units[i].input_nodes.iter().position(|x| {
+                phrase_key(&x.label) == label && !made.contains(&object_key(x)) && holds_all(x)
+            }) else {
+                continue;
+            };
+            let between = t.units[k + 1..i]
+                .iter()
+                .any(|w| w.output_nodes.iter().any(|x| phrase_key(&x.label) == label));
+            if between {
+                break;
+            }
+            let o = o.clone();
+            let old = std::mem::replace(&mut t.units[i].input_nodes[j], o.clone());
+            return Some(format!(
+                "unit {} takes {} from unit {} instead of {} from no unit: the object unit {} changed",
+                i + 1,
+                describe(&o),
+                k + 1,
+                describe(&old),
+                k + 1
+            ));
+        }
+    }
+    None
+}
+
 /// A unit whose output holds nothing of the label of an input container
 /// (`blender` with spinach, and only the apple cut `in [blender]` comes
 /// out): the container is written among the outputs as the FOON writes a
 /// container after a unit, holding what every input of its label held and
 /// what the unit's outputs put in it.
-fn keep_container(t: &mut TreeFile, k: usize, input: usize) -> String {
+fn keep_container(t: &mut TreeFile, k: usize, input: usize) -> Option<String> {
     let u = &t.units[k];
     let c = &u.input_nodes[input];
     let label = phrase_key(&c.label);
@@ -473,13 +544,29 @@ fn keep_container(t: &mut TreeFile, k: usize, input: usize) -> String {
         ingredients,
         container: c.container.clone(),
     };
+    if object_key(&kept) == object_key(c) {
+        // The unit leaves the container as it was (it slices the apple in
+        // the blender): given back unchanged it would be made by the unit
+        // that takes it. The FOON writes a container only where its
+        // contents change, so the unit no longer takes it; later units take
+        // it from where it was.
+        let ins = &mut t.units[k].input_nodes;
+        if ins.len() < 2 {
+            return None;
+        }
+        let c = ins.remove(input);
+        return Some(format!(
+            "dropped {} from its inputs: the unit leaves it as it is, and the FOON writes a container only where what it holds changes",
+            describe(&c)
+        ));
+    }
     let why = format!(
         "added the output {}: no output held what the input {} held, and the FOON writes a container after a unit with what it holds",
         describe(&kept),
         describe(c)
     );
     t.units[k].output_nodes.push(kept);
-    why
+    Some(why)
 }
 
 /// An object without itself as container or ingredient, each word once.

@@ -67,7 +67,18 @@ pub struct TransitionModel {
     /// Motion successions: the motion of a unit that makes an object, then
     /// the motion of a unit that takes it.
     successions: Pairs,
+    /// The lab's lists, when given: steps known besides the FOON's.
+    lab: crate::check::lab_lists::LabSteps,
+    /// Per motion: its units, and those whose outputs hold an ingredient
+    /// no input is or holds (a blend's `blender {smoothie}`).
+    products: FxHashMap<String, (u32, u32)>,
 }
+
+/// The share of a motion's units that make a new ingredient from which the
+/// motion counts as one that turns contents into a product (the FOON's
+/// blend, mix, stir, squeeze: a third to a half; pour, pick-and-place,
+/// sprinkle: under a tenth).
+const PRODUCT_SHARE: f64 = 0.25;
 
 /// The input of a unit that an output is "the same object" as: the input of
 /// the same label sharing the most states (the first such), if any.
@@ -213,6 +224,17 @@ impl TransitionModel {
         }
         let ins: Vec<&Words> = f.inputs(u).iter().map(|&o| &words[o.index()]).collect();
         let outs: Vec<&Words> = f.outputs(u).iter().map(|&o| &words[o.index()]).collect();
+        let had: FxHashSet<&str> = ins
+            .iter()
+            .flat_map(|i| i.ingredients.iter().chain(std::iter::once(&i.label)))
+            .map(String::as_str)
+            .collect();
+        let new = outs
+            .iter()
+            .any(|o| o.ingredients.iter().any(|g| !had.contains(g.as_str())));
+        let p = entry(&mut self.products, &motion);
+        p.1 += 1;
+        p.0 += u32::from(new);
         for o in &outs {
             let found = same_label_input(
                 (&o.label, &o.states),
@@ -269,6 +291,28 @@ impl TransitionModel {
         }
     }
 
+    /// Takes the steps of the lab's three lists as known beside the FOON's
+    /// (a state change, a container move or a motion succession they list
+    /// is plausible). What the FOON alone covers ([`Self::coverage`]) is
+    /// unchanged.
+    pub fn know_lab(&mut self, lists: &LabLists) {
+        self.lab = crate::check::lab_lists::LabSteps::of(lists);
+    }
+
+    /// Whether the FOON's units of `motion` turn what a container holds into
+    /// a new ingredient often enough to read a new ingredient in a tree's
+    /// unit of it as the product, not as one from nowhere.
+    pub fn makes_products(&self, motion: &str) -> bool {
+        self.products
+            .get(motion)
+            .is_some_and(|&(new, all)| new >= 2 && f64::from(new) >= PRODUCT_SHARE * f64::from(all))
+    }
+
+    /// The motions the lab's motion list names (none without it).
+    pub fn lab_motions(&self) -> impl Iterator<Item = &str> {
+        self.lab.motion_names.iter().map(String::as_str)
+    }
+
     /// The motions the FOON uses.
     pub fn motions(&self) -> impl Iterator<Item = &str> {
         self.motions.iter().map(String::as_str)
@@ -289,8 +333,10 @@ impl TransitionModel {
         let own = self.added.get(motion).and_then(|m| m.get(&c.label));
         let label_seen = own.is_some();
         let pool = own.or_else(|| self.added_any.get(motion));
+        use crate::check::lab_lists::LabSteps;
         for s in &c.taken {
-            if !pool.is_some_and(|p| p.contains_key(s)) {
+            let lab_knows = c.left.iter().any(|l| LabSteps::has(&self.lab.states, l, s));
+            if !pool.is_some_and(|p| p.contains_key(s)) && !lab_knows {
                 out.push(Implausible::State {
                     state: s.clone(),
                     label_seen,
@@ -299,7 +345,11 @@ impl TransitionModel {
                 });
             }
         }
-        if c.moved.is_some() && !self.moves.contains_key(motion) {
+        let lab_moves = c
+            .moved
+            .as_ref()
+            .is_some_and(|(a, b)| LabSteps::has(&self.lab.places, a, b));
+        if c.moved.is_some() && !self.moves.contains_key(motion) && !lab_moves {
             out.push(Implausible::Move);
         }
         if !c.gained.is_empty() && !self.fills.contains_key(motion) {
@@ -308,16 +358,39 @@ impl TransitionModel {
         out
     }
 
+    /// The motions under which the FOON gives an object of `label` the
+    /// `state` as [`Self::judge`] reads it (the label's own changes when the
+    /// motion takes the label, else any object's), most frequent first;
+    /// words keyed.
+    pub fn motions_giving(&self, label: &str, state: &str) -> Vec<String> {
+        let Some(makers) = self.makers.get(state) else {
+            return Vec::new();
+        };
+        let mut v: Vec<(&String, &u32)> = makers
+            .iter()
+            .filter(|(m, _)| {
+                let own = self.added.get(m.as_str()).and_then(|x| x.get(label));
+                own.or_else(|| self.added_any.get(m.as_str()))
+                    .is_some_and(|p| p.contains_key(state))
+            })
+            .collect();
+        v.sort_by(|a, b| b.1.cmp(a.1).then(a.0.cmp(b.0)));
+        v.into_iter().map(|(m, _)| m.clone()).collect()
+    }
+
     /// Whether a unit of motion `after` may take what one of `before` made.
     pub fn follows(&self, before: &str, after: &str) -> bool {
         has_pair(&self.successions, before, after)
+            || crate::check::lab_lists::LabSteps::has(&self.lab.motions, before, after)
     }
 
     /// How much of the lab's three hand-built lists the model covers.
     pub fn coverage(&self, lists: &LabLists) -> Coverage {
         let state = |a: &str, b: &str| has_pair(&self.state_pairs, &phrase_key(a), &phrase_key(b));
         let place = |a: &str, b: &str| has_pair(&self.move_pairs, &phrase_key(a), &phrase_key(b));
-        let motion = |a: &str, b: &str| self.follows(a, b);
+        // The FOON's own successions: the lab's are not counted as covering
+        // themselves.
+        let motion = |a: &str, b: &str| has_pair(&self.successions, a, b);
         Coverage {
             motion: covered(&lists.motion, &motion, |m| self.motions.contains(m)),
             state: covered(&lists.state, &state, |s| {
@@ -466,5 +539,30 @@ mod tests {
         assert_eq!((c.motion.steps, c.motion.steps_covered), (2, 1));
         assert_eq!(c.state.sequences_covered, 2);
         assert_eq!(c.location.steps_covered, 1);
+    }
+
+    #[test]
+    fn the_lab_lists_are_known_beside_the_foon() {
+        let mut m = model();
+        let s = |v: &[&str]| v.iter().map(|x| x.to_string()).collect::<Vec<_>>();
+        let bad = change("onion", &["whole"], &["diced"]);
+        assert_eq!(m.judge("chop", &bad).len(), 1);
+        assert!(!m.follows("pour", "chop"));
+        let lists = LabLists {
+            motion: vec![s(&["pour", "chop"])],
+            state: vec![s(&["whole", "sliced", "diced"]), s(&["whole", "Diced"])],
+            location: vec![],
+        };
+        let before = m.coverage(&lists);
+        m.know_lab(&lists);
+        assert!(m.judge("chop", &bad).is_empty());
+        assert!(m.follows("pour", "chop"));
+        // Only listed steps: `sliced` from `whole` is, `peeled` is not.
+        assert_eq!(
+            m.judge("chop", &change("onion", &["whole"], &["peeled"]))
+                .len(),
+            1
+        );
+        assert_eq!(m.coverage(&lists), before);
     }
 }

@@ -25,7 +25,7 @@ pub struct DataArgs {
     /// The goals: a JSON list of objects.
     #[arg(long, value_name = "FILE")]
     pub goals: Option<PathBuf>,
-    /// Motion success rates: motion<TAB>rate per line.
+    /// Motion success rates: motion<TAB>rate per line, or a JSON object of motion → rate.
     #[arg(long, value_name = "FILE")]
     pub motions: Option<PathBuf>,
     /// Utensil labels, one per line.
@@ -153,6 +153,14 @@ impl DataArgs {
             ));
         }
         Ok(data)
+    }
+}
+
+/// Says on standard error that what was named was judged against the
+/// embedded example FOON, when that FOON lacks some of it.
+pub fn say_reference(r: &foon::check::reference::Reference, what: &str) {
+    if let Some(w) = foon::emit::reference::warning(r, what) {
+        super::out::warn_line(&w);
     }
 }
 

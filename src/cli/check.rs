@@ -32,6 +32,12 @@ pub struct CheckArgs {
     /// Where --repair writes the repaired tree.
     #[arg(short = 'o', long = "output", value_name = "FILE", requires = "repair")]
     output: Option<PathBuf>,
+    /// With --tree: motion costs (the lab's motion_cost.json or motion<TAB>cost lines); the motions they list are known.
+    #[arg(long, value_name = "FILE", requires = "tree")]
+    costs: Option<PathBuf>,
+    /// With --tree: a folder holding the lab's motion_transitions.json, physical_state_transitions.json and location_transitions.json; the steps they list are known changes beside the FOON's.
+    #[arg(long, value_name = "DIR", requires = "tree")]
+    transitions: Option<PathBuf>,
     /// How to print a tree's check.
     #[arg(long, value_enum, default_value = "text", requires = "tree")]
     format: CheckFormat,
@@ -41,6 +47,8 @@ pub struct CheckArgs {
 enum CheckFormat {
     Text,
     Json,
+    /// One instruction per fault, for a language model to act on.
+    Feedback,
 }
 
 /// A plan that does not run, or a tree with faults, is a "no".
@@ -102,9 +110,16 @@ fn run_tree(a: &CheckArgs, tree: PathBuf, out: &mut Out) -> Result<Done, Error> 
     } else {
         &[]
     })?;
-    let checker = foon::TreeChecker::load(&inputs)?;
+    let mut checker = foon::TreeChecker::load(&inputs)?;
+    super::consolidate::know_lab(&mut checker, a.costs.as_ref(), a.transitions.as_ref())?;
     let goal = tree_goal(a)?;
     let t = checker.read(&input)?;
+    super::args::say_reference(
+        &checker
+            .data
+            .reference(inputs.uses_example(), foon::tree_labels(&t)),
+        "the tree",
+    );
     let kitchen = checker.kitchen.is_some();
     if a.repair {
         let output = a.output.as_ref().expect("clap requires -o with --repair");
@@ -117,21 +132,35 @@ fn run_tree(a: &CheckArgs, tree: PathBuf, out: &mut Out) -> Result<Done, Error> 
                 out.print(&foon::emit::tree_check::fixes_text(&r))?;
                 out.line(&format!("repaired tree written to {written}:"))?;
                 out.print(&foon::emit::tree_check::text(&r.tree, &r.check, kitchen))?;
+                out.print(&foon::emit::repair_left::text(&r))?;
             }
             CheckFormat::Json => out.line(
-                &serde_json::to_string(&foon::emit::tree_check::repair_json(&t, &r, &written))
-                    .expect("a repair serialises"),
+                &serde_json::to_string(&foon::emit::repair_left::RepairWithLeft {
+                    repair: foon::emit::tree_check::repair_json(&t, &r, &written),
+                    left: foon::emit::repair_left::json(&r),
+                })
+                .expect("a repair serialises"),
             )?,
+            CheckFormat::Feedback => out.print(&foon::emit::feedback::text(
+                &r.tree.units,
+                &r.check,
+                &checker.advise(&r.tree, &r.check),
+            ))?,
         }
         return Ok(if r.check.sound() { Done::Yes } else { Done::No });
     }
     let c = checker.check(&t, goal.as_ref());
+    let advice = checker.advise(&t, &c);
     match a.format {
         CheckFormat::Text => out.print(&foon::emit::tree_check::text(&t, &c, kitchen))?,
-        CheckFormat::Json => out.line(
-            &serde_json::to_string(&foon::emit::tree_check::json(&t, &c))
-                .expect("a check serialises"),
-        )?,
+        CheckFormat::Json => {
+            let v = foon::emit::feedback::CheckWithFeedback {
+                check: foon::emit::tree_check::json(&t, &c),
+                feedback: foon::emit::feedback::json(&t.units, &c, &advice),
+            };
+            out.line(&serde_json::to_string(&v).expect("a check serialises"))?
+        }
+        CheckFormat::Feedback => out.print(&foon::emit::feedback::text(&t.units, &c, &advice))?,
     }
     Ok(if c.sound() { Done::Yes } else { Done::No })
 }

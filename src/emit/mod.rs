@@ -5,11 +5,14 @@
 
 pub mod authoring;
 pub mod consolidation;
+pub mod feedback;
 pub mod human;
 pub mod json;
 pub mod kitchen;
 pub mod picture;
 pub mod plan_check;
+pub mod reference;
+pub mod repair_left;
 pub mod report;
 pub mod table;
 pub mod term;
