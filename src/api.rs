@@ -19,7 +19,7 @@ use crate::search::{Algorithm, Mode};
 pub use approx::{
     ApproxSummary, VECTORS_ENV, answer_json, answer_line, answer_svg, answer_text, load_similarity,
     load_similarity_within, read_recipe, read_recipes, recipes_html, stand_ins_json,
-    stand_ins_text, summary, summary_json, summary_line, write_report,
+    stand_ins_text, summary, summary_json, summary_line, write_report, write_report_dir,
 };
 use std::path::{Path, PathBuf};
 use std::time::Instant;

@@ -475,6 +475,15 @@ pub fn write_report(path: &Path, text: &str) -> Result<()> {
     crate::util::atomic_file::write_atomic(path, text.as_bytes())
 }
 
+/// [`write_report`] as `DIR/index.html`, the directory created if missing:
+/// the place every command's `--report DIR` writes its page.
+pub fn write_report_dir(dir: &Path, text: &str) -> Result<std::path::PathBuf> {
+    std::fs::create_dir_all(dir).map_err(|e| crate::Error::io(&dir.display().to_string(), e))?;
+    let page = dir.join("index.html");
+    write_report(&page, text)?;
+    Ok(page)
+}
+
 /// What `search --substitute` found, for people: each stand-in
 /// (`milk ← cream, 0.83`), the blocking objects without one, then the tree
 /// with the stand-ins as FOON text, or why there is none.

@@ -36,16 +36,22 @@ pub struct ApproxArgs {
     /// Word vectors: GloVe's text form or the compact form (default: $FOON_VECTORS, else the embedded subset).
     #[arg(long, value_name = "PATH")]
     vectors: Option<PathBuf>,
-    /// With --recipes: also write the HTML report to this file.
-    #[arg(long, value_name = "FILE")]
+    /// With --recipes: also write a web page of the answers to DIR/index.html (the page holds its pictures).
+    #[arg(long, value_name = "DIR", requires = "recipes")]
+    report: Option<PathBuf>,
+    /// The --report page written to FILE itself instead of DIR/index.html (the older spelling).
+    #[arg(long, value_name = "FILE", conflicts_with = "report")]
     html: Option<PathBuf>,
     /// What to print.
     #[arg(long, value_enum, default_value = "text")]
     format: Format,
+    #[command(flatten)]
+    json: super::json_flag::JsonFlag,
 }
 
 /// Answers the request; a recipe with no tree is a "no".
-pub fn run(a: ApproxArgs, out: &mut Out) -> Result<Done, Error> {
+pub fn run(mut a: ApproxArgs, out: &mut Out) -> Result<Done, Error> {
+    a.format = a.json.or(Format::Json, a.format);
     let inputs = a.data.inputs(None);
     let data = super::exit::kept_to_exit(a.data.load()?);
     let sim = foon::load_similarity_within(a.vectors.as_deref(), data.memory_limit)?;
@@ -87,6 +93,9 @@ pub fn run(a: ApproxArgs, out: &mut Out) -> Result<Done, Error> {
         }
         if let Some(h) = &a.html {
             foon::write_report(h, &foon::recipes_html(&rows))?;
+        }
+        if let Some(dir) = &a.report {
+            foon::write_report_dir(dir, &foon::recipes_html(&rows))?;
         }
     }
     Ok(if rows.iter().all(|r| r.0.best().is_some()) {

@@ -30,11 +30,19 @@ pub struct CheckArgs {
     #[arg(long, requires = "tree", requires = "output")]
     repair: bool,
     /// Where --repair writes the repaired tree.
-    #[arg(short = 'o', long = "output", value_name = "FILE", requires = "repair")]
+    #[arg(
+        short = 'o',
+        long = "out",
+        visible_alias = "output",
+        value_name = "FILE",
+        requires = "repair"
+    )]
     output: Option<PathBuf>,
-    /// How to print a tree's check.
-    #[arg(long, value_enum, default_value = "text", requires = "tree")]
+    /// How to print the check: for people, or one JSON object.
+    #[arg(long, value_enum, default_value = "text")]
     format: CheckFormat,
+    #[command(flatten)]
+    json: super::json_flag::JsonFlag,
 }
 
 #[derive(Copy, Clone, ValueEnum, PartialEq, Eq)]
@@ -44,7 +52,8 @@ enum CheckFormat {
 }
 
 /// A plan that does not run, or a tree with faults, is a "no".
-pub fn run(a: CheckArgs, out: &mut Out) -> Result<Done, Error> {
+pub fn run(mut a: CheckArgs, out: &mut Out) -> Result<Done, Error> {
+    a.format = a.json.or(CheckFormat::Json, a.format);
     match (&a.plan, &a.tree) {
         (Some(plan), None) => run_plan(&a, plan.clone(), out),
         (None, Some(tree)) => run_tree(&a, tree.clone(), out),
@@ -69,12 +78,18 @@ fn run_plan(a: &CheckArgs, plan: PathBuf, out: &mut Out) -> Result<Done, Error> 
     let (goal, _) = goal_args(a).resolve(data)?;
     let plan = Input::from_arg(plan);
     let r = data.check_plan(goal, &plan)?;
-    out.print(&foon::emit::plan_check::check_result(
-        &data.problem,
-        &plan.name(),
-        &r.steps,
-        &r.check,
-    ))?;
+    match a.format {
+        CheckFormat::Text => out.print(&foon::emit::plan_check::check_result(
+            &data.problem,
+            &plan.name(),
+            &r.steps,
+            &r.check,
+        ))?,
+        CheckFormat::Json => out.line(
+            &foon::emit::plan_check::check_json(&data.problem, &plan.name(), &r.steps, &r.check)
+                .to_string(),
+        )?,
+    }
     Ok(if r.check.is_executable() {
         Done::Yes
     } else {

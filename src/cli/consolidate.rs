@@ -28,6 +28,8 @@ pub struct ConsolidateArgs {
     /// How to print: a table, or one JSON line per recipe then one of totals.
     #[arg(long, value_enum, default_value = "text")]
     format: ConsolidateFormat,
+    #[command(flatten)]
+    json: super::json_flag::JsonFlag,
     /// Also write an HTML report with a picture of each consolidated tree into this folder.
     #[arg(long, value_name = "DIR")]
     report: Option<PathBuf>,
@@ -58,7 +60,7 @@ pub fn run(a: ConsolidateArgs, out: &mut Out) -> Result<Done, Error> {
         let c = checker.consolidate(&trees, &costs, algorithm, a.repair);
         rows.push((recipe.clone(), c));
     }
-    match a.format {
+    match a.json.or(ConsolidateFormat::Json, a.format) {
         ConsolidateFormat::Text => out.print(&foon::emit::consolidation::table(&rows))?,
         ConsolidateFormat::Json => {
             for (recipe, c) in &rows {

@@ -14,11 +14,14 @@ pub struct ConvertArgs {
     #[arg(value_name = "INPUT")]
     input: PathBuf,
     /// Where to write (atomically); standard output without it.
-    #[arg(short, long, value_name = "OUT")]
+    #[arg(short, long, value_name = "FILE")]
     out: Option<PathBuf>,
-    /// Output format: plain, ided, json or lab-json (the lab's FOON_API form) [default: json for a .json OUT, else plain].
-    #[arg(long, value_parser = parse_format)]
+    /// Output format: plain, ided, json or lab-json (the lab's FOON_API form) [default: json for a .json FILE, else plain].
+    #[arg(long, visible_alias = "format", value_name = "plain|ided|json|lab-json", value_parser = parse_format)]
     to: Option<Format>,
+    /// The same as --to json.
+    #[arg(long, conflicts_with = "to")]
+    json: bool,
     /// Leave out the `# source: FILE:LINE` comments in text output.
     #[arg(long)]
     no_sources: bool,
@@ -31,9 +34,11 @@ fn parse_format(s: &str) -> Result<Format, String> {
 }
 
 pub fn run(a: ConvertArgs, out: &mut Out) -> Result<Done, Error> {
-    let format =
-        a.to.or_else(|| a.out.as_deref().map(Format::for_path))
-            .unwrap_or(Format::Plain);
+    let json = a.json.then_some(Format::Json);
+    let format = json
+        .or(a.to)
+        .or_else(|| a.out.as_deref().map(Format::for_path))
+        .unwrap_or(Format::Plain);
     let (text, reads) = foon::convert(
         &Input::from_arg(a.input.clone()),
         a.out.as_deref(),

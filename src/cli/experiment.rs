@@ -14,7 +14,8 @@ use std::path::PathBuf;
 #[derive(Copy, Clone, Debug, ValueEnum)]
 pub enum TableFormat {
     /// An aligned table for people (colour on a terminal), then why not.
-    Table,
+    #[value(alias = "table")]
+    Text,
     /// One JSON object per goal and algorithm, a line each (the keys of `search --format json`, without the tree).
     Json,
 }
@@ -31,14 +32,13 @@ pub struct ExperimentArgs {
     #[command(flatten)]
     how: HowArgs,
     /// Write each tree to DIR/output_<algorithm>_<goal>.txt.
-    #[arg(long, value_name = "DIR")]
+    #[arg(short, long, value_name = "DIR")]
     out: Option<PathBuf>,
     /// What to print: the aligned table, or one JSON object per line.
-    #[arg(long, value_enum, default_value = "table")]
+    #[arg(long, value_enum, default_value = "text")]
     format: TableFormat,
-    /// One JSON object per line instead of the table: the same as --format json.
-    #[arg(long)]
-    json: bool,
+    #[command(flatten)]
+    json: super::json_flag::JsonFlag,
     /// Write a picture of each tree to DIR/tree_<algorithm>_<goal>.svg.
     #[arg(long, value_name = "DIR")]
     svg: Option<PathBuf>,
@@ -82,7 +82,7 @@ pub fn run(a: ExperimentArgs, out: &mut Out) -> Result<Done, Error> {
     if let Some(dir) = &a.out {
         wrote(foon::write_trees(data, rows, dir)?.len(), dir);
     }
-    if a.json || matches!(a.format, TableFormat::Json) {
+    if let TableFormat::Json = a.json.or(TableFormat::Json, a.format) {
         // One buffer for every line, not a string each.
         let mut line = Vec::new();
         for r in rows {

@@ -21,11 +21,13 @@ pub struct PddlArgs {
     #[command(flatten)]
     goal: GoalArgs,
     /// Directory to write domain.pddl and problem.pddl into (created if missing).
-    #[arg(long, value_name = "DIR")]
+    #[arg(short, long, value_name = "DIR")]
     out: PathBuf,
     /// Also delete the inputs a unit changes (those not among its outputs).
     #[arg(long)]
     consume: bool,
+    #[command(flatten)]
+    format: super::json_flag::TextOrJsonArgs,
 }
 
 pub fn run(a: PddlArgs, out: &mut Out) -> Result<Done, Error> {
@@ -37,6 +39,19 @@ pub fn run(a: PddlArgs, out: &mut Out) -> Result<Done, Error> {
         Form::DeleteFree
     };
     let w = data.export_pddl(goal, form, &a.out)?;
+    let cannot_make = data.cannot_make(goal);
+    if a.format.json() {
+        let j = serde_json::json!({
+            "domain": w.domain.display().to_string(),
+            "problem": w.problem.display().to_string(),
+            "form": form.name(),
+            "actions": w.actions,
+            "propositions": w.propositions,
+            "cannot_make": cannot_make,
+        });
+        out.line(&j.to_string())?;
+        return Ok(Done::Yes);
+    }
     out.line(&format!(
         "wrote {} and {} ({} form): {}, {}",
         w.domain.display(),
@@ -45,7 +60,7 @@ pub fn run(a: PddlArgs, out: &mut Out) -> Result<Done, Error> {
         foon::emit::human::count(w.actions, "action"),
         foon::emit::human::count(w.propositions, "proposition")
     ))?;
-    if data.cannot_make(goal) {
+    if cannot_make {
         out.line(
             "note: the goal cannot be made from this kitchen; a complete planner proves this task unsolvable",
         )?;

@@ -18,7 +18,7 @@ pub struct GenerateArgs {
     #[arg(long, value_name = "S", default_value_t = 1)]
     seed: u64,
     /// Directory to write FOON.txt, kitchen.json, goal_nodes.json, motion.txt, utensils.txt into (new or empty).
-    #[arg(long, value_name = "DIR")]
+    #[arg(short, long, value_name = "DIR")]
     out: PathBuf,
     /// Write into a directory that is not empty, replacing those five files (its other files are kept).
     #[arg(long)]
@@ -26,6 +26,8 @@ pub struct GenerateArgs {
     /// Memory generation may use, in MiB (2^20 bytes). Default: what the machine has available.
     #[arg(long, value_name = "MiB")]
     memory_limit: Option<u64>,
+    #[command(flatten)]
+    format: super::json_flag::TextOrJsonArgs,
 }
 
 pub fn run(a: GenerateArgs, out: &mut Out) -> Result<Done, Error> {
@@ -50,6 +52,16 @@ pub fn run(a: GenerateArgs, out: &mut Out) -> Result<Done, Error> {
     // Ctrl-C from here stops the writing too: the five files are written
     // as one, so all of them or none.
     g.write_dir_until(&a.out, &interrupt::requested)?;
+    if a.format.json() {
+        let j = serde_json::json!({
+            "units": g.foon.units().len(),
+            "objects": g.foon.objects().len(),
+            "goals": g.goals.len(),
+            "dir": a.out.display().to_string(),
+        });
+        out.line(&j.to_string())?;
+        return Ok(Done::Yes);
+    }
     out.line(&format!(
         "wrote {}, {}, {} to {}",
         human::count(g.foon.units().len(), "unit"),

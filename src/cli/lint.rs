@@ -24,9 +24,8 @@ pub struct LintArgs {
     /// Utensil labels (for the utensil rule of required inputs).
     #[arg(long, value_name = "FILE")]
     utensils: Option<PathBuf>,
-    /// Print the findings as one JSON object.
-    #[arg(long)]
-    json: bool,
+    #[command(flatten)]
+    format: super::json_flag::TextOrJsonArgs,
     /// Findings are an error: exit with status 1 when there are any.
     #[arg(long)]
     deny: bool,
@@ -53,7 +52,7 @@ pub fn run(a: LintArgs, out: &mut Out) -> Result<Done, Error> {
     for note in &report.notes {
         warn_line(&format!("note: {note}"));
     }
-    if a.json {
+    if a.format.json() {
         out.line(
             &serde_json::to_string_pretty(&foon::emit::authoring::lint_json(&report.findings))
                 .expect("serializable"),

@@ -11,7 +11,8 @@ use foon::kitchen::menu::Dishes;
 #[derive(Copy, Clone, Debug, ValueEnum)]
 pub enum Format {
     /// The dishes that can be made (units, probability), then those that cannot (additions).
-    Table,
+    #[value(alias = "table")]
+    Text,
     /// Every dish in full: the optimal tree's steps, or why not and the fewest additions.
     Report,
     /// One JSON object per dish and line.
@@ -25,8 +26,11 @@ pub struct MenuArgs {
     /// Every finished dish of the FOON (made by some unit, required by none) instead of the goal list.
     #[arg(long)]
     all: bool,
-    #[arg(long, value_enum, default_value = "table")]
+    /// What to print: the table, every dish in full, or one JSON object per dish.
+    #[arg(long, value_enum, default_value = "text")]
     format: Format,
+    #[command(flatten)]
+    json: super::json_flag::JsonFlag,
 }
 
 pub fn run(a: MenuArgs, out: &mut Out) -> Result<Done, Error> {
@@ -37,8 +41,8 @@ pub fn run(a: MenuArgs, out: &mut Out) -> Result<Done, Error> {
     } else {
         Dishes::Goals
     });
-    match a.format {
-        Format::Table => out.print(&kitchen::menu_table(p, &menu))?,
+    match a.json.or(Format::Json, a.format) {
+        Format::Text => out.print(&kitchen::menu_table(p, &menu))?,
         Format::Report => out.print(&kitchen::menu_report(p, &menu))?,
         Format::Json => {
             for d in &menu.dishes {

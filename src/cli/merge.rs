@@ -14,13 +14,12 @@ pub struct MergeArgs {
     #[arg(required = true, value_name = "FILES-OR-DIRS")]
     inputs: Vec<PathBuf>,
     /// The universal FOON to write (plain dialect; replaced atomically).
-    #[arg(short, long, value_name = "OUT")]
+    #[arg(short, long, value_name = "FILE")]
     out: PathBuf,
     #[command(flatten)]
     read: ReadArgs,
-    /// Print the summary as JSON.
-    #[arg(long)]
-    json: bool,
+    #[command(flatten)]
+    format: super::json_flag::TextOrJsonArgs,
 }
 
 /// Inputs this large get a progress indication (on a terminal only).
@@ -41,7 +40,7 @@ pub fn run(a: MergeArgs, out: &mut Out) -> Result<Done, Error> {
     }
     let (summary, reads) = merged?;
     warn_skipped(&reads);
-    if a.json {
+    if a.format.json() {
         out.line(&serde_json::to_string(&summary).expect("serializable"))?;
     } else {
         out.print(&foon::emit::authoring::merge_summary(

@@ -13,9 +13,11 @@ mod draw;
 mod exit;
 mod experiment;
 mod export;
+mod flags_dump;
 mod generate;
 mod goals;
 mod human;
+mod json_flag;
 mod lint;
 mod meal;
 mod menu;
@@ -29,7 +31,7 @@ mod shop;
 mod stats;
 
 pub use alloc::CommandAlloc;
-use clap::{Parser, Subcommand};
+use clap::{CommandFactory, Parser, Subcommand};
 use std::process::ExitCode;
 
 #[derive(Parser)]
@@ -79,6 +81,9 @@ enum Command {
     Serve(serve::ServeArgs),
     /// A task tree for a recipe the FOON does not hold, adapted from its most similar dishes.
     Approx(approx::ApproxArgs),
+    /// Every command and its flags as JSON lines (for tests/cli_flags.rs).
+    #[command(hide = true)]
+    CliFlags,
 }
 
 /// Parses the command line, runs the command, and turns its result into
@@ -136,5 +141,6 @@ fn run(command: Command, o: &mut out::Out) -> Result<exit::Done, foon::Error> {
         #[cfg(feature = "serve")]
         Command::Serve(a) => serve::run(a, o),
         Command::Approx(a) => approx::run(a, o),
+        Command::CliFlags => flags_dump::run(&Cli::command(), o),
     }
 }

@@ -32,12 +32,14 @@ pub struct SearchArgs {
     data: DataArgs,
     #[command(flatten)]
     goal: GoalsArgs,
-    /// ids, gbfs-success, gbfs-inputs, optimal, max-success or min-cost [default: ids; with --human-steps, max-success].
+    /// ids, gbfs-success, gbfs-inputs, optimal, max-success or min-cost [default: optimal; with --paper, ids; with --human-steps, max-success].
     #[arg(long, short, value_parser = parse_algorithm)]
     algorithm: Option<Algorithm>,
     /// What to print: the tree as text, FOON text, JSON, a DOT graph or an SVG picture.
     #[arg(long, value_enum, default_value = "text")]
     format: Format,
+    #[command(flatten)]
+    json: super::json_flag::JsonFlag,
     #[command(flatten)]
     how: HowArgs,
     /// When the goal cannot be made: kitchen objects that could stand in for the blocking ones, and the tree with them, checked.
@@ -85,13 +87,24 @@ impl HowArgs {
     }
 }
 
+/// The algorithm when none is named: the fewest units, proven, as the
+/// page, `/api/search` and Python; with `--paper`, the paper's own IDS.
+pub fn default_algorithm(paper: bool) -> Algorithm {
+    if paper {
+        Algorithm::Ids
+    } else {
+        Algorithm::Optimal
+    }
+}
+
 pub fn parse_algorithm(s: &str) -> Result<Algorithm, String> {
     s.parse()
 }
 
 /// Prints the tree of one goal, of a meal, or with human steps; goals that
 /// cannot be made are a "no".
-pub fn run(a: SearchArgs, out: &mut Out) -> Result<Done, Error> {
+pub fn run(mut a: SearchArgs, out: &mut Out) -> Result<Done, Error> {
+    a.format = a.json.or(Format::Json, a.format);
     let goals = a.goal.goals()?;
     // Stand-ins are looked for in one goal's "cannot be made"; a meal or a
     // human-step search would take the flag and silently do nothing with it.
@@ -112,7 +125,7 @@ pub fn run(a: SearchArgs, out: &mut Out) -> Result<Done, Error> {
             out,
         );
     }
-    let algorithm = a.algorithm.unwrap_or(Algorithm::Ids);
+    let algorithm = a.algorithm.unwrap_or(default_algorithm(a.how.paper));
     if goals.len() > 1 {
         return super::meal::run(&a.data, &a.how, algorithm, &goals, a.format, out);
     }

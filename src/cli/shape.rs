@@ -11,6 +11,8 @@ use foon::emit::table;
 pub struct ShapeArgs {
     #[command(flatten)]
     data: ShapeDataArgs,
+    #[command(flatten)]
+    format: super::json_flag::TextOrJsonArgs,
 }
 
 pub fn run(a: ShapeArgs, out: &mut Out) -> Result<Done, Error> {
@@ -18,6 +20,10 @@ pub fn run(a: ShapeArgs, out: &mut Out) -> Result<Done, Error> {
     let data = foon::Dataset::load(&a.data.data_args().inputs(None))?;
     super::args::warn_skipped(&data.reads);
     let s = data.shape()?;
+    if a.format.json() {
+        out.line(&serde_json::to_string_pretty(&s).expect("serializable"))?;
+        return Ok(Done::Yes);
+    }
     let mut rows = vec![vec!["figure".to_string(), "value".to_string()]];
     rows.extend(s.lines().into_iter().map(|(k, v)| vec![k.to_string(), v]));
     out.print(&table::aligned(&rows))?;

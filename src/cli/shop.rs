@@ -28,8 +28,11 @@ pub struct ShopArgs {
     /// Prices or effort per object: WHAT<TAB>price per line, WHAT a label, an object as JSON, or * (every other object; 1 by default).
     #[arg(long, value_name = "FILE")]
     prices: Option<PathBuf>,
+    /// What to print: the list and the tree as text, or one JSON object.
     #[arg(long, value_enum, default_value = "text")]
     format: Format,
+    #[command(flatten)]
+    json: super::json_flag::JsonFlag,
 }
 
 /// No list that makes the goals possible is a "no".
@@ -41,7 +44,7 @@ pub fn run(a: ShopArgs, out: &mut Out) -> Result<Done, Error> {
     };
     let list = data.shop(&a.goals.goals()?, &prices)?;
     let p = &data.problem;
-    match a.format {
+    match a.json.or(Format::Json, a.format) {
         Format::Text => out.print(&kitchen::shop_text(p, &list))?,
         Format::Json => out.line(
             &serde_json::to_string_pretty(&kitchen::shop_json(p, &list)).expect("serializable"),

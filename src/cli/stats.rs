@@ -15,9 +15,8 @@ pub struct StatsArgs {
     /// How many entries in each ranking.
     #[arg(long, default_value = "10")]
     top: usize,
-    /// Print the counts and rankings as one JSON object instead of text.
-    #[arg(long)]
-    json: bool,
+    #[command(flatten)]
+    format: super::json_flag::TextOrJsonArgs,
     #[command(flatten)]
     read: ReadArgs,
 }
@@ -25,7 +24,7 @@ pub struct StatsArgs {
 pub fn run(a: StatsArgs, out: &mut Out) -> Result<Done, Error> {
     let (s, reads) = foon::stats(&inputs(&a.inputs), a.top, a.read.options())?;
     warn_skipped(&reads);
-    if a.json {
+    if a.format.json() {
         out.line(&serde_json::to_string_pretty(&s).expect("serializable"))?;
     } else {
         out.print(&foon::emit::authoring::stats(&s))?;

@@ -66,3 +66,36 @@ pub fn check_result(p: &Problem, path: &str, steps: &[PlanStep], c: &PlanCheck) 
     }
     out
 }
+
+/// The answer of `foon check --plan --format json`: the same facts as
+/// [`check_result`], steps counted from 0 (`step`) with their file line.
+pub fn check_json(p: &Problem, path: &str, steps: &[PlanStep], c: &PlanCheck) -> serde_json::Value {
+    let f = &p.foon;
+    let out_of_order = c.out_of_order.as_ref().map(|o| {
+        serde_json::json!({
+            "step": o.step,
+            "line": steps[o.step].line,
+            "missing": f.describe(o.missing),
+        })
+    });
+    let why_not = match &c.verdict {
+        Verdict::Blocked(b) => Some(crate::emit::why_not::blocked(p, b)),
+        Verdict::Executable { .. } => None,
+    };
+    serde_json::json!({
+        "plan": path,
+        "goal": f.describe(c.tree.goal),
+        "steps": steps.iter().map(|s| serde_json::json!({
+            "line": s.line,
+            "unit": s.unit.0,
+            "action": action_name(p, s.unit),
+            "motion": f.motion_name(s.unit),
+        })).collect::<Vec<_>>(),
+        "distinct_units": c.tree.units.len(),
+        "repeated": c.repeated,
+        "executable": matches!(c.verdict, Verdict::Executable { .. }),
+        "in_plan_order": c.is_executable(),
+        "out_of_order": out_of_order,
+        "why_not": why_not,
+    })
+}

@@ -7,7 +7,7 @@ use crate::model::problem::Problem;
 
 /// Averages and shares over a problem's FOON. "Objects" are the distinct
 /// object nodes; per-unit figures count each unit once.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
 pub struct FoonStats {
     /// Units of the FOON, duplicates dropped.
     pub units: usize,
