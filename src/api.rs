@@ -144,17 +144,24 @@ impl Dataset {
         progress: impl FnMut(usize, &str),
         stop: &dyn Fn() -> bool,
     ) -> Result<Experiment> {
+        self.experiment_on(&self.goals, algorithms, mode, progress, stop)
+    }
+
+    /// [`Dataset::experiment`] over another goal list (the paper's own, for
+    /// one: [`Inputs::paper_goals`]).
+    pub fn experiment_on(
+        &self,
+        goals: &[ObjectSpec],
+        algorithms: &[Algorithm],
+        mode: Mode,
+        progress: impl FnMut(usize, &str),
+        stop: &dyn Fn() -> bool,
+    ) -> Result<Experiment> {
         let settings = self.settings(algorithms, mode)?;
         // The goals are searched one after another: one search at a time.
         self.room("searching", self.problem.search_bytes())?;
-        let (rows, complete) = experiment::run_with(
-            &self.problem,
-            &self.goals,
-            algorithms,
-            &settings,
-            progress,
-            stop,
-        );
+        let (rows, complete) =
+            experiment::run_with(&self.problem, goals, algorithms, &settings, progress, stop);
         Ok(Experiment { rows, complete })
     }
 

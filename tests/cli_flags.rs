@@ -33,9 +33,11 @@ fn name(c: &Value) -> &str {
 
 /// The argument spelled `--long` (its own name or an alias).
 fn arg<'a>(c: &'a Value, long: &str) -> Option<&'a Value> {
-    c["args"].as_array().unwrap().iter().find(|a| {
-        a["long"] == long || a["aliases"].as_array().unwrap().iter().any(|x| x == long)
-    })
+    c["args"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|a| a["long"] == long || a["aliases"].as_array().unwrap().iter().any(|x| x == long))
 }
 
 /// The values `--format` takes: clap's list, else the `a|b|c` of its value name.
@@ -79,7 +81,10 @@ fn every_command_that_prints_output_takes_format_and_json() {
             }
         }
         if values.iter().any(|v| v == "text") && f["default"] != "text" {
-            faults.push(format!("{n}: --format has text but defaults to {}", f["default"]));
+            faults.push(format!(
+                "{n}: --format has text but defaults to {}",
+                f["default"]
+            ));
         }
     }
     assert!(faults.is_empty(), "{faults:#?}");
@@ -93,14 +98,19 @@ fn output_paths_and_reports_are_spelled_one_way() {
         for a in c["args"].as_array().unwrap() {
             let long = a["long"].as_str().unwrap();
             if long == "output" {
-                faults.push(format!("{n}: --output is an alias of --out, not its own flag"));
+                faults.push(format!(
+                    "{n}: --output is an alias of --out, not its own flag"
+                ));
             }
             if long == "out" {
                 if a["short"] != "o" {
                     faults.push(format!("{n}: --out without -o"));
                 }
                 if a["value_name"] != "FILE" && a["value_name"] != "DIR" {
-                    faults.push(format!("{n}: --out takes {}, not FILE or DIR", a["value_name"]));
+                    faults.push(format!(
+                        "{n}: --out takes {}, not FILE or DIR",
+                        a["value_name"]
+                    ));
                 }
             }
             if long == "report" && a["value_name"] != "DIR" {
@@ -137,7 +147,11 @@ fn table(all: &[Value]) -> String {
                 cell
             }
         };
-        let json = if arg(c, "json").is_some() { "yes" } else { "—" };
+        let json = if arg(c, "json").is_some() {
+            "yes"
+        } else {
+            "—"
+        };
         let out_cell = match arg(c, "out") {
             None => "—".to_string(),
             Some(o) => {
@@ -153,7 +167,9 @@ fn table(all: &[Value]) -> String {
             (Some(_), None) => "DIR".to_string(),
             (Some(_), Some(_)) => "DIR (also `--html FILE`)".to_string(),
         };
-        out.push_str(&format!("| `{n}` | {format} | {json} | {out_cell} | {report} |\n"));
+        out.push_str(&format!(
+            "| `{n}` | {format} | {json} | {out_cell} | {report} |\n"
+        ));
     }
     out
 }
@@ -162,7 +178,8 @@ fn table(all: &[Value]) -> String {
 fn docs_cli_md_holds_the_table_of_the_commands() {
     let doc = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/cli.md"))
         .expect("docs/cli.md");
-    let start = doc.find("<!-- flags -->\n").expect("flags start marker") + "<!-- flags -->\n".len();
+    let start =
+        doc.find("<!-- flags -->\n").expect("flags start marker") + "<!-- flags -->\n".len();
     let end = doc.find("<!-- /flags -->").expect("flags end marker");
     let want = table(&commands());
     assert_eq!(

@@ -520,7 +520,12 @@ fn goal_errors() {
     );
     search(
         &["--goal", "bowl"],
-        "error: `bowl` names 5 objects that units make, and it is not in the goal list; give the goal in full (--goal-json). Some of them:\n  bowl (contains {tomato})\n  bowl (contains {tomato, cucumber})\n  bowl (contains {tomato, cucumber, olive oil})\n  bowl (contains {flour})\n  bowl (contains {flour, milk})\n",
+        "error: `bowl` names 5 objects that units make, and it is not in the goal list; pick one as `bowl#N` or give the goal in full (--goal-json). Some of them:\n  bowl#1: bowl (contains {tomato})\n  bowl#2: bowl (contains {tomato, cucumber})\n  bowl#3: bowl (contains {tomato, cucumber, olive oil})\n  bowl#4: bowl (contains {flour})\n  bowl#5: bowl (contains {flour, milk})\n",
+    );
+    // The numbers the message prints pick one (issue 25); one past them is refused.
+    search(
+        &["--goal", "bowl#6"],
+        "error: `bowl#6`: `bowl` names 5 objects that units make; N counts them from 1 to 5\n(--goal takes a label of the goal list or of a dish the FOON makes; --goal-json '{\"label\": …, \"states\": […]}' gives any object in full)\n",
     );
     search(
         &["--goal", "knife"],

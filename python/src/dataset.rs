@@ -220,7 +220,10 @@ impl Dataset {
                 "search: human_rates= and human_sweep= need human_steps=",
             ));
         }
-        let algorithm = convert::algorithm(algorithm.unwrap_or("optimal"))?;
+        let algorithm = match algorithm {
+            Some(name) => convert::algorithm(name)?,
+            None => foon::Algorithm::default_for(paper),
+        };
         let mode = mode(paper);
         if goal.is_instance_of::<PyList>() || goal.is_instance_of::<PyTuple>() {
             let goals = kitchen::goals(goal)?;
@@ -423,7 +426,10 @@ impl Dataset {
     /// algorithms: names (default: ids, gbfs-success, gbfs-inputs, optimal,
     ///     max-success).
     /// paper: the paper's algorithms as it defines them, and its published
-    ///     figures beside ours (Experiment.table(), the rows' "paper_units").
+    ///     figures beside ours (Experiment.table(), the rows' "paper_units"),
+    ///     over the paper's goals (paper_goals.json of the data directory,
+    ///     when it has one and no goals= was given at load;
+    ///     Experiment.goal_list names the list run).
     /// progress: called as progress(done, goal) before each search.
     ///
     /// Returns a foon.Experiment: a sequence of answers (TaskTree,
@@ -444,7 +450,18 @@ impl Dataset {
                 .map(|n| convert::algorithm(n))
                 .collect::<PyResult<_>>()?,
         };
-        crate::experiment::run(py, &self.data, algorithms, paper, progress)
+        // The paper's experiment runs the paper's goals, as `foon experiment
+        // --paper` does: goal_nodes.json holds more than the seven it reports.
+        let paper_goals = match paper {
+            true => self
+                .inputs
+                .read_paper_goals(self.data.memory_limit)
+                .or_raise()?,
+            false => None,
+        };
+        let goals = paper_goals
+            .unwrap_or_else(|| (self.data.goals.clone(), self.inputs.goals_name()));
+        crate::experiment::run(py, &self.data, algorithms, paper, progress, goals)
     }
 
     /// The goal object a goal names (label, dict or foon.Object), as found

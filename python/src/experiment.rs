@@ -27,6 +27,10 @@ pub struct Experiment {
     /// False when it was stopped (Ctrl-C) before the last goal.
     #[pyo3(get)]
     complete: bool,
+    /// The goal list it ran: a file's name (the paper's paper_goals.json
+    /// for paper=True when the data directory has one).
+    #[pyo3(get)]
+    goal_list: String,
 }
 
 /// Runs the experiment with the GIL released; `progress` (a callable) and
@@ -37,14 +41,17 @@ pub fn run(
     algorithms: Vec<Algorithm>,
     paper: bool,
     progress: Option<Py<PyAny>>,
+    goals: (Vec<foon::ObjectSpec>, String),
 ) -> PyResult<Experiment> {
     let mode = crate::dataset::mode(paper);
+    let (goals, goal_list) = goals;
     // The first error of the callback, or the KeyboardInterrupt: the run
     // stops at the next goal and raises it.
     let failed: Mutex<Option<PyErr>> = Mutex::new(None);
     let run = py
         .detach(|| {
-            data.experiment(
+            data.experiment_on(
+                &goals,
                 &algorithms,
                 mode,
                 |done, goal| {
@@ -77,6 +84,7 @@ pub fn run(
         mode,
         paper,
         complete: run.complete,
+        goal_list,
     })
 }
 

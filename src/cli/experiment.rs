@@ -47,11 +47,23 @@ pub struct ExperimentArgs {
     report: Option<PathBuf>,
 }
 
-pub fn run(a: ExperimentArgs, out: &mut Out) -> Result<Done, Error> {
+pub fn run(mut a: ExperimentArgs, out: &mut Out) -> Result<Done, Error> {
     let mode = a.how.mode(&a.algorithms)?;
+    let paper = a.how.paper;
+    // The paper's experiment runs the paper's goals: the data directory's
+    // goal_nodes.json holds more than the seven it reports.
+    if paper && let Some(foon::Input::Path(goals)) = a.data.inputs(None).paper_goals() {
+        a.data.goals = Some(goals);
+    }
     let data = super::exit::kept_to_exit(a.data.load_with_costs(a.how.costs.as_ref())?);
     let p = &data.problem;
-    let paper = a.how.paper;
+    if paper {
+        warn_line(&format!(
+            "goals: {} from {}",
+            emit::human::count(data.goals.len(), "goal"),
+            a.data.inputs(None).goals_name()
+        ));
+    }
     // From here on Ctrl-C stops between goals; the goals done are printed
     // (and written), and nothing is half-written.
     let _polling = interrupt::polling();

@@ -87,16 +87,6 @@ impl HowArgs {
     }
 }
 
-/// The algorithm when none is named: the fewest units, proven, as the
-/// page, `/api/search` and Python; with `--paper`, the paper's own IDS.
-pub fn default_algorithm(paper: bool) -> Algorithm {
-    if paper {
-        Algorithm::Ids
-    } else {
-        Algorithm::Optimal
-    }
-}
-
 pub fn parse_algorithm(s: &str) -> Result<Algorithm, String> {
     s.parse()
 }
@@ -125,7 +115,7 @@ pub fn run(mut a: SearchArgs, out: &mut Out) -> Result<Done, Error> {
             out,
         );
     }
-    let algorithm = a.algorithm.unwrap_or(default_algorithm(a.how.paper));
+    let algorithm = a.algorithm.unwrap_or(Algorithm::default_for(a.how.paper));
     if goals.len() > 1 {
         return super::meal::run(&a.data, &a.how, algorithm, &goals, a.format, out);
     }

@@ -55,6 +55,10 @@ pub struct Inputs {
     pub read: ReadOptions,
 }
 
+/// The paper's goal list in a data directory (the shared data's seven
+/// goals), beside `goal_nodes.json`.
+pub const PAPER_GOALS: &str = "paper_goals.json";
+
 /// One of the dataset's standard files.
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]
 pub enum File {
@@ -225,6 +229,37 @@ impl Inputs {
             .resolve(file, Fallback::Example)?
             .expect("the example fallback always gives a file");
         Ok((input.read_small(file.small(), limit)?, input.name()))
+    }
+
+    /// The paper's own goal list, `paper_goals.json` in the data directory,
+    /// for the paper's experiment when no goal list was given: the data
+    /// directory's `goal_nodes.json` holds more goals than the paper ran.
+    pub fn paper_goals(&self) -> Option<Input> {
+        let p = self.dir.as_ref()?.join(PAPER_GOALS);
+        (self.goals.is_none() && p.is_file()).then_some(Input::Path(p))
+    }
+
+    /// The goals of [`Inputs::paper_goals`] and the file's name, read as
+    /// the goal list is (bounded).
+    pub fn read_paper_goals(
+        &self,
+        limit: Option<MemoryLimit>,
+    ) -> Result<Option<(Vec<ObjectSpec>, String)>> {
+        let Some(input) = self.paper_goals() else {
+            return Ok(None);
+        };
+        let name = input.name();
+        let text = input.read_small(Small::Goals, limit)?;
+        Ok(Some((format::read_objects_str(&text, &name)?, name)))
+    }
+
+    /// The name of the goal list a load reads: as given, in the data
+    /// directory, or the example's.
+    pub fn goals_name(&self) -> String {
+        match self.resolve(File::Goals, Fallback::Example) {
+            Ok(Some(i)) => i.name(),
+            _ => "the embedded example's goals".to_string(),
+        }
     }
 
     /// What the data is, for headings: the FOON file, the data directory,

@@ -13,9 +13,15 @@ pub fn find(p: &Problem, spec: &ObjectSpec) -> Result<ObjId, GoalError> {
 
 /// Finds a goal given by label: first an entry of the goal list with that
 /// label, then the one FOON object of that label that no unit consumes (a
-/// finished dish). Anything else is an error that lists the choices.
+/// finished dish). Anything else is an error that lists the choices, each
+/// with the `label#N` that picks it ([`numbered`]).
 pub fn resolve(p: &Problem, goals: &[ObjectSpec], query: &str) -> Result<(ObjId, ObjectSpec)> {
     let q = crate::util::intern::normalize(query);
+    if let Some((label, n)) = numbered(&q)
+        && p.foon.names.get(&q).is_none()
+    {
+        return pick(p, label, n);
+    }
     if let Some(spec) = goals
         .iter()
         .find(|g| crate::util::intern::normalize(&g.label) == q)
@@ -53,10 +59,54 @@ pub fn resolve(p: &Problem, goals: &[ObjectSpec], query: &str) -> Result<(ObjId,
                 m
             } else {
                 format!(
-                    "`{q}` names {} objects that units make, and it is not in the goal list; give the goal in full. Some of them:\n  {}",
+                    "`{q}` names {} objects that units make, and it is not in the goal list; pick one as `{q}#N` or give the goal in full. Some of them:\n  {}",
                     with_label.len(),
-                    words::bounded(with_label.iter().map(|&o| f.describe(o)), 8, "\n  ")
+                    words::bounded(
+                        with_label.iter().enumerate().map(|(i, &o)| format!(
+                            "{q}#{}: {}",
+                            i + 1,
+                            f.describe(o)
+                        )),
+                        8,
+                        "\n  "
+                    )
                 )
+            },
+        })),
+    }
+}
+
+/// `label#N`: the label and N, counted from 1 as the ambiguity message
+/// prints them (a label that itself holds `#N` is taken as the label).
+pub fn numbered(query: &str) -> Option<(&str, usize)> {
+    let (label, n) = query.rsplit_once('#')?;
+    if n.is_empty() || !n.bytes().all(|b| b.is_ascii_digit()) || label.trim().is_empty() {
+        return None;
+    }
+    Some((label.trim_end(), n.parse().unwrap_or(usize::MAX)))
+}
+
+/// The Nth object (from 1) of `label` that units make, in the FOON's
+/// order: the numbering of the ambiguity message.
+fn pick(p: &Problem, label: &str, n: usize) -> Result<(ObjId, ObjectSpec)> {
+    let f = &p.foon;
+    let made: Vec<ObjId> = match f.names.get(label) {
+        Some(sym) => (0..f.objects().len() as u32)
+            .map(ObjId)
+            .filter(|&o| f.object(o).label() == sym && !f.producers(o).is_empty())
+            .collect(),
+        None => Vec::new(),
+    };
+    match n.checked_sub(1).and_then(|i| made.get(i)) {
+        Some(&o) => Ok((o, f.object(o).to_spec(&f.names))),
+        None => Err(Error::Goal(GoalError {
+            wants_full_object: false,
+            message: match made.len() {
+                0 => format!("`{label}#{n}`: no unit makes an object labelled `{label}`"),
+                k => format!(
+                    "`{label}#{n}`: `{label}` names {} that units make; N counts them from 1 to {k}",
+                    crate::util::words::count(k, "object")
+                ),
             },
         })),
     }

@@ -40,6 +40,17 @@ pub enum Algorithm {
 }
 
 impl Algorithm {
+    /// The algorithm a retrieval runs when none is named, the same for the
+    /// command, the page, `/api/search` and Python: the fewest units,
+    /// proven; in the paper's mode, the paper's own first algorithm (IDS).
+    pub fn default_for(paper: bool) -> Algorithm {
+        if paper {
+            Algorithm::Ids
+        } else {
+            Algorithm::Optimal
+        }
+    }
+
     /// The paper's three algorithms.
     pub const PAPER: [Algorithm; 3] = [
         Algorithm::Ids,

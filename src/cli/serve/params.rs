@@ -105,8 +105,8 @@ pub struct Retrieval {
 pub const RETRIEVAL_PARAMS: [&str; 4] = ["goal", "goal_json", "algorithm", "paper"];
 
 impl Retrieval {
-    /// From `?goal=LABEL` (or `goal_json=OBJECT`), `algorithm=NAME` (ids
-    /// when absent, as `foon search`), `paper=1`.
+    /// From `?goal=LABEL` (or `goal_json=OBJECT`), `algorithm=NAME`
+    /// (`Algorithm::default_for` when absent, as `foon search`), `paper=1`.
     pub fn from_query(q: &Query) -> Result<Retrieval, Fail> {
         let goal = match (q.get("goal"), q.get("goal_json")) {
             (Some(_), Some(_)) => {
@@ -119,10 +119,11 @@ impl Retrieval {
             ),
             (None, None) => return Err(Fail::bad("parameter \"goal\" is missing")),
         };
+        let paper = q.switch("paper")?;
         Ok(Retrieval {
             goal,
-            algorithm: algorithm(q.get("algorithm"))?,
-            paper: q.switch("paper")?,
+            algorithm: algorithm(q.get("algorithm"), paper)?,
+            paper,
             kitchen: None,
         })
     }
@@ -140,7 +141,7 @@ impl Retrieval {
                 GoalField::Label(l) => Goal::Label(l),
                 GoalField::Object(o) => Goal::Object(o),
             },
-            algorithm: algorithm(b.algorithm.as_deref())?,
+            algorithm: algorithm(b.algorithm.as_deref(), b.paper)?,
             paper: b.paper,
             kitchen: b.kitchen,
         })
@@ -151,11 +152,12 @@ impl Retrieval {
 pub const OBJECT: &str =
     "expected an object {\"label\", \"states\", \"ingredients\", \"container\"}";
 
-/// The algorithm named, `ids` when none is.
-fn algorithm(name: Option<&str>) -> Result<Algorithm, Fail> {
-    name.unwrap_or("ids")
-        .parse()
-        .map_err(|e: String| Fail::bad(format!("algorithm: {e}")))
+/// The algorithm named, the shared default when none is.
+fn algorithm(name: Option<&str>, paper: bool) -> Result<Algorithm, Fail> {
+    name.map_or(Ok(Algorithm::default_for(paper)), |n| {
+        n.parse()
+            .map_err(|e: String| Fail::bad(format!("algorithm: {e}")))
+    })
 }
 
 #[derive(Deserialize)]
