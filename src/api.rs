@@ -389,3 +389,13 @@ pub fn generate(
 ) -> Option<crate::generate::Generated> {
     crate::generate::generate_until(options, stop)
 }
+
+/// [`generate`], telling `progress` between recipes how many units are
+/// made (for a progress bar).
+pub fn generate_watched(
+    options: crate::generate::Options,
+    progress: &mut dyn FnMut(usize),
+    stop: &dyn Fn() -> bool,
+) -> Option<crate::generate::Generated> {
+    crate::generate::generate_watched(options, progress, stop)
+}

@@ -743,7 +743,27 @@ fn the_menu_lists_the_23_goals_that_can_be_made_with_their_optima() {
 fn the_menu_of_every_finished_dish_agrees_with_search() {
     let d = common::shared_dataset();
     let menu = d.menu(Dishes::Finished);
-    assert!(menu.dishes.len() > 500, "{}", menu.dishes.len());
+    assert!(menu.dishes.len() > 300, "{}", menu.dishes.len());
+    // Dishes only (issue 25): no label an object is in, and no utensil.
+    let f = &d.problem.foon;
+    let containers: std::collections::HashSet<&str> = f
+        .objects()
+        .iter()
+        .filter_map(|o| o.container())
+        .map(|c| f.names.resolve(c))
+        .collect();
+    for x in &menu.dishes {
+        assert!(
+            !containers.contains(x.goal.label.as_str()),
+            "{}",
+            x.goal.label
+        );
+        assert!(
+            !d.lists.utensils.labels.contains(&x.goal.label),
+            "{}",
+            x.goal.label
+        );
+    }
     // A sample: every 25th dish, searched alone.
     same_as_search(&d, menu.dishes.iter().step_by(25));
 }

@@ -36,10 +36,15 @@ fn check_report(dir: &Path, goals: &[String], algorithms: &[&str]) {
                 .find(|c| c.has_tag_name("td") && c.attribute("data-algorithm") == Some(a))
                 .unwrap_or_else(|| panic!("no cell for {g} / {a}"));
             let text: String = td.descendants().filter_map(|n| n.text()).collect();
+            // A cell says one thing (issue 25): a tree's units, or why
+            // there is none, never "no tree" beside "cannot be made".
             assert!(
-                text.contains("unit") || text.contains("no tree"),
+                text.contains("unit")
+                    || text.contains("cannot be made")
+                    || text.contains("not in the FOON"),
                 "{g}/{a}: {text}"
             );
+            assert!(!text.contains("no tree"), "{g}/{a}: {text}");
         }
         let chart = doc
             .descendants()
@@ -71,7 +76,10 @@ fn the_report_on_the_shared_data_has_every_goal_and_algorithm() {
     let dir = common::shared_data();
     let out = tempfile::tempdir().unwrap();
     let status = Command::new(env!("CARGO_BIN_EXE_foon"))
-        .args(["experiment", "--paper", "--data"])
+        // Every goal: --paper alone runs the paper's seven (paper_goals.json).
+        .args(["experiment", "--paper", "--goals"])
+        .arg(dir.join("goal_nodes.json"))
+        .arg("--data")
         .arg(&dir)
         .arg("--report")
         .arg(out.path())

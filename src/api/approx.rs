@@ -222,14 +222,14 @@ fn verdict_word(a: &Approximation) -> &'static str {
 pub fn answer_line(a: &Answer) -> String {
     match a.best() {
         Some(b) => format!(
-            "{}\t{}\t{} units\t{}\tcoverage {:.0}%\tstates {:.0}%\t{} substitutions\t{} uncovered\n",
+            "{}\t{}\t{}\t{}\tcoverage {:.0}%\tstates {:.0}%\t{}\t{} uncovered\n",
             a.request.id,
             b.dish.label,
-            b.units(),
+            crate::emit::human::count(b.units(), "unit"),
             verdict_word(b),
             b.coverage * 100.0,
             b.state_coverage * 100.0,
-            b.substitutions.len(),
+            crate::emit::human::count(b.substitutions.len(), "substitution"),
             b.uncovered.len()
         ),
         None => format!(
@@ -244,10 +244,10 @@ fn candidate_text(a: &Approximation, out: &mut String) {
     use std::fmt::Write;
     let _ = writeln!(
         out,
-        "# {} (from {} units): {} units, {}; coverage {:.0}%, states {:.0}%; score {:.2}",
+        "# {} (from {}): {}, {}; coverage {:.0}%, states {:.0}%; score {:.2}",
         a.dish.label,
-        a.dish_units,
-        a.units(),
+        crate::emit::human::count(a.dish_units, "unit"),
+        crate::emit::human::count(a.units(), "unit"),
         verdict_word(a),
         a.coverage * 100.0,
         a.state_coverage * 100.0,

@@ -35,7 +35,23 @@ impl Dataset {
     /// success probability, and the dishes it cannot make, with their
     /// fewest additions.
     pub fn menu(&self, dishes: Dishes) -> Menu {
-        crate::kitchen::menu::menu(&self.problem, &self.goals, dishes)
+        self.menu_watched(dishes, &mut |_, _, _| {})
+    }
+
+    /// [`Dataset::menu`], telling `progress` before each dish how many are
+    /// done, of how many, and which is next (for a progress bar).
+    pub fn menu_watched(
+        &self,
+        dishes: Dishes,
+        progress: &mut dyn FnMut(usize, usize, &str),
+    ) -> Menu {
+        crate::kitchen::menu::menu(
+            &self.problem,
+            &self.goals,
+            dishes,
+            &self.lists.utensils,
+            progress,
+        )
     }
 
     /// One tree that makes every goal, a unit shared by two dishes counted

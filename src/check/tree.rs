@@ -221,8 +221,9 @@ impl TreeCheck {
             .filter(|f| f.kind != FaultKind::Transition)
             .count();
         Some(format!(
-            "the simulation runs, but {n} {} of form, flow or conservation remain",
-            if n == 1 { "fault" } else { "faults" }
+            "the simulation runs, but {n} {} of form, flow or conservation {}",
+            if n == 1 { "fault" } else { "faults" },
+            if n == 1 { "remains" } else { "remain" }
         ))
     }
 
@@ -647,7 +648,7 @@ fn needed(
                     if outs.is_empty() {
                         "nothing".to_string()
                     } else {
-                        outs.join("; ")
+                        outs.join(crate::util::words::OBJECT_SEP)
                     }
                 ),
                 object: None,
@@ -741,6 +742,15 @@ fn transitions(
     }
 }
 
+/// `a knife`, `an onion`: the article by the label's first letter.
+fn a_or_an(label: &str) -> String {
+    let vowel = label
+        .chars()
+        .next()
+        .is_some_and(|c| "aeiouAEIOU".contains(c));
+    format!("{} {label}", if vowel { "an" } else { "a" })
+}
+
 fn implausible_message(
     units: &[ListedUnit],
     k: usize,
@@ -771,22 +781,25 @@ fn implausible_message(
             motion_gives,
             made_by,
         } => format!(
-            "{unit}: {d} becomes `{}`, which `{motion}` never makes {} in the FOON; `{motion}` makes {} {}; `{state}` comes from {}",
+            "{unit}: {d} becomes `{}`, which `{motion}` never makes {} in the FOON; `{motion}` makes {} {}; {}",
             written(state),
             if *label_seen {
-                format!("a {}", o.label)
+                a_or_an(&o.label)
             } else {
                 "anything".to_string()
             },
             if *label_seen {
-                format!("a {}", o.label)
+                a_or_an(&o.label)
             } else {
                 "things".to_string()
             },
             list(motion_gives),
-            list(made_by)
-        )
-        .replacen(&format!("; `{state}` comes from"), &format!("; `{}` comes from", written(state)), 1),
+            if made_by.is_empty() {
+                format!("no motion in the FOON makes anything `{}`", written(state))
+            } else {
+                format!("`{}` comes from {}", written(state), made_by.join(", "))
+            }
+        ),
         Implausible::Move => {
             format!("{unit}: {d} changes container, which `{motion}` never does in the FOON")
         }

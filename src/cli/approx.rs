@@ -64,7 +64,9 @@ pub fn run(mut a: ApproxArgs, out: &mut Out) -> Result<Done, Error> {
     };
     let many = a.recipes.is_some();
     let mut rows = Vec::with_capacity(requests.len());
-    for r in &requests {
+    let mut bar = foon::emit::term::Progress::new(requests.len());
+    for (done, r) in requests.iter().enumerate() {
+        bar.update(done, &r.id);
         let start = Instant::now();
         let answer = approx.approximate(r);
         let seconds = start.elapsed().as_secs_f64();
@@ -85,6 +87,7 @@ pub fn run(mut a: ApproxArgs, out: &mut Out) -> Result<Done, Error> {
         }
         rows.push((answer, seconds));
     }
+    bar.finish();
     if many {
         let s = foon::summary(&rows);
         match a.format {

@@ -52,7 +52,9 @@ pub fn run(a: ConsolidateArgs, out: &mut Out) -> Result<Done, Error> {
     checker.also_know(&costs);
     let groups = foon::candidates(&a.trees)?;
     let mut rows = Vec::with_capacity(groups.len());
-    for (recipe, inputs) in &groups {
+    let mut bar = foon::emit::term::Progress::new(groups.len());
+    for (done, (recipe, inputs)) in groups.iter().enumerate() {
+        bar.update(done, recipe);
         let trees = inputs
             .iter()
             .map(|i| checker.read(i))
@@ -60,6 +62,7 @@ pub fn run(a: ConsolidateArgs, out: &mut Out) -> Result<Done, Error> {
         let c = checker.consolidate(&trees, &costs, algorithm, a.repair);
         rows.push((recipe.clone(), c));
     }
+    bar.finish();
     match a.json.or(ConsolidateFormat::Json, a.format) {
         ConsolidateFormat::Text => out.print(&foon::emit::consolidation::table(&rows))?,
         ConsolidateFormat::Json => {

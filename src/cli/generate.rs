@@ -46,7 +46,14 @@ pub fn run(a: GenerateArgs, out: &mut Out) -> Result<Done, Error> {
         units: a.units,
         seed: a.seed,
     };
-    let Some(g) = foon::generate(options, &interrupt::requested) else {
+    let mut bar = foon::emit::term::Progress::new(a.units);
+    let generated = foon::generate_watched(
+        options,
+        &mut |made| bar.update(made, "units"),
+        &interrupt::requested,
+    );
+    bar.finish();
+    let Some(g) = generated else {
         return Err(Error::Interrupted("nothing was written".into()));
     };
     // Ctrl-C from here stops the writing too: the five files are written

@@ -23,7 +23,7 @@ pub enum Format {
 pub struct MenuArgs {
     #[command(flatten)]
     data: DataArgs,
-    /// Every finished dish of the FOON (made by some unit, required by none) instead of the goal list.
+    /// Every finished dish of the FOON (made by some unit, required by none, not a container or utensil) instead of the goal list.
     #[arg(long)]
     all: bool,
     /// What to print: the table, every dish in full, or one JSON object per dish.
@@ -36,11 +36,19 @@ pub struct MenuArgs {
 pub fn run(a: MenuArgs, out: &mut Out) -> Result<Done, Error> {
     let data = super::exit::kept_to_exit(a.data.load()?);
     let p = &data.problem;
-    let menu = data.menu(if a.all {
+    let dishes = if a.all {
         Dishes::Finished
     } else {
         Dishes::Goals
+    };
+    let mut bar: Option<foon::emit::term::Progress> = None;
+    let menu = data.menu_watched(dishes, &mut |done, total, dish| {
+        bar.get_or_insert_with(|| foon::emit::term::Progress::new(total))
+            .update(done, dish)
     });
+    if let Some(b) = &mut bar {
+        b.finish();
+    }
     match a.json.or(Format::Json, a.format) {
         Format::Text => out.print(&kitchen::menu_table(p, &menu))?,
         Format::Report => out.print(&kitchen::menu_report(p, &menu))?,

@@ -65,10 +65,23 @@ fn cost(x: f64) -> String {
     human::number((x * 1e6).round() / 1e6)
 }
 
-/// The candidates each unit came from, counted from 1 as people count.
-fn from_list(from: &[usize], sep: &str) -> String {
-    let v: Vec<String> = from.iter().map(|i| (i + 1).to_string()).collect();
-    v.join(sep)
+/// How many units came from each candidate, the candidates numbered from 1
+/// as people count (`12 from #1, 2 from #3`); the JSON's `from` has the
+/// candidate of every unit, counted from 0.
+fn from_list(from: &[usize]) -> String {
+    let mut counts: Vec<(usize, usize)> = Vec::new();
+    for &i in from {
+        match counts.iter_mut().find(|(c, _)| *c == i) {
+            Some((_, n)) => *n += 1,
+            None => counts.push((i, 1)),
+        }
+    }
+    counts.sort_unstable();
+    let v: Vec<String> = counts
+        .iter()
+        .map(|(c, n)| format!("{n} from #{}", c + 1))
+        .collect();
+    v.join(", ")
 }
 
 /// The table for people: a row per recipe, the candidates under it, then
@@ -77,17 +90,13 @@ pub fn table(rows: &[(String, Consolidation)]) -> String {
     let mut out = String::new();
     let _ = writeln!(
         out,
-        "{:<12} {:>10} {:>10} {:>12} {:>12} {:>6}  from",
+        "{:<12} {:>10} {:>10} {:>12} {:>12} {:>6}  units from candidates",
         "recipe", "candidates", "executable", "best single", "consolidated", "units"
     );
     for (recipe, c) in rows {
         let best = c.best_candidate();
         let (cons, units, from) = match &c.tree {
-            Some(t) => (
-                cost(t.cost),
-                t.order.len().to_string(),
-                from_list(&t.from, ","),
-            ),
+            Some(t) => (cost(t.cost), t.order.len().to_string(), from_list(&t.from)),
             None => ("-".into(), "-".into(), "-".into()),
         };
         let _ = writeln!(
@@ -103,7 +112,7 @@ pub fn table(rows: &[(String, Consolidation)]) -> String {
         for (i, x) in c.candidates.iter().enumerate() {
             let _ = writeln!(
                 out,
-                "    {}. {}: cost {}, {}",
+                "    #{} {}: cost {}, {}",
                 i + 1,
                 human::printable(&x.file),
                 cost(x.cost),
@@ -237,7 +246,7 @@ pub fn html(
     );
     let _ = writeln!(out, "<h1>{}</h1>", esc(heading));
     out.push_str("<p>Per recipe: the candidates, how many are executable, the cost of the best of them, and the cost of the tree consolidated from all of them, with the candidate each of its units came from.</p>\n");
-    out.push_str("<table id=\"recipes\">\n<thead><tr><th>recipe</th><th>goal</th><th>candidates</th><th>executable</th><th>best single</th><th>consolidated</th><th>units</th><th>from</th></tr></thead>\n<tbody>\n");
+    out.push_str("<table id=\"recipes\">\n<thead><tr><th>recipe</th><th>goal</th><th>candidates</th><th>executable</th><th>best single</th><th>consolidated</th><th>units</th><th>units from candidates</th></tr></thead>\n<tbody>\n");
     for (recipe, c) in rows {
         let goal = c.goal.as_ref().map_or("-".to_string(), describe);
         let best = c.best_candidate().map_or("-".to_string(), |(_, b)| cost(b));
@@ -245,7 +254,7 @@ pub fn html(
             Some(t) => (
                 format!("<span class=\"ok\">{}</span>", cost(t.cost)),
                 t.order.len().to_string(),
-                from_list(&t.from, ", "),
+                from_list(&t.from),
             ),
             None => (
                 "<span class=\"no\">none</span>".to_string(),

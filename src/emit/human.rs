@@ -15,7 +15,7 @@
 
 use std::borrow::Cow;
 
-pub use crate::util::words::{LIST_MAX, bounded, count, count_of, more, noun};
+pub use crate::util::words::{LIST_MAX, OBJECT_SEP, bounded, count, count_of, more, noun};
 
 /// Significant digits of a number that is not an integer.
 pub const SIGNIFICANT: usize = 3;

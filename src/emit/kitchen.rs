@@ -23,10 +23,10 @@ use serde::Serialize;
 use std::fmt::Write;
 
 /// Objects described for a person, at most `max` of them (then `… and N
-/// more`), control characters escaped.
+/// more`), control characters escaped, [`human::OBJECT_SEP`] between them.
 fn names(p: &Problem, v: &[ObjId], max: usize) -> String {
     let described = v.iter().map(|&o| p.foon.describe(o));
-    printable(&human::bounded(described, max, "; ")).into_owned()
+    printable(&human::bounded(described, max, human::OBJECT_SEP)).into_owned()
 }
 
 /// One object described for a person.
@@ -53,24 +53,30 @@ pub fn menu_table(p: &Problem, menu: &Menu) -> String {
     let shown = GoalNames::new(menu.dishes.iter().map(|d| &d.goal));
     let total = menu.dishes.len();
     let can = menu.makeable().count();
-    let mut out = format!("{can} of {total} dishes can be made from this kitchen\n\n");
+    let mut out = format!(
+        "{can} of {total} {} can be made from this kitchen\n\n",
+        if total == 1 { "dish" } else { "dishes" }
+    );
+    // The figures first and the dish last, cut to the width of a terminal:
+    // a dish of the whole FOON is described in full, often past 200 columns.
     let mut rows = vec![vec![
-        "dish".to_string(),
         "units".to_string(),
         "probability".to_string(),
+        "dish".to_string(),
     ]];
     for d in menu.makeable() {
         rows.push(vec![
-            printable(shown.shown(&d.goal)).into_owned(),
             d.units().unwrap_or(0).to_string(),
             human::probability(d.probability().unwrap_or(0.0)),
+            printable(shown.shown(&d.goal)).into_owned(),
         ]);
     }
-    out.push_str(&aligned(&rows));
+    let (table, mut cut) = crate::emit::table::aligned_within(&rows, WIDTH, &[], WIDTH);
+    out.push_str(&table);
     if can < total {
         let mut rows = vec![vec![
-            "cannot be made".to_string(),
             "additions".to_string(),
+            "cannot be made".to_string(),
             "add to the kitchen".to_string(),
         ]];
         for d in menu.not_makeable() {
@@ -79,13 +85,24 @@ pub fn menu_table(p: &Problem, menu: &Menu) -> String {
                 (DishOutcome::NotInFoon(_), None) => ("-".into(), "not in the FOON".into()),
                 (_, None) => ("-".into(), "no additions found".into()),
             };
-            rows.push(vec![printable(shown.shown(&d.goal)).into_owned(), n, what]);
+            rows.push(vec![n, printable(shown.shown(&d.goal)).into_owned(), what]);
         }
         out.push('\n');
-        out.push_str(&aligned(&rows));
+        let (table, c) = crate::emit::table::aligned_within(&rows, WIDTH, &[1], WIDTH / 2);
+        cut |= c;
+        out.push_str(&table);
+    }
+    if cut {
+        let _ = writeln!(
+            out,
+            "(… cut to {WIDTH} columns: --format report or json has every dish in full)"
+        );
     }
     out
 }
+
+/// The width the menu's table fits in.
+const WIDTH: usize = 100;
 
 /// The menu as a report: every dish in full; for those that can be made,
 /// the optimal tree's steps; for the others, why not (the derivation) and
@@ -659,7 +676,12 @@ pub fn human_text(p: &Problem, rates: &Rates, plan: &HumanPlan, curve: bool) -> 
     out.push_str(&tree_text(p, &a.units, verdict, |u| {
         let who = performer(a, u);
         let rate = human::probability(rates.of_performer(u, who));
-        format!("[{} {rate}] ", who.name())
+        let default = if who == crate::model::rates::Performer::Human && rates.human_is_default(u) {
+            " (default)"
+        } else {
+            ""
+        };
+        format!("[{}, rate {rate}{default}] ", who.name())
     }));
     out
 }

@@ -317,30 +317,31 @@ fn capitalized(s: &str) -> String {
     }
 }
 
+/// A cell says one thing: the tree's units and its verdict, or, with no
+/// tree, only why (`cannot be made`), not "no tree" beside it.
 fn write_cell(out: &mut String, r: &ReportRow) {
-    let units = match r.units {
-        Some(n) => human::count(n, "unit"),
-        None => "no tree".to_string(),
-    };
-    match &r.picture {
-        Some(href) => {
-            let _ = write!(out, "<a href=\"{}\">{units}</a>", esc(href));
+    if let Some(n) = r.units {
+        let units = human::count(n, "unit");
+        match &r.picture {
+            Some(href) => {
+                let _ = write!(out, "<a href=\"{}\">{units}</a>", esc(href));
+            }
+            None => out.push_str(&esc(&units)),
         }
-        None => out.push_str(&esc(&units)),
+        out.push_str("<br/>");
     }
     let class = if r.executable { "ok" } else { "no" };
     let text = r.verdict();
-    match &r.why {
-        Some(why) => {
-            let _ = write!(
-                out,
-                "<br/><span class=\"{class}\" title=\"{}\">{text}</span>",
-                esc(why)
-            );
+    let title = r
+        .why
+        .as_ref()
+        .map_or(String::new(), |w| format!(" title=\"{}\"", esc(w)));
+    let span = format!("<span class=\"{class}\"{title}>{text}</span>");
+    match (&r.picture, r.units) {
+        (Some(href), None) => {
+            let _ = write!(out, "<a href=\"{}\">{span}</a>", esc(href));
         }
-        None => {
-            let _ = write!(out, "<br/><span class=\"{class}\">{text}</span>");
-        }
+        _ => out.push_str(&span),
     }
     if let Some(pr) = r.probability {
         let _ = write!(

@@ -121,6 +121,56 @@ pub fn experiment_styled(
     out
 }
 
+/// [`aligned`], its last column cut (with `…`) so that no line is wider
+/// than `max` columns, and `wide` columns (by index) cut to `wide_max`
+/// first; true in the second place when a cell was cut.
+pub fn aligned_within(
+    rows: &[Vec<String>],
+    max: usize,
+    wide: &[usize],
+    wide_max: usize,
+) -> (String, bool) {
+    let mut rows = rows.to_vec();
+    let mut cut = false;
+    for r in rows.iter_mut().skip(1) {
+        for &c in wide {
+            if let Some(s) = r.get_mut(c) {
+                cut |= cut_to(s, wide_max);
+            }
+        }
+    }
+    let cols = rows.iter().map(Vec::len).max().unwrap_or(0);
+    if cols > 0 {
+        let before: usize = (0..cols - 1)
+            .map(|c| {
+                rows.iter()
+                    .filter_map(|r| r.get(c))
+                    .map(|s| visible_len(s))
+                    .max()
+                    .unwrap_or(0)
+                    + 2
+            })
+            .sum();
+        let room = max.saturating_sub(before).max(12);
+        for r in rows.iter_mut().skip(1) {
+            if let Some(s) = r.get_mut(cols - 1) {
+                cut |= cut_to(s, room);
+            }
+        }
+    }
+    (aligned(&rows), cut)
+}
+
+/// Cuts `s` to `n` characters, the last of them `…`; true when it did.
+fn cut_to(s: &mut String, n: usize) -> bool {
+    if s.chars().count() <= n {
+        return false;
+    }
+    let keep: String = s.chars().take(n.saturating_sub(1)).collect();
+    *s = format!("{}…", keep.trim_end());
+    true
+}
+
 /// Left-aligned columns separated by two spaces, a rule under the header.
 /// Colour codes in cells take no room.
 pub fn aligned(rows: &[Vec<String>]) -> String {

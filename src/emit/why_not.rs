@@ -187,9 +187,10 @@ fn and_list(items: &[String]) -> String {
     }
 }
 
-/// At most `max` objects, described, then `… and N more`.
+/// At most `max` objects, described, then `… and N more`; ` | ` between
+/// them, since an object's own description holds `;` and `,`.
 fn names(p: &Problem, v: &[ObjId], max: usize) -> String {
-    human::bounded(v.iter().map(|&o| describe(p, o)), max, "; ")
+    human::bounded(v.iter().map(|&o| describe(p, o)), max, human::OBJECT_SEP)
 }
 
 /// An object as a sentence names it: described on one line, its control

@@ -58,6 +58,16 @@ pub fn generate(options: Options) -> Generated {
 
 /// [`generate`], asking `stop` between recipes; `None` when it said stop.
 pub fn generate_until(options: Options, stop: &dyn Fn() -> bool) -> Option<Generated> {
+    generate_watched(options, &mut |_| {}, stop)
+}
+
+/// [`generate_until`], telling `progress` between recipes how many units
+/// are made.
+pub fn generate_watched(
+    options: Options,
+    progress: &mut dyn FnMut(usize),
+    stop: &dyn Fn() -> bool,
+) -> Option<Generated> {
     let mut rng = rng::Rng::new(options.seed);
     let mut builder = FoonBuilder::default();
     builder.add_source("<generated>");
@@ -67,6 +77,7 @@ pub fn generate_until(options: Options, stop: &dyn Fn() -> bool) -> Option<Gener
         if stop() {
             return None;
         }
+        progress(w.made());
         w.recipe();
     }
     let names = &w.builder.names;

@@ -135,6 +135,11 @@ impl Writer {
         self.made >= self.target
     }
 
+    /// Units made so far.
+    pub fn made(&self) -> usize {
+        self.made
+    }
+
     /// Adds a unit unless the target is reached; a repeat of an earlier unit
     /// is dropped by the builder and does not count.
     fn unit(&mut self, role: Role, inputs: Vec<ObjectDraft>, outputs: Vec<ObjectDraft>) {

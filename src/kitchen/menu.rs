@@ -5,6 +5,7 @@
 use crate::error::GoalError;
 use crate::model::goal;
 use crate::model::graph::UnitId;
+use crate::model::lists::Utensils;
 use crate::model::object::{ObjId, ObjectSpec};
 use crate::model::problem::Problem;
 use crate::search::cannot_make::{CannotMake, cannot_make};
@@ -111,31 +112,47 @@ impl Menu {
 }
 
 /// Every finished dish of `p`: objects some unit makes and no unit
-/// requires, in id order.
-pub fn finished_dishes(p: &Problem) -> Vec<ObjId> {
+/// requires, in id order; not a container or a tool (a label some object
+/// is in, or one of `utensils`): a cutting board left on the surface is
+/// made by a unit and used by none, but it is no dish.
+pub fn finished_dishes(p: &Problem, utensils: &Utensils) -> Vec<ObjId> {
     let f = &p.foon;
+    let containers: rustc_hash::FxHashSet<_> =
+        f.objects().iter().filter_map(|o| o.container()).collect();
     (0..f.objects().len() as u32)
         .map(ObjId)
         .filter(|&o| !f.producers(o).is_empty() && p.consumers(o).is_empty())
+        .filter(|&o| {
+            let label = f.object(o).label();
+            !containers.contains(&label) && !utensils.labels.contains(f.names.resolve(label))
+        })
         .collect()
 }
 
 /// The menu of `dishes` from `p`'s kitchen; `goals` is the goal list.
-pub fn menu(p: &Problem, goals: &[ObjectSpec], dishes: Dishes) -> Menu {
+pub fn menu(
+    p: &Problem,
+    goals: &[ObjectSpec],
+    dishes: Dishes,
+    utensils: &Utensils,
+    progress: &mut dyn FnMut(usize, usize, &str),
+) -> Menu {
     let reach = Reachability::compute(p);
     let asked: Vec<(ObjectSpec, Result<ObjId, GoalError>)> = match dishes {
         Dishes::Goals => goals
             .iter()
             .map(|g| (g.clone(), goal::find(p, g)))
             .collect(),
-        Dishes::Finished => finished_dishes(p)
+        Dishes::Finished => finished_dishes(p, utensils)
             .into_iter()
             .map(|o| (p.foon.object(o).to_spec(&p.foon.names), Ok(o)))
             .collect(),
     };
     let mut seen = rustc_hash::FxHashSet::default();
     let mut out: Vec<Dish> = Vec::with_capacity(asked.len());
-    for (spec, id) in asked {
+    let total = asked.len();
+    for (done, (spec, id)) in asked.into_iter().enumerate() {
+        progress(done, total, &spec.label);
         let start = Instant::now();
         let outcome = match id {
             Err(e) => DishOutcome::NotInFoon(e),

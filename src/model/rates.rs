@@ -112,6 +112,8 @@ pub fn note_rates(note: &str) -> NoteRates {
 pub struct Rates {
     robot: Vec<f64>,
     human: Vec<f64>,
+    /// Units whose human rate is [`DEFAULT_HUMAN_RATE`] for want of one.
+    human_default: Vec<bool>,
 }
 
 impl Rates {
@@ -121,7 +123,7 @@ impl Rates {
     pub fn of(p: &Problem, human: Option<&Motions>) -> Rates {
         let f = &p.foon;
         let robot = f.unit_ids().map(|u| p.success(u)).collect();
-        let human = f
+        let given: Vec<Option<f64>> = f
             .unit_ids()
             .map(|u| {
                 f.unit(u)
@@ -129,10 +131,21 @@ impl Rates {
                     .as_deref()
                     .and_then(|n| note_rates(n).human)
                     .or_else(|| human.and_then(|h| h.rates.get(f.motion_name(u)).copied()))
-                    .unwrap_or(DEFAULT_HUMAN_RATE)
             })
             .collect();
-        Rates { robot, human }
+        Rates {
+            robot,
+            human: given
+                .iter()
+                .map(|r| r.unwrap_or(DEFAULT_HUMAN_RATE))
+                .collect(),
+            human_default: given.iter().map(Option::is_none).collect(),
+        }
+    }
+
+    /// Whether `u`'s human rate is the default, no rate being given for it.
+    pub fn human_is_default(&self, u: UnitId) -> bool {
+        self.human_default.get(u.index()).copied().unwrap_or(true)
     }
 
     /// The robot's success rate of unit `u`.
@@ -159,6 +172,8 @@ impl Rates {
         let mut r = self.clone();
         r.robot.resize(units.max(r.robot.len()), rate);
         r.human.resize(units.max(r.human.len()), rate);
+        r.human_default
+            .resize(units.max(r.human_default.len()), false);
         r
     }
 }

@@ -4,6 +4,11 @@
 //! that no message grows with the size of the FOON. The printers use them
 //! through [`crate::emit::human`], which adds numbers and escapes.
 
+/// Between objects in a one-line list: an object's own description holds
+/// `;` and `,` (`bottle (opened; contains {water})`), so neither can tell
+/// where one object ends.
+pub const OBJECT_SEP: &str = " | ";
+
 /// How many items a list shows before `… and N more`, unless a caller says
 /// otherwise.
 pub const LIST_MAX: usize = 10;
