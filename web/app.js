@@ -132,8 +132,13 @@ function probability(p) {
 
 // ---- pictures: pan, zoom, click ------------------------------------------
 
-// The smallest scale a picture opens at (1 = the SVG's own size).
-const READABLE = 0.45;
+// A picture opens fitted to the width of its box and scrolls down, unless
+// that makes its labels too small to read: then it opens at READABLE (its
+// 10-pixel details at 8.5) and scrolls both ways. A small picture is not
+// blown up past OPEN_MAX. "fit" shows it whole.
+const READABLE = 0.85;
+const OPEN_MAX = 1.25;
+const MIN_SCALE = 0.05, MAX_SCALE = 4;
 
 function showPicture(box, svgText, detailsBox) {
   box.innerHTML = svgText;
@@ -142,53 +147,53 @@ function showPicture(box, svgText, detailsBox) {
   const base = svg.getAttribute("viewBox").split(/\s+/).map(Number);
   svg.removeAttribute("width");
   svg.removeAttribute("height");
-  // Top left when the box's shape changes (the details panel opens).
-  svg.setAttribute("preserveAspectRatio", "xMinYMin meet");
-  box.view = base.slice();
   box.base = base;
-  const apply = () => svg.setAttribute("viewBox", box.view.join(" "));
-  box.zoom = (factor, fx = 0.5, fy = 0.5) => {
-    const [x, y, w, h] = box.view;
-    const nw = w * factor, nh = h * factor;
-    box.view = [x + (w - nw) * fx, y + (h - nh) * fy, nw, nh];
-    apply();
+  const apply = () => {
+    svg.style.width = `${base[2] * box.scale}px`;
+    svg.style.height = `${base[3] * box.scale}px`;
   };
-  box.fit = () => { box.view = base.slice(); apply(); };
-  // A large picture fitted whole is too small to read: it opens at a
-  // readable scale, its top left (the heading and the legend) in view;
-  // "fit" shows it whole.
-  const r = box.getBoundingClientRect();
-  const fitScale = Math.min(r.width / base[2], r.height / base[3]);
-  if (r.width > 0 && fitScale < READABLE) {
-    const w = r.width / READABLE, h = r.height / READABLE;
-    box.view = [base[0], base[1], w, h];
-  }
+  // factor > 1 shows more (zooms out); the point at (fx, fy) of the box stays put.
+  box.zoom = (factor, fx = 0.5, fy = 0.5) => {
+    const px = box.scrollLeft + fx * box.clientWidth, py = box.scrollTop + fy * box.clientHeight;
+    const old = box.scale;
+    box.scale = Math.min(MAX_SCALE, Math.max(MIN_SCALE, old / factor));
+    apply();
+    const k = box.scale / old;
+    box.scrollLeft = px * k - fx * box.clientWidth;
+    box.scrollTop = py * k - fy * box.clientHeight;
+  };
+  box.fit = () => {
+    box.scale = Math.min(box.clientWidth / base[2], box.clientHeight / base[3]);
+    apply();
+    box.scrollTo(0, 0);
+  };
+  const fitWidth = box.clientWidth / base[2];
+  box.scale = box.clientWidth > 0 ? Math.min(OPEN_MAX, Math.max(READABLE, fitWidth)) : 1;
   apply();
+  box.scrollTo(0, 0);
+  box.view = true;
   box.detailsBox = detailsBox;
 }
 
 function setUpPicture(box) {
   let drag = null;
   box.addEventListener("wheel", (e) => {
-    if (!box.view) return;
+    if (!box.view || !e.ctrlKey) return; // the wheel scrolls; Ctrl+wheel zooms
     e.preventDefault();
     const r = box.getBoundingClientRect();
     box.zoom(e.deltaY > 0 ? 1.15 : 1 / 1.15, (e.clientX - r.left) / r.width, (e.clientY - r.top) / r.height);
   }, { passive: false });
   box.addEventListener("pointerdown", (e) => {
     if (!box.view) return;
-    drag = { x: e.clientX, y: e.clientY, view: box.view.slice(), moved: false };
+    drag = { x: e.clientX, y: e.clientY, left: box.scrollLeft, top: box.scrollTop, moved: false };
   });
   box.addEventListener("pointermove", (e) => {
     if (!drag) return;
     const dx = e.clientX - drag.x, dy = e.clientY - drag.y;
     if (Math.abs(dx) + Math.abs(dy) > 4) drag.moved = true;
     if (!drag.moved) return;
-    const svg = box.querySelector("svg");
-    const r = svg.getBoundingClientRect();
-    const scale = Math.max(drag.view[2] / r.width, drag.view[3] / r.height);
-    box.view = [drag.view[0] - dx * scale, drag.view[1] - dy * scale, drag.view[2], drag.view[3]];
-    svg.setAttribute("viewBox", box.view.join(" "));
+    box.scrollLeft = drag.left - dx;
+    box.scrollTop = drag.top - dy;
   });
   const end = () => { setTimeout(() => { drag = null; }, 0); };
   box.addEventListener("pointerup", end);
@@ -270,10 +275,12 @@ async function runSearch() {
     const [rowText, svg] = await Promise.all([retrieval("search"), retrieval("tree.svg")]);
     if (seq !== searchSeq) return;
     const row = JSON.parse(rowText);
+    // A goal that cannot be made is drawn as the units that fail, the
+    // blocking objects ringed; one that no unit makes is only words, which
+    // the why-not box above shows with its links. The box is shown before
+    // the picture goes in, so that it opens at the box's width.
+    $("tree-picture").parentElement.hidden = Boolean(row.cannot_make) && !svg.includes('class="motion');
     showPicture($("tree-picture"), svg, $("details"));
-    // The picture of a goal that cannot be made is the why-not in words,
-    // which the box above shows with its links.
-    $("tree-picture").parentElement.hidden = Boolean(row.cannot_make);
     const mode = row.mode === "paper" ? "paper mode" : "sound";
     if (row.cannot_make) {
       summary.replaceChildren(el("strong", {}, row.goal), `: cannot be made from this kitchen (${row.algorithm}, ${mode}; ${row.time_ms} ms)`);

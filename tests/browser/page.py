@@ -87,6 +87,15 @@ def main():
         steps = d.find_elements(By.CSS_SELECTOR, "#steps li")
         check("25 steps in execution order", len(steps) == 25, str(len(steps)))
         check("the address holds the goal", "goal=greek+salad" in d.current_url, d.current_url)
+        # It opens at a zoom where its labels can be read: fitted to the
+        # width (or at the readable scale), scrolled down from the top.
+        sizes = d.execute_script("""
+            const box = document.getElementById('tree-picture');
+            const names = [...box.querySelectorAll('g.object text')].slice(0, 40);
+            return {box: box.clientWidth, svg: box.querySelector('svg').getBoundingClientRect().width,
+                    top: box.scrollTop, text: Math.min(...names.map(t => t.getBoundingClientRect().height))};""")
+        check("the tree opens with readable labels (8 px or more)", sizes["text"] >= 8, str(sizes))
+        check("the tree opens fitted to the width or wider", sizes["svg"] >= sizes["box"] - 2 and sizes["top"] == 0, str(sizes))
 
         # Open a unit's FOON lines: click the first motion of the picture.
         click_at(d, d.find_element(By.CSS_SELECTOR, "#tree-picture g.motion rect"))
@@ -106,7 +115,13 @@ def main():
         check("the why-not names the cucumber", any(b.startswith("cucumber") for b in blocking), str(blocking))
         check("the summary says it cannot be made", "cannot be made" in d.find_element(By.ID, "summary").text)
         check("the kitchen change is in the address", "off=" in d.current_url, d.current_url)
+        blocked = d.find_elements(By.CSS_SELECTOR, "#tree-picture g.object.blocking")
+        check("cannot be made is drawn: the blocking objects ringed",
+              blocked and d.find_element(By.ID, "tree-picture").is_displayed(), str(len(blocked)))
         d.save_screenshot(os.path.join(a.pictures, "serve-why-not.png"))
+        d.execute_script("document.getElementById('tree-picture').scrollIntoView()")
+        d.save_screenshot(os.path.join(a.pictures, "serve-cannot-make.png"))
+        d.execute_script("window.scrollTo(0, 0)")
 
         # Add everything the why-not asks for: the tree is back.
         d.find_element(By.ID, "add-asked").click()

@@ -102,6 +102,10 @@ pub struct Picture {
     pub edges: Vec<Edge>,
     /// Index into `objects` of the goal, drawn with a heavier outline.
     pub goal: Option<usize>,
+    /// What a marked object is, for the legend and the SVG class: `None`
+    /// for an approximate tree's substitutions, else the words (the
+    /// blocking objects of "cannot be made").
+    pub marked_means: Option<String>,
 }
 
 impl Picture {
@@ -205,6 +209,7 @@ impl Picture {
             motions,
             edges,
             goal,
+            marked_means: None,
         }
     }
 
@@ -438,27 +443,57 @@ pub fn of_units(p: &Problem, units: &[UnitId], heading: String) -> Picture {
     pic
 }
 
-/// The picture of a goal that cannot be made: no units, and a heading that
-/// says so with the reason (the blocking objects, the additions, the
-/// derivation), so that `search --format svg > tree.svg` writes a picture
-/// that explains itself rather than an empty file.
+/// The picture of a goal that cannot be made: the units of the derivation
+/// (those that make the goal and the objects it waits on, down to where
+/// every route fails: an object no unit makes, or a cycle, drawn as its
+/// back edges), the blocking objects ringed, and a heading that names them
+/// and the additions; the derivation's words as well when it has no unit
+/// to draw (the goal is made by no unit).
 pub fn cannot_make(p: &Problem, why: &crate::search::cannot_make::CannotMake) -> Picture {
-    let name = p.foon.names.resolve(p.foon.object(why.goal).label());
-    let mut title = vec![format!("{name}: cannot be made from this kitchen")];
-    title.push(format!("goal: {}", p.foon.describe(why.goal)));
-    title.extend(
-        crate::emit::why_not::report(p, why)
-            .lines()
-            .skip(1)
-            .map(|l| l.trim().to_string()),
-    );
-    Picture {
-        title,
-        objects: Vec::new(),
-        motions: Vec::new(),
-        edges: Vec::new(),
-        goal: None,
+    let f = &p.foon;
+    let name = f.names.resolve(f.object(why.goal).label());
+    let mut units: Vec<UnitId> = Vec::new();
+    for c in &why.causes {
+        for l in &c.units {
+            if !units.contains(&l.unit) {
+                units.push(l.unit);
+            }
+        }
     }
+    let mut pic = if units.is_empty() {
+        Picture::new(p, &[], None)
+    } else {
+        Picture::new(p, &flow_order(p, &units), Some(why.goal))
+    };
+    for node in &mut pic.objects {
+        node.marked = why.blockers.contains(&node.id);
+    }
+    pic.marked_means = Some("every route fails here (blocking)".to_string());
+    let mut title = vec![format!("{name}: cannot be made from this kitchen")];
+    title.push(format!("goal: {}", f.describe(why.goal)));
+    let listed = |v: &[ObjId]| {
+        crate::emit::human::bounded(
+            v.iter().map(|&o| f.describe(o)),
+            crate::emit::human::LIST_MAX,
+            crate::emit::human::OBJECT_SEP,
+        )
+    };
+    if !why.blockers.is_empty() {
+        title.push(format!("every route fails on: {}", listed(&why.blockers)));
+    }
+    if let Some(a) = &why.additions {
+        title.push(format!("adding {} would make it possible", listed(a)));
+    }
+    if pic.motions.is_empty() {
+        title.extend(
+            crate::emit::why_not::report(p, why)
+                .lines()
+                .skip(1)
+                .map(|l| l.trim().to_string()),
+        );
+    }
+    pic.title = title;
+    pic
 }
 
 #[cfg(test)]

@@ -227,6 +227,7 @@ pub fn picture(pic: &Picture) -> String {
         0.0
     } else {
         let marked = pic.objects.iter().any(|o| o.marked);
+        let marked = marked.then(|| pic.marked_means.as_deref().unwrap_or(SUBSTITUTED));
         legend(&mut legend_svg, 0.0, has_back, !again.is_empty(), marked)
     };
     let inner_width = lay
@@ -319,7 +320,11 @@ pub fn picture(pic: &Picture) -> String {
             out,
             r#"<g class="object{}{}" data-role="{}" data-object="{}">"#,
             if goal { " goal" } else { "" },
-            if o.marked { " substituted" } else { "" },
+            match (o.marked, &pic.marked_means) {
+                (false, _) => "",
+                (true, None) => " substituted",
+                (true, Some(_)) => " blocking",
+            },
             o.role.name(),
             o.id.0
         );
@@ -391,7 +396,10 @@ pub fn picture(pic: &Picture) -> String {
 /// The ring around an object an approximate tree substituted or spliced in.
 const MARK: &str = "#e07000";
 
-fn legend(out: &mut String, y: f64, has_back: bool, has_again: bool, has_marked: bool) -> f64 {
+/// What a marked object is unless the picture says otherwise.
+const SUBSTITUTED: &str = "substituted or spliced in (approximate tree)";
+
+fn legend(out: &mut String, y: f64, has_back: bool, has_again: bool, marked: Option<&str>) -> f64 {
     let mut x = MARGIN;
     let _ = writeln!(
         out,
@@ -431,8 +439,7 @@ fn legend(out: &mut String, y: f64, has_back: bool, has_again: bool, has_marked:
         );
         x += 30.0 + width(again_text, 11.0);
     }
-    let marked_text = "substituted or spliced in (approximate tree)";
-    if has_marked {
+    if let Some(marked_text) = marked {
         let _ = writeln!(
             out,
             r##"<circle cx="{:.1}" cy="{y:.1}" r="7" fill="none" stroke="{MARK}" stroke-width="3" stroke-dasharray="6,3"/><text x="{:.1}" y="{:.1}" fill="#222">{marked_text}</text>"##,
