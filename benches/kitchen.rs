@@ -31,7 +31,7 @@ fn benches(c: &mut Criterion) {
     };
     let data = Dataset::load(&foon::Inputs::dir(dir)).unwrap();
     let p = &data.problem;
-    let dishes: Vec<Goal> = finished_dishes(p)
+    let dishes: Vec<Goal> = finished_dishes(p, &data.lists.utensils)
         .into_iter()
         .map(|o| Goal::Object(p.foon.object(o).to_spec(&p.foon.names)))
         .collect();

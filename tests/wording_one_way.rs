@@ -153,7 +153,13 @@ a                     2          2            2            2      2  2 from #1\n
 #[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
 fn menu_all_lists_dishes_within_100_columns() {
     let d = common::shared_data();
-    let out = foon(&["menu", "--all", "--data", d.to_str().unwrap()]);
+    let o = Command::new(env!("CARGO_BIN_EXE_foon"))
+        .args(["menu", "--all", "--data", d.to_str().unwrap()])
+        .output()
+        .unwrap();
+    // Its progress bar is for a terminal: piped, standard error stays empty.
+    assert_eq!(String::from_utf8_lossy(&o.stderr), "");
+    let out = String::from_utf8(o.stdout).unwrap();
     let lines: Vec<&str> = out.lines().collect();
     assert_eq!(lines[2], "units  probability  dish");
     for l in &lines {
@@ -180,5 +186,35 @@ fn menu_all_lists_dishes_within_100_columns() {
     assert_eq!(
         lines.last().unwrap(),
         &"(… cut to 100 columns: --format report or json has every dish in full)"
+    );
+}
+
+#[test]
+fn cannot_be_made_is_drawn_with_the_blocking_objects_ringed() {
+    let svg = foon(&["search", "--goal", "pancake", "--format", "svg"]);
+    let blocking: Vec<&str> = svg
+        .split("<g class=\"object blocking\"")
+        .skip(1)
+        .map(|g| {
+            g.split("<title>")
+                .nth(1)
+                .unwrap()
+                .split("</title>")
+                .next()
+                .unwrap()
+        })
+        .collect();
+    assert_eq!(blocking, ["milk (in [carton])"]);
+    assert!(
+        svg.contains("<g class=\"motion"),
+        "the units of the derivation are drawn"
+    );
+    assert!(
+        svg.contains("every route fails here (blocking)"),
+        "the legend says what the ring is"
+    );
+    assert!(
+        svg.contains(">every route fails on: milk (in [carton])</text>"),
+        "{svg}"
     );
 }

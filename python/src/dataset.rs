@@ -459,8 +459,8 @@ impl Dataset {
                 .or_raise()?,
             false => None,
         };
-        let goals = paper_goals
-            .unwrap_or_else(|| (self.data.goals.clone(), self.inputs.goals_name()));
+        let goals =
+            paper_goals.unwrap_or_else(|| (self.data.goals.clone(), self.inputs.goals_name()));
         crate::experiment::run(py, &self.data, algorithms, paper, progress, goals)
     }
 
