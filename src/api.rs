@@ -37,7 +37,8 @@ pub use trees::*;
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum Goal {
     /// A label: the goal list's entry of that label, else the one finished
-    /// dish of that label in the FOON.
+    /// dish of that label in the FOON; `label#N` is the Nth object (from 1)
+    /// of that label that units make, as the ambiguity message numbers them.
     Label(String),
     /// An object given in full, as in `kitchen.json`.
     Object(ObjectSpec),

@@ -183,10 +183,12 @@ impl Dataset {
     /// Retrieves the task tree of one goal and checks it against the kitchen.
     ///
     /// goal: a label (from the goal list, else the one finished dish of that
-    ///     label), a dict like a kitchen.json entry, or a foon.Object.
+    ///     label; "salad#3" the third of the objects the error lists), a dict
+    ///     like a kitchen.json entry, or a foon.Object.
     /// algorithm: "ids", "gbfs-success", "gbfs-inputs" (the paper's),
     ///     "optimal" (fewest units, proven), "max-success", "min-cost"
-    ///     (needs costs= at load); see foon.ALGORITHMS.
+    ///     (needs costs= at load); see foon.ALGORITHMS. Default "optimal"
+    ///     ("ids" with paper=True), as `foon search` and /api/search.
     /// paper: run the paper's algorithms exactly as the paper defines them
     ///     (the tree may then not be executable) instead of the sound
     ///     versions.
