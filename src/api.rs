@@ -19,7 +19,7 @@ use crate::search::{Algorithm, Mode};
 pub use approx::{
     ApproxSummary, VECTORS_ENV, answer_json, answer_line, answer_svg, answer_text, load_similarity,
     load_similarity_within, read_recipe, read_recipes, recipes_html, stand_ins_json,
-    stand_ins_text, summary, summary_json, summary_line, write_report,
+    stand_ins_text, summary, summary_json, summary_line, write_report, write_report_dir,
 };
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -39,7 +39,8 @@ pub use reference::tree_labels;
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum Goal {
     /// A label: the goal list's entry of that label, else the one finished
-    /// dish of that label in the FOON.
+    /// dish of that label in the FOON; `label#N` is the Nth object (from 1)
+    /// of that label that units make, as the ambiguity message numbers them.
     Label(String),
     /// An object given in full, as in `kitchen.json`.
     Object(ObjectSpec),
@@ -146,17 +147,24 @@ impl Dataset {
         progress: impl FnMut(usize, &str),
         stop: &dyn Fn() -> bool,
     ) -> Result<Experiment> {
+        self.experiment_on(&self.goals, algorithms, mode, progress, stop)
+    }
+
+    /// [`Dataset::experiment`] over another goal list (the paper's own, for
+    /// one: [`Inputs::paper_goals`]).
+    pub fn experiment_on(
+        &self,
+        goals: &[ObjectSpec],
+        algorithms: &[Algorithm],
+        mode: Mode,
+        progress: impl FnMut(usize, &str),
+        stop: &dyn Fn() -> bool,
+    ) -> Result<Experiment> {
         let settings = self.settings(algorithms, mode)?;
         // The goals are searched one after another: one search at a time.
         self.room("searching", self.problem.search_bytes())?;
-        let (rows, complete) = experiment::run_with(
-            &self.problem,
-            &self.goals,
-            algorithms,
-            &settings,
-            progress,
-            stop,
-        );
+        let (rows, complete) =
+            experiment::run_with(&self.problem, goals, algorithms, &settings, progress, stop);
         Ok(Experiment { rows, complete })
     }
 
@@ -383,4 +391,14 @@ pub fn generate(
     stop: &dyn Fn() -> bool,
 ) -> Option<crate::generate::Generated> {
     crate::generate::generate_until(options, stop)
+}
+
+/// [`generate`], telling `progress` between recipes how many units are
+/// made (for a progress bar).
+pub fn generate_watched(
+    options: crate::generate::Options,
+    progress: &mut dyn FnMut(usize),
+    stop: &dyn Fn() -> bool,
+) -> Option<crate::generate::Generated> {
+    crate::generate::generate_watched(options, progress, stop)
 }

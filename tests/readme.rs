@@ -24,7 +24,10 @@ fn readme_commands() -> Vec<String> {
 }
 
 #[test]
-#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA (the README's examples use ../shared)")]
+#[cfg_attr(
+    not(foon_data),
+    ignore = "needs FOON_DATA (the README's examples use ../shared)"
+)]
 fn every_readme_command_runs_as_written() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     assert!(

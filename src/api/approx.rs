@@ -222,14 +222,14 @@ fn verdict_word(a: &Approximation) -> &'static str {
 pub fn answer_line(a: &Answer) -> String {
     match a.best() {
         Some(b) => format!(
-            "{}\t{}\t{} units\t{}\tcoverage {:.0}%\tstates {:.0}%\t{} substitutions\t{} uncovered\n",
+            "{}\t{}\t{}\t{}\tcoverage {:.0}%\tstates {:.0}%\t{}\t{} uncovered\n",
             a.request.id,
             b.dish.label,
-            b.units(),
+            crate::emit::human::count(b.units(), "unit"),
             verdict_word(b),
             b.coverage * 100.0,
             b.state_coverage * 100.0,
-            b.substitutions.len(),
+            crate::emit::human::count(b.substitutions.len(), "substitution"),
             b.uncovered.len()
         ),
         None => format!(
@@ -244,10 +244,10 @@ fn candidate_text(a: &Approximation, out: &mut String) {
     use std::fmt::Write;
     let _ = writeln!(
         out,
-        "# {} (from {} units): {} units, {}; coverage {:.0}%, states {:.0}%; score {:.2}",
+        "# {} (from {}): {}, {}; coverage {:.0}%, states {:.0}%; score {:.2}",
         a.dish.label,
-        a.dish_units,
-        a.units(),
+        crate::emit::human::count(a.dish_units, "unit"),
+        crate::emit::human::count(a.units(), "unit"),
         verdict_word(a),
         a.coverage * 100.0,
         a.state_coverage * 100.0,
@@ -473,6 +473,15 @@ pub fn summary_json(s: &ApproxSummary) -> Value {
 /// Writes `text` to `path` whole or not at all.
 pub fn write_report(path: &Path, text: &str) -> Result<()> {
     crate::util::atomic_file::write_atomic(path, text.as_bytes())
+}
+
+/// [`write_report`] as `DIR/index.html`, the directory created if missing:
+/// the place every command's `--report DIR` writes its page.
+pub fn write_report_dir(dir: &Path, text: &str) -> Result<std::path::PathBuf> {
+    std::fs::create_dir_all(dir).map_err(|e| crate::Error::io(&dir.display().to_string(), e))?;
+    let page = dir.join("index.html");
+    write_report(&page, text)?;
+    Ok(page)
 }
 
 /// What `search --substitute` found, for people: each stand-in

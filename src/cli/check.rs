@@ -30,7 +30,13 @@ pub struct CheckArgs {
     #[arg(long, requires = "tree", requires = "output")]
     repair: bool,
     /// Where --repair writes the repaired tree.
-    #[arg(short = 'o', long = "output", value_name = "FILE", requires = "repair")]
+    #[arg(
+        short = 'o',
+        long = "out",
+        visible_alias = "output",
+        value_name = "FILE",
+        requires = "repair"
+    )]
     output: Option<PathBuf>,
     /// With --tree: motion costs (the lab's motion_cost.json or motion<TAB>cost lines); the motions they list are known.
     #[arg(long, value_name = "FILE", requires = "tree")]
@@ -38,9 +44,11 @@ pub struct CheckArgs {
     /// With --tree: a folder holding the lab's motion_transitions.json, physical_state_transitions.json and location_transitions.json; the steps they list are known changes beside the FOON's.
     #[arg(long, value_name = "DIR", requires = "tree")]
     transitions: Option<PathBuf>,
-    /// How to print a tree's check.
-    #[arg(long, value_enum, default_value = "text", requires = "tree")]
+    /// How to print the check: for people, one JSON object, or (with --tree) instructions for a language model.
+    #[arg(long, value_enum, default_value = "text")]
     format: CheckFormat,
+    #[command(flatten)]
+    json: super::json_flag::JsonFlag,
 }
 
 #[derive(Copy, Clone, ValueEnum, PartialEq, Eq)]
@@ -52,7 +60,8 @@ enum CheckFormat {
 }
 
 /// A plan that does not run, or a tree with faults, is a "no".
-pub fn run(a: CheckArgs, out: &mut Out) -> Result<Done, Error> {
+pub fn run(mut a: CheckArgs, out: &mut Out) -> Result<Done, Error> {
+    a.format = a.json.or(CheckFormat::Json, a.format);
     match (&a.plan, &a.tree) {
         (Some(plan), None) => run_plan(&a, plan.clone(), out),
         (None, Some(tree)) => run_tree(&a, tree.clone(), out),
@@ -73,16 +82,27 @@ fn run_plan(a: &CheckArgs, plan: PathBuf, out: &mut Out) -> Result<Done, Error> 
             "check --plan needs --goal or --goal-json".into(),
         ));
     }
+    if a.format == CheckFormat::Feedback {
+        return Err(Error::Usage(
+            "--format feedback is for --tree (instructions on a tree's faults); a plan's check prints as text or json".into(),
+        ));
+    }
     let data = super::exit::kept_to_exit(a.data.load()?);
     let (goal, _) = goal_args(a).resolve(data)?;
     let plan = Input::from_arg(plan);
     let r = data.check_plan(goal, &plan)?;
-    out.print(&foon::emit::plan_check::check_result(
-        &data.problem,
-        &plan.name(),
-        &r.steps,
-        &r.check,
-    ))?;
+    match a.format {
+        CheckFormat::Text => out.print(&foon::emit::plan_check::check_result(
+            &data.problem,
+            &plan.name(),
+            &r.steps,
+            &r.check,
+        ))?,
+        CheckFormat::Json | CheckFormat::Feedback => out.line(
+            &foon::emit::plan_check::check_json(&data.problem, &plan.name(), &r.steps, &r.check)
+                .to_string(),
+        )?,
+    }
     Ok(if r.check.is_executable() {
         Done::Yes
     } else {

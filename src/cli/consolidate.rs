@@ -31,6 +31,8 @@ pub struct ConsolidateArgs {
     /// How to print: a table, or one JSON line per recipe then one of totals.
     #[arg(long, value_enum, default_value = "text")]
     format: ConsolidateFormat,
+    #[command(flatten)]
+    json: super::json_flag::JsonFlag,
     /// Also write an HTML report with a picture of each consolidated tree into this folder.
     #[arg(long, value_name = "DIR")]
     report: Option<PathBuf>,
@@ -88,12 +90,15 @@ pub fn run(a: ConsolidateArgs, out: &mut Out) -> Result<Done, Error> {
         ),
         "the trees",
     );
-    let mut rows = Vec::with_capacity(groups.len());
-    for (recipe, trees) in read {
+    let mut rows = Vec::with_capacity(read.len());
+    let mut bar = foon::emit::term::Progress::new(read.len());
+    for (done, (recipe, trees)) in read.into_iter().enumerate() {
+        bar.update(done, recipe);
         let c = checker.consolidate(&trees, &costs, algorithm, a.repair);
         rows.push((recipe.clone(), c));
     }
-    match a.format {
+    bar.finish();
+    match a.json.or(ConsolidateFormat::Json, a.format) {
         ConsolidateFormat::Text => out.print(&foon::emit::consolidation::table(&rows))?,
         ConsolidateFormat::Json => {
             for (recipe, c) in &rows {

@@ -11,7 +11,8 @@ use foon::kitchen::menu::Dishes;
 #[derive(Copy, Clone, Debug, ValueEnum)]
 pub enum Format {
     /// The dishes that can be made (units, probability), then those that cannot (additions).
-    Table,
+    #[value(alias = "table")]
+    Text,
     /// Every dish in full: the optimal tree's steps, or why not and the fewest additions.
     Report,
     /// One JSON object per dish and line.
@@ -22,23 +23,34 @@ pub enum Format {
 pub struct MenuArgs {
     #[command(flatten)]
     data: DataArgs,
-    /// Every finished dish of the FOON (made by some unit, required by none) instead of the goal list.
+    /// Every finished dish of the FOON (made by some unit, required by none, not a container or utensil) instead of the goal list.
     #[arg(long)]
     all: bool,
-    #[arg(long, value_enum, default_value = "table")]
+    /// What to print: the table, every dish in full, or one JSON object per dish.
+    #[arg(long, value_enum, default_value = "text")]
     format: Format,
+    #[command(flatten)]
+    json: super::json_flag::JsonFlag,
 }
 
 pub fn run(a: MenuArgs, out: &mut Out) -> Result<Done, Error> {
     let data = super::exit::kept_to_exit(a.data.load()?);
     let p = &data.problem;
-    let menu = data.menu(if a.all {
+    let dishes = if a.all {
         Dishes::Finished
     } else {
         Dishes::Goals
+    };
+    let mut bar: Option<foon::emit::term::Progress> = None;
+    let menu = data.menu_watched(dishes, &mut |done, total, dish| {
+        bar.get_or_insert_with(|| foon::emit::term::Progress::new(total))
+            .update(done, dish)
     });
-    match a.format {
-        Format::Table => out.print(&kitchen::menu_table(p, &menu))?,
+    if let Some(b) = &mut bar {
+        b.finish();
+    }
+    match a.json.or(Format::Json, a.format) {
+        Format::Text => out.print(&kitchen::menu_table(p, &menu))?,
         Format::Report => out.print(&kitchen::menu_report(p, &menu))?,
         Format::Json => {
             for d in &menu.dishes {

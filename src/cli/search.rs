@@ -32,12 +32,14 @@ pub struct SearchArgs {
     data: DataArgs,
     #[command(flatten)]
     goal: GoalsArgs,
-    /// ids, gbfs-success, gbfs-inputs, optimal, max-success or min-cost [default: ids; with --human-steps, max-success].
+    /// ids, gbfs-success, gbfs-inputs, optimal, max-success or min-cost [default: optimal; with --paper, ids; with --human-steps, max-success].
     #[arg(long, short, value_parser = parse_algorithm)]
     algorithm: Option<Algorithm>,
     /// What to print: the tree as text, FOON text, JSON, a DOT graph or an SVG picture.
     #[arg(long, value_enum, default_value = "text")]
     format: Format,
+    #[command(flatten)]
+    json: super::json_flag::JsonFlag,
     #[command(flatten)]
     how: HowArgs,
     /// When the goal cannot be made: kitchen objects that could stand in for the blocking ones, and the tree with them, checked.
@@ -91,7 +93,8 @@ pub fn parse_algorithm(s: &str) -> Result<Algorithm, String> {
 
 /// Prints the tree of one goal, of a meal, or with human steps; goals that
 /// cannot be made are a "no".
-pub fn run(a: SearchArgs, out: &mut Out) -> Result<Done, Error> {
+pub fn run(mut a: SearchArgs, out: &mut Out) -> Result<Done, Error> {
+    a.format = a.json.or(Format::Json, a.format);
     let goals = a.goal.goals()?;
     // Stand-ins are looked for in one goal's "cannot be made"; a meal or a
     // human-step search would take the flag and silently do nothing with it.
@@ -112,7 +115,7 @@ pub fn run(a: SearchArgs, out: &mut Out) -> Result<Done, Error> {
             out,
         );
     }
-    let algorithm = a.algorithm.unwrap_or(Algorithm::Ids);
+    let algorithm = a.algorithm.unwrap_or(Algorithm::default_for(a.how.paper));
     if goals.len() > 1 {
         return super::meal::run(&a.data, &a.how, algorithm, &goals, a.format, out);
     }
