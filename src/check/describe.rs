@@ -1,7 +1,92 @@
 //! An object written out for a message, from its spec as a tree gives it:
 //! `onion (chopped; contains {salt}; in [bowl])`, the words as written.
 
+use crate::error::QUOTE_CHARS;
 use crate::model::object::ObjectSpec;
+
+/// [`describe`] cut to [`QUOTE_CHARS`] characters and `…`, made without
+/// writing the whole: a fault message quotes an object of 12,500
+/// ingredients once per ingredient, so a whole description in each would
+/// make the report quadratic in the object.
+pub fn brief(o: &ObjectSpec) -> String {
+    let mut c = Clip {
+        s: String::new(),
+        left: QUOTE_CHARS,
+        cut: false,
+    };
+    c.push(&o.label);
+    let mut open = false;
+    let mut part = |c: &mut Clip, first: &str| {
+        c.push(if open { "; " } else { " (" });
+        open = true;
+        c.push(first);
+    };
+    if !o.states.is_empty() {
+        part(&mut c, "");
+        for (i, s) in o.states.iter().enumerate() {
+            if c.cut {
+                break;
+            }
+            if i > 0 {
+                c.push(", ");
+            }
+            c.push(s);
+        }
+    }
+    if !o.ingredients.is_empty() && !c.cut {
+        part(&mut c, "contains {");
+        for (i, s) in o.ingredients.iter().enumerate() {
+            if c.cut {
+                break;
+            }
+            if i > 0 {
+                c.push(", ");
+            }
+            c.push(s);
+        }
+        c.push("}");
+    }
+    if let Some(k) = &o.container
+        && !c.cut
+    {
+        part(&mut c, "in [");
+        c.push(k);
+        c.push("]");
+    }
+    if open {
+        c.push(")");
+    }
+    if c.cut {
+        c.s.push('…');
+    }
+    c.s
+}
+
+/// A string that takes at most `left` more characters, then is `cut`.
+struct Clip {
+    s: String,
+    left: usize,
+    cut: bool,
+}
+
+impl Clip {
+    fn push(&mut self, t: &str) {
+        if self.cut {
+            return;
+        }
+        match t.char_indices().nth(self.left) {
+            None => {
+                self.left -= t.chars().count();
+                self.s.push_str(t);
+            }
+            Some((end, _)) => {
+                self.s.push_str(&t[..end]);
+                self.left = 0;
+                self.cut = true;
+            }
+        }
+    }
+}
 
 /// A one-line description of an object as written in a tree.
 pub fn describe(o: &ObjectSpec) -> String {
@@ -39,5 +124,20 @@ mod tests {
             ..Default::default()
         };
         assert_eq!(describe(&knife), "knife");
+        assert_eq!(brief(&o), describe(&o));
+    }
+
+    #[test]
+    fn a_brief_description_quotes_at_most_80_characters() {
+        let o = ObjectSpec {
+            label: "bowl".into(),
+            states: vec!["mixed".into()],
+            ingredients: (0..12_500).map(|i| format!("k{i}")).collect(),
+            container: Some("table".into()),
+        };
+        let b = brief(&o);
+        assert_eq!(b.chars().count(), QUOTE_CHARS + 1, "{b}");
+        assert!(describe(&o).starts_with(b.trim_end_matches('…')), "{b}");
+        assert!(b.ends_with('…'));
     }
 }

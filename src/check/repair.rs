@@ -28,7 +28,8 @@
 //! After each fix the tree is checked again; a fault no fix removes is left
 //! and stays in the re-check.
 
-use crate::check::describe::describe;
+// Fix messages quote objects cut short, as the faults do.
+use crate::check::describe::brief as describe;
 use crate::check::repair_motion::nearest_by_meaning;
 use crate::check::spelling::{object_key, phrase_key};
 use crate::check::tree::{Context, Detail, FaultKind, TreeCheck, check};
@@ -72,6 +73,25 @@ pub struct Repair {
     pub check: TreeCheck,
     /// Every fix, in the order made.
     pub fixes: Vec<Fix>,
+}
+
+impl Repair {
+    /// The repaired tree's goal is another object than the tree's as read
+    /// (with no goal given, each is its last unit's output): a fix dropped
+    /// or moved the unit that made it.
+    pub fn goal_changed(&self) -> bool {
+        match (&self.before.goal, &self.check.goal) {
+            (Some(a), Some(b)) => object_key(a) != object_key(b),
+            (Some(_), None) => true,
+            _ => false,
+        }
+    }
+
+    /// The repair worked: no fault is left and the goal is the one the tree
+    /// as read had.
+    pub fn succeeded(&self) -> bool {
+        self.check.sound() && !self.goal_changed() && !self.tree.units.is_empty()
+    }
 }
 
 /// The FOON the repairs draw from, with the checker's context.
@@ -129,12 +149,21 @@ pub fn repair(t: &TreeFile, rc: RepairContext) -> Repair {
             )
         });
         for f in order {
+            // Once units nothing needs are being dropped, the others of the
+            // round are dropped too, from the last (the earlier ones keep
+            // their places): dropping a unit nothing needs makes no other
+            // needed, and a re-check after each drop was quadratic in a
+            // tree of such units. Any other fix ends the round.
+            if fixed && f.detail != Detail::Unneeded {
+                break;
+            }
             let n = tried.entry(f.message.clone()).or_default();
             if *n >= TRIES {
                 continue;
             }
             *n += 1;
             let line = tree.lines.get(f.unit).copied().unwrap_or(0);
+            let units = tree.units.len();
             if let Some(fix) = apply(&mut tree, f.unit, &f.detail, rc) {
                 fixes.push(Fix {
                     unit: f.unit,
@@ -144,7 +173,10 @@ pub fn repair(t: &TreeFile, rc: RepairContext) -> Repair {
                     reason: f.message.clone(),
                 });
                 fixed = true;
-                break;
+                let dropped = f.detail == Detail::Unneeded && tree.units.len() < units;
+                if !dropped {
+                    break;
+                }
             }
         }
         if !fixed {
@@ -190,6 +222,15 @@ fn apply(t: &mut TreeFile, k: usize, d: &Detail, rc: RepairContext) -> Option<St
                 "wrote the input {was} as unit {}'s output {}",
                 earlier + 1,
                 describe(output)
+            ))
+        }
+        Detail::Later { maker, .. }
+            if *maker > k
+                && let Some(n) = reorder(t) =>
+        {
+            Some(format!(
+                "moved {} so that each unit comes after the units that make its inputs",
+                crate::util::words::count(n, "unit")
             ))
         }
         Detail::Later { maker, input } if *maker > k => {
@@ -277,29 +318,55 @@ fn apply(t: &mut TreeFile, k: usize, d: &Detail, rc: RepairContext) -> Option<St
         }
         Detail::Unneeded if let Some(why) = write_moved_output(t, k) => Some(why),
         Detail::Unneeded if let Some(why) = take_changed_object(t, k) => Some(why),
-        Detail::Repeat(_) | Detail::Unneeded => {
+        // The last unit stays: a repair never leaves an empty tree, which
+        // would read as a tree with nothing wrong.
+        Detail::Repeat(_) | Detail::Unneeded if t.units.len() > 1 => {
             let motion = t.units[k].motion_node.clone();
             remove_unit(t, k);
             Some(format!("dropped unit {} ({motion})", k + 1))
         }
-        Detail::Appears { ingredient, .. } => {
-            let o = existing_object(t, k, ingredient).unwrap_or_else(|| ObjectSpec {
-                label: ingredient.clone(),
-                ..ObjectSpec::default()
-            });
-            let d = describe(&o);
-            t.units[k].input_nodes.push(o);
-            Some(format!("added the input {d}"))
+        // Every ingredient of that output that appears from no input gets
+        // its input in one fix, and every one of that input that vanishes
+        // is kept in one fix: one fix per ingredient, each followed by a
+        // check of the whole tree, was quadratic in a unit's ingredients.
+        Detail::Appears { ingredient, output } => {
+            let u = &t.units[k];
+            let had = pool(&u.input_nodes);
+            let appearing = missing_from(
+                u.output_nodes
+                    .get(*output)
+                    .map_or(&[][..], |o| &o.ingredients[..]),
+                &had,
+                ingredient,
+            );
+            let before = existing_objects(t, k);
+            let added: Vec<ObjectSpec> = appearing
+                .iter()
+                .map(|ing| {
+                    before
+                        .get(&phrase_key(ing))
+                        .cloned()
+                        .unwrap_or_else(|| ObjectSpec {
+                            label: ing.clone(),
+                            ..ObjectSpec::default()
+                        })
+                })
+                .collect();
+            let d = named(&added.iter().map(describe).collect::<Vec<_>>(), "input");
+            t.units[k].input_nodes.extend(added);
+            Some(format!("added {d}"))
         }
         Detail::Vanishes { ingredient, input } => {
-            let label = phrase_key(&t.units[k].input_nodes.get(*input)?.label);
+            let inp = t.units[k].input_nodes.get(*input)?;
+            let label = phrase_key(&inp.label);
             let outs = &t.units[k].output_nodes;
             let Some(j) = outs.iter().position(|o| phrase_key(&o.label) == label) else {
                 return Some(keep_container(t, k, *input));
             };
+            let kept = missing_from(&inp.ingredients, &pool(outs), ingredient);
             let old = outs[j].clone();
             let mut new = old.clone();
-            new.ingredients.push(ingredient.clone());
+            new.ingredients.extend(kept.iter().cloned());
             t.units[k].output_nodes[j] = new.clone();
             let key = object_key(&old);
             for u in &mut t.units[k + 1..] {
@@ -310,7 +377,8 @@ fn apply(t: &mut TreeFile, k: usize, d: &Detail, rc: RepairContext) -> Option<St
                 }
             }
             Some(format!(
-                "kept {ingredient} in the output {}, and in the later units that take it",
+                "kept {} in the output {}, and in the later units that take it",
+                named(&kept, "ingredient"),
                 describe(&new)
             ))
         }
@@ -500,6 +568,78 @@ fn tidied(o: &ObjectSpec) -> ObjectSpec {
     }
 }
 
+/// Puts every unit after the units that make its inputs, in one pass:
+/// an input is taken from the nearest earlier unit that makes it, else
+/// from the first later one, and the units go in the first order that
+/// respects those (Kahn's algorithm, the earliest written unit first).
+/// Says how many units moved; `None` when the units need each other in a
+/// cycle (then one fix at a time) or nothing moves. Moving one unit per fix,
+/// each fix followed by a check of the whole tree, was quadratic in a tree
+/// written backwards.
+fn reorder(t: &mut TreeFile) -> Option<usize> {
+    let n = t.units.len();
+    let mut makers: rustc_hash::FxHashMap<_, Vec<usize>> = Default::default();
+    for (k, u) in t.units.iter().enumerate() {
+        for o in &u.output_nodes {
+            let v = makers.entry(object_key(o)).or_default();
+            if v.last() != Some(&k) {
+                v.push(k);
+            }
+        }
+    }
+    let mut after: Vec<Vec<usize>> = vec![Vec::new(); n];
+    let mut waiting = vec![0usize; n];
+    for (k, u) in t.units.iter().enumerate() {
+        for i in &u.input_nodes {
+            let Some(v) = makers.get(&object_key(i)) else {
+                continue;
+            };
+            // The makers are in order: the nearest before k, else the first after.
+            let at = v.partition_point(|&j| j < k);
+            let from = if at > 0 {
+                Some(v[at - 1])
+            } else {
+                v[at..].iter().copied().find(|&j| j != k)
+            };
+            if let Some(j) = from {
+                after[j].push(k);
+                waiting[k] += 1;
+            }
+        }
+    }
+    let mut ready: std::collections::BinaryHeap<std::cmp::Reverse<usize>> = (0..n)
+        .filter(|&k| waiting[k] == 0)
+        .map(std::cmp::Reverse)
+        .collect();
+    let mut order = Vec::with_capacity(n);
+    while let Some(std::cmp::Reverse(k)) = ready.pop() {
+        order.push(k);
+        for &m in &after[k] {
+            waiting[m] -= 1;
+            if waiting[m] == 0 {
+                ready.push(std::cmp::Reverse(m));
+            }
+        }
+    }
+    let moved = order.iter().enumerate().filter(|&(i, &k)| i != k).count();
+    if order.len() < n || moved == 0 {
+        return None;
+    }
+    permute(&mut t.units, &order);
+    permute(&mut t.lines, &order);
+    permute(&mut t.defects, &order);
+    Some(moved)
+}
+
+/// `v` in `order` (a permutation of its indices).
+fn permute<T>(v: &mut Vec<T>, order: &[usize]) {
+    let mut old: Vec<Option<T>> = std::mem::take(v).into_iter().map(Some).collect();
+    *v = order
+        .iter()
+        .map(|&k| old[k].take().expect("each unit once"))
+        .collect();
+}
+
 /// Unit `m` and the units between `k` and `m` it needs, directly or
 /// through each other (an output of one is an input of the next, up to
 /// spelling), in order; `None` when unit `k` is among them: an order cycle.
@@ -538,21 +678,75 @@ fn remove_unit(t: &mut TreeFile, k: usize) {
     t.defects.remove(k);
 }
 
-/// The object of label `ingredient` the tree has before unit `k`: the
-/// latest output of that label, else the latest input.
-fn existing_object(t: &TreeFile, k: usize, ingredient: &str) -> Option<ObjectSpec> {
-    let key = phrase_key(ingredient);
-    let of = |v: &[ObjectSpec]| {
-        v.iter()
-            .rev()
-            .find(|o| phrase_key(&o.label) == key)
-            .cloned()
-    };
-    t.units[..k]
+/// The objects the tree has before unit `k`, by label: the latest output
+/// of that label, else the latest input.
+fn existing_objects(t: &TreeFile, k: usize) -> rustc_hash::FxHashMap<String, ObjectSpec> {
+    let mut by_label = rustc_hash::FxHashMap::default();
+    for u in &t.units[..k] {
+        for o in &u.input_nodes {
+            by_label.insert(phrase_key(&o.label), o.clone());
+        }
+    }
+    let mut out = rustc_hash::FxHashMap::default();
+    for u in &t.units[..k] {
+        for o in &u.output_nodes {
+            out.insert(phrase_key(&o.label), o.clone());
+        }
+    }
+    by_label.extend(out);
+    by_label
+}
+
+/// What objects hold or are, by key.
+fn pool(v: &[ObjectSpec]) -> FxHashSet<String> {
+    v.iter()
+        .flat_map(|o| o.ingredients.iter().chain(std::iter::once(&o.label)))
+        .map(|s| phrase_key(s))
+        .collect()
+}
+
+/// The words of `words` not in `pool`, each once, in order; `fault`'s own
+/// word when none is (the fault was found on the tree as it is).
+fn missing_from(words: &[String], pool: &FxHashSet<String>, fault: &str) -> Vec<String> {
+    let mut seen = FxHashSet::default();
+    let v: Vec<String> = words
         .iter()
-        .rev()
-        .find_map(|u| of(&u.output_nodes))
-        .or_else(|| t.units[..k].iter().rev().find_map(|u| of(&u.input_nodes)))
+        .filter(|w| {
+            let key = phrase_key(w);
+            !pool.contains(&key) && seen.insert(key)
+        })
+        .cloned()
+        .collect();
+    if v.is_empty() {
+        vec![fault.to_string()]
+    } else {
+        v
+    }
+}
+
+/// `salt`, or `the 3 inputs salt, oil, …`: the first few named, each cut
+/// short, so that a fix of thousands of words stays a line.
+fn named(words: &[String], what: &str) -> String {
+    const NAMED: usize = 3;
+    match words {
+        [one] if what == "ingredient" => one.clone(),
+        [one] => format!("the {what} {one}"),
+        _ => {
+            let mut list: Vec<String> = words
+                .iter()
+                .take(NAMED)
+                .map(|w| crate::error::excerpt(w).into_owned())
+                .collect();
+            if words.len() > NAMED {
+                list.push("…".to_string());
+            }
+            format!(
+                "the {} {}",
+                crate::util::words::count(words.len(), what),
+                list.join(", ")
+            )
+        }
+    }
 }
 
 /// The FOON's optimal sub-tree for `input`, from the kitchen and what the

@@ -130,7 +130,13 @@ impl Change {
         before: (&[String], &[String], &str),
         after: (&[String], &[String], &str),
     ) -> Change {
+        // A set past a few words: an object of thousands of ingredients
+        // made this quadratic.
         let minus = |a: &[String], b: &[String]| -> Vec<String> {
+            if b.len() <= 32 {
+                return a.iter().filter(|x| !b.contains(x)).cloned().collect();
+            }
+            let b: rustc_hash::FxHashSet<&String> = b.iter().collect();
             a.iter().filter(|x| !b.contains(x)).cloned().collect()
         };
         Change {

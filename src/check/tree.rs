@@ -14,7 +14,9 @@
 //! Then the tree is simulated as the retrieval engine simulates its own
 //! ([`TaskTree::check`]) from the kitchen and what must be at hand.
 
-use crate::check::describe::describe;
+// Messages quote objects cut short: a unit of thousands of ingredients is
+// named in a message per ingredient.
+use crate::check::describe::brief as describe;
 use crate::check::spelling::{object_key, phrase_key};
 use crate::check::transitions::{Change, Implausible, TransitionModel, same_label_input};
 use crate::format::unit_list::ListedUnit;
@@ -128,10 +130,24 @@ pub struct Fault {
     pub kind: FaultKind,
     /// What is wrong, for people.
     pub message: String,
-    /// The object concerned, if one is.
+    /// The object concerned, if one is; a unit's faults of conservation on
+    /// one object carry it in the first of them only ([`Fault::place`]
+    /// tells the others).
     pub object: Option<ObjectSpec>,
     /// What exactly is wrong.
     pub detail: Detail,
+}
+
+impl Fault {
+    /// Where in its unit the object of a fault of conservation is: (an
+    /// output, its place) or (an input, its place).
+    pub fn place(&self) -> Option<(bool, usize)> {
+        match self.detail {
+            Detail::Appears { output, .. } => Some((true, output)),
+            Detail::Vanishes { input, .. } => Some((false, input)),
+            _ => None,
+        }
+    }
 }
 
 /// What the checker knows besides the tree.
@@ -633,11 +649,18 @@ fn needed(
             continue;
         }
         if !is_needed[k] {
-            let outs: Vec<String> = f
-                .made(u)
+            // The first few, then how many more: the message stays short
+            // for a unit of thousands of outputs.
+            const NAMED: usize = 3;
+            let made = f.made(u);
+            let mut outs: Vec<String> = made
                 .iter()
+                .take(NAMED)
                 .map(|&o| describe(&f.object(o).to_spec(&f.names)))
                 .collect();
+            if made.len() > NAMED {
+                outs.push(format!("and {} more", made.len() - NAMED));
+            }
             faults.push(Fault {
                 unit: k,
                 kind: FaultKind::Flow,
@@ -811,6 +834,9 @@ fn conservation(units: &[ListedUnit], faults: &mut Vec<Fault>) {
         let (had, has) = (pool(&u.input_nodes), pool(&u.output_nodes));
         let mut told: FxHashSet<String> = FxHashSet::default();
         for (j, o) in u.output_nodes.iter().enumerate() {
+            // The object goes with its first fault only (each fault holding
+            // its own copy was quadratic in the object's ingredients).
+            let mut first = true;
             for ing in &o.ingredients {
                 let key = phrase_key(ing);
                 if !had.contains(&key) && told.insert(key) {
@@ -822,7 +848,7 @@ fn conservation(units: &[ListedUnit], faults: &mut Vec<Fault>) {
                             unit_name(units, k),
                             describe(o)
                         ),
-                        object: Some(o.clone()),
+                        object: std::mem::take(&mut first).then(|| o.clone()),
                         detail: Detail::Appears {
                             ingredient: ing.clone(),
                             output: j,
@@ -832,6 +858,7 @@ fn conservation(units: &[ListedUnit], faults: &mut Vec<Fault>) {
             }
         }
         for (j, i) in u.input_nodes.iter().enumerate() {
+            let mut first = true;
             for ing in &i.ingredients {
                 let key = phrase_key(ing);
                 if !has.contains(&key) && told.insert(key) {
@@ -843,7 +870,7 @@ fn conservation(units: &[ListedUnit], faults: &mut Vec<Fault>) {
                             unit_name(units, k),
                             describe(i)
                         ),
-                        object: Some(i.clone()),
+                        object: std::mem::take(&mut first).then(|| i.clone()),
                         detail: Detail::Vanishes {
                             ingredient: ing.clone(),
                             input: j,

@@ -117,13 +117,16 @@ fn run_tree(a: &CheckArgs, tree: PathBuf, out: &mut Out) -> Result<Done, Error> 
                 out.print(&foon::emit::tree_check::fixes_text(&r))?;
                 out.line(&format!("repaired tree written to {written}:"))?;
                 out.print(&foon::emit::tree_check::text(&r.tree, &r.check, kitchen))?;
+                if let Some(line) = foon::emit::tree_check::goal_changed_text(&r) {
+                    out.print(&line)?;
+                }
             }
             CheckFormat::Json => out.line(
                 &serde_json::to_string(&foon::emit::tree_check::repair_json(&t, &r, &written))
                     .expect("a repair serialises"),
             )?,
         }
-        return Ok(if r.check.sound() { Done::Yes } else { Done::No });
+        return Ok(if r.succeeded() { Done::Yes } else { Done::No });
     }
     let c = checker.check(&t, goal.as_ref());
     match a.format {

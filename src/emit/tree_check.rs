@@ -111,6 +111,11 @@ pub struct FaultJson {
     /// The object concerned, when one is.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub object: Option<ObjectSpec>,
+    /// For a fault of conservation whose object an earlier fault of the
+    /// unit carries: that fault's index in `faults` (the object is written
+    /// once, not once per ingredient).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub object_of: Option<usize>,
 }
 
 /// The check as JSON.
@@ -159,17 +164,32 @@ pub fn json(t: &TreeFile, c: &TreeCheck) -> TreeCheckJson {
         sound: c.sound(),
         executable: c.executable(),
         why: why_not_executable(c),
-        faults: c
-            .faults
-            .iter()
-            .map(|f| FaultJson {
-                unit: f.unit,
-                line: t.lines.get(f.unit).copied().unwrap_or(0),
-                kind: f.kind.name(),
-                message: f.message.clone(),
-                object: f.object.clone(),
-            })
-            .collect(),
+        faults: {
+            let mut carried = rustc_hash::FxHashMap::default();
+            c.faults
+                .iter()
+                .enumerate()
+                .map(|(i, f)| {
+                    let at = f.place().map(|p| (f.unit, p));
+                    let object_of = match (&f.object, at) {
+                        (Some(_), Some(at)) => {
+                            carried.insert(at, i);
+                            None
+                        }
+                        (None, Some(at)) => carried.get(&at).copied(),
+                        _ => None,
+                    };
+                    FaultJson {
+                        unit: f.unit,
+                        line: t.lines.get(f.unit).copied().unwrap_or(0),
+                        kind: f.kind.name(),
+                        message: f.message.clone(),
+                        object: f.object.clone(),
+                        object_of,
+                    }
+                })
+                .collect()
+        },
         at_hand: c.at_hand.clone(),
         unused: c
             .unused
@@ -232,6 +252,24 @@ pub struct RepairJson {
     pub repaired: TreeCheckJson,
     /// Where the repaired tree was written.
     pub output: String,
+    /// The repaired tree's goal is another object than the tree's as read
+    /// (a fix dropped or moved the unit that made it).
+    pub goal_changed: bool,
+}
+
+/// The line saying the goal changed in a repair, when it did.
+pub fn goal_changed_text(r: &crate::check::repair::Repair) -> Option<String> {
+    r.goal_changed().then(|| {
+        let name = |g: &Option<ObjectSpec>| {
+            g.as_ref()
+                .map_or("none".to_string(), crate::check::describe::brief)
+        };
+        format!(
+            "goal changed: the tree as read makes {} last, the repaired tree {}: not a repair of the same dish (give --goal to name it)\n",
+            human::printable(&name(&r.before.goal)),
+            human::printable(&name(&r.check.goal))
+        )
+    })
 }
 
 /// The repair as JSON.
@@ -251,5 +289,6 @@ pub fn repair_json(t: &TreeFile, r: &crate::check::repair::Repair, output: &str)
             .collect(),
         repaired: json(&r.tree, &r.check),
         output: output.to_string(),
+        goal_changed: r.goal_changed(),
     }
 }

@@ -248,6 +248,29 @@ impl ObjectDraft {
         }
     }
 
+    /// Adds each of `ingredients` once, `None` at the first `None`. Repeats
+    /// are told by a scan up to 32 and by a set past that ([`Self::add_ingredient`]
+    /// scans, which for thousands of ingredients was quadratic).
+    pub fn add_ingredients(
+        &mut self,
+        ingredients: impl ExactSizeIterator<Item = Option<Sym>>,
+    ) -> Option<()> {
+        if ingredients.len() + self.ingredients.len() <= 32 {
+            for i in ingredients {
+                self.add_ingredient(i?);
+            }
+            return Some(());
+        }
+        let mut seen: rustc_hash::FxHashSet<Sym> = self.ingredients.iter().copied().collect();
+        for i in ingredients {
+            let i = i?;
+            if seen.insert(i) {
+                self.ingredients.push(i);
+            }
+        }
+        Some(())
+    }
+
     /// Adds an ingredient, unless the draft already has it.
     pub fn add_ingredient(&mut self, ingredient: Sym) {
         if !self.ingredients.contains(&ingredient) {
@@ -677,9 +700,7 @@ impl ObjectSpec {
         for s in &self.states {
             d.add_state(sym(s)?);
         }
-        for s in &self.ingredients {
-            d.add_ingredient(sym(s)?);
-        }
+        d.add_ingredients(self.ingredients.iter().map(|s| sym(s)))?;
         if let Some(c) = &self.container {
             d.container = Some(sym(c)?);
         }

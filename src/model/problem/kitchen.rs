@@ -154,9 +154,7 @@ impl<'f> Matcher<'f> {
             }
         }
         if level == Level::Full {
-            for s in e.ingredients {
-                d.add_ingredient(sym(s)?);
-            }
+            d.add_ingredients(e.ingredients.iter().map(|s| sym(s)))?;
             if let Some(c) = e.container {
                 d.container = Some(sym(c)?);
             }

@@ -1,0 +1,190 @@
+//! The command's half of issue 27, item by item: inputs that made output
+//! quadratic, repairs that called an empty tree a success, defaults that
+//! changed an answer, messages that quoted whole inputs. Each test is a
+//! scaled-down reproduction that failed on the code before the fix.
+
+mod hostile_util;
+
+use hostile_util::{Bounds, run};
+use serde_json::json;
+use std::path::Path;
+
+fn write(dir: &Path, name: &str, text: &str) -> String {
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p.display().to_string()
+}
+
+fn obj(label: &str, states: &[&str], ingredients: Vec<String>) -> serde_json::Value {
+    json!({"label": label, "states": states, "ingredients": ingredients, "container": null})
+}
+
+fn quick() -> Bounds {
+    Bounds {
+        time: std::time::Duration::from_secs(30),
+        ..Bounds::default()
+    }
+}
+
+/// Item 1: one unit whose every ingredient vanishes. Each fault quoted the
+/// whole object, so the report was quadratic in the ingredients (n = 1,000:
+/// 12 MB of text, 26 MB of JSON; 12,500 took 22 GB); now a fault quotes at most 80
+/// characters of it and the JSON carries the object once.
+#[test]
+fn a_unit_of_thousands_of_vanishing_ingredients_gives_a_linear_report() {
+    let n = 1000;
+    let t = tempfile::tempdir().unwrap();
+    let tree = json!([{
+        "input_nodes": [obj("bowl", &[], (0..n).map(|j| format!("i{j}")).collect())],
+        "motion_node": "mix",
+        "output_nodes": [obj("bowl", &["mixed"], (0..n).map(|j| format!("k{j}")).collect())],
+    }]);
+    let path = write(t.path(), "t.json", &tree.to_string());
+    let out = t.path().join("r.json").display().to_string();
+    let runs: [&[&str]; 5] = [
+        &[],
+        &["--format", "json"],
+        &["--repair", "-o", &out],
+        &["--repair", "-o", &out, "--format", "json"],
+        &["--memory-limit", "1000"],
+    ];
+    for extra in runs {
+        let mut args = vec!["check", "--tree", &path];
+        args.extend_from_slice(extra);
+        let r = run(&args, None, &quick());
+        assert_eq!(r.code, Some(1), "{extra:?}: {}", r.stderr);
+        // Every fault once (2,000 of them) at about 150 bytes, and the
+        // object whole a few times: well under 1 MB.
+        assert!(
+            r.stdout.len() < 1 << 20,
+            "{extra:?}: {} bytes",
+            r.stdout.len()
+        );
+        assert!(r.hwm < 200 << 20, "{extra:?}: peak {} bytes", r.hwm);
+    }
+    let r = run(
+        &["check", "--tree", &path, "--format", "json"],
+        None,
+        &quick(),
+    );
+    let v: serde_json::Value = serde_json::from_slice(&r.stdout).unwrap();
+    let faults = v["faults"].as_array().unwrap();
+    let conservation = faults.iter().filter(|f| f["kind"] == "conservation");
+    assert_eq!(conservation.count(), 2 * n);
+    let carried = faults
+        .iter()
+        .filter(|f| f["kind"] == "conservation" && f.get("object").is_some())
+        .count();
+    assert_eq!(carried, 2, "the input and the output, once each");
+    let first_vanish = faults
+        .iter()
+        .position(|f| f["message"].as_str().unwrap().contains("vanishes"))
+        .unwrap();
+    assert_eq!(faults[first_vanish + 1]["object_of"], json!(first_vanish));
+    assert!(
+        faults
+            .iter()
+            .all(|f| f["message"].as_str().unwrap().len() < 300)
+    );
+}
+
+fn two_units(a: (&str, &[&str]), b: (&str, &[&str])) -> String {
+    json!([
+        {"input_nodes": [obj(a.0, a.1, vec![])], "motion_node": "mix", "output_nodes": [obj(b.0, b.1, vec![])]},
+        {"input_nodes": [obj(b.0, b.1, vec![])], "motion_node": "mix", "output_nodes": [obj(a.0, a.1, vec![])]},
+    ])
+    .to_string()
+}
+
+/// Item 7: a two-unit cycle was repaired by dropping both units: exit 0,
+/// "sound: yes", `[]` written (which `check` then refused). With states
+/// the goal silently became the other object.
+#[test]
+fn a_repair_never_calls_an_empty_tree_or_another_goal_a_success() {
+    let t = tempfile::tempdir().unwrap();
+    let out = t.path().join("r.json").display().to_string();
+    let cycle = write(t.path(), "cycle.json", &two_units(("a", &[]), ("b", &[])));
+    let r = run(
+        &["check", "--tree", &cycle, "--repair", "-o", &out],
+        None,
+        &quick(),
+    );
+    assert_eq!(r.code, Some(1), "{}", String::from_utf8_lossy(&r.stdout));
+    let written: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    assert!(!written.as_array().unwrap().is_empty(), "{written}");
+    let back = run(&["check", "--tree", &out], None, &quick());
+    assert_ne!(back.code, Some(2), "{}", back.stderr);
+
+    let states = write(
+        t.path(),
+        "states.json",
+        &two_units(("a", &["raw"]), ("a", &["mixed"])),
+    );
+    let r = run(
+        &["check", "--tree", &states, "--repair", "-o", &out],
+        None,
+        &quick(),
+    );
+    let text = String::from_utf8_lossy(&r.stdout);
+    assert_eq!(r.code, Some(1), "{text}");
+    assert!(
+        text.contains("goal changed: the tree as read makes a (raw) last"),
+        "{text}"
+    );
+    let r = run(
+        &[
+            "check", "--tree", &states, "--repair", "-o", &out, "--format", "json",
+        ],
+        None,
+        &quick(),
+    );
+    let v: serde_json::Value = serde_json::from_slice(&r.stdout).unwrap();
+    assert_eq!(v["goal_changed"], true);
+}
+
+/// Item 11 (repair): a chain written backwards. Each fix moved one unit
+/// and checked the whole tree again (2,000 units: 7.75 s in a release
+/// build); the units are now put in order in one fix.
+#[test]
+fn a_chain_written_backwards_is_reordered_in_one_fix() {
+    let n = 2000;
+    let t = tempfile::tempdir().unwrap();
+    let units: Vec<_> = (0..n)
+        .rev()
+        .map(|i| {
+            json!({
+                "input_nodes": [obj("x", &[&format!("s{i}")], vec![])],
+                "motion_node": "mix",
+                "output_nodes": [obj("x", &[&format!("s{}", i + 1)], vec![])],
+            })
+        })
+        .collect();
+    let path = write(t.path(), "rev.json", &json!(units).to_string());
+    let out = t.path().join("r.json").display().to_string();
+    let r = run(
+        &[
+            "check", "--tree", &path, "--repair", "-o", &out, "--format", "json",
+        ],
+        None,
+        &quick(),
+    );
+    assert!(!r.timed_out);
+    let v: serde_json::Value = serde_json::from_slice(&r.stdout).unwrap_or_else(|_| {
+        panic!("{}", r.stderr);
+    });
+    let fixes = v["fixes"].as_array().unwrap();
+    assert_eq!(fixes.len(), 1, "{:?}", &fixes[..fixes.len().min(3)]);
+    assert!(
+        fixes[0]["fix"]
+            .as_str()
+            .unwrap()
+            .starts_with(&format!("moved {n} units")),
+        "{}",
+        fixes[0]["fix"]
+    );
+    assert_eq!(v["repaired"]["units"], n);
+    // Four seconds in a debug build on a loaded machine; the old code took
+    // more than a minute there.
+    assert!(r.elapsed.as_secs() < 20, "{:?}", r.elapsed);
+}
