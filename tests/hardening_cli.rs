@@ -188,3 +188,129 @@ fn a_chain_written_backwards_is_reordered_in_one_fix() {
     // more than a minute there.
     assert!(r.elapsed.as_secs() < 20, "{:?}", r.elapsed);
 }
+
+fn data() -> String {
+    std::env::var("FOON_DATA").unwrap_or_else(|_| "../shared/foon".into())
+}
+
+fn buy_line(r: &hostile_util::Run) -> String {
+    String::from_utf8_lossy(&r.stdout)
+        .lines()
+        .find(|l| l.starts_with("# buy"))
+        .unwrap_or_else(|| panic!("{}", r.stderr))
+        .to_string()
+}
+
+/// Item 8: `*<TAB>0` (every object free) was searched at that price, so
+/// every list was equally cheap and the one found had 4 objects where the
+/// fewest is 2; one price for every object is now the fewest objects.
+#[test]
+fn a_uniform_default_price_keeps_the_fewest_objects() {
+    let t = tempfile::tempdir().unwrap();
+    let kitchen = write(t.path(), "empty.json", "[]");
+    let free = write(t.path(), "free.txt", "*\t0\n");
+    let d = data();
+    let base = ["shop", "--data", &d, "--kitchen", &kitchen, "--goal", "ice"];
+    let plain = run(&base, None, &quick());
+    let mut args = base.to_vec();
+    args.extend(["--prices", &free]);
+    let priced = run(&args, None, &quick());
+    assert!(
+        buy_line(&plain).starts_with("# buy 2 objects"),
+        "{}",
+        buy_line(&plain)
+    );
+    assert_eq!(buy_line(&priced), buy_line(&plain));
+    args.extend(["--format", "json"]);
+    let v: serde_json::Value = serde_json::from_slice(&run(&args, None, &quick()).stdout).unwrap();
+    assert_eq!(v["price"], json!(0.0), "{v}");
+}
+
+/// Item 9: a price or a rate of 400 nines was quoted whole (the price) or
+/// as `inf` (the rate); each is now quoted as written, cut to 80
+/// characters, at its file and line.
+#[test]
+fn long_numbers_are_quoted_short_and_a_huge_rate_is_not_inf() {
+    let t = tempfile::tempdir().unwrap();
+    let nines = "9".repeat(400);
+    let prices = write(t.path(), "p.txt", &format!("ice\t{nines}\n"));
+    let motions = write(t.path(), "m.txt", &format!("mix\t{nines}\n"));
+    let d = data();
+    let r = run(
+        &["shop", "--data", &d, "--goal", "ice", "--prices", &prices],
+        None,
+        &quick(),
+    );
+    r.expect(2, &format!("error: {prices}:1: price `9999"));
+    assert!(r.stderr.len() < 300, "{}", r.stderr);
+    let r = run(
+        &[
+            "search",
+            "--data",
+            &d,
+            "--goal",
+            "ice",
+            "--motions",
+            &motions,
+        ],
+        None,
+        &quick(),
+    );
+    r.expect(2, &format!("error: {motions}:1: success rate 9999"));
+    assert!(!r.stderr.contains("inf"), "{}", r.stderr);
+    assert!(r.stderr.len() < 300, "{}", r.stderr);
+}
+
+/// Item 10: a recipe starting with a UTF-8 byte-order mark was refused
+/// (`1:1: expected value`), and in `--recipes` it ended the whole run.
+#[test]
+fn a_recipe_with_a_byte_order_mark_is_read() {
+    let t = tempfile::tempdir().unwrap();
+    let recipe = r#"{"id": "r1", "type": "salad", "ingredients": [{"object": "tomato", "state": "chopped"}, {"object": "cucumber", "state": "sliced"}]}"#;
+    let dir = t.path().join("recipes");
+    std::fs::create_dir(&dir).unwrap();
+    write(&dir, "a.json", recipe);
+    let bom = write(&dir, "b.json", &format!("\u{feff}{recipe}"));
+    let d = data();
+    let one = run(&["approx", "--data", &d, "--recipe", &bom], None, &quick());
+    assert_eq!(one.code, Some(0), "{}", one.stderr);
+    let all = run(
+        &[
+            "approx",
+            "--data",
+            &d,
+            "--recipes",
+            &dir.display().to_string(),
+            "--format",
+            "json",
+        ],
+        None,
+        &quick(),
+    );
+    assert_eq!(all.code, Some(0), "{}", all.stderr);
+    let lines = String::from_utf8_lossy(&all.stdout).lines().count();
+    assert_eq!(lines, 3, "two recipes and the summary");
+}
+
+/// Item 12: `approx --recipe … --html F` exited 0 and wrote nothing.
+#[test]
+fn html_without_a_recipe_directory_is_refused() {
+    let t = tempfile::tempdir().unwrap();
+    let html = t.path().join("r.html").display().to_string();
+    let d = data();
+    let r = run(
+        &[
+            "approx",
+            "--data",
+            &d,
+            "--ingredients",
+            "salad: tomato, cucumber",
+            "--html",
+            &html,
+        ],
+        None,
+        &quick(),
+    );
+    r.expect(2, "error: --html writes the report of --recipes DIR");
+    assert!(!Path::new(&html).exists());
+}

@@ -56,6 +56,8 @@ fn name_of(s: &str) -> String {
 impl Request {
     /// A recipe file's text; `name` is the file, for messages.
     pub fn from_json(text: &str, name: &str) -> Result<Request> {
+        // A byte-order mark is dropped, as from every input.
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
         let r: RecipeJson = serde_json::from_str(text).map_err(|e| {
             // The place is said once, before the message, as for every file.
             let said = e.to_string();

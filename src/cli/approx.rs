@@ -46,6 +46,13 @@ pub struct ApproxArgs {
 
 /// Answers the request; a recipe with no tree is a "no".
 pub fn run(a: ApproxArgs, out: &mut Out) -> Result<Done, Error> {
+    // The report is of a directory's recipes; with one recipe it used to
+    // be dropped silently (exit 0, no file).
+    if a.html.is_some() && a.recipes.is_none() {
+        return Err(Error::Usage(
+            "--html writes the report of --recipes DIR; with --recipe or --ingredients there is none (use --format svg for a picture)".into(),
+        ));
+    }
     let inputs = a.data.inputs(None);
     let data = super::exit::kept_to_exit(a.data.load()?);
     let sim = foon::load_similarity_within(a.vectors.as_deref(), data.memory_limit)?;

@@ -71,7 +71,12 @@ pub fn read_motions_str(text: &str, name: &str) -> Result<Motions> {
         if (0.0..=1.0).contains(&r) {
             Ok(r)
         } else {
-            Err(format!("success rate {r} is not in [0, 1]"))
+            // The text as written, cut short: a rate of 400 nines is
+            // `inf` as a number, and a finite huge one prints all its digits.
+            Err(format!(
+                "success rate {} is not in [0, 1]",
+                crate::error::excerpt(s)
+            ))
         }
     })?;
     Ok(Motions { rates })

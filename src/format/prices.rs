@@ -61,8 +61,12 @@ pub fn read_prices_str(text: &str, name: &str) -> Result<Prices> {
 
 /// `2`, `0.5`, `1.125` in thousandths.
 fn milli(s: &str) -> std::result::Result<u64, String> {
-    let bad =
-        || format!("price `{s}` is not a number from 0 to {MAX_PRICE} with at most three decimals");
+    let bad = || {
+        format!(
+            "price `{}` is not a number from 0 to {MAX_PRICE} with at most three decimals",
+            crate::error::excerpt(s)
+        )
+    };
     let (whole, frac) = s.split_once('.').unwrap_or((s, ""));
     let digits = |d: &str| d.bytes().all(|b| b.is_ascii_digit());
     if whole.is_empty() && frac.is_empty() || !digits(whole) || !digits(frac) || frac.len() > 3 {

@@ -37,7 +37,20 @@ pub fn run(p: &Problem, goals: &[(ObjId, ObjectSpec)], prices: &Prices) -> ShopL
     }
     let ids: Vec<ObjId> = once.iter().map(|(g, _)| *g).collect();
     let price = prices.resolve(p);
-    let shopping = cheapest_additions(p, &ids, &price);
+    // One price for every object (only a `*` line, whatever its value) is
+    // the fewest objects: a list of them costs that price times their
+    // number. Searched at that price itself, `*<TAB>0` made every list
+    // equally cheap and the one found was not the fewest (4 objects for 2).
+    let uniform = prices.is_uniform();
+    let mut shopping = if uniform {
+        cheapest_additions(p, &ids, &|_| crate::model::prices::SCALE)
+    } else {
+        cheapest_additions(p, &ids, &price)
+    };
+    if uniform && let Shopping::Buy(b) = &mut shopping {
+        b.prices = vec![prices.default; b.buy.len()];
+        b.price = prices.default * b.buy.len() as u64;
+    }
     let verdict = match &shopping {
         Shopping::Buy(b) => Some(meal_verdict(&p.stocked_with(&b.buy), &ids, &b.units)),
         Shopping::Impossible | Shopping::TooLarge => None,
@@ -46,7 +59,7 @@ pub fn run(p: &Problem, goals: &[(ObjId, ObjectSpec)], prices: &Prices) -> ShopL
         goals: once,
         shopping,
         verdict,
-        uniform: prices.is_uniform(),
+        uniform,
         seconds: start.elapsed().as_secs_f64(),
     }
 }
