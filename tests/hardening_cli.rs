@@ -314,3 +314,98 @@ fn html_without_a_recipe_directory_is_refused() {
     r.expect(2, "error: --html writes the report of --recipes DIR");
     assert!(!Path::new(&html).exists());
 }
+
+/// Item 11 (approx): each ingredient missing from the dish is spliced in
+/// and the whole tree checked again, so a recipe of N FOON labels took
+/// time growing as N squared (2,000: 52 s); past 64 ingredients a recipe
+/// is now refused at once, naming the file.
+#[test]
+fn a_recipe_of_too_many_ingredients_is_refused_at_once() {
+    let t = tempfile::tempdir().unwrap();
+    let foon = std::fs::read_to_string(Path::new(&data()).join("FOON.txt")).unwrap();
+    let mut labels: Vec<&str> = Vec::new();
+    for l in foon.lines().filter_map(|l| l.strip_prefix("O\t")) {
+        let label = l.split('\t').next().unwrap().trim();
+        if !labels.contains(&label) {
+            labels.push(label);
+        }
+    }
+    assert!(labels.len() > 65);
+    let recipe = json!({"id": "r", "type": "salad",
+        "ingredients": labels[..65].iter().map(|l| json!({"object": l, "state": ""})).collect::<Vec<_>>()});
+    let path = write(t.path(), "many.json", &recipe.to_string());
+    let d = data();
+    let r = run(&["approx", "--data", &d, "--recipe", &path], None, &quick());
+    r.expect(
+        2,
+        &format!("error: {path}:1: the recipe lists 65 ingredients; at most 64"),
+    );
+    assert!(r.elapsed.as_secs_f64() < 5.0, "{:?}", r.elapsed);
+}
+
+/// Item 2: the answer's JSON was built whole (as a `serde_json::Value`,
+/// then a string: about 8 bytes of memory a byte of JSON) and the picture
+/// laid out with no look at the limit, so `--memory-limit` did not hold
+/// (a 1M-unit chain: 4.97 GB for JSON, 3.3 GB for SVG, under a limit of
+/// 1000 MiB). The JSON is now streamed a unit at a time, and a picture that
+/// would not fit is refused before it is laid out.
+#[test]
+fn the_answer_of_a_long_chain_stays_within_the_memory_limit() {
+    let n = 6_000;
+    let t = tempfile::tempdir().unwrap();
+    let mut chain = String::new();
+    for i in 0..n {
+        chain += &format!("O\tc{i}\nS\traw\nM\tmix\nO\tc{}\nS\traw\n//\n", i + 1);
+    }
+    let foon = write(t.path(), "chain.txt", &chain);
+    let kitchen = write(
+        t.path(),
+        "k.json",
+        r#"[{"label": "c0", "states": ["raw"]}]"#,
+    );
+    let goal = format!("c{n}");
+    let args = |format: &'static str| -> Vec<String> {
+        [
+            "search",
+            "--foon",
+            &foon,
+            "--kitchen",
+            &kitchen,
+            "--goal",
+            &goal,
+            "-a",
+            "gbfs-inputs",
+            "--memory-limit",
+            "25",
+            "--format",
+            format,
+        ]
+        .map(String::from)
+        .to_vec()
+    };
+    let json_args = args("json");
+    let r = run(
+        &json_args.iter().map(String::as_str).collect::<Vec<_>>(),
+        None,
+        &quick(),
+    );
+    assert_eq!(r.code, Some(0), "{}", r.stderr);
+    let v: serde_json::Value = serde_json::from_slice(&r.stdout).unwrap();
+    assert_eq!(v["tree"].as_array().unwrap().len(), n);
+    assert_eq!(v["steps"].as_array().unwrap().len(), n);
+    assert!(r.hwm < 25 << 20, "peak {} MiB", r.hwm >> 20);
+    let svg_args = args("svg");
+    let r = run(
+        &svg_args.iter().map(String::as_str).collect::<Vec<_>>(),
+        None,
+        &quick(),
+    );
+    assert!(r.hwm < 25 << 20, "peak {} MiB", r.hwm >> 20);
+    r.expect(2, "error: ");
+    assert!(
+        r.stderr.contains("drawing the tree needs about"),
+        "{}",
+        r.stderr
+    );
+    assert!(r.stdout.is_empty());
+}

@@ -53,6 +53,18 @@ fn name_of(s: &str) -> String {
         .to_lowercase()
 }
 
+/// The most ingredients a recipe may list: each one missing from the
+/// dish is spliced in and the whole adapted tree checked again, so the work
+/// grows with the square of the ingredients (2,000 FOON labels took 52 s);
+/// the shared recipes list at most 19.
+pub const MAX_INGREDIENTS: usize = 64;
+
+fn too_many(n: usize) -> String {
+    format!(
+        "the recipe lists {n} ingredients; at most {MAX_INGREDIENTS} are adapted (a recipe lists a few dozen at most)"
+    )
+}
+
 impl Request {
     /// A recipe file's text; `name` is the file, for messages.
     pub fn from_json(text: &str, name: &str) -> Result<Request> {
@@ -85,6 +97,9 @@ impl Request {
                 state: i.state.map(|s| name_of(&s)).filter(|s| !s.is_empty()),
             })
             .collect();
+        if ingredients.len() > MAX_INGREDIENTS {
+            return Err(Error::parse(name, 1, too_many(ingredients.len())));
+        }
         if ingredients.is_empty() {
             return Err(Error::Parse(ParseError {
                 path: name.to_string(),
@@ -136,6 +151,12 @@ impl Request {
                 object: name_of(object),
                 state,
             });
+        }
+        if ingredients.len() > MAX_INGREDIENTS {
+            return Err(Error::Usage(format!(
+                "--ingredients: {}",
+                too_many(ingredients.len())
+            )));
         }
         if ingredients.is_empty() {
             return Err(Error::Usage(

@@ -36,6 +36,14 @@ impl Out {
         self.print("\n")
     }
 
+    /// Writes `v` as pretty JSON and a newline, streamed through the
+    /// buffer: the text is never held whole.
+    pub fn json_pretty(&mut self, v: &impl serde::Serialize) -> Result<(), Error> {
+        serde_json::to_writer_pretty(&mut self.w, v)
+            .map_err(|e| stdout_error(std::io::Error::from(e)))?;
+        self.print("\n")
+    }
+
     /// Writes out what is buffered.
     pub fn flush(&mut self) -> Result<(), Error> {
         self.w.flush().map_err(stdout_error)

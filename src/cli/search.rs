@@ -124,6 +124,12 @@ pub fn run(a: SearchArgs, out: &mut Out) -> Result<Done, Error> {
         Outcome::CannotMake { .. } => Done::No,
         _ => Done::Yes,
     };
+    if let Format::Json = a.format
+        && !a.substitute
+    {
+        out.json_pretty(&json::streamed_row(p, &row, mode))?;
+        return Ok(done);
+    }
     if let Format::Json = a.format {
         let j = serde_json::to_value(json::row(p, &row, mode, false, true)).expect("serializable");
         let j = super::approx::with_stand_ins(a.substitute, &a.data, data, &row, j)?;
@@ -172,6 +178,14 @@ pub fn run(a: SearchArgs, out: &mut Out) -> Result<Done, Error> {
             text
         }
         Format::Dot | Format::Svg | Format::Json => {
+            // The picture is laid out whole before it is written: refused
+            // first when it would not fit (a 1M-unit chain took 3.3 GB).
+            if let Some(l) = data.memory_limit {
+                l.check_room(
+                    &format!("{}: drawing the tree", data.name),
+                    emit::picture::bytes_for(p, &found.tree.units),
+                )?;
+            }
             let pic = emit::picture::of_tree(p, goal, algorithm, &found.tree, verdict);
             match a.format {
                 Format::Dot => emit::picture::dot::picture(&pic),

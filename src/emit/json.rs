@@ -72,6 +72,118 @@ pub struct RowJson {
     pub steps: Option<Vec<StepJson>>,
 }
 
+/// The answer of `foon search --format json` as [`row`] gives it with its
+/// tree, but made as it is written: each unit and step is built when the
+/// writer reaches it, so the memory beyond the text written is one unit's
+/// (the tree held whole took about 8 bytes of memory a byte of JSON).
+pub fn streamed_row<'a>(p: &'a Problem, r: &'a Row, mode: Mode) -> impl Serialize + 'a {
+    let head = row(p, r, mode, false, false);
+    let (order, executed) = match &r.outcome {
+        Outcome::Tree { found, verdict, .. } => (
+            Some(crate::emit::display_order(&found.tree, verdict)),
+            match verdict {
+                Verdict::Executable { order } => Some(&order[..]),
+                _ => None,
+            },
+        ),
+        _ => (None, None),
+    };
+    StreamedRow {
+        head,
+        tree: order.map(|order| Lazy {
+            n: order.len(),
+            item: Box::new(move |i| unit(p, order[i])) as Box<dyn Fn(usize) -> UnitJson + 'a>,
+        }),
+        steps: executed.map(|order| Lazy {
+            n: order.len(),
+            item: Box::new(move |i| {
+                steps(p, &order[i..=i])
+                    .pop()
+                    .map(|mut s| {
+                        s.step = i + 1;
+                        s
+                    })
+                    .expect("one step")
+            }) as Box<dyn Fn(usize) -> StepJson + 'a>,
+        }),
+    }
+}
+
+/// The keys in the order the answer always had them: sorted, as a
+/// `serde_json::Value` writes them (each unit and step too).
+struct StreamedRow<'a> {
+    head: RowJson,
+    tree: Option<Lazy<'a, UnitJson>>,
+    steps: Option<Lazy<'a, StepJson>>,
+}
+
+impl Serialize for StreamedRow<'_> {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::{Error, SerializeMap};
+        let head = match serde_json::to_value(&self.head).map_err(S::Error::custom)? {
+            serde_json::Value::Object(m) => m,
+            _ => unreachable!("a row is an object"),
+        };
+        let mut m = s.serialize_map(None)?;
+        let mut lazy: Vec<(&str, &dyn erased::Entry)> = Vec::new();
+        if let Some(t) = &self.tree {
+            lazy.push(("tree", t));
+        }
+        if let Some(t) = &self.steps {
+            lazy.push(("steps", t));
+        }
+        lazy.sort_by_key(|e| e.0);
+        let mut lazy = lazy.into_iter().peekable();
+        for (k, v) in &head {
+            while let Some((name, e)) = lazy.next_if(|e| e.0 < k.as_str()) {
+                m.serialize_entry(name, &erased::Of(e))?;
+            }
+            m.serialize_entry(k, v)?;
+        }
+        for (name, e) in lazy {
+            m.serialize_entry(name, &erased::Of(e))?;
+        }
+        m.end()
+    }
+}
+
+/// A list whose items are made as they are written.
+struct Lazy<'a, T> {
+    n: usize,
+    item: Box<dyn Fn(usize) -> T + 'a>,
+}
+
+mod erased {
+    /// A lazy list of any item type, written as a sequence of sorted JSON
+    /// values.
+    pub trait Entry {
+        fn len(&self) -> usize;
+        fn value(&self, i: usize) -> serde_json::Result<serde_json::Value>;
+    }
+
+    impl<T: serde::Serialize> Entry for super::Lazy<'_, T> {
+        fn len(&self) -> usize {
+            self.n
+        }
+        fn value(&self, i: usize) -> serde_json::Result<serde_json::Value> {
+            serde_json::to_value((self.item)(i))
+        }
+    }
+
+    pub struct Of<'a>(pub &'a dyn Entry);
+
+    impl serde::Serialize for Of<'_> {
+        fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+            use serde::ser::{Error, SerializeSeq};
+            let mut seq = s.serialize_seq(Some(self.0.len()))?;
+            for i in 0..self.0.len() {
+                seq.serialize_element(&self.0.value(i).map_err(S::Error::custom)?)?;
+            }
+            seq.end()
+        }
+    }
+}
+
 /// A functional unit as JSON: its motion and its objects in the shape of
 /// `kitchen.json`.
 #[derive(Serialize, Debug, PartialEq)]

@@ -397,6 +397,23 @@ pub fn flow_order(p: &Problem, units: &[UnitId]) -> Vec<UnitId> {
     order
 }
 
+/// Memory a picture takes per unit and per object it draws, laid out and
+/// written (SVG or DOT), as an upper bound: measured about 1,000 to 1,100
+/// bytes on chains of 20,000 and 100,000 units (91 and 359 MiB peak, the
+/// search's own memory included), with a margin.
+pub const BYTES_PER_DRAWN: u64 = 1536;
+
+/// The memory the picture of `units` takes, found before it is laid out:
+/// [`BYTES_PER_DRAWN`] for each unit and each of its inputs and outputs.
+pub fn bytes_for(p: &Problem, units: &[UnitId]) -> u64 {
+    let f = &p.foon;
+    units
+        .iter()
+        .map(|&u| 1 + f.inputs(u).len() as u64 + f.outputs(u).len() as u64)
+        .sum::<u64>()
+        * BYTES_PER_DRAWN
+}
+
 /// The picture of a retrieved tree, with a heading that names the goal, the
 /// algorithm and the verdict. Units in display order (execution order when
 /// the tree is executable).
