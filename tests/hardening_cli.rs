@@ -409,3 +409,110 @@ fn the_answer_of_a_long_chain_stays_within_the_memory_limit() {
     );
     assert!(r.stdout.is_empty());
 }
+
+/// Item 12: word vectors with line ends of CR alone were read as one line
+/// (`found '0.2\rpepper'`); they get the message every other input gives.
+#[test]
+fn vectors_with_cr_line_ends_are_named_as_such() {
+    let t = tempfile::tempdir().unwrap();
+    let v = write(t.path(), "v.txt", "salt 0.1 0.2\rpepper 0.3 0.4\r");
+    let d = data();
+    let r = run(
+        &[
+            "approx",
+            "--data",
+            &d,
+            "--ingredients",
+            "salad: tomato",
+            "--vectors",
+            &v,
+        ],
+        None,
+        &quick(),
+    );
+    r.expect(2, &format!("error: {v}:1: the line ends are CR alone"));
+}
+
+/// Item 12: `-o .` gave a message errors.md called unreachable; it is a
+/// usage error that says what was expected.
+#[test]
+fn a_repair_written_to_a_directory_is_refused_with_what_was_expected() {
+    let t = tempfile::tempdir().unwrap();
+    let tree = write(
+        t.path(),
+        "cycle.json",
+        &two_units(("a", &["raw"]), ("a", &["mixed"])),
+    );
+    let r = run(
+        &["check", "--tree", &tree, "--repair", "-o", "."],
+        None,
+        &quick(),
+    );
+    r.expect(
+        2,
+        "error: .: not a file path: expected the name of a file to write",
+    );
+}
+
+/// Item 12: `merge` and `consolidate` skipped a dangling link, a link
+/// loop, a FIFO and a device link in a directory without a word.
+#[test]
+fn merge_and_consolidate_warn_about_entries_that_are_no_files() {
+    let t = tempfile::tempdir().unwrap();
+    let dir = t.path().join("m");
+    std::fs::create_dir(&dir).unwrap();
+    std::fs::write(
+        dir.join("a.txt"),
+        "O\tx\nS\traw\nM\tmix\nO\tx\nS\tmixed\n//\n",
+    )
+    .unwrap();
+    std::os::unix::fs::symlink("nowhere", dir.join("b.txt")).unwrap();
+    std::os::unix::fs::symlink("c.txt", dir.join("c.txt")).unwrap();
+    std::os::unix::fs::symlink("/dev/null", dir.join("e.txt")).unwrap();
+    let fifo = std::ffi::CString::new(dir.join("d.txt").display().to_string()).unwrap();
+    // SAFETY: a plain call with a valid C string.
+    assert_eq!(unsafe { libc::mkfifo(fifo.as_ptr(), 0o600) }, 0);
+    let out = t.path().join("m.txt").display().to_string();
+    let r = run(
+        &["merge", &dir.display().to_string(), "-o", &out],
+        None,
+        &quick(),
+    );
+    assert_eq!(r.code, Some(0), "{}", r.stderr);
+    for (file, why) in [
+        ("b.txt", "a dangling link"),
+        ("c.txt", "a link loop"),
+        ("d.txt", "a FIFO"),
+        ("e.txt", "a device"),
+    ] {
+        let line = format!(
+            "warning: {}: skipped: {why}, not a file",
+            dir.join(file).display()
+        );
+        assert!(r.stderr.contains(&line), "{line}\n{}", r.stderr);
+    }
+
+    let sets = t.path().join("sets");
+    std::fs::create_dir_all(sets.join("1")).unwrap();
+    std::fs::write(
+        sets.join("1").join("r.json"),
+        two_units(("a", &["raw"]), ("a", &["mixed"])),
+    )
+    .unwrap();
+    std::os::unix::fs::symlink("nowhere", sets.join("1").join("s.json")).unwrap();
+    std::os::unix::fs::symlink("nowhere", sets.join("2")).unwrap();
+    let d = data();
+    let r = run(
+        &["consolidate", &sets.display().to_string(), "--data", &d],
+        None,
+        &quick(),
+    );
+    assert!(!r.stderr.contains("panicked"), "{}", r.stderr);
+    for p in [sets.join("1").join("s.json"), sets.join("2")] {
+        let line = format!(
+            "warning: {}: skipped: a dangling link, not a file",
+            p.display()
+        );
+        assert!(r.stderr.contains(&line), "{line}\n{}", r.stderr);
+    }
+}

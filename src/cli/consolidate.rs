@@ -48,6 +48,9 @@ pub fn run(a: ConsolidateArgs, out: &mut Out) -> Result<Done, Error> {
         None => foon::unit_costs(),
     };
     checker.also_know(&costs);
+    if let [dir] = &a.trees[..] {
+        super::out::warn_passed_over(std::slice::from_ref(dir), 2);
+    }
     let groups = foon::candidates(&a.trees)?;
     let mut rows = Vec::with_capacity(groups.len());
     for (recipe, inputs) in &groups {

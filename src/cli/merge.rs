@@ -28,6 +28,7 @@ const PROGRESS_FILES: usize = 100;
 const PROGRESS_BYTES: u64 = 16 << 20;
 
 pub fn run(a: MergeArgs, out: &mut Out) -> Result<Done, Error> {
+    super::out::warn_passed_over(&a.inputs, 1);
     let show = std::io::stderr().is_terminal();
     let mut shown = false;
     let merged = foon::merge_into(&inputs(&a.inputs), &a.out, a.read.options(), |p| {

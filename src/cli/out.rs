@@ -80,3 +80,18 @@ pub fn warn_raw(text: &str) {
 pub fn warn_line(text: &str) {
     warn(&format!("{text}\n"));
 }
+
+/// Warns about each entry of the directories among `paths` that a listing
+/// of FOON or tree files passes over (a dangling link, a link loop, a FIFO,
+/// a device: `foon::load::files::passed_over`), which used to be skipped
+/// without a word.
+pub fn warn_passed_over(paths: &[std::path::PathBuf], depth: usize) {
+    for dir in paths.iter().filter(|p| p.is_dir()) {
+        for (path, why) in foon::load::files::passed_over(dir, depth) {
+            warn_line(&format!(
+                "warning: {}: skipped: {why}, not a file",
+                path.display()
+            ));
+        }
+    }
+}

@@ -14,7 +14,7 @@ use crate::util::bounded::{Bound, CR_LINE_ENDS, cr_line_ends, read_bounded};
 use crate::util::limits::MemoryLimit;
 use std::io::{BufRead, Read};
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 /// The written form of a FOON.
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]
@@ -107,6 +107,66 @@ pub fn expand(inputs: &[Input]) -> Result<Vec<Input>> {
         out.extend(found.into_iter().map(Input::Path));
     }
     Ok(out)
+}
+
+/// Why `path` cannot be read as a file although a listing found it: a
+/// dangling link, a link loop, a FIFO, a device or a socket; `None` for a
+/// file or a directory (or a link to one).
+pub fn not_a_file(path: &Path) -> Option<&'static str> {
+    use std::os::unix::fs::FileTypeExt;
+    let link = std::fs::symlink_metadata(path).ok()?;
+    let meta = match std::fs::metadata(path) {
+        Ok(m) => m,
+        // ELOOP: a link that leads back to itself.
+        Err(e) if e.raw_os_error() == Some(40) => return Some("a link loop"),
+        Err(_) if link.file_type().is_symlink() => return Some("a dangling link"),
+        Err(_) => return None,
+    };
+    let t = meta.file_type();
+    if t.is_fifo() {
+        Some("a FIFO")
+    } else if t.is_char_device() || t.is_block_device() {
+        Some("a device")
+    } else if t.is_socket() {
+        Some("a socket")
+    } else {
+        None
+    }
+}
+
+/// The entries of the directory `dir` that a listing of FOON or tree files
+/// passes over for [`not_a_file`]'s reasons, with the reason: with
+/// `depth` 1 those named `.txt` or `.json` (as [`expand`] lists), with 2
+/// also those of its sub-directories (the candidate sets of
+/// `consolidate`), any name at the top. Said as warnings rather than
+/// skipped in silence.
+pub fn passed_over(dir: &Path, depth: usize) -> Vec<(PathBuf, &'static str)> {
+    let mut out = Vec::new();
+    // A stack of (directory, levels left), not a call per level: nothing in
+    // the crate recurses.
+    let mut to_list = vec![(dir.to_path_buf(), depth)];
+    while let Some((d, depth)) = to_list.pop() {
+        let Ok(entries) = std::fs::read_dir(&d) else {
+            continue;
+        };
+        let mut paths: Vec<PathBuf> = entries.filter_map(|e| e.ok().map(|e| e.path())).collect();
+        paths.sort();
+        for path in paths.into_iter().rev() {
+            let foonish = matches!(
+                path.extension().and_then(|e| e.to_str()),
+                Some("txt" | "json")
+            );
+            if depth > 1 && path.is_dir() {
+                to_list.push((path, depth - 1));
+            } else if (foonish || depth > 1)
+                && let Some(why) = not_a_file(&path)
+            {
+                out.push((path, why));
+            }
+        }
+    }
+    out.sort();
+    out
 }
 
 /// Refuses, before anything is read, a FOON file whose size alone says it

@@ -185,6 +185,11 @@ impl WordVectors {
                 in_unit: false,
             })
         };
+        // Lines of CR alone read as one line: named as such, as in every
+        // other text input (it was `found '0.2\rpepper'`).
+        if crate::util::bounded::cr_line_ends(&bytes[..bytes.len().min(1 << 16)]) {
+            return Err(bad(1, crate::util::bounded::CR_LINE_ENDS.to_string()));
+        }
         let text = std::str::from_utf8(bytes)
             .map_err(|e| not_text(name, line_at(bytes, e.valid_up_to())))?;
         let mut model: Option<WordVectors> = None;

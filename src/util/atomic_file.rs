@@ -471,7 +471,9 @@ fn prepare_at(
 ) -> Result<Prepared> {
     let io_err = |e| Error::io(&shown, e);
     let Some(name) = target.file_name() else {
-        return Err(Error::Usage(format!("{shown}: not a file path")));
+        return Err(Error::Usage(format!(
+            "{shown}: not a file path: expected the name of a file to write"
+        )));
     };
     let dir = match target.parent() {
         Some(d) if !d.as_os_str().is_empty() => d,
