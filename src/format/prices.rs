@@ -5,8 +5,8 @@
 //! object; 1 unless given). A price is a number from 0 to
 //! [`MAX_PRICE`] with at most three decimals (`2`, `0.5`, `1.125`): prices
 //! are kept in thousandths, so the cheapest list is exact. An object given
-//! in full beats its label's line; a later line for the same thing beats an
-//! earlier one.
+//! in full beats its label's line; a second line for the same thing is an
+//! error naming both lines (it was taken silently, the later one winning).
 
 use crate::error::{Error, Result};
 use crate::model::object::ObjectSpec;
@@ -17,6 +17,17 @@ pub use crate::model::prices::{MAX_PRICE, Prices, SCALE};
 /// Parses a prices file's text; `name` is used in errors.
 pub fn read_prices_str(text: &str, name: &str) -> Result<Prices> {
     let mut prices = Prices::default();
+    // The line of each thing priced, to name the first of two.
+    let mut default_line: Option<usize> = None;
+    let mut label_lines: rustc_hash::FxHashMap<String, usize> = Default::default();
+    let mut object_lines: Vec<usize> = Vec::new();
+    let twice = |no: usize, what: &str, first: usize| {
+        Error::parse(
+            name,
+            no,
+            format!("{what} has a price already, on line {first}: expected one line for each"),
+        )
+    };
     for (i, raw) in text.lines().enumerate() {
         let no = i + 1;
         let line = raw.strip_suffix('\r').unwrap_or(raw);
@@ -29,6 +40,9 @@ pub fn read_prices_str(text: &str, name: &str) -> Result<Prices> {
         let price = milli(price.trim()).map_err(|m| Error::parse(name, no, m))?;
         let what = what.trim();
         if what == "*" {
+            if let Some(first) = default_line.replace(no) {
+                return Err(twice(no, "`*`", first));
+            }
             prices.default = price;
         } else if what.starts_with('{') {
             let spec: ObjectSpec = serde_json::from_str(what).map_err(|e| {
@@ -42,8 +56,11 @@ pub fn read_prices_str(text: &str, name: &str) -> Result<Prices> {
                     ),
                 )
             })?;
-            prices.objects.retain(|(s, _)| s != &spec);
+            if let Some(k) = prices.objects.iter().position(|(s, _)| s == &spec) {
+                return Err(twice(no, "this object", object_lines[k]));
+            }
             prices.objects.push((spec, price));
+            object_lines.push(no);
         } else {
             let label = normalize(what);
             if label.is_empty() {
@@ -53,6 +70,14 @@ pub fn read_prices_str(text: &str, name: &str) -> Result<Prices> {
                     "expected a label, an object or * before the tab",
                 ));
             }
+            if let Some(&first) = label_lines.get(label.as_ref()) {
+                return Err(twice(
+                    no,
+                    &format!("`{}`", crate::error::excerpt(&label)),
+                    first,
+                ));
+            }
+            label_lines.insert(label.to_string(), no);
             prices.labels.insert(label.into_owned(), price);
         }
     }
@@ -117,6 +142,18 @@ mod tests {
             ("bottle\t1e3\n", "prices.txt:1: price `1e3`"),
             ("bottle\t2000000\n", "prices.txt:1: price `2000000`"),
             ("\t1\n", "prices.txt:1: expected a label"),
+            (
+                "ice\t1\n*\t2\nIce\t3\n",
+                "prices.txt:3: `ice` has a price already, on line 1",
+            ),
+            (
+                "*\t1\n*\t0\n",
+                "prices.txt:2: `*` has a price already, on line 1",
+            ),
+            (
+                "{\"label\": \"a\"}\t1\n{\"label\": \"a\"}\t2\n",
+                "prices.txt:2: this object has a price already, on line 1",
+            ),
             (
                 "{\"x\": 1}\t1\n",
                 "prices.txt:1: unknown field `x`, expected one of `label`",

@@ -128,7 +128,15 @@ pub fn read_unit_list_str(text: &str, name: &str) -> Result<Vec<ReadUnit>> {
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     // Most trees are well formed: read them as they are, and only the
     // others value by value (which finds every defect).
-    if let Ok(units) = serde_json::from_str::<Vec<ListedUnit>>(text)
+    // A key given twice is an error at its place: the reading value by
+    // value below would keep the last one silently.
+    let strict = match serde_json::from_str::<Vec<ListedUnit>>(text) {
+        Err(e) if e.to_string().starts_with("duplicate field") => {
+            return Err(located(e, name, "each key once in an object"));
+        }
+        other => other,
+    };
+    if let Ok(units) = strict
         && units.iter().all(well_formed)
     {
         let (lines, last) = entry_lines(text);
