@@ -516,3 +516,29 @@ fn merge_and_consolidate_warn_about_entries_that_are_no_files() {
         assert!(r.stderr.contains(&line), "{line}\n{}", r.stderr);
     }
 }
+
+/// Item 12: a price line for a label priced already, and a key twice in a
+/// tree's JSON, passed silently (the later one won).
+#[test]
+fn a_thing_priced_twice_and_a_key_twice_are_errors_at_their_lines() {
+    let t = tempfile::tempdir().unwrap();
+    let prices = write(t.path(), "p.txt", "ice\t1\n*\t2\nice\t3\n");
+    let d = data();
+    let r = run(
+        &["shop", "--data", &d, "--goal", "ice", "--prices", &prices],
+        None,
+        &quick(),
+    );
+    r.expect(
+        2,
+        &format!("error: {prices}:3: `ice` has a price already, on line 1"),
+    );
+    let tree = write(
+        t.path(),
+        "d.json",
+        r#"[{"input_nodes": [{"label": "a", "states": ["raw"], "label": "b"}], "motion_node": "mix", "output_nodes": [{"label": "a", "states": ["mixed"]}]}]"#,
+    );
+    let r = run(&["check", "--tree", &tree], None, &quick());
+    r.expect(2, &format!("error: {tree}:1:"));
+    assert!(r.stderr.contains("duplicate field `label`"), "{}", r.stderr);
+}
