@@ -542,3 +542,35 @@ fn a_thing_priced_twice_and_a_key_twice_are_errors_at_their_lines() {
     r.expect(2, &format!("error: {tree}:1:"));
     assert!(r.stderr.contains("duplicate field `label`"), "{}", r.stderr);
 }
+
+/// Item 9: `check --plan` quoted a 10 KB action name whole, and a prices
+/// line of an object with a 5,000-character key echoed the key.
+#[test]
+fn plan_and_price_messages_quote_a_long_input_short() {
+    let t = tempfile::tempdir().unwrap();
+    let plan = write(
+        t.path(),
+        "p.plan",
+        &format!("(fu-{})\n", "x".repeat(10_000)),
+    );
+    let prices = write(
+        t.path(),
+        "p.txt",
+        &format!("{{\"label\": \"a\", \"{}\": 1}}\t1\n", "y".repeat(5000)),
+    );
+    let d = data();
+    let r = run(
+        &["check", "--data", &d, "--goal", "ice", "--plan", &plan],
+        None,
+        &quick(),
+    );
+    r.expect(2, &format!("error: {plan}:1: `fu-xxx"));
+    assert!(r.stderr.len() < 300, "{} bytes", r.stderr.len());
+    let r = run(
+        &["shop", "--data", &d, "--goal", "ice", "--prices", &prices],
+        None,
+        &quick(),
+    );
+    r.expect(2, &format!("error: {prices}:1: unknown field `yyy"));
+    assert!(r.stderr.len() < 300, "{} bytes", r.stderr.len());
+}

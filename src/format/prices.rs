@@ -52,7 +52,9 @@ pub fn read_prices_str(text: &str, name: &str) -> Result<Prices> {
                     no,
                     format!(
                         "{}; expected an object {{\"label\", \"states\", \"ingredients\", \"container\"}}",
-                        e.to_string().replace(&at, "")
+                        // serde's message quotes the field as written: cut
+                        // past its usual length (the field list included).
+                        crate::error::excerpt_to(&e.to_string().replace(&at, ""), 120)
                     ),
                 )
             })?;

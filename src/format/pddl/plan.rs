@@ -45,19 +45,21 @@ pub fn read_plan_str(text: &str, path: &str, p: &Problem) -> Result<Vec<PlanStep
             return Err(err("empty parentheses: expected an action name".into()));
         };
         let name = name.to_ascii_lowercase();
+        // Messages quote the name cut short: a plan line may be any length.
+        let shown = crate::error::excerpt(&name);
         let id = name
             .strip_prefix("fu-")
             .map(|r| r.split('-').next().unwrap_or_default())
             .and_then(|n| n.parse::<u32>().ok())
             .ok_or_else(|| {
                 err(format!(
-                    "`{name}` is not an action of an exported FOON task: expected `fu-<unit id>-...`"
+                    "`{shown}` is not an action of an exported FOON task: expected `fu-<unit id>-...`"
                 ))
             })?;
         let n = p.foon.units().len();
         if id as usize >= n {
             return Err(err(format!(
-                "`{name}` names unit {id}, but this FOON has {n} units (0 to {}): was the plan made from another FOON?",
+                "`{shown}` names unit {id}, but this FOON has {n} units (0 to {}): was the plan made from another FOON?",
                 n.saturating_sub(1)
             )));
         }
@@ -65,7 +67,7 @@ pub fn read_plan_str(text: &str, path: &str, p: &Problem) -> Result<Vec<PlanStep
         let expected = action_name(p, unit);
         if name != expected {
             return Err(err(format!(
-                "`{name}` names unit {id}, but unit {id} of this FOON is `{expected}` ({}, {}): was the plan made from another FOON?",
+                "`{shown}` names unit {id}, but unit {id} of this FOON is `{expected}` ({}, {}): was the plan made from another FOON?",
                 p.foon.motion_name(unit),
                 p.foon.locate(unit)
             )));
@@ -73,7 +75,7 @@ pub fn read_plan_str(text: &str, path: &str, p: &Problem) -> Result<Vec<PlanStep
         if words.next().is_some() {
             return Err(err(format!(
                 "`{}` has arguments; the actions of an exported FOON task have none",
-                inner.trim()
+                crate::error::excerpt(inner.trim())
             )));
         }
         steps.push(PlanStep { line, unit });
