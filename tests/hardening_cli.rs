@@ -28,11 +28,12 @@ fn quick() -> Bounds {
 
 /// Item 1: one unit whose every ingredient vanishes. Each fault quoted the
 /// whole object, so the report was quadratic in the ingredients (n = 1,000:
-/// 12 MB of text, 26 MB of JSON; 12,500 took 22 GB); now a fault quotes at most 80
+/// 12 MB of text, 26 MB of JSON; 12,500 took 22 GB; here 600, about 4 MB);
+/// now a fault quotes at most 80
 /// characters of it and the JSON carries the object once.
 #[test]
 fn a_unit_of_thousands_of_vanishing_ingredients_gives_a_linear_report() {
-    let n = 1000;
+    let n = 600;
     let t = tempfile::tempdir().unwrap();
     let tree = json!([{
         "input_nodes": [obj("bowl", &[], (0..n).map(|j| format!("i{j}")).collect())],
@@ -41,19 +42,21 @@ fn a_unit_of_thousands_of_vanishing_ingredients_gives_a_linear_report() {
     }]);
     let path = write(t.path(), "t.json", &tree.to_string());
     let out = t.path().join("r.json").display().to_string();
-    let runs: [&[&str]; 5] = [
+    let runs: [&[&str]; 7] = [
         &[],
         &["--format", "json"],
         &["--repair", "-o", &out],
         &["--repair", "-o", &out, "--format", "json"],
         &["--memory-limit", "1000"],
+        &["--memory-limit", "1000", "--format", "json"],
+        &["--memory-limit", "1000", "--repair", "-o", &out],
     ];
     for extra in runs {
         let mut args = vec!["check", "--tree", &path];
         args.extend_from_slice(extra);
         let r = run(&args, None, &quick());
         assert_eq!(r.code, Some(1), "{extra:?}: {}", r.stderr);
-        // Every fault once (2,000 of them) at about 150 bytes, and the
+        // Every fault once (1,200 of them) at about 150 bytes, and the
         // object whole a few times: well under 1 MB.
         assert!(
             r.stdout.len() < 1 << 20,
