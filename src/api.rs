@@ -209,6 +209,11 @@ impl Dataset {
                 limit: max_units,
             });
         }
+        // The layout is built whole before a byte is written.
+        self.room(
+            "drawing the units",
+            emit::picture::bytes_for(&self.problem, &units),
+        )?;
         let heading = match selection {
             Selection::All => self.name.clone(),
             Selection::Range(r) => format!("{}: units {r}", self.name),

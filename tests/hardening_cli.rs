@@ -411,6 +411,26 @@ fn the_answer_of_a_long_chain_stays_within_the_memory_limit() {
         r.stderr
     );
     assert!(r.stdout.is_empty());
+    let r = run(
+        &[
+            "draw",
+            "--foon",
+            &foon,
+            "--max-units",
+            "100000",
+            "--memory-limit",
+            "25",
+        ],
+        None,
+        &quick(),
+    );
+    assert!(r.hwm < 25 << 20, "peak {} MiB", r.hwm >> 20);
+    r.expect(2, "error: ");
+    assert!(
+        r.stderr.contains("drawing the units needs about"),
+        "{}",
+        r.stderr
+    );
 }
 
 /// Item 12: word vectors with line ends of CR alone were read as one line
