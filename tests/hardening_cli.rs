@@ -597,3 +597,39 @@ fn plan_and_price_messages_quote_a_long_input_short() {
     r.expect(2, &format!("error: {prices}:1: unknown field `yyy"));
     assert!(r.stderr.len() < 300, "{} bytes", r.stderr.len());
 }
+
+/// Found in a hostile pass over the repair: each input neither the kitchen
+/// has nor the FOON makes had a problem built (the FOON cloned) before the
+/// FOON was asked whether it has the object; a unit of 300 such inputs took
+/// 38 s to repair (debug build), of 200 16 s. The object is now
+/// looked for first.
+#[test]
+fn inputs_the_foon_lacks_are_repaired_without_a_problem_each() {
+    let t = tempfile::tempdir().unwrap();
+    let inputs: Vec<_> = (0..200)
+        .map(|j| obj(&format!("z{j}"), &["raw"], vec![]))
+        .collect();
+    let tree = json!([{"input_nodes": inputs, "motion_node": "mix", "output_nodes": [obj("bowl", &["mixed"], vec![])]}]);
+    let path = write(t.path(), "wide.json", &tree.to_string());
+    let out = t.path().join("r.json").display().to_string();
+    let d = data();
+    let kitchen = Path::new(&d).join("kitchen.json").display().to_string();
+    let r = run(
+        &[
+            "check",
+            "--tree",
+            &path,
+            "--data",
+            &d,
+            "--kitchen",
+            &kitchen,
+            "--repair",
+            "-o",
+            &out,
+        ],
+        None,
+        &quick(),
+    );
+    assert_eq!(r.code, Some(1), "{}", r.stderr);
+    assert!(r.elapsed.as_secs() < 10, "{:?}", r.elapsed);
+}

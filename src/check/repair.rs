@@ -758,17 +758,22 @@ fn foon_subtree(
     rc: RepairContext,
 ) -> Option<Vec<ListedUnit>> {
     let f = rc.foon;
+    // The object is looked for first, its label before its whole key: a
+    // problem built (the FOON cloned) for each input the FOON lacks made a
+    // unit of 300 such inputs take 38 s.
+    let key = object_key(input);
+    let label = phrase_key(&input.label);
+    let goal = f.find_spec(input).or_else(|| {
+        (0..f.objects().len() as u32)
+            .map(ObjId)
+            .filter(|&o| phrase_key(f.names.resolve(f.object(o).label())) == label)
+            .find(|&o| object_key(&f.object(o).to_spec(&f.names)) == key)
+    })?;
     let mut have: Vec<ObjectSpec> = rc.cx.kitchen.map(<[_]>::to_vec).unwrap_or_default();
     for u in &t.units[..k] {
         have.extend(u.output_nodes.iter().cloned());
     }
     let p = Problem::new(f.clone(), &have, rc.cx.utensils, rc.cx.motions);
-    let key = object_key(input);
-    let goal = f.find_spec(input).or_else(|| {
-        (0..f.objects().len() as u32)
-            .map(ObjId)
-            .find(|&o| object_key(&f.object(o).to_spec(&f.names)) == key)
-    })?;
     let reach = Reachability::compute(&p);
     let o = optimal::solve(&p, &reach, goal, &UnitCount)?;
     if o.tree.units.is_empty() {
