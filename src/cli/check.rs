@@ -153,6 +153,9 @@ fn run_tree(a: &CheckArgs, tree: PathBuf, out: &mut Out) -> Result<Done, Error> 
                 out.line(&format!("repaired tree written to {written}:"))?;
                 out.print(&foon::emit::tree_check::text(&r.tree, &r.check, kitchen))?;
                 out.print(&foon::emit::repair_left::text(&r))?;
+                if let Some(line) = foon::emit::tree_check::goal_changed_text(&r) {
+                    out.print(&line)?;
+                }
             }
             CheckFormat::Json => out.line(
                 &serde_json::to_string(&foon::emit::repair_left::RepairWithLeft {
@@ -167,7 +170,7 @@ fn run_tree(a: &CheckArgs, tree: PathBuf, out: &mut Out) -> Result<Done, Error> 
                 &checker.advise(&r.tree, &r.check),
             ))?,
         }
-        return Ok(if r.check.sound() { Done::Yes } else { Done::No });
+        return Ok(if r.succeeded() { Done::Yes } else { Done::No });
     }
     let c = checker.check(&t, goal.as_ref());
     let advice = checker.advise(&t, &c);

@@ -73,6 +73,9 @@ pub fn run(a: ConsolidateArgs, out: &mut Out) -> Result<Done, Error> {
     };
     checker.also_know(&costs);
     know_lab(&mut checker, None, a.transitions.as_ref())?;
+    if let [dir] = &a.trees[..] {
+        super::out::warn_passed_over(std::slice::from_ref(dir), 2);
+    }
     let groups = foon::candidates(&a.trees)?;
     let mut read = Vec::with_capacity(groups.len());
     for (recipe, files) in &groups {

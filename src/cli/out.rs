@@ -36,6 +36,14 @@ impl Out {
         self.print("\n")
     }
 
+    /// Writes `v` as pretty JSON and a newline, streamed through the
+    /// buffer: the text is never held whole.
+    pub fn json_pretty(&mut self, v: &impl serde::Serialize) -> Result<(), Error> {
+        serde_json::to_writer_pretty(&mut self.w, v)
+            .map_err(|e| stdout_error(std::io::Error::from(e)))?;
+        self.print("\n")
+    }
+
     /// Writes out what is buffered.
     pub fn flush(&mut self) -> Result<(), Error> {
         self.w.flush().map_err(stdout_error)
@@ -71,4 +79,19 @@ pub fn warn_raw(text: &str) {
 /// [`warn`] with a newline.
 pub fn warn_line(text: &str) {
     warn(&format!("{text}\n"));
+}
+
+/// Warns about each entry of the directories among `paths` that a listing
+/// of FOON or tree files passes over (a dangling link, a link loop, a FIFO,
+/// a device: `foon::load::files::passed_over`), which used to be skipped
+/// without a word.
+pub fn warn_passed_over(paths: &[std::path::PathBuf], depth: usize) {
+    for dir in paths.iter().filter(|p| p.is_dir()) {
+        for (path, why) in foon::load::files::passed_over(dir, depth) {
+            warn_line(&format!(
+                "warning: {}: skipped: {why}, not a file",
+                path.display()
+            ));
+        }
+    }
 }

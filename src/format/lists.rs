@@ -123,14 +123,6 @@ fn read_motion_json(
     Ok(numbers)
 }
 
-fn success_rate(r: f64) -> Result<f64, String> {
-    if (0.0..=1.0).contains(&r) {
-        Ok(r)
-    } else {
-        Err(format!("success rate {r} is not in [0, 1]"))
-    }
-}
-
 /// Parses a motion list: `motion<TAB>success rate` lines (the form of
 /// `motion.txt`) or a JSON object of motion → rate; each rate in [0, 1].
 /// `name` is used in errors.
@@ -146,7 +138,16 @@ pub fn read_motions_str(text: &str, name: &str) -> Result<Motions> {
                 crate::error::excerpt(s)
             )
         })?;
-        success_rate(r)
+        if (0.0..=1.0).contains(&r) {
+            Ok(r)
+        } else {
+            // The text as written, cut short: a rate of 400 nines is
+            // `inf` as a number, and a finite huge one prints all its digits.
+            Err(format!(
+                "success rate {} is not in [0, 1]",
+                crate::error::excerpt(s)
+            ))
+        }
     })?;
     Ok(Motions { rates })
 }
