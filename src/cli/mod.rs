@@ -21,6 +21,7 @@ mod meal;
 mod menu;
 mod merge;
 mod out;
+mod schedule;
 mod search;
 #[cfg(feature = "serve")]
 mod serve;
@@ -77,6 +78,8 @@ enum Command {
     /// Serve a local web page to pick a goal and a kitchen and see the tree (and the JSON API under /api/).
     #[cfg(feature = "serve")]
     Serve(serve::ServeArgs),
+    /// Who does which unit, and when: the schedule over a few agents (robot and person, two arms) with the least makespan, exact, over every tree.
+    Schedule(schedule::ScheduleArgs),
     /// A task tree for a recipe the FOON does not hold, adapted from its most similar dishes.
     Approx(approx::ApproxArgs),
 }
@@ -136,5 +139,6 @@ fn run(command: Command, o: &mut out::Out) -> Result<exit::Done, foon::Error> {
         #[cfg(feature = "serve")]
         Command::Serve(a) => serve::run(a, o),
         Command::Approx(a) => approx::run(a, o),
+        Command::Schedule(a) => schedule::run(a, o),
     }
 }

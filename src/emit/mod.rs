@@ -11,6 +11,7 @@ pub mod kitchen;
 pub mod picture;
 pub mod plan_check;
 pub mod report;
+pub mod schedule;
 pub mod table;
 pub mod term;
 pub mod text;

@@ -6,7 +6,7 @@ use crate::error::{Error, Result};
 use crate::util::intern::normalize;
 use rustc_hash::FxHashMap;
 
-pub use crate::model::lists::{MotionCosts, Motions, Utensils};
+pub use crate::model::lists::{MotionCosts, MotionDurations, Motions, Utensils};
 
 fn content_lines(text: &str) -> impl Iterator<Item = (usize, &str)> {
     // A byte-order mark is an editor's, not the list's.
@@ -99,6 +99,33 @@ pub fn read_costs_str(text: &str, name: &str) -> Result<MotionCosts> {
         per_motion,
         default: 1.0,
     })
+}
+
+/// The longest duration a motion may be given: about eleven and a half
+/// days, past any recipe's step, and far inside a `u64` of milliseconds
+/// summed over a million units.
+pub const MAX_SECONDS: f64 = 1e6;
+
+/// Per-motion durations for schedules: `motion<TAB>seconds` per line, the
+/// seconds a number above 0 and at most [`MAX_SECONDS`], kept to the
+/// millisecond (at least one).
+pub fn read_durations_str(text: &str, name: &str) -> Result<MotionDurations> {
+    let seconds = read_motion_numbers(text, name, "seconds", |s| {
+        s.parse()
+            .ok()
+            .filter(|c: &f64| *c > 0.0 && *c <= MAX_SECONDS)
+            .ok_or_else(|| {
+                format!(
+                    "duration `{}` is not a number of seconds above 0 and at most {MAX_SECONDS:e}",
+                    crate::error::excerpt(s)
+                )
+            })
+    })?;
+    let per_motion = seconds
+        .into_iter()
+        .map(|(m, s)| (m, ((s * 1000.0).round() as u64).max(1)))
+        .collect();
+    Ok(MotionDurations { per_motion })
 }
 
 /// Parses the text of `utensils.txt`, one utensil label per line. Every line is

@@ -1,7 +1,7 @@
 //! Every file format, its reading and its writing side by side: FOON text in
 //! both dialects ([`foon_text`]), the JSON form of a FOON ([`foon_json`]) and
 //! the lab's, FOON_API's ([`lab_json`]), `kitchen.json` and goal lists
-//! ([`objects`]), `motion.txt`, `utensils.txt` and cost lists ([`lists`]),
+//! ([`objects`]), `motion.txt`, `utensils.txt`, cost and duration lists ([`lists`]),
 //! prices for the shopping list ([`prices`]), and PDDL with planners' plans
 //! ([`pddl`]).
 //! Each reader reports defects as [`crate::Error::Parse`] with file and line.
@@ -21,7 +21,10 @@ pub use foon_text::{
     Dialect, FileSummary, OnBadUnit, SOURCE_COMMENT, parse_source_comment, read_foon,
     read_foon_piped, read_foon_str, read_foon_with,
 };
-pub use lists::{MAX_COST, Motions, Utensils, read_costs_str, read_motions_str, read_utensils_str};
+pub use lists::{
+    MAX_COST, MAX_SECONDS, MotionDurations, Motions, Utensils, read_costs_str, read_durations_str,
+    read_motions_str, read_utensils_str,
+};
 pub(crate) use object_words::plain_object_words;
 pub use objects::{read_objects, read_objects_str};
 pub use prices::read_prices_str;

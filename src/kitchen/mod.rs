@@ -11,3 +11,4 @@ pub mod human;
 pub mod meal;
 pub mod menu;
 pub mod shop;
+pub mod schedule;

@@ -101,6 +101,8 @@ pub(crate) enum Small {
     Tree,
     Prices,
     HumanRates,
+    Durations,
+    AgentMotions,
 }
 
 impl Small {
@@ -116,6 +118,8 @@ impl Small {
             Small::Tree => "a task tree",
             Small::Prices => "a price list",
             Small::HumanRates => "a list of a person's rates",
+            Small::Durations => "a list of durations",
+            Small::AgentMotions => "an agent's motion list",
         }
     }
 
@@ -129,7 +133,8 @@ impl Small {
             Small::Plan => "one (fu-<unit>-...) action per line",
             Small::Tree => "a JSON list of units, FOON text or a JSON FOON",
             Small::Prices => "WHAT<TAB>price lines",
-            Small::HumanRates => "motion<TAB>success rate lines",
+            Small::HumanRates | Small::AgentMotions => "motion<TAB>success rate lines",
+            Small::Durations => "motion<TAB>seconds lines",
         }
     }
 }

@@ -36,3 +36,18 @@ impl MotionCosts {
         self.per_motion.get(m).copied().unwrap_or(self.default)
     }
 }
+
+/// How long each motion takes one agent, in whole milliseconds (the
+/// schedules add and compare durations exactly).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct MotionDurations {
+    /// Milliseconds per normalised motion name, at least 1.
+    pub per_motion: FxHashMap<String, u64>,
+}
+
+impl MotionDurations {
+    /// The motion's duration, when the list gives one.
+    pub fn get(&self, motion: &str) -> Option<u64> {
+        self.per_motion.get(motion).copied()
+    }
+}

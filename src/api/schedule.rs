@@ -1,0 +1,59 @@
+//! Schedules at the front door: [`Dataset::schedule`], the tree a search
+//! gives to schedule ([`Dataset::tree_for`]), and the lists agents are
+//! described with.
+
+use super::Goal;
+use crate::error::Result;
+use crate::kitchen::meal::MealOutcome;
+use crate::kitchen::schedule::{Request, ScheduleAnswer};
+use crate::load::Dataset;
+use crate::model::graph::UnitId;
+use crate::model::lists::{MotionDurations, Motions};
+use crate::model::rates::Rates;
+use crate::search::{Algorithm, Mode};
+
+impl Dataset {
+    /// The schedule of `goals` (one, or a meal) that `req` asks for: the
+    /// least makespan over its agents, of the tree given or of every tree.
+    pub fn schedule(&self, goals: &[Goal], rates: &Rates, req: &Request) -> Result<ScheduleAnswer> {
+        let goals = self.goals_of(goals)?;
+        if req.agents.is_empty() {
+            return Err(crate::Error::Usage("a schedule needs at least one agent".into()));
+        }
+        Ok(crate::kitchen::schedule::run(
+            &self.problem,
+            &goals,
+            rates,
+            req,
+        ))
+    }
+
+    /// The units of the tree `algorithm` finds for `goals` (sound mode; a
+    /// meal's one tree for several), or `None` when they cannot be made.
+    pub fn tree_for(&self, goals: &[Goal], algorithm: Algorithm) -> Result<Option<Vec<UnitId>>> {
+        let row = self.meal(goals, algorithm, Mode::Sound)?;
+        Ok(match row.outcome {
+            MealOutcome::Tree { found, .. } => Some(found.units),
+            MealOutcome::CannotMake(_) => None,
+        })
+    }
+}
+
+/// Reads a duration list (`motion<TAB>seconds` per line).
+pub fn read_durations(input: &crate::Input) -> Result<MotionDurations> {
+    let text = input.read_small(crate::load::input::Small::Durations, None)?;
+    crate::format::read_durations_str(&text, &input.name())
+}
+
+/// Reads an agent's motions and success rates (`motion<TAB>rate` per
+/// line, the form of `motion.txt`): the motions it can do.
+pub fn read_agent_motions(input: &crate::Input) -> Result<Motions> {
+    let text = input.read_small(crate::load::input::Small::AgentMotions, None)?;
+    crate::format::read_motions_str(&text, &input.name())
+}
+
+/// The rates of `data`'s units, for schedules: the robot's, and a person's
+/// from `human` (see [`Dataset::rates`]).
+pub fn schedule_rates(data: &Dataset, human: Option<&Motions>) -> Rates {
+    data.rates(human)
+}

@@ -1,0 +1,515 @@
+//! Who does what, and when: the schedule of a tree's units over a few
+//! agents (a robot and a person, two arms) with the least makespan, exact,
+//! and jointly with the choice of tree (`docs/schedule.md`).
+//!
+//! A unit may start once the units making its inputs have finished, on an
+//! agent that can do its motion, and not while another unit handles one of
+//! its containers (an object's `in [...]` place, or an object that is such
+//! a place). [`solve`] schedules one tree by branch and bound; [`trees`]
+//! searches the trees. Both spend one budget of search nodes and poll
+//! Ctrl-C and the thread's deadline; an answer cut short says so, with the
+//! lower bound that is proven.
+
+pub mod agents;
+pub mod solve;
+pub mod trees;
+
+pub use agents::Agent;
+
+use crate::model::graph::UnitId;
+use crate::model::object::{ObjId, ObjectSpec};
+use crate::model::problem::Problem;
+use crate::model::rates::{Performer, Rates};
+use crate::model::tree::Verdict;
+use crate::search::meal::{MealCannotMake, why_not};
+use crate::search::reachability::Reachability;
+use crate::util::intern::Sym;
+use rustc_hash::{FxHashMap, FxHashSet};
+use solve::{Budget, CANNOT, Instance, Solved};
+use std::time::Instant;
+use trees::Choice;
+
+/// The search nodes a schedule may spend unless told otherwise: the
+/// shared goals need far fewer (docs/benchmarks.md), and this many end
+/// within seconds in a release build.
+pub const DEFAULT_NODES: u64 = 300_000;
+
+/// Which trees to schedule.
+#[derive(Clone, Debug, PartialEq)]
+pub enum TreeChoice {
+    /// Every tree that makes the goals: the shortest schedule of any.
+    Best,
+    /// This tree's units only.
+    Given(Vec<UnitId>),
+}
+
+/// What to schedule and how.
+#[derive(Clone, Debug)]
+pub struct Request {
+    /// The agents, at least one.
+    pub agents: Vec<Agent>,
+    /// The tree, or every tree.
+    pub tree: TreeChoice,
+    /// When given, who performs each unit is fixed: these units by a
+    /// person, the others by a robot (the `--human-steps` answer).
+    pub human: Option<Vec<UnitId>>,
+    /// Search nodes the whole search may spend.
+    pub nodes: u64,
+}
+
+/// One unit in the schedule.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Slot {
+    /// The unit.
+    pub unit: UnitId,
+    /// Index of its agent in the request's agents.
+    pub agent: usize,
+    /// Start, in milliseconds from the first start.
+    pub start: u64,
+    /// End, in milliseconds.
+    pub end: u64,
+    /// Indices (in the schedule's slots) of the units whose outputs it
+    /// needs.
+    pub after: Vec<usize>,
+    /// The containers it handles.
+    pub containers: Vec<String>,
+}
+
+/// A schedule of one tree.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Schedule {
+    /// The units, by start (then agent).
+    pub slots: Vec<Slot>,
+    /// The latest end, in milliseconds.
+    pub makespan: u64,
+    /// The product of each unit's success rate by its agent.
+    pub probability: f64,
+}
+
+/// A schedule found, with what is proven of it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Planned {
+    /// The best schedule found.
+    pub schedule: Schedule,
+    /// A proven lower bound on every schedule of every tree searched
+    /// (equal to the makespan when `proven`), in milliseconds.
+    pub lower_bound: u64,
+    /// The search ended by itself: the schedule is optimal (over every
+    /// tree, when the trees were searched).
+    pub proven: bool,
+    /// Trees scheduled (the others were cut by the bound).
+    pub trees: usize,
+    /// Search nodes spent.
+    pub nodes: u64,
+}
+
+/// What a schedule request gave.
+#[derive(Clone, Debug)]
+pub enum ScheduleOutcome {
+    /// A schedule.
+    Scheduled(Planned),
+    /// Some goal cannot be made.
+    CannotMake(MealCannotMake),
+    /// The units (of the given tree, or of every tree) that no agent can
+    /// do, or the given tree cannot run (its units need each other).
+    Unschedulable(Vec<UnitId>),
+    /// The budget ran out (or the search was stopped) before any schedule
+    /// was found.
+    OutOfBudget {
+        /// Nodes spent.
+        nodes: u64,
+    },
+}
+
+/// The answer.
+#[derive(Clone, Debug)]
+pub struct ScheduleAnswer {
+    /// The goals, each once.
+    pub goals: Vec<ObjectSpec>,
+    /// The agents.
+    pub agents: Vec<Agent>,
+    /// Whether every tree was searched (rather than one given).
+    pub joint: bool,
+    /// What came of it.
+    pub outcome: ScheduleOutcome,
+    /// Time of the whole search, in seconds.
+    pub seconds: f64,
+}
+
+/// Schedules `goals` (one, or a meal) as `req` asks, `rates` giving the
+/// robot's and a person's success rates.
+pub fn run(
+    p: &Problem,
+    goals: &[(ObjId, ObjectSpec)],
+    rates: &Rates,
+    req: &Request,
+) -> ScheduleAnswer {
+    let start = Instant::now();
+    let mut ids: Vec<ObjId> = Vec::new();
+    let mut specs = Vec::new();
+    for (g, s) in goals {
+        if !ids.contains(g) {
+            ids.push(*g);
+            specs.push(s.clone());
+        }
+    }
+    let _polling = crate::util::interrupt::polling();
+    let outcome = outcome(p, &ids, rates, req);
+    ScheduleAnswer {
+        goals: specs,
+        agents: req.agents.clone(),
+        joint: req.tree == TreeChoice::Best,
+        outcome,
+        seconds: start.elapsed().as_secs_f64(),
+    }
+}
+
+/// Each unit's duration on each agent, [`CANNOT`] where the agent cannot
+/// do it or the fixed assignment gives it to another kind.
+struct Durations<'a> {
+    p: &'a Problem,
+    req: &'a Request,
+    human: Option<FxHashSet<UnitId>>,
+}
+
+impl Durations<'_> {
+    fn of(&self, u: UnitId, a: usize) -> u64 {
+        let agent = &self.req.agents[a];
+        if let Some(h) = &self.human {
+            let kind = if h.contains(&u) {
+                Performer::Human
+            } else {
+                Performer::Robot
+            };
+            if agent.kind != kind {
+                return CANNOT;
+            }
+        }
+        agent.duration(self.p, u).unwrap_or(CANNOT)
+    }
+
+    fn fastest(&self, u: UnitId) -> u64 {
+        (0..self.req.agents.len())
+            .map(|a| self.of(u, a))
+            .min()
+            .unwrap_or(CANNOT)
+    }
+}
+
+fn outcome(p: &Problem, goals: &[ObjId], rates: &Rates, req: &Request) -> ScheduleOutcome {
+    let reach = Reachability::compute(p);
+    let dur = Durations {
+        p,
+        req,
+        human: req.human.as_ref().map(|h| h.iter().copied().collect()),
+    };
+    let mut budget = Budget::new(req.nodes);
+    match &req.tree {
+        TreeChoice::Given(units) => {
+            let Some(choice) = given_choice(p, goals, units) else {
+                return ScheduleOutcome::Unschedulable(units.clone());
+            };
+            let (inst, names) = instance(p, &choice, &dur);
+            let cannot: Vec<UnitId> = choice
+                .units
+                .iter()
+                .copied()
+                .filter(|&u| dur.fastest(u) == CANNOT)
+                .collect();
+            if !cannot.is_empty() {
+                return ScheduleOutcome::Unschedulable(cannot);
+            }
+            let Some(lower) = inst.lower_bound() else {
+                return ScheduleOutcome::Unschedulable(units.clone());
+            };
+            let (best, complete) = inst.solve(None, &mut budget);
+            match best {
+                Some(s) => ScheduleOutcome::Scheduled(Planned {
+                    lower_bound: if complete { s.makespan } else { lower },
+                    schedule: schedule_of(p, rates, req, &choice, &inst, &names, &s),
+                    proven: complete,
+                    trees: 1,
+                    nodes: budget.visited,
+                }),
+                None => ScheduleOutcome::OutOfBudget {
+                    nodes: budget.visited,
+                },
+            }
+        }
+        TreeChoice::Best => {
+            if let Some(why) = why_not(p, &reach, goals) {
+                return ScheduleOutcome::CannotMake(why);
+            }
+            let fastest = |u: UnitId| dur.fastest(u);
+            let earliest = trees::earliest(p, &reach, &fastest);
+            // Over every tree, no schedule ends before its goals can be had.
+            let floor = goals
+                .iter()
+                .filter(|g| !p.in_kitchen(**g))
+                .map(|g| earliest.get(g).copied().unwrap_or(CANNOT))
+                .max()
+                .unwrap_or(0);
+            if floor == CANNOT {
+                // Made only by units no agent can do.
+                let cannot = p
+                    .foon
+                    .unit_ids()
+                    .filter(|&u| reach.unit_can_run(u) && fastest(u) == CANNOT)
+                    .collect();
+                return ScheduleOutcome::Unschedulable(cannot);
+            }
+            let agents = req.agents.len() as u64;
+            let mut best: Option<(Choice, Instance, Vec<String>, Solved)> = None;
+            let best_makespan = std::cell::Cell::new(CANNOT);
+            let mut trees_done = 0usize;
+            let complete = {
+                let mut cut =
+                    |c: &Choice| partial_bound(p, c, &dur, agents) >= best_makespan.get();
+                let mut visit = |c: &Choice, budget: &mut Budget| {
+                    let (inst, names) = instance(p, c, &dur);
+                    match inst.lower_bound() {
+                        Some(lb) if lb < best_makespan.get() => {}
+                        _ => return true,
+                    }
+                    trees_done += 1;
+                    // One budget pays for the trees and their schedules.
+                    let (found, done) = inst.solve(Some(best_makespan.get()), budget);
+                    if let Some(s) = found {
+                        best_makespan.set(s.makespan);
+                        best = Some((c.clone(), inst, names, s));
+                    }
+                    done
+                };
+                trees::each_tree(
+                    p, &reach, goals, &earliest, &fastest, &mut budget, &mut cut, &mut visit,
+                )
+            };
+            let proven = complete;
+            match best {
+                Some((choice, inst, names, s)) => {
+                    let schedule = schedule_of(p, rates, req, &choice, &inst, &names, &s);
+                    ScheduleOutcome::Scheduled(Planned {
+                        lower_bound: if proven {
+                            s.makespan
+                        } else {
+                            floor.min(s.makespan)
+                        },
+                        schedule,
+                        proven,
+                        trees: trees_done,
+                        nodes: budget.visited,
+                    })
+                }
+                None if proven => {
+                    let cannot = p
+                        .foon
+                        .unit_ids()
+                        .filter(|&u| reach.unit_can_run(u) && fastest(u) == CANNOT)
+                        .collect();
+                    ScheduleOutcome::Unschedulable(cannot)
+                }
+                None => ScheduleOutcome::OutOfBudget {
+                    nodes: budget.visited,
+                },
+            }
+        }
+    }
+}
+
+/// A given tree as a choice: each needed object's maker is the tree's unit
+/// that makes it earliest in the tree's execution order. `None` when the
+/// tree cannot run or does not make the goals.
+fn given_choice(p: &Problem, goals: &[ObjId], units: &[UnitId]) -> Option<Choice> {
+    let order = match crate::search::meal::meal_verdict(p, goals, units) {
+        Verdict::Executable { order } => order,
+        Verdict::Blocked(_) => return None,
+    };
+    let mut c = Choice::default();
+    for &u in &order {
+        for &o in p.foon.made(u) {
+            if !p.in_kitchen(o) && !p.required(u).contains(&o) {
+                c.maker.entry(o).or_insert(u);
+            }
+        }
+        c.units.push(u);
+    }
+    goals
+        .iter()
+        .all(|g| p.in_kitchen(*g) || c.maker.contains_key(g))
+        .then_some(c)
+}
+
+/// The containers of the tree: every place an object of it is in.
+fn places(p: &Problem, units: &[UnitId]) -> FxHashSet<Sym> {
+    units
+        .iter()
+        .flat_map(|&u| p.foon.inputs(u).iter().chain(p.foon.outputs(u)))
+        .filter_map(|&o| p.foon.object(o).container())
+        .collect()
+}
+
+/// The containers unit `u` handles: the places of its objects, and its
+/// objects that are places of the tree.
+fn handled(p: &Problem, u: UnitId, places: &FxHashSet<Sym>) -> Vec<Sym> {
+    let mut out: Vec<Sym> = Vec::new();
+    for &o in p.foon.inputs(u).iter().chain(p.foon.outputs(u)) {
+        let obj = p.foon.object(o);
+        for s in obj.container().into_iter().chain(Some(obj.label())) {
+            if places.contains(&s) && !out.contains(&s) {
+                out.push(s);
+            }
+        }
+    }
+    out
+}
+
+/// The instance of a tree, and the containers' names by index.
+fn instance(p: &Problem, c: &Choice, dur: &Durations) -> (Instance, Vec<String>) {
+    let n = c.units.len();
+    let agents = dur.req.agents.len();
+    let index: FxHashMap<UnitId, u32> = c
+        .units
+        .iter()
+        .enumerate()
+        .map(|(i, &u)| (u, i as u32))
+        .collect();
+    let mut d = Vec::with_capacity(n * agents);
+    let mut preds = Vec::with_capacity(n);
+    for &u in &c.units {
+        for a in 0..agents {
+            d.push(dur.of(u, a));
+        }
+        let mut ps: Vec<u32> = p
+            .required(u)
+            .iter()
+            .filter(|o| !p.in_kitchen(**o))
+            .filter_map(|o| c.maker.get(o))
+            .filter(|&&m| m != u)
+            .map(|m| index[m])
+            .collect();
+        ps.sort_unstable();
+        ps.dedup();
+        preds.push(ps);
+    }
+    let places = places(p, &c.units);
+    let mut names: Vec<Sym> = Vec::new();
+    let uses = c
+        .units
+        .iter()
+        .map(|&u| {
+            handled(p, u, &places)
+                .into_iter()
+                .map(|s| match names.iter().position(|&x| x == s) {
+                    Some(k) => k as u32,
+                    None => {
+                        names.push(s);
+                        (names.len() - 1) as u32
+                    }
+                })
+                .collect()
+        })
+        .collect();
+    let names: Vec<String> = names
+        .iter()
+        .map(|&s| p.foon.names.resolve(s).to_string())
+        .collect();
+    (
+        Instance {
+            n,
+            agents,
+            dur: d,
+            preds,
+            uses,
+            containers: names.len(),
+        },
+        names,
+    )
+}
+
+/// A lower bound on any schedule of a tree that holds `c`'s units: their
+/// longest chain (as far as chosen) at the fastest pace, their work spread
+/// over the agents, their work on one container.
+fn partial_bound(p: &Problem, c: &Choice, dur: &Durations, agents: u64) -> u64 {
+    let (inst, _) = instance(p, c, dur);
+    let fast = inst.fastest();
+    if fast.contains(&CANNOT) {
+        return CANNOT;
+    }
+    let work: u64 = fast.iter().sum();
+    let spread = work.div_ceil(agents.max(1));
+    // Chains: the chosen units need each other only through makers chosen,
+    // and a chain needs no order beyond that; units picked later need
+    // nothing picked earlier, so the reverse of the choice order is an
+    // order of the chain.
+    let mut finish = vec![0u64; inst.n];
+    let order = inst.topological();
+    let Some(order) = order else {
+        return CANNOT;
+    };
+    for &i in &order {
+        let ready = inst.preds[i]
+            .iter()
+            .map(|&q| finish[q as usize])
+            .max()
+            .unwrap_or(0);
+        finish[i] = ready + fast[i];
+    }
+    let chain = finish.into_iter().max().unwrap_or(0);
+    let mut per = vec![0u64; inst.containers];
+    for (i, us) in inst.uses.iter().enumerate() {
+        for &k in us {
+            per[k as usize] += fast[i];
+        }
+    }
+    chain
+        .max(spread)
+        .max(per.into_iter().max().unwrap_or(0))
+}
+
+fn schedule_of(
+    p: &Problem,
+    rates: &Rates,
+    req: &Request,
+    c: &Choice,
+    inst: &Instance,
+    names: &[String],
+    s: &Solved,
+) -> Schedule {
+    let mut idx: Vec<usize> = (0..inst.n).collect();
+    idx.sort_by_key(|&i| (s.start[i], s.agent[i], i));
+    let pos: Vec<usize> = {
+        let mut pos = vec![0; inst.n];
+        for (k, &i) in idx.iter().enumerate() {
+            pos[i] = k;
+        }
+        pos
+    };
+    let slots: Vec<Slot> = idx
+        .iter()
+        .map(|&i| {
+            let a = s.agent[i];
+            let mut after: Vec<usize> = inst.preds[i].iter().map(|&q| pos[q as usize]).collect();
+            after.sort_unstable();
+            Slot {
+                unit: c.units[i],
+                agent: a,
+                start: s.start[i],
+                end: s.start[i] + inst.dur[i * inst.agents + a],
+                after,
+                containers: inst.uses[i]
+                    .iter()
+                    .map(|&k| names[k as usize].clone())
+                    .collect(),
+            }
+        })
+        .collect();
+    let probability = slots
+        .iter()
+        .map(|sl| req.agents[sl.agent].rate(rates, p, sl.unit))
+        .product();
+    Schedule {
+        slots,
+        makespan: s.makespan,
+        probability,
+    }
+}

@@ -1,0 +1,474 @@
+//! The shortest schedule of one tree's units on a few agents: branch and
+//! bound over the order in which units are started.
+//!
+//! A decision appends a unit to an agent's line, started at the earliest
+//! time its inputs' makers have finished, the agent is free and every
+//! container it handles is free of the units already placed. Every
+//! schedule is matched or beaten by one built so, and (pushing starts
+//! earlier until nothing moves) by one whose decisions come in increasing
+//! order of (start, unit): the search keeps only such orders. Two agents
+//! that are alike (the same duration of every unit) and free at the same
+//! time are interchangeable, so only the first is tried. A node is cut when
+//! its lower bound — the longest chain still to run at the fastest agent's
+//! pace, the work left spread over the agents, the work left on each
+//! container — reaches the best makespan found. Times are whole
+//! milliseconds, so every comparison is exact.
+
+use crate::util::interrupt::Poll;
+use rustc_hash::FxHashMap;
+
+/// The most partial schedules kept for the dominance test.
+const MEMO_CAP: usize = 400_000;
+
+/// A duration that means "this agent cannot do this unit".
+pub const CANNOT: u64 = u64::MAX;
+
+/// The scheduling problem of one tree.
+#[derive(Clone, Debug)]
+pub struct Instance {
+    /// How many units.
+    pub n: usize,
+    /// How many agents.
+    pub agents: usize,
+    /// `dur[i * agents + a]`: unit i's duration on agent a, or [`CANNOT`].
+    pub dur: Vec<u64>,
+    /// The units whose outputs unit i needs.
+    pub preds: Vec<Vec<u32>>,
+    /// The containers unit i handles (indices below `containers`).
+    pub uses: Vec<Vec<u32>>,
+    /// How many containers.
+    pub containers: usize,
+}
+
+/// The work a search may do, shared by every tree of a joint search.
+#[derive(Debug)]
+pub struct Budget {
+    /// Nodes left.
+    pub nodes: u64,
+    /// Nodes visited.
+    pub visited: u64,
+    /// Whether the budget ran out or the search was interrupted.
+    pub stopped: bool,
+    poll: Poll,
+}
+
+impl Budget {
+    /// A budget of `nodes` search nodes.
+    pub fn new(nodes: u64) -> Budget {
+        Budget {
+            nodes,
+            visited: 0,
+            stopped: false,
+            poll: Poll::new(),
+        }
+    }
+
+    /// Counts one node; false once the budget is spent or Ctrl-C (or the
+    /// thread's deadline) asked to stop.
+    pub fn step(&mut self) -> bool {
+        if self.stopped {
+            return false;
+        }
+        self.visited += 1;
+        if self.nodes == 0 || self.poll.stop() {
+            self.stopped = true;
+            return false;
+        }
+        self.nodes -= 1;
+        true
+    }
+}
+
+/// A schedule of an instance.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Solved {
+    /// Start of each unit.
+    pub start: Vec<u64>,
+    /// Agent of each unit.
+    pub agent: Vec<usize>,
+    /// The latest end.
+    pub makespan: u64,
+}
+
+impl Instance {
+    fn d(&self, i: usize, a: usize) -> u64 {
+        self.dur[i * self.agents + a]
+    }
+
+    /// The fastest agent's duration of each unit ([`CANNOT`] when none
+    /// can do it).
+    pub fn fastest(&self) -> Vec<u64> {
+        (0..self.n)
+            .map(|i| (0..self.agents).map(|a| self.d(i, a)).min().unwrap_or(CANNOT))
+            .collect()
+    }
+
+    /// The units in an order in which each comes after its predecessors;
+    /// `None` when they form a cycle.
+    pub fn topological(&self) -> Option<Vec<usize>> {
+        let mut indeg: Vec<usize> = self.preds.iter().map(Vec::len).collect();
+        let mut succs = vec![Vec::new(); self.n];
+        for (i, ps) in self.preds.iter().enumerate() {
+            for &p in ps {
+                succs[p as usize].push(i);
+            }
+        }
+        let mut order: Vec<usize> = (0..self.n).filter(|&i| indeg[i] == 0).collect();
+        let mut k = 0;
+        while k < order.len() {
+            let i = order[k];
+            k += 1;
+            for &s in &succs[i] {
+                indeg[s] -= 1;
+                if indeg[s] == 0 {
+                    order.push(s);
+                }
+            }
+        }
+        (order.len() == self.n).then_some(order)
+    }
+
+    /// A lower bound on every schedule's makespan: the longest chain at the
+    /// fastest agent's pace, the whole work spread over the agents, each
+    /// container's work. `None` when some unit no agent can do, or the
+    /// units form a cycle.
+    pub fn lower_bound(&self) -> Option<u64> {
+        let order = self.topological()?;
+        let fast = self.fastest();
+        if fast.contains(&CANNOT) {
+            return None;
+        }
+        let mut finish = vec![0u64; self.n];
+        for &i in &order {
+            let ready = self.preds[i]
+                .iter()
+                .map(|&p| finish[p as usize])
+                .max()
+                .unwrap_or(0);
+            finish[i] = ready + fast[i];
+        }
+        let chain = finish.iter().copied().max().unwrap_or(0);
+        let work: u64 = fast.iter().sum();
+        let spread = work.div_ceil(self.agents.max(1) as u64);
+        let mut per_container = vec![0u64; self.containers];
+        for (i, us) in self.uses.iter().enumerate() {
+            for &c in us {
+                per_container[c as usize] += fast[i];
+            }
+        }
+        let container = per_container.into_iter().max().unwrap_or(0);
+        Some(chain.max(spread).max(container))
+    }
+
+    /// The schedule with the least makespan below `below` (every schedule
+    /// when `None`), as far as `budget` allows: `(best found, complete)`,
+    /// where complete means the search ended by itself, so that the best
+    /// found is optimal (or, when none was found, that none is below
+    /// `below`).
+    pub fn solve(&self, below: Option<u64>, budget: &mut Budget) -> (Option<Solved>, bool) {
+        let Some(order) = self.topological() else {
+            return (None, true);
+        };
+        let fast = self.fastest();
+        if fast.contains(&CANNOT) {
+            return (None, true);
+        }
+        let mut succs = vec![Vec::new(); self.n];
+        for (i, ps) in self.preds.iter().enumerate() {
+            for &p in ps {
+                succs[p as usize].push(i as u32);
+            }
+        }
+        let mut tail = vec![0u64; self.n];
+        for &i in order.iter().rev() {
+            let after = succs[i]
+                .iter()
+                .map(|&s| tail[s as usize])
+                .max()
+                .unwrap_or(0);
+            tail[i] = fast[i] + after;
+        }
+        // Agents alike: the first agent with the same column of durations.
+        let like: Vec<usize> = (0..self.agents)
+            .map(|a| {
+                (0..a)
+                    .find(|&b| (0..self.n).all(|i| self.d(i, a) == self.d(i, b)))
+                    .unwrap_or(a)
+            })
+            .collect();
+        let alike = (0..self.agents).all(|a| like[a] == 0);
+        let mut s = State {
+            inst: self,
+            order,
+            fast,
+            tail,
+            like,
+            start: vec![0; self.n],
+            end: vec![0; self.n],
+            agent: vec![usize::MAX; self.n],
+            placed: vec![false; self.n],
+            unmet: self.preds.iter().map(Vec::len).collect(),
+            succs,
+            free: vec![0; self.agents],
+            cfree: vec![0; self.containers],
+            best: None,
+            best_makespan: below.unwrap_or(CANNOT),
+            est: vec![0; self.n],
+            jobs: Vec::new(),
+            memo: FxHashMap::default(),
+            memo_len: 0,
+            alike,
+        };
+        s.dive(0, (0, 0), 0, budget);
+        (s.best, !budget.stopped)
+    }
+}
+
+struct State<'a> {
+    inst: &'a Instance,
+    order: Vec<usize>,
+    fast: Vec<u64>,
+    tail: Vec<u64>,
+    like: Vec<usize>,
+    start: Vec<u64>,
+    end: Vec<u64>,
+    agent: Vec<usize>,
+    placed: Vec<bool>,
+    unmet: Vec<usize>,
+    succs: Vec<Vec<u32>>,
+    free: Vec<u64>,
+    cfree: Vec<u64>,
+    best: Option<Solved>,
+    best_makespan: u64,
+    est: Vec<u64>,
+    jobs: Vec<(u64, u64, u64)>,
+    memo: FxHashMap<Box<[u64]>, Vec<Box<[u64]>>>,
+    memo_len: usize,
+    alike: bool,
+}
+
+impl State<'_> {
+    /// The bound of the node: `(start, unit)` of the last decision (every
+    /// later start is at least that start), `makespan` so far.
+    fn bound(&mut self, last_start: u64, makespan: u64, left: usize) -> u64 {
+        let inst = self.inst;
+        let mut lb = makespan;
+        if left == 0 {
+            return lb;
+        }
+        let mut work = 0u64;
+        for &i in &self.order {
+            if self.placed[i] {
+                continue;
+            }
+            let mut e = last_start;
+            let mut soonest_agent = CANNOT;
+            for a in 0..inst.agents {
+                if inst.d(i, a) != CANNOT {
+                    soonest_agent = soonest_agent.min(self.free[a]);
+                }
+            }
+            e = e.max(soonest_agent);
+            for &p in &inst.preds[i] {
+                let p = p as usize;
+                let ready = if self.placed[p] {
+                    self.end[p]
+                } else {
+                    self.est[p] + self.fast[p]
+                };
+                e = e.max(ready);
+            }
+            for &c in &inst.uses[i] {
+                e = e.max(self.cfree[c as usize]);
+            }
+            self.est[i] = e;
+            lb = lb.max(e + self.tail[i]);
+            work += self.fast[i];
+        }
+        let busy: u64 = self.free.iter().sum();
+        lb = lb.max((busy + work).div_ceil(inst.agents as u64));
+        // Each container's units left run one after another: the
+        // preemptive one-machine bound with heads and tails (Jackson's).
+        for c in 0..inst.containers {
+            self.jobs.clear();
+            for i in 0..inst.n {
+                if !self.placed[i] && inst.uses[i].contains(&(c as u32)) {
+                    let head = self.est[i].max(self.cfree[c]);
+                    self.jobs.push((head, self.fast[i], self.tail[i] - self.fast[i]));
+                }
+            }
+            if !self.jobs.is_empty() {
+                lb = lb.max(jackson(&mut self.jobs));
+                if lb >= self.best_makespan {
+                    return lb;
+                }
+            }
+        }
+        lb
+    }
+
+    /// Whether this very state was met before (the same units placed, the
+    /// same last decision, and the same times everywhere the rest can
+    /// see: agents, containers, the ends later units wait for, the
+    /// makespan); if not, it is kept. The same state has the same
+    /// completions.
+    fn seen(&mut self, last: (u64, usize), makespan: u64) -> bool {
+        let inst = self.inst;
+        let mut key = vec![0u64; inst.n.div_ceil(64)];
+        for i in 0..inst.n {
+            if self.placed[i] {
+                key[i / 64] |= 1 << (i % 64);
+            }
+        }
+        let mut sig: Vec<u64> = Vec::with_capacity(1 + inst.agents + inst.containers + inst.n);
+        sig.push(makespan);
+        sig.push(last.0);
+        sig.push(last.1 as u64);
+        let from = sig.len();
+        sig.extend_from_slice(&self.free);
+        if self.alike {
+            sig[from..].sort_unstable();
+        }
+        sig.extend_from_slice(&self.cfree);
+        for i in 0..inst.n {
+            let waited = self.placed[i]
+                && self.succs[i].iter().any(|&s| !self.placed[s as usize]);
+            sig.push(if waited { self.end[i] } else { 0 });
+        }
+        let key = key.into_boxed_slice();
+        let list = self.memo.entry(key).or_default();
+        if list.iter().any(|o| **o == sig[..]) {
+            return true;
+        }
+        if self.memo_len < MEMO_CAP {
+            list.push(sig.into_boxed_slice());
+            self.memo_len += 1;
+        }
+        false
+    }
+
+    fn dive(&mut self, placed: usize, last: (u64, usize), makespan: u64, budget: &mut Budget) {
+        let inst = self.inst;
+        if placed == inst.n {
+            if makespan < self.best_makespan {
+                self.best_makespan = makespan;
+                self.best = Some(Solved {
+                    start: self.start.clone(),
+                    agent: self.agent.clone(),
+                    makespan,
+                });
+            }
+            return;
+        }
+        if !budget.step() {
+            return;
+        }
+        if self.bound(last.0, makespan, inst.n - placed) >= self.best_makespan {
+            return;
+        }
+        if self.seen(last, makespan) {
+            return;
+        }
+        // The decisions open here: (start, -tail, unit, agent).
+        let mut open: Vec<(u64, u64, usize, usize)> = Vec::new();
+        for i in 0..inst.n {
+            if self.placed[i] || self.unmet[i] > 0 {
+                continue;
+            }
+            let ready = inst.preds[i]
+                .iter()
+                .map(|&p| self.end[p as usize])
+                .chain(inst.uses[i].iter().map(|&c| self.cfree[c as usize]))
+                .max()
+                .unwrap_or(0);
+            for a in 0..inst.agents {
+                let d = inst.d(i, a);
+                if d == CANNOT {
+                    continue;
+                }
+                let l = self.like[a];
+                if l != a
+                    && (l..a).any(|b| self.like[b] == l && self.free[b] == self.free[a])
+                {
+                    continue;
+                }
+                let s = ready.max(self.free[a]);
+                let later = (s, i) > last || (placed == 0 && (s, i) >= last);
+                if later && s + d < self.best_makespan {
+                    open.push((s, CANNOT - self.tail[i], i, a));
+                }
+            }
+        }
+        open.sort_unstable();
+        for (s, _, i, a) in open {
+            let d = inst.d(i, a);
+            if s + d >= self.best_makespan {
+                continue;
+            }
+            let old_free = self.free[a];
+            let old_c: Vec<u64> = inst.uses[i]
+                .iter()
+                .map(|&c| self.cfree[c as usize])
+                .collect();
+            self.placed[i] = true;
+            self.start[i] = s;
+            self.end[i] = s + d;
+            self.agent[i] = a;
+            self.free[a] = s + d;
+            for &c in &inst.uses[i] {
+                self.cfree[c as usize] = s + d;
+            }
+            for k in 0..self.succs[i].len() {
+                self.unmet[self.succs[i][k] as usize] -= 1;
+            }
+            self.dive(placed + 1, (s, i), makespan.max(s + d), budget);
+            for k in 0..self.succs[i].len() {
+                self.unmet[self.succs[i][k] as usize] += 1;
+            }
+            for (k, &c) in inst.uses[i].iter().enumerate() {
+                self.cfree[c as usize] = old_c[k];
+            }
+            self.free[a] = old_free;
+            self.agent[i] = usize::MAX;
+            self.placed[i] = false;
+            if budget.stopped {
+                return;
+            }
+        }
+    }
+}
+
+/// The preemptive one-machine bound: jobs `(head, length, tail)` run one
+/// at a time, each from its head on, interrupted whenever a job with a
+/// longer tail is free; the latest end plus tail is a lower bound on every
+/// schedule of them (Jackson's rule is optimal for the preemptive case).
+pub fn jackson(jobs: &mut [(u64, u64, u64)]) -> u64 {
+    jobs.sort_unstable();
+    let mut left: Vec<u64> = jobs.iter().map(|j| j.1).collect();
+    // Free jobs by tail (largest first).
+    let mut free: std::collections::BinaryHeap<(u64, usize)> = std::collections::BinaryHeap::new();
+    let mut t = 0u64;
+    let mut k = 0;
+    let mut lb = 0u64;
+    while k < jobs.len() || !free.is_empty() {
+        if free.is_empty() {
+            t = t.max(jobs[k].0);
+        }
+        while k < jobs.len() && jobs[k].0 <= t {
+            free.push((jobs[k].2, k));
+            k += 1;
+        }
+        let (q, j) = free.pop().expect("a free job");
+        // Run j until it ends or the next head arrives.
+        let next = if k < jobs.len() { jobs[k].0 } else { u64::MAX };
+        let run = left[j].min(next - t);
+        t += run;
+        left[j] -= run;
+        if left[j] == 0 {
+            lb = lb.max(t + q);
+        } else {
+            free.push((q, j));
+        }
+    }
+    lb
+}

@@ -1,0 +1,200 @@
+//! The choice of tree: every tree that makes the goals (one maker chosen
+//! for each object a chosen unit needs), searched depth first, each
+//! complete tree scheduled below the best makespan so far. A partial tree
+//! is cut when the units it already holds cannot be scheduled in less
+//! (their longest chain at the fastest pace, their work spread over the
+//! agents, their work per container). The fewest units is not the aim:
+//! three short steps on two agents can beat two long ones.
+
+use super::solve::{Budget, CANNOT};
+use crate::model::graph::UnitId;
+use crate::model::object::ObjId;
+use crate::model::problem::Problem;
+use crate::search::reachability::Reachability;
+use rustc_hash::FxHashMap;
+
+/// A tree as the choice search holds it: its units and which of them makes
+/// each needed object.
+#[derive(Clone, Debug, Default)]
+pub struct Choice {
+    /// The units, in the order chosen.
+    pub units: Vec<UnitId>,
+    /// The maker chosen for each object the units (or the goals) need.
+    pub maker: FxHashMap<ObjId, UnitId>,
+}
+
+/// The earliest time (fastest pace, any number of agents) each object can
+/// be had, over every tree: 0 in the kitchen, else the soonest of its
+/// makers, a maker ready when its last required input is. A lower bound on
+/// every tree's schedule; also the order in which makers are tried.
+pub fn earliest(
+    p: &Problem,
+    reach: &Reachability,
+    fastest: &dyn Fn(UnitId) -> u64,
+) -> FxHashMap<ObjId, u64> {
+    let mut t: FxHashMap<ObjId, u64> = FxHashMap::default();
+    // Bellman-Ford over the runnable units: the values only fall, and each
+    // pass fixes at least one more object, so passes end.
+    let units: Vec<UnitId> = p
+        .foon
+        .unit_ids()
+        .filter(|&u| reach.unit_can_run(u) && fastest(u) != CANNOT)
+        .collect();
+    loop {
+        let mut changed = false;
+        for &u in &units {
+            let mut ready = 0u64;
+            let mut ok = true;
+            for &o in p.required(u) {
+                if p.in_kitchen(o) {
+                    continue;
+                }
+                match t.get(&o) {
+                    Some(&v) => ready = ready.max(v),
+                    None => {
+                        ok = false;
+                        break;
+                    }
+                }
+            }
+            if !ok {
+                continue;
+            }
+            let done = ready.saturating_add(fastest(u));
+            for &o in p.foon.made(u) {
+                if p.in_kitchen(o) {
+                    continue;
+                }
+                let e = t.entry(o).or_insert(CANNOT);
+                if done < *e {
+                    *e = done;
+                    changed = true;
+                }
+            }
+        }
+        if !changed {
+            return t;
+        }
+    }
+}
+
+/// Enumerates the trees that make `goals`, calling `visit` on each
+/// complete one; `cut(choice)` true prunes a partial tree. Stops when the
+/// budget is spent or `visit` returns false. Returns whether every tree
+/// was seen (not counting those cut).
+pub fn each_tree(
+    p: &Problem,
+    reach: &Reachability,
+    goals: &[ObjId],
+    order: &FxHashMap<ObjId, u64>,
+    fastest: &dyn Fn(UnitId) -> u64,
+    budget: &mut Budget,
+    cut: &mut dyn FnMut(&Choice) -> bool,
+    visit: &mut dyn FnMut(&Choice, &mut Budget) -> bool,
+) -> bool {
+    let mut c = Choice::default();
+    let open: Vec<ObjId> = goals
+        .iter()
+        .copied()
+        .filter(|&g| !p.in_kitchen(g))
+        .collect();
+    let mut stop = false;
+    walk(
+        p, reach, order, fastest, &mut c, open, budget, cut, visit, &mut stop,
+    );
+    !stop && !budget.stopped
+}
+
+#[allow(clippy::too_many_arguments)]
+fn walk(
+    p: &Problem,
+    reach: &Reachability,
+    order: &FxHashMap<ObjId, u64>,
+    fastest: &dyn Fn(UnitId) -> u64,
+    c: &mut Choice,
+    mut open: Vec<ObjId>,
+    budget: &mut Budget,
+    cut: &mut dyn FnMut(&Choice) -> bool,
+    visit: &mut dyn FnMut(&Choice, &mut Budget) -> bool,
+    stop: &mut bool,
+) {
+    if *stop || !budget.step() {
+        return;
+    }
+    while let Some(&o) = open.last() {
+        if c.maker.contains_key(&o) {
+            open.pop();
+        } else {
+            break;
+        }
+    }
+    let Some(o) = open.pop() else {
+        if !visit(c, budget) {
+            *stop = true;
+        }
+        return;
+    };
+    if cut(c) {
+        return;
+    }
+    // Makers that can run, soonest first (ties: fewer inputs).
+    let mut makers: Vec<(u64, usize, UnitId)> = p
+        .foon
+        .producers(o)
+        .iter()
+        .copied()
+        .filter(|&u| {
+            reach.unit_can_run(u)
+                && fastest(u) != CANNOT
+                && !c.units.contains(&u)
+                && p.foon.made(u).contains(&o)
+        })
+        .map(|u| {
+            let ready = p
+                .required(u)
+                .iter()
+                .filter(|&&i| !p.in_kitchen(i))
+                .map(|i| order.get(i).copied().unwrap_or(CANNOT))
+                .max()
+                .unwrap_or(0);
+            (ready.saturating_add(fastest(u)), p.required(u).len(), u)
+        })
+        .filter(|&(t, _, _)| t != CANNOT)
+        .collect();
+    makers.sort_unstable();
+    for (_, _, u) in makers {
+        // A unit that needs what it makes is no maker of it.
+        if p.required(u).contains(&o) {
+            continue;
+        }
+        let added: Vec<ObjId> = p
+            .foon
+            .made(u)
+            .iter()
+            .copied()
+            .filter(|m| !p.in_kitchen(*m) && !c.maker.contains_key(m))
+            .filter(|m| !p.required(u).contains(m))
+            .collect();
+        for &m in &added {
+            c.maker.insert(m, u);
+        }
+        c.units.push(u);
+        let mut next = open.clone();
+        next.extend(
+            p.required(u)
+                .iter()
+                .copied()
+                .filter(|&i| !p.in_kitchen(i) && !c.maker.contains_key(&i)),
+        );
+        walk(
+            p, reach, order, fastest, c, next, budget, cut, visit, stop,
+        );
+        c.units.pop();
+        for m in &added {
+            c.maker.remove(m);
+        }
+        if *stop || budget.stopped {
+            return;
+        }
+    }
+}

@@ -1,0 +1,298 @@
+//! Schedules: the exact search against a brute force on small instances,
+//! the choice of tree (the shortest schedule is not the fewest units), a
+//! meal over a robot and a person with a shared container, and the greek
+//! salad on two arms.
+
+mod common;
+
+use foon::kitchen::schedule::solve::{Budget, CANNOT, Instance};
+use foon::kitchen::schedule::{Agent, Request, Schedule, ScheduleOutcome, TreeChoice};
+use foon::{Dataset, Goal, Input, Inputs, ObjectSpec};
+
+/// A tiny random generator (xorshift), so the instances are the same on
+/// every run.
+struct Rng(u64);
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        self.0
+    }
+    fn below(&mut self, n: u64) -> u64 {
+        self.next() % n
+    }
+}
+
+/// The least makespan by brute force, apart from the solver's method:
+/// every agent for every unit, every start time on the whole-number grid
+/// up to the sum of the durations, each combination checked against the
+/// three rules (inputs first, one unit at a time per agent and per
+/// container).
+fn brute_force(inst: &Instance) -> Option<u64> {
+    let n = inst.n;
+    let horizon: u64 = (0..n)
+        .map(|i| {
+            (0..inst.agents)
+                .map(|a| inst.dur[i * inst.agents + a])
+                .filter(|&d| d != CANNOT)
+                .max()
+                .unwrap_or(0)
+        })
+        .sum();
+    let mut best: Option<u64> = None;
+    let combos = (inst.agents as u64).pow(n as u32);
+    for code in 0..combos {
+        let mut agent = vec![0usize; n];
+        let mut c = code;
+        for a in agent.iter_mut() {
+            *a = (c % inst.agents as u64) as usize;
+            c /= inst.agents as u64;
+        }
+        let d: Vec<u64> = (0..n).map(|i| inst.dur[i * inst.agents + agent[i]]).collect();
+        if d.contains(&CANNOT) {
+            continue;
+        }
+        let mut start = vec![0u64; n];
+        loop {
+            let ok = (0..n).all(|i| {
+                inst.preds[i]
+                    .iter()
+                    .all(|&p| start[p as usize] + d[p as usize] <= start[i])
+                    && (0..n).filter(|&j| j != i).all(|j| {
+                        let apart = start[i] + d[i] <= start[j] || start[j] + d[j] <= start[i];
+                        let shares = agent[i] == agent[j]
+                            || inst.uses[i].iter().any(|c| inst.uses[j].contains(c));
+                        !shares || apart
+                    })
+            });
+            if ok {
+                let m = (0..n).map(|i| start[i] + d[i]).max().unwrap_or(0);
+                best = Some(best.map_or(m, |b| b.min(m)));
+            }
+            // Next start vector.
+            let mut k = 0;
+            while k < n {
+                start[k] += 1;
+                if start[k] <= horizon {
+                    break;
+                }
+                start[k] = 0;
+                k += 1;
+            }
+            if k == n {
+                break;
+            }
+        }
+    }
+    best
+}
+
+fn random_instance(r: &mut Rng) -> Instance {
+    let n = 2 + r.below(3) as usize;
+    let agents = 2;
+    let mut dur = Vec::new();
+    for _ in 0..n {
+        for _ in 0..agents {
+            dur.push(if r.below(6) == 0 { CANNOT } else { 1 + r.below(3) });
+        }
+    }
+    let preds = (0..n)
+        .map(|i| (0..i as u32).filter(|_| r.below(3) == 0).collect())
+        .collect();
+    let containers = 2;
+    let uses = (0..n)
+        .map(|_| (0..containers as u32).filter(|_| r.below(3) == 0).collect())
+        .collect();
+    Instance {
+        n,
+        agents,
+        dur,
+        preds,
+        uses,
+        containers,
+    }
+}
+
+#[test]
+fn the_exact_schedule_matches_a_brute_force_on_small_instances() {
+    let mut r = Rng(0x9e37_79b9_7f4a_7c15);
+    let mut compared = 0;
+    for _ in 0..40 {
+        let inst = random_instance(&mut r);
+        let brute = brute_force(&inst);
+        let (found, complete) = inst.solve(None, &mut Budget::new(1_000_000));
+        assert!(complete);
+        assert_eq!(found.as_ref().map(|s| s.makespan), brute, "{inst:?}");
+        if let Some(s) = found {
+            compared += 1;
+            assert!(inst.lower_bound().unwrap() <= s.makespan);
+        }
+    }
+    assert!(compared > 20, "only {compared} instances had a schedule");
+}
+
+/// A FOON with two trees for a stew: mash then cook (two units, 660 s for
+/// a person), or chop potato and carrot and stir (three units, two of them
+/// side by side).
+const STEW: &str = "O\tpotato\nS\twhole\nM\tmash\nO\tpotato\nS\tmashed\n//\n\
+O\tpotato\nS\tmashed\nM\tcook\nO\tstew\nS\tcooked\n//\n\
+O\tpotato\nS\twhole\nO\tknife\nM\tchop\nO\tpotato\nS\tchopped\n//\n\
+O\tcarrot\nS\twhole\nO\tknife\nM\tchop\nO\tcarrot\nS\tchopped\n//\n\
+O\tpotato\nS\tchopped\nO\tcarrot\nS\tchopped\nM\tstir\nO\tstew\nS\tcooked\n//\n";
+
+/// Two dishes that each end in the one bowl.
+const BOWL: &str = "O\ttomato\nS\twhole\nO\tknife\nM\tchop\nO\ttomato\nS\tchopped\n//\n\
+O\ttomato\nS\tchopped\nO\tbowl\nS\tempty\nM\tpick-and-place\nO\ttomato\nS\tchopped\nS\tin\t[bowl]\n//\n\
+O\tbread\nS\twhole\nO\tknife\nM\tslice\nO\tbread\nS\tsliced\n//\n\
+O\tbread\nS\tsliced\nO\tbowl\nS\tempty\nM\tpick-and-place\nO\tbread\nS\tsliced\nS\tin\t[bowl]\n//\n";
+
+fn small(foon: &str, kitchen: &str) -> Dataset {
+    Dataset::load(&Inputs {
+        foon: vec![Input::text("small.txt", foon.to_string())],
+        kitchen: Some(Input::text("kitchen.json", kitchen.to_string())),
+        goals: Some(Input::text("goals.json", "[]")),
+        motions: Some(Input::text(
+            "motion.txt",
+            "mash\t0.9\ncook\t0.9\nchop\t0.9\nstir\t0.9\nslice\t0.9\npick-and-place\t0.9\n",
+        )),
+        utensils: Some(Input::text("utensils.txt", "knife\n")),
+        ..Inputs::default()
+    })
+    .expect("the small FOON loads")
+}
+
+fn spec(label: &str, states: &[&str], container: Option<&str>) -> Goal {
+    Goal::Object(ObjectSpec {
+        label: label.into(),
+        states: states.iter().map(|s| s.to_string()).collect(),
+        ingredients: Vec::new(),
+        container: container.map(String::from),
+    })
+}
+
+fn request(agents: &str, tree: TreeChoice) -> Request {
+    Request {
+        agents: agents.split(',').map(Agent::named).collect(),
+        tree,
+        human: None,
+        nodes: 1_000_000,
+    }
+}
+
+/// The three rules hold in `s`: inputs first, one unit at a time per agent
+/// and per container.
+fn assert_valid(s: &Schedule) {
+    for (k, a) in s.slots.iter().enumerate() {
+        for &p in &a.after {
+            assert!(s.slots[p].end <= a.start, "unit {} before its input", a.unit.0);
+        }
+        for b in &s.slots[k + 1..] {
+            let apart = a.end <= b.start || b.end <= a.start;
+            if a.agent == b.agent {
+                assert!(apart, "one agent, two units at once");
+            }
+            if a.containers.iter().any(|c| b.containers.contains(c)) {
+                assert!(apart, "units {} and {} share a container at once", a.unit.0, b.unit.0);
+            }
+        }
+        assert!(s.makespan >= a.end);
+    }
+}
+
+fn planned(o: &ScheduleOutcome) -> &foon::kitchen::schedule::Planned {
+    match o {
+        ScheduleOutcome::Scheduled(p) => p,
+        other => panic!("no schedule: {other:?}"),
+    }
+}
+
+#[test]
+fn the_shortest_schedule_is_not_the_tree_of_fewest_units() {
+    let d = small(
+        STEW,
+        r#"[{"label":"potato","states":["whole"]},{"label":"carrot","states":["whole"]},{"label":"knife","states":[]}]"#,
+    );
+    let goal = [spec("stew", &["cooked"], None)];
+    let rates = d.rates(None);
+    let fewest = d
+        .tree_for(&goal, foon::Algorithm::Optimal)
+        .unwrap()
+        .expect("a tree");
+    assert_eq!(fewest.len(), 2, "the fewest units: mash, cook");
+    let given = d
+        .schedule(&goal, &rates, &request("robot,person", TreeChoice::Given(fewest)))
+        .unwrap();
+    let best = d
+        .schedule(&goal, &rates, &request("robot,person", TreeChoice::Best))
+        .unwrap();
+    let (g, b) = (planned(&given.outcome), planned(&best.outcome));
+    assert!(g.proven && b.proven);
+    // mash 60 s and cook 600 s, one after the other, by the person.
+    assert_eq!(g.schedule.makespan, 660_000);
+    // chop (person 30 s, robot 60 s side by side), then stir: 60 + 30.
+    assert_eq!(b.schedule.makespan, 90_000);
+    assert_eq!(b.schedule.slots.len(), 3);
+    assert_eq!(b.lower_bound, b.schedule.makespan);
+    assert_valid(&b.schedule);
+}
+
+#[test]
+fn a_meal_on_a_robot_and_a_person_beats_the_trees_one_after_the_other() {
+    let d = small(
+        BOWL,
+        r#"[{"label":"tomato","states":["whole"]},{"label":"bread","states":["whole"]},{"label":"knife","states":[]},{"label":"bowl","states":["empty"]}]"#,
+    );
+    let meal = [
+        spec("tomato", &["chopped"], Some("bowl")),
+        spec("bread", &["sliced"], Some("bowl")),
+    ];
+    let rates = d.rates(None);
+    let req = request("robot,person", TreeChoice::Best);
+    let both = d.schedule(&meal, &rates, &req).unwrap();
+    let m = planned(&both.outcome);
+    assert!(m.proven);
+    assert_valid(&m.schedule);
+    let alone: u64 = meal
+        .iter()
+        .map(|g| {
+            let one = d.schedule(std::slice::from_ref(g), &rates, &req).unwrap();
+            planned(&one.outcome).schedule.makespan
+        })
+        .sum();
+    assert!(
+        m.schedule.makespan < alone,
+        "meal {} ms, the two trees one after the other {alone} ms",
+        m.schedule.makespan
+    );
+    // Both placements go into the one bowl: never at once.
+    let into_bowl: Vec<_> = m
+        .schedule
+        .slots
+        .iter()
+        .filter(|s| s.containers.iter().any(|c| c == "bowl"))
+        .collect();
+    assert_eq!(into_bowl.len(), 2);
+    assert!(into_bowl[0].end <= into_bowl[1].start || into_bowl[1].end <= into_bowl[0].start);
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA")]
+fn greek_salad_on_two_arms() {
+    let d = common::shared_dataset();
+    let rates = d.rates(None);
+    let goal = [Goal::Label("greek salad".into())];
+    let mut req = request("left-arm,right-arm", TreeChoice::Best);
+    req.nodes = 20_000;
+    let a = d.schedule(&goal, &rates, &req).unwrap();
+    let p = planned(&a.outcome);
+    assert_valid(&p.schedule);
+    assert!(p.lower_bound <= p.schedule.makespan);
+    // Two arms at once: shorter than the work done one unit after another.
+    let work: u64 = p.schedule.slots.iter().map(|s| s.end - s.start).sum();
+    assert!(p.schedule.makespan < work);
+    let text = foon::emit::schedule::text(&d.problem, &a);
+    assert!(text.contains("lower bound"), "{text}");
+    let svg = foon::emit::schedule::svg(&d.problem, &a).unwrap();
+    assert_eq!(svg.matches("class=\"slot\"").count(), p.schedule.slots.len());
+}
