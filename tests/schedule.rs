@@ -49,7 +49,9 @@ fn brute_force(inst: &Instance) -> Option<u64> {
             *a = (c % inst.agents as u64) as usize;
             c /= inst.agents as u64;
         }
-        let d: Vec<u64> = (0..n).map(|i| inst.dur[i * inst.agents + agent[i]]).collect();
+        let d: Vec<u64> = (0..n)
+            .map(|i| inst.dur[i * inst.agents + agent[i]])
+            .collect();
         if d.contains(&CANNOT) {
             continue;
         }
@@ -94,7 +96,11 @@ fn random_instance(r: &mut Rng) -> Instance {
     let mut dur = Vec::new();
     for _ in 0..n {
         for _ in 0..agents {
-            dur.push(if r.below(6) == 0 { CANNOT } else { 1 + r.below(3) });
+            dur.push(if r.below(6) == 0 {
+                CANNOT
+            } else {
+                1 + r.below(3)
+            });
         }
     }
     let preds = (0..n)
@@ -185,7 +191,11 @@ fn request(agents: &str, tree: TreeChoice) -> Request {
 fn assert_valid(s: &Schedule) {
     for (k, a) in s.slots.iter().enumerate() {
         for &p in &a.after {
-            assert!(s.slots[p].end <= a.start, "unit {} before its input", a.unit.0);
+            assert!(
+                s.slots[p].end <= a.start,
+                "unit {} before its input",
+                a.unit.0
+            );
         }
         for b in &s.slots[k + 1..] {
             let apart = a.end <= b.start || b.end <= a.start;
@@ -193,7 +203,11 @@ fn assert_valid(s: &Schedule) {
                 assert!(apart, "one agent, two units at once");
             }
             if a.containers.iter().any(|c| b.containers.contains(c)) {
-                assert!(apart, "units {} and {} share a container at once", a.unit.0, b.unit.0);
+                assert!(
+                    apart,
+                    "units {} and {} share a container at once",
+                    a.unit.0, b.unit.0
+                );
             }
         }
         assert!(s.makespan >= a.end);
@@ -221,7 +235,11 @@ fn the_shortest_schedule_is_not_the_tree_of_fewest_units() {
         .expect("a tree");
     assert_eq!(fewest.len(), 2, "the fewest units: mash, cook");
     let given = d
-        .schedule(&goal, &rates, &request("robot,person", TreeChoice::Given(fewest)))
+        .schedule(
+            &goal,
+            &rates,
+            &request("robot,person", TreeChoice::Given(fewest)),
+        )
         .unwrap();
     let best = d
         .schedule(&goal, &rates, &request("robot,person", TreeChoice::Best))
@@ -294,5 +312,8 @@ fn greek_salad_on_two_arms() {
     let text = foon::emit::schedule::text(&d.problem, &a);
     assert!(text.contains("lower bound"), "{text}");
     let svg = foon::emit::schedule::svg(&d.problem, &a).unwrap();
-    assert_eq!(svg.matches("class=\"slot\"").count(), p.schedule.slots.len());
+    assert_eq!(
+        svg.matches("class=\"slot\"").count(),
+        p.schedule.slots.len()
+    );
 }

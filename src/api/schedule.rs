@@ -18,7 +18,9 @@ impl Dataset {
     pub fn schedule(&self, goals: &[Goal], rates: &Rates, req: &Request) -> Result<ScheduleAnswer> {
         let goals = self.goals_of(goals)?;
         if req.agents.is_empty() {
-            return Err(crate::Error::Usage("a schedule needs at least one agent".into()));
+            return Err(crate::Error::Usage(
+                "a schedule needs at least one agent".into(),
+            ));
         }
         Ok(crate::kitchen::schedule::run(
             &self.problem,
@@ -56,4 +58,31 @@ pub fn read_agent_motions(input: &crate::Input) -> Result<Motions> {
 /// from `human` (see [`Dataset::rates`]).
 pub fn schedule_rates(data: &Dataset, human: Option<&Motions>) -> Rates {
     data.rates(human)
+}
+
+impl Dataset {
+    /// The tree `algorithm` finds for `goals` as a BehaviorTree.CPP v4
+    /// document (see [`crate::emit::bt`]); `None` when they cannot be made.
+    pub fn export_bt(
+        &self,
+        goals: &[Goal],
+        algorithm: Algorithm,
+        ports: bool,
+    ) -> Result<Option<String>> {
+        let ids: Vec<_> = self.goals_of(goals)?.into_iter().map(|(g, _)| g).collect();
+        let Some(units) = self.tree_for(goals, algorithm)? else {
+            return Ok(None);
+        };
+        let p = &self.problem;
+        let Some((order, preds)) = crate::kitchen::schedule::dependencies(p, &ids, &units) else {
+            return Ok(None);
+        };
+        let title = ids
+            .iter()
+            .map(|&g| p.foon.object(g).label())
+            .map(|s| p.foon.names.resolve(s).to_string())
+            .collect::<Vec<_>>()
+            .join(" + ");
+        Ok(Some(crate::emit::bt::xml(p, &title, &order, &preds, ports)))
+    }
 }

@@ -12,6 +12,39 @@ use std::path::PathBuf;
 pub enum ExportCommand {
     /// Write DIR/domain.pddl and DIR/problem.pddl: the units relevant to the goal as actions of cost 1.
     Pddl(PddlArgs),
+    /// Print the goal's tree as a BehaviorTree.CPP v4 XML document: one FoonUnit action per unit, Sequence and Parallel by dependency.
+    Bt(BtArgs),
+}
+
+#[derive(Args)]
+pub struct BtArgs {
+    #[command(flatten)]
+    data: DataArgs,
+    #[command(flatten)]
+    goal: super::goals::GoalsArgs,
+    /// The algorithm whose tree is exported [default: optimal].
+    #[arg(long, short, value_parser = super::search::parse_algorithm)]
+    algorithm: Option<foon::Algorithm>,
+    /// Leave out the ports (unit, motion, inputs, outputs): only each action's name, for bindings that register actions without ports.
+    #[arg(long)]
+    no_ports: bool,
+}
+
+/// Prints the document; goals that cannot be made are a "no".
+pub fn run_bt(a: BtArgs, out: &mut Out) -> Result<Done, Error> {
+    let goals = a.goal.goals()?;
+    let data = super::exit::kept_to_exit(a.data.load()?);
+    let algorithm = a.algorithm.unwrap_or(foon::Algorithm::Optimal);
+    match data.export_bt(&goals, algorithm, !a.no_ports)? {
+        Some(xml) => {
+            out.print(&xml)?;
+            Ok(Done::Yes)
+        }
+        None => {
+            super::out::warn("the goals cannot be made: no tree to export");
+            Ok(Done::No)
+        }
+    }
 }
 
 #[derive(Args)]

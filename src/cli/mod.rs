@@ -60,7 +60,7 @@ enum Command {
     Lint(lint::LintArgs),
     /// Draw a small FOON, a range of its units, or the units around an object.
     Draw(draw::DrawArgs),
-    /// Write a goal as a planning task for other tools (`export pddl`).
+    /// Write a goal for other tools: a planning task (`export pddl`), a behavior tree (`export bt`).
     #[command(subcommand)]
     Export(export::ExportCommand),
     /// Check a planner's plan (sas_plan, --plan) or a task tree written elsewhere (--tree): read it, simulate it, report its faults.
@@ -130,6 +130,7 @@ fn run(command: Command, o: &mut out::Out) -> Result<exit::Done, foon::Error> {
         Command::Lint(a) => lint::run(a, o),
         Command::Draw(a) => draw::run(a, o),
         Command::Export(export::ExportCommand::Pddl(a)) => export::run(a, o),
+        Command::Export(export::ExportCommand::Bt(a)) => export::run_bt(a, o),
         Command::Check(a) => check::run(a, o),
         Command::Consolidate(a) => consolidate::run(a, o),
         Command::Generate(a) => generate::run(a, o),

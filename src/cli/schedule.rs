@@ -83,9 +83,9 @@ impl AgentArgs {
                     "--agent-motions {m:?}: expected AGENT=FILE with AGENT one of --agents"
                 )));
             };
-            agents[k].motions = Some(foon::read_agent_motions(&Input::from_arg(
-                PathBuf::from(file),
-            ))?);
+            agents[k].motions = Some(foon::read_agent_motions(&Input::from_arg(PathBuf::from(
+                file,
+            )))?);
         }
         Ok(agents)
     }
@@ -179,7 +179,9 @@ pub fn schedule(
         },
     };
     if fixed.as_ref().is_some_and(|h| !h.is_empty())
-        && !agents.iter().any(|a| a.kind == foon::model::rates::Performer::Human)
+        && !agents
+            .iter()
+            .any(|a| a.kind == foon::model::rates::Performer::Human)
     {
         return Err(Error::Usage(
             "--human-steps hands units to a person: name one in --agents (e.g. robot,person)"
@@ -209,9 +211,9 @@ fn print_answer(
     };
     match format {
         Format::Text => out.print(&print::text(p, answer))?,
-        Format::Json => out.line(
-            &serde_json::to_string_pretty(&print::json(p, answer)).expect("serializable"),
-        )?,
+        Format::Json => {
+            out.line(&serde_json::to_string_pretty(&print::json(p, answer)).expect("serializable"))?
+        }
         Format::Svg => match print::svg(p, answer) {
             Some(svg) => out.print(&svg)?,
             None => warn(&print::text(p, answer)),

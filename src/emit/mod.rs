@@ -4,6 +4,7 @@
 //! Every number, count, list and label a person reads is written by [`human`].
 
 pub mod authoring;
+pub mod bt;
 pub mod consolidation;
 pub mod human;
 pub mod json;

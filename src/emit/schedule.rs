@@ -326,11 +326,7 @@ pub fn svg(p: &Problem, a: &ScheduleAnswer) -> Option<String> {
         "{}: makespan {} s ({}), {} units, p = {}",
         goals_line(a),
         seconds(s.makespan),
-        if pl.proven {
-            "optimal"
-        } else {
-            "not proven"
-        },
+        if pl.proven { "optimal" } else { "not proven" },
         s.slots.len(),
         probability(s.probability)
     );
@@ -399,7 +395,10 @@ pub fn svg(p: &Problem, a: &ScheduleAnswer) -> Option<String> {
             lane_h - 14.0
         );
         // The label when it fits: the motion, then the unit id below.
-        for (line, size, dy) in [(motion.to_string(), 11.0, 15.0), (format!("#{}", sl.unit.0), 9.0, 27.0)] {
+        for (line, size, dy) in [
+            (motion.to_string(), 11.0, 15.0),
+            (format!("#{}", sl.unit.0), 9.0, 27.0),
+        ] {
             if width(&line, size) + 6.0 <= w {
                 let _ = write!(
                     out,

@@ -10,5 +10,5 @@
 pub mod human;
 pub mod meal;
 pub mod menu;
-pub mod shop;
 pub mod schedule;
+pub mod shop;

@@ -263,8 +263,7 @@ fn outcome(p: &Problem, goals: &[ObjId], rates: &Rates, req: &Request) -> Schedu
             let best_makespan = std::cell::Cell::new(CANNOT);
             let mut trees_done = 0usize;
             let complete = {
-                let mut cut =
-                    |c: &Choice| partial_bound(p, c, &dur, agents) >= best_makespan.get();
+                let mut cut = |c: &Choice| partial_bound(p, c, &dur, agents) >= best_makespan.get();
                 let mut visit = |c: &Choice, budget: &mut Budget| {
                     let (inst, names) = instance(p, c, &dur);
                     match inst.lower_bound() {
@@ -281,7 +280,14 @@ fn outcome(p: &Problem, goals: &[ObjId], rates: &Rates, req: &Request) -> Schedu
                     done
                 };
                 trees::each_tree(
-                    p, &reach, goals, &earliest, &fastest, &mut budget, &mut cut, &mut visit,
+                    p,
+                    &reach,
+                    goals,
+                    &earliest,
+                    &fastest,
+                    &mut budget,
+                    &mut cut,
+                    &mut visit,
                 )
             };
             let proven = complete;
@@ -461,9 +467,7 @@ fn partial_bound(p: &Problem, c: &Choice, dur: &Durations, agents: u64) -> u64 {
             per[k as usize] += fast[i];
         }
     }
-    chain
-        .max(spread)
-        .max(per.into_iter().max().unwrap_or(0))
+    chain.max(spread).max(per.into_iter().max().unwrap_or(0))
 }
 
 fn schedule_of(
@@ -512,4 +516,36 @@ fn schedule_of(
         makespan: s.makespan,
         probability,
     }
+}
+
+/// A tree's units in an order in which each can run, and for each the
+/// positions (in that order) of the units whose outputs it needs (each
+/// needed object's maker: the tree's unit that makes it first). `None`
+/// when the tree cannot run or does not make the goals.
+pub fn dependencies(
+    p: &Problem,
+    goals: &[ObjId],
+    units: &[UnitId],
+) -> Option<(Vec<UnitId>, Vec<Vec<usize>>)> {
+    let c = given_choice(p, goals, units)?;
+    let index: FxHashMap<UnitId, usize> =
+        c.units.iter().enumerate().map(|(i, &u)| (u, i)).collect();
+    let preds = c
+        .units
+        .iter()
+        .map(|&u| {
+            let mut ps: Vec<usize> = p
+                .required(u)
+                .iter()
+                .filter(|o| !p.in_kitchen(**o))
+                .filter_map(|o| c.maker.get(o))
+                .filter(|&&m| m != u)
+                .map(|m| index[m])
+                .collect();
+            ps.sort_unstable();
+            ps.dedup();
+            ps
+        })
+        .collect();
+    Some((c.units, preds))
 }

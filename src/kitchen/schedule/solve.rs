@@ -99,7 +99,12 @@ impl Instance {
     /// can do it).
     pub fn fastest(&self) -> Vec<u64> {
         (0..self.n)
-            .map(|i| (0..self.agents).map(|a| self.d(i, a)).min().unwrap_or(CANNOT))
+            .map(|i| {
+                (0..self.agents)
+                    .map(|a| self.d(i, a))
+                    .min()
+                    .unwrap_or(CANNOT)
+            })
             .collect()
     }
 
@@ -294,7 +299,8 @@ impl State<'_> {
             for i in 0..inst.n {
                 if !self.placed[i] && inst.uses[i].contains(&(c as u32)) {
                     let head = self.est[i].max(self.cfree[c]);
-                    self.jobs.push((head, self.fast[i], self.tail[i] - self.fast[i]));
+                    self.jobs
+                        .push((head, self.fast[i], self.tail[i] - self.fast[i]));
                 }
             }
             if !self.jobs.is_empty() {
@@ -331,8 +337,7 @@ impl State<'_> {
         }
         sig.extend_from_slice(&self.cfree);
         for i in 0..inst.n {
-            let waited = self.placed[i]
-                && self.succs[i].iter().any(|&s| !self.placed[s as usize]);
+            let waited = self.placed[i] && self.succs[i].iter().any(|&s| !self.placed[s as usize]);
             sig.push(if waited { self.end[i] } else { 0 });
         }
         let key = key.into_boxed_slice();
@@ -387,9 +392,7 @@ impl State<'_> {
                     continue;
                 }
                 let l = self.like[a];
-                if l != a
-                    && (l..a).any(|b| self.like[b] == l && self.free[b] == self.free[a])
-                {
+                if l != a && (l..a).any(|b| self.like[b] == l && self.free[b] == self.free[a]) {
                     continue;
                 }
                 let s = ready.max(self.free[a]);

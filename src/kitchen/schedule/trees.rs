@@ -186,9 +186,7 @@ fn walk(
                 .copied()
                 .filter(|&i| !p.in_kitchen(i) && !c.maker.contains_key(&i)),
         );
-        walk(
-            p, reach, order, fastest, c, next, budget, cut, visit, stop,
-        );
+        walk(p, reach, order, fastest, c, next, budget, cut, visit, stop);
         c.units.pop();
         for m in &added {
             c.maker.remove(m);
