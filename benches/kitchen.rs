@@ -86,6 +86,57 @@ fn benches(c: &mut Criterion) {
         })
     });
     g.finish();
+    schedules(&data, c);
+}
+
+/// The schedule of each of the 25 goals on two arms, the default budget:
+/// one timed run each, printed as a table (docs/benchmarks.md), then the
+/// whole pass as a criterion case.
+fn schedules(data: &Dataset, c: &mut Criterion) {
+    use foon::kitchen::schedule::{Agent, DEFAULT_NODES, Request, ScheduleOutcome, TreeChoice};
+    let rates = data.rates(None);
+    let req = Request {
+        agents: vec![Agent::named("left-arm"), Agent::named("right-arm")],
+        tree: TreeChoice::Best,
+        human: None,
+        nodes: DEFAULT_NODES,
+    };
+    let goals: Vec<Goal> = data.goals.iter().map(|g| Goal::Object(g.clone())).collect();
+    println!("| goal | units | makespan (s) | lower bound (s) | proven | trees | nodes | ms |");
+    println!("|---|---:|---:|---:|---|---:|---:|---:|");
+    for g in &goals {
+        let t = std::time::Instant::now();
+        let a = data
+            .schedule(std::slice::from_ref(g), &rates, &req)
+            .unwrap();
+        let ms = t.elapsed().as_secs_f64() * 1000.0;
+        let label = &a.goals[0].label;
+        match &a.outcome {
+            ScheduleOutcome::Scheduled(pl) => println!(
+                "| {label} | {} | {} | {} | {} | {} | {} | {ms:.1} |",
+                pl.schedule.slots.len(),
+                pl.schedule.makespan as f64 / 1000.0,
+                pl.lower_bound as f64 / 1000.0,
+                if pl.proven { "yes" } else { "no" },
+                pl.trees,
+                pl.nodes
+            ),
+            _ => println!("| {label} | – | cannot be made | | | | | {ms:.1} |"),
+        }
+    }
+    let mut g = c.benchmark_group("schedule");
+    g.sample_size(10).measurement_time(Duration::from_secs(5));
+    g.bench_function("schedule: the 25 goals on two arms", |b| {
+        b.iter(|| {
+            for goal in &goals {
+                black_box(
+                    data.schedule(std::slice::from_ref(goal), &rates, &req)
+                        .unwrap(),
+                );
+            }
+        })
+    });
+    g.finish();
 }
 
 criterion_group!(kitchen, benches);

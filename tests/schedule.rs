@@ -317,3 +317,88 @@ fn greek_salad_on_two_arms() {
         p.schedule.slots.len()
     );
 }
+
+#[test]
+fn durations_are_read_to_the_millisecond_and_bad_ones_named_by_line() {
+    let d = foon::format::read_durations_str("# mine\nchop\t1.5\nstir\t0.0004\n", "d.txt").unwrap();
+    assert_eq!(d.get("chop"), Some(1500));
+    assert_eq!(d.get("stir"), Some(1), "at least a millisecond");
+    for bad in [
+        "chop\t0\n",
+        "chop\t-3\n",
+        "chop\tsoon\n",
+        "chop\n",
+        "chop\t2e6\n",
+    ] {
+        let e = foon::format::read_durations_str(bad, "d.txt")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("d.txt:1"), "{bad:?}: {e}");
+    }
+}
+
+#[test]
+fn the_command_refuses_a_bad_duration_list_with_status_2() {
+    let dir = tempfile::tempdir().unwrap();
+    let list = dir.path().join("durations.txt");
+    std::fs::write(&list, "chop\t30\nstir\tlong\n").unwrap();
+    let foon_file = dir.path().join("stew.txt");
+    std::fs::write(&foon_file, STEW).unwrap();
+    let kitchen = dir.path().join("kitchen.json");
+    std::fs::write(
+        &kitchen,
+        r#"[{"label":"potato","states":["whole"]},{"label":"carrot","states":["whole"]},{"label":"knife","states":[]}]"#,
+    )
+    .unwrap();
+    let run = |extra: &[&str]| {
+        std::process::Command::new(env!("CARGO_BIN_EXE_foon"))
+            .args(["schedule", "--foon"])
+            .arg(&foon_file)
+            .arg("--kitchen")
+            .arg(&kitchen)
+            .args([
+                "--goal-json",
+                r#"{"label":"stew","states":["cooked"],"ingredients":[],"container":null}"#,
+            ])
+            .args(extra)
+            .output()
+            .unwrap()
+    };
+    let bad = run(&["--durations", list.to_str().unwrap()]);
+    assert_eq!(bad.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&bad.stderr);
+    assert!(err.contains("durations.txt:2"), "{err}");
+    let good = run(&["--agents", "left-arm,right-arm", "--format", "json"]);
+    assert_eq!(
+        good.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&good.stderr)
+    );
+    let j: serde_json::Value = serde_json::from_slice(&good.stdout).unwrap();
+    assert_eq!(j["outcome"], "scheduled");
+    assert_eq!(j["proven"], true);
+    // Two robot arms: chop 60 s side by side, then stir 60 s.
+    assert_eq!(j["makespan"], 120.0);
+    let bt = std::process::Command::new(env!("CARGO_BIN_EXE_foon"))
+        .args(["export", "bt", "--foon"])
+        .arg(&foon_file)
+        .arg("--kitchen")
+        .arg(&kitchen)
+        .args([
+            "--goal-json",
+            r#"{"label":"stew","states":["cooked"],"ingredients":[],"container":null}"#,
+            "-a",
+            "ids",
+        ])
+        .output()
+        .unwrap();
+    let xml = String::from_utf8(bt.stdout).unwrap();
+    let doc = roxmltree::Document::parse(&xml).expect("well-formed XML");
+    assert_eq!(doc.root_element().attribute("BTCPP_format"), Some("4"));
+    let units = doc
+        .descendants()
+        .filter(|n| n.has_tag_name("FoonUnit"))
+        .count();
+    assert!(units >= 2, "{xml}");
+}

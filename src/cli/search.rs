@@ -45,6 +45,11 @@ pub struct SearchArgs {
     substitute: bool,
     #[command(flatten)]
     human: HumanArgs,
+    /// Print the tree's schedule over --agents instead (text, json or svg; with --human-steps, the chosen assignment's): see `foon schedule`.
+    #[arg(long)]
+    schedule: bool,
+    #[command(flatten)]
+    agents: super::schedule::AgentArgs,
 }
 
 /// Robot and human.
@@ -99,6 +104,19 @@ pub fn run(a: SearchArgs, out: &mut Out) -> Result<Done, Error> {
         return Err(Error::Usage(
             "--substitute takes one goal and no --human-steps".into(),
         ));
+    }
+    if a.schedule {
+        let format = match a.format {
+            Format::Text => super::schedule::Format::Text,
+            Format::Json => super::schedule::Format::Json,
+            Format::Svg => super::schedule::Format::Svg,
+            Format::Foon | Format::Dot => {
+                return Err(Error::Usage("--schedule prints text, json or svg".into()));
+            }
+        };
+        let data = super::exit::kept_to_exit(a.data.load()?);
+        let tree = super::schedule::Tree::Algorithm(a.algorithm.unwrap_or(Algorithm::Ids));
+        return super::schedule::schedule(data, &goals, &a.agents, tree, &a.human, format, out);
     }
     if let Some(m) = a.human.human_steps {
         return super::human::run(

@@ -14,7 +14,7 @@ use std::fmt::Write;
 
 /// Milliseconds as seconds, for people: `12`, `7.5`, `0.125`.
 pub fn seconds(ms: u64) -> String {
-    if ms % 1000 == 0 {
+    if ms.is_multiple_of(1000) {
         format!("{}", ms / 1000)
     } else {
         let s = format!("{:.3}", ms as f64 / 1000.0);

@@ -82,6 +82,7 @@ pub fn earliest(
 /// complete one; `cut(choice)` true prunes a partial tree. Stops when the
 /// budget is spent or `visit` returns false. Returns whether every tree
 /// was seen (not counting those cut).
+#[allow(clippy::too_many_arguments)]
 pub fn each_tree(
     p: &Problem,
     reach: &Reachability,
