@@ -402,3 +402,36 @@ fn the_command_refuses_a_bad_duration_list_with_status_2() {
         .count();
     assert!(units >= 2, "{xml}");
 }
+
+#[test]
+fn the_human_steps_answer_is_scheduled_with_its_assignment() {
+    let d = small(
+        STEW,
+        r#"[{"label":"potato","states":["whole"]},{"label":"carrot","states":["whole"]},{"label":"knife","states":[]}]"#,
+    );
+    let goal = [spec("stew", &["cooked"], None)];
+    let rates = d.rates(None);
+    let plan = d.human_steps(&goal, &rates, 1).unwrap();
+    let (a, _) = plan.last().expect("an answer");
+    assert_eq!(
+        a.human.len(),
+        1,
+        "a person's rate (1.0) beats the robot's (0.9)"
+    );
+    let mut req = request("robot,person", TreeChoice::Given(a.units.clone()));
+    req.human = Some(a.human.clone());
+    let s = d.schedule(&goal, &rates, &req).unwrap();
+    let p = planned(&s.outcome);
+    assert!(p.proven);
+    for slot in &p.schedule.slots {
+        let by_person = s.agents[slot.agent].name == "person";
+        assert_eq!(
+            by_person,
+            a.human.contains(&slot.unit),
+            "unit {}",
+            slot.unit.0
+        );
+    }
+    // The schedule's probability is the assignment's.
+    assert!((p.schedule.probability - a.probability).abs() < 1e-12);
+}

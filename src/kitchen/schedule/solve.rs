@@ -336,9 +336,23 @@ impl State<'_> {
             sig[from..].sort_unstable();
         }
         sig.extend_from_slice(&self.cfree);
-        for i in 0..inst.n {
-            let waited = self.placed[i] && self.succs[i].iter().any(|&s| !self.placed[s as usize]);
-            sig.push(if waited { self.end[i] } else { 0 });
+        // What the rest can see of the placed units: for each unit left,
+        // the earliest start its placed inputs and its containers allow
+        // (containers only get busier, so the larger of the two is all
+        // that matters).
+        for j in 0..inst.n {
+            if self.placed[j] {
+                sig.push(0);
+                continue;
+            }
+            let r = inst.preds[j]
+                .iter()
+                .filter(|&&q| self.placed[q as usize])
+                .map(|&q| self.end[q as usize])
+                .chain(inst.uses[j].iter().map(|&c| self.cfree[c as usize]))
+                .max()
+                .unwrap_or(0);
+            sig.push(r);
         }
         let key = key.into_boxed_slice();
         let list = self.memo.entry(key).or_default();
