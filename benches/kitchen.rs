@@ -91,7 +91,7 @@ fn benches(c: &mut Criterion) {
 
 /// The schedule of each of the 25 goals on two arms, the default budget:
 /// one timed run each, printed as a table (docs/benchmarks.md), then the
-/// whole pass as a criterion case.
+/// goals proven in it as a criterion case.
 fn schedules(data: &Dataset, c: &mut Criterion) {
     use foon::kitchen::schedule::{Agent, DEFAULT_NODES, Request, ScheduleOutcome, TreeChoice};
     let rates = data.rates(None);
@@ -104,6 +104,8 @@ fn schedules(data: &Dataset, c: &mut Criterion) {
     let goals: Vec<Goal> = data.goals.iter().map(|g| Goal::Object(g.clone())).collect();
     println!("| goal | units | makespan (s) | lower bound (s) | proven | trees | nodes | ms |");
     println!("|---|---:|---:|---:|---|---:|---:|---:|");
+    // The goals proven within the budget, for the criterion case.
+    let mut proven: Vec<Goal> = Vec::new();
     for g in &goals {
         let t = std::time::Instant::now();
         let a = data
@@ -112,23 +114,28 @@ fn schedules(data: &Dataset, c: &mut Criterion) {
         let ms = t.elapsed().as_secs_f64() * 1000.0;
         let label = &a.goals[0].label;
         match &a.outcome {
-            ScheduleOutcome::Scheduled(pl) => println!(
-                "| {label} | {} | {} | {} | {} | {} | {} | {ms:.1} |",
-                pl.schedule.slots.len(),
-                pl.schedule.makespan as f64 / 1000.0,
-                pl.lower_bound as f64 / 1000.0,
-                if pl.proven { "yes" } else { "no" },
-                pl.trees,
-                pl.nodes
-            ),
+            ScheduleOutcome::Scheduled(pl) => {
+                if pl.proven {
+                    proven.push(g.clone());
+                }
+                println!(
+                    "| {label} | {} | {} | {} | {} | {} | {} | {ms:.1} |",
+                    pl.schedule.slots.len(),
+                    pl.schedule.makespan as f64 / 1000.0,
+                    pl.lower_bound as f64 / 1000.0,
+                    if pl.proven { "yes" } else { "no" },
+                    pl.trees,
+                    pl.nodes
+                )
+            }
             _ => println!("| {label} | – | cannot be made | | | | | {ms:.1} |"),
         }
     }
     let mut g = c.benchmark_group("schedule");
     g.sample_size(10).measurement_time(Duration::from_secs(5));
-    g.bench_function("schedule: the 25 goals on two arms", |b| {
+    g.bench_function("schedule: the goals proven above, on two arms", |b| {
         b.iter(|| {
-            for goal in &goals {
+            for goal in &proven {
                 black_box(
                     data.schedule(std::slice::from_ref(goal), &rates, &req)
                         .unwrap(),
