@@ -23,6 +23,7 @@ mod meal;
 mod menu;
 mod merge;
 mod out;
+mod schedule;
 mod search;
 #[cfg(feature = "serve")]
 mod serve;
@@ -61,7 +62,7 @@ enum Command {
     Lint(lint::LintArgs),
     /// Draw a small FOON, a range of its units, or the units around an object.
     Draw(draw::DrawArgs),
-    /// Write a goal as a planning task for other tools (`export pddl`).
+    /// Write a goal for other tools: a planning task (`export pddl`), a behavior tree (`export bt`).
     #[command(subcommand)]
     Export(export::ExportCommand),
     /// Check a planner's plan (sas_plan, --plan) or a task tree written elsewhere (--tree): read it, simulate it, report its faults.
@@ -79,6 +80,8 @@ enum Command {
     /// Serve a local web page to pick a goal and a kitchen and see the tree (and the JSON API under /api/).
     #[cfg(feature = "serve")]
     Serve(serve::ServeArgs),
+    /// Who does which unit, and when: the schedule over a few agents (robot and person, two arms) with the least makespan, exact, over every tree.
+    Schedule(schedule::ScheduleArgs),
     /// A task tree for a recipe the FOON does not hold, adapted from its most similar dishes.
     Approx(approx::ApproxArgs),
     /// Every command and its flags as JSON lines (for tests/cli_flags.rs).
@@ -132,6 +135,7 @@ fn run(command: Command, o: &mut out::Out) -> Result<exit::Done, foon::Error> {
         Command::Lint(a) => lint::run(a, o),
         Command::Draw(a) => draw::run(a, o),
         Command::Export(export::ExportCommand::Pddl(a)) => export::run(a, o),
+        Command::Export(export::ExportCommand::Bt(a)) => export::run_bt(a, o),
         Command::Check(a) => check::run(a, o),
         Command::Consolidate(a) => consolidate::run(a, o),
         Command::Generate(a) => generate::run(a, o),
@@ -142,5 +146,6 @@ fn run(command: Command, o: &mut out::Out) -> Result<exit::Done, foon::Error> {
         Command::Serve(a) => serve::run(a, o),
         Command::Approx(a) => approx::run(a, o),
         Command::CliFlags => flags_dump::run(&Cli::command(), o),
+        Command::Schedule(a) => schedule::run(a, o),
     }
 }

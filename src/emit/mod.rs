@@ -4,6 +4,7 @@
 //! Every number, count, list and label a person reads is written by [`human`].
 
 pub mod authoring;
+pub mod bt;
 pub mod consolidation;
 pub mod feedback;
 pub mod human;
@@ -14,6 +15,7 @@ pub mod plan_check;
 pub mod reference;
 pub mod repair_left;
 pub mod report;
+pub mod schedule;
 pub mod table;
 pub mod term;
 pub mod text;
