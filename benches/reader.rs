@@ -32,11 +32,6 @@
 
 use criterion::{Criterion, criterion_group};
 
-/// The allocator the `foon` command uses (`src/main.rs`), so that the
-/// in-process figures are the command's. (The system allocator's are the
-/// baseline binary's, `FOON_BASELINE_BIN`, in the process benchmarks.)
-#[global_allocator]
-static ALLOCATOR: foon::HugePageAlloc = foon::HugePageAlloc;
 use foon::Input;
 use foon::load::{ReadOptions, files};
 use std::hint::black_box;

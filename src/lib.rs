@@ -85,7 +85,6 @@ pub use model::object::{Identity, ObjId, ObjectSpec};
 pub use model::problem::Problem;
 pub use model::tree::{TaskTree, Verdict};
 pub use search::{Algorithm, Mode};
-pub use util::huge_pages::HugePageAlloc;
 pub use util::{interrupt, limits};
 
 #[doc(hidden)]

@@ -2,8 +2,7 @@
 
 mod cli;
 
-/// Large tables on huge pages (`foon::HugePageAlloc`), and status 2 when an
-/// allocation fails (`cli/alloc.rs`).
+/// Status 2 when an allocation fails (`cli/alloc.rs`).
 #[global_allocator]
 static ALLOCATOR: cli::CommandAlloc = cli::CommandAlloc;
 

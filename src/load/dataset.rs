@@ -324,22 +324,10 @@ impl Dataset {
         files::check_sizes(&foon, read)?;
         let text = |file: File| inputs.read_text(file, limit);
         let (kitchen_text, kitchen_name) = text(File::Kitchen)?;
-        // A kitchen in the plain form is matched as words of its text, and
-        // goals in it are made specs without serde; any other list is read
-        // whole (and any error worded) by the full reader.
-        let kitchen_specs;
-        let kitchen = match format::plain_object_words(&kitchen_text) {
-            Some(k) => k,
-            None => {
-                kitchen_specs = format::read_objects_str(&kitchen_text, &kitchen_name)?;
-                ObjectWords::of_specs(&kitchen_specs)
-            }
-        };
+        let kitchen_specs = format::read_objects_str(&kitchen_text, &kitchen_name)?;
+        let kitchen = ObjectWords::of_specs(&kitchen_specs);
         let (t, n) = text(File::Goals)?;
-        let goals = match format::plain_object_words(&t) {
-            Some(g) => g.to_specs(),
-            None => format::read_objects_str(&t, &n)?,
-        };
+        let goals = format::read_objects_str(&t, &n)?;
         let (t, n) = text(File::Motions)?;
         let motions: Motions = format::read_motions_str(&t, &n)?;
         let (t, n) = text(File::Utensils)?;

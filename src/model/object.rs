@@ -11,7 +11,6 @@
 //! back.
 
 use crate::util::intern::{Interner, Sym};
-use crate::util::small_sort::sort_small;
 use serde::{Deserialize, Serialize};
 
 /// Dense id of an object node in a [`crate::Foon`].
@@ -362,8 +361,8 @@ fn pack_into(d: &ObjectDraft, sorted: bool, v: &mut Vec<Sym>) {
         v.push(s);
     }
     if sorted {
-        sort_small(&mut v[s0..i0]);
-        sort_small(&mut v[i0..]);
+        v[s0..i0].sort_unstable();
+        v[i0..].sort_unstable();
     }
 }
 

@@ -2,7 +2,6 @@
 //! referred to by a 4-byte [`Sym`], so object identity is a comparison of
 //! small integers rather than of strings.
 
-use crate::util::short_eq::short_eq;
 use hashbrown::HashTable;
 use std::hash::BuildHasher;
 
@@ -54,9 +53,7 @@ impl Interner {
     pub fn intern(&mut self, s: &str) -> Sym {
         let h = hash(s);
         let (text, ends) = (&self.text, &self.ends);
-        if let Some(&sym) = self.table.find(h, |&k| {
-            short_eq(text_of(text, ends, k).as_bytes(), s.as_bytes())
-        }) {
+        if let Some(&sym) = self.table.find(h, |&k| text_of(text, ends, k) == s) {
             return sym;
         }
         let sym = Sym(self.ends.len() as u32);
@@ -73,9 +70,7 @@ impl Interner {
     pub fn get(&self, s: &str) -> Option<Sym> {
         let (text, ends) = (&self.text, &self.ends);
         self.table
-            .find(hash(s), |&k| {
-                short_eq(text_of(text, ends, k).as_bytes(), s.as_bytes())
-            })
+            .find(hash(s), |&k| text_of(text, ends, k) == s)
             .copied()
     }
 

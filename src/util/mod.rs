@@ -1,20 +1,15 @@
 //! The lowest layer: compact tables ([`csr`]), interned strings
 //! ([`intern`]), whole-or-nothing file writes ([`atomic_file`]), bounded
-//! reads ([`bounded`]), sets of dense ids as bits ([`marks`]), memory limits ([`limits`]), large allocations on huge pages
-//! ([`huge_pages`]), Ctrl-C ([`interrupt`])
+//! reads ([`bounded`]), sets of dense ids as bits ([`marks`]), memory limits ([`limits`]), Ctrl-C ([`interrupt`])
 //! and the words of messages ([`words`]: plurals, bounded lists). Nothing here knows what a
 //! FOON is.
 
 pub mod atomic_file;
 pub mod bounded;
 pub mod csr;
-pub mod huge_pages;
 pub mod intern;
 pub mod interrupt;
 pub mod limits;
 pub mod marks;
-pub mod newlines;
 pub mod scc;
-pub mod short_eq;
-pub mod small_sort;
 pub mod words;

@@ -1,6 +1,6 @@
 //! A list of objects (the kitchen, the goals) as words: each entry's label,
-//! states, ingredients and container borrowed from where they were read (the
-//! JSON text itself, or [`ObjectSpec`]s), in one table; and the kitchen's
+//! states, ingredients and container borrowed from the [`ObjectSpec`]s read,
+//! in one table; and the kitchen's
 //! entries matched to the FOON's objects without an allocation per entry.
 
 use crate::model::graph::Foon;
@@ -57,47 +57,17 @@ impl<'a> ObjectWords<'a> {
         k
     }
 
-    /// The entries as owned [`ObjectSpec`]s (for the goals, which the
-    /// dataset keeps).
-    pub fn to_specs(&self) -> Vec<ObjectSpec> {
-        let owned = |ws: &[&str]| ws.iter().map(|w| w.to_string()).collect();
-        self.entries()
-            .map(|e| ObjectSpec {
-                label: e.label.to_string(),
-                states: owned(e.states),
-                ingredients: owned(e.ingredients),
-                container: e.container.map(str::to_string),
-            })
-            .collect()
-    }
-
     /// Adds a word, giving where it is.
-    pub(crate) fn word(&mut self, w: &'a str) -> u32 {
+    fn word(&mut self, w: &'a str) -> u32 {
         self.words.push(w);
         self.words.len() as u32 - 1
     }
 
     /// Adds words, giving where they are.
-    pub(crate) fn words(&mut self, ws: impl Iterator<Item = &'a str>) -> Range<u32> {
+    fn words(&mut self, ws: impl Iterator<Item = &'a str>) -> Range<u32> {
         let start = self.words.len() as u32;
         self.words.extend(ws);
         start..self.words.len() as u32
-    }
-
-    /// Adds an entry from words added before.
-    pub(crate) fn push_entry(
-        &mut self,
-        label: u32,
-        states: Range<u32>,
-        ingredients: Range<u32>,
-        container: Option<u32>,
-    ) {
-        self.entries.push(Entry {
-            label,
-            states,
-            ingredients,
-            container,
-        });
     }
 
     /// How many entries there are.
