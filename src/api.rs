@@ -314,7 +314,7 @@ pub fn write_trees(data: &Dataset, rows: &[Row], dir: &Path) -> Result<Vec<PathB
                 &mut text,
             );
             let path = dir.join(tree_file_name(r, &names));
-            crate::util::atomic_file::write_atomic(&path, text.as_bytes())?;
+            crate::util::atomic_write::write_atomic(&path, text.as_bytes())?;
             written.push(path);
         }
     }

@@ -329,20 +329,17 @@ fn ctrl_c_during_the_write_of_merge_leaves_no_temporary_file() {
     assert!(caught > 0, "no interruption fell during the write");
 }
 
-/// A temporary file of a process that is gone (killed outright) is removed
-/// by the next write into its directory; another's live one is not.
+/// Another writer's temporary file in the same directory is left alone: it
+/// may be a live writer's (in another PID namespace, say), which the old
+/// clean-up by PID removed. A write leaves nothing of its own.
 #[test]
-fn stale_temporary_files_are_removed_by_the_next_run() {
+fn another_writers_temporary_file_is_left_alone() {
     let t = tempfile::tempdir().unwrap();
     let out = t.path().join("merged.txt");
-    // Above Linux's largest pid: no process has it.
-    let dead = ".merged.txt.foon-tmp-4194305-12345-0";
-    std::fs::write(t.path().join(dead), "partial").unwrap();
-    // This test's own process is alive.
-    let live = format!(".other.txt.foon-tmp-{}-0-0", std::process::id());
-    std::fs::write(t.path().join(&live), "partial").unwrap();
-    let old_style = ".merged.txt.tmp99";
-    std::fs::write(t.path().join(old_style), "not ours to judge").unwrap();
+    let other = ".merged.txt.Ab12Cd.foon-tmp";
+    std::fs::write(t.path().join(other), "partial").unwrap();
+    let old_style = ".merged.txt.foon-tmp-4194305-12345-0";
+    std::fs::write(t.path().join(old_style), "partial").unwrap();
     run(
         &[
             "merge",
@@ -356,7 +353,8 @@ fn stale_temporary_files_are_removed_by_the_next_run() {
     .expect(0, "");
     let mut left = temporaries(t.path());
     left.sort();
-    assert_eq!(left, [old_style.to_string(), live]);
+    assert_eq!(left, [other.to_string(), old_style.to_string()]);
+    assert!(out.is_file());
 }
 
 /// Writing over a file keeps its mode (a 600 file used to become 644) and
@@ -1036,7 +1034,7 @@ struct Tally {
     runs: usize,
     /// Ended by the signal before it was done (130, or killed).
     stopped: usize,
-    /// SIGKILL left temporary files (the next run removed them).
+    /// SIGKILL left temporary files (they stay: docs/limits.md).
     temporaries_left: usize,
     /// Signals sent while a temporary file was there (a write under way).
     writes_caught: usize,
@@ -1044,14 +1042,16 @@ struct Tally {
 
 /// Runs each target `per_target` times, interrupting each run with SIGINT
 /// or SIGKILL at a random moment of its duration, and checks its output
-/// after each; then one run to the end, after which no temporary file of
-/// any may be left.
+/// after each; then one run to the end, after which no temporary file may
+/// be left but those SIGKILL left (nothing can remove another process's
+/// temporary file safely: docs/decisions.md).
 fn kill_loop(per_target: usize, seed: u64) -> Tally {
     let t = tempfile::tempdir().unwrap();
     let targets = targets(t.path(), 20_000);
     let mut rng = Rng(seed);
     let mut tally = Tally::default();
     for target in &targets {
+        let mut killed_left = Vec::new();
         for i in 0..per_target {
             let a = (target.args)(i);
             let sig = if rng.next().is_multiple_of(2) {
@@ -1068,8 +1068,7 @@ fn kill_loop(per_target: usize, seed: u64) -> Tally {
                 1 => rng.between(0.6, 1.05),
                 _ => rng.between(0.0, 0.003),
             };
-            // Left by earlier killed runs: this one removes them only if it
-            // gets as far as writing.
+            // Left by earlier killed runs.
             let temps =
                 || -> Vec<String> { target.dirs.iter().flat_map(|d| temporaries(d)).collect() };
             let before = temps();
@@ -1126,16 +1125,19 @@ fn kill_loop(per_target: usize, seed: u64) -> Tally {
             if !left.is_empty() {
                 assert_eq!(sig, libc::SIGKILL, "{what}: temporary files left: {left:?}");
                 tally.temporaries_left += 1;
+                killed_left.extend(left);
             }
         }
-        // The next run removes what the killed ones left.
+        // A run to the end leaves nothing of its own.
         let a = (target.args)(per_target);
         run_plain(&a);
         (target.check)().unwrap();
-        let left: Vec<String> = target.dirs.iter().flat_map(|d| temporaries(d)).collect();
-        assert!(
-            left.is_empty(),
-            "{}: left after the next run: {left:?}",
+        let mut left: Vec<String> = target.dirs.iter().flat_map(|d| temporaries(d)).collect();
+        left.sort();
+        killed_left.sort();
+        assert_eq!(
+            left, killed_left,
+            "{}: left after the next run, besides what SIGKILL left",
             target.name
         );
     }
@@ -1144,7 +1146,7 @@ fn kill_loop(per_target: usize, seed: u64) -> Tally {
 
 /// The kill loop, 50 runs in all (10 for each of merge, convert, export
 /// pddl, generate and experiment --out) on a 20,000-unit FOON: never a
-/// damaged or mixed output, never a temporary file after the next run.
+/// damaged or mixed output, never a temporary file but SIGKILL's.
 #[test]
 fn kill_loop_never_leaves_a_damaged_or_mixed_output_nor_a_temporary_file() {
     let start = Instant::now();

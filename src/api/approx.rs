@@ -472,7 +472,7 @@ pub fn summary_json(s: &ApproxSummary) -> Value {
 
 /// Writes `text` to `path` whole or not at all.
 pub fn write_report(path: &Path, text: &str) -> Result<()> {
-    crate::util::atomic_file::write_atomic(path, text.as_bytes())
+    crate::util::atomic_write::write_atomic(path, text.as_bytes())
 }
 
 /// What `search --substitute` found, for people: each stand-in

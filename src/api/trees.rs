@@ -116,7 +116,7 @@ impl TreeChecker {
     /// Writes a tree to `path` whole, in the form it was read in.
     pub fn write_tree(&self, t: &TreeFile, path: &Path) -> Result<()> {
         let text = tree_text(t);
-        crate::util::atomic_file::write_atomic(path, text.as_bytes())
+        crate::util::atomic_write::write_atomic(path, text.as_bytes())
     }
 
     /// How much of the lab's three transition lists the model covers.

@@ -130,7 +130,7 @@ pub fn convert(
     let text = render_within(&f, format, sources, limit, &what)?;
     match output {
         Some(p) => {
-            crate::util::atomic_file::write_atomic(p, text.as_bytes())?;
+            crate::util::atomic_write::write_atomic(p, text.as_bytes())?;
             Ok((None, reads))
         }
         None => Ok((Some(text), reads)),

@@ -10,7 +10,7 @@ use crate::error::Result;
 use crate::format::Dialect;
 use crate::load::files::{FileRead, ReadOptions};
 use crate::model::graph::Foon;
-use crate::util::atomic_file::write_atomic;
+use crate::util::atomic_write::write_atomic;
 use serde::Serialize;
 use std::path::Path;
 

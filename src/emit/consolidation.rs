@@ -9,7 +9,7 @@ use crate::emit::picture::{self, svg};
 use crate::error::{Error, Result};
 use crate::format::unit_list::ListedUnit;
 use crate::model::tree::{TaskTree, Verdict};
-use crate::util::atomic_file::write_atomic;
+use crate::util::atomic_write::write_atomic;
 use serde::Serialize;
 use std::fmt::Write;
 use std::path::Path;

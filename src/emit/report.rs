@@ -14,7 +14,7 @@ use crate::emit::picture::svg::esc;
 use crate::error::{Error, Result};
 use crate::model::problem::Problem;
 use crate::search::Algorithm;
-use crate::util::atomic_file::write_atomic;
+use crate::util::atomic_write::write_atomic;
 use std::fmt::Write;
 use std::path::Path;
 

@@ -15,7 +15,7 @@ use crate::error::Result;
 use crate::format::foon_text::write_units;
 use crate::model::graph::{Foon, FoonBuilder};
 use crate::model::object::{ObjectDraft, ObjectSpec};
-use crate::util::atomic_file::{is_temporary, write_together};
+use crate::util::atomic_write::{is_temporary, write_together};
 use rustc_hash::FxHashSet;
 use std::path::Path;
 

@@ -33,7 +33,7 @@ pub fn install() -> Result<()> {
             return;
         }
         // Nothing of ours is left behind, and nothing is renamed after.
-        let _held = crate::util::atomic_file::abandon_all();
+        let _held = crate::util::atomic_write::abandon_all();
         // Never a panic: a closed or full standard error loses the word.
         let _ = writeln!(std::io::stderr(), "interrupted");
         std::process::exit(EXIT_STATUS.into());

@@ -1,10 +1,10 @@
 //! The lowest layer: compact tables ([`csr`]), interned strings
-//! ([`intern`]), whole-or-nothing file writes ([`atomic_file`]), bounded
+//! ([`intern`]), whole-or-nothing file writes ([`atomic_write`]), bounded
 //! reads ([`bounded`]), sets of dense ids as bits ([`marks`]), memory limits ([`limits`]), Ctrl-C ([`interrupt`])
 //! and the words of messages ([`words`]: plurals, bounded lists). Nothing here knows what a
 //! FOON is.
 
-pub mod atomic_file;
+pub mod atomic_write;
 pub mod bounded;
 pub mod csr;
 pub mod intern;

@@ -327,7 +327,7 @@ pub struct Written {
 /// holding subdirectories; see docs/decisions.md) the two files are renamed
 /// one after the other.
 pub fn write(p: &Problem, goal: ObjId, form: Form, dir: &Path) -> Result<Written> {
-    use crate::util::atomic_file::{Together, write_together};
+    use crate::util::atomic_write::{Together, write_together};
     let task = PddlTask::build(p, goal, form);
     let (domain_text, problem_text) = (task.domain(), task.problem());
     let how = write_together(

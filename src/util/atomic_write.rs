@@ -1,39 +1,36 @@
-//! Writing files so that a reader never sees a half-written one, and so
-//! that nothing of ours is left behind.
+//! Writing files so that a reader never sees a half-written one, through
+//! the `tempfile` crate.
 //!
-//! * [`write_atomic`]: the bytes go to a temporary file beside the target,
-//!   which is then renamed over it. A symlink is written through: the
-//!   temporary file goes beside the symlink's target, which is replaced
-//!   (the link stays). An existing file keeps its permissions. A target
-//!   that is not a regular file (`/dev/null`, a FIFO) is written into
-//!   directly: a rename would replace the device or pipe itself.
+//! * [`write_atomic`]: the bytes go to a [`tempfile::NamedTempFile`] beside
+//!   the target, which is then persisted (renamed) over it. A symlink is
+//!   written through: the temporary file goes beside the symlink's target,
+//!   which is replaced (the link stays). An existing file keeps its
+//!   permissions. A target that is not a regular file (`/dev/null`, a FIFO)
+//!   is written into directly: a rename would replace the device or pipe.
 //! * [`write_together`]: several files of one directory replaced as one
-//!   (the PDDL pair, the generator's five files): written into a fresh
-//!   sibling directory that is swapped with the target directory in one
-//!   `renameat2(RENAME_EXCHANGE)`, so a reader sees all the old files or all
-//!   the new ones. Where the directory cannot be swapped, the files are
-//!   renamed one after the other, Ctrl-C held off between them.
+//!   (the PDDL pair, the generator's five files): written into a
+//!   [`tempfile::TempDir`] beside the target directory, which is swapped
+//!   with it in one `renameat2(RENAME_EXCHANGE)`, so a reader sees all the
+//!   old files or all the new ones. Where the directory cannot be swapped,
+//!   the files are renamed one after the other, Ctrl-C held off between.
 //!
-//! Temporary files and directories are named `.NAME.foon-tmp-PID-START-N`
-//! (NAME the target's name, cut to 80 bytes; PID and START the writing
-//! process's id and start time; N a counter). They go away on every exit we
-//! control: on an error (or a panic) they are removed, and the Ctrl-C
-//! handler removes those being written before it ends the process (see
-//! [`abandon_all`]). A process killed outright (SIGKILL, a crash) leaves
-//! them; the next write into the same directory removes those whose process
-//! is gone (PID not running, or running with another start time).
+//! Temporary names are `.NAME.XXXXXX.foon-tmp` (NAME the target's, cut to
+//! 80 bytes; X random). An error or a panic removes them (the `tempfile`
+//! guards' `Drop`); the Ctrl-C handler removes those being written before it
+//! ends the process ([`abandon_all`]), which is why each is also kept in a
+//! list while it exists. A process killed outright (SIGKILL, a crash) leaves
+//! them, and nothing removes them on its own: another process's temporary
+//! file cannot be told from a live one safely (docs/decisions.md).
 
 use crate::error::{Error, Result};
-use std::collections::HashSet;
-use std::ffi::{OsStr, OsString};
+use std::ffi::OsStr;
 use std::fs::{self, File, OpenOptions};
 use std::io::{self, Write};
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicU64, Ordering};
-use std::sync::{Mutex, MutexGuard, OnceLock};
+use std::sync::{Mutex, MutexGuard};
 
-/// What marks our temporary names.
-const MARK: &str = ".foon-tmp-";
+/// What ends our temporary names.
+const SUFFIX: &str = ".foon-tmp";
 /// How much of the target's name a temporary name keeps, in bytes.
 const NAME_KEEP: usize = 80;
 /// Bytes written between two checks of the stop flag.
@@ -55,9 +52,8 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
         return write_chunks(&mut f, bytes, &|| false, &shown);
     }
     let target = resolve(path).map_err(|e| Error::io(&shown, e))?;
-    // A device, a pipe or a socket (`-o /dev/null`, `-o /dev/stdout`, a
-    // FIFO) is written into: renaming a file over it would replace the
-    // device node itself.
+    // A device, a pipe or a socket is written into: renaming a file over it
+    // would replace the device node itself.
     if fs::metadata(&target).is_ok_and(|m| !m.is_file() && !m.is_dir()) {
         let mut f = OpenOptions::new()
             .write(true)
@@ -65,7 +61,7 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
             .map_err(|e| Error::io(&shown, e))?;
         return write_chunks(&mut f, bytes, &|| false, &shown);
     }
-    let prepared = prepare_at(shown, target, bytes, &|| false)?;
+    let prepared = prepare(shown, target, bytes, &|| false)?;
     commit_all(vec![prepared])
 }
 
@@ -112,12 +108,6 @@ pub fn write_together(
         (Some(p), Some(_)) => Some(p),
         _ => None,
     };
-    if let Some(p) = parent {
-        clean_stale(p);
-    }
-    if meta.is_some() {
-        clean_stale(&real);
-    }
     if let Some(parent) = parent
         && let Some(carry) = carry_over(&real, meta.as_ref(), files)
         && let Some(done) = swap(&real, &shown, parent, meta.as_ref(), files, &carry, stop)?
@@ -127,7 +117,10 @@ pub fn write_together(
     fs::create_dir_all(&real).map_err(|e| Error::io(&shown, e))?;
     let mut prepared = Vec::with_capacity(files.len());
     for (name, bytes) in files {
-        prepared.push(prepare(&dir.join(name), bytes, stop)?);
+        let path = dir.join(name);
+        let shown = path.display().to_string();
+        let target = resolve(&path).map_err(|e| Error::io(&shown, e))?;
+        prepared.push(prepare(shown, target, bytes, stop)?);
     }
     if stop() {
         return Err(nothing_written());
@@ -140,237 +133,200 @@ pub fn write_together(
 /// file and directory being written is removed, and none can be created or
 /// renamed any more.
 pub struct Abandoned {
-    _held: MutexGuard<'static, Registry>,
+    _held: MutexGuard<'static, Live>,
 }
 
 /// Removes every temporary file and directory being written and keeps them
 /// from being created or renamed until the process ends: the Ctrl-C
 /// handler calls this, then exits while holding the result.
 pub fn abandon_all() -> Abandoned {
-    let reg = registry();
-    for (_, path, dir) in &reg.live {
-        remove(path, *dir);
+    let live = live();
+    for (_, path) in &live.paths {
+        let _ = fs::remove_file(path).or_else(|_| fs::remove_dir_all(path));
     }
-    Abandoned { _held: reg }
+    Abandoned { _held: live }
+}
+
+/// Whether `name` is one of our temporary files or directories.
+pub fn is_temporary(name: &str) -> bool {
+    name.starts_with('.') && name.ends_with(SUFFIX)
 }
 
 // ---------------------------------------------------------------------------
-// Temporary files, registered while they exist.
+// The temporary paths that exist now, for the Ctrl-C handler.
 
 /// The temporary files and directories being written.
-pub struct Registry {
+pub struct Live {
     next: u64,
-    live: Vec<(u64, PathBuf, bool)>,
+    paths: Vec<(u64, PathBuf)>,
 }
 
-static REGISTRY: Mutex<Registry> = Mutex::new(Registry {
+static LIVE: Mutex<Live> = Mutex::new(Live {
     next: 0,
-    live: Vec::new(),
+    paths: Vec::new(),
 });
 
-fn registry() -> MutexGuard<'static, Registry> {
-    REGISTRY.lock().unwrap_or_else(|e| e.into_inner())
+fn live() -> MutexGuard<'static, Live> {
+    LIVE.lock().unwrap_or_else(|e| e.into_inner())
 }
 
-impl Registry {
-    fn add(&mut self, path: PathBuf, dir: bool) -> u64 {
-        self.next += 1;
-        self.live.push((self.next, path, dir));
-        self.next
-    }
+/// A temporary path's place in [`LIVE`]: taken out when dropped (after the
+/// path itself is gone, since a guard's fields drop before it) or when the
+/// path is renamed into place. Id 0 is no place.
+struct Ticket(u64);
 
-    fn forget(&mut self, id: u64) {
-        self.live.retain(|(i, _, _)| *i != id);
-    }
-}
-
-fn remove(path: &Path, dir: bool) {
-    let _ = if dir {
-        fs::remove_dir_all(path)
-    } else {
-        fs::remove_file(path)
-    };
-}
-
-/// A temporary file or directory: removed when dropped unless kept.
-struct Temp {
-    id: u64,
-    path: PathBuf,
-    dir: bool,
-    keep: bool,
-}
-
-impl Temp {
-    /// A new temporary file in `dir` for a target named `name`; created
-    /// private (0600) when it will take an existing file's permissions.
-    fn file(dir: &Path, name: &OsStr, private: bool) -> io::Result<(Temp, File)> {
-        let mut reg = registry();
-        let path = dir.join(temp_name(name));
-        let id = reg.add(path.clone(), false);
-        let mut o = OpenOptions::new();
-        o.write(true).create_new(true);
-        #[cfg(unix)]
-        if private {
-            use std::os::unix::fs::OpenOptionsExt;
-            o.mode(0o600);
-        }
-        #[cfg(not(unix))]
-        let _ = private;
-        match o.open(&path) {
-            Ok(f) => Ok((
-                Temp {
-                    id,
-                    path,
-                    dir: false,
-                    keep: false,
-                },
-                f,
-            )),
-            Err(e) => {
-                reg.forget(id);
-                Err(e)
-            }
-        }
-    }
-
-    /// A new temporary directory in `parent` for a target named `name`.
-    fn dir(parent: &Path, name: &OsStr) -> io::Result<Temp> {
-        let mut reg = registry();
-        let path = parent.join(temp_name(name));
-        let id = reg.add(path.clone(), true);
-        match fs::create_dir(&path) {
-            Ok(()) => Ok(Temp {
-                id,
-                path,
-                dir: true,
-                keep: false,
-            }),
-            Err(e) => {
-                reg.forget(id);
-                Err(e)
-            }
-        }
-    }
-}
-
-impl Drop for Temp {
+impl Drop for Ticket {
     fn drop(&mut self) {
-        let mut reg = registry();
-        if !self.keep {
-            remove(&self.path, self.dir);
+        if self.0 != 0 {
+            live().paths.retain(|(i, _)| *i != self.0);
         }
-        reg.forget(self.id);
     }
 }
 
-/// `.NAME.foon-tmp-PID-START-N`.
-fn temp_name(target: &OsStr) -> OsString {
-    static COUNTER: AtomicU64 = AtomicU64::new(0);
-    let name = target.to_string_lossy();
+/// Creates a temporary path with `make` and lists it, under the lock, so
+/// that Ctrl-C comes before it exists or after it is listed.
+fn listed<T>(
+    make: impl FnOnce() -> io::Result<T>,
+    path: impl Fn(&T) -> &Path,
+) -> io::Result<(T, Ticket)> {
+    let mut live = live();
+    let t = make()?;
+    live.next += 1;
+    let id = live.next;
+    live.paths.push((id, path(&t).to_path_buf()));
+    Ok((t, Ticket(id)))
+}
+
+/// The start of a temporary name beside a target named `name`.
+fn prefix(name: &OsStr) -> String {
+    let name = name.to_string_lossy();
     let mut end = name.len().min(NAME_KEEP);
     while !name.is_char_boundary(end) {
         end -= 1;
     }
-    let (pid, start) = me();
-    let n = COUNTER.fetch_add(1, Ordering::Relaxed);
-    format!(".{}{MARK}{pid}-{start}-{n}", &name[..end]).into()
+    format!(".{}.", &name[..end])
 }
 
-/// Whether `name` is one of our temporary files or directories (of any
-/// process).
-pub fn is_temporary(name: &str) -> bool {
-    owner(name).is_some()
+/// What a plain create gives (what the umask leaves of it), where a
+/// `tempfile` would be private.
+#[cfg(unix)]
+fn usual_mode(b: &mut tempfile::Builder<'_, '_>, mode: u32) {
+    use std::os::unix::fs::PermissionsExt;
+    b.permissions(fs::Permissions::from_mode(mode));
 }
 
-/// The process and start time a temporary name records, if it is ours.
-fn owner(name: &str) -> Option<(u32, u64)> {
-    if !name.starts_with('.') {
-        return None;
-    }
-    let rest = &name[name.rfind(MARK)? + MARK.len()..];
-    let mut parts = rest.split('-');
-    let pid = parts.next()?.parse().ok()?;
-    let start = parts.next()?.parse().ok()?;
-    parts.next()?.parse::<u64>().ok()?;
-    parts.next().is_none().then_some((pid, start))
-}
+#[cfg(not(unix))]
+fn usual_mode(_: &mut tempfile::Builder<'_, '_>, _: u32) {}
 
-/// This process: its id and its start time.
-fn me() -> (u32, u64) {
-    static ME: OnceLock<(u32, u64)> = OnceLock::new();
-    *ME.get_or_init(|| {
-        let pid = std::process::id();
-        (pid, start_time(pid).unwrap_or(0))
-    })
-}
-
-/// A process's start time (clock ticks after boot), from `/proc`.
-fn start_time(pid: u32) -> Option<u64> {
-    let stat = fs::read_to_string(format!("/proc/{pid}/stat")).ok()?;
-    // The name (field 2) is in parentheses and may hold anything.
-    let rest = &stat[stat.rfind(')')? + 1..];
-    rest.split_whitespace().nth(19)?.parse().ok()
-}
-
-/// Whether the process that named a temporary file may still be writing it.
-fn alive(pid: u32, start: u64) -> bool {
-    if Path::new("/proc/self/stat").exists() {
-        return match start_time(pid) {
-            Some(s) => start == 0 || s == start,
-            None => false,
-        };
-    }
-    #[cfg(unix)]
-    {
-        // SAFETY: signal 0 only asks whether the process exists.
-        let r = unsafe { libc::kill(pid as libc::pid_t, 0) };
-        r == 0 || io::Error::last_os_error().raw_os_error() == Some(libc::EPERM)
-    }
-    #[cfg(not(unix))]
-    {
-        let _ = pid;
-        true
-    }
-}
-
-/// Removes the temporary files and directories in `dir` whose process is
-/// gone; each directory once per process.
-fn clean_stale(dir: &Path) {
-    static CLEANED: Mutex<Option<HashSet<PathBuf>>> = Mutex::new(None);
-    {
-        let mut seen = CLEANED.lock().unwrap_or_else(|e| e.into_inner());
-        if !seen
-            .get_or_insert_with(HashSet::new)
-            .insert(dir.to_path_buf())
-        {
-            return;
-        }
-    }
-    let Ok(entries) = fs::read_dir(dir) else {
-        return;
-    };
-    let me = me();
-    for e in entries.flatten() {
-        let name = e.file_name();
-        let Some((pid, start)) = name.to_str().and_then(owner) else {
-            continue;
-        };
-        if (pid, start) == me || alive(pid, start) {
-            continue;
-        }
-        let is_dir = e.file_type().is_ok_and(|t| t.is_dir());
-        remove(&e.path(), is_dir);
-    }
+/// A temporary directory, listed. (Field order matters: the directory is
+/// removed before its ticket is given back.)
+struct ListedDir {
+    dir: tempfile::TempDir,
+    ticket: Ticket,
 }
 
 // ---------------------------------------------------------------------------
 // One file.
 
-/// A temporary file written whole, waiting for its rename.
+/// A temporary file written whole, waiting for its rename. (Field order
+/// matters: the file is removed before its ticket is given back.)
 struct Prepared {
-    temp: Temp,
+    file: tempfile::NamedTempFile,
+    ticket: Ticket,
     target: PathBuf,
     shown: String,
+}
+
+/// Writes `bytes` to a temporary file beside `target`, already resolved
+/// (`shown` is the path as given).
+fn prepare(
+    shown: String,
+    target: PathBuf,
+    bytes: &[u8],
+    stop: &dyn Fn() -> bool,
+) -> Result<Prepared> {
+    let io_err = |e| Error::io(&shown, e);
+    let Some(name) = target.file_name() else {
+        return Err(Error::Usage(format!("{shown}: not a file path")));
+    };
+    let dir = match target.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    };
+    let existing = fs::metadata(&target).ok().filter(|m| m.is_file());
+    let prefix = prefix(name);
+    let mut b = tempfile::Builder::new();
+    b.prefix(&prefix).suffix(SUFFIX);
+    // A file that replaces one is private until it is given that one's mode.
+    if existing.is_none() {
+        usual_mode(&mut b, 0o666);
+    }
+    let (mut file, ticket) = listed(|| b.tempfile_in(dir), |f| f.path()).map_err(io_err)?;
+    write_chunks(file.as_file_mut(), bytes, stop, &shown)?;
+    if let Some(m) = &existing {
+        file.as_file()
+            .set_permissions(m.permissions())
+            .map_err(io_err)?;
+    }
+    file.as_file().sync_all().map_err(io_err)?;
+    Ok(Prepared {
+        file,
+        ticket,
+        target,
+        shown,
+    })
+}
+
+fn write_chunks(f: &mut File, bytes: &[u8], stop: &dyn Fn() -> bool, shown: &str) -> Result<()> {
+    for chunk in bytes.chunks(CHUNK) {
+        if stop() {
+            return Err(nothing_written());
+        }
+        f.write_all(chunk).map_err(|e| Error::io(shown, e))?;
+    }
+    Ok(())
+}
+
+fn nothing_written() -> Error {
+    Error::Interrupted("nothing was written".into())
+}
+
+/// Renames every prepared file over its target, with the list held so that
+/// Ctrl-C comes before the first rename or after the last.
+fn commit_all(prepared: Vec<Prepared>) -> Result<()> {
+    let mut unused = Vec::new();
+    let mut tickets = Vec::new();
+    let mut result = Ok(());
+    let mut live = live();
+    for p in prepared {
+        let Prepared {
+            file,
+            mut ticket,
+            target,
+            shown,
+        } = p;
+        if result.is_err() {
+            unused.push(file);
+            tickets.push(ticket);
+            continue;
+        }
+        match file.persist(&target) {
+            Ok(_) => {
+                live.paths.retain(|(i, _)| *i != ticket.0);
+                ticket.0 = 0;
+            }
+            Err(e) => {
+                result = Err(Error::io(&shown, e.error));
+                unused.push(e.file);
+                tickets.push(ticket);
+            }
+        }
+    }
+    drop(live);
+    // The files not renamed are removed, then their tickets given back.
+    drop(unused);
+    drop(tickets);
+    result
 }
 
 /// The descriptor of this process that `path` names, through its chain of
@@ -418,17 +374,31 @@ fn descriptor_name(p: &Path) -> Option<i32> {
 
 #[cfg(unix)]
 fn dup_descriptor(fd: i32) -> io::Result<File> {
-    // SAFETY: `dup` of any number is sound: it fails with EBADF for a
-    // descriptor not open, and otherwise returns a new one that only the
-    // `OwnedFd` made here owns.
+    use std::os::fd::{AsFd, FromRawFd, OwnedFd};
+    // Standard output and error through std's own handles.
+    match fd {
+        1 => {
+            return std::io::stdout()
+                .as_fd()
+                .try_clone_to_owned()
+                .map(File::from);
+        }
+        2 => {
+            return std::io::stderr()
+                .as_fd()
+                .try_clone_to_owned()
+                .map(File::from);
+        }
+        _ => {}
+    }
+    // SAFETY: `dup` of any number is sound (EBADF for one not open); a
+    // descriptor it returns is new, and owned by the `OwnedFd` alone.
     let new = unsafe { libc::dup(fd) };
     if new < 0 {
         return Err(io::Error::last_os_error());
     }
-    // SAFETY: `new` is an open descriptor that nothing else owns.
-    Ok(File::from(unsafe {
-        <std::os::fd::OwnedFd as std::os::fd::FromRawFd>::from_raw_fd(new)
-    }))
+    // SAFETY: as above: `new` is open and nothing else owns it.
+    Ok(File::from(unsafe { OwnedFd::from_raw_fd(new) }))
 }
 
 #[cfg(not(unix))]
@@ -455,77 +425,13 @@ fn resolve(path: &Path) -> io::Result<PathBuf> {
     Err(io::Error::other("too many levels of symbolic links"))
 }
 
-/// Writes `bytes` to a temporary file beside `path`'s target.
-fn prepare(path: &Path, bytes: &[u8], stop: &dyn Fn() -> bool) -> Result<Prepared> {
-    let shown = path.display().to_string();
-    let target = resolve(path).map_err(|e| Error::io(&shown, e))?;
-    prepare_at(shown, target, bytes, stop)
-}
-
-/// [`prepare`] of a target already resolved (`shown` is the path as given).
-fn prepare_at(
-    shown: String,
-    target: PathBuf,
-    bytes: &[u8],
-    stop: &dyn Fn() -> bool,
-) -> Result<Prepared> {
-    let io_err = |e| Error::io(&shown, e);
-    let Some(name) = target.file_name() else {
-        return Err(Error::Usage(format!("{shown}: not a file path")));
-    };
-    let dir = match target.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d,
-        _ => Path::new("."),
-    };
-    clean_stale(dir);
-    let existing = fs::metadata(&target).ok().filter(|m| m.is_file());
-    let (temp, mut f) = Temp::file(dir, name, existing.is_some()).map_err(io_err)?;
-    write_chunks(&mut f, bytes, stop, &shown)?;
-    if let Some(m) = &existing {
-        f.set_permissions(m.permissions()).map_err(io_err)?;
-    }
-    f.sync_all().map_err(io_err)?;
-    Ok(Prepared {
-        temp,
-        target,
-        shown,
-    })
-}
-
-fn write_chunks(f: &mut File, bytes: &[u8], stop: &dyn Fn() -> bool, shown: &str) -> Result<()> {
-    for chunk in bytes.chunks(CHUNK) {
-        if stop() {
-            return Err(nothing_written());
-        }
-        f.write_all(chunk).map_err(|e| Error::io(shown, e))?;
-    }
-    Ok(())
-}
-
-fn nothing_written() -> Error {
-    Error::Interrupted("nothing was written".into())
-}
-
-/// Renames every prepared file over its target, with the registry held so
-/// that Ctrl-C comes before the first rename or after the last.
-fn commit_all(mut prepared: Vec<Prepared>) -> Result<()> {
-    let mut reg = registry();
-    for p in &mut prepared {
-        fs::rename(&p.temp.path, &p.target).map_err(|e| Error::io(&p.shown, e))?;
-        p.temp.keep = true;
-        reg.forget(p.temp.id);
-    }
-    drop(reg);
-    Ok(())
-}
-
 // ---------------------------------------------------------------------------
 // Files together: a directory swapped.
 
 /// An entry of the old directory that the new one must hold too.
 enum Carry {
-    Link(OsString),
-    Symlink(OsString, PathBuf),
+    Link(std::ffi::OsString),
+    Symlink(std::ffi::OsString, PathBuf),
 }
 
 /// What the new directory must carry over from `dir`, or `None` when `dir`
@@ -583,13 +489,23 @@ fn swap(
     stop: &dyn Fn() -> bool,
 ) -> Result<Option<Together>> {
     let io_err = |e| Error::io(shown, e);
-    let name = dir.file_name().expect("a directory with a name");
+    let prefix = prefix(dir.file_name().expect("a directory with a name"));
+    let mut b = tempfile::Builder::new();
+    b.prefix(&prefix).suffix(SUFFIX);
+    if meta.is_none() {
+        usual_mode(&mut b, 0o777);
+    }
     // A parent we may not write to: the files go into `dir` one by one.
-    let Ok(mut new) = Temp::dir(parent, name) else {
+    let Ok((dir_made, ticket)) = listed(|| b.tempdir_in(parent), |d| d.path()) else {
         return Ok(None);
     };
+    let new = ListedDir {
+        dir: dir_made,
+        ticket,
+    };
+    let new_path = new.dir.path().to_path_buf();
     if let Some(m) = meta {
-        fs::set_permissions(&new.path, m.permissions()).map_err(io_err)?;
+        fs::set_permissions(&new_path, m.permissions()).map_err(io_err)?;
     }
     for (file, bytes) in files {
         if stop() {
@@ -597,9 +513,11 @@ fn swap(
         }
         let shown = dir.join(file).display().to_string();
         let old = meta.and_then(|_| fs::metadata(dir.join(file)).ok());
+        // Created under the lock, so that nothing is added to the
+        // directory once the Ctrl-C handler has removed it.
         let mut f = {
-            let _reg = registry();
-            File::create_new(new.path.join(file)).map_err(|e| Error::io(&shown, e))?
+            let _live = live();
+            File::create_new(new_path.join(file)).map_err(|e| Error::io(&shown, e))?
         };
         write_chunks(&mut f, bytes, stop, &shown)?;
         if let Some(m) = old {
@@ -609,35 +527,41 @@ fn swap(
         f.sync_all().map_err(|e| Error::io(&shown, e))?;
     }
     for c in carry {
-        let _reg = registry();
+        let _live = live();
         let made = match c {
-            Carry::Link(n) => fs::hard_link(dir.join(n), new.path.join(n)),
-            Carry::Symlink(n, to) => symlink(to, &new.path.join(n)),
+            Carry::Link(n) => fs::hard_link(dir.join(n), new_path.join(n)),
+            Carry::Symlink(n, to) => symlink(to, &new_path.join(n)),
         };
         if made.is_err() {
             // Another file system, or one without hard links: no swap.
             return Ok(None);
         }
     }
-    sync_dir(&new.path);
+    sync_dir(&new_path);
     if stop() {
         return Err(nothing_written());
     }
-    let reg = registry();
+    let live = live();
     if meta.is_some() {
-        match exchange(&new.path, dir) {
+        match exchange(&new_path, dir) {
             Ok(()) => {}
             Err(e) if cannot_exchange(&e) => return Ok(None),
             Err(e) => return Err(io_err(e)),
         }
         // `new` now names the old directory, removed when dropped.
+        drop(live);
+        sync_dir(parent);
+        drop(new);
     } else {
-        fs::rename(&new.path, dir).map_err(io_err)?;
-        new.keep = true;
+        fs::rename(&new_path, dir).map_err(io_err)?;
+        let ListedDir { dir, mut ticket } = new;
+        let _ = dir.keep();
+        let mut live = live;
+        live.paths.retain(|(i, _)| *i != ticket.0);
+        ticket.0 = 0;
+        drop(live);
+        sync_dir(parent);
     }
-    drop(reg);
-    sync_dir(parent);
-    drop(new);
     Ok(Some(Together::Swapped))
 }
 
@@ -660,26 +584,8 @@ fn sync_dir(dir: &Path) {
 /// Swaps two paths in one step (Linux's `renameat2` with `RENAME_EXCHANGE`).
 #[cfg(target_os = "linux")]
 fn exchange(a: &Path, b: &Path) -> io::Result<()> {
-    use std::ffi::CString;
-    use std::os::unix::ffi::OsStrExt;
-    let a = CString::new(a.as_os_str().as_bytes())?;
-    let b = CString::new(b.as_os_str().as_bytes())?;
-    // SAFETY: two valid C strings; the call only renames.
-    let r = unsafe {
-        libc::syscall(
-            libc::SYS_renameat2,
-            libc::AT_FDCWD,
-            a.as_ptr(),
-            libc::AT_FDCWD,
-            b.as_ptr(),
-            libc::RENAME_EXCHANGE,
-        )
-    };
-    if r == 0 {
-        Ok(())
-    } else {
-        Err(io::Error::last_os_error())
-    }
+    use rustix::fs::{CWD, RenameFlags, renameat_with};
+    renameat_with(CWD, a, CWD, b, RenameFlags::EXCHANGE).map_err(io::Error::from)
 }
 
 #[cfg(not(target_os = "linux"))]
@@ -730,38 +636,26 @@ mod tests {
     }
 
     #[test]
-    fn temporary_names_record_their_process() {
-        let n = temp_name(OsStr::new("FOON.txt"));
-        let n = n.to_str().unwrap();
-        assert!(n.starts_with(".FOON.txt.foon-tmp-"), "{n}");
-        assert_eq!(owner(n), Some(me()));
-        assert_eq!(owner("FOON.txt"), None);
-        assert_eq!(owner(".a.foon-tmp-12-x-1"), None);
+    fn temporary_names_are_told_apart() {
+        assert_eq!(prefix(OsStr::new("FOON.txt")), ".FOON.txt.");
+        assert!(is_temporary(".FOON.txt.a1B2c3.foon-tmp"));
+        assert!(!is_temporary("FOON.txt"));
+        assert!(!is_temporary(".FOON.txt.tmp99"));
         let long = "é".repeat(200);
-        let n = temp_name(OsStr::new(&long));
-        assert!(n.len() < 130, "{}", n.len());
+        assert!(prefix(OsStr::new(&long)).len() <= NAME_KEEP + 2);
     }
 
+    #[cfg(unix)]
     #[test]
-    fn stale_temporaries_of_dead_processes_are_removed_and_live_ones_kept() {
+    fn a_new_file_gets_the_usual_mode_not_a_private_one() {
+        use std::os::unix::fs::PermissionsExt;
         let d = tempfile::tempdir().unwrap();
-        let (pid, start) = me();
-        // No process has pid 2^22 + 1 (above Linux's maximum).
-        let dead = format!(".out.txt{MARK}{}-5-0", (1u32 << 22) + 1);
-        let reused = format!(".out.txt{MARK}{pid}-{}-0", start + 1);
-        let live = format!(".out.txt{MARK}{pid}-{start}-999");
-        for n in [&dead, &reused, &live] {
-            fs::write(d.path().join(n), "partial").unwrap();
-        }
-        fs::create_dir(d.path().join(format!(".g{MARK}{}-5-1", (1u32 << 22) + 1))).unwrap();
-        write_atomic(&d.path().join("out.txt"), b"new").unwrap();
-        let mut want = vec![live.clone(), "out.txt".to_string()];
-        if start == 0 {
-            // Without /proc the start time is unknown: a live pid is kept.
-            want.push(reused.clone());
-        }
-        want.sort();
-        assert_eq!(names(d.path()), want);
+        let p = d.path().join("new.txt");
+        write_atomic(&p, b"x").unwrap();
+        let beside = d.path().join("plain.txt");
+        fs::write(&beside, "x").unwrap();
+        let mode = |p: &Path| fs::metadata(p).unwrap().permissions().mode() & 0o777;
+        assert_eq!(mode(&p), mode(&beside));
     }
 
     #[cfg(unix)]
@@ -771,7 +665,7 @@ mod tests {
         let d = tempfile::tempdir().unwrap();
         let target = d.path().join("real.txt");
         fs::write(&target, "old").unwrap();
-        fs::set_permissions(&target, fs::Permissions::from_mode(0o600)).unwrap();
+        fs::set_permissions(&target, fs::Permissions::from_mode(0o640)).unwrap();
         let link = d.path().join("link.txt");
         std::os::unix::fs::symlink("real.txt", &link).unwrap();
         write_atomic(&link, b"new").unwrap();
@@ -783,7 +677,7 @@ mod tests {
         );
         assert_eq!(fs::read_to_string(&target).unwrap(), "new");
         let mode = fs::metadata(&target).unwrap().permissions().mode() & 0o777;
-        assert_eq!(mode, 0o600);
+        assert_eq!(mode, 0o640);
         assert_eq!(names(d.path()), ["link.txt", "real.txt"]);
     }
 
