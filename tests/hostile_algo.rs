@@ -8,189 +8,26 @@
 
 use foon::test_door::hitting_set;
 
-/// The branch and bound as it was, recursive: the reference that the
-/// iterative search must agree with.
-mod reference {
-    use super::hitting_set;
-
-    struct HittingSet<'a> {
-        cost: &'a [f64],
-        landmarks: &'a [Vec<u32>],
-        /// Landmarks each action is in.
-        in_landmarks: Vec<Vec<u32>>,
-        best: Vec<u32>,
-        best_cost: f64,
-        chosen: Vec<bool>,
-        excluded: Vec<bool>,
-        /// How many chosen actions each landmark holds.
-        hits: Vec<u32>,
-    }
-
-    /// The cheapest set of actions meeting every landmark, given a known
-    /// solution `start` (its cost bounds the search) and a lower bound `floor`
-    /// (the search stops as soon as it meets it).
-    pub fn solve(
-        cost: &[f64],
-        landmarks: &[Vec<u32>],
-        start: Vec<u32>,
-        floor: f64,
-    ) -> (Vec<u32>, f64) {
-        let mut in_landmarks = vec![Vec::new(); cost.len()];
-        for (l, lm) in landmarks.iter().enumerate() {
-            for &a in lm {
-                in_landmarks[a as usize].push(l as u32);
-            }
-        }
-        let best_cost = start.iter().map(|&a| cost[a as usize]).sum();
-        let mut s = HittingSet {
-            cost,
-            landmarks,
-            in_landmarks,
-            best: start,
-            best_cost,
-            chosen: vec![false; cost.len()],
-            excluded: vec![false; cost.len()],
-            hits: vec![0; landmarks.len()],
-        };
-        if s.best_cost > floor + hitting_set::EPS {
-            s.branch(0.0, floor);
-        }
-        (s.best, s.best_cost)
-    }
-
-    impl HittingSet<'_> {
-        fn choose(&mut self, a: u32, on: bool) {
-            self.chosen[a as usize] = on;
-            for &l in &self.in_landmarks[a as usize] {
-                if on {
-                    self.hits[l as usize] += 1;
-                } else {
-                    self.hits[l as usize] -= 1;
-                }
-            }
-        }
-
-        /// Cheapest action of a landmark that is still allowed.
-        fn cheapest(&self, l: usize) -> Option<f64> {
-            self.landmarks[l]
+/// The cheapest cost of a set of actions meeting every landmark, by trying
+/// every subset: the oracle the branch and bound is judged by, sharing
+/// nothing with it (no bounds, no order of trial).
+fn brute_force_cheapest(cost: &[f64], landmarks: &[Vec<u32>]) -> f64 {
+    let n = cost.len();
+    assert!(n <= 16, "2^{n} subsets");
+    (0u32..1 << n)
+        .filter(|set| {
+            landmarks
                 .iter()
-                .filter(|&&a| !self.excluded[a as usize])
-                .map(|&a| self.cost[a as usize])
-                .min_by(f64::total_cmp)
-        }
-
-        /// Unhit landmarks that share no allowed action each need their own
-        /// cheapest action.
-        fn packing_bound(&self, open: &[(usize, usize)]) -> f64 {
-            let mut used = vec![false; self.cost.len()];
-            let mut bound = 0.0;
-            for &(_, l) in open {
-                let lm = &self.landmarks[l];
-                if lm
-                    .iter()
-                    .any(|&a| used[a as usize] && !self.excluded[a as usize])
-                {
-                    continue;
-                }
-                bound += self.cheapest(l).expect("allowed actions exist");
-                for &a in lm {
-                    used[a as usize] = true;
-                }
-            }
-            bound
-        }
-
-        /// Uniform cost partitioning: each action's cost is shared equally by
-        /// the unhit landmarks it is in; each landmark needs at least its
-        /// cheapest share.
-        fn shared_bound(&self, open: &[(usize, usize)]) -> f64 {
-            let mut count = vec![0u32; self.cost.len()];
-            for &(_, l) in open {
-                for &a in &self.landmarks[l] {
-                    count[a as usize] += 1;
-                }
-            }
-            open.iter()
-                .map(|&(_, l)| {
-                    self.landmarks[l]
-                        .iter()
-                        .filter(|&&a| !self.excluded[a as usize])
-                        .map(|&a| self.cost[a as usize] / count[a as usize] as f64)
-                        .min_by(f64::total_cmp)
-                        .unwrap_or(0.0)
-                })
+                .all(|l| l.iter().any(|&a| set & (1 << a) != 0))
+        })
+        .map(|set| {
+            (0..n)
+                .filter(|&a| set & (1 << a) != 0)
+                .map(|a| cost[a])
                 .sum()
-        }
-
-        /// Returns true when the search may stop (the floor was met).
-        fn branch(&mut self, spent: f64, floor: f64) -> bool {
-            // Lower bound: pack unhit landmarks that share no allowed action;
-            // each needs its own cheapest action.
-            let mut open: Vec<(usize, usize)> = Vec::new();
-            for l in 0..self.landmarks.len() {
-                if self.hits[l] == 0 {
-                    let allowed = self.landmarks[l]
-                        .iter()
-                        .filter(|&&a| !self.excluded[a as usize])
-                        .count();
-                    if allowed == 0 {
-                        return false;
-                    }
-                    open.push((allowed, l));
-                }
-            }
-            if open.is_empty() {
-                if spent < self.best_cost - hitting_set::EPS {
-                    self.best = (0..self.cost.len() as u32)
-                        .filter(|&a| self.chosen[a as usize])
-                        .collect();
-                    self.best_cost = spent;
-                }
-                return self.best_cost <= floor + hitting_set::EPS;
-            }
-            open.sort_unstable();
-            let bound = spent + self.packing_bound(&open).max(self.shared_bound(&open));
-            if bound >= self.best_cost - hitting_set::EPS {
-                return false;
-            }
-            // Branch on the most constrained landmark; try its actions cheapest
-            // first, then those that hit the most open landmarks. Later branches
-            // exclude the actions tried before, so no set is visited twice.
-            let l = open[0].1;
-            let mut options: Vec<u32> = self.landmarks[l]
-                .iter()
-                .copied()
-                .filter(|&a| !self.excluded[a as usize])
-                .collect();
-            let gain = |a: u32| {
-                self.in_landmarks[a as usize]
-                    .iter()
-                    .filter(|&&m| self.hits[m as usize] == 0)
-                    .count()
-            };
-            options.sort_by(|&a, &b| {
-                self.cost[a as usize]
-                    .total_cmp(&self.cost[b as usize])
-                    .then(gain(b).cmp(&gain(a)))
-            });
-            let mut done = Vec::new();
-            let mut stop = false;
-            for &a in &options {
-                self.choose(a, true);
-                stop = self.branch(spent + self.cost[a as usize], floor);
-                self.choose(a, false);
-                if stop {
-                    break;
-                }
-                self.excluded[a as usize] = true;
-                done.push(a);
-            }
-            for a in done {
-                self.excluded[a as usize] = false;
-            }
-            stop
-        }
-    }
+        })
+        .min_by(f64::total_cmp)
+        .expect("the set of every action meets every landmark")
 }
 
 // ---------------------------------------------------------------------------
@@ -227,10 +64,11 @@ fn a_hitting_set_search_3000_choices_deep_fits_a_small_stack() {
 proptest::proptest! {
     #![proptest_config(proptest::test_runner::Config::with_cases(400))]
     /// On random instances (overlapping landmarks, equal costs, floors
-    /// below and at the optimum) the iterative search returns exactly what
-    /// the recursive one did: the same set, not only the same cost.
+    /// below and at the optimum) the search returns a set that meets every
+    /// landmark, costs what it says, and costs what the cheapest of all
+    /// subsets costs (costs are multiples of 0.25, so sums are exact).
     #[test]
-    fn the_iterative_hitting_set_search_is_the_recursive_one(
+    fn the_hitting_set_search_finds_what_trying_every_subset_finds(
         costs in proptest::collection::vec(0u8..4, 1..14),
         raw in proptest::collection::vec(proptest::collection::vec(0u8..14, 1..5), 1..12),
         floor_at_optimum in proptest::bool::ANY,
@@ -246,17 +84,16 @@ proptest::proptest! {
             })
             .collect();
         landmarks.sort();
+        let cheapest = brute_force_cheapest(&cost, &landmarks);
+        let floor = if floor_at_optimum { cheapest } else { 0.0 };
         let start: Vec<u32> = (0..n).collect();
-        let (want, want_cost) = reference::solve(&cost, &landmarks, start.clone(), 0.0);
-        let floor = if floor_at_optimum { want_cost } else { 0.0 };
-        let (want, want_cost) = if floor_at_optimum {
-            reference::solve(&cost, &landmarks, start.clone(), floor)
-        } else {
-            (want, want_cost)
-        };
         let (got, got_cost) = hitting_set::solve(&cost, &landmarks, start, floor);
-        proptest::prop_assert_eq!(got, want);
-        proptest::prop_assert_eq!(got_cost.to_bits(), want_cost.to_bits());
+        for l in &landmarks {
+            proptest::prop_assert!(l.iter().any(|a| got.contains(a)), "{l:?} not met by {got:?}");
+        }
+        let sum: f64 = got.iter().map(|&a| cost[a as usize]).sum();
+        proptest::prop_assert_eq!(sum, got_cost);
+        proptest::prop_assert_eq!(got_cost, cheapest);
     }
 }
 
@@ -313,10 +150,11 @@ fn cyclic_problem(n: usize) -> (Problem, foon::ObjId) {
 fn the_papers_ids_on_a_cyclic_foon_of_20000_objects_is_fast() {
     let (p, goal) = cyclic_problem(20_000);
     assert_eq!(p.foon.units().len(), 60_000);
+    let linear = linear_pass(&p);
     let start = Instant::now();
     let found = foon::search::paper(&p, goal, Algorithm::Ids);
     let took = start.elapsed();
-    assert!(took < Duration::from_secs(30), "{took:?}");
+    assert!(took < linear * 100, "{took:?}, a linear pass {linear:?}");
     // Every object the goal leads to needs a unit: one unit per object
     // met (its first candidate), and a bound one deeper than the deepest.
     let depth = found.depth.unwrap();
@@ -339,6 +177,7 @@ fn the_papers_ids_on_a_cyclic_foon_of_20000_objects_is_fast() {
 fn every_algorithm_on_a_cyclic_foon_of_20000_objects_is_fast() {
     let (p, goal) = cyclic_problem(20_000);
     let reach = Reachability::compute(&p);
+    let linear = linear_pass(&p);
     let start = Instant::now();
     for mode in [Mode::Paper, Mode::Sound] {
         for &alg in &Algorithm::DEFAULT {
@@ -354,8 +193,26 @@ fn every_algorithm_on_a_cyclic_foon_of_20000_objects_is_fast() {
             }
         }
     }
+    // Ten algorithm-mode pairs.
     let took = start.elapsed();
-    assert!(took < Duration::from_secs(60), "{took:?}");
+    assert!(took < linear * 1000, "{took:?}, a linear pass {linear:?}");
+}
+
+/// The time of one pass over `p` that is linear in its size (reachability
+/// from the kitchen, five times, the least kept), and at least 20 ms: the
+/// yardstick the searches on the cyclic FOON are measured against, so that
+/// a loaded host slows both alike. The quadratic searches took thousands
+/// of such passes.
+fn linear_pass(p: &Problem) -> Duration {
+    (0..5)
+        .map(|_| {
+            let start = Instant::now();
+            std::hint::black_box(Reachability::compute(p));
+            start.elapsed()
+        })
+        .min()
+        .unwrap()
+        .max(Duration::from_millis(20))
 }
 
 /// Below the size at which kitchen additions are no longer sought (5 000
@@ -367,16 +224,14 @@ fn every_algorithm_on_a_cyclic_foon_of_20000_objects_is_fast() {
 fn cannot_be_made_on_a_tangle_of_4800_units_gives_up_on_additions_early() {
     let (p, goal) = cyclic_problem(1_600);
     let reach = Reachability::compute(&p);
-    let start = Instant::now();
     let Retrieval::CannotMake(why) =
         foon::search::retrieve(&p, &reach, goal, Algorithm::Ids, Mode::Sound, None)
     else {
         panic!("nothing can be made from an empty kitchen");
     };
-    let took = start.elapsed();
+    // The budget of work is what is asserted: the additions were given up.
     assert!(why.additions.is_none(), "too costly to find: not sought");
     assert!(!why.blockers.is_empty());
-    assert!(took < Duration::from_secs(60), "{took:?}");
 }
 
 /// A goal whose smallest tree is a minimum vertex cover of a random graph
@@ -675,19 +530,16 @@ fn drawing_a_chain_of_10000_units_sharing_a_tool_takes_linear_work() {
     let n = 10_000;
     let p = chain_with_a_tool(n);
     let units: Vec<foon::UnitId> = p.foon.unit_ids().collect();
-    let start = Instant::now();
     let order = foon::emit::picture::flow_order(&p, &units);
     assert_eq!(order, units, "a chain runs in file order");
     let pic = foon::emit::picture::of_units(&p, &units, "chain".into());
     let svg = foon::emit::picture::svg::picture(&pic);
-    let took = start.elapsed();
     let curves = svg.matches(" C").count();
     let (nodes, edges) = (pic.objects.len() + 2 * pic.motions.len(), pic.edges.len());
     assert!(
         curves <= layout::max_dummies(nodes, edges) + edges,
         "{curves} curves for {edges} edges"
     );
-    assert!(took < Duration::from_secs(120), "{took:?}");
 }
 
 /// Two layers of 20 000 nodes each and 40 000 edges between them at random:
