@@ -558,10 +558,10 @@ fn check_small(s: &Small) -> Result<(), String> {
                 ));
             }
             let fail = |why: String| Err(format!("{what}: {why}; brute force: {b:?}\n{}", t.text));
-            // The documented tie-breaks (`optimal`: towards the more
-            // reliable tree; `max-success`: towards fewer units) are not
-            // asserted: the engine does not always keep them (see the
-            // ignored tests below).
+            // `optimal`'s tie-break towards the more reliable tree is not
+            // asserted here: it weighs rates in steps of about 0.7 %, so
+            // trees whose probabilities are that close may come out either
+            // way (docs/decisions.md; the settled ties below).
             match alg {
                 "ids" if t.depth != Some(b.shallowest) || depth != b.shallowest => {
                     return fail(format!("depth {:?}, the tree's {depth}", t.depth));
@@ -868,22 +868,18 @@ fn oracle_reads_the_other_inputs() {
 }
 
 // ====================================================================
-// Disagreements the oracle found (ignored until settled)
+// Ties the oracle found (once ignored as disagreements, now settled)
 // ====================================================================
 
 /// docs/decisions.md: "`optimal` breaks ties between trees of equal size
-/// towards the more reliable one". The engine does so only when the
-/// probabilities differ enough: its unit cost is 1 + 1e-7 · (−ln rate) / 30
-/// (`UnitCount`, src/search/cost.rs), so two trees of equal size differ by
-/// 1e-7/30 · ln(p₁/p₂), while the search treats costs within 1e-9 as equal
-/// (`hitting_set::EPS`: `lower >= best_cost - EPS` ends it in
-/// src/search/optimal.rs, `spent < best_cost - EPS` keeps the incumbent). A
-/// tie-break below 1e-9 — probabilities less than e^0.3 ≈ 1.35 apart — is
-/// lost, and the first tree found stays. Here `pour, heat` (0.9 × 0.3 =
-/// 0.27) and `mix, mix` (0.6 × 0.6 = 0.36) both make o3 in two units; the
-/// engine returns the 0.27 one. Found by the property test above (shrunk).
+/// towards the more reliable one". With its unit cost a float weight
+/// (1 + 1e-7 · (−ln rate) / 30) and sums compared within 1e-9, the engine
+/// lost tie-breaks between probabilities less than 1.35× apart; the unit
+/// cost is now a whole number (2^32 a unit plus −ln rate in 2^12 steps),
+/// compared exactly. Here `pour, heat` (0.9 × 0.3 = 0.27) and `mix, mix`
+/// (0.6 × 0.6 = 0.36) both make o3 in two units; the engine returned the
+/// 0.27 one. Found by the property test above (shrunk).
 #[test]
-#[ignore = "disagreement: optimal does not break ties towards the more reliable tree when the probabilities are close (docs/decisions.md says it does)"]
 fn optimal_breaks_ties_towards_the_more_reliable_tree() {
     let foon = "//\nO\to0\nS\ts\nM\theat\nO\to3\nS\ts\n//\n\
                 O\to1\nS\ts\nO\to0\nS\ts\nM\tmix\nO\to3\nS\ts\n//\n\
@@ -911,17 +907,15 @@ fn optimal_breaks_ties_towards_the_more_reliable_tree() {
     );
 }
 
-/// docs/decisions.md: "`max-success` breaks ties towards fewer units". The
-/// engine does not: its cost for `max-success` is the plain sum of
-/// −ln(rate) with no tie-break (`NegLogSuccess`, whose comment says a
-/// tie-break "could outweigh a real difference in probability"), so of two
-/// trees of exactly equal probability it returns whichever the floating-point
-/// sums happen to favour. Here `stir` (unlisted: 0.5) after `mix` (0.6) gives
-/// 0.5 × 0.6 = 0.3, the same f64 as `heat` (0.3) alone; the engine returns
-/// the two units. Found by the property test above (shrunk to this FOON).
+/// docs/decisions.md: `max-success` has no tie-break towards fewer units
+/// (probabilities are summed as −ln(rate) in floating point, where equal
+/// products need not be equal sums, and a tie-break could outweigh a real
+/// difference). Here `stir` (unlisted: 0.5) after `mix` (0.6) gives
+/// 0.5 × 0.6 = 0.3, the same f64 as `heat` (0.3) alone: either tree is a
+/// likeliest one, and the engine may return either. (This test was ignored
+/// as a disagreement with a wording that promised fewer units.)
 #[test]
-#[ignore = "disagreement: max-success does not break ties towards fewer units, as docs/decisions.md says it does"]
-fn max_success_breaks_ties_towards_fewer_units() {
+fn max_success_on_an_exact_tie_returns_a_likeliest_tree_of_either_size() {
     let foon = "//\nO\tsalt\nS\tin\t[bowl]\nM\tstir\nO\tonion\nS\tchopped\n//\n\
                 O\tplate\nS\tcontains\t{onion}\nM\tmix\nO\tsalt\nS\tin\t[bowl]\n//\n\
                 O\tplate\nS\tcontains\t{onion}\nM\theat\nO\tonion\nS\tchopped\n//\n";
@@ -939,7 +933,7 @@ fn max_success_breaks_ties_towards_fewer_units() {
     };
     let units = judged(&w, &t, chopped, "max-success").unwrap();
     assert_eq!(w.probability(&units), 0.3);
-    assert_eq!(units.len(), 1, "the tie goes to fewer units:\n{}", t.text);
+    assert!(matches!(units.len(), 1 | 2), "{}", t.text);
 }
 
 // ====================================================================

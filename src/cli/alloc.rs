@@ -50,10 +50,10 @@ fn ok_or_exit(ptr: *mut u8, size: usize) -> *mut u8 {
 fn out_of_memory(size: usize) -> ! {
     let mut buf = [0u8; 200];
     let mut at = &mut buf[..];
-    let _ = write!(
+    let _ = writeln!(
         at,
         "error: out of memory: an allocation of {size} bytes failed \
-         (is an address-space limit, ulimit -v, set below what this run needs?)\n"
+         (is an address-space limit, ulimit -v, set below what this run needs?)"
     );
     let left = at.len();
     let len = buf.len() - left;

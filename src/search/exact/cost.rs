@@ -13,19 +13,29 @@ pub trait UnitCost {
     fn cost(&self, p: &Problem, u: UnitId) -> f64;
 }
 
-/// Tie-break weight for counting units: small enough that the tie-breaks of
-/// even a hundred thousand units add up to less than one unit, so counts
-/// stay exactly minimal.
-const TIE: f64 = 1e-7;
+/// What one unit weighs when units are counted: 2^32. Costs are whole
+/// numbers, held exactly by an `f64` (sums stay below 2^53 up to 2^21
+/// units), so that the searches compare them exactly, with no tolerance.
+const UNIT: f64 = (1u64 << 32) as f64;
+
+/// The most the tie-break of one unit adds: 2^12, so that the tie-breaks of
+/// up to 2^20 units add up to less than one [`UNIT`] and counts stay
+/// exactly minimal.
+const TIE_STEPS: f64 = (1u64 << 12) as f64;
+
+/// The largest `-ln(rate)` (rate 1e-12, see [`neg_log`]).
+const NEG_LOG_MAX: f64 = 27.631_021_115_928_547;
 
 /// Minimise the number of distinct units; among trees of equal size, prefer
-/// the more reliable one.
+/// the more reliable one. A unit costs [`UNIT`] plus its `-ln(rate)` in
+/// whole steps of `NEG_LOG_MAX / TIE_STEPS` (about 0.0067: rates closer
+/// than 0.7 % apart weigh the same), so two trees of equal size compare by
+/// the sums of their rounded logarithms, exactly (docs/decisions.md).
 pub struct UnitCount;
 
 impl UnitCost for UnitCount {
     fn cost(&self, p: &Problem, u: UnitId) -> f64 {
-        // -ln(rate) is at most about 27.6 (rate 1e-12).
-        1.0 + TIE * neg_log(p.success(u)) / 30.0
+        UNIT + (neg_log(p.success(u)) / NEG_LOG_MAX * TIE_STEPS).round()
     }
 }
 
