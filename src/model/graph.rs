@@ -304,6 +304,9 @@ pub struct FoonBuilder {
     /// Per object of the unit being added, its variant if it has one.
     forms_buf: Vec<(u32, u32)>,
     io_forms: Vec<(u32, u32)>,
+    /// The size of the text being read, as [`FoonBuilder::reserve_for_text`]
+    /// was told, for the reader's own tables.
+    text_bytes: u64,
     /// Per unit, the outputs it makes (offsets into `made_items`, from 0);
     /// and each such (object, unit) pair, for the producers.
     made_offsets: Vec<u32>,
@@ -350,6 +353,12 @@ impl FoonBuilder {
             identity,
             ..Default::default()
         }
+    }
+
+    /// The size of the text about to be read, if it was announced
+    /// ([`FoonBuilder::reserve_for_text`]); 0 if not.
+    pub(crate) fn text_bytes(&self) -> u64 {
+        self.text_bytes
     }
 
     /// The level of detail objects are kept at.
@@ -424,6 +433,7 @@ impl FoonBuilder {
     /// so that the tables do not grow step by step while a large file is
     /// read. A wrong guess costs only time or some memory.
     pub fn reserve_for_text(&mut self, bytes: u64) {
+        self.text_bytes = bytes;
         let units = (bytes / 200).min(u32::MAX as u64) as usize;
         let objects = units / 5 * 9;
         self.objects.reserve(objects);

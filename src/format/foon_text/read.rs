@@ -1,4 +1,4 @@
-//! The FOON text format, read in one pass, line by line.
+//! The FOON text format, read in one pass, by object blocks and lines.
 //!
 //! ```text
 //! //                      separates units
@@ -18,10 +18,21 @@
 //! (`O278`, `S41`, `M54`); a file is in one dialect or the other, and a line of
 //! the other dialect is an error.
 //!
-//! Each line is parsed as it comes; a unit goes to the builder as the
-//! objects it names (`resolve.rs`), which interns each by its identity.
+//! How it is read fast: a FOON says the same things over and over, so the
+//! reader remembers what it has read by its text. An object's `O` line and
+//! the `S` lines under it, a *block*, met again is recognised whole
+//! (`blocks.rs`) and handed on as the id it got the first time; the
+//! lines of a new block, and the motion lines, are looked up whole in a
+//! table of the lines read so far (`line_table.rs`), and only a line
+//! never seen is parsed. A unit goes to the builder as its blocks' ids with
+//! the drafts of its new blocks (`resolve.rs`). A line that could make
+//! a block mean more than its text (a comment or a blank line among its
+//! state lines) sends the block down the line-by-line path, which is what
+//! every line once went through, and still checks and reports everything.
 
+use super::blocks::{self, BlockTable};
 use super::chunks::Chunks;
+use super::line_table::LineTable;
 use super::resolve::{Resolver, UnitRead};
 use crate::error::{Error, Result};
 use crate::model::graph::{Foon, FoonBuilder, Origin, Slot};
@@ -79,22 +90,50 @@ pub fn read_foon_with<R: Read>(
     read_direct(reader, name, builder, on_bad)
 }
 
-/// An `O` or `S` line, its tag split off.
+/// [`read_foon_with`] on two threads: this one reads and parses, another
+/// indexes objects and units as they come (the two halves of the work are
+/// about even). The graph is the same as the one-thread reader's; worth it
+/// for large files only.
+pub fn read_foon_piped<R: Read>(
+    reader: R,
+    name: &str,
+    builder: &mut FoonBuilder,
+    on_bad: OnBadUnit,
+) -> Result<FileSummary> {
+    super::piped::read(reader, name, builder, on_bad)
+}
+
+/// Where the reader puts what it reads.
+pub(crate) trait Target {
+    /// The size of the text, if known (0 if not), to size tables by.
+    fn text_bytes(&self) -> u64;
+    fn names(&mut self) -> &mut crate::util::intern::Interner;
+    fn add_source(&mut self, name: &str) -> u32;
+    fn add_unit(&mut self, unit: UnitRead<'_>);
+    fn memory_limit(&self) -> Option<crate::util::limits::MemoryLimit>;
+    fn add_link(&mut self, source: u32, link: &str);
+}
+
+/// An `O` or `S` line read for the first time, its tag split off.
 #[derive(Clone, Copy)]
 struct Tagged<'a> {
+    line: &'a str,
     /// The text after the tag and its tab.
     after_tag: &'a str,
     /// The line's number in its file.
     no: usize,
 }
 
-/// Where the reader puts what it reads: the builder, through the resolver.
+/// The one-thread target: the builder itself, through the file's blocks.
 struct Direct<'a> {
     builder: &'a mut FoonBuilder,
     resolver: Resolver,
 }
 
-impl Direct<'_> {
+impl Target for Direct<'_> {
+    fn text_bytes(&self) -> u64 {
+        self.builder.text_bytes()
+    }
     fn names(&mut self) -> &mut crate::util::intern::Interner {
         &mut self.builder.names
     }
@@ -125,10 +164,10 @@ fn read_direct<R: Read>(
     read_into(reader, name, &mut direct, on_bad)
 }
 
-fn read_into<R: Read>(
+pub(crate) fn read_into<R: Read, T: Target>(
     reader: R,
     name: &str,
-    target: &mut Direct<'_>,
+    target: &mut T,
     on_bad: OnBadUnit,
 ) -> Result<FileSummary> {
     let source = target.add_source(name);
@@ -141,7 +180,11 @@ fn read_into<R: Read>(
         dialect: None,
         dialect_line: 0,
         unit: UnitDraft::default(),
+        next_block: 0,
+        blocks: BlockTable::for_text(target.text_bytes()),
+        block_lines: Vec::new(),
         summary: FileSummary::default(),
+        lines: LineTable::with_capacity((target.text_bytes() / 200).min(1 << 16) as usize),
         motion_names: Default::default(),
         list_buf: Vec::new(),
         provenance: None,
@@ -194,6 +237,11 @@ struct NotUtf8;
 /// the memory one line can take.
 pub const MAX_LINE: usize = 1 << 20;
 
+/// The longest object block looked up whole; a longer one is read line by
+/// line. Far beyond a real object (a few lines of a few dozen bytes), and
+/// a bound on the text a run of lines leaves for the next.
+const MAX_BLOCK: usize = 1 << 12;
+
 /// Reads a whole FOON from text held in memory.
 pub fn read_foon_str(text: &str, name: &str) -> Result<Foon> {
     let mut b = FoonBuilder::default();
@@ -201,14 +249,18 @@ pub fn read_foon_str(text: &str, name: &str) -> Result<Foon> {
     Ok(b.finish())
 }
 
-/// The unit being read: the drafts of its objects, inputs then outputs.
-/// The drafts are reused from unit to unit, so reading allocates only for
-/// what is new.
+/// The unit being read: its objects as block ids, and the drafts of the
+/// blocks it is the first to use. The drafts are reused from unit to unit,
+/// so reading allocates only for what is new.
 #[derive(Default)]
 struct UnitDraft {
-    /// The drafts (the first `n_new` are in use).
+    /// Block id of each object occurrence, inputs then outputs.
+    blocks: Vec<u32>,
+    /// Drafts of the new blocks (the first `n_new` are in use), whose ids
+    /// are `first_new` on.
     new: Vec<Slot>,
     n_new: usize,
+    first_new: u32,
     /// Whether state lines may still go to the last object: it was read
     /// line by line and is on the current side.
     open: bool,
@@ -224,12 +276,13 @@ struct UnitDraft {
 
 impl UnitDraft {
     fn is_empty(&self) -> bool {
-        self.n_new == 0 && self.motion.is_none()
+        self.blocks.is_empty() && self.motion.is_none()
     }
 
-    /// Starts a new object with this label and note.
+    /// Starts a new block (its id is `id`) with this label and note.
     fn push_new(
         &mut self,
+        id: u32,
         label: crate::util::intern::Sym,
         note: Option<crate::util::intern::Sym>,
     ) {
@@ -244,7 +297,14 @@ impl UnitDraft {
         self.started += 1;
         slot.note = note;
         self.n_new += 1;
+        self.blocks.push(id);
         self.open = true;
+    }
+
+    /// Adds an occurrence of a block read before.
+    fn push_known(&mut self, id: u32) {
+        self.blocks.push(id);
+        self.open = false;
     }
 
     /// The object that a state line belongs to: the last object of the
@@ -253,9 +313,11 @@ impl UnitDraft {
         self.open.then(|| &mut self.new[self.n_new - 1].object)
     }
 
-    /// Empties the draft for the next unit.
-    fn clear(&mut self) {
+    /// Empties the draft for the unit whose first new block is `next_block`.
+    fn clear(&mut self, next_block: u32) {
+        self.blocks.clear();
         self.n_new = 0;
+        self.first_new = next_block;
         self.open = false;
         self.n_inputs = None;
         self.motion = None;
@@ -273,7 +335,14 @@ struct State<'a> {
     dialect: Option<Dialect>,
     dialect_line: usize,
     unit: UnitDraft,
+    /// The id the next new block gets.
+    next_block: u32,
+    blocks: BlockTable,
+    /// Line ends of the object block being looked at.
+    block_lines: Vec<usize>,
     summary: FileSummary,
+    /// What each object and state line read so far says.
+    lines: LineTable<LineMeaning>,
     /// Motion names as written, normalised and interned.
     motion_names: rustc_hash::FxHashMap<Box<str>, Sym>,
     /// The ingredients of the `{…}` line being parsed.
@@ -304,26 +373,109 @@ pub fn parse_source_comment(line: &str) -> Option<(&str, u32)> {
 
 impl State<'_> {
     /// Reads the whole lines of `text` (all of it when `last`, and then its
-    /// last line may lack a newline); returns the bytes taken.
-    fn text(&mut self, text: &str, last: bool, t: &mut Direct<'_>) -> Result<usize> {
+    /// last line may lack a newline), but for an object block cut off at
+    /// the end, which is left for the next run; returns the bytes taken.
+    fn text<T: Target>(&mut self, text: &str, last: bool, t: &mut T) -> Result<usize> {
         let bytes = text.as_bytes();
+        let mut ends = memchr::memchr_iter(b'\n', bytes);
         let mut pos = 0;
-        for end in memchr::memchr_iter(b'\n', bytes) {
-            self.no += 1;
-            self.feed(Ok(&text[pos..end]), t)?;
-            pos = end + 1;
+        while pos < bytes.len() {
+            let end = ends.next().unwrap_or(bytes.len());
+            if bytes[pos] != b'O' || self.skipping {
+                self.no += 1;
+                self.feed(Ok(&text[pos..end]), t)?;
+                pos = end + 1;
+                continue;
+            }
+            // An object block: its `O` line and the `S` lines under it.
+            self.block_lines.clear();
+            self.block_lines.push(end);
+            let mut next = end + 1;
+            // A block longer than `MAX_BLOCK` is read line by line, its
+            // `O` line alone too.
+            let whole = end - pos <= MAX_BLOCK
+                && loop {
+                    if next >= bytes.len() {
+                        if !last {
+                            // The block may go on in the text still to come.
+                            return Ok(pos);
+                        }
+                        break true;
+                    }
+                    if bytes[next] != b'S' {
+                        // Anything but these between state lines (a comment,
+                        // a blank line) may be followed by more of them: such
+                        // a block is read line by line.
+                        break matches!(bytes[next], b'O' | b'M')
+                            || bytes[next..].starts_with(b"//");
+                    }
+                    let e = ends.next().unwrap_or(bytes.len());
+                    self.block_lines.push(e);
+                    next = e + 1;
+                    if e - pos > MAX_BLOCK {
+                        break false;
+                    }
+                };
+            self.block(text, pos, whole, t)?;
+            pos = self.block_lines.last().expect("the O line") + 1;
         }
-        if last && pos < bytes.len() {
-            self.no += 1;
-            self.feed(Ok(&text[pos..]), t)?;
-            pos = bytes.len();
+        Ok(bytes.len())
+    }
+
+    /// The object block of `text` from `pos` to the last of
+    /// `self.block_lines`, `whole` when nothing after it can add to it: its
+    /// id if it was read before, else its lines read one by one and, if
+    /// they make an object, the block remembered.
+    fn block<T: Target>(&mut self, text: &str, pos: usize, whole: bool, t: &mut T) -> Result<()> {
+        let block = &text.as_bytes()[pos..*self.block_lines.last().expect("the O line")];
+        let h = if whole { blocks::hash(block) } else { 0 };
+        if whole && let Some(id) = self.blocks.get(block, h) {
+            if self.unit.is_empty() {
+                self.unit.first_line = self.no + 1;
+            }
+            let room = self.room_for_an_object(self.no + 1, t);
+            self.no += self.block_lines.len();
+            match room {
+                Ok(()) => self.unit.push_known(id),
+                Err(e) => {
+                    self.recover(e)?;
+                    self.skipping = true;
+                }
+            }
+            return Ok(());
         }
-        Ok(pos)
+        let id = self.next_block;
+        let mut start = pos;
+        for k in 0..self.block_lines.len() {
+            let end = self.block_lines[k];
+            self.no += 1;
+            let raw = &text[start..end];
+            start = end + 1;
+            // A line seen before passed the length and dialect checks when
+            // it was first read: `known_line` skips them (a block's lines
+            // are `O` and `S` lines, and most were seen before).
+            if !self.skipping {
+                let line = raw.strip_suffix('\r').unwrap_or(raw);
+                if let Some(step) = self.known_line(line, self.no, t) {
+                    if let Err(e) = step {
+                        self.recover(e)?;
+                        self.skipping = true;
+                    }
+                    continue;
+                }
+            }
+            self.feed(Ok(raw), t)?;
+        }
+        let read_whole = !self.skipping && self.unit.open && self.unit.blocks.last() == Some(&id);
+        if whole && read_whole {
+            self.blocks.insert(block, h, id);
+        }
+        Ok(())
     }
 
     /// Reads lines that may not be UTF-8, one by one; returns the bytes taken
     /// (all of them).
-    fn lines_checked(&mut self, bytes: &[u8], t: &mut Direct<'_>) -> Result<usize> {
+    fn lines_checked<T: Target>(&mut self, bytes: &[u8], t: &mut T) -> Result<usize> {
         for line in bytes
             .strip_suffix(b"\n")
             .unwrap_or(bytes)
@@ -341,7 +493,11 @@ impl State<'_> {
 
     /// Reads line `self.no`, or passes it over to the end of a defective
     /// unit.
-    fn feed(&mut self, line: std::result::Result<&str, NotUtf8>, t: &mut Direct<'_>) -> Result<()> {
+    fn feed<T: Target>(
+        &mut self,
+        line: std::result::Result<&str, NotUtf8>,
+        t: &mut T,
+    ) -> Result<()> {
         let no = self.no;
         if let Ok(l) = line
             && l.len() > MAX_LINE
@@ -378,6 +534,9 @@ impl State<'_> {
         match e {
             Error::Parse(pe) if self.on_bad == OnBadUnit::Skip && !self.fatal => {
                 self.summary.skipped.push(pe);
+                // The unit's new blocks name nothing now.
+                self.blocks.forget_unit();
+                self.next_block = self.unit.first_new;
                 self.start_unit();
                 self.provenance = None;
                 Ok(())
@@ -391,14 +550,20 @@ impl State<'_> {
     }
 
     fn start_unit(&mut self) {
-        self.unit.clear();
+        self.unit.clear(self.next_block);
+        self.blocks.begin_unit();
     }
 
     fn err(&self, line: usize, msg: impl Into<String>) -> Error {
         Error::parse(self.name, line, msg)
     }
 
-    fn line(&mut self, line: &str, no: usize, b: &mut Direct<'_>) -> Result<()> {
+    fn line<T: Target>(&mut self, line: &str, no: usize, b: &mut T) -> Result<()> {
+        if matches!(line.as_bytes().first(), Some(b'O' | b'S' | b'M'))
+            && let Some(step) = self.known_line(line, no, b)
+        {
+            return step;
+        }
         if line.starts_with("//") {
             return self.end_unit(no, b);
         }
@@ -450,11 +615,56 @@ impl State<'_> {
         }
         let after_tag = after_tag.unwrap_or_default();
         match kind {
-            'O' => self.object(Tagged { after_tag, no }, b),
-            'S' => self.state(Tagged { after_tag, no }, b),
+            'O' => self.object(
+                Tagged {
+                    line,
+                    after_tag,
+                    no,
+                },
+                b,
+            ),
+            'S' => self.state(
+                Tagged {
+                    line,
+                    after_tag,
+                    no,
+                },
+                b,
+            ),
             _ => {
                 let (name, rest) = split_first(after_tag);
-                self.motion(name, rest, no, b)
+                self.motion(line, name, rest, no, b)
+            }
+        }
+    }
+
+    /// An object or state line seen before in this file, which passed every
+    /// check then (its dialect is the file's): what it says, done. `None`
+    /// for a line not seen before, or a state line with no object to go to
+    /// (the full checks say how it is misplaced).
+    fn known_line<T: Target>(&mut self, line: &str, no: usize, b: &mut T) -> Option<Result<()>> {
+        match self.lines.get(line.as_bytes())? {
+            &LineMeaning::Object(label, note) => {
+                if self.unit.is_empty() {
+                    self.unit.first_line = no;
+                }
+                Some(self.push_object(label, note, no, b))
+            }
+            LineMeaning::State(parsed) => {
+                parsed.apply(&mut self.unit, &mut self.repeats)?;
+                Some(Ok(()))
+            }
+            LineMeaning::Motion(motion, note) => {
+                if self.unit.motion.is_some() {
+                    return None;
+                }
+                if self.unit.is_empty() {
+                    self.unit.first_line = no;
+                }
+                self.unit.motion = Some((*motion, note.clone(), no as u32));
+                self.unit.n_inputs = Some(self.unit.blocks.len());
+                self.unit.open = false;
+                Some(Ok(()))
             }
         }
     }
@@ -483,7 +693,7 @@ impl State<'_> {
         }
     }
 
-    fn object(&mut self, tagged: Tagged<'_>, b: &mut Direct<'_>) -> Result<()> {
+    fn object<T: Target>(&mut self, tagged: Tagged<'_>, b: &mut T) -> Result<()> {
         let (label, rest) = split_first(tagged.after_tag);
         let label = normalize(label);
         if label.is_empty() {
@@ -493,26 +703,38 @@ impl State<'_> {
             ));
         }
         let (label, note) = (b.names().intern(&label), rest.map(|r| b.names().intern(r)));
+        self.lines
+            .insert(tagged.line.as_bytes(), LineMeaning::Object(label, note));
         self.push_object(label, note, tagged.no, b)
     }
 
-    fn push_object(
+    fn push_object<T: Target>(
         &mut self,
         label: Sym,
         note: Option<Sym>,
         no: usize,
-        b: &mut Direct<'_>,
+        b: &mut T,
     ) -> Result<()> {
         self.room_for_an_object(no, b)?;
-        self.unit.push_new(label, note);
+        // Each block read line by line takes an id: a file of four billion
+        // is refused rather than have its ids wrap onto other objects.
+        let Some(next) = self.next_block.checked_add(1) else {
+            self.fatal = true;
+            return Err(self.err(
+                no,
+                "more than 4294967295 object lines read one by one: is this a FOON text file?",
+            ));
+        };
+        self.unit.push_new(self.next_block, label, note);
+        self.next_block = next;
         Ok(())
     }
 
     /// Refuses an object more in a unit that has too many, and looks at the
     /// memory now and then in a wide one.
     #[inline]
-    fn room_for_an_object(&self, no: usize, b: &Direct<'_>) -> Result<()> {
-        let used = self.unit.n_new;
+    fn room_for_an_object<T: Target>(&self, no: usize, b: &T) -> Result<()> {
+        let used = self.unit.blocks.len();
         // One test for the common case, a unit of a few objects.
         if used < OBJECTS_BETWEEN_CHECKS {
             return Ok(());
@@ -537,7 +759,7 @@ impl State<'_> {
         Ok(())
     }
 
-    fn state(&mut self, tagged: Tagged<'_>, b: &mut Direct<'_>) -> Result<()> {
+    fn state<T: Target>(&mut self, tagged: Tagged<'_>, b: &mut T) -> Result<()> {
         if self.unit.current().is_none() {
             let msg = if self.unit.motion.is_some() {
                 "state line after the motion line but before any output object line"
@@ -550,10 +772,17 @@ impl State<'_> {
         parsed
             .apply(&mut self.unit, &mut self.repeats)
             .expect("checked above");
+        self.lines
+            .insert(tagged.line.as_bytes(), LineMeaning::State(parsed));
         Ok(())
     }
 
-    fn parse_state(&mut self, after_tag: &str, no: usize, b: &mut Direct<'_>) -> Result<StateLine> {
+    fn parse_state<T: Target>(
+        &mut self,
+        after_tag: &str,
+        no: usize,
+        b: &mut T,
+    ) -> Result<StateLine> {
         let (word, rest) = split_first(after_tag);
         let word = normalize(word);
         match rest
@@ -626,12 +855,13 @@ impl State<'_> {
         }
     }
 
-    fn motion(
+    fn motion<T: Target>(
         &mut self,
+        line: &str,
         name: &str,
         rest: Option<&str>,
         no: usize,
-        b: &mut Direct<'_>,
+        b: &mut T,
     ) -> Result<()> {
         if let Some((_, _, first)) = self.unit.motion {
             return Err(self.err(
@@ -656,13 +886,15 @@ impl State<'_> {
             }
         };
         let note: Option<Box<str>> = rest.map(|r| r.into());
+        self.lines
+            .insert(line.as_bytes(), LineMeaning::Motion(motion, note.clone()));
         self.unit.motion = Some((motion, note, no as u32));
-        self.unit.n_inputs = Some(self.unit.n_new);
+        self.unit.n_inputs = Some(self.unit.blocks.len());
         self.unit.open = false;
         Ok(())
     }
 
-    fn end_unit(&mut self, no: usize, b: &mut Direct<'_>) -> Result<()> {
+    fn end_unit<T: Target>(&mut self, no: usize, b: &mut T) -> Result<()> {
         if self.unit.is_empty() {
             return Ok(());
         }
@@ -687,8 +919,9 @@ impl State<'_> {
             motion,
             note,
             origin,
-            n_inputs: u.n_inputs.unwrap_or(u.n_new),
-            objects: &u.new[..u.n_new],
+            blocks: &u.blocks,
+            n_inputs: u.n_inputs.unwrap_or(u.blocks.len()),
+            new: &u.new[..u.n_new],
         });
         self.start_unit();
         self.summary.units += 1;
@@ -711,6 +944,15 @@ fn split_first(text: &str) -> (&str, Option<&str>) {
         Some(i) => (&text[..i], Some(&text[i + 1..])),
         None => (text, None),
     }
+}
+
+/// What an object, state or motion line says.
+enum LineMeaning {
+    /// An `O` line: the label, and the rest of the line.
+    Object(Sym, Option<Sym>),
+    State(StateLine),
+    /// An `M` line: the motion, and the rest of the line.
+    Motion(Sym, Option<Box<str>>),
 }
 
 /// What a state line says, once parsed. Lines repeat a great deal in a FOON
@@ -977,8 +1219,8 @@ mod tests {
     }
 
     #[test]
-    fn a_long_object_line_is_read_and_matched() {
-        let label = "x".repeat(8192);
+    fn an_object_line_longer_than_a_block_is_read_and_matched() {
+        let label = "x".repeat(2 * MAX_BLOCK);
         let text = format!("O\t{label}\nS\tcut\nM\tm\nO\ty\n//\nO\t{label}\nS\tcut\nM\tn\nO\tz\n");
         let f = read(&text).unwrap();
         assert_eq!(f.units().len(), 2);
