@@ -27,7 +27,7 @@ const TIE_STEPS: f64 = (1u64 << 12) as f64;
 const NEG_LOG_MAX: f64 = 27.631_021_115_928_547;
 
 /// Minimise the number of distinct units; among trees of equal size, prefer
-/// the more reliable one. A unit costs [`UNIT`] plus its `-ln(rate)` in
+/// the more reliable one. A unit costs `UNIT` (2^32) plus its `-ln(rate)` in
 /// whole steps of `NEG_LOG_MAX / TIE_STEPS` (about 0.0067: rates closer
 /// than 0.7 % apart weigh the same), so two trees of equal size compare by
 /// the sums of their rounded logarithms, exactly (docs/decisions.md).
