@@ -10,7 +10,6 @@ pub mod foon_json;
 pub mod foon_text;
 pub mod lab_json;
 pub mod lists;
-mod object_words;
 pub mod objects;
 pub mod pddl;
 pub mod prices;
@@ -25,7 +24,6 @@ pub use lists::{
     MAX_COST, MAX_SECONDS, MotionDurations, Motions, Utensils, read_costs_str, read_durations_str,
     read_motions_str, read_utensils_str,
 };
-pub(crate) use object_words::plain_object_words;
 pub use objects::{read_objects, read_objects_str};
 pub use prices::read_prices_str;
 

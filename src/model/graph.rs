@@ -651,7 +651,7 @@ fn push_set(buf: &mut Vec<u32>, list: &[ObjId]) {
     if buf[start..].windows(2).all(|w| w[0] < w[1]) {
         return;
     }
-    crate::util::small_sort::sort_small(&mut buf[start..]);
+    buf[start..].sort_unstable();
     let mut w = start;
     for r in start..buf.len() {
         if w == start || buf[r] != buf[w - 1] {

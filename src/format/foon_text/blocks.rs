@@ -14,7 +14,6 @@
 //! block met after the table was emptied simply gets a new id that stands
 //! for the same object.
 
-use crate::util::short_eq::short_eq;
 use hashbrown::HashTable;
 
 /// Block text kept at most, in bytes.
@@ -99,12 +98,12 @@ impl BlockTable {
     pub fn get(&mut self, block: &[u8], h: u64) -> Option<u32> {
         let slot = h as usize & (self.recent.len() - 1);
         let r = self.recent[slot];
-        if r.len as usize == block.len() && short_eq(text_of(&self.text, r), block) {
+        if r.len as usize == block.len() && text_of(&self.text, r) == block {
             return Some(r.id);
         }
         let text = &self.text;
         let found = *self.table.find(h, |&e| {
-            e.len as usize == block.len() && short_eq(text_of(text, e), block)
+            e.len as usize == block.len() && text_of(text, e) == block
         })?;
         self.recent[slot] = found;
         Some(found.id)

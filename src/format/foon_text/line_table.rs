@@ -5,7 +5,6 @@
 //! one hash and one comparison. The texts live end to end in one buffer,
 //! so a new line costs no allocation of its own.
 
-use crate::util::short_eq::short_eq;
 use hashbrown::HashTable;
 
 /// Line text kept at most, in bytes: a bound on the memory for a generated
@@ -62,13 +61,11 @@ impl<V> LineTable<V> {
         let h = hash(line);
         let slot = h as usize & (RECENT - 1);
         let r = self.recent[slot];
-        if r != 0 && short_eq(line_of(&self.text, &self.ends, r - 1), line) {
+        if r != 0 && line_of(&self.text, &self.ends, r - 1) == line {
             return Some(&self.values[r as usize - 1]);
         }
         let (text, ends) = (&self.text, &self.ends);
-        let i = *self
-            .table
-            .find(h, |&i| short_eq(line_of(text, ends, i), line))?;
+        let i = *self.table.find(h, |&i| line_of(text, ends, i) == line)?;
         self.recent[slot] = i + 1;
         Some(&self.values[i as usize])
     }

@@ -377,7 +377,7 @@ impl State<'_> {
     /// the end, which is left for the next run; returns the bytes taken.
     fn text<T: Target>(&mut self, text: &str, last: bool, t: &mut T) -> Result<usize> {
         let bytes = text.as_bytes();
-        let mut ends = crate::util::newlines::Newlines::new(bytes);
+        let mut ends = memchr::memchr_iter(b'\n', bytes);
         let mut pos = 0;
         while pos < bytes.len() {
             let end = ends.next().unwrap_or(bytes.len());
