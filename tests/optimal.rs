@@ -11,7 +11,7 @@
 //! * On the shared data (`FOON_DATA`), the readers agree, every sound tree
 //!   of the 25 goals runs, the optimum matches the oracle's exact search
 //!   where that search finishes, and the paper's trees are executable exactly
-//!   where the README says.
+//!   where docs/paper.md says.
 //! * The oracle itself is checked by hand on tiny FOONs.
 
 mod common;
@@ -1114,7 +1114,7 @@ fn in_sound_mode_every_tree_runs_and_the_optimum_is_never_beaten() {
 #[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
 fn the_papers_trees_are_executable_where_the_readme_says() {
     let (dir, w, e) = shared();
-    // README, "Not executable, and why": whipped cream and fried rice (all
+    // docs/paper.md, "Not executable, and why": whipped cream and fried rice (all
     // three), macaroni (heuristic 1); every other tree of the paper's goals
     // runs.
     let not = [

@@ -80,8 +80,8 @@ fn whipped_cream_and_fried_rice_are_not_executable_and_say_why() {
     }
 }
 
-/// The tie rules tried for heuristic 1 (README): none gives the paper's
-/// column, and each gives the figures the README quotes.
+/// The tie rules tried for heuristic 1 (docs/paper.md): none gives the paper's
+/// column, and each gives the figures docs/paper.md quotes.
 #[test]
 #[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
 fn no_simple_tie_rule_reproduces_heuristic_1() {

@@ -816,7 +816,7 @@ fn a_goal_label_of_millions_of_characters_is_answered_at_once() {
 /// the goal. `optimal` and `max-success` run past 20 s on it.
 fn set_cover_data() -> tempfile::TempDir {
     let dir = tempfile::tempdir().unwrap();
-    let (n, m) = (60, 40);
+    let (n, m) = (90, 60);
     let mut seed: u64 = 1;
     let mut next = || {
         seed = seed

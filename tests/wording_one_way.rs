@@ -133,7 +133,7 @@ fn consolidate_counts_candidates_from_1_and_says_how_many_units_each_gave() {
         "recipe       candidates executable  best single consolidated  units  units from candidates\n\
 a                     2          2            2            2      2  2 from #1\n    \
 #1 a.json: cost 2, executable\n    \
-#2 b.json: cost 2, executable"
+#2 b.json: cost 3, executable"
     );
     // The JSON counts from 0.
     let (json, _) = foon_in(

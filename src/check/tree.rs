@@ -841,14 +841,16 @@ fn implausible_message(
 /// and the input container of its label, the ingredients lost and the new
 /// ones gained (in no input), when there are both. The new ones are the
 /// product, made from the lost ones: neither appears from nowhere nor
-/// vanishes.
+/// vanishes. The product is one thing, as in 140 of the FOON's 146 such
+/// units: a container whose contents are swapped for several new ones is
+/// not the idiom, and each of them is a fault.
 fn turned_into(u: &ListedUnit, had: &FxHashSet<String>) -> (FxHashSet<String>, FxHashSet<String>) {
     let (mut made, mut used) = (FxHashSet::default(), FxHashSet::default());
     for o in &u.output_nodes {
         let label = phrase_key(&o.label);
         let now: FxHashSet<String> = o.ingredients.iter().map(|s| phrase_key(s)).collect();
         let new: Vec<&String> = now.iter().filter(|k| !had.contains(*k)).collect();
-        if new.is_empty() {
+        if new.len() != 1 {
             continue;
         }
         for i in u
@@ -902,14 +904,18 @@ fn conservation(units: &[ListedUnit], model: &TransitionModel, faults: &mut Vec<
                     used.extend(i.ingredients.iter().map(|g| phrase_key(g)));
                 }
             }
-            // A blend, a mix: what is new in a container is what it made.
+            // A blend, a mix: the one new thing in a container is what it
+            // made.
             for o in &u.output_nodes {
-                made.extend(
-                    o.ingredients
-                        .iter()
-                        .map(|g| phrase_key(g))
-                        .filter(|g| !had.contains(g)),
-                );
+                let new: Vec<String> = o
+                    .ingredients
+                    .iter()
+                    .map(|g| phrase_key(g))
+                    .filter(|g| !had.contains(g))
+                    .collect();
+                if new.len() == 1 {
+                    made.extend(new);
+                }
             }
         }
         // What an input holds goes with it into another container

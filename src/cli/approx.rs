@@ -54,10 +54,17 @@ pub fn run(mut a: ApproxArgs, out: &mut Out) -> Result<Done, Error> {
     a.format = a.json.or(Format::Json, a.format);
     // The report is of a directory's recipes; with one recipe it used to
     // be dropped silently (exit 0, no file).
-    if (a.html.is_some() || a.report.is_some()) && a.recipes.is_none() {
-        return Err(Error::Usage(
-            "--report (and --html) write the report of --recipes DIR; with --recipe or --ingredients there is none (use --format svg for a picture)".into(),
-        ));
+    if a.recipes.is_none() {
+        let flag = match (&a.html, &a.report) {
+            (Some(_), _) => Some("--html"),
+            (_, Some(_)) => Some("--report"),
+            _ => None,
+        };
+        if let Some(flag) = flag {
+            return Err(Error::Usage(format!(
+                "{flag} writes the report of --recipes DIR; with --recipe or --ingredients there is none (use --format svg for a picture)"
+            )));
+        }
     }
     let inputs = a.data.inputs(None);
     let data = super::exit::kept_to_exit(a.data.load()?);

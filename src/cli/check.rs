@@ -123,6 +123,17 @@ fn tree_goal(a: &CheckArgs) -> Result<Option<foon::check::tree::GoalQuery>, Erro
 }
 
 fn run_tree(a: &CheckArgs, tree: PathBuf, out: &mut Out) -> Result<Done, Error> {
+    // Told before the work, not after the check has printed its notes.
+    if let Some(o) = a
+        .output
+        .as_ref()
+        .filter(|o| o.file_name().is_none() || o.is_dir())
+    {
+        return Err(Error::Usage(format!(
+            "{}: not a file path: expected the name of a file to write",
+            o.display()
+        )));
+    }
     let input = Input::from_arg(tree);
     let inputs = a.data.inputs(None);
     inputs.stdin_once(if matches!(input, Input::Stdin) {

@@ -28,6 +28,18 @@ pub struct BtArgs {
     /// Leave out the ports (unit, motion, inputs, outputs): only each action's name, for bindings that register actions without ports.
     #[arg(long)]
     no_ports: bool,
+    /// What to print: the behavior tree is an XML document.
+    #[arg(long, value_enum, default_value = "xml")]
+    format: BtFormat,
+    /// Write the document to FILE (whole or not at all) instead of standard output.
+    #[arg(short, long, value_name = "FILE")]
+    out: Option<PathBuf>,
+}
+
+#[derive(Copy, Clone, clap::ValueEnum)]
+enum BtFormat {
+    /// BehaviorTree.CPP v4's XML.
+    Xml,
 }
 
 /// Prints the document; goals that cannot be made are a "no".
@@ -37,7 +49,11 @@ pub fn run_bt(a: BtArgs, out: &mut Out) -> Result<Done, Error> {
     let algorithm = a.algorithm.unwrap_or(foon::Algorithm::Optimal);
     match data.export_bt(&goals, algorithm, !a.no_ports)? {
         Some(xml) => {
-            out.print(&xml)?;
+            let BtFormat::Xml = a.format;
+            match &a.out {
+                Some(path) => foon::write_report(path, &xml)?,
+                None => out.print(&xml)?,
+            }
             Ok(Done::Yes)
         }
         None => {

@@ -114,9 +114,12 @@ pub struct ScheduleArgs {
     /// What to print.
     #[arg(long, value_enum, default_value = "text")]
     format: Format,
+    #[command(flatten)]
+    json: super::json_flag::JsonFlag,
 }
 
-pub fn run(a: ScheduleArgs, out: &mut Out) -> Result<Done, Error> {
+pub fn run(mut a: ScheduleArgs, out: &mut Out) -> Result<Done, Error> {
+    a.format = a.json.or(Format::Json, a.format);
     let goals = a.goal.goals()?;
     let data = super::exit::kept_to_exit(a.data.load()?);
     let tree = match a.algorithm {
