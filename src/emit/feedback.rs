@@ -3,7 +3,7 @@
 //! that does it so (`check --tree … --format feedback`, and `feedback` in
 //! the JSON).
 
-use crate::check::describe::describe;
+use crate::check::describe::{brief, describe};
 use crate::check::feedback::{Action, Advice};
 use crate::check::transitions::Implausible;
 use crate::check::tree::{Detail, Fault, TreeCheck};
@@ -45,14 +45,14 @@ fn wrong(units: &[ListedUnit], f: &Fault) -> String {
         ),
         Detail::Later { input, maker } if *maker != f.unit => format!(
             "it needs {}, which only unit {} makes, later",
-            describe(input),
+            brief(input),
             maker + 1
         ),
         Detail::Unneeded => "nothing later takes what it makes, and it is not the goal".into(),
         Detail::Repeat(j) => format!("it repeats unit {}", j + 1),
         Detail::Change(Implausible::State { state, .. }) => format!(
             "{} becomes `{state}`, which `{}` never makes in the FOON",
-            f.object.as_ref().map_or(String::new(), describe),
+            f.object.as_ref().map_or(String::new(), brief),
             u.motion_node
         ),
         _ => bare(f).to_string(),
@@ -66,7 +66,8 @@ fn todo(units: &[ListedUnit], f: &Fault, a: &Action) -> String {
         Action::KeepIn { ingredient, output } => format!(
             "add {ingredient} to the ingredients of output {} ({})",
             output + 1,
-            u.output_nodes.get(*output).map_or(String::new(), describe)
+            // Named short: one such line for each ingredient of the output.
+            u.output_nodes.get(*output).map_or(String::new(), brief)
         ),
         Action::AddOutput(o) => format!("add {} as an output", describe(o)),
         Action::MoveBefore(m) => format!("move unit {} before unit {}", m + 1, f.unit + 1),
