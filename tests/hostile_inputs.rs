@@ -251,8 +251,12 @@ fn endless_json_on_standard_input_is_refused_at_once() {
         },
     );
     r.expect(2, "error: <stdin>: ");
+    // Refused by the size read so far, or by the memory it already holds
+    // (which of the two checks comes first depends on the allocator).
+    let line = r.first_line();
     assert!(
-        r.first_line().contains(" MiB of FOON text needs about "),
+        line.contains(" MiB of FOON text needs about ")
+            || line.contains("so the whole FOON will not fit in the limit"),
         "{r:?}"
     );
 }
