@@ -435,3 +435,33 @@ fn the_human_steps_answer_is_scheduled_with_its_assignment() {
     // The schedule's probability is the assignment's.
     assert!((p.schedule.probability - a.probability).abs() < 1e-12);
 }
+
+/// A hostile pass (issue 27): 500 agents ran past a minute within the node
+/// budget, and `--max-nodes` took any number; both are refused at once.
+#[test]
+fn too_many_agents_or_nodes_are_refused_at_once() {
+    let run = |extra: &[&str]| {
+        std::process::Command::new(env!("CARGO_BIN_EXE_foon"))
+            .args(["schedule", "--goal", "tomato salad"])
+            .args(extra)
+            .output()
+            .unwrap()
+    };
+    let many: Vec<String> = (0..500).map(|i| format!("r{i}")).collect();
+    let o = run(&["--agents", &many.join(",")]);
+    assert_eq!(o.status.code(), Some(2));
+    assert_eq!(
+        String::from_utf8_lossy(&o.stderr),
+        "error: --agents names 500 agents: at most 8\n"
+    );
+    let o = run(&["--max-nodes", "18446744073709551615"]);
+    assert_eq!(o.status.code(), Some(2));
+    let long = "r".repeat(5000);
+    let o = run(&["--agents", &format!("{long},{long}")]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        o.stderr.len() < 200,
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+}

@@ -182,8 +182,14 @@ pub fn check(
 ) -> PyResult<TreeReport> {
     with_tree(py, inputs, tree, goal, |checker, t, goal| {
         let c = checker.check(t, goal);
+        // The JSON of `check --tree --format json`: the check, then what to
+        // tell a language model.
+        let v = foon::emit::feedback::CheckWithFeedback {
+            check: tree_check::json(t, &c),
+            feedback: foon::emit::feedback::json(&t.units, &c, &checker.advise(t, &c)),
+        };
         Ok(TreeReport {
-            json: serde_json::to_string(&tree_check::json(t, &c)).expect("a check serialises"),
+            json: serde_json::to_string(&v).expect("a check serialises"),
             text: tree_check::text(t, &c, checker.kitchen.is_some()),
             sound: c.sound(),
             executable: c.executable(),
@@ -205,11 +211,14 @@ pub fn repair(
         let r = checker.repair(t, goal);
         checker.write_tree(&r.tree, &out)?;
         let written = out.display().to_string();
+        let v = foon::emit::repair_left::RepairWithLeft {
+            repair: tree_check::repair_json(t, &r, &written),
+            left: foon::emit::repair_left::json(&r),
+        };
         Ok(TreeRepair {
-            json: serde_json::to_string(&tree_check::repair_json(t, &r, &written))
-                .expect("a repair serialises"),
+            json: serde_json::to_string(&v).expect("a repair serialises"),
             text: tree_check::fixes_text(&r),
-            yes: r.check.sound(),
+            yes: r.succeeded(),
         })
     })
 }

@@ -43,20 +43,50 @@ pub struct AgentArgs {
     pub max_nodes: u64,
 }
 
+/// The most agents a schedule takes: a kitchen's robots and people are a
+/// few, and the search's work per node grows with each one.
+pub const MAX_AGENTS: usize = 8;
+
+/// The largest `--max-nodes`: about ten minutes of search.
+pub const MAX_NODES: u64 = 100_000_000;
+
+/// At most 80 characters of what was typed, for messages.
+fn short(s: &str) -> String {
+    match s.char_indices().nth(80) {
+        Some((i, _)) => format!("{}…", &s[..i]),
+        None => s.to_string(),
+    }
+}
+
 impl AgentArgs {
     /// The agents as the library takes them.
     pub fn agents(&self) -> Result<Vec<Agent>, Error> {
+        if self.max_nodes > MAX_NODES {
+            return Err(Error::Usage(format!(
+                "--max-nodes {}: at most {MAX_NODES}",
+                self.max_nodes
+            )));
+        }
+        if self.agents.split(',').count() > MAX_AGENTS {
+            return Err(Error::Usage(format!(
+                "--agents names {} agents: at most {MAX_AGENTS}",
+                self.agents.split(',').count()
+            )));
+        }
         let mut agents: Vec<Agent> = Vec::new();
         for name in self.agents.split(',') {
             let name = name.trim();
             if name.is_empty() {
                 return Err(Error::Usage(format!(
                     "--agents {:?}: expected names separated by commas",
-                    self.agents
+                    short(&self.agents)
                 )));
             }
             if agents.iter().any(|a| a.name == name) {
-                return Err(Error::Usage(format!("--agents names {name:?} twice")));
+                return Err(Error::Usage(format!(
+                    "--agents names {:?} twice",
+                    short(name)
+                )));
             }
             agents.push(Agent::named(name));
         }
