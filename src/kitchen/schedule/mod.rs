@@ -369,33 +369,44 @@ fn handled(p: &Problem, u: UnitId, places: &FxHashSet<Sym>) -> Vec<Sym> {
     out
 }
 
+/// Each unit of the tree by its position in the tree's order.
+fn positions(c: &Choice) -> FxHashMap<UnitId, usize> {
+    c.units.iter().enumerate().map(|(i, &u)| (u, i)).collect()
+}
+
+/// The positions of the units that make what `u` needs (not from the
+/// kitchen), each once, in order.
+fn makers_of(p: &Problem, c: &Choice, u: UnitId, index: &FxHashMap<UnitId, usize>) -> Vec<usize> {
+    let mut ps: Vec<usize> = p
+        .required(u)
+        .iter()
+        .filter(|o| !p.in_kitchen(**o))
+        .filter_map(|o| c.maker.get(o))
+        .filter(|&&m| m != u)
+        .map(|m| index[m])
+        .collect();
+    ps.sort_unstable();
+    ps.dedup();
+    ps
+}
+
 /// The instance of a tree, and the containers' names by index.
 fn instance(p: &Problem, c: &Choice, dur: &Durations) -> (Instance, Vec<String>) {
     let n = c.units.len();
     let agents = dur.req.agents.len();
-    let index: FxHashMap<UnitId, u32> = c
-        .units
-        .iter()
-        .enumerate()
-        .map(|(i, &u)| (u, i as u32))
-        .collect();
+    let index = positions(c);
     let mut d = Vec::with_capacity(n * agents);
     let mut preds = Vec::with_capacity(n);
     for &u in &c.units {
         for a in 0..agents {
             d.push(dur.of(u, a));
         }
-        let mut ps: Vec<u32> = p
-            .required(u)
-            .iter()
-            .filter(|o| !p.in_kitchen(**o))
-            .filter_map(|o| c.maker.get(o))
-            .filter(|&&m| m != u)
-            .map(|m| index[m])
-            .collect();
-        ps.sort_unstable();
-        ps.dedup();
-        preds.push(ps);
+        preds.push(
+            makers_of(p, c, u, &index)
+                .into_iter()
+                .map(|i| i as u32)
+                .collect::<Vec<u32>>(),
+        );
     }
     let places = places(p, &c.units);
     let mut names: Vec<Sym> = Vec::new();
@@ -528,24 +539,11 @@ pub fn dependencies(
     units: &[UnitId],
 ) -> Option<(Vec<UnitId>, Vec<Vec<usize>>)> {
     let c = given_choice(p, goals, units)?;
-    let index: FxHashMap<UnitId, usize> =
-        c.units.iter().enumerate().map(|(i, &u)| (u, i)).collect();
+    let index = positions(&c);
     let preds = c
         .units
         .iter()
-        .map(|&u| {
-            let mut ps: Vec<usize> = p
-                .required(u)
-                .iter()
-                .filter(|o| !p.in_kitchen(**o))
-                .filter_map(|o| c.maker.get(o))
-                .filter(|&&m| m != u)
-                .map(|m| index[m])
-                .collect();
-            ps.sort_unstable();
-            ps.dedup();
-            ps
-        })
+        .map(|&u| makers_of(p, &c, u, &index))
         .collect();
     Some((c.units, preds))
 }
