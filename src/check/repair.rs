@@ -440,11 +440,7 @@ fn apply(t: &mut TreeFile, k: usize, d: &Detail, rc: RepairContext) -> Option<St
 /// container). Says what it did, or `None` when no later unit takes such
 /// an object.
 fn write_moved_output(t: &mut TreeFile, k: usize) -> Option<String> {
-    let made: FxHashSet<_> = t
-        .units
-        .iter()
-        .flat_map(|u| u.output_nodes.iter().map(object_key))
-        .collect();
+    let made = outputs_of(t);
     let u = &t.units[k];
     let states = |o: &ObjectSpec| -> Vec<String> {
         let mut v: Vec<String> = o.states.iter().map(|s| phrase_key(s)).collect();
@@ -524,17 +520,21 @@ fn take_changed_object(t: &mut TreeFile, k: usize) -> Option<String> {
     None
 }
 
+/// Every object some unit of the tree makes, by its key.
+fn outputs_of(t: &TreeFile) -> FxHashSet<crate::check::spelling::ObjectKey> {
+    t.units
+        .iter()
+        .flat_map(|u| u.output_nodes.iter().map(object_key))
+        .collect()
+}
+
 /// Unit `k` nothing needs changes an object (the banana peeled), and a
 /// later unit takes an object of that label that no unit makes (the banana
 /// as bought, chopped in its skin), with no unit between making one: the
 /// later unit takes unit `k`'s object instead, rather than unit `k` being
 /// dropped with the work it did. Says what it did, or `None`.
 fn rewire_changed_object(t: &mut TreeFile, k: usize) -> Option<String> {
-    let made: FxHashSet<_> = t
-        .units
-        .iter()
-        .flat_map(|u| u.output_nodes.iter().map(object_key))
-        .collect();
+    let made = outputs_of(t);
     let u = &t.units[k];
     for o in &u.output_nodes {
         let label = phrase_key(&o.label);

@@ -75,9 +75,12 @@ fn set_key(items: &[String]) -> Vec<String> {
     v
 }
 
+/// An object as spelling aside: label, states, ingredients, container.
+pub type ObjectKey = (String, Vec<String>, Vec<String>, Option<String>);
+
 /// The identity of an object up to spelling: label, states, ingredients and
 /// container, each by [`phrase_key`].
-pub fn object_key(o: &ObjectSpec) -> (String, Vec<String>, Vec<String>, Option<String>) {
+pub fn object_key(o: &ObjectSpec) -> ObjectKey {
     (
         phrase_key(&o.label),
         set_key(&o.states),
