@@ -1056,3 +1056,68 @@ fn an_answer_past_the_memory_limit_is_refused_before_it_is_made() {
     assert_eq!(r.status, 200, "{}", r.body);
     assert!(r.body.starts_with("<svg") || r.body.starts_with("<?xml"));
 }
+
+/// Issue 27, the hostile pass after its fixes: with two `Host` (or
+/// `Origin`, `Content-Type`) headers the first decided, and the authority
+/// of an absolute target (`GET http://evil.example.com/…`), which HTTP/1.1
+/// puts before `Host`, was not looked at.
+#[test]
+fn two_hosts_or_a_target_of_another_name_are_refused() {
+    let s = Server::start(&[]);
+    let own = s.addr.to_string();
+    let twice = [
+        format!(
+            "GET /api/info HTTP/1.1\r\nHost: {own}\r\nHost: evil.example.com\r\nConnection: close\r\n\r\n"
+        ),
+        format!(
+            "GET /api/info HTTP/1.1\r\nHost: {own}\r\nOrigin: http://{own}\r\nOrigin: http://evil.example.com\r\nConnection: close\r\n\r\n"
+        ),
+        format!(
+            "POST /api/search HTTP/1.1\r\nHost: {own}\r\nContent-Type: application/json\r\nContent-Type: text/plain\r\nContent-Length: 16\r\nConnection: close\r\n\r\n{{\"goal\":\"ice\"}}\n"
+        ),
+    ];
+    for head in &twice {
+        let r = s.raw(head.as_bytes());
+        assert_fails(&r, 400, "more than one", head);
+    }
+    for target in [
+        "http://evil.example.com/api/info".to_string(),
+        format!("http://evil.example.com:{}/api/info", s.addr.port()),
+        format!("http://localhost:{}/api/info", s.addr.port()),
+    ] {
+        let head = format!("GET {target} HTTP/1.1\r\nHost: {own}\r\nConnection: close\r\n\r\n");
+        let r = s.raw(head.as_bytes());
+        assert_fails(&r, 403, "the target names", &target);
+    }
+    let head =
+        format!("GET http://{own}/api/info HTTP/1.1\r\nHost: {own}\r\nConnection: close\r\n\r\n");
+    assert_eq!(s.raw(head.as_bytes()).status, 200, "its own name");
+}
+
+/// 256 connections that each sent half a head held every connection slot
+/// until the head timeout (10 s; about 15 s in all): now the oldest one
+/// serving no request is closed for a new client.
+#[test]
+fn half_sent_heads_do_not_hold_the_server_off() {
+    use std::io::Write;
+    let s = Server::start(&[]);
+    let started = std::time::Instant::now();
+    let mut held = Vec::new();
+    for _ in 0..256 {
+        let mut c = std::net::TcpStream::connect(s.addr).unwrap();
+        c.write_all(b"GET /api/info HTTP/1.1\r\nHost: localhost\r\n")
+            .unwrap();
+        held.push(c);
+    }
+    for path in ["/api/info", "/api/search?goal=lemonade"] {
+        let asked = std::time::Instant::now();
+        let r = s.get(path);
+        assert_eq!(r.status, 200, "{path}: {r:?}");
+        assert!(
+            asked.elapsed() < std::time::Duration::from_secs(2),
+            "{path}: {:?}",
+            asked.elapsed()
+        );
+    }
+    assert!(started.elapsed() < std::time::Duration::from_secs(8));
+}

@@ -11,6 +11,7 @@ mod guard;
 mod listen;
 mod params;
 mod routes;
+mod shed;
 
 use super::args::DataArgs;
 use super::exit::Done;

@@ -12,7 +12,7 @@
 //!   a `no-cors` fetch cannot).
 
 use super::answer::Fail;
-use axum::http::{HeaderMap, Method, StatusCode, header};
+use axum::http::{HeaderMap, Method, StatusCode, Uri, header};
 use std::net::IpAddr;
 
 /// The hosts the server answers to.
@@ -60,10 +60,26 @@ impl Hosts {
         }
     }
 
-    /// Refuses a request from where the server does not answer (403), or a
-    /// `POST` whose body is not said to be JSON (415).
-    pub fn check(&self, method: &Method, headers: &HeaderMap) -> Result<(), Fail> {
+    /// Refuses a request from where the server does not answer (403), one
+    /// that names where it goes twice (400), or a `POST` whose body is not
+    /// said to be JSON (415).
+    pub fn check(&self, method: &Method, uri: &Uri, headers: &HeaderMap) -> Result<(), Fail> {
         let quoted = |v: &str| format!("{:?}", foon::error::excerpt(v));
+        // Two of a header the checks read: which one a proxy or a browser
+        // would take is not known, so neither is.
+        for name in [
+            header::HOST,
+            header::ORIGIN,
+            header::CONTENT_TYPE,
+            header::HeaderName::from_static("sec-fetch-site"),
+        ] {
+            if headers.get_all(&name).iter().nth(1).is_some() {
+                return Err(Fail {
+                    status: StatusCode::BAD_REQUEST,
+                    message: format!("the request has more than one {name} header"),
+                });
+            }
+        }
         let Some(host) = headers.get(header::HOST) else {
             return Err(forbidden("the request has no Host header".into()));
         };
@@ -73,6 +89,19 @@ impl Hosts {
                 "Host {} is not this server's: it answers to localhost, loopback addresses and the address it listens on (foon serve --host NAME to add a name)",
                 quoted(host)
             )));
+        }
+        // An absolute target (`GET http://name/api/info`) names the host
+        // again, and HTTP/1.1 says it wins over `Host`: it must be this
+        // server's as well, and the same.
+        if let Some(authority) = uri.authority() {
+            let a = authority.as_str();
+            if !self.allows(&host_part(a)) || !a.eq_ignore_ascii_case(host) {
+                return Err(forbidden(format!(
+                    "the target names {}, not this server's Host {}",
+                    quoted(a),
+                    quoted(host)
+                )));
+            }
         }
         if let Some(origin) = headers.get(header::ORIGIN) {
             let origin = origin.to_str().unwrap_or("");

@@ -251,7 +251,10 @@ async fn from_here(
     request: axum::extract::Request,
     next: axum::middleware::Next,
 ) -> Response {
-    match s.hosts.check(request.method(), request.headers()) {
+    match s
+        .hosts
+        .check(request.method(), request.uri(), request.headers())
+    {
         Ok(()) => next.run(request).await,
         Err(f) => f.into_response(),
     }
