@@ -368,6 +368,17 @@ fn the_command_refuses_a_bad_duration_list_with_status_2() {
     assert_eq!(bad.status.code(), Some(2));
     let err = String::from_utf8_lossy(&bad.stderr);
     assert!(err.contains("durations.txt:2"), "{err}");
+    // A motion on two lines, as a prices list refuses a thing priced twice
+    // (issue 27: the last line won, silently).
+    let twice = dir.path().join("twice.txt");
+    std::fs::write(&twice, "chop\t30\nstir\t20\n Chop \t40\n").unwrap();
+    let bad = run(&["--durations", twice.to_str().unwrap()]);
+    assert_eq!(bad.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&bad.stderr);
+    assert!(
+        err.contains("twice.txt:3: `chop` has a duration already, on line 1"),
+        "{err}"
+    );
     let good = run(&["--agents", "left-arm,right-arm", "--format", "json"]);
     assert_eq!(
         good.status.code(),

@@ -22,14 +22,19 @@ fn content_lines(text: &str) -> impl Iterator<Item = (usize, &str)> {
 }
 
 /// `motion<TAB>number` lines, each number checked by `check` (which says
-/// what is wrong with it); `what` names the number in messages.
+/// what is wrong with it); `what` names the number in messages. With
+/// `once` (the number's noun), a motion on two lines is an error at the
+/// second (else the last line wins, as the lab's lists have always been
+/// read).
 fn read_motion_numbers(
     text: &str,
     name: &str,
     what: &str,
+    once: Option<&str>,
     check: impl Fn(&str) -> Result<f64, String>,
 ) -> Result<FxHashMap<String, f64>> {
     let mut numbers = FxHashMap::default();
+    let mut lines: FxHashMap<String, usize> = FxHashMap::default();
     for (no, line) in content_lines(text) {
         let Some((motion, number)) = line.rsplit_once('\t') else {
             return Err(Error::parse(
@@ -57,6 +62,18 @@ fn read_motion_numbers(
             ));
         }
         let n = check(number.trim()).map_err(|m| Error::parse(name, no, m))?;
+        if let Some(noun) = once {
+            if let Some(first) = lines.insert(motion.to_string(), no) {
+                return Err(Error::parse(
+                    name,
+                    no,
+                    format!(
+                        "`{}` has a {noun} already, on line {first}: expected one line for each motion",
+                        crate::error::excerpt(&motion)
+                    ),
+                ));
+            }
+        }
         numbers.insert(motion.into_owned(), n);
     }
     Ok(numbers)
@@ -131,7 +148,7 @@ pub fn read_motions_str(text: &str, name: &str) -> Result<Motions> {
         let rates = read_motion_json(text, name, "success rate", |r| (0.0..=1.0).contains(&r))?;
         return Ok(Motions { rates });
     }
-    let rates = read_motion_numbers(text, name, "success rate", |s| {
+    let rates = read_motion_numbers(text, name, "success rate", None, |s| {
         let r: f64 = s.parse().map_err(|_| {
             format!(
                 "success rate `{}` is not a number in [0, 1]",
@@ -166,7 +183,7 @@ pub fn read_costs_str(text: &str, name: &str) -> Result<MotionCosts> {
             default: 1.0,
         });
     }
-    let per_motion = read_motion_numbers(text, name, "cost", |s| {
+    let per_motion = read_motion_numbers(text, name, "cost", None, |s| {
         s.parse()
             .ok()
             .filter(|c: &f64| (0.0..=MAX_COST).contains(c))
@@ -192,7 +209,7 @@ pub const MAX_SECONDS: f64 = 1e6;
 /// seconds a number above 0 and at most [`MAX_SECONDS`], kept to the
 /// millisecond (at least one).
 pub fn read_durations_str(text: &str, name: &str) -> Result<MotionDurations> {
-    let seconds = read_motion_numbers(text, name, "seconds", |s| {
+    let seconds = read_motion_numbers(text, name, "seconds", Some("duration"), |s| {
         s.parse()
             .ok()
             .filter(|c: &f64| *c > 0.0 && *c <= MAX_SECONDS)

@@ -8,6 +8,7 @@
 
 pub mod foon_json;
 pub mod foon_text;
+pub mod keys_once;
 pub mod lab_json;
 pub mod lists;
 pub mod objects;

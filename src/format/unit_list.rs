@@ -134,6 +134,17 @@ pub fn read_unit_list_str(text: &str, name: &str) -> Result<Vec<ReadUnit>> {
         Err(e) if e.to_string().starts_with("duplicate field") => {
             return Err(located(e, name, "each key once in an object"));
         }
+        Err(e) => {
+            // The typed read stopped at its first error, before any key
+            // given twice further on, and the lenient read below would keep
+            // the last of two: look for one first (issue 27).
+            if let Err(d) = serde_json::from_str::<crate::format::keys_once::KeysOnce>(text)
+                && d.is_data()
+            {
+                return Err(located(d, name, "each key once in an object"));
+            }
+            Err(e)
+        }
         other => other,
     };
     if let Ok(units) = strict
