@@ -34,8 +34,16 @@ impl fmt::Display for ParseError {
 /// as `\n`, `\r`, `\t`, so that the message stays one `FILE:LINE:` line
 /// that editors and scripts can parse.
 pub fn shown_path(path: &str) -> std::borrow::Cow<'_, str> {
+    // A path no file can have (longer than Linux's PATH_MAX, or a part past
+    // NAME_MAX) is quoted as any input is, cut: a user's real path, however
+    // long, is shown whole so that it can be found.
+    let path = if path.len() > 4096 || path.split('/').any(|part| part.len() > 255) {
+        excerpt(path)
+    } else {
+        std::borrow::Cow::Borrowed(path)
+    };
     if !path.contains(['\n', '\r', '\t']) {
-        return std::borrow::Cow::Borrowed(path);
+        return path;
     }
     std::borrow::Cow::Owned(
         path.replace('\n', "\\n")

@@ -564,6 +564,26 @@ fn a_thing_priced_twice_and_a_key_twice_are_errors_at_their_lines() {
     let r = run(&["check", "--tree", &tree], None, &quick());
     r.expect(2, &format!("error: {tree}:1:"));
     assert!(r.stderr.contains("duplicate field `label`"), "{}", r.stderr);
+    // Behind a first defect the typed read stops at (an unknown key, a
+    // number for a word), a key twice was read leniently, the last kept:
+    // the unit's key, an object's key the form does not have, a key twice
+    // in the second unit.
+    let behind = [
+        r#"[{"input_nodes": [{"label": "a", "colour": 1}], "motion_node": "mix",
+"motion_node": "stir", "output_nodes": [{"label": "a", "states": ["mixed"]}]}]"#,
+        r#"[{"input_nodes": [{"label": "a", "states": [3]}], "motion_node": "mix", "output_nodes": []},
+{"input_nodes": [{"label": "a", "colour": 1,
+"colour": 2}], "motion_node": "mix", "output_nodes": []}]"#,
+        r#"[{"input_nodes": [{"label": "a", "states": [3]}], "motion_node": "mix", "output_nodes": []},
+{"input_nodes": [{"label": "a"}], "motion_node": "mix", "output_nodes": [{"label": "b",
+"label": "c"}]}]"#,
+    ];
+    for (i, (text, line)) in behind.into_iter().zip([2, 3, 3]).enumerate() {
+        let tree = write(t.path(), &format!("behind{i}.json"), text);
+        let r = run(&["check", "--tree", &tree], None, &quick());
+        r.expect(2, &format!("error: {tree}:{line}:"));
+        assert!(r.stderr.contains("given twice"), "{i}: {}", r.stderr);
+    }
 }
 
 /// Item 9: `check --plan` quoted a 10 KB action name whole, and a prices
@@ -632,4 +652,289 @@ fn inputs_the_foon_lacks_are_repaired_without_a_problem_each() {
     );
     assert_eq!(r.code, Some(1), "{}", r.stderr);
     assert!(r.elapsed.as_secs() < 10, "{:?}", r.elapsed);
+}
+
+/// Item 1, the time: the advice for each fault looked the ingredient up in
+/// every unit of the FOON, about 3.5 ms a fault on the shared data (10,000
+/// ingredients: 36 s, release), and the check of a unit of thousands of
+/// inputs scanned every output per input. 1,500 ingredients that vanish
+/// and 1,500 that appear, checked, advised and repaired against the shared
+/// data.
+#[test]
+fn a_check_of_thousands_of_ingredients_against_the_foon_is_quick() {
+    let n = 1500;
+    let t = tempfile::tempdir().unwrap();
+    let tree = json!([{
+        "input_nodes": [obj("bowl", &[], (0..n).map(|j| format!("i{j}")).collect())],
+        "motion_node": "mix",
+        "output_nodes": [obj("bowl", &["mixed"], (0..n).map(|j| format!("k{j}")).collect())],
+    }]);
+    let path = write(t.path(), "t.json", &tree.to_string());
+    let out = t.path().join("r.json").display().to_string();
+    let d = data();
+    // The JSON and the text are made from the same check and advice.
+    let runs: [&[&str]; 2] = [
+        &["--format", "feedback"],
+        &["--repair", "-o", &out, "--format", "feedback"],
+    ];
+    for extra in runs {
+        let mut args = vec!["check", "--tree", &path, "--data", &d];
+        args.extend_from_slice(extra);
+        let r = run(&args, None, &quick());
+        assert_eq!(r.code, Some(1), "{extra:?}: {}", r.stderr);
+        assert!(
+            r.elapsed < std::time::Duration::from_secs(6),
+            "{extra:?}: {:?}",
+            r.elapsed
+        );
+    }
+    // The repaired tree, a unit of 1,501 inputs, checked again.
+    let r = run(&["check", "--tree", &out, "--data", &d], None, &quick());
+    assert_eq!(r.code, Some(0), "sound once repaired: {}", r.stderr);
+    assert!(
+        r.elapsed < std::time::Duration::from_secs(4),
+        "{:?}",
+        r.elapsed
+    );
+}
+
+/// The longest run of `x` in a line: every huge input below is made of
+/// them, and nothing else the commands print holds more than a few.
+fn longest_x_run(text: &str) -> usize {
+    text.lines()
+        .flat_map(|l| l.split(|c| c != 'x').map(str::len))
+        .max()
+        .unwrap_or(0)
+}
+
+/// Item 9, the rest: a motion name, a label, an ingredient of 500,000
+/// characters (here 100,000) were quoted whole in fault and feedback lines, `approx`
+/// echoed a long dish type, and usage errors quoted an argument whole
+/// (`-a`, a file name too long to exist). Every line quotes at most about
+/// 100 characters of an input.
+#[test]
+fn no_message_quotes_more_than_a_line_of_a_huge_name() {
+    // 100,000 characters (the hostile pass used 500,000) keep the test
+    // quick in a debug build; one argument may not pass 128 KiB anyway
+    // (MAX_ARG_STRLEN).
+    let huge = "x".repeat(100_000);
+    let arg = huge.clone();
+    let t = tempfile::tempdir().unwrap();
+    let tree = json!([{
+        "input_nodes": [obj(&huge, &[&huge], vec![huge.clone()]), obj("bowl", &[], vec![])],
+        "motion_node": huge,
+        "output_nodes": [obj("bowl", &["mixed"], vec![format!("{huge}y")])],
+    }]);
+    let path = write(t.path(), "t.json", &tree.to_string());
+    let d = data();
+    let check = |extra: &[&str]| {
+        let mut args = vec!["check", "--tree", &path, "--data", &d];
+        args.extend_from_slice(extra);
+        run(&args, None, &quick())
+    };
+    for format in ["text", "feedback"] {
+        let r = check(&["--format", format]);
+        assert_eq!(r.code, Some(1), "{format}: {}", r.stderr);
+        let text = String::from_utf8_lossy(&r.stdout);
+        assert!(text.contains("xxxxxxxx"), "{format}: the name is quoted");
+        assert!(
+            longest_x_run(&text) <= 100,
+            "{format}: {}",
+            longest_x_run(&text)
+        );
+    }
+    // The JSON carries the tree's objects as data; its messages and
+    // instructions are lines like the others.
+    let r = check(&["--format", "json"]);
+    let v: serde_json::Value = serde_json::from_slice(&r.stdout).unwrap();
+    let words: Vec<&str> = v["faults"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|f| f["message"].as_str().unwrap())
+        .chain(
+            v["feedback"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|f| f["instruction"].as_str().unwrap()),
+        )
+        .collect();
+    assert!(words.len() >= 3, "{words:?}");
+    for w in words {
+        assert!(longest_x_run(w) <= 100, "{}", longest_x_run(w));
+    }
+    let out = t.path().join("r.json").display().to_string();
+    let r = check(&["--repair", "-o", &out]);
+    let all = format!("{}{}", String::from_utf8_lossy(&r.stdout), r.stderr);
+    assert!(
+        longest_x_run(&all) <= 100,
+        "repair: {}",
+        longest_x_run(&all)
+    );
+    // A dish type, a goal, an algorithm, a file name no file can have.
+    let long_dir = t.path().join("x".repeat(300)).join("k.json");
+    let long_dir = long_dir.display().to_string();
+    let recipe = format!("{arg}: tomato (chopped), cucumber");
+    let runs: Vec<Vec<&str>> = vec![
+        vec!["approx", "--data", &d, "--ingredients", &recipe],
+        vec!["search", "--data", &d, "--goal", &arg],
+        vec!["search", "--data", &d, "--goal", "ice", "-a", &arg],
+        vec![
+            "search",
+            "--data",
+            &d,
+            "--goal",
+            "ice",
+            "--kitchen",
+            &long_dir,
+        ],
+        vec!["check", "--tree", &long_dir],
+    ];
+    for args in runs {
+        let r = run(&args, None, &quick());
+        assert!(!r.stderr.contains("panicked"), "{}", r.stderr);
+        let all = format!("{}{}", String::from_utf8_lossy(&r.stdout), r.stderr);
+        assert!(all.contains("xxxxxxxx"), "{:?}: {all:.300}", &args[..1]);
+        assert!(
+            longest_x_run(&all) <= 100,
+            "{:?}: {} ({:.300})",
+            &args[..1],
+            longest_x_run(&all),
+            all
+        );
+    }
+}
+
+/// Item 2, the text and the behavior tree: `search --format text` and
+/// `export bt` made their whole answer before
+/// writing it, outside the memory limit (a chain of 1,500 units of
+/// 2,000-character labels: 12 MB of text, 17 MB above what the search
+/// held). The limit is set 8 MiB above the peak of the streamed JSON
+/// answer of the same tree: the text is refused before it is made.
+#[test]
+fn the_text_answer_of_a_wide_chain_stays_within_the_memory_limit() {
+    let n = 1500;
+    let label = "c".repeat(2000);
+    let t = tempfile::tempdir().unwrap();
+    let mut chain = String::new();
+    for i in 0..n {
+        chain += &format!(
+            "O\t{label}{i}\nS\traw\nM\tmix\nO\t{label}{}\nS\traw\n//\n",
+            i + 1
+        );
+    }
+    let foon = write(t.path(), "chain.txt", &chain);
+    let kitchen = write(
+        t.path(),
+        "k.json",
+        &format!(r#"[{{"label": "{label}0", "states": ["raw"]}}]"#),
+    );
+    let goal = format!(r#"{{"label": "{label}{n}", "states": ["raw"]}}"#);
+    let search = |format: &str, limit: Option<&str>| {
+        let mut args = vec![
+            "search",
+            "--foon",
+            &foon,
+            "--kitchen",
+            &kitchen,
+            "--goal-json",
+            &goal,
+            "-a",
+            "gbfs-inputs",
+            "--format",
+            format,
+        ];
+        if let Some(l) = limit {
+            args.extend(["--memory-limit", l]);
+        }
+        run(&args, None, &quick())
+    };
+    let streamed = search("json", None);
+    assert_eq!(streamed.code, Some(0), "{}", streamed.stderr);
+    let limit = (streamed.hwm >> 20) + 8;
+    for format in ["text", "foon"] {
+        let r = search(format, Some(&limit.to_string()));
+        assert!(
+            r.hwm < limit << 20,
+            "{format}: peak {} MiB, limit {limit}",
+            r.hwm >> 20
+        );
+        if r.code != Some(0) {
+            r.expect(2, "error: ");
+            assert!(
+                r.stderr.contains("writing the tree as text needs about"),
+                "{}",
+                r.stderr
+            );
+        }
+    }
+    // The behavior tree's XML is made whole too.
+    let mib = limit.to_string();
+    let r = run(
+        &[
+            "export",
+            "bt",
+            "--foon",
+            &foon,
+            "--kitchen",
+            &kitchen,
+            "--goal-json",
+            &goal,
+            "-a",
+            "gbfs-inputs",
+            "--memory-limit",
+            &mib,
+        ],
+        None,
+        &quick(),
+    );
+    assert!(r.hwm < limit << 20, "export bt: peak {} MiB", r.hwm >> 20);
+    if r.code != Some(0) {
+        r.expect(2, "error: ");
+        assert!(
+            r.stderr.contains("writing the behavior tree needs about"),
+            "{}",
+            r.stderr
+        );
+    }
+}
+
+/// Item 4, the command's half: `experiment --goals` with a goal label of
+/// 2,000,000 characters spent 18.8 s in the closest-label suggestion and
+/// ignored Ctrl-C meanwhile. Interrupted half a second in, it ends within
+/// 3 s (130, or 0 when it was already done).
+#[test]
+fn an_experiment_on_a_huge_goal_label_stops_at_ctrl_c() {
+    let t = tempfile::tempdir().unwrap();
+    let goals = write(
+        t.path(),
+        "g.json",
+        &format!(r#"[{{"label": "{}"}}]"#, "salad".repeat(400_000)),
+    );
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_foon"))
+        .args(["experiment", "--data", &data(), "--goals", &goals])
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(500));
+    unsafe { libc::kill(child.id() as i32, libc::SIGINT) };
+    let signalled = std::time::Instant::now();
+    let status = loop {
+        if let Some(s) = child.try_wait().unwrap() {
+            break s;
+        }
+        if signalled.elapsed() > std::time::Duration::from_secs(10) {
+            let _ = child.kill();
+            panic!("still running 10 s after Ctrl-C");
+        }
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    };
+    assert!(
+        signalled.elapsed() < std::time::Duration::from_secs(3),
+        "{:?}",
+        signalled.elapsed()
+    );
+    assert!(matches!(status.code(), Some(0 | 1 | 130)), "{status:?}");
 }

@@ -83,6 +83,14 @@ impl Dataset {
             .map(|s| p.foon.names.resolve(s).to_string())
             .collect::<Vec<_>>()
             .join(" + ");
+        // The XML is made whole before it is written: about the text
+        // answer's size a unit (a chain of 20,000 units: 2.1 MB of XML,
+        // 4.3 MB of peak growth; 7.5 MB estimated), refused first when it
+        // would not fit (issue 27).
+        self.room(
+            "writing the behavior tree",
+            crate::emit::text::bytes_for(p, &order),
+        )?;
         Ok(Some(crate::emit::bt::xml(p, &title, &order, &preds, ports)))
     }
 }

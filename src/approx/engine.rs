@@ -510,6 +510,7 @@ impl<'a> Approximator<'a> {
             );
         };
         let tp = self.sim.phrase(t);
+        let t = crate::error::excerpt(t);
         let mut scored: Vec<(usize, f32)> = self
             .dishes()
             .iter()

@@ -6,8 +6,10 @@ use crate::check::spelling::phrase_key;
 use crate::check::transitions::{Implausible, TransitionModel};
 use crate::check::tree::{Detail, Fault, TreeCheck};
 use crate::format::unit_list::ListedUnit;
-use crate::model::graph::Foon;
+use crate::model::graph::{Foon, UnitId};
+use crate::model::object::ObjId;
 use crate::model::object::ObjectSpec;
+use rustc_hash::FxHashMap;
 
 /// What to do about one fault.
 #[derive(Clone, Debug, PartialEq)]
@@ -68,11 +70,12 @@ pub fn advise(
     foon: &Foon,
     model: &TransitionModel,
 ) -> Vec<Advice> {
+    let mut look = Lookup::new(foon);
     c.faults
         .iter()
         .enumerate()
         .map(|(i, f)| {
-            let (action, example) = advice(units, f, foon, model);
+            let (action, example) = advice(units, f, &mut look, model);
             Advice {
                 fault: i,
                 action,
@@ -82,10 +85,75 @@ pub fn advise(
         .collect()
 }
 
+type Found = Option<(ObjectSpec, String)>;
+
+/// The FOON's inputs by the key of their label, built at the first fault
+/// that needs it, and the answers already given: a unit of thousands of
+/// ingredients has a fault each, and a scan of the whole FOON per fault
+/// made the advice the slowest part of a check (issue 27).
+struct Lookup<'a> {
+    foon: &'a Foon,
+    inputs: Option<FxHashMap<String, Vec<(UnitId, ObjId)>>>,
+    found: FxHashMap<(String, String, Option<String>), Found>,
+    making: FxHashMap<(String, String), Option<String>>,
+}
+
+impl<'a> Lookup<'a> {
+    fn new(foon: &'a Foon) -> Self {
+        Lookup {
+            foon,
+            inputs: None,
+            found: FxHashMap::default(),
+            making: FxHashMap::default(),
+        }
+    }
+
+    fn input(&mut self, motion: &str, ingredient: &str, into: Option<&str>) -> Found {
+        let key = (
+            motion.to_string(),
+            phrase_key(ingredient),
+            into.map(phrase_key),
+        );
+        if let Some(f) = self.found.get(&key) {
+            return f.clone();
+        }
+        let foon = self.foon;
+        let inputs = self.inputs.get_or_insert_with(|| {
+            let mut m: FxHashMap<String, Vec<(UnitId, ObjId)>> = FxHashMap::default();
+            for u in foon.unit_ids() {
+                for &i in foon.inputs(u) {
+                    let l = phrase_key(foon.names.resolve(foon.object(i).label()));
+                    m.entry(l).or_default().push((u, i));
+                }
+            }
+            m
+        });
+        let f = foon_input(
+            foon,
+            inputs.get(&key.1).map_or(&[][..], |v| v),
+            motion,
+            &key.1,
+            key.2.as_deref(),
+        );
+        self.found.insert(key, f.clone());
+        f
+    }
+
+    fn making(&mut self, motion: &str, state: &str) -> Option<String> {
+        let key = (motion.to_string(), phrase_key(state));
+        if let Some(f) = self.making.get(&key) {
+            return f.clone();
+        }
+        let f = foon_motion_making(self.foon, motion, &key.1);
+        self.making.insert(key, f.clone());
+        f
+    }
+}
+
 fn advice(
     units: &[ListedUnit],
     f: &Fault,
-    foon: &Foon,
+    look: &mut Lookup,
     model: &TransitionModel,
 ) -> (Action, Option<String>) {
     let u = &units[f.unit];
@@ -93,7 +161,7 @@ fn advice(
     match &f.detail {
         Detail::Appears { ingredient, output } => {
             let into = u.output_nodes.get(*output).map(|o| o.label.as_str());
-            match foon_input(foon, &motion, ingredient, into) {
+            match look.input(&motion, ingredient, into) {
                 Some((spec, at)) => (Action::AddInput(spec), Some(at)),
                 None => (
                     Action::AddInput(ObjectSpec {
@@ -151,10 +219,7 @@ fn advice(
                 .as_ref()
                 .map_or(String::new(), |o| phrase_key(&o.label));
             match model.motions_giving(&label, state).first() {
-                Some(m) => (
-                    Action::UseMotion(m.clone()),
-                    foon_motion_making(foon, m, state),
-                ),
+                Some(m) => (Action::UseMotion(m.clone()), look.making(m, state)),
                 None => (Action::AsTheFaultSays, None),
             }
         }
@@ -200,57 +265,47 @@ fn well_formed(o: &ObjectSpec) -> ObjectSpec {
     }
 }
 
-/// An input of a FOON unit that is the ingredient: of a unit of this motion
-/// putting it into an object of label `into` first, then of this motion,
-/// then of any; with the unit's `file:line`.
+/// An input of a FOON unit that is the ingredient (key `want`; `of_it`
+/// the FOON's inputs of that key, in order): of a unit of this motion
+/// putting it into an object of label key `into` first, then of this
+/// motion, then of any; with the unit's `file:line`.
 fn foon_input(
     foon: &Foon,
+    of_it: &[(UnitId, ObjId)],
     motion: &str,
-    ingredient: &str,
+    want: &str,
     into: Option<&str>,
-) -> Option<(ObjectSpec, String)> {
-    let want = phrase_key(ingredient);
-    let into = into.map(phrase_key);
-    let mut best: Option<(u8, ObjectSpec, String)> = None;
-    for u in foon.unit_ids() {
+) -> Found {
+    let mut best: Option<(u8, ObjId, UnitId)> = None;
+    for &(u, i) in of_it {
         let same_motion = foon.motion_name(u) == motion;
-        for &i in foon.inputs(u) {
-            let o = foon.object(i);
-            if phrase_key(foon.names.resolve(o.label())) != want {
-                continue;
+        let fills = into.is_some_and(|c| {
+            foon.outputs(u).iter().any(|&x| {
+                let x = foon.object(x);
+                phrase_key(foon.names.resolve(x.label())) == c
+                    && x.ingredients()
+                        .iter()
+                        .any(|&g| phrase_key(foon.names.resolve(g)) == want)
+            })
+        });
+        let rank = match (same_motion, fills) {
+            (true, true) => 0,
+            (true, false) => 1,
+            (false, true) => 2,
+            (false, false) => 3,
+        };
+        if best.is_none_or(|(r, _, _)| rank < r) {
+            best = Some((rank, i, u));
+            if rank == 0 {
+                break;
             }
-            let fills = into.as_ref().is_some_and(|c| {
-                foon.outputs(u).iter().any(|&x| {
-                    let x = foon.object(x);
-                    phrase_key(foon.names.resolve(x.label())) == *c
-                        && x.ingredients()
-                            .iter()
-                            .any(|&g| phrase_key(foon.names.resolve(g)) == want)
-                })
-            });
-            let rank = match (same_motion, fills) {
-                (true, true) => 0,
-                (true, false) => 1,
-                (false, true) => 2,
-                (false, false) => 3,
-            };
-            if best.as_ref().is_none_or(|(r, _, _)| rank < *r) {
-                best = Some((rank, o.to_spec(&foon.names), foon.locate(u)));
-                if rank == 0 {
-                    break;
-                }
-            }
-        }
-        if best.as_ref().is_some_and(|(r, _, _)| *r == 0) {
-            break;
         }
     }
-    best.map(|(_, s, at)| (s, at))
+    best.map(|(_, i, u)| (foon.object(i).to_spec(&foon.names), foon.locate(u)))
 }
 
-/// A FOON unit of `motion` that gives something `state`.
-fn foon_motion_making(foon: &Foon, motion: &str, state: &str) -> Option<String> {
-    let want = phrase_key(state);
+/// A FOON unit of `motion` that gives something a state of key `want`.
+fn foon_motion_making(foon: &Foon, motion: &str, want: &str) -> Option<String> {
     foon.unit_ids()
         .filter(|&u| foon.motion_name(u) == motion)
         .find(|&u| {

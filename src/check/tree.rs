@@ -289,7 +289,12 @@ pub fn add_units(
 
 /// `unit 9 (pour)`: a unit as messages name it.
 fn unit_name(units: &[ListedUnit], k: usize) -> String {
-    format!("unit {} ({})", k + 1, units[k].motion_node)
+    format!("unit {} ({})", k + 1, cut(&units[k].motion_node))
+}
+
+/// A word of the input as a message quotes it: at most 80 characters.
+fn cut(s: &str) -> std::borrow::Cow<'_, str> {
+    crate::error::excerpt(s)
 }
 
 /// Checks a tree: its units in the order written, with their lines and the
@@ -449,8 +454,9 @@ fn form(units: &[ListedUnit], cx: Context, faults: &mut Vec<Fault>) {
         {
             push(
                 format!(
-                    "{}: the motion `{base}` is in neither the motion list nor the FOON",
-                    unit_name(units, k)
+                    "{}: the motion `{}` is in neither the motion list nor the FOON",
+                    unit_name(units, k),
+                    cut(base)
                 ),
                 None,
                 Detail::UnknownMotion(base.to_string()),
@@ -749,10 +755,12 @@ fn transitions(
                     unit: k,
                     kind: FaultKind::Transition,
                     message: format!(
-                        "{} takes {} from {}: no `{motion}` in the FOON takes what a `{before}` made",
+                        "{} takes {} from {}: no `{}` in the FOON takes what a `{}` made",
                         unit_name(units, k),
                         describe(&spec),
-                        unit_name(units, j)
+                        unit_name(units, j),
+                        cut(&motion),
+                        cut(&before)
                     ),
                     object: Some(spec),
                     detail: Detail::Change(bad),
@@ -771,7 +779,7 @@ fn a_or_an(label: &str) -> String {
         .chars()
         .next()
         .is_some_and(|c| "aeiouAEIOU".contains(c));
-    format!("{} {label}", if vowel { "an" } else { "a" })
+    format!("{} {}", if vowel { "an" } else { "a" }, cut(label))
 }
 
 fn implausible_message(
@@ -783,19 +791,22 @@ fn implausible_message(
 ) -> String {
     let unit = unit_name(units, k);
     let d = describe(o);
+    let motion = cut(motion);
     let list = |v: &[String]| {
         if v.is_empty() {
             "nothing".to_string()
         } else {
-            v.join(", ")
+            v.iter().map(|s| cut(s)).collect::<Vec<_>>().join(", ")
         }
     };
     let written = |key: &str| {
-        o.states
+        cut(&o
+            .states
             .iter()
             .find(|s| phrase_key(s) == key)
             .cloned()
-            .unwrap_or_else(|| key.to_string())
+            .unwrap_or_else(|| key.to_string()))
+        .into_owned()
     };
     match bad {
         Implausible::State {
@@ -820,7 +831,7 @@ fn implausible_message(
             if made_by.is_empty() {
                 format!("no motion in the FOON makes anything `{}`", written(state))
             } else {
-                format!("`{}` comes from {}", written(state), made_by.join(", "))
+                format!("`{}` comes from {}", written(state), list(made_by))
             }
         ),
         Implausible::Move => {
@@ -830,7 +841,10 @@ fn implausible_message(
             format!("{unit}: {d} gains ingredients, which `{motion}` never adds in the FOON")
         }
         Implausible::Succession { before } => {
-            format!("{unit}: no `{motion}` in the FOON takes what a `{before}` made")
+            format!(
+                "{unit}: no `{motion}` in the FOON takes what a `{}` made",
+                cut(before)
+            )
         }
     }
 }
@@ -846,6 +860,15 @@ fn implausible_message(
 /// not the idiom, and each of them is a fault.
 fn turned_into(u: &ListedUnit, had: &FxHashSet<String>) -> (FxHashSet<String>, FxHashSet<String>) {
     let (mut made, mut used) = (FxHashSet::default(), FxHashSet::default());
+    // The inputs' contents by the key of their label, keyed once: a scan of
+    // every input per output was quadratic in a wide unit.
+    let mut by_label: FxHashMap<String, Vec<Vec<String>>> = FxHashMap::default();
+    for i in &u.input_nodes {
+        by_label
+            .entry(phrase_key(&i.label))
+            .or_default()
+            .push(i.ingredients.iter().map(|s| phrase_key(s)).collect());
+    }
     for o in &u.output_nodes {
         let label = phrase_key(&o.label);
         let now: FxHashSet<String> = o.ingredients.iter().map(|s| phrase_key(s)).collect();
@@ -853,17 +876,8 @@ fn turned_into(u: &ListedUnit, had: &FxHashSet<String>) -> (FxHashSet<String>, F
         if new.len() != 1 {
             continue;
         }
-        for i in u
-            .input_nodes
-            .iter()
-            .filter(|i| phrase_key(&i.label) == label)
-        {
-            let lost: Vec<String> = i
-                .ingredients
-                .iter()
-                .map(|s| phrase_key(s))
-                .filter(|k| !now.contains(k))
-                .collect();
+        for held in by_label.get(&label).map_or(&[][..], |v| v) {
+            let lost: Vec<String> = held.iter().filter(|k| !now.contains(*k)).cloned().collect();
             if !lost.is_empty() {
                 made.extend(new.iter().map(|k| (*k).clone()));
                 used.extend(lost);
@@ -920,15 +934,24 @@ fn conservation(units: &[ListedUnit], model: &TransitionModel, faults: &mut Vec<
         }
         // What an input holds goes with it into another container
         // (`honey {water}` poured into the blender, which now holds honey).
+        // The outputs' labels and contents as sets: a scan of every output
+        // per input was quadratic in a unit of thousands of each.
+        let out_labels: FxHashSet<String> = u
+            .output_nodes
+            .iter()
+            .map(|o| phrase_key(&o.label))
+            .collect();
+        let out_held: FxHashSet<String> = u
+            .output_nodes
+            .iter()
+            .flat_map(|o| o.ingredients.iter().map(|g| phrase_key(g)))
+            .collect();
         let carried: FxHashSet<String> = u
             .input_nodes
             .iter()
             .filter(|i| {
                 let l = phrase_key(&i.label);
-                u.output_nodes.iter().all(|o| phrase_key(&o.label) != l)
-                    && u.output_nodes
-                        .iter()
-                        .any(|o| o.ingredients.iter().any(|g| phrase_key(g) == l))
+                !out_labels.contains(&l) && out_held.contains(&l)
             })
             .flat_map(|i| i.ingredients.iter().map(|g| phrase_key(g)))
             .collect();
@@ -944,8 +967,9 @@ fn conservation(units: &[ListedUnit], model: &TransitionModel, faults: &mut Vec<
                         unit: k,
                         kind: FaultKind::Conservation,
                         message: format!(
-                            "{}: {ing} appears in the output {} but is in no input",
+                            "{}: {} appears in the output {} but is in no input",
                             unit_name(units, k),
+                            cut(ing),
                             describe(o)
                         ),
                         object: std::mem::take(&mut first).then(|| o.clone()),
@@ -970,8 +994,9 @@ fn conservation(units: &[ListedUnit], model: &TransitionModel, faults: &mut Vec<
                         unit: k,
                         kind: FaultKind::Conservation,
                         message: format!(
-                            "{}: {ing} in the input {} vanishes: no output holds it",
+                            "{}: {} in the input {} vanishes: no output holds it",
                             unit_name(units, k),
+                            cut(ing),
                             describe(i)
                         ),
                         object: std::mem::take(&mut first).then(|| i.clone()),

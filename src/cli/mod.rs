@@ -115,6 +115,25 @@ pub fn main() -> ExitCode {
 /// error (status 2), and into a closed pipe a quiet end (clap's own exit
 /// dropped the failure and ended with 0).
 fn usage_or_help(e: &clap::Error) -> ExitCode {
+    // clap quotes an argument whole (`invalid value '…' for '--algorithm'`):
+    // a long one is cut as every message cuts an input.
+    let long: Vec<String> = std::env::args_os()
+        .skip(1)
+        .map(|a| a.to_string_lossy().into_owned())
+        .flat_map(|a| {
+            let value = a.split_once('=').map(|(_, v)| v.to_string());
+            std::iter::once(a).chain(value)
+        })
+        .filter(|a| a.chars().nth(foon::error::QUOTE_CHARS).is_some())
+        .collect();
+    if e.use_stderr() && !long.is_empty() {
+        let mut text = e.render().to_string();
+        for a in &long {
+            text = text.replace(a.as_str(), &foon::error::excerpt(a));
+        }
+        out::warn_line(text.trim_end());
+        return ExitCode::from(e.exit_code() as u8);
+    }
     match e.print() {
         Ok(()) => ExitCode::from(e.exit_code() as u8),
         Err(w) if w.kind() == std::io::ErrorKind::BrokenPipe => ExitCode::SUCCESS,

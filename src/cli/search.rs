@@ -191,6 +191,14 @@ pub fn run(mut a: SearchArgs, out: &mut Out) -> Result<Done, Error> {
         Outcome::NotInFoon(e) => return Err(Error::Goal(e.clone())),
     };
     let order = emit::display_order(&found.tree, verdict);
+    // The text is made whole before it is written: refused first when it
+    // would not fit, as the pictures are (issue 27).
+    if let (Format::Text | Format::Foon, Some(l)) = (a.format, data.memory_limit) {
+        l.check_room(
+            &format!("{}: writing the tree as text", data.name),
+            emit::text::bytes_for(p, &found.tree.units),
+        )?;
+    }
     let text = match a.format {
         Format::Text => emit::text::search_result(p, &row, mode, found, verdict, &order),
         Format::Foon => {

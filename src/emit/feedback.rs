@@ -3,10 +3,13 @@
 //! that does it so (`check --tree … --format feedback`, and `feedback` in
 //! the JSON).
 
-use crate::check::describe::{brief, describe};
+// Objects are named short everywhere here: a unit of thousands of faults
+// has a line each, and every line quotes at most 80 characters of an input.
+use crate::check::describe::{brief, brief as describe};
 use crate::check::feedback::{Action, Advice};
 use crate::check::transitions::Implausible;
 use crate::check::tree::{Detail, Fault, TreeCheck};
+use crate::error::excerpt as cut;
 use crate::format::unit_list::ListedUnit;
 use serde::Serialize;
 
@@ -36,12 +39,14 @@ fn wrong(units: &[ListedUnit], f: &Fault) -> String {
     let u = &units[f.unit];
     match &f.detail {
         Detail::Appears { ingredient, output } => format!(
-            "{ingredient} appears in the output {} but no input holds it",
-            u.output_nodes.get(*output).map_or("", |o| o.label.as_str())
+            "{} appears in the output {} but no input holds it",
+            cut(ingredient),
+            cut(u.output_nodes.get(*output).map_or("", |o| o.label.as_str()))
         ),
         Detail::Vanishes { ingredient, input } => format!(
-            "{ingredient} in the input {} is in no output",
-            u.input_nodes.get(*input).map_or("", |o| o.label.as_str())
+            "{} in the input {} is in no output",
+            cut(ingredient),
+            cut(u.input_nodes.get(*input).map_or("", |o| o.label.as_str()))
         ),
         Detail::Later { input, maker } if *maker != f.unit => format!(
             "it needs {}, which only unit {} makes, later",
@@ -51,9 +56,10 @@ fn wrong(units: &[ListedUnit], f: &Fault) -> String {
         Detail::Unneeded => "nothing later takes what it makes, and it is not the goal".into(),
         Detail::Repeat(j) => format!("it repeats unit {}", j + 1),
         Detail::Change(Implausible::State { state, .. }) => format!(
-            "{} becomes `{state}`, which `{}` never makes in the FOON",
+            "{} becomes `{}`, which `{}` never makes in the FOON",
             f.object.as_ref().map_or(String::new(), brief),
-            u.motion_node
+            cut(state),
+            cut(&u.motion_node)
         ),
         _ => bare(f).to_string(),
     }
@@ -64,7 +70,8 @@ fn todo(units: &[ListedUnit], f: &Fault, a: &Action) -> String {
     match a {
         Action::AddInput(o) => format!("add {} as an input", describe(o)),
         Action::KeepIn { ingredient, output } => format!(
-            "add {ingredient} to the ingredients of output {} ({})",
+            "add {} to the ingredients of output {} ({})",
+            cut(ingredient),
             output + 1,
             // Named short: one such line for each ingredient of the output.
             u.output_nodes.get(*output).map_or(String::new(), brief)
@@ -82,13 +89,17 @@ fn todo(units: &[ListedUnit], f: &Fault, a: &Action) -> String {
                 .into()
         }
         Action::RemoveUnit => "remove the unit".into(),
-        Action::UseMotion(m) => format!("write the motion as `{m}`"),
+        Action::UseMotion(m) => format!("write the motion as `{}`", cut(m)),
         Action::AsTheFaultSays => match &f.detail {
             Detail::Change(Implausible::State { motion_gives, .. }) if !motion_gives.is_empty() => {
                 format!(
                     "no motion of the FOON gives it that; `{}` gives {}",
-                    u.motion_node,
-                    motion_gives.join(", ")
+                    cut(&u.motion_node),
+                    motion_gives
+                        .iter()
+                        .map(|m| cut(m))
+                        .collect::<Vec<_>>()
+                        .join(", ")
                 )
             }
             _ => "the FOON shows no one change that mends it".into(),
@@ -103,7 +114,7 @@ pub fn instruction(units: &[ListedUnit], c: &TreeCheck, a: &Advice) -> String {
     let mut s = format!(
         "unit {} ({}): {}; {}",
         f.unit + 1,
-        u.motion_node,
+        cut(&u.motion_node),
         wrong(units, f),
         todo(units, f, &a.action)
     );

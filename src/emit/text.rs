@@ -10,6 +10,36 @@ use crate::model::tree::Verdict;
 use crate::search::{Found, Mode};
 use std::fmt::Write;
 
+/// The memory the text answer of `units` takes while it is made and
+/// written, found before it is made: each object's words twice (the steps
+/// and the FOON lines) with 32 bytes of lines and marks, 48 a unit, all of
+/// it 2.5 times (the text, the steps listed first, a string's growth).
+/// Measured on a chain of 100,000 units (objects of 9 characters): 8.2 MB
+/// of text, 19 MB of peak growth; this gives 37 MB.
+pub fn bytes_for(p: &Problem, units: &[UnitId]) -> u64 {
+    let f = &p.foon;
+    let words = |o: crate::model::object::ObjId| -> u64 {
+        let o = f.object(o);
+        let len = |s| f.names.resolve(s).len() as u64;
+        len(o.label())
+            + o.states().iter().map(|&s| len(s)).sum::<u64>()
+            + o.ingredients().iter().map(|&s| len(s)).sum::<u64>()
+            + o.container().map_or(0, len)
+    };
+    let per_unit: u64 = units
+        .iter()
+        .map(|&u| {
+            48 + f.motion_name(u).len() as u64
+                + f.inputs(u)
+                    .iter()
+                    .chain(f.outputs(u))
+                    .map(|&o| 2 * words(o) + 32)
+                    .sum::<u64>()
+        })
+        .sum();
+    per_unit / 2 * 5
+}
+
 /// The text answer of `foon search`: the summary (goal, algorithm, units,
 /// depth, cost, probability, verdict) and the numbered steps as `#` comments,
 /// then the units in `order` as FOON text.

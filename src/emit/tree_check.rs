@@ -1,7 +1,9 @@
 //! The answer of `foon check --tree`: for people (the verdicts, each fault
 //! at its unit, what must be at hand, outputs nothing takes) and as JSON.
 
-use crate::check::describe::describe;
+// Named short: a tree of huge objects is reported in lines of at most 80
+// characters of each (the JSON carries the objects whole).
+use crate::check::describe::brief as describe;
 use crate::check::tree::{FaultKind, TreeCheck};
 use crate::emit::human;
 use crate::load::{TreeFile, TreeForm};

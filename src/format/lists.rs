@@ -62,17 +62,17 @@ fn read_motion_numbers(
             ));
         }
         let n = check(number.trim()).map_err(|m| Error::parse(name, no, m))?;
-        if let Some(noun) = once {
-            if let Some(first) = lines.insert(motion.to_string(), no) {
-                return Err(Error::parse(
-                    name,
-                    no,
-                    format!(
-                        "`{}` has a {noun} already, on line {first}: expected one line for each motion",
-                        crate::error::excerpt(&motion)
-                    ),
-                ));
-            }
+        if let Some(noun) = once
+            && let Some(first) = lines.insert(motion.to_string(), no)
+        {
+            return Err(Error::parse(
+                name,
+                no,
+                format!(
+                    "`{}` has a {noun} already, on line {first}: expected one line for each motion",
+                    crate::error::excerpt(&motion)
+                ),
+            ));
         }
         numbers.insert(motion.into_owned(), n);
     }
