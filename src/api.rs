@@ -216,7 +216,7 @@ impl Dataset {
         let units = self.select(selection)?;
         if units.len() > max_units {
             return Err(Error::TooBig {
-                what: "units to draw",
+                what: crate::error::TooMany::UnitsToDraw,
                 count: units.len(),
                 limit: max_units,
             });

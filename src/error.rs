@@ -44,19 +44,89 @@ pub fn shown_path(path: &str) -> std::borrow::Cow<'_, str> {
     )
 }
 
-/// A goal that cannot be looked up: not in the FOON, or a label naming
-/// several objects. The message lists what is close.
+/// A goal that cannot be looked up, as data: what was asked and what is
+/// close. Worded in `emit/goal_error.rs`, as "cannot be made" is in
+/// `emit/why_not.rs`; the command picks its hints by the variant.
 #[derive(Debug, Clone, PartialEq, Eq)]
-pub struct GoalError {
-    /// What is wrong and what is close.
-    pub message: String,
-    /// The label names several objects: the goal must be given in full.
-    pub wants_full_object: bool,
+pub enum GoalError {
+    /// The FOON has no units, so it has no goal at all.
+    EmptyFoon {
+        /// The goal's label, normalized.
+        label: String,
+        /// The files the FOON was read from (none: nothing was read).
+        sources: Sample,
+        /// Goal-list labels near the goal.
+        close_goals: Vec<String>,
+    },
+    /// No object of the FOON has that label, or none in that state.
+    NotFound {
+        /// The goal's label, normalized.
+        label: String,
+        /// The objects of that label, described (empty when the FOON has no
+        /// object of that label).
+        same_label: Sample,
+        /// The FOON's object labels nearest to the goal's.
+        close_labels: Vec<String>,
+        /// Goal-list labels near the goal that `close_labels` does not name.
+        close_goals: Vec<String>,
+    },
+    /// The label is in the FOON but no unit makes an object of it.
+    NotMade {
+        /// The goal's label, normalized.
+        label: String,
+        /// Goal-list labels near the goal.
+        close_goals: Vec<String>,
+    },
+    /// The label names several objects that units make, and it is not in
+    /// the goal list: the goal must be given in full or as `label#N`.
+    Ambiguous {
+        /// The goal's label, normalized.
+        label: String,
+        /// The candidates, described and numbered from 1 in the FOON's order.
+        candidates: Sample,
+    },
+    /// `label#N` with an N that picks no object.
+    NoSuchNumber {
+        /// The label before `#`.
+        label: String,
+        /// The N asked for.
+        n: usize,
+        /// How many objects of that label units make.
+        made: usize,
+    },
 }
 
-impl fmt::Display for GoalError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.message)
+impl GoalError {
+    /// The label names several objects: the goal must be given in full.
+    pub fn wants_full_object(&self) -> bool {
+        matches!(self, GoalError::Ambiguous { .. })
+    }
+}
+
+/// The first few of a list and how long the whole list is, for a message
+/// that shows a few and counts the rest.
+#[derive(Debug, Clone, PartialEq, Eq, Default)]
+pub struct Sample {
+    /// The first items.
+    pub items: Vec<String>,
+    /// How many there are in all (at least `items.len()`).
+    pub total: usize,
+}
+
+impl Sample {
+    /// The first `max` of `items`, and their number.
+    pub fn of<I, S>(items: I, max: usize) -> Sample
+    where
+        I: IntoIterator<Item = S>,
+        I::IntoIter: ExactSizeIterator,
+        S: Into<String>,
+    {
+        let items = items.into_iter();
+        let total = items.len();
+        Sample {
+            items: items.take(max).map(Into::into).collect(),
+            total,
+        }
     }
 }
 
@@ -91,7 +161,7 @@ pub enum Error {
     #[error("{count} {what}, more than the limit of {limit}")]
     TooBig {
         /// What there is too much of.
-        what: &'static str,
+        what: TooMany,
         /// How many there are.
         count: usize,
         /// How many were allowed.
@@ -101,6 +171,21 @@ pub enum Error {
     /// done. The command exits with status 130.
     #[error("interrupted: {0}")]
     Interrupted(String),
+}
+
+/// What an [`Error::TooBig`] has too much of.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TooMany {
+    /// Units selected for a picture, past `--max-units`.
+    UnitsToDraw,
+}
+
+impl fmt::Display for TooMany {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            TooMany::UnitsToDraw => "units to draw",
+        })
+    }
 }
 
 impl Error {

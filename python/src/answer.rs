@@ -337,7 +337,7 @@ impl NotInFoon {
     fn message<'py>(slf: &Bound<'py, Self>) -> Bound<'py, PyString> {
         let a = base(slf);
         let text = match &a.row.outcome {
-            Outcome::NotInFoon(e) => e.message.clone(),
+            Outcome::NotInFoon(e) => e.to_string(),
             _ => unreachable!("a NotInFoon holds the error"),
         };
         PyString::new(slf.py(), &text)

@@ -114,7 +114,7 @@ pub fn to_py(e: foon::Error) -> PyErr {
         if let foon::Error::Goal(g) = &e {
             set(
                 "wants_full_object",
-                pyo3::types::PyBool::new(py, g.wants_full_object)
+                pyo3::types::PyBool::new(py, g.wants_full_object())
                     .to_owned()
                     .into_any(),
             );

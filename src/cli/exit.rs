@@ -7,6 +7,7 @@
 
 use super::out::{is_closed_stdout, warn_line};
 use foon::Error;
+use foon::error::{GoalError, TooMany};
 use std::process::ExitCode;
 
 /// What a command that ran to the end found.
@@ -43,16 +44,14 @@ const GOAL_HINT: &str = "(--goal takes a label of the goal list or of a dish the
 /// The error's message, with the flag that answers it.
 fn message(e: &Error) -> String {
     match e {
-        Error::Goal(g) if g.wants_full_object => g.message.replacen(
-            "give the goal in full.",
-            "give the goal in full (--goal-json).",
-            1,
-        ),
+        Error::Goal(g @ GoalError::Ambiguous { .. }) => {
+            foon::emit::goal_error::text(g, Some("--goal-json"))
+        }
         // A FOON without units has no goal to offer.
-        Error::Goal(g) if g.message.contains("the FOON has 0 units") => g.message.clone(),
-        Error::Goal(g) => format!("{}\n{GOAL_HINT}", g.message),
+        Error::Goal(g @ GoalError::EmptyFoon { .. }) => g.to_string(),
+        Error::Goal(g) => format!("{g}\n{GOAL_HINT}"),
         Error::TooBig {
-            what: "units to draw",
+            what: TooMany::UnitsToDraw,
             count,
             limit,
         } => format!(

@@ -144,7 +144,7 @@ pub fn menu_report(p: &Problem, menu: &Menu) -> String {
                     }
                 }
                 DishOutcome::NotInFoon(e) => {
-                    let _ = writeln!(out, "{}: {}", printable(&d.goal.label), e.message);
+                    let _ = writeln!(out, "{}: {}", printable(&d.goal.label), e);
                 }
                 DishOutcome::Makeable { .. } => {}
             }
@@ -181,7 +181,7 @@ pub fn dish_json(p: &Problem, d: &Dish) -> DishJson {
     let why = match &d.outcome {
         DishOutcome::Makeable { .. } => None,
         DishOutcome::CannotMake { why, .. } => Some(crate::emit::why_not::summary(p, why)),
-        DishOutcome::NotInFoon(e) => Some(e.message.lines().next().unwrap_or_default().into()),
+        DishOutcome::NotInFoon(e) => Some(e.to_string().lines().next().unwrap_or_default().into()),
     };
     DishJson {
         goal: d.goal.clone(),

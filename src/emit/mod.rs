@@ -7,6 +7,7 @@ pub mod authoring;
 pub mod bt;
 pub mod consolidation;
 pub mod feedback;
+pub mod goal_error;
 pub mod human;
 pub mod json;
 pub mod kitchen;

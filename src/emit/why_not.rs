@@ -258,7 +258,7 @@ pub fn summary(p: &Problem, c: &CannotMake) -> String {
 /// Why a row has no executable tree, in one line.
 pub fn why(p: &Problem, r: &Row) -> Option<String> {
     match &r.outcome {
-        Outcome::NotInFoon(e) => Some(e.message.lines().next().unwrap_or_default().to_string()),
+        Outcome::NotInFoon(e) => Some(e.to_string().lines().next().unwrap_or_default().to_string()),
         Outcome::Tree {
             verdict: Verdict::Blocked(b),
             ..

@@ -1,7 +1,7 @@
 //! Turning what a user typed into a goal object, with a helpful message when
 //! the FOON has no such object.
 
-use crate::error::{Error, GoalError, Result};
+use crate::error::{Error, GoalError, Result, Sample};
 use crate::model::object::{ObjId, ObjectSpec};
 use crate::model::problem::Problem;
 use crate::util::words;
@@ -37,7 +37,7 @@ pub fn resolve(p: &Problem, goals: &[ObjectSpec], query: &str) -> Result<(ObjId,
                 ..Default::default()
             },
         );
-        add_close_goals(&mut e.message, goals, &q);
+        add_close_goals(&mut e, goals, &q);
         return Err(Error::Goal(e));
     };
     let with_label: Vec<ObjId> = (0..f.objects().len() as u32)
@@ -51,32 +51,17 @@ pub fn resolve(p: &Problem, goals: &[ObjectSpec], query: &str) -> Result<(ObjId,
         .collect();
     match (finished.as_slice(), with_label.as_slice()) {
         ([one], _) | ([], [one]) => Ok((*one, f.object(*one).to_spec(&f.names))),
-        _ => Err(Error::Goal(GoalError {
-            wants_full_object: !with_label.is_empty(),
-            message: if with_label.is_empty() {
-                let mut m = format!(
-                    "`{}` is in the FOON but no unit makes it",
-                    crate::error::excerpt(&q)
-                );
-                add_close_goals(&mut m, goals, &q);
-                m
-            } else {
-                format!(
-                    "`{}` names {} objects that units make, and it is not in the goal list; pick one as `{}#N` or give the goal in full. Some of them:\n  {}",
-                    crate::error::excerpt(&q),
-                    with_label.len(),
-                    crate::error::excerpt(&q),
-                    words::bounded(
-                        with_label.iter().enumerate().map(|(i, &o)| format!(
-                            "{q}#{}: {}",
-                            i + 1,
-                            f.describe(o)
-                        )),
-                        8,
-                        "\n  "
-                    )
-                )
-            },
+        _ if with_label.is_empty() => {
+            let mut e = GoalError::NotMade {
+                label: q.to_string(),
+                close_goals: Vec::new(),
+            };
+            add_close_goals(&mut e, goals, &q);
+            Err(Error::Goal(e))
+        }
+        _ => Err(Error::Goal(GoalError::Ambiguous {
+            candidates: Sample::of(with_label.iter().map(|&o| f.describe(o)), 8),
+            label: q.into_owned(),
         })),
     }
 }
@@ -104,92 +89,68 @@ fn pick(p: &Problem, label: &str, n: usize) -> Result<(ObjId, ObjectSpec)> {
     };
     match n.checked_sub(1).and_then(|i| made.get(i)) {
         Some(&o) => Ok((o, f.object(o).to_spec(&f.names))),
-        None => Err(Error::Goal(GoalError {
-            wants_full_object: false,
-            message: match made.len() {
-                0 => format!("`{label}#{n}`: no unit makes an object labelled `{label}`"),
-                k => format!(
-                    "`{label}#{n}`: `{label}` names {} that units make; N counts them from 1 to {k}",
-                    crate::util::words::count(k, "object")
-                ),
-            },
+        None => Err(Error::Goal(GoalError::NoSuchNumber {
+            label: label.to_string(),
+            n,
+            made: made.len(),
         })),
     }
 }
 
-/// Adds to a message the goal-list labels nearest to `query` that it does
-/// not name already (`closest goals in the goal list: raman`).
-fn add_close_goals(message: &mut String, goals: &[ObjectSpec], query: &str) {
+/// Adds to a goal error the goal-list labels nearest to `query` that it
+/// does not name already among its closest labels.
+fn add_close_goals(e: &mut GoalError, goals: &[ObjectSpec], query: &str) {
     let mut labels: Vec<String> = goals
         .iter()
         .map(|g| crate::util::intern::normalize(&g.label).into_owned())
         .collect();
     labels.sort_unstable();
     labels.dedup();
-    let named = |l: &str| {
-        message
-            .lines()
-            .filter_map(|line| line.strip_prefix("closest labels: "))
-            .any(|list| list.split(", ").any(|x| x == l))
+    let (named, close_goals): (&[String], &mut Vec<String>) = match e {
+        GoalError::NotFound {
+            close_labels,
+            close_goals,
+            ..
+        } => (close_labels, close_goals),
+        GoalError::EmptyFoon { close_goals, .. } | GoalError::NotMade { close_goals, .. } => {
+            (&[], close_goals)
+        }
+        GoalError::Ambiguous { .. } | GoalError::NoSuchNumber { .. } => return,
     };
-    let close: Vec<&str> = closest(labels.iter().map(String::as_str), query, 5)
+    *close_goals = closest(labels.iter().map(String::as_str), query, 5)
         .into_iter()
-        .filter(|l| !named(l))
+        .filter(|l| !named.iter().any(|n| n == l))
+        .map(str::to_string)
         .collect();
-    if !close.is_empty() {
-        message.push_str(&format!(
-            "\nclosest goals in the goal list: {}",
-            close.join(", ")
-        ));
-    }
 }
 
 fn not_found(p: &Problem, spec: &ObjectSpec) -> GoalError {
     let f = &p.foon;
+    let label = crate::util::intern::normalize(&spec.label).into_owned();
     if f.units().is_empty() {
-        return GoalError {
-            message: format!(
-                "the goal `{}` is not in the FOON: the FOON has 0 units ({})",
-                crate::error::excerpt(&crate::util::intern::normalize(&spec.label)),
-                if f.sources().is_empty() {
-                    "nothing was read".to_string()
-                } else {
-                    format!(
-                        "read from {}",
-                        words::bounded(f.sources(), words::LIST_MAX, ", ")
-                    )
-                }
-            ),
-            wants_full_object: false,
+        return GoalError::EmptyFoon {
+            label,
+            sources: Sample::of(f.sources().iter().cloned(), words::LIST_MAX),
+            close_goals: Vec::new(),
         };
     }
-    let label = crate::util::intern::normalize(&spec.label);
-    let mut msg = match f.names.get(&label) {
-        Some(sym) if f.objects().iter().any(|o| o.label() == sym) => {
+    let same_label = match f.names.get(&label) {
+        Some(sym) => {
             let same: Vec<String> = f
                 .objects()
                 .iter()
                 .filter(|o| o.label() == sym)
                 .map(|o| o.describe(&f.names))
                 .collect();
-            format!(
-                "the goal `{}` is not in the FOON in that state; objects with that label:\n  {}",
-                crate::error::excerpt(&label),
-                words::bounded(&same, 5, "\n  ")
-            )
+            Sample::of(same, 5)
         }
-        _ => format!(
-            "the goal `{}` is not in the FOON",
-            crate::error::excerpt(&label)
-        ),
+        None => Sample::default(),
     };
-    let close = closest_labels(p, &label, 5);
-    if !close.is_empty() {
-        msg.push_str(&format!("\nclosest labels: {}", close.join(", ")));
-    }
-    GoalError {
-        message: msg,
-        wants_full_object: false,
+    GoalError::NotFound {
+        close_labels: closest_labels(p, &label, 5),
+        label,
+        same_label,
+        close_goals: Vec::new(),
     }
 }
 
