@@ -14,24 +14,27 @@ use std::io::Write;
 /// The system allocator, ending the process on a failed allocation.
 pub struct CommandAlloc;
 
-// SAFETY: every call goes to `System` with the caller's arguments, and a
-// null answer never returns (the process ends), so the caller's contract is
-// the system allocator's.
+// SAFETY: every method forwards its arguments whole to `System`, and a null
+// answer never returns (the process ends), so the caller's contract is the
+// system allocator's. `alloc_zeroed` keeps the trait's default (this
+// `alloc`, then zeroes). The calls to `System` need no blocks of their
+// own: the lint asking for them is off in Cargo.toml, these being the
+// crate's only such functions, whose whole body is the one call.
 unsafe impl GlobalAlloc for CommandAlloc {
+    // The trait's own signature: the caller promises a valid layout.
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ok_or_exit(unsafe { System.alloc(layout) }, layout.size())
+        ok_or_exit(System.alloc(layout), layout.size())
     }
 
-    unsafe fn alloc_zeroed(&self, layout: Layout) -> *mut u8 {
-        ok_or_exit(unsafe { System.alloc_zeroed(layout) }, layout.size())
-    }
-
+    // The trait's own signature: `ptr` came from this allocator.
     unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        unsafe { System.dealloc(ptr, layout) }
+        System.dealloc(ptr, layout)
     }
 
+    // Kept (not the trait's default of a new block and a copy) so that a
+    // large vector grows in place, as the system's `realloc` lets it.
     unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        ok_or_exit(unsafe { System.realloc(ptr, layout, new_size) }, new_size)
+        ok_or_exit(System.realloc(ptr, layout, new_size), new_size)
     }
 }
 

@@ -45,10 +45,11 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
     let shown = path.display().to_string();
     // `-o /dev/stdout` (or `/dev/fd/N`, `/proc/self/fd/N`) names a file
     // this process already has open, maybe a shell's `>> log` or a pipe:
-    // written through that descriptor, as the shell opened it (appending,
-    // at its offset), never by opening or replacing the file it leads to.
+    // written through that descriptor (standard output and error) or the
+    // same pipe or file reopened for appending, never by replacing the file
+    // it leads to.
     if let Some(fd) = own_descriptor(path) {
-        let mut f = dup_descriptor(fd).map_err(|e| Error::io(&shown, e))?;
+        let mut f = open_descriptor(fd).map_err(|e| Error::io(&shown, e))?;
         return write_chunks(&mut f, bytes, &|| false, &shown);
     }
     let target = resolve(path).map_err(|e| Error::io(&shown, e))?;
@@ -375,8 +376,8 @@ fn descriptor_name(p: &Path) -> Option<i32> {
 }
 
 #[cfg(unix)]
-fn dup_descriptor(fd: i32) -> io::Result<File> {
-    use std::os::fd::{AsFd, FromRawFd, OwnedFd};
+fn open_descriptor(fd: i32) -> io::Result<File> {
+    use std::os::fd::AsFd;
     // Standard output and error through std's own handles.
     match fd {
         1 => {
@@ -393,18 +394,17 @@ fn dup_descriptor(fd: i32) -> io::Result<File> {
         }
         _ => {}
     }
-    // SAFETY: `dup` of any number is sound (EBADF for one not open); a
-    // descriptor it returns is new, and owned by the `OwnedFd` alone.
-    let new = unsafe { libc::dup(fd) };
-    if new < 0 {
-        return Err(io::Error::last_os_error());
-    }
-    // SAFETY: as above: `new` is open and nothing else owns it.
-    Ok(File::from(unsafe { OwnedFd::from_raw_fd(new) }))
+    // Any other descriptor is opened again through `/proc/self/fd`, which
+    // needs no raw descriptor handling: a pipe or a terminal is the same
+    // one, and a file is appended to (as a shell's `>> log` is; `3> out`
+    // is empty, so its end is its offset). A socket cannot be opened so.
+    OpenOptions::new()
+        .append(true)
+        .open(format!("/proc/self/fd/{fd}"))
 }
 
 #[cfg(not(unix))]
-fn dup_descriptor(_: i32) -> io::Result<File> {
+fn open_descriptor(_: i32) -> io::Result<File> {
     Err(io::Error::other("no file descriptors here"))
 }
 
@@ -683,15 +683,36 @@ mod tests {
         assert_eq!(names(d.path()), ["link.txt", "real.txt"]);
     }
 
+    /// `-o /dev/fd/N` for a descriptor a shell opened as `N>> log`: the
+    /// log is appended to, not replaced (the descriptor is reopened).
+    #[cfg(unix)]
+    #[test]
+    fn an_open_descriptor_is_appended_to() {
+        use std::os::fd::AsRawFd;
+        let d = tempfile::tempdir().unwrap();
+        let log = d.path().join("log");
+        fs::write(&log, "earlier\n").unwrap();
+        let held = OpenOptions::new().append(true).open(&log).unwrap();
+        let name = format!("/dev/fd/{}", held.as_raw_fd());
+        write_atomic(Path::new(&name), b"later\n").unwrap();
+        assert_eq!(fs::read_to_string(&log).unwrap(), "earlier\nlater\n");
+        assert_eq!(names(d.path()), ["log"]);
+    }
+
     #[cfg(unix)]
     #[test]
     fn a_fifo_is_written_into_not_replaced() {
         use std::os::unix::fs::FileTypeExt;
         let d = tempfile::tempdir().unwrap();
         let fifo = d.path().join("pipe");
-        let c = std::ffi::CString::new(fifo.to_str().unwrap()).unwrap();
-        // SAFETY: `c` is a valid NUL-terminated path.
-        assert_eq!(unsafe { libc::mkfifo(c.as_ptr(), 0o600) }, 0);
+        rustix::fs::mknodat(
+            rustix::fs::CWD,
+            &fifo,
+            rustix::fs::FileType::Fifo,
+            rustix::fs::Mode::from_raw_mode(0o600),
+            0,
+        )
+        .unwrap();
         let reader = {
             let fifo = fifo.clone();
             std::thread::spawn(move || fs::read(fifo).unwrap())
