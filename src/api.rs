@@ -36,6 +36,10 @@ mod trees;
 pub use trees::*;
 mod reference;
 pub use reference::tree_labels;
+mod report_files;
+pub use report_files::{
+    write_consolidation_report, write_experiment_pictures, write_experiment_report,
+};
 
 /// A goal as a caller names it.
 #[derive(Clone, Debug, PartialEq, Eq)]

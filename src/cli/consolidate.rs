@@ -120,7 +120,7 @@ pub fn run(a: ConsolidateArgs, out: &mut Out) -> Result<Done, Error> {
                 "candidates as written"
             }
         );
-        foon::emit::consolidation::write_report(&rows, &heading, dir)?;
+        foon::write_consolidation_report(&rows, &heading, dir)?;
     }
     Ok(if rows.iter().all(|(_, c)| c.tree.is_some()) {
         Done::Yes

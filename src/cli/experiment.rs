@@ -84,12 +84,15 @@ pub fn run(mut a: ExperimentArgs, out: &mut Out) -> Result<Done, Error> {
         ));
     };
     if let Some(dir) = &a.svg {
-        let names = emit::report::write_pictures(p, rows, dir)?;
+        let names = foon::write_experiment_pictures(p, rows, dir)?;
         wrote(names.iter().flatten().count(), dir);
     }
     if let Some(dir) = &a.report {
         let heading = format!("foon experiment: {}", data.name);
-        wrote(emit::report::write(p, rows, paper, &heading, dir)?, dir);
+        wrote(
+            foon::write_experiment_report(p, rows, paper, &heading, dir)?,
+            dir,
+        );
     }
     if let Some(dir) = &a.out {
         wrote(foon::write_trees(data, rows, dir)?.len(), dir);

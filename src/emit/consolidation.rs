@@ -6,13 +6,10 @@ use crate::check::consolidate::Consolidation;
 use crate::check::describe::describe;
 use crate::emit::human;
 use crate::emit::picture::{self, svg};
-use crate::error::{Error, Result};
 use crate::format::unit_list::ListedUnit;
 use crate::model::tree::{TaskTree, Verdict};
-use crate::util::atomic_write::write_atomic;
 use serde::Serialize;
 use std::fmt::Write;
-use std::path::Path;
 
 /// Costs are equal when they differ by less than this (sums of a few
 /// decimals).
@@ -321,17 +318,15 @@ pub fn html(
     out
 }
 
-/// Writes `dir/index.html` and a picture per consolidated tree in
-/// `dir/trees/`; returns how many files it wrote.
-pub fn write_report(rows: &[(String, Consolidation)], heading: &str, dir: &Path) -> Result<usize> {
-    let trees = dir.join("trees");
-    std::fs::create_dir_all(&trees).map_err(|e| Error::io(&trees.display().to_string(), e))?;
-    let mut pictures = Vec::with_capacity(rows.len());
-    for (i, (recipe, c)) in rows.iter().enumerate() {
-        let Some(t) = &c.tree else {
-            pictures.push(None);
-            continue;
-        };
+/// A picture per consolidated tree, built as it is asked for: its file
+/// name (the page links it as `trees/NAME`) and the picture, or `None` for
+/// a recipe without a tree. The caller writes them and the page
+/// ([`html`]; `foon::write_consolidation_report`).
+pub fn pictures(
+    rows: &[(String, Consolidation)],
+) -> impl Iterator<Item = Option<(String, picture::Picture)>> + '_ {
+    rows.iter().enumerate().map(|(i, (recipe, c))| {
+        let t = c.tree.as_ref()?;
         let tree = TaskTree {
             goal: t.goal_id,
             units: t.order.iter().rev().copied().collect(),
@@ -363,13 +358,6 @@ pub fn write_report(rows: &[(String, Consolidation)], heading: &str, dir: &Path)
                 }
             })
             .collect();
-        let name = format!("consolidated_{}_{safe}.svg", i + 1);
-        write_atomic(&trees.join(&name), svg::picture(&pic).as_bytes())?;
-        pictures.push(Some(format!("trees/{name}")));
-    }
-    write_atomic(
-        &dir.join("index.html"),
-        html(rows, &pictures, heading).as_bytes(),
-    )?;
-    Ok(1 + pictures.iter().flatten().count())
+        Some((format!("consolidated_{}_{safe}.svg", i + 1), pic))
+    })
 }

@@ -9,14 +9,10 @@
 use crate::answer::{Outcome, Row};
 use crate::emit::human;
 use crate::emit::picture;
-use crate::emit::picture::svg;
 use crate::emit::picture::svg::esc;
-use crate::error::{Error, Result};
 use crate::model::problem::Problem;
 use crate::search::Algorithm;
-use crate::util::atomic_write::write_atomic;
 use std::fmt::Write;
-use std::path::Path;
 
 /// What a cell's answer is.
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]
@@ -118,13 +114,15 @@ pub fn picture_name(stem: &str, algorithm: Algorithm) -> String {
     format!("tree_{algorithm}_{stem}.svg")
 }
 
-/// Writes one SVG per row that has a tree into `dir`; returns, per row, the
-/// name of its picture.
-pub fn write_pictures(p: &Problem, rows: &[Row], dir: &Path) -> Result<Vec<Option<String>>> {
-    std::fs::create_dir_all(dir).map_err(|e| Error::io(&dir.display().to_string(), e))?;
+/// Each row's picture, built as it is asked for: its file name and the
+/// picture, or `None` for a row without a tree. The caller writes them
+/// (`foon::write_experiment_pictures`).
+pub fn pictures<'a>(
+    p: &'a Problem,
+    rows: &'a [Row],
+) -> impl Iterator<Item = Option<(String, picture::Picture)>> + 'a {
     let goals = crate::answer::GoalNames::of_rows(rows);
-    let mut names = Vec::with_capacity(rows.len());
-    for r in rows {
+    rows.iter().map(move |r| {
         let Outcome::Tree {
             goal,
             found,
@@ -132,37 +130,35 @@ pub fn write_pictures(p: &Problem, rows: &[Row], dir: &Path) -> Result<Vec<Optio
             ..
         } = &r.outcome
         else {
-            names.push(None);
-            continue;
+            return None;
         };
         let pic = picture::of_tree(p, *goal, r.algorithm, &found.tree, verdict);
-        let name = picture_name(&goals.stem(&r.goal), r.algorithm);
-        write_atomic(&dir.join(&name), svg::picture(&pic).as_bytes())?;
-        names.push(Some(name));
-    }
-    Ok(names)
+        Some((picture_name(&goals.stem(&r.goal), r.algorithm), pic))
+    })
 }
 
-/// Writes `dir/index.html` and `dir/trees/*.svg`; returns how many files
-/// it wrote.
-pub fn write(p: &Problem, rows: &[Row], paper: bool, heading: &str, dir: &Path) -> Result<usize> {
-    let names = write_pictures(p, rows, &dir.join("trees"))?;
-    let files = 1 + names.iter().flatten().count();
+/// Writes the report's page to `out`: a row per result, each linking to
+/// its picture as named in `pictures` (one per row, as [`pictures`] gives
+/// them; the page sits above a `trees/` directory that holds them).
+pub fn write_index(
+    p: &Problem,
+    rows: &[Row],
+    paper: bool,
+    heading: &str,
+    pictures: Vec<Option<String>>,
+    out: &mut impl std::io::Write,
+) -> std::io::Result<()> {
     // Goals sharing a label are told apart.
     let goals = crate::answer::GoalNames::of_rows(rows);
     let report_rows: Vec<ReportRow> = rows
         .iter()
-        .zip(names)
+        .zip(pictures)
         .map(|(r, name)| ReportRow {
             goal: goals.shown(&r.goal).to_string(),
             ..ReportRow::new(p, r, paper, name.map(|n| format!("trees/{n}")))
         })
         .collect();
-    write_atomic(
-        &dir.join("index.html"),
-        html(heading, &report_rows, paper).as_bytes(),
-    )?;
-    Ok(files)
+    out.write_all(html(heading, &report_rows, paper).as_bytes())
 }
 
 /// Goals and algorithms in the order the rows first name them.
