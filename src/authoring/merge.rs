@@ -7,7 +7,6 @@
 
 use super::convert::Format;
 use crate::error::Result;
-use crate::format::Dialect;
 use crate::load::files::{FileRead, ReadOptions};
 use crate::model::graph::Foon;
 use crate::util::atomic_write::write_atomic;
@@ -66,13 +65,6 @@ pub fn merge(
     let (f, reads) = crate::load::files::read_all(inputs, opts, progress)?;
     let summary = Summary::of(&f, &reads);
     Ok((f, summary, reads))
-}
-
-/// The universal FOON as text: plain dialect, provenance comments.
-pub fn universal_text(f: &Foon) -> String {
-    let mut out = String::new();
-    crate::format::foon_text::write_foon(f, Dialect::Plain, true, &mut out);
-    out
 }
 
 /// Merges `inputs` and writes the result to `out`. Everything is read before

@@ -162,16 +162,6 @@ impl Inputs {
         }
     }
 
-    /// True when nothing points outside the embedded example.
-    pub fn is_example(&self) -> bool {
-        self.dir.is_none()
-            && self.foon.is_empty()
-            && self.kitchen.is_none()
-            && self.goals.is_none()
-            && self.motions.is_none()
-            && self.utensils.is_none()
-    }
-
     fn given(&self, file: File) -> Option<&Input> {
         match file {
             File::Foon => self.foon.first(),

@@ -51,14 +51,6 @@ impl Input {
         }
     }
 
-    /// The path, for an input that is a file or directory.
-    pub fn as_path(&self) -> Option<&Path> {
-        match self {
-            Input::Path(p) => Some(p),
-            _ => None,
-        }
-    }
-
     /// A small input beside a FOON (a kitchen, goal, motion, utensil, cost
     /// or plan file) as text, read with a bound: see [`read_small`].
     pub(crate) fn read_small(&self, kind: Small, limit: Option<MemoryLimit>) -> Result<String> {

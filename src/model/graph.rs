@@ -391,11 +391,6 @@ impl FoonBuilder {
         }
     }
 
-    /// The id of an object seen at the builder's level, adding it if it is new.
-    pub fn intern_object(&mut self, draft: &ObjectDraft) -> ObjId {
-        self.intern_occurrence(draft).0
-    }
-
     /// The id of an object, and the variant this occurrence needs if it is
     /// written otherwise than the object first was.
     pub(crate) fn intern_occurrence(&mut self, draft: &ObjectDraft) -> (ObjId, Option<u32>) {
