@@ -1,7 +1,9 @@
 //! No module imports a higher layer. The layer order is read from
 //! `docs/architecture.md` (the numbered list between the `layers` markers),
 //! so the document and the check cannot drift apart; every `crate::…` path
-//! outside test code is checked against it.
+//! outside test code is checked against it. A crate-root name
+//! (`crate::Error`) counts as the module it is re-exported from, read from
+//! the `pub use` lines of `src/lib.rs`, not from a list kept by hand.
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -28,6 +30,36 @@ fn layers() -> BTreeMap<String, usize> {
         }
     }
     assert!(out.len() >= 10, "layer list not found: {out:?}");
+    out
+}
+
+/// The crate root's re-exports: each name (`Error`, `Dataset`,
+/// `interrupt`) and the top module it comes from (`error`, `load`,
+/// `util`), read from the `pub use …;` items of `src/lib.rs`.
+fn root_reexports() -> BTreeMap<String, String> {
+    let lib = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/src/lib.rs"))
+        .expect("src/lib.rs");
+    let mut out = BTreeMap::new();
+    let mut rest = lib.as_str();
+    while let Some(i) = rest.find("\npub use ") {
+        rest = &rest[i + "\npub use ".len()..];
+        let item = &rest[..rest.find(';').expect("a use item ends")];
+        let (module, _) = item.split_once("::").expect("a path");
+        let names = match (item.find('{'), item.rfind('}')) {
+            (Some(a), Some(b)) => item[a + 1..b].split(',').collect::<Vec<_>>(),
+            _ => vec![item.rsplit("::").next().unwrap()],
+        };
+        for n in names {
+            let n = n.trim().rsplit("::").next().unwrap().trim();
+            if !n.is_empty() && n != "*" && n != "self" {
+                out.insert(n.to_string(), module.trim().to_string());
+            }
+        }
+    }
+    assert!(
+        out.len() >= 10,
+        "re-exports of src/lib.rs not found: {out:?}"
+    );
     out
 }
 
@@ -103,6 +135,7 @@ fn referenced(code: &str) -> Vec<String> {
 #[test]
 fn no_module_imports_a_higher_layer() {
     let layers = layers();
+    let reexports = root_reexports();
     let src = Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/src"));
     let mut files = Vec::new();
     rust_files(src, &mut files);
@@ -131,14 +164,7 @@ fn no_module_imports_a_higher_layer() {
         for r in referenced(&non_test_code(&text)) {
             // Crate-root items (`crate::Error`, `crate::Dataset`) are
             // re-exports; they count as the layer that defines them.
-            let target = match r.as_str() {
-                "Error" | "Result" => "error",
-                "Dataset" | "Inputs" | "Input" => "load",
-                "Foon" | "FoonBuilder" | "UnitId" | "ObjId" | "ObjectSpec" | "Problem"
-                | "TaskTree" | "Verdict" | "Level" => "model",
-                "Algorithm" | "Mode" => "search",
-                other => other,
-            };
+            let target = reexports.get(&r).map_or(r.as_str(), String::as_str);
             let Some(&theirs) = layers.get(target) else {
                 panic!("{}: `crate::{r}` is not a known module", f.display());
             };
@@ -157,6 +183,15 @@ fn no_module_imports_a_higher_layer() {
         "imports of a higher layer:\n{}",
         violations.join("\n")
     );
+}
+
+#[test]
+fn root_names_count_as_the_module_they_come_from() {
+    let r = root_reexports();
+    assert_eq!(r["Error"], "error");
+    assert_eq!(r["Dataset"], "load");
+    assert_eq!(r["Verdict"], "model");
+    assert_eq!(r["interrupt"], "util");
 }
 
 #[test]
