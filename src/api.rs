@@ -131,7 +131,7 @@ impl Dataset {
     pub fn search(&self, goal: &Goal, algorithm: Algorithm, mode: Mode) -> Result<Row> {
         let settings = self.settings(&[algorithm], mode)?;
         let (id, spec) = self.goal(goal)?;
-        self.room("searching", self.problem.search_bytes())?;
+        self.check_memory("searching", self.problem.search_bytes())?;
         let p = &self.problem;
         let start = Instant::now();
         let outcome = run_one(p, &Reachability::compute(p), id, algorithm, &settings);
@@ -168,7 +168,7 @@ impl Dataset {
     ) -> Result<Experiment> {
         let settings = self.settings(algorithms, mode)?;
         // The goals are searched one after another: one search at a time.
-        self.room("searching", self.problem.search_bytes())?;
+        self.check_memory("searching", self.problem.search_bytes())?;
         let (rows, complete) =
             experiment::run_with(&self.problem, goals, algorithms, &settings, progress, stop);
         Ok(Experiment { rows, complete })
@@ -182,16 +182,16 @@ impl Dataset {
     /// Writes the goal's planning task as `dir/domain.pddl` and
     /// `dir/problem.pddl`.
     pub fn export_pddl(&self, goal: ObjId, form: pddl::Form, dir: &Path) -> Result<pddl::Written> {
-        self.room("sizing the planning task", self.problem.search_bytes())?;
+        self.check_memory("sizing the planning task", self.problem.search_bytes())?;
         let need = pddl_bytes(&self.problem, goal, form);
-        self.room("writing the planning task", need)?;
+        self.check_memory("writing the planning task", need)?;
         pddl::write(&self.problem, goal, form, dir)
     }
 
     /// Reads a planner's plan for `goal` and checks it.
     pub fn check_plan(&self, goal: ObjId, plan: &Input) -> Result<PlanReport> {
         let text = plan.read_small(crate::load::input::Small::Plan, self.memory_limit)?;
-        self.room("checking the plan", self.problem.search_bytes())?;
+        self.check_memory("checking the plan", self.problem.search_bytes())?;
         let steps = pddl::plan::read_plan_str(&text, &plan.name(), &self.problem)?;
         let check = crate::check::plan::check(&self.problem, goal, &steps);
         Ok(PlanReport { steps, check })
@@ -207,7 +207,7 @@ impl Dataset {
     /// The units a selection names.
     pub fn select(&self, selection: &Selection) -> Result<Vec<UnitId>> {
         let f = &self.problem.foon;
-        self.room("selecting units", self.problem.search_bytes())?;
+        self.check_memory("selecting units", self.problem.search_bytes())?;
         match selection {
             Selection::All => Ok(f.unit_ids().collect()),
             Selection::Range(r) => crate::model::select::unit_range(f, r),
@@ -226,7 +226,7 @@ impl Dataset {
             });
         }
         // The layout is built whole before a byte is written.
-        self.room(
+        self.check_memory(
             "drawing the units",
             emit::picture::bytes_for(&self.problem, &units),
         )?;
@@ -236,26 +236,26 @@ impl Dataset {
             Selection::Around { label, radius } => format!(
                 "{}: units within {} of {label}",
                 self.name,
-                emit::human::count(*radius as usize, "step")
+                emit::readable::count(*radius as usize, "step")
             ),
         };
         Ok(emit::picture::of_units(
             &self.problem,
             &units,
-            format!("{heading} ({})", emit::human::count(units.len(), "unit")),
+            format!("{heading} ({})", emit::readable::count(units.len(), "unit")),
         ))
     }
 
     /// The figures the generator imitates.
     pub fn shape(&self) -> Result<crate::generate::shape::FoonStats> {
         let need = crate::generate::shape::FoonStats::bytes_for(&self.problem);
-        self.room("measuring the shape", need)?;
+        self.check_memory("measuring the shape", need)?;
         Ok(crate::generate::shape::FoonStats::measure(&self.problem))
     }
 
     /// Refuses a step that needs `need` bytes more than the process holds
     /// when that passes the limit the data was loaded under.
-    fn room(&self, what: &str, need: u64) -> Result<()> {
+    fn check_memory(&self, what: &str, need: u64) -> Result<()> {
         match self.memory_limit {
             Some(l) => l.check_room(&format!("{}: {what}", self.name), need),
             None => Ok(()),

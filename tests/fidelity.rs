@@ -7,7 +7,7 @@ mod authoring_util;
 mod common;
 
 use authoring_util::{foon, p, stderr, stdout, write};
-use foon::format::{Dialect, Motions, read_foon_str, read_motions_str};
+use foon::format::{Dialect, SuccessRates, read_foon_str, read_motions_str};
 use foon::{Problem, UnitId};
 
 /// Two pours of the same objects, one starred (done on several objects at
@@ -26,7 +26,7 @@ fn a_starred_motion_is_its_base_motion_marked() {
     assert_eq!(f.motion_written(u), "pour*");
     assert!(!f.unit(UnitId(1)).starred);
     assert_eq!(f.motion_name(UnitId(2)), "sprinkle");
-    let motions: Motions = read_motions_str("pour\t0.9\nsprinkle\t0.7\n", "m.txt").unwrap();
+    let motions: SuccessRates = read_motions_str("pour\t0.9\nsprinkle\t0.7\n", "m.txt").unwrap();
     let problem = Problem::new(f, &[], &Default::default(), &motions);
     assert_eq!(problem.success(UnitId(0)), 0.9, "the base motion's rate");
     assert_eq!(problem.success(UnitId(2)), 0.7);

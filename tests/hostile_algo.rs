@@ -100,7 +100,7 @@ proptest::proptest! {
 // ---------------------------------------------------------------------------
 // 2. A cyclic FOON: every object made only by units that need others.
 
-use foon::format::{Motions, Utensils, read_foon_str};
+use foon::format::{SuccessRates, Utensils, read_foon_str};
 use foon::search::reachability::Reachability;
 use foon::search::{Mode, Retrieval};
 use foon::{Algorithm, ObjectSpec, Problem};
@@ -138,7 +138,7 @@ fn done(label: &str) -> ObjectSpec {
 
 fn cyclic_problem(n: usize) -> (Problem, foon::ObjId) {
     let foon = read_foon_str(&cyclic(n), "cyclic.txt").unwrap();
-    let p = Problem::new(foon, &[], &Utensils::default(), &Motions::default());
+    let p = Problem::new(foon, &[], &Utensils::default(), &SuccessRates::default());
     let goal = p.foon.find_spec(&done("o5")).unwrap();
     (p, goal)
 }
@@ -405,7 +405,7 @@ fn the_required_inputs_of_a_unit_of_200000_inputs_take_linear_time() {
     let n = 200_000;
     let foon = read_foon_str(&wide(n, ""), "wide.txt").unwrap();
     let start = Instant::now();
-    let p = Problem::new(foon, &[], &Utensils::default(), &Motions::default());
+    let p = Problem::new(foon, &[], &Utensils::default(), &SuccessRates::default());
     let took = start.elapsed();
     assert_eq!(p.required(foon::UnitId(0)).len(), n);
     assert!(took < Duration::from_secs(10), "{took:?}");
@@ -422,7 +422,7 @@ fn a_wide_unit_follows_the_rules_of_required_inputs() {
     let utensils = foon::format::read_utensils_str("bowl\ncup\n", "u.txt").unwrap();
     for n in [4, 40] {
         let foon = read_foon_str(&wide(n, held), "wide.txt").unwrap();
-        let p = Problem::new(foon, &[], &utensils, &Motions::default());
+        let p = Problem::new(foon, &[], &utensils, &SuccessRates::default());
         let required: Vec<String> = p
             .required(foon::UnitId(0))
             .iter()
@@ -514,7 +514,12 @@ fn chain_with_a_tool(n: usize) -> Problem {
             ..Default::default()
         },
     ];
-    Problem::new(foon, &kitchen, &Utensils::default(), &Motions::default())
+    Problem::new(
+        foon,
+        &kitchen,
+        &Utensils::default(),
+        &SuccessRates::default(),
+    )
 }
 
 /// The picture of 10 000 units of that chain. Ordering the units listed,
@@ -612,7 +617,7 @@ fn a_deadline_stops_a_long_exact_search_on_its_thread_only() {
 fn cannot_be_made_for_a_unit_of_100000_missing_inputs_takes_linear_time() {
     let n = 100_000;
     let foon = read_foon_str(&wide(n, ""), "wide.txt").unwrap();
-    let p = Problem::new(foon, &[], &Utensils::default(), &Motions::default());
+    let p = Problem::new(foon, &[], &Utensils::default(), &SuccessRates::default());
     let batter = ObjectSpec {
         label: "batter".into(),
         states: vec!["mixed".into()],

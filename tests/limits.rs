@@ -2,7 +2,7 @@
 //! (test threads have a 2 MB stack, so a recursion of 100k levels would
 //! fail here).
 
-use foon::format::{Motions, Utensils, read_foon_str, read_objects_str};
+use foon::format::{SuccessRates, Utensils, read_foon_str, read_objects_str};
 use foon::generate::shape::FoonStats;
 use foon::model::tree::BlockCause;
 use foon::search::reachability::Reachability;
@@ -44,7 +44,12 @@ fn problem(text: &str, kitchen: &[ObjectSpec]) -> Problem {
         label: "spoon".into(),
         ..Default::default()
     });
-    Problem::new(foon, &kitchen, &Utensils::default(), &Motions::default())
+    Problem::new(
+        foon,
+        &kitchen,
+        &Utensils::default(),
+        &SuccessRates::default(),
+    )
 }
 
 #[test]

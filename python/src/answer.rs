@@ -267,7 +267,7 @@ impl TaskTree {
             } else {
                 "NOT executable"
             },
-            emit::human::probability(found.tree.probability(&a.data.problem))
+            emit::readable::probability(found.tree.probability(&a.data.problem))
         )
     }
 }

@@ -205,7 +205,7 @@ pub fn answer_json(answer: &Answer, with_tree: bool, seconds: f64) -> Value {
         .map(|a| candidate_json(a, false))
         .collect::<Vec<_>>()
         .into();
-    j["time_ms"] = emit::human::json_ms(seconds).into();
+    j["time_ms"] = emit::readable::json_ms(seconds).into();
     j
 }
 
@@ -225,11 +225,11 @@ pub fn answer_line(a: &Answer) -> String {
             "{}\t{}\t{}\t{}\tcoverage {:.0}%\tstates {:.0}%\t{}\t{} uncovered\n",
             a.request.id,
             b.dish.label,
-            crate::emit::human::count(b.units(), "unit"),
+            crate::emit::readable::count(b.units(), "unit"),
             verdict_word(b),
             b.coverage * 100.0,
             b.state_coverage * 100.0,
-            crate::emit::human::count(b.substitutions.len(), "substitution"),
+            crate::emit::readable::count(b.substitutions.len(), "substitution"),
             b.uncovered.len()
         ),
         None => format!(
@@ -246,8 +246,8 @@ fn candidate_text(a: &Approximation, out: &mut String) {
         out,
         "# {} (from {}): {}, {}; coverage {:.0}%, states {:.0}%; score {:.2}",
         a.dish.label,
-        crate::emit::human::count(a.dish_units, "unit"),
-        crate::emit::human::count(a.units(), "unit"),
+        crate::emit::readable::count(a.dish_units, "unit"),
+        crate::emit::readable::count(a.units(), "unit"),
         verdict_word(a),
         a.coverage * 100.0,
         a.state_coverage * 100.0,
@@ -266,7 +266,7 @@ fn candidate_text(a: &Approximation, out: &mut String) {
         let from = if s.units == 0 {
             "from the kitchen".to_string()
         } else {
-            format!("a sub-tree of {}", emit::human::count(s.units, "unit"))
+            format!("a sub-tree of {}", emit::readable::count(s.units, "unit"))
         };
         let _ = writeln!(
             out,
@@ -504,7 +504,7 @@ pub fn stand_ins_text(s: &crate::approx::StandIns) -> String {
         (Some(c), _) => {
             out.push_str(&format!(
                 "# with them: {}, executable (checked):\n",
-                emit::human::count(c.tree.units.len(), "unit")
+                emit::readable::count(c.tree.units.len(), "unit")
             ));
             let order = emit::display_order(&c.tree, &c.verdict);
             format::foon_text::write_units(&c.problem.foon, &order, &mut out);

@@ -8,7 +8,7 @@ use crate::kitchen::meal::MealRow;
 use crate::kitchen::menu::{Dishes, Menu};
 use crate::kitchen::shop::ShopList;
 use crate::load::Dataset;
-use crate::model::lists::Motions;
+use crate::model::lists::SuccessRates;
 use crate::model::object::{ObjId, ObjectSpec};
 use crate::model::prices::Prices;
 use crate::model::rates::Rates;
@@ -85,7 +85,7 @@ impl Dataset {
     /// The robot's and a human's success rates of every unit: a human's
     /// from the unit's own motion line, else `human` (a motion list), else
     /// 1.
-    pub fn rates(&self, human: Option<&Motions>) -> Rates {
+    pub fn rates(&self, human: Option<&SuccessRates>) -> Rates {
         Rates::of(&self.problem, human)
     }
 
@@ -117,7 +117,7 @@ pub fn read_prices(input: &crate::Input) -> Result<Prices> {
 
 /// Reads a human's success rates per motion (`motion<TAB>rate` per line,
 /// the form of `motion.txt`) for [`Dataset::rates`].
-pub fn read_human_rates(input: &crate::Input) -> Result<Motions> {
+pub fn read_human_rates(input: &crate::Input) -> Result<SuccessRates> {
     let text = input.read_small(crate::load::input::Small::HumanRates, None)?;
     crate::format::read_motions_str(&text, &input.name())
 }

@@ -8,7 +8,7 @@ use crate::kitchen::meal::MealOutcome;
 use crate::kitchen::schedule::{Request, ScheduleAnswer};
 use crate::load::Dataset;
 use crate::model::graph::UnitId;
-use crate::model::lists::{MotionDurations, Motions};
+use crate::model::lists::{MotionDurations, SuccessRates};
 use crate::model::rates::Rates;
 use crate::search::{Algorithm, Mode};
 
@@ -49,14 +49,14 @@ pub fn read_durations(input: &crate::Input) -> Result<MotionDurations> {
 
 /// Reads an agent's motions and success rates (`motion<TAB>rate` per
 /// line, the form of `motion.txt`): the motions it can do.
-pub fn read_agent_motions(input: &crate::Input) -> Result<Motions> {
+pub fn read_agent_motions(input: &crate::Input) -> Result<SuccessRates> {
     let text = input.read_small(crate::load::input::Small::AgentMotions, None)?;
     crate::format::read_motions_str(&text, &input.name())
 }
 
 /// The rates of `data`'s units, for schedules: the robot's, and a person's
 /// from `human` (see [`Dataset::rates`]).
-pub fn schedule_rates(data: &Dataset, human: Option<&Motions>) -> Rates {
+pub fn schedule_rates(data: &Dataset, human: Option<&SuccessRates>) -> Rates {
     data.rates(human)
 }
 

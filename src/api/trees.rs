@@ -8,7 +8,7 @@ use crate::check::repair::{Repair, RepairContext};
 use crate::check::transitions::{Coverage, LabLists, TransitionModel};
 use crate::check::tree::{self, Context, GoalQuery, TreeCheck};
 use crate::error::{Error, Result};
-use crate::format::{Motions, Utensils};
+use crate::format::{SuccessRates, Utensils};
 use crate::load::{Dataset, Input, Inputs, TreeFile, read_tree};
 use crate::model::lists::MotionCosts;
 use crate::model::object::ObjectSpec;
@@ -25,7 +25,7 @@ pub struct TreeChecker {
     /// What the FOON's units do to objects.
     pub model: TransitionModel,
     /// The motion list.
-    pub motions: Motions,
+    pub motions: SuccessRates,
     /// The utensils.
     pub utensils: Utensils,
     /// The kitchen given for the trees; `None`: whatever a tree does not

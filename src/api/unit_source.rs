@@ -29,7 +29,7 @@ impl Dataset {
         if id as usize >= f.units().len() {
             return Err(Error::Usage(format!(
                 "no unit {id}: the FOON has {} (ids from 0)",
-                crate::emit::human::count(f.units().len(), "unit")
+                crate::emit::readable::count(f.units().len(), "unit")
             )));
         }
         let u = UnitId(id);

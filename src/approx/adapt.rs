@@ -6,7 +6,7 @@
 
 use crate::model::graph::{FoonBuilder, Origin, Slot, UnitId};
 use crate::model::level::Level;
-use crate::model::lists::{Motions, Utensils};
+use crate::model::lists::{SuccessRates, Utensils};
 use crate::model::object::ObjectSpec;
 use crate::model::problem::Problem;
 use crate::model::tree::{TaskTree, Verdict};
@@ -165,7 +165,7 @@ pub fn check(
     goal: &ObjectSpec,
     kitchen: &[ObjectSpec],
     utensils: &Utensils,
-    motions: &Motions,
+    motions: &SuccessRates,
 ) -> Option<Checked> {
     let mut b = FoonBuilder::at_level(Level::Full);
     let source = b.add_source("adapted tree");

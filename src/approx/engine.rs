@@ -5,7 +5,7 @@ use crate::approx::adapt::{self, Checked, Rewrite, UnitSpec};
 use crate::approx::dishes::{self, Dish};
 use crate::approx::request::Request;
 use crate::approx::{CANDIDATES, THRESHOLD, TYPE_THRESHOLD};
-use crate::model::lists::{Motions, Utensils};
+use crate::model::lists::{SuccessRates, Utensils};
 use crate::model::object::{ObjId, ObjectSpec};
 use crate::model::problem::Problem;
 use crate::search::reachability::Reachability;
@@ -144,7 +144,7 @@ pub struct Approximator<'a> {
     pub(super) p: &'a Problem,
     pub(super) sim: &'a Similarity,
     pub(super) utensils: Utensils,
-    pub(super) motions: Motions,
+    pub(super) motions: SuccessRates,
     pub(super) kitchen: Vec<ObjectSpec>,
     reach: Reachability,
     /// Found at the first request: `search --substitute` needs none.
@@ -166,7 +166,7 @@ impl<'a> Approximator<'a> {
         sim: &'a Similarity,
         kitchen: &[ObjectSpec],
         utensils: Utensils,
-        motions: Motions,
+        motions: SuccessRates,
     ) -> Self {
         let f = &p.foon;
         let norm = |s: &String| crate::util::intern::normalize(s).into_owned();

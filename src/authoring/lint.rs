@@ -14,7 +14,7 @@
 //! differing only by case are already one label and are not reported.
 
 use crate::error::{Error, Result};
-use crate::format::{self, Motions};
+use crate::format::{self, SuccessRates};
 use crate::load::files::FileRead;
 use crate::load::{Fallback, File, Inputs};
 use crate::model::graph::{Foon, Origin, UnitId};
@@ -100,7 +100,7 @@ pub struct Checks<'a> {
     pub has_kitchen: bool,
     /// The motion list, when one was given; without it the unknown-motion check
     /// is skipped.
-    pub motions: Option<&'a Motions>,
+    pub motions: Option<&'a SuccessRates>,
 }
 
 /// Runs every check that `c` allows; the findings come grouped by kind, in
@@ -339,7 +339,7 @@ pub fn similar_labels(f: &Foon) -> Vec<Finding> {
 
 /// Motions the units use that `motions` does not list, one finding per motion,
 /// located at its first unit and counting its units.
-pub fn unknown_motions(f: &Foon, motions: &Motions) -> Vec<Finding> {
+pub fn unknown_motions(f: &Foon, motions: &SuccessRates) -> Vec<Finding> {
     let mut first: Vec<(Sym, UnitId, usize)> = Vec::new();
     let mut index: FxHashMap<Sym, usize> = FxHashMap::default();
     for u in f.unit_ids() {
@@ -430,7 +430,7 @@ pub fn run(inputs: &Inputs) -> Result<Report> {
     if motions.is_none() {
         notes.push("no motion list given: the unknown-motion check is skipped".to_string());
     }
-    let default_motions = Motions::default();
+    let default_motions = SuccessRates::default();
     if let Some(l) = limit {
         l.check_room(
             &format!(

@@ -12,7 +12,7 @@ use crate::check::tree::{TreeCheck, add_units};
 use crate::format::unit_list::ListedUnit;
 use crate::load::TreeFile;
 use crate::model::graph::{FoonBuilder, UnitId};
-use crate::model::lists::{MotionCosts, Motions, Utensils};
+use crate::model::lists::{MotionCosts, SuccessRates, Utensils};
 use crate::model::object::ObjectSpec;
 use crate::model::problem::Problem;
 use crate::model::tree::Verdict;
@@ -87,7 +87,7 @@ pub struct Settings<'a> {
     /// The utensils, for required inputs.
     pub utensils: &'a Utensils,
     /// The motion list, for `max-success`.
-    pub motions: &'a Motions,
+    pub motions: &'a SuccessRates,
     /// Which search picks the tree.
     pub algorithm: Algorithm,
 }

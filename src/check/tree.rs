@@ -22,7 +22,7 @@ use crate::check::transitions::{Change, Implausible, TransitionModel, same_label
 use crate::format::unit_list::ListedUnit;
 use crate::load::TreeFile;
 use crate::model::graph::{Foon, FoonBuilder, Origin, Slot, UnitId};
-use crate::model::lists::{Motions, Utensils};
+use crate::model::lists::{SuccessRates, Utensils};
 use crate::model::object::{ObjId, ObjectSpec};
 use crate::model::problem::Problem;
 use crate::model::tree::{TaskTree, Verdict};
@@ -156,7 +156,7 @@ pub struct Context<'a> {
     /// The transition model, learned from a FOON.
     pub model: &'a TransitionModel,
     /// The motion list.
-    pub motions: &'a Motions,
+    pub motions: &'a SuccessRates,
     /// Motions known besides the motion list and the FOON (a cost list's),
     /// sorted.
     pub also_known: &'a [String],
@@ -1032,7 +1032,7 @@ mod tests {
 
     fn run(t: &TreeFile, kitchen: Option<&[ObjectSpec]>) -> TreeCheck {
         let model = TransitionModel::learn(&crate::format::read_foon_str(FOON, "f.txt").unwrap());
-        let motions = Motions::default();
+        let motions = SuccessRates::default();
         let utensils = Utensils::default();
         check(
             t,

@@ -67,7 +67,7 @@ pub fn run(mut a: ApproxArgs, out: &mut Out) -> Result<Done, Error> {
         }
     }
     let inputs = a.data.inputs(None);
-    let data = super::exit::kept_to_exit(a.data.load()?);
+    let data = super::exit::leak_until_exit(a.data.load()?);
     let sim = foon::load_similarity_within(a.vectors.as_deref(), data.memory_limit)?;
     let approx = data.approximator(&inputs, &sim)?;
     let requests = match (&a.recipe, &a.ingredients, &a.recipes) {

@@ -2,7 +2,7 @@
 //! goal, how FOON files are read.
 
 use clap::Args;
-use foon::emit::human;
+use foon::emit::readable;
 use foon::format::OnBadUnit;
 use foon::limits::MemoryLimit;
 use foon::load::ReadOptions;
@@ -145,11 +145,11 @@ impl DataArgs {
             let n = unknown.len();
             super::out::warn_line(&format!(
                 "warning: {} used by the FOON {} not in the motion list ({}); {} success rate {}",
-                human::count(n, "motion"),
+                readable::count(n, "motion"),
                 if n == 1 { "is" } else { "are" },
-                human::bounded(&unknown, human::LIST_MAX, ", "),
+                readable::bounded(&unknown, readable::LIST_MAX, ", "),
                 if n == 1 { "it gets" } else { "they get" },
-                human::probability(foon::model::problem::UNKNOWN_MOTION_RATE)
+                readable::probability(foon::model::problem::UNKNOWN_MOTION_RATE)
             ));
         }
         Ok(data)
@@ -241,16 +241,16 @@ pub fn inputs(paths: &[PathBuf]) -> Vec<Input> {
 }
 
 /// Warns about the units a read left out: the first
-/// [`human::LIST_MAX`], then how many more.
+/// [`readable::LIST_MAX`], then how many more.
 pub fn warn_skipped(reads: &[foon::load::FileRead]) {
     let all: Vec<_> = reads.iter().flat_map(|r| &r.skipped).collect();
-    for e in all.iter().take(human::LIST_MAX) {
+    for e in all.iter().take(readable::LIST_MAX) {
         super::out::warn_line(&format!("warning: skipped a defective unit: {e}"));
     }
-    if all.len() > human::LIST_MAX {
+    if all.len() > readable::LIST_MAX {
         super::out::warn_line(&format!(
             "warning: {} defective units skipped",
-            human::more(all.len() - human::LIST_MAX)
+            readable::more(all.len() - readable::LIST_MAX)
         ));
     }
 }

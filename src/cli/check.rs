@@ -87,7 +87,7 @@ fn run_plan(a: &CheckArgs, plan: PathBuf, out: &mut Out) -> Result<Done, Error> 
             "--format feedback is for --tree (instructions on a tree's faults); a plan's check prints as text or json".into(),
         ));
     }
-    let data = super::exit::kept_to_exit(a.data.load()?);
+    let data = super::exit::leak_until_exit(a.data.load()?);
     let (goal, _) = goal_args(a).resolve(data)?;
     let plan = Input::from_arg(plan);
     let r = data.check_plan(goal, &plan)?;

@@ -37,7 +37,7 @@ pub struct DrawArgs {
 }
 
 pub fn run(a: DrawArgs, out: &mut Out) -> Result<Done, Error> {
-    let data = super::exit::kept_to_exit(a.data.data_args().load()?);
+    let data = super::exit::leak_until_exit(a.data.data_args().load()?);
     let selection = match (&a.unit_range, &a.around) {
         (Some(r), _) => Selection::Range(r.clone()),
         (None, Some(label)) => Selection::Around {

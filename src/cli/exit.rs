@@ -56,7 +56,7 @@ fn message(e: &Error) -> String {
             limit,
         } => format!(
             "{} to draw, more than --max-units {limit}: choose some with --unit-range or --around LABEL --radius N",
-            foon::emit::human::count(*count, "unit")
+            foon::emit::readable::count(*count, "unit")
         ),
         Error::Parse(p) if p.in_unit => {
             format!("{p} (--skip-bad-units leaves such units out, with a warning each)")
@@ -70,6 +70,6 @@ fn message(e: &Error) -> String {
 /// them one by one just before the process ends (which frees everything at
 /// once) was a tenth of a short command's time. Only for a command's own
 /// data, which lives until it ends anyway; never in `serve`.
-pub fn kept_to_exit<T>(value: T) -> &'static T {
+pub fn leak_until_exit<T>(value: T) -> &'static T {
     Box::leak(Box::new(value))
 }

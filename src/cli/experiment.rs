@@ -55,12 +55,12 @@ pub fn run(mut a: ExperimentArgs, out: &mut Out) -> Result<Done, Error> {
     if paper && let Some(foon::Input::Path(goals)) = a.data.inputs(None).paper_goals() {
         a.data.goals = Some(goals);
     }
-    let data = super::exit::kept_to_exit(a.data.load_with_costs(a.how.costs.as_ref())?);
+    let data = super::exit::leak_until_exit(a.data.load_with_costs(a.how.costs.as_ref())?);
     let p = &data.problem;
     if paper {
         warn_line(&format!(
             "goals: {} from {}",
-            emit::human::count(data.goals.len(), "goal"),
+            emit::readable::count(data.goals.len(), "goal"),
             a.data.inputs(None).goals_name()
         ));
     }
@@ -68,7 +68,7 @@ pub fn run(mut a: ExperimentArgs, out: &mut Out) -> Result<Done, Error> {
     // (and written), and nothing is half-written.
     let _polling = interrupt::polling();
     let mut progress = emit::term::Progress::new(data.goals.len() * a.algorithms.len());
-    let run = super::exit::kept_to_exit(data.experiment(
+    let run = super::exit::leak_until_exit(data.experiment(
         &a.algorithms,
         mode,
         |done, goal| progress.update(done, goal),
@@ -79,7 +79,7 @@ pub fn run(mut a: ExperimentArgs, out: &mut Out) -> Result<Done, Error> {
     let wrote = |n: usize, dir: &std::path::Path| {
         warn_line(&format!(
             "wrote {} to {}",
-            emit::human::count(n, "file"),
+            emit::readable::count(n, "file"),
             dir.display()
         ));
     };
@@ -121,7 +121,7 @@ pub fn run(mut a: ExperimentArgs, out: &mut Out) -> Result<Done, Error> {
         let done = rows.len() / a.algorithms.len().max(1);
         return Err(Error::Interrupted(format!(
             "{done} of {} done; the output above has those",
-            emit::human::count(data.goals.len(), "goal")
+            emit::readable::count(data.goals.len(), "goal")
         )));
     }
     Ok(Done::Yes)

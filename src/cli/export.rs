@@ -45,7 +45,7 @@ enum BtFormat {
 /// Prints the document; goals that cannot be made are a "no".
 pub fn run_bt(a: BtArgs, out: &mut Out) -> Result<Done, Error> {
     let goals = a.goal.goals()?;
-    let data = super::exit::kept_to_exit(a.data.load()?);
+    let data = super::exit::leak_until_exit(a.data.load()?);
     let algorithm = a.algorithm.unwrap_or(foon::Algorithm::Optimal);
     match data.export_bt(&goals, algorithm, !a.no_ports)? {
         Some(xml) => {
@@ -80,7 +80,7 @@ pub struct PddlArgs {
 }
 
 pub fn run(a: PddlArgs, out: &mut Out) -> Result<Done, Error> {
-    let data = super::exit::kept_to_exit(a.data.load()?);
+    let data = super::exit::leak_until_exit(a.data.load()?);
     let (goal, _) = a.goal.resolve(data)?;
     let form = if a.consume {
         Form::Consume
@@ -106,8 +106,8 @@ pub fn run(a: PddlArgs, out: &mut Out) -> Result<Done, Error> {
         w.domain.display(),
         w.problem.display(),
         form.name(),
-        foon::emit::human::count(w.actions, "action"),
-        foon::emit::human::count(w.propositions, "proposition")
+        foon::emit::readable::count(w.actions, "action"),
+        foon::emit::readable::count(w.propositions, "proposition")
     ))?;
     if cannot_make {
         out.line(

@@ -4,7 +4,7 @@ use super::exit::Done;
 use super::out::Out;
 use clap::Args;
 use foon::Error;
-use foon::emit::human;
+use foon::emit::readable;
 use foon::interrupt;
 use foon::limits::MemoryLimit;
 use std::path::PathBuf;
@@ -71,9 +71,9 @@ pub fn run(a: GenerateArgs, out: &mut Out) -> Result<Done, Error> {
     }
     out.line(&format!(
         "wrote {}, {}, {} to {}",
-        human::count(g.foon.units().len(), "unit"),
-        human::count(g.foon.objects().len(), "object"),
-        human::count(g.goals.len(), "goal"),
+        readable::count(g.foon.units().len(), "unit"),
+        readable::count(g.foon.objects().len(), "object"),
+        readable::count(g.goals.len(), "goal"),
         a.out.display()
     ))?;
     Ok(Done::Yes)

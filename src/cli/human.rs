@@ -32,7 +32,7 @@ pub fn run(
             "--human-steps is an exact search: it has no paper mode".into(),
         ));
     }
-    let data = super::exit::kept_to_exit(data.load()?);
+    let data = super::exit::leak_until_exit(data.load()?);
     let p = &data.problem;
     let human_rates = match &human.human_rates {
         Some(path) => Some(foon::read_human_rates(&Input::from_arg(path.clone()))?),

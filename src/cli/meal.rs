@@ -19,7 +19,7 @@ pub fn run(
     out: &mut Out,
 ) -> Result<Done, Error> {
     let mode = how.mode(&[algorithm])?;
-    let data = super::exit::kept_to_exit(data.load_with_costs(how.costs.as_ref())?);
+    let data = super::exit::leak_until_exit(data.load_with_costs(how.costs.as_ref())?);
     let p = &data.problem;
     let row = data.meal(goals, algorithm, mode)?;
     let done = match row.outcome {

@@ -34,7 +34,7 @@ pub struct MenuArgs {
 }
 
 pub fn run(a: MenuArgs, out: &mut Out) -> Result<Done, Error> {
-    let data = super::exit::kept_to_exit(a.data.load()?);
+    let data = super::exit::leak_until_exit(a.data.load()?);
     let p = &data.problem;
     let dishes = if a.all {
         Dishes::Finished

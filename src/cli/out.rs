@@ -65,7 +65,7 @@ pub fn is_closed_stdout(e: &Error) -> bool {
 /// line ends (a label read from a file cannot ring the bell or move the
 /// cursor); dropped if standard error fails.
 pub fn warn(text: &str) {
-    warn_raw(&foon::emit::human::printable_lines(text));
+    warn_raw(&foon::emit::readable::printable_lines(text));
 }
 
 /// Writes `text` to standard error as it is, for the command's own

@@ -151,7 +151,7 @@ pub struct ScheduleArgs {
 pub fn run(mut a: ScheduleArgs, out: &mut Out) -> Result<Done, Error> {
     a.format = a.json.or(Format::Json, a.format);
     let goals = a.goal.goals()?;
-    let data = super::exit::kept_to_exit(a.data.load()?);
+    let data = super::exit::leak_until_exit(a.data.load()?);
     let tree = match a.algorithm {
         Some(alg) if a.human.human_steps.is_none() => Tree::Algorithm(alg),
         Some(_) => {

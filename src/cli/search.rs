@@ -117,7 +117,7 @@ pub fn run(mut a: SearchArgs, out: &mut Out) -> Result<Done, Error> {
                 return Err(Error::Usage("--schedule prints text, json or svg".into()));
             }
         };
-        let data = super::exit::kept_to_exit(a.data.load()?);
+        let data = super::exit::leak_until_exit(a.data.load()?);
         let tree = super::schedule::Tree::Algorithm(a.algorithm.unwrap_or(Algorithm::Ids));
         return super::schedule::schedule(data, &goals, &a.agents, tree, &a.human, format, out);
     }
@@ -138,7 +138,7 @@ pub fn run(mut a: SearchArgs, out: &mut Out) -> Result<Done, Error> {
         return super::meal::run(&a.data, &a.how, algorithm, &goals, a.format, out);
     }
     let mode = a.how.mode(&[algorithm])?;
-    let data = super::exit::kept_to_exit(a.data.load_with_costs(a.how.costs.as_ref())?);
+    let data = super::exit::leak_until_exit(a.data.load_with_costs(a.how.costs.as_ref())?);
     let p = &data.problem;
     let row = data.search(&goals[0], algorithm, mode)?;
     let done = match row.outcome {

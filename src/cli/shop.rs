@@ -37,7 +37,7 @@ pub struct ShopArgs {
 
 /// No list that makes the goals possible is a "no".
 pub fn run(a: ShopArgs, out: &mut Out) -> Result<Done, Error> {
-    let data = super::exit::kept_to_exit(a.data.load()?);
+    let data = super::exit::leak_until_exit(a.data.load()?);
     let prices = match &a.prices {
         Some(path) => foon::read_prices(&Input::from_arg(path.clone()))?,
         None => Default::default(),

@@ -4,7 +4,7 @@
 use crate::authoring::lint::{self, Finding};
 use crate::authoring::merge::Summary;
 use crate::authoring::stats::{Count, Stats};
-use crate::emit::human::{count, more, printable};
+use crate::emit::readable::{count, more, printable};
 use crate::load::files::Progress;
 use std::fmt::Write;
 

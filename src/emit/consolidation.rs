@@ -4,8 +4,8 @@
 
 use crate::check::consolidate::Consolidation;
 use crate::check::describe::describe;
-use crate::emit::human;
 use crate::emit::picture::{self, svg};
+use crate::emit::readable;
 use crate::format::unit_list::ListedUnit;
 use crate::model::tree::{TaskTree, Verdict};
 use serde::Serialize;
@@ -59,7 +59,7 @@ pub fn totals(rows: &[(String, Consolidation)]) -> Totals {
 
 /// `1.5`, `0.25`: a cost as people read it.
 fn cost(x: f64) -> String {
-    human::number((x * 1e6).round() / 1e6)
+    readable::number((x * 1e6).round() / 1e6)
 }
 
 /// How many units came from each candidate, the candidates numbered from 1
@@ -99,7 +99,7 @@ pub fn table(rows: &[(String, Consolidation)]) -> String {
         let _ = writeln!(
             out,
             "{:<12} {:>10} {:>10} {:>12} {:>12} {:>6}  {from}",
-            human::printable(recipe),
+            readable::printable(recipe),
             c.candidates.len(),
             c.candidates.iter().filter(|x| x.executable).count(),
             best.map_or("-".into(), |(_, b)| cost(b)),
@@ -111,11 +111,11 @@ pub fn table(rows: &[(String, Consolidation)]) -> String {
                 out,
                 "    #{} {}: cost {}, {}",
                 i + 1,
-                human::printable(&x.file),
+                readable::printable(&x.file),
                 cost(x.cost),
                 match &x.why_not {
                     None => "executable".to_string(),
-                    Some(w) => format!("not executable: {}", human::printable(w)),
+                    Some(w) => format!("not executable: {}", readable::printable(w)),
                 }
             );
         }
@@ -124,8 +124,8 @@ pub fn table(rows: &[(String, Consolidation)]) -> String {
     let _ = writeln!(
         out,
         "totals: {} ({} executable); {} consolidated; improved {} of them; best single candidates cost {} in all, consolidated trees {} (saved {})",
-        human::count(t.recipes, "recipe"),
-        human::count(t.executable_candidates, "candidate"),
+        readable::count(t.recipes, "recipe"),
+        readable::count(t.executable_candidates, "candidate"),
         t.consolidated,
         t.improved,
         cost(t.best_single_cost),
@@ -343,7 +343,7 @@ pub fn pictures(
         );
         pic.title[0] = format!(
             "{recipe}: consolidated, {}, cost {}",
-            human::count(t.order.len(), "unit"),
+            readable::count(t.order.len(), "unit"),
             cost(t.cost)
         );
         // The index keeps names apart; the recipe, made safe, tells them.

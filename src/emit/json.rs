@@ -368,7 +368,7 @@ pub fn row(p: &Problem, r: &Row, mode: Mode, paper: bool, with_tree: bool) -> Ro
         },
         strict: false,
         cannot_make: None,
-        time_ms: crate::emit::human::json_ms(r.seconds),
+        time_ms: crate::emit::readable::json_ms(r.seconds),
         tree: None,
         steps: None,
     };

@@ -3,8 +3,8 @@
 //! with the tree as FOON text, or one JSON object).
 
 use crate::answer::GoalNames;
-use crate::emit::human::{self, count, printable};
 use crate::emit::json::{self, CannotMakeJson, StepJson, UnitJson};
+use crate::emit::readable::{self, count, printable};
 use crate::emit::table::aligned;
 use crate::emit::why_not::{MAX_LISTED, MAX_SUMMARY};
 use crate::kitchen::human::{HumanOutcome, HumanPlan, performer};
@@ -23,10 +23,10 @@ use serde::Serialize;
 use std::fmt::Write;
 
 /// Objects described for a person, at most `max` of them (then `… and N
-/// more`), control characters escaped, [`human::OBJECT_SEP`] between them.
+/// more`), control characters escaped, [`readable::OBJECT_SEP`] between them.
 fn names(p: &Problem, v: &[ObjId], max: usize) -> String {
     let described = v.iter().map(|&o| p.foon.describe(o));
-    printable(&human::bounded(described, max, human::OBJECT_SEP)).into_owned()
+    printable(&readable::bounded(described, max, readable::OBJECT_SEP)).into_owned()
 }
 
 /// One object described for a person.
@@ -67,7 +67,7 @@ pub fn menu_table(p: &Problem, menu: &Menu) -> String {
     for d in menu.makeable() {
         rows.push(vec![
             d.units().unwrap_or(0).to_string(),
-            human::probability(d.probability().unwrap_or(0.0)),
+            readable::probability(d.probability().unwrap_or(0.0)),
             printable(shown.shown(&d.goal)).into_owned(),
         ]);
     }
@@ -127,7 +127,7 @@ pub fn menu_report(p: &Problem, menu: &Menu) -> String {
             i + 1,
             name(p, *goal),
             count(units.len(), "unit"),
-            human::probability(*probability)
+            readable::probability(*probability)
         );
         let order: Vec<UnitId> = units.iter().rev().copied().collect();
         out.push_str(&numbered(p, &order, "   ", |_| String::new()));
@@ -191,7 +191,7 @@ pub fn dish_json(p: &Problem, d: &Dish) -> DishJson {
         probability: d.probability(),
         additions: d.additions().map(|a| specs(p, a)).unwrap_or_default(),
         why,
-        time_ms: human::json_ms(d.seconds),
+        time_ms: readable::json_ms(d.seconds),
     }
 }
 
@@ -209,7 +209,8 @@ fn goal_list(goals: &[ObjectSpec]) -> String {
 /// performer, for human steps), motion, inputs and outputs, as the text of
 /// a single goal's search prints them (lists bounded, labels escaped).
 fn numbered(p: &Problem, order: &[UnitId], lead: &str, tag: impl Fn(UnitId) -> String) -> String {
-    let list = |v: &[String]| printable(&human::bounded(v, human::LIST_MAX, ", ")).into_owned();
+    let list =
+        |v: &[String]| printable(&readable::bounded(v, readable::LIST_MAX, ", ")).into_owned();
     let mut out = String::new();
     for s in json::steps(p, order) {
         let _ = writeln!(
@@ -349,10 +350,14 @@ pub fn meal_text(p: &Problem, row: &MealRow) -> String {
         let _ = writeln!(out, "# depth: {d}");
     }
     if let Some(c) = found.cost {
-        let _ = writeln!(out, "# optimal cost: {} (proven minimal)", human::number(c));
+        let _ = writeln!(
+            out,
+            "# optimal cost: {} (proven minimal)",
+            readable::number(c)
+        );
     }
     let probability: f64 = found.units.iter().map(|&u| p.success(u)).product();
-    let _ = writeln!(out, "# probability: {}", human::probability(probability));
+    let _ = writeln!(out, "# probability: {}", readable::probability(probability));
     out.push_str(&tree_text(p, &found.units, verdict, |_| String::new()));
     out
 }
@@ -460,7 +465,7 @@ pub fn meal_json(p: &Problem, row: &MealRow) -> MealJson {
         saving: row.saving(),
         strict: false,
         cannot_make: None,
-        time_ms: human::json_ms(row.seconds),
+        time_ms: readable::json_ms(row.seconds),
         tree: TreeJson::default(),
     };
     match &row.outcome {
@@ -587,7 +592,7 @@ pub fn shop_json(p: &Problem, list: &ShopList) -> ShopJson {
         units: None,
         executable: false,
         why: None,
-        time_ms: human::json_ms(list.seconds),
+        time_ms: readable::json_ms(list.seconds),
         tree: TreeJson::default(),
     };
     match &list.shopping {
@@ -642,8 +647,8 @@ pub fn human_text(p: &Problem, rates: &Rates, plan: &HumanPlan, curve: bool) -> 
     let _ = writeln!(
         out,
         "# probability: {} (the robot alone: {})",
-        human::probability(a.probability),
-        human::probability(robot_alone)
+        readable::probability(a.probability),
+        readable::probability(robot_alone)
     );
     if curve {
         out.push_str("# probability against M:\n");
@@ -656,7 +661,7 @@ pub fn human_text(p: &Problem, rates: &Rates, plan: &HumanPlan, curve: bool) -> 
         for (k, (b, _)) in all.iter().enumerate() {
             rows.push(vec![
                 k.to_string(),
-                human::probability(b.probability),
+                readable::probability(b.probability),
                 b.units.len().to_string(),
                 b.human.len().to_string(),
             ]);
@@ -675,7 +680,7 @@ pub fn human_text(p: &Problem, rates: &Rates, plan: &HumanPlan, curve: bool) -> 
     }
     out.push_str(&tree_text(p, &a.units, verdict, |u| {
         let who = performer(a, u);
-        let rate = human::probability(rates.of_performer(u, who));
+        let rate = readable::probability(rates.of_performer(u, who));
         let default = if who == crate::model::rates::Performer::Human && rates.human_is_default(u) {
             " (default)"
         } else {
@@ -776,7 +781,7 @@ pub fn human_json(p: &Problem, rates: &Rates, plan: &HumanPlan, curve: bool) -> 
         executable: false,
         cannot_make: None,
         sweep: None,
-        time_ms: human::json_ms(plan.seconds),
+        time_ms: readable::json_ms(plan.seconds),
         tree: None,
         steps: None,
     };

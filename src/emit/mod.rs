@@ -1,18 +1,18 @@
 //! Output, kept apart from search: FOON text, JSON, tables for people, and
 //! pictures (a [`picture::Picture`] laid out by foon itself, written as
 //! [`picture::svg`] or [`picture::dot`]), the experiment [`report`] and [`term`]inal niceties.
-//! Every number, count, list and label a person reads is written by [`human`].
+//! Every number, count, list and label a person reads is written by [`readable`].
 
 pub mod authoring;
 pub mod bt;
 pub mod consolidation;
 pub mod feedback;
 pub mod goal_error;
-pub mod human;
 pub mod json;
 pub mod kitchen;
 pub mod picture;
 pub mod plan_check;
+pub mod readable;
 pub mod reference;
 pub mod repair_left;
 pub mod report;

@@ -1,7 +1,7 @@
 //! The answer of `foon check --plan`: the verdict, then the steps.
 
 use crate::check::plan::PlanCheck;
-use crate::emit::human;
+use crate::emit::readable;
 use crate::format::pddl::action_name;
 use crate::format::pddl::plan::PlanStep;
 use crate::model::problem::Problem;
@@ -14,18 +14,22 @@ pub fn check_result(p: &Problem, path: &str, steps: &[PlanStep], c: &PlanCheck) 
     let f = &p.foon;
     let mut out = String::new();
     let _ = writeln!(out, "plan: {path}");
-    let _ = writeln!(out, "goal: {}", human::printable(&f.describe(c.tree.goal)));
+    let _ = writeln!(
+        out,
+        "goal: {}",
+        readable::printable(&f.describe(c.tree.goal))
+    );
     let _ = write!(
         out,
         "steps: {} ({}",
         steps.len(),
-        human::count(c.tree.units.len(), "distinct unit")
+        readable::count(c.tree.units.len(), "distinct unit")
     );
     if c.repeated > 0 {
         let _ = write!(
             out,
             "; {} counted once",
-            human::count(c.repeated, "repeated step")
+            readable::count(c.repeated, "repeated step")
         );
     }
     let _ = writeln!(out, ")");
@@ -41,7 +45,7 @@ pub fn check_result(p: &Problem, path: &str, steps: &[PlanStep], c: &PlanCheck) 
                 o.step + 1,
                 s.line,
                 action_name(p, s.unit),
-                human::printable(&f.describe(o.missing))
+                readable::printable(&f.describe(o.missing))
             );
         }
         (Verdict::Blocked(b), _) => {
@@ -60,8 +64,8 @@ pub fn check_result(p: &Problem, path: &str, steps: &[PlanStep], c: &PlanCheck) 
             action_name(p, s.unit),
             s.line,
             s.unit.0,
-            human::printable(f.motion_name(s.unit)),
-            human::printable(&f.locate(s.unit))
+            readable::printable(f.motion_name(s.unit)),
+            readable::printable(&f.locate(s.unit))
         );
     }
     out

@@ -2,7 +2,7 @@
 //! example FOON, which does not know what it names.
 
 use crate::check::reference::Reference;
-use crate::emit::human;
+use crate::emit::readable;
 
 /// The warning for standard error, when `r` is the embedded example and it
 /// lacks some of the labels named; `None` otherwise. `what` names what was
@@ -16,7 +16,7 @@ pub fn warning(r: &Reference, what: &str) -> Option<String> {
         r.foon,
         r.unknown.len(),
         r.labels,
-        human::bounded(&r.unknown, human::LIST_MAX, ", ")
+        readable::bounded(&r.unknown, readable::LIST_MAX, ", ")
     ))
 }
 

@@ -7,9 +7,9 @@
 //! programs (and the tests) can read it back with an XML parser.
 
 use crate::answer::{Outcome, Row};
-use crate::emit::human;
 use crate::emit::picture;
 use crate::emit::picture::svg::esc;
+use crate::emit::readable;
 use crate::model::problem::Problem;
 use crate::search::Algorithm;
 use std::fmt::Write;
@@ -317,7 +317,7 @@ fn capitalized(s: &str) -> String {
 /// tree, only why (`cannot be made`), not "no tree" beside it.
 fn write_cell(out: &mut String, r: &ReportRow) {
     if let Some(n) = r.units {
-        let units = human::count(n, "unit");
+        let units = readable::count(n, "unit");
         match &r.picture {
             Some(href) => {
                 let _ = write!(out, "<a href=\"{}\">{units}</a>", esc(href));
@@ -343,7 +343,7 @@ fn write_cell(out: &mut String, r: &ReportRow) {
         let _ = write!(
             out,
             "<br/><span class=\"probability\">p = {}</span>",
-            human::probability(pr)
+            readable::probability(pr)
         );
     }
     if let Some(n) = r.paper_units {
@@ -357,7 +357,7 @@ fn write_cell(out: &mut String, r: &ReportRow) {
     let _ = write!(
         out,
         "<br/><span class=\"small time\">{}</span>",
-        esc(&human::duration(r.seconds))
+        esc(&readable::duration(r.seconds))
     );
 }
 
@@ -470,7 +470,7 @@ fn bar_chart(rows: &[&ReportRow], paper: bool, scale: &Scale) -> String {
                     s,
                     "<rect class=\"bar ours\" data-algorithm=\"{}\" data-units=\"{n}\" x=\"{label_w:.1}\" y=\"{y:.1}\" width=\"{w:.1}\" height=\"16\" fill=\"{fill}\"><title>{}</title></rect><text x=\"{:.1}\" y=\"{:.1}\" fill=\"#222\">{n}{}</text>",
                     esc(&r.algorithm),
-                    human::count(n, "unit"),
+                    readable::count(n, "unit"),
                     label_w + w + 5.0,
                     y + 13.0,
                     if r.executable {
@@ -496,7 +496,7 @@ fn bar_chart(rows: &[&ReportRow], paper: bool, scale: &Scale) -> String {
                 "<rect class=\"bar paper\" data-algorithm=\"{}\" data-units=\"{n}\" x=\"{label_w:.1}\" y=\"{:.1}\" width=\"{w:.1}\" height=\"9\" fill=\"{PAPER_FILL}\"><title>paper: {}</title></rect><text x=\"{:.1}\" y=\"{:.1}\" font-size=\"10\" fill=\"#7a4a12\">paper {n}</text>",
                 esc(&r.algorithm),
                 y + 19.0,
-                human::count(n as usize, "unit"),
+                readable::count(n as usize, "unit"),
                 label_w + w + 5.0,
                 y + 27.0
             );
@@ -517,7 +517,7 @@ fn bar_chart(rows: &[&ReportRow], paper: bool, scale: &Scale) -> String {
             s,
             "<path d=\"M{x:.1},{y:.1} v4\" stroke=\"#888\"/><text x=\"{x:.1}\" y=\"{:.1}\" text-anchor=\"middle\">{}</text>",
             y + 15.0,
-            human::number(units)
+            readable::number(units)
         );
     }
     let _ = writeln!(

@@ -2,8 +2,8 @@
 //! timeline (a Gantt chart: one lane per agent, a bar per unit, in the
 //! pictures' colours).
 
-use crate::emit::human::{printable, probability};
 use crate::emit::picture::svg::{BOTH_FILL, INPUT_FILL, MOTION_FILL, OUTPUT_FILL, esc};
+use crate::emit::readable::{printable, probability};
 use crate::emit::text_size::width;
 use crate::kitchen::schedule::{Planned, Schedule, ScheduleAnswer, ScheduleOutcome};
 use crate::model::graph::UnitId;
@@ -67,7 +67,7 @@ pub fn text(p: &Problem, a: &ScheduleAnswer) -> String {
             let _ = writeln!(
                 out,
                 "# no schedule: no agent can do {} (or the tree's units need each other)",
-                crate::emit::human::count(units.len(), "unit")
+                crate::emit::readable::count(units.len(), "unit")
             );
             for &u in units.iter().take(20) {
                 let _ = writeln!(out, "#   unit {}: {}", u.0, p.foon.motion_name(u));

@@ -2,7 +2,7 @@
 //! tree is executable, with the paper's figure beside ours on request.
 
 use crate::answer::{Outcome, Row};
-use crate::emit::human::printable;
+use crate::emit::readable::printable;
 use crate::emit::term::{Style, visible_len};
 use crate::model::problem::Problem;
 use crate::search::Algorithm;

@@ -136,7 +136,7 @@ pub fn bar(done: usize, total: usize, what: &str, width: usize) -> String {
         .checked_div(total)
         .unwrap_or(width)
         .min(width);
-    let what: String = crate::emit::human::printable(what)
+    let what: String = crate::emit::readable::printable(what)
         .chars()
         .take(40)
         .collect();

@@ -3,7 +3,7 @@
 //! back as a FOON.
 
 use crate::answer::Row;
-use crate::emit::human;
+use crate::emit::readable;
 use crate::model::graph::UnitId;
 use crate::model::problem::Problem;
 use crate::model::tree::Verdict;
@@ -30,7 +30,7 @@ pub fn search_result(
     let _ = writeln!(
         out,
         "# goal: {}",
-        human::printable(&f.describe(found.tree.goal))
+        readable::printable(&f.describe(found.tree.goal))
     );
     let _ = writeln!(out, "# algorithm: {} ({mode})", row.algorithm);
     let _ = writeln!(out, "# units: {}", found.tree.units.len());
@@ -38,12 +38,16 @@ pub fn search_result(
         let _ = writeln!(out, "# depth: {d}");
     }
     if let Some(c) = found.cost {
-        let _ = writeln!(out, "# optimal cost: {} (proven minimal)", human::number(c));
+        let _ = writeln!(
+            out,
+            "# optimal cost: {} (proven minimal)",
+            readable::number(c)
+        );
     }
     let _ = writeln!(
         out,
         "# probability: {}",
-        human::probability(found.tree.probability(p))
+        readable::probability(found.tree.probability(p))
     );
     match verdict {
         Verdict::Executable { order } if order.is_empty() => {
@@ -55,14 +59,14 @@ pub fn search_result(
         Verdict::Executable { order } => {
             let _ = writeln!(out, "# executable: yes; steps in execution order:");
             let list = |v: &[String]| {
-                human::printable(&human::bounded(v, human::LIST_MAX, ", ")).into_owned()
+                readable::printable(&readable::bounded(v, readable::LIST_MAX, ", ")).into_owned()
             };
             for s in crate::emit::json::steps(p, order) {
                 let _ = writeln!(
                     out,
                     "#  {:>3}. {}: {} -> {}",
                     s.step,
-                    human::printable(&s.motion),
+                    readable::printable(&s.motion),
                     list(&s.inputs),
                     list(&s.outputs)
                 );

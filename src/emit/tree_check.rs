@@ -3,7 +3,7 @@
 
 use crate::check::describe::describe;
 use crate::check::tree::{FaultKind, TreeCheck};
-use crate::emit::human;
+use crate::emit::readable;
 use crate::load::{TreeFile, TreeForm};
 use crate::model::object::ObjectSpec;
 use serde::Serialize;
@@ -26,7 +26,7 @@ pub fn fault_summary(c: &TreeCheck) -> String {
         .filter(|&&k| c.count(k) > 0)
         .map(|&k| format!("{} {}", c.count(k), k.name()))
         .collect();
-    let n = human::count(c.faults.len(), "fault");
+    let n = readable::count(c.faults.len(), "fault");
     if kinds.is_empty() {
         n
     } else {
@@ -45,12 +45,12 @@ pub fn text(t: &TreeFile, c: &TreeCheck, kitchen: bool) -> String {
     let _ = writeln!(
         out,
         "tree: {} ({}, {})",
-        human::printable(&t.name),
-        human::count(t.units.len(), "unit"),
+        readable::printable(&t.name),
+        readable::count(t.units.len(), "unit"),
         form_name(t.form)
     );
     let goal = c.goal.as_ref().map_or("none".to_string(), describe);
-    let _ = writeln!(out, "goal: {}", human::printable(&goal));
+    let _ = writeln!(out, "goal: {}", readable::printable(&goal));
     let _ = writeln!(
         out,
         "sound: {}",
@@ -62,7 +62,7 @@ pub fn text(t: &TreeFile, c: &TreeCheck, kitchen: bool) -> String {
     );
     let _ = match why_not_executable(c) {
         None => writeln!(out, "executable: yes"),
-        Some(why) => writeln!(out, "executable: no: {}", human::printable(&why)),
+        Some(why) => writeln!(out, "executable: no: {}", readable::printable(&why)),
     };
     for f in &c.faults {
         let line = t.lines.get(f.unit).copied().unwrap_or(0);
@@ -72,7 +72,7 @@ pub fn text(t: &TreeFile, c: &TreeCheck, kitchen: bool) -> String {
             f.unit + 1,
             t.units.len(),
             f.kind.name(),
-            human::printable(&f.message)
+            readable::printable(&f.message)
         );
     }
     let _ = writeln!(
@@ -86,12 +86,17 @@ pub fn text(t: &TreeFile, c: &TreeCheck, kitchen: bool) -> String {
         c.at_hand.len()
     );
     for o in &c.at_hand {
-        let _ = writeln!(out, "  - {}", human::printable(&describe(o)));
+        let _ = writeln!(out, "  - {}", readable::printable(&describe(o)));
     }
     if !c.unused.is_empty() {
         let _ = writeln!(out, "outputs nothing takes: {}", c.unused.len());
         for (k, o) in &c.unused {
-            let _ = writeln!(out, "  unit {}: {}", k + 1, human::printable(&describe(o)));
+            let _ = writeln!(
+                out,
+                "  unit {}: {}",
+                k + 1,
+                readable::printable(&describe(o))
+            );
         }
     }
     out
@@ -217,8 +222,8 @@ pub fn fixes_text(r: &crate::check::repair::Repair) -> String {
                 format!("line {}", f.line)
             },
             f.kind.name(),
-            human::printable(&f.fix),
-            human::printable(&f.reason)
+            readable::printable(&f.fix),
+            readable::printable(&f.reason)
         );
     }
     out
@@ -266,8 +271,8 @@ pub fn goal_changed_text(r: &crate::check::repair::Repair) -> Option<String> {
         };
         format!(
             "goal changed: the tree as read makes {} last, the repaired tree {}: not a repair of the same dish (give --goal to name it)\n",
-            human::printable(&name(&r.before.goal)),
-            human::printable(&name(&r.check.goal))
+            readable::printable(&name(&r.before.goal)),
+            readable::printable(&name(&r.check.goal))
         )
     })
 }

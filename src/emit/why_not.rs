@@ -3,7 +3,7 @@
 //! manner of pubgrub's reports), and the one line a table shows.
 
 use crate::answer::{Outcome, Row};
-use crate::emit::human;
+use crate::emit::readable;
 use crate::model::graph::UnitId;
 use crate::model::object::ObjId;
 use crate::model::problem::Problem;
@@ -21,7 +21,7 @@ pub fn unit_name(p: &Problem, u: UnitId) -> String {
         p.foon.motion_name(u),
         p.foon.locate(u)
     );
-    human::printable(&name).into_owned()
+    readable::printable(&name).into_owned()
 }
 
 /// One sentence: which unit cannot run, the input it lacks, and why.
@@ -74,12 +74,12 @@ impl Line {
                     format!(
                         ", through {} more {} that cannot be made,",
                         objects,
-                        human::noun(*objects, "object")
+                        readable::noun(*objects, "object")
                     )
                 };
                 format!(
                     "(The chains to {}{what} are not shown.)",
-                    human::count(*blocking, "more blocking object")
+                    readable::count(*blocking, "more blocking object")
                 )
             }
         }
@@ -163,7 +163,7 @@ fn sentence(p: &Problem, cause: &Cause) -> String {
         .collect();
     let more = cause.units.len() - named.len();
     let tail = if more > 0 {
-        format!("; and {} like them", human::count(more, "more unit"))
+        format!("; and {} like them", readable::count(more, "more unit"))
     } else {
         String::new()
     };
@@ -190,13 +190,13 @@ fn and_list(items: &[String]) -> String {
 /// At most `max` objects, described, then `… and N more`; ` | ` between
 /// them, since an object's own description holds `;` and `,`.
 fn names(p: &Problem, v: &[ObjId], max: usize) -> String {
-    human::bounded(v.iter().map(|&o| describe(p, o)), max, human::OBJECT_SEP)
+    readable::bounded(v.iter().map(|&o| describe(p, o)), max, readable::OBJECT_SEP)
 }
 
 /// An object as a sentence names it: described on one line, its control
 /// characters escaped.
 fn describe(p: &Problem, o: ObjId) -> String {
-    human::printable(&p.foon.describe(o)).into_owned()
+    readable::printable(&p.foon.describe(o)).into_owned()
 }
 
 /// The whole report.

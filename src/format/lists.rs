@@ -10,7 +10,7 @@ use crate::error::{Error, Result};
 use crate::util::intern::normalize;
 use rustc_hash::FxHashMap;
 
-pub use crate::model::lists::{MotionCosts, MotionDurations, Motions, Utensils};
+pub use crate::model::lists::{MotionCosts, MotionDurations, SuccessRates, Utensils};
 
 fn content_lines(text: &str) -> impl Iterator<Item = (usize, &str)> {
     // A byte-order mark is an editor's, not the list's.
@@ -126,10 +126,10 @@ fn read_motion_json(
 /// Parses a motion list: `motion<TAB>success rate` lines (the form of
 /// `motion.txt`) or a JSON object of motion → rate; each rate in [0, 1].
 /// `name` is used in errors.
-pub fn read_motions_str(text: &str, name: &str) -> Result<Motions> {
+pub fn read_motions_str(text: &str, name: &str) -> Result<SuccessRates> {
     if is_json_object(text) {
         let rates = read_motion_json(text, name, "success rate", |r| (0.0..=1.0).contains(&r))?;
-        return Ok(Motions { rates });
+        return Ok(SuccessRates { rates });
     }
     let rates = read_motion_numbers(text, name, "success rate", |s| {
         let r: f64 = s.parse().map_err(|_| {
@@ -149,7 +149,7 @@ pub fn read_motions_str(text: &str, name: &str) -> Result<Motions> {
             ))
         }
     })?;
-    Ok(Motions { rates })
+    Ok(SuccessRates { rates })
 }
 
 /// The largest cost a unit may have: sums over a million units stay exact

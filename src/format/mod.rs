@@ -21,8 +21,8 @@ pub use foon_text::{
     read_foon_piped, read_foon_str, read_foon_with,
 };
 pub use lists::{
-    MAX_COST, MAX_SECONDS, MotionDurations, Motions, Utensils, read_costs_str, read_durations_str,
-    read_motions_str, read_utensils_str,
+    MAX_COST, MAX_SECONDS, MotionDurations, SuccessRates, Utensils, read_costs_str,
+    read_durations_str, read_motions_str, read_utensils_str,
 };
 pub use objects::{read_objects, read_objects_str};
 pub use prices::read_prices_str;

@@ -6,7 +6,7 @@
 use super::files::{self, FileRead, ReadOptions};
 use super::input::{Input, Small};
 use crate::error::{Error, Result};
-use crate::format::{self, Motions, OnBadUnit, Utensils};
+use crate::format::{self, OnBadUnit, SuccessRates, Utensils};
 use crate::model::level::Level;
 use crate::model::lists::MotionCosts;
 use crate::model::object::ObjectSpec;
@@ -275,7 +275,7 @@ impl Inputs {
 #[derive(Clone, Debug)]
 pub struct Lists {
     /// The motion success rates.
-    pub motions: Motions,
+    pub motions: SuccessRates,
     /// The utensil labels.
     pub utensils: Utensils,
     /// Whether the kitchen was given rather than the example's.
@@ -360,7 +360,7 @@ impl Dataset {
         let (t, n) = text(File::Goals)?;
         let goals = format::read_objects_str(&t, &n)?;
         let (t, n) = text(File::Motions)?;
-        let motions: Motions = format::read_motions_str(&t, &n)?;
+        let motions: SuccessRates = format::read_motions_str(&t, &n)?;
         let (t, n) = text(File::Utensils)?;
         let utensils: Utensils = format::read_utensils_str(&t, &n)?;
         let costs = match &inputs.costs {

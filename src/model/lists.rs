@@ -8,7 +8,7 @@ use rustc_hash::{FxHashMap, FxHashSet};
 
 /// Success rate of each motion (heuristic 1 and `max-success`).
 #[derive(Clone, Debug, Default)]
-pub struct Motions {
+pub struct SuccessRates {
     /// Rate per normalised motion name, between 0 and 1.
     pub rates: FxHashMap<String, f64>,
 }

@@ -3,7 +3,7 @@
 //! searches ask per unit or per object is computed here once, as flat arrays.
 
 use crate::model::graph::{Foon, UnitId};
-use crate::model::lists::{Motions, Utensils};
+use crate::model::lists::{SuccessRates, Utensils};
 use crate::model::object::{ObjId, ObjectSpec};
 use crate::model::rates::note_rates;
 use crate::util::csr::Csr;
@@ -62,7 +62,12 @@ impl Problem {
     /// Matches the kitchen entries to FOON objects, applies the utensil rule to
     /// every unit's inputs and looks up every motion's rate (a motion `motions`
     /// does not list gets [`UNKNOWN_MOTION_RATE`]).
-    pub fn new(foon: Foon, kitchen: &[ObjectSpec], utensils: &Utensils, motions: &Motions) -> Self {
+    pub fn new(
+        foon: Foon,
+        kitchen: &[ObjectSpec],
+        utensils: &Utensils,
+        motions: &SuccessRates,
+    ) -> Self {
         Problem::with_words(foon, &ObjectWords::of_specs(kitchen), utensils, motions)
     }
 
@@ -73,7 +78,7 @@ impl Problem {
         foon: Foon,
         kitchen: &ObjectWords,
         utensils: &Utensils,
-        motions: &Motions,
+        motions: &SuccessRates,
     ) -> Self {
         let (in_kitchen, kitchen_not_in_foon) = kitchen_flags(&foon, kitchen);
         let utensil: Vec<bool> = (0..foon.names.len())
@@ -255,7 +260,7 @@ mod tests {
         let foon = read_foon_str(text, "t.txt").unwrap();
         let kitchen = crate::format::read_objects_str(kitchen, "k.json").unwrap();
         let utensils = read_utensils_str(utensils, "u.txt").unwrap();
-        Problem::new(foon, &kitchen, &utensils, &Motions::default())
+        Problem::new(foon, &kitchen, &utensils, &SuccessRates::default())
     }
 
     const POUR: &str = "O\tbowl\nS\tcontains\t{onion}\nO\tonion\nS\tchopped\nS\tin\t[bowl]\nO\tpan\nM\tpour\nO\tpan\nS\tcontains\t{onion}\n";

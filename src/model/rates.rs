@@ -11,7 +11,7 @@
 //! forms.
 
 use crate::model::graph::UnitId;
-use crate::model::lists::Motions;
+use crate::model::lists::SuccessRates;
 use crate::model::problem::Problem;
 
 /// A human's success rate where nothing gives one: FOON_API hands a step to
@@ -120,7 +120,7 @@ impl Rates {
     /// The rates of `p`'s units: the robot's is `p.success(u)`; a human's
     /// is the unit's note's, else `human`'s rate for its motion, else
     /// [`DEFAULT_HUMAN_RATE`].
-    pub fn of(p: &Problem, human: Option<&Motions>) -> Rates {
+    pub fn of(p: &Problem, human: Option<&SuccessRates>) -> Rates {
         let f = &p.foon;
         let robot = f.unit_ids().map(|u| p.success(u)).collect();
         let given: Vec<Option<f64>> = f

@@ -2,7 +2,7 @@
 //! its noun in the singular or the plural (`1 unit`, `2 units`, never
 //! `unit(s)`), and lists bounded in length (`a, b, c … and 5088 more`), so
 //! that no message grows with the size of the FOON. The printers use them
-//! through [`crate::emit::human`], which adds numbers and escapes.
+//! through [`crate::emit::readable`], which adds numbers and escapes.
 
 /// Between objects in a one-line list: an object's own description holds
 /// `;` and `,` (`bottle (opened; contains {water})`), so neither can tell

@@ -61,7 +61,7 @@ pub fn picture(pic: &Picture) -> String {
             "  m{k} [shape=square, style=filled, fillcolor=\"{MOTION_FILL}\", fontcolor=white, tooltip={}, label=<<B>{}</B><BR/><FONT POINT-SIZE=\"9\">p = {}</FONT>>];",
             quote(&format!("unit {} ({})", m.unit.0, m.location)),
             html(&m.name),
-            crate::emit::human::probability(m.success)
+            crate::emit::readable::probability(m.success)
         );
     }
     for e in &pic.edges {

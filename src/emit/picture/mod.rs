@@ -441,7 +441,7 @@ pub fn of_tree(
     };
     pic.title.push(format!(
         "{name}: {algorithm}, {}, {status}",
-        crate::emit::human::count(tree.units.len(), "unit")
+        crate::emit::readable::count(tree.units.len(), "unit")
     ));
     pic.title.push(format!("goal: {}", p.foon.describe(goal)));
     if let crate::model::tree::Verdict::Blocked(b) = verdict {
@@ -489,10 +489,10 @@ pub fn cannot_make(p: &Problem, why: &crate::search::cannot_make::CannotMake) ->
     let mut title = vec![format!("{name}: cannot be made from this kitchen")];
     title.push(format!("goal: {}", f.describe(why.goal)));
     let listed = |v: &[ObjId]| {
-        crate::emit::human::bounded(
+        crate::emit::readable::bounded(
             v.iter().map(|&o| f.describe(o)),
-            crate::emit::human::LIST_MAX,
-            crate::emit::human::OBJECT_SEP,
+            crate::emit::readable::LIST_MAX,
+            crate::emit::readable::OBJECT_SEP,
         )
     };
     if !why.blockers.is_empty() {
@@ -516,7 +516,7 @@ pub fn cannot_make(p: &Problem, why: &crate::search::cannot_make::CannotMake) ->
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::format::{Motions, Utensils, read_foon_str};
+    use crate::format::{SuccessRates, Utensils, read_foon_str};
 
     /// The order as it was first written: for each unit, the list of units
     /// it waits for.
@@ -579,7 +579,7 @@ mod tests {
                 text.push_str("//\n");
             }
             let foon = read_foon_str(&text, "t.txt").unwrap();
-            let p = Problem::new(foon, &[], &Utensils::default(), &Motions::default());
+            let p = Problem::new(foon, &[], &Utensils::default(), &SuccessRates::default());
             let all: Vec<UnitId> = p.foon.unit_ids().collect();
             let some: Vec<UnitId> = all.iter().copied().zip(&pick).filter(|(_, k)| **k).map(|(u, _)| u).collect();
             for chosen in [all, some] {

@@ -100,7 +100,7 @@ fn motion_text(name: &str, success: f64) -> NodeText {
         .map(|l| (l, MOTION_SIZE, true))
         .collect();
     lines.push((
-        format!("p = {}", crate::emit::human::probability(success)),
+        format!("p = {}", crate::emit::readable::probability(success)),
         DETAIL_SIZE,
         false,
     ));
@@ -377,7 +377,7 @@ pub fn picture(pic: &Picture) -> String {
             m.unit.0,
             esc(&m.location),
             esc(&m.name),
-            crate::emit::human::probability(m.success)
+            crate::emit::readable::probability(m.success)
         );
         let _ = writeln!(
             out,

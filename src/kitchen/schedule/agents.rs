@@ -3,7 +3,7 @@
 
 use crate::format::lists::read_durations_str;
 use crate::model::graph::UnitId;
-use crate::model::lists::{MotionDurations, Motions};
+use crate::model::lists::{MotionDurations, SuccessRates};
 use crate::model::problem::Problem;
 use crate::model::rates::{Performer, Rates};
 
@@ -40,7 +40,7 @@ pub struct Agent {
     pub default_ms: u64,
     /// The motions it can do and its success rate of each, when given;
     /// `None`: every motion, at its kind's rates.
-    pub motions: Option<Motions>,
+    pub motions: Option<SuccessRates>,
 }
 
 impl Agent {

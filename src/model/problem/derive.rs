@@ -97,7 +97,7 @@ impl Problem {
 #[cfg(test)]
 mod tests {
     use crate::format::{read_foon_str, read_objects_str};
-    use crate::model::lists::{Motions, Utensils};
+    use crate::model::lists::{SuccessRates, Utensils};
     use crate::model::object::ObjId;
     use crate::model::problem::Problem;
 
@@ -109,7 +109,7 @@ mod tests {
         )
         .unwrap();
         let kitchen = read_objects_str(r#"[{"label":"a","states":["w"]}]"#, "k.json").unwrap();
-        let p = Problem::new(f, &kitchen, &Utensils::default(), &Motions::default());
+        let p = Problem::new(f, &kitchen, &Utensils::default(), &SuccessRates::default());
         let (b, c) = (ObjId(1), ObjId(2));
         let s = p.with_serve(&[c, b, c]);
         assert_eq!(s.goals, [c, b]);

@@ -70,7 +70,7 @@ pub fn retrieve(p: &Problem, goal: ObjId) -> (TaskTree, u32) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::format::{Motions, Utensils, read_foon_str};
+    use crate::format::{SuccessRates, Utensils, read_foon_str};
     use crate::model::graph::UnitId;
     use rustc_hash::{FxHashMap, FxHashSet};
 
@@ -148,7 +148,7 @@ mod tests {
                 .iter()
                 .map(|k| crate::ObjectSpec { label: format!("o{k}"), states: vec!["s".into()], ..Default::default() })
                 .collect();
-            let p = Problem::new(foon, &kitchen, &Utensils::default(), &Motions::default());
+            let p = Problem::new(foon, &kitchen, &Utensils::default(), &SuccessRates::default());
             for g in 0..p.foon.objects().len() as u32 {
                 let (tree, bound) = retrieve(&p, ObjId(g));
                 proptest::prop_assert_eq!((tree.units, bound), one_by_one(&p, ObjId(g)));
