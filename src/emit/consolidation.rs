@@ -4,15 +4,12 @@
 
 use crate::check::consolidate::Consolidation;
 use crate::check::describe::describe;
-use crate::emit::human;
 use crate::emit::picture::{self, svg};
-use crate::error::{Error, Result};
+use crate::emit::readable;
 use crate::format::unit_list::ListedUnit;
 use crate::model::tree::{TaskTree, Verdict};
-use crate::util::atomic_write::write_atomic;
 use serde::Serialize;
 use std::fmt::Write;
-use std::path::Path;
 
 /// Costs are equal when they differ by less than this (sums of a few
 /// decimals).
@@ -62,7 +59,7 @@ pub fn totals(rows: &[(String, Consolidation)]) -> Totals {
 
 /// `1.5`, `0.25`: a cost as people read it.
 fn cost(x: f64) -> String {
-    human::number((x * 1e6).round() / 1e6)
+    readable::number((x * 1e6).round() / 1e6)
 }
 
 /// How many units came from each candidate, the candidates numbered from 1
@@ -102,7 +99,7 @@ pub fn table(rows: &[(String, Consolidation)]) -> String {
         let _ = writeln!(
             out,
             "{:<12} {:>10} {:>10} {:>12} {:>12} {:>6}  {from}",
-            human::printable(recipe),
+            readable::printable(recipe),
             c.candidates.len(),
             c.candidates.iter().filter(|x| x.executable).count(),
             best.map_or("-".into(), |(_, b)| cost(b)),
@@ -114,11 +111,11 @@ pub fn table(rows: &[(String, Consolidation)]) -> String {
                 out,
                 "    #{} {}: cost {}, {}",
                 i + 1,
-                human::printable(&x.file),
+                readable::printable(&x.file),
                 cost(x.cost),
                 match &x.why_not {
                     None => "executable".to_string(),
-                    Some(w) => format!("not executable: {}", human::printable(w)),
+                    Some(w) => format!("not executable: {}", readable::printable(w)),
                 }
             );
         }
@@ -127,8 +124,8 @@ pub fn table(rows: &[(String, Consolidation)]) -> String {
     let _ = writeln!(
         out,
         "totals: {} ({} executable); {} consolidated; improved {} of them; best single candidates cost {} in all, consolidated trees {} (saved {})",
-        human::count(t.recipes, "recipe"),
-        human::count(t.executable_candidates, "candidate"),
+        readable::count(t.recipes, "recipe"),
+        readable::count(t.executable_candidates, "candidate"),
         t.consolidated,
         t.improved,
         cost(t.best_single_cost),
@@ -321,17 +318,15 @@ pub fn html(
     out
 }
 
-/// Writes `dir/index.html` and a picture per consolidated tree in
-/// `dir/trees/`; returns how many files it wrote.
-pub fn write_report(rows: &[(String, Consolidation)], heading: &str, dir: &Path) -> Result<usize> {
-    let trees = dir.join("trees");
-    std::fs::create_dir_all(&trees).map_err(|e| Error::io(&trees.display().to_string(), e))?;
-    let mut pictures = Vec::with_capacity(rows.len());
-    for (i, (recipe, c)) in rows.iter().enumerate() {
-        let Some(t) = &c.tree else {
-            pictures.push(None);
-            continue;
-        };
+/// A picture per consolidated tree, built as it is asked for: its file
+/// name (the page links it as `trees/NAME`) and the picture, or `None` for
+/// a recipe without a tree. The caller writes them and the page
+/// ([`html`]; `foon::write_consolidation_report`).
+pub fn pictures(
+    rows: &[(String, Consolidation)],
+) -> impl Iterator<Item = Option<(String, picture::Picture)>> + '_ {
+    rows.iter().enumerate().map(|(i, (recipe, c))| {
+        let t = c.tree.as_ref()?;
         let tree = TaskTree {
             goal: t.goal_id,
             units: t.order.iter().rev().copied().collect(),
@@ -348,7 +343,7 @@ pub fn write_report(rows: &[(String, Consolidation)], heading: &str, dir: &Path)
         );
         pic.title[0] = format!(
             "{recipe}: consolidated, {}, cost {}",
-            human::count(t.order.len(), "unit"),
+            readable::count(t.order.len(), "unit"),
             cost(t.cost)
         );
         // The index keeps names apart; the recipe, made safe, tells them.
@@ -363,13 +358,6 @@ pub fn write_report(rows: &[(String, Consolidation)], heading: &str, dir: &Path)
                 }
             })
             .collect();
-        let name = format!("consolidated_{}_{safe}.svg", i + 1);
-        write_atomic(&trees.join(&name), svg::picture(&pic).as_bytes())?;
-        pictures.push(Some(format!("trees/{name}")));
-    }
-    write_atomic(
-        &dir.join("index.html"),
-        html(rows, &pictures, heading).as_bytes(),
-    )?;
-    Ok(1 + pictures.iter().flatten().count())
+        Some((format!("consolidated_{}_{safe}.svg", i + 1), pic))
+    })
 }

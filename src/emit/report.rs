@@ -7,16 +7,12 @@
 //! programs (and the tests) can read it back with an XML parser.
 
 use crate::answer::{Outcome, Row};
-use crate::emit::human;
 use crate::emit::picture;
-use crate::emit::picture::svg;
 use crate::emit::picture::svg::esc;
-use crate::error::{Error, Result};
+use crate::emit::readable;
 use crate::model::problem::Problem;
 use crate::search::Algorithm;
-use crate::util::atomic_write::write_atomic;
 use std::fmt::Write;
-use std::path::Path;
 
 /// What a cell's answer is.
 #[derive(Copy, Clone, Debug, PartialEq, Eq)]
@@ -118,13 +114,15 @@ pub fn picture_name(stem: &str, algorithm: Algorithm) -> String {
     format!("tree_{algorithm}_{stem}.svg")
 }
 
-/// Writes one SVG per row that has a tree into `dir`; returns, per row, the
-/// name of its picture.
-pub fn write_pictures(p: &Problem, rows: &[Row], dir: &Path) -> Result<Vec<Option<String>>> {
-    std::fs::create_dir_all(dir).map_err(|e| Error::io(&dir.display().to_string(), e))?;
+/// Each row's picture, built as it is asked for: its file name and the
+/// picture, or `None` for a row without a tree. The caller writes them
+/// (`foon::write_experiment_pictures`).
+pub fn pictures<'a>(
+    p: &'a Problem,
+    rows: &'a [Row],
+) -> impl Iterator<Item = Option<(String, picture::Picture)>> + 'a {
     let goals = crate::answer::GoalNames::of_rows(rows);
-    let mut names = Vec::with_capacity(rows.len());
-    for r in rows {
+    rows.iter().map(move |r| {
         let Outcome::Tree {
             goal,
             found,
@@ -132,37 +130,35 @@ pub fn write_pictures(p: &Problem, rows: &[Row], dir: &Path) -> Result<Vec<Optio
             ..
         } = &r.outcome
         else {
-            names.push(None);
-            continue;
+            return None;
         };
         let pic = picture::of_tree(p, *goal, r.algorithm, &found.tree, verdict);
-        let name = picture_name(&goals.stem(&r.goal), r.algorithm);
-        write_atomic(&dir.join(&name), svg::picture(&pic).as_bytes())?;
-        names.push(Some(name));
-    }
-    Ok(names)
+        Some((picture_name(&goals.stem(&r.goal), r.algorithm), pic))
+    })
 }
 
-/// Writes `dir/index.html` and `dir/trees/*.svg`; returns how many files
-/// it wrote.
-pub fn write(p: &Problem, rows: &[Row], paper: bool, heading: &str, dir: &Path) -> Result<usize> {
-    let names = write_pictures(p, rows, &dir.join("trees"))?;
-    let files = 1 + names.iter().flatten().count();
+/// Writes the report's page to `out`: a row per result, each linking to
+/// its picture as named in `pictures` (one per row, as [`pictures`] gives
+/// them; the page sits above a `trees/` directory that holds them).
+pub fn write_index(
+    p: &Problem,
+    rows: &[Row],
+    paper: bool,
+    heading: &str,
+    pictures: Vec<Option<String>>,
+    out: &mut impl std::io::Write,
+) -> std::io::Result<()> {
     // Goals sharing a label are told apart.
     let goals = crate::answer::GoalNames::of_rows(rows);
     let report_rows: Vec<ReportRow> = rows
         .iter()
-        .zip(names)
+        .zip(pictures)
         .map(|(r, name)| ReportRow {
             goal: goals.shown(&r.goal).to_string(),
             ..ReportRow::new(p, r, paper, name.map(|n| format!("trees/{n}")))
         })
         .collect();
-    write_atomic(
-        &dir.join("index.html"),
-        html(heading, &report_rows, paper).as_bytes(),
-    )?;
-    Ok(files)
+    out.write_all(html(heading, &report_rows, paper).as_bytes())
 }
 
 /// Goals and algorithms in the order the rows first name them.
@@ -321,7 +317,7 @@ fn capitalized(s: &str) -> String {
 /// tree, only why (`cannot be made`), not "no tree" beside it.
 fn write_cell(out: &mut String, r: &ReportRow) {
     if let Some(n) = r.units {
-        let units = human::count(n, "unit");
+        let units = readable::count(n, "unit");
         match &r.picture {
             Some(href) => {
                 let _ = write!(out, "<a href=\"{}\">{units}</a>", esc(href));
@@ -347,7 +343,7 @@ fn write_cell(out: &mut String, r: &ReportRow) {
         let _ = write!(
             out,
             "<br/><span class=\"probability\">p = {}</span>",
-            human::probability(pr)
+            readable::probability(pr)
         );
     }
     if let Some(n) = r.paper_units {
@@ -361,7 +357,7 @@ fn write_cell(out: &mut String, r: &ReportRow) {
     let _ = write!(
         out,
         "<br/><span class=\"small time\">{}</span>",
-        esc(&human::duration(r.seconds))
+        esc(&readable::duration(r.seconds))
     );
 }
 
@@ -474,7 +470,7 @@ fn bar_chart(rows: &[&ReportRow], paper: bool, scale: &Scale) -> String {
                     s,
                     "<rect class=\"bar ours\" data-algorithm=\"{}\" data-units=\"{n}\" x=\"{label_w:.1}\" y=\"{y:.1}\" width=\"{w:.1}\" height=\"16\" fill=\"{fill}\"><title>{}</title></rect><text x=\"{:.1}\" y=\"{:.1}\" fill=\"#222\">{n}{}</text>",
                     esc(&r.algorithm),
-                    human::count(n, "unit"),
+                    readable::count(n, "unit"),
                     label_w + w + 5.0,
                     y + 13.0,
                     if r.executable {
@@ -500,7 +496,7 @@ fn bar_chart(rows: &[&ReportRow], paper: bool, scale: &Scale) -> String {
                 "<rect class=\"bar paper\" data-algorithm=\"{}\" data-units=\"{n}\" x=\"{label_w:.1}\" y=\"{:.1}\" width=\"{w:.1}\" height=\"9\" fill=\"{PAPER_FILL}\"><title>paper: {}</title></rect><text x=\"{:.1}\" y=\"{:.1}\" font-size=\"10\" fill=\"#7a4a12\">paper {n}</text>",
                 esc(&r.algorithm),
                 y + 19.0,
-                human::count(n as usize, "unit"),
+                readable::count(n as usize, "unit"),
                 label_w + w + 5.0,
                 y + 27.0
             );
@@ -521,7 +517,7 @@ fn bar_chart(rows: &[&ReportRow], paper: bool, scale: &Scale) -> String {
             s,
             "<path d=\"M{x:.1},{y:.1} v4\" stroke=\"#888\"/><text x=\"{x:.1}\" y=\"{:.1}\" text-anchor=\"middle\">{}</text>",
             y + 15.0,
-            human::number(units)
+            readable::number(units)
         );
     }
     let _ = writeln!(
