@@ -304,3 +304,68 @@ fn the_faults_a_repair_leaves_are_listed_with_why() {
         "{left:?}"
     );
 }
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_requested_ingredient_the_tree_never_uses_is_reported() {
+    // 2/00a9331933.json makes the smoothie of recipe 00a9331933 without its
+    // mango (the blind judgement found it; the tool said nothing).
+    let d = tempfile::tempdir().unwrap();
+    let data = common::shared_data().display().to_string();
+    let recipes = common::shared_data().parent().unwrap().join("recipes");
+    let recipe = recipes.join("drinks/00a9331933.json").display().to_string();
+    let tree = generated().join("2/00a9331933.json").display().to_string();
+    let fixed = d.path().join("f.json").display().to_string();
+    let base = [
+        "check", "--tree", &tree, "--data", &data, "--recipe", &recipe,
+    ];
+    let text = foon(&base);
+    assert_eq!(text.status.code(), Some(1), "{}", err(&text));
+    assert!(
+        out(&text).contains(
+            "recipe 00a9331933: 1 requested ingredient the tree never uses\n  - mango (halved)\n"
+        ),
+        "{}",
+        out(&text)
+    );
+    let json = foon(&[&base[..], &["--format", "json"]].concat());
+    let v: serde_json::Value = serde_json::from_str(&out(&json)).unwrap();
+    assert_eq!(
+        v["recipe_unused"],
+        serde_json::json!([{"object": "mango", "state": "halved"}])
+    );
+    let fb = foon(&[&base[..], &["--format", "feedback"]].concat());
+    assert!(
+        out(&fb)
+            .lines()
+            .any(|l| l.starts_with("recipe: the recipe asks for mango (halved), which no unit")),
+        "{}",
+        out(&fb)
+    );
+    // The repaired tree is judged the same way, in the repair's JSON.
+    let rep = foon(&[&base[..], &["--repair", "-o", &fixed, "--format", "json"]].concat());
+    let v: serde_json::Value = serde_json::from_str(&out(&rep)).unwrap();
+    assert_eq!(v["recipe_unused"][0]["object"], "mango");
+    // A tree that uses every ingredient: an empty list, and the recipe
+    // alone makes no fault (1/00a9331933.json has the mango).
+    let whole = generated().join("1/00a9331933.json").display().to_string();
+    let o = foon(&[
+        "check", "--tree", &whole, "--data", &data, "--recipe", &recipe, "--format", "json",
+    ]);
+    let v: serde_json::Value = serde_json::from_str(&out(&o)).unwrap();
+    assert_eq!(v["recipe_unused"], serde_json::json!([]));
+    // A recipe file that is not one: exit 2, the file named.
+    let bad = d.path().join("bad.json");
+    std::fs::write(&bad, "{\"ingredients\": 3}").unwrap();
+    let o = foon(&[
+        "check",
+        "--tree",
+        &tree,
+        "--data",
+        &data,
+        "--recipe",
+        bad.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(err(&o).contains("bad.json"), "{}", err(&o));
+}

@@ -31,8 +31,10 @@
 // Fix messages quote objects cut short, as the faults do.
 use crate::check::describe::brief as describe;
 use crate::check::repair_motion::nearest_by_meaning;
+use crate::check::repair_state::mend_state;
 use crate::check::spelling::{object_key, phrase_key};
-use crate::check::tree::{Context, Detail, FaultKind, TreeCheck, check};
+use crate::check::transitions::Implausible;
+use crate::check::tree::{Context, Detail, Fault, FaultKind, TreeCheck, check};
 use crate::format::unit_list::ListedUnit;
 use crate::load::TreeFile;
 use crate::model::graph::Foon;
@@ -73,6 +75,9 @@ pub struct Repair {
     pub check: TreeCheck,
     /// Every fix, in the order made.
     pub fixes: Vec<Fix>,
+    /// Objects rewritten by a fix of their states (before, after), in the
+    /// order made: the goal so rewritten is still the goal.
+    pub renamed: Vec<(ObjectSpec, ObjectSpec)>,
 }
 
 impl Repair {
@@ -81,7 +86,15 @@ impl Repair {
     /// or moved the unit that made it.
     pub fn goal_changed(&self) -> bool {
         match (&self.before.goal, &self.check.goal) {
-            (Some(a), Some(b)) => object_key(a) != object_key(b),
+            (Some(a), Some(b)) => {
+                let mut key = object_key(a);
+                for (x, y) in &self.renamed {
+                    if object_key(x) == key {
+                        key = object_key(y);
+                    }
+                }
+                key != object_key(b)
+            }
             (Some(_), None) => true,
             _ => false,
         }
@@ -130,6 +143,7 @@ pub fn repair(t: &TreeFile, rc: RepairContext) -> Repair {
     let mut tried: rustc_hash::FxHashMap<String, u32> = Default::default();
     let rounds = (4 * t.units.len() + 16).min(MAX_FIXES);
     let mut c = check(&tree, rc.cx);
+    let mut renamed = Vec::new();
     for _ in 0..rounds {
         let mut fixed = false;
         // Fixes that join the tree up come first; drops last, since a unit
@@ -164,7 +178,7 @@ pub fn repair(t: &TreeFile, rc: RepairContext) -> Repair {
             *n += 1;
             let line = tree.lines.get(f.unit).copied().unwrap_or(0);
             let units = tree.units.len();
-            if let Some(fix) = apply(&mut tree, f.unit, &f.detail, rc) {
+            if let Some(fix) = apply(&mut tree, f, rc, &mut renamed) {
                 fixes.push(Fix {
                     unit: f.unit,
                     line,
@@ -189,6 +203,7 @@ pub fn repair(t: &TreeFile, rc: RepairContext) -> Repair {
         tree,
         check: c,
         fixes,
+        renamed,
     }
 }
 
@@ -208,7 +223,13 @@ fn priority(d: &Detail) -> u8 {
 }
 
 /// Applies the fix for one fault, if there is one; says what it did.
-fn apply(t: &mut TreeFile, k: usize, d: &Detail, rc: RepairContext) -> Option<String> {
+fn apply(
+    t: &mut TreeFile,
+    f: &Fault,
+    rc: RepairContext,
+    renamed: &mut Vec<(ObjectSpec, ObjectSpec)>,
+) -> Option<String> {
+    let (k, d) = (f.unit, &f.detail);
     match d {
         Detail::Spelling {
             input,
@@ -427,6 +448,9 @@ fn apply(t: &mut TreeFile, k: usize, d: &Detail, rc: RepairContext) -> Option<St
                 "wrote the motion `{m}` as `{}`: of the {} motions the FOON uses, one under which the FOON makes every change of this unit, and whose units take the most of this unit's input labels ({} of {}){meaning}",
                 c.motion, c.weighed, c.labels, c.input_labels
             ))
+        }
+        Detail::Change(Implausible::State { state, .. }) => {
+            mend_state(t, k, f.object.as_ref()?, state, rc.cx.model, renamed)
         }
         _ => None,
     }

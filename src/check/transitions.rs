@@ -55,6 +55,8 @@ pub struct TransitionModel {
     state_pairs: Pairs,
     /// Every state the FOON writes.
     states: FxHashSet<String>,
+    /// A state's key, as the FOON first writes it (for writing it back).
+    spelled: FxHashMap<String, String>,
     /// Per motion: how often it moves an object from one container to
     /// another.
     moves: Counts,
@@ -108,6 +110,13 @@ struct Words {
 }
 
 impl Words {
+    fn written(f: &Foon, o: &Object) -> impl Iterator<Item = (String, String)> {
+        o.states().iter().map(|&s| {
+            let w = f.names.resolve(s);
+            (phrase_key(w), w.to_string())
+        })
+    }
+
     fn of(f: &Foon, o: &Object) -> Words {
         let key = |s| phrase_key(f.names.resolve(s));
         Words {
@@ -217,10 +226,36 @@ impl TransitionModel {
                 m.containers.insert(w.container.clone());
             }
         }
+        for o in f.objects() {
+            for (k, w) in Words::written(f, o) {
+                m.spelled.entry(k).or_insert(w);
+            }
+        }
         for u in f.unit_ids() {
             m.learn_unit(f, u, &words);
         }
         m
+    }
+
+    /// The states `motion` gives an object of `label` as [`Self::judge`]
+    /// reads them (the label's own when the FOON takes the label through the
+    /// motion, else any object's), most frequent first, keyed; and whether
+    /// they are the label's own.
+    pub fn gives(&self, motion: &str, label: &str) -> (Vec<String>, bool) {
+        let own = self.added.get(motion).and_then(|m| m.get(label));
+        let pool = own.or_else(|| self.added_any.get(motion));
+        let mut v: Vec<(&String, &u32)> = pool.map(|p| p.iter().collect()).unwrap_or_default();
+        v.sort_by(|a, b| b.1.cmp(a.1).then(a.0.cmp(b.0)));
+        (
+            v.into_iter().map(|(s, _)| s.clone()).collect(),
+            own.is_some(),
+        )
+    }
+
+    /// A state's key as the FOON writes the state (the key itself when the
+    /// FOON does not write it).
+    pub fn spelled<'a>(&'a self, key: &'a str) -> &'a str {
+        self.spelled.get(key).map_or(key, String::as_str)
     }
 
     fn learn_unit(&mut self, f: &Foon, u: UnitId, words: &[Words]) {

@@ -44,6 +44,9 @@ pub struct CheckArgs {
     /// With --tree: a folder holding the lab's motion_transitions.json, physical_state_transitions.json and location_transitions.json; the steps they list are known changes beside the FOON's.
     #[arg(long, value_name = "DIR", requires = "tree")]
     transitions: Option<PathBuf>,
+    /// With --tree: a recipe file {"id", "type", "ingredients": [{"object", "state"}]} (as `approx --recipe` reads); the ingredients it asks for that the tree never uses are reported.
+    #[arg(long, value_name = "FILE", requires = "tree")]
+    recipe: Option<PathBuf>,
     /// How to print the check: for people, one JSON object, or (with --tree) instructions for a language model.
     #[arg(long, value_enum, default_value = "text")]
     format: CheckFormat,
@@ -152,11 +155,23 @@ fn run_tree(a: &CheckArgs, tree: PathBuf, out: &mut Out) -> Result<Done, Error> 
         "the tree",
     );
     let kitchen = checker.kitchen.is_some();
+    let recipe = a
+        .recipe
+        .as_ref()
+        .map(|f| foon::read_recipe(f))
+        .transpose()?;
+    let wanted = |t: &foon::load::TreeFile| -> Vec<usize> {
+        recipe.as_ref().map_or(Vec::new(), |r| {
+            let names: Vec<String> = r.ingredients.iter().map(|w| w.object.clone()).collect();
+            foon::check::recipe_use::unused(&names, t)
+        })
+    };
     if a.repair {
         let output = a.output.as_ref().expect("clap requires -o with --repair");
         let r = checker.repair(&t, goal.as_ref());
         checker.write_tree(&r.tree, output)?;
         let written = output.display().to_string();
+        let unused = wanted(&r.tree);
         match a.format {
             CheckFormat::Text => {
                 out.print(&foon::emit::tree_check::text(&t, &r.before, kitchen))?;
@@ -167,34 +182,91 @@ fn run_tree(a: &CheckArgs, tree: PathBuf, out: &mut Out) -> Result<Done, Error> 
                 if let Some(line) = foon::emit::tree_check::goal_changed_text(&r) {
                     out.print(&line)?;
                 }
+                recipe_text(recipe.as_ref(), &unused, out)?;
             }
-            CheckFormat::Json => out.line(
-                &serde_json::to_string(&foon::emit::repair_left::RepairWithLeft {
+            CheckFormat::Json => {
+                let v = serde_json::to_value(foon::emit::repair_left::RepairWithLeft {
                     repair: foon::emit::tree_check::repair_json(&t, &r, &written),
                     left: foon::emit::repair_left::json(&r),
                 })
-                .expect("a repair serialises"),
-            )?,
-            CheckFormat::Feedback => out.print(&foon::emit::feedback::text(
-                &r.tree.units,
-                &r.check,
-                &checker.advise(&r.tree, &r.check),
-            ))?,
+                .expect("a repair serialises");
+                out.line(&with_recipe(v, recipe.as_ref(), &unused).to_string())?
+            }
+            CheckFormat::Feedback => {
+                out.print(&foon::emit::feedback::text(
+                    &r.tree.units,
+                    &r.check,
+                    &checker.advise(&r.tree, &r.check),
+                ))?;
+                recipe_feedback(recipe.as_ref(), &unused, out)?;
+            }
         }
-        return Ok(if r.succeeded() { Done::Yes } else { Done::No });
+        return Ok(if r.succeeded() && unused.is_empty() {
+            Done::Yes
+        } else {
+            Done::No
+        });
     }
     let c = checker.check(&t, goal.as_ref());
     let advice = checker.advise(&t, &c);
+    let unused = wanted(&t);
     match a.format {
-        CheckFormat::Text => out.print(&foon::emit::tree_check::text(&t, &c, kitchen))?,
+        CheckFormat::Text => {
+            out.print(&foon::emit::tree_check::text(&t, &c, kitchen))?;
+            recipe_text(recipe.as_ref(), &unused, out)?;
+        }
         CheckFormat::Json => {
             let v = foon::emit::feedback::CheckWithFeedback {
                 check: foon::emit::tree_check::json(&t, &c),
                 feedback: foon::emit::feedback::json(&t.units, &c, &advice),
             };
-            out.line(&serde_json::to_string(&v).expect("a check serialises"))?
+            let v = serde_json::to_value(&v).expect("a check serialises");
+            out.line(&with_recipe(v, recipe.as_ref(), &unused).to_string())?
         }
-        CheckFormat::Feedback => out.print(&foon::emit::feedback::text(&t.units, &c, &advice))?,
+        CheckFormat::Feedback => {
+            out.print(&foon::emit::feedback::text(&t.units, &c, &advice))?;
+            recipe_feedback(recipe.as_ref(), &unused, out)?;
+        }
     }
-    Ok(if c.sound() { Done::Yes } else { Done::No })
+    Ok(if c.sound() && unused.is_empty() {
+        Done::Yes
+    } else {
+        Done::No
+    })
+}
+
+type Recipe = foon::approx::request::Request;
+
+/// The recipe's ingredients the tree never uses, after the check's text.
+fn recipe_text(r: Option<&Recipe>, unused: &[usize], out: &mut Out) -> Result<(), Error> {
+    match r {
+        Some(r) => out.print(&foon::emit::recipe_use::text(r, unused)),
+        None => Ok(()),
+    }
+}
+
+/// The same as instructions, after the faults' (the feedback has no unit
+/// for them: no unit is wrong, one is missing).
+fn recipe_feedback(r: Option<&Recipe>, unused: &[usize], out: &mut Out) -> Result<(), Error> {
+    let Some(r) = r else { return Ok(()) };
+    for line in foon::emit::recipe_use::instructions(r, unused) {
+        out.line(&line)?;
+    }
+    Ok(())
+}
+
+/// The JSON with `recipe_unused` (the list; empty when the tree uses every
+/// ingredient) when a recipe was given.
+fn with_recipe(
+    mut v: serde_json::Value,
+    r: Option<&Recipe>,
+    unused: &[usize],
+) -> serde_json::Value {
+    if let (Some(r), Some(m)) = (r, v.as_object_mut()) {
+        m.insert(
+            "recipe_unused".to_string(),
+            serde_json::to_value(foon::emit::recipe_use::json(r, unused)).expect("names serialise"),
+        );
+    }
+    v
 }

@@ -12,6 +12,7 @@ pub mod json;
 pub mod kitchen;
 pub mod picture;
 pub mod plan_check;
+pub mod recipe_use;
 pub mod reference;
 pub mod repair_left;
 pub mod report;

@@ -1,0 +1,209 @@
+//! Mending a state a unit gives that its motion never gives in the FOON,
+//! as a cook reads the tree: a state that is an ingredient's name
+//! (`blender (blender, banana)`) is the ingredient; a state the FOON
+//! writes with other letters (`pieces`, the FOON's `cut in piece`) is
+//! written the FOON's way; a state beside the change the motion does make
+//! (`rinse` making spinach `washed, roughlychopped`), or given to an object
+//! the motion changes in no way in the FOON (`pick-and-place` making a
+//! banana `creamy`), is not what the motion does and is left out. Any other
+//! state stays, flagged: the repair does not invent what the recipe does.
+
+use crate::check::describe::brief as describe;
+use crate::check::spelling::{object_key, phrase_key};
+use crate::check::transitions::{TransitionModel, same_label_input};
+use crate::load::TreeFile;
+use crate::model::object::ObjectSpec;
+use crate::util::intern::normalize;
+
+/// What was done to the state.
+#[derive(Clone, Debug, PartialEq, Eq)]
+enum Mend {
+    /// Written among the object's ingredients.
+    Ingredient,
+    /// Left out: the object's own label.
+    OwnLabel,
+    /// Written as the FOON writes it.
+    Spelled(String),
+    /// Left out: the motion does not make it.
+    Dropped,
+}
+
+/// Letters only, lower case, without a plural or past ending: `pieces` →
+/// `piece`, `sliced` → `slic`, `slices` → `slice`.
+fn stem(w: &str) -> String {
+    let c: String = w
+        .chars()
+        .filter(|c| c.is_alphanumeric())
+        .collect::<String>()
+        .to_lowercase();
+    for end in ["ed", "s", "d"] {
+        if c.len() > end.len() + 3
+            && let Some(s) = c.strip_suffix(end)
+        {
+            return s.to_string();
+        }
+    }
+    c
+}
+
+/// Whether `written` and the FOON's state `known` (a key) are one state in
+/// other letters: one's stem holds the other's, or `written` holds a word
+/// of `known` (`smallpieces`, `cut in piece`); at least four letters.
+fn same_state(written: &str, known: &str) -> bool {
+    let (w, k) = (stem(written), stem(known));
+    let holds = |a: &str, b: &str| b.len() >= 4 && a.contains(b);
+    holds(&w, &k) || holds(&k, &w) || known.split(' ').any(|word| holds(&w, &stem(word)))
+}
+
+/// Mends the state keyed `state` that unit `k` gives its output `object`
+/// (the fault's object), and in every later object of its label written
+/// with it, each pushed to `renames` (before, after). Says what it did, or
+/// `None` when the state is kept.
+pub fn mend_state(
+    t: &mut TreeFile,
+    k: usize,
+    object: &ObjectSpec,
+    state: &str,
+    model: &TransitionModel,
+    renames: &mut Vec<(ObjectSpec, ObjectSpec)>,
+) -> Option<String> {
+    let u = &t.units[k];
+    let key = object_key(object);
+    let j = u.output_nodes.iter().position(|o| object_key(o) == key)?;
+    let o = &u.output_nodes[j];
+    let at = o.states.iter().position(|s| phrase_key(s) == state)?;
+    let written = o.states[at].clone();
+    let label = phrase_key(&o.label);
+    let motion = normalize(&u.motion_node);
+    let motion = motion.strip_suffix('*').unwrap_or(&motion).to_string();
+    let mend = if state == label {
+        Mend::OwnLabel
+    } else if names_an_ingredient(t, state) {
+        Mend::Ingredient
+    } else {
+        let (gives, _) = model.gives(&motion, &label);
+        if let Some(g) = gives.iter().find(|g| same_state(&written, g)) {
+            Mend::Spelled(model.spelled(g).to_string())
+        } else if drop_it(u, o, state, &gives, model, &motion) {
+            Mend::Dropped
+        } else {
+            return None;
+        }
+    };
+    let mended = |x: &ObjectSpec| -> ObjectSpec {
+        let mut new = x.clone();
+        let Some(at) = new.states.iter().position(|s| phrase_key(s) == state) else {
+            return new;
+        };
+        new.states.remove(at);
+        match &mend {
+            Mend::Ingredient => {
+                if !new.ingredients.iter().any(|i| phrase_key(i) == state) {
+                    new.ingredients.push(written.clone());
+                }
+            }
+            Mend::Spelled(s) => {
+                if !new.states.iter().any(|x| phrase_key(x) == phrase_key(s)) {
+                    new.states.insert(at, s.clone());
+                }
+            }
+            Mend::OwnLabel | Mend::Dropped => {}
+        }
+        new
+    };
+    let old = o.clone();
+    let new = mended(&old);
+    // The object as it goes on: every later object of its label written
+    // with the state (the models carry a state on from unit to unit).
+    let change = |x: &mut ObjectSpec, renames: &mut Vec<(ObjectSpec, ObjectSpec)>| {
+        if phrase_key(&x.label) == label && x.states.iter().any(|s| phrase_key(s) == state) {
+            let y = mended(x);
+            renames.push((x.clone(), y.clone()));
+            *x = y;
+        }
+    };
+    change(&mut t.units[k].output_nodes[j], renames);
+    for v in &mut t.units[k + 1..] {
+        for x in v.input_nodes.iter_mut().chain(v.output_nodes.iter_mut()) {
+            change(x, renames);
+        }
+    }
+    let what = match &mend {
+        Mend::Ingredient => format!(
+            "wrote `{written}` among its ingredients: it names an ingredient of the tree, not a state"
+        ),
+        Mend::OwnLabel => format!("left out the state `{written}`: it is the object's own name"),
+        Mend::Spelled(s) => format!(
+            "wrote the state `{written}` as `{s}`, as the FOON writes what `{motion}` makes"
+        ),
+        Mend::Dropped => format!(
+            "left out the state `{written}`: `{motion}` does not make it in the FOON, and the unit's change is what `{motion}` does"
+        ),
+    };
+    Some(format!(
+        "{what} ({} is now {}, and so in the later units)",
+        describe(&old),
+        describe(&new)
+    ))
+}
+
+/// Whether `state` is the label of an object of the tree (not a vessel
+/// that holds things), as models write an ingredient among the states.
+fn names_an_ingredient(t: &TreeFile, state: &str) -> bool {
+    t.units.iter().any(|u| {
+        u.input_nodes.iter().chain(u.output_nodes.iter()).any(|x| {
+            (phrase_key(&x.label) == state && x.ingredients.is_empty())
+                || x.ingredients.iter().any(|i| phrase_key(i) == state)
+        })
+    })
+}
+
+/// Whether the state is left out: the object takes in this unit another
+/// state the motion does make, or the FOON takes the object's label
+/// through the motion and gives it no state at all.
+fn drop_it(
+    u: &crate::format::unit_list::ListedUnit,
+    o: &ObjectSpec,
+    state: &str,
+    gives: &[String],
+    model: &TransitionModel,
+    motion: &str,
+) -> bool {
+    let keys = |x: &ObjectSpec| -> Vec<String> { x.states.iter().map(|s| phrase_key(s)).collect() };
+    let label = phrase_key(&o.label);
+    let out = keys(o);
+    let ins: Vec<(String, Vec<String>)> = u
+        .input_nodes
+        .iter()
+        .map(|i| (phrase_key(&i.label), keys(i)))
+        .collect();
+    let before = same_label_input(
+        (&label, &out),
+        ins.iter().map(|i| (&i.1, i.0.as_str(), i.1.as_slice())),
+    );
+    let taken: Vec<&String> = out
+        .iter()
+        .filter(|s| before.is_none_or(|b| !b.contains(s)) && s.as_str() != state)
+        .collect();
+    if !taken.is_empty() && taken.iter().all(|s| gives.contains(s)) {
+        return true;
+    }
+    let (_, own) = model.gives(motion, &label);
+    own && gives.is_empty()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn states_in_other_letters_are_matched_by_their_stems() {
+        assert!(same_state("pieces", "cut in piece"));
+        assert!(same_state("smallpieces", "cut in piece"));
+        assert!(same_state("slices", "sliced"));
+        assert!(!same_state("thin", "halved"));
+        assert!(!same_state("mixedwithmilk", "juice"));
+        // Short words hold too little to tell.
+        assert!(!same_state("cut", "cut in piece"));
+    }
+}
