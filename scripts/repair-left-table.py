@@ -43,7 +43,7 @@ with tempfile.TemporaryDirectory() as tmp:
         rep = d["repaired"]
         name = os.path.relpath(p, trees)
         executable += rep["executable"]
-        passed = not rep["faults"]
+        passed = not rep["faults"] and not d.get("goal_changed")
         rules += passed
         for f in d.get("fixes", []):
             msg = json.dumps(f).lower()

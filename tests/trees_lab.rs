@@ -269,9 +269,11 @@ fn repaired_with_the_labs_knowledge_every_tree_runs_and_no_product_is_bought() {
         }
     }
     assert_eq!(trees, 30);
-    // Measured: 10 of 30 (issue 28 asks for 27; see docs/generated-trees.md).
+    // Measured: 17 of 30 (10 before the states were mended and the units
+    // that change nothing wired around; issue 28 asks for 27; see
+    // docs/generated-trees.md and scripts/repair-left-table.py).
     assert!(
-        sound >= 10,
+        sound >= 17,
         "{sound} of 30 repaired trees pass the checker's rules"
     );
 }
@@ -368,4 +370,90 @@ fn a_requested_ingredient_the_tree_never_uses_is_reported() {
     ]);
     assert_eq!(o.status.code(), Some(2));
     assert!(err(&o).contains("bad.json"), "{}", err(&o));
+}
+
+/// The lab-informed checker of the tests above.
+fn lab_checker() -> TreeChecker {
+    let mut checker = TreeChecker::load(&Inputs::dir(common::shared_data())).unwrap();
+    let costs = checker
+        .read_costs(&Input::Path(generated().join("motion_cost.json")))
+        .unwrap();
+    checker.also_know(&costs);
+    checker.know_lab(&foon::read_lab_lists(&generated()).unwrap());
+    checker
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn the_salads_only_toss_stays_and_a_pour_that_changes_nothing_goes() {
+    // The blind judgement's one harm (docs/repair-judged.md, case 02): the
+    // repair dropped the only toss of 1/00cd17969f.json and ended on a pour
+    // from the bowl into the same bowl.
+    let checker = lab_checker();
+    let t = checker
+        .read(&Input::Path(generated().join("1/00cd17969f.json")))
+        .unwrap();
+    let r = checker.repair(&t, None);
+    assert!(r.check.executable(), "{:?}", r.check.why_not());
+    let motions: Vec<&str> = r
+        .tree
+        .units
+        .iter()
+        .map(|u| u.motion_node.as_str())
+        .collect();
+    assert!(motions.contains(&"toss"), "{motions:?}");
+    let key = |o: &foon::ObjectSpec| foon::check::spelling::object_key(o);
+    // No unit gives back only what it took alone (the bowl poured into
+    // itself); the last pour now takes the tossed beet.
+    for (k, u) in r.tree.units.iter().enumerate() {
+        let same = u
+            .output_nodes
+            .iter()
+            .all(|o| u.input_nodes.iter().any(|i| key(i) == key(o)));
+        assert!(
+            !(same && u.input_nodes.len() == u.output_nodes.len()),
+            "unit {} ({}) changes nothing",
+            k + 1,
+            u.motion_node
+        );
+    }
+    let toss = motions.iter().position(|m| *m == "toss").unwrap();
+    let made = &r.tree.units[toss].output_nodes;
+    assert!(
+        toss + 1 == r.tree.units.len()
+            || r.tree.units[toss + 1..].iter().any(|u| u
+                .input_nodes
+                .iter()
+                .any(|i| made.iter().any(|o| key(o) == key(i)))),
+        "the toss leads nowhere"
+    );
+    assert!(r.fixes.iter().any(|f| f.fix.contains("the only `toss`")));
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn an_ingredient_written_as_a_state_becomes_an_ingredient() {
+    // 3/117a4f45f2.json writes the blender's contents as its states
+    // (`blender (blender, banana)`): a cook reads a blender holding banana.
+    let checker = lab_checker();
+    let t = checker
+        .read(&Input::Path(generated().join("3/117a4f45f2.json")))
+        .unwrap();
+    let r = checker.repair(&t, None);
+    let blender_states: BTreeSet<String> = r
+        .tree
+        .units
+        .iter()
+        .flat_map(|u| u.input_nodes.iter().chain(u.output_nodes.iter()))
+        .filter(|o| o.label == "blender")
+        .flat_map(|o| o.states.iter().cloned())
+        .collect();
+    for s in ["blender", "banana", "strawberry", "milk", "ice"] {
+        assert!(!blender_states.contains(s), "{blender_states:?}");
+    }
+    assert!(r.tree.units.iter().any(|u| {
+        u.output_nodes
+            .iter()
+            .any(|o| o.label == "blender" && o.ingredients.iter().any(|i| i == "banana"))
+    }));
 }

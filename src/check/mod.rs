@@ -14,6 +14,7 @@ pub mod reference;
 pub mod repair;
 pub mod repair_left;
 pub mod repair_motion;
+pub mod repair_noop;
 pub mod repair_state;
 pub mod spelling;
 pub mod transitions;

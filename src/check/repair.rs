@@ -198,6 +198,7 @@ pub fn repair(t: &TreeFile, rc: RepairContext) -> Repair {
         }
         c = check(&tree, rc.cx);
     }
+    crate::check::repair_noop::wire_around(&mut tree, &mut c, rc, &mut fixes);
     Repair {
         before,
         tree,
@@ -212,7 +213,11 @@ fn priority(d: &Detail) -> u8 {
     match d {
         Detail::Spelling { .. } => 0,
         Detail::Later { .. } => 1,
-        Detail::Malformed(_) | Detail::UnknownMotion(_) => 2,
+        // A state mended (an ingredient written as a state, above all)
+        // before the conservation fixes read the objects.
+        Detail::Malformed(_)
+        | Detail::UnknownMotion(_)
+        | Detail::Change(Implausible::State { .. }) => 2,
         Detail::Vanishes { .. } => 3,
         Detail::Appears { .. } => 4,
         Detail::Missing { .. } => 5,
@@ -354,6 +359,7 @@ fn apply(
         Detail::Unneeded if let Some(why) = write_moved_output(t, k) => Some(why),
         Detail::Unneeded if let Some(why) = take_changed_object(t, k) => Some(why),
         Detail::Unneeded if let Some(why) = rewire_changed_object(t, k) => Some(why),
+        Detail::Unneeded if let Some(why) = feed_the_only_step(t, k, rc) => Some(why),
         // The last unit stays: a repair never leaves an empty tree, which
         // would read as a tree with nothing wrong.
         Detail::Repeat(_) | Detail::Unneeded if t.units.len() > 1 => {
@@ -602,6 +608,56 @@ fn rewire_changed_object(t: &mut TreeFile, k: usize) -> Option<String> {
         }
     }
     None
+}
+
+/// Unit `k` nothing needs is the only unit of its motion, and the FOON
+/// does not move things with that motion (the salad's only toss): the step
+/// the recipe names, so it is wired on rather than dropped. Its outputs
+/// that no unit takes go to the first later unit that takes or makes the
+/// vessel they are in (the tossed beet `in [bowl]` to the last unit's
+/// bowl). Says what it did, or `None` when no later unit has that vessel.
+fn feed_the_only_step(t: &mut TreeFile, k: usize, rc: RepairContext) -> Option<String> {
+    let motion = |u: &ListedUnit| {
+        let m = crate::util::intern::normalize(&u.motion_node);
+        m.strip_suffix('*').unwrap_or(&m).to_string()
+    };
+    let m = motion(&t.units[k]);
+    let alone = t.units.iter().filter(|u| motion(u) == m).count() == 1;
+    // A blend or a mix hands its product on through the product idiom;
+    // this is for a step the FOON neither moves things with nor makes
+    // products by.
+    if !alone || rc.cx.model.moves_things(&m) || rc.cx.model.makes_products(&m) {
+        return None;
+    }
+    let taken: FxHashSet<_> = t.units[k + 1..]
+        .iter()
+        .flat_map(|u| u.input_nodes.iter().map(object_key))
+        .collect();
+    let loose: Vec<ObjectSpec> = t.units[k]
+        .output_nodes
+        .iter()
+        .filter(|o| !taken.contains(&object_key(o)))
+        .cloned()
+        .collect();
+    let vessels: FxHashSet<String> = loose
+        .iter()
+        .filter_map(|o| o.container.as_deref().map(phrase_key))
+        .collect();
+    let i = (k + 1..t.units.len()).find(|&i| {
+        let u = &t.units[i];
+        u.input_nodes
+            .iter()
+            .chain(u.output_nodes.iter())
+            .any(|x| vessels.contains(&phrase_key(&x.label)))
+    })?;
+    let d = named(&loose.iter().map(describe).collect::<Vec<_>>(), "object");
+    t.units[i].input_nodes.extend(loose);
+    Some(format!(
+        "unit {} takes {d} from unit {}, in the vessel it works on: unit {} is the only `{m}` of the recipe, a step the dish needs, so it is wired on, not dropped",
+        i + 1,
+        k + 1,
+        k + 1
+    ))
 }
 
 /// A unit whose output holds nothing of the label of an input container

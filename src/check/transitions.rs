@@ -349,6 +349,12 @@ impl TransitionModel {
             .is_some_and(|&(new, all)| new >= 2 && f64::from(new) >= PRODUCT_SHARE * f64::from(all))
     }
 
+    /// Whether the FOON's units of `motion` move objects from one container
+    /// to another (a pour, a pick-and-place).
+    pub fn moves_things(&self, motion: &str) -> bool {
+        self.moves.contains_key(motion)
+    }
+
     /// The motions the lab's motion list names (none without it).
     pub fn lab_motions(&self) -> impl Iterator<Item = &str> {
         self.lab.motion_names.iter().map(String::as_str)

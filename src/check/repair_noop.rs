@@ -1,0 +1,95 @@
+//! Units that change nothing, wired around: a unit each of whose outputs is
+//! one of its inputs as it came in (a pour from the blender into the same
+//! blender, a pick-and-place that leaves the beet where it was) tells a
+//! cook to do a step that does nothing. The later units take the same
+//! objects from where they already were, so the unit goes, unless it is
+//! the step the dish needs: a unit of a motion that turns contents into a
+//! product (a blend, a mix) stays when no other such unit changes anything
+//! (a blend that never blends is wrong, but the blend is still the step),
+//! and so does the only unit of a motion other than those the FOON moves
+//! things with (the salad's only toss).
+
+use crate::check::spelling::object_key;
+use crate::check::tree::{TreeCheck, check};
+use crate::format::unit_list::ListedUnit;
+use crate::load::TreeFile;
+use crate::util::intern::normalize;
+
+use super::repair::{Fix, RepairContext};
+
+/// Whether every output of `u` is one of its inputs, up to spelling.
+pub fn changes_nothing(u: &ListedUnit) -> bool {
+    !u.output_nodes.is_empty()
+        && u.output_nodes.iter().all(|o| {
+            let k = object_key(o);
+            u.input_nodes.iter().any(|i| object_key(i) == k)
+        })
+}
+
+fn motion(u: &ListedUnit) -> String {
+    let m = normalize(&u.motion_node);
+    m.strip_suffix('*').unwrap_or(&m).to_string()
+}
+
+/// Drops the units that change nothing, from the last, each only when the
+/// tree checked without it has no more faults, stays executable when it
+/// was, and keeps its goal; each drop is a fix in `fixes`. `c` is the check
+/// of `t`, kept current.
+pub fn wire_around(t: &mut TreeFile, c: &mut TreeCheck, rc: RepairContext, fixes: &mut Vec<Fix>) {
+    let model = rc.cx.model;
+    let mut k = t.units.len();
+    while k > 0 {
+        k -= 1;
+        let u = &t.units[k];
+        if t.units.len() < 2 || !changes_nothing(u) {
+            continue;
+        }
+        let m = motion(u);
+        // The only unit of its motion is the step the recipe names (the
+        // salad's only toss), unless the motion is one the FOON moves
+        // things with (a pour, a pick-and-place).
+        let alone = t.units.iter().filter(|v| motion(v) == m).count() == 1;
+        if alone && !model.moves_things(&m) {
+            continue;
+        }
+        if model.makes_products(&m) {
+            let other =
+                t.units.iter().enumerate().any(|(j, v)| {
+                    j != k && model.makes_products(&motion(v)) && !changes_nothing(v)
+                });
+            if !other {
+                continue;
+            }
+        }
+        let mut without = t.clone();
+        without.units.remove(k);
+        without.lines.remove(k);
+        without.defects.remove(k);
+        let d = check(&without, rc.cx);
+        let same_goal = match (&c.goal, &d.goal) {
+            (Some(a), Some(b)) => object_key(a) == object_key(b),
+            (None, _) => true,
+            _ => false,
+        };
+        if d.faults.len() > c.faults.len() || (c.executable() && !d.executable()) || !same_goal {
+            continue;
+        }
+        fixes.push(Fix {
+            unit: k,
+            line: t.lines.get(k).copied().unwrap_or(0),
+            kind: crate::check::tree::FaultKind::Flow,
+            fix: format!(
+                "dropped unit {} ({}): it changes nothing, and the later units take its objects from where they already were",
+                k + 1,
+                u.motion_node
+            ),
+            reason: format!(
+                "unit {} ({}) gives back each object as it took it",
+                k + 1,
+                u.motion_node
+            ),
+        });
+        *t = without;
+        *c = d;
+    }
+}
