@@ -256,24 +256,35 @@ fn repaired_with_the_labs_knowledge_every_tree_runs_and_no_product_is_bought() {
             );
             sound += usize::from(r.check.sound());
             // The products the blind judgement found bought at the unit
-            // that makes them (docs/repair-judged.md) are no longer added.
+            // that makes them (docs/repair-judged.md) are no longer added
+            // bare, nor bought: a product wired from the unit that made it
+            // (the blend's smoothie, with its contents, to the pour) is the
+            // fix.
             for f in &r.fixes {
                 for p in PRODUCTS {
                     assert!(
-                        !f.fix.starts_with(&format!("added the input {p}")),
+                        !f.fix.starts_with(&format!("added the input {p},"))
+                            && f.fix != format!("added the input {p}"),
                         "{recipe} {i}: {}",
                         f.fix
                     );
                 }
             }
+            for o in &r.check.at_hand {
+                assert!(
+                    !PRODUCTS.contains(&o.label.as_str()) || r.before.at_hand.contains(o),
+                    "{recipe} {i}: {o:?} bought"
+                );
+            }
         }
     }
     assert_eq!(trees, 30);
-    // Measured: 17 of 30 (10 before the states were mended and the units
-    // that change nothing wired around; issue 28 asks for 27; see
+    // Measured: 18 of 30 (10 before the states were mended and the units
+    // that change nothing and the folded transfers written out; issue 28
+    // asks for 27; see
     // docs/generated-trees.md and scripts/repair-left-table.py).
     assert!(
-        sound >= 17,
+        sound >= 18,
         "{sound} of 30 repaired trees pass the checker's rules"
     );
 }

@@ -317,11 +317,17 @@ fn apply(
             // the unit no longer writes it among what it makes, so it is
             // there before, as the tree takes it.
             let key = object_key(input);
-            let outs = &mut t.units[k].output_nodes;
+            let outs = &t.units[k].output_nodes;
             let kept = outs.iter().filter(|o| object_key(o) != key).count();
             if kept == outs.len() {
                 return None;
             }
+            if kept == 0
+                && let Some(why) = made_here(t, k, input, rc)
+            {
+                return Some(why);
+            }
+            let outs = &mut t.units[k].output_nodes;
             if kept == 0 {
                 // It gives back only what it took: a unit that changes
                 // nothing, dropped; later units take the object from where
@@ -454,6 +460,17 @@ fn apply(
                 "wrote the motion `{m}` as `{}`: of the {} motions the FOON uses, one under which the FOON makes every change of this unit, and whose units take the most of this unit's input labels ({} of {}){meaning}",
                 c.motion, c.weighed, c.labels, c.input_labels
             ))
+        }
+        Detail::Change(Implausible::Succession { .. }) => {
+            crate::check::repair_transfer::unfold_made_move(t, k, f.object.as_ref()?, rc.cx.model)
+        }
+        Detail::Change(Implausible::Move)
+            if !rc
+                .cx
+                .model
+                .moves_things(&crate::util::intern::normalize(&t.units[k].motion_node)) =>
+        {
+            crate::check::repair_transfer::unfold_folded_move(t, k, f.object.as_ref()?, rc.cx.model)
         }
         Detail::Change(Implausible::State { state, .. }) => {
             mend_state(t, k, f.object.as_ref()?, state, rc.cx.model, renamed)
@@ -608,6 +625,41 @@ fn rewire_changed_object(t: &mut TreeFile, k: usize) -> Option<String> {
         }
     }
     None
+}
+
+/// Unit `k`, of a motion that turns contents into a product (a blend),
+/// takes its own product and gives back only that, while another of its
+/// inputs holds every ingredient of the product (the blender with the
+/// banana, blueberries, milk and yogurt): the product is made here, from
+/// those (the FOON's idiom), not taken, so the unit no longer takes it.
+/// Dropping the unit instead had the product bought and the blend gone.
+fn made_here(
+    t: &mut TreeFile,
+    k: usize,
+    product: &ObjectSpec,
+    rc: RepairContext,
+) -> Option<String> {
+    let m = crate::util::intern::normalize(&t.units[k].motion_node).into_owned();
+    if !rc.cx.model.makes_products(&m) || product.ingredients.is_empty() {
+        return None;
+    }
+    let key = object_key(product);
+    let u = &t.units[k];
+    let from = u.input_nodes.iter().find(|i| {
+        object_key(i) != key
+            && product
+                .ingredients
+                .iter()
+                .all(|g| i.ingredients.iter().any(|h| phrase_key(h) == phrase_key(g)))
+    })?;
+    let why = format!(
+        "unit {} no longer takes {}: it makes it from what {} holds, as the FOON's `{m}` makes a product",
+        k + 1,
+        describe(product),
+        describe(from)
+    );
+    t.units[k].input_nodes.retain(|i| object_key(i) != key);
+    Some(why)
 }
 
 /// Unit `k` nothing needs is the only unit of its motion, and the FOON

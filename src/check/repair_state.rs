@@ -147,15 +147,33 @@ pub fn mend_state(
     ))
 }
 
-/// Whether `state` is the label of an object of the tree (not a vessel
-/// that holds things), as models write an ingredient among the states.
+/// Whether `state` is the label of an object of the tree that is no
+/// vessel (nothing is in it), or an ingredient one holds, as models write
+/// an ingredient among the states (`blender (smoothie)`: the blender holds
+/// the smoothie).
 fn names_an_ingredient(t: &TreeFile, state: &str) -> bool {
-    t.units.iter().any(|u| {
-        u.input_nodes.iter().chain(u.output_nodes.iter()).any(|x| {
-            (phrase_key(&x.label) == state && x.ingredients.is_empty())
-                || x.ingredients.iter().any(|i| phrase_key(i) == state)
-        })
-    })
+    let objects = || {
+        t.units
+            .iter()
+            .flat_map(|u| u.input_nodes.iter().chain(u.output_nodes.iter()))
+    };
+    // Keying every word of the tree for every state mended was most of the
+    // time a long tree took: a word keys like the state only when its
+    // length is near and its first letter the same.
+    let first = state.chars().next();
+    let near = |w: &str| {
+        w.len() + 3 >= state.len()
+            && w.len() <= state.len() + 4
+            && w.chars().next().map(|c| c.to_ascii_lowercase()) == first
+            && phrase_key(w) == state
+    };
+    if objects().any(|x| x.ingredients.iter().any(|i| near(i))) {
+        return true;
+    }
+    // Only when some object has that label is it worth asking whether it
+    // is a vessel.
+    objects().any(|x| near(&x.label))
+        && !objects().any(|x| x.container.as_deref().is_some_and(near))
 }
 
 /// Whether the state is left out: the object takes in this unit another

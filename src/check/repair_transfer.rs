@@ -1,0 +1,153 @@
+//! A transfer folded into another motion, written out: a cut that leaves
+//! the apple in the blender, a blend that takes the banana from the board.
+//! The FOON writes such a move as its own unit (a pick-and-place), and its
+//! motions follow each other through it (`cut`, `pick-and-place`, `blend`)
+//! where they do not directly. The work stays where the tree does it; only
+//! the move becomes a step, as a cook does it.
+
+use crate::check::describe::brief as describe;
+use crate::check::spelling::{object_key, phrase_key};
+use crate::check::transitions::TransitionModel;
+use crate::format::unit_list::ListedUnit;
+use crate::load::TreeFile;
+use crate::model::object::ObjectSpec;
+use crate::util::intern::normalize;
+
+/// The FOON's motion for moving an object into a container.
+const PLACE: &str = "pick-and-place";
+
+fn motion(u: &ListedUnit) -> String {
+    let m = normalize(&u.motion_node);
+    m.strip_suffix('*').unwrap_or(&m).to_string()
+}
+
+fn insert(t: &mut TreeFile, at: usize, u: ListedUnit) {
+    t.units.insert(at, u);
+    t.lines.insert(at, 0);
+    t.defects.insert(at, Vec::new());
+}
+
+/// Unit `k` takes `x` from an earlier unit whose motion it does not follow
+/// in the FOON, and that unit moved `x` into a container (`apple (sliced;
+/// in [blender])` from a cut of the apple in the bowl): that unit leaves
+/// `x` where it was, and a pick-and-place after it moves it (and the
+/// container's contents) on, when the FOON's motions follow each other so.
+/// Says what it did, or `None`.
+pub fn unfold_made_move(
+    t: &mut TreeFile,
+    k: usize,
+    x: &ObjectSpec,
+    model: &TransitionModel,
+) -> Option<String> {
+    let key = object_key(x);
+    let j = (0..k)
+        .rev()
+        .find(|&j| t.units[j].output_nodes.iter().any(|o| object_key(o) == key))?;
+    let (mj, mk) = (motion(&t.units[j]), motion(&t.units[k]));
+    if !model.follows(&mj, PLACE) || !model.follows(PLACE, &mk) {
+        return None;
+    }
+    let uj = &t.units[j];
+    let moved = uj
+        .output_nodes
+        .iter()
+        .find(|o| object_key(o) == key)?
+        .clone();
+    let to = phrase_key(moved.container.as_deref()?);
+    let label = phrase_key(&moved.label);
+    let before = uj
+        .input_nodes
+        .iter()
+        .find(|i| phrase_key(&i.label) == label)?;
+    if before.container.as_deref().map(phrase_key).as_deref() == Some(to.as_str()) {
+        return None;
+    }
+    let mut here = moved.clone();
+    here.container = before.container.clone();
+    let vessel = |o: &&ObjectSpec| phrase_key(&o.label) == to;
+    let v_in: Vec<ObjectSpec> = uj.input_nodes.iter().filter(vessel).cloned().collect();
+    let v_out: Vec<ObjectSpec> = uj.output_nodes.iter().filter(vessel).cloned().collect();
+    let u = &mut t.units[j];
+    u.input_nodes.retain(|i| phrase_key(&i.label) != to);
+    u.output_nodes
+        .retain(|o| phrase_key(&o.label) != to && object_key(o) != key);
+    u.output_nodes.insert(0, here.clone());
+    let place = ListedUnit {
+        input_nodes: std::iter::once(here.clone()).chain(v_in).collect(),
+        motion_node: PLACE.to_string(),
+        output_nodes: v_out
+            .into_iter()
+            .chain(std::iter::once(moved.clone()))
+            .collect(),
+    };
+    insert(t, j + 1, place);
+    Some(format!(
+        "unit {} ({mj}) leaves {} where it works, and a new unit {} ({PLACE}) moves it into the {to}: the FOON moves it so between a `{mj}` and a `{mk}`",
+        j + 1,
+        describe(&here),
+        j + 2
+    ))
+}
+
+/// Unit `k`, of a motion that never moves things in the FOON, gives `out`
+/// another container than the input of its label had (a blend taking the
+/// banana from the board): a pick-and-place before it moves the object
+/// into that container, and unit `k` takes it there. Says what it did, or
+/// `None`.
+pub fn unfold_folded_move(
+    t: &mut TreeFile,
+    k: usize,
+    out: &ObjectSpec,
+    model: &TransitionModel,
+) -> Option<String> {
+    let mk = motion(&t.units[k]);
+    if !model.follows(PLACE, &mk) {
+        return None;
+    }
+    let to = out.container.clone()?;
+    let to_key = phrase_key(&to);
+    let label = phrase_key(&out.label);
+    let u = &t.units[k];
+    let i = u.input_nodes.iter().position(|i| {
+        phrase_key(&i.label) == label
+            && i.container.as_deref().map(phrase_key).as_deref() != Some(to_key.as_str())
+    })?;
+    let before = u.input_nodes[i].clone();
+    let mut there = before.clone();
+    there.container = Some(to.clone());
+    let v = u
+        .input_nodes
+        .iter()
+        .position(|x| phrase_key(&x.label) == to_key);
+    let mut outs = vec![there.clone()];
+    let mut ins = vec![before.clone()];
+    if let Some(v) = v {
+        let vin = u.input_nodes[v].clone();
+        let mut vout = vin.clone();
+        if !vout.ingredients.iter().any(|g| phrase_key(g) == label) {
+            vout.ingredients.push(before.label.clone());
+        }
+        // An empty vessel is no longer empty once it holds something.
+        vout.states.retain(|s| phrase_key(s) != phrase_key("empty"));
+        ins.push(vin);
+        outs.insert(0, vout.clone());
+        t.units[k].input_nodes[v] = vout;
+    }
+    t.units[k].input_nodes[i] = there.clone();
+    insert(
+        t,
+        k,
+        ListedUnit {
+            input_nodes: ins,
+            motion_node: PLACE.to_string(),
+            output_nodes: outs,
+        },
+    );
+    Some(format!(
+        "a new unit {} ({PLACE}) moves {} into the {to} before unit {} ({mk}), which the FOON never moves things with; unit {} takes it there",
+        k + 1,
+        describe(&before),
+        k + 2,
+        k + 2
+    ))
+}
