@@ -408,7 +408,24 @@ fn apply(
             let inp = t.units[k].input_nodes.get(*input)?;
             let label = phrase_key(&inp.label);
             let outs = &t.units[k].output_nodes;
-            let Some(j) = outs.iter().position(|o| phrase_key(&o.label) == label) else {
+            // A blend's product that lists what it is made of takes in what
+            // the blender held (the sweetener into the smoothie), rather
+            // than the blender keeping it after the blend.
+            let had = pool(&t.units[k].input_nodes);
+            let m = crate::util::intern::normalize(&t.units[k].motion_node);
+            let product = rc
+                .cx
+                .model
+                .makes_products(m.strip_suffix('*').unwrap_or(&m))
+                .then(|| {
+                    outs.iter().position(|o| {
+                        !had.contains(&phrase_key(&o.label)) && !o.ingredients.is_empty()
+                    })
+                })
+                .flatten();
+            let Some(j) =
+                product.or_else(|| outs.iter().position(|o| phrase_key(&o.label) == label))
+            else {
                 return keep_container(t, k, *input);
             };
             let kept = missing_from(&inp.ingredients, &pool(outs), ingredient);
@@ -416,6 +433,8 @@ fn apply(
             let mut new = old.clone();
             new.ingredients.extend(kept.iter().cloned());
             t.units[k].output_nodes[j] = new.clone();
+            // The object, so kept whole, is the same object (the goal too).
+            renamed.push((old.clone(), new.clone()));
             let key = object_key(&old);
             for u in &mut t.units[k + 1..] {
                 for i in &mut u.input_nodes {

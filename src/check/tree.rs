@@ -892,9 +892,18 @@ fn conservation(units: &[ListedUnit], model: &TransitionModel, faults: &mut Vec<
                 .iter()
                 .map(|o| phrase_key(&o.label))
                 .collect();
-            if u.output_nodes
+            // A product that lists what it is made of (`smoothie (contains
+            // {banana, milk})`) is made of that: what else the blender held
+            // (the sweetener) is lost, not in it. Only a product that lists
+            // nothing (`blender {smoothie}`) is read as made of it all.
+            let listed = u
+                .output_nodes
                 .iter()
-                .any(|o| !had.contains(&phrase_key(&o.label)))
+                .any(|o| !had.contains(&phrase_key(&o.label)) && !o.ingredients.is_empty());
+            if !listed
+                && u.output_nodes
+                    .iter()
+                    .any(|o| !had.contains(&phrase_key(&o.label)))
             {
                 for i in u
                     .input_nodes
@@ -903,6 +912,12 @@ fn conservation(units: &[ListedUnit], model: &TransitionModel, faults: &mut Vec<
                 {
                     used.extend(i.ingredients.iter().map(|g| phrase_key(g)));
                 }
+            }
+            if listed {
+                // Nor is a blender's contents turning into it (`blender
+                // {smoothie}` beside `smoothie (contains {apple, banana})`):
+                // the spinach it held is lost.
+                used.clear();
             }
             // A blend, a mix: the one new thing in a container is what it
             // made.
@@ -1114,6 +1129,60 @@ mod tests {
                 .iter()
                 .any(|f| f.message.contains("vinegar appears"))
         );
+    }
+
+    #[test]
+    fn a_product_that_lists_its_contents_is_made_of_those_only() {
+        // A FOON whose blends make products (two of two).
+        let blend = |fruit: &str| {
+            format!(
+                "O\tblender\nS\tcontains\t{{{fruit}, milk}}\nM\tblend\nO\tblender\nS\tcontains\t{{shake}}\n//\n"
+            )
+        };
+        let foon = format!("//\n{}{}", blend("kiwi"), blend("pear"));
+        let model = TransitionModel::learn(&crate::format::read_foon_str(&foon, "f.txt").unwrap());
+        let (motions, utensils) = (Motions::default(), Utensils::default());
+        let run = |t: &TreeFile| {
+            check(
+                t,
+                Context {
+                    model: &model,
+                    motions: &motions,
+                    also_known: &[],
+                    utensils: &utensils,
+                    kitchen: None,
+                    goal: None,
+                },
+            )
+        };
+        let lost = |c: &TreeCheck| {
+            c.faults.iter().any(|f| {
+                f.message.contains("sweetener in the input") && f.message.contains("vanishes")
+            })
+        };
+        // The smoothie lists banana and milk: the sweetener the blender held
+        // is in no output (the blind judge: it never reaches the dish).
+        let t = tree(&[(
+            &["blender||banana,milk,sweetener"],
+            "blend",
+            &["smoothie|liquid|banana,milk|blender"],
+        )]);
+        assert!(lost(&run(&t)), "{:?}", run(&t).faults);
+        // Nor beside the blender's contents turning into it.
+        let t = tree(&[(
+            &["blender||banana,milk,sweetener"],
+            "blend",
+            &["blender||smoothie", "smoothie|liquid|banana,milk|blender"],
+        )]);
+        assert!(lost(&run(&t)), "{:?}", run(&t).faults);
+        // A product that lists nothing is made of it all, as the FOON
+        // writes a blend.
+        let t = tree(&[(
+            &["blender||banana,milk,sweetener"],
+            "blend",
+            &["blender||smoothie"],
+        )]);
+        assert!(!lost(&run(&t)), "{:?}", run(&t).faults);
     }
 
     #[test]
