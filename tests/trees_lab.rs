@@ -256,22 +256,35 @@ fn repaired_with_the_labs_knowledge_every_tree_runs_and_no_product_is_bought() {
             );
             sound += usize::from(r.check.sound());
             // The products the blind judgement found bought at the unit
-            // that makes them (docs/repair-judged.md) are no longer added.
+            // that makes them (docs/repair-judged.md) are no longer added
+            // bare, nor bought: a product wired from the unit that made it
+            // (the blend's smoothie, with its contents, to the pour) is the
+            // fix.
             for f in &r.fixes {
                 for p in PRODUCTS {
                     assert!(
-                        !f.fix.starts_with(&format!("added the input {p}")),
+                        !f.fix.starts_with(&format!("added the input {p},"))
+                            && f.fix != format!("added the input {p}"),
                         "{recipe} {i}: {}",
                         f.fix
                     );
                 }
             }
+            for o in &r.check.at_hand {
+                assert!(
+                    !PRODUCTS.contains(&o.label.as_str()) || r.before.at_hand.contains(o),
+                    "{recipe} {i}: {o:?} bought"
+                );
+            }
         }
     }
     assert_eq!(trees, 30);
-    // Measured: 10 of 30 (issue 28 asks for 27; see docs/generated-trees.md).
+    // Measured: 18 of 30 (10 before the states were mended and the units
+    // that change nothing and the folded transfers written out; issue 28
+    // asks for 27; see
+    // docs/generated-trees.md and scripts/repair-left-table.py).
     assert!(
-        sound >= 10,
+        sound >= 18,
         "{sound} of 30 repaired trees pass the checker's rules"
     );
 }
@@ -303,4 +316,155 @@ fn the_faults_a_repair_leaves_are_listed_with_why() {
             && l["why"].as_str().unwrap().contains("left as written")),
         "{left:?}"
     );
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_requested_ingredient_the_tree_never_uses_is_reported() {
+    // 2/00a9331933.json makes the smoothie of recipe 00a9331933 without its
+    // mango (the blind judgement found it; the tool said nothing).
+    let d = tempfile::tempdir().unwrap();
+    let data = common::shared_data().display().to_string();
+    let recipes = common::shared_data().parent().unwrap().join("recipes");
+    let recipe = recipes.join("drinks/00a9331933.json").display().to_string();
+    let tree = generated().join("2/00a9331933.json").display().to_string();
+    let fixed = d.path().join("f.json").display().to_string();
+    let base = [
+        "check", "--tree", &tree, "--data", &data, "--recipe", &recipe,
+    ];
+    let text = foon(&base);
+    assert_eq!(text.status.code(), Some(1), "{}", err(&text));
+    assert!(
+        out(&text).contains(
+            "recipe 00a9331933: 1 requested ingredient the tree never uses\n  - mango (halved)\n"
+        ),
+        "{}",
+        out(&text)
+    );
+    let json = foon(&[&base[..], &["--format", "json"]].concat());
+    let v: serde_json::Value = serde_json::from_str(&out(&json)).unwrap();
+    assert_eq!(
+        v["recipe_unused"],
+        serde_json::json!([{"object": "mango", "state": "halved"}])
+    );
+    let fb = foon(&[&base[..], &["--format", "feedback"]].concat());
+    assert!(
+        out(&fb)
+            .lines()
+            .any(|l| l.starts_with("recipe: the recipe asks for mango (halved), which no unit")),
+        "{}",
+        out(&fb)
+    );
+    // The repaired tree is judged the same way, in the repair's JSON.
+    let rep = foon(&[&base[..], &["--repair", "-o", &fixed, "--format", "json"]].concat());
+    let v: serde_json::Value = serde_json::from_str(&out(&rep)).unwrap();
+    assert_eq!(v["recipe_unused"][0]["object"], "mango");
+    // A tree that uses every ingredient: an empty list, and the recipe
+    // alone makes no fault (1/00a9331933.json has the mango).
+    let whole = generated().join("1/00a9331933.json").display().to_string();
+    let o = foon(&[
+        "check", "--tree", &whole, "--data", &data, "--recipe", &recipe, "--format", "json",
+    ]);
+    let v: serde_json::Value = serde_json::from_str(&out(&o)).unwrap();
+    assert_eq!(v["recipe_unused"], serde_json::json!([]));
+    // A recipe file that is not one: exit 2, the file named.
+    let bad = d.path().join("bad.json");
+    std::fs::write(&bad, "{\"ingredients\": 3}").unwrap();
+    let o = foon(&[
+        "check",
+        "--tree",
+        &tree,
+        "--data",
+        &data,
+        "--recipe",
+        bad.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(err(&o).contains("bad.json"), "{}", err(&o));
+}
+
+/// The lab-informed checker of the tests above.
+fn lab_checker() -> TreeChecker {
+    let mut checker = TreeChecker::load(&Inputs::dir(common::shared_data())).unwrap();
+    let costs = checker
+        .read_costs(&Input::Path(generated().join("motion_cost.json")))
+        .unwrap();
+    checker.also_know(&costs);
+    checker.know_lab(&foon::read_lab_lists(&generated()).unwrap());
+    checker
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn the_salads_only_toss_stays_and_a_pour_that_changes_nothing_goes() {
+    // The blind judgement's one harm (docs/repair-judged.md, case 02): the
+    // repair dropped the only toss of 1/00cd17969f.json and ended on a pour
+    // from the bowl into the same bowl.
+    let checker = lab_checker();
+    let t = checker
+        .read(&Input::Path(generated().join("1/00cd17969f.json")))
+        .unwrap();
+    let r = checker.repair(&t, None);
+    assert!(r.check.executable(), "{:?}", r.check.why_not());
+    let motions: Vec<&str> = r
+        .tree
+        .units
+        .iter()
+        .map(|u| u.motion_node.as_str())
+        .collect();
+    assert!(motions.contains(&"toss"), "{motions:?}");
+    let key = |o: &foon::ObjectSpec| foon::check::spelling::object_key(o);
+    // No unit gives back only what it took alone (the bowl poured into
+    // itself); the last pour now takes the tossed beet.
+    for (k, u) in r.tree.units.iter().enumerate() {
+        let same = u
+            .output_nodes
+            .iter()
+            .all(|o| u.input_nodes.iter().any(|i| key(i) == key(o)));
+        assert!(
+            !(same && u.input_nodes.len() == u.output_nodes.len()),
+            "unit {} ({}) changes nothing",
+            k + 1,
+            u.motion_node
+        );
+    }
+    let toss = motions.iter().position(|m| *m == "toss").unwrap();
+    let made = &r.tree.units[toss].output_nodes;
+    assert!(
+        toss + 1 == r.tree.units.len()
+            || r.tree.units[toss + 1..].iter().any(|u| u
+                .input_nodes
+                .iter()
+                .any(|i| made.iter().any(|o| key(o) == key(i)))),
+        "the toss leads nowhere"
+    );
+    assert!(r.fixes.iter().any(|f| f.fix.contains("the only `toss`")));
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn an_ingredient_written_as_a_state_becomes_an_ingredient() {
+    // 3/117a4f45f2.json writes the blender's contents as its states
+    // (`blender (blender, banana)`): a cook reads a blender holding banana.
+    let checker = lab_checker();
+    let t = checker
+        .read(&Input::Path(generated().join("3/117a4f45f2.json")))
+        .unwrap();
+    let r = checker.repair(&t, None);
+    let blender_states: BTreeSet<String> = r
+        .tree
+        .units
+        .iter()
+        .flat_map(|u| u.input_nodes.iter().chain(u.output_nodes.iter()))
+        .filter(|o| o.label == "blender")
+        .flat_map(|o| o.states.iter().cloned())
+        .collect();
+    for s in ["blender", "banana", "strawberry", "milk", "ice"] {
+        assert!(!blender_states.contains(s), "{blender_states:?}");
+    }
+    assert!(r.tree.units.iter().any(|u| {
+        u.output_nodes
+            .iter()
+            .any(|o| o.label == "blender" && o.ingredients.iter().any(|i| i == "banana"))
+    }));
 }

@@ -31,8 +31,10 @@
 // Fix messages quote objects cut short, as the faults do.
 use crate::check::describe::brief as describe;
 use crate::check::repair_motion::nearest_by_meaning;
+use crate::check::repair_state::mend_state;
 use crate::check::spelling::{object_key, phrase_key};
-use crate::check::tree::{Context, Detail, FaultKind, TreeCheck, check};
+use crate::check::transitions::Implausible;
+use crate::check::tree::{Context, Detail, Fault, FaultKind, TreeCheck, check};
 use crate::format::unit_list::ListedUnit;
 use crate::load::TreeFile;
 use crate::model::graph::Foon;
@@ -73,6 +75,9 @@ pub struct Repair {
     pub check: TreeCheck,
     /// Every fix, in the order made.
     pub fixes: Vec<Fix>,
+    /// Objects rewritten by a fix of their states (before, after), in the
+    /// order made: the goal so rewritten is still the goal.
+    pub renamed: Vec<(ObjectSpec, ObjectSpec)>,
 }
 
 impl Repair {
@@ -81,7 +86,15 @@ impl Repair {
     /// or moved the unit that made it.
     pub fn goal_changed(&self) -> bool {
         match (&self.before.goal, &self.check.goal) {
-            (Some(a), Some(b)) => object_key(a) != object_key(b),
+            (Some(a), Some(b)) => {
+                let mut key = object_key(a);
+                for (x, y) in &self.renamed {
+                    if object_key(x) == key {
+                        key = object_key(y);
+                    }
+                }
+                key != object_key(b)
+            }
             (Some(_), None) => true,
             _ => false,
         }
@@ -130,6 +143,7 @@ pub fn repair(t: &TreeFile, rc: RepairContext) -> Repair {
     let mut tried: rustc_hash::FxHashMap<String, u32> = Default::default();
     let rounds = (4 * t.units.len() + 16).min(MAX_FIXES);
     let mut c = check(&tree, rc.cx);
+    let mut renamed = Vec::new();
     for _ in 0..rounds {
         let mut fixed = false;
         // Fixes that join the tree up come first; drops last, since a unit
@@ -164,7 +178,7 @@ pub fn repair(t: &TreeFile, rc: RepairContext) -> Repair {
             *n += 1;
             let line = tree.lines.get(f.unit).copied().unwrap_or(0);
             let units = tree.units.len();
-            if let Some(fix) = apply(&mut tree, f.unit, &f.detail, rc) {
+            if let Some(fix) = apply(&mut tree, f, rc, &mut renamed) {
                 fixes.push(Fix {
                     unit: f.unit,
                     line,
@@ -184,11 +198,13 @@ pub fn repair(t: &TreeFile, rc: RepairContext) -> Repair {
         }
         c = check(&tree, rc.cx);
     }
+    crate::check::repair_noop::wire_around(&mut tree, &mut c, rc, &mut fixes);
     Repair {
         before,
         tree,
         check: c,
         fixes,
+        renamed,
     }
 }
 
@@ -197,7 +213,11 @@ fn priority(d: &Detail) -> u8 {
     match d {
         Detail::Spelling { .. } => 0,
         Detail::Later { .. } => 1,
-        Detail::Malformed(_) | Detail::UnknownMotion(_) => 2,
+        // A state mended (an ingredient written as a state, above all)
+        // before the conservation fixes read the objects.
+        Detail::Malformed(_)
+        | Detail::UnknownMotion(_)
+        | Detail::Change(Implausible::State { .. }) => 2,
         Detail::Vanishes { .. } => 3,
         Detail::Appears { .. } => 4,
         Detail::Missing { .. } => 5,
@@ -208,7 +228,13 @@ fn priority(d: &Detail) -> u8 {
 }
 
 /// Applies the fix for one fault, if there is one; says what it did.
-fn apply(t: &mut TreeFile, k: usize, d: &Detail, rc: RepairContext) -> Option<String> {
+fn apply(
+    t: &mut TreeFile,
+    f: &Fault,
+    rc: RepairContext,
+    renamed: &mut Vec<(ObjectSpec, ObjectSpec)>,
+) -> Option<String> {
+    let (k, d) = (f.unit, &f.detail);
     match d {
         Detail::Spelling {
             input,
@@ -291,11 +317,17 @@ fn apply(t: &mut TreeFile, k: usize, d: &Detail, rc: RepairContext) -> Option<St
             // the unit no longer writes it among what it makes, so it is
             // there before, as the tree takes it.
             let key = object_key(input);
-            let outs = &mut t.units[k].output_nodes;
+            let outs = &t.units[k].output_nodes;
             let kept = outs.iter().filter(|o| object_key(o) != key).count();
             if kept == outs.len() {
                 return None;
             }
+            if kept == 0
+                && let Some(why) = made_here(t, k, input, rc)
+            {
+                return Some(why);
+            }
+            let outs = &mut t.units[k].output_nodes;
             if kept == 0 {
                 // It gives back only what it took: a unit that changes
                 // nothing, dropped; later units take the object from where
@@ -333,6 +365,7 @@ fn apply(t: &mut TreeFile, k: usize, d: &Detail, rc: RepairContext) -> Option<St
         Detail::Unneeded if let Some(why) = write_moved_output(t, k) => Some(why),
         Detail::Unneeded if let Some(why) = take_changed_object(t, k) => Some(why),
         Detail::Unneeded if let Some(why) = rewire_changed_object(t, k) => Some(why),
+        Detail::Unneeded if let Some(why) = feed_the_only_step(t, k, rc) => Some(why),
         // The last unit stays: a repair never leaves an empty tree, which
         // would read as a tree with nothing wrong.
         Detail::Repeat(_) | Detail::Unneeded if t.units.len() > 1 => {
@@ -375,7 +408,24 @@ fn apply(t: &mut TreeFile, k: usize, d: &Detail, rc: RepairContext) -> Option<St
             let inp = t.units[k].input_nodes.get(*input)?;
             let label = phrase_key(&inp.label);
             let outs = &t.units[k].output_nodes;
-            let Some(j) = outs.iter().position(|o| phrase_key(&o.label) == label) else {
+            // A blend's product that lists what it is made of takes in what
+            // the blender held (the sweetener into the smoothie), rather
+            // than the blender keeping it after the blend.
+            let had = pool(&t.units[k].input_nodes);
+            let m = crate::util::intern::normalize(&t.units[k].motion_node);
+            let product = rc
+                .cx
+                .model
+                .makes_products(m.strip_suffix('*').unwrap_or(&m))
+                .then(|| {
+                    outs.iter().position(|o| {
+                        !had.contains(&phrase_key(&o.label)) && !o.ingredients.is_empty()
+                    })
+                })
+                .flatten();
+            let Some(j) =
+                product.or_else(|| outs.iter().position(|o| phrase_key(&o.label) == label))
+            else {
                 return keep_container(t, k, *input);
             };
             let kept = missing_from(&inp.ingredients, &pool(outs), ingredient);
@@ -383,6 +433,8 @@ fn apply(t: &mut TreeFile, k: usize, d: &Detail, rc: RepairContext) -> Option<St
             let mut new = old.clone();
             new.ingredients.extend(kept.iter().cloned());
             t.units[k].output_nodes[j] = new.clone();
+            // The object, so kept whole, is the same object (the goal too).
+            renamed.push((old.clone(), new.clone()));
             let key = object_key(&old);
             for u in &mut t.units[k + 1..] {
                 for i in &mut u.input_nodes {
@@ -427,6 +479,20 @@ fn apply(t: &mut TreeFile, k: usize, d: &Detail, rc: RepairContext) -> Option<St
                 "wrote the motion `{m}` as `{}`: of the {} motions the FOON uses, one under which the FOON makes every change of this unit, and whose units take the most of this unit's input labels ({} of {}){meaning}",
                 c.motion, c.weighed, c.labels, c.input_labels
             ))
+        }
+        Detail::Change(Implausible::Succession { .. }) => {
+            crate::check::repair_transfer::unfold_made_move(t, k, f.object.as_ref()?, rc.cx.model)
+        }
+        Detail::Change(Implausible::Move)
+            if !rc
+                .cx
+                .model
+                .moves_things(&crate::util::intern::normalize(&t.units[k].motion_node)) =>
+        {
+            crate::check::repair_transfer::unfold_folded_move(t, k, f.object.as_ref()?, rc.cx.model)
+        }
+        Detail::Change(Implausible::State { state, .. }) => {
+            mend_state(t, k, f.object.as_ref()?, state, rc.cx.model, renamed)
         }
         _ => None,
     }
@@ -578,6 +644,91 @@ fn rewire_changed_object(t: &mut TreeFile, k: usize) -> Option<String> {
         }
     }
     None
+}
+
+/// Unit `k`, of a motion that turns contents into a product (a blend),
+/// takes its own product and gives back only that, while another of its
+/// inputs holds every ingredient of the product (the blender with the
+/// banana, blueberries, milk and yogurt): the product is made here, from
+/// those (the FOON's idiom), not taken, so the unit no longer takes it.
+/// Dropping the unit instead had the product bought and the blend gone.
+fn made_here(
+    t: &mut TreeFile,
+    k: usize,
+    product: &ObjectSpec,
+    rc: RepairContext,
+) -> Option<String> {
+    let m = crate::util::intern::normalize(&t.units[k].motion_node).into_owned();
+    if !rc.cx.model.makes_products(&m) || product.ingredients.is_empty() {
+        return None;
+    }
+    let key = object_key(product);
+    let u = &t.units[k];
+    let from = u.input_nodes.iter().find(|i| {
+        object_key(i) != key
+            && product
+                .ingredients
+                .iter()
+                .all(|g| i.ingredients.iter().any(|h| phrase_key(h) == phrase_key(g)))
+    })?;
+    let why = format!(
+        "unit {} no longer takes {}: it makes it from what {} holds, as the FOON's `{m}` makes a product",
+        k + 1,
+        describe(product),
+        describe(from)
+    );
+    t.units[k].input_nodes.retain(|i| object_key(i) != key);
+    Some(why)
+}
+
+/// Unit `k` nothing needs is the only unit of its motion, and the FOON
+/// does not move things with that motion (the salad's only toss): the step
+/// the recipe names, so it is wired on rather than dropped. Its outputs
+/// that no unit takes go to the first later unit that takes or makes the
+/// vessel they are in (the tossed beet `in [bowl]` to the last unit's
+/// bowl). Says what it did, or `None` when no later unit has that vessel.
+fn feed_the_only_step(t: &mut TreeFile, k: usize, rc: RepairContext) -> Option<String> {
+    let motion = |u: &ListedUnit| {
+        let m = crate::util::intern::normalize(&u.motion_node);
+        m.strip_suffix('*').unwrap_or(&m).to_string()
+    };
+    let m = motion(&t.units[k]);
+    let alone = t.units.iter().filter(|u| motion(u) == m).count() == 1;
+    // A blend or a mix hands its product on through the product idiom;
+    // this is for a step the FOON neither moves things with nor makes
+    // products by.
+    if !alone || rc.cx.model.moves_things(&m) || rc.cx.model.makes_products(&m) {
+        return None;
+    }
+    let taken: FxHashSet<_> = t.units[k + 1..]
+        .iter()
+        .flat_map(|u| u.input_nodes.iter().map(object_key))
+        .collect();
+    let loose: Vec<ObjectSpec> = t.units[k]
+        .output_nodes
+        .iter()
+        .filter(|o| !taken.contains(&object_key(o)))
+        .cloned()
+        .collect();
+    let vessels: FxHashSet<String> = loose
+        .iter()
+        .filter_map(|o| o.container.as_deref().map(phrase_key))
+        .collect();
+    let i = (k + 1..t.units.len()).find(|&i| {
+        let u = &t.units[i];
+        u.input_nodes
+            .iter()
+            .chain(u.output_nodes.iter())
+            .any(|x| vessels.contains(&phrase_key(&x.label)))
+    })?;
+    let d = named(&loose.iter().map(describe).collect::<Vec<_>>(), "object");
+    t.units[i].input_nodes.extend(loose);
+    Some(format!(
+        "unit {} takes {d} from unit {}, in the vessel it works on: unit {} is the only `{m}` of the recipe, a step the dish needs, so it is wired on, not dropped",
+        i + 1,
+        k + 1,
+        k + 1
+    ))
 }
 
 /// A unit whose output holds nothing of the label of an input container

@@ -13,6 +13,7 @@ pub mod kitchen;
 pub mod picture;
 pub mod plan_check;
 pub mod readable;
+pub mod recipe_use;
 pub mod reference;
 pub mod repair_left;
 pub mod report;
