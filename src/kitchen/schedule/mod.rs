@@ -34,6 +34,12 @@ use trees::Choice;
 /// within seconds in a release build.
 pub const DEFAULT_NODES: u64 = 300_000;
 
+/// The nodes each tree may spend in the joint search's passes: the first
+/// solves most trees outright, few enough that a hard tree met first does
+/// not eat the budget before an easier, shorter one is seen; each later
+/// pass, with the shorter incumbent, gives more, and the last has no cap.
+const PASS_NODES: [u64; 4] = [256, 4_096, 65_536, u64::MAX];
+
 /// Which trees to schedule.
 #[derive(Clone, Debug, PartialEq)]
 pub enum TreeChoice {
@@ -97,7 +103,8 @@ pub struct Planned {
     /// The search ended by itself: the schedule is optimal (over every
     /// tree, when the trees were searched).
     pub proven: bool,
-    /// Trees scheduled (the others were cut by the bound).
+    /// Trees scheduled (the others were cut by the bound): in a joint
+    /// search of several passes, the most that one pass scheduled.
     pub trees: usize,
     /// Search nodes spent.
     pub nodes: u64,
@@ -258,38 +265,63 @@ fn outcome(p: &Problem, goals: &[ObjId], rates: &Rates, req: &Request) -> Schedu
                     .collect();
                 return ScheduleOutcome::Unschedulable(cannot);
             }
-            let agents = req.agents.len() as u64;
             let mut best: Option<(Choice, Instance, Vec<String>, Solved)> = None;
             let best_makespan = std::cell::Cell::new(CANNOT);
             let mut trees_done = 0usize;
-            let complete = {
-                let mut cut = |c: &Choice| partial_bound(p, c, &dur, agents) >= best_makespan.get();
-                let mut visit = |c: &Choice, budget: &mut Budget| {
-                    let (inst, names) = instance(p, c, &dur);
-                    match inst.lower_bound() {
-                        Some(lb) if lb < best_makespan.get() => {}
-                        _ => return true,
-                    }
-                    trees_done += 1;
-                    // One budget pays for the trees and their schedules.
-                    let (found, done) = inst.solve(Some(best_makespan.get()), budget);
-                    if let Some(s) = found {
-                        best_makespan.set(s.makespan);
-                        best = Some((c.clone(), inst, names, s));
-                    }
-                    done
+            // Passes of growing caps per tree (PASS_NODES), so that a short
+            // schedule of a later tree can cut a hard earlier one. A pass
+            // that saw every tree also bounds them all: each tree is
+            // solved, cut by the bound, or no shorter than its own bound.
+            let mut over_every_tree: Option<u64> = None;
+            let mut complete = false;
+            for cap in PASS_NODES {
+                let mut scheduled = 0usize;
+                let mut short = false;
+                let mut open_bound = CANNOT;
+                let seen = {
+                    let mut cut = |c: &Choice| partial_bound(p, c, &dur) >= best_makespan.get();
+                    let mut visit = |c: &Choice, budget: &mut Budget| {
+                        let (inst, names) = instance(p, c, &dur);
+                        let lb = match inst.lower_bound() {
+                            Some(lb) if lb < best_makespan.get() => lb,
+                            _ => return true,
+                        };
+                        scheduled += 1;
+                        // One budget pays for the trees and their schedules.
+                        let (found, done) =
+                            inst.solve_within(Some(best_makespan.get()), budget, cap);
+                        if let Some(s) = found {
+                            best_makespan.set(s.makespan);
+                            best = Some((c.clone(), inst, names, s));
+                        }
+                        if !done {
+                            short = true;
+                            open_bound = open_bound.min(lb);
+                        }
+                        !budget.stopped
+                    };
+                    trees::each_tree(
+                        p,
+                        &reach,
+                        goals,
+                        &earliest,
+                        &fastest,
+                        &mut budget,
+                        &mut cut,
+                        &mut visit,
+                    )
                 };
-                trees::each_tree(
-                    p,
-                    &reach,
-                    goals,
-                    &earliest,
-                    &fastest,
-                    &mut budget,
-                    &mut cut,
-                    &mut visit,
-                )
-            };
+                // The most trees one pass scheduled.
+                trees_done = trees_done.max(scheduled);
+                if seen {
+                    let b = open_bound.min(best_makespan.get());
+                    over_every_tree = Some(over_every_tree.map_or(b, |o| o.max(b)));
+                }
+                complete = seen && !short;
+                if complete || !seen {
+                    break;
+                }
+            }
             let proven = complete;
             match best {
                 Some((choice, inst, names, s)) => {
@@ -298,7 +330,7 @@ fn outcome(p: &Problem, goals: &[ObjId], rates: &Rates, req: &Request) -> Schedu
                         lower_bound: if proven {
                             s.makespan
                         } else {
-                            floor.min(s.makespan)
+                            over_every_tree.unwrap_or(floor).max(floor).min(s.makespan)
                         },
                         schedule,
                         proven,
@@ -443,42 +475,13 @@ fn instance(p: &Problem, c: &Choice, dur: &Durations) -> (Instance, Vec<String>)
     )
 }
 
-/// A lower bound on any schedule of a tree that holds `c`'s units: their
-/// longest chain (as far as chosen) at the fastest pace, their work spread
-/// over the agents, their work on one container.
-fn partial_bound(p: &Problem, c: &Choice, dur: &Durations, agents: u64) -> u64 {
+/// A lower bound on any schedule of a tree that holds `c`'s units: the
+/// bound of their own instance. A schedule of the whole tree, cut down to
+/// them, is one of theirs (the same makers, so the same order between them;
+/// a container of theirs is a container of the tree's).
+fn partial_bound(p: &Problem, c: &Choice, dur: &Durations) -> u64 {
     let (inst, _) = instance(p, c, dur);
-    let fast = inst.fastest();
-    if fast.contains(&CANNOT) {
-        return CANNOT;
-    }
-    let work: u64 = fast.iter().sum();
-    let spread = work.div_ceil(agents.max(1));
-    // Chains: the chosen units need each other only through makers chosen,
-    // and a chain needs no order beyond that; units picked later need
-    // nothing picked earlier, so the reverse of the choice order is an
-    // order of the chain.
-    let mut finish = vec![0u64; inst.n];
-    let order = inst.topological();
-    let Some(order) = order else {
-        return CANNOT;
-    };
-    for &i in &order {
-        let ready = inst.preds[i]
-            .iter()
-            .map(|&q| finish[q as usize])
-            .max()
-            .unwrap_or(0);
-        finish[i] = ready + fast[i];
-    }
-    let chain = finish.into_iter().max().unwrap_or(0);
-    let mut per = vec![0u64; inst.containers];
-    for (i, us) in inst.uses.iter().enumerate() {
-        for &k in us {
-            per[k as usize] += fast[i];
-        }
-    }
-    chain.max(spread).max(per.into_iter().max().unwrap_or(0))
+    inst.lower_bound().unwrap_or(CANNOT)
 }
 
 fn schedule_of(

@@ -133,36 +133,62 @@ impl Instance {
         (order.len() == self.n).then_some(order)
     }
 
-    /// A lower bound on every schedule's makespan: the longest chain at the
-    /// fastest agent's pace, the whole work spread over the agents, each
-    /// container's work. `None` when some unit no agent can do, or the
-    /// units form a cycle.
-    pub fn lower_bound(&self) -> Option<u64> {
+    /// The successors of each unit (the units that need its outputs).
+    fn succs(&self) -> Vec<Vec<u32>> {
+        let mut succs = vec![Vec::new(); self.n];
+        for (i, ps) in self.preds.iter().enumerate() {
+            for &p in ps {
+                succs[p as usize].push(i as u32);
+            }
+        }
+        succs
+    }
+
+    /// Each unit's head and tail, valid in every schedule: the unit cannot
+    /// start before `head` nor the schedule end less than `tail` (its own
+    /// duration included) after its start. Both are the longer of the
+    /// chain through the unit and, per container, the one-machine bound of
+    /// the unit's ancestors (heads) or descendants (tails) on it: the
+    /// lemon's last cut on the board is followed by two mixing-bowl units
+    /// that no chain holds both of. `None` for a cycle or a unit no agent
+    /// can do.
+    pub fn heads_tails(&self) -> Option<(Vec<u64>, Vec<u64>)> {
         let order = self.topological()?;
         let fast = self.fastest();
         if fast.contains(&CANNOT) {
             return None;
         }
-        let mut finish = vec![0u64; self.n];
-        for &i in &order {
-            let ready = self.preds[i]
-                .iter()
-                .map(|&p| finish[p as usize])
-                .max()
-                .unwrap_or(0);
-            finish[i] = ready + fast[i];
-        }
-        let chain = finish.iter().copied().max().unwrap_or(0);
+        let succs = self.succs();
+        let tail = reach_bound(&fast, &order, &succs, &self.uses, self.containers);
+        let rev: Vec<usize> = order.iter().rev().copied().collect();
+        let before = reach_bound(&fast, &rev, &self.preds, &self.uses, self.containers);
+        let head = before.iter().zip(&fast).map(|(b, f)| b - f).collect();
+        Some((head, tail))
+    }
+
+    /// A lower bound on every schedule's makespan: each unit's head and
+    /// tail together, the whole work spread over the agents, each
+    /// container's one-machine bound with those heads and tails. `None`
+    /// when some unit no agent can do, or the units form a cycle.
+    pub fn lower_bound(&self) -> Option<u64> {
+        let (head, tail) = self.heads_tails()?;
+        let fast = self.fastest();
+        let through = (0..self.n).map(|i| head[i] + tail[i]).max().unwrap_or(0);
         let work: u64 = fast.iter().sum();
         let spread = work.div_ceil(self.agents.max(1) as u64);
-        let mut per_container = vec![0u64; self.containers];
+        let mut lb = through.max(spread);
+        let mut jobs = vec![Vec::new(); self.containers];
         for (i, us) in self.uses.iter().enumerate() {
             for &c in us {
-                per_container[c as usize] += fast[i];
+                jobs[c as usize].push((head[i], fast[i], tail[i] - fast[i]));
             }
         }
-        let container = per_container.into_iter().max().unwrap_or(0);
-        Some(chain.max(spread).max(container))
+        for js in &mut jobs {
+            if !js.is_empty() {
+                lb = lb.max(jackson(js));
+            }
+        }
+        Some(lb)
     }
 
     /// The schedule with the least makespan below `below` (every schedule
@@ -171,28 +197,25 @@ impl Instance {
     /// found is optimal (or, when none was found, that none is below
     /// `below`).
     pub fn solve(&self, below: Option<u64>, budget: &mut Budget) -> (Option<Solved>, bool) {
+        self.solve_within(below, budget, u64::MAX)
+    }
+
+    /// As [`Instance::solve`], spending at most `cap` of the budget's
+    /// nodes on this instance; complete is false when the cap ran out.
+    pub fn solve_within(
+        &self,
+        below: Option<u64>,
+        budget: &mut Budget,
+        cap: u64,
+    ) -> (Option<Solved>, bool) {
         let Some(order) = self.topological() else {
             return (None, true);
         };
-        let fast = self.fastest();
-        if fast.contains(&CANNOT) {
+        let Some((head, tail)) = self.heads_tails() else {
             return (None, true);
-        }
-        let mut succs = vec![Vec::new(); self.n];
-        for (i, ps) in self.preds.iter().enumerate() {
-            for &p in ps {
-                succs[p as usize].push(i as u32);
-            }
-        }
-        let mut tail = vec![0u64; self.n];
-        for &i in order.iter().rev() {
-            let after = succs[i]
-                .iter()
-                .map(|&s| tail[s as usize])
-                .max()
-                .unwrap_or(0);
-            tail[i] = fast[i] + after;
-        }
+        };
+        let fast = self.fastest();
+        let succs = self.succs();
         // Agents alike: the first agent with the same column of durations.
         let like: Vec<usize> = (0..self.agents)
             .map(|a| {
@@ -206,6 +229,7 @@ impl Instance {
             inst: self,
             order,
             fast,
+            head,
             tail,
             like,
             start: vec![0; self.n],
@@ -223,9 +247,10 @@ impl Instance {
             memo: FxHashMap::default(),
             memo_len: 0,
             alike,
+            cap,
         };
         s.dive(0, (0, 0), 0, budget);
-        (s.best, !budget.stopped)
+        (s.best, !budget.stopped && s.cap > 0)
     }
 }
 
@@ -233,6 +258,7 @@ struct State<'a> {
     inst: &'a Instance,
     order: Vec<usize>,
     fast: Vec<u64>,
+    head: Vec<u64>,
     tail: Vec<u64>,
     like: Vec<usize>,
     start: Vec<u64>,
@@ -250,6 +276,8 @@ struct State<'a> {
     memo: FxHashMap<Box<[u64]>, Vec<Box<[u64]>>>,
     memo_len: usize,
     alike: bool,
+    /// Nodes this instance may still spend; at 0 the search stops short.
+    cap: u64,
 }
 
 impl State<'_> {
@@ -266,7 +294,7 @@ impl State<'_> {
             if self.placed[i] {
                 continue;
             }
-            let mut e = last_start;
+            let mut e = last_start.max(self.head[i]);
             let mut soonest_agent = CANNOT;
             for a in 0..inst.agents {
                 if inst.d(i, a) != CANNOT {
@@ -379,9 +407,10 @@ impl State<'_> {
             }
             return;
         }
-        if !budget.step() {
+        if self.cap == 0 || !budget.step() {
             return;
         }
+        self.cap -= 1;
         if self.bound(last.0, makespan, inst.n - placed) >= self.best_makespan {
             return;
         }
@@ -448,11 +477,66 @@ impl State<'_> {
             self.free[a] = old_free;
             self.agent[i] = usize::MAX;
             self.placed[i] = false;
-            if budget.stopped {
+            if budget.stopped || self.cap == 0 {
                 return;
             }
         }
     }
+}
+
+/// For each unit, its duration plus the least time that must follow its
+/// end along `next` (successors for tails, predecessors for heads): the
+/// longest chain, and per container the one-machine bound of the units
+/// reachable from it that use the container, each released at its chain
+/// distance from the unit's end and followed by its own bound. `order`
+/// lists every unit before the units `next` reaches from it.
+fn reach_bound(
+    fast: &[u64],
+    order: &[usize],
+    next: &[Vec<u32>],
+    uses: &[Vec<u32>],
+    containers: usize,
+) -> Vec<u64> {
+    const NONE: u64 = u64::MAX;
+    let n = fast.len();
+    let mut q = vec![0u64; n];
+    // dist[j]: the least time from the unit's end to j's start.
+    let mut dist = vec![NONE; n];
+    let mut jobs: Vec<Vec<(u64, u64, u64)>> = vec![Vec::new(); containers];
+    for (k, &i) in order.iter().enumerate().rev() {
+        dist.iter_mut().for_each(|d| *d = NONE);
+        for &s in &next[i] {
+            dist[s as usize] = 0;
+        }
+        for &j in &order[k + 1..] {
+            if dist[j] == NONE {
+                continue;
+            }
+            let out = dist[j] + fast[j];
+            for &s in &next[j] {
+                let s = s as usize;
+                if dist[s] == NONE || dist[s] < out {
+                    dist[s] = out;
+                }
+            }
+        }
+        let mut after = next[i].iter().map(|&s| q[s as usize]).max().unwrap_or(0);
+        jobs.iter_mut().for_each(Vec::clear);
+        for j in 0..n {
+            if dist[j] != NONE {
+                for &c in &uses[j] {
+                    jobs[c as usize].push((dist[j], fast[j], q[j] - fast[j]));
+                }
+            }
+        }
+        for js in &mut jobs {
+            if !js.is_empty() {
+                after = after.max(jackson(js));
+            }
+        }
+        q[i] = fast[i] + after;
+    }
+    q
 }
 
 /// The preemptive one-machine bound: jobs `(head, length, tail)` run one
