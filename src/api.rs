@@ -29,7 +29,10 @@ mod kitchen_questions;
 pub use kitchen_questions::{read_human_rates, read_prices};
 mod lookup;
 mod schedule;
-pub use schedule::{read_agent_motions, read_durations, schedule_rates};
+pub use schedule::{
+    MAX_AGENTS, MAX_NODES, ScheduleAsk, ScheduleTree, read_agent_motions, read_durations,
+    schedule_rates,
+};
 mod unit_source;
 pub use unit_source::UnitSource;
 mod trees;

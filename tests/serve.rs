@@ -1056,3 +1056,61 @@ fn an_answer_past_the_memory_limit_is_refused_before_it_is_made() {
     assert_eq!(r.status, 200, "{}", r.body);
     assert!(r.body.starts_with("<svg") || r.body.starts_with("<?xml"));
 }
+
+/// `foon schedule --format json`, without its time.
+fn schedule_cli(args: &[&str]) -> Value {
+    let mut all = vec!["schedule", "--format", "json"];
+    all.extend_from_slice(args);
+    let mut v: Value = serde_json::from_str(&cli(&all)).expect("the command's JSON");
+    v.as_object_mut().unwrap().remove("seconds");
+    v
+}
+
+#[test]
+fn a_schedule_is_exactly_foon_schedule_and_its_picture_the_commands_svg() {
+    let s = Server::start(&[]);
+    for goal in ["tomato salad", "lemonade"] {
+        for (agents, algorithm) in [
+            ("robot,person", None),
+            ("left-arm,right-arm", Some("optimal")),
+        ] {
+            let mut path = format!("/api/schedule?goal={}&agents={agents}", enc(goal));
+            let mut args = vec!["--goal", goal, "--agents", agents];
+            if let Some(a) = algorithm {
+                path += &format!("&algorithm={a}");
+                args.extend(["--algorithm", a]);
+            }
+            let r = s.get(&path);
+            assert_eq!(r.status, 200, "{path}: {}", r.body);
+            let mut got = r.json();
+            got.as_object_mut().unwrap().remove("seconds");
+            assert_eq!(got, schedule_cli(&args), "{path}");
+            let svg = s.get(&path.replacen("/api/schedule?", "/api/schedule.svg?", 1));
+            assert_eq!(svg.status, 200);
+            let mut cmd = vec!["schedule", "--format", "svg"];
+            cmd.extend_from_slice(&args);
+            assert_eq!(svg.body, cli(&cmd), "{path}");
+        }
+    }
+    for (path, says) in [
+        (
+            "/api/schedule?goal=lemonade&agents=a,b,c,d,e,f,g,h,i",
+            "at most 8",
+        ),
+        (
+            "/api/schedule?goal=lemonade&agents=robot,,person",
+            "expected names",
+        ),
+        ("/api/schedule?goal=lemonade&max_nodes=400000", "max_nodes"),
+        (
+            "/api/schedule?goal=lemonade&durations=x.txt",
+            "unknown parameter",
+        ),
+        (
+            "/api/schedule?goal=lemonade&human_steps=1&algorithm=optimal",
+            "drop algorithm",
+        ),
+    ] {
+        assert_fails(&s.get(path), 400, says, path);
+    }
+}

@@ -304,6 +304,32 @@ async function runSearch() {
   }
 }
 
+// The schedule of the shown tree (its algorithm's) over the agents typed,
+// as `foon schedule --format svg`; the server schedules with the loaded
+// kitchen, so a changed one is said.
+async function runSchedule() {
+  const box = $("schedule-picture");
+  const summary = $("schedule-summary");
+  if (!state.goal && !state.goalObject) {
+    summary.textContent = "Pick a goal.";
+    return;
+  }
+  const q = new URLSearchParams();
+  if (state.goalObject) q.set("goal_json", JSON.stringify(state.goalObject));
+  else q.set("goal", state.goal);
+  q.set("algorithm", state.algorithm);
+  q.set("agents", $("schedule-agents").value.trim() || "robot,person");
+  const note = kitchenChanged() ? " (with the loaded kitchen, not the changed one)" : "";
+  summary.textContent = `Scheduling${note}…`;
+  try {
+    box.innerHTML = await api(`/api/schedule.svg?${q}`);
+    summary.textContent = note ? `The schedule${note}:` : "";
+  } catch (e) {
+    box.replaceChildren();
+    summary.replaceChildren(el("span", { class: "error" }, e.message));
+  }
+}
+
 function showSteps(row) {
   const ol = $("steps");
   $("steps-heading").textContent = row.steps ? "Steps, in execution order"
@@ -591,6 +617,7 @@ async function start() {
   $("paper").addEventListener("change", () => { state.paper = $("paper").checked; update(); });
   $("kitchen-filter").addEventListener("input", renderKitchen);
   $("add-asked").addEventListener("click", addAsked);
+  $("schedule-run").addEventListener("click", runSchedule);
   $("kitchen-reset").addEventListener("click", () => { state.off.clear(); state.add = []; update(); });
   for (const v of ["tree", "browse", "experiment"]) {
     $(`tab-${v}`).addEventListener("click", () => { state.view = v; update(); });

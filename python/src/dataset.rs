@@ -293,6 +293,59 @@ impl Dataset {
         kitchen::human_steps(py, &self.data, goals, m, human_rates, sweep)
     }
 
+    /// Who does which unit, and when: the schedule of the least makespan
+    /// over the agents, as `foon schedule --format json` (the same options;
+    /// `to_svg()` its timeline).
+    ///
+    /// goals: one goal or a list of them (a meal).
+    /// agents: "robot,person" or a list of names (person/human are people,
+    ///     any other name a robot).
+    /// durations: seconds per motion for every agent (a file of
+    ///     motion<TAB>seconds lines or a dict {motion: seconds}), or
+    ///     {agent: file or dict} for each agent's own, or a list of these.
+    /// agent_motions: {agent: file or {motion: rate}}: the only motions
+    ///     that agent can do, at those rates.
+    /// algorithm: schedule only the tree this algorithm finds (default:
+    ///     every tree, the shortest schedule).
+    /// human_steps, human_rates: schedule the human-steps answer with its
+    ///     assignment (as `--human-steps M`).
+    /// max_nodes: the search's budget of nodes.
+    ///
+    /// Returns a foon.Schedule (.scheduled, .to_json(), .to_dict(),
+    /// .to_svg(), str()). The GIL is released while it searches.
+    #[pyo3(signature = (goals, agents = None, durations = None, agent_motions = None, algorithm = None, human_steps = None, human_rates = None, max_nodes = foon::kitchen::schedule::DEFAULT_NODES))]
+    #[allow(clippy::too_many_arguments)]
+    fn schedule(
+        &self,
+        py: Python<'_>,
+        goals: &Bound<'_, PyAny>,
+        agents: Option<&Bound<'_, PyAny>>,
+        durations: Option<&Bound<'_, PyAny>>,
+        agent_motions: Option<&Bound<'_, PyAny>>,
+        algorithm: Option<&str>,
+        human_steps: Option<usize>,
+        human_rates: Option<&Bound<'_, PyAny>>,
+        max_nodes: u64,
+    ) -> PyResult<crate::schedule::Schedule> {
+        let goals = kitchen::goals(goals)?;
+        let default = pyo3::types::PyString::new(py, "robot,person");
+        let agents = agents.unwrap_or(default.as_any());
+        crate::schedule::schedule(
+            py,
+            &self.data,
+            goals,
+            crate::schedule::Options {
+                agents,
+                durations,
+                agent_motions,
+                algorithm,
+                human_steps,
+                human_rates,
+                max_nodes,
+            },
+        )
+    }
+
     /// Every dish the kitchen can make, and the ones it cannot, as `foon
     /// menu`: the goal list's dishes, or with all=True every finished dish
     /// of the FOON (made by some unit, required by none).

@@ -15,6 +15,7 @@ mod kitchen;
 mod objects;
 mod plan;
 mod reported;
+mod schedule;
 mod trees;
 mod why;
 
@@ -47,6 +48,7 @@ fn foon_native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<reported::Meal>()?;
     m.add_class::<reported::ShoppingList>()?;
     m.add_class::<reported::HumanPlan>()?;
+    m.add_class::<schedule::Schedule>()?;
     m.add_function(wrap_pyfunction!(authoring::merge, m)?)?;
     m.add_function(wrap_pyfunction!(authoring::lint, m)?)?;
     m.add_function(wrap_pyfunction!(authoring::export_pddl, m)?)?;

@@ -4,12 +4,13 @@
 
 use super::Goal;
 use crate::error::Result;
+use crate::kitchen::human::HumanOutcome;
 use crate::kitchen::meal::MealOutcome;
-use crate::kitchen::schedule::{Request, ScheduleAnswer};
+use crate::kitchen::schedule::{Agent, Request, ScheduleAnswer, TreeChoice};
 use crate::load::Dataset;
 use crate::model::graph::UnitId;
 use crate::model::lists::{MotionDurations, Motions};
-use crate::model::rates::Rates;
+use crate::model::rates::{Performer, Rates};
 use crate::search::{Algorithm, Mode};
 
 impl Dataset {
@@ -84,5 +85,165 @@ impl Dataset {
             .collect::<Vec<_>>()
             .join(" + ");
         Ok(Some(crate::emit::bt::xml(p, &title, &order, &preds, ports)))
+    }
+}
+
+/// The most agents a schedule takes: a kitchen's robots and people are a
+/// few, and the search's work per node grows with each one.
+pub const MAX_AGENTS: usize = 8;
+
+/// The largest node budget of a schedule: about ten minutes of search.
+pub const MAX_NODES: u64 = 100_000_000;
+
+/// Which tree a schedule is of.
+#[derive(Clone, Debug)]
+pub enum ScheduleTree {
+    /// The one with the shortest schedule, among every tree.
+    Best,
+    /// The one this algorithm finds.
+    Algorithm(Algorithm),
+    /// The `--human-steps M` answer: its tree, its person's units on a
+    /// person and the others on a robot.
+    HumanSteps(usize),
+}
+
+/// A schedule as the CLI, Python and the page ask for it: agents by name,
+/// their lists as inputs still to read.
+#[derive(Clone, Debug)]
+pub struct ScheduleAsk {
+    /// The agents, comma-separated (`robot,person`, `left-arm,right-arm`).
+    pub agents: String,
+    /// Duration lists: for every agent (`None`) or for the agent named.
+    pub durations: Vec<(Option<String>, crate::Input)>,
+    /// Each agent's motions and rates, limiting it to them.
+    pub agent_motions: Vec<(String, crate::Input)>,
+    /// A person's success rates (as `--human-rates`).
+    pub human_rates: Option<crate::Input>,
+    /// Which tree.
+    pub tree: ScheduleTree,
+    /// The search nodes it may spend.
+    pub nodes: u64,
+}
+
+/// At most 80 characters of what was typed, for messages.
+fn short(s: &str) -> String {
+    match s.char_indices().nth(80) {
+        Some((i, _)) => format!("{}…", &s[..i]),
+        None => s.to_string(),
+    }
+}
+
+fn usage(m: String) -> crate::Error {
+    crate::Error::Usage(m)
+}
+
+impl ScheduleAsk {
+    /// The agents, with their lists read (lists for every agent first,
+    /// then each agent's own).
+    pub fn roster(&self) -> Result<Vec<Agent>> {
+        if self.nodes > MAX_NODES {
+            return Err(usage(format!(
+                "--max-nodes {}: at most {MAX_NODES}",
+                self.nodes
+            )));
+        }
+        let count = self.agents.split(',').count();
+        if count > MAX_AGENTS {
+            return Err(usage(format!(
+                "--agents names {count} agents: at most {MAX_AGENTS}"
+            )));
+        }
+        let mut agents: Vec<Agent> = Vec::new();
+        for name in self.agents.split(',') {
+            let name = name.trim();
+            if name.is_empty() {
+                return Err(usage(format!(
+                    "--agents {:?}: expected names separated by commas",
+                    short(&self.agents)
+                )));
+            }
+            if agents.iter().any(|a| a.name == name) {
+                return Err(usage(format!("--agents names {:?} twice", short(name))));
+            }
+            agents.push(Agent::named(name));
+        }
+        let index =
+            |agents: &[Agent], name: &str| agents.iter().position(|a| a.name == name.trim());
+        let mut own = Vec::new();
+        for (who, input) in &self.durations {
+            let list = read_durations(input)?;
+            match who {
+                None => agents.iter_mut().for_each(|a| a.overlay(&list)),
+                Some(n) => match index(&agents, n) {
+                    Some(k) => own.push((k, list)),
+                    None => {
+                        return Err(usage(format!(
+                            "--durations {}=…: {:?} is not one of --agents",
+                            short(n),
+                            short(n)
+                        )));
+                    }
+                },
+            }
+        }
+        for (k, list) in own {
+            agents[k].overlay(&list);
+        }
+        for (who, input) in &self.agent_motions {
+            let Some(k) = index(&agents, who) else {
+                return Err(usage(format!(
+                    "--agent-motions {}=…: expected AGENT=FILE with AGENT one of --agents",
+                    short(who)
+                )));
+            };
+            agents[k].motions = Some(read_agent_motions(input)?);
+        }
+        Ok(agents)
+    }
+}
+
+impl Dataset {
+    /// The schedule `ask` describes: its agents read, its tree found (the
+    /// human-steps answer's with its assignment), then scheduled.
+    pub fn schedule_ask(&self, goals: &[Goal], ask: &ScheduleAsk) -> Result<ScheduleAnswer> {
+        let agents = ask.roster()?;
+        let human_rates = ask
+            .human_rates
+            .as_ref()
+            .map(super::read_human_rates)
+            .transpose()?;
+        let rates = self.rates(human_rates.as_ref());
+        let (tree, fixed) = match ask.tree {
+            ScheduleTree::HumanSteps(m) => {
+                let plan = self.human_steps(goals, &rates, m)?;
+                match plan.outcome {
+                    HumanOutcome::Sweep(_) => {
+                        let (a, _) = plan.last().expect("a sweep has an answer");
+                        (TreeChoice::Given(a.units.clone()), Some(a.human.clone()))
+                    }
+                    HumanOutcome::CannotMake(_) => (TreeChoice::Best, None),
+                }
+            }
+            ScheduleTree::Best => (TreeChoice::Best, None),
+            ScheduleTree::Algorithm(alg) => match self.tree_for(goals, alg)? {
+                Some(units) => (TreeChoice::Given(units), None),
+                None => (TreeChoice::Best, None),
+            },
+        };
+        if fixed.as_ref().is_some_and(|h| !h.is_empty())
+            && !agents.iter().any(|a| a.kind == Performer::Human)
+        {
+            return Err(usage(
+                "--human-steps hands units to a person: name one in --agents (e.g. robot,person)"
+                    .into(),
+            ));
+        }
+        let req = Request {
+            agents,
+            tree,
+            human: fixed,
+            nodes: ask.nodes,
+        };
+        self.schedule(goals, &rates, &req)
     }
 }

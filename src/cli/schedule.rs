@@ -8,11 +8,8 @@ use super::out::{Out, warn};
 use super::search::HumanArgs;
 use clap::{Args, ValueEnum};
 use foon::emit::schedule as print;
-use foon::kitchen::human::HumanOutcome;
-use foon::kitchen::schedule::{
-    Agent, DEFAULT_NODES, Request, ScheduleAnswer, ScheduleOutcome, TreeChoice,
-};
-use foon::{Algorithm, Dataset, Error, Goal, Input};
+use foon::kitchen::schedule::{DEFAULT_NODES, ScheduleAnswer, ScheduleOutcome};
+use foon::{Algorithm, Dataset, Error, Goal, Input, ScheduleAsk, ScheduleTree};
 use std::path::PathBuf;
 
 #[derive(Copy, Clone, Debug, ValueEnum)]
@@ -43,89 +40,42 @@ pub struct AgentArgs {
     pub max_nodes: u64,
 }
 
-/// The most agents a schedule takes: a kitchen's robots and people are a
-/// few, and the search's work per node grows with each one.
-pub const MAX_AGENTS: usize = 8;
-
-/// The largest `--max-nodes`: about ten minutes of search.
-pub const MAX_NODES: u64 = 100_000_000;
-
-/// At most 80 characters of what was typed, for messages.
-fn short(s: &str) -> String {
-    match s.char_indices().nth(80) {
-        Some((i, _)) => format!("{}…", &s[..i]),
-        None => s.to_string(),
-    }
-}
-
 impl AgentArgs {
-    /// The agents as the library takes them.
-    pub fn agents(&self) -> Result<Vec<Agent>, Error> {
-        if self.max_nodes > MAX_NODES {
-            return Err(Error::Usage(format!(
-                "--max-nodes {}: at most {MAX_NODES}",
-                self.max_nodes
-            )));
+    /// The schedule these flags ask for, of `tree`.
+    pub fn ask(&self, tree: ScheduleTree, human_rates: Option<&PathBuf>) -> ScheduleAsk {
+        let names: Vec<&str> = self.agents.split(',').map(str::trim).collect();
+        // `AGENT=FILE` when AGENT is one of the agents, else a file's name.
+        let own = |arg: &str| -> Option<(String, PathBuf)> {
+            let (name, file) = arg.split_once('=')?;
+            names
+                .contains(&name.trim())
+                .then(|| (name.trim().to_string(), PathBuf::from(file)))
+        };
+        ScheduleAsk {
+            agents: self.agents.clone(),
+            durations: self
+                .durations
+                .iter()
+                .map(|d| match own(d) {
+                    Some((n, f)) => (Some(n), Input::from_arg(f)),
+                    None => (None, Input::from_arg(PathBuf::from(d))),
+                })
+                .collect(),
+            agent_motions: self
+                .agent_motions
+                .iter()
+                .map(|m| match own(m) {
+                    Some((n, f)) => (n, Input::from_arg(f)),
+                    // Named by the whole argument, which is no agent: the
+                    // library refuses it by name.
+                    None => (m.clone(), Input::from_arg(PathBuf::from(m))),
+                })
+                .collect(),
+            human_rates: human_rates.map(|p| Input::from_arg(p.clone())),
+            tree,
+            nodes: self.max_nodes,
         }
-        if self.agents.split(',').count() > MAX_AGENTS {
-            return Err(Error::Usage(format!(
-                "--agents names {} agents: at most {MAX_AGENTS}",
-                self.agents.split(',').count()
-            )));
-        }
-        let mut agents: Vec<Agent> = Vec::new();
-        for name in self.agents.split(',') {
-            let name = name.trim();
-            if name.is_empty() {
-                return Err(Error::Usage(format!(
-                    "--agents {:?}: expected names separated by commas",
-                    short(&self.agents)
-                )));
-            }
-            if agents.iter().any(|a| a.name == name) {
-                return Err(Error::Usage(format!(
-                    "--agents names {:?} twice",
-                    short(name)
-                )));
-            }
-            agents.push(Agent::named(name));
-        }
-        // Lists for every agent first, then each agent's own.
-        let mut own = Vec::new();
-        for d in &self.durations {
-            match split_agent(d, &agents) {
-                Some((k, file)) => own.push((k, file)),
-                None => {
-                    let list = foon::read_durations(&Input::from_arg(PathBuf::from(d)))?;
-                    for a in &mut agents {
-                        a.overlay(&list);
-                    }
-                }
-            }
-        }
-        for (k, file) in own {
-            let list = foon::read_durations(&Input::from_arg(PathBuf::from(file)))?;
-            agents[k].overlay(&list);
-        }
-        for m in &self.agent_motions {
-            let Some((k, file)) = split_agent(m, &agents) else {
-                return Err(Error::Usage(format!(
-                    "--agent-motions {m:?}: expected AGENT=FILE with AGENT one of --agents"
-                )));
-            };
-            agents[k].motions = Some(foon::read_agent_motions(&Input::from_arg(PathBuf::from(
-                file,
-            )))?);
-        }
-        Ok(agents)
     }
-}
-
-/// `AGENT=FILE` with AGENT one of the agents: its index and the file.
-fn split_agent<'a>(arg: &'a str, agents: &[Agent]) -> Option<(usize, &'a str)> {
-    let (name, file) = arg.split_once('=')?;
-    let k = agents.iter().position(|a| a.name == name.trim())?;
-    Some((k, file))
 }
 
 #[derive(Args)]
@@ -153,23 +103,15 @@ pub fn run(mut a: ScheduleArgs, out: &mut Out) -> Result<Done, Error> {
     let goals = a.goal.goals()?;
     let data = super::exit::kept_to_exit(a.data.load()?);
     let tree = match a.algorithm {
-        Some(alg) if a.human.human_steps.is_none() => Tree::Algorithm(alg),
+        Some(alg) if a.human.human_steps.is_none() => ScheduleTree::Algorithm(alg),
         Some(_) => {
             return Err(Error::Usage(
                 "--human-steps chooses the tree itself (the most likely); drop --algorithm".into(),
             ));
         }
-        None => Tree::Best,
+        None => ScheduleTree::Best,
     };
     schedule(data, &goals, &a.agents, tree, &a.human, a.format, out)
-}
-
-/// Which tree a schedule is of.
-pub enum Tree {
-    /// The one with the shortest schedule.
-    Best,
-    /// The one this algorithm finds.
-    Algorithm(Algorithm),
 }
 
 /// Schedules and prints; goals that cannot be made, or a tree no agent
@@ -178,7 +120,7 @@ pub fn schedule(
     data: &'static Dataset,
     goals: &[Goal],
     agent_args: &AgentArgs,
-    tree: Tree,
+    tree: ScheduleTree,
     human: &HumanArgs,
     format: Format,
     out: &mut Out,
@@ -188,46 +130,11 @@ pub fn schedule(
             "a schedule is of one budget: --human-sweep does not apply".into(),
         ));
     }
-    let agents = agent_args.agents()?;
-    let human_rates = match &human.human_rates {
-        Some(path) => Some(foon::read_human_rates(&Input::from_arg(path.clone()))?),
-        None => None,
+    let tree = match human.human_steps {
+        Some(m) => ScheduleTree::HumanSteps(m),
+        None => tree,
     };
-    let rates = data.rates(human_rates.as_ref());
-    let (tree, fixed) = match (human.human_steps, tree) {
-        (Some(m), _) => {
-            let plan = data.human_steps(goals, &rates, m)?;
-            match plan.outcome {
-                HumanOutcome::Sweep(_) => {
-                    let (a, _) = plan.last().expect("a sweep has an answer");
-                    (TreeChoice::Given(a.units.clone()), Some(a.human.clone()))
-                }
-                HumanOutcome::CannotMake(_) => (TreeChoice::Best, None),
-            }
-        }
-        (None, Tree::Best) => (TreeChoice::Best, None),
-        (None, Tree::Algorithm(alg)) => match data.tree_for(goals, alg)? {
-            Some(units) => (TreeChoice::Given(units), None),
-            None => (TreeChoice::Best, None),
-        },
-    };
-    if fixed.as_ref().is_some_and(|h| !h.is_empty())
-        && !agents
-            .iter()
-            .any(|a| a.kind == foon::model::rates::Performer::Human)
-    {
-        return Err(Error::Usage(
-            "--human-steps hands units to a person: name one in --agents (e.g. robot,person)"
-                .into(),
-        ));
-    }
-    let req = Request {
-        agents,
-        tree,
-        human: fixed,
-        nodes: agent_args.max_nodes,
-    };
-    let answer = data.schedule(goals, &rates, &req)?;
+    let answer = data.schedule_ask(goals, &agent_args.ask(tree, human.human_rates.as_ref()))?;
     print_answer(data, &answer, format, out)
 }
 

@@ -118,7 +118,7 @@ pub fn run(mut a: SearchArgs, out: &mut Out) -> Result<Done, Error> {
             }
         };
         let data = super::exit::kept_to_exit(a.data.load()?);
-        let tree = super::schedule::Tree::Algorithm(a.algorithm.unwrap_or(Algorithm::Ids));
+        let tree = foon::ScheduleTree::Algorithm(a.algorithm.unwrap_or(Algorithm::Ids));
         return super::schedule::schedule(data, &goals, &a.agents, tree, &a.human, format, out);
     }
     if let Some(m) = a.human.human_steps {

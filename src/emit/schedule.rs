@@ -289,6 +289,8 @@ pub fn json(p: &Problem, a: &ScheduleAnswer) -> ScheduleJson {
 /// their object blues, greens and purples.
 const LANE_FILLS: [&str; 4] = [MOTION_FILL, BOTH_FILL, INPUT_FILL, OUTPUT_FILL];
 const FONT: &str = "DejaVu Sans, Verdana, Arial, sans-serif";
+/// The most containers drawn as lanes of their own.
+const CONTAINER_LANES: usize = 3;
 
 /// The schedule as a standalone SVG timeline; `None` when there is no
 /// schedule. Bars carry `data-unit`, `data-agent`, `data-start` and
@@ -299,10 +301,26 @@ pub fn svg(p: &Problem, a: &ScheduleAnswer) -> Option<String> {
     };
     let s = &pl.schedule;
     let lane_h = 46.0;
+    // The busiest containers get a thin lane each under the agents': an
+    // agent idle while a container is taken is otherwise unexplained.
+    let mut load: Vec<(u64, &str)> = Vec::new();
+    for sl in &s.slots {
+        for c in &sl.containers {
+            match load.iter_mut().find(|(_, n)| n == c) {
+                Some(e) => e.0 += sl.end - sl.start,
+                None => load.push((sl.end - sl.start, c)),
+            }
+        }
+    }
+    load.sort_by(|a, b| b.0.cmp(&a.0).then(a.1.cmp(b.1)));
+    load.truncate(CONTAINER_LANES);
+    let busy: Vec<&str> = load.iter().map(|&(_, n)| n).collect();
+    let c_lane_h = 20.0;
     let label_w = a
         .agents
         .iter()
         .map(|g| width(&g.name, 13.0))
+        .chain(busy.iter().map(|n| width(&format!("[{n}]"), 11.0)))
         .fold(60.0, f64::max)
         + 20.0;
     let plot_w = 900.0;
@@ -310,7 +328,8 @@ pub fn svg(p: &Problem, a: &ScheduleAnswer) -> Option<String> {
     let top = 64.0;
     let lanes = a.agents.len() as f64;
     let total_w = left + plot_w + 24.0;
-    let total_h = top + lanes * lane_h + 48.0;
+    let c_top = top + lanes * lane_h;
+    let total_h = c_top + busy.len() as f64 * c_lane_h + 48.0;
     let span = s.makespan.max(1) as f64;
     let x = |ms: u64| left + plot_w * ms as f64 / span;
     let mut out = String::new();
@@ -337,12 +356,12 @@ pub fn svg(p: &Problem, a: &ScheduleAnswer) -> Option<String> {
     );
     let _ = write!(
         out,
-        r##"<text x="16" y="46" font-size="11" fill="#555">lower bound {} s; bars: one unit each, labelled with its motion and FOON unit id</text>"##,
+        r##"<text x="16" y="46" font-size="11" fill="#555">lower bound {} s; bars: one unit each, labelled with its motion and FOON unit id; grey: the busiest containers, held</text>"##,
         seconds(pl.lower_bound)
     );
     // Time axis: about ten ticks at round seconds.
     let step = tick_step(s.makespan);
-    let axis_y = top + lanes * lane_h;
+    let axis_y = c_top + busy.len() as f64 * c_lane_h;
     let _ = write!(out, r##"<g class="axis" font-size="10" fill="#555">"##);
     let mut t = 0;
     while t <= s.makespan {
@@ -367,6 +386,35 @@ pub fn svg(p: &Problem, a: &ScheduleAnswer) -> Option<String> {
             left + plot_w,
             y + lane_h
         );
+    }
+    for (k, n) in busy.iter().enumerate() {
+        let y = c_top + k as f64 * c_lane_h;
+        let _ = write!(
+            out,
+            r##"<g class="container" data-container="{0}"><text x="16" y="{1:.1}" font-size="11" fill="#555">[{0}]</text>"##,
+            esc(n),
+            y + c_lane_h / 2.0 + 4.0
+        );
+        for sl in s
+            .slots
+            .iter()
+            .filter(|sl| sl.containers.iter().any(|c| c == n))
+        {
+            let (x0, x1) = (x(sl.start), x(sl.end));
+            let _ = write!(
+                out,
+                r##"<rect x="{x0:.1}" y="{:.1}" width="{:.1}" height="{:.1}" fill="#b8b8b8" stroke="#777" stroke-width="0.5"><title>{} s – {} s: [{}] held by unit {} ({})</title></rect>"##,
+                y + 4.0,
+                (x1 - x0).max(1.0),
+                c_lane_h - 8.0,
+                seconds(sl.start),
+                seconds(sl.end),
+                esc(n),
+                sl.unit.0,
+                esc(&a.agents[sl.agent].name)
+            );
+        }
+        out.push_str("</g>");
     }
     for sl in &s.slots {
         let k = sl.agent;

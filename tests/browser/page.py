@@ -1,5 +1,5 @@
 """The page of `foon serve` in headless Chromium, as a person would use it:
-type "greek", pick greek salad, see the 25-unit optimal tree, open a unit's
+type "greek", pick greek salad, see the 25-unit optimal tree (and its schedule), open a unit's
 FOON lines, untick an ingredient and see the why-not name it, add what it
 asks for, browse around an object step by step, open the experiment table.
 Screenshots go to --pictures. Run by scripts/ci-browser.sh."""
@@ -87,6 +87,11 @@ def main():
         steps = d.find_elements(By.CSS_SELECTOR, "#steps li")
         check("25 steps in execution order", len(steps) == 25, str(len(steps)))
         check("the address holds the goal", "goal=greek+salad" in d.current_url, d.current_url)
+        # The shown tree's schedule on two arms: one bar per unit.
+        d.find_element(By.ID, "schedule-run").click()
+        bars = wait.until(lambda d: d.find_elements(By.CSS_SELECTOR, "#schedule-picture g.slot"))
+        check("the tree's schedule on two arms: 25 bars, optimal", len(bars) == 25
+              and "optimal" in d.find_element(By.CSS_SELECTOR, "#schedule-picture text.title").text, str(len(bars)))
         # It opens at a zoom where its labels can be read: fitted to the
         # width (or at the readable scale), scrolled down from the top.
         sizes = d.execute_script("""

@@ -185,6 +185,8 @@ pub fn router(state: Arc<State>) -> Router {
         .route("/api/around", get(around))
         .route("/api/around.svg", get(around_svg))
         .route("/api/experiment", get(experiment_get).post(experiment_post))
+        .route("/api/schedule", get(schedule))
+        .route("/api/schedule.svg", get(schedule_svg))
         .fallback(|uri: Uri| async move { Fail::not_found(uri.path()) })
         .layer(axum::extract::DefaultBodyLimit::max(BODY_BYTES))
         .layer(tower_http::limit::RequestBodyLimitLayer::new(BODY_BYTES))
@@ -691,6 +693,95 @@ async fn experiment_post(
         let d = s.data.with_kitchen(&kitchen);
         let text = experiment_lines(&d, paper)?.ok_or_else(stopped)?;
         Ok(Body::ndjson(text))
+    })
+    .await
+}
+
+/// The most search nodes a schedule of the page may spend (the CLI's
+/// default): the work time bounds it too.
+pub const MAX_SCHEDULE_NODES: u32 = foon::kitchen::schedule::DEFAULT_NODES as u32;
+
+/// A schedule's query: the goal as a retrieval's (its `algorithm`, when
+/// given, picks the one tree to schedule), `agents`, `human_steps`,
+/// `max_nodes`. Duration and motion lists are the CLI's and Python's.
+fn schedule_ask(q: &Query) -> Result<(foon::Goal, foon::ScheduleAsk), Fail> {
+    let r = Retrieval::from_query(q)?;
+    let human = q
+        .get("human_steps")
+        .map(|_| q.number("human_steps", 0, 64))
+        .transpose()?;
+    let tree = match (human, q.get("algorithm")) {
+        (Some(_), Some(_)) => {
+            return Err(Fail::bad(
+                "human_steps chooses the tree itself (the most likely); drop algorithm",
+            ));
+        }
+        (Some(m), None) => foon::ScheduleTree::HumanSteps(m as usize),
+        (None, Some(_)) => foon::ScheduleTree::Algorithm(r.algorithm),
+        (None, None) => foon::ScheduleTree::Best,
+    };
+    let ask = foon::ScheduleAsk {
+        agents: q.get("agents").unwrap_or("robot,person").to_string(),
+        durations: Vec::new(),
+        agent_motions: Vec::new(),
+        human_rates: None,
+        tree,
+        nodes: q.number("max_nodes", MAX_SCHEDULE_NODES, MAX_SCHEDULE_NODES)? as u64,
+    };
+    Ok((r.goal, ask))
+}
+
+const SCHEDULE_PARAMS: [&str; 6] = [
+    "goal",
+    "goal_json",
+    "algorithm",
+    "agents",
+    "human_steps",
+    "max_nodes",
+];
+
+/// Schedules on a blocking thread and shapes the answer with `shape`.
+async fn scheduled(
+    s: Arc<State>,
+    t: Ticket,
+    uri: Uri,
+    shape: fn(&Dataset, &foon::kitchen::schedule::ScheduleAnswer) -> Answer,
+) -> Answer {
+    let (goal, ask) = schedule_ask(&Query::parse(&uri, &SCHEDULE_PARAMS)?)?;
+    s.work(t, move |s, _| {
+        let answer = s.data.schedule_ask(std::slice::from_ref(&goal), &ask)?;
+        shape(&s.data, &answer)
+    })
+    .await
+}
+
+/// Exactly `foon schedule --format json`.
+async fn schedule(
+    Shared(s): Shared<Arc<State>>,
+    Extension(t): Extension<Ticket>,
+    uri: Uri,
+) -> Answer {
+    scheduled(s, t, uri, |d, a| {
+        Ok(Body::json(&foon::emit::schedule::json(&d.problem, a)))
+    })
+    .await
+}
+
+/// Exactly `foon schedule --format svg`; a schedule that could not be
+/// made is its text, as a 422.
+async fn schedule_svg(
+    Shared(s): Shared<Arc<State>>,
+    Extension(t): Extension<Ticket>,
+    uri: Uri,
+) -> Answer {
+    scheduled(s, t, uri, |d, a| {
+        match foon::emit::schedule::svg(&d.problem, a) {
+            Some(svg) => Ok(Body::svg(svg)),
+            None => Err(Fail {
+                status: StatusCode::UNPROCESSABLE_ENTITY,
+                message: foon::emit::schedule::text(&d.problem, a),
+            }),
+        }
     })
     .await
 }
