@@ -133,6 +133,12 @@ fn the_exact_schedule_matches_a_brute_force_on_small_instances() {
         if let Some(s) = found {
             compared += 1;
             assert!(inst.lower_bound().unwrap() <= s.makespan);
+            // Heads and tails hold in the optimal schedule (as in any).
+            let (head, tail) = inst.heads_tails().unwrap();
+            for i in 0..inst.n {
+                assert!(s.start[i] >= head[i], "head of {i}: {inst:?}");
+                assert!(s.start[i] + tail[i] <= s.makespan, "tail of {i}: {inst:?}");
+            }
         }
     }
     assert!(compared > 20, "only {compared} instances had a schedule");
@@ -305,7 +311,12 @@ fn greek_salad_on_two_arms() {
     let a = d.schedule(&goal, &rates, &req).unwrap();
     let p = planned(&a.outcome);
     assert_valid(&p.schedule);
-    assert!(p.lower_bound <= p.schedule.makespan);
+    // Proven over every tree within the budget: 800 s, the bound written
+    // in docs/schedule.md (before the heads and tails over containers, the
+    // search stopped at 820 s with a bound of 370 s).
+    assert!(p.proven, "not proven: {} nodes", p.nodes);
+    assert_eq!(p.schedule.makespan, 800_000);
+    assert_eq!(p.lower_bound, p.schedule.makespan);
     // Two arms at once: shorter than the work done one unit after another.
     let work: u64 = p.schedule.slots.iter().map(|s| s.end - s.start).sum();
     assert!(p.schedule.makespan < work);

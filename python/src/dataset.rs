@@ -313,7 +313,7 @@ impl Dataset {
     ///
     /// Returns a foon.Schedule (.scheduled, .to_json(), .to_dict(),
     /// .to_svg(), str()). The GIL is released while it searches.
-    #[pyo3(signature = (goals, agents = None, durations = None, agent_motions = None, algorithm = None, human_steps = None, human_rates = None, max_nodes = foon::kitchen::schedule::DEFAULT_NODES))]
+    #[pyo3(signature = (goals, agents = None, durations = None, agent_motions = None, algorithm = None, human_steps = None, human_rates = None, max_nodes = 300000))]
     #[allow(clippy::too_many_arguments)]
     fn schedule(
         &self,
@@ -327,6 +327,8 @@ impl Dataset {
         human_rates: Option<&Bound<'_, PyAny>>,
         max_nodes: u64,
     ) -> PyResult<crate::schedule::Schedule> {
+        // The signature's default is a literal, for Python's signature.
+        const _: () = assert!(foon::kitchen::schedule::DEFAULT_NODES == 300000);
         let goals = kitchen::goals(goals)?;
         let default = pyo3::types::PyString::new(py, "robot,person");
         let agents = agents.unwrap_or(default.as_any());
