@@ -66,9 +66,14 @@ impl AgentArgs {
                 .iter()
                 .map(|m| match own(m) {
                     Some((n, f)) => (n, Input::from_arg(f)),
-                    // Named by the whole argument, which is no agent: the
-                    // library refuses it by name.
-                    None => (m.clone(), Input::from_arg(PathBuf::from(m))),
+                    // No agent of that name: the library refuses it by name.
+                    None => {
+                        let (name, file) = m.split_once('=').unwrap_or((m, m));
+                        (
+                            name.trim().to_string(),
+                            Input::from_arg(PathBuf::from(file)),
+                        )
+                    }
                 })
                 .collect(),
             human_rates: human_rates.map(|p| Input::from_arg(p.clone())),
