@@ -9,10 +9,11 @@
 //! order of (start, unit): the search keeps only such orders. Two agents
 //! that are alike (the same duration of every unit) and free at the same
 //! time are interchangeable, so only the first is tried. A node is cut when
-//! its lower bound — the longest chain still to run at the fastest agent's
-//! pace, the work left spread over the agents, the work left on each
-//! container — reaches the best makespan found. Times are whole
-//! milliseconds, so every comparison is exact.
+//! its lower bound — each unit left's head and tail (the chains before and
+//! after it, and the one-machine bound of its ancestors or descendants on
+//! each container), the work left spread over the agents, each container's
+//! one-machine bound over its units left — reaches the best makespan
+//! found. Times are whole milliseconds, so every comparison is exact.
 
 use crate::util::interrupt::Poll;
 use rustc_hash::FxHashMap;

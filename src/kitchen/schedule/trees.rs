@@ -2,8 +2,8 @@
 //! for each object a chosen unit needs), searched depth first, each
 //! complete tree scheduled below the best makespan so far. A partial tree
 //! is cut when the units it already holds cannot be scheduled in less
-//! (their longest chain at the fastest pace, their work spread over the
-//! agents, their work per container). The fewest units is not the aim:
+//! (the lower bound of their own instance, `solve.rs`). The fewest units
+//! is not the aim:
 //! three short steps on two agents can beat two long ones.
 
 use super::solve::{Budget, CANNOT};
