@@ -1166,7 +1166,7 @@ mod tests {
         };
         let foon = format!("//\n{}{}", blend("kiwi"), blend("pear"));
         let model = TransitionModel::learn(&crate::format::read_foon_str(&foon, "f.txt").unwrap());
-        let (motions, utensils) = (Motions::default(), Utensils::default());
+        let (motions, utensils) = (SuccessRates::default(), Utensils::default());
         let run = |t: &TreeFile| {
             check(
                 t,
