@@ -18,8 +18,9 @@ use crate::search::reachability::Reachability;
 use crate::search::{Algorithm, Mode};
 pub use approx::{
     ApproxSummary, VECTORS_ENV, answer_json, answer_line, answer_svg, answer_text, load_similarity,
-    load_similarity_within, read_recipe, read_recipes, recipes_html, stand_ins_json,
-    stand_ins_text, summary, summary_json, summary_line, write_report, write_report_dir,
+    load_similarity_within, read_recipe, read_recipes, recipes_html, recipes_html_bytes,
+    stand_ins_json, stand_ins_text, summary, summary_json, summary_line, write_report,
+    write_report_dir,
 };
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -251,7 +252,7 @@ impl Dataset {
 
     /// Refuses a step that needs `need` bytes more than the process holds
     /// when that passes the limit the data was loaded under.
-    fn room(&self, what: &str, need: u64) -> Result<()> {
+    pub fn room(&self, what: &str, need: u64) -> Result<()> {
         match self.memory_limit {
             Some(l) => l.check_room(&format!("{}: {what}", self.name), need),
             None => Ok(()),
@@ -324,6 +325,12 @@ pub fn write_trees(data: &Dataset, rows: &[Row], dir: &Path) -> Result<Vec<PathB
     let mut written = Vec::new();
     for r in rows {
         if let Outcome::Tree { found, verdict, .. } = &r.outcome {
+            // Each file is made whole, then written and dropped: refused
+            // first when it would not fit beside what is held (issue 27).
+            data.room(
+                "writing the trees as text (--out)",
+                emit::text::foon_bytes_for(&data.problem, &found.tree.units),
+            )?;
             let mut text = String::new();
             crate::format::foon_text::write_units(
                 &data.problem.foon,

@@ -938,3 +938,155 @@ fn an_experiment_on_a_huge_goal_label_stops_at_ctrl_c() {
     );
     assert!(matches!(status.code(), Some(0 | 1 | 130)), "{status:?}");
 }
+
+/// A generated FOON with a chain of `n` units appended whose objects hold
+/// ten 1,000-character ingredients each: the chain's FOON text is about
+/// 20 KB a unit and its tree's text as long, while the FOON held in memory
+/// keeps those ingredients once. Its goal and first object join the
+/// generated goals and kitchen.
+fn generated_with_a_wide_chain(dir: &Path, n: usize) -> String {
+    let data = dir.join("g");
+    let d = data.display().to_string();
+    run(&["generate", "--units", "300", "--out", &d], None, &quick()).expect(0, "");
+    let ingredients: Vec<String> = (0..10)
+        .map(|j| format!("{}{j}", "x".repeat(1000)))
+        .collect();
+    let list = ingredients.join(",");
+    let mut chain = String::new();
+    for i in 0..n {
+        chain += &format!(
+            "O\tw{i}\nS\tcontains\t{{{list}}}\nM\tmix\nO\tw{}\nS\tcontains\t{{{list}}}\n//\n",
+            i + 1
+        );
+    }
+    let motions = data.join("motion.txt");
+    let mut text = std::fs::read_to_string(&motions).unwrap();
+    text += "mix\t0.9\n";
+    std::fs::write(&motions, text).unwrap();
+    let foon = data.join("FOON.txt");
+    let mut text = std::fs::read_to_string(&foon).unwrap();
+    text += &chain;
+    std::fs::write(&foon, text).unwrap();
+    for (file, label) in [
+        ("kitchen.json", "w0".to_string()),
+        ("goal_nodes.json", format!("w{n}")),
+    ] {
+        let path = data.join(file);
+        let mut list: Vec<serde_json::Value> =
+            serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+        list.push(
+            json!({"label": label, "states": [], "ingredients": ingredients, "container": null}),
+        );
+        std::fs::write(&path, serde_json::to_string(&list).unwrap()).unwrap();
+    }
+    d
+}
+
+/// The lowest limit in MiB at which `experiment` on `data` loads (twice the
+/// FOON's text, and its peak while reading under the reading's share of the
+/// limit), with 2 MiB to spare: what the answer writes comes on top.
+fn limit_to_load(data: &str) -> u64 {
+    let text = std::fs::metadata(Path::new(data).join("FOON.txt"))
+        .unwrap()
+        .len()
+        >> 20;
+    let r = run(
+        &[
+            "experiment",
+            "--data",
+            data,
+            "-a",
+            "gbfs-inputs",
+            "--format",
+            "json",
+        ],
+        None,
+        &quick(),
+    );
+    assert_eq!(r.code, Some(0), "{}", r.stderr);
+    (2 * text + 2).max((r.hwm >> 20) * 5 / 4 + 2)
+}
+
+/// The last item of "output within the limit": `experiment --out` made
+/// each tree's text whole outside the memory limit (600 units of the wide
+/// chain: 12 MB of text, 31 MiB peak against 16 MiB without `--out`). Under
+/// a limit at which the experiment loads and runs, the files are refused
+/// before they are made.
+#[test]
+fn experiment_out_stays_within_the_memory_limit() {
+    let t = tempfile::tempdir().unwrap();
+    let data = generated_with_a_wide_chain(t.path(), 600);
+    let limit = limit_to_load(&data);
+    let mib = limit.to_string();
+    let base = [
+        "experiment",
+        "--data",
+        &data,
+        "-a",
+        "gbfs-inputs",
+        "--format",
+        "json",
+        "--memory-limit",
+        &mib,
+    ];
+    let r = run(&base, None, &quick());
+    assert_eq!(r.code, Some(0), "limit {limit}: {}", r.stderr);
+    let out = t.path().join("out").display().to_string();
+    let r = run(&[&base[..], &["--out", &out]].concat(), None, &quick());
+    assert!(
+        r.hwm < limit << 20,
+        "--out: peak {} MiB, limit {limit}",
+        r.hwm >> 20
+    );
+    if r.code != Some(0) {
+        r.expect(2, "error: ");
+        assert!(
+            r.stderr
+                .contains("writing the trees as text (--out) needs about"),
+            "{}",
+            r.stderr
+        );
+    }
+}
+
+/// The same for the pictures of `experiment --report` and `--svg`: each was
+/// laid out with no look at the limit (the wide chain's picture: 12 MB of
+/// SVG, about 60 MiB above what the search held), and the page made whole.
+#[test]
+fn experiment_report_stays_within_the_memory_limit() {
+    let t = tempfile::tempdir().unwrap();
+    let data = generated_with_a_wide_chain(t.path(), 600);
+    let limit = limit_to_load(&data);
+    let mib = limit.to_string();
+    for flag in ["--report", "--svg"] {
+        let dir = t.path().join(&flag[2..]).display().to_string();
+        let r = run(
+            &[
+                "experiment",
+                "--data",
+                &data,
+                "-a",
+                "gbfs-inputs",
+                "--memory-limit",
+                &mib,
+                flag,
+                &dir,
+            ],
+            None,
+            &quick(),
+        );
+        assert!(
+            r.hwm < limit << 20,
+            "{flag}: peak {} MiB, limit {limit}",
+            r.hwm >> 20
+        );
+        if r.code != Some(0) {
+            r.expect(2, "error: ");
+            assert!(
+                r.stderr.contains("drawing the trees needs about"),
+                "{}",
+                r.stderr
+            );
+        }
+    }
+}

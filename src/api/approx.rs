@@ -361,6 +361,35 @@ pub fn answer_svg(answer: &Answer) -> Option<String> {
     Some(emit::picture::svg::picture(&pic))
 }
 
+/// The memory [`recipes_html`] takes for `rows`, found before it is made:
+/// each text of a row (recipe, type, dish, substitutions, what is not
+/// covered) escaped, twice (the row's own string and the page), with 512 bytes of
+/// markup; all of it twice for a string's growth.
+pub fn recipes_html_bytes(rows: &[(Answer, f64)]) -> u64 {
+    let len = crate::emit::picture::svg::escaped_len;
+    let text: usize = rows
+        .iter()
+        .map(|(a, _)| {
+            let best = a.best().map_or(0, |b| {
+                len(&b.dish.label)
+                    + b.substitutions
+                        .iter()
+                        .map(|s| len(&s.from) + len(&s.to) + 16)
+                        .sum::<usize>()
+                    + b.uncovered
+                        .iter()
+                        .map(|u| len(&u.ingredient) + len(&u.why) + 8)
+                        .sum::<usize>()
+            });
+            let told = len(&a.request.id)
+                + a.request.dish_type.as_deref().map_or(0, len)
+                + a.refusal.as_deref().map_or(0, len);
+            512 + 2 * (best + told)
+        })
+        .sum();
+    2 * (text as u64 + 1024)
+}
+
 /// The answers to many recipes as one HTML page: a row per recipe (dish,
 /// units, executable, coverage, substitutions, uncovered) and the means.
 pub fn recipes_html(rows: &[(Answer, f64)]) -> String {

@@ -121,6 +121,10 @@ pub fn run(mut a: ApproxArgs, out: &mut Out) -> Result<Done, Error> {
             Format::Json => out.line(&foon::summary_json(&s).to_string())?,
             _ => out.line(&format!("# {}", foon::summary_line(&s)))?,
         }
+        if a.html.is_some() || a.report.is_some() {
+            // The page is made whole before it is written (issue 27).
+            data.room("writing the report page", foon::recipes_html_bytes(&rows))?;
+        }
         if let Some(h) = &a.html {
             foon::write_report(h, &foon::recipes_html(&rows))?;
         }

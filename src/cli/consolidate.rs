@@ -120,7 +120,8 @@ pub fn run(a: ConsolidateArgs, out: &mut Out) -> Result<Done, Error> {
                 "candidates as written"
             }
         );
-        foon::emit::consolidation::write_report(&rows, &heading, dir)?;
+        let room = |what: &str, need: u64| checker.data.room(what, need);
+        foon::emit::consolidation::write_report(&rows, &heading, dir, &room)?;
     }
     Ok(if rows.iter().all(|(_, c)| c.tree.is_some()) {
         Done::Yes

@@ -83,13 +83,17 @@ pub fn run(mut a: ExperimentArgs, out: &mut Out) -> Result<Done, Error> {
             dir.display()
         ));
     };
+    let room = |what: &str, need: u64| data.room(what, need);
     if let Some(dir) = &a.svg {
-        let names = emit::report::write_pictures(p, rows, dir)?;
+        let names = emit::report::write_pictures(p, rows, dir, &room)?;
         wrote(names.iter().flatten().count(), dir);
     }
     if let Some(dir) = &a.report {
         let heading = format!("foon experiment: {}", data.name);
-        wrote(emit::report::write(p, rows, paper, &heading, dir)?, dir);
+        wrote(
+            emit::report::write(p, rows, paper, &heading, dir, &room)?,
+            dir,
+        );
     }
     if let Some(dir) = &a.out {
         wrote(foon::write_trees(data, rows, dir)?.len(), dir);

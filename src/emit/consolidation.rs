@@ -228,6 +228,34 @@ th { background: #f3f3f3; }
 .small { font-size: 0.82em; color: #555; }
 ";
 
+/// The memory [`html`] takes for `rows`, found before it is made: a
+/// recipe is named six times, its goal and each candidate's file and
+/// reason twice, each escaped, with 1,024 bytes of markup a recipe, 256 a
+/// candidate and 40 for its share of the units' origins; all of it twice
+/// for a string's growth.
+fn page_bytes(rows: &[(String, Consolidation)], heading: &str) -> u64 {
+    let text: usize = rows
+        .iter()
+        .map(|(recipe, c)| {
+            let goal = c
+                .goal
+                .as_ref()
+                .map_or(1, |g| svg::escaped_len(&describe(g)));
+            let candidates: usize = c
+                .candidates
+                .iter()
+                .map(|x| {
+                    296 + 2
+                        * (svg::escaped_len(&x.file)
+                            + x.why_not.as_deref().map_or(0, svg::escaped_len))
+                })
+                .sum();
+            1024 + 6 * svg::escaped_len(recipe) + 2 * goal + candidates
+        })
+        .sum();
+    2 * (text as u64 + 4 * svg::escaped_len(heading) as u64 + STYLE.len() as u64 + 2048)
+}
+
 /// The page: the table of recipes, then per recipe its candidates and the
 /// picture of its consolidated tree (`pictures[i]`, a path relative to the
 /// page, when there is one).
@@ -323,7 +351,15 @@ pub fn html(
 
 /// Writes `dir/index.html` and a picture per consolidated tree in
 /// `dir/trees/`; returns how many files it wrote.
-pub fn write_report(rows: &[(String, Consolidation)], heading: &str, dir: &Path) -> Result<usize> {
+/// `room(what, bytes)` is asked before each picture and the page are made,
+/// each whole ([`Dataset::room`](crate::Dataset::room) refuses what would
+/// pass the memory limit).
+pub fn write_report(
+    rows: &[(String, Consolidation)],
+    heading: &str,
+    dir: &Path,
+    room: &dyn Fn(&str, u64) -> Result<()>,
+) -> Result<usize> {
     let trees = dir.join("trees");
     std::fs::create_dir_all(&trees).map_err(|e| Error::io(&trees.display().to_string(), e))?;
     let mut pictures = Vec::with_capacity(rows.len());
@@ -339,6 +375,10 @@ pub fn write_report(rows: &[(String, Consolidation)], heading: &str, dir: &Path)
         let verdict = Verdict::Executable {
             order: t.order.clone(),
         };
+        room(
+            "drawing the trees",
+            picture::bytes_for(&c.problem, &t.order),
+        )?;
         let mut pic = picture::of_tree(
             &c.problem,
             t.goal_id,
@@ -367,6 +407,7 @@ pub fn write_report(rows: &[(String, Consolidation)], heading: &str, dir: &Path)
         write_atomic(&trees.join(&name), svg::picture(&pic).as_bytes())?;
         pictures.push(Some(format!("trees/{name}")));
     }
+    room("writing the report page", page_bytes(rows, heading))?;
     write_atomic(
         &dir.join("index.html"),
         html(rows, &pictures, heading).as_bytes(),

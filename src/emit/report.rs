@@ -10,7 +10,7 @@ use crate::answer::{Outcome, Row};
 use crate::emit::human;
 use crate::emit::picture;
 use crate::emit::picture::svg;
-use crate::emit::picture::svg::esc;
+use crate::emit::picture::svg::{esc, escaped_len};
 use crate::error::{Error, Result};
 use crate::model::problem::Problem;
 use crate::search::Algorithm;
@@ -119,8 +119,15 @@ pub fn picture_name(stem: &str, algorithm: Algorithm) -> String {
 }
 
 /// Writes one SVG per row that has a tree into `dir`; returns, per row, the
-/// name of its picture.
-pub fn write_pictures(p: &Problem, rows: &[Row], dir: &Path) -> Result<Vec<Option<String>>> {
+/// name of its picture. `room(what, bytes)` is asked before each picture
+/// and the page are made, each whole ([`Dataset::room`](crate::Dataset::room)
+/// refuses what would pass the memory limit).
+pub fn write_pictures(
+    p: &Problem,
+    rows: &[Row],
+    dir: &Path,
+    room: &dyn Fn(&str, u64) -> Result<()>,
+) -> Result<Vec<Option<String>>> {
     std::fs::create_dir_all(dir).map_err(|e| Error::io(&dir.display().to_string(), e))?;
     let goals = crate::answer::GoalNames::of_rows(rows);
     let mut names = Vec::with_capacity(rows.len());
@@ -135,6 +142,10 @@ pub fn write_pictures(p: &Problem, rows: &[Row], dir: &Path) -> Result<Vec<Optio
             names.push(None);
             continue;
         };
+        room(
+            "drawing the trees",
+            picture::bytes_for(p, &found.tree.units),
+        )?;
         let pic = picture::of_tree(p, *goal, r.algorithm, &found.tree, verdict);
         let name = picture_name(&goals.stem(&r.goal), r.algorithm);
         write_atomic(&dir.join(&name), svg::picture(&pic).as_bytes())?;
@@ -144,9 +155,16 @@ pub fn write_pictures(p: &Problem, rows: &[Row], dir: &Path) -> Result<Vec<Optio
 }
 
 /// Writes `dir/index.html` and `dir/trees/*.svg`; returns how many files
-/// it wrote.
-pub fn write(p: &Problem, rows: &[Row], paper: bool, heading: &str, dir: &Path) -> Result<usize> {
-    let names = write_pictures(p, rows, &dir.join("trees"))?;
+/// it wrote. `room` as for [`write_pictures`].
+pub fn write(
+    p: &Problem,
+    rows: &[Row],
+    paper: bool,
+    heading: &str,
+    dir: &Path,
+    room: &dyn Fn(&str, u64) -> Result<()>,
+) -> Result<usize> {
+    let names = write_pictures(p, rows, &dir.join("trees"), room)?;
     let files = 1 + names.iter().flatten().count();
     // Goals sharing a label are told apart.
     let goals = crate::answer::GoalNames::of_rows(rows);
@@ -158,11 +176,31 @@ pub fn write(p: &Problem, rows: &[Row], paper: bool, heading: &str, dir: &Path) 
             ..ReportRow::new(p, r, paper, name.map(|n| format!("trees/{n}")))
         })
         .collect();
+    room("writing the report page", page_bytes(heading, &report_rows))?;
     write_atomic(
         &dir.join("index.html"),
         html(heading, &report_rows, paper).as_bytes(),
     )?;
     Ok(files)
+}
+
+/// The memory [`html`] takes for `rows`, found before it is made: a row's
+/// goal is named six times (its table row, its section, its chart), its
+/// algorithm four, its reasons twice, each escaped, with 2,048 bytes of markup
+/// and chart; all of it twice for a string's growth.
+fn page_bytes(heading: &str, rows: &[ReportRow]) -> u64 {
+    let text: u64 = rows
+        .iter()
+        .map(|r| {
+            let why = r.why.as_deref().map_or(0, escaped_len)
+                + r.derivation
+                    .iter()
+                    .map(|l| escaped_len(&l.text()))
+                    .sum::<usize>();
+            2048 + 6 * escaped_len(&r.goal) + 4 * escaped_len(&r.algorithm) + 2 * why
+        })
+        .sum::<usize>() as u64;
+    2 * (text + 4 * escaped_len(heading) as u64 + STYLE.len() as u64 + 1024)
 }
 
 /// Goals and algorithms in the order the rows first name them.
@@ -555,6 +593,31 @@ mod tests {
             seconds: 0.001,
             paper_units: None,
             picture: units.map(|_| format!("trees/{alg}_{goal}.svg")),
+        }
+    }
+
+    #[test]
+    fn the_page_estimate_is_above_the_page() {
+        // Many goals, long labels with characters that escape to five.
+        let long = "&<".repeat(500);
+        let rows: Vec<ReportRow> = (0..200)
+            .flat_map(|i| {
+                let goal = format!("{long}{i}");
+                [
+                    row(&goal, "ids", Some(4), true),
+                    row(&goal, "gbfs-inputs", Some(5), false),
+                    row(&goal, "optimal", None, false),
+                ]
+            })
+            .collect();
+        for paper in [false, true] {
+            let page = html(&long, &rows, paper);
+            assert!(
+                page_bytes(&long, &rows) >= page.len() as u64,
+                "{} < {}",
+                page_bytes(&long, &rows),
+                page.len()
+            );
         }
     }
 

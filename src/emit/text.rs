@@ -10,6 +10,41 @@ use crate::model::tree::Verdict;
 use crate::search::{Found, Mode};
 use std::fmt::Write;
 
+/// The bytes of an object's words: its label, states, ingredients and
+/// container, each once, each as long as `measure` says (its length, or
+/// its length escaped for XML).
+pub fn object_words(
+    p: &Problem,
+    o: crate::model::object::ObjId,
+    measure: impl Fn(&str) -> usize,
+) -> u64 {
+    let f = &p.foon;
+    let o = f.object(o);
+    let len = |s| measure(f.names.resolve(s)) as u64;
+    len(o.label())
+        + o.states().iter().map(|&s| len(s)).sum::<u64>()
+        + o.ingredients().iter().map(|&s| len(s)).sum::<u64>()
+        + o.container().map_or(0, len)
+}
+
+/// The units' FOON text, estimated from above: 48 bytes a unit and its
+/// motion name, each object's words `times` with 32 bytes of lines and
+/// marks.
+fn unit_bytes(p: &Problem, units: &[UnitId], times: u64) -> u64 {
+    let f = &p.foon;
+    units
+        .iter()
+        .map(|&u| {
+            48 + f.motion_name(u).len() as u64
+                + f.inputs(u)
+                    .iter()
+                    .chain(f.outputs(u))
+                    .map(|&o| times * object_words(p, o, str::len) + 32)
+                    .sum::<u64>()
+        })
+        .sum()
+}
+
 /// The memory the text answer of `units` takes while it is made and
 /// written, found before it is made: each object's words twice (the steps
 /// and the FOON lines) with 32 bytes of lines and marks, 48 a unit, all of
@@ -17,27 +52,13 @@ use std::fmt::Write;
 /// Measured on a chain of 100,000 units (objects of 9 characters): 8.2 MB
 /// of text, 19 MB of peak growth; this gives 37 MB.
 pub fn bytes_for(p: &Problem, units: &[UnitId]) -> u64 {
-    let f = &p.foon;
-    let words = |o: crate::model::object::ObjId| -> u64 {
-        let o = f.object(o);
-        let len = |s| f.names.resolve(s).len() as u64;
-        len(o.label())
-            + o.states().iter().map(|&s| len(s)).sum::<u64>()
-            + o.ingredients().iter().map(|&s| len(s)).sum::<u64>()
-            + o.container().map_or(0, len)
-    };
-    let per_unit: u64 = units
-        .iter()
-        .map(|&u| {
-            48 + f.motion_name(u).len() as u64
-                + f.inputs(u)
-                    .iter()
-                    .chain(f.outputs(u))
-                    .map(|&o| 2 * words(o) + 32)
-                    .sum::<u64>()
-        })
-        .sum();
-    per_unit / 2 * 5
+    unit_bytes(p, units, 2) / 2 * 5
+}
+
+/// The memory the units' FOON text alone takes while it is made (a file
+/// of `experiment --out`): the text's lines, twice for a string's growth.
+pub fn foon_bytes_for(p: &Problem, units: &[UnitId]) -> u64 {
+    unit_bytes(p, units, 1) * 2
 }
 
 /// The text answer of `foon search`: the summary (goal, algorithm, units,

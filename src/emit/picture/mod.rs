@@ -408,15 +408,27 @@ pub fn flow_order(p: &Problem, units: &[UnitId]) -> Vec<UnitId> {
 /// search's own memory included), with a margin.
 pub const BYTES_PER_DRAWN: u64 = 1536;
 
+/// Memory a picture takes per byte of an object's words it draws (wrapped
+/// into lines, laid out, escaped and written): measured about 3 on a chain
+/// of objects of 10,000-character ingredient lists, with a margin.
+pub const BYTES_PER_WORD_BYTE: u64 = 4;
+
 /// The memory the picture of `units` takes, found before it is laid out:
-/// [`BYTES_PER_DRAWN`] for each unit and each of its inputs and outputs.
+/// [`BYTES_PER_DRAWN`] for each unit and each of its inputs and outputs,
+/// and [`BYTES_PER_WORD_BYTE`] for each byte of their words escaped.
 pub fn bytes_for(p: &Problem, units: &[UnitId]) -> u64 {
     let f = &p.foon;
     units
         .iter()
-        .map(|&u| 1 + f.inputs(u).len() as u64 + f.outputs(u).len() as u64)
-        .sum::<u64>()
-        * BYTES_PER_DRAWN
+        .map(|&u| {
+            let objects = f.inputs(u).iter().chain(f.outputs(u));
+            BYTES_PER_DRAWN * (1 + f.inputs(u).len() as u64 + f.outputs(u).len() as u64)
+                + BYTES_PER_WORD_BYTE
+                    * objects
+                        .map(|&o| crate::emit::text::object_words(p, o, svg::escaped_len))
+                        .sum::<u64>()
+        })
+        .sum()
 }
 
 /// The picture of a retrieved tree, with a heading that names the goal, the

@@ -113,6 +113,21 @@ fn motion_text(name: &str, success: f64) -> NodeText {
     }
 }
 
+/// The length of [`esc`]`(s)`, found without making it: the sizes of
+/// pictures and pages are estimated from it, since a label of `&` takes
+/// five times its length once escaped.
+pub(crate) fn escaped_len(s: &str) -> usize {
+    s.len()
+        + s.bytes()
+            .map(|b| match b {
+                b'&' => 4,
+                b'<' | b'>' => 3,
+                b'"' | b'\'' => 5,
+                _ => 0,
+            })
+            .sum::<usize>()
+}
+
 /// Escapes text for XML (SVG, and the report's XHTML-compatible page).
 pub(crate) fn esc(s: &str) -> String {
     let mut out = String::with_capacity(s.len());
