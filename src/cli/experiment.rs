@@ -83,14 +83,15 @@ pub fn run(mut a: ExperimentArgs, out: &mut Out) -> Result<Done, Error> {
             dir.display()
         ));
     };
+    let room = |what: &str, need: u64| data.check_memory(what, need);
     if let Some(dir) = &a.svg {
-        let names = foon::write_experiment_pictures(p, rows, dir)?;
+        let names = foon::write_experiment_pictures(p, rows, dir, &room)?;
         wrote(names.iter().flatten().count(), dir);
     }
     if let Some(dir) = &a.report {
         let heading = format!("foon experiment: {}", data.name);
         wrote(
-            foon::write_experiment_report(p, rows, paper, &heading, dir)?,
+            foon::write_experiment_report(p, rows, paper, &heading, dir, &room)?,
             dir,
         );
     }

@@ -6,6 +6,7 @@ use crate::check::consolidate::Consolidation;
 use crate::check::describe::describe;
 use crate::emit::picture::{self, svg};
 use crate::emit::readable;
+use crate::error::Result;
 use crate::format::unit_list::ListedUnit;
 use crate::model::tree::{TaskTree, Verdict};
 use serde::Serialize;
@@ -318,15 +319,51 @@ pub fn html(
     out
 }
 
+/// The memory [`html`] takes for `rows`, found before it is made: a
+/// recipe is named six times, its goal and each candidate's file and
+/// reason twice, each escaped, with 1,024 bytes of markup a recipe, 256 a
+/// candidate and 40 for its share of the units' origins; all of it twice
+/// for a string's growth.
+pub fn page_bytes(rows: &[(String, Consolidation)], heading: &str) -> u64 {
+    let text: usize = rows
+        .iter()
+        .map(|(recipe, c)| {
+            let goal = c
+                .goal
+                .as_ref()
+                .map_or(1, |g| svg::escaped_len(&describe(g)));
+            let candidates: usize = c
+                .candidates
+                .iter()
+                .map(|x| {
+                    296 + 2
+                        * (svg::escaped_len(&x.file)
+                            + x.why_not.as_deref().map_or(0, svg::escaped_len))
+                })
+                .sum();
+            1024 + 6 * svg::escaped_len(recipe) + 2 * goal + candidates
+        })
+        .sum();
+    2 * (text as u64 + 4 * svg::escaped_len(heading) as u64 + STYLE.len() as u64 + 2048)
+}
+
 /// A picture per consolidated tree, built as it is asked for: its file
 /// name (the page links it as `trees/NAME`) and the picture, or `None` for
 /// a recipe without a tree. The caller writes them and the page
-/// ([`html`]; `foon::write_consolidation_report`).
-pub fn pictures(
-    rows: &[(String, Consolidation)],
-) -> impl Iterator<Item = Option<(String, picture::Picture)>> + '_ {
-    rows.iter().enumerate().map(|(i, (recipe, c))| {
-        let t = c.tree.as_ref()?;
+/// ([`html`]; `foon::write_consolidation_report`). `room(what, bytes)` is
+/// asked before each picture is made.
+pub fn pictures<'a>(
+    rows: &'a [(String, Consolidation)],
+    room: &'a dyn Fn(&str, u64) -> Result<()>,
+) -> impl Iterator<Item = Result<Option<(String, picture::Picture)>>> + 'a {
+    rows.iter().enumerate().map(move |(i, (recipe, c))| {
+        let Some(t) = c.tree.as_ref() else {
+            return Ok(None);
+        };
+        room(
+            "drawing the trees",
+            picture::bytes_for(&c.problem, &t.order),
+        )?;
         let tree = TaskTree {
             goal: t.goal_id,
             units: t.order.iter().rev().copied().collect(),
@@ -358,6 +395,6 @@ pub fn pictures(
                 }
             })
             .collect();
-        Some((format!("consolidated_{}_{safe}.svg", i + 1), pic))
+        Ok(Some((format!("consolidated_{}_{safe}.svg", i + 1), pic)))
     })
 }

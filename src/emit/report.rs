@@ -8,8 +8,9 @@
 
 use crate::answer::{Outcome, Row};
 use crate::emit::picture;
-use crate::emit::picture::svg::esc;
+use crate::emit::picture::svg::{esc, escaped_len};
 use crate::emit::readable;
+use crate::error::Result;
 use crate::model::problem::Problem;
 use crate::search::Algorithm;
 use std::fmt::Write;
@@ -115,12 +116,15 @@ pub fn picture_name(stem: &str, algorithm: Algorithm) -> String {
 }
 
 /// Each row's picture, built as it is asked for: its file name and the
-/// picture, or `None` for a row without a tree. The caller writes them
+/// picture, or `None` for a row without a tree. `room(what, bytes)` is
+/// asked before each picture is made ([`Dataset::check_memory`](crate::Dataset::check_memory)
+/// refuses what would pass the memory limit). The caller writes them
 /// (`foon::write_experiment_pictures`).
 pub fn pictures<'a>(
     p: &'a Problem,
     rows: &'a [Row],
-) -> impl Iterator<Item = Option<(String, picture::Picture)>> + 'a {
+    room: &'a dyn Fn(&str, u64) -> Result<()>,
+) -> impl Iterator<Item = Result<Option<(String, picture::Picture)>>> + 'a {
     let goals = crate::answer::GoalNames::of_rows(rows);
     rows.iter().map(move |r| {
         let Outcome::Tree {
@@ -130,24 +134,30 @@ pub fn pictures<'a>(
             ..
         } = &r.outcome
         else {
-            return None;
+            return Ok(None);
         };
+        room(
+            "drawing the trees",
+            picture::bytes_for(p, &found.tree.units),
+        )?;
         let pic = picture::of_tree(p, *goal, r.algorithm, &found.tree, verdict);
-        Some((picture_name(&goals.stem(&r.goal), r.algorithm), pic))
+        Ok(Some((picture_name(&goals.stem(&r.goal), r.algorithm), pic)))
     })
 }
 
 /// Writes the report's page to `out`: a row per result, each linking to
 /// its picture as named in `pictures` (one per row, as [`pictures`] gives
-/// them; the page sits above a `trees/` directory that holds them).
+/// them; the page sits above a `trees/` directory that holds them). `room`
+/// as for [`pictures`], asked before the page is made.
 pub fn write_index(
     p: &Problem,
     rows: &[Row],
     paper: bool,
     heading: &str,
     pictures: Vec<Option<String>>,
+    room: &dyn Fn(&str, u64) -> Result<()>,
     out: &mut impl std::io::Write,
-) -> std::io::Result<()> {
+) -> Result<()> {
     // Goals sharing a label are told apart.
     let goals = crate::answer::GoalNames::of_rows(rows);
     let report_rows: Vec<ReportRow> = rows
@@ -158,7 +168,28 @@ pub fn write_index(
             ..ReportRow::new(p, r, paper, name.map(|n| format!("trees/{n}")))
         })
         .collect();
+    room("writing the report page", page_bytes(heading, &report_rows))?;
     out.write_all(html(heading, &report_rows, paper).as_bytes())
+        .map_err(|e| crate::error::Error::io("the report page", e))
+}
+
+/// The memory [`html`] takes for `rows`, found before it is made: a row's
+/// goal is named six times (its table row, its section, its chart), its
+/// algorithm four, its reasons twice, each escaped, with 2,048 bytes of markup
+/// and chart; all of it twice for a string's growth.
+fn page_bytes(heading: &str, rows: &[ReportRow]) -> u64 {
+    let text: u64 = rows
+        .iter()
+        .map(|r| {
+            let why = r.why.as_deref().map_or(0, escaped_len)
+                + r.derivation
+                    .iter()
+                    .map(|l| escaped_len(&l.text()))
+                    .sum::<usize>();
+            2048 + 6 * escaped_len(&r.goal) + 4 * escaped_len(&r.algorithm) + 2 * why
+        })
+        .sum::<usize>() as u64;
+    2 * (text + 4 * escaped_len(heading) as u64 + STYLE.len() as u64 + 1024)
 }
 
 /// Goals and algorithms in the order the rows first name them.
@@ -551,6 +582,31 @@ mod tests {
             seconds: 0.001,
             paper_units: None,
             picture: units.map(|_| format!("trees/{alg}_{goal}.svg")),
+        }
+    }
+
+    #[test]
+    fn the_page_estimate_is_above_the_page() {
+        // Many goals, long labels with characters that escape to five.
+        let long = "&<".repeat(500);
+        let rows: Vec<ReportRow> = (0..200)
+            .flat_map(|i| {
+                let goal = format!("{long}{i}");
+                [
+                    row(&goal, "ids", Some(4), true),
+                    row(&goal, "gbfs-inputs", Some(5), false),
+                    row(&goal, "optimal", None, false),
+                ]
+            })
+            .collect();
+        for paper in [false, true] {
+            let page = html(&long, &rows, paper);
+            assert!(
+                page_bytes(&long, &rows) >= page.len() as u64,
+                "{} < {}",
+                page_bytes(&long, &rows),
+                page.len()
+            );
         }
     }
 
