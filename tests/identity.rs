@@ -436,25 +436,3 @@ fn json_lines_must_agree_with_the_plain_fields() {
     let text = String::from_utf8_lossy(&out.stdout);
     assert!(text.contains("S\ton\t[a]\nS\tin\t[b]\n"), "{text}");
 }
-
-#[test]
-fn the_two_thread_reader_keeps_the_lines_too() {
-    for identity in [Identity::Course, Identity::Fine] {
-        let mut b = foon::FoonBuilder::new(foon::Level::default(), identity);
-        foon::format::read_foon_piped(
-            WORDS.as_bytes(),
-            "w.txt",
-            &mut b,
-            foon::format::OnBadUnit::Fail,
-        )
-        .unwrap();
-        let piped = b.finish();
-        let one = read(vec![text("w.txt", WORDS)], identity);
-        assert_eq!(piped.objects().len(), one.objects().len());
-        let (mut a, mut b) = (String::new(), String::new());
-        write_foon(&piped, Dialect::Plain, false, &mut a);
-        write_foon(&one, Dialect::Plain, false, &mut b);
-        assert_eq!(a, b);
-        assert_eq!(parse_units(&a), parse_units(WORDS));
-    }
-}

@@ -19,7 +19,7 @@ pub mod unit_list;
 pub use foon_json::{looks_like_json, read_foon_json};
 pub use foon_text::{
     Dialect, FileSummary, OnBadUnit, SOURCE_COMMENT, parse_source_comment, read_foon,
-    read_foon_piped, read_foon_str, read_foon_with,
+    read_foon_str, read_foon_with,
 };
 pub use lists::{
     MAX_COST, MAX_SECONDS, MotionDurations, SuccessRates, Utensils, read_costs_str,

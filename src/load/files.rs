@@ -67,9 +67,6 @@ pub struct Progress {
     pub bytes: u64,
 }
 
-/// From this size of FOON text on, the reader uses two threads.
-const PIPED_FROM: u64 = 8 << 20;
-
 /// The inputs named by `inputs`: files, standard input and text as given,
 /// directories expanded to the `.txt` and `.json` files in them, sorted by
 /// name. A directory with none is an error, since a merge of nothing is
@@ -276,10 +273,6 @@ pub fn read_file(input: &Input, builder: &mut FoonBuilder, opts: ReadOptions) ->
         let text = read_bounded(&mut reader, &name, &bound).map_err(stopped)?;
         let s = format::read_foon_json(&text, &name, builder, on_bad)?;
         (Form::Json, s)
-    } else if bytes >= PIPED_FROM {
-        // Two threads pay off only past a few megabytes.
-        let s = format::read_foon_piped(reader, &name, builder, on_bad).map_err(stopped)?;
-        (Form::Text(s.dialect), s)
     } else {
         let s = format::read_foon_with(reader, &name, builder, on_bad).map_err(stopped)?;
         (Form::Text(s.dialect), s)

@@ -603,9 +603,8 @@ pub const STAR: char = '*';
 
 impl FoonBuilder {
     /// Turns each starred motion (`pour*`) into its base motion and the
-    /// unit's star mark. Done once the units are in (the two-thread reader
-    /// holds the symbol table while it reads); units were told apart by the
-    /// motion as written, so `pour*` and `pour` units stay two units.
+    /// unit's star mark. Done once the units are in; units were told apart
+    /// by the motion as written, so `pour*` and `pour` units stay two units.
     fn split_stars(&mut self) {
         let mut base: rustc_hash::FxHashMap<Sym, Option<Sym>> = Default::default();
         for u in &mut self.units {

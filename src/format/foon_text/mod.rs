@@ -1,5 +1,5 @@
-//! FOON text, both dialects: the one-pass reader ([`mod@read`], with a
-//! two-thread form for large files) and the writer ([`mod@write`]). The
+//! FOON text, both dialects: the one-pass reader ([`mod@read`]) and the
+//! writer ([`mod@write`]). The
 //! reader's parts: the text a run of whole lines at a time (`chunks`), the
 //! blocks and lines already read (`blocks`, `line_table`), and the step from
 //! blocks to the graph's objects (`resolve`).
@@ -8,7 +8,6 @@ mod blocks;
 mod chunks;
 mod line_table;
 pub mod links;
-mod piped;
 pub mod read;
 mod resolve;
 pub mod write;
@@ -16,6 +15,6 @@ pub mod write;
 pub use links::{LINK_COMMENT, parse_link_comment};
 pub use read::{
     Dialect, FileSummary, OnBadUnit, SOURCE_COMMENT, parse_source_comment, read_foon,
-    read_foon_piped, read_foon_str, read_foon_with,
+    read_foon_str, read_foon_with,
 };
 pub use write::*;

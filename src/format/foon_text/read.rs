@@ -87,89 +87,10 @@ pub fn read_foon_with<R: Read>(
     builder: &mut FoonBuilder,
     on_bad: OnBadUnit,
 ) -> Result<FileSummary> {
-    read_direct(reader, name, builder, on_bad)
-}
-
-/// [`read_foon_with`] on two threads: this one reads and parses, another
-/// indexes objects and units as they come (the two halves of the work are
-/// about even). The graph is the same as the one-thread reader's; worth it
-/// for large files only.
-pub fn read_foon_piped<R: Read>(
-    reader: R,
-    name: &str,
-    builder: &mut FoonBuilder,
-    on_bad: OnBadUnit,
-) -> Result<FileSummary> {
-    super::piped::read(reader, name, builder, on_bad)
-}
-
-/// Where the reader puts what it reads.
-pub(crate) trait Target {
-    /// The size of the text, if known (0 if not), to size tables by.
-    fn text_bytes(&self) -> u64;
-    fn names(&mut self) -> &mut crate::util::intern::Interner;
-    fn add_source(&mut self, name: &str) -> u32;
-    fn add_unit(&mut self, unit: UnitRead<'_>);
-    fn memory_limit(&self) -> Option<crate::util::limits::MemoryLimit>;
-    fn add_link(&mut self, source: u32, link: &str);
-}
-
-/// An `O` or `S` line read for the first time, its tag split off.
-#[derive(Clone, Copy)]
-struct Tagged<'a> {
-    line: &'a str,
-    /// The text after the tag and its tab.
-    after_tag: &'a str,
-    /// The line's number in its file.
-    no: usize,
-}
-
-/// The one-thread target: the builder itself, through the file's blocks.
-struct Direct<'a> {
-    builder: &'a mut FoonBuilder,
-    resolver: Resolver,
-}
-
-impl Target for Direct<'_> {
-    fn text_bytes(&self) -> u64 {
-        self.builder.text_bytes()
-    }
-    fn names(&mut self) -> &mut crate::util::intern::Interner {
-        &mut self.builder.names
-    }
-    fn add_source(&mut self, name: &str) -> u32 {
-        self.builder.add_source(name)
-    }
-    fn add_unit(&mut self, unit: UnitRead<'_>) {
-        self.resolver.add_unit(self.builder, unit);
-    }
-    fn memory_limit(&self) -> Option<crate::util::limits::MemoryLimit> {
-        self.builder.memory_limit
-    }
-    fn add_link(&mut self, source: u32, link: &str) {
-        self.builder.add_link(source, link);
-    }
-}
-
-fn read_direct<R: Read>(
-    reader: R,
-    name: &str,
-    builder: &mut FoonBuilder,
-    on_bad: OnBadUnit,
-) -> Result<FileSummary> {
-    let mut direct = Direct {
+    let target = &mut Direct {
         builder,
         resolver: Resolver::default(),
     };
-    read_into(reader, name, &mut direct, on_bad)
-}
-
-pub(crate) fn read_into<R: Read, T: Target>(
-    reader: R,
-    name: &str,
-    target: &mut T,
-    on_bad: OnBadUnit,
-) -> Result<FileSummary> {
     let source = target.add_source(name);
     let mut st = State {
         name,
@@ -220,6 +141,43 @@ pub(crate) fn read_into<R: Read, T: Target>(
         target.add_link(st.source, &link);
     }
     Ok(st.summary)
+}
+
+/// An `O` or `S` line read for the first time, its tag split off.
+#[derive(Clone, Copy)]
+struct Tagged<'a> {
+    line: &'a str,
+    /// The text after the tag and its tab.
+    after_tag: &'a str,
+    /// The line's number in its file.
+    no: usize,
+}
+
+/// Where the reader puts what it reads: the builder, through the file's blocks.
+struct Direct<'a> {
+    builder: &'a mut FoonBuilder,
+    resolver: Resolver,
+}
+
+impl Direct<'_> {
+    fn text_bytes(&self) -> u64 {
+        self.builder.text_bytes()
+    }
+    fn names(&mut self) -> &mut crate::util::intern::Interner {
+        &mut self.builder.names
+    }
+    fn add_source(&mut self, name: &str) -> u32 {
+        self.builder.add_source(name)
+    }
+    fn add_unit(&mut self, unit: UnitRead<'_>) {
+        self.resolver.add_unit(self.builder, unit);
+    }
+    fn memory_limit(&self) -> Option<crate::util::limits::MemoryLimit> {
+        self.builder.memory_limit
+    }
+    fn add_link(&mut self, source: u32, link: &str) {
+        self.builder.add_link(source, link);
+    }
 }
 
 fn too_long(name: &str, line: usize) -> Error {
@@ -375,7 +333,7 @@ impl State<'_> {
     /// Reads the whole lines of `text` (all of it when `last`, and then its
     /// last line may lack a newline), but for an object block cut off at
     /// the end, which is left for the next run; returns the bytes taken.
-    fn text<T: Target>(&mut self, text: &str, last: bool, t: &mut T) -> Result<usize> {
+    fn text(&mut self, text: &str, last: bool, t: &mut Direct<'_>) -> Result<usize> {
         let bytes = text.as_bytes();
         let mut ends = memchr::memchr_iter(b'\n', bytes);
         let mut pos = 0;
@@ -426,7 +384,7 @@ impl State<'_> {
     /// `self.block_lines`, `whole` when nothing after it can add to it: its
     /// id if it was read before, else its lines read one by one and, if
     /// they make an object, the block remembered.
-    fn block<T: Target>(&mut self, text: &str, pos: usize, whole: bool, t: &mut T) -> Result<()> {
+    fn block(&mut self, text: &str, pos: usize, whole: bool, t: &mut Direct<'_>) -> Result<()> {
         let block = &text.as_bytes()[pos..*self.block_lines.last().expect("the O line")];
         let h = if whole { blocks::hash(block) } else { 0 };
         if whole && let Some(id) = self.blocks.get(block, h) {
@@ -475,7 +433,7 @@ impl State<'_> {
 
     /// Reads lines that may not be UTF-8, one by one; returns the bytes taken
     /// (all of them).
-    fn lines_checked<T: Target>(&mut self, bytes: &[u8], t: &mut T) -> Result<usize> {
+    fn lines_checked(&mut self, bytes: &[u8], t: &mut Direct<'_>) -> Result<usize> {
         for line in bytes
             .strip_suffix(b"\n")
             .unwrap_or(bytes)
@@ -493,11 +451,7 @@ impl State<'_> {
 
     /// Reads line `self.no`, or passes it over to the end of a defective
     /// unit.
-    fn feed<T: Target>(
-        &mut self,
-        line: std::result::Result<&str, NotUtf8>,
-        t: &mut T,
-    ) -> Result<()> {
+    fn feed(&mut self, line: std::result::Result<&str, NotUtf8>, t: &mut Direct<'_>) -> Result<()> {
         let no = self.no;
         if let Ok(l) = line
             && l.len() > MAX_LINE
@@ -558,7 +512,7 @@ impl State<'_> {
         Error::parse(self.name, line, msg)
     }
 
-    fn line<T: Target>(&mut self, line: &str, no: usize, b: &mut T) -> Result<()> {
+    fn line(&mut self, line: &str, no: usize, b: &mut Direct<'_>) -> Result<()> {
         if matches!(line.as_bytes().first(), Some(b'O' | b'S' | b'M'))
             && let Some(step) = self.known_line(line, no, b)
         {
@@ -642,7 +596,7 @@ impl State<'_> {
     /// check then (its dialect is the file's): what it says, done. `None`
     /// for a line not seen before, or a state line with no object to go to
     /// (the full checks say how it is misplaced).
-    fn known_line<T: Target>(&mut self, line: &str, no: usize, b: &mut T) -> Option<Result<()>> {
+    fn known_line(&mut self, line: &str, no: usize, b: &mut Direct<'_>) -> Option<Result<()>> {
         match self.lines.get(line.as_bytes())? {
             &LineMeaning::Object(label, note) => {
                 if self.unit.is_empty() {
@@ -693,7 +647,7 @@ impl State<'_> {
         }
     }
 
-    fn object<T: Target>(&mut self, tagged: Tagged<'_>, b: &mut T) -> Result<()> {
+    fn object(&mut self, tagged: Tagged<'_>, b: &mut Direct<'_>) -> Result<()> {
         let (label, rest) = split_first(tagged.after_tag);
         let label = normalize(label);
         if label.is_empty() {
@@ -708,12 +662,12 @@ impl State<'_> {
         self.push_object(label, note, tagged.no, b)
     }
 
-    fn push_object<T: Target>(
+    fn push_object(
         &mut self,
         label: Sym,
         note: Option<Sym>,
         no: usize,
-        b: &mut T,
+        b: &mut Direct<'_>,
     ) -> Result<()> {
         self.room_for_an_object(no, b)?;
         // Each block read line by line takes an id: a file of four billion
@@ -733,7 +687,7 @@ impl State<'_> {
     /// Refuses an object more in a unit that has too many, and looks at the
     /// memory now and then in a wide one.
     #[inline]
-    fn room_for_an_object<T: Target>(&self, no: usize, b: &T) -> Result<()> {
+    fn room_for_an_object(&self, no: usize, b: &Direct<'_>) -> Result<()> {
         let used = self.unit.blocks.len();
         // One test for the common case, a unit of a few objects.
         if used < OBJECTS_BETWEEN_CHECKS {
@@ -759,7 +713,7 @@ impl State<'_> {
         Ok(())
     }
 
-    fn state<T: Target>(&mut self, tagged: Tagged<'_>, b: &mut T) -> Result<()> {
+    fn state(&mut self, tagged: Tagged<'_>, b: &mut Direct<'_>) -> Result<()> {
         if self.unit.current().is_none() {
             let msg = if self.unit.motion.is_some() {
                 "state line after the motion line but before any output object line"
@@ -777,12 +731,7 @@ impl State<'_> {
         Ok(())
     }
 
-    fn parse_state<T: Target>(
-        &mut self,
-        after_tag: &str,
-        no: usize,
-        b: &mut T,
-    ) -> Result<StateLine> {
+    fn parse_state(&mut self, after_tag: &str, no: usize, b: &mut Direct<'_>) -> Result<StateLine> {
         let (word, rest) = split_first(after_tag);
         let word = normalize(word);
         match rest
@@ -855,13 +804,13 @@ impl State<'_> {
         }
     }
 
-    fn motion<T: Target>(
+    fn motion(
         &mut self,
         line: &str,
         name: &str,
         rest: Option<&str>,
         no: usize,
-        b: &mut T,
+        b: &mut Direct<'_>,
     ) -> Result<()> {
         if let Some((_, _, first)) = self.unit.motion {
             return Err(self.err(
@@ -894,7 +843,7 @@ impl State<'_> {
         Ok(())
     }
 
-    fn end_unit<T: Target>(&mut self, no: usize, b: &mut T) -> Result<()> {
+    fn end_unit(&mut self, no: usize, b: &mut Direct<'_>) -> Result<()> {
         if self.unit.is_empty() {
             return Ok(());
         }
