@@ -12,8 +12,7 @@
 //! goal with that list in the kitchen. Between two lists of the same price
 //! the one found is not chosen for the smaller tree: a tie-break by units
 //! inside the first search (units at a tiny cost) made it prove the fewest
-//! units among all cheapest lists, which took 180 ms for one dish of the
-//! shared FOON instead of 1 ms.
+//! units among all cheapest lists, a far longer search.
 
 use crate::model::graph::UnitId;
 use crate::model::object::ObjId;

@@ -6,7 +6,7 @@
 //! equals) is never needed and goes. Repeated until nothing changes. The
 //! implicit hitting sets of the exact search find landmarks one at a time
 //! and many hold earlier ones; without them, the branch and bound took most
-//! of the time of the menu of the shared FOON (57 ms for one dish).
+//! of the time of the menu of the shared FOON.
 
 use super::hitting_set;
 
