@@ -337,21 +337,8 @@ fn commit_all(prepared: Vec<Prepared>) -> Result<()> {
 /// `/proc/self/fd/N` (also `/proc/thread-self/…` and `/proc/PID/…` with
 /// our PID), as Linux spells them.
 fn own_descriptor(path: &Path) -> Option<i32> {
-    let mut p = path.to_path_buf();
-    for _ in 0..MAX_LINKS {
-        if let Some(fd) = descriptor_name(&p) {
-            return Some(fd);
-        }
-        if !fs::symlink_metadata(&p).ok()?.file_type().is_symlink() {
-            return None;
-        }
-        let to = fs::read_link(&p).ok()?;
-        p = match p.parent() {
-            Some(dir) if to.is_relative() => dir.join(to),
-            _ => to,
-        };
-    }
-    None
+    let p = follow(path, |p| descriptor_name(p).is_some()).ok()?;
+    descriptor_name(&p)
 }
 
 /// The descriptor a path spells, if it is one of ours by its name alone.
@@ -411,8 +398,17 @@ fn open_descriptor(_: i32) -> io::Result<File> {
 /// The file a path names, symlinks followed (a dangling one names the file
 /// it would point to).
 fn resolve(path: &Path) -> io::Result<PathBuf> {
+    follow(path, |_| false)
+}
+
+/// Follows `path`'s chain of symlinks to its end, or to the first path
+/// `stop` accepts.
+fn follow(path: &Path, stop: impl Fn(&Path) -> bool) -> io::Result<PathBuf> {
     let mut p = path.to_path_buf();
     for _ in 0..MAX_LINKS {
+        if stop(&p) {
+            return Ok(p);
+        }
         match fs::symlink_metadata(&p) {
             Ok(m) if m.file_type().is_symlink() => {
                 let to = fs::read_link(&p)?;
