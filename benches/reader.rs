@@ -28,7 +28,7 @@
 //! `target/reader-bench/`. With `FOON_BASELINE_BIN=PATH` (another build of
 //! `foon`, say the one before a change), the process benchmarks run that
 //! binary too, in the same run, for a before and after measured alike.
-//! Results: docs/benchmarks.md, "Reader at its speed limit (issue 10, not met)".
+//! Results: docs/benchmarks.md, "Reader".
 
 use criterion::{Criterion, criterion_group};
 
