@@ -245,6 +245,17 @@ impl Instance {
             best_makespan: below.unwrap_or(CANNOT),
             est: vec![0; self.n],
             jobs: Vec::new(),
+            scratch: Jackson::default(),
+            members: {
+                let mut m = vec![Vec::new(); self.containers];
+                for (i, us) in self.uses.iter().enumerate() {
+                    for &c in us {
+                        m[c as usize].push(i as u32);
+                    }
+                }
+                m
+            },
+            undo: Vec::new(),
             memo: FxHashMap::default(),
             memo_len: 0,
             alike,
@@ -274,6 +285,11 @@ struct State<'a> {
     best_makespan: u64,
     est: Vec<u64>,
     jobs: Vec<(u64, u64, u64)>,
+    scratch: Jackson,
+    /// The units that handle each container.
+    members: Vec<Vec<u32>>,
+    /// The containers' free times before each decision, to restore them.
+    undo: Vec<u64>,
     memo: FxHashMap<Box<[u64]>, Vec<Box<[u64]>>>,
     memo_len: usize,
     alike: bool,
@@ -321,19 +337,24 @@ impl State<'_> {
         }
         let busy: u64 = self.free.iter().sum();
         lb = lb.max((busy + work).div_ceil(inst.agents as u64));
+        if lb >= self.best_makespan {
+            return lb;
+        }
         // Each container's units left run one after another: the
         // preemptive one-machine bound with heads and tails (Jackson's).
         for c in 0..inst.containers {
             self.jobs.clear();
-            for i in 0..inst.n {
-                if !self.placed[i] && inst.uses[i].contains(&(c as u32)) {
+            for &i in &self.members[c] {
+                let i = i as usize;
+                if !self.placed[i] {
                     let head = self.est[i].max(self.cfree[c]);
                     self.jobs
                         .push((head, self.fast[i], self.tail[i] - self.fast[i]));
                 }
             }
-            if !self.jobs.is_empty() {
-                lb = lb.max(jackson(&mut self.jobs));
+            // One unit alone is already counted by its head and tail.
+            if self.jobs.len() > 1 {
+                lb = lb.max(self.scratch.bound(&mut self.jobs));
                 if lb >= self.best_makespan {
                     return lb;
                 }
@@ -453,10 +474,9 @@ impl State<'_> {
                 continue;
             }
             let old_free = self.free[a];
-            let old_c: Vec<u64> = inst.uses[i]
-                .iter()
-                .map(|&c| self.cfree[c as usize])
-                .collect();
+            let mark = self.undo.len();
+            self.undo
+                .extend(inst.uses[i].iter().map(|&c| self.cfree[c as usize]));
             self.placed[i] = true;
             self.start[i] = s;
             self.end[i] = s + d;
@@ -473,8 +493,9 @@ impl State<'_> {
                 self.unmet[self.succs[i][k] as usize] += 1;
             }
             for (k, &c) in inst.uses[i].iter().enumerate() {
-                self.cfree[c as usize] = old_c[k];
+                self.cfree[c as usize] = self.undo[mark + k];
             }
+            self.undo.truncate(mark);
             self.free[a] = old_free;
             self.agent[i] = usize::MAX;
             self.placed[i] = false;
@@ -545,10 +566,35 @@ fn reach_bound(
 /// longer tail is free; the latest end plus tail is a lower bound on every
 /// schedule of them (Jackson's rule is optimal for the preemptive case).
 pub fn jackson(jobs: &mut [(u64, u64, u64)]) -> u64 {
-    jobs.sort_unstable();
-    let mut left: Vec<u64> = jobs.iter().map(|j| j.1).collect();
-    // Free jobs by tail (largest first).
-    let mut free: std::collections::BinaryHeap<(u64, usize)> = std::collections::BinaryHeap::new();
+    Jackson::default().bound(jobs)
+}
+
+/// [`jackson`]'s buffers, kept between calls: the search asks for it at
+/// every node.
+#[derive(Debug, Default)]
+struct Jackson {
+    left: Vec<u64>,
+    free: std::collections::BinaryHeap<(u64, usize)>,
+}
+
+impl Jackson {
+    fn bound(&mut self, jobs: &mut [(u64, u64, u64)]) -> u64 {
+        jobs.sort_unstable();
+        let left = &mut self.left;
+        left.clear();
+        left.extend(jobs.iter().map(|j| j.1));
+        // Free jobs by tail (largest first).
+        let free = &mut self.free;
+        free.clear();
+        run_jackson(jobs, left, free)
+    }
+}
+
+fn run_jackson(
+    jobs: &[(u64, u64, u64)],
+    left: &mut [u64],
+    free: &mut std::collections::BinaryHeap<(u64, usize)>,
+) -> u64 {
     let mut t = 0u64;
     let mut k = 0;
     let mut lb = 0u64;

@@ -138,6 +138,35 @@ fn walk(
     if cut(c) {
         return;
     }
+    // A unit already chosen that also makes `o` may be its maker: a side
+    // output (the baking tray the rib ends in) is not bound to the unit
+    // that brought it, or the tree whose tray comes from the first
+    // pick-and-place would be missed for one that needs itself.
+    let have: Vec<UnitId> = c
+        .units
+        .iter()
+        .copied()
+        .filter(|&u| p.foon.made(u).contains(&o) && !p.required(u).contains(&o))
+        .collect();
+    for u in have {
+        c.maker.insert(o, u);
+        walk(
+            p,
+            reach,
+            order,
+            fastest,
+            c,
+            open.clone(),
+            budget,
+            cut,
+            visit,
+            stop,
+        );
+        c.maker.remove(&o);
+        if *stop || budget.stopped {
+            return;
+        }
+    }
     // Makers that can run, soonest first (ties: fewer inputs).
     let mut makers: Vec<(u64, usize, UnitId)> = p
         .foon
@@ -168,17 +197,7 @@ fn walk(
         if p.required(u).contains(&o) {
             continue;
         }
-        let added: Vec<ObjId> = p
-            .foon
-            .made(u)
-            .iter()
-            .copied()
-            .filter(|m| !p.in_kitchen(*m) && !c.maker.contains_key(m))
-            .filter(|m| !p.required(u).contains(m))
-            .collect();
-        for &m in &added {
-            c.maker.insert(m, u);
-        }
+        c.maker.insert(o, u);
         c.units.push(u);
         let mut next = open.clone();
         next.extend(
@@ -189,9 +208,7 @@ fn walk(
         );
         walk(p, reach, order, fastest, c, next, budget, cut, visit, stop);
         c.units.pop();
-        for m in &added {
-            c.maker.remove(m);
-        }
+        c.maker.remove(&o);
         if *stop || budget.stopped {
             return;
         }
