@@ -300,6 +300,35 @@ fn a_meal_on_a_robot_and_a_person_beats_the_trees_one_after_the_other() {
     assert!(into_bowl[0].end <= into_bowl[1].start || into_bowl[1].end <= into_bowl[0].start);
 }
 
+/// The rib's trap, small: the last unit hands back the bowl holding the
+/// tomato, which the chopping needs from the first placement.
+const SIDE: &str = "O\tbowl\nS\tempty\nO\ttomato\nS\twhole\nM\tpick-and-place\nO\tbowl\nS\tcontains\t{tomato}\nO\ttomato\nS\twhole\nS\tin\t[bowl]\n//\n\
+O\tbowl\nS\tcontains\t{tomato}\nO\ttomato\nS\twhole\nS\tin\t[bowl]\nO\tknife\nM\tchop\nO\ttomato\nS\tchopped\nS\tin\t[bowl]\n//\n\
+O\ttomato\nS\tchopped\nS\tin\t[bowl]\nM\tstir\nO\ttomato\nS\tmixed\nS\tin\t[bowl]\nO\tbowl\nS\tcontains\t{tomato}\n//\n";
+
+#[test]
+fn a_side_output_of_the_last_unit_does_not_hide_the_tree() {
+    let d = small(
+        SIDE,
+        r#"[{"label":"tomato","states":["whole"]},{"label":"knife","states":[]},{"label":"bowl","states":["empty"]}]"#,
+    );
+    let goal = [spec("tomato", &["mixed"], Some("bowl"))];
+    let rates = d.rates(None);
+    let a = d
+        .schedule(
+            &goal,
+            &rates,
+            &request("left-arm,right-arm", TreeChoice::Best),
+        )
+        .unwrap();
+    // Before, the stir was taken as the bowl's maker for the chop, a
+    // cycle, and the answer was "no agent can do 0 units".
+    let p = planned(&a.outcome);
+    assert!(p.proven);
+    assert_eq!(p.schedule.slots.len(), 3);
+    assert_valid(&p.schedule);
+}
+
 #[test]
 #[cfg_attr(not(foon_data), ignore = "needs FOON_DATA")]
 fn greek_salad_on_two_arms() {

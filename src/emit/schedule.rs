@@ -63,6 +63,14 @@ pub fn text(p: &Problem, a: &ScheduleAnswer) -> String {
                 &crate::emit::kitchen::meal_cannot_make(p, c),
             ));
         }
+        ScheduleOutcome::Unschedulable(units) if units.is_empty() => {
+            // Every agent can do every unit: what stopped each tree is
+            // its order.
+            let _ = writeln!(
+                out,
+                "# no schedule: no tree that makes the goals can be put in order (in each, a unit needs what only a later unit of it makes)"
+            );
+        }
         ScheduleOutcome::Unschedulable(units) => {
             let _ = writeln!(
                 out,

@@ -118,7 +118,9 @@ pub enum ScheduleOutcome {
     /// Some goal cannot be made.
     CannotMake(MealCannotMake),
     /// The units (of the given tree, or of every tree) that no agent can
-    /// do, or the given tree cannot run (its units need each other).
+    /// do, or the given tree cannot run (its units need each other);
+    /// empty when every agent can do every unit and no tree that makes the
+    /// goals can be put in order.
     Unschedulable(Vec<UnitId>),
     /// The budget ran out (or the search was stopped) before any schedule
     /// was found.

@@ -1,5 +1,6 @@
 //! The choice of tree: every tree that makes the goals (one maker chosen
-//! for each object a chosen unit needs), searched depth first, each
+//! for each object a chosen unit needs, among the units already chosen
+//! that make it and new ones), searched depth first, each
 //! complete tree scheduled below the best makespan so far. A partial tree
 //! is cut when the units it already holds cannot be scheduled in less
 //! (the lower bound of their own instance, `solve.rs`). The fewest units
