@@ -158,8 +158,12 @@ fn candidate_json(a: &Approximation, with_tree: bool) -> Value {
         "state_coverage": a.state_coverage,
         "type_score": round(a.type_score),
         "score": (a.score * 1000.0).round() / 1000.0,
-        "substitutions": a.substitutions.iter().map(|s| json!({"from": s.from, "to": s.to, "score": round(s.score)})).collect::<Vec<_>>(),
-        "splices": a.splices.iter().map(|s| json!({"ingredient": s.ingredient, "object": s.object, "score": round(s.score), "units": s.units})).collect::<Vec<_>>(),
+        "substitutions": a.substitutions.iter().map(|s| json!({"from": s.from, "to": s.to, "score": round(s.score), "from_category": s.from_category, "to_category": s.to_category})).collect::<Vec<_>>(),
+        "splices": a.splices.iter().map(|s| json!({"ingredient": s.ingredient, "object": s.object, "score": round(s.score), "units": s.units, "joins": s.joins, "role": s.role, "analogy": s.analogy})).collect::<Vec<_>>(),
+        "states": a.states.iter().map(|s| json!({"ingredient": s.ingredient, "state": s.state, "reached": s.reached, "noise": s.noise})).collect::<Vec<_>>(),
+        "dangling": a.dangling,
+        "unreached": a.unreached,
+        "from_nothing": a.from_nothing,
         "dropped": a.dropped,
         "kept": a.kept,
         "uncovered": a.uncovered.iter().map(|u| json!({"ingredient": u.ingredient, "why": u.why})).collect::<Vec<_>>(),
@@ -256,8 +260,8 @@ fn candidate_text(a: &Approximation, out: &mut String) {
     for s in &a.substitutions {
         let _ = writeln!(
             out,
-            "#   substituted: {} ← {}, {:.2}",
-            s.to, s.from, s.score
+            "#   substituted: {} ← {}, {:.2} ({} ← {})",
+            s.to, s.from, s.score, s.to_category, s.from_category
         );
     }
     for s in &a.splices {
@@ -268,9 +272,18 @@ fn candidate_text(a: &Approximation, out: &mut String) {
         } else {
             format!("a sub-tree of {}", emit::human::count(s.units, "unit"))
         };
+        let from = match &s.analogy {
+            Some(a) => format!("{from}, adapted: {a}"),
+            None => from,
+        };
+        let at = if s.role == "end" {
+            format!("joins at the end ({})", s.joins)
+        } else {
+            format!("joins beside {} ({})", s.role, s.joins)
+        };
         let _ = writeln!(
             out,
-            "#   spliced: {} ← {} ({:.2}), {from}",
+            "#   spliced: {} ← {} ({:.2}), {from}; {at}",
             s.ingredient,
             describe(&s.object),
             s.score
@@ -280,7 +293,17 @@ fn candidate_text(a: &Approximation, out: &mut String) {
         let _ = writeln!(out, "#   dropped: {}", a.dropped.join(", "));
     }
     if !a.kept.is_empty() {
-        let _ = writeln!(out, "#   kept (a unit needs them): {}", a.kept.join(", "));
+        let _ = writeln!(
+            out,
+            "#   kept, not requested (a unit needs them): {}",
+            a.kept.join(", ")
+        );
+    }
+    for u in &a.from_nothing {
+        let _ = writeln!(out, "#   makes food from nothing: {u}");
+    }
+    for u in &a.unreached {
+        let _ = writeln!(out, "#   does not reach the dish: {u}");
     }
     for u in &a.uncovered {
         let _ = writeln!(out, "#   uncovered: {}: {}", u.ingredient, u.why);

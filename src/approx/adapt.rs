@@ -94,6 +94,77 @@ impl Rewrite {
     }
 }
 
+/// A unit that claims to make a plain food out of nothing like it: an
+/// output with no ingredients whose label shares no word with any input's
+/// label or ingredients (chopping parsley giving chive), where turning a
+/// lemon into lemon zest or juice shares one.
+pub fn from_elsewhere(u: &UnitSpec) -> bool {
+    let words = |s: &str| s.split_whitespace().map(str::to_string).collect::<Vec<_>>();
+    let mut seen: FxHashSet<String> = FxHashSet::default();
+    for i in &u.inputs {
+        seen.extend(words(&i.label));
+        for x in &i.ingredients {
+            seen.extend(words(x));
+        }
+    }
+    let takes_food = u
+        .inputs
+        .iter()
+        .any(|i| i.ingredients.is_empty() && i.container.is_some());
+    takes_food
+        && u.outputs.iter().any(|o| {
+            o.ingredients.is_empty()
+                && !is_bare(o)
+                && !u.inputs.iter().any(|i| i.label == o.label)
+                && o.container.is_some()
+                && !words(&o.label).iter().any(|w| seen.contains(w))
+        })
+}
+
+/// Units whose food inputs were all dropped and that move no food any more
+/// (pouring an empty bowl into the pan): each is taken out and the objects
+/// it put out are, in the units after it, the ones it took in, so the pan
+/// goes on as it was. `food` tells a food's object from a utensil's.
+pub fn bypass_empty(units: Vec<UnitSpec>, food: impl Fn(&ObjectSpec) -> bool) -> Vec<UnitSpec> {
+    let mut out: Vec<UnitSpec> = Vec::with_capacity(units.len());
+    let mut map: Vec<(ObjectSpec, ObjectSpec)> = Vec::new();
+    for mut u in units {
+        for o in u.inputs.iter_mut() {
+            if let Some((_, to)) = map.iter().rev().find(|(from, _)| same(from, o)) {
+                *o = to.clone();
+            }
+        }
+        let moves_food = u.inputs.iter().chain(&u.outputs).any(&food);
+        let transfer = matches!(
+            u.motion.trim_end_matches('*'),
+            "pour"
+                | "sprinkle"
+                | "scoop and pour"
+                | "scoop"
+                | "scrape"
+                | "pour and scrape"
+                | "put inside"
+                | "pick-and-place"
+                | "add"
+                | "drizzle"
+        );
+        if !moves_food && transfer {
+            let mut all = true;
+            for o in &u.outputs {
+                match u.inputs.iter().find(|i| i.label == o.label) {
+                    Some(i) => map.push((o.clone(), i.clone())),
+                    None => all = false,
+                }
+            }
+            if all {
+                continue;
+            }
+        }
+        out.push(u);
+    }
+    out
+}
+
 /// An object with no state, ingredient or container: a tool.
 pub fn is_bare(o: &ObjectSpec) -> bool {
     o.states.is_empty() && o.ingredients.is_empty() && o.container.is_none()

@@ -68,3 +68,13 @@ pub fn type_score(sim: &Similarity, dish: &Phrase, foods: &[Phrase], dish_type: 
         by_label
     }
 }
+
+/// Whether a label names a dish on its way rather than a finished one: its
+/// head noun is a batter, a dough or a mixture (`pancake batter`).
+pub fn intermediate(label: &str) -> bool {
+    let head = label.split_whitespace().last().unwrap_or(label);
+    matches!(
+        head,
+        "batter" | "dough" | "mixture" | "mix" | "filling" | "marinade"
+    )
+}

@@ -2,6 +2,7 @@
 //! tree, check it, and rank what came out.
 
 use crate::approx::adapt::{self, Checked, Rewrite, UnitSpec};
+use crate::approx::category;
 use crate::approx::dishes::{self, Dish};
 use crate::approx::request::Request;
 use crate::approx::{CANDIDATES, THRESHOLD, TYPE_THRESHOLD};
@@ -25,6 +26,10 @@ pub struct Substitution {
     pub to: String,
     /// Their similarity.
     pub score: f32,
+    /// The WordNet category of `from` (`cheese`, `vegetable/squash`).
+    pub from_category: String,
+    /// The WordNet category of `to`.
+    pub to_category: String,
 }
 
 /// A sub-tree of the FOON spliced in for a requested ingredient the dish
@@ -39,6 +44,27 @@ pub struct Splice {
     pub score: f32,
     /// Units the sub-tree adds (0: the kitchen has it as it is).
     pub units: usize,
+    /// The unit it joins the dish at, as `motion → output` (`mix → bowl`).
+    pub joins: String,
+    /// The dish's food of its role it joins beside (`flour`), or `end`
+    /// when it joins at the unit that makes the dish for want of one.
+    pub role: String,
+    /// How it was prepared by analogy (`chop like parsley`), when the
+    /// FOON's own units make it from another food.
+    pub analogy: Option<String>,
+}
+
+/// A requested (ingredient, state) pair and whether the tree reaches it.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct StateReached {
+    /// The ingredient.
+    pub ingredient: String,
+    /// The state asked for.
+    pub state: String,
+    /// Whether an object of the ingredient in the tree has it.
+    pub reached: bool,
+    /// Taken as noise of the recipe (see `docs/approximate.md`): not counted.
+    pub noise: bool,
 }
 
 /// A requested ingredient the tree does not have, and why.
@@ -84,6 +110,14 @@ pub struct Approximation {
     pub type_score: f32,
     /// The matches' similarities, added up.
     pub match_score: f32,
+    /// Each requested state, reached or not.
+    pub states: Vec<StateReached>,
+    /// Units whose outputs reach nothing (the goal not among what they lead to).
+    pub dangling: Vec<String>,
+    /// Requested ingredients in some unit that never reach the dish.
+    pub unreached: Vec<String>,
+    /// Units that put out a food with no food among their inputs.
+    pub from_nothing: Vec<String>,
     /// What the candidates are ranked by, 0 to 3.5: half the type score,
     /// the matches' similarities per requested item, the coverage, and the
     /// share of the requested items in the final dish's ingredient list.
@@ -136,6 +170,9 @@ struct Item {
     label: String,
     phrase: Phrase,
     states: Vec<String>,
+    /// The item names the requested dish itself (`cake` in a cake recipe:
+    /// a cake mix), so no dish is spliced in for it.
+    names_dish: bool,
 }
 
 /// Approximate retrieval over one problem and one model: the dishes and
@@ -155,6 +192,8 @@ pub struct Approximator<'a> {
     kitchen_by_label: FxHashMap<String, Vec<usize>>,
     /// Labels and states prepared for comparison, as they are met.
     phrases: RefCell<FxHashMap<String, Rc<Phrase>>>,
+    /// Labels of the FOON's objects that contain others (bowls, pans).
+    containers: FxHashSet<String>,
 }
 
 impl<'a> Approximator<'a> {
@@ -216,6 +255,12 @@ impl<'a> Approximator<'a> {
             trees: RefCell::default(),
             kitchen_by_label,
             phrases: RefCell::default(),
+            containers: f
+                .objects()
+                .iter()
+                .filter_map(|o| o.container())
+                .map(|c| f.names.resolve(c).to_string())
+                .collect(),
         }
     }
 
@@ -377,10 +422,17 @@ impl<'a> Approximator<'a> {
             let at = match items.iter().position(|i| i.phrase.words == phrase.words) {
                 Some(at) => at,
                 None => {
+                    let names_dish = r.dish_type.as_deref().is_some_and(|t| {
+                        self.sim.phrase(t).words == phrase.words
+                            || category::of(&w.object)
+                                .zip(category::of(t))
+                                .is_some_and(|(a, b)| a.name == b.name)
+                    });
                     items.push(Item {
                         label: w.object.clone(),
                         phrase,
                         states: Vec::new(),
+                        names_dish,
                     });
                     items.len() - 1
                 }
@@ -401,7 +453,8 @@ impl<'a> Approximator<'a> {
         for (i, it) in items.iter().enumerate() {
             for (j, (_, fp)) in foods.iter().enumerate() {
                 let s = self.sim.score(&it.phrase, fp);
-                if s >= THRESHOLD {
+                let same = it.phrase.words == fp.words;
+                if same || (s >= THRESHOLD && category::swappable(&it.label, &foods[j].0).is_ok()) {
                     pairs.push((i, j, s));
                 }
             }
@@ -465,8 +518,12 @@ impl<'a> Approximator<'a> {
                 / n
         };
         for a in &mut candidates {
+            // An unrequested main ingredient kept, or a requested one that
+            // never reaches the dish, is what a cook objects to.
             a.score =
-                0.5 * a.type_score as f64 + a.match_score as f64 / n + a.coverage + in_goal(a);
+                0.5 * a.type_score as f64 + a.match_score as f64 / n + a.coverage + in_goal(a)
+                    - 0.5 * (a.kept.len() + a.unreached.len()) as f64
+                    - a.from_nothing.len() as f64;
         }
         candidates.sort_by(|a, b| {
             b.score
@@ -480,7 +537,9 @@ impl<'a> Approximator<'a> {
                 .take(3)
                 .map(|(d, _)| self.dishes()[*d].dish.label.clone())
                 .collect();
-            if near.is_empty() {
+            if pool.is_empty() && request.dish_type.is_some() {
+                format!("{type_note}: no dish of another kind is given in its place")
+            } else if near.is_empty() {
                 "the FOON has no finished dish that can be made from the kitchen".to_string()
             } else {
                 format!(
@@ -520,10 +579,25 @@ impl<'a> Approximator<'a> {
             })
             .collect();
         scored.sort_by(|a, b| b.1.total_cmp(&a.1).then(a.0.cmp(&b.0)));
+        // Of the type by WordNet (a frittata is an omelet, toast a bread),
+        // or, for a label WordNet does not know (`raman`), by a food that is
+        // the type's word; never a batter, a dough or a mixture.
         let typed: Vec<(usize, f32)> = scored
             .iter()
             .copied()
-            .filter(|x| x.1 >= TYPE_THRESHOLD)
+            .filter(|&(i, s)| {
+                let d = &self.dishes()[i];
+                !dishes::intermediate(&d.dish.label)
+                    && !d.spec.states.iter().any(|s| s == "mixture")
+                    && (category::of_kind(&d.dish.label, t)
+                        || (category::of(&d.dish.label).is_none()
+                            && s >= TYPE_THRESHOLD
+                            && d.foods.iter().any(|f| f.1.words == tp.words)))
+            })
+            // Of the kind is of the kind: the word model's closeness to the
+            // type word (dalgona coffee nearer `drink` than a smoothie) says
+            // nothing more.
+            .map(|(i, _)| (i, 1.0))
             .collect();
         if typed.is_empty() {
             let near: Vec<String> = scored
@@ -532,11 +606,10 @@ impl<'a> Approximator<'a> {
                 .map(|&(i, s)| format!("{} ({s:.2})", self.dishes()[i].dish.label))
                 .collect();
             let note = format!(
-                "the FOON has no {t} dish (none within {TYPE_THRESHOLD}; closest: {}): every dish considered",
+                "the FOON has no {t} dish (by WordNet's kinds; the closest by the word model: {})",
                 near.join(", ")
             );
-            let scores = scored.into_iter().collect();
-            return (all, note, scores);
+            return (Vec::new(), note, FxHashMap::default());
         }
         let names: Vec<String> = typed
             .iter()
@@ -572,6 +645,8 @@ impl<'a> Approximator<'a> {
                     from: food.clone(),
                     to: items[i].label.clone(),
                     score: s,
+                    from_category: category::describe(food),
+                    to_category: category::describe(&items[i].label),
                 });
             }
         }
@@ -584,6 +659,28 @@ impl<'a> Approximator<'a> {
         let mut uncovered = Vec::new();
         for (i, item) in items.iter().enumerate() {
             if matched_item[i] {
+                continue;
+            }
+            // Already in the dish as itself (an egg the dish cracks, though
+            // its foods name the yolk): nothing to splice.
+            if goal
+                .ingredients
+                .iter()
+                .any(|g| self.phrase(g).words == item.phrase.words)
+                || units.iter().any(|u| {
+                    u.inputs
+                        .iter()
+                        .any(|o| self.phrase(&o.label).words == item.phrase.words)
+                })
+            {
+                matched_item[i] = true;
+                continue;
+            }
+            if item.names_dish {
+                uncovered.push(Uncovered {
+                    ingredient: item.label.clone(),
+                    why: "it names the dish itself (a ready mix of it): the tree makes the dish from its ingredients".into(),
+                });
                 continue;
             }
             match self.splice(item, &units, &goal, &mut kitchen) {
@@ -659,8 +756,130 @@ impl<'a> Approximator<'a> {
                 checked = c;
             }
         }
-        let (coverage, state_coverage) = self.coverage(items, &units, &goal);
+        // Nothing from nothing: a unit with no food among its inputs that
+        // puts out a food (a grater and an empty bowl making lemon zest) was
+        // there for a dropped ingredient; what it makes goes too, when the
+        // tree stays executable without it.
+        let requested: FxHashSet<&str> = items.iter().map(|i| i.label.as_str()).collect();
+        for _ in 0..4 {
+            let mut drop: FxHashSet<String> = FxHashSet::default();
+            for u in &units {
+                if u.inputs.iter().any(|i| self.is_food(i)) {
+                    continue;
+                }
+                for o in u.outputs.iter().filter(|o| self.is_food(o)) {
+                    if self.food_label(&o.label) {
+                        drop.insert(o.label.clone());
+                    }
+                    drop.extend(o.ingredients.iter().cloned());
+                }
+            }
+            drop.retain(|d| !requested.contains(d.as_str()));
+            if drop.is_empty() {
+                break;
+            }
+            let rw = Rewrite {
+                replace: FxHashMap::default(),
+                drop: drop.clone(),
+            };
+            let Some(g) = rw.object(&goal) else { break };
+            let u = adapt::needed(&rw.units(&units), &g);
+            let Some(c) = self.check(&u, &g, &kitchen) else {
+                break;
+            };
+            let mut newly: Vec<String> =
+                drop.into_iter().filter(|d| !dropped.contains(d)).collect();
+            newly.sort();
+            kept.retain(|k| !newly.contains(k));
+            dropped.extend(newly);
+            units = u;
+            goal = g;
+            checked = c;
+        }
+        // A unit still making food from nothing (the squeezer giving orange
+        // juice once the orange is dropped): no tree a cook would follow.
+        let from_nothing: Vec<String> = units
+            .iter()
+            .filter(|u| {
+                !u.inputs.iter().any(|i| self.is_food(i))
+                    && u.outputs.iter().any(|o| self.is_food(o))
+            })
+            .map(|u| {
+                format!(
+                    "{} → {}",
+                    u.motion,
+                    u.outputs
+                        .iter()
+                        .map(|o| o.label.as_str())
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                )
+            })
+            .collect();
+        // A transfer left moving nothing goes, the vessel going on as it was.
+        let bypassed = adapt::bypass_empty(units.clone(), |o| self.is_food(o));
+        if bypassed.len() < units.len()
+            && let Some(c) = self.check(&bypassed, &goal, &kitchen)
+        {
+            units = bypassed;
+            checked = c;
+        }
+        let (coverage, state_coverage, states) = self.coverage(items, &units, &goal);
+        let needed = adapt::needed(&units, &goal);
+        let dangling: Vec<String> = units
+            .iter()
+            .filter(|u| !needed.contains(u))
+            .map(|u| {
+                format!(
+                    "{} → {}",
+                    u.motion,
+                    u.outputs
+                        .iter()
+                        .map(|o| o.label.as_str())
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                )
+            })
+            .collect();
+        let in_dish: FxHashSet<String> = goal
+            .ingredients
+            .iter()
+            .map(|i| self.phrase(i).key())
+            .chain(std::iter::once(self.phrase(&goal.label).key()))
+            .collect();
+        let in_tree: FxHashSet<String> = units
+            .iter()
+            .flat_map(|u| u.inputs.iter().chain(&u.outputs))
+            .map(|o| self.phrase(&o.label).key())
+            .collect();
+        let unreached: Vec<String> = items
+            .iter()
+            .filter(|i| {
+                let k = i.phrase.key();
+                in_tree.contains(&k) && !in_dish.contains(&k)
+            })
+            .map(|i| i.label.clone())
+            .collect();
+        // Every requested ingredient in the dish or said to be missing.
+        for i in items {
+            let k = i.phrase.key();
+            if !in_tree.contains(&k)
+                && !in_dish.contains(&k)
+                && !uncovered
+                    .iter()
+                    .any(|u: &Uncovered| u.ingredient == i.label)
+            {
+                uncovered.push(Uncovered {
+                    ingredient: i.label.clone(),
+                    why: "the dish's units that used it went with the foods the request does not ask for".into(),
+                });
+            }
+        }
         Some(Approximation {
+            from_nothing,
+            states,
+            dangling,
+            unreached,
             dish: dish.spec.clone(),
             dish_units: dish.units.len(),
             goal,
@@ -698,7 +917,14 @@ impl<'a> Approximator<'a> {
             .foods
             .iter()
             .enumerate()
-            .map(|(k, f)| (k, self.sim.score(&item.phrase, &f.1)))
+            .map(|(k, f)| {
+                let s = if item.phrase.words == f.1.words {
+                    1.0
+                } else {
+                    self.sim.score(&item.phrase, &f.1)
+                };
+                (k, s)
+            })
             .collect();
         labels.sort_by(|a, b| b.1.total_cmp(&a.1).then(a.0.cmp(&b.0)));
         let Some(&(top, top_score)) = labels.first() else {
@@ -710,6 +936,21 @@ impl<'a> Approximator<'a> {
                 self.foods[top].0
             ));
         }
+        // Only the same food, or one of its kind a cook would swap for it.
+        let nearest = self.foods[top].0.clone();
+        labels.retain(|&(k, sc)| {
+            sc >= THRESHOLD
+                && (item.phrase.words == self.foods[k].1.words
+                    || category::swappable(&item.label, &self.foods[k].0).is_ok())
+        });
+        if labels.is_empty() {
+            let why = category::swappable(&item.label, &nearest)
+                .err()
+                .unwrap_or_default();
+            return Err(format!(
+                "no FOON food of its kind: the nearest, '{nearest}', is no substitute ({why})"
+            ));
+        }
         let f = &self.p.foon;
         let Some(goal_unit) = units
             .iter()
@@ -718,10 +959,18 @@ impl<'a> Approximator<'a> {
             return Err("the dish's tree has no unit that makes it".into());
         };
         let mut tried = Vec::new();
-        for &(k, score) in labels.iter().take(2).filter(|x| x.1 >= THRESHOLD) {
+        for &(k, score) in labels.iter().take(2) {
             let (label, _, ids) = &self.foods[k];
             // The object in the requested state, or the closest state the
             // FOON knows for it; a plain ingredient before a mixture.
+            // Never a dish of its own spliced in as an ingredient (a
+            // hamburger sandwich for ground meat, a pot of soup for a can).
+            if self.dishes().iter().any(|d| d.dish.label == *label) {
+                tried.push(format!(
+                    "'{label}' is a dish of the FOON, not an ingredient"
+                ));
+                continue;
+            }
             let mut objs: Vec<(ObjId, f32)> = ids
                 .iter()
                 .filter(|&&o| self.p.in_kitchen(o) || self.reach.can_make(o))
@@ -737,9 +986,12 @@ impl<'a> Approximator<'a> {
                 .collect();
             objs.sort_by(|a, b| {
                 let mix = |o: ObjId| !f.object(o).ingredients().is_empty();
+                // Then the one whose own tree brings in fewest other foods.
+                let others = |o: ObjId| self.other_foods(o, label);
                 mix(a.0)
                     .cmp(&mix(b.0))
                     .then(b.1.total_cmp(&a.1))
+                    .then(others(a.0).cmp(&others(b.0)))
                     .then(a.0.cmp(&b.0))
             });
             if objs.is_empty() {
@@ -749,7 +1001,55 @@ impl<'a> Approximator<'a> {
                 let Some(sub_units) = self.tree_for(o) else {
                     continue;
                 };
+                // A sub-tree that makes other foods on the way (a peanut
+                // butter mix the vanilla is poured into) brings in what no
+                // one asked for.
+                if self.other_foods(o, label) > 0 {
+                    tried.push(format!(
+                        "the FOON's tree for '{}' brings in other foods",
+                        f.describe(o)
+                    ));
+                    continue;
+                }
                 let mut rw = Rewrite::default();
+                // A FOON unit that makes the food from another (chopping
+                // parsley gives chive) is read as the same motion on the
+                // food itself, when the other is of its category: chop the
+                // chive as the FOON chops parsley.
+                let mut analogy = None;
+                if let Some(bad) = sub_units.iter().find(|u| adapt::from_elsewhere(u)) {
+                    let kin = bad.inputs.iter().find(|i| {
+                        i.ingredients.is_empty()
+                            && i.container.is_some()
+                            && category::of(&i.label)
+                                .zip(category::of(&item.label))
+                                .is_some_and(|(a, b)| {
+                                    a.category == b.category
+                                        && a.category != "dish"
+                                        && a.category != "food"
+                                })
+                    });
+                    match kin {
+                        Some(k)
+                            if sub_units
+                                .iter()
+                                .filter(|u| adapt::from_elsewhere(u))
+                                .count()
+                                == 1 =>
+                        {
+                            rw.replace.insert(k.label.clone(), item.label.clone());
+                            analogy = Some(format!("{} like {}", bad.motion, k.label));
+                        }
+                        _ => {
+                            tried.push(format!(
+                                "the FOON's tree for '{}' makes it from something else ({})",
+                                f.describe(o),
+                                bad.motion
+                            ));
+                            continue;
+                        }
+                    }
+                }
                 if item.phrase.words != self.foods[k].1.words {
                     rw.replace.insert(label.clone(), item.label.clone());
                 }
@@ -757,41 +1057,69 @@ impl<'a> Approximator<'a> {
                 let Some(x) = rw.object(&object) else {
                     continue;
                 };
-                let mut new_goal = goal.clone();
-                if !new_goal.ingredients.contains(&x.label) {
-                    new_goal.ingredients.push(x.label.clone());
-                }
-                let mut u = rw.units(&sub_units);
-                let mut rest = units.to_vec();
-                let gu = &mut rest[goal_unit];
-                if !gu.inputs.iter().any(|i| adapt::same(i, &x)) {
-                    gu.inputs.push(x.clone());
-                }
-                for out in gu.outputs.iter_mut() {
-                    if adapt::same(out, goal) {
-                        *out = new_goal.clone();
-                    }
-                }
-                u.extend(rest);
+                let before = kitchen.len();
                 // The sub-tree's ingredient at hand as its FOON object is; taken
                 // back if the splice fails.
-                let before = kitchen.len();
                 kitchen.extend(self.kitchen_added(&rw));
-                match self.check(&u, &new_goal, kitchen) {
-                    Some(c) => {
-                        let n = sub_units.len();
-                        return Ok((
+                let sub_tree = rw.units(&sub_units);
+                // Where the dish combines foods of its role first, then (for
+                // want of such a unit) at the unit that makes the dish.
+                let mut joins: Vec<(usize, String)> = self.join_points(item, units, goal);
+                joins.push((goal_unit, "end".into()));
+                let mut done = None;
+                for (at, anchor) in joins {
+                    let (rest, new_goal) = if anchor == "end" {
+                        let mut new_goal = goal.clone();
+                        if !new_goal.ingredients.contains(&x.label) {
+                            new_goal.ingredients.push(x.label.clone());
+                        }
+                        let mut rest = units.to_vec();
+                        let gu = &mut rest[at];
+                        if !gu.inputs.iter().any(|i| adapt::same(i, &x)) {
+                            gu.inputs.push(x.clone());
+                        }
+                        for out in gu.outputs.iter_mut() {
+                            if adapt::same(out, goal) {
+                                *out = new_goal.clone();
+                            }
+                        }
+                        (rest, new_goal)
+                    } else {
+                        join_beside(units, goal, at, &anchor, &x)
+                    };
+                    let mut u = sub_tree.clone();
+                    u.extend(rest);
+                    if let Some(c) = self.check(&u, &new_goal, kitchen) {
+                        let joined = &units[at];
+                        let joins = format!(
+                            "{} → {}",
+                            joined.motion,
+                            joined
+                                .outputs
+                                .iter()
+                                .find(|o| !adapt::is_bare(o))
+                                .map(|o| o.label.as_str())
+                                .unwrap_or("?")
+                        );
+                        done = Some((
                             Splice {
                                 ingredient: item.label.clone(),
-                                object,
+                                object: object.clone(),
                                 score,
-                                units: n,
+                                units: sub_units.len(),
+                                joins,
+                                role: anchor,
+                                analogy: analogy.clone(),
                             },
                             u,
                             new_goal,
                             c,
                         ));
+                        break;
                     }
+                }
+                match done {
+                    Some(d) => return Ok(d),
                     None => {
                         kitchen.truncate(before);
                         tried.push(format!(
@@ -809,6 +1137,83 @@ impl<'a> Approximator<'a> {
         })
     }
 
+    /// The units where the dish puts in a food of the item's role: the
+    /// dish's foods that reach it, those of the item's category first (then
+    /// by the word model), each at the first unit that puts it into a
+    /// mixture; at most three.
+    fn join_points(
+        &self,
+        item: &Item,
+        units: &[UnitSpec],
+        goal: &ObjectSpec,
+    ) -> Vec<(usize, String)> {
+        let cat = category::of(&item.label);
+        let mut anchors: Vec<(u8, f32, &String)> = goal
+            .ingredients
+            .iter()
+            .filter(|a| **a != item.label)
+            .map(|a| {
+                let other = category::of(a);
+                let rank = match (cat, other) {
+                    _ if category::swappable(&item.label, a).is_ok() => 0,
+                    (Some(x), Some(y)) if x.category == y.category => 1,
+                    _ => 2,
+                };
+                (rank, self.like(&item.label, a), a)
+            })
+            .collect();
+        anchors.sort_by(|a, b| a.0.cmp(&b.0).then(b.1.total_cmp(&a.1)).then(a.2.cmp(b.2)));
+        let mut out = Vec::new();
+        for (_, _, a) in anchors {
+            // The unit that combines it with something: an output holding it
+            // and another food, that no input held already as fully.
+            let at = units.iter().position(|u| {
+                u.outputs.iter().any(|o| {
+                    o.ingredients.contains(a)
+                        && o.ingredients.len() >= 2
+                        && u.inputs.iter().all(|i| {
+                            !(i.ingredients.contains(a)
+                                && i.ingredients.len() >= o.ingredients.len())
+                        })
+                })
+            });
+            if let Some(at) = at
+                && !out.iter().any(|x: &(usize, String)| x.0 == at)
+            {
+                out.push((at, a.clone()));
+            }
+            if out.len() == 3 {
+                break;
+            }
+        }
+        out
+    }
+
+    /// Foods other than `label` that the object's own tree takes in (not
+    /// counting water, salt and oil, which any preparation may use).
+    fn other_foods(&self, o: ObjId, label: &str) -> usize {
+        let Some(units) = self.tree_for(o) else {
+            return usize::MAX;
+        };
+        let mut seen: FxHashSet<&str> = FxHashSet::default();
+        for u in units.iter() {
+            for i in &u.inputs {
+                if i.ingredients.is_empty()
+                    && i.container.is_some()
+                    && i.label != label
+                    && self.food_label(&i.label)
+                    && !matches!(
+                        category::of(&i.label).map(|e| e.category.as_str()),
+                        Some("water" | "salt" | "vegetable_oil" | "oil" | "fat")
+                    )
+                {
+                    seen.insert(i.label.as_str());
+                }
+            }
+        }
+        seen.len()
+    }
+
     /// How close an object's states come to the item's requested states.
     fn state_score<'s>(&self, item: &Item, states: impl Iterator<Item = &'s str>) -> f32 {
         let states: Vec<&str> = states.collect();
@@ -823,8 +1228,41 @@ impl<'a> Approximator<'a> {
             .fold(0.0f32, f32::max)
     }
 
-    /// Object and state coverage of the requested items by a tree.
-    fn coverage(&self, items: &[Item], units: &[UnitSpec], goal: &ObjectSpec) -> (f64, f64) {
+    /// Whether an object is or holds food: it has ingredients, or its label
+    /// is a food's and no utensil's.
+    fn is_food(&self, o: &ObjectSpec) -> bool {
+        !o.ingredients.is_empty() || self.food_label(&o.label)
+    }
+
+    fn food_label(&self, l: &str) -> bool {
+        !self.utensils.labels.contains(l)
+            && (self.foods.binary_search_by(|f| f.0.as_str().cmp(l)).is_ok()
+                || category::of(l).is_some_and(|e| e.category != "dish"))
+            && !self.containers.contains(l)
+    }
+
+    /// Whether a requested state is noise of the recipe: no FOON object of
+    /// the ingredient's label or WordNet category has it (`oil` in `juice`,
+    /// `sugar` `ground`), so no cook would read it as asked.
+    fn noise(&self, label: &str, state: &str) -> bool {
+        let f = &self.p.foon;
+        let cat = category::of(label).map(|e| e.category.as_str());
+        let st = crate::util::intern::normalize(state);
+        !f.objects().iter().any(|o| {
+            let l = f.names.resolve(o.label());
+            (l == label || (cat.is_some() && category::of(l).map(|e| e.category.as_str()) == cat))
+                && o.states().iter().any(|&s| f.names.resolve(s) == st)
+        })
+    }
+
+    /// Object and state coverage of the requested items by a tree, and each
+    /// requested state reached or not.
+    fn coverage(
+        &self,
+        items: &[Item],
+        units: &[UnitSpec],
+        goal: &ObjectSpec,
+    ) -> (f64, f64, Vec<StateReached>) {
         let mut present: FxHashSet<String> = FxHashSet::default();
         let mut states_of: FxHashMap<String, FxHashSet<String>> = FxHashMap::default();
         let mut see = |o: &ObjectSpec| {
@@ -847,16 +1285,56 @@ impl<'a> Approximator<'a> {
             .filter(|i| present.contains(&i.phrase.key()))
             .count();
         let (mut want, mut got) = (0usize, 0usize);
+        let mut states = Vec::new();
         for i in items {
             let have = states_of.get(&i.phrase.key());
             for s in &i.states {
-                want += 1;
-                if have.is_some_and(|h| h.iter().any(|x| x == s || self.like(x, s) >= THRESHOLD)) {
-                    got += 1;
+                let reached =
+                    have.is_some_and(|h| h.iter().any(|x| x == s || self.like(x, s) >= THRESHOLD));
+                let noise = !reached && self.noise(&i.label, s);
+                if !noise {
+                    want += 1;
+                    got += reached as usize;
                 }
+                states.push(StateReached {
+                    ingredient: i.label.clone(),
+                    state: s.clone(),
+                    reached,
+                    noise,
+                });
             }
         }
         let share = |a: usize, b: usize| if b == 0 { 1.0 } else { a as f64 / b as f64 };
-        (share(covered, items.len()), share(got, want))
+        (share(covered, items.len()), share(got, want), states)
     }
+}
+
+/// The units with `x` joining at unit `at` beside `anchor`: an input there,
+/// and an ingredient of every mixture holding the anchor from there on (and
+/// of the goal).
+fn join_beside(
+    units: &[UnitSpec],
+    goal: &ObjectSpec,
+    at: usize,
+    anchor: &str,
+    x: &ObjectSpec,
+) -> (Vec<UnitSpec>, ObjectSpec) {
+    let add = |o: &mut ObjectSpec| {
+        if o.ingredients.iter().any(|i| i == anchor) && !o.ingredients.contains(&x.label) {
+            o.ingredients.push(x.label.clone());
+        }
+    };
+    let mut rest = units.to_vec();
+    for (k, u) in rest.iter_mut().enumerate().skip(at) {
+        if k > at {
+            u.inputs.iter_mut().for_each(add);
+        }
+        u.outputs.iter_mut().for_each(add);
+    }
+    if !rest[at].inputs.iter().any(|i| adapt::same(i, x)) {
+        rest[at].inputs.push(x.clone());
+    }
+    let mut g = goal.clone();
+    add(&mut g);
+    (rest, g)
 }

@@ -9,6 +9,7 @@
 //! ingredients stand where the objects they replace stood ([`engine`]).
 
 pub mod adapt;
+pub mod category;
 pub mod dishes;
 pub mod engine;
 pub mod request;
@@ -29,4 +30,4 @@ pub const THRESHOLD: f32 = 0.75;
 pub const TYPE_THRESHOLD: f32 = 0.7;
 
 /// How many candidate dishes are adapted and reported.
-pub const CANDIDATES: usize = 4;
+pub const CANDIDATES: usize = 6;

@@ -123,6 +123,14 @@ impl Request {
             Some((t, rest)) => (Some(name_of(t)).filter(|t| !t.is_empty()), rest),
             None => (None, line),
         };
+        // Without its type a request cannot be answered as a cook would (a
+        // "banana pancake" is a pancake, not whatever dish fits best).
+        if dish_type.is_none() {
+            return Err(Error::Usage(format!(
+                "--ingredients: '{}' names no dish type; expected \"type: a, b (state), …\" (e.g. \"pancake: banana (mashed), flour, egg\")",
+                crate::error::excerpt(line.trim())
+            )));
+        }
         let mut ingredients = Vec::new();
         for item in list.split(',') {
             let item = item.trim();

@@ -1,0 +1,173 @@
+//! Food categories from WordNet 3.0 (`food-categories.tsv`, made by
+//! `scripts/make_food_categories.py`; WordNet 3.0 Copyright 2006 by
+//! Princeton University, used under its licence, whose notice heads the
+//! table): which objects a cook would swap (the same category and
+//! subcategory: cheddar for mozzarella, never cheese for potato), and which
+//! dish is of which kind (a frittata is an omelet, a muffin a bread).
+
+use rustc_hash::FxHashMap;
+use std::sync::OnceLock;
+
+/// One lemma's line of the table.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Entry {
+    /// The first lemma of its synset (`omelet` for `omelette`).
+    pub name: String,
+    /// The nearest category among its hypernyms (`cheese`, `vegetable`).
+    pub category: String,
+    /// The hypernym just below the category (`squash`), or empty.
+    pub sub: String,
+    /// Its hypernyms' first lemmas, nearest first, and its definition's genus.
+    pub kinds: Vec<String>,
+}
+
+/// Categories too wide to swap within: a flavorer may be salt, vanilla or
+/// garlic, a dish anything.
+const GENERIC: &[&str] = &["flavorer", "food", "foodstuff", "dish"];
+
+/// The table, parsed once.
+pub fn table() -> &'static FxHashMap<String, Entry> {
+    static T: OnceLock<FxHashMap<String, Entry>> = OnceLock::new();
+    T.get_or_init(|| {
+        let mut m = FxHashMap::default();
+        for line in include_str!("food-categories.tsv").lines() {
+            if line.starts_with('#') {
+                continue;
+            }
+            let f: Vec<&str> = line.split('\t').collect();
+            if f.len() < 5 {
+                continue;
+            }
+            m.insert(
+                f[0].to_string(),
+                Entry {
+                    name: f[1].to_string(),
+                    category: f[2].to_string(),
+                    sub: f[3].to_string(),
+                    kinds: f[4]
+                        .split(';')
+                        .filter(|k| !k.is_empty())
+                        .map(str::to_string)
+                        .collect(),
+                },
+            );
+        }
+        m
+    })
+}
+
+/// Singular guesses of a word, the word first.
+fn forms(w: &str) -> Vec<String> {
+    let mut v = vec![w.to_string()];
+    for (suf, rep) in [("ies", "y"), ("oes", "o"), ("es", ""), ("s", "")] {
+        if let Some(stem) = w.strip_suffix(suf)
+            && !stem.is_empty()
+        {
+            v.push(format!("{stem}{rep}"));
+        }
+    }
+    v
+}
+
+/// A label's entry: the label itself (or its singular), else its head noun's.
+pub fn of(label: &str) -> Option<&'static Entry> {
+    let t = table();
+    let label = label.trim().to_lowercase().replace(['-', '_'], " ");
+    for f in forms(&label) {
+        if let Some(e) = t.get(&f) {
+            return Some(e);
+        }
+    }
+    let head = label.split_whitespace().last()?;
+    forms(head).into_iter().find_map(|f| t.get(&f))
+}
+
+/// The category of a label as written in the answer: `category/sub`, or
+/// `unknown`.
+pub fn describe(label: &str) -> String {
+    match of(label) {
+        Some(e) if e.sub.is_empty() => e.category.replace('_', " "),
+        Some(e) => format!("{}/{}", e.category.replace('_', " "), e.sub),
+        None => "unknown".into(),
+    }
+}
+
+/// Whether a cook would use `a` in place of `b` (or the other way): the same
+/// category and subcategory, and not a generic one. Why not, otherwise.
+pub fn swappable(a: &str, b: &str) -> Result<(), String> {
+    // A FOON label WordNet does not know as a whole that starts with the
+    // other's word is a form of it (`egg white and yolk` for `egg`).
+    let whole = |l: &str| {
+        let l = l.trim().to_lowercase();
+        forms(&l).iter().any(|f| table().contains_key(f))
+    };
+    let first = |l: &str| l.split_whitespace().next().map(str::to_lowercase);
+    for (x, y) in [(a, b), (b, a)] {
+        if !whole(y)
+            && y.split_whitespace().count() > 1
+            && first(y).as_deref() == Some(&x.trim().to_lowercase())
+        {
+            return Ok(());
+        }
+    }
+    let (Some(x), Some(y)) = (of(a), of(b)) else {
+        return Err(format!(
+            "WordNet gives no food category for '{}'",
+            if of(a).is_none() { a } else { b }
+        ));
+    };
+    if x.name == y.name {
+        return Ok(());
+    }
+    if GENERIC.contains(&x.category.as_str()) {
+        return Err(format!("'{a}' is a {} with no narrower kind", x.category));
+    }
+    // Brown sugar for sugar: one is filed right under the other.
+    let nested = x.sub == y.name || y.sub == x.name;
+    if x.category != y.category || (x.sub != y.sub && !nested) {
+        return Err(format!(
+            "'{a}' is {}, '{b}' is {}",
+            describe(a),
+            describe(b)
+        ));
+    }
+    Ok(())
+}
+
+/// Whether a dish label is of a dish type by WordNet: the type's name is
+/// the dish's (or its head noun's) own or one of its kinds.
+pub fn of_kind(dish: &str, dish_type: &str) -> bool {
+    let Some(t) = of(dish_type) else {
+        return false;
+    };
+    let hit = |e: &Entry| e.name == t.name || e.kinds.iter().any(|k| *k == t.name);
+    // The label's own entry when WordNet has one (a spring roll is no
+    // bread roll), else its head noun's.
+    of(dish).is_some_and(hit)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_cook_swaps_within_a_kind_only() {
+        assert!(swappable("cheddar cheese", "mozzarella").is_ok());
+        assert!(swappable("brown sugar", "sugar").is_ok());
+        assert!(swappable("cheese", "potato").is_err());
+        assert!(swappable("vanilla", "lemon").is_err());
+        assert!(swappable("salt", "sugar").is_err());
+        assert!(swappable("baking powder", "onion powder").is_err());
+        assert!(swappable("pepper", "sweet pepper").is_err());
+        assert!(swappable("tomatoes", "tomato").is_ok());
+    }
+
+    #[test]
+    fn a_frittata_is_an_omelette_and_toast_a_bread() {
+        assert!(of_kind("frittata", "omelette"));
+        assert!(of_kind("bread toast", "bread"));
+        assert!(of_kind("dalgona coffee", "drinks"));
+        assert!(!of_kind("potato salad", "omelette"));
+        assert!(!of_kind("apple cake", "soup"));
+    }
+}
