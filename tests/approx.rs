@@ -171,6 +171,20 @@ fn every_shared_recipe_gets_an_executable_tree_or_a_reason() {
                 for u in &b.uncovered {
                     assert!(!u.why.is_empty());
                 }
+                // Issue 23's structural checks: substitutes of one WordNet
+                // kind, no unit whose outputs reach nothing.
+                for s in &b.substitutions {
+                    assert!(
+                        foon::approx::category::swappable(&s.to, &s.from).is_ok(),
+                        "{}: {} ← {} ({} ← {})",
+                        r.id,
+                        s.to,
+                        s.from,
+                        s.to_category,
+                        s.from_category
+                    );
+                }
+                assert!(b.dangling.is_empty(), "{}: {:?}", r.id, b.dangling);
             }
             None => assert!(
                 a.refusal.as_deref().is_some_and(|w| !w.is_empty()),
@@ -184,8 +198,10 @@ fn every_shared_recipe_gets_an_executable_tree_or_a_reason() {
         "{trees} trees of {}",
         recipes.len()
     );
+    // Honest coverage: an ingredient with no substitute of its kind is
+    // uncovered rather than stood in for (0.94 before issue 23, 0.85 after).
     let mean = coverage / recipes.len() as f64;
-    assert!(mean >= 0.9, "mean coverage {mean:.3}");
+    assert!(mean >= 0.8, "mean coverage {mean:.3}");
 }
 
 #[test]
@@ -264,10 +280,17 @@ fn hand_written_recipes_of_types_the_foon_has_and_lacks() {
     let rice = Request::from_line("rice: rice, green pea, carrot (diced), egg, soy sauce").unwrap();
     let a = answer(&data, &inputs, &rice);
     let best = a.best().expect("a rice tree");
-    assert!(best.dish.label.contains("rice"), "{}", best.dish.label);
+    // A rice dish of the FOON (onigiri counts: WordNet does not know it, its
+    // rice makes it one).
+    assert!(
+        a.type_note.contains(&format!("{} (", best.dish.label)),
+        "{} not in {}",
+        best.dish.label,
+        a.type_note
+    );
     assert!(best.executable());
-    // A casserole: no such dish type in the FOON; every dish is considered
-    // and the note says so.
+    // A casserole: no such dish type in the FOON: a refusal that says so,
+    // not a dish of another kind (issue 23).
     let casserole = Request::from_line("casserole: potato (sliced), cheese, onion, cream").unwrap();
     let a = answer(&data, &inputs, &casserole);
     assert!(
@@ -275,8 +298,65 @@ fn hand_written_recipes_of_types_the_foon_has_and_lacks() {
         "{}",
         a.type_note
     );
-    let best = a.best().expect("a tree from another type");
-    assert!(best.executable());
+    assert!(a.best().is_none());
+    assert!(
+        a.refusal
+            .as_deref()
+            .is_some_and(|r| r.contains("no casserole dish")),
+        "{:?}",
+        a.refusal
+    );
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn the_issues_pancake_and_pasta_get_their_kind_or_a_reason() {
+    let dir = common::shared_data();
+    let inputs = Inputs::dir(&dir);
+    let data = Dataset::load(&inputs).unwrap();
+    // A pancake: the FOON's pancake, or a refusal naming why; never its
+    // batter or a dish of another kind.
+    let pancake =
+        Request::from_line("pancake: banana (mashed), flour, egg, milk, butter, maple syrup")
+            .unwrap();
+    let a = answer(&data, &inputs, &pancake);
+    match a.best() {
+        Some(b) => assert!(b.dish.label.ends_with("pancake"), "{}", b.dish.label),
+        None => assert!(
+            a.refusal.as_deref().is_some_and(|r| r.contains("pancake")),
+            "{:?}",
+            a.refusal
+        ),
+    }
+    // Pasta: a dish WordNet files under pasta, no salad; spaghetti in the
+    // dish or said to be missing, with the reason.
+    let pasta = Request::from_line(
+        "pasta: spaghetti, tomato (chopped), garlic (minced), olive oil, parmesan cheese (grated)",
+    )
+    .unwrap();
+    let a = answer(&data, &inputs, &pasta);
+    let b = a.best().expect("a pasta dish");
+    assert!(
+        foon::approx::category::of_kind(&b.dish.label, "pasta"),
+        "{}",
+        b.dish.label
+    );
+    assert!(!b.dish.label.contains("salad"));
+    assert!(
+        b.goal.ingredients.iter().any(|i| i == "spaghetti")
+            || b.uncovered
+                .iter()
+                .any(|u| u.ingredient == "spaghetti" && !u.why.is_empty()),
+        "{:?} {:?}",
+        b.goal.ingredients,
+        b.uncovered
+    );
+    // garlic is never an onion again.
+    assert!(
+        !b.substitutions
+            .iter()
+            .any(|s| s.to == "garlic" && s.from == "onion")
+    );
 }
 
 #[test]

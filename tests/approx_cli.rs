@@ -223,14 +223,17 @@ fn the_svg_rings_the_substituted_objects() {
     let o = foon(&[
         "approx",
         "--ingredients",
-        "salad: tomato (sliced), zucchini",
+        "salad: cherry tomato (sliced), cucumber",
         "--format",
         "svg",
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let svg = stdout(&o);
     roxmltree::Document::parse(&svg).expect("well-formed SVG");
-    assert!(svg.contains("substituted: zucchini ← cucumber"), "{svg}");
+    // Zucchini for cucumber is no longer a substitution (issue 23: squash
+    // and cucumber are of different WordNet kinds); cherry tomato for
+    // tomato is.
+    assert!(svg.contains("substituted: cherry tomato ← tomato"), "{svg}");
     let marked = svg.matches(r#"class="object substituted""#).count();
     assert!(marked >= 1, "no ringed object");
     // Every ringed object is a zucchini one; no other is ringed.
@@ -244,7 +247,7 @@ fn the_svg_rings_the_substituted_objects() {
             .unwrap();
         assert_eq!(
             part.starts_with(" substituted"),
-            title.starts_with("zucchini"),
+            title.starts_with("cherry tomato"),
             "{title}"
         );
     }
@@ -300,6 +303,10 @@ fn approx_errors() {
         (
             &["--ingredients", "salad:"],
             "--ingredients lists no ingredient; expected \"type: a, b (state), …\"",
+        ),
+        (
+            &["--ingredients", "banana pancake"],
+            "--ingredients: 'banana pancake' names no dish type; expected \"type: a, b (state), …\" (e.g. \"pancake: banana (mashed), flour, egg\")",
         ),
         (
             &["--ingredients", "salad: a (b"],

@@ -216,7 +216,7 @@ fn check_says_which_foon_it_judged_against() {
     // consolidate and approx say it too.
     let o = foon(&["consolidate", &tree]);
     assert!(err(&o).contains("the trees judged against the embedded example"));
-    let o = foon(&["approx", "--ingredients", "beet, vinegar"]);
+    let o = foon(&["approx", "--ingredients", "salad: beet, vinegar"]);
     assert!(
         err(&o).contains("the recipe judged against the embedded example"),
         "{}",

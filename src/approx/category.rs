@@ -140,7 +140,7 @@ pub fn of_kind(dish: &str, dish_type: &str) -> bool {
     let Some(t) = of(dish_type) else {
         return false;
     };
-    let hit = |e: &Entry| e.name == t.name || e.kinds.iter().any(|k| *k == t.name);
+    let hit = |e: &Entry| e.name == t.name || e.kinds.contains(&t.name);
     // The label's own entry when WordNet has one (a spring roll is no
     // bread roll), else its head noun's.
     of(dish).is_some_and(hit)
