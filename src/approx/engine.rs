@@ -569,7 +569,7 @@ impl<'a> Approximator<'a> {
             );
         };
         let tp = self.sim.phrase(t);
-        let t = crate::error::excerpt(t);
+        let shown = crate::error::excerpt(t);
         let mut scored: Vec<(usize, f32)> = self
             .dishes()
             .iter()
@@ -607,7 +607,7 @@ impl<'a> Approximator<'a> {
                 .map(|&(i, s)| format!("{} ({s:.2})", self.dishes()[i].dish.label))
                 .collect();
             let note = format!(
-                "the FOON has no {t} dish (by WordNet's kinds; the closest by the word model: {})",
+                "the FOON has no {shown} dish (by WordNet's kinds; the closest by the word model: {})",
                 near.join(", ")
             );
             return (Vec::new(), note, FxHashMap::default());
@@ -617,7 +617,7 @@ impl<'a> Approximator<'a> {
             .map(|&(i, s)| format!("{} ({s:.2})", self.dishes()[i].dish.label))
             .collect();
         let note = format!(
-            "{t} dishes of the FOON: {}",
+            "{shown} dishes of the FOON: {}",
             crate::util::words::bounded(names.iter(), 8, ", ")
         );
         let scores = typed.iter().copied().collect();
