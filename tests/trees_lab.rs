@@ -468,3 +468,66 @@ fn an_ingredient_written_as_a_state_becomes_an_ingredient() {
             .any(|o| o.label == "blender" && o.ingredients.iter().any(|i| i == "banana"))
     }));
 }
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_blend_that_changes_nothing_makes_the_product_the_later_pour_takes() {
+    // The blind judge (seed 2830): blends that give the blender back as it
+    // was, so the drink is never blended. Before this repair the blend was
+    // dropped as a unit nothing needs and the smoothie bought.
+    let d = tempfile::tempdir().unwrap();
+    let path = d.path().join("t.json");
+    std::fs::write(
+        &path,
+        r#"[
+ {"input_nodes":[{"label":"strawberry","states":["sliced"],"container":"cutting board"},{"label":"blender","ingredients":["milk"]}],"motion_node":"pour","output_nodes":[{"label":"blender","ingredients":["milk","strawberry"]}]},
+ {"input_nodes":[{"label":"blender","ingredients":["milk","strawberry"]}],"motion_node":"blend","output_nodes":[{"label":"blender","ingredients":["milk","strawberry"]}]},
+ {"input_nodes":[{"label":"smoothie","states":["liquid"],"container":"blender"},{"label":"glass"}],"motion_node":"pour","output_nodes":[{"label":"smoothie","states":["liquid"],"container":"glass"},{"label":"glass","ingredients":["smoothie"]}]}
+]"#,
+    )
+    .unwrap();
+    let checker = lab_checker();
+    let t = checker.read(&Input::Path(path)).unwrap();
+    let r = checker.repair(&t, None);
+    assert!(r.succeeded(), "{:?}", r.check.faults);
+    let blend = r
+        .tree
+        .units
+        .iter()
+        .find(|u| u.motion_node == "blend")
+        .expect("the blend stays");
+    assert!(
+        blend.output_nodes.iter().any(|o| o.label == "smoothie"
+            && o.container.as_deref() == Some("blender")
+            && o.ingredients.iter().any(|i| i == "strawberry")),
+        "{:?}",
+        blend.output_nodes
+    );
+    let at_hand: Vec<String> = r.check.at_hand.iter().map(|o| o.label.clone()).collect();
+    assert!(!at_hand.iter().any(|l| l == "smoothie"), "{at_hand:?}");
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_blend_that_changes_nothing_before_the_pulse_that_blends_goes() {
+    // 1/00a9331933.json: a blend gives the blender back as it took it, and
+    // the pulse after it takes that blender and makes the mango blended.
+    let checker = lab_checker();
+    let t = checker
+        .read(&Input::Path(generated().join("1/00a9331933.json")))
+        .unwrap();
+    let r = checker.repair(&t, None);
+    let key = |o: &foon::ObjectSpec| foon::check::spelling::object_key(o);
+    for u in &r.tree.units {
+        let same = !u.output_nodes.is_empty()
+            && u.output_nodes
+                .iter()
+                .all(|o| u.input_nodes.iter().any(|i| key(i) == key(o)));
+        assert!(
+            !(same && u.motion_node == "blend"),
+            "a blend that changes nothing stays"
+        );
+    }
+    assert!(r.tree.units.iter().any(|u| u.motion_node == "pulse"));
+    assert!(r.check.executable(), "{:?}", r.check.why_not());
+}

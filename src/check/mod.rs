@@ -12,6 +12,7 @@ pub mod plan;
 pub mod recipe_use;
 pub mod reference;
 pub mod repair;
+pub mod repair_blend;
 pub mod repair_left;
 pub mod repair_motion;
 pub mod repair_noop;

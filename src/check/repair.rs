@@ -144,6 +144,10 @@ pub fn repair(t: &TreeFile, rc: RepairContext) -> Repair {
     let rounds = (4 * t.units.len() + 16).min(MAX_FIXES);
     let mut c = check(&tree, rc.cx);
     let mut renamed = Vec::new();
+    // First, so that a blend that never blends is not dropped as a unit
+    // nothing needs with its product bought; again last, for blends the
+    // fixes left changing nothing.
+    crate::check::repair_blend::make_blends_blend(&mut tree, &mut c, rc, &mut fixes, &mut renamed);
     for _ in 0..rounds {
         let mut fixed = false;
         // Fixes that join the tree up come first; drops last, since a unit
@@ -198,6 +202,7 @@ pub fn repair(t: &TreeFile, rc: RepairContext) -> Repair {
         }
         c = check(&tree, rc.cx);
     }
+    crate::check::repair_blend::make_blends_blend(&mut tree, &mut c, rc, &mut fixes, &mut renamed);
     crate::check::repair_noop::wire_around(&mut tree, &mut c, rc, &mut fixes);
     Repair {
         before,

@@ -49,14 +49,28 @@ pub fn wire_around(t: &mut TreeFile, c: &mut TreeCheck, rc: RepairContext, fixes
         // salad's only toss), unless the motion is one the FOON moves
         // things with (a pour, a pick-and-place).
         let alone = t.units.iter().filter(|v| motion(v) == m).count() == 1;
-        if alone && !model.moves_things(&m) {
+        if alone && !model.moves_things(&m) && !model.makes_products(&m) {
             continue;
         }
         if model.makes_products(&m) {
-            let other =
-                t.units.iter().enumerate().any(|(j, v)| {
-                    j != k && model.makes_products(&motion(v)) && !changes_nothing(v)
-                });
+            // Another unit does the blending: one of the same kind, or a
+            // later one that takes this unit's vessel and changes it (the
+            // pulse after a blend that gave the blender back as it was).
+            let vessels: Vec<_> = u
+                .output_nodes
+                .iter()
+                .filter(|o| !o.ingredients.is_empty())
+                .map(object_key)
+                .collect();
+            let other = t.units.iter().enumerate().any(|(j, v)| {
+                j != k
+                    && !changes_nothing(v)
+                    && (model.makes_products(&motion(v))
+                        || (j > k
+                            && v.input_nodes
+                                .iter()
+                                .any(|i| vessels.contains(&object_key(i)))))
+            });
             if !other {
                 continue;
             }
