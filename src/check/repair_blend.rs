@@ -16,6 +16,9 @@ use crate::util::intern::normalize;
 use super::repair::{Fix, RepairContext};
 use super::repair_noop::changes_nothing;
 
+/// Blends tried at most, each with a check of the whole tree.
+const MAX_TRIES: usize = 16;
+
 fn motion(m: &str) -> String {
     let m = normalize(m);
     m.strip_suffix('*').unwrap_or(&m).to_string()
@@ -66,7 +69,13 @@ pub fn make_blends_blend(
     fixes: &mut Vec<Fix>,
     renamed: &mut Vec<(ObjectSpec, ObjectSpec)>,
 ) {
+    // Each try checks the whole tree again: bounded, for trees of thousands
+    // of units.
+    let mut tries = 0;
     for k in 0..t.units.len() {
+        if tries >= MAX_TRIES {
+            break;
+        }
         let u = &t.units[k];
         if !rc.cx.model.makes_products(&motion(&u.motion_node)) || !changes_nothing(u) {
             continue;
@@ -96,6 +105,7 @@ pub fn make_blends_blend(
             ingredients: vec![product.label.clone()],
             ..vessel.clone()
         };
+        tries += 1;
         let old = object_key(&vessel);
         let mut next = t.clone();
         let outs = &mut next.units[k].output_nodes;
