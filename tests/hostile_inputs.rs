@@ -151,8 +151,11 @@ fn an_object_of_very_many_lines_is_read_in_linear_time() {
         "{}S\ts7\nS\ts40\n",
         (0..50).map(|i| format!("S\ts{i}\n")).collect::<String>()
     );
+    // About 1 s of CPU each in a debug build; the quadratic reader took
+    // minutes there. The bound is loose because a loaded machine (CI beside
+    // other builds) stretched 1 s of CPU past 10 s of wall time.
     let bounds = Bounds {
-        time: Duration::from_secs(10),
+        time: Duration::from_secs(40),
         ..Bounds::default()
     };
     for (what, text) in [
