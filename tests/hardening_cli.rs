@@ -55,9 +55,10 @@ fn a_unit_of_thousands_of_vanishing_ingredients_gives_a_linear_report() {
         let mut args = vec!["check", "--tree", &path];
         args.extend_from_slice(extra);
         let r = run(&args, None, &quick());
-        // Faults found: 1; repaired into a sound tree: 0.
-        let want = if extra.contains(&"--repair") { 0 } else { 1 };
-        assert_eq!(r.code, Some(want), "{extra:?}: {}", r.stderr);
+        // Faults found: 1. Repaired: 1 too, against the embedded example,
+        // whose `mix` never makes anything `mixed` (the faults left are
+        // listed).
+        assert_eq!(r.code, Some(1), "{extra:?}: {}", r.stderr);
         // Every fault once (1,200 of them) at about 150 bytes, and the
         // object whole a few times: well under 1 MB.
         assert!(
