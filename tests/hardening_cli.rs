@@ -908,7 +908,7 @@ fn the_text_answer_of_a_wide_chain_stays_within_the_memory_limit() {
 /// Item 4, the command's half: `experiment --goals` with a goal label of
 /// 2,000,000 characters spent 18.8 s in the closest-label suggestion and
 /// ignored Ctrl-C meanwhile. Interrupted half a second in, it ends within
-/// 3 s (130, or 0 when it was already done).
+/// seconds (130, or 0 when it was already done).
 #[test]
 fn an_experiment_on_a_huge_goal_label_stops_at_ctrl_c() {
     let t = tempfile::tempdir().unwrap();
@@ -936,8 +936,10 @@ fn an_experiment_on_a_huge_goal_label_stops_at_ctrl_c() {
         }
         std::thread::sleep(std::time::Duration::from_millis(20));
     };
+    // Under 1 s on an idle machine; 3.7 s was seen beside other builds on
+    // the 2 cores, so the bound is loose (the defect was 18.8 s).
     assert!(
-        signalled.elapsed() < std::time::Duration::from_secs(3),
+        signalled.elapsed() < std::time::Duration::from_secs(8),
         "{:?}",
         signalled.elapsed()
     );
