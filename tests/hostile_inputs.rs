@@ -483,9 +483,10 @@ fn converting_to_json_is_bounded_and_within_the_limit() {
         .unwrap()
         .len();
     // The graph (under 3 bytes a byte of text) and the JSON text beside the
-    // process's own 8 MB, not a tree of every unit's strings as well (70 MB
-    // at 20 000 units, 3.4 GB at 1M, before).
-    let bound = 3 * text + json + (8 << 20);
+    // process's own 10 MB (`foon --version` holds 8.9 MB in a debug build,
+    // which grows with the binary), not a tree of every unit's strings as
+    // well (70 MB at 20 000 units, 3.4 GB at 1M, before).
+    let bound = 3 * text + json + (10 << 20);
     assert!(
         out.hwm < bound,
         "peak {:.1} MB, bound {:.1} MB",

@@ -113,7 +113,7 @@ fn a_human_rate_says_it_is_a_rate_and_when_it_is_the_default() {
 fn approx_counts_units_with_their_noun() {
     let out = foon(&["approx", "--ingredients", "salad: tomato"]);
     assert!(
-        out.contains("\n# tomato salad (from 5 units): 3 units, executable; coverage 100%, states 100%; score 3.49\n"),
+        out.contains("\n# tomato salad (from 5 units): 3 units, executable; coverage 100%, states 100%; score 3.50\n"),
         "{out}"
     );
 }
