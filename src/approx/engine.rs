@@ -805,17 +805,7 @@ impl<'a> Approximator<'a> {
                 !u.inputs.iter().any(|i| self.is_food(i))
                     && u.outputs.iter().any(|o| self.is_food(o))
             })
-            .map(|u| {
-                format!(
-                    "{} → {}",
-                    u.motion,
-                    u.outputs
-                        .iter()
-                        .map(|o| o.label.as_str())
-                        .collect::<Vec<_>>()
-                        .join(", ")
-                )
-            })
+            .map(motion_and_outputs)
             .collect();
         // A transfer left moving nothing goes, the vessel going on as it was.
         let bypassed = adapt::bypass_empty(units.clone(), |o| self.is_food(o));
@@ -830,17 +820,7 @@ impl<'a> Approximator<'a> {
         let dangling: Vec<String> = units
             .iter()
             .filter(|u| !needed.contains(u))
-            .map(|u| {
-                format!(
-                    "{} → {}",
-                    u.motion,
-                    u.outputs
-                        .iter()
-                        .map(|o| o.label.as_str())
-                        .collect::<Vec<_>>()
-                        .join(", ")
-                )
-            })
+            .map(motion_and_outputs)
             .collect();
         let in_dish: FxHashSet<String> = goal
             .ingredients
@@ -1338,4 +1318,10 @@ fn join_beside(
     let mut g = goal.clone();
     add(&mut g);
     (rest, g)
+}
+
+/// A unit as the report names it: `motion → output, output`.
+fn motion_and_outputs(u: &UnitSpec) -> String {
+    let outputs: Vec<&str> = u.outputs.iter().map(|o| o.label.as_str()).collect();
+    format!("{} → {}", u.motion, outputs.join(", "))
 }
