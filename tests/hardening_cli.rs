@@ -1094,3 +1094,93 @@ fn experiment_report_stays_within_the_memory_limit() {
         }
     }
 }
+
+/// A chain of `n` units `c{i} (done) -> mix -> c{i+1} (done)`, `c0` in the
+/// kitchen and `c{n}` the goal.
+fn chain(dir: &Path, n: usize) -> String {
+    let data = dir.join(format!("chain{n}"));
+    std::fs::create_dir_all(&data).unwrap();
+    let mut foon = String::new();
+    for i in 0..n {
+        foon += &format!("//\nO\tc{i}\nS\tdone\nM\tmix\nO\tc{}\nS\tdone\n", i + 1);
+    }
+    write(&data, "FOON.txt", &foon);
+    write(&data, "motion.txt", "mix\t0.9\n");
+    write(&data, "utensils.txt", "");
+    let one = |l: String| serde_json::to_string(&json!([obj(&l, &["done"], vec![])])).unwrap();
+    write(&data, "kitchen.json", &one("c0".into()));
+    write(&data, "goal_nodes.json", &one(format!("c{n}")));
+    data.display().to_string()
+}
+
+/// Issue 27, hostile pass: a 65,536-character agent name panicked in the
+/// table's padding ("Formatting argument out of range"); a name is at most
+/// 64 characters, and the message quotes at most 80 of it.
+#[test]
+fn an_agent_name_past_64_characters_is_a_usage_error() {
+    let d = std::env::var("FOON_DATA").unwrap_or_else(|_| "/work/shared/foon".into());
+    let long = "g".repeat(65_536);
+    let r = run(
+        &["schedule", "--data", &d, "--goal", "ice", "--agents", &long],
+        None,
+        &quick(),
+    );
+    r.expect(2, "error: --agents");
+    assert!(r.stderr.contains("at most 64"), "{}", r.stderr);
+    assert!(r.stderr.len() < 300, "{}", r.stderr.len());
+    let ok = "g".repeat(64);
+    run(
+        &["schedule", "--data", &d, "--goal", "ice", "--agents", &ok],
+        None,
+        &quick(),
+    )
+    .expect(0, "");
+}
+
+/// Issue 27, hostile pass: a chain of 10,000 units overflowed the stack
+/// (the walk over trees and the schedule's search go a call deeper per
+/// unit) after 30-50 s; a tree past 1,000 units is refused at once, with
+/// the bound named, whether the tree is searched for or given.
+#[test]
+fn a_schedule_of_more_than_1000_units_is_refused_quickly() {
+    let t = tempfile::tempdir().unwrap();
+    let d = chain(t.path(), 1001);
+    for extra in [&[][..], &["--algorithm", "gbfs-inputs"][..]] {
+        let mut args = vec![
+            "schedule", "--data", &d, "--goal", "c1001", "--agents", "a,b",
+        ];
+        args.extend_from_slice(extra);
+        let r = run(&args, None, &quick());
+        r.expect(2, "error: the tree to schedule has more than 1000 units");
+        assert!(
+            r.elapsed < std::time::Duration::from_secs(5),
+            "{:?}",
+            r.elapsed
+        );
+    }
+}
+
+/// Issue 27, hostile pass: schedule ignored `--memory-limit`; its estimate
+/// is now checked before the search.
+#[test]
+fn a_schedule_is_refused_under_a_memory_limit_too_low() {
+    let t = tempfile::tempdir().unwrap();
+    let d = chain(t.path(), 1000);
+    let r = run(
+        &[
+            "schedule",
+            "--data",
+            &d,
+            "--goal",
+            "c1000",
+            "--agents",
+            "a,b",
+            "--memory-limit",
+            "15",
+        ],
+        None,
+        &quick(),
+    );
+    r.expect(2, "error: ");
+    assert!(r.stderr.contains("a schedule needs about"), "{}", r.stderr);
+}

@@ -23,12 +23,18 @@ impl Dataset {
                 "a schedule needs at least one agent".into(),
             ));
         }
-        Ok(crate::kitchen::schedule::run(
-            &self.problem,
-            &goals,
-            rates,
-            req,
-        ))
+        self.check_memory(
+            "a schedule",
+            crate::kitchen::schedule::memory_bytes(&self.problem),
+        )?;
+        crate::kitchen::schedule::run(&self.problem, &goals, rates, req).map_err(|_| {
+            crate::Error::Usage(format!(
+                "the tree to schedule has more than {} units: a schedule takes at most {} \
+                 (schedule a part of it: a goal nearer the kitchen)",
+                crate::kitchen::schedule::MAX_UNITS,
+                crate::kitchen::schedule::MAX_UNITS
+            ))
+        })
     }
 
     /// The units of the tree `algorithm` finds for `goals` (sound mode; a
@@ -100,6 +106,11 @@ impl Dataset {
 /// few, and the search's work per node grows with each one.
 pub const MAX_AGENTS: usize = 8;
 
+/// The longest agent name, in characters: a name is a label in a table
+/// and a chart, and a column padded to a huge one would be output no limit
+/// foresaw.
+pub const MAX_AGENT_NAME: usize = 64;
+
 /// The largest node budget of a schedule: about ten minutes of search.
 pub const MAX_NODES: u64 = 100_000_000;
 
@@ -168,6 +179,13 @@ impl ScheduleAsk {
                 return Err(usage(format!(
                     "--agents {:?}: expected names separated by commas",
                     short(&self.agents)
+                )));
+            }
+            let chars = name.chars().count();
+            if chars > MAX_AGENT_NAME {
+                return Err(usage(format!(
+                    "--agents {:?}: a name of {chars} characters; at most {MAX_AGENT_NAME}",
+                    short(name)
                 )));
             }
             if agents.iter().any(|a| a.name == name) {

@@ -29,6 +29,23 @@ use solve::{Budget, CANNOT, Instance, Solved};
 use std::time::Instant;
 use trees::Choice;
 
+/// The most units a tree to schedule may hold: the walk over trees and the
+/// schedule's search go one call deeper per unit (docs/limits.md).
+pub const MAX_UNITS: usize = 1_000;
+
+/// A tree past [`MAX_UNITS`] units: refused, not scheduled.
+#[derive(Clone, Copy, Debug)]
+pub struct TooLarge;
+
+/// The memory a schedule of `p` may take, in bytes, before it starts: the
+/// trees' walk keeps a list of open objects per level and the schedule's
+/// search a state per placed unit, so it grows with the square of the
+/// units a tree can hold (the runnable units, at most [`MAX_UNITS`]).
+pub fn memory_bytes(p: &Problem) -> u64 {
+    let n = p.foon.unit_ids().count().min(MAX_UNITS) as u64;
+    n * n * 16 + n * 4096 + (1 << 20)
+}
+
 /// The search nodes a schedule may spend unless told otherwise: the
 /// shared goals need far fewer (docs/benchmarks.md), and this many end
 /// within seconds in a release build.
@@ -152,7 +169,7 @@ pub fn run(
     goals: &[(ObjId, ObjectSpec)],
     rates: &Rates,
     req: &Request,
-) -> ScheduleAnswer {
+) -> Result<ScheduleAnswer, TooLarge> {
     let start = Instant::now();
     let mut ids: Vec<ObjId> = Vec::new();
     let mut specs = Vec::new();
@@ -163,14 +180,14 @@ pub fn run(
         }
     }
     let _polling = crate::util::interrupt::polling();
-    let outcome = outcome(p, &ids, rates, req);
-    ScheduleAnswer {
+    let outcome = outcome(p, &ids, rates, req)?;
+    Ok(ScheduleAnswer {
         goals: specs,
         agents: req.agents.clone(),
         joint: req.tree == TreeChoice::Best,
         outcome,
         seconds: start.elapsed().as_secs_f64(),
-    }
+    })
 }
 
 /// Each unit's duration on each agent, [`CANNOT`] where the agent cannot
@@ -205,7 +222,30 @@ impl Durations<'_> {
     }
 }
 
-fn outcome(p: &Problem, goals: &[ObjId], rates: &Rates, req: &Request) -> ScheduleOutcome {
+/// Schedules as [`run`] does; [`TooLarge`] for a tree past [`MAX_UNITS`].
+fn outcome(
+    p: &Problem,
+    goals: &[ObjId],
+    rates: &Rates,
+    req: &Request,
+) -> Result<ScheduleOutcome, TooLarge> {
+    if let TreeChoice::Given(units) = &req.tree
+        && units.len() > MAX_UNITS
+    {
+        return Err(TooLarge);
+    }
+    let mut too_large = false;
+    let o = outcome_of(p, goals, rates, req, &mut too_large);
+    if too_large { Err(TooLarge) } else { Ok(o) }
+}
+
+fn outcome_of(
+    p: &Problem,
+    goals: &[ObjId],
+    rates: &Rates,
+    req: &Request,
+    too_large: &mut bool,
+) -> ScheduleOutcome {
     let reach = Reachability::compute(p);
     let dur = Durations {
         p,
@@ -267,6 +307,19 @@ fn outcome(p: &Problem, goals: &[ObjId], rates: &Rates, req: &Request) -> Schedu
                     .collect();
                 return ScheduleOutcome::Unschedulable(cannot);
             }
+            // The fewest units any tree of the goals holds is at least its
+            // longest chain of makers: refused before the walk when past
+            // the bound, as the walk would find only slowly.
+            let one = |u: UnitId| if fastest(u) == CANNOT { CANNOT } else { 1 };
+            let depth = trees::earliest(p, &reach, &one);
+            if goals
+                .iter()
+                .filter(|g| !p.in_kitchen(**g))
+                .any(|g| depth.get(g).is_some_and(|&d| d > MAX_UNITS as u64))
+            {
+                *too_large = true;
+                return ScheduleOutcome::OutOfBudget { nodes: 0 };
+            }
             let mut best: Option<(Choice, Instance, Vec<String>, Solved)> = None;
             let best_makespan = std::cell::Cell::new(CANNOT);
             let mut trees_done = 0usize;
@@ -324,6 +377,7 @@ fn outcome(p: &Problem, goals: &[ObjId], rates: &Rates, req: &Request) -> Schedu
                     break;
                 }
             }
+            *too_large = budget.too_large;
             let proven = complete;
             match best {
                 Some((choice, inst, names, s)) => {

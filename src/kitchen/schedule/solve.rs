@@ -50,6 +50,9 @@ pub struct Budget {
     pub visited: u64,
     /// Whether the budget ran out or the search was interrupted.
     pub stopped: bool,
+    /// Whether a tree grew past [`super::MAX_UNITS`] units (the search
+    /// then stopped).
+    pub too_large: bool,
     poll: Poll,
 }
 
@@ -60,6 +63,7 @@ impl Budget {
             nodes,
             visited: 0,
             stopped: false,
+            too_large: false,
             poll: Poll::new(),
         }
     }

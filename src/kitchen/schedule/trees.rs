@@ -136,6 +136,14 @@ fn walk(
         }
         return;
     };
+    // One more unit would pass the bound: the walk and the schedule's
+    // search go one call deeper per unit, so the stack bounds the tree.
+    if c.units.len() >= super::MAX_UNITS {
+        budget.too_large = true;
+        budget.stopped = true;
+        *stop = true;
+        return;
+    }
     if cut(c) {
         return;
     }
