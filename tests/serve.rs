@@ -1179,3 +1179,40 @@ fn a_schedule_is_exactly_foon_schedule_and_its_picture_the_commands_svg() {
         assert_fails(&s.get(path), 400, says, path);
     }
 }
+
+/// Issue 27, hostile pass: 12 connections that each sent a search's head
+/// and one byte of its 20-byte body held a search's share of the memory
+/// limit each while the body never came, so a complete search waited 20 s
+/// and got 503. The body is now read before the share is taken, within
+/// 5 s (408 past it).
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn slow_bodies_hold_no_share_of_the_memory_limit() {
+    use std::io::{Read, Write};
+    let data = common::shared_data();
+    let s = Server::start(&["--data", data.to_str().unwrap(), "--memory-limit", "200"]);
+    let head = "POST /api/search HTTP/1.1\r\nHost: localhost\r\nContent-Type: application/json\r\nContent-Length: 20\r\n\r\n{";
+    let mut held = Vec::new();
+    for _ in 0..12 {
+        let mut c = std::net::TcpStream::connect(s.addr).unwrap();
+        c.write_all(head.as_bytes()).unwrap();
+        held.push(c);
+    }
+    std::thread::sleep(std::time::Duration::from_millis(300));
+    let asked = std::time::Instant::now();
+    let r = s.post("/api/search", "{\"goal\": \"ice\"}");
+    assert_eq!(r.status, 200, "{r:?}");
+    assert!(
+        asked.elapsed() < std::time::Duration::from_secs(2),
+        "{:?}",
+        asked.elapsed()
+    );
+    // A body that never comes is cut off with 408.
+    let mut answer = Vec::new();
+    held[0]
+        .set_read_timeout(Some(std::time::Duration::from_secs(10)))
+        .unwrap();
+    let _ = held[0].read_to_end(&mut answer);
+    let answer = String::from_utf8_lossy(&answer);
+    assert!(answer.starts_with("HTTP/1.1 408"), "{answer:?}");
+}

@@ -27,6 +27,11 @@ use tokio::sync::Semaphore;
 
 /// The largest request body: a kitchen of some thousand objects fits.
 pub const BODY_BYTES: usize = 4 << 20;
+
+/// The time a request's body may take to arrive once its head has: a
+/// kitchen of [`BODY_BYTES`] comes in well under a second on any link a
+/// page is served over (docs/serve.md).
+pub const BODY_TIME: Duration = Duration::from_secs(5);
 /// The longest a request may wait for a free core.
 pub const QUEUE_TIME: Duration = Duration::from_secs(20);
 /// The longest one piece of work (a search, an experiment) may take, by
@@ -276,6 +281,40 @@ async fn admit(
         Some(n) => n,
         None => BODY_BYTES as u64,
     });
+    // The body is read before its share is taken: a client that sends it
+    // slowly would otherwise hold a search's share while it trickles in.
+    // A body declared over the bound is left to the limit layers (413).
+    let body = if body > 0 && body <= BODY_BYTES as u64 {
+        let (parts, b) = request.into_parts();
+        let read = tokio::time::timeout(BODY_TIME, axum::body::to_bytes(b, BODY_BYTES));
+        let bytes = match read.await {
+            Ok(Ok(bytes)) => bytes,
+            // Past the bound (a body of no declared length), or the
+            // client went.
+            Ok(Err(_)) => {
+                return Fail {
+                    status: StatusCode::PAYLOAD_TOO_LARGE,
+                    message: format!("the request's body is over {} MiB", BODY_BYTES >> 20),
+                }
+                .into_response();
+            }
+            Err(_) => {
+                return Fail {
+                    status: StatusCode::REQUEST_TIMEOUT,
+                    message: format!(
+                        "the request's body did not arrive within {} s",
+                        BODY_TIME.as_secs()
+                    ),
+                }
+                .into_response();
+            }
+        };
+        let n = bytes.len() as u64;
+        request = axum::extract::Request::from_parts(parts, axum::body::Body::from(bytes));
+        n
+    } else {
+        body
+    };
     let ticket = Ticket::default();
     let need = s.need(request.uri().path(), body.min(BODY_BYTES as u64));
     if let Err(f) = s
