@@ -247,6 +247,17 @@ impl ObjectDraft {
         }
     }
 
+    /// Adds each of `states` once, `None` at the first `None`. Like
+    /// [`Self::add_ingredients`], a set tells repeats on long lists
+    /// ([`Self::add_state`] per state was quadratic in an object's states).
+    pub fn add_states(&mut self, states: impl Iterator<Item = Option<Sym>>) -> Option<()> {
+        let mut seen = rustc_hash::FxHashSet::default();
+        for s in states {
+            push_once(&mut self.states, &mut seen, s?);
+        }
+        Some(())
+    }
+
     /// Adds each of `ingredients` once, `None` at the first `None`. Repeats
     /// are told by a scan up to 32 and by a set past that ([`Self::add_ingredient`]
     /// scans, which for thousands of ingredients was quadratic).
@@ -696,9 +707,7 @@ impl ObjectSpec {
 
     fn draft_with(&self, mut sym: impl FnMut(&str) -> Option<Sym>) -> Option<ObjectDraft> {
         let mut d = ObjectDraft::new(sym(&self.label)?);
-        for s in &self.states {
-            d.add_state(sym(s)?);
-        }
+        d.add_states(self.states.iter().map(|s| sym(s)))?;
         d.add_ingredients(self.ingredients.iter().map(|s| sym(s)))?;
         if let Some(c) = &self.container {
             d.container = Some(sym(c)?);

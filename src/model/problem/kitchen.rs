@@ -119,9 +119,7 @@ impl<'f> Matcher<'f> {
         let d = &mut self.draft;
         d.reset(sym(e.label)?);
         if level >= Level::States {
-            for s in e.states {
-                d.add_state(sym(s)?);
-            }
+            d.add_states(e.states.iter().map(|s| sym(s)))?;
         }
         if level == Level::Full {
             d.add_ingredients(e.ingredients.iter().map(|s| sym(s)))?;
