@@ -186,12 +186,16 @@ pub enum Error {
 pub enum TooMany {
     /// Units selected for a picture, past `--max-units`.
     UnitsToDraw,
+    /// Faults in a tree given to `check --repair`, past
+    /// [`crate::check::repair::MAX_REPAIR_FAULTS`].
+    FaultsToRepair,
 }
 
 impl fmt::Display for TooMany {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(match self {
             TooMany::UnitsToDraw => "units to draw",
+            TooMany::FaultsToRepair => "faults to repair",
         })
     }
 }

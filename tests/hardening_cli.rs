@@ -1094,3 +1094,73 @@ fn experiment_report_stays_within_the_memory_limit() {
         }
     }
 }
+
+/// An object of 50,000 state lines in a FOON-text tree, checked against the
+/// shared data: a scan of the states read so far per state (the draft that
+/// matches the tree to the FOON) was quadratic and took tens of seconds.
+#[test]
+fn a_check_of_an_object_of_thousands_of_states_is_quick() {
+    let n = 50_000;
+    let t = tempfile::tempdir().unwrap();
+    let mut text = String::from("//\nO\tbowl\n");
+    for i in 0..n {
+        text.push_str(&format!("S\ts{i}\n"));
+    }
+    text.push_str("M\tmix\nO\tbowl\nS\tmixed\n//\n");
+    let path = write(t.path(), "states.txt", &text);
+    let d = data();
+    let r = run(&["check", "--tree", &path, "--data", &d], None, &quick());
+    assert_eq!(r.code, Some(0), "{}", r.stderr);
+    assert!(
+        r.elapsed < std::time::Duration::from_secs(6),
+        "{:?}",
+        r.elapsed
+    );
+}
+
+/// 400 units, each of ten ingredients that vanish and ten that appear (8,799
+/// faults): each fix of a repair is followed by a check of the whole tree,
+/// so `--repair` took the faults times the fixes (over 42 s in release). Past `MAX_REPAIR_FAULTS` it is refused at once, naming the
+/// bound; the check alone still reports every fault.
+#[test]
+fn a_repair_of_thousands_of_faults_is_refused_at_once() {
+    let (k_units, w) = (400, 10);
+    let units: Vec<serde_json::Value> = (0..k_units)
+        .map(|k| {
+            json!({
+                "input_nodes": [obj("bowl", &[&format!("s_{k}")], (0..w).map(|j| format!("i_{k}_{j}")).collect())],
+                "motion_node": "mix",
+                "output_nodes": [obj("bowl", &[&format!("s_{}", k + 1)], (0..w).map(|j| format!("o_{k}_{j}")).collect())],
+            })
+        })
+        .collect();
+    let t = tempfile::tempdir().unwrap();
+    let path = write(
+        t.path(),
+        "t.json",
+        &serde_json::Value::from(units).to_string(),
+    );
+    let out = t.path().join("r.json");
+    let outs = out.display().to_string();
+    let d = data();
+    let r = run(
+        &[
+            "check", "--tree", &path, "--data", &d, "--repair", "-o", &outs,
+        ],
+        None,
+        &quick(),
+    );
+    assert_eq!(r.code, Some(2), "{}", r.stderr);
+    assert!(r.stderr.contains("more than the 8000"), "{}", r.stderr);
+    assert!(
+        !out.exists(),
+        "nothing is written when the repair is refused"
+    );
+    assert!(
+        r.elapsed < std::time::Duration::from_secs(6),
+        "{:?}",
+        r.elapsed
+    );
+    let r = run(&["check", "--tree", &path, "--data", &d], None, &quick());
+    assert_eq!(r.code, Some(1), "{}", r.stderr);
+}

@@ -132,6 +132,22 @@ impl TreeChecker {
         )
     }
 
+    /// [`TreeChecker::repair`], refused with [`crate::error::Error::TooBig`]
+    /// when the tree as read has more than
+    /// [`crate::check::repair::MAX_REPAIR_FAULTS`] faults.
+    pub fn repair_bounded(&self, t: &TreeFile, goal: Option<&GoalQuery>) -> Result<Repair> {
+        let faults = self.check(t, goal).faults.len();
+        let limit = crate::check::repair::MAX_REPAIR_FAULTS;
+        if faults > limit {
+            return Err(crate::error::Error::TooBig {
+                what: crate::error::TooMany::FaultsToRepair,
+                count: faults,
+                limit,
+            });
+        }
+        Ok(self.repair(t, goal))
+    }
+
     /// Writes a tree to `path` whole, in the form it was read in.
     pub fn write_tree(&self, t: &TreeFile, path: &Path) -> Result<()> {
         let text = tree_text(t);

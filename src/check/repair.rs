@@ -49,6 +49,11 @@ use rustc_hash::FxHashSet;
 /// in the re-check.
 pub const MAX_FIXES: usize = 1000;
 
+/// A tree with more faults than this is not repaired (`check --repair`
+/// refuses it, status 2): each fix is followed by a check of the whole tree,
+/// so the time grows with the faults times the fixes (docs/limits.md).
+pub const MAX_REPAIR_FAULTS: usize = 8_000;
+
 /// One fix made.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Fix {

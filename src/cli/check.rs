@@ -168,7 +168,7 @@ fn run_tree(a: &CheckArgs, tree: PathBuf, out: &mut Out) -> Result<Done, Error> 
     };
     if a.repair {
         let output = a.output.as_ref().expect("clap requires -o with --repair");
-        let r = checker.repair(&t, goal.as_ref());
+        let r = checker.repair_bounded(&t, goal.as_ref())?;
         checker.write_tree(&r.tree, output)?;
         let written = output.display().to_string();
         let unused = wanted(&r.tree);

@@ -58,6 +58,14 @@ fn message(e: &Error) -> String {
             "{} to draw, more than --max-units {limit}: choose some with --unit-range or --around LABEL --radius N",
             foon::emit::readable::count(*count, "unit")
         ),
+        Error::TooBig {
+            what: TooMany::FaultsToRepair,
+            count,
+            limit,
+        } => format!(
+            "{} in the tree, more than the {limit} that --repair takes (see docs/limits.md): check it without --repair, or repair it in parts",
+            foon::emit::readable::count(*count, "fault")
+        ),
         Error::Parse(p) if p.in_unit => {
             format!("{p} (--skip-bad-units leaves such units out, with a warning each)")
         }
