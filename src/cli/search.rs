@@ -118,7 +118,9 @@ pub fn run(mut a: SearchArgs, out: &mut Out) -> Result<Done, Error> {
             }
         };
         let data = super::exit::leak_until_exit(a.data.load()?);
-        let tree = foon::ScheduleTree::Algorithm(a.algorithm.unwrap_or(Algorithm::Ids));
+        let tree = foon::ScheduleTree::Algorithm(
+            a.algorithm.unwrap_or(Algorithm::default_for(a.how.paper)),
+        );
         return super::schedule::schedule(data, &goals, &a.agents, tree, &a.human, format, out);
     }
     if let Some(m) = a.human.human_steps {
