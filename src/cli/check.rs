@@ -185,12 +185,11 @@ fn run_tree(a: &CheckArgs, tree: PathBuf, out: &mut Out) -> Result<Done, Error> 
                 recipe_text(recipe.as_ref(), &unused, out)?;
             }
             CheckFormat::Json => {
-                let v = serde_json::to_value(foon::emit::repair_left::RepairWithLeft {
+                let v = foon::emit::repair_left::RepairWithLeft {
                     repair: foon::emit::tree_check::repair_json(&t, &r, &written),
                     left: foon::emit::repair_left::json(&r),
-                })
-                .expect("a repair serialises");
-                out.line(&with_recipe(v, recipe.as_ref(), &unused).to_string())?
+                };
+                out.line(&with_recipe(&v, recipe.as_ref(), &unused))?
             }
             CheckFormat::Feedback => {
                 out.print(&foon::emit::feedback::text(
@@ -220,8 +219,7 @@ fn run_tree(a: &CheckArgs, tree: PathBuf, out: &mut Out) -> Result<Done, Error> 
                 check: foon::emit::tree_check::json(&t, &c),
                 feedback: foon::emit::feedback::json(&t.units, &c, &advice),
             };
-            let v = serde_json::to_value(&v).expect("a check serialises");
-            out.line(&with_recipe(v, recipe.as_ref(), &unused).to_string())?
+            out.line(&with_recipe(&v, recipe.as_ref(), &unused))?
         }
         CheckFormat::Feedback => {
             out.print(&foon::emit::feedback::text(&t.units, &c, &advice))?;
@@ -255,18 +253,19 @@ fn recipe_feedback(r: Option<&Recipe>, unused: &[usize], out: &mut Out) -> Resul
     Ok(())
 }
 
-/// The JSON with `recipe_unused` (the list; empty when the tree uses every
+/// The JSON, in its fields' order (the Python package writes the same),
+/// with `recipe_unused` (the list; empty when the tree uses every
 /// ingredient) when a recipe was given.
-fn with_recipe(
-    mut v: serde_json::Value,
-    r: Option<&Recipe>,
-    unused: &[usize],
-) -> serde_json::Value {
-    if let (Some(r), Some(m)) = (r, v.as_object_mut()) {
+fn with_recipe(v: &impl serde::Serialize, r: Option<&Recipe>, unused: &[usize]) -> String {
+    let Some(r) = r else {
+        return serde_json::to_string(v).expect("a check serialises");
+    };
+    let mut v = serde_json::to_value(v).expect("a check serialises");
+    if let Some(m) = v.as_object_mut() {
         m.insert(
             "recipe_unused".to_string(),
             serde_json::to_value(foon::emit::recipe_use::json(r, unused)).expect("names serialise"),
         );
     }
-    v
+    v.to_string()
 }
