@@ -407,12 +407,7 @@ fn the_answer_of_a_long_chain_stays_within_the_memory_limit() {
         &quick(),
     );
     assert!(r.hwm < 25 << 20, "peak {} MiB", r.hwm >> 20);
-    r.expect(2, "error: ");
-    assert!(
-        r.stderr.contains("drawing the tree needs about"),
-        "{}",
-        r.stderr
-    );
+    refused_for_memory(&r, "drawing the tree");
     assert!(r.stdout.is_empty());
     let r = run(
         &[
@@ -428,12 +423,7 @@ fn the_answer_of_a_long_chain_stays_within_the_memory_limit() {
         &quick(),
     );
     assert!(r.hwm < 25 << 20, "peak {} MiB", r.hwm >> 20);
-    r.expect(2, "error: ");
-    assert!(
-        r.stderr.contains("drawing the units needs about"),
-        "{}",
-        r.stderr
-    );
+    refused_for_memory(&r, "drawing the units");
 }
 
 /// Item 12: word vectors with line ends of CR alone were read as one line
@@ -865,14 +855,7 @@ fn the_text_answer_of_a_wide_chain_stays_within_the_memory_limit() {
             "{format}: peak {} MiB, limit {limit}",
             r.hwm >> 20
         );
-        if r.code != Some(0) {
-            r.expect(2, "error: ");
-            assert!(
-                r.stderr.contains("writing the tree as text needs about"),
-                "{}",
-                r.stderr
-            );
-        }
+        done_or_refused_for_memory(&r, "writing the tree as text");
     }
     // The behavior tree's XML is made whole too.
     let mib = limit.to_string();
@@ -895,14 +878,7 @@ fn the_text_answer_of_a_wide_chain_stays_within_the_memory_limit() {
         &quick(),
     );
     assert!(r.hwm < limit << 20, "export bt: peak {} MiB", r.hwm >> 20);
-    if r.code != Some(0) {
-        r.expect(2, "error: ");
-        assert!(
-            r.stderr.contains("writing the behavior tree needs about"),
-            "{}",
-            r.stderr
-        );
-    }
+    done_or_refused_for_memory(&r, "writing the behavior tree");
 }
 
 /// Item 4, the command's half: `experiment --goals` with a goal label of
@@ -1045,15 +1021,7 @@ fn experiment_out_stays_within_the_memory_limit() {
         "--out: peak {} MiB, limit {limit}",
         r.hwm >> 20
     );
-    if r.code != Some(0) {
-        r.expect(2, "error: ");
-        assert!(
-            r.stderr
-                .contains("writing the trees as text (--out) needs about"),
-            "{}",
-            r.stderr
-        );
-    }
+    done_or_refused_for_memory(&r, "writing the trees as text (--out)");
 }
 
 /// The same for the pictures of `experiment --report` and `--svg`: each was
@@ -1087,14 +1055,7 @@ fn experiment_report_stays_within_the_memory_limit() {
             "{flag}: peak {} MiB, limit {limit}",
             r.hwm >> 20
         );
-        if r.code != Some(0) {
-            r.expect(2, "error: ");
-            assert!(
-                r.stderr.contains("drawing the trees needs about"),
-                "{}",
-                r.stderr
-            );
-        }
+        done_or_refused_for_memory(&r, "drawing the trees");
     }
 }
 
@@ -1256,4 +1217,21 @@ fn a_repair_of_thousands_of_faults_is_refused_at_once() {
     );
     let r = run(&["check", "--tree", &path, "--data", &d], None, &quick());
     assert_eq!(r.code, Some(1), "{}", r.stderr);
+}
+
+/// Refused with status 2 before `step` was made, for the memory limit.
+fn refused_for_memory(r: &hostile_util::Run, step: &str) {
+    r.expect(2, "error: ");
+    assert!(
+        r.stderr.contains(&format!("{step} needs about")),
+        "{}",
+        r.stderr
+    );
+}
+
+/// Done, or refused as [`refused_for_memory`] says.
+fn done_or_refused_for_memory(r: &hostile_util::Run, step: &str) {
+    if r.code != Some(0) {
+        refused_for_memory(r, step);
+    }
 }
