@@ -223,6 +223,14 @@ fn advice(
                 None => (Action::AsTheFaultSays, None),
             }
         }
+        Detail::Change(Implausible::NoTool { tool, .. }) => {
+            let at = look.input(&motion, tool, None).map(|(_, at)| at);
+            let plain = ObjectSpec {
+                label: tool.clone(),
+                ..Default::default()
+            };
+            (Action::AddInput(plain), at)
+        }
         _ => (Action::AsTheFaultSays, None),
     }
 }

@@ -227,7 +227,8 @@ fn priority(d: &Detail) -> u8 {
         // before the conservation fixes read the objects.
         Detail::Malformed(_)
         | Detail::UnknownMotion(_)
-        | Detail::Change(Implausible::State { .. }) => 2,
+        | Detail::Change(Implausible::State { .. })
+        | Detail::Change(Implausible::NoTool { .. }) => 2,
         Detail::Vanishes { .. } => 3,
         Detail::Appears { .. } => 4,
         Detail::Missing { .. } => 5,
@@ -503,6 +504,30 @@ fn apply(
         }
         Detail::Change(Implausible::State { state, .. }) => {
             mend_state(t, k, f.object.as_ref()?, state, rc.cx.model, renamed)
+        }
+        Detail::Change(Implausible::NoTool { tool, .. }) => {
+            // The tree's own knife, as an earlier unit left it or as one
+            // took it, else one at hand.
+            let before = existing_objects(t, k);
+            let mut found: Vec<&ObjectSpec> = before
+                .iter()
+                .filter(|(key, _)| crate::check::tree::is_tool(key, tool))
+                .map(|(_, o)| o)
+                .collect();
+            found.sort_by_key(|o| (phrase_key(&o.label) != *tool, o.label.clone()));
+            let o = found.first().map_or_else(
+                || ObjectSpec {
+                    label: tool.clone(),
+                    ..ObjectSpec::default()
+                },
+                |o| (*o).clone(),
+            );
+            let motion = t.units[k].motion_node.clone();
+            let d = describe(&o);
+            t.units[k].input_nodes.push(o);
+            Some(format!(
+                "added {d} as an input: the FOON's units of `{motion}` take one"
+            ))
         }
         _ => None,
     }

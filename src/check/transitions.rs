@@ -74,7 +74,17 @@ pub struct TransitionModel {
     /// Per motion: its units, and those whose outputs hold an ingredient
     /// no input is or holds (a blend's `blender {smoothie}`).
     products: FxHashMap<String, (u32, u32)>,
+    /// Per motion: the tool nearly all its units take (`cut`: a knife),
+    /// with how many of its units take it and how many it has.
+    tools: FxHashMap<String, (String, u32, u32)>,
 }
+
+/// The share of a motion's units (of at least [`TOOL_UNITS`]) that take
+/// one tool for the motion to need it: the FOON's chop, cut, dice, slice
+/// and core take a knife in 85 % to all of their writings; its peel takes
+/// a peeler, a knife or neither.
+const TOOL_SHARE: f64 = 0.75;
+const TOOL_UNITS: u32 = 3;
 
 /// The share of a motion's units that make a new ingredient from which the
 /// motion counts as one that turns contents into a product (the FOON's
@@ -195,6 +205,16 @@ pub enum Implausible {
         /// The motion that made the object.
         before: String,
     },
+    /// The unit takes no object of the tool nearly every unit of its
+    /// motion takes (a cut with no knife).
+    NoTool {
+        /// The tool's label, as the FOON writes it.
+        tool: String,
+        /// How many of the motion's units take it.
+        taking: u32,
+        /// How many units the motion has.
+        of: u32,
+    },
 }
 
 /// How many nearest known changes a fault names.
@@ -234,7 +254,64 @@ impl TransitionModel {
         for u in f.unit_ids() {
             m.learn_unit(f, u, &words);
         }
+        m.learn_tools(f, &words);
         m
+    }
+
+    /// The tool each motion needs: a label nearly all of the motion's units
+    /// take that is a tool, not food or a vessel (no object is in it or
+    /// holds anything of it, and none of its label holds anything).
+    fn learn_tools(&mut self, f: &Foon, words: &[Words]) {
+        let mut not_tool: FxHashSet<&str> = FxHashSet::default();
+        for w in words {
+            not_tool.extend(w.ingredients.iter().map(String::as_str));
+            if !w.ingredients.is_empty() {
+                not_tool.insert(&w.label);
+            }
+        }
+        let mut units: FxHashMap<&str, u32> = FxHashMap::default();
+        let mut taking: FxHashMap<(&str, &str), u32> = FxHashMap::default();
+        for u in f.unit_ids() {
+            let motion = f.motion_name(u);
+            *units.entry(motion).or_default() += 1;
+            let mut labels: Vec<&str> = f
+                .inputs(u)
+                .iter()
+                .map(|&o| words[o.index()].label.as_str())
+                .collect();
+            labels.sort_unstable();
+            labels.dedup();
+            for l in labels {
+                *taking.entry((motion, l)).or_default() += 1;
+            }
+        }
+        let mut best: FxHashMap<&str, (&str, u32)> = FxHashMap::default();
+        for (&(motion, label), &n) in &taking {
+            let all = units[motion];
+            if all < TOOL_UNITS
+                || f64::from(n) < TOOL_SHARE * f64::from(all)
+                || not_tool.contains(label)
+                || self.containers.contains(label)
+            {
+                continue;
+            }
+            let b = best.entry(motion).or_insert((label, n));
+            if n > b.1 || (n == b.1 && label < b.0) {
+                *b = (label, n);
+            }
+        }
+        for (motion, (label, n)) in best {
+            self.tools
+                .insert(motion.to_string(), (label.to_string(), n, units[motion]));
+        }
+    }
+
+    /// The tool `motion` needs (its label as the FOON writes it), how many
+    /// of its units take it, and how many it has.
+    pub fn tool(&self, motion: &str) -> Option<(&str, u32, u32)> {
+        self.tools
+            .get(motion)
+            .map(|(t, n, all)| (t.as_str(), *n, *all))
     }
 
     /// The states `motion` gives an object of `label` as [`Self::judge`]

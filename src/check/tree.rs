@@ -738,6 +738,28 @@ fn transitions(
                 });
             }
         }
+        // The tool the motion needs (a cut with no knife).
+        if let Some((tool, taking, of)) = cx.model.tool(&motion)
+            && !u.input_nodes.iter().any(|i| is_tool(&i.label, tool))
+        {
+            let bad = Implausible::NoTool {
+                tool: tool.to_string(),
+                taking,
+                of,
+            };
+            faults.push(Fault {
+                unit: k,
+                kind: FaultKind::Transition,
+                message: format!(
+                    "{} takes no {}, which {taking} of the FOON's {of} `{}` units take",
+                    unit_name(units, k),
+                    cut(tool),
+                    cut(&motion)
+                ),
+                object: None,
+                detail: Detail::Change(bad),
+            });
+        }
         // Motion successions: what an earlier unit made, taken by this one.
         let u_id = ids[k];
         for &o in p.required(u_id) {
@@ -771,6 +793,14 @@ fn transitions(
             maker.entry(o).or_insert(k);
         }
     }
+}
+
+/// Whether an object labelled `label` is the tool `tool` (keyed): the
+/// same word up to spelling, or a kind of it (`paring knife`,
+/// `breadknife`).
+pub fn is_tool(label: &str, tool: &str) -> bool {
+    let l = phrase_key(label);
+    l == tool || l.ends_with(tool)
 }
 
 /// `a knife`, `an onion`: the article by the label's first letter.
@@ -846,6 +876,10 @@ fn implausible_message(
                 cut(before)
             )
         }
+        Implausible::NoTool { tool, taking, of } => format!(
+            "{unit} takes no {}, which {taking} of the FOON's {of} `{motion}` units take",
+            cut(tool)
+        ),
     }
 }
 
