@@ -26,6 +26,10 @@ enum Mend {
     Spelled(String),
     /// Left out: the motion does not make it.
     Dropped,
+    /// Written as the one state the FOON's units of the motion give the
+    /// label: the state written said only that the motion was done (`cut`
+    /// by a cut) or what the motion undoes (`whole` by a cut).
+    Named(String),
 }
 
 /// Letters only, lower case, without a plural or past ending: `pieces` →
@@ -73,6 +77,7 @@ pub fn mend_state(
     let o = &u.output_nodes[j];
     let at = o.states.iter().position(|s| phrase_key(s) == state)?;
     let written = o.states[at].clone();
+    let label_written = o.label.clone();
     let label = phrase_key(&o.label);
     let motion = normalize(&u.motion_node);
     let motion = motion.strip_suffix('*').unwrap_or(&motion).to_string();
@@ -84,6 +89,8 @@ pub fn mend_state(
         let (gives, _) = model.gives(&motion, &label);
         if let Some(g) = gives.iter().find(|g| same_state(&written, g)) {
             Mend::Spelled(model.spelled(g).to_string())
+        } else if let Some(g) = named_by_the_foon(&written, state, &gives, model, &motion, &label) {
+            Mend::Named(g)
         } else if drop_it(u, o, state, &gives, model, &motion) {
             Mend::Dropped
         } else {
@@ -102,7 +109,7 @@ pub fn mend_state(
                     new.ingredients.push(written.clone());
                 }
             }
-            Mend::Spelled(s) => {
+            Mend::Spelled(s) | Mend::Named(s) => {
                 if !new.states.iter().any(|x| phrase_key(x) == phrase_key(s)) {
                     new.states.insert(at, s.clone());
                 }
@@ -136,6 +143,10 @@ pub fn mend_state(
         Mend::Spelled(s) => format!(
             "wrote the state `{written}` as `{s}`, as the FOON writes what `{motion}` makes"
         ),
+        Mend::Named(s) => format!(
+            "wrote the state `{written}` as `{s}`: `{written}` says no more than that the unit was done, or what `{motion}` undoes, and the FOON's `{motion}` makes {} {s}, always",
+            cut_a(&label_written)
+        ),
         Mend::Dropped => format!(
             "left out the state `{written}`: `{motion}` does not make it in the FOON, and the unit's change is what `{motion}` does"
         ),
@@ -145,6 +156,37 @@ pub fn mend_state(
         describe(&old),
         describe(&new)
     ))
+}
+
+/// `an avocado`, `a mango`.
+fn cut_a(label: &str) -> String {
+    let vowel = label
+        .chars()
+        .next()
+        .is_some_and(|c| "aeiouAEIOU".contains(c));
+    format!("{} {label}", if vowel { "an" } else { "a" })
+}
+
+/// The one state the FOON's units of `motion` give an object of `label`
+/// (keyed), written the FOON's way, when the state written (keyed
+/// `state`) names the motion itself (`cut`, `sliced`) or one the motion
+/// takes away and never gives (`whole`): the FOON knows what the unit
+/// did, the tree's word does not say it. `None` when the FOON gives the
+/// label no state or more than one under the motion.
+fn named_by_the_foon(
+    written: &str,
+    state: &str,
+    gives: &[String],
+    model: &TransitionModel,
+    motion: &str,
+    label: &str,
+) -> Option<String> {
+    let (_, own) = model.gives(motion, label);
+    if !own || gives.len() != 1 {
+        return None;
+    }
+    let says_the_motion = stem(written) == stem(motion) || state == motion;
+    (says_the_motion || model.undoes(motion, state)).then(|| model.spelled(&gives[0]).to_string())
 }
 
 /// Whether `state` is the label of an object of the tree that is no

@@ -50,6 +50,8 @@ pub struct TransitionModel {
     added_any: FxHashMap<String, Counts>,
     /// Per state: the motions that give it.
     makers: FxHashMap<String, Counts>,
+    /// Per motion: the states it takes from any object (`cut`: whole).
+    removed: FxHashMap<String, Counts>,
     /// State changes (a state left, a state taken) of one object in one
     /// unit, any label; `""` as the state left when none was.
     state_pairs: Pairs,
@@ -329,6 +331,18 @@ impl TransitionModel {
         )
     }
 
+    /// Whether the FOON's units of `motion` take `state` (keyed) from
+    /// some object and never give it to any (a cut and `whole`).
+    pub fn undoes(&self, motion: &str, state: &str) -> bool {
+        self.removed
+            .get(motion)
+            .is_some_and(|m| m.contains_key(state))
+            && !self
+                .added_any
+                .get(motion)
+                .is_some_and(|m| m.contains_key(state))
+    }
+
     /// A state's key as the FOON writes the state (the key itself when the
     /// FOON does not write it).
     pub fn spelled<'a>(&'a self, key: &'a str) -> &'a str {
@@ -399,6 +413,9 @@ impl TransitionModel {
             for l in &c.left {
                 add_pair(&mut self.state_pairs, l, s);
             }
+        }
+        for l in &c.left {
+            *entry(entry(&mut self.removed, motion), l) += 1;
         }
         if let Some((from, to)) = &c.moved {
             *entry(&mut self.moves, motion) += 1;
