@@ -144,7 +144,7 @@ pub fn mend_state(
             "wrote the state `{written}` as `{s}`, as the FOON writes what `{motion}` makes"
         ),
         Mend::Named(s) => format!(
-            "wrote the state `{written}` as `{s}`: `{written}` says no more than that the unit was done, or what `{motion}` undoes, and the FOON's `{motion}` makes {} {s}, always",
+            "wrote `{s}` for the state `{written}`, which says no more than that the unit was done or what `{motion}` undoes: the FOON's `{motion}` makes {} {s}, always",
             cut_a(&label_written)
         ),
         Mend::Dropped => format!(

@@ -422,10 +422,27 @@ fn goal_of(p: &Problem, ids: &[UnitId], cx: Context) -> Option<ObjId> {
         }
         None => {
             let &last = ids.last()?;
-            f.made(last)
-                .first()
-                .or_else(|| f.outputs(last).first())
-                .copied()
+            // A vessel the unit empties (the blender after the drink is
+            // poured out) is no dish: the goal is what holds the food, the
+            // glass the drink went into; when the last units only empty,
+            // what the one before made.
+            let emptied = |u: UnitId, o: ObjId| {
+                let s = f.object(o).to_spec(&f.names);
+                let label = phrase_key(&s.label);
+                s.ingredients.is_empty()
+                    && s.states
+                        .iter()
+                        .any(|x| phrase_key(x) == phrase_key("empty"))
+                    && f.inputs(u).iter().any(|&i| {
+                        let x = f.object(i).to_spec(&f.names);
+                        phrase_key(&x.label) == label && !x.ingredients.is_empty()
+                    })
+            };
+            ids.iter()
+                .rev()
+                .find_map(|&u| f.made(u).iter().copied().find(|&o| !emptied(u, o)))
+                .or_else(|| f.made(last).first().copied())
+                .or_else(|| f.outputs(last).first().copied())
         }
     }
 }
