@@ -502,6 +502,14 @@ fn apply(
         {
             crate::check::repair_transfer::unfold_folded_move(t, k, f.object.as_ref()?, rc.cx.model)
         }
+        Detail::Change(Implausible::Fill)
+            if !rc
+                .cx
+                .model
+                .fills_things(&crate::util::intern::normalize(&t.units[k].motion_node)) =>
+        {
+            crate::check::repair_transfer::unfold_folded_fill(t, k, f.object.as_ref()?, rc.cx.model)
+        }
         Detail::Change(Implausible::State { state, .. }) => {
             mend_state(t, k, f.object.as_ref()?, state, rc.cx.model, renamed)
         }

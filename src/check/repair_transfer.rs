@@ -151,3 +151,82 @@ pub fn unfold_folded_move(
         k + 2
     ))
 }
+
+/// Unit `k`, of a motion that never puts ingredients into anything in the
+/// FOON, fills the vessel `out` (a slice whose banana comes out in the
+/// blender): the unit does its work where the object was (the banana
+/// sliced in its bowl), and a new pick-and-place after it puts it into the
+/// vessel, with the vessel and what the unit took from inside it. Says
+/// what it did, or `None`.
+pub fn unfold_folded_fill(
+    t: &mut TreeFile,
+    k: usize,
+    out: &ObjectSpec,
+    model: &TransitionModel,
+) -> Option<String> {
+    let mk = motion(&t.units[k]);
+    if !model.follows(&mk, PLACE) {
+        return None;
+    }
+    let v = phrase_key(&out.label);
+    let v_key = object_key(out);
+    let u = &t.units[k];
+    let inside =
+        |o: &ObjectSpec| o.container.as_deref().map(phrase_key).as_deref() == Some(v.as_str());
+    // The objects the unit put into the vessel, each with the input of its
+    // label that was elsewhere.
+    let mut moved: Vec<(ObjectSpec, ObjectSpec)> = Vec::new();
+    for o in u.output_nodes.iter().filter(|o| inside(o)) {
+        let label = phrase_key(&o.label);
+        if let Some(i) = u
+            .input_nodes
+            .iter()
+            .find(|i| phrase_key(&i.label) == label && !inside(i))
+        {
+            let mut here = o.clone();
+            here.container = i.container.clone();
+            moved.push((here, o.clone()));
+        }
+    }
+    if moved.is_empty() {
+        return None;
+    }
+    let vessel_in: Vec<ObjectSpec> = u
+        .input_nodes
+        .iter()
+        .filter(|i| phrase_key(&i.label) == v || inside(i))
+        .cloned()
+        .collect();
+    let vessel_out: Vec<ObjectSpec> = u
+        .output_nodes
+        .iter()
+        .filter(|o| object_key(o) == v_key)
+        .cloned()
+        .collect();
+    let u = &mut t.units[k];
+    u.input_nodes
+        .retain(|i| phrase_key(&i.label) != v && !inside(i));
+    u.output_nodes
+        .retain(|o| object_key(o) != v_key && !inside(o));
+    u.output_nodes.extend(moved.iter().map(|(h, _)| h.clone()));
+    let place = ListedUnit {
+        input_nodes: vessel_in
+            .into_iter()
+            .chain(moved.iter().map(|(h, _)| h.clone()))
+            .collect(),
+        motion_node: PLACE.to_string(),
+        output_nodes: vessel_out
+            .into_iter()
+            .chain(moved.iter().map(|(_, o)| o.clone()))
+            .collect(),
+    };
+    insert(t, k + 1, place);
+    let names: Vec<String> = moved.iter().map(|(h, _)| describe(h)).collect();
+    Some(format!(
+        "unit {} ({mk}) leaves {} where it works, and a new unit {} ({PLACE}) puts it into the {}: the FOON's `{mk}` puts nothing into anything",
+        k + 1,
+        names.join(crate::util::words::OBJECT_SEP),
+        k + 2,
+        out.label
+    ))
+}

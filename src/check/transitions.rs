@@ -449,6 +449,12 @@ impl TransitionModel {
         self.moves.contains_key(motion)
     }
 
+    /// Whether the FOON's units of `motion` put new ingredients into an
+    /// object (a pour, an add).
+    pub fn fills_things(&self, motion: &str) -> bool {
+        self.fills.contains_key(motion)
+    }
+
     /// The motions the lab's motion list names (none without it).
     pub fn lab_motions(&self) -> impl Iterator<Item = &str> {
         self.lab.motion_names.iter().map(String::as_str)
