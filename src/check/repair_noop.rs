@@ -9,10 +9,11 @@
 //! and so does the only unit of a motion other than those the FOON moves
 //! things with (the salad's only toss).
 
-use crate::check::spelling::object_key;
+use crate::check::spelling::{object_key, phrase_key};
 use crate::check::tree::{TreeCheck, check};
 use crate::format::unit_list::ListedUnit;
 use crate::load::TreeFile;
+use crate::model::object::ObjectSpec;
 use crate::util::intern::normalize;
 
 use super::repair::{Fix, RepairContext};
@@ -40,10 +41,26 @@ pub fn wire_around(t: &mut TreeFile, c: &mut TreeCheck, rc: RepairContext, fixes
     let mut k = t.units.len();
     while k > 0 {
         k -= 1;
-        let u = &t.units[k];
-        if t.units.len() < 2 || !changes_nothing(u) {
+        if t.units.len() < 2 || !changes_nothing(&t.units[k]) {
             continue;
         }
+        if let Some(why) = hand_back_state(t, k, rc) {
+            let d = check(t, rc.cx);
+            fixes.push(Fix {
+                unit: k,
+                line: t.lines.get(k).copied().unwrap_or(0),
+                kind: crate::check::tree::FaultKind::Transition,
+                fix: why,
+                reason: format!(
+                    "unit {} ({}) gives back each object as it took it",
+                    k + 1,
+                    t.units[k].motion_node
+                ),
+            });
+            *c = d;
+            continue;
+        }
+        let u = &t.units[k];
         let m = motion(u);
         // The only unit of its motion is the step the recipe names (the
         // salad's only toss), unless the motion is one the FOON moves
@@ -106,4 +123,67 @@ pub fn wire_around(t: &mut TreeFile, c: &mut TreeCheck, rc: RepairContext, fixes
         *t = without;
         *c = d;
     }
+}
+
+/// Unit `k` changes nothing because an earlier unit already wrote the
+/// state that `k`'s motion makes (a rinse that leaves the beet `peeled`
+/// before the peel with the tree's knife): the state goes back to the step
+/// that does it. The earlier unit, whose motion never gives the label that
+/// state in the FOON, no longer writes it, and unit `k` makes it. Says
+/// what it did, or `None`. Not for a motion that moves things or makes
+/// products (a restated pour, a blend: those are wired around).
+fn hand_back_state(t: &mut TreeFile, k: usize, rc: RepairContext) -> Option<String> {
+    let model = rc.cx.model;
+    let mk = motion(&t.units[k]);
+    if model.mostly_moves(&mk) || model.makes_products(&mk) || !model.knows_motion(&mk) {
+        return None;
+    }
+    let gives = |m: &str, label: &str| model.gives(m, label).0;
+    for x in t.units[k].input_nodes.clone() {
+        let key = object_key(&x);
+        let Some(j) = (0..k)
+            .rev()
+            .find(|&j| t.units[j].output_nodes.iter().any(|o| object_key(o) == key))
+        else {
+            continue;
+        };
+        let mj = motion(&t.units[j]);
+        let label = phrase_key(&x.label);
+        let had: Vec<String> = t.units[j]
+            .input_nodes
+            .iter()
+            .filter(|i| phrase_key(&i.label) == label)
+            .flat_map(|i| i.states.iter().map(|s| phrase_key(s)))
+            .collect();
+        let Some(at) = x.states.iter().position(|s| {
+            let s = phrase_key(s);
+            gives(&mk, &label).contains(&s) && !gives(&mj, &label).contains(&s) && !had.contains(&s)
+        }) else {
+            continue;
+        };
+        let state = x.states[at].clone();
+        let mut before = x.clone();
+        before.states.remove(at);
+        let swap = |o: &mut ObjectSpec| {
+            if object_key(o) == key {
+                *o = before.clone();
+            }
+        };
+        t.units[j].output_nodes.iter_mut().for_each(swap);
+        for v in &mut t.units[j + 1..k] {
+            v.input_nodes.iter_mut().for_each(swap);
+            v.output_nodes.iter_mut().for_each(swap);
+        }
+        t.units[k].input_nodes.iter_mut().for_each(swap);
+        return Some(format!(
+            "unit {} ({}) no longer writes {} `{state}`, which `{mj}` never makes it in the FOON: unit {} ({}) does, and now takes {} and makes it `{state}`",
+            j + 1,
+            t.units[j].motion_node,
+            x.label,
+            k + 1,
+            t.units[k].motion_node,
+            crate::check::describe::brief(&before)
+        ));
+    }
+    None
 }

@@ -449,6 +449,15 @@ impl TransitionModel {
         self.moves.contains_key(motion)
     }
 
+    /// Whether most of the FOON's units of `motion` move an object from
+    /// one container to another (a pour, a pick-and-place; not a peel that
+    /// sometimes leaves the peel in a bowl).
+    pub fn mostly_moves(&self, motion: &str) -> bool {
+        let moved = self.moves.get(motion).copied().unwrap_or(0);
+        let all = self.products.get(motion).map_or(0, |&(_, all)| all);
+        2 * moved > all
+    }
+
     /// Whether the FOON's units of `motion` put new ingredients into an
     /// object (a pour, an add).
     pub fn fills_things(&self, motion: &str) -> bool {
