@@ -531,3 +531,116 @@ fn a_blend_that_changes_nothing_before_the_pulse_that_blends_goes() {
     assert!(r.tree.units.iter().any(|u| u.motion_node == "pulse"));
     assert!(r.check.executable(), "{:?}", r.check.why_not());
 }
+
+fn repaired(name: &str) -> (foon::check::tree::TreeCheck, foon::check::repair::Repair) {
+    let checker = lab_checker();
+    let t = checker.read(&Input::Path(generated().join(name))).unwrap();
+    (checker.check(&t, None), checker.repair(&t, None))
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_cut_with_no_knife_is_a_fault_and_the_repair_gives_it_one() {
+    // The blind judges (seeds 2830, 2831): "unit 2 cuts with a cutting
+    // board and no knife" on 2/00a9331933.json. The FOON's cuts take a
+    // knife in 39 of 46 writings.
+    let (before, r) = repaired("2/00a9331933.json");
+    let no_knife = |c: &foon::check::tree::TreeCheck| {
+        c.faults
+            .iter()
+            .filter(|f| {
+                matches!(
+                    &f.detail,
+                    Detail::Change(foon::check::transitions::Implausible::NoTool { tool, .. })
+                        if tool == "knife"
+                )
+            })
+            .map(|f| f.unit)
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(no_knife(&before), vec![1]);
+    assert!(no_knife(&r.check).is_empty(), "{:?}", r.check.faults);
+    for u in &r.tree.units {
+        if ["cut", "slice", "chop", "dice"].contains(&u.motion_node.as_str()) {
+            assert!(u.input_nodes.iter().any(|i| i.label == "knife"), "{u:?}");
+        }
+    }
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_peel_a_rinse_did_for_it_gets_its_state_back_and_stays() {
+    // The blind judge (seed 2831), 4/00cd17969f.json: the repair dropped a
+    // peel with the tree's only knife as changing nothing, because the
+    // rinse before it had written the beet peeled.
+    let (_, r) = repaired("4/00cd17969f.json");
+    let units = &r.tree.units;
+    let peel = units
+        .iter()
+        .position(|u| u.motion_node == "peel")
+        .expect("the peel stays");
+    let peeled = |o: &foon::ObjectSpec| o.label == "beet" && o.states.iter().any(|s| s == "peeled");
+    assert!(units[peel].input_nodes.iter().any(|i| i.label == "knife"));
+    assert!(!units[peel].input_nodes.iter().any(peeled));
+    assert!(units[peel].output_nodes.iter().any(peeled));
+    let rinse = units.iter().position(|u| u.motion_node == "rinse").unwrap();
+    assert!(rinse < peel);
+    assert!(!units[rinse].output_nodes.iter().any(peeled));
+    assert!(r.check.executable(), "{:?}", r.check.why_not());
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_cut_that_leaves_the_avocado_whole_is_written_as_the_foons_cut() {
+    // 3/08f04b3cb4.json: `cut` makes the avocado `whole`, which the
+    // FOON's cut takes away; the FOON's cut makes an avocado slit, always.
+    let (_, r) = repaired("3/08f04b3cb4.json");
+    let cut = &r.tree.units[0];
+    assert_eq!(cut.motion_node, "cut");
+    let avocado = cut
+        .output_nodes
+        .iter()
+        .find(|o| o.label == "avocado")
+        .unwrap();
+    assert_eq!(avocado.states, vec!["slit".to_string()]);
+    assert!(r.succeeded(), "{:?}", r.check.faults);
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_slice_into_the_blender_slices_in_place_and_a_pick_and_place_puts_it_in() {
+    // 1/0de6cbc2be.json: the slice's banana comes out in the blender; the
+    // FOON's slice never puts anything into anything.
+    let (_, r) = repaired("1/0de6cbc2be.json");
+    let units = &r.tree.units;
+    let k = units.iter().position(|u| u.motion_node == "slice").unwrap();
+    assert!(!units[k].output_nodes.iter().any(|o| o.label == "blender"));
+    assert!(
+        units[k]
+            .output_nodes
+            .iter()
+            .any(|o| o.label == "banana" && o.container.as_deref() == Some("bowl"))
+    );
+    let place = &units[k + 1];
+    assert_eq!(place.motion_node, "pick-and-place");
+    assert!(
+        place
+            .output_nodes
+            .iter()
+            .any(|o| o.label == "blender" && o.ingredients.iter().any(|i| i == "banana"))
+    );
+    assert!(r.succeeded(), "{:?}", r.check.faults);
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_blender_the_last_unit_empties_is_not_the_goal() {
+    // 3/00a9331933.json ends pouring the blender out into nothing; the goal
+    // was `blender (empty)`, and the repair's dropping that pour read as
+    // another dish.
+    let (before, r) = repaired("3/00a9331933.json");
+    let goal = before.goal.as_ref().unwrap();
+    assert_eq!(goal.label, "blender");
+    assert!(!goal.ingredients.is_empty(), "{goal:?}");
+    assert!(!r.goal_changed());
+}
