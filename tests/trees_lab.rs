@@ -644,3 +644,32 @@ fn a_blender_the_last_unit_empties_is_not_the_goal() {
     assert!(!goal.ingredients.is_empty(), "{goal:?}");
     assert!(!r.goal_changed());
 }
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_peel_after_a_rinse_goes_through_the_board_and_a_move_does_not_unpeel() {
+    // 5/00cd17969f.json: the FOON shows no peel taking what a rinse made,
+    // but rinse, pick-and-place, peel; and the model's pick-and-place after
+    // the peel wrote the beet `whole` again.
+    let (_, r) = repaired("5/00cd17969f.json");
+    let units = &r.tree.units;
+    let peel = units.iter().position(|u| u.motion_node == "peel").unwrap();
+    let place = &units[peel - 1];
+    assert_eq!(place.motion_node, "pick-and-place");
+    assert!(
+        place
+            .output_nodes
+            .iter()
+            .any(|o| o.label == "beet" && o.container.as_deref() == Some("cuttingboard")),
+        "{place:?}"
+    );
+    for u in &units[peel..] {
+        assert!(
+            !u.output_nodes
+                .iter()
+                .any(|o| o.label == "beet" && o.states.iter().any(|s| s == "whole")),
+            "{u:?}"
+        );
+    }
+    assert!(r.succeeded(), "{:?}", r.check.faults);
+}

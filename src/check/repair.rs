@@ -153,6 +153,7 @@ pub fn repair(t: &TreeFile, rc: RepairContext) -> Repair {
     // nothing needs with its product bought; again last, for blends the
     // fixes left changing nothing.
     crate::check::repair_blend::make_blends_blend(&mut tree, &mut c, rc, &mut fixes, &mut renamed);
+    crate::check::repair_noop::hand_back_states(&mut tree, &mut c, rc, &mut fixes);
     for _ in 0..rounds {
         let mut fixed = false;
         // Fixes that join the tree up come first; drops last, since a unit
@@ -492,7 +493,9 @@ fn apply(
             ))
         }
         Detail::Change(Implausible::Succession { .. }) => {
-            crate::check::repair_transfer::unfold_made_move(t, k, f.object.as_ref()?, rc.cx.model)
+            let x = f.object.as_ref()?;
+            crate::check::repair_transfer::unfold_made_move(t, k, x, rc.cx.model)
+                .or_else(|| crate::check::repair_transfer::bridge_with_place(t, k, x, rc.cx.model))
         }
         Detail::Change(Implausible::Move)
             if !rc

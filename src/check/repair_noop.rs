@@ -125,6 +125,41 @@ pub fn wire_around(t: &mut TreeFile, c: &mut TreeCheck, rc: RepairContext, fixes
     }
 }
 
+/// Gives each unit that changes nothing the state an earlier unit wrote for
+/// it (below), from the last; before the other fixes, so that they see the
+/// unit doing its work (a peel taking the washed beet). Each is a fix in
+/// `fixes`; `c` is kept current.
+pub fn hand_back_states(
+    t: &mut TreeFile,
+    c: &mut TreeCheck,
+    rc: RepairContext,
+    fixes: &mut Vec<Fix>,
+) {
+    let mut changed = false;
+    for k in (0..t.units.len()).rev() {
+        if !changes_nothing(&t.units[k]) {
+            continue;
+        }
+        if let Some(why) = hand_back_state(t, k, rc) {
+            fixes.push(Fix {
+                unit: k,
+                line: t.lines.get(k).copied().unwrap_or(0),
+                kind: crate::check::tree::FaultKind::Transition,
+                fix: why,
+                reason: format!(
+                    "unit {} ({}) gives back each object as it took it",
+                    k + 1,
+                    t.units[k].motion_node
+                ),
+            });
+            changed = true;
+        }
+    }
+    if changed {
+        *c = check(t, rc.cx);
+    }
+}
+
 /// Unit `k` changes nothing because an earlier unit already wrote the
 /// state that `k`'s motion makes (a rinse that leaves the beet `peeled`
 /// before the peel with the tree's knife): the state goes back to the step

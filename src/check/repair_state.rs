@@ -30,6 +30,9 @@ enum Mend {
     /// label: the state written said only that the motion was done (`cut`
     /// by a cut) or what the motion undoes (`whole` by a cut).
     Named(String),
+    /// Written as the object came in: a move made it a state it had left
+    /// earlier in the tree (the peeled beet `whole` again on the board).
+    AsItCame(Vec<String>),
 }
 
 /// Letters only, lower case, without a plural or past ending: `pieces` →
@@ -91,6 +94,8 @@ pub fn mend_state(
             Mend::Spelled(model.spelled(g).to_string())
         } else if let Some(g) = named_by_the_foon(&written, state, &gives, model, &motion, &label) {
             Mend::Named(g)
+        } else if let Some(states) = undone_by_a_move(t, k, o, state, model, &motion) {
+            Mend::AsItCame(states)
         } else if drop_it(u, o, state, &gives, model, &motion) {
             Mend::Dropped
         } else {
@@ -112,6 +117,13 @@ pub fn mend_state(
             Mend::Spelled(s) | Mend::Named(s) => {
                 if !new.states.iter().any(|x| phrase_key(x) == phrase_key(s)) {
                     new.states.insert(at, s.clone());
+                }
+            }
+            Mend::AsItCame(states) => {
+                for (n, s) in states.iter().enumerate() {
+                    if !new.states.iter().any(|x| phrase_key(x) == phrase_key(s)) {
+                        new.states.insert((at + n).min(new.states.len()), s.clone());
+                    }
                 }
             }
             Mend::OwnLabel | Mend::Dropped => {}
@@ -147,6 +159,9 @@ pub fn mend_state(
             "wrote `{s}` for the state `{written}`, which says no more than that the unit was done or what `{motion}` undoes: the FOON's `{motion}` makes {} {s}, always",
             cut_a(&label_written)
         ),
+        Mend::AsItCame(_) => format!(
+            "left out the state `{written}`, which the {label_written} had before an earlier unit changed it: `{motion}` moves it, and does not undo that work"
+        ),
         Mend::Dropped => format!(
             "left out the state `{written}`: `{motion}` does not make it in the FOON, and the unit's change is what `{motion}` does"
         ),
@@ -156,6 +171,43 @@ pub fn mend_state(
         describe(&old),
         describe(&new)
     ))
+}
+
+/// The states of the object as unit `k` takes it, when `k`'s motion
+/// mostly moves things, never gives `state` in the FOON, and an earlier
+/// unit took an object of that label in `state` (which it left since).
+fn undone_by_a_move(
+    t: &TreeFile,
+    k: usize,
+    o: &ObjectSpec,
+    state: &str,
+    model: &TransitionModel,
+    motion: &str,
+) -> Option<Vec<String>> {
+    if !model.mostly_moves(motion)
+        || model
+            .gives(motion, &phrase_key(&o.label))
+            .0
+            .iter()
+            .any(|g| g == state)
+    {
+        return None;
+    }
+    let label = phrase_key(&o.label);
+    let u = &t.units[k];
+    let came = u
+        .input_nodes
+        .iter()
+        .find(|i| phrase_key(&i.label) == label)?;
+    if came.states.iter().any(|s| phrase_key(s) == state) {
+        return None;
+    }
+    let had = t.units[..k].iter().any(|v| {
+        v.input_nodes.iter().any(|i| {
+            phrase_key(&i.label) == label && i.states.iter().any(|s| phrase_key(s) == state)
+        })
+    });
+    had.then(|| came.states.clone())
 }
 
 /// `an avocado`, `a mango`.

@@ -21,6 +21,15 @@ fn motion(u: &ListedUnit) -> String {
     m.strip_suffix('*').unwrap_or(&m).to_string()
 }
 
+/// Letters and digits only, lower case: `cuttingboard` and `cutting board`
+/// are one place.
+fn squashed(s: &str) -> String {
+    s.chars()
+        .filter(|c| c.is_alphanumeric())
+        .flat_map(char::to_lowercase)
+        .collect()
+}
+
 fn insert(t: &mut TreeFile, at: usize, u: ListedUnit) {
     t.units.insert(at, u);
     t.lines.insert(at, 0);
@@ -228,5 +237,99 @@ pub fn unfold_folded_fill(
         names.join(crate::util::words::OBJECT_SEP),
         k + 2,
         out.label
+    ))
+}
+
+/// Unit `k` takes `x` from an earlier unit whose motion it does not follow
+/// in the FOON, where the FOON moves such an object between the two with a
+/// pick-and-place (a rinse, then a pick-and-place onto the cutting board,
+/// then the peel): a new pick-and-place before unit `k` puts `x` where the
+/// FOON's units of `k`'s motion work, and unit `k` works there. Says what
+/// it did, or `None` (the object is there already, or the FOON shows no
+/// such way).
+pub fn bridge_with_place(
+    t: &mut TreeFile,
+    k: usize,
+    x: &ObjectSpec,
+    model: &TransitionModel,
+) -> Option<String> {
+    let key = object_key(x);
+    let j = (0..k)
+        .rev()
+        .find(|&j| t.units[j].output_nodes.iter().any(|o| object_key(o) == key))?;
+    let (mj, mk) = (motion(&t.units[j]), motion(&t.units[k]));
+    if !model.follows(&mj, PLACE)
+        || !model.follows(PLACE, &mk)
+        || model.mostly_moves(&mk)
+        || crate::check::repair_noop::changes_nothing(&t.units[k])
+    {
+        return None;
+    }
+    let to = model.works_in(&mk)?.to_string();
+    let to_key = phrase_key(&to);
+    let from = x.container.as_deref().map(phrase_key);
+    if from.as_deref() == Some(to_key.as_str()) || !x.ingredients.is_empty() {
+        return None;
+    }
+    // Only an object the unit works on, not a vessel it fills.
+    if t.units[k].input_nodes.iter().any(|i| {
+        i.ingredients
+            .iter()
+            .any(|g| phrase_key(g) == phrase_key(&x.label))
+    }) {
+        return None;
+    }
+    // The tree's own spelling of the place, when it writes one.
+    let to = t
+        .units
+        .iter()
+        .flat_map(|u| u.input_nodes.iter().chain(u.output_nodes.iter()))
+        .find(|o| phrase_key(&o.label) == to_key || squashed(&o.label) == squashed(&to))
+        .map_or(to.clone(), |o| o.label.clone());
+    let mut there = x.clone();
+    there.container = Some(to.clone());
+    let board = ObjectSpec {
+        label: to.clone(),
+        ..ObjectSpec::default()
+    };
+    let mut board_out = board.clone();
+    board_out.ingredients.push(x.label.clone());
+    let label = phrase_key(&x.label);
+    // The unit's own outputs of the label stay where it works, and the
+    // later units take them from there.
+    let mut renamed = Vec::new();
+    for o in &mut t.units[k].output_nodes {
+        if phrase_key(&o.label) == label && o.container.as_deref().map(phrase_key) == from {
+            let old = object_key(o);
+            o.container = Some(to.clone());
+            renamed.push((old, o.clone()));
+        }
+    }
+    for i in &mut t.units[k].input_nodes {
+        if object_key(i) == key {
+            *i = there.clone();
+        }
+    }
+    for v in &mut t.units[k + 1..] {
+        for i in &mut v.input_nodes {
+            if let Some((_, new)) = renamed.iter().find(|(old, _)| *old == object_key(i)) {
+                *i = new.clone();
+            }
+        }
+    }
+    insert(
+        t,
+        k,
+        ListedUnit {
+            input_nodes: vec![x.clone(), board],
+            motion_node: PLACE.to_string(),
+            output_nodes: vec![board_out, there.clone()],
+        },
+    );
+    Some(format!(
+        "a new unit {} ({PLACE}) puts {} on the {to} before unit {} ({mk}), which works there: the FOON goes from a `{mj}` to a `{mk}` through a `{PLACE}`",
+        k + 1,
+        describe(x),
+        k + 2
     ))
 }

@@ -79,6 +79,9 @@ pub struct TransitionModel {
     /// Per motion: the tool nearly all its units take (`cut`: a knife),
     /// with how many of its units take it and how many it has.
     tools: FxHashMap<String, (String, u32, u32)>,
+    /// Per motion: the container its units' inputs are most often in (the
+    /// FOON peels on the cutting board).
+    works_in: FxHashMap<String, String>,
 }
 
 /// The share of a motion's units (of at least [`TOOL_UNITS`]) that take
@@ -287,6 +290,36 @@ impl TransitionModel {
                 *taking.entry((motion, l)).or_default() += 1;
             }
         }
+        let mut places: FxHashMap<(&str, &str), u32> = FxHashMap::default();
+        for u in f.unit_ids() {
+            for &o in f.inputs(u) {
+                let c = words[o.index()].container.as_str();
+                if !c.is_empty() {
+                    *places.entry((f.motion_name(u), c)).or_default() += 1;
+                }
+            }
+        }
+        let mut most: FxHashMap<&str, (&str, u32)> = FxHashMap::default();
+        for (&(motion, c), &n) in &places {
+            let b = most.entry(motion).or_insert((c, n));
+            if n > b.1 || (n == b.1 && c < b.0) {
+                *b = (c, n);
+            }
+        }
+        // Written as the FOON first writes it (`cutting board`).
+        let mut written: FxHashMap<String, String> = FxHashMap::default();
+        for o in f.objects() {
+            if let Some(c) = o.container() {
+                let w = f.names.resolve(c);
+                written
+                    .entry(phrase_key(w).to_string())
+                    .or_insert_with(|| w.to_string());
+            }
+        }
+        for (motion, (c, _)) in most {
+            let w = written.get(c).cloned().unwrap_or_else(|| c.to_string());
+            self.works_in.insert(motion.to_string(), w);
+        }
         let mut best: FxHashMap<&str, (&str, u32)> = FxHashMap::default();
         for (&(motion, label), &n) in &taking {
             let all = units[motion];
@@ -306,6 +339,12 @@ impl TransitionModel {
             self.tools
                 .insert(motion.to_string(), (label.to_string(), n, units[motion]));
         }
+    }
+
+    /// The container the FOON's units of `motion` most often take their
+    /// inputs in (keyed).
+    pub fn works_in(&self, motion: &str) -> Option<&str> {
+        self.works_in.get(motion).map(String::as_str)
     }
 
     /// The tool `motion` needs (its label as the FOON writes it), how many
