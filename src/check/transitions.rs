@@ -678,6 +678,27 @@ mod tests {
         Change::between(label, (&v(from), &[], ""), (&v(to), &[], ""))
     }
 
+    /// Three cuts, each with a knife, one on a board; two pours into a
+    /// bowl that then holds what was poured.
+    const TOOLS: &str = "//\nO\tcarrot\nS\twhole\nS\tin\t[cutting board]\nO\tknife\nO\tcutting board\nM\tcut\nO\tcarrot\nS\tsliced\nS\tin\t[cutting board]\n//\nO\tleek\nS\twhole\nO\tknife\nM\tcut\nO\tleek\nS\tsliced\n//\nO\tavocado\nS\twhole\nO\tknife\nM\tcut\nO\tavocado\nS\tslit\n//\nO\tmilk\nS\tin\t[cup]\nO\tbowl\nM\tpour\nO\tbowl\nS\tcontains\t{milk}\nO\tmilk\nS\tin\t[bowl]\n//\nO\twater\nS\tin\t[cup]\nO\tbowl\nM\tpour\nO\tbowl\nS\tcontains\t{water}\nO\twater\nS\tin\t[bowl]\n//\nO\tbowl\nO\tspoon\nM\tpour\nO\tbowl\n//\n";
+
+    #[test]
+    fn the_tool_a_motion_needs_is_one_nearly_all_its_units_take() {
+        let m = TransitionModel::learn(&read_foon_str(TOOLS, "t.txt").unwrap());
+        // Every cut takes a knife; the board is where one of them works.
+        assert_eq!(m.tool("cut"), Some(("knife", 3, 3)));
+        // Every pour takes a bowl, but the bowl holds what is poured: a
+        // vessel, not a tool.
+        assert_eq!(m.tool("pour"), None);
+        // A cut takes `whole` away and never gives it.
+        assert!(m.undoes("cut", "whole"));
+        assert!(!m.undoes("cut", "sliced"));
+        // Two of the three pours move something into the bowl.
+        assert!(m.mostly_moves("pour"));
+        assert!(!m.mostly_moves("cut"));
+        assert_eq!(m.works_in("cut"), Some("cutting board"));
+    }
+
     #[test]
     fn a_label_seen_with_the_motion_counts_only_its_own_changes() {
         let m = model();
