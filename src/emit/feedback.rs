@@ -61,6 +61,11 @@ fn wrong(units: &[ListedUnit], f: &Fault) -> String {
             cut(state),
             cut(&u.motion_node)
         ),
+        Detail::Change(Implausible::NoTool { tool, taking, of }) => format!(
+            "it takes no {}, which {taking} of the FOON's {of} `{}` units take",
+            cut(tool),
+            cut(&u.motion_node)
+        ),
         _ => bare(f).to_string(),
     }
 }
