@@ -673,3 +673,46 @@ fn a_peel_after_a_rinse_goes_through_the_board_and_a_move_does_not_unpeel() {
     }
     assert!(r.succeeded(), "{:?}", r.check.faults);
 }
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn the_serving_pour_takes_the_blended_drink_not_the_raw_ingredients() {
+    // 5/08f04b3cb4.json: the last pour's glass holds avocado, milk, ice,
+    // vanilla and sugar with no inputs; the repair gave it the raw
+    // ingredients as they came into the blender, so they were served
+    // unblended. The blend before it made them into the milkshake.
+    let (_, r) = repaired("5/08f04b3cb4.json");
+    let units = &r.tree.units;
+    let blend = units
+        .iter()
+        .rposition(|u| u.motion_node == "blend")
+        .unwrap();
+    let pour = units.last().unwrap();
+    assert_eq!(pour.motion_node, "pour");
+    let shake = |o: &foon::ObjectSpec| o.ingredients == vec!["avocadomilkshake".to_string()];
+    assert!(
+        units[blend]
+            .output_nodes
+            .iter()
+            .any(|o| o.label == "blender" && shake(o))
+    );
+    assert!(
+        pour.input_nodes
+            .iter()
+            .any(|o| o.label == "blender" && shake(o)),
+        "{pour:?}"
+    );
+    assert!(
+        !pour.input_nodes.iter().any(|o| o.label == "sugar"),
+        "{pour:?}"
+    );
+    assert!(
+        pour.output_nodes
+            .iter()
+            .any(|o| o.label == "glass" && shake(o))
+    );
+    let goal = r.check.goal.as_ref().unwrap();
+    assert!(goal.label == "glass" && shake(goal), "{goal:?}");
+    assert!(!r.goal_changed());
+    assert!(r.check.executable(), "{:?}", r.check.why_not());
+}

@@ -16,6 +16,7 @@ pub mod repair_blend;
 pub mod repair_left;
 pub mod repair_motion;
 pub mod repair_noop;
+pub mod repair_serve;
 pub mod repair_state;
 pub mod repair_transfer;
 pub mod spelling;

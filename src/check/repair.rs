@@ -10,7 +10,9 @@
 //!   unless a later unit makes an object of a label it makes from no input
 //!   of that label: then its object is that unit's input;
 //! * an ingredient that appears from no input gets its input (the object of
-//!   that label the tree already has, else a plain one at hand);
+//!   that label the tree already has, else a plain one at hand); unless an
+//!   earlier unit made all of them into one product in its container: then
+//!   that container ([`crate::check::repair_serve`]);
 //! * an ingredient that vanishes is kept in the output (and in the later
 //!   units that take it);
 //! * an input neither the kitchen has nor an earlier unit makes (with a
@@ -399,6 +401,12 @@ fn apply(
                 &had,
                 ingredient,
             );
+            if rc.cx.goal.is_none()
+                && let Some(why) =
+                    crate::check::repair_serve::pour_the_product(t, k, *output, &appearing, renamed)
+            {
+                return Some(why);
+            }
             let before = existing_objects(t, k);
             let added: Vec<ObjectSpec> = appearing
                 .iter()
