@@ -516,3 +516,181 @@ fn too_many_agents_or_nodes_are_refused_at_once() {
         String::from_utf8_lossy(&o.stderr)
     );
 }
+
+/// The stew FOON and its kitchen written in `dir`, as `foon schedule`
+/// reads them: the arguments that name them and the goal.
+fn stew_args(dir: &std::path::Path) -> Vec<String> {
+    let foon_file = dir.join("stew.txt");
+    std::fs::write(&foon_file, STEW).unwrap();
+    let kitchen = dir.join("kitchen.json");
+    std::fs::write(
+        &kitchen,
+        r#"[{"label":"potato","states":["whole"]},{"label":"carrot","states":["whole"]},{"label":"knife","states":[]}]"#,
+    )
+    .unwrap();
+    vec![
+        "schedule".into(),
+        "--foon".into(),
+        foon_file.to_str().unwrap().into(),
+        "--kitchen".into(),
+        kitchen.to_str().unwrap().into(),
+        "--goal-json".into(),
+        r#"{"label":"stew","states":["cooked"],"ingredients":[],"container":null}"#.into(),
+    ]
+}
+
+/// A hostile pass: two `--durations` lists for one agent, the later one
+/// silently winning where both name a motion; now a usage error naming
+/// both files (and so for two lists for every agent).
+#[test]
+fn two_duration_lists_for_one_agent_are_refused_naming_both() {
+    let dir = tempfile::tempdir().unwrap();
+    let args = stew_args(dir.path());
+    let fast = dir.path().join("fast.txt");
+    let slow = dir.path().join("slow.txt");
+    std::fs::write(&fast, "chop\t10\n").unwrap();
+    std::fs::write(&slow, "chop\t90\n").unwrap();
+    let run = |extra: &[String]| {
+        std::process::Command::new(env!("CARGO_BIN_EXE_foon"))
+            .args(&args)
+            .args(["--agents", "robot,person"])
+            .args(extra)
+            .output()
+            .unwrap()
+    };
+    let (f, s) = (fast.to_str().unwrap(), slow.to_str().unwrap());
+    for extra in [
+        vec![
+            "--durations".into(),
+            format!("robot={f}"),
+            "--durations".into(),
+            format!("robot={s}"),
+        ],
+        vec![
+            "--durations".into(),
+            f.to_string(),
+            "--durations".into(),
+            s.to_string(),
+        ],
+    ] {
+        let o = run(&extra);
+        assert_eq!(o.status.code(), Some(2), "{extra:?}");
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(
+            err.contains("fast.txt") && err.contains("slow.txt") && err.contains("two lists"),
+            "{err}"
+        );
+    }
+    // One list for every agent and one for the robot: the robot's wins
+    // there, as before.
+    let o = run(&[
+        "--durations".into(),
+        f.to_string(),
+        "--durations".into(),
+        format!("robot={s}"),
+        "--format".into(),
+        "json".into(),
+    ]);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+}
+
+/// Ctrl-C in a long schedule: the best schedule found is printed, marked
+/// not proven because the search was interrupted (it used to say the
+/// budget ran out), and the status is 130.
+#[cfg(unix)]
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA")]
+fn ctrl_c_during_a_schedule_says_it_was_interrupted() {
+    use std::process::{Command, Stdio};
+    let data = std::env::var("FOON_DATA").unwrap();
+    let child = Command::new(env!("CARGO_BIN_EXE_foon"))
+        .args(["schedule", "--data", &data, "--goal", "beef stroganoff"])
+        .args(["--agents", "left-arm,right-arm", "--max-nodes", "100000000"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(1500));
+    let killed = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(killed.success());
+    let out = child.wait_with_output().unwrap();
+    let (text, err) = (
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr),
+    );
+    assert_eq!(out.status.code(), Some(130), "{text}\n{err}");
+    assert!(err.contains("interrupted"), "{err}");
+    assert!(text.contains("interrupted"), "{text}");
+    assert!(!text.contains("budget"), "{text}");
+}
+
+/// The same through the library, with a deadline (as `foon serve` gives
+/// each request): the answer says it was interrupted, in text and JSON.
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA")]
+fn a_schedule_stopped_by_its_deadline_says_it_was_interrupted() {
+    let d = common::shared_dataset();
+    let rates = d.rates(None);
+    let goal = [Goal::Label("beef stroganoff".into())];
+    let req = request("left-arm,right-arm", TreeChoice::Best);
+    let a = foon::interrupt::with_deadline(std::time::Instant::now(), || {
+        d.schedule(&goal, &rates, &req).unwrap()
+    });
+    assert!(a.interrupted);
+    let text = foon::emit::schedule::text(&d.problem, &a);
+    assert!(text.contains("interrupted"), "{text}");
+    assert!(!text.contains("budget"), "{text}");
+    assert!(foon::emit::schedule::json(&d.problem, &a).interrupted);
+    // Not stopped: not interrupted.
+    let a = d
+        .schedule(&[Goal::Label("macaroni".into())], &rates, &req)
+        .unwrap();
+    assert!(!a.interrupted && planned(&a.outcome).proven);
+}
+
+/// A chain of `n` chops, x0 (in the kitchen) to x`n`.
+fn chain(n: usize) -> Dataset {
+    let mut t = String::new();
+    for i in 0..n {
+        t.push_str(&format!(
+            "O\tx{i}\nS\traw\nM\tchop\nO\tx{}\nS\traw\n//\n",
+            i + 1
+        ));
+    }
+    small(&t, r#"[{"label":"x0","states":["raw"]}]"#)
+}
+
+/// The walk over trees and the search over start orders go one call
+/// deeper per unit: at the bound (1,000 units, docs/limits.md) a debug
+/// build stays within a thread's default 2 MiB stack; one more unit is
+/// refused.
+#[test]
+fn a_chain_of_a_thousand_units_fits_a_two_mib_thread_stack() {
+    let t = std::thread::Builder::new()
+        .stack_size(2 << 20)
+        .spawn(|| {
+            let d = chain(1_000);
+            let rates = d.rates(None);
+            let goal = [spec("x1000", &["raw"], None)];
+            let req = request("left-arm,right-arm", TreeChoice::Best);
+            let a = d.schedule(&goal, &rates, &req).unwrap();
+            let p = planned(&a.outcome);
+            assert!(p.proven);
+            assert_eq!(p.schedule.slots.len(), 1_000);
+            // 60 s a chop on a robot, one after another.
+            assert_eq!(p.schedule.makespan, 60_000_000);
+            let d = chain(1_001);
+            let goal = [spec("x1001", &["raw"], None)];
+            assert!(d.schedule(&goal, &rates, &req).is_err());
+        })
+        .unwrap();
+    t.join().expect("no overflow");
+}

@@ -196,12 +196,14 @@ impl ScheduleAsk {
         let index =
             |agents: &[Agent], name: &str| agents.iter().position(|a| a.name == name.trim());
         let mut own = Vec::new();
+        // Two lists for one agent (or two for every agent) would leave
+        // which time wins to the order of the flags: refused, naming both.
+        let mut given: Vec<(Option<usize>, String)> = Vec::new();
         for (who, input) in &self.durations {
-            let list = read_durations(input)?;
-            match who {
-                None => agents.iter_mut().for_each(|a| a.overlay(&list)),
+            let target = match who {
+                None => None,
                 Some(n) => match index(&agents, n) {
-                    Some(k) => own.push((k, list)),
+                    Some(k) => Some(k),
                     None => {
                         return Err(usage(format!(
                             "--durations {}=…: {:?} is not one of --agents",
@@ -210,6 +212,22 @@ impl ScheduleAsk {
                         )));
                     }
                 },
+            };
+            if let Some((_, first)) = given.iter().find(|(g, _)| *g == target) {
+                let whom = match target {
+                    Some(k) => format!("agent {:?}", short(&agents[k].name)),
+                    None => "every agent".to_string(),
+                };
+                return Err(usage(format!(
+                    "--durations: two lists for {whom}, {first} and {}; give one",
+                    input.name()
+                )));
+            }
+            given.push((target, input.name()));
+            let list = read_durations(input)?;
+            match target {
+                None => agents.iter_mut().for_each(|a| a.overlay(&list)),
+                Some(k) => own.push((k, list)),
             }
         }
         for (k, list) in own {
@@ -222,6 +240,12 @@ impl ScheduleAsk {
                     short(who)
                 )));
             };
+            if agents[k].motions.is_some() {
+                return Err(usage(format!(
+                    "--agent-motions: two lists for agent {:?}; give one",
+                    short(&agents[k].name)
+                )));
+            }
             agents[k].motions = Some(read_agent_motions(input)?);
         }
         Ok(agents)

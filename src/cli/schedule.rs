@@ -164,5 +164,12 @@ fn print_answer(
             None => warn(&print::text(p, answer)),
         },
     }
+    // The answer is printed (the best found, if any), and the status says
+    // that Ctrl-C, not the budget, cut it short.
+    if answer.interrupted {
+        return Err(Error::Interrupted(
+            "the schedule search was stopped before it ended".into(),
+        ));
+    }
     Ok(done)
 }

@@ -81,6 +81,12 @@ pub fn text(p: &Problem, a: &ScheduleAnswer) -> String {
                 let _ = writeln!(out, "#   unit {}: {}", u.0, p.foon.motion_name(u));
             }
         }
+        ScheduleOutcome::OutOfBudget { nodes } if a.interrupted => {
+            let _ = writeln!(
+                out,
+                "# no schedule found: the search was interrupted ({nodes} search nodes)"
+            );
+        }
         ScheduleOutcome::OutOfBudget { nodes } => {
             let _ = writeln!(
                 out,
@@ -110,6 +116,8 @@ fn summary(out: &mut String, a: &ScheduleAnswer, pl: &Planned) {
             } else {
                 "optimal for this tree"
             }
+        } else if a.interrupted {
+            "best found, not proven: the search was interrupted"
         } else {
             "best found, not proven: the budget ran out"
         },
@@ -208,6 +216,9 @@ pub struct ScheduleJson {
     pub trees: usize,
     /// Search nodes spent.
     pub nodes: u64,
+    /// Ctrl-C (or the server's time limit) stopped the search before it
+    /// ended, not the budget.
+    pub interrupted: bool,
     /// The slots, by start.
     pub schedule: Vec<SlotJson>,
     /// Units no agent can do (`unschedulable`).
@@ -242,6 +253,7 @@ pub fn json(p: &Problem, a: &ScheduleAnswer) -> ScheduleJson {
         probability: None,
         trees: 0,
         nodes: 0,
+        interrupted: a.interrupted,
         schedule: Vec::new(),
         unschedulable: Vec::new(),
         cannot_make: None,

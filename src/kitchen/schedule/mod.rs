@@ -11,6 +11,7 @@
 //! lower bound that is proven.
 
 pub mod agents;
+pub mod quick;
 pub mod solve;
 pub mod trees;
 
@@ -24,6 +25,7 @@ use crate::model::tree::Verdict;
 use crate::search::meal::{MealCannotMake, why_not};
 use crate::search::reachability::Reachability;
 use crate::util::intern::Sym;
+use quick::Quick;
 use rustc_hash::{FxHashMap, FxHashSet};
 use solve::{Budget, CANNOT, Instance, Solved};
 use std::time::Instant;
@@ -158,6 +160,9 @@ pub struct ScheduleAnswer {
     pub joint: bool,
     /// What came of it.
     pub outcome: ScheduleOutcome,
+    /// Ctrl-C (or the server's time limit) stopped the search, not the
+    /// budget: a schedule found is then not proven, for that reason.
+    pub interrupted: bool,
     /// Time of the whole search, in seconds.
     pub seconds: f64,
 }
@@ -180,12 +185,13 @@ pub fn run(
         }
     }
     let _polling = crate::util::interrupt::polling();
-    let outcome = outcome(p, &ids, rates, req)?;
+    let (outcome, interrupted) = outcome(p, &ids, rates, req)?;
     Ok(ScheduleAnswer {
         goals: specs,
         agents: req.agents.clone(),
         joint: req.tree == TreeChoice::Best,
         outcome,
+        interrupted,
         seconds: start.elapsed().as_secs_f64(),
     })
 }
@@ -196,10 +202,29 @@ struct Durations<'a> {
     p: &'a Problem,
     req: &'a Request,
     human: Option<FxHashSet<UnitId>>,
+    /// Each (unit, agent)'s duration once looked up: the walk over trees
+    /// asks for the same ones at every node, by motion name.
+    known: Vec<std::cell::Cell<u64>>,
 }
+
+/// A duration not looked up yet (no duration is this long: at most 10^6 s).
+const UNKNOWN: u64 = u64::MAX - 1;
 
 impl Durations<'_> {
     fn of(&self, u: UnitId, a: usize) -> u64 {
+        let k = u.0 as usize * self.req.agents.len() + a;
+        match self.known.get(k).map(std::cell::Cell::get) {
+            Some(UNKNOWN) => {
+                let d = self.look_up(u, a);
+                self.known[k].set(d);
+                d
+            }
+            Some(d) => d,
+            None => self.look_up(u, a),
+        }
+    }
+
+    fn look_up(&self, u: UnitId, a: usize) -> u64 {
         let agent = &self.req.agents[a];
         if let Some(h) = &self.human {
             let kind = if h.contains(&u) {
@@ -222,21 +247,27 @@ impl Durations<'_> {
     }
 }
 
-/// Schedules as [`run`] does; [`TooLarge`] for a tree past [`MAX_UNITS`].
+/// Schedules as [`run`] does, and tells whether Ctrl-C stopped it;
+/// [`TooLarge`] for a tree past [`MAX_UNITS`].
 fn outcome(
     p: &Problem,
     goals: &[ObjId],
     rates: &Rates,
     req: &Request,
-) -> Result<ScheduleOutcome, TooLarge> {
+) -> Result<(ScheduleOutcome, bool), TooLarge> {
     if let TreeChoice::Given(units) = &req.tree
         && units.len() > MAX_UNITS
     {
         return Err(TooLarge);
     }
     let mut too_large = false;
-    let o = outcome_of(p, goals, rates, req, &mut too_large);
-    if too_large { Err(TooLarge) } else { Ok(o) }
+    let mut budget = Budget::new(req.nodes);
+    let o = outcome_of(p, goals, rates, req, &mut budget, &mut too_large);
+    if too_large {
+        Err(TooLarge)
+    } else {
+        Ok((o, budget.interrupted))
+    }
 }
 
 fn outcome_of(
@@ -244,6 +275,7 @@ fn outcome_of(
     goals: &[ObjId],
     rates: &Rates,
     req: &Request,
+    budget: &mut Budget,
     too_large: &mut bool,
 ) -> ScheduleOutcome {
     let reach = Reachability::compute(p);
@@ -251,8 +283,10 @@ fn outcome_of(
         p,
         req,
         human: req.human.as_ref().map(|h| h.iter().copied().collect()),
+        known: (0..p.foon.unit_ids().count() * req.agents.len())
+            .map(|_| std::cell::Cell::new(UNKNOWN))
+            .collect(),
     };
-    let mut budget = Budget::new(req.nodes);
     match &req.tree {
         TreeChoice::Given(units) => {
             let Some(choice) = given_choice(p, goals, units) else {
@@ -271,7 +305,7 @@ fn outcome_of(
             let Some(lower) = inst.lower_bound() else {
                 return ScheduleOutcome::Unschedulable(units.clone());
             };
-            let (best, complete) = inst.solve(None, &mut budget);
+            let (best, complete) = inst.solve(None, budget);
             match best {
                 Some(s) => ScheduleOutcome::Scheduled(Planned {
                     lower_bound: if complete { s.makespan } else { lower },
@@ -329,41 +363,54 @@ fn outcome_of(
             // solved, cut by the bound, or no shorter than its own bound.
             let mut over_every_tree: Option<u64> = None;
             let mut complete = false;
+            let quick =
+                std::cell::RefCell::new(Quick::new(p, &fastest, &earliest, req.agents.len()));
+            // The trees a pass searched to the end: the incumbent only
+            // falls, so a later pass has nothing to find in them.
+            let mut finished: FxHashSet<TreeKey> = FxHashSet::default();
             for cap in PASS_NODES {
                 let mut scheduled = 0usize;
                 let mut short = false;
                 let mut open_bound = CANNOT;
                 let seen = {
-                    let mut cut = |c: &Choice| partial_bound(p, c, &dur) >= best_makespan.get();
+                    // Only the quick bound at each partial tree: the full
+                    // one (the partial tree's instance, heads and tails)
+                    // cut few of those the quick one left, at many times
+                    // its cost (docs/benchmarks.md).
+                    let mut cut = |c: &Choice| quick.borrow_mut().bound(c) >= best_makespan.get();
                     let mut visit = |c: &Choice, budget: &mut Budget| {
+                        let key = tree_key(c);
+                        if finished.contains(&key)
+                            || quick.borrow_mut().bound(c) >= best_makespan.get()
+                        {
+                            return true;
+                        }
                         let (inst, names) = instance(p, c, &dur);
-                        let lb = match inst.lower_bound() {
-                            Some(lb) if lb < best_makespan.get() => lb,
-                            _ => return true,
+                        let Some(bounds) = inst.bounds() else {
+                            return true;
                         };
+                        let lb = bounds.lower;
+                        if lb >= best_makespan.get() {
+                            return true;
+                        }
                         scheduled += 1;
                         // One budget pays for the trees and their schedules.
                         let (found, done) =
-                            inst.solve_within(Some(best_makespan.get()), budget, cap);
+                            inst.solve_bounded(&bounds, Some(best_makespan.get()), budget, cap);
                         if let Some(s) = found {
                             best_makespan.set(s.makespan);
                             best = Some((c.clone(), inst, names, s));
                         }
-                        if !done {
+                        if done {
+                            finished.insert(key);
+                        } else {
                             short = true;
                             open_bound = open_bound.min(lb);
                         }
                         !budget.stopped
                     };
                     trees::each_tree(
-                        p,
-                        &reach,
-                        goals,
-                        &earliest,
-                        &fastest,
-                        &mut budget,
-                        &mut cut,
-                        &mut visit,
+                        p, &reach, goals, &earliest, &fastest, budget, &mut cut, &mut visit,
                     )
                 };
                 // The most trees one pass scheduled.
@@ -531,13 +578,13 @@ fn instance(p: &Problem, c: &Choice, dur: &Durations) -> (Instance, Vec<String>)
     )
 }
 
-/// A lower bound on any schedule of a tree that holds `c`'s units: the
-/// bound of their own instance. A schedule of the whole tree, cut down to
-/// them, is one of theirs (the same makers, so the same order between them;
-/// a container of theirs is a container of the tree's).
-fn partial_bound(p: &Problem, c: &Choice, dur: &Durations) -> u64 {
-    let (inst, _) = instance(p, c, dur);
-    inst.lower_bound().unwrap_or(CANNOT)
+/// A tree told apart from every other: its makers (which fix its units).
+type TreeKey = Box<[(ObjId, UnitId)]>;
+
+fn tree_key(c: &Choice) -> TreeKey {
+    let mut k: Vec<(ObjId, UnitId)> = c.maker.iter().map(|(&o, &u)| (o, u)).collect();
+    k.sort_unstable();
+    k.into_boxed_slice()
 }
 
 fn schedule_of(

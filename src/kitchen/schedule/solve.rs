@@ -50,6 +50,9 @@ pub struct Budget {
     pub visited: u64,
     /// Whether the budget ran out or the search was interrupted.
     pub stopped: bool,
+    /// Whether Ctrl-C (or the thread's deadline) stopped the search,
+    /// rather than the budget.
+    pub interrupted: bool,
     /// Whether a tree grew past [`super::MAX_UNITS`] units (the search
     /// then stopped).
     pub too_large: bool,
@@ -63,6 +66,7 @@ impl Budget {
             nodes,
             visited: 0,
             stopped: false,
+            interrupted: false,
             too_large: false,
             poll: Poll::new(),
         }
@@ -75,13 +79,29 @@ impl Budget {
             return false;
         }
         self.visited += 1;
-        if self.nodes == 0 || self.poll.stop() {
+        if self.nodes == 0 {
             self.stopped = true;
+            return false;
+        }
+        if self.poll.stop() {
+            self.stopped = true;
+            self.interrupted = true;
             return false;
         }
         self.nodes -= 1;
         true
     }
+}
+
+/// An instance's heads, tails and lower bound.
+#[derive(Clone, Debug)]
+pub struct Bounds {
+    /// No schedule starts the unit sooner.
+    pub head: Vec<u64>,
+    /// No schedule ends sooner after the unit's start.
+    pub tail: Vec<u64>,
+    /// No schedule ends sooner.
+    pub lower: u64,
 }
 
 /// A schedule of an instance.
@@ -176,7 +196,19 @@ impl Instance {
     /// container's one-machine bound with those heads and tails. `None`
     /// when some unit no agent can do, or the units form a cycle.
     pub fn lower_bound(&self) -> Option<u64> {
+        self.bounds().map(|b| b.lower)
+    }
+
+    /// Each unit's head and tail ([`Instance::heads_tails`]) and the lower
+    /// bound they give ([`Instance::lower_bound`]), computed once for the
+    /// bound and the search.
+    pub fn bounds(&self) -> Option<Bounds> {
         let (head, tail) = self.heads_tails()?;
+        let lower = self.lower_bound_of(&head, &tail);
+        Some(Bounds { head, tail, lower })
+    }
+
+    fn lower_bound_of(&self, head: &[u64], tail: &[u64]) -> u64 {
         let fast = self.fastest();
         let through = (0..self.n).map(|i| head[i] + tail[i]).max().unwrap_or(0);
         let work: u64 = fast.iter().sum();
@@ -193,7 +225,7 @@ impl Instance {
                 lb = lb.max(jackson(js));
             }
         }
-        Some(lb)
+        lb
     }
 
     /// The schedule with the least makespan below `below` (every schedule
@@ -213,12 +245,25 @@ impl Instance {
         budget: &mut Budget,
         cap: u64,
     ) -> (Option<Solved>, bool) {
+        match self.bounds() {
+            Some(b) => self.solve_bounded(&b, below, budget, cap),
+            None => (None, true),
+        }
+    }
+
+    /// As [`Instance::solve_within`], with the instance's [`Bounds`]
+    /// already computed.
+    pub fn solve_bounded(
+        &self,
+        bounds: &Bounds,
+        below: Option<u64>,
+        budget: &mut Budget,
+        cap: u64,
+    ) -> (Option<Solved>, bool) {
         let Some(order) = self.topological() else {
             return (None, true);
         };
-        let Some((head, tail)) = self.heads_tails() else {
-            return (None, true);
-        };
+        let (head, tail) = (bounds.head.clone(), bounds.tail.clone());
         let fast = self.fastest();
         let succs = self.succs();
         // Agents alike: the first agent with the same column of durations.
@@ -576,13 +621,13 @@ pub fn jackson(jobs: &mut [(u64, u64, u64)]) -> u64 {
 /// [`jackson`]'s buffers, kept between calls: the search asks for it at
 /// every node.
 #[derive(Debug, Default)]
-struct Jackson {
+pub(super) struct Jackson {
     left: Vec<u64>,
     free: std::collections::BinaryHeap<(u64, usize)>,
 }
 
 impl Jackson {
-    fn bound(&mut self, jobs: &mut [(u64, u64, u64)]) -> u64 {
+    pub(super) fn bound(&mut self, jobs: &mut [(u64, u64, u64)]) -> u64 {
         jobs.sort_unstable();
         let left = &mut self.left;
         left.clear();
