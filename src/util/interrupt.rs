@@ -70,6 +70,12 @@ pub fn with_deadline<T>(deadline: std::time::Instant, f: impl FnOnce() -> T) -> 
     f()
 }
 
+/// This thread's deadline, if it runs under [`with_deadline`]: for work
+/// handed to another thread, which is to stop at the same time.
+pub fn deadline() -> Option<std::time::Instant> {
+    DEADLINE.with(std::cell::Cell::get)
+}
+
 /// How many steps of a loop go between two looks at the flag: see [`Poll`].
 pub const POLL_EVERY: u32 = 1024;
 

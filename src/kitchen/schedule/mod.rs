@@ -185,7 +185,7 @@ pub fn run(
         }
     }
     let _polling = crate::util::interrupt::polling();
-    let (outcome, interrupted) = outcome(p, &ids, rates, req)?;
+    let (outcome, interrupted) = on_search_stack(|| outcome(p, &ids, rates, req))?;
     Ok(ScheduleAnswer {
         goals: specs,
         agents: req.agents.clone(),
@@ -194,6 +194,44 @@ pub fn run(
         interrupted,
         seconds: start.elapsed().as_secs_f64(),
     })
+}
+
+/// The stack of the thread a schedule is searched on: the walk over trees
+/// and, inside its deepest call, the search over start orders each go one
+/// call deeper per unit, and at [`MAX_UNITS`] a debug build needs more than
+/// a spawned thread's default 2 MiB (docs/limits.md). Only the part the
+/// calls reach is ever used.
+const SEARCH_STACK: usize = 64 << 20;
+
+/// Runs `f` on a thread of [`SEARCH_STACK`] bytes, under the caller's
+/// deadline (Ctrl-C's flag is the process's); on the caller's own thread
+/// when no thread can be made.
+fn on_search_stack<T: Send>(f: impl FnOnce() -> T + Send) -> T {
+    let deadline = crate::util::interrupt::deadline();
+    let run = move || match deadline {
+        Some(d) => crate::util::interrupt::with_deadline(d, f),
+        None => f(),
+    };
+    let slot = std::sync::Mutex::new(Some(run));
+    let taken = || slot.lock().ok().and_then(|mut r| r.take());
+    let done = std::thread::scope(|s| {
+        let worker = std::thread::Builder::new()
+            .name("schedule".into())
+            .stack_size(SEARCH_STACK)
+            .spawn_scoped(s, || taken().map(|run| run()));
+        match worker {
+            Ok(h) => match h.join() {
+                Ok(v) => v,
+                Err(panic) => std::panic::resume_unwind(panic),
+            },
+            Err(_) => None,
+        }
+    });
+    match done {
+        Some(v) => v,
+        // The thread could not be made: here, as before.
+        None => taken().expect("the search not yet run")(),
+    }
 }
 
 /// Each unit's duration on each agent, [`CANNOT`] where the agent cannot
