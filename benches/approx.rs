@@ -6,8 +6,8 @@
 //! them, benchmarks hand-written requests on the embedded example.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use foon::approx::Request;
-use foon::search::reachability::Reachability;
+use foon::ApproxRequest;
+use foon::Reachability;
 use foon::{Algorithm, Dataset, Inputs, Mode};
 use std::hint::black_box;
 use std::path::PathBuf;
@@ -32,7 +32,10 @@ fn benches(c: &mut Criterion) {
                 "salad: tomato (chopped), cucumber",
                 "drinks: lemon, water, sugar",
             ];
-            let requests = r.iter().map(|l| Request::from_line(l).unwrap()).collect();
+            let requests = r
+                .iter()
+                .map(|l| ApproxRequest::from_line(l).unwrap())
+                .collect();
             (Inputs::default(), Dataset::example(), requests)
         }
     };
@@ -59,8 +62,8 @@ fn benches(c: &mut Criterion) {
     g.bench_function("baseline: optimal search of the chosen dishes", |b| {
         b.iter(|| {
             for &d in &dishes {
-                let r = foon::search::retrieve(p, &reach, d, Algorithm::Optimal, Mode::Sound, None);
-                if let foon::search::Retrieval::Tree(f) = r {
+                let r = foon::retrieve(p, &reach, d, Algorithm::Optimal, Mode::Sound, None);
+                if let foon::Retrieval::Tree(f) = r {
                     black_box(f.tree.check(p));
                 }
             }

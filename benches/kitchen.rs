@@ -12,8 +12,8 @@
 //!   max-success search alone (the budget 0).
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use foon::kitchen::menu::{Dishes, finished_dishes};
 use foon::{Algorithm, Dataset, Goal, Mode};
+use foon::{Dishes, finished_dishes};
 use std::hint::black_box;
 use std::path::PathBuf;
 use std::time::Duration;
@@ -93,9 +93,9 @@ fn benches(c: &mut Criterion) {
 /// one timed run each, printed as a table (docs/benchmarks.md), then the
 /// goals proven in it as a criterion case.
 fn schedules(data: &Dataset, c: &mut Criterion) {
-    use foon::kitchen::schedule::{Agent, DEFAULT_NODES, Request, ScheduleOutcome, TreeChoice};
+    use foon::{Agent, DEFAULT_NODES, ScheduleOutcome, ScheduleRequest, TreeChoice};
     let rates = data.rates(None);
-    let req = Request {
+    let req = ScheduleRequest {
         agents: vec![Agent::named("left-arm"), Agent::named("right-arm")],
         tree: TreeChoice::Best,
         human: None,

@@ -10,7 +10,7 @@
 //!   on the real data, in wall time and in CPU time (user + sys of the
 //!   child, from `getrusage`), beside an empty process (`true`) and
 //!   `foon --version` for the cost of starting a process and this one.
-//! * Floors, in process: every line of the same files found, hashed and
+//! * Floors, in process: every line of the same formats found, hashed and
 //!   looked up in a table of distinct lines, and nothing more, which any
 //!   reader that knows lines by their text does at least; and the
 //!   identity floor (`identity_floor`): each object block, each new
@@ -33,7 +33,7 @@
 use criterion::{Criterion, criterion_group};
 
 use foon::Input;
-use foon::load::{ReadOptions, files};
+use foon::{ReadOptions, formats};
 use std::hint::black_box;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
@@ -53,10 +53,14 @@ fn generated_200k() -> PathBuf {
     let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/reader-bench/200000-seed1");
     if !dir.join("utensils.txt").is_file() {
         eprintln!("generating 200000 units into {}", dir.display());
-        foon::generate::generate(foon::generate::Options {
-            units: 200_000,
-            seed: 1,
-        })
+        foon::generate(
+            foon::GenerateOptions {
+                units: 200_000,
+                seed: 1,
+            },
+            &|| false,
+        )
+        .expect("not stopped")
         .write_dir(&dir)
         .expect("the generated dataset is written");
     }
@@ -64,7 +68,7 @@ fn generated_200k() -> PathBuf {
 }
 
 fn read(file: &Path) -> foon::Foon {
-    let (f, _) = files::read_all(
+    let (f, _) = formats::read_all(
         &[Input::Path(file.to_path_buf())],
         ReadOptions::default(),
         |_| {},

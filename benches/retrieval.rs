@@ -4,9 +4,9 @@
 //! (default `../shared/foon`); without it, benchmarks the embedded example.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use foon::answer::{self, Settings};
-use foon::search::reachability::Reachability;
+use foon::Reachability;
 use foon::{Algorithm, Dataset, FoonBuilder, ObjId};
+use foon::{Settings, run_one};
 use std::hint::black_box;
 use std::path::PathBuf;
 
@@ -33,7 +33,7 @@ fn benches(c: &mut Criterion) {
                 // As `Dataset::load` does for a file: tables sized from its length.
                 let mut builder = FoonBuilder::default();
                 builder.reserve_for_text(text.len() as u64);
-                foon::format::read_foon(black_box(&text[..]), "FOON.txt", &mut builder).unwrap();
+                foon::formats::read_foon(black_box(&text[..]), "FOON.txt", &mut builder).unwrap();
                 black_box(builder.finish())
             })
         });
@@ -53,7 +53,7 @@ fn benches(c: &mut Criterion) {
             b.iter(|| {
                 for &g in &goals {
                     for &a in algorithms {
-                        black_box(answer::run_one(p, &reach, g, a, settings));
+                        black_box(run_one(p, &reach, g, a, settings));
                     }
                 }
             })

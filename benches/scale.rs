@@ -11,7 +11,7 @@
 //! Results and the machine they were measured on: docs/benchmarks.md.
 
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
-use foon::search::reachability::Reachability;
+use foon::Reachability;
 use foon::{Algorithm, Dataset};
 use std::hint::black_box;
 use std::path::PathBuf;
@@ -43,7 +43,8 @@ fn generated(units: usize) -> PathBuf {
         .join(format!("{units}-seed1"));
     if !dir.join("utensils.txt").is_file() {
         eprintln!("generating {units} units into {}", dir.display());
-        foon::generate::generate(foon::generate::Options { units, seed: 1 })
+        foon::generate(foon::GenerateOptions { units, seed: 1 }, &|| false)
+            .expect("not stopped")
             .write_dir(&dir)
             .expect("the generated dataset is written");
     }
@@ -90,7 +91,7 @@ fn benches(c: &mut Criterion) {
             g.bench_function(BenchmarkId::new(alg.name(), size), |b| {
                 b.iter(|| {
                     for &goal in &goals {
-                        let found = foon::search::paper(p, goal, alg);
+                        let found = foon::paper(p, goal, alg);
                         black_box(found.tree.check(p));
                     }
                 })

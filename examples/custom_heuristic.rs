@@ -5,10 +5,10 @@
 //! `cargo run --example custom_heuristic` prints its tree for each goal of
 //! the embedded example beside the paper's heuristic 2.
 
-use foon::search::heuristics::CandidateScore;
-use foon::search::registry::{Family, Spec};
-use foon::search::{Mode, Retrieval, reachability::Reachability, retrieve_spec};
+use foon::heuristics::CandidateScore;
 use foon::{Dataset, Problem, UnitId};
+use foon::{Mode, Reachability, Retrieval, retrieve_spec};
+use foon::{heuristics::Family, heuristics::Spec};
 
 /// Fewest outputs first.
 struct FewestOutputs;

@@ -6,9 +6,9 @@
 //! cargo run --release --example scale -- target/scale/1m
 //! ```
 
-use foon::search::reachability::Reachability;
-use foon::search::{Mode, Retrieval, retrieve};
+use foon::Reachability;
 use foon::{Algorithm, Dataset};
+use foon::{Mode, Retrieval, retrieve};
 use std::time::Instant;
 
 fn main() -> Result<(), foon::Error> {

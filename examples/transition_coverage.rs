@@ -9,7 +9,7 @@
 //! `motion_transitions.json`, `physical_state_transitions.json` and
 //! `location_transitions.json`.
 
-use foon::check::transitions::ListCoverage;
+use foon::ListCoverage;
 use foon::{Input, Inputs, TreeChecker};
 use std::path::PathBuf;
 
@@ -42,8 +42,8 @@ fn main() -> Result<(), foon::Error> {
         foon: vec![Input::from_arg(PathBuf::from(foon))],
         // FOON-111 has a unit without a motion line: left out, as
         // `--skip-bad-units` does.
-        read: foon::load::ReadOptions {
-            on_bad_unit: foon::format::OnBadUnit::Skip,
+        read: foon::ReadOptions {
+            on_bad_unit: foon::formats::OnBadUnit::Skip,
             ..Default::default()
         },
         ..Inputs::default()

@@ -3,6 +3,9 @@
 //! value; none prints, exits or names a command-line flag.
 
 mod approx;
+pub mod formats;
+pub mod heuristics;
+pub mod print;
 use crate::answer::{Outcome, Row, Settings, run_one};
 use crate::authoring::{convert, lint, merge, stats};
 use crate::check::plan::PlanCheck;
@@ -321,6 +324,13 @@ fn pddl_bytes(p: &crate::Problem, goal: ObjId, form: pddl::Form) -> u64 {
 /// [`crate::answer::GoalNames`]).
 pub fn tree_file_name(row: &Row, names: &crate::answer::GoalNames) -> String {
     format!("output_{}_{}.txt", row.algorithm, names.stem(&row.goal))
+}
+
+/// What the experiment report calls the picture of `goal`'s tree found by
+/// `algorithm`, for a goal alone in its run (a run's goals of one name are
+/// told apart as [`tree_file_name`] tells them).
+pub fn picture_file_name(goal: &ObjectSpec, algorithm: Algorithm) -> String {
+    emit::report::picture_name(&crate::answer::file_stem(goal), algorithm)
 }
 
 /// Writes the tree of every row that has one into `dir` as FOON text, in

@@ -7,8 +7,7 @@
 //! task tree: the units a robot must perform, in order, to make the goal.
 //!
 //! ```
-//! use foon::answer::Outcome;
-//! use foon::{Algorithm, Dataset, Goal, Inputs, Mode};
+//! use foon::{Algorithm, Dataset, Goal, Inputs, Mode, Outcome};
 //!
 //! // Load: the example FOON embedded in the crate. `Dataset::load` takes
 //! // any inputs: a data directory (`Inputs::dir`), FOON files in any form,
@@ -26,7 +25,7 @@
 //!
 //! // Print: the tree as FOON text in execution order, or as JSON, SVG, DOT.
 //! let mut text = String::new();
-//! foon::format::foon_text::write_units(&data.problem.foon, order, &mut text);
+//! foon::formats::foon_text::write_units(&data.problem.foon, order, &mut text);
 //! assert!(text.starts_with("//\nO\tlemon\nS\twhole\n"));
 //!
 //! // The pancake cannot be made from this kitchen: the sound searches say
@@ -34,7 +33,7 @@
 //! let row = data.search(&Goal::from("pancake"), Algorithm::Optimal, Mode::Sound)?;
 //! let Outcome::CannotMake { why, .. } = &row.outcome else { unreachable!() };
 //! assert_eq!(why.additions.as_ref().map(Vec::len), Some(1));
-//! let report = foon::emit::why_not::report(&data.problem, why);
+//! let report = foon::print::why_not::report(&data.problem, why);
 //! assert!(report.contains("milk"));
 //!
 //! // The smallest executable tree for the tomato salad, proven minimal.
@@ -48,58 +47,82 @@
 //! # Ok::<(), foon::Error>(())
 //! ```
 //!
-//! The layers, lowest first (`docs/architecture.md`; no module uses a
-//! higher one): `util` (tables, interning, files, limits, Ctrl-C) →
-//! [`model`] (objects, the graph, the problem, trees) → [`mod@format`] (every
-//! file format, read and written) → [`load`] (the one loader) → [`search`]
-//! (by family, with the evaluators apart and one registry) → [`check`] →
-//! [`answer`] (what a retrieval returns) → [`experiment`] and [`kitchen`]
-//! (the menu, meals, the shopping list, human steps) → [`authoring`]
-//! and [`mod@generate`] → [`emit`] (text, JSON, tables, pictures, the report) →
-//! the API at the crate root ([`Dataset::search`], [`merge`], [`lint`], …),
-//! which the `foon` command, the Python package and the web page call.
+//! Only the API is public: the calls on [`Dataset`] and at the crate root
+//! ([`Dataset::search`], [`merge`], [`lint`], …), the types their values
+//! are made of, and three facade modules: [`print`] (every printer),
+//! [`formats`] (reading and writing the file formats) and [`heuristics`]
+//! (what a new search strategy needs). The machinery behind them is private,
+//! in layers that never use a higher one (`docs/architecture.md`): `util`,
+//! `error` → `model`, `similar` → `format` → `load` → `search` → `check` →
+//! `answer` → `experiment`, `approx`, `kitchen` → `authoring`, `generate` →
+//! `emit` → the API, which the `foon` command, the Python package and the
+//! web page call.
 
-pub mod answer;
+mod answer;
 mod api;
-pub mod approx;
-pub mod authoring;
-pub mod check;
-pub mod emit;
-pub mod error;
-pub mod experiment;
-pub mod format;
-pub mod generate;
-pub mod kitchen;
-pub mod load;
-pub mod model;
-pub mod search;
-pub mod similar;
+mod approx;
+mod authoring;
+mod check;
+mod emit;
+mod error;
+mod experiment;
+mod format;
+mod generate;
+mod kitchen;
+mod load;
+mod model;
+mod search;
+mod similar;
 mod util;
 
+// The API: the calls and printers of `api` (with its facade modules
+// `print`, `formats` and `heuristics`), and here the types its values are
+// made of, each under one name. Nothing else of the crate is reachable.
 pub use api::*;
-pub use error::{Error, Result};
-pub use load::{Dataset, Input, Inputs};
-pub use model::graph::{Foon, FoonBuilder, UnitId};
-pub use model::level::Level;
-pub use model::object::{Identity, ObjId, ObjectSpec};
-pub use model::problem::Problem;
-pub use model::tree::{TaskTree, Verdict};
-pub use search::{Algorithm, Mode};
 pub use util::{interrupt, limits};
 
-#[doc(hidden)]
-pub mod test_door {
-    //! Internals the project's own tests reach into, named as such: not part
-    //! of the API, and free to change.
-    pub use crate::search::sound::andor::{CandidateOrder, Search};
-
-    /// The layered layout of pictures.
-    pub mod layout {
-        pub use crate::emit::picture::layout::{Graph, layout, max_dummies};
-    }
-
-    /// The exact search's branch and bound over hitting sets.
-    pub mod hitting_set {
-        pub use crate::search::exact::hitting_set::{EPS, solve};
-    }
-}
+// Errors.
+pub use error::{Error, GoalError, Result, TooMany};
+// The graph, the problem and trees.
+pub use model::graph::{Foon, FoonBuilder, UnitId};
+pub use model::level::Level;
+pub use model::lists::MotionCosts;
+pub use model::object::{Identity, ObjId, ObjectSpec};
+pub use model::problem::{Problem, UNKNOWN_MOTION_RATE};
+pub use model::tree::{BlockCause, TaskTree, Verdict};
+// Loading.
+pub use load::{Dataset, FileRead, Input, Inputs, ReadOptions, TreeFile};
+// Searching, and what a retrieval returns.
+pub use answer::{Outcome, Row, Settings, effective_mode, run_one};
+pub use experiment::paper::units as paper_units;
+pub use search::cannot_make::{CannotMake, Cite};
+pub use search::reachability::Reachability;
+pub use search::{Algorithm, Found, Mode, Retrieval, paper, retrieve, retrieve_spec, try_retrieve};
+// The kitchen's questions.
+pub use kitchen::human::HumanOutcome;
+pub use kitchen::meal::MealOutcome;
+pub use kitchen::menu::{Dish, Dishes, finished_dishes};
+pub use kitchen::schedule::{
+    Agent, DEFAULT_NODES, Planned, Request as ScheduleRequest, Schedule, ScheduleAnswer,
+    ScheduleOutcome, TreeChoice,
+};
+pub use search::shop::Shopping;
+// Approximate answers.
+pub use approx::category::{of_kind as dish_of_kind, swappable as ingredients_swappable};
+pub use approx::{
+    Answer as ApproxAnswer, Approximation, Request as ApproxRequest, StandIns,
+    THRESHOLD as APPROX_THRESHOLD,
+};
+pub use similar::Similarity;
+// Checking trees and plans.
+pub use check::consolidate::Consolidation;
+pub use check::recipe_use::unused as unused_ingredients;
+pub use check::reference::Reference;
+pub use check::spelling::same_object;
+pub use check::transitions::ListCoverage;
+pub use check::tree::{Detail, FaultKind, GoalQuery, TreeCheck};
+// Authoring.
+pub use authoring::convert::Format as ConvertFormat;
+pub use authoring::lint::Report as LintReport;
+pub use generate::shape::FoonStats;
+pub use generate::{GOALS as GENERATED_GOALS, Options as GenerateOptions, require_empty};

@@ -5,7 +5,7 @@
 
 mod common;
 
-use foon::approx::{Answer, Approximation, Request, THRESHOLD};
+use foon::{APPROX_THRESHOLD, ApproxAnswer, ApproxRequest, Approximation};
 use foon::{Algorithm, Dataset, Goal, Inputs, Mode, ObjectSpec};
 use std::collections::BTreeSet;
 
@@ -110,7 +110,7 @@ fn kitchen_of(kitchen: &[ObjectSpec], a: &Approximation) -> BTreeSet<Key> {
     out
 }
 
-fn answer(data: &Dataset, inputs: &Inputs, r: &Request) -> Answer {
+fn answer(data: &Dataset, inputs: &Inputs, r: &ApproxRequest) -> ApproxAnswer {
     let sim = foon::load_similarity(None).unwrap();
     data.approximator(inputs, &sim).unwrap().approximate(r)
 }
@@ -149,7 +149,7 @@ fn every_shared_recipe_gets_an_executable_tree_or_a_reason() {
                     );
                     for s in &c.substitutions {
                         assert!(
-                            s.score >= THRESHOLD,
+                            s.score >= APPROX_THRESHOLD,
                             "{}: {} ← {} at {}",
                             r.id,
                             s.to,
@@ -175,7 +175,7 @@ fn every_shared_recipe_gets_an_executable_tree_or_a_reason() {
                 // kind, no unit whose outputs reach nothing.
                 for s in &b.substitutions {
                     assert!(
-                        foon::approx::category::swappable(&s.to, &s.from).is_ok(),
+                        foon::ingredients_swappable(&s.to, &s.from).is_ok(),
                         "{}: {} ← {} ({} ← {})",
                         r.id,
                         s.to,
@@ -217,7 +217,7 @@ fn a_recipe_that_is_a_foon_dish_gets_its_exact_optimal_tree() {
     let a = answer(
         &data,
         &inputs,
-        &Request::from_line(&format!("salad: {list}")).unwrap(),
+        &ApproxRequest::from_line(&format!("salad: {list}")).unwrap(),
     );
     let best = a.best().expect("a tree");
     // The FOON's greek salad unit makes `greek salad` and a `salad` of the
@@ -239,12 +239,12 @@ fn a_recipe_that_is_a_foon_dish_gets_its_exact_optimal_tree() {
     let units_of = |p: &foon::Problem, ids: &[foon::UnitId]| {
         let mut v: Vec<String> = ids
             .iter()
-            .map(|&u| serde_json::to_string(&foon::emit::json::unit(p, u)).unwrap())
+            .map(|&u| serde_json::to_string(&foon::print::json::unit(p, u)).unwrap())
             .collect();
         v.sort();
         v
     };
-    let foon::answer::Outcome::Tree { found, .. } = &row.outcome else {
+    let foon::Outcome::Tree { found, .. } = &row.outcome else {
         panic!("greek salad can be made")
     };
     assert_eq!(
@@ -262,7 +262,7 @@ fn hand_written_recipes_of_types_the_foon_has_and_lacks() {
     let inputs = Inputs::dir(&dir);
     let data = Dataset::load(&inputs).unwrap();
     // A salad with zucchini, which the FOON's salads do not have.
-    let salad = Request::from_line(
+    let salad = ApproxRequest::from_line(
         "salad: zucchini (sliced), tomato (chopped), feta cheese, olive oil, lemon",
     )
     .unwrap();
@@ -277,7 +277,8 @@ fn hand_written_recipes_of_types_the_foon_has_and_lacks() {
     assert!(best.executable());
     assert!(best.coverage >= 0.8, "{}", best.coverage);
     // Rice with peas.
-    let rice = Request::from_line("rice: rice, green pea, carrot (diced), egg, soy sauce").unwrap();
+    let rice =
+        ApproxRequest::from_line("rice: rice, green pea, carrot (diced), egg, soy sauce").unwrap();
     let a = answer(&data, &inputs, &rice);
     let best = a.best().expect("a rice tree");
     // A rice dish of the FOON (onigiri counts: WordNet does not know it, its
@@ -291,7 +292,8 @@ fn hand_written_recipes_of_types_the_foon_has_and_lacks() {
     assert!(best.executable());
     // A casserole: no such dish type in the FOON: a refusal that says so,
     // not a dish of another kind (issue 23).
-    let casserole = Request::from_line("casserole: potato (sliced), cheese, onion, cream").unwrap();
+    let casserole =
+        ApproxRequest::from_line("casserole: potato (sliced), cheese, onion, cream").unwrap();
     let a = answer(&data, &inputs, &casserole);
     assert!(
         a.type_note.starts_with("the FOON has no casserole dish"),
@@ -317,7 +319,7 @@ fn the_issues_pancake_and_pasta_get_their_kind_or_a_reason() {
     // A pancake: the FOON's pancake, or a refusal naming why; never its
     // batter or a dish of another kind.
     let pancake =
-        Request::from_line("pancake: banana (mashed), flour, egg, milk, butter, maple syrup")
+        ApproxRequest::from_line("pancake: banana (mashed), flour, egg, milk, butter, maple syrup")
             .unwrap();
     let a = answer(&data, &inputs, &pancake);
     match a.best() {
@@ -330,14 +332,14 @@ fn the_issues_pancake_and_pasta_get_their_kind_or_a_reason() {
     }
     // Pasta: a dish WordNet files under pasta, no salad; spaghetti in the
     // dish or said to be missing, with the reason.
-    let pasta = Request::from_line(
+    let pasta = ApproxRequest::from_line(
         "pasta: spaghetti, tomato (chopped), garlic (minced), olive oil, parmesan cheese (grated)",
     )
     .unwrap();
     let a = answer(&data, &inputs, &pasta);
     let b = a.best().expect("a pasta dish");
     assert!(
-        foon::approx::category::of_kind(&b.dish.label, "pasta"),
+        foon::dish_of_kind(&b.dish.label, "pasta"),
         "{}",
         b.dish.label
     );
@@ -363,7 +365,7 @@ fn the_issues_pancake_and_pasta_get_their_kind_or_a_reason() {
 fn the_embedded_example_adapts_its_tomato_salad() {
     let inputs = Inputs::default();
     let data = Dataset::example();
-    let r = Request::from_line("salad: tomatoes (chopped), cucumber").unwrap();
+    let r = ApproxRequest::from_line("salad: tomatoes (chopped), cucumber").unwrap();
     let a = answer(&data, &inputs, &r);
     let best = a.best().expect("a tree");
     assert!(best.executable());

@@ -6,7 +6,7 @@
 
 mod common;
 
-use foon::similar::Similarity;
+use foon::Similarity;
 
 /// (recipe ingredient, the acceptable FOON labels; empty: none is).
 const SAMPLE: &[(&str, &[&str])] = &[
@@ -114,7 +114,7 @@ fn the_nearest_foon_label_is_mostly_right_above_the_threshold() {
         let (p, r) = judged(&sim, &foods, t);
         println!("threshold {t:.2}: precision {p:.2}, recall {r:.2}");
     }
-    let (p, r) = judged(&sim, &foods, foon::approx::THRESHOLD);
+    let (p, r) = judged(&sim, &foods, foon::APPROX_THRESHOLD);
     let (_, exact) = judged(&sim, &foods, 1.0);
     assert!(p >= 0.8, "precision {p:.2} at the threshold");
     assert!(

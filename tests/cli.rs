@@ -92,7 +92,7 @@ fn search_text_is_foon_text_that_reads_back() {
     ]);
     assert!(o.status.success());
     let text = stdout(&o);
-    let back = foon::format::read_foon_str(&text, "out.txt").unwrap();
+    let back = foon::formats::read_foon_str(&text, "out.txt").unwrap();
     assert_eq!(back.units().len(), 5);
     assert!(text.contains("# executable: yes"));
 }
@@ -103,7 +103,7 @@ fn experiment_writes_tree_files_named_like_the_course() {
     let o = foon(&["experiment", "--out", d.path().to_str().unwrap()]);
     assert!(o.status.success());
     let f = d.path().join("output_gbfs-success_tomato_salad.txt");
-    let back = foon::format::read_foon_str(&std::fs::read_to_string(f).unwrap(), "x").unwrap();
+    let back = foon::formats::read_foon_str(&std::fs::read_to_string(f).unwrap(), "x").unwrap();
     assert_eq!(back.units().len(), 6);
     // Two goals that can be made, five algorithms; the pancake has no tree.
     assert_eq!(std::fs::read_dir(d.path()).unwrap().count(), 10);

@@ -171,11 +171,11 @@ fn the_schema_documents_what_is_read() {
     let start = doc.find("```json\n").unwrap() + 8;
     let end = start + doc[start..].find("```").unwrap();
     let mut b = foon::FoonBuilder::default();
-    let s = foon::format::read_foon_json(
+    let s = foon::formats::read_foon_json(
         &doc[start..end],
         "schema.md",
         &mut b,
-        foon::format::OnBadUnit::Fail,
+        foon::formats::OnBadUnit::Fail,
     )
     .unwrap();
     assert_eq!(s.units, 1);

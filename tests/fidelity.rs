@@ -7,8 +7,10 @@ mod authoring_util;
 mod common;
 
 use authoring_util::{foon, p, stderr, stdout, write};
-use foon::format::{Dialect, SuccessRates, read_foon_str, read_motions_str};
 use foon::{Problem, UnitId};
+use foon::{
+    formats::Dialect, formats::SuccessRates, formats::read_foon_str, formats::read_motions_str,
+};
 
 /// Two pours of the same objects, one starred (done on several objects at
 /// once), and a starred sprinkle.
@@ -38,7 +40,7 @@ fn the_star_is_written_back_in_every_form() {
     let f = read_foon_str(STARRED, "s.txt").unwrap();
     for dialect in [Dialect::Plain, Dialect::Ided] {
         let mut text = String::new();
-        foon::format::foon_text::write_foon(&f, dialect, false, &mut text);
+        foon::formats::foon_text::write_foon(&f, dialect, false, &mut text);
         assert!(text.contains("\tpour*\t0:01\t0:02\n"), "{text}");
         assert!(text.contains("\tsprinkle*\n"), "{text}");
         let back = read_foon_str(&text, "t.txt").unwrap();
@@ -46,7 +48,7 @@ fn the_star_is_written_back_in_every_form() {
         assert!(back.unit(UnitId(0)).starred && !back.unit(UnitId(1)).starred);
     }
     let mut json = String::new();
-    foon::format::foon_json::write_foon(&f, &mut json);
+    foon::formats::foon_json::write_foon(&f, &mut json);
     assert!(json.contains("\"motion\": \"pour*\""), "{json}");
 }
 
@@ -179,7 +181,7 @@ fn merge_and_convert_carry_the_video_links() {
     assert_eq!(merged.matches("# Source:").count(), 2, "{merged}");
     // The links stay with the subgraph they came from, through a second
     // merge and a conversion.
-    let f = foon::format::read_foon_str(&merged, "u.txt").unwrap();
+    let f = foon::formats::read_foon_str(&merged, "u.txt").unwrap();
     let links: Vec<(&str, &str)> = f
         .links()
         .iter()
@@ -210,7 +212,7 @@ fn merging_foon_111_keeps_its_58_video_links() {
     assert!(o.status.success(), "{}", stderr(&o));
     let merged = std::fs::read_to_string(&out).unwrap();
     assert_eq!(merged.matches("\n# Source:\t").count(), 58);
-    let f = foon::format::read_foon_str(&merged, "u.txt").unwrap();
+    let f = foon::formats::read_foon_str(&merged, "u.txt").unwrap();
     let files: std::collections::BTreeSet<u32> = f.links().iter().map(|l| l.0).collect();
     assert_eq!((f.links().len(), files.len()), (58, 35));
     assert!(

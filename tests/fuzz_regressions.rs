@@ -64,7 +64,7 @@ fn compare(outcomes: Vec<(String, String)>) -> usize {
 
 fn read_foon(bytes: &[u8]) -> Result<foon::Foon, String> {
     let mut b = foon::FoonBuilder::default();
-    match foon::format::read_foon(bytes, "fuzz.txt", &mut b) {
+    match foon::formats::read_foon(bytes, "fuzz.txt", &mut b) {
         Ok(_) => Ok(b.finish()),
         Err(foon::Error::Parse(e)) => {
             assert!(e.line >= 1);
@@ -83,8 +83,8 @@ fn foon_text_inputs_read_as_recorded_and_round_trip() {
             Ok(f) => {
                 let ids: Vec<_> = f.unit_ids().collect();
                 let mut text = String::new();
-                foon::format::foon_text::write_units(&f, &ids, &mut text);
-                let again = foon::format::read_foon_str(&text, "again.txt")
+                foon::formats::foon_text::write_units(&f, &ids, &mut text);
+                let again = foon::formats::read_foon_str(&text, "again.txt")
                     .unwrap_or_else(|e| panic!("{name}: written text: {e}"));
                 assert_eq!(again.units().len(), f.units().len(), "{name}");
                 assert_eq!(again.objects().len(), f.objects().len(), "{name}");
@@ -98,7 +98,7 @@ fn foon_text_inputs_read_as_recorded_and_round_trip() {
 
 #[test]
 fn search_inputs_parse_and_every_algorithm_answers_soundly() {
-    use foon::search::{Mode, Retrieval};
+    use foon::{Mode, Retrieval};
     let mut outcomes = Vec::new();
     let mut searches = 0;
     for (name, bytes) in inputs("search") {
@@ -108,22 +108,22 @@ fn search_inputs_parse_and_every_algorithm_answers_soundly() {
             .filter(|&o| f.producers(o).is_empty())
             .map(|o| f.object(o).to_spec(&f.names))
             .collect();
-        let utensils = foon::format::read_utensils_str("bowl\ncup\nglass\n", "u.txt").unwrap();
+        let utensils = foon::formats::read_utensils_str("bowl\ncup\nglass\n", "u.txt").unwrap();
         let p = foon::Problem::new(f, &kitchen, &utensils, &Default::default());
-        let reach = foon::search::reachability::Reachability::compute(&p);
+        let reach = foon::Reachability::compute(&p);
         let (mut trees, mut cannot) = (0, 0);
         for o in (0..p.foon.objects().len() as u32).map(foon::ObjId) {
             for &alg in &foon::Algorithm::DEFAULT {
                 for mode in [Mode::Paper, Mode::Sound] {
                     searches += 1;
-                    match foon::search::retrieve(&p, &reach, o, alg, mode, None) {
+                    match foon::retrieve(&p, &reach, o, alg, mode, None) {
                         Retrieval::Tree(found) => match found.tree.check(&p) {
                             foon::Verdict::Blocked(why) => {
                                 assert!(
                                     mode == Mode::Paper && alg.is_paper(),
                                     "{name}: sound trees run"
                                 );
-                                assert!(!foon::emit::why_not::blocked(&p, &why).is_empty());
+                                assert!(!foon::print::why_not::blocked(&p, &why).is_empty());
                             }
                             foon::Verdict::Executable { .. } => {
                                 assert!(p.in_kitchen(o) || reach.can_make(o), "{name}");
@@ -134,7 +134,7 @@ fn search_inputs_parse_and_every_algorithm_answers_soundly() {
                         },
                         Retrieval::CannotMake(why) => {
                             assert!(!reach.can_make(o), "{name}");
-                            assert!(!foon::emit::why_not::report(&p, &why).is_empty());
+                            assert!(!foon::print::why_not::report(&p, &why).is_empty());
                             cannot += 1;
                         }
                     }
@@ -159,7 +159,7 @@ fn json_inputs_read_as_recorded() {
     for (name, bytes) in inputs("json_objects") {
         let outcome = match std::str::from_utf8(&bytes) {
             Err(_) => "not utf-8".to_string(),
-            Ok(text) => match foon::format::read_objects_str(text, "fuzz.json") {
+            Ok(text) => match foon::formats::read_objects_str(text, "fuzz.json") {
                 Ok(list) => format!("ok objects {}", list.len()),
                 Err(foon::Error::Parse(e)) => format!("error line {}", e.line),
                 Err(e) => panic!("{name}: not a parse error: {e}"),
@@ -177,8 +177,8 @@ fn list_inputs_read_as_recorded() {
         let outcome = match std::str::from_utf8(&bytes) {
             Err(_) => "not utf-8".to_string(),
             Ok(text) => {
-                let u = foon::format::read_utensils_str(text, "utensils.txt").unwrap();
-                match foon::format::read_motions_str(text, "motion.txt") {
+                let u = foon::formats::read_utensils_str(text, "utensils.txt").unwrap();
+                match foon::formats::read_motions_str(text, "motion.txt") {
                     Ok(m) => {
                         assert!(m.rates.values().all(|r| (0.0..=1.0).contains(r)));
                         format!("ok motions {} utensils {}", m.rates.len(), u.labels.len())

@@ -4,8 +4,8 @@
 mod common;
 
 use foon::Dataset;
-use foon::generate::shape::FoonStats;
-use foon::generate::{Options, generate};
+use foon::FoonStats;
+use foon::{GenerateOptions, generate};
 use std::path::Path;
 
 const FILES: [&str; 5] = [
@@ -17,7 +17,10 @@ const FILES: [&str; 5] = [
 ];
 
 fn write(units: usize, seed: u64, dir: &Path) {
-    generate(Options { units, seed }).write_dir(dir).unwrap();
+    generate(GenerateOptions { units, seed }, &|| false)
+        .expect("not stopped")
+        .write_dir(dir)
+        .unwrap();
 }
 
 fn load(dir: &Path) -> Dataset {
@@ -54,11 +57,11 @@ fn the_generated_foon_reads_back_with_exactly_the_requested_units() {
         assert!(d.problem.unknown_motions().is_empty());
         if units >= 500 {
             let want = if units >= 5000 {
-                foon::generate::GOALS
+                foon::GENERATED_GOALS
             } else {
                 1
             };
-            assert!(d.goals.len() >= want && d.goals.len() <= foon::generate::GOALS);
+            assert!(d.goals.len() >= want && d.goals.len() <= foon::GENERATED_GOALS);
             for g in &d.goals {
                 assert!(f.find_spec(g).is_some(), "goal {g:?} is in the FOON");
             }
@@ -71,8 +74,15 @@ fn the_experiment_runs_on_a_generated_dataset() {
     let t = tempfile::tempdir().unwrap();
     write(3000, 5, t.path());
     let d = load(t.path());
-    let paper = foon::answer::Settings::paper();
-    let rows = foon::experiment::run(&d.problem, &d.goals, &foon::Algorithm::PAPER, &paper);
+    let rows = d
+        .experiment(
+            &foon::Algorithm::PAPER,
+            foon::Mode::Paper,
+            |_, _| {},
+            &|| false,
+        )
+        .unwrap()
+        .rows;
     assert_eq!(rows.len(), d.goals.len() * foon::Algorithm::PAPER.len());
     assert!(rows.iter().all(|r| r.units().is_some()));
     assert!(

@@ -6,104 +6,17 @@
 //! far below what the old code took); where a count of work is at hand, it
 //! is asserted instead.
 
-use foon::test_door::hitting_set;
-
-/// The cheapest cost of a set of actions meeting every landmark, by trying
-/// every subset: the oracle the branch and bound is judged by, sharing
-/// nothing with it (no bounds, no order of trial).
-fn brute_force_cheapest(cost: &[f64], landmarks: &[Vec<u32>]) -> f64 {
-    let n = cost.len();
-    assert!(n <= 16, "2^{n} subsets");
-    (0u32..1 << n)
-        .filter(|set| {
-            landmarks
-                .iter()
-                .all(|l| l.iter().any(|&a| set & (1 << a) != 0))
-        })
-        .map(|set| {
-            (0..n)
-                .filter(|&a| set & (1 << a) != 0)
-                .map(|a| cost[a])
-                .sum()
-        })
-        .min_by(f64::total_cmp)
-        .expect("the set of every action meets every landmark")
-}
-
-// ---------------------------------------------------------------------------
-// 1. The hitting-set search recurses no more.
-
-/// `n` disjoint landmarks `{2i, 2i + 1}`, the dearer action first, so that
-/// the search goes `n` choices deep before it meets the floor.
-fn disjoint_pairs(n: usize) -> (Vec<f64>, Vec<Vec<u32>>) {
-    let cost = (0..2 * n)
-        .map(|a| if a % 2 == 0 { 2.0 } else { 1.0 })
-        .collect();
-    let landmarks = (0..n as u32).map(|i| vec![2 * i, 2 * i + 1]).collect();
-    (cost, landmarks)
-}
-
-/// A search 3 000 choices deep, on a thread with a 256 KiB stack: the
-/// recursive search overflowed it at 500 already (a debug build), the
-/// explicit stack does not.
-#[test]
-fn a_hitting_set_search_3000_choices_deep_fits_a_small_stack() {
-    let n = 3_000;
-    let (cost, landmarks) = disjoint_pairs(n);
-    let worst: Vec<u32> = (0..2 * n as u32).step_by(2).collect();
-    let (set, c) = std::thread::Builder::new()
-        .stack_size(256 << 10)
-        .spawn(move || hitting_set::solve(&cost, &landmarks, worst, n as f64))
-        .unwrap()
-        .join()
-        .expect("no stack overflow");
-    assert_eq!(c, n as f64);
-    assert_eq!(set, (1..2 * n as u32).step_by(2).collect::<Vec<_>>());
-}
-
-proptest::proptest! {
-    #![proptest_config(proptest::test_runner::Config::with_cases(400))]
-    /// On random instances (overlapping landmarks, equal costs, floors
-    /// below and at the optimum) the search returns a set that meets every
-    /// landmark, costs what it says, and costs what the cheapest of all
-    /// subsets costs (costs are multiples of 0.25, so sums are exact).
-    #[test]
-    fn the_hitting_set_search_finds_what_trying_every_subset_finds(
-        costs in proptest::collection::vec(0u8..4, 1..14),
-        raw in proptest::collection::vec(proptest::collection::vec(0u8..14, 1..5), 1..12),
-        floor_at_optimum in proptest::bool::ANY,
-    ) {
-        let cost: Vec<f64> = costs.iter().map(|&c| f64::from(c) * 0.5 + 0.25).collect();
-        let n = cost.len() as u32;
-        let mut landmarks: Vec<Vec<u32>> = raw
-            .iter()
-            .map(|l| {
-                let mut l: Vec<u32> = l.iter().map(|&a| u32::from(a) % n).collect();
-                l.dedup();
-                l
-            })
-            .collect();
-        landmarks.sort();
-        let cheapest = brute_force_cheapest(&cost, &landmarks);
-        let floor = if floor_at_optimum { cheapest } else { 0.0 };
-        let start: Vec<u32> = (0..n).collect();
-        let (got, got_cost) = hitting_set::solve(&cost, &landmarks, start, floor);
-        for l in &landmarks {
-            proptest::prop_assert!(l.iter().any(|a| got.contains(a)), "{l:?} not met by {got:?}");
-        }
-        let sum: f64 = got.iter().map(|&a| cost[a as usize]).sum();
-        proptest::prop_assert_eq!(sum, got_cost);
-        proptest::prop_assert_eq!(got_cost, cheapest);
-    }
-}
+// Section 1, the hitting-set search against every subset and on a small
+// stack, moved into the crate: src/search/exact/hitting_set.rs, `mod
+// against_every_subset`.
 
 // ---------------------------------------------------------------------------
 // 2. A cyclic FOON: every object made only by units that need others.
 
-use foon::format::{SuccessRates, Utensils, read_foon_str};
-use foon::search::reachability::Reachability;
-use foon::search::{Mode, Retrieval};
+use foon::Reachability;
 use foon::{Algorithm, ObjectSpec, Problem};
+use foon::{Mode, Retrieval};
+use foon::{formats::SuccessRates, formats::Utensils, formats::read_foon_str};
 use std::time::{Duration, Instant};
 
 /// `n` objects `o0..`, each made by three units, each of which needs two
@@ -152,7 +65,7 @@ fn the_papers_ids_on_a_cyclic_foon_of_20000_objects_is_fast() {
     assert_eq!(p.foon.units().len(), 60_000);
     let linear = linear_pass(&p);
     let start = Instant::now();
-    let found = foon::search::paper(&p, goal, Algorithm::Ids);
+    let found = foon::paper(&p, goal, Algorithm::Ids);
     let took = start.elapsed();
     assert!(took < linear * 100, "{took:?}, a linear pass {linear:?}");
     // Every object the goal leads to needs a unit: one unit per object
@@ -181,7 +94,7 @@ fn every_algorithm_on_a_cyclic_foon_of_20000_objects_is_fast() {
     let start = Instant::now();
     for mode in [Mode::Paper, Mode::Sound] {
         for &alg in &Algorithm::DEFAULT {
-            match foon::search::retrieve(&p, &reach, goal, alg, mode, None) {
+            match foon::retrieve(&p, &reach, goal, alg, mode, None) {
                 Retrieval::Tree(found) => {
                     assert!(mode == Mode::Paper && alg.is_paper(), "{alg} {mode:?}");
                     assert!(!found.tree.units.is_empty());
@@ -225,7 +138,7 @@ fn cannot_be_made_on_a_tangle_of_4800_units_gives_up_on_additions_early() {
     let (p, goal) = cyclic_problem(1_600);
     let reach = Reachability::compute(&p);
     let Retrieval::CannotMake(why) =
-        foon::search::retrieve(&p, &reach, goal, Algorithm::Ids, Mode::Sound, None)
+        foon::retrieve(&p, &reach, goal, Algorithm::Ids, Mode::Sound, None)
     else {
         panic!("nothing can be made from an empty kitchen");
     };
@@ -419,7 +332,7 @@ fn a_wide_unit_follows_the_rules_of_required_inputs() {
     let held = "O\tbowl\nS\tcontains\t{onion}\nO\tonion\nS\tchopped\nS\tin\t[bowl]\n\
                 O\tcup\nS\tcontains\t{salt}\nO\tsalt\nS\tin\t[bowl]\n\
                 O\tx3\nS\traw\nO\tx1\nS\traw\n";
-    let utensils = foon::format::read_utensils_str("bowl\ncup\n", "u.txt").unwrap();
+    let utensils = foon::formats::read_utensils_str("bowl\ncup\n", "u.txt").unwrap();
     for n in [4, 40] {
         let foon = read_foon_str(&wide(n, held), "wide.txt").unwrap();
         let p = Problem::new(foon, &[], &utensils, &SuccessRates::default());
@@ -493,84 +406,9 @@ fn a_wide_unit_piped_in_stops_at_the_memory_limit() {
 // ---------------------------------------------------------------------------
 // 4. Drawing large pieces of a FOON.
 
-use foon::test_door::layout::{self, Graph};
-
-/// `c0 -> c1 -> ... -> cN`, one unit a step, each taking a spoon and handing
-/// it back: every unit waits on every other for the spoon, and the spoon's
-/// edges to every unit cross every layer between them.
-fn chain_with_a_tool(n: usize) -> Problem {
-    let mut t = String::with_capacity(n * 64);
-    for i in 0..n {
-        t.push_str(&format!(
-            "O\tc{i}\nS\tready\nO\tspoon\nM\tstir\nO\tc{}\nS\tready\nO\tspoon\n//\n",
-            i + 1
-        ));
-    }
-    let foon = read_foon_str(&t, "chain.txt").unwrap();
-    let kitchen = [
-        done("c0"),
-        ObjectSpec {
-            label: "spoon".into(),
-            ..Default::default()
-        },
-    ];
-    Problem::new(
-        foon,
-        &kitchen,
-        &Utensils::default(),
-        &SuccessRates::default(),
-    )
-}
-
-/// The picture of 10 000 units of that chain. Ordering the units listed,
-/// for each unit, the units it waits for (here all the others: 10^8
-/// entries), placing objects scanned all earlier units per object, and the
-/// layout gave each spoon edge a dummy node per layer crossed (10^8 of
-/// them too): hours and gigabytes. Now the units are ordered by counting
-/// makers per object, and a graph gets at most a linear number of dummies
-/// (the longest edges are drawn straight): the lines of the picture, one
-/// curve per layer an edge crosses, are counted.
-#[test]
-fn drawing_a_chain_of_10000_units_sharing_a_tool_takes_linear_work() {
-    let n = 10_000;
-    let p = chain_with_a_tool(n);
-    let units: Vec<foon::UnitId> = p.foon.unit_ids().collect();
-    let order = foon::emit::picture::flow_order(&p, &units);
-    assert_eq!(order, units, "a chain runs in file order");
-    let pic = foon::emit::picture::of_units(&p, &units, "chain".into());
-    let svg = foon::emit::picture::svg::picture(&pic);
-    let curves = svg.matches(" C").count();
-    let (nodes, edges) = (pic.objects.len() + 2 * pic.motions.len(), pic.edges.len());
-    assert!(
-        curves <= layout::max_dummies(nodes, edges) + edges,
-        "{curves} curves for {edges} edges"
-    );
-}
-
-/// Two layers of 20 000 nodes each and 40 000 edges between them at random:
-/// the crossings used to be counted by comparing every pair of segments
-/// (8 x 10^8 pairs a count, 25 counts); now as inversions, in s log s.
-#[test]
-fn laying_out_two_wide_layers_counts_crossings_in_s_log_s() {
-    let w = 20_000;
-    let mut x: u64 = 3;
-    let mut pick = || {
-        x = x
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (x >> 33) as usize % w
-    };
-    let g = Graph {
-        sizes: vec![(20.0, 20.0); 2 * w],
-        rank: (0..2 * w).map(|v| u32::from(v >= w)).collect(),
-        edges: (0..2 * w).map(|_| (pick(), w + pick())).collect(),
-    };
-    let start = Instant::now();
-    let l = layout::layout(&g);
-    let took = start.elapsed();
-    assert_eq!(l.edges.len(), 2 * w);
-    assert!(took < Duration::from_secs(60), "{took:?}");
-}
+// The picture of a 10 000-unit chain sharing a tool and the layout of two
+// wide layers: moved into the crate, src/emit/picture/mod.rs, `mod
+// large_pieces`.
 
 /// A deadline (`interrupt::with_deadline`, as `foon serve` gives each
 /// search its time limit) stops a long exact search on its thread as
@@ -588,7 +426,7 @@ fn a_deadline_stops_a_long_exact_search_on_its_thread_only() {
         let reach = Reachability::compute(&d.problem);
         let start = Instant::now();
         let r = foon::interrupt::with_deadline(start + Duration::from_millis(300), || {
-            foon::search::try_retrieve(
+            foon::try_retrieve(
                 &d.problem,
                 &reach,
                 goal,
@@ -627,7 +465,7 @@ fn cannot_be_made_for_a_unit_of_100000_missing_inputs_takes_linear_time() {
     let reach = Reachability::compute(&p);
     let start = Instant::now();
     let Retrieval::CannotMake(why) =
-        foon::search::retrieve(&p, &reach, goal, Algorithm::Ids, Mode::Sound, None)
+        foon::retrieve(&p, &reach, goal, Algorithm::Ids, Mode::Sound, None)
     else {
         panic!("nothing can be made from an empty kitchen");
     };
@@ -652,7 +490,7 @@ fn a_huge_human_budget_costs_what_the_task_does() {
     let (Some(a), Some(b)) = (small.last(), huge.last()) else {
         panic!("tomato salad can be made")
     };
-    let foon::kitchen::human::HumanOutcome::Sweep(all) = &huge.outcome else {
+    let foon::HumanOutcome::Sweep(all) = &huge.outcome else {
         unreachable!()
     };
     assert!(
@@ -707,7 +545,7 @@ fn shop_on_a_set_cover_settles_for_its_best_list_after_a_budget() {
         .shop(&[foon::Goal::from("final dish")], &Default::default())
         .unwrap();
     let took = start.elapsed();
-    let foon::search::shop::Shopping::Buy(b) = &list.shopping else {
+    let foon::Shopping::Buy(b) = &list.shopping else {
         panic!("raw objects can be bought: {:?}", list.shopping)
     };
     assert!(!b.proven, "a list of {} proven cheapest", b.buy.len());

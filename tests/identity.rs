@@ -7,10 +7,10 @@
 
 mod common;
 
-use foon::format::foon_text::write_foon;
-use foon::format::{Dialect, foon_json, lab_json};
-use foon::load::ReadOptions;
+use foon::ReadOptions;
+use foon::formats::foon_text::write_foon;
 use foon::{Foon, Identity, Input};
+use foon::{formats::Dialect, formats::foon_json, formats::lab_json};
 use std::collections::{BTreeMap, BTreeSet, HashSet};
 use std::path::Path;
 use std::process::Command;
@@ -164,12 +164,10 @@ fn count(texts: &[String]) -> Counts {
 fn read(inputs: Vec<Input>, identity: Identity) -> Foon {
     let opts = ReadOptions {
         identity,
-        on_bad_unit: foon::format::OnBadUnit::Skip,
+        on_bad_unit: foon::formats::OnBadUnit::Skip,
         ..Default::default()
     };
-    foon::load::files::read_all(&inputs, opts, |_| {})
-        .unwrap()
-        .0
+    foon::formats::read_all(&inputs, opts, |_| {}).unwrap().0
 }
 
 fn text(name: &str, text: &str) -> Input {

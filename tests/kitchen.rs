@@ -21,11 +21,11 @@
 mod common;
 mod oracle;
 
-use foon::kitchen::human::HumanOutcome;
-use foon::kitchen::meal::MealOutcome;
-use foon::kitchen::menu::{Dish, Dishes};
-use foon::search::shop::Shopping;
+use foon::HumanOutcome;
+use foon::MealOutcome;
+use foon::Shopping;
 use foon::{Algorithm, Dataset, Goal, Input, Inputs, Mode, ObjectSpec, UnitId};
+use foon::{Dish, Dishes};
 use oracle::{Object, World, same_probability};
 use proptest::prelude::*;
 use std::collections::{HashMap, HashSet};
@@ -190,7 +190,7 @@ fn with_kitchen(w: &World, more: &[usize], extra: Vec<Object>) -> World {
 /// indices of the oracle's, none twice.
 fn oracle_units(w: &World, d: &Dataset, units: &[UnitId]) -> Result<Vec<usize>, String> {
     let mut text = String::new();
-    foon::format::foon_text::write_units(&d.problem.foon, units, &mut text);
+    foon::formats::foon_text::write_units(&d.problem.foon, units, &mut text);
     let u = w.tree(&text)?;
     let distinct: HashSet<usize> = u.iter().copied().collect();
     if distinct.len() != u.len() {

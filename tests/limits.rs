@@ -2,12 +2,14 @@
 //! (test threads have a 2 MB stack, so a recursion of 100k levels would
 //! fail here).
 
-use foon::format::{SuccessRates, Utensils, read_foon_str, read_objects_str};
-use foon::generate::shape::FoonStats;
-use foon::model::tree::BlockCause;
-use foon::search::reachability::Reachability;
-use foon::search::{Mode, Retrieval, retrieve};
+use foon::BlockCause;
+use foon::FoonStats;
+use foon::Reachability;
 use foon::{Algorithm, ObjectSpec, Problem, Verdict};
+use foon::{Mode, Retrieval, retrieve};
+use foon::{
+    formats::SuccessRates, formats::Utensils, formats::read_foon_str, formats::read_objects_str,
+};
 
 const N: usize = 100_000;
 
@@ -60,7 +62,7 @@ fn a_chain_of_100k_units_is_searched_by_every_algorithm() {
     let reach = Reachability::compute(&p);
     assert_eq!(reach.object_level(goal), N as u32);
     for &alg in &Algorithm::PAPER {
-        let found = foon::search::paper(&p, goal, alg);
+        let found = foon::paper(&p, goal, alg);
         assert_eq!(found.tree.units.len(), N, "{alg}");
         let Verdict::Executable { order } = found.tree.check(&p) else {
             panic!("{alg}: the chain can be made");
@@ -70,7 +72,7 @@ fn a_chain_of_100k_units_is_searched_by_every_algorithm() {
             assert_eq!(found.depth, Some(N as u32));
         }
         let mut text = String::new();
-        foon::format::foon_text::write_units(&p.foon, &order, &mut text);
+        foon::formats::foon_text::write_units(&p.foon, &order, &mut text);
         assert_eq!(read_foon_str(&text, "tree.txt").unwrap().units().len(), N);
     }
     // The sound and exact searches too: no recursion, no quadratic work.
@@ -91,7 +93,7 @@ fn a_ring_of_100k_units_ends_and_is_reported_as_a_cycle() {
     let goal = p.foon.find_spec(&spec(&format!("c{N}"))).unwrap();
     assert!(!Reachability::compute(&p).can_make(goal));
     for &alg in &Algorithm::PAPER {
-        let found = foon::search::paper(&p, goal, alg);
+        let found = foon::paper(&p, goal, alg);
         assert_eq!(found.tree.units.len(), N + 1, "{alg}");
         let Verdict::Blocked(why) = found.tree.check(&p) else {
             panic!("{alg}: a ring cannot start");

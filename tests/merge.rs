@@ -5,7 +5,7 @@ mod common;
 
 use authoring_util::{dump, foon, p, read, stderr, stdout, write};
 use foon::FoonBuilder;
-use foon::format::{OnBadUnit, read_foon_with};
+use foon::{formats::OnBadUnit, formats::read_foon_with};
 use std::path::PathBuf;
 
 const PLAIN: &str =

@@ -29,17 +29,17 @@ use std::path::Path;
 // ====================================================================
 
 mod engine {
-    use foon::search::exact::cost;
-    use foon::search::reachability::Reachability;
-    use foon::search::{Algorithm, Mode, Retrieval};
-    use foon::test_door as andor;
+    use foon::MotionCosts;
+    use foon::Reachability;
+    use foon::heuristics::{AndOrSearch, CandidateOrder};
+    use foon::{Algorithm, Mode, Retrieval};
     use foon::{ObjId, Problem, TaskTree, UnitId};
     use std::path::Path;
 
     pub struct Engine {
         p: Problem,
         reach: Reachability,
-        costs: Option<cost::MotionCosts>,
+        costs: Option<MotionCosts>,
     }
 
     /// An object of the engine's, as a goal.
@@ -72,7 +72,7 @@ mod engine {
     impl Engine {
         /// The engine's readers on the four inputs as text.
         pub fn read(foon: &str, kitchen: &str, utensils: &str, motions: &str) -> Engine {
-            use foon::format::*;
+            use foon::formats::*;
             Engine::new(Problem::new(
                 read_foon_str(foon, "random.txt").unwrap(),
                 &read_objects_str(kitchen, "kitchen.json").unwrap(),
@@ -84,7 +84,8 @@ mod engine {
         /// The engine's reader on a FOON alone (empty kitchen, no utensils,
         /// no rates), or its error.
         pub fn try_read(foon: &str) -> Result<Engine, String> {
-            let f = foon::format::read_foon_str(foon, "subgraph.txt").map_err(|e| e.to_string())?;
+            let f =
+                foon::formats::read_foon_str(foon, "subgraph.txt").map_err(|e| e.to_string())?;
             Ok(Engine::new(Problem::new(
                 f,
                 &[],
@@ -110,14 +111,14 @@ mod engine {
 
         /// A user's costs file for `min-cost`.
         pub fn set_costs(&mut self, text: &str) {
-            self.costs = Some(foon::format::read_costs_str(text, "costs.txt").unwrap());
+            self.costs = Some(foon::formats::read_costs_str(text, "costs.txt").unwrap());
         }
 
         /// The engine's object equal to this one (a one-object JSON list's
         /// entry), if it has one.
         pub fn goal(&self, object_json: &str) -> Option<Goal> {
             let specs =
-                foon::format::read_objects_str(&format!("[{object_json}]"), "goal").unwrap();
+                foon::formats::read_objects_str(&format!("[{object_json}]"), "goal").unwrap();
             self.p.foon.find_spec(&specs[0]).map(Goal)
         }
 
@@ -149,11 +150,10 @@ mod engine {
         pub fn retrieve(&self, g: Goal, algorithm: &str, paper: bool) -> Answer {
             let alg: Algorithm = algorithm.parse().unwrap();
             let mode = if paper { Mode::Paper } else { Mode::Sound };
-            match foon::search::retrieve(&self.p, &self.reach, g.0, alg, mode, self.costs.as_ref())
-            {
+            match foon::retrieve(&self.p, &self.reach, g.0, alg, mode, self.costs.as_ref()) {
                 Retrieval::Tree(f) => Answer::Tree(self.tree(g, f.tree.units, f.depth, f.cost)),
                 Retrieval::CannotMake(why) => {
-                    let report = foon::emit::why_not::report(&self.p, &why);
+                    let report = foon::print::why_not::report(&self.p, &why);
                     Answer::CannotMake {
                         report_names_blockers: why
                             .blockers
@@ -173,10 +173,10 @@ mod engine {
         /// budget), candidates in file order, at depth bound `depth`.
         pub fn strict(&self, g: Goal, depth: u32) -> Option<Tree> {
             struct FileOrder;
-            impl andor::CandidateOrder for FileOrder {
+            impl CandidateOrder for FileOrder {
                 fn order(&self, _: &Problem, _: ObjId, _: &mut Vec<UnitId>) {}
             }
-            let s = andor::Search::new(&self.p, &self.reach, &FileOrder, true)
+            let s = AndOrSearch::new(&self.p, &self.reach, &FileOrder, true)
                 .solve(g.0, depth)
                 .expect("no budget in strict mode")?;
             Some(self.tree(g, s.units, Some(s.depth), None))
@@ -195,7 +195,7 @@ mod engine {
 
         fn text(&self, units: &[UnitId]) -> String {
             let mut s = String::new();
-            foon::format::foon_text::write_units(&self.p.foon, units, &mut s);
+            foon::formats::foon_text::write_units(&self.p.foon, units, &mut s);
             s
         }
 

@@ -2,20 +2,23 @@
 
 mod common;
 
-use foon::answer::{Outcome, Settings};
-use foon::experiment;
-use foon::search::Mode;
+use foon::Mode;
+use foon::Outcome;
 use foon::{Algorithm, Verdict};
 
 fn paper_goals(dir: &std::path::Path) -> Vec<foon::ObjectSpec> {
-    foon::format::read_objects(&dir.join("paper_goals.json")).unwrap()
+    foon::formats::read_objects(&dir.join("paper_goals.json")).unwrap()
 }
 
-fn paper_mode() -> Settings {
-    Settings {
-        mode: Mode::Paper,
-        costs: None,
-    }
+/// The rows of `algorithms` in the paper's mode for `goals`.
+fn paper_rows(
+    d: &foon::Dataset,
+    goals: &[foon::ObjectSpec],
+    algorithms: &[Algorithm],
+) -> Vec<foon::Row> {
+    d.experiment_on(goals, algorithms, Mode::Paper, |_, _| {}, &|| false)
+        .unwrap()
+        .rows
 }
 
 #[test]
@@ -35,14 +38,9 @@ fn ids_and_heuristic_2_match_the_paper_for_all_seven_goals() {
     let d = common::shared_dataset();
     let goals = paper_goals(&dir);
     assert_eq!(goals.len(), 7);
-    let rows = experiment::run(
-        &d.problem,
-        &goals,
-        &[Algorithm::Ids, Algorithm::GbfsInputs],
-        &paper_mode(),
-    );
+    let rows = paper_rows(&d, &goals, &[Algorithm::Ids, Algorithm::GbfsInputs]);
     for r in &rows {
-        let paper = foon::experiment::paper::units(&r.goal.label, r.algorithm).unwrap();
+        let paper = foon::paper_units(&r.goal.label, r.algorithm).unwrap();
         assert_eq!(
             r.units(),
             Some(paper as usize),
@@ -58,7 +56,7 @@ fn ids_and_heuristic_2_match_the_paper_for_all_seven_goals() {
 fn whipped_cream_and_fried_rice_are_not_executable_and_say_why() {
     let d = common::shared_dataset();
     let p = &d.problem;
-    let rows = experiment::run(p, &d.goals, &Algorithm::PAPER, &paper_mode());
+    let rows = paper_rows(&d, &d.goals, &Algorithm::PAPER);
     assert_eq!(rows.len(), 25 * 3);
     for goal in ["whipped cream", "fried rice"] {
         for r in rows.iter().filter(|r| r.goal.label == goal) {
@@ -71,7 +69,7 @@ fn whipped_cream_and_fried_rice_are_not_executable_and_say_why() {
                 panic!("{goal} / {} should not be executable", r.algorithm);
             };
             assert!(!reachable, "{goal} cannot be made from this kitchen");
-            let why = foon::emit::why_not::blocked(p, b);
+            let why = foon::print::why_not::blocked(p, b);
             let unit = b.unit.expect("a unit blocks");
             assert!(why.contains(&format!("unit {}", unit.0)), "{why}");
             assert!(why.contains(&p.foon.describe(b.missing)), "{why}");
@@ -85,7 +83,7 @@ fn whipped_cream_and_fried_rice_are_not_executable_and_say_why() {
 #[test]
 #[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
 fn no_simple_tie_rule_reproduces_heuristic_1() {
-    use foon::search::heuristics::{CandidateScore, Rate};
+    use foon::{heuristics::CandidateScore, heuristics::Rate};
     use std::cmp::Reverse;
     let dir = common::shared_data();
     let d = common::shared_dataset();
@@ -94,7 +92,7 @@ fn no_simple_tie_rule_reproduces_heuristic_1() {
         .iter()
         .map(|g| p.foon.find_spec(g).unwrap())
         .collect();
-    let inputs = |u: foon::UnitId| foon::search::heuristics::FewestInputs.key(p, u);
+    let inputs = |u: foon::UnitId| foon::heuristics::FewestInputs.key(p, u);
     struct Rule<F>(F);
     impl<K: Ord, F: Fn(foon::UnitId) -> K> CandidateScore for Rule<F> {
         type Key = K;
@@ -105,7 +103,7 @@ fn no_simple_tie_rule_reproduces_heuristic_1() {
     fn column<S: CandidateScore>(p: &foon::Problem, goals: &[foon::ObjId], s: &S) -> Vec<usize> {
         goals
             .iter()
-            .map(|&g| foon::search::paper::greedy::retrieve(p, g, s).units.len())
+            .map(|&g| foon::heuristics::greedy(p, g, s).units.len())
             .collect()
     }
     let rate = |u: foon::UnitId| Reverse(Rate(p.success(u)));
@@ -133,7 +131,7 @@ fn no_simple_tie_rule_reproduces_heuristic_1() {
     ];
     let paper: Vec<usize> = paper_goals(&dir)
         .iter()
-        .map(|g| foon::experiment::paper::units(&g.label, Algorithm::GbfsSuccess).unwrap() as usize)
+        .map(|g| foon::paper_units(&g.label, Algorithm::GbfsSuccess).unwrap() as usize)
         .collect();
     for (name, col) in &columns {
         eprintln!("{name}: {col:?}");

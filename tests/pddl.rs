@@ -7,11 +7,8 @@
 
 mod common;
 
-use foon::format::pddl::{Form, PddlTask, action_name};
-use foon::search::exact::{cost::UnitCount, optimal};
-use foon::search::reachability::Reachability;
-use foon::search::relaxed::RelaxedTask;
-use foon::{Dataset, ObjId, Problem};
+use foon::formats::pddl::{Form, action_name};
+use foon::{Algorithm, Dataset, Goal, Mode, Outcome, Problem, UnitId, Verdict};
 use std::collections::HashSet;
 use std::path::Path;
 use std::process::{Command, Output};
@@ -27,10 +24,19 @@ fn text(b: &[u8]) -> String {
     String::from_utf8(b.to_vec()).unwrap()
 }
 
-fn goal(data: &Dataset, label: &str) -> ObjId {
-    foon::model::goal::resolve(&data.problem, &data.goals, label)
-        .unwrap()
-        .0
+/// The execution order of the optimal tree of `label`, in sound mode.
+fn optimal_order(data: &Dataset, label: &str) -> Vec<UnitId> {
+    let row = data
+        .search(&Goal::from(label), Algorithm::Optimal, Mode::Sound)
+        .unwrap();
+    let Outcome::Tree {
+        verdict: Verdict::Executable { order },
+        ..
+    } = row.outcome
+    else {
+        panic!("{label} is made");
+    };
+    order
 }
 
 /// The action names of a domain, in order.
@@ -114,10 +120,9 @@ fn lemonade_exports_its_four_units_with_names_and_comments() {
 
     let data = Dataset::example();
     let p = &data.problem;
-    let g = goal(&data, "lemonade");
     // In the example, the lemonade's relevant units are exactly its optimal tree.
-    let best = optimal::solve(p, &Reachability::compute(p), g, &UnitCount).unwrap();
-    let mut want: Vec<String> = best.order().iter().map(|&u| action_name(p, u)).collect();
+    let best = optimal_order(&data, "lemonade");
+    let mut want: Vec<String> = best.iter().map(|&u| action_name(p, u)).collect();
     want.sort();
     let mut got = actions(&domain);
     got.sort();
@@ -212,13 +217,11 @@ fn write_plan(dir: &Path, lines: &[String]) -> String {
 fn a_plan_written_from_our_optimal_tree_reads_back_as_executable() {
     let data = Dataset::example();
     let p = &data.problem;
-    let g = goal(&data, "lemonade");
-    let best = optimal::solve(p, &Reachability::compute(p), g, &UnitCount).unwrap();
+    let best = optimal_order(&data, "lemonade");
     let dir = tempfile::tempdir().unwrap();
     // Fast Downward's format: a space before the closing parenthesis, the
     // cost as a comment at the end.
     let mut lines: Vec<String> = best
-        .order()
         .iter()
         .map(|&u| format!("({} )", action_name(p, u)))
         .collect();
@@ -229,7 +232,7 @@ fn a_plan_written_from_our_optimal_tree_reads_back_as_executable() {
     assert_eq!(o.status.code(), Some(0), "{out}{}", text(&o.stderr));
     assert!(out.contains("executable: yes"), "{out}");
     assert!(out.contains("steps: 4"), "{out}");
-    assert!(out.contains(&action_name(p, best.order()[0])), "{out}");
+    assert!(out.contains(&action_name(p, best[0])), "{out}");
 
     // The same units in the wrong order: not executable (exit 1).
     lines.pop();
@@ -291,17 +294,14 @@ fn shared_goals_export_the_relevant_units() {
     let data = common::shared_dataset();
     let p = &data.problem;
     for spec in &data.goals {
-        let Ok(g) = foon::model::goal::find(p, spec) else {
+        let Ok((g, _)) = data.goal(&Goal::Object(spec.clone())) else {
             continue;
         };
-        let task = PddlTask::build(p, g, Form::DeleteFree);
+        // That these are the units the exact search finds relevant is
+        // checked inside the crate (format/pddl/write.rs).
+        let task = data.pddl(g, Form::DeleteFree);
         let domain = task.domain();
-        let mut want: Vec<foon::UnitId> = RelaxedTask::build(p, g, |_| true, &UnitCount)
-            .map(|t| t.units)
-            .unwrap_or_default();
-        want.sort();
-        assert_eq!(task.units(), want.as_slice(), "{}", spec.label);
-        assert_eq!(actions(&domain).len(), want.len(), "{}", spec.label);
+        assert_eq!(actions(&domain).len(), task.units().len(), "{}", spec.label);
         assert_unique(&actions(&domain), "action");
         assert_unique(&predicates(&domain), "predicate");
         assert_mapping_comments(p, &domain);

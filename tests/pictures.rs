@@ -4,9 +4,8 @@
 
 mod common;
 
-use foon::answer::Outcome;
-use foon::emit::picture;
-use foon::experiment;
+use foon::Outcome;
+use foon::print::picture;
 use foon::{Algorithm, Problem, TaskTree, Verdict};
 use std::collections::{BTreeMap, BTreeSet};
 
@@ -144,17 +143,12 @@ fn greek_salad_from_each_paper_algorithm_as_svg() {
     let dir = common::shared_data();
     let d = common::shared_dataset();
     let p = &d.problem;
-    let goals = foon::format::read_objects(&dir.join("paper_goals.json")).unwrap();
+    let goals = foon::formats::read_objects(&dir.join("paper_goals.json")).unwrap();
     let salad: Vec<_> = goals
         .into_iter()
         .filter(|g| g.label == "greek salad")
         .collect();
-    for r in experiment::run(
-        p,
-        &salad,
-        &Algorithm::PAPER,
-        &foon::answer::Settings::paper(),
-    ) {
+    for r in paper_rows(&d, &salad) {
         let Outcome::Tree {
             goal,
             found,
@@ -166,7 +160,7 @@ fn greek_salad_from_each_paper_algorithm_as_svg() {
         };
         assert!(found.tree.units.len() >= 28);
         let pic = picture::of_tree(p, *goal, r.algorithm, &found.tree, verdict);
-        let svg = foon::emit::picture::svg::picture(&pic);
+        let svg = foon::print::picture::svg::picture(&pic);
         let shapes = check_svg(p, &found.tree, &svg);
         assert_apart(&shapes, r.algorithm.name());
         // The goal is the one heavy outline, and it is an output.
@@ -185,12 +179,7 @@ fn greek_salad_from_each_paper_algorithm_as_svg() {
 fn no_tree_of_the_shared_goals_has_overlapping_nodes() {
     let d = common::shared_dataset();
     let p = &d.problem;
-    for r in experiment::run(
-        p,
-        &d.goals,
-        &Algorithm::PAPER,
-        &foon::answer::Settings::paper(),
-    ) {
+    for r in paper_rows(&d, &d.goals) {
         if let Outcome::Tree {
             goal,
             found,
@@ -199,7 +188,7 @@ fn no_tree_of_the_shared_goals_has_overlapping_nodes() {
         } = &r.outcome
         {
             let pic = picture::of_tree(p, *goal, r.algorithm, &found.tree, verdict);
-            let svg = foon::emit::picture::svg::picture(&pic);
+            let svg = foon::print::picture::svg::picture(&pic);
             let shapes = check_svg(p, &found.tree, &svg);
             assert_apart(&shapes, &format!("{} / {}", r.goal.label, r.algorithm));
         }
@@ -211,18 +200,18 @@ fn the_example_trees_read_back_including_a_blocked_one() {
     let d = foon::Dataset::example();
     let p = &d.problem;
     for label in ["lemonade", "pancake", "tomato salad"] {
-        let (goal, _) = foon::model::goal::resolve(p, &d.goals, label).unwrap();
+        let (goal, _) = d.goal(&foon::Goal::from(label)).unwrap();
         for &alg in &Algorithm::PAPER {
-            let found = foon::search::paper(p, goal, alg);
+            let found = foon::paper(p, goal, alg);
             let verdict = found.tree.check(p);
             let pic = picture::of_tree(p, goal, alg, &found.tree, &verdict);
-            let svg = foon::emit::picture::svg::picture(&pic);
+            let svg = foon::print::picture::svg::picture(&pic);
             assert_apart(&check_svg(p, &found.tree, &svg), label);
             if let Verdict::Blocked(b) = &verdict {
                 assert!(svg.contains("NOT executable"), "{label}");
                 assert!(svg.contains(&p.foon.describe(b.missing)), "{label}");
             }
-            let dot = foon::emit::picture::dot::picture(&pic);
+            let dot = foon::print::picture::dot::picture(&pic);
             assert_eq!(
                 dot.matches("shape=square").count(),
                 found.tree.units.len(),
@@ -230,4 +219,17 @@ fn the_example_trees_read_back_including_a_blocked_one() {
             );
         }
     }
+}
+
+/// The rows of the paper's algorithms in the paper's mode for `goals`.
+fn paper_rows(d: &foon::Dataset, goals: &[foon::ObjectSpec]) -> Vec<foon::Row> {
+    d.experiment_on(
+        goals,
+        &Algorithm::PAPER,
+        foon::Mode::Paper,
+        |_, _| {},
+        &|| false,
+    )
+    .unwrap()
+    .rows
 }

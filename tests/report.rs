@@ -90,7 +90,7 @@ fn the_report_on_the_shared_data_has_every_goal_and_algorithm() {
         "{}",
         String::from_utf8_lossy(&status.stderr)
     );
-    let goals: Vec<String> = foon::format::read_objects(&dir.join("goal_nodes.json"))
+    let goals: Vec<String> = foon::formats::read_objects(&dir.join("goal_nodes.json"))
         .unwrap()
         .into_iter()
         .map(|g| g.label)
@@ -138,7 +138,7 @@ fn the_report_and_pictures_of_the_example() {
                 label: g.clone(),
                 ..Default::default()
             };
-            let name = foon::emit::report::picture_name(&foon::answer::file_stem(&goal), a);
+            let name = foon::picture_file_name(&goal, a);
             // The pancake cannot be made: in sound mode it has no tree.
             assert_eq!(pictures.join(&name).is_file(), g != "pancake", "{name}");
         }
@@ -172,9 +172,12 @@ fn draw_refuses_a_picture_too_big_and_draws_a_piece() {
     let d = foon::Dataset::example();
     assert_eq!(
         motions,
-        foon::model::select::around(&d.problem.foon, "lemon", 1)
-            .unwrap()
-            .len()
+        d.select(&foon::Selection::Around {
+            label: "lemon".into(),
+            radius: 1
+        })
+        .unwrap()
+        .len()
     );
     let dot = Command::new(foon)
         .args(["draw", "--unit-range", "0-2", "--format", "dot"])

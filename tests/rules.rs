@@ -1,9 +1,12 @@
 //! Every rule of `retrieval.md`, each on a small hand-written FOON.
 
-use foon::format::{read_foon_str, read_motions_str, read_objects_str, read_utensils_str};
-use foon::model::tree::BlockCause;
-use foon::search::reachability::Reachability;
+use foon::BlockCause;
+use foon::Reachability;
 use foon::{Algorithm, ObjId, Problem, UnitId, Verdict};
+use foon::{
+    formats::read_foon_str, formats::read_motions_str, formats::read_objects_str,
+    formats::read_utensils_str,
+};
 
 fn problem(foon: &str, kitchen: &str, motions: &str, utensils: &str) -> Problem {
     Problem::new(
@@ -26,7 +29,7 @@ fn obj(p: &Problem, label: &str, states: &[&str]) -> ObjId {
 }
 
 fn tree(p: &Problem, goal: ObjId, a: Algorithm) -> Vec<u32> {
-    let mut u: Vec<u32> = foon::search::paper(p, goal, a)
+    let mut u: Vec<u32> = foon::paper(p, goal, a)
         .tree
         .units
         .iter()
@@ -131,7 +134,7 @@ O\tcup\nS\tcontains\t{salt}\nO\tsalt\nS\tin\t[cup]\nO\tpot\nS\tempty\nM\tpour\nO
     for (utensils, executable) in [("cup\n", true), ("", false)] {
         let p = problem(text, kitchen, "", utensils);
         let goal = p.foon.find_spec(&goal_spec).unwrap();
-        let found = foon::search::paper(&p, goal, Algorithm::Ids);
+        let found = foon::paper(&p, goal, Algorithm::Ids);
         assert_eq!(
             found.tree.check(&p).is_executable(),
             executable,
@@ -145,10 +148,10 @@ O\tcup\nS\tcontains\t{salt}\nO\tsalt\nS\tin\t[cup]\nO\tpot\nS\tempty\nM\tpour\nO
 fn ids_reports_the_depth_at_which_nothing_was_left_unexpanded() {
     let text = "O\ta\nS\t0\nM\tm\nO\ta\nS\t1\n//\nO\ta\nS\t1\nM\tm\nO\ta\nS\t2\n//\nO\ta\nS\t2\nM\tm\nO\ta\nS\t3\n//\n";
     let p = problem(text, r#"[{"label":"a","states":["0"]}]"#, "", "");
-    let found = foon::search::paper(&p, obj(&p, "a", &["3"]), Algorithm::Ids);
+    let found = foon::paper(&p, obj(&p, "a", &["3"]), Algorithm::Ids);
     assert_eq!(found.tree.units.len(), 3);
     assert_eq!(found.depth, Some(3));
-    let found = foon::search::paper(&p, obj(&p, "a", &["0"]), Algorithm::Ids);
+    let found = foon::paper(&p, obj(&p, "a", &["0"]), Algorithm::Ids);
     assert_eq!((found.tree.units.len(), found.depth), (0, Some(0)));
 }
 
@@ -156,7 +159,7 @@ fn ids_reports_the_depth_at_which_nothing_was_left_unexpanded() {
 fn an_executable_tree_comes_in_execution_order() {
     let text = "O\tc\nS\tx\nO\tb\nS\tx\nM\tjoin\nO\td\nS\tx\n//\nO\ta\nS\tx\nM\tmake\nO\tb\nS\tx\n//\nO\ta\nS\tx\nM\tmake\nO\tc\nS\tx\n//\n";
     let p = problem(text, r#"[{"label":"a","states":["x"]}]"#, "", "");
-    let found = foon::search::paper(&p, obj(&p, "d", &["x"]), Algorithm::Ids);
+    let found = foon::paper(&p, obj(&p, "d", &["x"]), Algorithm::Ids);
     let Verdict::Executable { order } = found.tree.check(&p) else {
         panic!()
     };
@@ -169,7 +172,7 @@ fn a_unit_that_needs_its_own_output_is_named() {
     let text = "O\tdough\nS\tsoft\nO\tflour\nS\tdry\nM\tknead\nO\tdough\nS\tsoft\n//\n";
     let p = problem(text, r#"[{"label":"flour","states":["dry"]}]"#, "", "");
     let goal = obj(&p, "dough", &["soft"]);
-    let found = foon::search::paper(&p, goal, Algorithm::Ids);
+    let found = foon::paper(&p, goal, Algorithm::Ids);
     let Verdict::Blocked(b) = found.tree.check(&p) else {
         panic!()
     };
@@ -178,9 +181,9 @@ fn a_unit_that_needs_its_own_output_is_named() {
         (Some(UnitId(0)), goal, BlockCause::OwnOutput)
     );
     assert!(
-        foon::emit::why_not::blocked(&p, &b).contains("only that same unit makes"),
+        foon::print::why_not::blocked(&p, &b).contains("only that same unit makes"),
         "{}",
-        foon::emit::why_not::blocked(&p, &b)
+        foon::print::why_not::blocked(&p, &b)
     );
 }
 
@@ -188,7 +191,7 @@ fn a_unit_that_needs_its_own_output_is_named() {
 fn two_units_that_need_each_other_are_a_cycle() {
     let text = "O\tx\nS\t1\nM\tm\nO\ty\nS\t1\n//\nO\ty\nS\t1\nM\tm\nO\tx\nS\t1\n//\nO\tx\nS\t1\nM\tm\nO\tz\nS\t1\n//\n";
     let p = problem(text, "[]", "", "");
-    let found = foon::search::paper(&p, obj(&p, "z", &["1"]), Algorithm::Ids);
+    let found = foon::paper(&p, obj(&p, "z", &["1"]), Algorithm::Ids);
     assert_eq!(found.tree.units.len(), 3);
     let Verdict::Blocked(b) = found.tree.check(&p) else {
         panic!()
@@ -202,7 +205,7 @@ fn a_missing_input_is_preferred_as_the_reason() {
     // on unit 1, is the root cause.
     let text = "O\tb\nS\t1\nM\tm\nO\tc\nS\t1\n//\nO\tsalt\nS\tfine\nM\tm\nO\tb\nS\t1\n//\n";
     let p = problem(text, "[]", "", "");
-    let found = foon::search::paper(&p, obj(&p, "c", &["1"]), Algorithm::Ids);
+    let found = foon::paper(&p, obj(&p, "c", &["1"]), Algorithm::Ids);
     let Verdict::Blocked(b) = found.tree.check(&p) else {
         panic!()
     };
@@ -217,7 +220,7 @@ fn a_missing_input_is_preferred_as_the_reason() {
 fn a_goal_no_unit_makes_is_not_executable() {
     let text = "O\ta\nS\t1\nM\tm\nO\tb\nS\t1\n//\n";
     let p = problem(text, "[]", "", "");
-    let found = foon::search::paper(&p, obj(&p, "a", &["1"]), Algorithm::Ids);
+    let found = foon::paper(&p, obj(&p, "a", &["1"]), Algorithm::Ids);
     assert!(found.tree.units.is_empty());
     let Verdict::Blocked(b) = found.tree.check(&p) else {
         panic!()
@@ -244,7 +247,7 @@ fn written_trees_read_back_to_the_same_units() {
     let p = &data.problem;
     let all: Vec<UnitId> = p.foon.unit_ids().collect();
     let mut text = String::new();
-    foon::format::foon_text::write_units(&p.foon, &all, &mut text);
+    foon::formats::foon_text::write_units(&p.foon, &all, &mut text);
     let back = read_foon_str(&text, "back.txt").unwrap();
     assert_eq!(back.units().len(), p.foon.units().len());
     assert_eq!(back.objects().len(), p.foon.objects().len());

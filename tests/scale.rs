@@ -7,8 +7,8 @@
 //! ```
 //! Speed is measured by `cargo bench --bench scale`, not here.
 
-use foon::search::Retrieval;
-use foon::search::reachability::Reachability;
+use foon::Reachability;
+use foon::Retrieval;
 use foon::{Algorithm, Dataset, Mode};
 use std::process::Command;
 
@@ -64,7 +64,7 @@ fn a_million_units_load_and_search_within_the_memory_bound() {
             .expect("every generated goal is in the FOON");
         // Sound mode answers every goal: a tree that runs for a goal the
         // kitchen leads to, "cannot be made" for the others.
-        match foon::search::retrieve(p, &reach, goal, Algorithm::Ids, Mode::Sound, None) {
+        match foon::retrieve(p, &reach, goal, Algorithm::Ids, Mode::Sound, None) {
             Retrieval::Tree(found) => {
                 assert!(
                     found.tree.check(p).is_executable(),
@@ -75,7 +75,7 @@ fn a_million_units_load_and_search_within_the_memory_bound() {
             Retrieval::CannotMake(_) => assert!(!reach.can_make(goal)),
         }
         for &alg in &Algorithm::PAPER {
-            let found = foon::search::paper(p, goal, alg);
+            let found = foon::paper(p, goal, alg);
             let verdict = found.tree.check(p);
             assert!(!found.tree.units.is_empty() || p.in_kitchen(goal));
             if verdict.is_executable() {

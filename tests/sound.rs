@@ -1,10 +1,13 @@
 //! Sound mode on FOONs built to break it (found in review): every tree it
 //! returns must run, and every answer must agree with reachability.
 
-use foon::format::{read_foon_str, read_motions_str, read_objects_str, read_utensils_str};
-use foon::search::reachability::Reachability;
-use foon::search::{Algorithm, Mode, Retrieval};
+use foon::Reachability;
+use foon::{Algorithm, Mode, Retrieval};
 use foon::{ObjectSpec, Problem};
+use foon::{
+    formats::read_foon_str, formats::read_motions_str, formats::read_objects_str,
+    formats::read_utensils_str,
+};
 
 /// `units` as (motion, inputs, outputs); every object has state `s`; the
 /// kitchen holds `k`.
@@ -23,7 +26,7 @@ fn problem(units: &[(&str, &[&str], &[&str])], level: Option<&str>) -> Problem {
     // Kitchen entries and goals are matched at the graph's level.
     let mut b =
         foon::FoonBuilder::at_level(level.map_or(foon::Level::Full, |l| l.parse().unwrap()));
-    foon::format::read_foon(text.as_bytes(), "t.txt", &mut b).unwrap();
+    foon::formats::read_foon(text.as_bytes(), "t.txt", &mut b).unwrap();
     let kitchen = read_objects_str(r#"[{"label":"k","states":["s"]}]"#, "k.json").unwrap();
     Problem::new(
         b.finish(),
@@ -46,7 +49,7 @@ fn goal(p: &Problem, label: &str) -> foon::ObjId {
 fn assert_all_sound(p: &Problem, g: foon::ObjId) {
     let reach = Reachability::compute(p);
     for &a in &Algorithm::DEFAULT {
-        match foon::search::retrieve(p, &reach, g, a, Mode::Sound, None) {
+        match foon::retrieve(p, &reach, g, a, Mode::Sound, None) {
             Retrieval::Tree(found) => {
                 assert!(reach.can_make(g), "{a}: a tree for what cannot be made");
                 let v = found.tree.check(p);
@@ -126,7 +129,7 @@ fn a_tool_handed_out_is_not_made_by_any_rule() {
         &Default::default(),
     );
     let g = goal(&p, "g");
-    let paper = foon::search::paper(&p, g, Algorithm::Ids).tree;
+    let paper = foon::paper(&p, g, Algorithm::Ids).tree;
     assert!(!paper.check(&p).is_executable());
     assert!(!Reachability::compute(&p).can_make(g));
     assert_all_sound(&p, g);
@@ -143,9 +146,9 @@ fn small_user_costs_are_not_outweighed() {
         ],
         None,
     );
-    let costs = foon::format::read_costs_str("slow\t0.0000001\nfree\t0\n", "c.txt").unwrap();
+    let costs = foon::formats::read_costs_str("slow\t0.0000001\nfree\t0\n", "c.txt").unwrap();
     let reach = Reachability::compute(&p);
-    let Retrieval::Tree(found) = foon::search::retrieve(
+    let Retrieval::Tree(found) = foon::retrieve(
         &p,
         &reach,
         goal(&p, "g"),

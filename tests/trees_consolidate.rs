@@ -6,7 +6,7 @@
 
 mod common;
 
-use foon::check::consolidate::Consolidation;
+use foon::Consolidation;
 use foon::{Algorithm, Input, Inputs, TreeChecker};
 use proptest::prelude::*;
 use std::collections::{BTreeMap, BTreeSet};
@@ -160,7 +160,7 @@ fn consolidate(cands: &[Vec<TestUnit>], cost: &[f64; 3]) -> Consolidation {
                 .unwrap()
         })
         .collect();
-    let costs = foon::model::lists::MotionCosts {
+    let costs = foon::MotionCosts {
         per_motion: MOTIONS
             .iter()
             .zip(cost)
@@ -208,7 +208,7 @@ fn generated() -> std::path::PathBuf {
         .join("generated_trees")
 }
 
-fn shared_checker() -> (TreeChecker, foon::model::lists::MotionCosts) {
+fn shared_checker() -> (TreeChecker, foon::MotionCosts) {
     let mut c = TreeChecker::load(&Inputs::dir(common::shared_data())).unwrap();
     let costs = c
         .read_costs(&Input::Path(generated().join("motion_cost.json")))
@@ -263,11 +263,11 @@ fn object_key(o: &foon::ObjectSpec) -> String {
 /// utensil's, before the first unit that makes it; the goal is made.
 /// Returns what is wrong, if anything.
 fn walk(
-    units: &[foon::format::unit_list::ListedUnit],
+    units: &[foon::formats::ListedUnit],
     goal: &foon::ObjectSpec,
     utensils: &BTreeSet<String>,
 ) -> Option<String> {
-    let makes = |u: &foon::format::unit_list::ListedUnit| -> BTreeSet<String> {
+    let makes = |u: &foon::formats::ListedUnit| -> BTreeSet<String> {
         let ins: BTreeSet<String> = u.input_nodes.iter().map(object_key).collect();
         u.output_nodes
             .iter()
@@ -321,8 +321,8 @@ fn every_repaired_tree_is_executable_by_the_checker_and_the_engine() {
                 // does not show is left as written, flagged (issue 28); any
                 // other fault of form, flow or conservation is mended.
                 let flagged_motion_only = r.check.faults.iter().all(|f| {
-                    f.kind == foon::check::tree::FaultKind::Transition
-                        || matches!(f.detail, foon::check::tree::Detail::UnknownMotion(_))
+                    f.kind == foon::FaultKind::Transition
+                        || matches!(f.detail, foon::Detail::UnknownMotion(_))
                 });
                 if !r.check.executable() {
                     assert!(

@@ -207,7 +207,7 @@ fn a_scripted_model_acting_on_the_feedback_removes_the_faults_it_addresses() {
             .unwrap();
         let c = checker.check(&t, None);
         let a = checker.advise(&t, &c);
-        foon::emit::feedback::text(&t.units, &c, &a)
+        foon::print::feedback::text(&t.units, &c, &a)
             .lines()
             .filter(|l| l.starts_with("unit "))
             .map(String::from)

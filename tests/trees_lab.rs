@@ -4,7 +4,7 @@
 
 mod common;
 
-use foon::check::tree::Detail;
+use foon::Detail;
 use foon::{Input, Inputs, TreeChecker};
 use std::collections::BTreeSet;
 use std::path::PathBuf;
@@ -99,7 +99,7 @@ fn no_motion_the_lab_lists_is_unknown_renamed_or_dropped() {
         .unwrap();
     checker.also_know(&costs);
     checker.know_lab(&foon::read_lab_lists(&generated()).unwrap());
-    let unknown_listed = |c: &foon::check::tree::TreeCheck| -> Vec<String> {
+    let unknown_listed = |c: &foon::TreeCheck| -> Vec<String> {
         c.faults
             .iter()
             .filter_map(|f| match &f.detail {
@@ -122,7 +122,7 @@ fn no_motion_the_lab_lists_is_unknown_renamed_or_dropped() {
             );
             // No fix writes a listed motion as another.
             let r = checker.repair(&t, None);
-            let motions = |units: &[foon::format::unit_list::ListedUnit]| -> BTreeSet<String> {
+            let motions = |units: &[foon::formats::ListedUnit]| -> BTreeSet<String> {
                 units
                     .iter()
                     .map(|u| u.motion_node.trim().to_lowercase())
@@ -413,14 +413,13 @@ fn the_salads_only_toss_stays_and_a_pour_that_changes_nothing_goes() {
         .map(|u| u.motion_node.as_str())
         .collect();
     assert!(motions.contains(&"toss"), "{motions:?}");
-    let key = |o: &foon::ObjectSpec| foon::check::spelling::object_key(o);
     // No unit gives back only what it took alone (the bowl poured into
     // itself); the last pour now takes the tossed beet.
     for (k, u) in r.tree.units.iter().enumerate() {
         let same = u
             .output_nodes
             .iter()
-            .all(|o| u.input_nodes.iter().any(|i| key(i) == key(o)));
+            .all(|o| u.input_nodes.iter().any(|i| foon::same_object(i, o)));
         assert!(
             !(same && u.input_nodes.len() == u.output_nodes.len()),
             "unit {} ({}) changes nothing",
@@ -435,7 +434,7 @@ fn the_salads_only_toss_stays_and_a_pour_that_changes_nothing_goes() {
             || r.tree.units[toss + 1..].iter().any(|u| u
                 .input_nodes
                 .iter()
-                .any(|i| made.iter().any(|o| key(o) == key(i)))),
+                .any(|i| made.iter().any(|o| foon::same_object(o, i)))),
         "the toss leads nowhere"
     );
     assert!(r.fixes.iter().any(|f| f.fix.contains("the only `toss`")));
@@ -517,12 +516,11 @@ fn a_blend_that_changes_nothing_before_the_pulse_that_blends_goes() {
         .read(&Input::Path(generated().join("1/00a9331933.json")))
         .unwrap();
     let r = checker.repair(&t, None);
-    let key = |o: &foon::ObjectSpec| foon::check::spelling::object_key(o);
     for u in &r.tree.units {
         let same = !u.output_nodes.is_empty()
             && u.output_nodes
                 .iter()
-                .all(|o| u.input_nodes.iter().any(|i| key(i) == key(o)));
+                .all(|o| u.input_nodes.iter().any(|i| foon::same_object(i, o)));
         assert!(
             !(same && u.motion_node == "blend"),
             "a blend that changes nothing stays"

@@ -7,14 +7,14 @@ use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
     let mut b = foon::FoonBuilder::default();
-    if foon::format::read_foon(data, "fuzz.txt", &mut b).is_err() {
+    if foon::formats::read_foon(data, "fuzz.txt", &mut b).is_err() {
         return;
     }
     let f = b.finish();
     let ids: Vec<_> = f.unit_ids().collect();
     let mut text = String::new();
-    foon::format::foon_text::write_units(&f, &ids, &mut text);
-    let again = foon::format::read_foon_str(&text, "again.txt").expect("written FOON reads back");
+    foon::formats::foon_text::write_units(&f, &ids, &mut text);
+    let again = foon::formats::read_foon_str(&text, "again.txt").expect("written FOON reads back");
     assert_eq!(again.units().len(), f.units().len());
     assert_eq!(again.objects().len(), f.objects().len());
 });

@@ -7,7 +7,7 @@ fuzz_target!(|data: &[u8]| {
     let Ok(text) = std::str::from_utf8(data) else {
         return;
     };
-    if let Err(foon::Error::Parse(e)) = foon::format::read_objects_str(text, "fuzz.json") {
+    if let Err(foon::Error::Parse(e)) = foon::formats::read_objects_str(text, "fuzz.json") {
         assert!(e.line >= 1);
     }
 });

@@ -8,7 +8,7 @@ use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
     let mut b = foon::FoonBuilder::default();
-    if foon::format::read_foon(data, "fuzz.txt", &mut b).is_err() {
+    if foon::formats::read_foon(data, "fuzz.txt", &mut b).is_err() {
         return;
     }
     let f = b.finish();
@@ -17,10 +17,10 @@ fuzz_target!(|data: &[u8]| {
         .filter(|&o| f.producers(o).is_empty())
         .map(|o| f.object(o).to_spec(&f.names))
         .collect();
-    let utensils = foon::format::read_utensils_str("bowl\ncup\n", "u.txt").unwrap();
+    let utensils = foon::formats::read_utensils_str("bowl\ncup\n", "u.txt").unwrap();
     let p = foon::Problem::new(f, &kitchen, &utensils, &Default::default());
-    let reach = foon::search::reachability::Reachability::compute(&p);
-    use foon::search::{Mode, Retrieval, retrieve};
+    let reach = foon::Reachability::compute(&p);
+    use foon::{Mode, Retrieval, retrieve};
     for o in (0..p.foon.objects().len() as u32).take(64).map(foon::ObjId) {
         for &alg in &foon::Algorithm::DEFAULT {
             for mode in [Mode::Paper, Mode::Sound] {
@@ -29,13 +29,13 @@ fuzz_target!(|data: &[u8]| {
                         foon::Verdict::Blocked(why) => {
                             // Sound mode promises trees that run.
                             assert!(mode == Mode::Paper);
-                            let _ = foon::emit::why_not::blocked(&p, &why);
+                            let _ = foon::print::why_not::blocked(&p, &why);
                         }
                         foon::Verdict::Executable { .. } => {}
                     },
                     Retrieval::CannotMake(why) => {
                         assert!(!reach.can_make(o));
-                        let _ = foon::emit::why_not::report(&p, &why);
+                        let _ = foon::print::why_not::report(&p, &why);
                     }
                 }
             }

@@ -5,8 +5,8 @@
 
 use crate::convert::json_value;
 use crate::objects::{Object, Unit};
-use foon::answer::{Outcome, Row};
-use foon::emit::{self, json};
+use foon::{Outcome, Row};
+use foon::{print, print::json};
 use foon::{Mode, Verdict};
 use pyo3::prelude::*;
 use pyo3::types::PyString;
@@ -62,7 +62,7 @@ impl Answer {
     }
 
     /// The picture the CLI's `--format svg`/`dot` draws for this answer.
-    fn picture(&self) -> PyResult<emit::picture::Picture> {
+    fn picture(&self) -> PyResult<print::picture::Picture> {
         let p = &self.data.problem;
         match &self.row.outcome {
             Outcome::Tree {
@@ -70,19 +70,19 @@ impl Answer {
                 found,
                 verdict,
                 ..
-            } => Ok(emit::picture::of_tree(
+            } => Ok(print::picture::of_tree(
                 p,
                 *goal,
                 self.row.algorithm,
                 &found.tree,
                 verdict,
             )),
-            Outcome::CannotMake { why, .. } => Ok(emit::picture::cannot_make(p, why)),
+            Outcome::CannotMake { why, .. } => Ok(print::picture::cannot_make(p, why)),
             Outcome::NotInFoon(e) => Err(crate::errors::to_py(foon::Error::Goal(e.clone()))),
         }
     }
 
-    fn tree(&self) -> (&foon::search::Found, &Verdict) {
+    fn tree(&self) -> (&foon::Found, &Verdict) {
         match &self.row.outcome {
             Outcome::Tree { found, verdict, .. } => (found, verdict),
             _ => unreachable!("a TaskTree holds a tree"),
@@ -107,7 +107,7 @@ impl Answer {
     /// "sound" or "paper" (the exact searches are always "sound").
     #[getter]
     fn mode(&self) -> &'static str {
-        foon::answer::effective_mode(self.row.algorithm, self.mode)
+        foon::effective_mode(self.row.algorithm, self.mode)
     }
 
     /// Whether there is a tree and it runs from the kitchen.
@@ -142,12 +142,12 @@ impl Answer {
     /// The picture as SVG, as `foon search --format svg` draws it (for a
     /// goal that cannot be made, a picture that says why).
     fn to_svg(&self) -> PyResult<String> {
-        Ok(emit::picture::svg::picture(&self.picture()?))
+        Ok(print::picture::svg::picture(&self.picture()?))
     }
 
     /// The picture as a Graphviz DOT graph, as `foon search --format dot`.
     fn to_dot(&self) -> PyResult<String> {
-        Ok(emit::picture::dot::picture(&self.picture()?))
+        Ok(print::picture::dot::picture(&self.picture()?))
     }
 
     /// The picture a notebook shows; none for a goal not in the FOON.
@@ -180,7 +180,7 @@ impl TaskTree {
     fn units(slf: &Bound<'_, Self>) -> Vec<Unit> {
         let a = base(slf);
         let (found, verdict) = a.tree();
-        Unit::of_ids(&a.data, &emit::display_order(&found.tree, verdict))
+        Unit::of_ids(&a.data, &print::display_order(&found.tree, verdict))
     }
 
     /// The execution order, or None when the tree cannot run.
@@ -226,7 +226,7 @@ impl TaskTree {
         if a.row.executable() {
             return None;
         }
-        emit::why_not::why(&a.data.problem, &a.row)
+        print::why_not::why(&a.data.problem, &a.row)
     }
 
     /// The tree as FOON text in display order, as `foon search --format foon`.
@@ -234,9 +234,9 @@ impl TaskTree {
         let a = base(slf);
         let (found, verdict) = a.tree();
         let mut text = String::new();
-        foon::format::foon_text::write_units(
+        foon::formats::foon_text::write_units(
             &a.data.problem.foon,
-            &emit::display_order(&found.tree, verdict),
+            &print::display_order(&found.tree, verdict),
             &mut text,
         );
         text
@@ -246,8 +246,8 @@ impl TaskTree {
     fn __str__(slf: &Bound<'_, Self>) -> String {
         let a = base(slf);
         let (found, verdict) = a.tree();
-        let order = emit::display_order(&found.tree, verdict);
-        emit::text::search_result(&a.data.problem, &a.row, a.mode, found, verdict, &order)
+        let order = print::display_order(&found.tree, verdict);
+        print::text::search_result(&a.data.problem, &a.row, a.mode, found, verdict, &order)
     }
 
     fn __len__(slf: &Bound<'_, Self>) -> usize {
@@ -267,7 +267,7 @@ impl TaskTree {
             } else {
                 "NOT executable"
             },
-            emit::readable::probability(found.tree.probability(&a.data.problem))
+            print::readable::probability(found.tree.probability(&a.data.problem))
         )
     }
 }
@@ -309,7 +309,7 @@ impl CannotMake {
     fn __str__(slf: &Bound<'_, Self>) -> String {
         let a = base(slf);
         match &a.row.outcome {
-            Outcome::CannotMake { why, .. } => emit::why_not::report(&a.data.problem, why),
+            Outcome::CannotMake { why, .. } => print::why_not::report(&a.data.problem, why),
             _ => unreachable!("a CannotMake holds why"),
         }
     }
@@ -320,7 +320,7 @@ impl CannotMake {
             "<foon.CannotMake {:?} {}: {}>",
             a.row.goal.label,
             a.row.algorithm,
-            emit::why_not::why(&a.data.problem, &a.row).unwrap_or_default()
+            print::why_not::why(&a.data.problem, &a.row).unwrap_or_default()
         )
     }
 }

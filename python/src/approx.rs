@@ -87,7 +87,7 @@ pub fn approx(
         let approx = data.approximator(inputs, &sim)?;
         let request = match (&recipe, &ingredients) {
             (Some(f), _) => foon::read_recipe(f)?,
-            (_, Some(line)) => foon::approx::Request::from_line(line)?,
+            (_, Some(line)) => foon::ApproxRequest::from_line(line)?,
             _ => unreachable!("checked above"),
         };
         let start = Instant::now();

@@ -4,7 +4,7 @@
 use crate::convert::{self, json_value};
 use crate::dataset::{Dataset, inputs, read_options};
 use crate::errors::OrRaise;
-use foon::emit;
+use foon::print;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use std::sync::Arc;
@@ -76,7 +76,7 @@ pub fn lint(
 /// `to_dict()` its `--json` object.
 #[pyclass(frozen, module = "foon")]
 pub struct LintReport {
-    report: foon::authoring::lint::Report,
+    report: foon::LintReport,
 }
 
 /// One defect `foon.lint` found.
@@ -131,7 +131,7 @@ impl LintReport {
 
     /// `foon lint --json`'s object: {"findings": [...], "counts": {...}}.
     fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        json_value(py, &emit::authoring::lint_json(&self.report.findings))
+        json_value(py, &print::authoring::lint_json(&self.report.findings))
     }
 
     fn __len__(&self) -> usize {
@@ -140,7 +140,7 @@ impl LintReport {
 
     /// `foon lint --all`'s text: every finding, then the counts.
     fn __str__(&self) -> String {
-        emit::authoring::lint(&self.report.findings, true)
+        print::authoring::lint(&self.report.findings, true)
     }
 
     fn __repr__(&self) -> String {
@@ -156,7 +156,7 @@ pub fn export<'py>(
     out: &Bound<'py, PyAny>,
     consume: bool,
 ) -> PyResult<Bound<'py, PyDict>> {
-    use foon::format::pddl::Form;
+    use foon::formats::pddl::Form;
     let (goal, _) = data.goal(&convert::goal(goal)?).or_raise()?;
     let dir = convert::path_of(out)?;
     let form = if consume {
@@ -196,11 +196,11 @@ pub fn export_pddl<'py>(
 /// shown in a notebook.
 #[pyclass(frozen, module = "foon")]
 pub struct Picture {
-    picture: emit::picture::Picture,
+    picture: print::picture::Picture,
 }
 
 impl Picture {
-    pub fn new(picture: emit::picture::Picture) -> Picture {
+    pub fn new(picture: print::picture::Picture) -> Picture {
         Picture { picture }
     }
 }
@@ -209,12 +209,12 @@ impl Picture {
 impl Picture {
     /// The picture as SVG, laid out by foon itself (as `foon draw`).
     fn to_svg(&self) -> String {
-        emit::picture::svg::picture(&self.picture)
+        print::picture::svg::picture(&self.picture)
     }
 
     /// The picture as a Graphviz DOT graph.
     fn to_dot(&self) -> String {
-        emit::picture::dot::picture(&self.picture)
+        print::picture::dot::picture(&self.picture)
     }
 
     /// The picture a notebook shows.

@@ -6,9 +6,9 @@ use crate::convert;
 use crate::errors::{OrRaise, usage};
 use crate::kitchen;
 use crate::objects::Object;
-use foon::format::OnBadUnit;
+use foon::formats::OnBadUnit;
 use foon::limits::MemoryLimit;
-use foon::load::ReadOptions;
+use foon::ReadOptions;
 use foon::{Algorithm, Inputs, Mode};
 use pyo3::prelude::*;
 use pyo3::types::{PyList, PyTuple};
@@ -328,7 +328,7 @@ impl Dataset {
         max_nodes: u64,
     ) -> PyResult<crate::schedule::Schedule> {
         // The signature's default is a literal, for Python's signature.
-        const _: () = assert!(foon::kitchen::schedule::DEFAULT_NODES == 300000);
+        const _: () = assert!(foon::DEFAULT_NODES == 300000);
         let goals = kitchen::goals(goals)?;
         let default = pyo3::types::PyString::new(py, "robot,person");
         let agents = agents.unwrap_or(default.as_any());

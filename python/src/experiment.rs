@@ -4,8 +4,8 @@
 
 use crate::convert::json_value;
 use crate::errors::OrRaise;
-use foon::answer::Row;
-use foon::emit::{json, table};
+use foon::Row;
+use foon::{print::json, print::table};
 use foon::{Algorithm, Mode};
 use pyo3::exceptions::{PyImportError, PyIndexError};
 use pyo3::prelude::*;

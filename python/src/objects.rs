@@ -186,13 +186,13 @@ impl Unit {
     /// The unit as in the `tree` of `foon search --format json`: a dict with
     /// `motion`, `inputs` and `outputs`.
     fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        json_value(py, &foon::emit::json::unit(&self.data.problem, self.id))
+        json_value(py, &foon::print::json::unit(&self.data.problem, self.id))
     }
 
     /// The unit as FOON text (plain dialect).
     fn to_foon(&self) -> String {
         let mut text = String::new();
-        foon::format::foon_text::write_units(&self.data.problem.foon, &[self.id], &mut text);
+        foon::formats::foon_text::write_units(&self.data.problem.foon, &[self.id], &mut text);
         text
     }
 

@@ -69,7 +69,7 @@ impl PlanCheck {
     }
 
     fn __str__(&self) -> String {
-        foon::emit::plan_check::check_result(
+        foon::print::plan_check::check_result(
             &self.data.problem,
             &self.name,
             &self.report.steps,

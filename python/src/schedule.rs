@@ -3,7 +3,7 @@
 
 use crate::convert;
 use crate::errors::{OrRaise, usage};
-use foon::kitchen::schedule::{ScheduleAnswer, ScheduleOutcome};
+use foon::{ScheduleAnswer, ScheduleOutcome};
 use foon::{Dataset, Goal, Input, ScheduleAsk, ScheduleTree};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList, PyString, PyTuple};
@@ -39,7 +39,7 @@ impl Schedule {
     /// The timeline (`foon schedule --format svg`); None when there is no
     /// schedule.
     fn to_svg(&self) -> Option<String> {
-        foon::emit::schedule::svg(&self.data.problem, &self.answer)
+        foon::print::schedule::svg(&self.data.problem, &self.answer)
     }
 
     fn _repr_svg_(&self) -> Option<String> {
@@ -48,7 +48,7 @@ impl Schedule {
 
     /// The CLI's text: the `#` lines and the table.
     fn __str__(&self) -> String {
-        foon::emit::schedule::text(&self.data.problem, &self.answer)
+        foon::print::schedule::text(&self.data.problem, &self.answer)
     }
 
     fn __bool__(&self) -> bool {
@@ -165,7 +165,7 @@ pub fn schedule(
     py.detach(move || -> foon::Result<Schedule> {
         let answer = data.schedule_ask(&goals, &ask)?;
         let json =
-            serde_json::to_string_pretty(&foon::emit::schedule::json(&data.problem, &answer))
+            serde_json::to_string_pretty(&foon::print::schedule::json(&data.problem, &answer))
                 .expect("serializable");
         Ok(Schedule { data, answer, json })
     })

@@ -6,10 +6,10 @@ use crate::convert;
 use crate::errors::{OrRaise, usage};
 use crate::objects::Object;
 use crate::reported::{TreeRepair, loads};
-use foon::check::tree::GoalQuery;
-use foon::emit::{consolidation, tree_check};
-use foon::load::TreeFile;
-use foon::model::object::ObjectSpec;
+use foon::GoalQuery;
+use foon::{print::consolidation, print::tree_check};
+use foon::TreeFile;
+use foon::ObjectSpec;
 use foon::{Inputs, TreeChecker};
 use pyo3::prelude::*;
 
@@ -184,9 +184,9 @@ pub fn check(
         let c = checker.check(t, goal);
         // The JSON of `check --tree --format json`: the check, then what to
         // tell a language model.
-        let v = foon::emit::feedback::CheckWithFeedback {
+        let v = foon::print::feedback::CheckWithFeedback {
             check: tree_check::json(t, &c),
-            feedback: foon::emit::feedback::json(&t.units, &c, &checker.advise(t, &c)),
+            feedback: foon::print::feedback::json(&t.units, &c, &checker.advise(t, &c)),
         };
         Ok(TreeReport {
             json: serde_json::to_string(&v).expect("a check serialises"),
@@ -211,9 +211,9 @@ pub fn repair(
         let r = checker.repair(t, goal);
         checker.write_tree(&r.tree, &out)?;
         let written = out.display().to_string();
-        let v = foon::emit::repair_left::RepairWithLeft {
+        let v = foon::print::repair_left::RepairWithLeft {
             repair: tree_check::repair_json(t, &r, &written),
-            left: foon::emit::repair_left::json(&r),
+            left: foon::print::repair_left::json(&r),
         };
         Ok(TreeRepair {
             json: serde_json::to_string(&v).expect("a repair serialises"),

@@ -4,8 +4,8 @@
 
 use crate::convert::json_value;
 use crate::objects::{Object, Unit};
-use foon::answer::{Outcome, Row};
-use foon::search::cannot_make::{self as cm, Cite};
+use foon::{Outcome, Row};
+use foon::{CannotMake, Cite};
 use pyo3::prelude::*;
 use pyo3::types::PyString;
 use std::sync::Arc;
@@ -32,7 +32,7 @@ impl Why {
         })
     }
 
-    fn why(&self) -> &cm::CannotMake {
+    fn why(&self) -> &CannotMake {
         match &self.row.outcome {
             Outcome::CannotMake { why, .. } => why,
             _ => unreachable!("a Why is made of a cannot-make row"),
@@ -170,7 +170,7 @@ impl Why {
     /// The derivation in sentences, one per cause; the conclusion last.
     #[getter]
     fn derivation(&self) -> Vec<String> {
-        foon::emit::why_not::derivation(&self.data.problem, self.why())
+        foon::print::why_not::derivation(&self.data.problem, self.why())
     }
 
     /// Objects on which every route fails.
@@ -203,7 +203,7 @@ impl Why {
 
     /// As the `cannot_make` key of `foon search --format json`.
     fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        let j = foon::emit::json::row(
+        let j = foon::print::json::row(
             &self.data.problem,
             &self.row,
             foon::Mode::Sound,
@@ -215,13 +215,13 @@ impl Why {
 
     /// The report `foon search` prints.
     fn __str__(&self) -> String {
-        foon::emit::why_not::report(&self.data.problem, self.why())
+        foon::print::why_not::report(&self.data.problem, self.why())
     }
 
     fn __repr__(&self) -> String {
         format!(
             "<foon.Why: {}>",
-            foon::emit::why_not::summary(&self.data.problem, self.why())
+            foon::print::why_not::summary(&self.data.problem, self.why())
         )
     }
 }

@@ -72,7 +72,7 @@ pub fn run(mut a: ApproxArgs, out: &mut Out) -> Result<Done, Error> {
     let approx = data.approximator(&inputs, &sim)?;
     let requests = match (&a.recipe, &a.ingredients, &a.recipes) {
         (Some(f), _, _) => vec![foon::read_recipe(f)?],
-        (_, Some(line), _) => vec![foon::approx::Request::from_line(line)?],
+        (_, Some(line), _) => vec![foon::ApproxRequest::from_line(line)?],
         (_, _, Some(dir)) => foon::read_recipes(dir)?,
         _ => unreachable!("clap requires one of them"),
     };
@@ -91,7 +91,7 @@ pub fn run(mut a: ApproxArgs, out: &mut Out) -> Result<Done, Error> {
     );
     let many = a.recipes.is_some();
     let mut rows = Vec::with_capacity(requests.len());
-    let mut bar = foon::emit::term::Progress::new(requests.len());
+    let mut bar = foon::print::term::Progress::new(requests.len());
     for (done, r) in requests.iter().enumerate() {
         bar.update(done, &r.id);
         let start = Instant::now();
@@ -144,8 +144,8 @@ pub fn run(mut a: ApproxArgs, out: &mut Out) -> Result<Done, Error> {
 pub fn stand_ins(
     data_args: &DataArgs,
     data: &foon::Dataset,
-    why: &foon::search::cannot_make::CannotMake,
-) -> Result<foon::approx::StandIns, Error> {
+    why: &foon::CannotMake,
+) -> Result<foon::StandIns, Error> {
     let sim = foon::load_similarity(None)?;
     let approx = data.approximator(&data_args.inputs(None), &sim)?;
     Ok(approx.stand_ins(why))
@@ -157,10 +157,10 @@ pub fn with_stand_ins(
     asked: bool,
     data_args: &DataArgs,
     data: &foon::Dataset,
-    row: &foon::answer::Row,
+    row: &foon::Row,
     mut j: serde_json::Value,
 ) -> Result<serde_json::Value, Error> {
-    if let (true, foon::answer::Outcome::CannotMake { why, .. }) = (asked, &row.outcome) {
+    if let (true, foon::Outcome::CannotMake { why, .. }) = (asked, &row.outcome) {
         j["substitutes"] = foon::stand_ins_json(&stand_ins(data_args, data, why)?);
     }
     Ok(j)

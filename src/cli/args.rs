@@ -2,10 +2,10 @@
 //! goal, how FOON files are read.
 
 use clap::Args;
-use foon::emit::readable;
-use foon::format::OnBadUnit;
+use foon::ReadOptions;
+use foon::formats::OnBadUnit;
 use foon::limits::MemoryLimit;
-use foon::load::ReadOptions;
+use foon::print::readable;
 use foon::{Dataset, Error, Goal, Identity, Input, Inputs, Level, ObjId, ObjectSpec};
 use std::path::PathBuf;
 
@@ -149,7 +149,7 @@ impl DataArgs {
                 if n == 1 { "is" } else { "are" },
                 readable::bounded(&unknown, readable::LIST_MAX, ", "),
                 if n == 1 { "it gets" } else { "they get" },
-                readable::probability(foon::model::problem::UNKNOWN_MOTION_RATE)
+                readable::probability(foon::UNKNOWN_MOTION_RATE)
             ));
         }
         Ok(data)
@@ -158,8 +158,8 @@ impl DataArgs {
 
 /// Says on standard error that what was named was judged against the
 /// embedded example FOON, when that FOON lacks some of it.
-pub fn say_reference(r: &foon::check::reference::Reference, what: &str) {
-    if let Some(w) = foon::emit::reference::warning(r, what) {
+pub fn say_reference(r: &foon::Reference, what: &str) {
+    if let Some(w) = foon::print::reference::warning(r, what) {
         super::out::warn_line(&w);
     }
 }
@@ -242,7 +242,7 @@ pub fn inputs(paths: &[PathBuf]) -> Vec<Input> {
 
 /// Warns about the units a read left out: the first
 /// [`readable::LIST_MAX`], then how many more.
-pub fn warn_skipped(reads: &[foon::load::FileRead]) {
+pub fn warn_skipped(reads: &[foon::FileRead]) {
     let all: Vec<_> = reads.iter().flat_map(|r| &r.skipped).collect();
     for e in all.iter().take(readable::LIST_MAX) {
         super::out::warn_line(&format!("warning: skipped a defective unit: {e}"));

@@ -95,14 +95,14 @@ fn run_plan(a: &CheckArgs, plan: PathBuf, out: &mut Out) -> Result<Done, Error> 
     let plan = Input::from_arg(plan);
     let r = data.check_plan(goal, &plan)?;
     match a.format {
-        CheckFormat::Text => out.print(&foon::emit::plan_check::check_result(
+        CheckFormat::Text => out.print(&foon::print::plan_check::check_result(
             &data.problem,
             &plan.name(),
             &r.steps,
             &r.check,
         ))?,
         CheckFormat::Json | CheckFormat::Feedback => out.line(
-            &foon::emit::plan_check::check_json(&data.problem, &plan.name(), &r.steps, &r.check)
+            &foon::print::plan_check::check_json(&data.problem, &plan.name(), &r.steps, &r.check)
                 .to_string(),
         )?,
     }
@@ -115,13 +115,13 @@ fn run_plan(a: &CheckArgs, plan: PathBuf, out: &mut Out) -> Result<Done, Error> 
 
 /// The goal of a tree: a label (that object of the tree, when one object
 /// has it), or a whole object.
-fn tree_goal(a: &CheckArgs) -> Result<Option<foon::check::tree::GoalQuery>, Error> {
+fn tree_goal(a: &CheckArgs) -> Result<Option<foon::GoalQuery>, Error> {
     if a.goal.is_none() && a.goal_json.is_none() {
         return Ok(None);
     }
     Ok(match goal_args(a).goal()? {
-        foon::Goal::Label(l) => Some(foon::check::tree::GoalQuery::Label(l)),
-        foon::Goal::Object(o) => Some(foon::check::tree::GoalQuery::Object(o)),
+        foon::Goal::Label(l) => Some(foon::GoalQuery::Label(l)),
+        foon::Goal::Object(o) => Some(foon::GoalQuery::Object(o)),
     })
 }
 
@@ -160,10 +160,10 @@ fn run_tree(a: &CheckArgs, tree: PathBuf, out: &mut Out) -> Result<Done, Error> 
         .as_ref()
         .map(|f| foon::read_recipe(f))
         .transpose()?;
-    let wanted = |t: &foon::load::TreeFile| -> Vec<usize> {
+    let wanted = |t: &foon::TreeFile| -> Vec<usize> {
         recipe.as_ref().map_or(Vec::new(), |r| {
             let names: Vec<String> = r.ingredients.iter().map(|w| w.object.clone()).collect();
-            foon::check::recipe_use::unused(&names, t)
+            foon::unused_ingredients(&names, t)
         })
     };
     if a.repair {
@@ -174,25 +174,25 @@ fn run_tree(a: &CheckArgs, tree: PathBuf, out: &mut Out) -> Result<Done, Error> 
         let unused = wanted(&r.tree);
         match a.format {
             CheckFormat::Text => {
-                out.print(&foon::emit::tree_check::text(&t, &r.before, kitchen))?;
-                out.print(&foon::emit::tree_check::fixes_text(&r))?;
+                out.print(&foon::print::tree_check::text(&t, &r.before, kitchen))?;
+                out.print(&foon::print::tree_check::fixes_text(&r))?;
                 out.line(&format!("repaired tree written to {written}:"))?;
-                out.print(&foon::emit::tree_check::text(&r.tree, &r.check, kitchen))?;
-                out.print(&foon::emit::repair_left::text(&r))?;
-                if let Some(line) = foon::emit::tree_check::goal_changed_text(&r) {
+                out.print(&foon::print::tree_check::text(&r.tree, &r.check, kitchen))?;
+                out.print(&foon::print::repair_left::text(&r))?;
+                if let Some(line) = foon::print::tree_check::goal_changed_text(&r) {
                     out.print(&line)?;
                 }
                 recipe_text(recipe.as_ref(), &unused, out)?;
             }
             CheckFormat::Json => {
-                let v = foon::emit::repair_left::RepairWithLeft {
-                    repair: foon::emit::tree_check::repair_json(&t, &r, &written),
-                    left: foon::emit::repair_left::json(&r),
+                let v = foon::print::repair_left::RepairWithLeft {
+                    repair: foon::print::tree_check::repair_json(&t, &r, &written),
+                    left: foon::print::repair_left::json(&r),
                 };
                 out.line(&with_recipe(&v, recipe.as_ref(), &unused))?
             }
             CheckFormat::Feedback => {
-                out.print(&foon::emit::feedback::text(
+                out.print(&foon::print::feedback::text(
                     &r.tree.units,
                     &r.check,
                     &checker.advise(&r.tree, &r.check),
@@ -211,18 +211,18 @@ fn run_tree(a: &CheckArgs, tree: PathBuf, out: &mut Out) -> Result<Done, Error> 
     let unused = wanted(&t);
     match a.format {
         CheckFormat::Text => {
-            out.print(&foon::emit::tree_check::text(&t, &c, kitchen))?;
+            out.print(&foon::print::tree_check::text(&t, &c, kitchen))?;
             recipe_text(recipe.as_ref(), &unused, out)?;
         }
         CheckFormat::Json => {
-            let v = foon::emit::feedback::CheckWithFeedback {
-                check: foon::emit::tree_check::json(&t, &c),
-                feedback: foon::emit::feedback::json(&t.units, &c, &advice),
+            let v = foon::print::feedback::CheckWithFeedback {
+                check: foon::print::tree_check::json(&t, &c),
+                feedback: foon::print::feedback::json(&t.units, &c, &advice),
             };
             out.line(&with_recipe(&v, recipe.as_ref(), &unused))?
         }
         CheckFormat::Feedback => {
-            out.print(&foon::emit::feedback::text(&t.units, &c, &advice))?;
+            out.print(&foon::print::feedback::text(&t.units, &c, &advice))?;
             recipe_feedback(recipe.as_ref(), &unused, out)?;
         }
     }
@@ -233,12 +233,12 @@ fn run_tree(a: &CheckArgs, tree: PathBuf, out: &mut Out) -> Result<Done, Error> 
     })
 }
 
-type Recipe = foon::approx::request::Request;
+type Recipe = foon::ApproxRequest;
 
 /// The recipe's ingredients the tree never uses, after the check's text.
 fn recipe_text(r: Option<&Recipe>, unused: &[usize], out: &mut Out) -> Result<(), Error> {
     match r {
-        Some(r) => out.print(&foon::emit::recipe_use::text(r, unused)),
+        Some(r) => out.print(&foon::print::recipe_use::text(r, unused)),
         None => Ok(()),
     }
 }
@@ -247,7 +247,7 @@ fn recipe_text(r: Option<&Recipe>, unused: &[usize], out: &mut Out) -> Result<()
 /// for them: no unit is wrong, one is missing).
 fn recipe_feedback(r: Option<&Recipe>, unused: &[usize], out: &mut Out) -> Result<(), Error> {
     let Some(r) = r else { return Ok(()) };
-    for line in foon::emit::recipe_use::instructions(r, unused) {
+    for line in foon::print::recipe_use::instructions(r, unused) {
         out.line(&line)?;
     }
     Ok(())
@@ -264,7 +264,8 @@ fn with_recipe(v: &impl serde::Serialize, r: Option<&Recipe>, unused: &[usize]) 
     if let Some(m) = v.as_object_mut() {
         m.insert(
             "recipe_unused".to_string(),
-            serde_json::to_value(foon::emit::recipe_use::json(r, unused)).expect("names serialise"),
+            serde_json::to_value(foon::print::recipe_use::json(r, unused))
+                .expect("names serialise"),
         );
     }
     v.to_string()

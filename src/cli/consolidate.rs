@@ -94,7 +94,7 @@ pub fn run(a: ConsolidateArgs, out: &mut Out) -> Result<Done, Error> {
         "the trees",
     );
     let mut rows = Vec::with_capacity(read.len());
-    let mut bar = foon::emit::term::Progress::new(read.len());
+    let mut bar = foon::print::term::Progress::new(read.len());
     for (done, (recipe, trees)) in read.into_iter().enumerate() {
         bar.update(done, recipe);
         let c = checker.consolidate(&trees, &costs, algorithm, a.repair);
@@ -102,12 +102,12 @@ pub fn run(a: ConsolidateArgs, out: &mut Out) -> Result<Done, Error> {
     }
     bar.finish();
     match a.json.or(ConsolidateFormat::Json, a.format) {
-        ConsolidateFormat::Text => out.print(&foon::emit::consolidation::table(&rows))?,
+        ConsolidateFormat::Text => out.print(&foon::print::consolidation::table(&rows))?,
         ConsolidateFormat::Json => {
             for (recipe, c) in &rows {
-                out.line(&foon::emit::consolidation::json_line(recipe, c))?;
+                out.line(&foon::print::consolidation::json_line(recipe, c))?;
             }
-            out.line(&foon::emit::consolidation::totals_json(&rows))?;
+            out.line(&foon::print::consolidation::totals_json(&rows))?;
         }
     }
     if let Some(dir) = &a.report {

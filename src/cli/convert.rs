@@ -4,7 +4,7 @@ use super::args::{ReadArgs, warn_skipped};
 use super::exit::Done;
 use super::out::{Out, warn_line};
 use clap::Args;
-use foon::authoring::convert::Format;
+use foon::ConvertFormat;
 use foon::{Error, Input};
 use std::path::PathBuf;
 
@@ -18,7 +18,7 @@ pub struct ConvertArgs {
     out: Option<PathBuf>,
     /// Output format: plain, ided, json or lab-json (the lab's FOON_API form) [default: json for a .json FILE, else plain].
     #[arg(long, visible_alias = "format", value_name = "plain|ided|json|lab-json", value_parser = parse_format)]
-    to: Option<Format>,
+    to: Option<ConvertFormat>,
     /// The same as --to json.
     #[arg(long, conflicts_with = "to")]
     json: bool,
@@ -29,16 +29,16 @@ pub struct ConvertArgs {
     read: ReadArgs,
 }
 
-fn parse_format(s: &str) -> Result<Format, String> {
+fn parse_format(s: &str) -> Result<ConvertFormat, String> {
     s.parse()
 }
 
 pub fn run(a: ConvertArgs, out: &mut Out) -> Result<Done, Error> {
-    let json = a.json.then_some(Format::Json);
+    let json = a.json.then_some(ConvertFormat::Json);
     let format = json
         .or(a.to)
-        .or_else(|| a.out.as_deref().map(Format::for_path))
-        .unwrap_or(Format::Plain);
+        .or_else(|| a.out.as_deref().map(ConvertFormat::for_path))
+        .unwrap_or(ConvertFormat::Plain);
     let (text, reads) = foon::convert(
         &Input::from_arg(a.input.clone()),
         a.out.as_deref(),

@@ -4,8 +4,8 @@ use super::args::PictureDataArgs;
 use super::exit::Done;
 use super::out::Out;
 use clap::{Args, ValueEnum};
-use foon::emit::picture::{dot, svg};
 use foon::{Error, Selection};
+use foon::{print::picture::dot, print::picture::svg};
 
 #[derive(Copy, Clone, Debug, ValueEnum)]
 enum PictureFormat {

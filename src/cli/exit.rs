@@ -7,7 +7,7 @@
 
 use super::out::{is_closed_stdout, warn_line};
 use foon::Error;
-use foon::error::{GoalError, TooMany};
+use foon::{GoalError, TooMany};
 use std::process::ExitCode;
 
 /// What a command that ran to the end found.
@@ -45,7 +45,7 @@ const GOAL_HINT: &str = "(--goal takes a label of the goal list or of a dish the
 fn message(e: &Error) -> String {
     match e {
         Error::Goal(g @ GoalError::Ambiguous { .. }) => {
-            foon::emit::goal_error::text(g, Some("--goal-json"))
+            foon::print::goal_error::text(g, Some("--goal-json"))
         }
         // A FOON without units has no goal to offer.
         Error::Goal(g @ GoalError::EmptyFoon { .. }) => g.to_string(),
@@ -56,7 +56,7 @@ fn message(e: &Error) -> String {
             limit,
         } => format!(
             "{} to draw, more than --max-units {limit}: choose some with --unit-range or --around LABEL --radius N",
-            foon::emit::readable::count(*count, "unit")
+            foon::print::readable::count(*count, "unit")
         ),
         Error::TooBig {
             what: TooMany::FaultsToRepair,
@@ -64,7 +64,7 @@ fn message(e: &Error) -> String {
             limit,
         } => format!(
             "{} in the tree, more than the {limit} that --repair takes (see docs/limits.md): check it without --repair, or repair it in parts",
-            foon::emit::readable::count(*count, "fault")
+            foon::print::readable::count(*count, "fault")
         ),
         Error::Parse(p) if p.in_unit => {
             format!("{p} (--skip-bad-units leaves such units out, with a warning each)")

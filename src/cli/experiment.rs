@@ -5,9 +5,9 @@ use super::exit::Done;
 use super::out::{Out, warn_line};
 use super::search::{HowArgs, parse_algorithm};
 use clap::{Args, ValueEnum};
-use foon::emit::{self, json, table};
 use foon::interrupt;
 use foon::{Algorithm, Error};
+use foon::{print, print::json, print::table};
 use std::path::PathBuf;
 
 /// What `experiment` prints.
@@ -60,14 +60,14 @@ pub fn run(mut a: ExperimentArgs, out: &mut Out) -> Result<Done, Error> {
     if paper {
         warn_line(&format!(
             "goals: {} from {}",
-            emit::readable::count(data.goals.len(), "goal"),
+            print::readable::count(data.goals.len(), "goal"),
             a.data.inputs(None).goals_name()
         ));
     }
     // From here on Ctrl-C stops between goals; the goals done are printed
     // (and written), and nothing is half-written.
     let _polling = interrupt::polling();
-    let mut progress = emit::term::Progress::new(data.goals.len() * a.algorithms.len());
+    let mut progress = print::term::Progress::new(data.goals.len() * a.algorithms.len());
     let run = super::exit::leak_until_exit(data.experiment(
         &a.algorithms,
         mode,
@@ -79,7 +79,7 @@ pub fn run(mut a: ExperimentArgs, out: &mut Out) -> Result<Done, Error> {
     let wrote = |n: usize, dir: &std::path::Path| {
         warn_line(&format!(
             "wrote {} to {}",
-            emit::readable::count(n, "file"),
+            print::readable::count(n, "file"),
             dir.display()
         ));
     };
@@ -108,7 +108,7 @@ pub fn run(mut a: ExperimentArgs, out: &mut Out) -> Result<Done, Error> {
             out.line(std::str::from_utf8(&line).expect("JSON is UTF-8"))?;
         }
     } else {
-        let style = emit::term::Style::detect();
+        let style = print::term::Style::detect();
         out.print(&table::experiment_styled(
             p,
             rows,
@@ -122,7 +122,7 @@ pub fn run(mut a: ExperimentArgs, out: &mut Out) -> Result<Done, Error> {
         let done = rows.len() / a.algorithms.len().max(1);
         return Err(Error::Interrupted(format!(
             "{done} of {} done; the output above has those",
-            emit::readable::count(data.goals.len(), "goal")
+            print::readable::count(data.goals.len(), "goal")
         )));
     }
     Ok(Done::Yes)

@@ -5,7 +5,7 @@ use super::exit::Done;
 use super::out::Out;
 use clap::{Args, Subcommand};
 use foon::Error;
-use foon::format::pddl::Form;
+use foon::formats::pddl::Form;
 use std::path::PathBuf;
 
 #[derive(Subcommand)]
@@ -106,8 +106,8 @@ pub fn run(a: PddlArgs, out: &mut Out) -> Result<Done, Error> {
         w.domain.display(),
         w.problem.display(),
         form.name(),
-        foon::emit::readable::count(w.actions, "action"),
-        foon::emit::readable::count(w.propositions, "proposition")
+        foon::print::readable::count(w.actions, "action"),
+        foon::print::readable::count(w.propositions, "proposition")
     ))?;
     if cannot_make {
         out.line(

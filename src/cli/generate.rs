@@ -4,9 +4,9 @@ use super::exit::Done;
 use super::out::Out;
 use clap::Args;
 use foon::Error;
-use foon::emit::readable;
 use foon::interrupt;
 use foon::limits::MemoryLimit;
+use foon::print::readable;
 use std::path::PathBuf;
 
 #[derive(Args)]
@@ -39,14 +39,14 @@ pub fn run(a: GenerateArgs, out: &mut Out) -> Result<Done, Error> {
         l.check_generate(a.units)?;
     }
     if !a.force {
-        foon::generate::require_empty(&a.out)?;
+        foon::require_empty(&a.out)?;
     }
     let _polling = interrupt::polling();
-    let options = foon::generate::Options {
+    let options = foon::GenerateOptions {
         units: a.units,
         seed: a.seed,
     };
-    let mut bar = foon::emit::term::Progress::new(a.units);
+    let mut bar = foon::print::term::Progress::new(a.units);
     let generated = foon::generate_watched(
         options,
         &mut |made| bar.update(made, "units"),

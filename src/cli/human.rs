@@ -5,8 +5,8 @@ use super::args::DataArgs;
 use super::exit::Done;
 use super::out::Out;
 use super::search::{Format, HowArgs, HumanArgs};
-use foon::emit::kitchen;
-use foon::kitchen::human::HumanOutcome;
+use foon::HumanOutcome;
+use foon::print::kitchen;
 use foon::{Algorithm, Error, Goal, Input};
 
 /// Prints the best tree and assignment for M (and the curve with
@@ -58,7 +58,7 @@ pub fn run(
                     foon::Verdict::Blocked(_) => a.units.iter().rev().copied().collect(),
                 };
                 let mut text = String::new();
-                foon::format::foon_text::write_units(&p.foon, &order, &mut text);
+                foon::formats::foon_text::write_units(&p.foon, &order, &mut text);
                 out.print(&text)?;
             }
             None => out.print(&kitchen::human_text(p, &rates, &plan, curve))?,

@@ -54,11 +54,11 @@ pub fn run(a: LintArgs, out: &mut Out) -> Result<Done, Error> {
     }
     if a.format.json() {
         out.line(
-            &serde_json::to_string_pretty(&foon::emit::authoring::lint_json(&report.findings))
+            &serde_json::to_string_pretty(&foon::print::authoring::lint_json(&report.findings))
                 .expect("serializable"),
         )?;
     } else {
-        out.print(&foon::emit::authoring::lint(&report.findings, a.all))?;
+        out.print(&foon::print::authoring::lint(&report.findings, a.all))?;
     }
     Ok(if a.deny && !report.findings.is_empty() {
         Done::No

@@ -4,9 +4,9 @@ use super::args::DataArgs;
 use super::exit::Done;
 use super::out::{Out, warn};
 use super::search::{Format, HowArgs};
-use foon::emit::{self, kitchen};
-use foon::kitchen::meal::MealOutcome;
+use foon::MealOutcome;
 use foon::{Algorithm, Error, Goal};
+use foon::{print, print::kitchen};
 
 /// Prints the meal's tree; a meal with a goal that cannot be made is a
 /// "no".
@@ -34,13 +34,17 @@ pub fn run(
         (_, MealOutcome::CannotMake(c)) => {
             let report = kitchen::meal_cannot_make(p, c);
             match format {
-                Format::Foon => out.print(&emit::text::commented(&report))?,
+                Format::Foon => out.print(&print::text::commented(&report))?,
                 _ => warn(&report),
             }
         }
         (Format::Foon, MealOutcome::Tree { found, verdict }) => {
             let mut text = String::new();
-            foon::format::foon_text::write_units(&p.foon, &order(&found.units, verdict), &mut text);
+            foon::formats::foon_text::write_units(
+                &p.foon,
+                &order(&found.units, verdict),
+                &mut text,
+            );
             out.print(&text)?;
         }
         (Format::Dot | Format::Svg, MealOutcome::Tree { found, verdict }) => {
@@ -53,10 +57,10 @@ pub fn run(
                     .join(" + "),
                 found.units.len()
             );
-            let pic = emit::picture::of_units(p, &order(&found.units, verdict), heading);
+            let pic = print::picture::of_units(p, &order(&found.units, verdict), heading);
             out.print(&match format {
-                Format::Dot => emit::picture::dot::picture(&pic),
-                _ => emit::picture::svg::picture(&pic),
+                Format::Dot => print::picture::dot::picture(&pic),
+                _ => print::picture::svg::picture(&pic),
             })?;
         }
     }

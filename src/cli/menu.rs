@@ -4,9 +4,9 @@ use super::args::DataArgs;
 use super::exit::Done;
 use super::out::Out;
 use clap::{Args, ValueEnum};
+use foon::Dishes;
 use foon::Error;
-use foon::emit::kitchen;
-use foon::kitchen::menu::Dishes;
+use foon::print::kitchen;
 
 #[derive(Copy, Clone, Debug, ValueEnum)]
 pub enum Format {
@@ -41,9 +41,9 @@ pub fn run(a: MenuArgs, out: &mut Out) -> Result<Done, Error> {
     } else {
         Dishes::Goals
     };
-    let mut bar: Option<foon::emit::term::Progress> = None;
+    let mut bar: Option<foon::print::term::Progress> = None;
     let menu = data.menu_watched(dishes, &mut |done, total, dish| {
-        bar.get_or_insert_with(|| foon::emit::term::Progress::new(total))
+        bar.get_or_insert_with(|| foon::print::term::Progress::new(total))
             .update(done, dish)
     });
     if let Some(b) = &mut bar {

@@ -32,7 +32,7 @@ pub fn run(a: MergeArgs, out: &mut Out) -> Result<Done, Error> {
     let mut shown = false;
     let merged = foon::merge_into(&inputs(&a.inputs), &a.out, a.read.options(), |p| {
         if show && (p.files >= PROGRESS_FILES || p.bytes >= PROGRESS_BYTES) {
-            warn_raw(&format!("\r{}", foon::emit::authoring::progress(&p)));
+            warn_raw(&format!("\r{}", foon::print::authoring::progress(&p)));
             shown = true;
         }
     });
@@ -44,7 +44,7 @@ pub fn run(a: MergeArgs, out: &mut Out) -> Result<Done, Error> {
     if a.format.json() {
         out.line(&serde_json::to_string(&summary).expect("serializable"))?;
     } else {
-        out.print(&foon::emit::authoring::merge_summary(
+        out.print(&foon::print::authoring::merge_summary(
             &summary,
             &a.out.display().to_string(),
         ))?;

@@ -124,12 +124,12 @@ fn usage_or_help(e: &clap::Error) -> ExitCode {
             let value = a.split_once('=').map(|(_, v)| v.to_string());
             std::iter::once(a).chain(value)
         })
-        .filter(|a| a.chars().nth(foon::error::QUOTE_CHARS).is_some())
+        .filter(|a| a.chars().nth(foon::print::QUOTE_CHARS).is_some())
         .collect();
     if e.use_stderr() && !long.is_empty() {
         let mut text = e.render().to_string();
         for a in &long {
-            text = text.replace(a.as_str(), &foon::error::excerpt(a));
+            text = text.replace(a.as_str(), &foon::print::excerpt(a));
         }
         out::warn_line(text.trim_end());
         return ExitCode::from(e.exit_code() as u8);

@@ -65,7 +65,7 @@ pub fn is_closed_stdout(e: &Error) -> bool {
 /// line ends (a label read from a file cannot ring the bell or move the
 /// cursor); dropped if standard error fails.
 pub fn warn(text: &str) {
-    warn_raw(&foon::emit::readable::printable_lines(text));
+    warn_raw(&foon::print::readable::printable_lines(text));
 }
 
 /// Writes `text` to standard error as it is, for the command's own
@@ -83,11 +83,11 @@ pub fn warn_line(text: &str) {
 
 /// Warns about each entry of the directories among `paths` that a listing
 /// of FOON or tree files passes over (a dangling link, a link loop, a FIFO,
-/// a device: `foon::load::files::passed_over`), which used to be skipped
+/// a device: `foon::formats::passed_over`), which used to be skipped
 /// without a word.
 pub fn warn_passed_over(paths: &[std::path::PathBuf], depth: usize) {
     for dir in paths.iter().filter(|p| p.is_dir()) {
-        for (path, why) in foon::load::files::passed_over(dir, depth) {
+        for (path, why) in foon::formats::passed_over(dir, depth) {
             warn_line(&format!(
                 "warning: {}: skipped: {why}, not a file",
                 path.display()

@@ -7,9 +7,9 @@ use super::goals::GoalsArgs;
 use super::out::{Out, warn};
 use super::search::HumanArgs;
 use clap::{Args, ValueEnum};
-use foon::emit::schedule as print;
-use foon::kitchen::schedule::{DEFAULT_NODES, ScheduleAnswer, ScheduleOutcome};
+use foon::print::schedule as print;
 use foon::{Algorithm, Dataset, Error, Goal, Input, ScheduleAsk, ScheduleTree};
+use foon::{DEFAULT_NODES, ScheduleAnswer, ScheduleOutcome};
 use std::path::PathBuf;
 
 #[derive(Copy, Clone, Debug, ValueEnum)]

@@ -6,10 +6,10 @@ use super::exit::Done;
 use super::goals::GoalsArgs;
 use super::out::{Out, warn};
 use clap::{Args, ValueEnum};
-use foon::answer::Outcome;
-use foon::emit::{self, json};
-use foon::search::Mode;
+use foon::Mode;
+use foon::Outcome;
 use foon::{Algorithm, Error};
+use foon::{print, print::json};
 use std::path::PathBuf;
 
 #[derive(Copy, Clone, Debug, ValueEnum)]
@@ -167,10 +167,10 @@ pub fn run(mut a: SearchArgs, out: &mut Out) -> Result<Done, Error> {
             ..
         } => (*goal, found, verdict),
         Outcome::CannotMake { why, .. } => {
-            let report = emit::why_not::report(p, why);
+            let report = print::why_not::report(p, why);
             match a.format {
                 Format::Text | Format::Foon => {
-                    out.print(&emit::text::commented(&report))?;
+                    out.print(&print::text::commented(&report))?;
                     if a.substitute {
                         out.print(&foon::stand_ins_text(&super::approx::stand_ins(
                             &a.data, data, why,
@@ -180,10 +180,10 @@ pub fn run(mut a: SearchArgs, out: &mut Out) -> Result<Done, Error> {
                 // A picture that says why, not an empty file; the reason on
                 // standard error too, for whoever is at the terminal.
                 Format::Svg | Format::Dot | Format::Json => {
-                    let pic = emit::picture::cannot_make(p, why);
+                    let pic = print::picture::cannot_make(p, why);
                     out.print(&match a.format {
-                        Format::Dot => emit::picture::dot::picture(&pic),
-                        _ => emit::picture::svg::picture(&pic),
+                        Format::Dot => print::picture::dot::picture(&pic),
+                        _ => print::picture::svg::picture(&pic),
                     })?;
                     warn(&report);
                 }
@@ -192,20 +192,20 @@ pub fn run(mut a: SearchArgs, out: &mut Out) -> Result<Done, Error> {
         }
         Outcome::NotInFoon(e) => return Err(Error::Goal(e.clone())),
     };
-    let order = emit::display_order(&found.tree, verdict);
+    let order = print::display_order(&found.tree, verdict);
     // The text is made whole before it is written: refused first when it
     // would not fit, as the pictures are (issue 27).
     if let (Format::Text | Format::Foon, Some(l)) = (a.format, data.memory_limit) {
         l.check_room(
             &format!("{}: writing the tree as text", data.name),
-            emit::text::bytes_for(p, &found.tree.units),
+            print::text::bytes_for(p, &found.tree.units),
         )?;
     }
     let text = match a.format {
-        Format::Text => emit::text::search_result(p, &row, mode, found, verdict, &order),
+        Format::Text => print::text::search_result(p, &row, mode, found, verdict, &order),
         Format::Foon => {
             let mut text = String::new();
-            foon::format::foon_text::write_units(&p.foon, &order, &mut text);
+            foon::formats::foon_text::write_units(&p.foon, &order, &mut text);
             text
         }
         Format::Dot | Format::Svg | Format::Json => {
@@ -214,13 +214,13 @@ pub fn run(mut a: SearchArgs, out: &mut Out) -> Result<Done, Error> {
             if let Some(l) = data.memory_limit {
                 l.check_room(
                     &format!("{}: drawing the tree", data.name),
-                    emit::picture::bytes_for(p, &found.tree.units),
+                    print::picture::bytes_for(p, &found.tree.units),
                 )?;
             }
-            let pic = emit::picture::of_tree(p, goal, algorithm, &found.tree, verdict);
+            let pic = print::picture::of_tree(p, goal, algorithm, &found.tree, verdict);
             match a.format {
-                Format::Dot => emit::picture::dot::picture(&pic),
-                _ => emit::picture::svg::picture(&pic),
+                Format::Dot => print::picture::dot::picture(&pic),
+                _ => print::picture::svg::picture(&pic),
             }
         }
     };

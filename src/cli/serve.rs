@@ -49,7 +49,7 @@ fn seconds(text: &str) -> Result<f64, String> {
         Ok(s) if s > 0.0 && s <= 3600.0 => Ok(s),
         _ => Err(format!(
             "{:?}: expected seconds above 0, at most 3600",
-            foon::error::excerpt(text)
+            foon::print::excerpt(text)
         )),
     }
 }
@@ -61,12 +61,12 @@ fn place(host: &str, port: u16) -> Result<(SocketAddr, Option<String>), Error> {
     }
     let found = (host, port)
         .to_socket_addrs()
-        .map_err(|e| Error::io(&format!("--host {}", foon::error::excerpt(host)), e))?
+        .map_err(|e| Error::io(&format!("--host {}", foon::print::excerpt(host)), e))?
         .next()
         .ok_or_else(|| {
             Error::Usage(format!(
                 "--host {}: the name has no address",
-                foon::error::excerpt(host)
+                foon::print::excerpt(host)
             ))
         })?;
     Ok((found, Some(host.trim_end_matches('.').to_ascii_lowercase())))

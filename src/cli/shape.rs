@@ -5,7 +5,7 @@ use super::exit::Done;
 use super::out::Out;
 use clap::Args;
 use foon::Error;
-use foon::emit::table;
+use foon::print::table;
 
 #[derive(Args)]
 pub struct ShapeArgs {

@@ -6,8 +6,8 @@ use super::exit::Done;
 use super::goals::GoalsArgs;
 use super::out::Out;
 use clap::{Args, ValueEnum};
-use foon::emit::kitchen;
-use foon::search::shop::Shopping;
+use foon::Shopping;
+use foon::print::kitchen;
 use foon::{Error, Input};
 use std::path::PathBuf;
 

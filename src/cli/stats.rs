@@ -27,7 +27,7 @@ pub fn run(a: StatsArgs, out: &mut Out) -> Result<Done, Error> {
     if a.format.json() {
         out.line(&serde_json::to_string_pretty(&s).expect("serializable"))?;
     } else {
-        out.print(&foon::emit::authoring::stats(&s))?;
+        out.print(&foon::print::authoring::stats(&s))?;
     }
     Ok(Done::Yes)
 }

@@ -2,8 +2,8 @@
 //! a full dump of what a graph holds, to compare two graphs.
 #![allow(dead_code)]
 
-use foon::format::OnBadUnit;
-use foon::load::files::ReadOptions;
+use foon::ReadOptions;
+use foon::formats::OnBadUnit;
 use foon::{Foon, ObjId};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
@@ -42,7 +42,7 @@ pub fn read<P: AsRef<Path>>(paths: &[P], skip_bad: bool) -> Foon {
         },
         ..Default::default()
     };
-    foon::load::files::read_all(&paths, opts, |_| {})
+    foon::formats::read_all(&paths, opts, |_| {})
         .expect("reads")
         .0
 }

@@ -27,7 +27,7 @@ impl Fail {
             status: StatusCode::NOT_FOUND,
             message: format!(
                 "nothing at {:?}; the page is at / and the API under /api/ (docs/serve.md)",
-                foon::error::excerpt(path)
+                foon::print::excerpt(path)
             ),
         }
     }
@@ -61,7 +61,7 @@ pub const MESSAGE_CHARS: usize = 2000;
 
 /// `message` with every quoted part (between backquotes or double quotes:
 /// serde's and the library's messages quote what was sent) cut to
-/// [`foon::error::QUOTE_CHARS`], and the whole to [`MESSAGE_CHARS`], so that
+/// [`foon::print::QUOTE_CHARS`], and the whole to [`MESSAGE_CHARS`], so that
 /// no answer echoes a long input.
 pub fn bounded(message: &str) -> String {
     let mut out = String::with_capacity(message.len().min(MESSAGE_CHARS + 8));
@@ -71,7 +71,7 @@ pub fn bounded(message: &str) -> String {
         let end = rest.find(['`', '"']).unwrap_or(rest.len());
         let run = &rest[..end];
         if quoted {
-            out.push_str(&foon::error::excerpt(run));
+            out.push_str(&foon::print::excerpt(run));
         } else {
             out.push_str(run);
         }
@@ -83,7 +83,7 @@ pub fn bounded(message: &str) -> String {
             rest = "";
         }
     }
-    foon::error::excerpt_to(&out, MESSAGE_CHARS).into_owned()
+    foon::print::excerpt_to(&out, MESSAGE_CHARS).into_owned()
 }
 
 impl IntoResponse for Fail {

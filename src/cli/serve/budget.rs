@@ -13,7 +13,7 @@
 //! waits on it.
 
 use super::answer::Fail;
-use foon::limits::{MemoryLimit, megabytes};
+use foon::{limits::MemoryLimit, limits::megabytes};
 use std::sync::{Arc, Mutex};
 use std::time::Duration;
 use tokio::sync::{OwnedSemaphorePermit, Semaphore};

@@ -64,7 +64,7 @@ impl Hosts {
     /// that names where it goes twice (400), or a `POST` whose body is not
     /// said to be JSON (415).
     pub fn check(&self, method: &Method, uri: &Uri, headers: &HeaderMap) -> Result<(), Fail> {
-        let quoted = |v: &str| format!("{:?}", foon::error::excerpt(v));
+        let quoted = |v: &str| format!("{:?}", foon::print::excerpt(v));
         // Two of a header the checks read: which one a proxy or a browser
         // would take is not known, so neither is.
         for name in [
@@ -109,7 +109,7 @@ impl Hosts {
                 return Err(forbidden(format!(
                     "Origin {} is not this server's (http://{}): pages of other sites may not use it",
                     quoted(origin),
-                    foon::error::excerpt(host)
+                    foon::print::excerpt(host)
                 )));
             }
         }

@@ -21,7 +21,7 @@ impl Query {
             Some(q) => {
                 axum::extract::Query::<Vec<(String, String)>>::try_from_uri(uri)
                     .map_err(|e| {
-                        Fail::bad(format!("query string {:?}: {e}", foon::error::excerpt(q)))
+                        Fail::bad(format!("query string {:?}: {e}", foon::print::excerpt(q)))
                     })?
                     .0
             }

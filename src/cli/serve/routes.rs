@@ -17,9 +17,9 @@ use axum::extract::{Extension, State as Shared};
 use axum::http::{StatusCode, Uri};
 use axum::response::{IntoResponse, Response};
 use axum::routing::{MethodRouter, get};
-use foon::answer::{Outcome, Row};
-use foon::emit::{json, picture};
 use foon::{Algorithm, Dataset, Mode, ObjId, ObjectSpec, Selection, UnitId};
+use foon::{Outcome, Row};
+use foon::{print::json, print::picture};
 use serde::Serialize;
 use std::sync::{Arc, OnceLock};
 use std::time::{Duration, Instant};
@@ -569,7 +569,7 @@ fn tree_svg(d: &Dataset, row: &Row, _: Mode, room: &Room) -> Answer {
 fn why_not_json(d: &Dataset, row: &Row, mode: Mode, _: &Room) -> Answer {
     let p = &d.problem;
     let report = match &row.outcome {
-        Outcome::CannotMake { why, .. } => Some(foon::emit::why_not::report(p, why)),
+        Outcome::CannotMake { why, .. } => Some(foon::print::why_not::report(p, why)),
         _ => None,
     };
     let j = json::row(p, row, mode, false, false);
@@ -741,7 +741,7 @@ async fn experiment_post(
 
 /// The most search nodes a schedule of the page may spend (the CLI's
 /// default): the work time bounds it too.
-pub const MAX_SCHEDULE_NODES: u32 = foon::kitchen::schedule::DEFAULT_NODES as u32;
+pub const MAX_SCHEDULE_NODES: u32 = foon::DEFAULT_NODES as u32;
 
 /// A schedule's query: the goal as a retrieval's (its `algorithm`, when
 /// given, picks the one tree to schedule), `agents`, `human_steps`,
@@ -787,7 +787,7 @@ async fn scheduled(
     s: Arc<State>,
     t: Ticket,
     uri: Uri,
-    shape: fn(&Dataset, &foon::kitchen::schedule::ScheduleAnswer) -> Answer,
+    shape: fn(&Dataset, &foon::ScheduleAnswer) -> Answer,
 ) -> Answer {
     let (goal, ask) = schedule_ask(&Query::parse(&uri, &SCHEDULE_PARAMS)?)?;
     s.work(t, move |s, _| {
@@ -804,7 +804,7 @@ async fn schedule(
     uri: Uri,
 ) -> Answer {
     scheduled(s, t, uri, |d, a| {
-        Ok(Body::json(&foon::emit::schedule::json(&d.problem, a)))
+        Ok(Body::json(&foon::print::schedule::json(&d.problem, a)))
     })
     .await
 }
@@ -817,11 +817,11 @@ async fn schedule_svg(
     uri: Uri,
 ) -> Answer {
     scheduled(s, t, uri, |d, a| {
-        match foon::emit::schedule::svg(&d.problem, a) {
+        match foon::print::schedule::svg(&d.problem, a) {
             Some(svg) => Ok(Body::svg(svg)),
             None => Err(Fail {
                 status: StatusCode::UNPROCESSABLE_ENTITY,
-                message: foon::emit::schedule::text(&d.problem, a),
+                message: foon::print::schedule::text(&d.problem, a),
             }),
         }
     })

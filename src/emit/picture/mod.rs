@@ -600,3 +600,95 @@ mod tests {
         }
     }
 }
+
+/// Moved from `tests/hostile_algo.rs` (its section 4), to reach the order
+/// and the layout without exporting them.
+#[cfg(test)]
+mod large_pieces {
+    use super::layout::{self, Graph};
+    use super::*;
+    use crate::format::{SuccessRates, Utensils, read_foon_str};
+    use crate::model::object::ObjectSpec;
+    use std::time::{Duration, Instant};
+
+    /// `c0 -> c1 -> ... -> cN`, one unit a step, each taking a spoon and handing
+    /// it back: every unit waits on every other for the spoon, and the spoon's
+    /// edges to every unit cross every layer between them.
+    fn chain_with_a_tool(n: usize) -> Problem {
+        let mut t = String::with_capacity(n * 64);
+        for i in 0..n {
+            t.push_str(&format!(
+                "O\tc{i}\nS\tready\nO\tspoon\nM\tstir\nO\tc{}\nS\tready\nO\tspoon\n//\n",
+                i + 1
+            ));
+        }
+        let foon = read_foon_str(&t, "chain.txt").unwrap();
+        let kitchen = [
+            ObjectSpec {
+                label: "c0".into(),
+                states: vec!["done".into()],
+                ..Default::default()
+            },
+            ObjectSpec {
+                label: "spoon".into(),
+                ..Default::default()
+            },
+        ];
+        Problem::new(
+            foon,
+            &kitchen,
+            &Utensils::default(),
+            &SuccessRates::default(),
+        )
+    }
+
+    /// The picture of 10 000 units of that chain. Ordering the units listed,
+    /// for each unit, the units it waits for (here all the others: 10^8
+    /// entries), placing objects scanned all earlier units per object, and the
+    /// layout gave each spoon edge a dummy node per layer crossed (10^8 of
+    /// them too): hours and gigabytes. Now the units are ordered by counting
+    /// makers per object, and a graph gets at most a linear number of dummies
+    /// (the longest edges are drawn straight): the lines of the picture, one
+    /// curve per layer an edge crosses, are counted.
+    #[test]
+    fn drawing_a_chain_of_10000_units_sharing_a_tool_takes_linear_work() {
+        let n = 10_000;
+        let p = chain_with_a_tool(n);
+        let units: Vec<UnitId> = p.foon.unit_ids().collect();
+        let order = flow_order(&p, &units);
+        assert_eq!(order, units, "a chain runs in file order");
+        let pic = of_units(&p, &units, "chain".into());
+        let svg = svg::picture(&pic);
+        let curves = svg.matches(" C").count();
+        let (nodes, edges) = (pic.objects.len() + 2 * pic.motions.len(), pic.edges.len());
+        assert!(
+            curves <= layout::max_dummies(nodes, edges) + edges,
+            "{curves} curves for {edges} edges"
+        );
+    }
+
+    /// Two layers of 20 000 nodes each and 40 000 edges between them at random:
+    /// the crossings used to be counted by comparing every pair of segments
+    /// (8 x 10^8 pairs a count, 25 counts); now as inversions, in s log s.
+    #[test]
+    fn laying_out_two_wide_layers_counts_crossings_in_s_log_s() {
+        let w = 20_000;
+        let mut x: u64 = 3;
+        let mut pick = || {
+            x = x
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (x >> 33) as usize % w
+        };
+        let g = Graph {
+            sizes: vec![(20.0, 20.0); 2 * w],
+            rank: (0..2 * w).map(|v| u32::from(v >= w)).collect(),
+            edges: (0..2 * w).map(|_| (pick(), w + pick())).collect(),
+        };
+        let start = Instant::now();
+        let l = layout::layout(&g);
+        let took = start.elapsed();
+        assert_eq!(l.edges.len(), 2 * w);
+        assert!(took < Duration::from_secs(60), "{took:?}");
+    }
+}

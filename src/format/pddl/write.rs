@@ -396,4 +396,29 @@ mod tests {
         assert!(motions.contains(&"pour and spread"), "{motions:?}");
         assert_eq!(motions.iter().filter(|m| **m == "pour").count(), 4);
     }
+
+    /// Moved from `tests/pddl.rs` (`shared_goals_export_the_relevant_units`,
+    /// whose end-to-end part stays there): every shared goal's delete-free
+    /// export has exactly the units the exact search's own relevance
+    /// analysis finds, runnable or not.
+    #[test]
+    #[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+    fn shared_goals_export_the_units_the_exact_search_finds_relevant() {
+        let dir = std::env::var_os("FOON_DATA").expect("FOON_DATA");
+        let data = Dataset::load(&crate::Inputs::dir(PathBuf::from(dir))).unwrap();
+        let p = &data.problem;
+        for spec in &data.goals {
+            let Ok(g) = crate::model::goal::find(p, spec) else {
+                continue;
+            };
+            let task = PddlTask::build(p, g, Form::DeleteFree);
+            let count = &crate::search::exact::cost::UnitCount;
+            let mut want: Vec<UnitId> =
+                crate::search::relaxed::RelaxedTask::build(p, g, |_| true, count)
+                    .map(|t| t.units)
+                    .unwrap_or_default();
+            want.sort();
+            assert_eq!(task.units(), want.as_slice(), "{}", spec.label);
+        }
+    }
 }

@@ -12,6 +12,8 @@
 
 pub mod agents;
 pub mod solve;
+#[cfg(test)]
+mod solve_oracle;
 pub mod trees;
 
 pub use agents::Agent;

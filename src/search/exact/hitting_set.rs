@@ -21,6 +21,7 @@ pub struct HittingSet<'a> {
 /// The cheapest set of actions meeting every landmark, given a known
 /// solution `start` (its cost bounds the search) and a lower bound `floor`
 /// (the search stops as soon as it meets it).
+#[cfg(test)]
 pub fn solve(cost: &[f64], landmarks: &[Vec<u32>], start: Vec<u32>, floor: f64) -> (Vec<u32>, f64) {
     let (set, c, _) = solve_until(cost, landmarks, start, floor, &mut || false);
     (set, c)
@@ -277,5 +278,101 @@ mod tests {
         let cost = [1.0, 1.0];
         let (set, c) = solve(&cost, &[vec![0, 1]], vec![0, 1], 1.0);
         assert_eq!((set.len(), c), (1, 1.0));
+    }
+}
+
+/// Moved from `tests/hostile_algo.rs` (its section 1), to reach the search
+/// without exporting it.
+#[cfg(test)]
+mod against_every_subset {
+    use super::solve;
+
+    /// The cheapest cost of a set of actions meeting every landmark, by trying
+    /// every subset: the oracle the branch and bound is judged by, sharing
+    /// nothing with it (no bounds, no order of trial).
+    fn brute_force_cheapest(cost: &[f64], landmarks: &[Vec<u32>]) -> f64 {
+        let n = cost.len();
+        assert!(n <= 16, "2^{n} subsets");
+        (0u32..1 << n)
+            .filter(|set| {
+                landmarks
+                    .iter()
+                    .all(|l| l.iter().any(|&a| set & (1 << a) != 0))
+            })
+            .map(|set| {
+                (0..n)
+                    .filter(|&a| set & (1 << a) != 0)
+                    .map(|a| cost[a])
+                    .sum()
+            })
+            .min_by(f64::total_cmp)
+            .expect("the set of every action meets every landmark")
+    }
+
+    // ---------------------------------------------------------------------------
+    // 1. The hitting-set search recurses no more.
+
+    /// `n` disjoint landmarks `{2i, 2i + 1}`, the dearer action first, so that
+    /// the search goes `n` choices deep before it meets the floor.
+    fn disjoint_pairs(n: usize) -> (Vec<f64>, Vec<Vec<u32>>) {
+        let cost = (0..2 * n)
+            .map(|a| if a % 2 == 0 { 2.0 } else { 1.0 })
+            .collect();
+        let landmarks = (0..n as u32).map(|i| vec![2 * i, 2 * i + 1]).collect();
+        (cost, landmarks)
+    }
+
+    /// A search 3 000 choices deep, on a thread with a 256 KiB stack: the
+    /// recursive search overflowed it at 500 already (a debug build), the
+    /// explicit stack does not.
+    #[test]
+    fn a_hitting_set_search_3000_choices_deep_fits_a_small_stack() {
+        let n = 3_000;
+        let (cost, landmarks) = disjoint_pairs(n);
+        let worst: Vec<u32> = (0..2 * n as u32).step_by(2).collect();
+        let (set, c) = std::thread::Builder::new()
+            .stack_size(256 << 10)
+            .spawn(move || solve(&cost, &landmarks, worst, n as f64))
+            .unwrap()
+            .join()
+            .expect("no stack overflow");
+        assert_eq!(c, n as f64);
+        assert_eq!(set, (1..2 * n as u32).step_by(2).collect::<Vec<_>>());
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::test_runner::Config::with_cases(400))]
+        /// On random instances (overlapping landmarks, equal costs, floors
+        /// below and at the optimum) the search returns a set that meets every
+        /// landmark, costs what it says, and costs what the cheapest of all
+        /// subsets costs (costs are multiples of 0.25, so sums are exact).
+        #[test]
+        fn the_hitting_set_search_finds_what_trying_every_subset_finds(
+            costs in proptest::collection::vec(0u8..4, 1..14),
+            raw in proptest::collection::vec(proptest::collection::vec(0u8..14, 1..5), 1..12),
+            floor_at_optimum in proptest::bool::ANY,
+        ) {
+            let cost: Vec<f64> = costs.iter().map(|&c| f64::from(c) * 0.5 + 0.25).collect();
+            let n = cost.len() as u32;
+            let mut landmarks: Vec<Vec<u32>> = raw
+                .iter()
+                .map(|l| {
+                    let mut l: Vec<u32> = l.iter().map(|&a| u32::from(a) % n).collect();
+                    l.dedup();
+                    l
+                })
+                .collect();
+            landmarks.sort();
+            let cheapest = brute_force_cheapest(&cost, &landmarks);
+            let floor = if floor_at_optimum { cheapest } else { 0.0 };
+            let start: Vec<u32> = (0..n).collect();
+            let (got, got_cost) = solve(&cost, &landmarks, start, floor);
+            for l in &landmarks {
+                proptest::prop_assert!(l.iter().any(|a| got.contains(a)), "{l:?} not met by {got:?}");
+            }
+            let sum: f64 = got.iter().map(|&a| cost[a as usize]).sum();
+            proptest::prop_assert_eq!(sum, got_cost);
+            proptest::prop_assert_eq!(got_cost, cheapest);
+        }
     }
 }

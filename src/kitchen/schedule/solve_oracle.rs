@@ -1,0 +1,140 @@
+//! The exact schedule search against a brute force on small instances
+//! (moved from `tests/schedule.rs`, to reach the solver without exporting
+//! it).
+
+use super::solve::{Budget, CANNOT, Instance};
+
+/// A tiny random generator (xorshift), so the instances are the same on
+/// every run.
+struct Rng(u64);
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        self.0
+    }
+    fn below(&mut self, n: u64) -> u64 {
+        self.next() % n
+    }
+}
+
+/// The least makespan by brute force, apart from the solver's method:
+/// every agent for every unit, every start time on the whole-number grid
+/// up to the sum of the durations, each combination checked against the
+/// three rules (inputs first, one unit at a time per agent and per
+/// container).
+fn brute_force(inst: &Instance) -> Option<u64> {
+    let n = inst.n;
+    let horizon: u64 = (0..n)
+        .map(|i| {
+            (0..inst.agents)
+                .map(|a| inst.dur[i * inst.agents + a])
+                .filter(|&d| d != CANNOT)
+                .max()
+                .unwrap_or(0)
+        })
+        .sum();
+    let mut best: Option<u64> = None;
+    let combos = (inst.agents as u64).pow(n as u32);
+    for code in 0..combos {
+        let mut agent = vec![0usize; n];
+        let mut c = code;
+        for a in agent.iter_mut() {
+            *a = (c % inst.agents as u64) as usize;
+            c /= inst.agents as u64;
+        }
+        let d: Vec<u64> = (0..n)
+            .map(|i| inst.dur[i * inst.agents + agent[i]])
+            .collect();
+        if d.contains(&CANNOT) {
+            continue;
+        }
+        let mut start = vec![0u64; n];
+        loop {
+            let ok = (0..n).all(|i| {
+                inst.preds[i]
+                    .iter()
+                    .all(|&p| start[p as usize] + d[p as usize] <= start[i])
+                    && (0..n).filter(|&j| j != i).all(|j| {
+                        let apart = start[i] + d[i] <= start[j] || start[j] + d[j] <= start[i];
+                        let shares = agent[i] == agent[j]
+                            || inst.uses[i].iter().any(|c| inst.uses[j].contains(c));
+                        !shares || apart
+                    })
+            });
+            if ok {
+                let m = (0..n).map(|i| start[i] + d[i]).max().unwrap_or(0);
+                best = Some(best.map_or(m, |b| b.min(m)));
+            }
+            // Next start vector.
+            let mut k = 0;
+            while k < n {
+                start[k] += 1;
+                if start[k] <= horizon {
+                    break;
+                }
+                start[k] = 0;
+                k += 1;
+            }
+            if k == n {
+                break;
+            }
+        }
+    }
+    best
+}
+
+fn random_instance(r: &mut Rng) -> Instance {
+    let n = 2 + r.below(3) as usize;
+    let agents = 2;
+    let mut dur = Vec::new();
+    for _ in 0..n {
+        for _ in 0..agents {
+            dur.push(if r.below(6) == 0 {
+                CANNOT
+            } else {
+                1 + r.below(3)
+            });
+        }
+    }
+    let preds = (0..n)
+        .map(|i| (0..i as u32).filter(|_| r.below(3) == 0).collect())
+        .collect();
+    let containers = 2;
+    let uses = (0..n)
+        .map(|_| (0..containers as u32).filter(|_| r.below(3) == 0).collect())
+        .collect();
+    Instance {
+        n,
+        agents,
+        dur,
+        preds,
+        uses,
+        containers,
+    }
+}
+
+#[test]
+fn the_exact_schedule_matches_a_brute_force_on_small_instances() {
+    let mut r = Rng(0x9e37_79b9_7f4a_7c15);
+    let mut compared = 0;
+    for _ in 0..40 {
+        let inst = random_instance(&mut r);
+        let brute = brute_force(&inst);
+        let (found, complete) = inst.solve(None, &mut Budget::new(1_000_000));
+        assert!(complete);
+        assert_eq!(found.as_ref().map(|s| s.makespan), brute, "{inst:?}");
+        if let Some(s) = found {
+            compared += 1;
+            assert!(inst.lower_bound().unwrap() <= s.makespan);
+            // Heads and tails hold in the optimal schedule (as in any).
+            let (head, tail) = inst.heads_tails().unwrap();
+            for i in 0..inst.n {
+                assert!(s.start[i] >= head[i], "head of {i}: {inst:?}");
+                assert!(s.start[i] + tail[i] <= s.makespan, "tail of {i}: {inst:?}");
+            }
+        }
+    }
+    assert!(compared > 20, "only {compared} instances had a schedule");
+}
