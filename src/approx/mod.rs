@@ -15,9 +15,9 @@ pub mod engine;
 pub mod request;
 pub mod substitute;
 
-pub use engine::{Answer, Approximation, Approximator, Splice, Substitution, Uncovered};
-pub use request::{Request, Wanted};
-pub use substitute::{StandIn, StandIns};
+pub use engine::{Answer, Approximation, Approximator};
+pub use request::Request;
+pub use substitute::StandIns;
 
 /// The similarity above which one label may stand for another: chosen on
 /// the hand-labelled sample of `docs/approximate.md` (recipe ingredient →

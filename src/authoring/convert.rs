@@ -58,14 +58,8 @@ impl Format {
     }
 }
 
-/// `f` in `format`. `sources` adds the `# source:` comments to text (JSON
-/// always carries them).
-pub fn render(f: &Foon, format: Format, sources: bool) -> String {
-    let mut out = String::new();
-    render_into(f, format, sources, &mut out);
-    out
-}
-
+/// Writes `f` in `format` to `out`. `sources` adds the `# source:` comments
+/// to text (JSON always carries them).
 fn render_into(f: &Foon, format: Format, sources: bool, out: &mut String) {
     match format {
         Format::Plain => crate::format::foon_text::write_foon(f, Dialect::Plain, sources, out),
@@ -75,7 +69,7 @@ fn render_into(f: &Foon, format: Format, sources: bool, out: &mut String) {
     }
 }
 
-/// The length in bytes of [`render`]'s text, found without holding it.
+/// The length in bytes of [`render_into`]'s text, found without holding it.
 pub fn rendered_len(f: &Foon, format: Format, sources: bool) -> usize {
     match format {
         Format::Plain => crate::format::foon_text::foon_len(f, Dialect::Plain, sources),
@@ -148,7 +142,8 @@ mod tests {
         let f = &data.problem.foon;
         for format in [Format::Plain, Format::Ided, Format::Json] {
             for sources in [false, true] {
-                let text = render(f, format, sources);
+                let mut text = String::new();
+                render_into(f, format, sources, &mut text);
                 assert_eq!(rendered_len(f, format, sources), text.len());
                 let roomy = MemoryLimit::megabytes(1 << 30);
                 let within = render_within(f, format, sources, Some(roomy), "f.txt").unwrap();

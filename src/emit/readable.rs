@@ -15,7 +15,7 @@
 
 use std::borrow::Cow;
 
-pub use crate::util::words::{LIST_MAX, OBJECT_SEP, bounded, count, count_of, more, noun};
+pub use crate::util::words::{LIST_MAX, OBJECT_SEP, bounded, count, more, noun};
 
 /// Significant digits of a number that is not an integer.
 pub const SIGNIFICANT: usize = 3;
@@ -97,12 +97,6 @@ pub fn json_ms(seconds: f64) -> f64 {
     (seconds * 1e6).round() / 1e3
 }
 
-/// Bytes of memory or of a file, in mebibytes (2^20 bytes), as every
-/// message gives sizes: `170 MiB`.
-pub fn mib(bytes: f64) -> String {
-    format!("{} MiB", number((bytes / (1u64 << 20) as f64).round()))
-}
-
 /// `s` with its control characters escaped (`\x07`, `\n`, `\t`, `\u{85}`),
 /// for a terminal: a label read from a file cannot ring the bell, move the
 /// cursor or break a table's line. Borrowed when there is nothing to escape.
@@ -176,7 +170,6 @@ mod tests {
         assert_eq!(duration(0.000_000_1), "< 0.01 ms");
         assert_eq!(json_ms(0.000_090_735_000_000_01), 0.091);
         assert_eq!(json_ms(0.005_108_011), 5.108);
-        assert_eq!(mib(178_147_885.0), "170 MiB");
     }
 
     #[test]

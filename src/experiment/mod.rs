@@ -12,18 +12,8 @@ use crate::search::reachability::Reachability;
 use crate::search::{Algorithm, Mode};
 use std::time::Instant;
 
-/// All goals × algorithms, goal by goal.
-pub fn run(
-    p: &Problem,
-    goals: &[ObjectSpec],
-    algorithms: &[Algorithm],
-    settings: &Settings,
-) -> Vec<Row> {
-    run_with(p, goals, algorithms, settings, |_, _| {}, &|| false).0
-}
-
-/// [`run`], telling `progress` before each search how many are done and
-/// which goal comes next, and asking `stop` before each goal; returns the
+/// All goals × algorithms, goal by goal, telling `progress` before each
+/// search how many are done and which goal comes next, and asking `stop` before each goal; returns the
 /// rows of the goals done and whether all were. A search that Ctrl-C stops
 /// (under [`crate::interrupt::polling`]: see [`crate::search::try_retrieve`])
 /// ends the run too, without its goal's rows.

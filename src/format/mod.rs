@@ -18,12 +18,10 @@ pub mod unit_list;
 
 pub use foon_json::{looks_like_json, read_foon_json};
 pub use foon_text::{
-    Dialect, FileSummary, OnBadUnit, SOURCE_COMMENT, parse_source_comment, read_foon,
-    read_foon_str, read_foon_with,
+    Dialect, FileSummary, OnBadUnit, SOURCE_COMMENT, read_foon, read_foon_str, read_foon_with,
 };
 pub use lists::{
-    MAX_COST, MAX_SECONDS, MotionDurations, SuccessRates, Utensils, read_costs_str,
-    read_durations_str, read_motions_str, read_utensils_str,
+    SuccessRates, Utensils, read_costs_str, read_durations_str, read_motions_str, read_utensils_str,
 };
 pub use objects::{read_objects, read_objects_str};
 pub use prices::read_prices_str;

@@ -51,12 +51,8 @@ pub struct Generated {
 /// How many goals `goal_nodes.json` gets, as in the course's list.
 pub const GOALS: usize = 25;
 
-/// Generates the dataset that `options` describe.
-pub fn generate(options: Options) -> Generated {
-    generate_until(options, &|| false).expect("never stopped")
-}
-
-/// [`generate`], asking `stop` between recipes; `None` when it said stop.
+/// Generates the dataset that `options` describe, asking `stop` between
+/// recipes; `None` when it said stop.
 pub fn generate_until(options: Options, stop: &dyn Fn() -> bool) -> Option<Generated> {
     generate_watched(options, &mut |_| {}, stop)
 }

@@ -225,10 +225,14 @@ mod tests {
 
     #[test]
     fn units_on_cycles_through_objects_are_those_of_the_unit_graph() {
-        let g = crate::generate::generate(crate::generate::Options {
-            units: 3000,
-            seed: 7,
-        });
+        let g = crate::generate::generate_until(
+            crate::generate::Options {
+                units: 3000,
+                seed: 7,
+            },
+            &|| false,
+        )
+        .expect("never stopped");
         let p = Problem::new(g.foon, &[], &Default::default(), &Default::default());
         let n = units_on_cycles(&p);
         assert!(n > 0);

@@ -8,7 +8,7 @@ pub mod files;
 pub mod input;
 pub mod tree;
 
-pub use dataset::{Dataset, Fallback, File, Inputs, example};
-pub use files::{FileRead, Form, Progress, ReadOptions};
+pub use dataset::{Dataset, Fallback, File, Inputs};
+pub use files::{FileRead, ReadOptions};
 pub use input::Input;
 pub use tree::{TreeFile, TreeForm, read_tree};

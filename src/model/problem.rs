@@ -12,8 +12,7 @@ use rustc_hash::FxHashSet;
 
 mod derive;
 mod kitchen;
-pub use derive::{SERVE, Served};
-pub use kitchen::{EntryWords, ObjectWords};
+pub use kitchen::ObjectWords;
 
 /// Success rate given to motions that `motion.txt` does not list: even odds,
 /// so that an unlisted motion neither wins nor loses every comparison.

@@ -60,12 +60,6 @@ impl<T: Copy> Csr<T> {
         self.items.push(item);
     }
 
-    /// The items of the row being built so far.
-    pub fn open_row(&self) -> &[T] {
-        let start = *self.offsets.last().expect("offsets start with 0") as usize;
-        &self.items[start..]
-    }
-
     /// Closes the row being built.
     pub fn end_row(&mut self) {
         self.offsets.push(self.items.len() as u32);
@@ -111,11 +105,9 @@ mod tests {
         let mut b = Csr::new();
         b.push(1);
         b.push(2);
-        assert_eq!(b.open_row(), &[1, 2]);
         b.end_row();
         b.end_row();
         b.push(3);
-        assert_eq!(b.open_row(), &[3]);
         b.end_row();
         assert_eq!(
             (b.row(0), b.row(1), b.row(2)),

@@ -14,21 +14,12 @@ pub const OBJECT_SEP: &str = " | ";
 pub const LIST_MAX: usize = 10;
 
 /// `n` and its noun: `1 unit`, `2 units`. The plural is the noun with `s`
-/// added; [`count_of`] takes another.
+/// added.
 pub fn count(n: usize, noun: &str) -> String {
     if n == 1 {
         format!("1 {noun}")
     } else {
         format!("{n} {noun}s")
-    }
-}
-
-/// `n` and its noun, with the plural given: `1 match`, `2 matches`.
-pub fn count_of(n: usize, singular: &str, plural: &str) -> String {
-    if n == 1 {
-        format!("1 {singular}")
-    } else {
-        format!("{n} {plural}")
     }
 }
 
@@ -82,7 +73,6 @@ mod tests {
     fn plurals_and_bounds() {
         assert_eq!(count(1, "unit"), "1 unit");
         assert_eq!(count(0, "unit"), "0 units");
-        assert_eq!(count_of(3, "match", "matches"), "3 matches");
         assert_eq!(bounded(["a", "b"], 2, ", "), "a, b");
         assert_eq!(bounded(["a", "b", "c"], 2, "; "), "a; b; … and 1 more");
         assert_eq!(bounded(Vec::<String>::new(), 2, ", "), "");

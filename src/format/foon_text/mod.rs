@@ -12,9 +12,8 @@ pub mod read;
 mod resolve;
 pub mod write;
 
-pub use links::{LINK_COMMENT, parse_link_comment};
+pub use links::LINK_COMMENT;
 pub use read::{
-    Dialect, FileSummary, OnBadUnit, SOURCE_COMMENT, parse_source_comment, read_foon,
-    read_foon_str, read_foon_with,
+    Dialect, FileSummary, OnBadUnit, SOURCE_COMMENT, read_foon, read_foon_str, read_foon_with,
 };
 pub use write::*;

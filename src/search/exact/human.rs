@@ -49,20 +49,9 @@ fn neg_log(rate: f64) -> f64 {
     -rate.max(1e-12).ln()
 }
 
-/// The best tree for `goal` with at most `max_human` human steps, or `None`
-/// when the goal cannot be made. A goal in the kitchen needs no unit.
-pub fn solve(
-    p: &Problem,
-    reach: &Reachability,
-    goal: ObjId,
-    rates: &Rates,
-    max_human: usize,
-) -> Option<Assignment> {
-    sweep(p, reach, goal, rates, max_human).map(|mut all| all.pop().expect("one per budget"))
-}
-
-/// [`solve`] for every budget from 0 to `max_human`, in order (index M is
-/// the answer for M), but no further than the budget past which nothing can
+/// The best tree for `goal` (a goal in the kitchen needs no unit) for every
+/// budget of human steps from 0 to `max_human`, in order (index M is the
+/// answer for M), but no further than the budget past which nothing can
 /// change: no tree has more units than the relaxed task it is drawn from,
 /// so a person can be handed no more than that many, and every larger
 /// budget has the last answer. (So a budget of a billion costs what the

@@ -16,14 +16,12 @@ use crate::search::exact::hitting_set;
 use crate::search::reachability::Reachability;
 use crate::search::relaxed::{Closure, RelaxedTask};
 
-/// An optimal tree and its cost.
+/// An optimal tree.
 #[derive(Clone, Debug)]
 pub struct Optimum {
     /// Its units, listed so that checking the tree gives their execution
     /// order back.
     pub tree: TaskTree,
-    /// The tree's total under the cost it was solved for, tie-breaks included.
-    pub cost: f64,
 }
 
 impl Optimum {
@@ -46,21 +44,19 @@ pub fn solve(
                 goal,
                 units: Vec::new(),
             },
-            cost: 0.0,
         });
     }
     if !reach.can_make(goal) {
         return None;
     }
     let task = RelaxedTask::build(p, goal, |u| reach.unit_can_run(u), cost)?;
-    let (plan, cost) = minimal_plan(&task);
+    let (plan, _) = minimal_plan(&task);
     Some(Optimum {
         tree: TaskTree {
             goal,
             // The check prefers the reverse of the listed order.
             units: plan.iter().rev().map(|&a| task.units[a as usize]).collect(),
         },
-        cost,
     })
 }
 
