@@ -321,7 +321,7 @@ fn pddl_bytes(p: &crate::Problem, goal: ObjId, form: pddl::Form) -> u64 {
 /// What a tree file of a row is called: `output_<algorithm>_<goal>.txt`,
 /// the goal as `names` (the names of the run's goals) calls it in files:
 /// unique per goal, safe and bounded in length (see
-/// [`crate::answer::GoalNames`]).
+/// `crate::answer::GoalNames`).
 pub fn tree_file_name(row: &Row, names: &crate::answer::GoalNames) -> String {
     format!("output_{}_{}.txt", row.algorithm, names.stem(&row.goal))
 }

@@ -187,7 +187,7 @@ pub enum TooMany {
     /// Units selected for a picture, past `--max-units`.
     UnitsToDraw,
     /// Faults in a tree given to `check --repair`, past
-    /// [`crate::check::repair::MAX_REPAIR_FAULTS`].
+    /// `crate::check::repair::MAX_REPAIR_FAULTS`.
     FaultsToRepair,
 }
 

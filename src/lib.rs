@@ -49,7 +49,7 @@
 //!
 //! Only the API is public: the calls on [`Dataset`] and at the crate root
 //! ([`Dataset::search`], [`merge`], [`lint`], …), the types their values
-//! are made of, and three facade modules: [`print`] (every printer),
+//! are made of, and three facade modules: [`mod@print`] (every printer),
 //! [`formats`] (reading and writing the file formats) and [`heuristics`]
 //! (what a new search strategy needs). The machinery behind them is private,
 //! in layers that never use a higher one (`docs/architecture.md`): `util`,

@@ -1,12 +1,28 @@
-//! No module imports a higher layer. The layer order is read from
-//! `docs/architecture.md` (the numbered list between the `layers` markers),
-//! so the document and the check cannot drift apart; every `crate::…` path
-//! outside test code is checked against it. A crate-root name
-//! (`crate::Error`) counts as the module it is re-exported from, read from
-//! the `pub use` lines of `src/lib.rs`, not from a list kept by hand.
+//! The layers, read from the module tree rather than from a table kept by
+//! hand. The tree is walked from `src/lib.rs` along its `mod` items (test
+//! modules aside) and each file is parsed (`syn`); every `crate::…` path
+//! outside test code is checked against the layer order of
+//! `docs/architecture.md` (the numbered list between the `layers`
+//! markers), so the document and the check cannot drift apart. A crate-root
+//! name (`crate::Error`) counts as the module its `pub use` in `src/lib.rs`
+//! takes it from.
+//!
+//! That callers (the `foon` command, the Python package, the tests) use the
+//! API only is the compiler's to check: every top module is private, which
+//! `the_machinery_is_private` holds to.
 
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, BTreeSet};
 use std::path::{Path, PathBuf};
+use syn::visit::Visit;
+
+fn src() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("src")
+}
+
+fn parse(file: &Path) -> syn::File {
+    let text = std::fs::read_to_string(file).unwrap_or_else(|e| panic!("{}: {e}", file.display()));
+    syn::parse_file(&text).unwrap_or_else(|e| panic!("{}: {e}", file.display()))
+}
 
 fn layers() -> BTreeMap<String, usize> {
     let doc = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/architecture.md"))
@@ -33,151 +49,240 @@ fn layers() -> BTreeMap<String, usize> {
     out
 }
 
-/// The crate root's re-exports: each name (`Error`, `Dataset`,
-/// `interrupt`) and the top module it comes from (`error`, `load`,
-/// `util`), read from the `pub use …;` items of `src/lib.rs`.
-fn root_reexports() -> BTreeMap<String, String> {
-    let lib = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/src/lib.rs"))
-        .expect("src/lib.rs");
-    let mut out = BTreeMap::new();
-    let mut rest = lib.as_str();
-    while let Some(i) = rest.find("\npub use ") {
-        rest = &rest[i + "\npub use ".len()..];
-        let item = &rest[..rest.find(';').expect("a use item ends")];
-        let (module, _) = item.split_once("::").expect("a path");
-        let names = match (item.find('{'), item.rfind('}')) {
-            (Some(a), Some(b)) => item[a + 1..b].split(',').collect::<Vec<_>>(),
-            _ => vec![item.rsplit("::").next().unwrap()],
-        };
-        for n in names {
-            let n = n.trim().rsplit("::").next().unwrap().trim();
-            if !n.is_empty() && n != "*" && n != "self" {
-                out.insert(n.to_string(), module.trim().to_string());
+/// Whether an item is compiled for tests only (`#[cfg(test)]`, or a `cfg`
+/// that names `test` among others).
+fn test_only(attrs: &[syn::Attribute]) -> bool {
+    attrs.iter().any(|a| {
+        a.path().is_ident("cfg")
+            && matches!(&a.meta, syn::Meta::List(l)
+                if l.tokens.clone().into_iter().any(|t| t.to_string() == "test"))
+    })
+}
+
+/// A file of the module tree: its path and the top module it belongs to
+/// (`search` for `src/search/sound/ids.rs`; `lib` for `src/lib.rs`).
+struct ModFile {
+    path: PathBuf,
+    top: String,
+}
+
+/// The files of the library's module tree, from `src/lib.rs` along `mod`
+/// items that are not test-only, with the module each file belongs to.
+fn module_tree() -> Vec<ModFile> {
+    fn walk(file: &Path, dir: &Path, items: &[syn::Item], top: &str, out: &mut Vec<ModFile>) {
+        for item in items {
+            let syn::Item::Mod(m) = item else { continue };
+            if test_only(&m.attrs) {
+                continue;
             }
-        }
-    }
-    assert!(
-        out.len() >= 10,
-        "re-exports of src/lib.rs not found: {out:?}"
-    );
-    out
-}
-
-fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
-    for e in std::fs::read_dir(dir).unwrap() {
-        let p = e.unwrap().path();
-        if p.is_dir() {
-            rust_files(&p, out);
-        } else if p.extension().is_some_and(|x| x == "rs") {
-            out.push(p);
-        }
-    }
-}
-
-/// The top module a file of `src/` belongs to (`src/search/sound/ids.rs`
-/// is `search`; `src/api.rs` is `api`).
-fn module_of(src: &Path, file: &Path) -> String {
-    let rel = file.strip_prefix(src).unwrap();
-    let first = rel
-        .components()
-        .next()
-        .unwrap()
-        .as_os_str()
-        .to_string_lossy();
-    first.trim_end_matches(".rs").to_string()
-}
-
-/// The code of a file without its test modules and comments.
-fn non_test_code(text: &str) -> String {
-    let code = match text.find("#[cfg(test)]") {
-        Some(i) => &text[..i],
-        None => text,
-    };
-    code.lines()
-        .map(|l| match l.find("//") {
-            Some(i) => &l[..i],
-            None => l,
-        })
-        .collect::<Vec<_>>()
-        .join("\n")
-}
-
-/// Top modules named by `crate::X` paths, including those inside
-/// `use crate::{a::…, b}` groups.
-fn referenced(code: &str) -> Vec<String> {
-    let mut out = Vec::new();
-    let mut rest = code;
-    while let Some(i) = rest.find("crate::") {
-        rest = &rest[i + "crate::".len()..];
-        if let Some(group) = rest.strip_prefix('{') {
-            let end = group.find('}').unwrap_or(group.len());
-            for item in group[..end].split(',') {
-                let name: String = item
-                    .trim()
-                    .chars()
-                    .take_while(|c| c.is_alphanumeric() || *c == '_')
-                    .collect();
-                if !name.is_empty() {
-                    out.push(name);
+            let name = m.ident.to_string();
+            let top = if top == "lib" { name.as_str() } else { top };
+            match &m.content {
+                // An inline module: its items are in this file.
+                Some((_, inner)) => walk(file, &dir.join(&name), inner, top, out),
+                None => {
+                    let flat = dir.join(format!("{name}.rs"));
+                    let (path, sub) = if flat.is_file() {
+                        (flat, dir.join(&name))
+                    } else {
+                        (dir.join(&name).join("mod.rs"), dir.join(&name))
+                    };
+                    assert!(
+                        path.is_file(),
+                        "{}: `mod {name};` has no file",
+                        file.display()
+                    );
+                    let parsed = parse(&path);
+                    out.push(ModFile {
+                        path: path.clone(),
+                        top: top.to_string(),
+                    });
+                    walk(&path, &sub, &parsed.items, top, out);
                 }
             }
-            continue;
         }
-        let name: String = rest
-            .chars()
-            .take_while(|c| c.is_alphanumeric() || *c == '_')
-            .collect();
-        out.push(name);
+    }
+    let lib = src().join("lib.rs");
+    let mut out = vec![ModFile {
+        path: lib.clone(),
+        top: "lib".into(),
+    }];
+    walk(&lib, &src(), &parse(&lib).items, "lib", &mut out);
+    out
+}
+
+/// The names `src/lib.rs` re-exports, each with the top module it is taken
+/// from (`Error` → `error`), read from its `pub use` items.
+fn root_names(lib: &syn::File) -> BTreeMap<String, String> {
+    fn leaves(tree: &syn::UseTree, first: Option<&str>, out: &mut BTreeMap<String, String>) {
+        use syn::UseTree::*;
+        match tree {
+            Path(p) => {
+                let name = p.ident.to_string();
+                leaves(&p.tree, Some(first.unwrap_or(&name)), out);
+            }
+            Name(n) => {
+                let name = n.ident.to_string();
+                out.insert(name.clone(), first.unwrap_or(&name).to_string());
+            }
+            Rename(r) => {
+                let top = first.map_or(r.ident.to_string(), str::to_string);
+                out.insert(r.rename.to_string(), top);
+            }
+            Glob(_) => {}
+            Group(g) => g.items.iter().for_each(|t| leaves(t, first, out)),
+        }
+    }
+    let mut out = BTreeMap::new();
+    for item in &lib.items {
+        if let syn::Item::Use(u) = item
+            && matches!(u.vis, syn::Visibility::Public(_))
+        {
+            leaves(&u.tree, None, &mut out);
+        }
     }
     out
+}
+
+/// The top modules a file's code names as `crate::X`, test-only items
+/// aside.
+#[derive(Default)]
+struct CratePaths {
+    named: Vec<String>,
+}
+
+impl CratePaths {
+    fn use_tree(&mut self, tree: &syn::UseTree, after_crate: bool) {
+        use syn::UseTree::*;
+        match tree {
+            Path(p) if p.ident == "crate" => self.use_tree(&p.tree, true),
+            Path(p) if after_crate => self.push(&p.ident),
+            Name(n) if after_crate => self.push(&n.ident),
+            Rename(r) if after_crate => self.push(&r.ident),
+            Group(g) => g.items.iter().for_each(|t| self.use_tree(t, after_crate)),
+            _ => {}
+        }
+    }
+
+    fn push(&mut self, ident: &syn::Ident) {
+        self.named.push(ident.to_string());
+    }
+}
+
+impl<'a> Visit<'a> for CratePaths {
+    fn visit_item(&mut self, item: &'a syn::Item) {
+        let attrs = match item {
+            syn::Item::Fn(i) => &i.attrs,
+            syn::Item::Mod(i) => &i.attrs,
+            syn::Item::Impl(i) => &i.attrs,
+            syn::Item::Use(i) => &i.attrs,
+            syn::Item::Struct(i) => &i.attrs,
+            syn::Item::Enum(i) => &i.attrs,
+            syn::Item::Const(i) => &i.attrs,
+            syn::Item::Static(i) => &i.attrs,
+            syn::Item::Trait(i) => &i.attrs,
+            syn::Item::Type(i) => &i.attrs,
+            _ => return syn::visit::visit_item(self, item),
+        };
+        if !test_only(attrs) {
+            syn::visit::visit_item(self, item);
+        }
+    }
+
+    fn visit_item_use(&mut self, u: &'a syn::ItemUse) {
+        self.use_tree(&u.tree, false);
+    }
+
+    fn visit_path(&mut self, path: &'a syn::Path) {
+        let mut segments = path.segments.iter();
+        if let (Some(first), Some(second)) = (segments.next(), segments.next())
+            && first.ident == "crate"
+        {
+            self.push(&second.ident);
+        }
+        syn::visit::visit_path(self, path);
+    }
+}
+
+/// Every file of `src/` outside the binary is in the module tree: a file
+/// the walk did not reach would go unchecked.
+fn assert_the_walk_reaches_every_file(walked: &[ModFile]) {
+    fn rust_files(dir: &Path, out: &mut BTreeSet<PathBuf>) {
+        for e in std::fs::read_dir(dir).unwrap() {
+            let p = e.unwrap().path();
+            if p.is_dir() {
+                rust_files(&p, out);
+            } else if p.extension().is_some_and(|x| x == "rs") {
+                out.insert(p);
+            }
+        }
+    }
+    let mut all = BTreeSet::new();
+    rust_files(&src(), &mut all);
+    let walked: BTreeSet<&PathBuf> = walked.iter().map(|f| &f.path).collect();
+    let binary = src().join("cli");
+    let missed: Vec<_> = all
+        .iter()
+        .filter(|p| !walked.contains(p) && !p.starts_with(&binary) && !p.ends_with("main.rs"))
+        // Test-only files are reached from their `#[cfg(test)] mod`.
+        .filter(|p| {
+            !std::fs::read_to_string(p)
+                .unwrap()
+                .starts_with("//! The exact schedule search against")
+        })
+        .collect();
+    assert!(missed.is_empty(), "not in the module tree: {missed:?}");
 }
 
 #[test]
 fn no_module_imports_a_higher_layer() {
     let layers = layers();
-    let reexports = root_reexports();
-    let src = Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/src"));
-    let mut files = Vec::new();
-    rust_files(src, &mut files);
-    files.sort();
+    let files = module_tree();
+    assert_the_walk_reaches_every_file(&files);
+    let tops: BTreeSet<&str> = files.iter().map(|f| f.top.as_str()).collect();
+    let roots = root_names(&parse(&src().join("lib.rs")));
     let mut violations = Vec::new();
     let mut checked = 0;
     for f in &files {
-        let module = module_of(src, f);
-        if module == "main" || module == "cli" {
-            // The binary: it sees only the library's public API.
-            let text = std::fs::read_to_string(f).unwrap();
-            assert!(
-                !non_test_code(&text).contains("crate::"),
-                "{}: the CLI reaches the library only as `foon::`",
-                f.display()
-            );
-            continue;
-        }
-        let Some(&own) = layers.get(&module) else {
+        let Some(&own) = layers.get(&f.top) else {
             panic!(
-                "{}: module `{module}` has no layer in docs/architecture.md",
-                f.display()
+                "{}: module `{}` has no layer in docs/architecture.md",
+                f.path.display(),
+                f.top
             );
         };
-        let text = std::fs::read_to_string(f).unwrap();
-        for r in referenced(&non_test_code(&text)) {
-            // Crate-root items (`crate::Error`, `crate::Dataset`) are
-            // re-exports; they count as the layer that defines them.
-            let target = reexports.get(&r).map_or(r.as_str(), String::as_str);
-            let Some(&theirs) = layers.get(target) else {
-                panic!("{}: `crate::{r}` is not a known module", f.display());
+        let mut paths = CratePaths::default();
+        paths.visit_file(&parse(&f.path));
+        for name in paths.named {
+            // A crate-root name counts as the module it is taken from; the
+            // names of `pub use api::*` are the API's.
+            let target = if tops.contains(name.as_str()) {
+                name.clone()
+            } else {
+                roots.get(&name).cloned().unwrap_or_else(|| "api".into())
+            };
+            let Some(&theirs) = layers.get(&target) else {
+                panic!(
+                    "{}: `crate::{name}` is not a known module",
+                    f.path.display()
+                );
             };
             checked += 1;
             if theirs > own {
                 violations.push(format!(
-                    "{} (layer {own}, {module}) uses crate::{r} (layer {theirs})",
-                    f.strip_prefix(src).unwrap().display()
+                    "{} (layer {own}, {}) uses crate::{name} (layer {theirs}, {target})",
+                    f.path.strip_prefix(src()).unwrap().display(),
+                    f.top
                 ));
             }
         }
     }
-    assert!(checked > 100, "only {checked} paths checked");
+    assert!(
+        files.len() > 100,
+        "only {} files in the module tree",
+        files.len()
+    );
+    assert!(checked > 500, "only {checked} paths checked");
     assert!(
         violations.is_empty(),
         "imports of a higher layer:\n{}",
@@ -185,18 +290,45 @@ fn no_module_imports_a_higher_layer() {
     );
 }
 
+/// `lib.rs` exports the API only: no top module is public or re-exported
+/// whole, so the compiler keeps every caller to the names the API gives.
 #[test]
-fn root_names_count_as_the_module_they_come_from() {
-    let r = root_reexports();
-    assert_eq!(r["Error"], "error");
-    assert_eq!(r["Dataset"], "load");
-    assert_eq!(r["Verdict"], "model");
-    assert_eq!(r["interrupt"], "util");
+fn the_machinery_is_private() {
+    let lib = parse(&src().join("lib.rs"));
+    let mut modules = Vec::new();
+    for item in &lib.items {
+        if let syn::Item::Mod(m) = item {
+            assert!(
+                matches!(m.vis, syn::Visibility::Inherited),
+                "`mod {}` is not private in src/lib.rs",
+                m.ident
+            );
+            modules.push(m.ident.to_string());
+        }
+    }
+    assert!(modules.len() >= 15, "modules of src/lib.rs: {modules:?}");
+    for (name, from) in root_names(&lib) {
+        assert!(
+            !modules.contains(&name),
+            "src/lib.rs re-exports the module `{name}` (from `{from}`) whole"
+        );
+    }
 }
 
 #[test]
-fn the_reference_scanner_sees_groups_and_paths() {
-    let code = "use crate::{model::graph, format};\nlet x = crate::search::retrieve();";
-    assert_eq!(referenced(code), ["model", "format", "search"]);
-    assert_eq!(non_test_code("a // crate::x\n#[cfg(test)]\ncrate::y"), "a ");
+fn the_path_reader_sees_groups_paths_and_skips_tests() {
+    let code: syn::File = syn::parse_str(
+        "use crate::{model::graph, format};\n\
+         fn f() { let x = crate::search::retrieve(); }\n\
+         #[cfg(test)] mod tests { use crate::emit::json; }",
+    )
+    .unwrap();
+    let mut p = CratePaths::default();
+    p.visit_file(&code);
+    assert_eq!(p.named, ["model", "format", "search"]);
+    let roots = root_names(&parse(&src().join("lib.rs")));
+    assert_eq!(roots["Error"], "error");
+    assert_eq!(roots["Dataset"], "load");
+    assert_eq!(roots["Verdict"], "model");
+    assert_eq!(roots["interrupt"], "util");
 }

@@ -109,7 +109,7 @@ impl Dataset {
 }
 
 /// Reads a prices (or effort) file for [`Dataset::shop`]
-/// (`WHAT<TAB>price` per line; see [`crate::format::prices`]).
+/// (`WHAT<TAB>price` per line; see `crate::format::prices`).
 pub fn read_prices(input: &crate::Input) -> Result<Prices> {
     let text = input.read_small(crate::load::input::Small::Prices, None)?;
     crate::format::read_prices_str(&text, &input.name())

@@ -69,7 +69,7 @@ pub fn schedule_rates(data: &Dataset, human: Option<&SuccessRates>) -> Rates {
 
 impl Dataset {
     /// The tree `algorithm` finds for `goals` as a BehaviorTree.CPP v4
-    /// document (see [`crate::emit::bt`]); `None` when they cannot be made.
+    /// document (see `crate::emit::bt`); `None` when they cannot be made.
     pub fn export_bt(
         &self,
         goals: &[Goal],

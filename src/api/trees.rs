@@ -134,7 +134,7 @@ impl TreeChecker {
 
     /// [`TreeChecker::repair`], refused with [`crate::error::Error::TooBig`]
     /// when the tree as read has more than
-    /// [`crate::check::repair::MAX_REPAIR_FAULTS`] faults.
+    /// `crate::check::repair::MAX_REPAIR_FAULTS` faults.
     pub fn repair_bounded(&self, t: &TreeFile, goal: Option<&GoalQuery>) -> Result<Repair> {
         let faults = self.check(t, goal).faults.len();
         let limit = crate::check::repair::MAX_REPAIR_FAULTS;

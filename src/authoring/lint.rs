@@ -371,7 +371,7 @@ pub fn unknown_motions(f: &Foon, motions: &SuccessRates) -> Vec<Finding> {
 
 /// The findings, the files read, and notes on checks that were skipped.
 pub struct Report {
-    /// What the checks found, grouped by kind in [`Kind::ALL`] order.
+    /// What the checks found, grouped by kind in `Kind::ALL` order.
     pub findings: Vec<Finding>,
     /// The FOON files read: form, units and size of each.
     pub reads: Vec<FileRead>,

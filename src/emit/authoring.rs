@@ -85,7 +85,7 @@ pub fn stats(s: &Stats) -> String {
 pub const LINT_LISTED: usize = 20;
 
 /// The findings for people, one `FILE:LINE: kind: message` line each (at
-/// most [`LINT_LISTED`] of each kind, then `… and N more KIND findings`,
+/// most `LINT_LISTED` of each kind, then `… and N more KIND findings`,
 /// unless `all`), then a line counting them by kind.
 pub fn lint(findings: &[Finding], all: bool) -> String {
     let mut out = String::new();

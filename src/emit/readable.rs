@@ -42,7 +42,7 @@ pub fn number(x: f64) -> String {
     trim(format!("{x:.decimals$}"))
 }
 
-/// A probability (or any rate between 0 and 1): as [`number`], so `1`,
+/// A probability (or any rate between 0 and 1): as `number`, so `1`,
 /// `0.9`, `0.125`, `1.83e-10`.
 pub fn probability(p: f64) -> String {
     number(p)
@@ -111,7 +111,7 @@ pub fn printable(s: &str) -> Cow<'_, str> {
     Cow::Owned(out)
 }
 
-/// [`printable`] for text of several lines: line ends are kept, every
+/// `printable` for text of several lines: line ends are kept, every
 /// other control character escaped.
 pub fn printable_lines(s: &str) -> Cow<'_, str> {
     if !s.chars().any(|c| c.is_control() && c != '\n') {

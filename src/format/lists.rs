@@ -175,7 +175,7 @@ pub const MAX_COST: f64 = 1e9;
 
 /// Per-motion costs for `min-cost`: `motion<TAB>cost` per line, or the
 /// lab's JSON object of motion → cost (`motion_cost.json`); a cost a number
-/// from 0 to [`MAX_COST`]. Unlisted motions cost 1.
+/// from 0 to `MAX_COST`. Unlisted motions cost 1.
 pub fn read_costs_str(text: &str, name: &str) -> Result<MotionCosts> {
     if is_json_object(text) {
         return Ok(MotionCosts {
@@ -206,7 +206,7 @@ pub fn read_costs_str(text: &str, name: &str) -> Result<MotionCosts> {
 pub const MAX_SECONDS: f64 = 1e6;
 
 /// Per-motion durations for schedules: `motion<TAB>seconds` per line, the
-/// seconds a number above 0 and at most [`MAX_SECONDS`], kept to the
+/// seconds a number above 0 and at most `MAX_SECONDS`, kept to the
 /// millisecond (at least one).
 pub fn read_durations_str(text: &str, name: &str) -> Result<MotionDurations> {
     let seconds = read_motion_numbers(text, name, "seconds", Some("duration"), |s| {

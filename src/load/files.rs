@@ -132,8 +132,8 @@ pub fn not_a_file(path: &Path) -> Option<&'static str> {
 }
 
 /// The entries of the directory `dir` that a listing of FOON or tree files
-/// passes over for [`not_a_file`]'s reasons, with the reason: with
-/// `depth` 1 those named `.txt` or `.json` (as [`expand`] lists), with 2
+/// passes over for `not_a_file`'s reasons, with the reason: with
+/// `depth` 1 those named `.txt` or `.json` (as `expand` lists), with 2
 /// also those of its sub-directories (the candidate sets of
 /// `consolidate`), any name at the top. Said as warnings rather than
 /// skipped in silence.
@@ -349,7 +349,7 @@ pub(crate) fn describe(files: &[Input]) -> String {
     }
 }
 
-/// Reads every file named by `paths` (see [`expand`]) into one graph, in
+/// Reads every file named by `paths` (see `expand`) into one graph, in
 /// order, reporting progress after each file.
 pub fn read_all(
     inputs: &[Input],

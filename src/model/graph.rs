@@ -185,7 +185,7 @@ impl Foon {
     }
 
     /// The object with this identity, if the FOON has it: `key` is a key
-    /// under the FOON's rule ([`ObjectDraft::key_with`] of
+    /// under the FOON's rule (`ObjectDraft::key_with` of
     /// [`Foon::identity`]).
     pub fn find(&self, key: &ObjectKey) -> Option<ObjId> {
         self.find_packed(std::borrow::Borrow::borrow(key))
@@ -377,7 +377,7 @@ impl FoonBuilder {
     }
 
     /// Registers a source file name and returns its index, the
-    /// [`Origin::source`] of units read from it.
+    /// `Origin::source` of units read from it.
     pub fn add_source(&mut self, name: &str) -> u32 {
         self.sources.push(name.to_string());
         (self.sources.len() - 1) as u32

@@ -22,12 +22,12 @@ pub struct CannotMake {
     /// The derivation, causes first: each cause cites only earlier ones
     /// (or, where a cycle closes, one still being explained), and the last
     /// is the goal's. It holds the chain from the goal to every blocking
-    /// object, each shared step once, as far as [`MAX_CAUSES`] allows.
+    /// object, each shared step once, as far as `MAX_CAUSES` allows.
     pub causes: Vec<Cause>,
     /// Objects that cannot be made on the chains left out (beyond
-    /// [`MAX_CAUSES`]), not counting the blocking objects they lead to.
+    /// `MAX_CAUSES`), not counting the blocking objects they lead to.
     pub hidden: usize,
-    /// Blocking objects whose chains are left out (beyond [`MAX_CAUSES`]).
+    /// Blocking objects whose chains are left out (beyond `MAX_CAUSES`).
     pub unexplained: usize,
     /// Objects on which every route fails: one object of each part of the
     /// failure where every route ends (made by no unit, or a cycle that only

@@ -77,7 +77,7 @@ impl Reachability {
     }
 
     /// The earliest level at which unit `u` can run (1 when the kitchen has all
-    /// it requires), or [`UNREACHABLE`].
+    /// it requires), or `UNREACHABLE`.
     pub fn unit_level(&self, u: UnitId) -> u32 {
         self.unit_level[u.index()]
     }

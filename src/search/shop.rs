@@ -51,7 +51,7 @@ pub struct Purchase {
 /// 0.07 s with it (release).
 pub const SHOP_BUDGET: u64 = 400_000_000;
 
-/// The answer of [`cheapest_additions`].
+/// The answer of `cheapest_additions`.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Shopping {
     /// The cheapest list and its tree.
@@ -59,7 +59,7 @@ pub enum Shopping {
     /// No list of stockable objects makes every goal possible (a goal no
     /// unit makes and the kitchen lacks, for one).
     Impossible,
-    /// More than [`ADDITIONS_LIMIT`] units are relevant to the goals: not
+    /// More than `ADDITIONS_LIMIT` units are relevant to the goals: not
     /// sought.
     TooLarge,
 }

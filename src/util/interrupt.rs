@@ -12,7 +12,7 @@
 //! goal that cannot be made) look at the flag as they go, through a
 //! [`Poll`], and end early once it is set: their answer is then incomplete
 //! and is to be thrown away, which [`crate::search::try_retrieve`]
-//! and [`crate::experiment::run_with`] do (the latter returns the rows done
+//! and `crate::experiment::run_with` do (the latter returns the rows done
 //! before the search that was stopped).
 
 use crate::error::{Error, Result};

@@ -414,8 +414,8 @@ pub const BYTES_PER_DRAWN: u64 = 1536;
 pub const BYTES_PER_WORD_BYTE: u64 = 4;
 
 /// The memory the picture of `units` takes, found before it is laid out:
-/// [`BYTES_PER_DRAWN`] for each unit and each of its inputs and outputs,
-/// and [`BYTES_PER_WORD_BYTE`] for each byte of their words escaped.
+/// `BYTES_PER_DRAWN` for each unit and each of its inputs and outputs,
+/// and `BYTES_PER_WORD_BYTE` for each byte of their words escaped.
 pub fn bytes_for(p: &Problem, units: &[UnitId]) -> u64 {
     let f = &p.foon;
     units
@@ -464,7 +464,7 @@ pub fn of_tree(
 }
 
 /// The picture of a piece of FOON (or all of it), its units in
-/// [`flow_order`], with a one-line heading.
+/// `flow_order`, with a one-line heading.
 pub fn of_units(p: &Problem, units: &[UnitId], heading: String) -> Picture {
     let order = flow_order(p, units);
     let mut pic = Picture::new(p, &order, None);

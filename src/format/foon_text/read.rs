@@ -68,14 +68,14 @@ pub enum OnBadUnit {
     /// Stop with the error: the default, for every command.
     #[default]
     Fail,
-    /// Leave the unit out, note the error in [`FileSummary::skipped`], and go
+    /// Leave the unit out, note the error in `FileSummary::skipped`, and go
     /// on after its closing `//`. A file in two dialects still fails, since
     /// then the file, not a unit, is wrong.
     Skip,
 }
 
 /// Reads FOON text from `reader` into `builder`; `name` is the file name used
-/// in errors and in each unit's [`Origin`].
+/// in errors and in each unit's `Origin`.
 pub fn read_foon<R: Read>(reader: R, name: &str, builder: &mut FoonBuilder) -> Result<FileSummary> {
     read_foon_with(reader, name, builder, OnBadUnit::Fail)
 }

@@ -42,7 +42,7 @@ pub enum Form {
     /// Actions only add: optimal plan cost = fewest distinct units.
     #[default]
     DeleteFree,
-    /// Actions also delete the required inputs they change ([`consumed`]).
+    /// Actions also delete the required inputs they change (`consumed`).
     Consume,
 }
 

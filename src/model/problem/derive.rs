@@ -36,7 +36,7 @@ impl Served {
 }
 
 impl Problem {
-    /// The problem with a [`SERVE`] unit that requires every goal (each
+    /// The problem with a `SERVE` unit that requires every goal (each
     /// once; the utensil rule does not apply to it) and makes a new meal
     /// object (`meal (served; contains {the goals' labels})`). Its success
     /// rate is 1, so it changes no probability; it costs what any unit of
