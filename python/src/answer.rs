@@ -5,9 +5,9 @@
 
 use crate::convert::json_value;
 use crate::objects::{Object, Unit};
+use foon::{Mode, Verdict};
 use foon::{Outcome, Row};
 use foon::{print, print::json};
-use foon::{Mode, Verdict};
 use pyo3::prelude::*;
 use pyo3::types::PyString;
 use std::sync::Arc;

@@ -5,8 +5,8 @@
 use crate::convert::json_value;
 use crate::errors::OrRaise;
 use foon::Row;
-use foon::{print::json, print::table};
 use foon::{Algorithm, Mode};
+use foon::{print::json, print::table};
 use pyo3::exceptions::{PyImportError, PyIndexError};
 use pyo3::prelude::*;
 use pyo3::types::PyList;

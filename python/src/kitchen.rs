@@ -5,11 +5,11 @@
 use crate::convert;
 use crate::errors::{OrRaise, usage};
 use crate::reported::{HumanPlan, Meal, ShoppingList, loads};
-use foon::print::kitchen;
+use foon::Dishes;
 use foon::HumanOutcome;
 use foon::MealOutcome;
-use foon::Dishes;
 use foon::Shopping;
+use foon::print::kitchen;
 use foon::{Algorithm, Goal};
 use pyo3::prelude::*;
 

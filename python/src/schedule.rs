@@ -3,8 +3,8 @@
 
 use crate::convert;
 use crate::errors::{OrRaise, usage};
-use foon::{ScheduleAnswer, ScheduleOutcome};
 use foon::{Dataset, Goal, Input, ScheduleAsk, ScheduleTree};
+use foon::{ScheduleAnswer, ScheduleOutcome};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList, PyString, PyTuple};
 use std::sync::Arc;

@@ -7,10 +7,10 @@ use crate::errors::{OrRaise, usage};
 use crate::objects::Object;
 use crate::reported::{TreeRepair, loads};
 use foon::GoalQuery;
-use foon::{print::consolidation, print::tree_check};
-use foon::TreeFile;
 use foon::ObjectSpec;
+use foon::TreeFile;
 use foon::{Inputs, TreeChecker};
+use foon::{print::consolidation, print::tree_check};
 use pyo3::prelude::*;
 
 /// What `Dataset.check_tree` found, as `foon check --tree F`: `to_json()`

@@ -4,8 +4,8 @@
 
 use crate::convert::json_value;
 use crate::objects::{Object, Unit};
-use foon::{Outcome, Row};
 use foon::{CannotMake, Cite};
+use foon::{Outcome, Row};
 use pyo3::prelude::*;
 use pyo3::types::PyString;
 use std::sync::Arc;
