@@ -4,9 +4,9 @@
 
 use crate::convert::json_value;
 use crate::errors::OrRaise;
-use foon::answer::Row;
-use foon::emit::{json, table};
+use foon::Row;
 use foon::{Algorithm, Mode};
+use foon::{print::json, print::table};
 use pyo3::exceptions::{PyImportError, PyIndexError};
 use pyo3::prelude::*;
 use pyo3::types::PyList;

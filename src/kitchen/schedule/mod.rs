@@ -13,6 +13,8 @@
 pub mod agents;
 pub mod quick;
 pub mod solve;
+#[cfg(test)]
+mod solve_oracle;
 pub mod trees;
 
 pub use agents::Agent;
