@@ -81,7 +81,8 @@ fn runs(
 
 /// The kitchen as the rule has it: the kitchen file's objects, and for the
 /// dish's substitutions (together) and each splice's (alone) the same
-/// objects with the replaced label written as the requested one.
+/// objects with the replaced label written as the requested one, and each
+/// ingredient taken as the recipe gives it (`given`).
 fn kitchen_of(kitchen: &[ObjectSpec], a: &Approximation) -> BTreeSet<Key> {
     let rename = |k: &ObjectSpec, map: &[(&str, &str)]| {
         let r = |s: &String| {
@@ -106,6 +107,11 @@ fn kitchen_of(kitchen: &[ObjectSpec], a: &Approximation) -> BTreeSet<Key> {
     for s in &a.splices {
         let one = [(s.object.label.as_str(), s.ingredient.as_str())];
         out.extend(kitchen.iter().map(|k| key(&rename(k, &one))));
+        // An ingredient the FOON cannot give is at hand as the recipe
+        // gives it.
+        if s.given {
+            out.insert(key(&s.object));
+        }
     }
     out
 }

@@ -159,7 +159,7 @@ fn candidate_json(a: &Approximation, with_tree: bool) -> Value {
         "type_score": round(a.type_score),
         "score": (a.score * 1000.0).round() / 1000.0,
         "substitutions": a.substitutions.iter().map(|s| json!({"from": s.from, "to": s.to, "score": round(s.score), "from_category": s.from_category, "to_category": s.to_category})).collect::<Vec<_>>(),
-        "splices": a.splices.iter().map(|s| json!({"ingredient": s.ingredient, "object": s.object, "score": round(s.score), "units": s.units, "joins": s.joins, "role": s.role, "analogy": s.analogy})).collect::<Vec<_>>(),
+        "splices": a.splices.iter().map(|s| json!({"ingredient": s.ingredient, "object": s.object, "score": round(s.score), "units": s.units, "joins": s.joins, "role": s.role, "analogy": s.analogy, "given": s.given})).collect::<Vec<_>>(),
         "states": a.states.iter().map(|s| json!({"ingredient": s.ingredient, "state": s.state, "reached": s.reached, "noise": s.noise})).collect::<Vec<_>>(),
         "dangling": a.dangling,
         "unreached": a.unreached,
@@ -267,7 +267,9 @@ fn candidate_text(a: &Approximation, out: &mut String) {
     for s in &a.splices {
         let p = &a.checked.problem;
         let _ = p;
-        let from = if s.units == 0 {
+        let from = if s.given {
+            "from the recipe (the FOON cannot give it)".to_string()
+        } else if s.units == 0 {
             "from the kitchen".to_string()
         } else {
             format!("a sub-tree of {}", emit::readable::count(s.units, "unit"))

@@ -82,6 +82,35 @@ pub fn of(label: &str) -> Option<&'static Entry> {
     forms(head).into_iter().find_map(|f| t.get(&f))
 }
 
+/// Whether a food is the base a dish is made of (flour, water): a batter
+/// without its flour or a whipped coffee without its water is a unit
+/// claiming what its inputs cannot give, so a donor's base is kept even
+/// when the recipe does not name it.
+pub fn base(label: &str) -> bool {
+    of(label).is_some_and(|e| matches!(e.category.as_str(), "flour" | "water"))
+}
+
+/// The part a food plays where a dish combines its ingredients, from its
+/// category: pieces (fruit, vegetables, meat, fish, cheese, eggs),
+/// liquids, fats, dry goods, or seasonings. An ingredient with no food of
+/// its own category in the dish joins beside one of its part: wine where
+/// the rice meets its water, beef where the garlic meets the oil, not
+/// beside whatever food the word model puts nearest.
+pub fn part(label: &str) -> Option<&'static str> {
+    Some(match of(label)?.category.as_str() {
+        "edible_fruit" | "vegetable" | "legume" | "meat" | "poultry" | "seafood" | "fish"
+        | "edible_nut" | "cheese" | "egg" => "pieces",
+        "milk" | "cream" | "water" | "juice" | "beverage" | "wine" | "alcohol" | "liquor"
+        | "beer" | "soup" | "tea" | "coffee" | "soft_drink" | "yogurt" | "dairy_product" => {
+            "liquid"
+        }
+        "vegetable_oil" | "butter" | "fat" => "fat",
+        "flour" | "starch" | "grain" | "sweetening" | "leaven" | "chocolate" => "dry",
+        "sauce" | "condiment" | "flavorer" | "herb" | "dressing" | "spice" | "salt" => "seasoning",
+        _ => return None,
+    })
+}
+
 /// The category of a label as written in the answer: `category/sub`, or
 /// `unknown`.
 pub fn describe(label: &str) -> String {

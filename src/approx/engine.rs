@@ -52,6 +52,9 @@ pub struct Splice {
     /// How it was prepared by analogy (`chop like parsley`), when the
     /// FOON's own units make it from another food.
     pub analogy: Option<String>,
+    /// The FOON has no object for it that can be had: it is taken as the
+    /// recipe gives it, at hand in its requested states.
+    pub given: bool,
 }
 
 /// A requested (ingredient, state) pair and whether the tree reaches it.
@@ -522,7 +525,9 @@ impl<'a> Approximator<'a> {
             // never reaches the dish, is what a cook objects to.
             a.score =
                 0.5 * a.type_score as f64 + a.match_score as f64 / n + a.coverage + in_goal(a)
-                    - 0.5 * (a.kept.len() + a.unreached.len()) as f64
+                    - 0.5
+                        * (a.kept.iter().filter(|k| !category::base(k)).count() + a.unreached.len())
+                            as f64
                     - a.from_nothing.len() as f64;
         }
         candidates.sort_by(|a, b| {
@@ -691,10 +696,18 @@ impl<'a> Approximator<'a> {
                     goal = g;
                     checked = c;
                 }
-                Err(why) => uncovered.push(Uncovered {
-                    ingredient: item.label.clone(),
-                    why,
-                }),
+                Err(why) => match self.given(item, &units, &goal, &mut kitchen) {
+                    Some((s, u, g, c)) => {
+                        splices.push(s);
+                        units = u;
+                        goal = g;
+                        checked = c;
+                    }
+                    None => uncovered.push(Uncovered {
+                        ingredient: item.label.clone(),
+                        why,
+                    }),
+                },
             }
         }
         // Drop the dish's extras, all at once if the tree stays executable,
@@ -706,7 +719,22 @@ impl<'a> Approximator<'a> {
             .filter(|(_, m)| !**m)
             .map(|(f, _)| f.0.clone())
             .filter(|f| !splices.iter().any(|s: &Splice| s.ingredient == *f))
+            // A part the dish makes of a requested ingredient (the egg's
+            // yolk and white where it cracks the egg) is that ingredient:
+            // dropping the white left omelettes of yolks only.
+            .filter(|f| {
+                !items.iter().any(|i| {
+                    f.starts_with(&format!("{} ", i.label))
+                        && units.iter().any(|u| {
+                            u.inputs.iter().any(|o| o.label == i.label)
+                                && u.outputs.iter().any(|o| o.label == *f)
+                        })
+                })
+            })
             .collect();
+        // The dish's base (flour, water) stays, named as kept.
+        let (base, extras): (Vec<String>, Vec<String>) =
+            extras.into_iter().partition(|f| category::base(f));
         let try_drop = |drop: &FxHashSet<String>| -> Option<(Vec<UnitSpec>, ObjectSpec, Checked)> {
             let rw = Rewrite {
                 replace: FxHashMap::default(),
@@ -744,6 +772,7 @@ impl<'a> Approximator<'a> {
                 groups.push(a);
             }
         }
+        kept.extend(base);
         // In the dish's order, as the extras were found.
         dropped.sort_by_key(|d| extras.iter().position(|e| e == d));
         if let Some((u, g, c)) = final_state {
@@ -814,6 +843,35 @@ impl<'a> Approximator<'a> {
         {
             units = bypassed;
             checked = c;
+        }
+        // A requested ingredient whose units went with the dropped foods
+        // (the butter of a dropped sauté) is taken as the recipe gives it,
+        // where a join stays executable.
+        for item in items {
+            let k = item.phrase.key();
+            let in_tree = units
+                .iter()
+                .flat_map(|u| u.inputs.iter().chain(&u.outputs))
+                .chain(std::iter::once(&goal))
+                .any(|o| {
+                    self.phrase(&o.label).key() == k
+                        || o.ingredients.iter().any(|i| self.phrase(i).key() == k)
+                });
+            if in_tree
+                || item.names_dish
+                || uncovered
+                    .iter()
+                    .any(|u: &Uncovered| u.ingredient == item.label)
+            {
+                continue;
+            }
+            if let Some((s, u, g, c)) = self.given(item, &units, &goal, &mut kitchen) {
+                splices.retain(|x| x.ingredient != item.label);
+                splices.push(s);
+                units = u;
+                goal = g;
+                checked = c;
+            }
         }
         let (coverage, state_coverage, states) = self.coverage(items, &units, &goal);
         let needed = adapt::needed(&units, &goal);
@@ -1043,62 +1101,25 @@ impl<'a> Approximator<'a> {
                 // back if the splice fails.
                 kitchen.extend(self.kitchen_added(&rw));
                 let sub_tree = rw.units(&sub_units);
-                // Where the dish combines foods of its role first, then (for
-                // want of such a unit) at the unit that makes the dish.
-                let mut joins: Vec<(usize, String)> = self.join_points(item, units, goal);
-                joins.push((goal_unit, "end".into()));
-                let mut done = None;
-                for (at, anchor) in joins {
-                    let (rest, new_goal) = if anchor == "end" {
-                        let mut new_goal = goal.clone();
-                        if !new_goal.ingredients.contains(&x.label) {
-                            new_goal.ingredients.push(x.label.clone());
-                        }
-                        let mut rest = units.to_vec();
-                        let gu = &mut rest[at];
-                        if !gu.inputs.iter().any(|i| adapt::same(i, &x)) {
-                            gu.inputs.push(x.clone());
-                        }
-                        for out in gu.outputs.iter_mut() {
-                            if adapt::same(out, goal) {
-                                *out = new_goal.clone();
-                            }
-                        }
-                        (rest, new_goal)
-                    } else {
-                        join_beside(units, goal, at, &anchor, &x)
-                    };
-                    let mut u = sub_tree.clone();
-                    u.extend(rest);
-                    if let Some(c) = self.check(&u, &new_goal, kitchen) {
-                        let joined = &units[at];
-                        let joins = format!(
-                            "{} → {}",
-                            joined.motion,
-                            joined
-                                .outputs
-                                .iter()
-                                .find(|o| !adapt::is_bare(o))
-                                .map(|o| o.label.as_str())
-                                .unwrap_or("?")
-                        );
-                        done = Some((
+                let done = self
+                    .join(item, &x, &sub_tree, units, goal, goal_unit, kitchen)
+                    .map(|(joins, role, u, new_goal, c)| {
+                        (
                             Splice {
                                 ingredient: item.label.clone(),
                                 object: object.clone(),
                                 score,
                                 units: sub_units.len(),
                                 joins,
-                                role: anchor,
+                                role,
                                 analogy: analogy.clone(),
+                                given: false,
                             },
                             u,
                             new_goal,
                             c,
-                        ));
-                        break;
-                    }
-                }
+                        )
+                    });
                 match done {
                     Some(d) => return Ok(d),
                     None => {
@@ -1118,9 +1139,117 @@ impl<'a> Approximator<'a> {
         })
     }
 
+    /// Joins `x` (made by `sub_tree`) into the dish: where the dish
+    /// combines foods of its role first, then (for want of such a unit) at
+    /// the unit that makes the dish. The first join that stays executable:
+    /// (the joined unit as `motion → output`, the role, units, goal, check).
+    #[allow(clippy::too_many_arguments, clippy::type_complexity)]
+    fn join(
+        &self,
+        item: &Item,
+        x: &ObjectSpec,
+        sub_tree: &[UnitSpec],
+        units: &[UnitSpec],
+        goal: &ObjectSpec,
+        goal_unit: usize,
+        kitchen: &[ObjectSpec],
+    ) -> Option<(String, String, Vec<UnitSpec>, ObjectSpec, Checked)> {
+        let mut joins: Vec<(usize, String)> = self.join_points(item, units, goal);
+        joins.push((goal_unit, "end".into()));
+        for (at, anchor) in joins {
+            let (rest, new_goal) = if anchor == "end" {
+                let mut new_goal = goal.clone();
+                if !new_goal.ingredients.contains(&x.label) {
+                    new_goal.ingredients.push(x.label.clone());
+                }
+                let mut rest = units.to_vec();
+                let gu = &mut rest[at];
+                if !gu.inputs.iter().any(|i| adapt::same(i, x)) {
+                    gu.inputs.push(x.clone());
+                }
+                for out in gu.outputs.iter_mut() {
+                    if adapt::same(out, goal) {
+                        *out = new_goal.clone();
+                    }
+                }
+                (rest, new_goal)
+            } else {
+                join_beside(units, goal, at, &anchor, x)
+            };
+            let mut u = sub_tree.to_vec();
+            u.extend(rest);
+            if let Some(c) = self.check(&u, &new_goal, kitchen) {
+                let joined = &units[at];
+                let joins = format!(
+                    "{} → {}",
+                    joined.motion,
+                    joined
+                        .outputs
+                        .iter()
+                        .find(|o| !adapt::is_bare(o))
+                        .map(|o| o.label.as_str())
+                        .unwrap_or("?")
+                );
+                return Some((joins, anchor, u, new_goal, c));
+            }
+        }
+        None
+    }
+
+    /// A requested ingredient the FOON cannot give, taken as the recipe
+    /// gives it (the cook has bought it: at hand in a bowl, in its
+    /// requested states less the recipe's noise) and joined beside a food
+    /// of its role, as a spliced one is. `None` when no join stays
+    /// executable.
+    fn given(
+        &self,
+        item: &Item,
+        units: &[UnitSpec],
+        goal: &ObjectSpec,
+        kitchen: &mut Vec<ObjectSpec>,
+    ) -> Option<(Splice, Vec<UnitSpec>, ObjectSpec, Checked)> {
+        let goal_unit = units
+            .iter()
+            .rposition(|u| u.outputs.iter().any(|o| adapt::same(o, goal)))?;
+        let states: Vec<String> = item
+            .states
+            .iter()
+            .filter(|s| !self.noise(&item.label, s))
+            .map(|s| crate::util::intern::normalize(s).into_owned())
+            .collect();
+        let x = ObjectSpec {
+            label: item.label.clone(),
+            states,
+            ingredients: Vec::new(),
+            container: Some("bowl".into()),
+        };
+        kitchen.push(x.clone());
+        match self.join(item, &x, &[], units, goal, goal_unit, kitchen) {
+            Some((joins, role, u, g, c)) => Some((
+                Splice {
+                    ingredient: item.label.clone(),
+                    object: x,
+                    score: 1.0,
+                    units: 0,
+                    joins,
+                    role,
+                    analogy: None,
+                    given: true,
+                },
+                u,
+                g,
+                c,
+            )),
+            None => {
+                kitchen.pop();
+                None
+            }
+        }
+    }
+
     /// The units where the dish puts in a food of the item's role: the
-    /// dish's foods that reach it, those of the item's category first (then
-    /// by the word model), each at the first unit that puts it into a
+    /// dish's foods that reach it, those of the item's category first, then
+    /// of its part (`category::part`), then by the word model, each at the first unit that puts it into a
     /// mixture; at most three.
     fn join_points(
         &self,
@@ -1138,7 +1267,12 @@ impl<'a> Approximator<'a> {
                 let rank = match (cat, other) {
                     _ if category::swappable(&item.label, a).is_ok() => 0,
                     (Some(x), Some(y)) if x.category == y.category => 1,
-                    _ => 2,
+                    _ if category::part(&item.label)
+                        .is_some_and(|p| category::part(a) == Some(p)) =>
+                    {
+                        2
+                    }
+                    _ => 3,
                 };
                 (rank, self.like(&item.label, a), a)
             })
