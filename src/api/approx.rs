@@ -164,6 +164,7 @@ fn candidate_json(a: &Approximation, with_tree: bool) -> Value {
         "dangling": a.dangling,
         "unreached": a.unreached,
         "from_nothing": a.from_nothing,
+        "late": a.late,
         "dropped": a.dropped,
         "kept": a.kept,
         "uncovered": a.uncovered.iter().map(|u| json!({"ingredient": u.ingredient, "why": u.why})).collect::<Vec<_>>(),

@@ -121,6 +121,9 @@ pub struct Approximation {
     pub unreached: Vec<String>,
     /// Units that put out a food with no food among their inputs.
     pub from_nothing: Vec<String>,
+    /// Requested ingredients other than seasonings that join at the unit
+    /// that makes the dish (raw egg and flour poured over served noodles).
+    pub late: Vec<String>,
     /// What the candidates are ranked by, 0 to 3.5: half the type score,
     /// the matches' similarities per requested item, the coverage, and the
     /// share of the requested items in the final dish's ingredient list.
@@ -528,6 +531,7 @@ impl<'a> Approximator<'a> {
                     - 0.5
                         * (a.kept.iter().filter(|k| !category::base(k)).count() + a.unreached.len())
                             as f64
+                    - 0.25 * a.late.len() as f64
                     - a.from_nothing.len() as f64;
         }
         candidates.sort_by(|a, b| {
@@ -873,6 +877,29 @@ impl<'a> Approximator<'a> {
                 checked = c;
             }
         }
+        // Main ingredients joined where the dish is made, not where its
+        // kind is combined: a cook would object.
+        let end_unit = units
+            .iter()
+            .rposition(|u| u.outputs.iter().any(|o| adapt::same(o, &goal)))
+            .map(|at| {
+                let u = &units[at];
+                format!(
+                    "{} → {}",
+                    u.motion,
+                    u.outputs
+                        .iter()
+                        .find(|o| !adapt::is_bare(o))
+                        .map(|o| o.label.as_str())
+                        .unwrap_or("?")
+                )
+            });
+        let late: Vec<String> = splices
+            .iter()
+            .filter(|s| Some(&s.joins) == end_unit.as_ref())
+            .filter(|s| category::part(&s.ingredient) != Some("seasoning"))
+            .map(|s| s.ingredient.clone())
+            .collect();
         let (coverage, state_coverage, states) = self.coverage(items, &units, &goal);
         let needed = adapt::needed(&units, &goal);
         let dangling: Vec<String> = units
@@ -916,6 +943,7 @@ impl<'a> Approximator<'a> {
         }
         Some(Approximation {
             from_nothing,
+            late,
             states,
             dangling,
             unreached,
@@ -1292,7 +1320,19 @@ impl<'a> Approximator<'a> {
                         })
                 })
             });
+            // Never where a strainer later pours the water off: the
+            // ingredient would go down the sink with it (soy sauce into the
+            // noodles' boiling water).
+            let drained = |at: usize| {
+                units[at + 1..].iter().any(|u| {
+                    u.inputs
+                        .iter()
+                        .chain(&u.outputs)
+                        .any(|o| matches!(o.label.as_str(), "strainer" | "colander" | "sieve"))
+                })
+            };
             if let Some(at) = at
+                && !drained(at)
                 && !out.iter().any(|x: &(usize, String)| x.0 == at)
             {
                 out.push((at, a.clone()));
