@@ -8,16 +8,46 @@
 refusals per type, splices by joining unit (beside a food of their role, or at
 the end), substitutions whose two WordNet categories differ as written, and
 the counts of dangling units, units making food from nothing, kept extras
-and requested ingredients that do not reach the dish.
+and requested ingredients that do not reach the dish. With the recipes'
+directory as its argument (`... | scripts/approx-figures.py ../shared/recipes`),
+also the requested ingredients neither in the final dish nor in `uncovered`,
+and how many of them the answer names in `unreached` (labels compared
+lower-case, hyphens as spaces, a plural `s`/`es` dropped: close to, not the
+same as, the tool's own singular rule).
 """
 import collections
 import json
+import pathlib
 import sys
+
+
+def forms(label):
+    l = label.strip().lower().replace("-", " ")
+    out = {l}
+    for suf in ("es", "s"):
+        if l.endswith(suf):
+            out.add(l[: -len(suf)])
+    return out
+
+
+def requested(recipes_dir):
+    """Recipe id -> its ingredient labels."""
+    out = {}
+    for f in pathlib.Path(recipes_dir).rglob("*.json"):
+        try:
+            r = json.loads(f.read_text(encoding="utf-8-sig"))
+        except (ValueError, OSError):
+            continue
+        if isinstance(r, dict) and "id" in r:
+            out[r["id"]] = [i["object"] for i in r.get("ingredients", [])]
+    return out
 
 
 def main():
     rows = [json.loads(l) for l in sys.stdin if l.strip()]
     rows = [r for r in rows if not r.get("summary")]
+    asked = requested(sys.argv[1]) if len(sys.argv) > 1 else None
+    lost = []
     refusals, types, joins = collections.Counter(), collections.Counter(), collections.Counter()
     dishes = collections.defaultdict(collections.Counter)
     differ, counts = [], collections.Counter()
@@ -27,6 +57,15 @@ def main():
             refusals[r["type"]] += 1
             continue
         dishes[r["type"]][r["dish"]] += 1
+        if asked is not None:
+            g = r["goal_object"]
+            have = set()
+            for l in g["ingredients"] + [g["label"]] + [u["ingredient"] for u in r["uncovered"]]:
+                have |= forms(l)
+            for i in asked.get(r["recipe"], []):
+                if not forms(i) & have:
+                    named = any(forms(i) & forms(u) for u in r["unreached"])
+                    lost.append((f'{r["recipe"]}: {i}', named))
         for s in r["splices"]:
             joins["end" if s["role"] == "end" else "beside its role"] += 1
         for s in r["substitutions"]:
@@ -41,6 +80,15 @@ def main():
     for d in sorted(set(differ)):
         print("  ", d)
     print("counts:", dict(counts))
+    if asked is not None:
+        print(
+            "requested ingredients neither in the dish nor in uncovered:",
+            len(lost),
+            "of which named in unreached:",
+            sum(1 for _, n in lost if n),
+        )
+        for x, n in sorted(set(lost)):
+            print("  ", x, "(unreached)" if n else "")
     for t, c in sorted(dishes.items()):
         print(f"{t}: {c.most_common()}")
 

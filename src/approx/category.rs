@@ -70,16 +70,38 @@ fn forms(w: &str) -> Vec<String> {
 }
 
 /// A label's entry: the label itself (or its singular), else its head noun's.
+/// Called for every object of the FOON in places: a label already in
+/// lower case costs no allocation unless a singular form is tried.
 pub fn of(label: &str) -> Option<&'static Entry> {
     let t = table();
-    let label = label.trim().to_lowercase().replace(['-', '_'], " ");
-    for f in forms(&label) {
-        if let Some(e) = t.get(&f) {
+    let trimmed = label.trim();
+    let label: std::borrow::Cow<str> = if trimmed
+        .chars()
+        .any(|c| c == '-' || c == '_' || c.to_lowercase().next() != Some(c))
+    {
+        std::borrow::Cow::Owned(trimmed.to_lowercase().replace(['-', '_'], " "))
+    } else {
+        std::borrow::Cow::Borrowed(trimmed)
+    };
+    // As `forms` orders them: the word, then its singulars.
+    let find = |w: &str| -> Option<&'static Entry> {
+        if let Some(e) = t.get(w) {
             return Some(e);
         }
+        for (suf, rep) in [("ies", "y"), ("oes", "o"), ("es", ""), ("s", "")] {
+            if let Some(stem) = w.strip_suffix(suf)
+                && !stem.is_empty()
+                && let Some(e) = t.get(&format!("{stem}{rep}"))
+            {
+                return Some(e);
+            }
+        }
+        None
+    };
+    if let Some(e) = find(&label) {
+        return Some(e);
     }
-    let head = label.split_whitespace().last()?;
-    forms(head).into_iter().find_map(|f| t.get(&f))
+    find(label.split_whitespace().last()?)
 }
 
 /// Whether a food is the base a dish is made of (flour, water): a batter

@@ -162,6 +162,12 @@ impl Answer {
     }
 }
 
+/// The states the FOON's objects have, by label and by category.
+type StatesKnown = (
+    FxHashMap<String, FxHashSet<String>>,
+    FxHashMap<String, FxHashSet<String>>,
+);
+
 /// A requested item matched to a dish's food: (item, food, similarity).
 type Match = (usize, usize, f32);
 
@@ -192,6 +198,10 @@ pub struct Approximator<'a> {
     reach: Reachability,
     /// Found at the first request: `search --substitute` needs none.
     dishes: std::cell::OnceCell<Vec<DishEntry>>,
+    /// The states the FOON's objects have, by label and by WordNet
+    /// category, for `noise`: found once, not by a scan of every object for
+    /// every requested state.
+    states_known: std::cell::OnceCell<StatesKnown>,
     foods: Vec<(String, Phrase, Vec<ObjId>)>,
     trees: RefCell<FxHashMap<ObjId, Option<Rc<Vec<UnitSpec>>>>>,
     /// The kitchen's objects by label (indices into `kitchen`).
@@ -257,6 +267,7 @@ impl<'a> Approximator<'a> {
             kitchen,
             reach: Reachability::compute(p),
             dishes: std::cell::OnceCell::new(),
+            states_known: std::cell::OnceCell::new(),
             foods,
             trees: RefCell::default(),
             kitchen_by_label,
@@ -1400,14 +1411,34 @@ impl<'a> Approximator<'a> {
     /// the ingredient's label or WordNet category has it (`oil` in `juice`,
     /// `sugar` `ground`), so no cook would read it as asked.
     fn noise(&self, label: &str, state: &str) -> bool {
-        let f = &self.p.foon;
-        let cat = category::of(label).map(|e| e.category.as_str());
+        let (by_label, by_category) = self.states_known.get_or_init(|| {
+            let f = &self.p.foon;
+            let mut by_label: FxHashMap<String, FxHashSet<String>> = FxHashMap::default();
+            let mut by_category: FxHashMap<String, FxHashSet<String>> = FxHashMap::default();
+            for o in f.objects() {
+                let l = f.names.resolve(o.label());
+                let states = o.states().iter().map(|&s| f.names.resolve(s).to_string());
+                let cat = category::of(l).map(|e| e.category.clone());
+                let mut all: Vec<String> = states.collect();
+                if let Some(c) = cat {
+                    by_category
+                        .entry(c)
+                        .or_default()
+                        .extend(all.iter().cloned());
+                }
+                by_label
+                    .entry(l.to_string())
+                    .or_default()
+                    .extend(all.drain(..));
+            }
+            (by_label, by_category)
+        });
         let st = crate::util::intern::normalize(state);
-        !f.objects().iter().any(|o| {
-            let l = f.names.resolve(o.label());
-            (l == label || (cat.is_some() && category::of(l).map(|e| e.category.as_str()) == cat))
-                && o.states().iter().any(|&s| f.names.resolve(s) == st)
-        })
+        let has = |m: &FxHashMap<String, FxHashSet<String>>, k: &str| {
+            m.get(k).is_some_and(|s| s.contains(st.as_ref()))
+        };
+        !(has(by_label, label)
+            || category::of(label).is_some_and(|e| has(by_category, &e.category)))
     }
 
     /// Object and state coverage of the requested items by a tree, and each
