@@ -139,8 +139,19 @@ fn every_shared_recipe_gets_an_executable_tree_or_a_reason() {
         .map(|l| l.trim().to_lowercase())
         .filter(|l| !l.is_empty())
         .collect();
+    // A debug build (CI's) takes every third recipe, 40 of 120, in about a
+    // third of the time (the whole run took 75 to 150 s on the shared
+    // cores); `cargo test --release --test approx`, or FOON_APPROX_ALL=1,
+    // takes all 120.
+    let all = !cfg!(debug_assertions) || std::env::var_os("FOON_APPROX_ALL").is_some();
+    let recipes: Vec<&Request> = recipes
+        .iter()
+        .enumerate()
+        .filter(|(i, _)| all || i % 3 == 0)
+        .map(|(_, r)| r)
+        .collect();
     let (mut trees, mut coverage) = (0, 0.0);
-    for r in &recipes {
+    for r in recipes.iter().copied() {
         let a = approx.approximate(r);
         match a.best() {
             Some(b) => {
