@@ -174,6 +174,13 @@ type Match = (usize, usize, f32);
 struct DishEntry {
     dish: Dish,
     spec: ObjectSpec,
+    /// Its tree and foods, retrieved when a request first needs them
+    /// (`None`: it cannot be made).
+    made: std::cell::OnceCell<Option<Made>>,
+}
+
+/// A dish's optimal tree, written out, and its foods.
+struct Made {
     units: Rc<Vec<UnitSpec>>,
     foods: Vec<(String, Phrase)>,
 }
@@ -281,53 +288,57 @@ impl<'a> Approximator<'a> {
         }
     }
 
-    /// The finished dishes that can be made, each with its optimal tree and
-    /// its foods.
+    /// The FOON's finished dishes; each one's tree and foods are found
+    /// when a request first needs them (`made`): a request of one type
+    /// needs the trees of that type's dishes only.
     fn dishes(&self) -> &[DishEntry] {
-        self.dishes.get_or_init(|| self.find_dishes())
+        self.dishes.get_or_init(|| {
+            let f = &self.p.foon;
+            dishes::finished(self.p, self.sim)
+                .into_iter()
+                .map(|dish| DishEntry {
+                    spec: f.object(dish.id).to_spec(&f.names),
+                    dish,
+                    made: std::cell::OnceCell::new(),
+                })
+                .collect()
+        })
     }
 
-    fn find_dishes(&self) -> Vec<DishEntry> {
-        let (p, sim, f) = (self.p, self.sim, &self.p.foon);
-        let mut out = Vec::new();
-        for dish in dishes::finished(p, sim) {
-            let Some(units) = self.tree_for(dish.id) else {
-                continue;
-            };
-            // The dish's foods: what its tree puts in something, less the
-            // mixtures it makes on the way (a greek salad's `salad`).
-            let mut seen: FxHashSet<String> = units
-                .iter()
-                .flat_map(|u| u.inputs.iter().chain(&u.outputs))
-                .filter(|o| !o.ingredients.is_empty())
-                .map(|o| o.label.clone())
-                .collect();
-            let mut foods = Vec::new();
-            for u in units.iter() {
-                for o in u.inputs.iter().chain(&u.outputs) {
-                    for i in &o.ingredients {
-                        if seen.insert(i.clone()) {
-                            foods.push((i.clone(), sim.phrase(i)));
+    /// Dish `i`'s tree and foods, or `None` when it cannot be made.
+    fn made(&self, i: usize) -> Option<&Made> {
+        let d = &self.dishes()[i];
+        d.made
+            .get_or_init(|| {
+                let units = self.tree_for(d.dish.id)?;
+                // The dish's foods: what its tree puts in something, less the
+                // mixtures it makes on the way (a greek salad's `salad`).
+                let mut seen: FxHashSet<String> = units
+                    .iter()
+                    .flat_map(|u| u.inputs.iter().chain(&u.outputs))
+                    .filter(|o| !o.ingredients.is_empty())
+                    .map(|o| o.label.clone())
+                    .collect();
+                let mut foods = Vec::new();
+                for u in units.iter() {
+                    for o in u.inputs.iter().chain(&u.outputs) {
+                        for i in &o.ingredients {
+                            if seen.insert(i.clone()) {
+                                foods.push((i.clone(), self.sim.phrase(i)));
+                            }
                         }
                     }
                 }
-            }
-            let spec = f.object(dish.id).to_spec(&f.names);
-            out.push(DishEntry {
-                dish,
-                spec,
-                units,
-                foods,
-            });
-        }
-        out
+                Some(Made { units, foods })
+            })
+            .as_ref()
     }
 
     /// The FOON's finished dishes that can be made, by label.
     pub fn dish_labels(&self) -> Vec<&str> {
-        self.dishes()
-            .iter()
-            .map(|d| d.dish.label.as_str())
+        (0..self.dishes().len())
+            .filter(|&i| self.made(i).is_some())
+            .map(|i| self.dishes()[i].dish.label.as_str())
             .collect()
     }
 
@@ -495,7 +506,7 @@ impl<'a> Approximator<'a> {
         let (pool, type_note, type_scores) = self.pool(request);
         let mut ranked: Vec<(usize, Vec<Match>)> = pool
             .iter()
-            .map(|&d| (d, self.assign(&items, &self.dishes()[d].foods)))
+            .map(|&d| (d, self.assign(&items, &self.made(d).expect("pooled").foods)))
             .collect();
         ranked.sort_by(|a, b| {
             let sum = |m: &[(usize, usize, f32)]| m.iter().map(|x| x.2).sum::<f32>();
@@ -503,10 +514,9 @@ impl<'a> Approximator<'a> {
                 .cmp(&a.1.len())
                 .then(sum(&b.1).total_cmp(&sum(&a.1)))
                 .then(
-                    self.dishes()[a.0]
-                        .units
-                        .len()
-                        .cmp(&self.dishes()[b.0].units.len()),
+                    self.made(a.0)
+                        .map_or(0, |m| m.units.len())
+                        .cmp(&self.made(b.0).map_or(0, |m| m.units.len())),
                 )
                 .then(a.0.cmp(&b.0))
         });
@@ -580,7 +590,9 @@ impl<'a> Approximator<'a> {
     /// them when the FOON has none of it; a note saying which; each pooled
     /// dish's type score.
     fn pool(&self, request: &Request) -> (Vec<usize>, String, FxHashMap<usize, f32>) {
-        let all: Vec<usize> = (0..self.dishes().len()).collect();
+        let all: Vec<usize> = (0..self.dishes().len())
+            .filter(|&i| self.made(i).is_some())
+            .collect();
         let Some(t) = &request.dish_type else {
             return (
                 all,
@@ -590,37 +602,47 @@ impl<'a> Approximator<'a> {
         };
         let tp = self.sim.phrase(t);
         let shown = crate::error::excerpt(t);
-        let mut scored: Vec<(usize, f32)> = self
-            .dishes()
-            .iter()
-            .enumerate()
-            .map(|(i, d)| {
-                let foods: Vec<Phrase> = d.foods.iter().map(|f| f.1.clone()).collect();
-                (i, dishes::type_score(self.sim, &d.dish.phrase, &foods, &tp))
-            })
-            .collect();
-        scored.sort_by(|a, b| b.1.total_cmp(&a.1).then(a.0.cmp(&b.0)));
+        let score = |i: usize| {
+            let foods: Vec<Phrase> = self
+                .made(i)
+                .map(|m| m.foods.iter().map(|f| f.1.clone()).collect())
+                .unwrap_or_default();
+            dishes::type_score(self.sim, &self.dishes()[i].dish.phrase, &foods, &tp)
+        };
+        let by_score = |v: &mut Vec<(usize, f32)>| {
+            v.sort_by(|a, b| b.1.total_cmp(&a.1).then(a.0.cmp(&b.0)));
+        };
         // Of the type by WordNet (a frittata is an omelet, toast a bread),
         // or, for a label WordNet does not know (`raman`), by a food that is
-        // the type's word; never a batter, a dough or a mixture.
-        let typed: Vec<(usize, f32)> = scored
-            .iter()
-            .copied()
-            .filter(|&(i, s)| {
+        // the type's word; never a batter, a dough or a mixture. Only these
+        // dishes' trees are retrieved.
+        let mut typed: Vec<(usize, f32)> = (0..self.dishes().len())
+            .filter(|&i| {
                 let d = &self.dishes()[i];
                 !dishes::intermediate(&d.dish.label)
                     && !d.spec.states.iter().any(|s| s == "mixture")
                     && (category::of_kind(&d.dish.label, t)
-                        || (category::of(&d.dish.label).is_none()
-                            && s >= TYPE_THRESHOLD
-                            && d.foods.iter().any(|f| f.1.words == tp.words)))
+                        || category::of(&d.dish.label).is_none())
+                    && self.made(i).is_some()
             })
-            // Of the kind is of the kind: the word model's closeness to the
-            // type word (dalgona coffee nearer `drink` than a smoothie) says
-            // nothing more.
-            .map(|(i, _)| (i, 1.0))
+            .map(|i| (i, score(i)))
+            .filter(|&(i, s)| {
+                let d = &self.dishes()[i];
+                category::of_kind(&d.dish.label, t)
+                    || (s >= TYPE_THRESHOLD
+                        && self
+                            .made(i)
+                            .is_some_and(|m| m.foods.iter().any(|f| f.1.words == tp.words)))
+            })
             .collect();
+        by_score(&mut typed);
+        // Of the kind is of the kind: the word model's closeness to the
+        // type word (dalgona coffee nearer `drink` than a smoothie) says
+        // nothing more.
+        let typed: Vec<(usize, f32)> = typed.into_iter().map(|(i, _)| (i, 1.0)).collect();
         if typed.is_empty() {
+            let mut scored: Vec<(usize, f32)> = all.iter().map(|&i| (i, score(i))).collect();
+            by_score(&mut scored);
             let near: Vec<String> = scored
                 .iter()
                 .take(3)
@@ -652,15 +674,16 @@ impl<'a> Approximator<'a> {
         type_score: f32,
     ) -> Option<Approximation> {
         let dish = &self.dishes()[d];
+        let made = self.made(d)?;
         let mut sub = Rewrite::default();
         let mut substitutions = Vec::new();
         let mut matched_item = vec![false; items.len()];
-        let mut matched_food = vec![false; dish.foods.len()];
+        let mut matched_food = vec![false; made.foods.len()];
         for &(i, j, s) in matches {
             matched_item[i] = true;
             matched_food[j] = true;
-            let food = &dish.foods[j].0;
-            if items[i].phrase.words != dish.foods[j].1.words {
+            let food = &made.foods[j].0;
+            if items[i].phrase.words != made.foods[j].1.words {
                 sub.replace.insert(food.clone(), items[i].label.clone());
                 substitutions.push(Substitution {
                     from: food.clone(),
@@ -672,7 +695,7 @@ impl<'a> Approximator<'a> {
             }
         }
         let mut kitchen = self.kitchen_added(&sub);
-        let mut units = sub.units(&dish.units);
+        let mut units = sub.units(&made.units);
         let mut goal = sub.object(&dish.spec)?;
         let mut checked = self.check(&units, &goal, &kitchen)?;
         // Splice: each requested ingredient without a counterpart.
@@ -727,7 +750,7 @@ impl<'a> Approximator<'a> {
         }
         // Drop the dish's extras, all at once if the tree stays executable,
         // else one by one, keeping those a unit needs.
-        let extras: Vec<String> = dish
+        let extras: Vec<String> = made
             .foods
             .iter()
             .zip(&matched_food)
@@ -959,7 +982,7 @@ impl<'a> Approximator<'a> {
             dangling,
             unreached,
             dish: dish.spec.clone(),
-            dish_units: dish.units.len(),
+            dish_units: made.units.len(),
             goal,
             checked,
             substitutions,
@@ -1043,7 +1066,9 @@ impl<'a> Approximator<'a> {
             // FOON knows for it; a plain ingredient before a mixture.
             // Never a dish of its own spliced in as an ingredient (a
             // hamburger sandwich for ground meat, a pot of soup for a can).
-            if self.dishes().iter().any(|d| d.dish.label == *label) {
+            if (0..self.dishes().len())
+                .any(|i| self.dishes()[i].dish.label == *label && self.made(i).is_some())
+            {
                 tried.push(format!(
                     "'{label}' is a dish of the FOON, not an ingredient"
                 ));
