@@ -202,6 +202,40 @@ fn every_shared_recipe_gets_an_executable_tree_or_a_reason() {
                     );
                 }
                 assert!(b.dangling.is_empty(), "{}: {:?}", r.id, b.dangling);
+                // Every requested ingredient is in the final dish, or said
+                // to be missing (`uncovered`) or not to reach it
+                // (`unreached`). Labels compared lower-case, hyphens as
+                // spaces, a plural `s`/`es` dropped.
+                let forms = |l: &str| -> Vec<String> {
+                    let l = l.trim().to_lowercase().replace('-', " ");
+                    let mut v = vec![l.clone()];
+                    for suf in ["es", "s"] {
+                        if let Some(x) = l.strip_suffix(suf) {
+                            v.push(x.to_string());
+                        }
+                    }
+                    v
+                };
+                let mut said: Vec<String> = b
+                    .goal
+                    .ingredients
+                    .iter()
+                    .chain(std::iter::once(&b.goal.label))
+                    .chain(b.uncovered.iter().map(|u| &u.ingredient))
+                    .chain(&b.unreached)
+                    .flat_map(|l| forms(l))
+                    .collect();
+                said.sort();
+                for w in &r.ingredients {
+                    assert!(
+                        forms(&w.object)
+                            .iter()
+                            .any(|f| said.binary_search(f).is_ok()),
+                        "{}: '{}' is neither in the dish nor said to be missing",
+                        r.id,
+                        w.object
+                    );
+                }
             }
             None => assert!(
                 a.refusal.as_deref().is_some_and(|w| !w.is_empty()),
@@ -389,4 +423,37 @@ fn the_embedded_example_adapts_its_tomato_salad() {
         "{:?}",
         best.goal
     );
+}
+
+/// An ingredient the FOON has no object for is taken as the recipe gives it
+/// (`given`), joined beside a food of its role, and reaches the dish: not
+/// left in no unit (session 10; before, it was only listed as uncovered).
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn an_ingredient_the_foon_lacks_is_taken_as_the_recipe_gives_it() {
+    let dir = common::shared_data();
+    let inputs = Inputs::dir(&dir);
+    let data = Dataset::load(&inputs).unwrap();
+    let a = answer(
+        &data,
+        &inputs,
+        &Request::from_line("salad: lettuce (chopped), tomato (sliced), honey").unwrap(),
+    );
+    let b = a.best().expect("a tree");
+    assert!(b.executable());
+    let honey = b
+        .splices
+        .iter()
+        .find(|s| s.ingredient == "honey")
+        .unwrap_or_else(|| panic!("no splice of honey: {:?}", b.uncovered));
+    assert!(honey.given, "{honey:?}");
+    assert_eq!(honey.units, 0);
+    assert!(
+        b.goal.ingredients.iter().any(|i| i == "honey"),
+        "{:?}",
+        b.goal
+    );
+    assert!(b.uncovered.iter().all(|u| u.ingredient != "honey"));
+    // It joins beside a food of the dish, not at the unit that makes it.
+    assert_ne!(honey.role, "end", "{honey:?}");
 }
