@@ -81,7 +81,8 @@ fn runs(
 
 /// The kitchen as the rule has it: the kitchen file's objects, and for the
 /// dish's substitutions (together) and each splice's (alone) the same
-/// objects with the replaced label written as the requested one.
+/// objects with the replaced label written as the requested one, and each
+/// ingredient taken as the recipe gives it (`given`).
 fn kitchen_of(kitchen: &[ObjectSpec], a: &Approximation) -> BTreeSet<Key> {
     let rename = |k: &ObjectSpec, map: &[(&str, &str)]| {
         let r = |s: &String| {
@@ -106,6 +107,11 @@ fn kitchen_of(kitchen: &[ObjectSpec], a: &Approximation) -> BTreeSet<Key> {
     for s in &a.splices {
         let one = [(s.object.label.as_str(), s.ingredient.as_str())];
         out.extend(kitchen.iter().map(|k| key(&rename(k, &one))));
+        // An ingredient the FOON cannot give is at hand as the recipe
+        // gives it.
+        if s.given {
+            out.insert(key(&s.object));
+        }
     }
     out
 }
@@ -133,8 +139,19 @@ fn every_shared_recipe_gets_an_executable_tree_or_a_reason() {
         .map(|l| l.trim().to_lowercase())
         .filter(|l| !l.is_empty())
         .collect();
+    // A debug build (CI's) takes every third recipe, 40 of 120, in about a
+    // third of the time (the whole run took 75 to 150 s on the shared
+    // cores); `cargo test --release --test approx`, or FOON_APPROX_ALL=1,
+    // takes all 120.
+    let all = !cfg!(debug_assertions) || std::env::var_os("FOON_APPROX_ALL").is_some();
+    let recipes: Vec<&ApproxRequest> = recipes
+        .iter()
+        .enumerate()
+        .filter(|(i, _)| all || i % 3 == 0)
+        .map(|(_, r)| r)
+        .collect();
     let (mut trees, mut coverage) = (0, 0.0);
-    for r in &recipes {
+    for r in recipes.iter().copied() {
         let a = approx.approximate(r);
         match a.best() {
             Some(b) => {
@@ -185,6 +202,40 @@ fn every_shared_recipe_gets_an_executable_tree_or_a_reason() {
                     );
                 }
                 assert!(b.dangling.is_empty(), "{}: {:?}", r.id, b.dangling);
+                // Every requested ingredient is in the final dish, or said
+                // to be missing (`uncovered`) or not to reach it
+                // (`unreached`). Labels compared lower-case, hyphens as
+                // spaces, a plural `s`/`es` dropped.
+                let forms = |l: &str| -> Vec<String> {
+                    let l = l.trim().to_lowercase().replace('-', " ");
+                    let mut v = vec![l.clone()];
+                    for suf in ["es", "s"] {
+                        if let Some(x) = l.strip_suffix(suf) {
+                            v.push(x.to_string());
+                        }
+                    }
+                    v
+                };
+                let mut said: Vec<String> = b
+                    .goal
+                    .ingredients
+                    .iter()
+                    .chain(std::iter::once(&b.goal.label))
+                    .chain(b.uncovered.iter().map(|u| &u.ingredient))
+                    .chain(&b.unreached)
+                    .flat_map(|l| forms(l))
+                    .collect();
+                said.sort();
+                for w in &r.ingredients {
+                    assert!(
+                        forms(&w.object)
+                            .iter()
+                            .any(|f| said.binary_search(f).is_ok()),
+                        "{}: '{}' is neither in the dish nor said to be missing",
+                        r.id,
+                        w.object
+                    );
+                }
             }
             None => assert!(
                 a.refusal.as_deref().is_some_and(|w| !w.is_empty()),
@@ -374,4 +425,37 @@ fn the_embedded_example_adapts_its_tomato_salad() {
         "{:?}",
         best.goal
     );
+}
+
+/// An ingredient the FOON has no object for is taken as the recipe gives it
+/// (`given`), joined beside a food of its role, and reaches the dish: not
+/// left in no unit (session 10; before, it was only listed as uncovered).
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn an_ingredient_the_foon_lacks_is_taken_as_the_recipe_gives_it() {
+    let dir = common::shared_data();
+    let inputs = Inputs::dir(&dir);
+    let data = Dataset::load(&inputs).unwrap();
+    let a = answer(
+        &data,
+        &inputs,
+        &ApproxRequest::from_line("salad: lettuce (chopped), tomato (sliced), honey").unwrap(),
+    );
+    let b = a.best().expect("a tree");
+    assert!(b.executable());
+    let honey = b
+        .splices
+        .iter()
+        .find(|s| s.ingredient == "honey")
+        .unwrap_or_else(|| panic!("no splice of honey: {:?}", b.uncovered));
+    assert!(honey.given, "{honey:?}");
+    assert_eq!(honey.units, 0);
+    assert!(
+        b.goal.ingredients.iter().any(|i| i == "honey"),
+        "{:?}",
+        b.goal
+    );
+    assert!(b.uncovered.iter().all(|u| u.ingredient != "honey"));
+    // It joins beside a food of the dish, not at the unit that makes it.
+    assert_ne!(honey.role, "end", "{honey:?}");
 }

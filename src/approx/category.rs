@@ -70,16 +70,67 @@ fn forms(w: &str) -> Vec<String> {
 }
 
 /// A label's entry: the label itself (or its singular), else its head noun's.
+/// Called for every object of the FOON in places: a label already in
+/// lower case costs no allocation unless a singular form is tried.
 pub fn of(label: &str) -> Option<&'static Entry> {
     let t = table();
-    let label = label.trim().to_lowercase().replace(['-', '_'], " ");
-    for f in forms(&label) {
-        if let Some(e) = t.get(&f) {
+    let trimmed = label.trim();
+    let label: std::borrow::Cow<str> = if trimmed
+        .chars()
+        .any(|c| c == '-' || c == '_' || c.to_lowercase().next() != Some(c))
+    {
+        std::borrow::Cow::Owned(trimmed.to_lowercase().replace(['-', '_'], " "))
+    } else {
+        std::borrow::Cow::Borrowed(trimmed)
+    };
+    // As `forms` orders them: the word, then its singulars.
+    let find = |w: &str| -> Option<&'static Entry> {
+        if let Some(e) = t.get(w) {
             return Some(e);
         }
+        for (suf, rep) in [("ies", "y"), ("oes", "o"), ("es", ""), ("s", "")] {
+            if let Some(stem) = w.strip_suffix(suf)
+                && !stem.is_empty()
+                && let Some(e) = t.get(&format!("{stem}{rep}"))
+            {
+                return Some(e);
+            }
+        }
+        None
+    };
+    if let Some(e) = find(&label) {
+        return Some(e);
     }
-    let head = label.split_whitespace().last()?;
-    forms(head).into_iter().find_map(|f| t.get(&f))
+    find(label.split_whitespace().last()?)
+}
+
+/// Whether a food is the base a dish is made of (flour, water): a batter
+/// without its flour or a whipped coffee without its water is a unit
+/// claiming what its inputs cannot give, so a donor's base is kept even
+/// when the recipe does not name it.
+pub fn base(label: &str) -> bool {
+    of(label).is_some_and(|e| matches!(e.category.as_str(), "flour" | "water"))
+}
+
+/// The part a food plays where a dish combines its ingredients, from its
+/// category: pieces (fruit, vegetables, meat, fish, cheese, eggs),
+/// liquids, fats, dry goods, or seasonings. An ingredient with no food of
+/// its own category in the dish joins beside one of its part: wine where
+/// the rice meets its water, beef where the garlic meets the oil, not
+/// beside whatever food the word model puts nearest.
+pub fn part(label: &str) -> Option<&'static str> {
+    Some(match of(label)?.category.as_str() {
+        "edible_fruit" | "vegetable" | "legume" | "meat" | "poultry" | "seafood" | "fish"
+        | "edible_nut" | "cheese" | "egg" => "pieces",
+        "milk" | "cream" | "water" | "juice" | "beverage" | "wine" | "alcohol" | "liquor"
+        | "beer" | "soup" | "tea" | "coffee" | "soft_drink" | "yogurt" | "dairy_product" => {
+            "liquid"
+        }
+        "vegetable_oil" | "butter" | "fat" => "fat",
+        "flour" | "starch" | "grain" | "sweetening" | "leaven" | "chocolate" => "dry",
+        "sauce" | "condiment" | "flavorer" | "herb" | "dressing" | "spice" | "salt" => "seasoning",
+        _ => return None,
+    })
 }
 
 /// The category of a label as written in the answer: `category/sub`, or

@@ -52,6 +52,9 @@ pub struct Splice {
     /// How it was prepared by analogy (`chop like parsley`), when the
     /// FOON's own units make it from another food.
     pub analogy: Option<String>,
+    /// The FOON has no object for it that can be had: it is taken as the
+    /// recipe gives it, at hand in its requested states.
+    pub given: bool,
 }
 
 /// A requested (ingredient, state) pair and whether the tree reaches it.
@@ -118,6 +121,9 @@ pub struct Approximation {
     pub unreached: Vec<String>,
     /// Units that put out a food with no food among their inputs.
     pub from_nothing: Vec<String>,
+    /// Requested ingredients other than seasonings that join at the unit
+    /// that makes the dish (raw egg and flour poured over served noodles).
+    pub late: Vec<String>,
     /// What the candidates are ranked by, 0 to 3.5: half the type score,
     /// the matches' similarities per requested item, the coverage, and the
     /// share of the requested items in the final dish's ingredient list.
@@ -156,12 +162,25 @@ impl Answer {
     }
 }
 
+/// The states the FOON's objects have, by label and by category.
+type StatesKnown = (
+    FxHashMap<String, FxHashSet<String>>,
+    FxHashMap<String, FxHashSet<String>>,
+);
+
 /// A requested item matched to a dish's food: (item, food, similarity).
 type Match = (usize, usize, f32);
 
 struct DishEntry {
     dish: Dish,
     spec: ObjectSpec,
+    /// Its tree and foods, retrieved when a request first needs them
+    /// (`None`: it cannot be made).
+    made: std::cell::OnceCell<Option<Made>>,
+}
+
+/// A dish's optimal tree, written out, and its foods.
+struct Made {
     units: Rc<Vec<UnitSpec>>,
     foods: Vec<(String, Phrase)>,
 }
@@ -186,6 +205,10 @@ pub struct Approximator<'a> {
     reach: Reachability,
     /// Found at the first request: `search --substitute` needs none.
     dishes: std::cell::OnceCell<Vec<DishEntry>>,
+    /// The states the FOON's objects have, by label and by WordNet
+    /// category, for `noise`: found once, not by a scan of every object for
+    /// every requested state.
+    states_known: std::cell::OnceCell<StatesKnown>,
     foods: Vec<(String, Phrase, Vec<ObjId>)>,
     trees: RefCell<FxHashMap<ObjId, Option<Rc<Vec<UnitSpec>>>>>,
     /// The kitchen's objects by label (indices into `kitchen`).
@@ -251,6 +274,7 @@ impl<'a> Approximator<'a> {
             kitchen,
             reach: Reachability::compute(p),
             dishes: std::cell::OnceCell::new(),
+            states_known: std::cell::OnceCell::new(),
             foods,
             trees: RefCell::default(),
             kitchen_by_label,
@@ -264,53 +288,57 @@ impl<'a> Approximator<'a> {
         }
     }
 
-    /// The finished dishes that can be made, each with its optimal tree and
-    /// its foods.
+    /// The FOON's finished dishes; each one's tree and foods are found
+    /// when a request first needs them (`made`): a request of one type
+    /// needs the trees of that type's dishes only.
     fn dishes(&self) -> &[DishEntry] {
-        self.dishes.get_or_init(|| self.find_dishes())
+        self.dishes.get_or_init(|| {
+            let f = &self.p.foon;
+            dishes::finished(self.p, self.sim)
+                .into_iter()
+                .map(|dish| DishEntry {
+                    spec: f.object(dish.id).to_spec(&f.names),
+                    dish,
+                    made: std::cell::OnceCell::new(),
+                })
+                .collect()
+        })
     }
 
-    fn find_dishes(&self) -> Vec<DishEntry> {
-        let (p, sim, f) = (self.p, self.sim, &self.p.foon);
-        let mut out = Vec::new();
-        for dish in dishes::finished(p, sim) {
-            let Some(units) = self.tree_for(dish.id) else {
-                continue;
-            };
-            // The dish's foods: what its tree puts in something, less the
-            // mixtures it makes on the way (a greek salad's `salad`).
-            let mut seen: FxHashSet<String> = units
-                .iter()
-                .flat_map(|u| u.inputs.iter().chain(&u.outputs))
-                .filter(|o| !o.ingredients.is_empty())
-                .map(|o| o.label.clone())
-                .collect();
-            let mut foods = Vec::new();
-            for u in units.iter() {
-                for o in u.inputs.iter().chain(&u.outputs) {
-                    for i in &o.ingredients {
-                        if seen.insert(i.clone()) {
-                            foods.push((i.clone(), sim.phrase(i)));
+    /// Dish `i`'s tree and foods, or `None` when it cannot be made.
+    fn made(&self, i: usize) -> Option<&Made> {
+        let d = &self.dishes()[i];
+        d.made
+            .get_or_init(|| {
+                let units = self.tree_for(d.dish.id)?;
+                // The dish's foods: what its tree puts in something, less the
+                // mixtures it makes on the way (a greek salad's `salad`).
+                let mut seen: FxHashSet<String> = units
+                    .iter()
+                    .flat_map(|u| u.inputs.iter().chain(&u.outputs))
+                    .filter(|o| !o.ingredients.is_empty())
+                    .map(|o| o.label.clone())
+                    .collect();
+                let mut foods = Vec::new();
+                for u in units.iter() {
+                    for o in u.inputs.iter().chain(&u.outputs) {
+                        for i in &o.ingredients {
+                            if seen.insert(i.clone()) {
+                                foods.push((i.clone(), self.sim.phrase(i)));
+                            }
                         }
                     }
                 }
-            }
-            let spec = f.object(dish.id).to_spec(&f.names);
-            out.push(DishEntry {
-                dish,
-                spec,
-                units,
-                foods,
-            });
-        }
-        out
+                Some(Made { units, foods })
+            })
+            .as_ref()
     }
 
     /// The FOON's finished dishes that can be made, by label.
     pub fn dish_labels(&self) -> Vec<&str> {
-        self.dishes()
-            .iter()
-            .map(|d| d.dish.label.as_str())
+        (0..self.dishes().len())
+            .filter(|&i| self.made(i).is_some())
+            .map(|i| self.dishes()[i].dish.label.as_str())
             .collect()
     }
 
@@ -478,7 +506,7 @@ impl<'a> Approximator<'a> {
         let (pool, type_note, type_scores) = self.pool(request);
         let mut ranked: Vec<(usize, Vec<Match>)> = pool
             .iter()
-            .map(|&d| (d, self.assign(&items, &self.dishes()[d].foods)))
+            .map(|&d| (d, self.assign(&items, &self.made(d).expect("pooled").foods)))
             .collect();
         ranked.sort_by(|a, b| {
             let sum = |m: &[(usize, usize, f32)]| m.iter().map(|x| x.2).sum::<f32>();
@@ -486,10 +514,9 @@ impl<'a> Approximator<'a> {
                 .cmp(&a.1.len())
                 .then(sum(&b.1).total_cmp(&sum(&a.1)))
                 .then(
-                    self.dishes()[a.0]
-                        .units
-                        .len()
-                        .cmp(&self.dishes()[b.0].units.len()),
+                    self.made(a.0)
+                        .map_or(0, |m| m.units.len())
+                        .cmp(&self.made(b.0).map_or(0, |m| m.units.len())),
                 )
                 .then(a.0.cmp(&b.0))
         });
@@ -522,7 +549,10 @@ impl<'a> Approximator<'a> {
             // never reaches the dish, is what a cook objects to.
             a.score =
                 0.5 * a.type_score as f64 + a.match_score as f64 / n + a.coverage + in_goal(a)
-                    - 0.5 * (a.kept.len() + a.unreached.len()) as f64
+                    - 0.5
+                        * (a.kept.iter().filter(|k| !category::base(k)).count() + a.unreached.len())
+                            as f64
+                    - 0.25 * a.late.len() as f64
                     - a.from_nothing.len() as f64;
         }
         candidates.sort_by(|a, b| {
@@ -560,7 +590,9 @@ impl<'a> Approximator<'a> {
     /// them when the FOON has none of it; a note saying which; each pooled
     /// dish's type score.
     fn pool(&self, request: &Request) -> (Vec<usize>, String, FxHashMap<usize, f32>) {
-        let all: Vec<usize> = (0..self.dishes().len()).collect();
+        let all: Vec<usize> = (0..self.dishes().len())
+            .filter(|&i| self.made(i).is_some())
+            .collect();
         let Some(t) = &request.dish_type else {
             return (
                 all,
@@ -570,37 +602,47 @@ impl<'a> Approximator<'a> {
         };
         let tp = self.sim.phrase(t);
         let shown = crate::error::excerpt(t);
-        let mut scored: Vec<(usize, f32)> = self
-            .dishes()
-            .iter()
-            .enumerate()
-            .map(|(i, d)| {
-                let foods: Vec<Phrase> = d.foods.iter().map(|f| f.1.clone()).collect();
-                (i, dishes::type_score(self.sim, &d.dish.phrase, &foods, &tp))
-            })
-            .collect();
-        scored.sort_by(|a, b| b.1.total_cmp(&a.1).then(a.0.cmp(&b.0)));
+        let score = |i: usize| {
+            let foods: Vec<Phrase> = self
+                .made(i)
+                .map(|m| m.foods.iter().map(|f| f.1.clone()).collect())
+                .unwrap_or_default();
+            dishes::type_score(self.sim, &self.dishes()[i].dish.phrase, &foods, &tp)
+        };
+        let by_score = |v: &mut Vec<(usize, f32)>| {
+            v.sort_by(|a, b| b.1.total_cmp(&a.1).then(a.0.cmp(&b.0)));
+        };
         // Of the type by WordNet (a frittata is an omelet, toast a bread),
         // or, for a label WordNet does not know (`raman`), by a food that is
-        // the type's word; never a batter, a dough or a mixture.
-        let typed: Vec<(usize, f32)> = scored
-            .iter()
-            .copied()
-            .filter(|&(i, s)| {
+        // the type's word; never a batter, a dough or a mixture. Only these
+        // dishes' trees are retrieved.
+        let mut typed: Vec<(usize, f32)> = (0..self.dishes().len())
+            .filter(|&i| {
                 let d = &self.dishes()[i];
                 !dishes::intermediate(&d.dish.label)
                     && !d.spec.states.iter().any(|s| s == "mixture")
                     && (category::of_kind(&d.dish.label, t)
-                        || (category::of(&d.dish.label).is_none()
-                            && s >= TYPE_THRESHOLD
-                            && d.foods.iter().any(|f| f.1.words == tp.words)))
+                        || category::of(&d.dish.label).is_none())
+                    && self.made(i).is_some()
             })
-            // Of the kind is of the kind: the word model's closeness to the
-            // type word (dalgona coffee nearer `drink` than a smoothie) says
-            // nothing more.
-            .map(|(i, _)| (i, 1.0))
+            .map(|i| (i, score(i)))
+            .filter(|&(i, s)| {
+                let d = &self.dishes()[i];
+                category::of_kind(&d.dish.label, t)
+                    || (s >= TYPE_THRESHOLD
+                        && self
+                            .made(i)
+                            .is_some_and(|m| m.foods.iter().any(|f| f.1.words == tp.words)))
+            })
             .collect();
+        by_score(&mut typed);
+        // Of the kind is of the kind: the word model's closeness to the
+        // type word (dalgona coffee nearer `drink` than a smoothie) says
+        // nothing more.
+        let typed: Vec<(usize, f32)> = typed.into_iter().map(|(i, _)| (i, 1.0)).collect();
         if typed.is_empty() {
+            let mut scored: Vec<(usize, f32)> = all.iter().map(|&i| (i, score(i))).collect();
+            by_score(&mut scored);
             let near: Vec<String> = scored
                 .iter()
                 .take(3)
@@ -632,15 +674,16 @@ impl<'a> Approximator<'a> {
         type_score: f32,
     ) -> Option<Approximation> {
         let dish = &self.dishes()[d];
+        let made = self.made(d)?;
         let mut sub = Rewrite::default();
         let mut substitutions = Vec::new();
         let mut matched_item = vec![false; items.len()];
-        let mut matched_food = vec![false; dish.foods.len()];
+        let mut matched_food = vec![false; made.foods.len()];
         for &(i, j, s) in matches {
             matched_item[i] = true;
             matched_food[j] = true;
-            let food = &dish.foods[j].0;
-            if items[i].phrase.words != dish.foods[j].1.words {
+            let food = &made.foods[j].0;
+            if items[i].phrase.words != made.foods[j].1.words {
                 sub.replace.insert(food.clone(), items[i].label.clone());
                 substitutions.push(Substitution {
                     from: food.clone(),
@@ -652,7 +695,7 @@ impl<'a> Approximator<'a> {
             }
         }
         let mut kitchen = self.kitchen_added(&sub);
-        let mut units = sub.units(&dish.units);
+        let mut units = sub.units(&made.units);
         let mut goal = sub.object(&dish.spec)?;
         let mut checked = self.check(&units, &goal, &kitchen)?;
         // Splice: each requested ingredient without a counterpart.
@@ -691,22 +734,45 @@ impl<'a> Approximator<'a> {
                     goal = g;
                     checked = c;
                 }
-                Err(why) => uncovered.push(Uncovered {
-                    ingredient: item.label.clone(),
-                    why,
-                }),
+                Err(why) => match self.given(item, &units, &goal, &mut kitchen) {
+                    Some((s, u, g, c)) => {
+                        splices.push(s);
+                        units = u;
+                        goal = g;
+                        checked = c;
+                    }
+                    None => uncovered.push(Uncovered {
+                        ingredient: item.label.clone(),
+                        why,
+                    }),
+                },
             }
         }
         // Drop the dish's extras, all at once if the tree stays executable,
         // else one by one, keeping those a unit needs.
-        let extras: Vec<String> = dish
+        let extras: Vec<String> = made
             .foods
             .iter()
             .zip(&matched_food)
             .filter(|(_, m)| !**m)
             .map(|(f, _)| f.0.clone())
             .filter(|f| !splices.iter().any(|s: &Splice| s.ingredient == *f))
+            // A part the dish makes of a requested ingredient (the egg's
+            // yolk and white where it cracks the egg) is that ingredient:
+            // dropping the white left omelettes of yolks only.
+            .filter(|f| {
+                !items.iter().any(|i| {
+                    f.starts_with(&format!("{} ", i.label))
+                        && units.iter().any(|u| {
+                            u.inputs.iter().any(|o| o.label == i.label)
+                                && u.outputs.iter().any(|o| o.label == *f)
+                        })
+                })
+            })
             .collect();
+        // The dish's base (flour, water) stays, named as kept.
+        let (base, extras): (Vec<String>, Vec<String>) =
+            extras.into_iter().partition(|f| category::base(f));
         let try_drop = |drop: &FxHashSet<String>| -> Option<(Vec<UnitSpec>, ObjectSpec, Checked)> {
             let rw = Rewrite {
                 replace: FxHashMap::default(),
@@ -744,6 +810,7 @@ impl<'a> Approximator<'a> {
                 groups.push(a);
             }
         }
+        kept.extend(base);
         // In the dish's order, as the extras were found.
         dropped.sort_by_key(|d| extras.iter().position(|e| e == d));
         if let Some((u, g, c)) = final_state {
@@ -815,6 +882,58 @@ impl<'a> Approximator<'a> {
             units = bypassed;
             checked = c;
         }
+        // A requested ingredient whose units went with the dropped foods
+        // (the butter of a dropped sauté) is taken as the recipe gives it,
+        // where a join stays executable.
+        for item in items {
+            let k = item.phrase.key();
+            let in_tree = units
+                .iter()
+                .flat_map(|u| u.inputs.iter().chain(&u.outputs))
+                .chain(std::iter::once(&goal))
+                .any(|o| {
+                    self.phrase(&o.label).key() == k
+                        || o.ingredients.iter().any(|i| self.phrase(i).key() == k)
+                });
+            if in_tree
+                || item.names_dish
+                || uncovered
+                    .iter()
+                    .any(|u: &Uncovered| u.ingredient == item.label)
+            {
+                continue;
+            }
+            if let Some((s, u, g, c)) = self.given(item, &units, &goal, &mut kitchen) {
+                splices.retain(|x| x.ingredient != item.label);
+                splices.push(s);
+                units = u;
+                goal = g;
+                checked = c;
+            }
+        }
+        // Main ingredients joined where the dish is made, not where its
+        // kind is combined: a cook would object.
+        let end_unit = units
+            .iter()
+            .rposition(|u| u.outputs.iter().any(|o| adapt::same(o, &goal)))
+            .map(|at| {
+                let u = &units[at];
+                format!(
+                    "{} → {}",
+                    u.motion,
+                    u.outputs
+                        .iter()
+                        .find(|o| !adapt::is_bare(o))
+                        .map(|o| o.label.as_str())
+                        .unwrap_or("?")
+                )
+            });
+        let late: Vec<String> = splices
+            .iter()
+            .filter(|s| Some(&s.joins) == end_unit.as_ref())
+            .filter(|s| category::part(&s.ingredient) != Some("seasoning"))
+            .map(|s| s.ingredient.clone())
+            .collect();
         let (coverage, state_coverage, states) = self.coverage(items, &units, &goal);
         let needed = adapt::needed(&units, &goal);
         let dangling: Vec<String> = units
@@ -858,11 +977,12 @@ impl<'a> Approximator<'a> {
         }
         Some(Approximation {
             from_nothing,
+            late,
             states,
             dangling,
             unreached,
             dish: dish.spec.clone(),
-            dish_units: dish.units.len(),
+            dish_units: made.units.len(),
             goal,
             checked,
             substitutions,
@@ -946,7 +1066,9 @@ impl<'a> Approximator<'a> {
             // FOON knows for it; a plain ingredient before a mixture.
             // Never a dish of its own spliced in as an ingredient (a
             // hamburger sandwich for ground meat, a pot of soup for a can).
-            if self.dishes().iter().any(|d| d.dish.label == *label) {
+            if (0..self.dishes().len())
+                .any(|i| self.dishes()[i].dish.label == *label && self.made(i).is_some())
+            {
                 tried.push(format!(
                     "'{label}' is a dish of the FOON, not an ingredient"
                 ));
@@ -1043,62 +1165,25 @@ impl<'a> Approximator<'a> {
                 // back if the splice fails.
                 kitchen.extend(self.kitchen_added(&rw));
                 let sub_tree = rw.units(&sub_units);
-                // Where the dish combines foods of its role first, then (for
-                // want of such a unit) at the unit that makes the dish.
-                let mut joins: Vec<(usize, String)> = self.join_points(item, units, goal);
-                joins.push((goal_unit, "end".into()));
-                let mut done = None;
-                for (at, anchor) in joins {
-                    let (rest, new_goal) = if anchor == "end" {
-                        let mut new_goal = goal.clone();
-                        if !new_goal.ingredients.contains(&x.label) {
-                            new_goal.ingredients.push(x.label.clone());
-                        }
-                        let mut rest = units.to_vec();
-                        let gu = &mut rest[at];
-                        if !gu.inputs.iter().any(|i| adapt::same(i, &x)) {
-                            gu.inputs.push(x.clone());
-                        }
-                        for out in gu.outputs.iter_mut() {
-                            if adapt::same(out, goal) {
-                                *out = new_goal.clone();
-                            }
-                        }
-                        (rest, new_goal)
-                    } else {
-                        join_beside(units, goal, at, &anchor, &x)
-                    };
-                    let mut u = sub_tree.clone();
-                    u.extend(rest);
-                    if let Some(c) = self.check(&u, &new_goal, kitchen) {
-                        let joined = &units[at];
-                        let joins = format!(
-                            "{} → {}",
-                            joined.motion,
-                            joined
-                                .outputs
-                                .iter()
-                                .find(|o| !adapt::is_bare(o))
-                                .map(|o| o.label.as_str())
-                                .unwrap_or("?")
-                        );
-                        done = Some((
+                let done = self
+                    .join(item, &x, &sub_tree, units, goal, goal_unit, kitchen)
+                    .map(|(joins, role, u, new_goal, c)| {
+                        (
                             Splice {
                                 ingredient: item.label.clone(),
                                 object: object.clone(),
                                 score,
                                 units: sub_units.len(),
                                 joins,
-                                role: anchor,
+                                role,
                                 analogy: analogy.clone(),
+                                given: false,
                             },
                             u,
                             new_goal,
                             c,
-                        ));
-                        break;
-                    }
-                }
+                        )
+                    });
                 match done {
                     Some(d) => return Ok(d),
                     None => {
@@ -1118,9 +1203,117 @@ impl<'a> Approximator<'a> {
         })
     }
 
+    /// Joins `x` (made by `sub_tree`) into the dish: where the dish
+    /// combines foods of its role first, then (for want of such a unit) at
+    /// the unit that makes the dish. The first join that stays executable:
+    /// (the joined unit as `motion → output`, the role, units, goal, check).
+    #[allow(clippy::too_many_arguments, clippy::type_complexity)]
+    fn join(
+        &self,
+        item: &Item,
+        x: &ObjectSpec,
+        sub_tree: &[UnitSpec],
+        units: &[UnitSpec],
+        goal: &ObjectSpec,
+        goal_unit: usize,
+        kitchen: &[ObjectSpec],
+    ) -> Option<(String, String, Vec<UnitSpec>, ObjectSpec, Checked)> {
+        let mut joins: Vec<(usize, String)> = self.join_points(item, units, goal);
+        joins.push((goal_unit, "end".into()));
+        for (at, anchor) in joins {
+            let (rest, new_goal) = if anchor == "end" {
+                let mut new_goal = goal.clone();
+                if !new_goal.ingredients.contains(&x.label) {
+                    new_goal.ingredients.push(x.label.clone());
+                }
+                let mut rest = units.to_vec();
+                let gu = &mut rest[at];
+                if !gu.inputs.iter().any(|i| adapt::same(i, x)) {
+                    gu.inputs.push(x.clone());
+                }
+                for out in gu.outputs.iter_mut() {
+                    if adapt::same(out, goal) {
+                        *out = new_goal.clone();
+                    }
+                }
+                (rest, new_goal)
+            } else {
+                join_beside(units, goal, at, &anchor, x)
+            };
+            let mut u = sub_tree.to_vec();
+            u.extend(rest);
+            if let Some(c) = self.check(&u, &new_goal, kitchen) {
+                let joined = &units[at];
+                let joins = format!(
+                    "{} → {}",
+                    joined.motion,
+                    joined
+                        .outputs
+                        .iter()
+                        .find(|o| !adapt::is_bare(o))
+                        .map(|o| o.label.as_str())
+                        .unwrap_or("?")
+                );
+                return Some((joins, anchor, u, new_goal, c));
+            }
+        }
+        None
+    }
+
+    /// A requested ingredient the FOON cannot give, taken as the recipe
+    /// gives it (the cook has bought it: at hand in a bowl, in its
+    /// requested states less the recipe's noise) and joined beside a food
+    /// of its role, as a spliced one is. `None` when no join stays
+    /// executable.
+    fn given(
+        &self,
+        item: &Item,
+        units: &[UnitSpec],
+        goal: &ObjectSpec,
+        kitchen: &mut Vec<ObjectSpec>,
+    ) -> Option<(Splice, Vec<UnitSpec>, ObjectSpec, Checked)> {
+        let goal_unit = units
+            .iter()
+            .rposition(|u| u.outputs.iter().any(|o| adapt::same(o, goal)))?;
+        let states: Vec<String> = item
+            .states
+            .iter()
+            .filter(|s| !self.noise(&item.label, s))
+            .map(|s| crate::util::intern::normalize(s).into_owned())
+            .collect();
+        let x = ObjectSpec {
+            label: item.label.clone(),
+            states,
+            ingredients: Vec::new(),
+            container: Some("bowl".into()),
+        };
+        kitchen.push(x.clone());
+        match self.join(item, &x, &[], units, goal, goal_unit, kitchen) {
+            Some((joins, role, u, g, c)) => Some((
+                Splice {
+                    ingredient: item.label.clone(),
+                    object: x,
+                    score: 1.0,
+                    units: 0,
+                    joins,
+                    role,
+                    analogy: None,
+                    given: true,
+                },
+                u,
+                g,
+                c,
+            )),
+            None => {
+                kitchen.pop();
+                None
+            }
+        }
+    }
+
     /// The units where the dish puts in a food of the item's role: the
-    /// dish's foods that reach it, those of the item's category first (then
-    /// by the word model), each at the first unit that puts it into a
+    /// dish's foods that reach it, those of the item's category first, then
+    /// of its part (`category::part`), then by the word model, each at the first unit that puts it into a
     /// mixture; at most three.
     fn join_points(
         &self,
@@ -1138,7 +1331,12 @@ impl<'a> Approximator<'a> {
                 let rank = match (cat, other) {
                     _ if category::swappable(&item.label, a).is_ok() => 0,
                     (Some(x), Some(y)) if x.category == y.category => 1,
-                    _ => 2,
+                    _ if category::part(&item.label)
+                        .is_some_and(|p| category::part(a) == Some(p)) =>
+                    {
+                        2
+                    }
+                    _ => 3,
                 };
                 (rank, self.like(&item.label, a), a)
             })
@@ -1158,7 +1356,19 @@ impl<'a> Approximator<'a> {
                         })
                 })
             });
+            // Never where a strainer later pours the water off: the
+            // ingredient would go down the sink with it (soy sauce into the
+            // noodles' boiling water).
+            let drained = |at: usize| {
+                units[at + 1..].iter().any(|u| {
+                    u.inputs
+                        .iter()
+                        .chain(&u.outputs)
+                        .any(|o| matches!(o.label.as_str(), "strainer" | "colander" | "sieve"))
+                })
+            };
             if let Some(at) = at
+                && !drained(at)
                 && !out.iter().any(|x: &(usize, String)| x.0 == at)
             {
                 out.push((at, a.clone()));
@@ -1226,14 +1436,34 @@ impl<'a> Approximator<'a> {
     /// the ingredient's label or WordNet category has it (`oil` in `juice`,
     /// `sugar` `ground`), so no cook would read it as asked.
     fn noise(&self, label: &str, state: &str) -> bool {
-        let f = &self.p.foon;
-        let cat = category::of(label).map(|e| e.category.as_str());
+        let (by_label, by_category) = self.states_known.get_or_init(|| {
+            let f = &self.p.foon;
+            let mut by_label: FxHashMap<String, FxHashSet<String>> = FxHashMap::default();
+            let mut by_category: FxHashMap<String, FxHashSet<String>> = FxHashMap::default();
+            for o in f.objects() {
+                let l = f.names.resolve(o.label());
+                let states = o.states().iter().map(|&s| f.names.resolve(s).to_string());
+                let cat = category::of(l).map(|e| e.category.clone());
+                let mut all: Vec<String> = states.collect();
+                if let Some(c) = cat {
+                    by_category
+                        .entry(c)
+                        .or_default()
+                        .extend(all.iter().cloned());
+                }
+                by_label
+                    .entry(l.to_string())
+                    .or_default()
+                    .extend(all.drain(..));
+            }
+            (by_label, by_category)
+        });
         let st = crate::util::intern::normalize(state);
-        !f.objects().iter().any(|o| {
-            let l = f.names.resolve(o.label());
-            (l == label || (cat.is_some() && category::of(l).map(|e| e.category.as_str()) == cat))
-                && o.states().iter().any(|&s| f.names.resolve(s) == st)
-        })
+        let has = |m: &FxHashMap<String, FxHashSet<String>>, k: &str| {
+            m.get(k).is_some_and(|s| s.contains(st.as_ref()))
+        };
+        !(has(by_label, label)
+            || category::of(label).is_some_and(|e| has(by_category, &e.category)))
     }
 
     /// Object and state coverage of the requested items by a tree, and each
