@@ -716,3 +716,65 @@ fn the_serving_pour_takes_the_blended_drink_not_the_raw_ingredients() {
     assert!(!r.goal_changed());
     assert!(r.check.executable(), "{:?}", r.check.why_not());
 }
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn the_only_remove_of_the_stone_is_wired_on_not_dropped() {
+    // The blind judge (seed 2832, case 06), 2/08f04b3cb4.json: nothing took
+    // what the remove made (the avocado, the stone out), as the next unit
+    // took the avocado from the cut before it; the repair dropped the only
+    // step that takes the stone out. That unit now takes the remove's
+    // avocado, still on the board.
+    let (_, r) = repaired("2/08f04b3cb4.json");
+    let units = &r.tree.units;
+    let remove = units
+        .iter()
+        .position(|u| u.motion_node == "remove")
+        .expect("the remove is kept");
+    assert!(units[remove].input_nodes.iter().any(|o| o.label == "seed"));
+    let out = units[remove]
+        .output_nodes
+        .iter()
+        .find(|o| o.label == "avocado")
+        .unwrap();
+    assert_eq!(out.container.as_deref(), Some("cuttingboard"), "{out:?}");
+    assert!(
+        units[remove + 1].input_nodes.contains(out),
+        "{:?}",
+        units[remove + 1]
+    );
+    assert!(!r.goal_changed());
+    assert!(r.check.executable(), "{:?}", r.check.why_not());
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn the_trees_own_placement_on_the_board_goes_before_the_peel() {
+    // The blind judge (seed 2833, case 13), 5/00cd17969f.json: the repair
+    // added a pick-and-place onto the board before the peel, and the tree's
+    // own one after the peel then put the beet where it already was. The
+    // tree's own placement moves before the peel instead; no placement is
+    // left putting the beet where it is.
+    let (_, r) = repaired("5/00cd17969f.json");
+    let units = &r.tree.units;
+    let onto_board = |u: &&foon::format::unit_list::ListedUnit| {
+        u.motion_node == "pick-and-place"
+            && u.output_nodes
+                .iter()
+                .any(|o| o.label == "beet" && o.container.as_deref() == Some("cuttingboard"))
+    };
+    assert_eq!(units.iter().filter(onto_board).count(), 1, "{units:?}");
+    let peel = units.iter().position(|u| u.motion_node == "peel").unwrap();
+    assert!(onto_board(&&units[peel - 1]), "{:?}", units[peel - 1]);
+    // The tree's own unit (read from the file), not one the repair added.
+    assert_ne!(r.tree.lines[peel - 1], 0);
+    for u in units.iter().filter(|u| u.motion_node == "pick-and-place") {
+        for o in &u.output_nodes {
+            assert!(
+                !(o.container.is_some() && u.input_nodes.contains(o)),
+                "a placement onto where the object already is: {u:?}"
+            );
+        }
+    }
+    assert!(r.succeeded(), "{:?}", r.check.faults);
+}

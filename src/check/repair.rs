@@ -8,7 +8,10 @@
 //!   unless it puts an object into a container without writing the object
 //!   there, and a later unit takes it from there: then it is written; or
 //!   unless a later unit makes an object of a label it makes from no input
-//!   of that label: then its object is that unit's input;
+//!   of that label: then its object is that unit's input; or unless it
+//!   works on an object where it is (the avocado's stone removed) and a
+//!   later unit takes that object as it came in: then that unit takes its
+//!   output;
 //! * an ingredient that appears from no input gets its input (the object of
 //!   that label the tree already has, else a plain one at hand); unless an
 //!   earlier unit made all of them into one product in its container: then
@@ -380,6 +383,7 @@ fn apply(
         Detail::Unneeded if let Some(why) = take_changed_object(t, k) => Some(why),
         Detail::Unneeded if let Some(why) = rewire_changed_object(t, k) => Some(why),
         Detail::Unneeded if let Some(why) = feed_the_only_step(t, k, rc) => Some(why),
+        Detail::Unneeded if let Some(why) = rewire_past_the_work(t, k, rc) => Some(why),
         // The last unit stays: a repair never leaves an empty tree, which
         // would read as a tree with nothing wrong.
         Detail::Repeat(_) | Detail::Unneeded if t.units.len() > 1 => {
@@ -696,6 +700,77 @@ fn rewire_changed_object(t: &mut TreeFile, k: usize) -> Option<String> {
                 k + 1
             ));
         }
+    }
+    None
+}
+
+/// Unit `k` nothing needs works on an object where it is (a remove that
+/// takes the stone out of the cut avocado; not a transfer, see
+/// [`crate::check::repair_noop::works_in_place`]),
+/// and a later unit takes that object as unit `k` took it, from an earlier
+/// unit, with no unit between making one of its label: the later unit
+/// takes unit `k`'s output instead, so the work stays in the tree. The
+/// output keeps the place the object had (`in [cuttingboard]`) when it
+/// names none, so the later unit takes it where it was. Dropping unit `k`
+/// lost the only step that does its work. Says what it did, or `None`.
+fn rewire_past_the_work(t: &mut TreeFile, k: usize, rc: RepairContext) -> Option<String> {
+    let model = rc.cx.model;
+    let m = crate::util::intern::normalize(&t.units[k].motion_node).into_owned();
+    let m = m.strip_suffix('*').unwrap_or(&m).to_string();
+    let u = &t.units[k];
+    if !model.knows_motion(&m)
+        || model.makes_products(&m)
+        || !crate::check::repair_noop::works_in_place(u)
+    {
+        return None;
+    }
+    for x in &u.input_nodes {
+        let key = object_key(x);
+        let label = phrase_key(&x.label);
+        let Some(maker) = t.units[..k]
+            .iter()
+            .rposition(|v| v.output_nodes.iter().any(|o| object_key(o) == key))
+        else {
+            continue;
+        };
+        if !x.ingredients.is_empty() {
+            continue;
+        }
+        let Some(at) = u
+            .output_nodes
+            .iter()
+            .position(|o| phrase_key(&o.label) == label)
+        else {
+            continue;
+        };
+        let mut o = u.output_nodes[at].clone();
+        if o.container.is_none() {
+            o.container.clone_from(&x.container);
+        }
+        let Some(i) = (k + 1..t.units.len())
+            .find(|&i| t.units[i].input_nodes.iter().any(|y| object_key(y) == key))
+        else {
+            continue;
+        };
+        let between = t.units[k + 1..i]
+            .iter()
+            .any(|w| w.output_nodes.iter().any(|y| phrase_key(&y.label) == label));
+        if between {
+            continue;
+        }
+        t.units[k].output_nodes[at] = o.clone();
+        for y in &mut t.units[i].input_nodes {
+            if object_key(y) == key {
+                *y = o.clone();
+            }
+        }
+        return Some(format!(
+            "unit {} takes {} from unit {} ({m}), the only step that does that work, instead of from unit {}",
+            i + 1,
+            describe(&o),
+            k + 1,
+            maker + 1
+        ));
     }
     None
 }

@@ -7,7 +7,8 @@
 //! product (a blend, a mix) stays when no other such unit changes anything
 //! (a blend that never blends is wrong, but the blend is still the step),
 //! and so does the only unit of a motion other than those the FOON moves
-//! things with (the salad's only toss).
+//! things with (the salad's only toss), or the only one of its motion that
+//! works on objects where they are (the remove of the avocado's stone).
 
 use crate::check::spelling::{object_key, phrase_key};
 use crate::check::tree::{TreeCheck, check};
@@ -24,6 +25,25 @@ pub fn changes_nothing(u: &ListedUnit) -> bool {
         && u.output_nodes.iter().all(|o| {
             let k = object_key(o);
             u.input_nodes.iter().any(|i| object_key(i) == k)
+        })
+}
+
+/// Whether `u` works on objects where they are rather than moving them: not
+/// a pick-and-place, no output a container holding something, and no
+/// output of an input's label in another place than that input (a remove
+/// of the avocado's stone, not a pour into the blender). Such a unit that
+/// changes nothing by the tree's words still does its work, so it stays.
+pub fn works_in_place(u: &ListedUnit) -> bool {
+    motion(u) != "pick-and-place"
+        && u.output_nodes.iter().all(|o| {
+            let label = phrase_key(&o.label);
+            o.ingredients.is_empty()
+                && (o.container.is_none()
+                    || u.input_nodes.iter().any(|i| {
+                        phrase_key(&i.label) == label
+                            && i.container.as_deref().map(phrase_key)
+                                == o.container.as_deref().map(phrase_key)
+                    }))
         })
 }
 
@@ -66,7 +86,7 @@ pub fn wire_around(t: &mut TreeFile, c: &mut TreeCheck, rc: RepairContext, fixes
         // salad's only toss), unless the motion is one the FOON moves
         // things with (a pour, a pick-and-place).
         let alone = t.units.iter().filter(|v| motion(v) == m).count() == 1;
-        if alone && !model.moves_things(&m) && !model.makes_products(&m) {
+        if alone && !model.makes_products(&m) && (!model.moves_things(&m) || works_in_place(u)) {
             continue;
         }
         if model.makes_products(&m) {

@@ -317,6 +317,9 @@ pub fn bridge_with_place(
             }
         }
     }
+    if let Some(why) = own_place_first(t, k, x, &there, &to, &renamed) {
+        return Some(why);
+    }
     insert(
         t,
         k,
@@ -330,6 +333,79 @@ pub fn bridge_with_place(
         "a new unit {} ({PLACE}) puts {} on the {to} before unit {} ({mk}), which works there: the FOON goes from a `{mj}` to a `{mk}` through a `{PLACE}`",
         k + 1,
         describe(x),
+        k + 2
+    ))
+}
+
+/// The tree itself places the object on `to` after unit `k` (the peel,
+/// then the tree's pick-and-place of the peeled beet onto the board): that
+/// placement moves before unit `k` and puts `x` there, and the units that
+/// took what it placed take unit `k`'s output instead. A new placement
+/// added here left the tree's own one a placement onto where the object
+/// already was. `renamed` pairs unit `k`'s outputs of the label as they
+/// were with what they are now, moved onto `to`. Says what it did, or
+/// `None` when the tree places no such object there.
+fn own_place_first(
+    t: &mut TreeFile,
+    k: usize,
+    x: &ObjectSpec,
+    there: &ObjectSpec,
+    to: &str,
+    renamed: &[(crate::check::spelling::ObjectKey, ObjectSpec)],
+) -> Option<String> {
+    let label = phrase_key(&x.label);
+    let to_key = squashed(to);
+    let (_, made) = renamed.first()?;
+    let made_key = object_key(made);
+    let p = (k + 1..t.units.len()).find(|&p| {
+        let u = &t.units[p];
+        motion(u) == PLACE
+            && u.input_nodes
+                .iter()
+                .any(|i| phrase_key(&i.label) == label && object_key(i) == made_key)
+            && u.output_nodes.iter().any(|o| {
+                phrase_key(&o.label) == label
+                    && o.container.as_deref().map(squashed).as_deref() == Some(to_key.as_str())
+            })
+    })?;
+    let placed: Vec<_> = t.units[p]
+        .output_nodes
+        .iter()
+        .filter(|o| phrase_key(&o.label) == label)
+        .map(object_key)
+        .collect();
+    let u = &mut t.units[p];
+    for i in &mut u.input_nodes {
+        if phrase_key(&i.label) == label {
+            *i = x.clone();
+        }
+    }
+    for o in &mut u.output_nodes {
+        if phrase_key(&o.label) == label {
+            *o = there.clone();
+        }
+    }
+    for v in &mut t.units[p + 1..] {
+        for i in &mut v.input_nodes {
+            if placed.contains(&object_key(i)) {
+                *i = made.clone();
+            }
+        }
+    }
+    let u = t.units.remove(p);
+    let l = t.lines.remove(p);
+    let d = t.defects.remove(p);
+    t.units.insert(k, u);
+    t.lines.insert(k, l);
+    t.defects.insert(k, d);
+    Some(format!(
+        "unit {} ({PLACE}), the tree's own placement on the {to}, moves before unit {} ({}) and puts {} there, where unit {} works; the later units take {} from unit {}",
+        p + 1,
+        k + 1,
+        t.units[k + 1].motion_node,
+        describe(x),
+        k + 2,
+        describe(made),
         k + 2
     ))
 }
