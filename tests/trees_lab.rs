@@ -755,7 +755,7 @@ fn the_trees_own_placement_on_the_board_goes_before_the_peel() {
     // left putting the beet where it is.
     let (_, r) = repaired("5/00cd17969f.json");
     let units = &r.tree.units;
-    let onto_board = |u: &&foon::format::unit_list::ListedUnit| {
+    let onto_board = |u: &&foon::formats::ListedUnit| {
         u.motion_node == "pick-and-place"
             && u.output_nodes
                 .iter()
