@@ -66,17 +66,7 @@ pub fn wire_around(t: &mut TreeFile, c: &mut TreeCheck, rc: RepairContext, fixes
         }
         if let Some(why) = hand_back_state(t, k, rc) {
             let d = check(t, rc.cx);
-            fixes.push(Fix {
-                unit: k,
-                line: t.lines.get(k).copied().unwrap_or(0),
-                kind: crate::check::tree::FaultKind::Transition,
-                fix: why,
-                reason: format!(
-                    "unit {} ({}) gives back each object as it took it",
-                    k + 1,
-                    t.units[k].motion_node
-                ),
-            });
+            fixes.push(handed_back(t, k, why));
             *c = d;
             continue;
         }
@@ -161,22 +151,27 @@ pub fn hand_back_states(
             continue;
         }
         if let Some(why) = hand_back_state(t, k, rc) {
-            fixes.push(Fix {
-                unit: k,
-                line: t.lines.get(k).copied().unwrap_or(0),
-                kind: crate::check::tree::FaultKind::Transition,
-                fix: why,
-                reason: format!(
-                    "unit {} ({}) gives back each object as it took it",
-                    k + 1,
-                    t.units[k].motion_node
-                ),
-            });
+            fixes.push(handed_back(t, k, why));
             changed = true;
         }
     }
     if changed {
         *c = check(t, rc.cx);
+    }
+}
+
+/// The fix that gave unit `k` back the state its motion makes.
+fn handed_back(t: &TreeFile, k: usize, why: String) -> Fix {
+    Fix {
+        unit: k,
+        line: t.lines.get(k).copied().unwrap_or(0),
+        kind: crate::check::tree::FaultKind::Transition,
+        fix: why,
+        reason: format!(
+            "unit {} ({}) gives back each object as it took it",
+            k + 1,
+            t.units[k].motion_node
+        ),
     }
 }
 

@@ -6,7 +6,7 @@
 //! the move becomes a step, as a cook does it.
 
 use crate::check::describe::brief as describe;
-use crate::check::spelling::{object_key, phrase_key};
+use crate::check::spelling::{ObjectKey, object_key, phrase_key};
 use crate::check::transitions::TransitionModel;
 use crate::format::unit_list::ListedUnit;
 use crate::load::TreeFile;
@@ -23,6 +23,25 @@ fn motion(u: &ListedUnit) -> String {
 
 /// Letters and digits only, lower case: `cuttingboard` and `cutting board`
 /// are one place.
+/// The last unit before `k` that makes the object of `key`, when the
+/// FOON's motions allow a pick-and-place between it and unit `k`; with
+/// the two units' motions.
+fn made_before_with_place_between(
+    t: &TreeFile,
+    k: usize,
+    key: &ObjectKey,
+    model: &TransitionModel,
+) -> Option<(usize, String, String)> {
+    let j = (0..k).rev().find(|&j| {
+        t.units[j]
+            .output_nodes
+            .iter()
+            .any(|o| object_key(o) == *key)
+    })?;
+    let (mj, mk) = (motion(&t.units[j]), motion(&t.units[k]));
+    (model.follows(&mj, PLACE) && model.follows(PLACE, &mk)).then_some((j, mj, mk))
+}
+
 fn squashed(s: &str) -> String {
     s.chars()
         .filter(|c| c.is_alphanumeric())
@@ -49,13 +68,7 @@ pub fn unfold_made_move(
     model: &TransitionModel,
 ) -> Option<String> {
     let key = object_key(x);
-    let j = (0..k)
-        .rev()
-        .find(|&j| t.units[j].output_nodes.iter().any(|o| object_key(o) == key))?;
-    let (mj, mk) = (motion(&t.units[j]), motion(&t.units[k]));
-    if !model.follows(&mj, PLACE) || !model.follows(PLACE, &mk) {
-        return None;
-    }
+    let (j, mj, mk) = made_before_with_place_between(t, k, &key, model)?;
     let uj = &t.units[j];
     let moved = uj
         .output_nodes
@@ -254,15 +267,8 @@ pub fn bridge_with_place(
     model: &TransitionModel,
 ) -> Option<String> {
     let key = object_key(x);
-    let j = (0..k)
-        .rev()
-        .find(|&j| t.units[j].output_nodes.iter().any(|o| object_key(o) == key))?;
-    let (mj, mk) = (motion(&t.units[j]), motion(&t.units[k]));
-    if !model.follows(&mj, PLACE)
-        || !model.follows(PLACE, &mk)
-        || model.mostly_moves(&mk)
-        || crate::check::repair_noop::changes_nothing(&t.units[k])
-    {
+    let (_, mj, mk) = made_before_with_place_between(t, k, &key, model)?;
+    if model.mostly_moves(&mk) || crate::check::repair_noop::changes_nothing(&t.units[k]) {
         return None;
     }
     let to = model.works_in(&mk)?.to_string();

@@ -196,7 +196,7 @@ pub enum Implausible {
         /// its own changes count).
         label_seen: bool,
         /// The states the motion gives (this label's when seen), most
-        /// frequent first, at most [`NEAREST`].
+        /// frequent first, at most `NEAREST`.
         motion_gives: Vec<String>,
         /// The motions that give the state, most frequent first.
         made_by: Vec<String>,
