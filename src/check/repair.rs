@@ -1030,7 +1030,8 @@ fn feeders(t: &TreeFile, k: usize, m: usize) -> Option<Vec<usize>> {
     Some(chain)
 }
 
-fn move_unit(t: &mut TreeFile, from: usize, to: usize) {
+/// Moves unit `from` to place `to`, with its line and defects.
+pub(crate) fn move_unit(t: &mut TreeFile, from: usize, to: usize) {
     let u = t.units.remove(from);
     let l = t.lines.remove(from);
     let d = t.defects.remove(from);

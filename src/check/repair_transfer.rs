@@ -398,12 +398,7 @@ fn own_place_first(
             }
         }
     }
-    let u = t.units.remove(p);
-    let l = t.lines.remove(p);
-    let d = t.defects.remove(p);
-    t.units.insert(k, u);
-    t.lines.insert(k, l);
-    t.defects.insert(k, d);
+    crate::check::repair::move_unit(t, p, k);
     Some(format!(
         "unit {} ({PLACE}), the tree's own placement on the {to}, moves before unit {} ({}) and puts {} there, where unit {} works; the later units take {} from unit {}",
         p + 1,
