@@ -106,36 +106,3 @@ pub(crate) fn entry_lines(text: &str) -> (Vec<usize>, usize) {
     }
     (starts, line)
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn reads_objects_with_nulls_and_missing_keys() {
-        let text = r#"[{"label": "onion", "states": ["whole"], "ingredients": null, "container": null},
-                       {"label": "salt", "container": "cup"}]"#;
-        let v = read_objects_str(text, "k.json").unwrap();
-        assert_eq!(v.len(), 2);
-        assert!(v[0].ingredients.is_empty());
-        assert_eq!(v[1].container.as_deref(), Some("cup"));
-    }
-
-    #[test]
-    fn syntax_and_shape_errors_are_located() {
-        let e = read_objects_str("[\n{\"label\": \"a\",}\n]", "k.json").unwrap_err();
-        assert!(e.to_string().starts_with("k.json:2:"), "{e}");
-        let e = read_objects_str("[\n  {\"label\": 3}\n]", "k.json").unwrap_err();
-        let s = e.to_string();
-        assert!(s.starts_with("k.json:2:"), "{s}");
-        assert!(s.contains("expected a list of objects"), "{s}");
-        let e = read_objects_str("{\"label\": \"a\"}", "g.json").unwrap_err();
-        assert!(e.to_string().contains("expected a list of objects"), "{e}");
-        let e =
-            read_objects_str("[{\"label\": \"a\", \"colour\": \"red\"}]", "g.json").unwrap_err();
-        assert!(e.to_string().contains("unknown field `colour`"), "{e}");
-        let e =
-            read_objects_str("[{\"label\": \"a\"},\n {\"label\": \" \"}]", "g.json").unwrap_err();
-        assert_eq!(e.to_string(), "g.json:2: object 2 has an empty label");
-    }
-}

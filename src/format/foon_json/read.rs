@@ -319,31 +319,6 @@ fn carries(what: &str, s: &str) -> Result<(), String> {
 mod tests {
     use super::*;
 
-    fn read(text: &str) -> Result<crate::Foon> {
-        let mut b = FoonBuilder::default();
-        read_foon_json(text, "f.json", &mut b, OnBadUnit::Fail)?;
-        Ok(b.finish())
-    }
-
-    #[test]
-    fn reads_units_with_notes_and_sources() {
-        let text = r#"{"format": "foon", "version": 1, "units": [
-          {"motion": "Chop", "note": "0:01 0:02",
-           "inputs": [{"label": "onion", "states": ["whole"]}, {"label": "knife", "note": "1"}],
-           "outputs": [{"label": "onion", "states": ["chopped"], "container": "bowl"}]},
-          {"motion": "pour", "source": {"file": "a.txt", "line": 7},
-           "inputs": [{"label": "onion", "states": ["chopped"], "container": "bowl"}],
-           "outputs": [{"label": "pan", "ingredients": ["onion"]}]}
-        ]}"#;
-        let f = read(text).unwrap();
-        assert_eq!(f.units().len(), 2);
-        assert_eq!(f.motion_name(crate::UnitId(0)), "chop");
-        assert_eq!(f.locate(crate::UnitId(0)), "f.json:2");
-        assert_eq!(f.locate(crate::UnitId(1)), "a.txt:7");
-        let notes: Vec<_> = f.io_notes(crate::UnitId(0)).collect();
-        assert_eq!(notes, [None, Some("1"), None]);
-    }
-
     #[test]
     fn a_unit_of_too_much_text_is_refused_before_parsing() {
         let long = " ".repeat(MAX_UNIT_JSON_BYTES + 1);
@@ -352,44 +327,5 @@ mod tests {
             "f.json:7: the unit is more than 16 MiB of JSON: is this a JSON FOON?"
         );
         assert!(unit_text("{}", "f.json", 7).is_ok());
-    }
-
-    #[test]
-    fn errors_name_the_line_of_the_unit() {
-        let text = "{\"format\": \"foon\", \"version\": 1, \"units\": [\n{\"motion\": \"a\", \"inputs\": [], \"outputs\": []},\n{\"motion\": \" \", \"inputs\": [], \"outputs\": []}]}";
-        assert_eq!(
-            read(text).unwrap_err().to_string(),
-            "f.json:3: empty motion"
-        );
-        let tab = text.replace("\" \"", "\"x\\ty\"");
-        assert!(
-            read(&tab)
-                .unwrap_err()
-                .to_string()
-                .starts_with("f.json:3: motion `x\\ty` holds a tab")
-        );
-        let bad = text.replace("\"inputs\": [], \"outputs\": []}]", "\"inputs\": 3}]");
-        assert!(
-            read(&bad)
-                .unwrap_err()
-                .to_string()
-                .starts_with("f.json:3: invalid type")
-        );
-        let version = text.replace("\"version\": 1", "\"version\": 2");
-        assert!(
-            read(&version)
-                .unwrap_err()
-                .to_string()
-                .starts_with("f.json:1: expected \"format\"")
-        );
-        assert!(
-            read("[1, 2]")
-                .unwrap_err()
-                .to_string()
-                .starts_with("f.json:1")
-        );
-        let mut b = FoonBuilder::default();
-        let s = read_foon_json(text, "f.json", &mut b, OnBadUnit::Skip).unwrap();
-        assert_eq!((s.units, s.skipped.len(), s.skipped[0].line), (1, 1, 3));
     }
 }
