@@ -188,3 +188,27 @@ fn docs_cli_md_holds_the_table_of_the_commands() {
         "docs/cli.md's table differs from the commands; the table they have:\n{want}"
     );
 }
+
+/// Each algorithm's name (the `--algorithm` value) and family (moved from
+/// the unit test of `src/search/registry.rs`).
+#[test]
+fn each_variant_has_its_own_entry() {
+    let expected = [
+        (foon::Algorithm::Ids, "ids", "DepthFirst"),
+        (foon::Algorithm::GbfsSuccess, "gbfs-success", "Greedy"),
+        (foon::Algorithm::GbfsInputs, "gbfs-inputs", "Greedy"),
+        (foon::Algorithm::Optimal, "optimal", "Exact(Units)"),
+        (
+            foon::Algorithm::MaxSuccess,
+            "max-success",
+            "Exact(Probability)",
+        ),
+        (foon::Algorithm::MinCost, "min-cost", "Exact(UserCost)"),
+    ];
+    assert_eq!(foon::Algorithm::all().len(), expected.len());
+    for (a, name, family) in expected {
+        assert_eq!(a.name(), name);
+        assert_eq!(format!("{:?}", a.spec().family), family);
+        assert_eq!(name.parse::<foon::Algorithm>(), Ok(a));
+    }
+}

@@ -140,3 +140,94 @@ fn no_simple_tie_rule_reproduces_heuristic_1() {
     assert_eq!(columns[0].1, [10, 35, 7, 3, 1, 39, 45]);
     assert_eq!(columns[1].1, [15, 32, 7, 3, 1, 41, 19]);
 }
+
+/// The one walk of `paper::ids` against the paper's passes run one by one
+/// (moved from the unit tests of `src/search/paper/ids.rs`).
+mod one_walk {
+    use foon::formats::{SuccessRates, Utensils, read_foon_str};
+    use foon::paper::ids::retrieve;
+    use foon::{ObjId, Problem, UnitId};
+    use std::collections::{HashMap, HashSet};
+
+    /// One depth-limited pass of the paper's search; `cut` says whether
+    /// some object that needed a unit lay at the bound.
+    fn bounded(p: &Problem, goal: ObjId, bound: u32) -> (Vec<UnitId>, bool) {
+        // Shallowest depth at which each object was met: meeting it again
+        // shallower re-opens it, since more lies within the bound from there.
+        let mut depth: HashMap<ObjId, u32> = HashMap::new();
+        let mut taken: HashSet<UnitId> = HashSet::new();
+        let mut units = Vec::new();
+        let mut cut = false;
+        let mut stack = vec![(goal, 0u32)];
+        while let Some((o, d)) = stack.pop() {
+            match depth.get(&o) {
+                Some(&seen) if seen <= d => continue,
+                _ => {
+                    depth.insert(o, d);
+                }
+            }
+            if p.in_kitchen(o) {
+                continue;
+            }
+            let Some(&u) = p.foon.producers(o).first() else {
+                continue;
+            };
+            if d == bound {
+                cut = true;
+                continue;
+            }
+            if taken.insert(u) {
+                units.push(u);
+            }
+            stack.extend(p.required(u).iter().rev().map(|&i| (i, d + 1)));
+        }
+        (units, cut)
+    }
+
+    /// The paper's search as written: bounds 0, 1, 2, ... in turn.
+    fn one_by_one(p: &Problem, goal: ObjId) -> (Vec<UnitId>, u32) {
+        let mut bound = 0;
+        loop {
+            let (units, cut) = bounded(p, goal, bound);
+            if !cut {
+                return (units, bound);
+            }
+            bound += 1;
+        }
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::test_runner::Config::with_cases(1024))]
+        /// On random small FOONs (cycles, shared objects, units that need
+        /// their own outputs, objects met again shallower), the one walk
+        /// returns what the paper's passes, run one by one, return: the same
+        /// units in the same order, and the same bound, for every object as
+        /// goal.
+        #[test]
+        fn one_walk_is_the_passes_one_by_one(
+            units in proptest::collection::vec(
+                (proptest::collection::vec(0u8..16, 1..4), proptest::collection::vec(0u8..16, 1..3)),
+                1..40,
+            ),
+            kitchen in proptest::collection::vec(0u8..16, 0..4),
+        ) {
+            let mut text = String::new();
+            for (ins, outs) in &units {
+                for i in ins { text.push_str(&format!("O\to{i}\nS\ts\n")); }
+                text.push_str("M\tm\n");
+                for o in outs { text.push_str(&format!("O\to{o}\nS\ts\n")); }
+                text.push_str("//\n");
+            }
+            let foon = read_foon_str(&text, "t.txt").unwrap();
+            let kitchen: Vec<_> = kitchen
+                .iter()
+                .map(|k| foon::ObjectSpec { label: format!("o{k}"), states: vec!["s".into()], ..Default::default() })
+                .collect();
+            let p = Problem::new(foon, &kitchen, &Utensils::default(), &SuccessRates::default());
+            for g in 0..p.foon.objects().len() as u32 {
+                let (tree, bound) = retrieve(&p, ObjId(g));
+                proptest::prop_assert_eq!((tree.units, bound), one_by_one(&p, ObjId(g)));
+            }
+        }
+    }
+}

@@ -258,3 +258,62 @@ fn written_trees_read_back_to_the_same_units() {
         assert_eq!(d(&back, back.outputs(u)), d(&p.foon, p.foon.outputs(u)));
     }
 }
+
+const POUR: &str = "O\tbowl\nS\tcontains\t{onion}\nO\tonion\nS\tchopped\nS\tin\t[bowl]\nO\tpan\nM\tpour\nO\tpan\nS\tcontains\t{onion}\n";
+
+// The problem's tables: moved from the unit tests of `src/model/problem.rs`.
+
+#[test]
+fn utensil_holding_its_one_ingredient_is_not_required() {
+    let p = problem(POUR, "[]", "", "bowl\n");
+    let req: Vec<String> = p
+        .required(UnitId(0))
+        .iter()
+        .map(|&o| p.foon.describe(o))
+        .collect();
+    assert_eq!(req, ["onion (chopped; in [bowl])", "pan"]);
+    assert_eq!(p.consumers(p.required(UnitId(0))[0]), &[UnitId(0)]);
+}
+
+#[test]
+fn the_rule_needs_the_label_to_be_a_utensil() {
+    let p = problem(POUR, "[]", "", "cup\n");
+    assert_eq!(p.required(UnitId(0)).len(), 3);
+}
+
+#[test]
+fn the_rule_needs_exactly_one_ingredient_in_that_same_utensil() {
+    let two = POUR.replace("{onion}\nO\tonion", "{onion,salt}\nO\tonion");
+    assert_eq!(problem(&two, "[]", "", "bowl").required(UnitId(0)).len(), 3);
+    let elsewhere = POUR.replace("[bowl]", "[cup]");
+    assert_eq!(
+        problem(&elsewhere, "[]", "", "bowl")
+            .required(UnitId(0))
+            .len(),
+        3
+    );
+}
+
+#[test]
+fn kitchen_matches_whole_identity_in_any_order() {
+    let text = "O\tbowl\nS\tclean\nS\tdry\nO\tsalt\nS\tin\t[cup]\nM\tpour\nO\tbowl\nS\tcontains\t{salt,pepper}\n";
+    let kitchen = r#"[{"label":"Bowl","states":["dry","clean"],"ingredients":[],"container":null},
+        {"label":"salt","states":[],"ingredients":null,"container":"bowl"},
+        {"label":"bowl","states":[],"ingredients":["pepper","salt"],"container":null}]"#;
+    let p = problem(text, kitchen, "", "");
+    let ids: Vec<bool> = (0..3).map(|i| p.in_kitchen(ObjId(i))).collect();
+    assert_eq!(ids, [true, false, true], "salt is in a cup, not a bowl");
+    assert_eq!(p.kitchen_not_in_foon(), 1);
+}
+
+#[test]
+fn unknown_motions_get_even_odds_and_are_listed_once() {
+    let p = problem(
+        "O\ta\nM\tzap\nO\tb\nS\tx\n//\nO\tb\nS\tx\nM\tzap\nO\tc\nS\ty\n",
+        "[]",
+        "",
+        "",
+    );
+    assert_eq!(p.unknown_motions(), ["zap"]);
+    assert_eq!(p.success(UnitId(1)), foon::UNKNOWN_MOTION_RATE);
+}

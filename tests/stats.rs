@@ -95,3 +95,44 @@ fn the_shared_foon_in_numbers() {
     assert_eq!(v["objects"], d.problem.foon.objects().len());
     assert_eq!(v["top_objects"].as_array().unwrap().len(), 10);
 }
+
+/// The library's counts (moved from the unit test of
+/// `src/authoring/stats.rs`).
+#[test]
+fn counts_and_rankings() {
+    let text = "O\tonion\nS\twhole\nO\tknife\nM\tchop\nO\tonion\nS\tchopped\nO\tknife\n//\n\
+                O\tonion\nS\twhole\nO\tknife\nM\tslice\nO\tonion\nS\tchopped\nO\tknife\n//\n\
+                O\tonion\nS\tchopped\nM\tfry\nO\tonion\nS\tfried\nS\tchopped\n//\n\
+                O\tonion\nS\tchopped\nM\tfry\nO\tonion\nS\tchopped\nS\tfried\n";
+    let input = foon::Input::text("t.txt", text);
+    let (s, _) = foon::stats(&[input], 2, foon::ReadOptions::default()).unwrap();
+    assert_eq!((s.units_read, s.units, s.duplicates), (4, 3, 1));
+    assert_eq!((s.objects, s.labels, s.motions, s.states), (4, 2, 3, 3));
+    macro_rules! c {
+        ($v:expr) => {
+            $v.iter()
+                .map(|c| (c.name.clone(), c.count))
+                .collect::<Vec<(String, usize)>>()
+        };
+    }
+    assert_eq!(
+        c!(s.top_objects),
+        [("onion (chopped)".into(), 3), ("onion (whole)".into(), 2)]
+    );
+    assert_eq!(c!(s.top_motions), [("chop".into(), 1), ("slice".into(), 1)]);
+    assert_eq!(
+        c!(s.top_states),
+        [("chopped".into(), 2), ("whole".into(), 1)]
+    );
+    assert_eq!(
+        c!(s.most_producers),
+        [
+            ("onion (chopped)".into(), 2),
+            ("onion (fried, chopped)".into(), 1)
+        ]
+    );
+    assert_eq!(
+        c!(s.most_consumers),
+        [("onion (whole)".into(), 2), ("knife".into(), 2)]
+    );
+}

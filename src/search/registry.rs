@@ -111,26 +111,3 @@ pub const STANDARD: [Spec; 6] = [
         family: Family::Exact(Objective::UserCost),
     },
 ];
-
-#[cfg(test)]
-mod tests {
-    use crate::Algorithm;
-
-    #[test]
-    fn each_variant_has_its_own_entry() {
-        let expected = [
-            (Algorithm::Ids, "ids", "DepthFirst"),
-            (Algorithm::GbfsSuccess, "gbfs-success", "Greedy"),
-            (Algorithm::GbfsInputs, "gbfs-inputs", "Greedy"),
-            (Algorithm::Optimal, "optimal", "Exact(Units)"),
-            (Algorithm::MaxSuccess, "max-success", "Exact(Probability)"),
-            (Algorithm::MinCost, "min-cost", "Exact(UserCost)"),
-        ];
-        assert_eq!(Algorithm::all().len(), expected.len());
-        for (a, name, family) in expected {
-            assert_eq!(a.name(), name);
-            assert_eq!(format!("{:?}", a.spec().family), family);
-            assert_eq!(name.parse::<Algorithm>(), Ok(a));
-        }
-    }
-}
