@@ -371,11 +371,6 @@ impl FoonBuilder {
         self.identity
     }
 
-    /// How many source files have been registered.
-    pub fn source_count(&self) -> u32 {
-        self.sources.len() as u32
-    }
-
     /// Registers a source file name and returns its index, the
     /// `Origin::source` of units read from it.
     pub fn add_source(&mut self, name: &str) -> u32 {
