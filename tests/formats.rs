@@ -2,8 +2,8 @@
 //! located errors, the line and unit limits, skipped units), JSON FOONs,
 //! kitchens and the motion, cost and utensil lists. Moved from the unit
 //! tests of `src/format/foon_text/read.rs`, `src/format/foon_json/read.rs`
-//! (but the unit-size check, which stays there), `src/format/objects.rs`
-//! and `src/format/lists.rs`.
+//! (but the unit-size check, which stays there), `src/format/lab_json.rs`,
+//! `src/format/objects.rs` and `src/format/lists.rs`.
 
 use foon::formats::{
     OnBadUnit, read_costs_str, read_foon, read_foon_json, read_foon_str, read_foon_with,
@@ -474,5 +474,87 @@ mod objects {
         let e =
             read_objects_str("[{\"label\": \"a\"},\n {\"label\": \" \"}]", "g.json").unwrap_err();
         assert_eq!(e.to_string(), "g.json:2: object 2 has an empty label");
+    }
+}
+
+/// The lab's JSON form (FOON_API's), read through `read_foon_json`.
+mod lab_json {
+    use super::*;
+    use foon::formats::{foon_text::write_units, lab_json::write_lab_json};
+    use serde_json::{Value, json};
+
+    /// One unit as FOON_API writes it with a performer on the motion.
+    const DOC: &str = r#"{
+       "functional_units": [
+              {
+                     "input_nodes": [
+                            {"object_id": 1, "object_label": "Onion", "object_states": [{"state_id": 2, "state_label": "whole"}],
+                             "ingredients": [], "object_in_motion": "1", "has_portions": "False"}
+                     ],
+                     "motion_node": {"motion_id": 5, "motion_label": "chop", "start_time": "0:05", "end_time": "0:08",
+                                     "robot_type": "Human", "weight_success": 1.0},
+                     "output_nodes": [
+                            {"object_id": 1, "object_label": "onion", "object_states": [{"state_id": 6, "state_label": "chopped"}],
+                             "ingredients": [], "object_in_motion": "1"}
+                     ]
+              }
+       ]
+}"#;
+
+    fn read(text: &str) -> Result<Foon> {
+        let mut b = FoonBuilder::default();
+        read_foon_json(text, "api.json", &mut b, OnBadUnit::Fail)?;
+        Ok(b.finish())
+    }
+
+    #[test]
+    fn the_performer_and_its_rate_are_kept_on_the_motion_and_written_back() {
+        let f = read(DOC).unwrap();
+        let note = f.unit(UnitId(0)).note.as_deref().unwrap();
+        // That the note's pair is read as a human rate of 1.0: the test of
+        // `note_rates` in src/model/rates.rs, on this very note.
+        assert_eq!(note, "0:05\t0:08\tHuman\t1.0");
+        let mut text = String::new();
+        write_units(&f, &[UnitId(0)], &mut text);
+        assert!(text.contains("M\tchop\t0:05\t0:08\tHuman\t1.0\n"), "{text}");
+        let mut json = String::new();
+        write_lab_json(&f, &mut json);
+        let doc: Value = serde_json::from_str(&json).unwrap();
+        let motion = &doc["functional_units"][0]["motion_node"];
+        assert_eq!(
+            (
+                &motion["start_time"],
+                &motion["end_time"],
+                &motion["robot_type"],
+                &motion["weight_success"]
+            ),
+            (&json!("0:05"), &json!("0:08"), &json!("Human"), &json!(1.0))
+        );
+        // Read back, the same note.
+        let again = read(&json).unwrap();
+        assert_eq!(again.unit(UnitId(0)).note.as_deref(), Some(note));
+    }
+
+    #[test]
+    fn a_unit_without_a_performer_has_none_written() {
+        let plain = DOC.replace(",\n                                     \"robot_type\": \"Human\", \"weight_success\": 1.0", "");
+        let f = read(&plain).unwrap();
+        assert_eq!(f.unit(UnitId(0)).note.as_deref(), Some("0:05\t0:08"));
+        let mut json = String::new();
+        write_lab_json(&f, &mut json);
+        assert!(
+            !json.contains("robot_type") && !json.contains("weight_success"),
+            "{json}"
+        );
+    }
+
+    #[test]
+    fn a_performer_with_a_tab_is_refused() {
+        let bad = DOC.replace("\"Human\"", "\"Hu\\tman\"");
+        let e = read(&bad).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "api.json:1: functional unit 1: a time, performer or rate holds a tab or line break, which a motion line cannot carry"
+        );
     }
 }
