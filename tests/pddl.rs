@@ -307,3 +307,88 @@ fn shared_goals_export_the_relevant_units() {
         assert_mapping_comments(p, &domain);
     }
 }
+
+// The tasks and plans of the example FOON (moved from the unit tests of
+// `src/format/pddl/write.rs` and `plan.rs`).
+
+fn goal(data: &Dataset, label: &str) -> foon::ObjId {
+    data.goal(&Goal::from(label)).unwrap().0
+}
+
+#[test]
+fn lemonade_has_its_units_and_the_utensil_rule() {
+    let data = Dataset::example();
+    let p = &data.problem;
+    let t = data.pddl(goal(&data, "lemonade"), Form::DeleteFree);
+    let motions: Vec<&str> = t.units().iter().map(|&u| p.foon.motion_name(u)).collect();
+    assert_eq!(motions, ["cut in half", "squeeze", "pour", "stir"]);
+    let d = t.domain();
+    // The glass holding the juice is not required (utensil rule).
+    assert!(!d.contains("(glass-with-lemon-juice)"), "{d}");
+    assert!(d.contains("(lemon-juice-in-glass)"), "{d}");
+    assert!(!d.contains("(not "), "delete-free: {d}");
+}
+
+#[test]
+fn consume_deletes_what_a_unit_changes_but_not_its_tools() {
+    let data = Dataset::example();
+    let t = data.pddl(goal(&data, "lemonade"), Form::Consume);
+    let d = t.domain();
+    let cut = d
+        .lines()
+        .skip_while(|l| !l.contains("(:action fu-") || !l.contains("cut-in-half"))
+        .nth(3)
+        .unwrap();
+    assert!(cut.contains("(not (lemon-whole))"), "{cut}");
+    assert!(!cut.contains("(not (knife))"), "{cut}");
+}
+
+#[test]
+fn an_unreachable_goal_still_gets_its_units() {
+    let data = Dataset::example();
+    let p = &data.problem;
+    let t = data.pddl(goal(&data, "pancake"), Form::DeleteFree);
+    let motions: Vec<&str> = t.units().iter().map(|&u| p.foon.motion_name(u)).collect();
+    assert!(motions.contains(&"pour and spread"), "{motions:?}");
+    assert_eq!(motions.iter().filter(|m| **m == "pour").count(), 4);
+}
+
+/// A plan's steps as `check --plan` reads them, through
+/// `Dataset::check_plan` (moved from the unit tests of
+/// `src/format/pddl/plan.rs`).
+fn plan_steps(data: &Dataset, text: &str, name: &str) -> foon::Result<Vec<(usize, UnitId)>> {
+    let report = data.check_plan(goal(data, "lemonade"), &foon::Input::text(name, text))?;
+    Ok(report.steps.iter().map(|s| (s.line, s.unit)).collect())
+}
+
+#[test]
+fn reads_fast_downward_plans_and_the_common_variants() {
+    let data = Dataset::example();
+    let p = &data.problem;
+    let a = action_name(p, UnitId(0));
+    let b = action_name(p, UnitId(1));
+    let text = format!("; a comment\n({a} )\n\n0: ({b}) [1]\n; cost = 2 (unit cost)\n");
+    let steps = plan_steps(&data, &text, "plan").unwrap();
+    assert_eq!(steps, [(2, UnitId(0)), (4, UnitId(1))]);
+}
+
+#[test]
+fn bad_plan_lines_are_located() {
+    let data = Dataset::example();
+    let p = &data.problem;
+    let a = action_name(p, UnitId(0));
+    for (text, what) in [
+        (format!("({a})\nchop onion\n"), "parentheses"),
+        (format!("({a})\n(fu-x-chop)\n"), "fu-<unit id>"),
+        (format!("({a})\n(fu-999-chop)\n"), "has 19 units"),
+        (format!("({a})\n(fu-1-chop-onion)\n"), "another FOON"),
+        (format!("({a})\n({a} knife)\n"), "arguments"),
+        (format!("({a})\n()\n"), "empty"),
+    ] {
+        let e = plan_steps(&data, &text, "sas_plan")
+            .unwrap_err()
+            .to_string();
+        assert!(e.starts_with("sas_plan:2: "), "{e}");
+        assert!(e.contains(what), "{what}: {e}");
+    }
+}

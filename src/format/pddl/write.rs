@@ -352,51 +352,6 @@ mod tests {
     use super::*;
     use crate::Dataset;
 
-    fn goal(data: &Dataset, label: &str) -> ObjId {
-        crate::model::goal::resolve(&data.problem, &data.goals, label)
-            .unwrap()
-            .0
-    }
-
-    #[test]
-    fn lemonade_has_its_units_and_the_utensil_rule() {
-        let data = Dataset::example();
-        let p = &data.problem;
-        let t = PddlTask::build(p, goal(&data, "lemonade"), Form::DeleteFree);
-        let motions: Vec<&str> = t.units().iter().map(|&u| p.foon.motion_name(u)).collect();
-        assert_eq!(motions, ["cut in half", "squeeze", "pour", "stir"]);
-        let d = t.domain();
-        // The glass holding the juice is not required (utensil rule).
-        assert!(!d.contains("(glass-with-lemon-juice)"), "{d}");
-        assert!(d.contains("(lemon-juice-in-glass)"), "{d}");
-        assert!(!d.contains("(not "), "delete-free: {d}");
-    }
-
-    #[test]
-    fn consume_deletes_what_a_unit_changes_but_not_its_tools() {
-        let data = Dataset::example();
-        let p = &data.problem;
-        let t = PddlTask::build(p, goal(&data, "lemonade"), Form::Consume);
-        let d = t.domain();
-        let cut = d
-            .lines()
-            .skip_while(|l| !l.contains("(:action fu-") || !l.contains("cut-in-half"))
-            .nth(3)
-            .unwrap();
-        assert!(cut.contains("(not (lemon-whole))"), "{cut}");
-        assert!(!cut.contains("(not (knife))"), "{cut}");
-    }
-
-    #[test]
-    fn an_unreachable_goal_still_gets_its_units() {
-        let data = Dataset::example();
-        let p = &data.problem;
-        let t = PddlTask::build(p, goal(&data, "pancake"), Form::DeleteFree);
-        let motions: Vec<&str> = t.units().iter().map(|&u| p.foon.motion_name(u)).collect();
-        assert!(motions.contains(&"pour and spread"), "{motions:?}");
-        assert_eq!(motions.iter().filter(|m| **m == "pour").count(), 4);
-    }
-
     /// Moved from `tests/pddl.rs` (`shared_goals_export_the_relevant_units`,
     /// whose end-to-end part stays there): every shared goal's delete-free
     /// export has exactly the units the exact search's own relevance
