@@ -233,3 +233,43 @@ fn paper_rows(d: &foon::Dataset, goals: &[foon::ObjectSpec]) -> Vec<foon::Row> {
     .unwrap()
     .rows
 }
+
+/// The units a picture draws: `--units START-END` (moved from the unit
+/// tests of `src/model/select.rs`, through `Dataset::select`).
+#[test]
+fn ranges_are_inclusive_and_checked() {
+    let d = foon::Dataset::example();
+    let range = |r: &str| d.select(&foon::Selection::Range(r.into()));
+    assert_eq!(
+        range("2-4").unwrap(),
+        [foon::UnitId(2), foon::UnitId(3), foon::UnitId(4)]
+    );
+    assert_eq!(range("1").unwrap(), [foon::UnitId(1)]);
+    assert!(range("4-2").is_err());
+    assert!(range("0-100000").is_err());
+    assert!(range("x").is_err());
+}
+
+/// `--around LABEL --radius N` (moved from the unit tests of
+/// `src/model/select.rs`).
+#[test]
+fn around_grows_with_the_radius() {
+    let d = foon::Dataset::example();
+    let f = &d.problem.foon;
+    let around = |label: &str, radius| {
+        d.select(&foon::Selection::Around {
+            label: label.into(),
+            radius,
+        })
+    };
+    let one = around("Lemon", 1).unwrap();
+    assert!(!one.is_empty());
+    for &u in &one {
+        let label = |o: &foon::ObjId| f.names.resolve(f.object(*o).label()) == "lemon";
+        assert!(f.inputs(u).iter().chain(f.outputs(u)).any(label));
+    }
+    let two = around("lemon", 2).unwrap();
+    assert!(two.len() > one.len());
+    assert!(one.iter().all(|u| two.contains(u)));
+    assert!(around("unicorn", 1).is_err());
+}
