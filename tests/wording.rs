@@ -698,3 +698,24 @@ fn control_characters_in_labels_do_not_reach_the_terminal() {
         assert!(all.contains("\\x07"), "{args:?}: {all:?}");
     }
 }
+
+/// The note on standard error when a tree was judged against the embedded
+/// example (moved from the unit test of `src/emit/reference.rs`).
+#[test]
+fn only_the_example_lacking_labels_is_named() {
+    let mut r = foon::Reference {
+        foon: "the embedded example".into(),
+        example: true,
+        labels: 3,
+        unknown: vec!["beet".into(), "vinegar".into()],
+    };
+    assert_eq!(
+        foon::print::reference::warning(&r, "the tree").unwrap(),
+        "note: the tree judged against the embedded example (examples/kitchen/foon.txt, a few dishes), which has no object of 2 of the 3 labels named (beet, vinegar); give --data DIR or --foon FILE to judge against another FOON"
+    );
+    r.example = false;
+    assert_eq!(foon::print::reference::warning(&r, "the tree"), None);
+    r.example = true;
+    r.unknown.clear();
+    assert_eq!(foon::print::reference::warning(&r, "the tree"), None);
+}

@@ -19,27 +19,3 @@ pub fn warning(r: &Reference, what: &str) -> Option<String> {
         readable::bounded(&r.unknown, readable::LIST_MAX, ", ")
     ))
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn only_the_example_lacking_labels_is_named() {
-        let mut r = Reference {
-            foon: "the embedded example".into(),
-            example: true,
-            labels: 3,
-            unknown: vec!["beet".into(), "vinegar".into()],
-        };
-        assert_eq!(
-            warning(&r, "the tree").unwrap(),
-            "note: the tree judged against the embedded example (examples/kitchen/foon.txt, a few dishes), which has no object of 2 of the 3 labels named (beet, vinegar); give --data DIR or --foon FILE to judge against another FOON"
-        );
-        r.example = false;
-        assert_eq!(warning(&r, "the tree"), None);
-        r.example = true;
-        r.unknown.clear();
-        assert_eq!(warning(&r, "the tree"), None);
-    }
-}
