@@ -1,5 +1,6 @@
 //! The error catalogue (docs/errors.md), case by case: each input, the exact
-//! message on stderr and the exit status, through the real binary.
+//! message on stderr and the exit status, through the real binary; at the
+//! end, the memory limit's messages from the library.
 
 use std::path::Path;
 use std::process::{Command, Output};
@@ -720,4 +721,42 @@ fn an_interrupted_experiment_exits_130_and_leaves_no_partial_file() {
             assert!(!name.starts_with('.'), "temporary file left: {name}");
         }
     }
+}
+
+// The memory limit's own messages, from the library (moved from the unit
+// tests of `src/util/limits.rs`).
+
+#[test]
+fn a_file_too_large_for_the_limit_is_refused_before_reading() {
+    let l = foon::limits::MemoryLimit::megabytes(100);
+    assert!(l.check_text_size("f.txt", 50 << 20).is_ok());
+    let e = l
+        .check_text_size("f.txt", 80 << 20)
+        .unwrap_err()
+        .to_string();
+    assert_eq!(
+        e,
+        "f.txt: 80 MiB of FOON text needs about 160 MiB of memory to load, more than the limit of 100 MiB set by --memory-limit"
+    );
+}
+
+#[test]
+fn a_step_is_refused_when_it_would_pass_the_limit() {
+    if foon::limits::resident_memory().is_none() {
+        return;
+    }
+    let roomy = foon::limits::MemoryLimit::megabytes(1 << 30);
+    assert!(roomy.check_room("f.txt: indexing", 1 << 20).is_ok());
+    let e = foon::limits::MemoryLimit::megabytes(1)
+        .check_room("f.txt: indexing", 300 << 20)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.starts_with("f.txt: indexing needs about 300 MiB more, with "),
+        "{e}"
+    );
+    assert!(e.ends_with(" in use: more than the limit of 1 MiB set by --memory-limit"));
+    assert_eq!(foon::limits::megabytes(0), "0 bytes");
+    assert_eq!(foon::limits::megabytes(5 << 20), "5.0 MiB");
+    assert_eq!(foon::limits::megabytes(300 << 20), "300 MiB");
 }

@@ -290,41 +290,6 @@ mod tests {
     use super::*;
 
     #[test]
-    fn a_file_too_large_for_the_limit_is_refused_before_reading() {
-        let l = MemoryLimit::megabytes(100);
-        assert!(l.check_text_size("f.txt", 50 << 20).is_ok());
-        let e = l
-            .check_text_size("f.txt", 80 << 20)
-            .unwrap_err()
-            .to_string();
-        assert_eq!(
-            e,
-            "f.txt: 80 MiB of FOON text needs about 160 MiB of memory to load, more than the limit of 100 MiB set by --memory-limit"
-        );
-    }
-
-    #[test]
-    fn a_step_is_refused_when_it_would_pass_the_limit() {
-        if resident_memory().is_none() {
-            return;
-        }
-        let roomy = MemoryLimit::megabytes(1 << 30);
-        assert!(roomy.check_room("f.txt: indexing", 1 << 20).is_ok());
-        let e = MemoryLimit::megabytes(1)
-            .check_room("f.txt: indexing", 300 << 20)
-            .unwrap_err()
-            .to_string();
-        assert!(
-            e.starts_with("f.txt: indexing needs about 300 MiB more, with "),
-            "{e}"
-        );
-        assert!(e.ends_with(" in use: more than the limit of 1 MiB set by --memory-limit"));
-        assert_eq!(megabytes(0), "0 bytes");
-        assert_eq!(megabytes(5 << 20), "5.0 MiB");
-        assert_eq!(megabytes(300 << 20), "300 MiB");
-    }
-
-    #[test]
     fn a_figure_is_found_on_its_own_line() {
         let text = b"Name:\tfoon\nVmPeak:\t  9 kB\nVmRSS:\t   1234 kB\nRssAnon:\t 5 kB\n";
         assert_eq!(kb_after(text, "VmRSS:"), Some(1234));
