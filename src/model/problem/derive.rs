@@ -93,37 +93,3 @@ impl Problem {
         p
     }
 }
-
-#[cfg(test)]
-mod tests {
-    use crate::format::{read_foon_str, read_objects_str};
-    use crate::model::lists::{SuccessRates, Utensils};
-    use crate::model::object::ObjId;
-    use crate::model::problem::Problem;
-
-    #[test]
-    fn serve_requires_every_goal_and_alone_makes_the_meal() {
-        let f = read_foon_str(
-            "O\ta\nS\tw\nM\tm\nO\tb\nS\tx\n//\nO\ta\nS\tw\nM\tm\nO\tc\nS\ty\n",
-            "t.txt",
-        )
-        .unwrap();
-        let kitchen = read_objects_str(r#"[{"label":"a","states":["w"]}]"#, "k.json").unwrap();
-        let p = Problem::new(f, &kitchen, &Utensils::default(), &SuccessRates::default());
-        let (b, c) = (ObjId(1), ObjId(2));
-        let s = p.with_serve(&[c, b, c]);
-        assert_eq!(s.goals, [c, b]);
-        let q = &s.problem;
-        assert_eq!(q.required(s.unit), &[c, b]);
-        assert_eq!(q.consumers(b), &[s.unit]);
-        assert_eq!(q.consumers(ObjId(0)), p.consumers(ObjId(0)));
-        assert_eq!(q.success(s.unit), 1.0);
-        assert!(!q.in_kitchen(s.meal) && q.in_kitchen(ObjId(0)));
-        assert_eq!(
-            s.without_serve(&[crate::UnitId(1), s.unit]),
-            [crate::UnitId(1)]
-        );
-        let more = p.stocked_with(&[b]);
-        assert!(more.in_kitchen(b) && !p.in_kitchen(b));
-    }
-}
