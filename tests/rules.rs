@@ -258,3 +258,92 @@ fn written_trees_read_back_to_the_same_units() {
         assert_eq!(d(&back, back.outputs(u)), d(&p.foon, p.foon.outputs(u)));
     }
 }
+
+const POUR: &str = "O\tbowl\nS\tcontains\t{onion}\nO\tonion\nS\tchopped\nS\tin\t[bowl]\nO\tpan\nM\tpour\nO\tpan\nS\tcontains\t{onion}\n";
+
+// The problem's tables: moved from the unit tests of `src/model/problem.rs`.
+
+#[test]
+fn utensil_holding_its_one_ingredient_is_not_required() {
+    let p = problem(POUR, "[]", "", "bowl\n");
+    let req: Vec<String> = p
+        .required(UnitId(0))
+        .iter()
+        .map(|&o| p.foon.describe(o))
+        .collect();
+    assert_eq!(req, ["onion (chopped; in [bowl])", "pan"]);
+    assert_eq!(p.consumers(p.required(UnitId(0))[0]), &[UnitId(0)]);
+}
+
+#[test]
+fn the_rule_needs_the_label_to_be_a_utensil() {
+    let p = problem(POUR, "[]", "", "cup\n");
+    assert_eq!(p.required(UnitId(0)).len(), 3);
+}
+
+#[test]
+fn the_rule_needs_exactly_one_ingredient_in_that_same_utensil() {
+    let two = POUR.replace("{onion}\nO\tonion", "{onion,salt}\nO\tonion");
+    assert_eq!(problem(&two, "[]", "", "bowl").required(UnitId(0)).len(), 3);
+    let elsewhere = POUR.replace("[bowl]", "[cup]");
+    assert_eq!(
+        problem(&elsewhere, "[]", "", "bowl")
+            .required(UnitId(0))
+            .len(),
+        3
+    );
+}
+
+#[test]
+fn kitchen_matches_whole_identity_in_any_order() {
+    let text = "O\tbowl\nS\tclean\nS\tdry\nO\tsalt\nS\tin\t[cup]\nM\tpour\nO\tbowl\nS\tcontains\t{salt,pepper}\n";
+    let kitchen = r#"[{"label":"Bowl","states":["dry","clean"],"ingredients":[],"container":null},
+        {"label":"salt","states":[],"ingredients":null,"container":"bowl"},
+        {"label":"bowl","states":[],"ingredients":["pepper","salt"],"container":null}]"#;
+    let p = problem(text, kitchen, "", "");
+    let ids: Vec<bool> = (0..3).map(|i| p.in_kitchen(ObjId(i))).collect();
+    assert_eq!(ids, [true, false, true], "salt is in a cup, not a bowl");
+    assert_eq!(p.kitchen_not_in_foon(), 1);
+}
+
+#[test]
+fn unknown_motions_get_even_odds_and_are_listed_once() {
+    let p = problem(
+        "O\ta\nM\tzap\nO\tb\nS\tx\n//\nO\tb\nS\tx\nM\tzap\nO\tc\nS\ty\n",
+        "[]",
+        "",
+        "",
+    );
+    assert_eq!(p.unknown_motions(), ["zap"]);
+    assert_eq!(p.success(UnitId(1)), foon::UNKNOWN_MOTION_RATE);
+}
+
+/// The meal's problem: one serving unit that takes every goal (moved from
+/// the unit test of `src/model/problem/derive.rs`).
+#[test]
+fn serve_requires_every_goal_and_alone_makes_the_meal() {
+    let f = read_foon_str(
+        "O\ta\nS\tw\nM\tm\nO\tb\nS\tx\n//\nO\ta\nS\tw\nM\tm\nO\tc\nS\ty\n",
+        "t.txt",
+    )
+    .unwrap();
+    let kitchen = read_objects_str(r#"[{"label":"a","states":["w"]}]"#, "k.json").unwrap();
+    let p = Problem::new(
+        f,
+        &kitchen,
+        &foon::formats::Utensils::default(),
+        &foon::formats::SuccessRates::default(),
+    );
+    let (b, c) = (ObjId(1), ObjId(2));
+    let s = p.with_serve(&[c, b, c]);
+    assert_eq!(s.goals, [c, b]);
+    let q = &s.problem;
+    assert_eq!(q.required(s.unit), &[c, b]);
+    assert_eq!(q.consumers(b), &[s.unit]);
+    assert_eq!(q.consumers(ObjId(0)), p.consumers(ObjId(0)));
+    assert_eq!(q.success(s.unit), 1.0);
+    assert!(!q.in_kitchen(s.meal) && q.in_kitchen(ObjId(0)));
+    assert_eq!(s.without_serve(&[UnitId(1), s.unit]), [UnitId(1)]);
+    let more = p.stocked_with(&[b]);
+    assert!(more.in_kitchen(b) && !p.in_kitchen(b));
+}
