@@ -79,6 +79,36 @@ fn runs(
     done.iter().all(|&d| d) && have.contains(&key(goal))
 }
 
+/// The labels (and the ingredients they hold) of the objects that reach the
+/// goal in a printed tree, walked here apart from the library: the goal
+/// reaches it, and so does every input of a unit with an output that does,
+/// until nothing changes (the units' order is not trusted). Lower case.
+fn reaching_labels(tree: &[serde_json::Value], goal: &ObjectSpec) -> BTreeSet<String> {
+    let units: Vec<(Vec<ObjectSpec>, Vec<ObjectSpec>)> = tree
+        .iter()
+        .map(|u| {
+            let list = |k: &str| u[k].as_array().unwrap().iter().map(spec).collect();
+            (list("inputs"), list("outputs"))
+        })
+        .collect();
+    let mut reach: BTreeSet<Key> = BTreeSet::from([key(goal)]);
+    loop {
+        let before = reach.len();
+        for (ins, outs) in &units {
+            if outs.iter().any(|o| reach.contains(&key(o))) {
+                reach.extend(ins.iter().map(key));
+            }
+        }
+        if reach.len() == before {
+            break;
+        }
+    }
+    reach
+        .into_iter()
+        .flat_map(|(l, _, i, _)| std::iter::once(l).chain(i))
+        .collect()
+}
+
 /// The kitchen as the rule has it: the kitchen file's objects, and for the
 /// dish's substitutions (together) and each splice's (alone) the same
 /// objects with the replaced label written as the requested one, and each
@@ -226,11 +256,53 @@ fn every_shared_recipe_gets_an_executable_tree_or_a_reason() {
                     .flat_map(|l| forms(l))
                     .collect();
                 said.sort();
+                // `unreached` agrees with the test's own walk of the printed
+                // tree: an ingredient it names does not reach the dish (a
+                // brownie's cracked egg, named there before, does).
+                let reached: BTreeSet<String> = reaching_labels(tree, &b.goal)
+                    .iter()
+                    .flat_map(|l| forms(l))
+                    .collect();
+                for u in &b.unreached {
+                    assert!(
+                        !forms(u).iter().any(|f| reached.contains(f)),
+                        "{}: '{u}' is said not to reach the dish, but it does",
+                        r.id
+                    );
+                }
+                // A splice joins at a unit that puts one thing into
+                // another, never at one that acts on a single food.
+                for s in &b.splices {
+                    let motion = s.joins.split(" → ").next().unwrap_or("");
+                    assert!(
+                        ![
+                            "crack", "grate", "beat", "grind", "slice", "chop", "dice", "cut",
+                            "peel", "bake", "brew", "squeeze", "mash"
+                        ]
+                        .contains(&motion),
+                        "{}: {} joins at {}",
+                        r.id,
+                        s.ingredient,
+                        s.joins
+                    );
+                }
                 for w in &r.ingredients {
+                    // A cut `pepper` read as a sweet pepper is in the dish
+                    // under the FOON's name (`read_as`).
+                    let read: Vec<String> = a
+                        .read_as
+                        .iter()
+                        .filter(|(from, _)| *from == w.object)
+                        .flat_map(|(_, to)| forms(to))
+                        .collect();
+                    // In the dish by the test's own walk counts too: the
+                    // egg cracked into a brownie's batter, which the dish
+                    // names as its white and yolk.
                     assert!(
                         forms(&w.object)
                             .iter()
-                            .any(|f| said.binary_search(f).is_ok()),
+                            .chain(&read)
+                            .any(|f| said.binary_search(f).is_ok() || reached.contains(f)),
                         "{}: '{}' is neither in the dish nor said to be missing",
                         r.id,
                         w.object

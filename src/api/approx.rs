@@ -203,6 +203,12 @@ pub fn answer_json(answer: &Answer, with_tree: bool, seconds: f64) -> Value {
     j["type"] = answer.request.dish_type.clone().into();
     j["type_note"] = answer.type_note.clone().into();
     j["refusal"] = answer.refusal.clone().into();
+    j["read_as"] = answer
+        .read_as
+        .iter()
+        .map(|(a, b)| json!({"ingredient": a, "as": b}))
+        .collect::<Vec<_>>()
+        .into();
     j["others"] = answer
         .candidates
         .iter()
@@ -333,6 +339,9 @@ fn describe(o: &crate::model::object::ObjectSpec) -> String {
 /// uncovered ingredients as `#` comments, then the best tree as FOON text.
 pub fn answer_text(answer: &Answer) -> String {
     let mut out = format!("# recipe: {}\n# {}\n", answer.request.id, answer.type_note);
+    for (a, b) in &answer.read_as {
+        out.push_str(&format!("# read as: {a} (cut) → {b}\n"));
+    }
     if let Some(r) = &answer.refusal {
         out.push_str(&format!("# no tree: {r}\n"));
         return out;

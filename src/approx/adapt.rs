@@ -217,6 +217,21 @@ pub fn needed(units: &[UnitSpec], goal: &ObjectSpec) -> Vec<UnitSpec> {
         .collect()
 }
 
+/// The objects that reach `goal` through the units: the goal, and every
+/// input of a unit that makes (as a non-tool output) an object that does.
+pub fn reaching<'u>(units: &'u [UnitSpec], goal: &'u ObjectSpec) -> Vec<&'u ObjectSpec> {
+    let mut wanted: Vec<&ObjectSpec> = vec![goal];
+    for u in units.iter().rev() {
+        if u.outputs
+            .iter()
+            .any(|o| !is_bare(o) && wanted.iter().any(|w| same(w, o)))
+        {
+            wanted.extend(u.inputs.iter());
+        }
+    }
+    wanted
+}
+
 /// A written-out tree made a problem of its own and checked.
 #[derive(Clone, Debug)]
 pub struct Checked {

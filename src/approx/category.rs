@@ -133,6 +133,18 @@ pub fn part(label: &str) -> Option<&'static str> {
     })
 }
 
+/// Whether a requested state is a cut a knife makes (`chopped`, `seeded`,
+/// `diced`): said of produce, never of a ground seasoning.
+pub fn cut_state(state: &str) -> bool {
+    let s = state.trim().to_lowercase();
+    [
+        "chop", "dice", "slice", "seed", "core", "cube", "julienne", "strip", "halve", "quarter",
+        "wedge", "ring", "cut",
+    ]
+    .iter()
+    .any(|c| s.starts_with(c))
+}
+
 /// The category of a label as written in the answer: `category/sub`, or
 /// `unknown`.
 pub fn describe(label: &str) -> String {

@@ -4,6 +4,7 @@
 use crate::approx::adapt::{self, Checked, Rewrite, UnitSpec};
 use crate::approx::category;
 use crate::approx::dishes::{self, Dish};
+use crate::approx::joining;
 use crate::approx::request::Request;
 use crate::approx::{CANDIDATES, THRESHOLD, TYPE_THRESHOLD};
 use crate::model::lists::{SuccessRates, Utensils};
@@ -153,6 +154,9 @@ pub struct Answer {
     pub refusal: Option<String>,
     /// A note on the dish type: the FOON's dishes of it, or that it has none.
     pub type_note: String,
+    /// Requested ingredients read as another food: (the recipe's word, the
+    /// food it is taken as), `pepper` cut as `sweet pepper`.
+    pub read_as: Vec<(String, String)>,
 }
 
 impl Answer {
@@ -187,6 +191,9 @@ struct Made {
 
 struct Item {
     label: String,
+    /// The recipe's own word when the item is read as another food
+    /// (`pepper` cut, read as `sweet pepper`).
+    asked: Option<String>,
     phrase: Phrase,
     states: Vec<String>,
     /// The item names the requested dish itself (`cake` in a cake recipe:
@@ -446,18 +453,26 @@ impl<'a> Approximator<'a> {
     fn items(&self, r: &Request) -> Vec<Item> {
         let mut items: Vec<Item> = Vec::new();
         for w in &r.ingredients {
-            let phrase = self.sim.phrase(&w.object);
+            // `pepper (chopped)` beside `pepper (ground)` is a bell pepper
+            // and black pepper: two items, not one.
+            let object = w
+                .state
+                .as_deref()
+                .and_then(|s| self.produce_of(&w.object, s))
+                .unwrap_or_else(|| w.object.clone());
+            let phrase = self.sim.phrase(&object);
             let at = match items.iter().position(|i| i.phrase.words == phrase.words) {
                 Some(at) => at,
                 None => {
                     let names_dish = r.dish_type.as_deref().is_some_and(|t| {
                         self.sim.phrase(t).words == phrase.words
-                            || category::of(&w.object)
+                            || category::of(&object)
                                 .zip(category::of(t))
                                 .is_some_and(|(a, b)| a.name == b.name)
                     });
                     items.push(Item {
-                        label: w.object.clone(),
+                        asked: (object != w.object).then(|| w.object.clone()),
+                        label: object.clone(),
                         phrase,
                         states: Vec::new(),
                         names_dish,
@@ -472,6 +487,32 @@ impl<'a> Approximator<'a> {
             }
         }
         items
+    }
+
+    /// The vegetable a seasoning's name means when the recipe cuts it: a
+    /// `pepper` chopped, seeded or diced is a sweet pepper, not ground
+    /// black pepper. The FOON's food of fruit or vegetable kind whose
+    /// WordNet kinds hold the word, the FOON's most common; `None` when
+    /// the word is no seasoning, the state no cut or the FOON has none.
+    fn produce_of(&self, label: &str, state: &str) -> Option<String> {
+        let e = category::of(label)?;
+        if category::part(label) != Some("seasoning") || !category::cut_state(state) {
+            return None;
+        }
+        let lp = self.phrase(label);
+        self.foods
+            .iter()
+            .filter(|f| {
+                category::of(&f.0).is_some_and(|x| {
+                    x.kinds.contains(&e.name)
+                        && matches!(x.category.as_str(), "vegetable" | "edible_fruit")
+                })
+            })
+            // The FOON's most common one (its sweet pepper, not its chili),
+            // then the nearest by the word model.
+            .map(|f| (f.2.len(), self.sim.score(&lp, &f.1), &f.0))
+            .max_by(|a, b| a.0.cmp(&b.0).then(a.1.total_cmp(&b.1)).then(b.2.cmp(a.2)))
+            .map(|(_, _, l)| l.clone())
     }
 
     /// One-to-one matches of requested items to a dish's foods above the
@@ -522,7 +563,16 @@ impl<'a> Approximator<'a> {
         });
         let mut candidates: Vec<Approximation> = ranked
             .iter()
-            .take(CANDIDATES)
+            // A type with few dishes (the FOON's seven drinks) has each one
+            // adapted: the one with the fewest matches before adaptation
+            // may be the one whose own foods the request replaces (a
+            // smoothie's fruit), where the most matched keeps a main food
+            // of its own (a dalgona coffee's instant coffee).
+            .take(if pool.len() <= CANDIDATES + 2 {
+                pool.len()
+            } else {
+                CANDIDATES
+            })
             .filter_map(|(d, m)| {
                 self.adapt(*d, &items, m, type_scores.get(d).copied().unwrap_or(1.0))
             })
@@ -547,11 +597,19 @@ impl<'a> Approximator<'a> {
         for a in &mut candidates {
             // An unrequested main ingredient kept, or a requested one that
             // never reaches the dish, is what a cook objects to.
+            // A kept main food (not a seasoning) makes the dish another
+            // one: the instant coffee of a dalgona coffee for a smoothie.
+            let kept_main = a
+                .kept
+                .iter()
+                .filter(|k| !category::base(k) && category::part(k) != Some("seasoning"))
+                .count();
             a.score =
                 0.5 * a.type_score as f64 + a.match_score as f64 / n + a.coverage + in_goal(a)
                     - 0.5
                         * (a.kept.iter().filter(|k| !category::base(k)).count() + a.unreached.len())
                             as f64
+                    - 0.5 * kept_main as f64
                     - 0.25 * a.late.len() as f64
                     - a.from_nothing.len() as f64;
         }
@@ -583,6 +641,10 @@ impl<'a> Approximator<'a> {
             candidates,
             refusal,
             type_note,
+            read_as: items
+                .iter()
+                .filter_map(|i| i.asked.clone().map(|a| (a, i.label.clone())))
+                .collect(),
         }
     }
 
@@ -952,11 +1014,21 @@ impl<'a> Approximator<'a> {
             .flat_map(|u| u.inputs.iter().chain(&u.outputs))
             .map(|o| self.phrase(&o.label).key())
             .collect();
+        // Reaching the dish is through the units: an object reaches it when
+        // it is the dish or an input of a unit that makes one that does (a
+        // brownie's egg, cracked into the batter, is in the dish though
+        // the dish names its yolk and white).
+        let reaching = adapt::reaching(&units, &goal);
+        let reaches: FxHashSet<String> = reaching
+            .iter()
+            .flat_map(|o| std::iter::once(&o.label).chain(&o.ingredients))
+            .map(|l| self.phrase(l).key())
+            .collect();
         let unreached: Vec<String> = items
             .iter()
             .filter(|i| {
                 let k = i.phrase.key();
-                in_tree.contains(&k) && !in_dish.contains(&k)
+                in_tree.contains(&k) && !in_dish.contains(&k) && !reaches.contains(&k)
             })
             .map(|i| i.label.clone())
             .collect();
@@ -1087,12 +1159,28 @@ impl<'a> Approximator<'a> {
                     )
                 })
                 .collect();
+            // A piece of produce, meat or an egg joins a dish cut or
+            // cracked, not whole in its shell or skin, unless the recipe
+            // asks for it whole (an uncracked egg on toast, a whole apple
+            // baked in a cake).
+            let whole_asked = item.states.iter().any(|s| uncut(s));
+            let pieces = category::part(&item.label) == Some("pieces");
+            let whole = |o: ObjId| {
+                pieces
+                    && !whole_asked
+                    && !f
+                        .object(o)
+                        .states()
+                        .iter()
+                        .any(|&s| prepared(f.names.resolve(s)))
+            };
             objs.sort_by(|a, b| {
                 let mix = |o: ObjId| !f.object(o).ingredients().is_empty();
                 // Then the one whose own tree brings in fewest other foods.
                 let others = |o: ObjId| self.other_foods(o, label);
                 mix(a.0)
                     .cmp(&mix(b.0))
+                    .then(whole(a.0).cmp(&whole(b.0)))
                     .then(b.1.total_cmp(&a.1))
                     .then(others(a.0).cmp(&others(b.0)))
                     .then(a.0.cmp(&b.0))
@@ -1219,7 +1307,15 @@ impl<'a> Approximator<'a> {
         kitchen: &[ObjectSpec],
     ) -> Option<(String, String, Vec<UnitSpec>, ObjectSpec, Checked)> {
         let mut joins: Vec<(usize, String)> = self.join_points(item, units, goal);
-        joins.push((goal_unit, "end".into()));
+        if joining::may_join(&units[goal_unit].motion, &item.label) {
+            joins.push((goal_unit, "end".into()));
+        } else if let Some(late) = last_transfer(item, units, goal, goal_unit) {
+            // The dish's last unit acts on it alone (a slice, a grind):
+            // the last unit that puts something into what becomes the dish.
+            if !joins.contains(&late) {
+                joins.push(late);
+            }
+        }
         for (at, anchor) in joins {
             let (rest, new_goal) = if anchor == "end" {
                 let mut new_goal = goal.clone();
@@ -1346,15 +1442,17 @@ impl<'a> Approximator<'a> {
         for (_, _, a) in anchors {
             // The unit that combines it with something: an output holding it
             // and another food, that no input held already as fully.
+            // At a unit that puts one thing into another (`joining`).
             let at = units.iter().position(|u| {
-                u.outputs.iter().any(|o| {
-                    o.ingredients.contains(a)
-                        && o.ingredients.len() >= 2
-                        && u.inputs.iter().all(|i| {
-                            !(i.ingredients.contains(a)
-                                && i.ingredients.len() >= o.ingredients.len())
-                        })
-                })
+                joining::may_join(&u.motion, &item.label)
+                    && u.outputs.iter().any(|o| {
+                        o.ingredients.contains(a)
+                            && o.ingredients.len() >= 2
+                            && u.inputs.iter().all(|i| {
+                                !(i.ingredients.contains(a)
+                                    && i.ingredients.len() >= o.ingredients.len())
+                            })
+                    })
             });
             // Never where a strainer later pours the water off: the
             // ingredient would go down the sink with it (soy sauce into the
@@ -1548,6 +1646,61 @@ fn join_beside(
     let mut g = goal.clone();
     add(&mut g);
     (rest, g)
+}
+
+/// The last unit before `goal_unit` that may take `item` in and puts out a
+/// mixture of the dish's foods, with one of those foods as the anchor.
+fn last_transfer(
+    item: &Item,
+    units: &[UnitSpec],
+    goal: &ObjectSpec,
+    goal_unit: usize,
+) -> Option<(usize, String)> {
+    (0..goal_unit).rev().find_map(|at| {
+        let u = &units[at];
+        if !joining::may_join(&u.motion, &item.label) {
+            return None;
+        }
+        u.outputs.iter().find_map(|o| {
+            (o.ingredients.len() >= 2)
+                .then(|| o.ingredients.iter().find(|i| goal.ingredients.contains(i)))
+                .flatten()
+                .map(|a| (at, a.clone()))
+        })
+    })
+}
+
+/// A state of a food as it comes, before a knife or a crack: `whole`,
+/// `uncracked`, `unpeeled`.
+fn uncut(state: &str) -> bool {
+    matches!(
+        state.trim(),
+        "whole" | "uncracked" | "unpeeled" | "in shell" | "raw whole"
+    )
+}
+
+/// A state a cook brings produce, meat or an egg to before it joins a
+/// dish: cut, cracked, mashed, cooked.
+fn prepared(state: &str) -> bool {
+    category::cut_state(state)
+        || matches!(
+            state.trim(),
+            "cracked"
+                | "beaten"
+                | "mashed"
+                | "grated"
+                | "shredded"
+                | "minced"
+                | "ground"
+                | "cooked"
+                | "boiled"
+                | "fried"
+                | "browned"
+                | "pureed"
+                | "juice"
+                | "pieces"
+                | "cut in pieces"
+        )
 }
 
 /// A unit as the report names it: `motion → output, output`.
