@@ -531,3 +531,38 @@ fn an_ingredient_the_foon_lacks_is_taken_as_the_recipe_gives_it() {
     // It joins beside a food of the dish, not at the unit that makes it.
     assert_ne!(honey.role, "end", "{honey:?}");
 }
+
+/// Two `pepper` items, one cut and one crushed, are a sweet pepper and
+/// black pepper: two items, the cut one read as the FOON's vegetable and
+/// said so (`read_as`), each in the dish or said to be missing (session 11;
+/// before, they were merged and the cut one was in no unit).
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_cut_pepper_is_the_vegetable_beside_the_ground_one() {
+    let dir = common::shared_data();
+    let inputs = Inputs::dir(&dir);
+    let data = Dataset::load(&inputs).unwrap();
+    let r = ApproxRequest::from_line(
+        "rice: rice (uncooked), beef (ground), onion (chopped), pepper (chopped), pepper (crushed)",
+    )
+    .unwrap();
+    let a = answer(&data, &inputs, &r);
+    let (asked, read) = a
+        .read_as
+        .first()
+        .expect("the cut pepper read as a vegetable");
+    assert_eq!(asked, "pepper");
+    assert_ne!(read, "pepper");
+    assert!(read.ends_with("pepper"), "{read}");
+    // Not the seasoning under another name.
+    assert!(
+        foon::ingredients_swappable(read, "black pepper").is_err(),
+        "{read}"
+    );
+    let b = a.best().expect("a rice tree");
+    let in_dish_or_said = |l: &str| {
+        b.goal.ingredients.iter().any(|i| i == l) || b.uncovered.iter().any(|u| u.ingredient == l)
+    };
+    assert!(in_dish_or_said(read), "{:?} {:?}", b.goal, b.uncovered);
+    assert!(in_dish_or_said("pepper"), "{:?} {:?}", b.goal, b.uncovered);
+}
