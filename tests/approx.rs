@@ -79,6 +79,36 @@ fn runs(
     done.iter().all(|&d| d) && have.contains(&key(goal))
 }
 
+/// The labels (and the ingredients they hold) of the objects that reach the
+/// goal in a printed tree, walked here apart from the library: the goal
+/// reaches it, and so does every input of a unit with an output that does,
+/// until nothing changes (the units' order is not trusted). Lower case.
+fn reaching_labels(tree: &[serde_json::Value], goal: &ObjectSpec) -> BTreeSet<String> {
+    let units: Vec<(Vec<ObjectSpec>, Vec<ObjectSpec>)> = tree
+        .iter()
+        .map(|u| {
+            let list = |k: &str| u[k].as_array().unwrap().iter().map(spec).collect();
+            (list("inputs"), list("outputs"))
+        })
+        .collect();
+    let mut reach: BTreeSet<Key> = BTreeSet::from([key(goal)]);
+    loop {
+        let before = reach.len();
+        for (ins, outs) in &units {
+            if outs.iter().any(|o| reach.contains(&key(o))) {
+                reach.extend(ins.iter().map(key));
+            }
+        }
+        if reach.len() == before {
+            break;
+        }
+    }
+    reach
+        .into_iter()
+        .flat_map(|(l, _, i, _)| std::iter::once(l).chain(i))
+        .collect()
+}
+
 /// The kitchen as the rule has it: the kitchen file's objects, and for the
 /// dish's substitutions (together) and each splice's (alone) the same
 /// objects with the replaced label written as the requested one, and each
@@ -226,11 +256,53 @@ fn every_shared_recipe_gets_an_executable_tree_or_a_reason() {
                     .flat_map(|l| forms(l))
                     .collect();
                 said.sort();
+                // `unreached` agrees with the test's own walk of the printed
+                // tree: an ingredient it names does not reach the dish (a
+                // brownie's cracked egg, named there before, does).
+                let reached: BTreeSet<String> = reaching_labels(tree, &b.goal)
+                    .iter()
+                    .flat_map(|l| forms(l))
+                    .collect();
+                for u in &b.unreached {
+                    assert!(
+                        !forms(u).iter().any(|f| reached.contains(f)),
+                        "{}: '{u}' is said not to reach the dish, but it does",
+                        r.id
+                    );
+                }
+                // A splice joins at a unit that puts one thing into
+                // another, never at one that acts on a single food.
+                for s in &b.splices {
+                    let motion = s.joins.split(" → ").next().unwrap_or("");
+                    assert!(
+                        ![
+                            "crack", "grate", "beat", "grind", "slice", "chop", "dice", "cut",
+                            "peel", "bake", "brew", "squeeze", "mash"
+                        ]
+                        .contains(&motion),
+                        "{}: {} joins at {}",
+                        r.id,
+                        s.ingredient,
+                        s.joins
+                    );
+                }
                 for w in &r.ingredients {
+                    // A cut `pepper` read as a sweet pepper is in the dish
+                    // under the FOON's name (`read_as`).
+                    let read: Vec<String> = a
+                        .read_as
+                        .iter()
+                        .filter(|(from, _)| *from == w.object)
+                        .flat_map(|(_, to)| forms(to))
+                        .collect();
+                    // In the dish by the test's own walk counts too: the
+                    // egg cracked into a brownie's batter, which the dish
+                    // names as its white and yolk.
                     assert!(
                         forms(&w.object)
                             .iter()
-                            .any(|f| said.binary_search(f).is_ok()),
+                            .chain(&read)
+                            .any(|f| said.binary_search(f).is_ok() || reached.contains(f)),
                         "{}: '{}' is neither in the dish nor said to be missing",
                         r.id,
                         w.object
@@ -458,4 +530,39 @@ fn an_ingredient_the_foon_lacks_is_taken_as_the_recipe_gives_it() {
     assert!(b.uncovered.iter().all(|u| u.ingredient != "honey"));
     // It joins beside a food of the dish, not at the unit that makes it.
     assert_ne!(honey.role, "end", "{honey:?}");
+}
+
+/// Two `pepper` items, one cut and one crushed, are a sweet pepper and
+/// black pepper: two items, the cut one read as the FOON's vegetable and
+/// said so (`read_as`), each in the dish or said to be missing (session 11;
+/// before, they were merged and the cut one was in no unit).
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_cut_pepper_is_the_vegetable_beside_the_ground_one() {
+    let dir = common::shared_data();
+    let inputs = Inputs::dir(&dir);
+    let data = Dataset::load(&inputs).unwrap();
+    let r = ApproxRequest::from_line(
+        "rice: rice (uncooked), beef (ground), onion (chopped), pepper (chopped), pepper (crushed)",
+    )
+    .unwrap();
+    let a = answer(&data, &inputs, &r);
+    let (asked, read) = a
+        .read_as
+        .first()
+        .expect("the cut pepper read as a vegetable");
+    assert_eq!(asked, "pepper");
+    assert_ne!(read, "pepper");
+    assert!(read.ends_with("pepper"), "{read}");
+    // Not the seasoning under another name.
+    assert!(
+        foon::ingredients_swappable(read, "black pepper").is_err(),
+        "{read}"
+    );
+    let b = a.best().expect("a rice tree");
+    let in_dish_or_said = |l: &str| {
+        b.goal.ingredients.iter().any(|i| i == l) || b.uncovered.iter().any(|u| u.ingredient == l)
+    };
+    assert!(in_dish_or_said(read), "{:?} {:?}", b.goal, b.uncovered);
+    assert!(in_dish_or_said("pepper"), "{:?} {:?}", b.goal, b.uncovered);
 }
