@@ -11,6 +11,8 @@
 //! lower bound that is proven.
 
 pub mod agents;
+pub mod loads;
+pub mod one_machine;
 pub mod quick;
 pub mod solve;
 #[cfg(test)]
@@ -350,7 +352,8 @@ fn outcome_of(
                 Some(s) => ScheduleOutcome::Scheduled(Planned {
                     lower_bound: if complete { s.makespan } else { lower },
                     schedule: schedule_of(p, rates, req, &choice, &inst, &names, &s),
-                    proven: complete,
+                    // Stopped short at a schedule its bound reaches.
+                    proven: complete || lower == s.makespan,
                     trees: 1,
                     nodes: budget.visited,
                 }),
@@ -425,8 +428,14 @@ fn outcome_of(
                         {
                             return true;
                         }
+                        // A tree's own bounds cost about a node per unit:
+                        // counted, so that trees cut by them still spend
+                        // the budget and the search's time stays bounded.
+                        if !budget.spend(c.units.len() as u64) {
+                            return false;
+                        }
                         let (inst, names) = instance(p, c, &dur);
-                        let Some(bounds) = inst.bounds() else {
+                        let Some(bounds) = inst.bounds_below(best_makespan.get()) else {
                             return true;
                         };
                         let lb = bounds.lower;
@@ -465,16 +474,20 @@ fn outcome_of(
                 }
             }
             *too_large = budget.too_large;
-            let proven = complete;
+            let mut proven = complete;
             match best {
                 Some((choice, inst, names, s)) => {
                     let schedule = schedule_of(p, rates, req, &choice, &inst, &names, &s);
+                    let lower_bound = if proven {
+                        s.makespan
+                    } else {
+                        over_every_tree.unwrap_or(floor).max(floor).min(s.makespan)
+                    };
+                    // Stopped short, but every tree left unfinished has a
+                    // bound no lower than the schedule found: optimal.
+                    proven |= lower_bound == s.makespan;
                     ScheduleOutcome::Scheduled(Planned {
-                        lower_bound: if proven {
-                            s.makespan
-                        } else {
-                            over_every_tree.unwrap_or(floor).max(floor).min(s.makespan)
-                        },
+                        lower_bound,
                         schedule,
                         proven,
                         trees: trees_done,

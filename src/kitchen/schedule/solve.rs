@@ -11,9 +11,12 @@
 //! time are interchangeable, so only the first is tried. A node is cut when
 //! its lower bound — each unit left's head and tail (the chains before and
 //! after it, and the one-machine bound of its ancestors or descendants on
-//! each container), the work left spread over the agents, each container's
-//! one-machine bound over its units left — reaches the best makespan
-//! found. Times are whole milliseconds, so every comparison is exact.
+//! each container), the work left shared by the agents (for two agents of
+//! different speeds, their fractional loads: `loads.rs`), each container's
+//! preemptive one-machine bound over its units left — reaches the best
+//! makespan found. A whole tree's bound also takes each container's exact
+//! one-machine bound (`one_machine.rs`). Times are whole milliseconds, so
+//! every comparison is exact.
 
 use crate::util::interrupt::Poll;
 use rustc_hash::FxHashMap;
@@ -89,6 +92,19 @@ impl Budget {
             return false;
         }
         self.nodes -= 1;
+        true
+    }
+
+    /// Counts `k` nodes for work that costs about as much as `k` search
+    /// nodes (a complete tree's bounds: its heads, tails and one-machine
+    /// bounds); false once the budget is spent.
+    pub fn spend(&mut self, k: u64) -> bool {
+        if !self.step() {
+            return false;
+        }
+        let more = k.saturating_sub(1).min(self.nodes);
+        self.nodes -= more;
+        self.visited += more;
         true
     }
 }
@@ -192,8 +208,9 @@ impl Instance {
     }
 
     /// A lower bound on every schedule's makespan: each unit's head and
-    /// tail together, the whole work spread over the agents, each
-    /// container's one-machine bound with those heads and tails. `None`
+    /// tail together, the whole work shared by the agents, each
+    /// container's one-machine bound with those heads and tails (exact,
+    /// without preemption, within a node limit). `None`
     /// when some unit no agent can do, or the units form a cycle.
     pub fn lower_bound(&self) -> Option<u64> {
         self.bounds().map(|b| b.lower)
@@ -203,16 +220,28 @@ impl Instance {
     /// bound they give ([`Instance::lower_bound`]), computed once for the
     /// bound and the search.
     pub fn bounds(&self) -> Option<Bounds> {
+        self.bounds_below(CANNOT)
+    }
+
+    /// As [`Instance::bounds`], the exact one-machine bounds (Carlier's)
+    /// only asked for while the bound is below `cut`: a tree whose cheaper
+    /// bounds already reach the best makespan found needs no more.
+    pub fn bounds_below(&self, cut: u64) -> Option<Bounds> {
         let (head, tail) = self.heads_tails()?;
-        let lower = self.lower_bound_of(&head, &tail);
+        let lower = self.lower_bound_of(&head, &tail, cut);
         Some(Bounds { head, tail, lower })
     }
 
-    fn lower_bound_of(&self, head: &[u64], tail: &[u64]) -> u64 {
+    fn lower_bound_of(&self, head: &[u64], tail: &[u64], cut: u64) -> u64 {
         let fast = self.fastest();
         let through = (0..self.n).map(|i| head[i] + tail[i]).max().unwrap_or(0);
         let work: u64 = fast.iter().sum();
-        let spread = work.div_ceil(self.agents.max(1) as u64);
+        let spread = if self.agents == 2 {
+            let order = super::loads::ratio_order(self.n, &self.dur);
+            super::loads::two_agents([0, 0], &self.dur, order.into_iter())
+        } else {
+            work.div_ceil(self.agents.max(1) as u64)
+        };
         let mut lb = through.max(spread);
         let mut jobs = vec![Vec::new(); self.containers];
         for (i, us) in self.uses.iter().enumerate() {
@@ -220,10 +249,27 @@ impl Instance {
                 jobs[c as usize].push((head[i], fast[i], tail[i] - fast[i]));
             }
         }
-        for js in &mut jobs {
-            if !js.is_empty() {
-                lb = lb.max(jackson(js));
+        // Jackson's preemptive bound first; the exact one-machine bound
+        // only while the bound is below the cut, on the containers whose
+        // preemptive bound is closest to it.
+        let mut pre: Vec<(u64, usize)> = Vec::new();
+        for (c, js) in jobs.iter_mut().enumerate() {
+            if js.len() > 1 {
+                let b = jackson(js);
+                lb = lb.max(b);
+                // Without preemption a container's bound grows by less
+                // than its longest unit.
+                let longest = js.iter().map(|j| j.1).max().unwrap_or(0);
+                pre.push((b + longest, c));
             }
+        }
+        pre.sort_unstable_by(|x, y| y.cmp(x));
+        let mut scratch = super::one_machine::Scratch::default();
+        for (most, c) in pre {
+            if lb >= cut || most <= lb {
+                break;
+            }
+            lb = lb.max(super::one_machine::bound(&jobs[c], &mut scratch));
         }
         lb
     }
@@ -282,6 +328,11 @@ impl Instance {
             head,
             tail,
             like,
+            ratio: if self.agents == 2 {
+                super::loads::ratio_order(self.n, &self.dur)
+            } else {
+                Vec::new()
+            },
             start: vec![0; self.n],
             end: vec![0; self.n],
             agent: vec![usize::MAX; self.n],
@@ -322,6 +373,9 @@ struct State<'a> {
     head: Vec<u64>,
     tail: Vec<u64>,
     like: Vec<usize>,
+    /// With two agents, the units in the order the load bound gives them
+    /// to agent 0 ([`super::loads::ratio_order`]).
+    ratio: Vec<u32>,
     start: Vec<u64>,
     end: Vec<u64>,
     agent: Vec<usize>,
@@ -384,8 +438,18 @@ impl State<'_> {
             lb = lb.max(e + self.tail[i]);
             work += self.fast[i];
         }
-        let busy: u64 = self.free.iter().sum();
-        lb = lb.max((busy + work).div_ceil(inst.agents as u64));
+        if inst.agents == 2 {
+            let placed = &self.placed;
+            let left = self.ratio.iter().copied().filter(|&i| !placed[i as usize]);
+            lb = lb.max(super::loads::two_agents(
+                [self.free[0], self.free[1]],
+                &inst.dur,
+                left,
+            ));
+        } else {
+            let busy: u64 = self.free.iter().sum();
+            lb = lb.max((busy + work).div_ceil(inst.agents as u64));
+        }
         if lb >= self.best_makespan {
             return lb;
         }

@@ -2,7 +2,8 @@
 //! (moved from `tests/schedule.rs`, to reach the solver without exporting
 //! it).
 
-use super::solve::{Budget, CANNOT, Instance};
+use super::solve::{Budget, CANNOT, Instance, jackson};
+use super::{loads, one_machine};
 
 /// A tiny random generator (xorshift), so the instances are the same on
 /// every run.
@@ -137,4 +138,58 @@ fn the_exact_schedule_matches_a_brute_force_on_small_instances() {
         }
     }
     assert!(compared > 20, "only {compared} instances had a schedule");
+}
+
+#[test]
+fn each_bound_stays_at_or_below_the_brute_force_optimum() {
+    // The instances of the test above, every other one with one agent
+    // slower at every unit (a robot beside a person), where the load
+    // bound differs from the work over two.
+    let mut r = Rng(0x9e37_79b9_7f4a_7c15);
+    let mut checked = 0;
+    for k in 0..40 {
+        let mut inst = random_instance(&mut r);
+        if k % 2 == 1 {
+            for i in 0..inst.n {
+                let d = inst.dur[i * 2];
+                if d != CANNOT {
+                    inst.dur[i * 2 + 1] = d + 1;
+                }
+            }
+        }
+        let Some(best) = brute_force(&inst) else {
+            continue;
+        };
+        checked += 1;
+        let (head, tail) = inst.heads_tails().unwrap();
+        // The two agents' loads.
+        let order = loads::ratio_order(inst.n, &inst.dur);
+        let load = loads::two_agents([0, 0], &inst.dur, order.into_iter());
+        assert!(load <= best, "load bound {load} > {best}: {inst:?}");
+        // Each container alone, with and without preemption.
+        let fast = inst.fastest();
+        for c in 0..inst.containers as u32 {
+            let jobs: Vec<(u64, u64, u64)> = (0..inst.n)
+                .filter(|&i| inst.uses[i].contains(&c))
+                .map(|i| (head[i], fast[i], tail[i] - fast[i]))
+                .collect();
+            if jobs.is_empty() {
+                continue;
+            }
+            let exact = one_machine::bound(&jobs, &mut one_machine::Scratch::default());
+            let pre = jackson(&mut jobs.clone());
+            assert!(
+                pre <= exact && exact <= best,
+                "container {c}: {pre} {exact} {best}: {inst:?}"
+            );
+        }
+        let lower = inst.lower_bound().unwrap();
+        assert!(lower <= best, "lower bound {lower} > {best}: {inst:?}");
+        // The search, whose every node is cut by these bounds (the load
+        // bound after the agents' free times), still finds the optimum.
+        let (found, complete) = inst.solve(None, &mut Budget::new(1_000_000));
+        assert!(complete);
+        assert_eq!(found.map(|s| s.makespan), Some(best));
+    }
+    assert!(checked > 20, "only {checked} instances had a schedule");
 }
