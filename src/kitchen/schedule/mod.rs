@@ -123,8 +123,9 @@ pub struct Planned {
     /// A proven lower bound on every schedule of every tree searched
     /// (equal to the makespan when `proven`), in milliseconds.
     pub lower_bound: u64,
-    /// The search ended by itself: the schedule is optimal (over every
-    /// tree, when the trees were searched).
+    /// The schedule is optimal (over every tree, when the trees were
+    /// searched): the search ended by itself, or the bound it proved
+    /// equals the makespan.
     pub proven: bool,
     /// Trees scheduled (the others were cut by the bound): in a joint
     /// search of several passes, the most that one pass scheduled.
