@@ -776,3 +776,70 @@ fn the_trees_own_placement_on_the_board_goes_before_the_peel() {
     }
     assert!(r.succeeded(), "{:?}", r.check.faults);
 }
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn the_blends_product_reaches_the_glass_and_no_pour_restates_it() {
+    // The blind judge (e3e8d67, case 01), 2/08f04b3cb4.json: the serving
+    // pour took `blender contains {avocado, …}` as it was before the blend,
+    // the blend's shake went only to a pour that gave everything back, and
+    // a last pour gave back the glass and the cut avocado. The serving pour
+    // takes the blend's product; the two restating pours go.
+    let (_, r) = repaired("2/08f04b3cb4.json");
+    let units = &r.tree.units;
+    let blend = units.iter().position(|u| u.motion_node == "blend").unwrap();
+    let product = units[blend]
+        .output_nodes
+        .iter()
+        .find(|o| o.container.as_deref() == Some("blender"))
+        .expect("the blend's product in the blender");
+    assert_eq!(blend + 2, units.len(), "{units:?}");
+    let serve = units.last().unwrap();
+    assert_eq!(serve.motion_node, "pour");
+    assert!(serve.input_nodes.contains(product), "{serve:?}");
+    assert!(
+        serve.output_nodes.iter().any(
+            |o| o.container.as_deref() == Some("glass") && o.ingredients == product.ingredients
+        ),
+        "{serve:?}"
+    );
+    // The remove of the stone writes no change either, but does its work
+    // (kept, as above); the pours only restated.
+    for u in units.iter().filter(|u| u.motion_node == "pour") {
+        let restated = u.output_nodes.iter().all(|o| {
+            u.input_nodes.iter().any(|i| {
+                i.label == o.label
+                    && i.states == o.states
+                    && i.ingredients == o.ingredients
+                    && (o.container.is_none() || i.container == o.container)
+            })
+        });
+        assert!(!restated, "a unit that gives back what it took: {u:?}");
+    }
+    assert!(!r.goal_changed());
+    assert!(r.check.executable(), "{:?}", r.check.why_not());
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_last_pour_back_into_the_blender_does_not_unserve_the_shake() {
+    // The blind judge (aea375c, case 11), 4/08f04b3cb4.json: the last unit
+    // pours the served shake from the glass back into the blender, so the
+    // dish was the shake in the blender. The shake in the glass is the
+    // goal, and the pour back is a step nothing needs.
+    let (before, r) = repaired("4/08f04b3cb4.json");
+    let goal = before.goal.as_ref().unwrap();
+    assert_eq!(goal.container.as_deref(), Some("glass"), "{goal:?}");
+    let units = &r.tree.units;
+    let last = units.last().unwrap();
+    assert!(last.output_nodes.contains(goal), "{last:?}");
+    assert!(
+        !units.iter().any(|u| u
+            .input_nodes
+            .iter()
+            .any(|o| o.container.as_deref() == Some("glass") && !o.ingredients.is_empty())),
+        "a unit takes the shake out of the glass: {units:?}"
+    );
+    assert!(!r.goal_changed());
+    assert!(r.check.executable(), "{:?}", r.check.why_not());
+}

@@ -17,6 +17,7 @@ pub mod repair_left;
 pub mod repair_motion;
 pub mod repair_noop;
 pub mod repair_serve;
+pub mod repair_stale;
 pub mod repair_state;
 pub mod repair_transfer;
 pub mod spelling;

@@ -214,6 +214,10 @@ pub fn repair(t: &TreeFile, rc: RepairContext) -> Repair {
         c = check(&tree, rc.cx);
     }
     crate::check::repair_blend::make_blends_blend(&mut tree, &mut c, rc, &mut fixes, &mut renamed);
+    // Before the units that change nothing go: a pour the blend's product
+    // reaches only through a restated pour lets that pour go once the
+    // serving pour takes the product.
+    crate::check::repair_stale::take_the_product(&mut tree, &mut c, rc, &mut fixes);
     crate::check::repair_noop::wire_around(&mut tree, &mut c, rc, &mut fixes);
     Repair {
         before,

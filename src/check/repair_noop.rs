@@ -19,12 +19,18 @@ use crate::util::intern::normalize;
 
 use super::repair::{Fix, RepairContext};
 
-/// Whether every output of `u` is one of its inputs, up to spelling.
+/// Whether every output of `u` is one of its inputs, up to spelling; an
+/// output written with no place is the input it otherwise is, wherever that
+/// was (a pour's `avocado (slit)` out of the `avocado (slit; in
+/// [cuttingboard])` it took: no step puts it nowhere).
 pub fn changes_nothing(u: &ListedUnit) -> bool {
     !u.output_nodes.is_empty()
         && u.output_nodes.iter().all(|o| {
             let k = object_key(o);
-            u.input_nodes.iter().any(|i| object_key(i) == k)
+            u.input_nodes.iter().any(|i| {
+                let ki = object_key(i);
+                ki == k || (k.3.is_none() && (&ki.0, &ki.1, &ki.2) == (&k.0, &k.1, &k.2))
+            })
         })
 }
 

@@ -17,7 +17,7 @@
 // Messages quote objects cut short: a unit of thousands of ingredients is
 // named in a message per ingredient.
 use crate::check::describe::brief as describe;
-use crate::check::spelling::{object_key, phrase_key};
+use crate::check::spelling::{dish_key, object_key, phrase_key};
 use crate::check::transitions::{Change, Implausible, TransitionModel, same_label_input};
 use crate::format::unit_list::ListedUnit;
 use crate::load::TreeFile;
@@ -422,6 +422,9 @@ fn goal_of(p: &Problem, ids: &[UnitId], cx: Context) -> Option<ObjId> {
         }
         None => {
             let &last = ids.last()?;
+            if let Some(served) = served_before(f, last) {
+                return Some(served);
+            }
             // A vessel the unit empties (the blender after the drink is
             // poured out) is no dish: the goal is what holds the food, the
             // glass the drink went into; when the last units only empty,
@@ -445,6 +448,39 @@ fn goal_of(p: &Problem, ids: &[UnitId], cx: Context) -> Option<ObjId> {
                 .or_else(|| f.outputs(last).first().copied())
         }
     }
+}
+
+/// The dish as an earlier unit served it, when the last unit takes it out
+/// of that vessel back into the one it was poured from (the shake poured
+/// from the glass back into the blender): that step undoes the serving, so
+/// the dish in the serving vessel is the goal and the step is one nothing
+/// needs. The dish is matched by label and ingredients (the model writes
+/// the served shake `liquid`, the one poured back without it).
+fn served_before(f: &Foon, last: UnitId) -> Option<ObjId> {
+    let spec = |o: ObjId| f.object(o).to_spec(&f.names);
+    let place = |o: &ObjectSpec| o.container.as_deref().map(phrase_key);
+    let outs: Vec<ObjectSpec> = f.outputs(last).iter().map(|&o| spec(o)).collect();
+    f.inputs(last).iter().copied().find(|&i| {
+        let x = spec(i);
+        let Some(served_in) = place(&x) else {
+            return false;
+        };
+        let dish = dish_key(&x);
+        let back: Vec<String> = outs
+            .iter()
+            .filter(|o| !x.ingredients.is_empty() && dish_key(o) == dish)
+            .filter_map(place)
+            .filter(|c| *c != served_in)
+            .collect();
+        !back.is_empty()
+            && f.producers(i).iter().any(|&p| {
+                p != last
+                    && f.inputs(p).iter().any(|&j| {
+                        let y = spec(j);
+                        dish_key(&y) == dish && place(&y).is_some_and(|c| back.contains(&c))
+                    })
+            })
+    })
 }
 
 fn form(units: &[ListedUnit], cx: Context, faults: &mut Vec<Fault>) {
