@@ -39,7 +39,7 @@ use crate::check::repair_motion::nearest_by_meaning;
 use crate::check::repair_state::mend_state;
 use crate::check::spelling::{object_key, phrase_key};
 use crate::check::transitions::Implausible;
-use crate::check::tree::{Context, Detail, Fault, FaultKind, TreeCheck, check};
+use crate::check::tree::{Context, Detail, Fault, FaultKind, TreeCheck, check, motion_of};
 use crate::format::unit_list::ListedUnit;
 use crate::load::TreeFile;
 use crate::model::graph::Foon;
@@ -440,11 +440,10 @@ fn apply(
             // the blender held (the sweetener into the smoothie), rather
             // than the blender keeping it after the blend.
             let had = pool(&t.units[k].input_nodes);
-            let m = crate::util::intern::normalize(&t.units[k].motion_node);
             let product = rc
                 .cx
                 .model
-                .makes_products(m.strip_suffix('*').unwrap_or(&m))
+                .makes_products(&motion_of(&t.units[k]))
                 .then(|| {
                     outs.iter().position(|o| {
                         !had.contains(&phrase_key(&o.label)) && !o.ingredients.is_empty()
@@ -719,8 +718,7 @@ fn rewire_changed_object(t: &mut TreeFile, k: usize) -> Option<String> {
 /// lost the only step that does its work. Says what it did, or `None`.
 fn rewire_past_the_work(t: &mut TreeFile, k: usize, rc: RepairContext) -> Option<String> {
     let model = rc.cx.model;
-    let m = crate::util::intern::normalize(&t.units[k].motion_node).into_owned();
-    let m = m.strip_suffix('*').unwrap_or(&m).to_string();
+    let m = motion_of(&t.units[k]);
     let u = &t.units[k];
     if !model.knows_motion(&m)
         || model.makes_products(&m)
@@ -821,12 +819,8 @@ fn made_here(
 /// vessel they are in (the tossed beet `in [bowl]` to the last unit's
 /// bowl). Says what it did, or `None` when no later unit has that vessel.
 fn feed_the_only_step(t: &mut TreeFile, k: usize, rc: RepairContext) -> Option<String> {
-    let motion = |u: &ListedUnit| {
-        let m = crate::util::intern::normalize(&u.motion_node);
-        m.strip_suffix('*').unwrap_or(&m).to_string()
-    };
-    let m = motion(&t.units[k]);
-    let alone = t.units.iter().filter(|u| motion(u) == m).count() == 1;
+    let m = motion_of(&t.units[k]);
+    let alone = t.units.iter().filter(|u| motion_of(u) == m).count() == 1;
     // A blend or a mix hands its product on through the product idiom;
     // this is for a step the FOON neither moves things with nor makes
     // products by.

@@ -8,7 +8,7 @@
 //! the unit is left as it is.
 
 use crate::check::spelling::object_key;
-use crate::check::tree::{FaultKind, TreeCheck, check};
+use crate::check::tree::{FaultKind, TreeCheck, check, motion_of};
 use crate::load::TreeFile;
 use crate::model::object::ObjectSpec;
 use crate::util::intern::normalize;
@@ -18,11 +18,6 @@ use super::repair_noop::changes_nothing;
 
 /// Blends tried at most, each with a check of the whole tree.
 const MAX_TRIES: usize = 16;
-
-fn motion(m: &str) -> String {
-    let m = normalize(m);
-    m.strip_suffix('*').unwrap_or(&m).to_string()
-}
 
 /// The product a later unit or the goal takes from `vessel` holding
 /// `contents`: an object in the vessel, or one made of the contents, that is
@@ -77,7 +72,7 @@ pub fn make_blends_blend(
             break;
         }
         let u = &t.units[k];
-        if !rc.cx.model.makes_products(&motion(&u.motion_node)) || !changes_nothing(u) {
+        if !rc.cx.model.makes_products(&motion_of(u)) || !changes_nothing(u) {
             continue;
         }
         let Some(vi) = u

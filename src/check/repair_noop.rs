@@ -11,11 +11,10 @@
 //! works on objects where they are (the remove of the avocado's stone).
 
 use crate::check::spelling::{object_key, phrase_key};
-use crate::check::tree::{TreeCheck, check};
+use crate::check::tree::{TreeCheck, check, motion_of};
 use crate::format::unit_list::ListedUnit;
 use crate::load::TreeFile;
 use crate::model::object::ObjectSpec;
-use crate::util::intern::normalize;
 
 use super::repair::{Fix, RepairContext};
 
@@ -40,7 +39,7 @@ pub fn changes_nothing(u: &ListedUnit) -> bool {
 /// of the avocado's stone, not a pour into the blender). Such a unit that
 /// changes nothing by the tree's words still does its work, so it stays.
 pub fn works_in_place(u: &ListedUnit) -> bool {
-    motion(u) != "pick-and-place"
+    motion_of(u) != "pick-and-place"
         && u.output_nodes.iter().all(|o| {
             let label = phrase_key(&o.label);
             o.ingredients.is_empty()
@@ -51,11 +50,6 @@ pub fn works_in_place(u: &ListedUnit) -> bool {
                                 == o.container.as_deref().map(phrase_key)
                     }))
         })
-}
-
-fn motion(u: &ListedUnit) -> String {
-    let m = normalize(&u.motion_node);
-    m.strip_suffix('*').unwrap_or(&m).to_string()
 }
 
 /// Drops the units that change nothing, from the last, each only when the
@@ -77,11 +71,11 @@ pub fn wire_around(t: &mut TreeFile, c: &mut TreeCheck, rc: RepairContext, fixes
             continue;
         }
         let u = &t.units[k];
-        let m = motion(u);
+        let m = motion_of(u);
         // The only unit of its motion is the step the recipe names (the
         // salad's only toss), unless the motion is one the FOON moves
         // things with (a pour, a pick-and-place).
-        let alone = t.units.iter().filter(|v| motion(v) == m).count() == 1;
+        let alone = t.units.iter().filter(|v| motion_of(v) == m).count() == 1;
         if alone && !model.makes_products(&m) && (!model.moves_things(&m) || works_in_place(u)) {
             continue;
         }
@@ -98,7 +92,7 @@ pub fn wire_around(t: &mut TreeFile, c: &mut TreeCheck, rc: RepairContext, fixes
             let other = t.units.iter().enumerate().any(|(j, v)| {
                 j != k
                     && !changes_nothing(v)
-                    && (model.makes_products(&motion(v))
+                    && (model.makes_products(&motion_of(v))
                         || (j > k
                             && v.input_nodes
                                 .iter()
@@ -190,7 +184,7 @@ fn handed_back(t: &TreeFile, k: usize, why: String) -> Fix {
 /// products (a restated pour, a blend: those are wired around).
 fn hand_back_state(t: &mut TreeFile, k: usize, rc: RepairContext) -> Option<String> {
     let model = rc.cx.model;
-    let mk = motion(&t.units[k]);
+    let mk = motion_of(&t.units[k]);
     if model.mostly_moves(&mk) || model.makes_products(&mk) || !model.knows_motion(&mk) {
         return None;
     }
@@ -203,7 +197,7 @@ fn hand_back_state(t: &mut TreeFile, k: usize, rc: RepairContext) -> Option<Stri
         else {
             continue;
         };
-        let mj = motion(&t.units[j]);
+        let mj = motion_of(&t.units[j]);
         let label = phrase_key(&x.label);
         let had: Vec<String> = t.units[j]
             .input_nodes

@@ -12,7 +12,6 @@ use crate::check::spelling::{object_key, phrase_key};
 use crate::check::tree::{FaultKind, TreeCheck, check};
 use crate::load::TreeFile;
 use crate::model::object::ObjectSpec;
-use crate::util::intern::normalize;
 use rustc_hash::FxHashSet;
 
 /// Rewires each such input, from the first unit; each only when the tree
@@ -102,11 +101,10 @@ fn blended_before(
     let held: FxHashSet<String> = x.ingredients.iter().map(|s| phrase_key(s)).collect();
     (made + 1..k).find_map(|j| {
         let u = &t.units[j];
-        let m = normalize(&u.motion_node);
         if !rc
             .cx
             .model
-            .makes_products(m.strip_suffix('*').unwrap_or(&m))
+            .makes_products(&crate::check::tree::motion_of(u))
             || changes_nothing(u)
             || !u.input_nodes.iter().any(|i| object_key(i) == key)
             || u.output_nodes.iter().any(|o| object_key(o) == key)

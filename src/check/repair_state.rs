@@ -13,7 +13,6 @@ use crate::check::spelling::{object_key, phrase_key};
 use crate::check::transitions::{TransitionModel, same_label_input};
 use crate::load::TreeFile;
 use crate::model::object::ObjectSpec;
-use crate::util::intern::normalize;
 
 /// What was done to the state.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -82,8 +81,7 @@ pub fn mend_state(
     let written = o.states[at].clone();
     let label_written = o.label.clone();
     let label = phrase_key(&o.label);
-    let motion = normalize(&u.motion_node);
-    let motion = motion.strip_suffix('*').unwrap_or(&motion).to_string();
+    let motion = crate::check::tree::motion_of(u);
     let mend = if state == label {
         Mend::OwnLabel
     } else if names_an_ingredient(t, state) {

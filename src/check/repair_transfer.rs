@@ -8,18 +8,13 @@
 use crate::check::describe::brief as describe;
 use crate::check::spelling::{ObjectKey, object_key, phrase_key};
 use crate::check::transitions::TransitionModel;
+use crate::check::tree::motion_of;
 use crate::format::unit_list::ListedUnit;
 use crate::load::TreeFile;
 use crate::model::object::ObjectSpec;
-use crate::util::intern::normalize;
 
 /// The FOON's motion for moving an object into a container.
 const PLACE: &str = "pick-and-place";
-
-fn motion(u: &ListedUnit) -> String {
-    let m = normalize(&u.motion_node);
-    m.strip_suffix('*').unwrap_or(&m).to_string()
-}
 
 /// Letters and digits only, lower case: `cuttingboard` and `cutting board`
 /// are one place.
@@ -38,7 +33,7 @@ fn made_before_with_place_between(
             .iter()
             .any(|o| object_key(o) == *key)
     })?;
-    let (mj, mk) = (motion(&t.units[j]), motion(&t.units[k]));
+    let (mj, mk) = (motion_of(&t.units[j]), motion_of(&t.units[k]));
     (model.follows(&mj, PLACE) && model.follows(PLACE, &mk)).then_some((j, mj, mk))
 }
 
@@ -122,7 +117,7 @@ pub fn unfold_folded_move(
     out: &ObjectSpec,
     model: &TransitionModel,
 ) -> Option<String> {
-    let mk = motion(&t.units[k]);
+    let mk = motion_of(&t.units[k]);
     if !model.follows(PLACE, &mk) {
         return None;
     }
@@ -186,7 +181,7 @@ pub fn unfold_folded_fill(
     out: &ObjectSpec,
     model: &TransitionModel,
 ) -> Option<String> {
-    let mk = motion(&t.units[k]);
+    let mk = motion_of(&t.units[k]);
     if !model.follows(&mk, PLACE) {
         return None;
     }
@@ -365,7 +360,7 @@ fn own_place_first(
     let made_key = object_key(made);
     let p = (k + 1..t.units.len()).find(|&p| {
         let u = &t.units[p];
-        motion(u) == PLACE
+        motion_of(u) == PLACE
             && u.input_nodes
                 .iter()
                 .any(|i| phrase_key(&i.label) == label && object_key(i) == made_key)

@@ -288,6 +288,12 @@ pub fn add_units(
 }
 
 /// `unit 9 (pour)`: a unit as messages name it.
+/// A unit's motion as the model keys it: normalized, a trailing `*` left out.
+pub(crate) fn motion_of(u: &ListedUnit) -> String {
+    let m = normalize(&u.motion_node);
+    m.strip_suffix('*').unwrap_or(&m).to_string()
+}
+
 fn unit_name(units: &[ListedUnit], k: usize) -> String {
     format!("unit {} ({})", k + 1, cut(&units[k].motion_node))
 }
@@ -494,8 +500,7 @@ fn form(units: &[ListedUnit], cx: Context, faults: &mut Vec<Fault>) {
                 detail,
             })
         };
-        let motion = normalize(&u.motion_node);
-        let base = motion.strip_suffix('*').unwrap_or(&motion);
+        let base = &*motion_of(u);
         if base.is_empty() {
             push(format!("unit {} has no motion", k + 1), None, Detail::Shape);
         } else if !cx.motions.rates.contains_key(base)
@@ -768,8 +773,7 @@ fn transitions(
     let f = &p.foon;
     let mut maker: FxHashMap<ObjId, usize> = FxHashMap::default();
     for (k, u) in units.iter().enumerate() {
-        let motion = normalize(&u.motion_node);
-        let motion = motion.strip_suffix('*').unwrap_or(&motion).to_string();
+        let motion = motion_of(u);
         let ins: Vec<_> = u.input_nodes.iter().map(keyed).collect();
         for o in &u.output_nodes {
             let out = keyed(o);
@@ -984,8 +988,7 @@ fn conservation(units: &[ListedUnit], model: &TransitionModel, faults: &mut Vec<
         };
         let (had, has) = (pool(&u.input_nodes), pool(&u.output_nodes));
         let (mut made, mut used) = turned_into(u, &had);
-        let motion = normalize(&u.motion_node);
-        if model.makes_products(motion.strip_suffix('*').unwrap_or(&motion)) {
+        if model.makes_products(&motion_of(u)) {
             // What it makes is made of what it consumed: the ingredients
             // of an input no output is (a mixture blended into a smoothie).
             let outs: FxHashSet<String> = u
