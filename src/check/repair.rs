@@ -480,9 +480,7 @@ fn apply(
             let units = foon_subtree(t, k, input, rc)?;
             let n = units.len();
             for (j, u) in units.into_iter().enumerate() {
-                t.units.insert(k + j, u);
-                t.lines.insert(k + j, 0);
-                t.defects.insert(k + j, Vec::new());
+                insert_unit(t, k + j, u);
             }
             Some(format!(
                 "inserted before it the FOON's optimal sub-tree for {} ({})",
@@ -1038,10 +1036,17 @@ pub(crate) fn move_unit(t: &mut TreeFile, from: usize, to: usize) {
     t.defects.insert(to, d);
 }
 
-fn remove_unit(t: &mut TreeFile, k: usize) {
+pub(crate) fn remove_unit(t: &mut TreeFile, k: usize) {
     t.units.remove(k);
     t.lines.remove(k);
     t.defects.remove(k);
+}
+
+/// Inserts `u` at place `at`, as a unit the repair added (line 0).
+pub(crate) fn insert_unit(t: &mut TreeFile, at: usize, u: ListedUnit) {
+    t.units.insert(at, u);
+    t.lines.insert(at, 0);
+    t.defects.insert(at, Vec::new());
 }
 
 /// The objects the tree has before unit `k`, by label: the latest output

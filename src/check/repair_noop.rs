@@ -103,9 +103,7 @@ pub fn wire_around(t: &mut TreeFile, c: &mut TreeCheck, rc: RepairContext, fixes
             }
         }
         let mut without = t.clone();
-        without.units.remove(k);
-        without.lines.remove(k);
-        without.defects.remove(k);
+        super::repair::remove_unit(&mut without, k);
         let d = check(&without, rc.cx);
         let same_goal = match (&c.goal, &d.goal) {
             (Some(a), Some(b)) => object_key(a) == object_key(b),

@@ -6,6 +6,7 @@
 //! the move becomes a step, as a cook does it.
 
 use crate::check::describe::brief as describe;
+use crate::check::repair::insert_unit;
 use crate::check::spelling::{ObjectKey, object_key, phrase_key};
 use crate::check::transitions::TransitionModel;
 use crate::check::tree::motion_of;
@@ -42,12 +43,6 @@ fn squashed(s: &str) -> String {
         .filter(|c| c.is_alphanumeric())
         .flat_map(char::to_lowercase)
         .collect()
-}
-
-fn insert(t: &mut TreeFile, at: usize, u: ListedUnit) {
-    t.units.insert(at, u);
-    t.lines.insert(at, 0);
-    t.defects.insert(at, Vec::new());
 }
 
 /// Unit `k` takes `x` from an earlier unit whose motion it does not follow
@@ -97,7 +92,7 @@ pub fn unfold_made_move(
             .chain(std::iter::once(moved.clone()))
             .collect(),
     };
-    insert(t, j + 1, place);
+    insert_unit(t, j + 1, place);
     Some(format!(
         "unit {} ({mj}) leaves {} where it works, and a new unit {} ({PLACE}) moves it into the {to}: the FOON moves it so between a `{mj}` and a `{mk}`",
         j + 1,
@@ -151,7 +146,7 @@ pub fn unfold_folded_move(
         t.units[k].input_nodes[v] = vout;
     }
     t.units[k].input_nodes[i] = there.clone();
-    insert(
+    insert_unit(
         t,
         k,
         ListedUnit {
@@ -237,7 +232,7 @@ pub fn unfold_folded_fill(
             .chain(moved.iter().map(|(_, o)| o.clone()))
             .collect(),
     };
-    insert(t, k + 1, place);
+    insert_unit(t, k + 1, place);
     let names: Vec<String> = moved.iter().map(|(h, _)| describe(h)).collect();
     Some(format!(
         "unit {} ({mk}) leaves {} where it works, and a new unit {} ({PLACE}) puts it into the {}: the FOON's `{mk}` puts nothing into anything",
@@ -321,7 +316,7 @@ pub fn bridge_with_place(
     if let Some(why) = own_place_first(t, k, x, &there, &to, &renamed) {
         return Some(why);
     }
-    insert(
+    insert_unit(
         t,
         k,
         ListedUnit {

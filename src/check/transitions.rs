@@ -390,9 +390,7 @@ impl TransitionModel {
 
     fn learn_unit(&mut self, f: &Foon, u: UnitId, words: &[Words]) {
         let motion = f.motion_name(u).to_string();
-        if !self.motions.contains(&motion) {
-            self.motions.insert(motion.clone());
-        }
+        self.motions.insert(motion.clone());
         let ins: Vec<&Words> = f.inputs(u).iter().map(|&o| &words[o.index()]).collect();
         let outs: Vec<&Words> = f.outputs(u).iter().map(|&o| &words[o.index()]).collect();
         let had: FxHashSet<&str> = ins
@@ -442,8 +440,6 @@ impl TransitionModel {
         let added = entry(entry(&mut self.added, motion), &c.label);
         for s in &c.taken {
             *entry(added, s) += 1;
-        }
-        for s in &c.taken {
             *entry(entry(&mut self.added_any, motion), s) += 1;
             *entry(entry(&mut self.makers, s), motion) += 1;
             if c.left.is_empty() {

@@ -1161,7 +1161,12 @@ mod tests {
     pub(crate) const FOON: &str = "//\nO\tonion\nS\twhole\nS\tin\t[cup]\nO\tknife\nM\tchop\nO\tonion\nS\tchopped\nS\tin\t[cup]\n//\nO\tonion\nS\tchopped\nS\tin\t[cup]\nO\tbowl\nM\tpour\nO\tbowl\nS\tcontains\t{onion}\n//\n";
 
     fn run(t: &TreeFile, kitchen: Option<&[ObjectSpec]>) -> TreeCheck {
-        let model = TransitionModel::learn(&crate::format::read_foon_str(FOON, "f.txt").unwrap());
+        run_on(FOON, t, kitchen)
+    }
+
+    /// `t` checked against the model learned from the FOON text `foon`.
+    fn run_on(foon: &str, t: &TreeFile, kitchen: Option<&[ObjectSpec]>) -> TreeCheck {
+        let model = TransitionModel::learn(&crate::format::read_foon_str(foon, "f.txt").unwrap());
         let motions = SuccessRates::default();
         let utensils = Utensils::default();
         check(
@@ -1255,21 +1260,7 @@ mod tests {
             )
         };
         let foon = format!("//\n{}{}", blend("kiwi"), blend("pear"));
-        let model = TransitionModel::learn(&crate::format::read_foon_str(&foon, "f.txt").unwrap());
-        let (motions, utensils) = (SuccessRates::default(), Utensils::default());
-        let run = |t: &TreeFile| {
-            check(
-                t,
-                Context {
-                    model: &model,
-                    motions: &motions,
-                    also_known: &[],
-                    utensils: &utensils,
-                    kitchen: None,
-                    goal: None,
-                },
-            )
-        };
+        let run = |t: &TreeFile| run_on(&foon, t, None);
         let lost = |c: &TreeCheck| {
             c.faults.iter().any(|f| {
                 f.message.contains("sweetener in the input") && f.message.contains("vanishes")
