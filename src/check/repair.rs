@@ -1052,20 +1052,12 @@ pub(crate) fn insert_unit(t: &mut TreeFile, at: usize, u: ListedUnit) {
 /// The objects the tree has before unit `k`, by label: the latest output
 /// of that label, else the latest input.
 fn existing_objects(t: &TreeFile, k: usize) -> rustc_hash::FxHashMap<String, ObjectSpec> {
-    let mut by_label = rustc_hash::FxHashMap::default();
-    for u in &t.units[..k] {
-        for o in &u.input_nodes {
-            by_label.insert(phrase_key(&o.label), o.clone());
-        }
-    }
-    let mut out = rustc_hash::FxHashMap::default();
-    for u in &t.units[..k] {
-        for o in &u.output_nodes {
-            out.insert(phrase_key(&o.label), o.clone());
-        }
-    }
-    by_label.extend(out);
-    by_label
+    let before = &t.units[..k];
+    let ins = before.iter().flat_map(|u| &u.input_nodes);
+    // The outputs come second, so that the latest output of a label wins.
+    ins.chain(before.iter().flat_map(|u| &u.output_nodes))
+        .map(|o| (phrase_key(&o.label), o.clone()))
+        .collect()
 }
 
 /// What objects hold or are, by key.
