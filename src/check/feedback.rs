@@ -207,7 +207,7 @@ fn advice(
         Detail::Malformed(o) => (
             Action::Rewrite {
                 from: o.clone(),
-                to: well_formed(o),
+                to: crate::check::spelling::tidied(o),
             },
             None,
         ),
@@ -232,44 +232,6 @@ fn advice(
             (Action::AddInput(plain), at)
         }
         _ => (Action::AsTheFaultSays, None),
-    }
-}
-
-/// The object without repeated words, without itself among its
-/// ingredients, and not in itself.
-fn well_formed(o: &ObjectSpec) -> ObjectSpec {
-    let key = phrase_key(&o.label);
-    let dedup = |v: &[String]| {
-        let mut seen = Vec::new();
-        let mut out = Vec::new();
-        for s in v {
-            let k = phrase_key(s);
-            if k != key && !seen.contains(&k) {
-                seen.push(k);
-                out.push(s.clone());
-            }
-        }
-        out
-    };
-    ObjectSpec {
-        label: o.label.clone(),
-        states: {
-            // A state may be the label's own word (`water` of water): only
-            // repeats go.
-            let mut seen = Vec::new();
-            o.states
-                .iter()
-                .filter(|s| {
-                    let k = phrase_key(s);
-                    let new = !seen.contains(&k);
-                    seen.push(k);
-                    new
-                })
-                .cloned()
-                .collect()
-        },
-        ingredients: dedup(&o.ingredients),
-        container: o.container.clone().filter(|c| phrase_key(c) != key),
     }
 }
 

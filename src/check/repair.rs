@@ -37,7 +37,7 @@
 use crate::check::describe::brief as describe;
 use crate::check::repair_motion::nearest_by_meaning;
 use crate::check::repair_state::mend_state;
-use crate::check::spelling::{object_key, phrase_key};
+use crate::check::spelling::{object_key, phrase_key, tidied};
 use crate::check::transitions::Implausible;
 use crate::check::tree::{Context, Detail, Fault, FaultKind, TreeCheck, check, motion_of};
 use crate::format::unit_list::ListedUnit;
@@ -911,24 +911,6 @@ fn keep_container(t: &mut TreeFile, k: usize, input: usize) -> Option<String> {
     );
     t.units[k].output_nodes.push(kept);
     Some(why)
-}
-
-/// An object without itself as container or ingredient, each word once.
-fn tidied(o: &ObjectSpec) -> ObjectSpec {
-    let label = phrase_key(&o.label);
-    let once = |v: &[String], drop_label: bool| -> Vec<String> {
-        let mut seen = FxHashSet::default();
-        v.iter()
-            .filter(|w| !(drop_label && phrase_key(w) == label) && seen.insert(phrase_key(w)))
-            .cloned()
-            .collect()
-    };
-    ObjectSpec {
-        label: o.label.clone(),
-        states: once(&o.states, false),
-        ingredients: once(&o.ingredients, true),
-        container: o.container.clone().filter(|c| phrase_key(c) != label),
-    }
 }
 
 /// Puts every unit after the units that make its inputs, in one pass:

@@ -100,6 +100,25 @@ pub fn same_object(a: &ObjectSpec, b: &ObjectSpec) -> bool {
     object_key(a) == object_key(b)
 }
 
+/// An object without itself as container or ingredient, each word once (a
+/// state may be the label's own word, `water` of water: only repeats go).
+pub(crate) fn tidied(o: &ObjectSpec) -> ObjectSpec {
+    let label = phrase_key(&o.label);
+    let once = |v: &[String], drop_label: bool| -> Vec<String> {
+        let mut seen = rustc_hash::FxHashSet::default();
+        v.iter()
+            .filter(|w| !(drop_label && phrase_key(w) == label) && seen.insert(phrase_key(w)))
+            .cloned()
+            .collect()
+    };
+    ObjectSpec {
+        label: o.label.clone(),
+        states: once(&o.states, false),
+        ingredients: once(&o.ingredients, true),
+        container: o.container.clone().filter(|c| phrase_key(c) != label),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
