@@ -2,16 +2,8 @@
 //! writes a tree for a recipe may leave one out (the mango of a
 //! mango-banana smoothie) without any unit being wrong.
 
-use crate::check::spelling::phrase_key;
+use crate::check::spelling::{compact, phrase_key};
 use crate::load::TreeFile;
-
-/// Letters and digits only, lower case: `olive oil` and `oliveoil` alike.
-fn compact(s: &str) -> String {
-    s.chars()
-        .filter(|c| c.is_alphanumeric())
-        .collect::<String>()
-        .to_lowercase()
-}
 
 /// Whether the tree's word `word` names the requested `ingredient`: the
 /// same up to spelling, or the one written inside the other (`liquidmilk`,

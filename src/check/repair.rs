@@ -37,7 +37,7 @@
 use crate::check::describe::brief as describe;
 use crate::check::repair_motion::nearest_by_meaning;
 use crate::check::repair_state::mend_state;
-use crate::check::spelling::{object_key, phrase_key, tidied};
+use crate::check::spelling::{compact, object_key, phrase_key, tidied};
 use crate::check::transitions::Implausible;
 use crate::check::tree::{Context, Detail, Fault, FaultKind, TreeCheck, check, motion_of};
 use crate::format::unit_list::ListedUnit;
@@ -1135,14 +1135,6 @@ fn foon_subtree(
             })
             .collect(),
     )
-}
-
-/// Letters only: `pick-and-place` and `pick and place` are one motion.
-fn compact(s: &str) -> String {
-    s.chars()
-        .filter(|c| c.is_alphanumeric())
-        .collect::<String>()
-        .to_lowercase()
 }
 
 /// A known motion written like `m`: the same letters, or `m` as the

@@ -37,11 +37,7 @@ enum Mend {
 /// Letters only, lower case, without a plural or past ending: `pieces` →
 /// `piece`, `sliced` → `slic`, `slices` → `slice`.
 fn stem(w: &str) -> String {
-    let c: String = w
-        .chars()
-        .filter(|c| c.is_alphanumeric())
-        .collect::<String>()
-        .to_lowercase();
+    let c = crate::check::spelling::compact(w);
     for end in ["ed", "s", "d"] {
         if c.len() > end.len() + 3
             && let Some(s) = c.strip_suffix(end)

@@ -119,6 +119,15 @@ pub(crate) fn tidied(o: &ObjectSpec) -> ObjectSpec {
     }
 }
 
+/// Letters and digits only, lower case: `olive oil` and `oliveoil`,
+/// `pick-and-place` and `pick and place` alike.
+pub(crate) fn compact(s: &str) -> String {
+    s.chars()
+        .filter(|c| c.is_alphanumeric())
+        .collect::<String>()
+        .to_lowercase()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
