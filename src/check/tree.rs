@@ -287,13 +287,13 @@ pub fn add_units(
     ids
 }
 
-/// `unit 9 (pour)`: a unit as messages name it.
 /// A unit's motion as the model keys it: normalized, a trailing `*` left out.
 pub(crate) fn motion_of(u: &ListedUnit) -> String {
     let m = normalize(&u.motion_node);
     m.strip_suffix('*').unwrap_or(&m).to_string()
 }
 
+/// `unit 9 (pour)`: a unit as messages name it.
 fn unit_name(units: &[ListedUnit], k: usize) -> String {
     format!("unit {} ({})", k + 1, cut(&units[k].motion_node))
 }
