@@ -23,27 +23,11 @@ pub fn brief(o: &ObjectSpec) -> String {
     };
     if !o.states.is_empty() {
         part(&mut c, "");
-        for (i, s) in o.states.iter().enumerate() {
-            if c.cut {
-                break;
-            }
-            if i > 0 {
-                c.push(", ");
-            }
-            c.push(s);
-        }
+        c.list(&o.states);
     }
     if !o.ingredients.is_empty() && !c.cut {
         part(&mut c, "contains {");
-        for (i, s) in o.ingredients.iter().enumerate() {
-            if c.cut {
-                break;
-            }
-            if i > 0 {
-                c.push(", ");
-            }
-            c.push(s);
-        }
+        c.list(&o.ingredients);
         c.push("}");
     }
     if let Some(k) = &o.container
@@ -70,6 +54,19 @@ struct Clip {
 }
 
 impl Clip {
+    /// The words, `, ` between them, until cut.
+    fn list(&mut self, words: &[String]) {
+        for (i, s) in words.iter().enumerate() {
+            if self.cut {
+                break;
+            }
+            if i > 0 {
+                self.push(", ");
+            }
+            self.push(s);
+        }
+    }
+
     fn push(&mut self, t: &str) {
         if self.cut {
             return;
