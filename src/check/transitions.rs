@@ -226,13 +226,16 @@ pub enum Implausible {
 pub const NEAREST: usize = 3;
 
 fn top(c: Option<&Counts>) -> Vec<String> {
-    let Some(c) = c else { return Vec::new() };
-    let mut v: Vec<(&String, &u32)> = c.iter().collect();
+    let mut v = c.map(by_count).unwrap_or_default();
+    v.truncate(NEAREST);
+    v
+}
+
+/// The words counted, the most frequent first (ties by the word).
+fn by_count<'a>(c: impl IntoIterator<Item = (&'a String, &'a u32)>) -> Vec<String> {
+    let mut v: Vec<(&String, &u32)> = c.into_iter().collect();
     v.sort_by(|a, b| b.1.cmp(a.1).then(a.0.cmp(b.0)));
-    v.into_iter()
-        .take(NEAREST)
-        .map(|(s, _)| s.clone())
-        .collect()
+    v.into_iter().map(|(s, _)| s.clone()).collect()
 }
 
 impl TransitionModel {
@@ -362,12 +365,7 @@ impl TransitionModel {
     pub fn gives(&self, motion: &str, label: &str) -> (Vec<String>, bool) {
         let own = self.added.get(motion).and_then(|m| m.get(label));
         let pool = own.or_else(|| self.added_any.get(motion));
-        let mut v: Vec<(&String, &u32)> = pool.map(|p| p.iter().collect()).unwrap_or_default();
-        v.sort_by(|a, b| b.1.cmp(a.1).then(a.0.cmp(b.0)));
-        (
-            v.into_iter().map(|(s, _)| s.clone()).collect(),
-            own.is_some(),
-        )
+        (pool.map(by_count).unwrap_or_default(), own.is_some())
     }
 
     /// Whether the FOON's units of `motion` take `state` (keyed) from
@@ -557,16 +555,11 @@ impl TransitionModel {
         let Some(makers) = self.makers.get(state) else {
             return Vec::new();
         };
-        let mut v: Vec<(&String, &u32)> = makers
-            .iter()
-            .filter(|(m, _)| {
-                let own = self.added.get(m.as_str()).and_then(|x| x.get(label));
-                own.or_else(|| self.added_any.get(m.as_str()))
-                    .is_some_and(|p| p.contains_key(state))
-            })
-            .collect();
-        v.sort_by(|a, b| b.1.cmp(a.1).then(a.0.cmp(b.0)));
-        v.into_iter().map(|(m, _)| m.clone()).collect()
+        by_count(makers.iter().filter(|(m, _)| {
+            let own = self.added.get(m.as_str()).and_then(|x| x.get(label));
+            own.or_else(|| self.added_any.get(m.as_str()))
+                .is_some_and(|p| p.contains_key(state))
+        }))
     }
 
     /// Whether a unit of motion `after` may take what one of `before` made.
