@@ -40,6 +40,7 @@ use crate::check::repair_state::mend_state;
 use crate::check::spelling::{compact, object_key, phrase_key, tidied};
 use crate::check::transitions::Implausible;
 use crate::check::tree::{Context, Detail, Fault, FaultKind, TreeCheck, check, motion_of};
+use crate::check::{repair_blend, repair_noop, repair_serve, repair_stale, repair_transfer};
 use crate::format::unit_list::ListedUnit;
 use crate::load::TreeFile;
 use crate::model::graph::Foon;
@@ -47,6 +48,7 @@ use crate::model::object::{ObjId, ObjectSpec};
 use crate::model::problem::Problem;
 use crate::search::exact::{cost::UnitCount, optimal};
 use crate::search::reachability::Reachability;
+use crate::util::intern::normalize;
 use rustc_hash::FxHashSet;
 
 /// The most fixes one repair makes: each is followed by a check of the
@@ -157,8 +159,8 @@ pub fn repair(t: &TreeFile, rc: RepairContext) -> Repair {
     // First, so that a blend that never blends is not dropped as a unit
     // nothing needs with its product bought; again last, for blends the
     // fixes left changing nothing.
-    crate::check::repair_blend::make_blends_blend(&mut tree, &mut c, rc, &mut fixes, &mut renamed);
-    crate::check::repair_noop::hand_back_states(&mut tree, &mut c, rc, &mut fixes);
+    repair_blend::make_blends_blend(&mut tree, &mut c, rc, &mut fixes, &mut renamed);
+    repair_noop::hand_back_states(&mut tree, &mut c, rc, &mut fixes);
     for _ in 0..rounds {
         let mut fixed = false;
         // Fixes that join the tree up come first; drops last, since a unit
@@ -213,12 +215,12 @@ pub fn repair(t: &TreeFile, rc: RepairContext) -> Repair {
         }
         c = check(&tree, rc.cx);
     }
-    crate::check::repair_blend::make_blends_blend(&mut tree, &mut c, rc, &mut fixes, &mut renamed);
+    repair_blend::make_blends_blend(&mut tree, &mut c, rc, &mut fixes, &mut renamed);
     // Before the units that change nothing go: a pour the blend's product
     // reaches only through a restated pour lets that pour go once the
     // serving pour takes the product.
-    crate::check::repair_stale::take_the_product(&mut tree, &mut c, rc, &mut fixes);
-    crate::check::repair_noop::wire_around(&mut tree, &mut c, rc, &mut fixes);
+    repair_stale::take_the_product(&mut tree, &mut c, rc, &mut fixes);
+    repair_noop::wire_around(&mut tree, &mut c, rc, &mut fixes);
     Repair {
         before,
         tree,
@@ -411,7 +413,7 @@ fn apply(
             );
             if rc.cx.goal.is_none()
                 && let Some(why) =
-                    crate::check::repair_serve::pour_the_product(t, k, *output, &appearing, renamed)
+                    repair_serve::pour_the_product(t, k, *output, &appearing, renamed)
             {
                 return Some(why);
             }
@@ -507,24 +509,24 @@ fn apply(
         }
         Detail::Change(Implausible::Succession { .. }) => {
             let x = f.object.as_ref()?;
-            crate::check::repair_transfer::unfold_made_move(t, k, x, rc.cx.model)
-                .or_else(|| crate::check::repair_transfer::bridge_with_place(t, k, x, rc.cx.model))
+            repair_transfer::unfold_made_move(t, k, x, rc.cx.model)
+                .or_else(|| repair_transfer::bridge_with_place(t, k, x, rc.cx.model))
         }
         Detail::Change(Implausible::Move)
             if !rc
                 .cx
                 .model
-                .moves_things(&crate::util::intern::normalize(&t.units[k].motion_node)) =>
+                .moves_things(&normalize(&t.units[k].motion_node)) =>
         {
-            crate::check::repair_transfer::unfold_folded_move(t, k, f.object.as_ref()?, rc.cx.model)
+            repair_transfer::unfold_folded_move(t, k, f.object.as_ref()?, rc.cx.model)
         }
         Detail::Change(Implausible::Fill)
             if !rc
                 .cx
                 .model
-                .fills_things(&crate::util::intern::normalize(&t.units[k].motion_node)) =>
+                .fills_things(&normalize(&t.units[k].motion_node)) =>
         {
-            crate::check::repair_transfer::unfold_folded_fill(t, k, f.object.as_ref()?, rc.cx.model)
+            repair_transfer::unfold_folded_fill(t, k, f.object.as_ref()?, rc.cx.model)
         }
         Detail::Change(Implausible::State { state, .. }) => {
             mend_state(t, k, f.object.as_ref()?, state, rc.cx.model, renamed)
@@ -707,7 +709,7 @@ fn rewire_changed_object(t: &mut TreeFile, k: usize) -> Option<String> {
 
 /// Unit `k` nothing needs works on an object where it is (a remove that
 /// takes the stone out of the cut avocado; not a transfer, see
-/// [`crate::check::repair_noop::works_in_place`]),
+/// [`repair_noop::works_in_place`]),
 /// and a later unit takes that object as unit `k` took it, from an earlier
 /// unit, with no unit between making one of its label: the later unit
 /// takes unit `k`'s output instead, so the work stays in the tree. The
@@ -718,10 +720,7 @@ fn rewire_past_the_work(t: &mut TreeFile, k: usize, rc: RepairContext) -> Option
     let model = rc.cx.model;
     let m = motion_of(&t.units[k]);
     let u = &t.units[k];
-    if !model.knows_motion(&m)
-        || model.makes_products(&m)
-        || !crate::check::repair_noop::works_in_place(u)
-    {
+    if !model.knows_motion(&m) || model.makes_products(&m) || !repair_noop::works_in_place(u) {
         return None;
     }
     for x in &u.input_nodes {
@@ -787,7 +786,7 @@ fn made_here(
     product: &ObjectSpec,
     rc: RepairContext,
 ) -> Option<String> {
-    let m = crate::util::intern::normalize(&t.units[k].motion_node).into_owned();
+    let m = normalize(&t.units[k].motion_node).into_owned();
     if !rc.cx.model.makes_products(&m) || product.ingredients.is_empty() {
         return None;
     }
