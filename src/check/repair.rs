@@ -37,9 +37,10 @@
 use crate::check::describe::brief as describe;
 use crate::check::repair_motion::nearest_by_meaning;
 use crate::check::repair_state::mend_state;
-use crate::check::spelling::{object_key, phrase_key};
+use crate::check::spelling::{compact, object_key, phrase_key, tidied};
 use crate::check::transitions::Implausible;
-use crate::check::tree::{Context, Detail, Fault, FaultKind, TreeCheck, check};
+use crate::check::tree::{Context, Detail, Fault, FaultKind, TreeCheck, check, motion_of};
+use crate::check::{repair_blend, repair_noop, repair_serve, repair_stale, repair_transfer};
 use crate::format::unit_list::ListedUnit;
 use crate::load::TreeFile;
 use crate::model::graph::Foon;
@@ -47,6 +48,7 @@ use crate::model::object::{ObjId, ObjectSpec};
 use crate::model::problem::Problem;
 use crate::search::exact::{cost::UnitCount, optimal};
 use crate::search::reachability::Reachability;
+use crate::util::intern::normalize;
 use rustc_hash::FxHashSet;
 
 /// The most fixes one repair makes: each is followed by a check of the
@@ -157,8 +159,8 @@ pub fn repair(t: &TreeFile, rc: RepairContext) -> Repair {
     // First, so that a blend that never blends is not dropped as a unit
     // nothing needs with its product bought; again last, for blends the
     // fixes left changing nothing.
-    crate::check::repair_blend::make_blends_blend(&mut tree, &mut c, rc, &mut fixes, &mut renamed);
-    crate::check::repair_noop::hand_back_states(&mut tree, &mut c, rc, &mut fixes);
+    repair_blend::make_blends_blend(&mut tree, &mut c, rc, &mut fixes, &mut renamed);
+    repair_noop::hand_back_states(&mut tree, &mut c, rc, &mut fixes);
     for _ in 0..rounds {
         let mut fixed = false;
         // Fixes that join the tree up come first; drops last, since a unit
@@ -213,8 +215,12 @@ pub fn repair(t: &TreeFile, rc: RepairContext) -> Repair {
         }
         c = check(&tree, rc.cx);
     }
-    crate::check::repair_blend::make_blends_blend(&mut tree, &mut c, rc, &mut fixes, &mut renamed);
-    crate::check::repair_noop::wire_around(&mut tree, &mut c, rc, &mut fixes);
+    repair_blend::make_blends_blend(&mut tree, &mut c, rc, &mut fixes, &mut renamed);
+    // Before the units that change nothing go: a pour the blend's product
+    // reaches only through a restated pour lets that pour go once the
+    // serving pour takes the product.
+    repair_stale::take_the_product(&mut tree, &mut c, rc, &mut fixes);
+    repair_noop::wire_around(&mut tree, &mut c, rc, &mut fixes);
     Repair {
         before,
         tree,
@@ -407,7 +413,7 @@ fn apply(
             );
             if rc.cx.goal.is_none()
                 && let Some(why) =
-                    crate::check::repair_serve::pour_the_product(t, k, *output, &appearing, renamed)
+                    repair_serve::pour_the_product(t, k, *output, &appearing, renamed)
             {
                 return Some(why);
             }
@@ -436,11 +442,10 @@ fn apply(
             // the blender held (the sweetener into the smoothie), rather
             // than the blender keeping it after the blend.
             let had = pool(&t.units[k].input_nodes);
-            let m = crate::util::intern::normalize(&t.units[k].motion_node);
             let product = rc
                 .cx
                 .model
-                .makes_products(m.strip_suffix('*').unwrap_or(&m))
+                .makes_products(&motion_of(&t.units[k]))
                 .then(|| {
                     outs.iter().position(|o| {
                         !had.contains(&phrase_key(&o.label)) && !o.ingredients.is_empty()
@@ -477,9 +482,7 @@ fn apply(
             let units = foon_subtree(t, k, input, rc)?;
             let n = units.len();
             for (j, u) in units.into_iter().enumerate() {
-                t.units.insert(k + j, u);
-                t.lines.insert(k + j, 0);
-                t.defects.insert(k + j, Vec::new());
+                insert_unit(t, k + j, u);
             }
             Some(format!(
                 "inserted before it the FOON's optimal sub-tree for {} ({})",
@@ -506,24 +509,24 @@ fn apply(
         }
         Detail::Change(Implausible::Succession { .. }) => {
             let x = f.object.as_ref()?;
-            crate::check::repair_transfer::unfold_made_move(t, k, x, rc.cx.model)
-                .or_else(|| crate::check::repair_transfer::bridge_with_place(t, k, x, rc.cx.model))
+            repair_transfer::unfold_made_move(t, k, x, rc.cx.model)
+                .or_else(|| repair_transfer::bridge_with_place(t, k, x, rc.cx.model))
         }
         Detail::Change(Implausible::Move)
             if !rc
                 .cx
                 .model
-                .moves_things(&crate::util::intern::normalize(&t.units[k].motion_node)) =>
+                .moves_things(&normalize(&t.units[k].motion_node)) =>
         {
-            crate::check::repair_transfer::unfold_folded_move(t, k, f.object.as_ref()?, rc.cx.model)
+            repair_transfer::unfold_folded_move(t, k, f.object.as_ref()?, rc.cx.model)
         }
         Detail::Change(Implausible::Fill)
             if !rc
                 .cx
                 .model
-                .fills_things(&crate::util::intern::normalize(&t.units[k].motion_node)) =>
+                .fills_things(&normalize(&t.units[k].motion_node)) =>
         {
-            crate::check::repair_transfer::unfold_folded_fill(t, k, f.object.as_ref()?, rc.cx.model)
+            repair_transfer::unfold_folded_fill(t, k, f.object.as_ref()?, rc.cx.model)
         }
         Detail::Change(Implausible::State { state, .. }) => {
             mend_state(t, k, f.object.as_ref()?, state, rc.cx.model, renamed)
@@ -706,7 +709,7 @@ fn rewire_changed_object(t: &mut TreeFile, k: usize) -> Option<String> {
 
 /// Unit `k` nothing needs works on an object where it is (a remove that
 /// takes the stone out of the cut avocado; not a transfer, see
-/// [`crate::check::repair_noop::works_in_place`]),
+/// [`repair_noop::works_in_place`]),
 /// and a later unit takes that object as unit `k` took it, from an earlier
 /// unit, with no unit between making one of its label: the later unit
 /// takes unit `k`'s output instead, so the work stays in the tree. The
@@ -715,13 +718,9 @@ fn rewire_changed_object(t: &mut TreeFile, k: usize) -> Option<String> {
 /// lost the only step that does its work. Says what it did, or `None`.
 fn rewire_past_the_work(t: &mut TreeFile, k: usize, rc: RepairContext) -> Option<String> {
     let model = rc.cx.model;
-    let m = crate::util::intern::normalize(&t.units[k].motion_node).into_owned();
-    let m = m.strip_suffix('*').unwrap_or(&m).to_string();
+    let m = motion_of(&t.units[k]);
     let u = &t.units[k];
-    if !model.knows_motion(&m)
-        || model.makes_products(&m)
-        || !crate::check::repair_noop::works_in_place(u)
-    {
+    if !model.knows_motion(&m) || model.makes_products(&m) || !repair_noop::works_in_place(u) {
         return None;
     }
     for x in &u.input_nodes {
@@ -787,7 +786,7 @@ fn made_here(
     product: &ObjectSpec,
     rc: RepairContext,
 ) -> Option<String> {
-    let m = crate::util::intern::normalize(&t.units[k].motion_node).into_owned();
+    let m = normalize(&t.units[k].motion_node).into_owned();
     if !rc.cx.model.makes_products(&m) || product.ingredients.is_empty() {
         return None;
     }
@@ -817,12 +816,8 @@ fn made_here(
 /// vessel they are in (the tossed beet `in [bowl]` to the last unit's
 /// bowl). Says what it did, or `None` when no later unit has that vessel.
 fn feed_the_only_step(t: &mut TreeFile, k: usize, rc: RepairContext) -> Option<String> {
-    let motion = |u: &ListedUnit| {
-        let m = crate::util::intern::normalize(&u.motion_node);
-        m.strip_suffix('*').unwrap_or(&m).to_string()
-    };
-    let m = motion(&t.units[k]);
-    let alone = t.units.iter().filter(|u| motion(u) == m).count() == 1;
+    let m = motion_of(&t.units[k]);
+    let alone = t.units.iter().filter(|u| motion_of(u) == m).count() == 1;
     // A blend or a mix hands its product on through the product idiom;
     // this is for a step the FOON neither moves things with nor makes
     // products by.
@@ -915,24 +910,6 @@ fn keep_container(t: &mut TreeFile, k: usize, input: usize) -> Option<String> {
     );
     t.units[k].output_nodes.push(kept);
     Some(why)
-}
-
-/// An object without itself as container or ingredient, each word once.
-fn tidied(o: &ObjectSpec) -> ObjectSpec {
-    let label = phrase_key(&o.label);
-    let once = |v: &[String], drop_label: bool| -> Vec<String> {
-        let mut seen = FxHashSet::default();
-        v.iter()
-            .filter(|w| !(drop_label && phrase_key(w) == label) && seen.insert(phrase_key(w)))
-            .cloned()
-            .collect()
-    };
-    ObjectSpec {
-        label: o.label.clone(),
-        states: once(&o.states, false),
-        ingredients: once(&o.ingredients, true),
-        container: o.container.clone().filter(|c| phrase_key(c) != label),
-    }
 }
 
 /// Puts every unit after the units that make its inputs, in one pass:
@@ -1040,29 +1017,28 @@ pub(crate) fn move_unit(t: &mut TreeFile, from: usize, to: usize) {
     t.defects.insert(to, d);
 }
 
-fn remove_unit(t: &mut TreeFile, k: usize) {
+pub(crate) fn remove_unit(t: &mut TreeFile, k: usize) {
     t.units.remove(k);
     t.lines.remove(k);
     t.defects.remove(k);
 }
 
+/// Inserts `u` at place `at`, as a unit the repair added (line 0).
+pub(crate) fn insert_unit(t: &mut TreeFile, at: usize, u: ListedUnit) {
+    t.units.insert(at, u);
+    t.lines.insert(at, 0);
+    t.defects.insert(at, Vec::new());
+}
+
 /// The objects the tree has before unit `k`, by label: the latest output
 /// of that label, else the latest input.
 fn existing_objects(t: &TreeFile, k: usize) -> rustc_hash::FxHashMap<String, ObjectSpec> {
-    let mut by_label = rustc_hash::FxHashMap::default();
-    for u in &t.units[..k] {
-        for o in &u.input_nodes {
-            by_label.insert(phrase_key(&o.label), o.clone());
-        }
-    }
-    let mut out = rustc_hash::FxHashMap::default();
-    for u in &t.units[..k] {
-        for o in &u.output_nodes {
-            out.insert(phrase_key(&o.label), o.clone());
-        }
-    }
-    by_label.extend(out);
-    by_label
+    let before = &t.units[..k];
+    let ins = before.iter().flat_map(|u| &u.input_nodes);
+    // The outputs come second, so that the latest output of a label wins.
+    ins.chain(before.iter().flat_map(|u| &u.output_nodes))
+        .map(|o| (phrase_key(&o.label), o.clone()))
+        .collect()
 }
 
 /// What objects hold or are, by key.
@@ -1158,14 +1134,6 @@ fn foon_subtree(
             })
             .collect(),
     )
-}
-
-/// Letters only: `pick-and-place` and `pick and place` are one motion.
-fn compact(s: &str) -> String {
-    s.chars()
-        .filter(|c| c.is_alphanumeric())
-        .collect::<String>()
-        .to_lowercase()
 }
 
 /// A known motion written like `m`: the same letters, or `m` as the

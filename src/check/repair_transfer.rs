@@ -6,20 +6,16 @@
 //! the move becomes a step, as a cook does it.
 
 use crate::check::describe::brief as describe;
+use crate::check::repair::insert_unit;
 use crate::check::spelling::{ObjectKey, object_key, phrase_key};
 use crate::check::transitions::TransitionModel;
+use crate::check::tree::motion_of;
 use crate::format::unit_list::ListedUnit;
 use crate::load::TreeFile;
 use crate::model::object::ObjectSpec;
-use crate::util::intern::normalize;
 
 /// The FOON's motion for moving an object into a container.
 const PLACE: &str = "pick-and-place";
-
-fn motion(u: &ListedUnit) -> String {
-    let m = normalize(&u.motion_node);
-    m.strip_suffix('*').unwrap_or(&m).to_string()
-}
 
 /// Letters and digits only, lower case: `cuttingboard` and `cutting board`
 /// are one place.
@@ -38,7 +34,7 @@ fn made_before_with_place_between(
             .iter()
             .any(|o| object_key(o) == *key)
     })?;
-    let (mj, mk) = (motion(&t.units[j]), motion(&t.units[k]));
+    let (mj, mk) = (motion_of(&t.units[j]), motion_of(&t.units[k]));
     (model.follows(&mj, PLACE) && model.follows(PLACE, &mk)).then_some((j, mj, mk))
 }
 
@@ -47,12 +43,6 @@ fn squashed(s: &str) -> String {
         .filter(|c| c.is_alphanumeric())
         .flat_map(char::to_lowercase)
         .collect()
-}
-
-fn insert(t: &mut TreeFile, at: usize, u: ListedUnit) {
-    t.units.insert(at, u);
-    t.lines.insert(at, 0);
-    t.defects.insert(at, Vec::new());
 }
 
 /// Unit `k` takes `x` from an earlier unit whose motion it does not follow
@@ -102,7 +92,7 @@ pub fn unfold_made_move(
             .chain(std::iter::once(moved.clone()))
             .collect(),
     };
-    insert(t, j + 1, place);
+    insert_unit(t, j + 1, place);
     Some(format!(
         "unit {} ({mj}) leaves {} where it works, and a new unit {} ({PLACE}) moves it into the {to}: the FOON moves it so between a `{mj}` and a `{mk}`",
         j + 1,
@@ -122,7 +112,7 @@ pub fn unfold_folded_move(
     out: &ObjectSpec,
     model: &TransitionModel,
 ) -> Option<String> {
-    let mk = motion(&t.units[k]);
+    let mk = motion_of(&t.units[k]);
     if !model.follows(PLACE, &mk) {
         return None;
     }
@@ -156,7 +146,7 @@ pub fn unfold_folded_move(
         t.units[k].input_nodes[v] = vout;
     }
     t.units[k].input_nodes[i] = there.clone();
-    insert(
+    insert_unit(
         t,
         k,
         ListedUnit {
@@ -186,7 +176,7 @@ pub fn unfold_folded_fill(
     out: &ObjectSpec,
     model: &TransitionModel,
 ) -> Option<String> {
-    let mk = motion(&t.units[k]);
+    let mk = motion_of(&t.units[k]);
     if !model.follows(&mk, PLACE) {
         return None;
     }
@@ -242,7 +232,7 @@ pub fn unfold_folded_fill(
             .chain(moved.iter().map(|(_, o)| o.clone()))
             .collect(),
     };
-    insert(t, k + 1, place);
+    insert_unit(t, k + 1, place);
     let names: Vec<String> = moved.iter().map(|(h, _)| describe(h)).collect();
     Some(format!(
         "unit {} ({mk}) leaves {} where it works, and a new unit {} ({PLACE}) puts it into the {}: the FOON's `{mk}` puts nothing into anything",
@@ -326,7 +316,7 @@ pub fn bridge_with_place(
     if let Some(why) = own_place_first(t, k, x, &there, &to, &renamed) {
         return Some(why);
     }
-    insert(
+    insert_unit(
         t,
         k,
         ListedUnit {
@@ -365,7 +355,7 @@ fn own_place_first(
     let made_key = object_key(made);
     let p = (k + 1..t.units.len()).find(|&p| {
         let u = &t.units[p];
-        motion(u) == PLACE
+        motion_of(u) == PLACE
             && u.input_nodes
                 .iter()
                 .any(|i| phrase_key(&i.label) == label && object_key(i) == made_key)

@@ -17,7 +17,7 @@
 // Messages quote objects cut short: a unit of thousands of ingredients is
 // named in a message per ingredient.
 use crate::check::describe::brief as describe;
-use crate::check::spelling::{object_key, phrase_key};
+use crate::check::spelling::{dish_key, object_key, phrase_key};
 use crate::check::transitions::{Change, Implausible, TransitionModel, same_label_input};
 use crate::format::unit_list::ListedUnit;
 use crate::load::TreeFile;
@@ -287,6 +287,12 @@ pub fn add_units(
     ids
 }
 
+/// A unit's motion as the model keys it: normalized, a trailing `*` left out.
+pub(crate) fn motion_of(u: &ListedUnit) -> String {
+    let m = normalize(&u.motion_node);
+    m.strip_suffix('*').unwrap_or(&m).to_string()
+}
+
 /// `unit 9 (pour)`: a unit as messages name it.
 fn unit_name(units: &[ListedUnit], k: usize) -> String {
     format!("unit {} ({})", k + 1, cut(&units[k].motion_node))
@@ -422,6 +428,9 @@ fn goal_of(p: &Problem, ids: &[UnitId], cx: Context) -> Option<ObjId> {
         }
         None => {
             let &last = ids.last()?;
+            if let Some(served) = served_before(f, last) {
+                return Some(served);
+            }
             // A vessel the unit empties (the blender after the drink is
             // poured out) is no dish: the goal is what holds the food, the
             // glass the drink went into; when the last units only empty,
@@ -447,6 +456,39 @@ fn goal_of(p: &Problem, ids: &[UnitId], cx: Context) -> Option<ObjId> {
     }
 }
 
+/// The dish as an earlier unit served it, when the last unit takes it out
+/// of that vessel back into the one it was poured from (the shake poured
+/// from the glass back into the blender): that step undoes the serving, so
+/// the dish in the serving vessel is the goal and the step is one nothing
+/// needs. The dish is matched by label and ingredients (the model writes
+/// the served shake `liquid`, the one poured back without it).
+fn served_before(f: &Foon, last: UnitId) -> Option<ObjId> {
+    let spec = |o: ObjId| f.object(o).to_spec(&f.names);
+    let place = |o: &ObjectSpec| o.container.as_deref().map(phrase_key);
+    let outs: Vec<ObjectSpec> = f.outputs(last).iter().map(|&o| spec(o)).collect();
+    f.inputs(last).iter().copied().find(|&i| {
+        let x = spec(i);
+        let Some(served_in) = place(&x) else {
+            return false;
+        };
+        let dish = dish_key(&x);
+        let back: Vec<String> = outs
+            .iter()
+            .filter(|o| !x.ingredients.is_empty() && dish_key(o) == dish)
+            .filter_map(place)
+            .filter(|c| *c != served_in)
+            .collect();
+        !back.is_empty()
+            && f.producers(i).iter().any(|&p| {
+                p != last
+                    && f.inputs(p).iter().any(|&j| {
+                        let y = spec(j);
+                        dish_key(&y) == dish && place(&y).is_some_and(|c| back.contains(&c))
+                    })
+            })
+    })
+}
+
 fn form(units: &[ListedUnit], cx: Context, faults: &mut Vec<Fault>) {
     for (k, u) in units.iter().enumerate() {
         let mut push = |message: String, object: Option<&ObjectSpec>, detail: Detail| {
@@ -458,8 +500,7 @@ fn form(units: &[ListedUnit], cx: Context, faults: &mut Vec<Fault>) {
                 detail,
             })
         };
-        let motion = normalize(&u.motion_node);
-        let base = motion.strip_suffix('*').unwrap_or(&motion);
+        let base = &*motion_of(u);
         if base.is_empty() {
             push(format!("unit {} has no motion", k + 1), None, Detail::Shape);
         } else if !cx.motions.rates.contains_key(base)
@@ -732,8 +773,7 @@ fn transitions(
     let f = &p.foon;
     let mut maker: FxHashMap<ObjId, usize> = FxHashMap::default();
     for (k, u) in units.iter().enumerate() {
-        let motion = normalize(&u.motion_node);
-        let motion = motion.strip_suffix('*').unwrap_or(&motion).to_string();
+        let motion = motion_of(u);
         let ins: Vec<_> = u.input_nodes.iter().map(keyed).collect();
         for o in &u.output_nodes {
             let out = keyed(o);
@@ -948,8 +988,7 @@ fn conservation(units: &[ListedUnit], model: &TransitionModel, faults: &mut Vec<
         };
         let (had, has) = (pool(&u.input_nodes), pool(&u.output_nodes));
         let (mut made, mut used) = turned_into(u, &had);
-        let motion = normalize(&u.motion_node);
-        if model.makes_products(motion.strip_suffix('*').unwrap_or(&motion)) {
+        if model.makes_products(&motion_of(u)) {
             // What it makes is made of what it consumed: the ingredients
             // of an input no output is (a mixture blended into a smoothie).
             let outs: FxHashSet<String> = u
@@ -1122,7 +1161,12 @@ mod tests {
     pub(crate) const FOON: &str = "//\nO\tonion\nS\twhole\nS\tin\t[cup]\nO\tknife\nM\tchop\nO\tonion\nS\tchopped\nS\tin\t[cup]\n//\nO\tonion\nS\tchopped\nS\tin\t[cup]\nO\tbowl\nM\tpour\nO\tbowl\nS\tcontains\t{onion}\n//\n";
 
     fn run(t: &TreeFile, kitchen: Option<&[ObjectSpec]>) -> TreeCheck {
-        let model = TransitionModel::learn(&crate::format::read_foon_str(FOON, "f.txt").unwrap());
+        run_on(FOON, t, kitchen)
+    }
+
+    /// `t` checked against the model learned from the FOON text `foon`.
+    fn run_on(foon: &str, t: &TreeFile, kitchen: Option<&[ObjectSpec]>) -> TreeCheck {
+        let model = TransitionModel::learn(&crate::format::read_foon_str(foon, "f.txt").unwrap());
         let motions = SuccessRates::default();
         let utensils = Utensils::default();
         check(
@@ -1216,21 +1260,7 @@ mod tests {
             )
         };
         let foon = format!("//\n{}{}", blend("kiwi"), blend("pear"));
-        let model = TransitionModel::learn(&crate::format::read_foon_str(&foon, "f.txt").unwrap());
-        let (motions, utensils) = (SuccessRates::default(), Utensils::default());
-        let run = |t: &TreeFile| {
-            check(
-                t,
-                Context {
-                    model: &model,
-                    motions: &motions,
-                    also_known: &[],
-                    utensils: &utensils,
-                    kitchen: None,
-                    goal: None,
-                },
-            )
-        };
+        let run = |t: &TreeFile| run_on(&foon, t, None);
         let lost = |c: &TreeCheck| {
             c.faults.iter().any(|f| {
                 f.message.contains("sweetener in the input") && f.message.contains("vanishes")
