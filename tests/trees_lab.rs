@@ -843,3 +843,31 @@ fn a_last_pour_back_into_the_blender_does_not_unserve_the_shake() {
     assert!(!r.goal_changed());
     assert!(r.check.executable(), "{:?}", r.check.why_not());
 }
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_state_the_foon_has_no_word_for_stays_on_the_cut() {
+    // The blind judge (4a8ca59, case 09), 4/00cd17969f.json: the beet is cut
+    // `thin, slices`; the repair wrote `slices` the FOON's way and left out
+    // `thin` as not what `cut` makes, so the salad lost the thin slices the
+    // dish asks for. No unit of the FOON makes anything `thin`: it stays,
+    // flagged, and the repair says the tree still has that fault.
+    let (_, r) = repaired("4/00cd17969f.json");
+    let cut = r
+        .tree
+        .units
+        .iter()
+        .find(|u| u.motion_node == "cut")
+        .expect("the cut stays");
+    assert!(
+        cut.output_nodes
+            .iter()
+            .any(|o| o.label == "beet" && o.states.iter().any(|s| s == "thin")),
+        "{cut:?}"
+    );
+    assert!(
+        !r.check.sound(),
+        "the `thin` no FOON unit makes is still a fault"
+    );
+    assert!(r.check.executable(), "{:?}", r.check.why_not());
+}

@@ -5,7 +5,10 @@
 //! written the FOON's way; a state beside the change the motion does make
 //! (`rinse` making spinach `washed, roughlychopped`), or given to an object
 //! the motion changes in no way in the FOON (`pick-and-place` making a
-//! banana `creamy`), is not what the motion does and is left out. Any other
+//! banana `creamy`), is not what the motion does and is left out; but beside
+//! the change, only a state the FOON makes by some motion (`roughlychopped`,
+//! a chop's): one it has no word for (a beet cut `thin`) may say how the
+//! change was done, and leaving it out would change the dish. Any other
 //! state stays, flagged: the repair does not invent what the recipe does.
 
 use crate::check::describe::brief as describe;
@@ -90,7 +93,7 @@ pub fn mend_state(
             Mend::Named(g)
         } else if let Some(states) = undone_by_a_move(t, k, o, state, model, &motion) {
             Mend::AsItCame(states)
-        } else if drop_it(u, o, state, &gives, model, &motion) {
+        } else if drop_it(u, o, &written, state, &gives, model, &motion) {
             Mend::Dropped
         } else {
             return None;
@@ -270,6 +273,7 @@ fn names_an_ingredient(t: &TreeFile, state: &str) -> bool {
 fn drop_it(
     u: &crate::format::unit_list::ListedUnit,
     o: &ObjectSpec,
+    written: &str,
     state: &str,
     gives: &[String],
     model: &TransitionModel,
@@ -291,8 +295,10 @@ fn drop_it(
         .iter()
         .filter(|s| before.is_none_or(|b| !b.contains(s)) && s.as_str() != state)
         .collect();
+    // Beside the motion's own change, a state the FOON has no word for
+    // may say how it was done (a beet cut `thin`), and stays.
     if !taken.is_empty() && taken.iter().all(|s| gives.contains(s)) {
-        return true;
+        return model.states_made().any(|g| same_state(written, g));
     }
     let (_, own) = model.gives(motion, &label);
     own && gives.is_empty()

@@ -507,6 +507,11 @@ impl TransitionModel {
         self.motions.iter().map(String::as_str)
     }
 
+    /// The states some unit of the FOON gives an object (keys).
+    pub fn states_made(&self) -> impl Iterator<Item = &str> {
+        self.makers.keys().map(String::as_str)
+    }
+
     /// Whether the FOON uses this motion (normalised name).
     pub fn knows_motion(&self, motion: &str) -> bool {
         self.motions.contains(motion)
