@@ -8,10 +8,6 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export FOON_DATA="${FOON_DATA:-../shared/foon}"
-# The root's target directory: the extension reuses the dependencies that
-# `cargo test` and clippy compiled instead of building them a second time
-# (python/Cargo.toml's dev profile matches the root's for that).
-export CARGO_TARGET_DIR="$PWD/target"
 venv=target/python-venv
 if [ ! -x "$venv/bin/python" ]; then
     python3 -m venv "$venv"

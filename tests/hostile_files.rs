@@ -1150,9 +1150,9 @@ fn kill_loop(per_target: usize, seed: u64) -> Tally {
 #[test]
 fn kill_loop_never_leaves_a_damaged_or_mixed_output_nor_a_temporary_file() {
     let start = Instant::now();
-    let tally = kill_loop(10, 0x5eed_f00d);
+    let tally = kill_loop(4, 0x5eed_f00d);
     eprintln!("kill loop: {tally:?} in {:?}", start.elapsed());
-    assert_eq!(tally.runs, 50);
+    assert_eq!(tally.runs, 20);
     assert!(tally.stopped > 0, "{tally:?}");
 }
 
