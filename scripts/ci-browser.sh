@@ -18,6 +18,8 @@ if ! "$venv/bin/python" -c "import selenium" 2>/dev/null; then
     python3 -m venv "$venv"
     "$venv/bin/pip" install --quiet --disable-pip-version-check "selenium==4.51.0"
 fi
+# `--setup`: only the environment (.ci/run fetches it while the crate compiles).
+if [ "${1:-}" = --setup ]; then exit 0; fi
 cargo build --quiet --bin foon
 SE_OFFLINE=true "$venv/bin/python" tests/browser/page.py --foon target/debug/foon \
     --data "$data" --pictures "${PICTURES:-target/browser}"

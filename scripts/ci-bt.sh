@@ -13,5 +13,7 @@ fi
 if ! "$venv/bin/python" -c "import behaviortreepy" 2>/dev/null; then
     "$venv/bin/pip" install --quiet "behaviortreepy==0.1.4"
 fi
+# `--setup`: only the environment (.ci/run fetches it while the crate compiles).
+if [ "${1:-}" = --setup ]; then exit 0; fi
 cargo build --quiet
 "$venv/bin/python" tests/bt/tick.py target/debug/foon "$FOON_DATA"

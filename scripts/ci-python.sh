@@ -13,6 +13,8 @@ if [ ! -x "$venv/bin/python" ]; then
     python3 -m venv "$venv"
 fi
 "$venv/bin/pip" install --quiet --disable-pip-version-check "maturin>=1.9,<2" pytest pandas ipython mypy
+# `--setup`: only the environment (.ci/run fetches it while the crate compiles).
+if [ "${1:-}" = --setup ]; then exit 0; fi
 cargo build --quiet --bin foon
 # The extension is its own workspace: the root's fmt and clippy miss it.
 cargo fmt --manifest-path python/Cargo.toml -- --check

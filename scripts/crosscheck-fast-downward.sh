@@ -35,6 +35,8 @@ if ! { [ -x "$VENV/bin/python" ] && has "$VENV/bin/python" up_fast_downward && h
     fi
 fi
 PY="$VENV/bin/python"
+# `--setup`: only the environment (.ci/run fetches it while the crate compiles).
+if [ "${1:-}" = --setup ]; then exit 0; fi
 
 # FOON_PROFILE=debug reuses the binary `cargo test` builds (saves a release
 # build; the searches take milliseconds either way).
