@@ -120,15 +120,11 @@ pub fn make_blends_blend(
             }
         }
         let d = check(&next, rc.cx);
-        let goal_kept = match (&c.goal, &d.goal) {
-            (Some(a), Some(b)) => {
-                let (a, b) = (object_key(a), object_key(b));
-                a == b || (a == old && (b == object_key(&blended) || b == object_key(&product)))
-            }
-            (None, _) => true,
-            _ => false,
+        let goal_kept = |a: &ObjectSpec, b: &ObjectSpec| {
+            let (a, b) = (object_key(a), object_key(b));
+            a == b || (a == old && (b == object_key(&blended) || b == object_key(&product)))
         };
-        if d.faults.len() > c.faults.len() || (c.executable() && !d.executable()) || !goal_kept {
+        if !d.no_worse_than(c, goal_kept) {
             continue;
         }
         fixes.push(Fix {

@@ -105,12 +105,7 @@ pub fn wire_around(t: &mut TreeFile, c: &mut TreeCheck, rc: RepairContext, fixes
         let mut without = t.clone();
         super::repair::remove_unit(&mut without, k);
         let d = check(&without, rc.cx);
-        let same_goal = match (&c.goal, &d.goal) {
-            (Some(a), Some(b)) => object_key(a) == object_key(b),
-            (None, _) => true,
-            _ => false,
-        };
-        if d.faults.len() > c.faults.len() || (c.executable() && !d.executable()) || !same_goal {
+        if !d.no_worse_than(c, |a, b| object_key(a) == object_key(b)) {
             continue;
         }
         fixes.push(Fix {

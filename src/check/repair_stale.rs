@@ -36,13 +36,7 @@ pub fn take_the_product(
             let mut with = t.clone();
             with.units[k].input_nodes[a] = product.clone();
             let d = check(&with, rc.cx);
-            let same_goal = match (&c.goal, &d.goal) {
-                (Some(x), Some(y)) => object_key(x) == object_key(y),
-                (None, _) => true,
-                _ => false,
-            };
-            if d.faults.len() > c.faults.len() || (c.executable() && !d.executable()) || !same_goal
-            {
+            if !d.no_worse_than(c, |x, y| object_key(x) == object_key(y)) {
                 continue;
             }
             fixes.push(Fix {

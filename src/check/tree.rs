@@ -203,6 +203,24 @@ pub struct TreeCheck {
 }
 
 impl TreeCheck {
+    /// Whether a tree checked so is no worse than as `before` was: no more
+    /// faults, executable if it was, and a goal `same_goal` takes for the
+    /// old one (any when it had none): the test every trial fix passes.
+    pub fn no_worse_than(
+        &self,
+        before: &TreeCheck,
+        same_goal: impl Fn(&ObjectSpec, &ObjectSpec) -> bool,
+    ) -> bool {
+        let goal_kept = match (&before.goal, &self.goal) {
+            (Some(a), Some(b)) => same_goal(a, b),
+            (None, _) => true,
+            _ => false,
+        };
+        self.faults.len() <= before.faults.len()
+            && (!before.executable() || self.executable())
+            && goal_kept
+    }
+
     /// No faults at all.
     pub fn sound(&self) -> bool {
         self.faults.is_empty()
