@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # CI for the Python package (docs/python.md): a virtual environment filled
 # from PyPI (maturin, pytest, pandas and IPython for the DataFrame and
-# notebook tests, mypy for the stubs), the extension's formatting and lints checked, the
+# notebook tests, Dask for the example that maps approx over a corpus,
+# mypy for the stubs), the extension's formatting and lints checked, the
 # package built and installed by `pip install .` — in cargo's dev profile,
 # as CI checks behaviour, not speed — then pytest on python/tests, which
 # compares with the CLI built by `cargo test`.
@@ -12,7 +13,7 @@ venv=target/python-venv
 if [ ! -x "$venv/bin/python" ]; then
     python3 -m venv "$venv"
 fi
-"$venv/bin/pip" install --quiet --disable-pip-version-check "maturin>=1.9,<2" pytest pandas ipython mypy
+"$venv/bin/pip" install --quiet --disable-pip-version-check "maturin>=1.9,<2" pytest pandas ipython mypy "dask>=2024"
 # `--setup`: only the environment (.ci/run fetches it while the crate compiles).
 if [ "${1:-}" = --setup ]; then exit 0; fi
 cargo build --quiet --bin foon
