@@ -101,6 +101,71 @@ fn a_directory_of_recipes_gives_a_line_each_a_summary_and_a_report() {
     );
 }
 
+/// The recipes of a directory are answered on every core; the lines come
+/// in the order of the files' paths all the same, and each is the answer
+/// the recipe gets alone (without the tree, as `--recipes` prints it).
+#[test]
+fn a_directory_is_answered_in_path_order_and_as_each_recipe_alone() {
+    let dir = tempfile::tempdir().unwrap();
+    let foods = [
+        ("tomato", "sliced"),
+        ("cucumber", "chopped"),
+        ("lettuce", "chopped"),
+        ("lemon", "juice"),
+        ("onion", "diced"),
+        ("bread", "toasted"),
+    ];
+    let kinds = ["salad", "soup", "drinks"];
+    let mut ids = Vec::new();
+    for i in 0..12 {
+        let (a, sa) = foods[i % foods.len()];
+        let (b, sb) = foods[(i * 5 + 1) % foods.len()];
+        // Names whose sorted order is not the order they were written in.
+        let id = format!("r{:02}", (i * 7) % 12);
+        std::fs::write(
+            dir.path().join(format!("{id}.json")),
+            format!(
+                r#"{{"id": "{id}", "type": "{}", "ingredients": [{{"object": "{a}", "state": "{sa}"}}, {{"object": "{b}", "state": "{sb}"}}]}}"#,
+                kinds[i % kinds.len()]
+            ),
+        )
+        .unwrap();
+        ids.push(id);
+    }
+    ids.sort();
+    let o = foon(&[
+        "approx",
+        "--recipes",
+        dir.path().to_str().unwrap(),
+        "--format",
+        "json",
+    ]);
+    assert!(o.status.code().is_some_and(|c| c <= 1), "{}", stderr(&o));
+    let lines: Vec<serde_json::Value> = stdout(&o)
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    assert_eq!(lines.len(), ids.len() + 1);
+    let without_time = |mut v: serde_json::Value| {
+        v.as_object_mut().unwrap().remove("time_ms");
+        v
+    };
+    for (line, id) in lines.iter().zip(&ids) {
+        assert_eq!(line["recipe"], id.as_str());
+        let file = dir.path().join(format!("{id}.json"));
+        let alone = foon(&[
+            "approx",
+            "--recipe",
+            file.to_str().unwrap(),
+            "--format",
+            "json",
+        ]);
+        let mut alone: serde_json::Value = serde_json::from_str(&stdout(&alone)).unwrap();
+        alone.as_object_mut().unwrap().remove("tree");
+        assert_eq!(without_time(line.clone()), without_time(alone), "{id}");
+    }
+}
+
 /// Links that lead back up (`l1 -> .`, sixteen of them) used to multiply
 /// the recipes read (9,331 copies of one with six links, 20 s and growing
 /// with sixteen): each directory is now visited once.

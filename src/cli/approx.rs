@@ -6,7 +6,10 @@ use super::exit::Done;
 use super::out::Out;
 use clap::{Args, ValueEnum};
 use foon::Error;
+use std::collections::BTreeMap;
 use std::path::PathBuf;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::mpsc;
 use std::time::Instant;
 
 #[derive(Copy, Clone, Debug, ValueEnum)]
@@ -69,7 +72,6 @@ pub fn run(mut a: ApproxArgs, out: &mut Out) -> Result<Done, Error> {
     let inputs = a.data.inputs(None);
     let data = super::exit::leak_until_exit(a.data.load()?);
     let sim = foon::load_similarity_within(a.vectors.as_deref(), data.memory_limit)?;
-    let approx = data.approximator(&inputs, &sim)?;
     let requests = match (&a.recipe, &a.ingredients, &a.recipes) {
         (Some(f), _, _) => vec![foon::read_recipe(f)?],
         (_, Some(line), _) => vec![foon::ApproxRequest::from_line(line)?],
@@ -92,11 +94,8 @@ pub fn run(mut a: ApproxArgs, out: &mut Out) -> Result<Done, Error> {
     let many = a.recipes.is_some();
     let mut rows = Vec::with_capacity(requests.len());
     let mut bar = foon::print::term::Progress::new(requests.len());
-    for (done, r) in requests.iter().enumerate() {
-        bar.update(done, &r.id);
-        let start = Instant::now();
-        let answer = approx.approximate(r);
-        let seconds = start.elapsed().as_secs_f64();
+    answer_in_order(&data, &inputs, &sim, &requests, |done, answer, seconds| {
+        bar.update(done, &requests[done].id);
         match a.format {
             Format::Json if many => {
                 out.line(&foon::answer_json(&answer, false, seconds).to_string())?
@@ -113,7 +112,8 @@ pub fn run(mut a: ApproxArgs, out: &mut Out) -> Result<Done, Error> {
             },
         }
         rows.push((answer, seconds));
-    }
+        Ok(())
+    })?;
     bar.finish();
     if many {
         let s = foon::summary(&rows);
@@ -136,6 +136,72 @@ pub fn run(mut a: ApproxArgs, out: &mut Out) -> Result<Done, Error> {
         Done::Yes
     } else {
         Done::No
+    })
+}
+
+/// Each request's answer and its time, handed to `each` in the order of
+/// `requests`. Recipes are independent, so they are spread over the
+/// machine's cores: an approximator a thread (its caches are its own, and
+/// a cache only saves work, so the answers are the same), each answer
+/// handed on as soon as those before it are, so the output streams.
+fn answer_in_order(
+    data: &foon::Dataset,
+    inputs: &foon::Inputs,
+    sim: &foon::Similarity,
+    requests: &[foon::ApproxRequest],
+    mut each: impl FnMut(usize, foon::ApproxAnswer, f64) -> Result<(), Error>,
+) -> Result<(), Error> {
+    let threads = std::thread::available_parallelism()
+        .map_or(1, |n| n.get())
+        .min(requests.len());
+    if threads <= 1 {
+        let approx = data.approximator(inputs, sim)?;
+        for (i, r) in requests.iter().enumerate() {
+            let start = Instant::now();
+            let answer = approx.approximate(r);
+            each(i, answer, start.elapsed().as_secs_f64())?;
+        }
+        return Ok(());
+    }
+    let next = AtomicUsize::new(0);
+    let (tx, rx) = mpsc::channel();
+    std::thread::scope(|s| {
+        for _ in 0..threads {
+            let tx = tx.clone();
+            let next = &next;
+            s.spawn(move || {
+                let approx = match data.approximator(inputs, sim) {
+                    Ok(a) => a,
+                    Err(e) => return drop(tx.send(Err(e))),
+                };
+                loop {
+                    let i = next.fetch_add(1, Ordering::Relaxed);
+                    let Some(r) = requests.get(i) else { break };
+                    let start = Instant::now();
+                    let answer = approx.approximate(r);
+                    // The receiver is gone when printing failed (a closed
+                    // pipe): stop after this recipe.
+                    if tx
+                        .send(Ok((i, answer, start.elapsed().as_secs_f64())))
+                        .is_err()
+                    {
+                        break;
+                    }
+                }
+            });
+        }
+        drop(tx);
+        let mut waiting = BTreeMap::new();
+        let mut due = 0;
+        for got in rx {
+            let (i, answer, seconds) = got?;
+            waiting.insert(i, (answer, seconds));
+            while let Some((answer, seconds)) = waiting.remove(&due) {
+                each(due, answer, seconds)?;
+                due += 1;
+            }
+        }
+        Ok(())
     })
 }
 
