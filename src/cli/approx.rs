@@ -94,7 +94,7 @@ pub fn run(mut a: ApproxArgs, out: &mut Out) -> Result<Done, Error> {
     let many = a.recipes.is_some();
     let mut rows = Vec::with_capacity(requests.len());
     let mut bar = foon::print::term::Progress::new(requests.len());
-    answer_in_order(&data, &inputs, &sim, &requests, |done, answer, seconds| {
+    answer_in_order(data, &inputs, &sim, &requests, |done, answer, seconds| {
         bar.update(done, &requests[done].id);
         match a.format {
             Format::Json if many => {
