@@ -40,7 +40,10 @@ use crate::check::repair_state::mend_state;
 use crate::check::spelling::{compact, object_key, phrase_key, tidied};
 use crate::check::transitions::Implausible;
 use crate::check::tree::{Context, Detail, Fault, FaultKind, TreeCheck, check, motion_of};
-use crate::check::{repair_blend, repair_noop, repair_serve, repair_stale, repair_transfer};
+use crate::check::{
+    repair_blend, repair_fill, repair_noop, repair_restate, repair_serve, repair_stale,
+    repair_transfer, repair_unfold_state,
+};
 use crate::format::unit_list::ListedUnit;
 use crate::load::TreeFile;
 use crate::model::graph::Foon;
@@ -221,6 +224,8 @@ pub fn repair(t: &TreeFile, rc: RepairContext) -> Repair {
     // serving pour takes the product.
     repair_stale::take_the_product(&mut tree, &mut c, rc, &mut fixes);
     repair_noop::wire_around(&mut tree, &mut c, rc, &mut fixes);
+    repair_restate::fold_restatements(&mut tree, &mut c, rc, &mut fixes);
+    repair_fill::merge_fills(&mut tree, &mut c, rc, &mut fixes);
     Repair {
         before,
         tree,
@@ -529,7 +534,9 @@ fn apply(
             repair_transfer::unfold_folded_fill(t, k, f.object.as_ref()?, rc.cx.model)
         }
         Detail::Change(Implausible::State { state, .. }) => {
-            mend_state(t, k, f.object.as_ref()?, state, rc.cx.model, renamed)
+            let x = f.object.as_ref()?;
+            mend_state(t, k, x, state, rc.cx.model, renamed)
+                .or_else(|| repair_unfold_state::unfold_the_work(t, k, x, state, rc))
         }
         Detail::Change(Implausible::NoTool { tool, .. }) => {
             // The tree's own knife, as an earlier unit left it or as one

@@ -1,0 +1,209 @@
+//! How the repair writes a cook's steps where the FOON shows no such unit
+//! (issue 28, session 12): successive units that only fill one container
+//! are one fill; a pour of a vessel into itself, which only says what it
+//! holds, is folded into the unit before; the work a move wrote (a beet put
+//! into the bowl `chopped`) is its own unit before the move.
+
+mod common;
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn generated() -> PathBuf {
+    common::shared_data()
+        .parent()
+        .expect("FOON_DATA has a parent")
+        .join("generated_trees")
+}
+
+/// `check --tree T --repair --format json` with the lab's lists: the
+/// answer and the repaired tree.
+fn repaired(dir: &Path, tree: &str) -> (serde_json::Value, serde_json::Value) {
+    let path = dir.join("t.json");
+    std::fs::write(&path, tree).unwrap();
+    let fixed = dir.join("fixed.json");
+    let g = generated();
+    let o = Command::new(env!("CARGO_BIN_EXE_foon"))
+        .args(["check", "--tree"])
+        .arg(&path)
+        .arg("--data")
+        .arg(common::shared_data())
+        .arg("--costs")
+        .arg(g.join("motion_cost.json"))
+        .arg("--transitions")
+        .arg(&g)
+        .args(["--repair", "--format", "json", "-o"])
+        .arg(&fixed)
+        .output()
+        .expect("the binary runs");
+    assert_ne!(
+        o.status.code(),
+        Some(2),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let v = serde_json::from_slice(&o.stdout).unwrap();
+    let t = serde_json::from_str(&std::fs::read_to_string(&fixed).unwrap()).unwrap();
+    (v, t)
+}
+
+/// Each unit's motion, in order.
+fn motions(t: &serde_json::Value) -> Vec<String> {
+    t.as_array()
+        .unwrap()
+        .iter()
+        .map(|u| u["motion_node"].as_str().unwrap().to_string())
+        .collect()
+}
+
+/// The labels of every input of every unit.
+fn input_labels(t: &serde_json::Value) -> Vec<String> {
+    let mut v: Vec<String> = t
+        .as_array()
+        .unwrap()
+        .iter()
+        .flat_map(|u| u["input_nodes"].as_array().unwrap().iter())
+        .map(|o| o["label"].as_str().unwrap().to_string())
+        .collect();
+    v.sort();
+    v.dedup();
+    v
+}
+
+const POUR_ADD_BLEND: &str = r#"[
+ {"input_nodes": [{"label": "blender", "states": ["empty"]}, {"label": "milk", "states": ["liquid"], "container": "cup"}],
+  "motion_node": "pour", "output_nodes": [{"label": "blender", "ingredients": ["milk"]}, {"label": "milk", "states": ["liquid"], "container": "blender"}]},
+ {"input_nodes": [{"label": "blender", "ingredients": ["milk"]}, {"label": "sugar", "states": ["granulated"], "container": "bowl"}],
+  "motion_node": "add", "output_nodes": [{"label": "blender", "ingredients": ["milk", "sugar"]}, {"label": "sugar", "states": ["granulated"], "container": "blender"}]},
+ {"input_nodes": [{"label": "blender", "ingredients": ["milk", "sugar"]}],
+  "motion_node": "blend", "output_nodes": [{"label": "blender", "ingredients": ["milkshake"]}]},
+ {"input_nodes": [{"label": "blender", "ingredients": ["milkshake"]}, {"label": "glass", "states": ["empty"]}],
+  "motion_node": "pour", "output_nodes": [{"label": "glass", "ingredients": ["milkshake"]}, {"label": "blender"}]}
+]"#;
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_pour_then_an_add_into_the_blender_are_one_pour() {
+    let d = tempfile::tempdir().unwrap();
+    let (v, t) = repaired(d.path(), POUR_ADD_BLEND);
+    // As written, the blend takes what an add made: no FOON unit does.
+    let before: Vec<&str> = v["faults"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|f| f["message"].as_str().unwrap())
+        .collect();
+    assert!(
+        before
+            .iter()
+            .any(|m| m.contains("no `blend` in the FOON takes what a `add` made")),
+        "{v}"
+    );
+    assert_eq!(motions(&t), ["pour", "blend", "pour"], "{t}");
+    assert!(
+        v["repaired"]["faults"].as_array().unwrap().is_empty(),
+        "{v}"
+    );
+    assert_eq!(v["repaired"]["executable"], true, "{v}");
+    // Nothing that went into the blender is lost.
+    let first = &t[0];
+    let blender = first["output_nodes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|o| o["label"] == "blender")
+        .unwrap();
+    assert_eq!(
+        blender["ingredients"],
+        serde_json::json!(["milk", "sugar"]),
+        "{t}"
+    );
+    assert_eq!(
+        input_labels(&t),
+        ["blender", "glass", "milk", "sugar"],
+        "{t}"
+    );
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn fills_the_foon_knows_in_that_order_stay_apart() {
+    let d = tempfile::tempdir().unwrap();
+    let tree = POUR_ADD_BLEND.replace("\"add\"", "\"pour\"");
+    let (v, t) = repaired(d.path(), &tree);
+    assert!(v["faults"].as_array().unwrap().is_empty(), "{v}");
+    assert_eq!(motions(&t), ["pour", "pour", "blend", "pour"], "{t}");
+}
+
+/// The fault messages of the tree as read.
+fn faults(v: &serde_json::Value) -> Vec<String> {
+    v["faults"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|f| f["message"].as_str().unwrap().to_string())
+        .collect()
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_pour_of_the_blender_into_itself_is_folded_into_the_blend() {
+    let d = tempfile::tempdir().unwrap();
+    let tree = r#"[
+ {"input_nodes": [{"label": "blender", "ingredients": ["milk", "banana"]}],
+  "motion_node": "blend", "output_nodes": [{"label": "smoothie", "states": ["liquid"], "ingredients": ["milk", "banana"], "container": "blender"}, {"label": "blender"}]},
+ {"input_nodes": [{"label": "blender"}, {"label": "smoothie", "states": ["liquid"], "ingredients": ["milk", "banana"], "container": "blender"}],
+  "motion_node": "pour", "output_nodes": [{"label": "blender", "ingredients": ["smoothie"]}]}
+]"#;
+    let (v, t) = repaired(d.path(), tree);
+    assert_eq!(motions(&t), ["blend"], "{t}");
+    let outs = t[0]["output_nodes"].as_array().unwrap();
+    assert_eq!(outs[0]["label"], "blender", "{t}");
+    assert_eq!(
+        outs[0]["ingredients"],
+        serde_json::json!(["smoothie"]),
+        "{t}"
+    );
+    assert!(outs.iter().any(|o| o["label"] == "smoothie"), "{t}");
+    assert!(
+        v["repaired"]["faults"].as_array().unwrap().is_empty(),
+        "{v}"
+    );
+    assert_ne!(v["goal_changed"], true, "{v}");
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_pick_and_place_that_chops_is_a_chop_then_the_move() {
+    let d = tempfile::tempdir().unwrap();
+    let tree = r#"[
+ {"input_nodes": [{"label": "beet", "states": ["whole"]}, {"label": "knife"}],
+  "motion_node": "peel", "output_nodes": [{"label": "beet", "states": ["peeled"]}]},
+ {"input_nodes": [{"label": "beet", "states": ["peeled"]}, {"label": "bowl", "states": ["empty"]}],
+  "motion_node": "pick-and-place", "output_nodes": [{"label": "bowl", "ingredients": ["beet"]}, {"label": "beet", "states": ["peeled", "chopped"], "container": "bowl"}]}
+]"#;
+    let (v, t) = repaired(d.path(), tree);
+    assert!(
+        faults(&v)
+            .iter()
+            .any(|m| m.contains("becomes `chopped`, which `pick-and-place` never makes")),
+        "{v}"
+    );
+    assert_eq!(motions(&t), ["peel", "chop", "pick-and-place"], "{t}");
+    let chop = &t[1];
+    assert_eq!(
+        chop["input_nodes"][0]["states"],
+        serde_json::json!(["peeled"]),
+        "{t}"
+    );
+    assert_eq!(chop["input_nodes"][1]["label"], "knife", "{t}");
+    assert_eq!(
+        chop["output_nodes"][0]["states"],
+        serde_json::json!(["peeled", "chopped"]),
+        "{t}"
+    );
+    assert!(
+        v["repaired"]["faults"].as_array().unwrap().is_empty(),
+        "{v}"
+    );
+}
