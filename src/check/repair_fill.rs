@@ -20,8 +20,11 @@ use crate::util::intern::normalize;
 /// has fewer faults, stays executable when it was, and keeps its goal. Each
 /// merge is a fix in `fixes`; `c` is kept current.
 pub fn merge_fills(t: &mut TreeFile, c: &mut TreeCheck, rc: RepairContext, fixes: &mut Vec<Fix>) {
-    // Each merge takes a unit away, so this ends.
-    while let Some((with, d, fix)) = best_merge(t, c, rc) {
+    // Each merge takes a unit away, so this ends; the trial checks are
+    // bounded as the repair's rounds are, so that a huge tree of fills that
+    // do not merge costs a bounded number of checks.
+    let mut trials = (4 * t.units.len() + 16).min(crate::check::repair::MAX_FIXES);
+    while let Some((with, d, fix)) = best_merge(t, c, rc, &mut trials) {
         fixes.push(fix);
         *t = with;
         *c = d;
@@ -36,6 +39,7 @@ fn best_merge(
     t: &TreeFile,
     c: &TreeCheck,
     rc: RepairContext,
+    trials: &mut usize,
 ) -> Option<(TreeFile, TreeCheck, Fix)> {
     for f in &c.faults {
         if !matches!(f.detail, Detail::Change(Implausible::Succession { .. })) {
@@ -60,6 +64,10 @@ fn best_merge(
             }
         }
         for (j, k, y) in pairs {
+            if *trials == 0 {
+                return None;
+            }
+            *trials -= 1;
             if let Some(found) = try_merge(t, c, rc, j, k, &y, &f.message) {
                 return Some(found);
             }
