@@ -279,12 +279,13 @@ fn repaired_with_the_labs_knowledge_every_tree_runs_and_no_product_is_bought() {
         }
     }
     assert_eq!(trees, 30);
-    // Measured: 18 of 30 (10 before the states were mended and the units
-    // that change nothing and the folded transfers written out; issue 28
-    // asks for 27; see
-    // docs/generated-trees.md and scripts/repair-left-table.py).
+    // Measured: 23 of 30 (20 before session 12's merged fills, folded
+    // restating pour and unfolded chop; 10 before the states were mended
+    // and the units that change nothing and the folded transfers written
+    // out; issue 28 asks for 27; see docs/generated-trees.md and
+    // scripts/repair-left-table.py).
     assert!(
-        sound >= 18,
+        sound >= 23,
         "{sound} of 30 repaired trees pass the checker's rules"
     );
 }
