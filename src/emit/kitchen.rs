@@ -5,7 +5,8 @@
 use crate::answer::GoalNames;
 use crate::emit::json::{self, CannotMakeJson, StepJson, UnitJson};
 use crate::emit::readable::{self, count, printable};
-use crate::emit::table::aligned;
+use crate::emit::table::{aligned, header};
+use crate::emit::text::{self, numbered, verdict_line};
 use crate::emit::why_not::{MAX_LISTED, MAX_SUMMARY};
 use crate::kitchen::human::{HumanOutcome, HumanPlan, performer};
 use crate::kitchen::meal::{MealOutcome, MealRow};
@@ -59,11 +60,7 @@ pub fn menu_table(p: &Problem, menu: &Menu) -> String {
     );
     // The figures first and the dish last, cut to the width of a terminal:
     // a dish of the whole FOON is described in full, often past 200 columns.
-    let mut rows = vec![vec![
-        "units".to_string(),
-        "probability".to_string(),
-        "dish".to_string(),
-    ]];
+    let mut rows = vec![header(&["units", "probability", "dish"])];
     for d in menu.makeable() {
         rows.push(vec![
             d.units().unwrap_or(0).to_string(),
@@ -74,11 +71,11 @@ pub fn menu_table(p: &Problem, menu: &Menu) -> String {
     let (table, mut cut) = crate::emit::table::aligned_within(&rows, WIDTH, &[], WIDTH);
     out.push_str(&table);
     if can < total {
-        let mut rows = vec![vec![
-            "additions".to_string(),
-            "cannot be made".to_string(),
-            "add to the kitchen".to_string(),
-        ]];
+        let mut rows = vec![header(&[
+            "additions",
+            "cannot be made",
+            "add to the kitchen",
+        ])];
         for d in menu.not_makeable() {
             let (n, what) = match (&d.outcome, d.additions()) {
                 (_, Some(a)) => (a.len().to_string(), names(p, a, MAX_SUMMARY)),
@@ -205,27 +202,6 @@ fn goal_list(goals: &[ObjectSpec]) -> String {
         .join(" + ")
 }
 
-/// The steps of `order`, one line each after `lead`: number, `tag` (the
-/// performer, for human steps), motion, inputs and outputs, as the text of
-/// a single goal's search prints them (lists bounded, labels escaped).
-fn numbered(p: &Problem, order: &[UnitId], lead: &str, tag: impl Fn(UnitId) -> String) -> String {
-    let list =
-        |v: &[String]| printable(&readable::bounded(v, readable::LIST_MAX, ", ")).into_owned();
-    let mut out = String::new();
-    for s in json::steps(p, order) {
-        let _ = writeln!(
-            out,
-            "{lead}{:>3}. {}{}: {} -> {}",
-            s.step,
-            tag(UnitId(s.unit)),
-            printable(&s.motion),
-            list(&s.inputs),
-            list(&s.outputs)
-        );
-    }
-    out
-}
-
 /// A tree given by its units, after the summary: whether it runs, its
 /// numbered steps (each with `tag`) when it does, then the tree as FOON
 /// text.
@@ -266,16 +242,6 @@ fn tree_json(p: &Problem, units: &[UnitId], verdict: &Verdict) -> TreeJson {
             Verdict::Executable { order } => Some(json::steps(p, order)),
             Verdict::Blocked(_) => None,
         },
-    }
-}
-
-fn verdict_line(p: &Problem, verdict: &Verdict) -> String {
-    match verdict {
-        Verdict::Executable { .. } => "# executable: yes; steps in execution order:\n".into(),
-        Verdict::Blocked(b) => format!(
-            "# executable: no: {}\n",
-            crate::emit::why_not::blocked(p, b)
-        ),
     }
 }
 
@@ -346,18 +312,8 @@ pub fn meal_text(p: &Problem, row: &MealRow) -> String {
     }
     let _ = writeln!(out, "# algorithm: {} (sound)", row.algorithm);
     let _ = writeln!(out, "# units: {} ({})", found.units.len(), saving(row));
-    if let Some(d) = found.depth {
-        let _ = writeln!(out, "# depth: {d}");
-    }
-    if let Some(c) = found.cost {
-        let _ = writeln!(
-            out,
-            "# optimal cost: {} (proven minimal)",
-            readable::number(c)
-        );
-    }
     let probability: f64 = found.units.iter().map(|&u| p.success(u)).product();
-    let _ = writeln!(out, "# probability: {}", readable::probability(probability));
+    text::figures(&mut out, found.depth, found.cost, probability);
     out.push_str(&tree_text(p, &found.units, verdict, |_| String::new()));
     out
 }
@@ -652,12 +608,7 @@ pub fn human_text(p: &Problem, rates: &Rates, plan: &HumanPlan, curve: bool) -> 
     );
     if curve {
         out.push_str("# probability against M:\n");
-        let mut rows = vec![vec![
-            "M".to_string(),
-            "probability".to_string(),
-            "units".to_string(),
-            "by a person".to_string(),
-        ]];
+        let mut rows = vec![header(&["M", "probability", "units", "by a person"])];
         for (k, (b, _)) in all.iter().enumerate() {
             rows.push(vec![
                 k.to_string(),

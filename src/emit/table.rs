@@ -139,18 +139,10 @@ pub fn aligned_within(
             }
         }
     }
-    let cols = rows.iter().map(Vec::len).max().unwrap_or(0);
+    let width = widths(&rows);
+    let cols = width.len();
     if cols > 0 {
-        let before: usize = (0..cols - 1)
-            .map(|c| {
-                rows.iter()
-                    .filter_map(|r| r.get(c))
-                    .map(|s| visible_len(s))
-                    .max()
-                    .unwrap_or(0)
-                    + 2
-            })
-            .sum();
+        let before: usize = width[..cols - 1].iter().map(|w| w + 2).sum();
         let room = max.saturating_sub(before).max(12);
         for r in rows.iter_mut().skip(1) {
             if let Some(s) = r.get_mut(cols - 1) {
@@ -159,6 +151,25 @@ pub fn aligned_within(
         }
     }
     (aligned(&rows), cut)
+}
+
+/// A table's first row, its column names.
+pub fn header(names: &[&str]) -> Vec<String> {
+    names.iter().map(|n| n.to_string()).collect()
+}
+
+/// The widest cell of each column, colour codes taking no room.
+fn widths(rows: &[Vec<String>]) -> Vec<usize> {
+    let cols = rows.iter().map(Vec::len).max().unwrap_or(0);
+    (0..cols)
+        .map(|c| {
+            rows.iter()
+                .filter_map(|r| r.get(c))
+                .map(|s| visible_len(s))
+                .max()
+                .unwrap_or(0)
+        })
+        .collect()
 }
 
 /// Cuts `s` to `n` characters, the last of them `…`; true when it did.
@@ -174,16 +185,8 @@ fn cut_to(s: &mut String, n: usize) -> bool {
 /// Left-aligned columns separated by two spaces, a rule under the header.
 /// Colour codes in cells take no room.
 pub fn aligned(rows: &[Vec<String>]) -> String {
-    let cols = rows.iter().map(Vec::len).max().unwrap_or(0);
-    let width: Vec<usize> = (0..cols)
-        .map(|c| {
-            rows.iter()
-                .filter_map(|r| r.get(c))
-                .map(|s| visible_len(s))
-                .max()
-                .unwrap_or(0)
-        })
-        .collect();
+    let width = widths(rows);
+    let cols = width.len();
     let mut out = String::new();
     for (i, r) in rows.iter().enumerate() {
         let mut line = String::new();

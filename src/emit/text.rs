@@ -85,21 +85,8 @@ pub fn search_result(
     );
     let _ = writeln!(out, "# algorithm: {} ({mode})", row.algorithm);
     let _ = writeln!(out, "# units: {}", found.tree.units.len());
-    if let Some(d) = found.depth {
-        let _ = writeln!(out, "# depth: {d}");
-    }
-    if let Some(c) = found.cost {
-        let _ = writeln!(
-            out,
-            "# optimal cost: {} (proven minimal)",
-            readable::number(c)
-        );
-    }
-    let _ = writeln!(
-        out,
-        "# probability: {}",
-        readable::probability(found.tree.probability(p))
-    );
+    let probability = found.tree.probability(p);
+    figures(&mut out, found.depth, found.cost, probability);
     match verdict {
         Verdict::Executable { order } if order.is_empty() => {
             let _ = writeln!(
@@ -107,31 +94,67 @@ pub fn search_result(
                 "# executable: yes: the goal is already in the kitchen; nothing to do"
             );
         }
-        Verdict::Executable { order } => {
-            let _ = writeln!(out, "# executable: yes; steps in execution order:");
-            let list = |v: &[String]| {
-                readable::printable(&readable::bounded(v, readable::LIST_MAX, ", ")).into_owned()
-            };
-            for s in crate::emit::json::steps(p, order) {
-                let _ = writeln!(
-                    out,
-                    "#  {:>3}. {}: {} -> {}",
-                    s.step,
-                    readable::printable(&s.motion),
-                    list(&s.inputs),
-                    list(&s.outputs)
-                );
-            }
-        }
-        Verdict::Blocked(b) => {
-            let _ = writeln!(
-                out,
-                "# executable: no: {}",
-                crate::emit::why_not::blocked(p, b)
-            );
-        }
+        _ => out.push_str(&verdict_line(p, verdict)),
+    }
+    if let Verdict::Executable { order } = verdict {
+        out.push_str(&numbered(p, order, "#  ", |_| String::new()));
     }
     crate::format::foon_text::write_units(f, order, &mut out);
+    out
+}
+
+/// The figures of a summary after its units: the depth (IDS), the proven
+/// optimum (the exact searches) and the probability.
+pub(crate) fn figures(out: &mut String, depth: Option<u32>, cost: Option<f64>, probability: f64) {
+    if let Some(d) = depth {
+        let _ = writeln!(out, "# depth: {d}");
+    }
+    if let Some(c) = cost {
+        let _ = writeln!(
+            out,
+            "# optimal cost: {} (proven minimal)",
+            readable::number(c)
+        );
+    }
+    let _ = writeln!(out, "# probability: {}", readable::probability(probability));
+}
+
+/// Whether the tree runs, as the summary's last line: `yes` introduces the
+/// steps, `no` says what blocks it.
+pub(crate) fn verdict_line(p: &Problem, verdict: &Verdict) -> String {
+    match verdict {
+        Verdict::Executable { .. } => "# executable: yes; steps in execution order:\n".into(),
+        Verdict::Blocked(b) => format!(
+            "# executable: no: {}\n",
+            crate::emit::why_not::blocked(p, b)
+        ),
+    }
+}
+
+/// The steps of `order`, one line each after `lead`: number, `tag` (the
+/// performer, for human steps), motion, inputs and outputs (lists bounded,
+/// labels escaped).
+pub(crate) fn numbered(
+    p: &Problem,
+    order: &[UnitId],
+    lead: &str,
+    tag: impl Fn(UnitId) -> String,
+) -> String {
+    let list = |v: &[String]| {
+        readable::printable(&readable::bounded(v, readable::LIST_MAX, ", ")).into_owned()
+    };
+    let mut out = String::new();
+    for s in crate::emit::json::steps(p, order) {
+        let _ = writeln!(
+            out,
+            "{lead}{:>3}. {}{}: {} -> {}",
+            s.step,
+            tag(UnitId(s.unit)),
+            readable::printable(&s.motion),
+            list(&s.inputs),
+            list(&s.outputs)
+        );
+    }
     out
 }
 

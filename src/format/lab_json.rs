@@ -42,6 +42,13 @@ fn text_of(v: &Value) -> Option<String> {
     }
 }
 
+/// The text under `key`, normalized as FOON text's words are.
+fn word(v: &Value, key: &str) -> Option<String> {
+    v.get(key)
+        .and_then(text_of)
+        .map(|s| normalize(&s).into_owned())
+}
+
 /// Reads the lab's JSON form into `builder`. A unit's place is its number in
 /// `"functional_units"` (from 1): the form has no lines to point at. The
 /// `"source"` links become the file's video links.
@@ -60,10 +67,7 @@ pub fn read_lab_json(text: &str, name: &str, builder: &mut FoonBuilder) -> Resul
         let motion = u
             .get("motion_node")
             .ok_or_else(|| bad("no \"motion_node\""))?;
-        let label = motion
-            .get("motion_label")
-            .and_then(text_of)
-            .map(|s| normalize(&s).into_owned())
+        let label = word(motion, "motion_label")
             .filter(|s| !s.is_empty())
             .ok_or_else(|| bad("the motion has no \"motion_label\""))?;
         let mut fields: Vec<String> = ["start_time", "end_time"]
@@ -119,10 +123,7 @@ pub fn read_lab_json(text: &str, name: &str, builder: &mut FoonBuilder) -> Resul
 /// `contains` state beside ingredients is the ingredient list's word, any
 /// other state is a state.
 fn object(o: &Value, b: &mut FoonBuilder, bad: &dyn Fn(&str) -> Error) -> Result<Slot> {
-    let label = o
-        .get("object_label")
-        .and_then(text_of)
-        .map(|s| normalize(&s).into_owned())
+    let label = word(o, "object_label")
         .filter(|s| !s.is_empty())
         .ok_or_else(|| bad("an object has no \"object_label\""))?;
     let mut d = ObjectDraft::new(b.names.intern(&label));
@@ -142,16 +143,9 @@ fn object(o: &Value, b: &mut FoonBuilder, bad: &dyn Fn(&str) -> Error) -> Result
         .into_iter()
         .flatten()
     {
-        let word = s
-            .get("state_label")
-            .and_then(text_of)
-            .map(|s| normalize(&s).into_owned());
-        let relative = s
-            .get("relative_object")
-            .and_then(text_of)
-            .map(|s| normalize(&s).into_owned())
-            .filter(|s| !s.is_empty());
-        match (word, relative) {
+        let state = word(s, "state_label");
+        let relative = word(s, "relative_object").filter(|s| !s.is_empty());
+        match (state, relative) {
             (w, Some(c)) => {
                 let w = w.filter(|w| !w.is_empty() && w != "in");
                 let w = w.map(|w| b.names.intern(&w));

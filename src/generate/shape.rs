@@ -118,40 +118,26 @@ impl FoonStats {
 
     /// The figures as `name value` lines, for people and for the docs.
     pub fn lines(&self) -> Vec<(&'static str, String)> {
+        let figure = |name, x: f64| (name, format!("{x:.3}"));
         vec![
             ("units", self.units.to_string()),
             ("objects", self.objects.to_string()),
             ("labels", self.labels.to_string()),
             ("motions", self.motions.to_string()),
-            ("inputs per unit", format!("{:.3}", self.inputs_per_unit)),
-            ("outputs per unit", format!("{:.3}", self.outputs_per_unit)),
-            (
-                "states per object",
-                format!("{:.3}", self.states_per_object),
-            ),
-            (
-                "share with ingredients",
-                format!("{:.3}", self.with_ingredients),
-            ),
-            (
-                "ingredients per list",
-                format!("{:.3}", self.ingredients_per_list),
-            ),
-            (
-                "share with container",
-                format!("{:.3}", self.with_container),
-            ),
-            ("share bare", format!("{:.3}", self.bare)),
-            ("share required by 2+ units", format!("{:.3}", self.shared)),
-            (
+            figure("inputs per unit", self.inputs_per_unit),
+            figure("outputs per unit", self.outputs_per_unit),
+            figure("states per object", self.states_per_object),
+            figure("share with ingredients", self.with_ingredients),
+            figure("ingredients per list", self.ingredients_per_list),
+            figure("share with container", self.with_container),
+            figure("share bare", self.bare),
+            figure("share required by 2+ units", self.shared),
+            figure(
                 "share of made objects with 2+ producers",
-                format!("{:.3}", self.multi_producer),
+                self.multi_producer,
             ),
-            (
-                "share of units needing own output",
-                format!("{:.3}", self.own_output),
-            ),
-            ("share of units on a cycle", format!("{:.3}", self.on_cycle)),
+            figure("share of units needing own output", self.own_output),
+            figure("share of units on a cycle", self.on_cycle),
         ]
     }
 }

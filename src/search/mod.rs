@@ -186,24 +186,20 @@ pub fn retrieve_spec(
         return Retrieval::CannotMake(Box::new(cannot_make::cannot_make(p, reach, goal)));
     }
     let reachable = "the goal can be made, so the search finds a tree";
+    let sound = |(units, depth, strict)| Found {
+        tree: TaskTree { goal, units },
+        depth,
+        cost: None,
+        strict,
+    };
     let found = match spec.family {
         Family::DepthFirst => {
             let (u, depth, strict) = sound::ids::retrieve(p, reach, goal).expect(reachable);
-            Found {
-                tree: TaskTree { goal, units: u },
-                depth: Some(depth),
-                cost: None,
-                strict,
-            }
+            sound((u, Some(depth), strict))
         }
         Family::Greedy(h) => {
             let (u, strict) = h.sound(p, reach, goal).expect(reachable);
-            Found {
-                tree: TaskTree { goal, units: u },
-                depth: None,
-                cost: None,
-                strict,
-            }
+            sound((u, None, strict))
         }
         Family::Exact(objective) => {
             let unit_cost: &dyn exact::cost::UnitCost = match (objective, costs) {
