@@ -65,6 +65,19 @@ pub fn bytes_for(f: &Foon) -> u64 {
     (36 * objects + 40 * names) * 6 / 5
 }
 
+/// The first `top` of `v` sorted by `key`. The keys are distinct (ties by
+/// id), so the `top` smallest, found in linear time and then sorted, are
+/// the first `top` of the whole list sorted: at 200k units a full sort was
+/// most of `stats`.
+fn first_sorted<T, K: Ord>(mut v: Vec<T>, top: usize, key: impl Fn(&T) -> K + Copy) -> Vec<T> {
+    if top < v.len() {
+        v.select_nth_unstable_by_key(top, key);
+        v.truncate(top);
+    }
+    v.sort_unstable_by_key(key);
+    v
+}
+
 /// Counts and rankings of `f`, keeping the `top` most frequent of each ranking;
 /// ties go to what appeared first.
 pub fn stats(f: &Foon, top: usize) -> Stats {
@@ -116,17 +129,9 @@ pub fn stats(f: &Foon, top: usize) -> Stats {
         }
     }
     let objects_by = |counts: &[usize]| -> Vec<Count> {
-        let mut ids: Vec<usize> = (0..n_obj).filter(|&i| counts[i] > 0).collect();
-        let key = |&i: &usize| (std::cmp::Reverse(counts[i]), i);
-        // The keys are distinct (ties by id), so the `top` smallest, found
-        // in linear time and then sorted, are the first `top` of the whole
-        // list sorted: at 200k units a full sort was most of `stats`.
-        if top < ids.len() {
-            ids.select_nth_unstable_by_key(top, key);
-            ids.truncate(top);
-        }
-        ids.sort_unstable_by_key(key);
-        ids.into_iter()
+        let ids: Vec<usize> = (0..n_obj).filter(|&i| counts[i] > 0).collect();
+        first_sorted(ids, top, |&i| (std::cmp::Reverse(counts[i]), i))
+            .into_iter()
             .map(|i| Count {
                 name: f.describe(crate::ObjId(i as u32)),
                 count: counts[i],
@@ -136,14 +141,9 @@ pub fn stats(f: &Foon, top: usize) -> Stats {
     let producers: Vec<usize> = (0..n_obj)
         .map(|i| f.producers(crate::ObjId(i as u32)).len())
         .collect();
-    let named = |mut v: Vec<(Sym, usize)>| -> Vec<Count> {
-        let key = |&(s, c): &(Sym, usize)| (std::cmp::Reverse(c), s);
-        if top < v.len() {
-            v.select_nth_unstable_by_key(top, key);
-            v.truncate(top);
-        }
-        v.sort_unstable_by_key(key);
-        v.into_iter()
+    let named = |v: Vec<(Sym, usize)>| -> Vec<Count> {
+        first_sorted(v, top, |&(s, c)| (std::cmp::Reverse(c), s))
+            .into_iter()
             .map(|(s, count)| Count {
                 name: f.names.resolve(s).to_string(),
                 count,

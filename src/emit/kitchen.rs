@@ -7,7 +7,7 @@ use crate::emit::json::{self, CannotMakeJson, StepJson, UnitJson};
 use crate::emit::readable::{self, count, printable};
 use crate::emit::table::{aligned, header};
 use crate::emit::text::{self, numbered, verdict_line};
-use crate::emit::why_not::{MAX_LISTED, MAX_SUMMARY};
+use crate::emit::why_not::{MAX_LISTED, MAX_SUMMARY, describe as name, names};
 use crate::kitchen::human::{HumanOutcome, HumanPlan, performer};
 use crate::kitchen::meal::{MealOutcome, MealRow};
 use crate::kitchen::menu::{Dish, DishOutcome, Menu};
@@ -22,18 +22,6 @@ use crate::search::meal::MealCannotMake;
 use crate::search::shop::Shopping;
 use serde::Serialize;
 use std::fmt::Write;
-
-/// Objects described for a person, at most `max` of them (then `… and N
-/// more`), control characters escaped, [`readable::OBJECT_SEP`] between them.
-fn names(p: &Problem, v: &[ObjId], max: usize) -> String {
-    let described = v.iter().map(|&o| p.foon.describe(o));
-    printable(&readable::bounded(described, max, readable::OBJECT_SEP)).into_owned()
-}
-
-/// One object described for a person.
-fn name(p: &Problem, o: ObjId) -> String {
-    printable(&p.foon.describe(o)).into_owned()
-}
 
 fn specs(p: &Problem, v: &[ObjId]) -> Vec<ObjectSpec> {
     v.iter()

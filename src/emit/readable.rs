@@ -101,44 +101,33 @@ pub fn json_ms(seconds: f64) -> f64 {
 /// for a terminal: a label read from a file cannot ring the bell, move the
 /// cursor or break a table's line. Borrowed when there is nothing to escape.
 pub fn printable(s: &str) -> Cow<'_, str> {
-    if !s.chars().any(char::is_control) {
-        return Cow::Borrowed(s);
-    }
-    let mut out = String::with_capacity(s.len() + 8);
-    for c in s.chars() {
-        push_printable(&mut out, c);
-    }
-    Cow::Owned(out)
+    escaped(s, false)
 }
 
 /// `printable` for text of several lines: line ends are kept, every
 /// other control character escaped.
 pub fn printable_lines(s: &str) -> Cow<'_, str> {
-    if !s.chars().any(|c| c.is_control() && c != '\n') {
+    escaped(s, true)
+}
+
+/// [`printable`], or with `lines` [`printable_lines`].
+fn escaped(s: &str, lines: bool) -> Cow<'_, str> {
+    let kept = |c: char| !c.is_control() || (lines && c == '\n');
+    if s.chars().all(kept) {
         return Cow::Borrowed(s);
     }
     let mut out = String::with_capacity(s.len() + 8);
     for c in s.chars() {
-        if c == '\n' {
-            out.push(c);
-        } else {
-            push_printable(&mut out, c);
+        match c {
+            c if kept(c) => out.push(c),
+            '\n' => out.push_str("\\n"),
+            '\r' => out.push_str("\\r"),
+            '\t' => out.push_str("\\t"),
+            c if (c as u32) < 0x80 => out.push_str(&format!("\\x{:02x}", c as u32)),
+            c => out.push_str(&format!("\\u{{{:x}}}", c as u32)),
         }
     }
     Cow::Owned(out)
-}
-
-fn push_printable(out: &mut String, c: char) {
-    match c {
-        '\n' => out.push_str("\\n"),
-        '\r' => out.push_str("\\r"),
-        '\t' => out.push_str("\\t"),
-        c if c.is_control() && (c as u32) < 0x80 => {
-            out.push_str(&format!("\\x{:02x}", c as u32));
-        }
-        c if c.is_control() => out.push_str(&format!("\\u{{{:x}}}", c as u32)),
-        c => out.push(c),
-    }
 }
 
 #[cfg(test)]

@@ -189,13 +189,13 @@ fn and_list(items: &[String]) -> String {
 
 /// At most `max` objects, described, then `… and N more`; ` | ` between
 /// them, since an object's own description holds `;` and `,`.
-fn names(p: &Problem, v: &[ObjId], max: usize) -> String {
+pub(crate) fn names(p: &Problem, v: &[ObjId], max: usize) -> String {
     readable::bounded(v.iter().map(|&o| describe(p, o)), max, readable::OBJECT_SEP)
 }
 
 /// An object as a sentence names it: described on one line, its control
 /// characters escaped.
-fn describe(p: &Problem, o: ObjId) -> String {
+pub(crate) fn describe(p: &Problem, o: ObjId) -> String {
     readable::printable(&p.foon.describe(o)).into_owned()
 }
 

@@ -13,7 +13,7 @@ use super::guard::Hosts;
 use super::params::{Query, RETRIEVAL_PARAMS, Retrieval, kitchen_body};
 use axum::Router;
 use axum::body::Bytes;
-use axum::extract::{Extension, State as Shared};
+use axum::extract::State as Shared;
 use axum::http::{StatusCode, Uri};
 use axum::response::{IntoResponse, Response};
 use axum::routing::{MethodRouter, get};
@@ -359,6 +359,33 @@ async fn errors_as_json(
 
 type Answer = Result<Body, Fail>;
 
+/// What a handler that works on a blocking thread takes: the shared state,
+/// the request's share of the budget ([`admit`] gave it) and its URI.
+struct Call {
+    s: Arc<State>,
+    t: Ticket,
+    uri: Uri,
+}
+
+impl axum::extract::FromRequestParts<Arc<State>> for Call {
+    type Rejection = Fail;
+
+    async fn from_request_parts(
+        parts: &mut axum::http::request::Parts,
+        s: &Arc<State>,
+    ) -> Result<Call, Fail> {
+        let t = parts.extensions.get::<Ticket>().cloned().ok_or(Fail {
+            status: StatusCode::INTERNAL_SERVER_ERROR,
+            message: "the request was not admitted (a bug: please report it)".into(),
+        })?;
+        Ok(Call {
+            s: s.clone(),
+            t,
+            uri: parts.uri.clone(),
+        })
+    }
+}
+
 async fn page(uri: Uri) -> Response {
     match assets::get(uri.path()) {
         Some(a) => a.into_response(),
@@ -431,11 +458,7 @@ async fn kitchen(Shared(s): Shared<Arc<State>>, uri: Uri) -> Answer {
     Ok(Body::json(&all))
 }
 
-async fn objects(
-    Shared(s): Shared<Arc<State>>,
-    Extension(t): Extension<Ticket>,
-    uri: Uri,
-) -> Answer {
+async fn objects(Call { s, t, uri }: Call) -> Answer {
     let q = Query::parse(&uri, &["q", "limit"])?;
     let text = q.required("q")?.to_string();
     let limit = q.number("limit", 20, MAX_SUGGESTIONS)? as usize;
@@ -592,21 +615,14 @@ type Shape = fn(&Dataset, &Row, Mode, &Room) -> Answer;
 
 /// A retrieval's path: `GET` with a query string, `POST` with a JSON body.
 fn retrieval_route(shape: Shape) -> MethodRouter<Arc<State>> {
-    get(
-        move |Shared(s): Shared<Arc<State>>, Extension(t): Extension<Ticket>, uri: Uri| async move {
-            let r = Retrieval::from_query(&Query::parse(&uri, &RETRIEVAL_PARAMS)?)?;
-            retrieve(s, t, r, shape).await
-        },
-    )
-    .post(
-        move |Shared(s): Shared<Arc<State>>,
-              Extension(t): Extension<Ticket>,
-              uri: Uri,
-              body: Bytes| async move {
-            no_query(&uri)?;
-            retrieve(s, t, Retrieval::from_body(&body)?, shape).await
-        },
-    )
+    get(move |Call { s, t, uri }: Call| async move {
+        let r = Retrieval::from_query(&Query::parse(&uri, &RETRIEVAL_PARAMS)?)?;
+        retrieve(s, t, r, shape).await
+    })
+    .post(move |Call { s, t, uri }: Call, body: Bytes| async move {
+        no_query(&uri)?;
+        retrieve(s, t, Retrieval::from_body(&body)?, shape).await
+    })
 }
 
 /// The why-not asks a sound search: `optimal` unless another is named.
@@ -618,22 +634,13 @@ fn why_not_retrieval(mut r: Retrieval, named: bool) -> Retrieval {
     r
 }
 
-async fn why_not_get(
-    Shared(s): Shared<Arc<State>>,
-    Extension(t): Extension<Ticket>,
-    uri: Uri,
-) -> Answer {
+async fn why_not_get(Call { s, t, uri }: Call) -> Answer {
     let q = Query::parse(&uri, &["goal", "goal_json", "algorithm"])?;
     let r = why_not_retrieval(Retrieval::from_query(&q)?, q.get("algorithm").is_some());
     retrieve(s, t, r, why_not_json).await
 }
 
-async fn why_not_post(
-    Shared(s): Shared<Arc<State>>,
-    Extension(t): Extension<Ticket>,
-    uri: Uri,
-    body: Bytes,
-) -> Answer {
+async fn why_not_post(Call { s, t, uri }: Call, body: Bytes) -> Answer {
     no_query(&uri)?;
     let named = serde_json::from_slice::<serde_json::Value>(&body)
         .is_ok_and(|v| v.get("algorithm").is_some());
@@ -648,11 +655,7 @@ fn around_selection(q: &Query) -> Result<Selection, Fail> {
     })
 }
 
-async fn around(
-    Shared(s): Shared<Arc<State>>,
-    Extension(t): Extension<Ticket>,
-    uri: Uri,
-) -> Answer {
+async fn around(Call { s, t, uri }: Call) -> Answer {
     let q = Query::parse(&uri, &["label", "radius"])?;
     let selection = around_selection(&q)?;
     s.work(t, move |s, _| {
@@ -665,11 +668,7 @@ async fn around(
 }
 
 /// Exactly `foon draw --around LABEL --radius N --max-units M`.
-async fn around_svg(
-    Shared(s): Shared<Arc<State>>,
-    Extension(t): Extension<Ticket>,
-    uri: Uri,
-) -> Answer {
+async fn around_svg(Call { s, t, uri }: Call) -> Answer {
     let q = Query::parse(&uri, &["label", "radius", "max_units"])?;
     let selection = around_selection(&q)?;
     let max = q.number("max_units", MAX_DRAW_UNITS, MAX_DRAW_UNITS)? as usize;
@@ -706,11 +705,7 @@ fn stopped() -> Fail {
     Fail::unavailable("the server is stopping")
 }
 
-async fn experiment_get(
-    Shared(s): Shared<Arc<State>>,
-    Extension(t): Extension<Ticket>,
-    uri: Uri,
-) -> Answer {
+async fn experiment_get(Call { s, t, uri }: Call) -> Answer {
     let paper = Query::parse(&uri, &["paper"])?.switch("paper")?;
     s.work(t, move |s, _| {
         let cache = &s.experiments[paper as usize];
@@ -723,12 +718,7 @@ async fn experiment_get(
     .await
 }
 
-async fn experiment_post(
-    Shared(s): Shared<Arc<State>>,
-    Extension(t): Extension<Ticket>,
-    uri: Uri,
-    body: Bytes,
-) -> Answer {
+async fn experiment_post(Call { s, t, uri }: Call, body: Bytes) -> Answer {
     let paper = Query::parse(&uri, &["paper"])?.switch("paper")?;
     let kitchen = kitchen_body(&body)?;
     s.work(t, move |s, _| {
@@ -798,11 +788,7 @@ async fn scheduled(
 }
 
 /// Exactly `foon schedule --format json`.
-async fn schedule(
-    Shared(s): Shared<Arc<State>>,
-    Extension(t): Extension<Ticket>,
-    uri: Uri,
-) -> Answer {
+async fn schedule(Call { s, t, uri }: Call) -> Answer {
     scheduled(s, t, uri, |d, a| {
         Ok(Body::json(&foon::print::schedule::json(&d.problem, a)))
     })
@@ -811,11 +797,7 @@ async fn schedule(
 
 /// Exactly `foon schedule --format svg`; a schedule that could not be
 /// made is its text, as a 422.
-async fn schedule_svg(
-    Shared(s): Shared<Arc<State>>,
-    Extension(t): Extension<Ticket>,
-    uri: Uri,
-) -> Answer {
+async fn schedule_svg(Call { s, t, uri }: Call) -> Answer {
     scheduled(s, t, uri, |d, a| {
         match foon::print::schedule::svg(&d.problem, a) {
             Some(svg) => Ok(Body::svg(svg)),
