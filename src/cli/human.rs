@@ -46,10 +46,7 @@ pub fn run(
     };
     let curve = human.human_sweep;
     match format {
-        Format::Json => out.line(
-            &serde_json::to_string_pretty(&kitchen::human_json(p, &rates, &plan, curve))
-                .expect("serializable"),
-        )?,
+        Format::Json => out.json_pretty(&kitchen::human_json(p, &rates, &plan, curve))?,
         Format::Text => out.print(&kitchen::human_text(p, &rates, &plan, curve))?,
         Format::Foon => match plan.last() {
             Some((a, verdict)) => {

@@ -53,10 +53,7 @@ pub fn run(a: LintArgs, out: &mut Out) -> Result<Done, Error> {
         warn_line(&format!("note: {note}"));
     }
     if a.format.json() {
-        out.line(
-            &serde_json::to_string_pretty(&foon::print::authoring::lint_json(&report.findings))
-                .expect("serializable"),
-        )?;
+        out.json_pretty(&foon::print::authoring::lint_json(&report.findings))?;
     } else {
         out.print(&foon::print::authoring::lint(&report.findings, a.all))?;
     }

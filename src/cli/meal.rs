@@ -27,9 +27,7 @@ pub fn run(
         MealOutcome::CannotMake(_) => Done::No,
     };
     match (format, &row.outcome) {
-        (Format::Json, _) => out.line(
-            &serde_json::to_string_pretty(&kitchen::meal_json(p, &row)).expect("serializable"),
-        )?,
+        (Format::Json, _) => out.json_pretty(&kitchen::meal_json(p, &row))?,
         (Format::Text, _) => out.print(&kitchen::meal_text(p, &row))?,
         (_, MealOutcome::CannotMake(c)) => {
             let report = kitchen::meal_cannot_make(p, c);

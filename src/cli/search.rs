@@ -156,7 +156,7 @@ pub fn run(mut a: SearchArgs, out: &mut Out) -> Result<Done, Error> {
     if let Format::Json = a.format {
         let j = serde_json::to_value(json::row(p, &row, mode, false, true)).expect("serializable");
         let j = super::approx::with_stand_ins(a.substitute, &a.data, data, &row, j)?;
-        out.line(&serde_json::to_string_pretty(&j).expect("serializable"))?;
+        out.json_pretty(&j)?;
         return Ok(done);
     }
     let (goal, found, verdict) = match &row.outcome {

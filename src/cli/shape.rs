@@ -21,7 +21,7 @@ pub fn run(a: ShapeArgs, out: &mut Out) -> Result<Done, Error> {
     super::args::warn_skipped(&data.reads);
     let s = data.shape()?;
     if a.format.json() {
-        out.line(&serde_json::to_string_pretty(&s).expect("serializable"))?;
+        out.json_pretty(&s)?;
         return Ok(Done::Yes);
     }
     let mut rows = vec![vec!["figure".to_string(), "value".to_string()]];

@@ -46,9 +46,7 @@ pub fn run(a: ShopArgs, out: &mut Out) -> Result<Done, Error> {
     let p = &data.problem;
     match a.json.or(Format::Json, a.format) {
         Format::Text => out.print(&kitchen::shop_text(p, &list))?,
-        Format::Json => out.line(
-            &serde_json::to_string_pretty(&kitchen::shop_json(p, &list)).expect("serializable"),
-        )?,
+        Format::Json => out.json_pretty(&kitchen::shop_json(p, &list))?,
     }
     Ok(match list.shopping {
         Shopping::Buy(_) => Done::Yes,

@@ -25,7 +25,7 @@ pub fn run(a: StatsArgs, out: &mut Out) -> Result<Done, Error> {
     let (s, reads) = foon::stats(&inputs(&a.inputs), a.top, a.read.options())?;
     warn_skipped(&reads);
     if a.format.json() {
-        out.line(&serde_json::to_string_pretty(&s).expect("serializable"))?;
+        out.json_pretty(&s)?;
     } else {
         out.print(&foon::print::authoring::stats(&s))?;
     }

@@ -348,12 +348,7 @@ pub fn row(p: &Problem, r: &Row, mode: Mode, paper: bool, with_tree: bool) -> Ro
         goal: r.goal.label.clone(),
         goal_object: r.goal.clone(),
         algorithm: r.algorithm.name(),
-        mode: match mode {
-            Mode::Sound => "sound",
-            Mode::Paper if r.algorithm.is_paper() => "paper",
-            // The exact searches are the same in both modes.
-            Mode::Paper => "sound",
-        },
+        mode: crate::answer::effective_mode(r.algorithm, mode),
         units: r.units(),
         executable: r.executable(),
         reachable: r.reachable(),

@@ -74,10 +74,7 @@ pub fn search_result(
 ) -> String {
     let f = &p.foon;
     let mut out = String::new();
-    let mode = match mode {
-        Mode::Paper if row.algorithm.is_paper() => "paper",
-        _ => "sound",
-    };
+    let mode = crate::answer::effective_mode(row.algorithm, mode);
     let _ = writeln!(
         out,
         "# goal: {}",

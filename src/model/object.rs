@@ -687,10 +687,7 @@ impl ObjectSpec {
     /// `None` when one of its words never occurs there (so no object of that
     /// table can be equal to it). Nothing is added to the table.
     pub fn key_in(&self, names: &Interner) -> Option<ObjectKey> {
-        Some(
-            self.draft_with(|s| names.get(&crate::util::intern::normalize(s)))?
-                .key(),
-        )
+        Some(self.draft_in(names)?.key())
     }
 
     /// The object as a draft in terms of an existing symbol table, or `None`
