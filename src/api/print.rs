@@ -2,7 +2,7 @@
 //! table or a picture, each writing to a `String` or an `impl Write` and
 //! none creating a file. Grouped as the answers they print.
 
-pub use crate::emit::display_order;
+pub use crate::emit::{display_order, display_units};
 pub use crate::error::{QUOTE_CHARS, excerpt, excerpt_to};
 
 /// Retrieval answers as JSON.

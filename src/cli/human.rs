@@ -50,10 +50,7 @@ pub fn run(
         Format::Text => out.print(&kitchen::human_text(p, &rates, &plan, curve))?,
         Format::Foon => match plan.last() {
             Some((a, verdict)) => {
-                let order = match verdict {
-                    foon::Verdict::Executable { order } => order.clone(),
-                    foon::Verdict::Blocked(_) => a.units.iter().rev().copied().collect(),
-                };
+                let order = foon::print::display_units(&a.units, verdict);
                 let mut text = String::new();
                 foon::formats::foon_text::write_units(&p.foon, &order, &mut text);
                 out.print(&text)?;

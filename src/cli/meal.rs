@@ -40,7 +40,7 @@ pub fn run(
             let mut text = String::new();
             foon::formats::foon_text::write_units(
                 &p.foon,
-                &order(&found.units, verdict),
+                &print::display_units(&found.units, verdict),
                 &mut text,
             );
             out.print(&text)?;
@@ -55,19 +55,10 @@ pub fn run(
                     .join(" + "),
                 found.units.len()
             );
-            let pic = print::picture::of_units(p, &order(&found.units, verdict), heading);
-            out.print(&match format {
-                Format::Dot => print::picture::dot::picture(&pic),
-                _ => print::picture::svg::picture(&pic),
-            })?;
+            let pic =
+                print::picture::of_units(p, &print::display_units(&found.units, verdict), heading);
+            out.print(&format.picture(&pic))?;
         }
     }
     Ok(done)
-}
-
-fn order(units: &[foon::UnitId], verdict: &foon::Verdict) -> Vec<foon::UnitId> {
-    match verdict {
-        foon::Verdict::Executable { order } => order.clone(),
-        foon::Verdict::Blocked(_) => units.iter().rev().copied().collect(),
-    }
 }

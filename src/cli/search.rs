@@ -26,6 +26,16 @@ pub enum Format {
     Svg,
 }
 
+impl Format {
+    /// `pic` as this format writes a picture: DOT, else SVG.
+    pub fn picture(self, pic: &print::picture::Picture) -> String {
+        match self {
+            Format::Dot => print::picture::dot::picture(pic),
+            _ => print::picture::svg::picture(pic),
+        }
+    }
+}
+
 #[derive(Args)]
 pub struct SearchArgs {
     #[command(flatten)]
@@ -181,10 +191,7 @@ pub fn run(mut a: SearchArgs, out: &mut Out) -> Result<Done, Error> {
                 // standard error too, for whoever is at the terminal.
                 Format::Svg | Format::Dot | Format::Json => {
                     let pic = print::picture::cannot_make(p, why);
-                    out.print(&match a.format {
-                        Format::Dot => print::picture::dot::picture(&pic),
-                        _ => print::picture::svg::picture(&pic),
-                    })?;
+                    out.print(&a.format.picture(&pic))?;
                     warn(&report);
                 }
             }
@@ -217,11 +224,13 @@ pub fn run(mut a: SearchArgs, out: &mut Out) -> Result<Done, Error> {
                     print::picture::bytes_for(p, &found.tree.units),
                 )?;
             }
-            let pic = print::picture::of_tree(p, goal, algorithm, &found.tree, verdict);
-            match a.format {
-                Format::Dot => print::picture::dot::picture(&pic),
-                _ => print::picture::svg::picture(&pic),
-            }
+            a.format.picture(&print::picture::of_tree(
+                p,
+                goal,
+                algorithm,
+                &found.tree,
+                verdict,
+            ))
         }
     };
     out.print(&text)?;
