@@ -99,13 +99,8 @@ pub fn run(mut a: ExperimentArgs, out: &mut Out) -> Result<Done, Error> {
         wrote(foon::write_trees(data, rows, dir)?.len(), dir);
     }
     if let TableFormat::Json = a.json.or(TableFormat::Json, a.format) {
-        // One buffer for every line, not a string each.
-        let mut line = Vec::new();
         for r in rows {
-            line.clear();
-            serde_json::to_writer(&mut line, &json::row(p, r, mode, paper, false))
-                .expect("serializable");
-            out.line(std::str::from_utf8(&line).expect("JSON is UTF-8"))?;
+            out.json_line(&json::row(p, r, mode, paper, false))?;
         }
     } else {
         let style = print::term::Style::detect();

@@ -54,7 +54,7 @@ pub fn run(a: MenuArgs, out: &mut Out) -> Result<Done, Error> {
         Format::Report => out.print(&kitchen::menu_report(p, &menu))?,
         Format::Json => {
             for d in &menu.dishes {
-                out.line(&serde_json::to_string(&kitchen::dish_json(p, d)).expect("serializable"))?;
+                out.json_line(&kitchen::dish_json(p, d))?;
             }
         }
     }

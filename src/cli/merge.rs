@@ -42,7 +42,7 @@ pub fn run(a: MergeArgs, out: &mut Out) -> Result<Done, Error> {
     let (summary, reads) = merged?;
     warn_skipped(&reads);
     if a.format.json() {
-        out.line(&serde_json::to_string(&summary).expect("serializable"))?;
+        out.json_line(&summary)?;
     } else {
         out.print(&foon::print::authoring::merge_summary(
             &summary,

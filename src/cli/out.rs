@@ -44,6 +44,12 @@ impl Out {
         self.print("\n")
     }
 
+    /// Writes `v` as JSON on one line, streamed through the buffer.
+    pub fn json_line(&mut self, v: &impl serde::Serialize) -> Result<(), Error> {
+        serde_json::to_writer(&mut self.w, v).map_err(|e| stdout_error(std::io::Error::from(e)))?;
+        self.print("\n")
+    }
+
     /// Writes out what is buffered.
     pub fn flush(&mut self) -> Result<(), Error> {
         self.w.flush().map_err(stdout_error)

@@ -69,8 +69,14 @@ impl Budget {
         }
     }
 
-    fn units(bytes: u64) -> u64 {
-        bytes.div_ceil(UNIT)
+    /// The shares of `pool` that `bytes` take, `None` for none; more than
+    /// the whole pool is refused.
+    fn shares(&self, pool: &Pool, bytes: u64, what: &str) -> Result<Option<u32>, Fail> {
+        match bytes.div_ceil(UNIT) {
+            0 => Ok(None),
+            n if n > pool.total as u64 => Err(self.too_much(pool, what, bytes)),
+            n => Ok(Some(n as u32)),
+        }
     }
 
     fn too_much(&self, pool: &Pool, what: &str, bytes: u64) -> Fail {
@@ -98,18 +104,13 @@ impl Budget {
         wait: Duration,
     ) -> Result<(), Fail> {
         let pool = &self.admitted;
-        let units = Self::units(bytes);
-        if units > pool.total as u64 {
-            return Err(self.too_much(pool, what, bytes));
-        }
-        if units == 0 {
+        let Some(units) = self.shares(pool, bytes, what)? else {
             return Ok(());
-        }
-        let permit =
-            tokio::time::timeout(wait, pool.shares.clone().acquire_many_owned(units as u32))
-                .await
-                .map_err(|_| busy(what, bytes))?
-                .map_err(|_| Fail::unavailable("the server is stopping"))?;
+        };
+        let permit = tokio::time::timeout(wait, pool.shares.clone().acquire_many_owned(units))
+            .await
+            .map_err(|_| busy(what, bytes))?
+            .map_err(|_| Fail::unavailable("the server is stopping"))?;
         ticket.0.lock().expect("not poisoned").push(permit);
         Ok(())
     }
@@ -118,17 +119,13 @@ impl Budget {
     /// are free now; else the request is refused.
     pub fn take_now(&self, ticket: &Ticket, bytes: u64, what: &str) -> Result<(), Fail> {
         let pool = &self.answers;
-        let units = Self::units(bytes);
-        if units > pool.total as u64 {
-            return Err(self.too_much(pool, what, bytes));
-        }
-        if units == 0 {
+        let Some(units) = self.shares(pool, bytes, what)? else {
             return Ok(());
-        }
+        };
         let permit = pool
             .shares
             .clone()
-            .try_acquire_many_owned(units as u32)
+            .try_acquire_many_owned(units)
             .map_err(|_| busy(what, bytes))?;
         ticket.0.lock().expect("not poisoned").push(permit);
         Ok(())
