@@ -271,15 +271,19 @@ fn every_shared_recipe_gets_an_executable_tree_or_a_reason() {
                     );
                 }
                 // A splice joins at a unit that puts one thing into
-                // another, never at one that acts on a single food.
+                // another, never at one that acts on a single food (but
+                // milk or cream is beaten into the eggs).
                 for s in &b.splices {
                     let motion = s.joins.split(" → ").next().unwrap_or("");
+                    let dairy = ["milk", "cream", "half and half", "heavy cream", "yogurt"]
+                        .contains(&s.ingredient.as_str());
                     assert!(
-                        ![
-                            "crack", "grate", "beat", "grind", "slice", "chop", "dice", "cut",
-                            "peel", "bake", "brew", "squeeze", "mash"
-                        ]
-                        .contains(&motion),
+                        (dairy && motion == "beat")
+                            || ![
+                                "crack", "grate", "beat", "grind", "slice", "chop", "dice", "cut",
+                                "peel", "bake", "brew", "squeeze", "mash"
+                            ]
+                            .contains(&motion),
                         "{}: {} joins at {}",
                         r.id,
                         s.ingredient,

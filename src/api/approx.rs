@@ -165,6 +165,7 @@ fn candidate_json(a: &Approximation, with_tree: bool) -> Value {
         "unreached": a.unreached,
         "from_nothing": a.from_nothing,
         "late": a.late,
+        "namesakes_dropped": a.namesakes_dropped,
         "dropped": a.dropped,
         "kept": a.kept,
         "uncovered": a.uncovered.iter().map(|u| json!({"ingredient": u.ingredient, "why": u.why})).collect::<Vec<_>>(),
@@ -306,6 +307,13 @@ fn candidate_text(a: &Approximation, out: &mut String) {
             out,
             "#   kept, not requested (a unit needs them): {}",
             a.kept.join(", ")
+        );
+    }
+    if !a.namesakes_dropped.is_empty() {
+        let _ = writeln!(
+            out,
+            "#   named for, but dropped: {}",
+            a.namesakes_dropped.join(", ")
         );
     }
     for u in &a.from_nothing {

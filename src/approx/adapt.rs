@@ -77,8 +77,13 @@ impl Rewrite {
         units
             .iter()
             .filter_map(|u| {
-                let inputs: Vec<ObjectSpec> =
-                    u.inputs.iter().filter_map(|o| self.object(o)).collect();
+                // A vessel that held only dropped foods is emptied: nothing
+                // to take in (the glass of tea a dropped tea was poured from).
+                let inputs: Vec<ObjectSpec> = u
+                    .inputs
+                    .iter()
+                    .filter_map(|o| self.object(o).filter(|x| !(is_bare(x) && !is_bare(o))))
+                    .collect();
                 let outputs: Vec<ObjectSpec> =
                     u.outputs.iter().filter_map(|o| self.object(o)).collect();
                 let does_something = outputs

@@ -133,6 +133,26 @@ pub fn part(label: &str) -> Option<&'static str> {
     })
 }
 
+/// Whether a food is milk, cream or another dairy product (not cheese).
+pub fn dairy(label: &str) -> bool {
+    of(label).is_some_and(|e| {
+        matches!(e.category.as_str(), "milk" | "cream" | "yogurt")
+            || (e.category != "cheese" && e.kinds.iter().any(|k| k == "dairy product"))
+    })
+}
+
+/// Whether a food is one a cook cooks in the dish rather than stirs in
+/// raw: meat, poultry, fish, seafood, an egg, a broth or wine (rice
+/// cooked in the bouillon, not bouillon poured over cooked rice).
+pub fn needs_cooking(label: &str) -> bool {
+    of(label).is_some_and(|e| {
+        matches!(
+            e.category.as_str(),
+            "meat" | "poultry" | "seafood" | "fish" | "egg" | "soup" | "wine"
+        )
+    })
+}
+
 /// Whether a requested state is a cut a knife makes (`chopped`, `seeded`,
 /// `diced`): said of produce, never of a ground seasoning.
 pub fn cut_state(state: &str) -> bool {

@@ -125,6 +125,11 @@ pub struct Approximation {
     /// Requested ingredients other than seasonings that join at the unit
     /// that makes the dish (raw egg and flour poured over served noodles).
     pub late: Vec<String>,
+    /// Foods the dish is named for that were dropped (a dalgona coffee
+    /// without its instant coffee, a lemonade without its lemon): what is
+    /// left is another drink made with this one's motions (fruit whisked
+    /// into a foam), ranked down.
+    pub namesakes_dropped: Vec<String>,
     /// What the candidates are ranked by, 0 to 3.5: half the type score,
     /// the matches' similarities per requested item, the coverage, and the
     /// share of the requested items in the final dish's ingredient list.
@@ -610,6 +615,7 @@ impl<'a> Approximator<'a> {
                         * (a.kept.iter().filter(|k| !category::base(k)).count() + a.unreached.len())
                             as f64
                     - 0.5 * kept_main as f64
+                    - a.namesakes_dropped.len() as f64
                     - 0.25 * a.late.len() as f64
                     - a.from_nothing.len() as f64;
         }
@@ -774,9 +780,11 @@ impl<'a> Approximator<'a> {
                 .iter()
                 .any(|g| self.phrase(g).words == item.phrase.words)
                 || units.iter().any(|u| {
-                    u.inputs
-                        .iter()
-                        .any(|o| self.phrase(&o.label).words == item.phrase.words)
+                    // As a food, not as a mixture the dish names so (the
+                    // potato soup's `broth` of oil and cream is no broth).
+                    u.inputs.iter().any(|o| {
+                        o.ingredients.is_empty() && self.phrase(&o.label).words == item.phrase.words
+                    })
                 })
             {
                 matched_item[i] = true;
@@ -973,6 +981,15 @@ impl<'a> Approximator<'a> {
                 checked = c;
             }
         }
+        // A unit whose outputs reach nothing (pouring out a vessel a
+        // dropped food emptied) goes, when the tree stays executable.
+        let pruned = adapt::needed(&units, &goal);
+        if pruned.len() < units.len()
+            && let Some(c) = self.check(&pruned, &goal, &kitchen)
+        {
+            units = pruned;
+            checked = c;
+        }
         // Main ingredients joined where the dish is made, not where its
         // kind is combined: a cook would object.
         let end_unit = units
@@ -1047,7 +1064,13 @@ impl<'a> Approximator<'a> {
                 });
             }
         }
+        let namesakes_dropped = dropped
+            .iter()
+            .filter(|d| names_food(&dish.dish.label, d))
+            .cloned()
+            .collect();
         Some(Approximation {
+            namesakes_dropped,
             from_nothing,
             late,
             states,
@@ -1427,6 +1450,8 @@ impl<'a> Approximator<'a> {
                 let rank = match (cat, other) {
                     _ if category::swappable(&item.label, a).is_ok() => 0,
                     (Some(x), Some(y)) if x.category == y.category => 1,
+                    // Milk and cream go into the eggs, not the hot pan.
+                    (Some(_), Some(y)) if category::dairy(&item.label) && y.category == "egg" => 1,
                     _ if category::part(&item.label)
                         .is_some_and(|p| category::part(a) == Some(p)) =>
                     {
@@ -1438,13 +1463,43 @@ impl<'a> Approximator<'a> {
             })
             .collect();
         anchors.sort_by(|a, b| a.0.cmp(&b.0).then(b.1.total_cmp(&a.1)).then(a.2.cmp(b.2)));
+        // Raw meat, fish or egg joins where the dish then cooks what it
+        // joined (not stirred into finished rice): a join so followed by
+        // heat, when the dish has one; else where it would join anyway.
+        let needs_cooking =
+            category::needs_cooking(&item.label) && !item.states.iter().any(|s| cooked(s));
         let mut out = Vec::new();
-        for (_, _, a) in anchors {
+        let passes: &[bool] = if needs_cooking {
+            &[true, false]
+        } else {
+            &[false]
+        };
+        for &raw in passes {
+            self.join_points_pass(item, units, &anchors, raw, &mut out);
+            if !out.is_empty() {
+                break;
+            }
+        }
+        out
+    }
+
+    /// One pass of [`Self::join_points`]: with `raw`, only joins after
+    /// which the mixture is heated.
+    fn join_points_pass(
+        &self,
+        item: &Item,
+        units: &[UnitSpec],
+        anchors: &[(u8, f32, &String)],
+        raw: bool,
+        out: &mut Vec<(usize, String)>,
+    ) {
+        for &(_, _, a) in anchors {
             // The unit that combines it with something: an output holding it
             // and another food, that no input held already as fully.
             // At a unit that puts one thing into another (`joining`).
-            let at = units.iter().position(|u| {
-                joining::may_join(&u.motion, &item.label)
+            let at = units.iter().enumerate().position(|(k, u)| {
+                (!raw || heated_after(units, k, a))
+                    && joining::may_join(&u.motion, &item.label)
                     && u.outputs.iter().any(|o| {
                         o.ingredients.contains(a)
                             && o.ingredients.len() >= 2
@@ -1475,7 +1530,6 @@ impl<'a> Approximator<'a> {
                 break;
             }
         }
-        out
     }
 
     /// Foods other than `label` that the object's own tree takes in (not
@@ -1670,6 +1724,54 @@ fn last_transfer(
     })
 }
 
+/// Whether, after unit `at`, a unit that heats (cooks, fries, boils,
+/// bakes, or turns on the stove or cooker under it) takes in a mixture
+/// holding `anchor`.
+fn heated_after(units: &[UnitSpec], at: usize, anchor: &str) -> bool {
+    units[at + 1..].iter().any(|u| {
+        heats(&u.motion)
+            && u.inputs
+                .iter()
+                .any(|o| o.ingredients.iter().any(|i| i == anchor))
+    })
+}
+
+/// A motion that heats what it acts on.
+fn heats(motion: &str) -> bool {
+    let m = motion.trim_end_matches('*').trim();
+    m == "turn on"
+        || [
+            "cook",
+            "fry",
+            "boil",
+            "simmer",
+            "bake",
+            "heat",
+            "toast",
+            "broil",
+            "roast",
+            "grill",
+            "steam",
+            "press and cook",
+            "stir and fry",
+            "saute",
+        ]
+        .iter()
+        .any(|h| m.starts_with(h))
+}
+
+/// A requested state saying the food comes cooked (`cooked`, `fried`,
+/// `browned`, `baked`, `smoked`, `cured`): it needs no more heat.
+fn cooked(state: &str) -> bool {
+    let s = state.trim().to_lowercase();
+    [
+        "cook", "fried", "brown", "bak", "roast", "grill", "smok", "cure", "boil", "precook",
+        "toast", "dried", "hard",
+    ]
+    .iter()
+    .any(|c| s.starts_with(c))
+}
+
 /// A state of a food as it comes, before a knife or a crack: `whole`,
 /// `uncracked`, `unpeeled`.
 fn uncut(state: &str) -> bool {
@@ -1701,6 +1803,17 @@ fn prepared(state: &str) -> bool {
                 | "pieces"
                 | "cut in pieces"
         )
+}
+
+/// Whether a dish's label names a food: the food's head word is a word of
+/// the label or begins one (`instant coffee` in `dalgona coffee`, `lemon`
+/// in `lemonade`), a word of at least four letters.
+fn names_food(dish: &str, food: &str) -> bool {
+    let Some(head) = food.split_whitespace().last() else {
+        return false;
+    };
+    let head = head.trim_end_matches('s');
+    head.len() >= 4 && dish.split_whitespace().any(|w| w.starts_with(head))
 }
 
 /// A unit as the report names it: `motion → output, output`.

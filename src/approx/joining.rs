@@ -1,7 +1,7 @@
 //! Which units an ingredient may join a dish at: a unit whose motion puts
 //! one thing into another (pour, add, mix, stir, pick-and-place). A motion
 //! that acts on one food (crack, grate, beat, slice, bake, grind) does not
-//! take in another: a spare rib "beaten" into the eggs or beans pulled in by
+//! take in another (but milk or cream, beaten into the eggs): a spare rib "beaten" into the eggs or beans pulled in by
 //! the crack of an egg is no step a cook makes. A sprinkle or a spread takes
 //! in only what a cook sprinkles or spreads: seasonings, herbs, dry goods,
 //! cheese (a sprinkle), fats and sauces (a spread), never whole produce or
@@ -49,6 +49,8 @@ pub fn may_join(motion: &str, item: &str) -> bool {
         "spread" | "pour and spread" | "scoop and spread" => {
             matches!(part, Some("seasoning" | "fat"))
         }
+        // Milk or cream is beaten into the eggs; no piece is.
+        "beat" => category::dairy(item),
         _ => false,
     }
 }
@@ -63,6 +65,8 @@ mod tests {
         assert!(may_join("pick-and-place", "egg"));
         assert!(!may_join("crack", "bean"));
         assert!(!may_join("beat", "spare rib"));
+        assert!(may_join("beat", "milk"));
+        assert!(!may_join("beat", "banana"));
         assert!(!may_join("grate", "honey"));
         assert!(may_join("sprinkle", "salt"));
         assert!(!may_join("sprinkle", "carrot"));

@@ -1,0 +1,259 @@
+//! Issue 23, session 12: where a requested ingredient joins the dish, read
+//! from the printed trees of the shared recipes with the test's own walks
+//! and word lists (written apart from the library's): a drink keeps no main
+//! food of its donor, milk is beaten into the eggs, raw meat is cooked
+//! where it joins, and a donor's mixture that only bears a requested
+//! food's name does not stand for it.
+
+mod common;
+
+use foon::{ApproxRequest, Dataset, Inputs};
+use serde_json::Value;
+
+/// The best answer's printed tree (as `--format json` gives it) for each
+/// shared recipe of `types`, with the request and the best candidate's JSON.
+fn trees_of(types: &[&str]) -> Vec<(ApproxRequest, Value)> {
+    let dir = common::shared_data();
+    let inputs = Inputs::dir(&dir);
+    let data = Dataset::load(&inputs).unwrap();
+    let recipes = foon::read_recipes(&dir.parent().unwrap().join("recipes")).unwrap();
+    let sim = foon::load_similarity(None).unwrap();
+    let approx = data.approximator(&inputs, &sim).unwrap();
+    recipes
+        .into_iter()
+        .filter(|r| r.dish_type.as_deref().is_some_and(|t| types.contains(&t)))
+        .map(|r| {
+            let a = approx.approximate(&r);
+            let j = foon::answer_json(&a, true, 0.0);
+            (r, j)
+        })
+        .collect()
+}
+
+fn norm(s: &str) -> String {
+    let s = s.trim().to_lowercase().replace('-', " ");
+    s.strip_suffix("es")
+        .filter(|_| s.ends_with("oes"))
+        .or_else(|| s.strip_suffix('s'))
+        .map(str::to_string)
+        .unwrap_or(s)
+}
+
+fn strs(v: &Value) -> Vec<String> {
+    v.as_array()
+        .map(|a| a.iter().filter_map(|x| x.as_str()).map(norm).collect())
+        .unwrap_or_default()
+}
+
+/// Units as (motion, inputs, outputs).
+fn units(j: &Value) -> Vec<(String, Vec<Value>, Vec<Value>)> {
+    j["tree"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|u| {
+            (
+                u["motion"]
+                    .as_str()
+                    .unwrap()
+                    .trim_end_matches('*')
+                    .to_string(),
+                u["inputs"].as_array().unwrap().clone(),
+                u["outputs"].as_array().unwrap().clone(),
+            )
+        })
+        .collect()
+}
+
+fn label(o: &Value) -> String {
+    norm(o["label"].as_str().unwrap_or(""))
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_drink_holds_only_what_was_asked_and_water_ice_or_sugar() {
+    // At f2121f9 the dalgona coffee won 14 of 15 drinks, its instant coffee
+    // kept (a unit pouring out the emptied glass of a dropped food blocked
+    // every drop) and the fruit whisked into its foam.
+    let mut bad = Vec::new();
+    for (r, j) in trees_of(&["drinks"]) {
+        let asked: Vec<String> = r.ingredients.iter().map(|w| norm(&w.object)).collect();
+        // A part of a substituted food keeps the FOON's name (the lemon
+        // juice of a lime ← lemon): the substitution says so.
+        let parts_of: Vec<String> = j["substitutions"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|s| format!("{} ", norm(s["from"].as_str().unwrap())))
+            .collect();
+        for i in strs(&j["goal_object"]["ingredients"]) {
+            let base = ["water", "hot water", "ice", "sugar", "sugar syrup"].contains(&i.as_str());
+            let part = parts_of.iter().any(|p| i.starts_with(p.as_str()));
+            if !base && !part && !asked.contains(&i) {
+                bad.push(format!("{}: {} ({})", r.id, i, j["dish"]));
+            }
+        }
+    }
+    assert!(bad.is_empty(), "{bad:#?}");
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn milk_or_cream_goes_into_the_eggs_not_the_hot_pan() {
+    // At f2121f9 the frittata's milk was poured into the hot oiled pan
+    // before the onion, never into the eggs.
+    let mut bad = Vec::new();
+    let mut seen = 0;
+    for (r, j) in trees_of(&["omelette"]) {
+        let dairy: Vec<String> = r
+            .ingredients
+            .iter()
+            .map(|w| norm(&w.object))
+            .filter(|o| ["milk", "cream", "half and half", "heavy cream"].contains(&o.as_str()))
+            .collect();
+        let us = units(&j);
+        for d in dairy {
+            // The first unit that takes it in as a food (no contents of its own).
+            let Some((motion, ins, _)) = us.iter().find(|(_, ins, _)| {
+                ins.iter()
+                    .any(|o| label(o) == d && strs(&o["ingredients"]).is_empty())
+            }) else {
+                continue;
+            };
+            seen += 1;
+            let hot = ins
+                .iter()
+                .any(|o| strs(&o["states"]).contains(&"hot".into()));
+            let eggs = ins.iter().any(|o| {
+                strs(&o["ingredients"])
+                    .iter()
+                    .any(|i| i.split(' ').next() == Some("egg"))
+            });
+            if hot || !eggs {
+                bad.push(format!(
+                    "{}: {d} joins at {motion} (hot {hot}, eggs {eggs})",
+                    r.id
+                ));
+            }
+        }
+    }
+    assert!(seen >= 3, "only {seen} omelettes with milk or cream");
+    assert!(bad.is_empty(), "{bad:#?}");
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn raw_meat_is_heated_after_it_joins_a_dish_that_cooks() {
+    // At f2121f9 raw chopped beef was poured into rice already cooked and
+    // fluffed (002152a50f), raw chicken into the eggs after the sauté.
+    const MEAT: &[&str] = &[
+        "beef",
+        "ground beef",
+        "chicken",
+        "chicken breast",
+        "pork",
+        "lamb",
+        "turkey",
+        "shrimp",
+        "prawn",
+        "salmon",
+        "tuna",
+        "fish",
+        "spare rib",
+    ];
+    const HEAT: &[&str] = &[
+        "cook",
+        "fry",
+        "boil",
+        "simmer",
+        "bake",
+        "heat",
+        "broil",
+        "roast",
+        "turn on",
+        "stir and fry",
+    ];
+    let heats = |m: &str| HEAT.iter().any(|h| m.starts_with(h));
+    let mut bad = Vec::new();
+    let mut seen = 0;
+    for (r, j) in trees_of(&["rice", "omelette", "noodle", "soup"]) {
+        let us = units(&j);
+        // Said to be missing: left behind, and the answer says so.
+        let uncovered: Vec<String> = j["uncovered"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|u| norm(u["ingredient"].as_str().unwrap()))
+            .collect();
+        if !us.iter().any(|(m, _, _)| heats(m)) {
+            continue;
+        }
+        for w in &r.ingredients {
+            let m = norm(&w.object);
+            let cooked = w.state.as_deref().is_some_and(|s| {
+                [
+                    "cook", "fried", "brown", "bak", "roast", "grill", "smok", "boil",
+                ]
+                .iter()
+                .any(|c| s.trim().to_lowercase().starts_with(c))
+            });
+            if !MEAT.contains(&m.as_str()) || cooked || uncovered.contains(&m) {
+                continue;
+            }
+            // Where it first goes into a mixture: an output holding it.
+            let Some(at) = us
+                .iter()
+                .position(|(_, _, outs)| outs.iter().any(|o| strs(&o["ingredients"]).contains(&m)))
+            else {
+                continue;
+            };
+            seen += 1;
+            let heated = us[at + 1..].iter().any(|(motion, ins, _)| {
+                heats(motion) && ins.iter().any(|o| strs(&o["ingredients"]).contains(&m))
+            });
+            if !heated {
+                bad.push(format!(
+                    "{}: {m} joins at unit {} and is never heated",
+                    r.id,
+                    at + 1
+                ));
+            }
+        }
+    }
+    assert!(seen >= 5, "only {seen} raw meats");
+    assert!(bad.is_empty(), "{bad:#?}");
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_donors_mixture_named_like_a_requested_food_does_not_stand_for_it() {
+    // At f2121f9 a soup asking for broth got the potato soup's `broth`, a
+    // mixture of oil and dairy, and the requested broth was left out
+    // (00047059be, 000d94f80b).
+    let mut bad = Vec::new();
+    for (r, j) in trees_of(&["soup"]) {
+        let uncovered: Vec<String> = j["uncovered"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|u| norm(u["ingredient"].as_str().unwrap()))
+            .collect();
+        let objects: Vec<Value> = units(&j)
+            .into_iter()
+            .flat_map(|(_, i, o)| i.into_iter().chain(o))
+            .collect();
+        for w in &r.ingredients {
+            let l = norm(&w.object);
+            let as_mixture = objects
+                .iter()
+                .any(|o| label(o) == l && !strs(&o["ingredients"]).is_empty());
+            let as_food = objects
+                .iter()
+                .any(|o| label(o) == l && strs(&o["ingredients"]).is_empty());
+            if as_mixture && !as_food && !uncovered.contains(&l) {
+                bad.push(format!("{}: {l} is only the donor's mixture", r.id));
+            }
+        }
+    }
+    assert!(bad.is_empty(), "{bad:#?}");
+}
