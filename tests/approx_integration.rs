@@ -257,3 +257,50 @@ fn a_donors_mixture_named_like_a_requested_food_does_not_stand_for_it() {
     }
     assert!(bad.is_empty(), "{bad:#?}");
 }
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn no_splice_is_a_part_a_cook_throws_away_or_whole_where_cut_was_asked() {
+    // At f2121f9 a frittata took the garlic's skin for the garlic
+    // (137c355c2e), a cake the peach's stone (006f57f687), and a whole
+    // nutmeg or ginger root went in where the recipe grates it.
+    const WASTE: &[&str] = &[
+        "skin", "seed", "stone", "pit", "peel", "core", "shell", "rind",
+    ];
+    const CUT: &[&str] = &[
+        "grated", "minced", "chopped", "diced", "sliced", "shredded", "cubed",
+    ];
+    const AS_IT_COMES: &[&str] = &[
+        "whole", "peeled", "unpeeled", "washed", "raw", "fresh", "clove", "bulb", "root",
+    ];
+    let all = [
+        "bread", "cake", "drinks", "noodle", "omelette", "rice", "salad", "soup",
+    ];
+    let mut bad = Vec::new();
+    for (r, j) in trees_of(&all) {
+        for s in j["splices"].as_array().unwrap() {
+            let ing = norm(s["ingredient"].as_str().unwrap());
+            let states = strs(&s["object"]["states"]);
+            if let Some(w) = states.iter().find(|x| WASTE.contains(&x.as_str())) {
+                bad.push(format!("{}: {ing} spliced as its {w}", r.id));
+            }
+            let asked_cut = r.ingredients.iter().any(|w| {
+                norm(&w.object) == ing
+                    && w.state
+                        .as_deref()
+                        .is_some_and(|st| CUT.contains(&st.trim().to_lowercase().as_str()))
+            });
+            // From the FOON (not taken as the recipe gives it, whose noise
+            // states are dropped), in no state but as it comes.
+            let from_foon = s["given"] == Value::Bool(false);
+            if asked_cut
+                && from_foon
+                && !states.is_empty()
+                && states.iter().all(|x| AS_IT_COMES.contains(&x.as_str()))
+            {
+                bad.push(format!("{}: {ing} asked cut, spliced {states:?}", r.id));
+            }
+        }
+    }
+    assert!(bad.is_empty(), "{bad:#?}");
+}

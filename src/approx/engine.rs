@@ -1172,6 +1172,14 @@ impl<'a> Approximator<'a> {
             let mut objs: Vec<(ObjId, f32)> = ids
                 .iter()
                 .filter(|&&o| self.p.in_kitchen(o) || self.reach.can_make(o))
+                // Never the part a cook throws away (the garlic's skin the
+                // peel leaves, the peach's stone the cut leaves).
+                .filter(|&&o| {
+                    !f.object(o)
+                        .states()
+                        .iter()
+                        .any(|&s| waste(f.names.resolve(s)))
+                })
                 .map(|&o| {
                     (
                         o,
@@ -1188,9 +1196,10 @@ impl<'a> Approximator<'a> {
             // baked in a cake).
             let whole_asked = item.states.iter().any(|s| uncut(s));
             let pieces = category::part(&item.label) == Some("pieces");
+            // Asked grated, minced or cut (a nutmeg, a ginger root).
+            let cut_asked = item.states.iter().any(|s| prepared(s) && !waste(s));
             let whole = |o: ObjId| {
-                pieces
-                    && !whole_asked
+                ((pieces && !whole_asked) || cut_asked)
                     && !f
                         .object(o)
                         .states()
@@ -1210,6 +1219,24 @@ impl<'a> Approximator<'a> {
             });
             if objs.is_empty() {
                 tried.push(format!("'{label}' cannot be made from the kitchen"));
+            }
+            // Asked grated, minced or cut where the FOON has it only whole:
+            // taken as the recipe gives it rather than put in whole.
+            let before_cut = objs.len();
+            if cut_asked {
+                objs.retain(|&(o, _)| {
+                    f.object(o)
+                        .states()
+                        .iter()
+                        .any(|&s| prepared(f.names.resolve(s)))
+                });
+            }
+            if objs.is_empty() && before_cut > 0 {
+                tried.push(format!(
+                    "the FOON has '{label}' only whole, not {}",
+                    item.states.join(", ")
+                ));
+                continue;
             }
             for &(o, _) in objs.iter().take(2) {
                 let Some(sub_units) = self.tree_for(o) else {
@@ -1770,6 +1797,28 @@ fn cooked(state: &str) -> bool {
     ]
     .iter()
     .any(|c| s.starts_with(c))
+}
+
+/// A state naming the part of a food a cook throws away: its skin, seed,
+/// stone, peel, core or shell.
+fn waste(state: &str) -> bool {
+    matches!(
+        state.trim(),
+        "skin"
+            | "seed"
+            | "seeds"
+            | "stone"
+            | "pit"
+            | "peel"
+            | "core"
+            | "rind"
+            | "shell"
+            | "eggshell"
+            | "stem"
+            | "ends"
+            | "husk"
+            | "bone"
+    )
 }
 
 /// A state of a food as it comes, before a knife or a crack: `whole`,
