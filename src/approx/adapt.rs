@@ -82,7 +82,7 @@ impl Rewrite {
                 let inputs: Vec<ObjectSpec> = u
                     .inputs
                     .iter()
-                    .filter_map(|o| self.object(o).filter(|x| !(is_bare(x) && !is_bare(o))))
+                    .filter_map(|o| self.object(o).filter(|x| !is_bare(x) || is_bare(o)))
                     .collect();
                 let outputs: Vec<ObjectSpec> =
                     u.outputs.iter().filter_map(|o| self.object(o)).collect();

@@ -1196,8 +1196,15 @@ impl<'a> Approximator<'a> {
             // baked in a cake).
             let whole_asked = item.states.iter().any(|s| uncut(s));
             let pieces = category::part(&item.label) == Some("pieces");
-            // Asked grated, minced or cut (a nutmeg, a ginger root).
-            let cut_asked = item.states.iter().any(|s| prepared(s) && !waste(s));
+            // Asked grated, minced or cut (a nutmeg, a ginger root); never
+            // said of a liquid, a fat or a dry good, where such a word is
+            // the recipe's noise (`milk (juice)`, `flour (ground)`).
+            let cut_asked = !matches!(category::part(&item.label), Some("liquid" | "fat" | "dry"))
+                && item.states.iter().any(|s| {
+                    let s = s.trim();
+                    category::cut_state(s) && !waste(s)
+                        || matches!(s, "grated" | "minced" | "shredded" | "crushed")
+                });
             let whole = |o: ObjId| {
                 ((pieces && !whole_asked) || cut_asked)
                     && !f
