@@ -78,17 +78,10 @@ fn a_drink_holds_only_what_was_asked_and_water_ice_or_sugar() {
     let mut bad = Vec::new();
     for (r, j) in trees_of(&["drinks"]) {
         let asked: Vec<String> = r.ingredients.iter().map(|w| norm(&w.object)).collect();
-        // A part of a substituted food keeps the FOON's name (the lemon
-        // juice of a lime ← lemon): the substitution says so.
-        let parts_of: Vec<String> = j["substitutions"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .map(|s| format!("{} ", norm(s["from"].as_str().unwrap())))
-            .collect();
         for i in strs(&j["goal_object"]["ingredients"]) {
             let base = ["water", "hot water", "ice", "sugar", "sugar syrup"].contains(&i.as_str());
-            let part = parts_of.iter().any(|p| i.starts_with(p.as_str()));
+            // A part of a requested food (the lime juice of a lime).
+            let part = asked.iter().any(|a| i.starts_with(&format!("{a} ")));
             if !base && !part && !asked.contains(&i) {
                 bad.push(format!("{}: {} ({})", r.id, i, j["dish"]));
             }

@@ -53,7 +53,7 @@ impl Rewrite {
         if self.drop.contains(&o.label) {
             return None;
         }
-        let r = |s: &String| self.replace.get(s).unwrap_or(s).clone();
+        let r = |s: &String| self.label(s).unwrap_or_else(|| s.clone());
         let mut ingredients: Vec<String> = Vec::with_capacity(o.ingredients.len());
         for i in &o.ingredients {
             if !self.drop.contains(i) {
@@ -69,6 +69,17 @@ impl Rewrite {
             ingredients,
             container: o.container.as_ref().map(r),
         })
+    }
+
+    /// A label's replacement: its own, or a part's of a replaced food (the
+    /// `lemon juice` of a lemon replaced by a lime is `lime juice`).
+    pub fn label(&self, s: &str) -> Option<String> {
+        if let Some(to) = self.replace.get(s) {
+            return Some(to.clone());
+        }
+        let (food, part) = s.rsplit_once(' ')?;
+        let to = self.replace.get(food)?;
+        PARTS.contains(&part).then(|| format!("{to} {part}"))
     }
 
     /// The units rewritten, without the units that no longer do anything
@@ -98,6 +109,12 @@ impl Rewrite {
             .collect()
     }
 }
+
+/// The words after a food's name that name a part of it, not another food
+/// (`lemon juice`, but `tomato paste` is a food of its own).
+const PARTS: &[&str] = &[
+    "juice", "zest", "pulp", "wedge", "wedges", "slice", "slices", "half", "halves", "leaves",
+];
 
 /// A unit that claims to make a plain food out of nothing like it: an
 /// output with no ingredients whose label shares no word with any input's
@@ -330,6 +347,11 @@ mod tests {
             u[0].outputs[0],
             o("mixing bowl", &[], &["zucchini", "oregano"], None)
         );
+        let mut lime = Rewrite::default();
+        lime.replace.insert("lemon".into(), "lime".into());
+        assert_eq!(lime.label("lemon juice").as_deref(), Some("lime juice"));
+        lime.replace.insert("tomato".into(), "zucchini".into());
+        assert_eq!(lime.label("tomato paste"), None, "a food of its own");
         r.drop.insert("oregano".into());
         assert!(r.units(&[pour]).is_empty(), "pouring nothing does nothing");
     }

@@ -407,11 +407,9 @@ impl<'a> Approximator<'a> {
         self.kitchen
             .iter()
             .filter(|o| {
-                r.replace.contains_key(&o.label)
-                    || o.container
-                        .as_ref()
-                        .is_some_and(|c| r.replace.contains_key(c))
-                    || o.ingredients.iter().any(|i| r.replace.contains_key(i))
+                r.label(&o.label).is_some()
+                    || o.container.as_ref().is_some_and(|c| r.label(c).is_some())
+                    || o.ingredients.iter().any(|i| r.label(i).is_some())
             })
             .filter_map(|o| r.object(o))
             .collect()
