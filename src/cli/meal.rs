@@ -27,9 +27,7 @@ pub fn run(
         MealOutcome::CannotMake(_) => Done::No,
     };
     match (format, &row.outcome) {
-        (Format::Json, _) => out.line(
-            &serde_json::to_string_pretty(&kitchen::meal_json(p, &row)).expect("serializable"),
-        )?,
+        (Format::Json, _) => out.json_pretty(&kitchen::meal_json(p, &row))?,
         (Format::Text, _) => out.print(&kitchen::meal_text(p, &row))?,
         (_, MealOutcome::CannotMake(c)) => {
             let report = kitchen::meal_cannot_make(p, c);
@@ -42,7 +40,7 @@ pub fn run(
             let mut text = String::new();
             foon::formats::foon_text::write_units(
                 &p.foon,
-                &order(&found.units, verdict),
+                &print::display_units(&found.units, verdict),
                 &mut text,
             );
             out.print(&text)?;
@@ -57,19 +55,10 @@ pub fn run(
                     .join(" + "),
                 found.units.len()
             );
-            let pic = print::picture::of_units(p, &order(&found.units, verdict), heading);
-            out.print(&match format {
-                Format::Dot => print::picture::dot::picture(&pic),
-                _ => print::picture::svg::picture(&pic),
-            })?;
+            let pic =
+                print::picture::of_units(p, &print::display_units(&found.units, verdict), heading);
+            out.print(&format.picture(&pic))?;
         }
     }
     Ok(done)
-}
-
-fn order(units: &[foon::UnitId], verdict: &foon::Verdict) -> Vec<foon::UnitId> {
-    match verdict {
-        foon::Verdict::Executable { order } => order.clone(),
-        foon::Verdict::Blocked(_) => units.iter().rev().copied().collect(),
-    }
 }

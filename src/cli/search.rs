@@ -26,6 +26,16 @@ pub enum Format {
     Svg,
 }
 
+impl Format {
+    /// `pic` as this format writes a picture: DOT, else SVG.
+    pub fn picture(self, pic: &print::picture::Picture) -> String {
+        match self {
+            Format::Dot => print::picture::dot::picture(pic),
+            _ => print::picture::svg::picture(pic),
+        }
+    }
+}
+
 #[derive(Args)]
 pub struct SearchArgs {
     #[command(flatten)]
@@ -156,7 +166,7 @@ pub fn run(mut a: SearchArgs, out: &mut Out) -> Result<Done, Error> {
     if let Format::Json = a.format {
         let j = serde_json::to_value(json::row(p, &row, mode, false, true)).expect("serializable");
         let j = super::approx::with_stand_ins(a.substitute, &a.data, data, &row, j)?;
-        out.line(&serde_json::to_string_pretty(&j).expect("serializable"))?;
+        out.json_pretty(&j)?;
         return Ok(done);
     }
     let (goal, found, verdict) = match &row.outcome {
@@ -181,10 +191,7 @@ pub fn run(mut a: SearchArgs, out: &mut Out) -> Result<Done, Error> {
                 // standard error too, for whoever is at the terminal.
                 Format::Svg | Format::Dot | Format::Json => {
                     let pic = print::picture::cannot_make(p, why);
-                    out.print(&match a.format {
-                        Format::Dot => print::picture::dot::picture(&pic),
-                        _ => print::picture::svg::picture(&pic),
-                    })?;
+                    out.print(&a.format.picture(&pic))?;
                     warn(&report);
                 }
             }
@@ -217,11 +224,13 @@ pub fn run(mut a: SearchArgs, out: &mut Out) -> Result<Done, Error> {
                     print::picture::bytes_for(p, &found.tree.units),
                 )?;
             }
-            let pic = print::picture::of_tree(p, goal, algorithm, &found.tree, verdict);
-            match a.format {
-                Format::Dot => print::picture::dot::picture(&pic),
-                _ => print::picture::svg::picture(&pic),
-            }
+            a.format.picture(&print::picture::of_tree(
+                p,
+                goal,
+                algorithm,
+                &found.tree,
+                verdict,
+            ))
         }
     };
     out.print(&text)?;
