@@ -225,6 +225,26 @@ fn greek_salad_on_two_arms() {
     );
 }
 
+/// The walk over trees gives a maker first to the open object that can
+/// be had latest, so that a partial tree holds the salad's spine early and
+/// is cut high up: proven within 5,000 nodes (the last-opened-first walk
+/// spent 58,268, and at 5,000 stopped at 715 s with a bound of 185 s).
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA")]
+fn greek_salad_on_a_robot_and_a_person_is_proven_in_few_nodes() {
+    let d = common::shared_dataset();
+    let rates = d.rates(None);
+    let goal = [Goal::Label("greek salad".into())];
+    let mut req = request("robot,person", TreeChoice::Best);
+    req.nodes = 5_000;
+    let a = d.schedule(&goal, &rates, &req).unwrap();
+    let p = planned(&a.outcome);
+    assert_valid(&p.schedule);
+    assert!(p.proven, "not proven: {} nodes", p.nodes);
+    assert_eq!(p.schedule.makespan, 400_000);
+    assert_eq!(p.lower_bound, p.schedule.makespan);
+}
+
 #[test]
 fn durations_are_read_to_the_millisecond_and_bad_ones_named_by_line() {
     let d =

@@ -101,125 +101,135 @@ pub fn each_tree(
         .filter(|&g| !p.in_kitchen(g))
         .collect();
     let mut stop = false;
-    walk(
-        p, reach, order, fastest, &mut c, open, budget, cut, visit, &mut stop,
-    );
+    let w = Walk {
+        p,
+        reach,
+        order,
+        fastest,
+    };
+    w.walk(&mut c, open, budget, cut, visit, &mut stop);
     !stop && !budget.stopped
 }
 
-#[allow(clippy::too_many_arguments)]
-fn walk(
-    p: &Problem,
-    reach: &Reachability,
-    order: &FxHashMap<ObjId, u64>,
-    fastest: &dyn Fn(UnitId) -> u64,
-    c: &mut Choice,
-    mut open: Vec<ObjId>,
-    budget: &mut Budget,
-    cut: &mut dyn FnMut(&Choice) -> bool,
-    visit: &mut dyn FnMut(&Choice, &mut Budget) -> bool,
-    stop: &mut bool,
-) {
-    if *stop || !budget.step() {
-        return;
-    }
-    while let Some(&o) = open.last() {
-        if c.maker.contains_key(&o) {
-            open.pop();
-        } else {
-            break;
+/// The walk's fixed inputs.
+struct Walk<'a> {
+    p: &'a Problem,
+    reach: &'a Reachability,
+    order: &'a FxHashMap<ObjId, u64>,
+    fastest: &'a dyn Fn(UnitId) -> u64,
+}
+
+impl Walk<'_> {
+    /// The open object to give a maker next: the one that can be had
+    /// latest (the longest chain still open), so that the partial tree
+    /// holds the recipe's spine before its side dishes and its bound cuts
+    /// it high up (ties: the last opened). Every order reaches every tree;
+    /// this one only decides which are cut sooner.
+    fn next_open(&self, c: &Choice, open: &mut Vec<ObjId>) -> Option<ObjId> {
+        open.retain(|o| !c.maker.contains_key(o));
+        let mut best: Option<(u64, usize)> = None;
+        for k in (0..open.len()).rev() {
+            let t = self.order.get(&open[k]).copied().unwrap_or(CANNOT);
+            if best.is_none_or(|(b, _)| t > b) {
+                best = Some((t, k));
+            }
         }
+        best.map(|(_, k)| open.swap_remove(k))
     }
-    let Some(o) = open.pop() else {
-        if !visit(c, budget) {
+
+    fn walk(
+        &self,
+        c: &mut Choice,
+        mut open: Vec<ObjId>,
+        budget: &mut Budget,
+        cut: &mut dyn FnMut(&Choice) -> bool,
+        visit: &mut dyn FnMut(&Choice, &mut Budget) -> bool,
+        stop: &mut bool,
+    ) {
+        if *stop || !budget.step() {
+            return;
+        }
+        let Some(o) = self.next_open(c, &mut open) else {
+            if !visit(c, budget) {
+                *stop = true;
+            }
+            return;
+        };
+        let (p, reach, order, fastest) = (self.p, self.reach, self.order, self.fastest);
+        // One more unit would pass the bound: the walk and the schedule's
+        // search go one call deeper per unit, so the stack bounds the tree.
+        if c.units.len() >= super::MAX_UNITS {
+            budget.too_large = true;
+            budget.stopped = true;
             *stop = true;
-        }
-        return;
-    };
-    // One more unit would pass the bound: the walk and the schedule's
-    // search go one call deeper per unit, so the stack bounds the tree.
-    if c.units.len() >= super::MAX_UNITS {
-        budget.too_large = true;
-        budget.stopped = true;
-        *stop = true;
-        return;
-    }
-    if cut(c) {
-        return;
-    }
-    // A unit already chosen that also makes `o` may be its maker: a side
-    // output (the baking tray the rib ends in) is not bound to the unit
-    // that brought it, or the tree whose tray comes from the first
-    // pick-and-place would be missed for one that needs itself.
-    let have: Vec<UnitId> = c
-        .units
-        .iter()
-        .copied()
-        .filter(|&u| p.foon.made(u).contains(&o) && !p.required(u).contains(&o))
-        .collect();
-    for u in have {
-        c.maker.insert(o, u);
-        walk(
-            p,
-            reach,
-            order,
-            fastest,
-            c,
-            open.clone(),
-            budget,
-            cut,
-            visit,
-            stop,
-        );
-        c.maker.remove(&o);
-        if *stop || budget.stopped {
             return;
         }
-    }
-    // Makers that can run, soonest first (ties: fewer inputs).
-    let mut makers: Vec<(u64, usize, UnitId)> = p
-        .foon
-        .producers(o)
-        .iter()
-        .copied()
-        .filter(|&u| {
-            reach.unit_can_run(u)
-                && fastest(u) != CANNOT
-                && !c.units.contains(&u)
-                && p.foon.made(u).contains(&o)
-        })
-        .map(|u| {
-            let ready = p
-                .required(u)
-                .iter()
-                .filter(|&&i| !p.in_kitchen(i))
-                .map(|i| order.get(i).copied().unwrap_or(CANNOT))
-                .max()
-                .unwrap_or(0);
-            (ready.saturating_add(fastest(u)), p.required(u).len(), u)
-        })
-        .filter(|&(t, _, _)| t != CANNOT)
-        .collect();
-    makers.sort_unstable();
-    for (_, _, u) in makers {
-        // A unit that needs what it makes is no maker of it.
-        if p.required(u).contains(&o) {
-            continue;
-        }
-        c.maker.insert(o, u);
-        c.units.push(u);
-        let mut next = open.clone();
-        next.extend(
-            p.required(u)
-                .iter()
-                .copied()
-                .filter(|&i| !p.in_kitchen(i) && !c.maker.contains_key(&i)),
-        );
-        walk(p, reach, order, fastest, c, next, budget, cut, visit, stop);
-        c.units.pop();
-        c.maker.remove(&o);
-        if *stop || budget.stopped {
+        if cut(c) {
             return;
+        }
+        // A unit already chosen that also makes `o` may be its maker: a side
+        // output (the baking tray the rib ends in) is not bound to the unit
+        // that brought it, or the tree whose tray comes from the first
+        // pick-and-place would be missed for one that needs itself.
+        let have: Vec<UnitId> = c
+            .units
+            .iter()
+            .copied()
+            .filter(|&u| p.foon.made(u).contains(&o) && !p.required(u).contains(&o))
+            .collect();
+        for u in have {
+            c.maker.insert(o, u);
+            self.walk(c, open.clone(), budget, cut, visit, stop);
+            c.maker.remove(&o);
+            if *stop || budget.stopped {
+                return;
+            }
+        }
+        // Makers that can run, soonest first (ties: fewer inputs).
+        let mut makers: Vec<(u64, usize, UnitId)> = p
+            .foon
+            .producers(o)
+            .iter()
+            .copied()
+            .filter(|&u| {
+                reach.unit_can_run(u)
+                    && fastest(u) != CANNOT
+                    && !c.units.contains(&u)
+                    && p.foon.made(u).contains(&o)
+            })
+            .map(|u| {
+                let ready = p
+                    .required(u)
+                    .iter()
+                    .filter(|&&i| !p.in_kitchen(i))
+                    .map(|i| order.get(i).copied().unwrap_or(CANNOT))
+                    .max()
+                    .unwrap_or(0);
+                (ready.saturating_add(fastest(u)), p.required(u).len(), u)
+            })
+            .filter(|&(t, _, _)| t != CANNOT)
+            .collect();
+        makers.sort_unstable();
+        for (_, _, u) in makers {
+            // A unit that needs what it makes is no maker of it.
+            if p.required(u).contains(&o) {
+                continue;
+            }
+            c.maker.insert(o, u);
+            c.units.push(u);
+            let mut next = open.clone();
+            next.extend(
+                p.required(u)
+                    .iter()
+                    .copied()
+                    .filter(|&i| !p.in_kitchen(i) && !c.maker.contains_key(&i)),
+            );
+            self.walk(c, next, budget, cut, visit, stop);
+            c.units.pop();
+            c.maker.remove(&o);
+            if *stop || budget.stopped {
+                return;
+            }
         }
     }
 }
