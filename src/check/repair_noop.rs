@@ -33,6 +33,39 @@ pub fn changes_nothing(u: &ListedUnit) -> bool {
         })
 }
 
+/// Whether `u` is a second pour: one of its outputs is a vessel it took
+/// holding something, as it came (the glass that already holds the
+/// blended drink), and each other output is another vessel it took, now
+/// emptied (the blender). The contents were already where the pour puts
+/// them, so it moves nothing a cook would see.
+pub fn pours_again(u: &ListedUnit) -> bool {
+    let same = |o: &ObjectSpec, i: &ObjectSpec| object_key(o) == object_key(i);
+    let kept =
+        |o: &ObjectSpec| !o.ingredients.is_empty() && u.input_nodes.iter().any(|i| same(o, i));
+    let emptied = |o: &ObjectSpec| {
+        o.ingredients.is_empty()
+            && u.input_nodes.iter().any(|i| {
+                !i.ingredients.is_empty()
+                    && phrase_key(&i.label) == phrase_key(&o.label)
+                    && i.container == o.container
+            })
+    };
+    u.output_nodes.iter().any(kept) && u.output_nodes.iter().all(|o| kept(o) || emptied(o))
+}
+
+/// Whether `u`, the tree's last unit, takes only the dish as served: one
+/// object holding at most one thing (the glass of the drink), given back
+/// as it was. Nothing is there to combine, so its motion (a `drink`) is
+/// what follows the dish, not the dish's work; the salad's last toss of a
+/// bowl of several things is the combining, and is not this.
+fn only_takes_the_served_dish(t: &TreeFile, k: usize) -> bool {
+    let u = &t.units[k];
+    k + 1 == t.units.len()
+        && u.input_nodes.len() == 1
+        && u.input_nodes[0].ingredients.len() <= 1
+        && changes_nothing(u)
+}
+
 /// Whether `u` works on objects where they are rather than moving them: not
 /// a pick-and-place, no output a container holding something, and no
 /// output of an input's label in another place than that input (a remove
@@ -61,7 +94,10 @@ pub fn wire_around(t: &mut TreeFile, c: &mut TreeCheck, rc: RepairContext, fixes
     let mut k = t.units.len();
     while k > 0 {
         k -= 1;
-        if t.units.len() < 2 || !changes_nothing(&t.units[k]) {
+        let again = !changes_nothing(&t.units[k])
+            && rc.cx.model.moves_things(&motion_of(&t.units[k]))
+            && pours_again(&t.units[k]);
+        if t.units.len() < 2 || !(changes_nothing(&t.units[k]) || again) {
             continue;
         }
         if let Some(why) = hand_back_state(t, k, rc) {
@@ -76,7 +112,11 @@ pub fn wire_around(t: &mut TreeFile, c: &mut TreeCheck, rc: RepairContext, fixes
         // salad's only toss), unless the motion is one the FOON moves
         // things with (a pour, a pick-and-place).
         let alone = t.units.iter().filter(|v| motion_of(v) == m).count() == 1;
-        if alone && !model.makes_products(&m) && (!model.moves_things(&m) || works_in_place(u)) {
+        if alone
+            && !model.makes_products(&m)
+            && (!model.moves_things(&m) || works_in_place(u))
+            && !only_takes_the_served_dish(t, k)
+        {
             continue;
         }
         if model.makes_products(&m) {
@@ -117,11 +157,19 @@ pub fn wire_around(t: &mut TreeFile, c: &mut TreeCheck, rc: RepairContext, fixes
                 k + 1,
                 u.motion_node
             ),
-            reason: format!(
-                "unit {} ({}) gives back each object as it took it",
-                k + 1,
-                u.motion_node
-            ),
+            reason: if again {
+                format!(
+                    "unit {} ({}) pours into a vessel that already holds what it pours",
+                    k + 1,
+                    u.motion_node
+                )
+            } else {
+                format!(
+                    "unit {} ({}) gives back each object as it took it",
+                    k + 1,
+                    u.motion_node
+                )
+            },
         });
         *t = without;
         *c = d;
