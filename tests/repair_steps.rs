@@ -207,3 +207,51 @@ fn a_pick_and_place_that_chops_is_a_chop_then_the_move() {
         "{v}"
     );
 }
+
+/// Milk poured as `liquidmilk` into a blender that then holds `milk`: the
+/// label is the milk fused with its state, so it is written `milk (liquid)`,
+/// not a second, bare milk added beside it (judged harmful at `3d01146`:
+/// the milk went in twice). `buttermilk` is another food, not milk in a
+/// state: it is not rewritten.
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_label_fused_with_a_state_is_that_ingredient_in_that_state() {
+    let tree = |label: &str| {
+        format!(
+            r#"[
+ {{"input_nodes": [{{"label": "blender", "states": ["empty"]}}, {{"label": "{label}", "container": "cup"}}],
+  "motion_node": "pour", "output_nodes": [{{"label": "blender", "ingredients": ["milk"]}}]}},
+ {{"input_nodes": [{{"label": "blender", "ingredients": ["milk"]}}, {{"label": "glass", "states": ["empty"]}}],
+  "motion_node": "pour", "output_nodes": [{{"label": "glass", "ingredients": ["milk"]}}, {{"label": "blender"}}]}}
+]"#
+        )
+    };
+    let d = tempfile::tempdir().unwrap();
+    let (v, t) = repaired(d.path(), &tree("liquidmilk"));
+    assert!(
+        faults(&v)
+            .iter()
+            .any(|m| m.contains("milk appears in the output")),
+        "{v}"
+    );
+    let pour = &t[0]["input_nodes"];
+    let milks: Vec<_> = pour
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|o| o["label"].as_str().unwrap().contains("milk"))
+        .collect();
+    assert_eq!(milks.len(), 1, "one milk poured: {t}");
+    assert_eq!(milks[0]["label"], "milk", "{t}");
+    assert_eq!(milks[0]["states"], serde_json::json!(["liquid"]), "{t}");
+    assert_eq!(milks[0]["container"], "cup", "{t}");
+    assert!(
+        v["repaired"]["faults"].as_array().unwrap().is_empty(),
+        "{v}"
+    );
+    let (_, t) = repaired(d.path(), &tree("buttermilk"));
+    assert!(
+        input_labels(&t).contains(&"buttermilk".to_string()),
+        "buttermilk is not milk in a state: {t}"
+    );
+}

@@ -14,6 +14,7 @@ pub mod reference;
 pub mod repair;
 pub mod repair_blend;
 pub mod repair_fill;
+pub mod repair_fused;
 pub mod repair_left;
 pub mod repair_motion;
 pub mod repair_noop;

@@ -41,8 +41,8 @@ use crate::check::spelling::{compact, object_key, phrase_key, tidied};
 use crate::check::transitions::Implausible;
 use crate::check::tree::{Context, Detail, Fault, FaultKind, TreeCheck, check, motion_of};
 use crate::check::{
-    repair_blend, repair_fill, repair_noop, repair_restate, repair_serve, repair_stale,
-    repair_transfer, repair_unfold_state,
+    repair_blend, repair_fill, repair_fused, repair_noop, repair_restate, repair_serve,
+    repair_stale, repair_transfer, repair_unfold_state,
 };
 use crate::format::unit_list::ListedUnit;
 use crate::load::TreeFile;
@@ -419,6 +419,11 @@ fn apply(
             if rc.cx.goal.is_none()
                 && let Some(why) =
                     repair_serve::pour_the_product(t, k, *output, &appearing, renamed)
+            {
+                return Some(why);
+            }
+            if let Some(why) =
+                repair_fused::split_fused_label(&mut t.units, k, &appearing, rc.cx.model)
             {
                 return Some(why);
             }

@@ -512,6 +512,11 @@ impl TransitionModel {
         self.makers.keys().map(String::as_str)
     }
 
+    /// Whether some object of the FOON is in this state (a key).
+    pub fn writes_state(&self, key: &str) -> bool {
+        self.states.contains(key)
+    }
+
     /// Whether the FOON uses this motion (normalised name).
     pub fn knows_motion(&self, motion: &str) -> bool {
         self.motions.contains(motion)
