@@ -570,3 +570,93 @@ fn a_cut_pepper_is_the_vegetable_beside_the_ground_one() {
     assert!(in_dish_or_said(read), "{:?} {:?}", b.goal, b.uncovered);
     assert!(in_dish_or_said("pepper"), "{:?} {:?}", b.goal, b.uncovered);
 }
+
+/// An ingredient taken as the recipe gives it keeps the cut the recipe
+/// asks of it (`herb` minced, `chive` chopped, `edamame` peeled), even
+/// where no FOON object of its kind has that state: a cook has it at hand
+/// cut, not whole (session 12, round 2; before, such a state was dropped as
+/// noise). The recipe's noise on a liquid (`extract` juice) stays dropped.
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_given_ingredient_keeps_the_cut_the_recipe_asks() {
+    let dir = common::shared_data();
+    let inputs = Inputs::dir(&dir);
+    let data = Dataset::load(&inputs).unwrap();
+    let a = answer(
+        &data,
+        &inputs,
+        &ApproxRequest::from_line(
+            "salad: lettuce (chopped), tomato (sliced), herb (minced), chive (chopped), \
+             edamame (peeled), extract (juice)",
+        )
+        .unwrap(),
+    );
+    let b = a.best().expect("a tree");
+    assert!(b.executable());
+    let given: Vec<_> = b.splices.iter().filter(|s| s.given).collect();
+    let state_of = |name: &str| {
+        given
+            .iter()
+            .find(|s| s.ingredient == name)
+            .map(|s| s.object.states.clone())
+    };
+    let mut seen = 0;
+    for (name, state) in [
+        ("herb", "minced"),
+        ("chive", "chopped"),
+        ("edamame", "peeled"),
+    ] {
+        if let Some(states) = state_of(name) {
+            seen += 1;
+            assert!(
+                states.iter().any(|s| s == state),
+                "{name} given without {state}: {states:?}"
+            );
+        }
+    }
+    assert!(seen >= 2, "too few given: {given:?}");
+    if let Some(states) = state_of("extract") {
+        assert!(states.is_empty(), "noise kept: {states:?}");
+    }
+}
+
+/// Every food in the adapted dish is asked for or named as kept: a toast's
+/// bread, or a muffin's chocolate chips, that the request does not ask for
+/// is a main food the dish keeps (session 12, round 2; before, a food the
+/// donor also names a mixture by, as the toast names its buttered bread,
+/// was neither matched, dropped nor kept, so a quick bread became toast
+/// with its batter poured over, unranked down).
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn every_food_of_the_dish_is_asked_for_or_kept() {
+    let dir = common::shared_data();
+    let inputs = Inputs::dir(&dir);
+    let data = Dataset::load(&inputs).unwrap();
+    for line in [
+        "bread: butter, sugar, egg, baking powder, baking soda, salt, flour, strawberry (chopped)",
+        "bread: flour, yeast, salt, water, beer, vinegar, honey",
+        "bread: banana (mashed), margarine, sugar, egg, vanilla, baking soda, salt, flour",
+    ] {
+        let r = ApproxRequest::from_line(line).unwrap();
+        let asked: Vec<String> = r.ingredients.iter().map(|i| i.object.clone()).collect();
+        let a = answer(&data, &inputs, &r);
+        for c in &a.candidates {
+            for g in &c.goal.ingredients {
+                // The test's own reading of "asked": the word itself, its
+                // plural, or a part named after it (`egg white and yolk`).
+                let is_asked = asked.iter().any(|w| {
+                    g == w
+                        || *g == format!("{w}s")
+                        || *w == format!("{g}s")
+                        || g.starts_with(&format!("{w} "))
+                });
+                assert!(
+                    is_asked || c.kept.iter().any(|k| k == g),
+                    "{line}: {} has {g:?}, neither asked for nor kept {:?}",
+                    c.dish.label,
+                    c.kept
+                );
+            }
+        }
+    }
+}

@@ -1062,6 +1062,35 @@ impl<'a> Approximator<'a> {
                 });
             }
         }
+        // A food still in the dish that the request does not ask for is
+        // kept, whether or not it was one of the dish's foods: the toast's
+        // bread, which the toast also names its buttered bread by, so it
+        // was neither matched nor dropped (a quick bread made as toast with
+        // its batter poured over, unranked down).
+        let mut kept = kept;
+        let requested_key: FxHashSet<String> = items.iter().map(|i| i.phrase.key()).collect();
+        for g in &goal.ingredients {
+            let part_of_asked = items
+                .iter()
+                .any(|i| g.starts_with(&format!("{} ", i.label)));
+            // Every ingredient of the goal is a food (the FOON's bread and
+            // egg also hold things, so `food_label` does not say so).
+            // Only a food taken from the kitchen as it is (the bread, not
+            // the `soup broth` a ramen's stir names its pot by).
+            let from_kitchen = units.iter().any(|u| {
+                u.inputs
+                    .iter()
+                    .any(|o| o.label == *g && o.ingredients.is_empty())
+            });
+            if from_kitchen
+                && !self.utensils.labels.contains(g.as_str())
+                && !requested_key.contains(&self.phrase(g).key())
+                && !part_of_asked
+                && !kept.contains(g)
+            {
+                kept.push(g.clone());
+            }
+        }
         let namesakes_dropped = dropped
             .iter()
             .filter(|d| names_food(&dish.dish.label, d))
@@ -1198,11 +1227,7 @@ impl<'a> Approximator<'a> {
             // said of a liquid, a fat or a dry good, where such a word is
             // the recipe's noise (`milk (juice)`, `flour (ground)`).
             let cut_asked = !matches!(category::part(&item.label), Some("liquid" | "fat" | "dry"))
-                && item.states.iter().any(|s| {
-                    let s = s.trim();
-                    category::cut_state(s) && !waste(s)
-                        || matches!(s, "grated" | "minced" | "shredded" | "crushed")
-                });
+                && item.states.iter().any(|s| knife_asked(s));
             let whole = |o: ObjId| {
                 ((pieces && !whole_asked) || cut_asked)
                     && !f
@@ -1426,10 +1451,13 @@ impl<'a> Approximator<'a> {
         let goal_unit = units
             .iter()
             .rposition(|u| u.outputs.iter().any(|o| adapt::same(o, goal)))?;
+        // A cut the recipe asks of a solid food is kept even where no FOON
+        // object of its kind has it: a cook has the chive at hand chopped.
+        let solid = !matches!(category::part(&item.label), Some("liquid" | "fat" | "dry"));
         let states: Vec<String> = item
             .states
             .iter()
-            .filter(|s| !self.noise(&item.label, s))
+            .filter(|s| !self.noise(&item.label, s) || solid && given_prepared(s))
             .map(|s| crate::util::intern::normalize(s).into_owned())
             .collect();
         let x = ObjectSpec {
@@ -1824,6 +1852,19 @@ fn waste(state: &str) -> bool {
             | "husk"
             | "bone"
     )
+}
+
+/// A requested state a knife, grater or peeler makes of a food (`chopped`,
+/// `minced`, `grated`, `peeled`), never the part thrown away (`seeds`).
+fn knife_asked(state: &str) -> bool {
+    let s = state.trim();
+    category::cut_state(s) && !waste(s) || matches!(s, "grated" | "minced" | "shredded" | "crushed")
+}
+
+/// Of a food taken as the recipe gives it, a state the cook makes before
+/// it goes in: a knife's, or peeled or mashed.
+fn given_prepared(state: &str) -> bool {
+    knife_asked(state) || matches!(state.trim(), "peeled" | "mashed")
 }
 
 /// A state of a food as it comes, before a knife or a crack: `whole`,
