@@ -660,3 +660,34 @@ fn every_food_of_the_dish_is_asked_for_or_kept() {
         }
     }
 }
+
+/// A fruit the recipe asks for whole is not spliced with its skin on where
+/// the FOON has it peeled: a cook peels the banana of a smoothie (session
+/// 12, round 2; before, "whole" took the FOON's whole unpeeled banana into
+/// the blender, judged a state error at seed 2316).
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_fruit_asked_whole_is_not_blended_in_its_skin() {
+    let dir = common::shared_data();
+    let inputs = Inputs::dir(&dir);
+    let data = Dataset::load(&inputs).unwrap();
+    let a = answer(
+        &data,
+        &inputs,
+        &ApproxRequest::from_line(
+            "drinks: strawberry (frozen), banana (whole), coconut (creamy), ice (cubes)",
+        )
+        .unwrap(),
+    );
+    let b = a.best().expect("a tree");
+    assert!(b.executable());
+    let banana = b
+        .splices
+        .iter()
+        .find(|s| s.ingredient == "banana")
+        .unwrap_or_else(|| panic!("no banana spliced: {:?}", b.splices));
+    assert!(
+        !banana.object.states.iter().any(|s| s == "unpeeled"),
+        "{banana:?}"
+    );
+}

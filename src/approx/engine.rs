@@ -1228,13 +1228,13 @@ impl<'a> Approximator<'a> {
             // the recipe's noise (`milk (juice)`, `flour (ground)`).
             let cut_asked = !matches!(category::part(&item.label), Some("liquid" | "fat" | "dry"))
                 && item.states.iter().any(|s| knife_asked(s));
+            // Skin on (`unpeeled`) comes after, even asked whole: a recipe's
+            // "whole" banana is one as bought, and a cook peels it.
             let whole = |o: ObjId| {
-                ((pieces && !whole_asked) || cut_asked)
-                    && !f
-                        .object(o)
-                        .states()
-                        .iter()
-                        .any(|&s| prepared(f.names.resolve(s)))
+                let states = f.object(o).states();
+                states.iter().any(|&s| f.names.resolve(s) == "unpeeled")
+                    || ((pieces && !whole_asked) || cut_asked)
+                        && !states.iter().any(|&s| prepared(f.names.resolve(s)))
             };
             objs.sort_by(|a, b| {
                 let mix = |o: ObjId| !f.object(o).ingredients().is_empty();
