@@ -1067,7 +1067,6 @@ impl<'a> Approximator<'a> {
         // bread, which the toast also names its buttered bread by, so it
         // was neither matched nor dropped (a quick bread made as toast with
         // its batter poured over, unranked down).
-        let mut kept = kept;
         let requested_key: FxHashSet<String> = items.iter().map(|i| i.phrase.key()).collect();
         for g in &goal.ingredients {
             let part_of_asked = items
