@@ -691,3 +691,44 @@ fn a_fruit_asked_whole_is_not_blended_in_its_skin() {
         "{banana:?}"
     );
 }
+
+/// A recipe's `fish (sauce)` or `oyster (sauce)` is the sauce of that name,
+/// not the fish: read as `fish sauce` and said so (`read_as`), and no unit
+/// of the tree handles a fish (session 12, round 2; before, the fish was
+/// picked and placed into a ramen's pot, judged a substitution at seed 2316).
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_food_asked_as_sauce_is_the_sauce_of_its_name() {
+    let dir = common::shared_data();
+    let inputs = Inputs::dir(&dir);
+    let data = Dataset::load(&inputs).unwrap();
+    let a = answer(
+        &data,
+        &inputs,
+        &ApproxRequest::from_line(
+            "noodle: noodle, shrimp, fish (sauce), oyster (sauce), garlic (minced), carrot (chopped)",
+        )
+        .unwrap(),
+    );
+    for asked in ["fish", "oyster"] {
+        assert!(
+            a.read_as
+                .iter()
+                .any(|(w, as_)| w == asked && *as_ == format!("{asked} sauce")),
+            "{:?}",
+            a.read_as
+        );
+    }
+    let b = a.best().expect("a tree");
+    assert!(b.executable());
+    let labels: Vec<&str> = b
+        .splices
+        .iter()
+        .map(|s| s.ingredient.as_str())
+        .chain(b.goal.ingredients.iter().map(|s| s.as_str()))
+        .collect();
+    assert!(
+        !labels.iter().any(|l| *l == "fish" || *l == "oyster"),
+        "{labels:?}"
+    );
+}

@@ -461,7 +461,10 @@ impl<'a> Approximator<'a> {
             let object = w
                 .state
                 .as_deref()
-                .and_then(|s| self.produce_of(&w.object, s))
+                .and_then(|s| {
+                    self.produce_of(&w.object, s)
+                        .or_else(|| sauce_of(&w.object, s))
+                })
                 .unwrap_or_else(|| w.object.clone());
             let phrase = self.sim.phrase(&object);
             let at = match items.iter().position(|i| i.phrase.words == phrase.words) {
@@ -1851,6 +1854,15 @@ fn waste(state: &str) -> bool {
             | "husk"
             | "bone"
     )
+}
+
+/// The sauce a food's name means when the recipe's state is `sauce`:
+/// `fish (sauce)` is fish sauce, `oyster (sauce)` oyster sauce, never the
+/// fish; `None` for any other state or a name already a sauce's.
+fn sauce_of(label: &str, state: &str) -> Option<String> {
+    let l = label.trim();
+    (state.trim().eq_ignore_ascii_case("sauce") && !l.to_lowercase().ends_with("sauce"))
+        .then(|| format!("{l} sauce"))
 }
 
 /// A requested state a knife, grater or peeler makes of a food (`chopped`,
