@@ -416,3 +416,17 @@ fn approx_errors() {
         );
     }
 }
+
+/// The text names the state a word was read by: a sauce is `(sauce)`, not
+/// `(cut)` as for a cut pepper (session 12, round 2; before, every reading
+/// was written `(cut)`).
+#[test]
+fn a_reading_as_a_sauce_is_written_with_its_state() {
+    let o = foon(&["approx", "--ingredients", "salad: tomato (sauce), cucumber"]);
+    assert!(o.status.code().is_some_and(|c| c < 2), "{}", stderr(&o));
+    let out = stdout(&o);
+    assert!(
+        out.contains("# read as: tomato (sauce) → tomato sauce"),
+        "{out}"
+    );
+}

@@ -348,7 +348,14 @@ fn describe(o: &crate::model::object::ObjectSpec) -> String {
 pub fn answer_text(answer: &Answer) -> String {
     let mut out = format!("# recipe: {}\n# {}\n", answer.request.id, answer.type_note);
     for (a, b) in &answer.read_as {
-        out.push_str(&format!("# read as: {a} (cut) → {b}\n"));
+        // Only two readings exist: a sauce of the word's name, or the
+        // vegetable a cut seasoning's name means.
+        let by = if *b == format!("{a} sauce") {
+            "sauce"
+        } else {
+            "cut"
+        };
+        out.push_str(&format!("# read as: {a} ({by}) → {b}\n"));
     }
     if let Some(r) = &answer.refusal {
         out.push_str(&format!("# no tree: {r}\n"));
