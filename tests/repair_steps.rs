@@ -2,7 +2,11 @@
 //! (issue 28, session 12): successive units that only fill one container
 //! are one fill; a pour of a vessel into itself, which only says what it
 //! holds, is folded into the unit before; the work a move wrote (a beet put
-//! into the bowl `chopped`) is its own unit before the move.
+//! into the bowl `chopped`) is its own unit before the move; a last unit
+//! that does none of the dish's work goes (a `drink` that leaves the glass
+//! as it was, a second pour into a full glass), while a salad's last toss
+//! of a bowl of several things, the combining, stays (formerly
+//! tests/repair_last_step.rs).
 
 mod common;
 
@@ -254,4 +258,57 @@ fn a_label_fused_with_a_state_is_that_ingredient_in_that_state() {
         input_labels(&t).contains(&"buttermilk".to_string()),
         "buttermilk is not milk in a state: {t}"
     );
+}
+
+const BLEND_AND_SERVE: &str = r#"[
+ {"input_nodes": [{"label": "blender", "ingredients": ["banana", "milk"]}],
+  "motion_node": "blend", "output_nodes": [{"label": "blender", "ingredients": ["smoothie"]}]},
+ {"input_nodes": [{"label": "blender", "ingredients": ["smoothie"]}, {"label": "glass", "states": ["empty"]}],
+  "motion_node": "pour", "output_nodes": [{"label": "glass", "ingredients": ["smoothie"]}, {"label": "blender", "ingredients": ["smoothie"]}]}
+"#;
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_last_drink_that_leaves_the_glass_as_it_was_goes() {
+    let d = tempfile::tempdir().unwrap();
+    let tree = format!(
+        r#"{BLEND_AND_SERVE},
+ {{"input_nodes": [{{"label": "glass", "ingredients": ["smoothie"]}}],
+  "motion_node": "drink", "output_nodes": [{{"label": "glass", "ingredients": ["smoothie"]}}]}}
+]"#
+    );
+    let (v, t) = repaired(d.path(), &tree);
+    assert_eq!(motions(&t), ["blend", "pour"], "{t}");
+    assert_ne!(v["goal_changed"], true, "{v}");
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_second_pour_into_a_glass_that_holds_the_drink_goes() {
+    let d = tempfile::tempdir().unwrap();
+    let tree = format!(
+        r#"{BLEND_AND_SERVE},
+ {{"input_nodes": [{{"label": "blender", "ingredients": ["smoothie"]}}, {{"label": "glass", "ingredients": ["smoothie"]}}],
+  "motion_node": "pour", "output_nodes": [{{"label": "glass", "ingredients": ["smoothie"]}}, {{"label": "blender"}}]}}
+]"#
+    );
+    let (v, t) = repaired(d.path(), &tree);
+    assert_eq!(motions(&t), ["blend", "pour"], "{t}");
+    assert_ne!(v["goal_changed"], true, "{v}");
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn the_last_toss_of_a_bowl_of_several_things_stays() {
+    let d = tempfile::tempdir().unwrap();
+    let tree = r#"[
+ {"input_nodes": [{"label": "bowl", "states": ["empty"]}, {"label": "beet", "states": ["chopped"], "container": "cuttingboard"}],
+  "motion_node": "pick-and-place", "output_nodes": [{"label": "bowl", "ingredients": ["beet"]}]},
+ {"input_nodes": [{"label": "bowl", "ingredients": ["beet"]}, {"label": "vinegar", "states": ["liquid"], "container": "bottle"}],
+  "motion_node": "pour", "output_nodes": [{"label": "bowl", "ingredients": ["beet", "vinegar"]}]},
+ {"input_nodes": [{"label": "bowl", "ingredients": ["beet", "vinegar"]}],
+  "motion_node": "toss", "output_nodes": [{"label": "bowl", "ingredients": ["beet", "vinegar"]}]}
+]"#;
+    let (_, t) = repaired(d.path(), tree);
+    assert_eq!(motions(&t), ["pick-and-place", "pour", "toss"], "{t}");
 }
