@@ -93,9 +93,7 @@ fn try_merge(
         with.units[j] = merged;
         remove_unit(&mut with, k);
         let d = check(&with, rc.cx);
-        if d.faults.len() < c.faults.len()
-            && d.no_worse_than(c, |a, b| object_key(a) == object_key(b))
-        {
+        if d.faults.len() < c.faults.len() && d.no_worse_keeping_goal(c) {
             let fix = Fix {
                 unit: k,
                 line: t.lines.get(k).copied().unwrap_or(0),

@@ -145,7 +145,7 @@ pub fn wire_around(t: &mut TreeFile, c: &mut TreeCheck, rc: RepairContext, fixes
         let mut without = t.clone();
         super::repair::remove_unit(&mut without, k);
         let d = check(&without, rc.cx);
-        if !d.no_worse_than(c, |a, b| object_key(a) == object_key(b)) {
+        if !d.no_worse_keeping_goal(c) {
             continue;
         }
         fixes.push(Fix {

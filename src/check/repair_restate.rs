@@ -53,7 +53,7 @@ pub fn fold_restatements(
         outs.insert(0, holding.clone());
         remove_unit(&mut with, k);
         let d = check(&with, rc.cx);
-        if !d.no_worse_than(c, |a, b| object_key(a) == object_key(b)) {
+        if !d.no_worse_keeping_goal(c) {
             continue;
         }
         fixes.push(Fix {

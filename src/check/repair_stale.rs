@@ -36,7 +36,7 @@ pub fn take_the_product(
             let mut with = t.clone();
             with.units[k].input_nodes[a] = product.clone();
             let d = check(&with, rc.cx);
-            if !d.no_worse_than(c, |x, y| object_key(x) == object_key(y)) {
+            if !d.no_worse_keeping_goal(c) {
                 continue;
             }
             fixes.push(Fix {
