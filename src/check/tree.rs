@@ -222,7 +222,7 @@ impl TreeCheck {
     }
 
     /// [`Self::no_worse_than`] with the goal kept as the same object
-    /// (its [`object_key`]): the test of most trial fixes.
+    /// (its `object_key`): the test of most trial fixes.
     pub fn no_worse_keeping_goal(&self, before: &TreeCheck) -> bool {
         self.no_worse_than(before, |a, b| object_key(a) == object_key(b))
     }
