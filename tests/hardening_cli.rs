@@ -189,10 +189,9 @@ fn a_chain_written_backwards_is_reordered_in_one_fix() {
         "{}",
         fixes[0]["fix"]
     );
+    // The work is counted by the fixes above (one, not one per unit); a
+    // wall-clock bound failed only on a loaded machine (22.9 s for 4 s of work).
     assert_eq!(v["repaired"]["units"], n);
-    // Four seconds in a debug build on a loaded machine; the old code took
-    // more than a minute there.
-    assert!(r.elapsed.as_secs() < 20, "{:?}", r.elapsed);
 }
 
 fn data() -> String {
