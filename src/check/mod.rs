@@ -13,6 +13,7 @@ pub mod recipe_use;
 pub mod reference;
 pub mod repair;
 pub mod repair_blend;
+pub mod repair_blend_whole;
 pub mod repair_fill;
 pub mod repair_fused;
 pub mod repair_left;

@@ -41,8 +41,8 @@ use crate::check::spelling::{compact, object_key, phrase_key, tidied};
 use crate::check::transitions::Implausible;
 use crate::check::tree::{Context, Detail, Fault, FaultKind, TreeCheck, check, motion_of};
 use crate::check::{
-    repair_blend, repair_fill, repair_fused, repair_noop, repair_restate, repair_serve,
-    repair_stale, repair_transfer, repair_unfold_state,
+    repair_blend, repair_blend_whole, repair_fill, repair_fused, repair_noop, repair_restate,
+    repair_serve, repair_stale, repair_transfer, repair_unfold_state,
 };
 use crate::format::unit_list::ListedUnit;
 use crate::load::TreeFile;
@@ -224,6 +224,9 @@ pub fn repair(t: &TreeFile, rc: RepairContext) -> Repair {
     // serving pour takes the product.
     repair_stale::take_the_product(&mut tree, &mut c, rc, &mut fixes);
     repair_noop::wire_around(&mut tree, &mut c, rc, &mut fixes);
+    // Once the units that change nothing are gone (a pour of the blender
+    // into itself would restate the part blend's vessel, needed by none).
+    repair_blend_whole::blend_the_whole(&mut tree, &mut c, rc, &mut fixes, &mut renamed);
     repair_restate::fold_restatements(&mut tree, &mut c, rc, &mut fixes);
     repair_fill::merge_fills(&mut tree, &mut c, rc, &mut fixes);
     Repair {
