@@ -12,6 +12,7 @@ pub mod plan;
 pub mod recipe_use;
 pub mod reference;
 pub mod repair;
+pub mod repair_added_twice;
 pub mod repair_blend;
 pub mod repair_blend_whole;
 pub mod repair_fill;

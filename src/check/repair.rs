@@ -41,8 +41,8 @@ use crate::check::spelling::{compact, object_key, phrase_key, tidied};
 use crate::check::transitions::Implausible;
 use crate::check::tree::{Context, Detail, Fault, FaultKind, TreeCheck, check, motion_of};
 use crate::check::{
-    repair_blend, repair_blend_whole, repair_fill, repair_fused, repair_noop, repair_restate,
-    repair_serve, repair_stale, repair_transfer, repair_unfold_state,
+    repair_added_twice, repair_blend, repair_blend_whole, repair_fill, repair_fused, repair_noop,
+    repair_restate, repair_serve, repair_stale, repair_transfer, repair_unfold_state,
 };
 use crate::format::unit_list::ListedUnit;
 use crate::load::TreeFile;
@@ -227,6 +227,7 @@ pub fn repair(t: &TreeFile, rc: RepairContext) -> Repair {
     // Once the units that change nothing are gone (a pour of the blender
     // into itself would restate the part blend's vessel, needed by none).
     repair_blend_whole::blend_the_whole(&mut tree, &mut c, rc, &mut fixes, &mut renamed);
+    repair_added_twice::add_once(&mut tree, &mut c, rc, &mut fixes);
     repair_restate::fold_restatements(&mut tree, &mut c, rc, &mut fixes);
     repair_fill::merge_fills(&mut tree, &mut c, rc, &mut fixes);
     Repair {

@@ -1,0 +1,79 @@
+//! An ingredient is not added to a vessel that already holds it (issue 28,
+//! session 13): `1/117a4f45f2.json` pours the strawberries into a blender
+//! that comes holding a banana no unit put there, and later drops the
+//! peeled banana in. Repaired, the blender holds no banana until the drop:
+//! the banana goes in once, peeled, and nothing the tree did is dropped.
+
+mod common;
+
+use std::process::Command;
+
+#[test]
+fn the_banana_the_blender_came_with_is_the_one_the_drop_puts_in() {
+    let g = common::shared_data()
+        .parent()
+        .expect("FOON_DATA has a parent")
+        .join("generated_trees");
+    let dir = tempfile::tempdir().unwrap();
+    let fixed = dir.path().join("fixed.json");
+    let o = Command::new(env!("CARGO_BIN_EXE_foon"))
+        .args(["check", "--tree"])
+        .arg(g.join("1/117a4f45f2.json"))
+        .arg("--data")
+        .arg(common::shared_data())
+        .arg("--costs")
+        .arg(g.join("motion_cost.json"))
+        .arg("--transitions")
+        .arg(&g)
+        .args(["--repair", "--format", "json", "-o"])
+        .arg(&fixed)
+        .output()
+        .expect("the binary runs");
+    assert_ne!(
+        o.status.code(),
+        Some(2),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let t: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&fixed).unwrap()).unwrap();
+    let units = t.as_array().unwrap();
+    let holds_banana = |o: &serde_json::Value| {
+        o["label"] == "blender"
+            && o["ingredients"]
+                .as_array()
+                .is_some_and(|a| a.iter().any(|s| s == "banana"))
+    };
+    let drop = units
+        .iter()
+        .position(|u| u["motion_node"] == "drop")
+        .expect("the drop stays");
+    assert!(
+        units[drop]["input_nodes"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|o| o["label"] == "banana" && o["states"][0] == "peeled"),
+        "{t}"
+    );
+    for u in &units[..drop] {
+        for o in u["input_nodes"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .chain(u["output_nodes"].as_array().unwrap())
+        {
+            assert!(
+                !holds_banana(o),
+                "a banana in the blender before the drop: {u}"
+            );
+        }
+    }
+    assert!(holds_banana(&units[drop]["output_nodes"][0]), "{t}");
+    let at_hand = v["repaired"]["at_hand"].as_array().unwrap();
+    assert!(!at_hand.iter().any(holds_banana), "{v}");
+    assert_eq!(units.len(), 10, "every unit kept: {t}");
+    assert_eq!(v["repaired"]["executable"], true, "{v}");
+    assert_eq!(v["goal_changed"], false, "{v}");
+}
