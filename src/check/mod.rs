@@ -20,6 +20,7 @@ pub mod repair_fused;
 pub mod repair_left;
 pub mod repair_motion;
 pub mod repair_noop;
+pub mod repair_prepare_first;
 pub mod repair_restate;
 pub mod repair_serve;
 pub mod repair_stale;

@@ -42,7 +42,8 @@ use crate::check::transitions::Implausible;
 use crate::check::tree::{Context, Detail, Fault, FaultKind, TreeCheck, check, motion_of};
 use crate::check::{
     repair_added_twice, repair_blend, repair_blend_whole, repair_fill, repair_fused, repair_noop,
-    repair_restate, repair_serve, repair_stale, repair_transfer, repair_unfold_state,
+    repair_prepare_first, repair_restate, repair_serve, repair_stale, repair_transfer,
+    repair_unfold_state,
 };
 use crate::format::unit_list::ListedUnit;
 use crate::load::TreeFile;
@@ -228,6 +229,7 @@ pub fn repair(t: &TreeFile, rc: RepairContext) -> Repair {
     // into itself would restate the part blend's vessel, needed by none).
     repair_blend_whole::blend_the_whole(&mut tree, &mut c, rc, &mut fixes, &mut renamed);
     repair_added_twice::add_once(&mut tree, &mut c, rc, &mut fixes);
+    repair_prepare_first::prepare_first(&mut tree, &mut c, rc, &mut fixes);
     repair_restate::fold_restatements(&mut tree, &mut c, rc, &mut fixes);
     repair_fill::merge_fills(&mut tree, &mut c, rc, &mut fixes);
     Repair {
