@@ -12,6 +12,11 @@ use crate::check::tree::{FaultKind, TreeCheck, check};
 use crate::format::unit_list::ListedUnit;
 use crate::load::TreeFile;
 use crate::model::object::ObjectSpec;
+use rustc_hash::FxHashSet;
+
+/// Trial checks of the whole tree at most: bounded for trees of thousands
+/// of units.
+const MAX_TRIES: usize = 16;
 
 /// Whether `o` is the vessel `v` holding `l` (keys).
 fn holds(o: &ObjectSpec, v: &str, l: &str) -> bool {
@@ -27,17 +32,26 @@ fn added_again(u: &ListedUnit) -> Vec<(String, String, ObjectSpec)> {
         if o.ingredients.is_empty() {
             continue;
         }
+        // Each set once: a unit may take thousands of objects.
+        let now: FxHashSet<String> = o.ingredients.iter().map(|s| phrase_key(s)).collect();
+        let taken_holding: FxHashSet<String> = u
+            .input_nodes
+            .iter()
+            .filter(|i| phrase_key(&i.label) == v)
+            .flat_map(|i| i.ingredients.iter().map(|s| phrase_key(s)))
+            .collect();
+        // What comes out loose (a pour out of a bowl of blueberries gives
+        // the blueberries back): it did not go in.
+        let out_loose: FxHashSet<String> = u
+            .output_nodes
+            .iter()
+            .filter(|y| y.container.as_deref().map(phrase_key) != Some(v.clone()))
+            .map(|y| phrase_key(&y.label))
+            .collect();
         for x in &u.input_nodes {
             let l = phrase_key(&x.label);
             let loose = l != v && x.container.as_deref().map(phrase_key) != Some(v.clone());
-            let taken_holding = u.input_nodes.iter().any(|i| holds(i, &v, &l));
-            // It goes in: it does not come out loose (a pour out of a
-            // bowl of blueberries gives the blueberries back).
-            let goes_in = !u.output_nodes.iter().any(|y| {
-                phrase_key(&y.label) == l
-                    && y.container.as_deref().map(phrase_key) != Some(v.clone())
-            });
-            if loose && taken_holding && goes_in && holds(o, &v, &l) {
+            if loose && taken_holding.contains(&l) && !out_loose.contains(&l) && now.contains(&l) {
                 out.push((v.clone(), l, x.clone()));
             }
         }
@@ -67,11 +81,16 @@ fn held_from_the_start(units: &[ListedUnit], a: usize, v: &str, l: &str) -> Opti
 /// executable when it was, and keeps its goal. Each is a fix in `fixes`;
 /// `c` is kept current.
 pub fn add_once(t: &mut TreeFile, c: &mut TreeCheck, rc: RepairContext, fixes: &mut Vec<Fix>) {
+    let mut tries = 0;
     for a in 0..t.units.len() {
         for (v, l, x) in added_again(&t.units[a]) {
             let Some(f) = held_from_the_start(&t.units, a, &v, &l) else {
                 continue;
             };
+            if tries >= MAX_TRIES {
+                return;
+            }
+            tries += 1;
             let mut next = t.clone();
             for j in f..=a {
                 let u = &mut next.units[j];

@@ -17,6 +17,10 @@ use crate::load::TreeFile;
 use crate::model::object::ObjectSpec;
 use rustc_hash::FxHashSet;
 
+/// Trial checks of the whole tree at most, per pass: bounded for trees of
+/// thousands of units.
+const MAX_TRIES: usize = 16;
+
 /// Whether unit `u` makes products: its motion does in the FOON, or the
 /// FOON never writes the motion and the unit's vessel gains an ingredient.
 fn makes_products(u: &ListedUnit, rc: RepairContext) -> bool {
@@ -62,11 +66,16 @@ pub fn blend_the_whole(
     fixes: &mut Vec<Fix>,
     renamed: &mut Vec<(ObjectSpec, ObjectSpec)>,
 ) {
+    let mut tries = 0;
     for k in 0..t.units.len() {
+        if tries >= MAX_TRIES {
+            break;
+        }
         if !makes_products(&t.units[k], rc) {
             continue;
         }
         if let Some((ii, oi, p)) = part_blended(&t.units[k]) {
+            tries += 1;
             let mut next = t.clone();
             let (pairs, product) = blend_all(&mut next, k, ii, oi, &p);
             let d = check(&next, rc.cx);
@@ -116,7 +125,7 @@ pub fn blend_the_whole(
                 *c = d;
             }
         }
-        take_what_was_left(t, c, rc, fixes, k);
+        tries += take_what_was_left(t, c, rc, fixes, k);
     }
 }
 
@@ -215,14 +224,14 @@ fn blend_all(
 /// (contains {banana, blueberries, milk}; in [blender])`), and an earlier
 /// unit left that food in the vessel (`milk (creamy; in [blender])`) with
 /// nothing taking it: unit `k` takes it. Each only when the tree checked
-/// after is no worse and keeps its goal.
+/// after is no worse and keeps its goal. Returns the trials made.
 fn take_what_was_left(
     t: &mut TreeFile,
     c: &mut TreeCheck,
     rc: RepairContext,
     fixes: &mut Vec<Fix>,
     k: usize,
-) {
+) -> usize {
     let u = &t.units[k];
     let Some(product) = u
         .output_nodes
@@ -230,7 +239,7 @@ fn take_what_was_left(
         .find(|o| o.container.is_some() && !o.ingredients.is_empty())
         .cloned()
     else {
-        return;
+        return 0;
     };
     let v = product.container.as_deref().map(phrase_key);
     let names: FxHashSet<String> = product.ingredients.iter().map(|s| phrase_key(s)).collect();
@@ -261,6 +270,7 @@ fn take_what_was_left(
         })
         .map(|(j, o)| (j, o.clone()))
         .collect();
+    let tries = left.len();
     for (j, x) in left {
         let mut next = t.clone();
         next.units[k].input_nodes.push(x.clone());
@@ -292,4 +302,5 @@ fn take_what_was_left(
         *t = next;
         *c = d;
     }
+    tries
 }

@@ -12,6 +12,10 @@ use crate::check::tree::{FaultKind, TreeCheck, check, motion_of};
 use crate::load::TreeFile;
 use crate::model::object::ObjectSpec;
 
+/// Trial checks of the whole tree at most: bounded for trees of thousands
+/// of units.
+const MAX_TRIES: usize = 16;
+
 /// A knife's work done in a vessel: unit `s` (a motion that needs a tool,
 /// whose FOON units work in another place than the vessel) takes `x` in
 /// vessel `v`, which unit `m` (a move, the last unit before `s` that puts
@@ -59,6 +63,7 @@ fn prepared_in_the_vessel(
 /// when it was, and keeps its goal. Each is a fix in `fixes`; `c` is kept
 /// current.
 pub fn prepare_first(t: &mut TreeFile, c: &mut TreeCheck, rc: RepairContext, fixes: &mut Vec<Fix>) {
+    let mut tries = 0;
     for s in 1..t.units.len() {
         let Some((m, yi, xi)) = prepared_in_the_vessel(t, s, rc) else {
             continue;
@@ -100,6 +105,10 @@ pub fn prepare_first(t: &mut TreeFile, c: &mut TreeCheck, rc: RepairContext, fix
         {
             moved.output_nodes.push(inside.clone());
         }
+        if tries >= MAX_TRIES {
+            return;
+        }
+        tries += 1;
         let mut next = t.clone();
         next.units[m] = moved;
         next.units[s] = work;
