@@ -51,6 +51,7 @@ def main():
     refusals, types, joins = collections.Counter(), collections.Counter(), collections.Counter()
     dishes = collections.defaultdict(collections.Counter)
     differ, counts = [], collections.Counter()
+    motions = collections.Counter()
     for r in rows:
         types[r["type"]] += 1
         if r["dish"] is None:
@@ -68,6 +69,7 @@ def main():
                     lost.append((f'{r["recipe"]}: {i}', named))
         for s in r["splices"]:
             joins["end" if s["role"] == "end" else "beside its role"] += 1
+            motions[s["joins"].split(" → ")[0]] += 1
         for s in r["substitutions"]:
             if s["from_category"] != s["to_category"]:
                 differ.append(f'{s["to"]} ← {s["from"]} ({s["to_category"]} ← {s["from_category"]})')
@@ -76,6 +78,7 @@ def main():
     print("recipes per type:", dict(sorted(types.items())))
     print("refusals per type:", dict(sorted(refusals.items())) or 0)
     print("splices by joining unit:", dict(joins))
+    print("splices by the joining unit's motion:", dict(motions.most_common()))
     print("substitutions whose categories are written differently:", len(differ))
     for d in sorted(set(differ)):
         print("  ", d)

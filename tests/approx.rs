@@ -272,13 +272,31 @@ fn every_shared_recipe_gets_an_executable_tree_or_a_reason() {
                 }
                 // A splice joins at a unit that puts one thing into
                 // another, never at one that acts on a single food (but
-                // milk or cream is beaten into the eggs).
+                // a batter's milk, water, stock, flour or sugar is beaten
+                // into the eggs; session 13).
                 for s in &b.splices {
                     let motion = s.joins.split(" → ").next().unwrap_or("");
-                    let dairy = ["milk", "cream", "half and half", "heavy cream", "yogurt"]
-                        .contains(&s.ingredient.as_str());
+                    let batter = [
+                        "milk",
+                        "cream",
+                        "half and half",
+                        "heavy cream",
+                        "yogurt",
+                        "water",
+                        "stock",
+                        "broth",
+                        "sake",
+                        "flour",
+                        "sugar",
+                        "potato starch",
+                        "cornstarch",
+                        "baking powder",
+                        "salt",
+                        "pepper",
+                    ]
+                    .contains(&s.ingredient.as_str());
                     assert!(
-                        (dairy && motion == "beat")
+                        (batter && motion == "beat")
                             || ![
                                 "crack", "grate", "beat", "grind", "slice", "chop", "dice", "cut",
                                 "peel", "bake", "brew", "squeeze", "mash"

@@ -201,8 +201,21 @@ fn raw_meat_is_heated_after_it_joins_a_dish_that_cooks() {
                 continue;
             };
             seen += 1;
+            // A mixture the dish renames (the pot's foods stirred into
+            // `soup broth`) still holds it: the labels of objects made of it.
+            let made_of: Vec<String> = us
+                .iter()
+                .flat_map(|(_, _, outs)| outs)
+                .filter(|o| strs(&o["ingredients"]).contains(&m))
+                .map(label)
+                .collect();
             let heated = us[at + 1..].iter().any(|(motion, ins, _)| {
-                heats(motion) && ins.iter().any(|o| strs(&o["ingredients"]).contains(&m))
+                heats(motion)
+                    && ins.iter().any(|o| {
+                        strs(&o["ingredients"])
+                            .iter()
+                            .any(|i| *i == m || made_of.contains(i))
+                    })
             });
             if !heated {
                 bad.push(format!(
@@ -296,4 +309,114 @@ fn no_splice_is_a_part_a_cook_throws_away_or_whole_where_cut_was_asked() {
         }
     }
     assert!(bad.is_empty(), "{bad:#?}");
+}
+
+// Session 13: where a spliced ingredient joins (issue 23, item 3).
+
+/// The first unit that puts `item` into a mixture with another food (not
+/// only the water it is wetted with, a paste), and that mixture's
+/// ingredients.
+fn first_mixture(
+    us: &[(String, Vec<Value>, Vec<Value>)],
+    item: &str,
+) -> Option<(usize, Vec<String>)> {
+    us.iter().enumerate().find_map(|(k, (_, _, outs))| {
+        outs.iter().find_map(|o| {
+            let ings = strs(&o["ingredients"]);
+            (ings.iter().any(|i| i == item) && ings.iter().any(|i| i != item && i != "water"))
+                .then_some((k, ings))
+        })
+    })
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn an_omelettes_water_flour_or_sugar_goes_into_the_eggs_not_the_fat() {
+    // The test's own list: what a cook beats into the eggs of an omelette.
+    const BATTER: &[&str] = &[
+        "water",
+        "flour",
+        "sugar",
+        "milk",
+        "cornstarch",
+        "baking powder",
+    ];
+    let mut bad = Vec::new();
+    for (r, j) in trees_of(&["omelette"]) {
+        let us = units(&j);
+        for s in j["splices"].as_array().unwrap() {
+            let item = norm(s["ingredient"].as_str().unwrap());
+            if !BATTER.contains(&item.as_str()) {
+                continue;
+            }
+            if let Some((k, ings)) = first_mixture(&us, &item)
+                && !ings.iter().any(|i| i.starts_with("egg"))
+            {
+                bad.push(format!(
+                    "{}: {item} joins {:?} at unit {}",
+                    r.id,
+                    ings,
+                    k + 1
+                ));
+            }
+        }
+    }
+    assert!(
+        bad.is_empty(),
+        "batter foods joining beside the fat: {bad:#?}"
+    );
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_noodle_dishs_beans_butter_flour_or_milk_cook_with_it_not_on_the_served_bowl() {
+    // The test's own lists: foods a cook cooks in the broth or sauce, and
+    // the motions and states that say a unit heats.
+    const COOKED: &[&str] = &[
+        "bean",
+        "butter",
+        "flour",
+        "cornflour",
+        "cornstarch",
+        "milk",
+        "cream",
+        "carrot",
+        "onion",
+        "garlic",
+        "mushroom",
+        "pea",
+    ];
+    const HEAT: &[&str] = &["cook", "boil", "simmer", "fry", "heat", "bake", "saute"];
+    let mut bad = Vec::new();
+    for (r, j) in trees_of(&["noodle"]) {
+        let us = units(&j);
+        // The last unit that heats a vessel holding food.
+        let last_heat = us.iter().rposition(|(m, ins, _)| {
+            HEAT.iter().any(|h| m.starts_with(h))
+                && ins.iter().any(|o| !strs(&o["ingredients"]).is_empty())
+        });
+        let Some(last_heat) = last_heat else { continue };
+        for s in j["splices"].as_array().unwrap() {
+            let item = norm(s["ingredient"].as_str().unwrap());
+            let asked_cooked = strs(&s["object"]["states"])
+                .iter()
+                .any(|st| st.contains("cook") || st.contains("boil"));
+            if !COOKED.contains(&item.as_str()) || asked_cooked {
+                continue;
+            }
+            match first_mixture(&us, &item) {
+                Some((k, _)) if k < last_heat => {}
+                other => bad.push(format!(
+                    "{}: {item} joins at {:?}, the last heat is unit {}",
+                    r.id,
+                    other.map(|o| o.0 + 1),
+                    last_heat + 1
+                )),
+            }
+        }
+    }
+    assert!(
+        bad.is_empty(),
+        "foods put raw on the finished noodles: {bad:#?}"
+    );
 }

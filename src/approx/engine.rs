@@ -4,6 +4,7 @@
 use crate::approx::adapt::{self, Checked, Rewrite, UnitSpec};
 use crate::approx::category;
 use crate::approx::dishes::{self, Dish};
+use crate::approx::heated;
 use crate::approx::joining;
 use crate::approx::request::Request;
 use crate::approx::{CANDIDATES, THRESHOLD, TYPE_THRESHOLD};
@@ -1519,27 +1520,40 @@ impl<'a> Approximator<'a> {
                     {
                         2
                     }
-                    _ => 3,
+                    // A liquid or dry good with none of its part in the
+                    // dish goes into the eggs (the batter), not beside the
+                    // fat in the hot pan the word model puts nearest.
+                    _ if joining::into_the_eggs(&item.label, a) => 3,
+                    _ => 4,
                 };
                 (rank, self.like(&item.label, a), a)
             })
             .collect();
         anchors.sort_by(|a, b| a.0.cmp(&b.0).then(b.1.total_cmp(&a.1)).then(a.2.cmp(b.2)));
-        // Raw meat, fish or egg joins where the dish then cooks what it
-        // joined (not stirred into finished rice): a join so followed by
-        // heat, when the dish has one; else where it would join anyway.
-        let needs_cooking =
-            category::needs_cooking(&item.label) && !item.states.iter().any(|s| cooked(s));
+        // Raw meat, fish or egg, and since session 13 any food but a
+        // seasoning or cheese (`heated`), joins where the dish then cooks
+        // what it joined (not stirred into finished rice, not scraped onto
+        // the served ramen): a join so followed by heat first, then the
+        // others.
+        let needs_cooking = (category::needs_cooking(&item.label)
+            || heated::cooked_with_the_dish(&item.label))
+            && !item.states.iter().any(|s| cooked(s));
         let mut out = Vec::new();
         let passes: &[bool] = if needs_cooking {
             &[true, false]
         } else {
             &[false]
         };
+        // The joins the dish then heats first; the others after them, so
+        // that where no heated join stays executable the food still joins
+        // beside its role rather than at the end (session 13).
         for &raw in passes {
-            self.join_points_pass(item, units, &anchors, raw, &mut out);
-            if !out.is_empty() {
-                break;
+            let mut pass = Vec::new();
+            self.join_points_pass(item, units, &anchors, raw, &mut pass);
+            for j in pass {
+                if !out.iter().any(|x: &(usize, String)| x.0 == j.0) {
+                    out.push(j);
+                }
             }
         }
         out
@@ -1560,8 +1574,8 @@ impl<'a> Approximator<'a> {
             // and another food, that no input held already as fully.
             // At a unit that puts one thing into another (`joining`).
             let at = units.iter().enumerate().position(|(k, u)| {
-                (!raw || heated_after(units, k, a))
-                    && joining::may_join(&u.motion, &item.label)
+                // The walk to the heat last: it is the dearest test.
+                joining::may_join(&u.motion, &item.label)
                     && u.outputs.iter().any(|o| {
                         o.ingredients.contains(a)
                             && o.ingredients.len() >= 2
@@ -1570,12 +1584,15 @@ impl<'a> Approximator<'a> {
                                     && i.ingredients.len() >= o.ingredients.len())
                             })
                     })
+                    && (!raw || heated_after(units, k, a))
             });
             // Never where a strainer later pours the water off: the
             // ingredient would go down the sink with it (soy sauce into the
             // noodles' boiling water).
+            // Only a strainer that takes in this mixture (not the one the
+            // drained rice is later poured from into the vegetables' pan).
             let drained = |at: usize| {
-                units[at + 1..].iter().any(|u| {
+                heated::later(units, at, a, |u| {
                     u.inputs
                         .iter()
                         .chain(&u.outputs)
@@ -1790,12 +1807,7 @@ fn last_transfer(
 /// bakes, or turns on the stove or cooker under it) takes in a mixture
 /// holding `anchor`.
 fn heated_after(units: &[UnitSpec], at: usize, anchor: &str) -> bool {
-    units[at + 1..].iter().any(|u| {
-        heats(&u.motion)
-            && u.inputs
-                .iter()
-                .any(|o| o.ingredients.iter().any(|i| i == anchor))
-    })
+    heated::after(units, at, anchor, heats)
 }
 
 /// A motion that heats what it acts on.

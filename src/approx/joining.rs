@@ -1,8 +1,9 @@
 //! Which units an ingredient may join a dish at: a unit whose motion puts
 //! one thing into another (pour, add, mix, stir, pick-and-place). A motion
 //! that acts on one food (crack, grate, beat, slice, bake, grind) does not
-//! take in another (but milk or cream, beaten into the eggs): a spare rib "beaten" into the eggs or beans pulled in by
-//! the crack of an egg is no step a cook makes. A sprinkle or a spread takes
+//! take in another (but the milk, water, flour or seasoning of a batter,
+//! beaten into the eggs): a spare rib "beaten" into the eggs or beans pulled
+//! in by the crack of an egg is no step a cook makes. A sprinkle or a spread takes
 //! in only what a cook sprinkles or spreads: seasonings, herbs, dry goods,
 //! cheese (a sprinkle), fats and sauces (a spread), never whole produce or
 //! hot water.
@@ -49,10 +50,19 @@ pub fn may_join(motion: &str, item: &str) -> bool {
         "spread" | "pour and spread" | "scoop and spread" => {
             matches!(part, Some("seasoning" | "fat"))
         }
-        // Milk or cream is beaten into the eggs; no piece is.
-        "beat" => category::dairy(item),
+        // Milk, water, flour, sugar or a seasoning is beaten into the
+        // eggs (the batter); no piece is.
+        "beat" => category::dairy(item) || matches!(part, Some("liquid" | "dry" | "seasoning")),
         _ => false,
     }
+}
+
+/// Whether `anchor`, a food of the dish, is the eggs a liquid or dry good
+/// `item` is beaten into where the dish has no food of the item's own part:
+/// an omelette's water or flour goes into the eggs, not the hot fat.
+pub fn into_the_eggs(item: &str, anchor: &str) -> bool {
+    matches!(category::part(item), Some("liquid" | "dry"))
+        && category::of(anchor).is_some_and(|e| e.category == "egg")
 }
 
 #[cfg(test)]
@@ -67,6 +77,11 @@ mod tests {
         assert!(!may_join("beat", "spare rib"));
         assert!(may_join("beat", "milk"));
         assert!(!may_join("beat", "banana"));
+        assert!(may_join("beat", "flour"));
+        assert!(may_join("beat", "water"));
+        assert!(into_the_eggs("water", "egg"));
+        assert!(!into_the_eggs("onion", "egg"));
+        assert!(!into_the_eggs("water", "olive oil"));
         assert!(!may_join("grate", "honey"));
         assert!(may_join("sprinkle", "salt"));
         assert!(!may_join("sprinkle", "carrot"));

@@ -12,6 +12,7 @@ pub mod adapt;
 pub mod category;
 pub mod dishes;
 pub mod engine;
+pub mod heated;
 pub mod joining;
 pub mod request;
 pub mod substitute;
