@@ -420,3 +420,75 @@ fn a_noodle_dishs_beans_butter_flour_or_milk_cook_with_it_not_on_the_served_bowl
         "foods put raw on the finished noodles: {bad:#?}"
     );
 }
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_stir_fried_rices_vegetables_meat_and_egg_fry_in_the_pan_before_the_rice_joins() {
+    // The test's own list: what fries in the pan before the rice goes in.
+    const FRIED: &[&str] = &[
+        "tomato",
+        "pea",
+        "carrot",
+        "onion",
+        "sweet pepper",
+        "mushroom",
+        "celery",
+        "scallion",
+        "zucchini",
+        "cabbage",
+        "broccoli",
+        "bean",
+        "corn",
+        "sausage",
+        "chicken",
+        "meat",
+        "beef",
+        "egg",
+        "shrimp",
+        "butter",
+        "milk",
+    ];
+    let mut bad = Vec::new();
+    let mut seen = 0;
+    for (r, j) in trees_of(&["rice"]) {
+        if j["dish"].as_str() != Some("stir-fried rice") {
+            continue;
+        }
+        let us = units(&j);
+        // Where the rice meets the pan's food: a mixture holding rice and
+        // something other than its water and salt.
+        let rice_joins = us.iter().position(|(_, _, outs)| {
+            outs.iter().any(|o| {
+                let ings = strs(&o["ingredients"]);
+                ings.iter().any(|i| i == "rice")
+                    && ings
+                        .iter()
+                        .any(|i| !["rice", "water", "salt"].contains(&i.as_str()))
+            })
+        });
+        for s in j["splices"].as_array().unwrap() {
+            let item = norm(s["ingredient"].as_str().unwrap());
+            if !FRIED.contains(&item.as_str()) {
+                continue;
+            }
+            seen += 1;
+            let at = first_mixture(&us, &item).map(|m| m.0);
+            if !matches!((at, rice_joins), (Some(a), Some(r)) if a < r) {
+                bad.push(format!(
+                    "{}: {item} joins at {:?}, the rice at {:?}",
+                    r.id,
+                    at.map(|a| a + 1),
+                    rice_joins.map(|r| r + 1)
+                ));
+            }
+        }
+    }
+    assert!(
+        seen >= 5,
+        "only {seen} such foods spliced into a stir-fried rice"
+    );
+    assert!(
+        bad.is_empty(),
+        "foods stirred into the finished rice: {bad:#?}"
+    );
+}

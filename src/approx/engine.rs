@@ -1589,14 +1589,15 @@ impl<'a> Approximator<'a> {
             // Never where a strainer later pours the water off: the
             // ingredient would go down the sink with it (soy sauce into the
             // noodles' boiling water).
-            // Only a strainer that takes in this mixture (not the one the
-            // drained rice is later poured from into the vegetables' pan).
+            // Only a strainer that takes in this mixture and keeps its food
+            // (not the one the drained rice is later poured from into the
+            // vegetables' pan).
             let drained = |at: usize| {
                 heated::later(units, at, a, |u| {
-                    u.inputs
-                        .iter()
-                        .chain(&u.outputs)
-                        .any(|o| matches!(o.label.as_str(), "strainer" | "colander" | "sieve"))
+                    u.outputs.iter().any(|o| {
+                        matches!(o.label.as_str(), "strainer" | "colander" | "sieve")
+                            && !o.ingredients.is_empty()
+                    })
                 })
             };
             if let Some(at) = at
