@@ -312,3 +312,55 @@ fn the_last_toss_of_a_bowl_of_several_things_stays() {
     let (_, t) = repaired(d.path(), tree);
     assert_eq!(motions(&t), ["pick-and-place", "pour", "toss"], "{t}");
 }
+
+/// Judged harmful at seed 2836 (case 09, `4/00a9331933`): a blend that wrote
+/// the blender back as it took it was dropped because a later pick-and-place
+/// added the mango to that blender. A move that only adds to the vessel is
+/// not the blending; the blend stays, the one step that makes the drink.
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_blend_stays_when_only_a_move_adds_to_its_blender_after_it() {
+    let d = tempfile::tempdir().unwrap();
+    let tree = r#"[
+ {"input_nodes": [{"label": "blender", "states": ["empty"]}, {"label": "bowl", "ingredients": ["banana", "milk"]}],
+  "motion_node": "pour", "output_nodes": [{"label": "blender", "ingredients": ["banana", "milk"]}]},
+ {"input_nodes": [{"label": "blender", "ingredients": ["banana", "milk"]}],
+  "motion_node": "blend", "output_nodes": [{"label": "blender", "ingredients": ["banana", "milk"]}]},
+ {"input_nodes": [{"label": "blender", "ingredients": ["banana", "milk"]}, {"label": "mango", "states": ["sliced"], "container": "bowl"}],
+  "motion_node": "pick-and-place", "output_nodes": [{"label": "blender", "ingredients": ["banana", "milk", "mango"]}]}
+]"#;
+    let (_, t) = repaired(d.path(), tree);
+    assert!(motions(&t).contains(&"blend".to_string()), "{t}");
+}
+
+/// Judged harmful at seed 2836 (case 03, `1/1c134d8bda`): two bowls poured
+/// into the blender, whose output lists only one bowl's berries. The food
+/// that vanished goes into the blender it was poured into, not into a new
+/// bowl written after the pour holding both bowls' berries.
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_food_that_vanishes_in_a_pour_goes_into_the_vessel_poured_into() {
+    let d = tempfile::tempdir().unwrap();
+    let tree = r#"[
+ {"input_nodes": [{"label": "blender", "ingredients": ["yogurt"]}, {"label": "bowl", "ingredients": ["blueberry"]}, {"label": "bowl", "ingredients": ["blackberry"]}],
+  "motion_node": "pour", "output_nodes": [{"label": "blender", "ingredients": ["yogurt", "blueberry"]}]}
+]"#;
+    let (_, t) = repaired(d.path(), tree);
+    let outs = t[0]["output_nodes"].as_array().unwrap();
+    let holds = |o: &serde_json::Value, x: &str| {
+        o["ingredients"]
+            .as_array()
+            .is_some_and(|v| v.iter().any(|i| i == x))
+    };
+    assert!(
+        !outs
+            .iter()
+            .any(|o| o["label"] == "bowl" && holds(o, "blackberry")),
+        "{t}"
+    );
+    assert!(
+        outs.iter()
+            .any(|o| o["label"] == "blender" && holds(o, "blackberry")),
+        "{t}"
+    );
+}

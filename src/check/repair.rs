@@ -468,8 +468,25 @@ fn apply(
                     })
                 })
                 .flatten();
-            let Some(j) =
-                product.or_else(|| outs.iter().position(|o| phrase_key(&o.label) == label))
+            // A move's vessel that receives (the blender the bowls are
+            // poured into) takes what a source bowl held, rather than a
+            // bowl holding every source bowl's food written after the pour.
+            let moves = rc.cx.model.mostly_moves(&motion_of(&t.units[k]));
+            let into = || {
+                outs.iter().position(|o| {
+                    moves
+                        && !o.ingredients.is_empty()
+                        && o.container.is_none()
+                        && phrase_key(&o.label) != label
+                        && t.units[k]
+                            .input_nodes
+                            .iter()
+                            .any(|i| phrase_key(&i.label) == phrase_key(&o.label))
+                })
+            };
+            let Some(j) = product
+                .or_else(|| outs.iter().position(|o| phrase_key(&o.label) == label))
+                .or_else(into)
             else {
                 return keep_container(t, k, *input);
             };

@@ -122,7 +122,9 @@ pub fn wire_around(t: &mut TreeFile, c: &mut TreeCheck, rc: RepairContext, fixes
         if model.makes_products(&m) {
             // Another unit does the blending: one of the same kind, or a
             // later one that takes this unit's vessel and changes it (the
-            // pulse after a blend that gave the blender back as it was).
+            // pulse after a blend that gave the blender back as it was),
+            // but not a move that only adds to it (the mango put in after
+            // the blend: the blend would be gone, the drink never blended).
             let vessels: Vec<_> = u
                 .output_nodes
                 .iter()
@@ -134,6 +136,7 @@ pub fn wire_around(t: &mut TreeFile, c: &mut TreeCheck, rc: RepairContext, fixes
                     && !changes_nothing(v)
                     && (model.makes_products(&motion_of(v))
                         || (j > k
+                            && !model.mostly_moves(&motion_of(v))
                             && v.input_nodes
                                 .iter()
                                 .any(|i| vessels.contains(&object_key(i)))))
