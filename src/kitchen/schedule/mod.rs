@@ -412,7 +412,13 @@ fn outcome_of(
             // The trees a pass searched to the end: the incumbent only
             // falls, so a later pass has nothing to find in them.
             let mut finished: FxHashSet<TreeKey> = FxHashSet::default();
+            // The instances searched to the end or cut by their bound, in
+            // any pass: none has a schedule below the incumbent.
+            let mut solved_instances: FxHashSet<Instance> = FxHashSet::default();
             for cap in PASS_NODES {
+                // The instances this pass stopped short of the end, each
+                // with the incumbent it was searched below.
+                let mut short_instances: FxHashMap<Instance, u64> = FxHashMap::default();
                 let mut scheduled = 0usize;
                 let mut short = false;
                 let mut open_bound = CANNOT;
@@ -429,21 +435,38 @@ fn outcome_of(
                         {
                             return true;
                         }
-                        // A tree's own bounds cost about a node per unit:
-                        // counted, so that trees cut by them still spend
-                        // the budget and the search's time stays bounded.
+                        // A tree's instance and its own bounds cost about
+                        // a node per unit: counted, so that trees cut by
+                        // them, or met before, still spend the budget and
+                        // the search's time stays bounded.
                         if !budget.spend(c.units.len() as u64) {
                             return false;
                         }
                         let (inst, names) = instance(p, c, &dur);
-                        let Some(bounds) = inst.bounds_below(best_makespan.get()) else {
+                        // The same instance as a tree met before (other
+                        // makers of the same durations, orders and
+                        // containers in the same unit order) has the same
+                        // schedules: searched to the end or cut, it has
+                        // nothing below the incumbent, which only falls;
+                        // stopped short in this pass below the same
+                        // incumbent, its search would be the same and its
+                        // bound is already counted.
+                        if solved_instances.contains(&inst)
+                            || short_instances.get(&inst) == Some(&best_makespan.get())
+                        {
+                            return true;
+                        }
+                        let Some(bounds) = inst
+                            .bounds_below(best_makespan.get())
+                            .filter(|b| b.lower < best_makespan.get())
+                        else {
+                            solved_instances.insert(inst);
                             return true;
                         };
                         let lb = bounds.lower;
-                        if lb >= best_makespan.get() {
-                            return true;
-                        }
                         scheduled += 1;
+                        let inst_key = inst.clone();
+                        let below = best_makespan.get();
                         // One budget pays for the trees and their schedules.
                         let (found, done) =
                             inst.solve_bounded(&bounds, Some(best_makespan.get()), budget, cap);
@@ -453,9 +476,11 @@ fn outcome_of(
                         }
                         if done {
                             finished.insert(key);
+                            solved_instances.insert(inst_key);
                         } else {
                             short = true;
                             open_bound = open_bound.min(lb);
+                            short_instances.insert(inst_key, below);
                         }
                         !budget.stopped
                     };

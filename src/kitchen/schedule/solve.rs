@@ -28,7 +28,7 @@ const MEMO_CAP: usize = 400_000;
 pub const CANNOT: u64 = u64::MAX;
 
 /// The scheduling problem of one tree.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub struct Instance {
     /// How many units.
     pub n: usize,
@@ -243,6 +243,15 @@ impl Instance {
             work.div_ceil(self.agents.max(1) as u64)
         };
         let mut lb = through.max(spread);
+        if lb < cut {
+            let after: Vec<u64> = tail.iter().zip(&fast).map(|(t, f)| t - f).collect();
+            lb = lb.max(super::loads::between_heads_and_tails(
+                self.agents,
+                &self.dur,
+                head,
+                &after,
+            ));
+        }
         let mut jobs = vec![Vec::new(); self.containers];
         for (i, us) in self.uses.iter().enumerate() {
             for &c in us {

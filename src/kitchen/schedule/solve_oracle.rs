@@ -166,8 +166,12 @@ fn each_bound_stays_at_or_below_the_brute_force_optimum() {
         let order = loads::ratio_order(inst.n, &inst.dur);
         let load = loads::two_agents([0, 0], &inst.dur, order.into_iter());
         assert!(load <= best, "load bound {load} > {best}: {inst:?}");
-        // Each container alone, with and without preemption.
+        // The loads between heads and tails.
         let fast = inst.fastest();
+        let after: Vec<u64> = tail.iter().zip(&fast).map(|(t, f)| t - f).collect();
+        let windows = loads::between_heads_and_tails(2, &inst.dur, &head, &after);
+        assert!(windows <= best, "window bound {windows} > {best}: {inst:?}");
+        // Each container alone, with and without preemption.
         for c in 0..inst.containers as u32 {
             let jobs: Vec<(u64, u64, u64)> = (0..inst.n)
                 .filter(|&i| inst.uses[i].contains(&c))
@@ -189,7 +193,7 @@ fn each_bound_stays_at_or_below_the_brute_force_optimum() {
         // bound after the agents' free times), still finds the optimum.
         let (found, complete) = inst.solve(None, &mut Budget::new(1_000_000));
         assert!(complete);
-        assert_eq!(found.map(|s| s.makespan), Some(best));
+        assert_eq!(found.map(|s| s.makespan), Some(best), "{inst:?}");
     }
     assert!(checked > 20, "only {checked} instances had a schedule");
 }
