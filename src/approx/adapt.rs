@@ -143,6 +143,13 @@ pub fn from_elsewhere(u: &UnitSpec) -> bool {
         })
 }
 
+/// A unit that puts out food with no food among its inputs (a spoon alone
+/// stirring out a bowl of coffee): `food` tells a food's object from a
+/// utensil's.
+pub fn from_nothing(u: &UnitSpec, food: impl Fn(&ObjectSpec) -> bool) -> bool {
+    !u.inputs.iter().any(&food) && u.outputs.iter().any(&food)
+}
+
 /// Units whose food inputs were all dropped and that move no food any more
 /// (pouring an empty bowl into the pan): each is taken out and the objects
 /// it put out are, in the units after it, the ones it took in, so the pan

@@ -7,6 +7,7 @@ use crate::approx::dishes::{self, Dish};
 use crate::approx::joining;
 use crate::approx::request::Request;
 use crate::approx::{CANDIDATES, THRESHOLD, TYPE_THRESHOLD};
+use crate::approx::{asked_state, cooked_state, donor_states};
 use crate::model::lists::{SuccessRates, Utensils};
 use crate::model::object::{ObjId, ObjectSpec};
 use crate::model::problem::Problem;
@@ -204,6 +205,8 @@ struct Item {
     /// The item names the requested dish itself (`cake` in a cake recipe:
     /// a cake mix), so no dish is spliced in for it.
     names_dish: bool,
+    /// Requested states read in the FOON's word: (as asked, as read).
+    restated: Vec<(String, String)>,
 }
 
 /// Approximate retrieval over one problem and one model: the dishes and
@@ -464,6 +467,11 @@ impl<'a> Approximator<'a> {
                 .and_then(|s| {
                     self.produce_of(&w.object, s)
                         .or_else(|| sauce_of(&w.object, s))
+                        .or_else(|| {
+                            asked_state::food_named(&w.object, s, |l| {
+                                self.foods.binary_search_by(|f| f.0.as_str().cmp(l)).is_ok()
+                            })
+                        })
                 })
                 .unwrap_or_else(|| w.object.clone());
             let phrase = self.sim.phrase(&object);
@@ -482,14 +490,27 @@ impl<'a> Approximator<'a> {
                         phrase,
                         states: Vec::new(),
                         names_dish,
+                        restated: Vec::new(),
                     });
                     items.len() - 1
                 }
             };
-            if let Some(s) = &w.state
-                && !items[at].states.contains(s)
-            {
-                items[at].states.push(s.clone());
+            if let Some(s) = &w.state {
+                // A cook's word for a state the FOON writes otherwise (an
+                // egg whipped is the FOON's beaten egg), said in `read_as`.
+                let s = match asked_state::foon_word(&object, s) {
+                    Some(f) => {
+                        let said = (format!("{object} ({s})"), format!("{object} ({f})"));
+                        if !items[at].restated.contains(&said) {
+                            items[at].restated.push(said);
+                        }
+                        f.to_string()
+                    }
+                    None => s.clone(),
+                };
+                if !items[at].states.contains(&s) {
+                    items[at].states.push(s);
+                }
             }
         }
         items
@@ -523,13 +544,16 @@ impl<'a> Approximator<'a> {
 
     /// One-to-one matches of requested items to a dish's foods above the
     /// threshold, best first: (item, food, score).
-    fn assign(&self, items: &[Item], foods: &[(String, Phrase)]) -> Vec<(usize, usize, f32)> {
+    fn assign(&self, items: &[Item], made: &Made) -> Vec<(usize, usize, f32)> {
+        let foods = &made.foods;
         let mut pairs = Vec::new();
         for (i, it) in items.iter().enumerate() {
             for (j, (_, fp)) in foods.iter().enumerate() {
                 let s = self.sim.score(&it.phrase, fp);
                 let same = it.phrase.words == fp.words;
-                if same || (s >= THRESHOLD && category::swappable(&it.label, &foods[j].0).is_ok()) {
+                if (same || (s >= THRESHOLD && category::swappable(&it.label, &foods[j].0).is_ok()))
+                    && self.donor_states_fit(it, &foods[j].0, &made.units)
+                {
                     pairs.push((i, j, s));
                 }
             }
@@ -553,7 +577,7 @@ impl<'a> Approximator<'a> {
         let (pool, type_note, type_scores) = self.pool(request);
         let mut ranked: Vec<(usize, Vec<Match>)> = pool
             .iter()
-            .map(|&d| (d, self.assign(&items, &self.made(d).expect("pooled").foods)))
+            .map(|&d| (d, self.assign(&items, self.made(d).expect("pooled"))))
             .collect();
         ranked.sort_by(|a, b| {
             let sum = |m: &[(usize, usize, f32)]| m.iter().map(|x| x.2).sum::<f32>();
@@ -651,6 +675,7 @@ impl<'a> Approximator<'a> {
             read_as: items
                 .iter()
                 .filter_map(|i| i.asked.clone().map(|a| (a, i.label.clone())))
+                .chain(items.iter().flat_map(|i| i.restated.iter().cloned()))
                 .collect(),
         }
     }
@@ -851,6 +876,12 @@ impl<'a> Approximator<'a> {
             };
             let g = rw.object(&goal)?;
             let u = adapt::needed(&rw.units(&units), &g);
+            // No unit left making food from nothing (a spoon stirring a
+            // bowl of coffee once the instant coffee and water are gone).
+            let nothing = |v: &[UnitSpec]| self.units_from_nothing(v);
+            if !nothing(&u).is_subset(&nothing(&units)) {
+                return None;
+            }
             let c = self.check(&u, &g, &kitchen)?;
             Some((u, g, c))
         };
@@ -923,6 +954,10 @@ impl<'a> Approximator<'a> {
             };
             let Some(g) = rw.object(&goal) else { break };
             let u = adapt::needed(&rw.units(&units), &g);
+            let nothing = |v: &[UnitSpec]| self.units_from_nothing(v);
+            if !nothing(&u).is_subset(&nothing(&units)) {
+                break;
+            }
             let Some(c) = self.check(&u, &g, &kitchen) else {
                 break;
             };
@@ -939,10 +974,7 @@ impl<'a> Approximator<'a> {
         // juice once the orange is dropped): no tree a cook would follow.
         let from_nothing: Vec<String> = units
             .iter()
-            .filter(|u| {
-                !u.inputs.iter().any(|i| self.is_food(i))
-                    && u.outputs.iter().any(|o| self.is_food(o))
-            })
+            .filter(|u| adapt::from_nothing(u, |o| self.is_food(o)))
             .map(motion_and_outputs)
             .collect();
         // A transfer left moving nothing goes, the vessel going on as it was.
@@ -1190,8 +1222,11 @@ impl<'a> Approximator<'a> {
             // FOON knows for it; a plain ingredient before a mixture.
             // Never a dish of its own spliced in as an ingredient (a
             // hamburger sandwich for ground meat, a pot of soup for a can).
-            if (0..self.dishes().len())
-                .any(|i| self.dishes()[i].dish.label == *label && self.made(i).is_some())
+            // A food WordNet files as meat, produce, cheese... (bacon the
+            // FOON fries as a dish of its own) is an ingredient all the same.
+            if category::part(label).is_none()
+                && (0..self.dishes().len())
+                    .any(|i| self.dishes()[i].dish.label == *label && self.made(i).is_some())
             {
                 tried.push(format!(
                     "'{label}' is a dish of the FOON, not an ingredient"
@@ -1238,12 +1273,24 @@ impl<'a> Approximator<'a> {
                     || ((pieces && !whole_asked) || cut_asked)
                         && !states.iter().any(|&s| prepared(f.names.resolve(s)))
             };
+            // A raw meat or fish the dish never heats comes cooked, where
+            // the FOON cooks it (bacon fried for a sandwich, chicken cooked
+            // for a salad).
+            let cold = cooked_state::served_cold(&item.label, &item.states, units);
+            let raw = |o: ObjId| {
+                cold && !f
+                    .object(o)
+                    .states()
+                    .iter()
+                    .any(|&s| cooked(f.names.resolve(s)))
+            };
             objs.sort_by(|a, b| {
                 let mix = |o: ObjId| !f.object(o).ingredients().is_empty();
                 // Then the one whose own tree brings in fewest other foods.
                 let others = |o: ObjId| self.other_foods(o, label);
                 mix(a.0)
                     .cmp(&mix(b.0))
+                    .then(raw(a.0).cmp(&raw(b.0)))
                     .then(whole(a.0).cmp(&whole(b.0)))
                     .then(b.1.total_cmp(&a.1))
                     .then(others(a.0).cmp(&others(b.0)))
@@ -1456,12 +1503,17 @@ impl<'a> Approximator<'a> {
         // A cut the recipe asks of a solid food is kept even where no FOON
         // object of its kind has it: a cook has the chive at hand chopped.
         let solid = !matches!(category::part(&item.label), Some("liquid" | "fat" | "dry"));
-        let states: Vec<String> = item
+        let mut states: Vec<String> = item
             .states
             .iter()
             .filter(|s| !self.noise(&item.label, s) || solid && given_prepared(s))
             .map(|s| crate::util::intern::normalize(s).into_owned())
             .collect();
+        // A raw meat the dish never heats is at hand cooked, as a cook
+        // buys or makes it for a salad or a sandwich.
+        if cooked_state::served_cold(&item.label, &item.states, units) {
+            states.push("cooked".into());
+        }
         let x = ObjectSpec {
             label: item.label.clone(),
             states,
@@ -1633,6 +1685,41 @@ impl<'a> Approximator<'a> {
             .fold(0.0f32, f32::max)
     }
 
+    /// The units that put out food with no food in, as the report names
+    /// them: a drop may not add one (dropping the faucet's water leaves
+    /// the coffee stirred from a spoon alone).
+    fn units_from_nothing(&self, units: &[UnitSpec]) -> FxHashSet<String> {
+        units
+            .iter()
+            .filter(|x| adapt::from_nothing(x, |o| self.is_food(o)))
+            .map(motion_and_outputs)
+            .collect()
+    }
+
+    /// Whether the dish's food `food` may stand for `item` given the states
+    /// the dish's units bring it to (`donor_states::fit`).
+    fn donor_states_fit(&self, item: &Item, food: &str, units: &[UnitSpec]) -> bool {
+        if item.states.is_empty() {
+            return true;
+        }
+        let mut donor: Vec<String> = Vec::new();
+        for o in units.iter().flat_map(|u| u.inputs.iter().chain(&u.outputs)) {
+            if o.label == food {
+                for s in &o.states {
+                    if !donor.contains(s) {
+                        donor.push(s.clone());
+                    }
+                }
+            }
+        }
+        donor_states::fit(
+            &item.states,
+            &donor,
+            |s| self.noise(&item.label, s),
+            |a, b| a == b || self.like(a, b) >= THRESHOLD,
+        )
+    }
+
     /// Whether an object is or holds food: it has ingredients, or its label
     /// is a food's and no utensil's.
     fn is_food(&self, o: &ObjectSpec) -> bool {
@@ -1643,7 +1730,10 @@ impl<'a> Approximator<'a> {
         !self.utensils.labels.contains(l)
             && (self.foods.binary_search_by(|f| f.0.as_str().cmp(l)).is_ok()
                 || category::of(l).is_some_and(|e| e.category != "dish"))
-            && !self.containers.contains(l)
+            // A food that holds others (a chicken rubbed with spices) is
+            // still food; a vessel is none.
+            && (!self.containers.contains(l)
+                || category::of(l).is_some_and(|e| e.category != "dish"))
     }
 
     /// Whether a requested state is noise of the recipe: no FOON object of

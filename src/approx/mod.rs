@@ -9,8 +9,11 @@
 //! ingredients stand where the objects they replace stood ([`engine`]).
 
 pub mod adapt;
+pub mod asked_state;
 pub mod category;
+pub mod cooked_state;
 pub mod dishes;
+pub mod donor_states;
 pub mod engine;
 pub mod joining;
 pub mod request;

@@ -1,0 +1,308 @@
+//! Issue 23, session 13: each requested ingredient in the state a cook
+//! means, substitutes that take no state a cook would not give the item,
+//! and no unit making food from nothing. Read from the printed trees (as
+//! `--format json` gives them) with the test's own walks and word lists,
+//! written apart from the library's.
+
+mod common;
+
+use foon::{ApproxRequest, Dataset, Inputs};
+use serde_json::Value;
+
+/// The best answer's JSON (with its tree) for each request; `None` asks
+/// for every shared recipe.
+fn answers(lines: Option<&[&str]>) -> Vec<(ApproxRequest, Value)> {
+    let dir = common::shared_data();
+    let inputs = Inputs::dir(&dir);
+    let data = Dataset::load(&inputs).unwrap();
+    let sim = foon::load_similarity(None).unwrap();
+    let approx = data.approximator(&inputs, &sim).unwrap();
+    let requests = match lines {
+        Some(l) => l
+            .iter()
+            .map(|x| ApproxRequest::from_line(x).unwrap())
+            .collect(),
+        None => foon::read_recipes(&dir.parent().unwrap().join("recipes")).unwrap(),
+    };
+    requests
+        .into_iter()
+        .map(|r| {
+            let j = foon::answer_json(&approx.approximate(&r), true, 0.0);
+            (r, j)
+        })
+        .collect()
+}
+
+fn all_trees() -> Vec<(ApproxRequest, Value)> {
+    answers(None)
+}
+
+fn line(request: &str) -> Value {
+    answers(Some(&[request])).remove(0).1
+}
+
+/// Every object of the tree (inputs and outputs of every unit).
+fn objects(j: &Value) -> Vec<Value> {
+    j["tree"]
+        .as_array()
+        .map(|t| {
+            t.iter()
+                .flat_map(|u| {
+                    let ins = u["inputs"].as_array().cloned().unwrap_or_default();
+                    let outs = u["outputs"].as_array().cloned().unwrap_or_default();
+                    ins.into_iter().chain(outs)
+                })
+                .collect()
+        })
+        .unwrap_or_default()
+}
+
+fn strs(v: &Value) -> Vec<String> {
+    v.as_array()
+        .map(|a| {
+            a.iter()
+                .filter_map(|x| x.as_str())
+                .map(str::to_string)
+                .collect()
+        })
+        .unwrap_or_default()
+}
+
+fn label(o: &Value) -> String {
+    o["label"].as_str().unwrap_or("").to_string()
+}
+
+/// The requested labels (as the recipe writes them) with their states.
+fn asked(r: &ApproxRequest) -> Vec<(String, String)> {
+    r.ingredients
+        .iter()
+        .map(|w| (w.object.clone(), w.state.clone().unwrap_or_default()))
+        .collect()
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_state_that_names_a_foon_food_is_that_food() {
+    // Whipped cream asked as `cream (whipped)` was creamed unwhipped into
+    // the butter; `chili (ground)` was a whole chili pepper in a rice ball.
+    let j = line("cake: flour, sugar, egg, butter, cream (whipped)");
+    let labels: Vec<String> = objects(&j).iter().map(label).collect();
+    assert!(
+        labels.iter().any(|l| l == "whipped cream"),
+        "no whipped cream in {labels:?}"
+    );
+    let j = line("rice: rice, water, onion (chopped), chili (ground)");
+    let labels: Vec<String> = objects(&j).iter().map(label).collect();
+    assert!(
+        labels.iter().any(|l| l == "chili powder"),
+        "no chili powder in {labels:?}"
+    );
+    assert!(
+        !labels.iter().any(|l| l == "chili pepper" || l == "chili"),
+        "a whole chili where ground chili was asked: {labels:?}"
+    );
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn an_egg_asked_whipped_or_beaten_is_never_boiled_whole() {
+    // At 294edc0 the kugels' and omelette-like noodles' eggs, asked
+    // whipped, were the ramen's egg cracked into the broth and boiled.
+    let mut bad = Vec::new();
+    for (r, j) in all_trees() {
+        let beaten = asked(&r).iter().any(|(o, s)| {
+            o.starts_with("egg") && ["whipped", "whisked", "beaten"].contains(&s.as_str())
+        });
+        if !beaten {
+            continue;
+        }
+        for o in objects(&j) {
+            let l = label(&o);
+            let st = strs(&o["states"]);
+            if l.starts_with("egg")
+                && st.iter().any(|s| {
+                    ["boiled", "poached", "hardboiled", "hard-boiled"].contains(&s.as_str())
+                })
+            {
+                bad.push(format!("{}: {l} {st:?}", r.id));
+                break;
+            }
+        }
+    }
+    assert!(bad.is_empty(), "{} eggs boiled whole: {bad:#?}", bad.len());
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_substitute_asked_ground_is_not_peeled_grated_or_cut() {
+    // Cinnamon (ground) ← ginger was peeled and grated like the root.
+    let mut bad = Vec::new();
+    for (r, j) in all_trees() {
+        for s in j["substitutions"].as_array().unwrap() {
+            let to = s["to"].as_str().unwrap();
+            if !asked(&r).iter().any(|(o, st)| o == to && st == "ground") {
+                continue;
+            }
+            for o in objects(&j).iter().filter(|o| label(o) == to) {
+                let st = strs(&o["states"]);
+                if st.iter().any(|x| {
+                    ["peeled", "grated", "sliced", "chopped", "halved", "cubed"]
+                        .contains(&x.as_str())
+                }) {
+                    bad.push(format!("{}: {to} {st:?} ← {}", r.id, s["from"]));
+                    break;
+                }
+            }
+        }
+    }
+    assert!(bad.is_empty(), "{bad:#?}");
+}
+
+/// Raw meats a cook never serves unheated (crab meat and ham are sold
+/// cooked or cured).
+const RAW_MEATS: &[&str] = &[
+    "chicken",
+    "bacon",
+    "beef",
+    "pork",
+    "turkey",
+    "sausage",
+    "shrimp",
+    "lamb",
+    "steak",
+    "rib",
+    "ground round",
+    "ground beef",
+];
+
+const HEAT: &[&str] = &[
+    "cook",
+    "fry",
+    "boil",
+    "simmer",
+    "bake",
+    "heat",
+    "toast",
+    "broil",
+    "roast",
+    "grill",
+    "steam",
+    "saute",
+    "microwave",
+];
+
+const COOKED: &[&str] = &[
+    "cooked", "fried", "baked", "roasted", "grilled", "boiled", "browned", "smoked", "sauteed",
+];
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_raw_meat_in_a_dish_that_heats_nothing_comes_cooked() {
+    // At 294edc0: raw sliced bacon laid in a sandwich, chicken only chopped
+    // raw and tossed into a salad.
+    let mut bad = Vec::new();
+    for (r, j) in all_trees() {
+        let Some(tree) = j["tree"].as_array() else {
+            continue;
+        };
+        for (item, state) in asked(&r) {
+            if !RAW_MEATS.contains(&item.as_str()) || COOKED.iter().any(|c| state.contains(c)) {
+                continue;
+            }
+            // Only dishes that heat no mixture at all (a salad, a
+            // sandwich): where a soup heats something but not the meat
+            // that joined it is where the meat joins (not checked here).
+            let dish_heats = tree.iter().any(|u| {
+                let m = u["motion"].as_str().unwrap_or("").trim_end_matches('*');
+                (HEAT.iter().any(|h| m.starts_with(h)) || m == "turn on")
+                    && u["inputs"]
+                        .as_array()
+                        .unwrap()
+                        .iter()
+                        .any(|o| !strs(&o["ingredients"]).is_empty())
+            });
+            if dish_heats {
+                continue;
+            }
+            let of_it = |o: &Value| label(o) == item || strs(&o["ingredients"]).contains(&item);
+            let present = objects(&j).iter().any(of_it);
+            let heated = tree.iter().any(|u| {
+                let m = u["motion"].as_str().unwrap_or("").trim_end_matches('*');
+                (HEAT.iter().any(|h| m.starts_with(h)) || m == "turn on")
+                    && u["inputs"].as_array().unwrap().iter().any(of_it)
+            });
+            let cooked = objects(&j).iter().any(|o| {
+                label(o) == item
+                    && strs(&o["states"])
+                        .iter()
+                        .any(|s| COOKED.contains(&s.as_str()))
+            });
+            if present && !heated && !cooked {
+                bad.push(format!("{} ({}): {item} ({state})", r.id, j["dish"]));
+            }
+        }
+    }
+    assert!(
+        bad.is_empty(),
+        "{} raw meats served raw: {bad:#?}",
+        bad.len()
+    );
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn no_unit_makes_food_from_nothing() {
+    // At 294edc0 a stir of a spoon alone put out a bowl of coffee, and a
+    // fork alone a beaten egg: their foods had been dropped. A unit with no
+    // input that is or holds food (a tool alone, an empty vessel) puts out
+    // no food.
+    let mut bad = Vec::new();
+    for (r, j) in all_trees() {
+        let Some(tree) = j["tree"].as_array() else {
+            continue;
+        };
+        for u in tree {
+            let m = u["motion"].as_str().unwrap_or("");
+            let holds_food = |o: &Value| {
+                let st = strs(&o["states"]);
+                !strs(&o["ingredients"]).is_empty()
+                    || o["container"].is_string()
+                    || !(st.is_empty()
+                        || st.iter().all(|s| {
+                            s == "empty"
+                                || s.starts_with("off")
+                                || s == "on"
+                                || s == "hot"
+                                || s == "heated"
+                        }))
+            };
+            let food_in = u["inputs"].as_array().unwrap().iter().any(holds_food);
+            let in_labels: Vec<String> =
+                u["inputs"].as_array().unwrap().iter().map(label).collect();
+            // A food put out: a vessel holding something, or a thing in a
+            // vessel that was not among the inputs (a pan set on the stove
+            // is no food).
+            let food_out = u["outputs"].as_array().unwrap().iter().any(|o| {
+                !strs(&o["ingredients"]).is_empty()
+                    || (o["container"].is_string() && !in_labels.contains(&label(o)))
+            });
+            // A faucet turned on gives water: it is the kitchen's source.
+            let faucet = u["inputs"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .any(|o| label(o) == "faucet");
+            if !food_in && food_out && !faucet {
+                bad.push(format!("{}: {m}", r.id));
+            }
+        }
+        // What the answer reports as made from nothing is such a unit: a
+        // raw chicken taken from the kitchen is food.
+        for f in strs(&j["from_nothing"]) {
+            if f.contains("chicken") {
+                bad.push(format!("{}: reported from nothing: {f}", r.id));
+            }
+        }
+    }
+    assert!(bad.is_empty(), "{} units: {bad:#?}", bad.len());
+}
