@@ -551,9 +551,11 @@ fn a_cut_pepper_is_the_vegetable_beside_the_ground_one() {
     )
     .unwrap();
     let a = answer(&data, &inputs, &r);
+    // `beef (ground)` is read as the FOON's ground beef too (session 13).
     let (asked, read) = a
         .read_as
-        .first()
+        .iter()
+        .find(|(asked, _)| asked == "pepper")
         .expect("the cut pepper read as a vegetable");
     assert_eq!(asked, "pepper");
     assert_ne!(read, "pepper");

@@ -77,7 +77,12 @@ fn a_drink_holds_only_what_was_asked_and_water_ice_or_sugar() {
     // every drop) and the fruit whisked into its foam.
     let mut bad = Vec::new();
     for (r, j) in trees_of(&["drinks"]) {
-        let asked: Vec<String> = r.ingredients.iter().map(|w| norm(&w.object)).collect();
+        let mut asked: Vec<String> = r.ingredients.iter().map(|w| norm(&w.object)).collect();
+        // A requested food read as another (`cream (whipped)` as whipped
+        // cream, session 13) is asked as that one.
+        for x in j["read_as"].as_array().into_iter().flatten() {
+            asked.extend(x["as"].as_str().map(norm));
+        }
         for i in strs(&j["goal_object"]["ingredients"]) {
             let base = ["water", "hot water", "ice", "sugar", "sugar syrup"].contains(&i.as_str());
             // A part of a requested food (the lime juice of a lime).

@@ -306,3 +306,79 @@ fn no_unit_makes_food_from_nothing() {
     }
     assert!(bad.is_empty(), "{} units: {bad:#?}", bad.len());
 }
+
+/// Fruits whose skin a cook throws away.
+const SKINNED: &[&str] = &[
+    "orange",
+    "lemon",
+    "lime",
+    "grapefruit",
+    "avocado",
+    "mango",
+    "banana",
+    "pineapple",
+    "melon",
+    "watermelon",
+    "cantaloupe",
+    "kiwi",
+    "papaya",
+];
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_fruit_goes_into_the_blender_without_its_skin() {
+    // At 294edc0 an orange only halved was poured into the smoothie's
+    // blender with its peel, an avocado whole.
+    let mut bad = Vec::new();
+    for (r, j) in all_trees() {
+        let Some(tree) = j["tree"].as_array() else {
+            continue;
+        };
+        // Peeled or scooped from the skin anywhere in the tree.
+        let peeled: Vec<String> = objects(&j)
+            .iter()
+            .filter(|o| {
+                strs(&o["states"])
+                    .iter()
+                    .any(|s| s == "peeled" || s == "scooped")
+            })
+            .map(label)
+            .collect();
+        for u in tree {
+            let into_blender = u["outputs"].as_array().unwrap().iter().any(|o| {
+                let l = label(o);
+                (l.contains("blender") || l.contains("food processor"))
+                    && !strs(&o["ingredients"]).is_empty()
+            });
+            if !into_blender {
+                continue;
+            }
+            for o in u["inputs"].as_array().unwrap() {
+                let l = label(o);
+                // The recipe asks the peel itself (lime peel, orange zest).
+                let peel_asked = asked(&r).iter().any(|(a, s)| {
+                    *a == l && ["peel", "zest", "rind"].iter().any(|p| s.contains(p))
+                });
+                let st = strs(&o["states"]);
+                // A melon chopped is its flesh cut from the rind.
+                let melon = l.contains("melon") || l == "cantaloupe";
+                let off = st.iter().any(|s| melon && s == "chopped")
+                    || st.iter().any(|s| {
+                        [
+                            "peeled", "juice", "diced", "cubed", "mashed", "scooped", "pureed",
+                            "pulp",
+                        ]
+                        .contains(&s.as_str())
+                    });
+                if SKINNED.contains(&l.as_str()) && !off && !peeled.contains(&l) && !peel_asked {
+                    bad.push(format!("{}: {l} {st:?}", r.id));
+                }
+            }
+        }
+    }
+    assert!(
+        bad.is_empty(),
+        "{} fruits blended in their skin: {bad:#?}",
+        bad.len()
+    );
+}

@@ -7,7 +7,7 @@ use crate::approx::dishes::{self, Dish};
 use crate::approx::joining;
 use crate::approx::request::Request;
 use crate::approx::{CANDIDATES, THRESHOLD, TYPE_THRESHOLD};
-use crate::approx::{asked_state, cooked_state, donor_states};
+use crate::approx::{asked_state, cooked_state, donor_states, peel};
 use crate::model::lists::{SuccessRates, Utensils};
 use crate::model::object::{ObjId, ObjectSpec};
 use crate::model::problem::Problem;
@@ -869,6 +869,7 @@ impl<'a> Approximator<'a> {
         // The dish's base (flour, water) stays, named as kept.
         let (base, extras): (Vec<String>, Vec<String>) =
             extras.into_iter().partition(|f| category::base(f));
+        let nothing_before = self.units_from_nothing(&units);
         let try_drop = |drop: &FxHashSet<String>| -> Option<(Vec<UnitSpec>, ObjectSpec, Checked)> {
             let rw = Rewrite {
                 replace: FxHashMap::default(),
@@ -878,8 +879,7 @@ impl<'a> Approximator<'a> {
             let u = adapt::needed(&rw.units(&units), &g);
             // No unit left making food from nothing (a spoon stirring a
             // bowl of coffee once the instant coffee and water are gone).
-            let nothing = |v: &[UnitSpec]| self.units_from_nothing(v);
-            if !nothing(&u).is_subset(&nothing(&units)) {
+            if !self.units_from_nothing(&u).is_subset(&nothing_before) {
                 return None;
             }
             let c = self.check(&u, &g, &kitchen)?;
@@ -1284,6 +1284,23 @@ impl<'a> Approximator<'a> {
                     .iter()
                     .any(|&s| cooked(f.names.resolve(s)))
             };
+            // A fruit whose skin a cook throws away goes into a blend
+            // without it (the orange juiced, not halved with its peel).
+            let peel = peel::blends(units) && peel::skin_thrown_away(label);
+            let skin_on = |o: ObjId| {
+                peel && {
+                    let states: Vec<&str> = f
+                        .object(o)
+                        .states()
+                        .iter()
+                        .map(|&s| f.names.resolve(s))
+                        .collect();
+                    !peel::skin_off(&states)
+                        && !self
+                            .tree_for(o)
+                            .is_some_and(|t| peel::peeled_on_the_way(&t))
+                }
+            };
             objs.sort_by(|a, b| {
                 let mix = |o: ObjId| !f.object(o).ingredients().is_empty();
                 // Then the one whose own tree brings in fewest other foods.
@@ -1291,6 +1308,7 @@ impl<'a> Approximator<'a> {
                 mix(a.0)
                     .cmp(&mix(b.0))
                     .then(raw(a.0).cmp(&raw(b.0)))
+                    .then(skin_on(a.0).cmp(&skin_on(b.0)))
                     .then(whole(a.0).cmp(&whole(b.0)))
                     .then(b.1.total_cmp(&a.1))
                     .then(others(a.0).cmp(&others(b.0)))
@@ -1699,7 +1717,8 @@ impl<'a> Approximator<'a> {
     /// Whether the dish's food `food` may stand for `item` given the states
     /// the dish's units bring it to (`donor_states::fit`).
     fn donor_states_fit(&self, item: &Item, food: &str, units: &[UnitSpec]) -> bool {
-        if item.states.is_empty() {
+        // Only a state the FOON knows for the item can be missed.
+        if item.states.iter().all(|s| self.noise(&item.label, s)) {
             return true;
         }
         let mut donor: Vec<String> = Vec::new();

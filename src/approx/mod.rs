@@ -16,6 +16,7 @@ pub mod dishes;
 pub mod donor_states;
 pub mod engine;
 pub mod joining;
+pub mod peel;
 pub mod request;
 pub mod substitute;
 
