@@ -9,11 +9,15 @@
 //! ingredients stand where the objects they replace stood ([`engine`]).
 
 pub mod adapt;
+pub mod asked_state;
 pub mod category;
+pub mod cooked_state;
 pub mod dishes;
+pub mod donor_states;
 pub mod engine;
 pub mod heated;
 pub mod joining;
+pub mod peel;
 pub mod request;
 pub mod substitute;
 
