@@ -22,6 +22,17 @@ pub fn fit(
         .iter()
         .any(|d| preparation(d) && noise(d) && !asked.iter().any(|s| alike(d, s)));
     !(missed && foreign)
+        && !(asked.iter().any(|s| s.trim() == "ground")
+            && !noise("ground")
+            && donor.iter().any(|d| whole_food_work(d)))
+}
+
+/// A state only a whole food takes (peeled, grated, cut): never one of a
+/// powder, so never of an item asked ground where the FOON grinds it
+/// (cinnamon in ginger's place, peeled and grated like the root).
+fn whole_food_work(state: &str) -> bool {
+    let s = state.trim();
+    crate::approx::category::cut_state(s) || s.starts_with("peel") || s.starts_with("grat")
 }
 
 /// A state a cook's work gives a food (cut, peeled, grated, boiled...),
@@ -61,5 +72,14 @@ mod tests {
         assert!(fit(&v(&["whole raw"]), &v(&["boiled"]), noise, alike));
         // The dish's states are ones the item may take.
         assert!(fit(&v(&["beaten"]), &v(&["cracked"]), noise, alike));
+        // Asked ground where the FOON grinds it: no peel, grate or cut, even
+        // where the dish also gives it the ground state.
+        assert!(!fit(
+            &v(&["ground"]),
+            &v(&["peeled", "ground"]),
+            noise,
+            alike
+        ));
+        assert!(fit(&v(&["ground"]), &v(&["ground"]), noise, alike));
     }
 }
