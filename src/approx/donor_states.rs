@@ -21,10 +21,10 @@ pub fn fit(
     let foreign = donor
         .iter()
         .any(|d| preparation(d) && noise(d) && !asked.iter().any(|s| alike(d, s)));
-    !(missed && foreign)
-        && !(asked.iter().any(|s| s.trim() == "ground")
-            && !noise("ground")
-            && donor.iter().any(|d| whole_food_work(d)))
+    let powder_cut = asked.iter().any(|s| s.trim() == "ground")
+        && !noise("ground")
+        && donor.iter().any(|d| whole_food_work(d));
+    !(missed && foreign || powder_cut)
 }
 
 /// A state only a whole food takes (peeled, grated, cut): never one of a
