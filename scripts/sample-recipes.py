@@ -8,9 +8,12 @@ prints one path per line, grouped by dish type in sorted order.
 import argparse
 import pathlib
 import random
+import signal
 
 
 def main() -> None:
+    # A reader that stops early (`| head`) ends the script quietly.
+    signal.signal(signal.SIGPIPE, signal.SIG_DFL)
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--seed", type=int, required=True)
     parser.add_argument("--per-type", type=int, default=5)
