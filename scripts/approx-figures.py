@@ -63,8 +63,12 @@ def main():
             have = set()
             for l in g["ingredients"] + [g["label"]] + [u["ingredient"] for u in r["uncovered"]]:
                 have |= forms(l)
+            # An item read as another label (`cream` as `whipped cream`)
+            # is in the dish under that label.
+            read_as = [(forms(x["ingredient"]), forms(x["as"])) for x in r.get("read_as", [])]
             for i in asked.get(r["recipe"], []):
-                if not forms(i) & have:
+                under = [a for f, a in read_as if forms(i) & f]
+                if not forms(i) & have and not any(a & have for a in under):
                     named = any(forms(i) & forms(u) for u in r["unreached"])
                     lost.append((f'{r["recipe"]}: {i}', named))
         for s in r["splices"]:
