@@ -23,6 +23,7 @@ pub mod repair_noop;
 pub mod repair_prepare_first;
 pub mod repair_restate;
 pub mod repair_serve;
+pub mod repair_skin;
 pub mod repair_stale;
 pub mod repair_state;
 pub mod repair_transfer;

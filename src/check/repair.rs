@@ -42,7 +42,7 @@ use crate::check::transitions::Implausible;
 use crate::check::tree::{Context, Detail, Fault, FaultKind, TreeCheck, check, motion_of};
 use crate::check::{
     repair_added_twice, repair_blend, repair_blend_whole, repair_fill, repair_fused, repair_noop,
-    repair_prepare_first, repair_restate, repair_serve, repair_stale, repair_transfer,
+    repair_prepare_first, repair_restate, repair_serve, repair_skin, repair_stale, repair_transfer,
     repair_unfold_state,
 };
 use crate::format::unit_list::ListedUnit;
@@ -94,6 +94,9 @@ pub struct Repair {
     /// Objects rewritten by a fix of their states (before, after), in the
     /// order made: the goal so rewritten is still the goal.
     pub renamed: Vec<(ObjectSpec, ObjectSpec)>,
+    /// Fruits still blended in their skin, with why (the checker's rules
+    /// do not see them; the repair says so).
+    pub in_skin: Vec<repair_skin::InSkin>,
 }
 
 impl Repair {
@@ -230,14 +233,17 @@ pub fn repair(t: &TreeFile, rc: RepairContext) -> Repair {
     repair_blend_whole::blend_the_whole(&mut tree, &mut c, rc, &mut fixes, &mut renamed);
     repair_added_twice::add_once(&mut tree, &mut c, rc, &mut fixes);
     repair_prepare_first::prepare_first(&mut tree, &mut c, rc, &mut fixes);
+    repair_skin::peel_before_blend(&mut tree, &mut c, rc, &mut fixes);
     repair_restate::fold_restatements(&mut tree, &mut c, rc, &mut fixes);
     repair_fill::merge_fills(&mut tree, &mut c, rc, &mut fixes);
+    let in_skin = repair_skin::left_in_skin(&tree, rc);
     Repair {
         before,
         tree,
         check: c,
         fixes,
         renamed,
+        in_skin,
     }
 }
 

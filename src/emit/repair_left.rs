@@ -14,7 +14,7 @@ pub struct LeftJson {
     /// The fault.
     pub message: String,
     /// Why the repair left it.
-    pub why: &'static str,
+    pub why: String,
 }
 
 /// Why, in words.
@@ -36,10 +36,11 @@ pub fn why(u: Unmended) -> &'static str {
 /// The faults left, one a line, or nothing when none is.
 pub fn text(r: &Repair) -> String {
     let mut out = String::new();
-    if r.check.faults.is_empty() {
+    let n = r.check.faults.len() + r.in_skin.len();
+    if n == 0 {
         return out;
     }
-    out.push_str(&format!("left by the repair: {}\n", r.check.faults.len()));
+    out.push_str(&format!("left by the repair: {n}\n"));
     for f in &r.check.faults {
         out.push_str(&format!(
             "  unit {}: {}: {}\n",
@@ -48,21 +49,33 @@ pub fn text(r: &Repair) -> String {
             why(why_left(f))
         ));
     }
+    for s in &r.in_skin {
+        out.push_str(&format!(
+            "  unit {}: state: {}: {}\n",
+            s.unit + 1,
+            s.message,
+            s.why
+        ));
+    }
     out
 }
 
-/// The faults left, as JSON.
+/// The faults left, as JSON: the checker's, then the fruits left in their
+/// skin (kind `state`).
 pub fn json(r: &Repair) -> Vec<LeftJson> {
-    r.check
-        .faults
-        .iter()
-        .map(|f| LeftJson {
-            unit: f.unit,
-            kind: f.kind.name(),
-            message: f.message.clone(),
-            why: why(why_left(f)),
-        })
-        .collect()
+    let faults = r.check.faults.iter().map(|f| LeftJson {
+        unit: f.unit,
+        kind: f.kind.name(),
+        message: f.message.clone(),
+        why: why(why_left(f)).to_string(),
+    });
+    let skins = r.in_skin.iter().map(|s| LeftJson {
+        unit: s.unit,
+        kind: "state",
+        message: s.message.clone(),
+        why: s.why.clone(),
+    });
+    faults.chain(skins).collect()
 }
 
 /// A repair as JSON with the faults it left, after the other keys.

@@ -1,0 +1,174 @@
+//! A fruit is blended without its skin (issue 28, session 13): an avocado
+//! slit and put into the blender is prepared first through the FOON's own
+//! units (pulled apart, peeled, sliced), each named with its FOON line; an
+//! avocado the FOON does not know how to go on from (`half`), or a mango
+//! whose FOON preparation the tree's next step cannot follow, is left as
+//! written and listed among what the repair left, with why.
+
+mod common;
+
+use serde_json::Value;
+use std::path::PathBuf;
+use std::process::Command;
+
+fn trees() -> PathBuf {
+    common::shared_data()
+        .parent()
+        .expect("FOON_DATA has a parent")
+        .join("generated_trees")
+}
+
+/// The report (JSON) and the repaired tree of one shared candidate.
+fn repaired(name: &str) -> (Value, Vec<Value>) {
+    let g = trees();
+    let dir = tempfile::tempdir().unwrap();
+    let fixed = dir.path().join("fixed.json");
+    let o = Command::new(env!("CARGO_BIN_EXE_foon"))
+        .args(["check", "--tree"])
+        .arg(g.join(name))
+        .arg("--data")
+        .arg(common::shared_data())
+        .arg("--costs")
+        .arg(g.join("motion_cost.json"))
+        .arg("--transitions")
+        .arg(&g)
+        .args(["--repair", "--format", "json", "-o"])
+        .arg(&fixed)
+        .output()
+        .expect("the binary runs");
+    assert_ne!(
+        o.status.code(),
+        Some(2),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let v: Value = serde_json::from_slice(&o.stdout).unwrap();
+    let t: Value = serde_json::from_str(&std::fs::read_to_string(&fixed).unwrap()).unwrap();
+    (v, t.as_array().unwrap().clone())
+}
+
+fn states(o: &Value) -> Vec<String> {
+    o["states"]
+        .as_array()
+        .map(|a| a.iter().map(|s| s.as_str().unwrap().to_string()).collect())
+        .unwrap_or_default()
+}
+
+/// The fruit `label` as each unit puts it into the blender: (unit index,
+/// its states as the unit takes it).
+fn put_into_blender(units: &[Value], label: &str) -> Vec<(usize, Vec<String>)> {
+    units
+        .iter()
+        .enumerate()
+        .filter(|(_, u)| {
+            u["output_nodes"].as_array().unwrap().iter().any(|o| {
+                o["label"] == "blender"
+                    && o["ingredients"]
+                        .as_array()
+                        .is_some_and(|a| a.iter().any(|s| s == label))
+            })
+        })
+        .filter_map(|(k, u)| {
+            u["input_nodes"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .find(|o| o["label"] == label && o["container"] != "blender")
+                .map(|o| (k, states(o)))
+        })
+        .collect()
+}
+
+#[test]
+fn a_slit_avocado_is_pulled_apart_peeled_and_sliced_before_the_blender() {
+    let (v, units) = repaired("5/08f04b3cb4.json");
+    let into = put_into_blender(&units, "avocado");
+    assert_eq!(into.len(), 1, "{units:?}");
+    let (k, st) = &into[0];
+    for skin_on in ["slit", "halved", "whole", "unpeeled"] {
+        assert!(!st.iter().any(|s| s == skin_on), "in its skin: {st:?}");
+    }
+    let before: Vec<&str> = units[..*k]
+        .iter()
+        .map(|u| u["motion_node"].as_str().unwrap())
+        .collect();
+    assert!(before.contains(&"peel"), "{before:?}");
+    // The fix names each FOON unit by its line: the line is that motion's.
+    let foon = std::fs::read_to_string(common::shared_data().join("FOON.txt")).unwrap();
+    let foon: Vec<&str> = foon.lines().collect();
+    let fix = v["fixes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|f| f["fix"].as_str().unwrap())
+        .find(|f| f.contains("own preparation"))
+        .expect("the preparation is a fix");
+    let mut named = 0;
+    for motion in ["pull apart", "peel", "slice"] {
+        let at = fix
+            .find(&format!("{motion} ("))
+            .unwrap_or_else(|| panic!("{motion} named: {fix}"));
+        let rest = &fix[at..];
+        let line: usize = rest[rest.find("FOON.txt:").unwrap() + 9..]
+            .chars()
+            .take_while(char::is_ascii_digit)
+            .collect::<String>()
+            .parse()
+            .unwrap();
+        assert_eq!(foon[line - 1], format!("M\t{motion}"), "{fix}");
+        named += 1;
+    }
+    assert_eq!(named, 3);
+    assert!(
+        v["left"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .all(|l| l["kind"] != "state"),
+        "{}",
+        v["left"]
+    );
+}
+
+#[test]
+fn an_avocado_half_the_foon_does_not_know_is_left_and_said_so() {
+    let (v, units) = repaired("4/08f04b3cb4.json");
+    // Nothing invented: the half goes in as the tree wrote it.
+    let into = put_into_blender(&units, "avocado");
+    assert!(into.iter().any(|(_, st)| st == &["half"]), "{into:?}");
+    assert!(units.iter().all(|u| u["motion_node"] != "peel"));
+    let left: Vec<&Value> = v["left"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|l| l["kind"] == "state")
+        .collect();
+    assert_eq!(left.len(), 1, "{}", v["left"]);
+    let msg = left[0]["message"].as_str().unwrap();
+    assert!(msg.contains("avocado (half)"), "{msg}");
+    assert!(
+        left[0]["why"].as_str().unwrap().contains("no way"),
+        "{}",
+        left[0]
+    );
+}
+
+#[test]
+fn a_mango_half_whose_foon_way_the_tree_cannot_take_is_left_with_the_fault_it_would_bring() {
+    let (v, units) = repaired("4/00a9331933.json");
+    assert!(units.iter().all(|u| u["motion_node"] != "cut off skin"));
+    let left: Vec<&Value> = v["left"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|l| l["kind"] == "state")
+        .collect();
+    assert_eq!(left.len(), 1, "{}", v["left"]);
+    let why = left[0]["why"].as_str().unwrap();
+    assert!(
+        why.contains("cut off skin") && why.contains("FOON.txt:"),
+        "{why}"
+    );
+    // The checker's rules are not loosened: the repaired tree still passes.
+    assert_eq!(v["repaired"]["faults"].as_array().unwrap().len(), 0);
+}
