@@ -194,6 +194,53 @@ pub fn bypass_empty(units: Vec<UnitSpec>, food: impl Fn(&ObjectSpec) -> bool) ->
     out
 }
 
+/// Units of a tool that acts on one food (a grind, a grate) left with no
+/// such food: every food it takes in is a mixture (the pepper mill and its
+/// pepper dropped, the grind over the served soup still marking it
+/// cooked). Each is taken out, the objects it put out being, after it, the
+/// ones it took in; the goal too, when the unit made it.
+pub fn bypass_idle_tools(
+    units: Vec<UnitSpec>,
+    goal: &ObjectSpec,
+    food: impl Fn(&ObjectSpec) -> bool,
+) -> (Vec<UnitSpec>, ObjectSpec) {
+    let mut out: Vec<UnitSpec> = Vec::with_capacity(units.len());
+    let mut map: Vec<(ObjectSpec, ObjectSpec)> = Vec::new();
+    let mut goal = goal.clone();
+    for mut u in units {
+        for o in u.inputs.iter_mut() {
+            if let Some((_, to)) = map.iter().rev().find(|(from, _)| same(from, o)) {
+                *o = to.clone();
+            }
+        }
+        let one_food_tool = matches!(u.motion.trim_end_matches('*'), "grind" | "grate");
+        let foods: Vec<&ObjectSpec> = u.inputs.iter().filter(|o| food(o)).collect();
+        let idle =
+            one_food_tool && !foods.is_empty() && foods.iter().all(|o| !o.ingredients.is_empty());
+        if idle {
+            let pairs: Option<Vec<(ObjectSpec, ObjectSpec)>> = u
+                .outputs
+                .iter()
+                .map(|o| {
+                    u.inputs
+                        .iter()
+                        .find(|i| i.label == o.label)
+                        .map(|i| (o.clone(), i.clone()))
+                })
+                .collect();
+            if let Some(pairs) = pairs {
+                if let Some((_, to)) = pairs.iter().find(|(from, _)| same(from, &goal)) {
+                    goal = to.clone();
+                }
+                map.extend(pairs);
+                continue;
+            }
+        }
+        out.push(u);
+    }
+    (out, goal)
+}
+
 /// An object with no state, ingredient or container: a tool.
 pub fn is_bare(o: &ObjectSpec) -> bool {
     o.states.is_empty() && o.ingredients.is_empty() && o.container.is_none()

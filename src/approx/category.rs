@@ -229,6 +229,30 @@ pub fn of_kind(dish: &str, dish_type: &str) -> bool {
     of(dish).is_some_and(hit)
 }
 
+/// The kind a dish's name says it is when that is a kind of the type other
+/// than the type itself, with kinds of its own filed under it: the
+/// chocolate chip cookie is a cookie (a kind of cake in WordNet, as the
+/// pancake is), where an apple cake is a cake and a brownie goes by its
+/// own name. A cook asking for a cake does not take a cookie.
+pub fn other_kind(dish: &str, dish_type: &str) -> Option<&'static str> {
+    let t = of(dish_type)?;
+    let head = dish.split_whitespace().last()?;
+    let h = of(head)?;
+    let has_kinds = kind_names().contains(h.name.as_str());
+    (h.name != t.name && h.kinds.contains(&t.name) && has_kinds).then_some(h.name.as_str())
+}
+
+/// Every name some entry of the table is filed under.
+fn kind_names() -> &'static rustc_hash::FxHashSet<&'static str> {
+    static K: OnceLock<rustc_hash::FxHashSet<&'static str>> = OnceLock::new();
+    K.get_or_init(|| {
+        table()
+            .values()
+            .flat_map(|e| e.kinds.iter().map(String::as_str))
+            .collect()
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -252,5 +276,17 @@ mod tests {
         assert!(of_kind("dalgona coffee", "drinks"));
         assert!(!of_kind("potato salad", "omelette"));
         assert!(!of_kind("apple cake", "soup"));
+    }
+
+    #[test]
+    fn a_cookie_is_another_kind_of_cake_and_a_brownie_is_not() {
+        assert_eq!(other_kind("chocolate chip cookie", "cake"), Some("cookie"));
+        assert_eq!(
+            other_kind("cranberry-walnut pancake", "cake"),
+            Some("pancake")
+        );
+        assert_eq!(other_kind("apple cake", "cake"), None);
+        assert_eq!(other_kind("brownie", "cake"), None);
+        assert_eq!(other_kind("potato soup", "soup"), None);
     }
 }

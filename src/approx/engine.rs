@@ -645,9 +645,19 @@ impl<'a> Approximator<'a> {
                     - 0.25 * a.late.len() as f64
                     - a.from_nothing.len() as f64;
         }
+        // A dish of another kind of the type (a cookie for a cake) comes
+        // after every dish of the kind asked, whatever its score.
+        let other_kind = |a: &Approximation| {
+            request
+                .dish_type
+                .as_deref()
+                .and_then(|t| category::other_kind(&a.dish.label, t))
+                .is_some()
+        };
         candidates.sort_by(|a, b| {
-            b.score
-                .total_cmp(&a.score)
+            other_kind(a)
+                .cmp(&other_kind(b))
+                .then(b.score.total_cmp(&a.score))
                 .then(b.state_coverage.total_cmp(&a.state_coverage))
                 .then(a.units().cmp(&b.units()))
         });
@@ -984,6 +994,17 @@ impl<'a> Approximator<'a> {
             && let Some(c) = self.check(&bypassed, &goal, &kitchen)
         {
             units = bypassed;
+            checked = c;
+        }
+        // A grind or grate left grinding nothing goes, the dish going on as
+        // it was before it.
+        let (idle_gone, idle_goal) =
+            adapt::bypass_idle_tools(units.clone(), &goal, |o| self.is_food(o));
+        if idle_gone.len() < units.len()
+            && let Some(c) = self.check(&idle_gone, &idle_goal, &kitchen)
+        {
+            units = idle_gone;
+            goal = idle_goal;
             checked = c;
         }
         // A requested ingredient whose units went with the dropped foods

@@ -1,0 +1,92 @@
+//! Issue 23, session 13: soups a cook would accept and cakes that are
+//! cakes. Read from the printed trees (as `--format json` gives them) with
+//! the test's own walks and word lists, written apart from the library's.
+
+mod common;
+
+use foon::{ApproxRequest, Dataset, Inputs};
+use serde_json::Value;
+
+/// The best answer's JSON (with its tree) for every shared recipe.
+fn all_trees() -> Vec<(ApproxRequest, Value)> {
+    let dir = common::shared_data();
+    let inputs = Inputs::dir(&dir);
+    let data = Dataset::load(&inputs).unwrap();
+    let sim = foon::load_similarity(None).unwrap();
+    let approx = data.approximator(&inputs, &sim).unwrap();
+    foon::read_recipes(&dir.parent().unwrap().join("recipes"))
+        .unwrap()
+        .into_iter()
+        .map(|r| {
+            let j = foon::answer_json(&approx.approximate(&r), true, 0.0);
+            (r, j)
+        })
+        .collect()
+}
+
+fn units(j: &Value) -> Vec<Value> {
+    j["tree"].as_array().cloned().unwrap_or_default()
+}
+
+fn list(v: &Value) -> Vec<Value> {
+    v.as_array().cloned().unwrap_or_default()
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_grind_or_grate_has_a_food_to_grind() {
+    // At 84d3d8f nine soups ended with a grind over the served bowl whose
+    // pepper mill and pepper were dropped: grinding nothing marked the
+    // soup cooked. A grind or grate takes one plain food.
+    let mut bad = Vec::new();
+    for (r, j) in all_trees() {
+        for (i, u) in units(&j).iter().enumerate() {
+            let motion = u["motion"].as_str().unwrap_or("");
+            if !["grind", "grate"].contains(&motion.trim_end_matches('*')) {
+                continue;
+            }
+            // A plain food: no ingredients of its own, and in something or
+            // in some state other than empty (a peeled ginger in the hand;
+            // a grater or ladle has neither).
+            let plain_food = list(&u["inputs"]).iter().any(|o| {
+                let states = list(&o["states"]);
+                list(&o["ingredients"]).is_empty()
+                    && (!o["container"].is_null()
+                        || states.iter().any(|s| s.as_str() != Some("empty")))
+            });
+            if !plain_food {
+                bad.push(format!(
+                    "{} unit {}: {motion} with nothing to grind",
+                    r.id,
+                    i + 1
+                ));
+            }
+        }
+    }
+    assert!(bad.is_empty(), "{} idle grinds: {bad:#?}", bad.len());
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_cake_recipe_gets_a_cake_not_a_cookie_or_pancake() {
+    // At 84d3d8f two mug cakes got the FOON's chocolate chip cookie; the
+    // judges count a cookie as another kind of dish (a brownie, a sheet
+    // cake, counts as a cake).
+    let other_kinds = ["cookie", "cookies", "pancake", "pancakes", "biscuit"];
+    let mut bad = Vec::new();
+    for (r, j) in all_trees() {
+        if r.dish_type.as_deref() != Some("cake") {
+            continue;
+        }
+        let dish = j["dish"].as_str().unwrap_or("");
+        let head = dish.split_whitespace().last().unwrap_or("");
+        if other_kinds.contains(&head) {
+            bad.push(format!("{}: {dish}", r.id));
+        }
+    }
+    assert!(
+        bad.is_empty(),
+        "{} cakes of another kind: {bad:#?}",
+        bad.len()
+    );
+}
