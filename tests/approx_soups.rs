@@ -90,3 +90,54 @@ fn a_cake_recipe_gets_a_cake_not_a_cookie_or_pancake() {
         bad.len()
     );
 }
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn no_noodle_meat_seafood_egg_or_whipped_cream_is_blended() {
+    // At 84d3d8f the tomato-soup donor's blender took the recipe's
+    // noodles, seafood and raw ribs: a cook purées the vegetables and adds
+    // these to the pot after.
+    let bites = [
+        "noodle",
+        "spaghetti",
+        "pasta",
+        "rib",
+        "fish",
+        "shrimp",
+        "prawn",
+        "clam",
+        "crab",
+        "crabmeat",
+        "squid",
+        "mussel",
+        "lobster",
+        "snapper",
+        "chicken",
+        "beef",
+        "pork",
+        "egg",
+        "whipped cream",
+    ];
+    let is_bite = |x: &str| {
+        bites
+            .iter()
+            .any(|b| x == *b || x.ends_with(&format!(" {b}")) || x == format!("{b}s"))
+    };
+    let mut bad = Vec::new();
+    for (r, j) in all_trees() {
+        for (i, u) in units(&j).iter().enumerate() {
+            if !["blend", "puree"].contains(&u["motion"].as_str().unwrap_or("")) {
+                continue;
+            }
+            for o in list(&u["inputs"]) {
+                for x in list(&o["ingredients"]) {
+                    let x = x.as_str().unwrap_or("");
+                    if is_bite(x) {
+                        bad.push(format!("{} unit {}: {x} blended", r.id, i + 1));
+                    }
+                }
+            }
+        }
+    }
+    assert!(bad.is_empty(), "{} foods blended: {bad:#?}", bad.len());
+}

@@ -153,6 +153,20 @@ pub fn needs_cooking(label: &str) -> bool {
     })
 }
 
+/// Whether a food is one a cook never purées with a soup's vegetables: a
+/// piece to bite (meat, poultry, fish, seafood, egg, noodles, pasta) or
+/// whipped cream, whose point is its air. Such a food joins the pot after
+/// the blender, not the blender jar.
+pub fn kept_out_of_the_blender(label: &str) -> bool {
+    label.starts_with("whipped ")
+        || of(label).is_some_and(|e| {
+            matches!(
+                e.category.as_str(),
+                "meat" | "poultry" | "seafood" | "fish" | "egg" | "noodle" | "pasta"
+            )
+        })
+}
+
 /// Whether a requested state is a cut a knife makes (`chopped`, `seeded`,
 /// `diced`): said of produce, never of a ground seasoning.
 pub fn cut_state(state: &str) -> bool {
@@ -288,5 +302,16 @@ mod tests {
         assert_eq!(other_kind("apple cake", "cake"), None);
         assert_eq!(other_kind("brownie", "cake"), None);
         assert_eq!(other_kind("potato soup", "soup"), None);
+    }
+
+    #[test]
+    fn noodles_seafood_and_whipped_cream_stay_out_of_the_blender() {
+        assert!(kept_out_of_the_blender("noodle"));
+        assert!(kept_out_of_the_blender("clam"));
+        assert!(kept_out_of_the_blender("rib"));
+        assert!(kept_out_of_the_blender("whipped cream"));
+        assert!(!kept_out_of_the_blender("leek"));
+        assert!(!kept_out_of_the_blender("cream"));
+        assert!(!kept_out_of_the_blender("broth"));
     }
 }

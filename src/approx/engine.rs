@@ -1660,21 +1660,39 @@ impl<'a> Approximator<'a> {
         raw: bool,
         out: &mut Vec<(usize, String)>,
     ) {
+        let unblended = category::kept_out_of_the_blender(&item.label);
+        let blends = |u: &UnitSpec| matches!(u.motion.trim_end_matches('*'), "blend" | "puree");
         for &(_, _, a) in anchors {
+            // A noodle, a piece of meat or fish, whipped cream: never where
+            // the mixture is later blended, but at the first transfer after
+            // the blend (the purée poured into the pot), session 13.
+            let blended_later = |k: usize| heated::later(units, k, a, blends);
+            let holds = |o: &ObjectSpec| o.ingredients.contains(a) && o.ingredients.len() >= 2;
+            let after_blend = |k: usize| {
+                units[..k]
+                    .iter()
+                    .any(|u| blends(u) && u.outputs.iter().any(holds))
+            };
             // The unit that combines it with something: an output holding it
             // and another food, that no input held already as fully.
             // At a unit that puts one thing into another (`joining`).
             let at = units.iter().enumerate().position(|(k, u)| {
+                let combines = u.outputs.iter().any(|o| {
+                    holds(o)
+                        && u.inputs.iter().all(|i| {
+                            !(i.ingredients.contains(a)
+                                && i.ingredients.len() >= o.ingredients.len())
+                        })
+                });
+                let place = if unblended {
+                    (combines && !blended_later(k))
+                        || (u.outputs.iter().any(holds) && after_blend(k) && !blended_later(k))
+                } else {
+                    combines
+                };
                 // The walk to the heat last: it is the dearest test.
                 joining::may_join(&u.motion, &item.label)
-                    && u.outputs.iter().any(|o| {
-                        o.ingredients.contains(a)
-                            && o.ingredients.len() >= 2
-                            && u.inputs.iter().all(|i| {
-                                !(i.ingredients.contains(a)
-                                    && i.ingredients.len() >= o.ingredients.len())
-                            })
-                    })
+                    && place
                     && (!raw || heated_after(units, k, a))
             });
             // Never where a strainer later pours the water off: the
