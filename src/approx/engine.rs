@@ -645,9 +645,19 @@ impl<'a> Approximator<'a> {
                     - 0.25 * a.late.len() as f64
                     - a.from_nothing.len() as f64;
         }
+        // A dish of another kind of the type (a cookie for a cake) comes
+        // after every dish of the kind asked, whatever its score.
+        let other_kind = |a: &Approximation| {
+            request
+                .dish_type
+                .as_deref()
+                .and_then(|t| category::other_kind(&a.dish.label, t))
+                .is_some()
+        };
         candidates.sort_by(|a, b| {
-            b.score
-                .total_cmp(&a.score)
+            other_kind(a)
+                .cmp(&other_kind(b))
+                .then(b.score.total_cmp(&a.score))
                 .then(b.state_coverage.total_cmp(&a.state_coverage))
                 .then(a.units().cmp(&b.units()))
         });
@@ -984,6 +994,17 @@ impl<'a> Approximator<'a> {
             && let Some(c) = self.check(&bypassed, &goal, &kitchen)
         {
             units = bypassed;
+            checked = c;
+        }
+        // A grind or grate left grinding nothing goes, the dish going on as
+        // it was before it.
+        let (idle_gone, idle_goal) =
+            adapt::bypass_idle_tools(units.clone(), &goal, |o| self.is_food(o));
+        if idle_gone.len() < units.len()
+            && let Some(c) = self.check(&idle_gone, &idle_goal, &kitchen)
+        {
+            units = idle_gone;
+            goal = idle_goal;
             checked = c;
         }
         // A requested ingredient whose units went with the dropped foods
@@ -1639,21 +1660,39 @@ impl<'a> Approximator<'a> {
         raw: bool,
         out: &mut Vec<(usize, String)>,
     ) {
+        let unblended = category::kept_out_of_the_blender(&item.label);
+        let blends = |u: &UnitSpec| matches!(u.motion.trim_end_matches('*'), "blend" | "puree");
         for &(_, _, a) in anchors {
+            // A noodle, a piece of meat or fish, whipped cream: never where
+            // the mixture is later blended, but at the first transfer after
+            // the blend (the purée poured into the pot), session 13.
+            let blended_later = |k: usize| heated::later(units, k, a, blends);
+            let holds = |o: &ObjectSpec| o.ingredients.contains(a) && o.ingredients.len() >= 2;
+            let after_blend = |k: usize| {
+                units[..k]
+                    .iter()
+                    .any(|u| blends(u) && u.outputs.iter().any(holds))
+            };
             // The unit that combines it with something: an output holding it
             // and another food, that no input held already as fully.
             // At a unit that puts one thing into another (`joining`).
             let at = units.iter().enumerate().position(|(k, u)| {
+                let combines = u.outputs.iter().any(|o| {
+                    holds(o)
+                        && u.inputs.iter().all(|i| {
+                            !(i.ingredients.contains(a)
+                                && i.ingredients.len() >= o.ingredients.len())
+                        })
+                });
+                let place = if unblended {
+                    (combines && !blended_later(k))
+                        || (u.outputs.iter().any(holds) && after_blend(k) && !blended_later(k))
+                } else {
+                    combines
+                };
                 // The walk to the heat last: it is the dearest test.
                 joining::may_join(&u.motion, &item.label)
-                    && u.outputs.iter().any(|o| {
-                        o.ingredients.contains(a)
-                            && o.ingredients.len() >= 2
-                            && u.inputs.iter().all(|i| {
-                                !(i.ingredients.contains(a)
-                                    && i.ingredients.len() >= o.ingredients.len())
-                            })
-                    })
+                    && place
                     && (!raw || heated_after(units, k, a))
             });
             // Never where a strainer later pours the water off: the
