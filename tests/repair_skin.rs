@@ -172,3 +172,33 @@ fn a_mango_half_whose_foon_way_the_tree_cannot_take_is_left_with_the_fault_it_wo
     // The checker's rules are not loosened: the repaired tree still passes.
     assert_eq!(v["repaired"]["faults"].as_array().unwrap().len(), 0);
 }
+
+/// Judged harmful at seed 2836 (case 05, `2/08f04b3cb4`): the tree takes the
+/// stone out of the slit avocado (`remove`) and then moves it into the
+/// blender; the FOON's pull apart, peel and slice were inserted before the
+/// move, so after the stone's removal, from an avocado still closed. The
+/// tree's own work on the fruit comes first: no FOON step is inserted after
+/// it, and the fruit is listed as left, with why.
+#[test]
+fn no_step_that_opens_the_fruit_comes_after_the_trees_own_work_on_it() {
+    let (v, units) = repaired("2/08f04b3cb4.json");
+    let motions: Vec<&str> = units
+        .iter()
+        .map(|u| u["motion_node"].as_str().unwrap())
+        .collect();
+    let remove = motions.iter().position(|&m| m == "remove");
+    let opened = motions.iter().position(|&m| m == "pull apart");
+    if let (Some(r), Some(p)) = (remove, opened) {
+        assert!(
+            p < r,
+            "the stone is taken out before the fruit is opened: {motions:?}"
+        );
+    }
+    assert!(
+        v["left"]
+            .as_array()
+            .is_some_and(|l| l.iter().any(|x| x["kind"] == "state")),
+        "{}",
+        v["left"]
+    );
+}

@@ -9,7 +9,7 @@
 
 use crate::check::describe::brief as describe;
 use crate::check::repair::{Fix, RepairContext, insert_unit};
-use crate::check::spelling::phrase_key;
+use crate::check::spelling::{object_key, phrase_key};
 use crate::check::tree::{FaultKind, TreeCheck, check, is_tool, motion_of};
 use crate::format::unit_list::ListedUnit;
 use crate::load::TreeFile;
@@ -289,6 +289,9 @@ pub fn left_in_skin(t: &TreeFile, rc: RepairContext) -> Vec<InSkin> {
                 continue;
             }
             let why = match way_out_of_the_skin(f, &l, &from) {
+                Some(_) if worked_on_in_place(t, m, x) => {
+                    "the tree works on it before the move without changing its state (its stone taken out), and the FOON's steps, which open it, would have to come before that work: the repair does not reorder the tree's own steps".to_string()
+                }
                 Some(way) => {
                     let (next, _, _, lines) = prepared(t, m, xi, &way, f);
                     let now = check(t, rc.cx);
@@ -329,6 +332,24 @@ pub fn left_in_skin(t: &TreeFile, rc: RepairContext) -> Vec<InSkin> {
         }
     }
     out
+}
+
+/// Whether the tree's own unit that gave `x` to the move `m` took it in the
+/// same states (a `remove` of the avocado's stone): the FOON's steps,
+/// inserted before the move, would come after that work, which needs the
+/// fruit opened first (the stone taken out of a closed avocado).
+fn worked_on_in_place(t: &TreeFile, m: usize, x: &ObjectSpec) -> bool {
+    let key = object_key(x);
+    t.units[..m]
+        .iter()
+        .rev()
+        .find(|u| u.output_nodes.iter().any(|o| object_key(o) == key))
+        .is_some_and(|u| {
+            u.input_nodes.iter().any(|i| {
+                phrase_key(&i.label) == phrase_key(&x.label)
+                    && state_set(&i.states) == state_set(&x.states)
+            })
+        })
 }
 
 /// The tree `t` with the FOON's steps `way` inserted before unit `m`, which
@@ -403,6 +424,9 @@ pub fn peel_before_blend(
             let Some(way) = way_out_of_the_skin(f, &l, &from) else {
                 continue;
             };
+            if worked_on_in_place(t, m, &x) {
+                continue;
+            }
             if tries >= MAX_TRIES {
                 return;
             }
