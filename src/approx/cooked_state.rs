@@ -13,9 +13,10 @@ pub fn served_cold(label: &str, states: &[String], units: &[UnitSpec]) -> bool {
     let meat = category::of(label)
         .is_some_and(|e| matches!(e.category.as_str(), "meat" | "poultry" | "seafood" | "fish"));
     meat && !states.iter().any(|s| asked_cooked(s))
-        && !units
-            .iter()
-            .any(|u| heats(&u.motion) && u.inputs.iter().any(|o| !o.ingredients.is_empty()))
+        && !units.iter().any(|u| {
+            crate::approx::heated::heats(&u.motion)
+                && u.inputs.iter().any(|o| !o.ingredients.is_empty())
+        })
 }
 
 fn asked_cooked(state: &str) -> bool {
@@ -25,31 +26,6 @@ fn asked_cooked(state: &str) -> bool {
     ]
     .iter()
     .any(|c| s.starts_with(c))
-}
-
-/// A motion that heats what it takes in.
-fn heats(motion: &str) -> bool {
-    let m = motion.trim_end_matches('*').trim();
-    m == "turn on"
-        || [
-            "cook",
-            "fry",
-            "boil",
-            "simmer",
-            "bake",
-            "heat",
-            "toast",
-            "broil",
-            "roast",
-            "grill",
-            "steam",
-            "saute",
-            "stir and fry",
-            "press and cook",
-            "microwave",
-        ]
-        .iter()
-        .any(|h| m.starts_with(h))
 }
 
 #[cfg(test)]

@@ -1956,31 +1956,7 @@ fn last_transfer(
 /// bakes, or turns on the stove or cooker under it) takes in a mixture
 /// holding `anchor`.
 fn heated_after(units: &[UnitSpec], at: usize, anchor: &str) -> bool {
-    heated::after(units, at, anchor, heats)
-}
-
-/// A motion that heats what it acts on.
-fn heats(motion: &str) -> bool {
-    let m = motion.trim_end_matches('*').trim();
-    m == "turn on"
-        || [
-            "cook",
-            "fry",
-            "boil",
-            "simmer",
-            "bake",
-            "heat",
-            "toast",
-            "broil",
-            "roast",
-            "grill",
-            "steam",
-            "press and cook",
-            "stir and fry",
-            "saute",
-        ]
-        .iter()
-        .any(|h| m.starts_with(h))
+    heated::after(units, at, anchor, heated::heats)
 }
 
 /// A requested state saying the food comes cooked (`cooked`, `fried`,

@@ -94,6 +94,32 @@ pub fn cooked_with_the_dish(label: &str) -> bool {
         && category::of(label).is_some_and(|e| e.category != "cheese")
 }
 
+/// A motion that heats what it takes in (a cook, fry, boil, bake...,
+/// or turning on the stove under it).
+pub fn heats(motion: &str) -> bool {
+    let m = motion.trim_end_matches('*').trim();
+    m == "turn on"
+        || [
+            "cook",
+            "fry",
+            "boil",
+            "simmer",
+            "bake",
+            "heat",
+            "toast",
+            "broil",
+            "roast",
+            "grill",
+            "steam",
+            "saute",
+            "stir and fry",
+            "press and cook",
+            "microwave",
+        ]
+        .iter()
+        .any(|h| m.starts_with(h))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
