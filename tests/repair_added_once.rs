@@ -6,38 +6,10 @@
 
 mod common;
 
-use std::process::Command;
-
 #[test]
 fn the_banana_the_blender_came_with_is_the_one_the_drop_puts_in() {
-    let g = common::shared_data()
-        .parent()
-        .expect("FOON_DATA has a parent")
-        .join("generated_trees");
-    let dir = tempfile::tempdir().unwrap();
-    let fixed = dir.path().join("fixed.json");
-    let o = Command::new(env!("CARGO_BIN_EXE_foon"))
-        .args(["check", "--tree"])
-        .arg(g.join("1/117a4f45f2.json"))
-        .arg("--data")
-        .arg(common::shared_data())
-        .arg("--costs")
-        .arg(g.join("motion_cost.json"))
-        .arg("--transitions")
-        .arg(&g)
-        .args(["--repair", "--format", "json", "-o"])
-        .arg(&fixed)
-        .output()
-        .expect("the binary runs");
-    assert_ne!(
-        o.status.code(),
-        Some(2),
-        "{}",
-        String::from_utf8_lossy(&o.stderr)
-    );
-    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
-    let t: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(&fixed).unwrap()).unwrap();
+    let (v, t) =
+        common::repaired_with_lab_lists(&common::generated_trees().join("1/117a4f45f2.json"));
     let units = t.as_array().unwrap();
     let holds_banana = |o: &serde_json::Value| {
         o["label"] == "blender"

@@ -8,42 +8,10 @@
 mod common;
 
 use serde_json::Value;
-use std::path::PathBuf;
-use std::process::Command;
-
-fn trees() -> PathBuf {
-    common::shared_data()
-        .parent()
-        .expect("FOON_DATA has a parent")
-        .join("generated_trees")
-}
 
 /// The report (JSON) and the repaired tree of one shared candidate.
 fn repaired(name: &str) -> (Value, Vec<Value>) {
-    let g = trees();
-    let dir = tempfile::tempdir().unwrap();
-    let fixed = dir.path().join("fixed.json");
-    let o = Command::new(env!("CARGO_BIN_EXE_foon"))
-        .args(["check", "--tree"])
-        .arg(g.join(name))
-        .arg("--data")
-        .arg(common::shared_data())
-        .arg("--costs")
-        .arg(g.join("motion_cost.json"))
-        .arg("--transitions")
-        .arg(&g)
-        .args(["--repair", "--format", "json", "-o"])
-        .arg(&fixed)
-        .output()
-        .expect("the binary runs");
-    assert_ne!(
-        o.status.code(),
-        Some(2),
-        "{}",
-        String::from_utf8_lossy(&o.stderr)
-    );
-    let v: Value = serde_json::from_slice(&o.stdout).unwrap();
-    let t: Value = serde_json::from_str(&std::fs::read_to_string(&fixed).unwrap()).unwrap();
+    let (v, t) = common::repaired_with_lab_lists(&common::generated_trees().join(name));
     (v, t.as_array().unwrap().clone())
 }
 

@@ -7,44 +7,10 @@
 
 mod common;
 
-use std::path::PathBuf;
-use std::process::Command;
-
-fn generated() -> PathBuf {
-    common::shared_data()
-        .parent()
-        .expect("FOON_DATA has a parent")
-        .join("generated_trees")
-}
-
 /// The shared candidate `name` repaired with the lab's lists: the answer
 /// and the repaired tree.
 fn repaired(name: &str) -> (serde_json::Value, serde_json::Value) {
-    let dir = tempfile::tempdir().unwrap();
-    let fixed = dir.path().join("fixed.json");
-    let g = generated();
-    let o = Command::new(env!("CARGO_BIN_EXE_foon"))
-        .args(["check", "--tree"])
-        .arg(g.join(name))
-        .arg("--data")
-        .arg(common::shared_data())
-        .arg("--costs")
-        .arg(g.join("motion_cost.json"))
-        .arg("--transitions")
-        .arg(&g)
-        .args(["--repair", "--format", "json", "-o"])
-        .arg(&fixed)
-        .output()
-        .expect("the binary runs");
-    assert_ne!(
-        o.status.code(),
-        Some(2),
-        "{}",
-        String::from_utf8_lossy(&o.stderr)
-    );
-    let v = serde_json::from_slice(&o.stdout).unwrap();
-    let t = serde_json::from_str(&std::fs::read_to_string(&fixed).unwrap()).unwrap();
-    (v, t)
+    common::repaired_with_lab_lists(&common::generated_trees().join(name))
 }
 
 fn strings(v: &serde_json::Value) -> Vec<String> {

@@ -23,3 +23,44 @@ pub fn shared_data() -> PathBuf {
 pub fn shared_dataset() -> foon::Dataset {
     foon::Dataset::load(&foon::Inputs::dir(shared_data())).expect("the shared data loads")
 }
+
+/// The candidate trees a language model wrote, with the lab's lists
+/// (`generated_trees`, beside the shared data).
+pub fn generated_trees() -> PathBuf {
+    shared_data()
+        .parent()
+        .expect("FOON_DATA has a parent")
+        .join("generated_trees")
+}
+
+/// `foon check --tree TREE --repair --format json` against the shared data
+/// and the lab's lists (`--costs motion_cost.json --transitions
+/// generated_trees`): the report and the repaired tree. A usage or input
+/// error (exit status 2) fails the test.
+pub fn repaired_with_lab_lists(tree: &std::path::Path) -> (serde_json::Value, serde_json::Value) {
+    let g = generated_trees();
+    let dir = tempfile::tempdir().unwrap();
+    let fixed = dir.path().join("fixed.json");
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_foon"))
+        .args(["check", "--tree"])
+        .arg(tree)
+        .arg("--data")
+        .arg(shared_data())
+        .arg("--costs")
+        .arg(g.join("motion_cost.json"))
+        .arg("--transitions")
+        .arg(&g)
+        .args(["--repair", "--format", "json", "-o"])
+        .arg(&fixed)
+        .output()
+        .expect("the binary runs");
+    assert_ne!(
+        o.status.code(),
+        Some(2),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let v = serde_json::from_slice(&o.stdout).unwrap();
+    let t = serde_json::from_str(&std::fs::read_to_string(&fixed).unwrap()).unwrap();
+    (v, t)
+}
