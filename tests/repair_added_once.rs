@@ -7,6 +7,7 @@
 mod common;
 
 #[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
 fn the_banana_the_blender_came_with_is_the_one_the_drop_puts_in() {
     let (v, t) =
         common::repaired_with_lab_lists(&common::generated_trees().join("1/117a4f45f2.json"));

@@ -6,6 +6,7 @@
 mod common;
 
 #[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
 fn the_apple_is_sliced_on_the_board_before_it_goes_into_the_blender() {
     let (v, t) =
         common::repaired_with_lab_lists(&common::generated_trees().join("3/0de6cbc2be.json"));

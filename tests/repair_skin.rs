@@ -48,6 +48,7 @@ fn put_into_blender(units: &[Value], label: &str) -> Vec<(usize, Vec<String>)> {
 }
 
 #[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
 fn a_slit_avocado_is_pulled_apart_peeled_and_sliced_before_the_blender() {
     let (v, units) = repaired("5/08f04b3cb4.json");
     let into = put_into_blender(&units, "avocado");
@@ -99,6 +100,7 @@ fn a_slit_avocado_is_pulled_apart_peeled_and_sliced_before_the_blender() {
 }
 
 #[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
 fn an_avocado_half_the_foon_does_not_know_is_left_and_said_so() {
     let (v, units) = repaired("4/08f04b3cb4.json");
     // Nothing invented: the half goes in as the tree wrote it.
@@ -122,6 +124,7 @@ fn an_avocado_half_the_foon_does_not_know_is_left_and_said_so() {
 }
 
 #[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
 fn a_mango_half_whose_foon_way_the_tree_cannot_take_is_left_with_the_fault_it_would_bring() {
     let (v, units) = repaired("4/00a9331933.json");
     assert!(units.iter().all(|u| u["motion_node"] != "cut off skin"));
@@ -148,6 +151,7 @@ fn a_mango_half_whose_foon_way_the_tree_cannot_take_is_left_with_the_fault_it_wo
 /// tree's own work on the fruit comes first: no FOON step is inserted after
 /// it, and the fruit is listed as left, with why.
 #[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
 fn no_step_that_opens_the_fruit_comes_after_the_trees_own_work_on_it() {
     let (v, units) = repaired("2/08f04b3cb4.json");
     let motions: Vec<&str> = units

@@ -33,6 +33,7 @@ fn units_of<'a>(t: &'a serde_json::Value, m: &str) -> Vec<&'a serde_json::Value>
 }
 
 #[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
 fn a_pulse_that_blends_only_the_mango_blends_the_whole_jar() {
     let (v, t) = repaired("1/00a9331933.json");
     let pulse = units_of(&t, "pulse");
@@ -69,6 +70,7 @@ fn a_pulse_that_blends_only_the_mango_blends_the_whole_jar() {
 }
 
 #[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
 fn the_milk_a_first_blend_left_goes_into_the_blend_that_lists_it() {
     let (v, t) = repaired("2/0f72863789.json");
     let blends = units_of(&t, "blend");
