@@ -33,7 +33,7 @@ fn small(foon: &str, kitchen: &str) -> Dataset {
         goals: Some(Input::text("goals.json", "[]")),
         motions: Some(Input::text(
             "motion.txt",
-            "mash\t0.9\ncook\t0.9\nchop\t0.9\nstir\t0.9\nslice\t0.9\npick-and-place\t0.9\n",
+            "mash\t0.9\ncook\t0.9\nchop\t0.9\ndice\t0.9\nstir\t0.9\nslice\t0.9\npick-and-place\t0.9\n",
         )),
         utensils: Some(Input::text("utensils.txt", "knife\n")),
         ..Inputs::default()
@@ -194,6 +194,93 @@ fn a_side_output_of_the_last_unit_does_not_hide_the_tree() {
     assert!(p.proven);
     assert_eq!(p.schedule.slots.len(), 3);
     assert_valid(&p.schedule);
+}
+
+/// The least makespan of the trees listed, each scheduled alone (as
+/// `--algorithm` does): the oracle of the walk over trees, apart from it.
+fn best_of_given(d: &Dataset, goals: &[Goal], agents: &str, trees: &[&[u32]]) -> u64 {
+    let rates = d.rates(None);
+    trees
+        .iter()
+        .map(|t| {
+            let units = t.iter().map(|&u| foon::UnitId(u)).collect();
+            let a = d
+                .schedule(goals, &rates, &request(agents, TreeChoice::Given(units)))
+                .unwrap();
+            let p = planned(&a.outcome);
+            assert!(p.proven, "tree {t:?}");
+            p.schedule.makespan
+        })
+        .min()
+        .expect("a tree")
+}
+
+/// A dish stirred from three chopped foods or from one diced food, the
+/// latter twice (a spoon aside, which no schedule sees). On two people
+/// the three chops look soonest at any number of agents (30 s) but take
+/// 60 s; the dice takes 45 s.
+const TWO_WAYS: &str = "O\tp1\nS\twhole\nO\tknife\nM\tchop\nO\tp1\nS\tchopped\n//\n\
+O\tp2\nS\twhole\nO\tknife\nM\tchop\nO\tp2\nS\tchopped\n//\n\
+O\tp3\nS\twhole\nO\tknife\nM\tchop\nO\tp3\nS\tchopped\n//\n\
+O\tp1\nS\tchopped\nO\tp2\nS\tchopped\nO\tp3\nS\tchopped\nM\tstir\nO\tdish\nS\tmixed\n//\n\
+O\tq\nS\twhole\nO\tknife\nM\tdice\nO\tq\nS\tdiced\n//\n\
+O\tq\nS\tdiced\nM\tstir\nO\tdish\nS\tmixed\n//\n\
+O\tq\nS\tdiced\nO\tspoon\nM\tstir\nO\tdish\nS\tmixed\n//\n";
+
+/// Makers of one shape are walked once (`shapes.rs`): the two stirs of
+/// the diced food are; the stir of the chopped foods, of the same motion,
+/// duration and output but other inputs, is not one of them.
+#[test]
+fn makers_of_other_inputs_are_not_taken_for_the_same_shape() {
+    let d = small(
+        TWO_WAYS,
+        r#"[{"label":"p1","states":["whole"]},{"label":"p2","states":["whole"]},{"label":"p3","states":["whole"]},{"label":"q","states":["whole"]},{"label":"knife","states":[]},{"label":"spoon","states":[]}]"#,
+    );
+    let goal = [spec("dish", &["mixed"], None)];
+    let agents = "person,person2";
+    let best = d
+        .schedule(&goal, &d.rates(None), &request(agents, TreeChoice::Best))
+        .unwrap();
+    let b = planned(&best.outcome);
+    assert!(b.proven);
+    assert_valid(&b.schedule);
+    let oracle = best_of_given(&d, &goal, agents, &[&[0, 1, 2, 3], &[4, 5], &[4, 6]]);
+    // dice 45 s, stir 30 s.
+    assert_eq!(oracle, 75_000);
+    assert_eq!(b.schedule.makespan, oracle);
+}
+
+/// A salad stirred in the bowl the tomato is placed into, or on a plate
+/// no other unit handles: the bowl's stir waits for the placement.
+const BOWL_OR_PLATE: &str = "O\ttomato\nS\twhole\nO\tknife\nM\tchop\nO\ttomato\nS\tchopped\n//\n\
+O\ttomato\nS\tchopped\nO\tbowl\nS\tempty\nM\tpick-and-place\nO\ttomato\nS\tchopped\nS\tin\t[bowl]\n//\n\
+O\tlettuce\nS\twhole\nO\tknife\nM\tchop\nO\tlettuce\nS\tchopped\n//\n\
+O\tlettuce\nS\tchopped\nO\tbowl\nS\tempty\nM\tstir\nO\tsalad\nS\tmixed\n//\n\
+O\tlettuce\nS\tchopped\nO\tplate\nS\tempty\nM\tstir\nO\tsalad\nS\tmixed\n//\n";
+
+/// Two makers alike but for a container they handle (the bowl is a place
+/// of the tree, the plate is not) are of two shapes.
+#[test]
+fn makers_that_handle_other_containers_are_not_taken_for_the_same_shape() {
+    let d = small(
+        BOWL_OR_PLATE,
+        r#"[{"label":"tomato","states":["whole"]},{"label":"lettuce","states":["whole"]},{"label":"knife","states":[]},{"label":"bowl","states":["empty"]},{"label":"plate","states":["empty"]}]"#,
+    );
+    let meal = [
+        spec("tomato", &["chopped"], Some("bowl")),
+        spec("salad", &["mixed"], None),
+    ];
+    let agents = "person,person2";
+    let best = d
+        .schedule(&meal, &d.rates(None), &request(agents, TreeChoice::Best))
+        .unwrap();
+    let b = planned(&best.outcome);
+    assert!(b.proven);
+    assert_valid(&b.schedule);
+    let oracle = best_of_given(&d, &meal, agents, &[&[0, 1, 2, 3], &[0, 1, 2, 4]]);
+    // the chops side by side, then the plate's stir beside the placement.
+    assert_eq!(oracle, 60_000);
+    assert_eq!(b.schedule.makespan, oracle);
 }
 
 #[test]

@@ -14,6 +14,7 @@ pub mod agents;
 pub mod loads;
 pub mod one_machine;
 pub mod quick;
+pub mod shapes;
 pub mod solve;
 #[cfg(test)]
 mod solve_oracle;
@@ -31,6 +32,7 @@ use crate::search::reachability::Reachability;
 use crate::util::intern::Sym;
 use quick::Quick;
 use rustc_hash::{FxHashMap, FxHashSet};
+use shapes::Shapes;
 use solve::{Budget, CANNOT, Instance, Solved};
 use std::time::Instant;
 use trees::Choice;
@@ -398,6 +400,9 @@ fn outcome_of(
                 *too_large = true;
                 return ScheduleOutcome::OutOfBudget { nodes: 0 };
             }
+            let dur_on = |u: UnitId, a: usize| dur.of(u, a);
+            let rate_on = |u: UnitId, a: usize| req.agents[a].rate(rates, p, u);
+            let shapes = Shapes::new(p, req.agents.len(), &dur_on, &rate_on);
             let mut best: Option<(Choice, Instance, Vec<String>, Solved)> = None;
             let best_makespan = std::cell::Cell::new(CANNOT);
             let mut trees_done = 0usize;
@@ -485,7 +490,8 @@ fn outcome_of(
                         !budget.stopped
                     };
                     trees::each_tree(
-                        p, &reach, goals, &earliest, &fastest, budget, &mut cut, &mut visit,
+                        p, &reach, goals, &earliest, &fastest, &shapes, budget, &mut cut,
+                        &mut visit,
                     )
                 };
                 // The most trees one pass scheduled.

@@ -7,6 +7,7 @@
 //! is not the aim:
 //! three short steps on two agents can beat two long ones.
 
+use super::shapes::Shapes;
 use super::solve::{Budget, CANNOT};
 use crate::model::graph::UnitId;
 use crate::model::object::ObjId;
@@ -90,6 +91,7 @@ pub fn each_tree(
     goals: &[ObjId],
     order: &FxHashMap<ObjId, u64>,
     fastest: &dyn Fn(UnitId) -> u64,
+    shapes: &Shapes,
     budget: &mut Budget,
     cut: &mut dyn FnMut(&Choice) -> bool,
     visit: &mut dyn FnMut(&Choice, &mut Budget) -> bool,
@@ -106,6 +108,7 @@ pub fn each_tree(
         reach,
         order,
         fastest,
+        shapes,
     };
     w.walk(&mut c, open, budget, cut, visit, &mut stop);
     !stop && !budget.stopped
@@ -117,6 +120,7 @@ struct Walk<'a> {
     reach: &'a Reachability,
     order: &'a FxHashMap<ObjId, u64>,
     fastest: &'a dyn Fn(UnitId) -> u64,
+    shapes: &'a Shapes<'a>,
 }
 
 impl Walk<'_> {
@@ -210,11 +214,19 @@ impl Walk<'_> {
             .filter(|&(t, _, _)| t != CANNOT)
             .collect();
         makers.sort_unstable();
+        // One new maker of each shape: another of the same shape gives
+        // trees of the same schedules (`shapes.rs`).
+        let mut shapes_tried: Vec<u32> = Vec::new();
         for (_, _, u) in makers {
             // A unit that needs what it makes is no maker of it.
             if p.required(u).contains(&o) {
                 continue;
             }
+            let shape = self.shapes.of(u);
+            if shapes_tried.contains(&shape) {
+                continue;
+            }
+            shapes_tried.push(shape);
             c.maker.insert(o, u);
             c.units.push(u);
             let mut next = open.clone();
