@@ -17,6 +17,7 @@ pub mod repair_blend;
 pub mod repair_blend_whole;
 pub mod repair_fill;
 pub mod repair_fused;
+pub mod repair_lab_state;
 pub mod repair_left;
 pub mod repair_motion;
 pub mod repair_noop;

@@ -41,9 +41,9 @@ use crate::check::spelling::{compact, object_key, phrase_key, tidied};
 use crate::check::transitions::Implausible;
 use crate::check::tree::{Context, Detail, Fault, FaultKind, TreeCheck, check, motion_of};
 use crate::check::{
-    repair_added_twice, repair_blend, repair_blend_whole, repair_fill, repair_fused, repair_noop,
-    repair_prepare_first, repair_restate, repair_serve, repair_skin, repair_stale, repair_transfer,
-    repair_unfold_state,
+    repair_added_twice, repair_blend, repair_blend_whole, repair_fill, repair_fused,
+    repair_lab_state, repair_noop, repair_prepare_first, repair_restate, repair_serve, repair_skin,
+    repair_stale, repair_transfer, repair_unfold_state,
 };
 use crate::format::unit_list::ListedUnit;
 use crate::load::TreeFile;
@@ -571,6 +571,7 @@ fn apply(
             let x = f.object.as_ref()?;
             mend_state(t, k, x, state, rc.cx.model, renamed)
                 .or_else(|| repair_unfold_state::unfold_the_work(t, k, x, state, rc))
+                .or_else(|| repair_lab_state::name_by_the_lab(t, k, x, state, rc.cx.model, renamed))
         }
         Detail::Change(Implausible::NoTool { tool, .. }) => {
             // The tree's own knife, as an earlier unit left it or as one

@@ -368,6 +368,18 @@ impl TransitionModel {
         (pool.map(by_count).unwrap_or_default(), own.is_some())
     }
 
+    /// The states `motion` gives any object in the FOON, most frequent
+    /// first, keyed.
+    pub fn gives_anything(&self, motion: &str) -> Vec<String> {
+        self.added_any.get(motion).map(by_count).unwrap_or_default()
+    }
+
+    /// Whether the lab's state list takes an object from state `from` to
+    /// state `to` (keys) in one step.
+    pub fn lab_takes(&self, from: &str, to: &str) -> bool {
+        crate::check::lab_lists::LabSteps::has(&self.lab.states, from, to)
+    }
+
     /// Whether the FOON's units of `motion` take `state` (keyed) from
     /// some object and never give it to any (a cut and `whole`).
     pub fn undoes(&self, motion: &str, state: &str) -> bool {
