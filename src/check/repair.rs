@@ -41,9 +41,9 @@ use crate::check::spelling::{compact, object_key, phrase_key, tidied};
 use crate::check::transitions::Implausible;
 use crate::check::tree::{Context, Detail, Fault, FaultKind, TreeCheck, check, motion_of};
 use crate::check::{
-    repair_added_twice, repair_blend, repair_blend_whole, repair_fill, repair_fused,
-    repair_lab_state, repair_noop, repair_prepare_first, repair_restate, repair_serve, repair_skin,
-    repair_stale, repair_transfer, repair_unfold_state,
+    repair_added_twice, repair_blend, repair_blend_first, repair_blend_whole, repair_fill,
+    repair_fused, repair_lab_state, repair_noop, repair_prepare_first, repair_restate,
+    repair_serve, repair_skin, repair_stale, repair_transfer, repair_unfold_state,
 };
 use crate::format::unit_list::ListedUnit;
 use crate::load::TreeFile;
@@ -231,6 +231,7 @@ pub fn repair(t: &TreeFile, rc: RepairContext) -> Repair {
     // Once the units that change nothing are gone (a pour of the blender
     // into itself would restate the part blend's vessel, needed by none).
     repair_blend_whole::blend_the_whole(&mut tree, &mut c, rc, &mut fixes, &mut renamed);
+    repair_blend_first::blend_into_the_product(&mut tree, &mut c, rc, &mut fixes);
     repair_added_twice::add_once(&mut tree, &mut c, rc, &mut fixes);
     repair_prepare_first::prepare_first(&mut tree, &mut c, rc, &mut fixes);
     repair_skin::peel_before_blend(&mut tree, &mut c, rc, &mut fixes);
