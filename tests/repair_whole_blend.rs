@@ -75,12 +75,14 @@ fn the_milk_a_first_blend_left_goes_into_the_blend_that_lists_it() {
     let (v, t) = repaired("2/0f72863789.json");
     let blends = units_of(&t, "blend");
     let last = blends.last().expect("a blend");
+    // The milk goes in itself, or in the first blend's product (session
+    // 14: the first blend makes the mixture of the banana and the milk).
     assert!(
-        last["input_nodes"]
-            .as_array()
-            .unwrap()
-            .iter()
-            .any(|o| o["label"] == "milk" && o["container"] == "blender"),
+        last["input_nodes"].as_array().unwrap().iter().any(|o| {
+            o["container"] == "blender"
+                && (o["label"] == "milk"
+                    || strings(&o["ingredients"]).contains(&"milk".to_string()))
+        }),
         "{t}"
     );
     // Nothing left the milk for no unit to take.
