@@ -41,9 +41,9 @@ use crate::check::spelling::{compact, object_key, phrase_key, tidied};
 use crate::check::transitions::Implausible;
 use crate::check::tree::{Context, Detail, Fault, FaultKind, TreeCheck, check, motion_of};
 use crate::check::{
-    repair_added_twice, repair_blend, repair_blend_whole, repair_fill, repair_fused, repair_noop,
-    repair_prepare_first, repair_restate, repair_serve, repair_skin, repair_stale, repair_transfer,
-    repair_unfold_state,
+    repair_added_twice, repair_blend, repair_blend_whole, repair_fill, repair_fused, repair_joined,
+    repair_noop, repair_prepare_first, repair_restate, repair_serve, repair_skin, repair_stale,
+    repair_taken_again, repair_transfer, repair_unfold_state, repair_worked_vessel,
 };
 use crate::format::unit_list::ListedUnit;
 use crate::load::TreeFile;
@@ -232,6 +232,7 @@ pub fn repair(t: &TreeFile, rc: RepairContext) -> Repair {
     // into itself would restate the part blend's vessel, needed by none).
     repair_blend_whole::blend_the_whole(&mut tree, &mut c, rc, &mut fixes, &mut renamed);
     repair_added_twice::add_once(&mut tree, &mut c, rc, &mut fixes);
+    repair_taken_again::take_once(&mut tree, &mut c, rc, &mut fixes);
     repair_prepare_first::prepare_first(&mut tree, &mut c, rc, &mut fixes);
     repair_skin::peel_before_blend(&mut tree, &mut c, rc, &mut fixes);
     repair_restate::fold_restatements(&mut tree, &mut c, rc, &mut fixes);
@@ -439,6 +440,9 @@ fn apply(
             {
                 return Some(why);
             }
+            if let Some(why) = repair_joined::join_label_and_state(&mut t.units, k, &appearing) {
+                return Some(why);
+            }
             let before = existing_objects(t, k);
             let added: Vec<ObjectSpec> = appearing
                 .iter()
@@ -494,7 +498,8 @@ fn apply(
                 .or_else(|| outs.iter().position(|o| phrase_key(&o.label) == label))
                 .or_else(into)
             else {
-                return keep_container(t, k, *input);
+                return repair_worked_vessel::keep_in_worked_food(t, k, *input, renamed)
+                    .or_else(|| keep_container(t, k, *input));
             };
             let kept = missing_from(&inp.ingredients, &pool(outs), ingredient);
             let old = outs[j].clone();
