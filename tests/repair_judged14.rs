@@ -138,3 +138,26 @@ fn the_sweetener_is_bought_once() {
     bought.dedup();
     assert_eq!(bought.len(), 1, "{bought:?}");
 }
+
+/// Cases 26 and 28: the beet rinsed with cooking spray, the apple washed
+/// with a knife; every wash of the FOON takes water.
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_wash_is_with_water() {
+    for (tree, food, odd) in [
+        ("5/00cd17969f.json", "beet", "cooking_spray"),
+        ("5/0de6cbc2be.json", "apple", "knife"),
+    ] {
+        let (_, t) = common::repaired_with_lab_lists(&common::generated_trees().join(tree));
+        let wash = units(&t)
+            .iter()
+            .find(|u| {
+                (u["motion_node"] == "rinse" || u["motion_node"] == "wash")
+                    && nodes(u, "input_nodes").iter().any(|o| label(o) == food)
+            })
+            .unwrap_or_else(|| panic!("the {food} is washed: {t}"));
+        let ins = nodes(wash, "input_nodes");
+        assert!(ins.iter().any(|o| label(o) == "water"), "{wash}");
+        assert!(!ins.iter().any(|o| label(o) == odd), "{wash}");
+    }
+}

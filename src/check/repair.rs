@@ -43,7 +43,8 @@ use crate::check::tree::{Context, Detail, Fault, FaultKind, TreeCheck, check, mo
 use crate::check::{
     repair_added_twice, repair_blend, repair_blend_whole, repair_fill, repair_fused, repair_joined,
     repair_noop, repair_prepare_first, repair_restate, repair_serve, repair_skin, repair_stale,
-    repair_taken_again, repair_transfer, repair_unfold_state, repair_worked_vessel,
+    repair_taken_again, repair_transfer, repair_unfold_state, repair_wash_water,
+    repair_worked_vessel,
 };
 use crate::format::unit_list::ListedUnit;
 use crate::load::TreeFile;
@@ -233,6 +234,7 @@ pub fn repair(t: &TreeFile, rc: RepairContext) -> Repair {
     repair_blend_whole::blend_the_whole(&mut tree, &mut c, rc, &mut fixes, &mut renamed);
     repair_added_twice::add_once(&mut tree, &mut c, rc, &mut fixes);
     repair_taken_again::take_once(&mut tree, &mut c, rc, &mut fixes);
+    repair_wash_water::wash_with_water(&mut tree, &mut c, rc, &mut fixes);
     repair_prepare_first::prepare_first(&mut tree, &mut c, rc, &mut fixes);
     repair_skin::peel_before_blend(&mut tree, &mut c, rc, &mut fixes);
     repair_restate::fold_restatements(&mut tree, &mut c, rc, &mut fixes);
