@@ -42,8 +42,9 @@ use crate::check::transitions::Implausible;
 use crate::check::tree::{Context, Detail, Fault, FaultKind, TreeCheck, check, motion_of};
 use crate::check::{
     repair_added_twice, repair_blend, repair_blend_first, repair_blend_whole, repair_fill,
-    repair_fused, repair_lab_state, repair_noop, repair_prepare_first, repair_restate,
-    repair_serve, repair_skin, repair_stale, repair_transfer, repair_unfold_state,
+    repair_fused, repair_joined, repair_lab_state, repair_noop, repair_prepare_first,
+    repair_restate, repair_serve, repair_skin, repair_stale, repair_taken_again, repair_transfer,
+    repair_unfold_state, repair_wash_water, repair_worked_vessel,
 };
 use crate::format::unit_list::ListedUnit;
 use crate::load::TreeFile;
@@ -233,6 +234,8 @@ pub fn repair(t: &TreeFile, rc: RepairContext) -> Repair {
     repair_blend_whole::blend_the_whole(&mut tree, &mut c, rc, &mut fixes, &mut renamed);
     repair_blend_first::blend_into_the_product(&mut tree, &mut c, rc, &mut fixes);
     repair_added_twice::add_once(&mut tree, &mut c, rc, &mut fixes);
+    repair_taken_again::take_once(&mut tree, &mut c, rc, &mut fixes);
+    repair_wash_water::wash_with_water(&mut tree, &mut c, rc, &mut fixes);
     repair_prepare_first::prepare_first(&mut tree, &mut c, rc, &mut fixes);
     repair_skin::peel_before_blend(&mut tree, &mut c, rc, &mut fixes);
     repair_restate::fold_restatements(&mut tree, &mut c, rc, &mut fixes);
@@ -440,6 +443,9 @@ fn apply(
             {
                 return Some(why);
             }
+            if let Some(why) = repair_joined::join_label_and_state(&mut t.units, k, &appearing) {
+                return Some(why);
+            }
             let before = existing_objects(t, k);
             let added: Vec<ObjectSpec> = appearing
                 .iter()
@@ -495,7 +501,8 @@ fn apply(
                 .or_else(|| outs.iter().position(|o| phrase_key(&o.label) == label))
                 .or_else(into)
             else {
-                return keep_container(t, k, *input);
+                return repair_worked_vessel::keep_in_worked_food(t, k, *input, renamed)
+                    .or_else(|| keep_container(t, k, *input));
             };
             let kept = missing_from(&inp.ingredients, &pool(outs), ingredient);
             let old = outs[j].clone();
