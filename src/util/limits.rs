@@ -112,35 +112,33 @@ impl MemoryLimit {
     /// Stops reading when the process holds more than its share of the
     /// limit; `line` is where reading stopped.
     pub fn check_resident(&self, path: &str, line: usize) -> Result<()> {
-        let Some(rss) = resident_memory() else {
-            return Ok(());
-        };
-        let share = self.bytes as f64 * READING_SHARE;
-        if rss as f64 > share {
-            return Err(Error::Limit(format!(
+        match self.past_reading_share() {
+            Some(rss) => Err(Error::Limit(format!(
                 "{path}:{line}: reading stopped: {:.0} MiB in use after this line, so the whole FOON will not fit in {}",
                 rss as f64 / MIB,
                 self.describe()
-            )));
+            ))),
+            None => Ok(()),
         }
-        Ok(())
     }
 
     /// Stops reading when the process holds more than the reading's share
     /// of the limit, `bytes` into the input.
     pub fn check_resident_after(&self, path: &str, bytes: u64) -> Result<()> {
-        let Some(rss) = resident_memory() else {
-            return Ok(());
-        };
-        if rss as f64 > self.bytes as f64 * READING_SHARE {
-            return Err(Error::Limit(format!(
+        match self.past_reading_share() {
+            Some(rss) => Err(Error::Limit(format!(
                 "{path}: reading stopped after {:.0} MiB of text: {:.0} MiB in use, so the whole FOON will not fit in {}",
                 bytes as f64 / MIB,
                 rss as f64 / MIB,
                 self.describe()
-            )));
+            ))),
+            None => Ok(()),
         }
-        Ok(())
+    }
+
+    /// The resident size, when it is past the reading's share of the limit.
+    fn past_reading_share(&self) -> Option<u64> {
+        resident_memory().filter(|&rss| rss as f64 > self.bytes as f64 * READING_SHARE)
     }
 
     /// Refuses a step that needs about `need` bytes more than the process
@@ -215,14 +213,8 @@ pub fn available_memory() -> Option<u64> {
 /// in `/proc/self/status` (anonymous, file and shared pages) but writes in
 /// half the time: this is asked before every step.
 pub fn resident_memory() -> Option<u64> {
-    let mut buf = [0u8; 256];
-    let len = read_head("/proc/self/statm", &mut buf)?;
-    let pages: u64 = std::str::from_utf8(&buf[..len])
-        .ok()?
-        .split_ascii_whitespace()
-        .nth(1)?
-        .parse()
-        .ok()?;
+    let statm = std::fs::read_to_string("/proc/self/statm").ok()?;
+    let pages: u64 = statm.split_ascii_whitespace().nth(1)?.parse().ok()?;
     Some(pages * page_size())
 }
 
@@ -236,52 +228,15 @@ fn page_size() -> u64 {
     4096
 }
 
-/// The number after `key` (a `kB` figure) in a `/proc` file, in bytes. The
-/// file is read into a buffer on the stack: this is asked several times a
-/// run, and the keys asked for are near the top.
+/// The number after `key` (a `kB` figure) in a `/proc` file, in bytes.
 fn proc_kb(file: &str, key: &str) -> Option<u64> {
-    let mut buf = [0u8; 8192];
-    let len = read_head(file, &mut buf)?;
-    match kb_after(&buf[..len], key) {
-        Some(kb) => Some(kb),
-        // A file longer than the buffer: read it whole.
-        None if len == buf.len() => kb_after(std::fs::read_to_string(file).ok()?.as_bytes(), key),
-        None => None,
-    }
-    .map(|kb| kb * 1024)
-}
-
-/// Reads the start of `file` into `buf`, as much as fits, giving how much.
-fn read_head(file: &str, buf: &mut [u8]) -> Option<usize> {
-    use std::io::Read;
-    let mut f = std::fs::File::open(file).ok()?;
-    let mut len = 0;
-    while len < buf.len() {
-        match f.read(&mut buf[len..]) {
-            Ok(0) => break,
-            Ok(n) => len += n,
-            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => {}
-            Err(_) => return None,
-        }
-    }
-    Some(len)
+    Some(kb_after(&std::fs::read_to_string(file).ok()?, key)? * 1024)
 }
 
 /// The figure on the line of `text` that starts with `key`: `key` then
 /// spaces or tabs, digits, and ` kB`.
-fn kb_after(text: &[u8], key: &str) -> Option<u64> {
-    let key = key.as_bytes();
-    let at = if text.starts_with(key) {
-        0
-    } else {
-        let mut pat = Vec::with_capacity(key.len() + 1);
-        pat.push(b'\n');
-        pat.extend_from_slice(key);
-        memchr::memmem::find(text, &pat)? + 1
-    };
-    let rest = &text[at + key.len()..];
-    let line = &rest[..memchr::memchr(b'\n', rest).unwrap_or(rest.len())];
-    let line = std::str::from_utf8(line).ok()?;
+fn kb_after(text: &str, key: &str) -> Option<u64> {
+    let line = text.lines().find_map(|l| l.strip_prefix(key))?;
     line.trim().trim_end_matches("kB").trim().parse().ok()
 }
 
@@ -291,14 +246,11 @@ mod tests {
 
     #[test]
     fn a_figure_is_found_on_its_own_line() {
-        let text = b"Name:\tfoon\nVmPeak:\t  9 kB\nVmRSS:\t   1234 kB\nRssAnon:\t 5 kB\n";
+        let text = "Name:\tfoon\nVmPeak:\t  9 kB\nVmRSS:\t   1234 kB\nRssAnon:\t 5 kB\n";
         assert_eq!(kb_after(text, "VmRSS:"), Some(1234));
         assert_eq!(kb_after(text, "Name:"), None);
-        assert_eq!(
-            kb_after(b"MemAvailable:   77 kB", "MemAvailable:"),
-            Some(77)
-        );
-        assert_eq!(kb_after(b"XVmRSS: 3 kB\n", "VmRSS:"), None);
+        assert_eq!(kb_after("MemAvailable:   77 kB", "MemAvailable:"), Some(77));
+        assert_eq!(kb_after("XVmRSS: 3 kB\n", "VmRSS:"), None);
         assert_eq!(kb_after(text, "VmSwap:"), None);
     }
 
