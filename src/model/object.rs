@@ -683,15 +683,9 @@ fn null_as_empty<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Vec<String>, 
 }
 
 impl ObjectSpec {
-    /// The identity of this object in terms of an existing symbol table, or
-    /// `None` when one of its words never occurs there (so no object of that
-    /// table can be equal to it). Nothing is added to the table.
-    pub fn key_in(&self, names: &Interner) -> Option<ObjectKey> {
-        Some(self.draft_in(names)?.key())
-    }
-
     /// The object as a draft in terms of an existing symbol table, or `None`
-    /// when one of its words never occurs there.
+    /// when one of its words never occurs there (so no object of that table
+    /// can be equal to it). Nothing is added to the table.
     pub fn draft_in(&self, names: &Interner) -> Option<ObjectDraft> {
         self.draft_with(|s| names.get(&crate::util::intern::normalize(s)))
     }
@@ -771,9 +765,9 @@ mod tests {
             states: vec!["Whole".into()],
             ..Default::default()
         };
-        assert_eq!(spec.key_in(&n), None);
+        assert!(spec.draft_in(&n).is_none());
         assert!(n.is_empty());
         let d = spec.draft(&mut n);
-        assert_eq!(spec.key_in(&n), Some(d.key()));
+        assert_eq!(spec.draft_in(&n).map(|s| s.key()), Some(d.key()));
     }
 }
