@@ -366,20 +366,13 @@ fn descriptor_name(p: &Path) -> Option<i32> {
 fn open_descriptor(fd: i32) -> io::Result<File> {
     use std::os::fd::AsFd;
     // Standard output and error through std's own handles.
-    match fd {
-        1 => {
-            return std::io::stdout()
-                .as_fd()
-                .try_clone_to_owned()
-                .map(File::from);
-        }
-        2 => {
-            return std::io::stderr()
-                .as_fd()
-                .try_clone_to_owned()
-                .map(File::from);
-        }
-        _ => {}
+    let handle = match fd {
+        1 => Some(std::io::stdout().as_fd().try_clone_to_owned()),
+        2 => Some(std::io::stderr().as_fd().try_clone_to_owned()),
+        _ => None,
+    };
+    if let Some(handle) = handle {
+        return handle.map(File::from);
     }
     // Any other descriptor is opened again through `/proc/self/fd`, which
     // needs no raw descriptor handling: a pipe or a terminal is the same
