@@ -92,19 +92,15 @@ pub fn streamed_row<'a>(p: &'a Problem, r: &'a Row, mode: Mode) -> impl Serializ
         head,
         tree: order.map(|order| Lazy {
             n: order.len(),
-            item: Box::new(move |i| unit(p, order[i])) as Box<dyn Fn(usize) -> UnitJson + 'a>,
+            item: Box::new(move |i| serde_json::to_value(unit(p, order[i]))),
         }),
         steps: executed.map(|order| Lazy {
             n: order.len(),
             item: Box::new(move |i| {
-                steps(p, &order[i..=i])
-                    .pop()
-                    .map(|mut s| {
-                        s.step = i + 1;
-                        s
-                    })
-                    .expect("one step")
-            }) as Box<dyn Fn(usize) -> StepJson + 'a>,
+                let mut step = steps(p, &order[i..=i]).pop().expect("one step");
+                step.step = i + 1;
+                serde_json::to_value(step)
+            }),
         }),
     }
 }
@@ -113,8 +109,8 @@ pub fn streamed_row<'a>(p: &'a Problem, r: &'a Row, mode: Mode) -> impl Serializ
 /// `serde_json::Value` writes them (each unit and step too).
 struct StreamedRow<'a> {
     head: RowJson,
-    tree: Option<Lazy<'a, UnitJson>>,
-    steps: Option<Lazy<'a, StepJson>>,
+    tree: Option<Lazy<'a>>,
+    steps: Option<Lazy<'a>>,
 }
 
 impl Serialize for StreamedRow<'_> {
@@ -125,62 +121,39 @@ impl Serialize for StreamedRow<'_> {
             _ => unreachable!("a row is an object"),
         };
         let mut m = s.serialize_map(None)?;
-        let mut lazy: Vec<(&str, &dyn erased::Entry)> = Vec::new();
-        if let Some(t) = &self.tree {
-            lazy.push(("tree", t));
-        }
-        if let Some(t) = &self.steps {
-            lazy.push(("steps", t));
-        }
-        lazy.sort_by_key(|e| e.0);
-        let mut lazy = lazy.into_iter().peekable();
+        // In their sorted place among the head's keys.
+        let mut lazy = [("steps", &self.steps), ("tree", &self.tree)]
+            .into_iter()
+            .filter_map(|(name, list)| Some((name, list.as_ref()?)))
+            .peekable();
         for (k, v) in &head {
-            while let Some((name, e)) = lazy.next_if(|e| e.0 < k.as_str()) {
-                m.serialize_entry(name, &erased::Of(e))?;
+            while let Some((name, list)) = lazy.next_if(|e| e.0 < k.as_str()) {
+                m.serialize_entry(name, list)?;
             }
             m.serialize_entry(k, v)?;
         }
-        for (name, e) in lazy {
-            m.serialize_entry(name, &erased::Of(e))?;
+        for (name, list) in lazy {
+            m.serialize_entry(name, list)?;
         }
         m.end()
     }
 }
 
-/// A list whose items are made as they are written.
-struct Lazy<'a, T> {
+/// A list whose items are made as they are written, each a JSON value (its
+/// keys sorted).
+struct Lazy<'a> {
     n: usize,
-    item: Box<dyn Fn(usize) -> T + 'a>,
+    item: Box<dyn Fn(usize) -> serde_json::Result<serde_json::Value> + 'a>,
 }
 
-mod erased {
-    /// A lazy list of any item type, written as a sequence of sorted JSON
-    /// values.
-    pub trait Entry {
-        fn len(&self) -> usize;
-        fn value(&self, i: usize) -> serde_json::Result<serde_json::Value>;
-    }
-
-    impl<T: serde::Serialize> Entry for super::Lazy<'_, T> {
-        fn len(&self) -> usize {
-            self.n
+impl Serialize for Lazy<'_> {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::{Error, SerializeSeq};
+        let mut seq = s.serialize_seq(Some(self.n))?;
+        for i in 0..self.n {
+            seq.serialize_element(&(self.item)(i).map_err(S::Error::custom)?)?;
         }
-        fn value(&self, i: usize) -> serde_json::Result<serde_json::Value> {
-            serde_json::to_value((self.item)(i))
-        }
-    }
-
-    pub struct Of<'a>(pub &'a dyn Entry);
-
-    impl serde::Serialize for Of<'_> {
-        fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
-            use serde::ser::{Error, SerializeSeq};
-            let mut seq = s.serialize_seq(Some(self.0.len()))?;
-            for i in 0..self.0.len() {
-                seq.serialize_element(&self.0.value(i).map_err(S::Error::custom)?)?;
-            }
-            seq.end()
-        }
+        seq.end()
     }
 }
 
