@@ -36,42 +36,27 @@ fn read_motion_numbers(
     let mut numbers = FxHashMap::default();
     let mut lines: FxHashMap<String, usize> = FxHashMap::default();
     for (no, line) in content_lines(text) {
+        let bad = |message: String| Err(Error::parse(name, no, message));
         let Some((motion, number)) = line.rsplit_once('\t') else {
-            return Err(Error::parse(
-                name,
-                no,
-                format!("expected motion<TAB>{what}"),
-            ));
+            return bad(format!("expected motion<TAB>{what}"));
         };
         if motion.contains('\t') {
-            return Err(Error::parse(
-                name,
-                no,
-                format!(
-                    "expected motion<TAB>{what}, found {} fields (a motion's name holds no tab)",
-                    line.split('\t').count()
-                ),
+            return bad(format!(
+                "expected motion<TAB>{what}, found {} fields (a motion's name holds no tab)",
+                line.split('\t').count()
             ));
         }
         let motion = normalize(motion);
         if motion.is_empty() {
-            return Err(Error::parse(
-                name,
-                no,
-                "expected a motion name before the tab",
-            ));
+            return bad("expected a motion name before the tab".into());
         }
         let n = check(number.trim()).map_err(|m| Error::parse(name, no, m))?;
         if let Some(noun) = once
             && let Some(first) = lines.insert(motion.to_string(), no)
         {
-            return Err(Error::parse(
-                name,
-                no,
-                format!(
-                    "`{}` has a {noun} already, on line {first}: expected one line for each motion",
-                    crate::error::excerpt(&motion)
-                ),
+            return bad(format!(
+                "`{}` has a {noun} already, on line {first}: expected one line for each motion",
+                crate::error::excerpt(&motion)
             ));
         }
         numbers.insert(motion.into_owned(), n);
