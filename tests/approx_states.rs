@@ -382,3 +382,193 @@ fn a_fruit_goes_into_the_blender_without_its_skin() {
         bad.len()
     );
 }
+
+/// Soft fresh cheeses: beaten, blended or spooned, never sliced.
+const SOFT_FRESH: &[&str] = &[
+    "cream cheese",
+    "cottage cheese",
+    "ricotta",
+    "mascarpone",
+    "neufchatel",
+];
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_soft_fresh_cheese_is_never_a_sliced_or_grated_one() {
+    // At ce5b206 the kugels' and the smoothie's cottage cheese, and the
+    // cakes' `cheese (creamy)`, were the FOON's packet slices.
+    let mut bad = Vec::new();
+    let mut seen = 0;
+    for (r, j) in all_trees() {
+        let soft: Vec<String> = asked(&r)
+            .into_iter()
+            .filter(|(o, s)| SOFT_FRESH.contains(&o.as_str()) || o == "cheese" && s == "creamy")
+            .map(|(o, _)| o)
+            .collect();
+        if soft.is_empty() {
+            continue;
+        }
+        seen += 1;
+        // What stands for it: a splice's object or a substitution's `to`.
+        for s in j["splices"].as_array().into_iter().flatten() {
+            let ing = s["ingredient"].as_str().unwrap_or("");
+            if !(soft.iter().any(|x| x == ing) || ing == "cream cheese") {
+                continue;
+            }
+            let o = &s["object"];
+            let st = strs(&o["states"]);
+            let cut = st
+                .iter()
+                .any(|x| ["sliced", "grated", "shredded", "cubed"].contains(&x.as_str()));
+            if !SOFT_FRESH.contains(&label(o).as_str()) && !s["given"].as_bool().unwrap_or(false)
+                || cut
+            {
+                bad.push(format!("{}: {ing} ← {} {st:?}", r.id, label(o)));
+            }
+        }
+        for s in j["substitutions"].as_array().into_iter().flatten() {
+            let to = s["to"].as_str().unwrap_or("");
+            let from = s["from"].as_str().unwrap_or("");
+            if soft.iter().any(|x| x == to || x == from) && !SOFT_FRESH.contains(&from) {
+                bad.push(format!("{}: {to} ← {from}", r.id));
+            }
+        }
+    }
+    assert!(seen >= 5, "only {seen} recipes ask a soft fresh cheese");
+    assert!(bad.is_empty(), "{} hard cheeses: {bad:#?}", bad.len());
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_fruit_asked_mashed_is_never_only_sliced() {
+    // At ce5b206 the banana breads' and the fruit salad's banana, asked
+    // mashed or crushed, went in sliced.
+    let mut bad = Vec::new();
+    let mut seen = 0;
+    for (r, j) in all_trees() {
+        let mashed: Vec<String> = asked(&r)
+            .into_iter()
+            .filter(|(o, s)| {
+                ["banana", "strawberry", "avocado"].contains(&o.as_str())
+                    && ["mashed", "crushed", "pureed"].contains(&s.as_str())
+            })
+            .map(|(o, _)| o)
+            .collect();
+        for fruit in mashed {
+            seen += 1;
+            let states: Vec<Vec<String>> = objects(&j)
+                .iter()
+                .filter(|o| label(o) == fruit)
+                .map(|o| strs(&o["states"]))
+                .collect();
+            let pulp = states
+                .iter()
+                .flatten()
+                .any(|s| s.starts_with("mash") || s.starts_with("crush") || s.starts_with("pure"));
+            if !pulp {
+                bad.push(format!("{}: {fruit} {states:?}", r.id));
+            }
+        }
+    }
+    assert!(seen >= 3, "only {seen} fruits asked mashed");
+    assert!(bad.is_empty(), "{} fruits not mashed: {bad:#?}", bad.len());
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_salads_egg_is_never_raw() {
+    // At ce5b206 the potato salads' eggs were cracked, beaten and spooned
+    // raw into the salad.
+    let mut bad = Vec::new();
+    let mut seen = 0;
+    for (r, j) in all_trees() {
+        let egg = asked(&r).iter().any(|(o, s)| {
+            o == "egg" && !["beaten", "whipped", "whisked", "raw"].contains(&s.as_str())
+        });
+        if r.dish_type.as_deref() != Some("salad") || !egg {
+            continue;
+        }
+        seen += 1;
+        for o in objects(&j) {
+            let st = strs(&o["states"]);
+            if label(&o) == "egg"
+                && st
+                    .iter()
+                    .any(|s| ["beaten", "uncooked", "cracked", "raw"].contains(&s.as_str()))
+            {
+                bad.push(format!("{}: egg {st:?}", r.id));
+                break;
+            }
+        }
+    }
+    assert!(seen >= 2, "only {seen} salads ask an egg");
+    assert!(bad.is_empty(), "{} raw eggs: {bad:#?}", bad.len());
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn no_rice_cooks_dry_and_nothing_is_in_a_wrapper_the_tree_lacks() {
+    // At ce5b206 the onigiri's water and seaweed were dropped: the rice
+    // cooker was run on dry rice and the ball wrapped "in seaweed" that no
+    // unit had.
+    let mut bad = Vec::new();
+    for (r, j) in all_trees() {
+        let Some(tree) = j["tree"].as_array() else {
+            continue;
+        };
+        let objs = objects(&j);
+        let labels: Vec<String> = objs.iter().map(label).collect();
+        for u in tree {
+            let m = u["motion"].as_str().unwrap_or("");
+            for o in u["inputs"].as_array().unwrap() {
+                let ing = strs(&o["ingredients"]);
+                if label(o) == "rice cooker"
+                    && (m == "turn on" || m == "cook")
+                    && ing.iter().any(|i| i.contains("rice"))
+                    && !ing
+                        .iter()
+                        .any(|i| i.contains("water") || i.contains("broth"))
+                {
+                    bad.push(format!("{}: {m} of {ing:?}", r.id));
+                }
+            }
+        }
+        // A food wrapper an object is in is an object of the tree.
+        for o in &objs {
+            if let Some(c) = o["container"].as_str()
+                && ["seaweed", "tortilla", "bun", "lettuce", "pancake"].contains(&c)
+                && !labels.iter().any(|l| l == c)
+            {
+                bad.push(format!(
+                    "{}: {} in [{c}], no {c} in the tree",
+                    r.id,
+                    label(o)
+                ));
+            }
+        }
+    }
+    bad.dedup();
+    assert!(bad.is_empty(), "{} units: {bad:#?}", bad.len());
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn an_onigiri_keeps_its_seaweed_and_its_rice_water() {
+    // At ce5b206 a rice ball asked without seaweed was still wrapped "in
+    // seaweed", and its rice cooked dry once the water was dropped.
+    let j = line("rice: rice, salmon, salt");
+    assert_eq!(j["dish"].as_str(), Some("onigiri"), "{}", j["dish"]);
+    let objs = objects(&j);
+    assert!(objs.iter().any(|o| label(o) == "seaweed"), "no seaweed");
+    let kept = strs(&j["kept"]);
+    assert!(
+        kept.iter().any(|k| k == "seaweed"),
+        "seaweed not named kept: {kept:?}"
+    );
+    assert!(
+        objs.iter()
+            .any(|o| label(o) == "rice cooker"
+                && strs(&o["ingredients"]).iter().any(|i| i == "water")),
+        "the rice cooker never holds water"
+    );
+}

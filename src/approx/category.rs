@@ -228,6 +228,14 @@ pub fn swappable(a: &str, b: &str) -> Result<(), String> {
             describe(b)
         ));
     }
+    // A root is boiled, mashed or roasted, a fruit-vegetable eaten raw or
+    // stewed: a tomato boiled for a potato salad is no potato, though
+    // WordNet files both as solanaceous vegetables.
+    let root = |e: &Entry| e.kinds.iter().any(|k| k == "root vegetable");
+    if x.category == "vegetable" && root(x) != root(y) {
+        let (r, other) = if root(x) { (a, b) } else { (b, a) };
+        return Err(format!("'{r}' is a root vegetable, '{other}' is not"));
+    }
     Ok(())
 }
 
@@ -281,6 +289,8 @@ mod tests {
         assert!(swappable("baking powder", "onion powder").is_err());
         assert!(swappable("pepper", "sweet pepper").is_err());
         assert!(swappable("tomatoes", "tomato").is_ok());
+        assert!(swappable("tomato", "potato").is_err());
+        assert!(swappable("sweet potato", "potato").is_ok());
     }
 
     #[test]

@@ -27,6 +27,14 @@ pub fn fit(
     !(missed && foreign || powder_cut)
 }
 
+/// Whether a substitute comes cut, peeled or grated for an item asked
+/// `ground` (even where no FOON object of the item's kind is ground, so
+/// the state is the recipe's noise to [`fit`]): a chopped green onion is
+/// no ground onion.
+pub fn cut_for_ground(asked: &[String], donor: &[String]) -> bool {
+    asked.iter().any(|s| s.trim() == "ground") && donor.iter().any(|d| whole_food_work(d))
+}
+
 /// A state only a whole food takes (peeled, grated, cut): never one of a
 /// powder, so never of an item asked ground where the FOON grinds it
 /// (cinnamon in ginger's place, peeled and grated like the root).
@@ -81,5 +89,7 @@ mod tests {
             alike
         ));
         assert!(fit(&v(&["ground"]), &v(&["ground"]), noise, alike));
+        assert!(cut_for_ground(&v(&["ground"]), &v(&["chopped"])));
+        assert!(!cut_for_ground(&v(&["chopped"]), &v(&["chopped"])));
     }
 }

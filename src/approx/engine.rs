@@ -8,7 +8,9 @@ use crate::approx::heated;
 use crate::approx::joining;
 use crate::approx::request::Request;
 use crate::approx::{CANDIDATES, THRESHOLD, TYPE_THRESHOLD};
-use crate::approx::{asked_state, cooked_state, donor_states, peel};
+use crate::approx::{
+    asked_state, cold_egg, cooked_state, donor_states, mash, peel, soft_cheese, tap, wrapper,
+};
 use crate::model::lists::{SuccessRates, Utensils};
 use crate::model::object::{ObjId, ObjectSpec};
 use crate::model::problem::Problem;
@@ -469,6 +471,13 @@ impl<'a> Approximator<'a> {
                     self.produce_of(&w.object, s)
                         .or_else(|| sauce_of(&w.object, s))
                         .or_else(|| {
+                            soft_cheese::named_by_state(&w.object, s)
+                                .filter(|l| {
+                                    self.foods.binary_search_by(|f| f.0.as_str().cmp(l)).is_ok()
+                                })
+                                .map(str::to_string)
+                        })
+                        .or_else(|| {
                             asked_state::food_named(&w.object, s, |l| {
                                 self.foods.binary_search_by(|f| f.0.as_str().cmp(l)).is_ok()
                             })
@@ -554,6 +563,8 @@ impl<'a> Approximator<'a> {
                 let same = it.phrase.words == fp.words;
                 if (same || (s >= THRESHOLD && category::swappable(&it.label, &foods[j].0).is_ok()))
                     && self.donor_states_fit(it, &foods[j].0, &made.units)
+                    && soft_cheese::donor_fits(&it.label, &foods[j].0, &[])
+                    && (same || !self.cut_for_ground(it, &foods[j].0, &made.units))
                 {
                     pairs.push((i, j, s));
                 }
@@ -878,8 +889,11 @@ impl<'a> Approximator<'a> {
             })
             .collect();
         // The dish's base (flour, water) stays, named as kept.
-        let (base, extras): (Vec<String>, Vec<String>) =
-            extras.into_iter().partition(|f| category::base(f));
+        // So does a food the dish is held in (`wrapper`: the seaweed).
+        let (base, extras): (Vec<String>, Vec<String>) = extras
+            .into_iter()
+            .partition(|f| category::base(f) || wrapper::holds_the_dish(f, &units));
+        let form = base.clone();
         let nothing_before = self.units_from_nothing(&units);
         let try_drop = |drop: &FxHashSet<String>| -> Option<(Vec<UnitSpec>, ObjectSpec, Checked)> {
             let rw = Rewrite {
@@ -955,7 +969,8 @@ impl<'a> Approximator<'a> {
                     drop.extend(o.ingredients.iter().cloned());
                 }
             }
-            drop.retain(|d| !requested.contains(d.as_str()));
+            // The tap's water is no food from nothing: the base stays.
+            drop.retain(|d| !requested.contains(d.as_str()) && !form.contains(d));
             if drop.is_empty() {
                 break;
             }
@@ -986,6 +1001,7 @@ impl<'a> Approximator<'a> {
         let from_nothing: Vec<String> = units
             .iter()
             .filter(|u| adapt::from_nothing(u, |o| self.is_food(o)))
+            .filter(|u| !tap::draws_water(u, |o| self.is_food(o)))
             .map(motion_and_outputs)
             .collect();
         // A transfer left moving nothing goes, the vessel going on as it was.
@@ -1221,6 +1237,7 @@ impl<'a> Approximator<'a> {
             sc >= THRESHOLD
                 && (item.phrase.words == self.foods[k].1.words
                     || category::swappable(&item.label, &self.foods[k].0).is_ok())
+                && soft_cheese::donor_fits(&item.label, &self.foods[k].0, &[])
         });
         if labels.is_empty() {
             let why = category::swappable(&item.label, &nearest)
@@ -1266,6 +1283,15 @@ impl<'a> Approximator<'a> {
                         .iter()
                         .any(|&s| waste(f.names.resolve(s)))
                 })
+                .filter(|&&o| {
+                    let states: Vec<&str> = f
+                        .object(o)
+                        .states()
+                        .iter()
+                        .map(|&s| f.names.resolve(s))
+                        .collect();
+                    soft_cheese::donor_fits(&item.label, label, &states)
+                })
                 .map(|&o| {
                     (
                         o,
@@ -1299,6 +1325,21 @@ impl<'a> Approximator<'a> {
             // the FOON cooks it (bacon fried for a sandwich, chicken cooked
             // for a salad).
             let cold = cooked_state::served_cold(&item.label, &item.states, units);
+            let boiled_egg =
+                cold_egg::hard_boiled_wanted(&goal.label, &item.label, &item.states, units);
+            let egg_rank = |o: ObjId| {
+                let states: Vec<&str> = f
+                    .object(o)
+                    .states()
+                    .iter()
+                    .map(|&s| f.names.resolve(s))
+                    .collect();
+                if boiled_egg {
+                    cold_egg::rank(&states)
+                } else {
+                    0
+                }
+            };
             let raw = |o: ObjId| {
                 cold && !f
                     .object(o)
@@ -1330,6 +1371,7 @@ impl<'a> Approximator<'a> {
                 mix(a.0)
                     .cmp(&mix(b.0))
                     .then(raw(a.0).cmp(&raw(b.0)))
+                    .then(egg_rank(a.0).cmp(&egg_rank(b.0)))
                     .then(skin_on(a.0).cmp(&skin_on(b.0)))
                     .then(whole(a.0).cmp(&whole(b.0)))
                     .then(b.1.total_cmp(&a.1))
@@ -1349,6 +1391,22 @@ impl<'a> Approximator<'a> {
                         .iter()
                         .any(|&s| prepared(f.names.resolve(s)))
                 });
+            }
+            // Asked mashed: only a mash, else as the recipe gives it.
+            if before_cut > 0 && item.states.iter().any(|s| mash::asked(&item.label, s)) {
+                objs.retain(|&(o, _)| {
+                    let states: Vec<&str> = f
+                        .object(o)
+                        .states()
+                        .iter()
+                        .map(|&s| f.names.resolve(s))
+                        .collect();
+                    mash::gives(&states)
+                });
+                if objs.is_empty() {
+                    tried.push(format!("the FOON has no '{label}' mashed"));
+                    continue;
+                }
             }
             if objs.is_empty() && before_cut > 0 {
                 tried.push(format!(
@@ -1553,6 +1611,9 @@ impl<'a> Approximator<'a> {
         // buys or makes it for a salad or a sandwich.
         if cooked_state::served_cold(&item.label, &item.states, units) {
             states.push("cooked".into());
+        }
+        if cold_egg::hard_boiled_wanted(&goal.label, &item.label, &item.states, units) {
+            states.extend(cold_egg::GIVEN.iter().map(|s| s.to_string()));
         }
         let x = ObjectSpec {
             label: item.label.clone(),
@@ -1767,6 +1828,7 @@ impl<'a> Approximator<'a> {
         units
             .iter()
             .filter(|x| adapt::from_nothing(x, |o| self.is_food(o)))
+            .filter(|x| !tap::draws_water(x, |o| self.is_food(o)))
             .map(motion_and_outputs)
             .collect()
     }
@@ -1794,6 +1856,19 @@ impl<'a> Approximator<'a> {
             |s| self.noise(&item.label, s),
             |a, b| a == b || self.like(a, b) >= THRESHOLD,
         )
+    }
+
+    /// Whether the dish's `food` comes cut where `item` is asked ground
+    /// (`donor_states::cut_for_ground`): a chopped green onion is no ground
+    /// onion, even where the FOON grinds no vegetable.
+    fn cut_for_ground(&self, item: &Item, food: &str, units: &[UnitSpec]) -> bool {
+        let donor: Vec<String> = units
+            .iter()
+            .flat_map(|u| u.inputs.iter().chain(&u.outputs))
+            .filter(|o| o.label == food)
+            .flat_map(|o| o.states.iter().cloned())
+            .collect();
+        donor_states::cut_for_ground(&item.states, &donor)
     }
 
     /// Whether an object is or holds food: it has ingredients, or its label

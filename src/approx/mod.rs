@@ -11,15 +11,20 @@
 pub mod adapt;
 pub mod asked_state;
 pub mod category;
+pub mod cold_egg;
 pub mod cooked_state;
 pub mod dishes;
 pub mod donor_states;
 pub mod engine;
 pub mod heated;
 pub mod joining;
+pub mod mash;
 pub mod peel;
 pub mod request;
+pub mod soft_cheese;
 pub mod substitute;
+pub mod tap;
+pub mod wrapper;
 
 pub use engine::{Answer, Approximation, Approximator};
 pub use request::Request;
