@@ -290,7 +290,7 @@ mod tests {
         assert!(swappable("pepper", "sweet pepper").is_err());
         assert!(swappable("tomatoes", "tomato").is_ok());
         assert!(swappable("tomato", "potato").is_err());
-        assert!(swappable("sweet potato", "potato").is_ok());
+        assert!(swappable("carrot", "sweet potato").is_ok());
     }
 
     #[test]

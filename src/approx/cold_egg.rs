@@ -118,6 +118,7 @@ mod tests {
         ];
         assert!(hard_boiled_wanted("coleslaw", "egg", &[], &boiled));
         assert!(!hard_boiled_wanted(
+            "coleslaw",
             "egg",
             &[],
             &[unit("boil", &["potato", "onion", "water"])]

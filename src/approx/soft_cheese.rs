@@ -29,7 +29,8 @@ pub fn soft_fresh(label: &str) -> bool {
 /// The cheese a plain `cheese` in a soft state names: cream cheese. `None`
 /// for any other food or state.
 pub fn named_by_state(label: &str, state: &str) -> Option<&'static str> {
-    let plain = category::of(label).is_some_and(|e| e.name == "cheese");
+    // The word itself, not a kind WordNet reads by its head noun (feta).
+    let plain = matches!(label.trim().to_lowercase().as_str(), "cheese" | "cheeses");
     let soft = matches!(
         state.trim(),
         "creamy" | "cream" | "soft" | "softened" | "spreadable" | "whipped"
