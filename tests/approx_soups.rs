@@ -141,3 +141,139 @@ fn no_noodle_meat_seafood_egg_or_whipped_cream_is_blended() {
     }
     assert!(bad.is_empty(), "{} foods blended: {bad:#?}", bad.len());
 }
+
+/// Whether an object holds `food` (in its ingredient list).
+fn holds(o: &Value, food: &str) -> bool {
+    list(&o["ingredients"])
+        .iter()
+        .any(|i| i.as_str() == Some(food))
+}
+
+fn states(o: &Value) -> Vec<String> {
+    list(&o["states"])
+        .iter()
+        .filter_map(|s| s.as_str().map(str::to_string))
+        .collect()
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn what_joins_a_soup_pot_raw_is_cooked_before_it_is_served() {
+    // At ce5b206 the potato-soup donor put raw rice, diced potato and
+    // ground beef into the hot pot and ladled the soup out "partly cooked"
+    // (cases 108, 109, 110, 115, 119, 120 of the judges). A soup is not
+    // served undone, and such a food is followed by a unit that heats it.
+    let raw_foods = [
+        "rice",
+        "potato",
+        "carrot",
+        "hamburger",
+        "beef",
+        "ground beef",
+        "meat",
+        "pork",
+        "chicken",
+    ];
+    let heat = ["simmer", "boil", "cook", "heat", "fry", "cook and stir"];
+    let undone = ["partly cooked", "uncooked", "raw"];
+    let mut bad = Vec::new();
+    for (r, j) in all_trees() {
+        if r.dish_type.as_deref() != Some("soup") {
+            continue;
+        }
+        let us = units(&j);
+        let dish = j["dish"].as_str().unwrap_or("");
+        if let Some(last) = us.last() {
+            for o in list(&last["outputs"]) {
+                if o["label"].as_str() == Some(dish)
+                    && states(&o).iter().any(|s| undone.contains(&s.as_str()))
+                {
+                    bad.push(format!("{}: {dish} served {:?}", r.id, states(&o)));
+                }
+            }
+        }
+        for (i, u) in us.iter().enumerate() {
+            for o in list(&u["inputs"]) {
+                let label = o["label"].as_str().unwrap_or("");
+                if !raw_foods.contains(&label) || !list(&o["ingredients"]).is_empty() {
+                    continue;
+                }
+                if states(&o)
+                    .iter()
+                    .any(|s| s.starts_with("cook") || s == "fried")
+                {
+                    continue;
+                }
+                // Joined a hot mixture here.
+                let joined_hot = list(&u["outputs"])
+                    .iter()
+                    .any(|m| holds(m, label) && states(m).iter().any(|s| s == "hot"));
+                if !joined_hot {
+                    continue;
+                }
+                let heated_after = us[i + 1..].iter().any(|v| {
+                    heat.contains(&v["motion"].as_str().unwrap_or("").trim_end_matches('*'))
+                        && list(&v["inputs"]).iter().any(|m| holds(m, label))
+                });
+                if !heated_after {
+                    bad.push(format!("{} unit {}: raw {label} never heated", r.id, i + 1));
+                }
+            }
+        }
+    }
+    assert!(bad.is_empty(), "{} undone soups: {bad:#?}", bad.len());
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_vegetable_is_cut_before_it_joins_a_hot_soup_pot() {
+    // At ce5b206 a capsicum, asparagus and a peeled squash the recipe gave
+    // whole went into the hot pot whole (cases 106, 112, 120).
+    let cut_by_a_cook = [
+        "capsicum",
+        "asparagu",
+        "asparagus",
+        "squash",
+        "zucchini",
+        "eggplant",
+        "bell pepper",
+        "celery",
+        "leek",
+        "potato",
+        "carrot",
+    ];
+    let cut = [
+        "chop", "dice", "slice", "minc", "cube", "cut", "halve", "quarter", "julienne", "grat",
+        "shred", "mash", "puree",
+    ];
+    let mut bad = Vec::new();
+    for (r, j) in all_trees() {
+        if r.dish_type.as_deref() != Some("soup") {
+            continue;
+        }
+        for (i, u) in units(&j).iter().enumerate() {
+            for o in list(&u["inputs"]) {
+                let label = o["label"].as_str().unwrap_or("");
+                if !cut_by_a_cook.contains(&label) || !list(&o["ingredients"]).is_empty() {
+                    continue;
+                }
+                let into_hot = list(&u["outputs"])
+                    .iter()
+                    .any(|m| holds(m, label) && states(m).iter().any(|s| s == "hot"));
+                if into_hot
+                    && !states(&o)
+                        .iter()
+                        .any(|s| cut.iter().any(|c| s.starts_with(c)))
+                {
+                    bad.push(format!(
+                        "{} unit {}: {label} {:?} into the hot pot",
+                        r.id,
+                        i + 1,
+                        states(&o)
+                    ));
+                }
+            }
+        }
+    }
+    assert!(bad.is_empty(), "{} uncut vegetables: {bad:#?}", bad.len());
+}

@@ -1045,6 +1045,17 @@ impl<'a> Approximator<'a> {
             units = pruned;
             checked = c;
         }
+        // A dish served partly cooked from the pot is simmered first.
+        if let Some((u, g)) =
+            crate::approx::simmer::finish_before_serving(self.p, &units, &goal, |a, b| {
+                self.like(a, b)
+            })
+            && let Some(c) = self.check(&u, &g, &kitchen)
+        {
+            units = u;
+            goal = g;
+            checked = c;
+        }
         // Main ingredients joined where the dish is made, not where its
         // kind is combined: a cook would object.
         let end_unit = units
@@ -1560,14 +1571,40 @@ impl<'a> Approximator<'a> {
             ingredients: Vec::new(),
             container: Some("bowl".into()),
         };
-        kitchen.push(x.clone());
-        match self.join(item, &x, &[], units, goal, goal_unit, kitchen) {
+        // A whole vegetable is cut before it joins a cooked dish (as given
+        // where the cut one cannot join).
+        let cut = crate::approx::cut_first::cut_before_joining(
+            self.p,
+            &item.label,
+            &item.states,
+            &x,
+            units,
+            |a, b| self.like(a, b),
+        )
+        .and_then(|(whole, unit, cut)| {
+            let at_hand = kitchen.len();
+            kitchen.extend(whole);
+            let joined = self.join(item, &cut, &[unit], units, goal, goal_unit, kitchen);
+            if joined.is_none() {
+                kitchen.truncate(at_hand);
+            }
+            Some((cut, joined?))
+        });
+        let (x, sub_tree, joined) = match cut {
+            Some((cut, joined)) => (cut, 1, Some(joined)),
+            None => {
+                kitchen.push(x.clone());
+                let joined = self.join(item, &x, &[], units, goal, goal_unit, kitchen);
+                (x, 0, joined)
+            }
+        };
+        match joined {
             Some((joins, role, u, g, c)) => Some((
                 Splice {
                     ingredient: item.label.clone(),
                     object: x,
                     score: 1.0,
-                    units: 0,
+                    units: sub_tree,
                     joins,
                     role,
                     analogy: None,

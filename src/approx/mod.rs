@@ -12,6 +12,7 @@ pub mod adapt;
 pub mod asked_state;
 pub mod category;
 pub mod cooked_state;
+pub mod cut_first;
 pub mod dishes;
 pub mod donor_states;
 pub mod engine;
@@ -19,6 +20,7 @@ pub mod heated;
 pub mod joining;
 pub mod peel;
 pub mod request;
+pub mod simmer;
 pub mod substitute;
 
 pub use engine::{Answer, Approximation, Approximator};
