@@ -14,15 +14,23 @@ use crate::model::problem::Problem;
 const CUTS: [&str; 5] = ["chop", "dice", "slice", "cut", "mince"];
 
 /// A vegetable a cook cuts: of the vegetable category but no leaf, or,
-/// unknown to the categories, called a vegetable by the recipe's state
-/// (`whole veg`).
+/// unknown to the categories, called a whole vegetable by the recipe's
+/// state (`whole veg`).
 fn cut_vegetable(label: &str, states: &[String]) -> bool {
     match category::of(label) {
         Some(e) => e.category == "vegetable" && e.sub != "greens",
-        None => states
-            .iter()
-            .any(|s| s.split_whitespace().any(|w| w == "veg")),
+        None => states.iter().any(|s| s.trim() == "whole veg"),
     }
+}
+
+/// States of a vegetable as bought: asked so, it is still whole (a
+/// vegetable asked ground, minced or as steaks is prepared already).
+const AS_BOUGHT: [&str; 6] = ["whole", "whole veg", "peeled", "raw", "fresh", "washed"];
+
+fn as_bought(states: &[String]) -> bool {
+    states
+        .iter()
+        .all(|s| AS_BOUGHT.contains(&s.trim().to_lowercase().as_str()))
 }
 
 /// The FOON's cut of a vegetable: the unit, the food as it goes in and
@@ -52,8 +60,8 @@ fn cut_of(u: &UnitSpec) -> Option<(&ObjectSpec, Vec<String>)> {
 
 /// For a vegetable `label` given by the recipe in `states` (no cut among
 /// them) that joins a dish whose `units` heat a mixture or hold one hot: the object the
-/// recipe gives (`as_given`'s states, on the FOON cut's board, and the
-/// board holding it), the cut unit, and the cut vegetable that joins. `None` where no cut applies.
+/// recipe gives (`as_given`'s states, on the FOON cut's board), the cut
+/// unit, and the cut vegetable that joins. `None` where no cut applies.
 pub fn cut_before_joining(
     p: &Problem,
     label: &str,
@@ -61,8 +69,8 @@ pub fn cut_before_joining(
     as_given: &ObjectSpec,
     units: &[UnitSpec],
     like: impl Fn(&str, &str) -> f32,
-) -> Option<(Vec<ObjectSpec>, UnitSpec, ObjectSpec)> {
-    if !cut_vegetable(label, asked) || asked.iter().any(|s| category::cut_state(s)) {
+) -> Option<(ObjectSpec, UnitSpec, ObjectSpec)> {
+    if !cut_vegetable(label, asked) || !as_bought(asked) {
         return None;
     }
     // Heated, or holding food in a hot vessel (the potato soup's pot, which
@@ -113,19 +121,20 @@ pub fn cut_before_joining(
         }
         o
     };
-    let inputs: Vec<ObjectSpec> = unit.inputs.iter().map(|o| swap(o, &whole)).collect();
-    // What the recipe hands the cook: the vegetable and what holds it.
-    let given = inputs
+    // The board that holds it is left out: the recipe's vegetable is at
+    // hand on it, as a spliced food is at hand in its container.
+    let inputs: Vec<ObjectSpec> = unit
+        .inputs
         .iter()
-        .filter(|o| o.label == label || o.ingredients.iter().any(|i| i == label))
-        .cloned()
+        .filter(|o| !o.ingredients.iter().any(|i| *i == food.label))
+        .map(|o| swap(o, &whole))
         .collect();
     let unit = UnitSpec {
         motion: unit.motion.clone(),
         inputs,
         outputs: unit.outputs.iter().map(|o| swap(o, &cut)).collect(),
     };
-    Some((given, unit, cut))
+    Some((whole, unit, cut))
 }
 
 #[cfg(test)]
@@ -141,5 +150,7 @@ mod tests {
         assert!(!cut_vegetable("spinach", &veg));
         assert!(!cut_vegetable("pea", &veg));
         assert!(!cut_vegetable("corn", &veg));
+        assert!(!cut_vegetable("seed", &none));
+        assert!(as_bought(&veg) && !as_bought(&["ground".to_string()]));
     }
 }

@@ -1582,16 +1582,16 @@ impl<'a> Approximator<'a> {
             |a, b| self.like(a, b),
         )
         .and_then(|(whole, unit, cut)| {
-            let at_hand = kitchen.len();
-            kitchen.extend(whole);
+            kitchen.push(whole.clone());
             let joined = self.join(item, &cut, &[unit], units, goal, goal_unit, kitchen);
             if joined.is_none() {
-                kitchen.truncate(at_hand);
+                kitchen.pop();
             }
-            Some((cut, joined?))
+            Some((whole, joined?))
         });
+        // The splice names the vegetable as the recipe gives it.
         let (x, sub_tree, joined) = match cut {
-            Some((cut, joined)) => (cut, 1, Some(joined)),
+            Some((whole, joined)) => (whole, 1, Some(joined)),
             None => {
                 kitchen.push(x.clone());
                 let joined = self.join(item, &x, &[], units, goal, goal_unit, kitchen);
