@@ -19,9 +19,19 @@ const CUTS: [&str; 5] = ["chop", "dice", "slice", "cut", "mince"];
 fn cut_vegetable(label: &str, states: &[String]) -> bool {
     match category::of(label) {
         Some(e) => e.category == "vegetable" && e.sub != "greens",
-        None => states.iter().any(|s| s.trim() == "whole veg"),
+        None => {
+            states.iter().any(|s| s.trim() == "whole veg")
+                && !label
+                    .split_whitespace()
+                    .last()
+                    .is_some_and(|w| SMALL.iter().any(|f| w.starts_with(f)))
+        }
     }
 }
+
+/// Foods too small to cut, cooked as they come (a recipe's celery
+/// `seed`, asked `whole veg`).
+const SMALL: [&str; 6] = ["seed", "berr", "nut", "kernel", "grain", "pea"];
 
 /// States of a vegetable as bought: asked so, it is still whole (a
 /// vegetable asked ground, minced or as steaks is prepared already).
@@ -126,7 +136,7 @@ pub fn cut_before_joining(
     let inputs: Vec<ObjectSpec> = unit
         .inputs
         .iter()
-        .filter(|o| !o.ingredients.iter().any(|i| *i == food.label))
+        .filter(|o| !o.ingredients.contains(&food.label))
         .map(|o| swap(o, &whole))
         .collect();
     let unit = UnitSpec {
@@ -150,7 +160,7 @@ mod tests {
         assert!(!cut_vegetable("spinach", &veg));
         assert!(!cut_vegetable("pea", &veg));
         assert!(!cut_vegetable("corn", &veg));
-        assert!(!cut_vegetable("seed", &none));
+        assert!(!cut_vegetable("seed", &veg));
         assert!(as_bought(&veg) && !as_bought(&["ground".to_string()]));
     }
 }
