@@ -497,3 +497,125 @@ fn a_stir_fried_rices_vegetables_meat_and_egg_fry_in_the_pan_before_the_rice_joi
         "foods stirred into the finished rice: {bad:#?}"
     );
 }
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_topping_joins_the_finished_dish_and_is_never_cooked_or_blended() {
+    // At ce5b206 the judges found whipped cream fried with the toast
+    // (0017742044, 003e231a46), creamed into a batter and baked
+    // (008bc63429), breadcrumbs boiled in the noodles' broth (02841f4a1c),
+    // croutons whisked into the soup's pot (00047059be) and grated cheese
+    // blended into a soup (0035085436).
+    const HEAT: &[&str] = &[
+        "cook",
+        "fry",
+        "boil",
+        "simmer",
+        "bake",
+        "heat",
+        "broil",
+        "roast",
+        "toast",
+        "turn on",
+        "stir and fry",
+        "blend",
+        "puree",
+        "microwave",
+    ];
+    let heats = |m: &str| HEAT.iter().any(|h| m.starts_with(h));
+    let mut bad = Vec::new();
+    let mut seen = 0;
+    let all = [
+        "bread", "cake", "drinks", "noodle", "omelette", "rice", "salad", "soup",
+    ];
+    for (r, j) in trees_of(&all) {
+        if j["tree"].is_null() {
+            continue;
+        }
+        let us = units(&j);
+        let soup = r.dish_type.as_deref() == Some("soup");
+        for w in &r.ingredients {
+            let o = norm(&w.object);
+            let state = w.state.as_deref().unwrap_or("").trim().to_lowercase();
+            let m = if o == "cream" && state == "whipped" {
+                "whipped cream".to_string()
+            } else {
+                o
+            };
+            let words: Vec<&str> = m.split_whitespace().collect();
+            let topping = words.iter().any(|w| *w == "whipped" || *w == "whip")
+                || m.contains("crouton")
+                || m.contains("breadcrumb")
+                || m == "bread crumb"
+                || (soup
+                    && m.ends_with("cheese")
+                    && matches!(state.as_str(), "grated" | "shredded"));
+            if !topping {
+                continue;
+            }
+            let Some(at) = us
+                .iter()
+                .position(|(_, _, outs)| outs.iter().any(|o| strs(&o["ingredients"]).contains(&m)))
+            else {
+                continue;
+            };
+            seen += 1;
+            let made_of: Vec<String> = us
+                .iter()
+                .flat_map(|(_, _, outs)| outs)
+                .filter(|o| strs(&o["ingredients"]).contains(&m))
+                .map(label)
+                .collect();
+            let cooked = us[at..].iter().enumerate().find(|(_, (motion, ins, _))| {
+                heats(motion)
+                    && ins.iter().any(|o| {
+                        label(o) == m
+                            || strs(&o["ingredients"])
+                                .iter()
+                                .any(|i| *i == m || made_of.contains(i))
+                    })
+            });
+            if let Some((k, (motion, _, _))) = cooked {
+                bad.push(format!(
+                    "{}: the topping {m} joins at unit {} and unit {} ({motion}) cooks it",
+                    r.id,
+                    at + 1,
+                    at + k + 1
+                ));
+            }
+        }
+    }
+    assert!(seen >= 8, "only {seen} toppings");
+    assert!(bad.is_empty(), "{bad:#?}");
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_requested_sauce_is_never_spread_out_on_a_tray_before_it_joins() {
+    // At ce5b206 a spliced sauce came as the FOON's enchilada sauce spread
+    // out on a baking tray, then poured or "sprinkled" from the tray into
+    // the dish (09d1bdc14b, 037072f10a, 147013e475, 008b39d845).
+    let mut bad = Vec::new();
+    let mut sauces = 0;
+    for (r, j) in trees_of(&["noodle", "omelette", "rice", "soup", "salad"]) {
+        if j["tree"].is_null() {
+            continue;
+        }
+        let asked: Vec<String> = r.ingredients.iter().map(|w| norm(&w.object)).collect();
+        sauces += asked.iter().filter(|a| a.ends_with("sauce")).count();
+        for (k, (motion, _, outs)) in units(&j).iter().enumerate() {
+            for o in outs {
+                let l = label(o);
+                if asked.contains(&l) && strs(&o["states"]).iter().any(|s| s == "spread out") {
+                    bad.push(format!(
+                        "{}: unit {} ({motion}) spreads out {l}",
+                        r.id,
+                        k + 1
+                    ));
+                }
+            }
+        }
+    }
+    assert!(sauces >= 10, "only {sauces} sauces asked");
+    assert!(bad.is_empty(), "{bad:#?}");
+}

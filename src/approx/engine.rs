@@ -8,7 +8,7 @@ use crate::approx::heated;
 use crate::approx::joining;
 use crate::approx::request::Request;
 use crate::approx::{CANDIDATES, THRESHOLD, TYPE_THRESHOLD};
-use crate::approx::{asked_state, cooked_state, donor_states, peel};
+use crate::approx::{asked_state, cooked_state, donor_states, peel, spread, topping};
 use crate::model::lists::{SuccessRates, Utensils};
 use crate::model::object::{ObjId, ObjectSpec};
 use crate::model::problem::Problem;
@@ -208,6 +208,8 @@ struct Item {
     names_dish: bool,
     /// Requested states read in the FOON's word: (as asked, as read).
     restated: Vec<(String, String)>,
+    /// Laid on the finished dish after its cooking (`topping`).
+    topping: bool,
 }
 
 /// Approximate retrieval over one problem and one model: the dishes and
@@ -492,6 +494,7 @@ impl<'a> Approximator<'a> {
                         states: Vec::new(),
                         names_dish,
                         restated: Vec::new(),
+                        topping: false,
                     });
                     items.len() - 1
                 }
@@ -513,6 +516,9 @@ impl<'a> Approximator<'a> {
                     items[at].states.push(s);
                 }
             }
+        }
+        for it in &mut items {
+            it.topping = topping::is_topping(&it.label, &it.states, r.dish_type.as_deref());
         }
         items
     }
@@ -1066,6 +1072,8 @@ impl<'a> Approximator<'a> {
             .iter()
             .filter(|s| Some(&s.joins) == end_unit.as_ref())
             .filter(|s| category::part(&s.ingredient) != Some("seasoning"))
+            // A topping belongs at the end.
+            .filter(|s| !items.iter().any(|i| i.topping && i.label == s.ingredient))
             .map(|s| s.ingredient.clone())
             .collect();
         let (coverage, state_coverage, states) = self.coverage(items, &units, &goal);
@@ -1323,6 +1331,10 @@ impl<'a> Approximator<'a> {
                             .is_some_and(|t| peel::peeled_on_the_way(&t))
                 }
             };
+            // Spread out over the donor's tray comes after (`spread`).
+            let spread_out = |o: ObjId| {
+                spread::spread_out(f.object(o).states().iter().map(|&s| f.names.resolve(s)))
+            };
             objs.sort_by(|a, b| {
                 let mix = |o: ObjId| !f.object(o).ingredients().is_empty();
                 // Then the one whose own tree brings in fewest other foods.
@@ -1331,6 +1343,7 @@ impl<'a> Approximator<'a> {
                     .cmp(&mix(b.0))
                     .then(raw(a.0).cmp(&raw(b.0)))
                     .then(skin_on(a.0).cmp(&skin_on(b.0)))
+                    .then(spread_out(a.0).cmp(&spread_out(b.0)))
                     .then(whole(a.0).cmp(&whole(b.0)))
                     .then(b.1.total_cmp(&a.1))
                     .then(others(a.0).cmp(&others(b.0)))
@@ -1476,6 +1489,15 @@ impl<'a> Approximator<'a> {
         kitchen: &[ObjectSpec],
     ) -> Option<(String, String, Vec<UnitSpec>, ObjectSpec, Checked)> {
         let mut joins: Vec<(usize, String)> = self.join_points(item, units, goal);
+        // A topping on the finished dish first, after its cooking.
+        if item.topping
+            && let Some(top) = topping::on_top(units, goal, goal_unit, |m| {
+                joining::may_join(m, &item.label)
+            })
+        {
+            joins.retain(|j| j.0 != top.0);
+            joins.insert(0, top);
+        }
         if joining::may_join(&units[goal_unit].motion, &item.label) {
             joins.push((goal_unit, "end".into()));
         } else if let Some(late) = last_transfer(item, units, goal, goal_unit) {

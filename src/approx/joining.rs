@@ -46,7 +46,11 @@ pub fn may_join(motion: &str, item: &str) -> bool {
     let part = category::part(item);
     let cat = category::of(item).map(|e| e.category.as_str());
     match m.as_str() {
-        "sprinkle" => matches!(part, Some("seasoning" | "dry")) || cat == Some("cheese"),
+        "sprinkle" => {
+            matches!(part, Some("seasoning" | "dry"))
+                || cat == Some("cheese")
+                || crate::approx::topping::crumbly(item)
+        }
         "spread" | "pour and spread" | "scoop and spread" => {
             matches!(part, Some("seasoning" | "fat"))
         }

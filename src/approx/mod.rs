@@ -19,7 +19,9 @@ pub mod heated;
 pub mod joining;
 pub mod peel;
 pub mod request;
+pub mod spread;
 pub mod substitute;
+pub mod topping;
 
 pub use engine::{Answer, Approximation, Approximator};
 pub use request::Request;
