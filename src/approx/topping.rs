@@ -42,6 +42,28 @@ pub fn crumbly(label: &str) -> bool {
     l.contains("crouton") || l.contains("crumb")
 }
 
+/// Whether a unit after the topping's join heats what it takes in: its
+/// motion heats, or it leaves a food fried, toasted, baked, boiled...
+/// that came in without (a stir in the hot pan). Not a bare `cooked`: the
+/// FOON calls the potato soup "cooked" where pepper is ground over the
+/// served bowl, and that grind heats nothing.
+fn heats_later(u: &UnitSpec) -> bool {
+    const HEATED: &[&str] = &[
+        "fried", "sauteed", "browned", "baked", "toasted", "roasted", "boiled", "simmered",
+        "steamed", "melted",
+    ];
+    heated::heats(&u.motion)
+        || u.outputs.iter().any(|o| {
+            o.states.iter().any(|s| {
+                HEATED.contains(&s.as_str())
+                    && !u
+                        .inputs
+                        .iter()
+                        .any(|i| i.label == o.label && i.states.contains(s))
+            })
+        })
+}
+
 /// Whether a dish type is a soup (by its word or WordNet's kinds).
 fn soup(dish_type: &str) -> bool {
     let t = dish_type.trim().to_lowercase();
@@ -72,7 +94,7 @@ pub fn on_top(
                     .then(|| o.ingredients.iter().find(|i| goal.ingredients.contains(i)))
                     .flatten()
             })?;
-            if heated::after(units, at, anchor, heated::heats) {
+            if heated::later(units, at, anchor, heats_later) {
                 return None;
             }
             Some((
@@ -142,6 +164,19 @@ mod tests {
         assert_eq!(
             on_top(&units[..2], &obj("cake", &["flour", "egg"]), 1, any),
             None
+        );
+        // A grind at the table that calls the soup "cooked" heats nothing.
+        let mut served = plated.clone();
+        served.states.push("partly cooked".into());
+        let mut ground = served.clone();
+        ground.states = vec!["cooked".into()];
+        let grind = unit("grind", vec![served.clone()], vec![ground]);
+        let mut at_table = units.clone();
+        at_table[2].outputs = vec![served.clone()];
+        at_table.push(grind);
+        assert_eq!(
+            on_top(&at_table, &served, 2, |m| m != "grind"),
+            Some((2, "end".to_string()))
         );
         // The mix is baked later: never there.
         let only_mix = |m: &str| m == "mix";
