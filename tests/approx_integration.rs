@@ -619,3 +619,64 @@ fn a_requested_sauce_is_never_spread_out_on_a_tray_before_it_joins() {
     assert!(sauces >= 10, "only {sauces} sauces asked");
     assert!(bad.is_empty(), "{bad:#?}");
 }
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_salads_fruit_and_vegetables_are_never_cooked_with_its_meat() {
+    // At ce5b206 the coleslaws cooked the fresh tomato (00507a8e79) and the
+    // blueberries and peas (006e97259c) in the chicken's pan.
+    const PRODUCE: &[&str] = &[
+        "tomato",
+        "blueberry",
+        "pea",
+        "cucumber",
+        "strawberry",
+        "apple",
+        "grape",
+        "carrot",
+        "celery",
+        "onion",
+        "lettuce",
+        "spinach",
+        "kale",
+        "avocado",
+        "corn",
+    ];
+    const HEAT: &[&str] = &[
+        "cook", "fry", "boil", "simmer", "bake", "heat", "saute", "turn on",
+    ];
+    let mut bad = Vec::new();
+    let mut seen = 0;
+    for (r, j) in trees_of(&["salad"]) {
+        if j["tree"].is_null() {
+            continue;
+        }
+        let us = units(&j);
+        for w in &r.ingredients {
+            let m = norm(&w.object);
+            let state = w.state.as_deref().unwrap_or("").to_lowercase();
+            if !PRODUCE.contains(&m.as_str())
+                || ["cook", "boil", "fried", "roast"]
+                    .iter()
+                    .any(|c| state.contains(c))
+            {
+                continue;
+            }
+            seen += 1;
+            for (k, (motion, ins, _)) in us.iter().enumerate() {
+                let holds = ins
+                    .iter()
+                    .any(|o| label(o) == m || strs(&o["ingredients"]).contains(&m));
+                if holds && HEAT.iter().any(|h| motion.starts_with(h)) {
+                    bad.push(format!(
+                        "{}: unit {} ({motion}) cooks the fresh {m}",
+                        r.id,
+                        k + 1
+                    ));
+                }
+            }
+        }
+    }
+    assert!(seen >= 10, "only {seen} fresh produce");
+    assert!(bad.is_empty(), "{bad:#?}");
+}

@@ -8,7 +8,7 @@ use crate::approx::heated;
 use crate::approx::joining;
 use crate::approx::request::Request;
 use crate::approx::{CANDIDATES, THRESHOLD, TYPE_THRESHOLD};
-use crate::approx::{asked_state, cooked_state, donor_states, peel, spread, topping};
+use crate::approx::{asked_state, cooked_state, donor_states, fresh, peel, spread, topping};
 use crate::model::lists::{SuccessRates, Utensils};
 use crate::model::object::{ObjId, ObjectSpec};
 use crate::model::problem::Problem;
@@ -210,6 +210,8 @@ struct Item {
     restated: Vec<(String, String)>,
     /// Laid on the finished dish after its cooking (`topping`).
     topping: bool,
+    /// A salad's produce, served raw (`fresh`).
+    fresh: bool,
 }
 
 /// Approximate retrieval over one problem and one model: the dishes and
@@ -495,6 +497,7 @@ impl<'a> Approximator<'a> {
                         names_dish,
                         restated: Vec::new(),
                         topping: false,
+                        fresh: false,
                     });
                     items.len() - 1
                 }
@@ -519,6 +522,7 @@ impl<'a> Approximator<'a> {
         }
         for it in &mut items {
             it.topping = topping::is_topping(&it.label, &it.states, r.dish_type.as_deref());
+            it.fresh = fresh::served_fresh(&it.label, &it.states, r.dish_type.as_deref(), cooked);
         }
         items
     }
@@ -1650,7 +1654,8 @@ impl<'a> Approximator<'a> {
         // others.
         let needs_cooking = (category::needs_cooking(&item.label)
             || heated::cooked_with_the_dish(&item.label))
-            && !item.states.iter().any(|s| cooked(s));
+            && !item.states.iter().any(|s| cooked(s))
+            && !item.fresh;
         let mut out = Vec::new();
         let passes: &[bool] = if needs_cooking {
             &[true, false]
@@ -1716,6 +1721,7 @@ impl<'a> Approximator<'a> {
                 joining::may_join(&u.motion, &item.label)
                     && place
                     && (!raw || heated_after(units, k, a))
+                    && !(item.fresh && heated_after(units, k, a))
             });
             // Never where a strainer later pours the water off: the
             // ingredient would go down the sink with it (soy sauce into the

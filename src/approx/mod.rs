@@ -15,6 +15,7 @@ pub mod cooked_state;
 pub mod dishes;
 pub mod donor_states;
 pub mod engine;
+pub mod fresh;
 pub mod heated;
 pub mod joining;
 pub mod peel;
