@@ -9,7 +9,8 @@ use crate::approx::joining;
 use crate::approx::request::Request;
 use crate::approx::{CANDIDATES, THRESHOLD, TYPE_THRESHOLD};
 use crate::approx::{
-    asked_state, cold_egg, cooked_state, donor_states, mash, peel, soft_cheese, tap, wrapper,
+    asked_state, cold_egg, cooked_state, donor_states, fresh, mash, peel, soft_cheese, spread, tap,
+    topping, wrapper,
 };
 use crate::model::lists::{SuccessRates, Utensils};
 use crate::model::object::{ObjId, ObjectSpec};
@@ -210,6 +211,10 @@ struct Item {
     names_dish: bool,
     /// Requested states read in the FOON's word: (as asked, as read).
     restated: Vec<(String, String)>,
+    /// Laid on the finished dish after its cooking (`topping`).
+    topping: bool,
+    /// A salad's produce, served raw (`fresh`).
+    fresh: bool,
 }
 
 /// Approximate retrieval over one problem and one model: the dishes and
@@ -501,6 +506,8 @@ impl<'a> Approximator<'a> {
                         states: Vec::new(),
                         names_dish,
                         restated: Vec::new(),
+                        topping: false,
+                        fresh: false,
                     });
                     items.len() - 1
                 }
@@ -522,6 +529,10 @@ impl<'a> Approximator<'a> {
                     items[at].states.push(s);
                 }
             }
+        }
+        for it in &mut items {
+            it.topping = topping::is_topping(&it.label, &it.states, r.dish_type.as_deref());
+            it.fresh = fresh::served_fresh(&it.label, &it.states, r.dish_type.as_deref(), cooked);
         }
         items
     }
@@ -1093,6 +1104,8 @@ impl<'a> Approximator<'a> {
             .iter()
             .filter(|s| Some(&s.joins) == end_unit.as_ref())
             .filter(|s| category::part(&s.ingredient) != Some("seasoning"))
+            // A topping belongs at the end.
+            .filter(|s| !items.iter().any(|i| i.topping && i.label == s.ingredient))
             .map(|s| s.ingredient.clone())
             .collect();
         let (coverage, state_coverage, states) = self.coverage(items, &units, &goal);
@@ -1375,6 +1388,10 @@ impl<'a> Approximator<'a> {
                             .is_some_and(|t| peel::peeled_on_the_way(&t))
                 }
             };
+            // Spread out over the donor's tray comes after (`spread`).
+            let spread_out = |o: ObjId| {
+                spread::spread_out(f.object(o).states().iter().map(|&s| f.names.resolve(s)))
+            };
             objs.sort_by(|a, b| {
                 let mix = |o: ObjId| !f.object(o).ingredients().is_empty();
                 // Then the one whose own tree brings in fewest other foods.
@@ -1384,6 +1401,7 @@ impl<'a> Approximator<'a> {
                     .then(raw(a.0).cmp(&raw(b.0)))
                     .then(egg_rank(a.0).cmp(&egg_rank(b.0)))
                     .then(skin_on(a.0).cmp(&skin_on(b.0)))
+                    .then(spread_out(a.0).cmp(&spread_out(b.0)))
                     .then(whole(a.0).cmp(&whole(b.0)))
                     .then(b.1.total_cmp(&a.1))
                     .then(others(a.0).cmp(&others(b.0)))
@@ -1545,6 +1563,15 @@ impl<'a> Approximator<'a> {
         kitchen: &[ObjectSpec],
     ) -> Option<(String, String, Vec<UnitSpec>, ObjectSpec, Checked)> {
         let mut joins: Vec<(usize, String)> = self.join_points(item, units, goal);
+        // A topping on the finished dish first, after its cooking.
+        if item.topping
+            && let Some(top) = topping::on_top(units, goal, goal_unit, |m| {
+                joining::may_join(m, &item.label)
+            })
+        {
+            joins.retain(|j| j.0 != top.0);
+            joins.insert(0, top);
+        }
         if joining::may_join(&units[goal_unit].motion, &item.label) {
             joins.push((goal_unit, "end".into()));
         } else if let Some(late) = last_transfer(item, units, goal, goal_unit) {
@@ -1726,7 +1753,8 @@ impl<'a> Approximator<'a> {
         // others.
         let needs_cooking = (category::needs_cooking(&item.label)
             || heated::cooked_with_the_dish(&item.label))
-            && !item.states.iter().any(|s| cooked(s));
+            && !item.states.iter().any(|s| cooked(s))
+            && !item.fresh;
         let mut out = Vec::new();
         let passes: &[bool] = if needs_cooking {
             &[true, false]
@@ -1792,6 +1820,7 @@ impl<'a> Approximator<'a> {
                 joining::may_join(&u.motion, &item.label)
                     && place
                     && (!raw || heated_after(units, k, a))
+                    && !(item.fresh && heated_after(units, k, a))
             });
             // Never where a strainer later pours the water off: the
             // ingredient would go down the sink with it (soy sauce into the

@@ -17,6 +17,7 @@ pub mod cut_first;
 pub mod dishes;
 pub mod donor_states;
 pub mod engine;
+pub mod fresh;
 pub mod heated;
 pub mod joining;
 pub mod mash;
@@ -24,8 +25,10 @@ pub mod peel;
 pub mod request;
 pub mod simmer;
 pub mod soft_cheese;
+pub mod spread;
 pub mod substitute;
 pub mod tap;
+pub mod topping;
 pub mod wrapper;
 
 pub use engine::{Answer, Approximation, Approximator};
