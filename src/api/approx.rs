@@ -348,14 +348,19 @@ fn describe(o: &crate::model::object::ObjectSpec) -> String {
 pub fn answer_text(answer: &Answer) -> String {
     let mut out = format!("# recipe: {}\n# {}\n", answer.request.id, answer.type_note);
     for (a, b) in &answer.read_as {
-        // Only two readings exist: a sauce of the word's name, or the
-        // vegetable a cut seasoning's name means.
-        let by = if *b == format!("{a} sauce") {
-            "sauce"
-        } else {
-            "cut"
-        };
-        out.push_str(&format!("# read as: {a} ({by}) → {b}\n"));
+        // Each reading comes from a requested state: the recipe's word is
+        // written with it, where the item had one state (a restated pair
+        // carries its state already).
+        let mut states = answer
+            .request
+            .ingredients
+            .iter()
+            .filter(|w| w.object == *a)
+            .filter_map(|w| w.state.as_deref());
+        match (a.contains('('), states.next(), states.next()) {
+            (false, Some(s), None) => out.push_str(&format!("# read as: {a} ({s}) → {b}\n")),
+            _ => out.push_str(&format!("# read as: {a} → {b}\n")),
+        }
     }
     if let Some(r) = &answer.refusal {
         out.push_str(&format!("# no tree: {r}\n"));
