@@ -42,9 +42,10 @@ use crate::check::transitions::Implausible;
 use crate::check::tree::{Context, Detail, Fault, FaultKind, TreeCheck, check, motion_of};
 use crate::check::{
     repair_added_twice, repair_blend, repair_blend_first, repair_blend_whole, repair_fill,
-    repair_fused, repair_joined, repair_lab_state, repair_noop, repair_prepare_first,
-    repair_restate, repair_serve, repair_skin, repair_stale, repair_taken_again, repair_transfer,
-    repair_unfold_state, repair_wash_water, repair_worked_vessel,
+    repair_from_nothing, repair_fused, repair_joined, repair_lab_state, repair_last_noop,
+    repair_noop, repair_prepare_first, repair_put_in, repair_restate, repair_serve, repair_skin,
+    repair_stale, repair_taken_again, repair_transfer, repair_unfold_state, repair_wash_water,
+    repair_worked_vessel,
 };
 use crate::format::unit_list::ListedUnit;
 use crate::load::TreeFile;
@@ -169,6 +170,9 @@ pub fn repair(t: &TreeFile, rc: RepairContext) -> Repair {
     // fixes left changing nothing.
     repair_blend::make_blends_blend(&mut tree, &mut c, rc, &mut fixes, &mut renamed);
     repair_noop::hand_back_states(&mut tree, &mut c, rc, &mut fixes);
+    // Before the rounds, so that they mend the change the unit is then
+    // seen to make (seasonings written as the beet's states).
+    repair_from_nothing::wire_what_it_works(&mut tree, &mut c, rc, &mut fixes);
     for _ in 0..rounds {
         let mut fixed = false;
         // Fixes that join the tree up come first; drops last, since a unit
@@ -229,6 +233,7 @@ pub fn repair(t: &TreeFile, rc: RepairContext) -> Repair {
     // serving pour takes the product.
     repair_stale::take_the_product(&mut tree, &mut c, rc, &mut fixes);
     repair_noop::wire_around(&mut tree, &mut c, rc, &mut fixes);
+    repair_last_noop::drop_last_restatement(&mut tree, &mut c, rc, &mut fixes);
     // Once the units that change nothing are gone (a pour of the blender
     // into itself would restate the part blend's vessel, needed by none).
     repair_blend_whole::blend_the_whole(&mut tree, &mut c, rc, &mut fixes, &mut renamed);
@@ -239,6 +244,7 @@ pub fn repair(t: &TreeFile, rc: RepairContext) -> Repair {
     repair_prepare_first::prepare_first(&mut tree, &mut c, rc, &mut fixes);
     repair_skin::peel_before_blend(&mut tree, &mut c, rc, &mut fixes);
     repair_restate::fold_restatements(&mut tree, &mut c, rc, &mut fixes);
+    repair_put_in::put_in_once(&mut tree, &mut c, rc, &mut fixes);
     repair_fill::merge_fills(&mut tree, &mut c, rc, &mut fixes);
     let in_skin = repair_skin::left_in_skin(&tree, rc);
     Repair {

@@ -86,7 +86,7 @@ pub fn fold_restatements(
 /// The input of `u` that is a vessel holding nothing and in nothing, when
 /// every other input is in that vessel, and the one output is the vessel
 /// holding exactly those inputs (by label): the unit moves nothing.
-fn restated_vessel(u: &ListedUnit) -> Option<usize> {
+pub(crate) fn restated_vessel(u: &ListedUnit) -> Option<usize> {
     let [out] = u.output_nodes.as_slice() else {
         return None;
     };
