@@ -46,7 +46,10 @@ fn the_banana_the_blender_came_with_is_the_one_the_drop_puts_in() {
     assert!(holds_banana(&units[drop]["output_nodes"][0]), "{t}");
     let at_hand = v["repaired"]["at_hand"].as_array().unwrap();
     assert!(!at_hand.iter().any(holds_banana), "{v}");
-    assert_eq!(units.len(), 10, "every unit kept: {t}");
+    // Every unit kept but the pour of the strawberries already in the
+    // blender, folded into the pick-and-place that put them there (session
+    // 14, `tests/repair_motion14.rs`).
+    assert_eq!(units.len(), 9, "every unit that does something kept: {t}");
     assert_eq!(v["repaired"]["executable"], true, "{v}");
     assert_eq!(v["goal_changed"], false, "{v}");
 }
