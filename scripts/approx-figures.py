@@ -47,7 +47,7 @@ def main():
     rows = [json.loads(l) for l in sys.stdin if l.strip()]
     rows = [r for r in rows if not r.get("summary")]
     asked = requested(sys.argv[1]) if len(sys.argv) > 1 else None
-    lost = []
+    lost, longer = [], []
     refusals, types, joins = collections.Counter(), collections.Counter(), collections.Counter()
     dishes = collections.defaultdict(collections.Counter)
     differ, counts = [], collections.Counter()
@@ -66,9 +66,18 @@ def main():
             # An item read as another label (`cream` as `whipped cream`)
             # is in the dish under that label.
             read_as = [(forms(x["ingredient"]), forms(x["as"])) for x in r.get("read_as", [])]
+            # A substituted item is in the dish as the food that stands for
+            # it (`egg ← egg white and yolk`).
+            read_as += [(forms(s["to"]), forms(s["from"])) for s in r["substitutions"]]
             for i in asked.get(r["recipe"], []):
                 under = [a for f, a in read_as if forms(i) & f]
                 if not forms(i) & have and not any(a & have for a in under):
+                    # Under a longer name of the FOON's (`egg` as `egg white
+                    # and yolk`): counted apart, so that a loss is not hidden.
+                    words = set(i.lower().split())
+                    if any(words <= set(l.lower().split()) for l in g["ingredients"]):
+                        longer.append(f'{r["recipe"]}: {i}')
+                        continue
                     named = any(forms(i) & forms(u) for u in r["unreached"])
                     lost.append((f'{r["recipe"]}: {i}', named))
         for s in r["splices"]:
@@ -96,6 +105,9 @@ def main():
         )
         for x, n in sorted(set(lost)):
             print("  ", x, "(unreached)" if n else "")
+        print("requested ingredients in the dish under a longer name:", len(longer))
+        for x in sorted(set(longer)):
+            print("  ", x)
     for t, c in sorted(dishes.items()):
         print(f"{t}: {c.most_common()}")
 
