@@ -680,3 +680,69 @@ fn a_salads_fruit_and_vegetables_are_never_cooked_with_its_meat() {
     assert!(seen >= 10, "only {seen} fresh produce");
     assert!(bad.is_empty(), "{bad:#?}");
 }
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn what_a_vessel_held_before_a_pour_is_still_among_what_the_pour_gives() {
+    // At ce5b206 the ramens' heated oil was "poured" out of the pot into
+    // nothing (the pot came out empty, the bowl bare), so the requested oil
+    // never reached the dish (03dbd9643a, 07713c653d). A pour moves food:
+    // what the vessel poured into held is still among the outputs, only
+    // water (and what is dissolved in it) being poured off.
+    let transfers = [
+        "pour",
+        "sprinkle",
+        "scoop and pour",
+        "scrape",
+        "pour and scrape",
+        "scrape and pour",
+        "pour and mix",
+        "put inside",
+        "pick-and-place",
+        "add",
+        "drizzle",
+    ];
+    let mut bad = Vec::new();
+    let mut checked = 0;
+    for (r, j) in trees_of(&["noodle", "soup", "rice", "omelette", "salad", "drinks"]) {
+        if j["tree"].is_null() {
+            continue;
+        }
+        for (k, (motion, ins, outs)) in units(&j).iter().enumerate() {
+            if !transfers.contains(&motion.as_str()) {
+                continue;
+            }
+            let given: Vec<String> = outs
+                .iter()
+                .flat_map(|o| std::iter::once(label(o)).chain(strs(&o["ingredients"])))
+                .collect();
+            for i in ins {
+                // The vessel poured into (it comes out again), or one poured
+                // out into nothing that holds food.
+                let stays = outs.iter().any(|o| label(o) == label(i))
+                    || outs.iter().all(|o| strs(&o["ingredients"]).is_empty());
+                if !stays {
+                    continue;
+                }
+                let held = strs(&i["ingredients"]);
+                // Water poured off takes what is dissolved in it (salt).
+                if held.iter().any(|h| h == "water") {
+                    continue;
+                }
+                for held in held {
+                    checked += 1;
+                    if !given.contains(&held) {
+                        bad.push(format!(
+                            "{}: unit {} ({motion}) loses the {held} its {} held",
+                            r.id,
+                            k + 1,
+                            label(i)
+                        ));
+                    }
+                }
+            }
+        }
+    }
+    assert!(checked >= 200, "only {checked} held foods checked");
+    assert!(bad.is_empty(), "{bad:#?}");
+}

@@ -1034,6 +1034,14 @@ impl<'a> Approximator<'a> {
             goal = idle_goal;
             checked = c;
         }
+        // A vessel poured into keeps what it held (the ramen's oil).
+        if let Some((u, g)) = crate::approx::kept_contents::keep_contents(&units, &goal)
+            && let Some(c) = self.check(&u, &g, &kitchen)
+        {
+            units = u;
+            goal = g;
+            checked = c;
+        }
         // A requested ingredient whose units went with the dropped foods
         // (the butter of a dropped sauté) is taken as the recipe gives it,
         // where a join stays executable.

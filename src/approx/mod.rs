@@ -20,6 +20,7 @@ pub mod engine;
 pub mod fresh;
 pub mod heated;
 pub mod joining;
+pub mod kept_contents;
 pub mod mash;
 pub mod peel;
 pub mod request;
