@@ -572,3 +572,76 @@ fn an_onigiri_keeps_its_seaweed_and_its_rice_water() {
         "the rice cooker never holds water"
     );
 }
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_rib_asked_as_a_vegetable_is_celery_not_meat() {
+    // At ce5b206 a soup's `rib (whole veg)`, a celery rib, was the FOON's
+    // packet of pork ribs, salted and simmered.
+    let j = line("soup: oil, onion (whole veg), carrot (whole veg), rib (whole veg), noodle, salt");
+    let labels: Vec<String> = objects(&j).iter().map(label).collect();
+    let meat: Vec<&String> = labels
+        .iter()
+        .filter(|l| l.contains("rib") || l.contains("pork"))
+        .collect();
+    assert!(meat.is_empty(), "meat ribs for a celery rib: {meat:?}");
+    assert!(
+        labels.iter().any(|l| l == "celery"),
+        "no celery in {labels:?}"
+    );
+    let inside: Vec<String> = objects(&j)
+        .iter()
+        .flat_map(|o| strs(&o["ingredients"]))
+        .filter(|i| i.contains("rib"))
+        .collect();
+    assert!(inside.is_empty(), "a vessel holds ribs: {inside:?}");
+}
+
+/// Motions that cut or peel a vegetable.
+const CUTTING: [&str; 7] = ["chop", "dice", "slice", "cut", "mince", "peel", "julienne"];
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_whole_vegetable_from_the_kitchen_is_cut_before_a_hot_dish() {
+    // At ce5b206 the noodle soups' onion, asked whole and at hand whole in
+    // the kitchen, was poured into the hot pot uncut, and the frittata's
+    // whole carrot scraped into the pan.
+    for request in [
+        "noodle: butter (creamy), broth, garlic (ground), oil, onion (whole), cauliflower (chopped), noodle (baked), cilantro (minced)",
+        "omelette: egg (whole), carrot (whole), salt, pepper, oil",
+    ] {
+        let j = line(request);
+        let whole = request
+            .split(", ")
+            .find(|w| w.ends_with("(whole)") && !w.contains("egg"));
+        let veg = whole
+            .unwrap()
+            .split(" (")
+            .next()
+            .unwrap()
+            .rsplit(' ')
+            .next()
+            .unwrap();
+        let mut joined = false;
+        for u in j["tree"].as_array().into_iter().flatten() {
+            let motion = u["motion"].as_str().unwrap_or("");
+            let ins = u["inputs"].as_array().cloned().unwrap_or_default();
+            let takes_whole = ins
+                .iter()
+                .any(|o| label(o) == veg && strs(&o["states"]).iter().any(|s| s == "whole"));
+            let into_vessel = u["outputs"]
+                .as_array()
+                .into_iter()
+                .flatten()
+                .any(|o| strs(&o["ingredients"]).iter().any(|i| i == veg));
+            if into_vessel {
+                joined = true;
+            }
+            assert!(
+                !(takes_whole && into_vessel && !CUTTING.iter().any(|c| motion.starts_with(c))),
+                "{request}: a whole {veg} joins by {motion}"
+            );
+        }
+        assert!(joined, "{request}: the {veg} never joins");
+    }
+}

@@ -483,6 +483,11 @@ impl<'a> Approximator<'a> {
                                 .map(str::to_string)
                         })
                         .or_else(|| {
+                            crate::approx::celery_rib::celery_of(&w.object, s, |l| {
+                                self.foods.binary_search_by(|f| f.0.as_str().cmp(l)).is_ok()
+                            })
+                        })
+                        .or_else(|| {
                             asked_state::food_named(&w.object, s, |l| {
                                 self.foods.binary_search_by(|f| f.0.as_str().cmp(l)).is_ok()
                             })
@@ -1509,15 +1514,30 @@ impl<'a> Approximator<'a> {
                 // back if the splice fails.
                 kitchen.extend(self.kitchen_added(&rw));
                 let sub_tree = rw.units(&sub_units);
-                let done = self
-                    .join(item, &x, &sub_tree, units, goal, goal_unit, kitchen)
+                // A whole vegetable the kitchen gives is cut before it joins
+                // a hot dish, as the recipe's own is (`cut_first`).
+                let cut = (sub_units.is_empty())
+                    .then(|| self.kitchen_cut(item, &x, units))
+                    .flatten()
+                    .and_then(|(whole, unit, cut)| {
+                        kitchen.push(whole);
+                        let joined =
+                            self.join(item, &cut, &[unit], units, goal, goal_unit, kitchen);
+                        if joined.is_none() {
+                            kitchen.pop();
+                        }
+                        joined
+                    });
+                let cut_units = if cut.is_some() { 1 } else { sub_units.len() };
+                let done = cut
+                    .or_else(|| self.join(item, &x, &sub_tree, units, goal, goal_unit, kitchen))
                     .map(|(joins, role, u, new_goal, c)| {
                         (
                             Splice {
                                 ingredient: item.label.clone(),
                                 object: object.clone(),
                                 score,
-                                units: sub_units.len(),
+                                units: cut_units,
                                 joins,
                                 role,
                                 analogy: analogy.clone(),
@@ -1545,6 +1565,36 @@ impl<'a> Approximator<'a> {
         } else {
             tried.join("; ")
         })
+    }
+
+    /// For a food taken from the kitchen whole (no sub-tree, no cut state):
+    /// the FOON's cut of it before it joins a hot dish, if one applies.
+    fn kitchen_cut(
+        &self,
+        item: &Item,
+        x: &ObjectSpec,
+        units: &[UnitSpec],
+    ) -> Option<(ObjectSpec, UnitSpec, ObjectSpec)> {
+        if x.states.iter().any(|s| category::cut_state(s)) || !x.ingredients.is_empty() {
+            return None;
+        }
+        let (whole, mut unit, cut) = crate::approx::cut_first::cut_before_joining(
+            self.p,
+            &item.label,
+            &item.states,
+            x,
+            units,
+            |a, b| self.like(a, b),
+        )?;
+        if self.kitchen.contains(&whole) {
+            return Some((whole, unit, cut));
+        }
+        // Not at hand on the FOON's board: the knife takes it where the
+        // kitchen has it.
+        for i in unit.inputs.iter_mut().filter(|i| **i == whole) {
+            *i = x.clone();
+        }
+        Some((x.clone(), unit, cut))
     }
 
     /// Joins `x` (made by `sub_tree`) into the dish: where the dish

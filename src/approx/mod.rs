@@ -11,6 +11,7 @@
 pub mod adapt;
 pub mod asked_state;
 pub mod category;
+pub mod celery_rib;
 pub mod cold_egg;
 pub mod cooked_state;
 pub mod cut_first;
