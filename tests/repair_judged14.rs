@@ -161,3 +161,42 @@ fn a_wash_is_with_water() {
         assert!(!ins.iter().any(|o| label(o) == odd), "{wash}");
     }
 }
+
+/// Cases 19 and 30 (judged at `fbe2084`): a pick-and-place gives the
+/// strawberries `in [blender]` without the blender, and a later unit puts
+/// them into the blender again. A unit puts them in when it gives them in
+/// the blender, or gives the blender holding them from no blender that did.
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn the_strawberries_enter_the_blender_in_one_unit() {
+    let holds = |o: &Value| {
+        label(o) == "blender"
+            && strs(o, "ingredients")
+                .iter()
+                .any(|s| s.starts_with("strawberr"))
+    };
+    let in_blender = |o: &Value| {
+        label(o).starts_with("strawberr")
+            && o["container"].as_str().map(str::to_lowercase).as_deref() == Some("blender")
+    };
+    for tree in ["3/117a4f45f2.json", "5/117a4f45f2.json"] {
+        let (_, t) = common::repaired_with_lab_lists(&common::generated_trees().join(tree));
+        let placing: Vec<usize> = units(&t)
+            .iter()
+            .enumerate()
+            .filter(|(_, u)| {
+                let ins = nodes(u, "input_nodes");
+                let outs = nodes(u, "output_nodes");
+                let given_in = outs.iter().any(in_blender) && !ins.iter().any(in_blender);
+                let filled = outs.iter().any(holds) && !ins.iter().any(holds);
+                given_in || filled
+            })
+            .map(|(k, _)| k + 1)
+            .collect();
+        assert_eq!(
+            placing.len(),
+            1,
+            "{tree}: units {placing:?} put the strawberries in: {t}"
+        );
+    }
+}
