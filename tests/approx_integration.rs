@@ -746,3 +746,52 @@ fn what_a_vessel_held_before_a_pour_is_still_among_what_the_pour_gives() {
     assert!(checked >= 200, "only {checked} held foods checked");
     assert!(bad.is_empty(), "{bad:#?}");
 }
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_toasts_cracked_egg_is_beaten_with_its_liquids_before_it_meets_the_bread() {
+    // At 766bd09 the bread toasts (cases 08, 10) put a cracked egg into the
+    // pan beside the bread and poured the milk or cream on after, apart.
+    let mut bad = Vec::new();
+    let mut seen = 0;
+    for (r, j) in trees_of(&["bread"]) {
+        let us = units(&j);
+        // A whole egg never cracked (case 05) is a fault of its state, not
+        // of where it joins: only a tree that cracks its egg is read here.
+        let cracks = us.iter().any(|(_, ins, _)| {
+            ins.iter()
+                .any(|o| label(o) == "egg" && strs(&o["states"]).contains(&"cracked".into()))
+        });
+        if !cracks {
+            continue;
+        }
+        for (motion, ins, _) in &us {
+            let bread = ins
+                .iter()
+                .any(|o| label(o) == "bread" || strs(&o["ingredients"]).contains(&"bread".into()));
+            if !bread {
+                continue;
+            }
+            let egg_held = ins
+                .iter()
+                .any(|o| label(o) == "bread" && strs(&o["ingredients"]).contains(&"egg".into()));
+            for o in ins {
+                let bare = strs(&o["ingredients"]).is_empty();
+                let cracked = label(o) == "egg" && strs(&o["states"]).contains(&"cracked".into());
+                let liquid = ["milk", "cream", "vanilla"].contains(&label(o).as_str());
+                if bare && (cracked || (liquid && egg_held)) {
+                    bad.push(format!(
+                        "{}: {} joins the bread bare at {motion}",
+                        r.id,
+                        label(o)
+                    ));
+                }
+            }
+            if ins.iter().any(|o| label(o) == "egg") {
+                seen += 1;
+            }
+        }
+    }
+    assert!(seen >= 2, "only {seen} eggs join a bread");
+    assert!(bad.is_empty(), "{bad:#?}");
+}

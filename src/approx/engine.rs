@@ -1047,6 +1047,13 @@ impl<'a> Approximator<'a> {
             goal = g;
             checked = c;
         }
+        // The egg a bread soaks in is beaten with what is poured on it.
+        if let Some(u) = crate::approx::custard::beat_into_egg(&units)
+            && let Some(c) = self.check(&u, &goal, &kitchen)
+        {
+            units = u;
+            checked = c;
+        }
         // A requested ingredient whose units went with the dropped foods
         // (the butter of a dropped sauté) is taken as the recipe gives it,
         // where a join stays executable.

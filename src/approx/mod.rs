@@ -14,6 +14,7 @@ pub mod category;
 pub mod celery_rib;
 pub mod cold_egg;
 pub mod cooked_state;
+pub mod custard;
 pub mod cut_first;
 pub mod dishes;
 pub mod donor_states;
