@@ -142,6 +142,40 @@ fn no_noodle_meat_seafood_egg_or_whipped_cream_is_blended() {
     assert!(bad.is_empty(), "{} foods blended: {bad:#?}", bad.len());
 }
 
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn no_rice_barley_or_hamburger_is_blended() {
+    // At 5992754 the judges found raw hamburger and dry rice puréed in the
+    // blender of two soups (cases 109, 110): a cook simmers the rice whole
+    // and adds the meat to the pot after the blend.
+    let whole = |x: &str| {
+        x == "hamburger"
+            || x.ends_with(" hamburger")
+            || x == "rice"
+            || x.ends_with(" rice")
+            || x.ends_with("barley")
+    };
+    let mut bad = Vec::new();
+    for (r, j) in all_trees() {
+        for (i, u) in units(&j).iter().enumerate() {
+            if !["blend", "puree"]
+                .contains(&u["motion"].as_str().unwrap_or("").trim_end_matches('*'))
+            {
+                continue;
+            }
+            for o in list(&u["inputs"]) {
+                for x in list(&o["ingredients"]) {
+                    let x = x.as_str().unwrap_or("");
+                    if whole(x) {
+                        bad.push(format!("{} unit {}: {x} blended", r.id, i + 1));
+                    }
+                }
+            }
+        }
+    }
+    assert!(bad.is_empty(), "{} foods blended: {bad:#?}", bad.len());
+}
+
 /// Whether an object holds `food` (in its ingredient list).
 fn holds(o: &Value, food: &str) -> bool {
     list(&o["ingredients"])

@@ -1844,7 +1844,8 @@ impl<'a> Approximator<'a> {
         raw: bool,
         out: &mut Vec<(usize, String)>,
     ) {
-        let unblended = category::kept_out_of_the_blender(&item.label);
+        let unblended = category::kept_out_of_the_blender(&item.label)
+            || crate::approx::kept_whole::grain_or_ground_meat(&item.label);
         let blends = |u: &UnitSpec| matches!(u.motion.trim_end_matches('*'), "blend" | "puree");
         for &(_, _, a) in anchors {
             // A noodle, a piece of meat or fish, whipped cream: never where

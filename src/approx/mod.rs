@@ -22,6 +22,7 @@ pub mod fresh;
 pub mod heated;
 pub mod joining;
 pub mod kept_contents;
+pub mod kept_whole;
 pub mod mash;
 pub mod peel;
 pub mod request;
