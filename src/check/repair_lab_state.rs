@@ -7,6 +7,7 @@
 //! must know the step; no state is taken from the word's likeness.
 
 use crate::check::describe::brief as describe;
+use crate::check::repair_state::carry_on;
 use crate::check::spelling::{compact, object_key, phrase_key};
 use crate::check::transitions::{TransitionModel, same_label_input};
 use crate::load::TreeFile;
@@ -71,21 +72,7 @@ pub fn name_by_the_lab(
     };
     let old = o.clone();
     let new = mended(&old);
-    // The object as it goes on: every later object of its label written
-    // with the state.
-    let change = |x: &mut ObjectSpec, renames: &mut Vec<(ObjectSpec, ObjectSpec)>| {
-        if phrase_key(&x.label) == label && x.states.iter().any(|s| phrase_key(s) == state) {
-            let y = mended(x);
-            renames.push((x.clone(), y.clone()));
-            *x = y;
-        }
-    };
-    change(&mut t.units[k].output_nodes[j], renames);
-    for v in &mut t.units[k + 1..] {
-        for x in v.input_nodes.iter_mut().chain(v.output_nodes.iter_mut()) {
-            change(x, renames);
-        }
-    }
+    carry_on(t, (k, j), (&label, state), &mended, renames);
     Some(format!(
         "wrote `{named}` for the state `{written}`, which says no more than that the unit was done: the FOON's `{motion}` makes things {named}, and the lab's state list takes {from} to {named} ({} is now {}, and so in the later units)",
         describe(&old),

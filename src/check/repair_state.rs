@@ -129,21 +129,7 @@ pub fn mend_state(
     };
     let old = o.clone();
     let new = mended(&old);
-    // The object as it goes on: every later object of its label written
-    // with the state (the models carry a state on from unit to unit).
-    let change = |x: &mut ObjectSpec, renames: &mut Vec<(ObjectSpec, ObjectSpec)>| {
-        if phrase_key(&x.label) == label && x.states.iter().any(|s| phrase_key(s) == state) {
-            let y = mended(x);
-            renames.push((x.clone(), y.clone()));
-            *x = y;
-        }
-    };
-    change(&mut t.units[k].output_nodes[j], renames);
-    for v in &mut t.units[k + 1..] {
-        for x in v.input_nodes.iter_mut().chain(v.output_nodes.iter_mut()) {
-            change(x, renames);
-        }
-    }
+    carry_on(t, (k, j), (&label, state), &mended, renames);
     let what = match &mend {
         Mend::Ingredient => format!(
             "wrote `{written}` among its ingredients: it names an ingredient of the tree, not a state"
@@ -168,6 +154,30 @@ pub fn mend_state(
         describe(&old),
         describe(&new)
     ))
+}
+/// The mended object as it goes on: output `j` of unit `k`, then every later
+/// object of its label with the state, written by `mended` (the models carry
+/// a state on from unit to unit); each rewrite is recorded in `renames`.
+pub(crate) fn carry_on(
+    t: &mut TreeFile,
+    (k, j): (usize, usize),
+    (label, state): (&str, &str),
+    mended: &dyn Fn(&ObjectSpec) -> ObjectSpec,
+    renames: &mut Vec<(ObjectSpec, ObjectSpec)>,
+) {
+    let mut change = |x: &mut ObjectSpec| {
+        if phrase_key(&x.label) == label && x.states.iter().any(|s| phrase_key(s) == state) {
+            let y = mended(x);
+            renames.push((x.clone(), y.clone()));
+            *x = y;
+        }
+    };
+    change(&mut t.units[k].output_nodes[j]);
+    for v in &mut t.units[k + 1..] {
+        for x in v.input_nodes.iter_mut().chain(v.output_nodes.iter_mut()) {
+            change(x);
+        }
+    }
 }
 
 /// The states of the object as unit `k` takes it, when `k`'s motion
