@@ -43,8 +43,8 @@ use crate::check::tree::{Context, Detail, Fault, FaultKind, TreeCheck, check, mo
 use crate::check::{
     repair_added_twice, repair_blend, repair_blend_first, repair_blend_whole, repair_fill,
     repair_from_nothing, repair_fused, repair_joined, repair_lab_state, repair_last_noop,
-    repair_noop, repair_placed_twice, repair_prepare_first, repair_put_in, repair_restate,
-    repair_serve, repair_skin, repair_stale, repair_taken_again, repair_transfer,
+    repair_noop, repair_open_first, repair_placed_twice, repair_prepare_first, repair_put_in, repair_restate,
+    repair_scoop, repair_serve, repair_skin, repair_stale, repair_taken_again, repair_transfer,
     repair_unfold_state, repair_wash_water, repair_worked_vessel,
 };
 use crate::format::unit_list::ListedUnit;
@@ -247,6 +247,8 @@ pub fn repair(t: &TreeFile, rc: RepairContext) -> Repair {
     repair_put_in::put_in_once(&mut tree, &mut c, rc, &mut fixes);
     repair_placed_twice::place_once(&mut tree, &mut c, rc, &mut fixes);
     repair_fill::merge_fills(&mut tree, &mut c, rc, &mut fixes);
+    repair_open_first::open_before_the_work(&mut tree, &mut c, rc, &mut fixes);
+    repair_scoop::scoop_the_flesh(&mut tree, &mut c, rc, &mut fixes);
     let in_skin = repair_skin::left_in_skin(&tree, rc);
     Repair {
         before,

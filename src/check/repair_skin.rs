@@ -39,7 +39,7 @@ fn blends(m: &str) -> bool {
 }
 
 /// An object's states as a set to compare, without `unpeeled`.
-fn state_set(states: &[String]) -> Vec<String> {
+pub(crate) fn state_set(states: &[String]) -> Vec<String> {
     let mut v: Vec<String> = states
         .iter()
         .map(|s| phrase_key(s))
@@ -51,16 +51,16 @@ fn state_set(states: &[String]) -> Vec<String> {
 }
 
 /// Whether a state set says the fruit is still whole or in halves.
-fn in_halves(set: &[String]) -> bool {
+pub(crate) fn in_halves(set: &[String]) -> bool {
     set.iter()
         .any(|s| s == "whole" || s.starts_with("half") || s.starts_with("halve"))
 }
 
 /// One FOON step: the unit, the fruit it makes, the other inputs (the
 /// tool), the parts thrown away, and whether it takes the skin off.
-struct Step {
-    unit: UnitId,
-    made: ObjectSpec,
+pub(crate) struct Step {
+    pub(crate) unit: UnitId,
+    pub(crate) made: ObjectSpec,
     tools: Vec<ObjectSpec>,
     parts: Vec<ObjectSpec>,
     skin_off: bool,
@@ -134,7 +134,7 @@ fn steps_from(f: &Foon, label: &str, from: &[String]) -> Vec<Step> {
 /// or core (no longer whole or in halves); `None` when the fruit in that state is not one the
 /// FOON goes on to peel (a berry, an apple the FOON slices in its skin), or
 /// the FOON does not know it.
-fn way_out_of_the_skin(f: &Foon, label: &str, from: &[String]) -> Option<Vec<Step>> {
+pub(crate) fn way_out_of_the_skin(f: &Foon, label: &str, from: &[String]) -> Option<Vec<Step>> {
     // Breadth first over state sets; each set is reached once.
     let mut seen: Vec<Vec<String>> = vec![from.to_vec()];
     // (state set, the steps to it, skin off, cut with a knife since).
@@ -213,7 +213,7 @@ fn moved_into_a_blend(t: &TreeFile, m: usize, rc: RepairContext) -> Vec<(usize, 
 }
 
 /// A unit of the FOON's step, on the fruit `fruit` where the tree has it.
-fn step_unit(
+pub(crate) fn step_unit(
     f: &Foon,
     s: &Step,
     fruit: &ObjectSpec,
@@ -338,7 +338,7 @@ pub fn left_in_skin(t: &TreeFile, rc: RepairContext) -> Vec<InSkin> {
 /// same states (a `remove` of the avocado's stone): the FOON's steps,
 /// inserted before the move, would come after that work, which needs the
 /// fruit opened first (the stone taken out of a closed avocado).
-fn worked_on_in_place(t: &TreeFile, m: usize, x: &ObjectSpec) -> bool {
+pub(crate) fn worked_on_in_place(t: &TreeFile, m: usize, x: &ObjectSpec) -> bool {
     let key = object_key(x);
     t.units[..m]
         .iter()
@@ -356,7 +356,7 @@ fn worked_on_in_place(t: &TreeFile, m: usize, x: &ObjectSpec) -> bool {
 /// then moves the prepared fruit (its input `xi`) into the blender, as do
 /// the later units that take it from there. Returns the tree, the move's
 /// new index, the prepared fruit, and each step's motion and FOON line.
-fn prepared(
+pub(crate) fn prepared(
     t: &TreeFile,
     m: usize,
     xi: usize,
