@@ -2,8 +2,9 @@
 //! slit and put into the blender is prepared first through the FOON's own
 //! units (pulled apart, peeled, sliced), each named with its FOON line; an
 //! avocado the FOON does not know how to go on from (`half`), or a mango
-//! whose FOON preparation the tree's next step cannot follow, is left as
-//! written and listed among what the repair left, with why.
+//! whose FOON preparation the tree's next step cannot follow, gets no FOON
+//! preparation (since session 15 its flesh is scooped out instead:
+//! `tests/repair_judged15.rs`).
 
 mod common;
 
@@ -99,47 +100,31 @@ fn a_slit_avocado_is_pulled_apart_peeled_and_sliced_before_the_blender() {
     );
 }
 
+/// Since session 15 the half's flesh is scooped out with a spoon
+/// (`tests/repair_judged15.rs`); no FOON preparation is invented for it.
 #[test]
 #[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
-fn an_avocado_half_the_foon_does_not_know_is_left_and_said_so() {
-    let (v, units) = repaired("4/08f04b3cb4.json");
-    // Nothing invented: the half goes in as the tree wrote it.
-    let into = put_into_blender(&units, "avocado");
-    assert!(into.iter().any(|(_, st)| st == &["half"]), "{into:?}");
+fn an_avocado_half_the_foon_does_not_know_gets_no_foon_preparation() {
+    let (_, units) = repaired("4/08f04b3cb4.json");
+    // No FOON step invented: the half goes to the scoop as the tree wrote it.
     assert!(units.iter().all(|u| u["motion_node"] != "peel"));
-    let left: Vec<&Value> = v["left"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .filter(|l| l["kind"] == "state")
-        .collect();
-    assert_eq!(left.len(), 1, "{}", v["left"]);
-    let msg = left[0]["message"].as_str().unwrap();
-    assert!(msg.contains("avocado (half)"), "{msg}");
-    assert!(
-        left[0]["why"].as_str().unwrap().contains("no way"),
-        "{}",
-        left[0]
-    );
+    assert!(units.iter().any(|u| {
+        u["motion_node"] == "scoop"
+            && u["input_nodes"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .any(|o| o["label"] == "avocado" && states(o) == ["half"])
+    }));
 }
 
 #[test]
 #[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
-fn a_mango_half_whose_foon_way_the_tree_cannot_take_is_left_with_the_fault_it_would_bring() {
+fn a_mango_half_whose_foon_way_the_tree_cannot_take_is_not_forced_in() {
     let (v, units) = repaired("4/00a9331933.json");
+    // The FOON's way is not forced in; since session 15 the mango's
+    // flesh is scooped out instead (`tests/repair_judged15.rs`).
     assert!(units.iter().all(|u| u["motion_node"] != "cut off skin"));
-    let left: Vec<&Value> = v["left"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .filter(|l| l["kind"] == "state")
-        .collect();
-    assert_eq!(left.len(), 1, "{}", v["left"]);
-    let why = left[0]["why"].as_str().unwrap();
-    assert!(
-        why.contains("cut off skin") && why.contains("FOON.txt:"),
-        "{why}"
-    );
     // The checker's rules are not loosened: the repaired tree still passes.
     assert_eq!(v["repaired"]["faults"].as_array().unwrap().len(), 0);
 }
@@ -149,11 +134,11 @@ fn a_mango_half_whose_foon_way_the_tree_cannot_take_is_left_with_the_fault_it_wo
 /// blender; the FOON's pull apart, peel and slice were inserted before the
 /// move, so after the stone's removal, from an avocado still closed. The
 /// tree's own work on the fruit comes first: no FOON step is inserted after
-/// it, and the fruit is listed as left, with why.
+/// it (since session 15 the FOON's pull apart goes before that work).
 #[test]
 #[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
 fn no_step_that_opens_the_fruit_comes_after_the_trees_own_work_on_it() {
-    let (v, units) = repaired("2/08f04b3cb4.json");
+    let (_, units) = repaired("2/08f04b3cb4.json");
     let motions: Vec<&str> = units
         .iter()
         .map(|u| u["motion_node"].as_str().unwrap())
@@ -166,11 +151,4 @@ fn no_step_that_opens_the_fruit_comes_after_the_trees_own_work_on_it() {
             "the stone is taken out before the fruit is opened: {motions:?}"
         );
     }
-    assert!(
-        v["left"]
-            .as_array()
-            .is_some_and(|l| l.iter().any(|x| x["kind"] == "state")),
-        "{}",
-        v["left"]
-    );
 }
