@@ -144,3 +144,37 @@ fn a_mango_half_is_scooped_out_of_its_skin_and_the_tree_still_passes() {
     assert!(left_in_skin(&v).is_empty(), "{}", v["left"]);
     assert_eq!(v["repaired"]["faults"].as_array().unwrap().len(), 0);
 }
+
+/// Case 06: the peeled banana, cut in pieces, is rinsed in its bowl with no
+/// water. A cook washes the banana as it came, with water, before peeling
+/// it; the pieces go on as the cut left them.
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_rinse_of_the_cut_banana_goes_on_the_whole_banana_before_it_is_peeled() {
+    let (v, t) =
+        common::repaired_with_lab_lists(&common::generated_trees().join("1/0f72863789.json"));
+    let us = units(&t);
+    let rinses: Vec<usize> = (0..us.len()).filter(|&k| motion(&us[k]) == "rinse").collect();
+    assert_eq!(rinses.len(), 1, "one rinse: {t}");
+    let r = &us[rinses[0]];
+    assert!(nodes(r, "input_nodes").iter().any(|o| o["label"] == "water"), "{r}");
+    let banana = nodes(r, "input_nodes")
+        .iter()
+        .find(|o| o["label"] == "banana")
+        .expect("the rinse washes the banana");
+    assert_eq!(strs(banana, "states"), ["whole"], "{r}");
+    let peel = (0..us.len()).find(|&k| motion(&us[k]) == "peel").expect("peeled");
+    assert!(rinses[0] < peel, "{t}");
+    // No later unit takes a washed banana that was cut before the wash.
+    for u in &us[peel..] {
+        for o in nodes(u, "input_nodes") {
+            let st = strs(o, "states");
+            assert!(
+                !(o["label"] == "banana" && st.contains(&"washed".to_string()) && st.len() == 1),
+                "{u}"
+            );
+        }
+    }
+    assert_eq!(v["repaired"]["executable"], true);
+    assert_eq!(v["repaired"]["faults"].as_array().unwrap().len(), 0);
+}

@@ -22,7 +22,7 @@ const MIN_UNITS: usize = 3;
 
 /// The labels the FOON's units of `motion` take, when each of them (at
 /// least [`MIN_UNITS`]) takes water; `None` otherwise.
-fn washes_with_water(foon: &Foon, motion: &str) -> Option<FxHashSet<String>> {
+pub(crate) fn washes_with_water(foon: &Foon, motion: &str) -> Option<FxHashSet<String>> {
     let mut labels = FxHashSet::default();
     let mut n = 0;
     for u in foon.unit_ids() {
