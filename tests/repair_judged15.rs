@@ -40,9 +40,9 @@ fn put_into_blender<'a>(t: &'a Value, label: &str) -> Vec<(usize, &'a Value)> {
         .iter()
         .enumerate()
         .filter(|(_, u)| {
-            nodes(u, "output_nodes")
-                .iter()
-                .any(|o| o["label"] == "blender" && strs(o, "ingredients").iter().any(|g| g == label))
+            nodes(u, "output_nodes").iter().any(|o| {
+                o["label"] == "blender" && strs(o, "ingredients").iter().any(|g| g == label)
+            })
         })
         .filter_map(|(k, u)| {
             nodes(u, "input_nodes")
@@ -88,10 +88,19 @@ fn an_avocado_is_opened_before_its_stone_comes_out_and_peeled_before_the_blender
     let st = strs(fruit, "states");
     assert!(!st.iter().any(|s| skin_on(s)), "in its skin: {st:?}");
     let motions: Vec<&str> = units(&t).iter().map(motion).collect();
-    let remove = motions.iter().position(|&m| m == "remove").expect("the stone still comes out");
-    let opened = motions.iter().position(|&m| m == "pull apart").expect("opened");
+    let remove = motions
+        .iter()
+        .position(|&m| m == "remove")
+        .expect("the stone still comes out");
+    let opened = motions
+        .iter()
+        .position(|&m| m == "pull apart")
+        .expect("opened");
     let peeled = motions.iter().position(|&m| m == "peel").expect("peeled");
-    assert!(opened < remove && remove < peeled && peeled < k, "{motions:?}");
+    assert!(
+        opened < remove && remove < peeled && peeled < k,
+        "{motions:?}"
+    );
     // The remove works on the opened avocado, and gives the seed.
     let r = &units(&t)[remove];
     assert!(
@@ -117,7 +126,11 @@ fn an_avocado_half_is_scooped_out_of_its_skin_before_the_blender() {
     assert!(!strs(fruit, "states").iter().any(|s| skin_on(s)), "{fruit}");
     let scoop = maker(&t, k, fruit).expect("something gives the flesh to the move");
     assert_eq!(motion(scoop), "scoop", "{scoop}");
-    assert!(nodes(scoop, "input_nodes").iter().any(|o| o["label"] == "spoon"));
+    assert!(
+        nodes(scoop, "input_nodes")
+            .iter()
+            .any(|o| o["label"] == "spoon")
+    );
     assert!(
         nodes(scoop, "input_nodes")
             .iter()
@@ -154,16 +167,25 @@ fn a_rinse_of_the_cut_banana_goes_on_the_whole_banana_before_it_is_peeled() {
     let (v, t) =
         common::repaired_with_lab_lists(&common::generated_trees().join("1/0f72863789.json"));
     let us = units(&t);
-    let rinses: Vec<usize> = (0..us.len()).filter(|&k| motion(&us[k]) == "rinse").collect();
+    let rinses: Vec<usize> = (0..us.len())
+        .filter(|&k| motion(&us[k]) == "rinse")
+        .collect();
     assert_eq!(rinses.len(), 1, "one rinse: {t}");
     let r = &us[rinses[0]];
-    assert!(nodes(r, "input_nodes").iter().any(|o| o["label"] == "water"), "{r}");
+    assert!(
+        nodes(r, "input_nodes")
+            .iter()
+            .any(|o| o["label"] == "water"),
+        "{r}"
+    );
     let banana = nodes(r, "input_nodes")
         .iter()
         .find(|o| o["label"] == "banana")
         .expect("the rinse washes the banana");
     assert_eq!(strs(banana, "states"), ["whole"], "{r}");
-    let peel = (0..us.len()).find(|&k| motion(&us[k]) == "peel").expect("peeled");
+    let peel = (0..us.len())
+        .find(|&k| motion(&us[k]) == "peel")
+        .expect("peeled");
     assert!(rinses[0] < peel, "{t}");
     // No later unit takes a washed banana that was cut before the wash.
     for u in &us[peel..] {

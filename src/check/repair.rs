@@ -43,9 +43,10 @@ use crate::check::tree::{Context, Detail, Fault, FaultKind, TreeCheck, check, mo
 use crate::check::{
     repair_added_twice, repair_blend, repair_blend_first, repair_blend_whole, repair_fill,
     repair_from_nothing, repair_fused, repair_joined, repair_lab_state, repair_last_noop,
-    repair_noop, repair_open_first, repair_placed_twice, repair_prepare_first, repair_put_in, repair_restate,
-    repair_scoop, repair_serve, repair_skin, repair_stale, repair_taken_again, repair_transfer,
-    repair_unfold_state, repair_wash_first, repair_wash_water, repair_worked_vessel,
+    repair_noop, repair_open_first, repair_placed_twice, repair_prepare_first, repair_put_in,
+    repair_restate, repair_scoop, repair_serve, repair_skin, repair_stale, repair_taken_again,
+    repair_transfer, repair_unfold_state, repair_wash_first, repair_wash_water,
+    repair_worked_vessel,
 };
 use crate::format::unit_list::ListedUnit;
 use crate::load::TreeFile;

@@ -48,9 +48,7 @@ fn opened_fruit(u: &ListedUnit) -> Option<(usize, String)> {
         }
         u.output_nodes
             .iter()
-            .find(|o| {
-                phrase_key(&o.label) != l && o.ingredients.iter().any(|g| phrase_key(g) == l)
-            })
+            .find(|o| phrase_key(&o.label) != l && o.ingredients.iter().any(|g| phrase_key(g) == l))
             .map(|o| (xi, o.label.clone()))
     })
 }

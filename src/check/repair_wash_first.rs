@@ -10,8 +10,8 @@ use crate::check::describe::brief as describe;
 use crate::check::repair::{Fix, RepairContext, insert_unit};
 use crate::check::repair_transfer::bridge_with_place;
 use crate::check::repair_wash_water::washes_with_water;
-use crate::check::transitions::TransitionModel;
 use crate::check::spelling::{object_key, phrase_key};
+use crate::check::transitions::TransitionModel;
 use crate::check::tree::{FaultKind, TreeCheck, check, motion_of};
 use crate::format::unit_list::ListedUnit;
 use crate::load::TreeFile;
@@ -60,9 +60,11 @@ fn washed_first(
         let v = &t.units[j];
         let xi = v.input_nodes.iter().position(|i| {
             is_food(&i)
-                && !t.units[..j]
-                    .iter()
-                    .any(|e| e.output_nodes.iter().any(|o| object_key(o) == object_key(i)))
+                && !t.units[..j].iter().any(|e| {
+                    e.output_nodes
+                        .iter()
+                        .any(|o| object_key(o) == object_key(i))
+                })
         })?;
         let x = &v.input_nodes[xi];
         v.output_nodes
