@@ -1,7 +1,8 @@
 //! The faults the judges of `d5319c8` found in the repaired shared
 //! candidates (issue 28, session 15; /work/judge15/repair-wrong-d5319c8.md):
 //! an avocado or a mango put into the blender opened but in its skin
-//! (cases 11, 21, 23). Each test reads the repaired tree's JSON on its own
+//! (cases 11, 21, 23), the cut banana rinsed in its bowl (06), the milk
+//! taken from its cup twice (21). Each test reads the repaired tree's JSON on its own
 //! terms, not through the repair's code.
 
 mod common;
@@ -198,5 +199,25 @@ fn a_rinse_of_the_cut_banana_goes_on_the_whole_banana_before_it_is_peeled() {
         }
     }
     assert_eq!(v["repaired"]["executable"], true);
+    assert_eq!(v["repaired"]["faults"].as_array().unwrap().len(), 0);
+}
+
+/// Case 21: the milk is poured from its cup into the bowl, and the blend
+/// later takes `milk (liquid; in [cup])` again. The milk goes in once.
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn the_milk_poured_from_its_cup_is_not_taken_from_the_cup_again() {
+    let (v, t) =
+        common::repaired_with_lab_lists(&common::generated_trees().join("4/00a9331933.json"));
+    let takers: Vec<&str> = units(&t)
+        .iter()
+        .filter(|u| {
+            nodes(u, "input_nodes")
+                .iter()
+                .any(|o| o["label"] == "milk" && o["container"] == "cup")
+        })
+        .map(motion)
+        .collect();
+    assert_eq!(takers, ["pour"], "{t}");
     assert_eq!(v["repaired"]["faults"].as_array().unwrap().len(), 0);
 }

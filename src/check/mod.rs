@@ -38,6 +38,7 @@ pub mod repair_state;
 pub mod repair_taken_again;
 pub mod repair_transfer;
 pub mod repair_unfold_state;
+pub mod repair_used_up;
 pub mod repair_wash_first;
 pub mod repair_wash_water;
 pub mod repair_worked_vessel;

@@ -45,7 +45,7 @@ use crate::check::{
     repair_from_nothing, repair_fused, repair_joined, repair_lab_state, repair_last_noop,
     repair_noop, repair_open_first, repair_placed_twice, repair_prepare_first, repair_put_in,
     repair_restate, repair_scoop, repair_serve, repair_skin, repair_stale, repair_taken_again,
-    repair_transfer, repair_unfold_state, repair_wash_first, repair_wash_water,
+    repair_transfer, repair_unfold_state, repair_used_up, repair_wash_first, repair_wash_water,
     repair_worked_vessel,
 };
 use crate::format::unit_list::ListedUnit;
@@ -251,6 +251,7 @@ pub fn repair(t: &TreeFile, rc: RepairContext) -> Repair {
     repair_open_first::open_before_the_work(&mut tree, &mut c, rc, &mut fixes);
     repair_scoop::scoop_the_flesh(&mut tree, &mut c, rc, &mut fixes);
     repair_wash_first::wash_before_work(&mut tree, &mut c, rc, &mut fixes);
+    repair_used_up::take_once(&mut tree, &mut c, rc, &mut fixes);
     let in_skin = repair_skin::left_in_skin(&tree, rc);
     Repair {
         before,
