@@ -41,11 +41,12 @@ use crate::check::spelling::{compact, object_key, phrase_key, tidied};
 use crate::check::transitions::Implausible;
 use crate::check::tree::{Context, Detail, Fault, FaultKind, TreeCheck, check, motion_of};
 use crate::check::{
-    repair_added_twice, repair_blend, repair_blend_first, repair_blend_whole, repair_fill,
-    repair_from_nothing, repair_fused, repair_joined, repair_lab_state, repair_last_noop,
-    repair_noop, repair_placed_twice, repair_prepare_first, repair_put_in, repair_restate,
-    repair_serve, repair_skin, repair_stale, repair_taken_again, repair_transfer,
-    repair_unfold_state, repair_wash_water, repair_worked_vessel,
+    repair_added_twice, repair_blend, repair_blend_first, repair_blend_whole, repair_cut_manner,
+    repair_fill, repair_from_nothing, repair_fused, repair_joined, repair_lab_state,
+    repair_last_noop, repair_noop, repair_placed_twice, repair_prepare_first, repair_put_in,
+    repair_restate, repair_serve, repair_skin, repair_split_work, repair_stale, repair_stirred_in,
+    repair_taken_again, repair_toolless_cut, repair_transfer, repair_unfold_state,
+    repair_wash_water, repair_worked_vessel,
 };
 use crate::format::unit_list::ListedUnit;
 use crate::load::TreeFile;
@@ -241,6 +242,9 @@ pub fn repair(t: &TreeFile, rc: RepairContext) -> Repair {
     repair_added_twice::add_once(&mut tree, &mut c, rc, &mut fixes);
     repair_taken_again::take_once(&mut tree, &mut c, rc, &mut fixes);
     repair_wash_water::wash_with_water(&mut tree, &mut c, rc, &mut fixes);
+    repair_split_work::split_the_work(&mut tree, &mut c, rc, &mut fixes);
+    repair_toolless_cut::keep_the_cut(&mut tree, &mut c, rc, &mut fixes, &mut renamed);
+    repair_stirred_in::work_it_once(&mut tree, &mut c, rc, &mut fixes);
     repair_prepare_first::prepare_first(&mut tree, &mut c, rc, &mut fixes);
     repair_skin::peel_before_blend(&mut tree, &mut c, rc, &mut fixes);
     repair_restate::fold_restatements(&mut tree, &mut c, rc, &mut fixes);
@@ -587,6 +591,7 @@ fn apply(
             mend_state(t, k, x, state, rc.cx.model, renamed)
                 .or_else(|| repair_unfold_state::unfold_the_work(t, k, x, state, rc))
                 .or_else(|| repair_lab_state::name_by_the_lab(t, k, x, state, rc.cx.model, renamed))
+                .or_else(|| repair_cut_manner::name_the_cut(t, k, x, state, rc.cx.model, renamed))
         }
         Detail::Change(Implausible::NoTool { tool, .. }) => {
             // The tree's own knife, as an earlier unit left it or as one
