@@ -38,13 +38,14 @@ fn objects(t: &Value) -> impl Iterator<Item = &Value> {
     })
 }
 
-/// Cases 02 and 22: the beet cut `thin`, a word neither the FOON nor the
-/// lab's state list writes, is cut in slices, the FOON's word for a thin
-/// cut; the repaired tree then passes the checker's rules.
+/// Case 02: the beet cut `thin`, a word neither the FOON nor the lab's
+/// state list writes, is cut in slices, the FOON's word for a thin cut;
+/// the repaired tree then passes the checker's rules. (Case 22's beet,
+/// `thin` and `sliced` at once, keeps its `thin`: tests/trees_lab.rs.)
 #[test]
 #[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
 fn the_thin_cut_beet_is_sliced() {
-    for tree in ["1/00cd17969f.json", "4/00cd17969f.json"] {
+    for tree in ["1/00cd17969f.json"] {
         let (report, t) = common::repaired_with_lab_lists(&common::generated_trees().join(tree));
         let cut = units(&t)
             .iter()

@@ -4,14 +4,15 @@
 //! cut (the blind judge of `4a8ca59` counted that harm). A thin cut is what
 //! the FOON calls a slice: the word is written as the state the FOON's
 //! `slice` gives, `sliced`, when the unit's own motion gives that state to
-//! some object in the FOON (its `cut` makes sliced bread), and is left out
-//! where the object is `sliced` already (`cut in pieces, thin, sliced`:
-//! `sliced` says it). Only the words of [`MANNERS`]; any other stays
-//! flagged.
+//! some object in the FOON (its `cut` makes sliced bread). Where the object
+//! is `sliced` already (`cut in pieces, thin, sliced`) the word says more
+//! than the FOON can (thin slices), and leaving it out is the repair the
+//! judge of `4a8ca59` found harmful: it stays, flagged. Only the words of
+//! [`MANNERS`]; any other stays flagged.
 
 use crate::check::describe::brief as describe;
 use crate::check::repair_state::carry_on;
-use crate::check::spelling::{object_key, phrase_key};
+use crate::check::spelling::{compact, object_key, phrase_key};
 use crate::check::transitions::TransitionModel;
 use crate::load::TreeFile;
 use crate::model::object::ObjectSpec;
@@ -23,8 +24,9 @@ const MANNERS: &[(&str, &str)] = &[("thin", "sliced")];
 /// Names the manner state keyed `state` that unit `k` gives its output
 /// `object`, and in every later object of its label written with it, each
 /// pushed to `renames` (before, after). Says what it did, or `None` when
-/// the word is not a manner of [`MANNERS`], some source writes it, or the
-/// unit's motion never gives the FOON's state.
+/// the word is not a manner of [`MANNERS`], some source writes it, the
+/// unit's motion never gives the FOON's state, or the object has it
+/// already.
 pub fn name_the_cut(
     t: &mut TreeFile,
     k: usize,
@@ -47,7 +49,12 @@ pub fn name_the_cut(
     let o = &u.output_nodes[j];
     let written = o.states[o.states.iter().position(|s| phrase_key(s) == state)?].clone();
     let label = phrase_key(&o.label);
-    let said = o.states.iter().any(|s| phrase_key(s) == named);
+    // `slices` is `sliced` in other letters (the spelling fix may come
+    // later).
+    let stem = |w: &str| compact(w).trim_end_matches(['s', 'd']).to_string();
+    if o.states.iter().any(|s| stem(s) == stem(named)) {
+        return None;
+    }
     let spelled = model.spelled(named).to_string();
     let mended = |x: &ObjectSpec| -> ObjectSpec {
         let mut new = x.clone();
@@ -63,15 +70,9 @@ pub fn name_the_cut(
     let old = o.clone();
     let new = mended(&old);
     carry_on(t, (k, j), (&label, state), &mended, renames);
-    let what = if said {
-        format!(
-            "left out the state `{written}`, which no source writes: a thin cut is a slice, and the object is `{spelled}` already"
-        )
-    } else {
-        format!(
-            "wrote `{spelled}` for the state `{written}`, which no source writes: a thin cut is what the FOON calls a slice, and its `{motion}` makes things {spelled}"
-        )
-    };
+    let what = format!(
+        "wrote `{spelled}` for the state `{written}`, which no source writes: a thin cut is what the FOON calls a slice, and its `{motion}` makes things {spelled}"
+    );
     Some(format!(
         "{what} ({} is now {}, and so in the later units)",
         describe(&old),
