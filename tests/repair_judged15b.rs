@@ -74,7 +74,8 @@ fn the_thin_cut_beet_is_sliced() {
 }
 
 /// Case 02: the rinse washes and no longer peels; a peel of the washed
-/// beet comes before the cut; the toss no longer dices the cut beet.
+/// beet, with a knife or a peeler, comes before the cut; the toss no
+/// longer dices the cut beet.
 #[test]
 #[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
 fn the_rinse_only_washes_and_the_toss_does_not_dice() {
@@ -104,6 +105,13 @@ fn the_rinse_only_washes_and_the_toss_does_not_dice() {
         "the peel is not between the rinse and the cut: {t}"
     );
     assert!(beet_out(peel).iter().any(|s| s == "peeled"), "{}", us[peel]);
+    assert!(
+        nodes(&us[peel], "input_nodes")
+            .iter()
+            .any(|o| label(o) == "knife" || label(o) == "peeler"),
+        "a raw beet peeled by hand: {}",
+        us[peel]
+    );
     assert!(
         !beet_out(toss).iter().any(|s| s == "diced"),
         "the toss dices: {}",

@@ -19,6 +19,8 @@ use crate::check::tree::{FaultKind, TreeCheck, check, is_tool, motion_of};
 use crate::format::unit_list::ListedUnit;
 use crate::load::TreeFile;
 use crate::model::object::ObjectSpec;
+use crate::util::intern::normalize;
+use rustc_hash::FxHashSet;
 
 /// Trial checks of the whole tree at most: bounded for trees of thousands
 /// of units.
@@ -117,6 +119,8 @@ fn split(
                     label: tool.to_string(),
                     ..ObjectSpec::default()
                 }));
+            } else if let Some(own_tool) = own_tool_the_foon_uses(t, rc, &m2) {
+                input_nodes.push(own_tool);
             }
             let work = ListedUnit {
                 input_nodes,
@@ -154,4 +158,32 @@ fn split(
         }
     }
     None
+}
+
+/// For a motion the FOON does with no one tool (most of its peels are by
+/// hand; 7 of 32 take a knife, 9 a peeler): the tree's own tool, one a
+/// unit of the tree takes as its motion's tool (the cut's knife), that
+/// some FOON unit of the motion takes too. A beet is not peeled by hand.
+fn own_tool_the_foon_uses(t: &TreeFile, rc: RepairContext, motion: &str) -> Option<ObjectSpec> {
+    let f = rc.foon;
+    let taken: FxHashSet<String> = f
+        .unit_ids()
+        .filter(|&u| normalize(f.motion_name(u)) == motion)
+        .flat_map(|u| {
+            f.inputs(u)
+                .iter()
+                .map(|&x| phrase_key(&f.object(x).to_spec(&f.names).label))
+        })
+        .collect();
+    t.units.iter().find_map(|v| {
+        let (tool, _, _) = rc.cx.model.tool(&motion_of(v))?;
+        v.input_nodes
+            .iter()
+            .find(|x| {
+                is_tool(&x.label, tool)
+                    && x.ingredients.is_empty()
+                    && taken.contains(&phrase_key(&x.label))
+            })
+            .cloned()
+    })
 }
