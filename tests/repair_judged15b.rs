@@ -149,3 +149,45 @@ fn the_beet_joins_the_dressing_once() {
     );
     assert_eq!(report["repaired"]["sound"], true, "{}", report["repaired"]);
 }
+
+/// Case 08: the berries poured into the blender, blended, then poured in
+/// again from the same bowls after the blend. Repaired, each berry goes
+/// into the blender once, before the blend, and the dish is the blender
+/// holding the blend's product.
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn the_berries_go_into_the_blender_once() {
+    let (report, t) =
+        common::repaired_with_lab_lists(&common::generated_trees().join("1/1c134d8bda.json"));
+    let us = units(&t);
+    let blend = us
+        .iter()
+        .position(|u| u["motion_node"] == "blend")
+        .expect("the blend stays");
+    for berry in ["blueberry", "blackberry"] {
+        let takers: Vec<usize> = us
+            .iter()
+            .enumerate()
+            .filter(|(_, u)| {
+                u["motion_node"] != "rinse"
+                    && nodes(u, "input_nodes").iter().any(|o| label(o) == berry)
+            })
+            .map(|(k, _)| k)
+            .collect();
+        assert_eq!(
+            takers.len(),
+            1,
+            "the {berry} goes in at units {takers:?}: {t}"
+        );
+        assert!(
+            takers[0] < blend,
+            "the {berry} goes in after the blend: {t}"
+        );
+    }
+    assert_eq!(
+        report["goal_changed"], false,
+        "{}",
+        report["repaired"]["goal"]
+    );
+    assert_eq!(report["repaired"]["sound"], true, "{}", report["repaired"]);
+}

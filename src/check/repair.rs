@@ -43,10 +43,10 @@ use crate::check::tree::{Context, Detail, Fault, FaultKind, TreeCheck, check, mo
 use crate::check::{
     repair_added_twice, repair_blend, repair_blend_first, repair_blend_whole, repair_cut_manner,
     repair_fill, repair_from_nothing, repair_fused, repair_joined, repair_lab_state,
-    repair_last_noop, repair_noop, repair_placed_twice, repair_prepare_first, repair_put_in,
-    repair_restate, repair_serve, repair_skin, repair_split_work, repair_stale, repair_stirred_in,
-    repair_taken_again, repair_toolless_cut, repair_transfer, repair_unfold_state,
-    repair_wash_water, repair_worked_vessel,
+    repair_last_noop, repair_noop, repair_placed_twice, repair_poured_again, repair_prepare_first,
+    repair_put_in, repair_restate, repair_serve, repair_skin, repair_split_work, repair_stale,
+    repair_stirred_in, repair_taken_again, repair_toolless_cut, repair_transfer,
+    repair_unfold_state, repair_wash_water, repair_worked_vessel,
 };
 use crate::format::unit_list::ListedUnit;
 use crate::load::TreeFile;
@@ -245,6 +245,7 @@ pub fn repair(t: &TreeFile, rc: RepairContext) -> Repair {
     repair_split_work::split_the_work(&mut tree, &mut c, rc, &mut fixes);
     repair_toolless_cut::keep_the_cut(&mut tree, &mut c, rc, &mut fixes, &mut renamed);
     repair_stirred_in::work_it_once(&mut tree, &mut c, rc, &mut fixes);
+    repair_poured_again::pour_once(&mut tree, &mut c, rc, &mut fixes, &mut renamed);
     repair_prepare_first::prepare_first(&mut tree, &mut c, rc, &mut fixes);
     repair_skin::peel_before_blend(&mut tree, &mut c, rc, &mut fixes);
     repair_restate::fold_restatements(&mut tree, &mut c, rc, &mut fixes);
