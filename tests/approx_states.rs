@@ -645,3 +645,335 @@ fn a_whole_vegetable_from_the_kitchen_is_cut_before_a_hot_dish() {
         assert!(joined, "{request}: the {veg} never joins");
     }
 }
+
+/// Curd cheeses, as a cook calls them (the test's own list).
+const CURD: [&str; 3] = ["cottage cheese", "ricotta", "quark"];
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_curd_cheese_is_spooned_as_bought_never_a_softened_block() {
+    // At 7ea9390 the smoothie's and the kugels' cottage cheese was the
+    // FOON's cream cheese: a block from its packet softened in a mixer.
+    let mut bad = Vec::new();
+    let mut seen = 0;
+    for (r, j) in all_trees() {
+        let curd: Vec<String> = asked(&r)
+            .into_iter()
+            .map(|(o, _)| o)
+            .filter(|o| CURD.contains(&o.as_str()))
+            .collect();
+        if curd.is_empty() {
+            continue;
+        }
+        seen += 1;
+        let mut found = false;
+        for o in objects(&j) {
+            if !curd.contains(&label(&o)) {
+                continue;
+            }
+            found = true;
+            let st = strs(&o["states"]);
+            if st.iter().any(|s| s == "block" || s == "softened")
+                || o["container"].as_str() == Some("packet")
+            {
+                bad.push(format!(
+                    "{}: {} {st:?} in {:?}",
+                    r.id,
+                    label(&o),
+                    o["container"]
+                ));
+            }
+        }
+        assert!(found, "{}: no {curd:?} in the tree", r.id);
+    }
+    assert!(seen >= 3, "only {seen} recipes ask a curd cheese");
+    assert!(bad.is_empty(), "{} blocks: {bad:#?}", bad.len());
+}
+
+/// Cereal grains a cook does not swap for one another (the test's list).
+const GRAINS: [&str; 6] = ["wheat", "corn", "oat", "rice", "barley", "millet"];
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn no_grain_stands_for_another() {
+    // At 7ea9390 two recipes' wheat flakes were the FOON's frozen corn
+    // kernels from a packet.
+    let mut bad = Vec::new();
+    let mut seen = 0;
+    for (r, j) in all_trees() {
+        let grains: Vec<(String, String)> = asked(&r)
+            .into_iter()
+            .filter(|(o, _)| GRAINS.contains(&o.as_str()))
+            .collect();
+        if grains.is_empty() {
+            continue;
+        }
+        seen += 1;
+        for s in j["splices"].as_array().into_iter().flatten() {
+            let ing = s["ingredient"].as_str().unwrap_or("");
+            let by = label(&s["object"]);
+            let other = GRAINS
+                .iter()
+                .any(|g| *g != ing && by.split_whitespace().any(|w| w == *g));
+            if grains.iter().any(|(g, _)| g == ing) && other {
+                bad.push(format!("{}: {ing} ← {by}", r.id));
+            }
+        }
+        for o in objects(&j) {
+            let l = label(&o);
+            // Frozen kernels are corn's: a frozen wheat is corn renamed.
+            let frozen = strs(&o["states"]).iter().any(|s| s == "frozen");
+            if frozen
+                && l != "corn"
+                && grains
+                    .iter()
+                    .any(|(g, st)| *g == l && !st.contains("frozen"))
+            {
+                bad.push(format!("{}: {l} frozen", r.id));
+            }
+        }
+    }
+    assert!(seen >= 4, "only {seen} recipes ask a grain");
+    assert!(bad.is_empty(), "{} grains swapped: {bad:#?}", bad.len());
+}
+
+/// States in which a root seasons a dish, and motions that bring it there.
+const READY: [&str; 11] = [
+    "grated",
+    "minced",
+    "ground",
+    "powder",
+    "crushed",
+    "flakes",
+    "shredded",
+    "chopped",
+    "sliced",
+    "diced",
+    "julienned",
+];
+const ROOT_WORK: [&str; 9] = [
+    "grate", "mince", "chop", "slice", "dice", "peel", "crush", "cut", "julienne",
+];
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_ginger_root_joins_grated_or_ground_never_whole() {
+    // At 7ea9390 three trees sprinkled a whole peeled ginger root into the
+    // eggs or poured it onto a pudding.
+    let mut bad = Vec::new();
+    let mut seen = 0;
+    for (r, j) in all_trees() {
+        if !asked(&r).iter().any(|(o, _)| o.contains("ginger")) {
+            continue;
+        }
+        seen += 1;
+        for u in j["tree"].as_array().into_iter().flatten() {
+            let motion = u["motion"].as_str().unwrap_or("");
+            for o in u["inputs"].as_array().into_iter().flatten() {
+                let whole = label(o).contains("ginger")
+                    && !strs(&o["states"])
+                        .iter()
+                        .any(|s| READY.contains(&s.as_str()))
+                    && o["ingredients"].as_array().is_none_or(|a| a.is_empty());
+                if whole && !ROOT_WORK.iter().any(|w| motion.starts_with(w)) {
+                    bad.push(format!(
+                        "{}: {} {:?} by {motion}",
+                        r.id,
+                        label(o),
+                        o["states"]
+                    ));
+                }
+            }
+        }
+    }
+    assert!(seen >= 8, "only {seen} recipes ask ginger");
+    assert!(bad.is_empty(), "{} whole roots: {bad:#?}", bad.len());
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_bean_beside_vanilla_is_no_green_bean() {
+    // At 7ea9390 a vanilla shake's `bean (bean)` was a whole green bean
+    // blended with the yogurt.
+    let j =
+        line("drinks: milk (juice), yogurt (creamy), vanilla (juice), sugar (ground), bean (bean)");
+    let labels: Vec<String> = objects(&j).iter().map(label).collect();
+    let beans: Vec<&String> = labels
+        .iter()
+        .filter(|l| l.split_whitespace().any(|w| w == "bean" || w == "beans"))
+        .collect();
+    assert!(beans.is_empty(), "a bean in the vanilla drink: {beans:?}");
+    assert!(
+        labels.iter().any(|l| l.contains("vanilla")),
+        "no vanilla in {labels:?}"
+    );
+    // A bean with no vanilla in the recipe stays a bean.
+    let j = line("noodle: noodle, bean (bean), soy sauce, garlic (minced)");
+    let labels: Vec<String> = objects(&j).iter().map(label).collect();
+    assert!(
+        labels.iter().any(|l| l.contains("bean")),
+        "no bean in {labels:?}"
+    );
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn vinegar_is_never_creamy_or_squeezed() {
+    // At 7ea9390 a potato salad's vinegar was the FOON's mustard: creamy,
+    // squeezed from its bottle onto a spoon.
+    let mut bad = Vec::new();
+    let mut seen = 0;
+    for (r, j) in all_trees() {
+        if !asked(&r).iter().any(|(o, _)| o == "vinegar") {
+            continue;
+        }
+        seen += 1;
+        for u in j["tree"].as_array().into_iter().flatten() {
+            let motion = u["motion"].as_str().unwrap_or("");
+            let ins = u["inputs"].as_array().cloned().unwrap_or_default();
+            let outs = u["outputs"].as_array().cloned().unwrap_or_default();
+            for o in ins.iter().chain(&outs) {
+                if label(o) != "vinegar" {
+                    continue;
+                }
+                let st = strs(&o["states"]);
+                if st
+                    .iter()
+                    .any(|s| s.starts_with("cream") || s.starts_with("thick"))
+                    || motion.starts_with("squeeze")
+                {
+                    bad.push(format!("{}: vinegar {st:?} by {motion}", r.id));
+                }
+            }
+        }
+    }
+    assert!(seen >= 8, "only {seen} recipes ask vinegar");
+    assert!(bad.is_empty(), "{} thick vinegars: {bad:#?}", bad.len());
+}
+
+/// Fresh produce a recipe may ask (the test's own list).
+const PRODUCE: [&str; 8] = [
+    "tomato", "apple", "apricot", "pepper", "mushroom", "plum", "cherry", "mango",
+];
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn fresh_produce_is_never_sun_dried() {
+    // At 7ea9390 a frittata's fresh tomato (`whole veg`) was the FOON's
+    // sun-dried tomato sprinkled from a bowl.
+    let mut bad = Vec::new();
+    for (r, j) in all_trees() {
+        let fresh: Vec<String> = asked(&r)
+            .into_iter()
+            .filter(|(o, s)| PRODUCE.contains(&o.as_str()) && !s.contains("dried"))
+            .map(|(o, _)| o)
+            .collect();
+        for o in objects(&j) {
+            let dried = strs(&o["states"])
+                .iter()
+                .any(|s| s.replace(['-', ' '], "").ends_with("dried"));
+            if dried && fresh.contains(&label(&o)) {
+                bad.push(format!("{}: {} {:?}", r.id, label(&o), o["states"]));
+            }
+        }
+    }
+    assert!(bad.is_empty(), "{} dried for fresh: {bad:#?}", bad.len());
+}
+
+/// Produce a cook peels (the test's own list).
+const PEELED_PRODUCE: [&str; 6] = ["apple", "pear", "peach", "potato", "carrot", "cucumber"];
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn spliced_produce_asked_peeled_never_keeps_its_skin() {
+    // At 7ea9390 a cake's and a soup's apple, asked peeled, was halved and
+    // chopped from the whole unpeeled fruit.
+    let mut bad = Vec::new();
+    let mut seen = 0;
+    for (r, j) in all_trees() {
+        let spliced: Vec<String> = j["splices"]
+            .as_array()
+            .into_iter()
+            .flatten()
+            .filter_map(|s| s["ingredient"].as_str().map(str::to_string))
+            .collect();
+        let peeled: Vec<String> = asked(&r)
+            .into_iter()
+            .filter(|(o, s)| {
+                s == "peeled" && PEELED_PRODUCE.contains(&o.as_str()) && spliced.contains(o)
+            })
+            .map(|(o, _)| o)
+            .collect();
+        if peeled.is_empty() {
+            continue;
+        }
+        seen += 1;
+        for o in objects(&j) {
+            if peeled.contains(&label(&o)) && strs(&o["states"]).iter().any(|s| s == "unpeeled") {
+                bad.push(format!("{}: {} {:?}", r.id, label(&o), o["states"]));
+            }
+        }
+    }
+    assert!(seen >= 2, "only {seen} trees splice produce asked peeled");
+    assert!(bad.is_empty(), "{} with skin: {bad:#?}", bad.len());
+}
+
+/// Melons, whose rind and seeds a cook throws away (the test's own list).
+const MELONS: [&str; 4] = ["cantaloupe", "honeydew", "melon", "watermelon"];
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_melon_in_a_drink_loses_its_rind() {
+    // At 7ea9390 a smoothie's cantaloupe stood for the FOON's watermelon:
+    // sliced, chopped and frozen rind and all, then blended.
+    let mut bad = Vec::new();
+    let mut seen = 0;
+    for (r, j) in all_trees() {
+        if r.dish_type.as_deref() != Some("drinks") {
+            continue;
+        }
+        // A melon taken as the recipe gives it is not the FOON's (45's
+        // watermelon, still open): only those the FOON's units prepare.
+        let given: Vec<String> = j["splices"]
+            .as_array()
+            .into_iter()
+            .flatten()
+            .filter(|s| s["given"].as_bool() == Some(true))
+            .filter_map(|s| s["ingredient"].as_str().map(str::to_string))
+            .collect();
+        for (m, _) in asked(&r)
+            .into_iter()
+            .filter(|(o, _)| MELONS.contains(&o.as_str()) && !given.contains(o))
+        {
+            let mut present = false;
+            let mut flesh = false;
+            for u in j["tree"].as_array().into_iter().flatten() {
+                let motion = u["motion"].as_str().unwrap_or("");
+                let ins = u["inputs"].as_array().cloned().unwrap_or_default();
+                let outs = u["outputs"].as_array().cloned().unwrap_or_default();
+                if ins.iter().any(|o| label(o) == m)
+                    && ["scoop", "peel"].iter().any(|w| motion.starts_with(w))
+                {
+                    flesh = true;
+                }
+                for o in ins.iter().chain(&outs).filter(|o| label(o) == m) {
+                    present = true;
+                    if strs(&o["states"])
+                        .iter()
+                        .any(|s| ["juice", "scooped", "peeled", "pulp"].contains(&s.as_str()))
+                    {
+                        flesh = true;
+                    }
+                }
+            }
+            if present {
+                seen += 1;
+                if !flesh {
+                    bad.push(format!("{}: {m} with its rind", r.id));
+                }
+            }
+        }
+    }
+    assert!(seen >= 1, "no drink's tree holds a melon it asks");
+    assert!(bad.is_empty(), "{bad:#?}");
+}

@@ -236,6 +236,9 @@ pub fn swappable(a: &str, b: &str) -> Result<(), String> {
         let (r, other) = if root(x) { (a, b) } else { (b, a) };
         return Err(format!("'{r}' is a root vegetable, '{other}' is not"));
     }
+    if crate::approx::own_grain::different_grains(x, y) {
+        return Err(format!("'{a}' and '{b}' are different grains"));
+    }
     Ok(())
 }
 

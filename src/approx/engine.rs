@@ -12,6 +12,7 @@ use crate::approx::{
     asked_state, cold_egg, cooked_state, donor_states, fresh, mash, peel, soft_cheese, spread, tap,
     topping, wrapper,
 };
+use crate::approx::{body, preserved, spice_root};
 use crate::model::lists::{SuccessRates, Utensils};
 use crate::model::object::{ObjId, ObjectSpec};
 use crate::model::problem::Problem;
@@ -493,6 +494,10 @@ impl<'a> Approximator<'a> {
                             })
                         })
                 })
+                .or_else(|| {
+                    let others = r.ingredients.iter().map(|x| x.object.as_str());
+                    crate::approx::vanilla_bean::vanilla_of(&w.object, others)
+                })
                 .unwrap_or_else(|| w.object.clone());
             let phrase = self.sim.phrase(&object);
             let at = match items.iter().position(|i| i.phrase.words == phrase.words) {
@@ -517,6 +522,15 @@ impl<'a> Approximator<'a> {
                     items.len() - 1
                 }
             };
+            // A word read as a food already asked (a bean as the vanilla)
+            // is said in `read_as` too.
+            let read = (w.object.clone(), object.clone());
+            if object != w.object
+                && items[at].asked.as_ref() != Some(&w.object)
+                && !items[at].restated.contains(&read)
+            {
+                items[at].restated.push(read);
+            }
             if let Some(s) = &w.state {
                 // A cook's word for a state the FOON writes otherwise (an
                 // egg whipped is the FOON's beaten egg), said in `read_as`.
@@ -581,6 +595,15 @@ impl<'a> Approximator<'a> {
                     && self.donor_states_fit(it, &foods[j].0, &made.units)
                     && soft_cheese::donor_fits(&it.label, &foods[j].0, &[])
                     && (same || !self.cut_for_ground(it, &foods[j].0, &made.units))
+                    && preserved::donor_fits(&it.label, &it.states, &foods[j].0, &made.units)
+                    && preserved::donor_fits(&it.label, &it.states, &it.label, &made.units)
+                    && (same || !peel::donor_keeps_skin(&it.label, &foods[j].0, &made.units))
+                    && (same
+                        || body::donor_fits(
+                            &self.label_states(&it.label),
+                            &foods[j].0,
+                            &made.units,
+                        ))
                 {
                     pairs.push((i, j, s));
                 }
@@ -1335,6 +1358,8 @@ impl<'a> Approximator<'a> {
                         .map(|&s| f.names.resolve(s))
                         .collect();
                     soft_cheese::donor_fits(&item.label, label, &states)
+                        && !spice_root::whole_root(&item.label, &item.states, &states)
+                        && !preserved::preserved_for_fresh(&item.label, &item.states, &states)
                 })
                 .map(|&o| {
                     (
@@ -1408,6 +1433,22 @@ impl<'a> Approximator<'a> {
                             .is_some_and(|t| peel::peeled_on_the_way(&t))
                 }
             };
+            // Asked peeled: peeled, or peeled on the way (`asked_peeled`).
+            let peel_asked = crate::approx::asked_peeled::wanted(&item.label, &item.states);
+            let unpeeled = |o: ObjId| {
+                peel_asked && {
+                    let states: Vec<&str> = f
+                        .object(o)
+                        .states()
+                        .iter()
+                        .map(|&s| f.names.resolve(s))
+                        .collect();
+                    !states.contains(&"peeled")
+                        && !self
+                            .tree_for(o)
+                            .is_some_and(|t| peel::peeled_on_the_way(&t))
+                }
+            };
             // Spread out over the donor's tray comes after (`spread`).
             let spread_out = |o: ObjId| {
                 spread::spread_out(f.object(o).states().iter().map(|&s| f.names.resolve(s)))
@@ -1421,6 +1462,7 @@ impl<'a> Approximator<'a> {
                     .then(raw(a.0).cmp(&raw(b.0)))
                     .then(egg_rank(a.0).cmp(&egg_rank(b.0)))
                     .then(skin_on(a.0).cmp(&skin_on(b.0)))
+                    .then(unpeeled(a.0).cmp(&unpeeled(b.0)))
                     .then(spread_out(a.0).cmp(&spread_out(b.0)))
                     .then(whole(a.0).cmp(&whole(b.0)))
                     .then(b.1.total_cmp(&a.1))
@@ -1707,9 +1749,14 @@ impl<'a> Approximator<'a> {
         let mut states: Vec<String> = item
             .states
             .iter()
-            .filter(|s| !self.noise(&item.label, s) || solid && given_prepared(s))
+            .filter(|s| {
+                !self.noise(&item.label, s)
+                    || solid && given_prepared(s)
+                    || crate::approx::own_grain::bought_form(&item.label, s)
+            })
             .map(|s| crate::util::intern::normalize(s).into_owned())
             .collect();
+        spice_root::ready_to_season(&item.label, &mut states);
         // A raw meat the dish never heats is at hand cooked, as a cook
         // buys or makes it for a salad or a sandwich.
         if cooked_state::served_cold(&item.label, &item.states, units) {
@@ -1988,6 +2035,23 @@ impl<'a> Approximator<'a> {
             |s| self.noise(&item.label, s),
             |a, b| a == b || self.like(a, b) >= THRESHOLD,
         )
+    }
+
+    /// Every state the FOON's objects of `label` have (`body`).
+    fn label_states(&self, label: &str) -> Vec<String> {
+        let f = &self.p.foon;
+        let Ok(k) = self.foods.binary_search_by(|x| x.0.as_str().cmp(label)) else {
+            return Vec::new();
+        };
+        let ids = &self.foods[k].2;
+        ids.iter()
+            .flat_map(|&o| {
+                f.object(o)
+                    .states()
+                    .iter()
+                    .map(|&s| f.names.resolve(s).to_string())
+            })
+            .collect()
     }
 
     /// Whether the dish's `food` comes cut where `item` is asked ground

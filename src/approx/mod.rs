@@ -9,11 +9,14 @@
 //! ingredients stand where the objects they replace stood ([`engine`]).
 
 pub mod adapt;
+pub mod asked_peeled;
 pub mod asked_state;
+pub mod body;
 pub mod category;
 pub mod celery_rib;
 pub mod cold_egg;
 pub mod cooked_state;
+pub mod curd_cheese;
 pub mod custard;
 pub mod cut_first;
 pub mod dishes;
@@ -25,14 +28,18 @@ pub mod joining;
 pub mod kept_contents;
 pub mod kept_whole;
 pub mod mash;
+pub mod own_grain;
 pub mod peel;
+pub mod preserved;
 pub mod request;
 pub mod simmer;
 pub mod soft_cheese;
+pub mod spice_root;
 pub mod spread;
 pub mod substitute;
 pub mod tap;
 pub mod topping;
+pub mod vanilla_bean;
 pub mod wrapper;
 
 pub use engine::{Answer, Approximation, Approximator};

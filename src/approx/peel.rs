@@ -55,6 +55,33 @@ pub fn skin_off(states: &[&str]) -> bool {
     })
 }
 
+/// Whether a dish that blends keeps the skin on its food `food`, so that
+/// it may not stand for `item`, a fruit whose skin is thrown away: the
+/// smoothie slices and chops its watermelon rind and all, and a
+/// cantaloupe in its place would go into the blender with rind and seeds.
+/// The item is then spliced, from the FOON's object of it without skin.
+pub fn donor_keeps_skin(item: &str, food: &str, units: &[UnitSpec]) -> bool {
+    if !blends(units) || !skin_thrown_away(item) {
+        return false;
+    }
+    let objects = units
+        .iter()
+        .flat_map(|u| u.inputs.iter().chain(&u.outputs))
+        .filter(|o| o.label == food);
+    let mut any = false;
+    for o in objects {
+        any = true;
+        let states: Vec<&str> = o.states.iter().map(String::as_str).collect();
+        if skin_off(&states) {
+            return false;
+        }
+    }
+    any && !units.iter().any(|u| {
+        u.motion.trim_end_matches('*').trim().starts_with("peel")
+            && u.inputs.iter().any(|o| o.label == food)
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

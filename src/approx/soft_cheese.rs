@@ -42,6 +42,9 @@ pub fn named_by_state(label: &str, state: &str) -> Option<&'static str> {
 /// soft fresh cheese only by another, never by one sliced, grated or
 /// shredded.
 pub fn donor_fits(item: &str, donor: &str, states: &[&str]) -> bool {
+    if !crate::approx::curd_cheese::donor_fits(item, donor) {
+        return false;
+    }
     if !soft_fresh(item) {
         return true;
     }
