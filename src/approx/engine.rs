@@ -722,12 +722,16 @@ impl<'a> Approximator<'a> {
     /// them when the FOON has none of it; a note saying which; each pooled
     /// dish's type score.
     fn pool(&self, request: &Request) -> (Vec<usize>, String, FxHashMap<usize, f32>) {
-        let all: Vec<usize> = (0..self.dishes().len())
-            .filter(|&i| self.made(i).is_some())
-            .collect();
+        // Every dish's tree only when every dish is a candidate: a typed
+        // request retrieves its type's trees alone.
+        let all = || -> Vec<usize> {
+            (0..self.dishes().len())
+                .filter(|&i| self.made(i).is_some())
+                .collect()
+        };
         let Some(t) = &request.dish_type else {
             return (
-                all,
+                all(),
                 "no dish type asked for: every dish considered".into(),
                 FxHashMap::default(),
             );
@@ -773,7 +777,7 @@ impl<'a> Approximator<'a> {
         // nothing more.
         let typed: Vec<(usize, f32)> = typed.into_iter().map(|(i, _)| (i, 1.0)).collect();
         if typed.is_empty() {
-            let mut scored: Vec<(usize, f32)> = all.iter().map(|&i| (i, score(i))).collect();
+            let mut scored: Vec<(usize, f32)> = all().iter().map(|&i| (i, score(i))).collect();
             by_score(&mut scored);
             let near: Vec<String> = scored
                 .iter()
