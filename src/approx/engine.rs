@@ -2,6 +2,7 @@
 //! tree, check it, and rank what came out.
 
 use crate::approx::adapt::{self, Checked, Rewrite, UnitSpec};
+use crate::approx::binder;
 use crate::approx::category;
 use crate::approx::dishes::{self, Dish};
 use crate::approx::heated;
@@ -215,6 +216,8 @@ struct Item {
     topping: bool,
     /// A salad's produce, served raw (`fresh`).
     fresh: bool,
+    /// A raw egg binding the cooked noodles or rice with the dairy (`binder`).
+    binds: bool,
 }
 
 /// Approximate retrieval over one problem and one model: the dishes and
@@ -513,6 +516,7 @@ impl<'a> Approximator<'a> {
                         restated: Vec::new(),
                         topping: false,
                         fresh: false,
+                        binds: false,
                     });
                     items.len() - 1
                 }
@@ -535,7 +539,10 @@ impl<'a> Approximator<'a> {
                 }
             }
         }
+        let requested: Vec<String> = items.iter().map(|i| i.label.clone()).collect();
+        let requested: Vec<&str> = requested.iter().map(String::as_str).collect();
         for it in &mut items {
+            it.binds = binder::binds(&it.label, &it.states, &requested);
             it.topping = topping::is_topping(&it.label, &it.states, r.dish_type.as_deref());
             it.fresh = fresh::served_fresh(&it.label, &it.states, r.dish_type.as_deref(), cooked);
         }
@@ -581,6 +588,7 @@ impl<'a> Approximator<'a> {
                     && self.donor_states_fit(it, &foods[j].0, &made.units)
                     && soft_cheese::donor_fits(&it.label, &foods[j].0, &[])
                     && (same || !self.cut_for_ground(it, &foods[j].0, &made.units))
+                    && !(it.binds && binder::cooked_apart(&foods[j].0, &made.units))
                 {
                     pairs.push((i, j, s));
                 }
@@ -1637,6 +1645,20 @@ impl<'a> Approximator<'a> {
             joins.retain(|j| j.0 != top.0);
             joins.insert(0, top);
         }
+        // A binding egg joins the cooked noodles or rice, first.
+        let binder_at = item
+            .binds
+            .then(|| {
+                binder::with_cooked_starch(units, goal, goal_unit, |m| {
+                    joining::may_join(m, &item.label)
+                })
+            })
+            .flatten();
+        let joins_first = binder_at.as_ref().map(|b| b.0);
+        if let Some(b) = binder_at {
+            joins.retain(|j| j.0 != b.0);
+            joins.insert(0, b);
+        }
         if joining::may_join(&units[goal_unit].motion, &item.label) {
             joins.push((goal_unit, "end".into()));
         } else if let Some(late) = last_transfer(item, units, goal, goal_unit) {
@@ -1663,6 +1685,8 @@ impl<'a> Approximator<'a> {
                     }
                 }
                 (rest, new_goal)
+            } else if item.binds && joins_first == Some(at) {
+                binder::join_following(units, goal, at, &anchor, x)
             } else {
                 join_beside(units, goal, at, &anchor, x)
             };

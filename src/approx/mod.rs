@@ -10,6 +10,7 @@
 
 pub mod adapt;
 pub mod asked_state;
+pub mod binder;
 pub mod category;
 pub mod celery_rib;
 pub mod cold_egg;

@@ -1,0 +1,123 @@
+//! Issue 23, session 15: cooking order in pots and pans. Read from the
+//! printed trees (as `--format json` gives them) with the test's own walks
+//! and word lists, written apart from the library's.
+
+mod common;
+
+use foon::{ApproxRequest, Dataset, Inputs};
+use serde_json::Value;
+
+/// The best answer's JSON (with its tree) for every shared recipe.
+fn all_trees() -> Vec<(ApproxRequest, Value)> {
+    let dir = common::shared_data();
+    let inputs = Inputs::dir(&dir);
+    let data = Dataset::load(&inputs).unwrap();
+    let sim = foon::load_similarity(None).unwrap();
+    let approx = data.approximator(&inputs, &sim).unwrap();
+    foon::read_recipes(&dir.parent().unwrap().join("recipes"))
+        .unwrap()
+        .into_iter()
+        .map(|r| {
+            let j = foon::answer_json(&approx.approximate(&r), true, 0.0);
+            (r, j)
+        })
+        .collect()
+}
+
+fn units(j: &Value) -> Vec<Value> {
+    j["tree"].as_array().cloned().unwrap_or_default()
+}
+
+fn list(v: &Value) -> Vec<Value> {
+    v.as_array().cloned().unwrap_or_default()
+}
+
+fn label(o: &Value) -> &str {
+    o["label"].as_str().unwrap_or("")
+}
+
+fn states(o: &Value) -> Vec<String> {
+    list(&o["states"])
+        .iter()
+        .filter_map(|s| s.as_str().map(str::to_string))
+        .collect()
+}
+
+/// The recipe asks for this word (as its object), in none of `not` states.
+fn asks(r: &ApproxRequest, words: &[&str], not: &[&str]) -> bool {
+    r.ingredients.iter().any(|w| {
+        words.contains(&w.object.as_str())
+            && !w
+                .state
+                .as_deref()
+                .is_some_and(|s| not.iter().any(|n| s.starts_with(n)))
+    })
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_binding_egg_meets_the_noodles_or_rice_only_once_they_are_cooked() {
+    // At 7ea9390 the kugels' and casseroles' beaten egg went into the
+    // ramen's hot pot and water before the noodles were in (cases 47, 51,
+    // 54), and a rice pudding's egg into the pot with the dry rice (88):
+    // it scrambles apart instead of binding the cooked starch and cheese.
+    let starches = ["noodle", "rice", "pasta", "spaghetti", "macaroni"];
+    let dairy = [
+        "cheese",
+        "cottage cheese",
+        "cream cheese",
+        "ricotta",
+        "milk",
+        "cream",
+        "half and half",
+        "yogurt",
+        "sour cream",
+    ];
+    let mut bad = Vec::new();
+    let mut checked = 0;
+    for (r, j) in all_trees() {
+        let raw_egg = asks(
+            &r,
+            &["egg", "eggs"],
+            &["cooked", "hard", "boiled", "fried", "diced", "chopped"],
+        );
+        if !raw_egg || !asks(&r, &dairy, &[]) {
+            continue;
+        }
+        let tree = units(&j);
+        // The first unit putting out the dish's noodles or rice cooked.
+        let cooked_at = tree.iter().position(|u| {
+            list(&u["outputs"]).iter().any(|o| {
+                starches.contains(&label(o))
+                    && states(o)
+                        .iter()
+                        .any(|s| ["cooked", "boiled", "simmered", "steamed"].contains(&s.as_str()))
+            })
+        });
+        let Some(cooked_at) = cooked_at else {
+            continue;
+        };
+        checked += 1;
+        // The first unit where the egg is in a mixture with another food.
+        let egg_joins = tree.iter().position(|u| {
+            list(&u["outputs"]).iter().any(|o| {
+                let ing = list(&o["ingredients"]);
+                ing.iter().any(|i| i.as_str() == Some("egg")) && ing.len() >= 2
+            })
+        });
+        if let Some(at) = egg_joins
+            && at <= cooked_at
+        {
+            let inputs = list(&tree[at]["inputs"]);
+            let with: Vec<&str> = inputs.iter().map(label).collect();
+            bad.push(format!(
+                "{} unit {}: the egg joins {with:?} before the starch is cooked (unit {})",
+                r.id,
+                at + 1,
+                cooked_at + 1
+            ));
+        }
+    }
+    assert!(checked >= 3, "only {checked} recipes checked");
+    assert!(bad.is_empty(), "{} eggs cooked apart: {bad:#?}", bad.len());
+}
