@@ -121,3 +121,91 @@ fn a_binding_egg_meets_the_noodles_or_rice_only_once_they_are_cooked() {
     assert!(checked >= 3, "only {checked} recipes checked");
     assert!(bad.is_empty(), "{} eggs cooked apart: {bad:#?}", bad.len());
 }
+
+/// Whether a unit fries something: puts out a food fried, sauteed or
+/// browned that came in without.
+fn fries(u: &Value) -> bool {
+    let inputs = list(&u["inputs"]);
+    list(&u["outputs"]).iter().any(|o| {
+        states(o).iter().any(|s| {
+            ["fried", "sauteed", "browned"].contains(&s.as_str())
+                && !inputs
+                    .iter()
+                    .any(|i| label(i) == label(o) && states(i).contains(s))
+        })
+    })
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn raw_meat_joins_the_pan_before_its_fry_not_after() {
+    // At 7ea9390 raw chicken went into the frittata's pan with the raw
+    // eggs after the vegetables were sauteed (case 72), and raw hamburger
+    // into a creamy sauce after the onion was fried (86): a cook browns the
+    // meat in the hot fat first.
+    let meats = [
+        "chicken",
+        "beef",
+        "hamburger",
+        "pork",
+        "turkey",
+        "lamb",
+        "meat",
+    ];
+    let cooked = [
+        "cooked", "fried", "browned", "baked", "roasted", "grilled", "smoked", "cured", "boiled",
+    ];
+    let mut bad = Vec::new();
+    for (r, j) in all_trees() {
+        let tree = units(&j);
+        for w in &r.ingredients {
+            let raw = !w
+                .state
+                .as_deref()
+                .is_some_and(|s| cooked.iter().any(|c| s.starts_with(c)));
+            if !meats.contains(&w.object.as_str()) || !raw {
+                continue;
+            }
+            let meat = w.object.as_str();
+            // The unit that first puts the meat into a mixture.
+            let Some(joins) = tree.iter().position(|u| {
+                list(&u["outputs"]).iter().any(|o| {
+                    let ing = list(&o["ingredients"]);
+                    ing.iter().any(|i| i.as_str() == Some(meat)) && ing.len() >= 2
+                })
+            }) else {
+                continue;
+            };
+            // The vessels the meat joins (a pan on the stove): a fry in
+            // one of them before, none after.
+            let vessels: Vec<String> = list(&tree[joins]["outputs"])
+                .iter()
+                .filter(|o| {
+                    list(&o["ingredients"])
+                        .iter()
+                        .any(|i| i.as_str() == Some(meat))
+                })
+                .map(|o| label(o).to_string())
+                .collect();
+            let in_vessel = |u: &&Value| {
+                list(&u["inputs"])
+                    .iter()
+                    .any(|i| vessels.iter().any(|v| v == label(i)))
+            };
+            let fried_before = tree[..joins].iter().filter(in_vessel).any(fries);
+            let fried_after = tree[joins..].iter().any(fries);
+            if fried_before && !fried_after {
+                bad.push(format!(
+                    "{} unit {}: raw {meat} joins after the pan's fry",
+                    r.id,
+                    joins + 1
+                ));
+            }
+        }
+    }
+    assert!(
+        bad.is_empty(),
+        "{} raw meats not browned: {bad:#?}",
+        bad.len()
+    );
+}

@@ -5,6 +5,7 @@ use crate::approx::adapt::{self, Checked, Rewrite, UnitSpec};
 use crate::approx::binder;
 use crate::approx::category;
 use crate::approx::dishes::{self, Dish};
+use crate::approx::fry_first;
 use crate::approx::heated;
 use crate::approx::joining;
 use crate::approx::request::Request;
@@ -1636,6 +1637,8 @@ impl<'a> Approximator<'a> {
         kitchen: &[ObjectSpec],
     ) -> Option<(String, String, Vec<UnitSpec>, ObjectSpec, Checked)> {
         let mut joins: Vec<(usize, String)> = self.join_points(item, units, goal);
+        let meat = fry_first::raw_meat(&item.label, &item.states) && !item.fresh;
+        fry_first::order(&mut joins, units, meat, fry_first::liquid(&item.label));
         // A topping on the finished dish first, after its cooking.
         if item.topping
             && let Some(top) = topping::on_top(units, goal, goal_unit, |m| {

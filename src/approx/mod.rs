@@ -21,6 +21,7 @@ pub mod dishes;
 pub mod donor_states;
 pub mod engine;
 pub mod fresh;
+pub mod fry_first;
 pub mod heated;
 pub mod joining;
 pub mod kept_contents;
