@@ -219,6 +219,8 @@ struct Item {
     fresh: bool,
     /// A raw egg binding the cooked noodles or rice with the dairy (`binder`).
     binds: bool,
+    /// A liquid poured in after the raw meat is fried (`fry_first`).
+    after_the_fry: bool,
 }
 
 /// Approximate retrieval over one problem and one model: the dishes and
@@ -518,6 +520,7 @@ impl<'a> Approximator<'a> {
                         topping: false,
                         fresh: false,
                         binds: false,
+                        after_the_fry: false,
                     });
                     items.len() - 1
                 }
@@ -542,8 +545,12 @@ impl<'a> Approximator<'a> {
         }
         let requested: Vec<String> = items.iter().map(|i| i.label.clone()).collect();
         let requested: Vec<&str> = requested.iter().map(String::as_str).collect();
+        let meat = items
+            .iter()
+            .any(|i| fry_first::raw_meat(&i.label, &i.states));
         for it in &mut items {
             it.binds = binder::binds(&it.label, &it.states, &requested);
+            it.after_the_fry = meat && fry_first::liquid(&it.label);
             it.topping = topping::is_topping(&it.label, &it.states, r.dish_type.as_deref());
             it.fresh = fresh::served_fresh(&it.label, &it.states, r.dish_type.as_deref(), cooked);
         }
@@ -1638,7 +1645,7 @@ impl<'a> Approximator<'a> {
     ) -> Option<(String, String, Vec<UnitSpec>, ObjectSpec, Checked)> {
         let mut joins: Vec<(usize, String)> = self.join_points(item, units, goal);
         let meat = fry_first::raw_meat(&item.label, &item.states) && !item.fresh;
-        fry_first::order(&mut joins, units, meat, fry_first::liquid(&item.label));
+        fry_first::order(&mut joins, units, meat, item.after_the_fry);
         // A topping on the finished dish first, after its cooking.
         if item.topping
             && let Some(top) = topping::on_top(units, goal, goal_unit, |m| {

@@ -66,7 +66,9 @@ pub fn raw_meat(label: &str, states: &[String]) -> bool {
 
 /// Whether a requested food is a liquid that goes in after the fry (milk,
 /// cream, yogurt, a soup or broth, wine, water), not an oil, a seasoning
-/// or a drink's powder (instant coffee).
+/// or a drink's powder (instant coffee). Only where the request has raw
+/// meat to brown: without, the stir-fried rice's milk fries with its egg
+/// as the FOON's own dish has it.
 pub fn liquid(label: &str) -> bool {
     category::part(label) == Some("liquid") && category::dairy(label)
         || category::of(label)
