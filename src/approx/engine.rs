@@ -2,8 +2,10 @@
 //! tree, check it, and rank what came out.
 
 use crate::approx::adapt::{self, Checked, Rewrite, UnitSpec};
+use crate::approx::binder;
 use crate::approx::category;
 use crate::approx::dishes::{self, Dish};
+use crate::approx::fry_first;
 use crate::approx::heated;
 use crate::approx::joining;
 use crate::approx::request::Request;
@@ -216,6 +218,10 @@ struct Item {
     topping: bool,
     /// A salad's produce, served raw (`fresh`).
     fresh: bool,
+    /// A raw egg binding the cooked noodles or rice with the dairy (`binder`).
+    binds: bool,
+    /// A liquid poured in after the raw meat is fried (`fry_first`).
+    after_the_fry: bool,
 }
 
 /// Approximate retrieval over one problem and one model: the dishes and
@@ -518,6 +524,8 @@ impl<'a> Approximator<'a> {
                         restated: Vec::new(),
                         topping: false,
                         fresh: false,
+                        binds: false,
+                        after_the_fry: false,
                     });
                     items.len() - 1
                 }
@@ -549,7 +557,14 @@ impl<'a> Approximator<'a> {
                 }
             }
         }
+        let requested: Vec<String> = items.iter().map(|i| i.label.clone()).collect();
+        let requested: Vec<&str> = requested.iter().map(String::as_str).collect();
+        let meat = items
+            .iter()
+            .any(|i| fry_first::raw_meat(&i.label, &i.states));
         for it in &mut items {
+            it.binds = binder::binds(&it.label, &it.states, &requested);
+            it.after_the_fry = meat && fry_first::liquid(&it.label);
             it.topping = topping::is_topping(&it.label, &it.states, r.dish_type.as_deref());
             it.fresh = fresh::served_fresh(&it.label, &it.states, r.dish_type.as_deref(), cooked);
         }
@@ -604,6 +619,7 @@ impl<'a> Approximator<'a> {
                             &foods[j].0,
                             &made.units,
                         ))
+                    && !(it.binds && binder::cooked_apart(&foods[j].0, &made.units))
                 {
                     pairs.push((i, j, s));
                 }
@@ -1674,6 +1690,8 @@ impl<'a> Approximator<'a> {
         kitchen: &[ObjectSpec],
     ) -> Option<(String, String, Vec<UnitSpec>, ObjectSpec, Checked)> {
         let mut joins: Vec<(usize, String)> = self.join_points(item, units, goal);
+        let meat = fry_first::raw_meat(&item.label, &item.states) && !item.fresh;
+        fry_first::order(&mut joins, units, meat, item.after_the_fry);
         // A topping on the finished dish first, after its cooking.
         if item.topping
             && let Some(top) = topping::on_top(units, goal, goal_unit, |m| {
@@ -1682,6 +1700,20 @@ impl<'a> Approximator<'a> {
         {
             joins.retain(|j| j.0 != top.0);
             joins.insert(0, top);
+        }
+        // A binding egg joins the cooked noodles or rice, first.
+        let binder_at = item
+            .binds
+            .then(|| {
+                binder::with_cooked_starch(units, goal, goal_unit, |m| {
+                    joining::may_join(m, &item.label)
+                })
+            })
+            .flatten();
+        let joins_first = binder_at.as_ref().map(|b| b.0);
+        if let Some(b) = binder_at {
+            joins.retain(|j| j.0 != b.0);
+            joins.insert(0, b);
         }
         if joining::may_join(&units[goal_unit].motion, &item.label) {
             joins.push((goal_unit, "end".into()));
@@ -1709,6 +1741,8 @@ impl<'a> Approximator<'a> {
                     }
                 }
                 (rest, new_goal)
+            } else if item.binds && joins_first == Some(at) {
+                binder::join_following(units, goal, at, &anchor, x)
             } else {
                 join_beside(units, goal, at, &anchor, x)
             };

@@ -11,6 +11,7 @@
 pub mod adapt;
 pub mod asked_peeled;
 pub mod asked_state;
+pub mod binder;
 pub mod body;
 pub mod category;
 pub mod celery_rib;
@@ -23,6 +24,7 @@ pub mod dishes;
 pub mod donor_states;
 pub mod engine;
 pub mod fresh;
+pub mod fry_first;
 pub mod heated;
 pub mod joining;
 pub mod kept_contents;
