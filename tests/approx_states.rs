@@ -977,3 +977,56 @@ fn a_melon_in_a_drink_loses_its_rind() {
     assert!(seen >= 1, "no drink's tree holds a melon it asks");
     assert!(bad.is_empty(), "{bad:#?}");
 }
+
+/// Fish and shellfish, the test's own list.
+const SEA: &[&str] = &[
+    "fish",
+    "salmon",
+    "tuna",
+    "cod",
+    "red snapper",
+    "shrimp",
+    "prawn",
+    "crab",
+    "crabmeat",
+    "lobster",
+    "squid",
+    "mussel",
+    "clam",
+    "oyster",
+    "scallop",
+];
+/// Land meats, the test's own list.
+const LAND: &[&str] = &[
+    "chicken", "beef", "pork", "bacon", "ham", "sausage", "turkey", "lamb",
+];
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_rib_among_fish_and_shellfish_is_no_meat_rib() {
+    let mut seen = 0;
+    let mut bad = Vec::new();
+    for (r, j) in all_trees() {
+        let objects_asked: Vec<String> = asked(&r).into_iter().map(|(o, _)| o).collect();
+        let bare_rib = objects_asked.iter().any(|o| o == "rib" || o == "ribs");
+        let sea = objects_asked.iter().any(|o| SEA.contains(&o.as_str()));
+        let land = objects_asked
+            .iter()
+            .any(|o| LAND.iter().any(|m| o.contains(m)));
+        if !(bare_rib && sea && !land) {
+            continue;
+        }
+        seen += 1;
+        for o in objects(&j) {
+            let l = label(&o);
+            if l.split_whitespace()
+                .any(|w| w.starts_with("rib") || w.starts_with("sparerib"))
+            {
+                bad.push(format!("{}: {l} in a fish dish", r.id));
+            }
+        }
+    }
+    assert!(seen >= 1, "no recipe asks a rib among fish");
+    bad.dedup();
+    assert!(bad.is_empty(), "{bad:#?}");
+}

@@ -498,6 +498,12 @@ impl<'a> Approximator<'a> {
                     let others = r.ingredients.iter().map(|x| x.object.as_str());
                     crate::approx::vanilla_bean::vanilla_of(&w.object, others)
                 })
+                .or_else(|| {
+                    let others = r.ingredients.iter().map(|x| x.object.as_str());
+                    crate::approx::celery_rib::celery_among_seafood(&w.object, others, |l| {
+                        self.foods.binary_search_by(|f| f.0.as_str().cmp(l)).is_ok()
+                    })
+                })
                 .unwrap_or_else(|| w.object.clone());
             let phrase = self.sim.phrase(&object);
             let at = match items.iter().position(|i| i.phrase.words == phrase.words) {
