@@ -795,3 +795,159 @@ fn a_toasts_cracked_egg_is_beaten_with_its_liquids_before_it_meets_the_bread() {
     assert!(seen >= 2, "only {seen} eggs join a bread");
     assert!(bad.is_empty(), "{bad:#?}");
 }
+
+/// The first unit at which `food` is in a mixture with another food: where
+/// it joins the dish.
+fn joins_at(us: &[(String, Vec<Value>, Vec<Value>)], food: &str) -> Option<usize> {
+    us.iter().position(|(_, _, outs)| {
+        outs.iter().any(|o| {
+            let held = strs(&o["ingredients"]);
+            held.len() >= 2 && held.iter().any(|i| i == food)
+        })
+    })
+}
+
+/// Motions that heat what they take in (the test's own list).
+fn heating(motion: &str) -> bool {
+    [
+        "cook",
+        "fry",
+        "boil",
+        "simmer",
+        "bake",
+        "heat",
+        "broil",
+        "roast",
+        "toast",
+        "microwave",
+        "flip",
+        "saute",
+        "steam",
+    ]
+    .iter()
+    .any(|h| motion.starts_with(h))
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_jam_or_a_soups_lemon_slices_join_after_the_last_heat() {
+    // At 7ea9390 the judges found the jam poured into the raw eggs and
+    // broiled (03dd220a0d) and the lemon slices fried with a soup's onions
+    // and simmered (000d94f80b).
+    let all = [
+        "bread", "cake", "drinks", "noodle", "omelette", "rice", "salad", "soup",
+    ];
+    let mut bad = Vec::new();
+    let mut seen = 0;
+    for (r, j) in trees_of(&all) {
+        if j["tree"].is_null() {
+            continue;
+        }
+        let us = units(&j);
+        let soup = r.dish_type.as_deref() == Some("soup");
+        for w in &r.ingredients {
+            let o = norm(&w.object);
+            let state = w.state.as_deref().unwrap_or("").trim().to_lowercase();
+            let conserve = ["jam", "jelly", "marmalade", "preserve"].contains(&o.as_str());
+            let slices = soup
+                && ["lemon", "lime"].contains(&o.as_str())
+                && ["sliced", "wedges", "wedge"].contains(&state.as_str());
+            if !conserve && !slices {
+                continue;
+            }
+            let Some(at) = joins_at(&us, &o) else {
+                continue;
+            };
+            seen += 1;
+            if let Some(k) = us[at..].iter().position(|(m, _, _)| heating(m)) {
+                bad.push(format!(
+                    "{}: {o} joins at unit {} and unit {} ({}) heats after",
+                    r.id,
+                    at + 1,
+                    at + k + 1,
+                    us[at + k].0
+                ));
+            }
+        }
+    }
+    assert!(seen >= 2, "only {seen} jams or lemon slices");
+    assert!(bad.is_empty(), "{bad:#?}");
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_dish_asked_in_a_dry_state_joins_as_its_mix() {
+    // At 7ea9390 `cake: ground` in a cake recipe (00285184ba, 00cc328770)
+    // joined no unit: it "named the dish itself", plain flour stood in.
+    let mut bad = Vec::new();
+    let mut seen = 0;
+    for (r, j) in trees_of(&["cake", "bread"]) {
+        let t = r.dish_type.clone().unwrap_or_default();
+        let asked = r.ingredients.iter().any(|w| {
+            norm(&w.object) == t
+                && matches!(
+                    w.state.as_deref().unwrap_or("").trim(),
+                    "ground" | "powder" | "mix"
+                )
+        });
+        if !asked || j["tree"].is_null() {
+            continue;
+        }
+        seen += 1;
+        let mix = format!("{t} mix");
+        let joined = units(&j)
+            .iter()
+            .any(|(_, ins, _)| ins.iter().any(|o| label(o) == mix));
+        if !joined {
+            bad.push(format!("{}: no unit takes in {mix}", r.id));
+        }
+    }
+    assert!(seen >= 2, "only {seen} dishes asked as their mix");
+    assert!(bad.is_empty(), "{bad:#?}");
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_soups_milk_cream_or_half_and_half_joins_after_its_broth() {
+    // At 7ea9390 a soup's half-and-half went into the hot pot with the raw
+    // onion, before the broth (00047059be), while its cream joined last.
+    let mut bad = Vec::new();
+    let mut seen = 0;
+    for (r, j) in trees_of(&["soup"]) {
+        if j["tree"].is_null() {
+            continue;
+        }
+        let us = units(&j);
+        let dish = strs(&j["goal_object"]["ingredients"]);
+        let liquid = dish
+            .iter()
+            .filter(|i| ["broth", "stock", "water", "consomme"].contains(&i.as_str()))
+            .filter_map(|i| joins_at(&us, i))
+            .min();
+        let Some(liquid) = liquid else {
+            continue;
+        };
+        for w in &r.ingredients {
+            let o = norm(&w.object);
+            let state = w.state.as_deref().unwrap_or("").trim().to_lowercase();
+            if !["milk", "cream", "half and half"].contains(&o.as_str()) || state == "whipped" {
+                continue;
+            }
+            // The FOON writes half-and-half with hyphens.
+            let Some(at) = joins_at(&us, &o) else {
+                continue;
+            };
+            seen += 1;
+            if at < liquid {
+                bad.push(format!(
+                    "{}: {o} joins at unit {}, before the broth or water (unit {})",
+                    r.id,
+                    at + 1,
+                    liquid + 1
+                ));
+            }
+        }
+    }
+    assert!(seen >= 3, "only {seen} soups' milk or cream");
+    assert!(bad.is_empty(), "{bad:#?}");
+}

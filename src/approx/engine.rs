@@ -215,6 +215,8 @@ struct Item {
     topping: bool,
     /// A salad's produce, served raw (`fresh`).
     fresh: bool,
+    /// A soup's dairy liquid, joined last (`soup_dairy`).
+    late: bool,
 }
 
 /// Approximate retrieval over one problem and one model: the dishes and
@@ -492,6 +494,14 @@ impl<'a> Approximator<'a> {
                                 self.foods.binary_search_by(|f| f.0.as_str().cmp(l)).is_ok()
                             })
                         })
+                        .or_else(|| {
+                            crate::approx::ready_mix::mix_named(
+                                &w.object,
+                                s,
+                                r.dish_type.as_deref(),
+                                |l| self.foods.binary_search_by(|f| f.0.as_str().cmp(l)).is_ok(),
+                            )
+                        })
                 })
                 .unwrap_or_else(|| w.object.clone());
             let phrase = self.sim.phrase(&object);
@@ -513,6 +523,7 @@ impl<'a> Approximator<'a> {
                         restated: Vec::new(),
                         topping: false,
                         fresh: false,
+                        late: false,
                     });
                     items.len() - 1
                 }
@@ -536,8 +547,10 @@ impl<'a> Approximator<'a> {
             }
         }
         for it in &mut items {
-            it.topping = topping::is_topping(&it.label, &it.states, r.dish_type.as_deref());
+            it.topping = topping::is_topping(&it.label, &it.states, r.dish_type.as_deref())
+                || crate::approx::garnish::laid_on(&it.label, &it.states, r.dish_type.as_deref());
             it.fresh = fresh::served_fresh(&it.label, &it.states, r.dish_type.as_deref(), cooked);
+            it.late = crate::approx::soup_dairy::joins_late(&it.label, r.dish_type.as_deref());
         }
         items
     }
@@ -1629,13 +1642,27 @@ impl<'a> Approximator<'a> {
     ) -> Option<(String, String, Vec<UnitSpec>, ObjectSpec, Checked)> {
         let mut joins: Vec<(usize, String)> = self.join_points(item, units, goal);
         // A topping on the finished dish first, after its cooking.
-        if item.topping
-            && let Some(top) = topping::on_top(units, goal, goal_unit, |m| {
-                joining::may_join(m, &item.label)
+        let top = item
+            .topping
+            .then(|| {
+                topping::on_top(units, goal, goal_unit, |m| {
+                    joining::may_join(m, &item.label)
+                })
             })
-        {
+            .flatten()
+            .filter(|t| crate::approx::garnish::after_the_last_heat(units, t.0));
+        if let Some(top) = top.clone() {
             joins.retain(|j| j.0 != top.0);
             joins.insert(0, top);
+        } else if item.topping
+            && let Some((mut u, g)) = crate::approx::garnish::lay_on(units, goal, x)
+        {
+            // No unit after the last heat takes it: laid on by one of its own.
+            u.splice(0..0, sub_tree.iter().cloned());
+            if let Some(c) = self.check(&u, &g, kitchen) {
+                let joins = format!("{} → {}", u[u.len() - 1].motion, g.label);
+                return Some((joins, "end".into(), u, g, c));
+            }
         }
         if joining::may_join(&units[goal_unit].motion, &item.label) {
             joins.push((goal_unit, "end".into()));
@@ -1811,6 +1838,9 @@ impl<'a> Approximator<'a> {
             })
             .collect();
         anchors.sort_by(|a, b| a.0.cmp(&b.0).then(b.1.total_cmp(&a.1)).then(a.2.cmp(b.2)));
+        if item.late {
+            anchors.sort_by_key(|a| crate::approx::soup_dairy::rank(a.2));
+        }
         // Raw meat, fish or egg, and since session 13 any food but a
         // seasoning or cheese (`heated`), joins where the dish then cooks
         // what it joined (not stirred into finished rice, not scraped onto
@@ -1819,7 +1849,8 @@ impl<'a> Approximator<'a> {
         let needs_cooking = (category::needs_cooking(&item.label)
             || heated::cooked_with_the_dish(&item.label))
             && !item.states.iter().any(|s| cooked(s))
-            && !item.fresh;
+            && !item.fresh
+            && !item.late;
         let mut out = Vec::new();
         let passes: &[bool] = if needs_cooking {
             &[true, false]

@@ -47,7 +47,7 @@ pub fn crumbly(label: &str) -> bool {
 /// that came in without (a stir in the hot pan). Not a bare `cooked`: the
 /// FOON calls the potato soup "cooked" where pepper is ground over the
 /// served bowl, and that grind heats nothing.
-fn heats_later(u: &UnitSpec) -> bool {
+pub(crate) fn heats_later(u: &UnitSpec) -> bool {
     const HEATED: &[&str] = &[
         "fried", "sauteed", "browned", "baked", "toasted", "roasted", "boiled", "simmered",
         "steamed", "melted",
@@ -65,7 +65,7 @@ fn heats_later(u: &UnitSpec) -> bool {
 }
 
 /// Whether a dish type is a soup (by its word or WordNet's kinds).
-fn soup(dish_type: &str) -> bool {
+pub(crate) fn soup(dish_type: &str) -> bool {
     let t = dish_type.trim().to_lowercase();
     t == "soup" || category::of(&t).is_some_and(|e| e.name == "soup" || e.category == "soup")
 }
