@@ -1067,6 +1067,13 @@ impl<'a> Approximator<'a> {
             units = u;
             checked = c;
         }
+        // A cooking spray greases the empty pan first.
+        if let Some(u) = crate::approx::grease::grease_first(&units)
+            && let Some(c) = self.check(&u, &goal, &kitchen)
+        {
+            units = u;
+            checked = c;
+        }
         // A requested ingredient whose units went with the dropped foods
         // (the butter of a dropped sauté) is taken as the recipe gives it,
         // where a join stays executable.

@@ -21,6 +21,7 @@ pub mod donor_states;
 pub mod engine;
 pub mod fresh;
 pub mod garnish;
+pub mod grease;
 pub mod heated;
 pub mod joining;
 pub mod kept_contents;
