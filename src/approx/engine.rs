@@ -1067,6 +1067,13 @@ impl<'a> Approximator<'a> {
             units = u;
             checked = c;
         }
+        // A grain's sauce and salt go in with its cooking water.
+        if let Some(u) = crate::approx::cooking_water::with_the_water(&units)
+            && let Some(c) = self.check(&u, &goal, &kitchen)
+        {
+            units = u;
+            checked = c;
+        }
         // A cooking spray greases the empty pan first.
         if let Some(u) = crate::approx::grease::grease_first(&units)
             && let Some(c) = self.check(&u, &goal, &kitchen)

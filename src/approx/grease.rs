@@ -45,17 +45,7 @@ pub fn grease_first(units: &[UnitSpec]) -> Option<Vec<UnitSpec>> {
         }) else {
             continue;
         };
-        out[at].inputs.retain(|o| o != &x);
-        out[first].inputs.push(x.clone());
-        let hold = |o: &mut crate::model::object::ObjectSpec| {
-            if o.label == vessel && !o.ingredients.contains(&x.label) {
-                o.ingredients.push(x.label.clone());
-            }
-        };
-        for k in first..at {
-            out[k].outputs.iter_mut().for_each(hold);
-            out[k + 1].inputs.iter_mut().for_each(hold);
-        }
+        crate::approx::moved_join::move_earlier(&mut out, &x, at, first, &vessel);
         moved = true;
     }
     moved.then_some(out)
@@ -94,7 +84,11 @@ mod tests {
             ),
             unit(
                 "pour",
-                vec![obj("cooking pan", &["pea"]), obj("rice", &[]), spray.clone()],
+                vec![
+                    obj("cooking pan", &["pea"]),
+                    obj("rice", &[]),
+                    spray.clone(),
+                ],
                 vec![obj("cooking pan", &["pea", "rice", "cooking spray"])],
             ),
         ];
