@@ -28,8 +28,7 @@ pub fn move_earlier(units: &mut [UnitSpec], x: &ObjectSpec, from: usize, to: usi
     for o in units[to].outputs.iter_mut().filter(|o| o.label == vessel) {
         hold(o);
     }
-    for k in to + 1..=from {
-        let u = &mut units[k];
+    for (k, u) in units.iter_mut().enumerate().take(from + 1).skip(to + 1) {
         let Some(i) = u.inputs.iter().position(|o| adapt::same(o, &cur)) else {
             continue;
         };
