@@ -222,6 +222,8 @@ struct Item {
     binds: bool,
     /// A liquid poured in after the raw meat is fried (`fry_first`).
     after_the_fry: bool,
+    /// A soup's dairy liquid, joined last (`soup_dairy`).
+    late: bool,
 }
 
 /// Approximate retrieval over one problem and one model: the dishes and
@@ -499,6 +501,14 @@ impl<'a> Approximator<'a> {
                                 self.foods.binary_search_by(|f| f.0.as_str().cmp(l)).is_ok()
                             })
                         })
+                        .or_else(|| {
+                            crate::approx::ready_mix::mix_named(
+                                &w.object,
+                                s,
+                                r.dish_type.as_deref(),
+                                |l| self.foods.binary_search_by(|f| f.0.as_str().cmp(l)).is_ok(),
+                            )
+                        })
                 })
                 .or_else(|| {
                     let others = r.ingredients.iter().map(|x| x.object.as_str());
@@ -532,6 +542,7 @@ impl<'a> Approximator<'a> {
                         fresh: false,
                         binds: false,
                         after_the_fry: false,
+                        late: false,
                     });
                     items.len() - 1
                 }
@@ -571,8 +582,10 @@ impl<'a> Approximator<'a> {
         for it in &mut items {
             it.binds = binder::binds(&it.label, &it.states, &requested);
             it.after_the_fry = meat && fry_first::liquid(&it.label);
-            it.topping = topping::is_topping(&it.label, &it.states, r.dish_type.as_deref());
+            it.topping = topping::is_topping(&it.label, &it.states, r.dish_type.as_deref())
+                || crate::approx::garnish::laid_on(&it.label, &it.states, r.dish_type.as_deref());
             it.fresh = fresh::served_fresh(&it.label, &it.states, r.dish_type.as_deref(), cooked);
+            it.late = crate::approx::soup_dairy::joins_late(&it.label, r.dish_type.as_deref());
         }
         items
     }
@@ -1098,6 +1111,20 @@ impl<'a> Approximator<'a> {
         }
         // The egg a bread soaks in is beaten with what is poured on it.
         if let Some(u) = crate::approx::custard::beat_into_egg(&units)
+            && let Some(c) = self.check(&u, &goal, &kitchen)
+        {
+            units = u;
+            checked = c;
+        }
+        // A grain's sauce and salt go in with its cooking water.
+        if let Some(u) = crate::approx::cooking_water::with_the_water(&units)
+            && let Some(c) = self.check(&u, &goal, &kitchen)
+        {
+            units = u;
+            checked = c;
+        }
+        // A cooking spray greases the empty pan first.
+        if let Some(u) = crate::approx::grease::grease_first(&units)
             && let Some(c) = self.check(&u, &goal, &kitchen)
         {
             units = u;
@@ -1699,13 +1726,27 @@ impl<'a> Approximator<'a> {
         let meat = fry_first::raw_meat(&item.label, &item.states) && !item.fresh;
         fry_first::order(&mut joins, units, meat, item.after_the_fry);
         // A topping on the finished dish first, after its cooking.
-        if item.topping
-            && let Some(top) = topping::on_top(units, goal, goal_unit, |m| {
-                joining::may_join(m, &item.label)
+        let top = item
+            .topping
+            .then(|| {
+                topping::on_top(units, goal, goal_unit, |m| {
+                    joining::may_join(m, &item.label)
+                })
             })
-        {
+            .flatten()
+            .filter(|t| crate::approx::garnish::after_the_last_heat(units, t.0));
+        if let Some(top) = top.clone() {
             joins.retain(|j| j.0 != top.0);
             joins.insert(0, top);
+        } else if item.topping
+            && let Some((mut u, g)) = crate::approx::garnish::lay_on(units, goal, x)
+        {
+            // No unit after the last heat takes it: laid on by one of its own.
+            u.splice(0..0, sub_tree.iter().cloned());
+            if let Some(c) = self.check(&u, &g, kitchen) {
+                let joins = format!("{} → {}", u[u.len() - 1].motion, g.label);
+                return Some((joins, "end".into(), u, g, c));
+            }
         }
         // A binding egg joins the cooked noodles or rice, first.
         let binder_at = item
@@ -1902,6 +1943,9 @@ impl<'a> Approximator<'a> {
             })
             .collect();
         anchors.sort_by(|a, b| a.0.cmp(&b.0).then(b.1.total_cmp(&a.1)).then(a.2.cmp(b.2)));
+        if item.late {
+            anchors.sort_by_key(|a| crate::approx::soup_dairy::rank(a.2));
+        }
         // Raw meat, fish or egg, and since session 13 any food but a
         // seasoning or cheese (`heated`), joins where the dish then cooks
         // what it joined (not stirred into finished rice, not scraped onto
@@ -1910,7 +1954,8 @@ impl<'a> Approximator<'a> {
         let needs_cooking = (category::needs_cooking(&item.label)
             || heated::cooked_with_the_dish(&item.label))
             && !item.states.iter().any(|s| cooked(s))
-            && !item.fresh;
+            && !item.fresh
+            && !item.late;
         let mut out = Vec::new();
         let passes: &[bool] = if needs_cooking {
             &[true, false]
