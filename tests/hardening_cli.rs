@@ -345,7 +345,7 @@ fn a_recipe_of_too_many_ingredients_is_refused_at_once() {
         2,
         &format!("error: {path}:1: the recipe lists 65 ingredients; at most 64"),
     );
-    assert!(r.elapsed.as_secs_f64() < 5.0, "{:?}", r.elapsed);
+    assert!(r.cpu.as_secs_f64() < 5.0, "{:?}", r.cpu);
 }
 
 /// Item 2: the answer's JSON was built whole (as a `serde_json::Value`,
@@ -643,7 +643,7 @@ fn inputs_the_foon_lacks_are_repaired_without_a_problem_each() {
         &quick(),
     );
     assert_eq!(r.code, Some(1), "{}", r.stderr);
-    assert!(r.elapsed.as_secs() < 10, "{:?}", r.elapsed);
+    assert!(r.cpu.as_secs() < 10, "{:?}", r.cpu);
 }
 
 /// Item 1, the time: the advice for each fault looked the ingredient up in
@@ -677,19 +677,15 @@ fn a_check_of_thousands_of_ingredients_against_the_foon_is_quick() {
         let want = if extra.contains(&"--repair") { 0 } else { 1 };
         assert_eq!(r.code, Some(want), "{extra:?}: {}", r.stderr);
         assert!(
-            r.elapsed < std::time::Duration::from_secs(6),
+            r.cpu < std::time::Duration::from_secs(6),
             "{extra:?}: {:?}",
-            r.elapsed
+            r.cpu
         );
     }
     // The repaired tree, a unit of 1,501 inputs, checked again.
     let r = run(&["check", "--tree", &out, "--data", &d], None, &quick());
     assert_eq!(r.code, Some(0), "sound once repaired: {}", r.stderr);
-    assert!(
-        r.elapsed < std::time::Duration::from_secs(4),
-        "{:?}",
-        r.elapsed
-    );
+    assert!(r.cpu < std::time::Duration::from_secs(4), "{:?}", r.cpu);
 }
 
 /// The longest run of `x` in a line: every huge input below is made of
@@ -1115,11 +1111,7 @@ fn a_schedule_of_more_than_1000_units_is_refused_quickly() {
         args.extend_from_slice(extra);
         let r = run(&args, None, &quick());
         r.expect(2, "error: the tree to schedule has more than 1000 units");
-        assert!(
-            r.elapsed < std::time::Duration::from_secs(5),
-            "{:?}",
-            r.elapsed
-        );
+        assert!(r.cpu < std::time::Duration::from_secs(5), "{:?}", r.cpu);
     }
 }
 
@@ -1164,11 +1156,7 @@ fn a_check_of_an_object_of_thousands_of_states_is_quick() {
     let d = data();
     let r = run(&["check", "--tree", &path, "--data", &d], None, &quick());
     assert_eq!(r.code, Some(0), "{}", r.stderr);
-    assert!(
-        r.elapsed < std::time::Duration::from_secs(6),
-        "{:?}",
-        r.elapsed
-    );
+    assert!(r.cpu < std::time::Duration::from_secs(6), "{:?}", r.cpu);
 }
 
 /// 400 units, each of ten ingredients that vanish and ten that appear (8,799
@@ -1209,11 +1197,7 @@ fn a_repair_of_thousands_of_faults_is_refused_at_once() {
         !out.exists(),
         "nothing is written when the repair is refused"
     );
-    assert!(
-        r.elapsed < std::time::Duration::from_secs(6),
-        "{:?}",
-        r.elapsed
-    );
+    assert!(r.cpu < std::time::Duration::from_secs(6), "{:?}", r.cpu);
     let r = run(&["check", "--tree", &path, "--data", &d], None, &quick());
     assert_eq!(r.code, Some(1), "{}", r.stderr);
 }

@@ -32,6 +32,10 @@ pub struct Run {
     pub hwm: u64,
     /// Wall-clock time.
     pub elapsed: Duration,
+    /// CPU time of the command (user and system, from `wait4`): a bound on
+    /// work that other processes on the machine do not move, as they move
+    /// the wall clock.
+    pub cpu: Duration,
     /// The time bound was reached and the process killed.
     pub timed_out: bool,
 }
@@ -191,8 +195,14 @@ pub fn run_in(
         peak_rss: usage.ru_maxrss as u64 * 1024,
         hwm,
         elapsed,
+        cpu: cpu_of(&usage),
         timed_out,
     }
+}
+
+fn cpu_of(u: &libc::rusage) -> Duration {
+    let t = |v: libc::timeval| Duration::new(v.tv_sec as u64, v.tv_usec as u32 * 1000);
+    t(u.ru_utime) + t(u.ru_stime)
 }
 
 /// The embedded example's kitchen directory, for runs that need files.
