@@ -3,7 +3,7 @@
 
     apt-get install wordnet-base
     scripts/make_food_categories.py /usr/share/wordnet ../shared/foon/FOON.txt ../shared/recipes \
-        > src/approx/food-categories.tsv
+        > src/similar/food-categories.tsv
 
 For every lemma of WordNet's food nouns (lexicographer file noun.food) and every
 label of the FOON and of the recipes that WordNet knows as a noun, the sense

@@ -4,6 +4,7 @@
 //! The compact subset the repository ships is embedded, so a fresh clone
 //! needs nothing else; the full model is read from a path at run time.
 
+pub mod category;
 pub mod phrase;
 pub mod vectors;
 
