@@ -311,3 +311,69 @@ fn a_vegetable_is_cut_before_it_joins_a_hot_soup_pot() {
     }
     assert!(bad.is_empty(), "{} uncut vegetables: {bad:#?}", bad.len());
 }
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_soup_of_vegetables_grain_or_meat_simmers_in_a_liquid() {
+    // At 7f73057 two soups whose recipes name no water or broth (cases 108,
+    // 117: spinach and raw rice; chicken and noodles) dropped the donor's
+    // broth and water and "simmered" the pot dry. Where a soup's recipe
+    // asks such foods and no liquid, the last heat of the pot takes in a
+    // mixture holding broth, stock, water, milk or cream.
+    let liquid = |f: &str| {
+        f.contains("broth")
+            || f.contains("stock")
+            || f.contains("water")
+            || f.contains("milk")
+            || f.contains("cream")
+            || f.contains("bouillon")
+    };
+    let cooked_in_it = [
+        "rice",
+        "noodle",
+        "pasta",
+        "barley",
+        "spinach",
+        "potato",
+        "carrot",
+        "celery",
+        "onion",
+        "chicken",
+        "beef",
+        "pork",
+        "hamburger",
+        "bean",
+        "lentil",
+        "pea",
+        "cabbage",
+    ];
+    let heat = ["simmer", "boil", "cook", "heat"];
+    let mut bad = Vec::new();
+    for (r, j) in all_trees() {
+        let asked: Vec<&str> = r.ingredients.iter().map(|w| w.object.as_str()).collect();
+        if r.dish_type.as_deref() != Some("soup")
+            || asked.iter().any(|a| liquid(a))
+            || !asked.iter().any(|a| cooked_in_it.contains(a))
+        {
+            continue;
+        }
+        let us = units(&j);
+        let Some(last_heat) = us
+            .iter()
+            .rev()
+            .find(|u| heat.contains(&u["motion"].as_str().unwrap_or("").trim_end_matches('*')))
+        else {
+            bad.push(format!("{}: the soup is never heated", r.id));
+            continue;
+        };
+        let wet = list(&last_heat["inputs"]).iter().any(|o| {
+            list(&o["ingredients"])
+                .iter()
+                .any(|i| i.as_str().is_some_and(liquid))
+        });
+        if !wet {
+            bad.push(format!("{}: {} with no liquid", r.id, last_heat["motion"]));
+        }
+    }
+    assert!(bad.is_empty(), "{} dry soups: {bad:#?}", bad.len());
+}

@@ -9,6 +9,7 @@ use crate::approx::fry_first;
 use crate::approx::heated;
 use crate::approx::joining;
 use crate::approx::request::Request;
+use crate::approx::soup_liquid;
 use crate::approx::{CANDIDATES, THRESHOLD, TYPE_THRESHOLD};
 use crate::approx::{
     asked_state, cold_egg, cooked_state, donor_states, fresh, mash, peel, soft_cheese, spread, tap,
@@ -710,6 +711,9 @@ impl<'a> Approximator<'a> {
                 .count() as f64
                 / n
         };
+        let soup_base = |a: &Approximation, k: &str| {
+            soup_liquid::is_kept_base(&a.dish.label, k, items.iter().map(|i| i.label.as_str()))
+        };
         for a in &mut candidates {
             // An unrequested main ingredient kept, or a requested one that
             // never reaches the dish, is what a cook objects to.
@@ -718,13 +722,17 @@ impl<'a> Approximator<'a> {
             let kept_main = a
                 .kept
                 .iter()
-                .filter(|k| !category::base(k) && category::part(k) != Some("seasoning"))
+                .filter(|k| !category::base(k) && !soup_base(a, k))
+                .filter(|k| category::part(k) != Some("seasoning"))
                 .count();
             a.score =
                 0.5 * a.type_score as f64 + a.match_score as f64 / n + a.coverage + in_goal(a)
                     - 0.5
-                        * (a.kept.iter().filter(|k| !category::base(k)).count() + a.unreached.len())
-                            as f64
+                        * (a.kept
+                            .iter()
+                            .filter(|k| !category::base(k) && !soup_base(a, k))
+                            .count()
+                            + a.unreached.len()) as f64
                     - 0.5 * kept_main as f64
                     - a.namesakes_dropped.len() as f64
                     - 0.25 * a.late.len() as f64
@@ -968,9 +976,12 @@ impl<'a> Approximator<'a> {
             .collect();
         // The dish's base (flour, water) stays, named as kept.
         // So does a food the dish is held in (`wrapper`: the seaweed).
-        let (base, extras): (Vec<String>, Vec<String>) = extras
-            .into_iter()
-            .partition(|f| category::base(f) || wrapper::holds_the_dish(f, &units));
+        // So does a soup's broth where the recipe names no liquid (`soup_liquid`).
+        let asked = items.iter().map(|i| i.label.as_str());
+        let broth = soup_liquid::kept_base(&dish.dish.label, asked, &extras, &goal.ingredients);
+        let (base, extras): (Vec<String>, Vec<String>) = extras.into_iter().partition(|f| {
+            category::base(f) || wrapper::holds_the_dish(f, &units) || broth.as_ref() == Some(f)
+        });
         let form = base.clone();
         let nothing_before = self.units_from_nothing(&units);
         let try_drop = |drop: &FxHashSet<String>| -> Option<(Vec<UnitSpec>, ObjectSpec, Checked)> {

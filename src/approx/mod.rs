@@ -42,6 +42,7 @@ pub mod request;
 pub mod simmer;
 pub mod soft_cheese;
 pub mod soup_dairy;
+pub mod soup_liquid;
 pub mod spice_root;
 pub mod spread;
 pub mod substitute;
