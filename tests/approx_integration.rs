@@ -951,3 +951,64 @@ fn a_soups_milk_cream_or_half_and_half_joins_after_its_broth() {
     assert!(seen >= 3, "only {seen} soups' milk or cream");
     assert!(bad.is_empty(), "{bad:#?}");
 }
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_toasts_milk_extract_spices_and_flour_are_beaten_into_the_egg_before_the_bread() {
+    // At c6d8ef3 the toasts put a whole uncracked egg beside the bread in
+    // the hot pan, pick-and-placed vanilla and spices into it, poured a
+    // raw flour paste onto the frying bread and poured the milk twice.
+    let soak = [
+        "milk",
+        "cream",
+        "half and half",
+        "vanilla",
+        "extract",
+        "vanilla extract",
+        "cinnamon",
+        "nutmeg",
+        "salt",
+        "flour",
+        "cornstarch",
+    ];
+    let holds =
+        |o: &Value, w: &str| label(o) == w || strs(&o["ingredients"]).iter().any(|i| i == w);
+    let mut bad = Vec::new();
+    let mut seen = 0;
+    for (r, j) in trees_of(&["bread"]) {
+        let us = units(&j);
+        // A toast soaked in egg: some unit gives bread and egg together.
+        if !us
+            .iter()
+            .any(|(_, _, outs)| outs.iter().any(|o| holds(o, "bread") && holds(o, "egg")))
+        {
+            continue;
+        }
+        seen += 1;
+        let mut milk_pours = 0;
+        for (motion, ins, _) in &us {
+            let on_bread = ins.iter().any(|o| holds(o, "bread"));
+            for o in ins.iter().filter(|o| strs(&o["ingredients"]).is_empty()) {
+                let l = label(o);
+                if l == "milk" {
+                    milk_pours += 1;
+                }
+                if on_bread && soak.contains(&l.as_str()) {
+                    bad.push(format!("{}: {l} joins the bread at {motion}", r.id));
+                }
+                let st = strs(&o["states"]);
+                if on_bread && l == "egg" && !st.iter().any(|s| s == "beaten" || s == "cracked") {
+                    bad.push(format!(
+                        "{}: an egg {st:?} joins the bread at {motion}",
+                        r.id
+                    ));
+                }
+            }
+        }
+        if milk_pours > 1 {
+            bad.push(format!("{}: milk joins {milk_pours} times", r.id));
+        }
+    }
+    assert!(seen >= 3, "only {seen} toasts soaked in egg");
+    assert!(bad.is_empty(), "{bad:#?}");
+}

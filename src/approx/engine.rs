@@ -1116,6 +1116,13 @@ impl<'a> Approximator<'a> {
             units = u;
             checked = c;
         }
+        // A toast's milk, extract, spices and flour are beaten into its egg.
+        if let Some(u) = crate::approx::custard::soak_in_egg(&units)
+            && let Some(c) = self.check(&u, &goal, &kitchen)
+        {
+            units = u;
+            checked = c;
+        }
         // A grain's sauce and salt go in with its cooking water.
         if let Some(u) = crate::approx::cooking_water::with_the_water(&units)
             && let Some(c) = self.check(&u, &goal, &kitchen)
