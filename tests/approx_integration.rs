@@ -951,3 +951,33 @@ fn a_soups_milk_cream_or_half_and_half_joins_after_its_broth() {
     assert!(seen >= 3, "only {seen} soups' milk or cream");
     assert!(bad.is_empty(), "{bad:#?}");
 }
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn no_sauce_is_sprinkled() {
+    // At c6d8ef3 okonomiyaki, oyster and soy sauce were "sprinkled" into an
+    // omelette's eggs (037072f10a, 137c355c2e): a sauce is poured.
+    let mut bad = Vec::new();
+    let mut sprinkles = 0;
+    for (r, j) in trees_of(&[
+        "noodle", "omelette", "rice", "soup", "salad", "cake", "drink",
+    ]) {
+        if j["tree"].is_null() {
+            continue;
+        }
+        for (k, (motion, ins, _)) in units(&j).iter().enumerate() {
+            if motion != "sprinkle" {
+                continue;
+            }
+            sprinkles += 1;
+            for o in ins {
+                let l = label(o);
+                if l.ends_with(" sauce") {
+                    bad.push(format!("{}: unit {} sprinkles {l}", r.id, k + 1));
+                }
+            }
+        }
+    }
+    assert!(sprinkles >= 10, "only {sprinkles} sprinkles");
+    assert!(bad.is_empty(), "{bad:#?}");
+}

@@ -46,6 +46,8 @@ pub fn may_join(motion: &str, item: &str) -> bool {
     let part = category::part(item);
     let cat = category::of(item).map(|e| e.category.as_str());
     match m.as_str() {
+        // A sauce is poured, not sprinkled (`poured_sauce`).
+        "sprinkle" if crate::approx::poured_sauce::is_sauce(item) => false,
         "sprinkle" => {
             matches!(part, Some("seasoning" | "dry"))
                 || cat == Some("cheese")

@@ -36,6 +36,7 @@ pub mod mash;
 pub mod moved_join;
 pub mod own_grain;
 pub mod peel;
+pub mod poured_sauce;
 pub mod preserved;
 pub mod ready_mix;
 pub mod request;
