@@ -954,7 +954,6 @@ fn a_soups_milk_cream_or_half_and_half_joins_after_its_broth() {
 
 #[test]
 #[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
-<<<<<<< HEAD
 fn a_toasts_milk_extract_spices_and_flour_are_beaten_into_the_egg_before_the_bread() {
     // At c6d8ef3 the toasts put a whole uncracked egg beside the bread in
     // the hot pan, pick-and-placed vanilla and spices into it, poured a
@@ -1011,7 +1010,11 @@ fn a_toasts_milk_extract_spices_and_flour_are_beaten_into_the_egg_before_the_bre
         }
     }
     assert!(seen >= 3, "only {seen} toasts soaked in egg");
-=======
+    assert!(bad.is_empty(), "{bad:#?}");
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
 fn no_sauce_is_sprinkled() {
     // At c6d8ef3 okonomiyaki, oyster and soy sauce were "sprinkled" into an
     // omelette's eggs (037072f10a, 137c355c2e): a sauce is poured.
@@ -1037,6 +1040,5 @@ fn no_sauce_is_sprinkled() {
         }
     }
     assert!(sprinkles >= 10, "only {sprinkles} sprinkles");
->>>>>>> s15-approxP
     assert!(bad.is_empty(), "{bad:#?}");
 }
