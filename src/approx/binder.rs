@@ -159,7 +159,6 @@ pub fn join_following(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::approx::test_shapes::unit;
 
     fn obj(label: &str, states: &[&str], ingredients: &[&str]) -> ObjectSpec {
         ObjectSpec {
@@ -167,6 +166,14 @@ mod tests {
             states: states.iter().map(|s| s.to_string()).collect(),
             ingredients: ingredients.iter().map(|s| s.to_string()).collect(),
             container: None,
+        }
+    }
+
+    fn unit(motion: &str, inputs: Vec<ObjectSpec>, outputs: Vec<ObjectSpec>) -> UnitSpec {
+        UnitSpec {
+            motion: motion.into(),
+            inputs,
+            outputs,
         }
     }
 

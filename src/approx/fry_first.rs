@@ -89,7 +89,6 @@ pub fn order(joins: &mut [(usize, String)], units: &[UnitSpec], meat: bool, liqu
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::approx::test_shapes::unit;
     use crate::model::object::ObjectSpec;
 
     fn obj(label: &str, states: &[&str], ingredients: &[&str]) -> ObjectSpec {
@@ -98,6 +97,14 @@ mod tests {
             states: states.iter().map(|s| s.to_string()).collect(),
             ingredients: ingredients.iter().map(|s| s.to_string()).collect(),
             container: None,
+        }
+    }
+
+    fn unit(motion: &str, inputs: Vec<ObjectSpec>, outputs: Vec<ObjectSpec>) -> UnitSpec {
+        UnitSpec {
+            motion: motion.into(),
+            inputs,
+            outputs,
         }
     }
 

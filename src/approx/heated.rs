@@ -123,7 +123,6 @@ pub fn heats(motion: &str) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::approx::test_shapes::unit;
 
     fn obj(label: &str, ingredients: &[&str], container: Option<&str>) -> ObjectSpec {
         ObjectSpec {
@@ -131,6 +130,14 @@ mod tests {
             states: Vec::new(),
             ingredients: ingredients.iter().map(|s| s.to_string()).collect(),
             container: container.map(str::to_string),
+        }
+    }
+
+    fn unit(motion: &str, inputs: Vec<ObjectSpec>, outputs: Vec<ObjectSpec>) -> UnitSpec {
+        UnitSpec {
+            motion: motion.into(),
+            inputs,
+            outputs,
         }
     }
 

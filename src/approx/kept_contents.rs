@@ -149,7 +149,6 @@ pub fn keep_contents(units: &[UnitSpec], goal: &ObjectSpec) -> Option<(Vec<UnitS
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::approx::test_shapes::unit;
 
     fn o(label: &str, ings: &[&str], c: Option<&str>) -> ObjectSpec {
         ObjectSpec {
@@ -157,6 +156,14 @@ mod tests {
             states: vec![],
             ingredients: ings.iter().map(|s| s.to_string()).collect(),
             container: c.map(str::to_string),
+        }
+    }
+
+    fn unit(motion: &str, inputs: Vec<ObjectSpec>, outputs: Vec<ObjectSpec>) -> UnitSpec {
+        UnitSpec {
+            motion: motion.into(),
+            inputs,
+            outputs,
         }
     }
 

@@ -48,8 +48,6 @@ pub mod spice_root;
 pub mod spread;
 pub mod substitute;
 pub mod tap;
-#[cfg(test)]
-pub(crate) mod test_shapes;
 pub mod topping;
 pub mod vanilla_bean;
 pub mod wrapper;
