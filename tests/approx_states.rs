@@ -37,6 +37,26 @@ fn all_trees() -> Vec<(ApproxRequest, Value)> {
     answers(None)
 }
 
+/// The best answers for the shared recipes of these ids.
+fn recipes(ids: &[&str]) -> Vec<(ApproxRequest, Value)> {
+    let dir = common::shared_data();
+    let inputs = Inputs::dir(&dir);
+    let data = Dataset::load(&inputs).unwrap();
+    let sim = foon::load_similarity(None).unwrap();
+    let approx = data.approximator(&inputs, &sim).unwrap();
+    let all = foon::read_recipes(&dir.parent().unwrap().join("recipes")).unwrap();
+    let picked: Vec<_> = all
+        .into_iter()
+        .filter(|r| ids.contains(&r.id.as_str()))
+        .map(|r| {
+            let j = foon::answer_json(&approx.approximate(&r), true, 0.0);
+            (r, j)
+        })
+        .collect();
+    assert_eq!(picked.len(), ids.len(), "a recipe of {ids:?} is missing");
+    picked
+}
+
 fn line(request: &str) -> Value {
     answers(Some(&[request])).remove(0).1
 }
@@ -885,36 +905,48 @@ const PEELED_PRODUCE: [&str; 6] = ["apple", "pear", "peach", "potato", "carrot",
 
 #[test]
 #[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
-fn spliced_produce_asked_peeled_never_keeps_its_skin() {
+fn produce_asked_peeled_never_keeps_its_skin() {
     // At 7ea9390 a cake's and a soup's apple, asked peeled, was halved and
-    // chopped from the whole unpeeled fruit.
+    // chopped from the whole unpeeled fruit; at c4b1fae the potato soup's
+    // own potato, asked peeled, was diced unpeeled (107). Only a peel may
+    // take it in with its skin.
     let mut bad = Vec::new();
     let mut seen = 0;
     for (r, j) in all_trees() {
-        let spliced: Vec<String> = j["splices"]
-            .as_array()
-            .into_iter()
-            .flatten()
-            .filter_map(|s| s["ingredient"].as_str().map(str::to_string))
-            .collect();
         let peeled: Vec<String> = asked(&r)
             .into_iter()
-            .filter(|(o, s)| {
-                s == "peeled" && PEELED_PRODUCE.contains(&o.as_str()) && spliced.contains(o)
-            })
+            .filter(|(o, s)| s == "peeled" && PEELED_PRODUCE.contains(&o.as_str()))
             .map(|(o, _)| o)
             .collect();
         if peeled.is_empty() {
             continue;
         }
         seen += 1;
-        for o in objects(&j) {
-            if peeled.contains(&label(&o)) && strs(&o["states"]).iter().any(|s| s == "unpeeled") {
-                bad.push(format!("{}: {} {:?}", r.id, label(&o), o["states"]));
+        for u in j["tree"].as_array().into_iter().flatten() {
+            if u["motion"].as_str().unwrap_or("").starts_with("peel") {
+                continue;
+            }
+            let ins = u["inputs"].as_array().cloned().unwrap_or_default();
+            let outs = u["outputs"].as_array().cloned().unwrap_or_default();
+            for o in &ins {
+                let skin = strs(&o["states"]).iter().any(|s| s == "unpeeled");
+                // Moved with its skin on is fine; changed (cut) is not.
+                let cut = !outs
+                    .iter()
+                    .any(|x| label(x) == label(o) && x["states"] == o["states"]);
+                if peeled.contains(&label(o)) && skin && cut {
+                    bad.push(format!(
+                        "{}: {} {:?} {:?}",
+                        r.id,
+                        label(o),
+                        o["states"],
+                        u["motion"]
+                    ));
+                }
             }
         }
     }
-    assert!(seen >= 2, "only {seen} trees splice produce asked peeled");
+    assert!(seen >= 3, "only {seen} trees hold produce asked peeled");
     assert!(bad.is_empty(), "{} with skin: {bad:#?}", bad.len());
 }
 
@@ -932,18 +964,11 @@ fn a_melon_in_a_drink_loses_its_rind() {
         if r.dish_type.as_deref() != Some("drinks") {
             continue;
         }
-        // A melon taken as the recipe gives it is not the FOON's (45's
-        // watermelon, still open): only those the FOON's units prepare.
-        let given: Vec<String> = j["splices"]
-            .as_array()
-            .into_iter()
-            .flatten()
-            .filter(|s| s["given"].as_bool() == Some(true))
-            .filter_map(|s| s["ingredient"].as_str().map(str::to_string))
-            .collect();
+        // Also one taken as the recipe gives it: at c4b1fae 45's
+        // watermelon went whole into the pitcher.
         for (m, _) in asked(&r)
             .into_iter()
-            .filter(|(o, _)| MELONS.contains(&o.as_str()) && !given.contains(o))
+            .filter(|(o, _)| MELONS.contains(&o.as_str()))
         {
             let mut present = false;
             let mut flesh = false;
@@ -1029,4 +1054,55 @@ fn a_rib_among_fish_and_shellfish_is_no_meat_rib() {
     assert!(seen >= 1, "no recipe asks a rib among fish");
     bad.dedup();
     assert!(bad.is_empty(), "{bad:#?}");
+}
+
+/// The shared recipes asking a pumpkin as a whole vegetable and garlic
+/// ground, in a sweet bread and a rice pudding (cases 13 and 88).
+const PUMPKIN_RECIPES: [&str; 2] = ["010143f655", "015dabf338"];
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_pumpkin_is_peeled_and_seeded_before_the_knife() {
+    // At c4b1fae both pumpkins were cut straight to chopped, rind and seeds.
+    let cuts = ["chop", "cut", "dice", "slice", "cube", "mince", "grate"];
+    for (r, j) in recipes(&PUMPKIN_RECIPES) {
+        let mut cut = 0;
+        for u in j["tree"].as_array().into_iter().flatten() {
+            let motion = u["motion"].as_str().unwrap_or("");
+            if !cuts.iter().any(|c| motion.starts_with(c)) {
+                continue;
+            }
+            for o in u["inputs"].as_array().into_iter().flatten() {
+                if label(o) != "pumpkin" {
+                    continue;
+                }
+                cut += 1;
+                let st = strs(&o["states"]);
+                let peeled = st.iter().any(|s| s == "peeled");
+                let seeded = st.iter().any(|s| ["cored", "seeded"].contains(&s.as_str()));
+                assert!(peeled && seeded, "{}: pumpkin cut as {st:?}", r.id);
+            }
+        }
+        assert!(cut >= 1, "{}: no pumpkin cut", r.id);
+    }
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn garlic_asked_ground_in_a_sweet_dish_is_a_powder_not_a_clove() {
+    // At c4b1fae the pumpkin bread folded in sliced fresh garlic and the
+    // rice pudding poured in the garlic rice's fried garlic.
+    for (r, j) in recipes(&PUMPKIN_RECIPES) {
+        let labels: Vec<String> = objects(&j).iter().map(label).collect();
+        assert!(
+            !labels.iter().any(|l| l == "garlic"),
+            "{}: a fresh garlic clove in a sweet dish",
+            r.id
+        );
+        assert!(
+            labels.iter().any(|l| l == "garlic powder"),
+            "{}: no garlic powder",
+            r.id
+        );
+    }
 }

@@ -476,6 +476,9 @@ impl<'a> Approximator<'a> {
     /// The request's ingredients merged by label (singular), states kept.
     fn items(&self, r: &Request) -> Vec<Item> {
         let mut items: Vec<Item> = Vec::new();
+        let sweet = crate::approx::sweet_powder::sweet_dish(
+            r.ingredients.iter().map(|x| x.object.as_str()),
+        );
         for w in &r.ingredients {
             // `pepper (chopped)` beside `pepper (ground)` is a bell pepper
             // and black pepper: two items, not one.
@@ -494,6 +497,11 @@ impl<'a> Approximator<'a> {
                         })
                         .or_else(|| {
                             crate::approx::celery_rib::celery_of(&w.object, s, |l| {
+                                self.foods.binary_search_by(|f| f.0.as_str().cmp(l)).is_ok()
+                            })
+                        })
+                        .or_else(|| {
+                            crate::approx::sweet_powder::powder_of(&w.object, s, sweet, |l| {
                                 self.foods.binary_search_by(|f| f.0.as_str().cmp(l)).is_ok()
                             })
                         })
@@ -705,9 +713,16 @@ impl<'a> Approximator<'a> {
                 .iter()
                 .map(|i| self.phrase(i).key())
                 .collect();
+            // Its juice in the glass is the fruit (`made_of_asked`).
+            let juiced = |i: &Item| {
+                a.goal
+                    .ingredients
+                    .iter()
+                    .any(|g| crate::approx::made_of_asked::juice_of(g, &i.label))
+            };
             items
                 .iter()
-                .filter(|i| goal.contains(&i.phrase.key()))
+                .filter(|i| goal.contains(&i.phrase.key()) || juiced(i))
                 .count() as f64
                 / n
         };
@@ -965,13 +980,9 @@ impl<'a> Approximator<'a> {
             // yolk and white where it cracks the egg) is that ingredient:
             // dropping the white left omelettes of yolks only.
             .filter(|f| {
-                !items.iter().any(|i| {
-                    f.starts_with(&format!("{} ", i.label))
-                        && units.iter().any(|u| {
-                            u.inputs.iter().any(|o| o.label == i.label)
-                                && u.outputs.iter().any(|o| o.label == *f)
-                        })
-                })
+                !items
+                    .iter()
+                    .any(|i| crate::approx::made_of_asked::made_of(f, &i.label, &units))
             })
             .collect();
         // The dish's base (flour, water) stays, named as kept.
@@ -1130,6 +1141,19 @@ impl<'a> Approximator<'a> {
         // A toast's milk, extract, spices and flour are beaten into its egg.
         if let Some(u) = crate::approx::custard::soak_in_egg(&units)
             && let Some(c) = self.check(&u, &goal, &kitchen)
+        {
+            units = u;
+            checked = c;
+        }
+        // Produce asked peeled is peeled before the knife (`peel_first`).
+        let peeled: Vec<&str> = items
+            .iter()
+            .filter(|i| crate::approx::asked_peeled::wanted(&i.label, &i.states))
+            .map(|i| i.label.as_str())
+            .collect();
+        if let Some(u) = crate::approx::peel_first::peel_before_cut(self.p, &peeled, &units, |l| {
+            self.utensils.labels.contains(l)
+        }) && let Some(c) = self.check(&u, &goal, &kitchen)
         {
             units = u;
             checked = c;
@@ -1304,6 +1328,9 @@ impl<'a> Approximator<'a> {
         let namesakes_dropped = dropped
             .iter()
             .filter(|d| names_food(&dish.dish.label, d))
+            // Asked in another form (garlic asked ground, read as its
+            // powder: `sweet_powder`), the dish's food is not lost.
+            .filter(|d| !items.iter().any(|i| i.asked.as_deref() == Some(d.as_str())))
             .cloned()
             .collect();
         Some(Approximation {
@@ -1885,16 +1912,25 @@ impl<'a> Approximator<'a> {
             |a, b| self.like(a, b),
         )
         .and_then(|(whole, unit, cut)| {
+            // A pumpkin is peeled and seeded before the cut (`rind_seeds`).
+            let sub = crate::approx::rind_seeds::prepare(
+                self.p,
+                &item.label,
+                &whole,
+                unit,
+                |a, b| self.like(a, b),
+                |l| self.utensils.labels.contains(l),
+            );
             kitchen.push(whole.clone());
-            let joined = self.join(item, &cut, &[unit], units, goal, goal_unit, kitchen);
+            let joined = self.join(item, &cut, &sub, units, goal, goal_unit, kitchen);
             if joined.is_none() {
                 kitchen.pop();
             }
-            Some((whole, joined?))
+            Some((whole, sub.len(), joined?))
         });
         // The splice names the vegetable as the recipe gives it.
         let (x, sub_tree, joined) = match cut {
-            Some((whole, joined)) => (whole, 1, Some(joined)),
+            Some((whole, n, joined)) => (whole, n, Some(joined)),
             None => {
                 kitchen.push(x.clone());
                 let joined = self.join(item, &x, &[], units, goal, goal_unit, kitchen);
