@@ -156,8 +156,36 @@ fn raw_meat_joins_the_pan_before_its_fry_not_after() {
         "cooked", "fried", "browned", "baked", "roasted", "grilled", "smoked", "cured", "boiled",
     ];
     let mut bad = Vec::new();
+    // Session 16: a broth in the pan while an onion "fries" (case 89: the
+    // broth spliced at the stir-fried rice's onion step), or poured onto a
+    // cutting board or into a strainer, neither of which holds a liquid.
+    let broth = |i: &Value| {
+        i.as_str()
+            .is_some_and(|i| i.ends_with("broth") || i.ends_with("stock") || i == "consomme")
+    };
+    let mut broth_bad = Vec::new();
     for (r, j) in all_trees() {
         let tree = units(&j);
+        for (k, u) in tree.iter().enumerate() {
+            let in_broth = list(&u["inputs"])
+                .iter()
+                .any(|i| list(&i["ingredients"]).iter().any(broth));
+            if fries(u) && in_broth {
+                broth_bad.push(format!("{} unit {}: fries in a broth", r.id, k + 1));
+            }
+            let held_dry = list(&u["outputs"]).iter().any(|o| {
+                let l = label(o);
+                (l.ends_with("board") || ["strainer", "colander", "sieve"].contains(&l))
+                    && list(&o["ingredients"]).iter().any(broth)
+            });
+            if held_dry {
+                broth_bad.push(format!(
+                    "{} unit {}: broth on a board or in a strainer",
+                    r.id,
+                    k + 1
+                ));
+            }
+        }
         for w in &r.ingredients {
             let raw = !w
                 .state
@@ -207,5 +235,10 @@ fn raw_meat_joins_the_pan_before_its_fry_not_after() {
         bad.is_empty(),
         "{} raw meats not browned: {bad:#?}",
         bad.len()
+    );
+    assert!(
+        broth_bad.is_empty(),
+        "{} broths where they cannot be: {broth_bad:#?}",
+        broth_bad.len()
     );
 }

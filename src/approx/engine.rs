@@ -1743,6 +1743,11 @@ impl<'a> Approximator<'a> {
         let mut joins: Vec<(usize, String)> = self.join_points(item, units, goal);
         let meat = fry_first::raw_meat(&item.label, &item.states) && !item.fresh;
         fry_first::order(&mut joins, units, meat, item.after_the_fry);
+        if !meat && !item.after_the_fry && crate::approx::broth_after_fry::broth(&item.label) {
+            crate::approx::broth_after_fry::arrange(&mut joins, units, goal, goal_unit, |m| {
+                joining::may_join(m, &item.label)
+            });
+        }
         // A topping on the finished dish first, after its cooking.
         let top = item
             .topping

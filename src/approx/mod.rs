@@ -13,6 +13,7 @@ pub mod asked_peeled;
 pub mod asked_state;
 pub mod binder;
 pub mod body;
+pub mod broth_after_fry;
 pub mod category;
 pub mod celery_rib;
 pub mod cold_egg;
