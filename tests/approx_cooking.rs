@@ -164,8 +164,32 @@ fn raw_meat_joins_the_pan_before_its_fry_not_after() {
             .is_some_and(|i| i.ends_with("broth") || i.ends_with("stock") || i == "consomme")
     };
     let mut broth_bad = Vec::new();
+    // Session 16: a soup's noodles first join a mixture with its broth or
+    // water (case 117: dry noodles fried with the raw chicken in a pan).
+    let wet = |i: &Value| broth(i) || i.as_str() == Some("water");
+    let mut noodle_bad = Vec::new();
     for (r, j) in all_trees() {
         let tree = units(&j);
+        let noodle = |i: &Value| {
+            i.as_str()
+                .is_some_and(|i| i.ends_with("noodle") || i == "pasta")
+        };
+        if r.dish_type.as_deref() == Some("soup")
+            && let Some(k) = tree.iter().position(|u| {
+                list(&u["outputs"]).iter().any(|o| {
+                    let ing = list(&o["ingredients"]);
+                    ing.iter().any(noodle) && ing.len() >= 2
+                })
+            })
+        {
+            let joined_wet = list(&tree[k]["outputs"]).iter().any(|o| {
+                let ing = list(&o["ingredients"]);
+                ing.iter().any(noodle) && ing.iter().any(wet)
+            });
+            if !joined_wet {
+                noodle_bad.push(format!("{} unit {}: noodles join no broth", r.id, k + 1));
+            }
+        }
         for (k, u) in tree.iter().enumerate() {
             let in_broth = list(&u["inputs"])
                 .iter()
@@ -235,6 +259,11 @@ fn raw_meat_joins_the_pan_before_its_fry_not_after() {
         bad.is_empty(),
         "{} raw meats not browned: {bad:#?}",
         bad.len()
+    );
+    assert!(
+        noodle_bad.is_empty(),
+        "{} soups' noodles cooked apart: {noodle_bad:#?}",
+        noodle_bad.len()
     );
     assert!(
         broth_bad.is_empty(),

@@ -1748,6 +1748,9 @@ impl<'a> Approximator<'a> {
                 joining::may_join(m, &item.label)
             });
         }
+        if crate::approx::soup_noodle::in_soup(&item.label, goal) {
+            crate::approx::soup_noodle::order(&mut joins, units);
+        }
         // A topping on the finished dish first, after its cooking.
         let top = item
             .topping

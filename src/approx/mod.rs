@@ -45,6 +45,7 @@ pub mod simmer;
 pub mod soft_cheese;
 pub mod soup_dairy;
 pub mod soup_liquid;
+pub mod soup_noodle;
 pub mod spice_root;
 pub mod spread;
 pub mod substitute;
