@@ -1186,6 +1186,20 @@ impl<'a> Approximator<'a> {
             units = pruned;
             checked = c;
         }
+        // A transfer gives only what it carries (no paste from peppers).
+        if let Some(u) = crate::approx::carried::only_what_is_carried(&units, |o| self.is_food(o))
+            && let Some(c) = self.check(&u, &goal, &kitchen)
+        {
+            units = u;
+            checked = c;
+        }
+        // A pour of nothing, an uncover of a lid never put on, go.
+        if let Some(u) = crate::approx::idle_steps::without_idle_steps(&units, |o| self.is_food(o))
+            && let Some(c) = self.check(&u, &goal, &kitchen)
+        {
+            units = u;
+            checked = c;
+        }
         // A dish served partly cooked from the pot is simmered first.
         if let Some((u, g)) =
             crate::approx::simmer::finish_before_serving(self.p, &units, &goal, |a, b| {
