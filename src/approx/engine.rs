@@ -225,6 +225,8 @@ struct Item {
     after_the_fry: bool,
     /// A soup's dairy liquid, joined last (`soup_dairy`).
     late: bool,
+    /// A cut vegetable of a chunky soup, kept out of the blender (`in_pieces`).
+    in_pieces: bool,
 }
 
 /// Approximate retrieval over one problem and one model: the dishes and
@@ -544,6 +546,7 @@ impl<'a> Approximator<'a> {
                         binds: false,
                         after_the_fry: false,
                         late: false,
+                        in_pieces: false,
                     });
                     items.len() - 1
                 }
@@ -580,7 +583,9 @@ impl<'a> Approximator<'a> {
         let meat = items
             .iter()
             .any(|i| fry_first::raw_meat(&i.label, &i.states));
+        let chunky = crate::approx::in_pieces::chunky(requested.iter().copied());
         for it in &mut items {
+            it.in_pieces = chunky && crate::approx::in_pieces::cut_vegetable(&it.label, &it.states);
             it.binds = binder::binds(&it.label, &it.states, &requested);
             it.after_the_fry = meat && fry_first::liquid(&it.label);
             it.topping = topping::is_topping(&it.label, &it.states, r.dish_type.as_deref())
@@ -1188,6 +1193,15 @@ impl<'a> Approximator<'a> {
         }
         // A transfer gives only what it carries (no paste from peppers).
         if let Some(u) = crate::approx::carried::only_what_is_carried(&units, |o| self.is_food(o))
+            && let Some(c) = self.check(&u, &goal, &kitchen)
+        {
+            units = u;
+            checked = c;
+        }
+        // A soup of raw fruit is served cold: no heating after the blend.
+        if crate::approx::cold_soup::raw_fruit(
+            items.iter().map(|i| (i.label.as_str(), &i.states[..])),
+        ) && let Some(u) = crate::approx::cold_soup::unheated(&units)
             && let Some(c) = self.check(&u, &goal, &kitchen)
         {
             units = u;
@@ -2020,7 +2034,8 @@ impl<'a> Approximator<'a> {
         out: &mut Vec<(usize, String)>,
     ) {
         let unblended = category::kept_out_of_the_blender(&item.label)
-            || crate::approx::kept_whole::grain_or_ground_meat(&item.label);
+            || crate::approx::kept_whole::grain_or_ground_meat(&item.label)
+            || item.in_pieces;
         let blends = |u: &UnitSpec| matches!(u.motion.trim_end_matches('*'), "blend" | "puree");
         for &(_, _, a) in anchors {
             // A noodle, a piece of meat or fish, whipped cream: never where

@@ -1,6 +1,6 @@
 //! Steps that do nothing a cook would do, left by the foods the request
 //! dropped or by the FOON's own writing: a pour that gives back only what
-//! it took (and the empty bowl of a dropped food no unit takes), and the
+//! it took (and the empty bowl of a dropped food), and the
 //! uncovering of a pot whose lid no unit put on. They go; the objects they
 //! gave are, after them, the ones they took.
 
@@ -35,11 +35,17 @@ fn is_lid(label: &str) -> bool {
 
 /// An uncover whose lid no earlier unit gives: the lid was never put on.
 fn uncovers_nothing(earlier: &[UnitSpec], u: &UnitSpec) -> bool {
+    let lids: Vec<&str> = u
+        .inputs
+        .iter()
+        .filter(|i| is_lid(&i.label))
+        .map(|i| i.label.as_str())
+        .collect();
     u.motion.trim_end_matches('*') == "uncover"
-        && u.inputs.iter().any(|i| is_lid(&i.label))
+        && !lids.is_empty()
         && !earlier
             .iter()
-            .any(|e| e.outputs.iter().any(|o| is_lid(&o.label)))
+            .any(|e| e.outputs.iter().any(|o| lids.contains(&o.label.as_str())))
         && u.outputs
             .iter()
             .all(|o| u.inputs.iter().any(|i| i.label == o.label))
@@ -53,7 +59,8 @@ pub fn without_idle_steps(
     let mut out: Vec<UnitSpec> = units.to_vec();
     let mut changed = false;
     // A pour left giving back only what it took, and maybe the empty bowl
-    // of a dropped food that no later unit takes, changes nothing: it goes.
+    // of a dropped food, changes nothing: it goes (the kitchen's bowls
+    // serve whoever took that one; the check says whether they do).
     let mut k = 0;
     while k < out.len() {
         let u = &out[k];
@@ -63,13 +70,7 @@ pub fn without_idle_steps(
             && u.inputs
                 .iter()
                 .all(|i| !food(i) || u.outputs.iter().any(|o| same(o, i)))
-            && u.outputs.iter().all(|o| {
-                kept(o)
-                    || (left_empty(u, o)
-                        && !out[k + 1..]
-                            .iter()
-                            .any(|v| v.inputs.iter().any(|i| same(i, o))))
-            });
+            && u.outputs.iter().all(|o| kept(o) || left_empty(u, o));
         if idle {
             out.remove(k);
             changed = true;
