@@ -920,10 +920,13 @@ impl<'a> Approximator<'a> {
                 .any(|g| self.phrase(g).words == item.phrase.words)
                 || units.iter().any(|u| {
                     // As a food, not as a mixture the dish names so (the
-                    // potato soup's `broth` of oil and cream is no broth).
-                    u.inputs.iter().any(|o| {
-                        o.ingredients.is_empty() && self.phrase(&o.label).words == item.phrase.words
-                    })
+                    // potato soup's `broth` of oil and cream is no broth),
+                    // nor as the water a food is washed in.
+                    !crate::approx::wash_water::washes(&u.motion)
+                        && u.inputs.iter().any(|o| {
+                            o.ingredients.is_empty()
+                                && self.phrase(&o.label).words == item.phrase.words
+                        })
                 })
             {
                 matched_item[i] = true;

@@ -54,6 +54,7 @@ pub mod substitute;
 pub mod tap;
 pub mod topping;
 pub mod vanilla_bean;
+pub mod wash_water;
 pub mod wrapper;
 
 pub use engine::{Answer, Approximation, Approximator};
