@@ -377,3 +377,162 @@ fn a_soup_of_vegetables_grain_or_meat_simmers_in_a_liquid() {
     }
     assert!(bad.is_empty(), "{} dry soups: {bad:#?}", bad.len());
 }
+
+/// The best answers of the named shared recipes only (a whole-corpus walk
+/// costs ~10 s in debug; these rules concern the tomato-soup soups).
+fn trees_of(ids: &[&str]) -> Vec<(ApproxRequest, Value)> {
+    let dir = common::shared_data();
+    let inputs = Inputs::dir(&dir);
+    let data = Dataset::load(&inputs).unwrap();
+    let sim = foon::load_similarity(None).unwrap();
+    let approx = data.approximator(&inputs, &sim).unwrap();
+    foon::read_recipes(&dir.parent().unwrap().join("recipes"))
+        .unwrap()
+        .into_iter()
+        .filter(|r| ids.contains(&r.id.as_str()))
+        .map(|r| {
+            let j = foon::answer_json(&approx.approximate(&r), true, 0.0);
+            (r, j)
+        })
+        .collect()
+}
+
+/// The judges' soups of session 16 made from the FOON's blended tomato soup.
+const TOMATO_SOUPS: &[&str] = &["0017bcd23f", "00181ba854", "00202f23e5", "0049525d87"];
+
+fn label(o: &Value) -> &str {
+    o["label"].as_str().unwrap_or("")
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_pour_into_a_vessel_gives_only_the_foods_it_carries() {
+    // At a895b4f a scoop of peppers (109), of cabbage and carrot (110) and
+    // of celery and onion (118) gave `tomato (paste) in [blender jar]`,
+    // the donor's dropped paste, which the blend then took. A food a pour
+    // gives into a vessel is one it takes, a part of one (an egg's white
+    // and yolk), or one another vessel it takes holds.
+    let transfers = [
+        "pour",
+        "scoop and pour",
+        "scrape",
+        "pour and scrape",
+        "sprinkle",
+    ];
+    let mut bad = Vec::new();
+    for (r, j) in trees_of(TOMATO_SOUPS) {
+        for (k, u) in units(&j).iter().enumerate() {
+            let m = u["motion"].as_str().unwrap_or("");
+            if !transfers.contains(&m) {
+                continue;
+            }
+            let inputs = list(&u["inputs"]);
+            for o in list(&u["outputs"]) {
+                let Some(into) = o["container"].as_str() else {
+                    continue;
+                };
+                if !list(&o["ingredients"]).is_empty() {
+                    continue;
+                }
+                let words: Vec<&str> = label(&o).split(' ').collect();
+                let carried = inputs.iter().any(|i| {
+                    label(i).split(' ').any(|w| words.contains(&w))
+                        || (label(i) != into && holds(i, label(&o)))
+                });
+                if !carried {
+                    bad.push(format!(
+                        "{} unit {}: {m} gives {} from nothing",
+                        r.id,
+                        k + 1,
+                        label(&o)
+                    ));
+                }
+            }
+        }
+    }
+    assert!(bad.is_empty(), "{bad:#?}");
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn no_pour_of_nothing_and_no_uncover_of_a_lid_never_put_on() {
+    // At a895b4f the tomato soups poured an empty bowl's nothing into the
+    // blender jar (109, 110, 118) and uncovered a pot no unit had covered.
+    let mut bad = Vec::new();
+    for (r, j) in trees_of(TOMATO_SOUPS) {
+        let us = units(&j);
+        for (k, u) in us.iter().enumerate() {
+            let m = u["motion"].as_str().unwrap_or("");
+            let (ins, outs) = (list(&u["inputs"]), list(&u["outputs"]));
+            if m == "pour" && ins.len() == 1 && outs.iter().any(|o| o == &ins[0]) {
+                bad.push(format!("{} unit {}: a pour of nothing", r.id, k + 1));
+            }
+            if m == "uncover" {
+                let lid = ins.iter().find(|i| label(i).ends_with("lid")).map(label);
+                let put_on = us[..k]
+                    .iter()
+                    .any(|e| list(&e["outputs"]).iter().any(|o| Some(label(o)) == lid));
+                if lid.is_some() && !put_on {
+                    bad.push(format!(
+                        "{} unit {}: uncovers a lid never put on",
+                        r.id,
+                        k + 1
+                    ));
+                }
+            }
+        }
+    }
+    assert!(bad.is_empty(), "{bad:#?}");
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_chunky_soup_keeps_its_cut_vegetables_out_of_the_blender_and_gets_its_water() {
+    // At a895b4f the hamburger-rice soup (109) and the beef-rice soup (110)
+    // blended their diced, chopped and sliced vegetables raw; 109's water
+    // only washed the celery. A cook puts them into the pot cut, and the
+    // recipe's water reaches the pot.
+    let cut = ["onion", "sweet pepper", "celery", "cabbage", "carrot"];
+    let mut bad = Vec::new();
+    for (r, j) in trees_of(&["0017bcd23f", "00181ba854"]) {
+        let us = units(&j);
+        for (k, u) in us.iter().enumerate() {
+            if u["motion"].as_str() != Some("blend") {
+                continue;
+            }
+            for o in list(&u["outputs"]) {
+                for v in cut.iter().filter(|v| holds(&o, v)) {
+                    bad.push(format!("{} unit {}: blends the cut {v}", r.id, k + 1));
+                }
+            }
+        }
+        let soup_water = us.iter().any(|u| {
+            list(&u["outputs"])
+                .iter()
+                .any(|o| label(o) == "pot" && holds(o, "water"))
+        });
+        if !soup_water {
+            bad.push(format!("{}: no water reaches the pot", r.id));
+        }
+    }
+    assert!(bad.is_empty(), "{bad:#?}");
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_raw_melon_soup_is_not_heated() {
+    // At a895b4f the melon soup with cilantro and hot sauce (111) was
+    // heated, cooked and simmered; a raw fruit soup is served cold.
+    let (r, j) = trees_of(&["00202f23e5"]).pop().unwrap();
+    let heated: Vec<String> = units(&j)
+        .iter()
+        .filter(|u| {
+            list(&u["inputs"])
+                .iter()
+                .any(|o| ["stove", "oven", "microwave"].contains(&label(o)))
+        })
+        .map(|u| u["motion"].as_str().unwrap_or("").to_string())
+        .collect();
+    assert!(!units(&j).is_empty(), "{}: no tree", r.id);
+    assert!(heated.is_empty(), "{}: {heated:?}", r.id);
+}
