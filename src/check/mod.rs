@@ -31,6 +31,7 @@ pub mod repair_noop;
 pub mod repair_open_first;
 pub mod repair_placed_twice;
 pub mod repair_poured_again;
+pub mod repair_poured_contents;
 pub mod repair_prepare_first;
 pub mod repair_put_in;
 pub mod repair_restate;

@@ -1,0 +1,137 @@
+//! What a pour put into a vessel is there: a tree that pours the bowl of
+//! banana and blueberries into the blender, writing only `blender {banana,
+//! blueberries}`, and then blends `banana (cut in pieces; in [blender])`
+//! and `blueberries (whole; in [blender])` that no unit makes, has those
+//! bought a second time from the shopping list (the judges of `a895b4f`,
+//! case 06: "a second banana and a second lot of blueberries"). The unit
+//! that filled the vessel gives each such food in it too, so that the
+//! later units take the foods it poured in.
+
+use crate::check::describe::brief as describe;
+use crate::check::repair::{Fix, RepairContext};
+use crate::check::spelling::{object_key, phrase_key};
+use crate::check::tree::{FaultKind, TreeCheck, check};
+use crate::load::TreeFile;
+use crate::model::object::ObjectSpec;
+
+/// The food `x` (in a vessel) is one unit `j` put there: `j` takes another
+/// vessel holding `x`'s label (the bowl) and no object of that label, gives
+/// a vessel of `x`'s place holding the label (the blender, which did not
+/// hold it as `j` took it) and no object of that label, and the latest
+/// object of the label before `j` is in that other vessel, in the states
+/// of `x` (the same food, moved; not another one).
+fn filled_by(t: &TreeFile, j: usize, x: &ObjectSpec) -> bool {
+    let (Some(place), l) = (x.container.as_deref().map(phrase_key), phrase_key(&x.label)) else {
+        return false;
+    };
+    let u = &t.units[j];
+    let holding = |o: &ObjectSpec| o.ingredients.iter().any(|g| phrase_key(g) == l);
+    let gives = u
+        .output_nodes
+        .iter()
+        .any(|o| phrase_key(&o.label) == place && holding(o));
+    let had = u
+        .input_nodes
+        .iter()
+        .any(|i| phrase_key(&i.label) == place && holding(i));
+    let of_label = |v: &[ObjectSpec]| v.iter().any(|o| phrase_key(&o.label) == l);
+    if !gives || had || of_label(&u.output_nodes) || of_label(&u.input_nodes) {
+        return false;
+    }
+    let sources: Vec<String> = u
+        .input_nodes
+        .iter()
+        .filter(|i| phrase_key(&i.label) != place && holding(i))
+        .map(|i| phrase_key(&i.label))
+        .collect();
+    let states = |o: &ObjectSpec| o.states.iter().map(|s| phrase_key(s)).collect::<Vec<_>>();
+    let latest = t.units[..j]
+        .iter()
+        .rev()
+        .flat_map(|v| {
+            v.output_nodes
+                .iter()
+                .rev()
+                .chain(v.input_nodes.iter().rev())
+        })
+        .find(|o| phrase_key(&o.label) == l);
+    latest.is_some_and(|o| {
+        o.ingredients.is_empty()
+            && o.container
+                .as_deref()
+                .is_some_and(|c| sources.contains(&phrase_key(c)))
+            && states(o) == states(x)
+    })
+}
+
+/// The first (unit, input, filler) to wire, from unit `from`.
+fn next(t: &TreeFile, from: usize) -> Option<(usize, usize, usize)> {
+    for k in from..t.units.len() {
+        for (xi, x) in t.units[k].input_nodes.iter().enumerate() {
+            if x.container.is_none() || !x.ingredients.is_empty() {
+                continue;
+            }
+            let key = object_key(x);
+            let made = t
+                .units
+                .iter()
+                .any(|v| v.output_nodes.iter().any(|o| object_key(o) == key));
+            if made {
+                continue;
+            }
+            if let Some(j) = (0..k).rev().find(|&j| filled_by(t, j, x)) {
+                return Some((k, xi, j));
+            }
+        }
+    }
+    None
+}
+
+/// Wires each such food from the unit that put it in; each only when the
+/// tree checked after has no more faults, stays executable when it was,
+/// and keeps its goal. Each is a fix in `fixes`; `c` is kept current.
+pub fn give_what_it_put_in(
+    t: &mut TreeFile,
+    c: &mut TreeCheck,
+    rc: RepairContext,
+    fixes: &mut Vec<Fix>,
+) {
+    let mut from = 0;
+    // Each wiring makes one object, so the bound is the tree's inputs.
+    let bound = t.units.iter().map(|u| u.input_nodes.len()).sum::<usize>();
+    for _ in 0..bound {
+        let Some((k, xi, j)) = next(t, from) else {
+            return;
+        };
+        let x = t.units[k].input_nodes[xi].clone();
+        let mut after = t.clone();
+        after.units[j].output_nodes.push(x.clone());
+        let d = check(&after, rc.cx);
+        if !d.no_worse_keeping_goal(c) {
+            from = k + 1;
+            continue;
+        }
+        fixes.push(Fix {
+            unit: j,
+            line: t.lines.get(j).copied().unwrap_or(0),
+            kind: FaultKind::Flow,
+            fix: format!(
+                "unit {} ({}) gives {} too, which it put in; unit {} takes it from there",
+                j + 1,
+                t.units[j].motion_node,
+                describe(&x),
+                k + 1
+            ),
+            reason: format!(
+                "unit {} ({}) takes {}, which no unit makes, though unit {} put it there: the food would be bought twice",
+                k + 1,
+                t.units[k].motion_node,
+                describe(&x),
+                j + 1
+            ),
+        });
+        *t = after;
+        *c = d;
+        from = k;
+    }
+}
