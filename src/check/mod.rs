@@ -15,6 +15,7 @@ pub mod repair;
 pub mod repair_added_twice;
 pub mod repair_blend;
 pub mod repair_blend_first;
+pub mod repair_blend_merge;
 pub mod repair_blend_whole;
 pub mod repair_cut_manner;
 pub mod repair_drink;

@@ -35,7 +35,7 @@ fn is_blender(label: &str) -> bool {
 /// Whether the FOON's units of `motion` make products (a blend), or the
 /// FOON has none (a `pulse`: the lab's word for a short blend, which the
 /// FOON never writes), so that nothing says what it does to the blender.
-fn blends(motion: &str, rc: RepairContext) -> bool {
+pub(crate) fn blends(motion: &str, rc: RepairContext) -> bool {
     let f = rc.foon;
     rc.cx.model.makes_products(motion)
         || !f
