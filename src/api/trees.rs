@@ -122,12 +122,25 @@ impl TreeChecker {
 
     /// Repairs a tree from the FOON and checks it again.
     pub fn repair(&self, t: &TreeFile, goal: Option<&GoalQuery>) -> Repair {
+        self.repair_for(t, goal, &[])
+    }
+
+    /// [`TreeChecker::repair`] for a recipe that asks for `wanted` (each
+    /// ingredient as an object, in the state the recipe gives): one the
+    /// tree never uses joins the tree's last blend.
+    pub fn repair_for(
+        &self,
+        t: &TreeFile,
+        goal: Option<&GoalQuery>,
+        wanted: &[ObjectSpec],
+    ) -> Repair {
         crate::check::repair::repair(
             t,
             RepairContext {
                 cx: self.context(goal),
                 foon: &self.data.problem.foon,
                 known_motions: &self.known_motions,
+                wanted,
             },
         )
     }
@@ -136,6 +149,17 @@ impl TreeChecker {
     /// when the tree as read has more than
     /// `crate::check::repair::MAX_REPAIR_FAULTS` faults.
     pub fn repair_bounded(&self, t: &TreeFile, goal: Option<&GoalQuery>) -> Result<Repair> {
+        self.repair_bounded_for(t, goal, &[])
+    }
+
+    /// [`TreeChecker::repair_bounded`] for a recipe that asks for `wanted`
+    /// (see [`TreeChecker::repair_for`]).
+    pub fn repair_bounded_for(
+        &self,
+        t: &TreeFile,
+        goal: Option<&GoalQuery>,
+        wanted: &[ObjectSpec],
+    ) -> Result<Repair> {
         let faults = self.check(t, goal).faults.len();
         let limit = crate::check::repair::MAX_REPAIR_FAULTS;
         if faults > limit {
@@ -145,7 +169,7 @@ impl TreeChecker {
                 limit,
             });
         }
-        Ok(self.repair(t, goal))
+        Ok(self.repair_for(t, goal, wanted))
     }
 
     /// Writes a tree to `path` whole, in the form it was read in.

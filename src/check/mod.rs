@@ -35,6 +35,7 @@ pub mod repair_poured_again;
 pub mod repair_poured_contents;
 pub mod repair_prepare_first;
 pub mod repair_put_in;
+pub mod repair_requested;
 pub mod repair_restate;
 pub mod repair_scoop;
 pub mod repair_serve;

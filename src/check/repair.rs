@@ -45,10 +45,10 @@ use crate::check::{
     repair_cut_manner, repair_drink, repair_fill, repair_from_nothing, repair_fused,
     repair_hand_back_last, repair_joined, repair_lab_state, repair_last_noop, repair_noop,
     repair_open_first, repair_placed_twice, repair_poured_again, repair_poured_contents,
-    repair_prepare_first, repair_put_in, repair_restate, repair_scoop, repair_serve, repair_skin,
-    repair_split_work, repair_stale, repair_stirred_in, repair_taken_again, repair_toolless_cut,
-    repair_transfer, repair_unfold_state, repair_used_up, repair_wash_first, repair_wash_water,
-    repair_worked_vessel,
+    repair_prepare_first, repair_put_in, repair_requested, repair_restate, repair_scoop,
+    repair_serve, repair_skin, repair_split_work, repair_stale, repair_stirred_in,
+    repair_taken_again, repair_toolless_cut, repair_transfer, repair_unfold_state, repair_used_up,
+    repair_wash_first, repair_wash_water, repair_worked_vessel,
 };
 use crate::format::unit_list::ListedUnit;
 use crate::load::TreeFile;
@@ -140,6 +140,9 @@ pub struct RepairContext<'a> {
     pub foon: &'a Foon,
     /// The motions the FOON and the motion list know, for renaming.
     pub known_motions: &'a [String],
+    /// The ingredients a recipe asks for, as it gives them (none without
+    /// `--recipe`): one the tree never uses joins its last blend.
+    pub wanted: &'a [ObjectSpec],
 }
 
 /// Repairs `t`.
@@ -248,6 +251,7 @@ pub fn repair(t: &TreeFile, rc: RepairContext) -> Repair {
     repair_toolless_cut::keep_the_cut(&mut tree, &mut c, rc, &mut fixes, &mut renamed);
     repair_stirred_in::work_it_once(&mut tree, &mut c, rc, &mut fixes);
     repair_poured_again::pour_once(&mut tree, &mut c, rc, &mut fixes, &mut renamed);
+    repair_requested::add_the_requested(&mut tree, &mut c, rc, &mut fixes, &mut renamed);
     repair_prepare_first::prepare_first(&mut tree, &mut c, rc, &mut fixes);
     repair_skin::peel_before_blend(&mut tree, &mut c, rc, &mut fixes);
     repair_restate::fold_restatements(&mut tree, &mut c, rc, &mut fixes);

@@ -28,7 +28,7 @@ const BEVERAGE: &str = "beverage";
 const BLENDER: &str = "blender";
 
 /// Whether a label names a blender (`blender`, `blender cup`).
-fn is_blender(label: &str) -> bool {
+pub(crate) fn is_blender(label: &str) -> bool {
     normalize(label).split(' ').any(|w| w == BLENDER)
 }
 

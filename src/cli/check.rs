@@ -168,7 +168,20 @@ fn run_tree(a: &CheckArgs, tree: PathBuf, out: &mut Out) -> Result<Done, Error> 
     };
     if a.repair {
         let output = a.output.as_ref().expect("clap requires -o with --repair");
-        let r = checker.repair_bounded(&t, goal.as_ref())?;
+        // The recipe's ingredients as objects, in the states it gives, for
+        // the repair to add one the tree never uses.
+        let asked: Vec<foon::ObjectSpec> = recipe.as_ref().map_or(Vec::new(), |r| {
+            r.ingredients
+                .iter()
+                .map(|w| foon::ObjectSpec {
+                    label: w.object.clone(),
+                    states: w.state.iter().cloned().collect(),
+                    ingredients: Vec::new(),
+                    container: None,
+                })
+                .collect()
+        });
+        let r = checker.repair_bounded_for(&t, goal.as_ref(), &asked)?;
         checker.write_tree(&r.tree, output)?;
         let written = output.display().to_string();
         let unused = wanted(&r.tree);
