@@ -44,6 +44,7 @@ pub mod repair_split_work;
 pub mod repair_stale;
 pub mod repair_state;
 pub mod repair_stirred_in;
+pub mod repair_straight_in;
 pub mod repair_taken_again;
 pub mod repair_toolless_cut;
 pub mod repair_transfer;

@@ -47,8 +47,9 @@ use crate::check::{
     repair_open_first, repair_placed_twice, repair_poured_again, repair_poured_contents,
     repair_prepare_first, repair_put_in, repair_requested, repair_restate, repair_scoop,
     repair_serve, repair_skin, repair_split_work, repair_stale, repair_stirred_in,
-    repair_taken_again, repair_toolless_cut, repair_transfer, repair_unfold_state, repair_used_up,
-    repair_wash_first, repair_wash_water, repair_worked_vessel,
+    repair_straight_in, repair_taken_again, repair_toolless_cut, repair_transfer,
+    repair_unfold_state, repair_used_up, repair_wash_first, repair_wash_water,
+    repair_worked_vessel,
 };
 use crate::format::unit_list::ListedUnit;
 use crate::load::TreeFile;
@@ -264,6 +265,7 @@ pub fn repair(t: &TreeFile, rc: RepairContext) -> Repair {
     repair_used_up::take_once(&mut tree, &mut c, rc, &mut fixes);
     repair_hand_back_last::hand_back_and_drop(&mut tree, &mut c, rc, &mut fixes);
     repair_poured_contents::give_what_it_put_in(&mut tree, &mut c, rc, &mut fixes);
+    repair_straight_in::move_straight_in(&mut tree, &mut c, rc, &mut fixes);
     repair_drink::blend_the_drink(&mut tree, &mut c, rc, &mut fixes, &mut renamed);
     repair_blend_merge::merge_idle_blends(&mut tree, &mut c, rc, &mut fixes);
     let in_skin = repair_skin::left_in_skin(&tree, rc);
