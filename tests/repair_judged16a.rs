@@ -1,0 +1,195 @@
+//! The faults the judges of `a895b4f` found in the repaired `00a9331933`
+//! and `0f72863789` smoothies that repair12 of session 16 takes on (issue
+//! 28; /work/judge16/repair-wrong-a895b4f.md, cases 06, 09, 15 and 21).
+//! Each test reads the repaired tree's JSON on its own terms, not through
+//! the repair's code.
+
+mod common;
+
+use serde_json::Value;
+use std::path::Path;
+
+fn label(o: &Value) -> String {
+    o["label"].as_str().unwrap_or_default().to_lowercase()
+}
+
+fn place(o: &Value) -> String {
+    o["container"].as_str().unwrap_or_default().to_lowercase()
+}
+
+fn units(t: &Value) -> &Vec<Value> {
+    t.as_array().expect("a list of units")
+}
+
+fn objects<'a>(u: &'a Value, side: &str) -> &'a Vec<Value> {
+    u[side].as_array().expect("a list of objects")
+}
+
+/// The repaired tree with the lab's lists and, when given, the recipe: the
+/// report and the tree (as `common::repaired_with_lab_lists`, with
+/// `--recipe`).
+fn repaired(tree: &Path, recipe: Option<&Path>) -> (Value, Value) {
+    let Some(recipe) = recipe else {
+        return common::repaired_with_lab_lists(tree);
+    };
+    let g = common::generated_trees();
+    let dir = tempfile::tempdir().unwrap();
+    let fixed = dir.path().join("fixed.json");
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_foon"))
+        .args(["check", "--tree"])
+        .arg(tree)
+        .arg("--data")
+        .arg(common::shared_data())
+        .arg("--costs")
+        .arg(g.join("motion_cost.json"))
+        .arg("--transitions")
+        .arg(&g)
+        .arg("--recipe")
+        .arg(recipe)
+        .args(["--repair", "--format", "json", "-o"])
+        .arg(&fixed)
+        .output()
+        .expect("the binary runs");
+    assert_ne!(
+        o.status.code(),
+        Some(2),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let v = serde_json::from_slice(&o.stdout).unwrap();
+    let t = serde_json::from_str(&std::fs::read_to_string(&fixed).unwrap()).unwrap();
+    (v, t)
+}
+
+fn recipe() -> std::path::PathBuf {
+    common::shared_data()
+        .parent()
+        .expect("FOON_DATA has a parent")
+        .join("recipes/drinks/00a9331933.json")
+}
+
+/// Whether unit `k`'s input `x` is an output of an earlier unit.
+fn made_before(t: &Value, k: usize, x: &Value) -> bool {
+    units(t)[..k]
+        .iter()
+        .any(|u| objects(u, "output_nodes").iter().any(|o| o == x))
+}
+
+/// Case 06: the banana and blueberries the blends take in the blender are
+/// the ones the pour put there, not bought a second time.
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn the_blends_take_the_fruit_the_pour_put_in() {
+    let tree = common::generated_trees().join("1/0f72863789.json");
+    let (report, t) = repaired(&tree, None);
+    for (k, u) in units(&t).iter().enumerate() {
+        for x in objects(u, "input_nodes") {
+            if place(x) == "blender" && ["banana", "blueberries"].contains(&label(x).as_str()) {
+                assert!(
+                    made_before(&t, k, x),
+                    "unit {} takes {x} from the shopping list",
+                    k + 1
+                );
+            }
+        }
+    }
+    assert_eq!(
+        report["repaired"]["executable"], true,
+        "{}",
+        report["repaired"]
+    );
+}
+
+/// Cases 09 and 21: no blend or pulse gives back each object as it took
+/// it; one blend makes the drink.
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn no_blend_gives_the_blender_back_unchanged() {
+    for set in ["2", "4"] {
+        let tree = common::generated_trees().join(set).join("00a9331933.json");
+        let (report, t) = repaired(&tree, Some(&recipe()));
+        for (k, u) in units(&t).iter().enumerate() {
+            let m = u["motion_node"].as_str().unwrap_or_default();
+            if m != "blend" && m != "pulse" {
+                continue;
+            }
+            let ins = objects(u, "input_nodes");
+            let idle = objects(u, "output_nodes").iter().all(|o| ins.contains(o));
+            assert!(
+                !idle,
+                "set {set}: unit {} ({m}) changes nothing: {u}",
+                k + 1
+            );
+        }
+        assert_eq!(report["goal_changed"], false, "set {set}");
+        assert_eq!(report["repaired"]["executable"], true, "set {set}");
+    }
+}
+
+/// Cases 09 and 15: with the recipe given, the mango (and in 15 the
+/// blueberry) it asks for goes into the blender before the last blend,
+/// and that blend's drink holds it.
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn the_requested_fruit_joins_the_blend() {
+    for (set, foods) in [("2", &["mango"][..]), ("3", &["mango", "blueberry"][..])] {
+        let tree = common::generated_trees().join(set).join("00a9331933.json");
+        let (report, t) = repaired(&tree, Some(&recipe()));
+        assert_eq!(
+            report["recipe_unused"].as_array().map(Vec::len),
+            Some(0),
+            "set {set}: {}",
+            report["recipe_unused"]
+        );
+        let last = units(&t).last().expect("a unit");
+        for food in foods {
+            let into_blender = objects(last, "input_nodes")
+                .iter()
+                .any(|x| label(x) == *food && place(x) == "blender");
+            assert!(
+                into_blender,
+                "set {set}: the last unit takes no {food} in the blender: {last}"
+            );
+            let held = objects(last, "output_nodes").iter().any(|o| {
+                o["ingredients"]
+                    .as_array()
+                    .is_some_and(|a| a.iter().any(|g| g.as_str() == Some(food)))
+            });
+            assert!(
+                held,
+                "set {set}: nothing the last unit gives holds {food}: {last}"
+            );
+        }
+        assert_eq!(report["goal_changed"], false, "set {set}");
+        assert_eq!(report["repaired"]["executable"], true, "set {set}");
+    }
+}
+
+/// Case 09: the yogurt goes from its bowl into the blender, not onto the
+/// cutting board, and the yogurt the pulse takes in the blender is the
+/// one a unit put there.
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn the_yogurt_goes_straight_into_the_blender() {
+    let tree = common::generated_trees().join("2/00a9331933.json");
+    let (_, t) = repaired(&tree, Some(&recipe()));
+    for (k, u) in units(&t).iter().enumerate() {
+        for o in objects(u, "output_nodes") {
+            let on_board = place(o) == "cuttingboard"
+                || (label(o) == "cuttingboard"
+                    && o["ingredients"]
+                        .as_array()
+                        .is_some_and(|a| a.iter().any(|g| g == "yogurt")));
+            assert!(
+                !(on_board && (label(o) == "yogurt" || label(o) == "cuttingboard")),
+                "unit {} puts the yogurt on the cutting board: {o}",
+                k + 1
+            );
+        }
+        for x in objects(u, "input_nodes") {
+            if label(x) == "yogurt" && place(x) == "blender" {
+                assert!(made_before(&t, k, x), "unit {} takes {x} bought", k + 1);
+            }
+        }
+    }
+}
