@@ -356,10 +356,19 @@ fn a_requested_ingredient_the_tree_never_uses_is_reported() {
         "{}",
         out(&fb)
     );
-    // The repaired tree is judged the same way, in the repair's JSON.
+    // The repaired tree is judged the same way, in the repair's JSON; the
+    // repair puts the requested mango into the blender before the last
+    // blend (session 16), so the repaired tree uses it.
     let rep = foon(&[&base[..], &["--repair", "-o", &fixed, "--format", "json"]].concat());
     let v: serde_json::Value = serde_json::from_str(&out(&rep)).unwrap();
-    assert_eq!(v["recipe_unused"][0]["object"], "mango");
+    assert_eq!(
+        v["recipe_unused"],
+        serde_json::json!([]),
+        "{}",
+        v["repaired"]
+    );
+    let repaired = std::fs::read_to_string(&fixed).unwrap();
+    assert!(repaired.contains("\"mango\""), "{repaired}");
     // A tree that uses every ingredient: an empty list, and the recipe
     // alone makes no fault (1/00a9331933.json has the mango).
     let whole = generated().join("1/00a9331933.json").display().to_string();

@@ -17,6 +17,7 @@ pub mod repair_blend;
 pub mod repair_blend_first;
 pub mod repair_blend_merge;
 pub mod repair_blend_whole;
+pub mod repair_blended_once;
 pub mod repair_cut_manner;
 pub mod repair_drink;
 pub mod repair_fill;
