@@ -193,3 +193,35 @@ fn the_yogurt_goes_straight_into_the_blender() {
         }
     }
 }
+
+/// Case 15: every blend that gives the blender makes something new (none
+/// only carries the milk in), and the last blend does not take the banana
+/// again, which the first blend made into its product.
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn each_blend_of_the_blender_blends_and_the_banana_goes_in_once() {
+    let tree = common::generated_trees().join("3/00a9331933.json");
+    let (report, t) = repaired(&tree, Some(&recipe()));
+    for (k, u) in units(&t).iter().enumerate() {
+        let m = u["motion_node"].as_str().unwrap_or_default();
+        let outs = objects(u, "output_nodes");
+        if !(m == "blend" || m == "pulse") || !outs.iter().any(|o| label(o) == "blender") {
+            continue;
+        }
+        let ins: Vec<String> = objects(u, "input_nodes").iter().map(label).collect();
+        assert!(
+            outs.iter().any(|o| !ins.contains(&label(o))),
+            "unit {} ({m}) makes nothing new: {u}",
+            k + 1
+        );
+    }
+    let last = units(&t).last().expect("a unit");
+    assert!(
+        !objects(last, "input_nodes")
+            .iter()
+            .any(|x| label(x) == "banana"),
+        "the last unit takes the banana again: {last}"
+    );
+    assert_eq!(report["goal_changed"], false);
+    assert_eq!(report["repaired"]["executable"], true);
+}

@@ -268,6 +268,7 @@ pub fn repair(t: &TreeFile, rc: RepairContext) -> Repair {
     repair_poured_contents::give_what_it_put_in(&mut tree, &mut c, rc, &mut fixes);
     repair_straight_in::move_straight_in(&mut tree, &mut c, rc, &mut fixes);
     repair_drink::blend_the_drink(&mut tree, &mut c, rc, &mut fixes, &mut renamed);
+    repair_blend_merge::move_for_the_later_blend(&mut tree, &mut c, rc, &mut fixes);
     repair_blend_merge::merge_idle_blends(&mut tree, &mut c, rc, &mut fixes);
     let in_skin = repair_skin::left_in_skin(&tree, rc);
     Repair {

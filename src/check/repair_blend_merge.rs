@@ -9,11 +9,12 @@
 //! the later blend, so that nothing it worked is lost.
 
 use crate::check::describe::brief as describe;
-use crate::check::repair::{Fix, RepairContext, remove_unit};
+use crate::check::repair::{Fix, RepairContext, insert_unit, remove_unit};
 use crate::check::repair_drink::blends;
 use crate::check::repair_noop::changes_nothing;
 use crate::check::spelling::{object_key, phrase_key};
 use crate::check::tree::{FaultKind, TreeCheck, check, motion_of};
+use crate::format::unit_list::ListedUnit;
 use crate::load::TreeFile;
 use crate::model::object::ObjectSpec;
 
@@ -45,7 +46,9 @@ pub fn merge_idle_blends(
     while k > 0 {
         k -= 1;
         let u = &t.units[k];
-        if !blends(&motion_of(u), rc) || !changes_nothing(u) {
+        // A blend the FOON knows (a `drop`, which it does not, is the lab's
+        // step, kept).
+        if !rc.cx.model.makes_products(&motion_of(u)) || !changes_nothing(u) {
             continue;
         }
         let Some(vessel) = u
@@ -109,6 +112,146 @@ pub fn merge_idle_blends(
                 u.motion_node,
                 m + 1,
                 t.units[m].motion_node
+            ),
+        });
+        *t = after;
+        *c = d;
+    }
+}
+
+/// Whether unit `k`, of a blending motion, only moves: it makes no new
+/// object (every output's label is an input's), gives one vessel holding
+/// what the vessels of its label held plus foods it takes from elsewhere
+/// (the milk from its bowl), and no object in that vessel.
+fn only_moves(t: &TreeFile, k: usize, rc: RepairContext) -> Option<String> {
+    let u = &t.units[k];
+    // A blend the FOON knows (a `drop` or `siphon`, which it does not,
+    // is the lab's step, kept).
+    if !rc.cx.model.makes_products(&motion_of(u)) || changes_nothing(u) {
+        return None;
+    }
+    let labels: Vec<String> = u.input_nodes.iter().map(|i| phrase_key(&i.label)).collect();
+    if u.output_nodes
+        .iter()
+        .any(|o| !labels.contains(&phrase_key(&o.label)))
+    {
+        return None;
+    }
+    let [out] = &u.output_nodes[..] else {
+        return None;
+    };
+    let vessel = phrase_key(&out.label);
+    let moved: Vec<&ObjectSpec> = u
+        .input_nodes
+        .iter()
+        .filter(|i| {
+            i.ingredients.is_empty()
+                && i.container.as_deref().map(phrase_key) != Some(vessel.clone())
+        })
+        .collect();
+    let gained: Vec<String> = out
+        .ingredients
+        .iter()
+        .map(|g| phrase_key(g))
+        .filter(|g| {
+            !u.input_nodes.iter().any(|i| {
+                phrase_key(&i.label) == vessel
+                    && i.ingredients.iter().any(|h| phrase_key(h) == *g)
+                    && i.ingredients.len() > 1
+            })
+        })
+        .collect();
+    let all_moved =
+        !moved.is_empty() && moved.iter().all(|x| gained.contains(&phrase_key(&x.label)));
+    all_moved.then_some(vessel)
+}
+
+/// The motion the tree moves things into `vessel` with (its pour), else
+/// the FOON's pick-and-place.
+fn move_motion(t: &TreeFile, vessel: &str, rc: RepairContext) -> String {
+    t.units
+        .iter()
+        .find(|u| {
+            rc.cx.model.mostly_moves(&motion_of(u))
+                && u.output_nodes
+                    .iter()
+                    .any(|o| phrase_key(&o.label) == vessel && !o.ingredients.is_empty())
+        })
+        .map_or_else(|| "pick-and-place".to_string(), |u| u.motion_node.clone())
+}
+
+/// Writes each blend that only moves foods into the vessel, before a later
+/// blend of it, as the move it is: its blending is the later blend's.
+/// Each only when the tree checked after has no more faults, stays
+/// executable when it was, and keeps its goal; each is a fix in `fixes`;
+/// `c` is kept current.
+pub fn move_for_the_later_blend(
+    t: &mut TreeFile,
+    c: &mut TreeCheck,
+    rc: RepairContext,
+    fixes: &mut Vec<Fix>,
+) {
+    for k in 0..t.units.len() {
+        let Some(vessel) = only_moves(t, k, rc) else {
+            continue;
+        };
+        let Some(m) = later_blend(t, k, &vessel, rc) else {
+            continue;
+        };
+        let motion = move_motion(t, &vessel, rc);
+        let u = &t.units[k];
+        let was = u.motion_node.clone();
+        // The foods it carried are in the vessel after the move.
+        let into = u.output_nodes[0].clone();
+        let moved: Vec<ObjectSpec> = u
+            .input_nodes
+            .iter()
+            .filter(|i| {
+                i.ingredients.is_empty()
+                    && i.container.as_deref().map(phrase_key) != Some(vessel.clone())
+            })
+            .map(|i| ObjectSpec {
+                container: Some(into.label.clone()),
+                ..i.clone()
+            })
+            .collect();
+        let mut after = t.clone();
+        let mut outputs = u.output_nodes.clone();
+        outputs.extend(moved);
+        // The blend now takes the vessel the move filled and, blending
+        // nothing, is merged into the later blend (below).
+        after.units[k] = ListedUnit {
+            input_nodes: vec![into.clone()],
+            motion_node: was.clone(),
+            output_nodes: vec![into.clone()],
+        };
+        insert_unit(
+            &mut after,
+            k,
+            ListedUnit {
+                input_nodes: u.input_nodes.clone(),
+                motion_node: motion.clone(),
+                output_nodes: outputs,
+            },
+        );
+        let d = check(&after, rc.cx);
+        if !d.no_worse_keeping_goal(c) {
+            continue;
+        }
+        fixes.push(Fix {
+            unit: k,
+            line: t.lines.get(k).copied().unwrap_or(0),
+            kind: FaultKind::Transition,
+            fix: format!(
+                "inserted before unit {} ({was}) a `{motion}` of what it carries into the {vessel}; the {was}, left blending nothing, goes into unit {} ({}), which blends the {vessel} later",
+                k + 1,
+                m + 1,
+                t.units[m].motion_node
+            ),
+            reason: format!(
+                "unit {} ({was}) only carries foods into the {vessel}: it makes nothing, and unit {} blends the {vessel} after",
+                k + 1,
+                m + 1
             ),
         });
         *t = after;
