@@ -225,3 +225,41 @@ fn each_blend_of_the_blender_blends_and_the_banana_goes_in_once() {
     assert_eq!(report["goal_changed"], false);
     assert_eq!(report["repaired"]["executable"], true);
 }
+
+/// Case 21: no unit gives a bowl holding foods no bowl it took held (the
+/// bowl of blueberries that came to hold banana and yogurt, nothing moved).
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn no_bowl_gains_foods_nothing_put_in() {
+    let tree = common::generated_trees().join("4/00a9331933.json");
+    let (report, t) = repaired(&tree, Some(&recipe()));
+    let held = |o: &Value| -> Vec<String> {
+        o["ingredients"].as_array().map_or_else(Vec::new, |a| {
+            a.iter()
+                .filter_map(|g| g.as_str().map(str::to_lowercase))
+                .collect()
+        })
+    };
+    for (k, u) in units(&t).iter().enumerate() {
+        let had: Vec<String> = objects(u, "input_nodes")
+            .iter()
+            .filter(|i| label(i) == "bowl")
+            .flat_map(held)
+            .collect();
+        for o in objects(u, "output_nodes")
+            .iter()
+            .filter(|o| label(o) == "bowl")
+        {
+            // A food moved in is an input of the unit.
+            let brought = |g: &String| {
+                had.contains(g) || objects(u, "input_nodes").iter().any(|i| &label(i) == g)
+            };
+            assert!(
+                had.is_empty() || held(o).iter().all(brought),
+                "unit {} gives {o}, holding foods no bowl it took held: {u}",
+                k + 1
+            );
+        }
+    }
+    assert_eq!(report["repaired"]["executable"], true);
+}

@@ -23,6 +23,7 @@ pub mod repair_drink;
 pub mod repair_fill;
 pub mod repair_from_nothing;
 pub mod repair_fused;
+pub mod repair_gained_contents;
 pub mod repair_hand_back_last;
 pub mod repair_joined;
 pub mod repair_lab_state;
