@@ -28,6 +28,7 @@ pub mod repair_last_noop;
 pub mod repair_left;
 pub mod repair_motion;
 pub mod repair_noop;
+pub mod repair_not_food;
 pub mod repair_open_first;
 pub mod repair_placed_twice;
 pub mod repair_poured_again;

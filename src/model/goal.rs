@@ -216,7 +216,7 @@ fn closest<'a>(labels: impl IntoIterator<Item = &'a str>, word: &str, n: usize) 
 /// The edit distance of `a` and `b` when it is at most `limit`, else
 /// `None`: only the band of width `2 limit + 1` around the diagonal is
 /// computed, and the comparison ends once a whole row is past the limit.
-fn bounded_distance(a: &[char], b: &str, limit: usize) -> Option<usize> {
+pub(crate) fn bounded_distance(a: &[char], b: &str, limit: usize) -> Option<usize> {
     let b: Vec<char> = b.chars().take(a.len() + limit + 1).collect();
     if b.len().abs_diff(a.len()) > limit {
         return None;

@@ -1,0 +1,60 @@
+//! The faults the judges of `a895b4f` found in repaired trees that repair13
+//! of session 16 takes on (issue 28; /work/judge16/repair-wrong-a895b4f.md,
+//! cases 11 and 17). Each test reads the repaired tree's JSON on its own
+//! terms, not through the repair's code.
+
+mod common;
+
+use serde_json::Value;
+
+fn label(o: &Value) -> String {
+    o["label"].as_str().unwrap_or_default().to_lowercase()
+}
+
+fn strs(o: &Value, key: &str) -> Vec<String> {
+    o[key].as_array().map_or_else(Vec::new, |a| {
+        a.iter()
+            .filter_map(|s| s.as_str().map(str::to_lowercase))
+            .collect()
+    })
+}
+
+fn objects(u: &Value) -> impl Iterator<Item = &Value> {
+    ["input_nodes", "output_nodes"]
+        .into_iter()
+        .flat_map(move |k| u[k].as_array().into_iter().flatten())
+}
+
+/// Case 17: the siphon put a drinking straw (`straw (whipped)`) into the
+/// avocado shake. No unit takes a straw, no vessel or drink holds one, and
+/// the drink still holds everything else the blender had.
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn no_straw_goes_into_the_avocado_shake() {
+    let tree = common::generated_trees().join("3").join("08f04b3cb4.json");
+    let (report, t) = common::repaired_with_lab_lists(&tree);
+    let units = t.as_array().expect("units");
+    for (k, u) in units.iter().enumerate() {
+        for o in objects(u) {
+            assert_ne!(label(o), "straw", "unit {}: {o}", k + 1);
+            assert!(
+                !strs(o, "ingredients").iter().any(|i| i == "straw"),
+                "unit {} holds a straw: {o}",
+                k + 1
+            );
+        }
+    }
+    let drink = units
+        .iter()
+        .flat_map(|u| u["output_nodes"].as_array().into_iter().flatten())
+        .find(|o| label(o) == "avocadomilk")
+        .expect("the blend makes avocadomilk");
+    let made_of = strs(drink, "ingredients");
+    for food in ["avocado", "milk", "ice", "vanill", "sugarmill"] {
+        assert!(
+            made_of.iter().any(|f| f == food),
+            "the drink lost {food}: {drink}"
+        );
+    }
+    assert_eq!(report["repaired"]["executable"], true, "{report}");
+}
