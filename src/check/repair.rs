@@ -44,10 +44,10 @@ use crate::check::{
     repair_added_twice, repair_blend, repair_blend_first, repair_blend_whole, repair_cut_manner,
     repair_drink, repair_fill, repair_from_nothing, repair_fused, repair_hand_back_last,
     repair_joined, repair_lab_state, repair_last_noop, repair_noop, repair_not_food,
-    repair_open_first, repair_placed_twice, repair_poured_again, repair_prepare_first,
-    repair_put_in, repair_restate, repair_scoop, repair_serve, repair_skin, repair_split_work,
-    repair_stale, repair_stirred_in, repair_taken_again, repair_toolless_cut, repair_transfer,
-    repair_unfold_state, repair_used_up, repair_wash_first, repair_wash_water,
+    repair_open_first, repair_own_part, repair_placed_twice, repair_poured_again,
+    repair_prepare_first, repair_put_in, repair_restate, repair_scoop, repair_serve, repair_skin,
+    repair_split_work, repair_stale, repair_stirred_in, repair_taken_again, repair_toolless_cut,
+    repair_transfer, repair_unfold_state, repair_used_up, repair_wash_first, repair_wash_water,
     repair_worked_vessel,
 };
 use crate::format::unit_list::ListedUnit;
@@ -261,6 +261,7 @@ pub fn repair(t: &TreeFile, rc: RepairContext) -> Repair {
     repair_hand_back_last::hand_back_and_drop(&mut tree, &mut c, rc, &mut fixes);
     repair_drink::blend_the_drink(&mut tree, &mut c, rc, &mut fixes, &mut renamed);
     repair_not_food::take_out_non_foods(&mut tree, &mut c, rc, &mut fixes);
+    repair_own_part::part_of_the_food(&mut tree, &mut c, rc, &mut fixes);
     let in_skin = repair_skin::left_in_skin(&tree, rc);
     Repair {
         before,

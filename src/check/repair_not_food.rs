@@ -24,7 +24,7 @@ const WORD_INSIDE: usize = 4;
 
 /// The food words the sources write, compacted (`olive oil`: `oliveoil`),
 /// with the last word of each that has several (`baking powder`: `powder`).
-fn food_words(foon: &Foon) -> FxHashSet<String> {
+pub(crate) fn food_words(foon: &Foon) -> FxHashSet<String> {
     let mut words = FxHashSet::default();
     let mut add = |w: &str| {
         let key = phrase_key(w);
@@ -48,7 +48,7 @@ fn food_words(foon: &Foon) -> FxHashSet<String> {
 
 /// Whether `label` names a food of `words`: one of them, one written
 /// inside it, or one at most two letters (a fifth of its letters) apart.
-fn names_a_food(label: &str, words: &FxHashSet<String>) -> bool {
+pub(crate) fn names_a_food(label: &str, words: &FxHashSet<String>) -> bool {
     let c = compact(&phrase_key(label));
     if c.is_empty() || words.contains(&c) {
         return true;
