@@ -730,7 +730,15 @@ fn the_only_remove_of_the_stone_is_wired_on_not_dropped() {
         .iter()
         .position(|u| u.motion_node == "remove")
         .expect("the remove is kept");
-    assert!(units[remove].input_nodes.iter().any(|o| o.label == "seed"));
+    // The stone it takes out is the avocado's own (session 16, case 11 of
+    // `a895b4f`: a seed bought beside it made the remove a no-op).
+    assert!(
+        units[remove]
+            .input_nodes
+            .iter()
+            .any(|o| o.label == "avocado" && o.ingredients.iter().any(|i| i == "seed"))
+    );
+    assert!(units[remove].output_nodes.iter().any(|o| o.label == "seed"));
     let out = units[remove]
         .output_nodes
         .iter()
