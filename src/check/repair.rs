@@ -44,12 +44,12 @@ use crate::check::{
     repair_added_twice, repair_blend, repair_blend_first, repair_blend_merge, repair_blend_whole,
     repair_blended_once, repair_cut_manner, repair_drink, repair_fill, repair_from_nothing,
     repair_fused, repair_gained_contents, repair_hand_back_last, repair_joined, repair_lab_state,
-    repair_last_noop, repair_noop, repair_open_first, repair_placed_twice, repair_poured_again,
-    repair_poured_contents, repair_prepare_first, repair_put_in, repair_requested, repair_restate,
-    repair_scoop, repair_serve, repair_skin, repair_split_work, repair_stale, repair_stirred_in,
-    repair_straight_in, repair_taken_again, repair_toolless_cut, repair_transfer,
-    repair_unfold_state, repair_used_up, repair_wash_first, repair_wash_water,
-    repair_worked_vessel,
+    repair_last_noop, repair_noop, repair_not_food, repair_open_first, repair_own_part,
+    repair_placed_twice, repair_poured_again, repair_poured_contents, repair_prepare_first,
+    repair_put_in, repair_requested, repair_restate, repair_scoop, repair_serve, repair_skin,
+    repair_split_work, repair_stale, repair_stirred_in, repair_straight_in, repair_taken_again,
+    repair_toolless_cut, repair_transfer, repair_unfold_state, repair_used_up, repair_wash_first,
+    repair_wash_water, repair_worked_vessel,
 };
 use crate::format::unit_list::ListedUnit;
 use crate::load::TreeFile;
@@ -271,6 +271,8 @@ pub fn repair(t: &TreeFile, rc: RepairContext) -> Repair {
     repair_drink::blend_the_drink(&mut tree, &mut c, rc, &mut fixes, &mut renamed);
     repair_blend_merge::move_for_the_later_blend(&mut tree, &mut c, rc, &mut fixes);
     repair_blend_merge::merge_idle_blends(&mut tree, &mut c, rc, &mut fixes);
+    repair_not_food::take_out_non_foods(&mut tree, &mut c, rc, &mut fixes);
+    repair_own_part::part_of_the_food(&mut tree, &mut c, rc, &mut fixes);
     let in_skin = repair_skin::left_in_skin(&tree, rc);
     Repair {
         before,
