@@ -1042,3 +1042,206 @@ fn no_sauce_is_sprinkled() {
     assert!(sprinkles >= 10, "only {sprinkles} sprinkles");
     assert!(bad.is_empty(), "{bad:#?}");
 }
+
+/// The recipe's own words for what it asks, spaces taken out
+/// (`brownsugar` and `brown sugar` alike).
+fn asked_words(r: &ApproxRequest) -> Vec<String> {
+    r.ingredients
+        .iter()
+        .map(|w| norm(&w.object).replace(' ', ""))
+        .collect()
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_cake_made_from_its_mix_takes_in_no_plain_flour() {
+    // At a895b4f the cake mix of 00285184ba and 00cc328770 joined the
+    // batter, and the brownie's own flour was mixed in beside it ("kept,
+    // not requested"): the mix is the dry base.
+    let mut bad = Vec::new();
+    let mut seen = 0;
+    for (r, j) in trees_of(&["cake"]) {
+        let asked = asked_words(&r);
+        let mix = r.ingredients.iter().any(|w| {
+            norm(&w.object) == "cake"
+                && matches!(
+                    w.state.as_deref().unwrap_or("").trim(),
+                    "ground" | "powder" | "mix"
+                )
+        });
+        if !mix || asked.iter().any(|a| a == "flour") || j["tree"].is_null() {
+            continue;
+        }
+        seen += 1;
+        for (k, (motion, ins, _)) in units(&j).iter().enumerate() {
+            if ins
+                .iter()
+                .any(|o| label(o) == "flour" || strs(&o["ingredients"]).contains(&"flour".into()))
+            {
+                bad.push(format!(
+                    "{}: unit {} ({motion}) takes in flour",
+                    r.id,
+                    k + 1
+                ));
+            }
+        }
+    }
+    assert!(seen >= 2, "only {seen} cakes asked as their mix");
+    assert!(bad.is_empty(), "{bad:#?}");
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn no_unit_makes_a_food_out_of_water_alone() {
+    // At a895b4f a spoon stirred the tap water of 00421bfcd3 into "coffee",
+    // the FOON's instant coffee dropped.
+    let water = |l: &str| l.contains("water") || l == "ice";
+    let mut bad = Vec::new();
+    let mut with_water = 0;
+    for (r, j) in trees_of(&["cake", "drinks"]) {
+        if j["tree"].is_null() {
+            continue;
+        }
+        for (k, (motion, ins, outs)) in units(&j).iter().enumerate() {
+            // What the unit takes in beside its tools (objects of no state,
+            // content or place): all water, and some.
+            let held: Vec<&Value> = ins
+                .iter()
+                .filter(|o| {
+                    !(o["states"].as_array().is_none_or(|s| s.is_empty())
+                        && o["container"].is_null()
+                        && strs(&o["ingredients"]).is_empty())
+                })
+                .collect();
+            let is_water = |o: &&Value| {
+                let c = strs(&o["ingredients"]);
+                if c.is_empty() {
+                    water(&label(o))
+                } else {
+                    c.iter().all(|i| water(i))
+                }
+            };
+            if !held.iter().any(is_water) {
+                continue;
+            }
+            with_water += 1;
+            if !held.iter().all(is_water) {
+                continue;
+            }
+            for o in outs {
+                for i in strs(&o["ingredients"]) {
+                    if !water(&i) {
+                        bad.push(format!(
+                            "{}: unit {} ({motion}) makes {i} of water alone",
+                            r.id,
+                            k + 1
+                        ));
+                    }
+                }
+            }
+        }
+    }
+    assert!(with_water >= 3, "only {with_water} units take in water");
+    assert!(bad.is_empty(), "{bad:#?}");
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_kind_asked_beside_its_general_food_is_not_spliced_as_it() {
+    // At a895b4f the brown sugar of 0017742044 came as the FOON's white
+    // sugar, which the recipe also asks: two white sugars, no brown one.
+    // (Nutmeg beside cinnamon, from cinnamon's shaker, was judged fine.)
+    let mut bad = Vec::new();
+    let mut splices = 0;
+    for (r, j) in trees_of(&["bread", "cake"]) {
+        let asked = asked_words(&r);
+        for s in j["splices"].as_array().into_iter().flatten() {
+            splices += 1;
+            let to = norm(s["ingredient"].as_str().unwrap_or("")).replace(' ', "");
+            let from = norm(s["object"]["label"].as_str().unwrap_or("")).replace(' ', "");
+            // `to` a kind the recipe names by another food it asks (brown
+            // sugar, sugar), spliced as that food or another of its name.
+            let general = asked
+                .iter()
+                .any(|a| *a != to && to.ends_with(a.as_str()) && from.ends_with(a.as_str()));
+            if from != to && general {
+                bad.push(format!("{}: {to} spliced as the asked {from}", r.id));
+            }
+        }
+    }
+    assert!(splices >= 30, "only {splices} splices");
+    assert!(bad.is_empty(), "{bad:#?}");
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn a_spread_spreads_one_food_on_another() {
+    // At a895b4f a knife "spread" the toast of 001f938961 with nothing,
+    // the FOON's butter dropped.
+    let tool = |o: &Value| {
+        o["states"].as_array().is_none_or(|s| s.is_empty())
+            && o["container"].is_null()
+            && strs(&o["ingredients"]).is_empty()
+    };
+    let mut bad = Vec::new();
+    let mut spreads = 0;
+    for (r, j) in trees_of(&["bread"]) {
+        if j["tree"].is_null() {
+            continue;
+        }
+        for (k, (motion, ins, _)) in units(&j).iter().enumerate() {
+            if !motion.contains("spread") {
+                continue;
+            }
+            spreads += 1;
+            let mut foods: Vec<String> = Vec::new();
+            for o in ins.iter().filter(|o| !tool(o)) {
+                let c = strs(&o["ingredients"]);
+                if c.is_empty() {
+                    foods.push(label(o));
+                } else {
+                    foods.extend(c);
+                }
+            }
+            foods.sort();
+            foods.dedup();
+            if foods.len() < 2 {
+                bad.push(format!("{}: unit {} spreads {foods:?} alone", r.id, k + 1));
+            }
+        }
+    }
+    assert!(spreads >= 2, "only {spreads} spreads");
+    assert!(bad.is_empty(), "{bad:#?}");
+}
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn no_raw_butter_goes_into_a_salad() {
+    // At a895b4f cubes of softened butter were poured into the lettuce of
+    // 004628ff8d: a salad's butter toasts its nuts or croutons.
+    let mut bad = Vec::new();
+    let mut asked = 0;
+    for (r, j) in trees_of(&["salad"]) {
+        if !r.ingredients.iter().any(|w| norm(&w.object) == "butter") {
+            continue;
+        }
+        asked += 1;
+        if j["tree"].is_null() {
+            continue;
+        }
+        for (k, (motion, ins, _)) in units(&j).iter().enumerate() {
+            let butter = ins.iter().any(|o| {
+                label(o) == "butter" || strs(&o["ingredients"]).contains(&"butter".into())
+            });
+            if butter && !heating(motion) {
+                bad.push(format!(
+                    "{}: unit {} ({motion}) takes in raw butter",
+                    r.id,
+                    k + 1
+                ));
+            }
+        }
+    }
+    assert!(asked >= 1, "no salad asks butter");
+    assert!(bad.is_empty(), "{bad:#?}");
+}

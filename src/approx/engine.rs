@@ -225,6 +225,10 @@ struct Item {
     after_the_fry: bool,
     /// A soup's dairy liquid, joined last (`soup_dairy`).
     late: bool,
+    /// The request's other foods, none of which stands for it (`told_apart`).
+    others: Vec<String>,
+    /// Why it joins no unit at all (`salad_butter`).
+    left_out: Option<&'static str>,
 }
 
 /// Approximate retrieval over one problem and one model: the dishes and
@@ -544,6 +548,8 @@ impl<'a> Approximator<'a> {
                         binds: false,
                         after_the_fry: false,
                         late: false,
+                        others: Vec::new(),
+                        left_out: None,
                     });
                     items.len() - 1
                 }
@@ -587,6 +593,12 @@ impl<'a> Approximator<'a> {
                 || crate::approx::garnish::laid_on(&it.label, &it.states, r.dish_type.as_deref());
             it.fresh = fresh::served_fresh(&it.label, &it.states, r.dish_type.as_deref(), cooked);
             it.late = crate::approx::soup_dairy::joins_late(&it.label, r.dish_type.as_deref());
+            it.others = requested
+                .iter()
+                .filter(|l| **l != it.label)
+                .map(|l| l.to_string())
+                .collect();
+            it.left_out = crate::approx::salad_butter::left_out(&it.label, r.dish_type.as_deref());
         }
         items
     }
@@ -622,7 +634,11 @@ impl<'a> Approximator<'a> {
     fn assign(&self, items: &[Item], made: &Made) -> Vec<(usize, usize, f32)> {
         let foods = &made.foods;
         let mut pairs = Vec::new();
-        for (i, it) in items.iter().enumerate() {
+        for (i, it) in items
+            .iter()
+            .enumerate()
+            .filter(|(_, it)| it.left_out.is_none())
+        {
             for (j, (_, fp)) in foods.iter().enumerate() {
                 let s = self.sim.score(&it.phrase, fp);
                 let same = it.phrase.words == fp.words;
@@ -907,6 +923,13 @@ impl<'a> Approximator<'a> {
             if matched_item[i] {
                 continue;
             }
+            if let Some(why) = item.left_out {
+                uncovered.push(Uncovered {
+                    ingredient: item.label.clone(),
+                    why: why.into(),
+                });
+                continue;
+            }
             // Already in the dish as itself (an egg the dish cracks, though
             // its foods name the yolk): nothing to splice.
             if goal
@@ -979,9 +1002,21 @@ impl<'a> Approximator<'a> {
         // So does a soup's broth where the recipe names no liquid (`soup_liquid`).
         let asked = items.iter().map(|i| i.label.as_str());
         let broth = soup_liquid::kept_base(&dish.dish.label, asked, &extras, &goal.ingredients);
-        let (base, extras): (Vec<String>, Vec<String>) = extras.into_iter().partition(|f| {
-            category::base(f) || wrapper::holds_the_dish(f, &units) || broth.as_ref() == Some(f)
+        let (base, mut extras): (Vec<String>, Vec<String>) = extras.into_iter().partition(|f| {
+            (category::base(f)
+                && !crate::approx::mix_base::mix_holds_the_base(
+                    f,
+                    items.iter().map(|i| i.label.as_str()),
+                ))
+                || wrapper::holds_the_dish(f, &units)
+                || broth.as_ref() == Some(f)
         });
+        let unbased: Vec<String> = extras
+            .iter()
+            .filter(|f| category::base(f))
+            .cloned()
+            .collect();
+        extras.extend(crate::approx::mix_base::base_mixtures(&unbased, &units));
         let form = base.clone();
         let nothing_before = self.units_from_nothing(&units);
         let try_drop = |drop: &FxHashSet<String>| -> Option<(Vec<UnitSpec>, ObjectSpec, Checked)> {
@@ -1024,6 +1059,19 @@ impl<'a> Approximator<'a> {
                 // The first half is tried first: pushed last.
                 groups.push(b);
                 groups.push(a);
+            }
+        }
+        // One kept while another stayed (the instant coffee the coffee's
+        // stir needed, `water_alone`) goes once that one went.
+        for k in std::mem::take(&mut kept) {
+            let mut trial = drop.clone();
+            trial.insert(k.clone());
+            match try_drop(&trial) {
+                Some(r) => {
+                    (drop, final_state) = (trial, Some(r));
+                    dropped.push(k);
+                }
+                None => kept.push(k),
             }
         }
         kept.extend(base);
@@ -1110,6 +1158,18 @@ impl<'a> Approximator<'a> {
         {
             units = idle_gone;
             goal = idle_goal;
+            checked = c;
+        }
+        // A spread left spreading nothing goes (`idle_spread`).
+        let (spread_gone, spread_goal) =
+            crate::approx::idle_spread::bypass_idle_spreads(units.clone(), &goal, |o| {
+                self.is_food(o)
+            });
+        if spread_gone.len() < units.len()
+            && let Some(c) = self.check(&spread_gone, &spread_goal, &kitchen)
+        {
+            units = spread_gone;
+            goal = spread_goal;
             checked = c;
         }
         // A vessel poured into keeps what it held (the ramen's oil).
@@ -1376,6 +1436,11 @@ impl<'a> Approximator<'a> {
                 && (item.phrase.words == self.foods[k].1.words
                     || category::swappable(&item.label, &self.foods[k].0).is_ok())
                 && soft_cheese::donor_fits(&item.label, &self.foods[k].0, &[])
+                && !crate::approx::told_apart::another_asked(
+                    &self.foods[k].0,
+                    &item.label,
+                    &item.others,
+                )
         });
         if labels.is_empty() {
             let why = category::swappable(&item.label, &nearest)
@@ -2113,7 +2178,10 @@ impl<'a> Approximator<'a> {
     fn units_from_nothing(&self, units: &[UnitSpec]) -> FxHashSet<String> {
         units
             .iter()
-            .filter(|x| adapt::from_nothing(x, |o| self.is_food(o)))
+            .filter(|x| {
+                adapt::from_nothing(x, |o| self.is_food(o))
+                    || crate::approx::water_alone::makes_from_water(x, |o| self.is_food(o))
+            })
             .filter(|x| !tap::draws_water(x, |o| self.is_food(o)))
             .map(motion_and_outputs)
             .collect()
