@@ -447,6 +447,25 @@ impl<'a> Approximator<'a> {
     /// kitchen objects of the labels in `units` are handed on: no other can
     /// be one of their objects, and a kitchen of a thousand objects looked
     /// up at every trial would cost more than the check.
+    /// Takes a rewrite of the tree (its units and goal) in place of the
+    /// current one when the rewritten tree still checks.
+    fn adopt(
+        &self,
+        rewrite: Option<(Vec<UnitSpec>, ObjectSpec)>,
+        units: &mut Vec<UnitSpec>,
+        goal: &mut ObjectSpec,
+        checked: &mut Checked,
+        added: &[ObjectSpec],
+    ) {
+        if let Some((u, g)) = rewrite
+            && let Some(c) = self.check(&u, &g, added)
+        {
+            *units = u;
+            *goal = g;
+            *checked = c;
+        }
+    }
+
     fn check(
         &self,
         units: &[UnitSpec],
@@ -1160,86 +1179,51 @@ impl<'a> Approximator<'a> {
             .filter(|u| !tap::draws_water(u, |o| self.is_food(o)))
             .map(motion_and_outputs)
             .collect();
+        // Each rewrite below is kept only where the tree still checks
+        // (`adopt`): a rule that would break the tree is not applied.
         // A transfer left moving nothing goes, the vessel going on as it was.
         let bypassed = adapt::bypass_empty(units.clone(), |o| self.is_food(o));
-        if bypassed.len() < units.len()
-            && let Some(c) = self.check(&bypassed, &goal, &kitchen)
-        {
-            units = bypassed;
-            checked = c;
-        }
+        let r = (bypassed.len() < units.len()).then(|| (bypassed, goal.clone()));
+        self.adopt(r, &mut units, &mut goal, &mut checked, &kitchen);
         // A grind or grate left grinding nothing goes, the dish going on as
         // it was before it.
         let (idle_gone, idle_goal) =
             adapt::bypass_idle_tools(units.clone(), &goal, |o| self.is_food(o));
-        if idle_gone.len() < units.len()
-            && let Some(c) = self.check(&idle_gone, &idle_goal, &kitchen)
-        {
-            units = idle_gone;
-            goal = idle_goal;
-            checked = c;
-        }
+        let r = (idle_gone.len() < units.len()).then_some((idle_gone, idle_goal));
+        self.adopt(r, &mut units, &mut goal, &mut checked, &kitchen);
         // A spread left spreading nothing goes (`idle_spread`).
         let (spread_gone, spread_goal) =
             crate::approx::idle_spread::bypass_idle_spreads(units.clone(), &goal, |o| {
                 self.is_food(o)
             });
-        if spread_gone.len() < units.len()
-            && let Some(c) = self.check(&spread_gone, &spread_goal, &kitchen)
-        {
-            units = spread_gone;
-            goal = spread_goal;
-            checked = c;
-        }
+        let r = (spread_gone.len() < units.len()).then_some((spread_gone, spread_goal));
+        self.adopt(r, &mut units, &mut goal, &mut checked, &kitchen);
         // A vessel poured into keeps what it held (the ramen's oil).
-        if let Some((u, g)) = crate::approx::kept_contents::keep_contents(&units, &goal)
-            && let Some(c) = self.check(&u, &g, &kitchen)
-        {
-            units = u;
-            goal = g;
-            checked = c;
-        }
+        let r = crate::approx::kept_contents::keep_contents(&units, &goal);
+        self.adopt(r, &mut units, &mut goal, &mut checked, &kitchen);
         // The egg a bread soaks in is beaten with what is poured on it.
-        if let Some(u) = crate::approx::custard::beat_into_egg(&units)
-            && let Some(c) = self.check(&u, &goal, &kitchen)
-        {
-            units = u;
-            checked = c;
-        }
+        let r = crate::approx::custard::beat_into_egg(&units).map(|u| (u, goal.clone()));
+        self.adopt(r, &mut units, &mut goal, &mut checked, &kitchen);
         // A toast's milk, extract, spices and flour are beaten into its egg.
-        if let Some(u) = crate::approx::custard::soak_in_egg(&units)
-            && let Some(c) = self.check(&u, &goal, &kitchen)
-        {
-            units = u;
-            checked = c;
-        }
+        let r = crate::approx::custard::soak_in_egg(&units).map(|u| (u, goal.clone()));
+        self.adopt(r, &mut units, &mut goal, &mut checked, &kitchen);
         // Produce asked peeled is peeled before the knife (`peel_first`).
         let peeled: Vec<&str> = items
             .iter()
             .filter(|i| crate::approx::asked_peeled::wanted(&i.label, &i.states))
             .map(|i| i.label.as_str())
             .collect();
-        if let Some(u) = crate::approx::peel_first::peel_before_cut(self.p, &peeled, &units, |l| {
+        let r = crate::approx::peel_first::peel_before_cut(self.p, &peeled, &units, |l| {
             self.utensils.labels.contains(l)
-        }) && let Some(c) = self.check(&u, &goal, &kitchen)
-        {
-            units = u;
-            checked = c;
-        }
+        })
+        .map(|u| (u, goal.clone()));
+        self.adopt(r, &mut units, &mut goal, &mut checked, &kitchen);
         // A grain's sauce and salt go in with its cooking water.
-        if let Some(u) = crate::approx::cooking_water::with_the_water(&units)
-            && let Some(c) = self.check(&u, &goal, &kitchen)
-        {
-            units = u;
-            checked = c;
-        }
+        let r = crate::approx::cooking_water::with_the_water(&units).map(|u| (u, goal.clone()));
+        self.adopt(r, &mut units, &mut goal, &mut checked, &kitchen);
         // A cooking spray greases the empty pan first.
-        if let Some(u) = crate::approx::grease::grease_first(&units)
-            && let Some(c) = self.check(&u, &goal, &kitchen)
-        {
-            units = u;
-            checked = c;
-        }
+        let r = crate::approx::grease::grease_first(&units).map(|u| (u, goal.clone()));
+        self.adopt(r, &mut units, &mut goal, &mut checked, &kitchen);
         // A requested ingredient whose units went with the dropped foods
         // (the butter of a dropped sauté) is taken as the recipe gives it,
         // where a join stays executable.
@@ -1272,46 +1256,30 @@ impl<'a> Approximator<'a> {
         // A unit whose outputs reach nothing (pouring out a vessel a
         // dropped food emptied) goes, when the tree stays executable.
         let pruned = adapt::needed(&units, &goal);
-        if pruned.len() < units.len()
-            && let Some(c) = self.check(&pruned, &goal, &kitchen)
-        {
-            units = pruned;
-            checked = c;
-        }
+        let r = (pruned.len() < units.len()).then(|| (pruned, goal.clone()));
+        self.adopt(r, &mut units, &mut goal, &mut checked, &kitchen);
         // A transfer gives only what it carries (no paste from peppers).
-        if let Some(u) = crate::approx::carried::only_what_is_carried(&units, |o| self.is_food(o))
-            && let Some(c) = self.check(&u, &goal, &kitchen)
-        {
-            units = u;
-            checked = c;
-        }
+        let r = crate::approx::carried::only_what_is_carried(&units, |o| self.is_food(o))
+            .map(|u| (u, goal.clone()));
+        self.adopt(r, &mut units, &mut goal, &mut checked, &kitchen);
         // A soup of raw fruit is served cold: no heating after the blend.
-        if crate::approx::cold_soup::raw_fruit(
+        let cold = crate::approx::cold_soup::raw_fruit(
             items.iter().map(|i| (i.label.as_str(), &i.states[..])),
-        ) && let Some(u) = crate::approx::cold_soup::unheated(&units)
-            && let Some(c) = self.check(&u, &goal, &kitchen)
-        {
-            units = u;
-            checked = c;
-        }
+        );
+        let r = cold
+            .then(|| crate::approx::cold_soup::unheated(&units))
+            .flatten()
+            .map(|u| (u, goal.clone()));
+        self.adopt(r, &mut units, &mut goal, &mut checked, &kitchen);
         // A pour of nothing, an uncover of a lid never put on, go.
-        if let Some(u) = crate::approx::idle_steps::without_idle_steps(&units, |o| self.is_food(o))
-            && let Some(c) = self.check(&u, &goal, &kitchen)
-        {
-            units = u;
-            checked = c;
-        }
+        let r = crate::approx::idle_steps::without_idle_steps(&units, |o| self.is_food(o))
+            .map(|u| (u, goal.clone()));
+        self.adopt(r, &mut units, &mut goal, &mut checked, &kitchen);
         // A dish served partly cooked from the pot is simmered first.
-        if let Some((u, g)) =
-            crate::approx::simmer::finish_before_serving(self.p, &units, &goal, |a, b| {
-                self.like(a, b)
-            })
-            && let Some(c) = self.check(&u, &g, &kitchen)
-        {
-            units = u;
-            goal = g;
-            checked = c;
-        }
+        let r = crate::approx::simmer::finish_before_serving(self.p, &units, &goal, |a, b| {
+            self.like(a, b)
+        });
+        self.adopt(r, &mut units, &mut goal, &mut checked, &kitchen);
         // Main ingredients joined where the dish is made, not where its
         // kind is combined: a cook would object.
         let end_unit = units
