@@ -22,6 +22,11 @@ use rustc_hash::FxHashSet;
 /// name it (`cream` in `creamyyogurt`; not `ice` in `slice`).
 const WORD_INSIDE: usize = 4;
 
+/// Most things tried for taking out, each a check of the whole tree: a
+/// written tree puts a few non-foods into a dish, and a unit of thousands
+/// of unknown ingredients must not cost thousands of checks.
+const MAX_TRIALS: usize = 16;
+
 /// The food words the sources write, compacted (`olive oil`: `oliveoil`),
 /// with the last word of each that has several (`baking powder`: `powder`).
 pub(crate) fn food_words(foon: &Foon) -> FxHashSet<String> {
@@ -64,7 +69,7 @@ pub(crate) fn names_a_food(label: &str, words: &FxHashSet<String>) -> bool {
 /// Takes out of the dish each such thing, from the first unit: an input
 /// holding nothing, that no unit gives, no object is in, that an output
 /// of the same unit holds, and that [`names_a_food`] does not take for a
-/// food. Kept only when the tree checked after has
+/// food, at most [`MAX_TRIALS`] of them. Kept only when the tree checked after has
 /// no more faults, stays executable when it was, and keeps its goal. Each
 /// is a fix in `fixes`; `c` is kept current.
 pub fn take_out_non_foods(
@@ -74,8 +79,9 @@ pub fn take_out_non_foods(
     fixes: &mut Vec<Fix>,
 ) {
     let mut words: Option<FxHashSet<String>> = None;
+    let mut trials = 0;
     let mut k = 0;
-    while k < t.units.len() {
+    while k < t.units.len() && trials < MAX_TRIALS {
         let mut taken = false;
         for i in 0..t.units[k].input_nodes.len() {
             let thing = t.units[k].input_nodes[i].clone();
@@ -102,6 +108,10 @@ pub fn take_out_non_foods(
             if names_a_food(&thing.label, words) {
                 continue;
             }
+            if trials == MAX_TRIALS {
+                break;
+            }
+            trials += 1;
             let mut with = t.clone();
             with.units[k].input_nodes.remove(i);
             for u in &mut with.units[k..] {
