@@ -1245,3 +1245,46 @@ fn no_raw_butter_goes_into_a_salad() {
     assert!(asked >= 1, "no salad asks butter");
     assert!(bad.is_empty(), "{bad:#?}");
 }
+
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn an_omelettes_sauce_never_lies_alone_in_the_fat_under_the_eggs() {
+    // At a895b4f the spaghetti sauce of 147013e475 was poured into the
+    // buttered pan and the eggs poured onto it; 037072f10a's and
+    // 137c355c2e's sauces join the pan's fillings, fried before the eggs.
+    let fat = |l: &str| l == "butter" || l.ends_with("oil") || l == "cooking spray";
+    let mut bad = Vec::new();
+    let mut sauces = 0;
+    for (r, j) in trees_of(&["omelette"]) {
+        if j["tree"].is_null() {
+            continue;
+        }
+        let us = units(&j);
+        // The unit pouring the beaten eggs into the pan: one whose output
+        // vessel holds egg where none of its inputs held it already.
+        let eggs_in = us.iter().position(|(_, ins, outs)| {
+            outs.iter().any(|o| {
+                strs(&o["ingredients"]).contains(&"egg".into()) && o["label"] != "mixing bowl"
+            }) && ins.iter().any(|o| label(o) == "egg")
+        });
+        let Some(eggs_in) = eggs_in else { continue };
+        for (k, (motion, ins, outs)) in us.iter().enumerate().take(eggs_in) {
+            for s in ins.iter().map(label).filter(|l| l.ends_with(" sauce")) {
+                sauces += 1;
+                for o in outs.iter().filter(|o| strs(&o["ingredients"]).contains(&s)) {
+                    let held = strs(&o["ingredients"]);
+                    let on_fat = held.iter().any(|h| fat(h));
+                    if on_fat && held.iter().all(|h| fat(h) || h.ends_with(" sauce")) {
+                        bad.push(format!(
+                            "{}: unit {} ({motion}) pours {s} into {held:?} before the eggs",
+                            r.id,
+                            k + 1
+                        ));
+                    }
+                }
+            }
+        }
+    }
+    assert!(sauces >= 3, "only {sauces} sauces before the eggs");
+    assert!(bad.is_empty(), "{bad:#?}");
+}

@@ -1301,6 +1301,13 @@ impl<'a> Approximator<'a> {
             units = u;
             checked = c;
         }
+        // A sauce alone in the fat goes on the eggs, not under them.
+        if let Some(u) = crate::approx::sauce_on_egg::sauce_on_the_eggs(&units)
+            && let Some(c) = self.check(&u, &goal, &kitchen)
+        {
+            units = u;
+            checked = c;
+        }
         // A dish served partly cooked from the pot is simmered first.
         if let Some((u, g)) =
             crate::approx::simmer::finish_before_serving(self.p, &units, &goal, |a, b| {

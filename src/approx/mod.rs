@@ -51,6 +51,7 @@ pub mod ready_mix;
 pub mod request;
 pub mod rind_seeds;
 pub mod salad_butter;
+pub mod sauce_on_egg;
 pub mod simmer;
 pub mod soft_cheese;
 pub mod soup_dairy;
