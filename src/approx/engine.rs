@@ -1275,6 +1275,9 @@ impl<'a> Approximator<'a> {
         let r = crate::approx::idle_steps::without_idle_steps(&units, |o| self.is_food(o))
             .map(|u| (u, goal.clone()));
         self.adopt(r, &mut units, &mut goal, &mut checked, &kitchen);
+        // A sauce alone in the fat goes on the eggs, not under them.
+        let r = crate::approx::sauce_on_egg::sauce_on_the_eggs(&units).map(|u| (u, goal.clone()));
+        self.adopt(r, &mut units, &mut goal, &mut checked, &kitchen);
         // A dish served partly cooked from the pot is simmered first.
         let r = crate::approx::simmer::finish_before_serving(self.p, &units, &goal, |a, b| {
             self.like(a, b)
