@@ -56,6 +56,7 @@ pub mod repair_unfold_state;
 pub mod repair_used_up;
 pub mod repair_wash_first;
 pub mod repair_wash_water;
+pub mod repair_washed_food;
 pub mod repair_worked_vessel;
 pub mod spelling;
 pub mod transitions;

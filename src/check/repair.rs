@@ -49,7 +49,7 @@ use crate::check::{
     repair_put_in, repair_requested, repair_restate, repair_scoop, repair_serve, repair_skin,
     repair_split_work, repair_stale, repair_stirred_in, repair_straight_in, repair_taken_again,
     repair_toolless_cut, repair_transfer, repair_unfold_state, repair_used_up, repair_wash_first,
-    repair_wash_water, repair_worked_vessel,
+    repair_wash_water, repair_washed_food, repair_worked_vessel,
 };
 use crate::format::unit_list::ListedUnit;
 use crate::load::TreeFile;
@@ -180,6 +180,8 @@ pub fn repair(t: &TreeFile, rc: RepairContext) -> Repair {
     // Before the rounds, so that they mend the change the unit is then
     // seen to make (seasonings written as the beet's states).
     repair_from_nothing::wire_what_it_works(&mut tree, &mut c, rc, &mut fixes);
+    // A wash of food no input is: the food goes in (cases 08 and 20).
+    repair_washed_food::wash_the_food(&mut tree, &mut c, rc, &mut fixes);
     for _ in 0..rounds {
         let mut fixed = false;
         // Fixes that join the tree up come first; drops last, since a unit

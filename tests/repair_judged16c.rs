@@ -1,0 +1,71 @@
+//! The faults the judges of `a895b4f` found in repaired trees that repair14
+//! of session 16 takes on (issue 28; /work/judge16/repair-wrong-a895b4f.md,
+//! cases 08 and 20, the berry smoothies). Each test reads the repaired
+//! tree's JSON on its own terms, not through the repair's code.
+
+mod common;
+
+use serde_json::Value;
+
+fn label(o: &Value) -> String {
+    o["label"].as_str().unwrap_or_default().to_lowercase()
+}
+
+fn strs(o: &Value, key: &str) -> Vec<String> {
+    o[key].as_array().map_or_else(Vec::new, |a| {
+        a.iter()
+            .filter_map(|s| s.as_str().map(str::to_lowercase))
+            .collect()
+    })
+}
+
+fn nodes<'a>(u: &'a Value, key: &str) -> Vec<&'a Value> {
+    u[key].as_array().into_iter().flatten().collect()
+}
+
+/// In the repaired tree of `set/1c134d8bda`, every unit that runs water
+/// (takes a faucet or water) and gives a berry takes that berry, as an
+/// object or as a vessel's content: no berries washed out of nothing.
+fn no_berries_washed_from_nothing(set: &str) {
+    let tree = common::generated_trees().join(set).join("1c134d8bda.json");
+    let (report, t) = common::repaired_with_lab_lists(&tree);
+    let units = t.as_array().expect("units");
+    let mut washes = 0;
+    for (k, u) in units.iter().enumerate() {
+        let ins = nodes(u, "input_nodes");
+        if !ins
+            .iter()
+            .any(|i| ["faucet", "water"].contains(&label(i).as_str()))
+        {
+            continue;
+        }
+        washes += 1;
+        for o in nodes(u, "output_nodes") {
+            let l = label(o);
+            if !l.contains("berr") {
+                continue;
+            }
+            let taken = ins
+                .iter()
+                .any(|i| label(i) == l || strs(i, "ingredients").contains(&l));
+            assert!(taken, "unit {} gives {o} and takes no {l}: {u}", k + 1);
+        }
+    }
+    assert!(washes > 0, "the berries are washed somewhere: {t}");
+    assert_eq!(report["repaired"]["executable"], true, "{report}");
+}
+
+/// Case 08: the rinse took a faucet, an empty bowl and water and gave
+/// washed blueberries and blackberries.
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn case_08_rinses_the_berries_it_has() {
+    no_berries_washed_from_nothing("1");
+}
+
+/// Case 20: a pour of faucet water gave whole blueberries in a bowl.
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn case_20_rinses_the_berries_it_has() {
+    no_berries_washed_from_nothing("3");
+}
