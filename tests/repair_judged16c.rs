@@ -69,3 +69,35 @@ fn case_08_rinses_the_berries_it_has() {
 fn case_20_rinses_the_berries_it_has() {
     no_berries_washed_from_nothing("3");
 }
+
+/// Case 20: the blend's mixture left out the honey poured in before it, and
+/// the honey never reached the glass. The mixture of the blend and the
+/// glass it is poured into both hold the honey.
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn case_20_blends_the_honey_in() {
+    let tree = common::generated_trees().join("3").join("1c134d8bda.json");
+    let (report, t) = common::repaired_with_lab_lists(&tree);
+    let units = t.as_array().expect("units");
+    let blend = units
+        .iter()
+        .find(|u| u["motion_node"].as_str() == Some("blend"))
+        .expect("a blend");
+    let mixture = nodes(blend, "output_nodes")
+        .into_iter()
+        .find(|o| label(o) == "mixture")
+        .expect("the blend makes a mixture");
+    assert!(
+        strs(mixture, "ingredients").contains(&"honey".to_string()),
+        "the mixture leaves the honey out: {mixture}"
+    );
+    let glass = nodes(units.last().expect("a unit"), "output_nodes")
+        .into_iter()
+        .find(|o| label(o) == "glass")
+        .expect("the last unit gives the glass");
+    assert!(
+        strs(glass, "ingredients").contains(&"honey".to_string()),
+        "the drink has no honey: {glass}"
+    );
+    assert_eq!(report["repaired"]["executable"], true, "{report}");
+}

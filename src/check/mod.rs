@@ -14,6 +14,7 @@ pub mod reference;
 pub mod repair;
 pub mod repair_added_twice;
 pub mod repair_blend;
+pub mod repair_blend_all_held;
 pub mod repair_blend_first;
 pub mod repair_blend_merge;
 pub mod repair_blend_whole;

@@ -41,15 +41,16 @@ use crate::check::spelling::{compact, object_key, phrase_key, tidied};
 use crate::check::transitions::Implausible;
 use crate::check::tree::{Context, Detail, Fault, FaultKind, TreeCheck, check, motion_of};
 use crate::check::{
-    repair_added_twice, repair_blend, repair_blend_first, repair_blend_merge, repair_blend_whole,
-    repair_blended_once, repair_cut_manner, repair_drink, repair_fill, repair_from_nothing,
-    repair_fused, repair_gained_contents, repair_hand_back_last, repair_joined, repair_lab_state,
-    repair_last_noop, repair_noop, repair_not_food, repair_open_first, repair_own_part,
-    repair_placed_twice, repair_poured_again, repair_poured_contents, repair_prepare_first,
-    repair_put_in, repair_requested, repair_restate, repair_scoop, repair_serve, repair_skin,
-    repair_split_work, repair_stale, repair_stirred_in, repair_straight_in, repair_taken_again,
-    repair_toolless_cut, repair_transfer, repair_unfold_state, repair_used_up, repair_wash_first,
-    repair_wash_water, repair_washed_food, repair_worked_vessel,
+    repair_added_twice, repair_blend, repair_blend_all_held, repair_blend_first,
+    repair_blend_merge, repair_blend_whole, repair_blended_once, repair_cut_manner, repair_drink,
+    repair_fill, repair_from_nothing, repair_fused, repair_gained_contents, repair_hand_back_last,
+    repair_joined, repair_lab_state, repair_last_noop, repair_noop, repair_not_food,
+    repair_open_first, repair_own_part, repair_placed_twice, repair_poured_again,
+    repair_poured_contents, repair_prepare_first, repair_put_in, repair_requested, repair_restate,
+    repair_scoop, repair_serve, repair_skin, repair_split_work, repair_stale, repair_stirred_in,
+    repair_straight_in, repair_taken_again, repair_toolless_cut, repair_transfer,
+    repair_unfold_state, repair_used_up, repair_wash_first, repair_wash_water, repair_washed_food,
+    repair_worked_vessel,
 };
 use crate::format::unit_list::ListedUnit;
 use crate::load::TreeFile;
@@ -246,6 +247,8 @@ pub fn repair(t: &TreeFile, rc: RepairContext) -> Repair {
     // Once the units that change nothing are gone (a pour of the blender
     // into itself would restate the part blend's vessel, needed by none).
     repair_blend_whole::blend_the_whole(&mut tree, &mut c, rc, &mut fixes, &mut renamed);
+    // A product made of part of the blender's contents (case 20's honey).
+    repair_blend_all_held::blend_all_held(&mut tree, &mut c, rc, &mut fixes, &mut renamed);
     repair_blend_first::blend_into_the_product(&mut tree, &mut c, rc, &mut fixes);
     repair_added_twice::add_once(&mut tree, &mut c, rc, &mut fixes);
     repair_taken_again::take_once(&mut tree, &mut c, rc, &mut fixes);
