@@ -101,3 +101,23 @@ fn case_20_blends_the_honey_in() {
     );
     assert_eq!(report["repaired"]["executable"], true, "{report}");
 }
+
+/// Case 20: the blend took the yogurt as two objects. No unit takes two
+/// objects of one label.
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn case_20_takes_the_yogurt_once() {
+    let tree = common::generated_trees().join("3").join("1c134d8bda.json");
+    let (report, t) = common::repaired_with_lab_lists(&tree);
+    for (k, u) in t.as_array().expect("units").iter().enumerate() {
+        let labels: Vec<String> = nodes(u, "input_nodes").into_iter().map(label).collect();
+        for (a, l) in labels.iter().enumerate() {
+            assert!(
+                !labels[a + 1..].contains(l),
+                "unit {} takes {l} twice: {u}",
+                k + 1
+            );
+        }
+    }
+    assert_eq!(report["repaired"]["executable"], true, "{report}");
+}

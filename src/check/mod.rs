@@ -51,6 +51,7 @@ pub mod repair_state;
 pub mod repair_stirred_in;
 pub mod repair_straight_in;
 pub mod repair_taken_again;
+pub mod repair_taken_as_two;
 pub mod repair_toolless_cut;
 pub mod repair_transfer;
 pub mod repair_unfold_state;

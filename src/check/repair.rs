@@ -48,9 +48,9 @@ use crate::check::{
     repair_open_first, repair_own_part, repair_placed_twice, repair_poured_again,
     repair_poured_contents, repair_prepare_first, repair_put_in, repair_requested, repair_restate,
     repair_scoop, repair_serve, repair_skin, repair_split_work, repair_stale, repair_stirred_in,
-    repair_straight_in, repair_taken_again, repair_toolless_cut, repair_transfer,
-    repair_unfold_state, repair_used_up, repair_wash_first, repair_wash_water, repair_washed_food,
-    repair_worked_vessel,
+    repair_straight_in, repair_taken_again, repair_taken_as_two, repair_toolless_cut,
+    repair_transfer, repair_unfold_state, repair_used_up, repair_wash_first, repair_wash_water,
+    repair_washed_food, repair_worked_vessel,
 };
 use crate::format::unit_list::ListedUnit;
 use crate::load::TreeFile;
@@ -249,6 +249,8 @@ pub fn repair(t: &TreeFile, rc: RepairContext) -> Repair {
     repair_blend_whole::blend_the_whole(&mut tree, &mut c, rc, &mut fixes, &mut renamed);
     // A product made of part of the blender's contents (case 20's honey).
     repair_blend_all_held::blend_all_held(&mut tree, &mut c, rc, &mut fixes, &mut renamed);
+    // One food bought as two for one unit (case 20's yogurt).
+    repair_taken_as_two::take_one(&mut tree, &mut c, rc, &mut fixes);
     repair_blend_first::blend_into_the_product(&mut tree, &mut c, rc, &mut fixes);
     repair_added_twice::add_once(&mut tree, &mut c, rc, &mut fixes);
     repair_taken_again::take_once(&mut tree, &mut c, rc, &mut fixes);
