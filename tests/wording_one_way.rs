@@ -85,7 +85,9 @@ fn one_fault_remains() {
 fn a_state_no_motion_makes_is_said_so() {
     let chop = r#"[{"input_nodes": [{"label": "onion", "states": ["whole"]}], "motion_node": "chop", "output_nodes": [{"label": "onion", "states": ["thin"]}]}]"#;
     let t = trees(&[("t.json", chop)]);
-    let d = common::shared_data();
+    // Absolute: the command runs in the temporary directory, where a
+    // relative FOON_DATA (CI's `../shared/foon`) names nothing.
+    let d = std::fs::canonicalize(common::shared_data()).unwrap();
     let (out, _) = foon_in(
         t.path(),
         &["check", "--tree", "t.json", "--data", d.to_str().unwrap()],
