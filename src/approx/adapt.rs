@@ -204,6 +204,21 @@ pub fn bypass_idle_tools(
     goal: &ObjectSpec,
     food: impl Fn(&ObjectSpec) -> bool,
 ) -> (Vec<UnitSpec>, ObjectSpec) {
+    bypass(units, goal, |u| {
+        let one_food_tool = matches!(u.motion.trim_end_matches('*'), "grind" | "grate");
+        let foods: Vec<&ObjectSpec> = u.inputs.iter().filter(|o| food(o)).collect();
+        one_food_tool && !foods.is_empty() && foods.iter().all(|o| !o.ingredients.is_empty())
+    })
+}
+
+/// The units without each one `idle` calls idle whose every output is one
+/// of its inputs changed: later units (and the goal) take that input
+/// instead, as the unit found it.
+pub fn bypass(
+    units: Vec<UnitSpec>,
+    goal: &ObjectSpec,
+    idle: impl Fn(&UnitSpec) -> bool,
+) -> (Vec<UnitSpec>, ObjectSpec) {
     let mut out: Vec<UnitSpec> = Vec::with_capacity(units.len());
     let mut map: Vec<(ObjectSpec, ObjectSpec)> = Vec::new();
     let mut goal = goal.clone();
@@ -213,11 +228,7 @@ pub fn bypass_idle_tools(
                 *o = to.clone();
             }
         }
-        let one_food_tool = matches!(u.motion.trim_end_matches('*'), "grind" | "grate");
-        let foods: Vec<&ObjectSpec> = u.inputs.iter().filter(|o| food(o)).collect();
-        let idle =
-            one_food_tool && !foods.is_empty() && foods.iter().all(|o| !o.ingredients.is_empty());
-        if idle {
+        if idle(&u) {
             let pairs: Option<Vec<(ObjectSpec, ObjectSpec)>> = u
                 .outputs
                 .iter()

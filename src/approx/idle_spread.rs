@@ -4,7 +4,7 @@
 //! claiming work it cannot do (session 15's judges, case 03). The units
 //! after it take the food as it came to the spread (still toasted).
 
-use crate::approx::adapt::{UnitSpec, same};
+use crate::approx::adapt::{self, UnitSpec};
 use crate::approx::category;
 use crate::model::object::ObjectSpec;
 
@@ -39,42 +39,12 @@ pub fn bypass_idle_spreads(
     goal: &ObjectSpec,
     food: impl Fn(&ObjectSpec) -> bool,
 ) -> (Vec<UnitSpec>, ObjectSpec) {
-    let mut out: Vec<UnitSpec> = Vec::with_capacity(units.len());
-    let mut map: Vec<(ObjectSpec, ObjectSpec)> = Vec::new();
-    let mut goal = goal.clone();
-    for mut u in units {
-        for o in u.inputs.iter_mut() {
-            if let Some((_, to)) = map.iter().rev().find(|(from, _)| same(from, o)) {
-                *o = to.clone();
-            }
-        }
+    adapt::bypass(units, goal, |u| {
         let spread = u.motion.trim_end_matches('*').contains("spread");
-        let foods = foods_in(&u, &food);
+        let foods = foods_in(u, &food);
         // Butter spread over a hot pan is the spread itself, not idle.
-        if spread && foods.len() == 1 && !spreadable(&foods[0]) {
-            // Each output is one of its inputs, changed (the bread no
-            // longer toasted): the input stands for it.
-            let pairs: Option<Vec<(ObjectSpec, ObjectSpec)>> = u
-                .outputs
-                .iter()
-                .map(|o| {
-                    u.inputs
-                        .iter()
-                        .find(|i| i.label == o.label)
-                        .map(|i| (o.clone(), i.clone()))
-                })
-                .collect();
-            if let Some(pairs) = pairs {
-                if let Some((_, to)) = pairs.iter().find(|(from, _)| same(from, &goal)) {
-                    goal = to.clone();
-                }
-                map.extend(pairs);
-                continue;
-            }
-        }
-        out.push(u);
-    }
-    (out, goal)
+        spread && foods.len() == 1 && !spreadable(&foods[0])
+    })
 }
 
 #[cfg(test)]
