@@ -196,7 +196,9 @@ fn the_yogurt_goes_straight_into_the_blender() {
 
 /// Case 15: every blend that gives the blender makes something new (none
 /// only carries the milk in), and the last blend does not take the banana
-/// again, which the first blend made into its product.
+/// again: any banana it takes is the one an earlier unit put into the
+/// blender (since session 17 the pour puts the sliced banana itself there,
+/// the bowl's "blend" folded into this one).
 #[test]
 #[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
 fn each_blend_of_the_blender_blends_and_the_banana_goes_in_once() {
@@ -215,11 +217,12 @@ fn each_blend_of_the_blender_blends_and_the_banana_goes_in_once() {
             k + 1
         );
     }
+    let n = units(&t).len();
     let last = units(&t).last().expect("a unit");
     assert!(
         !objects(last, "input_nodes")
             .iter()
-            .any(|x| label(x) == "banana"),
+            .any(|x| label(x) == "banana" && !(place(x) == "blender" && made_before(&t, n - 1, x))),
         "the last unit takes the banana again: {last}"
     );
     assert_eq!(report["goal_changed"], false);

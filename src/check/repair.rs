@@ -44,11 +44,11 @@ use crate::check::{
     repair_added_twice, repair_blend, repair_blend_all_held, repair_blend_first,
     repair_blend_in_blender, repair_blend_merge, repair_blend_whole, repair_blended_once,
     repair_cut_manner, repair_drink, repair_emptied_vessel, repair_fill, repair_from_nothing,
-    repair_fused, repair_gained_contents, repair_hand_back_last, repair_joined, repair_lab_state,
-    repair_last_noop, repair_noop, repair_not_food, repair_open_first, repair_own_part,
-    repair_own_share, repair_placed_twice, repair_poured_again, repair_poured_contents,
-    repair_prepare_first, repair_put_in, repair_requested, repair_restate, repair_scoop,
-    repair_serve, repair_skin, repair_split_work, repair_stale, repair_stirred_in,
+    repair_fused, repair_gained_contents, repair_hand_back_last, repair_joined, repair_kept_vessel,
+    repair_lab_state, repair_last_noop, repair_noop, repair_not_food, repair_open_first,
+    repair_own_part, repair_own_share, repair_placed_twice, repair_poured_again,
+    repair_poured_contents, repair_prepare_first, repair_put_in, repair_requested, repair_restate,
+    repair_scoop, repair_serve, repair_skin, repair_split_work, repair_stale, repair_stirred_in,
     repair_straight_in, repair_taken_again, repair_taken_as_two, repair_toolless_cut,
     repair_transfer, repair_unfold_state, repair_used_up, repair_wash_first, repair_wash_water,
     repair_washed_food, repair_worked_vessel,
@@ -288,6 +288,8 @@ pub fn repair(t: &TreeFile, rc: RepairContext) -> Repair {
     // then a topping of what went in takes its own share.
     repair_emptied_vessel::empty_into(&mut tree, &mut c, rc, &mut fixes);
     repair_own_share::take_own_share(&mut tree, &mut c, rc, &mut fixes);
+    // A food at hand in a vessel kept for another kind (case 11's vanilla).
+    repair_kept_vessel::take_from_its_vessel(&mut tree, &mut c, rc, &mut fixes);
     let in_skin = repair_skin::left_in_skin(&tree, rc);
     Repair {
         before,
