@@ -7,7 +7,7 @@
 use crate::model::graph::UnitId;
 use crate::model::object::ObjId;
 use crate::model::problem::Problem;
-use crate::search::exact::cost::UnitCost;
+use crate::search::exact::cost::Free;
 use crate::search::exact::optimal::minimal_plan_within;
 use crate::search::reachability::Reachability;
 use crate::search::relaxed::RelaxedTask;
@@ -412,14 +412,7 @@ const ADDITIONS_BUDGET: u64 = 40_000_000;
 /// stock, not the goal or a half-made dish, either of which would trivially
 /// do.
 fn kitchen_additions(p: &Problem, reach: &Reachability, goal: ObjId) -> Option<Vec<ObjId>> {
-    struct Free;
-    impl UnitCost for Free {
-        fn cost(&self, _: &Problem, _: UnitId) -> f64 {
-            0.0
-        }
-    }
     let mut task = RelaxedTask::build_within(p, goal, |_| true, &Free, ADDITIONS_LIMIT)?;
-    let real = task.n_actions();
     let on_cycle = on_unreachable_cycle(&task, reach);
     let buyable: Vec<bool> = task
         .facts
@@ -435,13 +428,7 @@ fn kitchen_additions(p: &Problem, reach: &Reachability, goal: ObjId) -> Option<V
     if !proven {
         return None;
     }
-    let mut bought: Vec<ObjId> = plan
-        .iter()
-        .filter(|&&a| a as usize >= real)
-        .map(|&a| task.facts[a as usize - real])
-        .collect();
-    bought.sort();
-    Some(bought)
+    Some(task.purchased(&plan))
 }
 
 /// Which facts lie on a cycle of facts that cannot be made (each needs,

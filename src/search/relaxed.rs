@@ -150,6 +150,19 @@ impl RelaxedTask {
     pub fn n_facts(&self) -> usize {
         self.facts.len()
     }
+
+    /// The objects `plan` buys (its actions past the units, once
+    /// [`RelaxedTask::add_purchases`] has appended them), sorted.
+    pub fn purchased(&self, plan: &[u32]) -> Vec<ObjId> {
+        let real = self.n_actions() - self.n_facts();
+        let mut bought: Vec<ObjId> = plan
+            .iter()
+            .filter(|&&a| a as usize >= real)
+            .map(|&a| self.facts[a as usize - real])
+            .collect();
+        bought.sort();
+        bought
+    }
 }
 
 /// Forward closure from the kitchen using only some actions, with an undo

@@ -18,7 +18,7 @@ use crate::model::graph::UnitId;
 use crate::model::object::ObjId;
 use crate::model::problem::Problem;
 use crate::search::cannot_make::{ADDITIONS_LIMIT, closure_reaches_goal, on_unreachable_cycle};
-use crate::search::exact::cost::UnitCost;
+use crate::search::exact::cost::Free;
 use crate::search::exact::optimal::minimal_plan_within;
 use crate::search::reachability::Reachability;
 use crate::search::relaxed::RelaxedTask;
@@ -64,14 +64,6 @@ pub enum Shopping {
     TooLarge,
 }
 
-struct Free;
-
-impl UnitCost for Free {
-    fn cost(&self, _: &Problem, _: UnitId) -> f64 {
-        0.0
-    }
-}
-
 /// The cheapest objects to add to `p`'s kitchen so that every goal of
 /// `goals` can be made, with `price(o)` the price of `o` in thousandths,
 /// and the tree that uses them. Exact: no cheaper list exists, and no tree
@@ -110,12 +102,7 @@ pub fn cheapest_additions(p: &Problem, goals: &[ObjId], price: &dyn Fn(ObjId) ->
         return Shopping::Impossible;
     }
     let (plan, _, proven) = minimal_plan_within(&task, SHOP_BUDGET);
-    let mut buy: Vec<ObjId> = plan
-        .iter()
-        .filter(|&&a| a as usize >= real)
-        .map(|&a| task.facts[a as usize - real])
-        .collect();
-    buy.sort();
+    let buy = task.purchased(&plan);
     // The tree: the fewest units with the list in the kitchen.
     let stocked = sp.stocked_with(&buy);
     let sreach = Reachability::compute(&stocked);

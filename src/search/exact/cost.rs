@@ -57,6 +57,15 @@ impl UnitCost for MotionCosts {
     }
 }
 
+/// Every unit free: where only a relaxed task's purchases count.
+pub struct Free;
+
+impl UnitCost for Free {
+    fn cost(&self, _: &Problem, _: UnitId) -> f64 {
+        0.0
+    }
+}
+
 /// `-ln(rate)`, with rate 0 treated as 1e-12 so that every cost is finite.
 fn neg_log(rate: f64) -> f64 {
     -rate.max(1e-12).ln()
