@@ -161,11 +161,7 @@ impl ObjectDraft {
     pub fn reset(&mut self, label: Sym) {
         self.label = Some(label);
         self.states.clear();
-        self.ingredients.clear();
-        self.container = None;
-        self.lists.clear();
-        self.list_items.clear();
-        self.places.clear();
+        self.clear_contents();
     }
 
     /// Adds a `{…}` line: its word (`None` for `contains`) and ingredients.

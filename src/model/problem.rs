@@ -95,13 +95,7 @@ impl Problem {
         for u in foon.unit_ids() {
             required_inputs(&foon, &utensil, u, &mut required, &mut scratch);
         }
-        let mut pairs = Vec::with_capacity(required.len());
-        for u in foon.unit_ids() {
-            for &o in required.row(u.index()) {
-                pairs.push((o.0, u));
-            }
-        }
-        let consumers = Csr::from_pairs(foon.objects().len(), &pairs);
+        let consumers = consumers_of(&foon, &required);
         // Rates by motion symbol, looked up once per motion, not per unit.
         let mut rate_of: Vec<Option<f64>> = vec![None; foon.names.len()];
         let mut unknown_motions = Vec::new();
@@ -181,6 +175,17 @@ impl Problem {
 
 /// Which FOON objects the kitchen has, and how many of its entries match
 /// none.
+/// Per object, the units that require it.
+fn consumers_of(foon: &Foon, required: &Csr<ObjId>) -> Csr<UnitId> {
+    let mut pairs = Vec::with_capacity(required.len());
+    for u in foon.unit_ids() {
+        for &o in required.row(u.index()) {
+            pairs.push((o.0, u));
+        }
+    }
+    Csr::from_pairs(foon.objects().len(), &pairs)
+}
+
 fn kitchen_flags(foon: &Foon, kitchen: &ObjectWords) -> (Vec<bool>, usize) {
     let mut in_kitchen = vec![false; foon.objects().len()];
     let mut not_in_foon = 0;

@@ -5,7 +5,6 @@
 use super::Problem;
 use crate::model::graph::UnitId;
 use crate::model::object::ObjId;
-use crate::util::csr::Csr;
 
 /// The motion of the synthetic unit that serves a meal.
 pub const SERVE: &str = "serve";
@@ -56,13 +55,7 @@ impl Problem {
             required.push(g);
         }
         required.end_row();
-        let mut pairs = Vec::new();
-        for u in foon.unit_ids() {
-            for &o in required.row(u.index()) {
-                pairs.push((o.0, u));
-            }
-        }
-        let consumers = Csr::from_pairs(foon.objects().len(), &pairs);
+        let consumers = super::consumers_of(&foon, &required);
         let mut in_kitchen = self.in_kitchen.clone();
         in_kitchen.push(false);
         let mut success = self.success.clone();
