@@ -19,7 +19,7 @@ use crate::model::problem::Problem;
 use crate::model::rates::Rates;
 use crate::model::tree::Verdict;
 use crate::search::meal::MealCannotMake;
-use crate::search::shop::Shopping;
+use crate::search::shop::{Purchase, Shopping};
 use serde::Serialize;
 use std::fmt::Write;
 
@@ -446,18 +446,11 @@ pub fn shop_text(p: &Problem, list: &ShopList) -> String {
     for (g, _) in &list.goals {
         let _ = writeln!(out, "# goal: {}", name(p, *g));
     }
-    match &list.shopping {
-        Shopping::Impossible => {
-            out.push_str("# no objects a kitchen could stock make every goal possible\n");
+    match bought(&list.shopping) {
+        Err(why) => {
+            let _ = writeln!(out, "# {why}");
         }
-        Shopping::TooLarge => {
-            let _ = writeln!(
-                out,
-                "# more than {} units are relevant to the goals: no list sought",
-                crate::search::cannot_make::ADDITIONS_LIMIT
-            );
-        }
-        Shopping::Buy(b) => {
+        Ok(b) => {
             if b.buy.is_empty() {
                 out.push_str("# buy nothing: the kitchen can make every goal already\n");
             } else {
@@ -493,6 +486,20 @@ pub fn shop_text(p: &Problem, list: &ShopList) -> String {
         }
     }
     out
+}
+
+/// The list, or why there is none (for the text and the JSON alike).
+fn bought(shopping: &Shopping) -> Result<&Purchase, String> {
+    match shopping {
+        Shopping::Buy(b) => Ok(b),
+        Shopping::Impossible => {
+            Err("no objects a kitchen could stock make every goal possible".into())
+        }
+        Shopping::TooLarge => Err(format!(
+            "more than {} units are relevant to the goals: no list sought",
+            crate::search::cannot_make::ADDITIONS_LIMIT
+        )),
+    }
 }
 
 /// The answer of `foon shop --format json`.
@@ -535,30 +542,19 @@ pub fn shop_json(p: &Problem, list: &ShopList) -> ShopJson {
         proven: None,
         units: None,
         executable: false,
-        why: None,
+        why: bought(&list.shopping).err(),
         time_ms: readable::json_ms(list.seconds),
         tree: TreeJson::default(),
     };
-    match &list.shopping {
-        Shopping::Impossible => {
-            j.why = Some("no objects a kitchen could stock make every goal possible".into());
-        }
-        Shopping::TooLarge => {
-            j.why = Some(format!(
-                "more than {} units are relevant to the goals: no list sought",
-                crate::search::cannot_make::ADDITIONS_LIMIT
-            ));
-        }
-        Shopping::Buy(b) => {
-            let verdict = list.verdict.as_ref().expect("a list has its tree checked");
-            j.possible = true;
-            j.buy = specs(p, &b.buy);
-            j.price = Some(b.price as f64 / crate::model::prices::SCALE as f64);
-            j.proven = Some(b.proven);
-            j.units = Some(b.units.len());
-            j.executable = verdict.is_executable();
-            j.tree = tree_json(p, &b.units, verdict);
-        }
+    if let Ok(b) = bought(&list.shopping) {
+        let verdict = list.verdict.as_ref().expect("a list has its tree checked");
+        j.possible = true;
+        j.buy = specs(p, &b.buy);
+        j.price = Some(b.price as f64 / crate::model::prices::SCALE as f64);
+        j.proven = Some(b.proven);
+        j.units = Some(b.units.len());
+        j.executable = verdict.is_executable();
+        j.tree = tree_json(p, &b.units, verdict);
     }
     j
 }
