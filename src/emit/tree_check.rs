@@ -36,11 +36,6 @@ pub fn fault_summary(c: &TreeCheck) -> String {
     }
 }
 
-/// Why the simulation or the faults say the tree cannot run, in one line.
-pub fn why_not_executable(c: &TreeCheck) -> Option<String> {
-    c.why_not()
-}
-
 /// The check for people.
 pub fn text(t: &TreeFile, c: &TreeCheck, kitchen: bool) -> String {
     let mut out = String::new();
@@ -62,7 +57,7 @@ pub fn text(t: &TreeFile, c: &TreeCheck, kitchen: bool) -> String {
             format!("no, {}", fault_summary(c))
         }
     );
-    let _ = match why_not_executable(c) {
+    let _ = match c.why_not() {
         None => writeln!(out, "executable: yes"),
         Some(why) => writeln!(out, "executable: no: {}", readable::printable(&why)),
     };
@@ -170,7 +165,7 @@ pub fn json(t: &TreeFile, c: &TreeCheck) -> TreeCheckJson {
         goal: c.goal.clone(),
         sound: c.sound(),
         executable: c.executable(),
-        why: why_not_executable(c),
+        why: c.why_not(),
         faults: {
             let mut carried = rustc_hash::FxHashMap::default();
             c.faults
