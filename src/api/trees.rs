@@ -145,15 +145,9 @@ impl TreeChecker {
         )
     }
 
-    /// [`TreeChecker::repair`], refused with [`crate::error::Error::TooBig`]
-    /// when the tree as read has more than
+    /// [`TreeChecker::repair_for`], refused with
+    /// [`crate::error::Error::TooBig`] when the tree as read has more than
     /// `crate::check::repair::MAX_REPAIR_FAULTS` faults.
-    pub fn repair_bounded(&self, t: &TreeFile, goal: Option<&GoalQuery>) -> Result<Repair> {
-        self.repair_bounded_for(t, goal, &[])
-    }
-
-    /// [`TreeChecker::repair_bounded`] for a recipe that asks for `wanted`
-    /// (see [`TreeChecker::repair_for`]).
     pub fn repair_bounded_for(
         &self,
         t: &TreeFile,
