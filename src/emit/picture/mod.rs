@@ -115,23 +115,22 @@ impl Picture {
         let f = &p.foon;
         let mut index: FxHashMap<ObjId, usize> = FxHashMap::default();
         let mut objects: Vec<ObjectNode> = Vec::new();
-        let mut seen_as: Vec<(bool, bool)> = Vec::new();
         let mut edges = Vec::new();
-        let mut node = |o: ObjId, objects: &mut Vec<ObjectNode>, seen: &mut Vec<(bool, bool)>| {
+        let mut node = |o: ObjId, objects: &mut Vec<ObjectNode>| {
             *index.entry(o).or_insert_with(|| {
                 objects.push(object_node(p, o));
-                seen.push((false, false));
                 objects.len() - 1
             })
         };
-        // Per node: the last unit that listed it (so that an object listed
-        // twice by one unit gets one edge), the first unit that uses it, and
-        // the first that requires it; `usize::MAX` for none.
+        // Per node: the last unit that listed it as an input and as an
+        // output (so that an object listed twice by one unit gets one edge),
+        // the first unit that uses it, and the first that requires it;
+        // `usize::MAX` for none.
         let mut last_unit: Vec<(usize, usize)> = Vec::new();
         let mut first_use: Vec<usize> = Vec::new();
         for (m, &u) in units.iter().enumerate() {
             for &o in f.inputs(u) {
-                let i = node(o, &mut objects, &mut seen_as);
+                let i = node(o, &mut objects);
                 if i == last_unit.len() {
                     last_unit.push((usize::MAX, usize::MAX));
                     first_use.push(m);
@@ -141,7 +140,6 @@ impl Picture {
                     continue;
                 }
                 last_unit[i].0 = m;
-                seen_as[i].0 = true;
                 edges.push(Edge {
                     object: i,
                     motion: m,
@@ -149,7 +147,7 @@ impl Picture {
                 });
             }
             for &o in f.outputs(u) {
-                let i = node(o, &mut objects, &mut seen_as);
+                let i = node(o, &mut objects);
                 if i == last_unit.len() {
                     last_unit.push((usize::MAX, usize::MAX));
                     first_use.push(usize::MAX);
@@ -158,7 +156,6 @@ impl Picture {
                     continue;
                 }
                 last_unit[i].1 = m;
-                seen_as[i].1 = true;
                 objects[i].first_made.get_or_insert(m);
                 edges.push(Edge {
                     object: i,
@@ -174,7 +171,8 @@ impl Picture {
                 first_required[i] = first_required[i].min(m);
             }
         }
-        for (i, (obj, &(used, made))) in objects.iter_mut().zip(&seen_as).enumerate() {
+        for (i, (obj, &(last_in, _))) in objects.iter_mut().zip(&last_unit).enumerate() {
+            let (used, made) = (last_in != usize::MAX, obj.first_made.is_some());
             obj.at_start = match obj.first_made {
                 None => true,
                 Some(first) => {
