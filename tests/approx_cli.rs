@@ -430,3 +430,34 @@ fn a_reading_as_a_sauce_is_written_with_its_state() {
         "{out}"
     );
 }
+
+#[test]
+fn a_kitchen_on_standard_input_is_read_once() {
+    // The approximator used to read the kitchen file a second time, and
+    // standard input is empty the second time: exit 2, "EOF while parsing".
+    let kitchen = concat!(env!("CARGO_MANIFEST_DIR"), "/examples/kitchen/kitchen.json");
+    let ask = [
+        "approx",
+        "--ingredients",
+        "salad: tomatoes (chopped), cucumber",
+    ];
+    let from_file = foon(&[&ask[..], &["--kitchen", kitchen]].concat());
+    assert!(from_file.status.success(), "{}", stderr(&from_file));
+    let mut child = Command::new(env!("CARGO_BIN_EXE_foon"))
+        .args(ask)
+        .args(["--kitchen", "-"])
+        .env_remove("FOON_VECTORS")
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::io::Write::write_all(
+        &mut child.stdin.take().unwrap(),
+        &std::fs::read(kitchen).unwrap(),
+    )
+    .unwrap();
+    let from_stdin = child.wait_with_output().unwrap();
+    assert!(from_stdin.status.success(), "{}", stderr(&from_stdin));
+    assert_eq!(stdout(&from_stdin), stdout(&from_file));
+}

@@ -8,7 +8,6 @@ use crate::approx::{Answer, Approximation, Approximator, Request};
 use crate::emit;
 use crate::error::{Error, Result};
 use crate::format;
-use crate::load::dataset::{Fallback, File};
 use crate::load::{Dataset, Inputs};
 use crate::similar::{Similarity, WordVectors};
 use serde_json::{Value, json};
@@ -41,36 +40,22 @@ pub fn load_similarity_within(
 }
 
 impl Dataset {
-    /// The approximator of this dataset with `sim`; `inputs` are the ones
-    /// the dataset was loaded from (their kitchen, utensil and motion lists are read
-    /// again: the adapted trees are problems of their own, and the
-    /// kitchen's objects the FOON lacks may stand in for others).
+    /// The approximator of this dataset with `sim`. `inputs` are the ones
+    /// the dataset was loaded from; they are not read again: the kitchen,
+    /// utensil and motion lists the load kept are handed on (the adapted
+    /// trees are problems of their own, and the kitchen's objects the FOON
+    /// lacks may stand in for others).
     pub fn approximator<'a>(
         &'a self,
-        inputs: &Inputs,
+        _inputs: &Inputs,
         sim: &'a Similarity,
     ) -> Result<Approximator<'a>> {
-        let text = |file: File| -> Result<(String, String)> {
-            let input = inputs
-                .resolve(file, Fallback::Example)?
-                .expect("the example fallback always gives a file");
-            Ok((
-                input.read_small(file.small(), self.memory_limit)?,
-                input.name(),
-            ))
-        };
-        let (t, n) = text(File::Utensils)?;
-        let utensils = format::read_utensils_str(&t, &n)?;
-        let (t, n) = text(File::Motions)?;
-        let motions = format::read_motions_str(&t, &n)?;
-        let (t, n) = text(File::Kitchen)?;
-        let kitchen = format::read_objects_str(&t, &n)?;
         Ok(Approximator::new(
             &self.problem,
             sim,
-            &kitchen,
-            utensils,
-            motions,
+            self.lists.kitchen_objects(),
+            self.lists.utensils.clone(),
+            self.lists.motions.clone(),
         ))
     }
 }

@@ -283,27 +283,27 @@ pub struct Lists {
     kitchen: KitchenList,
 }
 
-/// The kitchen as read: its text (parsed into objects only when asked, as
-/// the problem matches a plain kitchen by its words), or objects already.
+/// The kitchen's objects as read: the load parses them anyway (the
+/// problem matches the kitchen by their words), and the approximator needs
+/// them again, which used to cost a second read and parse of the file.
 #[derive(Clone, Debug)]
-enum KitchenList {
-    Text { text: String, name: String },
-    Objects(Vec<ObjectSpec>),
-}
+struct KitchenList(Vec<ObjectSpec>);
 
 impl Lists {
     /// The kitchen's objects.
     pub fn kitchen(&self) -> Result<Vec<ObjectSpec>> {
-        match &self.kitchen {
-            KitchenList::Text { text, name } => format::read_objects_str(text, name),
-            KitchenList::Objects(o) => Ok(o.clone()),
-        }
+        Ok(self.kitchen.0.clone())
+    }
+
+    /// The kitchen's objects, borrowed.
+    pub(crate) fn kitchen_objects(&self) -> &[ObjectSpec] {
+        &self.kitchen.0
     }
 
     /// These lists with `kitchen` in place of the kitchen.
     pub(crate) fn with_kitchen(&self, kitchen: &[ObjectSpec]) -> Lists {
         Lists {
-            kitchen: KitchenList::Objects(kitchen.to_vec()),
+            kitchen: KitchenList(kitchen.to_vec()),
             kitchen_given: true,
             ..self.clone()
         }
@@ -389,10 +389,7 @@ impl Dataset {
                 motions,
                 utensils,
                 kitchen_given: inputs.kitchen.is_some(),
-                kitchen: KitchenList::Text {
-                    text: kitchen_text,
-                    name: kitchen_name,
-                },
+                kitchen: KitchenList(kitchen_specs),
             },
         })
     }
