@@ -1504,7 +1504,7 @@ impl<'a> Approximator<'a> {
                 ));
                 continue;
             }
-            let objs: Vec<(ObjId, f32)> = ids
+            let mut objs: Vec<(ObjId, f32)> = ids
                 .iter()
                 .filter(|&&o| self.p.in_kitchen(o) || self.reach.can_make(o))
                 // Never the part a cook throws away (the garlic's skin the
@@ -1618,29 +1618,22 @@ impl<'a> Approximator<'a> {
             let spread_out = |o: ObjId| {
                 spread::spread_out(f.object(o).states().iter().map(|&s| f.names.resolve(s)))
             };
-            let mix = |o: ObjId| !f.object(o).ingredients().is_empty();
-            // Each object's keys are found once, not at every comparison;
-            // the last, the foods its own tree brings in (an optimal search
-            // of that tree), only for objects tied on all the others.
-            let keys: Vec<_> = objs
-                .iter()
-                .map(|&(o, _)| {
-                    let (m, r, e, s) = (mix(o), raw(o), egg_rank(o), skin_on(o));
-                    (m, r, e, s, unpeeled(o), spread_out(o), whole(o))
-                })
-                .collect();
-            let others: Vec<std::cell::OnceCell<usize>> = vec![Default::default(); objs.len()];
-            let others = |k: usize| *others[k].get_or_init(|| self.other_foods(objs[k].0, label));
-            let mut order: Vec<usize> = (0..objs.len()).collect();
-            order.sort_by(|&a, &b| {
-                keys[a]
-                    .cmp(&keys[b])
-                    .then(objs[b].1.total_cmp(&objs[a].1))
-                    // Then the one whose own tree brings in fewest other foods.
-                    .then_with(|| others(a).cmp(&others(b)))
-                    .then(objs[a].0.cmp(&objs[b].0))
+            objs.sort_by(|a, b| {
+                let mix = |o: ObjId| !f.object(o).ingredients().is_empty();
+                // Then the one whose own tree brings in fewest other foods.
+                let others = |o: ObjId| self.other_foods(o, label);
+                mix(a.0)
+                    .cmp(&mix(b.0))
+                    .then(raw(a.0).cmp(&raw(b.0)))
+                    .then(egg_rank(a.0).cmp(&egg_rank(b.0)))
+                    .then(skin_on(a.0).cmp(&skin_on(b.0)))
+                    .then(unpeeled(a.0).cmp(&unpeeled(b.0)))
+                    .then(spread_out(a.0).cmp(&spread_out(b.0)))
+                    .then(whole(a.0).cmp(&whole(b.0)))
+                    .then(b.1.total_cmp(&a.1))
+                    .then(others(a.0).cmp(&others(b.0)))
+                    .then(a.0.cmp(&b.0))
             });
-            let mut objs: Vec<(ObjId, f32)> = order.iter().map(|&k| objs[k]).collect();
             if objs.is_empty() {
                 tried.push(format!("'{label}' cannot be made from the kitchen"));
             }

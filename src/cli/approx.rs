@@ -71,10 +71,7 @@ pub fn run(mut a: ApproxArgs, out: &mut Out) -> Result<Done, Error> {
     }
     let inputs = a.data.inputs(None);
     let data = super::exit::leak_until_exit(a.data.load()?);
-    let sim = super::exit::leak_until_exit(foon::load_similarity_within(
-        a.vectors.as_deref(),
-        data.memory_limit,
-    )?);
+    let sim = foon::load_similarity_within(a.vectors.as_deref(), data.memory_limit)?;
     let requests = match (&a.recipe, &a.ingredients, &a.recipes) {
         (Some(f), _, _) => vec![foon::read_recipe(f)?],
         (_, Some(line), _) => vec![foon::ApproxRequest::from_line(line)?],
@@ -97,7 +94,7 @@ pub fn run(mut a: ApproxArgs, out: &mut Out) -> Result<Done, Error> {
     let many = a.recipes.is_some();
     let mut rows = Vec::with_capacity(requests.len());
     let mut bar = foon::print::term::Progress::new(requests.len());
-    answer_in_order(data, &inputs, sim, &requests, |done, answer, seconds| {
+    answer_in_order(data, &inputs, &sim, &requests, |done, answer, seconds| {
         bar.update(done, &requests[done].id);
         match a.format {
             Format::Json if many => {
@@ -135,15 +132,11 @@ pub fn run(mut a: ApproxArgs, out: &mut Out) -> Result<Done, Error> {
             foon::write_report_dir(dir, &foon::recipes_html(&rows))?;
         }
     }
-    let done = if rows.iter().all(|r| r.0.best().is_some()) {
+    Ok(if rows.iter().all(|r| r.0.best().is_some()) {
         Done::Yes
     } else {
         Done::No
-    };
-    // The answers and requests live until the process ends, which frees
-    // them at once (see `leak_until_exit`).
-    std::mem::forget((rows, requests));
-    Ok(done)
+    })
 }
 
 /// Each request's answer and its time, handed to `each` in the order of
@@ -152,9 +145,9 @@ pub fn run(mut a: ApproxArgs, out: &mut Out) -> Result<Done, Error> {
 /// a cache only saves work, so the answers are the same), each answer
 /// handed on as soon as those before it are, so the output streams.
 fn answer_in_order(
-    data: &'static foon::Dataset,
+    data: &foon::Dataset,
     inputs: &foon::Inputs,
-    sim: &'static foon::Similarity,
+    sim: &foon::Similarity,
     requests: &[foon::ApproxRequest],
     mut each: impl FnMut(usize, foon::ApproxAnswer, f64) -> Result<(), Error>,
 ) -> Result<(), Error> {
@@ -162,8 +155,7 @@ fn answer_in_order(
         .map_or(1, |n| n.get())
         .min(requests.len());
     if threads <= 1 {
-        // Its caches are freed with the process (`leak_until_exit`).
-        let approx = super::exit::leak_until_exit(data.approximator(inputs, sim)?);
+        let approx = data.approximator(inputs, sim)?;
         for (i, r) in requests.iter().enumerate() {
             let start = Instant::now();
             let answer = approx.approximate(r);
