@@ -428,11 +428,17 @@ fn outcome_of(
                 let mut short = false;
                 let mut open_bound = CANNOT;
                 let seen = {
-                    // Only the quick bound at each partial tree: the full
-                    // one (the partial tree's instance, heads and tails)
-                    // cut few of those the quick one left, at many times
-                    // its cost (docs/benchmarks.md).
-                    let mut cut = |c: &Choice| quick.borrow_mut().bound(c) >= best_makespan.get();
+                    // The quick bound at each partial tree, then, where it
+                    // leaves the tree, the heads of its own instance: the
+                    // full bound (tails, loads, Carlier's too) cut few of
+                    // those the quick one left, at many times its cost
+                    // (docs/benchmarks.md); the heads alone cut most of
+                    // macaroni and cheese's.
+                    let mut cut = |c: &Choice| {
+                        let mut q = quick.borrow_mut();
+                        q.bound(c) >= best_makespan.get()
+                            || partial_bound(p, c, &dur, &q) >= best_makespan.get()
+                    };
                     let mut visit = |c: &Choice, budget: &mut Budget| {
                         let key = tree_key(c);
                         if finished.contains(&key)
@@ -661,6 +667,35 @@ fn instance(p: &Problem, c: &Choice, dur: &Durations) -> (Instance, Vec<String>)
         },
         names,
     )
+}
+
+/// The most units of a partial tree whose own heads the walk computes
+/// ([`partial_bound`]): they cost about the square of its units, so past
+/// this the quick bound alone keeps a walk node's work bounded.
+const PARTIAL_HEADS_UNITS: usize = 64;
+
+/// A lower bound on every tree that holds the partial tree `c`, after
+/// `quick` bounded it (its heads and tails are `c`'s): each unit starts no
+/// sooner than its quick head nor than its head in `c`'s own instance (its
+/// chosen ancestors' chain and their one-machine bound on each container),
+/// and its chain of chosen units follows. A completion keeps `c`'s units,
+/// makers and containers and only adds units, orders and containers, so
+/// each head and chain holds in it. 0 past [`PARTIAL_HEADS_UNITS`].
+fn partial_bound(p: &Problem, c: &Choice, dur: &Durations, quick: &Quick) -> u64 {
+    if c.units.len() > PARTIAL_HEADS_UNITS {
+        return 0;
+    }
+    let (inst, _) = instance(p, c, dur);
+    let Some(head) = inst.heads() else {
+        // A unit no agent can do, or makers that need each other: no
+        // completion can be scheduled.
+        return CANNOT;
+    };
+    let (quick_head, chain) = (quick.heads(), quick.tails());
+    (0..inst.n)
+        .map(|i| head[i].max(quick_head[i]) + chain[i])
+        .max()
+        .unwrap_or(0)
 }
 
 /// A tree told apart from every other: its makers (which fix its units).

@@ -193,6 +193,19 @@ impl<'a> Quick<'a> {
         }
         lb
     }
+
+    /// Each unit's head from the last [`Quick::bound`] (in the order of
+    /// its choice's units): its chosen makers' chain and its open inputs'
+    /// soonest.
+    pub fn heads(&self) -> &[u64] {
+        &self.head
+    }
+
+    /// Each unit's tail from the last [`Quick::bound`]: its duration and
+    /// the chain of chosen units after it.
+    pub fn tails(&self) -> &[u64] {
+        &self.tail
+    }
 }
 
 fn facts(p: &Problem, fastest: &dyn Fn(UnitId) -> u64, u: UnitId) -> Facts {

@@ -207,6 +207,22 @@ impl Instance {
         Some((head, tail))
     }
 
+    /// Each unit's head as [`Instance::heads_tails`] gives it (the chain
+    /// before it and the one-machine bound of its ancestors on each
+    /// container), without the tails: the walk over trees asks it of
+    /// partial trees, whose ancestors every completion keeps. `None` as
+    /// there.
+    pub fn heads(&self) -> Option<Vec<u64>> {
+        let order = self.topological()?;
+        let fast = self.fastest();
+        if fast.contains(&CANNOT) {
+            return None;
+        }
+        let rev: Vec<usize> = order.iter().rev().copied().collect();
+        let before = reach_bound(&fast, &rev, &self.preds, &self.uses, self.containers);
+        Some(before.iter().zip(&fast).map(|(b, f)| b - f).collect())
+    }
+
     /// A lower bound on every schedule's makespan: each unit's head and
     /// tail together, the whole work shared by the agents, each
     /// container's one-machine bound with those heads and tails (exact,

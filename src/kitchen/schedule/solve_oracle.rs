@@ -197,3 +197,60 @@ fn each_bound_stays_at_or_below_the_brute_force_optimum() {
     }
     assert!(checked > 20, "only {checked} instances had a schedule");
 }
+
+/// The instance of the units `keep` (indices of `inst`, in order) alone,
+/// with the orders among them.
+fn sub_instance(inst: &Instance, keep: &[usize]) -> Instance {
+    let at = |i: u32| keep.iter().position(|&k| k == i as usize).map(|k| k as u32);
+    Instance {
+        n: keep.len(),
+        agents: inst.agents,
+        dur: keep
+            .iter()
+            .flat_map(|&i| inst.dur[i * inst.agents..(i + 1) * inst.agents].to_vec())
+            .collect(),
+        preds: keep
+            .iter()
+            .map(|&i| inst.preds[i].iter().filter_map(|&q| at(q)).collect())
+            .collect(),
+        uses: keep.iter().map(|&i| inst.uses[i].clone()).collect(),
+        containers: inst.containers,
+    }
+}
+
+#[test]
+fn a_partial_trees_heads_hold_in_every_schedule_of_the_whole() {
+    // The walk over trees bounds a partial tree by the heads of its own
+    // instance: the units chosen so far, closed under "needed by" (a maker
+    // is chosen only for what a chosen unit needs). Each such set's heads
+    // must hold in the whole instance's optimal schedule, and its head
+    // plus duration stay at or below the brute-force optimum.
+    let mut r = Rng(0x9e37_79b9_7f4a_7c15);
+    let mut checked = 0;
+    for _ in 0..40 {
+        let inst = random_instance(&mut r);
+        let Some(best) = brute_force(&inst) else {
+            continue;
+        };
+        let (found, _) = inst.solve(None, &mut Budget::new(1_000_000));
+        let s = found.expect("a schedule");
+        let fast = inst.fastest();
+        for set in 1u32..(1 << inst.n) {
+            let keep: Vec<usize> = (0..inst.n).filter(|&i| set & (1 << i) != 0).collect();
+            // Closed under successors: every unit needing a kept one kept.
+            let closed = (0..inst.n).all(|j| {
+                keep.contains(&j) || !inst.preds[j].iter().any(|&q| keep.contains(&(q as usize)))
+            });
+            if !closed {
+                continue;
+            }
+            let head = sub_instance(&inst, &keep).heads().expect("heads");
+            for (k, &i) in keep.iter().enumerate() {
+                assert!(head[k] <= s.start[i], "head of {i} in {keep:?}: {inst:?}");
+                assert!(head[k] + fast[i] <= best, "{keep:?}: {inst:?}");
+            }
+            checked += 1;
+        }
+    }
+    assert!(checked > 60, "only {checked} partial trees");
+}
