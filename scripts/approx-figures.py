@@ -10,8 +10,9 @@ the end), substitutions whose two WordNet categories differ as written, and
 the counts of dangling units, units making food from nothing, kept extras
 and requested ingredients that do not reach the dish. With the recipes'
 directory as its argument (`... | scripts/approx-figures.py ../shared/recipes`),
-also the requested ingredients neither in the final dish nor in `uncovered`,
-and how many of them the answer names in `unreached` (labels compared
+also the requested ingredients neither in the final dish, nor in `uncovered`,
+nor in `used_in_cooking` (those are listed apart), and how many of them the
+answer names in `unreached` (labels compared
 lower-case, hyphens as spaces, a plural `s`/`es` dropped: close to, not the
 same as, the tool's own singular rule).
 """
@@ -47,7 +48,7 @@ def main():
     rows = [json.loads(l) for l in sys.stdin if l.strip()]
     rows = [r for r in rows if not r.get("summary")]
     asked = requested(sys.argv[1]) if len(sys.argv) > 1 else None
-    lost, longer = [], []
+    lost, longer, said_used = [], [], []
     refusals, types, joins = collections.Counter(), collections.Counter(), collections.Counter()
     dishes = collections.defaultdict(collections.Counter)
     differ, counts = [], collections.Counter()
@@ -79,6 +80,12 @@ def main():
                         longer.append(f'{r["recipe"]}: {i}')
                         continue
                     named = any(forms(i) & forms(u) for u in r["unreached"])
+                    used = [u for u in r.get("used_in_cooking", []) if forms(i) & forms(u["ingredient"])]
+                    if used:
+                        # Said to be used on the way (a pan greased with
+                        # the oil): reported, not lost.
+                        said_used.append(f'{r["recipe"]}: {i} ({used[0]["joins"]}): {used[0]["why"]}')
+                        continue
                     lost.append((f'{r["recipe"]}: {i}', named))
         for s in r["splices"]:
             joins["end" if s["role"] == "end" else "beside its role"] += 1
@@ -105,6 +112,9 @@ def main():
         )
         for x, n in sorted(set(lost)):
             print("  ", x, "(unreached)" if n else "")
+        print("requested ingredients used in the cooking, not in the dish (used_in_cooking):", len(said_used))
+        for x in sorted(set(said_used)):
+            print("  ", x)
         print("requested ingredients in the dish under a longer name:", len(longer))
         for x in sorted(set(longer)):
             print("  ", x)

@@ -253,6 +253,7 @@ fn every_shared_recipe_gets_an_executable_tree_or_a_reason() {
                     .chain(std::iter::once(&b.goal.label))
                     .chain(b.uncovered.iter().map(|u| &u.ingredient))
                     .chain(&b.unreached)
+                    .chain(b.used_in_cooking.iter().map(|u| &u.ingredient))
                     .flat_map(|l| forms(l))
                     .collect();
                 said.sort();
@@ -263,6 +264,26 @@ fn every_shared_recipe_gets_an_executable_tree_or_a_reason() {
                     .iter()
                     .flat_map(|l| forms(l))
                     .collect();
+                // What is said to be used in the cooking does reach the
+                // dish, by the test's walk, and the dish does not name it.
+                for u in &b.used_in_cooking {
+                    assert!(
+                        forms(&u.ingredient).iter().any(|f| reached.contains(f)),
+                        "{}: '{}' is said to be used in the cooking, but reaches nothing",
+                        r.id,
+                        u.ingredient
+                    );
+                    assert!(
+                        !b.goal
+                            .ingredients
+                            .iter()
+                            .any(|g| forms(g).iter().any(|f| forms(&u.ingredient).contains(f))),
+                        "{}: '{}' is said to be used in the cooking, but the dish names it",
+                        r.id,
+                        u.ingredient
+                    );
+                    assert!(!u.joins.is_empty() && !u.why.is_empty(), "{}: {u:?}", r.id);
+                }
                 for u in &b.unreached {
                     assert!(
                         !forms(u).iter().any(|f| reached.contains(f)),
@@ -294,7 +315,10 @@ fn every_shared_recipe_gets_an_executable_tree_or_a_reason() {
                         "salt",
                         "pepper",
                     ]
-                    .contains(&s.ingredient.as_str());
+                    .contains(&s.ingredient.as_str())
+                        // A sauce is poured or beaten into the eggs, never
+                        // sprinkled (session 15, `approx::poured_sauce`).
+                        || s.ingredient.ends_with(" sauce");
                     assert!(
                         (batter && motion == "beat")
                             || ![
@@ -317,15 +341,27 @@ fn every_shared_recipe_gets_an_executable_tree_or_a_reason() {
                         .filter(|(from, _)| *from == w.object)
                         .flat_map(|(_, to)| forms(to))
                         .collect();
-                    // In the dish by the test's own walk counts too: the
-                    // egg cracked into a brownie's batter, which the dish
-                    // names as its white and yolk.
+                    // Under a longer name of the dish's counts too: the egg
+                    // cracked into a brownie's batter, which the dish names
+                    // as its white and yolk. Reaching the dish through the
+                    // units does not (issue 23's item 6): the muffin pan's
+                    // oil must be said to be used in the cooking.
+                    let words: Vec<String> = forms(&w.object)
+                        .iter()
+                        .chain(&read)
+                        .map(|f| f.to_string())
+                        .collect();
+                    let longer = b.goal.ingredients.iter().any(|g| {
+                        let g: Vec<String> =
+                            g.to_lowercase().split(' ').map(String::from).collect();
+                        words.iter().any(|f| {
+                            let f: Vec<&str> = f.split(' ').collect();
+                            g.len() > f.len() && f.iter().all(|x| g.iter().any(|y| y == x))
+                        })
+                    });
                     assert!(
-                        forms(&w.object)
-                            .iter()
-                            .chain(&read)
-                            .any(|f| said.binary_search(f).is_ok() || reached.contains(f)),
-                        "{}: '{}' is neither in the dish nor said to be missing",
+                        longer || words.iter().any(|f| said.binary_search(f).is_ok()),
+                        "{}: '{}' is neither in the dish, nor said to be missing, nor said to be used in the cooking",
                         r.id,
                         w.object
                     );

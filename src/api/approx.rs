@@ -163,6 +163,7 @@ fn candidate_json(a: &Approximation, with_tree: bool) -> Value {
         "states": a.states.iter().map(|s| json!({"ingredient": s.ingredient, "state": s.state, "reached": s.reached, "noise": s.noise})).collect::<Vec<_>>(),
         "dangling": a.dangling,
         "unreached": a.unreached,
+        "used_in_cooking": a.used_in_cooking.iter().map(|u| json!({"ingredient": u.ingredient, "joins": u.joins, "why": u.why})).collect::<Vec<_>>(),
         "from_nothing": a.from_nothing,
         "late": a.late,
         "namesakes_dropped": a.namesakes_dropped,
@@ -325,6 +326,13 @@ fn candidate_text(a: &Approximation, out: &mut String) {
     for u in &a.uncovered {
         let _ = writeln!(out, "#   uncovered: {}: {}", u.ingredient, u.why);
     }
+    for u in &a.used_in_cooking {
+        let _ = writeln!(
+            out,
+            "#   used in the cooking, not in the dish: {} ({}): {}",
+            u.ingredient, u.joins, u.why
+        );
+    }
 }
 
 fn describe(o: &crate::model::object::ObjectSpec) -> String {
@@ -435,6 +443,10 @@ pub fn recipes_html_bytes(rows: &[(Answer, f64)]) -> u64 {
                         .iter()
                         .map(|u| len(&u.ingredient) + len(&u.why) + 8)
                         .sum::<usize>()
+                    + b.used_in_cooking
+                        .iter()
+                        .map(|u| len(&u.ingredient) + len(&u.joins) + len(&u.why) + 12)
+                        .sum::<usize>()
             });
             let told = len(&a.request.id)
                 + a.request.dish_type.as_deref().map_or(0, len)
@@ -446,7 +458,8 @@ pub fn recipes_html_bytes(rows: &[(Answer, f64)]) -> u64 {
 }
 
 /// The answers to many recipes as one HTML page: a row per recipe (dish,
-/// units, executable, coverage, substitutions, uncovered) and the means.
+/// units, executable, coverage, substitutions, uncovered, used in the
+/// cooking but not in the dish) and the means.
 pub fn recipes_html(rows: &[(Answer, f64)]) -> String {
     let esc = |s: &str| {
         s.replace('&', "&amp;")
@@ -458,7 +471,7 @@ pub fn recipes_html(rows: &[(Answer, f64)]) -> String {
     );
     let s = summary(rows);
     h.push_str(&format!("<p>{}</p>\n", esc(&summary_line(&s))));
-    h.push_str("<table><tr><th>recipe</th><th>type</th><th>dish</th><th>units</th><th>executable</th><th>coverage</th><th>states</th><th>substitutions</th><th>uncovered</th></tr>\n");
+    h.push_str("<table><tr><th>recipe</th><th>type</th><th>dish</th><th>units</th><th>executable</th><th>coverage</th><th>states</th><th>substitutions</th><th>uncovered</th><th>used in the cooking, not in the dish</th></tr>\n");
     for (a, _) in rows {
         let best = a.best();
         let subs = best.map_or(String::new(), |b| {
@@ -475,8 +488,15 @@ pub fn recipes_html(rows: &[(Answer, f64)]) -> String {
                 .collect::<Vec<_>>()
                 .join("<br>")
         });
+        let used = best.map_or(String::new(), |b| {
+            b.used_in_cooking
+                .iter()
+                .map(|u| format!("{} ({}): {}", u.ingredient, u.joins, u.why))
+                .collect::<Vec<_>>()
+                .join("<br>")
+        });
         h.push_str(&format!(
-            "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
             esc(&a.request.id),
             esc(a.request.dish_type.as_deref().unwrap_or("")),
             esc(best.map_or("—", |b| b.dish.label.as_str())),
@@ -486,6 +506,7 @@ pub fn recipes_html(rows: &[(Answer, f64)]) -> String {
             best.map_or("0%".into(), |b| format!("{:.0}%", b.state_coverage * 100.0)),
             esc(&subs).replace("&lt;br&gt;", "<br>"),
             esc(&unc).replace("&lt;br&gt;", "<br>"),
+            esc(&used).replace("&lt;br&gt;", "<br>"),
         ));
     }
     h.push_str("</table></body></html>\n");

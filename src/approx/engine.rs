@@ -129,6 +129,9 @@ pub struct Approximation {
     pub dangling: Vec<String>,
     /// Requested ingredients in some unit that never reach the dish.
     pub unreached: Vec<String>,
+    /// Requested items the units use that the dish does not name (a
+    /// muffin pan's oil, drained rice water), with where and why.
+    pub used_in_cooking: Vec<crate::approx::used_in_cooking::UsedInCooking>,
     /// Units that put out a food with no food among their inputs.
     pub from_nothing: Vec<String>,
     /// Requested ingredients other than seasonings that join at the unit
@@ -1344,6 +1347,14 @@ impl<'a> Approximator<'a> {
             })
             .map(|i| i.label.clone())
             .collect();
+        let used_in_cooking = crate::approx::used_in_cooking::of_items(
+            items.iter().map(|i| (i.label.as_str(), i.phrase.key())),
+            &units,
+            &goal,
+            |l| self.phrase(l).key(),
+            |l| self.food_label(l),
+            |k| in_tree.contains(k) && reaches.contains(k) && !in_dish.contains(k),
+        );
         // Every requested ingredient in the dish or said to be missing.
         for i in items {
             let k = i.phrase.key();
@@ -1402,6 +1413,7 @@ impl<'a> Approximator<'a> {
             states,
             dangling,
             unreached,
+            used_in_cooking,
             dish: dish.spec.clone(),
             dish_units: made.units.len(),
             goal,

@@ -64,6 +64,7 @@ pub mod sweet_powder;
 pub mod tap;
 pub mod told_apart;
 pub mod topping;
+pub mod used_in_cooking;
 pub mod vanilla_bean;
 pub mod wash_water;
 pub mod water_alone;
