@@ -599,7 +599,11 @@ impl<'a> Approximator<'a> {
             if let Some(s) = &w.state {
                 // A cook's word for a state the FOON writes otherwise (an
                 // egg whipped is the FOON's beaten egg), said in `read_as`.
-                let s = match asked_state::foon_word(&object, s) {
+                let s = match asked_state::foon_word(&object, s)
+                    .or_else(|| crate::approx::zest::grated(&object, s))
+                    .or_else(|| {
+                        crate::approx::squash_puree::in_batter(&object, s, r.dish_type.as_deref())
+                    }) {
                     Some(f) => {
                         let said = (format!("{object} ({s})"), format!("{object} ({f})"));
                         if !items[at].restated.contains(&said) {
@@ -625,7 +629,8 @@ impl<'a> Approximator<'a> {
             it.binds = binder::binds(&it.label, &it.states, &requested);
             it.after_the_fry = meat && fry_first::liquid(&it.label);
             it.topping = topping::is_topping(&it.label, &it.states, r.dish_type.as_deref())
-                || crate::approx::garnish::laid_on(&it.label, &it.states, r.dish_type.as_deref());
+                || crate::approx::garnish::laid_on(&it.label, &it.states, r.dish_type.as_deref())
+                || crate::approx::zest::on_soup(&it.label, &it.states, r.dish_type.as_deref());
             it.fresh = fresh::served_fresh(&it.label, &it.states, r.dish_type.as_deref(), cooked);
             it.late = crate::approx::soup_dairy::joins_late(&it.label, r.dish_type.as_deref());
             it.others = requested
@@ -1673,6 +1678,17 @@ impl<'a> Approximator<'a> {
                 });
                 if objs.is_empty() {
                     tried.push(format!("the FOON has no '{label}' mashed"));
+                    continue;
+                }
+            }
+            // A citrus asked as its zest: only a grated one (`zest`).
+            if before_cut > 0 && crate::approx::zest::asked(&item.label, &item.states) {
+                objs.retain(|&(o, _)| {
+                    let states = f.object(o).states();
+                    crate::approx::zest::gives(states.iter().map(|&s| f.names.resolve(s)))
+                });
+                if objs.is_empty() {
+                    tried.push(format!("the FOON has no '{label}' grated"));
                     continue;
                 }
             }

@@ -59,6 +59,7 @@ pub mod soup_liquid;
 pub mod soup_noodle;
 pub mod spice_root;
 pub mod spread;
+pub mod squash_puree;
 pub mod substitute;
 pub mod sweet_powder;
 pub mod tap;
@@ -69,6 +70,7 @@ pub mod vanilla_bean;
 pub mod wash_water;
 pub mod water_alone;
 pub mod wrapper;
+pub mod zest;
 
 pub use engine::{Answer, Approximation, Approximator};
 pub use request::Request;
