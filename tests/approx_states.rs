@@ -1083,7 +1083,12 @@ fn a_pumpkin_is_peeled_and_seeded_before_the_knife() {
                 assert!(peeled && seeded, "{}: pumpkin cut as {st:?}", r.id);
             }
         }
-        assert!(cut >= 1, "{}: no pumpkin cut", r.id);
+        // Or not cut at all: a baked batter's pumpkin goes in mashed
+        // (session 17, `squash_puree`).
+        let mashed = objects(&j)
+            .iter()
+            .any(|o| label(o) == "pumpkin" && strs(&o["states"]).iter().any(|s| s == "mashed"));
+        assert!(cut >= 1 || mashed, "{}: no pumpkin cut or mashed", r.id);
     }
 }
 
