@@ -129,6 +129,9 @@ pub struct Approximation {
     pub dangling: Vec<String>,
     /// Requested ingredients in some unit that never reach the dish.
     pub unreached: Vec<String>,
+    /// Requested items the units use that the dish does not name (a
+    /// muffin pan's oil, drained rice water), with where and why.
+    pub used_in_cooking: Vec<crate::approx::used_in_cooking::UsedInCooking>,
     /// Units that put out a food with no food among their inputs.
     pub from_nothing: Vec<String>,
     /// Requested ingredients other than seasonings that join at the unit
@@ -596,7 +599,11 @@ impl<'a> Approximator<'a> {
             if let Some(s) = &w.state {
                 // A cook's word for a state the FOON writes otherwise (an
                 // egg whipped is the FOON's beaten egg), said in `read_as`.
-                let s = match asked_state::foon_word(&object, s) {
+                let s = match asked_state::foon_word(&object, s)
+                    .or_else(|| crate::approx::zest::grated(&object, s))
+                    .or_else(|| {
+                        crate::approx::squash_puree::in_batter(&object, s, r.dish_type.as_deref())
+                    }) {
                     Some(f) => {
                         let said = (format!("{object} ({s})"), format!("{object} ({f})"));
                         if !items[at].restated.contains(&said) {
@@ -622,7 +629,8 @@ impl<'a> Approximator<'a> {
             it.binds = binder::binds(&it.label, &it.states, &requested);
             it.after_the_fry = meat && fry_first::liquid(&it.label);
             it.topping = topping::is_topping(&it.label, &it.states, r.dish_type.as_deref())
-                || crate::approx::garnish::laid_on(&it.label, &it.states, r.dish_type.as_deref());
+                || crate::approx::garnish::laid_on(&it.label, &it.states, r.dish_type.as_deref())
+                || crate::approx::zest::on_soup(&it.label, &it.states, r.dish_type.as_deref());
             it.fresh = fresh::served_fresh(&it.label, &it.states, r.dish_type.as_deref(), cooked);
             it.late = crate::approx::soup_dairy::joins_late(&it.label, r.dish_type.as_deref());
             it.others = requested
@@ -1344,6 +1352,14 @@ impl<'a> Approximator<'a> {
             })
             .map(|i| i.label.clone())
             .collect();
+        let used_in_cooking = crate::approx::used_in_cooking::of_items(
+            items.iter().map(|i| (i.label.as_str(), i.phrase.key())),
+            &units,
+            &goal,
+            |l| self.phrase(l).key(),
+            |l| self.food_label(l),
+            |k| in_tree.contains(k) && reaches.contains(k) && !in_dish.contains(k),
+        );
         // Every requested ingredient in the dish or said to be missing.
         for i in items {
             let k = i.phrase.key();
@@ -1402,6 +1418,7 @@ impl<'a> Approximator<'a> {
             states,
             dangling,
             unreached,
+            used_in_cooking,
             dish: dish.spec.clone(),
             dish_units: made.units.len(),
             goal,
@@ -1661,6 +1678,17 @@ impl<'a> Approximator<'a> {
                 });
                 if objs.is_empty() {
                     tried.push(format!("the FOON has no '{label}' mashed"));
+                    continue;
+                }
+            }
+            // A citrus asked as its zest: only a grated one (`zest`).
+            if before_cut > 0 && crate::approx::zest::asked(&item.label, &item.states) {
+                objs.retain(|&(o, _)| {
+                    let states = f.object(o).states();
+                    crate::approx::zest::gives(states.iter().map(|&s| f.names.resolve(s)))
+                });
+                if objs.is_empty() {
+                    tried.push(format!("the FOON has no '{label}' grated"));
                     continue;
                 }
             }

@@ -59,15 +59,18 @@ pub mod soup_liquid;
 pub mod soup_noodle;
 pub mod spice_root;
 pub mod spread;
+pub mod squash_puree;
 pub mod substitute;
 pub mod sweet_powder;
 pub mod tap;
 pub mod told_apart;
 pub mod topping;
+pub mod used_in_cooking;
 pub mod vanilla_bean;
 pub mod wash_water;
 pub mod water_alone;
 pub mod wrapper;
+pub mod zest;
 
 pub use engine::{Answer, Approximation, Approximator};
 pub use request::Request;
