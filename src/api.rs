@@ -4,6 +4,8 @@
 
 mod approx;
 pub mod formats;
+mod vectors;
+pub use vectors::{CompiledVectors, compile_vectors, compile_vectors_within};
 pub mod heuristics;
 pub mod print;
 use crate::answer::{Outcome, Row, Settings, run_one};

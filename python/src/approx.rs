@@ -93,6 +93,10 @@ pub fn approx(
         let start = Instant::now();
         let answer = approx.approximate(&request);
         let seconds = start.elapsed().as_secs_f64();
+        // A table's corrupt vector is known only once read (as the command).
+        if let Some(e) = sim.vectors.fault() {
+            return Err(e);
+        }
         Ok(Approximation {
             json: serde_json::to_string_pretty(&foon::answer_json(&answer, true, seconds))
                 .expect("serializable"),

@@ -461,7 +461,8 @@ impl Dataset {
     /// recipe: a recipe file {"id", "type", "ingredients": [{"object",
     ///     "state"}]}; or
     /// ingredients: the recipe as a line, "dish type: a, b (chopped), ...".
-    /// vectors: word vectors (GloVe's text form or the compact form;
+    /// vectors: word vectors (GloVe's text form, the compact form or a
+    ///     table of `foon compile-vectors`;
     ///     default $FOON_VECTORS, else the embedded subset).
     ///
     /// Returns a foon.Approximation (.found, .seconds, .to_json(),

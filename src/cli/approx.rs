@@ -36,7 +36,7 @@ pub struct ApproxArgs {
     /// Every *.json recipe under a directory: one answer per recipe and a summary.
     #[arg(long, value_name = "DIR")]
     recipes: Option<PathBuf>,
-    /// Word vectors: GloVe's text form or the compact form (default: $FOON_VECTORS, else the embedded subset).
+    /// Word vectors: GloVe's text form, the compact form or a table of `foon compile-vectors` (default: $FOON_VECTORS, else the embedded subset).
     #[arg(long, value_name = "PATH")]
     vectors: Option<PathBuf>,
     /// With --recipes: also write a web page of the answers to DIR/index.html (the page holds its pictures).
@@ -95,6 +95,11 @@ pub fn run(mut a: ApproxArgs, out: &mut Out) -> Result<Done, Error> {
     let mut rows = Vec::with_capacity(requests.len());
     let mut bar = foon::print::term::Progress::new(requests.len());
     answer_in_order(data, &inputs, &sim, &requests, |done, answer, seconds| {
+        // A table's vector found corrupt is known only when it is read: no
+        // answer that lacked it is printed.
+        if let Some(e) = sim.vectors.fault() {
+            return Err(e);
+        }
         bar.update(done, &requests[done].id);
         match a.format {
             Format::Json if many => {
@@ -214,7 +219,11 @@ pub fn stand_ins(
 ) -> Result<foon::StandIns, Error> {
     let sim = foon::load_similarity(None)?;
     let approx = data.approximator(&data_args.inputs(None), &sim)?;
-    Ok(approx.stand_ins(why))
+    let stand_ins = approx.stand_ins(why);
+    match sim.vectors.fault() {
+        Some(e) => Err(e),
+        None => Ok(stand_ins),
+    }
 }
 
 /// The JSON of a search's row with `substitutes` added when asked for and

@@ -7,6 +7,7 @@ mod alloc;
 mod approx;
 mod args;
 mod check;
+mod compile_vectors;
 mod consolidate;
 mod convert;
 mod draw;
@@ -84,6 +85,8 @@ enum Command {
     Schedule(schedule::ScheduleArgs),
     /// A task tree for a recipe the FOON does not hold, adapted from its most similar dishes.
     Approx(approx::ApproxArgs),
+    /// Write a word model (GloVe's text) as the table `approx --vectors` looks words up in without reading it whole.
+    CompileVectors(compile_vectors::CompileVectorsArgs),
     /// Every command and its flags as JSON lines (for tests/cli_flags.rs).
     #[command(hide = true)]
     CliFlags,
@@ -164,6 +167,7 @@ fn run(command: Command, o: &mut out::Out) -> Result<exit::Done, foon::Error> {
         #[cfg(feature = "serve")]
         Command::Serve(a) => serve::run(a, o),
         Command::Approx(a) => approx::run(a, o),
+        Command::CompileVectors(a) => compile_vectors::run(a, o),
         Command::CliFlags => flags_dump::run(&Cli::command(), o),
         Command::Schedule(a) => schedule::run(a, o),
     }

@@ -83,7 +83,7 @@ impl Similarity {
         let mut n = 0;
         for w in &words {
             if let Some(v) = self.vectors.get(w) {
-                mean.iter_mut().zip(v).for_each(|(m, x)| *m += x);
+                mean.iter_mut().zip(v.iter()).for_each(|(m, x)| *m += x);
                 n += 1;
             }
         }
@@ -92,7 +92,7 @@ impl Similarity {
             .iter()
             .rev()
             .find_map(|w| self.vectors.get(w))
-            .map(<[f32]>::to_vec);
+            .map(std::borrow::Cow::into_owned);
         Phrase { words, head, mean }
     }
 

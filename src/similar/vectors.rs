@@ -1,14 +1,20 @@
 //! Word vectors: read from GloVe's text form (one word and its numbers a
 //! line, as `scripts/install-vectors.sh` installs the full model) or from the
 //! compact quantised form of `scripts/make_vector_subset.py`, which the
-//! crate embeds. Vectors are kept unit length: only their directions matter
-//! to a cosine.
+//! crate embeds, or looked up in a compiled table ([`super::vector_table`],
+//! `foon compile-vectors`) without reading it whole. Vectors are kept unit
+//! length: only their directions matter to a cosine.
 
+use super::vector_table::{TABLE_MAGIC, VectorTable};
 use crate::error::{Error, ParseError, Result};
 use crate::util::limits::MemoryLimit;
 use rustc_hash::FxHashMap;
+use std::borrow::Cow;
+use std::fs::File;
 use std::io::Read;
+use std::os::unix::fs::FileExt;
 use std::path::Path;
+use std::sync::Arc;
 
 /// The compact subset shipped in the repository (`models/glove-subset.fvec`).
 pub const EMBEDDED: &[u8] = include_bytes!("../../models/glove-subset.fvec");
@@ -19,7 +25,7 @@ pub const EMBEDDED_NAME: &str = "the embedded GloVe 6B 50d subset";
 const MAGIC: &[u8] = b"FOONVEC1\n";
 
 /// Most dimensions a model may have: GloVe's largest is 300.
-const MAX_DIMS: usize = 1024;
+pub const MAX_DIMS: usize = 1024;
 
 /// The most a word-vector file may hold, in bytes: GloVe's largest text
 /// model (840B tokens, 300 dimensions) is 5.6 GB.
@@ -44,8 +50,7 @@ fn not_text(name: &str, line: usize) -> Error {
 /// The bytes of a model file, read in 1 MiB pieces with the bounds of
 /// [`WordVectors::load_within`]. The text form is checked as it comes (the
 /// compact form, binary, is told by its first bytes and checked whole).
-fn read_model(path: &Path, name: &str, limit: Option<MemoryLimit>) -> Result<Vec<u8>> {
-    let mut file = std::fs::File::open(path).map_err(|e| Error::io(name, e))?;
+fn read_model(mut file: File, name: &str, limit: Option<MemoryLimit>) -> Result<Vec<u8>> {
     let mut bytes: Vec<u8> = Vec::new();
     let mut piece = vec![0u8; 1 << 20];
     // Bytes of the text form checked so far, once the form is known.
@@ -77,10 +82,7 @@ fn read_model(path: &Path, name: &str, limit: Option<MemoryLimit>) -> Result<Vec
             return Ok(bytes);
         }
         if bytes.len() as u64 > MAX_VECTOR_BYTES {
-            return Err(Error::Limit(format!(
-                "{name}: more than {} GiB: no word-vector model is this large (is it the right file?)",
-                MAX_VECTOR_BYTES >> 30
-            )));
+            return Err(too_large(name));
         }
         if bytes.len() >= next_check {
             next_check += CHECK_MODEL_BYTES;
@@ -91,14 +93,49 @@ fn read_model(path: &Path, name: &str, limit: Option<MemoryLimit>) -> Result<Vec
     }
 }
 
+/// Whether `file` starts with the table's magic bytes, looked at without
+/// moving its position (so a file that is not a table is read from its
+/// start; a pipe, which cannot be looked at so, is not a table).
+fn is_table(file: &File) -> bool {
+    let mut start = [0u8; TABLE_MAGIC.len()];
+    let mut got = 0;
+    while got < start.len() {
+        match file.read_at(&mut start[got..], got as u64) {
+            Ok(0) => return false,
+            Ok(n) => got += n,
+            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => {}
+            Err(_) => return false,
+        }
+    }
+    start == TABLE_MAGIC
+}
+
+fn too_large(name: &str) -> Error {
+    Error::Limit(format!(
+        "{name}: more than {} GiB: no word-vector model is this large (is it the right file?)",
+        MAX_VECTOR_BYTES >> 30
+    ))
+}
+
 /// Pre-trained word vectors, unit length, one row per word.
 #[derive(Clone, Debug)]
 pub struct WordVectors {
     dims: usize,
-    index: FxHashMap<Box<str>, u32>,
-    data: Vec<f32>,
+    rows: Rows,
     /// Where the vectors came from, for reports.
     pub source: String,
+}
+
+/// Where the vectors are.
+#[derive(Clone, Debug)]
+enum Rows {
+    /// Read whole: each word's row of `data`.
+    Held {
+        index: FxHashMap<Box<str>, u32>,
+        data: Vec<f32>,
+    },
+    /// Looked up in a table file, a word at a time.
+    Table(Arc<VectorTable>),
 }
 
 impl WordVectors {
@@ -107,8 +144,8 @@ impl WordVectors {
         Self::from_compact(EMBEDDED, EMBEDDED_NAME).expect("the embedded subset is well formed")
     }
 
-    /// Reads a model file: the compact form (by its first bytes) or GloVe's
-    /// text form, within what this machine has available.
+    /// Reads a model file: a table or the compact form (by their first
+    /// bytes) or GloVe's text form, within what this machine has available.
     pub fn load(path: &Path) -> Result<WordVectors> {
         Self::load_within(path, MemoryLimit::of_machine())
     }
@@ -119,9 +156,24 @@ impl WordVectors {
     /// bytes that are not UTF-8) is refused as it comes: so a device, a
     /// pipe that never ends or a wrong file is refused at once instead of
     /// filling the memory.
+    ///
+    /// A table is opened instead: only its header and words are read.
     pub fn load_within(path: &Path, limit: Option<MemoryLimit>) -> Result<WordVectors> {
         let name = path.display().to_string();
-        let bytes = read_model(path, &name, limit)?;
+        let file = File::open(path).map_err(|e| Error::io(&name, e))?;
+        if is_table(&file) {
+            let size = file.metadata().map_err(|e| Error::io(&name, e))?.len();
+            if size > MAX_VECTOR_BYTES {
+                return Err(too_large(&name));
+            }
+            let table = VectorTable::open(file, &name, limit)?;
+            return Ok(WordVectors {
+                dims: table.dims(),
+                rows: Rows::Table(Arc::new(table)),
+                source: name,
+            });
+        }
+        let bytes = read_model(file, &name, limit)?;
         if bytes.starts_with(MAGIC) {
             Self::from_compact(&bytes, &name)
         } else {
@@ -131,12 +183,15 @@ impl WordVectors {
 
     /// How many words the model knows.
     pub fn len(&self) -> usize {
-        self.index.len()
+        match &self.rows {
+            Rows::Held { index, .. } => index.len(),
+            Rows::Table(t) => t.word_count(),
+        }
     }
 
     /// Whether the model knows no word.
     pub fn is_empty(&self) -> bool {
-        self.index.is_empty()
+        self.len() == 0
     }
 
     /// The dimensions of a vector.
@@ -144,32 +199,77 @@ impl WordVectors {
         self.dims
     }
 
-    /// The unit vector of a word (lower case), if the model knows it.
-    pub fn get(&self, word: &str) -> Option<&[f32]> {
-        let i = *self.index.get(word)? as usize;
-        Some(&self.data[i * self.dims..(i + 1) * self.dims])
+    /// The unit vector of a word (lower case), if the model knows it: read
+    /// from the file for a table.
+    pub fn get(&self, word: &str) -> Option<Cow<'_, [f32]>> {
+        match &self.rows {
+            Rows::Held { index, data } => {
+                let i = *index.get(word)? as usize;
+                Some(Cow::Borrowed(&data[i * self.dims..(i + 1) * self.dims]))
+            }
+            Rows::Table(t) => t.get(word).map(Cow::Owned),
+        }
     }
 
     /// Whether the model knows a word.
     pub fn knows(&self, word: &str) -> bool {
-        self.index.contains_key(word)
+        match &self.rows {
+            Rows::Held { index, .. } => index.contains_key(word),
+            Rows::Table(t) => t.knows(word),
+        }
+    }
+
+    /// For a table, the first vector that could not be read or was corrupt
+    /// (the answers since lacked its word): an error to report, never to
+    /// pass over.
+    pub fn fault(&self) -> Option<Error> {
+        match &self.rows {
+            Rows::Held { .. } => None,
+            Rows::Table(t) => t.fault(),
+        }
+    }
+
+    /// The model as a table ([`super::vector_table`]): the same unit
+    /// vectors, bit for bit. A table is not compiled again.
+    pub fn to_table(&self) -> Result<Vec<u8>> {
+        match &self.rows {
+            Rows::Held { index, data } => {
+                let rows = index
+                    .iter()
+                    .map(|(w, &i)| {
+                        let i = i as usize;
+                        (&**w, &data[i * self.dims..(i + 1) * self.dims])
+                    })
+                    .collect();
+                super::vector_table::table_bytes(self.dims, rows)
+            }
+            Rows::Table(_) => Err(Error::Usage(format!(
+                "{} is a word-vector table already: compile the text it was made from",
+                self.source
+            ))),
+        }
     }
 
     fn push(&mut self, word: &str, v: &[f32]) {
-        if self.index.contains_key(word) {
+        let Rows::Held { index, data } = &mut self.rows else {
+            return;
+        };
+        if index.contains_key(word) {
             return;
         }
         let norm = v.iter().map(|x| x * x).sum::<f32>().sqrt();
         let norm = if norm > 0.0 { norm } else { 1.0 };
-        self.index.insert(word.into(), self.index.len() as u32);
-        self.data.extend(v.iter().map(|x| x / norm));
+        index.insert(word.into(), index.len() as u32);
+        data.extend(v.iter().map(|x| x / norm));
     }
 
     fn empty(dims: usize, source: &str) -> WordVectors {
         WordVectors {
             dims,
-            index: FxHashMap::default(),
-            data: Vec::new(),
+            rows: Rows::Held {
+                index: FxHashMap::default(),
+                data: Vec::new(),
+            },
             source: source.to_string(),
         }
     }
@@ -273,7 +373,9 @@ impl WordVectors {
         // No table larger than the file can fill: each word takes at least
         // 5 + dims bytes.
         let fits = bytes.len() / (5 + dims);
-        m.data.reserve(count.min(fits) * dims);
+        if let Rows::Held { data, .. } = &mut m.rows {
+            data.reserve(count.min(fits) * dims);
+        }
         let mut v = vec![0f32; dims];
         for _ in 0..count {
             let len = *bytes
@@ -315,7 +417,7 @@ mod tests {
         let m = WordVectors::embedded();
         assert_eq!(m.dims(), 50);
         assert!(m.len() > 10_000);
-        let c = |a: &str, b: &str| cosine(m.get(a).unwrap(), m.get(b).unwrap());
+        let c = |a: &str, b: &str| cosine(&m.get(a).unwrap(), &m.get(b).unwrap());
         assert!(c("zucchini", "cucumber") > c("zucchini", "bread"));
         assert!((c("onion", "onion") - 1.0).abs() < 0.02);
     }
@@ -324,7 +426,7 @@ mod tests {
     fn text_form_is_read_and_a_short_line_is_named() {
         let m = WordVectors::from_text(b"salt 1 0\npepper 0.6 0.8\n", "v.txt").unwrap();
         assert_eq!(m.len(), 2);
-        assert!((cosine(m.get("salt").unwrap(), m.get("pepper").unwrap()) - 0.6).abs() < 1e-6);
+        assert!((cosine(&m.get("salt").unwrap(), &m.get("pepper").unwrap()) - 0.6).abs() < 1e-6);
         let e = WordVectors::from_text(b"salt 1 0\npepper 0.6\n", "v.txt").unwrap_err();
         assert_eq!(
             e.to_string(),
