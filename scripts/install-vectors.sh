@@ -6,7 +6,11 @@
 #
 #   scripts/install-vectors.sh [OUT]      (default models/glove.6B.50d.txt)
 #
-# Then `foon approx --vectors OUT …` or FOON_VECTORS=OUT reads it. With
+# Then `foon approx --vectors OUT …` or FOON_VECTORS=OUT reads it. It also
+# writes the table `foon compile-vectors` makes of it, OUT with .fvt for
+# .txt (default models/glove.6B.50d.fvt), which --vectors looks words up in
+# without reading it whole (a recipe in milliseconds, not a second); the
+# `foon` on the PATH writes it, else `cargo run --release`. With
 # --subset FILE it also writes the compact subset the repository ships
 # (models/glove-subset.fvec): see scripts/make_vector_subset.py.
 set -euo pipefail
@@ -43,6 +47,12 @@ with open(tmp, "w", encoding="utf-8") as f:
 import os; os.replace(tmp, out)
 print(f"{out}: {len(words)} words, 50 dimensions")
 PY
+table="${out%.txt}.fvt"
+if command -v foon >/dev/null && foon compile-vectors --help >/dev/null 2>&1; then
+    foon compile-vectors "$out" -o "$table"
+else
+    cargo run --release --quiet -- compile-vectors "$out" -o "$table"
+fi
 if [ -n "$subset" ]; then
     "$venv/bin/python" scripts/make_vector_subset.py "$out" "$subset"
 fi
