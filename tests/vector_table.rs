@@ -77,16 +77,23 @@ fn compiled(dir: &Path) -> (std::path::PathBuf, std::path::PathBuf) {
 
 const REQUEST: &str = "salad: tomato (chopped), zucchini (sliced), olive oil";
 
+/// Requests whose answers hang on the model's cosines (checked: they change
+/// when the table gives each word another word's vector).
+const BY_COSINE: [&str; 2] = [
+    "salad: zucchini, lime, oil",
+    "pancake: flour, milk, egg, zucchini",
+];
+
 #[test]
 fn a_compiled_table_answers_as_its_text() {
     let dir = tempfile::tempdir().unwrap();
     let (text, table) = compiled(dir.path());
-    let ask = |vectors: &Path| {
+    let ask = |request: &str, vectors: &Path| {
         answer(&foon(
             &[
                 "approx",
                 "--ingredients",
-                REQUEST,
+                request,
                 "--vectors",
                 vectors.to_str().unwrap(),
                 "--json",
@@ -94,8 +101,11 @@ fn a_compiled_table_answers_as_its_text() {
             None,
         ))
     };
-    let from_text = ask(&text);
-    assert_eq!(ask(&table), from_text);
+    for request in BY_COSINE {
+        assert_eq!(ask(request, &table), ask(request, &text), "{request}");
+    }
+    let from_text = ask(REQUEST, &text);
+    assert_eq!(ask(REQUEST, &table), from_text);
     // The made-up model's own choice: zucchini takes cucumber's place.
     assert_eq!(from_text["splices"][0]["role"], "cucumber", "{from_text:#}");
     let by_env = answer(&foon(
