@@ -33,6 +33,7 @@ pub mod repair_left;
 pub mod repair_motion;
 pub mod repair_noop;
 pub mod repair_not_food;
+pub mod repair_one_vessel;
 pub mod repair_open_first;
 pub mod repair_own_part;
 pub mod repair_placed_twice;

@@ -45,12 +45,12 @@ use crate::check::{
     repair_blend_merge, repair_blend_whole, repair_blended_once, repair_cut_manner, repair_drink,
     repair_fill, repair_from_nothing, repair_fused, repair_gained_contents, repair_hand_back_last,
     repair_joined, repair_lab_state, repair_last_noop, repair_noop, repair_not_food,
-    repair_open_first, repair_own_part, repair_placed_twice, repair_poured_again,
-    repair_poured_contents, repair_prepare_first, repair_put_in, repair_requested, repair_restate,
-    repair_scoop, repair_serve, repair_skin, repair_split_work, repair_stale, repair_stirred_in,
-    repair_straight_in, repair_taken_again, repair_taken_as_two, repair_toolless_cut,
-    repair_transfer, repair_unfold_state, repair_used_up, repair_wash_first, repair_wash_water,
-    repair_washed_food, repair_worked_vessel,
+    repair_one_vessel, repair_open_first, repair_own_part, repair_placed_twice,
+    repair_poured_again, repair_poured_contents, repair_prepare_first, repair_put_in,
+    repair_requested, repair_restate, repair_scoop, repair_serve, repair_skin, repair_split_work,
+    repair_stale, repair_stirred_in, repair_straight_in, repair_taken_again, repair_taken_as_two,
+    repair_toolless_cut, repair_transfer, repair_unfold_state, repair_used_up, repair_wash_first,
+    repair_wash_water, repair_washed_food, repair_worked_vessel,
 };
 use crate::format::unit_list::ListedUnit;
 use crate::load::TreeFile;
@@ -241,6 +241,8 @@ pub fn repair(t: &TreeFile, rc: RepairContext) -> Repair {
     // Before the units that change nothing go: a pour the blend's product
     // reaches only through a restated pour lets that pour go once the
     // serving pour takes the product.
+    // A vessel bought holding what the tree's own vessel holds (case 22).
+    repair_one_vessel::fill_one_vessel(&mut tree, &mut c, rc, &mut fixes);
     repair_stale::take_the_product(&mut tree, &mut c, rc, &mut fixes);
     repair_noop::wire_around(&mut tree, &mut c, rc, &mut fixes);
     repair_last_noop::drop_last_restatement(&mut tree, &mut c, rc, &mut fixes);

@@ -1,0 +1,87 @@
+//! The faults the judges of `4e7ae6e` found in repaired trees that repairB
+//! of session 17 takes on (issue 28; /work/judge17/repair-wrong.md, cases
+//! 22, 21, 01 and 08). Each test reads the repaired tree's JSON on its own
+//! terms, not through the repair's code.
+
+mod common;
+
+use serde_json::Value;
+
+fn label(o: &Value) -> String {
+    o["label"].as_str().unwrap_or_default().to_lowercase()
+}
+
+fn strs(o: &Value, key: &str) -> Vec<String> {
+    o[key].as_array().map_or_else(Vec::new, |a| {
+        a.iter()
+            .filter_map(|s| s.as_str().map(str::to_lowercase))
+            .collect()
+    })
+}
+
+fn nodes<'a>(u: &'a Value, key: &str) -> Vec<&'a Value> {
+    u[key].as_array().into_iter().flatten().collect()
+}
+
+/// The same object: label, states and contents as sets, and place.
+fn same(a: &Value, b: &Value) -> bool {
+    let set = |o: &Value, k: &str| {
+        let mut v = strs(o, k);
+        v.sort();
+        v.dedup();
+        v
+    };
+    label(a) == label(b)
+        && set(a, "states") == set(b, "states")
+        && set(a, "ingredients") == set(b, "ingredients")
+        && a["container"].as_str().map(str::to_lowercase)
+            == b["container"].as_str().map(str::to_lowercase)
+}
+
+/// Whether some unit after `k` takes `o`.
+fn taken_after(units: &[Value], k: usize, o: &Value) -> bool {
+    units[k + 1..]
+        .iter()
+        .any(|u| nodes(u, "input_nodes").iter().any(|i| same(i, o)))
+}
+
+/// Case 22: the pours of vinegar and garlic gave bowls nothing took, the
+/// later units took the beet's bowl and the seasonings' bowls as bought
+/// again, and the last pour took a ready-made dressing bowl from the
+/// shopping list. The dressing is built in one bowl: each pour's bowl is
+/// taken by a later unit, no bowl holding two foods is bought, and the
+/// vinegar and the garlic each go in once.
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn the_beet_salads_dressing_is_built_in_one_bowl() {
+    let tree = common::generated_trees().join("4").join("00cd17969f.json");
+    let (report, t) = common::repaired_with_lab_lists(&tree);
+    let units = t.as_array().expect("units");
+    for food in ["vinegar", "garlic"] {
+        let pours: Vec<usize> = (0..units.len())
+            .filter(|&k| {
+                nodes(&units[k], "input_nodes")
+                    .iter()
+                    .any(|i| label(i) == food)
+            })
+            .collect();
+        assert_eq!(pours.len(), 1, "{food} goes in at units {pours:?}");
+        let k = pours[0];
+        let bowl = nodes(&units[k], "output_nodes")
+            .into_iter()
+            .find(|o| label(o) == "bowl" && strs(o, "ingredients").contains(&food.to_string()))
+            .unwrap_or_else(|| panic!("unit {} gives no bowl holding {food}", k + 1));
+        assert!(
+            taken_after(units, k, bowl),
+            "unit {}'s {bowl} is taken by no later unit",
+            k + 1
+        );
+    }
+    for o in report["repaired"]["at_hand"].as_array().expect("at_hand") {
+        assert!(
+            strs(o, "ingredients").len() < 2,
+            "a bowl bought ready-made: {o}"
+        );
+    }
+    assert_eq!(report["repaired"]["executable"], true, "{report}");
+}
