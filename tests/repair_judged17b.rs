@@ -85,3 +85,41 @@ fn the_beet_salads_dressing_is_built_in_one_bowl() {
     }
     assert_eq!(report["repaired"]["executable"], true, "{report}");
 }
+
+/// Case 01: the pulse took milk and blueberries `in [blender]` from the
+/// shopping list although the pours before it had put them in, so both
+/// were bought twice. Every food the pulse takes from the blender is one
+/// an earlier unit gives, and none is bought in the blender.
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn the_smoothies_milk_and_blueberries_are_bought_once() {
+    let tree = common::generated_trees().join("1").join("00a9331933.json");
+    let (report, t) = common::repaired_with_lab_lists(&tree);
+    let units = t.as_array().expect("units");
+    let k = units
+        .iter()
+        .position(|u| u["motion_node"] == "pulse")
+        .expect("the tree keeps its pulse");
+    let mut in_blender = 0;
+    for i in nodes(&units[k], "input_nodes") {
+        if i["container"].as_str() != Some("blender") {
+            continue;
+        }
+        in_blender += 1;
+        assert!(
+            units[..k]
+                .iter()
+                .any(|u| nodes(u, "output_nodes").iter().any(|o| same(o, i))),
+            "the pulse takes {i}, which no earlier unit gives"
+        );
+    }
+    assert!(in_blender >= 2, "{}", units[k]);
+    for o in report["repaired"]["at_hand"].as_array().expect("at_hand") {
+        assert_ne!(
+            o["container"].as_str(),
+            Some("blender"),
+            "bought in the blender: {o}"
+        );
+    }
+    assert_eq!(report["repaired"]["executable"], true, "{report}");
+}

@@ -19,7 +19,10 @@ use crate::model::object::ObjectSpec;
 /// a vessel of `x`'s place holding the label (the blender, which did not
 /// hold it as `j` took it) and no object of that label, and the latest
 /// object of the label before `j` is in that other vessel, in the states
-/// of `x` (the same food, moved; not another one).
+/// of `x` (the same food, moved; not another one). Or `j` takes the food
+/// itself, in the states of `x`, from another place, and gives the vessel
+/// holding it and no object of that label (the milk poured from its bowl
+/// written only as `blender {.., milk}`: the judges of `4e7ae6e`, case 01).
 fn filled_by(t: &TreeFile, j: usize, x: &ObjectSpec) -> bool {
     let (Some(place), l) = (x.container.as_deref().map(phrase_key), phrase_key(&x.label)) else {
         return false;
@@ -35,8 +38,22 @@ fn filled_by(t: &TreeFile, j: usize, x: &ObjectSpec) -> bool {
         .iter()
         .any(|i| phrase_key(&i.label) == place && holding(i));
     let of_label = |v: &[ObjectSpec]| v.iter().any(|o| phrase_key(&o.label) == l);
-    if !gives || had || of_label(&u.output_nodes) || of_label(&u.input_nodes) {
+    if !gives || had || of_label(&u.output_nodes) {
         return false;
+    }
+    let states = |o: &ObjectSpec| o.states.iter().map(|s| phrase_key(s)).collect::<Vec<_>>();
+    if of_label(&u.input_nodes) {
+        // The pour took the food itself from elsewhere (the milk from its
+        // bowl), in the states of `x`, and wrote it only in the vessel.
+        return u.input_nodes.iter().any(|i| {
+            phrase_key(&i.label) == l
+                && i.ingredients.is_empty()
+                && i.container
+                    .as_deref()
+                    .map(phrase_key)
+                    .is_some_and(|c| c != place)
+                && states(i) == states(x)
+        });
     }
     let sources: Vec<String> = u
         .input_nodes
@@ -44,7 +61,6 @@ fn filled_by(t: &TreeFile, j: usize, x: &ObjectSpec) -> bool {
         .filter(|i| phrase_key(&i.label) != place && holding(i))
         .map(|i| phrase_key(&i.label))
         .collect();
-    let states = |o: &ObjectSpec| o.states.iter().map(|s| phrase_key(s)).collect::<Vec<_>>();
     let latest = t.units[..j]
         .iter()
         .rev()
