@@ -123,3 +123,39 @@ fn the_smoothies_milk_and_blueberries_are_bought_once() {
     }
     assert_eq!(report["repaired"]["executable"], true, "{report}");
 }
+
+/// Case 21: a pick-and-place took the sliced banana on the board and a
+/// `container` and gave the banana where it was, only writing the board
+/// holding it; and the move of the blueberries gave the cutting board back
+/// holding yogurt no unit put on it. Every pick-and-place gives something
+/// changed of a label it takes, and the board never holds yogurt.
+#[test]
+#[cfg_attr(not(foon_data), ignore = "needs FOON_DATA, the shared data")]
+fn the_smoothies_moves_move_and_the_board_gains_no_yogurt() {
+    let tree = common::generated_trees().join("4").join("00a9331933.json");
+    let (report, t) = common::repaired_with_lab_lists(&tree);
+    let units = t.as_array().expect("units");
+    for (k, u) in units.iter().enumerate() {
+        for o in nodes(u, "input_nodes")
+            .into_iter()
+            .chain(nodes(u, "output_nodes"))
+        {
+            if label(o) == "cuttingboard" {
+                assert!(
+                    !strs(o, "ingredients").contains(&"yogurt".to_string()),
+                    "unit {}: {o}",
+                    k + 1
+                );
+            }
+        }
+        if u["motion_node"] != "pick-and-place" {
+            continue;
+        }
+        let ins = nodes(u, "input_nodes");
+        let moved = nodes(u, "output_nodes")
+            .into_iter()
+            .any(|o| !ins.iter().any(|i| same(i, o)) && ins.iter().any(|i| label(i) == label(o)));
+        assert!(moved, "unit {} moves nothing: {u}", k + 1);
+    }
+    assert_eq!(report["repaired"]["executable"], true, "{report}");
+}

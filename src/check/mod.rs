@@ -26,6 +26,7 @@ pub mod repair_from_nothing;
 pub mod repair_fused;
 pub mod repair_gained_contents;
 pub mod repair_hand_back_last;
+pub mod repair_idle_move;
 pub mod repair_joined;
 pub mod repair_lab_state;
 pub mod repair_last_noop;

@@ -44,8 +44,8 @@ use crate::check::{
     repair_added_twice, repair_blend, repair_blend_all_held, repair_blend_first,
     repair_blend_merge, repair_blend_whole, repair_blended_once, repair_cut_manner, repair_drink,
     repair_fill, repair_from_nothing, repair_fused, repair_gained_contents, repair_hand_back_last,
-    repair_joined, repair_lab_state, repair_last_noop, repair_noop, repair_not_food,
-    repair_one_vessel, repair_open_first, repair_own_part, repair_placed_twice,
+    repair_idle_move, repair_joined, repair_lab_state, repair_last_noop, repair_noop,
+    repair_not_food, repair_one_vessel, repair_open_first, repair_own_part, repair_placed_twice,
     repair_poured_again, repair_poured_contents, repair_prepare_first, repair_put_in,
     repair_requested, repair_restate, repair_scoop, repair_serve, repair_skin, repair_split_work,
     repair_stale, repair_stirred_in, repair_straight_in, repair_taken_again, repair_taken_as_two,
@@ -277,6 +277,10 @@ pub fn repair(t: &TreeFile, rc: RepairContext) -> Repair {
     repair_poured_contents::give_what_it_put_in(&mut tree, &mut c, rc, &mut fixes);
     repair_straight_in::move_straight_in(&mut tree, &mut c, rc, &mut fixes);
     repair_gained_contents::take_the_filled_vessel(&mut tree, &mut c, rc, &mut fixes);
+    // A board given foods the move put in the bowl; a move restating the
+    // cut's board (case 21).
+    repair_gained_contents::keep_the_vessel_as_it_came(&mut tree, &mut c, rc, &mut fixes);
+    repair_idle_move::fold_idle_moves(&mut tree, &mut c, rc, &mut fixes);
     repair_drink::blend_the_drink(&mut tree, &mut c, rc, &mut fixes, &mut renamed);
     repair_blend_merge::move_for_the_later_blend(&mut tree, &mut c, rc, &mut fixes);
     repair_blend_merge::merge_idle_blends(&mut tree, &mut c, rc, &mut fixes);

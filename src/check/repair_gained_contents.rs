@@ -98,3 +98,108 @@ pub fn take_the_filled_vessel(
         *c = check_after;
     }
 }
+
+/// The first (unit, output, input) where unit `k` gives a vessel holding
+/// foods no input vessel of its label held, which another output of the
+/// unit holds (the yogurt went into the bowl, not onto the board), and no
+/// other unit makes the vessel so: the output is the input vessel of that
+/// label as it came. Nothing given in the vessel is, or holds, one of those
+/// foods (the milk in the blender's smoothie). Not one of
+/// `tried`.
+fn next_kept(t: &TreeFile, tried: &[(usize, usize)]) -> Option<(usize, usize, ObjectSpec)> {
+    for (k, u) in t.units.iter().enumerate() {
+        for (oi, o) in u.output_nodes.iter().enumerate() {
+            if o.container.is_some() || tried.contains(&(k, oi)) {
+                continue;
+            }
+            let l = phrase_key(&o.label);
+            let mut same_label = u
+                .input_nodes
+                .iter()
+                .filter(|i| phrase_key(&i.label) == l && i.container.is_none());
+            let (Some(came), None) = (same_label.next(), same_label.next()) else {
+                continue;
+            };
+            let had = keys(came);
+            let gained: Vec<String> = keys(o).into_iter().filter(|g| !had.contains(g)).collect();
+            if gained.is_empty() || !had.iter().all(|g| keys(o).contains(g)) {
+                continue;
+            }
+            let here = |g: &String| {
+                u.output_nodes.iter().any(|x| {
+                    (&phrase_key(&x.label) == g || keys(x).contains(g))
+                        && x.container.as_deref().map(phrase_key).as_deref() == Some(l.as_str())
+                })
+            };
+            let elsewhere = !gained.iter().any(here)
+                && u.output_nodes.iter().enumerate().any(|(b, v)| {
+                    b != oi
+                        && phrase_key(&v.label) != l
+                        && gained.iter().all(|g| keys(v).contains(g))
+                });
+            let key = object_key(o);
+            let made_elsewhere = t
+                .units
+                .iter()
+                .enumerate()
+                .any(|(j, v)| j != k && v.output_nodes.iter().any(|x| object_key(x) == key));
+            if elsewhere && !made_elsewhere {
+                return Some((k, oi, came.clone()));
+            }
+        }
+    }
+    None
+}
+
+/// Writes each such vessel as it came, in the unit and in the later units
+/// that take it; each only when the tree checked after has no more
+/// faults, stays executable when it was, and keeps its goal. Each is a
+/// fix in `fixes`; `c` is kept current.
+pub fn keep_the_vessel_as_it_came(
+    t: &mut TreeFile,
+    c: &mut TreeCheck,
+    rc: RepairContext,
+    fixes: &mut Vec<Fix>,
+) {
+    let bound = t.units.iter().map(|u| u.output_nodes.len()).sum::<usize>();
+    let mut tried = Vec::new();
+    for _ in 0..bound {
+        let Some((k, oi, came)) = next_kept(t, &tried) else {
+            return;
+        };
+        tried.push((k, oi));
+        let old = t.units[k].output_nodes[oi].clone();
+        let key = object_key(&old);
+        let mut after = t.clone();
+        after.units[k].output_nodes[oi] = came.clone();
+        for v in &mut after.units[k + 1..] {
+            for i in &mut v.input_nodes {
+                if object_key(i) == key {
+                    *i = came.clone();
+                }
+            }
+        }
+        let check_after = check(&after, rc.cx);
+        if !check_after.no_worse_keeping_goal(c) {
+            continue;
+        }
+        fixes.push(Fix {
+            unit: k,
+            line: t.lines.get(k).copied().unwrap_or(0),
+            kind: FaultKind::Conservation,
+            fix: format!(
+                "unit {} gives {} as it took it, and the later units take it so",
+                k + 1,
+                describe(&came)
+            ),
+            reason: format!(
+                "unit {} ({}) gives {} holding foods it did not hold, which another output of the unit holds: nothing put them there",
+                k + 1,
+                t.units[k].motion_node,
+                describe(&old)
+            ),
+        });
+        *t = after;
+        *c = check_after;
+    }
+}
