@@ -29,36 +29,7 @@ fn objects<'a>(u: &'a Value, side: &str) -> &'a Vec<Value> {
 /// report and the tree (as `common::repaired_with_lab_lists`, with
 /// `--recipe`).
 fn repaired(tree: &Path, recipe: Option<&Path>) -> (Value, Value) {
-    let Some(recipe) = recipe else {
-        return common::repaired_with_lab_lists(tree);
-    };
-    let g = common::generated_trees();
-    let dir = tempfile::tempdir().unwrap();
-    let fixed = dir.path().join("fixed.json");
-    let o = std::process::Command::new(env!("CARGO_BIN_EXE_foon"))
-        .args(["check", "--tree"])
-        .arg(tree)
-        .arg("--data")
-        .arg(common::shared_data())
-        .arg("--costs")
-        .arg(g.join("motion_cost.json"))
-        .arg("--transitions")
-        .arg(&g)
-        .arg("--recipe")
-        .arg(recipe)
-        .args(["--repair", "--format", "json", "-o"])
-        .arg(&fixed)
-        .output()
-        .expect("the binary runs");
-    assert_ne!(
-        o.status.code(),
-        Some(2),
-        "{}",
-        String::from_utf8_lossy(&o.stderr)
-    );
-    let v = serde_json::from_slice(&o.stdout).unwrap();
-    let t = serde_json::from_str(&std::fs::read_to_string(&fixed).unwrap()).unwrap();
-    (v, t)
+    common::repaired_with_lab_lists_for(tree, recipe)
 }
 
 fn recipe() -> std::path::PathBuf {

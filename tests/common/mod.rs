@@ -38,6 +38,14 @@ pub fn generated_trees() -> PathBuf {
 /// generated_trees`): the report and the repaired tree. A usage or input
 /// error (exit status 2) fails the test.
 pub fn repaired_with_lab_lists(tree: &std::path::Path) -> (serde_json::Value, serde_json::Value) {
+    repaired_with_lab_lists_for(tree, None)
+}
+
+/// As `repaired_with_lab_lists`, with `--recipe RECIPE` when given.
+pub fn repaired_with_lab_lists_for(
+    tree: &std::path::Path,
+    recipe: Option<&std::path::Path>,
+) -> (serde_json::Value, serde_json::Value) {
     let g = generated_trees();
     let dir = tempfile::tempdir().unwrap();
     let fixed = dir.path().join("fixed.json");
@@ -50,6 +58,12 @@ pub fn repaired_with_lab_lists(tree: &std::path::Path) -> (serde_json::Value, se
         .arg(g.join("motion_cost.json"))
         .arg("--transitions")
         .arg(&g)
+        .args(
+            recipe
+                .map(|r| [std::ffi::OsStr::new("--recipe"), r.as_os_str()])
+                .into_iter()
+                .flatten(),
+        )
         .args(["--repair", "--format", "json", "-o"])
         .arg(&fixed)
         .output()
