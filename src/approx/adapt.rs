@@ -23,6 +23,40 @@ pub struct UnitSpec {
     pub outputs: Vec<ObjectSpec>,
 }
 
+/// A unit from its motion and objects, for the rules' unit tests.
+#[cfg(test)]
+pub(crate) fn unit(motion: &str, inputs: Vec<ObjectSpec>, outputs: Vec<ObjectSpec>) -> UnitSpec {
+    UnitSpec {
+        motion: motion.into(),
+        inputs,
+        outputs,
+    }
+}
+
+/// An object from its label, states, ingredients and container, for the
+/// rules' unit tests.
+#[cfg(test)]
+pub(crate) fn object(
+    label: &str,
+    states: &[&str],
+    ingredients: &[&str],
+    container: Option<&str>,
+) -> ObjectSpec {
+    ObjectSpec {
+        label: label.into(),
+        states: states.iter().map(|s| s.to_string()).collect(),
+        ingredients: ingredients.iter().map(|s| s.to_string()).collect(),
+        container: container.map(str::to_string),
+    }
+}
+
+/// An object of no state and no container made of `ingredients`, for the
+/// rules' unit tests.
+#[cfg(test)]
+pub(crate) fn made_of(label: &str, ingredients: &[&str]) -> ObjectSpec {
+    object(label, &[], ingredients, None)
+}
+
 /// The units of a tree of `p`, written out in `order`.
 pub fn write_out(p: &Problem, order: &[UnitId]) -> Vec<UnitSpec> {
     let f = &p.foon;

@@ -169,13 +169,7 @@ mod tests {
         }
     }
 
-    fn unit(motion: &str, inputs: Vec<ObjectSpec>, outputs: Vec<ObjectSpec>) -> UnitSpec {
-        UnitSpec {
-            motion: motion.into(),
-            inputs,
-            outputs,
-        }
-    }
+    use crate::approx::adapt::unit;
 
     #[test]
     fn an_egg_binds_only_beside_cheese_or_milk_and_only_raw() {

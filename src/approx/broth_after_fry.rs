@@ -105,13 +105,7 @@ mod tests {
         }
     }
 
-    fn unit(motion: &str, inputs: Vec<ObjectSpec>, outputs: Vec<ObjectSpec>) -> UnitSpec {
-        UnitSpec {
-            motion: motion.into(),
-            inputs,
-            outputs,
-        }
-    }
+    use crate::approx::adapt::unit;
 
     #[test]
     fn a_broth_joins_after_the_onion_fries_even_where_a_gentler_heat_comes_first() {

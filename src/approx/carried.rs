@@ -83,19 +83,7 @@ pub fn only_what_is_carried(
 mod tests {
     use super::*;
 
-    fn obj(
-        label: &str,
-        states: &[&str],
-        ingredients: &[&str],
-        container: Option<&str>,
-    ) -> ObjectSpec {
-        ObjectSpec {
-            label: label.into(),
-            states: states.iter().map(|s| s.to_string()).collect(),
-            ingredients: ingredients.iter().map(|s| s.to_string()).collect(),
-            container: container.map(str::to_string),
-        }
-    }
+    use crate::approx::adapt::object as obj;
 
     fn food(o: &ObjectSpec) -> bool {
         !["blender jar", "bowl", "spoon", "pot", "ladle", "blender"].contains(&o.label.as_str())

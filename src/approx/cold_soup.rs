@@ -88,19 +88,7 @@ pub fn unheated(units: &[UnitSpec]) -> Option<Vec<UnitSpec>> {
 mod tests {
     use super::*;
 
-    fn obj(
-        label: &str,
-        states: &[&str],
-        ingredients: &[&str],
-        container: Option<&str>,
-    ) -> ObjectSpec {
-        ObjectSpec {
-            label: label.into(),
-            states: states.iter().map(|s| s.to_string()).collect(),
-            ingredients: ingredients.iter().map(|s| s.to_string()).collect(),
-            container: container.map(str::to_string),
-        }
-    }
+    use crate::approx::adapt::object as obj;
 
     #[test]
     fn a_melon_soup_is_not_heated_a_vegetable_soup_is_raw_fruit_no() {

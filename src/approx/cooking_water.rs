@@ -56,23 +56,7 @@ pub fn with_the_water(units: &[UnitSpec]) -> Option<Vec<UnitSpec>> {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn obj(label: &str, ingredients: &[&str]) -> ObjectSpec {
-        ObjectSpec {
-            label: label.into(),
-            states: Vec::new(),
-            ingredients: ingredients.iter().map(|s| s.to_string()).collect(),
-            container: None,
-        }
-    }
-
-    fn unit(motion: &str, inputs: Vec<ObjectSpec>, outputs: Vec<ObjectSpec>) -> UnitSpec {
-        UnitSpec {
-            motion: motion.into(),
-            inputs,
-            outputs,
-        }
-    }
+    use crate::approx::adapt::{made_of as obj, unit};
 
     #[test]
     fn the_sauce_goes_in_with_the_rices_water() {

@@ -100,13 +100,7 @@ mod tests {
         }
     }
 
-    fn unit(motion: &str, inputs: Vec<ObjectSpec>, outputs: Vec<ObjectSpec>) -> UnitSpec {
-        UnitSpec {
-            motion: motion.into(),
-            inputs,
-            outputs,
-        }
-    }
+    use crate::approx::adapt::unit;
 
     #[test]
     fn meat_goes_in_before_the_fry_and_milk_after() {

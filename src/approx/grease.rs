@@ -54,24 +54,7 @@ pub fn grease_first(units: &[UnitSpec]) -> Option<Vec<UnitSpec>> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::object::ObjectSpec;
-
-    fn obj(label: &str, ingredients: &[&str]) -> ObjectSpec {
-        ObjectSpec {
-            label: label.into(),
-            states: Vec::new(),
-            ingredients: ingredients.iter().map(|s| s.to_string()).collect(),
-            container: None,
-        }
-    }
-
-    fn unit(motion: &str, inputs: Vec<ObjectSpec>, outputs: Vec<ObjectSpec>) -> UnitSpec {
-        UnitSpec {
-            motion: motion.into(),
-            inputs,
-            outputs,
-        }
-    }
+    use crate::approx::adapt::{made_of as obj, unit};
 
     #[test]
     fn the_spray_goes_into_the_empty_pan_first() {

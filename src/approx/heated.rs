@@ -133,13 +133,7 @@ mod tests {
         }
     }
 
-    fn unit(motion: &str, inputs: Vec<ObjectSpec>, outputs: Vec<ObjectSpec>) -> UnitSpec {
-        UnitSpec {
-            motion: motion.into(),
-            inputs,
-            outputs,
-        }
-    }
+    use crate::approx::adapt::unit;
 
     #[test]
     fn a_renamed_mixture_is_followed_to_the_heat() {

@@ -110,19 +110,7 @@ pub fn without_idle_steps(
 mod tests {
     use super::*;
 
-    fn obj(
-        label: &str,
-        states: &[&str],
-        ingredients: &[&str],
-        container: Option<&str>,
-    ) -> ObjectSpec {
-        ObjectSpec {
-            label: label.into(),
-            states: states.iter().map(|s| s.to_string()).collect(),
-            ingredients: ingredients.iter().map(|s| s.to_string()).collect(),
-            container: container.map(str::to_string),
-        }
-    }
+    use crate::approx::adapt::object as obj;
 
     fn food(o: &ObjectSpec) -> bool {
         !o.ingredients.is_empty() || o.label == "soup"

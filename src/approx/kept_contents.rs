@@ -159,13 +159,7 @@ mod tests {
         }
     }
 
-    fn unit(motion: &str, inputs: Vec<ObjectSpec>, outputs: Vec<ObjectSpec>) -> UnitSpec {
-        UnitSpec {
-            motion: motion.into(),
-            inputs,
-            outputs,
-        }
-    }
+    use crate::approx::adapt::unit;
 
     #[test]
     fn the_oil_a_pour_empties_into_nothing_stays_in_the_pot_and_the_soup() {

@@ -123,23 +123,7 @@ fn move_one(units: &mut Vec<UnitSpec>, at: usize) -> Option<usize> {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn obj(label: &str, ingredients: &[&str]) -> ObjectSpec {
-        ObjectSpec {
-            label: label.into(),
-            states: Vec::new(),
-            ingredients: ingredients.iter().map(|s| s.to_string()).collect(),
-            container: None,
-        }
-    }
-
-    fn unit(motion: &str, inputs: Vec<ObjectSpec>, outputs: Vec<ObjectSpec>) -> UnitSpec {
-        UnitSpec {
-            motion: motion.into(),
-            inputs,
-            outputs,
-        }
-    }
+    use crate::approx::adapt::{made_of as obj, unit};
 
     #[test]
     fn the_sauce_goes_on_the_eggs_poured_into_the_buttered_pan() {

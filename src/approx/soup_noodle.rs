@@ -42,23 +42,7 @@ pub fn order(joins: &mut Vec<(usize, String)>, units: &[UnitSpec]) {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn obj(label: &str, ingredients: &[&str]) -> ObjectSpec {
-        ObjectSpec {
-            label: label.into(),
-            states: Vec::new(),
-            ingredients: ingredients.iter().map(|s| s.to_string()).collect(),
-            container: None,
-        }
-    }
-
-    fn unit(motion: &str, inputs: Vec<ObjectSpec>, outputs: Vec<ObjectSpec>) -> UnitSpec {
-        UnitSpec {
-            motion: motion.into(),
-            inputs,
-            outputs,
-        }
-    }
+    use crate::approx::adapt::{made_of as obj, unit};
 
     #[test]
     fn a_soups_noodles_join_its_broth_not_the_chickens_pan() {

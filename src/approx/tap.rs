@@ -26,14 +26,7 @@ pub fn draws_water(u: &UnitSpec, food: impl Fn(&ObjectSpec) -> bool) -> bool {
 mod tests {
     use super::*;
 
-    fn obj(label: &str, ingredients: &[&str]) -> ObjectSpec {
-        ObjectSpec {
-            label: label.into(),
-            states: vec![],
-            ingredients: ingredients.iter().map(|s| s.to_string()).collect(),
-            container: None,
-        }
-    }
+    use crate::approx::adapt::made_of as obj;
 
     #[test]
     fn a_tap_draws_water_and_a_spoon_makes_no_coffee() {

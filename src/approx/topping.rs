@@ -111,23 +111,7 @@ pub fn on_top(
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn obj(label: &str, ingredients: &[&str]) -> ObjectSpec {
-        ObjectSpec {
-            label: label.into(),
-            states: Vec::new(),
-            ingredients: ingredients.iter().map(|s| s.to_string()).collect(),
-            container: None,
-        }
-    }
-
-    fn unit(motion: &str, inputs: Vec<ObjectSpec>, outputs: Vec<ObjectSpec>) -> UnitSpec {
-        UnitSpec {
-            motion: motion.into(),
-            inputs,
-            outputs,
-        }
-    }
+    use crate::approx::adapt::{made_of as obj, unit};
 
     #[test]
     fn toppings_by_name_and_cheese_only_on_a_soup() {

@@ -173,28 +173,7 @@ fn wetted(u: &UnitSpec, holds: impl Fn(&ObjectSpec) -> bool, goal: &ObjectSpec) 
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn obj(
-        label: &str,
-        states: &[&str],
-        ingredients: &[&str],
-        container: Option<&str>,
-    ) -> ObjectSpec {
-        ObjectSpec {
-            label: label.into(),
-            states: states.iter().map(|s| s.to_string()).collect(),
-            ingredients: ingredients.iter().map(|s| s.to_string()).collect(),
-            container: container.map(str::to_string),
-        }
-    }
-
-    fn unit(motion: &str, inputs: Vec<ObjectSpec>, outputs: Vec<ObjectSpec>) -> UnitSpec {
-        UnitSpec {
-            motion: motion.into(),
-            inputs,
-            outputs,
-        }
-    }
+    use crate::approx::adapt::{object as obj, unit};
 
     #[test]
     fn rice_water_drained_is_cooking_water() {

@@ -33,23 +33,7 @@ pub fn makes_from_water(u: &UnitSpec, food: impl Fn(&ObjectSpec) -> bool) -> boo
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn obj(label: &str, ingredients: &[&str]) -> ObjectSpec {
-        ObjectSpec {
-            label: label.into(),
-            states: vec![],
-            ingredients: ingredients.iter().map(|s| s.to_string()).collect(),
-            container: None,
-        }
-    }
-
-    fn unit(motion: &str, inputs: Vec<ObjectSpec>, outputs: Vec<ObjectSpec>) -> UnitSpec {
-        UnitSpec {
-            motion: motion.into(),
-            inputs,
-            outputs,
-        }
-    }
+    use crate::approx::adapt::{made_of as obj, unit};
 
     #[test]
     fn water_stirred_alone_makes_no_coffee_but_boils() {
