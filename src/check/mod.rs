@@ -44,6 +44,7 @@ pub mod repair_own_share;
 pub mod repair_placed_twice;
 pub mod repair_poured_again;
 pub mod repair_poured_contents;
+pub mod repair_poured_nothing;
 pub mod repair_prepare_first;
 pub mod repair_put_in;
 pub mod repair_requested;

@@ -296,6 +296,8 @@ pub fn repair(t: &TreeFile, rc: RepairContext) -> Repair {
     repair_own_share::take_own_share(&mut tree, &mut c, rc, &mut fixes);
     // A food at hand in a vessel kept for another kind (case 11's vanilla).
     repair_kept_vessel::take_from_its_vessel(&mut tree, &mut c, rc, &mut fixes);
+    // A pour that only writes what the vessel held into the food (case 22).
+    crate::check::repair_poured_nothing::drop_pours_of_nothing(&mut tree, &mut c, rc, &mut fixes);
     let in_skin = repair_skin::left_in_skin(&tree, rc);
     Repair {
         before,

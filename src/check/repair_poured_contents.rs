@@ -5,7 +5,10 @@
 //! bought a second time from the shopping list (the judges of `a895b4f`,
 //! case 06: "a second banana and a second lot of blueberries"). The unit
 //! that filled the vessel gives each such food in it too, so that the
-//! later units take the foods it poured in.
+//! later units take the foods it poured in. A later unit that writes the
+//! poured food with its label and a state the other way round (`liquid
+//! (milk; in [blender])` for the pour's `milk (liquid; in [blender])`: the
+//! judges of `8c6b9c1`, case 14) takes the food the pour gave.
 
 use crate::check::describe::brief as describe;
 use crate::check::repair::{Fix, RepairContext};
@@ -80,6 +83,93 @@ fn filled_by(t: &TreeFile, j: usize, x: &ObjectSpec) -> bool {
     })
 }
 
+/// The words of `o`'s label and states, sorted: `liquid (milk)` and `milk
+/// (liquid)` have the same.
+fn words(o: &ObjectSpec) -> Vec<String> {
+    let mut w: Vec<String> = o.states.iter().map(|s| phrase_key(s)).collect();
+    w.push(phrase_key(&o.label));
+    w.sort();
+    w
+}
+
+/// The food unit `j` poured into `x`'s place, written as `x` with its
+/// label and a state swapped: `j` gives it in that place, and gives the
+/// vessel holding its label, which the vessel `j` took did not hold.
+fn poured_as(t: &TreeFile, j: usize, x: &ObjectSpec) -> Option<ObjectSpec> {
+    let place = x.container.as_deref().map(phrase_key)?;
+    let u = &t.units[j];
+    let holds = |o: &ObjectSpec, l: &str| {
+        phrase_key(&o.label) == place && o.ingredients.iter().any(|g| phrase_key(g) == l)
+    };
+    u.output_nodes
+        .iter()
+        .find(|y| {
+            let l = phrase_key(&y.label);
+            l != phrase_key(&x.label)
+                && y.ingredients.is_empty()
+                && y.container.as_deref().map(phrase_key).as_deref() == Some(place.as_str())
+                && words(y) == words(x)
+                && u.output_nodes.iter().any(|o| holds(o, &l))
+                && !u.input_nodes.iter().any(|i| holds(i, &l))
+        })
+        .cloned()
+}
+
+/// Each input written so (made by no unit) is taken as the latest earlier
+/// unit that poured it in gave it; only when the tree checked after has no
+/// more faults, stays executable when it was, and keeps its goal.
+fn take_as_poured(t: &mut TreeFile, c: &mut TreeCheck, rc: RepairContext, fixes: &mut Vec<Fix>) {
+    for k in 0..t.units.len() {
+        for xi in 0..t.units[k].input_nodes.len() {
+            let x = t.units[k].input_nodes[xi].clone();
+            if x.container.is_none() || !x.ingredients.is_empty() {
+                continue;
+            }
+            let key = object_key(&x);
+            if t.units
+                .iter()
+                .any(|v| v.output_nodes.iter().any(|o| object_key(o) == key))
+            {
+                continue;
+            }
+            let Some((j, y)) = (0..k)
+                .rev()
+                .find_map(|j| poured_as(t, j, &x).map(|y| (j, y)))
+            else {
+                continue;
+            };
+            let mut after = t.clone();
+            after.units[k].input_nodes[xi] = y.clone();
+            let d = check(&after, rc.cx);
+            if !d.no_worse_keeping_goal(c) {
+                continue;
+            }
+            fixes.push(Fix {
+                unit: k,
+                line: t.lines.get(k).copied().unwrap_or(0),
+                kind: FaultKind::Flow,
+                fix: format!(
+                    "unit {} takes {}, which unit {} ({}) poured in, instead of {}",
+                    k + 1,
+                    describe(&y),
+                    j + 1,
+                    t.units[j].motion_node,
+                    describe(&x)
+                ),
+                reason: format!(
+                    "unit {} ({}) takes {}, which no unit makes: the food unit {} poured in, its label and a state swapped; it would be bought twice",
+                    k + 1,
+                    t.units[k].motion_node,
+                    describe(&x),
+                    j + 1
+                ),
+            });
+            *t = after;
+            *c = d;
+        }
+    }
+}
+
 /// The first (unit, input, filler) to wire, from unit `from`.
 fn next(t: &TreeFile, from: usize) -> Option<(usize, usize, usize)> {
     for k in from..t.units.len() {
@@ -103,15 +193,17 @@ fn next(t: &TreeFile, from: usize) -> Option<(usize, usize, usize)> {
     None
 }
 
-/// Wires each such food from the unit that put it in; each only when the
-/// tree checked after has no more faults, stays executable when it was,
-/// and keeps its goal. Each is a fix in `fixes`; `c` is kept current.
+/// Takes each food written with its label and a state swapped as the pour
+/// gave it, then wires each other such food from the unit that put it in;
+/// each only when the tree checked after has no more faults, stays
+/// executable when it was, and keeps its goal. Each is a fix in `fixes`; `c` is kept current.
 pub fn give_what_it_put_in(
     t: &mut TreeFile,
     c: &mut TreeCheck,
     rc: RepairContext,
     fixes: &mut Vec<Fix>,
 ) {
+    take_as_poured(t, c, rc, fixes);
     let mut from = 0;
     // Each wiring makes one object, so the bound is the tree's inputs.
     let bound = t.units.iter().map(|u| u.input_nodes.len()).sum::<usize>();
