@@ -6,6 +6,8 @@
 
 mod common;
 
+use common::tree_json::{label, strs};
+
 use serde_json::Value;
 
 fn units(t: &Value) -> &Vec<Value> {
@@ -14,18 +16,6 @@ fn units(t: &Value) -> &Vec<Value> {
 
 fn nodes<'a>(u: &'a Value, side: &str) -> &'a Vec<Value> {
     u[side].as_array().expect("a node list")
-}
-
-fn strs(o: &Value, key: &str) -> Vec<String> {
-    o[key].as_array().map_or_else(Vec::new, |a| {
-        a.iter()
-            .filter_map(|s| s.as_str().map(str::to_lowercase))
-            .collect()
-    })
-}
-
-fn label(o: &Value) -> String {
-    o["label"].as_str().unwrap_or_default().to_lowercase()
 }
 
 /// Case 14: the pour of the protein took `protein (powder)` and the repair

@@ -7,19 +7,7 @@
 
 mod common;
 
-use serde_json::Value;
-
-fn label(o: &Value) -> String {
-    o["label"].as_str().unwrap_or_default().to_lowercase()
-}
-
-fn strs(o: &Value, key: &str) -> Vec<String> {
-    o[key].as_array().map_or_else(Vec::new, |a| {
-        a.iter()
-            .filter_map(|s| s.as_str().map(str::to_lowercase))
-            .collect()
-    })
-}
+use common::tree_json::{label, strs};
 
 /// The last unit gives the blender holding one product, in the blender,
 /// made of the banana, yogurt and milk the blender held; the goal is the

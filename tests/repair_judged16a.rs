@@ -6,12 +6,10 @@
 
 mod common;
 
+use common::tree_json::label;
+
 use serde_json::Value;
 use std::path::Path;
-
-fn label(o: &Value) -> String {
-    o["label"].as_str().unwrap_or_default().to_lowercase()
-}
 
 fn place(o: &Value) -> String {
     o["container"].as_str().unwrap_or_default().to_lowercase()

@@ -5,19 +5,9 @@
 
 mod common;
 
+use common::tree_json::{label, strs};
+
 use serde_json::Value;
-
-fn label(o: &Value) -> String {
-    o["label"].as_str().unwrap_or_default().to_lowercase()
-}
-
-fn strs(o: &Value, key: &str) -> Vec<String> {
-    o[key].as_array().map_or_else(Vec::new, |a| {
-        a.iter()
-            .filter_map(|s| s.as_str().map(str::to_lowercase))
-            .collect()
-    })
-}
 
 fn objects(u: &Value) -> impl Iterator<Item = &Value> {
     ["input_nodes", "output_nodes"]

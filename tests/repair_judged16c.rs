@@ -5,23 +5,7 @@
 
 mod common;
 
-use serde_json::Value;
-
-fn label(o: &Value) -> String {
-    o["label"].as_str().unwrap_or_default().to_lowercase()
-}
-
-fn strs(o: &Value, key: &str) -> Vec<String> {
-    o[key].as_array().map_or_else(Vec::new, |a| {
-        a.iter()
-            .filter_map(|s| s.as_str().map(str::to_lowercase))
-            .collect()
-    })
-}
-
-fn nodes<'a>(u: &'a Value, key: &str) -> Vec<&'a Value> {
-    u[key].as_array().into_iter().flatten().collect()
-}
+use common::tree_json::{label, nodes, strs};
 
 /// In the repaired tree of `set/1c134d8bda`, every unit that runs water
 /// (takes a faucet or water) and gives a berry takes that berry, as an

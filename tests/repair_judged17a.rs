@@ -5,12 +5,10 @@
 
 mod common;
 
+use common::tree_json::{label, nodes};
+
 use serde_json::Value;
 use std::path::Path;
-
-fn label(o: &Value) -> String {
-    o["label"].as_str().unwrap_or_default().to_lowercase()
-}
 
 fn place(o: &Value) -> String {
     o["container"].as_str().unwrap_or_default().to_lowercase()
@@ -22,10 +20,6 @@ fn holds(o: &Value, food: &str) -> bool {
         .into_iter()
         .flatten()
         .any(|g| g.as_str().is_some_and(|g| g.eq_ignore_ascii_case(food)))
-}
-
-fn nodes<'a>(u: &'a Value, key: &str) -> Vec<&'a Value> {
-    u[key].as_array().into_iter().flatten().collect()
 }
 
 fn units(t: &Value) -> &Vec<Value> {

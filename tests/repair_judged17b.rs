@@ -5,23 +5,9 @@
 
 mod common;
 
+use common::tree_json::{label, nodes, strs};
+
 use serde_json::Value;
-
-fn label(o: &Value) -> String {
-    o["label"].as_str().unwrap_or_default().to_lowercase()
-}
-
-fn strs(o: &Value, key: &str) -> Vec<String> {
-    o[key].as_array().map_or_else(Vec::new, |a| {
-        a.iter()
-            .filter_map(|s| s.as_str().map(str::to_lowercase))
-            .collect()
-    })
-}
-
-fn nodes<'a>(u: &'a Value, key: &str) -> Vec<&'a Value> {
-    u[key].as_array().into_iter().flatten().collect()
-}
 
 /// The same object: label, states and contents as sets, and place.
 fn same(a: &Value, b: &Value) -> bool {

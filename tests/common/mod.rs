@@ -3,6 +3,8 @@
 
 use std::path::PathBuf;
 
+pub mod tree_json;
+
 /// The shared data directory named by `FOON_DATA`. The tests that call
 /// this are marked `#[cfg_attr(not(foon_data), ignore = …)]` (see
 /// `build.rs`), so without `FOON_DATA` they are reported as ignored; set to
